@@ -1,0 +1,138 @@
+# axisrot -- rotation about an arbitrary axis or line, after G. Murray.
+#
+#   make              set up, build the generator, regenerate and prove the
+#                     formula code, build the library
+#   make check        everything make does, then every check and test
+#   make test         the test suites against the committed src/ alone
+#   make regen        rewrite the generated files in src/ that changed
+#   make check-sanitize   the suites under -fsanitize=address,undefined
+#   make install PREFIX=/usr/local    make uninstall
+#
+# Plain GNU make; override CC, CFLAGS, PREFIX on the command line.
+
+CC ?= cc
+CFLAGS ?= -O2 -g
+PREFIX ?= /usr/local
+LIBDIR ?= $(PREFIX)/lib
+INCLUDEDIR ?= $(PREFIX)/include
+PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
+VALGRIND ?= valgrind
+
+WARN = -std=c11 -Wall -Wextra -pedantic -Werror=implicit-function-declaration
+DEB_PACKAGES = libgmp-dev libmpfr-dev check pkg-config valgrind
+PKGS = gmp mpfr check
+B = build
+
+PRECISIONS = double float long-double
+GEN_SRC = $(wildcard gen/*.c)
+GEN_OBJ = $(GEN_SRC:gen/%.c=$(B)/gen/%.o)
+GEN_LIB_OBJ = $(filter-out $(B)/gen/main.o,$(GEN_OBJ))
+GENERATED = $(PRECISIONS:%=src/gen-%.c)
+LIB_SRC = $(GENERATED) src/strerror.c
+LIB_OBJ = $(LIB_SRC:src/%.c=$(B)/lib/%.o)
+LIB_PIC = $(LIB_SRC:src/%.c=$(B)/pic/%.o)
+DATA = gen/murray.txt
+
+TESTS = t-engine t-cases t-status
+TEST_BIN = $(TESTS:%=$(B)/tests/%)
+
+.PHONY: all deps regen check-regen verify test check check-sanitize install uninstall clean
+
+all: $(B)/.deps $(B)/axisrot-gen check-regen $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
+	@echo "make: built the generator, proved and checked src/ against gen/murray.txt,"
+	@echo "      built $(B)/libaxisrot.a and $(B)/libaxisrot.so; next: make check"
+
+$(B)/.deps: build-aux/deps.sh
+	@mkdir -p $(B)
+	@build-aux/deps.sh $(DEB_PACKAGES)
+	@touch $@
+
+# ---- the generator
+$(B)/gen/%.o: gen/%.c gen/*.h $(B)/.deps
+	@mkdir -p $(@D)
+	$(CC) $(WARN) $(CFLAGS) -c $< -o $@
+
+$(B)/axisrot-gen: $(GEN_OBJ)
+	$(CC) $(CFLAGS) $^ -o $@ $$(pkg-config --libs gmp)
+
+# Regenerate into build/ and compare: committed output must be current.
+$(B)/regen/gen-%.c: $(B)/axisrot-gen $(DATA)
+	@mkdir -p $(@D)
+	@$(B)/axisrot-gen c --type $* -o $@.new $(DATA) && \
+	  sed '1s|-o $@.new|-o src/gen-$*.c|' $@.new > $@ && rm -f $@.new
+
+check-regen: $(PRECISIONS:%=$(B)/regen/gen-%.c)
+	@for p in $(PRECISIONS); do \
+	  cmp -s $(B)/regen/gen-$$p.c src/gen-$$p.c || { \
+	    echo "src/gen-$$p.c is stale: run 'make regen' and commit it"; \
+	    diff -u src/gen-$$p.c $(B)/regen/gen-$$p.c | head -20; exit 1; }; done
+	@echo "check-regen: src/ matches what gen/murray.txt derives"
+
+regen: $(B)/axisrot-gen
+	@for p in $(PRECISIONS); do \
+	  $(B)/axisrot-gen c --type $$p -o src/gen-$$p.c $(DATA) || exit 1; done
+	@echo "regen: src/gen-*.c are current"
+
+verify: $(B)/axisrot-gen
+	$(B)/axisrot-gen verify $(DATA)
+
+# ---- the library
+$(B)/lib/%.o: src/%.c src/axisrot.h src/axisrot-internal.h $(B)/.deps
+	@mkdir -p $(@D)
+	$(CC) $(WARN) $(CFLAGS) -Isrc -c $< -o $@
+
+$(B)/pic/%.o: src/%.c src/axisrot.h src/axisrot-internal.h $(B)/.deps
+	@mkdir -p $(@D)
+	$(CC) $(WARN) $(CFLAGS) -fPIC -Isrc -c $< -o $@
+
+$(B)/libaxisrot.a: $(LIB_OBJ)
+	rm -f $@
+	ar rcs $@ $^
+
+$(B)/libaxisrot.so: $(LIB_PIC)
+	$(CC) -shared -Wl,-soname,libaxisrot.so.0 $(LDFLAGS) $^ -o $@ -lm
+
+$(B)/axisrot.pc: axisrot.pc.in Makefile
+	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|' $< > $@
+
+# ---- tests
+TEST_CFLAGS = $(WARN) $(CFLAGS) -Isrc -Itests $$(pkg-config --cflags $(PKGS))
+TEST_LIBS = $$(pkg-config --libs mpfr gmp check) -lm
+
+$(B)/tests/t-engine: tests/t-engine.c $(GEN_LIB_OBJ)
+	@mkdir -p $(@D)
+	$(CC) $(TEST_CFLAGS) -Igen $^ -o $@ $(TEST_LIBS)
+
+$(B)/tests/%: tests/%.c tests/*.h $(B)/libaxisrot.a
+	@mkdir -p $(@D)
+	$(CC) $(TEST_CFLAGS) $< -o $@ $(B)/libaxisrot.a $(TEST_LIBS)
+
+test: $(B)/.deps $(TEST_BIN)
+	@fail=0; for t in $(TEST_BIN); do $$t || fail=1; done; exit $$fail
+
+check: all verify test
+	$(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \
+	  $(B)/axisrot-gen verify $(DATA) > /dev/null
+	@echo "check: valgrind found no error or leak in the generator"
+	@echo "check: all passed"
+
+check-sanitize:
+	$(MAKE) B=build/sanitize CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
+	  LDFLAGS="-fsanitize=address,undefined" test
+
+# ---- installation
+install: $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
+	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(PKGCONFIGDIR)
+	install -m 644 src/axisrot.h $(DESTDIR)$(INCLUDEDIR)/axisrot.h
+	install -m 644 $(B)/libaxisrot.a $(DESTDIR)$(LIBDIR)/libaxisrot.a
+	install -m 755 $(B)/libaxisrot.so $(DESTDIR)$(LIBDIR)/libaxisrot.so.0
+	ln -sf libaxisrot.so.0 $(DESTDIR)$(LIBDIR)/libaxisrot.so
+	install -m 644 $(B)/axisrot.pc $(DESTDIR)$(PKGCONFIGDIR)/axisrot.pc
+
+uninstall:
+	rm -f $(DESTDIR)$(INCLUDEDIR)/axisrot.h $(DESTDIR)$(LIBDIR)/libaxisrot.a \
+	  $(DESTDIR)$(LIBDIR)/libaxisrot.so $(DESTDIR)$(LIBDIR)/libaxisrot.so.0 \
+	  $(DESTDIR)$(PKGCONFIGDIR)/axisrot.pc
+
+clean:
+	rm -rf $(B)

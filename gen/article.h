@@ -1,0 +1,56 @@
+/* article -- the step matrices and products of the article, read from the
+   data file (gen/murray.txt) */
+#ifndef AXISROT_GEN_ARTICLE_H
+#define AXISROT_GEN_ARTICLE_H
+
+#include "rat.h"
+
+#define ART_MAX 32
+
+typedef struct {
+	char *name, *section;
+	int line;
+	rat_t m[4][4];
+} art_matrix_t;
+
+/* One factor of a product: a matrix, and for R_x, R_y, R_z the angle that
+   replaces the parameter t (-1 for none). */
+typedef struct {
+	int matrix, angle;
+} art_factor_t;
+
+typedef struct {
+	char *name;
+	int line, nfactors;
+	art_factor_t f[ART_MAX];
+} art_product_t;
+
+typedef struct {
+	const char *file;
+	int nmatrices, nproducts, ninverses;
+	art_matrix_t matrix[ART_MAX];
+	art_product_t product[ART_MAX];
+	int inverse[ART_MAX][2], inverse_line[ART_MAX];
+} article_t;
+
+enum { ANGLE_THETA, ANGLE_ALPHA, ANGLE_BETA, ANGLE_GAMMA, NANGLES };
+
+/* Read the data file; on error report file:line and return 0. */
+int article_read(article_t *art, const char *file);
+void article_clear(article_t *art);
+int article_find_matrix(const article_t *art, const char *name);
+int article_find_product(const article_t *art, const char *name);
+/* The cosine and sine symbols of an angle. */
+void angle_vars(int angle, int *cos_var, int *sin_var);
+const char *angle_name(int angle);
+
+/* out = the product, every entry normalized modulo rel. */
+void article_multiply(rat_t out[4][4], const article_t *art, int product, const rel_t *rel);
+/* out = a * b, normalized. */
+void matrix_mul(rat_t out[4][4], rat_t a[4][4], rat_t b[4][4], const rel_t *rel);
+/* out = the matrix with t instantiated at angle (angle < 0: a copy). */
+void matrix_at_angle(rat_t out[4][4], rat_t m[4][4], int angle);
+void matrix_init(rat_t m[4][4]);
+void matrix_clear(rat_t m[4][4]);
+
+#endif

@@ -1,0 +1,156 @@
+/* derive -- multiply out the article's products and split each entry into
+   the parts the emitters need */
+#include "derive.h"
+
+#include <string.h>
+
+#include "util.h"
+
+static int product_into(rat_t out[4][4], derivation_t *d, const char *name)
+{
+	int p = article_find_product(&d->art, name);
+	if (p < 0) {
+		error_at(d->art.file, 0, "no product named '%s'", name);
+		return 0;
+	}
+	article_multiply(out, &d->art, p, &d->general);
+	return 1;
+}
+
+static int elementary_into(rat_t out[4][4], derivation_t *d, const char *name, int angle)
+{
+	int m = article_find_matrix(&d->art, name);
+	if (m < 0) {
+		error_at(d->art.file, 0, "no matrix named '%s'", name);
+		return 0;
+	}
+	matrix_at_angle(out, d->art.matrix[m].m, angle);
+	return 1;
+}
+
+int derive(derivation_t *d, const char *file)
+{
+	int ok;
+	memset(d, 0, sizeof *d);
+	rel_init_general(&d->general);
+	rel_init_unit(&d->unit);
+	rel_init_two_point(&d->two_point);
+	matrix_init(d->line);
+	matrix_init(d->axis);
+	matrix_init(d->xyz);
+	matrix_init(d->zyx);
+	matrix_init(d->rx);
+	matrix_init(d->ry);
+	matrix_init(d->rz);
+	if (!article_read(&d->art, file))
+		return 0;
+	ok = product_into(d->line, d, "line") & product_into(d->axis, d, "axis")
+	     & product_into(d->xyz, d, "xyz") & product_into(d->zyx, d, "zyx")
+	     & elementary_into(d->rx, d, "R_x", ANGLE_ALPHA)
+	     & elementary_into(d->ry, d, "R_y", ANGLE_BETA)
+	     & elementary_into(d->rz, d, "R_z", ANGLE_GAMMA);
+	return ok;
+}
+
+void derivation_clear(derivation_t *d)
+{
+	matrix_clear(d->line);
+	matrix_clear(d->axis);
+	matrix_clear(d->xyz);
+	matrix_clear(d->zyx);
+	matrix_clear(d->rx);
+	matrix_clear(d->ry);
+	matrix_clear(d->rz);
+	article_clear(&d->art);
+	rel_clear(&d->general);
+	rel_clear(&d->unit);
+	rel_clear(&d->two_point);
+}
+
+int split_cs(poly_ptr n0, poly_ptr n1, poly_ptr n2, rat_srcptr e)
+{
+	poly_t rest;
+	if (poly_deg(e->num, V_C) > 1 || poly_deg(e->num, V_S) > 1)
+		return 0;
+	poly_init(rest);
+	poly_coeff(n1, e->num, V_C, 1);
+	poly_coeff(rest, e->num, V_C, 0);
+	poly_coeff(n2, rest, V_S, 1);
+	poly_coeff(n0, rest, V_S, 0);
+	poly_clear(rest);
+	/* no C*S cross terms */
+	return !poly_has_var(n1, V_S);
+}
+
+int in_unit_direction(poly_ptr p, rat_srcptr c)
+{
+	static const int dir[3] = {V_u, V_v, V_w};
+	rat_t t, s;
+	rel_t none = {0};
+	int ok;
+	rat_init(t);
+	rat_init(s);
+	rat_set(t, c);
+	/* u = l*U: a ratio of degree 0 keeps no l */
+	for (int k = 0; k < 3; k++) {
+		poly_t lv;
+		poly_init(lv);
+		poly_set_var(lv, V_l);
+		poly_set_var(s->num, dir[k]);
+		poly_mul(s->num, s->num, lv);
+		memset(&s->den, 0, sizeof s->den);
+		rat_subst(t, t, dir[k], s);
+		poly_clear(lv);
+	}
+	rat_normalize(t, &none);
+	ok = mono_is_one(&t->den) && !poly_has_var(t->num, V_l);
+	if (ok)
+		poly_set(p, t->num);
+	rat_clear(t);
+	rat_clear(s);
+	return ok;
+}
+
+void apply_to_point(rat_t out[3], rat_t m[4][4], const rel_t *rel)
+{
+	static const int coord[3] = {V_x, V_y, V_z};
+	rat_t t, xv;
+	rat_init(t);
+	rat_init(xv);
+	for (int i = 0; i < 3; i++) {
+		rat_set(out[i], m[i][3]);
+		for (int j = 0; j < 3; j++) {
+			rat_set_var(xv, coord[j]);
+			rat_mul(t, m[i][j], xv);
+			rat_add(out[i], out[i], t);
+		}
+		rat_normalize(out[i], rel);
+	}
+	rat_clear(t);
+	rat_clear(xv);
+}
+
+void to_half_angle(rat_ptr out, rat_srcptr e, const rel_t *rel)
+{
+	rat_t c, s, t;
+	rat_init(c);
+	rat_init(s);
+	rat_init(t);
+	/* C = 1 - 2 sh^2 */
+	rat_set_var(t, V_sh);
+	rat_mul(c, t, t);
+	poly_mul_si(c->num, c->num, -2);
+	rat_set_si(t, 1);
+	rat_add(c, c, t);
+	/* S = 2 sh ch */
+	rat_set_var(s, V_sh);
+	rat_set_var(t, V_ch);
+	rat_mul(s, s, t);
+	poly_mul_si(s->num, s->num, 2);
+	rat_subst(out, e, V_C, c);
+	rat_subst(out, out, V_S, s);
+	rat_normalize(out, rel);
+	rat_clear(c);
+	rat_clear(s);
+	rat_clear(t);
+}

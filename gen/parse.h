@@ -1,0 +1,11 @@
+/* parse -- expressions of the data files: rationals, symbols, + - * / ^ */
+#ifndef AXISROT_GEN_PARSE_H
+#define AXISROT_GEN_PARSE_H
+
+#include "rat.h"
+
+/* Parse text (one expression, nothing after it) into r.  On error report
+   "file:line: message" and return 0.  A divisor must be a single term. */
+int parse_expr(rat_ptr r, const char *text, const char *file, int line);
+
+#endif

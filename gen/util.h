@@ -1,0 +1,21 @@
+/* util -- allocation and diagnostics shared by the generator */
+#ifndef AXISROT_GEN_UTIL_H
+#define AXISROT_GEN_UTIL_H
+
+#include <stddef.h>
+
+/* Allocation that cannot fail: on out-of-memory it reports and exits. */
+void *xmalloc(size_t n);
+void *xcalloc(size_t n, size_t size);
+void *xrealloc(void *p, size_t n);
+char *xstrdup(const char *s);
+
+/* Compiler-style diagnostics: "file:line: message" on stderr.  Each call
+   counts one error; the program exits non-zero at the end if any occurred. */
+void error_at(const char *file, int line, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+/* An internal failure the generator cannot continue from. */
+void fatal(const char *fmt, ...) __attribute__((format(printf, 1, 2), noreturn));
+int error_count(void);
+
+#endif
