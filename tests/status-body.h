@@ -1,0 +1,115 @@
+/* status-body.h -- bad input for one precision: the status, and the output
+   left untouched.  Included by t-status.c with T, SFX, TNAME, BIG (a
+   finite value whose square overflows T's evaluation), TINY. */
+
+#define SENTINEL ((T)-7.25)
+
+static void SFX(fill)(T *x, int n)
+{
+	for (int i = 0; i < n; i++)
+		x[i] = SENTINEL;
+}
+
+static void SFX(assert_untouched)(const T *x, int n, const char *fn, int pos, long double bad)
+{
+	for (int i = 0; i < n; i++)
+		if (x[i] != SENTINEL)
+			ck_abort_msg("%s %s: output %d written on bad input %La in argument %d",
+				     TNAME, fn, i, bad, pos);
+}
+
+/* Call a function with 10 scalar arguments, taking the first n. */
+typedef int (*SFX(caller_t))(T *out, const T *arg);
+
+static int SFX(call_line_matrix)(T *o, const T *x) { return SFX(axisrot_line_matrix)((T (*)[4])o, x[0], x[1], x[2], x[3], x[4], x[5], x[6]); }
+static int SFX(call_paper_line_matrix)(T *o, const T *x) { return SFX(axisrot_paper_line_matrix)((T (*)[4])o, x[0], x[1], x[2], x[3], x[4], x[5], x[6]); }
+static int SFX(call_line_point)(T *o, const T *x) { return SFX(axisrot_line_point)(o, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9]); }
+static int SFX(call_paper_line_point)(T *o, const T *x) { return SFX(axisrot_paper_line_point)(o, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9]); }
+static int SFX(call_axis_matrix)(T *o, const T *x) { return SFX(axisrot_axis_matrix)((T (*)[3])o, x[0], x[1], x[2], x[3]); }
+static int SFX(call_paper_axis_matrix)(T *o, const T *x) { return SFX(axisrot_paper_axis_matrix)((T (*)[3])o, x[0], x[1], x[2], x[3]); }
+static int SFX(call_axis_point)(T *o, const T *x) { return SFX(axisrot_axis_point)(o, x[0], x[1], x[2], x[3], x[4], x[5], x[6]); }
+static int SFX(call_paper_axis_point)(T *o, const T *x) { return SFX(axisrot_paper_axis_point)(o, x[0], x[1], x[2], x[3], x[4], x[5], x[6]); }
+static int SFX(call_two_point)(T *o, const T *x) { return SFX(axisrot_two_point_matrix)((T (*)[4])o, x[0], x[1], x[2], x[3], x[4], x[5], x[6]); }
+static int SFX(call_paper_two_point)(T *o, const T *x) { return SFX(axisrot_paper_two_point_matrix)((T (*)[4])o, x[0], x[1], x[2], x[3], x[4], x[5], x[6]); }
+static int SFX(call_t_xz)(T *o, const T *x) { return SFX(axisrot_t_xz)((T (*)[4])o, x[0], x[1], x[2]); }
+static int SFX(call_t_z)(T *o, const T *x) { return SFX(axisrot_t_z)((T (*)[4])o, x[0], x[1], x[2]); }
+
+typedef struct {
+	const char *name;
+	SFX(caller_t) call;
+	int nargs, nout;
+	int dir;          /* index of u in the arguments; -1: two points at 0 and 3 */
+	T good[10];       /* arguments that succeed */
+} SFX(fn_t);
+
+static const SFX(fn_t) SFX(fns)[] = {
+	{"line_matrix", SFX(call_line_matrix), 7, 16, 3, {1, 2, 3, 0.5, -1, 2, 0.25}},
+	{"paper_line_matrix", SFX(call_paper_line_matrix), 7, 16, 3, {1, 2, 3, 0.5, -1, 2, 0.25}},
+	{"line_point", SFX(call_line_point), 10, 3, 6, {4, 5, 6, 1, 2, 3, 0.5, -1, 2, 0.25}},
+	{"paper_line_point", SFX(call_paper_line_point), 10, 3, 6, {4, 5, 6, 1, 2, 3, 0.5, -1, 2, 0.25}},
+	{"axis_matrix", SFX(call_axis_matrix), 4, 9, 0, {0.5, -1, 2, 0.25}},
+	{"paper_axis_matrix", SFX(call_paper_axis_matrix), 4, 9, 0, {0.5, -1, 2, 0.25}},
+	{"axis_point", SFX(call_axis_point), 7, 3, 3, {4, 5, 6, 0.5, -1, 2, 0.25}},
+	{"paper_axis_point", SFX(call_paper_axis_point), 7, 3, 3, {4, 5, 6, 0.5, -1, 2, 0.25}},
+	{"two_point_matrix", SFX(call_two_point), 7, 16, -1, {1, 2, 3, 0.5, -1, 2, 0.25}},
+	{"paper_two_point_matrix", SFX(call_paper_two_point), 7, 16, -1, {1, 2, 3, 0.5, -1, 2, 0.25}},
+	{"t_xz", SFX(call_t_xz), 3, 16, 0, {0.5, -1, 2}},
+	{"t_z", SFX(call_t_z), 3, 16, 0, {0.5, -1, 2}},
+};
+
+/* NaN and both infinities in every argument position in turn; then a zero
+   direction (P1 = P2); the good arguments succeed. */
+static void SFX(check_bad_input)(int i)
+{
+	const SFX(fn_t) *f = &SFX(fns)[i];
+	const T bad[3] = {(T)NAN, (T)INFINITY, -(T)INFINITY};
+	T out[16], arg[10];
+	for (int pos = 0; pos < f->nargs; pos++)
+		for (int k = 0; k < 3; k++) {
+			memcpy(arg, f->good, sizeof arg);
+			arg[pos] = bad[k];
+			SFX(fill)(out, f->nout);
+			ck_assert_msg(f->call(out, arg) == AXISROT_EINVAL, "%s %s: argument %d = %La",
+				      TNAME, f->name, pos, (long double)bad[k]);
+			SFX(assert_untouched)(out, f->nout, f->name, pos, (long double)bad[k]);
+		}
+	memcpy(arg, f->good, sizeof arg);
+	if (f->dir >= 0) {
+		arg[f->dir] = arg[f->dir + 1] = arg[f->dir + 2] = 0;
+	} else {
+		arg[3] = arg[0];
+		arg[4] = arg[1];
+		arg[5] = arg[2];
+	}
+	SFX(fill)(out, f->nout);
+	ck_assert_msg(f->call(out, arg) == AXISROT_EZERO, "%s %s: zero direction", TNAME, f->name);
+	SFX(assert_untouched)(out, f->nout, f->name, f->dir, 0);
+	memcpy(arg, f->good, sizeof arg);
+	ck_assert_msg(f->call(out, arg) == AXISROT_OK, "%s %s: good input", TNAME, f->name);
+	for (int k = 0; k < f->nout; k++)
+		ck_assert(isfinite(out[k]));
+}
+
+/* Results out of range, and the paper style's L out of range. */
+static void SFX(check_range)(void)
+{
+	T out[16];
+	SFX(fill)(out, 3);
+	/* X = x - a overflows */
+	ck_assert_int_eq(SFX(axisrot_line_point)(out, BIG, 0, 0, -BIG, 0, 0, 0, 0, 1, 1), AXISROT_ERANGE);
+	SFX(assert_untouched)(out, 3, "line_point", 0, BIG);
+	/* the paper style squares u: L overflows; the accurate style scales */
+	SFX(fill)(out, 16);
+	ck_assert_int_eq(SFX(axisrot_paper_line_matrix)((T (*)[4])out, 0, 0, 0, BIG, BIG, 0, 1), AXISROT_ERANGE);
+	SFX(assert_untouched)(out, 16, "paper_line_matrix", 3, BIG);
+	ck_assert_int_eq(SFX(axisrot_line_matrix)((T (*)[4])out, 0, 0, 0, BIG, BIG, 0, 1), AXISROT_OK);
+	ck_assert_int_eq(SFX(axisrot_line_matrix)((T (*)[4])out, 0, 0, 0, TINY, TINY, 0, 1), AXISROT_OK);
+	SFX(fill)(out, 9);
+	ck_assert_int_eq(SFX(axisrot_paper_axis_matrix)((T (*)[3])out, TINY, TINY, 0, 1), AXISROT_ERANGE);
+	SFX(assert_untouched)(out, 9, "paper_axis_matrix", 0, TINY);
+	/* T_xz and T_z along z */
+	SFX(fill)(out, 16);
+	ck_assert_int_eq(SFX(axisrot_t_xz)((T (*)[4])out, 0, 0, 2), AXISROT_EPARALLEL);
+	ck_assert_int_eq(SFX(axisrot_t_z)((T (*)[4])out, 0, 0, -2), AXISROT_EPARALLEL);
+	SFX(assert_untouched)(out, 16, "t_xz", 2, 2);
+}

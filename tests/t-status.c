@@ -1,0 +1,85 @@
+/* t-status -- bad input gets a status and leaves the output untouched */
+#include <check.h>
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "axisrot.h"
+
+#define T double
+#define SFX(n) n
+#define TNAME "double"
+#define BIG 1e308
+#define TINY 1e-300
+#include "status-body.h"
+#undef T
+#undef SFX
+#undef TNAME
+#undef BIG
+#undef TINY
+#undef SENTINEL
+
+#define T float
+#define SFX(n) n##f
+#define TNAME "float"
+#define BIG 3e38f
+#define TINY 1e-40f
+#include "status-body.h"
+#undef T
+#undef SFX
+#undef TNAME
+#undef BIG
+#undef TINY
+#undef SENTINEL
+
+#define T long double
+#define SFX(n) n##l
+#define TNAME "long double"
+#define BIG 1e4932L
+#define TINY 1e-4900L
+#include "status-body.h"
+
+START_TEST(bad_input) { check_bad_input(_i); }
+END_TEST
+START_TEST(bad_inputf) { check_bad_inputf(_i); }
+END_TEST
+START_TEST(bad_inputl) { check_bad_inputl(_i); }
+END_TEST
+START_TEST(range) { check_range(); check_rangef(); check_rangel(); }
+END_TEST
+
+START_TEST(strerror_texts)
+{
+	const int codes[] = {AXISROT_OK, AXISROT_EZERO, AXISROT_EINVAL, AXISROT_ERANGE,
+			     AXISROT_EPARALLEL, -1, 99};
+	for (size_t i = 0; i < sizeof codes / sizeof codes[0]; i++) {
+		const char *s = axisrot_strerror(codes[i]);
+		ck_assert_ptr_nonnull(s);
+		ck_assert(strlen(s) > 0);
+		for (size_t j = 0; j < i && j < 5; j++)
+			ck_assert_str_ne(s, axisrot_strerror(codes[j]));
+	}
+}
+END_TEST
+
+#define N(a) (int)(sizeof a / sizeof a[0])
+
+int main(void)
+{
+	Suite *s = suite_create("status");
+	TCase *tc = tcase_create("status");
+	SRunner *sr;
+	int failed;
+	tcase_add_loop_test(tc, bad_input, 0, N(fns));
+	tcase_add_loop_test(tc, bad_inputf, 0, N(fnsf));
+	tcase_add_loop_test(tc, bad_inputl, 0, N(fnsl));
+	tcase_add_test(tc, range);
+	tcase_add_test(tc, strerror_texts);
+	suite_add_tcase(s, tc);
+	sr = srunner_create(s);
+	srunner_run_all(sr, CK_NORMAL);
+	failed = srunner_ntests_failed(sr);
+	srunner_free(sr);
+	return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}
