@@ -256,7 +256,7 @@ static int entry_accurate(fn_ctx_t *c, rat_srcptr target, int K, int S, int rela
 	poly_init(n0); poly_init(n1); poly_init(n2); poly_init(pK); poly_init(pS);
 	rat_init(e0); rat_init(cK); rat_init(cS);
 	if (!split_cs(n0, n1, n2, target))
-		fatal("internal: an entry is not affine in cos and sin");
+		goto done;
 	poly_add(e0->num, n0, n1);
 	e0->den = target->den;
 	rat_normalize(e0, &c->d->general);
@@ -264,10 +264,9 @@ static int entry_accurate(fn_ctx_t *c, rat_srcptr target, int K, int S, int rela
 	cK->den = target->den;
 	poly_set(cS->num, n2);
 	cS->den = target->den;
-	if (!mono_is_one(&e0->den) || !in_unit_direction(pK, cK) || !in_unit_direction(pS, cS)) {
-		error_at(NULL, 0, "%s: an entry is not homogeneous in <u,v,w>", c->fn->base);
+	if (!mono_is_one(&e0->den) || poly_has_var(e0->num, V_u) || poly_has_var(e0->num, V_v)
+	    || poly_has_var(e0->num, V_w) || !in_unit_direction(pK, cK) || !in_unit_direction(pS, cS))
 		goto done;
-	}
 	if (relative) {
 		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
 		for (int k = 0; k < 3; k++) {
@@ -315,11 +314,9 @@ static int entry_paper(fn_ctx_t *c, rat_srcptr target, int C, int S, int K, int 
 	poly_init(n0); poly_init(n1); poly_init(n2); poly_init(B); poly_init(Bq);
 	poly_init(Lp); poly_init(t);
 	lmono.e[V_l] = 1;
-	if (!split_cs(n0, n1, n2, target))
-		fatal("internal: an entry is not affine in cos and sin");
-	overL = target->den.e[V_l] == 2;
-	if (!mono_is_one(&target->den) && !overL)
-		fatal("internal: a denominator other than L");
+	overL = target->den.e[V_l] == 2 && target->den.e[V_r] == 0;
+	if (!split_cs(n0, n1, n2, target) || (!mono_is_one(&target->den) && !overL))
+		goto done;
 	/* L as a polynomial */
 	for (int v = V_u; v <= V_w; v++) {
 		poly_set_var(t, v);
@@ -329,8 +326,8 @@ static int entry_paper(fn_ctx_t *c, rat_srcptr target, int C, int S, int K, int 
 	if (!poly_is_zero(n2)) {
 		mono_t g;
 		poly_mono_gcd(&g, n2);
-		if (!g.e[V_l])
-			fatal("internal: a sine term without sqrt(L)");
+		if (!g.e[V_l] || poly_deg(n2, V_l) > 1)
+			goto done;
 		poly_div_mono(n2, n2, &lmono);
 	}
 	poly_add(B, n0, n1);
@@ -358,6 +355,7 @@ static int entry_paper(fn_ctx_t *c, rat_srcptr target, int C, int S, int K, int 
 	node = finish(c, acc, have);
 	if (overL && !unit)
 		node = tree_div(&c->t, node, Lnode);
+done:
 	poly_clear(n0); poly_clear(n1); poly_clear(n2); poly_clear(B); poly_clear(Bq);
 	poly_clear(Lp); poly_clear(t);
 	return node;
@@ -402,9 +400,50 @@ static void direction_accurate(fn_ctx_t *c, int dir[3])
 	rat_clear(val);
 }
 
+/* A product without the structure of a rotation (the data file says
+   something else than the article): its entries as they are, each its
+   polynomial over its monomial denominator.  Still proved. */
+static void build_unsimplified(fn_ctx_t *c, const int dir[3], int C, int S)
+{
+	rat_t val;
+	int sq[3], L;
+	fprintf(stderr, "axisrot-gen: warning: %s: the product is not a rotation of the "
+		"article's form; emitting its entries unsimplified\n", c->fn->base);
+	rat_init(val);
+	c->bind[V_u] = dir[0];
+	c->bind[V_v] = dir[1];
+	c->bind[V_w] = dir[2];
+	c->bind[V_C] = C;
+	c->bind[V_S] = S;
+	rat_set_var(val, V_r);
+	c->bind[V_r] = tree_call_valued(&c->t, "hypot", dir[0], dir[1], val);
+	for (int k = 0; k < 3; k++)
+		sq[k] = tree_mul(&c->t, dir[k], dir[k]);
+	L = tree_add(&c->t, tree_add(&c->t, sq[0], sq[1]), sq[2]);
+	rat_set_var(val, V_l);
+	c->bind[V_l] = tree_call_valued(&c->t, "sqrt", L, -1, val);
+	for (int e = 0; e < c->nout; e++) {
+		rat_srcptr r = c->target[e];
+		int n = horner(&c->t, r->num, c->bind);
+		for (int v = 0; v < NVARS; v++)
+			for (int p = 0; p < r->den.e[v]; p++)
+				n = tree_div(&c->t, n, c->bind[v]);
+		c->root[e] = n;
+	}
+	rat_clear(val);
+}
+
+static int any_failed(const fn_ctx_t *c)
+{
+	for (int e = 0; e < c->nout; e++)
+		if (c->root[e] < 0)
+			return 1;
+	return 0;
+}
+
 static void build_accurate(fn_ctx_t *c)
 {
-	int dir[3], theta, h, sh, ch, tsh, K, S;
+	int dir[3], given[3], theta, h, sh, ch, tsh, K, S;
 	kind_t k = c->fn->kind;
 	int point = k == K_LINE_POINT || k == K_AXIS_POINT, line = k == K_LINE_MATRIX || k == K_LINE_POINT;
 	if (point) {
@@ -430,6 +469,7 @@ static void build_accurate(fn_ctx_t *c)
 		dir[1] = param(c, "v", V_v);
 		dir[2] = param(c, "w", V_w);
 	}
+	memcpy(given, dir, sizeof given);
 	direction_accurate(c, dir);
 	if (k == K_LINE_POINT) {
 		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
@@ -459,6 +499,8 @@ static void build_accurate(fn_ctx_t *c)
 	tree_name(&c->t, K, "K");
 	for (int e = 0; e < c->nout; e++)
 		c->root[e] = entry_accurate(c, c->target[e], K, S, k == K_LINE_POINT);
+	if (any_failed(c))
+		build_unsimplified(c, given, tree_sub(&c->t, tree_const_si(&c->t, 1), K), S);
 }
 
 static void build_paper(fn_ctx_t *c)
@@ -515,6 +557,8 @@ static void build_paper(fn_ctx_t *c)
 	}
 	for (int e = 0; e < c->nout; e++)
 		c->root[e] = entry_paper(c, c->target[e], C, S, K, L, l);
+	if (any_failed(c))
+		build_unsimplified(c, (int[3]){u, v, w}, C, S);
 }
 
 /* R_x, R_y, R_z, the composed rotations and the step matrices: each entry

@@ -70,10 +70,8 @@ static int prove_inverses(derivation_t *d, FILE *log)
 				rat_init(id);
 				rat_set_si(id, r == c);
 				if (!rat_equal_mod(p[r][c], id, &d->general)) {
-					if (ok)
-						error_at(d->art.file, d->art.inverse_line[i],
-							 "%s %s is not the identity; entry %d,%d is ",
-							 ma->name, mb->name, r + 1, c + 1);
+					fprintf(stderr, "%s:%d: %s %s is not the identity: entry %d,%d is ",
+						d->art.file, d->art.inverse_line[i], ma->name, mb->name, r + 1, c + 1);
 					rat_fprint(stderr, p[r][c]);
 					fputc('\n', stderr);
 					ok = 0;
@@ -145,7 +143,10 @@ static int cmd_c(int argc, char **argv)
 		}
 	}
 	banner = join_command(argc, argv);
-	failures = prove_inverses(&d, NULL) + emit_c(out, &d, prec, banner, NULL);
+	if (prove_inverses(&d, NULL))
+		fprintf(stderr, "axisrot-gen: warning: the data file's inverses do not hold; "
+			"emitting its product all the same ('verify' fails)\n");
+	failures = emit_c(out, &d, prec, banner, NULL);
 	free(banner);
 	derivation_clear(&d);
 	if (outpath) {
