@@ -33,7 +33,7 @@ LIB_OBJ = $(LIB_SRC:src/%.c=$(B)/lib/%.o)
 LIB_PIC = $(LIB_SRC:src/%.c=$(B)/pic/%.o)
 DATA = gen/murray.txt
 
-TESTS = t-engine t-cases t-status
+TESTS = t-engine t-cases t-status t-random
 TEST_BIN = $(TESTS:%=$(B)/tests/%)
 
 .PHONY: all deps regen check-regen verify test check check-sanitize install uninstall clean
@@ -102,6 +102,10 @@ TEST_LIBS = $$(pkg-config --libs mpfr gmp check) -lm
 $(B)/tests/t-engine: tests/t-engine.c $(GEN_LIB_OBJ)
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) -Igen $^ -o $@ $(TEST_LIBS)
+
+$(B)/tests/t-random: tests/t-random.c tests/reference.c tests/*.h $(B)/libaxisrot.a
+	@mkdir -p $(@D)
+	$(CC) $(TEST_CFLAGS) tests/t-random.c tests/reference.c -o $@ $(B)/libaxisrot.a $(TEST_LIBS)
 
 $(B)/tests/%: tests/%.c tests/*.h $(B)/libaxisrot.a
 	@mkdir -p $(@D)
