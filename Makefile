@@ -125,13 +125,14 @@ check-sanitize:
 	  LDFLAGS="-fsanitize=address,undefined" test
 
 # ---- installation
-install: $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
+install: $(B)/libaxisrot.a $(B)/libaxisrot.so
 	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(PKGCONFIGDIR)
 	install -m 644 src/axisrot.h $(DESTDIR)$(INCLUDEDIR)/axisrot.h
 	install -m 644 $(B)/libaxisrot.a $(DESTDIR)$(LIBDIR)/libaxisrot.a
 	install -m 755 $(B)/libaxisrot.so $(DESTDIR)$(LIBDIR)/libaxisrot.so.0
 	ln -sf libaxisrot.so.0 $(DESTDIR)$(LIBDIR)/libaxisrot.so
-	install -m 644 $(B)/axisrot.pc $(DESTDIR)$(PKGCONFIGDIR)/axisrot.pc
+	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|' \
+	  axisrot.pc.in > $(DESTDIR)$(PKGCONFIGDIR)/axisrot.pc
 
 uninstall:
 	rm -f $(DESTDIR)$(INCLUDEDIR)/axisrot.h $(DESTDIR)$(LIBDIR)/libaxisrot.a \
