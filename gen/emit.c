@@ -400,6 +400,19 @@ static void direction_accurate(fn_ctx_t *c, int dir[3])
 	rat_clear(val);
 }
 
+/* Each output as its polynomial divided by its denominator's symbols. */
+static void entries_as_written(fn_ctx_t *c)
+{
+	for (int e = 0; e < c->nout; e++) {
+		rat_srcptr r = c->target[e];
+		int n = horner(&c->t, r->num, c->bind);
+		for (int v = 0; v < NVARS; v++)
+			for (int p = 0; p < r->den.e[v]; p++)
+				n = tree_div(&c->t, n, c->bind[v]);
+		c->root[e] = n;
+	}
+}
+
 /* A product without the structure of a rotation (the data file says
    something else than the article): its entries as they are, each its
    polynomial over its monomial denominator.  Still proved. */
@@ -422,14 +435,7 @@ static void build_unsimplified(fn_ctx_t *c, const int dir[3], int C, int S)
 	L = tree_add(&c->t, tree_add(&c->t, sq[0], sq[1]), sq[2]);
 	rat_set_var(val, V_l);
 	c->bind[V_l] = tree_call_valued(&c->t, "sqrt", L, -1, val);
-	for (int e = 0; e < c->nout; e++) {
-		rat_srcptr r = c->target[e];
-		int n = horner(&c->t, r->num, c->bind);
-		for (int v = 0; v < NVARS; v++)
-			for (int p = 0; p < r->den.e[v]; p++)
-				n = tree_div(&c->t, n, c->bind[v]);
-		c->root[e] = n;
-	}
+	entries_as_written(c);
 	rat_clear(val);
 }
 
@@ -599,14 +605,7 @@ static void build_plain(fn_ctx_t *c)
 			tree_name(&c->t, c->bind[sv], buf);
 		}
 	}
-	for (int e = 0; e < c->nout; e++) {
-		rat_srcptr r = c->target[e];
-		int n = horner(&c->t, r->num, c->bind);
-		for (int v = 0; v < NVARS; v++)
-			for (int p = 0; p < r->den.e[v]; p++)
-				n = tree_div(&c->t, n, c->bind[v]);
-		c->root[e] = n;
-	}
+	entries_as_written(c);
 }
 
 /* Every output's value must equal its product, modulo the relations. */
