@@ -35,6 +35,7 @@
 #define EPS LDBL_EPSILON
 #define TNAME "long double"
 #include "cases-body.h"
+#include "suite.h"
 
 START_TEST(author_cases) { run_case(&cases[_i]); }
 END_TEST
@@ -49,15 +50,9 @@ int main(void)
 {
 	Suite *s = suite_create("cases");
 	TCase *tc = tcase_create("author");
-	SRunner *sr;
-	int failed;
 	tcase_add_loop_test(tc, author_cases, 0, NCASES(cases));
 	tcase_add_loop_test(tc, author_casesf, 0, NCASES(casesf));
 	tcase_add_loop_test(tc, author_casesl, 0, NCASES(casesl));
 	suite_add_tcase(s, tc);
-	sr = srunner_create(s);
-	srunner_run_all(sr, CK_NORMAL);
-	failed = srunner_ntests_failed(sr);
-	srunner_free(sr);
-	return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+	return run_suite(s, CK_FORK_GETENV);
 }

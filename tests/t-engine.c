@@ -7,6 +7,7 @@
 #include "article.h"
 #include "parse.h"
 #include "rat.h"
+#include "suite.h"
 
 #define SEED 20261212u
 #define ROUNDS 200
@@ -244,17 +245,11 @@ int main(void)
 {
 	Suite *s = suite_create("engine");
 	TCase *tc = tcase_create("engine");
-	SRunner *sr;
-	int failed;
 	tcase_add_test(tc, ring_laws);
 	tcase_add_test(tc, division_round_trips);
 	tcase_add_test(tc, normal_forms);
 	tcase_add_test(tc, article_inverses);
 	tcase_add_test(tc, parse_errors);
 	suite_add_tcase(s, tc);
-	sr = srunner_create(s);
-	srunner_run_all(sr, CK_NORMAL);
-	failed = srunner_ntests_failed(sr);
-	srunner_free(sr);
-	return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+	return run_suite(s, CK_FORK_GETENV);
 }

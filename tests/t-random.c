@@ -74,6 +74,7 @@ static long double rnd_gauss(void)
 #define B_ACCURATE 8     /* measured max 7.00 (line_point) */
 #define B_PAPER 7        /* measured max 6.00 (paper_line_point_unit) */
 #include "random-body.h"
+#include "suite.h"
 
 START_TEST(agreement)
 {
@@ -93,18 +94,11 @@ int main(void)
 {
 	Suite *s = suite_create("random");
 	TCase *tc = tcase_create("reference");
-	SRunner *sr;
-	int failed;
 	const char *env = getenv("AXISROT_SEED");
 	if (env)
 		seed = strtoull(env, NULL, 0);
 	tcase_add_test(tc, agreement);
 	tcase_set_timeout(tc, 120);
 	suite_add_tcase(s, tc);
-	sr = srunner_create(s);
-	srunner_set_fork_status(sr, CK_NOFORK);
-	srunner_run_all(sr, CK_NORMAL);
-	failed = srunner_ntests_failed(sr);
-	srunner_free(sr);
-	return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+	return run_suite(s, CK_NOFORK);
 }

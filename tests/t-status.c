@@ -39,6 +39,7 @@
 #define BIG 1e4932L
 #define TINY 1e-4900L
 #include "status-body.h"
+#include "suite.h"
 
 START_TEST(bad_input) { check_bad_input(_i); }
 END_TEST
@@ -69,17 +70,11 @@ int main(void)
 {
 	Suite *s = suite_create("status");
 	TCase *tc = tcase_create("status");
-	SRunner *sr;
-	int failed;
 	tcase_add_loop_test(tc, bad_input, 0, N(fns));
 	tcase_add_loop_test(tc, bad_inputf, 0, N(fnsf));
 	tcase_add_loop_test(tc, bad_inputl, 0, N(fnsl));
 	tcase_add_test(tc, range);
 	tcase_add_test(tc, strerror_texts);
 	suite_add_tcase(s, tc);
-	sr = srunner_create(s);
-	srunner_run_all(sr, CK_NORMAL);
-	failed = srunner_ntests_failed(sr);
-	srunner_free(sr);
-	return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+	return run_suite(s, CK_FORK_GETENV);
 }
