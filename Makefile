@@ -33,10 +33,14 @@ LIB_OBJ = $(LIB_SRC:src/%.c=$(B)/lib/%.o)
 LIB_PIC = $(LIB_SRC:src/%.c=$(B)/pic/%.o)
 DATA = gen/murray.txt
 
-TESTS = t-engine t-cases t-status t-random
+TESTS = t-engine t-cases t-status t-line t-axis t-elementary
+TEST_SUPPORT = tests/reference.c tests/rng.c tests/measure.c
 TEST_BIN = $(TESTS:%=$(B)/tests/%)
 
-.PHONY: all deps regen check-regen verify test check check-sanitize install uninstall clean
+MEASURED = t-line t-axis t-elementary
+
+.PHONY: all deps regen check-regen verify test check check-sanitize install uninstall clean \
+	measure bounds testing-doc
 
 all: $(B)/.deps $(B)/axisrot-gen check-regen $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
 	@echo "make: built the generator, proved and checked src/ against gen/murray.txt,"
@@ -103,16 +107,31 @@ $(B)/tests/t-engine: tests/t-engine.c $(GEN_LIB_OBJ)
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) -Igen $^ -o $@ $(TEST_LIBS)
 
-$(B)/tests/t-random: tests/t-random.c tests/reference.c tests/*.h $(B)/libaxisrot.a
+$(B)/tests/%: tests/%.c $(TEST_SUPPORT) tests/*.h $(B)/libaxisrot.a
 	@mkdir -p $(@D)
-	$(CC) $(TEST_CFLAGS) tests/t-random.c tests/reference.c -o $@ $(B)/libaxisrot.a $(TEST_LIBS)
-
-$(B)/tests/%: tests/%.c tests/*.h $(B)/libaxisrot.a
-	@mkdir -p $(@D)
-	$(CC) $(TEST_CFLAGS) $< -o $@ $(B)/libaxisrot.a $(TEST_LIBS)
+	$(CC) $(TEST_CFLAGS) $< $(TEST_SUPPORT) -o $@ $(B)/libaxisrot.a $(TEST_LIBS)
 
 test: $(B)/.deps $(TEST_BIN)
 	@fail=0; for t in $(TEST_BIN); do $$t || fail=1; done; exit $$fail
+
+# The measuring suites with AXISROT_MEASURE=1: every maximum, nothing fails.
+measure: $(MEASURED:%=$(B)/tests/%)
+	@mkdir -p $(B)/measure
+	@for t in $(MEASURED); do AXISROT_MEASURE=1 $(B)/tests/$$t > $(B)/measure/$$t.measure || exit 1; done
+
+# tests/bounds.h: each bound the measured maximum, rounded up.
+bounds: measure
+	@cat $(MEASURED:%=$(B)/measure/%.measure) | awk -f build-aux/bounds.awk > $(B)/bounds.h
+	@cmp -s $(B)/bounds.h tests/bounds.h || cp $(B)/bounds.h tests/bounds.h
+	@echo "bounds: tests/bounds.h is current"
+
+# docs/testing.md: the text of build-aux/testing.md.in and the measured tables.
+testing-doc: measure
+	@{ sed '/^@TABLES@$$/,$$d' build-aux/testing.md.in; \
+	   awk -f build-aux/testing-doc.awk $(MEASURED:%=$(B)/measure/%.measure); \
+	   sed '1,/^@TABLES@$$/d' build-aux/testing.md.in; } > $(B)/testing.md
+	@cmp -s $(B)/testing.md docs/testing.md || cp $(B)/testing.md docs/testing.md
+	@echo "testing-doc: docs/testing.md is current"
 
 check: all verify test
 	$(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \

@@ -88,6 +88,7 @@ typedef struct {
 	int root[16];
 	const char *params[10];
 	int nparams;
+	int unsimplified;       /* built by build_unsimplified */
 } fn_ctx_t;
 
 static int param(fn_ctx_t *c, const char *name, int var)
@@ -420,6 +421,7 @@ static void build_unsimplified(fn_ctx_t *c, const int dir[3], int C, int S)
 {
 	rat_t val;
 	int sq[3], L;
+	c->unsimplified = 1;
 	fprintf(stderr, "axisrot-gen: warning: %s: the product is not a rotation of the "
 		"article's form; emitting its entries unsimplified\n", c->fn->base);
 	rat_init(val);
@@ -762,6 +764,13 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 		lhs[e] = lhs_buf[e];
 	}
 	tree_print(out, &c.t, c.root, lhs, c.nout, "\t", strcmp(eval, type) != 0 ? type : NULL);
+	if (style == STYLE_PAPER && fn->status && !fn->unit && fn->kind <= K_TWO_POINT && !c.unsimplified) {
+		/* the article's L = u^2 + v^2 + w^2, unscaled: below MIN/EPSILON its
+		   squares lose bits to underflow, above MAX it is infinite */
+		const char *p = strcmp(eval, "float") == 0 ? "FLT" : strcmp(eval, "double") == 0 ? "DBL" : "LDBL";
+		fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn AXISROT_ERANGE;\n",
+			p, p, p);
+	}
 	if (fn->status) {
 		fprintf(out, "\tif (!axisrot__finite%s(&res[0]%s, %d))\n\t\treturn AXISROT_ERANGE;\n",
 			precs[prec].suffix, c.cols ? "[0]" : "", c.nout);
@@ -783,7 +792,7 @@ int emit_c(FILE *out, derivation_t *d, prec_id prec, const char *banner, FILE *l
 		"   Arbitrary Axis in 3 Dimensions\", derived from gen/murray.txt.  Every\n"
 		"   expression below was proved equal to the product of the article's step\n"
 		"   matrices when it was generated. */\n", precs[prec].type);
-	fputs("#include <math.h>\n#include <string.h>\n\n#include \"axisrot.h\"\n#include \"axisrot-internal.h\"\n", out);
+	fputs("#include <float.h>\n#include <math.h>\n#include <string.h>\n\n#include \"axisrot.h\"\n#include \"axisrot-internal.h\"\n", out);
 	for (size_t i = 0; i < sizeof catalog / sizeof catalog[0]; i++) {
 		emit_function(out, d, &catalog[i], STYLE_ACCURATE, prec, log, &failures);
 		if (catalog[i].both_styles)

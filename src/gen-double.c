@@ -3,6 +3,7 @@
    Arbitrary Axis in 3 Dimensions", derived from gen/murray.txt.  Every
    expression below was proved equal to the product of the article's step
    matrices when it was generated. */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -114,6 +115,8 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 	res[3][1] = 0.0;
 	res[3][2] = 0.0;
 	res[3][3] = 1.0;
+	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finite(&res[0][0], 16))
 		return AXISROT_ERANGE;
 	memcpy(m, res, sizeof res);
@@ -275,6 +278,8 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
 	res[0] = (K * (u * (t5 + (t7 + x * u)) + a * (t0 + t1)) + x * t8 + t9 * (v * t6 + w * (b - y))) / L;
 	res[1] = (K * (v * (t11 + (t7 + y * v)) + b * (t0 + t2)) + y * t8 + t9 * (u * (c - z) + w * t10)) / L;
 	res[2] = (K * (w * (t11 + (t5 + z * w)) + c * t3) + z * t8 + t9 * (u * t4 + v * (a - x))) / L;
+	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finite(&res[0], 3))
 		return AXISROT_ERANGE;
 	memcpy(p, res, sizeof res);
@@ -414,6 +419,8 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
 	res[2][0] = (t7 - t8) / L;
 	res[2][1] = (t9 + t10) / L;
 	res[2][2] = (t0 + t3 * C) / L;
+	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finite(&res[0][0], 9))
 		return AXISROT_ERANGE;
 	memcpy(m, res, sizeof res);
@@ -540,6 +547,8 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
 	res[0] = (K * (u * t0) + x * t1 + t2 * (z * v - y * w)) / L;
 	res[1] = (K * (v * t0) + y * t1 + t2 * (x * w - z * u)) / L;
 	res[2] = (K * (w * t0) + z * t1 + t2 * (y * u - x * v)) / L;
+	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finite(&res[0], 3))
 		return AXISROT_ERANGE;
 	memcpy(p, res, sizeof res);
@@ -692,6 +701,8 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 	res[3][1] = 0.0;
 	res[3][2] = 0.0;
 	res[3][3] = 1.0;
+	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finite(&res[0][0], 16))
 		return AXISROT_ERANGE;
 	memcpy(m, res, sizeof res);

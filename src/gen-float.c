@@ -3,6 +3,7 @@
    Arbitrary Axis in 3 Dimensions", derived from gen/murray.txt.  Every
    expression below was proved equal to the product of the article's step
    matrices when it was generated. */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -110,6 +111,8 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 	res[3][1] = 0.0f;
 	res[3][2] = 0.0f;
 	res[3][3] = 1.0f;
+	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finitef(&res[0][0], 16))
 		return AXISROT_ERANGE;
 	memcpy(m, res, sizeof res);
@@ -265,6 +268,8 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
 	res[0] = (K * (u * (t5 + (t7 + x * u)) + a * (t0 + t1)) + x * t8 + t9 * (v * t6 + w * (b - y))) / L;
 	res[1] = (K * (v * (t11 + (t7 + y * v)) + b * (t0 + t2)) + y * t8 + t9 * (u * (c - z) + w * t10)) / L;
 	res[2] = (K * (w * (t11 + (t5 + z * w)) + c * t3) + z * t8 + t9 * (u * t4 + v * (a - x))) / L;
+	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finitef(&res[0], 3))
 		return AXISROT_ERANGE;
 	memcpy(p, res, sizeof res);
@@ -399,6 +404,8 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 	res[2][0] = (t7 - t8) / L;
 	res[2][1] = (t9 + t10) / L;
 	res[2][2] = (t0 + t3 * C) / L;
+	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finitef(&res[0][0], 9))
 		return AXISROT_ERANGE;
 	memcpy(m, res, sizeof res);
@@ -521,6 +528,8 @@ int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
 	res[0] = (K * (u * t0) + x * t1 + t2 * (z * v - y * w)) / L;
 	res[1] = (K * (v * t0) + y * t1 + t2 * (x * w - z * u)) / L;
 	res[2] = (K * (w * t0) + z * t1 + t2 * (y * u - x * v)) / L;
+	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finitef(&res[0], 3))
 		return AXISROT_ERANGE;
 	memcpy(p, res, sizeof res);
@@ -669,6 +678,8 @@ int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
 	res[3][1] = 0.0f;
 	res[3][2] = 0.0f;
 	res[3][3] = 1.0f;
+	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finitef(&res[0][0], 16))
 		return AXISROT_ERANGE;
 	memcpy(m, res, sizeof res);

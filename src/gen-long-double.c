@@ -3,6 +3,7 @@
    Arbitrary Axis in 3 Dimensions", derived from gen/murray.txt.  Every
    expression below was proved equal to the product of the article's step
    matrices when it was generated. */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -116,6 +117,8 @@ int axisrot_paper_line_matrixl(long double m[4][4], long double a,
 	res[3][1] = 0.0L;
 	res[3][2] = 0.0L;
 	res[3][3] = 1.0L;
+	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finitel(&res[0][0], 16))
 		return AXISROT_ERANGE;
 	memcpy(m, res, sizeof res);
@@ -279,6 +282,8 @@ int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
 	res[0] = (K * (u * (t5 + (t7 + x * u)) + a * (t0 + t1)) + x * t8 + t9 * (v * t6 + w * (b - y))) / L;
 	res[1] = (K * (v * (t11 + (t7 + y * v)) + b * (t0 + t2)) + y * t8 + t9 * (u * (c - z) + w * t10)) / L;
 	res[2] = (K * (w * (t11 + (t5 + z * w)) + c * t3) + z * t8 + t9 * (u * t4 + v * (a - x))) / L;
+	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finitel(&res[0], 3))
 		return AXISROT_ERANGE;
 	memcpy(p, res, sizeof res);
@@ -419,6 +424,8 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 	res[2][0] = (t7 - t8) / L;
 	res[2][1] = (t9 + t10) / L;
 	res[2][2] = (t0 + t3 * C) / L;
+	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finitel(&res[0][0], 9))
 		return AXISROT_ERANGE;
 	memcpy(m, res, sizeof res);
@@ -547,6 +554,8 @@ int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
 	res[0] = (K * (u * t0) + x * t1 + t2 * (z * v - y * w)) / L;
 	res[1] = (K * (v * t0) + y * t1 + t2 * (x * w - z * u)) / L;
 	res[2] = (K * (w * t0) + z * t1 + t2 * (y * u - x * v)) / L;
+	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finitel(&res[0], 3))
 		return AXISROT_ERANGE;
 	memcpy(p, res, sizeof res);
@@ -703,6 +712,8 @@ int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
 	res[3][1] = 0.0L;
 	res[3][2] = 0.0L;
 	res[3][3] = 1.0L;
+	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
+		return AXISROT_ERANGE;
 	if (!axisrot__finitel(&res[0][0], 16))
 		return AXISROT_ERANGE;
 	memcpy(m, res, sizeof res);

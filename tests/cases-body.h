@@ -188,4 +188,17 @@ static const SFX(case_t) SFX(cases)[] = {
 	{"line y=1 by -pi/2", 1, 2, 0, 0, 1, 0, 1, 0, 0, -PI / 2},
 	{"line y=1 by pi/4", 1, 2, 0, 0, 1, 0, 1, 0, 0, PI / 4},
 	{"line far away", 1e8L + 1, 2e8L, -3e8L + 2, 1e8L, 2e8L, -3e8L, 0, 1, 0, 0.75L},
+	/* the hand cases of the property suites */
+	{"x by 0", 1, 1, 0, 0, 0, 0, 1, 0, 0, 0},
+	{"-x by pi", 1, 1, 0, 0, 0, 0, -1, 0, 0, PI},
+	{"-y by -pi/2", 1, 1, 0, 0, 0, 0, 0, -1, 0, -PI / 2},
+	{"-z by 12pi", 1, 1, 0, 0, 0, 0, 0, 0, -1, 12 * PI},
+	{"x by 1e-300", 0.5L, -2, 3, 0, 0, 0, 1, 0, 0, 1e-300L},
+	{"y by a subnormal", 0.5L, -2, 3, 0, 0, 0, 0, 1, 0, 0x1p-1070L},
+	{"z by 1e-12", 0.5L, -2, 3, 0, 0, 0, 0, 0, 1, 1e-12L},
+	{"z by 1e10", 0.5L, -2, 3, 0, 0, 0, 0, 0, 1, 1e10L},
+	{"-x by -1e10", 0.5L, -2, 3, 0, 0, 0, -1, 0, 0, -1e10L},
+	{"far z line by pi/3", 1e8L + 1, -1e8L + 2, 5e7L + 3, 1e8L, -1e8L, 5e7L, 0, 0, 1, PI / 3},
+	{"far -x line by -2", -3e8L, 1e8L - 0.5L, 2e8L + 0.25L, -3e8L, 1e8L, 2e8L, -1, 0, 0, -2},
+	{"far y line by 1e-9", 1e8L + 4, 1e8L, 1e8L - 4, 1e8L, -2e8L, 1e8L, 0, 1, 0, 1e-9L},
 };

@@ -1,21 +1,46 @@
 /* reference.h -- the article's algorithm done step by step in MPFR, to
-   check the library against; it shares nothing with gen/ or src/ */
+   check the library against; it shares nothing with gen/ or src/.  Every
+   result comes twice: "exact" (rounded once to long double) and "rounded"
+   (correctly rounded to `bits`, the precision of the type under test, for
+   componentwise errors).  Inputs are exact binary values. */
 #ifndef AXISROT_TESTS_REFERENCE_H
 #define AXISROT_TESTS_REFERENCE_H
 
-#include <mpfr.h>
-
 #define REF_PREC 256
 
-/* m = T_P1^-1 T_xz^-1 T_z^-1 R_z(theta) T_z T_xz T_P1 for the line through
-   (a,b,c) with direction <u,v,w> (any length), entries rounded to long
-   double.  The inputs are exact binary values. */
-void ref_line_matrix(long double m[4][4], long double a, long double b, long double c,
-		     long double u, long double v, long double w, long double theta);
+typedef long double ldmat_t[4][4];
 
-/* p = the point (x,y,z) rotated, computed in MPFR and rounded once. */
-void ref_line_point(long double p[3], long double x, long double y, long double z,
-		    long double a, long double b, long double c,
-		    long double u, long double v, long double w, long double theta);
+/* T_P1^-1 T_xz^-1 T_z^-1 R_z(theta) T_z T_xz T_P1: the line through (a,b,c)
+   with direction <u,v,w> of any non-zero length. */
+void ref_line(ldmat_t exact, ldmat_t rounded, int bits, long double a, long double b,
+	      long double c, long double u, long double v, long double w, long double theta);
+/* The point (x,y,z) rotated by that product. */
+void ref_point(long double exact[3], long double rounded[3], int bits,
+	       long double x, long double y, long double z, long double a, long double b,
+	       long double c, long double u, long double v, long double w, long double theta);
+/* The unit formula cos I + (1 - cos) d d^T + sin [d]x evaluated exactly at
+   d = <u,v,w> as given, not normalized: what a unit-form function would
+   return with no rounding at all, for a direction that is not exactly unit. */
+void ref_unit_formula(ldmat_t out, long double u, long double v, long double w, long double theta);
+/* R_x, R_y, R_z (axis 0, 1, 2) at angle t. */
+void ref_elementary(ldmat_t exact, ldmat_t rounded, int bits, int axis, long double t);
+/* R_z(gamma) R_y(beta) R_x(alpha) (xyz = 1) or R_x(alpha) R_y(beta) R_z(gamma). */
+void ref_composed(ldmat_t exact, ldmat_t rounded, int bits, int xyz, long double alpha,
+		  long double beta, long double gamma);
+/* The step matrices T_xz and T_z of <u,v,w> (u, v not both zero). */
+void ref_t_xz(ldmat_t exact, ldmat_t rounded, int bits, long double u, long double v, long double w);
+void ref_t_z(ldmat_t exact, ldmat_t rounded, int bits, long double u, long double v, long double w);
+
+/* Exact arithmetic on matrices the library returned (n = 3 or 4), rounded
+   once to long double. */
+void mp_matmul(ldmat_t out, ldmat_t a, ldmat_t b, int n);
+/* M (x,y,z,1) with n = 4, M (x,y,z) with n = 3. */
+void mp_apply(long double out[3], ldmat_t m, int n, long double x, long double y, long double z);
+/* max |R R^T - I| and |det R - 1| of the 3x3 block. */
+long double mp_orth_defect(ldmat_t r);
+long double mp_det_defect(ldmat_t r);
+
+/* Is r exactly d - a? */
+int mp_is_difference(long double r, long double d, long double a);
 
 #endif

@@ -4,19 +4,32 @@
 
 #include <math.h>
 
-/* |got - want| in ulps of scale, in a format whose epsilon (the ulp of 1)
-   is eps: the normwise error when scale is the largest magnitude among the
-   inputs and the result. */
+/* Normwise: |got - want| in ulps of scale, in a format whose epsilon (the
+   ulp of 1) is eps; scale is the largest magnitude among the inputs and
+   the result. */
 static inline long double ulps_of(long double got, long double want, long double scale,
 				  long double eps)
 {
 	int e;
 	if (got == want)
 		return 0;
-	if (scale < 1e-300L)
-		scale = 1e-300L;
+	if (!(scale >= 1e-4000L))
+		scale = 1e-4000L;
 	(void)frexpl(scale, &e);
 	return fabsl(got - want) / ldexpl(eps, e - 1);
+}
+
+/* Componentwise: |got - r| in ulps of r, the correctly rounded value, in a
+   format with epsilon eps and smallest subnormal tiny. */
+static inline long double ulps_comp(long double got, long double r, long double eps, long double tiny)
+{
+	long double ulp;
+	if (got == r)
+		return 0;
+	ulp = r == 0 ? tiny : ldexpl(eps, ilogbl(r));
+	if (ulp < tiny)
+		ulp = tiny;
+	return fabsl(got - r) / ulp;
 }
 
 #endif

@@ -1,0 +1,266 @@
+/* line-body.h -- rotation about a line: line_matrix, line_point, their
+   unit forms and two_point_matrix, both styles, one precision.  Included by
+   t-line.c with T, SFX, EPS, TINY, BITS, TNAME and K2 (the largest |k| for
+   the 2^k scaling, within T's range) defined. */
+
+#include "rotation-common.h"
+
+typedef struct {
+	const char *style;
+	int (*matrix)(T[4][4], T, T, T, T, T, T, T);
+	void (*matrix_unit)(T[4][4], T, T, T, T, T, T, T);
+	int (*point)(T[3], T, T, T, T, T, T, T, T, T, T);
+	void (*point_unit)(T[3], T, T, T, T, T, T, T, T, T, T);
+	int (*two_point)(T[4][4], T, T, T, T, T, T, T);
+} SFX(line_api_t);
+
+static const SFX(line_api_t) SFX(line_apis)[2] = {
+	{"accurate", SFX(axisrot_line_matrix), SFX(axisrot_line_matrix_unit), SFX(axisrot_line_point),
+	 SFX(axisrot_line_point_unit), SFX(axisrot_two_point_matrix)},
+	{"paper", SFX(axisrot_paper_line_matrix), SFX(axisrot_paper_line_matrix_unit),
+	 SFX(axisrot_paper_line_point), SFX(axisrot_paper_line_point_unit),
+	 SFX(axisrot_paper_two_point_matrix)},
+};
+
+typedef struct {
+	T a, b, c, u, v, w, x, y, z, theta;
+} SFX(line_in_t);
+
+static void SFX(draw_line)(SFX(line_in_t) *in, int unit)
+{
+	long double d[3];
+	int k = rnd_int(-40, 40);
+	if (unit) {
+		T du[3];
+		SFX(unit_direction)(du);
+		in->u = du[0], in->v = du[1], in->w = du[2];
+	} else {
+		rnd_direction(d);
+		in->u = (T)ldexpl(d[0], k);
+		in->v = (T)ldexpl(d[1], k);
+		in->w = (T)ldexpl(d[2], k);
+	}
+	/* the line point within 1e-2 to 1e4 of the origin, the point near it */
+	in->a = (T)(rnd_gauss() * powl(10, -2 + 6 * rnd_unit()));
+	in->b = (T)(rnd_gauss() * powl(10, -2 + 6 * rnd_unit()));
+	in->c = (T)(rnd_gauss() * powl(10, -2 + 6 * rnd_unit()));
+	in->x = in->a + (T)(rnd_gauss() * powl(10, -3 + 6 * rnd_unit()));
+	in->y = in->b + (T)(rnd_gauss() * powl(10, -3 + 6 * rnd_unit()));
+	in->z = in->c + (T)(rnd_gauss() * powl(10, -3 + 6 * rnd_unit()));
+	in->theta = (T)rnd_logu(1e-12L, 1e6L);
+}
+
+static long double SFX(p1_of)(const SFX(line_in_t) *in)
+{
+	return fmaxl(fmaxl(fabsl(in->a), fabsl(in->b)), fabsl(in->c));
+}
+
+/* A point on the line, P1 + t <u,v,w>, t in [-1e3, 1e3], computed in T. */
+static void SFX(on_line)(T q[3], const SFX(line_in_t) *in)
+{
+	T t = (T)(2000 * rnd_unit() - 1000);
+	q[0] = in->a + t * in->u;
+	q[1] = in->b + t * in->v;
+	q[2] = in->c + t * in->w;
+}
+
+/* The matrix leaves points of the line where they are. */
+static void SFX(fixed_by_matrix)(const char *style, const char *fn, ldmat_t m,
+				 const SFX(line_in_t) *in)
+{
+	T q[3];
+	long double got[3], want[3];
+	SFX(on_line)(q, in);
+	want[0] = q[0], want[1] = q[1], want[2] = q[2];
+	mp_apply(got, m, 4, q[0], q[1], q[2]);
+	measure(metric(TNAME, style, fn, "fixed"),
+		SFX(point_dist)(got, want, fmaxl(SFX(max3)(want), SFX(p1_of)(in))));
+}
+
+static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *in,
+				    ldmat_t re, ldmat_t rr)
+{
+	const char *st = api->style, *fn = "line_matrix";
+	T m[4][4], t[4][4];
+	ldmat_t M, X, P;
+	long double p1 = SFX(p1_of)(in);
+	ck_assert_int_eq(api->matrix(m, in->a, in->b, in->c, in->u, in->v, in->w, in->theta), AXISROT_OK);
+	SFX(from4)(M, m);
+	SFX(matrix_agreement)(st, fn, M, re, rr, 4, p1);
+	SFX(rotation_defects)(st, fn, M);
+	ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, -in->theta), AXISROT_OK);
+	SFX(from4)(X, t);
+	SFX(inverse_defect)(st, fn, M, X, 4, p1);
+	SFX(fixed_by_matrix)(st, fn, M, in);
+
+	/* matrix and point function agree */
+	{
+		T p[3];
+		long double got[3], want[3];
+		ck_assert_int_eq(api->point(p, in->x, in->y, in->z, in->a, in->b, in->c, in->u, in->v,
+					    in->w, in->theta), AXISROT_OK);
+		got[0] = p[0], got[1] = p[1], got[2] = p[2];
+		mp_apply(want, M, 4, in->x, in->y, in->z);
+		measure(metric(TNAME, st, fn, "vs-point"),
+			SFX(point_dist)(got, want, fmaxl(fmaxl(SFX(max3)(want), p1),
+							fmaxl(fmaxl(fabsl(in->x), fabsl(in->y)), fabsl(in->z)))));
+	}
+	/* <u,v,w> times 2^k */
+	{
+		int k = rnd_int(-K2, K2);
+		int s = api->matrix(t, in->a, in->b, in->c, (T)ldexpl(in->u, k), (T)ldexpl(in->v, k),
+				    (T)ldexpl(in->w, k), in->theta);
+		if (api == &SFX(line_apis)[0])
+			ck_assert_int_eq(s, AXISROT_OK);
+		else
+			ck_assert(s == AXISROT_OK || s == AXISROT_ERANGE);   /* paper: L out of range */
+		if (s == AXISROT_OK) {
+			SFX(from4)(X, t);
+			measure(metric(TNAME, st, fn, "scale2k"), SFX(mat_dist)(X, M, 4, p1));
+		}
+	}
+	/* <u,v,w> times any positive factor */
+	{
+		T f = (T)fabsl(rnd_logu(1e-3L, 1e3L));
+		ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, f * in->u, f * in->v, f * in->w,
+					     in->theta), AXISROT_OK);
+		SFX(from4)(X, t);
+		measure(metric(TNAME, st, fn, "scale"), SFX(mat_dist)(X, M, 4, p1));
+	}
+	/* -<u,v,w> by theta = <u,v,w> by -theta */
+	ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, -in->u, -in->v, -in->w, -in->theta), AXISROT_OK);
+	SFX(from4)(X, t);
+	measure(metric(TNAME, st, fn, "reverse"), SFX(mat_dist)(X, M, 4, p1));
+	/* theta1 then theta2 = theta1 + theta2 (dyadic angles: the sum is exact) */
+	{
+		T t1 = (T)ldexpl(rnd_int(-(1 << 20), 1 << 20), -18);
+		T t2 = (T)ldexpl(rnd_int(-(1 << 20), 1 << 20), -18);
+		T m1[4][4], m2[4][4];
+		ldmat_t A, B;
+		ck_assert_int_eq(api->matrix(m1, in->a, in->b, in->c, in->u, in->v, in->w, t1), AXISROT_OK);
+		ck_assert_int_eq(api->matrix(m2, in->a, in->b, in->c, in->u, in->v, in->w, t2), AXISROT_OK);
+		ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, t1 + t2), AXISROT_OK);
+		SFX(from4)(A, m1);
+		SFX(from4)(B, m2);
+		mp_matmul(P, A, B, 4);
+		SFX(from4)(X, t);
+		measure(metric(TNAME, st, fn, "compose"), SFX(mat_dist)(P, X, 4, p1));
+	}
+	/* theta + 2 pi = theta, for theta within 1e-3 to 4 (the sum is rounded) */
+	{
+		T th = (T)rnd_logu(1e-3L, 4), m1[4][4];
+		ldmat_t A;
+		ck_assert_int_eq(api->matrix(m1, in->a, in->b, in->c, in->u, in->v, in->w, th), AXISROT_OK);
+		ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, th + (T)TWO_PI_L),
+				 AXISROT_OK);
+		SFX(from4)(A, m1);
+		SFX(from4)(X, t);
+		measure(metric(TNAME, st, fn, "period"), SFX(mat_dist)(X, A, 4, p1));
+	}
+	/* the two-point form with P2 = P1 + <u,v,w> exactly equals the direction form */
+	{
+		T d = in->a + in->u, e = in->b + in->v, f = in->c + in->w;
+		T du = d - in->a, dv = e - in->b, dw = f - in->c;
+		if (mp_is_difference(du, d, in->a) && mp_is_difference(dv, e, in->b)
+		    && mp_is_difference(dw, f, in->c) && (du != 0 || dv != 0 || dw != 0)) {
+			T m1[4][4];
+			ldmat_t A;
+			ck_assert_int_eq(api->two_point(t, in->a, in->b, in->c, d, e, f, in->theta), AXISROT_OK);
+			ck_assert_int_eq(api->matrix(m1, in->a, in->b, in->c, du, dv, dw, in->theta), AXISROT_OK);
+			SFX(from4)(X, t);
+			SFX(from4)(A, m1);
+			measure(metric(TNAME, st, "two_point_matrix", "vs-direction"), SFX(mat_dist)(X, A, 4, p1));
+		}
+	}
+}
+
+static void SFX(line_unit_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *in,
+				  ldmat_t re, ldmat_t rr)
+{
+	const char *st = api->style, *fn = "line_matrix_unit";
+	T m[4][4], t[4][4];
+	ldmat_t M, X;
+	long double p1 = SFX(p1_of)(in);
+	api->matrix_unit(m, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
+	SFX(from4)(M, m);
+	SFX(matrix_agreement)(st, fn, M, re, rr, 4, p1);
+	SFX(rotation_defects)(st, fn, M);
+	api->matrix_unit(t, in->a, in->b, in->c, in->u, in->v, in->w, -in->theta);
+	SFX(from4)(X, t);
+	SFX(inverse_defect)(st, fn, M, X, 4, p1);
+	SFX(fixed_by_matrix)(st, fn, M, in);
+	/* the general form at a unit direction is the unit form */
+	ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, in->theta), AXISROT_OK);
+	SFX(from4)(X, t);
+	measure(metric(TNAME, st, "line_matrix", "vs-unit"), SFX(mat_dist)(X, M, 4, p1));
+}
+
+/* The point function of the api, general or unit; the status. */
+static int SFX(call_point)(const SFX(line_api_t) *api, int unit, T out[3], T x, T y, T z,
+			   const SFX(line_in_t) *in, T theta, int range_ok)
+{
+	int s = AXISROT_OK;
+	if (unit)
+		api->point_unit(out, x, y, z, in->a, in->b, in->c, in->u, in->v, in->w, theta);
+	else
+		s = api->point(out, x, y, z, in->a, in->b, in->c, in->u, in->v, in->w, theta);
+	if (range_ok && api != &SFX(line_apis)[0] && s == AXISROT_ERANGE)
+		return s;
+	ck_assert_int_eq(s, AXISROT_OK);
+	return s;
+}
+
+static void SFX(line_point_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *in, int unit)
+{
+	const char *st = api->style, *fn = unit ? "line_point_unit" : "line_point";
+	T p[3], back[3], q[3], r[3];
+	long double pe[3], pr[3], scale, g[3], want[3];
+	ref_point(pe, pr, BITS, in->x, in->y, in->z, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
+	scale = fmaxl(fmaxl(SFX(p1_of)(in), SFX(max3)(pe)),
+		      fmaxl(fmaxl(fabsl(in->x), fabsl(in->y)), fabsl(in->z)));
+	SFX(call_point)(api, unit, p, in->x, in->y, in->z, in, in->theta, 0);
+	SFX(point_agreement)(st, fn, p, pe, pr, scale);
+	/* by theta, then by -theta: back where it was */
+	SFX(call_point)(api, unit, back, p[0], p[1], p[2], in, -in->theta, 0);
+	g[0] = back[0], g[1] = back[1], g[2] = back[2];
+	want[0] = in->x, want[1] = in->y, want[2] = in->z;
+	measure(metric(TNAME, st, fn, "roundtrip"), SFX(point_dist)(g, want, scale));
+	/* points of the line stay (the paper style may find them out of its
+	   range: |<u,v,w>|^2 |P| overflows) */
+	SFX(on_line)(q, in);
+	if (SFX(call_point)(api, unit, r, q[0], q[1], q[2], in, in->theta, 1) == AXISROT_OK) {
+		g[0] = r[0], g[1] = r[1], g[2] = r[2];
+		want[0] = q[0], want[1] = q[1], want[2] = q[2];
+		measure(metric(TNAME, st, fn, "fixed"),
+			SFX(point_dist)(g, want, fmaxl(SFX(max3)(want), SFX(p1_of)(in))));
+	}
+}
+
+static void SFX(line_sample)(int iter)
+{
+	SFX(line_in_t) in, un;
+	ldmat_t re, rr, ue, ur;
+	SFX(draw_line)(&in, 0);
+	SFX(draw_line)(&un, 1);
+	measure_context(iter, "%s: a,b,c = %La %La %La; u,v,w = %La %La %La; x,y,z = %La %La %La;"
+			" theta = %La; unit: a,b,c = %La %La %La; u,v,w = %La %La %La; x,y,z = %La %La %La;"
+			" theta = %La", TNAME,
+			(long double)in.a, (long double)in.b, (long double)in.c, (long double)in.u,
+			(long double)in.v, (long double)in.w, (long double)in.x, (long double)in.y,
+			(long double)in.z, (long double)in.theta,
+			(long double)un.a, (long double)un.b, (long double)un.c, (long double)un.u,
+			(long double)un.v, (long double)un.w, (long double)un.x, (long double)un.y,
+			(long double)un.z, (long double)un.theta);
+	ref_line(re, rr, BITS, in.a, in.b, in.c, in.u, in.v, in.w, in.theta);
+	ref_line(ue, ur, BITS, un.a, un.b, un.c, un.u, un.v, un.w, un.theta);
+	{
+		T d[3] = {un.u, un.v, un.w};
+		SFX(direction_share)("line_matrix_unit", d, un.theta, ue);
+	}
+	for (int s = 0; s < 2; s++) {
+		SFX(line_matrix_checks)(&SFX(line_apis)[s], &in, re, rr);
+		SFX(line_unit_checks)(&SFX(line_apis)[s], &un, ue, ur);
+		SFX(line_point_checks)(&SFX(line_apis)[s], &in, 0);
+		SFX(line_point_checks)(&SFX(line_apis)[s], &un, 1);
+	}
+}
