@@ -42,7 +42,7 @@ MEASURED = t-line t-axis t-elementary
 .PHONY: all deps regen check-regen verify test check check-sanitize install uninstall clean \
 	measure bounds testing-doc
 
-all: $(B)/.deps $(B)/axisrot-gen check-regen $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
+all: $(B)/.deps $(B)/axisrot-gen check-regen $(B)/verify.log $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
 	@echo "make: built the generator, proved and checked src/ against gen/murray.txt,"
 	@echo "      built $(B)/libaxisrot.a and $(B)/libaxisrot.so; next: make check"
 
@@ -78,7 +78,13 @@ regen: $(B)/axisrot-gen
 	@echo "regen: src/gen-*.c are current"
 
 verify: $(B)/axisrot-gen
-	$(B)/axisrot-gen verify $(DATA)
+	$(B)/axisrot-gen verify $(DATA) gen/published.txt
+
+# make proves every identity once, and says so; the full list is in the log
+$(B)/verify.log: $(B)/axisrot-gen $(DATA) gen/published.txt
+	@$(B)/axisrot-gen verify $(DATA) gen/published.txt > $@.new || { grep -v '^proved' $@.new; rm -f $@.new; exit 1; }
+	@mv $@.new $@
+	@tail -n 1 $@
 
 # ---- the library
 $(B)/lib/%.o: src/%.c src/axisrot.h src/axisrot-internal.h $(B)/.deps
@@ -133,9 +139,10 @@ testing-doc: measure
 	@cmp -s $(B)/testing.md docs/testing.md || cp $(B)/testing.md docs/testing.md
 	@echo "testing-doc: docs/testing.md is current"
 
-check: all verify test
+check: all test
+	tests/t-verify.sh $(B)/axisrot-gen $(DATA) gen/published.txt
 	$(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \
-	  $(B)/axisrot-gen verify $(DATA) > /dev/null
+	  $(B)/axisrot-gen verify $(DATA) gen/published.txt > /dev/null
 	@echo "check: valgrind found no error or leak in the generator"
 	@echo "check: all passed"
 

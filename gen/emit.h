@@ -7,14 +7,15 @@
 #include <stdio.h>
 
 #include "derive.h"
+#include "prove.h"
 
 typedef enum { STYLE_ACCURATE, STYLE_PAPER } style_t;
 typedef enum { PREC_DOUBLE, PREC_FLOAT, PREC_LONG_DOUBLE, NPRECS } prec_id;
 
 /* Write the library source for one precision.  banner is the first line's
-   command.  verbose: print a "proved" line per function on stderr.
-   Returns the number of functions that could not be proved (0 on success). */
-int emit_c(FILE *out, derivation_t *d, prec_id prec, const char *banner, FILE *proof_log);
+   command.  log (or NULL) gets one line per function's proof.  Returns the
+   number of functions that could not be proved (0 on success). */
+int emit_c(FILE *out, derivation_t *d, prec_id prec, const char *banner, proof_log_t *log);
 
 /* Parse "double", "float", "long-double"; -1 if none. */
 int prec_lookup(const char *name);

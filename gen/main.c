@@ -6,19 +6,23 @@
 
 #include "derive.h"
 #include "emit.h"
+#include "prove.h"
 #include "util.h"
 
 static const char usage[] =
 	"usage: axisrot-gen c [--type double|float|long-double] [-o FILE] DATA\n"
-	"       axisrot-gen verify DATA\n"
+	"       axisrot-gen verify DATA PUBLISHED\n"
 	"       axisrot-gen --help\n"
 	"\n"
 	"DATA is the article's step matrices (gen/murray.txt).\n"
 	"  c       emit the library's C for one precision (default double), proving\n"
 	"          every expression equal to the product of the step matrices;\n"
 	"          with -o, write FILE only if its contents change\n"
-	"  verify  prove the article's inverses and every emitted expression, one\n"
-	"          line each\n";
+	"  verify  prove, exactly, one line each: the article's inverses; that its\n"
+	"          rotations are rotations (R R^T = I, det R = 1, M(theta) M(-theta) = I,\n"
+	"          the line fixed, T_z T_xz <u,v,w> = (0,0,sqrt L)); the published\n"
+	"          formulas PUBLISHED (gen/published.txt) against the derivation; and\n"
+	"          every emitted expression, all precisions and styles\n";
 
 static int usage_error(const char *msg)
 {
@@ -47,45 +51,6 @@ static int install_if_changed(const char *tmp, const char *path)
 	if (same)
 		return remove(tmp) == 0;
 	return rename(tmp, path) == 0;
-}
-
-/* T T^-1 = I for each pair the data file names. */
-static int prove_inverses(derivation_t *d, FILE *log)
-{
-	int bad = 0;
-	rat_t p[4][4], a[4][4], b[4][4];
-	matrix_init(p);
-	matrix_init(a);
-	matrix_init(b);
-	for (int i = 0; i < d->art.ninverses; i++) {
-		int ok = 1;
-		const art_matrix_t *ma = &d->art.matrix[d->art.inverse[i][0]];
-		const art_matrix_t *mb = &d->art.matrix[d->art.inverse[i][1]];
-		matrix_at_angle(a, (rat_t (*)[4])ma->m, -1);
-		matrix_at_angle(b, (rat_t (*)[4])mb->m, -1);
-		matrix_mul(p, a, b, &d->general);
-		for (int r = 0; r < 4; r++)
-			for (int c = 0; c < 4; c++) {
-				rat_t id;
-				rat_init(id);
-				rat_set_si(id, r == c);
-				if (!rat_equal_mod(p[r][c], id, &d->general)) {
-					fprintf(stderr, "%s:%d: %s %s is not the identity: entry %d,%d is ",
-						d->art.file, d->art.inverse_line[i], ma->name, mb->name, r + 1, c + 1);
-					rat_fprint(stderr, p[r][c]);
-					fputc('\n', stderr);
-					ok = 0;
-				}
-				rat_clear(id);
-			}
-		if (log)
-			fprintf(log, "%s %s = I: %s\n", ma->name, mb->name, ok ? "proved" : "NOT PROVED");
-		bad += !ok;
-	}
-	matrix_clear(p);
-	matrix_clear(a);
-	matrix_clear(b);
-	return bad;
 }
 
 static char *join_command(int argc, char **argv)
@@ -143,9 +108,13 @@ static int cmd_c(int argc, char **argv)
 		}
 	}
 	banner = join_command(argc, argv);
-	if (prove_inverses(&d, NULL))
-		fprintf(stderr, "axisrot-gen: warning: the data file's inverses do not hold; "
-			"emitting its product all the same ('verify' fails)\n");
+	{
+		proof_log_t quiet = {NULL, 0, 0};
+		prove_inverses(&quiet, &d);
+		if (quiet.failed)
+			fprintf(stderr, "axisrot-gen: warning: the data file's inverses do not hold; "
+				"emitting its product all the same ('verify' fails)\n");
+	}
 	failures = emit_c(out, &d, prec, banner, NULL);
 	free(banner);
 	derivation_clear(&d);
@@ -170,10 +139,10 @@ static int cmd_c(int argc, char **argv)
 static int cmd_verify(int argc, char **argv)
 {
 	derivation_t d;
-	int failures;
+	proof_log_t log = {stdout, 0, 0};
 	FILE *sink;
-	if (argc != 3)
-		return usage_error("verify takes one data file");
+	if (argc != 4)
+		return usage_error("verify takes the data file and the published formulas");
 	if (!derive(&d, argv[2])) {
 		derivation_clear(&d);
 		return 1;
@@ -181,13 +150,18 @@ static int cmd_verify(int argc, char **argv)
 	sink = fopen("/dev/null", "w");
 	if (!sink)
 		fatal("cannot open /dev/null");
-	failures = prove_inverses(&d, stdout);
+	prove_inverses(&log, &d);
+	prove_properties(&log, &d);
+	if (!prove_published(&log, &d, argv[3]))
+		log.failed++;
 	for (int p = 0; p < NPRECS; p++)
-		failures += emit_c(sink, &d, p, "axisrot-gen verify", stdout);
+		emit_c(sink, &d, p, "axisrot-gen verify", &log);
 	fclose(sink);
 	derivation_clear(&d);
-	printf("%s\n", failures ? "verify: FAILED" : "verify: every identity proved");
-	return failures ? 1 : 0;
+	if (error_count())
+		log.failed++;
+	printf("verify: %d identities proved, %d not\n", log.proved, log.failed);
+	return log.failed ? 1 : 0;
 }
 
 int main(int argc, char **argv)

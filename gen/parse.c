@@ -3,9 +3,33 @@
 
 #include <ctype.h>
 #include <stdlib.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "util.h"
+
+#define MAX_DEFINES 16
+static struct {
+	char name[32];
+	rat_t value;
+} defines[MAX_DEFINES];
+static int ndefines;
+
+void parse_define(const char *name, rat_srcptr value)
+{
+	if (ndefines == MAX_DEFINES)
+		fatal("too many defines");
+	snprintf(defines[ndefines].name, sizeof defines[ndefines].name, "%s", name);
+	rat_init(defines[ndefines].value);
+	rat_set(defines[ndefines].value, value);
+	ndefines++;
+}
+
+void parse_clear_defines(void)
+{
+	while (ndefines > 0)
+		rat_clear(defines[--ndefines].value);
+}
 
 typedef struct {
 	const char *p, *file;
@@ -52,6 +76,12 @@ static void atom(parser_t *ps, rat_ptr r)
 			n++;
 		}
 		name[n] = 0;
+		for (int d = 0; d < ndefines; d++)
+			if (strcmp(defines[d].name, name) == 0) {
+				ps->p += n;
+				rat_set(r, defines[d].value);
+				return;
+			}
 		v = var_lookup(name);
 		if (v < 0) {
 			fail(ps, "unknown symbol");

@@ -21,6 +21,7 @@ static const struct {
 	[V_Cg] = {"Cg", "\\cos\\gamma"}, [V_Sg] = {"Sg", "\\sin\\gamma"},
 	[V_Ct] = {"Ct", "\\cos t"}, [V_St] = {"St", "\\sin t"},
 	[V_sigma] = {"sigma", "\\sigma"},
+	[V_t] = {"t", "t"},
 };
 
 const char *var_name(int var)

@@ -27,6 +27,10 @@
 {"double", "accurate", "line_point", "fixed", 4.2}, /* measured 4 */
 {"double", "accurate", "line_point", "norm", 3.2}, /* measured 3.01 */
 {"double", "accurate", "line_point", "roundtrip", 7.4}, /* measured 7 */
+{"double", "accurate", "two_point_matrix", "comp", 3e+14}, /* measured 2.85e+14 */
+{"double", "accurate", "two_point_matrix", "det", 4.8}, /* measured 4.53 */
+{"double", "accurate", "two_point_matrix", "norm", 4.1}, /* measured 3.87 */
+{"double", "accurate", "two_point_matrix", "orth", 5.3}, /* measured 5.01 */
 {"double", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "exact", "line_matrix_unit", "dir-share", 1.3}, /* measured 1.15 */
 {"double", "paper", "line_matrix_unit", "comp", 1.3e+16}, /* measured 1.17e+16 */
@@ -56,6 +60,10 @@
 {"double", "paper", "line_point", "fixed", 4.2}, /* measured 4 */
 {"double", "paper", "line_point", "norm", 4.1}, /* measured 3.83 */
 {"double", "paper", "line_point", "roundtrip", 7.4}, /* measured 7 */
+{"double", "paper", "two_point_matrix", "comp", 3.2e+16}, /* measured 3.03e+16 */
+{"double", "paper", "two_point_matrix", "det", 2.9}, /* measured 2.69 */
+{"double", "paper", "two_point_matrix", "norm", 2.1}, /* measured 1.93 */
+{"double", "paper", "two_point_matrix", "orth", 2.9}, /* measured 2.72 */
 {"double", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"float", "accurate", "line_matrix_unit", "comp", 1200000}, /* measured 1.07e+06 */
 {"float", "accurate", "line_matrix_unit", "det", 3.5}, /* measured 3.24 */
@@ -84,6 +92,10 @@
 {"float", "accurate", "line_point", "fixed", 1.1}, /* measured 1 */
 {"float", "accurate", "line_point", "norm", 0.6}, /* measured 0.499 */
 {"float", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
+{"float", "accurate", "two_point_matrix", "comp", 21}, /* measured 20 */
+{"float", "accurate", "two_point_matrix", "det", 0.8}, /* measured 0.683 */
+{"float", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.497 */
+{"float", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.637 */
 {"float", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"float", "exact", "line_matrix_unit", "dir-share", 1.9}, /* measured 1.76 */
 {"float", "paper", "line_matrix_unit", "comp", 2200000000}, /* measured 2.04e+09 */
@@ -113,6 +125,10 @@
 {"float", "paper", "line_point", "fixed", 5.3}, /* measured 5 */
 {"float", "paper", "line_point", "norm", 4.3}, /* measured 4.01 */
 {"float", "paper", "line_point", "roundtrip", 8.4}, /* measured 8 */
+{"float", "paper", "two_point_matrix", "comp", 31000000}, /* measured 2.86e+07 */
+{"float", "paper", "two_point_matrix", "det", 3.2}, /* measured 2.99 */
+{"float", "paper", "two_point_matrix", "norm", 2.7}, /* measured 2.54 */
+{"float", "paper", "two_point_matrix", "orth", 2.7}, /* measured 2.55 */
 {"float", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix_unit", "comp", 4.4e+11}, /* measured 4.17e+11 */
 {"long double", "accurate", "line_matrix_unit", "det", 6}, /* measured 5.63 */
@@ -141,6 +157,10 @@
 {"long double", "accurate", "line_point", "fixed", 4.2}, /* measured 4 */
 {"long double", "accurate", "line_point", "norm", 3.2}, /* measured 3 */
 {"long double", "accurate", "line_point", "roundtrip", 4.2}, /* measured 4 */
+{"long double", "accurate", "two_point_matrix", "comp", 3.7e+13}, /* measured 3.51e+13 */
+{"long double", "accurate", "two_point_matrix", "det", 4.7}, /* measured 4.46 */
+{"long double", "accurate", "two_point_matrix", "norm", 4.2}, /* measured 4 */
+{"long double", "accurate", "two_point_matrix", "orth", 8}, /* measured 7.56 */
 {"long double", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"long double", "exact", "line_matrix_unit", "dir-share", 3.2}, /* measured 3 */
 {"long double", "paper", "line_matrix_unit", "comp", 2.3e+19}, /* measured 2.1e+19 */
@@ -170,6 +190,10 @@
 {"long double", "paper", "line_point", "fixed", 5.3}, /* measured 5 */
 {"long double", "paper", "line_point", "norm", 4.2}, /* measured 4 */
 {"long double", "paper", "line_point", "roundtrip", 7.4}, /* measured 7 */
+{"long double", "paper", "two_point_matrix", "comp", 2e+19}, /* measured 1.81e+19 */
+{"long double", "paper", "two_point_matrix", "det", 3.3}, /* measured 3.06 */
+{"long double", "paper", "two_point_matrix", "norm", 3.2}, /* measured 3 */
+{"long double", "paper", "two_point_matrix", "orth", 3.6}, /* measured 3.41 */
 {"long double", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "accurate", "axis_matrix_unit", "comp", 3700}, /* measured 3.43e+03 */
 {"double", "accurate", "axis_matrix_unit", "compose", 3.7}, /* measured 3.43 */

@@ -170,6 +170,13 @@ static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_i
 			SFX(from4)(X, t);
 			SFX(from4)(A, m1);
 			measure(metric(TNAME, st, "two_point_matrix", "vs-direction"), SFX(mat_dist)(X, A, 4, p1));
+			/* against the reference at the direction P2 - P1 (exact) */
+			{
+				ldmat_t te, tr;
+				ref_line(te, tr, BITS, in->a, in->b, in->c, du, dv, dw, in->theta);
+				SFX(matrix_agreement)(st, "two_point_matrix", X, te, tr, 4, p1);
+			}
+			SFX(rotation_defects)(st, "two_point_matrix", X);
 		}
 	}
 }

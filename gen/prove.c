@@ -1,0 +1,393 @@
+/* prove -- the identities `axisrot-gen verify` proves, exactly */
+#include "prove.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "parse.h"
+#include "util.h"
+
+void prove_zero(proof_log_t *log, const char *what, rat_srcptr diff, const rel_t *rel)
+{
+	rat_t r;
+	rat_init(r);
+	rat_set(r, diff);
+	rat_normalize(r, rel);
+	if (poly_is_zero(r->num)) {
+		log->proved++;
+		if (log->out)
+			fprintf(log->out, "proved: %s\n", what);
+	} else {
+		log->failed++;
+		if (log->out) {
+			fprintf(log->out, "NOT PROVED: %s; remainder: ", what);
+			rat_fprint(log->out, r);
+			fputc('\n', log->out);
+		}
+	}
+	rat_clear(r);
+}
+
+/* a - b = 0 entry by entry (n x n), as one identity */
+static void prove_matrix_equal(proof_log_t *log, const char *what, rat_t a[4][4], rat_t b[4][4],
+			       int n, const rel_t *rel)
+{
+	rat_t diff, worst;
+	int bad = 0;
+	rat_init(diff);
+	rat_init(worst);
+	rat_set_si(worst, 0);
+	for (int i = 0; i < n && !bad; i++)
+		for (int j = 0; j < n && !bad; j++) {
+			rat_sub(diff, a[i][j], b[i][j]);
+			rat_normalize(diff, rel);
+			if (!poly_is_zero(diff->num)) {
+				char buf[256];
+				snprintf(buf, sizeof buf, "%s (entry %d,%d)", what, i + 1, j + 1);
+				prove_zero(log, buf, diff, rel);
+				bad = 1;
+			}
+		}
+	if (!bad)
+		prove_zero(log, what, worst, rel);
+	rat_clear(diff);
+	rat_clear(worst);
+}
+
+static void identity(rat_t m[4][4])
+{
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++)
+			rat_set_si(m[i][j], i == j);
+}
+
+void prove_inverses(proof_log_t *log, derivation_t *d)
+{
+	rat_t p[4][4], a[4][4], b[4][4], id[4][4];
+	matrix_init(p);
+	matrix_init(a);
+	matrix_init(b);
+	matrix_init(id);
+	identity(id);
+	for (int i = 0; i < d->art.ninverses; i++) {
+		const art_matrix_t *ma = &d->art.matrix[d->art.inverse[i][0]];
+		const art_matrix_t *mb = &d->art.matrix[d->art.inverse[i][1]];
+		char what[128];
+		matrix_at_angle(a, (rat_t (*)[4])ma->m, -1);
+		matrix_at_angle(b, (rat_t (*)[4])mb->m, -1);
+		matrix_mul(p, a, b, &d->general);
+		snprintf(what, sizeof what, "%s %s = I (%s:%d)", ma->name, mb->name, d->art.file,
+			 d->art.inverse_line[i]);
+		prove_matrix_equal(log, what, p, id, 4, &d->general);
+	}
+	matrix_clear(p);
+	matrix_clear(a);
+	matrix_clear(b);
+	matrix_clear(id);
+}
+
+/* R R^T = I and det R = 1 for the 3x3 block R of m */
+static void prove_rotation(proof_log_t *log, const char *name, rat_t m[4][4], const rel_t *rel)
+{
+	rat_t r[4][4], t[4][4], p[4][4], id[4][4], det, x, y;
+	char what[128];
+	matrix_init(r);
+	matrix_init(t);
+	matrix_init(p);
+	matrix_init(id);
+	rat_init(det);
+	rat_init(x);
+	rat_init(y);
+	/* R and R^T, padded with the identity */
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++) {
+			if (i < 3 && j < 3) {
+				rat_set(r[i][j], m[i][j]);
+				rat_set(t[i][j], m[j][i]);
+			} else {
+				rat_set_si(r[i][j], i == j);
+				rat_set_si(t[i][j], i == j);
+			}
+		}
+	matrix_mul(p, r, t, rel);
+	identity(id);
+	snprintf(what, sizeof what, "%s: R R^T = I", name);
+	prove_matrix_equal(log, what, p, id, 3, rel);
+	/* det R - 1 = sum over i of r0i (r1j r2k - r1k r2j) - 1, (i, j, k) cyclic */
+	rat_set_si(det, -1);
+	for (int i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+		rat_mul(x, r[1][j], r[2][k]);
+		rat_mul(y, r[1][k], r[2][j]);
+		rat_sub(x, x, y);
+		rat_mul(x, x, r[0][i]);
+		rat_add(det, det, x);
+	}
+	snprintf(what, sizeof what, "%s: det R = 1", name);
+	prove_zero(log, what, det, rel);
+	matrix_clear(r);
+	matrix_clear(t);
+	matrix_clear(p);
+	matrix_clear(id);
+	rat_clear(det);
+	rat_clear(x);
+	rat_clear(y);
+}
+
+/* m with theta -> -theta: sin changes sign */
+static void at_minus_theta(rat_t out[4][4], rat_t m[4][4])
+{
+	rat_t ms;
+	rat_init(ms);
+	rat_set_var(ms, V_S);
+	rat_neg(ms, ms);
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++)
+			rat_subst(out[i][j], m[i][j], V_S, ms);
+	rat_clear(ms);
+}
+
+/* A matrix on homogeneous points keeps w = 1: its last row is (0,0,0,1). */
+static void prove_homogeneous(proof_log_t *log, const char *name, rat_t m[4][4])
+{
+	rat_t row[4][4], want[4][4];
+	char what[128];
+	matrix_init(row);
+	matrix_init(want);
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++) {
+			rat_set_si(want[i][j], i == 3 && j == 3);
+			if (i == 3)
+				rat_set(row[i][j], m[i][j]);
+			else
+				rat_set_si(row[i][j], 0);
+		}
+	snprintf(what, sizeof what, "%s: last row (0, 0, 0, 1)", name);
+	prove_matrix_equal(log, what, row, want, 4, &(rel_t){0});
+	matrix_clear(row);
+	matrix_clear(want);
+}
+
+void prove_properties(proof_log_t *log, derivation_t *d)
+{
+	rat_t a[4][4], b[4][4], id[4][4], pt[3], diff, t;
+	const rel_t *g = &d->general, *u = &d->unit;
+	matrix_init(a);
+	matrix_init(b);
+	matrix_init(id);
+	for (int i = 0; i < 3; i++)
+		rat_init(pt[i]);
+	rat_init(diff);
+	rat_init(t);
+	identity(id);
+
+	for (int k = 0; k < d->art.nmatrices; k++)
+		prove_homogeneous(log, d->art.matrix[k].name, d->art.matrix[k].m);
+	prove_homogeneous(log, "line-matrix", d->line);
+	prove_homogeneous(log, "xyz", d->xyz);
+	prove_homogeneous(log, "zyx", d->zyx);
+	prove_rotation(log, "line-matrix", d->line, g);
+	prove_rotation(log, "unit-line-matrix", d->line, u);
+	prove_rotation(log, "axis-matrix", d->axis, g);
+	prove_rotation(log, "rx", d->rx, g);
+	prove_rotation(log, "ry", d->ry, g);
+	prove_rotation(log, "rz", d->rz, g);
+	prove_rotation(log, "xyz", d->xyz, g);
+	prove_rotation(log, "zyx", d->zyx, g);
+
+	/* M(theta) M(-theta) = I */
+	at_minus_theta(a, d->line);
+	matrix_mul(b, d->line, a, g);
+	prove_matrix_equal(log, "line-matrix: M(theta) M(-theta) = I", b, id, 4, g);
+	matrix_mul(b, d->line, a, u);
+	prove_matrix_equal(log, "unit-line-matrix: M(theta) M(-theta) = I", b, id, 4, u);
+
+	/* M (P1 + t <u,v,w>) = P1 + t <u,v,w> */
+	{
+		static const int p1[3] = {V_a, V_b, V_c}, dir[3] = {V_u, V_v, V_w};
+		static const int xyz[3] = {V_x, V_y, V_z};
+		const rel_t *rels[2] = {g, u};
+		const char *names[2] = {"line-matrix", "unit-line-matrix"};
+		for (int r = 0; r < 2; r++) {
+			char what[128];
+			int bad = 0;
+			apply_to_point(pt, d->line, rels[r]);
+			for (int i = 0; i < 3 && !bad; i++) {
+				rat_t q, s;
+				rat_init(q);
+				rat_init(s);
+				/* pt_i at x = a + t u, ...; minus (a_i + t u_i) */
+				rat_set(diff, pt[i]);
+				for (int k = 0; k < 3; k++) {
+					rat_set_var(q, p1[k]);
+					rat_set_var(s, V_t);
+					rat_set_var(t, dir[k]);
+					rat_mul(s, s, t);
+					rat_add(q, q, s);
+					rat_subst(diff, diff, xyz[k], q);
+				}
+				rat_set_var(q, p1[i]);
+				rat_set_var(s, V_t);
+				rat_set_var(t, dir[i]);
+				rat_mul(s, s, t);
+				rat_add(q, q, s);
+				rat_sub(diff, diff, q);
+				rat_normalize(diff, rels[r]);
+				if (!poly_is_zero(diff->num)) {
+					snprintf(what, sizeof what, "%s fixes P1 + t <u,v,w> (coordinate %d)", names[r], i + 1);
+					prove_zero(log, what, diff, rels[r]);
+					bad = 1;
+				}
+				rat_clear(q);
+				rat_clear(s);
+			}
+			if (!bad) {
+				snprintf(what, sizeof what, "%s fixes P1 + t <u,v,w>", names[r]);
+				rat_set_si(diff, 0);
+				prove_zero(log, what, diff, rels[r]);
+			}
+		}
+	}
+
+	/* the product multiplied out under L = 1 from the start is the general
+	   product at L = 1 */
+	{
+		int p = article_find_product(&d->art, "line");
+		article_multiply(a, &d->art, p, u);
+		prove_matrix_equal(log, "unit-line-matrix multiplied out with L = 1 = line-matrix at L = 1",
+				   a, d->line, 4, u);
+		p = article_find_product(&d->art, "axis");
+		article_multiply(a, &d->art, p, u);
+		prove_matrix_equal(log, "unit-axis-matrix multiplied out with L = 1 = axis-matrix at L = 1",
+				   a, d->axis, 3, u);
+	}
+
+	/* T_z T_xz <u,v,w> = (0, 0, sqrt L) */
+	{
+		int mxz = article_find_matrix(&d->art, "T_xz"), mz = article_find_matrix(&d->art, "T_z");
+		rat_t col[4][4], want[4][4];
+		static const int dir[3] = {V_u, V_v, V_w};
+		matrix_init(col);
+		matrix_init(want);
+		if (mxz >= 0 && mz >= 0) {
+			matrix_mul(a, d->art.matrix[mz].m, d->art.matrix[mxz].m, g);
+			for (int i = 0; i < 4; i++)
+				for (int j = 0; j < 4; j++) {
+					rat_set_si(col[i][j], 0);
+					rat_set_si(want[i][j], 0);
+				}
+			for (int k = 0; k < 3; k++)
+				rat_set_var(col[k][0], dir[k]);
+			rat_set_var(want[2][0], V_l);
+			matrix_mul(b, a, col, g);
+			prove_matrix_equal(log, "T_z T_xz <u,v,w> = (0, 0, sqrt(L))", b, want, 4, g);
+		}
+		matrix_clear(col);
+		matrix_clear(want);
+	}
+
+	/* the composed rotations are the products of the elementary ones */
+	matrix_mul(a, d->ry, d->rx, g);
+	matrix_mul(b, d->rz, a, g);
+	prove_matrix_equal(log, "xyz = R_z(gamma) R_y(beta) R_x(alpha)", d->xyz, b, 4, g);
+	matrix_mul(a, d->ry, d->rz, g);
+	matrix_mul(b, d->rx, a, g);
+	prove_matrix_equal(log, "zyx = R_x(alpha) R_y(beta) R_z(gamma)", d->zyx, b, 4, g);
+
+	matrix_clear(a);
+	matrix_clear(b);
+	matrix_clear(id);
+	for (int i = 0; i < 3; i++)
+		rat_clear(pt[i]);
+	rat_clear(diff);
+	rat_clear(t);
+}
+
+int derived_entry(rat_ptr out, const rel_t **rel, derivation_t *d, const char *name, int i, int j)
+{
+	int unit = strncmp(name, "unit-", 5) == 0;
+	const char *base = unit ? name + 5 : name;
+	*rel = unit ? &d->unit : &d->general;
+	if (strcmp(base, "line-matrix") == 0 || strcmp(base, "axis-matrix") == 0) {
+		int n = base[0] == 'l' ? 4 : 3;
+		if (i < 1 || i > n || j < 1 || j > n)
+			return 0;
+		rat_set(out, (base[0] == 'l' ? d->line : d->axis)[i - 1][j - 1]);
+		return 1;
+	}
+	if (strcmp(base, "line-point") == 0 || strcmp(base, "axis-point") == 0) {
+		rat_t p[3];
+		if (i < 1 || i > 3 || j != 0)
+			return 0;
+		for (int k = 0; k < 3; k++)
+			rat_init(p[k]);
+		apply_to_point(p, base[0] == 'l' ? d->line : d->axis, *rel);
+		rat_set(out, p[i - 1]);
+		for (int k = 0; k < 3; k++)
+			rat_clear(p[k]);
+		return 1;
+	}
+	return 0;
+}
+
+int prove_published(proof_log_t *log, derivation_t *d, const char *file)
+{
+	FILE *in = fopen(file, "r");
+	char buf[2048];
+	int line = 0;
+	rat_t pub, der, diff;
+	if (!in) {
+		error_at(NULL, 0, "cannot open %s", file);
+		return 0;
+	}
+	rat_init(pub);
+	rat_init(der);
+	rat_init(diff);
+	while (fgets(buf, sizeof buf, in)) {
+		char name[64], *eq, *hash = strchr(buf, '#');
+		int i = 0, j = 0, n;
+		const rel_t *rel;
+		line++;
+		if (hash)
+			*hash = 0;
+		buf[strcspn(buf, "\r\n")] = 0;
+		if (strspn(buf, " \t") == strlen(buf))
+			continue;
+		eq = strchr(buf, '=');
+		if (!eq) {
+			error_at(file, line, "expected 'NAME i,j = EXPR', 'NAME k = EXPR' or 'define NAME = EXPR'");
+			continue;
+		}
+		*eq = 0;
+		if (sscanf(buf, "define %63s", name) == 1) {
+			rat_t v;
+			rat_init(v);
+			if (parse_expr(v, eq + 1, file, line))
+				parse_define(name, v);
+			rat_clear(v);
+			continue;
+		}
+		n = sscanf(buf, "%63s %d,%d", name, &i, &j);
+		if (n < 2 || !derived_entry(der, &rel, d, name, i, n == 3 ? j : 0)) {
+			error_at(file, line, "unknown matrix or entry '%s'", buf);
+			continue;
+		}
+		if (!parse_expr(pub, eq + 1, file, line))
+			continue;
+		rat_sub(diff, der, pub);
+		{
+			char what[160];
+			if (n == 3)
+				snprintf(what, sizeof what, "%s %d,%d = published (%s:%d)", name, i, j, file, line);
+			else
+				snprintf(what, sizeof what, "%s %d = published (%s:%d)", name, i, file, line);
+			prove_zero(log, what, diff, rel);
+		}
+	}
+	parse_clear_defines();
+	fclose(in);
+	rat_clear(pub);
+	rat_clear(der);
+	rat_clear(diff);
+	return 1;
+}
