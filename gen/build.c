@@ -1,0 +1,689 @@
+/* build -- the catalog of library functions, and each one's code as a
+   tree built from the derivation and proved equal to its product */
+#include "build.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "horner.h"
+#include "util.h"
+
+const fn_spec_t fn_catalog[] = {
+	{"line_matrix", K_LINE_MATRIX, 0, 1, 1, "section 6", "line-matrix",
+	 "The 4x4 matrix of the rotation by theta about the line through (a,b,c)\n   with direction <u,v,w>"},
+	{"line_matrix_unit", K_LINE_MATRIX, 1, 0, 1, "section 6", "unit-line-matrix",
+	 "The 4x4 matrix of the rotation by theta about the line through (a,b,c)\n   with unit direction <u,v,w>"},
+	{"line_point", K_LINE_POINT, 0, 1, 1, "section 6", "line-point",
+	 "f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the\n   line through (a,b,c) with direction <u,v,w>"},
+	{"line_point_unit", K_LINE_POINT, 1, 0, 1, "section 6", "unit-line-point",
+	 "f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the\n   line through (a,b,c) with unit direction <u,v,w>"},
+	{"axis_matrix", K_AXIS_MATRIX, 0, 1, 1, "section 5", "axis-matrix",
+	 "The 3x3 matrix of the rotation by theta about the axis <u,v,w> through\n   the origin"},
+	{"axis_matrix_unit", K_AXIS_MATRIX, 1, 0, 1, "section 5", "unit-axis-matrix",
+	 "The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>\n   through the origin"},
+	{"axis_point", K_AXIS_POINT, 0, 1, 1, "section 5", "axis-point",
+	 "f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis\n   <u,v,w> through the origin"},
+	{"axis_point_unit", K_AXIS_POINT, 1, 0, 1, "section 5", "unit-axis-point",
+	 "f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit\n   axis <u,v,w> through the origin"},
+	{"two_point_matrix", K_TWO_POINT, 0, 1, 1, "section 6", "two-point-matrix",
+	 "The 4x4 matrix of the rotation by theta about the line through\n   P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>"},
+	{"rx", K_RX, 0, 0, 1, "section 3", "rx", "R_x(alpha), the rotation by alpha about the x axis"},
+	{"ry", K_RY, 0, 0, 1, "section 3", "ry", "R_y(beta), the rotation by beta about the y axis"},
+	{"rz", K_RZ, 0, 0, 1, "section 3", "rz", "R_z(gamma), the rotation by gamma about the z axis"},
+	{"xyz", K_XYZ, 0, 0, 1, "section 3", "xyz",
+	 "R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z"},
+	{"zyx", K_ZYX, 0, 0, 1, "section 3", "zyx",
+	 "R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x"},
+	{"t_p1", K_T_P1, 0, 0, 0, "section 2", "t-p1",
+	 "T_P1, the translation of P1 = (a,b,c) to the origin"},
+	{"t_xz", K_T_XZ, 0, 1, 0, "section 4", "t-xz",
+	 "T_xz, the rotation about z that takes <u,v,w> into the xz plane"},
+	{"t_z", K_T_Z, 0, 1, 0, "section 4", "t-z",
+	 "T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis"},
+};
+
+const int fn_count = sizeof fn_catalog / sizeof fn_catalog[0];
+
+const fn_spec_t *fn_by_anchor(const char *name)
+{
+	for (int i = 0; i < fn_count; i++)
+		if (strcmp(fn_catalog[i].anchor, name) == 0)
+			return &fn_catalog[i];
+	return NULL;
+}
+
+static const struct {
+	const char *type, *suffix, *accurate_eval, *name;
+} precs[NPRECS] = {
+	[PREC_DOUBLE] = {"double", "", "double", "double"},
+	[PREC_FLOAT] = {"float", "f", "double", "float"},
+	[PREC_LONG_DOUBLE] = {"long double", "l", "long double", "long-double"},
+};
+
+int prec_lookup(const char *name)
+{
+	for (int p = 0; p < NPRECS; p++)
+		if (strcmp(name, precs[p].name) == 0)
+			return p;
+	return -1;
+}
+
+const char *prec_type(prec_id p)
+{
+	return precs[p].type;
+}
+
+const char *prec_suffix(prec_id p)
+{
+	return precs[p].suffix;
+}
+
+const char *prec_eval(prec_id p, style_t style)
+{
+	return style == STYLE_ACCURATE ? precs[p].accurate_eval : precs[p].type;
+}
+
+static int param(fn_ctx_t *c, const char *name, int var)
+{
+	int n = tree_param(&c->t, name, var);
+	if (var >= 0)
+		c->bind[var] = n;
+	return n;
+}
+
+/* The outputs of the function's kind, from the general derivation. */
+static void set_targets(fn_ctx_t *c)
+{
+	derivation_t *d = c->d;
+	rat_t (*m)[4] = NULL;
+	switch (c->fn->kind) {
+	case K_LINE_MATRIX: case K_TWO_POINT: m = d->line; break;
+	case K_AXIS_MATRIX: m = d->axis; break;
+	case K_RX: m = d->rx; break;
+	case K_RY: m = d->ry; break;
+	case K_RZ: m = d->rz; break;
+	case K_XYZ: m = d->xyz; break;
+	case K_ZYX: m = d->zyx; break;
+	case K_T_P1: m = d->art.matrix[article_find_matrix(&d->art, "T_P1")].m; break;
+	case K_T_XZ: m = d->art.matrix[article_find_matrix(&d->art, "T_xz")].m; break;
+	case K_T_Z: m = d->art.matrix[article_find_matrix(&d->art, "T_z")].m; break;
+	case K_LINE_POINT: case K_AXIS_POINT: {
+		rat_t p[3];
+		for (int i = 0; i < 3; i++)
+			rat_init(p[i]);
+		apply_to_point(p, c->fn->kind == K_LINE_POINT ? d->line : d->axis, &d->general);
+		for (int i = 0; i < 3; i++) {
+			rat_set(c->target[i], p[i]);
+			rat_set(c->goal[i], p[i]);
+			rat_clear(p[i]);
+		}
+		c->nout = 3;
+		c->rows = 3;
+		c->cols = 0;
+		return;
+	}
+	}
+	c->rows = c->cols = c->fn->kind == K_AXIS_MATRIX ? 3 : 4;
+	c->nout = c->rows * c->cols;
+	for (int i = 0; i < c->rows; i++)
+		for (int j = 0; j < c->cols; j++)
+			rat_set(c->target[i * c->cols + j], m[i][j]);
+	if (c->fn->kind == K_TWO_POINT) {
+		/* <u,v,w> = <d-a, e-b, f-c> */
+		static const int dir[3] = {V_u, V_v, V_w}, p2[3] = {V_d, V_e, V_f}, p1[3] = {V_a, V_b, V_c};
+		rat_t s, t1;
+		rat_init(s);
+		rat_init(t1);
+		for (int k = 0; k < 3; k++) {
+			rat_set_var(s, p2[k]);
+			rat_set_var(t1, p1[k]);
+			rat_sub(s, s, t1);
+			for (int e = 0; e < c->nout; e++) {
+				rat_subst(c->goal[e], k ? c->goal[e] : c->target[e], dir[k], s);
+				rat_normalize(c->goal[e], &d->two_point);
+			}
+		}
+		rat_clear(s);
+		rat_clear(t1);
+	} else {
+		for (int e = 0; e < c->nout; e++)
+			rat_set(c->goal[e], c->target[e]);
+	}
+}
+
+/* Horner cost of p, measured in a scratch tree. */
+static int poly_cost(poly_srcptr p)
+{
+	tree_t t;
+	rel_t none = {0};
+	int bind[NVARS], n, c;
+	tree_init(&t, &none, "double");
+	for (int v = 0; v < NVARS; v++)
+		bind[v] = tree_param(&t, var_name(v), -1);
+	n = horner(&t, p, bind);
+	c = tree_cost(&t, &n, 1);
+	tree_clear(&t);
+	return c;
+}
+
+/* Among p and its reductions by u^2 + v^2 + w^2 = 1 (each square taken as
+   the one to eliminate), the cheapest to evaluate; the first on ties. */
+static void cheapest_on_sphere(poly_ptr p)
+{
+	static const int order[3][3] = {{V_w, V_u, V_v}, {V_u, V_v, V_w}, {V_v, V_u, V_w}};
+	poly_t cand, rhs, t;
+	int best = poly_cost(p);
+	poly_init(cand);
+	poly_init(rhs);
+	poly_init(t);
+	for (int k = 0; k < 3; k++) {
+		poly_set_si(rhs, 1);
+		for (int j = 1; j < 3; j++) {
+			poly_set_var(t, order[k][j]);
+			poly_mul(t, t, t);
+			poly_sub(rhs, rhs, t);
+		}
+		poly_reduce_square(cand, p, order[k][0], rhs);
+		int cost = poly_cost(cand);
+		if (cost < best) {
+			best = cost;
+			poly_set(p, cand);
+		}
+	}
+	poly_clear(cand);
+	poly_clear(rhs);
+	poly_clear(t);
+}
+
+/* term = coefficient * factor, with its sign; the coefficient is a
+   polynomial p (zero: no term). */
+typedef struct {
+	int node, sign;
+} sterm_t;
+
+static int add_term(fn_ctx_t *c, sterm_t *acc, int *have, sterm_t term)
+{
+	if (!*have) {
+		*acc = term;
+		*have = 1;
+	} else {
+		int s;
+		acc->node = signed_sum(&c->t, acc->node, acc->sign, term.node, term.sign, &s);
+		acc->sign = s;
+	}
+	return 1;
+}
+
+static int times(fn_ctx_t *c, poly_srcptr p, int factor, sterm_t *out)
+{
+	if (poly_is_zero(p))
+		return 0;
+	if (factor < 0) {
+		out->node = horner_signed(&c->t, p, c->bind, &out->sign);
+		return 1;
+	}
+	if (poly_is_const(p) && mpz_cmpabs_ui(mpq_numref(p->t[0].q), 1) == 0
+	    && mpz_cmp_ui(mpq_denref(p->t[0].q), 1) == 0) {
+		out->node = factor;
+		out->sign = mpq_sgn(p->t[0].q);
+		return 1;
+	}
+	out->node = tree_mul(&c->t, horner_signed(&c->t, p, c->bind, &out->sign), factor);
+	return 1;
+}
+
+static int finish(fn_ctx_t *c, sterm_t acc, int have)
+{
+	if (!have)
+		return tree_const_si(&c->t, 0);
+	return apply_sign(&c->t, acc.node, acc.sign);
+}
+
+/* entry = e0 + pK(U,V,W) K + pS(U,V,W) S, from the general product. */
+static int entry_accurate(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative)
+{
+	poly_t n0, n1, n2, pK, pS;
+	rat_t e0, cK, cS;
+	sterm_t acc, term;
+	int have = 0, node = -1;
+	poly_init(n0); poly_init(n1); poly_init(n2); poly_init(pK); poly_init(pS);
+	rat_init(e0); rat_init(cK); rat_init(cS);
+	if (!split_cs(n0, n1, n2, target))
+		goto done;
+	poly_add(e0->num, n0, n1);
+	e0->den = target->den;
+	rat_normalize(e0, &c->d->general);
+	poly_neg(cK->num, n1);
+	cK->den = target->den;
+	poly_set(cS->num, n2);
+	cS->den = target->den;
+	if (!mono_is_one(&e0->den) || poly_has_var(e0->num, V_u) || poly_has_var(e0->num, V_v)
+	    || poly_has_var(e0->num, V_w) || !in_unit_direction(pK, cK) || !in_unit_direction(pS, cS))
+		goto done;
+	if (relative) {
+		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
+		for (int k = 0; k < 3; k++) {
+			poly_t s, t;
+			poly_init(s);
+			poly_init(t);
+			poly_set_var(s, rel_[k]);
+			poly_set_var(t, p1[k]);
+			poly_add(s, s, t);
+			poly_subst(pK, pK, abs_[k], s);
+			poly_subst(pS, pS, abs_[k], s);
+			poly_clear(s);
+			poly_clear(t);
+		}
+	}
+	cheapest_on_sphere(pK);
+	cheapest_on_sphere(pS);
+	if (times(c, e0->num, -1, &term))
+		add_term(c, &acc, &have, term);
+	{
+		sterm_t rot;
+		int hr = 0;
+		if (times(c, pK, K, &term))
+			add_term(c, &rot, &hr, term);
+		if (times(c, pS, S, &term))
+			add_term(c, &rot, &hr, term);
+		if (hr)
+			add_term(c, &acc, &have, rot);
+	}
+	node = finish(c, acc, have);
+done:
+	poly_clear(n0); poly_clear(n1); poly_clear(n2); poly_clear(pK); poly_clear(pS);
+	rat_clear(e0); rat_clear(cK); rat_clear(cS);
+	return node;
+}
+
+/* The article's form: (A K + B C + l D S) / L or (A + B C + l D S) / L,
+   whichever has fewer terms; unit: L = l = 1. */
+static int entry_paper(fn_ctx_t *c, rat_srcptr target, int C, int S, int K, int Lnode, int lnode)
+{
+	poly_t n0, n1, n2, B, Bq, Lp, t;
+	sterm_t acc, term;
+	int have = 0, node = -1, unit = c->fn->unit, overL;
+	mono_t lmono = {{0}};
+	poly_init(n0); poly_init(n1); poly_init(n2); poly_init(B); poly_init(Bq);
+	poly_init(Lp); poly_init(t);
+	lmono.e[V_l] = 1;
+	overL = target->den.e[V_l] == 2 && target->den.e[V_r] == 0;
+	if (!split_cs(n0, n1, n2, target) || (!mono_is_one(&target->den) && !overL))
+		goto done;
+	/* L as a polynomial */
+	for (int v = V_u; v <= V_w; v++) {
+		poly_set_var(t, v);
+		poly_mul(t, t, t);
+		poly_add(Lp, Lp, t);
+	}
+	if (!poly_is_zero(n2)) {
+		mono_t g;
+		poly_mono_gcd(&g, n2);
+		if (!g.e[V_l] || poly_deg(n2, V_l) > 1)
+			goto done;
+		poly_div_mono(n2, n2, &lmono);
+	}
+	poly_add(B, n0, n1);
+	{
+		/* As published: the diagonal as A + B cos, the rest on 1 - cos
+		   (a point function's B is L x, printed so). */
+		int divL = poly_divexact(Bq, B, Lp) && !poly_is_zero(B);
+		if (poly_is_zero(B) || (divL && !poly_is_const(Bq))) {
+			if (times(c, n0, K, &term))
+				add_term(c, &acc, &have, term);
+			if (divL) {
+				int f = unit ? C : tree_mul(&c->t, Lnode, C);
+				if (times(c, Bq, f, &term))
+					add_term(c, &acc, &have, term);
+			}
+		} else {
+			if (times(c, n0, -1, &term))
+				add_term(c, &acc, &have, term);
+			if (times(c, n1, C, &term))
+				add_term(c, &acc, &have, term);
+		}
+	}
+	if (times(c, n2, unit ? S : tree_mul(&c->t, lnode, S), &term))
+		add_term(c, &acc, &have, term);
+	node = finish(c, acc, have);
+	if (overL && !unit)
+		node = tree_div(&c->t, node, Lnode);
+done:
+	poly_clear(n0); poly_clear(n1); poly_clear(n2); poly_clear(B); poly_clear(Bq);
+	poly_clear(Lp); poly_clear(t);
+	return node;
+}
+
+/* The direction as the accurate style uses it: unit as given, or scaled by
+   a power of two (exact) and divided by its length. */
+static void direction_accurate(fn_ctx_t *c, int dir[3])
+{
+	static const int var[3] = {V_u, V_v, V_w};
+	int sq[3], L, l, e = -1;
+	rat_t val;
+	if (c->fn->unit)
+		return;
+	rat_init(val);
+	if (c->prec != PREC_FLOAT)     /* float's squares cannot overflow in double */
+		e = tree_expo(&c->t, dir[0], dir[1], dir[2]);
+	for (int k = 0; k < 3; k++) {
+		if (e >= 0)
+			dir[k] = tree_ldexp(&c->t, dir[k], e);
+		sq[k] = tree_mul(&c->t, dir[k], dir[k]);
+	}
+	L = tree_add(&c->t, tree_add(&c->t, sq[0], sq[1]), sq[2]);
+	tree_name(&c->t, L, "L");
+	/* sqrt(sigma^2 L) = sigma l */
+	rat_set_var(val, V_l);
+	if (e >= 0) {
+		rat_t s;
+		rat_init(s);
+		rat_set_var(s, V_sigma);
+		rat_mul(val, val, s);
+		rat_clear(s);
+		tree_name(&c->t, e, "ex");
+	}
+	l = tree_call_valued(&c->t, "sqrt", L, -1, val);
+	tree_name(&c->t, l, "l");
+	for (int k = 0; k < 3; k++) {
+		static const char *names[3] = {"U", "V", "W"};
+		c->bind[var[k]] = tree_div(&c->t, dir[k], l);
+		tree_name(&c->t, c->bind[var[k]], names[k]);
+	}
+	rat_clear(val);
+}
+
+/* Each output as its polynomial divided by its denominator's symbols. */
+static void entries_as_written(fn_ctx_t *c)
+{
+	for (int e = 0; e < c->nout; e++) {
+		rat_srcptr r = c->target[e];
+		int n = horner(&c->t, r->num, c->bind);
+		for (int v = 0; v < NVARS; v++)
+			for (int p = 0; p < r->den.e[v]; p++)
+				n = tree_div(&c->t, n, c->bind[v]);
+		c->root[e] = n;
+	}
+}
+
+/* A product without the structure of a rotation (the data file says
+   something else than the article): its entries as they are, each its
+   polynomial over its monomial denominator.  Still proved. */
+static void build_unsimplified(fn_ctx_t *c, const int dir[3], int C, int S)
+{
+	rat_t val;
+	int sq[3], L;
+	c->unsimplified = 1;
+	fprintf(stderr, "axisrot-gen: warning: %s: the product is not a rotation of the "
+		"article's form; emitting its entries unsimplified\n", c->fn->base);
+	rat_init(val);
+	c->bind[V_u] = dir[0];
+	c->bind[V_v] = dir[1];
+	c->bind[V_w] = dir[2];
+	c->bind[V_C] = C;
+	c->bind[V_S] = S;
+	rat_set_var(val, V_r);
+	c->bind[V_r] = tree_call_valued(&c->t, "hypot", dir[0], dir[1], val);
+	for (int k = 0; k < 3; k++)
+		sq[k] = tree_mul(&c->t, dir[k], dir[k]);
+	L = tree_add(&c->t, tree_add(&c->t, sq[0], sq[1]), sq[2]);
+	rat_set_var(val, V_l);
+	c->bind[V_l] = tree_call_valued(&c->t, "sqrt", L, -1, val);
+	entries_as_written(c);
+	rat_clear(val);
+}
+
+static int any_failed(const fn_ctx_t *c)
+{
+	for (int e = 0; e < c->nout; e++)
+		if (c->root[e] < 0)
+			return 1;
+	return 0;
+}
+
+static void build_accurate(fn_ctx_t *c)
+{
+	int dir[3], given[3], theta, h, sh, ch, tsh, K, S;
+	kind_t k = c->fn->kind;
+	int point = k == K_LINE_POINT || k == K_AXIS_POINT, line = k == K_LINE_MATRIX || k == K_LINE_POINT;
+	if (point) {
+		param(c, "x", V_x);
+		param(c, "y", V_y);
+		param(c, "z", V_z);
+	}
+	if (k == K_TWO_POINT) {
+		static const char *p1[3] = {"a", "b", "c"}, *p2[3] = {"d", "e", "f"};
+		static const int v1[3] = {V_a, V_b, V_c}, v2[3] = {V_d, V_e, V_f};
+		for (int i = 0; i < 3; i++) {
+			int a = param(c, p1[i], v1[i]), b = param(c, p2[i], v2[i]);
+			dir[i] = tree_sub(&c->t, b, a);
+			tree_name(&c->t, dir[i], (const char *[]){"u", "v", "w"}[i]);
+		}
+	} else {
+		if (line) {
+			param(c, "a", V_a);
+			param(c, "b", V_b);
+			param(c, "c", V_c);
+		}
+		dir[0] = param(c, "u", V_u);
+		dir[1] = param(c, "v", V_v);
+		dir[2] = param(c, "w", V_w);
+	}
+	memcpy(given, dir, sizeof given);
+	direction_accurate(c, dir);
+	if (k == K_LINE_POINT) {
+		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
+		for (int i = 0; i < 3; i++) {
+			c->bind[rel_[i]] = tree_sub(&c->t, c->bind[abs_[i]], c->bind[p1[i]]);
+			tree_name(&c->t, c->bind[rel_[i]], var_name(rel_[i]));
+		}
+	}
+	/* one sin/cos evaluation, of theta/2: sin theta = 2 sh ch and
+	   1 - cos theta = 2 sh^2 keep their accuracy for small theta */
+	theta = tree_param(&c->t, "theta", -1);
+	{
+		mpq_t half;
+		mpq_init(half);
+		mpq_set_ui(half, 1, 2);
+		h = tree_mul(&c->t, tree_const_q(&c->t, half), theta);
+		mpq_clear(half);
+	}
+	sh = tree_call(&c->t, "sin", h, V_sh);
+	ch = tree_call(&c->t, "cos", h, V_ch);
+	tree_name(&c->t, sh, "sh");
+	tree_name(&c->t, ch, "ch");
+	tsh = tree_mul(&c->t, tree_const_si(&c->t, 2), sh);
+	S = tree_mul(&c->t, tsh, ch);
+	K = tree_mul(&c->t, tsh, sh);
+	tree_name(&c->t, S, "S");
+	tree_name(&c->t, K, "K");
+	for (int e = 0; e < c->nout; e++)
+		c->root[e] = entry_accurate(c, c->target[e], K, S, k == K_LINE_POINT);
+	if (any_failed(c))
+		build_unsimplified(c, given, tree_sub(&c->t, tree_const_si(&c->t, 1), K), S);
+}
+
+static void build_paper(fn_ctx_t *c)
+{
+	int C, S, K, L = -1, l = -1;
+	int u, v, w;
+	kind_t k = c->fn->kind;
+	int point = k == K_LINE_POINT || k == K_AXIS_POINT, line = k == K_LINE_MATRIX || k == K_LINE_POINT;
+	if (point) {
+		param(c, "x", V_x);
+		param(c, "y", V_y);
+		param(c, "z", V_z);
+	}
+	if (k == K_TWO_POINT) {
+		int a = param(c, "a", V_a), b = param(c, "b", V_b), cc = param(c, "c", V_c);
+		u = c->bind[V_u] = tree_sub(&c->t, param(c, "d", V_d), a);
+		v = c->bind[V_v] = tree_sub(&c->t, param(c, "e", V_e), b);
+		w = c->bind[V_w] = tree_sub(&c->t, param(c, "f", V_f), cc);
+		tree_name(&c->t, u, "u");
+		tree_name(&c->t, v, "v");
+		tree_name(&c->t, w, "w");
+	} else {
+		if (line) {
+			param(c, "a", V_a);
+			param(c, "b", V_b);
+			param(c, "c", V_c);
+		}
+		u = param(c, "u", V_u);
+		v = param(c, "v", V_v);
+		w = param(c, "w", V_w);
+	}
+	if (!c->fn->unit) {
+		rat_t val;
+		rat_init(val);
+		L = tree_add(&c->t, tree_add(&c->t, tree_mul(&c->t, u, u), tree_mul(&c->t, v, v)),
+			     tree_mul(&c->t, w, w));
+		rat_set_var(val, V_l);
+		rat_mul(val, val, val);
+		tree_declare(&c->t, L, val);           /* L = l^2 */
+		tree_name(&c->t, L, "L");
+		rat_set_var(val, V_l);
+		l = tree_call_valued(&c->t, "sqrt", L, -1, val);
+		tree_name(&c->t, l, "l");
+		rat_clear(val);
+	}
+	{
+		int theta = tree_param(&c->t, "theta", -1);
+		C = tree_call(&c->t, "cos", theta, V_C);
+		S = tree_call(&c->t, "sin", theta, V_S);
+		K = tree_sub(&c->t, tree_const_si(&c->t, 1), C);
+		tree_name(&c->t, C, "C");
+		tree_name(&c->t, S, "S");
+		tree_name(&c->t, K, "K");
+	}
+	for (int e = 0; e < c->nout; e++)
+		c->root[e] = entry_paper(c, c->target[e], C, S, K, L, l);
+	if (any_failed(c))
+		build_unsimplified(c, (int[3]){u, v, w}, C, S);
+}
+
+/* R_x, R_y, R_z, the composed rotations and the step matrices: each entry
+   as its polynomial over its monomial denominator. */
+static void build_plain(fn_ctx_t *c)
+{
+	kind_t k = c->fn->kind;
+	if (k == K_T_P1) {
+		param(c, "a", V_a);
+		param(c, "b", V_b);
+		param(c, "c", V_c);
+	} else if (k == K_T_XZ || k == K_T_Z) {
+		rat_t val;
+		int u = param(c, "u", V_u), v = param(c, "v", V_v), w = param(c, "w", V_w);
+		rat_init(val);
+		rat_set_var(val, V_r);
+		c->bind[V_r] = tree_call_valued(&c->t, "hypot", u, v, val);    /* r^2 = u^2 + v^2 */
+		tree_name(&c->t, c->bind[V_r], "r");
+		if (k == K_T_Z) {
+			rat_set_var(val, V_l);
+			c->bind[V_l] = tree_call_valued(&c->t, "hypot", c->bind[V_r], w, val);
+			tree_name(&c->t, c->bind[V_l], "l");
+		}
+		rat_clear(val);
+	} else {
+		static const char *names[3] = {"alpha", "beta", "gamma"};
+		static const int angles[3] = {ANGLE_ALPHA, ANGLE_BETA, ANGLE_GAMMA};
+		int first = k == K_RY ? 1 : k == K_RZ ? 2 : 0, last = k == K_RX ? 0 : k == K_RY ? 1 : 2;
+		for (int i = first; i <= last; i++) {
+			int cv, sv, a = tree_param(&c->t, names[i], -1);
+			char buf[8];
+			angle_vars(angles[i], &cv, &sv);
+			c->bind[cv] = tree_call(&c->t, "cos", a, cv);
+			c->bind[sv] = tree_call(&c->t, "sin", a, sv);
+			snprintf(buf, sizeof buf, "c%c", names[i][0]);
+			tree_name(&c->t, c->bind[cv], buf);
+			snprintf(buf, sizeof buf, "s%c", names[i][0]);
+			tree_name(&c->t, c->bind[sv], buf);
+		}
+	}
+	entries_as_written(c);
+}
+
+/* Every output's value must equal its product, modulo the relations. */
+int fn_prove(fn_ctx_t *c, proof_log_t *log)
+{
+	int bad = c->t.failed;
+	rat_t want, diff;
+	rat_init(want);
+	rat_init(diff);
+	for (int e = 0; e < c->nout; e++) {
+		node_t *n = &c->t.n[c->root[e]];
+		if (c->style == STYLE_ACCURATE && c->fn->kind <= K_TWO_POINT)
+			to_half_angle(want, c->goal[e], c->rel);
+		else
+			rat_set(want, c->goal[e]);
+		rat_normalize(want, c->rel);
+		if (!n->has_value) {
+			error_at(NULL, 0, "%s: output %d has no symbolic value", c->name, e);
+			bad = 1;
+			continue;
+		}
+		rat_sub(diff, n->value, want);
+		rat_normalize(diff, c->rel);
+		if (!poly_is_zero(diff->num)) {
+			error_at(NULL, 0, "%s: output %d is not proved; remainder:", c->name, e);
+			rat_fprint(stderr, diff);
+			fputc('\n', stderr);
+			bad = 1;
+		}
+	}
+	if (log) {
+		char what[160];
+		snprintf(what, sizeof what, "emitted %s = its product (%d outputs, %s relations)",
+			 c->name, c->nout, c->rel->name);
+		if (bad) {
+			log->failed++;
+			if (log->out)
+				fprintf(log->out, "NOT PROVED: %s\n", what);
+		} else {
+			log->proved++;
+			if (log->out)
+				fprintf(log->out, "proved: %s\n", what);
+		}
+	}
+	rat_clear(want);
+	rat_clear(diff);
+	return !bad;
+}
+
+
+void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, prec_id prec)
+{
+	const char *type = precs[prec].type, *eval = prec_eval(prec, style);
+	memset(c, 0, sizeof *c);
+	c->d = d;
+	c->fn = fn;
+	c->style = style;
+	c->prec = prec;
+	c->rel = fn->unit ? &d->unit : fn->kind == K_TWO_POINT ? &d->two_point : &d->general;
+	for (int v = 0; v < NVARS; v++)
+		c->bind[v] = -1;
+	for (int e = 0; e < 16; e++) {
+		rat_init(c->target[e]);
+		rat_init(c->goal[e]);
+	}
+	tree_init(&c->t, c->rel, eval);
+	if (strcmp(eval, type) != 0)
+		c->t.cast = eval;
+	set_targets(c);
+	if (fn->kind >= K_RX)
+		build_plain(c);
+	else if (style == STYLE_ACCURATE)
+		build_accurate(c);
+	else
+		build_paper(c);
+	snprintf(c->name, sizeof c->name, "axisrot_%s%s%s", style == STYLE_PAPER ? "paper_" : "",
+		 fn->base, precs[prec].suffix);
+}
+
+void fn_release(fn_ctx_t *c)
+{
+	tree_clear(&c->t);
+	for (int e = 0; e < 16; e++) {
+		rat_clear(c->target[e]);
+		rat_clear(c->goal[e]);
+	}
+}
