@@ -40,7 +40,7 @@ TEST_BIN = $(TESTS:%=$(B)/tests/%)
 MEASURED = t-line t-axis t-elementary
 
 .PHONY: all deps regen check-regen verify test check check-sanitize install uninstall clean \
-	measure bounds testing-doc
+	measure bounds testing-doc docs
 
 all: $(B)/.deps $(B)/axisrot-gen check-regen $(B)/verify.log $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
 	@echo "make: built the generator, proved and checked src/ against gen/murray.txt,"
@@ -59,23 +59,14 @@ $(B)/gen/%.o: gen/%.c gen/*.h $(B)/.deps
 $(B)/axisrot-gen: $(GEN_OBJ)
 	$(CC) $(CFLAGS) $^ -o $@ $$(pkg-config --libs gmp)
 
-# Regenerate into build/ and compare: committed output must be current.
-$(B)/regen/gen-%.c: $(B)/axisrot-gen $(DATA)
-	@mkdir -p $(@D)
-	@$(B)/axisrot-gen c --type $* -o $@.new $(DATA) && \
-	  sed '1s|-o $@.new|-o src/gen-$*.c|' $@.new > $@ && rm -f $@.new
-
-check-regen: $(PRECISIONS:%=$(B)/regen/gen-%.c)
-	@for p in $(PRECISIONS); do \
-	  cmp -s $(B)/regen/gen-$$p.c src/gen-$$p.c || { \
-	    echo "src/gen-$$p.c is stale: run 'make regen' and commit it"; \
-	    diff -u src/gen-$$p.c $(B)/regen/gen-$$p.c | head -20; exit 1; }; done
-	@echo "check-regen: src/ matches what gen/murray.txt derives"
+# Committed output must be current: regenerate into build/ and compare.
+check-regen: $(B)/axisrot-gen $(DATA) gen/published.txt
+	@build-aux/regen.sh $(B)/axisrot-gen check
+	@echo "check-regen: src/ and docs/derivation.* match what gen/murray.txt derives"
 
 regen: $(B)/axisrot-gen
-	@for p in $(PRECISIONS); do \
-	  $(B)/axisrot-gen c --type $$p -o src/gen-$$p.c $(DATA) || exit 1; done
-	@echo "regen: src/gen-*.c are current"
+	@build-aux/regen.sh $(B)/axisrot-gen write
+	@echo "regen: src/gen-*.c and docs/derivation.* are current"
 
 verify: $(B)/axisrot-gen
 	$(B)/axisrot-gen verify $(DATA) gen/published.txt
@@ -139,8 +130,24 @@ testing-doc: measure
 	@cmp -s $(B)/testing.md docs/testing.md || cp $(B)/testing.md docs/testing.md
 	@echo "testing-doc: docs/testing.md is current"
 
+# The derivation as a PDF (pdflatex from Debian's texlive packages).
+docs: $(B)/derivation.pdf
+$(B)/derivation.pdf: docs/derivation.tex docs/derivation-body.tex $(B)/.deps-tex
+	@mkdir -p $(B)/tex
+	cd $(B)/tex && pdflatex -interaction=nonstopmode -halt-on-error ../../docs/derivation.tex > pdflatex.log \
+	  && pdflatex -interaction=nonstopmode -halt-on-error ../../docs/derivation.tex > pdflatex.log \
+	  || { tail -30 pdflatex.log; exit 1; }
+	@if grep -n 'Overfull \\hbox' $(B)/tex/pdflatex.log; then echo "docs: a line runs off the page"; exit 1; fi
+	cp $(B)/tex/derivation.pdf $@
+	@echo "docs: built $@"
+$(B)/.deps-tex: build-aux/deps.sh
+	@mkdir -p $(B)
+	@build-aux/deps.sh texlive-latex-base texlive-latex-recommended
+	@touch $@
+
 check: all test
 	tests/t-verify.sh $(B)/axisrot-gen $(DATA) gen/published.txt
+	tests/t-gen-cli.sh $(B)/axisrot-gen
 	$(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \
 	  $(B)/axisrot-gen verify $(DATA) gen/published.txt > /dev/null
 	@echo "check: valgrind found no error or leak in the generator"

@@ -248,20 +248,25 @@ void matrix_at_angle(rat_t out[4][4], rat_t m[4][4], int angle)
 	rat_clear(s);
 }
 
-void article_multiply(rat_t out[4][4], const article_t *art, int product, const rel_t *rel)
+void article_partial(rat_t out[4][4], const article_t *art, int product, int k, const rel_t *rel)
 {
 	const art_product_t *p = &art->product[product];
 	rat_t f[4][4];
+	int last = p->nfactors - 1;
 	matrix_init(f);
 	/* rightmost factor first: it is applied to the point first */
-	matrix_at_angle(out, (rat_t (*)[4])art->matrix[p->f[p->nfactors - 1].matrix].m,
-			p->f[p->nfactors - 1].angle);
-	for (int k = p->nfactors - 2; k >= 0; k--) {
-		matrix_at_angle(f, (rat_t (*)[4])art->matrix[p->f[k].matrix].m, p->f[k].angle);
+	matrix_at_angle(out, (rat_t (*)[4])art->matrix[p->f[last].matrix].m, p->f[last].angle);
+	for (int i = last - 1; i > last - k; i--) {
+		matrix_at_angle(f, (rat_t (*)[4])art->matrix[p->f[i].matrix].m, p->f[i].angle);
 		matrix_mul(out, f, out, rel);
 	}
 	for (int i = 0; i < 4; i++)
 		for (int j = 0; j < 4; j++)
 			rat_normalize(out[i][j], rel);
 	matrix_clear(f);
+}
+
+void article_multiply(rat_t out[4][4], const article_t *art, int product, const rel_t *rel)
+{
+	article_partial(out, art, product, art->product[product].nfactors, rel);
 }

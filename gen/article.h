@@ -46,6 +46,9 @@ const char *angle_name(int angle);
 
 /* out = the product, every entry normalized modulo rel. */
 void article_multiply(rat_t out[4][4], const article_t *art, int product, const rel_t *rel);
+/* out = the product of the last k factors of a product (k = nfactors: the
+   whole product), normalized modulo rel: the article's partial products. */
+void article_partial(rat_t out[4][4], const article_t *art, int product, int k, const rel_t *rel);
 /* out = a * b, normalized. */
 void matrix_mul(rat_t out[4][4], rat_t a[4][4], rat_t b[4][4], const rel_t *rel);
 /* out = the matrix with t instantiated at angle (angle < 0: a copy). */

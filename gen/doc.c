@@ -1,0 +1,450 @@
+/* doc -- the derivation written out, in the order of the article */
+#include "doc.h"
+
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "build.h"
+#include "display.h"
+#include "prove.h"
+#include "util.h"
+
+#define WIDTH 78      /* LaTeX source characters on one displayed line */
+
+typedef struct {
+	FILE *out;
+	doc_format_t f;
+	derivation_t *d;
+	int eq;            /* the number of the last result */
+	proof_log_t log;
+} doc_t;
+
+static int latex(const doc_t *doc)
+{
+	return doc->f != DOC_MARKDOWN;
+}
+
+/* Prose is written once, in Markdown's inline markup: $math$, `code`,
+   *emphasis*.  For LaTeX, code becomes \texttt with its specials escaped,
+   emphasis \emph; math is the same in both. */
+static void put_latex_text(FILE *out, const char *s, int code)
+{
+	for (; *s; s++) {
+		switch (*s) {
+		case '_':
+			/* identifiers may break after an underscore */
+			fputs(code ? "\\_\\allowbreak{}" : "\\_", out);
+			break;
+		case '/':
+			fputs(code ? "/\\allowbreak{}" : "/", out);
+			break;
+		case '#': case '%': case '&': case '$': case '{': case '}':
+			fprintf(out, "\\%c", *s);
+			break;
+		case '^': fputs("\\^{}", out); break;
+		case '~': fputs("\\~{}", out); break;
+		case '\\': fputs("\\textbackslash{}", out); break;
+		case '-':
+			/* keep -- and --- from becoming dashes in code */
+			fputs(code ? "-{}" : "-", out);
+			break;
+		default: fputc(*s, out);
+		}
+	}
+}
+
+static void para(doc_t *doc, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void para(doc_t *doc, const char *fmt, ...)
+{
+	va_list ap;
+	text_t b;
+	char *chunk;
+	va_start(ap, fmt);
+	{
+		int need = vsnprintf(NULL, 0, fmt, ap);
+		va_end(ap);
+		chunk = xmalloc((size_t)need + 1);
+		va_start(ap, fmt);
+		vsnprintf(chunk, (size_t)need + 1, fmt, ap);
+	}
+	va_end(ap);
+	if (!latex(doc)) {
+		fprintf(doc->out, "%s\n\n", chunk);
+		free(chunk);
+		return;
+	}
+	text_init(&b);
+	for (char *p = chunk; *p;) {
+		char open = *p, *end;
+		if (open == '$' || open == '`' || open == '*') {
+			end = strchr(p + 1, open);
+			if (end) {
+				*end = 0;
+				if (open == '$')
+					fprintf(doc->out, "$%s$", p + 1);
+				else {
+					fputs(open == '`' ? "\\texttt{" : "\\emph{", doc->out);
+					put_latex_text(doc->out, p + 1, open == '`');
+					fputc('}', doc->out);
+				}
+				p = end + 1;
+				continue;
+			}
+		}
+		{
+			char one[2] = {*p, 0};
+			put_latex_text(doc->out, one, 0);
+		}
+		p++;
+	}
+	fputs("\n\n", doc->out);
+	text_clear(&b);
+	free(chunk);
+}
+
+static void section(doc_t *doc, const char *title)
+{
+	fprintf(doc->out, latex(doc) ? "\\section{%s}\n\n" : "## %s\n\n", title);
+}
+
+/* A numbered result with a stable anchor. */
+static void result(doc_t *doc, const char *anchor, const char *title)
+{
+	doc->eq++;
+	if (latex(doc))
+		fprintf(doc->out, "\\subsection*{(%d) %s}\\label{%s}\n\n", doc->eq, title, anchor);
+	else
+		fprintf(doc->out, "<a id=\"%s\"></a>\n\n### (%d) %s\n\n", anchor, doc->eq, title);
+}
+
+static void begin_math(doc_t *doc)
+{
+	fputs(latex(doc) ? "\\begin{align*}\n" : "$$\n\\begin{aligned}\n", doc->out);
+}
+
+static void end_math(doc_t *doc)
+{
+	fputs(latex(doc) ? "\n\\end{align*}\n\n" : "\n\\end{aligned}\n$$\n\n", doc->out);
+}
+
+static void math_line(doc_t *doc, int *first, const char *lhs, const char *rhs)
+{
+	if (!*first)
+		fputs(" \\\\\n", doc->out);
+	*first = 0;
+	print_aligned_latex(doc->out, lhs, rhs, WIDTH);
+}
+
+/* ------------------------------------------------------------ matrices */
+
+static void rat_tex(text_t *b, rat_srcptr r)
+{
+	display_rat(b, r, FMT_LATEX);
+}
+
+/* A matrix with short entries, as the article prints it. */
+static void show_matrix(doc_t *doc, const char *name, rat_t m[4][4], int n)
+{
+	text_t b;
+	text_init(&b);
+	for (int i = 0; i < n; i++) {
+		for (int j = 0; j < n; j++) {
+			if (j)
+				text_add(&b, " & ");
+			rat_tex(&b, m[i][j]);
+		}
+		if (i + 1 < n)
+			text_add(&b, " \\\\ ");
+	}
+	fputs(latex(doc) ? "\\[\n" : "$$\n", doc->out);
+	fprintf(doc->out, "%s = \\begin{pmatrix} %s \\end{pmatrix}\n", name, b.s);
+	fputs(latex(doc) ? "\\]\n\n" : "$$\n\n", doc->out);
+	text_clear(&b);
+}
+
+/* Entries one per line, expanded: m_ij = num / den. */
+static void show_entries(doc_t *doc, const char *sym, rat_t m[4][4], int n, int skip_last_row)
+{
+	int first = 1;
+	char lhs[32];
+	begin_math(doc);
+	for (int i = 0; i < n - (skip_last_row ? 1 : 0); i++)
+		for (int j = 0; j < n; j++) {
+			text_t b;
+			text_init(&b);
+			rat_tex(&b, m[i][j]);
+			snprintf(lhs, sizeof lhs, "%s_{%d%d}", sym, i + 1, j + 1);
+			math_line(doc, &first, lhs, b.s);
+			text_clear(&b);
+		}
+	end_math(doc);
+}
+
+/* The outputs of a function as its code computes them, with the symbols
+   they use defined first. */
+static void show_function(doc_t *doc, const fn_spec_t *fn, style_t style)
+{
+	fn_ctx_t c;
+	int deps[64], ndeps, first = 1;
+	char lhs[32];
+	fn_build(&c, doc->d, fn, style, PREC_DOUBLE);
+	fn_prove(&c, &doc->log);
+	ndeps = display_named_deps(&c.t, c.root, c.nout, deps, 64);
+	begin_math(doc);
+	for (int k = 0; k < ndeps; k++) {
+		node_t *n = &c.t.n[deps[k]];
+		text_t b;
+		int skip = 0;
+		for (int e = 0; e < c.nout; e++)
+			skip |= c.root[e] == deps[k];
+		if (skip)
+			continue;
+		text_init(&b);
+		display_node(&b, &c.t, deps[k], FMT_LATEX, display_symbol);
+		math_line(doc, &first, display_symbol(n->name, FMT_LATEX), b.s);
+		text_clear(&b);
+	}
+	for (int e = 0; e < c.nout; e++) {
+		text_t b;
+		node_t *n = &c.t.n[c.root[e]];
+		if (c.cols && e / c.cols == 3)
+			continue;   /* the last row is (0, 0, 0, 1) */
+		text_init(&b);
+		if (n->op == N_DIV && c.t.n[n->b].name && strcmp(c.t.n[n->b].name, "L") == 0) {
+			/* (...)/L as 1/L [...], so that the sum can break across lines */
+			text_add(&b, "\\frac{1}{L} \\bigl[ ");
+			display_node(&b, &c.t, n->a, FMT_LATEX, display_symbol);
+			text_add(&b, " \\bigr]");
+		} else {
+			display_node(&b, &c.t, c.root[e], FMT_LATEX, display_symbol);
+		}
+		if (c.cols)
+			snprintf(lhs, sizeof lhs, "m_{%d%d}", e / c.cols + 1, e % c.cols + 1);
+		else
+			snprintf(lhs, sizeof lhs, "%c'", "xyz"[e]);
+		math_line(doc, &first, lhs, b.s);
+		text_clear(&b);
+	}
+	end_math(doc);
+	fn_release(&c);
+}
+
+static const char *paper_symbols =
+	"where $C = \\cos\\theta$, $S = \\sin\\theta$, $K = 1 - \\cos\\theta$, "
+	"$L = u^2 + v^2 + w^2$ and $\\ell = \\sqrt{L}$";
+
+static const char *accurate_symbols =
+	"where $s_h = \\sin\\frac{\\theta}{2}$ and $c_h = \\cos\\frac{\\theta}{2}$ (one "
+	"evaluation), so that $S = 2 s_h c_h = \\sin\\theta$ and $K = 2 s_h^2 = 1 - \\cos\\theta$ "
+	"without cancellation; in the general form $e$ is the binary exponent of the largest "
+	"$|u|, |v|, |w|$, $2^{-e}$ scales the direction exactly, and $\\hat u, \\hat v, \\hat w$ "
+	"is the direction normalized";
+
+/* A final result: the paper style (as published) and the accurate style. */
+static void final_result(doc_t *doc, const char *anchor, const char *title, const char *what)
+{
+	const fn_spec_t *fn = fn_by_anchor(anchor);
+	if (!fn)
+		fatal("internal: no function with anchor %s", anchor);
+	result(doc, anchor, title);
+	para(doc, "%s Collected on $1 - \\cos\\theta$, $\\cos\\theta$ and $\\sin\\theta$ as the "
+	     "article publishes it (the paper style, `axisrot_paper_%s`):", what, fn->base);
+	show_function(doc, fn, STYLE_PAPER);
+	para(doc, "%s.", paper_symbols);
+	para(doc, "The accurate style (`axisrot_%s`) computes the same matrix as", fn->base);
+	show_function(doc, fn, STYLE_ACCURATE);
+	para(doc, "%s. Both were proved equal to the product above, modulo the side relations, "
+	     "when they were emitted.", accurate_symbols);
+}
+
+/* -------------------------------------------------------------- document */
+
+static void front(doc_t *doc, const char *banner)
+{
+	if (doc->f == DOC_LATEX) {
+		fprintf(doc->out, "%% Generated by `%s`; do not edit.\n", banner);
+		fputs("\\documentclass[10pt]{article}\n"
+		      "\\usepackage[a4paper,margin=2cm]{geometry}\n"
+		      "\\usepackage{amsmath}\n"
+		      "\\usepackage{hyperref}\n"
+		      "\\allowdisplaybreaks\n"
+		      "\\emergencystretch=2em\n"
+		      "\\title{Rotation about an arbitrary axis in three dimensions:\\\\ the derivation}\n"
+		      "\\author{axisrot, after G.~Murray}\n"
+		      "\\date{}\n"
+		      "\\begin{document}\n"
+		      "\\maketitle\n\n", doc->out);
+	} else if (doc->f == DOC_LATEX_BODY) {
+		fprintf(doc->out, "%% Generated by `%s`; do not edit.\n", banner);
+		fputs("% The derivation, to \\input into a document that loads amsmath.\n\n", doc->out);
+	} else {
+		fprintf(doc->out, "<!-- Generated by `%s`; do not edit. -->\n", banner);
+		fputs("# Rotation about an arbitrary axis in three dimensions: the derivation\n\n", doc->out);
+	}
+	para(doc, "This is the derivation of G. Murray, *Rotation About an Arbitrary Axis in 3 "
+	     "Dimensions* (2013), as `axisrot-gen` computes it: the step matrices are read from "
+	     "`gen/murray.txt`, written once as the article gives them; every product below is "
+	     "multiplied out in exact rational arithmetic (GMP), and every entry is a normal form "
+	     "modulo the side relations");
+	begin_math(doc);
+	{
+		int first = 1;
+		math_line(doc, &first, "\\cos^2\\theta + \\sin^2\\theta", "1");
+		math_line(doc, &first, "r^2", "u^2 + v^2 \\qquad (r = \\sqrt{u^2 + v^2})");
+		math_line(doc, &first, "\\ell^2", "L = u^2 + v^2 + w^2 \\qquad (\\ell = \\sqrt{L})");
+	}
+	end_math(doc);
+	para(doc, "(with $u^2 + v^2 + w^2 = 1$ added for the unit forms). The rules rewrite "
+	     "the squares $r^2$, $\\ell^2$ and $\\sin^2$; their left sides are leading terms of one "
+	     "lexicographic order, so an expression is zero exactly when its normal form is. "
+	     "Points are columns $(x, y, z, 1)$, matrices act on the left, $\\theta$ is in radians "
+	     "and positive $\\theta$ turns counterclockwise seen from the tip of $\\langle u,v,w\\rangle$. "
+	     "The results are numbered, and their anchors (for example `#unit-line-matrix`) are "
+	     "the ones the comments of the generated C cite.");
+}
+
+static void step_matrices(doc_t *doc)
+{
+	static const struct {
+		const char *name, *tex, *anchor, *title;
+	} steps[] = {
+		{"T_P1", "T_{P_1}", "t-p1", "$T_{P_1}$: the translation of $P_1 = (a, b, c)$ to the origin"},
+		{"T_P1^-1", "T_{P_1}^{-1}", "t-p1-inverse", "$T_{P_1}^{-1}$"},
+		{"R_x", "R_x(t)", "rx", "$R_x$: the rotation about the $x$ axis"},
+		{"R_y", "R_y(t)", "ry", "$R_y$: the rotation about the $y$ axis"},
+		{"R_z", "R_z(t)", "rz", "$R_z$: the rotation about the $z$ axis"},
+		{"T_xz", "T_{xz}", "t-xz", "$T_{xz}$: about $z$, taking $\\langle u,v,w\\rangle$ into the $xz$ plane"},
+		{"T_xz^-1", "T_{xz}^{-1}", "t-xz-inverse", "$T_{xz}^{-1}$"},
+		{"T_z", "T_z", "t-z", "$T_z$: about $y$, taking it onto the $z$ axis"},
+		{"T_z^-1", "T_z^{-1}", "t-z-inverse", "$T_z^{-1}$"},
+	};
+	section(doc, "The step matrices (sections 2 to 4)");
+	para(doc, "As the article gives them ($r = \\sqrt{u^2+v^2}$, $\\ell = \\sqrt{L}$; $R_x$, $R_y$ "
+	     "and $R_z$ are written with a parameter $t$, instantiated at $\\theta$, $\\alpha$, "
+	     "$\\beta$, $\\gamma$ below). $T_{xz}$ and $T_z$ need $u$ and $v$ not both zero.");
+	for (size_t i = 0; i < sizeof steps / sizeof steps[0]; i++) {
+		int k = article_find_matrix(&doc->d->art, steps[i].name);
+		if (k < 0)
+			fatal("internal: no matrix %s", steps[i].name);
+		result(doc, steps[i].anchor, steps[i].title);
+		para(doc, "(%s:%d, article %s)", doc->d->art.file, doc->d->art.matrix[k].line,
+		     doc->d->art.matrix[k].section);
+		show_matrix(doc, steps[i].tex, doc->d->art.matrix[k].m, 4);
+	}
+	{
+		proof_log_t before = doc->log;
+		prove_inverses(&doc->log, doc->d);
+		para(doc, "Multiplied out, $T_{P_1} T_{P_1}^{-1}$, $T_{xz} T_{xz}^{-1}$ and "
+		     "$T_z T_z^{-1}$ are the identity (%d identities proved).",
+		     doc->log.proved - before.proved);
+	}
+}
+
+static void partial(doc_t *doc, const char *product, int k, const char *anchor, const char *title,
+		    const char *text, int n)
+{
+	rat_t m[4][4];
+	int p = article_find_product(&doc->d->art, product);
+	if (p < 0)
+		fatal("internal: no product %s", product);
+	matrix_init(m);
+	article_partial(m, &doc->d->art, p, k, &doc->d->general);
+	result(doc, anchor, title);
+	para(doc, "%s", text);
+	show_entries(doc, "m", m, n, 0);
+	matrix_clear(m);
+}
+
+static void about_origin(doc_t *doc)
+{
+	section(doc, "Rotation about the origin (section 5)");
+	partial(doc, "axis", 2, "p-z-xz", "$T_z T_{xz}$",
+		"Steps 2 and 3 take $\\langle u,v,w\\rangle$ onto the $z$ axis: "
+		"$T_z T_{xz} (u, v, w)^T = (0, 0, \\sqrt{L})^T$.", 3);
+	partial(doc, "axis", 3, "p-rz", "$R_z(\\theta)\\, T_z T_{xz}$", "Step 4, the rotation by $\\theta$:", 3);
+	partial(doc, "axis", 4, "p-z-inverse", "$T_z^{-1} R_z(\\theta)\\, T_z T_{xz}$", "Step 5:", 3);
+	partial(doc, "axis", 5, "p-axis", "$T_{xz}^{-1} T_z^{-1} R_z(\\theta)\\, T_z T_{xz}$",
+		"Step 6. Reduced with $r^2 = u^2 + v^2$ and $\\ell^2 = L$, the factors $u^2 + v^2$ "
+		"cancel, and with them every $r$: the result holds for $u = v = 0$ too, although "
+		"$T_{xz}$ does not.", 3);
+	final_result(doc, "axis-matrix", "The rotation about $\\langle u,v,w\\rangle$ through the origin",
+		     "The same, simplified with $L$.");
+	final_result(doc, "unit-axis-matrix", "The rotation about a unit $\\langle u,v,w\\rangle$",
+		     "At $L = u^2 + v^2 + w^2 = 1$.");
+	final_result(doc, "axis-point", "$f(x,y,z,u,v,w,\\theta)$",
+		     "The matrix times $(x, y, z)$.");
+	final_result(doc, "unit-axis-point", "$f(x,y,z,u,v,w,\\theta)$, unit direction",
+		     "At $L = 1$.");
+}
+
+static void about_line(doc_t *doc)
+{
+	section(doc, "Rotation about an arbitrary line (section 6)");
+	partial(doc, "line", 6, "p-line-translated", "$T_{xz}^{-1} T_z^{-1} R_z(\\theta)\\, T_z T_{xz} T_{P_1}$",
+		"Step 1 first: the translation of $P_1 = (a, b, c)$ to the origin.", 4);
+	final_result(doc, "line-matrix", "The rotation about the line through $(a,b,c)$ along $\\langle u,v,w\\rangle$",
+		     "Step 7, $T_{P_1}^{-1}$ applied last, gives $T_{P_1}^{-1} T_{xz}^{-1} T_z^{-1} R_z(\\theta) "
+		     "T_z T_{xz} T_{P_1}$.");
+	final_result(doc, "unit-line-matrix", "The rotation about a line with unit direction",
+		     "At $L = 1$.");
+	final_result(doc, "line-point", "$f(x,y,z,a,b,c,u,v,w,\\theta)$", "The matrix times $(x, y, z, 1)$.");
+	final_result(doc, "unit-line-point", "$f(x,y,z,a,b,c,u,v,w,\\theta)$, unit direction", "At $L = 1$.");
+	final_result(doc, "two-point-matrix", "The line through two points",
+		     "Through $P_1 = (a, b, c)$ and $P_2 = (d, e, f)$, with $\\langle u,v,w\\rangle = "
+		     "\\langle d-a, e-b, f-c\\rangle$ (the code computes the differences first).");
+}
+
+static void elementary(doc_t *doc)
+{
+	section(doc, "Composed rotations (section 3)");
+	result(doc, "xyz", "About $x$, then $y$, then $z$: $R_z(\\gamma) R_y(\\beta) R_x(\\alpha)$");
+	show_entries(doc, "m", doc->d->xyz, 3, 0);
+	result(doc, "zyx", "About $z$, then $y$, then $x$: $R_x(\\alpha) R_y(\\beta) R_z(\\gamma)$");
+	show_entries(doc, "m", doc->d->zyx, 3, 0);
+}
+
+static void published(doc_t *doc, const char *file)
+{
+	proof_log_t before = doc->log;
+	section(doc, "The published formulas");
+	prove_published(&doc->log, doc->d, file);
+	para(doc, "`%s` transcribes the closed forms the author published with the article (his "
+	     "Java code, as restated in `shared/article/formulas.md`): the unit and general "
+	     "matrices about a line, and the point functions about a line and about the origin. "
+	     "Each of its %d formulas was proved equal to the entry derived here; %d were not. "
+	     "The transcriptions that circulate with the typos `-c*v+v*w` for `-c*v+b*w`, or "
+	     "`(a*u+c*w ...)` in the third coordinate, fail.",
+	     file, doc->log.proved - before.proved, doc->log.failed - before.failed);
+}
+
+static void closing(doc_t *doc)
+{
+	section(doc, "Verification");
+	prove_properties(&doc->log, doc->d);
+	para(doc, "Writing this document proved %d identities (%d failed): the inverses, the "
+	     "published formulas, every displayed code form against its product, and that the "
+	     "results are rotations: $R R^T = I$ and $\\det R = 1$ for every 3x3 block, "
+	     "$M(\\theta) M(-\\theta) = I$, the line $P_1 + t \\langle u,v,w\\rangle$ fixed, "
+	     "$T_z T_{xz} \\langle u,v,w\\rangle = (0, 0, \\sqrt{L})$, the unit product multiplied out "
+	     "on its own equal to the general one at $L = 1$, and the composed rotations equal to "
+	     "the products of $R_x$, $R_y$, $R_z$. `axisrot-gen verify gen/murray.txt "
+	     "gen/published.txt` proves them, and every emitted function, one line each.",
+	     doc->log.proved, doc->log.failed);
+	if (doc->f == DOC_LATEX)
+		fputs("\\end{document}\n", doc->out);
+}
+
+int doc_write(FILE *out, derivation_t *d, doc_format_t format, const char *published_file,
+	      const char *banner)
+{
+	doc_t doc = {out, format, d, 0, {NULL, 0, 0}};
+	front(&doc, banner);
+	step_matrices(&doc);
+	elementary(&doc);
+	about_origin(&doc);
+	about_line(&doc);
+	published(&doc, published_file);
+	closing(&doc);
+	return doc.log.failed;
+}

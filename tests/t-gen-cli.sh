@@ -1,0 +1,43 @@
+#!/bin/sh
+# t-gen-cli -- axisrot-gen's commands: a golden entry from `expr`, the
+# anchors the generated C cites exist in docs/derivation.md, and bad
+# options get a usage message and exit 2.
+# Usage: tests/t-gen-cli.sh GENERATOR
+gen=$1
+data=gen/murray.txt
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { echo "t-gen-cli: FAIL: $*"; fail=$((fail + 1)); }
+
+# the article's unit-line m14, as the paper style computes it
+want='m14 = (a * (v^2 + w^2) - (b * v + c * w) * u) * K + (b * w - c * v) * S'
+got=$("$gen" expr --matrix unit-line-matrix --entry 1,4 --format text --style paper $data | tail -n 1)
+[ "$got" = "$want" ] && ok || bad "expr unit-line-matrix 1,4: got '$got'"
+# the C form: the code's statements for that entry alone (the library shares
+# the dot product with the other two entries as a temporary)
+"$gen" expr --matrix unit-line-matrix --entry 1,4 --format c $data | tail -n 1 \
+	| grep -qxF 'm[0][3] = K * (a - u * (a * u + b * v + c * w)) + S * (b * w - c * v);' \
+	&& ok || bad "expr --format c"
+"$gen" expr --matrix line-point --entry 2 --format latex $data | grep -q "^y' = " && ok || bad "expr latex point"
+
+# every anchor the generated code cites is in the derivation
+for a in $(grep -oh 'derivation.md#[a-z0-9-]*' src/gen-*.c | sort -u | sed 's/.*#//'); do
+	grep -q "<a id=\"$a\"></a>" docs/derivation.md && ok || bad "anchor #$a cited in src/ is not in docs/derivation.md"
+done
+
+# usage errors
+for args in "" "frobnicate" "c --type quad $data" "c --nope $data" "expr --matrix nope --entry 1 $data" \
+	    "expr --matrix line-matrix --entry 5,5 $data" "derive --format html $data gen/published.txt" \
+	    "verify $data"; do
+	"$gen" $args > /dev/null 2> /tmp/t-gen-cli.$$
+	rc=$?
+	if [ "$rc" = 2 ] && grep -q '^usage:' /tmp/t-gen-cli.$$; then ok; else bad "'axisrot-gen $args' exited $rc"; fi
+done
+# a data file with an error: file:line: message, exit 1
+printf 'matrix T_P1\n1 0 0 q\nend\n' > /tmp/t-gen-cli.$$.txt
+"$gen" verify /tmp/t-gen-cli.$$.txt gen/published.txt > /dev/null 2> /tmp/t-gen-cli.$$
+rc=$?
+{ [ "$rc" = 1 ] && grep -q "^/tmp/t-gen-cli.$$.txt:2: unknown symbol" /tmp/t-gen-cli.$$; } && ok || bad "a bad data file: exit $rc, $(head -1 /tmp/t-gen-cli.$$)"
+rm -f /tmp/t-gen-cli.$$ /tmp/t-gen-cli.$$.txt
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]
