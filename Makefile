@@ -148,8 +148,10 @@ $(B)/.deps-tex: build-aux/deps.sh
 check: all test
 	tests/t-verify.sh $(B)/axisrot-gen $(DATA) gen/published.txt
 	tests/t-gen-cli.sh $(B)/axisrot-gen
-	$(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \
-	  $(B)/axisrot-gen verify $(DATA) gen/published.txt > /dev/null
+	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
+	    "derive --format latex $(DATA) gen/published.txt" "expr --matrix line-point --entry 2 --format latex $(DATA)"; do \
+	  $(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \
+	    $(B)/axisrot-gen $$cmd > /dev/null || exit 1; done
 	@echo "check: valgrind found no error or leak in the generator"
 	@echo "check: all passed"
 
