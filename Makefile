@@ -148,6 +148,7 @@ $(B)/.deps-tex: build-aux/deps.sh
 check: all test
 	tests/t-verify.sh $(B)/axisrot-gen $(DATA) gen/published.txt
 	tests/t-gen-cli.sh $(B)/axisrot-gen
+	tests/t-regen.sh $(B)/axisrot-gen $(B)/libaxisrot.a
 	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
 	    "derive --format latex $(DATA) gen/published.txt" "expr --matrix line-point --entry 2 --format latex $(DATA)"; do \
 	  $(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \

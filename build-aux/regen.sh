@@ -7,25 +7,32 @@ gen=$1 mode=$2
 data=gen/murray.txt published=gen/published.txt
 status=0
 
-# path|arguments (without -o)
-targets="src/gen-double.c|c --type double $data
-src/gen-float.c|c --type float $data
-src/gen-long-double.c|c --type long-double $data
+# path|arguments (without -o).  tests/golden/ holds the exact output of a
+# few callers' option sets: check fails when the generator changes them.
+targets="src/gen-double.c|c --library --type double $data
+src/gen-float.c|c --library --type float $data
+src/gen-long-double.c|c --library --type long-double $data
 docs/derivation.md|derive --format markdown $data $published
 docs/derivation.tex|derive --format latex $data $published
-docs/derivation-body.tex|derive --format latex-body $data $published"
+docs/derivation-body.tex|derive --format latex-body $data $published
+tests/golden/opengl.h|c --header-only --type float --layout column-major --prefix gl_rot_ $data
+tests/golden/directx.h|c --header-only --type float --vectors row --prefix dx_ --only line_matrix,axis_matrix $data
+tests/golden/sim-cuda.h|c --header-only --type float --prefix sim_ --only line_matrix_unit,line_point_unit --qualifier '__host__ __device__' $data
+tests/golden/fma-unit.c|c --type long-double --form unit --fma --prefix md_ $data"
 
 echo "$targets" | while IFS='|' read -r path args; do
 	cmd=${args%% *}
 	rest=${args#* }
+	eval "set -- $rest"   # honour quotes in the arguments
 	case $mode in
 	write)
 		# the banner records this exact command line
-		"$gen" $cmd -o "$path" $rest || exit 1 ;;
+		mkdir -p "$(dirname "$path")"
+		"$gen" $cmd -o "$path" "$@" || exit 1 ;;
 	check)
 		out=build/regen/$path
 		mkdir -p "$(dirname "$out")"
-		"$gen" $cmd -o "$out.new" $rest || exit 1
+		"$gen" $cmd -o "$out.new" "$@" || exit 1
 		sed "1s|-o $out.new|-o $path|" "$out.new" > "$out" && rm -f "$out.new"
 		if ! cmp -s "$out" "$path"; then
 			echo "$path is stale: run 'make regen' and commit it"

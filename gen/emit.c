@@ -1,7 +1,9 @@
-/* emit -- the library's C text: each function of the catalog, built and
-   proved by build.c, printed with its checks */
+/* emit -- C text: each function of the catalog, built and proved by
+   build.c, printed with its checks in the library's conventions or in the
+   caller's */
 #include "emit.h"
 
+#include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -57,81 +59,282 @@ static int scalar_params(const char *sig, char names[12][8])
 	return n;
 }
 
+void emit_opts_library(emit_opts_t *o)
+{
+	memset(o, 0, sizeof *o);
+	o->library = 1;
+	o->prefix = "axisrot_";
+	o->types = 1 << PREC_DOUBLE;
+	o->styles = 1 << STYLE_ACCURATE | 1 << STYLE_PAPER;
+}
+
+void emit_opts_user(emit_opts_t *o)
+{
+	memset(o, 0, sizeof *o);
+	o->prefix = "axisrot_";
+	o->types = 1 << PREC_DOUBLE;
+	o->styles = 1 << STYLE_ACCURATE;
+}
+
+const char *emit_check_only(const emit_opts_t *o)
+{
+	for (int k = 0; k < o->nonly; k++) {
+		int found = 0;
+		for (int i = 0; i < fn_count; i++)
+			found |= strcmp(fn_catalog[i].base, o->only[k]) == 0;
+		if (!found)
+			return o->only[k];
+	}
+	return NULL;
+}
+
+int emit_selects(const emit_opts_t *o, const fn_spec_t *fn)
+{
+	if (o->nonly) {
+		int named = 0;
+		for (int k = 0; k < o->nonly; k++)
+			named |= strcmp(fn->base, o->only[k]) == 0;
+		if (!named)
+			return 0;
+	}
+	if (o->forms) {
+		/* --form selects among the rotations about a line or an axis */
+		if (fn->kind > K_TWO_POINT)
+			return o->nonly > 0;
+		return (o->forms >> (fn->unit ? 1 : 0)) & 1;
+	}
+	return 1;
+}
+
+/* The storage cell of entry (i, j) of the article's matrix (forward map,
+   used to print).  Row vectors store the transpose; column-major swaps the
+   indices of what is stored. */
+static int cell_of(const emit_opts_t *o, int i, int j, int n)
+{
+	int r = i, c = j, t;
+	if (o->row_vectors)
+		t = r, r = c, c = t;
+	if (o->column_major)
+		t = r, r = c, c = t;
+	return r * n + c;
+}
+
+/* The entry of the article's matrix that storage cell k must hold (the
+   inverse map, written from the conventions' definitions, used to prove). */
+static int entry_of(const emit_opts_t *o, int k, int n)
+{
+	int first = k / n, second = k % n;
+	/* column-major: m[first][second] is row second, column first of the
+	   stored matrix S */
+	int srow = o->column_major ? second : first, scol = o->column_major ? first : second;
+	/* row vectors: S = M^T, so S(srow, scol) = M(scol, srow) */
+	int mi = o->row_vectors ? scol : srow, mj = o->row_vectors ? srow : scol;
+	return mi * n + mj;
+}
+
+/* Each printed cell holds the value of the entry its conventions define. */
+static int prove_cells(fn_ctx_t *c, const emit_opts_t *o, const int *printed, proof_log_t *log)
+{
+	int bad = 0;
+	rat_t want, diff;
+	if (!c->cols || (!o->column_major && !o->row_vectors))
+		return 1;    /* nothing moved: fn_prove covered it */
+	rat_init(want);
+	rat_init(diff);
+	for (int k = 0; k < c->nout; k++) {
+		int e = entry_of(o, k, c->cols);
+		if (c->style == STYLE_ACCURATE && c->fn->kind <= K_TWO_POINT)
+			to_half_angle(want, c->goal[e], c->rel);
+		else
+			rat_set(want, c->goal[e]);
+		rat_sub(diff, c->t.n[c->root[printed[k]]].value, want);
+		rat_normalize(diff, c->rel);
+		bad |= !poly_is_zero(diff->num);
+	}
+	if (log) {
+		char what[200];
+		snprintf(what, sizeof what, "emitted %s stores the entries of %s in %s order",
+			 c->name, o->row_vectors ? "M^T (row vectors)" : "M", o->column_major ? "column-major" : "row-major");
+		if (bad)
+			log->failed++;
+		else
+			log->proved++;
+		if (log->out)
+			fprintf(log->out, "%s: %s\n", bad ? "NOT PROVED" : "proved", what);
+	}
+	rat_clear(want);
+	rat_clear(diff);
+	return !bad;
+}
+
+/* Names derived from the prefix: helpers and status codes. */
+typedef struct {
+	char helper[72];        /* "sim__" */
+	char status[72];        /* "SIM_" */
+} names_t;
+
+static void make_names(names_t *nm, const emit_opts_t *o)
+{
+	size_t k = 0;
+	snprintf(nm->helper, sizeof nm->helper, "%s_", o->prefix);
+	for (const char *p = o->prefix; *p && k + 1 < sizeof nm->status; p++)
+		nm->status[k++] = (char)toupper((unsigned char)*p);
+	nm->status[k] = 0;
+	if (k == 0 || nm->status[k - 1] != '_')
+		snprintf(nm->status + k, sizeof nm->status - k, "_");
+}
+
 static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t style,
-			  prec_id prec, proof_log_t *log, int *failures)
+			  prec_id prec, const emit_opts_t *o, const names_t *nm, proof_log_t *log,
+			  int *failures)
 {
 	fn_ctx_t c;
 	char lhs_buf[16][16], *lhs[16], names[12][8];
 	const char *type = prec_type(prec), *sig = kind_signature(fn->kind);
-	const char *eval = prec_eval(prec, style), *name;
+	const char *eval = prec_eval(prec, style);
 	const char *target_var = fn->kind == K_LINE_POINT || fn->kind == K_AXIS_POINT ? "p" : "m";
-	int nparams;
+	const char *ok = o->library ? "AXISROT_" : nm->status;
+	int nparams, printed[16], roots[16];
 	fn_build(&c, d, fn, style, prec);
-	name = c.name;
+	snprintf(c.name, sizeof c.name, "%s%s%s%s", o->prefix,
+		 o->library && style == STYLE_PAPER ? "paper_" : "", fn->base, prec_suffix(prec));
+	c.t.helper = o->library ? "axisrot__" : nm->helper;
+	c.t.fma = o->fma && style == STYLE_ACCURATE;
 	if (!fn_prove(&c, log))
 		(*failures)++;
+	/* entry e goes to cell cell_of(e) */
+	for (int e = 0; e < c.nout; e++) {
+		int k = c.cols ? cell_of(o, e / c.cols, e % c.cols, c.cols) : e;
+		printed[k] = e;
+	}
+	for (int k = 0; k < c.nout; k++)
+		roots[k] = c.root[printed[k]];
+	if (!prove_cells(&c, o, printed, log))
+		(*failures)++;
 
-	/* the function */
 	fprintf(out, "\n/* %s -- %s style.\n   %s.\n   Article %s; derivation: docs/derivation.md#%s */\n",
-		name, style == STYLE_PAPER ? "paper" : "accurate", fn->summary, fn->section, fn->anchor);
-	fprintf(out, "%s %s(", fn->status ? "int" : "void", name);
-	print_params(out, sig, type, (int)strlen(name) + 6);
+		c.name, style == STYLE_PAPER ? "paper" : "accurate", fn->summary, fn->section, fn->anchor);
+	if (!o->library && (o->column_major || o->row_vectors) && c.cols)
+		fprintf(out, "/* %s: m[%s] is row i, column j of %s. */\n", c.name,
+			o->column_major ? "j][i" : "i][j", o->row_vectors ? "the transpose (row vectors, v' = v m)" : "the matrix (column vectors, v' = m v)");
+	if (o->qualifier)
+		fprintf(out, "%s ", o->qualifier);
+	if (o->header_only)
+		fputs("static inline ", out);
+	fprintf(out, "%s %s(", fn->status ? "int" : "void", c.name);
+	print_params(out, sig, type, (int)strlen(c.name) + 6);
 	fputs(")\n{\n", out);
 	nparams = scalar_params(sig, names);
 	if (fn->status) {
 		fputs("\tif (!(", out);
 		for (int i = 0; i < nparams; i++)
 			fprintf(out, "%sisfinite(%s)", i ? " && " : "", names[i]);
-		fputs("))\n\t\treturn AXISROT_EINVAL;\n", out);
+		fprintf(out, "))\n\t\treturn %sEINVAL;\n", ok);
 		if (fn->kind == K_TWO_POINT)
-			fputs("\tif (a == d && b == e && c == f)\n\t\treturn AXISROT_EZERO;\n", out);
+			fprintf(out, "\tif (a == d && b == e && c == f)\n\t\treturn %sEZERO;\n", ok);
 		else if (fn->kind == K_T_XZ || fn->kind == K_T_Z)
-			fputs("\tif (u == 0 && v == 0)\n\t\treturn w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;\n", out);
+			fprintf(out, "\tif (u == 0 && v == 0)\n\t\treturn w == 0 ? %sEZERO : %sEPARALLEL;\n", ok, ok);
 		else
-			fputs("\tif (u == 0 && v == 0 && w == 0)\n\t\treturn AXISROT_EZERO;\n", out);
+			fprintf(out, "\tif (u == 0 && v == 0 && w == 0)\n\t\treturn %sEZERO;\n", ok);
 		fprintf(out, "\t%s res[%d]", type, c.rows);
 		if (c.cols)
 			fprintf(out, "[%d]", c.cols);
 		fputs(";\n", out);
 	}
-	for (int e = 0; e < c.nout; e++) {
+	for (int k = 0; k < c.nout; k++) {
 		const char *dst = fn->status ? "res" : target_var;
 		if (c.cols)
-			snprintf(lhs_buf[e], sizeof lhs_buf[e], "%s[%d][%d]", dst, e / c.cols, e % c.cols);
+			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d][%d]", dst, k / c.cols, k % c.cols);
 		else
-			snprintf(lhs_buf[e], sizeof lhs_buf[e], "%s[%d]", dst, e);
-		lhs[e] = lhs_buf[e];
+			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d]", dst, k);
+		lhs[k] = lhs_buf[k];
 	}
-	tree_print(out, &c.t, c.root, lhs, c.nout, "\t", strcmp(eval, type) != 0 ? type : NULL);
+	tree_print(out, &c.t, roots, lhs, c.nout, "\t", strcmp(eval, type) != 0 ? type : NULL);
 	if (style == STYLE_PAPER && fn->status && !fn->unit && fn->kind <= K_TWO_POINT && !c.unsimplified) {
 		/* the article's L = u^2 + v^2 + w^2, unscaled: below MIN/EPSILON its
 		   squares lose bits to underflow, above MAX it is infinite */
 		const char *p = strcmp(eval, "float") == 0 ? "FLT" : strcmp(eval, "double") == 0 ? "DBL" : "LDBL";
-		fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn AXISROT_ERANGE;\n",
-			p, p, p);
+		fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn %sERANGE;\n",
+			p, p, p, ok);
 	}
 	if (fn->status) {
-		fprintf(out, "\tif (!axisrot__finite%s(&res[0]%s, %d))\n\t\treturn AXISROT_ERANGE;\n",
-			prec_suffix(prec), c.cols ? "[0]" : "", c.nout);
-		fprintf(out, "\tmemcpy(%s, res, sizeof res);\n\treturn AXISROT_OK;\n", target_var);
+		const char *cell = c.cols ? "&res[0][0]" : "res", *dst = c.cols ? "&m[0][0]" : "p";
+		fprintf(out, "\tif (!%sfinite%s(%s, %d))\n\t\treturn %sERANGE;\n",
+			o->library ? "axisrot__" : nm->helper, prec_suffix(prec), cell, c.nout, ok);
+		fprintf(out, "\tfor (int i = 0; i < %d; i++)\n\t\t(%s)[i] = (%s)[i];\n\treturn %sOK;\n",
+			c.nout, dst, cell, ok);
 	}
 	fputs("}\n", out);
 	fn_release(&c);
 }
 
-int emit_c(FILE *out, derivation_t *d, prec_id prec, const char *banner, proof_log_t *log)
+/* The helpers a caller's file needs, in place of axisrot-internal.h. */
+static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
+{
+	const char *q = o->qualifier ? o->qualifier : "";
+	const char *sp = o->qualifier ? " " : "";
+	static const char *const codes[] = {"OK 0", "EZERO 1", "EINVAL 2", "ERANGE 3", "EPARALLEL 4"};
+	fputs("\n/* Status: 0 on success; on an error the output is left untouched. */\n", out);
+	for (size_t i = 0; i < sizeof codes / sizeof codes[0]; i++) {
+		char name[64];
+		snprintf(name, sizeof name, "%s%s", nm->status, codes[i]);
+		*strchr(name, ' ') = 0;
+		fprintf(out, "#ifndef %s\n#define %s%s\n#endif\n", name, nm->status, codes[i]);
+	}
+	for (int p = 0; p < NPRECS; p++) {
+		const char *t = prec_type((prec_id)p), *s = prec_suffix((prec_id)p);
+		/* the double helpers serve float, evaluated in double */
+		if (!((o->types >> p) & 1) && !(p == PREC_DOUBLE && (o->types & (1 << PREC_FLOAT))))
+			continue;
+		if (p != PREC_FLOAT)
+			fprintf(out, "\n/* binary exponent of max(|u|, |v|, |w|): 2^-e scales them exactly */\n"
+				"%s%sstatic inline int %sexpo%s(%s u, %s v, %s w)\n{\n\tint e;\n"
+				"\t(void)frexp%s(fmax%s(fmax%s(fabs%s(u), fabs%s(v)), fabs%s(w)), &e);\n\treturn e;\n}\n",
+				q, sp, nm->helper, s, t, t, t, s, s, s, s, s, s);
+		if ((o->types >> p) & 1)
+			fprintf(out, "\n%s%sstatic inline int %sfinite%s(const %s *x, int n)\n{\n"
+				"\tfor (int i = 0; i < n; i++)\n\t\tif (!isfinite(x[i]))\n\t\t\treturn 0;\n\treturn 1;\n}\n",
+				q, sp, nm->helper, s, t);
+	}
+}
+
+int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner, proof_log_t *log)
 {
 	int failures = 0;
+	names_t nm;
+	char guard[80];
+	make_names(&nm, o);
+	snprintf(guard, sizeof guard, "%sROTATIONS_H", nm.status);
 	fprintf(out, "/* Generated by `%s`; do not edit. */\n", banner);
-	fprintf(out, "/* axisrot, %s precision: the rotations of G. Murray, \"Rotation About an\n"
-		"   Arbitrary Axis in 3 Dimensions\", derived from gen/murray.txt.  Every\n"
-		"   expression below was proved equal to the product of the article's step\n"
-		"   matrices when it was generated. */\n", prec_type(prec));
-	fputs("#include <float.h>\n#include <math.h>\n#include <string.h>\n\n#include \"axisrot.h\"\n#include \"axisrot-internal.h\"\n", out);
-	for (int i = 0; i < fn_count; i++) {
-		emit_function(out, d, &fn_catalog[i], STYLE_ACCURATE, prec, log, &failures);
-		if (fn_catalog[i].both_styles)
-			emit_function(out, d, &fn_catalog[i], STYLE_PAPER, prec, log, &failures);
+	if (o->library) {
+		fprintf(out, "/* axisrot, %s precision: the rotations of G. Murray, \"Rotation About an\n"
+			"   Arbitrary Axis in 3 Dimensions\", derived from gen/murray.txt.  Every\n"
+			"   expression below was proved equal to the product of the article's step\n"
+			"   matrices when it was generated. */\n", prec_type(PREC_DOUBLE + __builtin_ctz((unsigned)o->types)));
+		fputs("#include <float.h>\n#include <math.h>\n\n#include \"axisrot.h\"\n#include \"axisrot-internal.h\"\n", out);
+	} else {
+		fputs("/* Rotations about an arbitrary axis or line, after G. Murray, \"Rotation\n"
+		      "   About an Arbitrary Axis in 3 Dimensions\", generated by axisrot-gen.\n"
+		      "   Every expression below was proved equal to the product of the\n"
+		      "   article's step matrices when it was generated.  Points are columns\n"
+		      "   (x, y, z, 1) unless stated; theta in radians, right-handed. */\n", out);
+		if (o->header_only)
+			fprintf(out, "#ifndef %s\n#define %s\n\n", guard, guard);
+		fputs("#include <float.h>\n#include <math.h>\n", out);
+		emit_helpers(out, o, &nm);
 	}
+	for (int p = 0; p < NPRECS; p++) {
+		if (!((o->types >> p) & 1))
+			continue;
+		for (int i = 0; i < fn_count; i++) {
+			if (!emit_selects(o, &fn_catalog[i]))
+				continue;
+			for (int s = 0; s < 2; s++)
+				if ((o->styles >> s) & 1 && (s == STYLE_ACCURATE || fn_catalog[i].both_styles))
+					emit_function(out, d, &fn_catalog[i], (style_t)s, (prec_id)p, o, &nm, log, &failures);
+		}
+	}
+	if (o->header_only)
+		fprintf(out, "\n#endif /* %s */\n", guard);
 	return failures;
 }

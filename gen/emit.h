@@ -1,5 +1,6 @@
-/* emit -- the library's C text: each function of the catalog, built and
-   proved by build.c, printed with its checks */
+/* emit -- C text: each function of the catalog, built and proved by
+   build.c, printed with its checks in the library's conventions or in the
+   caller's */
 #ifndef AXISROT_GEN_EMIT_H
 #define AXISROT_GEN_EMIT_H
 
@@ -7,9 +8,37 @@
 
 #include "build.h"
 
-/* Write the library source for one precision.  banner is the first line's
-   command.  log (or NULL) gets one line per function's proof.  Returns the
-   number of functions that could not be proved (0 on success). */
-int emit_c(FILE *out, derivation_t *d, prec_id prec, const char *banner, proof_log_t *log);
+#define EMIT_MAX_ONLY 32
+
+typedef struct {
+	int library;            /* the library's own file: axisrot.h, paper_ names */
+	const char *prefix;     /* of the function names; "axisrot_" */
+	int types;              /* bit p: precision p */
+	int styles;             /* bit s: style s */
+	int forms;              /* bit 0: general, bit 1: unit; 0: everything */
+	const char *only[EMIT_MAX_ONLY];
+	int nonly;
+	int column_major;       /* m[j][i] holds row i, column j */
+	int row_vectors;        /* v' = v M: the transpose of the article's M */
+	int header_only;        /* one .h of static inline functions */
+	int fma;                /* explicit fma() in the accurate style */
+	const char *qualifier;  /* before each function, e.g. "__host__ __device__" */
+} emit_opts_t;
+
+/* The library's defaults: everything, both styles, row-major, column
+   vectors, as src/axisrot.h declares. */
+void emit_opts_library(emit_opts_t *o);
+/* A caller's defaults: every function, accurate style, double. */
+void emit_opts_user(emit_opts_t *o);
+/* Is the function selected by --only and --form?  0 if --only names a
+   function that does not exist (see emit_check_only). */
+int emit_selects(const emit_opts_t *o, const fn_spec_t *fn);
+/* The first name of --only that is no function, or NULL. */
+const char *emit_check_only(const emit_opts_t *o);
+
+/* Write the source.  banner is the first line's command.  log (or NULL)
+   gets one line per function's proof.  Returns the number of functions
+   that could not be proved (0 on success). */
+int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner, proof_log_t *log);
 
 #endif

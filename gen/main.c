@@ -1,5 +1,6 @@
 /* axisrot-gen -- derive the article's rotations and emit, prove and
    document them */
+#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,17 +13,29 @@
 #include "util.h"
 
 static const char usage[] =
-	"usage: axisrot-gen c [--type double|float|long-double] [-o FILE] DATA\n"
-	"       axisrot-gen verify DATA PUBLISHED\n"
+	"usage: axisrot-gen c [OPTIONS] [-o FILE] DATA\n"
+	"       axisrot-gen verify DATA PUBLISHED [OPTIONS]\n"
 	"       axisrot-gen derive --format markdown|latex|latex-body [-o FILE] DATA PUBLISHED\n"
 	"       axisrot-gen expr --matrix NAME --entry I[,J] [--format c|latex|text]\n"
 	"                        [--style accurate|paper] [--type TYPE] DATA\n"
 	"       axisrot-gen --help\n"
 	"\n"
 	"DATA is the article's step matrices (gen/murray.txt).\n"
-	"  c       emit the library's C for one precision (default double), proving\n"
-	"          every expression equal to the product of the step matrices;\n"
-	"          with -o, write FILE only if its contents change\n"
+	"  c       emit C, proving every expression equal to the product of the step\n"
+	"          matrices; with -o, write FILE atomically, only if it changes.\n"
+	"          OPTIONS (also for verify, which then proves what c would emit):\n"
+	"    --type double|float|long-double   (repeat, or a comma list; default double)\n"
+	"    --style accurate|paper     (repeat for both; default accurate)\n"
+	"    --form general|unit        the line and axis functions of that form only\n"
+	"    --only NAME,...            just these (line_matrix, line_point_unit, rx, ...)\n"
+	"    --prefix NAME              of the names (default axisrot_); status codes\n"
+	"                               and helpers take it too (NAME_OK, ...)\n"
+	"    --layout row-major|column-major   storage of m (column-major: m[j][i])\n"
+	"    --vectors column|row       M v as in the article, or v M (the transpose)\n"
+	"    --header-only              one .h of static inline functions, C99 and C++\n"
+	"    --fma                      explicit fma() in the accurate style\n"
+	"    --qualifier STRING         before each function, e.g. '__host__ __device__'\n"
+	"    --library                  the library's own file (src/gen-*.c)\n"
 	"  verify  prove, exactly, one line each: the article's inverses; that its\n"
 	"          rotations are rotations (R R^T = I, det R = 1, M(theta) M(-theta) = I,\n"
 	"          the line fixed, T_z T_xz <u,v,w> = (0,0,sqrt L)); the published\n"
@@ -65,17 +78,22 @@ static int install_if_changed(const char *tmp, const char *path)
 	return rename(tmp, path) == 0;
 }
 
+/* The command line for the banner, each argument that needs it in single
+   quotes, so that it can be run again as it stands. */
 static char *join_command(int argc, char **argv)
 {
 	size_t n = strlen("axisrot-gen") + 1;
 	char *s;
 	for (int i = 1; i < argc; i++)
-		n += strlen(argv[i]) + 1;
+		n += strlen(argv[i]) + 3;
 	s = xmalloc(n);
 	strcpy(s, "axisrot-gen");
 	for (int i = 1; i < argc; i++) {
-		strcat(s, " ");
+		int quote = argv[i][0] == 0 || strpbrk(argv[i], " \t\"'$`\\*?") != NULL;
+		strcat(s, quote ? " '" : " ");
 		strcat(s, argv[i]);
+		if (quote)
+			strcat(s, "'");
 	}
 	return s;
 }
@@ -251,31 +269,153 @@ static int cmd_expr(int argc, char **argv)
 	return 0;
 }
 
+static int is_identifier(const char *s)
+{
+	if (!*s || isdigit((unsigned char)*s))
+		return 0;
+	for (; *s; s++)
+		if (!isalnum((unsigned char)*s) && *s != '_')
+			return 0;
+	return 1;
+}
+
+/* Split a comma list into o->only. */
+static int add_only(emit_opts_t *o, const char *arg)
+{
+	char *list = xstrdup(arg);   /* argv stays whole for the banner; kept to exit */
+	for (char *p = strtok(list, ","); p; p = strtok(NULL, ",")) {
+		if (o->nonly == EMIT_MAX_ONLY)
+			return 0;
+		o->only[o->nonly++] = p;
+	}
+	return 1;
+}
+
+/* The options of `c` (and of `verify`, which proves what `c` would emit):
+   the rest of argv from index `from`.  Files go to files[], at most max.
+   Returns 0 after a usage error (reported). */
+static int parse_c_options(int argc, char **argv, int from, emit_opts_t *o, const char **outpath,
+			   const char **files, int max, int *nfiles, int *customized)
+{
+	int library = 0, types = 0, styles = 0, user = 0;
+	emit_opts_user(o);
+	*nfiles = 0;
+	for (int i = from; i < argc; i++) {
+		const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+		if (strcmp(a, "--library") == 0) {
+			library = 1;
+		} else if (strcmp(a, "--header-only") == 0) {
+			o->header_only = user = 1;
+		} else if (strcmp(a, "--fma") == 0) {
+			o->fma = user = 1;
+		} else if (!v && a[0] == '-') {
+			usage_error("an option needs a value");
+			return 0;
+		} else if (strcmp(a, "--type") == 0) {
+			char buf[64];
+			snprintf(buf, sizeof buf, "%s", argv[++i]);
+			for (char *p = strtok(buf, ","); p; p = strtok(NULL, ",")) {
+				int p_ = prec_lookup(p);
+				if (p_ < 0) {
+					usage_error("--type takes double, float or long-double");
+					return 0;
+				}
+				types |= 1 << p_;
+			}
+		} else if (strcmp(a, "--style") == 0) {
+			i++;
+			if (strcmp(v, "accurate") && strcmp(v, "paper")) {
+				usage_error("--style takes accurate or paper");
+				return 0;
+			}
+			styles |= 1 << (strcmp(v, "paper") == 0 ? STYLE_PAPER : STYLE_ACCURATE);
+		} else if (strcmp(a, "--form") == 0) {
+			i++;
+			if (strcmp(v, "general") && strcmp(v, "unit")) {
+				usage_error("--form takes general or unit");
+				return 0;
+			}
+			o->forms |= strcmp(v, "unit") == 0 ? 2 : 1;
+			user = 1;
+		} else if (strcmp(a, "--prefix") == 0) {
+			o->prefix = argv[++i];
+			if (!is_identifier(o->prefix)) {
+				usage_error("--prefix takes a C identifier");
+				return 0;
+			}
+			user = 1;
+		} else if (strcmp(a, "--only") == 0) {
+			if (!add_only(o, argv[++i])) {
+				usage_error("--only names too many functions");
+				return 0;
+			}
+			user = 1;
+		} else if (strcmp(a, "--layout") == 0) {
+			i++;
+			if (strcmp(v, "row-major") && strcmp(v, "column-major")) {
+				usage_error("--layout takes row-major or column-major");
+				return 0;
+			}
+			o->column_major = strcmp(v, "column-major") == 0;
+			user = 1;
+		} else if (strcmp(a, "--vectors") == 0) {
+			i++;
+			if (strcmp(v, "column") && strcmp(v, "row")) {
+				usage_error("--vectors takes column or row");
+				return 0;
+			}
+			o->row_vectors = strcmp(v, "row") == 0;
+			user = 1;
+		} else if (strcmp(a, "--qualifier") == 0) {
+			o->qualifier = argv[++i];
+			user = 1;
+		} else if (strcmp(a, "-o") == 0 && outpath) {
+			*outpath = argv[++i];
+		} else if (a[0] == '-') {
+			usage_error("unknown option");
+			return 0;
+		} else if (*nfiles < max) {
+			files[(*nfiles)++] = a;
+		} else {
+			usage_error("too many files");
+			return 0;
+		}
+	}
+	if (library && user) {
+		usage_error("--library takes only --type: the library's conventions are fixed");
+		return 0;
+	}
+	if (library) {
+		emit_opts_library(o);
+		o->styles = styles ? styles : o->styles;
+	} else if (styles) {
+		o->styles = styles;
+	}
+	if (types)
+		o->types = types;
+	if (emit_check_only(o)) {
+		fprintf(stderr, "axisrot-gen: --only: no function named %s\n", emit_check_only(o));
+		usage_error(NULL);
+		return 0;
+	}
+	if (customized)
+		*customized = library || user || types || styles;
+	return 1;
+}
+
 static int cmd_c(int argc, char **argv)
 {
-	const char *outpath = NULL, *data = NULL;
-	int prec = PREC_DOUBLE, failures;
+	const char *outpath = NULL, *files[1];
+	int nfiles, failures;
+	emit_opts_t o;
 	derivation_t d;
 	char *banner, *tmp = NULL;
 	FILE *out;
-	for (int i = 2; i < argc; i++) {
-		if (strcmp(argv[i], "--type") == 0 && i + 1 < argc) {
-			prec = prec_lookup(argv[++i]);
-			if (prec < 0)
-				return usage_error("--type takes double, float or long-double");
-		} else if (strcmp(argv[i], "-o") == 0 && i + 1 < argc) {
-			outpath = argv[++i];
-		} else if (argv[i][0] == '-') {
-			return usage_error("unknown option");
-		} else if (!data) {
-			data = argv[i];
-		} else {
-			return usage_error("more than one data file");
-		}
-	}
-	if (!data)
+	if (!parse_c_options(argc, argv, 2, &o, &outpath, files, 1, &nfiles, NULL))
+		return 2;
+	if (nfiles != 1)
 		return usage_error("no data file");
-	if (!derive(&d, data)) {
+	if (!derive(&d, files[0])) {
 		derivation_clear(&d);
 		return 1;
 	}
@@ -292,7 +432,7 @@ static int cmd_c(int argc, char **argv)
 		return 1;
 	}
 	banner = join_command(argc, argv);
-	failures = emit_c(out, &d, (prec_id)prec, banner, NULL);
+	failures = emit_c(out, &d, &o, banner, NULL);
 	free(banner);
 	derivation_clear(&d);
 	return close_output(out, outpath, tmp, failures == 0) ? 0 : 1;
@@ -302,10 +442,15 @@ static int cmd_verify(int argc, char **argv)
 {
 	derivation_t d;
 	proof_log_t log = {stdout, 0, 0};
+	const char *files[2];
+	int nfiles, customized;
+	emit_opts_t o;
 	FILE *sink;
-	if (argc != 4)
+	if (!parse_c_options(argc, argv, 2, &o, NULL, files, 2, &nfiles, &customized))
+		return 2;
+	if (nfiles != 2)
 		return usage_error("verify takes the data file and the published formulas");
-	if (!derive(&d, argv[2])) {
+	if (!derive(&d, files[0])) {
 		derivation_clear(&d);
 		return 1;
 	}
@@ -314,10 +459,19 @@ static int cmd_verify(int argc, char **argv)
 		fatal("cannot open /dev/null");
 	prove_inverses(&log, &d);
 	prove_properties(&log, &d);
-	if (!prove_published(&log, &d, argv[3]))
+	if (!prove_published(&log, &d, files[1]))
 		log.failed++;
-	for (int p = 0; p < NPRECS; p++)
-		emit_c(sink, &d, p, "axisrot-gen verify", &log);
+	if (customized) {
+		/* what `c` with these options emits */
+		emit_c(sink, &d, &o, "axisrot-gen verify", &log);
+	} else {
+		/* the library, every precision */
+		emit_opts_library(&o);
+		for (int p = 0; p < NPRECS; p++) {
+			o.types = 1 << p;
+			emit_c(sink, &d, &o, "axisrot-gen verify", &log);
+		}
+	}
 	fclose(sink);
 	derivation_clear(&d);
 	if (error_count())

@@ -13,6 +13,7 @@ void tree_init(tree_t *t, const rel_t *rel, const char *ftype)
 	memset(t, 0, sizeof *t);
 	t->rel = rel;
 	t->ftype = ftype;
+	t->helper = "axisrot__";
 	if (strcmp(ftype, "long double") == 0)
 		t->fsuffix = "l", t->csuffix = "L";
 	else if (strcmp(ftype, "float") == 0)
@@ -287,6 +288,7 @@ static void print_const(FILE *out, tree_t *t, const mpq_t q)
 }
 
 static void print_node(FILE *out, tree_t *t, int id, int top);
+static int print_fma(FILE *out, tree_t *t, const node_t *n);
 
 static void print_operand(FILE *out, tree_t *t, int id, int parent_prec, int right)
 {
@@ -298,6 +300,40 @@ static void print_operand(FILE *out, tree_t *t, int id, int parent_prec, int rig
 	print_node(out, t, id, 0);
 	if (paren && p < 4)
 		fputc(')', out);
+}
+
+/* x*y + z, x*y - z, z - x*y as one fma, when the product is printed inline
+   (not a temporary): fma(x, y, z) is x*y + z exactly, so the value proved
+   for the sum is the value of the call. */
+static int print_fma(FILE *out, tree_t *t, const node_t *n)
+{
+	const node_t *a = &t->n[n->a], *b = &t->n[n->b];
+	int mul_left = a->op == N_MUL && !is_temp(a), mul_right = b->op == N_MUL && !is_temp(b);
+	const node_t *m;
+	int z, negate_product = 0, negate_z = 0;
+	if (mul_left) {
+		m = a;
+		z = n->b;
+		negate_z = n->op == N_SUB;
+	} else if (mul_right) {
+		m = b;
+		z = n->a;
+		negate_product = n->op == N_SUB;
+	} else {
+		return 0;
+	}
+	fprintf(out, "fma%s(", t->fsuffix);
+	if (negate_product)
+		fputc('-', out);
+	print_operand(out, t, m->a, negate_product ? 3 : 0, 1);
+	fputs(", ", out);
+	print_node(out, t, m->b, 0);
+	fputs(", ", out);
+	if (negate_z)
+		fputc('-', out);
+	print_operand(out, t, z, negate_z ? 3 : 0, 1);
+	fputc(')', out);
+	return 1;
 }
 
 static void print_node(FILE *out, tree_t *t, int id, int top)
@@ -321,7 +357,11 @@ static void print_node(FILE *out, tree_t *t, int id, int top)
 		if (mpq_sgn(n->q) < 0)
 			fputc(')', out);
 		break;
-	case N_ADD: case N_SUB: case N_MUL: case N_DIV: {
+	case N_ADD: case N_SUB:
+		if (t->fma && print_fma(out, t, n))
+			break;
+		/* fall through */
+	case N_MUL: case N_DIV: {
 		static const char ops[] = {[N_ADD] = '+', [N_SUB] = '-', [N_MUL] = '*', [N_DIV] = '/'};
 		print_operand(out, t, n->a, prec(n), 0);
 		fprintf(out, " %c ", ops[n->op]);
@@ -345,7 +385,7 @@ static void print_node(FILE *out, tree_t *t, int id, int top)
 		fputc(')', out);
 		break;
 	case N_EXPO:
-		fprintf(out, "axisrot__expo%s(", t->fsuffix);
+		fprintf(out, "%sexpo%s(", t->helper, t->fsuffix);
 		print_node(out, t, n->a, 0);
 		fputs(", ", out);
 		print_node(out, t, n->b, 0);

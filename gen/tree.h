@@ -37,6 +37,8 @@ typedef struct {
 	const char *fsuffix;  /* libm suffix: "", "l" */
 	const char *csuffix;  /* constant suffix: "", "L" */
 	const char *cast;     /* NULL, or the type parameters are cast to */
+	const char *helper;   /* prefix of the helper functions: "axisrot__" */
+	int fma;              /* print x*y + z as fma(x, y, z) */
 	int failed;
 } tree_t;
 

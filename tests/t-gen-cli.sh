@@ -28,7 +28,9 @@ done
 # usage errors
 for args in "" "frobnicate" "c --type quad $data" "c --nope $data" "expr --matrix nope --entry 1 $data" \
 	    "expr --matrix line-matrix --entry 5,5 $data" "derive --format html $data gen/published.txt" \
-	    "verify $data"; do
+	    "verify $data" "c --layout diagonal $data" "c --vectors sideways $data" "c --prefix 9lives $data" \
+	    "c --only line_matrix,nope $data" "c --library --prefix gl_ $data" "c --style fancy $data" \
+	    "c --form both $data" "c --qualifier" "verify $data gen/published.txt --layout x"; do
 	"$gen" $args > /dev/null 2> /tmp/t-gen-cli.$$
 	rc=$?
 	if [ "$rc" = 2 ] && grep -q '^usage:' /tmp/t-gen-cli.$$; then ok; else bad "'axisrot-gen $args' exited $rc"; fi

@@ -1,0 +1,69 @@
+#!/bin/sh
+# t-regen -- `axisrot-gen c` in callers' conventions: every combination of
+# type x style x form x layout x vectors x header-only is emitted, compiled
+# (gcc -std=c99; g++ too for headers; -Wall -Wextra -pedantic -Werror) and
+# checked against the library by regen-harness.c; --fma likewise, within
+# 8 ulps normwise; --qualifier '__host__ __device__' compiles with nvcc where it is
+# installed; and `verify` proves what each combination emits.
+# Usage: tests/t-regen.sh GENERATOR LIBRARY.a
+gen=$1 lib=$2
+dir=build/t-regen
+mkdir -p "$dir"
+pass=0 fail=0
+warn="-Wall -Wextra -pedantic -Werror -ffp-contract=off"
+
+run() {   # name, emit options, harness defines
+	name=$1 opts=$2 defs=$3 ext=$4
+	out=$dir/$name.$ext
+	if ! "$gen" c $opts -o "$out" gen/murray.txt; then
+		echo "t-regen: FAIL: emit $name"; fail=$((fail + 1)); return
+	fi
+	if ! "$gen" verify gen/murray.txt gen/published.txt $opts > "$dir/$name.verify"; then
+		echo "t-regen: FAIL: verify $opts"; fail=$((fail + 1)); return
+	fi
+	cc -std=c99 $warn -Isrc -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c "$lib" -lm \
+		-o "$dir/$name" && "$dir/$name" > "$dir/$name.log" \
+		&& pass=$((pass + 1)) || { echo "t-regen: FAIL: $name (gcc)"; tail -3 "$dir/$name.log"; fail=$((fail + 1)); }
+	if [ "$ext" = h ]; then
+		g++ -x c++ -std=c++11 $warn -Isrc -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c -x none \
+			"$lib" -lm -o "$dir/$name-cxx" && "$dir/$name-cxx" > "$dir/$name-cxx.log" \
+			&& pass=$((pass + 1)) || { echo "t-regen: FAIL: $name (g++)"; fail=$((fail + 1)); }
+	fi
+}
+
+for type in double float long-double; do
+	case $type in double) id=0;; float) id=1;; long-double) id=2;; esac
+	for style in accurate paper; do
+		for form in general unit; do
+			for layout in row-major column-major; do
+				for vectors in column row; do
+					for header in 0 1; do
+						name=$type-$style-$form-$layout-$vectors-$header
+						opts="--type $type --style $style --form $form --layout $layout --vectors $vectors --prefix gen_"
+						[ $header = 1 ] && opts="$opts --header-only"
+						defs="-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=$id -DCOLMAJOR=$([ $layout = column-major ] && echo 1 || echo 0) -DROWVEC=$([ $vectors = row ] && echo 1 || echo 0) -DPAPER=$([ $style = paper ] && echo 1 || echo 0) -DFORM=$([ $form = general ] && echo 1 || echo 2) -DFMA=0"
+						run "$name" "$opts" "$defs" $([ $header = 1 ] && echo h || echo c)
+					done
+				done
+			done
+		done
+	done
+	# every function, accurate, with fma()
+	run "$type-fma" "--type $type --fma --header-only --prefix gen_" \
+		"-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=$id -DCOLMAJOR=0 -DROWVEC=0 -DPAPER=0 -DFORM=0 -DFMA=1" h
+done
+grep -q 'fma(' "$dir/double-fma.h" && pass=$((pass + 1)) || { echo "t-regen: FAIL: --fma emitted no fma()"; fail=$((fail + 1)); }
+
+# CUDA: __host__ __device__, compiled by nvcc (nothing runs on a GPU)
+nvcc=$(command -v nvcc || ls /usr/local/cuda/bin/nvcc 2>/dev/null)
+if [ -n "$nvcc" ]; then
+	"$gen" c --header-only --type float,double --prefix sim_ --only line_matrix_unit,line_point_unit \
+		--qualifier "__host__ __device__" -o "$dir/sim_rot.h" gen/murray.txt \
+		&& "$nvcc" -I"$dir" -Isrc -o "$dir/cuda" tests/regen-cuda.cu "$lib" 2> "$dir/nvcc.log" \
+		&& "$dir/cuda" > "$dir/cuda.log" \
+		&& pass=$((pass + 1)) || { echo "t-regen: FAIL: nvcc"; tail -5 "$dir/nvcc.log" "$dir/cuda.log" 2>/dev/null; fail=$((fail + 1)); }
+else
+	echo "t-regen: nvcc not found: the CUDA compile is skipped"
+fi
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]
