@@ -10,36 +10,48 @@
 
 const fn_spec_t fn_catalog[] = {
 	{"line_matrix", K_LINE_MATRIX, 0, 1, 1, "section 6", "line-matrix",
-	 "The 4x4 matrix of the rotation by theta about the line through (a,b,c)\n   with direction <u,v,w>"},
+	 "The 4x4 matrix of the rotation by theta about the line through (a,b,c)\n   with direction <u,v,w>", 0},
 	{"line_matrix_unit", K_LINE_MATRIX, 1, 0, 1, "section 6", "unit-line-matrix",
-	 "The 4x4 matrix of the rotation by theta about the line through (a,b,c)\n   with unit direction <u,v,w>"},
+	 "The 4x4 matrix of the rotation by theta about the line through (a,b,c)\n   with unit direction <u,v,w>", 0},
 	{"line_point", K_LINE_POINT, 0, 1, 1, "section 6", "line-point",
-	 "f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the\n   line through (a,b,c) with direction <u,v,w>"},
+	 "f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the\n   line through (a,b,c) with direction <u,v,w>", 0},
 	{"line_point_unit", K_LINE_POINT, 1, 0, 1, "section 6", "unit-line-point",
-	 "f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the\n   line through (a,b,c) with unit direction <u,v,w>"},
+	 "f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the\n   line through (a,b,c) with unit direction <u,v,w>", 0},
 	{"axis_matrix", K_AXIS_MATRIX, 0, 1, 1, "section 5", "axis-matrix",
-	 "The 3x3 matrix of the rotation by theta about the axis <u,v,w> through\n   the origin"},
+	 "The 3x3 matrix of the rotation by theta about the axis <u,v,w> through\n   the origin", 0},
 	{"axis_matrix_unit", K_AXIS_MATRIX, 1, 0, 1, "section 5", "unit-axis-matrix",
-	 "The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>\n   through the origin"},
+	 "The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>\n   through the origin", 0},
 	{"axis_point", K_AXIS_POINT, 0, 1, 1, "section 5", "axis-point",
-	 "f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis\n   <u,v,w> through the origin"},
+	 "f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis\n   <u,v,w> through the origin", 0},
 	{"axis_point_unit", K_AXIS_POINT, 1, 0, 1, "section 5", "unit-axis-point",
-	 "f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit\n   axis <u,v,w> through the origin"},
+	 "f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit\n   axis <u,v,w> through the origin", 0},
 	{"two_point_matrix", K_TWO_POINT, 0, 1, 1, "section 6", "two-point-matrix",
-	 "The 4x4 matrix of the rotation by theta about the line through\n   P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>"},
-	{"rx", K_RX, 0, 0, 1, "section 3", "rx", "R_x(alpha), the rotation by alpha about the x axis"},
-	{"ry", K_RY, 0, 0, 1, "section 3", "ry", "R_y(beta), the rotation by beta about the y axis"},
-	{"rz", K_RZ, 0, 0, 1, "section 3", "rz", "R_z(gamma), the rotation by gamma about the z axis"},
+	 "The 4x4 matrix of the rotation by theta about the line through\n   P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>", 0},
+	{"rx", K_RX, 0, 0, 1, "section 3", "rx", "R_x(alpha), the rotation by alpha about the x axis", 0},
+	{"ry", K_RY, 0, 0, 1, "section 3", "ry", "R_y(beta), the rotation by beta about the y axis", 0},
+	{"rz", K_RZ, 0, 0, 1, "section 3", "rz", "R_z(gamma), the rotation by gamma about the z axis", 0},
 	{"xyz", K_XYZ, 0, 0, 1, "section 3", "xyz",
-	 "R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z"},
+	 "R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z", 0},
 	{"zyx", K_ZYX, 0, 0, 1, "section 3", "zyx",
-	 "R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x"},
+	 "R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x", 0},
 	{"t_p1", K_T_P1, 0, 0, 0, "section 2", "t-p1",
-	 "T_P1, the translation of P1 = (a,b,c) to the origin"},
+	 "T_P1, the translation of P1 = (a,b,c) to the origin", 0},
 	{"t_xz", K_T_XZ, 0, 1, 0, "section 4", "t-xz",
-	 "T_xz, the rotation about z that takes <u,v,w> into the xz plane"},
+	 "T_xz, the rotation about z that takes <u,v,w> into the xz plane", 0},
 	{"t_z", K_T_Z, 0, 1, 0, "section 4", "t-z",
-	 "T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis"},
+	 "T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis", 0},
+	{"line_points", K_LINE_POINT, 0, 1, 1, "section 6", "line-point",
+	 "Rotate n points stored as (x,y,z) triples (out may equal in) by theta\n"
+	 "   about the line through (a,b,c) with direction <u,v,w>", 1},
+	{"line_points_unit", K_LINE_POINT, 1, 0, 1, "section 6", "unit-line-point",
+	 "Rotate n points stored as (x,y,z) triples (out may equal in) by theta\n"
+	 "   about the line through (a,b,c) with unit direction <u,v,w>", 1},
+	{"line_points_soa", K_LINE_POINT, 0, 1, 1, "section 6", "line-point",
+	 "Rotate in place n points stored as three arrays x, y, z by theta about\n"
+	 "   the line through (a,b,c) with direction <u,v,w>", 2},
+	{"line_points_soa_unit", K_LINE_POINT, 1, 0, 1, "section 6", "unit-line-point",
+	 "Rotate in place n points stored as three arrays x, y, z by theta about\n"
+	 "   the line through (a,b,c) with unit direction <u,v,w>", 2},
 };
 
 const int fn_count = sizeof fn_catalog / sizeof fn_catalog[0];
@@ -240,7 +252,15 @@ static int finish(fn_ctx_t *c, sterm_t acc, int have)
 }
 
 /* entry = e0 + pK(U,V,W) K + pS(U,V,W) S, from the general product. */
+static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative, int with_e0);
+
 static int entry_accurate(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative)
+{
+	return entry_accurate_e0(c, target, K, S, relative, 1);
+}
+
+/* with_e0 = 0: the entry minus its value at theta = 0 (R - I). */
+static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative, int with_e0)
 {
 	poly_t n0, n1, n2, pK, pS;
 	rat_t e0, cK, cS;
@@ -277,7 +297,7 @@ static int entry_accurate(fn_ctx_t *c, rat_srcptr target, int K, int S, int rela
 	}
 	cheapest_on_sphere(pK);
 	cheapest_on_sphere(pS);
-	if (times(c, e0->num, -1, &term))
+	if (with_e0 && times(c, e0->num, -1, &term))
 		add_term(c, &acc, &have, term);
 	{
 		sterm_t rot;
@@ -447,9 +467,10 @@ static void build_accurate(fn_ctx_t *c)
 	kind_t k = c->fn->kind;
 	int point = k == K_LINE_POINT || k == K_AXIS_POINT, line = k == K_LINE_MATRIX || k == K_LINE_POINT;
 	if (point) {
-		param(c, "x", V_x);
-		param(c, "y", V_y);
-		param(c, "z", V_z);
+		/* a batch function reads each point into px, py, pz */
+		param(c, c->fn->batch ? "px" : "x", V_x);
+		param(c, c->fn->batch ? "py" : "y", V_y);
+		param(c, c->fn->batch ? "pz" : "z", V_z);
 	}
 	if (k == K_TWO_POINT) {
 		static const char *p1[3] = {"a", "b", "c"}, *p2[3] = {"d", "e", "f"};
@@ -497,9 +518,29 @@ static void build_accurate(fn_ctx_t *c)
 	K = tree_mul(&c->t, tsh, sh);
 	tree_name(&c->t, S, "S");
 	tree_name(&c->t, K, "K");
-	for (int e = 0; e < c->nout; e++)
+	if (c->fn->batch) {
+		/* p' = p + D (p - P1), D = R - I computed once */
+		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z};
+		int D[3][3], failed = 0;
+		for (int i = 0; i < 3; i++)
+			for (int j = 0; j < 3; j++) {
+				D[i][j] = entry_accurate_e0(c, c->d->line[i][j], K, S, 0, 0);
+				failed |= D[i][j] < 0;
+			}
+		for (int i = 0; i < 3 && !failed; i++) {
+			int sum = tree_mul(&c->t, D[i][0], c->bind[rel_[0]]);
+			sum = tree_add(&c->t, sum, tree_mul(&c->t, D[i][1], c->bind[rel_[1]]));
+			sum = tree_add(&c->t, sum, tree_mul(&c->t, D[i][2], c->bind[rel_[2]]));
+			c->root[i] = tree_add(&c->t, c->bind[abs_[i]], sum);
+		}
+		if (!failed)
+			return;
+		for (int e = 0; e < c->nout; e++)
+			c->root[e] = -1;
+	}
+	for (int e = 0; e < c->nout && !c->fn->batch; e++)
 		c->root[e] = entry_accurate(c, c->target[e], K, S, k == K_LINE_POINT);
-	if (any_failed(c))
+	if (c->fn->batch || any_failed(c))
 		build_unsimplified(c, given, tree_sub(&c->t, tree_const_si(&c->t, 1), K), S);
 }
 
@@ -510,9 +551,9 @@ static void build_paper(fn_ctx_t *c)
 	kind_t k = c->fn->kind;
 	int point = k == K_LINE_POINT || k == K_AXIS_POINT, line = k == K_LINE_MATRIX || k == K_LINE_POINT;
 	if (point) {
-		param(c, "x", V_x);
-		param(c, "y", V_y);
-		param(c, "z", V_z);
+		param(c, c->fn->batch ? "px" : "x", V_x);
+		param(c, c->fn->batch ? "py" : "y", V_y);
+		param(c, c->fn->batch ? "pz" : "z", V_z);
 	}
 	if (k == K_TWO_POINT) {
 		int a = param(c, "a", V_a), b = param(c, "b", V_b), cc = param(c, "c", V_c);
@@ -554,6 +595,26 @@ static void build_paper(fn_ctx_t *c)
 		tree_name(&c->t, C, "C");
 		tree_name(&c->t, S, "S");
 		tree_name(&c->t, K, "K");
+	}
+	if (c->fn->batch) {
+		/* p' = M (x, y, z, 1), M computed once */
+		static const int abs_[3] = {V_x, V_y, V_z};
+		int M[3][4], failed = 0;
+		for (int i = 0; i < 3; i++)
+			for (int j = 0; j < 4; j++) {
+				M[i][j] = entry_paper(c, c->d->line[i][j], C, S, K, L, l);
+				failed |= M[i][j] < 0;
+			}
+		for (int i = 0; i < 3 && !failed; i++) {
+			int sum = tree_mul(&c->t, M[i][0], c->bind[abs_[0]]);
+			sum = tree_add(&c->t, sum, tree_mul(&c->t, M[i][1], c->bind[abs_[1]]));
+			sum = tree_add(&c->t, sum, tree_mul(&c->t, M[i][2], c->bind[abs_[2]]));
+			c->root[i] = tree_add(&c->t, sum, M[i][3]);
+		}
+		if (!failed)
+			return;
+		build_unsimplified(c, (int[3]){u, v, w}, C, S);
+		return;
 	}
 	for (int e = 0; e < c->nout; e++)
 		c->root[e] = entry_paper(c, c->target[e], C, S, K, L, l);

@@ -20,6 +20,7 @@ typedef struct {
 	kind_t kind;
 	int unit, status, both_styles;
 	const char *section, *anchor, *summary;
+	int batch;              /* 0; 1: n points as xyz triples; 2: three arrays */
 } fn_spec_t;
 
 extern const fn_spec_t fn_catalog[];

@@ -268,6 +268,90 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	fn_release(&c);
 }
 
+/* A batch function: the point function's proved expressions, with what
+   does not depend on the point computed once before the loop. */
+static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t style,
+		       prec_id prec, const emit_opts_t *o, const names_t *nm, proof_log_t *log,
+		       int *failures)
+{
+	static const char *const loop[] = {"px", "py", "pz", NULL};
+	static const char *const scalars[] = {"a", "b", "c", "u", "v", "w", "theta"};
+	fn_ctx_t c;
+	const char *type = prec_type(prec), *eval = prec_eval(prec, style);
+	const char *ok = o->library ? "AXISROT_" : nm->status;
+	const char *cast = strcmp(eval, type) != 0 ? type : NULL;
+	const char *big = strcmp(type, "float") == 0 ? "FLT_MAX" : strcmp(type, "double") == 0 ? "DBL_MAX" : "LDBL_MAX";
+	const char *s = prec_suffix(prec);
+	int soa = fn->batch == 2;
+	char *lhs[3], lhs_buf[3][16];
+	fn_build(&c, d, fn, style, prec);
+	snprintf(c.name, sizeof c.name, "%s%s%s%s", o->prefix,
+		 o->library && style == STYLE_PAPER ? "paper_" : "", fn->base, prec_suffix(prec));
+	c.t.helper = o->library ? "axisrot__" : nm->helper;
+	c.t.fma = o->fma && style == STYLE_ACCURATE;
+	if (!fn_prove(&c, log))
+		(*failures)++;
+	fprintf(out, "\n/* %s -- %s style.\n   %s.\n   Each point as %s; article %s; derivation: docs/derivation.md#%s */\n",
+		c.name, style == STYLE_PAPER ? "paper" : "accurate", fn->summary,
+		fn->unit ? "axisrot_line_point_unit" : "axisrot_line_point", fn->section, fn->anchor);
+	if (o->qualifier)
+		fprintf(out, "%s ", o->qualifier);
+	if (o->header_only)
+		fputs("static inline ", out);
+	else if (o->library)
+		fputs("AXISROT__CLONES ", out);
+	fprintf(out, "%s %s(", fn->status ? "int" : "void", c.name);
+	print_params(out, soa ? "T *x, T *y, T *z, size_t n, T a, T b, T c, T u, T v, T w, T theta"
+			      : "T (*out)[3], const T (*in)[3], size_t n, T a, T b, T c, T u, T v, T w, T theta",
+		     type, (int)strlen(c.name) + 6);
+	fputs(")\n{\n", out);
+	if (fn->status) {
+		/* all input, every point included, is checked before anything is
+		   written: a rotation keeps the distance to the line, so no result
+		   overflows while every magnitude stays below MAX/8 */
+		fputs("\tif (!(", out);
+		for (int i = 0; i < 7; i++)
+			fprintf(out, "%sisfinite(%s)", i ? " && " : "", scalars[i]);
+		fprintf(out, "))\n\t\treturn %sEINVAL;\n", ok);
+		fprintf(out, "\tif (u == 0 && v == 0 && w == 0)\n\t\treturn %sEZERO;\n", ok);
+		fprintf(out, "\t%s big = fmax%s(fmax%s(fabs%s(a), fabs%s(b)), fabs%s(c));\n", type, s, s, s, s, s);
+		fputs("\tfor (size_t i = 0; i < n; i++) {\n", out);
+		if (soa)
+			fprintf(out, "\t\tif (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))\n\t\t\treturn %sEINVAL;\n"
+				"\t\tbig = fmax%s(big, fmax%s(fmax%s(fabs%s(x[i]), fabs%s(y[i])), fabs%s(z[i])));\n",
+				ok, s, s, s, s, s, s);
+		else
+			fprintf(out, "\t\tif (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))\n\t\t\treturn %sEINVAL;\n"
+				"\t\tbig = fmax%s(big, fmax%s(fmax%s(fabs%s(in[i][0]), fabs%s(in[i][1])), fabs%s(in[i][2])));\n",
+				ok, s, s, s, s, s, s);
+		fprintf(out, "\t}\n\tif (!(big <= %s / 8))\n\t\treturn %sERANGE;\n", big, ok);
+	}
+	tree_print_part(out, &c.t, c.root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
+	if (style == STYLE_PAPER && fn->status && !c.unsimplified) {
+		const char *p = strcmp(eval, "float") == 0 ? "FLT" : strcmp(eval, "double") == 0 ? "DBL" : "LDBL";
+		fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn %sERANGE;\n",
+			p, p, p, ok);
+	}
+	fputs("\tfor (size_t i = 0; i < n; i++) {\n", out);
+	if (soa)
+		fprintf(out, "\t\tconst %s px = x[i], py = y[i], pz = z[i];\n", type);
+	else
+		fprintf(out, "\t\tconst %s px = in[i][0], py = in[i][1], pz = in[i][2];\n", type);
+	for (int k = 0; k < 3; k++) {
+		if (soa)
+			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%c[i]", "xyz"[k]);
+		else
+			snprintf(lhs_buf[k], sizeof lhs_buf[k], "out[i][%d]", k);
+		lhs[k] = lhs_buf[k];
+	}
+	tree_print_part(out, &c.t, c.root, lhs, 3, "\t\t", cast, loop, PRINT_VARIANT);
+	fputs("\t}\n", out);
+	if (fn->status)
+		fprintf(out, "\treturn %sOK;\n", ok);
+	fputs("}\n", out);
+	fn_release(&c);
+}
+
 /* The helpers a caller's file needs, in place of axisrot-internal.h. */
 static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 {
@@ -320,7 +404,7 @@ int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner,
 		      "   (x, y, z, 1) unless stated; theta in radians, right-handed. */\n", out);
 		if (o->header_only)
 			fprintf(out, "#ifndef %s\n#define %s\n\n", guard, guard);
-		fputs("#include <float.h>\n#include <math.h>\n", out);
+		fputs("#include <float.h>\n#include <math.h>\n#include <stddef.h>\n", out);
 		emit_helpers(out, o, &nm);
 	}
 	for (int p = 0; p < NPRECS; p++) {
@@ -329,9 +413,14 @@ int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner,
 		for (int i = 0; i < fn_count; i++) {
 			if (!emit_selects(o, &fn_catalog[i]))
 				continue;
-			for (int s = 0; s < 2; s++)
-				if ((o->styles >> s) & 1 && (s == STYLE_ACCURATE || fn_catalog[i].both_styles))
+			for (int s = 0; s < 2; s++) {
+				if (!((o->styles >> s) & 1) || (s != STYLE_ACCURATE && !fn_catalog[i].both_styles))
+					continue;
+				if (fn_catalog[i].batch)
+					emit_batch(out, d, &fn_catalog[i], (style_t)s, (prec_id)p, o, &nm, log, &failures);
+				else
 					emit_function(out, d, &fn_catalog[i], (style_t)s, (prec_id)p, o, &nm, log, &failures);
+			}
 		}
 	}
 	if (o->header_only)

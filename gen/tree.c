@@ -439,6 +439,75 @@ void tree_print(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nr
 	}
 }
 
+static void print_assignments(FILE *out, tree_t *t, const int *roots, char *const *lhs,
+			      int nroots, const char *indent, const char *cast_out)
+{
+	for (int k = 0; k < nroots; k++) {
+		fprintf(out, "%s%s = ", indent, lhs[k]);
+		if (cast_out)
+			fprintf(out, "(%s)", cast_out);
+		if (cast_out && !is_temp(&t->n[roots[k]]) && prec(&t->n[roots[k]]) < 4) {
+			fputc('(', out);
+			print_node(out, t, roots[k], 0);
+			fputc(')', out);
+		} else {
+			print_node(out, t, roots[k], 0);
+		}
+		fputs(";\n", out);
+	}
+}
+
+void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,
+		     const char *indent, const char *cast_out, const char *const *loop, print_part_t part)
+{
+	char *variant = xcalloc((size_t)t->count, 1), buf[32];
+	int temps = 0;
+	for (int i = 0; i < t->count; i++)
+		t->n[i].uses = 0;
+	for (int k = 0; k < nroots; k++)
+		count_uses(t, roots[k]);
+	/* operands come before the nodes that use them */
+	for (int i = 0; i < t->count; i++) {
+		node_t *n = &t->n[i];
+		if (n->op == N_PARAM)
+			for (const char *const *l = loop; *l; l++)
+				variant[i] |= strcmp(*l, n->text) == 0;
+		if (n->a >= 0) variant[i] |= variant[n->a];
+		if (n->b >= 0) variant[i] |= variant[n->b];
+		if (n->c >= 0) variant[i] |= variant[n->c];
+	}
+	/* invariant operands of per-point nodes are computed once, before */
+	for (int i = 0; i < t->count; i++) {
+		node_t *n = &t->n[i];
+		int ops[3] = {n->a, n->b, n->c};
+		if (!n->uses || !variant[i])
+			continue;
+		for (int k = 0; k < 3; k++) {
+			node_t *o = ops[k] >= 0 ? &t->n[ops[k]] : NULL;
+			if (o && !variant[ops[k]] && o->op != N_PARAM && o->op != N_CONST && o->uses < 2)
+				o->uses = 2;
+		}
+	}
+	for (int i = 0; i < t->count; i++) {
+		node_t *n = &t->n[i];
+		if (!n->uses || !is_temp(n))
+			continue;
+		if (!n->name) {
+			snprintf(buf, sizeof buf, "t%d", temps);
+			n->name = xstrdup(buf);
+		}
+		temps++;
+		if ((part == PRINT_INVARIANT) == !variant[i]) {
+			fprintf(out, "%sconst %s %s = ", indent, n->op == N_EXPO ? "int" : t->ftype, n->name);
+			print_node(out, t, i, 1);
+			fputs(";\n", out);
+		}
+	}
+	if (part == PRINT_VARIANT)
+		print_assignments(out, t, roots, lhs, nroots, indent, cast_out);
+	free(variant);
+}
+
 static int cost_of(tree_t *t, int id)
 {
 	node_t *n = &t->n[id];

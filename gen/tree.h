@@ -71,6 +71,14 @@ void tree_name(tree_t *t, int node, const char *name);
    is rounded to. */
 void tree_print(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,
 		const char *indent, const char *cast_out);
+/* The same in two parts, around a loop over points whose coordinates are
+   the parameters named in loop[] (NULL-terminated): PRINT_INVARIANT prints
+   the temporaries that do not depend on them (every one a per-point
+   expression uses is made a temporary, so nothing invariant is left in the
+   loop); PRINT_VARIANT prints the rest and the assignments. */
+typedef enum { PRINT_INVARIANT, PRINT_VARIANT } print_part_t;
+void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,
+		     const char *indent, const char *cast_out, const char *const *loop, print_part_t part);
 /* Arithmetic operations the roots take, counting shared nodes once. */
 int tree_cost(tree_t *t, const int *roots, int nroots);
 

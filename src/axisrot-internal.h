@@ -24,6 +24,17 @@ static inline int axisrot__expol(long double u, long double v, long double w)
 	return e;
 }
 
+/* The batch functions are compiled for the CPU they run on: AVX2 and
+   AVX-512 where the CPU has them, chosen at load time.  No fma is enabled
+   and C11 does not contract a*b + c, so every path computes the same
+   results, bit for bit. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) \
+	&& !defined(__SANITIZE_ADDRESS__)
+#define AXISROT__CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define AXISROT__CLONES
+#endif
+
 /* Are all n values finite? */
 static inline int axisrot__finite(const double *x, size_t n)
 {

@@ -25,6 +25,8 @@
 #ifndef AXISROT_H
 #define AXISROT_H
 
+#include <stddef.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -80,6 +82,42 @@ int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c,
 	float d, float e, float f, float theta);
 int axisrot_two_point_matrixl(long double m[4][4], long double a, long double b, long double c,
 	long double d, long double e, long double f, long double theta);
+
+/* ---- Batch: n points about one line, each as axisrot_line_point computes
+   it.  axisrot_line_points reads and writes (x,y,z) triples (out may equal
+   in); axisrot_line_points_soa rotates three arrays in place.  Every
+   argument and every coordinate is checked before anything is written:
+   AXISROT_EINVAL (NaN or infinite), AXISROT_EZERO, or AXISROT_ERANGE when a
+   magnitude exceeds the type's MAX / 8 (below that no result overflows). */
+
+int axisrot_line_points(double (*out)[3], const double (*in)[3], size_t n, double a, double b,
+	double c, double u, double v, double w, double theta);
+int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], size_t n, float a, float b,
+	float c, float u, float v, float w, float theta);
+int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3], size_t n,
+	long double a, long double b, long double c, long double u, long double v, long double w,
+	long double theta);
+void axisrot_line_points_unit(double (*out)[3], const double (*in)[3], size_t n, double a,
+	double b, double c, double u, double v, double w, double theta);
+void axisrot_line_points_unitf(float (*out)[3], const float (*in)[3], size_t n, float a, float b,
+	float c, float u, float v, float w, float theta);
+void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3], size_t n,
+	long double a, long double b, long double c, long double u, long double v, long double w,
+	long double theta);
+int axisrot_line_points_soa(double *x, double *y, double *z, size_t n, double a, double b,
+	double c, double u, double v, double w, double theta);
+int axisrot_line_points_soaf(float *x, float *y, float *z, size_t n, float a, float b, float c,
+	float u, float v, float w, float theta);
+int axisrot_line_points_soal(long double *x, long double *y, long double *z, size_t n,
+	long double a, long double b, long double c, long double u, long double v, long double w,
+	long double theta);
+void axisrot_line_points_soa_unit(double *x, double *y, double *z, size_t n, double a, double b,
+	double c, double u, double v, double w, double theta);
+void axisrot_line_points_soa_unitf(float *x, float *y, float *z, size_t n, float a, float b,
+	float c, float u, float v, float w, float theta);
+void axisrot_line_points_soa_unitl(long double *x, long double *y, long double *z, size_t n,
+	long double a, long double b, long double c, long double u, long double v, long double w,
+	long double theta);
 
 /* ---- Rotation about the axis <u,v,w> through the origin (section 5). */
 
@@ -199,6 +237,34 @@ void axisrot_paper_axis_point_unitf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta);
 void axisrot_paper_axis_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w, long double theta);
+int axisrot_paper_line_points(double (*out)[3], const double (*in)[3], size_t n, double a,
+	double b, double c, double u, double v, double w, double theta);
+int axisrot_paper_line_pointsf(float (*out)[3], const float (*in)[3], size_t n, float a,
+	float b, float c, float u, float v, float w, float theta);
+int axisrot_paper_line_pointsl(long double (*out)[3], const long double (*in)[3], size_t n,
+	long double a, long double b, long double c, long double u, long double v, long double w,
+	long double theta);
+void axisrot_paper_line_points_unit(double (*out)[3], const double (*in)[3], size_t n, double a,
+	double b, double c, double u, double v, double w, double theta);
+void axisrot_paper_line_points_unitf(float (*out)[3], const float (*in)[3], size_t n, float a,
+	float b, float c, float u, float v, float w, float theta);
+void axisrot_paper_line_points_unitl(long double (*out)[3], const long double (*in)[3], size_t n,
+	long double a, long double b, long double c, long double u, long double v, long double w,
+	long double theta);
+int axisrot_paper_line_points_soa(double *x, double *y, double *z, size_t n, double a, double b,
+	double c, double u, double v, double w, double theta);
+int axisrot_paper_line_points_soaf(float *x, float *y, float *z, size_t n, float a, float b,
+	float c, float u, float v, float w, float theta);
+int axisrot_paper_line_points_soal(long double *x, long double *y, long double *z, size_t n,
+	long double a, long double b, long double c, long double u, long double v, long double w,
+	long double theta);
+void axisrot_paper_line_points_soa_unit(double *x, double *y, double *z, size_t n, double a,
+	double b, double c, double u, double v, double w, double theta);
+void axisrot_paper_line_points_soa_unitf(float *x, float *y, float *z, size_t n, float a,
+	float b, float c, float u, float v, float w, float theta);
+void axisrot_paper_line_points_soa_unitl(long double *x, long double *y, long double *z, size_t n,
+	long double a, long double b, long double c, long double u, long double v, long double w,
+	long double theta);
 void axisrot_paper_rx(double m[4][4], double alpha);
 void axisrot_paper_rxf(float m[4][4], float alpha);
 void axisrot_paper_rxl(long double m[4][4], long double alpha);

@@ -1062,3 +1062,416 @@ int axisrot_t_zf(float m[4][4], float u, float v, float w)
 		(&m[0][0])[i] = (&res[0][0])[i];
 	return AXISROT_OK;
 }
+
+/* axisrot_line_pointsf -- accurate style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], size_t n,
+	float a, float b, float c, float u, float v, float w, float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	float big = fmaxf(fmaxf(fabsf(a), fabsf(b)), fabsf(c));
+	for (size_t i = 0; i < n; i++) {
+		if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+			return AXISROT_EINVAL;
+		big = fmaxf(big, fmaxf(fmaxf(fabsf(in[i][0]), fabsf(in[i][1])), fabsf(in[i][2])));
+	}
+	if (!(big <= FLT_MAX / 8))
+		return AXISROT_ERANGE;
+	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
+	const double l = sqrt(L);
+	const double U = (double)u / l;
+	const double V = (double)v / l;
+	const double W = (double)w / l;
+	const double t8 = (double)theta * 0.5;
+	const double sh = sin(t8);
+	const double ch = cos(t8);
+	const double t11 = sh * 2.0;
+	const double S = ch * t11;
+	const double K = sh * t11;
+	const double t14 = K * (U * U - 1.0);
+	const double t15 = K * (U * V);
+	const double t16 = W * S;
+	const double t17 = t15 - t16;
+	const double t18 = K * (U * W);
+	const double t19 = V * S;
+	const double t20 = t18 + t19;
+	const double t21 = t15 + t16;
+	const double t22 = K * (V * V - 1.0);
+	const double t23 = K * (V * W);
+	const double t24 = U * S;
+	const double t25 = t23 - t24;
+	const double t26 = t18 - t19;
+	const double t27 = t23 + t24;
+	const double t28 = K * (W * W - 1.0);
+	for (size_t i = 0; i < n; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		out[i][0] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
+		out[i][1] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
+		out[i][2] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+	}
+	return AXISROT_OK;
+}
+
+/* axisrot_paper_line_pointsf -- paper style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in)[3],
+	size_t n, float a, float b, float c, float u, float v, float w,
+	float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	float big = fmaxf(fmaxf(fabsf(a), fabsf(b)), fabsf(c));
+	for (size_t i = 0; i < n; i++) {
+		if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+			return AXISROT_EINVAL;
+		big = fmaxf(big, fmaxf(fmaxf(fabsf(in[i][0]), fabsf(in[i][1])), fabsf(in[i][2])));
+	}
+	if (!(big <= FLT_MAX / 8))
+		return AXISROT_ERANGE;
+	const float t0 = w * w;
+	const float t1 = v * v;
+	const float t2 = u * u;
+	const float t3 = t1 + t2;
+	const float L = t0 + t3;
+	const float l = sqrtf(L);
+	const float C = cosf(theta);
+	const float S = sinf(theta);
+	const float K = 1.0f - C;
+	const float t9 = t0 + t1;
+	const float t10 = l * S;
+	const float t11 = (t2 + C * t9) / L;
+	const float t12 = K * (u * v);
+	const float t13 = w * t10;
+	const float t14 = (t12 - t13) / L;
+	const float t15 = K * (u * w);
+	const float t16 = v * t10;
+	const float t17 = (t15 + t16) / L;
+	const float t18 = b * v;
+	const float t19 = c * w;
+	const float t20 = (K * (a * t9 - u * (t18 + t19)) + t10 * (b * w - c * v)) / L;
+	const float t21 = (t12 + t13) / L;
+	const float t22 = t0 + t2;
+	const float t23 = (t1 + C * t22) / L;
+	const float t24 = K * (v * w);
+	const float t25 = u * t10;
+	const float t26 = (t24 - t25) / L;
+	const float t27 = a * u;
+	const float t28 = (K * (b * t22 - v * (t19 + t27)) + t10 * (c * u - a * w)) / L;
+	const float t29 = (t15 - t16) / L;
+	const float t30 = (t24 + t25) / L;
+	const float t31 = (t0 + t3 * C) / L;
+	const float t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
+	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
+		return AXISROT_ERANGE;
+	for (size_t i = 0; i < n; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		out[i][0] = t20 + (px * t11 + py * t14 + pz * t17);
+		out[i][1] = t28 + (px * t21 + py * t23 + pz * t26);
+		out[i][2] = t32 + (px * t29 + py * t30 + pz * t31);
+	}
+	return AXISROT_OK;
+}
+
+/* axisrot_line_points_unitf -- accurate style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in)[3],
+	size_t n, float a, float b, float c, float u, float v, float w,
+	float theta)
+{
+	const double t3 = (double)theta * 0.5;
+	const double sh = sin(t3);
+	const double ch = cos(t3);
+	const double t6 = sh * 2.0;
+	const double S = ch * t6;
+	const double K = sh * t6;
+	const double t9 = K * ((double)u * (double)u - 1.0);
+	const double t10 = K * ((double)u * (double)v);
+	const double t11 = (double)w * S;
+	const double t12 = t10 - t11;
+	const double t13 = K * ((double)u * (double)w);
+	const double t14 = (double)v * S;
+	const double t15 = t13 + t14;
+	const double t16 = t10 + t11;
+	const double t17 = K * ((double)v * (double)v - 1.0);
+	const double t18 = K * ((double)v * (double)w);
+	const double t19 = (double)u * S;
+	const double t20 = t18 - t19;
+	const double t21 = t13 - t14;
+	const double t22 = t18 + t19;
+	const double t23 = K * ((double)w * (double)w - 1.0);
+	for (size_t i = 0; i < n; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		out[i][0] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
+		out[i][1] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
+		out[i][2] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+	}
+}
+
+/* axisrot_paper_line_points_unitf -- paper style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const float (*in)[3],
+	size_t n, float a, float b, float c, float u, float v, float w,
+	float theta)
+{
+	const float C = cosf(theta);
+	const float S = sinf(theta);
+	const float K = 1.0f - C;
+	const float t3 = u * u;
+	const float t4 = v * v;
+	const float t5 = w * w;
+	const float t6 = t4 + t5;
+	const float t7 = t3 + C * t6;
+	const float t8 = K * (u * v);
+	const float t9 = w * S;
+	const float t10 = t8 - t9;
+	const float t11 = K * (u * w);
+	const float t12 = v * S;
+	const float t13 = t11 + t12;
+	const float t14 = b * v;
+	const float t15 = c * w;
+	const float t16 = K * (a * t6 - u * (t14 + t15)) + S * (b * w - c * v);
+	const float t17 = t8 + t9;
+	const float t18 = t3 + t5;
+	const float t19 = t4 + C * t18;
+	const float t20 = K * (v * w);
+	const float t21 = u * S;
+	const float t22 = t20 - t21;
+	const float t23 = a * u;
+	const float t24 = K * (b * t18 - v * (t15 + t23)) + S * (c * u - a * w);
+	const float t25 = t11 - t12;
+	const float t26 = t20 + t21;
+	const float t27 = t3 + t4;
+	const float t28 = t5 + C * t27;
+	const float t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
+	for (size_t i = 0; i < n; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		out[i][0] = t16 + (px * t7 + py * t10 + pz * t13);
+		out[i][1] = t24 + (px * t17 + py * t19 + pz * t22);
+		out[i][2] = t29 + (px * t25 + py * t26 + pz * t28);
+	}
+}
+
+/* axisrot_line_points_soaf -- accurate style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_t n,
+	float a, float b, float c, float u, float v, float w, float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	float big = fmaxf(fmaxf(fabsf(a), fabsf(b)), fabsf(c));
+	for (size_t i = 0; i < n; i++) {
+		if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+			return AXISROT_EINVAL;
+		big = fmaxf(big, fmaxf(fmaxf(fabsf(x[i]), fabsf(y[i])), fabsf(z[i])));
+	}
+	if (!(big <= FLT_MAX / 8))
+		return AXISROT_ERANGE;
+	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
+	const double l = sqrt(L);
+	const double U = (double)u / l;
+	const double V = (double)v / l;
+	const double W = (double)w / l;
+	const double t8 = (double)theta * 0.5;
+	const double sh = sin(t8);
+	const double ch = cos(t8);
+	const double t11 = sh * 2.0;
+	const double S = ch * t11;
+	const double K = sh * t11;
+	const double t14 = K * (U * U - 1.0);
+	const double t15 = K * (U * V);
+	const double t16 = W * S;
+	const double t17 = t15 - t16;
+	const double t18 = K * (U * W);
+	const double t19 = V * S;
+	const double t20 = t18 + t19;
+	const double t21 = t15 + t16;
+	const double t22 = K * (V * V - 1.0);
+	const double t23 = K * (V * W);
+	const double t24 = U * S;
+	const double t25 = t23 - t24;
+	const double t26 = t18 - t19;
+	const double t27 = t23 + t24;
+	const double t28 = K * (W * W - 1.0);
+	for (size_t i = 0; i < n; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		x[i] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
+		y[i] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
+		z[i] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+	}
+	return AXISROT_OK;
+}
+
+/* axisrot_paper_line_points_soaf -- paper style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
+	size_t n, float a, float b, float c, float u, float v, float w,
+	float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	float big = fmaxf(fmaxf(fabsf(a), fabsf(b)), fabsf(c));
+	for (size_t i = 0; i < n; i++) {
+		if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+			return AXISROT_EINVAL;
+		big = fmaxf(big, fmaxf(fmaxf(fabsf(x[i]), fabsf(y[i])), fabsf(z[i])));
+	}
+	if (!(big <= FLT_MAX / 8))
+		return AXISROT_ERANGE;
+	const float t0 = w * w;
+	const float t1 = v * v;
+	const float t2 = u * u;
+	const float t3 = t1 + t2;
+	const float L = t0 + t3;
+	const float l = sqrtf(L);
+	const float C = cosf(theta);
+	const float S = sinf(theta);
+	const float K = 1.0f - C;
+	const float t9 = t0 + t1;
+	const float t10 = l * S;
+	const float t11 = (t2 + C * t9) / L;
+	const float t12 = K * (u * v);
+	const float t13 = w * t10;
+	const float t14 = (t12 - t13) / L;
+	const float t15 = K * (u * w);
+	const float t16 = v * t10;
+	const float t17 = (t15 + t16) / L;
+	const float t18 = b * v;
+	const float t19 = c * w;
+	const float t20 = (K * (a * t9 - u * (t18 + t19)) + t10 * (b * w - c * v)) / L;
+	const float t21 = (t12 + t13) / L;
+	const float t22 = t0 + t2;
+	const float t23 = (t1 + C * t22) / L;
+	const float t24 = K * (v * w);
+	const float t25 = u * t10;
+	const float t26 = (t24 - t25) / L;
+	const float t27 = a * u;
+	const float t28 = (K * (b * t22 - v * (t19 + t27)) + t10 * (c * u - a * w)) / L;
+	const float t29 = (t15 - t16) / L;
+	const float t30 = (t24 + t25) / L;
+	const float t31 = (t0 + t3 * C) / L;
+	const float t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
+	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
+		return AXISROT_ERANGE;
+	for (size_t i = 0; i < n; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		x[i] = t20 + (px * t11 + py * t14 + pz * t17);
+		y[i] = t28 + (px * t21 + py * t23 + pz * t26);
+		z[i] = t32 + (px * t29 + py * t30 + pz * t31);
+	}
+	return AXISROT_OK;
+}
+
+/* axisrot_line_points_soa_unitf -- accurate style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z, size_t n,
+	float a, float b, float c, float u, float v, float w, float theta)
+{
+	const double t3 = (double)theta * 0.5;
+	const double sh = sin(t3);
+	const double ch = cos(t3);
+	const double t6 = sh * 2.0;
+	const double S = ch * t6;
+	const double K = sh * t6;
+	const double t9 = K * ((double)u * (double)u - 1.0);
+	const double t10 = K * ((double)u * (double)v);
+	const double t11 = (double)w * S;
+	const double t12 = t10 - t11;
+	const double t13 = K * ((double)u * (double)w);
+	const double t14 = (double)v * S;
+	const double t15 = t13 + t14;
+	const double t16 = t10 + t11;
+	const double t17 = K * ((double)v * (double)v - 1.0);
+	const double t18 = K * ((double)v * (double)w);
+	const double t19 = (double)u * S;
+	const double t20 = t18 - t19;
+	const double t21 = t13 - t14;
+	const double t22 = t18 + t19;
+	const double t23 = K * ((double)w * (double)w - 1.0);
+	for (size_t i = 0; i < n; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		x[i] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
+		y[i] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
+		z[i] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+	}
+}
+
+/* axisrot_paper_line_points_soa_unitf -- paper style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, float *z,
+	size_t n, float a, float b, float c, float u, float v, float w,
+	float theta)
+{
+	const float C = cosf(theta);
+	const float S = sinf(theta);
+	const float K = 1.0f - C;
+	const float t3 = u * u;
+	const float t4 = v * v;
+	const float t5 = w * w;
+	const float t6 = t4 + t5;
+	const float t7 = t3 + C * t6;
+	const float t8 = K * (u * v);
+	const float t9 = w * S;
+	const float t10 = t8 - t9;
+	const float t11 = K * (u * w);
+	const float t12 = v * S;
+	const float t13 = t11 + t12;
+	const float t14 = b * v;
+	const float t15 = c * w;
+	const float t16 = K * (a * t6 - u * (t14 + t15)) + S * (b * w - c * v);
+	const float t17 = t8 + t9;
+	const float t18 = t3 + t5;
+	const float t19 = t4 + C * t18;
+	const float t20 = K * (v * w);
+	const float t21 = u * S;
+	const float t22 = t20 - t21;
+	const float t23 = a * u;
+	const float t24 = K * (b * t18 - v * (t15 + t23)) + S * (c * u - a * w);
+	const float t25 = t11 - t12;
+	const float t26 = t20 + t21;
+	const float t27 = t3 + t4;
+	const float t28 = t5 + C * t27;
+	const float t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
+	for (size_t i = 0; i < n; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		x[i] = t16 + (px * t7 + py * t10 + pz * t13);
+		y[i] = t24 + (px * t17 + py * t19 + pz * t22);
+		z[i] = t29 + (px * t25 + py * t26 + pz * t28);
+	}
+}

@@ -1103,3 +1103,427 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
 		(&m[0][0])[i] = (&res[0][0])[i];
 	return AXISROT_OK;
 }
+
+/* axisrot_line_pointsl -- accurate style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3],
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	long double big = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
+	for (size_t i = 0; i < n; i++) {
+		if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+			return AXISROT_EINVAL;
+		big = fmaxl(big, fmaxl(fmaxl(fabsl(in[i][0]), fabsl(in[i][1])), fabsl(in[i][2])));
+	}
+	if (!(big <= LDBL_MAX / 8))
+		return AXISROT_ERANGE;
+	const int ex = axisrot__expol(u, v, w);
+	const long double t1 = ldexpl(u, -ex);
+	const long double t2 = ldexpl(v, -ex);
+	const long double t3 = ldexpl(w, -ex);
+	const long double L = t3 * t3 + (t1 * t1 + t2 * t2);
+	const long double l = sqrtl(L);
+	const long double U = t1 / l;
+	const long double V = t2 / l;
+	const long double W = t3 / l;
+	const long double t12 = theta * 0.5L;
+	const long double sh = sinl(t12);
+	const long double ch = cosl(t12);
+	const long double t15 = sh * 2.0L;
+	const long double S = ch * t15;
+	const long double K = sh * t15;
+	const long double t18 = K * (U * U - 1.0L);
+	const long double t19 = K * (U * V);
+	const long double t20 = W * S;
+	const long double t21 = t19 - t20;
+	const long double t22 = K * (U * W);
+	const long double t23 = V * S;
+	const long double t24 = t22 + t23;
+	const long double t25 = t19 + t20;
+	const long double t26 = K * (V * V - 1.0L);
+	const long double t27 = K * (V * W);
+	const long double t28 = U * S;
+	const long double t29 = t27 - t28;
+	const long double t30 = t22 - t23;
+	const long double t31 = t27 + t28;
+	const long double t32 = K * (W * W - 1.0L);
+	for (size_t i = 0; i < n; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		out[i][0] = px + (X * t18 + Y * t21 + Z * t24);
+		out[i][1] = py + (X * t25 + Y * t26 + Z * t29);
+		out[i][2] = pz + (X * t30 + Y * t31 + Z * t32);
+	}
+	return AXISROT_OK;
+}
+
+/* axisrot_paper_line_pointsl -- paper style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long double (*in)[3],
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	long double big = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
+	for (size_t i = 0; i < n; i++) {
+		if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+			return AXISROT_EINVAL;
+		big = fmaxl(big, fmaxl(fmaxl(fabsl(in[i][0]), fabsl(in[i][1])), fabsl(in[i][2])));
+	}
+	if (!(big <= LDBL_MAX / 8))
+		return AXISROT_ERANGE;
+	const long double t0 = w * w;
+	const long double t1 = v * v;
+	const long double t2 = u * u;
+	const long double t3 = t1 + t2;
+	const long double L = t0 + t3;
+	const long double l = sqrtl(L);
+	const long double C = cosl(theta);
+	const long double S = sinl(theta);
+	const long double K = 1.0L - C;
+	const long double t9 = t0 + t1;
+	const long double t10 = l * S;
+	const long double t11 = (t2 + C * t9) / L;
+	const long double t12 = K * (u * v);
+	const long double t13 = w * t10;
+	const long double t14 = (t12 - t13) / L;
+	const long double t15 = K * (u * w);
+	const long double t16 = v * t10;
+	const long double t17 = (t15 + t16) / L;
+	const long double t18 = b * v;
+	const long double t19 = c * w;
+	const long double t20 = (K * (a * t9 - u * (t18 + t19)) + t10 * (b * w - c * v)) / L;
+	const long double t21 = (t12 + t13) / L;
+	const long double t22 = t0 + t2;
+	const long double t23 = (t1 + C * t22) / L;
+	const long double t24 = K * (v * w);
+	const long double t25 = u * t10;
+	const long double t26 = (t24 - t25) / L;
+	const long double t27 = a * u;
+	const long double t28 = (K * (b * t22 - v * (t19 + t27)) + t10 * (c * u - a * w)) / L;
+	const long double t29 = (t15 - t16) / L;
+	const long double t30 = (t24 + t25) / L;
+	const long double t31 = (t0 + t3 * C) / L;
+	const long double t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
+	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
+		return AXISROT_ERANGE;
+	for (size_t i = 0; i < n; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		out[i][0] = t20 + (px * t11 + py * t14 + pz * t17);
+		out[i][1] = t28 + (px * t21 + py * t23 + pz * t26);
+		out[i][2] = t32 + (px * t29 + py * t30 + pz * t31);
+	}
+	return AXISROT_OK;
+}
+
+/* axisrot_line_points_unitl -- accurate style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3],
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
+{
+	const long double t3 = theta * 0.5L;
+	const long double sh = sinl(t3);
+	const long double ch = cosl(t3);
+	const long double t6 = sh * 2.0L;
+	const long double S = ch * t6;
+	const long double K = sh * t6;
+	const long double t9 = K * (u * u - 1.0L);
+	const long double t10 = K * (u * v);
+	const long double t11 = w * S;
+	const long double t12 = t10 - t11;
+	const long double t13 = K * (u * w);
+	const long double t14 = v * S;
+	const long double t15 = t13 + t14;
+	const long double t16 = t10 + t11;
+	const long double t17 = K * (v * v - 1.0L);
+	const long double t18 = K * (v * w);
+	const long double t19 = u * S;
+	const long double t20 = t18 - t19;
+	const long double t21 = t13 - t14;
+	const long double t22 = t18 + t19;
+	const long double t23 = K * (w * w - 1.0L);
+	for (size_t i = 0; i < n; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		out[i][0] = px + (X * t9 + Y * t12 + Z * t15);
+		out[i][1] = py + (X * t16 + Y * t17 + Z * t20);
+		out[i][2] = pz + (X * t21 + Y * t22 + Z * t23);
+	}
+}
+
+/* axisrot_paper_line_points_unitl -- paper style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], const long double (*in)[3],
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
+{
+	const long double C = cosl(theta);
+	const long double S = sinl(theta);
+	const long double K = 1.0L - C;
+	const long double t3 = u * u;
+	const long double t4 = v * v;
+	const long double t5 = w * w;
+	const long double t6 = t4 + t5;
+	const long double t7 = t3 + C * t6;
+	const long double t8 = K * (u * v);
+	const long double t9 = w * S;
+	const long double t10 = t8 - t9;
+	const long double t11 = K * (u * w);
+	const long double t12 = v * S;
+	const long double t13 = t11 + t12;
+	const long double t14 = b * v;
+	const long double t15 = c * w;
+	const long double t16 = K * (a * t6 - u * (t14 + t15)) + S * (b * w - c * v);
+	const long double t17 = t8 + t9;
+	const long double t18 = t3 + t5;
+	const long double t19 = t4 + C * t18;
+	const long double t20 = K * (v * w);
+	const long double t21 = u * S;
+	const long double t22 = t20 - t21;
+	const long double t23 = a * u;
+	const long double t24 = K * (b * t18 - v * (t15 + t23)) + S * (c * u - a * w);
+	const long double t25 = t11 - t12;
+	const long double t26 = t20 + t21;
+	const long double t27 = t3 + t4;
+	const long double t28 = t5 + C * t27;
+	const long double t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
+	for (size_t i = 0; i < n; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		out[i][0] = t16 + (px * t7 + py * t10 + pz * t13);
+		out[i][1] = t24 + (px * t17 + py * t19 + pz * t22);
+		out[i][2] = t29 + (px * t25 + py * t26 + pz * t28);
+	}
+}
+
+/* axisrot_line_points_soal -- accurate style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, long double *z,
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	long double big = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
+	for (size_t i = 0; i < n; i++) {
+		if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+			return AXISROT_EINVAL;
+		big = fmaxl(big, fmaxl(fmaxl(fabsl(x[i]), fabsl(y[i])), fabsl(z[i])));
+	}
+	if (!(big <= LDBL_MAX / 8))
+		return AXISROT_ERANGE;
+	const int ex = axisrot__expol(u, v, w);
+	const long double t1 = ldexpl(u, -ex);
+	const long double t2 = ldexpl(v, -ex);
+	const long double t3 = ldexpl(w, -ex);
+	const long double L = t3 * t3 + (t1 * t1 + t2 * t2);
+	const long double l = sqrtl(L);
+	const long double U = t1 / l;
+	const long double V = t2 / l;
+	const long double W = t3 / l;
+	const long double t12 = theta * 0.5L;
+	const long double sh = sinl(t12);
+	const long double ch = cosl(t12);
+	const long double t15 = sh * 2.0L;
+	const long double S = ch * t15;
+	const long double K = sh * t15;
+	const long double t18 = K * (U * U - 1.0L);
+	const long double t19 = K * (U * V);
+	const long double t20 = W * S;
+	const long double t21 = t19 - t20;
+	const long double t22 = K * (U * W);
+	const long double t23 = V * S;
+	const long double t24 = t22 + t23;
+	const long double t25 = t19 + t20;
+	const long double t26 = K * (V * V - 1.0L);
+	const long double t27 = K * (V * W);
+	const long double t28 = U * S;
+	const long double t29 = t27 - t28;
+	const long double t30 = t22 - t23;
+	const long double t31 = t27 + t28;
+	const long double t32 = K * (W * W - 1.0L);
+	for (size_t i = 0; i < n; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		x[i] = px + (X * t18 + Y * t21 + Z * t24);
+		y[i] = py + (X * t25 + Y * t26 + Z * t29);
+		z[i] = pz + (X * t30 + Y * t31 + Z * t32);
+	}
+	return AXISROT_OK;
+}
+
+/* axisrot_paper_line_points_soal -- paper style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *y,
+	long double *z, size_t n, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	long double big = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
+	for (size_t i = 0; i < n; i++) {
+		if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+			return AXISROT_EINVAL;
+		big = fmaxl(big, fmaxl(fmaxl(fabsl(x[i]), fabsl(y[i])), fabsl(z[i])));
+	}
+	if (!(big <= LDBL_MAX / 8))
+		return AXISROT_ERANGE;
+	const long double t0 = w * w;
+	const long double t1 = v * v;
+	const long double t2 = u * u;
+	const long double t3 = t1 + t2;
+	const long double L = t0 + t3;
+	const long double l = sqrtl(L);
+	const long double C = cosl(theta);
+	const long double S = sinl(theta);
+	const long double K = 1.0L - C;
+	const long double t9 = t0 + t1;
+	const long double t10 = l * S;
+	const long double t11 = (t2 + C * t9) / L;
+	const long double t12 = K * (u * v);
+	const long double t13 = w * t10;
+	const long double t14 = (t12 - t13) / L;
+	const long double t15 = K * (u * w);
+	const long double t16 = v * t10;
+	const long double t17 = (t15 + t16) / L;
+	const long double t18 = b * v;
+	const long double t19 = c * w;
+	const long double t20 = (K * (a * t9 - u * (t18 + t19)) + t10 * (b * w - c * v)) / L;
+	const long double t21 = (t12 + t13) / L;
+	const long double t22 = t0 + t2;
+	const long double t23 = (t1 + C * t22) / L;
+	const long double t24 = K * (v * w);
+	const long double t25 = u * t10;
+	const long double t26 = (t24 - t25) / L;
+	const long double t27 = a * u;
+	const long double t28 = (K * (b * t22 - v * (t19 + t27)) + t10 * (c * u - a * w)) / L;
+	const long double t29 = (t15 - t16) / L;
+	const long double t30 = (t24 + t25) / L;
+	const long double t31 = (t0 + t3 * C) / L;
+	const long double t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
+	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
+		return AXISROT_ERANGE;
+	for (size_t i = 0; i < n; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		x[i] = t20 + (px * t11 + py * t14 + pz * t17);
+		y[i] = t28 + (px * t21 + py * t23 + pz * t26);
+		z[i] = t32 + (px * t29 + py * t30 + pz * t31);
+	}
+	return AXISROT_OK;
+}
+
+/* axisrot_line_points_soa_unitl -- accurate style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *y,
+	long double *z, size_t n, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta)
+{
+	const long double t3 = theta * 0.5L;
+	const long double sh = sinl(t3);
+	const long double ch = cosl(t3);
+	const long double t6 = sh * 2.0L;
+	const long double S = ch * t6;
+	const long double K = sh * t6;
+	const long double t9 = K * (u * u - 1.0L);
+	const long double t10 = K * (u * v);
+	const long double t11 = w * S;
+	const long double t12 = t10 - t11;
+	const long double t13 = K * (u * w);
+	const long double t14 = v * S;
+	const long double t15 = t13 + t14;
+	const long double t16 = t10 + t11;
+	const long double t17 = K * (v * v - 1.0L);
+	const long double t18 = K * (v * w);
+	const long double t19 = u * S;
+	const long double t20 = t18 - t19;
+	const long double t21 = t13 - t14;
+	const long double t22 = t18 + t19;
+	const long double t23 = K * (w * w - 1.0L);
+	for (size_t i = 0; i < n; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		x[i] = px + (X * t9 + Y * t12 + Z * t15);
+		y[i] = py + (X * t16 + Y * t17 + Z * t20);
+		z[i] = pz + (X * t21 + Y * t22 + Z * t23);
+	}
+}
+
+/* axisrot_paper_line_points_soa_unitl -- paper style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long double *y,
+	long double *z, size_t n, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta)
+{
+	const long double C = cosl(theta);
+	const long double S = sinl(theta);
+	const long double K = 1.0L - C;
+	const long double t3 = u * u;
+	const long double t4 = v * v;
+	const long double t5 = w * w;
+	const long double t6 = t4 + t5;
+	const long double t7 = t3 + C * t6;
+	const long double t8 = K * (u * v);
+	const long double t9 = w * S;
+	const long double t10 = t8 - t9;
+	const long double t11 = K * (u * w);
+	const long double t12 = v * S;
+	const long double t13 = t11 + t12;
+	const long double t14 = b * v;
+	const long double t15 = c * w;
+	const long double t16 = K * (a * t6 - u * (t14 + t15)) + S * (b * w - c * v);
+	const long double t17 = t8 + t9;
+	const long double t18 = t3 + t5;
+	const long double t19 = t4 + C * t18;
+	const long double t20 = K * (v * w);
+	const long double t21 = u * S;
+	const long double t22 = t20 - t21;
+	const long double t23 = a * u;
+	const long double t24 = K * (b * t18 - v * (t15 + t23)) + S * (c * u - a * w);
+	const long double t25 = t11 - t12;
+	const long double t26 = t20 + t21;
+	const long double t27 = t3 + t4;
+	const long double t28 = t5 + C * t27;
+	const long double t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
+	for (size_t i = 0; i < n; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		x[i] = t16 + (px * t7 + py * t10 + pz * t13);
+		y[i] = t24 + (px * t17 + py * t19 + pz * t22);
+		z[i] = t29 + (px * t25 + py * t26 + pz * t28);
+	}
+}

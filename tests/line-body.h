@@ -7,6 +7,10 @@
 
 typedef struct {
 	const char *style;
+	int (*points)(T (*)[3], const T (*)[3], size_t, T, T, T, T, T, T, T);
+	void (*points_unit)(T (*)[3], const T (*)[3], size_t, T, T, T, T, T, T, T);
+	int (*soa)(T *, T *, T *, size_t, T, T, T, T, T, T, T);
+	void (*soa_unit)(T *, T *, T *, size_t, T, T, T, T, T, T, T);
 	int (*matrix)(T[4][4], T, T, T, T, T, T, T);
 	void (*matrix_unit)(T[4][4], T, T, T, T, T, T, T);
 	int (*point)(T[3], T, T, T, T, T, T, T, T, T, T);
@@ -15,9 +19,12 @@ typedef struct {
 } SFX(line_api_t);
 
 static const SFX(line_api_t) SFX(line_apis)[2] = {
-	{"accurate", SFX(axisrot_line_matrix), SFX(axisrot_line_matrix_unit), SFX(axisrot_line_point),
+	{"accurate", SFX(axisrot_line_points), SFX(axisrot_line_points_unit), SFX(axisrot_line_points_soa),
+	 SFX(axisrot_line_points_soa_unit), SFX(axisrot_line_matrix), SFX(axisrot_line_matrix_unit), SFX(axisrot_line_point),
 	 SFX(axisrot_line_point_unit), SFX(axisrot_two_point_matrix)},
-	{"paper", SFX(axisrot_paper_line_matrix), SFX(axisrot_paper_line_matrix_unit),
+	{"paper", SFX(axisrot_paper_line_points), SFX(axisrot_paper_line_points_unit),
+	 SFX(axisrot_paper_line_points_soa), SFX(axisrot_paper_line_points_soa_unit),
+	 SFX(axisrot_paper_line_matrix), SFX(axisrot_paper_line_matrix_unit),
 	 SFX(axisrot_paper_line_point), SFX(axisrot_paper_line_point_unit),
 	 SFX(axisrot_paper_two_point_matrix)},
 };
@@ -243,6 +250,49 @@ static void SFX(line_point_checks)(const SFX(line_api_t) *api, const SFX(line_in
 	}
 }
 
+/* The batch functions on points around the line: each against the
+   reference; three arrays equal to triples, in place equal to out of place. */
+#define NBATCH 8
+static void SFX(batch_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *in, int unit)
+{
+	const char *st = api->style, *fn = unit ? "line_points_unit" : "line_points";
+	T pts[NBATCH][3], out[NBATCH][3], x[NBATCH], y[NBATCH], z[NBATCH];
+	long double scale = SFX(p1_of)(in);
+	for (int k = 0; k < NBATCH; k++) {
+		pts[k][0] = in->a + (T)(rnd_gauss() * powl(10, -3 + 6 * rnd_unit()));
+		pts[k][1] = in->b + (T)(rnd_gauss() * powl(10, -3 + 6 * rnd_unit()));
+		pts[k][2] = in->c + (T)(rnd_gauss() * powl(10, -3 + 6 * rnd_unit()));
+		x[k] = pts[k][0], y[k] = pts[k][1], z[k] = pts[k][2];
+	}
+	if (unit) {
+		api->points_unit(out, (const T (*)[3])pts, NBATCH, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
+		api->soa_unit(x, y, z, NBATCH, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
+	} else {
+		ck_assert_int_eq(api->points(out, (const T (*)[3])pts, NBATCH, in->a, in->b, in->c, in->u, in->v,
+					     in->w, in->theta), AXISROT_OK);
+		ck_assert_int_eq(api->soa(x, y, z, NBATCH, in->a, in->b, in->c, in->u, in->v, in->w, in->theta),
+				 AXISROT_OK);
+	}
+	for (int k = 0; k < NBATCH; k++) {
+		long double pe[3], pr[3];
+		long double s = fmaxl(scale, SFX(max3)((long double[3]){pts[k][0], pts[k][1], pts[k][2]}));
+		ref_point(pe, pr, BITS, pts[k][0], pts[k][1], pts[k][2], in->a, in->b, in->c, in->u, in->v,
+			  in->w, in->theta);
+		SFX(point_agreement)(st, fn, out[k], pe, pr, s);
+		measure(metric(TNAME, st, fn, "soa-vs-aos"),
+			(x[k] != out[k][0]) + (y[k] != out[k][1]) + (z[k] != out[k][2]));
+	}
+	/* in place: out = in */
+	if (unit)
+		api->points_unit(pts, (const T (*)[3])pts, NBATCH, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
+	else
+		ck_assert_int_eq(api->points(pts, (const T (*)[3])pts, NBATCH, in->a, in->b, in->c, in->u, in->v,
+					     in->w, in->theta), AXISROT_OK);
+	for (int k = 0; k < NBATCH; k++)
+		measure(metric(TNAME, st, fn, "in-place"),
+			(pts[k][0] != out[k][0]) + (pts[k][1] != out[k][1]) + (pts[k][2] != out[k][2]));
+}
+
 static void SFX(line_sample)(int iter)
 {
 	SFX(line_in_t) in, un;
@@ -269,5 +319,7 @@ static void SFX(line_sample)(int iter)
 		SFX(line_unit_checks)(&SFX(line_apis)[s], &un, ue, ur);
 		SFX(line_point_checks)(&SFX(line_apis)[s], &in, 0);
 		SFX(line_point_checks)(&SFX(line_apis)[s], &un, 1);
+		SFX(batch_checks)(&SFX(line_apis)[s], &in, 0);
+		SFX(batch_checks)(&SFX(line_apis)[s], &un, 1);
 	}
 }

@@ -90,6 +90,48 @@ static void SFX(check_bad_input)(int i)
 		ck_assert(isfinite(out[k]));
 }
 
+/* The batch functions: a bad argument, a bad coordinate in any point, a
+   zero direction, a magnitude near overflow: the status, nothing written. */
+static void SFX(check_batch)(void)
+{
+	T in[4][3] = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}, {-1, -2, -3}}, out[4][3];
+	T x[4] = {1, 4, 7, -1}, y[4] = {2, 5, 8, -2}, z[4] = {3, 6, 9, -3};
+	const T bad[3] = {(T)NAN, (T)INFINITY, -(T)INFINITY};
+	for (int api = 0; api < 2; api++) {
+		int (*points)(T (*)[3], const T (*)[3], size_t, T, T, T, T, T, T, T) =
+			api ? SFX(axisrot_paper_line_points) : SFX(axisrot_line_points);
+		int (*soa)(T *, T *, T *, size_t, T, T, T, T, T, T, T) =
+			api ? SFX(axisrot_paper_line_points_soa) : SFX(axisrot_line_points_soa);
+		for (int k = 0; k < 3; k++)
+			for (int p = 0; p < 4; p++)
+				for (int c = 0; c < 3; c++) {
+					T keep = in[p][c], keepx = x[p];
+					SFX(fill)(&out[0][0], 12);
+					in[p][c] = bad[k];
+					ck_assert_int_eq(points(out, (const T (*)[3])in, 4, 0, 0, 0, 0, 0, 1, 1), AXISROT_EINVAL);
+					SFX(assert_untouched)(&out[0][0], 12, "line_points", p, (long double)bad[k]);
+					in[p][c] = keep;
+					if (c == 0) {
+						x[p] = bad[k];
+						ck_assert_int_eq(soa(x, y, z, 4, 0, 0, 0, 0, 0, 1, 1), AXISROT_EINVAL);
+						ck_assert(y[0] == 2 && z[3] == -3);
+						x[p] = keepx;
+					}
+				}
+		SFX(fill)(&out[0][0], 12);
+		ck_assert_int_eq(points(out, (const T (*)[3])in, 4, 0, 0, 0, 0, 0, 0, 1), AXISROT_EZERO);
+		ck_assert_int_eq(points(out, (const T (*)[3])in, 4, (T)NAN, 0, 0, 0, 0, 1, 1), AXISROT_EINVAL);
+		ck_assert_int_eq(points(out, (const T (*)[3])in, 4, 0, 0, 0, 0, 0, 1, (T)INFINITY), AXISROT_EINVAL);
+		in[2][1] = BIG;
+		ck_assert_int_eq(points(out, (const T (*)[3])in, 4, 0, 0, 0, 0, 0, 1, 1), AXISROT_ERANGE);
+		SFX(assert_untouched)(&out[0][0], 12, "line_points", 0, BIG);
+		in[2][1] = 8;
+		ck_assert(x[0] == 1 && y[1] == 5 && z[2] == 9);
+		ck_assert_int_eq(points(out, (const T (*)[3])in, 0, 0, 0, 0, 0, 0, 1, 1), AXISROT_OK);
+		ck_assert_int_eq(points(out, (const T (*)[3])in, 4, 0, 0, 0, 0, 0, 1, 1), AXISROT_OK);
+	}
+}
+
 /* Results out of range, and the paper style's L out of range. */
 static void SFX(check_range)(void)
 {

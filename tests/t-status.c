@@ -49,6 +49,8 @@ START_TEST(bad_inputl) { check_bad_inputl(_i); }
 END_TEST
 START_TEST(range) { check_range(); check_rangef(); check_rangel(); }
 END_TEST
+START_TEST(batch) { check_batch(); check_batchf(); check_batchl(); }
+END_TEST
 
 START_TEST(strerror_texts)
 {
@@ -74,6 +76,7 @@ int main(void)
 	tcase_add_loop_test(tc, bad_inputf, 0, N(fnsf));
 	tcase_add_loop_test(tc, bad_inputl, 0, N(fnsl));
 	tcase_add_test(tc, range);
+	tcase_add_test(tc, batch);
 	tcase_add_test(tc, strerror_texts);
 	suite_add_tcase(s, tc);
 	return run_suite(s, CK_FORK_GETENV);

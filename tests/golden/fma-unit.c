@@ -6,6 +6,7 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed. */
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 
 /* Status: 0 on success; on an error the output is left untouched. */
 #ifndef MD_OK
@@ -150,4 +151,84 @@ void md_axis_point_unitl(long double p[3], long double x, long double y,
 	p[0] = x + (fmal(K, fmal(u, t2, -x), S * (fmal(z, v, -(y * w)))));
 	p[1] = y + (fmal(K, fmal(v, t2, -y), S * (fmal(x, w, -(z * u)))));
 	p[2] = z + (fmal(K, fmal(w, t2, -z), S * (fmal(y, u, -(x * v)))));
+}
+
+/* md_line_points_unitl -- accurate style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
+{
+	const long double t3 = theta * 0.5L;
+	const long double sh = sinl(t3);
+	const long double ch = cosl(t3);
+	const long double t6 = sh * 2.0L;
+	const long double S = ch * t6;
+	const long double K = sh * t6;
+	const long double t9 = K * (fmal(u, u, -1.0L));
+	const long double t10 = K * (u * v);
+	const long double t11 = w * S;
+	const long double t12 = t10 - t11;
+	const long double t13 = K * (u * w);
+	const long double t14 = v * S;
+	const long double t15 = t13 + t14;
+	const long double t16 = t10 + t11;
+	const long double t17 = K * (fmal(v, v, -1.0L));
+	const long double t18 = K * (v * w);
+	const long double t19 = u * S;
+	const long double t20 = t18 - t19;
+	const long double t21 = t13 - t14;
+	const long double t22 = t18 + t19;
+	const long double t23 = K * (fmal(w, w, -1.0L));
+	for (size_t i = 0; i < n; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		out[i][0] = px + (fmal(Z, t15, fmal(X, t9, Y * t12)));
+		out[i][1] = py + (fmal(Z, t20, fmal(X, t16, Y * t17)));
+		out[i][2] = pz + (fmal(Z, t23, fmal(X, t21, Y * t22)));
+	}
+}
+
+/* md_line_points_soa_unitl -- accurate style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
+{
+	const long double t3 = theta * 0.5L;
+	const long double sh = sinl(t3);
+	const long double ch = cosl(t3);
+	const long double t6 = sh * 2.0L;
+	const long double S = ch * t6;
+	const long double K = sh * t6;
+	const long double t9 = K * (fmal(u, u, -1.0L));
+	const long double t10 = K * (u * v);
+	const long double t11 = w * S;
+	const long double t12 = t10 - t11;
+	const long double t13 = K * (u * w);
+	const long double t14 = v * S;
+	const long double t15 = t13 + t14;
+	const long double t16 = t10 + t11;
+	const long double t17 = K * (fmal(v, v, -1.0L));
+	const long double t18 = K * (v * w);
+	const long double t19 = u * S;
+	const long double t20 = t18 - t19;
+	const long double t21 = t13 - t14;
+	const long double t22 = t18 + t19;
+	const long double t23 = K * (fmal(w, w, -1.0L));
+	for (size_t i = 0; i < n; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		x[i] = px + (fmal(Z, t15, fmal(X, t9, Y * t12)));
+		y[i] = py + (fmal(Z, t20, fmal(X, t16, Y * t17)));
+		z[i] = pz + (fmal(Z, t23, fmal(X, t21, Y * t22)));
+	}
 }

@@ -9,6 +9,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 
 /* Status: 0 on success; on an error the output is left untouched. */
 #ifndef GL_ROT_OK
@@ -619,6 +620,199 @@ static inline int gl_rot_t_zf(float m[4][4], float u, float v, float w)
 	for (int i = 0; i < 16; i++)
 		(&m[0][0])[i] = (&res[0][0])[i];
 	return GL_ROT_OK;
+}
+
+/* gl_rot_line_pointsf -- accurate style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], size_t n,
+	float a, float b, float c, float u, float v, float w, float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return GL_ROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return GL_ROT_EZERO;
+	float big = fmaxf(fmaxf(fabsf(a), fabsf(b)), fabsf(c));
+	for (size_t i = 0; i < n; i++) {
+		if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+			return GL_ROT_EINVAL;
+		big = fmaxf(big, fmaxf(fmaxf(fabsf(in[i][0]), fabsf(in[i][1])), fabsf(in[i][2])));
+	}
+	if (!(big <= FLT_MAX / 8))
+		return GL_ROT_ERANGE;
+	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
+	const double l = sqrt(L);
+	const double U = (double)u / l;
+	const double V = (double)v / l;
+	const double W = (double)w / l;
+	const double t8 = (double)theta * 0.5;
+	const double sh = sin(t8);
+	const double ch = cos(t8);
+	const double t11 = sh * 2.0;
+	const double S = ch * t11;
+	const double K = sh * t11;
+	const double t14 = K * (U * U - 1.0);
+	const double t15 = K * (U * V);
+	const double t16 = W * S;
+	const double t17 = t15 - t16;
+	const double t18 = K * (U * W);
+	const double t19 = V * S;
+	const double t20 = t18 + t19;
+	const double t21 = t15 + t16;
+	const double t22 = K * (V * V - 1.0);
+	const double t23 = K * (V * W);
+	const double t24 = U * S;
+	const double t25 = t23 - t24;
+	const double t26 = t18 - t19;
+	const double t27 = t23 + t24;
+	const double t28 = K * (W * W - 1.0);
+	for (size_t i = 0; i < n; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		out[i][0] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
+		out[i][1] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
+		out[i][2] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+	}
+	return GL_ROT_OK;
+}
+
+/* gl_rot_line_points_unitf -- accurate style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3],
+	size_t n, float a, float b, float c, float u, float v, float w,
+	float theta)
+{
+	const double t3 = (double)theta * 0.5;
+	const double sh = sin(t3);
+	const double ch = cos(t3);
+	const double t6 = sh * 2.0;
+	const double S = ch * t6;
+	const double K = sh * t6;
+	const double t9 = K * ((double)u * (double)u - 1.0);
+	const double t10 = K * ((double)u * (double)v);
+	const double t11 = (double)w * S;
+	const double t12 = t10 - t11;
+	const double t13 = K * ((double)u * (double)w);
+	const double t14 = (double)v * S;
+	const double t15 = t13 + t14;
+	const double t16 = t10 + t11;
+	const double t17 = K * ((double)v * (double)v - 1.0);
+	const double t18 = K * ((double)v * (double)w);
+	const double t19 = (double)u * S;
+	const double t20 = t18 - t19;
+	const double t21 = t13 - t14;
+	const double t22 = t18 + t19;
+	const double t23 = K * ((double)w * (double)w - 1.0);
+	for (size_t i = 0; i < n; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		out[i][0] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
+		out[i][1] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
+		out[i][2] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+	}
+}
+
+/* gl_rot_line_points_soaf -- accurate style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n,
+	float a, float b, float c, float u, float v, float w, float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return GL_ROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return GL_ROT_EZERO;
+	float big = fmaxf(fmaxf(fabsf(a), fabsf(b)), fabsf(c));
+	for (size_t i = 0; i < n; i++) {
+		if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+			return GL_ROT_EINVAL;
+		big = fmaxf(big, fmaxf(fmaxf(fabsf(x[i]), fabsf(y[i])), fabsf(z[i])));
+	}
+	if (!(big <= FLT_MAX / 8))
+		return GL_ROT_ERANGE;
+	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
+	const double l = sqrt(L);
+	const double U = (double)u / l;
+	const double V = (double)v / l;
+	const double W = (double)w / l;
+	const double t8 = (double)theta * 0.5;
+	const double sh = sin(t8);
+	const double ch = cos(t8);
+	const double t11 = sh * 2.0;
+	const double S = ch * t11;
+	const double K = sh * t11;
+	const double t14 = K * (U * U - 1.0);
+	const double t15 = K * (U * V);
+	const double t16 = W * S;
+	const double t17 = t15 - t16;
+	const double t18 = K * (U * W);
+	const double t19 = V * S;
+	const double t20 = t18 + t19;
+	const double t21 = t15 + t16;
+	const double t22 = K * (V * V - 1.0);
+	const double t23 = K * (V * W);
+	const double t24 = U * S;
+	const double t25 = t23 - t24;
+	const double t26 = t18 - t19;
+	const double t27 = t23 + t24;
+	const double t28 = K * (W * W - 1.0);
+	for (size_t i = 0; i < n; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		x[i] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
+		y[i] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
+		z[i] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+	}
+	return GL_ROT_OK;
+}
+
+/* gl_rot_line_points_soa_unitf -- accurate style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, size_t n,
+	float a, float b, float c, float u, float v, float w, float theta)
+{
+	const double t3 = (double)theta * 0.5;
+	const double sh = sin(t3);
+	const double ch = cos(t3);
+	const double t6 = sh * 2.0;
+	const double S = ch * t6;
+	const double K = sh * t6;
+	const double t9 = K * ((double)u * (double)u - 1.0);
+	const double t10 = K * ((double)u * (double)v);
+	const double t11 = (double)w * S;
+	const double t12 = t10 - t11;
+	const double t13 = K * ((double)u * (double)w);
+	const double t14 = (double)v * S;
+	const double t15 = t13 + t14;
+	const double t16 = t10 + t11;
+	const double t17 = K * ((double)v * (double)v - 1.0);
+	const double t18 = K * ((double)v * (double)w);
+	const double t19 = (double)u * S;
+	const double t20 = t18 - t19;
+	const double t21 = t13 - t14;
+	const double t22 = t18 + t19;
+	const double t23 = K * ((double)w * (double)w - 1.0);
+	for (size_t i = 0; i < n; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		x[i] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
+		y[i] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
+		z[i] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+	}
 }
 
 #endif /* GL_ROT_ROTATIONS_H */

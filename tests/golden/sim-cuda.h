@@ -9,6 +9,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 
 /* Status: 0 on success; on an error the output is left untouched. */
 #ifndef SIM_OK
