@@ -19,7 +19,7 @@ PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
 VALGRIND ?= valgrind
 
 WARN = -std=c11 -Wall -Wextra -pedantic -Werror=implicit-function-declaration
-DEB_PACKAGES = libgmp-dev libmpfr-dev check pkg-config valgrind
+DEB_PACKAGES = libgmp-dev libmpfr-dev check pkg-config valgrind libcglm-dev
 PKGS = gmp mpfr check
 B = build
 
@@ -40,7 +40,7 @@ TEST_BIN = $(TESTS:%=$(B)/tests/%)
 MEASURED = t-line t-axis t-elementary
 
 .PHONY: all deps regen check-regen verify test check check-sanitize install uninstall clean \
-	measure bounds testing-doc docs
+	measure bounds testing-doc docs bench
 
 all: $(B)/.deps $(B)/axisrot-gen check-regen $(B)/verify.log $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
 	@echo "make: built the generator, proved and checked src/ against gen/murray.txt,"
@@ -130,6 +130,16 @@ testing-doc: measure
 	@cmp -s $(B)/testing.md docs/testing.md || cp $(B)/testing.md docs/testing.md
 	@echo "testing-doc: docs/testing.md is current"
 
+# The benchmark: every function beside the floors and the peers (cglm from
+# Debian's libcglm-dev); writes docs/performance.md.  Timings vary from run
+# to run: nothing asserts on them.
+$(B)/axisrot-bench: bench/bench.c bench/peers.h $(B)/libaxisrot.a
+	$(CC) $(WARN) $(CFLAGS) -Isrc -Ibench bench/bench.c -o $@ $(B)/libaxisrot.a $$(pkg-config --cflags --libs cglm) -lm
+
+bench: $(B)/.deps $(B)/axisrot-bench
+	$(B)/axisrot-bench --markdown docs/performance.md
+	@echo "bench: wrote docs/performance.md"
+
 # The derivation as a PDF (pdflatex from Debian's texlive packages).
 docs: $(B)/derivation.pdf
 $(B)/derivation.pdf: docs/derivation.tex docs/derivation-body.tex $(B)/.deps-tex
@@ -145,10 +155,11 @@ $(B)/.deps-tex: build-aux/deps.sh
 	@build-aux/deps.sh texlive-latex-base texlive-latex-recommended
 	@touch $@
 
-check: all test
+check: all test $(B)/axisrot-bench
 	tests/t-verify.sh $(B)/axisrot-gen $(DATA) gen/published.txt
 	tests/t-gen-cli.sh $(B)/axisrot-gen
 	tests/t-regen.sh $(B)/axisrot-gen $(B)/libaxisrot.a
+	$(B)/axisrot-bench --quick > /dev/null
 	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
 	    "derive --format latex $(DATA) gen/published.txt" "expr --matrix line-point --entry 2 --format latex $(DATA)"; do \
 	  $(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \

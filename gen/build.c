@@ -379,16 +379,16 @@ done:
 static void direction_accurate(fn_ctx_t *c, int dir[3])
 {
 	static const int var[3] = {V_u, V_v, V_w};
-	int sq[3], L, l, e = -1;
+	int sq[3], L, l, e = -1;   /* e: the scale sigma */
 	rat_t val;
 	if (c->fn->unit)
 		return;
 	rat_init(val);
 	if (c->prec != PREC_FLOAT)     /* float's squares cannot overflow in double */
-		e = tree_expo(&c->t, dir[0], dir[1], dir[2]);
+		e = tree_scale(&c->t, dir[0], dir[1], dir[2]);
 	for (int k = 0; k < 3; k++) {
 		if (e >= 0)
-			dir[k] = tree_ldexp(&c->t, dir[k], e);
+			dir[k] = tree_mul(&c->t, dir[k], e);   /* exact: a power of two */
 		sq[k] = tree_mul(&c->t, dir[k], dir[k]);
 	}
 	L = tree_add(&c->t, tree_add(&c->t, sq[0], sq[1]), sq[2]);
@@ -401,7 +401,7 @@ static void direction_accurate(fn_ctx_t *c, int dir[3])
 		rat_set_var(s, V_sigma);
 		rat_mul(val, val, s);
 		rat_clear(s);
-		tree_name(&c->t, e, "ex");
+		tree_name(&c->t, e, "sc");
 	}
 	l = tree_call_valued(&c->t, "sqrt", L, -1, val);
 	tree_name(&c->t, l, "l");

@@ -134,6 +134,8 @@ void display_rat(text_t *b, rat_srcptr r, fmt_t fmt)
 static int name_key(const char *name)
 {
 	static const char *const late[] = {"L", "l", "C", "S", "K", "sh", "ch"};
+	if (strcmp(name, "sc") == 0)
+		return 99;
 	for (size_t i = 0; i < sizeof late / sizeof late[0]; i++)
 		if (strcmp(late[i], name) == 0)
 			return 100 + (int)i;
@@ -295,13 +297,9 @@ static void node_rec(text_t *b, tree_t *t, int id, fmt_t fmt, symbol_fn sym, int
 			text_add(b, ")");
 		}
 		break;
-	case N_EXPO:
-		text_add(b, fmt == FMT_LATEX ? "\\operatorname{exponent}(\\max(|u|, |v|, |w|))"
-					     : "exponent(max(|u|, |v|, |w|))");
-		break;
-	case N_LDEXP:
-		text_add(b, fmt == FMT_LATEX ? "2^{-%s} " : "2^-%s * ", sym(t->n[n->b].name, fmt));
-		operand(b, t, n->a, fmt, sym, 2, 1);
+	case N_SCALE:
+		text_add(b, fmt == FMT_LATEX ? "2^{-\\operatorname{exponent}(\\max(|u|, |v|, |w|))}"
+					     : "2^-exponent(max(|u|, |v|, |w|))");
 		break;
 	}
 }
@@ -371,7 +369,7 @@ const char *display_symbol(const char *name, fmt_t fmt)
 	} map[] = {
 		{"L", "L"}, {"l", "\\ell"}, {"C", "C"}, {"S", "S"}, {"K", "K"},
 		{"sh", "s_h"}, {"ch", "c_h"}, {"U", "\\hat u"}, {"V", "\\hat v"}, {"W", "\\hat w"},
-		{"X", "X"}, {"Y", "Y"}, {"Z", "Z"}, {"ex", "e"}, {"r", "r"},
+		{"X", "X"}, {"Y", "Y"}, {"Z", "Z"}, {"sc", "\\sigma"}, {"r", "r"},
 		{"ca", "\\cos\\alpha"}, {"sa", "\\sin\\alpha"}, {"cb", "\\cos\\beta"},
 		{"sb", "\\sin\\beta"}, {"cg", "\\cos\\gamma"}, {"sg", "\\sin\\gamma"},
 		{"u", "u"}, {"v", "v"}, {"w", "w"},

@@ -237,9 +237,9 @@ static const char *paper_symbols =
 static const char *accurate_symbols =
 	"where $s_h = \\sin\\frac{\\theta}{2}$ and $c_h = \\cos\\frac{\\theta}{2}$ (one "
 	"evaluation), so that $S = 2 s_h c_h = \\sin\\theta$ and $K = 2 s_h^2 = 1 - \\cos\\theta$ "
-	"without cancellation; in the general form $e$ is the binary exponent of the largest "
-	"$|u|, |v|, |w|$, $2^{-e}$ scales the direction exactly, and $\\hat u, \\hat v, \\hat w$ "
-	"is the direction normalized";
+	"without cancellation; in the general form $\\sigma = 2^{-e}$, $e$ the binary exponent of the "
+	"largest of $|u|, |v|, |w|$ (clamped to $\\pm 1020$), scales the direction exactly, and "
+	"$\\hat u, \\hat v, \\hat w$ is the direction normalized";
 
 /* A final result: the paper style (as published) and the accurate style. */
 static void final_result(doc_t *doc, const char *anchor, const char *title, const char *what)

@@ -195,6 +195,9 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	const char *target_var = fn->kind == K_LINE_POINT || fn->kind == K_AXIS_POINT ? "p" : "m";
 	const char *ok = o->library ? "AXISROT_" : nm->status;
 	int nparams, printed[16], roots[16];
+	/* the accurate style writes its output directly (see below); the
+	   paper style computes into a local first, to check its range */
+	int direct = fn->status && (style == STYLE_ACCURATE || fn->kind >= K_RX);
 	fn_build(&c, d, fn, style, prec);
 	snprintf(c.name, sizeof c.name, "%s%s%s%s", o->prefix,
 		 o->library && style == STYLE_PAPER ? "paper_" : "", fn->base, prec_suffix(prec));
@@ -236,13 +239,30 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 			fprintf(out, "\tif (u == 0 && v == 0)\n\t\treturn w == 0 ? %sEZERO : %sEPARALLEL;\n", ok, ok);
 		else
 			fprintf(out, "\tif (u == 0 && v == 0 && w == 0)\n\t\treturn %sEZERO;\n", ok);
-		fprintf(out, "\t%s res[%d]", type, c.rows);
-		if (c.cols)
-			fprintf(out, "[%d]", c.cols);
-		fputs(";\n", out);
+		if (direct) {
+			/* no result can overflow while every position is below
+			   MAX/32: R - I has norm at most 2 and the direction is
+			   normalized; so nothing is checked after the computation */
+			int first = 1;
+			for (int i = 0; i < nparams; i++)
+				if (strchr("abcdefxyz", names[i][0]) && names[i][1] == 0) {
+					if (first)
+						fprintf(out, "\tconst %s lim = %s / 32;\n\tif (!(", type,
+							!strcmp(type, "float") ? "FLT_MAX" : !strcmp(type, "double") ? "DBL_MAX" : "LDBL_MAX");
+					fprintf(out, "%sfabs%s(%s) <= lim", first ? "" : " && ", prec_suffix(prec), names[i]);
+					first = 0;
+				}
+			if (!first)
+				fprintf(out, "))\n\t\treturn %sERANGE;\n", ok);
+		} else {
+			fprintf(out, "\t%s res[%d]", type, c.rows);
+			if (c.cols)
+				fprintf(out, "[%d]", c.cols);
+			fputs(";\n", out);
+		}
 	}
 	for (int k = 0; k < c.nout; k++) {
-		const char *dst = fn->status ? "res" : target_var;
+		const char *dst = fn->status && !direct ? "res" : target_var;
 		if (c.cols)
 			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d][%d]", dst, k / c.cols, k % c.cols);
 		else
@@ -257,7 +277,9 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 		fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn %sERANGE;\n",
 			p, p, p, ok);
 	}
-	if (fn->status) {
+	if (fn->status && direct) {
+		fprintf(out, "\treturn %sOK;\n", ok);
+	} else if (fn->status) {
 		const char *cell = c.cols ? "&res[0][0]" : "res", *dst = c.cols ? "&m[0][0]" : "p";
 		fprintf(out, "\tif (!%sfinite%s(%s, %d))\n\t\treturn %sERANGE;\n",
 			o->library ? "axisrot__" : nm->helper, prec_suffix(prec), cell, c.nout, ok);
@@ -308,23 +330,29 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	if (fn->status) {
 		/* all input, every point included, is checked before anything is
 		   written: a rotation keeps the distance to the line, so no result
-		   overflows while every magnitude stays below MAX/8 */
+		   overflows while every magnitude stays below MAX/32.  The scan is
+		   comparisons only, so that it vectorizes; NaN fails them too. */
+		const char *X = soa ? "x[i]" : "in[i][0]", *Y = soa ? "y[i]" : "in[i][1]", *Z = soa ? "z[i]" : "in[i][2]";
 		fputs("\tif (!(", out);
 		for (int i = 0; i < 7; i++)
 			fprintf(out, "%sisfinite(%s)", i ? " && " : "", scalars[i]);
 		fprintf(out, "))\n\t\treturn %sEINVAL;\n", ok);
 		fprintf(out, "\tif (u == 0 && v == 0 && w == 0)\n\t\treturn %sEZERO;\n", ok);
-		fprintf(out, "\t%s big = fmax%s(fmax%s(fabs%s(a), fabs%s(b)), fabs%s(c));\n", type, s, s, s, s, s);
-		fputs("\tfor (size_t i = 0; i < n; i++) {\n", out);
-		if (soa)
-			fprintf(out, "\t\tif (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))\n\t\t\treturn %sEINVAL;\n"
-				"\t\tbig = fmax%s(big, fmax%s(fmax%s(fabs%s(x[i]), fabs%s(y[i])), fabs%s(z[i])));\n",
-				ok, s, s, s, s, s, s);
-		else
-			fprintf(out, "\t\tif (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))\n\t\t\treturn %sEINVAL;\n"
-				"\t\tbig = fmax%s(big, fmax%s(fmax%s(fabs%s(in[i][0]), fabs%s(in[i][1])), fabs%s(in[i][2])));\n",
-				ok, s, s, s, s, s, s);
-		fprintf(out, "\t}\n\tif (!(big <= %s / 8))\n\t\treturn %sERANGE;\n", big, ok);
+		fprintf(out, "\tconst %s lim = %s / 32;\n", type, big);
+		fprintf(out, "\tint out_of_range = !(fabs%s(a) <= lim && fabs%s(b) <= lim && fabs%s(c) <= lim);\n", s, s, s);
+		/* in blocks of 8, a fixed count, so that it vectorizes at -O2 */
+		fprintf(out, "\tsize_t k = 0;\n\tfor (; k + 8 <= n; k += 8) {\n\t\tint bad = 0;\n"
+			"\t\tfor (size_t i = k; i < k + 8; i++)\n"
+			"\t\t\tbad |= !(fabs%s(%s) <= lim) | !(fabs%s(%s) <= lim) | !(fabs%s(%s) <= lim);\n"
+			"\t\tout_of_range |= bad;\n\t}\n"
+			"\tfor (size_t i = k; i < n; i++)\n"
+			"\t\tout_of_range |= !(fabs%s(%s) <= lim) | !(fabs%s(%s) <= lim) | !(fabs%s(%s) <= lim);\n",
+			s, X, s, Y, s, Z, s, X, s, Y, s, Z);
+		fprintf(out, "\tif (out_of_range) {\n"
+			"\t\tfor (size_t i = 0; i < n; i++)\n"
+			"\t\t\tif (!(isfinite(%s) && isfinite(%s) && isfinite(%s)))\n"
+			"\t\t\t\treturn %sEINVAL;\n"
+			"\t\treturn %sERANGE;\n\t}\n", X, Y, Z, ok, ok);
 	}
 	tree_print_part(out, &c.t, c.root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
 	if (style == STYLE_PAPER && fn->status && !c.unsimplified) {
@@ -332,7 +360,37 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 		fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn %sERANGE;\n",
 			p, p, p, ok);
 	}
-	fputs("\tfor (size_t i = 0; i < n; i++) {\n", out);
+	/* Blocks of 8 points, read into a local block and computed into a
+	   local result, then copied out: the loops have a fixed count and no
+	   stores through the caller's pointers, so the compiler's cheapest
+	   vector cost model (-O2) vectorizes them, and out may equal in. */
+	fputs("\tsize_t i = 0;\n\tfor (; i + 8 <= n; i += 8) {\n", out);
+	fprintf(out, "\t\t%s blk[8][3], res[8][3];\n", type);
+	if (soa)
+		fputs("\t\tfor (int j = 0; j < 8; j++)\n\t\t\tblk[j][0] = x[i + j];\n"
+		      "\t\tfor (int j = 0; j < 8; j++)\n\t\t\tblk[j][1] = y[i + j];\n"
+		      "\t\tfor (int j = 0; j < 8; j++)\n\t\t\tblk[j][2] = z[i + j];\n", out);
+	else
+		fputs("\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tblk[j][0] = in[i + j][0];\n"
+		      "\t\t\tblk[j][1] = in[i + j][1];\n\t\t\tblk[j][2] = in[i + j][2];\n\t\t}\n", out);
+	fputs("\t\tfor (int j = 0; j < 8; j++) {\n", out);
+	fprintf(out, "\t\t\tconst %s px = blk[j][0], py = blk[j][1], pz = blk[j][2];\n", type);
+	for (int k = 0; k < 3; k++) {
+		snprintf(lhs_buf[k], sizeof lhs_buf[k], "res[j][%d]", k);
+		lhs[k] = lhs_buf[k];
+	}
+	tree_print_part(out, &c.t, c.root, lhs, 3, "\t\t\t", cast, loop, PRINT_VARIANT);
+	fputs("\t\t}\n", out);
+	if (soa)
+		fputs("\t\tfor (int j = 0; j < 8; j++)\n\t\t\tx[i + j] = res[j][0];\n"
+		      "\t\tfor (int j = 0; j < 8; j++)\n\t\t\ty[i + j] = res[j][1];\n"
+		      "\t\tfor (int j = 0; j < 8; j++)\n\t\t\tz[i + j] = res[j][2];\n", out);
+	else
+		fputs("\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tout[i + j][0] = res[j][0];\n"
+		      "\t\t\tout[i + j][1] = res[j][1];\n\t\t\tout[i + j][2] = res[j][2];\n\t\t}\n", out);
+	fputs("\t}\n", out);
+	/* the last n mod 8 points, the same expressions */
+	fputs("\tfor (; i < n; i++) {\n", out);
 	if (soa)
 		fprintf(out, "\t\tconst %s px = x[i], py = y[i], pz = z[i];\n", type);
 	else
@@ -371,10 +429,14 @@ static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 		if (!((o->types >> p) & 1) && !(p == PREC_DOUBLE && (o->types & (1 << PREC_FLOAT))))
 			continue;
 		if (p != PREC_FLOAT)
-			fprintf(out, "\n/* binary exponent of max(|u|, |v|, |w|): 2^-e scales them exactly */\n"
-				"%s%sstatic inline int %sexpo%s(%s u, %s v, %s w)\n{\n\tint e;\n"
-				"\t(void)frexp%s(fmax%s(fmax%s(fabs%s(u), fabs%s(v)), fabs%s(w)), &e);\n\treturn e;\n}\n",
-				q, sp, nm->helper, s, t, t, t, s, s, s, s, s, s);
+			fprintf(out, "\n/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), clamped to\n"
+				"   [-1020, 1020]: it scales the direction exactly */\n"
+				"%s%sstatic inline %s %sscale%s(%s u, %s v, %s w)\n{\n"
+				"\t%s m = fabs%s(u) > fabs%s(v) ? fabs%s(u) : fabs%s(v);\n\tint e;\n"
+				"\tm = m > fabs%s(w) ? m : fabs%s(w);\n"
+				"\t(void)frexp%s(m, &e);\n\te = e > 1020 ? 1020 : e < -1020 ? -1020 : e;\n"
+				"\treturn ldexp%s(1, -e);\n}\n",
+				q, sp, t, nm->helper, s, t, t, t, t, s, s, s, s, s, s, s, s);
 		if ((o->types >> p) & 1)
 			fprintf(out, "\n%s%sstatic inline int %sfinite%s(const %s *x, int n)\n{\n"
 				"\tfor (int i = 0; i < n; i++)\n\t\tif (!isfinite(x[i]))\n\t\t\treturn 0;\n\treturn 1;\n}\n",

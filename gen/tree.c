@@ -207,22 +207,12 @@ int tree_call_valued(tree_t *t, const char *fn, int a, int b, rat_srcptr value)
 	return id;
 }
 
-int tree_expo(tree_t *t, int a, int b, int c)
+int tree_scale(tree_t *t, int a, int b, int c)
 {
-	return intern(t, N_EXPO, a, b, c, NULL, NULL);
-}
-
-int tree_ldexp(tree_t *t, int a, int expo)
-{
-	int id = intern(t, N_LDEXP, a, expo, -1, NULL, NULL);
-	if (!t->n[id].has_value && t->n[a].has_value) {
-		rat_t s;
-		rat_init(s);
-		rat_set_var(s, V_sigma);
-		rat_mul(t->n[id].value, t->n[a].value, s);
-		rat_normalize(t->n[id].value, t->rel);
+	int id = intern(t, N_SCALE, a, b, c, NULL, NULL);
+	if (!t->n[id].has_value) {
+		rat_set_var(t->n[id].value, V_sigma);
 		t->n[id].has_value = 1;
-		rat_clear(s);
 	}
 	return id;
 }
@@ -275,7 +265,7 @@ static int is_temp(const node_t *n)
 {
 	if (n->op == N_PARAM || n->op == N_CONST)
 		return 0;
-	return n->name != NULL || n->uses > 1 || n->op == N_EXPO;
+	return n->name != NULL || n->uses > 1 || n->op == N_SCALE;
 }
 
 static void print_const(FILE *out, tree_t *t, const mpq_t q)
@@ -384,20 +374,13 @@ static void print_node(FILE *out, tree_t *t, int id, int top)
 		print_node(out, t, n->b, 0);
 		fputc(')', out);
 		break;
-	case N_EXPO:
-		fprintf(out, "%sexpo%s(", t->helper, t->fsuffix);
+	case N_SCALE:
+		fprintf(out, "%sscale%s(", t->helper, t->fsuffix);
 		print_node(out, t, n->a, 0);
 		fputs(", ", out);
 		print_node(out, t, n->b, 0);
 		fputs(", ", out);
 		print_node(out, t, n->c, 0);
-		fputc(')', out);
-		break;
-	case N_LDEXP:
-		fprintf(out, "ldexp%s(", t->fsuffix);
-		print_node(out, t, n->a, 0);
-		fputs(", -", out);
-		print_node(out, t, n->b, 0);
 		fputc(')', out);
 		break;
 	}
@@ -420,7 +403,7 @@ void tree_print(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nr
 			snprintf(buf, sizeof buf, "t%d", temps++);
 			n->name = xstrdup(buf);
 		}
-		fprintf(out, "%sconst %s %s = ", indent, n->op == N_EXPO ? "int" : t->ftype, n->name);
+		fprintf(out, "%sconst %s %s = ", indent, t->ftype, n->name);
 		print_node(out, t, i, 1);
 		fputs(";\n", out);
 	}
@@ -498,7 +481,7 @@ void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, i
 		}
 		temps++;
 		if ((part == PRINT_INVARIANT) == !variant[i]) {
-			fprintf(out, "%sconst %s %s = ", indent, n->op == N_EXPO ? "int" : t->ftype, n->name);
+			fprintf(out, "%sconst %s %s = ", indent, t->ftype, n->name);
 			print_node(out, t, i, 1);
 			fputs(";\n", out);
 		}
@@ -520,7 +503,7 @@ static int cost_of(tree_t *t, int id)
 	switch (n->op) {
 	case N_ADD: case N_SUB: case N_MUL: case N_NEG: return c + 1;
 	case N_DIV: return c + 4;
-	case N_CALL: case N_CALL2: case N_EXPO: case N_LDEXP: return c + 20;
+	case N_CALL: case N_CALL2: case N_SCALE: return c + 20;
 	default: return c;
 	}
 }

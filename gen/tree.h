@@ -14,8 +14,8 @@ typedef enum {
 	N_ADD, N_SUB, N_MUL, N_DIV, N_NEG,
 	N_CALL,     /* a libm call with one argument: sqrt, sin, cos, fabs */
 	N_CALL2,    /* a libm call with two arguments: hypot */
-	N_EXPO,     /* the binary exponent of max(|a|,|b|,|c|), an int */
-	N_LDEXP     /* ldexp(a, -e) where e is an N_EXPO node: value sigma*a */
+	N_SCALE     /* 2^-e for e the binary exponent of max(|a|,|b|,|c|), clamped to
+		       [-1020, 1020]: value sigma, a positive symbol */
 } node_op;
 
 typedef struct {
@@ -59,8 +59,7 @@ int tree_neg(tree_t *t, int a);
 int tree_call(tree_t *t, const char *fn, int a, int var);
 /* sqrt or hypot whose result is declared to be value: checked as above. */
 int tree_call_valued(tree_t *t, const char *fn, int a, int b, rat_srcptr value);
-int tree_expo(tree_t *t, int a, int b, int c);
-int tree_ldexp(tree_t *t, int a, int expo);
+int tree_scale(tree_t *t, int a, int b, int c);
 /* Declare a node's value to be the given expression (checked: it must
    equal the computed value); used to name L as l^2.  Returns the node. */
 int tree_declare(tree_t *t, int node, rat_srcptr value);

@@ -4,24 +4,38 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
-/* The binary exponent e of max(|u|,|v|,|w|) > 0, so that ldexp(u, -e) is
-   below 1 in magnitude and the largest is at least 1/2: squares of the
-   scaled components can neither overflow nor all underflow.  A component
-   more than 2^1022 times smaller than the largest may lose low bits to
-   gradual underflow when scaled; it is then below 2^-1022 of the length. */
-static inline int axisrot__expo(double u, double v, double w)
+/* 2^-e, for e the binary exponent of max(|u|,|v|,|w|) > 0 (as frexp gives
+   it), clamped to [-1020, 1020] so that 2^-e is a normal number: the scaled
+   largest component lies in [2^-54, 16], so no square of the scaled
+   direction overflows and their sum does not underflow.  Multiplying by it
+   is exact, but for a component more than 2^1022 times smaller than the
+   largest, which may lose low bits to gradual underflow; it is then below
+   2^-1022 of the length.  Read from the bits, with no libm call. */
+static inline double axisrot__scale(double u, double v, double w)
 {
+	double m = fabs(u) > fabs(v) ? fabs(u) : fabs(v), s;
+	uint64_t bits;
 	int e;
-	(void)frexp(fmax(fmax(fabs(u), fabs(v)), fabs(w)), &e);
-	return e;
+	m = m > fabs(w) ? m : fabs(w);
+	memcpy(&bits, &m, sizeof bits);
+	e = (int)((bits >> 52) & 0x7ff) - 1022;    /* frexp's exponent; subnormals: -1022 */
+	e = e > 1020 ? 1020 : e < -1020 ? -1020 : e;
+	bits = (uint64_t)(1023 - e) << 52;
+	memcpy(&s, &bits, sizeof s);
+	return s;
 }
 
-static inline int axisrot__expol(long double u, long double v, long double w)
+static inline long double axisrot__scalel(long double u, long double v, long double w)
 {
+	long double m = fabsl(u) > fabsl(v) ? fabsl(u) : fabsl(v);
 	int e;
-	(void)frexpl(fmaxl(fmaxl(fabsl(u), fabsl(v)), fabsl(w)), &e);
-	return e;
+	m = m > fabsl(w) ? m : fabsl(w);
+	(void)frexpl(m, &e);
+	e = e > 16380 ? 16380 : e < -16380 ? -16380 : e;
+	return ldexpl(1, -e);
 }
 
 /* The batch functions are compiled for the CPU they run on: AVX2 and

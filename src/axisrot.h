@@ -35,7 +35,9 @@ enum {
 	AXISROT_OK = 0,
 	AXISROT_EZERO = 1,      /* the direction <u,v,w> is zero, or P1 = P2 */
 	AXISROT_EINVAL = 2,     /* an input is NaN or infinite */
-	AXISROT_ERANGE = 3,     /* a result would overflow (or, paper style, L does) */
+	AXISROT_ERANGE = 3,     /* a coordinate exceeds MAX/32 in magnitude (below that no
+				   result overflows); paper style: L = u^2+v^2+w^2 or a
+				   result out of the range of the type */
 	AXISROT_EPARALLEL = 4   /* T_xz, T_z: <u,v,w> is parallel to the z axis */
 };
 
@@ -88,7 +90,7 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a, long double b,
    in); axisrot_line_points_soa rotates three arrays in place.  Every
    argument and every coordinate is checked before anything is written:
    AXISROT_EINVAL (NaN or infinite), AXISROT_EZERO, or AXISROT_ERANGE when a
-   magnitude exceeds the type's MAX / 8 (below that no result overflows). */
+   magnitude exceeds the type's MAX / 32 (below that no result overflows). */
 
 int axisrot_line_points(double (*out)[3], const double (*in)[3], size_t n, double a, double b,
 	double c, double u, double v, double w, double theta);

@@ -20,11 +20,13 @@ int axisrot_line_matrix(double m[4][4], double a, double b, double c,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	double res[4][4];
-	const int ex = axisrot__expo(u, v, w);
-	const double t0 = ldexp(u, -ex);
-	const double t1 = ldexp(v, -ex);
-	const double t2 = ldexp(w, -ex);
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+		return AXISROT_ERANGE;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
 	const double L = t2 * t2 + (t0 * t0 + t1 * t1);
 	const double l = sqrt(L);
 	const double U = t0 / l;
@@ -43,26 +45,22 @@ int axisrot_line_matrix(double m[4][4], double a, double b, double c,
 	const double t9 = a * U + b * V + c * W;
 	const double t10 = K * (V * W);
 	const double t11 = U * S;
-	res[0][0] = 1.0 + K * (U * U - 1.0);
-	res[0][1] = t5 - t6;
-	res[0][2] = t7 + t8;
-	res[0][3] = K * (a - U * t9) + S * (b * W - c * V);
-	res[1][0] = t5 + t6;
-	res[1][1] = 1.0 + K * (V * V - 1.0);
-	res[1][2] = t10 - t11;
-	res[1][3] = K * (b - V * t9) + S * (c * U - a * W);
-	res[2][0] = t7 - t8;
-	res[2][1] = t10 + t11;
-	res[2][2] = 1.0 + K * (W * W - 1.0);
-	res[2][3] = K * (c - W * t9) + S * (a * V - b * U);
-	res[3][0] = 0.0;
-	res[3][1] = 0.0;
-	res[3][2] = 0.0;
-	res[3][3] = 1.0;
-	if (!axisrot__finite(&res[0][0], 16))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = 1.0 + K * (U * U - 1.0);
+	m[0][1] = t5 - t6;
+	m[0][2] = t7 + t8;
+	m[0][3] = K * (a - U * t9) + S * (b * W - c * V);
+	m[1][0] = t5 + t6;
+	m[1][1] = 1.0 + K * (V * V - 1.0);
+	m[1][2] = t10 - t11;
+	m[1][3] = K * (b - V * t9) + S * (c * U - a * W);
+	m[2][0] = t7 - t8;
+	m[2][1] = t10 + t11;
+	m[2][2] = 1.0 + K * (W * W - 1.0);
+	m[2][3] = K * (c - W * t9) + S * (a * V - b * U);
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
 	return AXISROT_OK;
 }
 
@@ -217,11 +215,13 @@ int axisrot_line_point(double p[3], double x, double y, double z,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	double res[3];
-	const int ex = axisrot__expo(u, v, w);
-	const double t0 = ldexp(u, -ex);
-	const double t1 = ldexp(v, -ex);
-	const double t2 = ldexp(w, -ex);
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim && fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+		return AXISROT_ERANGE;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
 	const double L = t2 * t2 + (t0 * t0 + t1 * t1);
 	const double l = sqrt(L);
 	const double U = t0 / l;
@@ -237,13 +237,9 @@ int axisrot_line_point(double p[3], double x, double y, double z,
 	const double S = ch * t4;
 	const double K = sh * t4;
 	const double t5 = U * X + V * Y + W * Z;
-	res[0] = x + (K * (U * t5 - X) + S * (V * Z - W * Y));
-	res[1] = y + (K * (V * t5 - Y) + S * (W * X - U * Z));
-	res[2] = z + (K * (W * t5 - Z) + S * (U * Y - V * X));
-	if (!axisrot__finite(res, 3))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 3; i++)
-		(p)[i] = (res)[i];
+	p[0] = x + (K * (U * t5 - X) + S * (V * Z - W * Y));
+	p[1] = y + (K * (V * t5 - Y) + S * (W * X - U * Z));
+	p[2] = z + (K * (W * t5 - Z) + S * (U * Y - V * X));
 	return AXISROT_OK;
 }
 
@@ -348,11 +344,10 @@ int axisrot_axis_matrix(double m[3][3], double u, double v, double w,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	double res[3][3];
-	const int ex = axisrot__expo(u, v, w);
-	const double t0 = ldexp(u, -ex);
-	const double t1 = ldexp(v, -ex);
-	const double t2 = ldexp(w, -ex);
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
 	const double L = t2 * t2 + (t0 * t0 + t1 * t1);
 	const double l = sqrt(L);
 	const double U = t0 / l;
@@ -370,19 +365,15 @@ int axisrot_axis_matrix(double m[3][3], double u, double v, double w,
 	const double t8 = V * S;
 	const double t9 = K * (V * W);
 	const double t10 = U * S;
-	res[0][0] = 1.0 + K * (U * U - 1.0);
-	res[0][1] = t5 - t6;
-	res[0][2] = t7 + t8;
-	res[1][0] = t5 + t6;
-	res[1][1] = 1.0 + K * (V * V - 1.0);
-	res[1][2] = t9 - t10;
-	res[2][0] = t7 - t8;
-	res[2][1] = t9 + t10;
-	res[2][2] = 1.0 + K * (W * W - 1.0);
-	if (!axisrot__finite(&res[0][0], 9))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 9; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = 1.0 + K * (U * U - 1.0);
+	m[0][1] = t5 - t6;
+	m[0][2] = t7 + t8;
+	m[1][0] = t5 + t6;
+	m[1][1] = 1.0 + K * (V * V - 1.0);
+	m[1][2] = t9 - t10;
+	m[2][0] = t7 - t8;
+	m[2][1] = t9 + t10;
+	m[2][2] = 1.0 + K * (W * W - 1.0);
 	return AXISROT_OK;
 }
 
@@ -503,11 +494,13 @@ int axisrot_axis_point(double p[3], double x, double y, double z,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	double res[3];
-	const int ex = axisrot__expo(u, v, w);
-	const double t0 = ldexp(u, -ex);
-	const double t1 = ldexp(v, -ex);
-	const double t2 = ldexp(w, -ex);
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim))
+		return AXISROT_ERANGE;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
 	const double L = t2 * t2 + (t0 * t0 + t1 * t1);
 	const double l = sqrt(L);
 	const double U = t0 / l;
@@ -520,13 +513,9 @@ int axisrot_axis_point(double p[3], double x, double y, double z,
 	const double S = ch * t4;
 	const double K = sh * t4;
 	const double t5 = x * U + y * V + z * W;
-	res[0] = x + (K * (U * t5 - x) + S * (z * V - y * W));
-	res[1] = y + (K * (V * t5 - y) + S * (x * W - z * U));
-	res[2] = z + (K * (W * t5 - z) + S * (y * U - x * V));
-	if (!axisrot__finite(res, 3))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 3; i++)
-		(p)[i] = (res)[i];
+	p[0] = x + (K * (U * t5 - x) + S * (z * V - y * W));
+	p[1] = y + (K * (V * t5 - y) + S * (x * W - z * U));
+	p[2] = z + (K * (W * t5 - z) + S * (y * U - x * V));
 	return AXISROT_OK;
 }
 
@@ -608,14 +597,16 @@ int axisrot_two_point_matrix(double m[4][4], double a, double b,
 		return AXISROT_EINVAL;
 	if (a == d && b == e && c == f)
 		return AXISROT_EZERO;
-	double res[4][4];
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim && fabs(d) <= lim && fabs(e) <= lim && fabs(f) <= lim))
+		return AXISROT_ERANGE;
 	const double u = d - a;
 	const double v = e - b;
 	const double w = f - c;
-	const int ex = axisrot__expo(u, v, w);
-	const double t0 = ldexp(u, -ex);
-	const double t1 = ldexp(v, -ex);
-	const double t2 = ldexp(w, -ex);
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
 	const double L = t2 * t2 + (t0 * t0 + t1 * t1);
 	const double l = sqrt(L);
 	const double U = t0 / l;
@@ -634,26 +625,22 @@ int axisrot_two_point_matrix(double m[4][4], double a, double b,
 	const double t9 = a * U + b * V + c * W;
 	const double t10 = K * (V * W);
 	const double t11 = U * S;
-	res[0][0] = 1.0 + K * (U * U - 1.0);
-	res[0][1] = t5 - t6;
-	res[0][2] = t7 + t8;
-	res[0][3] = K * (a - U * t9) + S * (b * W - c * V);
-	res[1][0] = t5 + t6;
-	res[1][1] = 1.0 + K * (V * V - 1.0);
-	res[1][2] = t10 - t11;
-	res[1][3] = K * (b - V * t9) + S * (c * U - a * W);
-	res[2][0] = t7 - t8;
-	res[2][1] = t10 + t11;
-	res[2][2] = 1.0 + K * (W * W - 1.0);
-	res[2][3] = K * (c - W * t9) + S * (a * V - b * U);
-	res[3][0] = 0.0;
-	res[3][1] = 0.0;
-	res[3][2] = 0.0;
-	res[3][3] = 1.0;
-	if (!axisrot__finite(&res[0][0], 16))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = 1.0 + K * (U * U - 1.0);
+	m[0][1] = t5 - t6;
+	m[0][2] = t7 + t8;
+	m[0][3] = K * (a - U * t9) + S * (b * W - c * V);
+	m[1][0] = t5 + t6;
+	m[1][1] = 1.0 + K * (V * V - 1.0);
+	m[1][2] = t10 - t11;
+	m[1][3] = K * (b - V * t9) + S * (c * U - a * W);
+	m[2][0] = t7 - t8;
+	m[2][1] = t10 + t11;
+	m[2][2] = 1.0 + K * (W * W - 1.0);
+	m[2][3] = K * (c - W * t9) + S * (a * V - b * U);
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
 	return AXISROT_OK;
 }
 
@@ -1026,29 +1013,24 @@ int axisrot_t_xz(double m[4][4], double u, double v, double w)
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0)
 		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
-	double res[4][4];
 	const double r = hypot(u, v);
 	const double t0 = u / r;
-	res[0][0] = t0;
-	res[0][1] = v / r;
-	res[0][2] = 0.0;
-	res[0][3] = 0.0;
-	res[1][0] = -v / r;
-	res[1][1] = t0;
-	res[1][2] = 0.0;
-	res[1][3] = 0.0;
-	res[2][0] = 0.0;
-	res[2][1] = 0.0;
-	res[2][2] = 1.0;
-	res[2][3] = 0.0;
-	res[3][0] = 0.0;
-	res[3][1] = 0.0;
-	res[3][2] = 0.0;
-	res[3][3] = 1.0;
-	if (!axisrot__finite(&res[0][0], 16))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = t0;
+	m[0][1] = v / r;
+	m[0][2] = 0.0;
+	m[0][3] = 0.0;
+	m[1][0] = -v / r;
+	m[1][1] = t0;
+	m[1][2] = 0.0;
+	m[1][3] = 0.0;
+	m[2][0] = 0.0;
+	m[2][1] = 0.0;
+	m[2][2] = 1.0;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
 	return AXISROT_OK;
 }
 
@@ -1061,30 +1043,25 @@ int axisrot_t_z(double m[4][4], double u, double v, double w)
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0)
 		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
-	double res[4][4];
 	const double r = hypot(u, v);
 	const double l = hypot(r, w);
 	const double t0 = w / l;
-	res[0][0] = t0;
-	res[0][1] = 0.0;
-	res[0][2] = -r / l;
-	res[0][3] = 0.0;
-	res[1][0] = 0.0;
-	res[1][1] = 1.0;
-	res[1][2] = 0.0;
-	res[1][3] = 0.0;
-	res[2][0] = r / l;
-	res[2][1] = 0.0;
-	res[2][2] = t0;
-	res[2][3] = 0.0;
-	res[3][0] = 0.0;
-	res[3][1] = 0.0;
-	res[3][2] = 0.0;
-	res[3][3] = 1.0;
-	if (!axisrot__finite(&res[0][0], 16))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = t0;
+	m[0][1] = 0.0;
+	m[0][2] = -r / l;
+	m[0][3] = 0.0;
+	m[1][0] = 0.0;
+	m[1][1] = 1.0;
+	m[1][2] = 0.0;
+	m[1][3] = 0.0;
+	m[2][0] = r / l;
+	m[2][1] = 0.0;
+	m[2][2] = t0;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
 	return AXISROT_OK;
 }
 
@@ -1100,18 +1077,27 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	double big = fmax(fmax(fabs(a), fabs(b)), fabs(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
-			return AXISROT_EINVAL;
-		big = fmax(big, fmax(fmax(fabs(in[i][0]), fabs(in[i][1])), fabs(in[i][2])));
+	const double lim = DBL_MAX / 32;
+	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= DBL_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
-	const int ex = axisrot__expo(u, v, w);
-	const double t1 = ldexp(u, -ex);
-	const double t2 = ldexp(v, -ex);
-	const double t3 = ldexp(w, -ex);
+	}
+	const double sc = axisrot__scale(u, v, w);
+	const double t1 = u * sc;
+	const double t2 = v * sc;
+	const double t3 = w * sc;
 	const double L = t3 * t3 + (t1 * t1 + t2 * t2);
 	const double l = sqrt(L);
 	const double U = t1 / l;
@@ -1138,7 +1124,30 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 	const double t30 = t22 - t23;
 	const double t31 = t27 + t28;
 	const double t32 = K * (W * W - 1.0);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = px - a;
+			const double Y = py - b;
+			const double Z = pz - c;
+			res[j][0] = px + (X * t18 + Y * t21 + Z * t24);
+			res[j][1] = py + (X * t25 + Y * t26 + Z * t29);
+			res[j][2] = pz + (X * t30 + Y * t31 + Z * t32);
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const double px = in[i][0], py = in[i][1], pz = in[i][2];
 		const double X = px - a;
 		const double Y = py - b;
@@ -1162,14 +1171,23 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	double big = fmax(fmax(fabs(a), fabs(b)), fabs(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
-			return AXISROT_EINVAL;
-		big = fmax(big, fmax(fmax(fabs(in[i][0]), fabs(in[i][1])), fabs(in[i][2])));
+	const double lim = DBL_MAX / 32;
+	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= DBL_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
+	}
 	const double t0 = w * w;
 	const double t1 = v * v;
 	const double t2 = u * u;
@@ -1205,7 +1223,27 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 	const double t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
 	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
 		return AXISROT_ERANGE;
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			res[j][0] = t20 + (px * t11 + py * t14 + pz * t17);
+			res[j][1] = t28 + (px * t21 + py * t23 + pz * t26);
+			res[j][2] = t32 + (px * t29 + py * t30 + pz * t31);
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const double px = in[i][0], py = in[i][1], pz = in[i][2];
 		out[i][0] = t20 + (px * t11 + py * t14 + pz * t17);
 		out[i][1] = t28 + (px * t21 + py * t23 + pz * t26);
@@ -1243,7 +1281,30 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 	const double t21 = t13 - t14;
 	const double t22 = t18 + t19;
 	const double t23 = K * (w * w - 1.0);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = px - a;
+			const double Y = py - b;
+			const double Z = pz - c;
+			res[j][0] = px + (X * t9 + Y * t12 + Z * t15);
+			res[j][1] = py + (X * t16 + Y * t17 + Z * t20);
+			res[j][2] = pz + (X * t21 + Y * t22 + Z * t23);
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const double px = in[i][0], py = in[i][1], pz = in[i][2];
 		const double X = px - a;
 		const double Y = py - b;
@@ -1292,7 +1353,27 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
 	const double t27 = t3 + t4;
 	const double t28 = t5 + C * t27;
 	const double t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			res[j][0] = t16 + (px * t7 + py * t10 + pz * t13);
+			res[j][1] = t24 + (px * t17 + py * t19 + pz * t22);
+			res[j][2] = t29 + (px * t25 + py * t26 + pz * t28);
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const double px = in[i][0], py = in[i][1], pz = in[i][2];
 		out[i][0] = t16 + (px * t7 + py * t10 + pz * t13);
 		out[i][1] = t24 + (px * t17 + py * t19 + pz * t22);
@@ -1312,18 +1393,27 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	double big = fmax(fmax(fabs(a), fabs(b)), fabs(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
-			return AXISROT_EINVAL;
-		big = fmax(big, fmax(fmax(fabs(x[i]), fabs(y[i])), fabs(z[i])));
+	const double lim = DBL_MAX / 32;
+	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabs(x[i]) <= lim) | !(fabs(y[i]) <= lim) | !(fabs(z[i]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= DBL_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabs(x[i]) <= lim) | !(fabs(y[i]) <= lim) | !(fabs(z[i]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
-	const int ex = axisrot__expo(u, v, w);
-	const double t1 = ldexp(u, -ex);
-	const double t2 = ldexp(v, -ex);
-	const double t3 = ldexp(w, -ex);
+	}
+	const double sc = axisrot__scale(u, v, w);
+	const double t1 = u * sc;
+	const double t2 = v * sc;
+	const double t3 = w * sc;
 	const double L = t3 * t3 + (t1 * t1 + t2 * t2);
 	const double l = sqrt(L);
 	const double U = t1 / l;
@@ -1350,7 +1440,32 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 	const double t30 = t22 - t23;
 	const double t31 = t27 + t28;
 	const double t32 = K * (W * W - 1.0);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = px - a;
+			const double Y = py - b;
+			const double Z = pz - c;
+			res[j][0] = px + (X * t18 + Y * t21 + Z * t24);
+			res[j][1] = py + (X * t25 + Y * t26 + Z * t29);
+			res[j][2] = pz + (X * t30 + Y * t31 + Z * t32);
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
 		const double X = px - a;
 		const double Y = py - b;
@@ -1374,14 +1489,23 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	double big = fmax(fmax(fabs(a), fabs(b)), fabs(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
-			return AXISROT_EINVAL;
-		big = fmax(big, fmax(fmax(fabs(x[i]), fabs(y[i])), fabs(z[i])));
+	const double lim = DBL_MAX / 32;
+	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabs(x[i]) <= lim) | !(fabs(y[i]) <= lim) | !(fabs(z[i]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= DBL_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabs(x[i]) <= lim) | !(fabs(y[i]) <= lim) | !(fabs(z[i]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
+	}
 	const double t0 = w * w;
 	const double t1 = v * v;
 	const double t2 = u * u;
@@ -1417,7 +1541,29 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 	const double t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
 	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
 		return AXISROT_ERANGE;
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			res[j][0] = t20 + (px * t11 + py * t14 + pz * t17);
+			res[j][1] = t28 + (px * t21 + py * t23 + pz * t26);
+			res[j][2] = t32 + (px * t29 + py * t30 + pz * t31);
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
 		x[i] = t20 + (px * t11 + py * t14 + pz * t17);
 		y[i] = t28 + (px * t21 + py * t23 + pz * t26);
@@ -1455,7 +1601,32 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 	const double t21 = t13 - t14;
 	const double t22 = t18 + t19;
 	const double t23 = K * (w * w - 1.0);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = px - a;
+			const double Y = py - b;
+			const double Z = pz - c;
+			res[j][0] = px + (X * t9 + Y * t12 + Z * t15);
+			res[j][1] = py + (X * t16 + Y * t17 + Z * t20);
+			res[j][2] = pz + (X * t21 + Y * t22 + Z * t23);
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
 		const double X = px - a;
 		const double Y = py - b;
@@ -1504,7 +1675,29 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
 	const double t27 = t3 + t4;
 	const double t28 = t5 + C * t27;
 	const double t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			res[j][0] = t16 + (px * t7 + py * t10 + pz * t13);
+			res[j][1] = t24 + (px * t17 + py * t19 + pz * t22);
+			res[j][2] = t29 + (px * t25 + py * t26 + pz * t28);
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
 		x[i] = t16 + (px * t7 + py * t10 + pz * t13);
 		y[i] = t24 + (px * t17 + py * t19 + pz * t22);

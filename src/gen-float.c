@@ -20,7 +20,9 @@ int axisrot_line_matrixf(float m[4][4], float a, float b, float c,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	float res[4][4];
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+		return AXISROT_ERANGE;
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -39,26 +41,22 @@ int axisrot_line_matrixf(float m[4][4], float a, float b, float c,
 	const double t6 = (double)a * U + (double)b * V + (double)c * W;
 	const double t7 = K * (V * W);
 	const double t8 = U * S;
-	res[0][0] = (float)(1.0 + K * (U * U - 1.0));
-	res[0][1] = (float)(t2 - t3);
-	res[0][2] = (float)(t4 + t5);
-	res[0][3] = (float)(K * ((double)a - U * t6) + S * ((double)b * W - (double)c * V));
-	res[1][0] = (float)(t2 + t3);
-	res[1][1] = (float)(1.0 + K * (V * V - 1.0));
-	res[1][2] = (float)(t7 - t8);
-	res[1][3] = (float)(K * ((double)b - V * t6) + S * ((double)c * U - (double)a * W));
-	res[2][0] = (float)(t4 - t5);
-	res[2][1] = (float)(t7 + t8);
-	res[2][2] = (float)(1.0 + K * (W * W - 1.0));
-	res[2][3] = (float)(K * ((double)c - W * t6) + S * ((double)a * V - (double)b * U));
-	res[3][0] = (float)0.0;
-	res[3][1] = (float)0.0;
-	res[3][2] = (float)0.0;
-	res[3][3] = (float)1.0;
-	if (!axisrot__finitef(&res[0][0], 16))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
+	m[0][1] = (float)(t2 - t3);
+	m[0][2] = (float)(t4 + t5);
+	m[0][3] = (float)(K * ((double)a - U * t6) + S * ((double)b * W - (double)c * V));
+	m[1][0] = (float)(t2 + t3);
+	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
+	m[1][2] = (float)(t7 - t8);
+	m[1][3] = (float)(K * ((double)b - V * t6) + S * ((double)c * U - (double)a * W));
+	m[2][0] = (float)(t4 - t5);
+	m[2][1] = (float)(t7 + t8);
+	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
+	m[2][3] = (float)(K * ((double)c - W * t6) + S * ((double)a * V - (double)b * U));
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
 	return AXISROT_OK;
 }
 
@@ -212,7 +210,9 @@ int axisrot_line_pointf(float p[3], float x, float y, float z, float a,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	float res[3];
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+		return AXISROT_ERANGE;
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -228,13 +228,9 @@ int axisrot_line_pointf(float p[3], float x, float y, float z, float a,
 	const double S = ch * t1;
 	const double K = sh * t1;
 	const double t2 = U * X + V * Y + W * Z;
-	res[0] = (float)((double)x + (K * (U * t2 - X) + S * (V * Z - W * Y)));
-	res[1] = (float)((double)y + (K * (V * t2 - Y) + S * (W * X - U * Z)));
-	res[2] = (float)((double)z + (K * (W * t2 - Z) + S * (U * Y - V * X)));
-	if (!axisrot__finitef(res, 3))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 3; i++)
-		(p)[i] = (res)[i];
+	p[0] = (float)((double)x + (K * (U * t2 - X) + S * (V * Z - W * Y)));
+	p[1] = (float)((double)y + (K * (V * t2 - Y) + S * (W * X - U * Z)));
+	p[2] = (float)((double)z + (K * (W * t2 - Z) + S * (U * Y - V * X)));
 	return AXISROT_OK;
 }
 
@@ -337,7 +333,6 @@ int axisrot_axis_matrixf(float m[3][3], float u, float v, float w,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	float res[3][3];
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -355,19 +350,15 @@ int axisrot_axis_matrixf(float m[3][3], float u, float v, float w,
 	const double t5 = V * S;
 	const double t6 = K * (V * W);
 	const double t7 = U * S;
-	res[0][0] = (float)(1.0 + K * (U * U - 1.0));
-	res[0][1] = (float)(t2 - t3);
-	res[0][2] = (float)(t4 + t5);
-	res[1][0] = (float)(t2 + t3);
-	res[1][1] = (float)(1.0 + K * (V * V - 1.0));
-	res[1][2] = (float)(t6 - t7);
-	res[2][0] = (float)(t4 - t5);
-	res[2][1] = (float)(t6 + t7);
-	res[2][2] = (float)(1.0 + K * (W * W - 1.0));
-	if (!axisrot__finitef(&res[0][0], 9))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 9; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
+	m[0][1] = (float)(t2 - t3);
+	m[0][2] = (float)(t4 + t5);
+	m[1][0] = (float)(t2 + t3);
+	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
+	m[1][2] = (float)(t6 - t7);
+	m[2][0] = (float)(t4 - t5);
+	m[2][1] = (float)(t6 + t7);
+	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
 	return AXISROT_OK;
 }
 
@@ -488,7 +479,9 @@ int axisrot_axis_pointf(float p[3], float x, float y, float z, float u,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	float res[3];
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
+		return AXISROT_ERANGE;
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -501,13 +494,9 @@ int axisrot_axis_pointf(float p[3], float x, float y, float z, float u,
 	const double S = ch * t1;
 	const double K = sh * t1;
 	const double t2 = (double)x * U + (double)y * V + (double)z * W;
-	res[0] = (float)((double)x + (K * (U * t2 - (double)x) + S * ((double)z * V - (double)y * W)));
-	res[1] = (float)((double)y + (K * (V * t2 - (double)y) + S * ((double)x * W - (double)z * U)));
-	res[2] = (float)((double)z + (K * (W * t2 - (double)z) + S * ((double)y * U - (double)x * V)));
-	if (!axisrot__finitef(res, 3))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 3; i++)
-		(p)[i] = (res)[i];
+	p[0] = (float)((double)x + (K * (U * t2 - (double)x) + S * ((double)z * V - (double)y * W)));
+	p[1] = (float)((double)y + (K * (V * t2 - (double)y) + S * ((double)x * W - (double)z * U)));
+	p[2] = (float)((double)z + (K * (W * t2 - (double)z) + S * ((double)y * U - (double)x * V)));
 	return AXISROT_OK;
 }
 
@@ -589,7 +578,9 @@ int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c,
 		return AXISROT_EINVAL;
 	if (a == d && b == e && c == f)
 		return AXISROT_EZERO;
-	float res[4][4];
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim && fabsf(d) <= lim && fabsf(e) <= lim && fabsf(f) <= lim))
+		return AXISROT_ERANGE;
 	const double u = (double)d - (double)a;
 	const double v = (double)e - (double)b;
 	const double w = (double)f - (double)c;
@@ -611,26 +602,22 @@ int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c,
 	const double t6 = (double)a * U + (double)b * V + (double)c * W;
 	const double t7 = K * (V * W);
 	const double t8 = U * S;
-	res[0][0] = (float)(1.0 + K * (U * U - 1.0));
-	res[0][1] = (float)(t2 - t3);
-	res[0][2] = (float)(t4 + t5);
-	res[0][3] = (float)(K * ((double)a - U * t6) + S * ((double)b * W - (double)c * V));
-	res[1][0] = (float)(t2 + t3);
-	res[1][1] = (float)(1.0 + K * (V * V - 1.0));
-	res[1][2] = (float)(t7 - t8);
-	res[1][3] = (float)(K * ((double)b - V * t6) + S * ((double)c * U - (double)a * W));
-	res[2][0] = (float)(t4 - t5);
-	res[2][1] = (float)(t7 + t8);
-	res[2][2] = (float)(1.0 + K * (W * W - 1.0));
-	res[2][3] = (float)(K * ((double)c - W * t6) + S * ((double)a * V - (double)b * U));
-	res[3][0] = (float)0.0;
-	res[3][1] = (float)0.0;
-	res[3][2] = (float)0.0;
-	res[3][3] = (float)1.0;
-	if (!axisrot__finitef(&res[0][0], 16))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
+	m[0][1] = (float)(t2 - t3);
+	m[0][2] = (float)(t4 + t5);
+	m[0][3] = (float)(K * ((double)a - U * t6) + S * ((double)b * W - (double)c * V));
+	m[1][0] = (float)(t2 + t3);
+	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
+	m[1][2] = (float)(t7 - t8);
+	m[1][3] = (float)(K * ((double)b - V * t6) + S * ((double)c * U - (double)a * W));
+	m[2][0] = (float)(t4 - t5);
+	m[2][1] = (float)(t7 + t8);
+	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
+	m[2][3] = (float)(K * ((double)c - W * t6) + S * ((double)a * V - (double)b * U));
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
 	return AXISROT_OK;
 }
 
@@ -1001,29 +988,24 @@ int axisrot_t_xzf(float m[4][4], float u, float v, float w)
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0)
 		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
-	float res[4][4];
 	const double r = hypot((double)u, (double)v);
 	const double t0 = (double)u / r;
-	res[0][0] = (float)t0;
-	res[0][1] = (float)((double)v / r);
-	res[0][2] = (float)0.0;
-	res[0][3] = (float)0.0;
-	res[1][0] = (float)(-(double)v / r);
-	res[1][1] = (float)t0;
-	res[1][2] = (float)0.0;
-	res[1][3] = (float)0.0;
-	res[2][0] = (float)0.0;
-	res[2][1] = (float)0.0;
-	res[2][2] = (float)1.0;
-	res[2][3] = (float)0.0;
-	res[3][0] = (float)0.0;
-	res[3][1] = (float)0.0;
-	res[3][2] = (float)0.0;
-	res[3][3] = (float)1.0;
-	if (!axisrot__finitef(&res[0][0], 16))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = (float)t0;
+	m[0][1] = (float)((double)v / r);
+	m[0][2] = (float)0.0;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)(-(double)v / r);
+	m[1][1] = (float)t0;
+	m[1][2] = (float)0.0;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)0.0;
+	m[2][1] = (float)0.0;
+	m[2][2] = (float)1.0;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
 	return AXISROT_OK;
 }
 
@@ -1036,30 +1018,25 @@ int axisrot_t_zf(float m[4][4], float u, float v, float w)
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0)
 		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
-	float res[4][4];
 	const double r = hypot((double)u, (double)v);
 	const double l = hypot(r, (double)w);
 	const double t0 = (double)w / l;
-	res[0][0] = (float)t0;
-	res[0][1] = (float)0.0;
-	res[0][2] = (float)(-r / l);
-	res[0][3] = (float)0.0;
-	res[1][0] = (float)0.0;
-	res[1][1] = (float)1.0;
-	res[1][2] = (float)0.0;
-	res[1][3] = (float)0.0;
-	res[2][0] = (float)(r / l);
-	res[2][1] = (float)0.0;
-	res[2][2] = (float)t0;
-	res[2][3] = (float)0.0;
-	res[3][0] = (float)0.0;
-	res[3][1] = (float)0.0;
-	res[3][2] = (float)0.0;
-	res[3][3] = (float)1.0;
-	if (!axisrot__finitef(&res[0][0], 16))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = (float)t0;
+	m[0][1] = (float)0.0;
+	m[0][2] = (float)(-r / l);
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)0.0;
+	m[1][1] = (float)1.0;
+	m[1][2] = (float)0.0;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)(r / l);
+	m[2][1] = (float)0.0;
+	m[2][2] = (float)t0;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
 	return AXISROT_OK;
 }
 
@@ -1074,14 +1051,23 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	float big = fmaxf(fmaxf(fabsf(a), fabsf(b)), fabsf(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
-			return AXISROT_EINVAL;
-		big = fmaxf(big, fmaxf(fmaxf(fabsf(in[i][0]), fabsf(in[i][1])), fabsf(in[i][2])));
+	const float lim = FLT_MAX / 32;
+	int out_of_range = !(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= FLT_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
+	}
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -1108,7 +1094,30 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 	const double t26 = t18 - t19;
 	const double t27 = t23 + t24;
 	const double t28 = K * (W * W - 1.0);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = (double)px - (double)a;
+			const double Y = (double)py - (double)b;
+			const double Z = (double)pz - (double)c;
+			res[j][0] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
+			res[j][1] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
+			res[j][2] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const float px = in[i][0], py = in[i][1], pz = in[i][2];
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
@@ -1132,14 +1141,23 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	float big = fmaxf(fmaxf(fabsf(a), fabsf(b)), fabsf(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
-			return AXISROT_EINVAL;
-		big = fmaxf(big, fmaxf(fmaxf(fabsf(in[i][0]), fabsf(in[i][1])), fabsf(in[i][2])));
+	const float lim = FLT_MAX / 32;
+	int out_of_range = !(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= FLT_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
+	}
 	const float t0 = w * w;
 	const float t1 = v * v;
 	const float t2 = u * u;
@@ -1175,7 +1193,27 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 	const float t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
 	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
 		return AXISROT_ERANGE;
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			res[j][0] = t20 + (px * t11 + py * t14 + pz * t17);
+			res[j][1] = t28 + (px * t21 + py * t23 + pz * t26);
+			res[j][2] = t32 + (px * t29 + py * t30 + pz * t31);
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const float px = in[i][0], py = in[i][1], pz = in[i][2];
 		out[i][0] = t20 + (px * t11 + py * t14 + pz * t17);
 		out[i][1] = t28 + (px * t21 + py * t23 + pz * t26);
@@ -1213,7 +1251,30 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 	const double t21 = t13 - t14;
 	const double t22 = t18 + t19;
 	const double t23 = K * ((double)w * (double)w - 1.0);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = (double)px - (double)a;
+			const double Y = (double)py - (double)b;
+			const double Z = (double)pz - (double)c;
+			res[j][0] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
+			res[j][1] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
+			res[j][2] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const float px = in[i][0], py = in[i][1], pz = in[i][2];
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
@@ -1262,7 +1323,27 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
 	const float t27 = t3 + t4;
 	const float t28 = t5 + C * t27;
 	const float t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			res[j][0] = t16 + (px * t7 + py * t10 + pz * t13);
+			res[j][1] = t24 + (px * t17 + py * t19 + pz * t22);
+			res[j][2] = t29 + (px * t25 + py * t26 + pz * t28);
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const float px = in[i][0], py = in[i][1], pz = in[i][2];
 		out[i][0] = t16 + (px * t7 + py * t10 + pz * t13);
 		out[i][1] = t24 + (px * t17 + py * t19 + pz * t22);
@@ -1281,14 +1362,23 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	float big = fmaxf(fmaxf(fabsf(a), fabsf(b)), fabsf(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
-			return AXISROT_EINVAL;
-		big = fmaxf(big, fmaxf(fmaxf(fabsf(x[i]), fabsf(y[i])), fabsf(z[i])));
+	const float lim = FLT_MAX / 32;
+	int out_of_range = !(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsf(x[i]) <= lim) | !(fabsf(y[i]) <= lim) | !(fabsf(z[i]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= FLT_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsf(x[i]) <= lim) | !(fabsf(y[i]) <= lim) | !(fabsf(z[i]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
+	}
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -1315,7 +1405,32 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 	const double t26 = t18 - t19;
 	const double t27 = t23 + t24;
 	const double t28 = K * (W * W - 1.0);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = (double)px - (double)a;
+			const double Y = (double)py - (double)b;
+			const double Z = (double)pz - (double)c;
+			res[j][0] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
+			res[j][1] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
+			res[j][2] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
@@ -1339,14 +1454,23 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	float big = fmaxf(fmaxf(fabsf(a), fabsf(b)), fabsf(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
-			return AXISROT_EINVAL;
-		big = fmaxf(big, fmaxf(fmaxf(fabsf(x[i]), fabsf(y[i])), fabsf(z[i])));
+	const float lim = FLT_MAX / 32;
+	int out_of_range = !(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsf(x[i]) <= lim) | !(fabsf(y[i]) <= lim) | !(fabsf(z[i]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= FLT_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsf(x[i]) <= lim) | !(fabsf(y[i]) <= lim) | !(fabsf(z[i]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
+	}
 	const float t0 = w * w;
 	const float t1 = v * v;
 	const float t2 = u * u;
@@ -1382,7 +1506,29 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 	const float t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
 	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
 		return AXISROT_ERANGE;
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			res[j][0] = t20 + (px * t11 + py * t14 + pz * t17);
+			res[j][1] = t28 + (px * t21 + py * t23 + pz * t26);
+			res[j][2] = t32 + (px * t29 + py * t30 + pz * t31);
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
 		x[i] = t20 + (px * t11 + py * t14 + pz * t17);
 		y[i] = t28 + (px * t21 + py * t23 + pz * t26);
@@ -1419,7 +1565,32 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 	const double t21 = t13 - t14;
 	const double t22 = t18 + t19;
 	const double t23 = K * ((double)w * (double)w - 1.0);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = (double)px - (double)a;
+			const double Y = (double)py - (double)b;
+			const double Z = (double)pz - (double)c;
+			res[j][0] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
+			res[j][1] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
+			res[j][2] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
@@ -1468,7 +1639,29 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 	const float t27 = t3 + t4;
 	const float t28 = t5 + C * t27;
 	const float t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			res[j][0] = t16 + (px * t7 + py * t10 + pz * t13);
+			res[j][1] = t24 + (px * t17 + py * t19 + pz * t22);
+			res[j][2] = t29 + (px * t25 + py * t26 + pz * t28);
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
 		x[i] = t16 + (px * t7 + py * t10 + pz * t13);
 		y[i] = t24 + (px * t17 + py * t19 + pz * t22);

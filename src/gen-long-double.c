@@ -21,11 +21,13 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	long double res[4][4];
-	const int ex = axisrot__expol(u, v, w);
-	const long double t0 = ldexpl(u, -ex);
-	const long double t1 = ldexpl(v, -ex);
-	const long double t2 = ldexpl(w, -ex);
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+		return AXISROT_ERANGE;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
 	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
 	const long double l = sqrtl(L);
 	const long double U = t0 / l;
@@ -44,26 +46,22 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 	const long double t9 = a * U + b * V + c * W;
 	const long double t10 = K * (V * W);
 	const long double t11 = U * S;
-	res[0][0] = 1.0L + K * (U * U - 1.0L);
-	res[0][1] = t5 - t6;
-	res[0][2] = t7 + t8;
-	res[0][3] = K * (a - U * t9) + S * (b * W - c * V);
-	res[1][0] = t5 + t6;
-	res[1][1] = 1.0L + K * (V * V - 1.0L);
-	res[1][2] = t10 - t11;
-	res[1][3] = K * (b - V * t9) + S * (c * U - a * W);
-	res[2][0] = t7 - t8;
-	res[2][1] = t10 + t11;
-	res[2][2] = 1.0L + K * (W * W - 1.0L);
-	res[2][3] = K * (c - W * t9) + S * (a * V - b * U);
-	res[3][0] = 0.0L;
-	res[3][1] = 0.0L;
-	res[3][2] = 0.0L;
-	res[3][3] = 1.0L;
-	if (!axisrot__finitel(&res[0][0], 16))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = 1.0L + K * (U * U - 1.0L);
+	m[0][1] = t5 - t6;
+	m[0][2] = t7 + t8;
+	m[0][3] = K * (a - U * t9) + S * (b * W - c * V);
+	m[1][0] = t5 + t6;
+	m[1][1] = 1.0L + K * (V * V - 1.0L);
+	m[1][2] = t10 - t11;
+	m[1][3] = K * (b - V * t9) + S * (c * U - a * W);
+	m[2][0] = t7 - t8;
+	m[2][1] = t10 + t11;
+	m[2][2] = 1.0L + K * (W * W - 1.0L);
+	m[2][3] = K * (c - W * t9) + S * (a * V - b * U);
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
 	return AXISROT_OK;
 }
 
@@ -221,11 +219,13 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	long double res[3];
-	const int ex = axisrot__expol(u, v, w);
-	const long double t0 = ldexpl(u, -ex);
-	const long double t1 = ldexpl(v, -ex);
-	const long double t2 = ldexpl(w, -ex);
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim && fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+		return AXISROT_ERANGE;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
 	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
 	const long double l = sqrtl(L);
 	const long double U = t0 / l;
@@ -241,13 +241,9 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
 	const long double S = ch * t4;
 	const long double K = sh * t4;
 	const long double t5 = U * X + V * Y + W * Z;
-	res[0] = x + (K * (U * t5 - X) + S * (V * Z - W * Y));
-	res[1] = y + (K * (V * t5 - Y) + S * (W * X - U * Z));
-	res[2] = z + (K * (W * t5 - Z) + S * (U * Y - V * X));
-	if (!axisrot__finitel(res, 3))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 3; i++)
-		(p)[i] = (res)[i];
+	p[0] = x + (K * (U * t5 - X) + S * (V * Z - W * Y));
+	p[1] = y + (K * (V * t5 - Y) + S * (W * X - U * Z));
+	p[2] = z + (K * (W * t5 - Z) + S * (U * Y - V * X));
 	return AXISROT_OK;
 }
 
@@ -353,11 +349,10 @@ int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	long double res[3][3];
-	const int ex = axisrot__expol(u, v, w);
-	const long double t0 = ldexpl(u, -ex);
-	const long double t1 = ldexpl(v, -ex);
-	const long double t2 = ldexpl(w, -ex);
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
 	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
 	const long double l = sqrtl(L);
 	const long double U = t0 / l;
@@ -375,19 +370,15 @@ int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 	const long double t8 = V * S;
 	const long double t9 = K * (V * W);
 	const long double t10 = U * S;
-	res[0][0] = 1.0L + K * (U * U - 1.0L);
-	res[0][1] = t5 - t6;
-	res[0][2] = t7 + t8;
-	res[1][0] = t5 + t6;
-	res[1][1] = 1.0L + K * (V * V - 1.0L);
-	res[1][2] = t9 - t10;
-	res[2][0] = t7 - t8;
-	res[2][1] = t9 + t10;
-	res[2][2] = 1.0L + K * (W * W - 1.0L);
-	if (!axisrot__finitel(&res[0][0], 9))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 9; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = 1.0L + K * (U * U - 1.0L);
+	m[0][1] = t5 - t6;
+	m[0][2] = t7 + t8;
+	m[1][0] = t5 + t6;
+	m[1][1] = 1.0L + K * (V * V - 1.0L);
+	m[1][2] = t9 - t10;
+	m[2][0] = t7 - t8;
+	m[2][1] = t9 + t10;
+	m[2][2] = 1.0L + K * (W * W - 1.0L);
 	return AXISROT_OK;
 }
 
@@ -509,11 +500,13 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	long double res[3];
-	const int ex = axisrot__expol(u, v, w);
-	const long double t0 = ldexpl(u, -ex);
-	const long double t1 = ldexpl(v, -ex);
-	const long double t2 = ldexpl(w, -ex);
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim))
+		return AXISROT_ERANGE;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
 	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
 	const long double l = sqrtl(L);
 	const long double U = t0 / l;
@@ -526,13 +519,9 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
 	const long double S = ch * t4;
 	const long double K = sh * t4;
 	const long double t5 = x * U + y * V + z * W;
-	res[0] = x + (K * (U * t5 - x) + S * (z * V - y * W));
-	res[1] = y + (K * (V * t5 - y) + S * (x * W - z * U));
-	res[2] = z + (K * (W * t5 - z) + S * (y * U - x * V));
-	if (!axisrot__finitel(res, 3))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 3; i++)
-		(p)[i] = (res)[i];
+	p[0] = x + (K * (U * t5 - x) + S * (z * V - y * W));
+	p[1] = y + (K * (V * t5 - y) + S * (x * W - z * U));
+	p[2] = z + (K * (W * t5 - z) + S * (y * U - x * V));
 	return AXISROT_OK;
 }
 
@@ -618,14 +607,16 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a,
 		return AXISROT_EINVAL;
 	if (a == d && b == e && c == f)
 		return AXISROT_EZERO;
-	long double res[4][4];
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim && fabsl(d) <= lim && fabsl(e) <= lim && fabsl(f) <= lim))
+		return AXISROT_ERANGE;
 	const long double u = d - a;
 	const long double v = e - b;
 	const long double w = f - c;
-	const int ex = axisrot__expol(u, v, w);
-	const long double t0 = ldexpl(u, -ex);
-	const long double t1 = ldexpl(v, -ex);
-	const long double t2 = ldexpl(w, -ex);
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
 	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
 	const long double l = sqrtl(L);
 	const long double U = t0 / l;
@@ -644,26 +635,22 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a,
 	const long double t9 = a * U + b * V + c * W;
 	const long double t10 = K * (V * W);
 	const long double t11 = U * S;
-	res[0][0] = 1.0L + K * (U * U - 1.0L);
-	res[0][1] = t5 - t6;
-	res[0][2] = t7 + t8;
-	res[0][3] = K * (a - U * t9) + S * (b * W - c * V);
-	res[1][0] = t5 + t6;
-	res[1][1] = 1.0L + K * (V * V - 1.0L);
-	res[1][2] = t10 - t11;
-	res[1][3] = K * (b - V * t9) + S * (c * U - a * W);
-	res[2][0] = t7 - t8;
-	res[2][1] = t10 + t11;
-	res[2][2] = 1.0L + K * (W * W - 1.0L);
-	res[2][3] = K * (c - W * t9) + S * (a * V - b * U);
-	res[3][0] = 0.0L;
-	res[3][1] = 0.0L;
-	res[3][2] = 0.0L;
-	res[3][3] = 1.0L;
-	if (!axisrot__finitel(&res[0][0], 16))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = 1.0L + K * (U * U - 1.0L);
+	m[0][1] = t5 - t6;
+	m[0][2] = t7 + t8;
+	m[0][3] = K * (a - U * t9) + S * (b * W - c * V);
+	m[1][0] = t5 + t6;
+	m[1][1] = 1.0L + K * (V * V - 1.0L);
+	m[1][2] = t10 - t11;
+	m[1][3] = K * (b - V * t9) + S * (c * U - a * W);
+	m[2][0] = t7 - t8;
+	m[2][1] = t10 + t11;
+	m[2][2] = 1.0L + K * (W * W - 1.0L);
+	m[2][3] = K * (c - W * t9) + S * (a * V - b * U);
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
 	return AXISROT_OK;
 }
 
@@ -1041,29 +1028,24 @@ int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0)
 		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
-	long double res[4][4];
 	const long double r = hypotl(u, v);
 	const long double t0 = u / r;
-	res[0][0] = t0;
-	res[0][1] = v / r;
-	res[0][2] = 0.0L;
-	res[0][3] = 0.0L;
-	res[1][0] = -v / r;
-	res[1][1] = t0;
-	res[1][2] = 0.0L;
-	res[1][3] = 0.0L;
-	res[2][0] = 0.0L;
-	res[2][1] = 0.0L;
-	res[2][2] = 1.0L;
-	res[2][3] = 0.0L;
-	res[3][0] = 0.0L;
-	res[3][1] = 0.0L;
-	res[3][2] = 0.0L;
-	res[3][3] = 1.0L;
-	if (!axisrot__finitel(&res[0][0], 16))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = t0;
+	m[0][1] = v / r;
+	m[0][2] = 0.0L;
+	m[0][3] = 0.0L;
+	m[1][0] = -v / r;
+	m[1][1] = t0;
+	m[1][2] = 0.0L;
+	m[1][3] = 0.0L;
+	m[2][0] = 0.0L;
+	m[2][1] = 0.0L;
+	m[2][2] = 1.0L;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
 	return AXISROT_OK;
 }
 
@@ -1077,30 +1059,25 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0)
 		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
-	long double res[4][4];
 	const long double r = hypotl(u, v);
 	const long double l = hypotl(r, w);
 	const long double t0 = w / l;
-	res[0][0] = t0;
-	res[0][1] = 0.0L;
-	res[0][2] = -r / l;
-	res[0][3] = 0.0L;
-	res[1][0] = 0.0L;
-	res[1][1] = 1.0L;
-	res[1][2] = 0.0L;
-	res[1][3] = 0.0L;
-	res[2][0] = r / l;
-	res[2][1] = 0.0L;
-	res[2][2] = t0;
-	res[2][3] = 0.0L;
-	res[3][0] = 0.0L;
-	res[3][1] = 0.0L;
-	res[3][2] = 0.0L;
-	res[3][3] = 1.0L;
-	if (!axisrot__finitel(&res[0][0], 16))
-		return AXISROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = t0;
+	m[0][1] = 0.0L;
+	m[0][2] = -r / l;
+	m[0][3] = 0.0L;
+	m[1][0] = 0.0L;
+	m[1][1] = 1.0L;
+	m[1][2] = 0.0L;
+	m[1][3] = 0.0L;
+	m[2][0] = r / l;
+	m[2][1] = 0.0L;
+	m[2][2] = t0;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
 	return AXISROT_OK;
 }
 
@@ -1116,18 +1093,27 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	long double big = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
-			return AXISROT_EINVAL;
-		big = fmaxl(big, fmaxl(fmaxl(fabsl(in[i][0]), fabsl(in[i][1])), fabsl(in[i][2])));
+	const long double lim = LDBL_MAX / 32;
+	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= LDBL_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
-	const int ex = axisrot__expol(u, v, w);
-	const long double t1 = ldexpl(u, -ex);
-	const long double t2 = ldexpl(v, -ex);
-	const long double t3 = ldexpl(w, -ex);
+	}
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t1 = u * sc;
+	const long double t2 = v * sc;
+	const long double t3 = w * sc;
 	const long double L = t3 * t3 + (t1 * t1 + t2 * t2);
 	const long double l = sqrtl(L);
 	const long double U = t1 / l;
@@ -1154,7 +1140,30 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 	const long double t30 = t22 - t23;
 	const long double t31 = t27 + t28;
 	const long double t32 = K * (W * W - 1.0L);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double X = px - a;
+			const long double Y = py - b;
+			const long double Z = pz - c;
+			res[j][0] = px + (X * t18 + Y * t21 + Z * t24);
+			res[j][1] = py + (X * t25 + Y * t26 + Z * t29);
+			res[j][2] = pz + (X * t30 + Y * t31 + Z * t32);
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
 		const long double X = px - a;
 		const long double Y = py - b;
@@ -1178,14 +1187,23 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	long double big = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
-			return AXISROT_EINVAL;
-		big = fmaxl(big, fmaxl(fmaxl(fabsl(in[i][0]), fabsl(in[i][1])), fabsl(in[i][2])));
+	const long double lim = LDBL_MAX / 32;
+	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= LDBL_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
+	}
 	const long double t0 = w * w;
 	const long double t1 = v * v;
 	const long double t2 = u * u;
@@ -1221,7 +1239,27 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 	const long double t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
 	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
 		return AXISROT_ERANGE;
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			res[j][0] = t20 + (px * t11 + py * t14 + pz * t17);
+			res[j][1] = t28 + (px * t21 + py * t23 + pz * t26);
+			res[j][2] = t32 + (px * t29 + py * t30 + pz * t31);
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
 		out[i][0] = t20 + (px * t11 + py * t14 + pz * t17);
 		out[i][1] = t28 + (px * t21 + py * t23 + pz * t26);
@@ -1259,7 +1297,30 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 	const long double t21 = t13 - t14;
 	const long double t22 = t18 + t19;
 	const long double t23 = K * (w * w - 1.0L);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double X = px - a;
+			const long double Y = py - b;
+			const long double Z = pz - c;
+			res[j][0] = px + (X * t9 + Y * t12 + Z * t15);
+			res[j][1] = py + (X * t16 + Y * t17 + Z * t20);
+			res[j][2] = pz + (X * t21 + Y * t22 + Z * t23);
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
 		const long double X = px - a;
 		const long double Y = py - b;
@@ -1308,7 +1369,27 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
 	const long double t27 = t3 + t4;
 	const long double t28 = t5 + C * t27;
 	const long double t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			res[j][0] = t16 + (px * t7 + py * t10 + pz * t13);
+			res[j][1] = t24 + (px * t17 + py * t19 + pz * t22);
+			res[j][2] = t29 + (px * t25 + py * t26 + pz * t28);
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
 		out[i][0] = t16 + (px * t7 + py * t10 + pz * t13);
 		out[i][1] = t24 + (px * t17 + py * t19 + pz * t22);
@@ -1328,18 +1409,27 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	long double big = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
-			return AXISROT_EINVAL;
-		big = fmaxl(big, fmaxl(fmaxl(fabsl(x[i]), fabsl(y[i])), fabsl(z[i])));
+	const long double lim = LDBL_MAX / 32;
+	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsl(x[i]) <= lim) | !(fabsl(y[i]) <= lim) | !(fabsl(z[i]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= LDBL_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsl(x[i]) <= lim) | !(fabsl(y[i]) <= lim) | !(fabsl(z[i]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
-	const int ex = axisrot__expol(u, v, w);
-	const long double t1 = ldexpl(u, -ex);
-	const long double t2 = ldexpl(v, -ex);
-	const long double t3 = ldexpl(w, -ex);
+	}
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t1 = u * sc;
+	const long double t2 = v * sc;
+	const long double t3 = w * sc;
 	const long double L = t3 * t3 + (t1 * t1 + t2 * t2);
 	const long double l = sqrtl(L);
 	const long double U = t1 / l;
@@ -1366,7 +1456,32 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 	const long double t30 = t22 - t23;
 	const long double t31 = t27 + t28;
 	const long double t32 = K * (W * W - 1.0L);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double X = px - a;
+			const long double Y = py - b;
+			const long double Z = pz - c;
+			res[j][0] = px + (X * t18 + Y * t21 + Z * t24);
+			res[j][1] = py + (X * t25 + Y * t26 + Z * t29);
+			res[j][2] = pz + (X * t30 + Y * t31 + Z * t32);
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
 		const long double X = px - a;
 		const long double Y = py - b;
@@ -1390,14 +1505,23 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	long double big = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
-			return AXISROT_EINVAL;
-		big = fmaxl(big, fmaxl(fmaxl(fabsl(x[i]), fabsl(y[i])), fabsl(z[i])));
+	const long double lim = LDBL_MAX / 32;
+	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsl(x[i]) <= lim) | !(fabsl(y[i]) <= lim) | !(fabsl(z[i]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= LDBL_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsl(x[i]) <= lim) | !(fabsl(y[i]) <= lim) | !(fabsl(z[i]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
+	}
 	const long double t0 = w * w;
 	const long double t1 = v * v;
 	const long double t2 = u * u;
@@ -1433,7 +1557,29 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 	const long double t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
 	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
 		return AXISROT_ERANGE;
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			res[j][0] = t20 + (px * t11 + py * t14 + pz * t17);
+			res[j][1] = t28 + (px * t21 + py * t23 + pz * t26);
+			res[j][2] = t32 + (px * t29 + py * t30 + pz * t31);
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
 		x[i] = t20 + (px * t11 + py * t14 + pz * t17);
 		y[i] = t28 + (px * t21 + py * t23 + pz * t26);
@@ -1471,7 +1617,32 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 	const long double t21 = t13 - t14;
 	const long double t22 = t18 + t19;
 	const long double t23 = K * (w * w - 1.0L);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double X = px - a;
+			const long double Y = py - b;
+			const long double Z = pz - c;
+			res[j][0] = px + (X * t9 + Y * t12 + Z * t15);
+			res[j][1] = py + (X * t16 + Y * t17 + Z * t20);
+			res[j][2] = pz + (X * t21 + Y * t22 + Z * t23);
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
 		const long double X = px - a;
 		const long double Y = py - b;
@@ -1520,7 +1691,29 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
 	const long double t27 = t3 + t4;
 	const long double t28 = t5 + C * t27;
 	const long double t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			res[j][0] = t16 + (px * t7 + py * t10 + pz * t13);
+			res[j][1] = t24 + (px * t17 + py * t19 + pz * t22);
+			res[j][2] = t29 + (px * t25 + py * t26 + pz * t28);
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
 		x[i] = t16 + (px * t7 + py * t10 + pz * t13);
 		y[i] = t24 + (px * t17 + py * t19 + pz * t22);

@@ -23,11 +23,11 @@
 {"double", "accurate", "line_point_unit", "fixed", 3.2}, /* measured 3 */
 {"double", "accurate", "line_point_unit", "norm", 4}, /* measured 3.79 */
 {"double", "accurate", "line_point_unit", "roundtrip", 6.4}, /* measured 6 */
-{"double", "accurate", "line_points_unit", "comp", 3100}, /* measured 2.94e+03 */
+{"double", "accurate", "line_points_unit", "comp", 2800}, /* measured 2.64e+03 */
 {"double", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"double", "accurate", "line_points_unit", "norm", 4.6}, /* measured 4.38 */
+{"double", "accurate", "line_points_unit", "norm", 4.9}, /* measured 4.61 */
 {"double", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"double", "accurate", "line_points", "comp", 2800}, /* measured 2.64e+03 */
+{"double", "accurate", "line_points", "comp", 440000}, /* measured 4.13e+05 */
 {"double", "accurate", "line_points", "in-place", 0}, /* measured 0 */
 {"double", "accurate", "line_points", "norm", 5}, /* measured 4.69 */
 {"double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
@@ -43,18 +43,18 @@
 {"double", "exact", "line_matrix_unit", "dir-share", 1.3}, /* measured 1.15 */
 {"double", "paper", "line_matrix_unit", "comp", 1.3e+16}, /* measured 1.17e+16 */
 {"double", "paper", "line_matrix_unit", "det", 6.4}, /* measured 6 */
-{"double", "paper", "line_matrix_unit", "fixed", 3.7}, /* measured 3.48 */
+{"double", "paper", "line_matrix_unit", "fixed", 2.9}, /* measured 2.68 */
 {"double", "paper", "line_matrix_unit", "inverse", 4.6}, /* measured 4.31 */
 {"double", "paper", "line_matrix_unit", "norm", 3.3}, /* measured 3.11 */
 {"double", "paper", "line_matrix_unit", "orth", 4.2}, /* measured 4 */
 {"double", "paper", "line_matrix", "comp", 6.6e+16}, /* measured 6.27e+16 */
-{"double", "paper", "line_matrix", "compose", 5.1}, /* measured 4.8 */
+{"double", "paper", "line_matrix", "compose", 5.4}, /* measured 5.08 */
 {"double", "paper", "line_matrix", "det", 3.4}, /* measured 3.2 */
-{"double", "paper", "line_matrix", "fixed", 4.4}, /* measured 4.12 */
+{"double", "paper", "line_matrix", "fixed", 4.2}, /* measured 3.93 */
 {"double", "paper", "line_matrix", "inverse", 3.9}, /* measured 3.63 */
 {"double", "paper", "line_matrix", "norm", 2.5}, /* measured 2.34 */
 {"double", "paper", "line_matrix", "orth", 2.8}, /* measured 2.62 */
-{"double", "paper", "line_matrix", "period", 9.5}, /* measured 9 */
+{"double", "paper", "line_matrix", "period", 7.4}, /* measured 7 */
 {"double", "paper", "line_matrix", "reverse", 0}, /* measured 0 */
 {"double", "paper", "line_matrix", "scale", 4.2}, /* measured 4 */
 {"double", "paper", "line_matrix", "scale2k", 0}, /* measured 0 */
@@ -64,16 +64,16 @@
 {"double", "paper", "line_point_unit", "fixed", 6.4}, /* measured 6 */
 {"double", "paper", "line_point_unit", "norm", 4.1}, /* measured 3.81 */
 {"double", "paper", "line_point_unit", "roundtrip", 7.4}, /* measured 7 */
-{"double", "paper", "line_points_unit", "comp", 5600000}, /* measured 5.29e+06 */
+{"double", "paper", "line_points_unit", "comp", 3900000}, /* measured 3.66e+06 */
 {"double", "paper", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"double", "paper", "line_points_unit", "norm", 4.3}, /* measured 4.04 */
+{"double", "paper", "line_points_unit", "norm", 5.6}, /* measured 5.27 */
 {"double", "paper", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"double", "paper", "line_points", "comp", 2300000}, /* measured 2.14e+06 */
+{"double", "paper", "line_points", "comp", 1400000}, /* measured 1.29e+06 */
 {"double", "paper", "line_points", "in-place", 0}, /* measured 0 */
-{"double", "paper", "line_points", "norm", 4.3}, /* measured 4.04 */
+{"double", "paper", "line_points", "norm", 4.5}, /* measured 4.21 */
 {"double", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"double", "paper", "line_point", "comp", 11000}, /* measured 1.03e+04 */
-{"double", "paper", "line_point", "fixed", 6.4}, /* measured 6 */
+{"double", "paper", "line_point", "fixed", 7.4}, /* measured 7 */
 {"double", "paper", "line_point", "norm", 4.1}, /* measured 3.83 */
 {"double", "paper", "line_point", "roundtrip", 7.4}, /* measured 7 */
 {"double", "paper", "two_point_matrix", "comp", 3.2e+16}, /* measured 3.03e+16 */
@@ -81,32 +81,32 @@
 {"double", "paper", "two_point_matrix", "norm", 2.1}, /* measured 1.93 */
 {"double", "paper", "two_point_matrix", "orth", 2.9}, /* measured 2.72 */
 {"double", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
-{"float", "accurate", "line_matrix_unit", "comp", 45000000}, /* measured 4.21e+07 */
-{"float", "accurate", "line_matrix_unit", "det", 3.4}, /* measured 3.15 */
-{"float", "accurate", "line_matrix_unit", "fixed", 4}, /* measured 3.75 */
-{"float", "accurate", "line_matrix_unit", "inverse", 6.1}, /* measured 5.75 */
-{"float", "accurate", "line_matrix_unit", "norm", 2.5}, /* measured 2.37 */
-{"float", "accurate", "line_matrix_unit", "orth", 3.8}, /* measured 3.56 */
-{"float", "accurate", "line_matrix", "comp", 18000}, /* measured 1.71e+04 */
-{"float", "accurate", "line_matrix", "compose", 2.4}, /* measured 2.25 */
-{"float", "accurate", "line_matrix", "det", 0.7}, /* measured 0.659 */
-{"float", "accurate", "line_matrix", "fixed", 1.6}, /* measured 1.52 */
-{"float", "accurate", "line_matrix", "inverse", 2.1}, /* measured 1.94 */
-{"float", "accurate", "line_matrix", "norm", 0.6}, /* measured 0.499 */
-{"float", "accurate", "line_matrix", "orth", 0.7}, /* measured 0.657 */
-{"float", "accurate", "line_matrix", "period", 9.2}, /* measured 8.75 */
+{"float", "accurate", "line_matrix_unit", "comp", 2600000}, /* measured 2.45e+06 */
+{"float", "accurate", "line_matrix_unit", "det", 2.8}, /* measured 2.64 */
+{"float", "accurate", "line_matrix_unit", "fixed", 3.7}, /* measured 3.43 */
+{"float", "accurate", "line_matrix_unit", "inverse", 5.2}, /* measured 4.88 */
+{"float", "accurate", "line_matrix_unit", "norm", 2.9}, /* measured 2.68 */
+{"float", "accurate", "line_matrix_unit", "orth", 3.9}, /* measured 3.64 */
+{"float", "accurate", "line_matrix", "comp", 1100}, /* measured 953 */
+{"float", "accurate", "line_matrix", "compose", 2.5}, /* measured 2.34 */
+{"float", "accurate", "line_matrix", "det", 0.7}, /* measured 0.606 */
+{"float", "accurate", "line_matrix", "fixed", 1.9}, /* measured 1.8 */
+{"float", "accurate", "line_matrix", "inverse", 2.2}, /* measured 2.08 */
+{"float", "accurate", "line_matrix", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_matrix", "orth", 0.7}, /* measured 0.637 */
+{"float", "accurate", "line_matrix", "period", 8.4}, /* measured 8 */
 {"float", "accurate", "line_matrix", "reverse", 0}, /* measured 0 */
 {"float", "accurate", "line_matrix", "scale", 1.1}, /* measured 1 */
-{"float", "accurate", "line_matrix", "scale2k", 0.1}, /* measured 4.16e-17 */
-{"float", "accurate", "line_matrix", "vs-point", 1.7}, /* measured 1.55 */
-{"float", "accurate", "line_matrix", "vs-unit", 2.1}, /* measured 2 */
-{"float", "accurate", "line_point_unit", "comp", 67}, /* measured 63 */
+{"float", "accurate", "line_matrix", "scale2k", 0.1}, /* measured 4.55e-13 */
+{"float", "accurate", "line_matrix", "vs-point", 1.6}, /* measured 1.45 */
+{"float", "accurate", "line_matrix", "vs-unit", 3.2}, /* measured 3 */
+{"float", "accurate", "line_point_unit", "comp", 471}, /* measured 448 */
 {"float", "accurate", "line_point_unit", "fixed", 4.2}, /* measured 4 */
-{"float", "accurate", "line_point_unit", "norm", 2.8}, /* measured 2.62 */
-{"float", "accurate", "line_point_unit", "roundtrip", 5.3}, /* measured 5 */
-{"float", "accurate", "line_points_unit", "comp", 433}, /* measured 412 */
+{"float", "accurate", "line_point_unit", "norm", 1.8}, /* measured 1.64 */
+{"float", "accurate", "line_point_unit", "roundtrip", 3.2}, /* measured 3 */
+{"float", "accurate", "line_points_unit", "comp", 2200}, /* measured 2.04e+03 */
 {"float", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"float", "accurate", "line_points_unit", "norm", 3.3}, /* measured 3.08 */
+{"float", "accurate", "line_points_unit", "norm", 3.7}, /* measured 3.51 */
 {"float", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "in-place", 0}, /* measured 0 */
@@ -116,132 +116,132 @@
 {"float", "accurate", "line_point", "fixed", 1.1}, /* measured 1 */
 {"float", "accurate", "line_point", "norm", 0.6}, /* measured 0.5 */
 {"float", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
-{"float", "accurate", "two_point_matrix", "comp", 93}, /* measured 88 */
-{"float", "accurate", "two_point_matrix", "det", 0.7}, /* measured 0.639 */
+{"float", "accurate", "two_point_matrix", "comp", 57}, /* measured 54 */
+{"float", "accurate", "two_point_matrix", "det", 0.7}, /* measured 0.65 */
 {"float", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.5 */
-{"float", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.628 */
+{"float", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.644 */
 {"float", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
-{"float", "exact", "line_matrix_unit", "dir-share", 2}, /* measured 1.85 */
-{"float", "paper", "line_matrix_unit", "comp", 170000000}, /* measured 1.56e+08 */
+{"float", "exact", "line_matrix_unit", "dir-share", 1.9}, /* measured 1.8 */
+{"float", "paper", "line_matrix_unit", "comp", 910000000}, /* measured 8.6e+08 */
 {"float", "paper", "line_matrix_unit", "det", 6.4}, /* measured 6 */
-{"float", "paper", "line_matrix_unit", "fixed", 3.9}, /* measured 3.63 */
-{"float", "paper", "line_matrix_unit", "inverse", 4.9}, /* measured 4.61 */
-{"float", "paper", "line_matrix_unit", "norm", 4.1}, /* measured 3.87 */
-{"float", "paper", "line_matrix_unit", "orth", 4.3}, /* measured 4.02 */
-{"float", "paper", "line_matrix", "comp", 410000000}, /* measured 3.83e+08 */
-{"float", "paper", "line_matrix", "compose", 6.3}, /* measured 5.91 */
-{"float", "paper", "line_matrix", "det", 3.4}, /* measured 3.22 */
-{"float", "paper", "line_matrix", "fixed", 3.6}, /* measured 3.39 */
-{"float", "paper", "line_matrix", "inverse", 5.5}, /* measured 5.16 */
-{"float", "paper", "line_matrix", "norm", 3}, /* measured 2.77 */
-{"float", "paper", "line_matrix", "orth", 2.6}, /* measured 2.45 */
-{"float", "paper", "line_matrix", "period", 9.5}, /* measured 9 */
+{"float", "paper", "line_matrix_unit", "fixed", 3.8}, /* measured 3.61 */
+{"float", "paper", "line_matrix_unit", "inverse", 4.3}, /* measured 4.05 */
+{"float", "paper", "line_matrix_unit", "norm", 3.4}, /* measured 3.19 */
+{"float", "paper", "line_matrix_unit", "orth", 4.3}, /* measured 4.05 */
+{"float", "paper", "line_matrix", "comp", 2000000000}, /* measured 1.88e+09 */
+{"float", "paper", "line_matrix", "compose", 5.5}, /* measured 5.17 */
+{"float", "paper", "line_matrix", "det", 3.3}, /* measured 3.11 */
+{"float", "paper", "line_matrix", "fixed", 3.4}, /* measured 3.2 */
+{"float", "paper", "line_matrix", "inverse", 4.3}, /* measured 4.02 */
+{"float", "paper", "line_matrix", "norm", 2.7}, /* measured 2.55 */
+{"float", "paper", "line_matrix", "orth", 2.6}, /* measured 2.47 */
+{"float", "paper", "line_matrix", "period", 12}, /* measured 10.6 */
 {"float", "paper", "line_matrix", "reverse", 0}, /* measured 0 */
 {"float", "paper", "line_matrix", "scale", 4.2}, /* measured 4 */
-{"float", "paper", "line_matrix", "scale2k", 0.1}, /* measured 4.45e-08 */
-{"float", "paper", "line_matrix", "vs-point", 5.1}, /* measured 4.81 */
+{"float", "paper", "line_matrix", "scale2k", 0.1}, /* measured 2.98e-08 */
+{"float", "paper", "line_matrix", "vs-point", 3.1}, /* measured 2.95 */
 {"float", "paper", "line_matrix", "vs-unit", 3.2}, /* measured 3 */
-{"float", "paper", "line_point_unit", "comp", 7200}, /* measured 6.82e+03 */
-{"float", "paper", "line_point_unit", "fixed", 7.4}, /* measured 7 */
-{"float", "paper", "line_point_unit", "norm", 6.1}, /* measured 5.73 */
-{"float", "paper", "line_point_unit", "roundtrip", 6.4}, /* measured 6 */
-{"float", "paper", "line_points_unit", "comp", 2600000}, /* measured 2.41e+06 */
+{"float", "paper", "line_point_unit", "comp", 22000}, /* measured 2.06e+04 */
+{"float", "paper", "line_point_unit", "fixed", 5.3}, /* measured 5 */
+{"float", "paper", "line_point_unit", "norm", 6.5}, /* measured 6.11 */
+{"float", "paper", "line_point_unit", "roundtrip", 9.5}, /* measured 9 */
+{"float", "paper", "line_points_unit", "comp", 6500000}, /* measured 6.15e+06 */
 {"float", "paper", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"float", "paper", "line_points_unit", "norm", 4.8}, /* measured 4.48 */
+{"float", "paper", "line_points_unit", "norm", 5.7}, /* measured 5.41 */
 {"float", "paper", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"float", "paper", "line_points", "comp", 2700000}, /* measured 2.53e+06 */
+{"float", "paper", "line_points", "comp", 1900000}, /* measured 1.79e+06 */
 {"float", "paper", "line_points", "in-place", 0}, /* measured 0 */
-{"float", "paper", "line_points", "norm", 4.7}, /* measured 4.44 */
+{"float", "paper", "line_points", "norm", 5}, /* measured 4.69 */
 {"float", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */
-{"float", "paper", "line_point", "comp", 290}, /* measured 276 */
+{"float", "paper", "line_point", "comp", 11000}, /* measured 9.84e+03 */
 {"float", "paper", "line_point", "fixed", 4.2}, /* measured 4 */
-{"float", "paper", "line_point", "norm", 4.4}, /* measured 4.16 */
-{"float", "paper", "line_point", "roundtrip", 5.3}, /* measured 5 */
-{"float", "paper", "two_point_matrix", "comp", 22000000}, /* measured 2.01e+07 */
-{"float", "paper", "two_point_matrix", "det", 2.9}, /* measured 2.75 */
-{"float", "paper", "two_point_matrix", "norm", 2.4}, /* measured 2.28 */
-{"float", "paper", "two_point_matrix", "orth", 2.3}, /* measured 2.1 */
+{"float", "paper", "line_point", "norm", 3.6}, /* measured 3.41 */
+{"float", "paper", "line_point", "roundtrip", 4.2}, /* measured 4 */
+{"float", "paper", "two_point_matrix", "comp", 830000000}, /* measured 7.9e+08 */
+{"float", "paper", "two_point_matrix", "det", 2.1}, /* measured 2 */
+{"float", "paper", "two_point_matrix", "norm", 2.1}, /* measured 1.97 */
+{"float", "paper", "two_point_matrix", "orth", 2.3}, /* measured 2.11 */
 {"float", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
-{"long double", "accurate", "line_matrix_unit", "comp", 3.1e+13}, /* measured 2.91e+13 */
-{"long double", "accurate", "line_matrix_unit", "det", 5}, /* measured 4.75 */
-{"long double", "accurate", "line_matrix_unit", "fixed", 5.3}, /* measured 5 */
-{"long double", "accurate", "line_matrix_unit", "inverse", 9.6}, /* measured 9.1 */
-{"long double", "accurate", "line_matrix_unit", "norm", 4.8}, /* measured 4.55 */
-{"long double", "accurate", "line_matrix_unit", "orth", 6.4}, /* measured 6.03 */
-{"long double", "accurate", "line_matrix", "comp", 9.5e+13}, /* measured 8.97e+13 */
-{"long double", "accurate", "line_matrix", "compose", 12}, /* measured 11.4 */
-{"long double", "accurate", "line_matrix", "det", 4.8}, /* measured 4.53 */
+{"long double", "accurate", "line_matrix_unit", "comp", 9.7e+12}, /* measured 9.18e+12 */
+{"long double", "accurate", "line_matrix_unit", "det", 4.6}, /* measured 4.34 */
+{"long double", "accurate", "line_matrix_unit", "fixed", 4.2}, /* measured 4 */
+{"long double", "accurate", "line_matrix_unit", "inverse", 8.5}, /* measured 8.08 */
+{"long double", "accurate", "line_matrix_unit", "norm", 4.1}, /* measured 3.85 */
+{"long double", "accurate", "line_matrix_unit", "orth", 4.8}, /* measured 4.55 */
+{"long double", "accurate", "line_matrix", "comp", 1.8e+13}, /* measured 1.65e+13 */
+{"long double", "accurate", "line_matrix", "compose", 9.1}, /* measured 8.62 */
+{"long double", "accurate", "line_matrix", "det", 6}, /* measured 5.71 */
 {"long double", "accurate", "line_matrix", "fixed", 5.3}, /* measured 5 */
-{"long double", "accurate", "line_matrix", "inverse", 14}, /* measured 12.8 */
-{"long double", "accurate", "line_matrix", "norm", 6.8}, /* measured 6.42 */
-{"long double", "accurate", "line_matrix", "orth", 5.8}, /* measured 5.51 */
-{"long double", "accurate", "line_matrix", "period", 9}, /* measured 8.5 */
+{"long double", "accurate", "line_matrix", "inverse", 11}, /* measured 9.58 */
+{"long double", "accurate", "line_matrix", "norm", 5.1}, /* measured 4.79 */
+{"long double", "accurate", "line_matrix", "orth", 5.3}, /* measured 5.01 */
+{"long double", "accurate", "line_matrix", "period", 8.4}, /* measured 8 */
 {"long double", "accurate", "line_matrix", "reverse", 0}, /* measured 0 */
-{"long double", "accurate", "line_matrix", "scale", 4.2}, /* measured 4 */
+{"long double", "accurate", "line_matrix", "scale", 7.4}, /* measured 6.96 */
 {"long double", "accurate", "line_matrix", "scale2k", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix", "vs-point", 3.2}, /* measured 3 */
-{"long double", "accurate", "line_matrix", "vs-unit", 2.1}, /* measured 2 */
-{"long double", "accurate", "line_point_unit", "comp", 564}, /* measured 537 */
-{"long double", "accurate", "line_point_unit", "fixed", 4.2}, /* measured 4 */
-{"long double", "accurate", "line_point_unit", "norm", 3.7}, /* measured 3.5 */
-{"long double", "accurate", "line_point_unit", "roundtrip", 6.4}, /* measured 6 */
-{"long double", "accurate", "line_points_unit", "comp", 1700}, /* measured 1.6e+03 */
+{"long double", "accurate", "line_matrix", "vs-unit", 1.6}, /* measured 1.5 */
+{"long double", "accurate", "line_point_unit", "comp", 63}, /* measured 60 */
+{"long double", "accurate", "line_point_unit", "fixed", 8.4}, /* measured 8 */
+{"long double", "accurate", "line_point_unit", "norm", 4.2}, /* measured 4 */
+{"long double", "accurate", "line_point_unit", "roundtrip", 11}, /* measured 10 */
+{"long double", "accurate", "line_points_unit", "comp", 5300}, /* measured 4.98e+03 */
 {"long double", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"long double", "accurate", "line_points_unit", "norm", 4.2}, /* measured 4 */
+{"long double", "accurate", "line_points_unit", "norm", 5.3}, /* measured 5 */
 {"long double", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "accurate", "line_points", "comp", 2800}, /* measured 2.62e+03 */
+{"long double", "accurate", "line_points", "comp", 6000}, /* measured 5.62e+03 */
 {"long double", "accurate", "line_points", "in-place", 0}, /* measured 0 */
-{"long double", "accurate", "line_points", "norm", 6.4}, /* measured 6 */
+{"long double", "accurate", "line_points", "norm", 4.2}, /* measured 4 */
 {"long double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "accurate", "line_point", "comp", 71}, /* measured 67 */
+{"long double", "accurate", "line_point", "comp", 372}, /* measured 354 */
 {"long double", "accurate", "line_point", "fixed", 4.2}, /* measured 4 */
-{"long double", "accurate", "line_point", "norm", 4.2}, /* measured 4 */
+{"long double", "accurate", "line_point", "norm", 3.3}, /* measured 3.12 */
 {"long double", "accurate", "line_point", "roundtrip", 6.4}, /* measured 6 */
-{"long double", "accurate", "two_point_matrix", "comp", 6e+12}, /* measured 5.64e+12 */
-{"long double", "accurate", "two_point_matrix", "det", 5.6}, /* measured 5.32 */
-{"long double", "accurate", "two_point_matrix", "norm", 4.9}, /* measured 4.62 */
-{"long double", "accurate", "two_point_matrix", "orth", 7.8}, /* measured 7.39 */
+{"long double", "accurate", "two_point_matrix", "comp", 5.4e+13}, /* measured 5.05e+13 */
+{"long double", "accurate", "two_point_matrix", "det", 4.3}, /* measured 4.03 */
+{"long double", "accurate", "two_point_matrix", "norm", 4.2}, /* measured 4 */
+{"long double", "accurate", "two_point_matrix", "orth", 5.4}, /* measured 5.09 */
 {"long double", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
-{"long double", "exact", "line_matrix_unit", "dir-share", 2.7}, /* measured 2.5 */
-{"long double", "paper", "line_matrix_unit", "comp", 2.9e+19}, /* measured 2.75e+19 */
-{"long double", "paper", "line_matrix_unit", "det", 5.4}, /* measured 5.07 */
-{"long double", "paper", "line_matrix_unit", "fixed", 4.2}, /* measured 4 */
-{"long double", "paper", "line_matrix_unit", "inverse", 6.6}, /* measured 6.21 */
-{"long double", "paper", "line_matrix_unit", "norm", 4.2}, /* measured 4 */
+{"long double", "exact", "line_matrix_unit", "dir-share", 2.1}, /* measured 2 */
+{"long double", "paper", "line_matrix_unit", "comp", 2.7e+20}, /* measured 2.52e+20 */
+{"long double", "paper", "line_matrix_unit", "det", 6.4}, /* measured 6.07 */
+{"long double", "paper", "line_matrix_unit", "fixed", 3.2}, /* measured 3 */
+{"long double", "paper", "line_matrix_unit", "inverse", 4.6}, /* measured 4.37 */
+{"long double", "paper", "line_matrix_unit", "norm", 3.2}, /* measured 3 */
 {"long double", "paper", "line_matrix_unit", "orth", 4.3}, /* measured 4.08 */
-{"long double", "paper", "line_matrix", "comp", 3.1e+19}, /* measured 2.87e+19 */
-{"long double", "paper", "line_matrix", "compose", 5.3}, /* measured 5 */
-{"long double", "paper", "line_matrix", "det", 3.8}, /* measured 3.55 */
+{"long double", "paper", "line_matrix", "comp", 6.3e+19}, /* measured 5.92e+19 */
+{"long double", "paper", "line_matrix", "compose", 5.1}, /* measured 4.81 */
+{"long double", "paper", "line_matrix", "det", 3.4}, /* measured 3.17 */
 {"long double", "paper", "line_matrix", "fixed", 4.2}, /* measured 4 */
-{"long double", "paper", "line_matrix", "inverse", 6}, /* measured 5.67 */
-{"long double", "paper", "line_matrix", "norm", 2.1}, /* measured 2 */
-{"long double", "paper", "line_matrix", "orth", 3}, /* measured 2.77 */
-{"long double", "paper", "line_matrix", "period", 7.4}, /* measured 7 */
+{"long double", "paper", "line_matrix", "inverse", 5}, /* measured 4.75 */
+{"long double", "paper", "line_matrix", "norm", 3.2}, /* measured 3 */
+{"long double", "paper", "line_matrix", "orth", 2.9}, /* measured 2.72 */
+{"long double", "paper", "line_matrix", "period", 9.5}, /* measured 9 */
 {"long double", "paper", "line_matrix", "reverse", 0}, /* measured 0 */
 {"long double", "paper", "line_matrix", "scale", 4.2}, /* measured 4 */
 {"long double", "paper", "line_matrix", "scale2k", 0}, /* measured 0 */
 {"long double", "paper", "line_matrix", "vs-point", 4.2}, /* measured 4 */
-{"long double", "paper", "line_matrix", "vs-unit", 3.2}, /* measured 3 */
-{"long double", "paper", "line_point_unit", "comp", 20000}, /* measured 1.86e+04 */
-{"long double", "paper", "line_point_unit", "fixed", 6.4}, /* measured 6 */
-{"long double", "paper", "line_point_unit", "norm", 6.4}, /* measured 6 */
-{"long double", "paper", "line_point_unit", "roundtrip", 13}, /* measured 12 */
-{"long double", "paper", "line_points_unit", "comp", 22000000}, /* measured 2.07e+07 */
+{"long double", "paper", "line_matrix", "vs-unit", 2.1}, /* measured 2 */
+{"long double", "paper", "line_point_unit", "comp", 26000}, /* measured 2.43e+04 */
+{"long double", "paper", "line_point_unit", "fixed", 5.3}, /* measured 5 */
+{"long double", "paper", "line_point_unit", "norm", 5.3}, /* measured 5 */
+{"long double", "paper", "line_point_unit", "roundtrip", 7.4}, /* measured 7 */
+{"long double", "paper", "line_points_unit", "comp", 1700000}, /* measured 1.59e+06 */
 {"long double", "paper", "line_points_unit", "in-place", 0}, /* measured 0 */
 {"long double", "paper", "line_points_unit", "norm", 4.2}, /* measured 4 */
 {"long double", "paper", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "paper", "line_points", "comp", 4800000}, /* measured 4.49e+06 */
+{"long double", "paper", "line_points", "comp", 40000000}, /* measured 3.75e+07 */
 {"long double", "paper", "line_points", "in-place", 0}, /* measured 0 */
 {"long double", "paper", "line_points", "norm", 5.3}, /* measured 5 */
 {"long double", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "paper", "line_point", "comp", 2300}, /* measured 2.19e+03 */
-{"long double", "paper", "line_point", "fixed", 4.2}, /* measured 4 */
+{"long double", "paper", "line_point", "comp", 2300}, /* measured 2.15e+03 */
+{"long double", "paper", "line_point", "fixed", 6.4}, /* measured 6 */
 {"long double", "paper", "line_point", "norm", 4.2}, /* measured 4 */
-{"long double", "paper", "line_point", "roundtrip", 6.4}, /* measured 6 */
-{"long double", "paper", "two_point_matrix", "comp", 1.7e+19}, /* measured 1.61e+19 */
-{"long double", "paper", "two_point_matrix", "det", 2.7}, /* measured 2.54 */
-{"long double", "paper", "two_point_matrix", "norm", 3.2}, /* measured 3 */
-{"long double", "paper", "two_point_matrix", "orth", 3.6}, /* measured 3.35 */
+{"long double", "paper", "line_point", "roundtrip", 9.5}, /* measured 9 */
+{"long double", "paper", "two_point_matrix", "comp", 2.5e+19}, /* measured 2.36e+19 */
+{"long double", "paper", "two_point_matrix", "det", 3.4}, /* measured 3.19 */
+{"long double", "paper", "two_point_matrix", "norm", 2.1}, /* measured 2 */
+{"long double", "paper", "two_point_matrix", "orth", 3.2}, /* measured 3.01 */
 {"long double", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "accurate", "axis_matrix_unit", "comp", 3700}, /* measured 3.43e+03 */
 {"double", "accurate", "axis_matrix_unit", "compose", 3.7}, /* measured 3.43 */

@@ -252,7 +252,7 @@ static void SFX(line_point_checks)(const SFX(line_api_t) *api, const SFX(line_in
 
 /* The batch functions on points around the line: each against the
    reference; three arrays equal to triples, in place equal to out of place. */
-#define NBATCH 8
+#define NBATCH 13   /* a block of 8 and a remainder */
 static void SFX(batch_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *in, int unit)
 {
 	const char *st = api->style, *fn = unit ? "line_points_unit" : "line_points";

@@ -149,6 +149,29 @@ static void SFX(check_range)(void)
 	SFX(fill)(out, 9);
 	ck_assert_int_eq(SFX(axisrot_paper_axis_matrix)((T (*)[3])out, TINY, TINY, 0, 1), AXISROT_ERANGE);
 	SFX(assert_untouched)(out, 9, "paper_axis_matrix", 0, TINY);
+	/* just below MAX/32: every result finite, at the largest displacement */
+	{
+		const T lim = (sizeof(T) == sizeof(float) ? (T)(FLT_MAX / 32) :
+			sizeof(T) == sizeof(double) ? (T)(DBL_MAX / 32) : (T)(LDBL_MAX / 32));
+		const T s = lim * (T)0.99;
+		T p[3], m4[4][4], pts[2][3] = {{s, -s, s}, {-s, s, -s}};
+		const T dirs[3][3] = {{1, 0, 0}, {(T)0.6, (T)0.8, 0}, {(T)0.48, (T)0.6, (T)0.64}};
+		for (int k = 0; k < 3; k++) {
+			ck_assert_int_eq(SFX(axisrot_line_point)(p, s, -s, s, -s, s, -s, dirs[k][0], dirs[k][1], dirs[k][2],
+								 (T)3.14159), AXISROT_OK);
+			ck_assert(isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]));
+			ck_assert_int_eq(SFX(axisrot_line_matrix)(m4, -s, s, -s, dirs[k][0], dirs[k][1], dirs[k][2], (T)3.14159),
+					 AXISROT_OK);
+			for (int i = 0; i < 16; i++)
+				ck_assert(isfinite((&m4[0][0])[i]));
+			ck_assert_int_eq(SFX(axisrot_line_points)(pts, (const T (*)[3])pts, 2, -s, s, -s, dirs[k][0],
+								  dirs[k][1], dirs[k][2], (T)3.14159), AXISROT_OK);
+			for (int i = 0; i < 6; i++)
+				ck_assert(isfinite((&pts[0][0])[i]));
+			pts[0][0] = s, pts[0][1] = -s, pts[0][2] = s, pts[1][0] = -s, pts[1][1] = s, pts[1][2] = -s;
+		}
+		ck_assert_int_eq(SFX(axisrot_line_point)(p, lim * 2, 0, 0, 0, 0, 0, 1, 0, 0, 1), AXISROT_ERANGE);
+	}
 	/* T_xz and T_z along z */
 	SFX(fill)(out, 16);
 	ck_assert_int_eq(SFX(axisrot_t_xz)((T (*)[4])out, 0, 0, 2), AXISROT_EPARALLEL);

@@ -28,12 +28,16 @@
 #define DX_EPARALLEL 4
 #endif
 
-/* binary exponent of max(|u|, |v|, |w|): 2^-e scales them exactly */
-static inline int dx__expo(double u, double v, double w)
+/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), clamped to
+   [-1020, 1020]: it scales the direction exactly */
+static inline double dx__scale(double u, double v, double w)
 {
+	double m = fabs(u) > fabs(v) ? fabs(u) : fabs(v);
 	int e;
-	(void)frexp(fmax(fmax(fabs(u), fabs(v)), fabs(w)), &e);
-	return e;
+	m = m > fabs(w) ? m : fabs(w);
+	(void)frexp(m, &e);
+	e = e > 1020 ? 1020 : e < -1020 ? -1020 : e;
+	return ldexp(1, -e);
 }
 
 static inline int dx__finitef(const float *x, int n)
@@ -56,7 +60,9 @@ static inline int dx_line_matrixf(float m[4][4], float a, float b, float c, floa
 		return DX_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return DX_EZERO;
-	float res[4][4];
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+		return DX_ERANGE;
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -75,26 +81,22 @@ static inline int dx_line_matrixf(float m[4][4], float a, float b, float c, floa
 	const double t6 = (double)a * U + (double)b * V + (double)c * W;
 	const double t7 = K * (V * W);
 	const double t8 = U * S;
-	res[0][0] = (float)(1.0 + K * (U * U - 1.0));
-	res[0][1] = (float)(t2 + t3);
-	res[0][2] = (float)(t4 - t5);
-	res[0][3] = (float)0.0;
-	res[1][0] = (float)(t2 - t3);
-	res[1][1] = (float)(1.0 + K * (V * V - 1.0));
-	res[1][2] = (float)(t7 + t8);
-	res[1][3] = (float)0.0;
-	res[2][0] = (float)(t4 + t5);
-	res[2][1] = (float)(t7 - t8);
-	res[2][2] = (float)(1.0 + K * (W * W - 1.0));
-	res[2][3] = (float)0.0;
-	res[3][0] = (float)(K * ((double)a - U * t6) + S * ((double)b * W - (double)c * V));
-	res[3][1] = (float)(K * ((double)b - V * t6) + S * ((double)c * U - (double)a * W));
-	res[3][2] = (float)(K * ((double)c - W * t6) + S * ((double)a * V - (double)b * U));
-	res[3][3] = (float)1.0;
-	if (!dx__finitef(&res[0][0], 16))
-		return DX_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
+	m[0][1] = (float)(t2 + t3);
+	m[0][2] = (float)(t4 - t5);
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)(t2 - t3);
+	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
+	m[1][2] = (float)(t7 + t8);
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)(t4 + t5);
+	m[2][1] = (float)(t7 - t8);
+	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)(K * ((double)a - U * t6) + S * ((double)b * W - (double)c * V));
+	m[3][1] = (float)(K * ((double)b - V * t6) + S * ((double)c * U - (double)a * W));
+	m[3][2] = (float)(K * ((double)c - W * t6) + S * ((double)a * V - (double)b * U));
+	m[3][3] = (float)1.0;
 	return DX_OK;
 }
 
@@ -109,7 +111,6 @@ static inline int dx_axis_matrixf(float m[3][3], float u, float v, float w, floa
 		return DX_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return DX_EZERO;
-	float res[3][3];
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -127,19 +128,15 @@ static inline int dx_axis_matrixf(float m[3][3], float u, float v, float w, floa
 	const double t5 = V * S;
 	const double t6 = K * (V * W);
 	const double t7 = U * S;
-	res[0][0] = (float)(1.0 + K * (U * U - 1.0));
-	res[0][1] = (float)(t2 + t3);
-	res[0][2] = (float)(t4 - t5);
-	res[1][0] = (float)(t2 - t3);
-	res[1][1] = (float)(1.0 + K * (V * V - 1.0));
-	res[1][2] = (float)(t6 + t7);
-	res[2][0] = (float)(t4 + t5);
-	res[2][1] = (float)(t6 - t7);
-	res[2][2] = (float)(1.0 + K * (W * W - 1.0));
-	if (!dx__finitef(&res[0][0], 9))
-		return DX_ERANGE;
-	for (int i = 0; i < 9; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
+	m[0][1] = (float)(t2 + t3);
+	m[0][2] = (float)(t4 - t5);
+	m[1][0] = (float)(t2 - t3);
+	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
+	m[1][2] = (float)(t6 + t7);
+	m[2][0] = (float)(t4 + t5);
+	m[2][1] = (float)(t6 - t7);
+	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
 	return DX_OK;
 }
 

@@ -25,12 +25,16 @@
 #define MD_EPARALLEL 4
 #endif
 
-/* binary exponent of max(|u|, |v|, |w|): 2^-e scales them exactly */
-static inline int md__expol(long double u, long double v, long double w)
+/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), clamped to
+   [-1020, 1020]: it scales the direction exactly */
+static inline long double md__scalel(long double u, long double v, long double w)
 {
+	long double m = fabsl(u) > fabsl(v) ? fabsl(u) : fabsl(v);
 	int e;
-	(void)frexpl(fmaxl(fmaxl(fabsl(u), fabsl(v)), fabsl(w)), &e);
-	return e;
+	m = m > fabsl(w) ? m : fabsl(w);
+	(void)frexpl(m, &e);
+	e = e > 1020 ? 1020 : e < -1020 ? -1020 : e;
+	return ldexpl(1, -e);
 }
 
 static inline int md__finitel(const long double *x, int n)
@@ -182,7 +186,30 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	const long double t21 = t13 - t14;
 	const long double t22 = t18 + t19;
 	const long double t23 = K * (fmal(w, w, -1.0L));
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double X = px - a;
+			const long double Y = py - b;
+			const long double Z = pz - c;
+			res[j][0] = px + (fmal(Z, t15, fmal(X, t9, Y * t12)));
+			res[j][1] = py + (fmal(Z, t20, fmal(X, t16, Y * t17)));
+			res[j][2] = pz + (fmal(Z, t23, fmal(X, t21, Y * t22)));
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
 		const long double X = px - a;
 		const long double Y = py - b;
@@ -222,7 +249,32 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 	const long double t21 = t13 - t14;
 	const long double t22 = t18 + t19;
 	const long double t23 = K * (fmal(w, w, -1.0L));
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double X = px - a;
+			const long double Y = py - b;
+			const long double Z = pz - c;
+			res[j][0] = px + (fmal(Z, t15, fmal(X, t9, Y * t12)));
+			res[j][1] = py + (fmal(Z, t20, fmal(X, t16, Y * t17)));
+			res[j][2] = pz + (fmal(Z, t23, fmal(X, t21, Y * t22)));
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
 		const long double X = px - a;
 		const long double Y = py - b;

@@ -28,12 +28,16 @@
 #define GL_ROT_EPARALLEL 4
 #endif
 
-/* binary exponent of max(|u|, |v|, |w|): 2^-e scales them exactly */
-static inline int gl_rot__expo(double u, double v, double w)
+/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), clamped to
+   [-1020, 1020]: it scales the direction exactly */
+static inline double gl_rot__scale(double u, double v, double w)
 {
+	double m = fabs(u) > fabs(v) ? fabs(u) : fabs(v);
 	int e;
-	(void)frexp(fmax(fmax(fabs(u), fabs(v)), fabs(w)), &e);
-	return e;
+	m = m > fabs(w) ? m : fabs(w);
+	(void)frexp(m, &e);
+	e = e > 1020 ? 1020 : e < -1020 ? -1020 : e;
+	return ldexp(1, -e);
 }
 
 static inline int gl_rot__finitef(const float *x, int n)
@@ -56,7 +60,9 @@ static inline int gl_rot_line_matrixf(float m[4][4], float a, float b, float c,
 		return GL_ROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return GL_ROT_EZERO;
-	float res[4][4];
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+		return GL_ROT_ERANGE;
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -75,26 +81,22 @@ static inline int gl_rot_line_matrixf(float m[4][4], float a, float b, float c,
 	const double t6 = (double)a * U + (double)b * V + (double)c * W;
 	const double t7 = K * (V * W);
 	const double t8 = U * S;
-	res[0][0] = (float)(1.0 + K * (U * U - 1.0));
-	res[0][1] = (float)(t2 + t3);
-	res[0][2] = (float)(t4 - t5);
-	res[0][3] = (float)0.0;
-	res[1][0] = (float)(t2 - t3);
-	res[1][1] = (float)(1.0 + K * (V * V - 1.0));
-	res[1][2] = (float)(t7 + t8);
-	res[1][3] = (float)0.0;
-	res[2][0] = (float)(t4 + t5);
-	res[2][1] = (float)(t7 - t8);
-	res[2][2] = (float)(1.0 + K * (W * W - 1.0));
-	res[2][3] = (float)0.0;
-	res[3][0] = (float)(K * ((double)a - U * t6) + S * ((double)b * W - (double)c * V));
-	res[3][1] = (float)(K * ((double)b - V * t6) + S * ((double)c * U - (double)a * W));
-	res[3][2] = (float)(K * ((double)c - W * t6) + S * ((double)a * V - (double)b * U));
-	res[3][3] = (float)1.0;
-	if (!gl_rot__finitef(&res[0][0], 16))
-		return GL_ROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
+	m[0][1] = (float)(t2 + t3);
+	m[0][2] = (float)(t4 - t5);
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)(t2 - t3);
+	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
+	m[1][2] = (float)(t7 + t8);
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)(t4 + t5);
+	m[2][1] = (float)(t7 - t8);
+	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)(K * ((double)a - U * t6) + S * ((double)b * W - (double)c * V));
+	m[3][1] = (float)(K * ((double)b - V * t6) + S * ((double)c * U - (double)a * W));
+	m[3][2] = (float)(K * ((double)c - W * t6) + S * ((double)a * V - (double)b * U));
+	m[3][3] = (float)1.0;
 	return GL_ROT_OK;
 }
 
@@ -148,7 +150,9 @@ static inline int gl_rot_line_pointf(float p[3], float x, float y, float z, floa
 		return GL_ROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return GL_ROT_EZERO;
-	float res[3];
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+		return GL_ROT_ERANGE;
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -164,13 +168,9 @@ static inline int gl_rot_line_pointf(float p[3], float x, float y, float z, floa
 	const double S = ch * t1;
 	const double K = sh * t1;
 	const double t2 = U * X + V * Y + W * Z;
-	res[0] = (float)((double)x + (K * (U * t2 - X) + S * (V * Z - W * Y)));
-	res[1] = (float)((double)y + (K * (V * t2 - Y) + S * (W * X - U * Z)));
-	res[2] = (float)((double)z + (K * (W * t2 - Z) + S * (U * Y - V * X)));
-	if (!gl_rot__finitef(res, 3))
-		return GL_ROT_ERANGE;
-	for (int i = 0; i < 3; i++)
-		(p)[i] = (res)[i];
+	p[0] = (float)((double)x + (K * (U * t2 - X) + S * (V * Z - W * Y)));
+	p[1] = (float)((double)y + (K * (V * t2 - Y) + S * (W * X - U * Z)));
+	p[2] = (float)((double)z + (K * (W * t2 - Z) + S * (U * Y - V * X)));
 	return GL_ROT_OK;
 }
 
@@ -208,7 +208,6 @@ static inline int gl_rot_axis_matrixf(float m[3][3], float u, float v, float w,
 		return GL_ROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return GL_ROT_EZERO;
-	float res[3][3];
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -226,19 +225,15 @@ static inline int gl_rot_axis_matrixf(float m[3][3], float u, float v, float w,
 	const double t5 = V * S;
 	const double t6 = K * (V * W);
 	const double t7 = U * S;
-	res[0][0] = (float)(1.0 + K * (U * U - 1.0));
-	res[0][1] = (float)(t2 + t3);
-	res[0][2] = (float)(t4 - t5);
-	res[1][0] = (float)(t2 - t3);
-	res[1][1] = (float)(1.0 + K * (V * V - 1.0));
-	res[1][2] = (float)(t6 + t7);
-	res[2][0] = (float)(t4 + t5);
-	res[2][1] = (float)(t6 - t7);
-	res[2][2] = (float)(1.0 + K * (W * W - 1.0));
-	if (!gl_rot__finitef(&res[0][0], 9))
-		return GL_ROT_ERANGE;
-	for (int i = 0; i < 9; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
+	m[0][1] = (float)(t2 + t3);
+	m[0][2] = (float)(t4 - t5);
+	m[1][0] = (float)(t2 - t3);
+	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
+	m[1][2] = (float)(t6 + t7);
+	m[2][0] = (float)(t4 + t5);
+	m[2][1] = (float)(t6 - t7);
+	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
 	return GL_ROT_OK;
 }
 
@@ -284,7 +279,9 @@ static inline int gl_rot_axis_pointf(float p[3], float x, float y, float z, floa
 		return GL_ROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return GL_ROT_EZERO;
-	float res[3];
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
+		return GL_ROT_ERANGE;
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -297,13 +294,9 @@ static inline int gl_rot_axis_pointf(float p[3], float x, float y, float z, floa
 	const double S = ch * t1;
 	const double K = sh * t1;
 	const double t2 = (double)x * U + (double)y * V + (double)z * W;
-	res[0] = (float)((double)x + (K * (U * t2 - (double)x) + S * ((double)z * V - (double)y * W)));
-	res[1] = (float)((double)y + (K * (V * t2 - (double)y) + S * ((double)x * W - (double)z * U)));
-	res[2] = (float)((double)z + (K * (W * t2 - (double)z) + S * ((double)y * U - (double)x * V)));
-	if (!gl_rot__finitef(res, 3))
-		return GL_ROT_ERANGE;
-	for (int i = 0; i < 3; i++)
-		(p)[i] = (res)[i];
+	p[0] = (float)((double)x + (K * (U * t2 - (double)x) + S * ((double)z * V - (double)y * W)));
+	p[1] = (float)((double)y + (K * (V * t2 - (double)y) + S * ((double)x * W - (double)z * U)));
+	p[2] = (float)((double)z + (K * (W * t2 - (double)z) + S * ((double)y * U - (double)x * V)));
 	return GL_ROT_OK;
 }
 
@@ -338,7 +331,9 @@ static inline int gl_rot_two_point_matrixf(float m[4][4], float a, float b, floa
 		return GL_ROT_EINVAL;
 	if (a == d && b == e && c == f)
 		return GL_ROT_EZERO;
-	float res[4][4];
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim && fabsf(d) <= lim && fabsf(e) <= lim && fabsf(f) <= lim))
+		return GL_ROT_ERANGE;
 	const double u = (double)d - (double)a;
 	const double v = (double)e - (double)b;
 	const double w = (double)f - (double)c;
@@ -360,26 +355,22 @@ static inline int gl_rot_two_point_matrixf(float m[4][4], float a, float b, floa
 	const double t6 = (double)a * U + (double)b * V + (double)c * W;
 	const double t7 = K * (V * W);
 	const double t8 = U * S;
-	res[0][0] = (float)(1.0 + K * (U * U - 1.0));
-	res[0][1] = (float)(t2 + t3);
-	res[0][2] = (float)(t4 - t5);
-	res[0][3] = (float)0.0;
-	res[1][0] = (float)(t2 - t3);
-	res[1][1] = (float)(1.0 + K * (V * V - 1.0));
-	res[1][2] = (float)(t7 + t8);
-	res[1][3] = (float)0.0;
-	res[2][0] = (float)(t4 + t5);
-	res[2][1] = (float)(t7 - t8);
-	res[2][2] = (float)(1.0 + K * (W * W - 1.0));
-	res[2][3] = (float)0.0;
-	res[3][0] = (float)(K * ((double)a - U * t6) + S * ((double)b * W - (double)c * V));
-	res[3][1] = (float)(K * ((double)b - V * t6) + S * ((double)c * U - (double)a * W));
-	res[3][2] = (float)(K * ((double)c - W * t6) + S * ((double)a * V - (double)b * U));
-	res[3][3] = (float)1.0;
-	if (!gl_rot__finitef(&res[0][0], 16))
-		return GL_ROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
+	m[0][1] = (float)(t2 + t3);
+	m[0][2] = (float)(t4 - t5);
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)(t2 - t3);
+	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
+	m[1][2] = (float)(t7 + t8);
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)(t4 + t5);
+	m[2][1] = (float)(t7 - t8);
+	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)(K * ((double)a - U * t6) + S * ((double)b * W - (double)c * V));
+	m[3][1] = (float)(K * ((double)b - V * t6) + S * ((double)c * U - (double)a * W));
+	m[3][2] = (float)(K * ((double)c - W * t6) + S * ((double)a * V - (double)b * U));
+	m[3][3] = (float)1.0;
 	return GL_ROT_OK;
 }
 
@@ -559,29 +550,24 @@ static inline int gl_rot_t_xzf(float m[4][4], float u, float v, float w)
 		return GL_ROT_EINVAL;
 	if (u == 0 && v == 0)
 		return w == 0 ? GL_ROT_EZERO : GL_ROT_EPARALLEL;
-	float res[4][4];
 	const double r = hypot((double)u, (double)v);
 	const double t0 = (double)u / r;
-	res[0][0] = (float)t0;
-	res[0][1] = (float)(-(double)v / r);
-	res[0][2] = (float)0.0;
-	res[0][3] = (float)0.0;
-	res[1][0] = (float)((double)v / r);
-	res[1][1] = (float)t0;
-	res[1][2] = (float)0.0;
-	res[1][3] = (float)0.0;
-	res[2][0] = (float)0.0;
-	res[2][1] = (float)0.0;
-	res[2][2] = (float)1.0;
-	res[2][3] = (float)0.0;
-	res[3][0] = (float)0.0;
-	res[3][1] = (float)0.0;
-	res[3][2] = (float)0.0;
-	res[3][3] = (float)1.0;
-	if (!gl_rot__finitef(&res[0][0], 16))
-		return GL_ROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = (float)t0;
+	m[0][1] = (float)(-(double)v / r);
+	m[0][2] = (float)0.0;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)((double)v / r);
+	m[1][1] = (float)t0;
+	m[1][2] = (float)0.0;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)0.0;
+	m[2][1] = (float)0.0;
+	m[2][2] = (float)1.0;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
 	return GL_ROT_OK;
 }
 
@@ -595,30 +581,25 @@ static inline int gl_rot_t_zf(float m[4][4], float u, float v, float w)
 		return GL_ROT_EINVAL;
 	if (u == 0 && v == 0)
 		return w == 0 ? GL_ROT_EZERO : GL_ROT_EPARALLEL;
-	float res[4][4];
 	const double r = hypot((double)u, (double)v);
 	const double l = hypot(r, (double)w);
 	const double t0 = (double)w / l;
-	res[0][0] = (float)t0;
-	res[0][1] = (float)0.0;
-	res[0][2] = (float)(r / l);
-	res[0][3] = (float)0.0;
-	res[1][0] = (float)0.0;
-	res[1][1] = (float)1.0;
-	res[1][2] = (float)0.0;
-	res[1][3] = (float)0.0;
-	res[2][0] = (float)(-r / l);
-	res[2][1] = (float)0.0;
-	res[2][2] = (float)t0;
-	res[2][3] = (float)0.0;
-	res[3][0] = (float)0.0;
-	res[3][1] = (float)0.0;
-	res[3][2] = (float)0.0;
-	res[3][3] = (float)1.0;
-	if (!gl_rot__finitef(&res[0][0], 16))
-		return GL_ROT_ERANGE;
-	for (int i = 0; i < 16; i++)
-		(&m[0][0])[i] = (&res[0][0])[i];
+	m[0][0] = (float)t0;
+	m[0][1] = (float)0.0;
+	m[0][2] = (float)(r / l);
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)0.0;
+	m[1][1] = (float)1.0;
+	m[1][2] = (float)0.0;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)(-r / l);
+	m[2][1] = (float)0.0;
+	m[2][2] = (float)t0;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
 	return GL_ROT_OK;
 }
 
@@ -633,14 +614,23 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 		return GL_ROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return GL_ROT_EZERO;
-	float big = fmaxf(fmaxf(fabsf(a), fabsf(b)), fabsf(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
-			return GL_ROT_EINVAL;
-		big = fmaxf(big, fmaxf(fmaxf(fabsf(in[i][0]), fabsf(in[i][1])), fabsf(in[i][2])));
+	const float lim = FLT_MAX / 32;
+	int out_of_range = !(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= FLT_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+				return GL_ROT_EINVAL;
 		return GL_ROT_ERANGE;
+	}
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -667,7 +657,30 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 	const double t26 = t18 - t19;
 	const double t27 = t23 + t24;
 	const double t28 = K * (W * W - 1.0);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = (double)px - (double)a;
+			const double Y = (double)py - (double)b;
+			const double Z = (double)pz - (double)c;
+			res[j][0] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
+			res[j][1] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
+			res[j][2] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const float px = in[i][0], py = in[i][1], pz = in[i][2];
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
@@ -708,7 +721,30 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 	const double t21 = t13 - t14;
 	const double t22 = t18 + t19;
 	const double t23 = K * ((double)w * (double)w - 1.0);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (int j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = (double)px - (double)a;
+			const double Y = (double)py - (double)b;
+			const double Z = (double)pz - (double)c;
+			res[j][0] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
+			res[j][1] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
+			res[j][2] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+		}
+		for (int j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
 		const float px = in[i][0], py = in[i][1], pz = in[i][2];
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
@@ -730,14 +766,23 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 		return GL_ROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return GL_ROT_EZERO;
-	float big = fmaxf(fmaxf(fabsf(a), fabsf(b)), fabsf(c));
-	for (size_t i = 0; i < n; i++) {
-		if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
-			return GL_ROT_EINVAL;
-		big = fmaxf(big, fmaxf(fmaxf(fabsf(x[i]), fabsf(y[i])), fabsf(z[i])));
+	const float lim = FLT_MAX / 32;
+	int out_of_range = !(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsf(x[i]) <= lim) | !(fabsf(y[i]) <= lim) | !(fabsf(z[i]) <= lim);
+		out_of_range |= bad;
 	}
-	if (!(big <= FLT_MAX / 8))
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsf(x[i]) <= lim) | !(fabsf(y[i]) <= lim) | !(fabsf(z[i]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+				return GL_ROT_EINVAL;
 		return GL_ROT_ERANGE;
+	}
 	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
 	const double U = (double)u / l;
@@ -764,7 +809,32 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 	const double t26 = t18 - t19;
 	const double t27 = t23 + t24;
 	const double t28 = K * (W * W - 1.0);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = (double)px - (double)a;
+			const double Y = (double)py - (double)b;
+			const double Z = (double)pz - (double)c;
+			res[j][0] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
+			res[j][1] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
+			res[j][2] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
@@ -804,7 +874,32 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	const double t21 = t13 - t14;
 	const double t22 = t18 + t19;
 	const double t23 = K * ((double)w * (double)w - 1.0);
-	for (size_t i = 0; i < n; i++) {
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (int j = 0; j < 8; j++)
+			blk[j][0] = x[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][1] = y[i + j];
+		for (int j = 0; j < 8; j++)
+			blk[j][2] = z[i + j];
+		for (int j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = (double)px - (double)a;
+			const double Y = (double)py - (double)b;
+			const double Z = (double)pz - (double)c;
+			res[j][0] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
+			res[j][1] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
+			res[j][2] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+		}
+		for (int j = 0; j < 8; j++)
+			x[i + j] = res[j][0];
+		for (int j = 0; j < 8; j++)
+			y[i + j] = res[j][1];
+		for (int j = 0; j < 8; j++)
+			z[i + j] = res[j][2];
+	}
+	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;

@@ -28,12 +28,16 @@
 #define SIM_EPARALLEL 4
 #endif
 
-/* binary exponent of max(|u|, |v|, |w|): 2^-e scales them exactly */
-__host__ __device__ static inline int sim__expo(double u, double v, double w)
+/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), clamped to
+   [-1020, 1020]: it scales the direction exactly */
+__host__ __device__ static inline double sim__scale(double u, double v, double w)
 {
+	double m = fabs(u) > fabs(v) ? fabs(u) : fabs(v);
 	int e;
-	(void)frexp(fmax(fmax(fabs(u), fabs(v)), fabs(w)), &e);
-	return e;
+	m = m > fabs(w) ? m : fabs(w);
+	(void)frexp(m, &e);
+	e = e > 1020 ? 1020 : e < -1020 ? -1020 : e;
+	return ldexp(1, -e);
 }
 
 __host__ __device__ static inline int sim__finitef(const float *x, int n)

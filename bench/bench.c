@@ -1,0 +1,471 @@
+/* bench -- ns per call of every axisrot function, beside the floors (one
+   sin/cos of the same angle; memcpy of the same bytes) and the peers users
+   would pick instead, all measured in one run; medians of repeated timings,
+   with their spread; every result feeds a checksum that is printed.
+   Usage: axisrot-bench [--quick] [--markdown FILE] */
+#define _POSIX_C_SOURCE 200809L   /* clock_gettime, sysconf */
+#include <cglm/cglm.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "axisrot.h"
+#include "peers.h"
+
+#define NIN 1024            /* parameter sets, cycled */
+
+static int quick;
+static double checksum;
+
+typedef struct {
+	double a, b, c, u, v, w, du, dv, dw, x, y, z, theta;
+} input_t;
+static input_t inputs[NIN];
+
+static uint64_t rng = 20261212;
+static double uniform(double lo, double hi)
+{
+	rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
+	return lo + (hi - lo) * (double)(rng >> 11) / 9007199254740992.0;
+}
+
+static void make_inputs(void)
+{
+	for (int k = 0; k < NIN; k++) {
+		input_t *p = &inputs[k];
+		double n, f = uniform(0.1, 10);
+		p->u = uniform(-1, 1), p->v = uniform(-1, 1), p->w = uniform(-1, 1);
+		n = sqrt(p->u * p->u + p->v * p->v + p->w * p->w);
+		p->u /= n, p->v /= n, p->w /= n;
+		p->du = p->u * f, p->dv = p->v * f, p->dw = p->w * f;
+		p->a = uniform(-10, 10), p->b = uniform(-10, 10), p->c = uniform(-10, 10);
+		p->x = uniform(-10, 10), p->y = uniform(-10, 10), p->z = uniform(-10, 10);
+		p->theta = uniform(-3.14, 3.14);
+	}
+}
+
+static double now_ns(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+}
+
+/* ------------------------------------------------------------- the cases */
+
+typedef void (*body_fn)(size_t iters);
+
+/* one case per function, precision and style: a loop over the inputs */
+#define SCALAR_CASE(NAME, T, STMT)                                                   \
+	static void NAME(size_t iters)                                                  \
+	{                                                                               \
+		double sum = 0;                                                         \
+		for (size_t k = 0; k < iters; k++) {                                    \
+			const input_t *p = &inputs[k & (NIN - 1)];                      \
+			const T a = (T)p->a, b = (T)p->b, c = (T)p->c, u = (T)p->u;     \
+			const T v = (T)p->v, w = (T)p->w, du = (T)p->du, dv = (T)p->dv; \
+			const T dw = (T)p->dw, x = (T)p->x, y = (T)p->y, z = (T)p->z;   \
+			const T th = (T)p->theta;                                       \
+			T m[4][4], m3[3][3], q[3];                                      \
+			(void)a, (void)b, (void)c, (void)u, (void)v, (void)w, (void)du;  \
+			(void)dv, (void)dw, (void)x, (void)y, (void)z, (void)m, (void)m3; \
+			(void)q, (void)th;                                              \
+			STMT;                                                           \
+		}                                                                       \
+		checksum += sum;                                                        \
+	}
+
+#define PRECISION_CASES(S, T, SIN, COS)                                                             \
+	SCALAR_CASE(floor_sincos##S, T, sum += SIN(th) + COS(th))                                  \
+	SCALAR_CASE(line_matrix##S, T, axisrot_line_matrix##S(m, a, b, c, du, dv, dw, th); sum += m[0][0] + m[2][3]) \
+	SCALAR_CASE(paper_line_matrix##S, T, axisrot_paper_line_matrix##S(m, a, b, c, du, dv, dw, th); sum += m[0][0] + m[2][3]) \
+	SCALAR_CASE(line_matrix_unit##S, T, axisrot_line_matrix_unit##S(m, a, b, c, u, v, w, th); sum += m[0][0] + m[2][3]) \
+	SCALAR_CASE(paper_line_matrix_unit##S, T, axisrot_paper_line_matrix_unit##S(m, a, b, c, u, v, w, th); sum += m[0][0] + m[2][3]) \
+	SCALAR_CASE(axis_matrix##S, T, axisrot_axis_matrix##S(m3, du, dv, dw, th); sum += m3[0][0] + m3[2][1]) \
+	SCALAR_CASE(paper_axis_matrix##S, T, axisrot_paper_axis_matrix##S(m3, du, dv, dw, th); sum += m3[0][0] + m3[2][1]) \
+	SCALAR_CASE(axis_matrix_unit##S, T, axisrot_axis_matrix_unit##S(m3, u, v, w, th); sum += m3[0][0] + m3[2][1]) \
+	SCALAR_CASE(paper_axis_matrix_unit##S, T, axisrot_paper_axis_matrix_unit##S(m3, u, v, w, th); sum += m3[0][0] + m3[2][1]) \
+	SCALAR_CASE(two_point_matrix##S, T, axisrot_two_point_matrix##S(m, a, b, c, a + du, b + dv, c + dw, th); sum += m[0][0] + m[2][3]) \
+	SCALAR_CASE(paper_two_point_matrix##S, T, axisrot_paper_two_point_matrix##S(m, a, b, c, a + du, b + dv, c + dw, th); sum += m[0][0] + m[2][3]) \
+	SCALAR_CASE(line_point##S, T, axisrot_line_point##S(q, x, y, z, a, b, c, du, dv, dw, th); sum += q[0] + q[2]) \
+	SCALAR_CASE(paper_line_point##S, T, axisrot_paper_line_point##S(q, x, y, z, a, b, c, du, dv, dw, th); sum += q[0] + q[2]) \
+	SCALAR_CASE(line_point_unit##S, T, axisrot_line_point_unit##S(q, x, y, z, a, b, c, u, v, w, th); sum += q[0] + q[2]) \
+	SCALAR_CASE(paper_line_point_unit##S, T, axisrot_paper_line_point_unit##S(q, x, y, z, a, b, c, u, v, w, th); sum += q[0] + q[2]) \
+	SCALAR_CASE(axis_point##S, T, axisrot_axis_point##S(q, x, y, z, du, dv, dw, th); sum += q[0] + q[2]) \
+	SCALAR_CASE(axis_point_unit##S, T, axisrot_axis_point_unit##S(q, x, y, z, u, v, w, th); sum += q[0] + q[2]) \
+	SCALAR_CASE(rx##S, T, axisrot_rx##S(m, th); sum += m[1][1]) \
+	SCALAR_CASE(xyz##S, T, axisrot_xyz##S(m, th, a, b); sum += m[0][0] + m[1][2]) \
+	SCALAR_CASE(zyx##S, T, axisrot_zyx##S(m, th, a, b); sum += m[0][0] + m[1][2]) \
+	SCALAR_CASE(t_xz##S, T, axisrot_t_xz##S(m, du, dv, dw); sum += m[0][0]) \
+	SCALAR_CASE(t_z##S, T, axisrot_t_z##S(m, du, dv, dw); sum += m[0][0])
+
+PRECISION_CASES(, double, sin, cos)
+PRECISION_CASES(f, float, sinf, cosf)
+PRECISION_CASES(l, long double, sinl, cosl)
+
+/* the peers */
+SCALAR_CASE(peer_rodrigues_d, double, peer_rodrigues(m, a, b, c, u, v, w, th); sum += m[0][0] + m[2][3])
+SCALAR_CASE(peer_product_d, double, peer_product(m, a, b, c, du, dv, dw, th); sum += m[0][0] + m[2][3])
+static void peer_cglm_f(size_t iters)
+{
+	double sum = 0;
+	for (size_t k = 0; k < iters; k++) {
+		const input_t *p = &inputs[k & (NIN - 1)];
+		mat4 m;
+		vec3 pivot = {(float)p->a, (float)p->b, (float)p->c}, axis = {(float)p->u, (float)p->v, (float)p->w};
+		glm_rotate_atm(m, pivot, (float)p->theta, axis);
+		sum += m[0][0] + m[3][2];
+	}
+	checksum += sum;
+}
+
+/* ----------------------------------------------------------- the batches */
+
+static size_t batch_n;
+static void *buf_in, *buf_out, *buf_x, *buf_y, *buf_z;
+
+#define BATCH_CASES(S, T)                                                                        \
+	static void batch_aos##S(size_t iters)                                                    \
+	{                                                                                         \
+		for (size_t k = 0; k < iters; k++)                                                \
+			axisrot_line_points##S((T (*)[3])buf_out, (const T (*)[3])buf_in, batch_n, 1, 2, 3, \
+					       (T)0.48, (T)0.6, (T)0.64, (T)0.3);                  \
+		checksum += ((T *)buf_out)[batch_n];                                              \
+	}                                                                                         \
+	static void batch_aos_unit##S(size_t iters)                                               \
+	{                                                                                         \
+		for (size_t k = 0; k < iters; k++)                                                \
+			axisrot_line_points_unit##S((T (*)[3])buf_out, (const T (*)[3])buf_in, batch_n, 1, 2, \
+						    3, (T)0.48, (T)0.6, (T)0.64, (T)0.3);           \
+		checksum += ((T *)buf_out)[batch_n];                                              \
+	}                                                                                         \
+	static void batch_soa_unit##S(size_t iters)                                               \
+	{                                                                                         \
+		for (size_t k = 0; k < iters; k++)                                                \
+			axisrot_line_points_soa_unit##S((T *)buf_x, (T *)buf_y, (T *)buf_z, batch_n, 1, 2, 3, \
+							(T)0.48, (T)0.6, (T)0.64, (T)0.3);  \
+		checksum += ((T *)buf_x)[batch_n / 2];                                            \
+	}                                                                                         \
+	static void batch_memcpy##S(size_t iters)                                                 \
+	{                                                                                         \
+		for (size_t k = 0; k < iters; k++) {                                              \
+			memcpy(buf_out, buf_in, batch_n * 3 * sizeof(T));                          \
+			((T *)buf_in)[k % batch_n] += 1;                                           \
+		}                                                                                 \
+		checksum += ((T *)buf_out)[batch_n];                                              \
+	}                                                                                         \
+	static void batch_plain##S(size_t iters)                                                  \
+	{                                                                                         \
+		T m[4][4];                                                                        \
+		axisrot_line_matrix_unit##S(m, 1, 2, 3, (T)0.48, (T)0.6, (T)0.64, (T)0.3);         \
+		for (size_t k = 0; k < iters; k++) {                                              \
+			const T (*in)[3] = (const T (*)[3])buf_in;                                 \
+			T (*out)[3] = (T (*)[3])buf_out;                                           \
+			for (size_t i = 0; i < batch_n; i++) {                                     \
+				T x = in[i][0], y = in[i][1], z = in[i][2];                        \
+				out[i][0] = m[0][0] * x + m[0][1] * y + m[0][2] * z + m[0][3];     \
+				out[i][1] = m[1][0] * x + m[1][1] * y + m[1][2] * z + m[1][3];     \
+				out[i][2] = m[2][0] * x + m[2][1] * y + m[2][2] * z + m[2][3];     \
+			}                                                                         \
+		}                                                                                 \
+		checksum += ((T *)buf_out)[batch_n];                                              \
+	}
+
+BATCH_CASES(, double)
+BATCH_CASES(f, float)
+
+static void batch_cglm(size_t iters)
+{
+	for (size_t k = 0; k < iters; k++) {
+		mat4 m;
+		vec3 pivot = {1, 2, 3}, axis = {0.48f, 0.6f, 0.64f};
+		const float (*in)[3] = (const float (*)[3])buf_in;
+		float (*out)[3] = (float (*)[3])buf_out;
+		glm_rotate_atm(m, pivot, 0.3f, axis);
+		for (size_t i = 0; i < batch_n; i++)
+			glm_mat4_mulv3(m, (float *)in[i], 1, out[i]);
+	}
+	checksum += ((float *)buf_out)[batch_n];
+}
+
+/* --------------------------------------------------------------- timing */
+
+typedef struct {
+	const char *name, *group;
+	body_fn body;
+	double median, lo, hi;      /* ns per call */
+} result_t;
+
+static int cmp_double(const void *x, const void *y)
+{
+	double a = *(const double *)x, b = *(const double *)y;
+	return (a > b) - (a < b);
+}
+
+/* median, 10th and 90th percentile of REPS timings of iters calls */
+#define MAX_REPS 256
+static void measure(result_t *r, size_t iters, int reps)
+{
+	double t[MAX_REPS];
+	if (reps > MAX_REPS)
+		reps = MAX_REPS;
+	r->body(iters < 8 ? iters : 8);     /* warm up */
+	for (int k = 0; k < reps; k++) {
+		double t0 = now_ns();
+		r->body(iters);
+		t[k] = (now_ns() - t0) / (double)iters;
+	}
+	qsort(t, (size_t)reps, sizeof t[0], cmp_double);
+	r->median = t[reps / 2];
+	r->lo = t[reps / 10];
+	r->hi = t[reps - 1 - reps / 10];
+}
+
+#define R(name, group) {#name, group, name, 0, 0, 0}
+
+static result_t scalars[] = {
+	R(floor_sincos, "double"), R(line_matrix, "double"), R(paper_line_matrix, "double"),
+	R(line_matrix_unit, "double"), R(paper_line_matrix_unit, "double"), R(axis_matrix, "double"),
+	R(paper_axis_matrix, "double"), R(axis_matrix_unit, "double"), R(paper_axis_matrix_unit, "double"),
+	R(two_point_matrix, "double"), R(paper_two_point_matrix, "double"), R(line_point, "double"),
+	R(paper_line_point, "double"), R(line_point_unit, "double"), R(paper_line_point_unit, "double"),
+	R(axis_point, "double"), R(axis_point_unit, "double"), R(rx, "double"), R(xyz, "double"),
+	R(zyx, "double"), R(t_xz, "double"), R(t_z, "double"),
+	R(peer_rodrigues_d, "double"), R(peer_product_d, "double"),
+	R(floor_sincosf, "float"), R(line_matrixf, "float"), R(paper_line_matrixf, "float"),
+	R(line_matrix_unitf, "float"), R(paper_line_matrix_unitf, "float"), R(axis_matrixf, "float"),
+	R(paper_axis_matrixf, "float"), R(axis_matrix_unitf, "float"), R(paper_axis_matrix_unitf, "float"),
+	R(two_point_matrixf, "float"), R(paper_two_point_matrixf, "float"), R(line_pointf, "float"),
+	R(paper_line_pointf, "float"), R(line_point_unitf, "float"), R(paper_line_point_unitf, "float"),
+	R(axis_pointf, "float"), R(axis_point_unitf, "float"), R(rxf, "float"), R(xyzf, "float"),
+	R(zyxf, "float"), R(t_xzf, "float"), R(t_zf, "float"), R(peer_cglm_f, "float"),
+	R(floor_sincosl, "long double"), R(line_matrixl, "long double"), R(paper_line_matrixl, "long double"),
+	R(line_matrix_unitl, "long double"), R(paper_line_matrix_unitl, "long double"),
+	R(axis_matrixl, "long double"), R(paper_axis_matrixl, "long double"),
+	R(axis_matrix_unitl, "long double"), R(paper_axis_matrix_unitl, "long double"),
+	R(two_point_matrixl, "long double"), R(paper_two_point_matrixl, "long double"),
+	R(line_pointl, "long double"), R(paper_line_pointl, "long double"),
+	R(line_point_unitl, "long double"), R(paper_line_point_unitl, "long double"),
+	R(axis_pointl, "long double"), R(axis_point_unitl, "long double"), R(rxl, "long double"),
+	R(xyzl, "long double"), R(zyxl, "long double"), R(t_xzl, "long double"), R(t_zl, "long double"),
+};
+
+typedef struct {
+	result_t r[16];
+	int n;
+	size_t points;
+} batch_t;
+
+static void run_batch(batch_t *b, size_t n, int reps)
+{
+	static const struct {
+		const char *name, *group;
+		body_fn body;
+	} cases[] = {
+		{"memcpy", "double", batch_memcpy}, {"line_points", "double", batch_aos},
+		{"line_points_unit", "double", batch_aos_unit}, {"line_points_soa_unit", "double", batch_soa_unit},
+		{"plain 3x4 loop", "double", batch_plain},
+		{"memcpy", "float", batch_memcpyf}, {"line_points", "float", batch_aosf},
+		{"line_points_unit", "float", batch_aos_unitf}, {"line_points_soa_unit", "float", batch_soa_unitf},
+		{"plain 3x4 loop", "float", batch_plainf}, {"cglm rotate_atm + mat4_mulv3", "float", batch_cglm},
+	};
+	size_t bytes = n * 3 * sizeof(double);
+	buf_in = malloc(bytes), buf_out = malloc(bytes);
+	buf_x = malloc(bytes / 3), buf_y = malloc(bytes / 3), buf_z = malloc(bytes / 3);
+	if (!buf_in || !buf_out || !buf_x || !buf_y || !buf_z) {
+		fprintf(stderr, "axisrot-bench: out of memory\n");
+		exit(1);
+	}
+	batch_n = n;
+	b->points = n;
+	b->n = 0;
+	for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+		result_t *r = &b->r[b->n++];
+		/* fresh data of the precision, touched before timing */
+		for (size_t i = 0; i < 3 * n; i++) {
+			if (!strcmp(cases[k].group, "double"))
+				((double *)buf_in)[i] = uniform(-10, 10);
+			else
+				((float *)buf_in)[i] = (float)uniform(-10, 10);
+		}
+		memset(buf_out, 0, bytes);
+		for (size_t i = 0; i < n; i++) {
+			if (!strcmp(cases[k].group, "double"))
+				((double *)buf_x)[i] = ((double *)buf_y)[i] = ((double *)buf_z)[i] = uniform(-10, 10);
+			else
+				((float *)buf_x)[i] = ((float *)buf_y)[i] = ((float *)buf_z)[i] = (float)uniform(-10, 10);
+		}
+		r->name = cases[k].name;
+		r->group = cases[k].group;
+		r->body = cases[k].body;
+		measure(r, 1, reps);
+	}
+	free(buf_in), free(buf_out), free(buf_x), free(buf_y), free(buf_z);
+}
+
+static const result_t *find(const char *name)
+{
+	for (size_t k = 0; k < sizeof scalars / sizeof scalars[0]; k++)
+		if (!strcmp(scalars[k].name, name))
+			return &scalars[k];
+	return NULL;
+}
+
+static const result_t *find_batch(const batch_t *b, const char *name, const char *group)
+{
+	for (int k = 0; k < b->n; k++)
+		if (!strcmp(b->r[k].name, name) && !strcmp(b->r[k].group, group))
+			return &b->r[k];
+	return NULL;
+}
+
+static void machine(char *buf, size_t size)
+{
+	FILE *f = fopen("/proc/cpuinfo", "r");
+	char line[256];
+	snprintf(buf, size, "unknown CPU");
+	while (f && fgets(line, sizeof line, f))
+		if (!strncmp(line, "model name", 10)) {
+			char *p = strchr(line, ':');
+			if (p) {
+				p[strcspn(p, "\n")] = 0;
+				snprintf(buf, size, "%s", p + 2);
+			}
+			break;
+		}
+	if (f)
+		fclose(f);
+}
+
+static void goal(FILE *out, const char *what, double ratio, double limit, const char *against)
+{
+	fprintf(out, "| %s | %.2f× %s | ≤ %.2f× | %s |\n", what, ratio, against, limit,
+		ratio <= limit ? "met" : "missed");
+}
+
+int main(int argc, char **argv)
+{
+	const char *md = NULL;
+	FILE *out;
+	int reps;
+	batch_t small, large;
+	char cpu[160];
+	for (int i = 1; i < argc; i++) {
+		if (!strcmp(argv[i], "--quick"))
+			quick = 1;
+		else if (!strcmp(argv[i], "--markdown") && i + 1 < argc)
+			md = argv[++i];
+		else {
+			fprintf(stderr, "usage: axisrot-bench [--quick] [--markdown FILE]\n");
+			return 2;
+		}
+	}
+	make_inputs();
+	reps = quick ? 3 : 21;
+	for (size_t k = 0; k < sizeof scalars / sizeof scalars[0]; k++) {
+		if (!quick && (k + 1) % 10 == 0)
+			fprintf(stderr, "axisrot-bench: %zu of %zu functions\n", k + 1, sizeof scalars / sizeof scalars[0]);
+		measure(&scalars[k], quick ? 2000 : 200000, reps);
+	}
+	run_batch(&small, 1000, quick ? 3 : 201);
+	run_batch(&large, quick ? 100000 : 10000000, quick ? 3 : 9);
+
+	machine(cpu, sizeof cpu);
+	out = md ? fopen(md, "w") : stdout;
+	if (!out) {
+		fprintf(stderr, "axisrot-bench: cannot write %s\n", md);
+		return 1;
+	}
+	fprintf(out, "<!-- Written by `make bench` (build/axisrot-bench --markdown docs/performance.md); "
+		"timings differ from run to run. -->\n");
+	fprintf(out, "# Performance\n\n");
+	fprintf(out, "Measured in one run on %s (%ld cores online), compiled by gcc %s with the "
+		"default flags (`-O2`, ISO C11, no `-march`; the batch functions also carry AVX2 "
+		"and AVX-512 clones, chosen at load time). Each figure is the median of %d timings "
+		"of the same loop, with the 10th–90th percentile beside it; the machine is shared, so "
+		"read the ratios, which are measured side by side. Checksum of every result: %.17g.\n\n",
+		cpu, sysconf(_SC_NPROCESSORS_ONLN), __VERSION__, reps, checksum);
+
+	fprintf(out, "## Goals\n\n| goal | measured | target | |\n|---|---|---|---|\n");
+	{
+		const result_t *f = find("floor_sincos"), *ff = find("floor_sincosf");
+		const result_t *lb, *la;
+		goal(out, "`axisrot_line_matrix_unit` (double)", find("line_matrix_unit")->median / f->median, 1.3, "sin/cos");
+		goal(out, "`axisrot_line_matrix` (general, double)", find("line_matrix")->median / f->median, 1.6, "sin/cos");
+		goal(out, "`axisrot_line_matrix_unitf`", find("line_matrix_unitf")->median / find("peer_cglm_f")->median, 1.0,
+		     "cglm `glm_rotate_atm`");
+		lb = find_batch(&large, "line_points", "double"), la = find_batch(&large, "memcpy", "double");
+		goal(out, "`axisrot_line_points` (double), n = 1e7", lb->median / la->median, 1.2, "memcpy");
+		lb = find_batch(&large, "line_points_unit", "double");
+		goal(out, "`axisrot_line_points_unit` (double), n = 1e7", lb->median / la->median, 1.2, "memcpy");
+		lb = find_batch(&small, "line_points", "double"), la = find_batch(&small, "memcpy", "double");
+		goal(out, "`axisrot_line_points` (double), n = 1e3", lb->median / la->median, 2.0, "memcpy");
+		lb = find_batch(&small, "line_points_unit", "double");
+		goal(out, "`axisrot_line_points_unit` (double), n = 1e3", lb->median / la->median, 2.0, "memcpy");
+		(void)ff;
+	}
+
+	{
+		const char *groups[3] = {"double", "float", "long double"};
+		const char *floors[3] = {"floor_sincos", "floor_sincosf", "floor_sincosl"};
+		for (int g = 0; g < 3; g++) {
+			const result_t *f = find(floors[g]);
+			fprintf(out, "\n## %s: ns per call\n\n| function | median ns | 10%%–90%% | × sin/cos |\n|---|---|---|---|\n",
+				groups[g]);
+			for (size_t k = 0; k < sizeof scalars / sizeof scalars[0]; k++) {
+				const result_t *r = &scalars[k];
+				if (strcmp(r->group, groups[g]))
+					continue;
+				fprintf(out, "| %s%s%s | %.1f | %.1f–%.1f | %.2f |\n",
+					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) ? "`axisrot_" : "",
+					!strcmp(r->name, "floor_sincos") || !strcmp(r->name, "floor_sincosf") || !strcmp(r->name, "floor_sincosl")
+						? "one sin/cos of θ (the floor)"
+						: !strcmp(r->name, "peer_rodrigues_d") ? "peer: Rodrigues as GLM/Eigen, translation p − Rp (Gohlke)"
+						: !strcmp(r->name, "peer_product_d") ? "peer: the seven step matrices multiplied numerically"
+						: !strcmp(r->name, "peer_cglm_f") ? "peer: cglm `glm_rotate_atm`" : r->name,
+					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) ? "`" : "",
+					r->median, r->lo, r->hi, r->median / f->median);
+			}
+		}
+	}
+	for (int s = 0; s < 2; s++) {
+		const batch_t *b = s ? &large : &small;
+		fprintf(out, "\n## Batch, n = %zu points (%s)\n\n| function | type | median µs | 10%%–90%% | ns per point | × memcpy |\n|---|---|---|---|---|---|\n",
+			b->points, s ? "in memory" : "in cache");
+		for (int k = 0; k < b->n; k++) {
+			const result_t *r = &b->r[k], *m = find_batch(b, "memcpy", r->group);
+			fprintf(out, "| %s | %s | %.1f | %.1f–%.1f | %.2f | %.2f |\n", r->name, r->group, r->median / 1e3,
+				r->lo / 1e3, r->hi / 1e3, r->median / (double)b->points, r->median / m->median);
+		}
+	}
+	fprintf(out, "\n`memcpy` copies the same bytes (3n coordinates); the plain loop applies a 3×4 matrix "
+		"(from `axisrot_line_matrix_unit`) to each point; cglm builds its 4×4 matrix with "
+		"`glm_rotate_atm` and applies it with `glm_mat4_mulv3`. The batch functions first read "
+		"every point to check it (bad input is reported before anything is written), so they read "
+		"the input twice.\n");
+	fputs("\n## What bounds the goals that are missed\n\n"
+	      "- `axisrot_line_matrix_unit`: after the one sin/cos (of θ/2), about 45 multiplications "
+	      "and additions and 16 stores; the paper style, which computes cos θ and sin θ directly, "
+	      "costs about the same, so the half angle is not what costs.\n"
+	      "- `axisrot_line_matrix` (general): in addition, the normalization of the direction — a "
+	      "square root, then three divisions that depend on it — on the critical path, and the "
+	      "checks of the inputs; the direction scaling costs three multiplications (no libm call).\n"
+	      "- The batch functions at n = 1e7: glibc's memcpy streams its stores past the cache, "
+	      "while the rotation writes through it (each line read before it is written), and the "
+	      "checked functions read the input a second time to validate it before writing "
+	      "anything: 96 bytes of traffic per double point against memcpy's 48 to 72. The "
+	      "unchecked `_unit` forms and, in place, `line_points_soa_unit` are the ones to compare "
+	      "with memcpy.\n"
+	      "- At n = 1e3 the points are in L1, where memcpy runs at load/store bandwidth; the "
+	      "rotation's 3 subtractions, 9 multiplications and 9 additions per point are vectorized "
+	      "(blocks of 8, AVX-512 on this machine) but still take more than the copy. float is "
+	      "computed in double (for its accuracy), so it converts every coordinate twice.\n", out);
+	if (md)
+		fclose(out);
+	printf("axisrot-bench: checksum %.17g\n", checksum);
+	return 0;
+}

@@ -1,0 +1,66 @@
+/* peers.h -- what users would write instead of axisrot, as those projects
+   write it, for the benchmark: the GLM/Eigen Rodrigues matrix, Gohlke's
+   rotation about a point, and the article's algorithm done numerically.
+   Written here from the formulas, not taken from those codebases. */
+#ifndef AXISROT_BENCH_PEERS_H
+#define AXISROT_BENCH_PEERS_H
+
+#include <math.h>
+
+/* GLM's rotate / Eigen's AngleAxis: t = 1 - cos, the unit axis times t on
+   the outer product, cos on the diagonal, sin times the axis off it; then,
+   as Gohlke's transformations.py rotation_matrix(angle, direction, point),
+   the translation p - R p.  u, v, w must be a unit vector. */
+static inline void peer_rodrigues(double m[4][4], double a, double b, double c, double u,
+				  double v, double w, double theta)
+{
+	double cs = cos(theta), sn = sin(theta), t = 1 - cs;
+	double r[3][3] = {
+		{cs + u * u * t, u * v * t - w * sn, u * w * t + v * sn},
+		{v * u * t + w * sn, cs + v * v * t, v * w * t - u * sn},
+		{w * u * t - v * sn, w * v * t + u * sn, cs + w * w * t},
+	};
+	double p[3] = {a, b, c};
+	for (int i = 0; i < 3; i++) {
+		for (int j = 0; j < 3; j++)
+			m[i][j] = r[i][j];
+		m[i][3] = p[i] - (r[i][0] * a + r[i][1] * b + r[i][2] * c);
+		m[3][i] = 0;
+	}
+	m[3][3] = 1;
+}
+
+static inline void mat4_mul(double out[4][4], double x[4][4], double y[4][4])
+{
+	double t[4][4];
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++)
+			t[i][j] = x[i][0] * y[0][j] + x[i][1] * y[1][j] + x[i][2] * y[2][j] + x[i][3] * y[3][j];
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++)
+			out[i][j] = t[i][j];
+}
+
+/* The article's seven steps, multiplied out numerically: T_P1^-1 T_xz^-1
+   T_z^-1 R_z(theta) T_z T_xz T_P1 (u, v not both zero). */
+static inline void peer_product(double m[4][4], double a, double b, double c, double u, double v,
+				double w, double theta)
+{
+	double r = sqrt(u * u + v * v), l = sqrt(u * u + v * v + w * w);
+	double cs = cos(theta), sn = sin(theta);
+	double tp1[4][4] = {{1, 0, 0, -a}, {0, 1, 0, -b}, {0, 0, 1, -c}, {0, 0, 0, 1}};
+	double tp1i[4][4] = {{1, 0, 0, a}, {0, 1, 0, b}, {0, 0, 1, c}, {0, 0, 0, 1}};
+	double txz[4][4] = {{u / r, v / r, 0, 0}, {-v / r, u / r, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+	double txzi[4][4] = {{u / r, -v / r, 0, 0}, {v / r, u / r, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+	double tz[4][4] = {{w / l, 0, -r / l, 0}, {0, 1, 0, 0}, {r / l, 0, w / l, 0}, {0, 0, 0, 1}};
+	double tzi[4][4] = {{w / l, 0, r / l, 0}, {0, 1, 0, 0}, {-r / l, 0, w / l, 0}, {0, 0, 0, 1}};
+	double rz[4][4] = {{cs, -sn, 0, 0}, {sn, cs, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+	mat4_mul(m, txz, tp1);
+	mat4_mul(m, tz, m);
+	mat4_mul(m, rz, m);
+	mat4_mul(m, tzi, m);
+	mat4_mul(m, txzi, m);
+	mat4_mul(m, tp1i, m);
+}
+
+#endif
