@@ -40,7 +40,7 @@ TEST_BIN = $(TESTS:%=$(B)/tests/%)
 MEASURED = t-line t-axis t-elementary
 
 .PHONY: all deps regen check-regen verify test check check-sanitize install uninstall clean \
-	measure bounds testing-doc docs bench
+	measure bounds testing-doc docs bench audit
 
 all: $(B)/.deps $(B)/axisrot-gen check-regen $(B)/verify.log $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
 	@echo "make: built the generator, proved and checked src/ against gen/murray.txt,"
@@ -140,6 +140,27 @@ bench: $(B)/.deps $(B)/axisrot-bench
 	$(B)/axisrot-bench --markdown docs/performance.md
 	@echo "bench: wrote docs/performance.md"
 
+# The accuracy audit: every function against MPFR over named domains,
+# with the peers; writes docs/accuracy.md and docs/accuracy-*.svg.
+AUDIT_SAMPLES ?= 2000
+AUDIT_SRC = audit/audit.c audit/subjects.c tests/reference.c
+$(B)/axisrot-audit: $(AUDIT_SRC) audit/subjects.h tests/reference.h tests/ulp.h $(B)/libaxisrot.a
+	$(CC) $(WARN) $(CFLAGS) -Isrc -Itests -Iaudit $(AUDIT_SRC) -o $@ $(B)/libaxisrot.a \
+	  $$(pkg-config --cflags --libs mpfr gmp cglm) -lm -lpthread
+
+audit: $(B)/.deps $(B)/.deps-gnuplot $(B)/axisrot-audit
+	$(B)/axisrot-audit --samples $(AUDIT_SAMPLES) --markdown docs/accuracy.md
+	@for t in double float long-double; do \
+	  $(B)/axisrot-audit sweep --type $$t > $(B)/sweep-$$t.tsv && \
+	  gnuplot -e "data='$(B)/sweep-$$t.tsv'; out='docs/accuracy-$$t.svg'; type='$$t'" build-aux/accuracy.gp || exit 1; done
+	@printf '\n## Error against theta\n\n' >> docs/accuracy.md
+	@for t in double float long-double; do printf '![%s](accuracy-%s.svg)\n\n' $$t $$t >> docs/accuracy.md; done
+	@echo "audit: wrote docs/accuracy.md and docs/accuracy-*.svg"
+$(B)/.deps-gnuplot: build-aux/deps.sh
+	@mkdir -p $(B)
+	@build-aux/deps.sh gnuplot-nox
+	@touch $@
+
 # The derivation as a PDF (pdflatex from Debian's texlive packages).
 docs: $(B)/derivation.pdf
 $(B)/derivation.pdf: docs/derivation.tex docs/derivation-body.tex $(B)/.deps-tex
@@ -155,11 +176,12 @@ $(B)/.deps-tex: build-aux/deps.sh
 	@build-aux/deps.sh texlive-latex-base texlive-latex-recommended
 	@touch $@
 
-check: all test $(B)/axisrot-bench
+check: all test $(B)/axisrot-bench $(B)/axisrot-audit
 	tests/t-verify.sh $(B)/axisrot-gen $(DATA) gen/published.txt
 	tests/t-gen-cli.sh $(B)/axisrot-gen
 	tests/t-regen.sh $(B)/axisrot-gen $(B)/libaxisrot.a
 	$(B)/axisrot-bench --quick > /dev/null
+	tests/t-audit.sh $(B)/axisrot-audit
 	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
 	    "derive --format latex $(DATA) gen/published.txt" "expr --matrix line-point --entry 2 --format latex $(DATA)"; do \
 	  $(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \

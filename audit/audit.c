@@ -1,0 +1,796 @@
+/* axisrot-audit -- every matrix and point function of axisrot, in every
+   precision and both styles, and the peers users would pick instead,
+   against the MPFR reference of the article's seven steps, over named
+   input domains: componentwise and normwise errors in ulps, orthogonality
+   and determinant defects, drift of points on the axis, each maximum with
+   its worst input.  Deterministic: sample i of a domain depends on the seed,
+   the domain and i alone, so threads and shards give the same report.
+
+   usage: axisrot-audit [--samples N] [--seed S] [--domain NAME] [--threads T]
+                        [--shard I/N --state FILE] [--markdown FILE]
+          axisrot-audit merge --markdown FILE STATE...
+          axisrot-audit replay --domain NAME --seed S --sample I
+          axisrot-audit sweep [--type double|float|long-double]  (data for plots) */
+#define _POSIX_C_SOURCE 200809L
+#include <float.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "reference.h"
+#include "subjects.h"
+#include "ulp.h"
+
+/* ----------------------------------------------------------- the domains */
+
+typedef struct {
+	uint64_t s;
+} rng_t;
+
+static uint64_t next(rng_t *r)
+{
+	uint64_t z = (r->s += 0x9e3779b97f4a7c15u);
+	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+	z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+	return z ^ (z >> 31);
+}
+
+static long double unit01(rng_t *r)
+{
+	return (long double)(next(r) >> 11) / 9007199254740992.0L;
+}
+
+static long double gauss(rng_t *r)
+{
+	long double a = unit01(r), b = unit01(r);
+	if (a < 1e-300L)
+		a = 1e-300L;
+	return sqrtl(-2 * logl(a)) * cosl(6.283185307179586476925L * b);
+}
+
+static long double logu(rng_t *r, long double lo, long double hi)
+{
+	return expl(logl(lo) + (logl(hi) - logl(lo)) * unit01(r));
+}
+
+static long double sign(rng_t *r)
+{
+	return next(r) & 1 ? 1 : -1;
+}
+
+static void direction(rng_t *r, long double d[3], int near_axis)
+{
+	long double n = 0;
+	int axis = (int)(next(r) % 3);
+	for (int k = 0; k < 3; k++) {
+		d[k] = gauss(r);
+		if (near_axis && k != axis)
+			d[k] *= logu(r, 1e-12L, 1e-3L);
+		n += d[k] * d[k];
+	}
+	for (int k = 0; k < 3; k++)
+		d[k] /= sqrtl(n);
+}
+
+#define PI_L 3.141592653589793238462643383279502884L
+
+typedef struct {
+	const char *name, *what;
+} domain_t;
+
+static const domain_t domains[] = {
+	{"uniform", "directions uniform over the sphere, |theta| < pi, line point and point within 10 of the origin"},
+	{"near-axis", "directions within 1e-12 to 1e-3 of a coordinate axis"},
+	{"small-angle", "|theta| log-uniform in [1e-12, 1e-3]"},
+	{"near-pi", "theta within 1e-12 to 1e-3 of +-pi or +-2 pi"},
+	{"large-angle", "|theta| log-uniform in [1, 1e6]"},
+	{"far-line", "line points 1e8 from the origin, points within 1 of them"},
+	{"length", "direction lengths log-uniform in [1e-150, 1e150]"},
+	{"near-line", "points within 1e-9 to 1e-3 of the line"},
+};
+#define NDOMAINS (int)(sizeof domains / sizeof domains[0])
+
+static int domain_lookup(const char *name)
+{
+	for (int k = 0; k < NDOMAINS; k++)
+		if (!strcmp(domains[k].name, name))
+			return k;
+	return -1;
+}
+
+/* Sample i of domain k: a function of (seed, k, i) alone. */
+static void draw(sample_t *s, uint64_t seed, int k, long i)
+{
+	rng_t r = {seed * 0x9e3779b97f4a7c15u + (uint64_t)k * 0xd1b54a32d192ed03u + (uint64_t)i * 0x8cb92ba72f3d8dd7u};
+	long double d[3], len = 1;
+	const char *n = domains[k].name;
+	direction(&r, d, !strcmp(n, "near-axis"));
+	if (!strcmp(n, "length"))
+		len = logu(&r, 1e-150L, 1e150L);
+	s->u = d[0] * len, s->v = d[1] * len, s->w = d[2] * len;
+	s->a = (unit01(&r) * 2 - 1) * 10, s->b = (unit01(&r) * 2 - 1) * 10, s->c = (unit01(&r) * 2 - 1) * 10;
+	if (!strcmp(n, "far-line")) {
+		long double e[3];
+		direction(&r, e, 0);
+		s->a = e[0] * 1e8L, s->b = e[1] * 1e8L, s->c = e[2] * 1e8L;
+	}
+	s->x = s->a + gauss(&r) * (strcmp(n, "far-line") ? 10 : 1);
+	s->y = s->b + gauss(&r) * (strcmp(n, "far-line") ? 10 : 1);
+	s->z = s->c + gauss(&r) * (strcmp(n, "far-line") ? 10 : 1);
+	if (!strcmp(n, "near-line")) {
+		/* on the line, then a small step across */
+		long double t = gauss(&r) * 10, e = logu(&r, 1e-9L, 1e-3L);
+		s->x = s->a + t * d[0] + e * gauss(&r);
+		s->y = s->b + t * d[1] + e * gauss(&r);
+		s->z = s->c + t * d[2] + e * gauss(&r);
+	}
+	s->theta = (unit01(&r) * 2 - 1) * PI_L;
+	if (!strcmp(n, "small-angle"))
+		s->theta = sign(&r) * logu(&r, 1e-12L, 1e-3L);
+	else if (!strcmp(n, "near-pi"))
+		s->theta = sign(&r) * ((next(&r) & 1 ? PI_L : 2 * PI_L) + sign(&r) * logu(&r, 1e-12L, 1e-3L));
+	else if (!strcmp(n, "large-angle"))
+		s->theta = sign(&r) * logu(&r, 1, 1e6L);
+}
+
+/* ------------------------------------------------------------ the metrics */
+
+enum { M_NORM, M_COMP, M_ORTH, M_DET, M_DRIFT, M_SHARE, NMETRICS };
+
+/* the 99.9th percentile of comp: 1/16 ulp up to 16, then 1/8 of a binade */
+#define NBINS 1024
+
+typedef struct {
+	long double max[NMETRICS];
+	long worst[NMETRICS];   /* the sample of the maximum; the first on ties */
+	long count;             /* samples, and of them measured */
+	long measured;
+	unsigned long bins[NBINS];
+} acc_t;
+
+static int bin_of(long double v)
+{
+	int b;
+	if (!(v >= 0))
+		return NBINS - 1;
+	if (v < 16)
+		return (int)(v * 16);
+	b = 256 + (int)(log2l(v / 16) * 8);
+	return b < NBINS ? b : NBINS - 1;
+}
+
+static long double bin_top(int b)
+{
+	return b < 256 ? (b + 1) / 16.0L : 16 * exp2l((b - 256 + 1) / 8.0L);
+}
+
+/* Keep the maximum and the first sample that reached it. */
+static void note(acc_t *a, int m, long double v, long sample)
+{
+	if (isnan(v))
+		v = INFINITY;
+	if (a->worst[m] < 0 || v > a->max[m] || (v == a->max[m] && sample < a->worst[m])) {
+		a->max[m] = v;
+		a->worst[m] = sample;
+	}
+}
+
+static long double eps_of(int prec)
+{
+	return prec == 0 ? DBL_EPSILON : prec == 1 ? FLT_EPSILON : LDBL_EPSILON;
+}
+
+static long double tiny_of(int prec)
+{
+	return prec == 0 ? DBL_TRUE_MIN : prec == 1 ? FLT_TRUE_MIN : LDBL_TRUE_MIN;
+}
+
+static int bits_of(int prec)
+{
+	return prec == 0 ? 53 : prec == 1 ? 24 : 64;
+}
+
+/* The errors of one subject on one sample; values[] gets each metric (-1:
+   not measured). */
+static void evaluate(const subject_t *sj, const sample_t *in, long double values[NMETRICS],
+		     long double *comp_entries, int *ncomp)
+{
+	long double out[16], eps = eps_of(sj->prec), tiny = tiny_of(sj->prec);
+	sample_t seen;
+	ldmat_t re, rr;
+	long double a, b, c;
+	for (int m = 0; m < NMETRICS; m++)
+		values[m] = -1;
+	*ncomp = 0;
+	switch (sj->run(out, in, &seen)) {
+	case 0:
+		break;
+	case -1:
+		return;   /* not representable in the subject's type: not measured */
+	case 3:
+		return;   /* AXISROT_ERANGE: outside the paper style's documented range */
+	default:
+		values[M_NORM] = INFINITY;   /* a status on a valid input */
+		return;
+	}
+	a = sj->line ? seen.a : 0, b = sj->line ? seen.b : 0, c = sj->line ? seen.c : 0;
+	if (sj->kind == OUT_POINT) {
+		long double pe[3], pr[3], scale = 0, worst = 0;
+		ref_point(pe, pr, bits_of(sj->prec), seen.x, seen.y, seen.z, a, b, c, seen.u, seen.v, seen.w, seen.theta);
+		scale = fmaxl(fmaxl(fmaxl(fabsl(seen.x), fabsl(seen.y)), fabsl(seen.z)), fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c)));
+		for (int i = 0; i < 3; i++)
+			scale = fmaxl(scale, fabsl(pe[i]));
+		for (int i = 0; i < 3; i++) {
+			worst = fmaxl(worst, ulps_of(out[i], pe[i], scale, eps));
+			comp_entries[(*ncomp)++] = ulps_comp(out[i], pr[i], eps, tiny);
+		}
+		values[M_NORM] = worst;
+		return;
+	}
+	ref_line(re, rr, bits_of(sj->prec), a, b, c, seen.u, seen.v, seen.w, seen.theta);
+	{
+		long double worst = 0, p1 = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
+		int n = sj->kind == OUT_MATRIX4 ? 4 : 3;
+		ldmat_t g;
+		for (int i = 0; i < 4; i++)
+			for (int j = 0; j < 4; j++)
+				g[i][j] = out[i * 4 + j];
+		for (int i = 0; i < n; i++)
+			for (int j = 0; j < n; j++) {
+				long double s = j == 3 && i < 3 ? fmaxl(p1, fabsl(re[i][j])) : 1;
+				worst = fmaxl(worst, ulps_of(g[i][j], re[i][j], s, eps));
+				comp_entries[(*ncomp)++] = ulps_comp(g[i][j], rr[i][j], eps, tiny);
+			}
+		values[M_NORM] = worst;
+		values[M_ORTH] = mp_orth_defect(g) / eps;
+		values[M_DET] = mp_det_defect(g) / eps;
+		/* drift of a point of the axis: P1 + t <u,v,w>, t = 10 */
+		{
+			long double q[3] = {a + 10 * seen.u, b + 10 * seen.v, c + 10 * seen.w}, got[3];
+			long double sc = fmaxl(fmaxl(fabsl(q[0]), fabsl(q[1])), fmaxl(fabsl(q[2]), p1));
+			mp_apply(got, g, n, q[0], q[1], q[2]);
+			values[M_DRIFT] = 0;
+			for (int i = 0; i < 3; i++)
+				values[M_DRIFT] = fmaxl(values[M_DRIFT], ulps_of(got[i], q[i], sc, eps));
+		}
+		if (sj->unit) {
+			/* the share no evaluation can remove: the exact unit formula at the
+			   direction as the function saw it, against the rotation about it
+			   normalized exactly */
+			ldmat_t f;
+			long double share = 0;
+			ref_unit_formula(f, seen.u, seen.v, seen.w, seen.theta);
+			for (int i = 0; i < 3; i++)
+				for (int j = 0; j < 3; j++)
+					share = fmaxl(share, ulps_of(f[i][j], re[i][j], 1, eps));
+			values[M_SHARE] = share;
+		}
+	}
+}
+
+/* ------------------------------------------------------------- the run */
+
+typedef struct {
+	uint64_t seed;
+	int domain;          /* -1: all */
+	long samples;
+	int shard, nshards;
+	int thread, nthreads;
+	acc_t *acc;          /* [NDOMAINS][nsubjects] */
+	long done;
+} job_t;
+
+static acc_t *acc_new(void)
+{
+	acc_t *a = calloc((size_t)NDOMAINS * (size_t)nsubjects, sizeof *a);
+	if (!a) {
+		fputs("axisrot-audit: out of memory\n", stderr);
+		exit(1);
+	}
+	for (int i = 0; i < NDOMAINS * nsubjects; i++)
+		for (int m = 0; m < NMETRICS; m++)
+			a[i].worst[m] = -1;
+	return a;
+}
+
+static void *work(void *arg)
+{
+	job_t *j = arg;
+	long double comp[16], values[NMETRICS];
+	for (int k = 0; k < NDOMAINS; k++) {
+		if (j->domain >= 0 && k != j->domain)
+			continue;
+		for (long i = 0; i < j->samples; i++) {
+			sample_t s;
+			/* this shard's samples, split among the threads */
+			if (i % j->nshards != j->shard || (i / j->nshards) % j->nthreads != j->thread)
+				continue;
+			draw(&s, j->seed, k, i);
+			for (int t = 0; t < nsubjects; t++) {
+				acc_t *a = &j->acc[k * nsubjects + t];
+				int n;
+				evaluate(&subjects[t], &s, values, comp, &n);
+				a->count++;
+				a->measured += values[M_NORM] >= 0;
+				for (int m = 0; m < NMETRICS; m++)
+					if (values[m] >= 0 && m != M_COMP)
+						note(a, m, values[m], i);
+				for (int e = 0; e < n; e++) {
+					note(a, M_COMP, comp[e], i);
+					a->bins[bin_of(comp[e])]++;
+				}
+			}
+			j->done++;
+		}
+	}
+	return NULL;
+}
+
+static void merge_one(acc_t *dst, const acc_t *src)
+{
+	dst->count += src->count;
+	dst->measured += src->measured;
+	for (int b = 0; b < NBINS; b++)
+		dst->bins[b] += src->bins[b];
+	for (int m = 0; m < NMETRICS; m++)
+		if (src->worst[m] >= 0)
+			note(dst, m, src->max[m], src->worst[m]);
+}
+
+static void merge_into(acc_t *dst, const acc_t *src)
+{
+	for (int i = 0; i < NDOMAINS * nsubjects; i++)
+		merge_one(&dst[i], &src[i]);
+}
+
+static long double p999(const acc_t *a)
+{
+	unsigned long total = 0, seen = 0, want;
+	int b;
+	for (b = 0; b < NBINS; b++)
+		total += a->bins[b];
+	if (!total)
+		return 0;
+	want = total - total / 1000;
+	for (b = 0; b < NBINS; b++) {
+		seen += a->bins[b];
+		if (seen >= want)
+			break;
+	}
+	return fminl(bin_top(b), a->max[M_COMP]);
+}
+
+/* State files: the accumulators, exactly (%La), for merge. */
+static int write_state(const char *path, const acc_t *acc, uint64_t seed, long samples)
+{
+	FILE *f = fopen(path, "w");
+	if (!f)
+		return 0;
+	fprintf(f, "axisrot-audit-state 1 %llu %ld %d %d\n", (unsigned long long)seed, samples, NDOMAINS, nsubjects);
+	for (int i = 0; i < NDOMAINS * nsubjects; i++) {
+		fprintf(f, "%ld %ld", acc[i].count, acc[i].measured);
+		for (int m = 0; m < NMETRICS; m++)
+			fprintf(f, " %La %ld", acc[i].max[m], acc[i].worst[m]);
+		for (int b = 0; b < NBINS; b++)
+			if (acc[i].bins[b])
+				fprintf(f, " %d:%lu", b, acc[i].bins[b]);
+		fputc('\n', f);
+	}
+	return fclose(f) == 0;
+}
+
+static int read_state(const char *path, acc_t *acc, uint64_t *seed, long *samples)
+{
+	FILE *f = fopen(path, "r");
+	char line[65536];
+	unsigned long long s;
+	int nd, ns;
+	if (!f || !fgets(line, sizeof line, f)
+	    || sscanf(line, "axisrot-audit-state 1 %llu %ld %d %d", &s, samples, &nd, &ns) != 4
+	    || nd != NDOMAINS || ns != nsubjects) {
+		fprintf(stderr, "%s:1: not an axisrot-audit state of this build\n", path);
+		if (f)
+			fclose(f);
+		return 0;
+	}
+	*seed = s;
+	for (int i = 0; i < NDOMAINS * nsubjects; i++) {
+		char *p = line, *end;
+		acc_t a;
+		memset(&a, 0, sizeof a);
+		for (int m = 0; m < NMETRICS; m++)
+			a.worst[m] = -1;
+		if (!fgets(line, sizeof line, f)) {
+			fprintf(stderr, "%s:%d: truncated\n", path, i + 2);
+			fclose(f);
+			return 0;
+		}
+		a.count = strtol(p, &end, 10);
+		p = end;
+		a.measured = strtol(p, &end, 10);
+		p = end;
+		for (int m = 0; m < NMETRICS; m++) {
+			a.max[m] = strtold(p, &end);
+			p = end;
+			a.worst[m] = strtol(p, &end, 10);
+			p = end;
+		}
+		while (*p == ' ') {
+			int b = (int)strtol(p + 1, &end, 10);
+			unsigned long n = strtoul(end + 1, &end, 10);
+			if (b >= 0 && b < NBINS)
+				a.bins[b] = n;
+			p = end;
+		}
+		merge_one(&acc[i], &a);
+	}
+	fclose(f);
+	return 1;
+}
+
+/* ---------------------------------------------------------- the report */
+
+static const char *prec_names[3] = {"double", "float", "long double"};
+
+/* the largest value of metric m over the subjects that match, in the
+   domains that match (NULL: all) */
+static long double worst_of(const acc_t *acc, int m, int prec, const char *style, int general_only,
+			    int matrices_only, const char *domain, int pct)
+{
+	long double w = 0;
+	for (int k = 0; k < NDOMAINS; k++) {
+		if (domain && strcmp(domains[k].name, domain))
+			continue;
+		for (int t = 0; t < nsubjects; t++) {
+			const subject_t *sj = &subjects[t];
+			const acc_t *a = &acc[k * nsubjects + t];
+			if (sj->prec != prec || strcmp(sj->style, style) || (general_only && sj->unit)
+			    || (matrices_only && sj->kind == OUT_POINT) || !a->count)
+				continue;
+			w = fmaxl(w, pct ? p999(a) : a->max[m]);
+		}
+	}
+	return w;
+}
+
+static void goal_row(FILE *out, const char *what, long double got, long double goal, long double paper,
+		     long double peer)
+{
+	fprintf(out, "| %s | %.3Lg | ≤ %.3Lg | %s | %.3Lg (%.2Lg×) |", what, got, goal, got <= goal ? "met" : "missed",
+		paper, got / (paper > 0 ? paper : 1));
+	if (peer >= 0)
+		fprintf(out, " %.3Lg (%.2Lg×) |\n", peer, got / (peer > 0 ? peer : 1));
+	else
+		fputs(" — |\n", out);
+}
+
+/* The accurate style's goals, with the ratio to the paper style and to the
+   best peer of the same type. */
+static void goals(FILE *out, const acc_t *acc)
+{
+	long double peer_d = INFINITY, peer_f = INFINITY, peer_d_small = INFINITY;
+	for (int t = 0; t < nsubjects; t++) {
+		long double w = 0, ws = 0;
+		if (strcmp(subjects[t].style, "peer"))
+			continue;
+		for (int k = 0; k < NDOMAINS; k++)
+			w = fmaxl(w, acc[k * nsubjects + t].max[M_NORM]);
+		for (int k = 0; k < NDOMAINS; k++)
+			if (!strcmp(domains[k].name, "small-angle"))
+				ws = p999(&acc[k * nsubjects + t]);
+		if (subjects[t].prec == 0) {
+			peer_d = fminl(peer_d, w);
+			peer_d_small = fminl(peer_d_small, ws);
+		} else {
+			peer_f = fminl(peer_f, w);
+		}
+	}
+	fputs("\n## Goals of the accurate style\n\nEach with the paper style's figure and the best peer's (of the same type), and the "
+	      "accurate style's ratio to them.\n\n| goal | measured | target | | paper style | best peer |\n|---|---|---|---|---|---|\n", out);
+	goal_row(out, "double, general forms: normwise max, every domain",
+		 worst_of(acc, M_NORM, 0, "accurate", 1, 0, NULL, 0), 1.5, worst_of(acc, M_NORM, 0, "paper", 1, 0, NULL, 0), peer_d);
+	goal_row(out, "double, small angles: componentwise 99.9%, matrices",
+		 worst_of(acc, M_COMP, 0, "accurate", 0, 1, "small-angle", 1), 4,
+		 worst_of(acc, M_COMP, 0, "paper", 0, 1, "small-angle", 1), peer_d_small);
+	goal_row(out, "float: normwise max, every domain",
+		 worst_of(acc, M_NORM, 1, "accurate", 0, 0, NULL, 0), 0.6, worst_of(acc, M_NORM, 1, "paper", 0, 0, NULL, 0), peer_f);
+	goal_row(out, "long double: normwise max, every domain",
+		 worst_of(acc, M_NORM, 2, "accurate", 0, 0, NULL, 0), 2, worst_of(acc, M_NORM, 2, "paper", 0, 0, NULL, 0), -1);
+}
+
+static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, const char *command)
+{
+	fprintf(out, "<!-- Written by `%s`. -->\n", command);
+	fprintf(out, "# Accuracy\n\n");
+	{
+		char cpu[160] = "unknown CPU", line[256];
+		FILE *f = fopen("/proc/cpuinfo", "r");
+		while (f && fgets(line, sizeof line, f))
+			if (!strncmp(line, "model name", 10) && strchr(line, ':')) {
+				snprintf(cpu, sizeof cpu, "%s", strchr(line, ':') + 2);
+				cpu[strcspn(cpu, "\n")] = 0;
+				break;
+			}
+		if (f)
+			fclose(f);
+		fprintf(out, "Measured on %s with the library built by gcc %s (`-O2`, ISO C11); glibc's libm "
+			"for sin and cos. Replay any worst case with `build/axisrot-audit replay ...` as given in "
+			"its row.\n\n", cpu, __VERSION__);
+	}
+	fprintf(out, "Every matrix and point function of axisrot, in each precision and style, and the "
+		"peers users would pick instead, against the MPFR reference of the article's seven steps "
+		"(`tests/reference.c`, 256 bits), on %ld samples of each domain, seed %llu.\n\n",
+		samples, (unsigned long long)seed);
+	fputs("| domain | inputs |\n|---|---|\n", out);
+	for (int k = 0; k < NDOMAINS; k++)
+		fprintf(out, "| `%s` | %s |\n", domains[k].name, domains[k].what);
+	fputs("\nSamples a type cannot hold (a direction of length 1e150 in float), and those outside "
+	      "the paper style's documented range (it returns AXISROT_ERANGE when L = u² + v² + w² over- or "
+	      "underflows) are not measured; the tables say how many were. ", out);
+	fputs("Metrics, in ulps of the type: **norm**, the normwise error (scale 1 in the 3×3 block, "
+	      "max(‖P1‖∞, |entry|) in the translation; for points the largest magnitude among point, "
+	      "line point and result); **comp**, each entry against its correctly rounded value (max and "
+	      "99.9th percentile); **orth**, ‖R Rᵀ − I‖max; **det**, |det R − 1|; **drift**, the matrix "
+	      "applied to P1 + 10⟨u,v,w⟩; **dir-share** (unit forms), what the exact unit formula at the "
+	      "direction as the function saw it (normalized in its type) is off from the rotation about it "
+	      "normalized exactly — the share of the error no evaluation can remove. Unit forms and the "
+	      "peers are held to the rotation about their direction normalized exactly.\n", out);
+	/* the headline: line_matrix in double, accurate against paper and peers */
+	fputs("\n## Headline: the 4×4 matrix about a line, double, normwise max in ulps\n\n| | ", out);
+	for (int k = 0; k < NDOMAINS; k++)
+		fprintf(out, "`%s` | ", domains[k].name);
+	fputs("\n|---|", out);
+	for (int k = 0; k < NDOMAINS; k++)
+		fputs("---|", out);
+	fputc('\n', out);
+	for (int t = 0; t < nsubjects; t++) {
+		const subject_t *sj = &subjects[t];
+		if (sj->prec != 0 || sj->kind != OUT_MATRIX4 || (strcmp(sj->name, "line_matrix") && strcmp(sj->style, "peer")))
+			continue;
+		fprintf(out, "| %s%s%s | ", sj->name, strcmp(sj->style, "peer") ? ", " : "", strcmp(sj->style, "peer") ? sj->style : "");
+		for (int k = 0; k < NDOMAINS; k++)
+			fprintf(out, "%.3Lg | ", acc[k * nsubjects + t].max[M_NORM]);
+		fputc('\n', out);
+	}
+	goals(out, acc);
+	for (int k = 0; k < NDOMAINS; k++) {
+		fprintf(out, "\n## `%s`\n\n| function | style | type | measured | norm max | comp 99.9%% | comp max | orth | det | drift | dir-share | worst norm: replay |\n"
+			"|---|---|---|---|---|---|---|---|---|---|---|---|\n", domains[k].name);
+		for (int t = 0; t < nsubjects; t++) {
+			const acc_t *a = &acc[k * nsubjects + t];
+			const subject_t *sj = &subjects[t];
+			if (!a->count)
+				continue;
+			fprintf(out, "| %s | %s | %s | %ld | %.3Lg | %.3Lg | %.3Lg |", sj->name, sj->style, prec_names[sj->prec],
+				a->measured, a->max[M_NORM], p999(a), a->max[M_COMP]);
+			for (int m = M_ORTH; m <= M_SHARE; m++) {
+				if (a->worst[m] >= 0)
+					fprintf(out, " %.3Lg |", a->max[m]);
+				else
+					fputs(" |", out);
+			}
+			fprintf(out, " `replay --domain %s --seed %llu --sample %ld` |\n", domains[k].name,
+				(unsigned long long)seed, a->worst[M_NORM]);
+		}
+	}
+}
+
+/* ------------------------------------------------------------ commands */
+
+static int usage(void)
+{
+	fputs("usage: axisrot-audit [--samples N] [--seed S] [--domain NAME] [--threads T]\n"
+	      "                     [--shard I/N --state FILE] [--markdown FILE]\n"
+	      "       axisrot-audit merge [--markdown FILE] STATE...\n"
+	      "       axisrot-audit replay --domain NAME --seed S --sample I\n"
+	      "       axisrot-audit sweep [--type double|float|long-double] [--seed S]\n", stderr);
+	return 2;
+}
+
+static char *join(int argc, char **argv)
+{
+	size_t n = 16;
+	char *s;
+	for (int i = 1; i < argc; i++)
+		n += strlen(argv[i]) + 1;
+	s = malloc(n);
+	if (!s)
+		exit(1);
+	strcpy(s, "axisrot-audit");
+	for (int i = 1; i < argc; i++) {
+		strcat(s, " ");
+		strcat(s, argv[i]);
+	}
+	return s;
+}
+
+/* Error against theta, for the plots: the worst normwise error of the 4x4
+   line matrix over 16 lines at each of 109 angles from 1e-12 to 1e6, for
+   each style and peer of one type.  Columns: theta, then one per subject. */
+static int cmd_sweep(int argc, char **argv)
+{
+	int prec = 0, cols[16], ncols = 0;
+	uint64_t seed = 20261212;
+	for (int a = 2; a + 1 < argc; a += 2) {
+		if (!strcmp(argv[a], "--type"))
+			prec = !strcmp(argv[a + 1], "float") ? 1 : !strcmp(argv[a + 1], "long-double") ? 2 : 0;
+		else if (!strcmp(argv[a], "--seed"))
+			seed = strtoull(argv[a + 1], NULL, 0);
+		else
+			return usage();
+	}
+	printf("theta");
+	for (int t = 0; t < nsubjects && ncols < 16; t++)
+		if (subjects[t].prec == prec && subjects[t].kind == OUT_MATRIX4
+		    && (!strcmp(subjects[t].name, "line_matrix") || !strcmp(subjects[t].style, "peer"))) {
+			cols[ncols++] = t;
+			printf("\t\"%s%s%s\"", subjects[t].name, strcmp(subjects[t].style, "peer") ? ", " : "",
+			       strcmp(subjects[t].style, "peer") ? subjects[t].style : "");
+		}
+	putchar('\n');
+	for (int i = 0; i <= 108; i++) {
+		long double theta = powl(10, -12 + i / 6.0L), worst[16] = {0};
+		for (long k = 0; k < 16; k++) {
+			sample_t s;
+			long double values[NMETRICS], comp[16];
+			int n;
+			draw(&s, seed, 0, k);
+			s.theta = theta;
+			for (int c = 0; c < ncols; c++) {
+				evaluate(&subjects[cols[c]], &s, values, comp, &n);
+				worst[c] = fmaxl(worst[c], values[M_NORM]);
+			}
+		}
+		printf("%.6Le", theta);
+		for (int c = 0; c < ncols; c++)
+			printf("\t%.6Lg", worst[c]);
+		putchar('\n');
+	}
+	return 0;
+}
+
+static int cmd_replay(int argc, char **argv)
+{
+	int k = -1;
+	uint64_t seed = 0;
+	long i = -1;
+	sample_t s;
+	for (int a = 2; a + 1 < argc; a += 2) {
+		if (!strcmp(argv[a], "--domain"))
+			k = domain_lookup(argv[a + 1]);
+		else if (!strcmp(argv[a], "--seed"))
+			seed = strtoull(argv[a + 1], NULL, 0);
+		else if (!strcmp(argv[a], "--sample"))
+			i = strtol(argv[a + 1], NULL, 0);
+		else
+			return usage();
+	}
+	if (k < 0 || i < 0)
+		return usage();
+	draw(&s, seed, k, i);
+	printf("domain %s, seed %llu, sample %ld:\n  a,b,c = %La %La %La\n  u,v,w = %La %La %La\n"
+	       "  x,y,z = %La %La %La\n  theta = %La\n", domains[k].name, (unsigned long long)seed, i,
+	       s.a, s.b, s.c, s.u, s.v, s.w, s.x, s.y, s.z, s.theta);
+	for (int t = 0; t < nsubjects; t++) {
+		long double values[NMETRICS], comp[16], cmax = 0;
+		int n;
+		evaluate(&subjects[t], &s, values, comp, &n);
+		for (int e = 0; e < n; e++)
+			cmax = fmaxl(cmax, comp[e]);
+		printf("%-44s %-8s %-11s norm %.3Lg comp %.3Lg\n", subjects[t].name, subjects[t].style,
+		       prec_names[subjects[t].prec], values[M_NORM], cmax);
+	}
+	return 0;
+}
+
+int main(int argc, char **argv)
+{
+	job_t base = {20261212, -1, 200, 0, 1, 0, 1, NULL, 0};
+	const char *md = NULL, *state = NULL;
+	int nthreads = (int)sysconf(_SC_NPROCESSORS_ONLN);
+	char *command = join(argc, argv);
+	acc_t *total;
+	if (argc > 1 && !strcmp(argv[1], "replay"))
+		return cmd_replay(argc, argv);
+	if (argc > 1 && !strcmp(argv[1], "sweep"))
+		return cmd_sweep(argc, argv);
+	if (argc > 1 && !strcmp(argv[1], "merge")) {
+		uint64_t seed = 0;
+		long samples = 0;
+		int files = 0;
+		total = acc_new();
+		for (int i = 2; i < argc; i++) {
+			if (!strcmp(argv[i], "--markdown") && i + 1 < argc) {
+				md = argv[++i];
+				continue;
+			}
+			if (!read_state(argv[i], total, &seed, &samples))
+				return 1;
+			files++;
+		}
+		if (!files)
+			return usage();
+		{
+			FILE *out = md ? fopen(md, "w") : stdout;
+			char cmd[128];
+			snprintf(cmd, sizeof cmd, "axisrot-audit --samples %ld --seed %llu", samples, (unsigned long long)seed);
+			if (!out)
+				return 1;
+			report(out, total, seed, samples, cmd);
+			if (md)
+				fclose(out);
+		}
+		return 0;
+	}
+	for (int i = 1; i < argc; i++) {
+		const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+		if (!v)
+			return usage();
+		i++;
+		if (!strcmp(a, "--samples"))
+			base.samples = strtol(v, NULL, 0);
+		else if (!strcmp(a, "--seed"))
+			base.seed = strtoull(v, NULL, 0);
+		else if (!strcmp(a, "--domain")) {
+			base.domain = domain_lookup(v);
+			if (base.domain < 0)
+				return usage();
+		} else if (!strcmp(a, "--threads"))
+			nthreads = atoi(v);
+		else if (!strcmp(a, "--shard")) {
+			if (sscanf(v, "%d/%d", &base.shard, &base.nshards) != 2 || base.nshards < 1
+			    || base.shard < 0 || base.shard >= base.nshards)
+				return usage();
+		} else if (!strcmp(a, "--state"))
+			state = v;
+		else if (!strcmp(a, "--markdown"))
+			md = v;
+		else
+			return usage();
+	}
+	if (nthreads < 1 || nthreads > 64 || base.samples < 1)
+		return usage();
+	{
+		pthread_t tid[64];
+		job_t jobs[64];
+		time_t start = time(NULL), last = start;
+		total = acc_new();
+		for (int t = 0; t < nthreads; t++) {
+			jobs[t] = base;
+			jobs[t].thread = t;
+			jobs[t].nthreads = nthreads;
+			jobs[t].acc = acc_new();
+			pthread_create(&tid[t], NULL, work, &jobs[t]);
+		}
+		for (int t = 0; t < nthreads; t++) {
+			pthread_join(tid[t], NULL);
+			if (time(NULL) - last >= 5) {
+				last = time(NULL);
+				fprintf(stderr, "axisrot-audit: %ld s, thread %d of %d done\n", (long)(last - start), t + 1, nthreads);
+			}
+			merge_into(total, jobs[t].acc);
+			free(jobs[t].acc);
+		}
+	}
+	if (state && !write_state(state, total, base.seed, base.samples)) {
+		fprintf(stderr, "axisrot-audit: cannot write %s\n", state);
+		return 1;
+	}
+	if (!state || md) {
+		FILE *out = md ? fopen(md, "w") : stdout;
+		char cmd[128];
+		snprintf(cmd, sizeof cmd, "axisrot-audit --samples %ld --seed %llu", base.samples, (unsigned long long)base.seed);
+		if (!out)
+			return 1;
+		report(out, total, base.seed, base.samples, base.nshards == 1 && base.domain < 0 ? cmd : command);
+		if (md)
+			fclose(out);
+	}
+	free(command);
+	return 0;
+}
