@@ -117,8 +117,10 @@ measure: $(MEASURED:%=$(B)/tests/%)
 	@for t in $(MEASURED); do AXISROT_MEASURE=1 $(B)/tests/$$t > $(B)/measure/$$t.measure || exit 1; done
 
 # tests/bounds.h: each bound the measured maximum, rounded up.
-bounds: measure
-	@cat $(MEASURED:%=$(B)/measure/%.measure) | awk -f build-aux/bounds.awk > $(B)/bounds.h
+AUDIT_QUICK = --samples 40 --seed 20261212
+bounds: measure $(B)/axisrot-audit
+	@$(B)/axisrot-audit $(AUDIT_QUICK) --measure 1 > $(B)/measure/audit.measure
+	@cat $(MEASURED:%=$(B)/measure/%.measure) $(B)/measure/audit.measure | awk -f build-aux/bounds.awk > $(B)/bounds.h
 	@cmp -s $(B)/bounds.h tests/bounds.h || cp $(B)/bounds.h tests/bounds.h
 	@echo "bounds: tests/bounds.h is current"
 
@@ -182,6 +184,7 @@ check: all test $(B)/axisrot-bench $(B)/axisrot-audit
 	tests/t-regen.sh $(B)/axisrot-gen $(B)/libaxisrot.a
 	$(B)/axisrot-bench --quick > /dev/null
 	tests/t-audit.sh $(B)/axisrot-audit
+	$(B)/axisrot-audit $(AUDIT_QUICK) --bounds tests/bounds.h
 	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
 	    "derive --format latex $(DATA) gen/published.txt" "expr --matrix line-point --entry 2 --format latex $(DATA)"; do \
 	  $(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \

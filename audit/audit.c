@@ -580,12 +580,51 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	}
 }
 
+/* Each normwise maximum against the bound tests/bounds.h states for the
+   same function, type and style ("norm"); the violations are listed.
+   Returns their number, or -1 if the file cannot be read. */
+static int check_bounds(const char *file, const acc_t *acc)
+{
+	FILE *f = fopen(file, "r");
+	char line[512];
+	int bad = 0, lineno = 0;
+	if (!f) {
+		fprintf(stderr, "axisrot-audit: cannot read %s\n", file);
+		return -1;
+	}
+	while (fgets(line, sizeof line, f)) {
+		char prec[32], style[32], fn[64], what[32];
+		double bound;
+		lineno++;
+		if (sscanf(line, "{\"%31[^\"]\", \"%31[^\"]\", \"%63[^\"]\", \"%31[^\"]\", %lf}", prec, style, fn, what, &bound) != 5
+		    || strcmp(what, "norm"))
+			continue;
+		for (int t = 0; t < nsubjects; t++) {
+			const subject_t *sj = &subjects[t];
+			if (strcmp(sj->name, fn) || strcmp(sj->style, style) || strcmp(prec_names[sj->prec], prec))
+				continue;
+			for (int k = 0; k < NDOMAINS; k++) {
+				const acc_t *x = &acc[k * nsubjects + t];
+				if (x->measured && x->max[M_NORM] > bound) {
+					printf("%s:%d: %s %s %s: %.3Lg ulps in domain %s > the tests' bound %g; "
+					       "replay --domain %s --seed ... --sample %ld\n", file, lineno, prec, style, fn,
+					       x->max[M_NORM], domains[k].name, bound, domains[k].name, x->worst[M_NORM]);
+					bad++;
+				}
+			}
+		}
+	}
+	fclose(f);
+	return bad;
+}
+
 /* ------------------------------------------------------------ commands */
 
 static int usage(void)
 {
 	fputs("usage: axisrot-audit [--samples N] [--seed S] [--domain NAME] [--threads T]\n"
-	      "                     [--shard I/N --state FILE] [--markdown FILE]\n"
+	      "                     [--shard I/N --state FILE] [--markdown FILE] [--bounds FILE]\n"
+	      "                     [--measure 1]  (normwise maxima as make bounds reads them)\n"
 	      "       axisrot-audit merge [--markdown FILE] STATE...\n"
 	      "       axisrot-audit replay --domain NAME --seed S --sample I\n"
 	      "       axisrot-audit sweep [--type double|float|long-double] [--seed S]\n", stderr);
@@ -691,7 +730,8 @@ static int cmd_replay(int argc, char **argv)
 int main(int argc, char **argv)
 {
 	job_t base = {20261212, -1, 200, 0, 1, 0, 1, NULL, 0};
-	const char *md = NULL, *state = NULL;
+	const char *md = NULL, *state = NULL, *bounds = NULL;
+	int measure_lines = 0;
 	int nthreads = (int)sysconf(_SC_NPROCESSORS_ONLN);
 	char *command = join(argc, argv);
 	acc_t *total;
@@ -750,6 +790,10 @@ int main(int argc, char **argv)
 			state = v;
 		else if (!strcmp(a, "--markdown"))
 			md = v;
+		else if (!strcmp(a, "--bounds"))
+			bounds = v;
+		else if (!strcmp(a, "--measure"))
+			measure_lines = atoi(v);
 		else
 			return usage();
 	}
@@ -780,6 +824,29 @@ int main(int argc, char **argv)
 	if (state && !write_state(state, total, base.seed, base.samples)) {
 		fprintf(stderr, "axisrot-audit: cannot write %s\n", state);
 		return 1;
+	}
+	if (measure_lines) {
+		/* the normwise maxima over every domain, as the suites print them, for make bounds */
+		for (int t = 0; t < nsubjects; t++) {
+			long double w = 0;
+			if (!strcmp(subjects[t].style, "peer"))
+				continue;
+			for (int k = 0; k < NDOMAINS; k++)
+				w = fmaxl(w, total[k * nsubjects + t].max[M_NORM]);
+			printf("measure|%s|%s|%s|norm|%.3Lg|0|none|0\n", prec_names[subjects[t].prec], subjects[t].style,
+			       subjects[t].name, w);
+		}
+		return 0;
+	}
+	if (bounds) {
+		int bad = check_bounds(bounds, total);
+		free(total);
+		free(command);
+		if (bad)
+			printf("axisrot-audit: %d normwise maxima over the tests' bounds\n", bad);
+		else
+			printf("axisrot-audit: every normwise maximum within the tests' bounds\n");
+		return bad != 0;
 	}
 	if (!state || md) {
 		FILE *out = md ? fopen(md, "w") : stdout;

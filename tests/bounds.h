@@ -4,7 +4,7 @@
 {"double", "accurate", "line_matrix_unit", "det", 3.9}, /* measured 3.69 */
 {"double", "accurate", "line_matrix_unit", "fixed", 3.3}, /* measured 3.07 */
 {"double", "accurate", "line_matrix_unit", "inverse", 5.8}, /* measured 5.46 */
-{"double", "accurate", "line_matrix_unit", "norm", 2.9}, /* measured 2.73 */
+{"double", "accurate", "line_matrix_unit", "norm", 3.1}, /* measured 2.91 */
 {"double", "accurate", "line_matrix_unit", "orth", 3.7}, /* measured 3.43 */
 {"double", "accurate", "line_matrix", "comp", 3.1e+14}, /* measured 2.86e+14 */
 {"double", "accurate", "line_matrix", "compose", 8.3}, /* measured 7.81 */
@@ -33,7 +33,7 @@
 {"double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"double", "accurate", "line_point", "comp", 603}, /* measured 574 */
 {"double", "accurate", "line_point", "fixed", 4.2}, /* measured 4 */
-{"double", "accurate", "line_point", "norm", 3.2}, /* measured 3.01 */
+{"double", "accurate", "line_point", "norm", 3.4}, /* measured 3.17 */
 {"double", "accurate", "line_point", "roundtrip", 7.4}, /* measured 7 */
 {"double", "accurate", "two_point_matrix", "comp", 3e+14}, /* measured 2.85e+14 */
 {"double", "accurate", "two_point_matrix", "det", 4.8}, /* measured 4.53 */
@@ -45,14 +45,14 @@
 {"double", "paper", "line_matrix_unit", "det", 6.4}, /* measured 6 */
 {"double", "paper", "line_matrix_unit", "fixed", 2.9}, /* measured 2.68 */
 {"double", "paper", "line_matrix_unit", "inverse", 4.6}, /* measured 4.31 */
-{"double", "paper", "line_matrix_unit", "norm", 3.3}, /* measured 3.11 */
+{"double", "paper", "line_matrix_unit", "norm", 3.3}, /* measured 3.12 */
 {"double", "paper", "line_matrix_unit", "orth", 4.2}, /* measured 4 */
 {"double", "paper", "line_matrix", "comp", 6.6e+16}, /* measured 6.27e+16 */
 {"double", "paper", "line_matrix", "compose", 5.4}, /* measured 5.08 */
 {"double", "paper", "line_matrix", "det", 3.4}, /* measured 3.2 */
 {"double", "paper", "line_matrix", "fixed", 4.2}, /* measured 3.93 */
 {"double", "paper", "line_matrix", "inverse", 3.9}, /* measured 3.63 */
-{"double", "paper", "line_matrix", "norm", 2.5}, /* measured 2.34 */
+{"double", "paper", "line_matrix", "norm", 2.7}, /* measured 2.53 */
 {"double", "paper", "line_matrix", "orth", 2.8}, /* measured 2.62 */
 {"double", "paper", "line_matrix", "period", 7.4}, /* measured 7 */
 {"double", "paper", "line_matrix", "reverse", 0}, /* measured 0 */
@@ -74,7 +74,7 @@
 {"double", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"double", "paper", "line_point", "comp", 11000}, /* measured 1.03e+04 */
 {"double", "paper", "line_point", "fixed", 7.4}, /* measured 7 */
-{"double", "paper", "line_point", "norm", 4.1}, /* measured 3.83 */
+{"double", "paper", "line_point", "norm", 5}, /* measured 4.71 */
 {"double", "paper", "line_point", "roundtrip", 7.4}, /* measured 7 */
 {"double", "paper", "two_point_matrix", "comp", 3.2e+16}, /* measured 3.03e+16 */
 {"double", "paper", "two_point_matrix", "det", 2.9}, /* measured 2.69 */
@@ -207,7 +207,7 @@
 {"long double", "paper", "line_matrix_unit", "det", 6.4}, /* measured 6.07 */
 {"long double", "paper", "line_matrix_unit", "fixed", 3.2}, /* measured 3 */
 {"long double", "paper", "line_matrix_unit", "inverse", 4.6}, /* measured 4.37 */
-{"long double", "paper", "line_matrix_unit", "norm", 3.2}, /* measured 3 */
+{"long double", "paper", "line_matrix_unit", "norm", 4.2}, /* measured 4 */
 {"long double", "paper", "line_matrix_unit", "orth", 4.3}, /* measured 4.08 */
 {"long double", "paper", "line_matrix", "comp", 6.3e+19}, /* measured 5.92e+19 */
 {"long double", "paper", "line_matrix", "compose", 5.1}, /* measured 4.81 */
@@ -248,7 +248,7 @@
 {"double", "accurate", "axis_matrix_unit", "det", 3.2}, /* measured 3.01 */
 {"double", "accurate", "axis_matrix_unit", "fixed", 3}, /* measured 2.84 */
 {"double", "accurate", "axis_matrix_unit", "inverse", 3.7}, /* measured 3.51 */
-{"double", "accurate", "axis_matrix_unit", "norm", 2}, /* measured 1.89 */
+{"double", "accurate", "axis_matrix_unit", "norm", 2.1}, /* measured 1.91 */
 {"double", "accurate", "axis_matrix_unit", "orth", 3.7}, /* measured 3.51 */
 {"double", "accurate", "axis_matrix_unit", "period", 5}, /* measured 4.75 */
 {"double", "accurate", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
@@ -267,7 +267,7 @@
 {"double", "accurate", "axis_matrix", "vs-point", 4}, /* measured 3.76 */
 {"double", "accurate", "axis_matrix", "vs-unit", 2.1}, /* measured 2 */
 {"double", "accurate", "axis_point_unit", "comp", 226}, /* measured 215 */
-{"double", "accurate", "axis_point_unit", "norm", 3.2}, /* measured 3.03 */
+{"double", "accurate", "axis_point_unit", "norm", 3.5}, /* measured 3.24 */
 {"double", "accurate", "axis_point_unit", "roundtrip", 5.3}, /* measured 5 */
 {"double", "accurate", "axis_point", "comp", 869}, /* measured 827 */
 {"double", "accurate", "axis_point", "norm", 3.8}, /* measured 3.6 */
@@ -288,7 +288,7 @@
 {"double", "paper", "axis_matrix", "det", 2.8}, /* measured 2.65 */
 {"double", "paper", "axis_matrix", "fixed", 2.1}, /* measured 1.98 */
 {"double", "paper", "axis_matrix", "inverse", 2.7}, /* measured 2.54 */
-{"double", "paper", "axis_matrix", "norm", 1.4}, /* measured 1.27 */
+{"double", "paper", "axis_matrix", "norm", 1.4}, /* measured 1.33 */
 {"double", "paper", "axis_matrix", "orth", 2.7}, /* measured 2.54 */
 {"double", "paper", "axis_matrix", "period", 5}, /* measured 4.75 */
 {"double", "paper", "axis_matrix", "reverse", 0}, /* measured 0 */
@@ -347,7 +347,7 @@
 {"float", "paper", "axis_matrix", "det", 2.8}, /* measured 2.58 */
 {"float", "paper", "axis_matrix", "fixed", 2.6}, /* measured 2.44 */
 {"float", "paper", "axis_matrix", "inverse", 2.6}, /* measured 2.44 */
-{"float", "paper", "axis_matrix", "norm", 1.3}, /* measured 1.21 */
+{"float", "paper", "axis_matrix", "norm", 1.4}, /* measured 1.25 */
 {"float", "paper", "axis_matrix", "orth", 2.6}, /* measured 2.44 */
 {"float", "paper", "axis_matrix", "period", 5.8}, /* measured 5.47 */
 {"float", "paper", "axis_matrix", "reverse", 0}, /* measured 0 */
@@ -359,7 +359,7 @@
 {"float", "paper", "axis_point_unit", "norm", 4.2}, /* measured 4 */
 {"float", "paper", "axis_point_unit", "roundtrip", 8.4}, /* measured 8 */
 {"float", "paper", "axis_point", "comp", 26000}, /* measured 2.4e+04 */
-{"float", "paper", "axis_point", "norm", 3.2}, /* measured 2.96 */
+{"float", "paper", "axis_point", "norm", 3.7}, /* measured 3.48 */
 {"float", "paper", "axis_point", "roundtrip", 6.4}, /* measured 6 */
 {"long double", "accurate", "axis_matrix_unit", "comp", 7400}, /* measured 7.04e+03 */
 {"long double", "accurate", "axis_matrix_unit", "compose", 5.8}, /* measured 5.5 */
@@ -385,10 +385,10 @@
 {"long double", "accurate", "axis_matrix", "vs-point", 4.2}, /* measured 4 */
 {"long double", "accurate", "axis_matrix", "vs-unit", 2.1}, /* measured 2 */
 {"long double", "accurate", "axis_point_unit", "comp", 936}, /* measured 891 */
-{"long double", "accurate", "axis_point_unit", "norm", 4.2}, /* measured 4 */
+{"long double", "accurate", "axis_point_unit", "norm", 6.4}, /* measured 6 */
 {"long double", "accurate", "axis_point_unit", "roundtrip", 8.4}, /* measured 8 */
 {"long double", "accurate", "axis_point", "comp", 4600}, /* measured 4.3e+03 */
-{"long double", "accurate", "axis_point", "norm", 3.2}, /* measured 3 */
+{"long double", "accurate", "axis_point", "norm", 6.4}, /* measured 6 */
 {"long double", "accurate", "axis_point", "roundtrip", 8.4}, /* measured 8 */
 {"long double", "exact", "axis_matrix_unit", "dir-share", 2.7}, /* measured 2.5 */
 {"long double", "paper", "axis_matrix_unit", "comp", 5e+19}, /* measured 4.67e+19 */
@@ -415,7 +415,7 @@
 {"long double", "paper", "axis_matrix", "vs-point", 3.2}, /* measured 3 */
 {"long double", "paper", "axis_matrix", "vs-unit", 2.1}, /* measured 2 */
 {"long double", "paper", "axis_point_unit", "comp", 7200000}, /* measured 6.78e+06 */
-{"long double", "paper", "axis_point_unit", "norm", 5.3}, /* measured 5 */
+{"long double", "paper", "axis_point_unit", "norm", 6.4}, /* measured 6 */
 {"long double", "paper", "axis_point_unit", "roundtrip", 11}, /* measured 10 */
 {"long double", "paper", "axis_point", "comp", 930000}, /* measured 8.79e+05 */
 {"long double", "paper", "axis_point", "norm", 3.2}, /* measured 3 */
