@@ -146,8 +146,8 @@ bench: $(B)/.deps $(B)/axisrot-bench
 # with the peers; writes docs/accuracy.md and docs/accuracy-*.svg.
 AUDIT_SAMPLES ?= 2000
 AUDIT_SRC = audit/audit.c audit/subjects.c tests/reference.c
-$(B)/axisrot-audit: $(AUDIT_SRC) audit/subjects.h tests/reference.h tests/ulp.h $(B)/libaxisrot.a
-	$(CC) $(WARN) $(CFLAGS) -Isrc -Itests -Iaudit $(AUDIT_SRC) -o $@ $(B)/libaxisrot.a \
+$(B)/axisrot-audit: $(AUDIT_SRC) audit/subjects.h bench/peers.h tests/reference.h tests/ulp.h $(B)/libaxisrot.a
+	$(CC) $(WARN) $(CFLAGS) -Isrc -Itests -Iaudit -Ibench $(AUDIT_SRC) -o $@ $(B)/libaxisrot.a \
 	  $$(pkg-config --cflags --libs mpfr gmp cglm) -lm -lpthread
 
 audit: $(B)/.deps $(B)/.deps-gnuplot $(B)/axisrot-audit

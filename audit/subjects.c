@@ -5,106 +5,58 @@
 #include <math.h>
 
 #include "axisrot.h"
+#include "peers.h"
 
-/* The peers, as those projects write them (here, not exported). */
-
-/* GLM glm::rotate / Eigen AngleAxis: t = 1 - cos theta on the outer product
-   of the unit axis, cos theta on the diagonal, sin theta times the axis off
-   it; about a point as GLM users write it: translate(p) R translate(-p),
-   multiplied out in floating point. */
-static void glm_rotation(double r[3][3], double u, double v, double w, double theta)
+/* The peers, from bench/peers.h: in double, each given the direction it
+   expects (normalized in double for the Rodrigues forms). */
+static void to_out(long double out[16], double m[4][4])
 {
-	double c = cos(theta), s = sin(theta), t = 1 - c;
-	r[0][0] = t * u * u + c, r[0][1] = t * u * v - s * w, r[0][2] = t * u * w + s * v;
-	r[1][0] = t * u * v + s * w, r[1][1] = t * v * v + c, r[1][2] = t * v * w - s * u;
-	r[2][0] = t * u * w - s * v, r[2][1] = t * v * w + s * u, r[2][2] = t * w * w + c;
+	for (int i = 0; i < 16; i++)
+		out[i] = m[i / 4][i % 4];
 }
 
-static void mul4(double o[4][4], double x[4][4], double y[4][4])
+static void seen_double(sample_t *seen, const sample_t *in, double u, double v, double w)
 {
-	double t[4][4];
-	for (int i = 0; i < 4; i++)
-		for (int j = 0; j < 4; j++)
-			t[i][j] = x[i][0] * y[0][j] + x[i][1] * y[1][j] + x[i][2] * y[2][j] + x[i][3] * y[3][j];
-	for (int i = 0; i < 4; i++)
-		for (int j = 0; j < 4; j++)
-			o[i][j] = t[i][j];
+	*seen = *in;
+	seen->a = (double)in->a, seen->b = (double)in->b, seen->c = (double)in->c;
+	seen->u = u, seen->v = v, seen->w = w, seen->theta = (double)in->theta;
 }
 
-static void normalize_d(double *u, double *v, double *w)
+static void unit_double(const sample_t *in, double *u, double *v, double *w)
 {
-	double n = sqrt(*u * *u + *v * *v + *w * *w);
+	double n;
+	*u = (double)in->u, *v = (double)in->v, *w = (double)in->w;
+	n = sqrt(*u * *u + *v * *v + *w * *w);
 	*u /= n, *v /= n, *w /= n;
 }
 
-static int peer_glm(long double out[16], const sample_t *in, sample_t *seen)
+static int run_glm(long double out[16], const sample_t *in, sample_t *seen)
 {
-	double u = (double)in->u, v = (double)in->v, w = (double)in->w, r[3][3];
-	double a = (double)in->a, b = (double)in->b, c = (double)in->c;
-	double tp[4][4] = {{1, 0, 0, a}, {0, 1, 0, b}, {0, 0, 1, c}, {0, 0, 0, 1}};
-	double tm[4][4] = {{1, 0, 0, -a}, {0, 1, 0, -b}, {0, 0, 1, -c}, {0, 0, 0, 1}};
-	double m[4][4] = {{0}};
-	normalize_d(&u, &v, &w);
-	glm_rotation(r, u, v, w, (double)in->theta);
-	for (int i = 0; i < 3; i++)
-		for (int j = 0; j < 3; j++)
-			m[i][j] = r[i][j];
-	m[3][3] = 1;
-	mul4(m, tp, m);
-	mul4(m, m, tm);
-	for (int i = 0; i < 16; i++)
-		out[i] = m[i / 4][i % 4];
-	*seen = *in;
-	seen->a = a, seen->b = b, seen->c = c, seen->u = u, seen->v = v, seen->w = w;
-	seen->theta = (double)in->theta;
+	double m[4][4], u, v, w;
+	unit_double(in, &u, &v, &w);
+	peer_glm(m, (double)in->a, (double)in->b, (double)in->c, u, v, w, (double)in->theta);
+	to_out(out, m);
+	seen_double(seen, in, u, v, w);
 	return 0;
 }
 
-/* Gohlke's transformations.py rotation_matrix(angle, direction, point): R
-   about the origin, translation p - R p. */
-static int peer_gohlke(long double out[16], const sample_t *in, sample_t *seen)
+static int run_gohlke(long double out[16], const sample_t *in, sample_t *seen)
 {
-	double u = (double)in->u, v = (double)in->v, w = (double)in->w, r[3][3];
-	double p[3] = {(double)in->a, (double)in->b, (double)in->c};
-	normalize_d(&u, &v, &w);
-	glm_rotation(r, u, v, w, (double)in->theta);
-	for (int i = 0; i < 3; i++) {
-		for (int j = 0; j < 3; j++)
-			out[i * 4 + j] = r[i][j];
-		out[i * 4 + 3] = p[i] - (r[i][0] * p[0] + r[i][1] * p[1] + r[i][2] * p[2]);
-		out[12 + i] = 0;
-	}
-	out[15] = 1;
-	*seen = *in;
-	seen->a = p[0], seen->b = p[1], seen->c = p[2], seen->u = u, seen->v = v, seen->w = w;
-	seen->theta = (double)in->theta;
+	double m[4][4], u, v, w;
+	unit_double(in, &u, &v, &w);
+	peer_rodrigues(m, (double)in->a, (double)in->b, (double)in->c, u, v, w, (double)in->theta);
+	to_out(out, m);
+	seen_double(seen, in, u, v, w);
 	return 0;
 }
 
-/* The article's algorithm in floating point: the seven step matrices,
-   multiplied; undefined (0/0) where u = v = 0. */
-static int peer_product(long double out[16], const sample_t *in, sample_t *seen)
+/* the article's algorithm in floating point: undefined (0/0) where u = v = 0 */
+static int run_product(long double out[16], const sample_t *in, sample_t *seen)
 {
-	double u = (double)in->u, v = (double)in->v, w = (double)in->w;
-	double a = (double)in->a, b = (double)in->b, c = (double)in->c, th = (double)in->theta;
-	double r = sqrt(u * u + v * v), l = sqrt(u * u + v * v + w * w), cs = cos(th), sn = sin(th);
-	double tp1[4][4] = {{1, 0, 0, -a}, {0, 1, 0, -b}, {0, 0, 1, -c}, {0, 0, 0, 1}};
-	double tp1i[4][4] = {{1, 0, 0, a}, {0, 1, 0, b}, {0, 0, 1, c}, {0, 0, 0, 1}};
-	double txz[4][4] = {{u / r, v / r, 0, 0}, {-v / r, u / r, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
-	double txzi[4][4] = {{u / r, -v / r, 0, 0}, {v / r, u / r, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
-	double tz[4][4] = {{w / l, 0, -r / l, 0}, {0, 1, 0, 0}, {r / l, 0, w / l, 0}, {0, 0, 0, 1}};
-	double tzi[4][4] = {{w / l, 0, r / l, 0}, {0, 1, 0, 0}, {-r / l, 0, w / l, 0}, {0, 0, 0, 1}};
-	double rz[4][4] = {{cs, -sn, 0, 0}, {sn, cs, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}, m[4][4];
-	mul4(m, txz, tp1);
-	mul4(m, tz, m);
-	mul4(m, rz, m);
-	mul4(m, tzi, m);
-	mul4(m, txzi, m);
-	mul4(m, tp1i, m);
-	for (int i = 0; i < 16; i++)
-		out[i] = m[i / 4][i % 4];
-	*seen = *in;
-	seen->a = a, seen->b = b, seen->c = c, seen->u = u, seen->v = v, seen->w = w, seen->theta = th;
+	double m[4][4], u = (double)in->u, v = (double)in->v, w = (double)in->w;
+	peer_product(m, (double)in->a, (double)in->b, (double)in->c, u, v, w, (double)in->theta);
+	to_out(out, m);
+	seen_double(seen, in, u, v, w);
 	return 0;
 }
 
@@ -240,9 +192,9 @@ PRECISION(l, long double)
 
 const subject_t subjects[] = {
 	ROWS(, 0), ROWS(f, 1), ROWS(l, 2),
-	{"peer: seven step matrices, numerically", "peer", 0, OUT_MATRIX4, 0, 1, peer_product},
-	{"peer: Rodrigues, T(p) R T(-p) (GLM, Eigen)", "peer", 0, OUT_MATRIX4, 1, 1, peer_glm},
-	{"peer: Rodrigues, p - R p (Gohlke)", "peer", 0, OUT_MATRIX4, 1, 1, peer_gohlke},
+	{"peer: seven step matrices, numerically", "peer", 0, OUT_MATRIX4, 0, 1, run_product},
+	{"peer: Rodrigues, T(p) R T(-p) (GLM, Eigen)", "peer", 0, OUT_MATRIX4, 1, 1, run_glm},
+	{"peer: Rodrigues, p - R p (Gohlke)", "peer", 0, OUT_MATRIX4, 1, 1, run_gohlke},
 	{"peer: cglm glm_rotate_atm", "peer", 1, OUT_MATRIX4, 1, 1, peer_cglm},
 };
 const int nsubjects = sizeof subjects / sizeof subjects[0];

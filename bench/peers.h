@@ -1,26 +1,33 @@
 /* peers.h -- what users would write instead of axisrot, as those projects
-   write it, for the benchmark: the GLM/Eigen Rodrigues matrix, Gohlke's
-   rotation about a point, and the article's algorithm done numerically.
-   Written here from the formulas, not taken from those codebases. */
+   write it, for the benchmark and the accuracy audit: the GLM/Eigen
+   Rodrigues matrix, about a point as GLM users compose it or as Gohlke's
+   transformations.py writes it, and the article's algorithm done
+   numerically.  Written here from the formulas, not taken from those
+   codebases. */
 #ifndef AXISROT_BENCH_PEERS_H
 #define AXISROT_BENCH_PEERS_H
 
 #include <math.h>
 
 /* GLM's rotate / Eigen's AngleAxis: t = 1 - cos, the unit axis times t on
-   the outer product, cos on the diagonal, sin times the axis off it; then,
-   as Gohlke's transformations.py rotation_matrix(angle, direction, point),
-   the translation p - R p.  u, v, w must be a unit vector. */
+   the outer product, cos on the diagonal, sin times the axis off it. */
+static inline void peer_rotation(double r[3][3], double u, double v, double w, double theta)
+{
+	double cs = cos(theta), sn = sin(theta), t = 1 - cs;
+	r[0][0] = cs + u * u * t, r[0][1] = u * v * t - w * sn, r[0][2] = u * w * t + v * sn;
+	r[1][0] = v * u * t + w * sn, r[1][1] = cs + v * v * t, r[1][2] = v * w * t - u * sn;
+	r[2][0] = w * u * t - v * sn, r[2][1] = w * v * t + u * sn, r[2][2] = cs + w * w * t;
+}
+
+/* About a point as Gohlke's transformations.py rotation_matrix(angle,
+   direction, point) writes it: R, and the translation p - R p.  u, v, w
+   must be a unit vector. */
 static inline void peer_rodrigues(double m[4][4], double a, double b, double c, double u,
 				  double v, double w, double theta)
 {
-	double cs = cos(theta), sn = sin(theta), t = 1 - cs;
-	double r[3][3] = {
-		{cs + u * u * t, u * v * t - w * sn, u * w * t + v * sn},
-		{v * u * t + w * sn, cs + v * v * t, v * w * t - u * sn},
-		{w * u * t - v * sn, w * v * t + u * sn, cs + w * w * t},
-	};
+	double r[3][3];
 	double p[3] = {a, b, c};
+	peer_rotation(r, u, v, w, theta);
 	for (int i = 0; i < 3; i++) {
 		for (int j = 0; j < 3; j++)
 			m[i][j] = r[i][j];
@@ -39,6 +46,22 @@ static inline void mat4_mul(double out[4][4], double x[4][4], double y[4][4])
 	for (int i = 0; i < 4; i++)
 		for (int j = 0; j < 4; j++)
 			out[i][j] = t[i][j];
+}
+
+/* About a point as GLM users compose it: translate(p) R translate(-p),
+   multiplied out in floating point.  u, v, w must be a unit vector. */
+static inline void peer_glm(double m[4][4], double a, double b, double c, double u, double v,
+			    double w, double theta)
+{
+	double r[3][3];
+	double tp[4][4] = {{1, 0, 0, a}, {0, 1, 0, b}, {0, 0, 1, c}, {0, 0, 0, 1}};
+	double tm[4][4] = {{1, 0, 0, -a}, {0, 1, 0, -b}, {0, 0, 1, -c}, {0, 0, 0, 1}};
+	peer_rotation(r, u, v, w, theta);
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++)
+			m[i][j] = i < 3 && j < 3 ? r[i][j] : i == j;
+	mat4_mul(m, tp, m);
+	mat4_mul(m, m, tm);
 }
 
 /* The article's seven steps, multiplied out numerically: T_P1^-1 T_xz^-1
