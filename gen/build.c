@@ -252,15 +252,18 @@ static int finish(fn_ctx_t *c, sterm_t acc, int have)
 }
 
 /* entry = e0 + pK(U,V,W) K + pS(U,V,W) S, from the general product. */
-static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative, int with_e0);
+static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative, int with_e0,
+			     int reduce);
 
-static int entry_accurate(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative)
+static int entry_accurate(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative, int reduce)
 {
-	return entry_accurate_e0(c, target, K, S, relative, 1);
+	return entry_accurate_e0(c, target, K, S, relative, 1, reduce);
 }
 
-/* with_e0 = 0: the entry minus its value at theta = 0 (R - I). */
-static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative, int with_e0)
+/* with_e0 = 0: the entry minus its value at theta = 0 (R - I).  reduce: try
+   the coefficients' reductions by u^2 + v^2 + w^2 = 1. */
+static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative, int with_e0,
+			     int reduce)
 {
 	poly_t n0, n1, n2, pK, pS;
 	rat_t e0, cK, cS;
@@ -295,8 +298,14 @@ static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int r
 			poly_clear(t);
 		}
 	}
-	cheapest_on_sphere(pK);
-	cheapest_on_sphere(pS);
+	/* the cheapest form on the sphere, but for the translation column: there
+	   a - U(aU + bV + cW) cancels where |U| is near 1 (7 ulps of |P1| near
+	   theta = pi, measured by the audit), while the derived
+	   a(V^2 + W^2) - U(bV + cW) does not */
+	if (reduce) {
+		cheapest_on_sphere(pK);
+		cheapest_on_sphere(pS);
+	}
 	if (with_e0 && times(c, e0->num, -1, &term))
 		add_term(c, &acc, &have, term);
 	{
@@ -524,7 +533,7 @@ static void build_accurate(fn_ctx_t *c)
 		int D[3][3], failed = 0;
 		for (int i = 0; i < 3; i++)
 			for (int j = 0; j < 3; j++) {
-				D[i][j] = entry_accurate_e0(c, c->d->line[i][j], K, S, 0, 0);
+				D[i][j] = entry_accurate_e0(c, c->d->line[i][j], K, S, 0, 0, 1);
 				failed |= D[i][j] < 0;
 			}
 		for (int i = 0; i < 3 && !failed; i++) {
@@ -539,7 +548,8 @@ static void build_accurate(fn_ctx_t *c)
 			c->root[e] = -1;
 	}
 	for (int e = 0; e < c->nout && !c->fn->batch; e++)
-		c->root[e] = entry_accurate(c, c->target[e], K, S, k == K_LINE_POINT);
+		c->root[e] = entry_accurate(c, c->target[e], K, S, k == K_LINE_POINT,
+					    !(c->cols == 4 && e % 4 == 3));
 	if (c->fn->batch || any_failed(c))
 		build_unsimplified(c, given, tree_sub(&c->t, tree_const_si(&c->t, 1), K), S);
 }

@@ -13,10 +13,10 @@ bad() { echo "t-gen-cli: FAIL: $*"; fail=$((fail + 1)); }
 want='m14 = (a * (v^2 + w^2) - (b * v + c * w) * u) * K + (b * w - c * v) * S'
 got=$("$gen" expr --matrix unit-line-matrix --entry 1,4 --format text --style paper $data | tail -n 1)
 [ "$got" = "$want" ] && ok || bad "expr unit-line-matrix 1,4: got '$got'"
-# the C form: the code's statements for that entry alone (the library shares
-# the dot product with the other two entries as a temporary)
+# the C form: the code's statements for that entry alone (the library may
+# share subexpressions with other entries as temporaries)
 "$gen" expr --matrix unit-line-matrix --entry 1,4 --format c $data | tail -n 1 \
-	| grep -qxF 'm[0][3] = K * (a - u * (a * u + b * v + c * w)) + S * (b * w - c * v);' \
+	| grep -qxF 'm[0][3] = K * (a * (v * v + w * w) - u * (b * v + c * w)) + S * (b * w - c * v);' \
 	&& ok || bad "expr --format c"
 "$gen" expr --matrix line-point --entry 2 --format latex $data | grep -q "^y' = " && ok || bad "expr latex point"
 
