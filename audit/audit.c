@@ -15,6 +15,7 @@
 #include <float.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -282,7 +283,8 @@ typedef struct {
 	int shard, nshards;
 	int thread, nthreads;
 	acc_t *acc;          /* [NDOMAINS][nsubjects] */
-	long done;
+	atomic_long *done;   /* samples finished, over all threads */
+	atomic_int *running;
 } job_t;
 
 static acc_t *acc_new(void)
@@ -325,9 +327,10 @@ static void *work(void *arg)
 					a->bins[bin_of(comp[e])]++;
 				}
 			}
-			j->done++;
+			atomic_fetch_add(j->done, 1);
 		}
 	}
+	atomic_fetch_sub(j->running, 1);
 	return NULL;
 }
 
@@ -729,7 +732,9 @@ static int cmd_replay(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-	job_t base = {20261212, -1, 200, 0, 1, 0, 1, NULL, 0};
+	static atomic_long done;
+	static atomic_int running;
+	job_t base = {20261212, -1, 200, 0, 1, 0, 1, NULL, &done, &running};
 	const char *md = NULL, *state = NULL, *bounds = NULL;
 	int measure_lines = 0;
 	int nthreads = (int)sysconf(_SC_NPROCESSORS_ONLN);
@@ -803,7 +808,9 @@ int main(int argc, char **argv)
 		pthread_t tid[64];
 		job_t jobs[64];
 		time_t start = time(NULL), last = start;
+		long total_samples = base.samples * (base.domain >= 0 ? 1 : NDOMAINS) / base.nshards;
 		total = acc_new();
+		atomic_store(&running, nthreads);
 		for (int t = 0; t < nthreads; t++) {
 			jobs[t] = base;
 			jobs[t].thread = t;
@@ -811,12 +818,18 @@ int main(int argc, char **argv)
 			jobs[t].acc = acc_new();
 			pthread_create(&tid[t], NULL, work, &jobs[t]);
 		}
-		for (int t = 0; t < nthreads; t++) {
-			pthread_join(tid[t], NULL);
+		/* a progress line every 5 s on long runs */
+		while (atomic_load(&running) > 0) {
+			struct timespec pause = {0, 200000000};
+			nanosleep(&pause, NULL);
 			if (time(NULL) - last >= 5) {
 				last = time(NULL);
-				fprintf(stderr, "axisrot-audit: %ld s, thread %d of %d done\n", (long)(last - start), t + 1, nthreads);
+				fprintf(stderr, "axisrot-audit: %ld of %ld samples, %ld s\n", (long)atomic_load(&done),
+					total_samples, (long)(last - start));
 			}
+		}
+		for (int t = 0; t < nthreads; t++) {
+			pthread_join(tid[t], NULL);
 			merge_into(total, jobs[t].acc);
 			free(jobs[t].acc);
 		}
