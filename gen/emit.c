@@ -184,6 +184,19 @@ static void make_names(names_t *nm, const emit_opts_t *o)
 		snprintf(nm->status + k, sizeof nm->status - k, "_");
 }
 
+/* Build and prove a function under the name and helpers of the options. */
+static void build_named(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, prec_id prec,
+			const emit_opts_t *o, const names_t *nm, proof_log_t *log, int *failures)
+{
+	fn_build(c, d, fn, style, prec);
+	snprintf(c->name, sizeof c->name, "%s%s%s%s", o->prefix,
+		 o->library && style == STYLE_PAPER ? "paper_" : "", fn->base, prec_suffix(prec));
+	c->t.helper = o->library ? "axisrot__" : nm->helper;
+	c->t.fma = o->fma && style == STYLE_ACCURATE;
+	if (!fn_prove(c, log))
+		(*failures)++;
+}
+
 static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t style,
 			  prec_id prec, const emit_opts_t *o, const names_t *nm, proof_log_t *log,
 			  int *failures)
@@ -198,13 +211,7 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	/* the accurate style writes its output directly (see below); the
 	   paper style computes into a local first, to check its range */
 	int direct = fn->status && (style == STYLE_ACCURATE || fn->kind >= K_RX);
-	fn_build(&c, d, fn, style, prec);
-	snprintf(c.name, sizeof c.name, "%s%s%s%s", o->prefix,
-		 o->library && style == STYLE_PAPER ? "paper_" : "", fn->base, prec_suffix(prec));
-	c.t.helper = o->library ? "axisrot__" : nm->helper;
-	c.t.fma = o->fma && style == STYLE_ACCURATE;
-	if (!fn_prove(&c, log))
-		(*failures)++;
+	build_named(&c, d, fn, style, prec, o, nm, log, failures);
 	/* entry e goes to cell cell_of(e) */
 	for (int e = 0; e < c.nout; e++) {
 		int k = c.cols ? cell_of(o, e / c.cols, e % c.cols, c.cols) : e;
@@ -306,13 +313,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	const char *s = prec_suffix(prec);
 	int soa = fn->batch == 2;
 	char *lhs[3], lhs_buf[3][16];
-	fn_build(&c, d, fn, style, prec);
-	snprintf(c.name, sizeof c.name, "%s%s%s%s", o->prefix,
-		 o->library && style == STYLE_PAPER ? "paper_" : "", fn->base, prec_suffix(prec));
-	c.t.helper = o->library ? "axisrot__" : nm->helper;
-	c.t.fma = o->fma && style == STYLE_ACCURATE;
-	if (!fn_prove(&c, log))
-		(*failures)++;
+	build_named(&c, d, fn, style, prec, o, nm, log, failures);
 	fprintf(out, "\n/* %s -- %s style.\n   %s.\n   Each point as %s; article %s; derivation: docs/derivation.md#%s */\n",
 		c.name, style == STYLE_PAPER ? "paper" : "accurate", fn->summary,
 		fn->unit ? "axisrot_line_point_unit" : "axisrot_line_point", fn->section, fn->anchor);

@@ -386,42 +386,6 @@ static void print_node(FILE *out, tree_t *t, int id, int top)
 	}
 }
 
-void tree_print(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,
-		const char *indent, const char *cast_out)
-{
-	int temps = 0;
-	char buf[32];
-	for (int i = 0; i < t->count; i++)
-		t->n[i].uses = 0;
-	for (int k = 0; k < nroots; k++)
-		count_uses(t, roots[k]);
-	for (int i = 0; i < t->count; i++) {
-		node_t *n = &t->n[i];
-		if (!n->uses || !is_temp(n))
-			continue;
-		if (!n->name) {
-			snprintf(buf, sizeof buf, "t%d", temps++);
-			n->name = xstrdup(buf);
-		}
-		fprintf(out, "%sconst %s %s = ", indent, t->ftype, n->name);
-		print_node(out, t, i, 1);
-		fputs(";\n", out);
-	}
-	for (int k = 0; k < nroots; k++) {
-		fprintf(out, "%s%s = ", indent, lhs[k]);
-		if (cast_out)
-			fprintf(out, "(%s)", cast_out);
-		if (cast_out && !is_temp(&t->n[roots[k]]) && prec(&t->n[roots[k]]) < 4) {
-			fputc('(', out);
-			print_node(out, t, roots[k], 0);
-			fputc(')', out);
-		} else {
-			print_node(out, t, roots[k], 0);
-		}
-		fputs(";\n", out);
-	}
-}
-
 static void print_assignments(FILE *out, tree_t *t, const int *roots, char *const *lhs,
 			      int nroots, const char *indent, const char *cast_out)
 {
@@ -476,10 +440,9 @@ void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, i
 		if (!n->uses || !is_temp(n))
 			continue;
 		if (!n->name) {
-			snprintf(buf, sizeof buf, "t%d", temps);
+			snprintf(buf, sizeof buf, "t%d", temps++);
 			n->name = xstrdup(buf);
 		}
-		temps++;
 		if ((part == PRINT_INVARIANT) == !variant[i]) {
 			fprintf(out, "%sconst %s %s = ", indent, t->ftype, n->name);
 			print_node(out, t, i, 1);
@@ -489,6 +452,14 @@ void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, i
 	if (part == PRINT_VARIANT)
 		print_assignments(out, t, roots, lhs, nroots, indent, cast_out);
 	free(variant);
+}
+
+void tree_print(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,
+		const char *indent, const char *cast_out)
+{
+	static const char *const none[] = {NULL};
+	tree_print_part(out, t, roots, lhs, nroots, indent, cast_out, none, PRINT_INVARIANT);
+	tree_print_part(out, t, roots, lhs, nroots, indent, cast_out, none, PRINT_VARIANT);
 }
 
 static int cost_of(tree_t *t, int id)

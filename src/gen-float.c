@@ -1088,27 +1088,27 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 	const double U = (double)u / l;
 	const double V = (double)v / l;
 	const double W = (double)w / l;
-	const double t8 = (double)theta * 0.5;
-	const double sh = sin(t8);
-	const double ch = cos(t8);
-	const double t11 = sh * 2.0;
-	const double S = ch * t11;
-	const double K = sh * t11;
-	const double t14 = K * (U * U - 1.0);
-	const double t15 = K * (U * V);
-	const double t16 = W * S;
-	const double t17 = t15 - t16;
-	const double t18 = K * (U * W);
-	const double t19 = V * S;
-	const double t20 = t18 + t19;
-	const double t21 = t15 + t16;
-	const double t22 = K * (V * V - 1.0);
-	const double t23 = K * (V * W);
-	const double t24 = U * S;
-	const double t25 = t23 - t24;
-	const double t26 = t18 - t19;
-	const double t27 = t23 + t24;
-	const double t28 = K * (W * W - 1.0);
+	const double t0 = (double)theta * 0.5;
+	const double sh = sin(t0);
+	const double ch = cos(t0);
+	const double t1 = sh * 2.0;
+	const double S = ch * t1;
+	const double K = sh * t1;
+	const double t2 = K * (U * U - 1.0);
+	const double t3 = K * (U * V);
+	const double t4 = W * S;
+	const double t5 = t3 - t4;
+	const double t6 = K * (U * W);
+	const double t7 = V * S;
+	const double t8 = t6 + t7;
+	const double t9 = t3 + t4;
+	const double t10 = K * (V * V - 1.0);
+	const double t11 = K * (V * W);
+	const double t12 = U * S;
+	const double t13 = t11 - t12;
+	const double t14 = t6 - t7;
+	const double t15 = t11 + t12;
+	const double t16 = K * (W * W - 1.0);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -1122,9 +1122,9 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
-			res[j][1] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
-			res[j][2] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+			res[j][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+			res[j][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+			res[j][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1137,9 +1137,9 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		out[i][0] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
-		out[i][1] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
-		out[i][2] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+		out[i][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+		out[i][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+		out[i][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 	}
 	return AXISROT_OK;
 }
@@ -1182,30 +1182,30 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 	const float C = cosf(theta);
 	const float S = sinf(theta);
 	const float K = 1.0f - C;
-	const float t9 = t0 + t1;
-	const float t10 = l * S;
-	const float t11 = (t2 + C * t9) / L;
-	const float t12 = K * (u * v);
-	const float t13 = w * t10;
-	const float t14 = (t12 - t13) / L;
-	const float t15 = K * (u * w);
-	const float t16 = v * t10;
-	const float t17 = (t15 + t16) / L;
-	const float t18 = b * v;
-	const float t19 = c * w;
-	const float t20 = (K * (a * t9 - u * (t18 + t19)) + t10 * (b * w - c * v)) / L;
-	const float t21 = (t12 + t13) / L;
-	const float t22 = t0 + t2;
-	const float t23 = (t1 + C * t22) / L;
-	const float t24 = K * (v * w);
-	const float t25 = u * t10;
-	const float t26 = (t24 - t25) / L;
-	const float t27 = a * u;
-	const float t28 = (K * (b * t22 - v * (t19 + t27)) + t10 * (c * u - a * w)) / L;
-	const float t29 = (t15 - t16) / L;
-	const float t30 = (t24 + t25) / L;
-	const float t31 = (t0 + t3 * C) / L;
-	const float t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
+	const float t4 = t0 + t1;
+	const float t5 = l * S;
+	const float t6 = (t2 + C * t4) / L;
+	const float t7 = K * (u * v);
+	const float t8 = w * t5;
+	const float t9 = (t7 - t8) / L;
+	const float t10 = K * (u * w);
+	const float t11 = v * t5;
+	const float t12 = (t10 + t11) / L;
+	const float t13 = b * v;
+	const float t14 = c * w;
+	const float t15 = (K * (a * t4 - u * (t13 + t14)) + t5 * (b * w - c * v)) / L;
+	const float t16 = (t7 + t8) / L;
+	const float t17 = t0 + t2;
+	const float t18 = (t1 + C * t17) / L;
+	const float t19 = K * (v * w);
+	const float t20 = u * t5;
+	const float t21 = (t19 - t20) / L;
+	const float t22 = a * u;
+	const float t23 = (K * (b * t17 - v * (t14 + t22)) + t5 * (c * u - a * w)) / L;
+	const float t24 = (t10 - t11) / L;
+	const float t25 = (t19 + t20) / L;
+	const float t26 = (t0 + t3 * C) / L;
+	const float t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
 		return AXISROT_ERANGE;
 	size_t i = 0;
@@ -1218,9 +1218,9 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 		}
 		for (int j = 0; j < 8; j++) {
 			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t20 + (px * t11 + py * t14 + pz * t17);
-			res[j][1] = t28 + (px * t21 + py * t23 + pz * t26);
-			res[j][2] = t32 + (px * t29 + py * t30 + pz * t31);
+			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
+			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
+			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1230,9 +1230,9 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 	}
 	for (; i < n; i++) {
 		const float px = in[i][0], py = in[i][1], pz = in[i][2];
-		out[i][0] = t20 + (px * t11 + py * t14 + pz * t17);
-		out[i][1] = t28 + (px * t21 + py * t23 + pz * t26);
-		out[i][2] = t32 + (px * t29 + py * t30 + pz * t31);
+		out[i][0] = t15 + (px * t6 + py * t9 + pz * t12);
+		out[i][1] = t23 + (px * t16 + py * t18 + pz * t21);
+		out[i][2] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	return AXISROT_OK;
 }
@@ -1245,27 +1245,27 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)
 {
-	const double t3 = (double)theta * 0.5;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
-	const double t6 = sh * 2.0;
-	const double S = ch * t6;
-	const double K = sh * t6;
-	const double t9 = K * ((double)u * (double)u - 1.0);
-	const double t10 = K * ((double)u * (double)v);
-	const double t11 = (double)w * S;
-	const double t12 = t10 - t11;
-	const double t13 = K * ((double)u * (double)w);
-	const double t14 = (double)v * S;
-	const double t15 = t13 + t14;
-	const double t16 = t10 + t11;
-	const double t17 = K * ((double)v * (double)v - 1.0);
-	const double t18 = K * ((double)v * (double)w);
-	const double t19 = (double)u * S;
-	const double t20 = t18 - t19;
-	const double t21 = t13 - t14;
-	const double t22 = t18 + t19;
-	const double t23 = K * ((double)w * (double)w - 1.0);
+	const double t0 = (double)theta * 0.5;
+	const double sh = sin(t0);
+	const double ch = cos(t0);
+	const double t1 = sh * 2.0;
+	const double S = ch * t1;
+	const double K = sh * t1;
+	const double t2 = K * ((double)u * (double)u - 1.0);
+	const double t3 = K * ((double)u * (double)v);
+	const double t4 = (double)w * S;
+	const double t5 = t3 - t4;
+	const double t6 = K * ((double)u * (double)w);
+	const double t7 = (double)v * S;
+	const double t8 = t6 + t7;
+	const double t9 = t3 + t4;
+	const double t10 = K * ((double)v * (double)v - 1.0);
+	const double t11 = K * ((double)v * (double)w);
+	const double t12 = (double)u * S;
+	const double t13 = t11 - t12;
+	const double t14 = t6 - t7;
+	const double t15 = t11 + t12;
+	const double t16 = K * ((double)w * (double)w - 1.0);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -1279,9 +1279,9 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
-			res[j][1] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
-			res[j][2] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+			res[j][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+			res[j][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+			res[j][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1294,9 +1294,9 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		out[i][0] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
-		out[i][1] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
-		out[i][2] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+		out[i][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+		out[i][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+		out[i][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 	}
 }
 
@@ -1311,33 +1311,33 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
 	const float C = cosf(theta);
 	const float S = sinf(theta);
 	const float K = 1.0f - C;
-	const float t3 = u * u;
-	const float t4 = v * v;
-	const float t5 = w * w;
-	const float t6 = t4 + t5;
-	const float t7 = t3 + C * t6;
-	const float t8 = K * (u * v);
-	const float t9 = w * S;
-	const float t10 = t8 - t9;
-	const float t11 = K * (u * w);
-	const float t12 = v * S;
-	const float t13 = t11 + t12;
-	const float t14 = b * v;
-	const float t15 = c * w;
-	const float t16 = K * (a * t6 - u * (t14 + t15)) + S * (b * w - c * v);
-	const float t17 = t8 + t9;
-	const float t18 = t3 + t5;
-	const float t19 = t4 + C * t18;
-	const float t20 = K * (v * w);
-	const float t21 = u * S;
-	const float t22 = t20 - t21;
-	const float t23 = a * u;
-	const float t24 = K * (b * t18 - v * (t15 + t23)) + S * (c * u - a * w);
-	const float t25 = t11 - t12;
-	const float t26 = t20 + t21;
-	const float t27 = t3 + t4;
-	const float t28 = t5 + C * t27;
-	const float t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
+	const float t0 = u * u;
+	const float t1 = v * v;
+	const float t2 = w * w;
+	const float t3 = t1 + t2;
+	const float t4 = t0 + C * t3;
+	const float t5 = K * (u * v);
+	const float t6 = w * S;
+	const float t7 = t5 - t6;
+	const float t8 = K * (u * w);
+	const float t9 = v * S;
+	const float t10 = t8 + t9;
+	const float t11 = b * v;
+	const float t12 = c * w;
+	const float t13 = K * (a * t3 - u * (t11 + t12)) + S * (b * w - c * v);
+	const float t14 = t5 + t6;
+	const float t15 = t0 + t2;
+	const float t16 = t1 + C * t15;
+	const float t17 = K * (v * w);
+	const float t18 = u * S;
+	const float t19 = t17 - t18;
+	const float t20 = a * u;
+	const float t21 = K * (b * t15 - v * (t12 + t20)) + S * (c * u - a * w);
+	const float t22 = t8 - t9;
+	const float t23 = t17 + t18;
+	const float t24 = t0 + t1;
+	const float t25 = t2 + C * t24;
+	const float t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -1348,9 +1348,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
 		}
 		for (int j = 0; j < 8; j++) {
 			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t16 + (px * t7 + py * t10 + pz * t13);
-			res[j][1] = t24 + (px * t17 + py * t19 + pz * t22);
-			res[j][2] = t29 + (px * t25 + py * t26 + pz * t28);
+			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
+			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
+			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1360,9 +1360,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
 	}
 	for (; i < n; i++) {
 		const float px = in[i][0], py = in[i][1], pz = in[i][2];
-		out[i][0] = t16 + (px * t7 + py * t10 + pz * t13);
-		out[i][1] = t24 + (px * t17 + py * t19 + pz * t22);
-		out[i][2] = t29 + (px * t25 + py * t26 + pz * t28);
+		out[i][0] = t13 + (px * t4 + py * t7 + pz * t10);
+		out[i][1] = t21 + (px * t14 + py * t16 + pz * t19);
+		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 }
 
@@ -1399,27 +1399,27 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 	const double U = (double)u / l;
 	const double V = (double)v / l;
 	const double W = (double)w / l;
-	const double t8 = (double)theta * 0.5;
-	const double sh = sin(t8);
-	const double ch = cos(t8);
-	const double t11 = sh * 2.0;
-	const double S = ch * t11;
-	const double K = sh * t11;
-	const double t14 = K * (U * U - 1.0);
-	const double t15 = K * (U * V);
-	const double t16 = W * S;
-	const double t17 = t15 - t16;
-	const double t18 = K * (U * W);
-	const double t19 = V * S;
-	const double t20 = t18 + t19;
-	const double t21 = t15 + t16;
-	const double t22 = K * (V * V - 1.0);
-	const double t23 = K * (V * W);
-	const double t24 = U * S;
-	const double t25 = t23 - t24;
-	const double t26 = t18 - t19;
-	const double t27 = t23 + t24;
-	const double t28 = K * (W * W - 1.0);
+	const double t0 = (double)theta * 0.5;
+	const double sh = sin(t0);
+	const double ch = cos(t0);
+	const double t1 = sh * 2.0;
+	const double S = ch * t1;
+	const double K = sh * t1;
+	const double t2 = K * (U * U - 1.0);
+	const double t3 = K * (U * V);
+	const double t4 = W * S;
+	const double t5 = t3 - t4;
+	const double t6 = K * (U * W);
+	const double t7 = V * S;
+	const double t8 = t6 + t7;
+	const double t9 = t3 + t4;
+	const double t10 = K * (V * V - 1.0);
+	const double t11 = K * (V * W);
+	const double t12 = U * S;
+	const double t13 = t11 - t12;
+	const double t14 = t6 - t7;
+	const double t15 = t11 + t12;
+	const double t16 = K * (W * W - 1.0);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -1434,9 +1434,9 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
-			res[j][1] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
-			res[j][2] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+			res[j][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+			res[j][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+			res[j][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -1450,9 +1450,9 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		x[i] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
-		y[i] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
-		z[i] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+		x[i] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+		y[i] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+		z[i] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 	}
 	return AXISROT_OK;
 }
@@ -1495,30 +1495,30 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 	const float C = cosf(theta);
 	const float S = sinf(theta);
 	const float K = 1.0f - C;
-	const float t9 = t0 + t1;
-	const float t10 = l * S;
-	const float t11 = (t2 + C * t9) / L;
-	const float t12 = K * (u * v);
-	const float t13 = w * t10;
-	const float t14 = (t12 - t13) / L;
-	const float t15 = K * (u * w);
-	const float t16 = v * t10;
-	const float t17 = (t15 + t16) / L;
-	const float t18 = b * v;
-	const float t19 = c * w;
-	const float t20 = (K * (a * t9 - u * (t18 + t19)) + t10 * (b * w - c * v)) / L;
-	const float t21 = (t12 + t13) / L;
-	const float t22 = t0 + t2;
-	const float t23 = (t1 + C * t22) / L;
-	const float t24 = K * (v * w);
-	const float t25 = u * t10;
-	const float t26 = (t24 - t25) / L;
-	const float t27 = a * u;
-	const float t28 = (K * (b * t22 - v * (t19 + t27)) + t10 * (c * u - a * w)) / L;
-	const float t29 = (t15 - t16) / L;
-	const float t30 = (t24 + t25) / L;
-	const float t31 = (t0 + t3 * C) / L;
-	const float t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
+	const float t4 = t0 + t1;
+	const float t5 = l * S;
+	const float t6 = (t2 + C * t4) / L;
+	const float t7 = K * (u * v);
+	const float t8 = w * t5;
+	const float t9 = (t7 - t8) / L;
+	const float t10 = K * (u * w);
+	const float t11 = v * t5;
+	const float t12 = (t10 + t11) / L;
+	const float t13 = b * v;
+	const float t14 = c * w;
+	const float t15 = (K * (a * t4 - u * (t13 + t14)) + t5 * (b * w - c * v)) / L;
+	const float t16 = (t7 + t8) / L;
+	const float t17 = t0 + t2;
+	const float t18 = (t1 + C * t17) / L;
+	const float t19 = K * (v * w);
+	const float t20 = u * t5;
+	const float t21 = (t19 - t20) / L;
+	const float t22 = a * u;
+	const float t23 = (K * (b * t17 - v * (t14 + t22)) + t5 * (c * u - a * w)) / L;
+	const float t24 = (t10 - t11) / L;
+	const float t25 = (t19 + t20) / L;
+	const float t26 = (t0 + t3 * C) / L;
+	const float t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
 		return AXISROT_ERANGE;
 	size_t i = 0;
@@ -1532,9 +1532,9 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 			blk[j][2] = z[i + j];
 		for (int j = 0; j < 8; j++) {
 			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t20 + (px * t11 + py * t14 + pz * t17);
-			res[j][1] = t28 + (px * t21 + py * t23 + pz * t26);
-			res[j][2] = t32 + (px * t29 + py * t30 + pz * t31);
+			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
+			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
+			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -1545,9 +1545,9 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
-		x[i] = t20 + (px * t11 + py * t14 + pz * t17);
-		y[i] = t28 + (px * t21 + py * t23 + pz * t26);
-		z[i] = t32 + (px * t29 + py * t30 + pz * t31);
+		x[i] = t15 + (px * t6 + py * t9 + pz * t12);
+		y[i] = t23 + (px * t16 + py * t18 + pz * t21);
+		z[i] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	return AXISROT_OK;
 }
@@ -1559,27 +1559,27 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z, size_t n,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-	const double t3 = (double)theta * 0.5;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
-	const double t6 = sh * 2.0;
-	const double S = ch * t6;
-	const double K = sh * t6;
-	const double t9 = K * ((double)u * (double)u - 1.0);
-	const double t10 = K * ((double)u * (double)v);
-	const double t11 = (double)w * S;
-	const double t12 = t10 - t11;
-	const double t13 = K * ((double)u * (double)w);
-	const double t14 = (double)v * S;
-	const double t15 = t13 + t14;
-	const double t16 = t10 + t11;
-	const double t17 = K * ((double)v * (double)v - 1.0);
-	const double t18 = K * ((double)v * (double)w);
-	const double t19 = (double)u * S;
-	const double t20 = t18 - t19;
-	const double t21 = t13 - t14;
-	const double t22 = t18 + t19;
-	const double t23 = K * ((double)w * (double)w - 1.0);
+	const double t0 = (double)theta * 0.5;
+	const double sh = sin(t0);
+	const double ch = cos(t0);
+	const double t1 = sh * 2.0;
+	const double S = ch * t1;
+	const double K = sh * t1;
+	const double t2 = K * ((double)u * (double)u - 1.0);
+	const double t3 = K * ((double)u * (double)v);
+	const double t4 = (double)w * S;
+	const double t5 = t3 - t4;
+	const double t6 = K * ((double)u * (double)w);
+	const double t7 = (double)v * S;
+	const double t8 = t6 + t7;
+	const double t9 = t3 + t4;
+	const double t10 = K * ((double)v * (double)v - 1.0);
+	const double t11 = K * ((double)v * (double)w);
+	const double t12 = (double)u * S;
+	const double t13 = t11 - t12;
+	const double t14 = t6 - t7;
+	const double t15 = t11 + t12;
+	const double t16 = K * ((double)w * (double)w - 1.0);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -1594,9 +1594,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
-			res[j][1] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
-			res[j][2] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+			res[j][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+			res[j][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+			res[j][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -1610,9 +1610,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		x[i] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
-		y[i] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
-		z[i] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+		x[i] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+		y[i] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+		z[i] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 	}
 }
 
@@ -1627,33 +1627,33 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 	const float C = cosf(theta);
 	const float S = sinf(theta);
 	const float K = 1.0f - C;
-	const float t3 = u * u;
-	const float t4 = v * v;
-	const float t5 = w * w;
-	const float t6 = t4 + t5;
-	const float t7 = t3 + C * t6;
-	const float t8 = K * (u * v);
-	const float t9 = w * S;
-	const float t10 = t8 - t9;
-	const float t11 = K * (u * w);
-	const float t12 = v * S;
-	const float t13 = t11 + t12;
-	const float t14 = b * v;
-	const float t15 = c * w;
-	const float t16 = K * (a * t6 - u * (t14 + t15)) + S * (b * w - c * v);
-	const float t17 = t8 + t9;
-	const float t18 = t3 + t5;
-	const float t19 = t4 + C * t18;
-	const float t20 = K * (v * w);
-	const float t21 = u * S;
-	const float t22 = t20 - t21;
-	const float t23 = a * u;
-	const float t24 = K * (b * t18 - v * (t15 + t23)) + S * (c * u - a * w);
-	const float t25 = t11 - t12;
-	const float t26 = t20 + t21;
-	const float t27 = t3 + t4;
-	const float t28 = t5 + C * t27;
-	const float t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
+	const float t0 = u * u;
+	const float t1 = v * v;
+	const float t2 = w * w;
+	const float t3 = t1 + t2;
+	const float t4 = t0 + C * t3;
+	const float t5 = K * (u * v);
+	const float t6 = w * S;
+	const float t7 = t5 - t6;
+	const float t8 = K * (u * w);
+	const float t9 = v * S;
+	const float t10 = t8 + t9;
+	const float t11 = b * v;
+	const float t12 = c * w;
+	const float t13 = K * (a * t3 - u * (t11 + t12)) + S * (b * w - c * v);
+	const float t14 = t5 + t6;
+	const float t15 = t0 + t2;
+	const float t16 = t1 + C * t15;
+	const float t17 = K * (v * w);
+	const float t18 = u * S;
+	const float t19 = t17 - t18;
+	const float t20 = a * u;
+	const float t21 = K * (b * t15 - v * (t12 + t20)) + S * (c * u - a * w);
+	const float t22 = t8 - t9;
+	const float t23 = t17 + t18;
+	const float t24 = t0 + t1;
+	const float t25 = t2 + C * t24;
+	const float t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -1665,9 +1665,9 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 			blk[j][2] = z[i + j];
 		for (int j = 0; j < 8; j++) {
 			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t16 + (px * t7 + py * t10 + pz * t13);
-			res[j][1] = t24 + (px * t17 + py * t19 + pz * t22);
-			res[j][2] = t29 + (px * t25 + py * t26 + pz * t28);
+			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
+			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
+			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -1678,8 +1678,8 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
-		x[i] = t16 + (px * t7 + py * t10 + pz * t13);
-		y[i] = t24 + (px * t17 + py * t19 + pz * t22);
-		z[i] = t29 + (px * t25 + py * t26 + pz * t28);
+		x[i] = t13 + (px * t4 + py * t7 + pz * t10);
+		y[i] = t21 + (px * t14 + py * t16 + pz * t19);
+		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 }

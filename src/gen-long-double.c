@@ -1126,35 +1126,35 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 		return AXISROT_ERANGE;
 	}
 	const long double sc = axisrot__scalel(u, v, w);
-	const long double t1 = u * sc;
-	const long double t2 = v * sc;
-	const long double t3 = w * sc;
-	const long double L = t3 * t3 + (t1 * t1 + t2 * t2);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
 	const long double l = sqrtl(L);
-	const long double U = t1 / l;
-	const long double V = t2 / l;
-	const long double W = t3 / l;
-	const long double t12 = theta * 0.5L;
-	const long double sh = sinl(t12);
-	const long double ch = cosl(t12);
-	const long double t15 = sh * 2.0L;
-	const long double S = ch * t15;
-	const long double K = sh * t15;
-	const long double t18 = K * (U * U - 1.0L);
-	const long double t19 = K * (U * V);
-	const long double t20 = W * S;
-	const long double t21 = t19 - t20;
-	const long double t22 = K * (U * W);
-	const long double t23 = V * S;
-	const long double t24 = t22 + t23;
-	const long double t25 = t19 + t20;
-	const long double t26 = K * (V * V - 1.0L);
-	const long double t27 = K * (V * W);
-	const long double t28 = U * S;
-	const long double t29 = t27 - t28;
-	const long double t30 = t22 - t23;
-	const long double t31 = t27 + t28;
-	const long double t32 = K * (W * W - 1.0L);
+	const long double U = t0 / l;
+	const long double V = t1 / l;
+	const long double W = t2 / l;
+	const long double t3 = theta * 0.5L;
+	const long double sh = sinl(t3);
+	const long double ch = cosl(t3);
+	const long double t4 = sh * 2.0L;
+	const long double S = ch * t4;
+	const long double K = sh * t4;
+	const long double t5 = K * (U * U - 1.0L);
+	const long double t6 = K * (U * V);
+	const long double t7 = W * S;
+	const long double t8 = t6 - t7;
+	const long double t9 = K * (U * W);
+	const long double t10 = V * S;
+	const long double t11 = t9 + t10;
+	const long double t12 = t6 + t7;
+	const long double t13 = K * (V * V - 1.0L);
+	const long double t14 = K * (V * W);
+	const long double t15 = U * S;
+	const long double t16 = t14 - t15;
+	const long double t17 = t9 - t10;
+	const long double t18 = t14 + t15;
+	const long double t19 = K * (W * W - 1.0L);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1168,9 +1168,9 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * t18 + Y * t21 + Z * t24);
-			res[j][1] = py + (X * t25 + Y * t26 + Z * t29);
-			res[j][2] = pz + (X * t30 + Y * t31 + Z * t32);
+			res[j][0] = px + (X * t5 + Y * t8 + Z * t11);
+			res[j][1] = py + (X * t12 + Y * t13 + Z * t16);
+			res[j][2] = pz + (X * t17 + Y * t18 + Z * t19);
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1183,9 +1183,9 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (X * t18 + Y * t21 + Z * t24);
-		out[i][1] = py + (X * t25 + Y * t26 + Z * t29);
-		out[i][2] = pz + (X * t30 + Y * t31 + Z * t32);
+		out[i][0] = px + (X * t5 + Y * t8 + Z * t11);
+		out[i][1] = py + (X * t12 + Y * t13 + Z * t16);
+		out[i][2] = pz + (X * t17 + Y * t18 + Z * t19);
 	}
 	return AXISROT_OK;
 }
@@ -1228,30 +1228,30 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 	const long double C = cosl(theta);
 	const long double S = sinl(theta);
 	const long double K = 1.0L - C;
-	const long double t9 = t0 + t1;
-	const long double t10 = l * S;
-	const long double t11 = (t2 + C * t9) / L;
-	const long double t12 = K * (u * v);
-	const long double t13 = w * t10;
-	const long double t14 = (t12 - t13) / L;
-	const long double t15 = K * (u * w);
-	const long double t16 = v * t10;
-	const long double t17 = (t15 + t16) / L;
-	const long double t18 = b * v;
-	const long double t19 = c * w;
-	const long double t20 = (K * (a * t9 - u * (t18 + t19)) + t10 * (b * w - c * v)) / L;
-	const long double t21 = (t12 + t13) / L;
-	const long double t22 = t0 + t2;
-	const long double t23 = (t1 + C * t22) / L;
-	const long double t24 = K * (v * w);
-	const long double t25 = u * t10;
-	const long double t26 = (t24 - t25) / L;
-	const long double t27 = a * u;
-	const long double t28 = (K * (b * t22 - v * (t19 + t27)) + t10 * (c * u - a * w)) / L;
-	const long double t29 = (t15 - t16) / L;
-	const long double t30 = (t24 + t25) / L;
-	const long double t31 = (t0 + t3 * C) / L;
-	const long double t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
+	const long double t4 = t0 + t1;
+	const long double t5 = l * S;
+	const long double t6 = (t2 + C * t4) / L;
+	const long double t7 = K * (u * v);
+	const long double t8 = w * t5;
+	const long double t9 = (t7 - t8) / L;
+	const long double t10 = K * (u * w);
+	const long double t11 = v * t5;
+	const long double t12 = (t10 + t11) / L;
+	const long double t13 = b * v;
+	const long double t14 = c * w;
+	const long double t15 = (K * (a * t4 - u * (t13 + t14)) + t5 * (b * w - c * v)) / L;
+	const long double t16 = (t7 + t8) / L;
+	const long double t17 = t0 + t2;
+	const long double t18 = (t1 + C * t17) / L;
+	const long double t19 = K * (v * w);
+	const long double t20 = u * t5;
+	const long double t21 = (t19 - t20) / L;
+	const long double t22 = a * u;
+	const long double t23 = (K * (b * t17 - v * (t14 + t22)) + t5 * (c * u - a * w)) / L;
+	const long double t24 = (t10 - t11) / L;
+	const long double t25 = (t19 + t20) / L;
+	const long double t26 = (t0 + t3 * C) / L;
+	const long double t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
 		return AXISROT_ERANGE;
 	size_t i = 0;
@@ -1264,9 +1264,9 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 		}
 		for (int j = 0; j < 8; j++) {
 			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t20 + (px * t11 + py * t14 + pz * t17);
-			res[j][1] = t28 + (px * t21 + py * t23 + pz * t26);
-			res[j][2] = t32 + (px * t29 + py * t30 + pz * t31);
+			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
+			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
+			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1276,9 +1276,9 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 	}
 	for (; i < n; i++) {
 		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
-		out[i][0] = t20 + (px * t11 + py * t14 + pz * t17);
-		out[i][1] = t28 + (px * t21 + py * t23 + pz * t26);
-		out[i][2] = t32 + (px * t29 + py * t30 + pz * t31);
+		out[i][0] = t15 + (px * t6 + py * t9 + pz * t12);
+		out[i][1] = t23 + (px * t16 + py * t18 + pz * t21);
+		out[i][2] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	return AXISROT_OK;
 }
@@ -1291,27 +1291,27 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const long double t3 = theta * 0.5L;
-	const long double sh = sinl(t3);
-	const long double ch = cosl(t3);
-	const long double t6 = sh * 2.0L;
-	const long double S = ch * t6;
-	const long double K = sh * t6;
-	const long double t9 = K * (u * u - 1.0L);
-	const long double t10 = K * (u * v);
-	const long double t11 = w * S;
-	const long double t12 = t10 - t11;
-	const long double t13 = K * (u * w);
-	const long double t14 = v * S;
-	const long double t15 = t13 + t14;
-	const long double t16 = t10 + t11;
-	const long double t17 = K * (v * v - 1.0L);
-	const long double t18 = K * (v * w);
-	const long double t19 = u * S;
-	const long double t20 = t18 - t19;
-	const long double t21 = t13 - t14;
-	const long double t22 = t18 + t19;
-	const long double t23 = K * (w * w - 1.0L);
+	const long double t0 = theta * 0.5L;
+	const long double sh = sinl(t0);
+	const long double ch = cosl(t0);
+	const long double t1 = sh * 2.0L;
+	const long double S = ch * t1;
+	const long double K = sh * t1;
+	const long double t2 = K * (u * u - 1.0L);
+	const long double t3 = K * (u * v);
+	const long double t4 = w * S;
+	const long double t5 = t3 - t4;
+	const long double t6 = K * (u * w);
+	const long double t7 = v * S;
+	const long double t8 = t6 + t7;
+	const long double t9 = t3 + t4;
+	const long double t10 = K * (v * v - 1.0L);
+	const long double t11 = K * (v * w);
+	const long double t12 = u * S;
+	const long double t13 = t11 - t12;
+	const long double t14 = t6 - t7;
+	const long double t15 = t11 + t12;
+	const long double t16 = K * (w * w - 1.0L);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1325,9 +1325,9 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * t9 + Y * t12 + Z * t15);
-			res[j][1] = py + (X * t16 + Y * t17 + Z * t20);
-			res[j][2] = pz + (X * t21 + Y * t22 + Z * t23);
+			res[j][0] = px + (X * t2 + Y * t5 + Z * t8);
+			res[j][1] = py + (X * t9 + Y * t10 + Z * t13);
+			res[j][2] = pz + (X * t14 + Y * t15 + Z * t16);
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1340,9 +1340,9 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (X * t9 + Y * t12 + Z * t15);
-		out[i][1] = py + (X * t16 + Y * t17 + Z * t20);
-		out[i][2] = pz + (X * t21 + Y * t22 + Z * t23);
+		out[i][0] = px + (X * t2 + Y * t5 + Z * t8);
+		out[i][1] = py + (X * t9 + Y * t10 + Z * t13);
+		out[i][2] = pz + (X * t14 + Y * t15 + Z * t16);
 	}
 }
 
@@ -1357,33 +1357,33 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
 	const long double C = cosl(theta);
 	const long double S = sinl(theta);
 	const long double K = 1.0L - C;
-	const long double t3 = u * u;
-	const long double t4 = v * v;
-	const long double t5 = w * w;
-	const long double t6 = t4 + t5;
-	const long double t7 = t3 + C * t6;
-	const long double t8 = K * (u * v);
-	const long double t9 = w * S;
-	const long double t10 = t8 - t9;
-	const long double t11 = K * (u * w);
-	const long double t12 = v * S;
-	const long double t13 = t11 + t12;
-	const long double t14 = b * v;
-	const long double t15 = c * w;
-	const long double t16 = K * (a * t6 - u * (t14 + t15)) + S * (b * w - c * v);
-	const long double t17 = t8 + t9;
-	const long double t18 = t3 + t5;
-	const long double t19 = t4 + C * t18;
-	const long double t20 = K * (v * w);
-	const long double t21 = u * S;
-	const long double t22 = t20 - t21;
-	const long double t23 = a * u;
-	const long double t24 = K * (b * t18 - v * (t15 + t23)) + S * (c * u - a * w);
-	const long double t25 = t11 - t12;
-	const long double t26 = t20 + t21;
-	const long double t27 = t3 + t4;
-	const long double t28 = t5 + C * t27;
-	const long double t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
+	const long double t0 = u * u;
+	const long double t1 = v * v;
+	const long double t2 = w * w;
+	const long double t3 = t1 + t2;
+	const long double t4 = t0 + C * t3;
+	const long double t5 = K * (u * v);
+	const long double t6 = w * S;
+	const long double t7 = t5 - t6;
+	const long double t8 = K * (u * w);
+	const long double t9 = v * S;
+	const long double t10 = t8 + t9;
+	const long double t11 = b * v;
+	const long double t12 = c * w;
+	const long double t13 = K * (a * t3 - u * (t11 + t12)) + S * (b * w - c * v);
+	const long double t14 = t5 + t6;
+	const long double t15 = t0 + t2;
+	const long double t16 = t1 + C * t15;
+	const long double t17 = K * (v * w);
+	const long double t18 = u * S;
+	const long double t19 = t17 - t18;
+	const long double t20 = a * u;
+	const long double t21 = K * (b * t15 - v * (t12 + t20)) + S * (c * u - a * w);
+	const long double t22 = t8 - t9;
+	const long double t23 = t17 + t18;
+	const long double t24 = t0 + t1;
+	const long double t25 = t2 + C * t24;
+	const long double t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1394,9 +1394,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
 		}
 		for (int j = 0; j < 8; j++) {
 			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t16 + (px * t7 + py * t10 + pz * t13);
-			res[j][1] = t24 + (px * t17 + py * t19 + pz * t22);
-			res[j][2] = t29 + (px * t25 + py * t26 + pz * t28);
+			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
+			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
+			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1406,9 +1406,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
 	}
 	for (; i < n; i++) {
 		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
-		out[i][0] = t16 + (px * t7 + py * t10 + pz * t13);
-		out[i][1] = t24 + (px * t17 + py * t19 + pz * t22);
-		out[i][2] = t29 + (px * t25 + py * t26 + pz * t28);
+		out[i][0] = t13 + (px * t4 + py * t7 + pz * t10);
+		out[i][1] = t21 + (px * t14 + py * t16 + pz * t19);
+		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 }
 
@@ -1442,35 +1442,35 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 		return AXISROT_ERANGE;
 	}
 	const long double sc = axisrot__scalel(u, v, w);
-	const long double t1 = u * sc;
-	const long double t2 = v * sc;
-	const long double t3 = w * sc;
-	const long double L = t3 * t3 + (t1 * t1 + t2 * t2);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
 	const long double l = sqrtl(L);
-	const long double U = t1 / l;
-	const long double V = t2 / l;
-	const long double W = t3 / l;
-	const long double t12 = theta * 0.5L;
-	const long double sh = sinl(t12);
-	const long double ch = cosl(t12);
-	const long double t15 = sh * 2.0L;
-	const long double S = ch * t15;
-	const long double K = sh * t15;
-	const long double t18 = K * (U * U - 1.0L);
-	const long double t19 = K * (U * V);
-	const long double t20 = W * S;
-	const long double t21 = t19 - t20;
-	const long double t22 = K * (U * W);
-	const long double t23 = V * S;
-	const long double t24 = t22 + t23;
-	const long double t25 = t19 + t20;
-	const long double t26 = K * (V * V - 1.0L);
-	const long double t27 = K * (V * W);
-	const long double t28 = U * S;
-	const long double t29 = t27 - t28;
-	const long double t30 = t22 - t23;
-	const long double t31 = t27 + t28;
-	const long double t32 = K * (W * W - 1.0L);
+	const long double U = t0 / l;
+	const long double V = t1 / l;
+	const long double W = t2 / l;
+	const long double t3 = theta * 0.5L;
+	const long double sh = sinl(t3);
+	const long double ch = cosl(t3);
+	const long double t4 = sh * 2.0L;
+	const long double S = ch * t4;
+	const long double K = sh * t4;
+	const long double t5 = K * (U * U - 1.0L);
+	const long double t6 = K * (U * V);
+	const long double t7 = W * S;
+	const long double t8 = t6 - t7;
+	const long double t9 = K * (U * W);
+	const long double t10 = V * S;
+	const long double t11 = t9 + t10;
+	const long double t12 = t6 + t7;
+	const long double t13 = K * (V * V - 1.0L);
+	const long double t14 = K * (V * W);
+	const long double t15 = U * S;
+	const long double t16 = t14 - t15;
+	const long double t17 = t9 - t10;
+	const long double t18 = t14 + t15;
+	const long double t19 = K * (W * W - 1.0L);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1485,9 +1485,9 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * t18 + Y * t21 + Z * t24);
-			res[j][1] = py + (X * t25 + Y * t26 + Z * t29);
-			res[j][2] = pz + (X * t30 + Y * t31 + Z * t32);
+			res[j][0] = px + (X * t5 + Y * t8 + Z * t11);
+			res[j][1] = py + (X * t12 + Y * t13 + Z * t16);
+			res[j][2] = pz + (X * t17 + Y * t18 + Z * t19);
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -1501,9 +1501,9 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (X * t18 + Y * t21 + Z * t24);
-		y[i] = py + (X * t25 + Y * t26 + Z * t29);
-		z[i] = pz + (X * t30 + Y * t31 + Z * t32);
+		x[i] = px + (X * t5 + Y * t8 + Z * t11);
+		y[i] = py + (X * t12 + Y * t13 + Z * t16);
+		z[i] = pz + (X * t17 + Y * t18 + Z * t19);
 	}
 	return AXISROT_OK;
 }
@@ -1546,30 +1546,30 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 	const long double C = cosl(theta);
 	const long double S = sinl(theta);
 	const long double K = 1.0L - C;
-	const long double t9 = t0 + t1;
-	const long double t10 = l * S;
-	const long double t11 = (t2 + C * t9) / L;
-	const long double t12 = K * (u * v);
-	const long double t13 = w * t10;
-	const long double t14 = (t12 - t13) / L;
-	const long double t15 = K * (u * w);
-	const long double t16 = v * t10;
-	const long double t17 = (t15 + t16) / L;
-	const long double t18 = b * v;
-	const long double t19 = c * w;
-	const long double t20 = (K * (a * t9 - u * (t18 + t19)) + t10 * (b * w - c * v)) / L;
-	const long double t21 = (t12 + t13) / L;
-	const long double t22 = t0 + t2;
-	const long double t23 = (t1 + C * t22) / L;
-	const long double t24 = K * (v * w);
-	const long double t25 = u * t10;
-	const long double t26 = (t24 - t25) / L;
-	const long double t27 = a * u;
-	const long double t28 = (K * (b * t22 - v * (t19 + t27)) + t10 * (c * u - a * w)) / L;
-	const long double t29 = (t15 - t16) / L;
-	const long double t30 = (t24 + t25) / L;
-	const long double t31 = (t0 + t3 * C) / L;
-	const long double t32 = (K * (c * t3 - w * (t18 + t27)) + t10 * (a * v - b * u)) / L;
+	const long double t4 = t0 + t1;
+	const long double t5 = l * S;
+	const long double t6 = (t2 + C * t4) / L;
+	const long double t7 = K * (u * v);
+	const long double t8 = w * t5;
+	const long double t9 = (t7 - t8) / L;
+	const long double t10 = K * (u * w);
+	const long double t11 = v * t5;
+	const long double t12 = (t10 + t11) / L;
+	const long double t13 = b * v;
+	const long double t14 = c * w;
+	const long double t15 = (K * (a * t4 - u * (t13 + t14)) + t5 * (b * w - c * v)) / L;
+	const long double t16 = (t7 + t8) / L;
+	const long double t17 = t0 + t2;
+	const long double t18 = (t1 + C * t17) / L;
+	const long double t19 = K * (v * w);
+	const long double t20 = u * t5;
+	const long double t21 = (t19 - t20) / L;
+	const long double t22 = a * u;
+	const long double t23 = (K * (b * t17 - v * (t14 + t22)) + t5 * (c * u - a * w)) / L;
+	const long double t24 = (t10 - t11) / L;
+	const long double t25 = (t19 + t20) / L;
+	const long double t26 = (t0 + t3 * C) / L;
+	const long double t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
 		return AXISROT_ERANGE;
 	size_t i = 0;
@@ -1583,9 +1583,9 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 			blk[j][2] = z[i + j];
 		for (int j = 0; j < 8; j++) {
 			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t20 + (px * t11 + py * t14 + pz * t17);
-			res[j][1] = t28 + (px * t21 + py * t23 + pz * t26);
-			res[j][2] = t32 + (px * t29 + py * t30 + pz * t31);
+			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
+			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
+			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -1596,9 +1596,9 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
-		x[i] = t20 + (px * t11 + py * t14 + pz * t17);
-		y[i] = t28 + (px * t21 + py * t23 + pz * t26);
-		z[i] = t32 + (px * t29 + py * t30 + pz * t31);
+		x[i] = t15 + (px * t6 + py * t9 + pz * t12);
+		y[i] = t23 + (px * t16 + py * t18 + pz * t21);
+		z[i] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	return AXISROT_OK;
 }
@@ -1611,27 +1611,27 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	const long double t3 = theta * 0.5L;
-	const long double sh = sinl(t3);
-	const long double ch = cosl(t3);
-	const long double t6 = sh * 2.0L;
-	const long double S = ch * t6;
-	const long double K = sh * t6;
-	const long double t9 = K * (u * u - 1.0L);
-	const long double t10 = K * (u * v);
-	const long double t11 = w * S;
-	const long double t12 = t10 - t11;
-	const long double t13 = K * (u * w);
-	const long double t14 = v * S;
-	const long double t15 = t13 + t14;
-	const long double t16 = t10 + t11;
-	const long double t17 = K * (v * v - 1.0L);
-	const long double t18 = K * (v * w);
-	const long double t19 = u * S;
-	const long double t20 = t18 - t19;
-	const long double t21 = t13 - t14;
-	const long double t22 = t18 + t19;
-	const long double t23 = K * (w * w - 1.0L);
+	const long double t0 = theta * 0.5L;
+	const long double sh = sinl(t0);
+	const long double ch = cosl(t0);
+	const long double t1 = sh * 2.0L;
+	const long double S = ch * t1;
+	const long double K = sh * t1;
+	const long double t2 = K * (u * u - 1.0L);
+	const long double t3 = K * (u * v);
+	const long double t4 = w * S;
+	const long double t5 = t3 - t4;
+	const long double t6 = K * (u * w);
+	const long double t7 = v * S;
+	const long double t8 = t6 + t7;
+	const long double t9 = t3 + t4;
+	const long double t10 = K * (v * v - 1.0L);
+	const long double t11 = K * (v * w);
+	const long double t12 = u * S;
+	const long double t13 = t11 - t12;
+	const long double t14 = t6 - t7;
+	const long double t15 = t11 + t12;
+	const long double t16 = K * (w * w - 1.0L);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1646,9 +1646,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * t9 + Y * t12 + Z * t15);
-			res[j][1] = py + (X * t16 + Y * t17 + Z * t20);
-			res[j][2] = pz + (X * t21 + Y * t22 + Z * t23);
+			res[j][0] = px + (X * t2 + Y * t5 + Z * t8);
+			res[j][1] = py + (X * t9 + Y * t10 + Z * t13);
+			res[j][2] = pz + (X * t14 + Y * t15 + Z * t16);
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -1662,9 +1662,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (X * t9 + Y * t12 + Z * t15);
-		y[i] = py + (X * t16 + Y * t17 + Z * t20);
-		z[i] = pz + (X * t21 + Y * t22 + Z * t23);
+		x[i] = px + (X * t2 + Y * t5 + Z * t8);
+		y[i] = py + (X * t9 + Y * t10 + Z * t13);
+		z[i] = pz + (X * t14 + Y * t15 + Z * t16);
 	}
 }
 
@@ -1679,33 +1679,33 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
 	const long double C = cosl(theta);
 	const long double S = sinl(theta);
 	const long double K = 1.0L - C;
-	const long double t3 = u * u;
-	const long double t4 = v * v;
-	const long double t5 = w * w;
-	const long double t6 = t4 + t5;
-	const long double t7 = t3 + C * t6;
-	const long double t8 = K * (u * v);
-	const long double t9 = w * S;
-	const long double t10 = t8 - t9;
-	const long double t11 = K * (u * w);
-	const long double t12 = v * S;
-	const long double t13 = t11 + t12;
-	const long double t14 = b * v;
-	const long double t15 = c * w;
-	const long double t16 = K * (a * t6 - u * (t14 + t15)) + S * (b * w - c * v);
-	const long double t17 = t8 + t9;
-	const long double t18 = t3 + t5;
-	const long double t19 = t4 + C * t18;
-	const long double t20 = K * (v * w);
-	const long double t21 = u * S;
-	const long double t22 = t20 - t21;
-	const long double t23 = a * u;
-	const long double t24 = K * (b * t18 - v * (t15 + t23)) + S * (c * u - a * w);
-	const long double t25 = t11 - t12;
-	const long double t26 = t20 + t21;
-	const long double t27 = t3 + t4;
-	const long double t28 = t5 + C * t27;
-	const long double t29 = K * (c * t27 - w * (t14 + t23)) + S * (a * v - b * u);
+	const long double t0 = u * u;
+	const long double t1 = v * v;
+	const long double t2 = w * w;
+	const long double t3 = t1 + t2;
+	const long double t4 = t0 + C * t3;
+	const long double t5 = K * (u * v);
+	const long double t6 = w * S;
+	const long double t7 = t5 - t6;
+	const long double t8 = K * (u * w);
+	const long double t9 = v * S;
+	const long double t10 = t8 + t9;
+	const long double t11 = b * v;
+	const long double t12 = c * w;
+	const long double t13 = K * (a * t3 - u * (t11 + t12)) + S * (b * w - c * v);
+	const long double t14 = t5 + t6;
+	const long double t15 = t0 + t2;
+	const long double t16 = t1 + C * t15;
+	const long double t17 = K * (v * w);
+	const long double t18 = u * S;
+	const long double t19 = t17 - t18;
+	const long double t20 = a * u;
+	const long double t21 = K * (b * t15 - v * (t12 + t20)) + S * (c * u - a * w);
+	const long double t22 = t8 - t9;
+	const long double t23 = t17 + t18;
+	const long double t24 = t0 + t1;
+	const long double t25 = t2 + C * t24;
+	const long double t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1717,9 +1717,9 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
 			blk[j][2] = z[i + j];
 		for (int j = 0; j < 8; j++) {
 			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t16 + (px * t7 + py * t10 + pz * t13);
-			res[j][1] = t24 + (px * t17 + py * t19 + pz * t22);
-			res[j][2] = t29 + (px * t25 + py * t26 + pz * t28);
+			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
+			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
+			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -1730,8 +1730,8 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
-		x[i] = t16 + (px * t7 + py * t10 + pz * t13);
-		y[i] = t24 + (px * t17 + py * t19 + pz * t22);
-		z[i] = t29 + (px * t25 + py * t26 + pz * t28);
+		x[i] = t13 + (px * t4 + py * t7 + pz * t10);
+		y[i] = t21 + (px * t14 + py * t16 + pz * t19);
+		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 }

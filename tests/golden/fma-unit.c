@@ -170,27 +170,27 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const long double t3 = theta * 0.5L;
-	const long double sh = sinl(t3);
-	const long double ch = cosl(t3);
-	const long double t6 = sh * 2.0L;
-	const long double S = ch * t6;
-	const long double K = sh * t6;
-	const long double t9 = K * (fmal(u, u, -1.0L));
-	const long double t10 = K * (u * v);
-	const long double t11 = w * S;
-	const long double t12 = t10 - t11;
-	const long double t13 = K * (u * w);
-	const long double t14 = v * S;
-	const long double t15 = t13 + t14;
-	const long double t16 = t10 + t11;
-	const long double t17 = K * (fmal(v, v, -1.0L));
-	const long double t18 = K * (v * w);
-	const long double t19 = u * S;
-	const long double t20 = t18 - t19;
-	const long double t21 = t13 - t14;
-	const long double t22 = t18 + t19;
-	const long double t23 = K * (fmal(w, w, -1.0L));
+	const long double t0 = theta * 0.5L;
+	const long double sh = sinl(t0);
+	const long double ch = cosl(t0);
+	const long double t1 = sh * 2.0L;
+	const long double S = ch * t1;
+	const long double K = sh * t1;
+	const long double t2 = K * (fmal(u, u, -1.0L));
+	const long double t3 = K * (u * v);
+	const long double t4 = w * S;
+	const long double t5 = t3 - t4;
+	const long double t6 = K * (u * w);
+	const long double t7 = v * S;
+	const long double t8 = t6 + t7;
+	const long double t9 = t3 + t4;
+	const long double t10 = K * (fmal(v, v, -1.0L));
+	const long double t11 = K * (v * w);
+	const long double t12 = u * S;
+	const long double t13 = t11 - t12;
+	const long double t14 = t6 - t7;
+	const long double t15 = t11 + t12;
+	const long double t16 = K * (fmal(w, w, -1.0L));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -204,9 +204,9 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (fmal(Z, t15, fmal(X, t9, Y * t12)));
-			res[j][1] = py + (fmal(Z, t20, fmal(X, t16, Y * t17)));
-			res[j][2] = pz + (fmal(Z, t23, fmal(X, t21, Y * t22)));
+			res[j][0] = px + (fmal(Z, t8, fmal(X, t2, Y * t5)));
+			res[j][1] = py + (fmal(Z, t13, fmal(X, t9, Y * t10)));
+			res[j][2] = pz + (fmal(Z, t16, fmal(X, t14, Y * t15)));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -219,9 +219,9 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (fmal(Z, t15, fmal(X, t9, Y * t12)));
-		out[i][1] = py + (fmal(Z, t20, fmal(X, t16, Y * t17)));
-		out[i][2] = pz + (fmal(Z, t23, fmal(X, t21, Y * t22)));
+		out[i][0] = px + (fmal(Z, t8, fmal(X, t2, Y * t5)));
+		out[i][1] = py + (fmal(Z, t13, fmal(X, t9, Y * t10)));
+		out[i][2] = pz + (fmal(Z, t16, fmal(X, t14, Y * t15)));
 	}
 }
 
@@ -233,27 +233,27 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const long double t3 = theta * 0.5L;
-	const long double sh = sinl(t3);
-	const long double ch = cosl(t3);
-	const long double t6 = sh * 2.0L;
-	const long double S = ch * t6;
-	const long double K = sh * t6;
-	const long double t9 = K * (fmal(u, u, -1.0L));
-	const long double t10 = K * (u * v);
-	const long double t11 = w * S;
-	const long double t12 = t10 - t11;
-	const long double t13 = K * (u * w);
-	const long double t14 = v * S;
-	const long double t15 = t13 + t14;
-	const long double t16 = t10 + t11;
-	const long double t17 = K * (fmal(v, v, -1.0L));
-	const long double t18 = K * (v * w);
-	const long double t19 = u * S;
-	const long double t20 = t18 - t19;
-	const long double t21 = t13 - t14;
-	const long double t22 = t18 + t19;
-	const long double t23 = K * (fmal(w, w, -1.0L));
+	const long double t0 = theta * 0.5L;
+	const long double sh = sinl(t0);
+	const long double ch = cosl(t0);
+	const long double t1 = sh * 2.0L;
+	const long double S = ch * t1;
+	const long double K = sh * t1;
+	const long double t2 = K * (fmal(u, u, -1.0L));
+	const long double t3 = K * (u * v);
+	const long double t4 = w * S;
+	const long double t5 = t3 - t4;
+	const long double t6 = K * (u * w);
+	const long double t7 = v * S;
+	const long double t8 = t6 + t7;
+	const long double t9 = t3 + t4;
+	const long double t10 = K * (fmal(v, v, -1.0L));
+	const long double t11 = K * (v * w);
+	const long double t12 = u * S;
+	const long double t13 = t11 - t12;
+	const long double t14 = t6 - t7;
+	const long double t15 = t11 + t12;
+	const long double t16 = K * (fmal(w, w, -1.0L));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -268,9 +268,9 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (fmal(Z, t15, fmal(X, t9, Y * t12)));
-			res[j][1] = py + (fmal(Z, t20, fmal(X, t16, Y * t17)));
-			res[j][2] = pz + (fmal(Z, t23, fmal(X, t21, Y * t22)));
+			res[j][0] = px + (fmal(Z, t8, fmal(X, t2, Y * t5)));
+			res[j][1] = py + (fmal(Z, t13, fmal(X, t9, Y * t10)));
+			res[j][2] = pz + (fmal(Z, t16, fmal(X, t14, Y * t15)));
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -284,8 +284,8 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (fmal(Z, t15, fmal(X, t9, Y * t12)));
-		y[i] = py + (fmal(Z, t20, fmal(X, t16, Y * t17)));
-		z[i] = pz + (fmal(Z, t23, fmal(X, t21, Y * t22)));
+		x[i] = px + (fmal(Z, t8, fmal(X, t2, Y * t5)));
+		y[i] = py + (fmal(Z, t13, fmal(X, t9, Y * t10)));
+		z[i] = pz + (fmal(Z, t16, fmal(X, t14, Y * t15)));
 	}
 }

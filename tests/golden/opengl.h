@@ -651,27 +651,27 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 	const double U = (double)u / l;
 	const double V = (double)v / l;
 	const double W = (double)w / l;
-	const double t8 = (double)theta * 0.5;
-	const double sh = sin(t8);
-	const double ch = cos(t8);
-	const double t11 = sh * 2.0;
-	const double S = ch * t11;
-	const double K = sh * t11;
-	const double t14 = K * (U * U - 1.0);
-	const double t15 = K * (U * V);
-	const double t16 = W * S;
-	const double t17 = t15 - t16;
-	const double t18 = K * (U * W);
-	const double t19 = V * S;
-	const double t20 = t18 + t19;
-	const double t21 = t15 + t16;
-	const double t22 = K * (V * V - 1.0);
-	const double t23 = K * (V * W);
-	const double t24 = U * S;
-	const double t25 = t23 - t24;
-	const double t26 = t18 - t19;
-	const double t27 = t23 + t24;
-	const double t28 = K * (W * W - 1.0);
+	const double t0 = (double)theta * 0.5;
+	const double sh = sin(t0);
+	const double ch = cos(t0);
+	const double t1 = sh * 2.0;
+	const double S = ch * t1;
+	const double K = sh * t1;
+	const double t2 = K * (U * U - 1.0);
+	const double t3 = K * (U * V);
+	const double t4 = W * S;
+	const double t5 = t3 - t4;
+	const double t6 = K * (U * W);
+	const double t7 = V * S;
+	const double t8 = t6 + t7;
+	const double t9 = t3 + t4;
+	const double t10 = K * (V * V - 1.0);
+	const double t11 = K * (V * W);
+	const double t12 = U * S;
+	const double t13 = t11 - t12;
+	const double t14 = t6 - t7;
+	const double t15 = t11 + t12;
+	const double t16 = K * (W * W - 1.0);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -685,9 +685,9 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
-			res[j][1] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
-			res[j][2] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+			res[j][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+			res[j][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+			res[j][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -700,9 +700,9 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		out[i][0] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
-		out[i][1] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
-		out[i][2] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+		out[i][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+		out[i][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+		out[i][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 	}
 	return GL_ROT_OK;
 }
@@ -715,27 +715,27 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)
 {
-	const double t3 = (double)theta * 0.5;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
-	const double t6 = sh * 2.0;
-	const double S = ch * t6;
-	const double K = sh * t6;
-	const double t9 = K * ((double)u * (double)u - 1.0);
-	const double t10 = K * ((double)u * (double)v);
-	const double t11 = (double)w * S;
-	const double t12 = t10 - t11;
-	const double t13 = K * ((double)u * (double)w);
-	const double t14 = (double)v * S;
-	const double t15 = t13 + t14;
-	const double t16 = t10 + t11;
-	const double t17 = K * ((double)v * (double)v - 1.0);
-	const double t18 = K * ((double)v * (double)w);
-	const double t19 = (double)u * S;
-	const double t20 = t18 - t19;
-	const double t21 = t13 - t14;
-	const double t22 = t18 + t19;
-	const double t23 = K * ((double)w * (double)w - 1.0);
+	const double t0 = (double)theta * 0.5;
+	const double sh = sin(t0);
+	const double ch = cos(t0);
+	const double t1 = sh * 2.0;
+	const double S = ch * t1;
+	const double K = sh * t1;
+	const double t2 = K * ((double)u * (double)u - 1.0);
+	const double t3 = K * ((double)u * (double)v);
+	const double t4 = (double)w * S;
+	const double t5 = t3 - t4;
+	const double t6 = K * ((double)u * (double)w);
+	const double t7 = (double)v * S;
+	const double t8 = t6 + t7;
+	const double t9 = t3 + t4;
+	const double t10 = K * ((double)v * (double)v - 1.0);
+	const double t11 = K * ((double)v * (double)w);
+	const double t12 = (double)u * S;
+	const double t13 = t11 - t12;
+	const double t14 = t6 - t7;
+	const double t15 = t11 + t12;
+	const double t16 = K * ((double)w * (double)w - 1.0);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -749,9 +749,9 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
-			res[j][1] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
-			res[j][2] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+			res[j][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+			res[j][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+			res[j][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -764,9 +764,9 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		out[i][0] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
-		out[i][1] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
-		out[i][2] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+		out[i][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+		out[i][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+		out[i][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 	}
 }
 
@@ -803,27 +803,27 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 	const double U = (double)u / l;
 	const double V = (double)v / l;
 	const double W = (double)w / l;
-	const double t8 = (double)theta * 0.5;
-	const double sh = sin(t8);
-	const double ch = cos(t8);
-	const double t11 = sh * 2.0;
-	const double S = ch * t11;
-	const double K = sh * t11;
-	const double t14 = K * (U * U - 1.0);
-	const double t15 = K * (U * V);
-	const double t16 = W * S;
-	const double t17 = t15 - t16;
-	const double t18 = K * (U * W);
-	const double t19 = V * S;
-	const double t20 = t18 + t19;
-	const double t21 = t15 + t16;
-	const double t22 = K * (V * V - 1.0);
-	const double t23 = K * (V * W);
-	const double t24 = U * S;
-	const double t25 = t23 - t24;
-	const double t26 = t18 - t19;
-	const double t27 = t23 + t24;
-	const double t28 = K * (W * W - 1.0);
+	const double t0 = (double)theta * 0.5;
+	const double sh = sin(t0);
+	const double ch = cos(t0);
+	const double t1 = sh * 2.0;
+	const double S = ch * t1;
+	const double K = sh * t1;
+	const double t2 = K * (U * U - 1.0);
+	const double t3 = K * (U * V);
+	const double t4 = W * S;
+	const double t5 = t3 - t4;
+	const double t6 = K * (U * W);
+	const double t7 = V * S;
+	const double t8 = t6 + t7;
+	const double t9 = t3 + t4;
+	const double t10 = K * (V * V - 1.0);
+	const double t11 = K * (V * W);
+	const double t12 = U * S;
+	const double t13 = t11 - t12;
+	const double t14 = t6 - t7;
+	const double t15 = t11 + t12;
+	const double t16 = K * (W * W - 1.0);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -838,9 +838,9 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
-			res[j][1] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
-			res[j][2] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+			res[j][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+			res[j][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+			res[j][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -854,9 +854,9 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		x[i] = (float)((double)px + (X * t14 + Y * t17 + Z * t20));
-		y[i] = (float)((double)py + (X * t21 + Y * t22 + Z * t25));
-		z[i] = (float)((double)pz + (X * t26 + Y * t27 + Z * t28));
+		x[i] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+		y[i] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+		z[i] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 	}
 	return GL_ROT_OK;
 }
@@ -868,27 +868,27 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, size_t n,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-	const double t3 = (double)theta * 0.5;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
-	const double t6 = sh * 2.0;
-	const double S = ch * t6;
-	const double K = sh * t6;
-	const double t9 = K * ((double)u * (double)u - 1.0);
-	const double t10 = K * ((double)u * (double)v);
-	const double t11 = (double)w * S;
-	const double t12 = t10 - t11;
-	const double t13 = K * ((double)u * (double)w);
-	const double t14 = (double)v * S;
-	const double t15 = t13 + t14;
-	const double t16 = t10 + t11;
-	const double t17 = K * ((double)v * (double)v - 1.0);
-	const double t18 = K * ((double)v * (double)w);
-	const double t19 = (double)u * S;
-	const double t20 = t18 - t19;
-	const double t21 = t13 - t14;
-	const double t22 = t18 + t19;
-	const double t23 = K * ((double)w * (double)w - 1.0);
+	const double t0 = (double)theta * 0.5;
+	const double sh = sin(t0);
+	const double ch = cos(t0);
+	const double t1 = sh * 2.0;
+	const double S = ch * t1;
+	const double K = sh * t1;
+	const double t2 = K * ((double)u * (double)u - 1.0);
+	const double t3 = K * ((double)u * (double)v);
+	const double t4 = (double)w * S;
+	const double t5 = t3 - t4;
+	const double t6 = K * ((double)u * (double)w);
+	const double t7 = (double)v * S;
+	const double t8 = t6 + t7;
+	const double t9 = t3 + t4;
+	const double t10 = K * ((double)v * (double)v - 1.0);
+	const double t11 = K * ((double)v * (double)w);
+	const double t12 = (double)u * S;
+	const double t13 = t11 - t12;
+	const double t14 = t6 - t7;
+	const double t15 = t11 + t12;
+	const double t16 = K * ((double)w * (double)w - 1.0);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -903,9 +903,9 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
-			res[j][1] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
-			res[j][2] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+			res[j][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+			res[j][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+			res[j][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -919,9 +919,9 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		x[i] = (float)((double)px + (X * t9 + Y * t12 + Z * t15));
-		y[i] = (float)((double)py + (X * t16 + Y * t17 + Z * t20));
-		z[i] = (float)((double)pz + (X * t21 + Y * t22 + Z * t23));
+		x[i] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
+		y[i] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
+		z[i] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
 	}
 }
 
