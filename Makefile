@@ -57,7 +57,7 @@ $(B)/gen/%.o: gen/%.c gen/*.h $(B)/.deps
 	$(CC) $(WARN) $(CFLAGS) -c $< -o $@
 
 $(B)/axisrot-gen: $(GEN_OBJ)
-	$(CC) $(CFLAGS) $^ -o $@ $$(pkg-config --libs gmp)
+	$(CC) $(CFLAGS) $^ -o $@ $$(pkg-config --libs mpfr gmp)
 
 # Committed output must be current: regenerate into build/ and compare.
 check-regen: $(B)/axisrot-gen $(DATA) gen/published.txt

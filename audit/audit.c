@@ -203,7 +203,7 @@ static void evaluate(const subject_t *sj, const sample_t *in, long double values
 {
 	long double out[16], eps = eps_of(sj->prec), tiny = tiny_of(sj->prec);
 	sample_t seen;
-	ldmat_t re, rr;
+	ldmat_t re, rt, rr;
 	long double a, b, c;
 	for (int m = 0; m < NMETRICS; m++)
 		values[m] = -1;
@@ -221,19 +221,20 @@ static void evaluate(const subject_t *sj, const sample_t *in, long double values
 	}
 	a = sj->line ? seen.a : 0, b = sj->line ? seen.b : 0, c = sj->line ? seen.c : 0;
 	if (sj->kind == OUT_POINT) {
-		long double pe[3], pr[3], scale = 0, worst = 0;
-		ref_point(pe, pr, bits_of(sj->prec), seen.x, seen.y, seen.z, a, b, c, seen.u, seen.v, seen.w, seen.theta);
+		long double pe[3], pt[3], pr[3], scale = 0, worst = 0;
+		ref_point_tail(pe, pt, pr, bits_of(sj->prec), seen.x, seen.y, seen.z, a, b, c, seen.u, seen.v, seen.w,
+			       seen.theta);
 		scale = fmaxl(fmaxl(fmaxl(fabsl(seen.x), fabsl(seen.y)), fabsl(seen.z)), fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c)));
 		for (int i = 0; i < 3; i++)
 			scale = fmaxl(scale, fabsl(pe[i]));
 		for (int i = 0; i < 3; i++) {
-			worst = fmaxl(worst, ulps_of(out[i], pe[i], scale, eps));
+			worst = fmaxl(worst, ulps_of_tail(out[i], pe[i], pt[i], scale, eps));
 			comp_entries[(*ncomp)++] = ulps_comp(out[i], pr[i], eps, tiny);
 		}
 		values[M_NORM] = worst;
 		return;
 	}
-	ref_line(re, rr, bits_of(sj->prec), a, b, c, seen.u, seen.v, seen.w, seen.theta);
+	ref_line_tail(re, rt, rr, bits_of(sj->prec), a, b, c, seen.u, seen.v, seen.w, seen.theta);
 	{
 		long double worst = 0, p1 = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
 		int n = sj->kind == OUT_MATRIX4 ? 4 : 3;
@@ -244,7 +245,7 @@ static void evaluate(const subject_t *sj, const sample_t *in, long double values
 		for (int i = 0; i < n; i++)
 			for (int j = 0; j < n; j++) {
 				long double s = j == 3 && i < 3 ? fmaxl(p1, fabsl(re[i][j])) : 1;
-				worst = fmaxl(worst, ulps_of(g[i][j], re[i][j], s, eps));
+				worst = fmaxl(worst, ulps_of_tail(g[i][j], re[i][j], rt[i][j], s, eps));
 				comp_entries[(*ncomp)++] = ulps_comp(g[i][j], rr[i][j], eps, tiny);
 			}
 		values[M_NORM] = worst;

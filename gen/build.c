@@ -383,15 +383,48 @@ done:
 	return node;
 }
 
-/* The direction as the accurate style uses it: unit as given, or scaled by
-   a power of two (exact) and divided by its length. */
+/* A unit direction as given is unit only to its rounding: |u|^2 = 1 + d
+   with d near the type's epsilon, which the exact unit formula would turn
+   into an error of about an ulp.  The accurate style takes u / |u| to
+   second order, u (1 + d (3/8 d - 1/2)), exact to the precision of the
+   evaluation for |d| < 2^-20.  Modulo u^2 + v^2 + w^2 = 1, d is 0 and the
+   factor 1, so what is proved is the unit formula. */
+static void direction_unit(fn_ctx_t *c, const int dir[3])
+{
+	static const int var[3] = {V_u, V_v, V_w};
+	static const char *names[3] = {"U", "V", "W"};
+	mpq_t q;
+	int L, d, y;
+	mpq_init(q);
+	L = tree_add(&c->t, tree_add(&c->t, tree_mul(&c->t, dir[0], dir[0]), tree_mul(&c->t, dir[1], dir[1])),
+		     tree_mul(&c->t, dir[2], dir[2]));
+	d = tree_sub(&c->t, L, tree_const_si(&c->t, 1));
+	tree_name(&c->t, d, "Lm1");
+	mpq_set_si(q, 3, 8);
+	y = tree_mul(&c->t, d, tree_const_q(&c->t, q));
+	mpq_set_si(q, 1, 2);
+	y = tree_mul(&c->t, d, tree_sub(&c->t, y, tree_const_q(&c->t, q)));
+	y = tree_add(&c->t, tree_const_si(&c->t, 1), y);
+	tree_name(&c->t, y, "rl");
+	for (int k = 0; k < 3; k++) {
+		c->bind[var[k]] = tree_mul(&c->t, dir[k], y);
+		tree_name(&c->t, c->bind[var[k]], names[k]);
+	}
+	mpq_clear(q);
+}
+
+/* The direction as the accurate style uses it: unit as given (to second
+   order, above), or scaled by a power of two (exact) and divided by its
+   length. */
 static void direction_accurate(fn_ctx_t *c, int dir[3])
 {
 	static const int var[3] = {V_u, V_v, V_w};
 	int sq[3], L, l, e = -1;   /* e: the scale sigma */
 	rat_t val;
-	if (c->fn->unit)
+	if (c->fn->unit) {
+		direction_unit(c, dir);
 		return;
+	}
 	rat_init(val);
 	if (c->prec != PREC_FLOAT)     /* float's squares cannot overflow in double */
 		e = tree_scale(&c->t, dir[0], dir[1], dir[2]);

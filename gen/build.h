@@ -50,6 +50,7 @@ typedef struct {
 	int root[16];
 	int unsimplified;       /* built by build_unsimplified */
 	char name[64];          /* axisrot_paper_line_matrixf */
+	char dd[80];            /* the double-word prefix, if compensated */
 } fn_ctx_t;
 
 /* Build the code of fn in a style and precision; fn_release frees it. */

@@ -372,7 +372,7 @@ const char *display_symbol(const char *name, fmt_t fmt)
 		{"X", "X"}, {"Y", "Y"}, {"Z", "Z"}, {"sc", "\\sigma"}, {"r", "r"},
 		{"ca", "\\cos\\alpha"}, {"sa", "\\sin\\alpha"}, {"cb", "\\cos\\beta"},
 		{"sb", "\\sin\\beta"}, {"cg", "\\cos\\gamma"}, {"sg", "\\sin\\gamma"},
-		{"u", "u"}, {"v", "v"}, {"w", "w"},
+		{"u", "u"}, {"v", "v"}, {"w", "w"}, {"Lm1", "\\delta"}, {"rl", "\\rho"},
 	};
 	if (fmt != FMT_LATEX)
 		return name;

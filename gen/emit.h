@@ -22,6 +22,7 @@ typedef struct {
 	int row_vectors;        /* v' = v M: the transpose of the article's M */
 	int header_only;        /* one .h of static inline functions */
 	int fma;                /* explicit fma() in the accurate style */
+	int plain;              /* the accurate style without double-word arithmetic */
 	const char *qualifier;  /* before each function, e.g. "__host__ __device__" */
 } emit_opts_t;
 

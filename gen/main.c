@@ -34,6 +34,7 @@ static const char usage[] =
 	"    --vectors column|row       M v as in the article, or v M (the transpose)\n"
 	"    --header-only              one .h of static inline functions, C99 and C++\n"
 	"    --fma                      explicit fma() in the accurate style\n"
+	"    --plain                    the accurate style without double-word arithmetic\n"
 	"    --qualifier STRING         before each function, e.g. '__host__ __device__'\n"
 	"    --library                  the library's own file (src/gen-*.c)\n"
 	"  verify  prove, exactly, one line each: the article's inverses; that its\n"
@@ -308,6 +309,8 @@ static int parse_c_options(int argc, char **argv, int from, emit_opts_t *o, cons
 			o->header_only = user = 1;
 		} else if (strcmp(a, "--fma") == 0) {
 			o->fma = user = 1;
+		} else if (strcmp(a, "--plain") == 0) {
+			o->plain = user = 1;
 		} else if (!v && a[0] == '-') {
 			usage_error("an option needs a value");
 			return 0;

@@ -11,6 +11,7 @@
 void tree_init(tree_t *t, const rel_t *rel, const char *ftype)
 {
 	memset(t, 0, sizeof *t);
+	t->sincos_of = -1;
 	t->rel = rel;
 	t->ftype = ftype;
 	t->helper = "axisrot__";
@@ -280,16 +281,115 @@ static void print_const(FILE *out, tree_t *t, const mpq_t q)
 static void print_node(FILE *out, tree_t *t, int id, int top);
 static int print_fma(FILE *out, tree_t *t, const node_t *n);
 
+/* A product by a power of two (a constant or N_SCALE) of a plain value:
+   exact, so it stays plain in the compensated evaluation. */
+static int is_dd(const tree_t *t, int id);
+
+static int is_power_of_two(const node_t *n)
+{
+	mpz_srcptr num = mpq_numref(n->q);
+	if (n->op == N_SCALE)
+		return 1;
+	/* +-2^k: its lowest set bit is its highest (the denominator of a
+	   dyadic constant is a power of two) */
+	return n->op == N_CONST && mpz_sgn(num) != 0 && mpz_scan1(num, 0) == mpz_sizeinbase(num, 2) - 1;
+}
+
+/* In the compensated evaluation, is node id a double-word value?  Plain
+   are the parameters, constants, exact scalings, and, in a loop over
+   points, everything per point. */
+static int is_dd(const tree_t *t, int id)
+{
+	const node_t *n = &t->n[id];
+	if (!t->dd || (t->variant && t->variant[id]))
+		return 0;
+	switch (n->op) {
+	case N_PARAM: case N_CONST: case N_SCALE: case N_CALL2:
+		return 0;
+	case N_CALL:    /* sqrt, sin and cos have double-word forms */
+		return strcmp(n->text, "fabs") != 0;
+	case N_NEG:
+		return is_dd(t, n->a);
+	case N_MUL:
+		return is_dd(t, n->a) || is_dd(t, n->b)
+		       || !(is_power_of_two(&t->n[n->a]) || is_power_of_two(&t->n[n->b]));
+	default:
+		return 1;
+	}
+}
+
 static void print_operand(FILE *out, tree_t *t, int id, int parent_prec, int right)
 {
 	node_t *n = &t->n[id];
-	int p = is_temp(n) ? 4 : prec(n);
+	int p = is_temp(n) || is_dd(t, id) ? 4 : prec(n);
 	int paren = right ? p <= parent_prec : p < parent_prec;
+	if (is_dd(t, id)) {    /* a plain use of a double-word value */
+		fprintf(out, "%s_round(", t->dd);
+		print_node(out, t, id, 0);
+		fputc(')', out);
+		return;
+	}
 	if (paren && p < 4)
 		fputc('(', out);
 	print_node(out, t, id, 0);
 	if (paren && p < 4)
 		fputc(')', out);
+}
+
+/* Node id as the double-word helpers take it: in its own kind. */
+static void print_dd_operand(FILE *out, tree_t *t, int id)
+{
+	node_t *n = &t->n[id];
+	if (!is_dd(t, id) && !is_temp(n) && n->op != N_PARAM && n->op != N_CONST && prec(n) < 4) {
+		fputc('(', out);
+		print_node(out, t, id, 0);
+		fputc(')', out);
+	} else {
+		print_node(out, t, id, 0);
+	}
+}
+
+/* A double-word node: its helper, named by the kinds of its operands (q a
+   double-word, d a plain value), e.g. axisrot__dd_mul_qd(x, y). */
+static void print_dd_node(FILE *out, tree_t *t, const node_t *n)
+{
+	static const char *const names[] = {[N_ADD] = "add", [N_SUB] = "sub", [N_MUL] = "mul", [N_DIV] = "div"};
+	int a = n->a, b = n->b;
+	switch (n->op) {
+	case N_NEG:
+		fprintf(out, "%s_neg(", t->dd);
+		print_dd_operand(out, t, a);
+		fputc(')', out);
+		return;
+	case N_CALL:
+		if (strcmp(n->text, "sqrt") == 0) {
+			fprintf(out, "%s_sqrt_%c(", t->dd, is_dd(t, a) ? 'q' : 'd');
+			print_dd_operand(out, t, a);
+			fputc(')', out);
+		} else if (t->sincos_of == a) {    /* sin, cos: of a plain argument */
+			fprintf(out, "trig.%c", n->text[0]);
+		} else {
+			fprintf(out, "%s_sincos(", t->dd);
+			print_operand(out, t, a, 0, 0);
+			fprintf(out, ").%c", n->text[0]);
+		}
+		return;
+	case N_ADD: case N_SUB: case N_MUL: case N_DIV:
+		/* plain first is written second where the operation commutes */
+		if ((n->op == N_ADD || n->op == N_MUL) && !is_dd(t, a) && is_dd(t, b)) {
+			int s = a;
+			a = b;
+			b = s;
+		}
+		fprintf(out, "%s_%s_%c%c(", t->dd, names[n->op], is_dd(t, a) ? 'q' : 'd', is_dd(t, b) ? 'q' : 'd');
+		print_dd_operand(out, t, a);
+		fputs(", ", out);
+		print_dd_operand(out, t, b);
+		fputc(')', out);
+		return;
+	default:
+		fatal("internal: no double-word form of this node");
+	}
 }
 
 /* x*y + z, x*y - z, z - x*y as one fma, when the product is printed inline
@@ -333,6 +433,10 @@ static void print_node(FILE *out, tree_t *t, int id, int top)
 		fputs(n->name, out);
 		return;
 	}
+	if (is_dd(t, id)) {
+		print_dd_node(out, t, n);
+		return;
+	}
 	switch (n->op) {
 	case N_PARAM:
 		if (t->cast)
@@ -348,7 +452,7 @@ static void print_node(FILE *out, tree_t *t, int id, int top)
 			fputc(')', out);
 		break;
 	case N_ADD: case N_SUB:
-		if (t->fma && print_fma(out, t, n))
+		if (t->fma && !t->dd && print_fma(out, t, n))
 			break;
 		/* fall through */
 	case N_MUL: case N_DIV: {
@@ -364,23 +468,23 @@ static void print_node(FILE *out, tree_t *t, int id, int top)
 		break;
 	case N_CALL:
 		fprintf(out, "%s%s(", n->text, t->fsuffix);
-		print_node(out, t, n->a, 0);
+		print_operand(out, t, n->a, 0, 0);
 		fputc(')', out);
 		break;
 	case N_CALL2:
 		fprintf(out, "%s%s(", n->text, t->fsuffix);
-		print_node(out, t, n->a, 0);
+		print_operand(out, t, n->a, 0, 0);
 		fputs(", ", out);
-		print_node(out, t, n->b, 0);
+		print_operand(out, t, n->b, 0, 0);
 		fputc(')', out);
 		break;
 	case N_SCALE:
 		fprintf(out, "%sscale%s(", t->helper, t->fsuffix);
-		print_node(out, t, n->a, 0);
+		print_operand(out, t, n->a, 0, 0);
 		fputs(", ", out);
-		print_node(out, t, n->b, 0);
+		print_operand(out, t, n->b, 0, 0);
 		fputs(", ", out);
-		print_node(out, t, n->c, 0);
+		print_operand(out, t, n->c, 0, 0);
 		fputc(')', out);
 		break;
 	}
@@ -393,13 +497,7 @@ static void print_assignments(FILE *out, tree_t *t, const int *roots, char *cons
 		fprintf(out, "%s%s = ", indent, lhs[k]);
 		if (cast_out)
 			fprintf(out, "(%s)", cast_out);
-		if (cast_out && !is_temp(&t->n[roots[k]]) && prec(&t->n[roots[k]]) < 4) {
-			fputc('(', out);
-			print_node(out, t, roots[k], 0);
-			fputc(')', out);
-		} else {
-			print_node(out, t, roots[k], 0);
-		}
+		print_operand(out, t, roots[k], cast_out ? 3 : 0, 0);
 		fputs(";\n", out);
 	}
 }
@@ -409,6 +507,9 @@ void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, i
 {
 	char *variant = xcalloc((size_t)t->count, 1), buf[32];
 	int temps = 0;
+	t->variant = variant;
+	if (part == PRINT_INVARIANT)
+		t->sincos_of = -1;
 	for (int i = 0; i < t->count; i++)
 		t->n[i].uses = 0;
 	for (int k = 0; k < nroots; k++)
@@ -444,13 +545,22 @@ void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, i
 			n->name = xstrdup(buf);
 		}
 		if ((part == PRINT_INVARIANT) == !variant[i]) {
-			fprintf(out, "%sconst %s %s = ", indent, t->ftype, n->name);
+			/* sin and cos of one angle, from one double-word sincos */
+			if (is_dd(t, i) && n->op == N_CALL && strcmp(n->text, "sqrt") != 0
+			    && t->sincos_of < 0) {
+				fprintf(out, "%sconst %s_sc trig = %s_sincos(", indent, t->dd, t->dd);
+				print_operand(out, t, n->a, 0, 0);
+				fputs(");\n", out);
+				t->sincos_of = n->a;
+			}
+			fprintf(out, "%sconst %s %s = ", indent, is_dd(t, i) ? t->ddtype : t->ftype, n->name);
 			print_node(out, t, i, 1);
 			fputs(";\n", out);
 		}
 	}
 	if (part == PRINT_VARIANT)
 		print_assignments(out, t, roots, lhs, nroots, indent, cast_out);
+	t->variant = NULL;
 	free(variant);
 }
 

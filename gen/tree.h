@@ -39,6 +39,14 @@ typedef struct {
 	const char *cast;     /* NULL, or the type parameters are cast to */
 	const char *helper;   /* prefix of the helper functions: "axisrot__" */
 	int fma;              /* print x*y + z as fma(x, y, z) */
+	/* compensated evaluation: NULL, or the prefix of the double-word type
+	   and its helpers ("axisrot__dd", helpers "axisrot__dd_mul_qq"): every
+	   node but the parameters, constants, libm calls and exact scalings
+	   is computed as an unevaluated sum hi + lo, rounded once at the end */
+	const char *dd;
+	const char *ddtype;   /* its type: "axisrot__dd" */
+	const char *variant;  /* while printing: the nodes that depend on the loop */
+	int sincos_of;        /* while printing: the angle whose sincos is printed, or -1 */
 	int failed;
 } tree_t;
 

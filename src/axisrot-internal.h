@@ -38,13 +38,15 @@ static inline long double axisrot__scalel(long double u, long double v, long dou
 	return ldexpl(1, -e);
 }
 
-/* The batch functions are compiled for the CPU they run on: AVX2 and
-   AVX-512 where the CPU has them, chosen at load time.  No fma is enabled
-   and C11 does not contract a*b + c, so every path computes the same
-   results, bit for bit. */
+/* The batch functions and the double-word ones are compiled for the CPU
+   they run on: x86-64-v4 (AVX-512) and v3 (AVX2 and FMA) where the CPU has
+   them, chosen at load time.  C11 does not contract a*b + c, and the only
+   fma is the exact product of the double-word arithmetic (a libm call in
+   the default version), so every version computes the same results, bit
+   for bit. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) \
 	&& !defined(__SANITIZE_ADDRESS__)
-#define AXISROT__CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#define AXISROT__CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define AXISROT__CLONES
 #endif

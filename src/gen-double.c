@@ -9,11 +9,195 @@
 #include "axisrot.h"
 #include "axisrot-internal.h"
 
+/* Double-word arithmetic: a value is the unevaluated sum hi + lo.  Sums
+   and products do not renormalize, so lo may reach a few ulps of hi (more
+   after a cancellation); every operation uses both parts, and the result
+   is rounded once, as hi + lo.  Sums by Knuth's two-sum and products by fma
+   are exact; the rest rounds to about twice the precision of double.  It
+   needs round to nearest and no contraction or reassociation by the
+   compiler (no -ffast-math). */
+#if defined(__GNUC__)
+#define axisrot__dd_INLINE static inline __attribute__((always_inline))
+#else
+#define axisrot__dd_INLINE static inline
+#endif
+typedef struct {
+	double hi, lo;
+} axisrot__dd;
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_make(double hi, double lo)
+{
+	axisrot__dd r;
+	r.hi = hi;
+	r.lo = lo;
+	return r;
+}
+
+/* the value rounded to double */
+axisrot__dd_INLINE double axisrot__dd_round(axisrot__dd x)
+{
+	return x.hi + x.lo;
+}
+
+/* a + b renormalized, for |a| >= |b| or a = 0 */
+axisrot__dd_INLINE axisrot__dd axisrot__dd_fast(double a, double b)
+{
+	double s = a + b;
+	return axisrot__dd_make(s, b - (s - a));
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_add_dd(double a, double b)
+{
+	double s = a + b, bb = s - a;
+	return axisrot__dd_make(s, (a - (s - bb)) + (b - bb));
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_add_qd(axisrot__dd x, double b)
+{
+	axisrot__dd s = axisrot__dd_add_dd(x.hi, b);
+	return axisrot__dd_make(s.hi, s.lo + x.lo);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_add_qq(axisrot__dd x, axisrot__dd y)
+{
+	axisrot__dd s = axisrot__dd_add_dd(x.hi, y.hi);
+	return axisrot__dd_make(s.hi, s.lo + (x.lo + y.lo));
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_neg(axisrot__dd x)
+{
+	return axisrot__dd_make(-x.hi, -x.lo);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_sub_dd(double a, double b)
+{
+	return axisrot__dd_add_dd(a, -b);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_sub_qd(axisrot__dd x, double b)
+{
+	return axisrot__dd_add_qd(x, -b);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_sub_dq(double a, axisrot__dd y)
+{
+	return axisrot__dd_add_qd(axisrot__dd_neg(y), a);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_sub_qq(axisrot__dd x, axisrot__dd y)
+{
+	return axisrot__dd_add_qq(x, axisrot__dd_neg(y));
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_dd(double a, double b)
+{
+	double p = a * b;
+	return axisrot__dd_make(p, fma(a, b, -p));
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_qd(axisrot__dd x, double b)
+{
+	axisrot__dd p = axisrot__dd_mul_dd(x.hi, b);
+	return axisrot__dd_make(p.hi, p.lo + x.lo * b);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_qq(axisrot__dd x, axisrot__dd y)
+{
+	axisrot__dd p = axisrot__dd_mul_dd(x.hi, y.hi);
+	return axisrot__dd_make(p.hi, p.lo + (x.hi * y.lo + x.lo * y.hi));
+}
+
+/* quotients: q = a / b, then the remainder a - q b, computed exactly
+   (Sterbenz), divided by b */
+axisrot__dd_INLINE axisrot__dd axisrot__dd_div_dd(double a, double b)
+{
+	double q = a / b;
+	axisrot__dd m = axisrot__dd_mul_dd(q, b);
+	return axisrot__dd_fast(q, ((a - m.hi) - m.lo) / b);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_div_qd(axisrot__dd x, double b)
+{
+	double q = x.hi / b;
+	axisrot__dd m = axisrot__dd_mul_dd(q, b);
+	return axisrot__dd_fast(q, (((x.hi - m.hi) - m.lo) + x.lo) / b);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_div_dq(double a, axisrot__dd y)
+{
+	double q = a / y.hi;
+	axisrot__dd m = axisrot__dd_mul_qd(y, q);
+	return axisrot__dd_fast(q, ((a - m.hi) - m.lo) / y.hi);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_div_qq(axisrot__dd x, axisrot__dd y)
+{
+	double q = x.hi / y.hi;
+	axisrot__dd m = axisrot__dd_mul_qd(y, q);
+	return axisrot__dd_fast(q, (((x.hi - m.hi) - m.lo) + x.lo) / y.hi);
+}
+
+/* one Newton step from the rounded square root; x >= 0 */
+axisrot__dd_INLINE axisrot__dd axisrot__dd_sqrt_q(axisrot__dd x)
+{
+	double s = sqrt(x.hi);
+	axisrot__dd m;
+	if (s == 0)
+		return axisrot__dd_make(s, 0);
+	m = axisrot__dd_mul_dd(s, s);
+	return axisrot__dd_fast(s, (((x.hi - m.hi) - m.lo) + x.lo) / (2 * s));
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_sqrt_d(double a)
+{
+	return axisrot__dd_sqrt_q(axisrot__dd_make(a, 0));
+}
+
+/* sin and cos of x as double-words.  x is reduced by Cody and Waite's
+   k pi/2 in four parts, the first three 33 bits long so that their
+   products by the integer k are exact for |x| <= 1e6, and x - k p1 too
+   (Sterbenz); then Taylor series on [-pi/4, pi/4], their leading terms
+   in double-word.  Beyond, the rounded libm values. */
+typedef struct {
+	axisrot__dd s, c;
+} axisrot__dd_sc;
+
+static inline axisrot__dd_sc axisrot__dd_sincos(double x)
+{
+	axisrot__dd_sc out;
+	axisrot__dd r, r2, sr, cr;
+	double k, z, ts, tc;
+	if (!(fabs(x) <= 1e6)) {
+		out.s = axisrot__dd_make(sin(x), 0);
+		out.c = axisrot__dd_make(cos(x), 0);
+		return out;
+	}
+	/* to the nearest integer, as rint: adding and subtracting 1.5 2^52 */
+	k = (x * 0.6366197723675813430755351 + 6755399441055744.0) - 6755399441055744.0;
+	r = axisrot__dd_sub_dd(x - k * (1686629713.0 / 1073741824.0), k * (2242054355.0 / 18446744073709551616.0 / 2.0));
+	r = axisrot__dd_sub_qd(axisrot__dd_sub_qd(r, k * (160220439.0 / 18446744073709551616.0 / 4294967296.0)), k * (7744522442262977.0 / 18446744073709551616.0 / 18446744073709551616.0 / 268435456.0));
+	r2 = axisrot__dd_mul_qq(r, r);
+	z = r2.hi;
+	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
+	ts = (8.3333333333333333333333333e-03 + z * (-1.9841269841269841269841270e-04 + z * (2.7557319223985890652557319e-06 + z * (-2.5052108385441718775052108e-08 + z * (1.6059043836821614599392377e-10 + z * (-7.6471637318198164759011320e-13 + z * (2.8114572543455207631989456e-15 + z * (-8.2206352466243297169559812e-18 + z * (1.9572941063391261230847574e-20 + z * -3.8681701706306840377169119e-23)))))))));
+	sr = axisrot__dd_add_qd(axisrot__dd_add_qq(r, axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r), axisrot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)))), ts * z * z * r.hi);
+	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
+	tc = (1.3888888888888888888888889e-03 + z * (-2.4801587301587301587301587e-05 + z * (2.7557319223985890652557319e-07 + z * (-2.0876756987868098979210090e-09 + z * (1.1470745597729724713851698e-11 + z * (-4.7794773323873852974382075e-14 + z * (1.5619206968586226462216364e-16 + z * (-4.1103176233121648584779906e-19 + z * (8.8967913924505732867488974e-22 + z * -1.6117375710961183490487133e-24)))))))));
+	cr = axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qd(axisrot__dd_mul_qd(r2, -0.5), 1), axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r2), axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)))), -tc * z * z * z);
+	switch ((long long)k & 3) {
+	case 0: out.s = sr; out.c = cr; break;
+	case 1: out.s = cr; out.c = axisrot__dd_neg(sr); break;
+	case 2: out.s = axisrot__dd_neg(sr); out.c = axisrot__dd_neg(cr); break;
+	default: out.s = axisrot__dd_neg(cr); out.c = sr; break;
+	}
+	return out;
+}
+
 /* axisrot_line_matrix -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix */
-int axisrot_line_matrix(double m[4][4], double a, double b, double c,
+AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, double c,
 	double u, double v, double w, double theta)
 {
 	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -27,41 +211,42 @@ int axisrot_line_matrix(double m[4][4], double a, double b, double c,
 	const double t0 = u * sc;
 	const double t1 = v * sc;
 	const double t2 = w * sc;
-	const double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const double l = sqrt(L);
-	const double U = t0 / l;
-	const double V = t1 / l;
-	const double W = t2 / l;
+	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), axisrot__dd_mul_dd(t1, t1)));
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const axisrot__dd U = axisrot__dd_div_dq(t0, l);
+	const axisrot__dd V = axisrot__dd_div_dq(t1, l);
+	const axisrot__dd W = axisrot__dd_div_dq(t2, l);
 	const double t3 = theta * 0.5;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
-	const double t4 = sh * 2.0;
-	const double S = ch * t4;
-	const double K = sh * t4;
-	const double t5 = U * U;
-	const double t6 = K * (U * V);
-	const double t7 = W * S;
-	const double t8 = K * (U * W);
-	const double t9 = V * S;
-	const double t10 = V * V;
-	const double t11 = W * W;
-	const double t12 = b * V;
-	const double t13 = c * W;
-	const double t14 = K * (V * W);
-	const double t15 = U * S;
-	const double t16 = a * U;
-	m[0][0] = 1.0 + K * (t5 - 1.0);
-	m[0][1] = t6 - t7;
-	m[0][2] = t8 + t9;
-	m[0][3] = K * (a * (t10 + t11) - U * (t12 + t13)) + S * (b * W - c * V);
-	m[1][0] = t6 + t7;
-	m[1][1] = 1.0 + K * (t10 - 1.0);
-	m[1][2] = t14 - t15;
-	m[1][3] = K * (b * (t5 + t11) - V * (t13 + t16)) + S * (c * U - a * W);
-	m[2][0] = t8 - t9;
-	m[2][1] = t14 + t15;
-	m[2][2] = 1.0 + K * (t11 - 1.0);
-	m[2][3] = K * (c * (t5 + t10) - W * (t12 + t16)) + S * (a * V - b * U);
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
+	const axisrot__dd t5 = axisrot__dd_mul_qq(U, U);
+	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
+	const axisrot__dd t7 = axisrot__dd_mul_qq(W, S);
+	const axisrot__dd t8 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
+	const axisrot__dd t9 = axisrot__dd_mul_qq(V, S);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(V, V);
+	const axisrot__dd t11 = axisrot__dd_mul_qq(W, W);
+	const axisrot__dd t12 = axisrot__dd_mul_qd(V, b);
+	const axisrot__dd t13 = axisrot__dd_mul_qd(W, c);
+	const axisrot__dd t14 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
+	const axisrot__dd t15 = axisrot__dd_mul_qq(U, S);
+	const axisrot__dd t16 = axisrot__dd_mul_qd(U, a);
+	m[0][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t5, 1.0)), 1.0));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t6, t7));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t8, t9));
+	m[0][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t10, t11), a), axisrot__dd_mul_qq(U, axisrot__dd_add_qq(t12, t13)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(W, b), axisrot__dd_mul_qd(V, c)))));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t6, t7));
+	m[1][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t10, 1.0)), 1.0));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t14, t15));
+	m[1][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t5, t11), b), axisrot__dd_mul_qq(V, axisrot__dd_add_qq(t13, t16)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(U, c), axisrot__dd_mul_qd(W, a)))));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t8, t9));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t14, t15));
+	m[2][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t11, 1.0)), 1.0));
+	m[2][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t5, t10), c), axisrot__dd_mul_qq(W, axisrot__dd_add_qq(t12, t16)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(V, a), axisrot__dd_mul_qd(U, b)))));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -131,39 +316,45 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix */
-void axisrot_line_matrix_unit(double m[4][4], double a, double b,
+AXISROT__CLONES void axisrot_line_matrix_unit(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
-	const double t0 = theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = u * u;
-	const double t3 = K * (u * v);
-	const double t4 = w * S;
-	const double t5 = K * (u * w);
-	const double t6 = v * S;
-	const double t7 = v * v;
-	const double t8 = w * w;
-	const double t9 = b * v;
-	const double t10 = c * w;
-	const double t11 = K * (v * w);
-	const double t12 = u * S;
-	const double t13 = a * u;
-	m[0][0] = 1.0 + K * (t2 - 1.0);
-	m[0][1] = t3 - t4;
-	m[0][2] = t5 + t6;
-	m[0][3] = K * (a * (t7 + t8) - u * (t9 + t10)) + S * (b * w - c * v);
-	m[1][0] = t3 + t4;
-	m[1][1] = 1.0 + K * (t7 - 1.0);
-	m[1][2] = t11 - t12;
-	m[1][3] = K * (b * (t2 + t8) - v * (t10 + t13)) + S * (c * u - a * w);
-	m[2][0] = t5 - t6;
-	m[2][1] = t11 + t12;
-	m[2][2] = 1.0 + K * (t8 - 1.0);
-	m[2][3] = K * (c * (t2 + t7) - w * (t9 + t13)) + S * (a * v - b * u);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(v, v), axisrot__dd_mul_dd(u, u))), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd U = axisrot__dd_mul_qd(rl, u);
+	const axisrot__dd V = axisrot__dd_mul_qd(rl, v);
+	const axisrot__dd W = axisrot__dd_mul_qd(rl, w);
+	const double t0 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
+	const axisrot__dd t2 = axisrot__dd_mul_qq(U, U);
+	const axisrot__dd t3 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
+	const axisrot__dd t4 = axisrot__dd_mul_qq(W, S);
+	const axisrot__dd t5 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
+	const axisrot__dd t6 = axisrot__dd_mul_qq(V, S);
+	const axisrot__dd t7 = axisrot__dd_mul_qq(V, V);
+	const axisrot__dd t8 = axisrot__dd_mul_qq(W, W);
+	const axisrot__dd t9 = axisrot__dd_mul_qd(V, b);
+	const axisrot__dd t10 = axisrot__dd_mul_qd(W, c);
+	const axisrot__dd t11 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
+	const axisrot__dd t12 = axisrot__dd_mul_qq(U, S);
+	const axisrot__dd t13 = axisrot__dd_mul_qd(U, a);
+	m[0][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t2, 1.0)), 1.0));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t3, t4));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t5, t6));
+	m[0][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t7, t8), a), axisrot__dd_mul_qq(U, axisrot__dd_add_qq(t9, t10)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(W, b), axisrot__dd_mul_qd(V, c)))));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t3, t4));
+	m[1][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t7, 1.0)), 1.0));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t11, t12));
+	m[1][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t2, t8), b), axisrot__dd_mul_qq(V, axisrot__dd_add_qq(t10, t13)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(U, c), axisrot__dd_mul_qd(W, a)))));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t5, t6));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t11, t12));
+	m[2][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t8, 1.0)), 1.0));
+	m[2][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t2, t7), c), axisrot__dd_mul_qq(W, axisrot__dd_add_qq(t9, t13)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(V, a), axisrot__dd_mul_qd(U, b)))));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -217,7 +408,7 @@ void axisrot_paper_line_matrix_unit(double m[4][4], double a, double b,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point */
-int axisrot_line_point(double p[3], double x, double y, double z,
+AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
 {
@@ -232,24 +423,25 @@ int axisrot_line_point(double p[3], double x, double y, double z,
 	const double t0 = u * sc;
 	const double t1 = v * sc;
 	const double t2 = w * sc;
-	const double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const double l = sqrt(L);
-	const double U = t0 / l;
-	const double V = t1 / l;
-	const double W = t2 / l;
-	const double X = x - a;
-	const double Y = y - b;
-	const double Z = z - c;
+	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), axisrot__dd_mul_dd(t1, t1)));
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const axisrot__dd U = axisrot__dd_div_dq(t0, l);
+	const axisrot__dd V = axisrot__dd_div_dq(t1, l);
+	const axisrot__dd W = axisrot__dd_div_dq(t2, l);
+	const axisrot__dd X = axisrot__dd_sub_dd(x, a);
+	const axisrot__dd Y = axisrot__dd_sub_dd(y, b);
+	const axisrot__dd Z = axisrot__dd_sub_dd(z, c);
 	const double t3 = theta * 0.5;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
-	const double t4 = sh * 2.0;
-	const double S = ch * t4;
-	const double K = sh * t4;
-	const double t5 = U * X + V * Y + W * Z;
-	p[0] = x + (K * (U * t5 - X) + S * (V * Z - W * Y));
-	p[1] = y + (K * (V * t5 - Y) + S * (W * X - U * Z));
-	p[2] = z + (K * (W * t5 - Z) + S * (U * Y - V * X));
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
+	const axisrot__dd t5 = axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(U, X), axisrot__dd_mul_qq(V, Y)), axisrot__dd_mul_qq(W, Z));
+	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qq(U, t5), X)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qq(V, Z), axisrot__dd_mul_qq(W, Y)))), x));
+	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qq(V, t5), Y)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qq(W, X), axisrot__dd_mul_qq(U, Z)))), y));
+	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qq(W, t5), Z)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qq(U, Y), axisrot__dd_mul_qq(V, X)))), z));
 	return AXISROT_OK;
 }
 
@@ -299,23 +491,29 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point */
-void axisrot_line_point_unit(double p[3], double x, double y, double z,
+AXISROT__CLONES void axisrot_line_point_unit(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
 {
-	const double X = x - a;
-	const double Y = y - b;
-	const double Z = z - c;
-	const double t0 = theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = u * X + v * Y + w * Z;
-	p[0] = x + (K * (u * t2 - X) + S * (v * Z - w * Y));
-	p[1] = y + (K * (v * t2 - Y) + S * (w * X - u * Z));
-	p[2] = z + (K * (w * t2 - Z) + S * (u * Y - v * X));
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(v, v), axisrot__dd_mul_dd(u, u))), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd U = axisrot__dd_mul_qd(rl, u);
+	const axisrot__dd V = axisrot__dd_mul_qd(rl, v);
+	const axisrot__dd W = axisrot__dd_mul_qd(rl, w);
+	const axisrot__dd X = axisrot__dd_sub_dd(x, a);
+	const axisrot__dd Y = axisrot__dd_sub_dd(y, b);
+	const axisrot__dd Z = axisrot__dd_sub_dd(z, c);
+	const double t0 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
+	const axisrot__dd t2 = axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(U, X), axisrot__dd_mul_qq(V, Y)), axisrot__dd_mul_qq(W, Z));
+	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qq(U, t2), X)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qq(V, Z), axisrot__dd_mul_qq(W, Y)))), x));
+	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qq(V, t2), Y)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qq(W, X), axisrot__dd_mul_qq(U, Z)))), y));
+	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qq(W, t2), Z)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qq(U, Y), axisrot__dd_mul_qq(V, X)))), z));
 }
 
 /* axisrot_paper_line_point_unit -- paper style.
@@ -347,7 +545,7 @@ void axisrot_paper_line_point_unit(double p[3], double x, double y,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix */
-int axisrot_axis_matrix(double m[3][3], double u, double v, double w,
+AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, double w,
 	double theta)
 {
 	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -358,32 +556,33 @@ int axisrot_axis_matrix(double m[3][3], double u, double v, double w,
 	const double t0 = u * sc;
 	const double t1 = v * sc;
 	const double t2 = w * sc;
-	const double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const double l = sqrt(L);
-	const double U = t0 / l;
-	const double V = t1 / l;
-	const double W = t2 / l;
+	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), axisrot__dd_mul_dd(t1, t1)));
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const axisrot__dd U = axisrot__dd_div_dq(t0, l);
+	const axisrot__dd V = axisrot__dd_div_dq(t1, l);
+	const axisrot__dd W = axisrot__dd_div_dq(t2, l);
 	const double t3 = theta * 0.5;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
-	const double t4 = sh * 2.0;
-	const double S = ch * t4;
-	const double K = sh * t4;
-	const double t5 = K * (U * V);
-	const double t6 = W * S;
-	const double t7 = K * (U * W);
-	const double t8 = V * S;
-	const double t9 = K * (V * W);
-	const double t10 = U * S;
-	m[0][0] = 1.0 + K * (U * U - 1.0);
-	m[0][1] = t5 - t6;
-	m[0][2] = t7 + t8;
-	m[1][0] = t5 + t6;
-	m[1][1] = 1.0 + K * (V * V - 1.0);
-	m[1][2] = t9 - t10;
-	m[2][0] = t7 - t8;
-	m[2][1] = t9 + t10;
-	m[2][2] = 1.0 + K * (W * W - 1.0);
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
+	const axisrot__dd t5 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
+	const axisrot__dd t6 = axisrot__dd_mul_qq(W, S);
+	const axisrot__dd t7 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
+	const axisrot__dd t8 = axisrot__dd_mul_qq(V, S);
+	const axisrot__dd t9 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
+	const axisrot__dd t10 = axisrot__dd_mul_qq(U, S);
+	m[0][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, U), 1.0)), 1.0));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t5, t6));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t7, t8));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t5, t6));
+	m[1][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, V), 1.0)), 1.0));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t9, t10));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t7, t8));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t9, t10));
+	m[2][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, W), 1.0)), 1.0));
 	return AXISROT_OK;
 }
 
@@ -437,30 +636,36 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
-void axisrot_axis_matrix_unit(double m[3][3], double u, double v,
+AXISROT__CLONES void axisrot_axis_matrix_unit(double m[3][3], double u, double v,
 	double w, double theta)
 {
-	const double t0 = theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = K * (u * v);
-	const double t3 = w * S;
-	const double t4 = K * (u * w);
-	const double t5 = v * S;
-	const double t6 = K * (v * w);
-	const double t7 = u * S;
-	m[0][0] = 1.0 + K * (u * u - 1.0);
-	m[0][1] = t2 - t3;
-	m[0][2] = t4 + t5;
-	m[1][0] = t2 + t3;
-	m[1][1] = 1.0 + K * (v * v - 1.0);
-	m[1][2] = t6 - t7;
-	m[2][0] = t4 - t5;
-	m[2][1] = t6 + t7;
-	m[2][2] = 1.0 + K * (w * w - 1.0);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(v, v), axisrot__dd_mul_dd(u, u))), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd U = axisrot__dd_mul_qd(rl, u);
+	const axisrot__dd V = axisrot__dd_mul_qd(rl, v);
+	const axisrot__dd W = axisrot__dd_mul_qd(rl, w);
+	const double t0 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
+	const axisrot__dd t2 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
+	const axisrot__dd t3 = axisrot__dd_mul_qq(W, S);
+	const axisrot__dd t4 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
+	const axisrot__dd t5 = axisrot__dd_mul_qq(V, S);
+	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
+	const axisrot__dd t7 = axisrot__dd_mul_qq(U, S);
+	m[0][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, U), 1.0)), 1.0));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t2, t3));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t4, t5));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t2, t3));
+	m[1][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, V), 1.0)), 1.0));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t6, t7));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t4, t5));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t6, t7));
+	m[2][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, W), 1.0)), 1.0));
 }
 
 /* axisrot_paper_axis_matrix_unit -- paper style.
@@ -497,7 +702,7 @@ void axisrot_paper_axis_matrix_unit(double m[3][3], double u, double v,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point */
-int axisrot_axis_point(double p[3], double x, double y, double z,
+AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
 	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -511,21 +716,22 @@ int axisrot_axis_point(double p[3], double x, double y, double z,
 	const double t0 = u * sc;
 	const double t1 = v * sc;
 	const double t2 = w * sc;
-	const double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const double l = sqrt(L);
-	const double U = t0 / l;
-	const double V = t1 / l;
-	const double W = t2 / l;
+	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), axisrot__dd_mul_dd(t1, t1)));
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const axisrot__dd U = axisrot__dd_div_dq(t0, l);
+	const axisrot__dd V = axisrot__dd_div_dq(t1, l);
+	const axisrot__dd W = axisrot__dd_div_dq(t2, l);
 	const double t3 = theta * 0.5;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
-	const double t4 = sh * 2.0;
-	const double S = ch * t4;
-	const double K = sh * t4;
-	const double t5 = x * U + y * V + z * W;
-	p[0] = x + (K * (U * t5 - x) + S * (z * V - y * W));
-	p[1] = y + (K * (V * t5 - y) + S * (x * W - z * U));
-	p[2] = z + (K * (W * t5 - z) + S * (y * U - x * V));
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
+	const axisrot__dd t5 = axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qd(U, x), axisrot__dd_mul_qd(V, y)), axisrot__dd_mul_qd(W, z));
+	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, t5), x)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(V, z), axisrot__dd_mul_qd(W, y)))), x));
+	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, t5), y)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(W, x), axisrot__dd_mul_qd(U, z)))), y));
+	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, t5), z)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(U, y), axisrot__dd_mul_qd(V, x)))), z));
 	return AXISROT_OK;
 }
 
@@ -565,19 +771,25 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point */
-void axisrot_axis_point_unit(double p[3], double x, double y, double z,
+AXISROT__CLONES void axisrot_axis_point_unit(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
-	const double t0 = theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = x * u + y * v + z * w;
-	p[0] = x + (K * (u * t2 - x) + S * (z * v - y * w));
-	p[1] = y + (K * (v * t2 - y) + S * (x * w - z * u));
-	p[2] = z + (K * (w * t2 - z) + S * (y * u - x * v));
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(v, v), axisrot__dd_mul_dd(u, u))), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd U = axisrot__dd_mul_qd(rl, u);
+	const axisrot__dd V = axisrot__dd_mul_qd(rl, v);
+	const axisrot__dd W = axisrot__dd_mul_qd(rl, w);
+	const double t0 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
+	const axisrot__dd t2 = axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qd(U, x), axisrot__dd_mul_qd(V, y)), axisrot__dd_mul_qd(W, z));
+	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, t2), x)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(V, z), axisrot__dd_mul_qd(W, y)))), x));
+	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, t2), y)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(W, x), axisrot__dd_mul_qd(U, z)))), y));
+	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, t2), z)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(U, y), axisrot__dd_mul_qd(V, x)))), z));
 }
 
 /* axisrot_paper_axis_point_unit -- paper style.
@@ -600,7 +812,7 @@ void axisrot_paper_axis_point_unit(double p[3], double x, double y,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix */
-int axisrot_two_point_matrix(double m[4][4], double a, double b,
+AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
 	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
@@ -610,48 +822,49 @@ int axisrot_two_point_matrix(double m[4][4], double a, double b,
 	const double lim = DBL_MAX / 32;
 	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim && fabs(d) <= lim && fabs(e) <= lim && fabs(f) <= lim))
 		return AXISROT_ERANGE;
-	const double u = d - a;
-	const double v = e - b;
-	const double w = f - c;
-	const double sc = axisrot__scale(u, v, w);
-	const double t0 = u * sc;
-	const double t1 = v * sc;
-	const double t2 = w * sc;
-	const double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const double l = sqrt(L);
-	const double U = t0 / l;
-	const double V = t1 / l;
-	const double W = t2 / l;
+	const axisrot__dd u = axisrot__dd_sub_dd(d, a);
+	const axisrot__dd v = axisrot__dd_sub_dd(e, b);
+	const axisrot__dd w = axisrot__dd_sub_dd(f, c);
+	const double sc = axisrot__scale(axisrot__dd_round(u), axisrot__dd_round(v), axisrot__dd_round(w));
+	const axisrot__dd t0 = axisrot__dd_mul_qd(u, sc);
+	const axisrot__dd t1 = axisrot__dd_mul_qd(v, sc);
+	const axisrot__dd t2 = axisrot__dd_mul_qd(w, sc);
+	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_qq(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_qq(t0, t0), axisrot__dd_mul_qq(t1, t1)));
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const axisrot__dd U = axisrot__dd_div_qq(t0, l);
+	const axisrot__dd V = axisrot__dd_div_qq(t1, l);
+	const axisrot__dd W = axisrot__dd_div_qq(t2, l);
 	const double t3 = theta * 0.5;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
-	const double t4 = sh * 2.0;
-	const double S = ch * t4;
-	const double K = sh * t4;
-	const double t5 = U * U;
-	const double t6 = K * (U * V);
-	const double t7 = W * S;
-	const double t8 = K * (U * W);
-	const double t9 = V * S;
-	const double t10 = V * V;
-	const double t11 = W * W;
-	const double t12 = b * V;
-	const double t13 = c * W;
-	const double t14 = K * (V * W);
-	const double t15 = U * S;
-	const double t16 = a * U;
-	m[0][0] = 1.0 + K * (t5 - 1.0);
-	m[0][1] = t6 - t7;
-	m[0][2] = t8 + t9;
-	m[0][3] = K * (a * (t10 + t11) - U * (t12 + t13)) + S * (b * W - c * V);
-	m[1][0] = t6 + t7;
-	m[1][1] = 1.0 + K * (t10 - 1.0);
-	m[1][2] = t14 - t15;
-	m[1][3] = K * (b * (t5 + t11) - V * (t13 + t16)) + S * (c * U - a * W);
-	m[2][0] = t8 - t9;
-	m[2][1] = t14 + t15;
-	m[2][2] = 1.0 + K * (t11 - 1.0);
-	m[2][3] = K * (c * (t5 + t10) - W * (t12 + t16)) + S * (a * V - b * U);
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
+	const axisrot__dd t5 = axisrot__dd_mul_qq(U, U);
+	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
+	const axisrot__dd t7 = axisrot__dd_mul_qq(W, S);
+	const axisrot__dd t8 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
+	const axisrot__dd t9 = axisrot__dd_mul_qq(V, S);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(V, V);
+	const axisrot__dd t11 = axisrot__dd_mul_qq(W, W);
+	const axisrot__dd t12 = axisrot__dd_mul_qd(V, b);
+	const axisrot__dd t13 = axisrot__dd_mul_qd(W, c);
+	const axisrot__dd t14 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
+	const axisrot__dd t15 = axisrot__dd_mul_qq(U, S);
+	const axisrot__dd t16 = axisrot__dd_mul_qd(U, a);
+	m[0][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t5, 1.0)), 1.0));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t6, t7));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t8, t9));
+	m[0][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t10, t11), a), axisrot__dd_mul_qq(U, axisrot__dd_add_qq(t12, t13)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(W, b), axisrot__dd_mul_qd(V, c)))));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t6, t7));
+	m[1][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t10, 1.0)), 1.0));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t14, t15));
+	m[1][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t5, t11), b), axisrot__dd_mul_qq(V, axisrot__dd_add_qq(t13, t16)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(U, c), axisrot__dd_mul_qd(W, a)))));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t8, t9));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t14, t15));
+	m[2][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t11, 1.0)), 1.0));
+	m[2][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t5, t10), c), axisrot__dd_mul_qq(W, axisrot__dd_add_qq(t12, t16)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(V, a), axisrot__dd_mul_qd(U, b)))));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -1113,32 +1326,33 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 	const double t0 = u * sc;
 	const double t1 = v * sc;
 	const double t2 = w * sc;
-	const double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const double l = sqrt(L);
-	const double U = t0 / l;
-	const double V = t1 / l;
-	const double W = t2 / l;
+	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), axisrot__dd_mul_dd(t1, t1)));
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const axisrot__dd U = axisrot__dd_div_dq(t0, l);
+	const axisrot__dd V = axisrot__dd_div_dq(t1, l);
+	const axisrot__dd W = axisrot__dd_div_dq(t2, l);
 	const double t3 = theta * 0.5;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
-	const double t4 = sh * 2.0;
-	const double S = ch * t4;
-	const double K = sh * t4;
-	const double t5 = K * (U * U - 1.0);
-	const double t6 = K * (U * V);
-	const double t7 = W * S;
-	const double t8 = t6 - t7;
-	const double t9 = K * (U * W);
-	const double t10 = V * S;
-	const double t11 = t9 + t10;
-	const double t12 = t6 + t7;
-	const double t13 = K * (V * V - 1.0);
-	const double t14 = K * (V * W);
-	const double t15 = U * S;
-	const double t16 = t14 - t15;
-	const double t17 = t9 - t10;
-	const double t18 = t14 + t15;
-	const double t19 = K * (W * W - 1.0);
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
+	const axisrot__dd t5 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, U), 1.0));
+	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
+	const axisrot__dd t7 = axisrot__dd_mul_qq(W, S);
+	const axisrot__dd t8 = axisrot__dd_sub_qq(t6, t7);
+	const axisrot__dd t9 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
+	const axisrot__dd t10 = axisrot__dd_mul_qq(V, S);
+	const axisrot__dd t11 = axisrot__dd_add_qq(t9, t10);
+	const axisrot__dd t12 = axisrot__dd_add_qq(t6, t7);
+	const axisrot__dd t13 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, V), 1.0));
+	const axisrot__dd t14 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
+	const axisrot__dd t15 = axisrot__dd_mul_qq(U, S);
+	const axisrot__dd t16 = axisrot__dd_sub_qq(t14, t15);
+	const axisrot__dd t17 = axisrot__dd_sub_qq(t9, t10);
+	const axisrot__dd t18 = axisrot__dd_add_qq(t14, t15);
+	const axisrot__dd t19 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, W), 1.0));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -1152,9 +1366,9 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * t5 + Y * t8 + Z * t11);
-			res[j][1] = py + (X * t12 + Y * t13 + Z * t16);
-			res[j][2] = pz + (X * t17 + Y * t18 + Z * t19);
+			res[j][0] = px + (X * axisrot__dd_round(t5) + Y * axisrot__dd_round(t8) + Z * axisrot__dd_round(t11));
+			res[j][1] = py + (X * axisrot__dd_round(t12) + Y * axisrot__dd_round(t13) + Z * axisrot__dd_round(t16));
+			res[j][2] = pz + (X * axisrot__dd_round(t17) + Y * axisrot__dd_round(t18) + Z * axisrot__dd_round(t19));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1167,9 +1381,9 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		out[i][0] = px + (X * t5 + Y * t8 + Z * t11);
-		out[i][1] = py + (X * t12 + Y * t13 + Z * t16);
-		out[i][2] = pz + (X * t17 + Y * t18 + Z * t19);
+		out[i][0] = px + (X * axisrot__dd_round(t5) + Y * axisrot__dd_round(t8) + Z * axisrot__dd_round(t11));
+		out[i][1] = py + (X * axisrot__dd_round(t12) + Y * axisrot__dd_round(t13) + Z * axisrot__dd_round(t16));
+		out[i][2] = pz + (X * axisrot__dd_round(t17) + Y * axisrot__dd_round(t18) + Z * axisrot__dd_round(t19));
 	}
 	return AXISROT_OK;
 }
@@ -1275,27 +1489,33 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
-	const double t0 = theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = K * (u * u - 1.0);
-	const double t3 = K * (u * v);
-	const double t4 = w * S;
-	const double t5 = t3 - t4;
-	const double t6 = K * (u * w);
-	const double t7 = v * S;
-	const double t8 = t6 + t7;
-	const double t9 = t3 + t4;
-	const double t10 = K * (v * v - 1.0);
-	const double t11 = K * (v * w);
-	const double t12 = u * S;
-	const double t13 = t11 - t12;
-	const double t14 = t6 - t7;
-	const double t15 = t11 + t12;
-	const double t16 = K * (w * w - 1.0);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(v, v), axisrot__dd_mul_dd(u, u))), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd U = axisrot__dd_mul_qd(rl, u);
+	const axisrot__dd V = axisrot__dd_mul_qd(rl, v);
+	const axisrot__dd W = axisrot__dd_mul_qd(rl, w);
+	const double t0 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
+	const axisrot__dd t2 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, U), 1.0));
+	const axisrot__dd t3 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
+	const axisrot__dd t4 = axisrot__dd_mul_qq(W, S);
+	const axisrot__dd t5 = axisrot__dd_sub_qq(t3, t4);
+	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
+	const axisrot__dd t7 = axisrot__dd_mul_qq(V, S);
+	const axisrot__dd t8 = axisrot__dd_add_qq(t6, t7);
+	const axisrot__dd t9 = axisrot__dd_add_qq(t3, t4);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, V), 1.0));
+	const axisrot__dd t11 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
+	const axisrot__dd t12 = axisrot__dd_mul_qq(U, S);
+	const axisrot__dd t13 = axisrot__dd_sub_qq(t11, t12);
+	const axisrot__dd t14 = axisrot__dd_sub_qq(t6, t7);
+	const axisrot__dd t15 = axisrot__dd_add_qq(t11, t12);
+	const axisrot__dd t16 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, W), 1.0));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -1309,9 +1529,9 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * t2 + Y * t5 + Z * t8);
-			res[j][1] = py + (X * t9 + Y * t10 + Z * t13);
-			res[j][2] = pz + (X * t14 + Y * t15 + Z * t16);
+			res[j][0] = px + (X * axisrot__dd_round(t2) + Y * axisrot__dd_round(t5) + Z * axisrot__dd_round(t8));
+			res[j][1] = py + (X * axisrot__dd_round(t9) + Y * axisrot__dd_round(t10) + Z * axisrot__dd_round(t13));
+			res[j][2] = pz + (X * axisrot__dd_round(t14) + Y * axisrot__dd_round(t15) + Z * axisrot__dd_round(t16));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1324,9 +1544,9 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		out[i][0] = px + (X * t2 + Y * t5 + Z * t8);
-		out[i][1] = py + (X * t9 + Y * t10 + Z * t13);
-		out[i][2] = pz + (X * t14 + Y * t15 + Z * t16);
+		out[i][0] = px + (X * axisrot__dd_round(t2) + Y * axisrot__dd_round(t5) + Z * axisrot__dd_round(t8));
+		out[i][1] = py + (X * axisrot__dd_round(t9) + Y * axisrot__dd_round(t10) + Z * axisrot__dd_round(t13));
+		out[i][2] = pz + (X * axisrot__dd_round(t14) + Y * axisrot__dd_round(t15) + Z * axisrot__dd_round(t16));
 	}
 }
 
@@ -1429,32 +1649,33 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 	const double t0 = u * sc;
 	const double t1 = v * sc;
 	const double t2 = w * sc;
-	const double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const double l = sqrt(L);
-	const double U = t0 / l;
-	const double V = t1 / l;
-	const double W = t2 / l;
+	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), axisrot__dd_mul_dd(t1, t1)));
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const axisrot__dd U = axisrot__dd_div_dq(t0, l);
+	const axisrot__dd V = axisrot__dd_div_dq(t1, l);
+	const axisrot__dd W = axisrot__dd_div_dq(t2, l);
 	const double t3 = theta * 0.5;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
-	const double t4 = sh * 2.0;
-	const double S = ch * t4;
-	const double K = sh * t4;
-	const double t5 = K * (U * U - 1.0);
-	const double t6 = K * (U * V);
-	const double t7 = W * S;
-	const double t8 = t6 - t7;
-	const double t9 = K * (U * W);
-	const double t10 = V * S;
-	const double t11 = t9 + t10;
-	const double t12 = t6 + t7;
-	const double t13 = K * (V * V - 1.0);
-	const double t14 = K * (V * W);
-	const double t15 = U * S;
-	const double t16 = t14 - t15;
-	const double t17 = t9 - t10;
-	const double t18 = t14 + t15;
-	const double t19 = K * (W * W - 1.0);
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
+	const axisrot__dd t5 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, U), 1.0));
+	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
+	const axisrot__dd t7 = axisrot__dd_mul_qq(W, S);
+	const axisrot__dd t8 = axisrot__dd_sub_qq(t6, t7);
+	const axisrot__dd t9 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
+	const axisrot__dd t10 = axisrot__dd_mul_qq(V, S);
+	const axisrot__dd t11 = axisrot__dd_add_qq(t9, t10);
+	const axisrot__dd t12 = axisrot__dd_add_qq(t6, t7);
+	const axisrot__dd t13 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, V), 1.0));
+	const axisrot__dd t14 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
+	const axisrot__dd t15 = axisrot__dd_mul_qq(U, S);
+	const axisrot__dd t16 = axisrot__dd_sub_qq(t14, t15);
+	const axisrot__dd t17 = axisrot__dd_sub_qq(t9, t10);
+	const axisrot__dd t18 = axisrot__dd_add_qq(t14, t15);
+	const axisrot__dd t19 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, W), 1.0));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -1469,9 +1690,9 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * t5 + Y * t8 + Z * t11);
-			res[j][1] = py + (X * t12 + Y * t13 + Z * t16);
-			res[j][2] = pz + (X * t17 + Y * t18 + Z * t19);
+			res[j][0] = px + (X * axisrot__dd_round(t5) + Y * axisrot__dd_round(t8) + Z * axisrot__dd_round(t11));
+			res[j][1] = py + (X * axisrot__dd_round(t12) + Y * axisrot__dd_round(t13) + Z * axisrot__dd_round(t16));
+			res[j][2] = pz + (X * axisrot__dd_round(t17) + Y * axisrot__dd_round(t18) + Z * axisrot__dd_round(t19));
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -1485,9 +1706,9 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		x[i] = px + (X * t5 + Y * t8 + Z * t11);
-		y[i] = py + (X * t12 + Y * t13 + Z * t16);
-		z[i] = pz + (X * t17 + Y * t18 + Z * t19);
+		x[i] = px + (X * axisrot__dd_round(t5) + Y * axisrot__dd_round(t8) + Z * axisrot__dd_round(t11));
+		y[i] = py + (X * axisrot__dd_round(t12) + Y * axisrot__dd_round(t13) + Z * axisrot__dd_round(t16));
+		z[i] = pz + (X * axisrot__dd_round(t17) + Y * axisrot__dd_round(t18) + Z * axisrot__dd_round(t19));
 	}
 	return AXISROT_OK;
 }
@@ -1595,27 +1816,33 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
-	const double t0 = theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = K * (u * u - 1.0);
-	const double t3 = K * (u * v);
-	const double t4 = w * S;
-	const double t5 = t3 - t4;
-	const double t6 = K * (u * w);
-	const double t7 = v * S;
-	const double t8 = t6 + t7;
-	const double t9 = t3 + t4;
-	const double t10 = K * (v * v - 1.0);
-	const double t11 = K * (v * w);
-	const double t12 = u * S;
-	const double t13 = t11 - t12;
-	const double t14 = t6 - t7;
-	const double t15 = t11 + t12;
-	const double t16 = K * (w * w - 1.0);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(v, v), axisrot__dd_mul_dd(u, u))), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd U = axisrot__dd_mul_qd(rl, u);
+	const axisrot__dd V = axisrot__dd_mul_qd(rl, v);
+	const axisrot__dd W = axisrot__dd_mul_qd(rl, w);
+	const double t0 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
+	const axisrot__dd t2 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, U), 1.0));
+	const axisrot__dd t3 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
+	const axisrot__dd t4 = axisrot__dd_mul_qq(W, S);
+	const axisrot__dd t5 = axisrot__dd_sub_qq(t3, t4);
+	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
+	const axisrot__dd t7 = axisrot__dd_mul_qq(V, S);
+	const axisrot__dd t8 = axisrot__dd_add_qq(t6, t7);
+	const axisrot__dd t9 = axisrot__dd_add_qq(t3, t4);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, V), 1.0));
+	const axisrot__dd t11 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
+	const axisrot__dd t12 = axisrot__dd_mul_qq(U, S);
+	const axisrot__dd t13 = axisrot__dd_sub_qq(t11, t12);
+	const axisrot__dd t14 = axisrot__dd_sub_qq(t6, t7);
+	const axisrot__dd t15 = axisrot__dd_add_qq(t11, t12);
+	const axisrot__dd t16 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, W), 1.0));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -1630,9 +1857,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * t2 + Y * t5 + Z * t8);
-			res[j][1] = py + (X * t9 + Y * t10 + Z * t13);
-			res[j][2] = pz + (X * t14 + Y * t15 + Z * t16);
+			res[j][0] = px + (X * axisrot__dd_round(t2) + Y * axisrot__dd_round(t5) + Z * axisrot__dd_round(t8));
+			res[j][1] = py + (X * axisrot__dd_round(t9) + Y * axisrot__dd_round(t10) + Z * axisrot__dd_round(t13));
+			res[j][2] = pz + (X * axisrot__dd_round(t14) + Y * axisrot__dd_round(t15) + Z * axisrot__dd_round(t16));
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -1646,9 +1873,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		x[i] = px + (X * t2 + Y * t5 + Z * t8);
-		y[i] = py + (X * t9 + Y * t10 + Z * t13);
-		z[i] = pz + (X * t14 + Y * t15 + Z * t16);
+		x[i] = px + (X * axisrot__dd_round(t2) + Y * axisrot__dd_round(t5) + Z * axisrot__dd_round(t8));
+		y[i] = py + (X * axisrot__dd_round(t9) + Y * axisrot__dd_round(t10) + Z * axisrot__dd_round(t13));
+		z[i] = pz + (X * axisrot__dd_round(t14) + Y * axisrot__dd_round(t15) + Z * axisrot__dd_round(t16));
 	}
 }
 

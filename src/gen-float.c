@@ -130,36 +130,41 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 void axisrot_line_matrix_unitf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-	const double t0 = (double)theta * 0.5;
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = (double)u * (double)u;
-	const double t3 = K * ((double)u * (double)v);
-	const double t4 = (double)w * S;
-	const double t5 = K * ((double)u * (double)w);
-	const double t6 = (double)v * S;
-	const double t7 = (double)v * (double)v;
-	const double t8 = (double)w * (double)w;
-	const double t9 = (double)b * (double)v;
-	const double t10 = (double)c * (double)w;
-	const double t11 = K * ((double)v * (double)w);
-	const double t12 = (double)u * S;
-	const double t13 = (double)a * (double)u;
+	const double t2 = U * U;
+	const double t3 = K * (U * V);
+	const double t4 = W * S;
+	const double t5 = K * (U * W);
+	const double t6 = V * S;
+	const double t7 = V * V;
+	const double t8 = W * W;
+	const double t9 = (double)b * V;
+	const double t10 = (double)c * W;
+	const double t11 = K * (V * W);
+	const double t12 = U * S;
+	const double t13 = (double)a * U;
 	m[0][0] = (float)(1.0 + K * (t2 - 1.0));
 	m[0][1] = (float)(t3 - t4);
 	m[0][2] = (float)(t5 + t6);
-	m[0][3] = (float)(K * ((double)a * (t7 + t8) - (double)u * (t9 + t10)) + S * ((double)b * (double)w - (double)c * (double)v));
+	m[0][3] = (float)(K * ((double)a * (t7 + t8) - U * (t9 + t10)) + S * ((double)b * W - (double)c * V));
 	m[1][0] = (float)(t3 + t4);
 	m[1][1] = (float)(1.0 + K * (t7 - 1.0));
 	m[1][2] = (float)(t11 - t12);
-	m[1][3] = (float)(K * ((double)b * (t2 + t8) - (double)v * (t10 + t13)) + S * ((double)c * (double)u - (double)a * (double)w));
+	m[1][3] = (float)(K * ((double)b * (t2 + t8) - V * (t10 + t13)) + S * ((double)c * U - (double)a * W));
 	m[2][0] = (float)(t5 - t6);
 	m[2][1] = (float)(t11 + t12);
 	m[2][2] = (float)(1.0 + K * (t8 - 1.0));
-	m[2][3] = (float)(K * ((double)c * (t2 + t7) - (double)w * (t9 + t13)) + S * ((double)a * (double)v - (double)b * (double)u));
+	m[2][3] = (float)(K * ((double)c * (t2 + t7) - W * (t9 + t13)) + S * ((double)a * V - (double)b * U));
 	m[3][0] = (float)0.0;
 	m[3][1] = (float)0.0;
 	m[3][2] = (float)0.0;
@@ -292,19 +297,24 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
 void axisrot_line_point_unitf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
 	const double X = (double)x - (double)a;
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
-	const double t0 = (double)theta * 0.5;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = (double)u * X + (double)v * Y + (double)w * Z;
-	p[0] = (float)((double)x + (K * ((double)u * t2 - X) + S * ((double)v * Z - (double)w * Y)));
-	p[1] = (float)((double)y + (K * ((double)v * t2 - Y) + S * ((double)w * X - (double)u * Z)));
-	p[2] = (float)((double)z + (K * ((double)w * t2 - Z) + S * ((double)u * Y - (double)v * X)));
+	const double t2 = U * X + V * Y + W * Z;
+	p[0] = (float)((double)x + (K * (U * t2 - X) + S * (V * Z - W * Y)));
+	p[1] = (float)((double)y + (K * (V * t2 - Y) + S * (W * X - U * Z)));
+	p[2] = (float)((double)z + (K * (W * t2 - Z) + S * (U * Y - V * X)));
 }
 
 /* axisrot_paper_line_point_unitf -- paper style.
@@ -425,27 +435,32 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 void axisrot_axis_matrix_unitf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-	const double t0 = (double)theta * 0.5;
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = K * ((double)u * (double)v);
-	const double t3 = (double)w * S;
-	const double t4 = K * ((double)u * (double)w);
-	const double t5 = (double)v * S;
-	const double t6 = K * ((double)v * (double)w);
-	const double t7 = (double)u * S;
-	m[0][0] = (float)(1.0 + K * ((double)u * (double)u - 1.0));
+	const double t2 = K * (U * V);
+	const double t3 = W * S;
+	const double t4 = K * (U * W);
+	const double t5 = V * S;
+	const double t6 = K * (V * W);
+	const double t7 = U * S;
+	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
 	m[0][1] = (float)(t2 - t3);
 	m[0][2] = (float)(t4 + t5);
 	m[1][0] = (float)(t2 + t3);
-	m[1][1] = (float)(1.0 + K * ((double)v * (double)v - 1.0));
+	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
 	m[1][2] = (float)(t6 - t7);
 	m[2][0] = (float)(t4 - t5);
 	m[2][1] = (float)(t6 + t7);
-	m[2][2] = (float)(1.0 + K * ((double)w * (double)w - 1.0));
+	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
 }
 
 /* axisrot_paper_axis_matrix_unitf -- paper style.
@@ -549,16 +564,21 @@ int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
 void axisrot_axis_point_unitf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-	const double t0 = (double)theta * 0.5;
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = (double)x * (double)u + (double)y * (double)v + (double)z * (double)w;
-	p[0] = (float)((double)x + (K * ((double)u * t2 - (double)x) + S * ((double)z * (double)v - (double)y * (double)w)));
-	p[1] = (float)((double)y + (K * ((double)v * t2 - (double)y) + S * ((double)x * (double)w - (double)z * (double)u)));
-	p[2] = (float)((double)z + (K * ((double)w * t2 - (double)z) + S * ((double)y * (double)u - (double)x * (double)v)));
+	const double t2 = (double)x * U + (double)y * V + (double)z * W;
+	p[0] = (float)((double)x + (K * (U * t2 - (double)x) + S * ((double)z * V - (double)y * W)));
+	p[1] = (float)((double)y + (K * (V * t2 - (double)y) + S * ((double)x * W - (double)z * U)));
+	p[2] = (float)((double)z + (K * (W * t2 - (double)z) + S * ((double)y * U - (double)x * V)));
 }
 
 /* axisrot_paper_axis_point_unitf -- paper style.
@@ -710,7 +730,7 @@ void axisrot_rxf(float m[4][4], float alpha)
 	m[0][3] = (float)0.0;
 	m[1][0] = (float)0.0;
 	m[1][1] = (float)ca;
-	m[1][2] = (float)(-sa);
+	m[1][2] = (float)-sa;
 	m[1][3] = (float)0.0;
 	m[2][0] = (float)0.0;
 	m[2][1] = (float)sa;
@@ -762,7 +782,7 @@ void axisrot_ryf(float m[4][4], float beta)
 	m[1][1] = (float)1.0;
 	m[1][2] = (float)0.0;
 	m[1][3] = (float)0.0;
-	m[2][0] = (float)(-sb);
+	m[2][0] = (float)-sb;
 	m[2][1] = (float)0.0;
 	m[2][2] = (float)cb;
 	m[2][3] = (float)0.0;
@@ -805,7 +825,7 @@ void axisrot_rzf(float m[4][4], float gamma)
 	const double cg = cos((double)gamma);
 	const double sg = sin((double)gamma);
 	m[0][0] = (float)cg;
-	m[0][1] = (float)(-sg);
+	m[0][1] = (float)-sg;
 	m[0][2] = (float)0.0;
 	m[0][3] = (float)0.0;
 	m[1][0] = (float)sg;
@@ -868,7 +888,7 @@ void axisrot_xyzf(float m[4][4], float alpha, float beta, float gamma)
 	m[1][1] = (float)(ca * cg + sg * t0);
 	m[1][2] = (float)(sg * t1 - sa * cg);
 	m[1][3] = (float)0.0;
-	m[2][0] = (float)(-sb);
+	m[2][0] = (float)-sb;
 	m[2][1] = (float)(sa * cb);
 	m[2][2] = (float)(ca * cb);
 	m[2][3] = (float)0.0;
@@ -923,12 +943,12 @@ void axisrot_zyxf(float m[4][4], float alpha, float beta, float gamma)
 	const double t0 = sa * sb;
 	const double t1 = ca * sb;
 	m[0][0] = (float)(cb * cg);
-	m[0][1] = (float)(-(cb * sg));
+	m[0][1] = (float)-(cb * sg);
 	m[0][2] = (float)sb;
 	m[0][3] = (float)0.0;
 	m[1][0] = (float)(ca * sg + cg * t0);
 	m[1][1] = (float)(ca * cg - sg * t0);
-	m[1][2] = (float)(-(sa * cb));
+	m[1][2] = (float)-(sa * cb);
 	m[1][3] = (float)0.0;
 	m[2][0] = (float)(sa * sg - cg * t1);
 	m[2][1] = (float)(sg * t1 + sa * cg);
@@ -979,15 +999,15 @@ void axisrot_t_p1f(float m[4][4], float a, float b, float c)
 	m[0][0] = (float)1.0;
 	m[0][1] = (float)0.0;
 	m[0][2] = (float)0.0;
-	m[0][3] = (float)(-(double)a);
+	m[0][3] = (float)-(double)a;
 	m[1][0] = (float)0.0;
 	m[1][1] = (float)1.0;
 	m[1][2] = (float)0.0;
-	m[1][3] = (float)(-(double)b);
+	m[1][3] = (float)-(double)b;
 	m[2][0] = (float)0.0;
 	m[2][1] = (float)0.0;
 	m[2][2] = (float)1.0;
-	m[2][3] = (float)(-(double)c);
+	m[2][3] = (float)-(double)c;
 	m[3][0] = (float)0.0;
 	m[3][1] = (float)0.0;
 	m[3][2] = (float)0.0;
@@ -1245,27 +1265,32 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)
 {
-	const double t0 = (double)theta * 0.5;
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = K * ((double)u * (double)u - 1.0);
-	const double t3 = K * ((double)u * (double)v);
-	const double t4 = (double)w * S;
+	const double t2 = K * (U * U - 1.0);
+	const double t3 = K * (U * V);
+	const double t4 = W * S;
 	const double t5 = t3 - t4;
-	const double t6 = K * ((double)u * (double)w);
-	const double t7 = (double)v * S;
+	const double t6 = K * (U * W);
+	const double t7 = V * S;
 	const double t8 = t6 + t7;
 	const double t9 = t3 + t4;
-	const double t10 = K * ((double)v * (double)v - 1.0);
-	const double t11 = K * ((double)v * (double)w);
-	const double t12 = (double)u * S;
+	const double t10 = K * (V * V - 1.0);
+	const double t11 = K * (V * W);
+	const double t12 = U * S;
 	const double t13 = t11 - t12;
 	const double t14 = t6 - t7;
 	const double t15 = t11 + t12;
-	const double t16 = K * ((double)w * (double)w - 1.0);
+	const double t16 = K * (W * W - 1.0);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -1559,27 +1584,32 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z, size_t n,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-	const double t0 = (double)theta * 0.5;
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = K * ((double)u * (double)u - 1.0);
-	const double t3 = K * ((double)u * (double)v);
-	const double t4 = (double)w * S;
+	const double t2 = K * (U * U - 1.0);
+	const double t3 = K * (U * V);
+	const double t4 = W * S;
 	const double t5 = t3 - t4;
-	const double t6 = K * ((double)u * (double)w);
-	const double t7 = (double)v * S;
+	const double t6 = K * (U * W);
+	const double t7 = V * S;
 	const double t8 = t6 + t7;
 	const double t9 = t3 + t4;
-	const double t10 = K * ((double)v * (double)v - 1.0);
-	const double t11 = K * ((double)v * (double)w);
-	const double t12 = (double)u * S;
+	const double t10 = K * (V * V - 1.0);
+	const double t11 = K * (V * W);
+	const double t12 = U * S;
 	const double t13 = t11 - t12;
 	const double t14 = t6 - t7;
 	const double t15 = t11 + t12;
-	const double t16 = K * ((double)w * (double)w - 1.0);
+	const double t16 = K * (W * W - 1.0);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];

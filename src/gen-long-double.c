@@ -9,6 +9,203 @@
 #include "axisrot.h"
 #include "axisrot-internal.h"
 
+/* Double-word arithmetic: a value is the unevaluated sum hi + lo.  Sums
+   and products do not renormalize, so lo may reach a few ulps of hi (more
+   after a cancellation); every operation uses both parts, and the result
+   is rounded once, as hi + lo.  Sums by Knuth's two-sum and products by fma
+   (here by Dekker's split, exact in the precision of long double)
+   are exact; the rest rounds to about twice the precision of long double.  It
+   needs round to nearest and no contraction or reassociation by the
+   compiler (no -ffast-math). */
+#if defined(__GNUC__)
+#define axisrot__ddl_INLINE static inline __attribute__((always_inline))
+#else
+#define axisrot__ddl_INLINE static inline
+#endif
+typedef struct {
+	long double hi, lo;
+} axisrot__ddl;
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_make(long double hi, long double lo)
+{
+	axisrot__ddl r;
+	r.hi = hi;
+	r.lo = lo;
+	return r;
+}
+
+/* the value rounded to long double */
+axisrot__ddl_INLINE long double axisrot__ddl_round(axisrot__ddl x)
+{
+	return x.hi + x.lo;
+}
+
+/* a + b renormalized, for |a| >= |b| or a = 0 */
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_fast(long double a, long double b)
+{
+	long double s = a + b;
+	return axisrot__ddl_make(s, b - (s - a));
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_add_dd(long double a, long double b)
+{
+	long double s = a + b, bb = s - a;
+	return axisrot__ddl_make(s, (a - (s - bb)) + (b - bb));
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_add_qd(axisrot__ddl x, long double b)
+{
+	axisrot__ddl s = axisrot__ddl_add_dd(x.hi, b);
+	return axisrot__ddl_make(s.hi, s.lo + x.lo);
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_add_qq(axisrot__ddl x, axisrot__ddl y)
+{
+	axisrot__ddl s = axisrot__ddl_add_dd(x.hi, y.hi);
+	return axisrot__ddl_make(s.hi, s.lo + (x.lo + y.lo));
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_neg(axisrot__ddl x)
+{
+	return axisrot__ddl_make(-x.hi, -x.lo);
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_sub_dd(long double a, long double b)
+{
+	return axisrot__ddl_add_dd(a, -b);
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_sub_qd(axisrot__ddl x, long double b)
+{
+	return axisrot__ddl_add_qd(x, -b);
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_sub_dq(long double a, axisrot__ddl y)
+{
+	return axisrot__ddl_add_qd(axisrot__ddl_neg(y), a);
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_sub_qq(axisrot__ddl x, axisrot__ddl y)
+{
+	return axisrot__ddl_add_qq(x, axisrot__ddl_neg(y));
+}
+
+/* Veltkamp's split: hi holds the upper half of the bits of a, lo = a - hi;
+   scaled down first where the product by the splitter would overflow */
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_split(long double a)
+{
+	const long double splitter = (long double)(1ULL << ((LDBL_MANT_DIG + 1) / 2)) + 1, two64 = 18446744073709551616.0L;
+	const int big = fabsl(a) > LDBL_MAX / two64;
+	long double down = big ? 1 / two64 : 1, up = big ? two64 : 1;
+	long double as = a * down, c = splitter * as, hi = (c - (c - as)) * up;
+	return axisrot__ddl_make(hi, a - hi);
+}
+
+/* Dekker's exact product */
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_mul_dd(long double a, long double b)
+{
+	axisrot__ddl x = axisrot__ddl_split(a), y = axisrot__ddl_split(b);
+	long double p = a * b;
+	return axisrot__ddl_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_mul_qd(axisrot__ddl x, long double b)
+{
+	axisrot__ddl p = axisrot__ddl_mul_dd(x.hi, b);
+	return axisrot__ddl_make(p.hi, p.lo + x.lo * b);
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_mul_qq(axisrot__ddl x, axisrot__ddl y)
+{
+	axisrot__ddl p = axisrot__ddl_mul_dd(x.hi, y.hi);
+	return axisrot__ddl_make(p.hi, p.lo + (x.hi * y.lo + x.lo * y.hi));
+}
+
+/* quotients: q = a / b, then the remainder a - q b, computed exactly
+   (Sterbenz), divided by b */
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_div_dd(long double a, long double b)
+{
+	long double q = a / b;
+	axisrot__ddl m = axisrot__ddl_mul_dd(q, b);
+	return axisrot__ddl_fast(q, ((a - m.hi) - m.lo) / b);
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_div_qd(axisrot__ddl x, long double b)
+{
+	long double q = x.hi / b;
+	axisrot__ddl m = axisrot__ddl_mul_dd(q, b);
+	return axisrot__ddl_fast(q, (((x.hi - m.hi) - m.lo) + x.lo) / b);
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_div_dq(long double a, axisrot__ddl y)
+{
+	long double q = a / y.hi;
+	axisrot__ddl m = axisrot__ddl_mul_qd(y, q);
+	return axisrot__ddl_fast(q, ((a - m.hi) - m.lo) / y.hi);
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_div_qq(axisrot__ddl x, axisrot__ddl y)
+{
+	long double q = x.hi / y.hi;
+	axisrot__ddl m = axisrot__ddl_mul_qd(y, q);
+	return axisrot__ddl_fast(q, (((x.hi - m.hi) - m.lo) + x.lo) / y.hi);
+}
+
+/* one Newton step from the rounded square root; x >= 0 */
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_sqrt_q(axisrot__ddl x)
+{
+	long double s = sqrtl(x.hi);
+	axisrot__ddl m;
+	if (s == 0)
+		return axisrot__ddl_make(s, 0);
+	m = axisrot__ddl_mul_dd(s, s);
+	return axisrot__ddl_fast(s, (((x.hi - m.hi) - m.lo) + x.lo) / (2 * s));
+}
+
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_sqrt_d(long double a)
+{
+	return axisrot__ddl_sqrt_q(axisrot__ddl_make(a, 0));
+}
+
+/* sin and cos of x as double-words.  x is reduced by Cody and Waite's
+   k pi/2 in four parts, the first three 33 bits long so that their
+   products by the integer k are exact for |x| <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L), and x - k p1 too
+   (Sterbenz); then Taylor series on [-pi/4, pi/4], their leading terms
+   in double-word.  Beyond, the rounded libm values. */
+typedef struct {
+	axisrot__ddl s, c;
+} axisrot__ddl_sc;
+
+static inline axisrot__ddl_sc axisrot__ddl_sincos(long double x)
+{
+	axisrot__ddl_sc out;
+	axisrot__ddl r, r2, sr, cr;
+	long double k, z, ts, tc;
+	if (!(fabsl(x) <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L))) {
+		out.s = axisrot__ddl_make(sinl(x), 0);
+		out.c = axisrot__ddl_make(cosl(x), 0);
+		return out;
+	}
+	k = rintl(x * 0.6366197723675813430755351L);
+	r = axisrot__ddl_sub_dd(x - k * (1686629713.0L / 1073741824.0L), k * (2242054355.0L / 18446744073709551616.0L / 2.0L));
+	r = axisrot__ddl_sub_qd(axisrot__ddl_sub_qd(r, k * (160220439.0L / 18446744073709551616.0L / 4294967296.0L)), k * (7930390980877288517.0L / 18446744073709551616.0L / 18446744073709551616.0L / 274877906944.0L));
+	r2 = axisrot__ddl_mul_qq(r, r);
+	z = r2.hi;
+	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
+	ts = (8.3333333333333333333333333e-03L + z * (-1.9841269841269841269841270e-04L + z * (2.7557319223985890652557319e-06L + z * (-2.5052108385441718775052108e-08L + z * (1.6059043836821614599392377e-10L + z * (-7.6471637318198164759011320e-13L + z * (2.8114572543455207631989456e-15L + z * (-8.2206352466243297169559812e-18L + z * (1.9572941063391261230847574e-20L + z * -3.8681701706306840377169119e-23L)))))))));
+	sr = axisrot__ddl_add_qd(axisrot__ddl_add_qq(r, axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r), axisrot__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)))), ts * z * z * r.hi);
+	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
+	tc = (1.3888888888888888888888889e-03L + z * (-2.4801587301587301587301587e-05L + z * (2.7557319223985890652557319e-07L + z * (-2.0876756987868098979210090e-09L + z * (1.1470745597729724713851698e-11L + z * (-4.7794773323873852974382075e-14L + z * (1.5619206968586226462216364e-16L + z * (-4.1103176233121648584779906e-19L + z * (8.8967913924505732867488974e-22L + z * -1.6117375710961183490487133e-24L)))))))));
+	cr = axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qd(axisrot__ddl_mul_qd(r2, -0.5), 1), axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r2), axisrot__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
+	switch ((long long)k & 3) {
+	case 0: out.s = sr; out.c = cr; break;
+	case 1: out.s = cr; out.c = axisrot__ddl_neg(sr); break;
+	case 2: out.s = axisrot__ddl_neg(sr); out.c = axisrot__ddl_neg(cr); break;
+	default: out.s = axisrot__ddl_neg(cr); out.c = sr; break;
+	}
+	return out;
+}
+
 /* axisrot_line_matrixl -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
@@ -28,41 +225,42 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
 	const long double t2 = w * sc;
-	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const long double l = sqrtl(L);
-	const long double U = t0 / l;
-	const long double V = t1 / l;
-	const long double W = t2 / l;
+	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), axisrot__ddl_mul_dd(t1, t1)));
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const axisrot__ddl U = axisrot__ddl_div_dq(t0, l);
+	const axisrot__ddl V = axisrot__ddl_div_dq(t1, l);
+	const axisrot__ddl W = axisrot__ddl_div_dq(t2, l);
 	const long double t3 = theta * 0.5L;
-	const long double sh = sinl(t3);
-	const long double ch = cosl(t3);
-	const long double t4 = sh * 2.0L;
-	const long double S = ch * t4;
-	const long double K = sh * t4;
-	const long double t5 = U * U;
-	const long double t6 = K * (U * V);
-	const long double t7 = W * S;
-	const long double t8 = K * (U * W);
-	const long double t9 = V * S;
-	const long double t10 = V * V;
-	const long double t11 = W * W;
-	const long double t12 = b * V;
-	const long double t13 = c * W;
-	const long double t14 = K * (V * W);
-	const long double t15 = U * S;
-	const long double t16 = a * U;
-	m[0][0] = 1.0L + K * (t5 - 1.0L);
-	m[0][1] = t6 - t7;
-	m[0][2] = t8 + t9;
-	m[0][3] = K * (a * (t10 + t11) - U * (t12 + t13)) + S * (b * W - c * V);
-	m[1][0] = t6 + t7;
-	m[1][1] = 1.0L + K * (t10 - 1.0L);
-	m[1][2] = t14 - t15;
-	m[1][3] = K * (b * (t5 + t11) - V * (t13 + t16)) + S * (c * U - a * W);
-	m[2][0] = t8 - t9;
-	m[2][1] = t14 + t15;
-	m[2][2] = 1.0L + K * (t11 - 1.0L);
-	m[2][3] = K * (c * (t5 + t10) - W * (t12 + t16)) + S * (a * V - b * U);
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
+	const axisrot__ddl t5 = axisrot__ddl_mul_qq(U, U);
+	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(W, S);
+	const axisrot__ddl t8 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
+	const axisrot__ddl t9 = axisrot__ddl_mul_qq(V, S);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(V, V);
+	const axisrot__ddl t11 = axisrot__ddl_mul_qq(W, W);
+	const axisrot__ddl t12 = axisrot__ddl_mul_qd(V, b);
+	const axisrot__ddl t13 = axisrot__ddl_mul_qd(W, c);
+	const axisrot__ddl t14 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
+	const axisrot__ddl t15 = axisrot__ddl_mul_qq(U, S);
+	const axisrot__ddl t16 = axisrot__ddl_mul_qd(U, a);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t5, 1.0L)), 1.0L));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t6, t7));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t8, t9));
+	m[0][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t10, t11), a), axisrot__ddl_mul_qq(U, axisrot__ddl_add_qq(t12, t13)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(W, b), axisrot__ddl_mul_qd(V, c)))));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t6, t7));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t10, 1.0L)), 1.0L));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t14, t15));
+	m[1][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t5, t11), b), axisrot__ddl_mul_qq(V, axisrot__ddl_add_qq(t13, t16)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(U, c), axisrot__ddl_mul_qd(W, a)))));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t8, t9));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t14, t15));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t11, 1.0L)), 1.0L));
+	m[2][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t5, t10), c), axisrot__ddl_mul_qq(W, axisrot__ddl_add_qq(t12, t16)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(V, a), axisrot__ddl_mul_qd(U, b)))));
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -137,36 +335,42 @@ void axisrot_line_matrix_unitl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-	const long double t0 = theta * 0.5L;
-	const long double sh = sinl(t0);
-	const long double ch = cosl(t0);
-	const long double t1 = sh * 2.0L;
-	const long double S = ch * t1;
-	const long double K = sh * t1;
-	const long double t2 = u * u;
-	const long double t3 = K * (u * v);
-	const long double t4 = w * S;
-	const long double t5 = K * (u * w);
-	const long double t6 = v * S;
-	const long double t7 = v * v;
-	const long double t8 = w * w;
-	const long double t9 = b * v;
-	const long double t10 = c * w;
-	const long double t11 = K * (v * w);
-	const long double t12 = u * S;
-	const long double t13 = a * u;
-	m[0][0] = 1.0L + K * (t2 - 1.0L);
-	m[0][1] = t3 - t4;
-	m[0][2] = t5 + t6;
-	m[0][3] = K * (a * (t7 + t8) - u * (t9 + t10)) + S * (b * w - c * v);
-	m[1][0] = t3 + t4;
-	m[1][1] = 1.0L + K * (t7 - 1.0L);
-	m[1][2] = t11 - t12;
-	m[1][3] = K * (b * (t2 + t8) - v * (t10 + t13)) + S * (c * u - a * w);
-	m[2][0] = t5 - t6;
-	m[2][1] = t11 + t12;
-	m[2][2] = 1.0L + K * (t8 - 1.0L);
-	m[2][3] = K * (c * (t2 + t7) - w * (t9 + t13)) + S * (a * v - b * u);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(v, v), axisrot__ddl_mul_dd(u, u))), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl U = axisrot__ddl_mul_qd(rl, u);
+	const axisrot__ddl V = axisrot__ddl_mul_qd(rl, v);
+	const axisrot__ddl W = axisrot__ddl_mul_qd(rl, w);
+	const long double t0 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
+	const axisrot__ddl t2 = axisrot__ddl_mul_qq(U, U);
+	const axisrot__ddl t3 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
+	const axisrot__ddl t4 = axisrot__ddl_mul_qq(W, S);
+	const axisrot__ddl t5 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
+	const axisrot__ddl t6 = axisrot__ddl_mul_qq(V, S);
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(V, V);
+	const axisrot__ddl t8 = axisrot__ddl_mul_qq(W, W);
+	const axisrot__ddl t9 = axisrot__ddl_mul_qd(V, b);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qd(W, c);
+	const axisrot__ddl t11 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
+	const axisrot__ddl t12 = axisrot__ddl_mul_qq(U, S);
+	const axisrot__ddl t13 = axisrot__ddl_mul_qd(U, a);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t2, 1.0L)), 1.0L));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t3, t4));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t5, t6));
+	m[0][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), a), axisrot__ddl_mul_qq(U, axisrot__ddl_add_qq(t9, t10)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(W, b), axisrot__ddl_mul_qd(V, c)))));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t3, t4));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t7, 1.0L)), 1.0L));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t11, t12));
+	m[1][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t2, t8), b), axisrot__ddl_mul_qq(V, axisrot__ddl_add_qq(t10, t13)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(U, c), axisrot__ddl_mul_qd(W, a)))));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t5, t6));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t11, t12));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t8, 1.0L)), 1.0L));
+	m[2][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t2, t7), c), axisrot__ddl_mul_qq(W, axisrot__ddl_add_qq(t9, t13)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(V, a), axisrot__ddl_mul_qd(U, b)))));
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -236,24 +440,25 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
 	const long double t2 = w * sc;
-	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const long double l = sqrtl(L);
-	const long double U = t0 / l;
-	const long double V = t1 / l;
-	const long double W = t2 / l;
-	const long double X = x - a;
-	const long double Y = y - b;
-	const long double Z = z - c;
+	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), axisrot__ddl_mul_dd(t1, t1)));
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const axisrot__ddl U = axisrot__ddl_div_dq(t0, l);
+	const axisrot__ddl V = axisrot__ddl_div_dq(t1, l);
+	const axisrot__ddl W = axisrot__ddl_div_dq(t2, l);
+	const axisrot__ddl X = axisrot__ddl_sub_dd(x, a);
+	const axisrot__ddl Y = axisrot__ddl_sub_dd(y, b);
+	const axisrot__ddl Z = axisrot__ddl_sub_dd(z, c);
 	const long double t3 = theta * 0.5L;
-	const long double sh = sinl(t3);
-	const long double ch = cosl(t3);
-	const long double t4 = sh * 2.0L;
-	const long double S = ch * t4;
-	const long double K = sh * t4;
-	const long double t5 = U * X + V * Y + W * Z;
-	p[0] = x + (K * (U * t5 - X) + S * (V * Z - W * Y));
-	p[1] = y + (K * (V * t5 - Y) + S * (W * X - U * Z));
-	p[2] = z + (K * (W * t5 - Z) + S * (U * Y - V * X));
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
+	const axisrot__ddl t5 = axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(U, X), axisrot__ddl_mul_qq(V, Y)), axisrot__ddl_mul_qq(W, Z));
+	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(U, t5), X)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(V, Z), axisrot__ddl_mul_qq(W, Y)))), x));
+	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(V, t5), Y)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(W, X), axisrot__ddl_mul_qq(U, Z)))), y));
+	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(W, t5), Z)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(U, Y), axisrot__ddl_mul_qq(V, X)))), z));
 	return AXISROT_OK;
 }
 
@@ -307,19 +512,25 @@ void axisrot_line_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	const long double X = x - a;
-	const long double Y = y - b;
-	const long double Z = z - c;
-	const long double t0 = theta * 0.5L;
-	const long double sh = sinl(t0);
-	const long double ch = cosl(t0);
-	const long double t1 = sh * 2.0L;
-	const long double S = ch * t1;
-	const long double K = sh * t1;
-	const long double t2 = u * X + v * Y + w * Z;
-	p[0] = x + (K * (u * t2 - X) + S * (v * Z - w * Y));
-	p[1] = y + (K * (v * t2 - Y) + S * (w * X - u * Z));
-	p[2] = z + (K * (w * t2 - Z) + S * (u * Y - v * X));
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(v, v), axisrot__ddl_mul_dd(u, u))), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl U = axisrot__ddl_mul_qd(rl, u);
+	const axisrot__ddl V = axisrot__ddl_mul_qd(rl, v);
+	const axisrot__ddl W = axisrot__ddl_mul_qd(rl, w);
+	const axisrot__ddl X = axisrot__ddl_sub_dd(x, a);
+	const axisrot__ddl Y = axisrot__ddl_sub_dd(y, b);
+	const axisrot__ddl Z = axisrot__ddl_sub_dd(z, c);
+	const long double t0 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
+	const axisrot__ddl t2 = axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(U, X), axisrot__ddl_mul_qq(V, Y)), axisrot__ddl_mul_qq(W, Z));
+	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(U, t2), X)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(V, Z), axisrot__ddl_mul_qq(W, Y)))), x));
+	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(V, t2), Y)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(W, X), axisrot__ddl_mul_qq(U, Z)))), y));
+	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(W, t2), Z)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(U, Y), axisrot__ddl_mul_qq(V, X)))), z));
 }
 
 /* axisrot_paper_line_point_unitl -- paper style.
@@ -363,32 +574,33 @@ int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
 	const long double t2 = w * sc;
-	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const long double l = sqrtl(L);
-	const long double U = t0 / l;
-	const long double V = t1 / l;
-	const long double W = t2 / l;
+	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), axisrot__ddl_mul_dd(t1, t1)));
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const axisrot__ddl U = axisrot__ddl_div_dq(t0, l);
+	const axisrot__ddl V = axisrot__ddl_div_dq(t1, l);
+	const axisrot__ddl W = axisrot__ddl_div_dq(t2, l);
 	const long double t3 = theta * 0.5L;
-	const long double sh = sinl(t3);
-	const long double ch = cosl(t3);
-	const long double t4 = sh * 2.0L;
-	const long double S = ch * t4;
-	const long double K = sh * t4;
-	const long double t5 = K * (U * V);
-	const long double t6 = W * S;
-	const long double t7 = K * (U * W);
-	const long double t8 = V * S;
-	const long double t9 = K * (V * W);
-	const long double t10 = U * S;
-	m[0][0] = 1.0L + K * (U * U - 1.0L);
-	m[0][1] = t5 - t6;
-	m[0][2] = t7 + t8;
-	m[1][0] = t5 + t6;
-	m[1][1] = 1.0L + K * (V * V - 1.0L);
-	m[1][2] = t9 - t10;
-	m[2][0] = t7 - t8;
-	m[2][1] = t9 + t10;
-	m[2][2] = 1.0L + K * (W * W - 1.0L);
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
+	const axisrot__ddl t5 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
+	const axisrot__ddl t6 = axisrot__ddl_mul_qq(W, S);
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
+	const axisrot__ddl t8 = axisrot__ddl_mul_qq(V, S);
+	const axisrot__ddl t9 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(U, S);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, U), 1.0L)), 1.0L));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t5, t6));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t7, t8));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t5, t6));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, V), 1.0L)), 1.0L));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t9, t10));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t7, t8));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t9, t10));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, W), 1.0L)), 1.0L));
 	return AXISROT_OK;
 }
 
@@ -445,27 +657,33 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 void axisrot_axis_matrix_unitl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
-	const long double t0 = theta * 0.5L;
-	const long double sh = sinl(t0);
-	const long double ch = cosl(t0);
-	const long double t1 = sh * 2.0L;
-	const long double S = ch * t1;
-	const long double K = sh * t1;
-	const long double t2 = K * (u * v);
-	const long double t3 = w * S;
-	const long double t4 = K * (u * w);
-	const long double t5 = v * S;
-	const long double t6 = K * (v * w);
-	const long double t7 = u * S;
-	m[0][0] = 1.0L + K * (u * u - 1.0L);
-	m[0][1] = t2 - t3;
-	m[0][2] = t4 + t5;
-	m[1][0] = t2 + t3;
-	m[1][1] = 1.0L + K * (v * v - 1.0L);
-	m[1][2] = t6 - t7;
-	m[2][0] = t4 - t5;
-	m[2][1] = t6 + t7;
-	m[2][2] = 1.0L + K * (w * w - 1.0L);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(v, v), axisrot__ddl_mul_dd(u, u))), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl U = axisrot__ddl_mul_qd(rl, u);
+	const axisrot__ddl V = axisrot__ddl_mul_qd(rl, v);
+	const axisrot__ddl W = axisrot__ddl_mul_qd(rl, w);
+	const long double t0 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
+	const axisrot__ddl t2 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
+	const axisrot__ddl t3 = axisrot__ddl_mul_qq(W, S);
+	const axisrot__ddl t4 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
+	const axisrot__ddl t5 = axisrot__ddl_mul_qq(V, S);
+	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(U, S);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, U), 1.0L)), 1.0L));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t2, t3));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t4, t5));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t2, t3));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, V), 1.0L)), 1.0L));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t6, t7));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t4, t5));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t6, t7));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, W), 1.0L)), 1.0L));
 }
 
 /* axisrot_paper_axis_matrix_unitl -- paper style.
@@ -517,21 +735,22 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
 	const long double t2 = w * sc;
-	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const long double l = sqrtl(L);
-	const long double U = t0 / l;
-	const long double V = t1 / l;
-	const long double W = t2 / l;
+	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), axisrot__ddl_mul_dd(t1, t1)));
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const axisrot__ddl U = axisrot__ddl_div_dq(t0, l);
+	const axisrot__ddl V = axisrot__ddl_div_dq(t1, l);
+	const axisrot__ddl W = axisrot__ddl_div_dq(t2, l);
 	const long double t3 = theta * 0.5L;
-	const long double sh = sinl(t3);
-	const long double ch = cosl(t3);
-	const long double t4 = sh * 2.0L;
-	const long double S = ch * t4;
-	const long double K = sh * t4;
-	const long double t5 = x * U + y * V + z * W;
-	p[0] = x + (K * (U * t5 - x) + S * (z * V - y * W));
-	p[1] = y + (K * (V * t5 - y) + S * (x * W - z * U));
-	p[2] = z + (K * (W * t5 - z) + S * (y * U - x * V));
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
+	const axisrot__ddl t5 = axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(U, x), axisrot__ddl_mul_qd(V, y)), axisrot__ddl_mul_qd(W, z));
+	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, t5), x)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(V, z), axisrot__ddl_mul_qd(W, y)))), x));
+	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, t5), y)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(W, x), axisrot__ddl_mul_qd(U, z)))), y));
+	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, t5), z)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(U, y), axisrot__ddl_mul_qd(V, x)))), z));
 	return AXISROT_OK;
 }
 
@@ -576,16 +795,22 @@ void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
 {
-	const long double t0 = theta * 0.5L;
-	const long double sh = sinl(t0);
-	const long double ch = cosl(t0);
-	const long double t1 = sh * 2.0L;
-	const long double S = ch * t1;
-	const long double K = sh * t1;
-	const long double t2 = x * u + y * v + z * w;
-	p[0] = x + (K * (u * t2 - x) + S * (z * v - y * w));
-	p[1] = y + (K * (v * t2 - y) + S * (x * w - z * u));
-	p[2] = z + (K * (w * t2 - z) + S * (y * u - x * v));
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(v, v), axisrot__ddl_mul_dd(u, u))), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl U = axisrot__ddl_mul_qd(rl, u);
+	const axisrot__ddl V = axisrot__ddl_mul_qd(rl, v);
+	const axisrot__ddl W = axisrot__ddl_mul_qd(rl, w);
+	const long double t0 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
+	const axisrot__ddl t2 = axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(U, x), axisrot__ddl_mul_qd(V, y)), axisrot__ddl_mul_qd(W, z));
+	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, t2), x)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(V, z), axisrot__ddl_mul_qd(W, y)))), x));
+	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, t2), y)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(W, x), axisrot__ddl_mul_qd(U, z)))), y));
+	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, t2), z)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(U, y), axisrot__ddl_mul_qd(V, x)))), z));
 }
 
 /* axisrot_paper_axis_point_unitl -- paper style.
@@ -620,48 +845,49 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a,
 	const long double lim = LDBL_MAX / 32;
 	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim && fabsl(d) <= lim && fabsl(e) <= lim && fabsl(f) <= lim))
 		return AXISROT_ERANGE;
-	const long double u = d - a;
-	const long double v = e - b;
-	const long double w = f - c;
-	const long double sc = axisrot__scalel(u, v, w);
-	const long double t0 = u * sc;
-	const long double t1 = v * sc;
-	const long double t2 = w * sc;
-	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const long double l = sqrtl(L);
-	const long double U = t0 / l;
-	const long double V = t1 / l;
-	const long double W = t2 / l;
+	const axisrot__ddl u = axisrot__ddl_sub_dd(d, a);
+	const axisrot__ddl v = axisrot__ddl_sub_dd(e, b);
+	const axisrot__ddl w = axisrot__ddl_sub_dd(f, c);
+	const long double sc = axisrot__scalel(axisrot__ddl_round(u), axisrot__ddl_round(v), axisrot__ddl_round(w));
+	const axisrot__ddl t0 = axisrot__ddl_mul_qd(u, sc);
+	const axisrot__ddl t1 = axisrot__ddl_mul_qd(v, sc);
+	const axisrot__ddl t2 = axisrot__ddl_mul_qd(w, sc);
+	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t0, t0), axisrot__ddl_mul_qq(t1, t1)));
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const axisrot__ddl U = axisrot__ddl_div_qq(t0, l);
+	const axisrot__ddl V = axisrot__ddl_div_qq(t1, l);
+	const axisrot__ddl W = axisrot__ddl_div_qq(t2, l);
 	const long double t3 = theta * 0.5L;
-	const long double sh = sinl(t3);
-	const long double ch = cosl(t3);
-	const long double t4 = sh * 2.0L;
-	const long double S = ch * t4;
-	const long double K = sh * t4;
-	const long double t5 = U * U;
-	const long double t6 = K * (U * V);
-	const long double t7 = W * S;
-	const long double t8 = K * (U * W);
-	const long double t9 = V * S;
-	const long double t10 = V * V;
-	const long double t11 = W * W;
-	const long double t12 = b * V;
-	const long double t13 = c * W;
-	const long double t14 = K * (V * W);
-	const long double t15 = U * S;
-	const long double t16 = a * U;
-	m[0][0] = 1.0L + K * (t5 - 1.0L);
-	m[0][1] = t6 - t7;
-	m[0][2] = t8 + t9;
-	m[0][3] = K * (a * (t10 + t11) - U * (t12 + t13)) + S * (b * W - c * V);
-	m[1][0] = t6 + t7;
-	m[1][1] = 1.0L + K * (t10 - 1.0L);
-	m[1][2] = t14 - t15;
-	m[1][3] = K * (b * (t5 + t11) - V * (t13 + t16)) + S * (c * U - a * W);
-	m[2][0] = t8 - t9;
-	m[2][1] = t14 + t15;
-	m[2][2] = 1.0L + K * (t11 - 1.0L);
-	m[2][3] = K * (c * (t5 + t10) - W * (t12 + t16)) + S * (a * V - b * U);
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
+	const axisrot__ddl t5 = axisrot__ddl_mul_qq(U, U);
+	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(W, S);
+	const axisrot__ddl t8 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
+	const axisrot__ddl t9 = axisrot__ddl_mul_qq(V, S);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(V, V);
+	const axisrot__ddl t11 = axisrot__ddl_mul_qq(W, W);
+	const axisrot__ddl t12 = axisrot__ddl_mul_qd(V, b);
+	const axisrot__ddl t13 = axisrot__ddl_mul_qd(W, c);
+	const axisrot__ddl t14 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
+	const axisrot__ddl t15 = axisrot__ddl_mul_qq(U, S);
+	const axisrot__ddl t16 = axisrot__ddl_mul_qd(U, a);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t5, 1.0L)), 1.0L));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t6, t7));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t8, t9));
+	m[0][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t10, t11), a), axisrot__ddl_mul_qq(U, axisrot__ddl_add_qq(t12, t13)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(W, b), axisrot__ddl_mul_qd(V, c)))));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t6, t7));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t10, 1.0L)), 1.0L));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t14, t15));
+	m[1][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t5, t11), b), axisrot__ddl_mul_qq(V, axisrot__ddl_add_qq(t13, t16)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(U, c), axisrot__ddl_mul_qd(W, a)))));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t8, t9));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t14, t15));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t11, 1.0L)), 1.0L));
+	m[2][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t5, t10), c), axisrot__ddl_mul_qq(W, axisrot__ddl_add_qq(t12, t16)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(V, a), axisrot__ddl_mul_qd(U, b)))));
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -1129,32 +1355,33 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
 	const long double t2 = w * sc;
-	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const long double l = sqrtl(L);
-	const long double U = t0 / l;
-	const long double V = t1 / l;
-	const long double W = t2 / l;
+	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), axisrot__ddl_mul_dd(t1, t1)));
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const axisrot__ddl U = axisrot__ddl_div_dq(t0, l);
+	const axisrot__ddl V = axisrot__ddl_div_dq(t1, l);
+	const axisrot__ddl W = axisrot__ddl_div_dq(t2, l);
 	const long double t3 = theta * 0.5L;
-	const long double sh = sinl(t3);
-	const long double ch = cosl(t3);
-	const long double t4 = sh * 2.0L;
-	const long double S = ch * t4;
-	const long double K = sh * t4;
-	const long double t5 = K * (U * U - 1.0L);
-	const long double t6 = K * (U * V);
-	const long double t7 = W * S;
-	const long double t8 = t6 - t7;
-	const long double t9 = K * (U * W);
-	const long double t10 = V * S;
-	const long double t11 = t9 + t10;
-	const long double t12 = t6 + t7;
-	const long double t13 = K * (V * V - 1.0L);
-	const long double t14 = K * (V * W);
-	const long double t15 = U * S;
-	const long double t16 = t14 - t15;
-	const long double t17 = t9 - t10;
-	const long double t18 = t14 + t15;
-	const long double t19 = K * (W * W - 1.0L);
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
+	const axisrot__ddl t5 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, U), 1.0L));
+	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(W, S);
+	const axisrot__ddl t8 = axisrot__ddl_sub_qq(t6, t7);
+	const axisrot__ddl t9 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(V, S);
+	const axisrot__ddl t11 = axisrot__ddl_add_qq(t9, t10);
+	const axisrot__ddl t12 = axisrot__ddl_add_qq(t6, t7);
+	const axisrot__ddl t13 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, V), 1.0L));
+	const axisrot__ddl t14 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
+	const axisrot__ddl t15 = axisrot__ddl_mul_qq(U, S);
+	const axisrot__ddl t16 = axisrot__ddl_sub_qq(t14, t15);
+	const axisrot__ddl t17 = axisrot__ddl_sub_qq(t9, t10);
+	const axisrot__ddl t18 = axisrot__ddl_add_qq(t14, t15);
+	const axisrot__ddl t19 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, W), 1.0L));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1168,9 +1395,9 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * t5 + Y * t8 + Z * t11);
-			res[j][1] = py + (X * t12 + Y * t13 + Z * t16);
-			res[j][2] = pz + (X * t17 + Y * t18 + Z * t19);
+			res[j][0] = px + (X * axisrot__ddl_round(t5) + Y * axisrot__ddl_round(t8) + Z * axisrot__ddl_round(t11));
+			res[j][1] = py + (X * axisrot__ddl_round(t12) + Y * axisrot__ddl_round(t13) + Z * axisrot__ddl_round(t16));
+			res[j][2] = pz + (X * axisrot__ddl_round(t17) + Y * axisrot__ddl_round(t18) + Z * axisrot__ddl_round(t19));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1183,9 +1410,9 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (X * t5 + Y * t8 + Z * t11);
-		out[i][1] = py + (X * t12 + Y * t13 + Z * t16);
-		out[i][2] = pz + (X * t17 + Y * t18 + Z * t19);
+		out[i][0] = px + (X * axisrot__ddl_round(t5) + Y * axisrot__ddl_round(t8) + Z * axisrot__ddl_round(t11));
+		out[i][1] = py + (X * axisrot__ddl_round(t12) + Y * axisrot__ddl_round(t13) + Z * axisrot__ddl_round(t16));
+		out[i][2] = pz + (X * axisrot__ddl_round(t17) + Y * axisrot__ddl_round(t18) + Z * axisrot__ddl_round(t19));
 	}
 	return AXISROT_OK;
 }
@@ -1291,27 +1518,33 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const long double t0 = theta * 0.5L;
-	const long double sh = sinl(t0);
-	const long double ch = cosl(t0);
-	const long double t1 = sh * 2.0L;
-	const long double S = ch * t1;
-	const long double K = sh * t1;
-	const long double t2 = K * (u * u - 1.0L);
-	const long double t3 = K * (u * v);
-	const long double t4 = w * S;
-	const long double t5 = t3 - t4;
-	const long double t6 = K * (u * w);
-	const long double t7 = v * S;
-	const long double t8 = t6 + t7;
-	const long double t9 = t3 + t4;
-	const long double t10 = K * (v * v - 1.0L);
-	const long double t11 = K * (v * w);
-	const long double t12 = u * S;
-	const long double t13 = t11 - t12;
-	const long double t14 = t6 - t7;
-	const long double t15 = t11 + t12;
-	const long double t16 = K * (w * w - 1.0L);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(v, v), axisrot__ddl_mul_dd(u, u))), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl U = axisrot__ddl_mul_qd(rl, u);
+	const axisrot__ddl V = axisrot__ddl_mul_qd(rl, v);
+	const axisrot__ddl W = axisrot__ddl_mul_qd(rl, w);
+	const long double t0 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
+	const axisrot__ddl t2 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, U), 1.0L));
+	const axisrot__ddl t3 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
+	const axisrot__ddl t4 = axisrot__ddl_mul_qq(W, S);
+	const axisrot__ddl t5 = axisrot__ddl_sub_qq(t3, t4);
+	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(V, S);
+	const axisrot__ddl t8 = axisrot__ddl_add_qq(t6, t7);
+	const axisrot__ddl t9 = axisrot__ddl_add_qq(t3, t4);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, V), 1.0L));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
+	const axisrot__ddl t12 = axisrot__ddl_mul_qq(U, S);
+	const axisrot__ddl t13 = axisrot__ddl_sub_qq(t11, t12);
+	const axisrot__ddl t14 = axisrot__ddl_sub_qq(t6, t7);
+	const axisrot__ddl t15 = axisrot__ddl_add_qq(t11, t12);
+	const axisrot__ddl t16 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, W), 1.0L));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1325,9 +1558,9 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * t2 + Y * t5 + Z * t8);
-			res[j][1] = py + (X * t9 + Y * t10 + Z * t13);
-			res[j][2] = pz + (X * t14 + Y * t15 + Z * t16);
+			res[j][0] = px + (X * axisrot__ddl_round(t2) + Y * axisrot__ddl_round(t5) + Z * axisrot__ddl_round(t8));
+			res[j][1] = py + (X * axisrot__ddl_round(t9) + Y * axisrot__ddl_round(t10) + Z * axisrot__ddl_round(t13));
+			res[j][2] = pz + (X * axisrot__ddl_round(t14) + Y * axisrot__ddl_round(t15) + Z * axisrot__ddl_round(t16));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1340,9 +1573,9 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (X * t2 + Y * t5 + Z * t8);
-		out[i][1] = py + (X * t9 + Y * t10 + Z * t13);
-		out[i][2] = pz + (X * t14 + Y * t15 + Z * t16);
+		out[i][0] = px + (X * axisrot__ddl_round(t2) + Y * axisrot__ddl_round(t5) + Z * axisrot__ddl_round(t8));
+		out[i][1] = py + (X * axisrot__ddl_round(t9) + Y * axisrot__ddl_round(t10) + Z * axisrot__ddl_round(t13));
+		out[i][2] = pz + (X * axisrot__ddl_round(t14) + Y * axisrot__ddl_round(t15) + Z * axisrot__ddl_round(t16));
 	}
 }
 
@@ -1445,32 +1678,33 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
 	const long double t2 = w * sc;
-	const long double L = t2 * t2 + (t0 * t0 + t1 * t1);
-	const long double l = sqrtl(L);
-	const long double U = t0 / l;
-	const long double V = t1 / l;
-	const long double W = t2 / l;
+	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), axisrot__ddl_mul_dd(t1, t1)));
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const axisrot__ddl U = axisrot__ddl_div_dq(t0, l);
+	const axisrot__ddl V = axisrot__ddl_div_dq(t1, l);
+	const axisrot__ddl W = axisrot__ddl_div_dq(t2, l);
 	const long double t3 = theta * 0.5L;
-	const long double sh = sinl(t3);
-	const long double ch = cosl(t3);
-	const long double t4 = sh * 2.0L;
-	const long double S = ch * t4;
-	const long double K = sh * t4;
-	const long double t5 = K * (U * U - 1.0L);
-	const long double t6 = K * (U * V);
-	const long double t7 = W * S;
-	const long double t8 = t6 - t7;
-	const long double t9 = K * (U * W);
-	const long double t10 = V * S;
-	const long double t11 = t9 + t10;
-	const long double t12 = t6 + t7;
-	const long double t13 = K * (V * V - 1.0L);
-	const long double t14 = K * (V * W);
-	const long double t15 = U * S;
-	const long double t16 = t14 - t15;
-	const long double t17 = t9 - t10;
-	const long double t18 = t14 + t15;
-	const long double t19 = K * (W * W - 1.0L);
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
+	const axisrot__ddl t5 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, U), 1.0L));
+	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(W, S);
+	const axisrot__ddl t8 = axisrot__ddl_sub_qq(t6, t7);
+	const axisrot__ddl t9 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(V, S);
+	const axisrot__ddl t11 = axisrot__ddl_add_qq(t9, t10);
+	const axisrot__ddl t12 = axisrot__ddl_add_qq(t6, t7);
+	const axisrot__ddl t13 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, V), 1.0L));
+	const axisrot__ddl t14 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
+	const axisrot__ddl t15 = axisrot__ddl_mul_qq(U, S);
+	const axisrot__ddl t16 = axisrot__ddl_sub_qq(t14, t15);
+	const axisrot__ddl t17 = axisrot__ddl_sub_qq(t9, t10);
+	const axisrot__ddl t18 = axisrot__ddl_add_qq(t14, t15);
+	const axisrot__ddl t19 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, W), 1.0L));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1485,9 +1719,9 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * t5 + Y * t8 + Z * t11);
-			res[j][1] = py + (X * t12 + Y * t13 + Z * t16);
-			res[j][2] = pz + (X * t17 + Y * t18 + Z * t19);
+			res[j][0] = px + (X * axisrot__ddl_round(t5) + Y * axisrot__ddl_round(t8) + Z * axisrot__ddl_round(t11));
+			res[j][1] = py + (X * axisrot__ddl_round(t12) + Y * axisrot__ddl_round(t13) + Z * axisrot__ddl_round(t16));
+			res[j][2] = pz + (X * axisrot__ddl_round(t17) + Y * axisrot__ddl_round(t18) + Z * axisrot__ddl_round(t19));
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -1501,9 +1735,9 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (X * t5 + Y * t8 + Z * t11);
-		y[i] = py + (X * t12 + Y * t13 + Z * t16);
-		z[i] = pz + (X * t17 + Y * t18 + Z * t19);
+		x[i] = px + (X * axisrot__ddl_round(t5) + Y * axisrot__ddl_round(t8) + Z * axisrot__ddl_round(t11));
+		y[i] = py + (X * axisrot__ddl_round(t12) + Y * axisrot__ddl_round(t13) + Z * axisrot__ddl_round(t16));
+		z[i] = pz + (X * axisrot__ddl_round(t17) + Y * axisrot__ddl_round(t18) + Z * axisrot__ddl_round(t19));
 	}
 	return AXISROT_OK;
 }
@@ -1611,27 +1845,33 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	const long double t0 = theta * 0.5L;
-	const long double sh = sinl(t0);
-	const long double ch = cosl(t0);
-	const long double t1 = sh * 2.0L;
-	const long double S = ch * t1;
-	const long double K = sh * t1;
-	const long double t2 = K * (u * u - 1.0L);
-	const long double t3 = K * (u * v);
-	const long double t4 = w * S;
-	const long double t5 = t3 - t4;
-	const long double t6 = K * (u * w);
-	const long double t7 = v * S;
-	const long double t8 = t6 + t7;
-	const long double t9 = t3 + t4;
-	const long double t10 = K * (v * v - 1.0L);
-	const long double t11 = K * (v * w);
-	const long double t12 = u * S;
-	const long double t13 = t11 - t12;
-	const long double t14 = t6 - t7;
-	const long double t15 = t11 + t12;
-	const long double t16 = K * (w * w - 1.0L);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(v, v), axisrot__ddl_mul_dd(u, u))), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl U = axisrot__ddl_mul_qd(rl, u);
+	const axisrot__ddl V = axisrot__ddl_mul_qd(rl, v);
+	const axisrot__ddl W = axisrot__ddl_mul_qd(rl, w);
+	const long double t0 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
+	const axisrot__ddl t2 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, U), 1.0L));
+	const axisrot__ddl t3 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
+	const axisrot__ddl t4 = axisrot__ddl_mul_qq(W, S);
+	const axisrot__ddl t5 = axisrot__ddl_sub_qq(t3, t4);
+	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(V, S);
+	const axisrot__ddl t8 = axisrot__ddl_add_qq(t6, t7);
+	const axisrot__ddl t9 = axisrot__ddl_add_qq(t3, t4);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, V), 1.0L));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
+	const axisrot__ddl t12 = axisrot__ddl_mul_qq(U, S);
+	const axisrot__ddl t13 = axisrot__ddl_sub_qq(t11, t12);
+	const axisrot__ddl t14 = axisrot__ddl_sub_qq(t6, t7);
+	const axisrot__ddl t15 = axisrot__ddl_add_qq(t11, t12);
+	const axisrot__ddl t16 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, W), 1.0L));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1646,9 +1886,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * t2 + Y * t5 + Z * t8);
-			res[j][1] = py + (X * t9 + Y * t10 + Z * t13);
-			res[j][2] = pz + (X * t14 + Y * t15 + Z * t16);
+			res[j][0] = px + (X * axisrot__ddl_round(t2) + Y * axisrot__ddl_round(t5) + Z * axisrot__ddl_round(t8));
+			res[j][1] = py + (X * axisrot__ddl_round(t9) + Y * axisrot__ddl_round(t10) + Z * axisrot__ddl_round(t13));
+			res[j][2] = pz + (X * axisrot__ddl_round(t14) + Y * axisrot__ddl_round(t15) + Z * axisrot__ddl_round(t16));
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -1662,9 +1902,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (X * t2 + Y * t5 + Z * t8);
-		y[i] = py + (X * t9 + Y * t10 + Z * t13);
-		z[i] = pz + (X * t14 + Y * t15 + Z * t16);
+		x[i] = px + (X * axisrot__ddl_round(t2) + Y * axisrot__ddl_round(t5) + Z * axisrot__ddl_round(t8));
+		y[i] = py + (X * axisrot__ddl_round(t9) + Y * axisrot__ddl_round(t10) + Z * axisrot__ddl_round(t13));
+		z[i] = pz + (X * axisrot__ddl_round(t14) + Y * axisrot__ddl_round(t15) + Z * axisrot__ddl_round(t16));
 	}
 }
 

@@ -59,12 +59,12 @@ static int SFX(axis_matrix_of)(const SFX(axis_api_t) *api, int unit, ldmat_t out
 }
 
 static void SFX(axis_matrix_checks)(const SFX(axis_api_t) *api, const SFX(axis_in_t) *in, int unit,
-				    ldmat_t re, ldmat_t rr)
+				    ldmat_t re, ldmat_t rt, ldmat_t rr)
 {
 	const char *st = api->style, *fn = unit ? "axis_matrix_unit" : "axis_matrix";
 	ldmat_t M, X;
 	ck_assert_int_eq(SFX(axis_matrix_of)(api, unit, M, in, in->u, in->v, in->w, in->theta), AXISROT_OK);
-	SFX(matrix_agreement)(st, fn, M, re, rr, 3, 0);
+	SFX(matrix_agreement)(st, fn, M, re, rt, rr, 3, 0);
 	SFX(rotation_defects)(st, fn, M);
 	ck_assert_int_eq(SFX(axis_matrix_of)(api, unit, X, in, in->u, in->v, in->w, -in->theta), AXISROT_OK);
 	SFX(inverse_defect)(st, fn, M, X, 3, 0);
@@ -144,8 +144,8 @@ static void SFX(axis_point_checks)(const SFX(axis_api_t) *api, const SFX(axis_in
 {
 	const char *st = api->style, *fn = unit ? "axis_point_unit" : "axis_point";
 	T p[3], back[3];
-	long double pe[3], pr[3], g[3], want[3] = {in->x, in->y, in->z}, scale;
-	ref_point(pe, pr, BITS, in->x, in->y, in->z, 0, 0, 0, in->u, in->v, in->w, in->theta);
+	long double pe[3], pt[3], pr[3], g[3], want[3] = {in->x, in->y, in->z}, scale;
+	ref_point_tail(pe, pt, pr, BITS, in->x, in->y, in->z, 0, 0, 0, in->u, in->v, in->w, in->theta);
 	scale = fmaxl(SFX(max3)(want), SFX(max3)(pe));
 	if (unit) {
 		api->point_unit(p, in->x, in->y, in->z, in->u, in->v, in->w, in->theta);
@@ -154,7 +154,7 @@ static void SFX(axis_point_checks)(const SFX(axis_api_t) *api, const SFX(axis_in
 		ck_assert_int_eq(api->point(p, in->x, in->y, in->z, in->u, in->v, in->w, in->theta), AXISROT_OK);
 		ck_assert_int_eq(api->point(back, p[0], p[1], p[2], in->u, in->v, in->w, -in->theta), AXISROT_OK);
 	}
-	SFX(point_agreement)(st, fn, p, pe, pr, scale);
+	SFX(point_agreement)(st, fn, p, pe, pt, pr, scale);
 	g[0] = back[0], g[1] = back[1], g[2] = back[2];
 	measure(metric(TNAME, st, fn, "roundtrip"), SFX(point_dist)(g, want, scale));
 }
@@ -162,7 +162,7 @@ static void SFX(axis_point_checks)(const SFX(axis_api_t) *api, const SFX(axis_in
 static void SFX(axis_sample)(int iter)
 {
 	SFX(axis_in_t) in, un;
-	ldmat_t re, rr, ue, ur;
+	ldmat_t re, rt, rr, ue, ut, ur;
 	SFX(draw_axis)(&in, 0);
 	SFX(draw_axis)(&un, 1);
 	measure_context(iter, "%s: u,v,w = %La %La %La; x,y,z = %La %La %La; theta = %La;"
@@ -171,15 +171,15 @@ static void SFX(axis_sample)(int iter)
 			(long double)in.y, (long double)in.z, (long double)in.theta,
 			(long double)un.u, (long double)un.v, (long double)un.w, (long double)un.x,
 			(long double)un.y, (long double)un.z, (long double)un.theta);
-	ref_line(re, rr, BITS, 0, 0, 0, in.u, in.v, in.w, in.theta);
-	ref_line(ue, ur, BITS, 0, 0, 0, un.u, un.v, un.w, un.theta);
+	ref_line_tail(re, rt, rr, BITS, 0, 0, 0, in.u, in.v, in.w, in.theta);
+	ref_line_tail(ue, ut, ur, BITS, 0, 0, 0, un.u, un.v, un.w, un.theta);
 	{
 		T d[3] = {un.u, un.v, un.w};
 		SFX(direction_share)("axis_matrix_unit", d, un.theta, ue);
 	}
 	for (int s = 0; s < 2; s++) {
-		SFX(axis_matrix_checks)(&SFX(axis_apis)[s], &in, 0, re, rr);
-		SFX(axis_matrix_checks)(&SFX(axis_apis)[s], &un, 1, ue, ur);
+		SFX(axis_matrix_checks)(&SFX(axis_apis)[s], &in, 0, re, rt, rr);
+		SFX(axis_matrix_checks)(&SFX(axis_apis)[s], &un, 1, ue, ut, ur);
 		SFX(axis_point_checks)(&SFX(axis_apis)[s], &in, 0);
 		SFX(axis_point_checks)(&SFX(axis_apis)[s], &un, 1);
 	}

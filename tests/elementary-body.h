@@ -29,7 +29,7 @@ static void SFX(elementary_checks)(const SFX(elem_api_t) *api, const T angle[3])
 		api->r[k](m, angle[k]);
 		SFX(from4)(M[k], m);
 		ref_elementary(re, rr, BITS, k, angle[k]);
-		SFX(matrix_agreement)(st, fn, M[k], re, rr, 4, 0);
+		SFX(matrix_agreement)(st, fn, M[k], re, NULL, rr, 4, 0);
 		SFX(rotation_defects)(st, fn, M[k]);
 		api->r[k](m, -angle[k]);
 		SFX(from4)(X, m);
@@ -40,7 +40,7 @@ static void SFX(elementary_checks)(const SFX(elem_api_t) *api, const T angle[3])
 		(xyz ? api->xyz : api->zyx)(m, angle[0], angle[1], angle[2]);
 		SFX(from4)(X, m);
 		ref_composed(re, rr, BITS, xyz, angle[0], angle[1], angle[2]);
-		SFX(matrix_agreement)(st, fn, X, re, rr, 4, 0);
+		SFX(matrix_agreement)(st, fn, X, re, NULL, rr, 4, 0);
 		SFX(rotation_defects)(st, fn, X);
 		/* equals the product of the library's own R_x, R_y, R_z */
 		if (xyz) {
@@ -68,18 +68,18 @@ static void SFX(step_checks)(T u, T v, T w, T a, T b, T c)
 	re[0][3] = rr[0][3] = -(long double)a;
 	re[1][3] = rr[1][3] = -(long double)b;
 	re[2][3] = rr[2][3] = -(long double)c;
-	SFX(matrix_agreement)("accurate", "t_p1", P, re, rr, 4,
+	SFX(matrix_agreement)("accurate", "t_p1", P, re, NULL, rr, 4,
 			      fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c)));
 
 	ck_assert_int_eq(SFX(axisrot_t_xz)(m, u, v, w), AXISROT_OK);
 	SFX(from4)(xz, m);
 	ref_t_xz(re, rr, BITS, u, v, w);
-	SFX(matrix_agreement)("accurate", "t_xz", xz, re, rr, 4, 0);
+	SFX(matrix_agreement)("accurate", "t_xz", xz, re, NULL, rr, 4, 0);
 	SFX(rotation_defects)("accurate", "t_xz", xz);
 	ck_assert_int_eq(SFX(axisrot_t_z)(m, u, v, w), AXISROT_OK);
 	SFX(from4)(z, m);
 	ref_t_z(re, rr, BITS, u, v, w);
-	SFX(matrix_agreement)("accurate", "t_z", z, re, rr, 4, 0);
+	SFX(matrix_agreement)("accurate", "t_z", z, re, NULL, rr, 4, 0);
 	SFX(rotation_defects)("accurate", "t_z", z);
 	/* T_z T_xz <u,v,w> = (0, 0, sqrt(L)) */
 	mp_matmul(P, z, xz, 4);

@@ -85,7 +85,7 @@ static void SFX(fixed_by_matrix)(const char *style, const char *fn, ldmat_t m,
 }
 
 static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *in,
-				    ldmat_t re, ldmat_t rr)
+				    ldmat_t re, ldmat_t rt, ldmat_t rr)
 {
 	const char *st = api->style, *fn = "line_matrix";
 	T m[4][4], t[4][4];
@@ -93,7 +93,7 @@ static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_i
 	long double p1 = SFX(p1_of)(in);
 	ck_assert_int_eq(api->matrix(m, in->a, in->b, in->c, in->u, in->v, in->w, in->theta), AXISROT_OK);
 	SFX(from4)(M, m);
-	SFX(matrix_agreement)(st, fn, M, re, rr, 4, p1);
+	SFX(matrix_agreement)(st, fn, M, re, rt, rr, 4, p1);
 	SFX(rotation_defects)(st, fn, M);
 	ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, -in->theta), AXISROT_OK);
 	SFX(from4)(X, t);
@@ -179,9 +179,9 @@ static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_i
 			measure(metric(TNAME, st, "two_point_matrix", "vs-direction"), SFX(mat_dist)(X, A, 4, p1));
 			/* against the reference at the direction P2 - P1 (exact) */
 			{
-				ldmat_t te, tr;
-				ref_line(te, tr, BITS, in->a, in->b, in->c, du, dv, dw, in->theta);
-				SFX(matrix_agreement)(st, "two_point_matrix", X, te, tr, 4, p1);
+				ldmat_t te, tt, tr;
+				ref_line_tail(te, tt, tr, BITS, in->a, in->b, in->c, du, dv, dw, in->theta);
+				SFX(matrix_agreement)(st, "two_point_matrix", X, te, tt, tr, 4, p1);
 			}
 			SFX(rotation_defects)(st, "two_point_matrix", X);
 		}
@@ -189,7 +189,7 @@ static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_i
 }
 
 static void SFX(line_unit_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *in,
-				  ldmat_t re, ldmat_t rr)
+				  ldmat_t re, ldmat_t rt, ldmat_t rr)
 {
 	const char *st = api->style, *fn = "line_matrix_unit";
 	T m[4][4], t[4][4];
@@ -197,7 +197,7 @@ static void SFX(line_unit_checks)(const SFX(line_api_t) *api, const SFX(line_in_
 	long double p1 = SFX(p1_of)(in);
 	api->matrix_unit(m, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
 	SFX(from4)(M, m);
-	SFX(matrix_agreement)(st, fn, M, re, rr, 4, p1);
+	SFX(matrix_agreement)(st, fn, M, re, rt, rr, 4, p1);
 	SFX(rotation_defects)(st, fn, M);
 	api->matrix_unit(t, in->a, in->b, in->c, in->u, in->v, in->w, -in->theta);
 	SFX(from4)(X, t);
@@ -228,12 +228,12 @@ static void SFX(line_point_checks)(const SFX(line_api_t) *api, const SFX(line_in
 {
 	const char *st = api->style, *fn = unit ? "line_point_unit" : "line_point";
 	T p[3], back[3], q[3], r[3];
-	long double pe[3], pr[3], scale, g[3], want[3];
-	ref_point(pe, pr, BITS, in->x, in->y, in->z, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
+	long double pe[3], pt[3], pr[3], scale, g[3], want[3];
+	ref_point_tail(pe, pt, pr, BITS, in->x, in->y, in->z, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
 	scale = fmaxl(fmaxl(SFX(p1_of)(in), SFX(max3)(pe)),
 		      fmaxl(fmaxl(fabsl(in->x), fabsl(in->y)), fabsl(in->z)));
 	SFX(call_point)(api, unit, p, in->x, in->y, in->z, in, in->theta, 0);
-	SFX(point_agreement)(st, fn, p, pe, pr, scale);
+	SFX(point_agreement)(st, fn, p, pe, pt, pr, scale);
 	/* by theta, then by -theta: back where it was */
 	SFX(call_point)(api, unit, back, p[0], p[1], p[2], in, -in->theta, 0);
 	g[0] = back[0], g[1] = back[1], g[2] = back[2];
@@ -274,11 +274,11 @@ static void SFX(batch_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *
 				 AXISROT_OK);
 	}
 	for (int k = 0; k < NBATCH; k++) {
-		long double pe[3], pr[3];
+		long double pe[3], pt[3], pr[3];
 		long double s = fmaxl(scale, SFX(max3)((long double[3]){pts[k][0], pts[k][1], pts[k][2]}));
-		ref_point(pe, pr, BITS, pts[k][0], pts[k][1], pts[k][2], in->a, in->b, in->c, in->u, in->v,
+		ref_point_tail(pe, pt, pr, BITS, pts[k][0], pts[k][1], pts[k][2], in->a, in->b, in->c, in->u, in->v,
 			  in->w, in->theta);
-		SFX(point_agreement)(st, fn, out[k], pe, pr, s);
+		SFX(point_agreement)(st, fn, out[k], pe, pt, pr, s);
 		measure(metric(TNAME, st, fn, "soa-vs-aos"),
 			(x[k] != out[k][0]) + (y[k] != out[k][1]) + (z[k] != out[k][2]));
 	}
@@ -296,7 +296,7 @@ static void SFX(batch_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *
 static void SFX(line_sample)(int iter)
 {
 	SFX(line_in_t) in, un;
-	ldmat_t re, rr, ue, ur;
+	ldmat_t re, rt, rr, ue, ut, ur;
 	SFX(draw_line)(&in, 0);
 	SFX(draw_line)(&un, 1);
 	measure_context(iter, "%s: a,b,c = %La %La %La; u,v,w = %La %La %La; x,y,z = %La %La %La;"
@@ -308,15 +308,15 @@ static void SFX(line_sample)(int iter)
 			(long double)un.a, (long double)un.b, (long double)un.c, (long double)un.u,
 			(long double)un.v, (long double)un.w, (long double)un.x, (long double)un.y,
 			(long double)un.z, (long double)un.theta);
-	ref_line(re, rr, BITS, in.a, in.b, in.c, in.u, in.v, in.w, in.theta);
-	ref_line(ue, ur, BITS, un.a, un.b, un.c, un.u, un.v, un.w, un.theta);
+	ref_line_tail(re, rt, rr, BITS, in.a, in.b, in.c, in.u, in.v, in.w, in.theta);
+	ref_line_tail(ue, ut, ur, BITS, un.a, un.b, un.c, un.u, un.v, un.w, un.theta);
 	{
 		T d[3] = {un.u, un.v, un.w};
 		SFX(direction_share)("line_matrix_unit", d, un.theta, ue);
 	}
 	for (int s = 0; s < 2; s++) {
-		SFX(line_matrix_checks)(&SFX(line_apis)[s], &in, re, rr);
-		SFX(line_unit_checks)(&SFX(line_apis)[s], &un, ue, ur);
+		SFX(line_matrix_checks)(&SFX(line_apis)[s], &in, re, rt, rr);
+		SFX(line_unit_checks)(&SFX(line_apis)[s], &un, ue, ut, ur);
 		SFX(line_point_checks)(&SFX(line_apis)[s], &in, 0);
 		SFX(line_point_checks)(&SFX(line_apis)[s], &un, 1);
 		SFX(batch_checks)(&SFX(line_apis)[s], &in, 0);

@@ -65,21 +65,28 @@ static void mat_transpose3(mat_t r, mat_t x)
 			mpfr_set(r[i][j], (i < 3 && j < 3) ? x[j][i] : x[i][j], MPFR_RNDN);
 }
 
-static void get(long double *exact, long double *rounded, int bits, mpfr_srcptr x)
+static void get_tail(long double *exact, long double *tail, long double *rounded, int bits, mpfr_srcptr x)
 {
 	mpfr_t r;
 	*exact = mpfr_get_ld(x, MPFR_RNDN);
+	if (tail) {
+		mpfr_init2(r, REF_PREC);
+		mpfr_set_ld(r, *exact, MPFR_RNDN);
+		mpfr_sub(r, x, r, MPFR_RNDN);
+		*tail = mpfr_get_ld(r, MPFR_RNDN);
+		mpfr_clear(r);
+	}
 	mpfr_init2(r, bits);
 	mpfr_set(r, x, MPFR_RNDN);
 	*rounded = mpfr_get_ld(r, MPFR_RNDN);
 	mpfr_clear(r);
 }
 
-static void mat_get(ldmat_t exact, ldmat_t rounded, int bits, mat_t m)
+static void mat_get(ldmat_t exact, ldmat_t tail, ldmat_t rounded, int bits, mat_t m)
 {
 	for (int i = 0; i < 4; i++)
 		for (int j = 0; j < 4; j++)
-			get(&exact[i][j], &rounded[i][j], bits, m[i][j]);
+			get_tail(&exact[i][j], tail ? &tail[i][j] : NULL, &rounded[i][j], bits, m[i][j]);
 }
 
 /* R_x (axis 0), R_y, R_z as the article writes them */
@@ -166,19 +173,32 @@ static void product(mat_t acc, long double a, long double b, long double c,
 	mat_clear(tp1); mat_clear(txz); mat_clear(tz); mat_clear(rz); mat_clear(inv);
 }
 
-void ref_line(ldmat_t exact, ldmat_t rounded, int bits, long double a, long double b,
-	      long double c, long double u, long double v, long double w, long double theta)
+void ref_line_tail(ldmat_t exact, ldmat_t tail, ldmat_t rounded, int bits, long double a, long double b,
+		   long double c, long double u, long double v, long double w, long double theta)
 {
 	mat_t acc;
 	mat_init(acc);
 	product(acc, a, b, c, u, v, w, theta);
-	mat_get(exact, rounded, bits, acc);
+	mat_get(exact, tail, rounded, bits, acc);
 	mat_clear(acc);
+}
+
+void ref_line(ldmat_t exact, ldmat_t rounded, int bits, long double a, long double b,
+	      long double c, long double u, long double v, long double w, long double theta)
+{
+	ref_line_tail(exact, NULL, rounded, bits, a, b, c, u, v, w, theta);
 }
 
 void ref_point(long double exact[3], long double rounded[3], int bits,
 	       long double x, long double y, long double z, long double a, long double b,
 	       long double c, long double u, long double v, long double w, long double theta)
+{
+	ref_point_tail(exact, NULL, rounded, bits, x, y, z, a, b, c, u, v, w, theta);
+}
+
+void ref_point_tail(long double exact[3], long double tail[3], long double rounded[3], int bits,
+		    long double x, long double y, long double z, long double a, long double b,
+		    long double c, long double u, long double v, long double w, long double theta)
 {
 	mat_t acc;
 	mpfr_t s, q[3];
@@ -192,7 +212,7 @@ void ref_point(long double exact[3], long double rounded[3], int bits,
 		mpfr_set(s, acc[i][3], MPFR_RNDN);
 		for (int j = 0; j < 3; j++)
 			mpfr_fma(s, acc[i][j], q[j], s, MPFR_RNDN);
-		get(&exact[i], &rounded[i], bits, s);
+		get_tail(&exact[i], tail ? &tail[i] : NULL, &rounded[i], bits, s);
 	}
 	mpfr_clears(s, q[0], q[1], q[2], (mpfr_ptr)0);
 	mat_clear(acc);
@@ -239,7 +259,7 @@ void ref_elementary(ldmat_t exact, ldmat_t rounded, int bits, int axis, long dou
 	mpfr_init2(t, REF_PREC);
 	mpfr_set_ld(t, angle, MPFR_RNDN);
 	elementary(m, axis, t);
-	mat_get(exact, rounded, bits, m);
+	mat_get(exact, NULL, rounded, bits, m);
 	mpfr_clear(t);
 	mat_clear(m);
 }
@@ -261,7 +281,7 @@ void ref_composed(ldmat_t exact, ldmat_t rounded, int bits, int xyz, long double
 		elementary(r, axis, t);
 		mat_lmul(acc, r);
 	}
-	mat_get(exact, rounded, bits, acc);
+	mat_get(exact, NULL, rounded, bits, acc);
 	mpfr_clear(t);
 	mat_clear(r);
 	mat_clear(acc);
@@ -279,7 +299,7 @@ static void step_matrix(ldmat_t exact, ldmat_t rounded, int bits, int z, long do
 	mpfr_set_ld(V, v, MPFR_RNDN);
 	mpfr_set_ld(W, w, MPFR_RNDN);
 	steps(txz, tz, U, V, W);
-	mat_get(exact, rounded, bits, z ? tz : txz);
+	mat_get(exact, NULL, rounded, bits, z ? tz : txz);
 	mpfr_clears(U, V, W, (mpfr_ptr)0);
 	mat_clear(txz);
 	mat_clear(tz);

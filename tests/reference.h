@@ -18,6 +18,13 @@ void ref_line(ldmat_t exact, ldmat_t rounded, int bits, long double a, long doub
 void ref_point(long double exact[3], long double rounded[3], int bits,
 	       long double x, long double y, long double z, long double a, long double b,
 	       long double c, long double u, long double v, long double w, long double theta);
+/* The same, with the tails: exact + tail is the result to about 128 bits,
+   for errors in long double finer than an ulp. */
+void ref_line_tail(ldmat_t exact, ldmat_t tail, ldmat_t rounded, int bits, long double a, long double b,
+		   long double c, long double u, long double v, long double w, long double theta);
+void ref_point_tail(long double exact[3], long double tail[3], long double rounded[3], int bits,
+		    long double x, long double y, long double z, long double a, long double b,
+		    long double c, long double u, long double v, long double w, long double theta);
 /* The unit formula cos I + (1 - cos) d d^T + sin [d]x evaluated exactly at
    d = <u,v,w> as given, not normalized: what a unit-form function would
    return with no rounding at all, for a direction that is not exactly unit. */

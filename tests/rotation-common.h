@@ -27,30 +27,39 @@ static __attribute__((unused)) long double SFX(entry_scale)(ldmat_t want, int i,
 	return j == 3 && i < 3 ? fmaxl(p1, fabsl(want[i][j])) : 1;
 }
 
-/* max normwise distance between two n x n matrices, in ulps */
-static __attribute__((unused)) long double SFX(mat_dist)(ldmat_t got, ldmat_t want, int n, long double p1)
+/* max normwise distance between two n x n matrices, in ulps; against
+   want + tail where tail is not NULL */
+static __attribute__((unused)) long double SFX(mat_dist_tail)(ldmat_t got, ldmat_t want, ldmat_t tail, int n,
+							 long double p1)
 {
 	long double worst = 0;
 	for (int i = 0; i < n; i++)
 		for (int j = 0; j < n; j++) {
-			long double d = ulps_of(got[i][j], want[i][j], SFX(entry_scale)(want, i, j, p1), EPS);
+			long double d = ulps_of_tail(got[i][j], want[i][j], tail ? tail[i][j] : 0,
+						     SFX(entry_scale)(want, i, j, p1), EPS);
 			if (d > worst)
 				worst = d;
 		}
 	return worst;
 }
 
+static __attribute__((unused)) long double SFX(mat_dist)(ldmat_t got, ldmat_t want, int n, long double p1)
+{
+	return SFX(mat_dist_tail)(got, want, NULL, n, p1);
+}
+
 static ldmat_t SFX(identity) = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
 
-/* agreement with the reference: normwise per matrix, componentwise per entry */
+/* agreement with the reference: normwise per matrix (against exact + tail,
+   tail NULL: 0), componentwise per entry */
 static __attribute__((unused)) void SFX(matrix_agreement)(const char *style, const char *fn, ldmat_t got,
-				  ldmat_t exact, ldmat_t rounded, int n, long double p1)
+				  ldmat_t exact, ldmat_t tail, ldmat_t rounded, int n, long double p1)
 {
 	metric_t *comp = metric(TNAME, style, fn, "comp");
 	for (int i = 0; i < n; i++)
 		for (int j = 0; j < n; j++)
 			measure(comp, ulps_comp(got[i][j], rounded[i][j], EPS, TINY));
-	measure(metric(TNAME, style, fn, "norm"), SFX(mat_dist)(got, exact, n, p1));
+	measure(metric(TNAME, style, fn, "norm"), SFX(mat_dist_tail)(got, exact, tail, n, p1));
 }
 
 /* the 3x3 block is a rotation */
@@ -87,14 +96,16 @@ static __attribute__((unused)) long double SFX(point_dist)(const long double got
 }
 
 static __attribute__((unused)) void SFX(point_agreement)(const char *style, const char *fn, const T got[3],
-				 const long double exact[3], const long double rounded[3],
-				 long double scale)
+				 const long double exact[3], const long double tail[3],
+				 const long double rounded[3], long double scale)
 {
-	long double g[3] = {got[0], got[1], got[2]};
+	long double worst = 0, s = fmaxl(scale, SFX(max3)(exact));
 	metric_t *comp = metric(TNAME, style, fn, "comp");
-	for (int i = 0; i < 3; i++)
+	for (int i = 0; i < 3; i++) {
 		measure(comp, ulps_comp(got[i], rounded[i], EPS, TINY));
-	measure(metric(TNAME, style, fn, "norm"), SFX(point_dist)(g, exact, fmaxl(scale, SFX(max3)(exact))));
+		worst = fmaxl(worst, ulps_of_tail(got[i], exact[i], tail[i], s, EPS));
+	}
+	measure(metric(TNAME, style, fn, "norm"), worst);
 }
 
 /* A direction of unit length in T, normalized in T as a caller would. */

@@ -19,6 +19,20 @@ static inline long double ulps_of(long double got, long double want, long double
 	return fabsl(got - want) / ldexpl(eps, e - 1);
 }
 
+/* The same against want + tail, a reference finer than the format:
+   got - want is exact where got is near want (Sterbenz). */
+static inline long double ulps_of_tail(long double got, long double want, long double tail,
+				       long double scale, long double eps)
+{
+	int e;
+	if (got == want && tail == 0)
+		return 0;
+	if (!(scale >= 1e-4000L))
+		scale = 1e-4000L;
+	(void)frexpl(scale, &e);
+	return fabsl((got - want) - tail) / ldexpl(eps, e - 1);
+}
+
 /* Componentwise: |got - r| in ulps of r, the correctly rounded value, in a
    format with epsilon eps and smallest subnormal tiny. */
 static inline long double ulps_comp(long double got, long double r, long double eps, long double tiny)

@@ -45,6 +45,203 @@ static inline int md__finitel(const long double *x, int n)
 	return 1;
 }
 
+/* Double-word arithmetic: a value is the unevaluated sum hi + lo.  Sums
+   and products do not renormalize, so lo may reach a few ulps of hi (more
+   after a cancellation); every operation uses both parts, and the result
+   is rounded once, as hi + lo.  Sums by Knuth's two-sum and products by fma
+   (here by Dekker's split, exact in the precision of long double)
+   are exact; the rest rounds to about twice the precision of long double.  It
+   needs round to nearest and no contraction or reassociation by the
+   compiler (no -ffast-math). */
+#if defined(__GNUC__)
+#define md__ddl_INLINE static inline __attribute__((always_inline))
+#else
+#define md__ddl_INLINE static inline
+#endif
+typedef struct {
+	long double hi, lo;
+} md__ddl;
+
+md__ddl_INLINE md__ddl md__ddl_make(long double hi, long double lo)
+{
+	md__ddl r;
+	r.hi = hi;
+	r.lo = lo;
+	return r;
+}
+
+/* the value rounded to long double */
+md__ddl_INLINE long double md__ddl_round(md__ddl x)
+{
+	return x.hi + x.lo;
+}
+
+/* a + b renormalized, for |a| >= |b| or a = 0 */
+md__ddl_INLINE md__ddl md__ddl_fast(long double a, long double b)
+{
+	long double s = a + b;
+	return md__ddl_make(s, b - (s - a));
+}
+
+md__ddl_INLINE md__ddl md__ddl_add_dd(long double a, long double b)
+{
+	long double s = a + b, bb = s - a;
+	return md__ddl_make(s, (a - (s - bb)) + (b - bb));
+}
+
+md__ddl_INLINE md__ddl md__ddl_add_qd(md__ddl x, long double b)
+{
+	md__ddl s = md__ddl_add_dd(x.hi, b);
+	return md__ddl_make(s.hi, s.lo + x.lo);
+}
+
+md__ddl_INLINE md__ddl md__ddl_add_qq(md__ddl x, md__ddl y)
+{
+	md__ddl s = md__ddl_add_dd(x.hi, y.hi);
+	return md__ddl_make(s.hi, s.lo + (x.lo + y.lo));
+}
+
+md__ddl_INLINE md__ddl md__ddl_neg(md__ddl x)
+{
+	return md__ddl_make(-x.hi, -x.lo);
+}
+
+md__ddl_INLINE md__ddl md__ddl_sub_dd(long double a, long double b)
+{
+	return md__ddl_add_dd(a, -b);
+}
+
+md__ddl_INLINE md__ddl md__ddl_sub_qd(md__ddl x, long double b)
+{
+	return md__ddl_add_qd(x, -b);
+}
+
+md__ddl_INLINE md__ddl md__ddl_sub_dq(long double a, md__ddl y)
+{
+	return md__ddl_add_qd(md__ddl_neg(y), a);
+}
+
+md__ddl_INLINE md__ddl md__ddl_sub_qq(md__ddl x, md__ddl y)
+{
+	return md__ddl_add_qq(x, md__ddl_neg(y));
+}
+
+/* Veltkamp's split: hi holds the upper half of the bits of a, lo = a - hi;
+   scaled down first where the product by the splitter would overflow */
+md__ddl_INLINE md__ddl md__ddl_split(long double a)
+{
+	const long double splitter = (long double)(1ULL << ((LDBL_MANT_DIG + 1) / 2)) + 1, two64 = 18446744073709551616.0L;
+	const int big = fabsl(a) > LDBL_MAX / two64;
+	long double down = big ? 1 / two64 : 1, up = big ? two64 : 1;
+	long double as = a * down, c = splitter * as, hi = (c - (c - as)) * up;
+	return md__ddl_make(hi, a - hi);
+}
+
+/* Dekker's exact product */
+md__ddl_INLINE md__ddl md__ddl_mul_dd(long double a, long double b)
+{
+	md__ddl x = md__ddl_split(a), y = md__ddl_split(b);
+	long double p = a * b;
+	return md__ddl_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);
+}
+
+md__ddl_INLINE md__ddl md__ddl_mul_qd(md__ddl x, long double b)
+{
+	md__ddl p = md__ddl_mul_dd(x.hi, b);
+	return md__ddl_make(p.hi, p.lo + x.lo * b);
+}
+
+md__ddl_INLINE md__ddl md__ddl_mul_qq(md__ddl x, md__ddl y)
+{
+	md__ddl p = md__ddl_mul_dd(x.hi, y.hi);
+	return md__ddl_make(p.hi, p.lo + (x.hi * y.lo + x.lo * y.hi));
+}
+
+/* quotients: q = a / b, then the remainder a - q b, computed exactly
+   (Sterbenz), divided by b */
+md__ddl_INLINE md__ddl md__ddl_div_dd(long double a, long double b)
+{
+	long double q = a / b;
+	md__ddl m = md__ddl_mul_dd(q, b);
+	return md__ddl_fast(q, ((a - m.hi) - m.lo) / b);
+}
+
+md__ddl_INLINE md__ddl md__ddl_div_qd(md__ddl x, long double b)
+{
+	long double q = x.hi / b;
+	md__ddl m = md__ddl_mul_dd(q, b);
+	return md__ddl_fast(q, (((x.hi - m.hi) - m.lo) + x.lo) / b);
+}
+
+md__ddl_INLINE md__ddl md__ddl_div_dq(long double a, md__ddl y)
+{
+	long double q = a / y.hi;
+	md__ddl m = md__ddl_mul_qd(y, q);
+	return md__ddl_fast(q, ((a - m.hi) - m.lo) / y.hi);
+}
+
+md__ddl_INLINE md__ddl md__ddl_div_qq(md__ddl x, md__ddl y)
+{
+	long double q = x.hi / y.hi;
+	md__ddl m = md__ddl_mul_qd(y, q);
+	return md__ddl_fast(q, (((x.hi - m.hi) - m.lo) + x.lo) / y.hi);
+}
+
+/* one Newton step from the rounded square root; x >= 0 */
+md__ddl_INLINE md__ddl md__ddl_sqrt_q(md__ddl x)
+{
+	long double s = sqrtl(x.hi);
+	md__ddl m;
+	if (s == 0)
+		return md__ddl_make(s, 0);
+	m = md__ddl_mul_dd(s, s);
+	return md__ddl_fast(s, (((x.hi - m.hi) - m.lo) + x.lo) / (2 * s));
+}
+
+md__ddl_INLINE md__ddl md__ddl_sqrt_d(long double a)
+{
+	return md__ddl_sqrt_q(md__ddl_make(a, 0));
+}
+
+/* sin and cos of x as double-words.  x is reduced by Cody and Waite's
+   k pi/2 in four parts, the first three 33 bits long so that their
+   products by the integer k are exact for |x| <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L), and x - k p1 too
+   (Sterbenz); then Taylor series on [-pi/4, pi/4], their leading terms
+   in double-word.  Beyond, the rounded libm values. */
+typedef struct {
+	md__ddl s, c;
+} md__ddl_sc;
+
+static inline md__ddl_sc md__ddl_sincos(long double x)
+{
+	md__ddl_sc out;
+	md__ddl r, r2, sr, cr;
+	long double k, z, ts, tc;
+	if (!(fabsl(x) <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L))) {
+		out.s = md__ddl_make(sinl(x), 0);
+		out.c = md__ddl_make(cosl(x), 0);
+		return out;
+	}
+	k = rintl(x * 0.6366197723675813430755351L);
+	r = md__ddl_sub_dd(x - k * (1686629713.0L / 1073741824.0L), k * (2242054355.0L / 18446744073709551616.0L / 2.0L));
+	r = md__ddl_sub_qd(md__ddl_sub_qd(r, k * (160220439.0L / 18446744073709551616.0L / 4294967296.0L)), k * (7930390980877288517.0L / 18446744073709551616.0L / 18446744073709551616.0L / 274877906944.0L));
+	r2 = md__ddl_mul_qq(r, r);
+	z = r2.hi;
+	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
+	ts = (8.3333333333333333333333333e-03L + z * (-1.9841269841269841269841270e-04L + z * (2.7557319223985890652557319e-06L + z * (-2.5052108385441718775052108e-08L + z * (1.6059043836821614599392377e-10L + z * (-7.6471637318198164759011320e-13L + z * (2.8114572543455207631989456e-15L + z * (-8.2206352466243297169559812e-18L + z * (1.9572941063391261230847574e-20L + z * -3.8681701706306840377169119e-23L)))))))));
+	sr = md__ddl_add_qd(md__ddl_add_qq(r, md__ddl_mul_qq(md__ddl_mul_qq(r2, r), md__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)))), ts * z * z * r.hi);
+	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
+	tc = (1.3888888888888888888888889e-03L + z * (-2.4801587301587301587301587e-05L + z * (2.7557319223985890652557319e-07L + z * (-2.0876756987868098979210090e-09L + z * (1.1470745597729724713851698e-11L + z * (-4.7794773323873852974382075e-14L + z * (1.5619206968586226462216364e-16L + z * (-4.1103176233121648584779906e-19L + z * (8.8967913924505732867488974e-22L + z * -1.6117375710961183490487133e-24L)))))))));
+	cr = md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qd(md__ddl_mul_qd(r2, -0.5), 1), md__ddl_mul_qq(md__ddl_mul_qq(r2, r2), md__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
+	switch ((long long)k & 3) {
+	case 0: out.s = sr; out.c = cr; break;
+	case 1: out.s = cr; out.c = md__ddl_neg(sr); break;
+	case 2: out.s = md__ddl_neg(sr); out.c = md__ddl_neg(cr); break;
+	default: out.s = md__ddl_neg(cr); out.c = sr; break;
+	}
+	return out;
+}
+
 /* md_line_matrix_unitl -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
@@ -53,36 +250,42 @@ void md_line_matrix_unitl(long double m[4][4], long double a, long double b,
 	long double c, long double u, long double v, long double w,
 	long double theta)
 {
-	const long double t0 = theta * 0.5L;
-	const long double sh = sinl(t0);
-	const long double ch = cosl(t0);
-	const long double t1 = sh * 2.0L;
-	const long double S = ch * t1;
-	const long double K = sh * t1;
-	const long double t2 = u * u;
-	const long double t3 = K * (u * v);
-	const long double t4 = w * S;
-	const long double t5 = K * (u * w);
-	const long double t6 = v * S;
-	const long double t7 = v * v;
-	const long double t8 = w * w;
-	const long double t9 = b * v;
-	const long double t10 = c * w;
-	const long double t11 = K * (v * w);
-	const long double t12 = u * S;
-	const long double t13 = a * u;
-	m[0][0] = fmal(K, t2 - 1.0L, 1.0L);
-	m[0][1] = t3 - t4;
-	m[0][2] = t5 + t6;
-	m[0][3] = fmal(K, fmal(a, t7 + t8, -(u * (t9 + t10))), S * (fmal(b, w, -(c * v))));
-	m[1][0] = t3 + t4;
-	m[1][1] = fmal(K, t7 - 1.0L, 1.0L);
-	m[1][2] = t11 - t12;
-	m[1][3] = fmal(K, fmal(b, t2 + t8, -(v * (t10 + t13))), S * (fmal(c, u, -(a * w))));
-	m[2][0] = t5 - t6;
-	m[2][1] = t11 + t12;
-	m[2][2] = fmal(K, t8 - 1.0L, 1.0L);
-	m[2][3] = fmal(K, fmal(c, t2 + t7, -(w * (t9 + t13))), S * (fmal(a, v, -(b * u))));
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(v, v), md__ddl_mul_dd(u, u))), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl U = md__ddl_mul_qd(rl, u);
+	const md__ddl V = md__ddl_mul_qd(rl, v);
+	const md__ddl W = md__ddl_mul_qd(rl, w);
+	const long double t0 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t0);
+	const md__ddl sh = trig.s;
+	const md__ddl ch = trig.c;
+	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t1);
+	const md__ddl K = md__ddl_mul_qq(sh, t1);
+	const md__ddl t2 = md__ddl_mul_qq(U, U);
+	const md__ddl t3 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, V));
+	const md__ddl t4 = md__ddl_mul_qq(W, S);
+	const md__ddl t5 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, W));
+	const md__ddl t6 = md__ddl_mul_qq(V, S);
+	const md__ddl t7 = md__ddl_mul_qq(V, V);
+	const md__ddl t8 = md__ddl_mul_qq(W, W);
+	const md__ddl t9 = md__ddl_mul_qd(V, b);
+	const md__ddl t10 = md__ddl_mul_qd(W, c);
+	const md__ddl t11 = md__ddl_mul_qq(K, md__ddl_mul_qq(V, W));
+	const md__ddl t12 = md__ddl_mul_qq(U, S);
+	const md__ddl t13 = md__ddl_mul_qd(U, a);
+	m[0][0] = md__ddl_round(md__ddl_add_qd(md__ddl_mul_qq(K, md__ddl_sub_qd(t2, 1.0L)), 1.0L));
+	m[0][1] = md__ddl_round(md__ddl_sub_qq(t3, t4));
+	m[0][2] = md__ddl_round(md__ddl_add_qq(t5, t6));
+	m[0][3] = md__ddl_round(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t7, t8), a), md__ddl_mul_qq(U, md__ddl_add_qq(t9, t10)))), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qd(W, b), md__ddl_mul_qd(V, c)))));
+	m[1][0] = md__ddl_round(md__ddl_add_qq(t3, t4));
+	m[1][1] = md__ddl_round(md__ddl_add_qd(md__ddl_mul_qq(K, md__ddl_sub_qd(t7, 1.0L)), 1.0L));
+	m[1][2] = md__ddl_round(md__ddl_sub_qq(t11, t12));
+	m[1][3] = md__ddl_round(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t2, t8), b), md__ddl_mul_qq(V, md__ddl_add_qq(t10, t13)))), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qd(U, c), md__ddl_mul_qd(W, a)))));
+	m[2][0] = md__ddl_round(md__ddl_sub_qq(t5, t6));
+	m[2][1] = md__ddl_round(md__ddl_add_qq(t11, t12));
+	m[2][2] = md__ddl_round(md__ddl_add_qd(md__ddl_mul_qq(K, md__ddl_sub_qd(t8, 1.0L)), 1.0L));
+	m[2][3] = md__ddl_round(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t2, t7), c), md__ddl_mul_qq(W, md__ddl_add_qq(t9, t13)))), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qd(V, a), md__ddl_mul_qd(U, b)))));
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -97,19 +300,25 @@ void md_line_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	const long double X = x - a;
-	const long double Y = y - b;
-	const long double Z = z - c;
-	const long double t0 = theta * 0.5L;
-	const long double sh = sinl(t0);
-	const long double ch = cosl(t0);
-	const long double t1 = sh * 2.0L;
-	const long double S = ch * t1;
-	const long double K = sh * t1;
-	const long double t2 = fmal(w, Z, fmal(u, X, v * Y));
-	p[0] = x + (fmal(K, fmal(u, t2, -X), S * (fmal(v, Z, -(w * Y)))));
-	p[1] = y + (fmal(K, fmal(v, t2, -Y), S * (fmal(w, X, -(u * Z)))));
-	p[2] = z + (fmal(K, fmal(w, t2, -Z), S * (fmal(u, Y, -(v * X)))));
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(v, v), md__ddl_mul_dd(u, u))), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl U = md__ddl_mul_qd(rl, u);
+	const md__ddl V = md__ddl_mul_qd(rl, v);
+	const md__ddl W = md__ddl_mul_qd(rl, w);
+	const md__ddl X = md__ddl_sub_dd(x, a);
+	const md__ddl Y = md__ddl_sub_dd(y, b);
+	const md__ddl Z = md__ddl_sub_dd(z, c);
+	const long double t0 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t0);
+	const md__ddl sh = trig.s;
+	const md__ddl ch = trig.c;
+	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t1);
+	const md__ddl K = md__ddl_mul_qq(sh, t1);
+	const md__ddl t2 = md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(U, X), md__ddl_mul_qq(V, Y)), md__ddl_mul_qq(W, Z));
+	p[0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qq(md__ddl_mul_qq(U, t2), X)), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qq(V, Z), md__ddl_mul_qq(W, Y)))), x));
+	p[1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qq(md__ddl_mul_qq(V, t2), Y)), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qq(W, X), md__ddl_mul_qq(U, Z)))), y));
+	p[2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qq(md__ddl_mul_qq(W, t2), Z)), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qq(U, Y), md__ddl_mul_qq(V, X)))), z));
 }
 
 /* md_axis_matrix_unitl -- accurate style.
@@ -119,27 +328,33 @@ void md_line_point_unitl(long double p[3], long double x, long double y,
 void md_axis_matrix_unitl(long double m[3][3], long double u, long double v,
 	long double w, long double theta)
 {
-	const long double t0 = theta * 0.5L;
-	const long double sh = sinl(t0);
-	const long double ch = cosl(t0);
-	const long double t1 = sh * 2.0L;
-	const long double S = ch * t1;
-	const long double K = sh * t1;
-	const long double t2 = K * (u * v);
-	const long double t3 = w * S;
-	const long double t4 = K * (u * w);
-	const long double t5 = v * S;
-	const long double t6 = K * (v * w);
-	const long double t7 = u * S;
-	m[0][0] = fmal(K, fmal(u, u, -1.0L), 1.0L);
-	m[0][1] = t2 - t3;
-	m[0][2] = t4 + t5;
-	m[1][0] = t2 + t3;
-	m[1][1] = fmal(K, fmal(v, v, -1.0L), 1.0L);
-	m[1][2] = t6 - t7;
-	m[2][0] = t4 - t5;
-	m[2][1] = t6 + t7;
-	m[2][2] = fmal(K, fmal(w, w, -1.0L), 1.0L);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(v, v), md__ddl_mul_dd(u, u))), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl U = md__ddl_mul_qd(rl, u);
+	const md__ddl V = md__ddl_mul_qd(rl, v);
+	const md__ddl W = md__ddl_mul_qd(rl, w);
+	const long double t0 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t0);
+	const md__ddl sh = trig.s;
+	const md__ddl ch = trig.c;
+	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t1);
+	const md__ddl K = md__ddl_mul_qq(sh, t1);
+	const md__ddl t2 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, V));
+	const md__ddl t3 = md__ddl_mul_qq(W, S);
+	const md__ddl t4 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, W));
+	const md__ddl t5 = md__ddl_mul_qq(V, S);
+	const md__ddl t6 = md__ddl_mul_qq(K, md__ddl_mul_qq(V, W));
+	const md__ddl t7 = md__ddl_mul_qq(U, S);
+	m[0][0] = md__ddl_round(md__ddl_add_qd(md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(U, U), 1.0L)), 1.0L));
+	m[0][1] = md__ddl_round(md__ddl_sub_qq(t2, t3));
+	m[0][2] = md__ddl_round(md__ddl_add_qq(t4, t5));
+	m[1][0] = md__ddl_round(md__ddl_add_qq(t2, t3));
+	m[1][1] = md__ddl_round(md__ddl_add_qd(md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(V, V), 1.0L)), 1.0L));
+	m[1][2] = md__ddl_round(md__ddl_sub_qq(t6, t7));
+	m[2][0] = md__ddl_round(md__ddl_sub_qq(t4, t5));
+	m[2][1] = md__ddl_round(md__ddl_add_qq(t6, t7));
+	m[2][2] = md__ddl_round(md__ddl_add_qd(md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(W, W), 1.0L)), 1.0L));
 }
 
 /* md_axis_point_unitl -- accurate style.
@@ -150,16 +365,22 @@ void md_axis_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
 {
-	const long double t0 = theta * 0.5L;
-	const long double sh = sinl(t0);
-	const long double ch = cosl(t0);
-	const long double t1 = sh * 2.0L;
-	const long double S = ch * t1;
-	const long double K = sh * t1;
-	const long double t2 = fmal(z, w, fmal(x, u, y * v));
-	p[0] = x + (fmal(K, fmal(u, t2, -x), S * (fmal(z, v, -(y * w)))));
-	p[1] = y + (fmal(K, fmal(v, t2, -y), S * (fmal(x, w, -(z * u)))));
-	p[2] = z + (fmal(K, fmal(w, t2, -z), S * (fmal(y, u, -(x * v)))));
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(v, v), md__ddl_mul_dd(u, u))), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl U = md__ddl_mul_qd(rl, u);
+	const md__ddl V = md__ddl_mul_qd(rl, v);
+	const md__ddl W = md__ddl_mul_qd(rl, w);
+	const long double t0 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t0);
+	const md__ddl sh = trig.s;
+	const md__ddl ch = trig.c;
+	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t1);
+	const md__ddl K = md__ddl_mul_qq(sh, t1);
+	const md__ddl t2 = md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qd(U, x), md__ddl_mul_qd(V, y)), md__ddl_mul_qd(W, z));
+	p[0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(U, t2), x)), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qd(V, z), md__ddl_mul_qd(W, y)))), x));
+	p[1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(V, t2), y)), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qd(W, x), md__ddl_mul_qd(U, z)))), y));
+	p[2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(W, t2), z)), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qd(U, y), md__ddl_mul_qd(V, x)))), z));
 }
 
 /* md_line_points_unitl -- accurate style.
@@ -170,27 +391,33 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const long double t0 = theta * 0.5L;
-	const long double sh = sinl(t0);
-	const long double ch = cosl(t0);
-	const long double t1 = sh * 2.0L;
-	const long double S = ch * t1;
-	const long double K = sh * t1;
-	const long double t2 = K * (fmal(u, u, -1.0L));
-	const long double t3 = K * (u * v);
-	const long double t4 = w * S;
-	const long double t5 = t3 - t4;
-	const long double t6 = K * (u * w);
-	const long double t7 = v * S;
-	const long double t8 = t6 + t7;
-	const long double t9 = t3 + t4;
-	const long double t10 = K * (fmal(v, v, -1.0L));
-	const long double t11 = K * (v * w);
-	const long double t12 = u * S;
-	const long double t13 = t11 - t12;
-	const long double t14 = t6 - t7;
-	const long double t15 = t11 + t12;
-	const long double t16 = K * (fmal(w, w, -1.0L));
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(v, v), md__ddl_mul_dd(u, u))), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl U = md__ddl_mul_qd(rl, u);
+	const md__ddl V = md__ddl_mul_qd(rl, v);
+	const md__ddl W = md__ddl_mul_qd(rl, w);
+	const long double t0 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t0);
+	const md__ddl sh = trig.s;
+	const md__ddl ch = trig.c;
+	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t1);
+	const md__ddl K = md__ddl_mul_qq(sh, t1);
+	const md__ddl t2 = md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(U, U), 1.0L));
+	const md__ddl t3 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, V));
+	const md__ddl t4 = md__ddl_mul_qq(W, S);
+	const md__ddl t5 = md__ddl_sub_qq(t3, t4);
+	const md__ddl t6 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, W));
+	const md__ddl t7 = md__ddl_mul_qq(V, S);
+	const md__ddl t8 = md__ddl_add_qq(t6, t7);
+	const md__ddl t9 = md__ddl_add_qq(t3, t4);
+	const md__ddl t10 = md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(V, V), 1.0L));
+	const md__ddl t11 = md__ddl_mul_qq(K, md__ddl_mul_qq(V, W));
+	const md__ddl t12 = md__ddl_mul_qq(U, S);
+	const md__ddl t13 = md__ddl_sub_qq(t11, t12);
+	const md__ddl t14 = md__ddl_sub_qq(t6, t7);
+	const md__ddl t15 = md__ddl_add_qq(t11, t12);
+	const md__ddl t16 = md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(W, W), 1.0L));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -204,9 +431,9 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (fmal(Z, t8, fmal(X, t2, Y * t5)));
-			res[j][1] = py + (fmal(Z, t13, fmal(X, t9, Y * t10)));
-			res[j][2] = pz + (fmal(Z, t16, fmal(X, t14, Y * t15)));
+			res[j][0] = px + (X * md__ddl_round(t2) + Y * md__ddl_round(t5) + Z * md__ddl_round(t8));
+			res[j][1] = py + (X * md__ddl_round(t9) + Y * md__ddl_round(t10) + Z * md__ddl_round(t13));
+			res[j][2] = pz + (X * md__ddl_round(t14) + Y * md__ddl_round(t15) + Z * md__ddl_round(t16));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -219,9 +446,9 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (fmal(Z, t8, fmal(X, t2, Y * t5)));
-		out[i][1] = py + (fmal(Z, t13, fmal(X, t9, Y * t10)));
-		out[i][2] = pz + (fmal(Z, t16, fmal(X, t14, Y * t15)));
+		out[i][0] = px + (X * md__ddl_round(t2) + Y * md__ddl_round(t5) + Z * md__ddl_round(t8));
+		out[i][1] = py + (X * md__ddl_round(t9) + Y * md__ddl_round(t10) + Z * md__ddl_round(t13));
+		out[i][2] = pz + (X * md__ddl_round(t14) + Y * md__ddl_round(t15) + Z * md__ddl_round(t16));
 	}
 }
 
@@ -233,27 +460,33 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const long double t0 = theta * 0.5L;
-	const long double sh = sinl(t0);
-	const long double ch = cosl(t0);
-	const long double t1 = sh * 2.0L;
-	const long double S = ch * t1;
-	const long double K = sh * t1;
-	const long double t2 = K * (fmal(u, u, -1.0L));
-	const long double t3 = K * (u * v);
-	const long double t4 = w * S;
-	const long double t5 = t3 - t4;
-	const long double t6 = K * (u * w);
-	const long double t7 = v * S;
-	const long double t8 = t6 + t7;
-	const long double t9 = t3 + t4;
-	const long double t10 = K * (fmal(v, v, -1.0L));
-	const long double t11 = K * (v * w);
-	const long double t12 = u * S;
-	const long double t13 = t11 - t12;
-	const long double t14 = t6 - t7;
-	const long double t15 = t11 + t12;
-	const long double t16 = K * (fmal(w, w, -1.0L));
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(v, v), md__ddl_mul_dd(u, u))), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl U = md__ddl_mul_qd(rl, u);
+	const md__ddl V = md__ddl_mul_qd(rl, v);
+	const md__ddl W = md__ddl_mul_qd(rl, w);
+	const long double t0 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t0);
+	const md__ddl sh = trig.s;
+	const md__ddl ch = trig.c;
+	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t1);
+	const md__ddl K = md__ddl_mul_qq(sh, t1);
+	const md__ddl t2 = md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(U, U), 1.0L));
+	const md__ddl t3 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, V));
+	const md__ddl t4 = md__ddl_mul_qq(W, S);
+	const md__ddl t5 = md__ddl_sub_qq(t3, t4);
+	const md__ddl t6 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, W));
+	const md__ddl t7 = md__ddl_mul_qq(V, S);
+	const md__ddl t8 = md__ddl_add_qq(t6, t7);
+	const md__ddl t9 = md__ddl_add_qq(t3, t4);
+	const md__ddl t10 = md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(V, V), 1.0L));
+	const md__ddl t11 = md__ddl_mul_qq(K, md__ddl_mul_qq(V, W));
+	const md__ddl t12 = md__ddl_mul_qq(U, S);
+	const md__ddl t13 = md__ddl_sub_qq(t11, t12);
+	const md__ddl t14 = md__ddl_sub_qq(t6, t7);
+	const md__ddl t15 = md__ddl_add_qq(t11, t12);
+	const md__ddl t16 = md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(W, W), 1.0L));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -268,9 +501,9 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (fmal(Z, t8, fmal(X, t2, Y * t5)));
-			res[j][1] = py + (fmal(Z, t13, fmal(X, t9, Y * t10)));
-			res[j][2] = pz + (fmal(Z, t16, fmal(X, t14, Y * t15)));
+			res[j][0] = px + (X * md__ddl_round(t2) + Y * md__ddl_round(t5) + Z * md__ddl_round(t8));
+			res[j][1] = py + (X * md__ddl_round(t9) + Y * md__ddl_round(t10) + Z * md__ddl_round(t13));
+			res[j][2] = pz + (X * md__ddl_round(t14) + Y * md__ddl_round(t15) + Z * md__ddl_round(t16));
 		}
 		for (int j = 0; j < 8; j++)
 			x[i + j] = res[j][0];
@@ -284,8 +517,8 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (fmal(Z, t8, fmal(X, t2, Y * t5)));
-		y[i] = py + (fmal(Z, t13, fmal(X, t9, Y * t10)));
-		z[i] = pz + (fmal(Z, t16, fmal(X, t14, Y * t15)));
+		x[i] = px + (X * md__ddl_round(t2) + Y * md__ddl_round(t5) + Z * md__ddl_round(t8));
+		y[i] = py + (X * md__ddl_round(t9) + Y * md__ddl_round(t10) + Z * md__ddl_round(t13));
+		z[i] = pz + (X * md__ddl_round(t14) + Y * md__ddl_round(t15) + Z * md__ddl_round(t16));
 	}
 }

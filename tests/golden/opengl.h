@@ -113,24 +113,29 @@ static inline int gl_rot_line_matrixf(float m[4][4], float a, float b, float c,
 static inline void gl_rot_line_matrix_unitf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-	const double t0 = (double)theta * 0.5;
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = (double)u * (double)u;
-	const double t3 = K * ((double)u * (double)v);
-	const double t4 = (double)w * S;
-	const double t5 = K * ((double)u * (double)w);
-	const double t6 = (double)v * S;
-	const double t7 = (double)v * (double)v;
-	const double t8 = (double)w * (double)w;
-	const double t9 = (double)b * (double)v;
-	const double t10 = (double)c * (double)w;
-	const double t11 = K * ((double)v * (double)w);
-	const double t12 = (double)u * S;
-	const double t13 = (double)a * (double)u;
+	const double t2 = U * U;
+	const double t3 = K * (U * V);
+	const double t4 = W * S;
+	const double t5 = K * (U * W);
+	const double t6 = V * S;
+	const double t7 = V * V;
+	const double t8 = W * W;
+	const double t9 = (double)b * V;
+	const double t10 = (double)c * W;
+	const double t11 = K * (V * W);
+	const double t12 = U * S;
+	const double t13 = (double)a * U;
 	m[0][0] = (float)(1.0 + K * (t2 - 1.0));
 	m[0][1] = (float)(t3 + t4);
 	m[0][2] = (float)(t5 - t6);
@@ -143,9 +148,9 @@ static inline void gl_rot_line_matrix_unitf(float m[4][4], float a, float b, flo
 	m[2][1] = (float)(t11 - t12);
 	m[2][2] = (float)(1.0 + K * (t8 - 1.0));
 	m[2][3] = (float)0.0;
-	m[3][0] = (float)(K * ((double)a * (t7 + t8) - (double)u * (t9 + t10)) + S * ((double)b * (double)w - (double)c * (double)v));
-	m[3][1] = (float)(K * ((double)b * (t2 + t8) - (double)v * (t10 + t13)) + S * ((double)c * (double)u - (double)a * (double)w));
-	m[3][2] = (float)(K * ((double)c * (t2 + t7) - (double)w * (t9 + t13)) + S * ((double)a * (double)v - (double)b * (double)u));
+	m[3][0] = (float)(K * ((double)a * (t7 + t8) - U * (t9 + t10)) + S * ((double)b * W - (double)c * V));
+	m[3][1] = (float)(K * ((double)b * (t2 + t8) - V * (t10 + t13)) + S * ((double)c * U - (double)a * W));
+	m[3][2] = (float)(K * ((double)c * (t2 + t7) - W * (t9 + t13)) + S * ((double)a * V - (double)b * U));
 	m[3][3] = (float)1.0;
 }
 
@@ -191,19 +196,24 @@ static inline int gl_rot_line_pointf(float p[3], float x, float y, float z, floa
 static inline void gl_rot_line_point_unitf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
 	const double X = (double)x - (double)a;
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
-	const double t0 = (double)theta * 0.5;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = (double)u * X + (double)v * Y + (double)w * Z;
-	p[0] = (float)((double)x + (K * ((double)u * t2 - X) + S * ((double)v * Z - (double)w * Y)));
-	p[1] = (float)((double)y + (K * ((double)v * t2 - Y) + S * ((double)w * X - (double)u * Z)));
-	p[2] = (float)((double)z + (K * ((double)w * t2 - Z) + S * ((double)u * Y - (double)v * X)));
+	const double t2 = U * X + V * Y + W * Z;
+	p[0] = (float)((double)x + (K * (U * t2 - X) + S * (V * Z - W * Y)));
+	p[1] = (float)((double)y + (K * (V * t2 - Y) + S * (W * X - U * Z)));
+	p[2] = (float)((double)z + (K * (W * t2 - Z) + S * (U * Y - V * X)));
 }
 
 /* gl_rot_axis_matrixf -- accurate style.
@@ -255,27 +265,32 @@ static inline int gl_rot_axis_matrixf(float m[3][3], float u, float v, float w,
 static inline void gl_rot_axis_matrix_unitf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-	const double t0 = (double)theta * 0.5;
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = K * ((double)u * (double)v);
-	const double t3 = (double)w * S;
-	const double t4 = K * ((double)u * (double)w);
-	const double t5 = (double)v * S;
-	const double t6 = K * ((double)v * (double)w);
-	const double t7 = (double)u * S;
-	m[0][0] = (float)(1.0 + K * ((double)u * (double)u - 1.0));
+	const double t2 = K * (U * V);
+	const double t3 = W * S;
+	const double t4 = K * (U * W);
+	const double t5 = V * S;
+	const double t6 = K * (V * W);
+	const double t7 = U * S;
+	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
 	m[0][1] = (float)(t2 + t3);
 	m[0][2] = (float)(t4 - t5);
 	m[1][0] = (float)(t2 - t3);
-	m[1][1] = (float)(1.0 + K * ((double)v * (double)v - 1.0));
+	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
 	m[1][2] = (float)(t6 + t7);
 	m[2][0] = (float)(t4 + t5);
 	m[2][1] = (float)(t6 - t7);
-	m[2][2] = (float)(1.0 + K * ((double)w * (double)w - 1.0));
+	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
 }
 
 /* gl_rot_axis_pointf -- accurate style.
@@ -317,16 +332,21 @@ static inline int gl_rot_axis_pointf(float p[3], float x, float y, float z, floa
 static inline void gl_rot_axis_point_unitf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-	const double t0 = (double)theta * 0.5;
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = (double)x * (double)u + (double)y * (double)v + (double)z * (double)w;
-	p[0] = (float)((double)x + (K * ((double)u * t2 - (double)x) + S * ((double)z * (double)v - (double)y * (double)w)));
-	p[1] = (float)((double)y + (K * ((double)v * t2 - (double)y) + S * ((double)x * (double)w - (double)z * (double)u)));
-	p[2] = (float)((double)z + (K * ((double)w * t2 - (double)z) + S * ((double)y * (double)u - (double)x * (double)v)));
+	const double t2 = (double)x * U + (double)y * V + (double)z * W;
+	p[0] = (float)((double)x + (K * (U * t2 - (double)x) + S * ((double)z * V - (double)y * W)));
+	p[1] = (float)((double)y + (K * (V * t2 - (double)y) + S * ((double)x * W - (double)z * U)));
+	p[2] = (float)((double)z + (K * (W * t2 - (double)z) + S * ((double)y * U - (double)x * V)));
 }
 
 /* gl_rot_two_point_matrixf -- accurate style.
@@ -406,7 +426,7 @@ static inline void gl_rot_rxf(float m[4][4], float alpha)
 	m[1][2] = (float)sa;
 	m[1][3] = (float)0.0;
 	m[2][0] = (float)0.0;
-	m[2][1] = (float)(-sa);
+	m[2][1] = (float)-sa;
 	m[2][2] = (float)ca;
 	m[2][3] = (float)0.0;
 	m[3][0] = (float)0.0;
@@ -425,7 +445,7 @@ static inline void gl_rot_ryf(float m[4][4], float beta)
 	const double sb = sin((double)beta);
 	m[0][0] = (float)cb;
 	m[0][1] = (float)0.0;
-	m[0][2] = (float)(-sb);
+	m[0][2] = (float)-sb;
 	m[0][3] = (float)0.0;
 	m[1][0] = (float)0.0;
 	m[1][1] = (float)1.0;
@@ -453,7 +473,7 @@ static inline void gl_rot_rzf(float m[4][4], float gamma)
 	m[0][1] = (float)sg;
 	m[0][2] = (float)0.0;
 	m[0][3] = (float)0.0;
-	m[1][0] = (float)(-sg);
+	m[1][0] = (float)-sg;
 	m[1][1] = (float)cg;
 	m[1][2] = (float)0.0;
 	m[1][3] = (float)0.0;
@@ -483,7 +503,7 @@ static inline void gl_rot_xyzf(float m[4][4], float alpha, float beta, float gam
 	const double t1 = ca * sb;
 	m[0][0] = (float)(cb * cg);
 	m[0][1] = (float)(cb * sg);
-	m[0][2] = (float)(-sb);
+	m[0][2] = (float)-sb;
 	m[0][3] = (float)0.0;
 	m[1][0] = (float)(cg * t0 - ca * sg);
 	m[1][1] = (float)(ca * cg + sg * t0);
@@ -517,12 +537,12 @@ static inline void gl_rot_zyxf(float m[4][4], float alpha, float beta, float gam
 	m[0][1] = (float)(ca * sg + cg * t0);
 	m[0][2] = (float)(sa * sg - cg * t1);
 	m[0][3] = (float)0.0;
-	m[1][0] = (float)(-(cb * sg));
+	m[1][0] = (float)-(cb * sg);
 	m[1][1] = (float)(ca * cg - sg * t0);
 	m[1][2] = (float)(sg * t1 + sa * cg);
 	m[1][3] = (float)0.0;
 	m[2][0] = (float)sb;
-	m[2][1] = (float)(-(sa * cb));
+	m[2][1] = (float)-(sa * cb);
 	m[2][2] = (float)(ca * cb);
 	m[2][3] = (float)0.0;
 	m[3][0] = (float)0.0;
@@ -549,9 +569,9 @@ static inline void gl_rot_t_p1f(float m[4][4], float a, float b, float c)
 	m[2][1] = (float)0.0;
 	m[2][2] = (float)1.0;
 	m[2][3] = (float)0.0;
-	m[3][0] = (float)(-(double)a);
-	m[3][1] = (float)(-(double)b);
-	m[3][2] = (float)(-(double)c);
+	m[3][0] = (float)-(double)a;
+	m[3][1] = (float)-(double)b;
+	m[3][2] = (float)-(double)c;
 	m[3][3] = (float)1.0;
 }
 
@@ -715,27 +735,32 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)
 {
-	const double t0 = (double)theta * 0.5;
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = K * ((double)u * (double)u - 1.0);
-	const double t3 = K * ((double)u * (double)v);
-	const double t4 = (double)w * S;
+	const double t2 = K * (U * U - 1.0);
+	const double t3 = K * (U * V);
+	const double t4 = W * S;
 	const double t5 = t3 - t4;
-	const double t6 = K * ((double)u * (double)w);
-	const double t7 = (double)v * S;
+	const double t6 = K * (U * W);
+	const double t7 = V * S;
 	const double t8 = t6 + t7;
 	const double t9 = t3 + t4;
-	const double t10 = K * ((double)v * (double)v - 1.0);
-	const double t11 = K * ((double)v * (double)w);
-	const double t12 = (double)u * S;
+	const double t10 = K * (V * V - 1.0);
+	const double t11 = K * (V * W);
+	const double t12 = U * S;
 	const double t13 = t11 - t12;
 	const double t14 = t6 - t7;
 	const double t15 = t11 + t12;
-	const double t16 = K * ((double)w * (double)w - 1.0);
+	const double t16 = K * (W * W - 1.0);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -868,27 +893,32 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, size_t n,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-	const double t0 = (double)theta * 0.5;
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = K * ((double)u * (double)u - 1.0);
-	const double t3 = K * ((double)u * (double)v);
-	const double t4 = (double)w * S;
+	const double t2 = K * (U * U - 1.0);
+	const double t3 = K * (U * V);
+	const double t4 = W * S;
 	const double t5 = t3 - t4;
-	const double t6 = K * ((double)u * (double)w);
-	const double t7 = (double)v * S;
+	const double t6 = K * (U * W);
+	const double t7 = V * S;
 	const double t8 = t6 + t7;
 	const double t9 = t3 + t4;
-	const double t10 = K * ((double)v * (double)v - 1.0);
-	const double t11 = K * ((double)v * (double)w);
-	const double t12 = (double)u * S;
+	const double t10 = K * (V * V - 1.0);
+	const double t11 = K * (V * W);
+	const double t12 = U * S;
 	const double t13 = t11 - t12;
 	const double t14 = t6 - t7;
 	const double t15 = t11 + t12;
-	const double t16 = K * ((double)w * (double)w - 1.0);
+	const double t16 = K * (W * W - 1.0);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];

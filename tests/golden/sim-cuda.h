@@ -55,36 +55,41 @@ __host__ __device__ static inline int sim__finitef(const float *x, int n)
 __host__ __device__ static inline void sim_line_matrix_unitf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-	const double t0 = (double)theta * 0.5;
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = (double)u * (double)u;
-	const double t3 = K * ((double)u * (double)v);
-	const double t4 = (double)w * S;
-	const double t5 = K * ((double)u * (double)w);
-	const double t6 = (double)v * S;
-	const double t7 = (double)v * (double)v;
-	const double t8 = (double)w * (double)w;
-	const double t9 = (double)b * (double)v;
-	const double t10 = (double)c * (double)w;
-	const double t11 = K * ((double)v * (double)w);
-	const double t12 = (double)u * S;
-	const double t13 = (double)a * (double)u;
+	const double t2 = U * U;
+	const double t3 = K * (U * V);
+	const double t4 = W * S;
+	const double t5 = K * (U * W);
+	const double t6 = V * S;
+	const double t7 = V * V;
+	const double t8 = W * W;
+	const double t9 = (double)b * V;
+	const double t10 = (double)c * W;
+	const double t11 = K * (V * W);
+	const double t12 = U * S;
+	const double t13 = (double)a * U;
 	m[0][0] = (float)(1.0 + K * (t2 - 1.0));
 	m[0][1] = (float)(t3 - t4);
 	m[0][2] = (float)(t5 + t6);
-	m[0][3] = (float)(K * ((double)a * (t7 + t8) - (double)u * (t9 + t10)) + S * ((double)b * (double)w - (double)c * (double)v));
+	m[0][3] = (float)(K * ((double)a * (t7 + t8) - U * (t9 + t10)) + S * ((double)b * W - (double)c * V));
 	m[1][0] = (float)(t3 + t4);
 	m[1][1] = (float)(1.0 + K * (t7 - 1.0));
 	m[1][2] = (float)(t11 - t12);
-	m[1][3] = (float)(K * ((double)b * (t2 + t8) - (double)v * (t10 + t13)) + S * ((double)c * (double)u - (double)a * (double)w));
+	m[1][3] = (float)(K * ((double)b * (t2 + t8) - V * (t10 + t13)) + S * ((double)c * U - (double)a * W));
 	m[2][0] = (float)(t5 - t6);
 	m[2][1] = (float)(t11 + t12);
 	m[2][2] = (float)(1.0 + K * (t8 - 1.0));
-	m[2][3] = (float)(K * ((double)c * (t2 + t7) - (double)w * (t9 + t13)) + S * ((double)a * (double)v - (double)b * (double)u));
+	m[2][3] = (float)(K * ((double)c * (t2 + t7) - W * (t9 + t13)) + S * ((double)a * V - (double)b * U));
 	m[3][0] = (float)0.0;
 	m[3][1] = (float)0.0;
 	m[3][2] = (float)0.0;
@@ -98,19 +103,24 @@ __host__ __device__ static inline void sim_line_matrix_unitf(float m[4][4], floa
 __host__ __device__ static inline void sim_line_point_unitf(float p[3], float x, float y, float z, float a,
 	float b, float c, float u, float v, float w, float theta)
 {
+	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double U = (double)u * rl;
+	const double V = (double)v * rl;
+	const double W = (double)w * rl;
 	const double X = (double)x - (double)a;
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
-	const double t0 = (double)theta * 0.5;
+	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
 	const double t1 = sh * 2.0;
 	const double S = ch * t1;
 	const double K = sh * t1;
-	const double t2 = (double)u * X + (double)v * Y + (double)w * Z;
-	p[0] = (float)((double)x + (K * ((double)u * t2 - X) + S * ((double)v * Z - (double)w * Y)));
-	p[1] = (float)((double)y + (K * ((double)v * t2 - Y) + S * ((double)w * X - (double)u * Z)));
-	p[2] = (float)((double)z + (K * ((double)w * t2 - Z) + S * ((double)u * Y - (double)v * X)));
+	const double t2 = U * X + V * Y + W * Z;
+	p[0] = (float)((double)x + (K * (U * t2 - X) + S * (V * Z - W * Y)));
+	p[1] = (float)((double)y + (K * (V * t2 - Y) + S * (W * X - U * Z)));
+	p[2] = (float)((double)z + (K * (W * t2 - Z) + S * (U * Y - V * X)));
 }
 
 #endif /* SIM_ROTATIONS_H */

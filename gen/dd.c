@@ -1,0 +1,375 @@
+/* dd -- the double-word arithmetic that the compensated evaluation of the
+   accurate style prints its nodes with */
+#include "dd.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include <gmp.h>
+#include <mpfr.h>
+
+#include "util.h"
+
+/* Each line of the helpers, with $P for the prefix, $T for the type, $Q
+   for the qualifier and $SQRT for sqrt in the type; lines that begin with
+   "d|" are only for double, "l|" only for long double. */
+static const char *const helpers[] = {
+	"",
+	"/* Double-word arithmetic: a value is the unevaluated sum hi + lo.  Sums",
+	"   and products do not renormalize, so lo may reach a few ulps of hi (more",
+	"   after a cancellation); every operation uses both parts, and the result",
+	"   is rounded once, as hi + lo.  Sums by Knuth's two-sum and products by fma",
+	"l|   (here by Dekker's split, exact in the precision of $T)",
+	"   are exact; the rest rounds to about twice the precision of $T.  It",
+	"   needs round to nearest and no contraction or reassociation by the",
+	"   compiler (no -ffast-math). */",
+	"#if defined(__GNUC__)",
+	"#define $P_INLINE static inline __attribute__((always_inline))",
+	"#else",
+	"#define $P_INLINE static inline",
+	"#endif",
+	"typedef struct {",
+	"\t$T hi, lo;",
+	"} $P;",
+	"",
+	"$Q$P_INLINE $P $P_make($T hi, $T lo)",
+	"{",
+	"\t$P r;",
+	"\tr.hi = hi;",
+	"\tr.lo = lo;",
+	"\treturn r;",
+	"}",
+	"",
+	"/* the value rounded to $T */",
+	"$Q$P_INLINE $T $P_round($P x)",
+	"{",
+	"\treturn x.hi + x.lo;",
+	"}",
+	"",
+	"/* a + b renormalized, for |a| >= |b| or a = 0 */",
+	"$Q$P_INLINE $P $P_fast($T a, $T b)",
+	"{",
+	"\t$T s = a + b;",
+	"\treturn $P_make(s, b - (s - a));",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_add_dd($T a, $T b)",
+	"{",
+	"\t$T s = a + b, bb = s - a;",
+	"\treturn $P_make(s, (a - (s - bb)) + (b - bb));",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_add_qd($P x, $T b)",
+	"{",
+	"\t$P s = $P_add_dd(x.hi, b);",
+	"\treturn $P_make(s.hi, s.lo + x.lo);",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_add_qq($P x, $P y)",
+	"{",
+	"\t$P s = $P_add_dd(x.hi, y.hi);",
+	"\treturn $P_make(s.hi, s.lo + (x.lo + y.lo));",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_neg($P x)",
+	"{",
+	"\treturn $P_make(-x.hi, -x.lo);",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_sub_dd($T a, $T b)",
+	"{",
+	"\treturn $P_add_dd(a, -b);",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_sub_qd($P x, $T b)",
+	"{",
+	"\treturn $P_add_qd(x, -b);",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_sub_dq($T a, $P y)",
+	"{",
+	"\treturn $P_add_qd($P_neg(y), a);",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_sub_qq($P x, $P y)",
+	"{",
+	"\treturn $P_add_qq(x, $P_neg(y));",
+	"}",
+	"",
+	"d|$Q$P_INLINE $P $P_mul_dd($T a, $T b)",
+	"d|{",
+	"d|\t$T p = a * b;",
+	"d|\treturn $P_make(p, fma(a, b, -p));",
+	"d|}",
+	"l|/* Veltkamp's split: hi holds the upper half of the bits of a, lo = a - hi;",
+	"l|   scaled down first where the product by the splitter would overflow */",
+	"l|$Q$P_INLINE $P $P_split($T a)",
+	"l|{",
+	"l|\tconst $T splitter = ($T)(1ULL << ((LDBL_MANT_DIG + 1) / 2)) + 1, two64 = 18446744073709551616.0L;",
+	"l|\tconst int big = fabsl(a) > LDBL_MAX / two64;",
+	"l|\t$T down = big ? 1 / two64 : 1, up = big ? two64 : 1;",
+	"l|\t$T as = a * down, c = splitter * as, hi = (c - (c - as)) * up;",
+	"l|\treturn $P_make(hi, a - hi);",
+	"l|}",
+	"l|",
+	"l|/* Dekker's exact product */",
+	"l|$Q$P_INLINE $P $P_mul_dd($T a, $T b)",
+	"l|{",
+	"l|\t$P x = $P_split(a), y = $P_split(b);",
+	"l|\t$T p = a * b;",
+	"l|\treturn $P_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);",
+	"l|}",
+	"",
+	"$Q$P_INLINE $P $P_mul_qd($P x, $T b)",
+	"{",
+	"\t$P p = $P_mul_dd(x.hi, b);",
+	"\treturn $P_make(p.hi, p.lo + x.lo * b);",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_mul_qq($P x, $P y)",
+	"{",
+	"\t$P p = $P_mul_dd(x.hi, y.hi);",
+	"\treturn $P_make(p.hi, p.lo + (x.hi * y.lo + x.lo * y.hi));",
+	"}",
+	"",
+	"/* quotients: q = a / b, then the remainder a - q b, computed exactly",
+	"   (Sterbenz), divided by b */",
+	"$Q$P_INLINE $P $P_div_dd($T a, $T b)",
+	"{",
+	"\t$T q = a / b;",
+	"\t$P m = $P_mul_dd(q, b);",
+	"\treturn $P_fast(q, ((a - m.hi) - m.lo) / b);",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_div_qd($P x, $T b)",
+	"{",
+	"\t$T q = x.hi / b;",
+	"\t$P m = $P_mul_dd(q, b);",
+	"\treturn $P_fast(q, (((x.hi - m.hi) - m.lo) + x.lo) / b);",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_div_dq($T a, $P y)",
+	"{",
+	"\t$T q = a / y.hi;",
+	"\t$P m = $P_mul_qd(y, q);",
+	"\treturn $P_fast(q, ((a - m.hi) - m.lo) / y.hi);",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_div_qq($P x, $P y)",
+	"{",
+	"\t$T q = x.hi / y.hi;",
+	"\t$P m = $P_mul_qd(y, q);",
+	"\treturn $P_fast(q, (((x.hi - m.hi) - m.lo) + x.lo) / y.hi);",
+	"}",
+	"",
+	"/* one Newton step from the rounded square root; x >= 0 */",
+	"$Q$P_INLINE $P $P_sqrt_q($P x)",
+	"{",
+	"\t$T s = $SQRT(x.hi);",
+	"\t$P m;",
+	"\tif (s == 0)",
+	"\t\treturn $P_make(s, 0);",
+	"\tm = $P_mul_dd(s, s);",
+	"\treturn $P_fast(s, (((x.hi - m.hi) - m.lo) + x.lo) / (2 * s));",
+	"}",
+	"",
+	"$Q$P_INLINE $P $P_sqrt_d($T a)",
+	"{",
+	"\treturn $P_sqrt_q($P_make(a, 0));",
+	"}",
+	"",
+	"/* sin and cos of x as double-words.  x is reduced by Cody and Waite's",
+	"   k pi/2 in four parts, the first three $PBITS bits long so that their",
+	"   products by the integer k are exact for |x| <= $XMAX, and x - k p1 too",
+	"   (Sterbenz); then Taylor series on [-pi/4, pi/4], their leading terms",
+	"   in double-word.  Beyond, the rounded libm values. */",
+	"typedef struct {",
+	"\t$P s, c;",
+	"} $P_sc;",
+	"",
+	"$Qstatic inline $P_sc $P_sincos($T x)",
+	"{",
+	"\t$P_sc out;",
+	"\t$P r, r2, sr, cr;",
+	"\t$T k, z, ts, tc;",
+	"\tif (!($FABS(x) <= $XMAX)) {",
+	"\t\tout.s = $P_make($SIN(x), 0);",
+	"\t\tout.c = $P_make($COS(x), 0);",
+	"\t\treturn out;",
+	"\t}",
+	"d|\t/* to the nearest integer, as rint: adding and subtracting 1.5 2^52 */",
+	"d|\tk = (x * $TWO_OVER_PI + 6755399441055744.0) - 6755399441055744.0;",
+	"l|\tk = rintl(x * $TWO_OVER_PI);",
+	"\tr = $P_sub_dd(x - k * $PIO2_1, k * $PIO2_2);",
+	"\tr = $P_sub_qd($P_sub_qd(r, k * $PIO2_3), k * $PIO2_4);",
+	"\tr2 = $P_mul_qq(r, r);",
+	"\tz = r2.hi;",
+	"\t/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */",
+	"\tts = $SIN_TAIL;",
+	"\tsr = $P_add_qd($P_add_qq(r, $P_mul_qq($P_mul_qq(r2, r), $P_make($INV3F))), ts * z * z * r.hi);",
+	"\t/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */",
+	"\ttc = $COS_TAIL;",
+	"\tcr = $P_add_qd($P_add_qq($P_add_qd($P_mul_qd(r2, -0.5), 1), $P_mul_qq($P_mul_qq(r2, r2), $P_make($INV4F))), -tc * z * z * z);",
+	"\tswitch ((long long)k & 3) {",
+	"\tcase 0: out.s = sr; out.c = cr; break;",
+	"\tcase 1: out.s = cr; out.c = $P_neg(sr); break;",
+	"\tcase 2: out.s = $P_neg(sr); out.c = $P_neg(cr); break;",
+	"\tdefault: out.s = $P_neg(cr); out.c = sr; break;",
+	"\t}",
+	"\treturn out;",
+	"}",
+};
+
+/* v, a number of at most 64 bits, exactly: its integer mantissa divided by
+   powers of two of at most 2^64, each exact in any binary format (C99 and
+   C++11 have no common hexadecimal constant) */
+static void print_exact(FILE *out, mpfr_srcptr v, const char *suffix)
+{
+	mpz_t m;
+	mpfr_exp_t e;
+	char *digits;
+	mpz_init(m);
+	e = mpfr_get_z_2exp(m, v);
+	while (e < 0 && mpz_sgn(m) != 0 && mpz_even_p(m)) {
+		mpz_tdiv_q_2exp(m, m, 1);
+		e++;
+	}
+	if (e > 0) {
+		mpz_mul_2exp(m, m, (mp_bitcnt_t)e);
+		e = 0;
+	}
+	digits = mpz_get_str(NULL, 10, m);
+	fprintf(out, e ? "(%s.0%s" : "%s.0%s", digits, suffix);
+	for (long k = -(long)e; k > 0; k -= 64) {
+		mpz_set_ui(m, 1);
+		mpz_mul_2exp(m, m, (mp_bitcnt_t)(k > 64 ? 64 : k));
+		free(digits);
+		digits = mpz_get_str(NULL, 10, m);
+		fprintf(out, " / %s.0%s", digits, suffix);
+	}
+	if (e)
+		fputc(')', out);
+	free(digits);
+	mpz_clear(m);
+}
+
+/* 1/n as a double-word of p-bit parts: "hi, lo", exactly */
+static void print_pair(FILE *out, long n, int p, const char *suffix)
+{
+	mpfr_t x, hi, lo;
+	mpfr_init2(x, 4 * p);
+	mpfr_inits2((mpfr_prec_t)p, hi, lo, (mpfr_ptr)0);
+	mpfr_set_si(x, n, MPFR_RNDN);
+	mpfr_ui_div(x, 1, x, MPFR_RNDN);
+	mpfr_set(hi, x, MPFR_RNDN);
+	mpfr_sub(x, x, hi, MPFR_RNDN);
+	mpfr_set(lo, x, MPFR_RNDN);
+	print_exact(out, hi, suffix);
+	fputs(", ", out);
+	print_exact(out, lo, suffix);
+	mpfr_clears(x, hi, lo, (mpfr_ptr)0);
+}
+
+/* The constants of the sine and cosine kernel for a type of p bits. */
+typedef struct {
+	mpfr_t pio2[4];        /* pi/2 = p1 + p2 + p3 + p4 */
+} kernel_t;
+
+#define PART_BITS 33
+
+static void kernel_init(kernel_t *k, int p)
+{
+	mpfr_t pi, rest;
+	mpfr_inits2(512, pi, rest, (mpfr_ptr)0);
+	mpfr_const_pi(pi, MPFR_RNDN);
+	mpfr_div_2ui(rest, pi, 1, MPFR_RNDN);
+	for (int i = 0; i < 4; i++) {
+		mpfr_init2(k->pio2[i], i < 3 ? PART_BITS : p);
+		mpfr_set(k->pio2[i], rest, MPFR_RNDN);
+		mpfr_sub(rest, rest, k->pio2[i], MPFR_RNDN);    /* exact at 512 bits */
+	}
+	mpfr_clears(pi, rest, (mpfr_ptr)0);
+	mpfr_free_cache();    /* of pi */
+}
+
+static void kernel_clear(kernel_t *k)
+{
+	for (int i = 0; i < 4; i++)
+		mpfr_clear(k->pio2[i]);
+}
+
+/* Horner's form of sum_j (-1)^j x^j / (first + 2j)! for j < terms, in the
+   type (suffix), with the coefficients to 25 digits. */
+static void print_taylor(FILE *out, int first, int terms, const char *suffix)
+{
+	mpfr_t c;
+	mpfr_init2(c, 128);
+	for (int j = 0; j < terms; j++) {
+		mpfr_fac_ui(c, (unsigned long)(first + 2 * j), MPFR_RNDN);
+		mpfr_ui_div(c, 1, c, MPFR_RNDN);
+		if (j % 2)
+			mpfr_neg(c, c, MPFR_RNDN);
+		if (j)
+			fputs(" + z * ", out);
+		if (j + 1 < terms)
+			fputc('(', out);
+		mpfr_fprintf(out, "%.25Re%s", c, suffix);
+	}
+	for (int j = 1; j < terms; j++)
+		fputc(')', out);
+	mpfr_clear(c);
+}
+
+void dd_print_helpers(FILE *out, const char *prefix, const char *type, const char *qualifier)
+{
+	int ld = strcmp(type, "long double") == 0;
+	kernel_t k;
+	kernel_init(&k, ld ? 64 : 53);
+	for (size_t i = 0; i < sizeof helpers / sizeof helpers[0]; i++) {
+		const char *s = helpers[i];
+		if (s[0] && s[1] == '|') {
+			if ((s[0] == 'l') != ld)
+				continue;
+			s += 2;
+		}
+		for (; *s; s++) {
+			const char *l = ld ? "l" : "", *L = ld ? "L" : "";
+			if (*s != '$') {
+				fputc(*s, out);
+				continue;
+			}
+			if (strncmp(s, "$PIO2_", 6) == 0)
+				print_exact(out, k.pio2[s[6] - '1'], L), s += 6;
+			else if (strncmp(s, "$INV3F", 6) == 0 || strncmp(s, "$INV4F", 6) == 0)
+				print_pair(out, s[4] == '3' ? -6 : 24, ld ? 64 : 53, L), s += 5;
+			else if (strncmp(s, "$PBITS", 6) == 0)
+				fprintf(out, "%d", PART_BITS), s += 5;
+			else if (strncmp(s, "$XMAX", 5) == 0)    /* |k| < 2^20; long double: 2^31 */
+				fputs(ld ? "(LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L)" : "1e6", out), s += 4;
+			else if (strncmp(s, "$TWO_OVER_PI", 12) == 0)
+				fprintf(out, "0.6366197723675813430755351%s", L), s += 11;
+			else if (strncmp(s, "$SIN_TAIL", 9) == 0)
+				print_taylor(out, 5, 10, L), s += 8;
+			else if (strncmp(s, "$COS_TAIL", 9) == 0)
+				print_taylor(out, 6, 10, L), s += 8;
+			else if (strncmp(s, "$P", 2) == 0)
+				fputs(prefix, out), s++;
+			else if (strncmp(s, "$T", 2) == 0)
+				fputs(type, out), s++;
+			else if (strncmp(s, "$Q", 2) == 0)
+				fputs(qualifier, out), s++;
+			else if (strncmp(s, "$SQRT", 5) == 0)
+				fprintf(out, "sqrt%s", l), s += 4;
+			else if (strncmp(s, "$FABS", 5) == 0)
+				fprintf(out, "fabs%s", l), s += 4;
+			else if (strncmp(s, "$SIN", 4) == 0)
+				fprintf(out, "sin%s", l), s += 3;
+			else if (strncmp(s, "$COS", 4) == 0)
+				fprintf(out, "cos%s", l), s += 3;
+			else
+				fatal("internal: unknown placeholder in the double-word helpers");
+		}
+		fputc('\n', out);
+	}
+	kernel_clear(&k);
+}

@@ -1,0 +1,13 @@
+/* dd -- the double-word arithmetic that the compensated evaluation of the
+   accurate style prints its nodes with */
+#ifndef AXISROT_GEN_DD_H
+#define AXISROT_GEN_DD_H
+
+#include <stdio.h>
+
+/* Print the type and helpers named prefix ("axisrot__dd") for type
+   ("double": exact products by fma; "long double": by Dekker's split),
+   each function preceded by qualifier ("" or "__host__ __device__ "). */
+void dd_print_helpers(FILE *out, const char *prefix, const char *type, const char *qualifier);
+
+#endif
