@@ -163,50 +163,6 @@ static void set_targets(fn_ctx_t *c)
 	}
 }
 
-/* Horner cost of p, measured in a scratch tree. */
-static int poly_cost(poly_srcptr p)
-{
-	tree_t t;
-	rel_t none = {0};
-	int bind[NVARS], n, c;
-	tree_init(&t, &none, "double");
-	for (int v = 0; v < NVARS; v++)
-		bind[v] = tree_param(&t, var_name(v), -1);
-	n = horner(&t, p, bind);
-	c = tree_cost(&t, &n, 1);
-	tree_clear(&t);
-	return c;
-}
-
-/* Among p and its reductions by u^2 + v^2 + w^2 = 1 (each square taken as
-   the one to eliminate), the cheapest to evaluate; the first on ties. */
-static void cheapest_on_sphere(poly_ptr p)
-{
-	static const int order[3][3] = {{V_w, V_u, V_v}, {V_u, V_v, V_w}, {V_v, V_u, V_w}};
-	poly_t cand, rhs, t;
-	int best = poly_cost(p);
-	poly_init(cand);
-	poly_init(rhs);
-	poly_init(t);
-	for (int k = 0; k < 3; k++) {
-		poly_set_si(rhs, 1);
-		for (int j = 1; j < 3; j++) {
-			poly_set_var(t, order[k][j]);
-			poly_mul(t, t, t);
-			poly_sub(rhs, rhs, t);
-		}
-		poly_reduce_square(cand, p, order[k][0], rhs);
-		int cost = poly_cost(cand);
-		if (cost < best) {
-			best = cost;
-			poly_set(p, cand);
-		}
-	}
-	poly_clear(cand);
-	poly_clear(rhs);
-	poly_clear(t);
-}
-
 /* term = coefficient * factor, with its sign; the coefficient is a
    polynomial p (zero: no term). */
 typedef struct {
@@ -251,19 +207,10 @@ static int finish(fn_ctx_t *c, sterm_t acc, int have)
 	return apply_sign(&c->t, acc.node, acc.sign);
 }
 
-/* entry = e0 + pK(U,V,W) K + pS(U,V,W) S, from the general product. */
-static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative, int with_e0,
-			     int reduce);
-
-static int entry_accurate(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative, int reduce)
-{
-	return entry_accurate_e0(c, target, K, S, relative, 1, reduce);
-}
-
-/* with_e0 = 0: the entry minus its value at theta = 0 (R - I).  reduce: try
-   the coefficients' reductions by u^2 + v^2 + w^2 = 1. */
-static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative, int with_e0,
-			     int reduce)
+/* entry = e0 + pK(u,v,w) K~ + pS(u,v,w) S~, from the general product, with
+   pK and pS its coefficients in the unit direction, homogeneous of degree 2
+   and 1.  with_e0 = 0: the entry minus its value at theta = 0 (R - I). */
+static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative, int with_e0)
 {
 	poly_t n0, n1, n2, pK, pS;
 	rat_t e0, cK, cS;
@@ -298,14 +245,6 @@ static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int r
 			poly_clear(t);
 		}
 	}
-	/* the cheapest form on the sphere, but for the translation column: there
-	   a - U(aU + bV + cW) cancels where |U| is near 1 (7 ulps of |P1| near
-	   theta = pi, measured by the audit), while the derived
-	   a(V^2 + W^2) - U(bV + cW) does not */
-	if (reduce) {
-		cheapest_on_sphere(pK);
-		cheapest_on_sphere(pS);
-	}
 	if (with_e0 && times(c, e0->num, -1, &term))
 		add_term(c, &acc, &have, term);
 	{
@@ -323,6 +262,11 @@ done:
 	poly_clear(n0); poly_clear(n1); poly_clear(n2); poly_clear(pK); poly_clear(pS);
 	rat_clear(e0); rat_clear(cK); rat_clear(cS);
 	return node;
+}
+
+static int entry_accurate(fn_ctx_t *c, rat_srcptr target, int K, int S, int relative)
+{
+	return entry_accurate_e0(c, target, K, S, relative, 1);
 }
 
 /* The article's form: (A K + B C + l D S) / L or (A + B C + l D S) / L,
@@ -383,58 +327,53 @@ done:
 	return node;
 }
 
-/* A unit direction as given is unit only to its rounding: |u|^2 = 1 + d
-   with d near the type's epsilon, which the exact unit formula would turn
-   into an error of about an ulp.  The accurate style takes u / |u| to
-   second order, u (1 + d (3/8 d - 1/2)), exact to the precision of the
-   evaluation for |d| < 2^-20.  Modulo u^2 + v^2 + w^2 = 1, d is 0 and the
-   factor 1, so what is proved is the unit formula. */
-static void direction_unit(fn_ctx_t *c, const int dir[3])
-{
-	static const int var[3] = {V_u, V_v, V_w};
-	static const char *names[3] = {"U", "V", "W"};
-	mpq_t q;
-	int L, d, y;
-	mpq_init(q);
-	L = tree_add(&c->t, tree_add(&c->t, tree_mul(&c->t, dir[0], dir[0]), tree_mul(&c->t, dir[1], dir[1])),
-		     tree_mul(&c->t, dir[2], dir[2]));
-	d = tree_sub(&c->t, L, tree_const_si(&c->t, 1));
-	tree_name(&c->t, d, "Lm1");
-	mpq_set_si(q, 3, 8);
-	y = tree_mul(&c->t, d, tree_const_q(&c->t, q));
-	mpq_set_si(q, 1, 2);
-	y = tree_mul(&c->t, d, tree_sub(&c->t, y, tree_const_q(&c->t, q)));
-	y = tree_add(&c->t, tree_const_si(&c->t, 1), y);
-	tree_name(&c->t, y, "rl");
-	for (int k = 0; k < 3; k++) {
-		c->bind[var[k]] = tree_mul(&c->t, dir[k], y);
-		tree_name(&c->t, c->bind[var[k]], names[k]);
-	}
-	mpq_clear(q);
-}
+/* The accurate style evaluates each entry's polynomials in the direction as
+   given (scaled by a power of two in the general form), whose products are
+   exact in double-word arithmetic, and puts the normalization on the two
+   factors: K~ = K / L, S~ = S / l, since the coefficient of K is of degree
+   2 in the direction and that of S of degree 1.  *kf and *sf get L and l,
+   to divide by.
 
-/* The direction as the accurate style uses it: unit as given (to second
-   order, above), or scaled by a power of two (exact) and divided by its
-   length. */
-static void direction_accurate(fn_ctx_t *c, int dir[3])
+   A unit direction as given is unit only to its rounding: |u|^2 = 1 + d
+   with d near the type's epsilon, which the exact unit formula would turn
+   into an error of about an ulp.  The unit form takes 1/|u| to second
+   order, rho = 1 + d (3/8 d - 1/2), exact to the precision of the
+   evaluation for |d| < 2^-20, and *kf and *sf get rho^2 and rho, to
+   multiply by.  Modulo u^2 + v^2 + w^2 = 1, d is 0 and rho 1, so what is
+   proved is the unit formula. */
+static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 {
 	static const int var[3] = {V_u, V_v, V_w};
 	int sq[3], L, l, e = -1;   /* e: the scale sigma */
 	rat_t val;
-	if (c->fn->unit) {
-		direction_unit(c, dir);
-		return;
-	}
-	rat_init(val);
-	if (c->prec != PREC_FLOAT)     /* float's squares cannot overflow in double */
+	if (!c->fn->unit && c->prec != PREC_FLOAT)     /* float's squares cannot overflow in double */
 		e = tree_scale(&c->t, dir[0], dir[1], dir[2]);
 	for (int k = 0; k < 3; k++) {
 		if (e >= 0)
 			dir[k] = tree_mul(&c->t, dir[k], e);   /* exact: a power of two */
 		sq[k] = tree_mul(&c->t, dir[k], dir[k]);
+		c->bind[var[k]] = dir[k];
 	}
 	L = tree_add(&c->t, tree_add(&c->t, sq[0], sq[1]), sq[2]);
+	if (c->fn->unit) {
+		mpq_t q;
+		int d, rho;
+		mpq_init(q);
+		d = tree_sub(&c->t, L, tree_const_si(&c->t, 1));
+		tree_name(&c->t, d, "Lm1");
+		mpq_set_si(q, 3, 8);
+		rho = tree_mul(&c->t, d, tree_const_q(&c->t, q));
+		mpq_set_si(q, 1, 2);
+		rho = tree_mul(&c->t, d, tree_sub(&c->t, rho, tree_const_q(&c->t, q)));
+		rho = tree_add(&c->t, tree_const_si(&c->t, 1), rho);
+		tree_name(&c->t, rho, "rl");
+		*kf = tree_mul(&c->t, rho, rho);
+		*sf = rho;
+		mpq_clear(q);
+		return;
+	}
 	tree_name(&c->t, L, "L");
+	rat_init(val);
 	/* sqrt(sigma^2 L) = sigma l */
 	rat_set_var(val, V_l);
 	if (e >= 0) {
@@ -445,13 +384,17 @@ static void direction_accurate(fn_ctx_t *c, int dir[3])
 		rat_clear(s);
 		tree_name(&c->t, e, "sc");
 	}
+	{
+		rat_t sq;
+		rat_init(sq);
+		rat_mul(sq, val, val);
+		tree_declare(&c->t, L, sq);           /* sigma^2 l^2, a monomial */
+		rat_clear(sq);
+	}
 	l = tree_call_valued(&c->t, "sqrt", L, -1, val);
 	tree_name(&c->t, l, "l");
-	for (int k = 0; k < 3; k++) {
-		static const char *names[3] = {"U", "V", "W"};
-		c->bind[var[k]] = tree_div(&c->t, dir[k], l);
-		tree_name(&c->t, c->bind[var[k]], names[k]);
-	}
+	*kf = L;
+	*sf = l;
 	rat_clear(val);
 }
 
@@ -505,7 +448,7 @@ static int any_failed(const fn_ctx_t *c)
 
 static void build_accurate(fn_ctx_t *c)
 {
-	int dir[3], given[3], theta, h, sh, ch, tsh, K, S;
+	int dir[3], given[3], theta, h, sh, ch, tsh, K, S, kf, sf;
 	kind_t k = c->fn->kind;
 	int point = k == K_LINE_POINT || k == K_AXIS_POINT, line = k == K_LINE_MATRIX || k == K_LINE_POINT;
 	if (point) {
@@ -533,7 +476,7 @@ static void build_accurate(fn_ctx_t *c)
 		dir[2] = param(c, "w", V_w);
 	}
 	memcpy(given, dir, sizeof given);
-	direction_accurate(c, dir);
+	direction_accurate(c, dir, &kf, &sf);
 	if (k == K_LINE_POINT) {
 		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
 		for (int i = 0; i < 3; i++) {
@@ -560,13 +503,17 @@ static void build_accurate(fn_ctx_t *c)
 	K = tree_mul(&c->t, tsh, sh);
 	tree_name(&c->t, S, "S");
 	tree_name(&c->t, K, "K");
+	K = c->fn->unit ? tree_mul(&c->t, K, kf) : tree_div(&c->t, K, kf);
+	S = c->fn->unit ? tree_mul(&c->t, S, sf) : tree_div(&c->t, S, sf);
+	tree_name(&c->t, S, "St");
+	tree_name(&c->t, K, "Kt");
 	if (c->fn->batch) {
 		/* p' = p + D (p - P1), D = R - I computed once */
 		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z};
 		int D[3][3], failed = 0;
 		for (int i = 0; i < 3; i++)
 			for (int j = 0; j < 3; j++) {
-				D[i][j] = entry_accurate_e0(c, c->d->line[i][j], K, S, 0, 0, 1);
+				D[i][j] = entry_accurate_e0(c, c->d->line[i][j], K, S, 0, 0);
 				failed |= D[i][j] < 0;
 			}
 		for (int i = 0; i < 3 && !failed; i++) {
@@ -581,8 +528,7 @@ static void build_accurate(fn_ctx_t *c)
 			c->root[e] = -1;
 	}
 	for (int e = 0; e < c->nout && !c->fn->batch; e++)
-		c->root[e] = entry_accurate(c, c->target[e], K, S, k == K_LINE_POINT,
-					    !(c->cols == 4 && e % 4 == 3));
+		c->root[e] = entry_accurate(c, c->target[e], K, S, k == K_LINE_POINT);
 	if (c->fn->batch || any_failed(c))
 		build_unsimplified(c, given, tree_sub(&c->t, tree_const_si(&c->t, 1), K), S);
 }

@@ -19,7 +19,8 @@ static const char *const helpers[] = {
 	"   and products do not renormalize, so lo may reach a few ulps of hi (more",
 	"   after a cancellation); every operation uses both parts, and the result",
 	"   is rounded once, as hi + lo.  Sums by Knuth's two-sum and products by fma",
-	"l|   (here by Dekker's split, exact in the precision of $T)",
+	"   (where it is an instruction, or AXISROT__FMA is defined; else by",
+	"   Dekker's split, which gives the same)",
 	"   are exact; the rest rounds to about twice the precision of $T.  It",
 	"   needs round to nearest and no contraction or reassociation by the",
 	"   compiler (no -ffast-math). */",
@@ -96,29 +97,32 @@ static const char *const helpers[] = {
 	"\treturn $P_add_qq(x, $P_neg(y));",
 	"}",
 	"",
-	"d|$Q$P_INLINE $P $P_mul_dd($T a, $T b)",
-	"d|{",
-	"d|\t$T p = a * b;",
-	"d|\treturn $P_make(p, fma(a, b, -p));",
-	"d|}",
-	"l|/* Veltkamp's split: hi holds the upper half of the bits of a, lo = a - hi;",
-	"l|   scaled down first where the product by the splitter would overflow */",
-	"l|$Q$P_INLINE $P $P_split($T a)",
-	"l|{",
-	"l|\tconst $T splitter = ($T)(1ULL << ((LDBL_MANT_DIG + 1) / 2)) + 1, two64 = 18446744073709551616.0L;",
-	"l|\tconst int big = fabsl(a) > LDBL_MAX / two64;",
-	"l|\t$T down = big ? 1 / two64 : 1, up = big ? two64 : 1;",
-	"l|\t$T as = a * down, c = splitter * as, hi = (c - (c - as)) * up;",
-	"l|\treturn $P_make(hi, a - hi);",
-	"l|}",
-	"l|",
-	"l|/* Dekker's exact product */",
-	"l|$Q$P_INLINE $P $P_mul_dd($T a, $T b)",
-	"l|{",
-	"l|\t$P x = $P_split(a), y = $P_split(b);",
-	"l|\t$T p = a * b;",
-	"l|\treturn $P_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);",
-	"l|}",
+	"#if defined($FAST_FMA) || defined(__CUDA_ARCH__)$FMA_SWITCH",
+	"$Q$P_INLINE $P $P_mul_dd($T a, $T b)",
+	"{",
+	"\t$T p = a * b;",
+	"\treturn $P_make(p, $FMA(a, b, -p));",
+	"}",
+	"#else",
+	"/* Veltkamp's split: hi holds the upper half of the bits of a, lo = a - hi;",
+	"   scaled down first where the product by the splitter would overflow */",
+	"$Q$P_INLINE $P $P_split($T a)",
+	"{",
+	"\tconst $T splitter = ($T)(1ULL << (($MANT + 1) / 2)) + 1, two64 = 18446744073709551616.0$L;",
+	"\tconst int big = $FABS(a) > $MAX / two64;",
+	"\t$T down = big ? 1 / two64 : 1, up = big ? two64 : 1;",
+	"\t$T as = a * down, c = splitter * as, hi = (c - (c - as)) * up;",
+	"\treturn $P_make(hi, a - hi);",
+	"}",
+	"",
+	"/* Dekker's exact product, where fma is not an instruction: the same result */",
+	"$Q$P_INLINE $P $P_mul_dd($T a, $T b)",
+	"{",
+	"\t$P x = $P_split(a), y = $P_split(b);",
+	"\t$T p = a * b;",
+	"\treturn $P_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);",
+	"}",
+	"#endif",
 	"",
 	"$Q$P_INLINE $P $P_mul_qd($P x, $T b)",
 	"{",
@@ -352,6 +356,18 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 				print_taylor(out, 5, 10, L), s += 8;
 			else if (strncmp(s, "$COS_TAIL", 9) == 0)
 				print_taylor(out, 6, 10, L), s += 8;
+			else if (strncmp(s, "$FMA_SWITCH", 11) == 0)    /* the library's x86-64 clones */
+				fputs(ld ? "" : " || defined(AXISROT__FMA)", out), s += 10;
+			else if (strncmp(s, "$FAST_FMA", 9) == 0)
+				fprintf(out, "FP_FAST_FMA%s", ld ? "L" : ""), s += 8;
+			else if (strncmp(s, "$FMA", 4) == 0)
+				fprintf(out, "fma%s", l), s += 3;
+			else if (strncmp(s, "$MANT", 5) == 0)
+				fputs(ld ? "LDBL_MANT_DIG" : "DBL_MANT_DIG", out), s += 4;
+			else if (strncmp(s, "$MAX", 4) == 0)
+				fputs(ld ? "LDBL_MAX" : "DBL_MAX", out), s += 3;
+			else if (strncmp(s, "$L", 2) == 0)
+				fputs(L, out), s++;
 			else if (strncmp(s, "$P", 2) == 0)
 				fputs(prefix, out), s++;
 			else if (strncmp(s, "$T", 2) == 0)

@@ -373,6 +373,7 @@ const char *display_symbol(const char *name, fmt_t fmt)
 		{"ca", "\\cos\\alpha"}, {"sa", "\\sin\\alpha"}, {"cb", "\\cos\\beta"},
 		{"sb", "\\sin\\beta"}, {"cg", "\\cos\\gamma"}, {"sg", "\\sin\\gamma"},
 		{"u", "u"}, {"v", "v"}, {"w", "w"}, {"Lm1", "\\delta"}, {"rl", "\\rho"},
+		{"Kt", "\\tilde K"}, {"St", "\\tilde S"},
 	};
 	if (fmt != FMT_LATEX)
 		return name;

@@ -238,11 +238,13 @@ static const char *accurate_symbols =
 	"where $s_h = \\sin\\frac{\\theta}{2}$ and $c_h = \\cos\\frac{\\theta}{2}$ (one "
 	"evaluation), so that $S = 2 s_h c_h = \\sin\\theta$ and $K = 2 s_h^2 = 1 - \\cos\\theta$ "
 	"without cancellation; in the general form $\\sigma = 2^{-e}$, $e$ the binary exponent of the "
-	"largest of $|u|, |v|, |w|$ (clamped to $\\pm 1020$), scales the direction exactly, and "
-	"$\\hat u, \\hat v, \\hat w$ is the direction normalized; in the unit form, whose direction "
+	"largest of $|u|, |v|, |w|$ (at least $-1020$), scales the direction exactly; "
+	"$\\tilde K = K / L$ and $\\tilde S = S / \\ell$ carry its normalization, with $L$ and "
+	"$\\ell$ those of the scaled direction $u\\sigma, v\\sigma, w\\sigma$, whose products are "
+	"exact in double-word arithmetic; in the unit form, whose direction "
 	"is unit only to its rounding, $\\delta = u^2 + v^2 + w^2 - 1$ and $\\rho = 1 - \\delta/2 + "
-	"3\\delta^2/8$, $1/\\sqrt{1 + \\delta}$ to second order, which the unit relation makes "
-	"$\\delta = 0$, $\\rho = 1$. In double and long double every operation but the products by "
+	"3\\delta^2/8$, $1/\\sqrt{1 + \\delta}$ to second order, $\\tilde K = \\rho^2 K$ and "
+	"$\\tilde S = \\rho S$, which the unit relation makes $\\delta = 0$, $\\rho = 1$. In double and long double every operation but the products by "
 	"powers of two is evaluated in double-word arithmetic, with $s_h$ and $c_h$ from a "
 	"double-word sine and cosine, and each entry is rounded once";
 

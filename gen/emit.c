@@ -352,8 +352,35 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	const char *big = strcmp(type, "float") == 0 ? "FLT_MAX" : strcmp(type, "double") == 0 ? "DBL_MAX" : "LDBL_MAX";
 	const char *s = prec_suffix(prec);
 	int soa = fn->batch == 2;
-	char *lhs[3], lhs_buf[3][16];
+	char *lhs[3], lhs_buf[3][16], setup[96];
+	int inv[32], ninv = 0;
 	build_named(&c, d, fn, style, prec, o, nm, log, failures);
+	if (c.t.dd) {
+		/* the invariants, in double-word arithmetic, in a function of their
+		   own: the loop takes them rounded, as plain values */
+		snprintf(setup, sizeof setup, "%s%s%s_invariants", c.t.helper, fn->base, s);
+		ninv = tree_loop_inputs(&c.t, c.root, 3, loop, inv, 32);
+		fprintf(out, "\n/* What %s computes once, before its loop, in double-word\n"
+			"   arithmetic, each value rounded once. */\n", c.name);
+		if (o->qualifier)
+			fprintf(out, "%s ", o->qualifier);
+		fprintf(out, "static %s%s", o->header_only ? "inline " : "",
+			o->library && prec == PREC_DOUBLE ? "AXISROT__CLONES " : "");
+		fprintf(out, "void %s(", setup);
+		print_params(out, "T inv[], T a, T b, T c, T u, T v, T w, T theta", type, (int)strlen(setup) + 6);
+		fputs(")\n{\n\t(void)a, (void)b, (void)c;    /* P1 enters per point */\n", out);
+		tree_print_part(out, &c.t, c.root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
+		for (int k = 0; k < ninv; k++) {
+			char name[16];
+			fprintf(out, "\tinv[%d] = ", k);
+			tree_print_value(out, &c.t, inv[k]);
+			fputs(";\n", out);
+			snprintf(name, sizeof name, "inv[%d]", k);
+			tree_name(&c.t, inv[k], name);
+			c.t.n[inv[k]].plain = 1;
+		}
+		fputs("}\n", out);
+	}
 	fprintf(out, "\n/* %s -- %s style.\n   %s.\n   Each point as %s; article %s; derivation: docs/derivation.md#%s */\n",
 		c.name, style == STYLE_PAPER ? "paper" : "accurate", fn->summary,
 		fn->unit ? "axisrot_line_point_unit" : "axisrot_line_point", fn->section, fn->anchor);
@@ -362,7 +389,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	if (o->header_only)
 		fputs("static inline ", out);
 	else if (o->library)
-		fputs("AXISROT__CLONES ", out);
+		fputs("AXISROT__CLONES ", out);    /* vector units, where the CPU has them */
 	fprintf(out, "%s %s(", fn->status ? "int" : "void", c.name);
 	print_params(out, soa ? "T *x, T *y, T *z, size_t n, T a, T b, T c, T u, T v, T w, T theta"
 			      : "T (*out)[3], const T (*in)[3], size_t n, T a, T b, T c, T u, T v, T w, T theta",
@@ -395,7 +422,10 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 			"\t\t\t\treturn %sEINVAL;\n"
 			"\t\treturn %sERANGE;\n\t}\n", X, Y, Z, ok, ok);
 	}
-	tree_print_part(out, &c.t, c.root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
+	if (c.t.dd)
+		fprintf(out, "\t%s inv[%d];\n\t%s(inv, a, b, c, u, v, w, theta);\n", type, ninv, setup);
+	else
+		tree_print_part(out, &c.t, c.root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
 	if (style == STYLE_PAPER && fn->status && !c.unsimplified) {
 		const char *p = strcmp(eval, "float") == 0 ? "FLT" : strcmp(eval, "double") == 0 ? "DBL" : "LDBL";
 		fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn %sERANGE;\n",
@@ -406,26 +436,31 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	   stores through the caller's pointers, so the compiler's cheapest
 	   vector cost model (-O2) vectorizes them, and out may equal in. */
 	fputs("\tsize_t i = 0;\n\tfor (; i + 8 <= n; i += 8) {\n", out);
-	fprintf(out, "\t\t%s blk[8][3], res[8][3];\n", type);
-	if (soa)
-		fputs("\t\tfor (int j = 0; j < 8; j++)\n\t\t\tblk[j][0] = x[i + j];\n"
-		      "\t\tfor (int j = 0; j < 8; j++)\n\t\t\tblk[j][1] = y[i + j];\n"
-		      "\t\tfor (int j = 0; j < 8; j++)\n\t\t\tblk[j][2] = z[i + j];\n", out);
+	if (soa)    /* three unit-stride blocks */
+		fprintf(out, "\t\t%s bx[8], by[8], bz[8], rx[8], ry[8], rz[8];\n"
+			"\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tbx[j] = x[i + j];\n"
+			"\t\t\tby[j] = y[i + j];\n\t\t\tbz[j] = z[i + j];\n\t\t}\n", type);
 	else
-		fputs("\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tblk[j][0] = in[i + j][0];\n"
-		      "\t\t\tblk[j][1] = in[i + j][1];\n\t\t\tblk[j][2] = in[i + j][2];\n\t\t}\n", out);
+		fprintf(out, "\t\t%s blk[8][3], res[8][3];\n"
+			"\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tblk[j][0] = in[i + j][0];\n"
+			"\t\t\tblk[j][1] = in[i + j][1];\n\t\t\tblk[j][2] = in[i + j][2];\n\t\t}\n", type);
 	fputs("\t\tfor (int j = 0; j < 8; j++) {\n", out);
-	fprintf(out, "\t\t\tconst %s px = blk[j][0], py = blk[j][1], pz = blk[j][2];\n", type);
+	if (soa)
+		fprintf(out, "\t\t\tconst %s px = bx[j], py = by[j], pz = bz[j];\n", type);
+	else
+		fprintf(out, "\t\t\tconst %s px = blk[j][0], py = blk[j][1], pz = blk[j][2];\n", type);
 	for (int k = 0; k < 3; k++) {
-		snprintf(lhs_buf[k], sizeof lhs_buf[k], "res[j][%d]", k);
+		if (soa)
+			snprintf(lhs_buf[k], sizeof lhs_buf[k], "r%c[j]", "xyz"[k]);
+		else
+			snprintf(lhs_buf[k], sizeof lhs_buf[k], "res[j][%d]", k);
 		lhs[k] = lhs_buf[k];
 	}
 	tree_print_part(out, &c.t, c.root, lhs, 3, "\t\t\t", cast, loop, PRINT_VARIANT);
 	fputs("\t\t}\n", out);
 	if (soa)
-		fputs("\t\tfor (int j = 0; j < 8; j++)\n\t\t\tx[i + j] = res[j][0];\n"
-		      "\t\tfor (int j = 0; j < 8; j++)\n\t\t\ty[i + j] = res[j][1];\n"
-		      "\t\tfor (int j = 0; j < 8; j++)\n\t\t\tz[i + j] = res[j][2];\n", out);
+		fputs("\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tx[i + j] = rx[j];\n"
+		      "\t\t\ty[i + j] = ry[j];\n\t\t\tz[i + j] = rz[j];\n\t\t}\n", out);
 	else
 		fputs("\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tout[i + j][0] = res[j][0];\n"
 		      "\t\t\tout[i + j][1] = res[j][1];\n\t\t\tout[i + j][2] = res[j][2];\n\t\t}\n", out);
@@ -469,15 +504,17 @@ static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 		/* the double helpers serve float, evaluated in double */
 		if (!((o->types >> p) & 1) && !(p == PREC_DOUBLE && (o->types & (1 << PREC_FLOAT))))
 			continue;
+		int low = p == PREC_LONG_DOUBLE ? -16380 : -1020;
 		if (p != PREC_FLOAT)
-			fprintf(out, "\n/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), clamped to\n"
-				"   [-1020, 1020]: it scales the direction exactly */\n"
+			fprintf(out, "\n/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least\n"
+				"   %d: it scales the direction exactly, its largest component into\n"
+				"   [0.5, 1) */\n"
 				"%s%sstatic inline %s %sscale%s(%s u, %s v, %s w)\n{\n"
 				"\t%s m = fabs%s(u) > fabs%s(v) ? fabs%s(u) : fabs%s(v);\n\tint e;\n"
 				"\tm = m > fabs%s(w) ? m : fabs%s(w);\n"
-				"\t(void)frexp%s(m, &e);\n\te = e > 1020 ? 1020 : e < -1020 ? -1020 : e;\n"
-				"\treturn ldexp%s(1, -e);\n}\n",
-				q, sp, t, nm->helper, s, t, t, t, t, s, s, s, s, s, s, s, s);
+				"\t(void)frexp%s(m, &e);\n\te = e < %d ? %d : e;\n"
+				"\treturn ldexp%s(1, -e);\n}\n", low,
+				q, sp, t, nm->helper, s, t, t, t, t, s, s, s, s, s, s, s, low, low, s);
 		if ((o->types >> p) & 1)
 			fprintf(out, "\n%s%sstatic inline int %sfinite%s(const %s *x, int n)\n{\n"
 				"\tfor (int i = 0; i < n; i++)\n\t\tif (!isfinite(x[i]))\n\t\t\treturn 0;\n\treturn 1;\n}\n",

@@ -301,7 +301,7 @@ static int is_power_of_two(const node_t *n)
 static int is_dd(const tree_t *t, int id)
 {
 	const node_t *n = &t->n[id];
-	if (!t->dd || (t->variant && t->variant[id]))
+	if (!t->dd || (t->variant && t->variant[id]) || n->plain)
 		return 0;
 	switch (n->op) {
 	case N_PARAM: case N_CONST: case N_SCALE: case N_CALL2:
@@ -502,14 +502,12 @@ static void print_assignments(FILE *out, tree_t *t, const int *roots, char *cons
 	}
 }
 
-void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,
-		     const char *indent, const char *cast_out, const char *const *loop, print_part_t part)
+/* Count the uses of every node from the roots, and mark (in the array
+   returned) the nodes that depend on the loop's parameters; the invariant
+   operands of per-point nodes get 2 uses, to be computed once, before. */
+static char *mark_variant(tree_t *t, const int *roots, int nroots, const char *const *loop)
 {
-	char *variant = xcalloc((size_t)t->count, 1), buf[32];
-	int temps = 0;
-	t->variant = variant;
-	if (part == PRINT_INVARIANT)
-		t->sincos_of = -1;
+	char *variant = xcalloc((size_t)t->count, 1);
 	for (int i = 0; i < t->count; i++)
 		t->n[i].uses = 0;
 	for (int k = 0; k < nroots; k++)
@@ -524,7 +522,6 @@ void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, i
 		if (n->b >= 0) variant[i] |= variant[n->b];
 		if (n->c >= 0) variant[i] |= variant[n->c];
 	}
-	/* invariant operands of per-point nodes are computed once, before */
 	for (int i = 0; i < t->count; i++) {
 		node_t *n = &t->n[i];
 		int ops[3] = {n->a, n->b, n->c};
@@ -536,6 +533,45 @@ void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, i
 				o->uses = 2;
 		}
 	}
+	return variant;
+}
+
+int tree_loop_inputs(tree_t *t, const int *roots, int nroots, const char *const *loop, int *ids, int max)
+{
+	char *variant = mark_variant(t, roots, nroots, loop);
+	int n = 0;
+	for (int i = 0; i < t->count && n < max; i++) {
+		node_t *v = &t->n[i];
+		int ops[3] = {v->a, v->b, v->c};
+		if (!v->uses || !variant[i])
+			continue;
+		for (int k = 0; k < 3; k++) {
+			int o = ops[k], seen = 0;
+			if (o < 0 || variant[o] || t->n[o].op == N_PARAM || t->n[o].op == N_CONST)
+				continue;
+			for (int j = 0; j < n; j++)
+				seen |= ids[j] == o;
+			if (!seen && n < max)
+				ids[n++] = o;
+		}
+	}
+	free(variant);
+	return n;
+}
+
+void tree_print_value(FILE *out, tree_t *t, int id)
+{
+	print_operand(out, t, id, 0, 0);
+}
+
+void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,
+		     const char *indent, const char *cast_out, const char *const *loop, print_part_t part)
+{
+	char *variant = mark_variant(t, roots, nroots, loop), buf[32];
+	int temps = 0;
+	t->variant = variant;
+	if (part == PRINT_INVARIANT)
+		t->sincos_of = -1;
 	for (int i = 0; i < t->count; i++) {
 		node_t *n = &t->n[i];
 		if (!n->uses || !is_temp(n))
@@ -570,31 +606,4 @@ void tree_print(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nr
 	static const char *const none[] = {NULL};
 	tree_print_part(out, t, roots, lhs, nroots, indent, cast_out, none, PRINT_INVARIANT);
 	tree_print_part(out, t, roots, lhs, nroots, indent, cast_out, none, PRINT_VARIANT);
-}
-
-static int cost_of(tree_t *t, int id)
-{
-	node_t *n = &t->n[id];
-	int c = 0;
-	if (n->uses++ > 0)
-		return 0;
-	if (n->a >= 0) c += cost_of(t, n->a);
-	if (n->b >= 0) c += cost_of(t, n->b);
-	if (n->c >= 0) c += cost_of(t, n->c);
-	switch (n->op) {
-	case N_ADD: case N_SUB: case N_MUL: case N_NEG: return c + 1;
-	case N_DIV: return c + 4;
-	case N_CALL: case N_CALL2: case N_SCALE: return c + 20;
-	default: return c;
-	}
-}
-
-int tree_cost(tree_t *t, const int *roots, int nroots)
-{
-	int c = 0;
-	for (int i = 0; i < t->count; i++)
-		t->n[i].uses = 0;
-	for (int k = 0; k < nroots; k++)
-		c += cost_of(t, roots[k]);
-	return c;
 }

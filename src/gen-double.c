@@ -13,6 +13,8 @@
    and products do not renormalize, so lo may reach a few ulps of hi (more
    after a cancellation); every operation uses both parts, and the result
    is rounded once, as hi + lo.  Sums by Knuth's two-sum and products by fma
+   (where it is an instruction, or AXISROT__FMA is defined; else by
+   Dekker's split, which gives the same)
    are exact; the rest rounds to about twice the precision of double.  It
    needs round to nearest and no contraction or reassociation by the
    compiler (no -ffast-math). */
@@ -89,11 +91,32 @@ axisrot__dd_INLINE axisrot__dd axisrot__dd_sub_qq(axisrot__dd x, axisrot__dd y)
 	return axisrot__dd_add_qq(x, axisrot__dd_neg(y));
 }
 
+#if defined(FP_FAST_FMA) || defined(__CUDA_ARCH__) || defined(AXISROT__FMA)
 axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_dd(double a, double b)
 {
 	double p = a * b;
 	return axisrot__dd_make(p, fma(a, b, -p));
 }
+#else
+/* Veltkamp's split: hi holds the upper half of the bits of a, lo = a - hi;
+   scaled down first where the product by the splitter would overflow */
+axisrot__dd_INLINE axisrot__dd axisrot__dd_split(double a)
+{
+	const double splitter = (double)(1ULL << ((DBL_MANT_DIG + 1) / 2)) + 1, two64 = 18446744073709551616.0;
+	const int big = fabs(a) > DBL_MAX / two64;
+	double down = big ? 1 / two64 : 1, up = big ? two64 : 1;
+	double as = a * down, c = splitter * as, hi = (c - (c - as)) * up;
+	return axisrot__dd_make(hi, a - hi);
+}
+
+/* Dekker's exact product, where fma is not an instruction: the same result */
+axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_dd(double a, double b)
+{
+	axisrot__dd x = axisrot__dd_split(a), y = axisrot__dd_split(b);
+	double p = a * b;
+	return axisrot__dd_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);
+}
+#endif
 
 axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_qd(axisrot__dd x, double b)
 {
@@ -209,44 +232,46 @@ AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, doub
 		return AXISROT_ERANGE;
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
-	const double t1 = v * sc;
-	const double t2 = w * sc;
-	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), axisrot__dd_mul_dd(t1, t1)));
+	const axisrot__dd t1 = axisrot__dd_mul_dd(t0, t0);
+	const double t2 = v * sc;
+	const axisrot__dd t3 = axisrot__dd_mul_dd(t2, t2);
+	const double t4 = w * sc;
+	const axisrot__dd t5 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t6 = axisrot__dd_add_qq(t1, t3);
+	const axisrot__dd L = axisrot__dd_add_qq(t5, t6);
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const axisrot__dd U = axisrot__dd_div_dq(t0, l);
-	const axisrot__dd V = axisrot__dd_div_dq(t1, l);
-	const axisrot__dd W = axisrot__dd_div_dq(t2, l);
-	const double t3 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
+	const double t7 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t7);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
-	const axisrot__dd t5 = axisrot__dd_mul_qq(U, U);
-	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
-	const axisrot__dd t7 = axisrot__dd_mul_qq(W, S);
-	const axisrot__dd t8 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
-	const axisrot__dd t9 = axisrot__dd_mul_qq(V, S);
-	const axisrot__dd t10 = axisrot__dd_mul_qq(V, V);
-	const axisrot__dd t11 = axisrot__dd_mul_qq(W, W);
-	const axisrot__dd t12 = axisrot__dd_mul_qd(V, b);
-	const axisrot__dd t13 = axisrot__dd_mul_qd(W, c);
-	const axisrot__dd t14 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
-	const axisrot__dd t15 = axisrot__dd_mul_qq(U, S);
-	const axisrot__dd t16 = axisrot__dd_mul_qd(U, a);
-	m[0][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t5, 1.0)), 1.0));
-	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t6, t7));
-	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t8, t9));
-	m[0][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t10, t11), a), axisrot__dd_mul_qq(U, axisrot__dd_add_qq(t12, t13)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(W, b), axisrot__dd_mul_qd(V, c)))));
-	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t6, t7));
-	m[1][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t10, 1.0)), 1.0));
-	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t14, t15));
-	m[1][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t5, t11), b), axisrot__dd_mul_qq(V, axisrot__dd_add_qq(t13, t16)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(U, c), axisrot__dd_mul_qd(W, a)))));
-	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t8, t9));
-	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t14, t15));
-	m[2][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t11, 1.0)), 1.0));
-	m[2][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t5, t10), c), axisrot__dd_mul_qq(W, axisrot__dd_add_qq(t12, t16)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(V, a), axisrot__dd_mul_qd(U, b)))));
+	const axisrot__dd t8 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t8);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t8);
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t9 = axisrot__dd_add_qq(t3, t5);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t0, t2));
+	const axisrot__dd t11 = axisrot__dd_mul_qd(St, t4);
+	const axisrot__dd t12 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t0, t4));
+	const axisrot__dd t13 = axisrot__dd_mul_qd(St, t2);
+	const axisrot__dd t14 = axisrot__dd_mul_dd(b, t2);
+	const axisrot__dd t15 = axisrot__dd_mul_dd(c, t4);
+	const axisrot__dd t16 = axisrot__dd_add_qq(t1, t5);
+	const axisrot__dd t17 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t2, t4));
+	const axisrot__dd t18 = axisrot__dd_mul_qd(St, t0);
+	const axisrot__dd t19 = axisrot__dd_mul_dd(a, t0);
+	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t9)));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t10, t11));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t12, t13));
+	m[0][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t9, a), axisrot__dd_mul_qd(axisrot__dd_add_qq(t14, t15), t0))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(b, t4), axisrot__dd_mul_dd(c, t2)))));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t10, t11));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t16)));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t17, t18));
+	m[1][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t16, b), axisrot__dd_mul_qd(axisrot__dd_add_qq(t15, t19), t2))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(c, t0), axisrot__dd_mul_dd(a, t4)))));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t12, t13));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t17, t18));
+	m[2][2] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(t6, Kt)));
+	m[2][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t6, c), axisrot__dd_mul_qd(axisrot__dd_add_qq(t14, t19), t4))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(a, t2), axisrot__dd_mul_dd(b, t0)))));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -319,42 +344,44 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 AXISROT__CLONES void axisrot_line_matrix_unit(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
-	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(v, v), axisrot__dd_mul_dd(u, u))), 1.0);
+	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
+	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
+	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
+	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
 	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
-	const axisrot__dd U = axisrot__dd_mul_qd(rl, u);
-	const axisrot__dd V = axisrot__dd_mul_qd(rl, v);
-	const axisrot__dd W = axisrot__dd_mul_qd(rl, w);
-	const double t0 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
+	const double t4 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t4);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
-	const axisrot__dd t2 = axisrot__dd_mul_qq(U, U);
-	const axisrot__dd t3 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
-	const axisrot__dd t4 = axisrot__dd_mul_qq(W, S);
-	const axisrot__dd t5 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
-	const axisrot__dd t6 = axisrot__dd_mul_qq(V, S);
-	const axisrot__dd t7 = axisrot__dd_mul_qq(V, V);
-	const axisrot__dd t8 = axisrot__dd_mul_qq(W, W);
-	const axisrot__dd t9 = axisrot__dd_mul_qd(V, b);
-	const axisrot__dd t10 = axisrot__dd_mul_qd(W, c);
-	const axisrot__dd t11 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
-	const axisrot__dd t12 = axisrot__dd_mul_qq(U, S);
-	const axisrot__dd t13 = axisrot__dd_mul_qd(U, a);
-	m[0][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t2, 1.0)), 1.0));
-	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t3, t4));
-	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t5, t6));
-	m[0][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t7, t8), a), axisrot__dd_mul_qq(U, axisrot__dd_add_qq(t9, t10)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(W, b), axisrot__dd_mul_qd(V, c)))));
-	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t3, t4));
-	m[1][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t7, 1.0)), 1.0));
-	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t11, t12));
-	m[1][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t2, t8), b), axisrot__dd_mul_qq(V, axisrot__dd_add_qq(t10, t13)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(U, c), axisrot__dd_mul_qd(W, a)))));
-	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t5, t6));
-	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t11, t12));
-	m[2][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t8, 1.0)), 1.0));
-	m[2][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t2, t7), c), axisrot__dd_mul_qq(W, axisrot__dd_add_qq(t9, t13)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(V, a), axisrot__dd_mul_qd(U, b)))));
+	const axisrot__dd t5 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t5);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t5);
+	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
+	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
+	const axisrot__dd t6 = axisrot__dd_add_qq(t1, t2);
+	const axisrot__dd t7 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, v));
+	const axisrot__dd t8 = axisrot__dd_mul_qd(St, w);
+	const axisrot__dd t9 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, w));
+	const axisrot__dd t10 = axisrot__dd_mul_qd(St, v);
+	const axisrot__dd t11 = axisrot__dd_mul_dd(b, v);
+	const axisrot__dd t12 = axisrot__dd_mul_dd(c, w);
+	const axisrot__dd t13 = axisrot__dd_add_qq(t0, t2);
+	const axisrot__dd t14 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(v, w));
+	const axisrot__dd t15 = axisrot__dd_mul_qd(St, u);
+	const axisrot__dd t16 = axisrot__dd_mul_dd(a, u);
+	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t6)));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t7, t8));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t9, t10));
+	m[0][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t6, a), axisrot__dd_mul_qd(axisrot__dd_add_qq(t11, t12), u))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(b, w), axisrot__dd_mul_dd(c, v)))));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t7, t8));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t13)));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t14, t15));
+	m[1][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t13, b), axisrot__dd_mul_qd(axisrot__dd_add_qq(t12, t16), v))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(c, u), axisrot__dd_mul_dd(a, w)))));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t9, t10));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t14, t15));
+	m[2][2] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(t3, Kt)));
+	m[2][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t3, c), axisrot__dd_mul_qd(axisrot__dd_add_qq(t11, t16), w))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(a, v), axisrot__dd_mul_dd(b, u)))));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -422,26 +449,32 @@ AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
-	const double t2 = w * sc;
-	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), axisrot__dd_mul_dd(t1, t1)));
+	const axisrot__dd t2 = axisrot__dd_mul_dd(t1, t1);
+	const double t3 = w * sc;
+	const axisrot__dd t4 = axisrot__dd_mul_dd(t3, t3);
+	const axisrot__dd L = axisrot__dd_add_qq(t4, axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), t2));
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const axisrot__dd U = axisrot__dd_div_dq(t0, l);
-	const axisrot__dd V = axisrot__dd_div_dq(t1, l);
-	const axisrot__dd W = axisrot__dd_div_dq(t2, l);
 	const axisrot__dd X = axisrot__dd_sub_dd(x, a);
 	const axisrot__dd Y = axisrot__dd_sub_dd(y, b);
 	const axisrot__dd Z = axisrot__dd_sub_dd(z, c);
-	const double t3 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
+	const double t5 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t5);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
-	const axisrot__dd t5 = axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(U, X), axisrot__dd_mul_qq(V, Y)), axisrot__dd_mul_qq(W, Z));
-	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qq(U, t5), X)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qq(V, Z), axisrot__dd_mul_qq(W, Y)))), x));
-	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qq(V, t5), Y)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qq(W, X), axisrot__dd_mul_qq(U, Z)))), y));
-	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qq(W, t5), Z)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qq(U, Y), axisrot__dd_mul_qq(V, X)))), z));
+	const axisrot__dd t6 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t6);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t6);
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t7 = axisrot__dd_mul_qd(Z, t1);
+	const axisrot__dd t8 = axisrot__dd_mul_qd(Y, t3);
+	const axisrot__dd t9 = axisrot__dd_sub_qq(t7, t8);
+	const axisrot__dd t10 = axisrot__dd_mul_qd(Y, t0);
+	const axisrot__dd t11 = axisrot__dd_mul_qd(X, t1);
+	const axisrot__dd t12 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(X, t3), axisrot__dd_mul_qd(Z, t0));
+	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(Y, t1), axisrot__dd_mul_qd(Z, t3)), t0), axisrot__dd_mul_qq(X, axisrot__dd_add_qq(t2, t4)))), axisrot__dd_mul_qq(St, t9)), x));
+	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t11, t10), t0), axisrot__dd_mul_qd(t9, t3))), axisrot__dd_mul_qq(St, t12)), y));
+	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(t12, t0), axisrot__dd_mul_qd(axisrot__dd_sub_qq(t8, t7), t1))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(t10, t11))), z));
 	return AXISROT_OK;
 }
 
@@ -495,25 +528,31 @@ AXISROT__CLONES void axisrot_line_point_unit(double p[3], double x, double y, do
 	double a, double b, double c, double u, double v, double w,
 	double theta)
 {
-	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(v, v), axisrot__dd_mul_dd(u, u))), 1.0);
+	const axisrot__dd t0 = axisrot__dd_mul_dd(v, v);
+	const axisrot__dd t1 = axisrot__dd_mul_dd(w, w);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t1, axisrot__dd_add_qq(axisrot__dd_mul_dd(u, u), t0)), 1.0);
 	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
-	const axisrot__dd U = axisrot__dd_mul_qd(rl, u);
-	const axisrot__dd V = axisrot__dd_mul_qd(rl, v);
-	const axisrot__dd W = axisrot__dd_mul_qd(rl, w);
 	const axisrot__dd X = axisrot__dd_sub_dd(x, a);
 	const axisrot__dd Y = axisrot__dd_sub_dd(y, b);
 	const axisrot__dd Z = axisrot__dd_sub_dd(z, c);
-	const double t0 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
+	const double t2 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t2);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
-	const axisrot__dd t2 = axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(U, X), axisrot__dd_mul_qq(V, Y)), axisrot__dd_mul_qq(W, Z));
-	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qq(U, t2), X)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qq(V, Z), axisrot__dd_mul_qq(W, Y)))), x));
-	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qq(V, t2), Y)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qq(W, X), axisrot__dd_mul_qq(U, Z)))), y));
-	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qq(W, t2), Z)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qq(U, Y), axisrot__dd_mul_qq(V, X)))), z));
+	const axisrot__dd t3 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t3);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t3);
+	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
+	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
+	const axisrot__dd t4 = axisrot__dd_mul_qd(Z, v);
+	const axisrot__dd t5 = axisrot__dd_mul_qd(Y, w);
+	const axisrot__dd t6 = axisrot__dd_sub_qq(t4, t5);
+	const axisrot__dd t7 = axisrot__dd_mul_qd(Y, u);
+	const axisrot__dd t8 = axisrot__dd_mul_qd(X, v);
+	const axisrot__dd t9 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(X, w), axisrot__dd_mul_qd(Z, u));
+	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(Y, v), axisrot__dd_mul_qd(Z, w)), u), axisrot__dd_mul_qq(X, axisrot__dd_add_qq(t0, t1)))), axisrot__dd_mul_qq(St, t6)), x));
+	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t8, t7), u), axisrot__dd_mul_qd(t6, w))), axisrot__dd_mul_qq(St, t9)), y));
+	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(t9, u), axisrot__dd_mul_qd(axisrot__dd_sub_qq(t5, t4), v))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(t7, t8))), z));
 }
 
 /* axisrot_paper_line_point_unit -- paper style.
@@ -554,35 +593,38 @@ AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, doub
 		return AXISROT_EZERO;
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
-	const double t1 = v * sc;
-	const double t2 = w * sc;
-	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), axisrot__dd_mul_dd(t1, t1)));
+	const axisrot__dd t1 = axisrot__dd_mul_dd(t0, t0);
+	const double t2 = v * sc;
+	const axisrot__dd t3 = axisrot__dd_mul_dd(t2, t2);
+	const double t4 = w * sc;
+	const axisrot__dd t5 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t6 = axisrot__dd_add_qq(t1, t3);
+	const axisrot__dd L = axisrot__dd_add_qq(t5, t6);
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const axisrot__dd U = axisrot__dd_div_dq(t0, l);
-	const axisrot__dd V = axisrot__dd_div_dq(t1, l);
-	const axisrot__dd W = axisrot__dd_div_dq(t2, l);
-	const double t3 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
+	const double t7 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t7);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
-	const axisrot__dd t5 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
-	const axisrot__dd t6 = axisrot__dd_mul_qq(W, S);
-	const axisrot__dd t7 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
-	const axisrot__dd t8 = axisrot__dd_mul_qq(V, S);
-	const axisrot__dd t9 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
-	const axisrot__dd t10 = axisrot__dd_mul_qq(U, S);
-	m[0][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, U), 1.0)), 1.0));
-	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t5, t6));
-	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t7, t8));
-	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t5, t6));
-	m[1][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, V), 1.0)), 1.0));
-	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t9, t10));
-	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t7, t8));
-	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t9, t10));
-	m[2][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, W), 1.0)), 1.0));
+	const axisrot__dd t8 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t8);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t8);
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t9 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t0, t2));
+	const axisrot__dd t10 = axisrot__dd_mul_qd(St, t4);
+	const axisrot__dd t11 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t0, t4));
+	const axisrot__dd t12 = axisrot__dd_mul_qd(St, t2);
+	const axisrot__dd t13 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t2, t4));
+	const axisrot__dd t14 = axisrot__dd_mul_qd(St, t0);
+	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t3, t5))));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t9, t10));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t11, t12));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t9, t10));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t1, t5))));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t13, t14));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t11, t12));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t13, t14));
+	m[2][2] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(t6, Kt)));
 	return AXISROT_OK;
 }
 
@@ -639,33 +681,36 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
 AXISROT__CLONES void axisrot_axis_matrix_unit(double m[3][3], double u, double v,
 	double w, double theta)
 {
-	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(v, v), axisrot__dd_mul_dd(u, u))), 1.0);
+	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
+	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
+	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
+	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
 	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
-	const axisrot__dd U = axisrot__dd_mul_qd(rl, u);
-	const axisrot__dd V = axisrot__dd_mul_qd(rl, v);
-	const axisrot__dd W = axisrot__dd_mul_qd(rl, w);
-	const double t0 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
+	const double t4 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t4);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
-	const axisrot__dd t2 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
-	const axisrot__dd t3 = axisrot__dd_mul_qq(W, S);
-	const axisrot__dd t4 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
-	const axisrot__dd t5 = axisrot__dd_mul_qq(V, S);
-	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
-	const axisrot__dd t7 = axisrot__dd_mul_qq(U, S);
-	m[0][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, U), 1.0)), 1.0));
-	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t2, t3));
-	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t4, t5));
-	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t2, t3));
-	m[1][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, V), 1.0)), 1.0));
-	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t6, t7));
-	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t4, t5));
-	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t6, t7));
-	m[2][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, W), 1.0)), 1.0));
+	const axisrot__dd t5 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t5);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t5);
+	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
+	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
+	const axisrot__dd t6 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, v));
+	const axisrot__dd t7 = axisrot__dd_mul_qd(St, w);
+	const axisrot__dd t8 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, w));
+	const axisrot__dd t9 = axisrot__dd_mul_qd(St, v);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(v, w));
+	const axisrot__dd t11 = axisrot__dd_mul_qd(St, u);
+	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t1, t2))));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t6, t7));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t8, t9));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t6, t7));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t0, t2))));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t10, t11));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t8, t9));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t10, t11));
+	m[2][2] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(t3, Kt)));
 }
 
 /* axisrot_paper_axis_matrix_unit -- paper style.
@@ -714,24 +759,29 @@ AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z
 		return AXISROT_ERANGE;
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
-	const double t1 = v * sc;
-	const double t2 = w * sc;
-	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), axisrot__dd_mul_dd(t1, t1)));
+	const axisrot__dd t1 = axisrot__dd_mul_dd(t0, t0);
+	const double t2 = v * sc;
+	const axisrot__dd t3 = axisrot__dd_mul_dd(t2, t2);
+	const double t4 = w * sc;
+	const axisrot__dd t5 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t6 = axisrot__dd_add_qq(t1, t3);
+	const axisrot__dd L = axisrot__dd_add_qq(t5, t6);
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const axisrot__dd U = axisrot__dd_div_dq(t0, l);
-	const axisrot__dd V = axisrot__dd_div_dq(t1, l);
-	const axisrot__dd W = axisrot__dd_div_dq(t2, l);
-	const double t3 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
+	const double t7 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t7);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
-	const axisrot__dd t5 = axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qd(U, x), axisrot__dd_mul_qd(V, y)), axisrot__dd_mul_qd(W, z));
-	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, t5), x)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(V, z), axisrot__dd_mul_qd(W, y)))), x));
-	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, t5), y)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(W, x), axisrot__dd_mul_qd(U, z)))), y));
-	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, t5), z)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(U, y), axisrot__dd_mul_qd(V, x)))), z));
+	const axisrot__dd t8 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t8);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t8);
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t9 = axisrot__dd_mul_dd(y, t2);
+	const axisrot__dd t10 = axisrot__dd_mul_dd(z, t4);
+	const axisrot__dd t11 = axisrot__dd_mul_dd(x, t0);
+	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t9, t10), t0), axisrot__dd_mul_qd(axisrot__dd_add_qq(t3, t5), x))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(z, t2), axisrot__dd_mul_dd(y, t4)))), x));
+	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t10, t11), t2), axisrot__dd_mul_qd(axisrot__dd_add_qq(t1, t5), y))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(x, t4), axisrot__dd_mul_dd(z, t0)))), y));
+	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t9, t11), t4), axisrot__dd_mul_qd(t6, z))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(y, t0), axisrot__dd_mul_dd(x, t2)))), z));
 	return AXISROT_OK;
 }
 
@@ -774,22 +824,27 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
 AXISROT__CLONES void axisrot_axis_point_unit(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
-	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(v, v), axisrot__dd_mul_dd(u, u))), 1.0);
+	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
+	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
+	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
+	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
 	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
-	const axisrot__dd U = axisrot__dd_mul_qd(rl, u);
-	const axisrot__dd V = axisrot__dd_mul_qd(rl, v);
-	const axisrot__dd W = axisrot__dd_mul_qd(rl, w);
-	const double t0 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
+	const double t4 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t4);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
-	const axisrot__dd t2 = axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qd(U, x), axisrot__dd_mul_qd(V, y)), axisrot__dd_mul_qd(W, z));
-	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, t2), x)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(V, z), axisrot__dd_mul_qd(W, y)))), x));
-	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, t2), y)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(W, x), axisrot__dd_mul_qd(U, z)))), y));
-	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, t2), z)), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(U, y), axisrot__dd_mul_qd(V, x)))), z));
+	const axisrot__dd t5 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t5);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t5);
+	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
+	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
+	const axisrot__dd t6 = axisrot__dd_mul_dd(y, v);
+	const axisrot__dd t7 = axisrot__dd_mul_dd(z, w);
+	const axisrot__dd t8 = axisrot__dd_mul_dd(x, u);
+	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t6, t7), u), axisrot__dd_mul_qd(axisrot__dd_add_qq(t1, t2), x))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(z, v), axisrot__dd_mul_dd(y, w)))), x));
+	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t7, t8), v), axisrot__dd_mul_qd(axisrot__dd_add_qq(t0, t2), y))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(x, w), axisrot__dd_mul_dd(z, u)))), y));
+	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t6, t8), w), axisrot__dd_mul_qd(t3, z))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(y, u), axisrot__dd_mul_dd(x, v)))), z));
 }
 
 /* axisrot_paper_axis_point_unit -- paper style.
@@ -827,44 +882,46 @@ AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
 	const axisrot__dd w = axisrot__dd_sub_dd(f, c);
 	const double sc = axisrot__scale(axisrot__dd_round(u), axisrot__dd_round(v), axisrot__dd_round(w));
 	const axisrot__dd t0 = axisrot__dd_mul_qd(u, sc);
-	const axisrot__dd t1 = axisrot__dd_mul_qd(v, sc);
-	const axisrot__dd t2 = axisrot__dd_mul_qd(w, sc);
-	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_qq(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_qq(t0, t0), axisrot__dd_mul_qq(t1, t1)));
+	const axisrot__dd t1 = axisrot__dd_mul_qq(t0, t0);
+	const axisrot__dd t2 = axisrot__dd_mul_qd(v, sc);
+	const axisrot__dd t3 = axisrot__dd_mul_qq(t2, t2);
+	const axisrot__dd t4 = axisrot__dd_mul_qd(w, sc);
+	const axisrot__dd t5 = axisrot__dd_mul_qq(t4, t4);
+	const axisrot__dd t6 = axisrot__dd_add_qq(t1, t3);
+	const axisrot__dd L = axisrot__dd_add_qq(t5, t6);
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const axisrot__dd U = axisrot__dd_div_qq(t0, l);
-	const axisrot__dd V = axisrot__dd_div_qq(t1, l);
-	const axisrot__dd W = axisrot__dd_div_qq(t2, l);
-	const double t3 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
+	const double t7 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t7);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
-	const axisrot__dd t5 = axisrot__dd_mul_qq(U, U);
-	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
-	const axisrot__dd t7 = axisrot__dd_mul_qq(W, S);
-	const axisrot__dd t8 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
-	const axisrot__dd t9 = axisrot__dd_mul_qq(V, S);
-	const axisrot__dd t10 = axisrot__dd_mul_qq(V, V);
-	const axisrot__dd t11 = axisrot__dd_mul_qq(W, W);
-	const axisrot__dd t12 = axisrot__dd_mul_qd(V, b);
-	const axisrot__dd t13 = axisrot__dd_mul_qd(W, c);
-	const axisrot__dd t14 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
-	const axisrot__dd t15 = axisrot__dd_mul_qq(U, S);
-	const axisrot__dd t16 = axisrot__dd_mul_qd(U, a);
-	m[0][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t5, 1.0)), 1.0));
-	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t6, t7));
-	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t8, t9));
-	m[0][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t10, t11), a), axisrot__dd_mul_qq(U, axisrot__dd_add_qq(t12, t13)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(W, b), axisrot__dd_mul_qd(V, c)))));
-	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t6, t7));
-	m[1][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t10, 1.0)), 1.0));
-	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t14, t15));
-	m[1][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t5, t11), b), axisrot__dd_mul_qq(V, axisrot__dd_add_qq(t13, t16)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(U, c), axisrot__dd_mul_qd(W, a)))));
-	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t8, t9));
-	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t14, t15));
-	m[2][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(t11, 1.0)), 1.0));
-	m[2][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t5, t10), c), axisrot__dd_mul_qq(W, axisrot__dd_add_qq(t12, t16)))), axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(V, a), axisrot__dd_mul_qd(U, b)))));
+	const axisrot__dd t8 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t8);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t8);
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t9 = axisrot__dd_add_qq(t3, t5);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_qq(t0, t2));
+	const axisrot__dd t11 = axisrot__dd_mul_qq(t4, St);
+	const axisrot__dd t12 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_qq(t0, t4));
+	const axisrot__dd t13 = axisrot__dd_mul_qq(t2, St);
+	const axisrot__dd t14 = axisrot__dd_mul_qd(t2, b);
+	const axisrot__dd t15 = axisrot__dd_mul_qd(t4, c);
+	const axisrot__dd t16 = axisrot__dd_add_qq(t1, t5);
+	const axisrot__dd t17 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_qq(t2, t4));
+	const axisrot__dd t18 = axisrot__dd_mul_qq(t0, St);
+	const axisrot__dd t19 = axisrot__dd_mul_qd(t0, a);
+	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t9)));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t10, t11));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t12, t13));
+	m[0][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t9, a), axisrot__dd_mul_qq(t0, axisrot__dd_add_qq(t14, t15)))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t4, b), axisrot__dd_mul_qd(t2, c)))));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t10, t11));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t16)));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t17, t18));
+	m[1][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t16, b), axisrot__dd_mul_qq(t2, axisrot__dd_add_qq(t15, t19)))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t0, c), axisrot__dd_mul_qd(t4, a)))));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t12, t13));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t17, t18));
+	m[2][2] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(t6, Kt)));
+	m[2][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t6, c), axisrot__dd_mul_qq(t4, axisrot__dd_add_qq(t14, t19)))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t2, a), axisrot__dd_mul_qd(t0, b)))));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -1293,6 +1350,57 @@ int axisrot_t_z(double m[4][4], double u, double v, double w)
 	return AXISROT_OK;
 }
 
+/* What axisrot_line_points computes once, before its loop, in double-word
+   arithmetic, each value rounded once. */
+static AXISROT__CLONES void axisrot__line_points_invariants(double inv[], double a, double b,
+	double c, double u, double v, double w, double theta)
+{
+	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const axisrot__dd t1 = axisrot__dd_mul_dd(t0, t0);
+	const double t2 = v * sc;
+	const axisrot__dd t3 = axisrot__dd_mul_dd(t2, t2);
+	const double t4 = w * sc;
+	const axisrot__dd t5 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t6 = axisrot__dd_add_qq(t1, t3);
+	const axisrot__dd L = axisrot__dd_add_qq(t5, t6);
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const double t7 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t7);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t8 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t8);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t8);
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t9 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t3, t5)));
+	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t0, t2));
+	const axisrot__dd t11 = axisrot__dd_mul_qd(St, t4);
+	const axisrot__dd t12 = axisrot__dd_sub_qq(t10, t11);
+	const axisrot__dd t13 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t0, t4));
+	const axisrot__dd t14 = axisrot__dd_mul_qd(St, t2);
+	const axisrot__dd t15 = axisrot__dd_add_qq(t13, t14);
+	const axisrot__dd t16 = axisrot__dd_add_qq(t10, t11);
+	const axisrot__dd t17 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t1, t5)));
+	const axisrot__dd t18 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t2, t4));
+	const axisrot__dd t19 = axisrot__dd_mul_qd(St, t0);
+	const axisrot__dd t20 = axisrot__dd_sub_qq(t18, t19);
+	const axisrot__dd t21 = axisrot__dd_sub_qq(t13, t14);
+	const axisrot__dd t22 = axisrot__dd_add_qq(t18, t19);
+	const axisrot__dd t23 = axisrot__dd_neg(axisrot__dd_mul_qq(t6, Kt));
+	inv[0] = axisrot__dd_round(t9);
+	inv[1] = axisrot__dd_round(t12);
+	inv[2] = axisrot__dd_round(t15);
+	inv[3] = axisrot__dd_round(t16);
+	inv[4] = axisrot__dd_round(t17);
+	inv[5] = axisrot__dd_round(t20);
+	inv[6] = axisrot__dd_round(t21);
+	inv[7] = axisrot__dd_round(t22);
+	inv[8] = axisrot__dd_round(t23);
+}
+
 /* axisrot_line_points -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
@@ -1322,37 +1430,8 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const double sc = axisrot__scale(u, v, w);
-	const double t0 = u * sc;
-	const double t1 = v * sc;
-	const double t2 = w * sc;
-	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), axisrot__dd_mul_dd(t1, t1)));
-	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const axisrot__dd U = axisrot__dd_div_dq(t0, l);
-	const axisrot__dd V = axisrot__dd_div_dq(t1, l);
-	const axisrot__dd W = axisrot__dd_div_dq(t2, l);
-	const double t3 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
-	const axisrot__dd sh = trig.s;
-	const axisrot__dd ch = trig.c;
-	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
-	const axisrot__dd t5 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, U), 1.0));
-	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
-	const axisrot__dd t7 = axisrot__dd_mul_qq(W, S);
-	const axisrot__dd t8 = axisrot__dd_sub_qq(t6, t7);
-	const axisrot__dd t9 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
-	const axisrot__dd t10 = axisrot__dd_mul_qq(V, S);
-	const axisrot__dd t11 = axisrot__dd_add_qq(t9, t10);
-	const axisrot__dd t12 = axisrot__dd_add_qq(t6, t7);
-	const axisrot__dd t13 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, V), 1.0));
-	const axisrot__dd t14 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
-	const axisrot__dd t15 = axisrot__dd_mul_qq(U, S);
-	const axisrot__dd t16 = axisrot__dd_sub_qq(t14, t15);
-	const axisrot__dd t17 = axisrot__dd_sub_qq(t9, t10);
-	const axisrot__dd t18 = axisrot__dd_add_qq(t14, t15);
-	const axisrot__dd t19 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, W), 1.0));
+	double inv[9];
+	axisrot__line_points_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -1366,9 +1445,9 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * axisrot__dd_round(t5) + Y * axisrot__dd_round(t8) + Z * axisrot__dd_round(t11));
-			res[j][1] = py + (X * axisrot__dd_round(t12) + Y * axisrot__dd_round(t13) + Z * axisrot__dd_round(t16));
-			res[j][2] = pz + (X * axisrot__dd_round(t17) + Y * axisrot__dd_round(t18) + Z * axisrot__dd_round(t19));
+			res[j][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+			res[j][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+			res[j][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1381,9 +1460,9 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		out[i][0] = px + (X * axisrot__dd_round(t5) + Y * axisrot__dd_round(t8) + Z * axisrot__dd_round(t11));
-		out[i][1] = py + (X * axisrot__dd_round(t12) + Y * axisrot__dd_round(t13) + Z * axisrot__dd_round(t16));
-		out[i][2] = pz + (X * axisrot__dd_round(t17) + Y * axisrot__dd_round(t18) + Z * axisrot__dd_round(t19));
+		out[i][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+		out[i][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+		out[i][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 	}
 	return AXISROT_OK;
 }
@@ -1481,6 +1560,53 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 	return AXISROT_OK;
 }
 
+/* What axisrot_line_points_unit computes once, before its loop, in double-word
+   arithmetic, each value rounded once. */
+static AXISROT__CLONES void axisrot__line_points_unit_invariants(double inv[], double a,
+	double b, double c, double u, double v, double w, double theta)
+{
+	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
+	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
+	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
+	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const double t4 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t4);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t5 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t5);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t5);
+	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
+	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
+	const axisrot__dd t6 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t1, t2)));
+	const axisrot__dd t7 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, v));
+	const axisrot__dd t8 = axisrot__dd_mul_qd(St, w);
+	const axisrot__dd t9 = axisrot__dd_sub_qq(t7, t8);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, w));
+	const axisrot__dd t11 = axisrot__dd_mul_qd(St, v);
+	const axisrot__dd t12 = axisrot__dd_add_qq(t10, t11);
+	const axisrot__dd t13 = axisrot__dd_add_qq(t7, t8);
+	const axisrot__dd t14 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t0, t2)));
+	const axisrot__dd t15 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(v, w));
+	const axisrot__dd t16 = axisrot__dd_mul_qd(St, u);
+	const axisrot__dd t17 = axisrot__dd_sub_qq(t15, t16);
+	const axisrot__dd t18 = axisrot__dd_sub_qq(t10, t11);
+	const axisrot__dd t19 = axisrot__dd_add_qq(t15, t16);
+	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(t3, Kt));
+	inv[0] = axisrot__dd_round(t6);
+	inv[1] = axisrot__dd_round(t9);
+	inv[2] = axisrot__dd_round(t12);
+	inv[3] = axisrot__dd_round(t13);
+	inv[4] = axisrot__dd_round(t14);
+	inv[5] = axisrot__dd_round(t17);
+	inv[6] = axisrot__dd_round(t18);
+	inv[7] = axisrot__dd_round(t19);
+	inv[8] = axisrot__dd_round(t20);
+}
+
 /* axisrot_line_points_unit -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
@@ -1489,33 +1615,8 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
-	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(v, v), axisrot__dd_mul_dd(u, u))), 1.0);
-	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
-	const axisrot__dd U = axisrot__dd_mul_qd(rl, u);
-	const axisrot__dd V = axisrot__dd_mul_qd(rl, v);
-	const axisrot__dd W = axisrot__dd_mul_qd(rl, w);
-	const double t0 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
-	const axisrot__dd sh = trig.s;
-	const axisrot__dd ch = trig.c;
-	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
-	const axisrot__dd t2 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, U), 1.0));
-	const axisrot__dd t3 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
-	const axisrot__dd t4 = axisrot__dd_mul_qq(W, S);
-	const axisrot__dd t5 = axisrot__dd_sub_qq(t3, t4);
-	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
-	const axisrot__dd t7 = axisrot__dd_mul_qq(V, S);
-	const axisrot__dd t8 = axisrot__dd_add_qq(t6, t7);
-	const axisrot__dd t9 = axisrot__dd_add_qq(t3, t4);
-	const axisrot__dd t10 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, V), 1.0));
-	const axisrot__dd t11 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
-	const axisrot__dd t12 = axisrot__dd_mul_qq(U, S);
-	const axisrot__dd t13 = axisrot__dd_sub_qq(t11, t12);
-	const axisrot__dd t14 = axisrot__dd_sub_qq(t6, t7);
-	const axisrot__dd t15 = axisrot__dd_add_qq(t11, t12);
-	const axisrot__dd t16 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, W), 1.0));
+	double inv[9];
+	axisrot__line_points_unit_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -1529,9 +1630,9 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * axisrot__dd_round(t2) + Y * axisrot__dd_round(t5) + Z * axisrot__dd_round(t8));
-			res[j][1] = py + (X * axisrot__dd_round(t9) + Y * axisrot__dd_round(t10) + Z * axisrot__dd_round(t13));
-			res[j][2] = pz + (X * axisrot__dd_round(t14) + Y * axisrot__dd_round(t15) + Z * axisrot__dd_round(t16));
+			res[j][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+			res[j][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+			res[j][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1544,9 +1645,9 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		out[i][0] = px + (X * axisrot__dd_round(t2) + Y * axisrot__dd_round(t5) + Z * axisrot__dd_round(t8));
-		out[i][1] = py + (X * axisrot__dd_round(t9) + Y * axisrot__dd_round(t10) + Z * axisrot__dd_round(t13));
-		out[i][2] = pz + (X * axisrot__dd_round(t14) + Y * axisrot__dd_round(t15) + Z * axisrot__dd_round(t16));
+		out[i][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+		out[i][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+		out[i][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 	}
 }
 
@@ -1616,6 +1717,57 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
 	}
 }
 
+/* What axisrot_line_points_soa computes once, before its loop, in double-word
+   arithmetic, each value rounded once. */
+static AXISROT__CLONES void axisrot__line_points_soa_invariants(double inv[], double a, double b,
+	double c, double u, double v, double w, double theta)
+{
+	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const axisrot__dd t1 = axisrot__dd_mul_dd(t0, t0);
+	const double t2 = v * sc;
+	const axisrot__dd t3 = axisrot__dd_mul_dd(t2, t2);
+	const double t4 = w * sc;
+	const axisrot__dd t5 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t6 = axisrot__dd_add_qq(t1, t3);
+	const axisrot__dd L = axisrot__dd_add_qq(t5, t6);
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const double t7 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t7);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t8 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t8);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t8);
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t9 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t3, t5)));
+	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t0, t2));
+	const axisrot__dd t11 = axisrot__dd_mul_qd(St, t4);
+	const axisrot__dd t12 = axisrot__dd_sub_qq(t10, t11);
+	const axisrot__dd t13 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t0, t4));
+	const axisrot__dd t14 = axisrot__dd_mul_qd(St, t2);
+	const axisrot__dd t15 = axisrot__dd_add_qq(t13, t14);
+	const axisrot__dd t16 = axisrot__dd_add_qq(t10, t11);
+	const axisrot__dd t17 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t1, t5)));
+	const axisrot__dd t18 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t2, t4));
+	const axisrot__dd t19 = axisrot__dd_mul_qd(St, t0);
+	const axisrot__dd t20 = axisrot__dd_sub_qq(t18, t19);
+	const axisrot__dd t21 = axisrot__dd_sub_qq(t13, t14);
+	const axisrot__dd t22 = axisrot__dd_add_qq(t18, t19);
+	const axisrot__dd t23 = axisrot__dd_neg(axisrot__dd_mul_qq(t6, Kt));
+	inv[0] = axisrot__dd_round(t9);
+	inv[1] = axisrot__dd_round(t12);
+	inv[2] = axisrot__dd_round(t15);
+	inv[3] = axisrot__dd_round(t16);
+	inv[4] = axisrot__dd_round(t17);
+	inv[5] = axisrot__dd_round(t20);
+	inv[6] = axisrot__dd_round(t21);
+	inv[7] = axisrot__dd_round(t22);
+	inv[8] = axisrot__dd_round(t23);
+}
+
 /* axisrot_line_points_soa -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
@@ -1645,70 +1797,39 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const double sc = axisrot__scale(u, v, w);
-	const double t0 = u * sc;
-	const double t1 = v * sc;
-	const double t2 = w * sc;
-	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_add_qq(axisrot__dd_mul_dd(t0, t0), axisrot__dd_mul_dd(t1, t1)));
-	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const axisrot__dd U = axisrot__dd_div_dq(t0, l);
-	const axisrot__dd V = axisrot__dd_div_dq(t1, l);
-	const axisrot__dd W = axisrot__dd_div_dq(t2, l);
-	const double t3 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t3);
-	const axisrot__dd sh = trig.s;
-	const axisrot__dd ch = trig.c;
-	const axisrot__dd t4 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t4);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t4);
-	const axisrot__dd t5 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, U), 1.0));
-	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
-	const axisrot__dd t7 = axisrot__dd_mul_qq(W, S);
-	const axisrot__dd t8 = axisrot__dd_sub_qq(t6, t7);
-	const axisrot__dd t9 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
-	const axisrot__dd t10 = axisrot__dd_mul_qq(V, S);
-	const axisrot__dd t11 = axisrot__dd_add_qq(t9, t10);
-	const axisrot__dd t12 = axisrot__dd_add_qq(t6, t7);
-	const axisrot__dd t13 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, V), 1.0));
-	const axisrot__dd t14 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
-	const axisrot__dd t15 = axisrot__dd_mul_qq(U, S);
-	const axisrot__dd t16 = axisrot__dd_sub_qq(t14, t15);
-	const axisrot__dd t17 = axisrot__dd_sub_qq(t9, t10);
-	const axisrot__dd t18 = axisrot__dd_add_qq(t14, t15);
-	const axisrot__dd t19 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, W), 1.0));
+	double inv[9];
+	axisrot__line_points_soa_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (int j = 0; j < 8; j++) {
+			const double px = bx[j], py = by[j], pz = bz[j];
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * axisrot__dd_round(t5) + Y * axisrot__dd_round(t8) + Z * axisrot__dd_round(t11));
-			res[j][1] = py + (X * axisrot__dd_round(t12) + Y * axisrot__dd_round(t13) + Z * axisrot__dd_round(t16));
-			res[j][2] = pz + (X * axisrot__dd_round(t17) + Y * axisrot__dd_round(t18) + Z * axisrot__dd_round(t19));
+			rx[j] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+			ry[j] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+			rz[j] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		x[i] = px + (X * axisrot__dd_round(t5) + Y * axisrot__dd_round(t8) + Z * axisrot__dd_round(t11));
-		y[i] = py + (X * axisrot__dd_round(t12) + Y * axisrot__dd_round(t13) + Z * axisrot__dd_round(t16));
-		z[i] = pz + (X * axisrot__dd_round(t17) + Y * axisrot__dd_round(t18) + Z * axisrot__dd_round(t19));
+		x[i] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+		y[i] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+		z[i] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 	}
 	return AXISROT_OK;
 }
@@ -1779,25 +1900,23 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 		return AXISROT_ERANGE;
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
-			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
-			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			const double px = bx[j], py = by[j], pz = bz[j];
+			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
+			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
+			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
+		}
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
@@ -1808,6 +1927,53 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 	return AXISROT_OK;
 }
 
+/* What axisrot_line_points_soa_unit computes once, before its loop, in double-word
+   arithmetic, each value rounded once. */
+static AXISROT__CLONES void axisrot__line_points_soa_unit_invariants(double inv[], double a,
+	double b, double c, double u, double v, double w, double theta)
+{
+	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
+	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
+	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
+	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const double t4 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t4);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t5 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t5);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t5);
+	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
+	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
+	const axisrot__dd t6 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t1, t2)));
+	const axisrot__dd t7 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, v));
+	const axisrot__dd t8 = axisrot__dd_mul_qd(St, w);
+	const axisrot__dd t9 = axisrot__dd_sub_qq(t7, t8);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, w));
+	const axisrot__dd t11 = axisrot__dd_mul_qd(St, v);
+	const axisrot__dd t12 = axisrot__dd_add_qq(t10, t11);
+	const axisrot__dd t13 = axisrot__dd_add_qq(t7, t8);
+	const axisrot__dd t14 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t0, t2)));
+	const axisrot__dd t15 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(v, w));
+	const axisrot__dd t16 = axisrot__dd_mul_qd(St, u);
+	const axisrot__dd t17 = axisrot__dd_sub_qq(t15, t16);
+	const axisrot__dd t18 = axisrot__dd_sub_qq(t10, t11);
+	const axisrot__dd t19 = axisrot__dd_add_qq(t15, t16);
+	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(t3, Kt));
+	inv[0] = axisrot__dd_round(t6);
+	inv[1] = axisrot__dd_round(t9);
+	inv[2] = axisrot__dd_round(t12);
+	inv[3] = axisrot__dd_round(t13);
+	inv[4] = axisrot__dd_round(t14);
+	inv[5] = axisrot__dd_round(t17);
+	inv[6] = axisrot__dd_round(t18);
+	inv[7] = axisrot__dd_round(t19);
+	inv[8] = axisrot__dd_round(t20);
+}
+
 /* axisrot_line_points_soa_unit -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
@@ -1816,66 +1982,39 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
-	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(v, v), axisrot__dd_mul_dd(u, u))), 1.0);
-	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
-	const axisrot__dd U = axisrot__dd_mul_qd(rl, u);
-	const axisrot__dd V = axisrot__dd_mul_qd(rl, v);
-	const axisrot__dd W = axisrot__dd_mul_qd(rl, w);
-	const double t0 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
-	const axisrot__dd sh = trig.s;
-	const axisrot__dd ch = trig.c;
-	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
-	const axisrot__dd t2 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(U, U), 1.0));
-	const axisrot__dd t3 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, V));
-	const axisrot__dd t4 = axisrot__dd_mul_qq(W, S);
-	const axisrot__dd t5 = axisrot__dd_sub_qq(t3, t4);
-	const axisrot__dd t6 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(U, W));
-	const axisrot__dd t7 = axisrot__dd_mul_qq(V, S);
-	const axisrot__dd t8 = axisrot__dd_add_qq(t6, t7);
-	const axisrot__dd t9 = axisrot__dd_add_qq(t3, t4);
-	const axisrot__dd t10 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(V, V), 1.0));
-	const axisrot__dd t11 = axisrot__dd_mul_qq(K, axisrot__dd_mul_qq(V, W));
-	const axisrot__dd t12 = axisrot__dd_mul_qq(U, S);
-	const axisrot__dd t13 = axisrot__dd_sub_qq(t11, t12);
-	const axisrot__dd t14 = axisrot__dd_sub_qq(t6, t7);
-	const axisrot__dd t15 = axisrot__dd_add_qq(t11, t12);
-	const axisrot__dd t16 = axisrot__dd_mul_qq(K, axisrot__dd_sub_qd(axisrot__dd_mul_qq(W, W), 1.0));
+	double inv[9];
+	axisrot__line_points_soa_unit_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (int j = 0; j < 8; j++) {
+			const double px = bx[j], py = by[j], pz = bz[j];
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * axisrot__dd_round(t2) + Y * axisrot__dd_round(t5) + Z * axisrot__dd_round(t8));
-			res[j][1] = py + (X * axisrot__dd_round(t9) + Y * axisrot__dd_round(t10) + Z * axisrot__dd_round(t13));
-			res[j][2] = pz + (X * axisrot__dd_round(t14) + Y * axisrot__dd_round(t15) + Z * axisrot__dd_round(t16));
+			rx[j] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+			ry[j] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+			rz[j] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		x[i] = px + (X * axisrot__dd_round(t2) + Y * axisrot__dd_round(t5) + Z * axisrot__dd_round(t8));
-		y[i] = py + (X * axisrot__dd_round(t9) + Y * axisrot__dd_round(t10) + Z * axisrot__dd_round(t13));
-		z[i] = pz + (X * axisrot__dd_round(t14) + Y * axisrot__dd_round(t15) + Z * axisrot__dd_round(t16));
+		x[i] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+		y[i] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+		z[i] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 	}
 }
 
@@ -1919,25 +2058,23 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
 	const double t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
-			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
-			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			const double px = bx[j], py = by[j], pz = bz[j];
+			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
+			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
+			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
+		}
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];

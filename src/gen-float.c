@@ -23,41 +23,43 @@ int axisrot_line_matrixf(float m[4][4], float a, float b, float c,
 	const float lim = FLT_MAX / 32;
 	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
 		return AXISROT_ERANGE;
-	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
-	const double U = (double)u / l;
-	const double V = (double)v / l;
-	const double W = (double)w / l;
-	const double t0 = (double)theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = U * U;
-	const double t3 = K * (U * V);
-	const double t4 = W * S;
-	const double t5 = K * (U * W);
-	const double t6 = V * S;
-	const double t7 = V * V;
-	const double t8 = W * W;
-	const double t9 = (double)b * V;
-	const double t10 = (double)c * W;
-	const double t11 = K * (V * W);
-	const double t12 = U * S;
-	const double t13 = (double)a * U;
-	m[0][0] = (float)(1.0 + K * (t2 - 1.0));
-	m[0][1] = (float)(t3 - t4);
-	m[0][2] = (float)(t5 + t6);
-	m[0][3] = (float)(K * ((double)a * (t7 + t8) - U * (t9 + t10)) + S * ((double)b * W - (double)c * V));
-	m[1][0] = (float)(t3 + t4);
-	m[1][1] = (float)(1.0 + K * (t7 - 1.0));
-	m[1][2] = (float)(t11 - t12);
-	m[1][3] = (float)(K * ((double)b * (t2 + t8) - V * (t10 + t13)) + S * ((double)c * U - (double)a * W));
-	m[2][0] = (float)(t5 - t6);
-	m[2][1] = (float)(t11 + t12);
-	m[2][2] = (float)(1.0 + K * (t8 - 1.0));
-	m[2][3] = (float)(K * ((double)c * (t2 + t7) - W * (t9 + t13)) + S * ((double)a * V - (double)b * U));
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t6 = t1 + t2;
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = Kt * ((double)u * (double)w);
+	const double t10 = (double)v * St;
+	const double t11 = (double)b * (double)v;
+	const double t12 = (double)c * (double)w;
+	const double t13 = t0 + t2;
+	const double t14 = Kt * ((double)v * (double)w);
+	const double t15 = (double)u * St;
+	const double t16 = (double)a * (double)u;
+	m[0][0] = (float)(1.0 - Kt * t6);
+	m[0][1] = (float)(t7 - t8);
+	m[0][2] = (float)(t9 + t10);
+	m[0][3] = (float)(Kt * ((double)a * t6 - (double)u * (t11 + t12)) + St * ((double)b * (double)w - (double)c * (double)v));
+	m[1][0] = (float)(t7 + t8);
+	m[1][1] = (float)(1.0 - Kt * t13);
+	m[1][2] = (float)(t14 - t15);
+	m[1][3] = (float)(Kt * ((double)b * t13 - (double)v * (t12 + t16)) + St * ((double)c * (double)u - (double)a * (double)w));
+	m[2][0] = (float)(t9 - t10);
+	m[2][1] = (float)(t14 + t15);
+	m[2][2] = (float)(1.0 - t3 * Kt);
+	m[2][3] = (float)(Kt * ((double)c * t3 - (double)w * (t11 + t16)) + St * ((double)a * (double)v - (double)b * (double)u));
 	m[3][0] = (float)0.0;
 	m[3][1] = (float)0.0;
 	m[3][2] = (float)0.0;
@@ -130,41 +132,43 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 void axisrot_line_matrix_unitf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
 	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
-	const double U = (double)u * rl;
-	const double V = (double)v * rl;
-	const double W = (double)w * rl;
-	const double t0 = 0.5 * (double)theta;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = U * U;
-	const double t3 = K * (U * V);
-	const double t4 = W * S;
-	const double t5 = K * (U * W);
-	const double t6 = V * S;
-	const double t7 = V * V;
-	const double t8 = W * W;
-	const double t9 = (double)b * V;
-	const double t10 = (double)c * W;
-	const double t11 = K * (V * W);
-	const double t12 = U * S;
-	const double t13 = (double)a * U;
-	m[0][0] = (float)(1.0 + K * (t2 - 1.0));
-	m[0][1] = (float)(t3 - t4);
-	m[0][2] = (float)(t5 + t6);
-	m[0][3] = (float)(K * ((double)a * (t7 + t8) - U * (t9 + t10)) + S * ((double)b * W - (double)c * V));
-	m[1][0] = (float)(t3 + t4);
-	m[1][1] = (float)(1.0 + K * (t7 - 1.0));
-	m[1][2] = (float)(t11 - t12);
-	m[1][3] = (float)(K * ((double)b * (t2 + t8) - V * (t10 + t13)) + S * ((double)c * U - (double)a * W));
-	m[2][0] = (float)(t5 - t6);
-	m[2][1] = (float)(t11 + t12);
-	m[2][2] = (float)(1.0 + K * (t8 - 1.0));
-	m[2][3] = (float)(K * ((double)c * (t2 + t7) - W * (t9 + t13)) + S * ((double)a * V - (double)b * U));
+	const double t4 = 0.5 * (double)theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = t1 + t2;
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = Kt * ((double)u * (double)w);
+	const double t10 = (double)v * St;
+	const double t11 = (double)b * (double)v;
+	const double t12 = (double)c * (double)w;
+	const double t13 = t0 + t2;
+	const double t14 = Kt * ((double)v * (double)w);
+	const double t15 = (double)u * St;
+	const double t16 = (double)a * (double)u;
+	m[0][0] = (float)(1.0 - Kt * t6);
+	m[0][1] = (float)(t7 - t8);
+	m[0][2] = (float)(t9 + t10);
+	m[0][3] = (float)(Kt * ((double)a * t6 - (double)u * (t11 + t12)) + St * ((double)b * (double)w - (double)c * (double)v));
+	m[1][0] = (float)(t7 + t8);
+	m[1][1] = (float)(1.0 - Kt * t13);
+	m[1][2] = (float)(t14 - t15);
+	m[1][3] = (float)(Kt * ((double)b * t13 - (double)v * (t12 + t16)) + St * ((double)c * (double)u - (double)a * (double)w));
+	m[2][0] = (float)(t9 - t10);
+	m[2][1] = (float)(t14 + t15);
+	m[2][2] = (float)(1.0 - t3 * Kt);
+	m[2][3] = (float)(Kt * ((double)c * t3 - (double)w * (t11 + t16)) + St * ((double)a * (double)v - (double)b * (double)u));
 	m[3][0] = (float)0.0;
 	m[3][1] = (float)0.0;
 	m[3][2] = (float)0.0;
@@ -228,24 +232,30 @@ int axisrot_line_pointf(float p[3], float x, float y, float z, float a,
 	const float lim = FLT_MAX / 32;
 	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
 		return AXISROT_ERANGE;
-	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
+	const double t0 = (double)v * (double)v;
+	const double t1 = (double)w * (double)w;
+	const double L = t1 + ((double)u * (double)u + t0);
 	const double l = sqrt(L);
-	const double U = (double)u / l;
-	const double V = (double)v / l;
-	const double W = (double)w / l;
 	const double X = (double)x - (double)a;
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
-	const double t0 = (double)theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = U * X + V * Y + W * Z;
-	p[0] = (float)((double)x + (K * (U * t2 - X) + S * (V * Z - W * Y)));
-	p[1] = (float)((double)y + (K * (V * t2 - Y) + S * (W * X - U * Z)));
-	p[2] = (float)((double)z + (K * (W * t2 - Z) + S * (U * Y - V * X)));
+	const double t2 = (double)theta * 0.5;
+	const double sh = sin(t2);
+	const double ch = cos(t2);
+	const double t3 = sh * 2.0;
+	const double S = ch * t3;
+	const double K = sh * t3;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t4 = (double)v * Z;
+	const double t5 = (double)w * Y;
+	const double t6 = t4 - t5;
+	const double t7 = (double)u * Y;
+	const double t8 = (double)v * X;
+	const double t9 = (double)w * X - (double)u * Z;
+	p[0] = (float)((double)x + (Kt * ((double)u * ((double)v * Y + (double)w * Z) - X * (t0 + t1)) + St * t6));
+	p[1] = (float)((double)y + (Kt * ((double)u * (t8 - t7) + (double)w * t6) + St * t9));
+	p[2] = (float)((double)z + (Kt * ((double)u * t9 + (double)v * (t5 - t4)) + St * (t7 - t8)));
 	return AXISROT_OK;
 }
 
@@ -297,24 +307,30 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
 void axisrot_line_point_unitf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double t0 = (double)v * (double)v;
+	const double t1 = (double)w * (double)w;
+	const double Lm1 = t1 + ((double)u * (double)u + t0) - 1.0;
 	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
-	const double U = (double)u * rl;
-	const double V = (double)v * rl;
-	const double W = (double)w * rl;
 	const double X = (double)x - (double)a;
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
-	const double t0 = 0.5 * (double)theta;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = U * X + V * Y + W * Z;
-	p[0] = (float)((double)x + (K * (U * t2 - X) + S * (V * Z - W * Y)));
-	p[1] = (float)((double)y + (K * (V * t2 - Y) + S * (W * X - U * Z)));
-	p[2] = (float)((double)z + (K * (W * t2 - Z) + S * (U * Y - V * X)));
+	const double t2 = 0.5 * (double)theta;
+	const double sh = sin(t2);
+	const double ch = cos(t2);
+	const double t3 = sh * 2.0;
+	const double S = ch * t3;
+	const double K = sh * t3;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t4 = (double)v * Z;
+	const double t5 = (double)w * Y;
+	const double t6 = t4 - t5;
+	const double t7 = (double)u * Y;
+	const double t8 = (double)v * X;
+	const double t9 = (double)w * X - (double)u * Z;
+	p[0] = (float)((double)x + (Kt * ((double)u * ((double)v * Y + (double)w * Z) - X * (t0 + t1)) + St * t6));
+	p[1] = (float)((double)y + (Kt * ((double)u * (t8 - t7) + (double)w * t6) + St * t9));
+	p[2] = (float)((double)z + (Kt * ((double)u * t9 + (double)v * (t5 - t4)) + St * (t7 - t8)));
 }
 
 /* axisrot_paper_line_point_unitf -- paper style.
@@ -353,32 +369,35 @@ int axisrot_axis_matrixf(float m[3][3], float u, float v, float w,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
-	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
-	const double U = (double)u / l;
-	const double V = (double)v / l;
-	const double W = (double)w / l;
-	const double t0 = (double)theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = K * (U * V);
-	const double t3 = W * S;
-	const double t4 = K * (U * W);
-	const double t5 = V * S;
-	const double t6 = K * (V * W);
-	const double t7 = U * S;
-	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
-	m[0][1] = (float)(t2 - t3);
-	m[0][2] = (float)(t4 + t5);
-	m[1][0] = (float)(t2 + t3);
-	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
-	m[1][2] = (float)(t6 - t7);
-	m[2][0] = (float)(t4 - t5);
-	m[2][1] = (float)(t6 + t7);
-	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t6 = Kt * ((double)u * (double)v);
+	const double t7 = (double)w * St;
+	const double t8 = Kt * ((double)u * (double)w);
+	const double t9 = (double)v * St;
+	const double t10 = Kt * ((double)v * (double)w);
+	const double t11 = (double)u * St;
+	m[0][0] = (float)(1.0 - Kt * (t1 + t2));
+	m[0][1] = (float)(t6 - t7);
+	m[0][2] = (float)(t8 + t9);
+	m[1][0] = (float)(t6 + t7);
+	m[1][1] = (float)(1.0 - Kt * (t0 + t2));
+	m[1][2] = (float)(t10 - t11);
+	m[2][0] = (float)(t8 - t9);
+	m[2][1] = (float)(t10 + t11);
+	m[2][2] = (float)(1.0 - t3 * Kt);
 	return AXISROT_OK;
 }
 
@@ -435,32 +454,35 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 void axisrot_axis_matrix_unitf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
 	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
-	const double U = (double)u * rl;
-	const double V = (double)v * rl;
-	const double W = (double)w * rl;
-	const double t0 = 0.5 * (double)theta;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = K * (U * V);
-	const double t3 = W * S;
-	const double t4 = K * (U * W);
-	const double t5 = V * S;
-	const double t6 = K * (V * W);
-	const double t7 = U * S;
-	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
-	m[0][1] = (float)(t2 - t3);
-	m[0][2] = (float)(t4 + t5);
-	m[1][0] = (float)(t2 + t3);
-	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
-	m[1][2] = (float)(t6 - t7);
-	m[2][0] = (float)(t4 - t5);
-	m[2][1] = (float)(t6 + t7);
-	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
+	const double t4 = 0.5 * (double)theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = Kt * ((double)u * (double)v);
+	const double t7 = (double)w * St;
+	const double t8 = Kt * ((double)u * (double)w);
+	const double t9 = (double)v * St;
+	const double t10 = Kt * ((double)v * (double)w);
+	const double t11 = (double)u * St;
+	m[0][0] = (float)(1.0 - Kt * (t1 + t2));
+	m[0][1] = (float)(t6 - t7);
+	m[0][2] = (float)(t8 + t9);
+	m[1][0] = (float)(t6 + t7);
+	m[1][1] = (float)(1.0 - Kt * (t0 + t2));
+	m[1][2] = (float)(t10 - t11);
+	m[2][0] = (float)(t8 - t9);
+	m[2][1] = (float)(t10 + t11);
+	m[2][2] = (float)(1.0 - t3 * Kt);
 }
 
 /* axisrot_paper_axis_matrix_unitf -- paper style.
@@ -507,21 +529,26 @@ int axisrot_axis_pointf(float p[3], float x, float y, float z, float u,
 	const float lim = FLT_MAX / 32;
 	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
 		return AXISROT_ERANGE;
-	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
-	const double U = (double)u / l;
-	const double V = (double)v / l;
-	const double W = (double)w / l;
-	const double t0 = (double)theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = (double)x * U + (double)y * V + (double)z * W;
-	p[0] = (float)((double)x + (K * (U * t2 - (double)x) + S * ((double)z * V - (double)y * W)));
-	p[1] = (float)((double)y + (K * (V * t2 - (double)y) + S * ((double)x * W - (double)z * U)));
-	p[2] = (float)((double)z + (K * (W * t2 - (double)z) + S * ((double)y * U - (double)x * V)));
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t6 = (double)y * (double)v;
+	const double t7 = (double)z * (double)w;
+	const double t8 = (double)x * (double)u;
+	p[0] = (float)((double)x + (Kt * ((double)u * (t6 + t7) - (double)x * (t1 + t2)) + St * ((double)z * (double)v - (double)y * (double)w)));
+	p[1] = (float)((double)y + (Kt * ((double)v * (t7 + t8) - (double)y * (t0 + t2)) + St * ((double)x * (double)w - (double)z * (double)u)));
+	p[2] = (float)((double)z + (Kt * ((double)w * (t6 + t8) - (double)z * t3) + St * ((double)y * (double)u - (double)x * (double)v)));
 	return AXISROT_OK;
 }
 
@@ -564,21 +591,26 @@ int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
 void axisrot_axis_point_unitf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
 	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
-	const double U = (double)u * rl;
-	const double V = (double)v * rl;
-	const double W = (double)w * rl;
-	const double t0 = 0.5 * (double)theta;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = (double)x * U + (double)y * V + (double)z * W;
-	p[0] = (float)((double)x + (K * (U * t2 - (double)x) + S * ((double)z * V - (double)y * W)));
-	p[1] = (float)((double)y + (K * (V * t2 - (double)y) + S * ((double)x * W - (double)z * U)));
-	p[2] = (float)((double)z + (K * (W * t2 - (double)z) + S * ((double)y * U - (double)x * V)));
+	const double t4 = 0.5 * (double)theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = (double)y * (double)v;
+	const double t7 = (double)z * (double)w;
+	const double t8 = (double)x * (double)u;
+	p[0] = (float)((double)x + (Kt * ((double)u * (t6 + t7) - (double)x * (t1 + t2)) + St * ((double)z * (double)v - (double)y * (double)w)));
+	p[1] = (float)((double)y + (Kt * ((double)v * (t7 + t8) - (double)y * (t0 + t2)) + St * ((double)x * (double)w - (double)z * (double)u)));
+	p[2] = (float)((double)z + (Kt * ((double)w * (t6 + t8) - (double)z * t3) + St * ((double)y * (double)u - (double)x * (double)v)));
 }
 
 /* axisrot_paper_axis_point_unitf -- paper style.
@@ -614,41 +646,43 @@ int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c,
 	const double u = (double)d - (double)a;
 	const double v = (double)e - (double)b;
 	const double w = (double)f - (double)c;
-	const double L = w * w + (u * u + v * v);
+	const double t0 = u * u;
+	const double t1 = v * v;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
-	const double U = u / l;
-	const double V = v / l;
-	const double W = w / l;
-	const double t0 = (double)theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = U * U;
-	const double t3 = K * (U * V);
-	const double t4 = W * S;
-	const double t5 = K * (U * W);
-	const double t6 = V * S;
-	const double t7 = V * V;
-	const double t8 = W * W;
-	const double t9 = (double)b * V;
-	const double t10 = (double)c * W;
-	const double t11 = K * (V * W);
-	const double t12 = U * S;
-	const double t13 = (double)a * U;
-	m[0][0] = (float)(1.0 + K * (t2 - 1.0));
-	m[0][1] = (float)(t3 - t4);
-	m[0][2] = (float)(t5 + t6);
-	m[0][3] = (float)(K * ((double)a * (t7 + t8) - U * (t9 + t10)) + S * ((double)b * W - (double)c * V));
-	m[1][0] = (float)(t3 + t4);
-	m[1][1] = (float)(1.0 + K * (t7 - 1.0));
-	m[1][2] = (float)(t11 - t12);
-	m[1][3] = (float)(K * ((double)b * (t2 + t8) - V * (t10 + t13)) + S * ((double)c * U - (double)a * W));
-	m[2][0] = (float)(t5 - t6);
-	m[2][1] = (float)(t11 + t12);
-	m[2][2] = (float)(1.0 + K * (t8 - 1.0));
-	m[2][3] = (float)(K * ((double)c * (t2 + t7) - W * (t9 + t13)) + S * ((double)a * V - (double)b * U));
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t6 = t1 + t2;
+	const double t7 = Kt * (u * v);
+	const double t8 = w * St;
+	const double t9 = Kt * (u * w);
+	const double t10 = v * St;
+	const double t11 = (double)b * v;
+	const double t12 = (double)c * w;
+	const double t13 = t0 + t2;
+	const double t14 = Kt * (v * w);
+	const double t15 = u * St;
+	const double t16 = (double)a * u;
+	m[0][0] = (float)(1.0 - Kt * t6);
+	m[0][1] = (float)(t7 - t8);
+	m[0][2] = (float)(t9 + t10);
+	m[0][3] = (float)(Kt * ((double)a * t6 - u * (t11 + t12)) + St * ((double)b * w - v * (double)c));
+	m[1][0] = (float)(t7 + t8);
+	m[1][1] = (float)(1.0 - Kt * t13);
+	m[1][2] = (float)(t14 - t15);
+	m[1][3] = (float)(Kt * ((double)b * t13 - v * (t12 + t16)) + St * (u * (double)c - (double)a * w));
+	m[2][0] = (float)(t9 - t10);
+	m[2][1] = (float)(t14 + t15);
+	m[2][2] = (float)(1.0 - t3 * Kt);
+	m[2][3] = (float)(Kt * ((double)c * t3 - w * (t11 + t16)) + St * ((double)a * v - u * (double)b));
 	m[3][0] = (float)0.0;
 	m[3][1] = (float)0.0;
 	m[3][2] = (float)0.0;
@@ -1103,32 +1137,35 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
-	const double U = (double)u / l;
-	const double V = (double)v / l;
-	const double W = (double)w / l;
-	const double t0 = (double)theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = K * (U * U - 1.0);
-	const double t3 = K * (U * V);
-	const double t4 = W * S;
-	const double t5 = t3 - t4;
-	const double t6 = K * (U * W);
-	const double t7 = V * S;
-	const double t8 = t6 + t7;
-	const double t9 = t3 + t4;
-	const double t10 = K * (V * V - 1.0);
-	const double t11 = K * (V * W);
-	const double t12 = U * S;
-	const double t13 = t11 - t12;
-	const double t14 = t6 - t7;
-	const double t15 = t11 + t12;
-	const double t16 = K * (W * W - 1.0);
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t6 = -(Kt * (t1 + t2));
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = t7 - t8;
+	const double t10 = Kt * ((double)u * (double)w);
+	const double t11 = (double)v * St;
+	const double t12 = t10 + t11;
+	const double t13 = t7 + t8;
+	const double t14 = -(Kt * (t0 + t2));
+	const double t15 = Kt * ((double)v * (double)w);
+	const double t16 = (double)u * St;
+	const double t17 = t15 - t16;
+	const double t18 = t10 - t11;
+	const double t19 = t15 + t16;
+	const double t20 = -(t3 * Kt);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -1142,9 +1179,9 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
-			res[j][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
-			res[j][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
+			res[j][0] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+			res[j][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+			res[j][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1157,9 +1194,9 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		out[i][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
-		out[i][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
-		out[i][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
+		out[i][0] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+		out[i][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+		out[i][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 	}
 	return AXISROT_OK;
 }
@@ -1265,32 +1302,35 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)
 {
-	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
 	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
-	const double U = (double)u * rl;
-	const double V = (double)v * rl;
-	const double W = (double)w * rl;
-	const double t0 = 0.5 * (double)theta;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = K * (U * U - 1.0);
-	const double t3 = K * (U * V);
-	const double t4 = W * S;
-	const double t5 = t3 - t4;
-	const double t6 = K * (U * W);
-	const double t7 = V * S;
-	const double t8 = t6 + t7;
-	const double t9 = t3 + t4;
-	const double t10 = K * (V * V - 1.0);
-	const double t11 = K * (V * W);
-	const double t12 = U * S;
-	const double t13 = t11 - t12;
-	const double t14 = t6 - t7;
-	const double t15 = t11 + t12;
-	const double t16 = K * (W * W - 1.0);
+	const double t4 = 0.5 * (double)theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = -(Kt * (t1 + t2));
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = t7 - t8;
+	const double t10 = Kt * ((double)u * (double)w);
+	const double t11 = (double)v * St;
+	const double t12 = t10 + t11;
+	const double t13 = t7 + t8;
+	const double t14 = -(Kt * (t0 + t2));
+	const double t15 = Kt * ((double)v * (double)w);
+	const double t16 = (double)u * St;
+	const double t17 = t15 - t16;
+	const double t18 = t10 - t11;
+	const double t19 = t15 + t16;
+	const double t20 = -(t3 * Kt);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -1304,9 +1344,9 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
-			res[j][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
-			res[j][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
+			res[j][0] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+			res[j][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+			res[j][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1319,9 +1359,9 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		out[i][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
-		out[i][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
-		out[i][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
+		out[i][0] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+		out[i][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+		out[i][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 	}
 }
 
@@ -1419,65 +1459,66 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
-	const double U = (double)u / l;
-	const double V = (double)v / l;
-	const double W = (double)w / l;
-	const double t0 = (double)theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = K * (U * U - 1.0);
-	const double t3 = K * (U * V);
-	const double t4 = W * S;
-	const double t5 = t3 - t4;
-	const double t6 = K * (U * W);
-	const double t7 = V * S;
-	const double t8 = t6 + t7;
-	const double t9 = t3 + t4;
-	const double t10 = K * (V * V - 1.0);
-	const double t11 = K * (V * W);
-	const double t12 = U * S;
-	const double t13 = t11 - t12;
-	const double t14 = t6 - t7;
-	const double t15 = t11 + t12;
-	const double t16 = K * (W * W - 1.0);
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t6 = -(Kt * (t1 + t2));
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = t7 - t8;
+	const double t10 = Kt * ((double)u * (double)w);
+	const double t11 = (double)v * St;
+	const double t12 = t10 + t11;
+	const double t13 = t7 + t8;
+	const double t14 = -(Kt * (t0 + t2));
+	const double t15 = Kt * ((double)v * (double)w);
+	const double t16 = (double)u * St;
+	const double t17 = t15 - t16;
+	const double t18 = t10 - t11;
+	const double t19 = t15 + t16;
+	const double t20 = -(t3 * Kt);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		float blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (int j = 0; j < 8; j++) {
+			const float px = bx[j], py = by[j], pz = bz[j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
-			res[j][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
-			res[j][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
+			rx[j] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+			ry[j] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+			rz[j] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		x[i] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
-		y[i] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
-		z[i] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
+		x[i] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+		y[i] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+		z[i] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 	}
 	return AXISROT_OK;
 }
@@ -1548,25 +1589,23 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 		return AXISROT_ERANGE;
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		float blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
-			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
-			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			const float px = bx[j], py = by[j], pz = bz[j];
+			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
+			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
+			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
+		}
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -1584,65 +1623,66 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z, size_t n,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
 	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
-	const double U = (double)u * rl;
-	const double V = (double)v * rl;
-	const double W = (double)w * rl;
-	const double t0 = 0.5 * (double)theta;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = K * (U * U - 1.0);
-	const double t3 = K * (U * V);
-	const double t4 = W * S;
-	const double t5 = t3 - t4;
-	const double t6 = K * (U * W);
-	const double t7 = V * S;
-	const double t8 = t6 + t7;
-	const double t9 = t3 + t4;
-	const double t10 = K * (V * V - 1.0);
-	const double t11 = K * (V * W);
-	const double t12 = U * S;
-	const double t13 = t11 - t12;
-	const double t14 = t6 - t7;
-	const double t15 = t11 + t12;
-	const double t16 = K * (W * W - 1.0);
+	const double t4 = 0.5 * (double)theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = -(Kt * (t1 + t2));
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = t7 - t8;
+	const double t10 = Kt * ((double)u * (double)w);
+	const double t11 = (double)v * St;
+	const double t12 = t10 + t11;
+	const double t13 = t7 + t8;
+	const double t14 = -(Kt * (t0 + t2));
+	const double t15 = Kt * ((double)v * (double)w);
+	const double t16 = (double)u * St;
+	const double t17 = t15 - t16;
+	const double t18 = t10 - t11;
+	const double t19 = t15 + t16;
+	const double t20 = -(t3 * Kt);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		float blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (int j = 0; j < 8; j++) {
+			const float px = bx[j], py = by[j], pz = bz[j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
-			res[j][1] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
-			res[j][2] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
+			rx[j] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+			ry[j] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+			rz[j] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		x[i] = (float)((double)px + (X * t2 + Y * t5 + Z * t8));
-		y[i] = (float)((double)py + (X * t9 + Y * t10 + Z * t13));
-		z[i] = (float)((double)pz + (X * t14 + Y * t15 + Z * t16));
+		x[i] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+		y[i] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+		z[i] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 	}
 }
 
@@ -1686,25 +1726,23 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 	const float t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		float blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
-			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
-			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			const float px = bx[j], py = by[j], pz = bz[j];
+			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
+			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
+			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
+		}
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];

@@ -13,7 +13,8 @@
    and products do not renormalize, so lo may reach a few ulps of hi (more
    after a cancellation); every operation uses both parts, and the result
    is rounded once, as hi + lo.  Sums by Knuth's two-sum and products by fma
-   (here by Dekker's split, exact in the precision of long double)
+   (where it is an instruction, or AXISROT__FMA is defined; else by
+   Dekker's split, which gives the same)
    are exact; the rest rounds to about twice the precision of long double.  It
    needs round to nearest and no contraction or reassociation by the
    compiler (no -ffast-math). */
@@ -90,6 +91,13 @@ axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_sub_qq(axisrot__ddl x, axisrot__dd
 	return axisrot__ddl_add_qq(x, axisrot__ddl_neg(y));
 }
 
+#if defined(FP_FAST_FMAL) || defined(__CUDA_ARCH__)
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_mul_dd(long double a, long double b)
+{
+	long double p = a * b;
+	return axisrot__ddl_make(p, fmal(a, b, -p));
+}
+#else
 /* Veltkamp's split: hi holds the upper half of the bits of a, lo = a - hi;
    scaled down first where the product by the splitter would overflow */
 axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_split(long double a)
@@ -101,13 +109,14 @@ axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_split(long double a)
 	return axisrot__ddl_make(hi, a - hi);
 }
 
-/* Dekker's exact product */
+/* Dekker's exact product, where fma is not an instruction: the same result */
 axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_mul_dd(long double a, long double b)
 {
 	axisrot__ddl x = axisrot__ddl_split(a), y = axisrot__ddl_split(b);
 	long double p = a * b;
 	return axisrot__ddl_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);
 }
+#endif
 
 axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_mul_qd(axisrot__ddl x, long double b)
 {
@@ -223,44 +232,46 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 		return AXISROT_ERANGE;
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
-	const long double t1 = v * sc;
-	const long double t2 = w * sc;
-	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), axisrot__ddl_mul_dd(t1, t1)));
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(t0, t0);
+	const long double t2 = v * sc;
+	const axisrot__ddl t3 = axisrot__ddl_mul_dd(t2, t2);
+	const long double t4 = w * sc;
+	const axisrot__ddl t5 = axisrot__ddl_mul_dd(t4, t4);
+	const axisrot__ddl t6 = axisrot__ddl_add_qq(t1, t3);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t5, t6);
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const axisrot__ddl U = axisrot__ddl_div_dq(t0, l);
-	const axisrot__ddl V = axisrot__ddl_div_dq(t1, l);
-	const axisrot__ddl W = axisrot__ddl_div_dq(t2, l);
-	const long double t3 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
+	const long double t7 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t7);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
-	const axisrot__ddl t5 = axisrot__ddl_mul_qq(U, U);
-	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
-	const axisrot__ddl t7 = axisrot__ddl_mul_qq(W, S);
-	const axisrot__ddl t8 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
-	const axisrot__ddl t9 = axisrot__ddl_mul_qq(V, S);
-	const axisrot__ddl t10 = axisrot__ddl_mul_qq(V, V);
-	const axisrot__ddl t11 = axisrot__ddl_mul_qq(W, W);
-	const axisrot__ddl t12 = axisrot__ddl_mul_qd(V, b);
-	const axisrot__ddl t13 = axisrot__ddl_mul_qd(W, c);
-	const axisrot__ddl t14 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
-	const axisrot__ddl t15 = axisrot__ddl_mul_qq(U, S);
-	const axisrot__ddl t16 = axisrot__ddl_mul_qd(U, a);
-	m[0][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t5, 1.0L)), 1.0L));
-	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t6, t7));
-	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t8, t9));
-	m[0][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t10, t11), a), axisrot__ddl_mul_qq(U, axisrot__ddl_add_qq(t12, t13)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(W, b), axisrot__ddl_mul_qd(V, c)))));
-	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t6, t7));
-	m[1][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t10, 1.0L)), 1.0L));
-	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t14, t15));
-	m[1][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t5, t11), b), axisrot__ddl_mul_qq(V, axisrot__ddl_add_qq(t13, t16)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(U, c), axisrot__ddl_mul_qd(W, a)))));
-	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t8, t9));
-	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t14, t15));
-	m[2][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t11, 1.0L)), 1.0L));
-	m[2][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t5, t10), c), axisrot__ddl_mul_qq(W, axisrot__ddl_add_qq(t12, t16)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(V, a), axisrot__ddl_mul_qd(U, b)))));
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t8);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t8);
+	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
+	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
+	const axisrot__ddl t9 = axisrot__ddl_add_qq(t3, t5);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t0, t2));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, t4);
+	const axisrot__ddl t12 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t0, t4));
+	const axisrot__ddl t13 = axisrot__ddl_mul_qd(St, t2);
+	const axisrot__ddl t14 = axisrot__ddl_mul_dd(b, t2);
+	const axisrot__ddl t15 = axisrot__ddl_mul_dd(c, t4);
+	const axisrot__ddl t16 = axisrot__ddl_add_qq(t1, t5);
+	const axisrot__ddl t17 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t2, t4));
+	const axisrot__ddl t18 = axisrot__ddl_mul_qd(St, t0);
+	const axisrot__ddl t19 = axisrot__ddl_mul_dd(a, t0);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t9)));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t10, t11));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t12, t13));
+	m[0][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, a), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t14, t15), t0))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(b, t4), axisrot__ddl_mul_dd(c, t2)))));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t10, t11));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t16)));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t17, t18));
+	m[1][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t16, b), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t15, t19), t2))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(c, t0), axisrot__ddl_mul_dd(a, t4)))));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t12, t13));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t17, t18));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t6, Kt)));
+	m[2][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t6, c), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t14, t19), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(a, t2), axisrot__ddl_mul_dd(b, t0)))));
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -335,42 +346,44 @@ void axisrot_line_matrix_unitl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(v, v), axisrot__ddl_mul_dd(u, u))), 1.0L);
+	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
+	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
+	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
 	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const axisrot__ddl U = axisrot__ddl_mul_qd(rl, u);
-	const axisrot__ddl V = axisrot__ddl_mul_qd(rl, v);
-	const axisrot__ddl W = axisrot__ddl_mul_qd(rl, w);
-	const long double t0 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
+	const long double t4 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t4);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
-	const axisrot__ddl t2 = axisrot__ddl_mul_qq(U, U);
-	const axisrot__ddl t3 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
-	const axisrot__ddl t4 = axisrot__ddl_mul_qq(W, S);
-	const axisrot__ddl t5 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
-	const axisrot__ddl t6 = axisrot__ddl_mul_qq(V, S);
-	const axisrot__ddl t7 = axisrot__ddl_mul_qq(V, V);
-	const axisrot__ddl t8 = axisrot__ddl_mul_qq(W, W);
-	const axisrot__ddl t9 = axisrot__ddl_mul_qd(V, b);
-	const axisrot__ddl t10 = axisrot__ddl_mul_qd(W, c);
-	const axisrot__ddl t11 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
-	const axisrot__ddl t12 = axisrot__ddl_mul_qq(U, S);
-	const axisrot__ddl t13 = axisrot__ddl_mul_qd(U, a);
-	m[0][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t2, 1.0L)), 1.0L));
-	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t3, t4));
-	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t5, t6));
-	m[0][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), a), axisrot__ddl_mul_qq(U, axisrot__ddl_add_qq(t9, t10)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(W, b), axisrot__ddl_mul_qd(V, c)))));
-	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t3, t4));
-	m[1][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t7, 1.0L)), 1.0L));
-	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t11, t12));
-	m[1][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t2, t8), b), axisrot__ddl_mul_qq(V, axisrot__ddl_add_qq(t10, t13)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(U, c), axisrot__ddl_mul_qd(W, a)))));
-	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t5, t6));
-	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t11, t12));
-	m[2][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t8, 1.0L)), 1.0L));
-	m[2][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t2, t7), c), axisrot__ddl_mul_qq(W, axisrot__ddl_add_qq(t9, t13)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(V, a), axisrot__ddl_mul_qd(U, b)))));
+	const axisrot__ddl t5 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t5);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t5);
+	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
+	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
+	const axisrot__ddl t6 = axisrot__ddl_add_qq(t1, t2);
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, v));
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(St, w);
+	const axisrot__ddl t9 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, w));
+	const axisrot__ddl t10 = axisrot__ddl_mul_qd(St, v);
+	const axisrot__ddl t11 = axisrot__ddl_mul_dd(b, v);
+	const axisrot__ddl t12 = axisrot__ddl_mul_dd(c, w);
+	const axisrot__ddl t13 = axisrot__ddl_add_qq(t0, t2);
+	const axisrot__ddl t14 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(v, w));
+	const axisrot__ddl t15 = axisrot__ddl_mul_qd(St, u);
+	const axisrot__ddl t16 = axisrot__ddl_mul_dd(a, u);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t6)));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t7, t8));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t9, t10));
+	m[0][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t6, a), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t11, t12), u))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(b, w), axisrot__ddl_mul_dd(c, v)))));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t7, t8));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t13)));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t14, t15));
+	m[1][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t13, b), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t12, t16), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(c, u), axisrot__ddl_mul_dd(a, w)))));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t9, t10));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t14, t15));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t3, Kt)));
+	m[2][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t3, c), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t11, t16), w))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(a, v), axisrot__ddl_mul_dd(b, u)))));
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -439,26 +452,32 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
-	const long double t2 = w * sc;
-	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), axisrot__ddl_mul_dd(t1, t1)));
+	const axisrot__ddl t2 = axisrot__ddl_mul_dd(t1, t1);
+	const long double t3 = w * sc;
+	const axisrot__ddl t4 = axisrot__ddl_mul_dd(t3, t3);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t4, axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), t2));
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const axisrot__ddl U = axisrot__ddl_div_dq(t0, l);
-	const axisrot__ddl V = axisrot__ddl_div_dq(t1, l);
-	const axisrot__ddl W = axisrot__ddl_div_dq(t2, l);
 	const axisrot__ddl X = axisrot__ddl_sub_dd(x, a);
 	const axisrot__ddl Y = axisrot__ddl_sub_dd(y, b);
 	const axisrot__ddl Z = axisrot__ddl_sub_dd(z, c);
-	const long double t3 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
+	const long double t5 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t5);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
-	const axisrot__ddl t5 = axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(U, X), axisrot__ddl_mul_qq(V, Y)), axisrot__ddl_mul_qq(W, Z));
-	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(U, t5), X)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(V, Z), axisrot__ddl_mul_qq(W, Y)))), x));
-	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(V, t5), Y)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(W, X), axisrot__ddl_mul_qq(U, Z)))), y));
-	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(W, t5), Z)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(U, Y), axisrot__ddl_mul_qq(V, X)))), z));
+	const axisrot__ddl t6 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t6);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t6);
+	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
+	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
+	const axisrot__ddl t7 = axisrot__ddl_mul_qd(Z, t1);
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(Y, t3);
+	const axisrot__ddl t9 = axisrot__ddl_sub_qq(t7, t8);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qd(Y, t0);
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(X, t1);
+	const axisrot__ddl t12 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, t3), axisrot__ddl_mul_qd(Z, t0));
+	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, t1), axisrot__ddl_mul_qd(Z, t3)), t0), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t2, t4)))), axisrot__ddl_mul_qq(St, t9)), x));
+	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t11, t10), t0), axisrot__ddl_mul_qd(t9, t3))), axisrot__ddl_mul_qq(St, t12)), y));
+	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t12, t0), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t8, t7), t1))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t10, t11))), z));
 	return AXISROT_OK;
 }
 
@@ -512,25 +531,31 @@ void axisrot_line_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(v, v), axisrot__ddl_mul_dd(u, u))), 1.0L);
+	const axisrot__ddl t0 = axisrot__ddl_mul_dd(v, v);
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(w, w);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t1, axisrot__ddl_add_qq(axisrot__ddl_mul_dd(u, u), t0)), 1.0L);
 	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const axisrot__ddl U = axisrot__ddl_mul_qd(rl, u);
-	const axisrot__ddl V = axisrot__ddl_mul_qd(rl, v);
-	const axisrot__ddl W = axisrot__ddl_mul_qd(rl, w);
 	const axisrot__ddl X = axisrot__ddl_sub_dd(x, a);
 	const axisrot__ddl Y = axisrot__ddl_sub_dd(y, b);
 	const axisrot__ddl Z = axisrot__ddl_sub_dd(z, c);
-	const long double t0 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
+	const long double t2 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t2);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
-	const axisrot__ddl t2 = axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(U, X), axisrot__ddl_mul_qq(V, Y)), axisrot__ddl_mul_qq(W, Z));
-	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(U, t2), X)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(V, Z), axisrot__ddl_mul_qq(W, Y)))), x));
-	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(V, t2), Y)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(W, X), axisrot__ddl_mul_qq(U, Z)))), y));
-	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(W, t2), Z)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(U, Y), axisrot__ddl_mul_qq(V, X)))), z));
+	const axisrot__ddl t3 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t3);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t3);
+	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
+	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
+	const axisrot__ddl t4 = axisrot__ddl_mul_qd(Z, v);
+	const axisrot__ddl t5 = axisrot__ddl_mul_qd(Y, w);
+	const axisrot__ddl t6 = axisrot__ddl_sub_qq(t4, t5);
+	const axisrot__ddl t7 = axisrot__ddl_mul_qd(Y, u);
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(X, v);
+	const axisrot__ddl t9 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, w), axisrot__ddl_mul_qd(Z, u));
+	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, v), axisrot__ddl_mul_qd(Z, w)), u), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t0, t1)))), axisrot__ddl_mul_qq(St, t6)), x));
+	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t8, t7), u), axisrot__ddl_mul_qd(t6, w))), axisrot__ddl_mul_qq(St, t9)), y));
+	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t9, u), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t5, t4), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t7, t8))), z));
 }
 
 /* axisrot_paper_line_point_unitl -- paper style.
@@ -572,35 +597,38 @@ int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 		return AXISROT_EZERO;
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
-	const long double t1 = v * sc;
-	const long double t2 = w * sc;
-	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), axisrot__ddl_mul_dd(t1, t1)));
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(t0, t0);
+	const long double t2 = v * sc;
+	const axisrot__ddl t3 = axisrot__ddl_mul_dd(t2, t2);
+	const long double t4 = w * sc;
+	const axisrot__ddl t5 = axisrot__ddl_mul_dd(t4, t4);
+	const axisrot__ddl t6 = axisrot__ddl_add_qq(t1, t3);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t5, t6);
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const axisrot__ddl U = axisrot__ddl_div_dq(t0, l);
-	const axisrot__ddl V = axisrot__ddl_div_dq(t1, l);
-	const axisrot__ddl W = axisrot__ddl_div_dq(t2, l);
-	const long double t3 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
+	const long double t7 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t7);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
-	const axisrot__ddl t5 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
-	const axisrot__ddl t6 = axisrot__ddl_mul_qq(W, S);
-	const axisrot__ddl t7 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
-	const axisrot__ddl t8 = axisrot__ddl_mul_qq(V, S);
-	const axisrot__ddl t9 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
-	const axisrot__ddl t10 = axisrot__ddl_mul_qq(U, S);
-	m[0][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, U), 1.0L)), 1.0L));
-	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t5, t6));
-	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t7, t8));
-	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t5, t6));
-	m[1][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, V), 1.0L)), 1.0L));
-	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t9, t10));
-	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t7, t8));
-	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t9, t10));
-	m[2][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, W), 1.0L)), 1.0L));
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t8);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t8);
+	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
+	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
+	const axisrot__ddl t9 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t0, t2));
+	const axisrot__ddl t10 = axisrot__ddl_mul_qd(St, t4);
+	const axisrot__ddl t11 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t0, t4));
+	const axisrot__ddl t12 = axisrot__ddl_mul_qd(St, t2);
+	const axisrot__ddl t13 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t2, t4));
+	const axisrot__ddl t14 = axisrot__ddl_mul_qd(St, t0);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t3, t5))));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t9, t10));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t11, t12));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t9, t10));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t1, t5))));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t13, t14));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t11, t12));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t13, t14));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t6, Kt)));
 	return AXISROT_OK;
 }
 
@@ -657,33 +685,36 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 void axisrot_axis_matrix_unitl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
-	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(v, v), axisrot__ddl_mul_dd(u, u))), 1.0L);
+	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
+	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
+	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
 	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const axisrot__ddl U = axisrot__ddl_mul_qd(rl, u);
-	const axisrot__ddl V = axisrot__ddl_mul_qd(rl, v);
-	const axisrot__ddl W = axisrot__ddl_mul_qd(rl, w);
-	const long double t0 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
+	const long double t4 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t4);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
-	const axisrot__ddl t2 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
-	const axisrot__ddl t3 = axisrot__ddl_mul_qq(W, S);
-	const axisrot__ddl t4 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
-	const axisrot__ddl t5 = axisrot__ddl_mul_qq(V, S);
-	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
-	const axisrot__ddl t7 = axisrot__ddl_mul_qq(U, S);
-	m[0][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, U), 1.0L)), 1.0L));
-	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t2, t3));
-	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t4, t5));
-	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t2, t3));
-	m[1][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, V), 1.0L)), 1.0L));
-	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t6, t7));
-	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t4, t5));
-	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t6, t7));
-	m[2][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, W), 1.0L)), 1.0L));
+	const axisrot__ddl t5 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t5);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t5);
+	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
+	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
+	const axisrot__ddl t6 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, v));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qd(St, w);
+	const axisrot__ddl t8 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, w));
+	const axisrot__ddl t9 = axisrot__ddl_mul_qd(St, v);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(v, w));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, u);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t1, t2))));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t6, t7));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t8, t9));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t6, t7));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t0, t2))));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t10, t11));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t8, t9));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t10, t11));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t3, Kt)));
 }
 
 /* axisrot_paper_axis_matrix_unitl -- paper style.
@@ -733,24 +764,29 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
 		return AXISROT_ERANGE;
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
-	const long double t1 = v * sc;
-	const long double t2 = w * sc;
-	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), axisrot__ddl_mul_dd(t1, t1)));
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(t0, t0);
+	const long double t2 = v * sc;
+	const axisrot__ddl t3 = axisrot__ddl_mul_dd(t2, t2);
+	const long double t4 = w * sc;
+	const axisrot__ddl t5 = axisrot__ddl_mul_dd(t4, t4);
+	const axisrot__ddl t6 = axisrot__ddl_add_qq(t1, t3);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t5, t6);
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const axisrot__ddl U = axisrot__ddl_div_dq(t0, l);
-	const axisrot__ddl V = axisrot__ddl_div_dq(t1, l);
-	const axisrot__ddl W = axisrot__ddl_div_dq(t2, l);
-	const long double t3 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
+	const long double t7 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t7);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
-	const axisrot__ddl t5 = axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(U, x), axisrot__ddl_mul_qd(V, y)), axisrot__ddl_mul_qd(W, z));
-	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, t5), x)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(V, z), axisrot__ddl_mul_qd(W, y)))), x));
-	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, t5), y)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(W, x), axisrot__ddl_mul_qd(U, z)))), y));
-	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, t5), z)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(U, y), axisrot__ddl_mul_qd(V, x)))), z));
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t8);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t8);
+	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
+	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
+	const axisrot__ddl t9 = axisrot__ddl_mul_dd(y, t2);
+	const axisrot__ddl t10 = axisrot__ddl_mul_dd(z, t4);
+	const axisrot__ddl t11 = axisrot__ddl_mul_dd(x, t0);
+	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t9, t10), t0), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t3, t5), x))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(z, t2), axisrot__ddl_mul_dd(y, t4)))), x));
+	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t10, t11), t2), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t1, t5), y))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(x, t4), axisrot__ddl_mul_dd(z, t0)))), y));
+	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t9, t11), t4), axisrot__ddl_mul_qd(t6, z))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(y, t0), axisrot__ddl_mul_dd(x, t2)))), z));
 	return AXISROT_OK;
 }
 
@@ -795,22 +831,27 @@ void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
 {
-	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(v, v), axisrot__ddl_mul_dd(u, u))), 1.0L);
+	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
+	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
+	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
 	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const axisrot__ddl U = axisrot__ddl_mul_qd(rl, u);
-	const axisrot__ddl V = axisrot__ddl_mul_qd(rl, v);
-	const axisrot__ddl W = axisrot__ddl_mul_qd(rl, w);
-	const long double t0 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
+	const long double t4 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t4);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
-	const axisrot__ddl t2 = axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(U, x), axisrot__ddl_mul_qd(V, y)), axisrot__ddl_mul_qd(W, z));
-	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, t2), x)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(V, z), axisrot__ddl_mul_qd(W, y)))), x));
-	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, t2), y)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(W, x), axisrot__ddl_mul_qd(U, z)))), y));
-	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, t2), z)), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(U, y), axisrot__ddl_mul_qd(V, x)))), z));
+	const axisrot__ddl t5 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t5);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t5);
+	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
+	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
+	const axisrot__ddl t6 = axisrot__ddl_mul_dd(y, v);
+	const axisrot__ddl t7 = axisrot__ddl_mul_dd(z, w);
+	const axisrot__ddl t8 = axisrot__ddl_mul_dd(x, u);
+	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t6, t7), u), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t1, t2), x))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(z, v), axisrot__ddl_mul_dd(y, w)))), x));
+	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), v), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t0, t2), y))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(x, w), axisrot__ddl_mul_dd(z, u)))), y));
+	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t6, t8), w), axisrot__ddl_mul_qd(t3, z))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(y, u), axisrot__ddl_mul_dd(x, v)))), z));
 }
 
 /* axisrot_paper_axis_point_unitl -- paper style.
@@ -850,44 +891,46 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a,
 	const axisrot__ddl w = axisrot__ddl_sub_dd(f, c);
 	const long double sc = axisrot__scalel(axisrot__ddl_round(u), axisrot__ddl_round(v), axisrot__ddl_round(w));
 	const axisrot__ddl t0 = axisrot__ddl_mul_qd(u, sc);
-	const axisrot__ddl t1 = axisrot__ddl_mul_qd(v, sc);
-	const axisrot__ddl t2 = axisrot__ddl_mul_qd(w, sc);
-	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t0, t0), axisrot__ddl_mul_qq(t1, t1)));
+	const axisrot__ddl t1 = axisrot__ddl_mul_qq(t0, t0);
+	const axisrot__ddl t2 = axisrot__ddl_mul_qd(v, sc);
+	const axisrot__ddl t3 = axisrot__ddl_mul_qq(t2, t2);
+	const axisrot__ddl t4 = axisrot__ddl_mul_qd(w, sc);
+	const axisrot__ddl t5 = axisrot__ddl_mul_qq(t4, t4);
+	const axisrot__ddl t6 = axisrot__ddl_add_qq(t1, t3);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t5, t6);
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const axisrot__ddl U = axisrot__ddl_div_qq(t0, l);
-	const axisrot__ddl V = axisrot__ddl_div_qq(t1, l);
-	const axisrot__ddl W = axisrot__ddl_div_qq(t2, l);
-	const long double t3 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
+	const long double t7 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t7);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
-	const axisrot__ddl t5 = axisrot__ddl_mul_qq(U, U);
-	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
-	const axisrot__ddl t7 = axisrot__ddl_mul_qq(W, S);
-	const axisrot__ddl t8 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
-	const axisrot__ddl t9 = axisrot__ddl_mul_qq(V, S);
-	const axisrot__ddl t10 = axisrot__ddl_mul_qq(V, V);
-	const axisrot__ddl t11 = axisrot__ddl_mul_qq(W, W);
-	const axisrot__ddl t12 = axisrot__ddl_mul_qd(V, b);
-	const axisrot__ddl t13 = axisrot__ddl_mul_qd(W, c);
-	const axisrot__ddl t14 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
-	const axisrot__ddl t15 = axisrot__ddl_mul_qq(U, S);
-	const axisrot__ddl t16 = axisrot__ddl_mul_qd(U, a);
-	m[0][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t5, 1.0L)), 1.0L));
-	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t6, t7));
-	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t8, t9));
-	m[0][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t10, t11), a), axisrot__ddl_mul_qq(U, axisrot__ddl_add_qq(t12, t13)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(W, b), axisrot__ddl_mul_qd(V, c)))));
-	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t6, t7));
-	m[1][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t10, 1.0L)), 1.0L));
-	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t14, t15));
-	m[1][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t5, t11), b), axisrot__ddl_mul_qq(V, axisrot__ddl_add_qq(t13, t16)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(U, c), axisrot__ddl_mul_qd(W, a)))));
-	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t8, t9));
-	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t14, t15));
-	m[2][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(t11, 1.0L)), 1.0L));
-	m[2][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t5, t10), c), axisrot__ddl_mul_qq(W, axisrot__ddl_add_qq(t12, t16)))), axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(V, a), axisrot__ddl_mul_qd(U, b)))));
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t8);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t8);
+	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
+	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
+	const axisrot__ddl t9 = axisrot__ddl_add_qq(t3, t5);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_qq(t0, t2));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qq(t4, St);
+	const axisrot__ddl t12 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_qq(t0, t4));
+	const axisrot__ddl t13 = axisrot__ddl_mul_qq(t2, St);
+	const axisrot__ddl t14 = axisrot__ddl_mul_qd(t2, b);
+	const axisrot__ddl t15 = axisrot__ddl_mul_qd(t4, c);
+	const axisrot__ddl t16 = axisrot__ddl_add_qq(t1, t5);
+	const axisrot__ddl t17 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_qq(t2, t4));
+	const axisrot__ddl t18 = axisrot__ddl_mul_qq(t0, St);
+	const axisrot__ddl t19 = axisrot__ddl_mul_qd(t0, a);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t9)));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t10, t11));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t12, t13));
+	m[0][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, a), axisrot__ddl_mul_qq(t0, axisrot__ddl_add_qq(t14, t15)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t4, b), axisrot__ddl_mul_qd(t2, c)))));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t10, t11));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t16)));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t17, t18));
+	m[1][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t16, b), axisrot__ddl_mul_qq(t2, axisrot__ddl_add_qq(t15, t19)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t0, c), axisrot__ddl_mul_qd(t4, a)))));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t12, t13));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t17, t18));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t6, Kt)));
+	m[2][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t6, c), axisrot__ddl_mul_qq(t4, axisrot__ddl_add_qq(t14, t19)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t2, a), axisrot__ddl_mul_qd(t0, b)))));
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -1322,6 +1365,58 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
 	return AXISROT_OK;
 }
 
+/* What axisrot_line_pointsl computes once, before its loop, in double-word
+   arithmetic, each value rounded once. */
+static void axisrot__line_pointsl_invariants(long double inv[], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta)
+{
+	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(t0, t0);
+	const long double t2 = v * sc;
+	const axisrot__ddl t3 = axisrot__ddl_mul_dd(t2, t2);
+	const long double t4 = w * sc;
+	const axisrot__ddl t5 = axisrot__ddl_mul_dd(t4, t4);
+	const axisrot__ddl t6 = axisrot__ddl_add_qq(t1, t3);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t5, t6);
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const long double t7 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t7);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t8);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t8);
+	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
+	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
+	const axisrot__ddl t9 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t3, t5)));
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t0, t2));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, t4);
+	const axisrot__ddl t12 = axisrot__ddl_sub_qq(t10, t11);
+	const axisrot__ddl t13 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t0, t4));
+	const axisrot__ddl t14 = axisrot__ddl_mul_qd(St, t2);
+	const axisrot__ddl t15 = axisrot__ddl_add_qq(t13, t14);
+	const axisrot__ddl t16 = axisrot__ddl_add_qq(t10, t11);
+	const axisrot__ddl t17 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t1, t5)));
+	const axisrot__ddl t18 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t2, t4));
+	const axisrot__ddl t19 = axisrot__ddl_mul_qd(St, t0);
+	const axisrot__ddl t20 = axisrot__ddl_sub_qq(t18, t19);
+	const axisrot__ddl t21 = axisrot__ddl_sub_qq(t13, t14);
+	const axisrot__ddl t22 = axisrot__ddl_add_qq(t18, t19);
+	const axisrot__ddl t23 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t6, Kt));
+	inv[0] = axisrot__ddl_round(t9);
+	inv[1] = axisrot__ddl_round(t12);
+	inv[2] = axisrot__ddl_round(t15);
+	inv[3] = axisrot__ddl_round(t16);
+	inv[4] = axisrot__ddl_round(t17);
+	inv[5] = axisrot__ddl_round(t20);
+	inv[6] = axisrot__ddl_round(t21);
+	inv[7] = axisrot__ddl_round(t22);
+	inv[8] = axisrot__ddl_round(t23);
+}
+
 /* axisrot_line_pointsl -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
@@ -1351,37 +1446,8 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const long double sc = axisrot__scalel(u, v, w);
-	const long double t0 = u * sc;
-	const long double t1 = v * sc;
-	const long double t2 = w * sc;
-	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), axisrot__ddl_mul_dd(t1, t1)));
-	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const axisrot__ddl U = axisrot__ddl_div_dq(t0, l);
-	const axisrot__ddl V = axisrot__ddl_div_dq(t1, l);
-	const axisrot__ddl W = axisrot__ddl_div_dq(t2, l);
-	const long double t3 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
-	const axisrot__ddl sh = trig.s;
-	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
-	const axisrot__ddl t5 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, U), 1.0L));
-	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
-	const axisrot__ddl t7 = axisrot__ddl_mul_qq(W, S);
-	const axisrot__ddl t8 = axisrot__ddl_sub_qq(t6, t7);
-	const axisrot__ddl t9 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
-	const axisrot__ddl t10 = axisrot__ddl_mul_qq(V, S);
-	const axisrot__ddl t11 = axisrot__ddl_add_qq(t9, t10);
-	const axisrot__ddl t12 = axisrot__ddl_add_qq(t6, t7);
-	const axisrot__ddl t13 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, V), 1.0L));
-	const axisrot__ddl t14 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
-	const axisrot__ddl t15 = axisrot__ddl_mul_qq(U, S);
-	const axisrot__ddl t16 = axisrot__ddl_sub_qq(t14, t15);
-	const axisrot__ddl t17 = axisrot__ddl_sub_qq(t9, t10);
-	const axisrot__ddl t18 = axisrot__ddl_add_qq(t14, t15);
-	const axisrot__ddl t19 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, W), 1.0L));
+	long double inv[9];
+	axisrot__line_pointsl_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1395,9 +1461,9 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * axisrot__ddl_round(t5) + Y * axisrot__ddl_round(t8) + Z * axisrot__ddl_round(t11));
-			res[j][1] = py + (X * axisrot__ddl_round(t12) + Y * axisrot__ddl_round(t13) + Z * axisrot__ddl_round(t16));
-			res[j][2] = pz + (X * axisrot__ddl_round(t17) + Y * axisrot__ddl_round(t18) + Z * axisrot__ddl_round(t19));
+			res[j][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+			res[j][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+			res[j][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1410,9 +1476,9 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (X * axisrot__ddl_round(t5) + Y * axisrot__ddl_round(t8) + Z * axisrot__ddl_round(t11));
-		out[i][1] = py + (X * axisrot__ddl_round(t12) + Y * axisrot__ddl_round(t13) + Z * axisrot__ddl_round(t16));
-		out[i][2] = pz + (X * axisrot__ddl_round(t17) + Y * axisrot__ddl_round(t18) + Z * axisrot__ddl_round(t19));
+		out[i][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+		out[i][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+		out[i][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 	}
 	return AXISROT_OK;
 }
@@ -1510,6 +1576,54 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 	return AXISROT_OK;
 }
 
+/* What axisrot_line_points_unitl computes once, before its loop, in double-word
+   arithmetic, each value rounded once. */
+static void axisrot__line_points_unitl_invariants(long double inv[], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta)
+{
+	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
+	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
+	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const long double t4 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t4);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t5 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t5);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t5);
+	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
+	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
+	const axisrot__ddl t6 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t1, t2)));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, v));
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(St, w);
+	const axisrot__ddl t9 = axisrot__ddl_sub_qq(t7, t8);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, w));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, v);
+	const axisrot__ddl t12 = axisrot__ddl_add_qq(t10, t11);
+	const axisrot__ddl t13 = axisrot__ddl_add_qq(t7, t8);
+	const axisrot__ddl t14 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t0, t2)));
+	const axisrot__ddl t15 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(v, w));
+	const axisrot__ddl t16 = axisrot__ddl_mul_qd(St, u);
+	const axisrot__ddl t17 = axisrot__ddl_sub_qq(t15, t16);
+	const axisrot__ddl t18 = axisrot__ddl_sub_qq(t10, t11);
+	const axisrot__ddl t19 = axisrot__ddl_add_qq(t15, t16);
+	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t3, Kt));
+	inv[0] = axisrot__ddl_round(t6);
+	inv[1] = axisrot__ddl_round(t9);
+	inv[2] = axisrot__ddl_round(t12);
+	inv[3] = axisrot__ddl_round(t13);
+	inv[4] = axisrot__ddl_round(t14);
+	inv[5] = axisrot__ddl_round(t17);
+	inv[6] = axisrot__ddl_round(t18);
+	inv[7] = axisrot__ddl_round(t19);
+	inv[8] = axisrot__ddl_round(t20);
+}
+
 /* axisrot_line_points_unitl -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
@@ -1518,33 +1632,8 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(v, v), axisrot__ddl_mul_dd(u, u))), 1.0L);
-	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const axisrot__ddl U = axisrot__ddl_mul_qd(rl, u);
-	const axisrot__ddl V = axisrot__ddl_mul_qd(rl, v);
-	const axisrot__ddl W = axisrot__ddl_mul_qd(rl, w);
-	const long double t0 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
-	const axisrot__ddl sh = trig.s;
-	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
-	const axisrot__ddl t2 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, U), 1.0L));
-	const axisrot__ddl t3 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
-	const axisrot__ddl t4 = axisrot__ddl_mul_qq(W, S);
-	const axisrot__ddl t5 = axisrot__ddl_sub_qq(t3, t4);
-	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
-	const axisrot__ddl t7 = axisrot__ddl_mul_qq(V, S);
-	const axisrot__ddl t8 = axisrot__ddl_add_qq(t6, t7);
-	const axisrot__ddl t9 = axisrot__ddl_add_qq(t3, t4);
-	const axisrot__ddl t10 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, V), 1.0L));
-	const axisrot__ddl t11 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
-	const axisrot__ddl t12 = axisrot__ddl_mul_qq(U, S);
-	const axisrot__ddl t13 = axisrot__ddl_sub_qq(t11, t12);
-	const axisrot__ddl t14 = axisrot__ddl_sub_qq(t6, t7);
-	const axisrot__ddl t15 = axisrot__ddl_add_qq(t11, t12);
-	const axisrot__ddl t16 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, W), 1.0L));
+	long double inv[9];
+	axisrot__line_points_unitl_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1558,9 +1647,9 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * axisrot__ddl_round(t2) + Y * axisrot__ddl_round(t5) + Z * axisrot__ddl_round(t8));
-			res[j][1] = py + (X * axisrot__ddl_round(t9) + Y * axisrot__ddl_round(t10) + Z * axisrot__ddl_round(t13));
-			res[j][2] = pz + (X * axisrot__ddl_round(t14) + Y * axisrot__ddl_round(t15) + Z * axisrot__ddl_round(t16));
+			res[j][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+			res[j][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+			res[j][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1573,9 +1662,9 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (X * axisrot__ddl_round(t2) + Y * axisrot__ddl_round(t5) + Z * axisrot__ddl_round(t8));
-		out[i][1] = py + (X * axisrot__ddl_round(t9) + Y * axisrot__ddl_round(t10) + Z * axisrot__ddl_round(t13));
-		out[i][2] = pz + (X * axisrot__ddl_round(t14) + Y * axisrot__ddl_round(t15) + Z * axisrot__ddl_round(t16));
+		out[i][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+		out[i][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+		out[i][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 	}
 }
 
@@ -1645,6 +1734,58 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
 	}
 }
 
+/* What axisrot_line_points_soal computes once, before its loop, in double-word
+   arithmetic, each value rounded once. */
+static void axisrot__line_points_soal_invariants(long double inv[], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta)
+{
+	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(t0, t0);
+	const long double t2 = v * sc;
+	const axisrot__ddl t3 = axisrot__ddl_mul_dd(t2, t2);
+	const long double t4 = w * sc;
+	const axisrot__ddl t5 = axisrot__ddl_mul_dd(t4, t4);
+	const axisrot__ddl t6 = axisrot__ddl_add_qq(t1, t3);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t5, t6);
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const long double t7 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t7);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t8);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t8);
+	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
+	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
+	const axisrot__ddl t9 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t3, t5)));
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t0, t2));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, t4);
+	const axisrot__ddl t12 = axisrot__ddl_sub_qq(t10, t11);
+	const axisrot__ddl t13 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t0, t4));
+	const axisrot__ddl t14 = axisrot__ddl_mul_qd(St, t2);
+	const axisrot__ddl t15 = axisrot__ddl_add_qq(t13, t14);
+	const axisrot__ddl t16 = axisrot__ddl_add_qq(t10, t11);
+	const axisrot__ddl t17 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t1, t5)));
+	const axisrot__ddl t18 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t2, t4));
+	const axisrot__ddl t19 = axisrot__ddl_mul_qd(St, t0);
+	const axisrot__ddl t20 = axisrot__ddl_sub_qq(t18, t19);
+	const axisrot__ddl t21 = axisrot__ddl_sub_qq(t13, t14);
+	const axisrot__ddl t22 = axisrot__ddl_add_qq(t18, t19);
+	const axisrot__ddl t23 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t6, Kt));
+	inv[0] = axisrot__ddl_round(t9);
+	inv[1] = axisrot__ddl_round(t12);
+	inv[2] = axisrot__ddl_round(t15);
+	inv[3] = axisrot__ddl_round(t16);
+	inv[4] = axisrot__ddl_round(t17);
+	inv[5] = axisrot__ddl_round(t20);
+	inv[6] = axisrot__ddl_round(t21);
+	inv[7] = axisrot__ddl_round(t22);
+	inv[8] = axisrot__ddl_round(t23);
+}
+
 /* axisrot_line_points_soal -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
@@ -1674,70 +1815,39 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const long double sc = axisrot__scalel(u, v, w);
-	const long double t0 = u * sc;
-	const long double t1 = v * sc;
-	const long double t2 = w * sc;
-	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t0, t0), axisrot__ddl_mul_dd(t1, t1)));
-	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const axisrot__ddl U = axisrot__ddl_div_dq(t0, l);
-	const axisrot__ddl V = axisrot__ddl_div_dq(t1, l);
-	const axisrot__ddl W = axisrot__ddl_div_dq(t2, l);
-	const long double t3 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t3);
-	const axisrot__ddl sh = trig.s;
-	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t4 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t4);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t4);
-	const axisrot__ddl t5 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, U), 1.0L));
-	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
-	const axisrot__ddl t7 = axisrot__ddl_mul_qq(W, S);
-	const axisrot__ddl t8 = axisrot__ddl_sub_qq(t6, t7);
-	const axisrot__ddl t9 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
-	const axisrot__ddl t10 = axisrot__ddl_mul_qq(V, S);
-	const axisrot__ddl t11 = axisrot__ddl_add_qq(t9, t10);
-	const axisrot__ddl t12 = axisrot__ddl_add_qq(t6, t7);
-	const axisrot__ddl t13 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, V), 1.0L));
-	const axisrot__ddl t14 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
-	const axisrot__ddl t15 = axisrot__ddl_mul_qq(U, S);
-	const axisrot__ddl t16 = axisrot__ddl_sub_qq(t14, t15);
-	const axisrot__ddl t17 = axisrot__ddl_sub_qq(t9, t10);
-	const axisrot__ddl t18 = axisrot__ddl_add_qq(t14, t15);
-	const axisrot__ddl t19 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, W), 1.0L));
+	long double inv[9];
+	axisrot__line_points_soal_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		long double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (int j = 0; j < 8; j++) {
+			const long double px = bx[j], py = by[j], pz = bz[j];
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * axisrot__ddl_round(t5) + Y * axisrot__ddl_round(t8) + Z * axisrot__ddl_round(t11));
-			res[j][1] = py + (X * axisrot__ddl_round(t12) + Y * axisrot__ddl_round(t13) + Z * axisrot__ddl_round(t16));
-			res[j][2] = pz + (X * axisrot__ddl_round(t17) + Y * axisrot__ddl_round(t18) + Z * axisrot__ddl_round(t19));
+			rx[j] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+			ry[j] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+			rz[j] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (X * axisrot__ddl_round(t5) + Y * axisrot__ddl_round(t8) + Z * axisrot__ddl_round(t11));
-		y[i] = py + (X * axisrot__ddl_round(t12) + Y * axisrot__ddl_round(t13) + Z * axisrot__ddl_round(t16));
-		z[i] = pz + (X * axisrot__ddl_round(t17) + Y * axisrot__ddl_round(t18) + Z * axisrot__ddl_round(t19));
+		x[i] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+		y[i] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+		z[i] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 	}
 	return AXISROT_OK;
 }
@@ -1808,25 +1918,23 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 		return AXISROT_ERANGE;
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		long double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
-			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
-			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			const long double px = bx[j], py = by[j], pz = bz[j];
+			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
+			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
+			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
+		}
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
@@ -1837,6 +1945,54 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 	return AXISROT_OK;
 }
 
+/* What axisrot_line_points_soa_unitl computes once, before its loop, in double-word
+   arithmetic, each value rounded once. */
+static void axisrot__line_points_soa_unitl_invariants(long double inv[],
+	long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
+{
+	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
+	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
+	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const long double t4 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t4);
+	const axisrot__ddl sh = trig.s;
+	const axisrot__ddl ch = trig.c;
+	const axisrot__ddl t5 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t5);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t5);
+	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
+	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
+	const axisrot__ddl t6 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t1, t2)));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, v));
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(St, w);
+	const axisrot__ddl t9 = axisrot__ddl_sub_qq(t7, t8);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, w));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, v);
+	const axisrot__ddl t12 = axisrot__ddl_add_qq(t10, t11);
+	const axisrot__ddl t13 = axisrot__ddl_add_qq(t7, t8);
+	const axisrot__ddl t14 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t0, t2)));
+	const axisrot__ddl t15 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(v, w));
+	const axisrot__ddl t16 = axisrot__ddl_mul_qd(St, u);
+	const axisrot__ddl t17 = axisrot__ddl_sub_qq(t15, t16);
+	const axisrot__ddl t18 = axisrot__ddl_sub_qq(t10, t11);
+	const axisrot__ddl t19 = axisrot__ddl_add_qq(t15, t16);
+	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t3, Kt));
+	inv[0] = axisrot__ddl_round(t6);
+	inv[1] = axisrot__ddl_round(t9);
+	inv[2] = axisrot__ddl_round(t12);
+	inv[3] = axisrot__ddl_round(t13);
+	inv[4] = axisrot__ddl_round(t14);
+	inv[5] = axisrot__ddl_round(t17);
+	inv[6] = axisrot__ddl_round(t18);
+	inv[7] = axisrot__ddl_round(t19);
+	inv[8] = axisrot__ddl_round(t20);
+}
+
 /* axisrot_line_points_soa_unitl -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
@@ -1845,66 +2001,39 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(v, v), axisrot__ddl_mul_dd(u, u))), 1.0L);
-	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const axisrot__ddl U = axisrot__ddl_mul_qd(rl, u);
-	const axisrot__ddl V = axisrot__ddl_mul_qd(rl, v);
-	const axisrot__ddl W = axisrot__ddl_mul_qd(rl, w);
-	const long double t0 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
-	const axisrot__ddl sh = trig.s;
-	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
-	const axisrot__ddl t2 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(U, U), 1.0L));
-	const axisrot__ddl t3 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, V));
-	const axisrot__ddl t4 = axisrot__ddl_mul_qq(W, S);
-	const axisrot__ddl t5 = axisrot__ddl_sub_qq(t3, t4);
-	const axisrot__ddl t6 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(U, W));
-	const axisrot__ddl t7 = axisrot__ddl_mul_qq(V, S);
-	const axisrot__ddl t8 = axisrot__ddl_add_qq(t6, t7);
-	const axisrot__ddl t9 = axisrot__ddl_add_qq(t3, t4);
-	const axisrot__ddl t10 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(V, V), 1.0L));
-	const axisrot__ddl t11 = axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qq(V, W));
-	const axisrot__ddl t12 = axisrot__ddl_mul_qq(U, S);
-	const axisrot__ddl t13 = axisrot__ddl_sub_qq(t11, t12);
-	const axisrot__ddl t14 = axisrot__ddl_sub_qq(t6, t7);
-	const axisrot__ddl t15 = axisrot__ddl_add_qq(t11, t12);
-	const axisrot__ddl t16 = axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(W, W), 1.0L));
+	long double inv[9];
+	axisrot__line_points_soa_unitl_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		long double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (int j = 0; j < 8; j++) {
+			const long double px = bx[j], py = by[j], pz = bz[j];
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * axisrot__ddl_round(t2) + Y * axisrot__ddl_round(t5) + Z * axisrot__ddl_round(t8));
-			res[j][1] = py + (X * axisrot__ddl_round(t9) + Y * axisrot__ddl_round(t10) + Z * axisrot__ddl_round(t13));
-			res[j][2] = pz + (X * axisrot__ddl_round(t14) + Y * axisrot__ddl_round(t15) + Z * axisrot__ddl_round(t16));
+			rx[j] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+			ry[j] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+			rz[j] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (X * axisrot__ddl_round(t2) + Y * axisrot__ddl_round(t5) + Z * axisrot__ddl_round(t8));
-		y[i] = py + (X * axisrot__ddl_round(t9) + Y * axisrot__ddl_round(t10) + Z * axisrot__ddl_round(t13));
-		z[i] = pz + (X * axisrot__ddl_round(t14) + Y * axisrot__ddl_round(t15) + Z * axisrot__ddl_round(t16));
+		x[i] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+		y[i] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+		z[i] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 	}
 }
 
@@ -1948,25 +2077,23 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
 	const long double t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		long double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
-			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
-			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			const long double px = bx[j], py = by[j], pz = bz[j];
+			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
+			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
+			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
+		}
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];

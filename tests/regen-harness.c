@@ -3,7 +3,8 @@
    below 2 in magnitude, a zero direction now and then).  Built by
    t-regen.sh with GENERATED (the file), PREFIX, STATUS_PREFIX, TYPE_ID (0
    double, 1 float, 2 long double),
-   COLMAJOR, ROWVEC, PAPER, FORM (0 every function, 1 general, 2 unit), FMA.
+   COLMAJOR, ROWVEC, PAPER, FORM (0 every function, 1 general, 2 unit), FMA,
+   and SAMPLES (200 unless defined).
    Without FMA each entry must equal the library's bit for bit, stored
    where the conventions say; with FMA, within 8 ulps of the results'
    magnitude. */
@@ -105,6 +106,43 @@ static void pad3(T out[4][4], T in[3][3])
 			out[i][j] = i < 3 && j < 3 ? in[i][j] : 0;
 }
 
+/* The batch functions on 13 points (a block of 8 and a remainder), as
+   triples and as three arrays, against the library's. */
+#define NB 13
+static void compare_batch(int unit, T a, T b, T c, T u, T v, T w, T th)
+{
+	T in[NB][3], g[NB][3], l[NB][3], gx[NB], gy[NB], gz[NB], lx[NB], ly[NB], lz[NB];
+	int sg = 0, sl = 0;
+	for (int k = 0; k < NB; k++) {
+		in[k][0] = gx[k] = lx[k] = rnd();
+		in[k][1] = gy[k] = ly[k] = rnd();
+		in[k][2] = gz[k] = lz[k] = rnd();
+	}
+#if FORM != 1
+	if (unit) {
+		GEN(line_points_unit)(g, (const T (*)[3])in, NB, a, b, c, u, v, w, th);
+		LIB(line_points_unit)(l, (const T (*)[3])in, NB, a, b, c, u, v, w, th);
+		GEN(line_points_soa_unit)(gx, gy, gz, NB, a, b, c, u, v, w, th);
+		LIB(line_points_soa_unit)(lx, ly, lz, NB, a, b, c, u, v, w, th);
+	}
+#endif
+#if FORM != 2
+	if (!unit) {
+		sg = GEN(line_points)(g, (const T (*)[3])in, NB, a, b, c, u, v, w, th);
+		sl = LIB(line_points)(l, (const T (*)[3])in, NB, a, b, c, u, v, w, th);
+		sg |= GEN(line_points_soa)(gx, gy, gz, NB, a, b, c, u, v, w, th);
+		sl |= LIB(line_points_soa)(lx, ly, lz, NB, a, b, c, u, v, w, th);
+	}
+#endif
+	for (int k = 0; k < NB; k++) {
+		T gs[3], ls[3];
+		gs[0] = gx[k], gs[1] = gy[k], gs[2] = gz[k];
+		ls[0] = lx[k], ls[1] = ly[k], ls[2] = lz[k];
+		compare_point(unit ? "line_points_unit" : "line_points", sg, sl, g[k], l[k]);
+		compare_point(unit ? "line_points_soa_unit" : "line_points_soa", sg, sl, gs, ls);
+	}
+}
+
 static void sample(int zero_direction)
 {
 	T a = rnd(), b = rnd(), c = rnd(), x = rnd(), y = rnd(), z = rnd(), th = rnd() * 3;
@@ -132,6 +170,7 @@ static void sample(int zero_direction)
 	sg = GEN(two_point_matrix)(g, a, b, c, a + u, b + v, c + w, th);
 	sl = LIB(two_point_matrix)(l, a, b, c, a + u, b + v, c + w, th);
 	compare4("two_point_matrix", sg, sl, g, l, 4);
+	compare_batch(0, a, b, c, u, v, w, th);
 #endif
 #if FORM != 1
 	if (!zero_direction) {
@@ -149,6 +188,7 @@ static void sample(int zero_direction)
 		GEN(axis_point_unit)(pg, x, y, z, uu, uv, uw, th);
 		LIB(axis_point_unit)(pl, x, y, z, uu, uv, uw, th);
 		compare_point("axis_point_unit", 0, 0, pg, pl);
+		compare_batch(1, a, b, c, uu, uv, uw, th);
 	}
 #endif
 #if FORM == 0
@@ -165,9 +205,13 @@ static void sample(int zero_direction)
 #endif
 }
 
+#ifndef SAMPLES
+#define SAMPLES 200
+#endif
+
 int main(void)
 {
-	for (int i = 0; i < 200; i++)
+	for (long i = 0; i < SAMPLES; i++)
 		sample(i % 50 == 49);
 	printf("regen-harness %s: %d checks, %d failed\n", GENERATED, checks, failures);
 	return failures != 0;

@@ -16,7 +16,7 @@ got=$("$gen" expr --matrix unit-line-matrix --entry 1,4 --format text --style pa
 # the C form: the code's statements for that entry alone (the library may
 # share subexpressions with other entries as temporaries)
 "$gen" expr --matrix unit-line-matrix --entry 1,4 --format c $data | tail -n 1 \
-	| grep -qxF 'm[0][3] = K * (a * (V * V + W * W) - U * (b * V + c * W)) + S * (b * W - c * V);' \
+	| grep -qxF 'm[0][3] = Kt * (a * (t0 + t1) - u * (b * v + c * w)) + St * (b * w - c * v);' \
 	&& ok || bad "expr --format c"
 "$gen" expr --matrix line-point --entry 2 --format latex $data | grep -q "^y' = " && ok || bad "expr latex point"
 

@@ -52,6 +52,12 @@ for type in double float long-double; do
 	run "$type-fma" "--type $type --fma --header-only --prefix gen_" \
 		"-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=$id -DCOLMAJOR=0 -DROWVEC=0 -DPAPER=0 -DFORM=0 -DFMA=1" h
 done
+# the library's double-word functions, built with target clones and
+# hardware fma, against the same code compiled portably (Dekker's exact
+# products, no clones), on many more inputs: a compiler that miscompiles
+# one of them shows here
+run double-differential "--type double --header-only --prefix gen_" \
+	"-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=0 -DCOLMAJOR=0 -DROWVEC=0 -DPAPER=0 -DFORM=0 -DFMA=0 -DSAMPLES=100000" h
 grep -q 'fma(' "$dir/double-fma.h" && pass=$((pass + 1)) || { echo "t-regen: FAIL: --fma emitted no fma()"; fail=$((fail + 1)); }
 
 # CUDA: __host__ __device__, compiled by nvcc (nothing runs on a GPU)

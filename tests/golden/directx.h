@@ -28,15 +28,16 @@
 #define DX_EPARALLEL 4
 #endif
 
-/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), clamped to
-   [-1020, 1020]: it scales the direction exactly */
+/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least
+   -1020: it scales the direction exactly, its largest component into
+   [0.5, 1) */
 static inline double dx__scale(double u, double v, double w)
 {
 	double m = fabs(u) > fabs(v) ? fabs(u) : fabs(v);
 	int e;
 	m = m > fabs(w) ? m : fabs(w);
 	(void)frexp(m, &e);
-	e = e > 1020 ? 1020 : e < -1020 ? -1020 : e;
+	e = e < -1020 ? -1020 : e;
 	return ldexp(1, -e);
 }
 
@@ -63,44 +64,46 @@ static inline int dx_line_matrixf(float m[4][4], float a, float b, float c, floa
 	const float lim = FLT_MAX / 32;
 	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
 		return DX_ERANGE;
-	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
-	const double U = (double)u / l;
-	const double V = (double)v / l;
-	const double W = (double)w / l;
-	const double t0 = (double)theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = U * U;
-	const double t3 = K * (U * V);
-	const double t4 = W * S;
-	const double t5 = K * (U * W);
-	const double t6 = V * S;
-	const double t7 = V * V;
-	const double t8 = W * W;
-	const double t9 = (double)b * V;
-	const double t10 = (double)c * W;
-	const double t11 = K * (V * W);
-	const double t12 = U * S;
-	const double t13 = (double)a * U;
-	m[0][0] = (float)(1.0 + K * (t2 - 1.0));
-	m[0][1] = (float)(t3 + t4);
-	m[0][2] = (float)(t5 - t6);
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t6 = t1 + t2;
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = Kt * ((double)u * (double)w);
+	const double t10 = (double)v * St;
+	const double t11 = (double)b * (double)v;
+	const double t12 = (double)c * (double)w;
+	const double t13 = t0 + t2;
+	const double t14 = Kt * ((double)v * (double)w);
+	const double t15 = (double)u * St;
+	const double t16 = (double)a * (double)u;
+	m[0][0] = (float)(1.0 - Kt * t6);
+	m[0][1] = (float)(t7 + t8);
+	m[0][2] = (float)(t9 - t10);
 	m[0][3] = (float)0.0;
-	m[1][0] = (float)(t3 - t4);
-	m[1][1] = (float)(1.0 + K * (t7 - 1.0));
-	m[1][2] = (float)(t11 + t12);
+	m[1][0] = (float)(t7 - t8);
+	m[1][1] = (float)(1.0 - Kt * t13);
+	m[1][2] = (float)(t14 + t15);
 	m[1][3] = (float)0.0;
-	m[2][0] = (float)(t5 + t6);
-	m[2][1] = (float)(t11 - t12);
-	m[2][2] = (float)(1.0 + K * (t8 - 1.0));
+	m[2][0] = (float)(t9 + t10);
+	m[2][1] = (float)(t14 - t15);
+	m[2][2] = (float)(1.0 - t3 * Kt);
 	m[2][3] = (float)0.0;
-	m[3][0] = (float)(K * ((double)a * (t7 + t8) - U * (t9 + t10)) + S * ((double)b * W - (double)c * V));
-	m[3][1] = (float)(K * ((double)b * (t2 + t8) - V * (t10 + t13)) + S * ((double)c * U - (double)a * W));
-	m[3][2] = (float)(K * ((double)c * (t2 + t7) - W * (t9 + t13)) + S * ((double)a * V - (double)b * U));
+	m[3][0] = (float)(Kt * ((double)a * t6 - (double)u * (t11 + t12)) + St * ((double)b * (double)w - (double)c * (double)v));
+	m[3][1] = (float)(Kt * ((double)b * t13 - (double)v * (t12 + t16)) + St * ((double)c * (double)u - (double)a * (double)w));
+	m[3][2] = (float)(Kt * ((double)c * t3 - (double)w * (t11 + t16)) + St * ((double)a * (double)v - (double)b * (double)u));
 	m[3][3] = (float)1.0;
 	return DX_OK;
 }
@@ -116,32 +119,35 @@ static inline int dx_axis_matrixf(float m[3][3], float u, float v, float w, floa
 		return DX_EINVAL;
 	if (u == 0 && v == 0 && w == 0)
 		return DX_EZERO;
-	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
-	const double U = (double)u / l;
-	const double V = (double)v / l;
-	const double W = (double)w / l;
-	const double t0 = (double)theta * 0.5;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = K * (U * V);
-	const double t3 = W * S;
-	const double t4 = K * (U * W);
-	const double t5 = V * S;
-	const double t6 = K * (V * W);
-	const double t7 = U * S;
-	m[0][0] = (float)(1.0 + K * (U * U - 1.0));
-	m[0][1] = (float)(t2 + t3);
-	m[0][2] = (float)(t4 - t5);
-	m[1][0] = (float)(t2 - t3);
-	m[1][1] = (float)(1.0 + K * (V * V - 1.0));
-	m[1][2] = (float)(t6 + t7);
-	m[2][0] = (float)(t4 + t5);
-	m[2][1] = (float)(t6 - t7);
-	m[2][2] = (float)(1.0 + K * (W * W - 1.0));
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t6 = Kt * ((double)u * (double)v);
+	const double t7 = (double)w * St;
+	const double t8 = Kt * ((double)u * (double)w);
+	const double t9 = (double)v * St;
+	const double t10 = Kt * ((double)v * (double)w);
+	const double t11 = (double)u * St;
+	m[0][0] = (float)(1.0 - Kt * (t1 + t2));
+	m[0][1] = (float)(t6 + t7);
+	m[0][2] = (float)(t8 - t9);
+	m[1][0] = (float)(t6 - t7);
+	m[1][1] = (float)(1.0 - Kt * (t0 + t2));
+	m[1][2] = (float)(t10 + t11);
+	m[2][0] = (float)(t8 + t9);
+	m[2][1] = (float)(t10 - t11);
+	m[2][2] = (float)(1.0 - t3 * Kt);
 	return DX_OK;
 }
 

@@ -25,15 +25,16 @@
 #define MD_EPARALLEL 4
 #endif
 
-/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), clamped to
-   [-1020, 1020]: it scales the direction exactly */
+/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least
+   -16380: it scales the direction exactly, its largest component into
+   [0.5, 1) */
 static inline long double md__scalel(long double u, long double v, long double w)
 {
 	long double m = fabsl(u) > fabsl(v) ? fabsl(u) : fabsl(v);
 	int e;
 	m = m > fabsl(w) ? m : fabsl(w);
 	(void)frexpl(m, &e);
-	e = e > 1020 ? 1020 : e < -1020 ? -1020 : e;
+	e = e < -16380 ? -16380 : e;
 	return ldexpl(1, -e);
 }
 
@@ -49,7 +50,8 @@ static inline int md__finitel(const long double *x, int n)
    and products do not renormalize, so lo may reach a few ulps of hi (more
    after a cancellation); every operation uses both parts, and the result
    is rounded once, as hi + lo.  Sums by Knuth's two-sum and products by fma
-   (here by Dekker's split, exact in the precision of long double)
+   (where it is an instruction, or AXISROT__FMA is defined; else by
+   Dekker's split, which gives the same)
    are exact; the rest rounds to about twice the precision of long double.  It
    needs round to nearest and no contraction or reassociation by the
    compiler (no -ffast-math). */
@@ -126,6 +128,13 @@ md__ddl_INLINE md__ddl md__ddl_sub_qq(md__ddl x, md__ddl y)
 	return md__ddl_add_qq(x, md__ddl_neg(y));
 }
 
+#if defined(FP_FAST_FMAL) || defined(__CUDA_ARCH__)
+md__ddl_INLINE md__ddl md__ddl_mul_dd(long double a, long double b)
+{
+	long double p = a * b;
+	return md__ddl_make(p, fmal(a, b, -p));
+}
+#else
 /* Veltkamp's split: hi holds the upper half of the bits of a, lo = a - hi;
    scaled down first where the product by the splitter would overflow */
 md__ddl_INLINE md__ddl md__ddl_split(long double a)
@@ -137,13 +146,14 @@ md__ddl_INLINE md__ddl md__ddl_split(long double a)
 	return md__ddl_make(hi, a - hi);
 }
 
-/* Dekker's exact product */
+/* Dekker's exact product, where fma is not an instruction: the same result */
 md__ddl_INLINE md__ddl md__ddl_mul_dd(long double a, long double b)
 {
 	md__ddl x = md__ddl_split(a), y = md__ddl_split(b);
 	long double p = a * b;
 	return md__ddl_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);
 }
+#endif
 
 md__ddl_INLINE md__ddl md__ddl_mul_qd(md__ddl x, long double b)
 {
@@ -250,42 +260,44 @@ void md_line_matrix_unitl(long double m[4][4], long double a, long double b,
 	long double c, long double u, long double v, long double w,
 	long double theta)
 {
-	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(v, v), md__ddl_mul_dd(u, u))), 1.0L);
+	const md__ddl t0 = md__ddl_mul_dd(u, u);
+	const md__ddl t1 = md__ddl_mul_dd(v, v);
+	const md__ddl t2 = md__ddl_mul_dd(w, w);
+	const md__ddl t3 = md__ddl_add_qq(t0, t1);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
 	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const md__ddl U = md__ddl_mul_qd(rl, u);
-	const md__ddl V = md__ddl_mul_qd(rl, v);
-	const md__ddl W = md__ddl_mul_qd(rl, w);
-	const long double t0 = 0.5L * theta;
-	const md__ddl_sc trig = md__ddl_sincos(t0);
+	const long double t4 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t4);
 	const md__ddl sh = trig.s;
 	const md__ddl ch = trig.c;
-	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
-	const md__ddl S = md__ddl_mul_qq(ch, t1);
-	const md__ddl K = md__ddl_mul_qq(sh, t1);
-	const md__ddl t2 = md__ddl_mul_qq(U, U);
-	const md__ddl t3 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, V));
-	const md__ddl t4 = md__ddl_mul_qq(W, S);
-	const md__ddl t5 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, W));
-	const md__ddl t6 = md__ddl_mul_qq(V, S);
-	const md__ddl t7 = md__ddl_mul_qq(V, V);
-	const md__ddl t8 = md__ddl_mul_qq(W, W);
-	const md__ddl t9 = md__ddl_mul_qd(V, b);
-	const md__ddl t10 = md__ddl_mul_qd(W, c);
-	const md__ddl t11 = md__ddl_mul_qq(K, md__ddl_mul_qq(V, W));
-	const md__ddl t12 = md__ddl_mul_qq(U, S);
-	const md__ddl t13 = md__ddl_mul_qd(U, a);
-	m[0][0] = md__ddl_round(md__ddl_add_qd(md__ddl_mul_qq(K, md__ddl_sub_qd(t2, 1.0L)), 1.0L));
-	m[0][1] = md__ddl_round(md__ddl_sub_qq(t3, t4));
-	m[0][2] = md__ddl_round(md__ddl_add_qq(t5, t6));
-	m[0][3] = md__ddl_round(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t7, t8), a), md__ddl_mul_qq(U, md__ddl_add_qq(t9, t10)))), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qd(W, b), md__ddl_mul_qd(V, c)))));
-	m[1][0] = md__ddl_round(md__ddl_add_qq(t3, t4));
-	m[1][1] = md__ddl_round(md__ddl_add_qd(md__ddl_mul_qq(K, md__ddl_sub_qd(t7, 1.0L)), 1.0L));
-	m[1][2] = md__ddl_round(md__ddl_sub_qq(t11, t12));
-	m[1][3] = md__ddl_round(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t2, t8), b), md__ddl_mul_qq(V, md__ddl_add_qq(t10, t13)))), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qd(U, c), md__ddl_mul_qd(W, a)))));
-	m[2][0] = md__ddl_round(md__ddl_sub_qq(t5, t6));
-	m[2][1] = md__ddl_round(md__ddl_add_qq(t11, t12));
-	m[2][2] = md__ddl_round(md__ddl_add_qd(md__ddl_mul_qq(K, md__ddl_sub_qd(t8, 1.0L)), 1.0L));
-	m[2][3] = md__ddl_round(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t2, t7), c), md__ddl_mul_qq(W, md__ddl_add_qq(t9, t13)))), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qd(V, a), md__ddl_mul_qd(U, b)))));
+	const md__ddl t5 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t5);
+	const md__ddl K = md__ddl_mul_qq(sh, t5);
+	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
+	const md__ddl St = md__ddl_mul_qq(rl, S);
+	const md__ddl t6 = md__ddl_add_qq(t1, t2);
+	const md__ddl t7 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, v));
+	const md__ddl t8 = md__ddl_mul_qd(St, w);
+	const md__ddl t9 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, w));
+	const md__ddl t10 = md__ddl_mul_qd(St, v);
+	const md__ddl t11 = md__ddl_mul_dd(b, v);
+	const md__ddl t12 = md__ddl_mul_dd(c, w);
+	const md__ddl t13 = md__ddl_add_qq(t0, t2);
+	const md__ddl t14 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(v, w));
+	const md__ddl t15 = md__ddl_mul_qd(St, u);
+	const md__ddl t16 = md__ddl_mul_dd(a, u);
+	m[0][0] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, t6)));
+	m[0][1] = md__ddl_round(md__ddl_sub_qq(t7, t8));
+	m[0][2] = md__ddl_round(md__ddl_add_qq(t9, t10));
+	m[0][3] = md__ddl_round(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t6, a), md__ddl_mul_qd(md__ddl_add_qq(t11, t12), u))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(b, w), md__ddl_mul_dd(c, v)))));
+	m[1][0] = md__ddl_round(md__ddl_add_qq(t7, t8));
+	m[1][1] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, t13)));
+	m[1][2] = md__ddl_round(md__ddl_sub_qq(t14, t15));
+	m[1][3] = md__ddl_round(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t13, b), md__ddl_mul_qd(md__ddl_add_qq(t12, t16), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(c, u), md__ddl_mul_dd(a, w)))));
+	m[2][0] = md__ddl_round(md__ddl_sub_qq(t9, t10));
+	m[2][1] = md__ddl_round(md__ddl_add_qq(t14, t15));
+	m[2][2] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(t3, Kt)));
+	m[2][3] = md__ddl_round(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t3, c), md__ddl_mul_qd(md__ddl_add_qq(t11, t16), w))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(a, v), md__ddl_mul_dd(b, u)))));
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -300,25 +312,31 @@ void md_line_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(v, v), md__ddl_mul_dd(u, u))), 1.0L);
+	const md__ddl t0 = md__ddl_mul_dd(v, v);
+	const md__ddl t1 = md__ddl_mul_dd(w, w);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t1, md__ddl_add_qq(md__ddl_mul_dd(u, u), t0)), 1.0L);
 	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const md__ddl U = md__ddl_mul_qd(rl, u);
-	const md__ddl V = md__ddl_mul_qd(rl, v);
-	const md__ddl W = md__ddl_mul_qd(rl, w);
 	const md__ddl X = md__ddl_sub_dd(x, a);
 	const md__ddl Y = md__ddl_sub_dd(y, b);
 	const md__ddl Z = md__ddl_sub_dd(z, c);
-	const long double t0 = 0.5L * theta;
-	const md__ddl_sc trig = md__ddl_sincos(t0);
+	const long double t2 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t2);
 	const md__ddl sh = trig.s;
 	const md__ddl ch = trig.c;
-	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
-	const md__ddl S = md__ddl_mul_qq(ch, t1);
-	const md__ddl K = md__ddl_mul_qq(sh, t1);
-	const md__ddl t2 = md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(U, X), md__ddl_mul_qq(V, Y)), md__ddl_mul_qq(W, Z));
-	p[0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qq(md__ddl_mul_qq(U, t2), X)), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qq(V, Z), md__ddl_mul_qq(W, Y)))), x));
-	p[1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qq(md__ddl_mul_qq(V, t2), Y)), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qq(W, X), md__ddl_mul_qq(U, Z)))), y));
-	p[2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qq(md__ddl_mul_qq(W, t2), Z)), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qq(U, Y), md__ddl_mul_qq(V, X)))), z));
+	const md__ddl t3 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t3);
+	const md__ddl K = md__ddl_mul_qq(sh, t3);
+	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
+	const md__ddl St = md__ddl_mul_qq(rl, S);
+	const md__ddl t4 = md__ddl_mul_qd(Z, v);
+	const md__ddl t5 = md__ddl_mul_qd(Y, w);
+	const md__ddl t6 = md__ddl_sub_qq(t4, t5);
+	const md__ddl t7 = md__ddl_mul_qd(Y, u);
+	const md__ddl t8 = md__ddl_mul_qd(X, v);
+	const md__ddl t9 = md__ddl_sub_qq(md__ddl_mul_qd(X, w), md__ddl_mul_qd(Z, u));
+	p[0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(md__ddl_mul_qd(Y, v), md__ddl_mul_qd(Z, w)), u), md__ddl_mul_qq(X, md__ddl_add_qq(t0, t1)))), md__ddl_mul_qq(St, t6)), x));
+	p[1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(md__ddl_sub_qq(t8, t7), u), md__ddl_mul_qd(t6, w))), md__ddl_mul_qq(St, t9)), y));
+	p[2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(t9, u), md__ddl_mul_qd(md__ddl_sub_qq(t5, t4), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(t7, t8))), z));
 }
 
 /* md_axis_matrix_unitl -- accurate style.
@@ -328,33 +346,36 @@ void md_line_point_unitl(long double p[3], long double x, long double y,
 void md_axis_matrix_unitl(long double m[3][3], long double u, long double v,
 	long double w, long double theta)
 {
-	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(v, v), md__ddl_mul_dd(u, u))), 1.0L);
+	const md__ddl t0 = md__ddl_mul_dd(u, u);
+	const md__ddl t1 = md__ddl_mul_dd(v, v);
+	const md__ddl t2 = md__ddl_mul_dd(w, w);
+	const md__ddl t3 = md__ddl_add_qq(t0, t1);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
 	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const md__ddl U = md__ddl_mul_qd(rl, u);
-	const md__ddl V = md__ddl_mul_qd(rl, v);
-	const md__ddl W = md__ddl_mul_qd(rl, w);
-	const long double t0 = 0.5L * theta;
-	const md__ddl_sc trig = md__ddl_sincos(t0);
+	const long double t4 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t4);
 	const md__ddl sh = trig.s;
 	const md__ddl ch = trig.c;
-	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
-	const md__ddl S = md__ddl_mul_qq(ch, t1);
-	const md__ddl K = md__ddl_mul_qq(sh, t1);
-	const md__ddl t2 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, V));
-	const md__ddl t3 = md__ddl_mul_qq(W, S);
-	const md__ddl t4 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, W));
-	const md__ddl t5 = md__ddl_mul_qq(V, S);
-	const md__ddl t6 = md__ddl_mul_qq(K, md__ddl_mul_qq(V, W));
-	const md__ddl t7 = md__ddl_mul_qq(U, S);
-	m[0][0] = md__ddl_round(md__ddl_add_qd(md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(U, U), 1.0L)), 1.0L));
-	m[0][1] = md__ddl_round(md__ddl_sub_qq(t2, t3));
-	m[0][2] = md__ddl_round(md__ddl_add_qq(t4, t5));
-	m[1][0] = md__ddl_round(md__ddl_add_qq(t2, t3));
-	m[1][1] = md__ddl_round(md__ddl_add_qd(md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(V, V), 1.0L)), 1.0L));
-	m[1][2] = md__ddl_round(md__ddl_sub_qq(t6, t7));
-	m[2][0] = md__ddl_round(md__ddl_sub_qq(t4, t5));
-	m[2][1] = md__ddl_round(md__ddl_add_qq(t6, t7));
-	m[2][2] = md__ddl_round(md__ddl_add_qd(md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(W, W), 1.0L)), 1.0L));
+	const md__ddl t5 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t5);
+	const md__ddl K = md__ddl_mul_qq(sh, t5);
+	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
+	const md__ddl St = md__ddl_mul_qq(rl, S);
+	const md__ddl t6 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, v));
+	const md__ddl t7 = md__ddl_mul_qd(St, w);
+	const md__ddl t8 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, w));
+	const md__ddl t9 = md__ddl_mul_qd(St, v);
+	const md__ddl t10 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(v, w));
+	const md__ddl t11 = md__ddl_mul_qd(St, u);
+	m[0][0] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, md__ddl_add_qq(t1, t2))));
+	m[0][1] = md__ddl_round(md__ddl_sub_qq(t6, t7));
+	m[0][2] = md__ddl_round(md__ddl_add_qq(t8, t9));
+	m[1][0] = md__ddl_round(md__ddl_add_qq(t6, t7));
+	m[1][1] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, md__ddl_add_qq(t0, t2))));
+	m[1][2] = md__ddl_round(md__ddl_sub_qq(t10, t11));
+	m[2][0] = md__ddl_round(md__ddl_sub_qq(t8, t9));
+	m[2][1] = md__ddl_round(md__ddl_add_qq(t10, t11));
+	m[2][2] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(t3, Kt)));
 }
 
 /* md_axis_point_unitl -- accurate style.
@@ -365,22 +386,75 @@ void md_axis_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
 {
-	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(v, v), md__ddl_mul_dd(u, u))), 1.0L);
+	const md__ddl t0 = md__ddl_mul_dd(u, u);
+	const md__ddl t1 = md__ddl_mul_dd(v, v);
+	const md__ddl t2 = md__ddl_mul_dd(w, w);
+	const md__ddl t3 = md__ddl_add_qq(t0, t1);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
 	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const md__ddl U = md__ddl_mul_qd(rl, u);
-	const md__ddl V = md__ddl_mul_qd(rl, v);
-	const md__ddl W = md__ddl_mul_qd(rl, w);
-	const long double t0 = 0.5L * theta;
-	const md__ddl_sc trig = md__ddl_sincos(t0);
+	const long double t4 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t4);
 	const md__ddl sh = trig.s;
 	const md__ddl ch = trig.c;
-	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
-	const md__ddl S = md__ddl_mul_qq(ch, t1);
-	const md__ddl K = md__ddl_mul_qq(sh, t1);
-	const md__ddl t2 = md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qd(U, x), md__ddl_mul_qd(V, y)), md__ddl_mul_qd(W, z));
-	p[0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(U, t2), x)), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qd(V, z), md__ddl_mul_qd(W, y)))), x));
-	p[1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(V, t2), y)), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qd(W, x), md__ddl_mul_qd(U, z)))), y));
-	p[2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(W, t2), z)), md__ddl_mul_qq(S, md__ddl_sub_qq(md__ddl_mul_qd(U, y), md__ddl_mul_qd(V, x)))), z));
+	const md__ddl t5 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t5);
+	const md__ddl K = md__ddl_mul_qq(sh, t5);
+	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
+	const md__ddl St = md__ddl_mul_qq(rl, S);
+	const md__ddl t6 = md__ddl_mul_dd(y, v);
+	const md__ddl t7 = md__ddl_mul_dd(z, w);
+	const md__ddl t8 = md__ddl_mul_dd(x, u);
+	p[0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t6, t7), u), md__ddl_mul_qd(md__ddl_add_qq(t1, t2), x))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(z, v), md__ddl_mul_dd(y, w)))), x));
+	p[1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t7, t8), v), md__ddl_mul_qd(md__ddl_add_qq(t0, t2), y))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(x, w), md__ddl_mul_dd(z, u)))), y));
+	p[2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t6, t8), w), md__ddl_mul_qd(t3, z))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(y, u), md__ddl_mul_dd(x, v)))), z));
+}
+
+/* What md_line_points_unitl computes once, before its loop, in double-word
+   arithmetic, each value rounded once. */
+static void md__line_points_unitl_invariants(long double inv[], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta)
+{
+	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	const md__ddl t0 = md__ddl_mul_dd(u, u);
+	const md__ddl t1 = md__ddl_mul_dd(v, v);
+	const md__ddl t2 = md__ddl_mul_dd(w, w);
+	const md__ddl t3 = md__ddl_add_qq(t0, t1);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const long double t4 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t4);
+	const md__ddl sh = trig.s;
+	const md__ddl ch = trig.c;
+	const md__ddl t5 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t5);
+	const md__ddl K = md__ddl_mul_qq(sh, t5);
+	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
+	const md__ddl St = md__ddl_mul_qq(rl, S);
+	const md__ddl t6 = md__ddl_neg(md__ddl_mul_qq(Kt, md__ddl_add_qq(t1, t2)));
+	const md__ddl t7 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, v));
+	const md__ddl t8 = md__ddl_mul_qd(St, w);
+	const md__ddl t9 = md__ddl_sub_qq(t7, t8);
+	const md__ddl t10 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, w));
+	const md__ddl t11 = md__ddl_mul_qd(St, v);
+	const md__ddl t12 = md__ddl_add_qq(t10, t11);
+	const md__ddl t13 = md__ddl_add_qq(t7, t8);
+	const md__ddl t14 = md__ddl_neg(md__ddl_mul_qq(Kt, md__ddl_add_qq(t0, t2)));
+	const md__ddl t15 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(v, w));
+	const md__ddl t16 = md__ddl_mul_qd(St, u);
+	const md__ddl t17 = md__ddl_sub_qq(t15, t16);
+	const md__ddl t18 = md__ddl_sub_qq(t10, t11);
+	const md__ddl t19 = md__ddl_add_qq(t15, t16);
+	const md__ddl t20 = md__ddl_neg(md__ddl_mul_qq(t3, Kt));
+	inv[0] = md__ddl_round(t6);
+	inv[1] = md__ddl_round(t9);
+	inv[2] = md__ddl_round(t12);
+	inv[3] = md__ddl_round(t13);
+	inv[4] = md__ddl_round(t14);
+	inv[5] = md__ddl_round(t17);
+	inv[6] = md__ddl_round(t18);
+	inv[7] = md__ddl_round(t19);
+	inv[8] = md__ddl_round(t20);
 }
 
 /* md_line_points_unitl -- accurate style.
@@ -391,33 +465,8 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(v, v), md__ddl_mul_dd(u, u))), 1.0L);
-	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const md__ddl U = md__ddl_mul_qd(rl, u);
-	const md__ddl V = md__ddl_mul_qd(rl, v);
-	const md__ddl W = md__ddl_mul_qd(rl, w);
-	const long double t0 = 0.5L * theta;
-	const md__ddl_sc trig = md__ddl_sincos(t0);
-	const md__ddl sh = trig.s;
-	const md__ddl ch = trig.c;
-	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
-	const md__ddl S = md__ddl_mul_qq(ch, t1);
-	const md__ddl K = md__ddl_mul_qq(sh, t1);
-	const md__ddl t2 = md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(U, U), 1.0L));
-	const md__ddl t3 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, V));
-	const md__ddl t4 = md__ddl_mul_qq(W, S);
-	const md__ddl t5 = md__ddl_sub_qq(t3, t4);
-	const md__ddl t6 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, W));
-	const md__ddl t7 = md__ddl_mul_qq(V, S);
-	const md__ddl t8 = md__ddl_add_qq(t6, t7);
-	const md__ddl t9 = md__ddl_add_qq(t3, t4);
-	const md__ddl t10 = md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(V, V), 1.0L));
-	const md__ddl t11 = md__ddl_mul_qq(K, md__ddl_mul_qq(V, W));
-	const md__ddl t12 = md__ddl_mul_qq(U, S);
-	const md__ddl t13 = md__ddl_sub_qq(t11, t12);
-	const md__ddl t14 = md__ddl_sub_qq(t6, t7);
-	const md__ddl t15 = md__ddl_add_qq(t11, t12);
-	const md__ddl t16 = md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(W, W), 1.0L));
+	long double inv[9];
+	md__line_points_unitl_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -431,9 +480,9 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * md__ddl_round(t2) + Y * md__ddl_round(t5) + Z * md__ddl_round(t8));
-			res[j][1] = py + (X * md__ddl_round(t9) + Y * md__ddl_round(t10) + Z * md__ddl_round(t13));
-			res[j][2] = pz + (X * md__ddl_round(t14) + Y * md__ddl_round(t15) + Z * md__ddl_round(t16));
+			res[j][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+			res[j][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+			res[j][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -446,10 +495,58 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (X * md__ddl_round(t2) + Y * md__ddl_round(t5) + Z * md__ddl_round(t8));
-		out[i][1] = py + (X * md__ddl_round(t9) + Y * md__ddl_round(t10) + Z * md__ddl_round(t13));
-		out[i][2] = pz + (X * md__ddl_round(t14) + Y * md__ddl_round(t15) + Z * md__ddl_round(t16));
+		out[i][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+		out[i][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+		out[i][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 	}
+}
+
+/* What md_line_points_soa_unitl computes once, before its loop, in double-word
+   arithmetic, each value rounded once. */
+static void md__line_points_soa_unitl_invariants(long double inv[], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta)
+{
+	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	const md__ddl t0 = md__ddl_mul_dd(u, u);
+	const md__ddl t1 = md__ddl_mul_dd(v, v);
+	const md__ddl t2 = md__ddl_mul_dd(w, w);
+	const md__ddl t3 = md__ddl_add_qq(t0, t1);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const long double t4 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t4);
+	const md__ddl sh = trig.s;
+	const md__ddl ch = trig.c;
+	const md__ddl t5 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t5);
+	const md__ddl K = md__ddl_mul_qq(sh, t5);
+	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
+	const md__ddl St = md__ddl_mul_qq(rl, S);
+	const md__ddl t6 = md__ddl_neg(md__ddl_mul_qq(Kt, md__ddl_add_qq(t1, t2)));
+	const md__ddl t7 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, v));
+	const md__ddl t8 = md__ddl_mul_qd(St, w);
+	const md__ddl t9 = md__ddl_sub_qq(t7, t8);
+	const md__ddl t10 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, w));
+	const md__ddl t11 = md__ddl_mul_qd(St, v);
+	const md__ddl t12 = md__ddl_add_qq(t10, t11);
+	const md__ddl t13 = md__ddl_add_qq(t7, t8);
+	const md__ddl t14 = md__ddl_neg(md__ddl_mul_qq(Kt, md__ddl_add_qq(t0, t2)));
+	const md__ddl t15 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(v, w));
+	const md__ddl t16 = md__ddl_mul_qd(St, u);
+	const md__ddl t17 = md__ddl_sub_qq(t15, t16);
+	const md__ddl t18 = md__ddl_sub_qq(t10, t11);
+	const md__ddl t19 = md__ddl_add_qq(t15, t16);
+	const md__ddl t20 = md__ddl_neg(md__ddl_mul_qq(t3, Kt));
+	inv[0] = md__ddl_round(t6);
+	inv[1] = md__ddl_round(t9);
+	inv[2] = md__ddl_round(t12);
+	inv[3] = md__ddl_round(t13);
+	inv[4] = md__ddl_round(t14);
+	inv[5] = md__ddl_round(t17);
+	inv[6] = md__ddl_round(t18);
+	inv[7] = md__ddl_round(t19);
+	inv[8] = md__ddl_round(t20);
 }
 
 /* md_line_points_soa_unitl -- accurate style.
@@ -460,65 +557,38 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(v, v), md__ddl_mul_dd(u, u))), 1.0L);
-	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const md__ddl U = md__ddl_mul_qd(rl, u);
-	const md__ddl V = md__ddl_mul_qd(rl, v);
-	const md__ddl W = md__ddl_mul_qd(rl, w);
-	const long double t0 = 0.5L * theta;
-	const md__ddl_sc trig = md__ddl_sincos(t0);
-	const md__ddl sh = trig.s;
-	const md__ddl ch = trig.c;
-	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
-	const md__ddl S = md__ddl_mul_qq(ch, t1);
-	const md__ddl K = md__ddl_mul_qq(sh, t1);
-	const md__ddl t2 = md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(U, U), 1.0L));
-	const md__ddl t3 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, V));
-	const md__ddl t4 = md__ddl_mul_qq(W, S);
-	const md__ddl t5 = md__ddl_sub_qq(t3, t4);
-	const md__ddl t6 = md__ddl_mul_qq(K, md__ddl_mul_qq(U, W));
-	const md__ddl t7 = md__ddl_mul_qq(V, S);
-	const md__ddl t8 = md__ddl_add_qq(t6, t7);
-	const md__ddl t9 = md__ddl_add_qq(t3, t4);
-	const md__ddl t10 = md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(V, V), 1.0L));
-	const md__ddl t11 = md__ddl_mul_qq(K, md__ddl_mul_qq(V, W));
-	const md__ddl t12 = md__ddl_mul_qq(U, S);
-	const md__ddl t13 = md__ddl_sub_qq(t11, t12);
-	const md__ddl t14 = md__ddl_sub_qq(t6, t7);
-	const md__ddl t15 = md__ddl_add_qq(t11, t12);
-	const md__ddl t16 = md__ddl_mul_qq(K, md__ddl_sub_qd(md__ddl_mul_qq(W, W), 1.0L));
+	long double inv[9];
+	md__line_points_soa_unitl_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
-		long double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++)
-			blk[j][0] = x[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][1] = y[i + j];
-		for (int j = 0; j < 8; j++)
-			blk[j][2] = z[i + j];
+		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (int j = 0; j < 8; j++) {
-			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (int j = 0; j < 8; j++) {
+			const long double px = bx[j], py = by[j], pz = bz[j];
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * md__ddl_round(t2) + Y * md__ddl_round(t5) + Z * md__ddl_round(t8));
-			res[j][1] = py + (X * md__ddl_round(t9) + Y * md__ddl_round(t10) + Z * md__ddl_round(t13));
-			res[j][2] = pz + (X * md__ddl_round(t14) + Y * md__ddl_round(t15) + Z * md__ddl_round(t16));
+			rx[j] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+			ry[j] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+			rz[j] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 		}
-		for (int j = 0; j < 8; j++)
-			x[i + j] = res[j][0];
-		for (int j = 0; j < 8; j++)
-			y[i + j] = res[j][1];
-		for (int j = 0; j < 8; j++)
-			z[i + j] = res[j][2];
+		for (int j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (X * md__ddl_round(t2) + Y * md__ddl_round(t5) + Z * md__ddl_round(t8));
-		y[i] = py + (X * md__ddl_round(t9) + Y * md__ddl_round(t10) + Z * md__ddl_round(t13));
-		z[i] = pz + (X * md__ddl_round(t14) + Y * md__ddl_round(t15) + Z * md__ddl_round(t16));
+		x[i] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
+		y[i] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
+		z[i] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
 	}
 }

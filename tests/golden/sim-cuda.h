@@ -28,15 +28,16 @@
 #define SIM_EPARALLEL 4
 #endif
 
-/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), clamped to
-   [-1020, 1020]: it scales the direction exactly */
+/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least
+   -1020: it scales the direction exactly, its largest component into
+   [0.5, 1) */
 __host__ __device__ static inline double sim__scale(double u, double v, double w)
 {
 	double m = fabs(u) > fabs(v) ? fabs(u) : fabs(v);
 	int e;
 	m = m > fabs(w) ? m : fabs(w);
 	(void)frexp(m, &e);
-	e = e > 1020 ? 1020 : e < -1020 ? -1020 : e;
+	e = e < -1020 ? -1020 : e;
 	return ldexp(1, -e);
 }
 
@@ -55,41 +56,43 @@ __host__ __device__ static inline int sim__finitef(const float *x, int n)
 __host__ __device__ static inline void sim_line_matrix_unitf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
 	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
-	const double U = (double)u * rl;
-	const double V = (double)v * rl;
-	const double W = (double)w * rl;
-	const double t0 = 0.5 * (double)theta;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = U * U;
-	const double t3 = K * (U * V);
-	const double t4 = W * S;
-	const double t5 = K * (U * W);
-	const double t6 = V * S;
-	const double t7 = V * V;
-	const double t8 = W * W;
-	const double t9 = (double)b * V;
-	const double t10 = (double)c * W;
-	const double t11 = K * (V * W);
-	const double t12 = U * S;
-	const double t13 = (double)a * U;
-	m[0][0] = (float)(1.0 + K * (t2 - 1.0));
-	m[0][1] = (float)(t3 - t4);
-	m[0][2] = (float)(t5 + t6);
-	m[0][3] = (float)(K * ((double)a * (t7 + t8) - U * (t9 + t10)) + S * ((double)b * W - (double)c * V));
-	m[1][0] = (float)(t3 + t4);
-	m[1][1] = (float)(1.0 + K * (t7 - 1.0));
-	m[1][2] = (float)(t11 - t12);
-	m[1][3] = (float)(K * ((double)b * (t2 + t8) - V * (t10 + t13)) + S * ((double)c * U - (double)a * W));
-	m[2][0] = (float)(t5 - t6);
-	m[2][1] = (float)(t11 + t12);
-	m[2][2] = (float)(1.0 + K * (t8 - 1.0));
-	m[2][3] = (float)(K * ((double)c * (t2 + t7) - W * (t9 + t13)) + S * ((double)a * V - (double)b * U));
+	const double t4 = 0.5 * (double)theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = t1 + t2;
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = Kt * ((double)u * (double)w);
+	const double t10 = (double)v * St;
+	const double t11 = (double)b * (double)v;
+	const double t12 = (double)c * (double)w;
+	const double t13 = t0 + t2;
+	const double t14 = Kt * ((double)v * (double)w);
+	const double t15 = (double)u * St;
+	const double t16 = (double)a * (double)u;
+	m[0][0] = (float)(1.0 - Kt * t6);
+	m[0][1] = (float)(t7 - t8);
+	m[0][2] = (float)(t9 + t10);
+	m[0][3] = (float)(Kt * ((double)a * t6 - (double)u * (t11 + t12)) + St * ((double)b * (double)w - (double)c * (double)v));
+	m[1][0] = (float)(t7 + t8);
+	m[1][1] = (float)(1.0 - Kt * t13);
+	m[1][2] = (float)(t14 - t15);
+	m[1][3] = (float)(Kt * ((double)b * t13 - (double)v * (t12 + t16)) + St * ((double)c * (double)u - (double)a * (double)w));
+	m[2][0] = (float)(t9 - t10);
+	m[2][1] = (float)(t14 + t15);
+	m[2][2] = (float)(1.0 - t3 * Kt);
+	m[2][3] = (float)(Kt * ((double)c * t3 - (double)w * (t11 + t16)) + St * ((double)a * (double)v - (double)b * (double)u));
 	m[3][0] = (float)0.0;
 	m[3][1] = (float)0.0;
 	m[3][2] = (float)0.0;
@@ -103,24 +106,30 @@ __host__ __device__ static inline void sim_line_matrix_unitf(float m[4][4], floa
 __host__ __device__ static inline void sim_line_point_unitf(float p[3], float x, float y, float z, float a,
 	float b, float c, float u, float v, float w, float theta)
 {
-	const double Lm1 = (double)w * (double)w + ((double)v * (double)v + (double)u * (double)u) - 1.0;
+	const double t0 = (double)v * (double)v;
+	const double t1 = (double)w * (double)w;
+	const double Lm1 = t1 + ((double)u * (double)u + t0) - 1.0;
 	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
-	const double U = (double)u * rl;
-	const double V = (double)v * rl;
-	const double W = (double)w * rl;
 	const double X = (double)x - (double)a;
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
-	const double t0 = 0.5 * (double)theta;
-	const double sh = sin(t0);
-	const double ch = cos(t0);
-	const double t1 = sh * 2.0;
-	const double S = ch * t1;
-	const double K = sh * t1;
-	const double t2 = U * X + V * Y + W * Z;
-	p[0] = (float)((double)x + (K * (U * t2 - X) + S * (V * Z - W * Y)));
-	p[1] = (float)((double)y + (K * (V * t2 - Y) + S * (W * X - U * Z)));
-	p[2] = (float)((double)z + (K * (W * t2 - Z) + S * (U * Y - V * X)));
+	const double t2 = 0.5 * (double)theta;
+	const double sh = sin(t2);
+	const double ch = cos(t2);
+	const double t3 = sh * 2.0;
+	const double S = ch * t3;
+	const double K = sh * t3;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t4 = (double)v * Z;
+	const double t5 = (double)w * Y;
+	const double t6 = t4 - t5;
+	const double t7 = (double)u * Y;
+	const double t8 = (double)v * X;
+	const double t9 = (double)w * X - (double)u * Z;
+	p[0] = (float)((double)x + (Kt * ((double)u * ((double)v * Y + (double)w * Z) - X * (t0 + t1)) + St * t6));
+	p[1] = (float)((double)y + (Kt * ((double)u * (t8 - t7) + (double)w * t6) + St * t9));
+	p[2] = (float)((double)z + (Kt * ((double)u * t9 + (double)v * (t5 - t4)) + St * (t7 - t8)));
 }
 
 #endif /* SIM_ROTATIONS_H */
