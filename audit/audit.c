@@ -261,9 +261,9 @@ static void evaluate(const subject_t *sj, const sample_t *in, long double values
 				values[M_DRIFT] = fmaxl(values[M_DRIFT], ulps_of(got[i], q[i], sc, eps));
 		}
 		if (sj->unit) {
-			/* the share no evaluation can remove: the exact unit formula at the
-			   direction as the function saw it, against the rotation about it
-			   normalized exactly */
+			/* the error of trusting the direction to be unit: the exact unit
+			   formula at the direction as the function saw it, against the
+			   rotation about it normalized exactly */
 			ldmat_t f;
 			long double share = 0;
 			ref_unit_formula(f, seen.u, seen.v, seen.w, seen.theta);
@@ -523,8 +523,8 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 		if (f)
 			fclose(f);
 		fprintf(out, "Measured on %s with the library built by gcc %s (`-O2`, ISO C11); glibc's libm "
-			"for sin and cos. Replay any worst case with `build/axisrot-audit replay ...` as given in "
-			"its row.\n\n", cpu, __VERSION__);
+			"for sin and cos in the paper style, in float and in the peers. Replay any worst case with "
+			"`build/axisrot-audit replay ...` as given in its row.\n\n", cpu, __VERSION__);
 	}
 	fprintf(out, "Every matrix and point function of axisrot, in each precision and style, and the "
 		"peers users would pick instead, against the MPFR reference of the article's seven steps "
@@ -542,8 +542,19 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	      "99.9th percentile); **orth**, ‖R Rᵀ − I‖max; **det**, |det R − 1|; **drift**, the matrix "
 	      "applied to P1 + 10⟨u,v,w⟩; **dir-share** (unit forms), what the exact unit formula at the "
 	      "direction as the function saw it (normalized in its type) is off from the rotation about it "
-	      "normalized exactly — the share of the error no evaluation can remove. Unit forms and the "
-	      "peers are held to the rotation about their direction normalized exactly.\n", out);
+	      "normalized exactly — the error of a unit form that takes its direction to be exactly unit, "
+	      "as the paper style does (the accurate style corrects for it). Unit forms and the "
+	      "peers are held to the rotation about their direction normalized exactly. Errors are "
+	      "measured against the reference's value in long double plus its tail (the rest of the "
+	      "256-bit value), so that they are exact in long double too.\n\n"
+	      "The accurate style evaluates every entry in double-word arithmetic (in double and long "
+	      "double; float is computed in double), with sin and cos of θ/2 from its own double-word "
+	      "kernel, the direction's normalization on the factors of 1 − cos θ and sin θ, and a unit "
+	      "direction taken to second order in its rounding; each result is rounded once. Its errors "
+	      "are that final rounding, half an ulp, and a few hundredths. The batch functions "
+	      "(`line_points` and the like) are not audited here: they take R − I from the double-word "
+	      "code, rounded, and apply it to each point in plain arithmetic; docs/testing.md gives "
+	      "their errors, a few ulps.\n", out);
 	/* the headline: line_matrix in double, accurate against paper and peers */
 	fputs("\n## Headline: the 4×4 matrix about a line, double, normwise max in ulps\n\n| | ", out);
 	for (int k = 0; k < NDOMAINS; k++)

@@ -13,15 +13,24 @@
      article's own formulas, as published, are axisrot_paper_<same name>.
    - Functions that return int return AXISROT_OK, or an error status and
      then leave their output untouched.  The _unit functions trust their
-     caller: <u,v,w> must be a unit vector and every input finite; they
-     check nothing and return nothing.
+     caller: <u,v,w> must be a unit vector (|<u,v,w>|^2 within 2^-20 of 1:
+     the accurate style corrects that to its full accuracy) and every input
+     finite; they check nothing and return nothing.
 
-   The accurate style evaluates sin and cos once, of theta/2, so that small
-   angles keep their accuracy; takes coordinates relative to the line; and,
-   in the general form, scales <u,v,w> by a power of two before normalizing
-   it, so that any finite non-zero direction works.  float is computed in
-   double and rounded once.  The paper style computes L = u^2 + v^2 + w^2
-   directly and fails with AXISROT_ERANGE where that over- or underflows. */
+   The accurate style is correctly rounded but for a few hundredths of an
+   ulp (docs/accuracy.md: at most 0.51 ulp normwise, in every type and over
+   every domain measured).  In double and long double it computes each
+   entry in double-word arithmetic, with its own double-word sin and cos of
+   theta/2, and rounds it once; float is computed in double.  The general
+   form scales <u,v,w> by a power of two, so that any finite non-zero
+   direction works; the _unit forms take the direction's rounding into
+   account (to second order in |<u,v,w>|^2 - 1), so that a direction
+   normalized in the type costs nothing.  The batch functions take R - I
+   from that code, rounded, and apply it to each point in plain arithmetic
+   (a few ulps).  The paper style, two to four times faster, computes the
+   article's formulas in plain arithmetic with libm's sin and cos (up to
+   about 7 ulps), and fails with AXISROT_ERANGE where L = u^2 + v^2 + w^2
+   over- or underflows. */
 #ifndef AXISROT_H
 #define AXISROT_H
 
