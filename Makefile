@@ -108,8 +108,20 @@ $(B)/tests/%: tests/%.c $(TEST_SUPPORT) tests/*.h $(B)/libaxisrot.a
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) $< $(TEST_SUPPORT) -o $@ $(B)/libaxisrot.a $(TEST_LIBS)
 
-test: $(B)/.deps $(TEST_BIN)
-	@fail=0; for t in $(TEST_BIN); do $$t || fail=1; done; exit $$fail
+# The double-word helpers, from a generated header, twice: Dekker's
+# products and fma's.
+$(B)/tests/dd-helpers.h: $(B)/axisrot-gen $(DATA)
+	@mkdir -p $(@D)
+	$(B)/axisrot-gen c --header-only --type double,long-double --only axis_matrix --prefix tdd_ -o $@ $(DATA)
+
+$(B)/tests/t-dd: tests/t-dd.c tests/dd-body.h $(B)/tests/dd-helpers.h tests/rng.c
+	$(CC) $(TEST_CFLAGS) -I$(B)/tests tests/t-dd.c tests/rng.c -o $@ $(TEST_LIBS)
+
+$(B)/tests/t-dd-fma: tests/t-dd.c tests/dd-body.h $(B)/tests/dd-helpers.h tests/rng.c
+	$(CC) $(TEST_CFLAGS) -DAXISROT__FMA -I$(B)/tests tests/t-dd.c tests/rng.c -o $@ $(TEST_LIBS)
+
+test: $(B)/.deps $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma
+	@fail=0; for t in $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma; do $$t || fail=1; done; exit $$fail
 
 # The measuring suites with AXISROT_MEASURE=1: every maximum, nothing fails.
 measure: $(MEASURED:%=$(B)/tests/%)

@@ -3,6 +3,7 @@
 {"double", "accurate", "line_matrix_unit", "comp", 5.3}, /* measured 5 */
 {"double", "accurate", "line_matrix_unit", "det", 0.7}, /* measured 0.643 */
 {"double", "accurate", "line_matrix_unit", "fixed", 2}, /* measured 1.87 */
+{"double", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit", "inverse", 2.5}, /* measured 2.38 */
 {"double", "accurate", "line_matrix_unit", "norm", 0.6}, /* measured 0.499 */
 {"double", "accurate", "line_matrix_unit", "orth", 0.7}, /* measured 0.666 */
@@ -84,6 +85,7 @@
 {"float", "accurate", "line_matrix_unit", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_matrix_unit", "det", 0.8}, /* measured 0.72 */
 {"float", "accurate", "line_matrix_unit", "fixed", 2}, /* measured 1.82 */
+{"float", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.499 */
 {"float", "accurate", "line_matrix_unit", "inverse", 1.8}, /* measured 1.69 */
 {"float", "accurate", "line_matrix_unit", "norm", 0.6}, /* measured 0.499 */
 {"float", "accurate", "line_matrix_unit", "orth", 0.7}, /* measured 0.655 */
@@ -165,6 +167,7 @@
 {"long double", "accurate", "line_matrix_unit", "comp", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_matrix_unit", "det", 0.8}, /* measured 0.702 */
 {"long double", "accurate", "line_matrix_unit", "fixed", 2.1}, /* measured 2 */
+{"long double", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.505 */
 {"long double", "accurate", "line_matrix_unit", "inverse", 2.3}, /* measured 2.16 */
 {"long double", "accurate", "line_matrix_unit", "norm", 0.6}, /* measured 0.506 */
 {"long double", "accurate", "line_matrix_unit", "orth", 0.7}, /* measured 0.654 */

@@ -314,6 +314,22 @@ static void SFX(line_sample)(int iter)
 		T d[3] = {un.u, un.v, un.w};
 		SFX(direction_share)("line_matrix_unit", d, un.theta, ue);
 	}
+	{
+		/* a direction unit only to float's precision, |d|^2 - 1 near 1e-7: the
+		   accurate unit form corrects it to second order, so its error is
+		   its rounding still (the paper style's is the 1e-7) */
+		SFX(line_in_t) cu = un;
+		float f[3] = {(float)un.u, (float)un.v, (float)un.w};
+		ldmat_t ce, ct, cr;
+		T m[4][4];
+		ldmat_t M;
+		cu.u = f[0], cu.v = f[1], cu.w = f[2];
+		ref_line_tail(ce, ct, cr, BITS, cu.a, cu.b, cu.c, cu.u, cu.v, cu.w, cu.theta);
+		SFX(line_apis)[0].matrix_unit(m, cu.a, cu.b, cu.c, cu.u, cu.v, cu.w, cu.theta);
+		SFX(from4)(M, m);
+		measure(metric(TNAME, "accurate", "line_matrix_unit", "float-unit"),
+			SFX(mat_dist_tail)(M, ce, ct, 4, SFX(p1_of)(&cu)));
+	}
 	for (int s = 0; s < 2; s++) {
 		SFX(line_matrix_checks)(&SFX(line_apis)[s], &in, re, rt, rr);
 		SFX(line_unit_checks)(&SFX(line_apis)[s], &un, ue, ut, ur);

@@ -1,0 +1,132 @@
+/* dd-body.h -- the double-word helpers of one type against MPFR.
+   Included with T, P (the helpers' prefix, e.g. tdd__dd), SFX, MANT (the
+   type's bits) and TNAME defined. */
+
+#define PF_(p, n) p##_##n
+#define PF(p, n) PF_(p, n)
+#define H(n) PF(P, n)
+
+/* hi + lo exactly, at 4 MANT bits */
+static void SFX(dd_value)(mpfr_t r, T hi, T lo)
+{
+	mpfr_t l;
+	mpfr_init2(l, 4 * MANT);
+	mpfr_set_ld(r, hi, MPFR_RNDN);
+	mpfr_set_ld(l, lo, MPFR_RNDN);
+	mpfr_add(r, r, l, MPFR_RNDN);
+	mpfr_clear(l);
+}
+
+/* |got - want| / scale, as a power of two */
+static double SFX(err_log2)(T hi, T lo, mpfr_srcptr want, long double scale)
+{
+	mpfr_t g;
+	double e;
+	mpfr_init2(g, 4 * MANT);
+	SFX(dd_value)(g, hi, lo);
+	mpfr_sub(g, g, want, MPFR_RNDN);
+	mpfr_abs(g, g, MPFR_RNDN);
+	mpfr_div_d(g, g, (double)scale, MPFR_RNDN);
+	e = mpfr_zero_p(g) ? -1000 : log2(mpfr_get_d(g, MPFR_RNDU));
+	mpfr_clear(g);
+	return e;
+}
+
+/* a double-word of magnitude 2^[-e, e], its lo random within half an ulp */
+static P SFX(rnd_dd)(int e)
+{
+	T hi = (T)rnd_logu(ldexpl(1, -e), ldexpl(1, e));
+	T lo = hi * (T)((rnd_unit() - 0.5L) * ldexpl(1, -MANT));
+	return H(fast)(hi, lo);
+}
+
+#define CHECK_OP(name, bound, got, want, scale)                                                        \
+	do {                                                                                           \
+		double e_ = SFX(err_log2)((got).hi, (got).lo, want, scale);                             \
+		if (e_ > (bound))                                                                      \
+			ck_abort_msg("%s %s: error 2^%.1f of the scale, above 2^%d (AXISROT_SEED=%llu "  \
+				     "AXISROT_ITERATION=%d; x = %La + %La, y = %La + %La)", TNAME, name, e_, \
+				     (bound), (unsigned long long)rng_seed, iter, (long double)x.hi,  \
+				     (long double)x.lo, (long double)y.hi, (long double)y.lo);            \
+	} while (0)
+
+static void SFX(dd_sample)(int iter)
+{
+	P x, y, r;
+	T b;
+	mpfr_t X, Y, W, B;
+	long double sx, sy;
+	rng_start_at(iter);
+	x = SFX(rnd_dd)(30);
+	y = SFX(rnd_dd)(30);
+	b = (T)rnd_logu(1e-9L, 1e9L) * (rnd_unit() < 0.5 ? -1 : 1);
+	sx = fabsl((long double)x.hi);
+	sy = fabsl((long double)y.hi);
+	mpfr_inits2(4 * MANT, X, Y, W, B, (mpfr_ptr)0);
+	SFX(dd_value)(X, x.hi, x.lo);
+	SFX(dd_value)(Y, y.hi, y.lo);
+	mpfr_set_ld(B, b, MPFR_RNDN);
+	/* sums: to 2^-(2 MANT - 4) of the operands' magnitude (no renormalization) */
+	mpfr_add(W, X, Y, MPFR_RNDN);
+	r = H(add_qq)(x, y);
+	CHECK_OP("add_qq", -(2 * MANT - 4), r, W, fmaxl(sx, sy));
+	mpfr_sub(W, X, Y, MPFR_RNDN);
+	r = H(sub_qq)(x, y);
+	CHECK_OP("sub_qq", -(2 * MANT - 4), r, W, fmaxl(sx, sy));
+	mpfr_add(W, X, B, MPFR_RNDN);
+	r = H(add_qd)(x, b);
+	CHECK_OP("add_qd", -(2 * MANT - 4), r, W, fmaxl(sx, fabsl((long double)b)));
+	mpfr_set_ld(W, x.hi, MPFR_RNDN);
+	mpfr_add(W, W, B, MPFR_RNDN);
+	r = H(add_dd)(x.hi, b);
+	CHECK_OP("add_dd (exact)", -1000, r, W, 1);
+	/* products: exact for two plain numbers, else to 2^-(2 MANT - 4) */
+	mpfr_set_ld(W, x.hi, MPFR_RNDN);
+	mpfr_mul(W, W, B, MPFR_RNDN);
+	r = H(mul_dd)(x.hi, b);
+	CHECK_OP("mul_dd (exact)", -1000, r, W, 1);
+	mpfr_mul(W, X, Y, MPFR_RNDN);
+	r = H(mul_qq)(x, y);
+	CHECK_OP("mul_qq", -(2 * MANT - 4), r, W, sx * sy);
+	mpfr_mul(W, X, B, MPFR_RNDN);
+	r = H(mul_qd)(x, b);
+	CHECK_OP("mul_qd", -(2 * MANT - 4), r, W, sx * fabsl((long double)b));
+	/* quotients and square root: to 2^-(2 MANT - 6) */
+	mpfr_div(W, X, Y, MPFR_RNDN);
+	r = H(div_qq)(x, y);
+	CHECK_OP("div_qq", -(2 * MANT - 6), r, W, sx / sy);
+	mpfr_div(W, X, B, MPFR_RNDN);
+	r = H(div_qd)(x, b);
+	CHECK_OP("div_qd", -(2 * MANT - 6), r, W, sx / fabsl((long double)b));
+	mpfr_set_ld(W, x.hi, MPFR_RNDN);
+	mpfr_div(W, W, Y, MPFR_RNDN);
+	r = H(div_dq)(x.hi, y);
+	CHECK_OP("div_dq", -(2 * MANT - 6), r, W, sx / sy);
+	mpfr_abs(W, X, MPFR_RNDN);
+	mpfr_sqrt(W, W, MPFR_RNDN);
+	r = H(sqrt_q)(x.hi < 0 ? H(neg)(x) : x);
+	CHECK_OP("sqrt_q", -(2 * MANT - 6), r, W, sqrtl(sx));
+	/* sin and cos: the Taylor tails are plain, so to 2^-(MANT + 5) absolute,
+	   where |x| <= 1e6 (double) or 1e9 (long double); libm's beyond */
+	{
+		T t = (T)rnd_logu(1e-12L, MANT > 53 ? 1e9L : 1e6L) * (rnd_unit() < 0.5 ? -1 : 1);
+		H(sc) sc = H(sincos)(t);
+		mpfr_t S, C, A;
+		mpfr_inits2(4 * MANT, S, C, A, (mpfr_ptr)0);
+		mpfr_set_ld(A, t, MPFR_RNDN);
+		mpfr_sin_cos(S, C, A, MPFR_RNDN);
+		x.hi = t, x.lo = 0, y = x;
+		CHECK_OP("sincos (sin)", -(MANT + 5), sc.s, S, 1);
+		CHECK_OP("sincos (cos)", -(MANT + 5), sc.c, C, 1);
+		/* and relative to sin itself, for small angles (no reduction) */
+		if (fabsl((long double)t) < 0.7L)
+			CHECK_OP("sincos (sin, relative)", -(MANT + 5), sc.s, S, fabsl((long double)t));
+		mpfr_clears(S, C, A, (mpfr_ptr)0);
+	}
+	mpfr_clears(X, Y, W, B, (mpfr_ptr)0);
+}
+
+#undef PF_
+#undef PF
+#undef H
+#undef CHECK_OP
