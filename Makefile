@@ -198,6 +198,7 @@ check: all test $(B)/axisrot-bench $(B)/axisrot-audit
 	tests/t-audit.sh $(B)/axisrot-audit
 	$(B)/axisrot-audit $(AUDIT_QUICK) --bounds tests/bounds.h
 	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
+	    "c --header-only --only line_matrix,rx --only t_z --type double,long-double $(DATA)" \
 	    "derive --format latex $(DATA) gen/published.txt" "expr --matrix line-point --entry 2 --format latex $(DATA)"; do \
 	  $(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \
 	    $(B)/axisrot-gen $$cmd > /dev/null || exit 1; done

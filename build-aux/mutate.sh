@@ -14,13 +14,15 @@ while [ "$i" -lt "$count" ]; do
 	i=$((i + 1))
 	file=$(printf 'src/gen-double.c\nsrc/gen-float.c\nsrc/gen-long-double.c\n' | awk -v s="$seed" -v i="$i" 'BEGIN{srand(s*1000+i)} {f[NR]=$0} END{print f[int(rand()*NR)+1]}')
 	# candidate lines: computations inside functions
-	line=$(grep -n -E '^	(const [a-z ]+ [A-Za-z0-9]+ = |res\[|m\[|p\[)[^;]*[-+*/]' "$file" | grep -v -E 'ldexp|axisrot__expo' \
+	# (plain arithmetic, or the double-word helpers' calls: _add_, _sub_, _mul_)
+	line=$(grep -n -E '^	(const [a-z_ ]+ [A-Za-z0-9]+ = |res\[|m\[|p\[|r[xyz]\[|inv\[)[^;]*([-+*/]|_(add|sub|mul)_)' "$file" \
+		| grep -v -E 'ldexp|axisrot__expo' \
 		| awk -v s="$seed" -v i="$i" 'BEGIN{srand(s*7919+i)} {l[NR]=$0} END{print l[int(rand()*NR)+1]}')
 	n=${line%%:*}
 	text=${line#*:}
 	kind=$(awk -v s="$seed" -v i="$i" 'BEGIN{srand(s*104729+i); print int(rand()*4)}')
 	case $kind in
-	0) new=$(printf '%s' "$text" | sed 's/ + / - /;t;s/ - / + /') ;;            # a sign
+	0) new=$(printf '%s' "$text" | sed 's/ + / - /;t;s/ - / + /;t;s/_add_/_sub_/;t;s/_sub_/_add_/') ;;   # a sign
 	1) new=$(printf '%s' "$text" | sed -E 's/\b(2\.0|1\.0|0\.5)\b/X&/;s/X2\.0/3.0/;s/X1\.0/2.0/;s/X0\.5/0.25/') ;;  # a constant
 	2) new=$(printf '%s' "$text" | sed -E 's/\bU\b/Q_/;s/\bV\b/U/;s/Q_/V/;t;s/\ba\b/Q_/;s/\bb\b/a/;s/Q_/b/;t;s/\bx\b/Q_/;s/\by\b/x/;s/Q_/y/') ;;  # a swapped variable
 	3) new=$(printf '%s' "$text" | sed -E 's/\bW\b/V/;t;s/\bw\b/v/;t;s/\bc\b/b/;t;s/\bK\b/S/') ;;   # a wrong variable

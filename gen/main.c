@@ -280,10 +280,26 @@ static int is_identifier(const char *s)
 	return 1;
 }
 
+/* The copies of the --only lists (argv stays whole for the banner): kept
+   to exit, and freed then. */
+static char *only_lists[EMIT_MAX_ONLY];
+static int nonly_lists;
+
+static void free_only_lists(void)
+{
+	while (nonly_lists > 0)
+		free(only_lists[--nonly_lists]);
+}
+
 /* Split a comma list into o->only. */
 static int add_only(emit_opts_t *o, const char *arg)
 {
-	char *list = xstrdup(arg);   /* argv stays whole for the banner; kept to exit */
+	char *list;
+	if (nonly_lists == EMIT_MAX_ONLY)
+		return 0;
+	if (nonly_lists == 0)
+		atexit(free_only_lists);
+	list = only_lists[nonly_lists++] = xstrdup(arg);
 	for (char *p = strtok(list, ","); p; p = strtok(NULL, ",")) {
 		if (o->nonly == EMIT_MAX_ONLY)
 			return 0;
