@@ -352,35 +352,8 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	const char *big = strcmp(type, "float") == 0 ? "FLT_MAX" : strcmp(type, "double") == 0 ? "DBL_MAX" : "LDBL_MAX";
 	const char *s = prec_suffix(prec);
 	int soa = fn->batch == 2;
-	char *lhs[3], lhs_buf[3][16], setup[96];
-	int inv[32], ninv = 0;
+	char *lhs[3], lhs_buf[3][16];
 	build_named(&c, d, fn, style, prec, o, nm, log, failures);
-	if (c.t.dd) {
-		/* the invariants, in double-word arithmetic, in a function of their
-		   own: the loop takes them rounded, as plain values */
-		snprintf(setup, sizeof setup, "%s%s%s_invariants", c.t.helper, fn->base, s);
-		ninv = tree_loop_inputs(&c.t, c.root, 3, loop, inv, 32);
-		fprintf(out, "\n/* What %s computes once, before its loop, in double-word\n"
-			"   arithmetic, each value rounded once. */\n", c.name);
-		if (o->qualifier)
-			fprintf(out, "%s ", o->qualifier);
-		fprintf(out, "static %s%s", o->header_only ? "inline " : "",
-			o->library && prec == PREC_DOUBLE ? "AXISROT__CLONES " : "");
-		fprintf(out, "void %s(", setup);
-		print_params(out, "T inv[], T a, T b, T c, T u, T v, T w, T theta", type, (int)strlen(setup) + 6);
-		fputs(")\n{\n\t(void)a, (void)b, (void)c;    /* P1 enters per point */\n", out);
-		tree_print_part(out, &c.t, c.root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
-		for (int k = 0; k < ninv; k++) {
-			char name[16];
-			fprintf(out, "\tinv[%d] = ", k);
-			tree_print_value(out, &c.t, inv[k]);
-			fputs(";\n", out);
-			snprintf(name, sizeof name, "inv[%d]", k);
-			tree_name(&c.t, inv[k], name);
-			c.t.n[inv[k]].plain = 1;
-		}
-		fputs("}\n", out);
-	}
 	fprintf(out, "\n/* %s -- %s style.\n   %s.\n   Each point as %s; article %s; derivation: docs/derivation.md#%s */\n",
 		c.name, style == STYLE_PAPER ? "paper" : "accurate", fn->summary,
 		fn->unit ? "axisrot_line_point_unit" : "axisrot_line_point", fn->section, fn->anchor);
@@ -422,10 +395,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 			"\t\t\t\treturn %sEINVAL;\n"
 			"\t\treturn %sERANGE;\n\t}\n", X, Y, Z, ok, ok);
 	}
-	if (c.t.dd)
-		fprintf(out, "\t%s inv[%d];\n\t%s(inv, a, b, c, u, v, w, theta);\n", type, ninv, setup);
-	else
-		tree_print_part(out, &c.t, c.root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
+	tree_print_part(out, &c.t, c.root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
 	if (style == STYLE_PAPER && fn->status && !c.unsimplified) {
 		const char *p = strcmp(eval, "float") == 0 ? "FLT" : strcmp(eval, "double") == 0 ? "DBL" : "LDBL";
 		fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn %sERANGE;\n",

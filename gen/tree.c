@@ -301,7 +301,7 @@ static int is_power_of_two(const node_t *n)
 static int is_dd(const tree_t *t, int id)
 {
 	const node_t *n = &t->n[id];
-	if (!t->dd || (t->variant && t->variant[id]) || n->plain)
+	if (!t->dd || (t->variant && t->variant[id]))
 		return 0;
 	switch (n->op) {
 	case N_PARAM: case N_CONST: case N_SCALE: case N_CALL2:
@@ -534,34 +534,6 @@ static char *mark_variant(tree_t *t, const int *roots, int nroots, const char *c
 		}
 	}
 	return variant;
-}
-
-int tree_loop_inputs(tree_t *t, const int *roots, int nroots, const char *const *loop, int *ids, int max)
-{
-	char *variant = mark_variant(t, roots, nroots, loop);
-	int n = 0;
-	for (int i = 0; i < t->count && n < max; i++) {
-		node_t *v = &t->n[i];
-		int ops[3] = {v->a, v->b, v->c};
-		if (!v->uses || !variant[i])
-			continue;
-		for (int k = 0; k < 3; k++) {
-			int o = ops[k], seen = 0;
-			if (o < 0 || variant[o] || t->n[o].op == N_PARAM || t->n[o].op == N_CONST)
-				continue;
-			for (int j = 0; j < n; j++)
-				seen |= ids[j] == o;
-			if (!seen && n < max)
-				ids[n++] = o;
-		}
-	}
-	free(variant);
-	return n;
-}
-
-void tree_print_value(FILE *out, tree_t *t, int id)
-{
-	print_operand(out, t, id, 0, 0);
 }
 
 void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,

@@ -26,7 +26,6 @@ typedef struct {
 	int has_value;
 	rat_t value;          /* the exact value, normalized modulo the relations */
 	char *name;           /* a name for the temporary, or NULL */
-	int plain;            /* a plain value, whatever its operation (see tree_loop_inputs) */
 	int uses;             /* set by tree_print */
 } node_t;
 
@@ -87,12 +86,5 @@ void tree_print(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nr
 typedef enum { PRINT_INVARIANT, PRINT_VARIANT } print_part_t;
 void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,
 		     const char *indent, const char *cast_out, const char *const *loop, print_part_t part);
-/* The invariant nodes (not parameters or constants) that the per-point
-   nodes use, at most max of them, into ids; their count.  A caller that
-   computes them elsewhere names them and sets their plain flag, so that
-   PRINT_VARIANT takes them as given. */
-int tree_loop_inputs(tree_t *t, const int *roots, int nroots, const char *const *loop, int *ids, int max);
-/* Node id as a plain value of the evaluation type (a double-word rounded). */
-void tree_print_value(FILE *out, tree_t *t, int id);
 
 #endif

@@ -1350,12 +1350,35 @@ int axisrot_t_z(double m[4][4], double u, double v, double w)
 	return AXISROT_OK;
 }
 
-/* What axisrot_line_points computes once, before its loop, in double-word
-   arithmetic, each value rounded once. */
-static AXISROT__CLONES void axisrot__line_points_invariants(double inv[], double a, double b,
-	double c, double u, double v, double w, double theta)
+/* axisrot_line_points -- accurate style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
+	size_t n, double a, double b, double c, double u, double v,
+	double w, double theta)
 {
-	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+		out_of_range |= bad;
+	}
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+				return AXISROT_EINVAL;
+		return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const axisrot__dd t1 = axisrot__dd_mul_dd(t0, t0);
@@ -1390,48 +1413,6 @@ static AXISROT__CLONES void axisrot__line_points_invariants(double inv[], double
 	const axisrot__dd t21 = axisrot__dd_sub_qq(t13, t14);
 	const axisrot__dd t22 = axisrot__dd_add_qq(t18, t19);
 	const axisrot__dd t23 = axisrot__dd_neg(axisrot__dd_mul_qq(t6, Kt));
-	inv[0] = axisrot__dd_round(t9);
-	inv[1] = axisrot__dd_round(t12);
-	inv[2] = axisrot__dd_round(t15);
-	inv[3] = axisrot__dd_round(t16);
-	inv[4] = axisrot__dd_round(t17);
-	inv[5] = axisrot__dd_round(t20);
-	inv[6] = axisrot__dd_round(t21);
-	inv[7] = axisrot__dd_round(t22);
-	inv[8] = axisrot__dd_round(t23);
-}
-
-/* axisrot_line_points -- accurate style.
-   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
-   about the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
-AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
-	size_t n, double a, double b, double c, double u, double v,
-	double w, double theta)
-{
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
-	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
-		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
-		out_of_range |= bad;
-	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
-	if (out_of_range) {
-		for (size_t i = 0; i < n; i++)
-			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
-				return AXISROT_EINVAL;
-		return AXISROT_ERANGE;
-	}
-	double inv[9];
-	axisrot__line_points_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -1445,9 +1426,9 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-			res[j][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-			res[j][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+			res[j][0] = px + (X * axisrot__dd_round(t9) + Y * axisrot__dd_round(t12) + Z * axisrot__dd_round(t15));
+			res[j][1] = py + (X * axisrot__dd_round(t16) + Y * axisrot__dd_round(t17) + Z * axisrot__dd_round(t20));
+			res[j][2] = pz + (X * axisrot__dd_round(t21) + Y * axisrot__dd_round(t22) + Z * axisrot__dd_round(t23));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1460,9 +1441,9 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		out[i][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-		out[i][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-		out[i][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+		out[i][0] = px + (X * axisrot__dd_round(t9) + Y * axisrot__dd_round(t12) + Z * axisrot__dd_round(t15));
+		out[i][1] = py + (X * axisrot__dd_round(t16) + Y * axisrot__dd_round(t17) + Z * axisrot__dd_round(t20));
+		out[i][2] = pz + (X * axisrot__dd_round(t21) + Y * axisrot__dd_round(t22) + Z * axisrot__dd_round(t23));
 	}
 	return AXISROT_OK;
 }
@@ -1560,12 +1541,14 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 	return AXISROT_OK;
 }
 
-/* What axisrot_line_points_unit computes once, before its loop, in double-word
-   arithmetic, each value rounded once. */
-static AXISROT__CLONES void axisrot__line_points_unit_invariants(double inv[], double a,
-	double b, double c, double u, double v, double w, double theta)
+/* axisrot_line_points_unit -- accurate style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*in)[3],
+	size_t n, double a, double b, double c, double u, double v,
+	double w, double theta)
 {
-	(void)a, (void)b, (void)c;    /* P1 enters per point */
 	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
 	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
 	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
@@ -1596,27 +1579,6 @@ static AXISROT__CLONES void axisrot__line_points_unit_invariants(double inv[], d
 	const axisrot__dd t18 = axisrot__dd_sub_qq(t10, t11);
 	const axisrot__dd t19 = axisrot__dd_add_qq(t15, t16);
 	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(t3, Kt));
-	inv[0] = axisrot__dd_round(t6);
-	inv[1] = axisrot__dd_round(t9);
-	inv[2] = axisrot__dd_round(t12);
-	inv[3] = axisrot__dd_round(t13);
-	inv[4] = axisrot__dd_round(t14);
-	inv[5] = axisrot__dd_round(t17);
-	inv[6] = axisrot__dd_round(t18);
-	inv[7] = axisrot__dd_round(t19);
-	inv[8] = axisrot__dd_round(t20);
-}
-
-/* axisrot_line_points_unit -- accurate style.
-   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
-   about the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
-AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*in)[3],
-	size_t n, double a, double b, double c, double u, double v,
-	double w, double theta)
-{
-	double inv[9];
-	axisrot__line_points_unit_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -1630,9 +1592,9 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-			res[j][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-			res[j][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+			res[j][0] = px + (X * axisrot__dd_round(t6) + Y * axisrot__dd_round(t9) + Z * axisrot__dd_round(t12));
+			res[j][1] = py + (X * axisrot__dd_round(t13) + Y * axisrot__dd_round(t14) + Z * axisrot__dd_round(t17));
+			res[j][2] = pz + (X * axisrot__dd_round(t18) + Y * axisrot__dd_round(t19) + Z * axisrot__dd_round(t20));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1645,9 +1607,9 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		out[i][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-		out[i][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-		out[i][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+		out[i][0] = px + (X * axisrot__dd_round(t6) + Y * axisrot__dd_round(t9) + Z * axisrot__dd_round(t12));
+		out[i][1] = py + (X * axisrot__dd_round(t13) + Y * axisrot__dd_round(t14) + Z * axisrot__dd_round(t17));
+		out[i][2] = pz + (X * axisrot__dd_round(t18) + Y * axisrot__dd_round(t19) + Z * axisrot__dd_round(t20));
 	}
 }
 
@@ -1717,12 +1679,35 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
 	}
 }
 
-/* What axisrot_line_points_soa computes once, before its loop, in double-word
-   arithmetic, each value rounded once. */
-static AXISROT__CLONES void axisrot__line_points_soa_invariants(double inv[], double a, double b,
-	double c, double u, double v, double w, double theta)
+/* axisrot_line_points_soa -- accurate style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, size_t n,
+	double a, double b, double c, double u, double v, double w,
+	double theta)
 {
-	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabs(x[i]) <= lim) | !(fabs(y[i]) <= lim) | !(fabs(z[i]) <= lim);
+		out_of_range |= bad;
+	}
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabs(x[i]) <= lim) | !(fabs(y[i]) <= lim) | !(fabs(z[i]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+				return AXISROT_EINVAL;
+		return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const axisrot__dd t1 = axisrot__dd_mul_dd(t0, t0);
@@ -1757,48 +1742,6 @@ static AXISROT__CLONES void axisrot__line_points_soa_invariants(double inv[], do
 	const axisrot__dd t21 = axisrot__dd_sub_qq(t13, t14);
 	const axisrot__dd t22 = axisrot__dd_add_qq(t18, t19);
 	const axisrot__dd t23 = axisrot__dd_neg(axisrot__dd_mul_qq(t6, Kt));
-	inv[0] = axisrot__dd_round(t9);
-	inv[1] = axisrot__dd_round(t12);
-	inv[2] = axisrot__dd_round(t15);
-	inv[3] = axisrot__dd_round(t16);
-	inv[4] = axisrot__dd_round(t17);
-	inv[5] = axisrot__dd_round(t20);
-	inv[6] = axisrot__dd_round(t21);
-	inv[7] = axisrot__dd_round(t22);
-	inv[8] = axisrot__dd_round(t23);
-}
-
-/* axisrot_line_points_soa -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
-AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, size_t n,
-	double a, double b, double c, double u, double v, double w,
-	double theta)
-{
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
-	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
-		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabs(x[i]) <= lim) | !(fabs(y[i]) <= lim) | !(fabs(z[i]) <= lim);
-		out_of_range |= bad;
-	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabs(x[i]) <= lim) | !(fabs(y[i]) <= lim) | !(fabs(z[i]) <= lim);
-	if (out_of_range) {
-		for (size_t i = 0; i < n; i++)
-			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
-				return AXISROT_EINVAL;
-		return AXISROT_ERANGE;
-	}
-	double inv[9];
-	axisrot__line_points_soa_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -1812,9 +1755,9 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			rx[j] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-			ry[j] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-			rz[j] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+			rx[j] = px + (X * axisrot__dd_round(t9) + Y * axisrot__dd_round(t12) + Z * axisrot__dd_round(t15));
+			ry[j] = py + (X * axisrot__dd_round(t16) + Y * axisrot__dd_round(t17) + Z * axisrot__dd_round(t20));
+			rz[j] = pz + (X * axisrot__dd_round(t21) + Y * axisrot__dd_round(t22) + Z * axisrot__dd_round(t23));
 		}
 		for (int j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
@@ -1827,9 +1770,9 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		x[i] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-		y[i] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-		z[i] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+		x[i] = px + (X * axisrot__dd_round(t9) + Y * axisrot__dd_round(t12) + Z * axisrot__dd_round(t15));
+		y[i] = py + (X * axisrot__dd_round(t16) + Y * axisrot__dd_round(t17) + Z * axisrot__dd_round(t20));
+		z[i] = pz + (X * axisrot__dd_round(t21) + Y * axisrot__dd_round(t22) + Z * axisrot__dd_round(t23));
 	}
 	return AXISROT_OK;
 }
@@ -1927,12 +1870,14 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 	return AXISROT_OK;
 }
 
-/* What axisrot_line_points_soa_unit computes once, before its loop, in double-word
-   arithmetic, each value rounded once. */
-static AXISROT__CLONES void axisrot__line_points_soa_unit_invariants(double inv[], double a,
-	double b, double c, double u, double v, double w, double theta)
+/* axisrot_line_points_soa_unit -- accurate style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *z,
+	size_t n, double a, double b, double c, double u, double v,
+	double w, double theta)
 {
-	(void)a, (void)b, (void)c;    /* P1 enters per point */
 	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
 	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
 	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
@@ -1963,27 +1908,6 @@ static AXISROT__CLONES void axisrot__line_points_soa_unit_invariants(double inv[
 	const axisrot__dd t18 = axisrot__dd_sub_qq(t10, t11);
 	const axisrot__dd t19 = axisrot__dd_add_qq(t15, t16);
 	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(t3, Kt));
-	inv[0] = axisrot__dd_round(t6);
-	inv[1] = axisrot__dd_round(t9);
-	inv[2] = axisrot__dd_round(t12);
-	inv[3] = axisrot__dd_round(t13);
-	inv[4] = axisrot__dd_round(t14);
-	inv[5] = axisrot__dd_round(t17);
-	inv[6] = axisrot__dd_round(t18);
-	inv[7] = axisrot__dd_round(t19);
-	inv[8] = axisrot__dd_round(t20);
-}
-
-/* axisrot_line_points_soa_unit -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
-AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *z,
-	size_t n, double a, double b, double c, double u, double v,
-	double w, double theta)
-{
-	double inv[9];
-	axisrot__line_points_soa_unit_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -1997,9 +1921,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			rx[j] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-			ry[j] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-			rz[j] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+			rx[j] = px + (X * axisrot__dd_round(t6) + Y * axisrot__dd_round(t9) + Z * axisrot__dd_round(t12));
+			ry[j] = py + (X * axisrot__dd_round(t13) + Y * axisrot__dd_round(t14) + Z * axisrot__dd_round(t17));
+			rz[j] = pz + (X * axisrot__dd_round(t18) + Y * axisrot__dd_round(t19) + Z * axisrot__dd_round(t20));
 		}
 		for (int j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
@@ -2012,9 +1936,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		x[i] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-		y[i] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-		z[i] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+		x[i] = px + (X * axisrot__dd_round(t6) + Y * axisrot__dd_round(t9) + Z * axisrot__dd_round(t12));
+		y[i] = py + (X * axisrot__dd_round(t13) + Y * axisrot__dd_round(t14) + Z * axisrot__dd_round(t17));
+		z[i] = pz + (X * axisrot__dd_round(t18) + Y * axisrot__dd_round(t19) + Z * axisrot__dd_round(t20));
 	}
 }
 

@@ -1365,13 +1365,35 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
 	return AXISROT_OK;
 }
 
-/* What axisrot_line_pointsl computes once, before its loop, in double-word
-   arithmetic, each value rounded once. */
-static void axisrot__line_pointsl_invariants(long double inv[], long double a,
-	long double b, long double c, long double u, long double v,
-	long double w, long double theta)
+/* axisrot_line_pointsl -- accurate style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3],
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
 {
-	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+		out_of_range |= bad;
+	}
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+				return AXISROT_EINVAL;
+		return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const axisrot__ddl t1 = axisrot__ddl_mul_dd(t0, t0);
@@ -1406,48 +1428,6 @@ static void axisrot__line_pointsl_invariants(long double inv[], long double a,
 	const axisrot__ddl t21 = axisrot__ddl_sub_qq(t13, t14);
 	const axisrot__ddl t22 = axisrot__ddl_add_qq(t18, t19);
 	const axisrot__ddl t23 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t6, Kt));
-	inv[0] = axisrot__ddl_round(t9);
-	inv[1] = axisrot__ddl_round(t12);
-	inv[2] = axisrot__ddl_round(t15);
-	inv[3] = axisrot__ddl_round(t16);
-	inv[4] = axisrot__ddl_round(t17);
-	inv[5] = axisrot__ddl_round(t20);
-	inv[6] = axisrot__ddl_round(t21);
-	inv[7] = axisrot__ddl_round(t22);
-	inv[8] = axisrot__ddl_round(t23);
-}
-
-/* axisrot_line_pointsl -- accurate style.
-   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
-   about the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
-AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3],
-	size_t n, long double a, long double b, long double c, long double u,
-	long double v, long double w, long double theta)
-{
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
-	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
-		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
-		out_of_range |= bad;
-	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
-	if (out_of_range) {
-		for (size_t i = 0; i < n; i++)
-			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
-				return AXISROT_EINVAL;
-		return AXISROT_ERANGE;
-	}
-	long double inv[9];
-	axisrot__line_pointsl_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1461,9 +1441,9 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-			res[j][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-			res[j][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+			res[j][0] = px + (X * axisrot__ddl_round(t9) + Y * axisrot__ddl_round(t12) + Z * axisrot__ddl_round(t15));
+			res[j][1] = py + (X * axisrot__ddl_round(t16) + Y * axisrot__ddl_round(t17) + Z * axisrot__ddl_round(t20));
+			res[j][2] = pz + (X * axisrot__ddl_round(t21) + Y * axisrot__ddl_round(t22) + Z * axisrot__ddl_round(t23));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1476,9 +1456,9 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-		out[i][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-		out[i][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+		out[i][0] = px + (X * axisrot__ddl_round(t9) + Y * axisrot__ddl_round(t12) + Z * axisrot__ddl_round(t15));
+		out[i][1] = py + (X * axisrot__ddl_round(t16) + Y * axisrot__ddl_round(t17) + Z * axisrot__ddl_round(t20));
+		out[i][2] = pz + (X * axisrot__ddl_round(t21) + Y * axisrot__ddl_round(t22) + Z * axisrot__ddl_round(t23));
 	}
 	return AXISROT_OK;
 }
@@ -1576,13 +1556,14 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 	return AXISROT_OK;
 }
 
-/* What axisrot_line_points_unitl computes once, before its loop, in double-word
-   arithmetic, each value rounded once. */
-static void axisrot__line_points_unitl_invariants(long double inv[], long double a,
-	long double b, long double c, long double u, long double v,
-	long double w, long double theta)
+/* axisrot_line_points_unitl -- accurate style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3],
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
 {
-	(void)a, (void)b, (void)c;    /* P1 enters per point */
 	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
 	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
 	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
@@ -1613,27 +1594,6 @@ static void axisrot__line_points_unitl_invariants(long double inv[], long double
 	const axisrot__ddl t18 = axisrot__ddl_sub_qq(t10, t11);
 	const axisrot__ddl t19 = axisrot__ddl_add_qq(t15, t16);
 	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t3, Kt));
-	inv[0] = axisrot__ddl_round(t6);
-	inv[1] = axisrot__ddl_round(t9);
-	inv[2] = axisrot__ddl_round(t12);
-	inv[3] = axisrot__ddl_round(t13);
-	inv[4] = axisrot__ddl_round(t14);
-	inv[5] = axisrot__ddl_round(t17);
-	inv[6] = axisrot__ddl_round(t18);
-	inv[7] = axisrot__ddl_round(t19);
-	inv[8] = axisrot__ddl_round(t20);
-}
-
-/* axisrot_line_points_unitl -- accurate style.
-   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
-   about the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
-AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3],
-	size_t n, long double a, long double b, long double c, long double u,
-	long double v, long double w, long double theta)
-{
-	long double inv[9];
-	axisrot__line_points_unitl_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1647,9 +1607,9 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-			res[j][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-			res[j][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+			res[j][0] = px + (X * axisrot__ddl_round(t6) + Y * axisrot__ddl_round(t9) + Z * axisrot__ddl_round(t12));
+			res[j][1] = py + (X * axisrot__ddl_round(t13) + Y * axisrot__ddl_round(t14) + Z * axisrot__ddl_round(t17));
+			res[j][2] = pz + (X * axisrot__ddl_round(t18) + Y * axisrot__ddl_round(t19) + Z * axisrot__ddl_round(t20));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1662,9 +1622,9 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-		out[i][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-		out[i][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+		out[i][0] = px + (X * axisrot__ddl_round(t6) + Y * axisrot__ddl_round(t9) + Z * axisrot__ddl_round(t12));
+		out[i][1] = py + (X * axisrot__ddl_round(t13) + Y * axisrot__ddl_round(t14) + Z * axisrot__ddl_round(t17));
+		out[i][2] = pz + (X * axisrot__ddl_round(t18) + Y * axisrot__ddl_round(t19) + Z * axisrot__ddl_round(t20));
 	}
 }
 
@@ -1734,13 +1694,35 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
 	}
 }
 
-/* What axisrot_line_points_soal computes once, before its loop, in double-word
-   arithmetic, each value rounded once. */
-static void axisrot__line_points_soal_invariants(long double inv[], long double a,
-	long double b, long double c, long double u, long double v,
-	long double w, long double theta)
+/* axisrot_line_points_soal -- accurate style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with direction <u,v,w>.
+   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, long double *z,
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
 {
-	(void)a, (void)b, (void)c;    /* P1 enters per point */
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsl(x[i]) <= lim) | !(fabsl(y[i]) <= lim) | !(fabsl(z[i]) <= lim);
+		out_of_range |= bad;
+	}
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsl(x[i]) <= lim) | !(fabsl(y[i]) <= lim) | !(fabsl(z[i]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+				return AXISROT_EINVAL;
+		return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const axisrot__ddl t1 = axisrot__ddl_mul_dd(t0, t0);
@@ -1775,48 +1757,6 @@ static void axisrot__line_points_soal_invariants(long double inv[], long double 
 	const axisrot__ddl t21 = axisrot__ddl_sub_qq(t13, t14);
 	const axisrot__ddl t22 = axisrot__ddl_add_qq(t18, t19);
 	const axisrot__ddl t23 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t6, Kt));
-	inv[0] = axisrot__ddl_round(t9);
-	inv[1] = axisrot__ddl_round(t12);
-	inv[2] = axisrot__ddl_round(t15);
-	inv[3] = axisrot__ddl_round(t16);
-	inv[4] = axisrot__ddl_round(t17);
-	inv[5] = axisrot__ddl_round(t20);
-	inv[6] = axisrot__ddl_round(t21);
-	inv[7] = axisrot__ddl_round(t22);
-	inv[8] = axisrot__ddl_round(t23);
-}
-
-/* axisrot_line_points_soal -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
-AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, long double *z,
-	size_t n, long double a, long double b, long double c, long double u,
-	long double v, long double w, long double theta)
-{
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
-	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
-		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabsl(x[i]) <= lim) | !(fabsl(y[i]) <= lim) | !(fabsl(z[i]) <= lim);
-		out_of_range |= bad;
-	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabsl(x[i]) <= lim) | !(fabsl(y[i]) <= lim) | !(fabsl(z[i]) <= lim);
-	if (out_of_range) {
-		for (size_t i = 0; i < n; i++)
-			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
-				return AXISROT_EINVAL;
-		return AXISROT_ERANGE;
-	}
-	long double inv[9];
-	axisrot__line_points_soal_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -1830,9 +1770,9 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			rx[j] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-			ry[j] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-			rz[j] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+			rx[j] = px + (X * axisrot__ddl_round(t9) + Y * axisrot__ddl_round(t12) + Z * axisrot__ddl_round(t15));
+			ry[j] = py + (X * axisrot__ddl_round(t16) + Y * axisrot__ddl_round(t17) + Z * axisrot__ddl_round(t20));
+			rz[j] = pz + (X * axisrot__ddl_round(t21) + Y * axisrot__ddl_round(t22) + Z * axisrot__ddl_round(t23));
 		}
 		for (int j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
@@ -1845,9 +1785,9 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-		y[i] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-		z[i] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+		x[i] = px + (X * axisrot__ddl_round(t9) + Y * axisrot__ddl_round(t12) + Z * axisrot__ddl_round(t15));
+		y[i] = py + (X * axisrot__ddl_round(t16) + Y * axisrot__ddl_round(t17) + Z * axisrot__ddl_round(t20));
+		z[i] = pz + (X * axisrot__ddl_round(t21) + Y * axisrot__ddl_round(t22) + Z * axisrot__ddl_round(t23));
 	}
 	return AXISROT_OK;
 }
@@ -1945,13 +1885,14 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 	return AXISROT_OK;
 }
 
-/* What axisrot_line_points_soa_unitl computes once, before its loop, in double-word
-   arithmetic, each value rounded once. */
-static void axisrot__line_points_soa_unitl_invariants(long double inv[],
-	long double a, long double b, long double c, long double u,
-	long double v, long double w, long double theta)
+/* axisrot_line_points_soa_unitl -- accurate style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *y,
+	long double *z, size_t n, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta)
 {
-	(void)a, (void)b, (void)c;    /* P1 enters per point */
 	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
 	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
 	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
@@ -1982,27 +1923,6 @@ static void axisrot__line_points_soa_unitl_invariants(long double inv[],
 	const axisrot__ddl t18 = axisrot__ddl_sub_qq(t10, t11);
 	const axisrot__ddl t19 = axisrot__ddl_add_qq(t15, t16);
 	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t3, Kt));
-	inv[0] = axisrot__ddl_round(t6);
-	inv[1] = axisrot__ddl_round(t9);
-	inv[2] = axisrot__ddl_round(t12);
-	inv[3] = axisrot__ddl_round(t13);
-	inv[4] = axisrot__ddl_round(t14);
-	inv[5] = axisrot__ddl_round(t17);
-	inv[6] = axisrot__ddl_round(t18);
-	inv[7] = axisrot__ddl_round(t19);
-	inv[8] = axisrot__ddl_round(t20);
-}
-
-/* axisrot_line_points_soa_unitl -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
-AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *y,
-	long double *z, size_t n, long double a, long double b, long double c,
-	long double u, long double v, long double w, long double theta)
-{
-	long double inv[9];
-	axisrot__line_points_soa_unitl_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -2016,9 +1936,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			rx[j] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-			ry[j] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-			rz[j] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+			rx[j] = px + (X * axisrot__ddl_round(t6) + Y * axisrot__ddl_round(t9) + Z * axisrot__ddl_round(t12));
+			ry[j] = py + (X * axisrot__ddl_round(t13) + Y * axisrot__ddl_round(t14) + Z * axisrot__ddl_round(t17));
+			rz[j] = pz + (X * axisrot__ddl_round(t18) + Y * axisrot__ddl_round(t19) + Z * axisrot__ddl_round(t20));
 		}
 		for (int j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
@@ -2031,9 +1951,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-		y[i] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-		z[i] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+		x[i] = px + (X * axisrot__ddl_round(t6) + Y * axisrot__ddl_round(t9) + Z * axisrot__ddl_round(t12));
+		y[i] = py + (X * axisrot__ddl_round(t13) + Y * axisrot__ddl_round(t14) + Z * axisrot__ddl_round(t17));
+		z[i] = pz + (X * axisrot__ddl_round(t18) + Y * axisrot__ddl_round(t19) + Z * axisrot__ddl_round(t20));
 	}
 }
 

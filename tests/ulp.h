@@ -4,23 +4,10 @@
 
 #include <math.h>
 
-/* Normwise: |got - want| in ulps of scale, in a format whose epsilon (the
-   ulp of 1) is eps; scale is the largest magnitude among the inputs and
-   the result. */
-static inline long double ulps_of(long double got, long double want, long double scale,
-				  long double eps)
-{
-	int e;
-	if (got == want)
-		return 0;
-	if (!(scale >= 1e-4000L))
-		scale = 1e-4000L;
-	(void)frexpl(scale, &e);
-	return fabsl(got - want) / ldexpl(eps, e - 1);
-}
-
-/* The same against want + tail, a reference finer than the format:
-   got - want is exact where got is near want (Sterbenz). */
+/* Normwise: |got - (want + tail)| in ulps of scale, in a format whose
+   epsilon (the ulp of 1) is eps; scale is the largest magnitude among the
+   inputs and the result; tail lets the reference be finer than the format
+   (got - want is exact where got is near want, by Sterbenz). */
 static inline long double ulps_of_tail(long double got, long double want, long double tail,
 				       long double scale, long double eps)
 {
@@ -31,6 +18,13 @@ static inline long double ulps_of_tail(long double got, long double want, long d
 		scale = 1e-4000L;
 	(void)frexpl(scale, &e);
 	return fabsl((got - want) - tail) / ldexpl(eps, e - 1);
+}
+
+/* The same against want alone */
+static inline long double ulps_of(long double got, long double want, long double scale,
+				  long double eps)
+{
+	return ulps_of_tail(got, want, 0, scale, eps);
 }
 
 /* Componentwise: |got - r| in ulps of r, the correctly rounded value, in a

@@ -409,13 +409,14 @@ void md_axis_point_unitl(long double p[3], long double x, long double y,
 	p[2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t6, t8), w), md__ddl_mul_qd(t3, z))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(y, u), md__ddl_mul_dd(x, v)))), z));
 }
 
-/* What md_line_points_unitl computes once, before its loop, in double-word
-   arithmetic, each value rounded once. */
-static void md__line_points_unitl_invariants(long double inv[], long double a,
-	long double b, long double c, long double u, long double v,
-	long double w, long double theta)
+/* md_line_points_unitl -- accurate style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
 {
-	(void)a, (void)b, (void)c;    /* P1 enters per point */
 	const md__ddl t0 = md__ddl_mul_dd(u, u);
 	const md__ddl t1 = md__ddl_mul_dd(v, v);
 	const md__ddl t2 = md__ddl_mul_dd(w, w);
@@ -446,27 +447,6 @@ static void md__line_points_unitl_invariants(long double inv[], long double a,
 	const md__ddl t18 = md__ddl_sub_qq(t10, t11);
 	const md__ddl t19 = md__ddl_add_qq(t15, t16);
 	const md__ddl t20 = md__ddl_neg(md__ddl_mul_qq(t3, Kt));
-	inv[0] = md__ddl_round(t6);
-	inv[1] = md__ddl_round(t9);
-	inv[2] = md__ddl_round(t12);
-	inv[3] = md__ddl_round(t13);
-	inv[4] = md__ddl_round(t14);
-	inv[5] = md__ddl_round(t17);
-	inv[6] = md__ddl_round(t18);
-	inv[7] = md__ddl_round(t19);
-	inv[8] = md__ddl_round(t20);
-}
-
-/* md_line_points_unitl -- accurate style.
-   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
-   about the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
-void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
-	size_t n, long double a, long double b, long double c, long double u,
-	long double v, long double w, long double theta)
-{
-	long double inv[9];
-	md__line_points_unitl_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -480,9 +460,9 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-			res[j][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-			res[j][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+			res[j][0] = px + (X * md__ddl_round(t6) + Y * md__ddl_round(t9) + Z * md__ddl_round(t12));
+			res[j][1] = py + (X * md__ddl_round(t13) + Y * md__ddl_round(t14) + Z * md__ddl_round(t17));
+			res[j][2] = pz + (X * md__ddl_round(t18) + Y * md__ddl_round(t19) + Z * md__ddl_round(t20));
 		}
 		for (int j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -495,19 +475,20 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-		out[i][1] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-		out[i][2] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+		out[i][0] = px + (X * md__ddl_round(t6) + Y * md__ddl_round(t9) + Z * md__ddl_round(t12));
+		out[i][1] = py + (X * md__ddl_round(t13) + Y * md__ddl_round(t14) + Z * md__ddl_round(t17));
+		out[i][2] = pz + (X * md__ddl_round(t18) + Y * md__ddl_round(t19) + Z * md__ddl_round(t20));
 	}
 }
 
-/* What md_line_points_soa_unitl computes once, before its loop, in double-word
-   arithmetic, each value rounded once. */
-static void md__line_points_soa_unitl_invariants(long double inv[], long double a,
-	long double b, long double c, long double u, long double v,
-	long double w, long double theta)
+/* md_line_points_soa_unitl -- accurate style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with unit direction <u,v,w>.
+   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
 {
-	(void)a, (void)b, (void)c;    /* P1 enters per point */
 	const md__ddl t0 = md__ddl_mul_dd(u, u);
 	const md__ddl t1 = md__ddl_mul_dd(v, v);
 	const md__ddl t2 = md__ddl_mul_dd(w, w);
@@ -538,27 +519,6 @@ static void md__line_points_soa_unitl_invariants(long double inv[], long double 
 	const md__ddl t18 = md__ddl_sub_qq(t10, t11);
 	const md__ddl t19 = md__ddl_add_qq(t15, t16);
 	const md__ddl t20 = md__ddl_neg(md__ddl_mul_qq(t3, Kt));
-	inv[0] = md__ddl_round(t6);
-	inv[1] = md__ddl_round(t9);
-	inv[2] = md__ddl_round(t12);
-	inv[3] = md__ddl_round(t13);
-	inv[4] = md__ddl_round(t14);
-	inv[5] = md__ddl_round(t17);
-	inv[6] = md__ddl_round(t18);
-	inv[7] = md__ddl_round(t19);
-	inv[8] = md__ddl_round(t20);
-}
-
-/* md_line_points_soa_unitl -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
-void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
-	size_t n, long double a, long double b, long double c, long double u,
-	long double v, long double w, long double theta)
-{
-	long double inv[9];
-	md__line_points_soa_unitl_invariants(inv, a, b, c, u, v, w, theta);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -572,9 +532,9 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			rx[j] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-			ry[j] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-			rz[j] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+			rx[j] = px + (X * md__ddl_round(t6) + Y * md__ddl_round(t9) + Z * md__ddl_round(t12));
+			ry[j] = py + (X * md__ddl_round(t13) + Y * md__ddl_round(t14) + Z * md__ddl_round(t17));
+			rz[j] = pz + (X * md__ddl_round(t18) + Y * md__ddl_round(t19) + Z * md__ddl_round(t20));
 		}
 		for (int j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
@@ -587,8 +547,8 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (X * inv[0] + Y * inv[1] + Z * inv[2]);
-		y[i] = py + (X * inv[3] + Y * inv[4] + Z * inv[5]);
-		z[i] = pz + (X * inv[6] + Y * inv[7] + Z * inv[8]);
+		x[i] = px + (X * md__ddl_round(t6) + Y * md__ddl_round(t9) + Z * md__ddl_round(t12));
+		y[i] = py + (X * md__ddl_round(t13) + Y * md__ddl_round(t14) + Z * md__ddl_round(t17));
+		z[i] = pz + (X * md__ddl_round(t18) + Y * md__ddl_round(t19) + Z * md__ddl_round(t20));
 	}
 }
