@@ -148,7 +148,7 @@ testing-doc: measure
 # Debian's libcglm-dev); writes docs/performance.md.  Timings vary from run
 # to run: nothing asserts on them.
 $(B)/axisrot-bench: bench/bench.c bench/peers.h $(B)/libaxisrot.a
-	$(CC) $(WARN) $(CFLAGS) -Isrc -Ibench bench/bench.c -o $@ $(B)/libaxisrot.a $$(pkg-config --cflags --libs cglm) -lm
+	$(CC) $(WARN) $(CFLAGS) -Isrc -Itests -Ibench bench/bench.c -o $@ $(B)/libaxisrot.a $$(pkg-config --cflags --libs cglm) -lm
 
 bench: $(B)/.deps $(B)/axisrot-bench
 	$(B)/axisrot-bench --markdown docs/performance.md

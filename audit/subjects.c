@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include "axisrot.h"
+#include "catalog.h"
 #include "peers.h"
 
 /* The peers, from bench/peers.h: in double, each given the direction it
@@ -150,48 +151,58 @@ static int peer_cglm(long double out[16], const sample_t *in, sample_t *seen)
 		return s;                                                                             \
 	}
 
-#define PRECISION(S, T)                                                                                               \
-	WRAP_MATRIX4(lm##S, T, s = axisrot_line_matrix##S(m, a, b, c, u, v, w, th), 0)                                \
-	WRAP_MATRIX4(plm##S, T, s = axisrot_paper_line_matrix##S(m, a, b, c, u, v, w, th), 0)                         \
-	WRAP_MATRIX4(lmu##S, T, axisrot_line_matrix_unit##S(m, a, b, c, u, v, w, th), 1)                              \
-	WRAP_MATRIX4(plmu##S, T, axisrot_paper_line_matrix_unit##S(m, a, b, c, u, v, w, th), 1)                       \
-	WRAP_MATRIX3(am##S, T, s = axisrot_axis_matrix##S(m, u, v, w, th), 0)                                         \
-	WRAP_MATRIX3(pam##S, T, s = axisrot_paper_axis_matrix##S(m, u, v, w, th), 0)                                  \
-	WRAP_MATRIX3(amu##S, T, axisrot_axis_matrix_unit##S(m, u, v, w, th), 1)                                       \
-	WRAP_MATRIX3(pamu##S, T, axisrot_paper_axis_matrix_unit##S(m, u, v, w, th), 1)                                \
-	WRAP_POINT(lp##S, T, s = axisrot_line_point##S(p, x, y, z, a, b, c, u, v, w, th), 0)                          \
-	WRAP_POINT(plp##S, T, s = axisrot_paper_line_point##S(p, x, y, z, a, b, c, u, v, w, th), 0)                   \
-	WRAP_POINT(lpu##S, T, axisrot_line_point_unit##S(p, x, y, z, a, b, c, u, v, w, th), 1)                        \
-	WRAP_POINT(plpu##S, T, axisrot_paper_line_point_unit##S(p, x, y, z, a, b, c, u, v, w, th), 1)                 \
-	WRAP_POINT(ap##S, T, s = axisrot_axis_point##S(p, x, y, z, u, v, w, th), 0)                                   \
-	WRAP_POINT(pap##S, T, s = axisrot_paper_axis_point##S(p, x, y, z, u, v, w, th), 0)                            \
-	WRAP_POINT(apu##S, T, axisrot_axis_point_unit##S(p, x, y, z, u, v, w, th), 1)                                 \
-	WRAP_POINT(papu##S, T, axisrot_paper_axis_point_unit##S(p, x, y, z, u, v, w, th), 1)
+/* Every function of the catalog (tests/catalog.h) whose signature the
+   audit's reference computes: the matrices and points about a line or an
+   axis, in every precision and style.  STATUS is the call's status, or 0
+   for a function that returns none. */
+#define STATUS_int(call) (call)
+#define STATUS_void(call) ((call), 0)
+#define IS_UNIT_general 0
+#define IS_UNIT_unit 1
+#define CAT_(a, b) a##b
+#define CAT(a, b) CAT_(a, b)
+#define ID(S, style, name) CAT(CAT(CAT(run_, style), CAT(_, name)), S)
+#define SUBJECT_M4_LDA(S, T, name, style, sym, ret, form)                                                \
+	WRAP_MATRIX4(ID(S, style, name), T, s = STATUS_##ret(CAT(sym, S)(m, a, b, c, u, v, w, th)), IS_UNIT_##form)
+#define SUBJECT_M3_DA(S, T, name, style, sym, ret, form)                                                 \
+	WRAP_MATRIX3(ID(S, style, name), T, s = STATUS_##ret(CAT(sym, S)(m, u, v, w, th)), IS_UNIT_##form)
+#define SUBJECT_P3_XLDA(S, T, name, style, sym, ret, form)                                               \
+	WRAP_POINT(ID(S, style, name), T, s = STATUS_##ret(CAT(sym, S)(p, x, y, z, a, b, c, u, v, w, th)), IS_UNIT_##form)
+#define SUBJECT_P3_XDA(S, T, name, style, sym, ret, form)                                                \
+	WRAP_POINT(ID(S, style, name), T, s = STATUS_##ret(CAT(sym, S)(p, x, y, z, u, v, w, th)), IS_UNIT_##form)
+/* no reference for these (the batches are the point function's formulas) */
+#define SUBJECT_M4_LQA(S, T, name, style, sym, ret, form)
+#define SUBJECT_AOS_LDA(S, T, name, style, sym, ret, form)
+#define SUBJECT_SOA_LDA(S, T, name, style, sym, ret, form)
+#define SUBJECT_M4_A(S, T, name, style, sym, ret, form)
+#define SUBJECT_M4_AAA(S, T, name, style, sym, ret, form)
+#define SUBJECT_M4_L(S, T, name, style, sym, ret, form)
+#define SUBJECT_M4_D(S, T, name, style, sym, ret, form)
+#define ROW_M4_LDA(S, P, name, style, form) {#name, #style, P, OUT_MATRIX4, IS_UNIT_##form, 1, ID(S, style, name)},
+#define ROW_M3_DA(S, P, name, style, form) {#name, #style, P, OUT_MATRIX3, IS_UNIT_##form, 0, ID(S, style, name)},
+#define ROW_P3_XLDA(S, P, name, style, form) {#name, #style, P, OUT_POINT, IS_UNIT_##form, 1, ID(S, style, name)},
+#define ROW_P3_XDA(S, P, name, style, form) {#name, #style, P, OUT_POINT, IS_UNIT_##form, 0, ID(S, style, name)},
+#define ROW_M4_LQA(S, P, name, style, form)
+#define ROW_AOS_LDA(S, P, name, style, form)
+#define ROW_SOA_LDA(S, P, name, style, form)
+#define ROW_M4_A(S, P, name, style, form)
+#define ROW_M4_AAA(S, P, name, style, form)
+#define ROW_M4_L(S, P, name, style, form)
+#define ROW_M4_D(S, P, name, style, form)
 
-PRECISION(, double)
-PRECISION(f, float)
-PRECISION(l, long double)
+#define WRAP_D(name, style, sym, sig, ret, form) SUBJECT_##sig(, double, name, style, sym, ret, form)
+#define WRAP_F(name, style, sym, sig, ret, form) SUBJECT_##sig(f, float, name, style, sym, ret, form)
+#define WRAP_L(name, style, sym, sig, ret, form) SUBJECT_##sig(l, long double, name, style, sym, ret, form)
+AXISROT_CATALOG(WRAP_D)
+AXISROT_CATALOG(WRAP_F)
+AXISROT_CATALOG(WRAP_L)
 
-#define ROWS(S, P)                                                                             \
-	{"line_matrix", "accurate", P, OUT_MATRIX4, 0, 1, lm##S},                              \
-	{"line_matrix", "paper", P, OUT_MATRIX4, 0, 1, plm##S},                                \
-	{"line_matrix_unit", "accurate", P, OUT_MATRIX4, 1, 1, lmu##S},                        \
-	{"line_matrix_unit", "paper", P, OUT_MATRIX4, 1, 1, plmu##S},                          \
-	{"axis_matrix", "accurate", P, OUT_MATRIX3, 0, 0, am##S},                              \
-	{"axis_matrix", "paper", P, OUT_MATRIX3, 0, 0, pam##S},                                \
-	{"axis_matrix_unit", "accurate", P, OUT_MATRIX3, 1, 0, amu##S},                        \
-	{"axis_matrix_unit", "paper", P, OUT_MATRIX3, 1, 0, pamu##S},                          \
-	{"line_point", "accurate", P, OUT_POINT, 0, 1, lp##S},                                 \
-	{"line_point", "paper", P, OUT_POINT, 0, 1, plp##S},                                   \
-	{"line_point_unit", "accurate", P, OUT_POINT, 1, 1, lpu##S},                           \
-	{"line_point_unit", "paper", P, OUT_POINT, 1, 1, plpu##S},                             \
-	{"axis_point", "accurate", P, OUT_POINT, 0, 0, ap##S},                                 \
-	{"axis_point", "paper", P, OUT_POINT, 0, 0, pap##S},                                   \
-	{"axis_point_unit", "accurate", P, OUT_POINT, 1, 0, apu##S},                           \
-	{"axis_point_unit", "paper", P, OUT_POINT, 1, 0, papu##S}
+#define ROW_D(name, style, sym, sig, ret, form) ROW_##sig(, 0, name, style, form)
+#define ROW_F(name, style, sym, sig, ret, form) ROW_##sig(f, 1, name, style, form)
+#define ROW_L(name, style, sym, sig, ret, form) ROW_##sig(l, 2, name, style, form)
 
 const subject_t subjects[] = {
-	ROWS(, 0), ROWS(f, 1), ROWS(l, 2),
+	AXISROT_CATALOG(ROW_D) AXISROT_CATALOG(ROW_F) AXISROT_CATALOG(ROW_L)
 	{"peer: seven step matrices, numerically", "peer", 0, OUT_MATRIX4, 0, 1, run_product},
 	{"peer: Rodrigues, T(p) R T(-p) (GLM, Eigen)", "peer", 0, OUT_MATRIX4, 1, 1, run_glm},
 	{"peer: Rodrigues, p - R p (Gohlke)", "peer", 0, OUT_MATRIX4, 1, 1, run_gohlke},

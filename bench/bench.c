@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "axisrot.h"
+#include "catalog.h"
 #include "peers.h"
 
 #define NIN 1024            /* parameter sets, cycled */
@@ -79,33 +80,35 @@ typedef void (*body_fn)(size_t iters);
 		checksum += sum;                                                        \
 	}
 
-#define PRECISION_CASES(S, T, SIN, COS)                                                             \
-	SCALAR_CASE(floor_sincos##S, T, sum += SIN(th) + COS(th))                                  \
-	SCALAR_CASE(line_matrix##S, T, axisrot_line_matrix##S(m, a, b, c, du, dv, dw, th); sum += m[0][0] + m[2][3]) \
-	SCALAR_CASE(paper_line_matrix##S, T, axisrot_paper_line_matrix##S(m, a, b, c, du, dv, dw, th); sum += m[0][0] + m[2][3]) \
-	SCALAR_CASE(line_matrix_unit##S, T, axisrot_line_matrix_unit##S(m, a, b, c, u, v, w, th); sum += m[0][0] + m[2][3]) \
-	SCALAR_CASE(paper_line_matrix_unit##S, T, axisrot_paper_line_matrix_unit##S(m, a, b, c, u, v, w, th); sum += m[0][0] + m[2][3]) \
-	SCALAR_CASE(axis_matrix##S, T, axisrot_axis_matrix##S(m3, du, dv, dw, th); sum += m3[0][0] + m3[2][1]) \
-	SCALAR_CASE(paper_axis_matrix##S, T, axisrot_paper_axis_matrix##S(m3, du, dv, dw, th); sum += m3[0][0] + m3[2][1]) \
-	SCALAR_CASE(axis_matrix_unit##S, T, axisrot_axis_matrix_unit##S(m3, u, v, w, th); sum += m3[0][0] + m3[2][1]) \
-	SCALAR_CASE(paper_axis_matrix_unit##S, T, axisrot_paper_axis_matrix_unit##S(m3, u, v, w, th); sum += m3[0][0] + m3[2][1]) \
-	SCALAR_CASE(two_point_matrix##S, T, axisrot_two_point_matrix##S(m, a, b, c, a + du, b + dv, c + dw, th); sum += m[0][0] + m[2][3]) \
-	SCALAR_CASE(paper_two_point_matrix##S, T, axisrot_paper_two_point_matrix##S(m, a, b, c, a + du, b + dv, c + dw, th); sum += m[0][0] + m[2][3]) \
-	SCALAR_CASE(line_point##S, T, axisrot_line_point##S(q, x, y, z, a, b, c, du, dv, dw, th); sum += q[0] + q[2]) \
-	SCALAR_CASE(paper_line_point##S, T, axisrot_paper_line_point##S(q, x, y, z, a, b, c, du, dv, dw, th); sum += q[0] + q[2]) \
-	SCALAR_CASE(line_point_unit##S, T, axisrot_line_point_unit##S(q, x, y, z, a, b, c, u, v, w, th); sum += q[0] + q[2]) \
-	SCALAR_CASE(paper_line_point_unit##S, T, axisrot_paper_line_point_unit##S(q, x, y, z, a, b, c, u, v, w, th); sum += q[0] + q[2]) \
-	SCALAR_CASE(axis_point##S, T, axisrot_axis_point##S(q, x, y, z, du, dv, dw, th); sum += q[0] + q[2]) \
-	SCALAR_CASE(axis_point_unit##S, T, axisrot_axis_point_unit##S(q, x, y, z, u, v, w, th); sum += q[0] + q[2]) \
-	SCALAR_CASE(rx##S, T, axisrot_rx##S(m, th); sum += m[1][1]) \
-	SCALAR_CASE(xyz##S, T, axisrot_xyz##S(m, th, a, b); sum += m[0][0] + m[1][2]) \
-	SCALAR_CASE(zyx##S, T, axisrot_zyx##S(m, th, a, b); sum += m[0][0] + m[1][2]) \
-	SCALAR_CASE(t_xz##S, T, axisrot_t_xz##S(m, du, dv, dw); sum += m[0][0]) \
-	SCALAR_CASE(t_z##S, T, axisrot_t_z##S(m, du, dv, dw); sum += m[0][0])
-
-PRECISION_CASES(, double, sin, cos)
-PRECISION_CASES(f, float, sinf, cosf)
-PRECISION_CASES(l, long double, sinl, cosl)
+/* every function of the catalog (tests/catalog.h) but the batches, by its
+   signature: general forms get a direction of length 0.1 to 10, unit forms
+   a unit one */
+#define CAT_(a, b) a##b
+#define CAT(a, b) CAT_(a, b)
+#define CASE_ID(S, style, name) CAT(CAT(CAT(case_, style), CAT(_, name)), S)
+#define DIR_general du, dv, dw
+#define DIR_unit u, v, w
+#define DIR_none du, dv, dw
+#define BENCH_M4_LDA(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, a, b, c, DIR_##form, th); sum += m[0][0] + m[2][3])
+#define BENCH_M4_LQA(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, a, b, c, a + du, b + dv, c + dw, th); sum += m[0][0] + m[2][3])
+#define BENCH_M3_DA(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m3, DIR_##form, th); sum += m3[0][0] + m3[2][1])
+#define BENCH_P3_XLDA(S, T, ID, f, form) SCALAR_CASE(ID, T, f(q, x, y, z, a, b, c, DIR_##form, th); sum += q[0] + q[2])
+#define BENCH_P3_XDA(S, T, ID, f, form) SCALAR_CASE(ID, T, f(q, x, y, z, DIR_##form, th); sum += q[0] + q[2])
+#define BENCH_M4_A(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, th); sum += m[1][1])
+#define BENCH_M4_AAA(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, th, a, b); sum += m[0][0] + m[1][2])
+#define BENCH_M4_L(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, a, b, c); sum += m[0][3])
+#define BENCH_M4_D(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, du, dv, dw); sum += m[0][0])
+#define BENCH_AOS_LDA(S, T, ID, f, form)
+#define BENCH_SOA_LDA(S, T, ID, f, form)
+#define CASE_D(name, style, sym, sig, ret, form) BENCH_##sig(, double, CASE_ID(, style, name), sym, form)
+#define CASE_F(name, style, sym, sig, ret, form) BENCH_##sig(f, float, CASE_ID(f, style, name), CAT(sym, f), form)
+#define CASE_L(name, style, sym, sig, ret, form) BENCH_##sig(l, long double, CASE_ID(l, style, name), CAT(sym, l), form)
+AXISROT_CATALOG(CASE_D)
+AXISROT_CATALOG(CASE_F)
+AXISROT_CATALOG(CASE_L)
+SCALAR_CASE(floor_sincos, double, sum += sin(th) + cos(th))
+SCALAR_CASE(floor_sincosf, float, sum += sinf(th) + cosf(th))
+SCALAR_CASE(floor_sincosl, long double, sum += sinl(th) + cosl(th))
 
 /* the peers */
 SCALAR_CASE(peer_rodrigues_d, double, peer_rodrigues(m, a, b, c, u, v, w, th); sum += m[0][0] + m[2][3])
@@ -128,28 +131,38 @@ static void peer_cglm_f(size_t iters)
 static size_t batch_n;
 static void *buf_in, *buf_out, *buf_x, *buf_y, *buf_z;
 
+/* the batch functions of the catalog, about one line, and the floors */
+#define BATCH_AOS_LDA(S, T, ID, f, form)                                                         \
+	static void ID(size_t iters)                                                             \
+	{                                                                                        \
+		for (size_t k = 0; k < iters; k++)                                               \
+			(void)f((T (*)[3])buf_out, (const T (*)[3])buf_in, batch_n, 1, 2, 3, (T)0.48, \
+				(T)0.6, (T)0.64, (T)0.3);                                        \
+		checksum += ((T *)buf_out)[batch_n];                                             \
+	}
+#define BATCH_SOA_LDA(S, T, ID, f, form)                                                         \
+	static void ID(size_t iters)                                                             \
+	{                                                                                        \
+		for (size_t k = 0; k < iters; k++)                                               \
+			(void)f((T *)buf_x, (T *)buf_y, (T *)buf_z, batch_n, 1, 2, 3, (T)0.48,    \
+				(T)0.6, (T)0.64, (T)0.3);                                        \
+		checksum += ((T *)buf_x)[batch_n / 2];                                           \
+	}
+#define BATCH_M4_LDA(S, T, ID, f, form)
+#define BATCH_M4_LQA(S, T, ID, f, form)
+#define BATCH_M3_DA(S, T, ID, f, form)
+#define BATCH_P3_XLDA(S, T, ID, f, form)
+#define BATCH_P3_XDA(S, T, ID, f, form)
+#define BATCH_M4_A(S, T, ID, f, form)
+#define BATCH_M4_AAA(S, T, ID, f, form)
+#define BATCH_M4_L(S, T, ID, f, form)
+#define BATCH_M4_D(S, T, ID, f, form)
+#define BATCH_D(name, style, sym, sig, ret, form) BATCH_##sig(, double, CASE_ID(, style, name), sym, form)
+#define BATCH_F(name, style, sym, sig, ret, form) BATCH_##sig(f, float, CASE_ID(f, style, name), CAT(sym, f), form)
+AXISROT_CATALOG(BATCH_D)
+AXISROT_CATALOG(BATCH_F)
+
 #define BATCH_CASES(S, T)                                                                        \
-	static void batch_aos##S(size_t iters)                                                    \
-	{                                                                                         \
-		for (size_t k = 0; k < iters; k++)                                                \
-			axisrot_line_points##S((T (*)[3])buf_out, (const T (*)[3])buf_in, batch_n, 1, 2, 3, \
-					       (T)0.48, (T)0.6, (T)0.64, (T)0.3);                  \
-		checksum += ((T *)buf_out)[batch_n];                                              \
-	}                                                                                         \
-	static void batch_aos_unit##S(size_t iters)                                               \
-	{                                                                                         \
-		for (size_t k = 0; k < iters; k++)                                                \
-			axisrot_line_points_unit##S((T (*)[3])buf_out, (const T (*)[3])buf_in, batch_n, 1, 2, \
-						    3, (T)0.48, (T)0.6, (T)0.64, (T)0.3);           \
-		checksum += ((T *)buf_out)[batch_n];                                              \
-	}                                                                                         \
-	static void batch_soa_unit##S(size_t iters)                                               \
-	{                                                                                         \
-		for (size_t k = 0; k < iters; k++)                                                \
-			axisrot_line_points_soa_unit##S((T *)buf_x, (T *)buf_y, (T *)buf_z, batch_n, 1, 2, 3, \
-							(T)0.48, (T)0.6, (T)0.64, (T)0.3);  \
-		checksum += ((T *)buf_x)[batch_n / 2];                                            \
-	}                                                                                         \
 	static void batch_memcpy##S(size_t iters)                                                 \
 	{                                                                                         \
 		for (size_t k = 0; k < iters; k++) {                                              \
@@ -226,36 +239,51 @@ static void measure(result_t *r, size_t iters, int reps)
 }
 
 #define R(name, group) {#name, group, name, 0, 0, 0}
+#define NAME_accurate(name) #name
+#define NAME_paper(name) "paper_" #name
+#define STR_(x) #x
+#define STR(x) STR_(x)
+#define ROW_SCALAR(S, group, name, style) {NAME_##style(name) STR(S), group, CASE_ID(S, style, name), 0, 0, 0},
+#define ROW_M4_LDA ROW_SCALAR
+#define ROW_M4_LQA ROW_SCALAR
+#define ROW_M3_DA ROW_SCALAR
+#define ROW_P3_XLDA ROW_SCALAR
+#define ROW_P3_XDA ROW_SCALAR
+#define ROW_M4_A ROW_SCALAR
+#define ROW_M4_AAA ROW_SCALAR
+#define ROW_M4_L ROW_SCALAR
+#define ROW_M4_D ROW_SCALAR
+#define ROW_AOS_LDA(S, group, name, style)
+#define ROW_SOA_LDA(S, group, name, style)
+#define ROW_D(name, style, sym, sig, ret, form) ROW_##sig(, "double", name, style)
+#define ROW_F(name, style, sym, sig, ret, form) ROW_##sig(f, "float", name, style)
+#define ROW_L(name, style, sym, sig, ret, form) ROW_##sig(l, "long double", name, style)
 
 static result_t scalars[] = {
-	R(floor_sincos, "double"), R(line_matrix, "double"), R(paper_line_matrix, "double"),
-	R(line_matrix_unit, "double"), R(paper_line_matrix_unit, "double"), R(axis_matrix, "double"),
-	R(paper_axis_matrix, "double"), R(axis_matrix_unit, "double"), R(paper_axis_matrix_unit, "double"),
-	R(two_point_matrix, "double"), R(paper_two_point_matrix, "double"), R(line_point, "double"),
-	R(paper_line_point, "double"), R(line_point_unit, "double"), R(paper_line_point_unit, "double"),
-	R(axis_point, "double"), R(axis_point_unit, "double"), R(rx, "double"), R(xyz, "double"),
-	R(zyx, "double"), R(t_xz, "double"), R(t_z, "double"),
+	R(floor_sincos, "double"), AXISROT_CATALOG(ROW_D)
 	R(peer_rodrigues_d, "double"), R(peer_product_d, "double"),
-	R(floor_sincosf, "float"), R(line_matrixf, "float"), R(paper_line_matrixf, "float"),
-	R(line_matrix_unitf, "float"), R(paper_line_matrix_unitf, "float"), R(axis_matrixf, "float"),
-	R(paper_axis_matrixf, "float"), R(axis_matrix_unitf, "float"), R(paper_axis_matrix_unitf, "float"),
-	R(two_point_matrixf, "float"), R(paper_two_point_matrixf, "float"), R(line_pointf, "float"),
-	R(paper_line_pointf, "float"), R(line_point_unitf, "float"), R(paper_line_point_unitf, "float"),
-	R(axis_pointf, "float"), R(axis_point_unitf, "float"), R(rxf, "float"), R(xyzf, "float"),
-	R(zyxf, "float"), R(t_xzf, "float"), R(t_zf, "float"), R(peer_cglm_f, "float"),
-	R(floor_sincosl, "long double"), R(line_matrixl, "long double"), R(paper_line_matrixl, "long double"),
-	R(line_matrix_unitl, "long double"), R(paper_line_matrix_unitl, "long double"),
-	R(axis_matrixl, "long double"), R(paper_axis_matrixl, "long double"),
-	R(axis_matrix_unitl, "long double"), R(paper_axis_matrix_unitl, "long double"),
-	R(two_point_matrixl, "long double"), R(paper_two_point_matrixl, "long double"),
-	R(line_pointl, "long double"), R(paper_line_pointl, "long double"),
-	R(line_point_unitl, "long double"), R(paper_line_point_unitl, "long double"),
-	R(axis_pointl, "long double"), R(axis_point_unitl, "long double"), R(rxl, "long double"),
-	R(xyzl, "long double"), R(zyxl, "long double"), R(t_xzl, "long double"), R(t_zl, "long double"),
+	R(floor_sincosf, "float"), AXISROT_CATALOG(ROW_F)
+	R(peer_cglm_f, "float"),
+	R(floor_sincosl, "long double"), AXISROT_CATALOG(ROW_L)
 };
 
+#define BROW_BATCH(S, group, name, style) {NAME_##style(name), group, CASE_ID(S, style, name)},
+#define BROW_AOS_LDA BROW_BATCH
+#define BROW_SOA_LDA BROW_BATCH
+#define BROW_M4_LDA(S, group, name, style)
+#define BROW_M4_LQA(S, group, name, style)
+#define BROW_M3_DA(S, group, name, style)
+#define BROW_P3_XLDA(S, group, name, style)
+#define BROW_P3_XDA(S, group, name, style)
+#define BROW_M4_A(S, group, name, style)
+#define BROW_M4_AAA(S, group, name, style)
+#define BROW_M4_L(S, group, name, style)
+#define BROW_M4_D(S, group, name, style)
+#define BROW_D(name, style, sym, sig, ret, form) BROW_##sig(, "double", name, style)
+#define BROW_F(name, style, sym, sig, ret, form) BROW_##sig(f, "float", name, style)
+
 typedef struct {
-	result_t r[16];
+	result_t r[64];
 	int n;
 	size_t points;
 } batch_t;
@@ -266,11 +294,9 @@ static void run_batch(batch_t *b, size_t n, int reps)
 		const char *name, *group;
 		body_fn body;
 	} cases[] = {
-		{"memcpy", "double", batch_memcpy}, {"line_points", "double", batch_aos},
-		{"line_points_unit", "double", batch_aos_unit}, {"line_points_soa_unit", "double", batch_soa_unit},
+		{"memcpy", "double", batch_memcpy}, AXISROT_CATALOG(BROW_D)
 		{"plain 3x4 loop", "double", batch_plain},
-		{"memcpy", "float", batch_memcpyf}, {"line_points", "float", batch_aosf},
-		{"line_points_unit", "float", batch_aos_unitf}, {"line_points_soa_unit", "float", batch_soa_unitf},
+		{"memcpy", "float", batch_memcpyf}, AXISROT_CATALOG(BROW_F)
 		{"plain 3x4 loop", "float", batch_plainf}, {"cglm rotate_atm + mat4_mulv3", "float", batch_cglm},
 	};
 	size_t bytes = n * 3 * sizeof(double);

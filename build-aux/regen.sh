@@ -9,7 +9,10 @@ status=0
 
 # path|arguments (without -o).  tests/golden/ holds the exact output of a
 # few callers' option sets: check fails when the generator changes them.
-targets="src/gen-double.c|c --library --type double $data
+targets="src/axisrot.h|header src/axisrot.h.in
+tests/catalog.h|catalog --format c
+docs/functions.md|catalog --format markdown
+src/gen-double.c|c --library --type double $data
 src/gen-float.c|c --library --type float $data
 src/gen-long-double.c|c --library --type long-double $data
 docs/derivation.md|derive --format markdown $data $published

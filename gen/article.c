@@ -26,6 +26,14 @@ const char *angle_name(int angle)
 	return angle_names[angle];
 }
 
+int angle_lookup(const char *name)
+{
+	for (int a = 0; a < NANGLES; a++)
+		if (strcmp(name, angle_names[a]) == 0)
+			return a;
+	return -1;
+}
+
 void matrix_init(rat_t m[4][4])
 {
 	for (int i = 0; i < 4; i++)

@@ -43,6 +43,8 @@ int article_find_product(const article_t *art, const char *name);
 /* The cosine and sine symbols of an angle. */
 void angle_vars(int angle, int *cos_var, int *sin_var);
 const char *angle_name(int angle);
+/* The angle named name ("alpha"); -1 if none. */
+int angle_lookup(const char *name);
 
 /* out = the product, every entry normalized modulo rel. */
 void article_multiply(rat_t out[4][4], const article_t *art, int product, const rel_t *rel);

@@ -1,5 +1,5 @@
-/* build -- the catalog of library functions, and each one's code as a
-   tree built from the derivation and proved equal to its product */
+/* build -- each function's code, as a tree built from the derivation and
+   proved equal to its product */
 #include "build.h"
 
 #include <stdlib.h>
@@ -7,93 +7,6 @@
 
 #include "horner.h"
 #include "util.h"
-
-const fn_spec_t fn_catalog[] = {
-	{"line_matrix", K_LINE_MATRIX, 0, 1, 1, "section 6", "line-matrix",
-	 "The 4x4 matrix of the rotation by theta about the line through (a,b,c)\n   with direction <u,v,w>", 0},
-	{"line_matrix_unit", K_LINE_MATRIX, 1, 0, 1, "section 6", "unit-line-matrix",
-	 "The 4x4 matrix of the rotation by theta about the line through (a,b,c)\n   with unit direction <u,v,w>", 0},
-	{"line_point", K_LINE_POINT, 0, 1, 1, "section 6", "line-point",
-	 "f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the\n   line through (a,b,c) with direction <u,v,w>", 0},
-	{"line_point_unit", K_LINE_POINT, 1, 0, 1, "section 6", "unit-line-point",
-	 "f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the\n   line through (a,b,c) with unit direction <u,v,w>", 0},
-	{"axis_matrix", K_AXIS_MATRIX, 0, 1, 1, "section 5", "axis-matrix",
-	 "The 3x3 matrix of the rotation by theta about the axis <u,v,w> through\n   the origin", 0},
-	{"axis_matrix_unit", K_AXIS_MATRIX, 1, 0, 1, "section 5", "unit-axis-matrix",
-	 "The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>\n   through the origin", 0},
-	{"axis_point", K_AXIS_POINT, 0, 1, 1, "section 5", "axis-point",
-	 "f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis\n   <u,v,w> through the origin", 0},
-	{"axis_point_unit", K_AXIS_POINT, 1, 0, 1, "section 5", "unit-axis-point",
-	 "f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit\n   axis <u,v,w> through the origin", 0},
-	{"two_point_matrix", K_TWO_POINT, 0, 1, 1, "section 6", "two-point-matrix",
-	 "The 4x4 matrix of the rotation by theta about the line through\n   P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>", 0},
-	{"rx", K_RX, 0, 0, 1, "section 3", "rx", "R_x(alpha), the rotation by alpha about the x axis", 0},
-	{"ry", K_RY, 0, 0, 1, "section 3", "ry", "R_y(beta), the rotation by beta about the y axis", 0},
-	{"rz", K_RZ, 0, 0, 1, "section 3", "rz", "R_z(gamma), the rotation by gamma about the z axis", 0},
-	{"xyz", K_XYZ, 0, 0, 1, "section 3", "xyz",
-	 "R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z", 0},
-	{"zyx", K_ZYX, 0, 0, 1, "section 3", "zyx",
-	 "R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x", 0},
-	{"t_p1", K_T_P1, 0, 0, 0, "section 2", "t-p1",
-	 "T_P1, the translation of P1 = (a,b,c) to the origin", 0},
-	{"t_xz", K_T_XZ, 0, 1, 0, "section 4", "t-xz",
-	 "T_xz, the rotation about z that takes <u,v,w> into the xz plane", 0},
-	{"t_z", K_T_Z, 0, 1, 0, "section 4", "t-z",
-	 "T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis", 0},
-	{"line_points", K_LINE_POINT, 0, 1, 1, "section 6", "line-point",
-	 "Rotate n points stored as (x,y,z) triples (out may equal in) by theta\n"
-	 "   about the line through (a,b,c) with direction <u,v,w>", 1},
-	{"line_points_unit", K_LINE_POINT, 1, 0, 1, "section 6", "unit-line-point",
-	 "Rotate n points stored as (x,y,z) triples (out may equal in) by theta\n"
-	 "   about the line through (a,b,c) with unit direction <u,v,w>", 1},
-	{"line_points_soa", K_LINE_POINT, 0, 1, 1, "section 6", "line-point",
-	 "Rotate in place n points stored as three arrays x, y, z by theta about\n"
-	 "   the line through (a,b,c) with direction <u,v,w>", 2},
-	{"line_points_soa_unit", K_LINE_POINT, 1, 0, 1, "section 6", "unit-line-point",
-	 "Rotate in place n points stored as three arrays x, y, z by theta about\n"
-	 "   the line through (a,b,c) with unit direction <u,v,w>", 2},
-};
-
-const int fn_count = sizeof fn_catalog / sizeof fn_catalog[0];
-
-const fn_spec_t *fn_by_anchor(const char *name)
-{
-	for (int i = 0; i < fn_count; i++)
-		if (strcmp(fn_catalog[i].anchor, name) == 0)
-			return &fn_catalog[i];
-	return NULL;
-}
-
-static const struct {
-	const char *type, *suffix, *accurate_eval, *name;
-} precs[NPRECS] = {
-	[PREC_DOUBLE] = {"double", "", "double", "double"},
-	[PREC_FLOAT] = {"float", "f", "double", "float"},
-	[PREC_LONG_DOUBLE] = {"long double", "l", "long double", "long-double"},
-};
-
-int prec_lookup(const char *name)
-{
-	for (int p = 0; p < NPRECS; p++)
-		if (strcmp(name, precs[p].name) == 0)
-			return p;
-	return -1;
-}
-
-const char *prec_type(prec_id p)
-{
-	return precs[p].type;
-}
-
-const char *prec_suffix(prec_id p)
-{
-	return precs[p].suffix;
-}
-
-const char *prec_eval(prec_id p, style_t style)
-{
-	return style == STYLE_ACCURATE ? precs[p].accurate_eval : precs[p].type;
-}
 
 static int param(fn_ctx_t *c, const char *name, int var)
 {
@@ -103,44 +16,46 @@ static int param(fn_ctx_t *c, const char *name, int var)
 	return n;
 }
 
-/* The outputs of the function's kind, from the general derivation. */
+/* The outputs of the function, from the general derivation: its product
+   or matrix, as a matrix or applied to the point. */
 static void set_targets(fn_ctx_t *c)
 {
 	derivation_t *d = c->d;
-	rat_t (*m)[4] = NULL;
-	switch (c->fn->kind) {
-	case K_LINE_MATRIX: case K_TWO_POINT: m = d->line; break;
-	case K_AXIS_MATRIX: m = d->axis; break;
-	case K_RX: m = d->rx; break;
-	case K_RY: m = d->ry; break;
-	case K_RZ: m = d->rz; break;
-	case K_XYZ: m = d->xyz; break;
-	case K_ZYX: m = d->zyx; break;
-	case K_T_P1: m = d->art.matrix[article_find_matrix(&d->art, "T_P1")].m; break;
-	case K_T_XZ: m = d->art.matrix[article_find_matrix(&d->art, "T_xz")].m; break;
-	case K_T_Z: m = d->art.matrix[article_find_matrix(&d->art, "T_z")].m; break;
-	case K_LINE_POINT: case K_AXIS_POINT: {
+	const fn_spec_t *fn = c->fn;
+	rat_t (*m)[4] = NULL, inst[4][4];
+	matrix_init(inst);
+	if (fn->product) {
+		m = derivation_product(d, fn->product);
+	} else {
+		int k = article_find_matrix(&d->art, fn->matrix);
+		if (k < 0)
+			fatal("internal: %s: the data file has no matrix %s", fn->name, fn->matrix);
+		matrix_at_angle(inst, d->art.matrix[k].m, fn->angle ? angle_lookup(fn->angle) : -1);
+		m = inst;
+	}
+	if (!m)
+		fatal("internal: %s: the data file has no product %s", fn->name, fn->product);
+	if (fn->shape == SHAPE_POINT) {
 		rat_t p[3];
 		for (int i = 0; i < 3; i++)
 			rat_init(p[i]);
-		apply_to_point(p, c->fn->kind == K_LINE_POINT ? d->line : d->axis, &d->general);
+		apply_to_point(p, m, &d->general);
 		for (int i = 0; i < 3; i++) {
 			rat_set(c->target[i], p[i]);
-			rat_set(c->goal[i], p[i]);
 			rat_clear(p[i]);
 		}
 		c->nout = 3;
 		c->rows = 3;
 		c->cols = 0;
-		return;
+	} else {
+		c->rows = c->cols = fn->shape == SHAPE_MATRIX3 ? 3 : 4;
+		c->nout = c->rows * c->cols;
+		for (int i = 0; i < c->rows; i++)
+			for (int j = 0; j < c->cols; j++)
+				rat_set(c->target[i * c->cols + j], m[i][j]);
 	}
-	}
-	c->rows = c->cols = c->fn->kind == K_AXIS_MATRIX ? 3 : 4;
-	c->nout = c->rows * c->cols;
-	for (int i = 0; i < c->rows; i++)
-		for (int j = 0; j < c->cols; j++)
-			rat_set(c->target[i * c->cols + j], m[i][j]);
-	if (c->fn->kind == K_TWO_POINT) {
+	matrix_clear(inst);
+	if (fn_has_role(fn, ROLE_SECOND_POINT)) {
 		/* <u,v,w> = <d-a, e-b, f-c> */
 		static const int dir[3] = {V_u, V_v, V_w}, p2[3] = {V_d, V_e, V_f}, p1[3] = {V_a, V_b, V_c};
 		rat_t s, t1;
@@ -160,6 +75,37 @@ static void set_targets(fn_ctx_t *c)
 	} else {
 		for (int e = 0; e < c->nout; e++)
 			rat_set(c->goal[e], c->target[e]);
+	}
+}
+
+/* The parameters of the function but its angles, bound to their symbols;
+   dir gets the direction's nodes: u, v, w, or for the line through two
+   points d - a, e - b, f - c.  A batch function reads each point into px,
+   py, pz. */
+static void bind_params(fn_ctx_t *c, int dir[3])
+{
+	const char *names[FN_MAX_PARAMS];
+	int n = fn_params(c->fn, names);
+	if (c->fn->shape == SHAPE_POINT) {
+		param(c, c->fn->batch ? "px" : "x", V_x);
+		param(c, c->fn->batch ? "py" : "y", V_y);
+		param(c, c->fn->batch ? "pz" : "z", V_z);
+	}
+	for (int i = 0; i < n; i++) {
+		const param_t *p = param_by_name(names[i]);
+		if (p->role == ROLE_ANGLE || p->role == ROLE_POINT)
+			continue;
+		param(c, p->name, p->var);
+	}
+	if (fn_has_role(c->fn, ROLE_SECOND_POINT)) {
+		static const int p1[3] = {V_a, V_b, V_c}, p2[3] = {V_d, V_e, V_f};
+		for (int k = 0; k < 3; k++) {
+			dir[k] = c->bind[V_u + k] = tree_sub(&c->t, c->bind[p2[k]], c->bind[p1[k]]);
+			tree_name(&c->t, dir[k], var_name(V_u + k));
+		}
+	} else {
+		for (int k = 0; k < 3; k++)
+			dir[k] = c->bind[V_u + k];
 	}
 }
 
@@ -275,7 +221,7 @@ static int entry_paper(fn_ctx_t *c, rat_srcptr target, int C, int S, int K, int 
 {
 	poly_t n0, n1, n2, B, Bq, Lp, t;
 	sterm_t acc, term;
-	int have = 0, node = -1, unit = c->fn->unit, overL;
+	int have = 0, node = -1, unit = c->fn->form == FORM_UNIT, overL;
 	mono_t lmono = {{0}};
 	poly_init(n0); poly_init(n1); poly_init(n2); poly_init(B); poly_init(Bq);
 	poly_init(Lp); poly_init(t);
@@ -346,7 +292,9 @@ static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 	static const int var[3] = {V_u, V_v, V_w};
 	int sq[3], L, l, e = -1;   /* e: the scale sigma */
 	rat_t val;
-	if (!c->fn->unit && c->prec != PREC_FLOAT)     /* float's squares cannot overflow in double */
+	/* no scale where the evaluation type is wider: float's squares cannot
+	   overflow in double */
+	if (c->fn->form != FORM_UNIT && precs[c->prec].accurate_eval == (prec_id)c->prec)
 		e = tree_scale(&c->t, dir[0], dir[1], dir[2]);
 	for (int k = 0; k < 3; k++) {
 		if (e >= 0)
@@ -355,7 +303,7 @@ static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 		c->bind[var[k]] = dir[k];
 	}
 	L = tree_add(&c->t, tree_add(&c->t, sq[0], sq[1]), sq[2]);
-	if (c->fn->unit) {
+	if (c->fn->form == FORM_UNIT) {
 		mpq_t q;
 		int d, rho;
 		mpq_init(q);
@@ -420,7 +368,7 @@ static void build_unsimplified(fn_ctx_t *c, const int dir[3], int C, int S)
 	int sq[3], L;
 	c->unsimplified = 1;
 	fprintf(stderr, "axisrot-gen: warning: %s: the product is not a rotation of the "
-		"article's form; emitting its entries unsimplified\n", c->fn->base);
+		"article's form; emitting its entries unsimplified\n", c->fn->name);
 	rat_init(val);
 	c->bind[V_u] = dir[0];
 	c->bind[V_v] = dir[1];
@@ -449,35 +397,11 @@ static int any_failed(const fn_ctx_t *c)
 static void build_accurate(fn_ctx_t *c)
 {
 	int dir[3], given[3], theta, h, sh, ch, tsh, K, S, kf, sf;
-	kind_t k = c->fn->kind;
-	int point = k == K_LINE_POINT || k == K_AXIS_POINT, line = k == K_LINE_MATRIX || k == K_LINE_POINT;
-	if (point) {
-		/* a batch function reads each point into px, py, pz */
-		param(c, c->fn->batch ? "px" : "x", V_x);
-		param(c, c->fn->batch ? "py" : "y", V_y);
-		param(c, c->fn->batch ? "pz" : "z", V_z);
-	}
-	if (k == K_TWO_POINT) {
-		static const char *p1[3] = {"a", "b", "c"}, *p2[3] = {"d", "e", "f"};
-		static const int v1[3] = {V_a, V_b, V_c}, v2[3] = {V_d, V_e, V_f};
-		for (int i = 0; i < 3; i++) {
-			int a = param(c, p1[i], v1[i]), b = param(c, p2[i], v2[i]);
-			dir[i] = tree_sub(&c->t, b, a);
-			tree_name(&c->t, dir[i], (const char *[]){"u", "v", "w"}[i]);
-		}
-	} else {
-		if (line) {
-			param(c, "a", V_a);
-			param(c, "b", V_b);
-			param(c, "c", V_c);
-		}
-		dir[0] = param(c, "u", V_u);
-		dir[1] = param(c, "v", V_v);
-		dir[2] = param(c, "w", V_w);
-	}
+	int relative = c->fn->shape == SHAPE_POINT && fn_has_role(c->fn, ROLE_LINE_POINT);
+	bind_params(c, dir);
 	memcpy(given, dir, sizeof given);
 	direction_accurate(c, dir, &kf, &sf);
-	if (k == K_LINE_POINT) {
+	if (relative) {
 		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
 		for (int i = 0; i < 3; i++) {
 			c->bind[rel_[i]] = tree_sub(&c->t, c->bind[abs_[i]], c->bind[p1[i]]);
@@ -503,8 +427,8 @@ static void build_accurate(fn_ctx_t *c)
 	K = tree_mul(&c->t, tsh, sh);
 	tree_name(&c->t, S, "S");
 	tree_name(&c->t, K, "K");
-	K = c->fn->unit ? tree_mul(&c->t, K, kf) : tree_div(&c->t, K, kf);
-	S = c->fn->unit ? tree_mul(&c->t, S, sf) : tree_div(&c->t, S, sf);
+	K = c->fn->form == FORM_UNIT ? tree_mul(&c->t, K, kf) : tree_div(&c->t, K, kf);
+	S = c->fn->form == FORM_UNIT ? tree_mul(&c->t, S, sf) : tree_div(&c->t, S, sf);
 	tree_name(&c->t, S, "St");
 	tree_name(&c->t, K, "Kt");
 	if (c->fn->batch) {
@@ -528,41 +452,17 @@ static void build_accurate(fn_ctx_t *c)
 			c->root[e] = -1;
 	}
 	for (int e = 0; e < c->nout && !c->fn->batch; e++)
-		c->root[e] = entry_accurate(c, c->target[e], K, S, k == K_LINE_POINT);
+		c->root[e] = entry_accurate(c, c->target[e], K, S, relative);
 	if (c->fn->batch || any_failed(c))
 		build_unsimplified(c, given, tree_sub(&c->t, tree_const_si(&c->t, 1), K), S);
 }
 
 static void build_paper(fn_ctx_t *c)
 {
-	int C, S, K, L = -1, l = -1;
-	int u, v, w;
-	kind_t k = c->fn->kind;
-	int point = k == K_LINE_POINT || k == K_AXIS_POINT, line = k == K_LINE_MATRIX || k == K_LINE_POINT;
-	if (point) {
-		param(c, c->fn->batch ? "px" : "x", V_x);
-		param(c, c->fn->batch ? "py" : "y", V_y);
-		param(c, c->fn->batch ? "pz" : "z", V_z);
-	}
-	if (k == K_TWO_POINT) {
-		int a = param(c, "a", V_a), b = param(c, "b", V_b), cc = param(c, "c", V_c);
-		u = c->bind[V_u] = tree_sub(&c->t, param(c, "d", V_d), a);
-		v = c->bind[V_v] = tree_sub(&c->t, param(c, "e", V_e), b);
-		w = c->bind[V_w] = tree_sub(&c->t, param(c, "f", V_f), cc);
-		tree_name(&c->t, u, "u");
-		tree_name(&c->t, v, "v");
-		tree_name(&c->t, w, "w");
-	} else {
-		if (line) {
-			param(c, "a", V_a);
-			param(c, "b", V_b);
-			param(c, "c", V_c);
-		}
-		u = param(c, "u", V_u);
-		v = param(c, "v", V_v);
-		w = param(c, "w", V_w);
-	}
-	if (!c->fn->unit) {
+	int C, S, K, L = -1, l = -1, dir[3], u, v, w;
+	bind_params(c, dir);
+	u = dir[0], v = dir[1], w = dir[2];
+	if (c->fn->form != FORM_UNIT) {
 		rat_t val;
 		rat_init(val);
 		L = tree_add(&c->t, tree_add(&c->t, tree_mul(&c->t, u, u), tree_mul(&c->t, v, v)),
@@ -611,45 +511,56 @@ static void build_paper(fn_ctx_t *c)
 		build_unsimplified(c, (int[3]){u, v, w}, C, S);
 }
 
-/* R_x, R_y, R_z, the composed rotations and the step matrices: each entry
-   as its polynomial over its monomial denominator. */
-static void build_plain(fn_ctx_t *c)
+/* The elementary rotations, their products, the step matrices and the data
+   file's own products: each entry as its polynomial over its monomial
+   denominator, with the angles' cosines and sines, r = hypot(u, v) and
+   l = hypot(r, w) computed once where the entries use them. */
+static void build_entries(fn_ctx_t *c)
 {
-	kind_t k = c->fn->kind;
-	if (k == K_T_P1) {
-		param(c, "a", V_a);
-		param(c, "b", V_b);
-		param(c, "c", V_c);
-	} else if (k == K_T_XZ || k == K_T_Z) {
+	const char *names[FN_MAX_PARAMS];
+	int n = fn_params(c->fn, names), uses_r = 0, uses_l = 0;
+	for (int e = 0; e < c->nout; e++) {
+		uses_r |= poly_has_var(c->target[e]->num, V_r) || c->target[e]->den.e[V_r];
+		uses_l |= poly_has_var(c->target[e]->num, V_l) || c->target[e]->den.e[V_l];
+	}
+	for (int i = 0; i < n; i++) {
+		const param_t *p = param_by_name(names[i]);
+		if (p->role == ROLE_ANGLE) {
+			int a = tree_param(&c->t, p->name, -1);
+			char buf[8];
+			c->bind[p->var] = tree_call(&c->t, "cos", a, p->var);
+			c->bind[p->var + 1] = tree_call(&c->t, "sin", a, p->var + 1);
+			snprintf(buf, sizeof buf, "c%c", p->name[0]);
+			tree_name(&c->t, c->bind[p->var], buf);
+			snprintf(buf, sizeof buf, "s%c", p->name[0]);
+			tree_name(&c->t, c->bind[p->var + 1], buf);
+		} else {
+			param(c, p->name, p->var);
+		}
+	}
+	if (uses_r || uses_l) {
 		rat_t val;
-		int u = param(c, "u", V_u), v = param(c, "v", V_v), w = param(c, "w", V_w);
 		rat_init(val);
 		rat_set_var(val, V_r);
-		c->bind[V_r] = tree_call_valued(&c->t, "hypot", u, v, val);    /* r^2 = u^2 + v^2 */
+		c->bind[V_r] = tree_call_valued(&c->t, "hypot", c->bind[V_u], c->bind[V_v], val);    /* r^2 = u^2 + v^2 */
 		tree_name(&c->t, c->bind[V_r], "r");
-		if (k == K_T_Z) {
+		if (uses_l) {
 			rat_set_var(val, V_l);
-			c->bind[V_l] = tree_call_valued(&c->t, "hypot", c->bind[V_r], w, val);
+			c->bind[V_l] = tree_call_valued(&c->t, "hypot", c->bind[V_r], c->bind[V_w], val);
 			tree_name(&c->t, c->bind[V_l], "l");
 		}
 		rat_clear(val);
-	} else {
-		static const char *names[3] = {"alpha", "beta", "gamma"};
-		static const int angles[3] = {ANGLE_ALPHA, ANGLE_BETA, ANGLE_GAMMA};
-		int first = k == K_RY ? 1 : k == K_RZ ? 2 : 0, last = k == K_RX ? 0 : k == K_RY ? 1 : 2;
-		for (int i = first; i <= last; i++) {
-			int cv, sv, a = tree_param(&c->t, names[i], -1);
-			char buf[8];
-			angle_vars(angles[i], &cv, &sv);
-			c->bind[cv] = tree_call(&c->t, "cos", a, cv);
-			c->bind[sv] = tree_call(&c->t, "sin", a, sv);
-			snprintf(buf, sizeof buf, "c%c", names[i][0]);
-			tree_name(&c->t, c->bind[cv], buf);
-			snprintf(buf, sizeof buf, "s%c", names[i][0]);
-			tree_name(&c->t, c->bind[sv], buf);
-		}
 	}
 	entries_as_written(c);
+}
+
+void fn_goal(rat_ptr want, const fn_ctx_t *c, int e)
+{
+	if (c->style == STYLE_ACCURATE && c->fn->build == BUILD_ROTATION)
+		to_half_angle(want, c->goal[e], c->rel);
+	else
+		rat_set(want, c->goal[e]);
+	rat_normalize(want, c->rel);
 }
 
 /* Every output's value must equal its product, modulo the relations. */
@@ -660,18 +571,14 @@ int fn_prove(fn_ctx_t *c, proof_log_t *log)
 	rat_init(want);
 	rat_init(diff);
 	for (int e = 0; e < c->nout; e++) {
-		node_t *n = &c->t.n[c->root[e]];
-		if (c->style == STYLE_ACCURATE && c->fn->kind <= K_TWO_POINT)
-			to_half_angle(want, c->goal[e], c->rel);
-		else
-			rat_set(want, c->goal[e]);
-		rat_normalize(want, c->rel);
-		if (!n->has_value) {
+		rat_srcptr value = tree_value(&c->t, c->root[e]);
+		fn_goal(want, c, e);
+		if (!value) {
 			error_at(NULL, 0, "%s: output %d has no symbolic value", c->name, e);
 			bad = 1;
 			continue;
 		}
-		rat_sub(diff, n->value, want);
+		rat_sub(diff, value, want);
 		rat_normalize(diff, c->rel);
 		if (!poly_is_zero(diff->num)) {
 			error_at(NULL, 0, "%s: output %d is not proved; remainder:", c->name, e);
@@ -681,17 +588,13 @@ int fn_prove(fn_ctx_t *c, proof_log_t *log)
 		}
 	}
 	if (log) {
-		char what[160];
-		snprintf(what, sizeof what, "emitted %s = its product (%d outputs, %s relations)",
-			 c->name, c->nout, c->rel->name);
-		if (bad) {
-			log->failed++;
-			if (log->out)
-				fprintf(log->out, "NOT PROVED: %s\n", what);
-		} else {
-			log->proved++;
-			if (log->out)
-				fprintf(log->out, "proved: %s\n", what);
+		const char *what = "emitted %s = its product (%d outputs, %s relations)";
+		log->failed += bad;
+		log->proved += !bad;
+		if (log->out) {
+			fputs(bad ? "NOT PROVED: " : "proved: ", log->out);
+			fprintf(log->out, what, c->name, c->nout, c->rel->name);
+			fputc('\n', log->out);
 		}
 	}
 	rat_clear(want);
@@ -699,39 +602,44 @@ int fn_prove(fn_ctx_t *c, proof_log_t *log)
 	return !bad;
 }
 
-
-void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, prec_id prec)
+void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, prec_id prec,
+	      const char *name)
 {
-	const char *type = precs[prec].type, *eval = prec_eval(prec, style);
 	memset(c, 0, sizeof *c);
 	c->d = d;
 	c->fn = fn;
 	c->style = style;
 	c->prec = prec;
-	c->rel = fn->unit ? &d->unit : fn->kind == K_TWO_POINT ? &d->two_point : &d->general;
+	c->rel = fn->form == FORM_UNIT ? &d->unit : fn_has_role(fn, ROLE_SECOND_POINT) ? &d->two_point
+										: &d->general;
 	for (int v = 0; v < NVARS; v++)
 		c->bind[v] = -1;
 	for (int e = 0; e < 16; e++) {
 		rat_init(c->target[e]);
 		rat_init(c->goal[e]);
 	}
-	tree_init(&c->t, c->rel, eval);
-	if (strcmp(eval, type) != 0)
-		c->t.cast = eval;
+	tree_init(&c->t, c->rel);
 	set_targets(c);
-	if (fn->kind >= K_RX)
-		build_plain(c);
+	if (fn->build == BUILD_ENTRIES)
+		build_entries(c);
 	else if (style == STYLE_ACCURATE)
 		build_accurate(c);
 	else
 		build_paper(c);
-	snprintf(c->name, sizeof c->name, "axisrot_%s%s%s", style == STYLE_PAPER ? "paper_" : "",
-		 fn->base, precs[prec].suffix);
+	if (name) {
+		c->name = xstrdup(name);
+	} else {
+		size_t n = strlen(fn->name) + 32;
+		c->name = xmalloc(n);
+		snprintf(c->name, n, "axisrot_%s%s%s", style == STYLE_PAPER ? "paper_" : "", fn->name,
+			 precs[prec].suffix);
+	}
 }
 
 void fn_release(fn_ctx_t *c)
 {
 	tree_clear(&c->t);
+	free(c->name);
 	for (int e = 0; e < 16; e++) {
 		rat_clear(c->target[e]);
 		rat_clear(c->goal[e]);

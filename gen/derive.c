@@ -2,9 +2,21 @@
    the parts the emitters need */
 #include "derive.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 #include "util.h"
+
+/* The products the derivation holds in fields of its own. */
+static const char *const named[] = {"line", "axis", "xyz", "zyx"};
+
+static int is_named(const char *name)
+{
+	for (size_t i = 0; i < sizeof named / sizeof named[0]; i++)
+		if (strcmp(name, named[i]) == 0)
+			return 1;
+	return 0;
+}
 
 static int product_into(rat_t out[4][4], derivation_t *d, const char *name)
 {
@@ -49,11 +61,36 @@ int derive(derivation_t *d, const char *file)
 	     & elementary_into(d->rx, d, "R_x", ANGLE_ALPHA)
 	     & elementary_into(d->ry, d, "R_y", ANGLE_BETA)
 	     & elementary_into(d->rz, d, "R_z", ANGLE_GAMMA);
-	return ok;
+	if (!ok)
+		return 0;
+	d->others = xcalloc((size_t)d->art.nproducts, sizeof *d->others);
+	for (int p = 0; p < d->art.nproducts; p++) {
+		matrix_init(d->others[p]);
+		if (!is_named(d->art.product[p].name))
+			article_multiply(d->others[p], &d->art, p, &d->general);
+	}
+	return 1;
+}
+
+
+rat_t (*derivation_product(derivation_t *d, const char *name))[4]
+{
+	rat_t (*fields[])[4] = {d->line, d->axis, d->xyz, d->zyx};
+	int p = article_find_product(&d->art, name);
+	for (size_t i = 0; i < sizeof named / sizeof named[0]; i++)
+		if (strcmp(name, named[i]) == 0)
+			return fields[i];
+	return p >= 0 && d->others ? d->others[p] : NULL;
 }
 
 void derivation_clear(derivation_t *d)
 {
+	if (d->others) {
+		for (int p = 0; p < d->art.nproducts; p++)
+			matrix_clear(d->others[p]);
+		free(d->others);
+		d->others = NULL;
+	}
 	matrix_clear(d->line);
 	matrix_clear(d->axis);
 	matrix_clear(d->xyz);

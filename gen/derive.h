@@ -5,18 +5,21 @@
 
 #include "article.h"
 
-typedef struct {
+typedef struct derivation {
 	article_t art;
 	rel_t general, unit, two_point;
 	rat_t line[4][4];     /* T_P1^-1 T_xz^-1 T_z^-1 R_z(theta) T_z T_xz T_P1 */
 	rat_t axis[4][4];     /* T_xz^-1 T_z^-1 R_z(theta) T_z T_xz */
 	rat_t xyz[4][4], zyx[4][4];
 	rat_t rx[4][4], ry[4][4], rz[4][4];
+	rat_t (*others)[4][4];   /* the data file's other products, by index */
 } derivation_t;
 
 /* Read the data file and multiply out; 0 on error (reported). */
 int derive(derivation_t *d, const char *file);
 void derivation_clear(derivation_t *d);
+/* The product named name, multiplied out; NULL if the data file has none. */
+rat_t (*derivation_product(derivation_t *d, const char *name))[4];
 
 /* An entry num/den that is affine in cos theta and sin theta:
    num = n0 + n1 C + n2 S.  Returns 0 if it is not of that form. */

@@ -157,9 +157,9 @@ static int key(tree_t *t, int id)
 	case N_CONST:
 		return -1;
 	case N_PARAM:
-		if (n->has_value && n->value->num->n == 1)
+		if (tree_value(t, id) && tree_value(t, id)->num->n == 1)
 			for (int v = 0; v < NVARS; v++)
-				if (n->value->num->t[0].m.e[v])
+				if (tree_value(t, id)->num->t[0].m.e[v])
 					return v;
 		return 60;
 	default:
@@ -320,17 +320,18 @@ static void mark(tree_t *t, int id, char *seen)
 	if (n->c >= 0) mark(t, n->c, seen);
 }
 
-int display_named_deps(tree_t *t, const int *roots, int nroots, int *out, int max)
+int *display_named_deps(tree_t *t, const int *roots, int nroots, int *count)
 {
 	char *seen = xcalloc((size_t)t->count, 1);
-	int k = 0;
+	int *out = xcalloc((size_t)t->count, sizeof *out), k = 0;
 	for (int r = 0; r < nroots; r++)
 		mark(t, roots[r], seen);
-	for (int i = 0; i < t->count && k < max; i++)
+	for (int i = 0; i < t->count; i++)
 		if (seen[i] && t->n[i].name && t->n[i].op != N_PARAM && t->n[i].op != N_CONST)
 			out[k++] = i;
 	free(seen);
-	return k;
+	*count = k;
+	return out;
 }
 
 /* Top-level split points of s: positions of " + " and " - " outside any

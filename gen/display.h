@@ -30,9 +30,9 @@ void display_node(text_t *b, tree_t *t, int node, fmt_t fmt, symbol_fn sym);
 /* The spelling of the code's named values (K, U, sh, ...): the name in
    text, its symbol in LaTeX. */
 const char *display_symbol(const char *name, fmt_t fmt);
-/* The named nodes node depends on, in the order they are computed; at
-   most max, returned count. */
-int display_named_deps(tree_t *t, const int *roots, int nroots, int *out, int max);
+/* The named nodes the roots depend on, in the order they are computed:
+   an array to free, of *count. */
+int *display_named_deps(tree_t *t, const int *roots, int nroots, int *count);
 
 /* Print "lhs = rhs" as LaTeX lines of an aligned block, breaking the right
    side at its top-level + and - signs where it is longer than width. */

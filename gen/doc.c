@@ -186,11 +186,11 @@ static void show_entries(doc_t *doc, const char *sym, rat_t m[4][4], int n, int 
 static void show_function(doc_t *doc, const fn_spec_t *fn, style_t style)
 {
 	fn_ctx_t c;
-	int deps[64], ndeps, first = 1;
+	int *deps, ndeps, first = 1;
 	char lhs[32];
-	fn_build(&c, doc->d, fn, style, PREC_DOUBLE);
+	fn_build(&c, doc->d, fn, style, PREC_DOUBLE, NULL);
 	fn_prove(&c, &doc->log);
-	ndeps = display_named_deps(&c.t, c.root, c.nout, deps, 64);
+	deps = display_named_deps(&c.t, c.root, c.nout, &ndeps);
 	begin_math(doc);
 	for (int k = 0; k < ndeps; k++) {
 		node_t *n = &c.t.n[deps[k]];
@@ -227,6 +227,7 @@ static void show_function(doc_t *doc, const fn_spec_t *fn, style_t style)
 		text_clear(&b);
 	}
 	end_math(doc);
+	free(deps);
 	fn_release(&c);
 }
 
@@ -256,10 +257,10 @@ static void final_result(doc_t *doc, const char *anchor, const char *title, cons
 		fatal("internal: no function with anchor %s", anchor);
 	result(doc, anchor, title);
 	para(doc, "%s Collected on $1 - \\cos\\theta$, $\\cos\\theta$ and $\\sin\\theta$ as the "
-	     "article publishes it (the paper style, `axisrot_paper_%s`):", what, fn->base);
+	     "article publishes it (the paper style, `axisrot_paper_%s`):", what, fn->name);
 	show_function(doc, fn, STYLE_PAPER);
 	para(doc, "%s.", paper_symbols);
-	para(doc, "The accurate style (`axisrot_%s`) computes the same matrix as", fn->base);
+	para(doc, "The accurate style (`axisrot_%s`) computes the same matrix as", fn->name);
 	show_function(doc, fn, STYLE_ACCURATE);
 	para(doc, "%s. Both were proved equal to the product above, modulo the side relations, "
 	     "when they were emitted.", accurate_symbols);

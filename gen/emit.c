@@ -4,28 +4,32 @@
 #include "emit.h"
 
 #include <ctype.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "dd.h"
 #include "util.h"
 
-static const char *kind_signature(kind_t k)
+/* The signature, with T for the type: the output, then the parameters. */
+static char *signature(const fn_spec_t *fn)
 {
-	switch (k) {
-	case K_LINE_MATRIX: return "T m[4][4], T a, T b, T c, T u, T v, T w, T theta";
-	case K_LINE_POINT: return "T p[3], T x, T y, T z, T a, T b, T c, T u, T v, T w, T theta";
-	case K_AXIS_MATRIX: return "T m[3][3], T u, T v, T w, T theta";
-	case K_AXIS_POINT: return "T p[3], T x, T y, T z, T u, T v, T w, T theta";
-	case K_TWO_POINT: return "T m[4][4], T a, T b, T c, T d, T e, T f, T theta";
-	case K_RX: return "T m[4][4], T alpha";
-	case K_RY: return "T m[4][4], T beta";
-	case K_RZ: return "T m[4][4], T gamma";
-	case K_XYZ: case K_ZYX: return "T m[4][4], T alpha, T beta, T gamma";
-	case K_T_P1: return "T m[4][4], T a, T b, T c";
-	case K_T_XZ: case K_T_Z: return "T m[4][4], T u, T v, T w";
+	static const char *const outputs[] = {[SHAPE_MATRIX4] = "T m[4][4]", [SHAPE_MATRIX3] = "T m[3][3]",
+					      [SHAPE_POINT] = "T p[3]"};
+	const char *names[FN_MAX_PARAMS];
+	int n = fn_params(fn, names);
+	size_t size = 64;
+	char *sig;
+	for (int i = 0; i < n; i++)
+		size += strlen(names[i]) + 4;
+	sig = xmalloc(size);
+	strcpy(sig, fn->batch == BATCH_AOS ? "T (*out)[3], const T (*in)[3], size_t n"
+		    : fn->batch == BATCH_SOA ? "T *x, T *y, T *z, size_t n" : outputs[fn->shape]);
+	for (int i = 0; i < n; i++) {
+		strcat(sig, ", T ");
+		strcat(sig, names[i]);
 	}
-	return "";
+	return sig;
 }
 
 /* The signature with T replaced by the type. */
@@ -45,28 +49,13 @@ static void print_params(FILE *out, const char *sig, const char *type, int col)
 	}
 }
 
-/* The names of the scalar parameters, for the finiteness test. */
-static int scalar_params(const char *sig, char names[12][8])
-{
-	int n = 0;
-	for (const char *p = strchr(sig, ','); p; p = strchr(p + 1, ',')) {
-		const char *s = p + 4;   /* ", T " */
-		size_t len = strcspn(s, ",");
-		if (len >= 8)
-			fatal("internal: parameter name too long");
-		memcpy(names[n], s, len);
-		names[n++][len] = 0;
-	}
-	return n;
-}
-
 void emit_opts_library(emit_opts_t *o)
 {
 	memset(o, 0, sizeof *o);
 	o->library = 1;
 	o->prefix = "axisrot_";
 	o->types = 1 << PREC_DOUBLE;
-	o->styles = 1 << STYLE_ACCURATE | 1 << STYLE_PAPER;
+	o->styles = STYLES_BOTH;
 }
 
 void emit_opts_user(emit_opts_t *o)
@@ -74,35 +63,25 @@ void emit_opts_user(emit_opts_t *o)
 	memset(o, 0, sizeof *o);
 	o->prefix = "axisrot_";
 	o->types = 1 << PREC_DOUBLE;
-	o->styles = 1 << STYLE_ACCURATE;
-}
-
-const char *emit_check_only(const emit_opts_t *o)
-{
-	for (int k = 0; k < o->nonly; k++) {
-		int found = 0;
-		for (int i = 0; i < fn_count; i++)
-			found |= strcmp(fn_catalog[i].base, o->only[k]) == 0;
-		if (!found)
-			return o->only[k];
-	}
-	return NULL;
+	o->styles = STYLE_BIT(STYLE_ACCURATE);
 }
 
 int emit_selects(const emit_opts_t *o, const fn_spec_t *fn)
 {
+	if (o->library && fn->user)
+		return 0;
 	if (o->nonly) {
 		int named = 0;
 		for (int k = 0; k < o->nonly; k++)
-			named |= strcmp(fn->base, o->only[k]) == 0;
+			named |= strcmp(fn->name, o->only[k]) == 0;
 		if (!named)
 			return 0;
 	}
 	if (o->forms) {
 		/* --form selects among the rotations about a line or an axis */
-		if (fn->kind > K_TWO_POINT)
+		if (fn->form == FORM_NONE)
 			return o->nonly > 0;
-		return (o->forms >> (fn->unit ? 1 : 0)) & 1;
+		return (o->forms >> (fn->form == FORM_UNIT ? 1 : 0)) & 1;
 	}
 	return 1;
 }
@@ -133,6 +112,24 @@ static int entry_of(const emit_opts_t *o, int k, int n)
 	return mi * n + mj;
 }
 
+static void log_line(proof_log_t *log, int bad, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+static void log_line(proof_log_t *log, int bad, const char *fmt, ...)
+{
+	va_list ap;
+	if (!log)
+		return;
+	log->failed += bad;
+	log->proved += !bad;
+	if (!log->out)
+		return;
+	fputs(bad ? "NOT PROVED: " : "proved: ", log->out);
+	va_start(ap, fmt);
+	vfprintf(log->out, fmt, ap);
+	va_end(ap);
+	fputc('\n', log->out);
+}
+
 /* Each printed cell holds the value of the entry its conventions define. */
 static int prove_cells(fn_ctx_t *c, const emit_opts_t *o, const int *printed, proof_log_t *log)
 {
@@ -143,26 +140,13 @@ static int prove_cells(fn_ctx_t *c, const emit_opts_t *o, const int *printed, pr
 	rat_init(want);
 	rat_init(diff);
 	for (int k = 0; k < c->nout; k++) {
-		int e = entry_of(o, k, c->cols);
-		if (c->style == STYLE_ACCURATE && c->fn->kind <= K_TWO_POINT)
-			to_half_angle(want, c->goal[e], c->rel);
-		else
-			rat_set(want, c->goal[e]);
-		rat_sub(diff, c->t.n[c->root[printed[k]]].value, want);
+		fn_goal(want, c, entry_of(o, k, c->cols));
+		rat_sub(diff, tree_value(&c->t, c->root[printed[k]]), want);
 		rat_normalize(diff, c->rel);
 		bad |= !poly_is_zero(diff->num);
 	}
-	if (log) {
-		char what[200];
-		snprintf(what, sizeof what, "emitted %s stores the entries of %s in %s order",
-			 c->name, o->row_vectors ? "M^T (row vectors)" : "M", o->column_major ? "column-major" : "row-major");
-		if (bad)
-			log->failed++;
-		else
-			log->proved++;
-		if (log->out)
-			fprintf(log->out, "%s: %s\n", bad ? "NOT PROVED" : "proved", what);
-	}
+	log_line(log, bad, "emitted %s stores the entries of %s in %s order", c->name,
+		 o->row_vectors ? "M^T (row vectors)" : "M", o->column_major ? "column-major" : "row-major");
 	rat_clear(want);
 	rat_clear(diff);
 	return !bad;
@@ -170,19 +154,33 @@ static int prove_cells(fn_ctx_t *c, const emit_opts_t *o, const int *printed, pr
 
 /* Names derived from the prefix: helpers and status codes. */
 typedef struct {
-	char helper[72];        /* "sim__" */
-	char status[72];        /* "SIM_" */
+	char *helper;           /* "sim__" */
+	char *status;           /* "SIM_" */
+	const char *ok;         /* the status codes' prefix in this file */
 } names_t;
 
 static void make_names(names_t *nm, const emit_opts_t *o)
 {
-	size_t k = 0;
-	snprintf(nm->helper, sizeof nm->helper, "%s_", o->prefix);
-	for (const char *p = o->prefix; *p && k + 1 < sizeof nm->status; p++)
+	size_t n = strlen(o->prefix), k = 0;
+	nm->helper = xmalloc(n + 2);
+	sprintf(nm->helper, "%s_", o->prefix);
+	nm->status = xmalloc(n + 2);
+	for (const char *p = o->prefix; *p; p++)
 		nm->status[k++] = (char)toupper((unsigned char)*p);
-	nm->status[k] = 0;
 	if (k == 0 || nm->status[k - 1] != '_')
-		snprintf(nm->status + k, sizeof nm->status - k, "_");
+		nm->status[k++] = '_';
+	nm->status[k] = 0;
+	nm->ok = o->library ? "AXISROT_" : nm->status;
+	if (o->library) {
+		free(nm->helper);
+		nm->helper = xstrdup("axisrot__");
+	}
+}
+
+static void free_names(names_t *nm)
+{
+	free(nm->helper);
+	free(nm->status);
 }
 
 /* The accurate style of the rotations about an axis or line is evaluated
@@ -190,197 +188,158 @@ static void make_names(names_t *nm, const emit_opts_t *o)
    --plain. */
 static int uses_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, prec_id prec)
 {
-	return style == STYLE_ACCURATE && fn->kind <= K_TWO_POINT && prec != PREC_FLOAT && !o->plain;
+	return style == STYLE_ACCURATE && fn->build == BUILD_ROTATION && precs[prec].double_word && !o->plain;
 }
 
 /* Does any function the options select use the double-word type of prec? */
 static int any_uses_dd(const emit_opts_t *o, prec_id prec)
 {
-	if (!((o->types >> prec) & 1))
+	if (!((o->types >> prec) & 1) || !(o->styles & STYLE_BIT(STYLE_ACCURATE)))
 		return 0;
 	for (int i = 0; i < fn_count; i++)
-		if (emit_selects(o, &fn_catalog[i]) && uses_dd(o, &fn_catalog[i], STYLE_ACCURATE, prec)
-		    && ((o->styles >> STYLE_ACCURATE) & 1))
+		if (emit_selects(o, &fn_catalog[i]) && uses_dd(o, &fn_catalog[i], STYLE_ACCURATE, prec))
 			return 1;
 	return 0;
 }
 
 static void print_dd_helpers(FILE *out, const emit_opts_t *o, const char *helper)
 {
-	static const prec_id ps[2] = {PREC_DOUBLE, PREC_LONG_DOUBLE};
-	for (int k = 0; k < 2; k++) {
-		char prefix[80], qual[96];
-		if (!any_uses_dd(o, ps[k]))
+	for (int p = 0; p < NPRECS; p++) {
+		char *prefix, *qual;
+		if (!any_uses_dd(o, (prec_id)p))
 			continue;
-		snprintf(prefix, sizeof prefix, "%sdd%s", helper, prec_suffix(ps[k]));
-		snprintf(qual, sizeof qual, "%s%s", o->qualifier ? o->qualifier : "", o->qualifier ? " " : "");
-		dd_print_helpers(out, prefix, prec_type(ps[k]), qual);
+		prefix = xmalloc(strlen(helper) + 8);
+		sprintf(prefix, "%sdd%s", helper, precs[p].suffix);
+		qual = xmalloc((o->qualifier ? strlen(o->qualifier) : 0) + 2);
+		sprintf(qual, "%s%s", o->qualifier ? o->qualifier : "", o->qualifier ? " " : "");
+		dd_print_helpers(out, prefix, precs[p].type, qual);
+		free(prefix);
+		free(qual);
 	}
 }
+
+/* A function being emitted: built, proved, and its print context. */
+typedef struct {
+	fn_ctx_t c;
+	print_ctx_t pr;
+	char *dd;               /* the double-word prefix, or NULL */
+	const prec_t *type;     /* the argument type */
+	const prec_t *eval;     /* the type it is evaluated in */
+} emitted_t;
 
 /* Build and prove a function under the name and helpers of the options. */
-static void build_named(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, prec_id prec,
+static void build_named(emitted_t *f, derivation_t *d, const fn_spec_t *fn, style_t style, prec_id prec,
 			const emit_opts_t *o, const names_t *nm, proof_log_t *log, int *failures)
 {
-	fn_build(c, d, fn, style, prec);
-	snprintf(c->name, sizeof c->name, "%s%s%s%s", o->prefix,
-		 o->library && style == STYLE_PAPER ? "paper_" : "", fn->base, prec_suffix(prec));
-	c->t.helper = o->library ? "axisrot__" : nm->helper;
-	c->t.fma = o->fma && style == STYLE_ACCURATE;
+	size_t n = strlen(o->prefix) + strlen(fn->name) + 16;
+	char *name = xmalloc(n);
+	snprintf(name, n, "%s%s%s%s", o->prefix, o->library && style == STYLE_PAPER ? "paper_" : "",
+		 fn->name, precs[prec].suffix);
+	fn_build(&f->c, d, fn, style, prec, name);
+	free(name);
+	f->type = &precs[prec];
+	f->eval = prec_eval(prec, style);
+	print_ctx_init(&f->pr, &f->c.t, f->eval);
+	if (f->eval != f->type)
+		f->pr.cast = f->eval->type;
+	f->pr.helper = nm->helper;
+	f->pr.fma = o->fma && style == STYLE_ACCURATE;
+	f->dd = NULL;
 	if (uses_dd(o, fn, style, prec)) {
-		snprintf(c->dd, sizeof c->dd, "%sdd%s", c->t.helper, prec_suffix(prec));
-		c->t.dd = c->t.ddtype = c->dd;
+		f->dd = xmalloc(strlen(nm->helper) + 8);
+		sprintf(f->dd, "%sdd%s", nm->helper, precs[prec].suffix);
+		f->pr.dd = f->dd;
 	}
-	if (!fn_prove(c, log))
+	if (!fn_prove(&f->c, log))
 		(*failures)++;
 }
 
-static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t style,
-			  prec_id prec, const emit_opts_t *o, const names_t *nm, proof_log_t *log,
-			  int *failures)
+static void release_named(emitted_t *f)
 {
-	fn_ctx_t c;
-	char lhs_buf[16][16], *lhs[16], names[12][8];
-	const char *type = prec_type(prec), *sig = kind_signature(fn->kind);
-	const char *eval = prec_eval(prec, style);
-	const char *target_var = fn->kind == K_LINE_POINT || fn->kind == K_AXIS_POINT ? "p" : "m";
-	const char *ok = o->library ? "AXISROT_" : nm->status;
-	int nparams, printed[16], roots[16];
-	/* the accurate style writes its output directly (see below); the
-	   paper style computes into a local first, to check its range */
-	int direct = fn->status && (style == STYLE_ACCURATE || fn->kind >= K_RX);
-	build_named(&c, d, fn, style, prec, o, nm, log, failures);
-	/* entry e goes to cell cell_of(e) */
-	for (int e = 0; e < c.nout; e++) {
-		int k = c.cols ? cell_of(o, e / c.cols, e % c.cols, c.cols) : e;
-		printed[k] = e;
-	}
-	for (int k = 0; k < c.nout; k++)
-		roots[k] = c.root[printed[k]];
-	if (!prove_cells(&c, o, printed, log))
-		(*failures)++;
+	print_ctx_clear(&f->pr);
+	fn_release(&f->c);
+	free(f->dd);
+}
 
-	fprintf(out, "\n/* %s -- %s style.\n   %s.\n   Article %s; derivation: docs/derivation.md#%s */\n",
-		c.name, style == STYLE_PAPER ? "paper" : "accurate", fn->summary, fn->section, fn->anchor);
-	if (!o->library && (o->column_major || o->row_vectors) && c.cols)
-		fprintf(out, "/* %s: m[%s] is row i, column j of %s. */\n", c.name,
+/* The comment and the line that opens the function. */
+static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, const char *each)
+{
+	const fn_spec_t *fn = f->c.fn;
+	char *sig = signature(fn);
+	fprintf(out, "\n/* %s -- %s style.\n   %s.\n   %s%s%s", f->c.name, style_name(f->c.style),
+		fn->summary, each ? "Each point as " : "", each ? each : "", each ? "; article " : "Article ");
+	fputs(fn->section ? fn->section : "", out);
+	if (fn->anchor)
+		fprintf(out, "%sderivation: docs/derivation.md#%s", fn->section ? "; " : "", fn->anchor);
+	fputs(" */\n", out);
+	if (!o->library && (o->column_major || o->row_vectors) && f->c.cols)
+		fprintf(out, "/* %s: m[%s] is row i, column j of %s. */\n", f->c.name,
 			o->column_major ? "j][i" : "i][j", o->row_vectors ? "the transpose (row vectors, v' = v m)" : "the matrix (column vectors, v' = m v)");
 	if (o->qualifier)
 		fprintf(out, "%s ", o->qualifier);
 	if (o->header_only)
 		fputs("static inline ", out);
-	if (o->library && c.t.dd && prec == PREC_DOUBLE)
-		fputs("AXISROT__CLONES ", out);    /* fma in hardware, where the CPU has it */
-	fprintf(out, "%s %s(", fn->status ? "int" : "void", c.name);
-	print_params(out, sig, type, (int)strlen(c.name) + 6);
+	else if (o->library && (fn->batch || (f->dd && f->c.prec == PREC_DOUBLE)))
+		fputs("AXISROT__CLONES ", out);    /* fma and vector units, where the CPU has them */
+	fprintf(out, "%s %s(", fn->check != CHECK_NONE ? "int" : "void", f->c.name);
+	print_params(out, sig, f->type->type, (int)strlen(f->c.name) + 6);
 	fputs(")\n{\n", out);
-	nparams = scalar_params(sig, names);
-	if (fn->status) {
-		fputs("\tif (!(", out);
-		for (int i = 0; i < nparams; i++)
-			fprintf(out, "%sisfinite(%s)", i ? " && " : "", names[i]);
-		fprintf(out, "))\n\t\treturn %sEINVAL;\n", ok);
-		if (fn->kind == K_TWO_POINT)
-			fprintf(out, "\tif (a == d && b == e && c == f)\n\t\treturn %sEZERO;\n", ok);
-		else if (fn->kind == K_T_XZ || fn->kind == K_T_Z)
-			fprintf(out, "\tif (u == 0 && v == 0)\n\t\treturn w == 0 ? %sEZERO : %sEPARALLEL;\n", ok, ok);
-		else
-			fprintf(out, "\tif (u == 0 && v == 0 && w == 0)\n\t\treturn %sEZERO;\n", ok);
-		if (direct) {
-			/* no result can overflow while every position is below
-			   MAX/32: R - I has norm at most 2 and the direction is
-			   normalized; so nothing is checked after the computation */
-			int first = 1;
-			for (int i = 0; i < nparams; i++)
-				if (strchr("abcdefxyz", names[i][0]) && names[i][1] == 0) {
-					if (first)
-						fprintf(out, "\tconst %s lim = %s / 32;\n\tif (!(", type,
-							!strcmp(type, "float") ? "FLT_MAX" : !strcmp(type, "double") ? "DBL_MAX" : "LDBL_MAX");
-					fprintf(out, "%sfabs%s(%s) <= lim", first ? "" : " && ", prec_suffix(prec), names[i]);
-					first = 0;
-				}
-			if (!first)
-				fprintf(out, "))\n\t\treturn %sERANGE;\n", ok);
-		} else {
-			fprintf(out, "\t%s res[%d]", type, c.rows);
-			if (c.cols)
-				fprintf(out, "[%d]", c.cols);
-			fputs(";\n", out);
-		}
-	}
-	for (int k = 0; k < c.nout; k++) {
-		const char *dst = fn->status && !direct ? "res" : target_var;
-		if (c.cols)
-			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d][%d]", dst, k / c.cols, k % c.cols);
-		else
-			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d]", dst, k);
-		lhs[k] = lhs_buf[k];
-	}
-	tree_print(out, &c.t, roots, lhs, c.nout, "\t", strcmp(eval, type) != 0 ? type : NULL);
-	if (style == STYLE_PAPER && fn->status && !fn->unit && fn->kind <= K_TWO_POINT && !c.unsimplified) {
-		/* the article's L = u^2 + v^2 + w^2, unscaled: below MIN/EPSILON its
-		   squares lose bits to underflow, above MAX it is infinite */
-		const char *p = strcmp(eval, "float") == 0 ? "FLT" : strcmp(eval, "double") == 0 ? "DBL" : "LDBL";
-		fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn %sERANGE;\n",
-			p, p, p, ok);
-	}
-	if (fn->status && direct) {
-		fprintf(out, "\treturn %sOK;\n", ok);
-	} else if (fn->status) {
-		const char *cell = c.cols ? "&res[0][0]" : "res", *dst = c.cols ? "&m[0][0]" : "p";
-		fprintf(out, "\tif (!%sfinite%s(%s, %d))\n\t\treturn %sERANGE;\n",
-			o->library ? "axisrot__" : nm->helper, prec_suffix(prec), cell, c.nout, ok);
-		fprintf(out, "\tfor (int i = 0; i < %d; i++)\n\t\t(%s)[i] = (%s)[i];\n\treturn %sOK;\n",
-			c.nout, dst, cell, ok);
-	}
-	fputs("}\n", out);
-	fn_release(&c);
+	free(sig);
 }
 
-/* A batch function: the point function's proved expressions, with what
-   does not depend on the point computed once before the loop. */
-static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t style,
-		       prec_id prec, const emit_opts_t *o, const names_t *nm, proof_log_t *log,
-		       int *failures)
+/* The checks of the inputs, for a function that returns a status: every
+   parameter finite, the direction not zero, and, where positions_bounded,
+   every position at most MAX/32 (then no result overflows: R - I has norm
+   at most 2 and the direction is normalized).  A batch function checks
+   every point too, before anything is written; its scan is comparisons
+   only, so that it vectorizes, and NaN fails them. */
+static void print_checks(FILE *out, const emitted_t *f, const char *ok, int positions_bounded)
 {
-	static const char *const loop[] = {"px", "py", "pz", NULL};
-	static const char *const scalars[] = {"a", "b", "c", "u", "v", "w", "theta"};
-	fn_ctx_t c;
-	const char *type = prec_type(prec), *eval = prec_eval(prec, style);
-	const char *ok = o->library ? "AXISROT_" : nm->status;
-	const char *cast = strcmp(eval, type) != 0 ? type : NULL;
-	const char *big = strcmp(type, "float") == 0 ? "FLT_MAX" : strcmp(type, "double") == 0 ? "DBL_MAX" : "LDBL_MAX";
-	const char *s = prec_suffix(prec);
-	int soa = fn->batch == 2;
-	char *lhs[3], lhs_buf[3][16];
-	build_named(&c, d, fn, style, prec, o, nm, log, failures);
-	fprintf(out, "\n/* %s -- %s style.\n   %s.\n   Each point as %s; article %s; derivation: docs/derivation.md#%s */\n",
-		c.name, style == STYLE_PAPER ? "paper" : "accurate", fn->summary,
-		fn->unit ? "axisrot_line_point_unit" : "axisrot_line_point", fn->section, fn->anchor);
-	if (o->qualifier)
-		fprintf(out, "%s ", o->qualifier);
-	if (o->header_only)
-		fputs("static inline ", out);
-	else if (o->library)
-		fputs("AXISROT__CLONES ", out);    /* vector units, where the CPU has them */
-	fprintf(out, "%s %s(", fn->status ? "int" : "void", c.name);
-	print_params(out, soa ? "T *x, T *y, T *z, size_t n, T a, T b, T c, T u, T v, T w, T theta"
-			      : "T (*out)[3], const T (*in)[3], size_t n, T a, T b, T c, T u, T v, T w, T theta",
-		     type, (int)strlen(c.name) + 6);
-	fputs(")\n{\n", out);
-	if (fn->status) {
-		/* all input, every point included, is checked before anything is
-		   written: a rotation keeps the distance to the line, so no result
-		   overflows while every magnitude stays below MAX/32.  The scan is
-		   comparisons only, so that it vectorizes; NaN fails them too. */
-		const char *X = soa ? "x[i]" : "in[i][0]", *Y = soa ? "y[i]" : "in[i][1]", *Z = soa ? "z[i]" : "in[i][2]";
-		fputs("\tif (!(", out);
-		for (int i = 0; i < 7; i++)
-			fprintf(out, "%sisfinite(%s)", i ? " && " : "", scalars[i]);
-		fprintf(out, "))\n\t\treturn %sEINVAL;\n", ok);
+	const fn_spec_t *fn = f->c.fn;
+	const char *names[FN_MAX_PARAMS], *type = f->type->type, *s = f->type->suffix;
+	int n = fn_params(fn, names), first = 1;
+	if (fn->check == CHECK_NONE)
+		return;
+	fputs("\tif (!(", out);
+	for (int i = 0; i < n; i++)
+		fprintf(out, "%sisfinite(%s)", i ? " && " : "", names[i]);
+	fprintf(out, "))\n\t\treturn %sEINVAL;\n", ok);
+	switch (fn->check) {
+	case CHECK_TWO_POINTS:
+		fprintf(out, "\tif (a == d && b == e && c == f)\n\t\treturn %sEZERO;\n", ok);
+		break;
+	case CHECK_XZ:
+		if (fn_has_role(fn, ROLE_DIRECTION) && strstr(fn->params, "w"))
+			fprintf(out, "\tif (u == 0 && v == 0)\n\t\treturn w == 0 ? %sEZERO : %sEPARALLEL;\n", ok, ok);
+		else    /* a product of the data file's in u and v alone */
+			fprintf(out, "\tif (u == 0 && v == 0)\n\t\treturn %sEZERO;\n", ok);
+		break;
+	default:
 		fprintf(out, "\tif (u == 0 && v == 0 && w == 0)\n\t\treturn %sEZERO;\n", ok);
-		fprintf(out, "\tconst %s lim = %s / 32;\n", type, big);
-		fprintf(out, "\tint out_of_range = !(fabs%s(a) <= lim && fabs%s(b) <= lim && fabs%s(c) <= lim);\n", s, s, s);
+		break;
+	}
+	if (!positions_bounded)
+		return;
+	for (int i = 0; i < n; i++) {
+		role_t r = param_by_name(names[i])->role;
+		if (r != ROLE_POINT && r != ROLE_LINE_POINT && r != ROLE_SECOND_POINT)
+			continue;
+		if (first && fn->batch)
+			fprintf(out, "\tconst %s lim = %s_MAX / 32;\n\tint out_of_range = !(", type, f->type->limits);
+		else if (first)
+			fprintf(out, "\tconst %s lim = %s_MAX / 32;\n\tif (!(", type, f->type->limits);
+		fprintf(out, "%sfabs%s(%s) <= lim", first ? "" : " && ", s, names[i]);
+		first = 0;
+	}
+	if (!fn->batch) {
+		if (!first)
+			fprintf(out, "))\n\t\treturn %sERANGE;\n", ok);
+		return;
+	}
+	{
+		int soa = fn->batch == BATCH_SOA;
+		const char *X = soa ? "x[i]" : "in[i][0]", *Y = soa ? "y[i]" : "in[i][1]", *Z = soa ? "z[i]" : "in[i][2]";
+		fputs(");\n", out);
 		/* in blocks of 8, a fixed count, so that it vectorizes at -O2 */
 		fprintf(out, "\tsize_t k = 0;\n\tfor (; k + 8 <= n; k += 8) {\n\t\tint bad = 0;\n"
 			"\t\tfor (size_t i = k; i < k + 8; i++)\n"
@@ -395,12 +354,92 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 			"\t\t\t\treturn %sEINVAL;\n"
 			"\t\treturn %sERANGE;\n\t}\n", X, Y, Z, ok, ok);
 	}
-	tree_print_part(out, &c.t, c.root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
-	if (style == STYLE_PAPER && fn->status && !c.unsimplified) {
-		const char *p = strcmp(eval, "float") == 0 ? "FLT" : strcmp(eval, "double") == 0 ? "DBL" : "LDBL";
-		fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn %sERANGE;\n",
-			p, p, p, ok);
+}
+
+/* The paper style's check after the computation: the article's L =
+   u^2 + v^2 + w^2, unscaled, loses bits to underflow below MIN/EPSILON and
+   is infinite above MAX. */
+static void print_paper_range(FILE *out, const emitted_t *f, const char *ok)
+{
+	const char *p = f->eval->limits;
+	fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn %sERANGE;\n", p, p, p, ok);
+}
+
+static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t style,
+			  prec_id prec, const emit_opts_t *o, const names_t *nm, proof_log_t *log,
+			  int *failures)
+{
+	emitted_t f;
+	fn_ctx_t *c = &f.c;
+	char lhs_buf[16][16], *lhs[16];
+	const char *target_var = fn->shape == SHAPE_POINT ? "p" : "m", *ok = nm->ok;
+	int printed[16], roots[16];
+	/* the accurate style writes its output directly (see print_checks);
+	   the paper style computes into a local first, to check its range */
+	int direct = fn->check != CHECK_NONE && (style == STYLE_ACCURATE || fn->build == BUILD_ENTRIES);
+	build_named(&f, d, fn, style, prec, o, nm, log, failures);
+	/* entry e goes to cell cell_of(e) */
+	for (int e = 0; e < c->nout; e++) {
+		int k = c->cols ? cell_of(o, e / c->cols, e % c->cols, c->cols) : e;
+		printed[k] = e;
 	}
+	for (int k = 0; k < c->nout; k++)
+		roots[k] = c->root[printed[k]];
+	if (!prove_cells(c, o, printed, log))
+		(*failures)++;
+	print_head(out, &f, o, NULL);
+	print_checks(out, &f, ok, direct);
+	if (fn->check != CHECK_NONE && !direct) {
+		fprintf(out, "\t%s res[%d]", f.type->type, c->rows);
+		if (c->cols)
+			fprintf(out, "[%d]", c->cols);
+		fputs(";\n", out);
+	}
+	for (int k = 0; k < c->nout; k++) {
+		const char *dst = fn->check != CHECK_NONE && !direct ? "res" : target_var;
+		if (c->cols)
+			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d][%d]", dst, k / c->cols, k % c->cols);
+		else
+			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d]", dst, k);
+		lhs[k] = lhs_buf[k];
+	}
+	tree_print(out, &f.pr, roots, lhs, c->nout, "\t", f.eval != f.type ? f.type->type : NULL);
+	if (style == STYLE_PAPER && fn->check != CHECK_NONE && fn->form != FORM_UNIT
+	    && fn->build == BUILD_ROTATION && !c->unsimplified)
+		print_paper_range(out, &f, ok);
+	if (fn->check != CHECK_NONE && direct) {
+		fprintf(out, "\treturn %sOK;\n", ok);
+	} else if (fn->check != CHECK_NONE) {
+		const char *cell = c->cols ? "&res[0][0]" : "res", *dst = c->cols ? "&m[0][0]" : "p";
+		fprintf(out, "\tif (!%sfinite%s(%s, %d))\n\t\treturn %sERANGE;\n",
+			nm->helper, f.type->suffix, cell, c->nout, ok);
+		fprintf(out, "\tfor (int i = 0; i < %d; i++)\n\t\t(%s)[i] = (%s)[i];\n\treturn %sOK;\n",
+			c->nout, dst, cell, ok);
+	}
+	fputs("}\n", out);
+	release_named(&f);
+}
+
+/* A batch function: the point function's proved expressions, with what
+   does not depend on the point computed once before the loop. */
+static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t style,
+		       prec_id prec, const emit_opts_t *o, const names_t *nm, proof_log_t *log,
+		       int *failures)
+{
+	static const char *const loop[] = {"px", "py", "pz", NULL};
+	emitted_t f;
+	fn_ctx_t *c = &f.c;
+	const char *type, *cast, *ok = nm->ok;
+	int soa = fn->batch == BATCH_SOA;
+	char *lhs[3], lhs_buf[3][16];
+	build_named(&f, d, fn, style, prec, o, nm, log, failures);
+	type = f.type->type;
+	cast = f.eval != f.type ? type : NULL;
+	print_head(out, &f, o, fn->form == FORM_UNIT ? "axisrot_line_point_unit" : "axisrot_line_point");
+	print_checks(out, &f, ok, 1);
+	tree_print_part(out, &f.pr, c->root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
+	if (style == STYLE_PAPER && fn->check != CHECK_NONE && !c->unsimplified)
+		print_paper_range(out, &f, ok);
 	/* Blocks of 8 points, read into a local block and computed into a
 	   local result, then copied out: the loops have a fixed count and no
 	   stores through the caller's pointers, so the compiler's cheapest
@@ -426,7 +465,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 			snprintf(lhs_buf[k], sizeof lhs_buf[k], "res[j][%d]", k);
 		lhs[k] = lhs_buf[k];
 	}
-	tree_print_part(out, &c.t, c.root, lhs, 3, "\t\t\t", cast, loop, PRINT_VARIANT);
+	tree_print_part(out, &f.pr, c->root, lhs, 3, "\t\t\t", cast, loop, PRINT_VARIANT);
 	fputs("\t\t}\n", out);
 	if (soa)
 		fputs("\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tx[i + j] = rx[j];\n"
@@ -448,12 +487,12 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 			snprintf(lhs_buf[k], sizeof lhs_buf[k], "out[i][%d]", k);
 		lhs[k] = lhs_buf[k];
 	}
-	tree_print_part(out, &c.t, c.root, lhs, 3, "\t\t", cast, loop, PRINT_VARIANT);
+	tree_print_part(out, &f.pr, c->root, lhs, 3, "\t\t", cast, loop, PRINT_VARIANT);
 	fputs("\t}\n", out);
-	if (fn->status)
+	if (fn->check != CHECK_NONE)
 		fprintf(out, "\treturn %sOK;\n", ok);
 	fputs("}\n", out);
-	fn_release(&c);
+	release_named(&f);
 }
 
 /* The helpers a caller's file needs, in place of axisrot-internal.h. */
@@ -461,21 +500,25 @@ static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 {
 	const char *q = o->qualifier ? o->qualifier : "";
 	const char *sp = o->qualifier ? " " : "";
-	static const char *const codes[] = {"OK 0", "EZERO 1", "EINVAL 2", "ERANGE 3", "EPARALLEL 4"};
+	static const struct {
+		const char *name;
+		int value;
+	} codes[] = {{"OK", 0}, {"EZERO", 1}, {"EINVAL", 2}, {"ERANGE", 3}, {"EPARALLEL", 4}};
 	fputs("\n/* Status: 0 on success; on an error the output is left untouched. */\n", out);
-	for (size_t i = 0; i < sizeof codes / sizeof codes[0]; i++) {
-		char name[64];
-		snprintf(name, sizeof name, "%s%s", nm->status, codes[i]);
-		*strchr(name, ' ') = 0;
-		fprintf(out, "#ifndef %s\n#define %s%s\n#endif\n", name, nm->status, codes[i]);
-	}
+	for (size_t i = 0; i < sizeof codes / sizeof codes[0]; i++)
+		fprintf(out, "#ifndef %s%s\n#define %s%s %d\n#endif\n", nm->status, codes[i].name,
+			nm->status, codes[i].name, codes[i].value);
 	for (int p = 0; p < NPRECS; p++) {
-		const char *t = prec_type((prec_id)p), *s = prec_suffix((prec_id)p);
-		/* the double helpers serve float, evaluated in double */
-		if (!((o->types >> p) & 1) && !(p == PREC_DOUBLE && (o->types & (1 << PREC_FLOAT))))
+		const char *t = precs[p].type, *s = precs[p].suffix;
+		int low = precs[p].scale_min;
+		/* the helpers of the type the accurate style evaluates in serve
+		   the types evaluated in it */
+		int needed = (o->types >> p) & 1;
+		for (int q2 = 0; q2 < NPRECS; q2++)
+			needed |= ((o->types >> q2) & 1) && precs[q2].accurate_eval == (prec_id)p;
+		if (!needed)
 			continue;
-		int low = p == PREC_LONG_DOUBLE ? -16380 : -1020;
-		if (p != PREC_FLOAT)
+		if (precs[p].accurate_eval == (prec_id)p)
 			fprintf(out, "\n/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least\n"
 				"   %d: it scales the direction exactly, its largest component into\n"
 				"   [0.5, 1) */\n"
@@ -492,19 +535,38 @@ static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 	}
 }
 
+static void emit_one(FILE *out, derivation_t *d, const fn_spec_t *fn, prec_id p, const emit_opts_t *o,
+		     const names_t *nm, proof_log_t *log, int *failures)
+{
+	if (!emit_selects(o, fn))
+		return;
+	for (int s = 0; s < NSTYLES; s++) {
+		if (!(o->styles & fn->styles & STYLE_BIT(s)))
+			continue;
+		if (fn->batch)
+			emit_batch(out, d, fn, (style_t)s, p, o, nm, log, failures);
+		else
+			emit_function(out, d, fn, (style_t)s, p, o, nm, log, failures);
+	}
+}
+
 int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner, proof_log_t *log)
 {
-	int failures = 0;
+	int failures = 0, nuser = 0;
 	names_t nm;
-	char guard[80];
+	char *guard;
+	fn_spec_t *user = NULL;
+	if (!o->library && !fn_user_products(d, &user, &nuser))
+		return 1;
 	make_names(&nm, o);
-	snprintf(guard, sizeof guard, "%sROTATIONS_H", nm.status);
+	guard = xmalloc(strlen(nm.status) + 16);
+	sprintf(guard, "%sROTATIONS_H", nm.status);
 	fprintf(out, "/* Generated by `%s`; do not edit. */\n", banner);
 	if (o->library) {
 		fprintf(out, "/* axisrot, %s precision: the rotations of G. Murray, \"Rotation About an\n"
 			"   Arbitrary Axis in 3 Dimensions\", derived from gen/murray.txt.  Every\n"
 			"   expression below was proved equal to the product of the article's step\n"
-			"   matrices when it was generated. */\n", prec_type(PREC_DOUBLE + __builtin_ctz((unsigned)o->types)));
+			"   matrices when it was generated. */\n", precs[__builtin_ctz((unsigned)o->types)].type);
 		fputs("#include <float.h>\n#include <math.h>\n\n#include \"axisrot.h\"\n#include \"axisrot-internal.h\"\n", out);
 		print_dd_helpers(out, o, "axisrot__");
 	} else {
@@ -522,20 +584,15 @@ int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner,
 	for (int p = 0; p < NPRECS; p++) {
 		if (!((o->types >> p) & 1))
 			continue;
-		for (int i = 0; i < fn_count; i++) {
-			if (!emit_selects(o, &fn_catalog[i]))
-				continue;
-			for (int s = 0; s < 2; s++) {
-				if (!((o->styles >> s) & 1) || (s != STYLE_ACCURATE && !fn_catalog[i].both_styles))
-					continue;
-				if (fn_catalog[i].batch)
-					emit_batch(out, d, &fn_catalog[i], (style_t)s, (prec_id)p, o, &nm, log, &failures);
-				else
-					emit_function(out, d, &fn_catalog[i], (style_t)s, (prec_id)p, o, &nm, log, &failures);
-			}
-		}
+		for (int i = 0; i < fn_count; i++)
+			emit_one(out, d, &fn_catalog[i], (prec_id)p, o, &nm, log, &failures);
+		for (int i = 0; i < nuser; i++)
+			emit_one(out, d, &user[i], (prec_id)p, o, &nm, log, &failures);
 	}
 	if (o->header_only)
 		fprintf(out, "\n#endif /* %s */\n", guard);
+	free(guard);
+	free_names(&nm);
+	fn_user_products_free(user, nuser);
 	return failures;
 }

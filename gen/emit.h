@@ -1,6 +1,6 @@
-/* emit -- C text: each function of the catalog, built and proved by
-   build.c, printed with its checks in the library's conventions or in the
-   caller's */
+/* emit -- C text: each function of the catalog and each product of the
+   data file, built and proved by build.c, printed with its checks in the
+   library's conventions or in the caller's */
 #ifndef AXISROT_GEN_EMIT_H
 #define AXISROT_GEN_EMIT_H
 
@@ -8,15 +8,13 @@
 
 #include "build.h"
 
-#define EMIT_MAX_ONLY 32
-
 typedef struct {
 	int library;            /* the library's own file: axisrot.h, paper_ names */
 	const char *prefix;     /* of the function names; "axisrot_" */
 	int types;              /* bit p: precision p */
 	int styles;             /* bit s: style s */
 	int forms;              /* bit 0: general, bit 1: unit; 0: everything */
-	const char *only[EMIT_MAX_ONLY];
+	const char **only;      /* --only: the functions' names, or NULL */
 	int nonly;
 	int column_major;       /* m[j][i] holds row i, column j */
 	int row_vectors;        /* v' = v M: the transpose of the article's M */
@@ -31,11 +29,9 @@ typedef struct {
 void emit_opts_library(emit_opts_t *o);
 /* A caller's defaults: every function, accurate style, double. */
 void emit_opts_user(emit_opts_t *o);
-/* Is the function selected by --only and --form?  0 if --only names a
-   function that does not exist (see emit_check_only). */
+/* Is the function selected by --only and --form (and, for the library,
+   one of the catalog's)? */
 int emit_selects(const emit_opts_t *o, const fn_spec_t *fn);
-/* The first name of --only that is no function, or NULL. */
-const char *emit_check_only(const emit_opts_t *o);
 
 /* Write the source.  banner is the first line's command.  log (or NULL)
    gets one line per function's proof.  Returns the number of functions

@@ -9,6 +9,7 @@
 #include "display.h"
 #include "doc.h"
 #include "emit.h"
+#include "listing.h"
 #include "prove.h"
 #include "util.h"
 
@@ -18,6 +19,8 @@ static const char usage[] =
 	"       axisrot-gen derive --format markdown|latex|latex-body [-o FILE] DATA PUBLISHED\n"
 	"       axisrot-gen expr --matrix NAME --entry I[,J] [--format c|latex|text]\n"
 	"                        [--style accurate|paper] [--type TYPE] DATA\n"
+	"       axisrot-gen header [-o FILE] TEMPLATE\n"
+	"       axisrot-gen catalog --format c|markdown [-o FILE]\n"
 	"       axisrot-gen --help\n"
 	"\n"
 	"DATA is the article's step matrices (gen/murray.txt).\n"
@@ -27,7 +30,8 @@ static const char usage[] =
 	"    --type double|float|long-double   (repeat, or a comma list; default double)\n"
 	"    --style accurate|paper     (repeat for both; default accurate)\n"
 	"    --form general|unit        the line and axis functions of that form only\n"
-	"    --only NAME,...            just these (line_matrix, line_point_unit, rx, ...)\n"
+	"    --only NAME,...            just these functions (see NAME below), or a\n"
+	"                               product of DATA that the catalog does not have\n"
 	"    --prefix NAME              of the names (default axisrot_); status codes\n"
 	"                               and helpers take it too (NAME_OK, ...)\n"
 	"    --layout row-major|column-major   storage of m (column-major: m[j][i])\n"
@@ -45,16 +49,28 @@ static const char usage[] =
 	"  derive  write the whole derivation, in the order of the article, as\n"
 	"          Markdown, a standalone LaTeX document, or a LaTeX body to \\input\n"
 	"  expr    print one entry of a matrix or point function as the code computes\n"
-	"          it, with the symbols it uses: NAME is line-matrix, unit-line-matrix,\n"
-	"          line-point, unit-line-point, axis-matrix, unit-axis-matrix,\n"
-	"          axis-point, unit-axis-point, two-point-matrix, rx, ry, rz, xyz,\n"
-	"          zyx, t-p1, t-xz or t-z; a point's entry is one number (1 to 3)\n";
+	"          it, with the symbols it uses; a point's entry is one number (1 to 3)\n"
+	"  header  the library's header: TEMPLATE (src/axisrot.h.in) with each\n"
+	"          '@functions STYLE GROUP@' line replaced by the declarations\n"
+	"  catalog the catalog of functions as the X-macro table of the tests, the\n"
+	"          audit and the benchmark (c), or as the docs' table (markdown)\n"
+	"\n"
+	"NAME, of --only and --matrix, is one of the library's functions:\n";
+
+/* The usage, with the catalog's names. */
+static void print_usage(FILE *out)
+{
+	fputs(usage, out);
+	fputs("  ", out);
+	fn_print_names(out, ", ");
+	fputs("\n", out);
+}
 
 static int usage_error(const char *msg)
 {
 	if (msg)
 		fprintf(stderr, "axisrot-gen: %s\n", msg);
-	fputs(usage, stderr);
+	print_usage(stderr);
 	return 2;
 }
 
@@ -180,7 +196,8 @@ static int cmd_expr(int argc, char **argv)
 {
 	const char *matrix = NULL, *entry = NULL, *format = "text", *data = NULL;
 	style_t style = STYLE_ACCURATE;
-	int prec = PREC_DOUBLE, i = 0, j = 0, index;
+	const prec_t *prec = &precs[PREC_DOUBLE];
+	int i = 0, j = 0, index;
 	const fn_spec_t *fn;
 	derivation_t d;
 	fn_ctx_t c;
@@ -197,8 +214,8 @@ static int cmd_expr(int argc, char **argv)
 				return usage_error("--style takes accurate or paper");
 			style = strcmp(s, "paper") == 0 ? STYLE_PAPER : STYLE_ACCURATE;
 		} else if (k + 1 < argc && strcmp(argv[k], "--type") == 0) {
-			prec = prec_lookup(argv[++k]);
-			if (prec < 0)
+			prec = prec_by_option(argv[++k]);
+			if (!prec)
 				return usage_error("--type takes double, float or long-double");
 		} else if (argv[k][0] != '-' && !data)
 			data = argv[k];
@@ -209,18 +226,22 @@ static int cmd_expr(int argc, char **argv)
 		return usage_error("expr needs --matrix, --entry and the data file");
 	if (strcmp(format, "c") && strcmp(format, "latex") && strcmp(format, "text"))
 		return usage_error("--format takes c, latex or text");
-	fn = fn_by_anchor(matrix);
-	if (!fn)
-		return usage_error("expr: unknown --matrix");
+	fn = fn_by_name(matrix);
+	if (!fn) {
+		fprintf(stderr, "axisrot-gen: expr: no function named '%s'; the functions are ", matrix);
+		fn_print_names(stderr, ", ");
+		fputc('\n', stderr);
+		return usage_error(NULL);
+	}
 	if (sscanf(entry, "%d,%d", &i, &j) < 1)
 		return usage_error("--entry takes I,J for a matrix or I for a point");
-	if (!fn->both_styles)
+	if (!(fn->styles & STYLE_BIT(style)))
 		style = STYLE_ACCURATE;
 	if (!derive(&d, data)) {
 		derivation_clear(&d);
 		return 1;
 	}
-	fn_build(&c, &d, fn, style, (prec_id)prec);
+	fn_build(&c, &d, fn, style, (prec_id)(prec - precs), NULL);
 	index = c.cols ? (i - 1) * c.cols + (j - 1) : i - 1;
 	if (i < 1 || (c.cols ? (j < 1 || i > c.rows || j > c.cols) : (j != 0 || i > 3))) {
 		fn_release(&c);
@@ -235,16 +256,21 @@ static int cmd_expr(int argc, char **argv)
 	}
 	if (strcmp(format, "c") == 0) {
 		char lhs[32], *l = lhs;
+		const prec_t *eval = prec_eval((prec_id)(prec - precs), style);
+		print_ctx_t pr;
+		print_ctx_init(&pr, &c.t, eval);
+		if (eval != prec)
+			pr.cast = eval->type;
 		if (c.cols)
 			snprintf(lhs, sizeof lhs, "m[%d][%d]", i - 1, j - 1);
 		else
 			snprintf(lhs, sizeof lhs, "p[%d]", i - 1);
-		tree_print(stdout, &c.t, &c.root[index], &l, 1, "",
-			   strcmp(prec_eval((prec_id)prec, style), prec_type((prec_id)prec)) ? prec_type((prec_id)prec) : NULL);
+		tree_print(stdout, &pr, &c.root[index], &l, 1, "", eval != prec ? prec->type : NULL);
+		print_ctx_clear(&pr);
 	} else {
 		fmt_t f = strcmp(format, "latex") == 0 ? FMT_LATEX : FMT_TEXT;
 		symbol_fn sym = display_symbol;
-		int deps[64], n = display_named_deps(&c.t, &c.root[index], 1, deps, 64);
+		int n, *deps = display_named_deps(&c.t, &c.root[index], 1, &n);
 		for (int k = 0; k < n; k++) {
 			text_t b;
 			if (deps[k] == c.root[index])
@@ -264,6 +290,7 @@ static int cmd_expr(int argc, char **argv)
 				printf("%c' = %s\n", "xyz"[i - 1], b.s);
 			text_clear(&b);
 		}
+		free(deps);
 	}
 	fn_release(&c);
 	derivation_clear(&d);
@@ -280,32 +307,60 @@ static int is_identifier(const char *s)
 	return 1;
 }
 
-/* The copies of the --only lists (argv stays whole for the banner): kept
-   to exit, and freed then. */
-static char *only_lists[EMIT_MAX_ONLY];
+/* The copies of the --only lists (argv stays whole for the banner), and
+   the array of names: kept to exit, and freed then. */
+static char **only_lists;
 static int nonly_lists;
+static const char **only_names;
 
 static void free_only_lists(void)
 {
 	while (nonly_lists > 0)
 		free(only_lists[--nonly_lists]);
+	free(only_lists);
+	free((void *)only_names);
 }
 
 /* Split a comma list into o->only. */
-static int add_only(emit_opts_t *o, const char *arg)
+static void add_only(emit_opts_t *o, const char *arg)
 {
 	char *list;
-	if (nonly_lists == EMIT_MAX_ONLY)
-		return 0;
 	if (nonly_lists == 0)
 		atexit(free_only_lists);
+	only_lists = xrealloc(only_lists, (size_t)(nonly_lists + 1) * sizeof *only_lists);
 	list = only_lists[nonly_lists++] = xstrdup(arg);
 	for (char *p = strtok(list, ","); p; p = strtok(NULL, ",")) {
-		if (o->nonly == EMIT_MAX_ONLY)
-			return 0;
-		o->only[o->nonly++] = p;
+		only_names = xrealloc((void *)only_names, (size_t)(o->nonly + 1) * sizeof *only_names);
+		only_names[o->nonly++] = p;
 	}
-	return 1;
+	o->only = only_names;
+}
+
+/* Every name of --only is a function: the catalog's, or a product of the
+   data file's own.  Returns 0 after a usage error naming the valid ones. */
+static int check_only(const emit_opts_t *o, derivation_t *d)
+{
+	fn_spec_t *user = NULL;
+	int nuser = 0, ok = 1;
+	if (!fn_user_products(d, &user, &nuser))
+		return 0;
+	for (int k = 0; k < o->nonly && ok; k++) {
+		int found = fn_by_name(o->only[k]) != NULL;
+		for (int i = 0; i < nuser; i++)
+			found |= strcmp(user[i].name, o->only[k]) == 0;
+		if (!found) {
+			fprintf(stderr, "axisrot-gen: --only: no function named '%s'; the functions are ", o->only[k]);
+			fn_print_names(stderr, ", ");
+			for (int i = 0; i < nuser; i++)
+				fprintf(stderr, ", %s", user[i].name);
+			fputc('\n', stderr);
+			ok = 0;
+		}
+	}
+	fn_user_products_free(user, nuser);
+	if (!ok)
+		usage_error(NULL);
+	return ok;
 }
 
 /* The options of `c` (and of `verify`, which proves what `c` would emit):
@@ -331,23 +386,24 @@ static int parse_c_options(int argc, char **argv, int from, emit_opts_t *o, cons
 			usage_error("an option needs a value");
 			return 0;
 		} else if (strcmp(a, "--type") == 0) {
-			char buf[64];
-			snprintf(buf, sizeof buf, "%s", argv[++i]);
+			char *buf = xstrdup(argv[++i]);
 			for (char *p = strtok(buf, ","); p; p = strtok(NULL, ",")) {
-				int p_ = prec_lookup(p);
-				if (p_ < 0) {
+				const prec_t *p_ = prec_by_option(p);
+				if (!p_) {
+					free(buf);
 					usage_error("--type takes double, float or long-double");
 					return 0;
 				}
-				types |= 1 << p_;
+				types |= 1 << (p_ - precs);
 			}
+			free(buf);
 		} else if (strcmp(a, "--style") == 0) {
 			i++;
 			if (strcmp(v, "accurate") && strcmp(v, "paper")) {
 				usage_error("--style takes accurate or paper");
 				return 0;
 			}
-			styles |= 1 << (strcmp(v, "paper") == 0 ? STYLE_PAPER : STYLE_ACCURATE);
+			styles |= STYLE_BIT(strcmp(v, "paper") == 0 ? STYLE_PAPER : STYLE_ACCURATE);
 		} else if (strcmp(a, "--form") == 0) {
 			i++;
 			if (strcmp(v, "general") && strcmp(v, "unit")) {
@@ -364,10 +420,7 @@ static int parse_c_options(int argc, char **argv, int from, emit_opts_t *o, cons
 			}
 			user = 1;
 		} else if (strcmp(a, "--only") == 0) {
-			if (!add_only(o, argv[++i])) {
-				usage_error("--only names too many functions");
-				return 0;
-			}
+			add_only(o, argv[++i]);
 			user = 1;
 		} else if (strcmp(a, "--layout") == 0) {
 			i++;
@@ -412,11 +465,6 @@ static int parse_c_options(int argc, char **argv, int from, emit_opts_t *o, cons
 	}
 	if (types)
 		o->types = types;
-	if (emit_check_only(o)) {
-		fprintf(stderr, "axisrot-gen: --only: no function named %s\n", emit_check_only(o));
-		usage_error(NULL);
-		return 0;
-	}
 	if (customized)
 		*customized = library || user || types || styles;
 	return 1;
@@ -437,6 +485,10 @@ static int cmd_c(int argc, char **argv)
 	if (!derive(&d, files[0])) {
 		derivation_clear(&d);
 		return 1;
+	}
+	if (!check_only(&o, &d)) {
+		derivation_clear(&d);
+		return error_count() ? 1 : 2;
 	}
 	{
 		proof_log_t quiet = {NULL, 0, 0};
@@ -473,6 +525,10 @@ static int cmd_verify(int argc, char **argv)
 		derivation_clear(&d);
 		return 1;
 	}
+	if (!check_only(&o, &d)) {
+		derivation_clear(&d);
+		return error_count() ? 1 : 2;
+	}
 	sink = fopen("/dev/null", "w");
 	if (!sink)
 		fatal("cannot open /dev/null");
@@ -499,12 +555,64 @@ static int cmd_verify(int argc, char **argv)
 	return log.failed ? 1 : 0;
 }
 
+static int cmd_header(int argc, char **argv)
+{
+	const char *outpath = NULL, *template_file = NULL;
+	char *banner, *tmp = NULL;
+	FILE *out;
+	int ok;
+	for (int i = 2; i < argc; i++) {
+		if (strcmp(argv[i], "-o") == 0 && i + 1 < argc)
+			outpath = argv[++i];
+		else if (argv[i][0] == '-' || template_file)
+			return usage_error("header: unknown option or extra file");
+		else
+			template_file = argv[i];
+	}
+	if (!template_file)
+		return usage_error("header needs the template (src/axisrot.h.in)");
+	out = open_output(outpath, &tmp);
+	if (!out)
+		return 1;
+	banner = join_command(argc, argv);
+	ok = listing_header(out, template_file, banner);
+	free(banner);
+	return close_output(out, outpath, tmp, ok) ? 0 : 1;
+}
+
+static int cmd_catalog(int argc, char **argv)
+{
+	const char *outpath = NULL, *format = NULL;
+	char *banner, *tmp = NULL;
+	FILE *out;
+	for (int i = 2; i < argc; i++) {
+		if (strcmp(argv[i], "-o") == 0 && i + 1 < argc)
+			outpath = argv[++i];
+		else if (strcmp(argv[i], "--format") == 0 && i + 1 < argc)
+			format = argv[++i];
+		else
+			return usage_error("catalog: unknown option");
+	}
+	if (!format || (strcmp(format, "c") && strcmp(format, "markdown")))
+		return usage_error("catalog needs --format c or markdown");
+	out = open_output(outpath, &tmp);
+	if (!out)
+		return 1;
+	banner = join_command(argc, argv);
+	if (strcmp(format, "c") == 0)
+		listing_table(out, banner);
+	else
+		listing_markdown(out, banner);
+	free(banner);
+	return close_output(out, outpath, tmp, 1) ? 0 : 1;
+}
+
 int main(int argc, char **argv)
 {
 	if (argc < 2)
 		return usage_error(NULL);
 	if (strcmp(argv[1], "--help") == 0) {
-		fputs(usage, stdout);
+		print_usage(stdout);
 		return 0;
 	}
 	if (strcmp(argv[1], "c") == 0)
@@ -515,5 +623,9 @@ int main(int argc, char **argv)
 		return cmd_derive(argc, argv);
 	if (strcmp(argv[1], "expr") == 0)
 		return cmd_expr(argc, argv);
+	if (strcmp(argv[1], "header") == 0)
+		return cmd_header(argc, argv);
+	if (strcmp(argv[1], "catalog") == 0)
+		return cmd_catalog(argc, argv);
 	return usage_error("unknown command");
 }

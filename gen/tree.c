@@ -8,19 +8,52 @@
 
 #include "util.h"
 
-void tree_init(tree_t *t, const rel_t *rel, const char *ftype)
+static unsigned long hash_node(node_op op, int a, int b, int c, const char *text, const mpq_t q)
+{
+	unsigned long h = 14695981039346656037UL;
+	const int parts[4] = {(int)op, a, b, c};
+	for (int i = 0; i < 4; i++)
+		h = (h ^ (unsigned long)(unsigned)parts[i]) * 1099511628211UL;
+	for (const char *s = text; s && *s; s++)
+		h = (h ^ (unsigned char)*s) * 1099511628211UL;
+	if (op == N_CONST)
+		h = (h ^ mpz_get_ui(mpq_numref(q)) ^ (mpz_get_ui(mpq_denref(q)) << 7)
+		     ^ (unsigned long)(mpq_sgn(q) + 1)) * 1099511628211UL;
+	return h;
+}
+
+static int same_text(const char *a, const char *b)
+{
+	return (!a && !b) || (a && b && strcmp(a, b) == 0);
+}
+
+static int node_is(const node_t *n, node_op op, int a, int b, int c, const char *text, const mpq_t q)
+{
+	return n->op == op && n->a == a && n->b == b && n->c == c && same_text(n->text, text)
+	       && (op != N_CONST || mpq_equal(n->q, q));
+}
+
+static void rehash(tree_t *t)
+{
+	size_t size = t->nslots ? 2 * t->nslots : 256;
+	free(t->slot);
+	t->slot = xmalloc(size * sizeof *t->slot);
+	for (size_t i = 0; i < size; i++)
+		t->slot[i] = -1;
+	t->nslots = size;
+	for (int id = 0; id < t->count; id++) {
+		node_t *n = &t->n[id];
+		size_t k = hash_node(n->op, n->a, n->b, n->c, n->text, n->q) & (size - 1);
+		while (t->slot[k] >= 0)
+			k = (k + 1) & (size - 1);
+		t->slot[k] = id;
+	}
+}
+
+void tree_init(tree_t *t, const rel_t *rel)
 {
 	memset(t, 0, sizeof *t);
-	t->sincos_of = -1;
 	t->rel = rel;
-	t->ftype = ftype;
-	t->helper = "axisrot__";
-	if (strcmp(ftype, "long double") == 0)
-		t->fsuffix = "l", t->csuffix = "L";
-	else if (strcmp(ftype, "float") == 0)
-		t->fsuffix = "f", t->csuffix = "f";
-	else
-		t->fsuffix = t->csuffix = "";
 }
 
 void tree_clear(tree_t *t)
@@ -29,31 +62,29 @@ void tree_clear(tree_t *t)
 		free(t->n[i].text);
 		free(t->n[i].name);
 		mpq_clear(t->n[i].q);
-		rat_clear(t->n[i].value);
+		rat_clear(t->v[i].value);
 	}
 	free(t->n);
-	t->n = NULL;
-	t->count = t->alloc = 0;
-}
-
-static int same_text(const char *a, const char *b)
-{
-	return (!a && !b) || (a && b && strcmp(a, b) == 0);
+	free(t->v);
+	free(t->slot);
+	memset(t, 0, sizeof *t);
 }
 
 /* The node (op, a, b, c, text, q) if it exists, else a new one. */
 static int intern(tree_t *t, node_op op, int a, int b, int c, const char *text, const mpq_t q)
 {
 	node_t *n;
-	for (int i = 0; i < t->count; i++) {
-		n = &t->n[i];
-		if (n->op == op && n->a == a && n->b == b && n->c == c && same_text(n->text, text)
-		    && (op != N_CONST || mpq_equal(n->q, q)))
-			return i;
-	}
+	size_t k;
+	if (2 * (size_t)(t->count + 1) > t->nslots)
+		rehash(t);
+	k = hash_node(op, a, b, c, text, q) & (t->nslots - 1);
+	for (; t->slot[k] >= 0; k = (k + 1) & (t->nslots - 1))
+		if (node_is(&t->n[t->slot[k]], op, a, b, c, text, q))
+			return t->slot[k];
 	if (t->count == t->alloc) {
 		t->alloc = t->alloc ? 2 * t->alloc : 64;
 		t->n = xrealloc(t->n, (size_t)t->alloc * sizeof *t->n);
+		t->v = xrealloc(t->v, (size_t)t->alloc * sizeof *t->v);
 	}
 	n = &t->n[t->count];
 	memset(n, 0, sizeof *n);
@@ -65,23 +96,41 @@ static int intern(tree_t *t, node_op op, int a, int b, int c, const char *text, 
 	mpq_init(n->q);
 	if (q)
 		mpq_set(n->q, q);
-	rat_init(n->value);
+	t->v[t->count].known = 0;
+	rat_init(t->v[t->count].value);
+	t->slot[k] = t->count;
 	return t->count++;
+}
+
+rat_srcptr tree_value(const tree_t *t, int node)
+{
+	return t->v[node].known ? t->v[node].value : NULL;
+}
+
+int tree_same(const tree_t *s, int x, const tree_t *t, int y)
+{
+	const node_t *m = &s->n[x], *n = &t->n[y];
+	if (m->op != n->op || !same_text(m->text, n->text) || (m->op == N_CONST && !mpq_equal(m->q, n->q)))
+		return 0;
+	if ((m->a < 0) != (n->a < 0) || (m->b < 0) != (n->b < 0) || (m->c < 0) != (n->c < 0))
+		return 0;
+	return (m->a < 0 || tree_same(s, m->a, t, n->a)) && (m->b < 0 || tree_same(s, m->b, t, n->b))
+	       && (m->c < 0 || tree_same(s, m->c, t, n->c));
 }
 
 /* Compute the value of a binary node from its operands. */
 static void value_binary(tree_t *t, int id)
 {
 	node_t *n = &t->n[id];
-	node_t *x = &t->n[n->a], *y = &t->n[n->b];
-	if (!x->has_value || !y->has_value)
+	value_t *r = &t->v[id], *x = &t->v[n->a], *y = &t->v[n->b];
+	if (!x->known || !y->known)
 		return;
 	switch (n->op) {
-	case N_ADD: rat_add(n->value, x->value, y->value); break;
-	case N_SUB: rat_sub(n->value, x->value, y->value); break;
-	case N_MUL: rat_mul(n->value, x->value, y->value); break;
+	case N_ADD: rat_add(r->value, x->value, y->value); break;
+	case N_SUB: rat_sub(r->value, x->value, y->value); break;
+	case N_MUL: rat_mul(r->value, x->value, y->value); break;
 	case N_DIV:
-		if (!rat_div(n->value, x->value, y->value)) {
+		if (!rat_div(r->value, x->value, y->value)) {
 			fprintf(stderr, "axisrot-gen: internal: divisor without a monomial value\n");
 			t->failed = 1;
 			return;
@@ -89,8 +138,8 @@ static void value_binary(tree_t *t, int id)
 		break;
 	default: return;
 	}
-	rat_normalize(n->value, t->rel);
-	n->has_value = 1;
+	rat_normalize(r->value, t->rel);
+	r->known = 1;
 }
 
 static int binary(tree_t *t, node_op op, int a, int b)
@@ -102,7 +151,7 @@ static int binary(tree_t *t, node_op op, int a, int b)
 		b = s;
 	}
 	id = intern(t, op, a, b, -1, NULL, NULL);
-	if (!t->n[id].has_value)
+	if (!t->v[id].known)
 		value_binary(t, id);
 	return id;
 }
@@ -110,9 +159,9 @@ static int binary(tree_t *t, node_op op, int a, int b)
 int tree_param(tree_t *t, const char *cname, int var)
 {
 	int id = intern(t, N_PARAM, -1, -1, -1, cname, NULL);
-	if (var >= 0 && !t->n[id].has_value) {
-		rat_set_var(t->n[id].value, var);
-		t->n[id].has_value = 1;
+	if (var >= 0 && !t->v[id].known) {
+		rat_set_var(t->v[id].value, var);
+		t->v[id].known = 1;
 	}
 	return id;
 }
@@ -120,9 +169,9 @@ int tree_param(tree_t *t, const char *cname, int var)
 int tree_const_q(tree_t *t, const mpq_t q)
 {
 	int id = intern(t, N_CONST, -1, -1, -1, NULL, q);
-	if (!t->n[id].has_value) {
-		poly_set_q(t->n[id].value->num, q);
-		t->n[id].has_value = 1;
+	if (!t->v[id].known) {
+		poly_set_q(t->v[id].value->num, q);
+		t->v[id].known = 1;
 	}
 	return id;
 }
@@ -146,9 +195,9 @@ int tree_div(tree_t *t, int a, int b) { return binary(t, N_DIV, a, b); }
 int tree_neg(tree_t *t, int a)
 {
 	int id = intern(t, N_NEG, a, -1, -1, NULL, NULL);
-	if (!t->n[id].has_value && t->n[a].has_value) {
-		rat_neg(t->n[id].value, t->n[a].value);
-		t->n[id].has_value = 1;
+	if (!t->v[id].known && t->v[a].known) {
+		rat_neg(t->v[id].value, t->v[a].value);
+		t->v[id].known = 1;
 	}
 	return id;
 }
@@ -156,27 +205,28 @@ int tree_neg(tree_t *t, int a)
 static void declare_checked(tree_t *t, int id, rat_srcptr value, int square_of_args)
 {
 	node_t *n = &t->n[id];
-	if (n->has_value)
+	value_t *r = &t->v[id];
+	if (r->known)
 		return;
-	rat_set(n->value, value);
-	rat_normalize(n->value, t->rel);
-	n->has_value = 1;
+	rat_set(r->value, value);
+	rat_normalize(r->value, t->rel);
+	r->known = 1;
 	if (square_of_args) {
 		/* value^2 must equal a (sqrt) or a^2 + b^2 (hypot) */
 		rat_t sq, arg, t2;
+		int args_known = t->v[n->a].known && (n->b < 0 || t->v[n->b].known);
 		rat_init(sq);
 		rat_init(arg);
 		rat_init(t2);
-		rat_mul(sq, n->value, n->value);
-		if (n->b < 0) {
-			rat_set(arg, t->n[n->a].value);
-		} else {
-			rat_mul(arg, t->n[n->a].value, t->n[n->a].value);
-			rat_mul(t2, t->n[n->b].value, t->n[n->b].value);
+		rat_mul(sq, r->value, r->value);
+		if (args_known && n->b < 0) {
+			rat_set(arg, t->v[n->a].value);
+		} else if (args_known) {
+			rat_mul(arg, t->v[n->a].value, t->v[n->a].value);
+			rat_mul(t2, t->v[n->b].value, t->v[n->b].value);
 			rat_add(arg, arg, t2);
 		}
-		if (!t->n[n->a].has_value || (n->b >= 0 && !t->n[n->b].has_value)
-		    || !rat_equal_mod(sq, arg, t->rel)) {
+		if (!args_known || !rat_equal_mod(sq, arg, t->rel)) {
 			fprintf(stderr, "axisrot-gen: cannot prove %s(...) = ", n->text);
 			rat_fprint(stderr, value);
 			fputc('\n', stderr);
@@ -191,7 +241,7 @@ static void declare_checked(tree_t *t, int id, rat_srcptr value, int square_of_a
 int tree_call(tree_t *t, const char *fn, int a, int var)
 {
 	int id = intern(t, N_CALL, a, -1, -1, fn, NULL);
-	if (var >= 0 && !t->n[id].has_value) {
+	if (var >= 0 && !t->v[id].known) {
 		rat_t v;
 		rat_init(v);
 		rat_set_var(v, var);
@@ -211,24 +261,24 @@ int tree_call_valued(tree_t *t, const char *fn, int a, int b, rat_srcptr value)
 int tree_scale(tree_t *t, int a, int b, int c)
 {
 	int id = intern(t, N_SCALE, a, b, c, NULL, NULL);
-	if (!t->n[id].has_value) {
-		rat_set_var(t->n[id].value, V_sigma);
-		t->n[id].has_value = 1;
+	if (!t->v[id].known) {
+		rat_set_var(t->v[id].value, V_sigma);
+		t->v[id].known = 1;
 	}
 	return id;
 }
 
 int tree_declare(tree_t *t, int node, rat_srcptr value)
 {
-	node_t *n = &t->n[node];
-	if (!n->has_value || !rat_equal_mod(n->value, value, t->rel)) {
+	value_t *r = &t->v[node];
+	if (!r->known || !rat_equal_mod(r->value, value, t->rel)) {
 		fprintf(stderr, "axisrot-gen: cannot prove a node equal to ");
 		rat_fprint(stderr, value);
 		fputc('\n', stderr);
 		t->failed = 1;
 		return node;
 	}
-	rat_set(n->value, value);
+	rat_set(r->value, value);
 	return node;
 }
 
@@ -242,6 +292,26 @@ void tree_name(tree_t *t, int node, const char *name)
 
 /* ---------------------------------------------------------------- printing */
 
+void print_ctx_init(print_ctx_t *p, const tree_t *t, const prec_t *eval)
+{
+	memset(p, 0, sizeof *p);
+	p->t = t;
+	p->eval = eval;
+	p->helper = "axisrot__";
+	p->sincos_of = -1;
+}
+
+void print_ctx_clear(print_ctx_t *p)
+{
+	if (p->names)
+		for (int i = 0; i < p->t->count; i++)
+			free(p->names[i]);
+	free(p->names);
+	free(p->uses);
+	p->names = NULL;
+	p->uses = NULL;
+}
+
 static int prec(const node_t *n)
 {
 	switch (n->op) {
@@ -252,38 +322,35 @@ static int prec(const node_t *n)
 	}
 }
 
-static void count_uses(tree_t *t, int id)
+static void count_uses(print_ctx_t *p, int id)
 {
-	node_t *n = &t->n[id];
-	if (n->uses++ > 0)
+	const node_t *n = &p->t->n[id];
+	if (p->uses[id]++ > 0)
 		return;
-	if (n->a >= 0) count_uses(t, n->a);
-	if (n->b >= 0) count_uses(t, n->b);
-	if (n->c >= 0) count_uses(t, n->c);
+	if (n->a >= 0) count_uses(p, n->a);
+	if (n->b >= 0) count_uses(p, n->b);
+	if (n->c >= 0) count_uses(p, n->c);
 }
 
-static int is_temp(const node_t *n)
+static int is_temp(const print_ctx_t *p, int id)
 {
+	const node_t *n = &p->t->n[id];
 	if (n->op == N_PARAM || n->op == N_CONST)
 		return 0;
-	return n->name != NULL || n->uses > 1 || n->op == N_SCALE;
+	return n->name != NULL || p->uses[id] > 1 || n->op == N_SCALE;
 }
 
-static void print_const(FILE *out, tree_t *t, const mpq_t q)
+static void print_const(FILE *out, const print_ctx_t *p, const mpq_t q)
 {
 	/* constants are dyadic and small: print them exactly */
 	mpz_srcptr den = mpq_denref(q);
 	if (mpz_popcount(den) != 1 || mpz_sizeinbase(den, 2) > 60 || mpz_sizeinbase(mpq_numref(q), 2) > 53)
 		fatal("constant is not a short dyadic rational");
-	fprintf(out, "%.17g%s%s", mpq_get_d(q), mpz_cmp_ui(den, 1) == 0 ? ".0" : "", t->csuffix);
+	fprintf(out, "%.17g%s%s", mpq_get_d(q), mpz_cmp_ui(den, 1) == 0 ? ".0" : "", p->eval->csuffix);
 }
 
-static void print_node(FILE *out, tree_t *t, int id, int top);
-static int print_fma(FILE *out, tree_t *t, const node_t *n);
-
-/* A product by a power of two (a constant or N_SCALE) of a plain value:
-   exact, so it stays plain in the compensated evaluation. */
-static int is_dd(const tree_t *t, int id);
+static void print_node(FILE *out, print_ctx_t *p, int id, int top);
+static int print_fma(FILE *out, print_ctx_t *p, const node_t *n);
 
 static int is_power_of_two(const node_t *n)
 {
@@ -296,12 +363,12 @@ static int is_power_of_two(const node_t *n)
 }
 
 /* In the compensated evaluation, is node id a double-word value?  Plain
-   are the parameters, constants, exact scalings, and, in a loop over
-   points, everything per point. */
-static int is_dd(const tree_t *t, int id)
+   are the parameters, constants, exact scalings (products by a power of
+   two of plain values), and, in a loop over points, everything per point. */
+static int is_dd(const print_ctx_t *p, int id)
 {
-	const node_t *n = &t->n[id];
-	if (!t->dd || (t->variant && t->variant[id]))
+	const node_t *n = &p->t->n[id];
+	if (!p->dd || (p->variant && p->variant[id]))
 		return 0;
 	switch (n->op) {
 	case N_PARAM: case N_CONST: case N_SCALE: case N_CALL2:
@@ -309,82 +376,82 @@ static int is_dd(const tree_t *t, int id)
 	case N_CALL:    /* sqrt, sin and cos have double-word forms */
 		return strcmp(n->text, "fabs") != 0;
 	case N_NEG:
-		return is_dd(t, n->a);
+		return is_dd(p, n->a);
 	case N_MUL:
-		return is_dd(t, n->a) || is_dd(t, n->b)
-		       || !(is_power_of_two(&t->n[n->a]) || is_power_of_two(&t->n[n->b]));
+		return is_dd(p, n->a) || is_dd(p, n->b)
+		       || !(is_power_of_two(&p->t->n[n->a]) || is_power_of_two(&p->t->n[n->b]));
 	default:
 		return 1;
 	}
 }
 
-static void print_operand(FILE *out, tree_t *t, int id, int parent_prec, int right)
+static void print_operand(FILE *out, print_ctx_t *p, int id, int parent_prec, int right)
 {
-	node_t *n = &t->n[id];
-	int p = is_temp(n) || is_dd(t, id) ? 4 : prec(n);
-	int paren = right ? p <= parent_prec : p < parent_prec;
-	if (is_dd(t, id)) {    /* a plain use of a double-word value */
-		fprintf(out, "%s_round(", t->dd);
-		print_node(out, t, id, 0);
+	const node_t *n = &p->t->n[id];
+	int pr = is_temp(p, id) || is_dd(p, id) ? 4 : prec(n);
+	int paren = right ? pr <= parent_prec : pr < parent_prec;
+	if (is_dd(p, id)) {    /* a plain use of a double-word value */
+		fprintf(out, "%s_round(", p->dd);
+		print_node(out, p, id, 0);
 		fputc(')', out);
 		return;
 	}
-	if (paren && p < 4)
+	if (paren && pr < 4)
 		fputc('(', out);
-	print_node(out, t, id, 0);
-	if (paren && p < 4)
+	print_node(out, p, id, 0);
+	if (paren && pr < 4)
 		fputc(')', out);
 }
 
 /* Node id as the double-word helpers take it: in its own kind. */
-static void print_dd_operand(FILE *out, tree_t *t, int id)
+static void print_dd_operand(FILE *out, print_ctx_t *p, int id)
 {
-	node_t *n = &t->n[id];
-	if (!is_dd(t, id) && !is_temp(n) && n->op != N_PARAM && n->op != N_CONST && prec(n) < 4) {
+	const node_t *n = &p->t->n[id];
+	if (!is_dd(p, id) && !is_temp(p, id) && n->op != N_PARAM && n->op != N_CONST && prec(n) < 4) {
 		fputc('(', out);
-		print_node(out, t, id, 0);
+		print_node(out, p, id, 0);
 		fputc(')', out);
 	} else {
-		print_node(out, t, id, 0);
+		print_node(out, p, id, 0);
 	}
 }
 
 /* A double-word node: its helper, named by the kinds of its operands (q a
    double-word, d a plain value), e.g. axisrot__dd_mul_qd(x, y). */
-static void print_dd_node(FILE *out, tree_t *t, const node_t *n)
+static void print_dd_node(FILE *out, print_ctx_t *p, const node_t *n)
 {
 	static const char *const names[] = {[N_ADD] = "add", [N_SUB] = "sub", [N_MUL] = "mul", [N_DIV] = "div"};
 	int a = n->a, b = n->b;
 	switch (n->op) {
 	case N_NEG:
-		fprintf(out, "%s_neg(", t->dd);
-		print_dd_operand(out, t, a);
+		fprintf(out, "%s_neg(", p->dd);
+		print_dd_operand(out, p, a);
 		fputc(')', out);
 		return;
 	case N_CALL:
 		if (strcmp(n->text, "sqrt") == 0) {
-			fprintf(out, "%s_sqrt_%c(", t->dd, is_dd(t, a) ? 'q' : 'd');
-			print_dd_operand(out, t, a);
+			fprintf(out, "%s_sqrt_%c(", p->dd, is_dd(p, a) ? 'q' : 'd');
+			print_dd_operand(out, p, a);
 			fputc(')', out);
-		} else if (t->sincos_of == a) {    /* sin, cos: of a plain argument */
+		} else if (p->sincos_of == a) {    /* sin, cos: of a plain argument */
 			fprintf(out, "trig.%c", n->text[0]);
 		} else {
-			fprintf(out, "%s_sincos(", t->dd);
-			print_operand(out, t, a, 0, 0);
+			fprintf(out, "%s_sincos(", p->dd);
+			print_operand(out, p, a, 0, 0);
 			fprintf(out, ").%c", n->text[0]);
 		}
 		return;
 	case N_ADD: case N_SUB: case N_MUL: case N_DIV:
 		/* plain first is written second where the operation commutes */
-		if ((n->op == N_ADD || n->op == N_MUL) && !is_dd(t, a) && is_dd(t, b)) {
+		if ((n->op == N_ADD || n->op == N_MUL) && !is_dd(p, a) && is_dd(p, b)) {
 			int s = a;
 			a = b;
 			b = s;
 		}
-		fprintf(out, "%s_%s_%c%c(", t->dd, names[n->op], is_dd(t, a) ? 'q' : 'd', is_dd(t, b) ? 'q' : 'd');
-		print_dd_operand(out, t, a);
+		fprintf(out, "%s_%s_%c%c(", p->dd, names[n->op], is_dd(p, a) ? 'q' : 'd', is_dd(p, b) ? 'q' : 'd');
+		print_dd_operand(out, p, a);
 		fputs(", ", out);
-		print_dd_operand(out, t, b);
+		print_dd_operand(out, p, b);
 		fputc(')', out);
 		return;
 	default:
@@ -395,10 +462,10 @@ static void print_dd_node(FILE *out, tree_t *t, const node_t *n)
 /* x*y + z, x*y - z, z - x*y as one fma, when the product is printed inline
    (not a temporary): fma(x, y, z) is x*y + z exactly, so the value proved
    for the sum is the value of the call. */
-static int print_fma(FILE *out, tree_t *t, const node_t *n)
+static int print_fma(FILE *out, print_ctx_t *p, const node_t *n)
 {
-	const node_t *a = &t->n[n->a], *b = &t->n[n->b];
-	int mul_left = a->op == N_MUL && !is_temp(a), mul_right = b->op == N_MUL && !is_temp(b);
+	const node_t *a = &p->t->n[n->a], *b = &p->t->n[n->b];
+	int mul_left = a->op == N_MUL && !is_temp(p, n->a), mul_right = b->op == N_MUL && !is_temp(p, n->b);
 	const node_t *m;
 	int z, negate_product = 0, negate_z = 0;
 	if (mul_left) {
@@ -412,92 +479,93 @@ static int print_fma(FILE *out, tree_t *t, const node_t *n)
 	} else {
 		return 0;
 	}
-	fprintf(out, "fma%s(", t->fsuffix);
+	fprintf(out, "fma%s(", p->eval->suffix);
 	if (negate_product)
 		fputc('-', out);
-	print_operand(out, t, m->a, negate_product ? 3 : 0, 1);
+	print_operand(out, p, m->a, negate_product ? 3 : 0, 1);
 	fputs(", ", out);
-	print_node(out, t, m->b, 0);
+	print_node(out, p, m->b, 0);
 	fputs(", ", out);
 	if (negate_z)
 		fputc('-', out);
-	print_operand(out, t, z, negate_z ? 3 : 0, 1);
+	print_operand(out, p, z, negate_z ? 3 : 0, 1);
 	fputc(')', out);
 	return 1;
 }
 
-static void print_node(FILE *out, tree_t *t, int id, int top)
+static void print_node(FILE *out, print_ctx_t *p, int id, int top)
 {
-	node_t *n = &t->n[id];
-	if (!top && is_temp(n)) {
-		fputs(n->name, out);
+	const node_t *n = &p->t->n[id];
+	const char *sfx = p->eval->suffix;
+	if (!top && is_temp(p, id)) {
+		fputs(p->names[id], out);
 		return;
 	}
-	if (is_dd(t, id)) {
-		print_dd_node(out, t, n);
+	if (is_dd(p, id)) {
+		print_dd_node(out, p, n);
 		return;
 	}
 	switch (n->op) {
 	case N_PARAM:
-		if (t->cast)
-			fprintf(out, "(%s)%s", t->cast, n->text);
+		if (p->cast)
+			fprintf(out, "(%s)%s", p->cast, n->text);
 		else
 			fputs(n->text, out);
 		break;
 	case N_CONST:
 		if (mpq_sgn(n->q) < 0)
 			fputc('(', out);
-		print_const(out, t, n->q);
+		print_const(out, p, n->q);
 		if (mpq_sgn(n->q) < 0)
 			fputc(')', out);
 		break;
 	case N_ADD: case N_SUB:
-		if (t->fma && !t->dd && print_fma(out, t, n))
+		if (p->fma && !p->dd && print_fma(out, p, n))
 			break;
 		/* fall through */
 	case N_MUL: case N_DIV: {
 		static const char ops[] = {[N_ADD] = '+', [N_SUB] = '-', [N_MUL] = '*', [N_DIV] = '/'};
-		print_operand(out, t, n->a, prec(n), 0);
+		print_operand(out, p, n->a, prec(n), 0);
 		fprintf(out, " %c ", ops[n->op]);
-		print_operand(out, t, n->b, prec(n), 1);
+		print_operand(out, p, n->b, prec(n), 1);
 		break;
 	}
 	case N_NEG:
 		fputc('-', out);
-		print_operand(out, t, n->a, 3, 1);
+		print_operand(out, p, n->a, 3, 1);
 		break;
 	case N_CALL:
-		fprintf(out, "%s%s(", n->text, t->fsuffix);
-		print_operand(out, t, n->a, 0, 0);
+		fprintf(out, "%s%s(", n->text, sfx);
+		print_operand(out, p, n->a, 0, 0);
 		fputc(')', out);
 		break;
 	case N_CALL2:
-		fprintf(out, "%s%s(", n->text, t->fsuffix);
-		print_operand(out, t, n->a, 0, 0);
+		fprintf(out, "%s%s(", n->text, sfx);
+		print_operand(out, p, n->a, 0, 0);
 		fputs(", ", out);
-		print_operand(out, t, n->b, 0, 0);
+		print_operand(out, p, n->b, 0, 0);
 		fputc(')', out);
 		break;
 	case N_SCALE:
-		fprintf(out, "%sscale%s(", t->helper, t->fsuffix);
-		print_operand(out, t, n->a, 0, 0);
+		fprintf(out, "%sscale%s(", p->helper, sfx);
+		print_operand(out, p, n->a, 0, 0);
 		fputs(", ", out);
-		print_operand(out, t, n->b, 0, 0);
+		print_operand(out, p, n->b, 0, 0);
 		fputs(", ", out);
-		print_operand(out, t, n->c, 0, 0);
+		print_operand(out, p, n->c, 0, 0);
 		fputc(')', out);
 		break;
 	}
 }
 
-static void print_assignments(FILE *out, tree_t *t, const int *roots, char *const *lhs,
+static void print_assignments(FILE *out, print_ctx_t *p, const int *roots, char *const *lhs,
 			      int nroots, const char *indent, const char *cast_out)
 {
 	for (int k = 0; k < nroots; k++) {
 		fprintf(out, "%s%s = ", indent, lhs[k]);
 		if (cast_out)
 			fprintf(out, "(%s)", cast_out);
-		print_operand(out, t, roots[k], cast_out ? 3 : 0, 0);
+		print_operand(out, p, roots[k], cast_out ? 3 : 0, 0);
 		fputs(";\n", out);
 	}
 }
@@ -505,16 +573,17 @@ static void print_assignments(FILE *out, tree_t *t, const int *roots, char *cons
 /* Count the uses of every node from the roots, and mark (in the array
    returned) the nodes that depend on the loop's parameters; the invariant
    operands of per-point nodes get 2 uses, to be computed once, before. */
-static char *mark_variant(tree_t *t, const int *roots, int nroots, const char *const *loop)
+static char *mark_variant(print_ctx_t *p, const int *roots, int nroots, const char *const *loop)
 {
+	const tree_t *t = p->t;
 	char *variant = xcalloc((size_t)t->count, 1);
 	for (int i = 0; i < t->count; i++)
-		t->n[i].uses = 0;
+		p->uses[i] = 0;
 	for (int k = 0; k < nroots; k++)
-		count_uses(t, roots[k]);
+		count_uses(p, roots[k]);
 	/* operands come before the nodes that use them */
 	for (int i = 0; i < t->count; i++) {
-		node_t *n = &t->n[i];
+		const node_t *n = &t->n[i];
 		if (n->op == N_PARAM)
 			for (const char *const *l = loop; *l; l++)
 				variant[i] |= strcmp(*l, n->text) == 0;
@@ -523,59 +592,69 @@ static char *mark_variant(tree_t *t, const int *roots, int nroots, const char *c
 		if (n->c >= 0) variant[i] |= variant[n->c];
 	}
 	for (int i = 0; i < t->count; i++) {
-		node_t *n = &t->n[i];
+		const node_t *n = &t->n[i];
 		int ops[3] = {n->a, n->b, n->c};
-		if (!n->uses || !variant[i])
+		if (!p->uses[i] || !variant[i])
 			continue;
 		for (int k = 0; k < 3; k++) {
-			node_t *o = ops[k] >= 0 ? &t->n[ops[k]] : NULL;
-			if (o && !variant[ops[k]] && o->op != N_PARAM && o->op != N_CONST && o->uses < 2)
-				o->uses = 2;
+			int o = ops[k];
+			if (o >= 0 && !variant[o] && t->n[o].op != N_PARAM && t->n[o].op != N_CONST && p->uses[o] < 2)
+				p->uses[o] = 2;
 		}
 	}
 	return variant;
 }
 
-void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,
+void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *lhs, int nroots,
 		     const char *indent, const char *cast_out, const char *const *loop, print_part_t part)
 {
-	char *variant = mark_variant(t, roots, nroots, loop), buf[32];
-	int temps = 0;
-	t->variant = variant;
+	const tree_t *t = p->t;
+	char *variant;
+	if (!p->names) {
+		p->names = xcalloc((size_t)t->count, sizeof *p->names);
+		p->uses = xcalloc((size_t)t->count, sizeof *p->uses);
+	}
+	variant = mark_variant(p, roots, nroots, loop);
+	p->variant = variant;
 	if (part == PRINT_INVARIANT)
-		t->sincos_of = -1;
+		p->sincos_of = -1;
 	for (int i = 0; i < t->count; i++) {
-		node_t *n = &t->n[i];
-		if (!n->uses || !is_temp(n))
+		const node_t *n = &t->n[i];
+		if (!p->uses[i] || !is_temp(p, i))
 			continue;
-		if (!n->name) {
-			snprintf(buf, sizeof buf, "t%d", temps++);
-			n->name = xstrdup(buf);
+		if (!p->names[i]) {
+			char buf[32];
+			if (n->name)
+				p->names[i] = xstrdup(n->name);
+			else {
+				snprintf(buf, sizeof buf, "t%d", p->temps++);
+				p->names[i] = xstrdup(buf);
+			}
 		}
 		if ((part == PRINT_INVARIANT) == !variant[i]) {
 			/* sin and cos of one angle, from one double-word sincos */
-			if (is_dd(t, i) && n->op == N_CALL && strcmp(n->text, "sqrt") != 0
-			    && t->sincos_of < 0) {
-				fprintf(out, "%sconst %s_sc trig = %s_sincos(", indent, t->dd, t->dd);
-				print_operand(out, t, n->a, 0, 0);
+			if (is_dd(p, i) && n->op == N_CALL && strcmp(n->text, "sqrt") != 0
+			    && p->sincos_of < 0) {
+				fprintf(out, "%sconst %s_sc trig = %s_sincos(", indent, p->dd, p->dd);
+				print_operand(out, p, n->a, 0, 0);
 				fputs(");\n", out);
-				t->sincos_of = n->a;
+				p->sincos_of = n->a;
 			}
-			fprintf(out, "%sconst %s %s = ", indent, is_dd(t, i) ? t->ddtype : t->ftype, n->name);
-			print_node(out, t, i, 1);
+			fprintf(out, "%sconst %s %s = ", indent, is_dd(p, i) ? p->dd : p->eval->type, p->names[i]);
+			print_node(out, p, i, 1);
 			fputs(";\n", out);
 		}
 	}
 	if (part == PRINT_VARIANT)
-		print_assignments(out, t, roots, lhs, nroots, indent, cast_out);
-	t->variant = NULL;
+		print_assignments(out, p, roots, lhs, nroots, indent, cast_out);
+	p->variant = NULL;
 	free(variant);
 }
 
-void tree_print(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,
+void tree_print(FILE *out, print_ctx_t *p, const int *roots, char *const *lhs, int nroots,
 		const char *indent, const char *cast_out)
 {
 	static const char *const none[] = {NULL};
-	tree_print_part(out, t, roots, lhs, nroots, indent, cast_out, none, PRINT_INVARIANT);
-	tree_print_part(out, t, roots, lhs, nroots, indent, cast_out, none, PRINT_VARIANT);
+	tree_print_part(out, p, roots, lhs, nroots, indent, cast_out, none, PRINT_INVARIANT);
+	tree_print_part(out, p, roots, lhs, nroots, indent, cast_out, none, PRINT_VARIANT);
 }

@@ -1,11 +1,13 @@
-/* tree -- the code the generator emits, as a hash-consed expression DAG in
-   which every node also carries its exact symbolic value, so that what is
-   printed is what is proved */
+/* tree -- the code the generator emits: an expression graph, hash-consed
+   so that common subexpressions are one node; beside it, each node's exact
+   symbolic value, which the proofs read; and the print context that turns
+   the graph into C and never writes back into it */
 #ifndef AXISROT_GEN_TREE_H
 #define AXISROT_GEN_TREE_H
 
 #include <stdio.h>
 
+#include "catalog.h"
 #include "rat.h"
 
 typedef enum {
@@ -15,42 +17,36 @@ typedef enum {
 	N_CALL,     /* a libm call with one argument: sqrt, sin, cos, fabs */
 	N_CALL2,    /* a libm call with two arguments: hypot */
 	N_SCALE     /* 2^-e for e the binary exponent of max(|a|,|b|,|c|), clamped to
-		       [-1020, 1020]: value sigma, a positive symbol */
+		       the type's least: value sigma, a positive symbol */
 } node_op;
 
+/* A node of the graph: an operation on earlier nodes. */
 typedef struct {
 	node_op op;
-	int a, b, c;          /* operands, -1 if none */
+	int a, b, c;          /* operands, -1 if none; always earlier nodes */
 	char *text;           /* N_PARAM: its C name; N_CALL: the function */
 	mpq_t q;              /* N_CONST */
-	int has_value;
-	rat_t value;          /* the exact value, normalized modulo the relations */
-	char *name;           /* a name for the temporary, or NULL */
-	int uses;             /* set by tree_print */
+	char *name;           /* the builder's name for it ("K", "L"), or NULL */
 } node_t;
 
+/* What the proofs know of a node: its exact value, normalized modulo the
+   relations. */
 typedef struct {
-	node_t *n;
+	int known;
+	rat_t value;
+} value_t;
+
+typedef struct {
+	node_t *n;            /* the graph, in the order the nodes were made */
+	value_t *v;           /* v[i]: the value of node i */
 	int count, alloc;
+	int *slot;            /* the interning hash table: node ids, -1 empty */
+	size_t nslots;
 	const rel_t *rel;
-	const char *ftype;    /* the evaluation type: "double", "long double" */
-	const char *fsuffix;  /* libm suffix: "", "l" */
-	const char *csuffix;  /* constant suffix: "", "L" */
-	const char *cast;     /* NULL, or the type parameters are cast to */
-	const char *helper;   /* prefix of the helper functions: "axisrot__" */
-	int fma;              /* print x*y + z as fma(x, y, z) */
-	/* compensated evaluation: NULL, or the prefix of the double-word type
-	   and its helpers ("axisrot__dd", helpers "axisrot__dd_mul_qq"): every
-	   node but the parameters, constants, libm calls and exact scalings
-	   is computed as an unevaluated sum hi + lo, rounded once at the end */
-	const char *dd;
-	const char *ddtype;   /* its type: "axisrot__dd" */
-	const char *variant;  /* while printing: the nodes that depend on the loop */
-	int sincos_of;        /* while printing: the angle whose sincos is printed, or -1 */
-	int failed;
+	int failed;           /* a declared value could not be proved */
 } tree_t;
 
-void tree_init(tree_t *t, const rel_t *rel, const char *ftype);
+void tree_init(tree_t *t, const rel_t *rel);
 void tree_clear(tree_t *t);
 
 int tree_param(tree_t *t, const char *cname, int var);     /* var < 0: no value */
@@ -72,11 +68,40 @@ int tree_scale(tree_t *t, int a, int b, int c);
    equal the computed value); used to name L as l^2.  Returns the node. */
 int tree_declare(tree_t *t, int node, rat_srcptr value);
 void tree_name(tree_t *t, int node, const char *name);
+/* The node's value, or NULL if it has none. */
+rat_srcptr tree_value(const tree_t *t, int node);
+/* Do nodes x of s and y of t compute the same expression of the same
+   parameters?  (Structure, not value: for calls whose value is declared.) */
+int tree_same(const tree_t *s, int x, const tree_t *t, int y);
+
+/* How a tree is printed as C, and what printing needs to remember between
+   its parts: the names of temporaries, the uses of nodes. */
+typedef struct {
+	const prec_t *eval;   /* the type the expressions are evaluated in */
+	const char *cast;     /* NULL, or the type parameters are cast to */
+	const char *helper;   /* prefix of the helper functions: "axisrot__" */
+	int fma;              /* print x*y + z as fma(x, y, z) */
+	/* compensated evaluation: NULL, or the prefix of the double-word type
+	   and its helpers ("axisrot__dd", helpers "axisrot__dd_mul_qq"): every
+	   node but the parameters, constants, libm calls and exact scalings
+	   is computed as an unevaluated sum hi + lo, rounded once at the end */
+	const char *dd;
+	/* the state of one function's printing */
+	const tree_t *t;
+	char **names;         /* each temporary's name */
+	int *uses;
+	int temps;            /* t0, t1, ... given so far */
+	const char *variant;  /* while printing: the nodes that depend on the loop */
+	int sincos_of;        /* while printing: the angle whose sincos is printed, or -1 */
+} print_ctx_t;
+
+void print_ctx_init(print_ctx_t *p, const tree_t *t, const prec_t *eval);
+void print_ctx_clear(print_ctx_t *p);
 
 /* Print the statements that compute the roots: temporaries first, then
-   "lhs[k] = expr;" for each root.  cast_out: NULL, or the type the result
-   is rounded to. */
-void tree_print(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,
+   "lhs[k] = expr;" for each root, one statement a line.  cast_out: NULL,
+   or the type the result is rounded to. */
+void tree_print(FILE *out, print_ctx_t *p, const int *roots, char *const *lhs, int nroots,
 		const char *indent, const char *cast_out);
 /* The same in two parts, around a loop over points whose coordinates are
    the parameters named in loop[] (NULL-terminated): PRINT_INVARIANT prints
@@ -84,7 +109,7 @@ void tree_print(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nr
    expression uses is made a temporary, so nothing invariant is left in the
    loop); PRINT_VARIANT prints the rest and the assignments. */
 typedef enum { PRINT_INVARIANT, PRINT_VARIANT } print_part_t;
-void tree_print_part(FILE *out, tree_t *t, const int *roots, char *const *lhs, int nroots,
+void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *lhs, int nroots,
 		     const char *indent, const char *cast_out, const char *const *loop, print_part_t part);
 
 #endif

@@ -2,22 +2,41 @@
    axis_point and their unit forms, both styles, one precision.  Included by
    t-axis.c with T, SFX, EPS, TINY, BITS, TNAME and K2 defined. */
 
+#include "api-table.h"
 #include "rotation-common.h"
 
 typedef struct {
 	const char *style;
-	int (*matrix)(T[3][3], T, T, T, T);
-	void (*matrix_unit)(T[3][3], T, T, T, T);
-	int (*point)(T[3], T, T, T, T, T, T, T);
-	void (*point_unit)(T[3], T, T, T, T, T, T, T);
+	int (*axis_matrix)(T[3][3], T, T, T, T);
+	void (*axis_matrix_unit)(T[3][3], T, T, T, T);
+	int (*axis_point)(T[3], T, T, T, T, T, T, T);
+	void (*axis_point_unit)(T[3], T, T, T, T, T, T, T);
 } SFX(axis_api_t);
 
-static const SFX(axis_api_t) SFX(axis_apis)[2] = {
-	{"accurate", SFX(axisrot_axis_matrix), SFX(axisrot_axis_matrix_unit), SFX(axisrot_axis_point),
-	 SFX(axisrot_axis_point_unit)},
-	{"paper", SFX(axisrot_paper_axis_matrix), SFX(axisrot_paper_axis_matrix_unit),
-	 SFX(axisrot_paper_axis_point), SFX(axisrot_paper_axis_point_unit)},
-};
+/* the functions about an axis, from the catalog */
+#define API_FIELD_M3_DA API_TAKE
+#define API_FIELD_P3_XDA API_TAKE
+#define API_FIELD_M4_LDA API_SKIP
+#define API_FIELD_P3_XLDA API_SKIP
+#define API_FIELD_M4_LQA API_SKIP
+#define API_FIELD_AOS_LDA API_SKIP
+#define API_FIELD_SOA_LDA API_SKIP
+#define API_FIELD_M4_A API_SKIP
+#define API_FIELD_M4_AAA API_SKIP
+#define API_FIELD_M4_L API_SKIP
+#define API_FIELD_M4_D API_SKIP
+static const SFX(axis_api_t) SFX(axis_apis)[2] = {API_STYLES, AXISROT_CATALOG(API_ENTRY)};
+#undef API_FIELD_M3_DA
+#undef API_FIELD_P3_XDA
+#undef API_FIELD_M4_LDA
+#undef API_FIELD_P3_XLDA
+#undef API_FIELD_M4_LQA
+#undef API_FIELD_AOS_LDA
+#undef API_FIELD_SOA_LDA
+#undef API_FIELD_M4_A
+#undef API_FIELD_M4_AAA
+#undef API_FIELD_M4_L
+#undef API_FIELD_M4_D
 
 typedef struct {
 	T u, v, w, x, y, z, theta;
@@ -50,9 +69,9 @@ static int SFX(axis_matrix_of)(const SFX(axis_api_t) *api, int unit, ldmat_t out
 	int s = AXISROT_OK;
 	(void)in;
 	if (unit)
-		api->matrix_unit(m, u, v, w, theta);
+		api->axis_matrix_unit(m, u, v, w, theta);
 	else
-		s = api->matrix(m, u, v, w, theta);
+		s = api->axis_matrix(m, u, v, w, theta);
 	if (s == AXISROT_OK)
 		SFX(from3)(out, m);
 	return s;
@@ -80,9 +99,9 @@ static void SFX(axis_matrix_checks)(const SFX(axis_api_t) *api, const SFX(axis_i
 		T p[3];
 		long double got[3], want[3];
 		if (unit)
-			api->point_unit(p, in->x, in->y, in->z, in->u, in->v, in->w, in->theta);
+			api->axis_point_unit(p, in->x, in->y, in->z, in->u, in->v, in->w, in->theta);
 		else
-			ck_assert_int_eq(api->point(p, in->x, in->y, in->z, in->u, in->v, in->w, in->theta),
+			ck_assert_int_eq(api->axis_point(p, in->x, in->y, in->z, in->u, in->v, in->w, in->theta),
 					 AXISROT_OK);
 		got[0] = p[0], got[1] = p[1], got[2] = p[2];
 		mp_apply(want, M, 3, in->x, in->y, in->z);
@@ -148,11 +167,11 @@ static void SFX(axis_point_checks)(const SFX(axis_api_t) *api, const SFX(axis_in
 	ref_point_tail(pe, pt, pr, BITS, in->x, in->y, in->z, 0, 0, 0, in->u, in->v, in->w, in->theta);
 	scale = fmaxl(SFX(max3)(want), SFX(max3)(pe));
 	if (unit) {
-		api->point_unit(p, in->x, in->y, in->z, in->u, in->v, in->w, in->theta);
-		api->point_unit(back, p[0], p[1], p[2], in->u, in->v, in->w, -in->theta);
+		api->axis_point_unit(p, in->x, in->y, in->z, in->u, in->v, in->w, in->theta);
+		api->axis_point_unit(back, p[0], p[1], p[2], in->u, in->v, in->w, -in->theta);
 	} else {
-		ck_assert_int_eq(api->point(p, in->x, in->y, in->z, in->u, in->v, in->w, in->theta), AXISROT_OK);
-		ck_assert_int_eq(api->point(back, p[0], p[1], p[2], in->u, in->v, in->w, -in->theta), AXISROT_OK);
+		ck_assert_int_eq(api->axis_point(p, in->x, in->y, in->z, in->u, in->v, in->w, in->theta), AXISROT_OK);
+		ck_assert_int_eq(api->axis_point(back, p[0], p[1], p[2], in->u, in->v, in->w, -in->theta), AXISROT_OK);
 	}
 	SFX(point_agreement)(st, fn, p, pe, pt, pr, scale);
 	g[0] = back[0], g[1] = back[1], g[2] = back[2];

@@ -2,36 +2,62 @@
    matrices T_P1, T_xz, T_z, one precision.  Included by t-elementary.c with
    T, SFX, EPS, TINY, BITS and TNAME defined. */
 
+#include "api-table.h"
 #include "rotation-common.h"
 
 typedef struct {
 	const char *style;
-	void (*r[3])(T[4][4], T);
+	void (*rx)(T[4][4], T);
+	void (*ry)(T[4][4], T);
+	void (*rz)(T[4][4], T);
 	void (*xyz)(T[4][4], T, T, T);
 	void (*zyx)(T[4][4], T, T, T);
+	void (*t_p1)(T[4][4], T, T, T);     /* the step matrices: accurate only */
+	int (*t_xz)(T[4][4], T, T, T);
+	int (*t_z)(T[4][4], T, T, T);
 } SFX(elem_api_t);
 
-static const SFX(elem_api_t) SFX(elem_apis)[2] = {
-	{"accurate", {SFX(axisrot_rx), SFX(axisrot_ry), SFX(axisrot_rz)}, SFX(axisrot_xyz), SFX(axisrot_zyx)},
-	{"paper", {SFX(axisrot_paper_rx), SFX(axisrot_paper_ry), SFX(axisrot_paper_rz)},
-	 SFX(axisrot_paper_xyz), SFX(axisrot_paper_zyx)},
-};
+/* the elementary rotations and the step matrices, from the catalog */
+#define API_FIELD_M4_A API_TAKE
+#define API_FIELD_M4_AAA API_TAKE
+#define API_FIELD_M4_L API_TAKE
+#define API_FIELD_M4_D API_TAKE
+#define API_FIELD_M3_DA API_SKIP
+#define API_FIELD_P3_XDA API_SKIP
+#define API_FIELD_M4_LDA API_SKIP
+#define API_FIELD_P3_XLDA API_SKIP
+#define API_FIELD_M4_LQA API_SKIP
+#define API_FIELD_AOS_LDA API_SKIP
+#define API_FIELD_SOA_LDA API_SKIP
+static const SFX(elem_api_t) SFX(elem_apis)[2] = {API_STYLES, AXISROT_CATALOG(API_ENTRY)};
+#undef API_FIELD_M4_A
+#undef API_FIELD_M4_AAA
+#undef API_FIELD_M4_L
+#undef API_FIELD_M4_D
+#undef API_FIELD_M3_DA
+#undef API_FIELD_P3_XDA
+#undef API_FIELD_M4_LDA
+#undef API_FIELD_P3_XLDA
+#undef API_FIELD_M4_LQA
+#undef API_FIELD_AOS_LDA
+#undef API_FIELD_SOA_LDA
 
 static const char *const SFX(elem_names)[3] = {"rx", "ry", "rz"};
 
 static void SFX(elementary_checks)(const SFX(elem_api_t) *api, const T angle[3])
 {
 	const char *st = api->style;
+	void (*const r[3])(T[4][4], T) = {api->rx, api->ry, api->rz};
 	T m[4][4];
 	ldmat_t M[3], X, re, rr, P, Q;
 	for (int k = 0; k < 3; k++) {
 		const char *fn = SFX(elem_names)[k];
-		api->r[k](m, angle[k]);
+		r[k](m, angle[k]);
 		SFX(from4)(M[k], m);
 		ref_elementary(re, rr, BITS, k, angle[k]);
 		SFX(matrix_agreement)(st, fn, M[k], re, NULL, rr, 4, 0);
 		SFX(rotation_defects)(st, fn, M[k]);
-		api->r[k](m, -angle[k]);
+		r[k](m, -angle[k]);
 		SFX(from4)(X, m);
 		SFX(inverse_defect)(st, fn, M[k], X, 4, 0);
 	}
@@ -60,7 +86,7 @@ static void SFX(step_checks)(T u, T v, T w, T a, T b, T c)
 	ldmat_t xz, z, re, rr, P;
 	long double got[3], want[3], len;
 	/* T_P1 is exact */
-	SFX(axisrot_t_p1)(m, a, b, c);
+	SFX(elem_apis)[0].t_p1(m, a, b, c);
 	SFX(from4)(P, m);
 	for (int i = 0; i < 4; i++)
 		for (int j = 0; j < 4; j++)
@@ -71,12 +97,12 @@ static void SFX(step_checks)(T u, T v, T w, T a, T b, T c)
 	SFX(matrix_agreement)("accurate", "t_p1", P, re, NULL, rr, 4,
 			      fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c)));
 
-	ck_assert_int_eq(SFX(axisrot_t_xz)(m, u, v, w), AXISROT_OK);
+	ck_assert_int_eq(SFX(elem_apis)[0].t_xz(m, u, v, w), AXISROT_OK);
 	SFX(from4)(xz, m);
 	ref_t_xz(re, rr, BITS, u, v, w);
 	SFX(matrix_agreement)("accurate", "t_xz", xz, re, NULL, rr, 4, 0);
 	SFX(rotation_defects)("accurate", "t_xz", xz);
-	ck_assert_int_eq(SFX(axisrot_t_z)(m, u, v, w), AXISROT_OK);
+	ck_assert_int_eq(SFX(elem_apis)[0].t_z(m, u, v, w), AXISROT_OK);
 	SFX(from4)(z, m);
 	ref_t_z(re, rr, BITS, u, v, w);
 	SFX(matrix_agreement)("accurate", "t_z", z, re, NULL, rr, 4, 0);

@@ -3,31 +3,46 @@
    t-line.c with T, SFX, EPS, TINY, BITS, TNAME and K2 (the largest |k| for
    the 2^k scaling, within T's range) defined. */
 
+#include "api-table.h"
 #include "rotation-common.h"
 
 typedef struct {
 	const char *style;
-	int (*points)(T (*)[3], const T (*)[3], size_t, T, T, T, T, T, T, T);
-	void (*points_unit)(T (*)[3], const T (*)[3], size_t, T, T, T, T, T, T, T);
-	int (*soa)(T *, T *, T *, size_t, T, T, T, T, T, T, T);
-	void (*soa_unit)(T *, T *, T *, size_t, T, T, T, T, T, T, T);
-	int (*matrix)(T[4][4], T, T, T, T, T, T, T);
-	void (*matrix_unit)(T[4][4], T, T, T, T, T, T, T);
-	int (*point)(T[3], T, T, T, T, T, T, T, T, T, T);
-	void (*point_unit)(T[3], T, T, T, T, T, T, T, T, T, T);
-	int (*two_point)(T[4][4], T, T, T, T, T, T, T);
+	int (*line_points)(T (*)[3], const T (*)[3], size_t, T, T, T, T, T, T, T);
+	void (*line_points_unit)(T (*)[3], const T (*)[3], size_t, T, T, T, T, T, T, T);
+	int (*line_points_soa)(T *, T *, T *, size_t, T, T, T, T, T, T, T);
+	void (*line_points_soa_unit)(T *, T *, T *, size_t, T, T, T, T, T, T, T);
+	int (*line_matrix)(T[4][4], T, T, T, T, T, T, T);
+	void (*line_matrix_unit)(T[4][4], T, T, T, T, T, T, T);
+	int (*line_point)(T[3], T, T, T, T, T, T, T, T, T, T);
+	void (*line_point_unit)(T[3], T, T, T, T, T, T, T, T, T, T);
+	int (*two_point_matrix)(T[4][4], T, T, T, T, T, T, T);
 } SFX(line_api_t);
 
-static const SFX(line_api_t) SFX(line_apis)[2] = {
-	{"accurate", SFX(axisrot_line_points), SFX(axisrot_line_points_unit), SFX(axisrot_line_points_soa),
-	 SFX(axisrot_line_points_soa_unit), SFX(axisrot_line_matrix), SFX(axisrot_line_matrix_unit), SFX(axisrot_line_point),
-	 SFX(axisrot_line_point_unit), SFX(axisrot_two_point_matrix)},
-	{"paper", SFX(axisrot_paper_line_points), SFX(axisrot_paper_line_points_unit),
-	 SFX(axisrot_paper_line_points_soa), SFX(axisrot_paper_line_points_soa_unit),
-	 SFX(axisrot_paper_line_matrix), SFX(axisrot_paper_line_matrix_unit),
-	 SFX(axisrot_paper_line_point), SFX(axisrot_paper_line_point_unit),
-	 SFX(axisrot_paper_two_point_matrix)},
-};
+/* the functions about a line, from the catalog */
+#define API_FIELD_M4_LDA API_TAKE
+#define API_FIELD_P3_XLDA API_TAKE
+#define API_FIELD_M4_LQA API_TAKE
+#define API_FIELD_AOS_LDA API_TAKE
+#define API_FIELD_SOA_LDA API_TAKE
+#define API_FIELD_M3_DA API_SKIP
+#define API_FIELD_P3_XDA API_SKIP
+#define API_FIELD_M4_A API_SKIP
+#define API_FIELD_M4_AAA API_SKIP
+#define API_FIELD_M4_L API_SKIP
+#define API_FIELD_M4_D API_SKIP
+static const SFX(line_api_t) SFX(line_apis)[2] = {API_STYLES, AXISROT_CATALOG(API_ENTRY)};
+#undef API_FIELD_M4_LDA
+#undef API_FIELD_P3_XLDA
+#undef API_FIELD_M4_LQA
+#undef API_FIELD_AOS_LDA
+#undef API_FIELD_SOA_LDA
+#undef API_FIELD_M3_DA
+#undef API_FIELD_P3_XDA
+#undef API_FIELD_M4_A
+#undef API_FIELD_M4_AAA
+#undef API_FIELD_M4_L
+#undef API_FIELD_M4_D
 
 typedef struct {
 	T a, b, c, u, v, w, x, y, z, theta;
@@ -91,11 +106,11 @@ static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_i
 	T m[4][4], t[4][4];
 	ldmat_t M, X, P;
 	long double p1 = SFX(p1_of)(in);
-	ck_assert_int_eq(api->matrix(m, in->a, in->b, in->c, in->u, in->v, in->w, in->theta), AXISROT_OK);
+	ck_assert_int_eq(api->line_matrix(m, in->a, in->b, in->c, in->u, in->v, in->w, in->theta), AXISROT_OK);
 	SFX(from4)(M, m);
 	SFX(matrix_agreement)(st, fn, M, re, rt, rr, 4, p1);
 	SFX(rotation_defects)(st, fn, M);
-	ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, -in->theta), AXISROT_OK);
+	ck_assert_int_eq(api->line_matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, -in->theta), AXISROT_OK);
 	SFX(from4)(X, t);
 	SFX(inverse_defect)(st, fn, M, X, 4, p1);
 	SFX(fixed_by_matrix)(st, fn, M, in);
@@ -104,7 +119,7 @@ static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_i
 	{
 		T p[3];
 		long double got[3], want[3];
-		ck_assert_int_eq(api->point(p, in->x, in->y, in->z, in->a, in->b, in->c, in->u, in->v,
+		ck_assert_int_eq(api->line_point(p, in->x, in->y, in->z, in->a, in->b, in->c, in->u, in->v,
 					    in->w, in->theta), AXISROT_OK);
 		got[0] = p[0], got[1] = p[1], got[2] = p[2];
 		mp_apply(want, M, 4, in->x, in->y, in->z);
@@ -115,7 +130,7 @@ static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_i
 	/* <u,v,w> times 2^k */
 	{
 		int k = rnd_int(-K2, K2);
-		int s = api->matrix(t, in->a, in->b, in->c, (T)ldexpl(in->u, k), (T)ldexpl(in->v, k),
+		int s = api->line_matrix(t, in->a, in->b, in->c, (T)ldexpl(in->u, k), (T)ldexpl(in->v, k),
 				    (T)ldexpl(in->w, k), in->theta);
 		if (api == &SFX(line_apis)[0])
 			ck_assert_int_eq(s, AXISROT_OK);
@@ -129,13 +144,13 @@ static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_i
 	/* <u,v,w> times any positive factor */
 	{
 		T f = (T)fabsl(rnd_logu(1e-3L, 1e3L));
-		ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, f * in->u, f * in->v, f * in->w,
+		ck_assert_int_eq(api->line_matrix(t, in->a, in->b, in->c, f * in->u, f * in->v, f * in->w,
 					     in->theta), AXISROT_OK);
 		SFX(from4)(X, t);
 		measure(metric(TNAME, st, fn, "scale"), SFX(mat_dist)(X, M, 4, p1));
 	}
 	/* -<u,v,w> by theta = <u,v,w> by -theta */
-	ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, -in->u, -in->v, -in->w, -in->theta), AXISROT_OK);
+	ck_assert_int_eq(api->line_matrix(t, in->a, in->b, in->c, -in->u, -in->v, -in->w, -in->theta), AXISROT_OK);
 	SFX(from4)(X, t);
 	measure(metric(TNAME, st, fn, "reverse"), SFX(mat_dist)(X, M, 4, p1));
 	/* theta1 then theta2 = theta1 + theta2 (dyadic angles: the sum is exact) */
@@ -144,9 +159,9 @@ static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_i
 		T t2 = (T)ldexpl(rnd_int(-(1 << 20), 1 << 20), -18);
 		T m1[4][4], m2[4][4];
 		ldmat_t A, B;
-		ck_assert_int_eq(api->matrix(m1, in->a, in->b, in->c, in->u, in->v, in->w, t1), AXISROT_OK);
-		ck_assert_int_eq(api->matrix(m2, in->a, in->b, in->c, in->u, in->v, in->w, t2), AXISROT_OK);
-		ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, t1 + t2), AXISROT_OK);
+		ck_assert_int_eq(api->line_matrix(m1, in->a, in->b, in->c, in->u, in->v, in->w, t1), AXISROT_OK);
+		ck_assert_int_eq(api->line_matrix(m2, in->a, in->b, in->c, in->u, in->v, in->w, t2), AXISROT_OK);
+		ck_assert_int_eq(api->line_matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, t1 + t2), AXISROT_OK);
 		SFX(from4)(A, m1);
 		SFX(from4)(B, m2);
 		mp_matmul(P, A, B, 4);
@@ -157,8 +172,8 @@ static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_i
 	{
 		T th = (T)rnd_logu(1e-3L, 4), m1[4][4];
 		ldmat_t A;
-		ck_assert_int_eq(api->matrix(m1, in->a, in->b, in->c, in->u, in->v, in->w, th), AXISROT_OK);
-		ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, th + (T)TWO_PI_L),
+		ck_assert_int_eq(api->line_matrix(m1, in->a, in->b, in->c, in->u, in->v, in->w, th), AXISROT_OK);
+		ck_assert_int_eq(api->line_matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, th + (T)TWO_PI_L),
 				 AXISROT_OK);
 		SFX(from4)(A, m1);
 		SFX(from4)(X, t);
@@ -172,8 +187,8 @@ static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_i
 		    && mp_is_difference(dw, f, in->c) && (du != 0 || dv != 0 || dw != 0)) {
 			T m1[4][4];
 			ldmat_t A;
-			ck_assert_int_eq(api->two_point(t, in->a, in->b, in->c, d, e, f, in->theta), AXISROT_OK);
-			ck_assert_int_eq(api->matrix(m1, in->a, in->b, in->c, du, dv, dw, in->theta), AXISROT_OK);
+			ck_assert_int_eq(api->two_point_matrix(t, in->a, in->b, in->c, d, e, f, in->theta), AXISROT_OK);
+			ck_assert_int_eq(api->line_matrix(m1, in->a, in->b, in->c, du, dv, dw, in->theta), AXISROT_OK);
 			SFX(from4)(X, t);
 			SFX(from4)(A, m1);
 			measure(metric(TNAME, st, "two_point_matrix", "vs-direction"), SFX(mat_dist)(X, A, 4, p1));
@@ -195,16 +210,16 @@ static void SFX(line_unit_checks)(const SFX(line_api_t) *api, const SFX(line_in_
 	T m[4][4], t[4][4];
 	ldmat_t M, X;
 	long double p1 = SFX(p1_of)(in);
-	api->matrix_unit(m, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
+	api->line_matrix_unit(m, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
 	SFX(from4)(M, m);
 	SFX(matrix_agreement)(st, fn, M, re, rt, rr, 4, p1);
 	SFX(rotation_defects)(st, fn, M);
-	api->matrix_unit(t, in->a, in->b, in->c, in->u, in->v, in->w, -in->theta);
+	api->line_matrix_unit(t, in->a, in->b, in->c, in->u, in->v, in->w, -in->theta);
 	SFX(from4)(X, t);
 	SFX(inverse_defect)(st, fn, M, X, 4, p1);
 	SFX(fixed_by_matrix)(st, fn, M, in);
 	/* the general form at a unit direction is the unit form */
-	ck_assert_int_eq(api->matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, in->theta), AXISROT_OK);
+	ck_assert_int_eq(api->line_matrix(t, in->a, in->b, in->c, in->u, in->v, in->w, in->theta), AXISROT_OK);
 	SFX(from4)(X, t);
 	measure(metric(TNAME, st, "line_matrix", "vs-unit"), SFX(mat_dist)(X, M, 4, p1));
 }
@@ -215,9 +230,9 @@ static int SFX(call_point)(const SFX(line_api_t) *api, int unit, T out[3], T x, 
 {
 	int s = AXISROT_OK;
 	if (unit)
-		api->point_unit(out, x, y, z, in->a, in->b, in->c, in->u, in->v, in->w, theta);
+		api->line_point_unit(out, x, y, z, in->a, in->b, in->c, in->u, in->v, in->w, theta);
 	else
-		s = api->point(out, x, y, z, in->a, in->b, in->c, in->u, in->v, in->w, theta);
+		s = api->line_point(out, x, y, z, in->a, in->b, in->c, in->u, in->v, in->w, theta);
 	if (range_ok && api != &SFX(line_apis)[0] && s == AXISROT_ERANGE)
 		return s;
 	ck_assert_int_eq(s, AXISROT_OK);
@@ -265,12 +280,12 @@ static void SFX(batch_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *
 		x[k] = pts[k][0], y[k] = pts[k][1], z[k] = pts[k][2];
 	}
 	if (unit) {
-		api->points_unit(out, (const T (*)[3])pts, NBATCH, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
-		api->soa_unit(x, y, z, NBATCH, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
+		api->line_points_unit(out, (const T (*)[3])pts, NBATCH, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
+		api->line_points_soa_unit(x, y, z, NBATCH, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
 	} else {
-		ck_assert_int_eq(api->points(out, (const T (*)[3])pts, NBATCH, in->a, in->b, in->c, in->u, in->v,
+		ck_assert_int_eq(api->line_points(out, (const T (*)[3])pts, NBATCH, in->a, in->b, in->c, in->u, in->v,
 					     in->w, in->theta), AXISROT_OK);
-		ck_assert_int_eq(api->soa(x, y, z, NBATCH, in->a, in->b, in->c, in->u, in->v, in->w, in->theta),
+		ck_assert_int_eq(api->line_points_soa(x, y, z, NBATCH, in->a, in->b, in->c, in->u, in->v, in->w, in->theta),
 				 AXISROT_OK);
 	}
 	for (int k = 0; k < NBATCH; k++) {
@@ -284,9 +299,9 @@ static void SFX(batch_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *
 	}
 	/* in place: out = in */
 	if (unit)
-		api->points_unit(pts, (const T (*)[3])pts, NBATCH, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
+		api->line_points_unit(pts, (const T (*)[3])pts, NBATCH, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
 	else
-		ck_assert_int_eq(api->points(pts, (const T (*)[3])pts, NBATCH, in->a, in->b, in->c, in->u, in->v,
+		ck_assert_int_eq(api->line_points(pts, (const T (*)[3])pts, NBATCH, in->a, in->b, in->c, in->u, in->v,
 					     in->w, in->theta), AXISROT_OK);
 	for (int k = 0; k < NBATCH; k++)
 		measure(metric(TNAME, st, fn, "in-place"),
@@ -325,7 +340,7 @@ static void SFX(line_sample)(int iter)
 		ldmat_t M;
 		cu.u = f[0], cu.v = f[1], cu.w = f[2];
 		ref_line_tail(ce, ct, cr, BITS, cu.a, cu.b, cu.c, cu.u, cu.v, cu.w, cu.theta);
-		SFX(line_apis)[0].matrix_unit(m, cu.a, cu.b, cu.c, cu.u, cu.v, cu.w, cu.theta);
+		SFX(line_apis)[0].line_matrix_unit(m, cu.a, cu.b, cu.c, cu.u, cu.v, cu.w, cu.theta);
 		SFX(from4)(M, m);
 		measure(metric(TNAME, "accurate", "line_matrix_unit", "float-unit"),
 			SFX(mat_dist_tail)(M, ce, ct, 4, SFX(p1_of)(&cu)));

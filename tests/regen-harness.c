@@ -14,6 +14,7 @@
 #include <stdlib.h>
 
 #include "axisrot.h"
+#include "catalog.h"
 #include GENERATED
 
 #if TYPE_ID == 0
@@ -30,11 +31,6 @@
 #define CAT_(a, b) a##b
 #define CAT(a, b) CAT_(a, b)
 #define GEN(name) CAT(CAT(PREFIX, name), SFX)
-#if PAPER
-#define LIB(name) CAT(CAT(axisrot_paper_, name), SFX)
-#else
-#define LIB(name) CAT(CAT(axisrot_, name), SFX)
-#endif
 #define STATUS(name) CAT(STATUS_PREFIX, name)
 
 static int failures, checks;
@@ -106,42 +102,122 @@ static void pad3(T out[4][4], T in[3][3])
 			out[i][j] = i < 3 && j < 3 ? in[i][j] : 0;
 }
 
-/* The batch functions on 13 points (a block of 8 and a remainder), as
-   triples and as three arrays, against the library's. */
-#define NB 13
-static void compare_batch(int unit, T a, T b, T c, T u, T v, T w, T th)
-{
-	T in[NB][3], g[NB][3], l[NB][3], gx[NB], gy[NB], gz[NB], lx[NB], ly[NB], lz[NB];
-	int sg = 0, sl = 0;
-	for (int k = 0; k < NB; k++) {
-		in[k][0] = gx[k] = lx[k] = rnd();
-		in[k][1] = gy[k] = ly[k] = rnd();
-		in[k][2] = gz[k] = lz[k] = rnd();
-	}
-#if FORM != 1
-	if (unit) {
-		GEN(line_points_unit)(g, (const T (*)[3])in, NB, a, b, c, u, v, w, th);
-		LIB(line_points_unit)(l, (const T (*)[3])in, NB, a, b, c, u, v, w, th);
-		GEN(line_points_soa_unit)(gx, gy, gz, NB, a, b, c, u, v, w, th);
-		LIB(line_points_soa_unit)(lx, ly, lz, NB, a, b, c, u, v, w, th);
-	}
+/* Every function the file emits, from the catalog (tests/catalog.h): those
+   of the style (PAPER) and the form (FORM) the options selected, each
+   called with the sample's inputs by its signature's macro below, and
+   compared with the library's. */
+#if PAPER
+#define IN_STYLE_paper(x) x
+#define IN_STYLE_accurate(x)
+#else
+#define IN_STYLE_paper(x)
+#define IN_STYLE_accurate(x) x
+#endif
+#if FORM == 0
+#define IN_FORM_none(x) x
+#else
+#define IN_FORM_none(x)
 #endif
 #if FORM != 2
-	if (!unit) {
-		sg = GEN(line_points)(g, (const T (*)[3])in, NB, a, b, c, u, v, w, th);
-		sl = LIB(line_points)(l, (const T (*)[3])in, NB, a, b, c, u, v, w, th);
-		sg |= GEN(line_points_soa)(gx, gy, gz, NB, a, b, c, u, v, w, th);
-		sl |= LIB(line_points_soa)(lx, ly, lz, NB, a, b, c, u, v, w, th);
-	}
+#define IN_FORM_general(x) x
+#else
+#define IN_FORM_general(x)
 #endif
-	for (int k = 0; k < NB; k++) {
-		T gs[3], ls[3];
-		gs[0] = gx[k], gs[1] = gy[k], gs[2] = gz[k];
-		ls[0] = lx[k], ls[1] = ly[k], ls[2] = lz[k];
-		compare_point(unit ? "line_points_unit" : "line_points", sg, sl, g[k], l[k]);
-		compare_point(unit ? "line_points_soa_unit" : "line_points_soa", sg, sl, gs, ls);
+#if FORM != 1
+#define IN_FORM_unit(x) x
+#else
+#define IN_FORM_unit(x)
+#endif
+/* a status, or 0 for a function that returns none */
+#define STATUS_int(call) (call)
+#define STATUS_void(call) ((call), 0)
+/* the direction the form takes */
+#define U_general u, v, w
+#define U_unit uu, uv, uw
+#define U_none u, v, w
+#define SKIP_general 0
+#define SKIP_unit zero_direction
+#define SKIP_none 0
+
+#define LIB(sym) CAT(sym, SFX)
+#define CALLS(name, sym, ret, form, G, L, ...)                                                     \
+	int sg = STATUS_##ret(GEN(name)(G, __VA_ARGS__));                                          \
+	int sl = STATUS_##ret(LIB(sym)(L, __VA_ARGS__))
+#define CHECK_M4_LDA(name, sym, ret, form)                                                          \
+	if (!SKIP_##form) {                                                                         \
+		T g[4][4], l[4][4];                                                                 \
+		CALLS(name, sym, ret, form, g, l, a, b, c, U_##form, th);                           \
+		compare4(#name, sg, sl, g, l, 4);                                                    \
 	}
-}
+#define CHECK_M4_LQA(name, sym, ret, form)                                                          \
+	{                                                                                           \
+		T g[4][4], l[4][4];                                                                 \
+		CALLS(name, sym, ret, form, g, l, a, b, c, a + u, b + v, c + w, th);                \
+		compare4(#name, sg, sl, g, l, 4);                                                    \
+	}
+#define CHECK_M3_DA(name, sym, ret, form)                                                           \
+	if (!SKIP_##form) {                                                                         \
+		T g3[3][3], l3[3][3], g[4][4], l[4][4];                                             \
+		CALLS(name, sym, ret, form, g3, l3, U_##form, th);                                  \
+		pad3(g, g3);                                                                        \
+		pad3(l, l3);                                                                        \
+		compare4(#name, sg, sl, g, l, 3);                                                    \
+	}
+#define CHECK_P3_XLDA(name, sym, ret, form)                                                         \
+	if (!SKIP_##form) {                                                                         \
+		T g[3], l[3];                                                                       \
+		CALLS(name, sym, ret, form, g, l, x, y, z, a, b, c, U_##form, th);                  \
+		compare_point(#name, sg, sl, g, l);                                                  \
+	}
+#define CHECK_P3_XDA(name, sym, ret, form)                                                          \
+	if (!SKIP_##form) {                                                                         \
+		T g[3], l[3];                                                                       \
+		CALLS(name, sym, ret, form, g, l, x, y, z, U_##form, th);                           \
+		compare_point(#name, sg, sl, g, l);                                                  \
+	}
+#define CHECK_M4_A(name, sym, ret, form)                                                            \
+	{                                                                                           \
+		T g[4][4], l[4][4];                                                                 \
+		CALLS(name, sym, ret, form, g, l, th);                                              \
+		compare4(#name, sg, sl, g, l, 4);                                                    \
+	}
+#define CHECK_M4_AAA(name, sym, ret, form)                                                          \
+	{                                                                                           \
+		T g[4][4], l[4][4];                                                                 \
+		CALLS(name, sym, ret, form, g, l, a, b, c);                                         \
+		compare4(#name, sg, sl, g, l, 4);                                                    \
+	}
+#define CHECK_M4_L CHECK_M4_AAA
+#define CHECK_M4_D(name, sym, ret, form)                                                            \
+	{                                                                                           \
+		T g[4][4], l[4][4];                                                                 \
+		CALLS(name, sym, ret, form, g, l, u, v, w);                                         \
+		compare4(#name, sg, sl, g, l, 4);                                                    \
+	}
+/* the batches on 13 points: a block of 8 and a remainder */
+#define NB 13
+#define CHECK_AOS_LDA(name, sym, ret, form)                                                         \
+	if (!SKIP_##form) {                                                                         \
+		T in[NB][3], g[NB][3], l[NB][3];                                                    \
+		for (int k = 0; k < NB; k++)                                                        \
+			in[k][0] = rnd(), in[k][1] = rnd(), in[k][2] = rnd();                       \
+		CALLS(name, sym, ret, form, g, l, (const T (*)[3])in, NB, a, b, c, U_##form, th);   \
+		for (int k = 0; k < NB; k++)                                                        \
+			compare_point(#name, sg, sl, g[k], l[k]);                                   \
+	}
+#define CHECK_SOA_LDA(name, sym, ret, form)                                                         \
+	if (!SKIP_##form) {                                                                         \
+		T gx[NB], gy[NB], gz[NB], lx[NB], ly[NB], lz[NB];                                   \
+		for (int k = 0; k < NB; k++)                                                        \
+			gx[k] = lx[k] = rnd(), gy[k] = ly[k] = rnd(), gz[k] = lz[k] = rnd();        \
+		int sg = STATUS_##ret(GEN(name)(gx, gy, gz, NB, a, b, c, U_##form, th));            \
+		int sl = STATUS_##ret(LIB(sym)(lx, ly, lz, NB, a, b, c, U_##form, th));             \
+		for (int k = 0; k < NB; k++) {                                                      \
+			T gs[3] = {gx[k], gy[k], gz[k]}, ls[3] = {lx[k], ly[k], lz[k]};             \
+			compare_point(#name, sg, sl, gs, ls);                                       \
+		}                                                                                   \
+	}
+#define CHECK(name, style, sym, sig, ret, form) IN_STYLE_##style(IN_FORM_##form(CHECK_##sig(name, sym, ret, form)))
 
 static void sample(int zero_direction)
 {
@@ -149,60 +225,8 @@ static void sample(int zero_direction)
 	T u = zero_direction ? 0 : rnd(), v = zero_direction ? 0 : rnd(), w = zero_direction ? 0 : rnd();
 	T n = (T)sqrtl((long double)u * u + (long double)v * v + (long double)w * w);
 	T uu = n ? u / n : 1, uv = n ? v / n : 0, uw = n ? w / n : 0;
-	T g[4][4], l[4][4], g3[3][3], l3[3][3], pg[3], pl[3];
-	int sg, sl;
-	(void)g3; (void)l3; (void)pg; (void)pl; (void)sg; (void)sl; (void)uu; (void)uv; (void)uw;
-#if FORM != 2
-	sg = GEN(line_matrix)(g, a, b, c, u, v, w, th);
-	sl = LIB(line_matrix)(l, a, b, c, u, v, w, th);
-	compare4("line_matrix", sg, sl, g, l, 4);
-	sg = GEN(line_point)(pg, x, y, z, a, b, c, u, v, w, th);
-	sl = LIB(line_point)(pl, x, y, z, a, b, c, u, v, w, th);
-	compare_point("line_point", sg, sl, pg, pl);
-	sg = GEN(axis_matrix)(g3, u, v, w, th);
-	sl = LIB(axis_matrix)(l3, u, v, w, th);
-	pad3(g, g3);
-	pad3(l, l3);
-	compare4("axis_matrix", sg, sl, g, l, 3);
-	sg = GEN(axis_point)(pg, x, y, z, u, v, w, th);
-	sl = LIB(axis_point)(pl, x, y, z, u, v, w, th);
-	compare_point("axis_point", sg, sl, pg, pl);
-	sg = GEN(two_point_matrix)(g, a, b, c, a + u, b + v, c + w, th);
-	sl = LIB(two_point_matrix)(l, a, b, c, a + u, b + v, c + w, th);
-	compare4("two_point_matrix", sg, sl, g, l, 4);
-	compare_batch(0, a, b, c, u, v, w, th);
-#endif
-#if FORM != 1
-	if (!zero_direction) {
-		GEN(line_matrix_unit)(g, a, b, c, uu, uv, uw, th);
-		LIB(line_matrix_unit)(l, a, b, c, uu, uv, uw, th);
-		compare4("line_matrix_unit", 0, 0, g, l, 4);
-		GEN(line_point_unit)(pg, x, y, z, a, b, c, uu, uv, uw, th);
-		LIB(line_point_unit)(pl, x, y, z, a, b, c, uu, uv, uw, th);
-		compare_point("line_point_unit", 0, 0, pg, pl);
-		GEN(axis_matrix_unit)(g3, uu, uv, uw, th);
-		LIB(axis_matrix_unit)(l3, uu, uv, uw, th);
-		pad3(g, g3);
-		pad3(l, l3);
-		compare4("axis_matrix_unit", 0, 0, g, l, 3);
-		GEN(axis_point_unit)(pg, x, y, z, uu, uv, uw, th);
-		LIB(axis_point_unit)(pl, x, y, z, uu, uv, uw, th);
-		compare_point("axis_point_unit", 0, 0, pg, pl);
-		compare_batch(1, a, b, c, uu, uv, uw, th);
-	}
-#endif
-#if FORM == 0
-	GEN(rx)(g, th); LIB(rx)(l, th); compare4("rx", 0, 0, g, l, 4);
-	GEN(ry)(g, th); LIB(ry)(l, th); compare4("ry", 0, 0, g, l, 4);
-	GEN(rz)(g, th); LIB(rz)(l, th); compare4("rz", 0, 0, g, l, 4);
-	GEN(xyz)(g, a, b, c); LIB(xyz)(l, a, b, c); compare4("xyz", 0, 0, g, l, 4);
-	GEN(zyx)(g, a, b, c); LIB(zyx)(l, a, b, c); compare4("zyx", 0, 0, g, l, 4);
-#if !PAPER
-	GEN(t_p1)(g, a, b, c); LIB(t_p1)(l, a, b, c); compare4("t_p1", 0, 0, g, l, 4);
-	sg = GEN(t_xz)(g, u, v, w); sl = LIB(t_xz)(l, u, v, w); compare4("t_xz", sg, sl, g, l, 4);
-	sg = GEN(t_z)(g, u, v, w); sl = LIB(t_z)(l, u, v, w); compare4("t_z", sg, sl, g, l, 4);
-#endif
-#endif
+	(void)uu, (void)uv, (void)uw, (void)x, (void)y, (void)z;
+	AXISROT_CATALOG(CHECK)
 }
 
 #ifndef SAMPLES

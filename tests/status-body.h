@@ -21,41 +21,92 @@ static void SFX(assert_untouched)(const T *x, int n, const char *fn, int pos, lo
 /* Call a function with 10 scalar arguments, taking the first n. */
 typedef int (*SFX(caller_t))(T *out, const T *arg);
 
-static int SFX(call_line_matrix)(T *o, const T *x) { return SFX(axisrot_line_matrix)((T (*)[4])o, x[0], x[1], x[2], x[3], x[4], x[5], x[6]); }
-static int SFX(call_paper_line_matrix)(T *o, const T *x) { return SFX(axisrot_paper_line_matrix)((T (*)[4])o, x[0], x[1], x[2], x[3], x[4], x[5], x[6]); }
-static int SFX(call_line_point)(T *o, const T *x) { return SFX(axisrot_line_point)(o, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9]); }
-static int SFX(call_paper_line_point)(T *o, const T *x) { return SFX(axisrot_paper_line_point)(o, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9]); }
-static int SFX(call_axis_matrix)(T *o, const T *x) { return SFX(axisrot_axis_matrix)((T (*)[3])o, x[0], x[1], x[2], x[3]); }
-static int SFX(call_paper_axis_matrix)(T *o, const T *x) { return SFX(axisrot_paper_axis_matrix)((T (*)[3])o, x[0], x[1], x[2], x[3]); }
-static int SFX(call_axis_point)(T *o, const T *x) { return SFX(axisrot_axis_point)(o, x[0], x[1], x[2], x[3], x[4], x[5], x[6]); }
-static int SFX(call_paper_axis_point)(T *o, const T *x) { return SFX(axisrot_paper_axis_point)(o, x[0], x[1], x[2], x[3], x[4], x[5], x[6]); }
-static int SFX(call_two_point)(T *o, const T *x) { return SFX(axisrot_two_point_matrix)((T (*)[4])o, x[0], x[1], x[2], x[3], x[4], x[5], x[6]); }
-static int SFX(call_paper_two_point)(T *o, const T *x) { return SFX(axisrot_paper_two_point_matrix)((T (*)[4])o, x[0], x[1], x[2], x[3], x[4], x[5], x[6]); }
-static int SFX(call_t_xz)(T *o, const T *x) { return SFX(axisrot_t_xz)((T (*)[4])o, x[0], x[1], x[2]); }
-static int SFX(call_t_z)(T *o, const T *x) { return SFX(axisrot_t_z)((T (*)[4])o, x[0], x[1], x[2]); }
-
 typedef struct {
 	const char *name;
 	SFX(caller_t) call;
 	int nargs, nout;
-	int dir;          /* index of u in the arguments; -1: two points at 0 and 3 */
+	int dir;          /* index of u in the arguments; -1: two points at 0 and 3;
+			     -2: no direction */
 	T good[10];       /* arguments that succeed */
 } SFX(fn_t);
 
-static const SFX(fn_t) SFX(fns)[] = {
-	{"line_matrix", SFX(call_line_matrix), 7, 16, 3, {1, 2, 3, 0.5, -1, 2, 0.25}},
-	{"paper_line_matrix", SFX(call_paper_line_matrix), 7, 16, 3, {1, 2, 3, 0.5, -1, 2, 0.25}},
-	{"line_point", SFX(call_line_point), 10, 3, 6, {4, 5, 6, 1, 2, 3, 0.5, -1, 2, 0.25}},
-	{"paper_line_point", SFX(call_paper_line_point), 10, 3, 6, {4, 5, 6, 1, 2, 3, 0.5, -1, 2, 0.25}},
-	{"axis_matrix", SFX(call_axis_matrix), 4, 9, 0, {0.5, -1, 2, 0.25}},
-	{"paper_axis_matrix", SFX(call_paper_axis_matrix), 4, 9, 0, {0.5, -1, 2, 0.25}},
-	{"axis_point", SFX(call_axis_point), 7, 3, 3, {4, 5, 6, 0.5, -1, 2, 0.25}},
-	{"paper_axis_point", SFX(call_paper_axis_point), 7, 3, 3, {4, 5, 6, 0.5, -1, 2, 0.25}},
-	{"two_point_matrix", SFX(call_two_point), 7, 16, -1, {1, 2, 3, 0.5, -1, 2, 0.25}},
-	{"paper_two_point_matrix", SFX(call_paper_two_point), 7, 16, -1, {1, 2, 3, 0.5, -1, 2, 0.25}},
-	{"t_xz", SFX(call_t_xz), 3, 16, 0, {0.5, -1, 2}},
-	{"t_z", SFX(call_t_z), 3, 16, 0, {0.5, -1, 2}},
-};
+/* Every function of the catalog (tests/catalog.h) that returns a status,
+   called through one convention: a caller per function, then its row, by
+   its signature; the batches have check_batch. */
+#ifndef STATUS_TABLES
+#define STATUS_TABLES
+#define ST_CALL_M4_LDA(f) f((T (*)[4])o, x[0], x[1], x[2], x[3], x[4], x[5], x[6])
+#define ST_CALL_M4_LQA ST_CALL_M4_LDA
+#define ST_CALL_P3_XLDA(f) f(o, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9])
+#define ST_CALL_M3_DA(f) f((T (*)[3])o, x[0], x[1], x[2], x[3])
+#define ST_CALL_P3_XDA(f) f(o, x[0], x[1], x[2], x[3], x[4], x[5], x[6])
+#define ST_CALL_M4_D(f) f((T (*)[4])o, x[0], x[1], x[2])
+#define ST_CALL_M4_L ST_CALL_M4_D
+#define ST_CALL_M4_A(f) f((T (*)[4])o, x[0])
+#define ST_CALL_M4_AAA ST_CALL_M4_D
+#define ST_ROW_M4_LDA 7, 16, 3, {1, 2, 3, 0.5, -1, 2, 0.25}
+#define ST_ROW_M4_LQA 7, 16, -1, {1, 2, 3, 0.5, -1, 2, 0.25}
+#define ST_ROW_P3_XLDA 10, 3, 6, {4, 5, 6, 1, 2, 3, 0.5, -1, 2, 0.25}
+#define ST_ROW_M3_DA 4, 9, 0, {0.5, -1, 2, 0.25}
+#define ST_ROW_P3_XDA 7, 3, 3, {4, 5, 6, 0.5, -1, 2, 0.25}
+#define ST_ROW_M4_D 3, 16, 0, {0.5, -1, 2}
+#define ST_ROW_M4_L 3, 16, -2, {1, 2, 3}
+#define ST_ROW_M4_A 1, 16, -2, {0.25}
+#define ST_ROW_M4_AAA 3, 16, -2, {0.25, 0.5, 0.75}
+#define ST_NOT_BATCH(sig, ...) ST_NOT_BATCH_##sig(__VA_ARGS__)
+#define ST_NOT_BATCH_AOS_LDA(...)
+#define ST_NOT_BATCH_SOA_LDA(...)
+#define ST_NOT_BATCH_M4_LDA(...) __VA_ARGS__
+#define ST_NOT_BATCH_M4_LQA(...) __VA_ARGS__
+#define ST_NOT_BATCH_P3_XLDA(...) __VA_ARGS__
+#define ST_NOT_BATCH_M3_DA(...) __VA_ARGS__
+#define ST_NOT_BATCH_P3_XDA(...) __VA_ARGS__
+#define ST_NOT_BATCH_M4_D(...) __VA_ARGS__
+#define ST_NOT_BATCH_M4_L(...) __VA_ARGS__
+#define ST_NOT_BATCH_M4_A(...) __VA_ARGS__
+#define ST_NOT_BATCH_M4_AAA(...) __VA_ARGS__
+#define ST_IF_int(...) __VA_ARGS__
+#define ST_IF_void(...)
+#define ST_CALLER(name, style, sym, sig, ret, form)                                                  \
+	ST_IF_##ret(ST_NOT_BATCH(sig, static int SFX(call_##style##_##name)(T *o, const T *x)        \
+				 { return ST_CALL_##sig(SFX(sym)); }))
+#define ST_ROW(name, style, sym, sig, ret, form)                                                     \
+	ST_IF_##ret(ST_NOT_BATCH(sig, {#style " " #name, SFX(call_##style##_##name), ST_ROW_##sig},))
+/* the checked batches, as triples and as three arrays */
+#define ST_AOS_ROW(name, style, sym, sig, ret, form) ST_IF_##ret(ST_AOS_##sig(SFX(sym)))
+#define ST_SOA_ROW(name, style, sym, sig, ret, form) ST_IF_##ret(ST_SOA_##sig(SFX(sym)))
+#define ST_AOS_AOS_LDA(f) f,
+#define ST_SOA_SOA_LDA(f) f,
+#define ST_AOS_SOA_LDA(f)
+#define ST_SOA_AOS_LDA(f)
+#define ST_AOS_M4_LDA(f)
+#define ST_AOS_M4_LQA(f)
+#define ST_AOS_P3_XLDA(f)
+#define ST_AOS_M3_DA(f)
+#define ST_AOS_P3_XDA(f)
+#define ST_AOS_M4_D(f)
+#define ST_AOS_M4_L(f)
+#define ST_AOS_M4_A(f)
+#define ST_AOS_M4_AAA(f)
+#define ST_SOA_M4_LDA(f)
+#define ST_SOA_M4_LQA(f)
+#define ST_SOA_P3_XLDA(f)
+#define ST_SOA_M3_DA(f)
+#define ST_SOA_P3_XDA(f)
+#define ST_SOA_M4_D(f)
+#define ST_SOA_M4_L(f)
+#define ST_SOA_M4_A(f)
+#define ST_SOA_M4_AAA(f)
+#endif
+
+AXISROT_CATALOG(ST_CALLER)
+
+static const SFX(fn_t) SFX(fns)[] = {AXISROT_CATALOG(ST_ROW)};
+
+static int (*const SFX(batch_aos)[])(T (*)[3], const T (*)[3], size_t, T, T, T, T, T, T, T) = {
+	AXISROT_CATALOG(ST_AOS_ROW)};
+static int (*const SFX(batch_soa)[])(T *, T *, T *, size_t, T, T, T, T, T, T, T) = {
+	AXISROT_CATALOG(ST_SOA_ROW)};
 
 /* NaN and both infinities in every argument position in turn; then a zero
    direction (P1 = P2); the good arguments succeed. */
@@ -76,14 +127,16 @@ static void SFX(check_bad_input)(int i)
 	memcpy(arg, f->good, sizeof arg);
 	if (f->dir >= 0) {
 		arg[f->dir] = arg[f->dir + 1] = arg[f->dir + 2] = 0;
-	} else {
+	} else if (f->dir == -1) {
 		arg[3] = arg[0];
 		arg[4] = arg[1];
 		arg[5] = arg[2];
 	}
-	SFX(fill)(out, f->nout);
-	ck_assert_msg(f->call(out, arg) == AXISROT_EZERO, "%s %s: zero direction", TNAME, f->name);
-	SFX(assert_untouched)(out, f->nout, f->name, f->dir, 0);
+	if (f->dir != -2) {
+		SFX(fill)(out, f->nout);
+		ck_assert_msg(f->call(out, arg) == AXISROT_EZERO, "%s %s: zero direction", TNAME, f->name);
+		SFX(assert_untouched)(out, f->nout, f->name, f->dir, 0);
+	}
 	memcpy(arg, f->good, sizeof arg);
 	ck_assert_msg(f->call(out, arg) == AXISROT_OK, "%s %s: good input", TNAME, f->name);
 	for (int k = 0; k < f->nout; k++)
@@ -97,11 +150,10 @@ static void SFX(check_batch)(void)
 	T in[4][3] = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}, {-1, -2, -3}}, out[4][3];
 	T x[4] = {1, 4, 7, -1}, y[4] = {2, 5, 8, -2}, z[4] = {3, 6, 9, -3};
 	const T bad[3] = {(T)NAN, (T)INFINITY, -(T)INFINITY};
-	for (int api = 0; api < 2; api++) {
-		int (*points)(T (*)[3], const T (*)[3], size_t, T, T, T, T, T, T, T) =
-			api ? SFX(axisrot_paper_line_points) : SFX(axisrot_line_points);
-		int (*soa)(T *, T *, T *, size_t, T, T, T, T, T, T, T) =
-			api ? SFX(axisrot_paper_line_points_soa) : SFX(axisrot_line_points_soa);
+	ck_assert(sizeof SFX(batch_aos) == sizeof SFX(batch_soa));
+	for (size_t api = 0; api < sizeof SFX(batch_aos) / sizeof SFX(batch_aos)[0]; api++) {
+		int (*points)(T (*)[3], const T (*)[3], size_t, T, T, T, T, T, T, T) = SFX(batch_aos)[api];
+		int (*soa)(T *, T *, T *, size_t, T, T, T, T, T, T, T) = SFX(batch_soa)[api];
 		for (int k = 0; k < 3; k++)
 			for (int p = 0; p < 4; p++)
 				for (int c = 0; c < 3; c++) {

@@ -21,11 +21,11 @@ run() {   # name, emit options, harness defines
 	if ! "$gen" verify gen/murray.txt gen/published.txt $opts > "$dir/$name.verify"; then
 		echo "t-regen: FAIL: verify $opts"; fail=$((fail + 1)); return
 	fi
-	cc -std=c99 $warn -Isrc -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c "$lib" -lm \
+	cc -std=c99 $warn -Isrc -Itests -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c "$lib" -lm \
 		-o "$dir/$name" && "$dir/$name" > "$dir/$name.log" \
 		&& pass=$((pass + 1)) || { echo "t-regen: FAIL: $name (gcc)"; tail -3 "$dir/$name.log"; fail=$((fail + 1)); }
 	if [ "$ext" = h ]; then
-		g++ -x c++ -std=c++11 $warn -Isrc -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c -x none \
+		g++ -x c++ -std=c++11 $warn -Isrc -Itests -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c -x none \
 			"$lib" -lm -o "$dir/$name-cxx" && "$dir/$name-cxx" > "$dir/$name-cxx.log" \
 			&& pass=$((pass + 1)) || { echo "t-regen: FAIL: $name (g++)"; fail=$((fail + 1)); }
 	fi

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "axisrot.h"
+#include "catalog.h"
 
 #define T double
 #define SFX(n) n

@@ -437,9 +437,9 @@ static inline int gl_rot_two_point_matrixf(float m[4][4], float a, float b, floa
 	m[2][1] = (float)(t14 - t15);
 	m[2][2] = (float)(1.0 - t3 * Kt);
 	m[2][3] = (float)0.0;
-	m[3][0] = (float)(Kt * ((double)a * t6 - u * (t11 + t12)) + St * ((double)b * w - v * (double)c));
-	m[3][1] = (float)(Kt * ((double)b * t13 - v * (t12 + t16)) + St * (u * (double)c - (double)a * w));
-	m[3][2] = (float)(Kt * ((double)c * t3 - w * (t11 + t16)) + St * ((double)a * v - u * (double)b));
+	m[3][0] = (float)(Kt * ((double)a * t6 - u * (t11 + t12)) + St * ((double)b * w - (double)c * v));
+	m[3][1] = (float)(Kt * ((double)b * t13 - v * (t12 + t16)) + St * ((double)c * u - (double)a * w));
+	m[3][2] = (float)(Kt * ((double)c * t3 - w * (t11 + t16)) + St * ((double)a * v - (double)b * u));
 	m[3][3] = (float)1.0;
 	return GL_ROT_OK;
 }

@@ -1,0 +1,115 @@
+/* catalog -- the library's functions as data: one row per function, read
+   by everything that lists them (the emitters, the header, the docs, the
+   tests' and the benchmark's tables); and the precisions they come in */
+#ifndef AXISROT_GEN_CATALOG_H
+#define AXISROT_GEN_CATALOG_H
+
+#include <stdio.h>
+
+#include "article.h"
+
+typedef enum { STYLE_ACCURATE, STYLE_PAPER, NSTYLES } style_t;
+#define STYLE_BIT(s) (1u << (s))
+#define STYLES_BOTH (STYLE_BIT(STYLE_ACCURATE) | STYLE_BIT(STYLE_PAPER))
+
+typedef enum { PREC_DOUBLE, PREC_FLOAT, PREC_LONG_DOUBLE, NPRECS } prec_id;
+
+typedef struct {
+	const char *option;     /* on the command line: "long-double" */
+	const char *type;       /* in C: "long double" */
+	const char *suffix;     /* of libm's and the library's names: "l" */
+	const char *csuffix;    /* of constants: "L" */
+	const char *limits;     /* the prefix of its <float.h> macros: "LDBL" */
+	prec_id accurate_eval;  /* the type the accurate style evaluates in */
+	int bits;               /* of the significand */
+	int scale_min;          /* the least exponent the direction scale takes */
+	int double_word;        /* the accurate style is double-word arithmetic */
+} prec_t;
+
+extern const prec_t precs[NPRECS];
+/* The precision named on the command line; NULL if none. */
+const prec_t *prec_by_option(const char *option);
+/* The type a style evaluates in. */
+const prec_t *prec_eval(prec_id p, style_t style);
+const char *style_name(style_t s);        /* "accurate" */
+
+/* How a function's code is built from its product. */
+typedef enum {
+	BUILD_ROTATION,   /* about a line or an axis: the two styles' forms on
+			     1 - cos theta and sin theta */
+	BUILD_ENTRIES     /* each entry as its polynomial over its denominator */
+} build_t;
+
+typedef enum { FORM_NONE, FORM_GENERAL, FORM_UNIT } form_t;
+typedef enum { SHAPE_MATRIX4, SHAPE_MATRIX3, SHAPE_POINT } shape_t;
+typedef enum { BATCH_NONE, BATCH_AOS, BATCH_SOA } batch_t;
+
+/* The input checks of a function that returns a status. */
+typedef enum {
+	CHECK_NONE,        /* void: the caller is trusted */
+	CHECK_DIRECTION,   /* finite inputs; <u,v,w> = 0: EZERO */
+	CHECK_TWO_POINTS,  /* finite inputs; P1 = P2: EZERO */
+	CHECK_XZ           /* finite inputs; u = v = 0: EPARALLEL (EZERO if w = 0) */
+} check_t;
+
+/* The roles of parameters, by name: x y z (the point), a b c (P1), d e f
+   (P2), u v w (the direction), theta alpha beta gamma (angles). */
+typedef enum { ROLE_POINT, ROLE_LINE_POINT, ROLE_SECOND_POINT, ROLE_DIRECTION, ROLE_ANGLE } role_t;
+
+typedef struct {
+	const char *name;
+	role_t role;
+	int var;            /* its symbol; for an angle, its cosine's */
+} param_t;
+
+/* The parameter named name; NULL if none. */
+const param_t *param_by_name(const char *name);
+
+#define FN_MAX_PARAMS 16
+
+typedef struct {
+	const char *name;      /* line_matrix: axisrot_[paper_]line_matrix[f|l] */
+	const char *product;   /* the data file's product it computes ("line"), */
+	const char *matrix;    /* or one of its matrices ("T_xz", "R_x") */
+	const char *angle;     /* the angle that R_x's t becomes ("alpha") */
+	build_t build;
+	form_t form;
+	shape_t shape;
+	batch_t batch;         /* n points at once: shape is a point's */
+	const char *params;    /* the scalar parameters, in order: "a b c u v w theta" */
+	unsigned styles;       /* STYLE_BIT()s */
+	check_t check;
+	const char *section;   /* of the article: "section 6" */
+	const char *anchor;    /* of docs/derivation.md, or NULL */
+	const char *group;     /* where src/axisrot.h.in declares it */
+	const char *summary;   /* one sentence, for comments and docs */
+	int user;              /* a product of the data file outside the catalog */
+} fn_spec_t;
+
+extern const fn_spec_t fn_catalog[];
+extern const int fn_count;
+
+/* The function named name ("line_matrix_unit"), or NULL. */
+const fn_spec_t *fn_by_name(const char *name);
+/* The first function whose derivation anchor is anchor, or NULL. */
+const fn_spec_t *fn_by_anchor(const char *anchor);
+/* Its scalar parameters' names, split: returns the count. */
+int fn_params(const fn_spec_t *fn, const char *names[FN_MAX_PARAMS]);
+/* Does it take a parameter of this role? */
+int fn_has_role(const fn_spec_t *fn, role_t role);
+/* The signature's code for the tests' tables: the shape, then a letter a
+   group of parameters: X point, L P1, Q P2, D direction, A angle
+   ("M4_LDA", "P3_XLDA", "AOS_LDA").  buf holds at least 24 bytes. */
+void fn_signature(const fn_spec_t *fn, char *buf);
+/* The catalog's names, separated by sep (for messages and help). */
+void fn_print_names(FILE *out, const char *sep);
+
+/* A product of the data file that no row computes becomes a function of
+   its own, named after it: its free parameters in alphabetical order,
+   angles first (alpha, beta, gamma, theta; a, b, c, ...).  Returns 0 with
+   a file:line error when the product cannot be a function. */
+struct derivation;
+int fn_user_products(struct derivation *d, fn_spec_t **out, int *count);
+void fn_user_products_free(fn_spec_t *fns, int count);
+
+#endif
