@@ -19,6 +19,9 @@ PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
 VALGRIND ?= valgrind
 
 WARN = -std=c11 -Wall -Wextra -pedantic -Werror=implicit-function-declaration
+# every object records the headers it includes (build/**/*.d)
+DEPFLAGS = -MMD -MP
+COMPILE = $(CC) $(WARN) $(DEPFLAGS) $(CPPFLAGS) $(CFLAGS)
 DEB_PACKAGES = libgmp-dev libmpfr-dev check pkg-config valgrind libcglm-dev
 PKGS = gmp mpfr check
 B = build
@@ -29,44 +32,65 @@ GEN_OBJ = $(GEN_SRC:gen/%.c=$(B)/gen/%.o)
 GEN_LIB_OBJ = $(filter-out $(B)/gen/main.o,$(GEN_OBJ))
 GENERATED = $(PRECISIONS:%=src/gen-%.c)
 LIB_SRC = $(GENERATED) src/strerror.c
+# one object set, position-independent, for both the static and the shared
+# library
 LIB_OBJ = $(LIB_SRC:src/%.c=$(B)/lib/%.o)
-LIB_PIC = $(LIB_SRC:src/%.c=$(B)/pic/%.o)
 DATA = gen/murray.txt
+# the files build-aux/regen.sh writes, and what they are made from
+REGEN_OUT = src/axisrot.h tests/catalog.h docs/functions.md $(GENERATED) docs/derivation.md \
+	docs/derivation.tex docs/derivation-body.tex $(wildcard tests/golden/*)
+REGEN_IN = $(DATA) gen/published.txt src/axisrot.h.in build-aux/regen.sh
 
 TESTS = t-engine t-cases t-status t-line t-axis t-elementary
 TEST_SUPPORT = tests/reference.c tests/rng.c tests/measure.c
+TEST_SUPPORT_OBJ = $(TEST_SUPPORT:tests/%.c=$(B)/tests/obj/%.o)
 TEST_BIN = $(TESTS:%=$(B)/tests/%)
 
 MEASURED = t-line t-axis t-elementary
 
-.PHONY: all deps regen check-regen verify test check check-sanitize install uninstall clean \
-	measure bounds testing-doc docs bench audit
+# keep the objects of the tests, the audit and the benchmark
+.SECONDARY:
 
-all: $(B)/.deps $(B)/axisrot-gen check-regen $(B)/verify.log $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
+.PHONY: all deps regen check-regen verify test check check-sanitize check-parallel install \
+	uninstall clean measure bounds testing-doc docs bench audit
+
+all: $(B)/axisrot-gen $(B)/regen.stamp $(B)/verify.log $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
 	@echo "make: built the generator, proved and checked src/ against gen/murray.txt,"
 	@echo "      built $(B)/libaxisrot.a and $(B)/libaxisrot.so; next: make check"
 
-$(B)/.deps: build-aux/deps.sh
-	@mkdir -p $(B)
+# The Debian packages: installed (or the command printed) before anything
+# is compiled.  An order-only prerequisite: touching deps.sh runs it again
+# but recompiles nothing.
+$(B)/.deps: build-aux/deps.sh | $(B)
 	@build-aux/deps.sh $(DEB_PACKAGES)
 	@touch $@
 
+BUILD_DIRS = $(B) $(B)/gen $(B)/lib $(B)/tests $(B)/tests/obj $(B)/audit
+$(BUILD_DIRS):
+	@mkdir -p $@
+
+-include $(wildcard $(B)/gen/*.d $(B)/lib/*.d $(B)/tests/*.d $(B)/tests/obj/*.d $(B)/audit/*.d)
+
 # ---- the generator
-$(B)/gen/%.o: gen/%.c gen/*.h $(B)/.deps
-	@mkdir -p $(@D)
-	$(CC) $(WARN) $(CFLAGS) -c $< -o $@
+$(B)/gen/%.o: gen/%.c | $(B)/gen $(B)/.deps
+	$(COMPILE) -c $< -o $@
 
 $(B)/axisrot-gen: $(GEN_OBJ)
-	$(CC) $(CFLAGS) $^ -o $@ $$(pkg-config --libs mpfr gmp)
+	$(CC) $(CFLAGS) $(LDFLAGS) $^ -o $@ $$(pkg-config --libs mpfr gmp)
 
-# Committed output must be current: regenerate into build/ and compare.
-check-regen: $(B)/axisrot-gen $(DATA) gen/published.txt
+# Committed output must be current: regenerate into build/ and compare
+# (once for each change of the generator or its inputs).
+$(B)/regen.stamp: $(B)/axisrot-gen $(REGEN_IN) $(REGEN_OUT)
 	@build-aux/regen.sh $(B)/axisrot-gen check
-	@echo "check-regen: src/ and docs/derivation.* match what gen/murray.txt derives"
+	@echo "check-regen: the generated files match what gen/murray.txt derives"
+	@touch $@
+check-regen:
+	@build-aux/regen.sh $(B)/axisrot-gen check
+	@echo "check-regen: the generated files match what gen/murray.txt derives"
 
 regen: $(B)/axisrot-gen
 	@build-aux/regen.sh $(B)/axisrot-gen write
-	@echo "regen: src/gen-*.c and docs/derivation.* are current"
+	@echo "regen: the generated files are current"
 
 verify: $(B)/axisrot-gen
 	$(B)/axisrot-gen verify $(DATA) gen/published.txt
@@ -78,47 +102,42 @@ $(B)/verify.log: $(B)/axisrot-gen $(DATA) gen/published.txt
 	@tail -n 1 $@
 
 # ---- the library
-$(B)/lib/%.o: src/%.c src/axisrot.h src/axisrot-internal.h $(B)/.deps
-	@mkdir -p $(@D)
-	$(CC) $(WARN) $(CFLAGS) -Isrc -c $< -o $@
-
-$(B)/pic/%.o: src/%.c src/axisrot.h src/axisrot-internal.h $(B)/.deps
-	@mkdir -p $(@D)
-	$(CC) $(WARN) $(CFLAGS) -fPIC -Isrc -c $< -o $@
+$(B)/lib/%.o: src/%.c | $(B)/lib $(B)/.deps
+	$(COMPILE) -fPIC -Isrc -c $< -o $@
 
 $(B)/libaxisrot.a: $(LIB_OBJ)
 	rm -f $@
-	ar rcs $@ $^
+	$(AR) rcs $@ $^
 
-$(B)/libaxisrot.so: $(LIB_PIC)
-	$(CC) -shared -Wl,-soname,libaxisrot.so.0 $(LDFLAGS) $^ -o $@ -lm
+$(B)/libaxisrot.so: $(LIB_OBJ)
+	$(CC) $(CFLAGS) -shared -Wl,-soname,libaxisrot.so.0 $(LDFLAGS) $^ -o $@ -lm
 
-$(B)/axisrot.pc: axisrot.pc.in Makefile
+$(B)/axisrot.pc: axisrot.pc.in Makefile | $(B)
 	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|' $< > $@
 
 # ---- tests
-TEST_CFLAGS = $(WARN) $(CFLAGS) -Isrc -Itests $$(pkg-config --cflags $(PKGS))
+TEST_CFLAGS = $(WARN) $(DEPFLAGS) $(CPPFLAGS) $(CFLAGS) -Isrc -Itests $$(pkg-config --cflags $(PKGS))
 TEST_LIBS = $$(pkg-config --libs mpfr gmp check) -lm
 
-$(B)/tests/t-engine: tests/t-engine.c $(GEN_LIB_OBJ)
-	@mkdir -p $(@D)
-	$(CC) $(TEST_CFLAGS) -Igen $^ -o $@ $(TEST_LIBS)
+$(B)/tests/obj/%.o: tests/%.c | $(B)/tests/obj $(B)/.deps
+	$(CC) $(TEST_CFLAGS) -c $< -o $@
 
-$(B)/tests/%: tests/%.c $(TEST_SUPPORT) tests/*.h $(B)/libaxisrot.a
-	@mkdir -p $(@D)
-	$(CC) $(TEST_CFLAGS) $< $(TEST_SUPPORT) -o $@ $(B)/libaxisrot.a $(TEST_LIBS)
+$(B)/tests/t-engine: tests/t-engine.c $(GEN_LIB_OBJ) | $(B)/tests
+	$(CC) $(TEST_CFLAGS) -Igen $(LDFLAGS) $^ -o $@ $(TEST_LIBS)
+
+$(B)/tests/%: tests/%.c $(TEST_SUPPORT_OBJ) $(B)/libaxisrot.a | $(B)/tests
+	$(CC) $(TEST_CFLAGS) $(LDFLAGS) $< $(TEST_SUPPORT_OBJ) -o $@ $(B)/libaxisrot.a $(TEST_LIBS)
 
 # The double-word helpers, from a generated header, twice: Dekker's
 # products and fma's.
-$(B)/tests/dd-helpers.h: $(B)/axisrot-gen $(DATA)
-	@mkdir -p $(@D)
+$(B)/tests/dd-helpers.h: $(B)/axisrot-gen $(DATA) | $(B)/tests
 	$(B)/axisrot-gen c --header-only --type double,long-double --only axis_matrix --prefix tdd_ -o $@ $(DATA)
 
-$(B)/tests/t-dd: tests/t-dd.c tests/dd-body.h $(B)/tests/dd-helpers.h tests/rng.c
-	$(CC) $(TEST_CFLAGS) -I$(B)/tests tests/t-dd.c tests/rng.c -o $@ $(TEST_LIBS)
+$(B)/tests/t-dd: tests/t-dd.c $(B)/tests/dd-helpers.h $(B)/tests/obj/rng.o
+	$(CC) $(TEST_CFLAGS) -I$(B)/tests $(LDFLAGS) tests/t-dd.c $(B)/tests/obj/rng.o -o $@ $(TEST_LIBS)
 
-$(B)/tests/t-dd-fma: tests/t-dd.c tests/dd-body.h $(B)/tests/dd-helpers.h tests/rng.c
-	$(CC) $(TEST_CFLAGS) -DAXISROT__FMA -I$(B)/tests tests/t-dd.c tests/rng.c -o $@ $(TEST_LIBS)
+$(B)/tests/t-dd-fma: tests/t-dd.c $(B)/tests/dd-helpers.h $(B)/tests/obj/rng.o
+	$(CC) $(TEST_CFLAGS) -DAXISROT__FMA -I$(B)/tests $(LDFLAGS) tests/t-dd.c $(B)/tests/obj/rng.o -o $@ $(TEST_LIBS)
 
 test: $(B)/.deps $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma
 	@fail=0; for t in $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma; do $$t || fail=1; done; exit $$fail
@@ -147,8 +166,10 @@ testing-doc: measure
 # The benchmark: every function beside the floors and the peers (cglm from
 # Debian's libcglm-dev); writes docs/performance.md.  Timings vary from run
 # to run: nothing asserts on them.
-$(B)/axisrot-bench: bench/bench.c bench/peers.h $(B)/libaxisrot.a
-	$(CC) $(WARN) $(CFLAGS) -Isrc -Itests -Ibench bench/bench.c -o $@ $(B)/libaxisrot.a $$(pkg-config --cflags --libs cglm) -lm
+$(B)/axisrot-bench: bench/bench.c $(B)/libaxisrot.a | $(B)/.deps
+	$(COMPILE) -MF $(B)/bench.d -Isrc -Itests -Ibench $(LDFLAGS) bench/bench.c -o $@ $(B)/libaxisrot.a \
+	  $$(pkg-config --cflags --libs cglm) -lm
+-include $(wildcard $(B)/bench.d)
 
 bench: $(B)/.deps $(B)/axisrot-bench
 	$(B)/axisrot-bench --markdown docs/performance.md
@@ -157,10 +178,12 @@ bench: $(B)/.deps $(B)/axisrot-bench
 # The accuracy audit: every function against MPFR over named domains,
 # with the peers; writes docs/accuracy.md and docs/accuracy-*.svg.
 AUDIT_SAMPLES ?= 2000
-AUDIT_SRC = audit/audit.c audit/subjects.c tests/reference.c
-$(B)/axisrot-audit: $(AUDIT_SRC) audit/subjects.h bench/peers.h tests/reference.h tests/ulp.h $(B)/libaxisrot.a
-	$(CC) $(WARN) $(CFLAGS) -Isrc -Itests -Iaudit -Ibench $(AUDIT_SRC) -o $@ $(B)/libaxisrot.a \
-	  $$(pkg-config --cflags --libs mpfr gmp cglm) -lm -lpthread
+AUDIT_OBJ = $(B)/audit/audit.o $(B)/audit/subjects.o $(B)/tests/obj/reference.o
+$(B)/audit/%.o: audit/%.c | $(B)/audit $(B)/.deps
+	$(COMPILE) -Isrc -Itests -Iaudit -Ibench $$(pkg-config --cflags mpfr gmp cglm) -c $< -o $@
+$(B)/axisrot-audit: $(AUDIT_OBJ) $(B)/libaxisrot.a
+	$(CC) $(CFLAGS) $(LDFLAGS) $(AUDIT_OBJ) -o $@ $(B)/libaxisrot.a \
+	  $$(pkg-config --libs mpfr gmp cglm) -lm -lpthread
 
 audit: $(B)/.deps $(B)/.deps-gnuplot $(B)/axisrot-audit
 	$(B)/axisrot-audit --samples $(AUDIT_SAMPLES) --markdown docs/accuracy.md
@@ -170,8 +193,7 @@ audit: $(B)/.deps $(B)/.deps-gnuplot $(B)/axisrot-audit
 	@printf '\n## Error against theta\n\n' >> docs/accuracy.md
 	@for t in double float long-double; do printf '![%s](accuracy-%s.svg)\n\n' $$t $$t >> docs/accuracy.md; done
 	@echo "audit: wrote docs/accuracy.md and docs/accuracy-*.svg"
-$(B)/.deps-gnuplot: build-aux/deps.sh
-	@mkdir -p $(B)
+$(B)/.deps-gnuplot: build-aux/deps.sh | $(B)
 	@build-aux/deps.sh gnuplot-nox
 	@touch $@
 
@@ -185,21 +207,22 @@ $(B)/derivation.pdf: docs/derivation.tex docs/derivation-body.tex $(B)/.deps-tex
 	@if grep -n 'Overfull \\hbox' $(B)/tex/pdflatex.log; then echo "docs: a line runs off the page"; exit 1; fi
 	cp $(B)/tex/derivation.pdf $@
 	@echo "docs: built $@"
-$(B)/.deps-tex: build-aux/deps.sh
-	@mkdir -p $(B)
+$(B)/.deps-tex: build-aux/deps.sh | $(B)
 	@build-aux/deps.sh texlive-latex-base texlive-latex-recommended
 	@touch $@
 
 check: all test $(B)/axisrot-bench $(B)/axisrot-audit
 	tests/t-verify.sh $(B)/axisrot-gen $(DATA) gen/published.txt
 	tests/t-gen-cli.sh $(B)/axisrot-gen
+	tests/t-products.sh $(B)/axisrot-gen
+	tests/t-printer.sh
 	tests/t-regen.sh $(B)/axisrot-gen $(B)/libaxisrot.a
 	$(B)/axisrot-bench --quick > /dev/null
 	tests/t-audit.sh $(B)/axisrot-audit
 	$(B)/axisrot-audit $(AUDIT_QUICK) --bounds tests/bounds.h
 	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
 	    "c --header-only --only line_matrix,rx --only t_z --type double,long-double $(DATA)" \
-	    "derive --format latex $(DATA) gen/published.txt" "expr --matrix line-point --entry 2 --format latex $(DATA)"; do \
+	    "derive --format latex $(DATA) gen/published.txt" "expr --matrix line_point --entry 2 --format latex $(DATA)"; do \
 	  $(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \
 	    $(B)/axisrot-gen $$cmd > /dev/null || exit 1; done
 	@echo "check: valgrind found no error or leak in the generator"
@@ -208,6 +231,17 @@ check: all test $(B)/axisrot-bench $(B)/axisrot-audit
 check-sanitize:
 	$(MAKE) B=build/sanitize CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
 	  LDFLAGS="-fsanitize=address,undefined" test
+
+# Two clean parallel builds of a scratch copy of the tree (CI runs this:
+# make -j from clean must work every time).
+check-parallel:
+	@for k in 1 2; do \
+	  rm -rf $(B)/parallel && mkdir -p $(B)/parallel && \
+	  git ls-files -z | xargs -0 cp --parents -t $(B)/parallel && \
+	  $(MAKE) -C $(B)/parallel -j4 > $(B)/parallel-$$k.log 2>&1 \
+	    || { tail -20 $(B)/parallel-$$k.log; echo "check-parallel: make -j4 from clean failed (run $$k)"; exit 1; }; \
+	  echo "check-parallel: make -j4 from clean, run $$k: passed"; done
+	@rm -rf $(B)/parallel
 
 # ---- installation
 install: $(B)/libaxisrot.a $(B)/libaxisrot.so

@@ -180,6 +180,11 @@ int article_read(article_t *art, const char *file)
 			art_product_t *p;
 			if (art->nproducts == ART_MAX)
 				fatal("%s:%d: too many products", file, line);
+			if (article_find_product(art, word[1]) >= 0) {
+				error_at(file, line, "product %s defined twice (first at line %d)", word[1],
+					 art->product[article_find_product(art, word[1])].line);
+				continue;
+			}
 			p = &art->product[art->nproducts++];
 			p->name = xstrdup(word[1]);
 			p->line = line;

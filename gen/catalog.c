@@ -232,3 +232,19 @@ void fn_print_names(FILE *out, const char *sep)
 	for (int i = 0; i < fn_count; i++)
 		fprintf(out, "%s%s", i ? sep : "", fn_catalog[i].name);
 }
+
+void fn_print_names_wrapped(FILE *out, const char *indent, int width)
+{
+	int col = fprintf(out, "%s", indent);
+	for (int i = 0; i < fn_count; i++) {
+		int len = (int)strlen(fn_catalog[i].name) + 2;
+		if (i && col + len > width) {
+			fputs(",\n", out);
+			col = fprintf(out, "%s", indent);
+		} else if (i) {
+			col += fprintf(out, ", ");
+		}
+		col += fprintf(out, "%s", fn_catalog[i].name);
+	}
+	fputc('\n', out);
+}

@@ -103,6 +103,8 @@ int fn_has_role(const fn_spec_t *fn, role_t role);
 void fn_signature(const fn_spec_t *fn, char *buf);
 /* The catalog's names, separated by sep (for messages and help). */
 void fn_print_names(FILE *out, const char *sep);
+/* The same, separated by commas, in lines of at most width columns. */
+void fn_print_names_wrapped(FILE *out, const char *indent, int width);
 
 /* A product of the data file that no row computes becomes a function of
    its own, named after it: its free parameters in alphabetical order,

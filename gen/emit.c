@@ -1,3 +1,4 @@
+#define _POSIX_C_SOURCE 200809L   /* open_memstream */
 /* emit -- C text: each function of the catalog, built and proved by
    build.c, printed with its checks in the library's conventions or in the
    caller's */
@@ -9,6 +10,7 @@
 #include <string.h>
 
 #include "dd.h"
+#include "reparse.h"
 #include "util.h"
 
 /* The signature, with T for the type: the output, then the parameters. */
@@ -261,13 +263,51 @@ static void release_named(emitted_t *f)
 	free(f->dd);
 }
 
+/* The statements of part of a tree, printed into a string. */
+static char *print_part(print_ctx_t *p, const int *roots, char *const *lhs, int n, const char *indent,
+			const char *cast, const char *const *loop, print_part_t part)
+{
+	char *text = NULL;
+	size_t size = 0;
+	FILE *mem = open_memstream(&text, &size);
+	if (!mem)
+		fatal("out of memory");
+	tree_print_part(mem, p, roots, lhs, n, indent, cast, loop, part);
+	if (fclose(mem) != 0)
+		fatal("out of memory");
+	return text;
+}
+
+/* The printed statements, read back as C, compute the roots: see reparse.c.
+   text is the invariant part and then the part with the assignments. */
+static int prove_printed(emitted_t *f, const char *invariant, const char *variant, const int *roots,
+			 char *const *lhs, int n, proof_log_t *log, int *failures)
+{
+	size_t a = strlen(invariant), b = strlen(variant);
+	char *text = xmalloc(a + b + 1), *why = NULL;
+	int ok;
+	memcpy(text, invariant, a);
+	memcpy(text + a, variant, b + 1);
+	ok = reparse_prove(text, &f->pr, roots, lhs, n, &why);
+	if (!ok) {
+		error_at(NULL, 0, "%s: the printed C is not the proved tree: %s", f->c.name, why);
+		(*failures)++;
+	}
+	if (log && !ok)
+		log_line(log, 1, "printed C of %s = its tree", f->c.name);
+	free(why);
+	free(text);
+	return ok;
+}
+
 /* The comment and the line that opens the function. */
 static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, const char *each)
 {
 	const fn_spec_t *fn = f->c.fn;
 	char *sig = signature(fn);
-	fprintf(out, "\n/* %s -- %s style.\n   %s.\n   %s%s%s", f->c.name, style_name(f->c.style),
-		fn->summary, each ? "Each point as " : "", each ? each : "", each ? "; article " : "Article ");
+	fprintf(out, "\n/* %s -- %s style.\n   %s.", f->c.name, style_name(f->c.style), fn->summary);
+	if (each || fn->section || fn->anchor)
+		fprintf(out, "\n   %s%s%s", each ? "Each point as " : "", each ? each : "", each ? "; article " : "Article ");
 	fputs(fn->section ? fn->section : "", out);
 	if (fn->anchor)
 		fprintf(out, "%sderivation: docs/derivation.md#%s", fn->section ? "; " : "", fn->anchor);
@@ -403,7 +443,18 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d]", dst, k);
 		lhs[k] = lhs_buf[k];
 	}
-	tree_print(out, &f.pr, roots, lhs, c->nout, "\t", f.eval != f.type ? f.type->type : NULL);
+	{
+		static const char *const none[] = {NULL};
+		const char *cast = f.eval != f.type ? f.type->type : NULL;
+		char *inv = print_part(&f.pr, roots, lhs, c->nout, "\t", cast, none, PRINT_INVARIANT);
+		char *var = print_part(&f.pr, roots, lhs, c->nout, "\t", cast, none, PRINT_VARIANT);
+		if (prove_printed(&f, inv, var, roots, lhs, c->nout, log, failures))
+			log_line(log, 0, "printed C of %s = its tree (%d outputs)", c->name, c->nout);
+		fputs(inv, out);
+		fputs(var, out);
+		free(inv);
+		free(var);
+	}
 	if (style == STYLE_PAPER && fn->check != CHECK_NONE && fn->form != FORM_UNIT
 	    && fn->build == BUILD_ROTATION && !c->unsimplified)
 		print_paper_range(out, &f, ok);
@@ -430,14 +481,15 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	emitted_t f;
 	fn_ctx_t *c = &f.c;
 	const char *type, *cast, *ok = nm->ok;
-	int soa = fn->batch == BATCH_SOA;
-	char *lhs[3], lhs_buf[3][16];
+	int soa = fn->batch == BATCH_SOA, proved;
+	char *lhs[3], lhs_buf[3][16], *inv, *var;
 	build_named(&f, d, fn, style, prec, o, nm, log, failures);
 	type = f.type->type;
 	cast = f.eval != f.type ? type : NULL;
 	print_head(out, &f, o, fn->form == FORM_UNIT ? "axisrot_line_point_unit" : "axisrot_line_point");
 	print_checks(out, &f, ok, 1);
-	tree_print_part(out, &f.pr, c->root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
+	inv = print_part(&f.pr, c->root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
+	fputs(inv, out);
 	if (style == STYLE_PAPER && fn->check != CHECK_NONE && !c->unsimplified)
 		print_paper_range(out, &f, ok);
 	/* Blocks of 8 points, read into a local block and computed into a
@@ -465,7 +517,10 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 			snprintf(lhs_buf[k], sizeof lhs_buf[k], "res[j][%d]", k);
 		lhs[k] = lhs_buf[k];
 	}
-	tree_print_part(out, &f.pr, c->root, lhs, 3, "\t\t\t", cast, loop, PRINT_VARIANT);
+	var = print_part(&f.pr, c->root, lhs, 3, "\t\t\t", cast, loop, PRINT_VARIANT);
+	proved = prove_printed(&f, inv, var, c->root, lhs, 3, log, failures);
+	fputs(var, out);
+	free(var);
 	fputs("\t\t}\n", out);
 	if (soa)
 		fputs("\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tx[i + j] = rx[j];\n"
@@ -487,7 +542,12 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 			snprintf(lhs_buf[k], sizeof lhs_buf[k], "out[i][%d]", k);
 		lhs[k] = lhs_buf[k];
 	}
-	tree_print_part(out, &f.pr, c->root, lhs, 3, "\t\t", cast, loop, PRINT_VARIANT);
+	var = print_part(&f.pr, c->root, lhs, 3, "\t\t", cast, loop, PRINT_VARIANT);
+	if (proved && prove_printed(&f, inv, var, c->root, lhs, 3, log, failures))
+		log_line(log, 0, "printed C of %s = its tree (blocks and remainder, 3 outputs)", c->name);
+	fputs(var, out);
+	free(var);
+	free(inv);
 	fputs("\t}\n", out);
 	if (fn->check != CHECK_NONE)
 		fprintf(out, "\treturn %sOK;\n", ok);

@@ -61,9 +61,7 @@ static const char usage[] =
 static void print_usage(FILE *out)
 {
 	fputs(usage, out);
-	fputs("  ", out);
-	fn_print_names(out, ", ");
-	fputs("\n", out);
+	fn_print_names_wrapped(out, "  ", 79);
 }
 
 static int usage_error(const char *msg)

@@ -258,6 +258,13 @@ int tree_call_valued(tree_t *t, const char *fn, int a, int b, rat_srcptr value)
 	return id;
 }
 
+int tree_call_declared(tree_t *t, const char *fn, int a, rat_srcptr value)
+{
+	int id = intern(t, N_CALL, a, -1, -1, fn, NULL);
+	declare_checked(t, id, value, 0);
+	return id;
+}
+
 int tree_scale(tree_t *t, int a, int b, int c)
 {
 	int id = intern(t, N_SCALE, a, b, c, NULL, NULL);

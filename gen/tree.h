@@ -63,6 +63,9 @@ int tree_neg(tree_t *t, int a);
 int tree_call(tree_t *t, const char *fn, int a, int var);
 /* sqrt or hypot whose result is declared to be value: checked as above. */
 int tree_call_valued(tree_t *t, const char *fn, int a, int b, rat_srcptr value);
+/* fn(a) whose value is declared, unchecked: for sin and cos, whose value is
+   a symbol of its own (the caller has matched the argument). */
+int tree_call_declared(tree_t *t, const char *fn, int a, rat_srcptr value);
 int tree_scale(tree_t *t, int a, int b, int c);
 /* Declare a node's value to be the given expression (checked: it must
    equal the computed value); used to name L as l^2.  Returns the node. */

@@ -11,14 +11,14 @@ bad() { echo "t-gen-cli: FAIL: $*"; fail=$((fail + 1)); }
 
 # the article's unit-line m14, as the paper style computes it
 want='m14 = (a * (v^2 + w^2) - (b * v + c * w) * u) * K + (b * w - c * v) * S'
-got=$("$gen" expr --matrix unit-line-matrix --entry 1,4 --format text --style paper $data | tail -n 1)
+got=$("$gen" expr --matrix line_matrix_unit --entry 1,4 --format text --style paper $data | tail -n 1)
 [ "$got" = "$want" ] && ok || bad "expr unit-line-matrix 1,4: got '$got'"
 # the C form: the code's statements for that entry alone (the library may
 # share subexpressions with other entries as temporaries)
-"$gen" expr --matrix unit-line-matrix --entry 1,4 --format c $data | tail -n 1 \
+"$gen" expr --matrix line_matrix_unit --entry 1,4 --format c $data | tail -n 1 \
 	| grep -qxF 'm[0][3] = Kt * (a * (t0 + t1) - u * (b * v + c * w)) + St * (b * w - c * v);' \
 	&& ok || bad "expr --format c"
-"$gen" expr --matrix line-point --entry 2 --format latex $data | grep -q "^y' = " && ok || bad "expr latex point"
+"$gen" expr --matrix line_point --entry 2 --format latex $data | grep -q "^y' = " && ok || bad "expr latex point"
 
 # every anchor the generated code cites is in the derivation
 for a in $(grep -oh 'derivation.md#[a-z0-9-]*' src/gen-*.c | sort -u | sed 's/.*#//'); do
@@ -27,7 +27,7 @@ done
 
 # usage errors
 for args in "" "frobnicate" "c --type quad $data" "c --nope $data" "expr --matrix nope --entry 1 $data" \
-	    "expr --matrix line-matrix --entry 5,5 $data" "derive --format html $data gen/published.txt" \
+	    "expr --matrix line_matrix --entry 5,5 $data" "derive --format html $data gen/published.txt" \
 	    "verify $data" "c --layout diagonal $data" "c --vectors sideways $data" "c --prefix 9lives $data" \
 	    "c --only line_matrix,nope $data" "c --library --prefix gl_ $data" "c --style fancy $data" \
 	    "c --form both $data" "c --qualifier" "verify $data gen/published.txt --layout x"; do
