@@ -11,7 +11,8 @@
 #include "util.h"
 
 /* Each line of the helpers, with $P for the prefix, $T for the type, $Q
-   for the qualifier and $SQRT for sqrt in the type; lines that begin with
+   for the qualifier, $INLINE for "inline " unless the qualifier has it,
+   and $SQRT for sqrt in the type; lines that begin with
    "d|" are only for double, "l|" only for long double. */
 static const char *const helpers[] = {
 	"",
@@ -25,9 +26,9 @@ static const char *const helpers[] = {
 	"   needs round to nearest and no contraction or reassociation by the",
 	"   compiler (no -ffast-math). */",
 	"#if defined(__GNUC__)",
-	"#define $P_INLINE static inline __attribute__((always_inline))",
+	"#define $P_INLINE static $INLINE__attribute__((always_inline, unused))",
 	"#else",
-	"#define $P_INLINE static inline",
+	"#define $P_INLINE static $INLINE",
 	"#endif",
 	"typedef struct {",
 	"\t$T hi, lo;",
@@ -191,7 +192,7 @@ static const char *const helpers[] = {
 	"\t$P s, c;",
 	"} $P_sc;",
 	"",
-	"$Qstatic inline $P_sc $P_sincos($T x)",
+	"$Qstatic $INLINE$P_sc $P_sincos($T x)",
 	"{",
 	"\t$P_sc out;",
 	"\t$P r, r2, sr, cr;",
@@ -213,7 +214,7 @@ static const char *const helpers[] = {
 	"\tsr = $P_add_qd($P_add_qq(r, $P_mul_qq($P_mul_qq(r2, r), $P_make($INV3F))), ts * z * z * r.hi);",
 	"\t/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */",
 	"\ttc = $COS_TAIL;",
-	"\tcr = $P_add_qd($P_add_qq($P_add_qd($P_mul_qd(r2, -0.5), 1), $P_mul_qq($P_mul_qq(r2, r2), $P_make($INV4F))), -tc * z * z * z);",
+	"\tcr = $P_add_qd($P_add_qq($P_add_qd($P_mul_qd(r2, ($T)-0.5), ($T)1), $P_mul_qq($P_mul_qq(r2, r2), $P_make($INV4F))), -tc * z * z * z);",
 	"\tswitch ((long long)k & 3) {",
 	"\tcase 0: out.s = sr; out.c = cr; break;",
 	"\tcase 1: out.s = cr; out.c = $P_neg(sr); break;",
@@ -342,7 +343,9 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 				fputc(*s, out);
 				continue;
 			}
-			if (strncmp(s, "$PIO2_", 6) == 0)
+			if (strncmp(s, "$INLINE", 7) == 0)    /* not twice: the qualifier may say it */
+				fputs(strstr(qualifier, "inline") ? "" : "inline ", out), s += 6;
+			else if (strncmp(s, "$PIO2_", 6) == 0)
 				print_exact(out, k.pio2[s[6] - '1'], L), s += 6;
 			else if (strncmp(s, "$INV3F", 6) == 0 || strncmp(s, "$INV4F", 6) == 0)
 				print_pair(out, s[4] == '3' ? -6 : 24, ld ? 64 : 53, L), s += 5;

@@ -214,7 +214,10 @@ static void print_dd_helpers(FILE *out, const emit_opts_t *o, const char *helper
 		sprintf(prefix, "%sdd%s", helper, precs[p].suffix);
 		qual = xmalloc((o->qualifier ? strlen(o->qualifier) : 0) + 2);
 		sprintf(qual, "%s%s", o->qualifier ? o->qualifier : "", o->qualifier ? " " : "");
+		/* once, however many headers of one prefix are included */
+		fprintf(out, "\n#ifndef %s_DEFINED\n#define %s_DEFINED", prefix, prefix);
 		dd_print_helpers(out, prefix, precs[p].type, qual);
+		fputs("#endif\n", out);
 		free(prefix);
 		free(qual);
 	}
@@ -235,8 +238,9 @@ static void build_named(emitted_t *f, derivation_t *d, const fn_spec_t *fn, styl
 {
 	size_t n = strlen(o->prefix) + strlen(fn->name) + 16;
 	char *name = xmalloc(n);
-	snprintf(name, n, "%s%s%s%s", o->prefix, o->library && style == STYLE_PAPER ? "paper_" : "",
-		 fn->name, precs[prec].suffix);
+	/* paper_ tells the styles apart where both are emitted */
+	int infix = style == STYLE_PAPER && (o->library || (o->styles & fn->styles) == STYLES_BOTH);
+	snprintf(name, n, "%s%s%s%s", o->prefix, infix ? "paper_" : "", fn->name, precs[prec].suffix);
 	fn_build(&f->c, d, fn, style, prec, name);
 	free(name);
 	f->type = &precs[prec];
@@ -300,6 +304,13 @@ static int prove_printed(emitted_t *f, const char *invariant, const char *varian
 	return ok;
 }
 
+/* "static inline ", or "static " where the qualifier says inline
+   (__forceinline__). */
+static const char *inline_word(const emit_opts_t *o)
+{
+	return o->qualifier && strstr(o->qualifier, "inline") ? "static " : "static inline ";
+}
+
 /* The comment and the line that opens the function. */
 static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, const char *each)
 {
@@ -315,10 +326,18 @@ static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, cons
 	if (!o->library && (o->column_major || o->row_vectors) && f->c.cols)
 		fprintf(out, "/* %s: m[%s] is row i, column j of %s. */\n", f->c.name,
 			o->column_major ? "j][i" : "i][j", o->row_vectors ? "the transpose (row vectors, v' = v m)" : "the matrix (column vectors, v' = m v)");
+	if (!o->library && !o->header_only) {
+		/* its declaration first, as a header would give it */
+		if (o->qualifier)
+			fprintf(out, "%s ", o->qualifier);
+		fprintf(out, "%s %s(", fn->check != CHECK_NONE ? "int" : "void", f->c.name);
+		print_params(out, sig, f->type->type, (int)strlen(f->c.name) + 6);
+		fputs(");\n", out);
+	}
 	if (o->qualifier)
 		fprintf(out, "%s ", o->qualifier);
 	if (o->header_only)
-		fputs("static inline ", out);
+		fputs(inline_word(o), out);
 	else if (o->library && (fn->batch || (f->dd && f->c.prec == PREC_DOUBLE)))
 		fputs("AXISROT__CLONES ", out);    /* fma and vector units, where the CPU has them */
 	fprintf(out, "%s %s(", fn->check != CHECK_NONE ? "int" : "void", f->c.name);
@@ -499,13 +518,13 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	fputs("\tsize_t i = 0;\n\tfor (; i + 8 <= n; i += 8) {\n", out);
 	if (soa)    /* three unit-stride blocks */
 		fprintf(out, "\t\t%s bx[8], by[8], bz[8], rx[8], ry[8], rz[8];\n"
-			"\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tbx[j] = x[i + j];\n"
+			"\t\tfor (size_t j = 0; j < 8; j++) {\n\t\t\tbx[j] = x[i + j];\n"
 			"\t\t\tby[j] = y[i + j];\n\t\t\tbz[j] = z[i + j];\n\t\t}\n", type);
 	else
 		fprintf(out, "\t\t%s blk[8][3], res[8][3];\n"
-			"\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tblk[j][0] = in[i + j][0];\n"
+			"\t\tfor (size_t j = 0; j < 8; j++) {\n\t\t\tblk[j][0] = in[i + j][0];\n"
 			"\t\t\tblk[j][1] = in[i + j][1];\n\t\t\tblk[j][2] = in[i + j][2];\n\t\t}\n", type);
-	fputs("\t\tfor (int j = 0; j < 8; j++) {\n", out);
+	fputs("\t\tfor (size_t j = 0; j < 8; j++) {\n", out);
 	if (soa)
 		fprintf(out, "\t\t\tconst %s px = bx[j], py = by[j], pz = bz[j];\n", type);
 	else
@@ -523,10 +542,10 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	free(var);
 	fputs("\t\t}\n", out);
 	if (soa)
-		fputs("\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tx[i + j] = rx[j];\n"
+		fputs("\t\tfor (size_t j = 0; j < 8; j++) {\n\t\t\tx[i + j] = rx[j];\n"
 		      "\t\t\ty[i + j] = ry[j];\n\t\t\tz[i + j] = rz[j];\n\t\t}\n", out);
 	else
-		fputs("\t\tfor (int j = 0; j < 8; j++) {\n\t\t\tout[i + j][0] = res[j][0];\n"
+		fputs("\t\tfor (size_t j = 0; j < 8; j++) {\n\t\t\tout[i + j][0] = res[j][0];\n"
 		      "\t\t\tout[i + j][1] = res[j][1];\n\t\t\tout[i + j][2] = res[j][2];\n\t\t}\n", out);
 	fputs("\t}\n", out);
 	/* the last n mod 8 points, the same expressions */
@@ -564,6 +583,9 @@ static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 		const char *name;
 		int value;
 	} codes[] = {{"OK", 0}, {"EZERO", 1}, {"EINVAL", 2}, {"ERANGE", 3}, {"EPARALLEL", 4}};
+	/* a helper a file does not call is no warning */
+	fprintf(out, "\n#ifndef %sUNUSED\n#if defined(__GNUC__)\n#define %sUNUSED __attribute__((unused))\n#else\n"
+		"#define %sUNUSED\n#endif\n#endif\n", nm->helper, nm->helper, nm->helper);
 	fputs("\n/* Status: 0 on success; on an error the output is left untouched. */\n", out);
 	for (size_t i = 0; i < sizeof codes / sizeof codes[0]; i++)
 		fprintf(out, "#ifndef %s%s\n#define %s%s %d\n#endif\n", nm->status, codes[i].name,
@@ -578,20 +600,24 @@ static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 			needed |= ((o->types >> q2) & 1) && precs[q2].accurate_eval == (prec_id)p;
 		if (!needed)
 			continue;
+		/* each helper once, however many headers of one prefix are
+		   included together */
 		if (precs[p].accurate_eval == (prec_id)p)
-			fprintf(out, "\n/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least\n"
+			fprintf(out, "\n#ifndef %sscale%s_DEFINED\n#define %sscale%s_DEFINED\n"
+				"/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least\n"
 				"   %d: it scales the direction exactly, its largest component into\n"
 				"   [0.5, 1) */\n"
-				"%s%sstatic inline %s %sscale%s(%s u, %s v, %s w)\n{\n"
+				"%s%s%s%sUNUSED %s %sscale%s(%s u, %s v, %s w)\n{\n"
 				"\t%s m = fabs%s(u) > fabs%s(v) ? fabs%s(u) : fabs%s(v);\n\tint e;\n"
 				"\tm = m > fabs%s(w) ? m : fabs%s(w);\n"
 				"\t(void)frexp%s(m, &e);\n\te = e < %d ? %d : e;\n"
-				"\treturn ldexp%s(1, -e);\n}\n", low,
-				q, sp, t, nm->helper, s, t, t, t, t, s, s, s, s, s, s, s, low, low, s);
+				"\treturn ldexp%s((%s)1, -e);\n}\n#endif\n", nm->helper, s, nm->helper, s, low,
+				q, sp, inline_word(o), nm->helper, t, nm->helper, s, t, t, t, t, s, s, s, s, s, s, s, low, low, s, t);
 		if ((o->types >> p) & 1)
-			fprintf(out, "\n%s%sstatic inline int %sfinite%s(const %s *x, int n)\n{\n"
-				"\tfor (int i = 0; i < n; i++)\n\t\tif (!isfinite(x[i]))\n\t\t\treturn 0;\n\treturn 1;\n}\n",
-				q, sp, nm->helper, s, t);
+			fprintf(out, "\n#ifndef %sfinite%s_DEFINED\n#define %sfinite%s_DEFINED\n"
+				"%s%s%s%sUNUSED int %sfinite%s(const %s *x, int n)\n{\n"
+				"\tfor (int i = 0; i < n; i++)\n\t\tif (!isfinite(x[i]))\n\t\t\treturn 0;\n\treturn 1;\n}\n#endif\n",
+				nm->helper, s, nm->helper, s, q, sp, inline_word(o), nm->helper, nm->helper, s, t);
 	}
 }
 
@@ -610,48 +636,72 @@ static void emit_one(FILE *out, derivation_t *d, const fn_spec_t *fn, prec_id p,
 	}
 }
 
+/* FNV-1a of a text: what makes the include guard of a header its own. */
+static unsigned long text_hash(const char *s)
+{
+	unsigned long h = 2166136261UL;
+	for (; *s; s++)
+		h = ((h ^ (unsigned char)*s) * 16777619UL) & 0xffffffffUL;
+	return h;
+}
+
 int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner, proof_log_t *log)
 {
 	int failures = 0, nuser = 0;
 	names_t nm;
-	char *guard;
 	fn_spec_t *user = NULL;
+	char *text = NULL;
+	size_t size = 0;
+	FILE *body;
 	if (!o->library && !fn_user_products(d, &user, &nuser))
 		return 1;
 	make_names(&nm, o);
-	guard = xmalloc(strlen(nm.status) + 16);
-	sprintf(guard, "%sROTATIONS_H", nm.status);
+	/* the body first, so that the include guard can be made from it */
+	body = open_memstream(&text, &size);
+	if (!body)
+		fatal("out of memory");
+	if (o->library) {
+		fputs("#include <float.h>\n#include <math.h>\n\n#include \"axisrot.h\"\n#include \"axisrot-internal.h\"\n", body);
+		print_dd_helpers(body, o, "axisrot__");
+	} else {
+		fputs("#include <float.h>\n#include <math.h>\n#include <stddef.h>\n", body);
+		emit_helpers(body, o, &nm);
+		print_dd_helpers(body, o, nm.helper);
+	}
+	for (int p = 0; p < NPRECS; p++) {
+		if (!((o->types >> p) & 1))
+			continue;
+		for (int i = 0; i < fn_count; i++)
+			emit_one(body, d, &fn_catalog[i], (prec_id)p, o, &nm, log, &failures);
+		for (int i = 0; i < nuser; i++)
+			emit_one(body, d, &user[i], (prec_id)p, o, &nm, log, &failures);
+	}
+	if (fclose(body) != 0)
+		fatal("out of memory");
 	fprintf(out, "/* Generated by `%s`; do not edit. */\n", banner);
 	if (o->library) {
 		fprintf(out, "/* axisrot, %s precision: the rotations of G. Murray, \"Rotation About an\n"
 			"   Arbitrary Axis in 3 Dimensions\", derived from gen/murray.txt.  Every\n"
 			"   expression below was proved equal to the product of the article's step\n"
 			"   matrices when it was generated. */\n", precs[__builtin_ctz((unsigned)o->types)].type);
-		fputs("#include <float.h>\n#include <math.h>\n\n#include \"axisrot.h\"\n#include \"axisrot-internal.h\"\n", out);
-		print_dd_helpers(out, o, "axisrot__");
+		fputs(text, out);
 	} else {
+		/* the guard: the prefix as given and the hash of the contents, so
+		   that headers of one prefix and other options do not exclude
+		   each other */
+		unsigned long h = text_hash(text);
 		fputs("/* Rotations about an arbitrary axis or line, after G. Murray, \"Rotation\n"
 		      "   About an Arbitrary Axis in 3 Dimensions\", generated by axisrot-gen.\n"
 		      "   Every expression below was proved equal to the product of the\n"
 		      "   article's step matrices when it was generated.  Points are columns\n"
 		      "   (x, y, z, 1) unless stated; theta in radians, right-handed. */\n", out);
 		if (o->header_only)
-			fprintf(out, "#ifndef %s\n#define %s\n\n", guard, guard);
-		fputs("#include <float.h>\n#include <math.h>\n#include <stddef.h>\n", out);
-		emit_helpers(out, o, &nm);
-		print_dd_helpers(out, o, nm.helper);
+			fprintf(out, "#ifndef %sROTATIONS_%08lx_H\n#define %sROTATIONS_%08lx_H\n\n", o->prefix, h, o->prefix, h);
+		fputs(text, out);
+		if (o->header_only)
+			fprintf(out, "\n#endif /* %sROTATIONS_%08lx_H */\n", o->prefix, h);
 	}
-	for (int p = 0; p < NPRECS; p++) {
-		if (!((o->types >> p) & 1))
-			continue;
-		for (int i = 0; i < fn_count; i++)
-			emit_one(out, d, &fn_catalog[i], (prec_id)p, o, &nm, log, &failures);
-		for (int i = 0; i < nuser; i++)
-			emit_one(out, d, &user[i], (prec_id)p, o, &nm, log, &failures);
-	}
-	if (o->header_only)
-		fprintf(out, "\n#endif /* %s */\n", guard);
-	free(guard);
+	free(text);
 	free_names(&nm);
 	fn_user_products_free(user, nuser);
 	return failures;

@@ -9,6 +9,8 @@
 #include "axisrot.h"
 #include "axisrot-internal.h"
 
+#ifndef axisrot__dd_DEFINED
+#define axisrot__dd_DEFINED
 /* Double-word arithmetic: a value is the unevaluated sum hi + lo.  Sums
    and products do not renormalize, so lo may reach a few ulps of hi (more
    after a cancellation); every operation uses both parts, and the result
@@ -19,9 +21,9 @@
    needs round to nearest and no contraction or reassociation by the
    compiler (no -ffast-math). */
 #if defined(__GNUC__)
-#define axisrot__dd_INLINE static inline __attribute__((always_inline))
+#define axisrot__dd_INLINE static inline __attribute__((always_inline, unused))
 #else
-#define axisrot__dd_INLINE static inline
+#define axisrot__dd_INLINE static inline 
 #endif
 typedef struct {
 	double hi, lo;
@@ -206,7 +208,7 @@ static inline axisrot__dd_sc axisrot__dd_sincos(double x)
 	sr = axisrot__dd_add_qd(axisrot__dd_add_qq(r, axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r), axisrot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)))), ts * z * z * r.hi);
 	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
 	tc = (1.3888888888888888888888889e-03 + z * (-2.4801587301587301587301587e-05 + z * (2.7557319223985890652557319e-07 + z * (-2.0876756987868098979210090e-09 + z * (1.1470745597729724713851698e-11 + z * (-4.7794773323873852974382075e-14 + z * (1.5619206968586226462216364e-16 + z * (-4.1103176233121648584779906e-19 + z * (8.8967913924505732867488974e-22 + z * -1.6117375710961183490487133e-24)))))))));
-	cr = axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qd(axisrot__dd_mul_qd(r2, -0.5), 1), axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r2), axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)))), -tc * z * z * z);
+	cr = axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qd(axisrot__dd_mul_qd(r2, (double)-0.5), (double)1), axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r2), axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)))), -tc * z * z * z);
 	switch ((long long)k & 3) {
 	case 0: out.s = sr; out.c = cr; break;
 	case 1: out.s = cr; out.c = axisrot__dd_neg(sr); break;
@@ -215,6 +217,7 @@ static inline axisrot__dd_sc axisrot__dd_sincos(double x)
 	}
 	return out;
 }
+#endif
 
 /* axisrot_line_matrix -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
@@ -1416,12 +1419,12 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			const double X = px - a;
 			const double Y = py - b;
@@ -1430,7 +1433,7 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 			res[j][1] = py + (X * axisrot__dd_round(t16) + Y * axisrot__dd_round(t17) + Z * axisrot__dd_round(t20));
 			res[j][2] = pz + (X * axisrot__dd_round(t21) + Y * axisrot__dd_round(t22) + Z * axisrot__dd_round(t23));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -1515,18 +1518,18 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
 			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
 			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -1582,12 +1585,12 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			const double X = px - a;
 			const double Y = py - b;
@@ -1596,7 +1599,7 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 			res[j][1] = py + (X * axisrot__dd_round(t13) + Y * axisrot__dd_round(t14) + Z * axisrot__dd_round(t17));
 			res[j][2] = pz + (X * axisrot__dd_round(t18) + Y * axisrot__dd_round(t19) + Z * axisrot__dd_round(t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -1654,18 +1657,18 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
 			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
 			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -1745,12 +1748,12 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const double px = bx[j], py = by[j], pz = bz[j];
 			const double X = px - a;
 			const double Y = py - b;
@@ -1759,7 +1762,7 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 			ry[j] = py + (X * axisrot__dd_round(t16) + Y * axisrot__dd_round(t17) + Z * axisrot__dd_round(t20));
 			rz[j] = pz + (X * axisrot__dd_round(t21) + Y * axisrot__dd_round(t22) + Z * axisrot__dd_round(t23));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];
@@ -1844,18 +1847,18 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const double px = bx[j], py = by[j], pz = bz[j];
 			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
 			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
 			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];
@@ -1911,12 +1914,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const double px = bx[j], py = by[j], pz = bz[j];
 			const double X = px - a;
 			const double Y = py - b;
@@ -1925,7 +1928,7 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 			ry[j] = py + (X * axisrot__dd_round(t13) + Y * axisrot__dd_round(t14) + Z * axisrot__dd_round(t17));
 			rz[j] = pz + (X * axisrot__dd_round(t18) + Y * axisrot__dd_round(t19) + Z * axisrot__dd_round(t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];
@@ -1983,18 +1986,18 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const double px = bx[j], py = by[j], pz = bz[j];
 			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
 			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
 			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];

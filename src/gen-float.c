@@ -1169,12 +1169,12 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -1183,7 +1183,7 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 			res[j][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
 			res[j][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -1268,18 +1268,18 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
 			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
 			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -1334,12 +1334,12 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -1348,7 +1348,7 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 			res[j][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
 			res[j][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -1406,18 +1406,18 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
 			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
 			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -1491,12 +1491,12 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -1505,7 +1505,7 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 			ry[j] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
 			rz[j] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];
@@ -1590,18 +1590,18 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
 			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
 			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];
@@ -1655,12 +1655,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -1669,7 +1669,7 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 			ry[j] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
 			rz[j] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];
@@ -1727,18 +1727,18 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
 			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
 			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];

@@ -9,6 +9,8 @@
 #include "axisrot.h"
 #include "axisrot-internal.h"
 
+#ifndef axisrot__ddl_DEFINED
+#define axisrot__ddl_DEFINED
 /* Double-word arithmetic: a value is the unevaluated sum hi + lo.  Sums
    and products do not renormalize, so lo may reach a few ulps of hi (more
    after a cancellation); every operation uses both parts, and the result
@@ -19,9 +21,9 @@
    needs round to nearest and no contraction or reassociation by the
    compiler (no -ffast-math). */
 #if defined(__GNUC__)
-#define axisrot__ddl_INLINE static inline __attribute__((always_inline))
+#define axisrot__ddl_INLINE static inline __attribute__((always_inline, unused))
 #else
-#define axisrot__ddl_INLINE static inline
+#define axisrot__ddl_INLINE static inline 
 #endif
 typedef struct {
 	long double hi, lo;
@@ -205,7 +207,7 @@ static inline axisrot__ddl_sc axisrot__ddl_sincos(long double x)
 	sr = axisrot__ddl_add_qd(axisrot__ddl_add_qq(r, axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r), axisrot__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)))), ts * z * z * r.hi);
 	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
 	tc = (1.3888888888888888888888889e-03L + z * (-2.4801587301587301587301587e-05L + z * (2.7557319223985890652557319e-07L + z * (-2.0876756987868098979210090e-09L + z * (1.1470745597729724713851698e-11L + z * (-4.7794773323873852974382075e-14L + z * (1.5619206968586226462216364e-16L + z * (-4.1103176233121648584779906e-19L + z * (8.8967913924505732867488974e-22L + z * -1.6117375710961183490487133e-24L)))))))));
-	cr = axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qd(axisrot__ddl_mul_qd(r2, -0.5), 1), axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r2), axisrot__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
+	cr = axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qd(axisrot__ddl_mul_qd(r2, (long double)-0.5), (long double)1), axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r2), axisrot__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
 	switch ((long long)k & 3) {
 	case 0: out.s = sr; out.c = cr; break;
 	case 1: out.s = cr; out.c = axisrot__ddl_neg(sr); break;
@@ -214,6 +216,7 @@ static inline axisrot__ddl_sc axisrot__ddl_sincos(long double x)
 	}
 	return out;
 }
+#endif
 
 /* axisrot_line_matrixl -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
@@ -1431,12 +1434,12 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			const long double X = px - a;
 			const long double Y = py - b;
@@ -1445,7 +1448,7 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 			res[j][1] = py + (X * axisrot__ddl_round(t16) + Y * axisrot__ddl_round(t17) + Z * axisrot__ddl_round(t20));
 			res[j][2] = pz + (X * axisrot__ddl_round(t21) + Y * axisrot__ddl_round(t22) + Z * axisrot__ddl_round(t23));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -1530,18 +1533,18 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
 			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
 			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -1597,12 +1600,12 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			const long double X = px - a;
 			const long double Y = py - b;
@@ -1611,7 +1614,7 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 			res[j][1] = py + (X * axisrot__ddl_round(t13) + Y * axisrot__ddl_round(t14) + Z * axisrot__ddl_round(t17));
 			res[j][2] = pz + (X * axisrot__ddl_round(t18) + Y * axisrot__ddl_round(t19) + Z * axisrot__ddl_round(t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -1669,18 +1672,18 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
 			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
 			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -1760,12 +1763,12 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
 			const long double X = px - a;
 			const long double Y = py - b;
@@ -1774,7 +1777,7 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 			ry[j] = py + (X * axisrot__ddl_round(t16) + Y * axisrot__ddl_round(t17) + Z * axisrot__ddl_round(t20));
 			rz[j] = pz + (X * axisrot__ddl_round(t21) + Y * axisrot__ddl_round(t22) + Z * axisrot__ddl_round(t23));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];
@@ -1859,18 +1862,18 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
 			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
 			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
 			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];
@@ -1926,12 +1929,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
 			const long double X = px - a;
 			const long double Y = py - b;
@@ -1940,7 +1943,7 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 			ry[j] = py + (X * axisrot__ddl_round(t13) + Y * axisrot__ddl_round(t14) + Z * axisrot__ddl_round(t17));
 			rz[j] = pz + (X * axisrot__ddl_round(t18) + Y * axisrot__ddl_round(t19) + Z * axisrot__ddl_round(t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];
@@ -1998,18 +2001,18 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
 			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
 			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
 			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];

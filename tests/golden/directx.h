@@ -4,12 +4,20 @@
    Every expression below was proved equal to the product of the
    article's step matrices when it was generated.  Points are columns
    (x, y, z, 1) unless stated; theta in radians, right-handed. */
-#ifndef DX_ROTATIONS_H
-#define DX_ROTATIONS_H
+#ifndef dx_ROTATIONS_1944e74c_H
+#define dx_ROTATIONS_1944e74c_H
 
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+
+#ifndef dx__UNUSED
+#if defined(__GNUC__)
+#define dx__UNUSED __attribute__((unused))
+#else
+#define dx__UNUSED
+#endif
+#endif
 
 /* Status: 0 on success; on an error the output is left untouched. */
 #ifndef DX_OK
@@ -28,26 +36,32 @@
 #define DX_EPARALLEL 4
 #endif
 
+#ifndef dx__scale_DEFINED
+#define dx__scale_DEFINED
 /* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least
    -1020: it scales the direction exactly, its largest component into
    [0.5, 1) */
-static inline double dx__scale(double u, double v, double w)
+static inline dx__UNUSED double dx__scale(double u, double v, double w)
 {
 	double m = fabs(u) > fabs(v) ? fabs(u) : fabs(v);
 	int e;
 	m = m > fabs(w) ? m : fabs(w);
 	(void)frexp(m, &e);
 	e = e < -1020 ? -1020 : e;
-	return ldexp(1, -e);
+	return ldexp((double)1, -e);
 }
+#endif
 
-static inline int dx__finitef(const float *x, int n)
+#ifndef dx__finitef_DEFINED
+#define dx__finitef_DEFINED
+static inline dx__UNUSED int dx__finitef(const float *x, int n)
 {
 	for (int i = 0; i < n; i++)
 		if (!isfinite(x[i]))
 			return 0;
 	return 1;
 }
+#endif
 
 /* dx_line_matrixf -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
@@ -151,4 +165,4 @@ static inline int dx_axis_matrixf(float m[3][3], float u, float v, float w, floa
 	return DX_OK;
 }
 
-#endif /* DX_ROTATIONS_H */
+#endif /* dx_ROTATIONS_1944e74c_H */

@@ -8,6 +8,14 @@
 #include <math.h>
 #include <stddef.h>
 
+#ifndef md__UNUSED
+#if defined(__GNUC__)
+#define md__UNUSED __attribute__((unused))
+#else
+#define md__UNUSED
+#endif
+#endif
+
 /* Status: 0 on success; on an error the output is left untouched. */
 #ifndef MD_OK
 #define MD_OK 0
@@ -25,27 +33,35 @@
 #define MD_EPARALLEL 4
 #endif
 
+#ifndef md__scalel_DEFINED
+#define md__scalel_DEFINED
 /* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least
    -16380: it scales the direction exactly, its largest component into
    [0.5, 1) */
-static inline long double md__scalel(long double u, long double v, long double w)
+static inline md__UNUSED long double md__scalel(long double u, long double v, long double w)
 {
 	long double m = fabsl(u) > fabsl(v) ? fabsl(u) : fabsl(v);
 	int e;
 	m = m > fabsl(w) ? m : fabsl(w);
 	(void)frexpl(m, &e);
 	e = e < -16380 ? -16380 : e;
-	return ldexpl(1, -e);
+	return ldexpl((long double)1, -e);
 }
+#endif
 
-static inline int md__finitel(const long double *x, int n)
+#ifndef md__finitel_DEFINED
+#define md__finitel_DEFINED
+static inline md__UNUSED int md__finitel(const long double *x, int n)
 {
 	for (int i = 0; i < n; i++)
 		if (!isfinite(x[i]))
 			return 0;
 	return 1;
 }
+#endif
 
+#ifndef md__ddl_DEFINED
+#define md__ddl_DEFINED
 /* Double-word arithmetic: a value is the unevaluated sum hi + lo.  Sums
    and products do not renormalize, so lo may reach a few ulps of hi (more
    after a cancellation); every operation uses both parts, and the result
@@ -56,9 +72,9 @@ static inline int md__finitel(const long double *x, int n)
    needs round to nearest and no contraction or reassociation by the
    compiler (no -ffast-math). */
 #if defined(__GNUC__)
-#define md__ddl_INLINE static inline __attribute__((always_inline))
+#define md__ddl_INLINE static inline __attribute__((always_inline, unused))
 #else
-#define md__ddl_INLINE static inline
+#define md__ddl_INLINE static inline 
 #endif
 typedef struct {
 	long double hi, lo;
@@ -242,7 +258,7 @@ static inline md__ddl_sc md__ddl_sincos(long double x)
 	sr = md__ddl_add_qd(md__ddl_add_qq(r, md__ddl_mul_qq(md__ddl_mul_qq(r2, r), md__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)))), ts * z * z * r.hi);
 	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
 	tc = (1.3888888888888888888888889e-03L + z * (-2.4801587301587301587301587e-05L + z * (2.7557319223985890652557319e-07L + z * (-2.0876756987868098979210090e-09L + z * (1.1470745597729724713851698e-11L + z * (-4.7794773323873852974382075e-14L + z * (1.5619206968586226462216364e-16L + z * (-4.1103176233121648584779906e-19L + z * (8.8967913924505732867488974e-22L + z * -1.6117375710961183490487133e-24L)))))))));
-	cr = md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qd(md__ddl_mul_qd(r2, -0.5), 1), md__ddl_mul_qq(md__ddl_mul_qq(r2, r2), md__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
+	cr = md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qd(md__ddl_mul_qd(r2, (long double)-0.5), (long double)1), md__ddl_mul_qq(md__ddl_mul_qq(r2, r2), md__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
 	switch ((long long)k & 3) {
 	case 0: out.s = sr; out.c = cr; break;
 	case 1: out.s = cr; out.c = md__ddl_neg(sr); break;
@@ -251,11 +267,15 @@ static inline md__ddl_sc md__ddl_sincos(long double x)
 	}
 	return out;
 }
+#endif
 
 /* md_line_matrix_unitl -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+void md_line_matrix_unitl(long double m[4][4], long double a, long double b,
+	long double c, long double u, long double v, long double w,
+	long double theta);
 void md_line_matrix_unitl(long double m[4][4], long double a, long double b,
 	long double c, long double u, long double v, long double w,
 	long double theta)
@@ -310,6 +330,9 @@ void md_line_matrix_unitl(long double m[4][4], long double a, long double b,
    Article section 6; derivation: docs/derivation.md#unit-line-point */
 void md_line_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta);
+void md_line_point_unitl(long double p[3], long double x, long double y,
+	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
 	const md__ddl t0 = md__ddl_mul_dd(v, v);
@@ -343,6 +366,8 @@ void md_line_point_unitl(long double p[3], long double x, long double y,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+void md_axis_matrix_unitl(long double m[3][3], long double u, long double v,
+	long double w, long double theta);
 void md_axis_matrix_unitl(long double m[3][3], long double u, long double v,
 	long double w, long double theta)
 {
@@ -384,6 +409,9 @@ void md_axis_matrix_unitl(long double m[3][3], long double u, long double v,
    Article section 5; derivation: docs/derivation.md#unit-axis-point */
 void md_axis_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
+	long double theta);
+void md_axis_point_unitl(long double p[3], long double x, long double y,
+	long double z, long double u, long double v, long double w,
 	long double theta)
 {
 	const md__ddl t0 = md__ddl_mul_dd(u, u);
@@ -413,6 +441,9 @@ void md_axis_point_unitl(long double p[3], long double x, long double y,
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta);
 void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -450,12 +481,12 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			const long double X = px - a;
 			const long double Y = py - b;
@@ -464,7 +495,7 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 			res[j][1] = py + (X * md__ddl_round(t13) + Y * md__ddl_round(t14) + Z * md__ddl_round(t17));
 			res[j][2] = pz + (X * md__ddl_round(t18) + Y * md__ddl_round(t19) + Z * md__ddl_round(t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -485,6 +516,9 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta);
 void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -522,12 +556,12 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
 			const long double X = px - a;
 			const long double Y = py - b;
@@ -536,7 +570,7 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 			ry[j] = py + (X * md__ddl_round(t13) + Y * md__ddl_round(t14) + Z * md__ddl_round(t17));
 			rz[j] = pz + (X * md__ddl_round(t18) + Y * md__ddl_round(t19) + Z * md__ddl_round(t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];

@@ -4,12 +4,20 @@
    Every expression below was proved equal to the product of the
    article's step matrices when it was generated.  Points are columns
    (x, y, z, 1) unless stated; theta in radians, right-handed. */
-#ifndef GL_ROT_ROTATIONS_H
-#define GL_ROT_ROTATIONS_H
+#ifndef gl_rot_ROTATIONS_78fabb99_H
+#define gl_rot_ROTATIONS_78fabb99_H
 
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+
+#ifndef gl_rot__UNUSED
+#if defined(__GNUC__)
+#define gl_rot__UNUSED __attribute__((unused))
+#else
+#define gl_rot__UNUSED
+#endif
+#endif
 
 /* Status: 0 on success; on an error the output is left untouched. */
 #ifndef GL_ROT_OK
@@ -28,26 +36,32 @@
 #define GL_ROT_EPARALLEL 4
 #endif
 
+#ifndef gl_rot__scale_DEFINED
+#define gl_rot__scale_DEFINED
 /* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least
    -1020: it scales the direction exactly, its largest component into
    [0.5, 1) */
-static inline double gl_rot__scale(double u, double v, double w)
+static inline gl_rot__UNUSED double gl_rot__scale(double u, double v, double w)
 {
 	double m = fabs(u) > fabs(v) ? fabs(u) : fabs(v);
 	int e;
 	m = m > fabs(w) ? m : fabs(w);
 	(void)frexp(m, &e);
 	e = e < -1020 ? -1020 : e;
-	return ldexp(1, -e);
+	return ldexp((double)1, -e);
 }
+#endif
 
-static inline int gl_rot__finitef(const float *x, int n)
+#ifndef gl_rot__finitef_DEFINED
+#define gl_rot__finitef_DEFINED
+static inline gl_rot__UNUSED int gl_rot__finitef(const float *x, int n)
 {
 	for (int i = 0; i < n; i++)
 		if (!isfinite(x[i]))
 			return 0;
 	return 1;
 }
+#endif
 
 /* gl_rot_line_matrixf -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
@@ -733,12 +747,12 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -747,7 +761,7 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 			res[j][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
 			res[j][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -805,12 +819,12 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			blk[j][0] = in[i + j][0];
 			blk[j][1] = in[i + j][1];
 			blk[j][2] = in[i + j][2];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -819,7 +833,7 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 			res[j][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
 			res[j][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
 			out[i + j][1] = res[j][1];
 			out[i + j][2] = res[j][2];
@@ -896,12 +910,12 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -910,7 +924,7 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 			ry[j] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
 			rz[j] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];
@@ -967,12 +981,12 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			bx[j] = x[i + j];
 			by[j] = y[i + j];
 			bz[j] = z[i + j];
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -981,7 +995,7 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 			ry[j] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
 			rz[j] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
-		for (int j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
 			y[i + j] = ry[j];
 			z[i + j] = rz[j];
@@ -998,4 +1012,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* GL_ROT_ROTATIONS_H */
+#endif /* gl_rot_ROTATIONS_78fabb99_H */

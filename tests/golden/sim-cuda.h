@@ -4,12 +4,20 @@
    Every expression below was proved equal to the product of the
    article's step matrices when it was generated.  Points are columns
    (x, y, z, 1) unless stated; theta in radians, right-handed. */
-#ifndef SIM_ROTATIONS_H
-#define SIM_ROTATIONS_H
+#ifndef sim_ROTATIONS_14df2a6f_H
+#define sim_ROTATIONS_14df2a6f_H
 
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+
+#ifndef sim__UNUSED
+#if defined(__GNUC__)
+#define sim__UNUSED __attribute__((unused))
+#else
+#define sim__UNUSED
+#endif
+#endif
 
 /* Status: 0 on success; on an error the output is left untouched. */
 #ifndef SIM_OK
@@ -28,26 +36,32 @@
 #define SIM_EPARALLEL 4
 #endif
 
+#ifndef sim__scale_DEFINED
+#define sim__scale_DEFINED
 /* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least
    -1020: it scales the direction exactly, its largest component into
    [0.5, 1) */
-__host__ __device__ static inline double sim__scale(double u, double v, double w)
+__host__ __device__ static inline sim__UNUSED double sim__scale(double u, double v, double w)
 {
 	double m = fabs(u) > fabs(v) ? fabs(u) : fabs(v);
 	int e;
 	m = m > fabs(w) ? m : fabs(w);
 	(void)frexp(m, &e);
 	e = e < -1020 ? -1020 : e;
-	return ldexp(1, -e);
+	return ldexp((double)1, -e);
 }
+#endif
 
-__host__ __device__ static inline int sim__finitef(const float *x, int n)
+#ifndef sim__finitef_DEFINED
+#define sim__finitef_DEFINED
+__host__ __device__ static inline sim__UNUSED int sim__finitef(const float *x, int n)
 {
 	for (int i = 0; i < n; i++)
 		if (!isfinite(x[i]))
 			return 0;
 	return 1;
 }
+#endif
 
 /* sim_line_matrix_unitf -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
@@ -132,4 +146,4 @@ __host__ __device__ static inline void sim_line_point_unitf(float p[3], float x,
 	p[2] = (float)((double)z + (Kt * ((double)u * t9 + (double)v * (t5 - t4)) + St * (t7 - t8)));
 }
 
-#endif /* SIM_ROTATIONS_H */
+#endif /* sim_ROTATIONS_14df2a6f_H */
