@@ -123,7 +123,7 @@ $(B)/tests/obj/%.o: tests/%.c | $(B)/tests/obj $(B)/.deps
 	$(CC) $(TEST_CFLAGS) -c $< -o $@
 
 $(B)/tests/t-engine: tests/t-engine.c $(GEN_LIB_OBJ) | $(B)/tests
-	$(CC) $(TEST_CFLAGS) -Igen $(LDFLAGS) $^ -o $@ $(TEST_LIBS)
+	$(CC) $(TEST_CFLAGS) -Igen $(LDFLAGS) tests/t-engine.c $(GEN_LIB_OBJ) -o $@ $(TEST_LIBS)
 
 $(B)/tests/%: tests/%.c $(TEST_SUPPORT_OBJ) $(B)/libaxisrot.a | $(B)/tests
 	$(CC) $(TEST_CFLAGS) $(LDFLAGS) $< $(TEST_SUPPORT_OBJ) -o $@ $(B)/libaxisrot.a $(TEST_LIBS)
