@@ -1,5 +1,6 @@
 /* article -- the step matrices and products of the article, read from the
    data file (gen/murray.txt) */
+#define _POSIX_C_SOURCE 200809L   /* getline */
 #include "article.h"
 
 #include <ctype.h>
@@ -64,22 +65,23 @@ int article_find_product(const article_t *art, const char *name)
 	return -1;
 }
 
-/* Split s at white space into at most max words; returns the count. */
-static int split(char *s, char **word, int max)
+/* Split s at white space into words: an array to free, of *n. */
+static char **split(char *s, int *n)
 {
-	int n = 0;
+	char **word = NULL;
+	*n = 0;
 	for (char *p = strtok(s, " \t\r\n"); p; p = strtok(NULL, " \t\r\n")) {
-		if (n == max)
-			return max + 1;
-		word[n++] = p;
+		word = xrealloc(word, (size_t)(*n + 1) * sizeof *word);
+		word[(*n)++] = p;
 	}
-	return n;
+	return word;
 }
 
 static int read_factor(article_t *art, art_factor_t *f, char *word, int line)
 {
 	char *paren = strchr(word, '(');
 	f->angle = -1;
+	f->matrix = -1;
 	if (paren) {
 		char *close = strchr(paren, ')');
 		if (!close || close[1]) {
@@ -87,11 +89,9 @@ static int read_factor(article_t *art, art_factor_t *f, char *word, int line)
 			return 0;
 		}
 		*paren = *close = 0;
-		for (int a = 0; a < NANGLES; a++)
-			if (strcmp(paren + 1, angle_names[a]) == 0)
-				f->angle = a;
+		f->angle = angle_lookup(paren + 1);
 		if (f->angle < 0) {
-			error_at(art->file, line, "unknown angle '%s'", paren + 1);
+			error_at(art->file, line, "unknown angle '%s' (theta, alpha, beta or gamma)", paren + 1);
 			return 0;
 		}
 	}
@@ -103,103 +103,132 @@ static int read_factor(article_t *art, art_factor_t *f, char *word, int line)
 	return 1;
 }
 
+/* The symbols a matrix of the data file may use: not those the generator
+   makes for itself (X = x - a, sh = sin(theta/2), the scale sigma, t). */
+static void check_symbols(rat_srcptr r, const char *text, const char *file, int line)
+{
+	static const int own[] = {V_X, V_Y, V_Z, V_sh, V_ch, V_sigma, V_t};
+	for (size_t k = 0; k < sizeof own / sizeof own[0]; k++) {
+		int used = r->den.e[own[k]] != 0;
+		for (size_t t = 0; t < r->num->n; t++)
+			used |= r->num->t[t].m.e[own[k]] != 0;
+		if (used)
+			error_at(file, line, "the symbol %s in '%s' is the generator's own; a matrix may use "
+				 "x y z a b c d e f u v w r l C S Ca Sa Cb Sb Cg Sg Ct St", var_name(own[k]), text);
+	}
+}
+
+/* The section label: the quoted words after the name, rejoined. */
+static char *section_label(char **word, int n)
+{
+	size_t len = 1;
+	char *label, *end;
+	for (int k = 2; k < n; k++)
+		len += strlen(word[k]) + 1;
+	label = xcalloc(len, 1);
+	for (int k = 2; k < n; k++) {
+		if (k > 2)
+			strcat(label, " ");
+		strcat(label, word[k]);
+	}
+	memmove(label, label + 1, strlen(label));    /* the opening quote */
+	end = strchr(label, '"');
+	if (end)
+		*end = 0;
+	return label;
+}
+
 int article_read(article_t *art, const char *file)
 {
 	FILE *in = fopen(file, "r");
-	char buf[1024];
+	char *buf = NULL;
+	size_t cap = 0;
 	int line = 0, start_errors = error_count();
-	art_matrix_t *cur = NULL;
-	int row = 0;
+	int cur = -1, row = 0;
 	memset(art, 0, sizeof *art);
 	art->file = file;
 	if (!in) {
 		error_at(NULL, 0, "cannot open %s", file);
 		return 0;
 	}
-	while (fgets(buf, sizeof buf, in)) {
-		char *word[ART_MAX + 4], *hash = strchr(buf, '#');
+	while (getline(&buf, &cap, in) >= 0) {
+		char **word, *hash = strchr(buf, '#');
 		int n;
 		line++;
 		if (hash)
 			*hash = 0;
-		n = split(buf, word, ART_MAX + 3);
-		if (n == 0)
+		word = split(buf, &n);
+		if (n == 0) {
+			free(word);
 			continue;
-		if (cur) {
+		}
+		if (cur >= 0) {
+			art_matrix_t *m = &art->matrix[cur];
 			if (strcmp(word[0], "end") == 0) {
 				if (row != 4)
-					error_at(file, line, "matrix %s has %d rows, expected 4", cur->name, row);
-				cur = NULL;
-				continue;
+					error_at(file, line, "matrix %s has %d rows, expected 4", m->name, row);
+				cur = -1;
+			} else if (n != 4 || row == 4) {
+				error_at(file, line, "expected a row of 4 entries or 'end', got %d %s", n,
+					 row == 4 ? "after 4 rows" : "entries");
+			} else {
+				for (int j = 0; j < 4; j++)
+					if (parse_expr(m->m[row][j], word[j], file, line))
+						check_symbols(m->m[row][j], word[j], file, line);
+				row++;
 			}
-			if (n != 4 || row == 4) {
-				error_at(file, line, "expected a row of 4 entries or 'end'");
-				continue;
-			}
-			for (int j = 0; j < 4; j++)
-				parse_expr(cur->m[row][j], word[j], file, line);
-			row++;
 		} else if (strcmp(word[0], "matrix") == 0 && n >= 2) {
-			if (art->nmatrices == ART_MAX)
-				fatal("%s:%d: too many matrices", file, line);
+			art_matrix_t *m;
 			if (article_find_matrix(art, word[1]) >= 0)
-				error_at(file, line, "matrix %s defined twice", word[1]);
-			cur = &art->matrix[art->nmatrices++];
-			cur->name = xstrdup(word[1]);
-			cur->line = line;
-			cur->section = xstrdup("");
-			if (n > 2 && word[2][0] == '"') {
-				/* the section label: the quoted words, rejoined */
-				size_t len = 0;
-				char label[256] = "";
-				for (int k = 2; k < n; k++) {
-					len += strlen(word[k]) + 1;
-					if (len >= sizeof label)
-						break;
-					if (k > 2)
-						strcat(label, " ");
-					strcat(label, word[k]);
-				}
-				free(cur->section);
-				label[strcspn(label + 1, "\"") + 1] = 0;
-				cur->section = xstrdup(label + 1);
-			}
-			matrix_init(cur->m);
+				error_at(file, line, "matrix %s defined twice (first at line %d)", word[1],
+					 art->matrix[article_find_matrix(art, word[1])].line);
+			art->matrix = xrealloc(art->matrix, (size_t)(art->nmatrices + 1) * sizeof *art->matrix);
+			cur = art->nmatrices++;
+			m = &art->matrix[cur];
+			m->name = xstrdup(word[1]);
+			m->line = line;
+			m->section = n > 2 && word[2][0] == '"' ? section_label(word, n) : xstrdup("");
+			matrix_init(m->m);
 			row = 0;
 		} else if (strcmp(word[0], "inverse") == 0 && n == 3) {
 			int a = article_find_matrix(art, word[1]);
 			int b = article_find_matrix(art, word[2]);
 			if (a < 0 || b < 0) {
 				error_at(file, line, "unknown matrix '%s'", a < 0 ? word[1] : word[2]);
-				continue;
+			} else {
+				art->inverse = xrealloc(art->inverse, (size_t)(art->ninverses + 1) * sizeof *art->inverse);
+				art->inverse_line = xrealloc(art->inverse_line,
+							     (size_t)(art->ninverses + 1) * sizeof *art->inverse_line);
+				art->inverse[art->ninverses][0] = a;
+				art->inverse[art->ninverses][1] = b;
+				art->inverse_line[art->ninverses++] = line;
 			}
-			art->inverse[art->ninverses][0] = a;
-			art->inverse[art->ninverses][1] = b;
-			art->inverse_line[art->ninverses++] = line;
 		} else if (strcmp(word[0], "product") == 0 && n >= 4 && strcmp(word[2], "=") == 0) {
 			art_product_t *p;
-			if (art->nproducts == ART_MAX)
-				fatal("%s:%d: too many products", file, line);
 			if (article_find_product(art, word[1]) >= 0) {
 				error_at(file, line, "product %s defined twice (first at line %d)", word[1],
 					 art->product[article_find_product(art, word[1])].line);
-				continue;
+			} else {
+				art->product = xrealloc(art->product, (size_t)(art->nproducts + 1) * sizeof *art->product);
+				p = &art->product[art->nproducts++];
+				p->name = xstrdup(word[1]);
+				p->line = line;
+				p->nfactors = 0;
+				p->f = xcalloc((size_t)(n - 3), sizeof *p->f);
+				for (int k = 3; k < n; k++)
+					if (read_factor(art, &p->f[p->nfactors], word[k], line))
+						p->nfactors++;
 			}
-			p = &art->product[art->nproducts++];
-			p->name = xstrdup(word[1]);
-			p->line = line;
-			if (n - 3 > ART_MAX) {
-				error_at(file, line, "too many factors");
-				continue;
-			}
-			for (int k = 3; k < n; k++)
-				read_factor(art, &p->f[p->nfactors++], word[k], line);
 		} else {
-			error_at(file, line, "expected 'matrix NAME', 'inverse A B' or 'product NAME = ...'");
+			error_at(file, line, "expected 'matrix NAME', 'inverse A B' or 'product NAME = ...', got '%s'",
+				 word[0]);
 		}
+		free(word);
 	}
-	if (cur)
-		error_at(file, line, "matrix %s has no 'end'", cur->name);
+	art->lines = line;
+	if (cur >= 0)
+		error_at(file, line, "matrix %s (line %d) has no 'end'", art->matrix[cur].name, art->matrix[cur].line);
+	free(buf);
 	fclose(in);
 	return error_count() == start_errors;
 }
@@ -211,9 +240,15 @@ void article_clear(article_t *art)
 		free(art->matrix[i].section);
 		matrix_clear(art->matrix[i].m);
 	}
-	for (int i = 0; i < art->nproducts; i++)
+	for (int i = 0; i < art->nproducts; i++) {
 		free(art->product[i].name);
-	art->nmatrices = art->nproducts = 0;
+		free(art->product[i].f);
+	}
+	free(art->matrix);
+	free(art->product);
+	free(art->inverse);
+	free(art->inverse_line);
+	memset(art, 0, sizeof *art);
 }
 
 void matrix_mul(rat_t out[4][4], rat_t a[4][4], rat_t b[4][4], const rel_t *rel)

@@ -5,8 +5,6 @@
 
 #include "rat.h"
 
-#define ART_MAX 32
-
 typedef struct {
 	char *name, *section;
 	int line;
@@ -22,15 +20,17 @@ typedef struct {
 typedef struct {
 	char *name;
 	int line, nfactors;
-	art_factor_t f[ART_MAX];
+	art_factor_t *f;
 } art_product_t;
 
+/* The data file; every list grows as it is read (no fixed limit). */
 typedef struct {
 	const char *file;
+	int lines;             /* the file's last line, for what is missing */
 	int nmatrices, nproducts, ninverses;
-	art_matrix_t matrix[ART_MAX];
-	art_product_t product[ART_MAX];
-	int inverse[ART_MAX][2], inverse_line[ART_MAX];
+	art_matrix_t *matrix;
+	art_product_t *product;
+	int (*inverse)[2], *inverse_line;
 } article_t;
 
 enum { ANGLE_THETA, ANGLE_ALPHA, ANGLE_BETA, ANGLE_GAMMA, NANGLES };

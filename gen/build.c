@@ -619,6 +619,17 @@ void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, 
 		rat_init(c->goal[e]);
 	}
 	tree_init(&c->t, c->rel);
+	{
+		/* a fatal error names the data file's line the function comes from */
+		static char what[128];
+		int line = 0;
+		if (fn->product && article_find_product(&d->art, fn->product) >= 0)
+			line = d->art.product[article_find_product(&d->art, fn->product)].line;
+		else if (fn->matrix && article_find_matrix(&d->art, fn->matrix) >= 0)
+			line = d->art.matrix[article_find_matrix(&d->art, fn->matrix)].line;
+		snprintf(what, sizeof what, "function %.100s", fn->name);
+		error_context(d->art.file, line, what);
+	}
 	set_targets(c);
 	if (fn->build == BUILD_ENTRIES)
 		build_entries(c);
@@ -626,6 +637,7 @@ void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, 
 		build_accurate(c);
 	else
 		build_paper(c);
+	error_context(NULL, 0, NULL);
 	if (name) {
 		c->name = xstrdup(name);
 	} else {

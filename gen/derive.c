@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "catalog.h"
 #include "util.h"
 
 /* The products the derivation holds in fields of its own. */
@@ -22,7 +23,7 @@ static int product_into(rat_t out[4][4], derivation_t *d, const char *name)
 {
 	int p = article_find_product(&d->art, name);
 	if (p < 0) {
-		error_at(d->art.file, 0, "no product named '%s'", name);
+		error_at(d->art.file, d->art.lines, "no product named '%s' (the library needs it)", name);
 		return 0;
 	}
 	article_multiply(out, &d->art, p, &d->general);
@@ -33,7 +34,7 @@ static int elementary_into(rat_t out[4][4], derivation_t *d, const char *name, i
 {
 	int m = article_find_matrix(&d->art, name);
 	if (m < 0) {
-		error_at(d->art.file, 0, "no matrix named '%s'", name);
+		error_at(d->art.file, d->art.lines, "no matrix named '%s' (the library needs it)", name);
 		return 0;
 	}
 	matrix_at_angle(out, d->art.matrix[m].m, angle);
@@ -61,6 +62,37 @@ int derive(derivation_t *d, const char *file)
 	     & elementary_into(d->rx, d, "R_x", ANGLE_ALPHA)
 	     & elementary_into(d->ry, d, "R_y", ANGLE_BETA)
 	     & elementary_into(d->rz, d, "R_z", ANGLE_GAMMA);
+	/* every function of the catalog computes a product or a matrix the
+	   data file must have */
+	for (int i = 0; i < fn_count; i++) {
+		const fn_spec_t *fn = &fn_catalog[i];
+		if (fn->matrix && article_find_matrix(&d->art, fn->matrix) < 0) {
+			error_at(d->art.file, d->art.lines, "no matrix named '%s' (the library's %s is it)",
+				 fn->matrix, fn->name);
+			ok = 0;
+			break;
+		}
+	}
+	if (!ok)
+		return 0;
+	/* a product's factors R_x, R_y, R_z name their angle */
+	for (int p = 0; p < d->art.nproducts && ok; p++) {
+		const art_product_t *pr = &d->art.product[p];
+		for (int k = 0; k < pr->nfactors; k++) {
+			rat_t (*m)[4] = d->art.matrix[pr->f[k].matrix].m;
+			int bare = 0;
+			for (int i = 0; i < 4; i++)
+				for (int j = 0; j < 4; j++)
+					bare |= poly_has_var(m[i][j]->num, V_Ct) || poly_has_var(m[i][j]->num, V_St);
+			if (bare && pr->f[k].angle < 0) {
+				error_at(d->art.file, pr->line, "product %s: %s has the parameter t; name its angle, "
+					 "as in %s(theta)", pr->name, d->art.matrix[pr->f[k].matrix].name,
+					 d->art.matrix[pr->f[k].matrix].name);
+				ok = 0;
+				break;
+			}
+		}
+	}
 	if (!ok)
 		return 0;
 	d->others = xcalloc((size_t)d->art.nproducts, sizeof *d->others);

@@ -22,6 +22,7 @@ typedef struct {
 	int fma;                /* explicit fma() in the accurate style */
 	int plain;              /* the accurate style without double-word arithmetic */
 	const char *qualifier;  /* before each function, e.g. "__host__ __device__" */
+	int unproved;           /* --unproved: proofs were not required */
 } emit_opts_t;
 
 /* The library's defaults: everything, both styles, row-major, column

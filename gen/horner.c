@@ -22,7 +22,7 @@ int signed_sum(tree_t *t, int a, int sa, int b, int sb, int *sign)
 static int bound(const int *bind, int v)
 {
 	if (bind[v] < 0)
-		fatal("internal: variable %s has no binding", var_name(v));
+		fatal("its entries use the symbol %s, which no parameter of the function gives", var_name(v));
 	return bind[v];
 }
 

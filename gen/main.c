@@ -1,6 +1,7 @@
 /* axisrot-gen -- derive the article's rotations and emit, prove and
    document them */
 #include <ctype.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,87 +11,131 @@
 #include "doc.h"
 #include "emit.h"
 #include "listing.h"
+#include "output.h"
 #include "prove.h"
 #include "util.h"
+#include "version.h"
 
-static const char usage[] =
+static const char summary[] =
 	"usage: axisrot-gen c [OPTIONS] [-o FILE] DATA\n"
-	"       axisrot-gen verify DATA PUBLISHED [OPTIONS]\n"
+	"       axisrot-gen verify [OPTIONS] DATA PUBLISHED\n"
 	"       axisrot-gen derive --format markdown|latex|latex-body [-o FILE] DATA PUBLISHED\n"
 	"       axisrot-gen expr --matrix NAME --entry I[,J] [--format c|latex|text]\n"
 	"                        [--style accurate|paper] [--type TYPE] DATA\n"
 	"       axisrot-gen header [-o FILE] TEMPLATE\n"
 	"       axisrot-gen catalog --format c|markdown [-o FILE]\n"
-	"       axisrot-gen --help\n"
+	"       axisrot-gen --help | --version | COMMAND --help\n"
 	"\n"
-	"DATA is the article's step matrices (gen/murray.txt).\n"
+	"DATA is the article's step matrices (gen/murray.txt), PUBLISHED the\n"
+	"author's formulas (gen/published.txt).\n";
+
+static const char help_c[] =
 	"  c       emit C, proving every expression equal to the product of the step\n"
-	"          matrices; with -o, write FILE atomically, only if it changes.\n"
+	"          matrices and the printed C equal to what was proved; nothing is\n"
+	"          written if a proof fails.  With -o, FILE is written whole, only if\n"
+	"          it changes, through a symbolic link, keeping its mode.\n"
 	"          OPTIONS (also for verify, which then proves what c would emit):\n"
 	"    --type double|float|long-double   (repeat, or a comma list; default double)\n"
-	"    --style accurate|paper     (repeat for both; default accurate)\n"
+	"    --style accurate|paper     (repeat for both, the paper style then named\n"
+	"                               PREFIX_paper_NAME; default accurate)\n"
 	"    --form general|unit        the line and axis functions of that form only\n"
 	"    --only NAME,...            just these functions (see NAME below), or a\n"
 	"                               product of DATA that the catalog does not have\n"
-	"    --prefix NAME              of the names (default axisrot_); status codes\n"
-	"                               and helpers take it too (NAME_OK, ...)\n"
+	"    --prefix NAME              of the names (default axisrot_; a C identifier\n"
+	"                               of at most 36 characters, not beginning with _);\n"
+	"                               status codes and helpers take it too (NAME_OK)\n"
 	"    --layout row-major|column-major   storage of m (column-major: m[j][i])\n"
 	"    --vectors column|row       M v as in the article, or v M (the transpose)\n"
 	"    --header-only              one .h of static inline functions, C99 and C++\n"
 	"    --fma                      explicit fma() in the accurate style\n"
 	"    --plain                    the accurate style without double-word arithmetic\n"
 	"    --qualifier STRING         before each function, e.g. '__host__ __device__'\n"
-	"    --library                  the library's own file (src/gen-*.c)\n"
+	"    --unproved                 emit even where a proof fails, marked so\n"
+	"    --library                  the library's own file (src/gen-*.c)\n";
+
+static const char help_verify[] =
 	"  verify  prove, exactly, one line each: the article's inverses; that its\n"
 	"          rotations are rotations (R R^T = I, det R = 1, M(theta) M(-theta) = I,\n"
 	"          the line fixed, T_z T_xz <u,v,w> = (0,0,sqrt L)); the published\n"
-	"          formulas PUBLISHED (gen/published.txt) against the derivation; and\n"
-	"          every emitted expression, all precisions and styles\n"
-	"  derive  write the whole derivation, in the order of the article, as\n"
-	"          Markdown, a standalone LaTeX document, or a LaTeX body to \\input\n"
-	"  expr    print one entry of a matrix or point function as the code computes\n"
-	"          it, with the symbols it uses; a point's entry is one number (1 to 3)\n"
-	"  header  the library's header: TEMPLATE (src/axisrot.h.in) with each\n"
-	"          '@functions STYLE GROUP@' line replaced by the declarations\n"
-	"  catalog the catalog of functions as the X-macro table of the tests, the\n"
-	"          audit and the benchmark (c), or as the docs' table (markdown)\n"
-	"\n"
-	"NAME, of --only and --matrix, is one of the library's functions:\n";
+	"          formulas PUBLISHED against the derivation; every emitted expression\n"
+	"          and the C printed for it, all precisions and styles of the library,\n"
+	"          or what c emits with the OPTIONS given\n";
 
-/* The usage, with the catalog's names. */
-static void print_usage(FILE *out)
+static const char help_derive[] =
+	"  derive  write the whole derivation, in the order of the article, as\n"
+	"          Markdown, a standalone LaTeX document, or a LaTeX body to \\input\n";
+
+static const char help_expr[] =
+	"  expr    print one entry of a matrix or point function as the code computes\n"
+	"          it, with the symbols it uses; a point's entry is one number (1 to 3)\n";
+
+static const char help_header[] =
+	"  header  the library's header: TEMPLATE (src/axisrot.h.in) with each\n"
+	"          '@functions STYLE GROUP@' line replaced by the declarations\n";
+
+static const char help_catalog[] =
+	"  catalog the catalog of functions as the X-macro table of the tests, the\n"
+	"          audit and the benchmark (c), or as the docs' table (markdown)\n";
+
+static void print_names(FILE *out)
 {
-	fputs(usage, out);
+	fputs("\nNAME, of --only and --matrix, is one of the library's functions:\n", out);
 	fn_print_names_wrapped(out, "  ", 79);
 }
 
-static int usage_error(const char *msg)
+static int full_help(void)
 {
-	if (msg)
-		fprintf(stderr, "axisrot-gen: %s\n", msg);
-	print_usage(stderr);
+	printf("%s\n%s%s%s%s%s%s", summary, help_c, help_verify, help_derive, help_expr, help_header,
+	       help_catalog);
+	print_names(stdout);
+	return 0;
+}
+
+static int command_help(const char *cmd)
+{
+	static const struct {
+		const char *cmd, *text;
+		int names;
+	} helps[] = {
+		{"c", help_c, 1}, {"verify", help_verify, 1}, {"derive", help_derive, 0},
+		{"expr", help_expr, 1}, {"header", help_header, 0}, {"catalog", help_catalog, 0},
+	};
+	for (size_t i = 0; i < sizeof helps / sizeof helps[0]; i++)
+		if (strcmp(helps[i].cmd, cmd) == 0) {
+			const char *line = strstr(summary, cmd);
+			/* the command's usage line, then its text */
+			printf("usage: axisrot-gen %.*s\n\n%s", (int)strcspn(line, "\n"), line, helps[i].text);
+			if (strcmp(cmd, "verify") == 0)
+				fputs("          OPTIONS: those of c (axisrot-gen c --help)\n", stdout);
+			if (helps[i].names)
+				print_names(stdout);
+			return 0;
+		}
 	return 2;
 }
 
-/* Replace path by the contents of tmp if they differ; remove tmp. */
-static int install_if_changed(const char *tmp, const char *path)
+/* A usage error: one line, and where to read more.  Returns 2. */
+static int usage_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+static int usage_error(const char *cmd, const char *fmt, ...)
 {
-	FILE *a = fopen(tmp, "rb"), *b = fopen(path, "rb");
-	int same = a && b;
-	while (same) {
-		int x = getc(a), y = getc(b);
-		if (x != y)
-			same = 0;
-		if (x == EOF || y == EOF)
-			break;
+	va_list ap;
+	fprintf(stderr, "axisrot-gen: %s%s", cmd ? cmd : "", cmd ? ": " : "");
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fprintf(stderr, "\nTry 'axisrot-gen %s%s--help' for more information.\n", cmd ? cmd : "", cmd ? " " : "");
+	return 2;
+}
+
+/* The value of option argv[*i], or NULL after a usage error. */
+static const char *value_of(int argc, char **argv, int *i, const char *cmd)
+{
+	if (*i + 1 >= argc) {
+		usage_error(cmd, "option %s needs a value", argv[*i]);
+		return NULL;
 	}
-	if (a)
-		fclose(a);
-	if (b)
-		fclose(b);
-	if (same)
-		return remove(tmp) == 0;
-	return rename(tmp, path) == 0;
+	return argv[++*i];
 }
 
 /* The command line for the banner, each argument that needs it in single
@@ -113,39 +158,16 @@ static char *join_command(int argc, char **argv)
 	return s;
 }
 
-/* Open FILE.tmp for writing (or stdout when path is NULL). */
-static FILE *open_output(const char *path, char **tmp)
+/* An argument that is no option: a file.  "-" is refused (nothing is read
+   from standard input). */
+static int is_file_arg(const char *a)
 {
-	FILE *out;
-	if (!path)
-		return stdout;
-	*tmp = xmalloc(strlen(path) + 8);
-	sprintf(*tmp, "%s.tmp", path);
-	out = fopen(*tmp, "w");
-	if (!out)
-		error_at(NULL, 0, "cannot write %s", *tmp);
-	return out;
+	return a[0] != '-';
 }
 
-/* Close the output; on success move it into place if it changed, else
-   remove it.  Returns 1 on success. */
-static int close_output(FILE *out, const char *path, char *tmp, int ok)
+static int help_asked(const char *a)
 {
-	int done = 1;
-	if (!path)
-		return ok;
-	if (fclose(out) != 0) {
-		error_at(NULL, 0, "cannot write %s", tmp);
-		ok = 0;
-	}
-	if (!ok)
-		remove(tmp);
-	else if (!install_if_changed(tmp, path)) {
-		error_at(NULL, 0, "cannot replace %s", path);
-		done = 0;
-	}
-	free(tmp);
-	return ok && done;
+	return strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0;
 }
 
 static int cmd_derive(int argc, char **argv)
@@ -153,30 +175,40 @@ static int cmd_derive(int argc, char **argv)
 	const char *outpath = NULL, *files[2] = {NULL, NULL};
 	int nfiles = 0, format = -1, failures;
 	derivation_t d;
-	char *banner, *tmp = NULL;
+	output_t o;
+	char *banner;
 	FILE *out;
 	for (int i = 2; i < argc; i++) {
-		if (strcmp(argv[i], "--format") == 0 && i + 1 < argc) {
-			const char *f = argv[++i];
+		if (help_asked(argv[i])) {
+			return command_help("derive");
+		} else if (strcmp(argv[i], "--format") == 0) {
+			const char *f = value_of(argc, argv, &i, "derive");
+			if (!f)
+				return 2;
 			format = !strcmp(f, "markdown") ? DOC_MARKDOWN : !strcmp(f, "latex") ? DOC_LATEX
 				 : !strcmp(f, "latex-body") ? DOC_LATEX_BODY : -2;
 			if (format == -2)
-				return usage_error("--format takes markdown, latex or latex-body");
-		} else if (strcmp(argv[i], "-o") == 0 && i + 1 < argc) {
-			outpath = argv[++i];
-		} else if (argv[i][0] == '-' || nfiles == 2) {
-			return usage_error("derive: unknown option or extra file");
+				return usage_error("derive", "--format takes markdown, latex or latex-body, not '%s'", f);
+		} else if (strcmp(argv[i], "-o") == 0) {
+			if (!(outpath = value_of(argc, argv, &i, "derive")))
+				return 2;
+		} else if (!is_file_arg(argv[i])) {
+			return usage_error("derive", "unknown option '%s'", argv[i]);
+		} else if (nfiles == 2) {
+			return usage_error("derive", "one file too many: '%s'", argv[i]);
 		} else {
 			files[nfiles++] = argv[i];
 		}
 	}
-	if (format < 0 || nfiles != 2)
-		return usage_error("derive needs --format, the data file and the published formulas");
+	if (format < 0)
+		return usage_error("derive", "--format is needed");
+	if (nfiles != 2)
+		return usage_error("derive", "the data file and the published formulas are needed");
 	if (!derive(&d, files[0])) {
 		derivation_clear(&d);
 		return 1;
 	}
-	out = open_output(outpath, &tmp);
+	out = output_open(&o, outpath);
 	if (!out) {
 		derivation_clear(&d);
 		return 1;
@@ -187,7 +219,27 @@ static int cmd_derive(int argc, char **argv)
 	derivation_clear(&d);
 	if (failures)
 		error_at(NULL, 0, "%d identities of the derivation failed; run verify", failures);
-	return close_output(out, outpath, tmp, failures == 0 && error_count() == 0) ? 0 : 1;
+	return output_close(&o, failures == 0 && error_count() == 0) ? 0 : 1;
+}
+
+/* "I,J" or "I": exactly, with nothing after. */
+static int parse_entry(const char *s, int *i, int *j)
+{
+	char *end;
+	long a = strtol(s, &end, 10), b = 0;
+	if (end == s || a < 1 || a > 4)
+		return 0;
+	if (*end == ',') {
+		const char *t = end + 1;
+		b = strtol(t, &end, 10);
+		if (end == t || b < 1 || b > 4)
+			return 0;
+	}
+	if (*end)
+		return 0;
+	*i = (int)a;
+	*j = (int)b;
+	return 1;
 }
 
 static int cmd_expr(int argc, char **argv)
@@ -200,51 +252,65 @@ static int cmd_expr(int argc, char **argv)
 	derivation_t d;
 	fn_ctx_t c;
 	for (int k = 2; k < argc; k++) {
-		if (k + 1 < argc && strcmp(argv[k], "--matrix") == 0)
-			matrix = argv[++k];
-		else if (k + 1 < argc && strcmp(argv[k], "--entry") == 0)
-			entry = argv[++k];
-		else if (k + 1 < argc && strcmp(argv[k], "--format") == 0)
-			format = argv[++k];
-		else if (k + 1 < argc && strcmp(argv[k], "--style") == 0) {
-			const char *s = argv[++k];
+		const char *a = argv[k], **slot = NULL;
+		if (help_asked(a))
+			return command_help("expr");
+		if (strcmp(a, "--matrix") == 0)
+			slot = &matrix;
+		else if (strcmp(a, "--entry") == 0)
+			slot = &entry;
+		else if (strcmp(a, "--format") == 0)
+			slot = &format;
+		if (slot) {
+			if (!(*slot = value_of(argc, argv, &k, "expr")))
+				return 2;
+		} else if (strcmp(a, "--style") == 0) {
+			const char *s = value_of(argc, argv, &k, "expr");
+			if (!s)
+				return 2;
 			if (strcmp(s, "accurate") && strcmp(s, "paper"))
-				return usage_error("--style takes accurate or paper");
+				return usage_error("expr", "--style takes accurate or paper, not '%s'", s);
 			style = strcmp(s, "paper") == 0 ? STYLE_PAPER : STYLE_ACCURATE;
-		} else if (k + 1 < argc && strcmp(argv[k], "--type") == 0) {
-			prec = prec_by_option(argv[++k]);
-			if (!prec)
-				return usage_error("--type takes double, float or long-double");
-		} else if (argv[k][0] != '-' && !data)
-			data = argv[k];
-		else
-			return usage_error("expr: unknown option");
+		} else if (strcmp(a, "--type") == 0) {
+			const char *t = value_of(argc, argv, &k, "expr");
+			if (!t)
+				return 2;
+			if (!(prec = prec_by_option(t)))
+				return usage_error("expr", "--type takes double, float or long-double, not '%s'", t);
+		} else if (!is_file_arg(a)) {
+			return usage_error("expr", "unknown option '%s'", a);
+		} else if (data) {
+			return usage_error("expr", "one file too many: '%s'", a);
+		} else {
+			data = a;
+		}
 	}
 	if (!matrix || !entry || !data)
-		return usage_error("expr needs --matrix, --entry and the data file");
+		return usage_error("expr", "--matrix, --entry and the data file are needed");
 	if (strcmp(format, "c") && strcmp(format, "latex") && strcmp(format, "text"))
-		return usage_error("--format takes c, latex or text");
+		return usage_error("expr", "--format takes c, latex or text, not '%s'", format);
 	fn = fn_by_name(matrix);
 	if (!fn) {
 		fprintf(stderr, "axisrot-gen: expr: no function named '%s'; the functions are ", matrix);
 		fn_print_names(stderr, ", ");
-		fputc('\n', stderr);
-		return usage_error(NULL);
+		fputs("\nTry 'axisrot-gen expr --help' for more information.\n", stderr);
+		return 2;
 	}
-	if (sscanf(entry, "%d,%d", &i, &j) < 1)
-		return usage_error("--entry takes I,J for a matrix or I for a point");
+	if (!parse_entry(entry, &i, &j))
+		return usage_error("expr", "--entry takes I,J for a matrix or I for a point (1 to 4), not '%s'", entry);
 	if (!(fn->styles & STYLE_BIT(style)))
-		style = STYLE_ACCURATE;
+		return usage_error("expr", "%s has no %s style", fn->name, style_name(style));
 	if (!derive(&d, data)) {
 		derivation_clear(&d);
 		return 1;
 	}
 	fn_build(&c, &d, fn, style, (prec_id)(prec - precs), NULL);
 	index = c.cols ? (i - 1) * c.cols + (j - 1) : i - 1;
-	if (i < 1 || (c.cols ? (j < 1 || i > c.rows || j > c.cols) : (j != 0 || i > 3))) {
+	if (c.cols ? (j < 1 || i > c.rows || j > c.cols) : (j != 0 || i > 3)) {
 		fn_release(&c);
 		derivation_clear(&d);
-		return usage_error("--entry is outside the matrix");
+		return usage_error("expr", "--entry %s is outside %s's %s", entry, fn->name,
+				   c.cols ? "matrix" : "point (one number, 1 to 3)");
 	}
 	if (!fn_prove(&c, NULL)) {
 		error_at(NULL, 0, "%s: not proved", c.name);
@@ -295,14 +361,23 @@ static int cmd_expr(int argc, char **argv)
 	return 0;
 }
 
-static int is_identifier(const char *s)
+/* A prefix the names can begin with: a C identifier, not reserved (no
+   leading underscore), short enough that every name it makes stays within
+   the 63 significant characters C guarantees. */
+static const char *prefix_problem(const char *s)
 {
-	if (!*s || isdigit((unsigned char)*s))
-		return 0;
+	if (!*s)
+		return "is empty";
+	if (strlen(s) > 36)
+		return "is longer than 36 characters (every name it makes must stay within the 63 significant characters C guarantees)";
+	if (s[0] == '_')
+		return "begins with an underscore (such names are reserved to the C implementation)";
+	if (isdigit((unsigned char)*s))
+		return "begins with a digit";
 	for (; *s; s++)
 		if (!isalnum((unsigned char)*s) && *s != '_')
-			return 0;
-	return 1;
+			return "has a character that is not a letter, a digit or _";
+	return NULL;
 }
 
 /* The copies of the --only lists (argv stays whole for the banner), and
@@ -319,27 +394,37 @@ static void free_only_lists(void)
 	free((void *)only_names);
 }
 
-/* Split a comma list into o->only. */
-static void add_only(emit_opts_t *o, const char *arg)
+/* Split a comma list into o->only; 0 for an empty name. */
+static int add_only(emit_opts_t *o, const char *arg)
 {
-	char *list;
+	char *list, *p;
 	if (nonly_lists == 0)
 		atexit(free_only_lists);
 	only_lists = xrealloc(only_lists, (size_t)(nonly_lists + 1) * sizeof *only_lists);
 	list = only_lists[nonly_lists++] = xstrdup(arg);
-	for (char *p = strtok(list, ","); p; p = strtok(NULL, ",")) {
+	for (p = list;; p++) {
+		char *comma = strchr(p, ',');
+		if (comma)
+			*comma = 0;
+		if (!*p)
+			return 0;
 		only_names = xrealloc((void *)only_names, (size_t)(o->nonly + 1) * sizeof *only_names);
 		only_names[o->nonly++] = p;
+		if (!comma)
+			break;
+		p = comma;
 	}
 	o->only = only_names;
+	return 1;
 }
 
 /* Every name of --only is a function: the catalog's, or a product of the
-   data file's own.  Returns 0 after a usage error naming the valid ones. */
-static int check_only(const emit_opts_t *o, derivation_t *d)
+   data file's own; and what the options select is not empty.  Returns 0
+   after a usage error naming the valid ones. */
+static int check_selection(const emit_opts_t *o, derivation_t *d, const char *cmd)
 {
 	fn_spec_t *user = NULL;
-	int nuser = 0, ok = 1;
+	int nuser = 0, ok = 1, any = 0;
 	if (!fn_user_products(d, &user, &nuser))
 		return 0;
 	for (int k = 0; k < o->nonly && ok; k++) {
@@ -347,32 +432,58 @@ static int check_only(const emit_opts_t *o, derivation_t *d)
 		for (int i = 0; i < nuser; i++)
 			found |= strcmp(user[i].name, o->only[k]) == 0;
 		if (!found) {
-			fprintf(stderr, "axisrot-gen: --only: no function named '%s'; the functions are ", o->only[k]);
+			fprintf(stderr, "axisrot-gen: %s: --only: no function named '%s'; the functions are ", cmd,
+				o->only[k]);
 			fn_print_names(stderr, ", ");
 			for (int i = 0; i < nuser; i++)
 				fprintf(stderr, ", %s", user[i].name);
-			fputc('\n', stderr);
+			fprintf(stderr, "\nTry 'axisrot-gen %s --help' for more information.\n", cmd);
 			ok = 0;
 		}
 	}
+	/* each function named must be selected by the rest of the options */
+	for (int k = 0; k < o->nonly && ok; k++) {
+		const fn_spec_t *fn = fn_by_name(o->only[k]);
+		for (int i = 0; !fn && i < nuser; i++)
+			if (strcmp(user[i].name, o->only[k]) == 0)
+				fn = &user[i];
+		if (!emit_selects(o, fn)) {
+			usage_error(cmd, "--only %s and --form %s select nothing: %s is of the %s form", fn->name,
+				    o->forms == 2 ? "unit" : "general", fn->name,
+				    fn->form == FORM_UNIT ? "unit" : "general");
+			ok = 0;
+		} else if (!(o->styles & fn->styles)) {
+			usage_error(cmd, "%s has no %s style", fn->name, style_name(STYLE_PAPER));
+			ok = 0;
+		}
+	}
+	for (int i = 0; i < fn_count && ok; i++)
+		any |= emit_selects(o, &fn_catalog[i]) && (o->styles & fn_catalog[i].styles);
+	for (int i = 0; i < nuser && ok; i++)
+		any |= emit_selects(o, &user[i]) && (o->styles & user[i].styles);
+	if (ok && !any) {
+		usage_error(cmd, "the options select no function");
+		ok = 0;
+	}
 	fn_user_products_free(user, nuser);
-	if (!ok)
-		usage_error(NULL);
 	return ok;
 }
 
 /* The options of `c` (and of `verify`, which proves what `c` would emit):
    the rest of argv from index `from`.  Files go to files[], at most max.
    Returns 0 after a usage error (reported). */
-static int parse_c_options(int argc, char **argv, int from, emit_opts_t *o, const char **outpath,
-			   const char **files, int max, int *nfiles, int *customized)
+static int parse_c_options(int argc, char **argv, const char *cmd, emit_opts_t *o, const char **outpath,
+			   const char **files, int max, int *nfiles, int *customized, int *unproved)
 {
 	int library = 0, types = 0, styles = 0, user = 0;
 	emit_opts_user(o);
 	*nfiles = 0;
-	for (int i = from; i < argc; i++) {
-		const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-		if (strcmp(a, "--library") == 0) {
+	for (int i = 2; i < argc; i++) {
+		const char *a = argv[i], *v;
+		if (help_asked(a)) {
+			command_help(cmd);
+			exit(0);
+		} else if (strcmp(a, "--library") == 0) {
 			library = 1;
 		} else if (strcmp(a, "--header-only") == 0) {
 			o->header_only = user = 1;
@@ -380,79 +491,105 @@ static int parse_c_options(int argc, char **argv, int from, emit_opts_t *o, cons
 			o->fma = user = 1;
 		} else if (strcmp(a, "--plain") == 0) {
 			o->plain = user = 1;
-		} else if (!v && a[0] == '-') {
-			usage_error("an option needs a value");
-			return 0;
+		} else if (strcmp(a, "--unproved") == 0 && unproved) {
+			*unproved = 1;
 		} else if (strcmp(a, "--type") == 0) {
-			char *buf = xstrdup(argv[++i]);
-			for (char *p = strtok(buf, ","); p; p = strtok(NULL, ",")) {
-				const prec_t *p_ = prec_by_option(p);
-				if (!p_) {
+			char *buf, *p;
+			if (!(v = value_of(argc, argv, &i, cmd)))
+				return 0;
+			buf = xstrdup(v);
+			for (p = buf;; p++) {
+				char *comma = strchr(p, ',');
+				const prec_t *p_;
+				if (comma)
+					*comma = 0;
+				if (!(p_ = prec_by_option(p))) {
+					usage_error(cmd, "--type takes double, float or long-double (or a comma list), not '%s'", p);
 					free(buf);
-					usage_error("--type takes double, float or long-double");
 					return 0;
 				}
 				types |= 1 << (p_ - precs);
+				if (!comma)
+					break;
+				p = comma;
 			}
 			free(buf);
 		} else if (strcmp(a, "--style") == 0) {
-			i++;
+			if (!(v = value_of(argc, argv, &i, cmd)))
+				return 0;
 			if (strcmp(v, "accurate") && strcmp(v, "paper")) {
-				usage_error("--style takes accurate or paper");
+				usage_error(cmd, "--style takes accurate or paper, not '%s'", v);
 				return 0;
 			}
 			styles |= STYLE_BIT(strcmp(v, "paper") == 0 ? STYLE_PAPER : STYLE_ACCURATE);
 		} else if (strcmp(a, "--form") == 0) {
-			i++;
+			if (!(v = value_of(argc, argv, &i, cmd)))
+				return 0;
 			if (strcmp(v, "general") && strcmp(v, "unit")) {
-				usage_error("--form takes general or unit");
+				usage_error(cmd, "--form takes general or unit, not '%s'", v);
 				return 0;
 			}
 			o->forms |= strcmp(v, "unit") == 0 ? 2 : 1;
 			user = 1;
 		} else if (strcmp(a, "--prefix") == 0) {
-			o->prefix = argv[++i];
-			if (!is_identifier(o->prefix)) {
-				usage_error("--prefix takes a C identifier");
+			const char *why;
+			if (!(v = value_of(argc, argv, &i, cmd)))
+				return 0;
+			if ((why = prefix_problem(v))) {
+				usage_error(cmd, "--prefix '%s' %s", v, why);
+				return 0;
+			}
+			o->prefix = v;
+			user = 1;
+		} else if (strcmp(a, "--only") == 0) {
+			if (!(v = value_of(argc, argv, &i, cmd)))
+				return 0;
+			if (!add_only(o, v)) {
+				usage_error(cmd, "--only '%s' has an empty name", v);
 				return 0;
 			}
 			user = 1;
-		} else if (strcmp(a, "--only") == 0) {
-			add_only(o, argv[++i]);
-			user = 1;
 		} else if (strcmp(a, "--layout") == 0) {
-			i++;
+			if (!(v = value_of(argc, argv, &i, cmd)))
+				return 0;
 			if (strcmp(v, "row-major") && strcmp(v, "column-major")) {
-				usage_error("--layout takes row-major or column-major");
+				usage_error(cmd, "--layout takes row-major or column-major, not '%s'", v);
 				return 0;
 			}
 			o->column_major = strcmp(v, "column-major") == 0;
 			user = 1;
 		} else if (strcmp(a, "--vectors") == 0) {
-			i++;
+			if (!(v = value_of(argc, argv, &i, cmd)))
+				return 0;
 			if (strcmp(v, "column") && strcmp(v, "row")) {
-				usage_error("--vectors takes column or row");
+				usage_error(cmd, "--vectors takes column or row, not '%s'", v);
 				return 0;
 			}
 			o->row_vectors = strcmp(v, "row") == 0;
 			user = 1;
 		} else if (strcmp(a, "--qualifier") == 0) {
-			o->qualifier = argv[++i];
+			if (!(v = value_of(argc, argv, &i, cmd)))
+				return 0;
+			o->qualifier = v;
 			user = 1;
 		} else if (strcmp(a, "-o") == 0 && outpath) {
-			*outpath = argv[++i];
+			if (!(*outpath = value_of(argc, argv, &i, cmd)))
+				return 0;
+		} else if (strcmp(a, "-") == 0) {
+			usage_error(cmd, "'-': the data is read from a file, not from standard input");
+			return 0;
 		} else if (a[0] == '-') {
-			usage_error("unknown option");
+			usage_error(cmd, "unknown option '%s'", a);
 			return 0;
 		} else if (*nfiles < max) {
 			files[(*nfiles)++] = a;
 		} else {
-			usage_error("too many files");
+			usage_error(cmd, "one file too many: '%s'", a);
 			return 0;
 		}
 	}
 	if (library && user) {
-		usage_error("--library takes only --type: the library's conventions are fixed");
+		usage_error(cmd, "--library takes only --type and --style: the library's conventions are fixed");
 		return 0;
 	}
 	if (library) {
@@ -463,48 +600,87 @@ static int parse_c_options(int argc, char **argv, int from, emit_opts_t *o, cons
 	}
 	if (types)
 		o->types = types;
+	if ((o->fma || o->plain) && !(o->styles & STYLE_BIT(STYLE_ACCURATE))) {
+		usage_error(cmd, "%s changes the accurate style only, and --style paper selects the paper style alone",
+			    o->fma ? "--fma" : "--plain");
+		return 0;
+	}
 	if (customized)
 		*customized = library || user || types || styles;
 	return 1;
 }
 
+/* The article's identities that the emitted code rests on (its inverses
+   and the rotations' properties): how many fail.  Each failure is reported
+   with its remainder, shortened. */
+static int article_failures(derivation_t *d, FILE *report)
+{
+	proof_log_t log = {report, 0, 0};
+	prove_inverses(&log, d);
+	prove_properties(&log, d);
+	return log.failed;
+}
+
 static int cmd_c(int argc, char **argv)
 {
 	const char *outpath = NULL, *files[1];
-	int nfiles, failures;
+	int nfiles, failures, unproved = 0, article;
 	emit_opts_t o;
 	derivation_t d;
-	char *banner, *tmp = NULL;
-	FILE *out;
-	if (!parse_c_options(argc, argv, 2, &o, &outpath, files, 1, &nfiles, NULL))
+	output_t out;
+	char *banner;
+	FILE *f;
+	if (argc == 2)
+		return usage_error("c", "the data file is needed");
+	if (!parse_c_options(argc, argv, "c", &o, &outpath, files, 1, &nfiles, NULL, &unproved))
 		return 2;
 	if (nfiles != 1)
-		return usage_error("no data file");
+		return usage_error("c", "the data file is needed");
 	if (!derive(&d, files[0])) {
 		derivation_clear(&d);
 		return 1;
 	}
-	if (!check_only(&o, &d)) {
+	if (!check_selection(&o, &d, "c")) {
 		derivation_clear(&d);
 		return error_count() ? 1 : 2;
 	}
+	/* the code rests on the article's identities: none may fail */
 	{
-		proof_log_t quiet = {NULL, 0, 0};
-		prove_inverses(&quiet, &d);
-		if (quiet.failed)
-			fprintf(stderr, "axisrot-gen: warning: the data file's inverses do not hold; "
-				"emitting its product all the same ('verify' fails)\n");
+		FILE *report = tmpfile();
+		article = article_failures(&d, report);
+		if (article && report) {
+			char line[512];
+			rewind(report);
+			while (fgets(line, sizeof line, report))
+				if (strncmp(line, "NOT PROVED", 10) == 0)
+					fprintf(stderr, "axisrot-gen: %s: %s%s", files[0], line,
+						strchr(line, '\n') ? "" : "...\n");
+		}
+		if (report)
+			fclose(report);
+		if (article && !unproved) {
+			error_at(NULL, 0, "%s: %d of the article's identities do not hold: nothing written "
+				 "(--unproved emits all the same)", files[0], article);
+			derivation_clear(&d);
+			return 1;
+		}
 	}
-	out = open_output(outpath, &tmp);
-	if (!out) {
+	f = output_open(&out, outpath);
+	if (!f) {
 		derivation_clear(&d);
 		return 1;
 	}
 	banner = join_command(argc, argv);
-	failures = emit_c(out, &d, &o, banner, NULL);
+	/* the file says so, so that no one takes it for proved */
+	o.unproved = unproved;
+	failures = emit_c(f, &d, &o, banner, NULL);
 	free(banner);
 	derivation_clear(&d);
-	return close_output(out, outpath, tmp, failures == 0) ? 0 : 1;
+	if (failures && unproved) {
+		fprintf(stderr, "axisrot-gen: warning: %d functions not proved, emitted as --unproved asks\n", failures);
+		failures = 0;
+	}
+	return output_close(&out, failures == 0 && error_count() == 0) ? 0 : 1;
 }
 
 static int cmd_verify(int argc, char **argv)
@@ -514,16 +690,24 @@ static int cmd_verify(int argc, char **argv)
 	const char *files[2];
 	int nfiles, customized;
 	emit_opts_t o;
-	FILE *sink;
-	if (!parse_c_options(argc, argv, 2, &o, NULL, files, 2, &nfiles, &customized))
+	FILE *sink, *published;
+	if (argc == 2)
+		return usage_error("verify", "the data file and the published formulas are needed");
+	if (!parse_c_options(argc, argv, "verify", &o, NULL, files, 2, &nfiles, &customized, NULL))
 		return 2;
 	if (nfiles != 2)
-		return usage_error("verify takes the data file and the published formulas");
+		return usage_error("verify", "the data file and the published formulas are needed");
+	/* every file can be read before anything is proved */
+	if (!(published = fopen(files[1], "r"))) {
+		error_at(NULL, 0, "cannot open %s", files[1]);
+		return 1;
+	}
+	fclose(published);
 	if (!derive(&d, files[0])) {
 		derivation_clear(&d);
 		return 1;
 	}
-	if (!check_only(&o, &d)) {
+	if (!check_selection(&o, &d, "verify")) {
 		derivation_clear(&d);
 		return error_count() ? 1 : 2;
 	}
@@ -556,44 +740,55 @@ static int cmd_verify(int argc, char **argv)
 static int cmd_header(int argc, char **argv)
 {
 	const char *outpath = NULL, *template_file = NULL;
-	char *banner, *tmp = NULL;
+	output_t o;
+	char *banner;
 	FILE *out;
 	int ok;
 	for (int i = 2; i < argc; i++) {
-		if (strcmp(argv[i], "-o") == 0 && i + 1 < argc)
-			outpath = argv[++i];
-		else if (argv[i][0] == '-' || template_file)
-			return usage_error("header: unknown option or extra file");
+		if (help_asked(argv[i]))
+			return command_help("header");
+		else if (strcmp(argv[i], "-o") == 0) {
+			if (!(outpath = value_of(argc, argv, &i, "header")))
+				return 2;
+		} else if (!is_file_arg(argv[i]))
+			return usage_error("header", "unknown option '%s'", argv[i]);
+		else if (template_file)
+			return usage_error("header", "one file too many: '%s'", argv[i]);
 		else
 			template_file = argv[i];
 	}
 	if (!template_file)
-		return usage_error("header needs the template (src/axisrot.h.in)");
-	out = open_output(outpath, &tmp);
+		return usage_error("header", "the template (src/axisrot.h.in) is needed");
+	out = output_open(&o, outpath);
 	if (!out)
 		return 1;
 	banner = join_command(argc, argv);
 	ok = listing_header(out, template_file, banner);
 	free(banner);
-	return close_output(out, outpath, tmp, ok) ? 0 : 1;
+	return output_close(&o, ok) ? 0 : 1;
 }
 
 static int cmd_catalog(int argc, char **argv)
 {
 	const char *outpath = NULL, *format = NULL;
-	char *banner, *tmp = NULL;
+	output_t o;
+	char *banner;
 	FILE *out;
 	for (int i = 2; i < argc; i++) {
-		if (strcmp(argv[i], "-o") == 0 && i + 1 < argc)
-			outpath = argv[++i];
-		else if (strcmp(argv[i], "--format") == 0 && i + 1 < argc)
-			format = argv[++i];
-		else
-			return usage_error("catalog: unknown option");
+		if (help_asked(argv[i]))
+			return command_help("catalog");
+		else if (strcmp(argv[i], "-o") == 0) {
+			if (!(outpath = value_of(argc, argv, &i, "catalog")))
+				return 2;
+		} else if (strcmp(argv[i], "--format") == 0) {
+			if (!(format = value_of(argc, argv, &i, "catalog")))
+				return 2;
+		} else
+			return usage_error("catalog", "unknown argument '%s'", argv[i]);
 	}
 	if (!format || (strcmp(format, "c") && strcmp(format, "markdown")))
-		return usage_error("catalog needs --format c or markdown");
-	out = open_output(outpath, &tmp);
+		return usage_error("catalog", "--format c or --format markdown is needed");
+	out = output_open(&o, outpath);
 	if (!out)
 		return 1;
 	banner = join_command(argc, argv);
@@ -602,28 +797,28 @@ static int cmd_catalog(int argc, char **argv)
 	else
 		listing_markdown(out, banner);
 	free(banner);
-	return close_output(out, outpath, tmp, 1) ? 0 : 1;
+	return output_close(&o, 1) ? 0 : 1;
 }
 
 int main(int argc, char **argv)
 {
+	static const struct {
+		const char *name;
+		int (*run)(int, char **);
+	} commands[] = {
+		{"c", cmd_c}, {"verify", cmd_verify}, {"derive", cmd_derive}, {"expr", cmd_expr},
+		{"header", cmd_header}, {"catalog", cmd_catalog},
+	};
 	if (argc < 2)
-		return usage_error(NULL);
-	if (strcmp(argv[1], "--help") == 0) {
-		print_usage(stdout);
+		return usage_error(NULL, "a command is needed");
+	if (help_asked(argv[1]))
+		return full_help();
+	if (strcmp(argv[1], "--version") == 0) {
+		printf("axisrot-gen %s\n", AXISROT_VERSION_STRING);
 		return 0;
 	}
-	if (strcmp(argv[1], "c") == 0)
-		return cmd_c(argc, argv);
-	if (strcmp(argv[1], "verify") == 0)
-		return cmd_verify(argc, argv);
-	if (strcmp(argv[1], "derive") == 0)
-		return cmd_derive(argc, argv);
-	if (strcmp(argv[1], "expr") == 0)
-		return cmd_expr(argc, argv);
-	if (strcmp(argv[1], "header") == 0)
-		return cmd_header(argc, argv);
-	if (strcmp(argv[1], "catalog") == 0)
-		return cmd_catalog(argc, argv);
-	return usage_error("unknown command");
+	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+		if (strcmp(argv[1], commands[i].name) == 0)
+			return commands[i].run(argc, argv);
+	return usage_error(NULL, "unknown command '%s'", argv[1]);
 }

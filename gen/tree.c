@@ -352,7 +352,8 @@ static void print_const(FILE *out, const print_ctx_t *p, const mpq_t q)
 	/* constants are dyadic and small: print them exactly */
 	mpz_srcptr den = mpq_denref(q);
 	if (mpz_popcount(den) != 1 || mpz_sizeinbase(den, 2) > 60 || mpz_sizeinbase(mpq_numref(q), 2) > 53)
-		fatal("constant is not a short dyadic rational");
+		fatal("the constant %s is not a dyadic rational of at most 53 bits, which the C printer writes exactly",
+		      mpq_get_str(NULL, 10, q));
 	fprintf(out, "%.17g%s%s", mpq_get_d(q), mpz_cmp_ui(den, 1) == 0 ? ".0" : "", p->eval->csuffix);
 }
 

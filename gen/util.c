@@ -7,6 +7,15 @@
 #include <string.h>
 
 static int errors;
+static const char *context_file, *context_what;
+static int context_line;
+
+void error_context(const char *file, int line, const char *what)
+{
+	context_file = file;
+	context_line = line;
+	context_what = what;
+}
 
 static void out_of_memory(void)
 {
@@ -61,7 +70,12 @@ void error_at(const char *file, int line, const char *fmt, ...)
 void fatal(const char *fmt, ...)
 {
 	va_list ap;
-	fputs("axisrot-gen: ", stderr);
+	if (context_file)
+		fprintf(stderr, "%s:%d: ", context_file, context_line);
+	else
+		fputs("axisrot-gen: ", stderr);
+	if (context_what)
+		fprintf(stderr, "%s: ", context_what);
 	va_start(ap, fmt);
 	vfprintf(stderr, fmt, ap);
 	va_end(ap);

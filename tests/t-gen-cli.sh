@@ -33,7 +33,8 @@ for args in "" "frobnicate" "c --type quad $data" "c --nope $data" "expr --matri
 	    "c --form both $data" "c --qualifier" "verify $data gen/published.txt --layout x"; do
 	"$gen" $args > /dev/null 2> /tmp/t-gen-cli.$$
 	rc=$?
-	if [ "$rc" = 2 ] && grep -q '^usage:' /tmp/t-gen-cli.$$; then ok; else bad "'axisrot-gen $args' exited $rc"; fi
+	if [ "$rc" = 2 ] && grep -q "^Try 'axisrot-gen" /tmp/t-gen-cli.$$ && [ "$(wc -l < /tmp/t-gen-cli.$$)" -le 3 ]; then ok
+	else bad "'axisrot-gen $args' exited $rc: $(head -2 /tmp/t-gen-cli.$$)"; fi
 done
 # a data file with an error: file:line: message, exit 1
 printf 'matrix T_P1\n1 0 0 q\nend\n' > /tmp/t-gen-cli.$$.txt

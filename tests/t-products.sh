@@ -44,6 +44,6 @@ refuse() {   # the line to add, the message expected
 }
 refuse 'product line = T_P1^-1 T_P1' 'product line defined twice'
 refuse 'product rx = R_x(alpha)' 'the library has a function of that name'
-refuse 'product bare = R_x R_y' 'not a parameter a function can take'
+refuse 'product bare = R_x R_y' 'R_x has the parameter t; name its angle'
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
