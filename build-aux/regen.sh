@@ -23,28 +23,37 @@ tests/golden/directx.h|c --header-only --type float --vectors row --prefix dx_ -
 tests/golden/sim-cuda.h|c --header-only --type float --prefix sim_ --only line_matrix_unit,line_point_unit --qualifier '__host__ __device__' $data
 tests/golden/fma-unit.c|c --type long-double --form unit --fma --prefix md_ $data"
 
+case $mode in
+write|check) ;;
+*) echo "usage: build-aux/regen.sh GENERATOR write|check" >&2; exit 2 ;;
+esac
+
+# All or nothing: every file is generated into build/regen first; only if
+# all of them succeed are the changed ones compared (check) or copied into
+# place (write), so a failed proof leaves src/ and docs/ as they were.
 echo "$targets" | while IFS='|' read -r path args; do
 	cmd=${args%% *}
 	rest=${args#* }
 	eval "set -- $rest"   # honour quotes in the arguments
+	out=build/regen/$path
+	mkdir -p "$(dirname "$out")"
+	rm -f "$out.new"
+	"$gen" $cmd -o "$out.new" "$@" || { echo "regen: $path: axisrot-gen failed; nothing written" >&2; exit 1; }
+	# the banner records the command as it writes the committed file
+	sed "1s|-o $out.new|-o $path|" "$out.new" > "$out" && rm -f "$out.new"
+done || exit 1
+
+echo "$targets" | while IFS='|' read -r path args; do
+	out=build/regen/$path
+	cmp -s "$out" "$path" && continue
 	case $mode in
 	write)
-		# the banner records this exact command line
 		mkdir -p "$(dirname "$path")"
-		"$gen" $cmd -o "$path" "$@" || exit 1 ;;
+		cp "$out" "$path" ;;
 	check)
-		out=build/regen/$path
-		mkdir -p "$(dirname "$out")"
-		"$gen" $cmd -o "$out.new" "$@" || exit 1
-		sed "1s|-o $out.new|-o $path|" "$out.new" > "$out" && rm -f "$out.new"
-		if ! cmp -s "$out" "$path"; then
-			echo "$path is stale: run 'make regen' and commit it"
-			diff -u "$path" "$out" | head -20
-			exit 1
-		fi ;;
-	*)
-		echo "usage: build-aux/regen.sh GENERATOR write|check" >&2
-		exit 2 ;;
+		echo "$path is stale: run 'make regen' and commit it"
+		diff -u "$path" "$out" | head -20
+		exit 1 ;;
 	esac
 done || status=1
 exit $status

@@ -118,6 +118,13 @@ static void check_symbols(rat_srcptr r, const char *text, const char *file, int 
 	}
 }
 
+/* Does the quoted label that begins at word 2 end at the last word? */
+static int label_closed(char **word, int n)
+{
+	size_t len = strlen(word[n - 1]);
+	return word[n - 1][len - 1] == '"' && (n > 3 || len > 1);
+}
+
 /* The section label: the quoted words after the name, rejoined. */
 static char *section_label(char **word, int n)
 {
@@ -188,6 +195,9 @@ int article_read(article_t *art, const char *file)
 			m->name = xstrdup(word[1]);
 			m->line = line;
 			m->section = n > 2 && word[2][0] == '"' ? section_label(word, n) : xstrdup("");
+			if (n > 2 && (word[2][0] != '"' || !label_closed(word, n)))
+				error_at(file, line, "matrix %s: the section label must be one quoted text, "
+					 "as in \"section 2\"", word[1]);
 			matrix_init(m->m);
 			row = 0;
 		} else if (strcmp(word[0], "inverse") == 0 && n == 3) {

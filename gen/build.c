@@ -359,6 +359,20 @@ static void entries_as_written(fn_ctx_t *c)
 	}
 }
 
+/* Say once for each function that its product is not the article's. */
+static void warn_unsimplified(const char *name)
+{
+	static char said[1024];
+	char key[96];
+	snprintf(key, sizeof key, " %.90s ", name);
+	if (strstr(said, key))
+		return;
+	if (strlen(said) + strlen(key) < sizeof said)
+		strcat(said, key);
+	fprintf(stderr, "axisrot-gen: warning: %s: the product is not a rotation of the article's form; "
+		"emitting its entries unsimplified\n", name);
+}
+
 /* A product without the structure of a rotation (the data file says
    something else than the article): its entries as they are, each its
    polynomial over its monomial denominator.  Still proved. */
@@ -367,8 +381,7 @@ static void build_unsimplified(fn_ctx_t *c, const int dir[3], int C, int S)
 	rat_t val;
 	int sq[3], L;
 	c->unsimplified = 1;
-	fprintf(stderr, "axisrot-gen: warning: %s: the product is not a rotation of the "
-		"article's form; emitting its entries unsimplified\n", c->fn->name);
+	warn_unsimplified(c->fn->name);
 	rat_init(val);
 	c->bind[V_u] = dir[0];
 	c->bind[V_v] = dir[1];
@@ -554,6 +567,16 @@ static void build_entries(fn_ctx_t *c)
 	entries_as_written(c);
 }
 
+int fn_data_line(const fn_ctx_t *c)
+{
+	const article_t *art = &c->d->art;
+	if (c->fn->product && article_find_product(art, c->fn->product) >= 0)
+		return art->product[article_find_product(art, c->fn->product)].line;
+	if (c->fn->matrix && article_find_matrix(art, c->fn->matrix) >= 0)
+		return art->matrix[article_find_matrix(art, c->fn->matrix)].line;
+	return 1;
+}
+
 void fn_goal(rat_ptr want, const fn_ctx_t *c, int e)
 {
 	if (c->style == STYLE_ACCURATE && c->fn->build == BUILD_ROTATION)
@@ -566,10 +589,11 @@ void fn_goal(rat_ptr want, const fn_ctx_t *c, int e)
 /* Every output's value must equal its product, modulo the relations. */
 int fn_prove(fn_ctx_t *c, proof_log_t *log)
 {
-	int bad = c->t.failed;
-	rat_t want, diff;
+	int bad = c->t.failed, first = -1, count = 0;
+	rat_t want, diff, shown;
 	rat_init(want);
 	rat_init(diff);
+	rat_init(shown);
 	for (int e = 0; e < c->nout; e++) {
 		rat_srcptr value = tree_value(&c->t, c->root[e]);
 		fn_goal(want, c, e);
@@ -581,15 +605,31 @@ int fn_prove(fn_ctx_t *c, proof_log_t *log)
 		rat_sub(diff, value, want);
 		rat_normalize(diff, c->rel);
 		if (!poly_is_zero(diff->num)) {
-			error_at(NULL, 0, "%s: output %d is not proved; remainder:", c->name, e);
-			rat_fprint(stderr, diff);
-			fputc('\n', stderr);
+			if (first < 0) {
+				first = e;
+				rat_set(shown, diff);
+			}
+			count++;
 			bad = 1;
 		}
 	}
+	if (first >= 0) {
+		/* the first output that fails, its remainder shortened, at the
+		   data file's line of its product */
+		error_at(c->d->art.file, fn_data_line(c), "%s: output %d%s is not its product; remainder: ",
+			 c->name, first, count > 1 ? " (and more)" : "");
+		fputs("    ", stderr);
+		rat_fprint_short(stderr, shown, 240);
+		fputc('\n', stderr);
+	}
+	rat_clear(shown);
 	if (log) {
 		const char *what = "emitted %s = its product (%d outputs, %s relations)";
-		log->failed += bad;
+		if (bad) {
+			char buf[200];
+			snprintf(buf, sizeof buf, "emitted %.100s = its product", c->name);
+			proof_log_fail(log, c->d->art.file, fn_data_line(c), buf);
+		}
 		log->proved += !bad;
 		if (log->out) {
 			fputs(bad ? "NOT PROVED: " : "proved: ", log->out);

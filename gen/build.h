@@ -33,6 +33,8 @@ void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, 
    accurate style's rotations are in sin and cos of theta/2). */
 void fn_goal(rat_ptr want, const fn_ctx_t *c, int e);
 void fn_release(fn_ctx_t *c);
+/* The data file's line of the product or matrix the function computes. */
+int fn_data_line(const fn_ctx_t *c);
 /* Every output's value must equal its product; one line in log (or NULL).
    Returns 1 if proved. */
 int fn_prove(fn_ctx_t *c, proof_log_t *log);

@@ -23,7 +23,7 @@ static int product_into(rat_t out[4][4], derivation_t *d, const char *name)
 {
 	int p = article_find_product(&d->art, name);
 	if (p < 0) {
-		error_at(d->art.file, d->art.lines, "no product named '%s' (the library needs it)", name);
+		error_at(d->art.file, d->art.lines ? d->art.lines : 1, "no product named '%s' (the library needs it)", name);
 		return 0;
 	}
 	article_multiply(out, &d->art, p, &d->general);
@@ -34,7 +34,7 @@ static int elementary_into(rat_t out[4][4], derivation_t *d, const char *name, i
 {
 	int m = article_find_matrix(&d->art, name);
 	if (m < 0) {
-		error_at(d->art.file, d->art.lines, "no matrix named '%s' (the library needs it)", name);
+		error_at(d->art.file, d->art.lines ? d->art.lines : 1, "no matrix named '%s' (the library needs it)", name);
 		return 0;
 	}
 	matrix_at_angle(out, d->art.matrix[m].m, angle);
@@ -67,7 +67,7 @@ int derive(derivation_t *d, const char *file)
 	for (int i = 0; i < fn_count; i++) {
 		const fn_spec_t *fn = &fn_catalog[i];
 		if (fn->matrix && article_find_matrix(&d->art, fn->matrix) < 0) {
-			error_at(d->art.file, d->art.lines, "no matrix named '%s' (the library's %s is it)",
+			error_at(d->art.file, d->art.lines ? d->art.lines : 1, "no matrix named '%s' (the library's %s is it)",
 				 fn->matrix, fn->name);
 			ok = 0;
 			break;

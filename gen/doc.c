@@ -446,7 +446,7 @@ static void closing(doc_t *doc)
 int doc_write(FILE *out, derivation_t *d, doc_format_t format, const char *published_file,
 	      const char *banner)
 {
-	doc_t doc = {out, format, d, 0, {NULL, 0, 0}};
+	doc_t doc = {out, format, d, 0, {NULL, 0, 0, NULL, NULL, 0, ""}};
 	front(&doc, banner);
 	step_matrices(&doc);
 	elementary(&doc);

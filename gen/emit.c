@@ -114,22 +114,23 @@ static int entry_of(const emit_opts_t *o, int k, int n)
 	return mi * n + mj;
 }
 
-static void log_line(proof_log_t *log, int bad, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void log_line(proof_log_t *log, const fn_ctx_t *c, int bad, const char *fmt, ...)
+	__attribute__((format(printf, 4, 5)));
 
-static void log_line(proof_log_t *log, int bad, const char *fmt, ...)
+static void log_line(proof_log_t *log, const fn_ctx_t *c, int bad, const char *fmt, ...)
 {
 	va_list ap;
+	char what[320];
 	if (!log)
 		return;
-	log->failed += bad;
-	log->proved += !bad;
-	if (!log->out)
-		return;
-	fputs(bad ? "NOT PROVED: " : "proved: ", log->out);
 	va_start(ap, fmt);
-	vfprintf(log->out, fmt, ap);
+	vsnprintf(what, sizeof what, fmt, ap);
 	va_end(ap);
-	fputc('\n', log->out);
+	if (bad)
+		proof_log_fail(log, c->d->art.file, fn_data_line(c), what);
+	log->proved += !bad;
+	if (log->out)
+		fprintf(log->out, "%s%s\n", bad ? "NOT PROVED: " : "proved: ", what);
 }
 
 /* Each printed cell holds the value of the entry its conventions define. */
@@ -147,7 +148,7 @@ static int prove_cells(fn_ctx_t *c, const emit_opts_t *o, const int *printed, pr
 		rat_normalize(diff, c->rel);
 		bad |= !poly_is_zero(diff->num);
 	}
-	log_line(log, bad, "emitted %s stores the entries of %s in %s order", c->name,
+	log_line(log, c, bad, "emitted %s stores the entries of %s in %s order", c->name,
 		 o->row_vectors ? "M^T (row vectors)" : "M", o->column_major ? "column-major" : "row-major");
 	rat_clear(want);
 	rat_clear(diff);
@@ -303,11 +304,12 @@ static int prove_printed(emitted_t *f, const char *invariant, const char *varian
 	memcpy(text + a, variant, b + 1);
 	ok = reparse_prove(text, &f->pr, roots, lhs, n, &why);
 	if (!ok) {
-		error_at(NULL, 0, "%s: the printed C is not the proved tree: %s", f->c.name, why);
+		error_at(f->c.d->art.file, fn_data_line(&f->c), "%s: the printed C is not the proved tree: %s",
+			 f->c.name, why);
 		(*failures)++;
 	}
 	if (log && !ok)
-		log_line(log, 1, "printed C of %s = its tree", f->c.name);
+		log_line(log, &f->c, 1, "printed C of %s = its tree", f->c.name);
 	free(why);
 	free(text);
 	return ok;
@@ -477,7 +479,7 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 		char *inv = print_part(&f.pr, roots, lhs, c->nout, "\t", cast, none, PRINT_INVARIANT);
 		char *var = print_part(&f.pr, roots, lhs, c->nout, "\t", cast, none, PRINT_VARIANT);
 		if (prove_printed(&f, inv, var, roots, lhs, c->nout, log, failures))
-			log_line(log, 0, "printed C of %s = its tree (%d outputs)", c->name, c->nout);
+			log_line(log, c, 0, "printed C of %s = its tree (%d outputs)", c->name, c->nout);
 		fputs(inv, out);
 		fputs(var, out);
 		free(inv);
@@ -572,7 +574,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	}
 	var = print_part(&f.pr, c->root, lhs, 3, "\t\t", cast, loop, PRINT_VARIANT);
 	if (proved && prove_printed(&f, inv, var, c->root, lhs, 3, log, failures))
-		log_line(log, 0, "printed C of %s = its tree (blocks and remainder, 3 outputs)", c->name);
+		log_line(log, c, 0, "printed C of %s = its tree (blocks and remainder, 3 outputs)", c->name);
 	fputs(var, out);
 	free(var);
 	free(inv);

@@ -170,6 +170,8 @@ static int help_asked(const char *a)
 	return strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0;
 }
 
+static int article_holds(derivation_t *d);
+
 static int cmd_derive(int argc, char **argv)
 {
 	const char *outpath = NULL, *files[2] = {NULL, NULL};
@@ -204,7 +206,7 @@ static int cmd_derive(int argc, char **argv)
 		return usage_error("derive", "--format is needed");
 	if (nfiles != 2)
 		return usage_error("derive", "the data file and the published formulas are needed");
-	if (!derive(&d, files[0])) {
+	if (!derive(&d, files[0]) || !article_holds(&d)) {
 		derivation_clear(&d);
 		return 1;
 	}
@@ -300,7 +302,7 @@ static int cmd_expr(int argc, char **argv)
 		return usage_error("expr", "--entry takes I,J for a matrix or I for a point (1 to 4), not '%s'", entry);
 	if (!(fn->styles & STYLE_BIT(style)))
 		return usage_error("expr", "%s has no %s style", fn->name, style_name(style));
-	if (!derive(&d, data)) {
+	if (!derive(&d, data) || !article_holds(&d)) {
 		derivation_clear(&d);
 		return 1;
 	}
@@ -610,21 +612,24 @@ static int parse_c_options(int argc, char **argv, const char *cmd, emit_opts_t *
 	return 1;
 }
 
-/* The article's identities that the emitted code rests on (its inverses
-   and the rotations' properties): how many fail.  Each failure is reported
-   with its remainder, shortened. */
-static int article_failures(derivation_t *d, FILE *report)
+/* The article's identities the output rests on (its inverses and the
+   rotations' properties): 1 if they hold; else the first that fails is
+   reported at its line of the data file, and 0. */
+static int article_holds(derivation_t *d)
 {
-	proof_log_t log = {report, 0, 0};
+	proof_log_t log = {NULL, 0, 0, NULL, NULL, 0, ""};
+	log.art = &d->art;
 	prove_inverses(&log, d);
 	prove_properties(&log, d);
-	return log.failed;
+	proof_log_report(&log, d->art.file);
+	return log.failed == 0;
 }
 
 static int cmd_c(int argc, char **argv)
 {
 	const char *outpath = NULL, *files[1];
 	int nfiles, failures, unproved = 0, article;
+	(void)article;
 	emit_opts_t o;
 	derivation_t d;
 	output_t out;
@@ -645,25 +650,12 @@ static int cmd_c(int argc, char **argv)
 		return error_count() ? 1 : 2;
 	}
 	/* the code rests on the article's identities: none may fail */
-	{
-		FILE *report = tmpfile();
-		article = article_failures(&d, report);
-		if (article && report) {
-			char line[512];
-			rewind(report);
-			while (fgets(line, sizeof line, report))
-				if (strncmp(line, "NOT PROVED", 10) == 0)
-					fprintf(stderr, "axisrot-gen: %s: %s%s", files[0], line,
-						strchr(line, '\n') ? "" : "...\n");
-		}
-		if (report)
-			fclose(report);
-		if (article && !unproved) {
-			error_at(NULL, 0, "%s: %d of the article's identities do not hold: nothing written "
-				 "(--unproved emits all the same)", files[0], article);
-			derivation_clear(&d);
-			return 1;
-		}
+	article = !article_holds(&d);
+	if (article && !unproved) {
+		error_at(files[0], d.art.lines ? d.art.lines : 1, "nothing written: the article's identities "
+			 "do not hold (--unproved emits all the same)");
+		derivation_clear(&d);
+		return 1;
 	}
 	f = output_open(&out, outpath);
 	if (!f) {
@@ -680,13 +672,13 @@ static int cmd_c(int argc, char **argv)
 		fprintf(stderr, "axisrot-gen: warning: %d functions not proved, emitted as --unproved asks\n", failures);
 		failures = 0;
 	}
-	return output_close(&out, failures == 0 && error_count() == 0) ? 0 : 1;
+	return output_close(&out, unproved || (failures == 0 && error_count() == 0)) ? 0 : 1;
 }
 
 static int cmd_verify(int argc, char **argv)
 {
 	derivation_t d;
-	proof_log_t log = {stdout, 0, 0};
+	proof_log_t log = {stdout, 0, 0, NULL, NULL, 0, ""};
 	const char *files[2];
 	int nfiles, customized;
 	emit_opts_t o;
@@ -714,6 +706,7 @@ static int cmd_verify(int argc, char **argv)
 	sink = fopen("/dev/null", "w");
 	if (!sink)
 		fatal("cannot open /dev/null");
+	log.art = &d.art;
 	prove_inverses(&log, &d);
 	prove_properties(&log, &d);
 	if (!prove_published(&log, &d, files[1]))
@@ -730,10 +723,11 @@ static int cmd_verify(int argc, char **argv)
 		}
 	}
 	fclose(sink);
-	derivation_clear(&d);
-	if (error_count())
-		log.failed++;
+	if (error_count() && !log.failed)
+		proof_log_fail(&log, files[0], 1, "an error above");
 	printf("verify: %d identities proved, %d not\n", log.proved, log.failed);
+	proof_log_report(&log, files[0]);
+	derivation_clear(&d);
 	return log.failed ? 1 : 0;
 }
 

@@ -1,11 +1,71 @@
+#define _POSIX_C_SOURCE 200809L   /* open_memstream */
 /* prove -- the identities `axisrot-gen verify` proves, exactly */
 #include "prove.h"
 
+#include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "catalog.h"
 #include "parse.h"
 #include "util.h"
+
+/* The data file's line an identity's description comes from: "(file:N)"
+   in it, or the line of the matrix or product its first word names. */
+static void locate(proof_log_t *log, const char *what)
+{
+	const article_t *art = log->art;
+	const char *paren = strchr(what, '(');
+	char word[64];
+	size_t n = strcspn(what, ": ");
+	log->first_file = art ? art->file : NULL;
+	log->first_line = 0;
+	/* "(file:N)": the place is in the description */
+	for (; paren; paren = strchr(paren + 1, '(')) {
+		const char *colon = strchr(paren, ':'), *close = strchr(paren, ')');
+		if (colon && close && colon < close && isdigit((unsigned char)colon[1])) {
+			static char file[256];
+			snprintf(file, sizeof file, "%.*s", (int)(colon - paren - 1), paren + 1);
+			log->first_file = file;
+			log->first_line = atoi(colon + 1);
+			return;
+		}
+	}
+	if (!art || n >= sizeof word)
+		return;
+	memcpy(word, what, n);
+	word[n] = 0;
+	if (article_find_matrix(art, word) >= 0) {
+		log->first_line = art->matrix[article_find_matrix(art, word)].line;
+	} else {
+		const fn_spec_t *fn = fn_by_anchor(word);
+		if (fn && fn->product && article_find_product(art, fn->product) >= 0)
+			log->first_line = art->product[article_find_product(art, fn->product)].line;
+		else if (fn && fn->matrix && article_find_matrix(art, fn->matrix) >= 0)
+			log->first_line = art->matrix[article_find_matrix(art, fn->matrix)].line;
+	}
+}
+
+void proof_log_report(const proof_log_t *log, const char *fallback_file)
+{
+	if (!log->failed)
+		return;
+	if (log->first_what[0])
+		error_at(log->first_file ? log->first_file : fallback_file, log->first_line > 0 ? log->first_line : 1,
+			 "%d %s not proved; the first: %s", log->failed, log->failed == 1 ? "identity is" : "identities are",
+			 log->first_what);
+	else
+		error_at(fallback_file, 1, "%d identities are not proved", log->failed);
+}
+
+void proof_log_fail(proof_log_t *log, const char *file, int line, const char *what)
+{
+	if (!log->failed++) {
+		log->first_file = file;
+		log->first_line = line;
+		snprintf(log->first_what, sizeof log->first_what, "%s", what);
+	}
+}
 
 void prove_zero(proof_log_t *log, const char *what, rat_srcptr diff, const rel_t *rel)
 {
@@ -18,10 +78,21 @@ void prove_zero(proof_log_t *log, const char *what, rat_srcptr diff, const rel_t
 		if (log->out)
 			fprintf(log->out, "proved: %s\n", what);
 	} else {
-		log->failed++;
+		if (!log->failed++) {
+			char *text = NULL;
+			size_t size = 0;
+			FILE *mem = open_memstream(&text, &size);
+			locate(log, what);
+			if (mem) {
+				rat_fprint_short(mem, r, 120);
+				fclose(mem);
+			}
+			snprintf(log->first_what, sizeof log->first_what, "%s; remainder: %s", what, text ? text : "");
+			free(text);
+		}
 		if (log->out) {
 			fprintf(log->out, "NOT PROVED: %s; remainder: ", what);
-			rat_fprint(log->out, r);
+			rat_fprint_short(log->out, r, 240);
 			fputc('\n', log->out);
 		}
 	}

@@ -10,7 +10,18 @@
 typedef struct {
 	FILE *out;           /* one line per identity, or NULL */
 	int proved, failed;
+	/* the first identity that failed, with the data file's line it comes
+	   from (found by prove_zero through art, if set) */
+	const article_t *art;
+	const char *first_file;
+	int first_line;
+	char first_what[320];
 } proof_log_t;
+
+/* Count a failure; the first is kept with its place. */
+void proof_log_fail(proof_log_t *log, const char *file, int line, const char *what);
+/* Report the first failure of log as "file:line: message", if any. */
+void proof_log_report(const proof_log_t *log, const char *fallback_file);
 
 /* Report an identity: diff, normalized modulo rel, must be zero. */
 void prove_zero(proof_log_t *log, const char *what, rat_srcptr diff, const rel_t *rel);

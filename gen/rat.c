@@ -1,6 +1,9 @@
+#define _POSIX_C_SOURCE 200809L   /* open_memstream */
 /* rat -- rational expressions over a monomial, and their normal forms
    modulo the side relations of the derivation */
 #include "rat.h"
+
+#include <stdlib.h>
 
 #include <string.h>
 
@@ -354,4 +357,22 @@ void rat_fprint(FILE *out, rat_srcptr r)
 		first = 0;
 	}
 	fputc(')', out);
+}
+
+void rat_fprint_short(FILE *out, rat_srcptr r, size_t max)
+{
+	char *text = NULL;
+	size_t size = 0;
+	FILE *mem = open_memstream(&text, &size);
+	if (!mem) {
+		rat_fprint(out, r);
+		return;
+	}
+	rat_fprint(mem, r);
+	fclose(mem);
+	if (size <= max)
+		fputs(text, out);
+	else
+		fprintf(out, "%.*s ... (%zu terms, %zu characters in all)", (int)max, text, r->num->n, size);
+	free(text);
 }

@@ -68,5 +68,8 @@ int rat_equal_mod(rat_srcptr a, rat_srcptr b, const rel_t *rel);
 int rat_is_const(rat_srcptr a);
 
 void rat_fprint(FILE *out, rat_srcptr r);
+/* The same, cut after max characters with the count of terms, for
+   messages. */
+void rat_fprint_short(FILE *out, rat_srcptr r, size_t max);
 
 #endif

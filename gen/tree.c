@@ -228,7 +228,7 @@ static void declare_checked(tree_t *t, int id, rat_srcptr value, int square_of_a
 		}
 		if (!args_known || !rat_equal_mod(sq, arg, t->rel)) {
 			fprintf(stderr, "axisrot-gen: cannot prove %s(...) = ", n->text);
-			rat_fprint(stderr, value);
+			rat_fprint_short(stderr, value, 240);
 			fputc('\n', stderr);
 			t->failed = 1;
 		}
@@ -280,7 +280,7 @@ int tree_declare(tree_t *t, int node, rat_srcptr value)
 	value_t *r = &t->v[node];
 	if (!r->known || !rat_equal_mod(r->value, value, t->rel)) {
 		fprintf(stderr, "axisrot-gen: cannot prove a node equal to ");
-		rat_fprint(stderr, value);
+		rat_fprint_short(stderr, value, 240);
 		fputc('\n', stderr);
 		t->failed = 1;
 		return node;

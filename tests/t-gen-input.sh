@@ -1,0 +1,86 @@
+#!/bin/sh
+# t-gen-input -- axisrot-gen on malformed data, built with AddressSanitizer
+# and UBSan: every case of a corpus made here from gen/murray.txt goes
+# through c (with -o), verify, derive and expr, each with a time limit, and
+# must exit non-zero with a message naming the file and a line, and leave no
+# file; the inputs that are unusual but right (CRLF, long comments, many
+# inverse lines) must give the same C as gen/murray.txt.
+# Usage: tests/t-gen-input.sh
+dir=build/t-gen-input
+rm -rf "$dir"
+mkdir -p "$dir/gen" "$dir/data" "$dir/out"
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { echo "t-gen-input: FAIL: $*"; fail=$((fail + 1)); }
+
+# the sanitized generator
+cc -std=c11 -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all \
+	gen/*.c -o "$dir/axisrot-gen" $(pkg-config --libs mpfr gmp) || { echo "t-gen-input: cannot build"; exit 1; }
+gen=$dir/axisrot-gen
+export ASAN_OPTIONS=detect_leaks=1:exitcode=99 UBSAN_OPTIONS=halt_on_error=1:exitcode=98
+
+m=gen/murray.txt
+case_() { cat > "$dir/data/$1.txt"; }
+sed '/^matrix T_xz /,/^end/{/^end/d}' $m | case_ missing-end
+sed '0,/^  u\/r   v\/r  0  0$/s//  u\/r   v\/r  0/' $m | case_ three-columns
+sed 's/^  0  0  1  -c$/  0  0  1  -q/' $m | case_ unknown-symbol
+sed 's/^  0  0  1  -c$/  0  0  1  1\/0/' $m | case_ division-by-zero
+awk -v n=10000 'BEGIN { for (i = 0; i < n; i++) o = o "("; for (i = 0; i < n; i++) c = c ")" }
+	/^  0  0  1  -c$/ { print "  0  0  1  " o "-c" c; next } { print }' $m | case_ nested
+: | case_ empty
+sed 's/^  1  0  0  -a$/  1  0  0  -a*10000000000000000000\/9999999999999999999/' $m | case_ big-integer
+sed '0,/^  u\/r   v\/r  0  0$/s//  u\/r*(1\/r^4)^64   v\/r  0  0/' $m | case_ exponent
+awk 'BEGIN { s = ""; for (i = 0; i < 200000; i++) s = s "a+" } /^  1  0  0  -a$/ { print "  1  0  0  " s "a"; next } { print }' $m | case_ long-expression
+sed 's/^product line = .*/product line = T_P1^-1 T_nope T_P1/' $m | case_ undefined-matrix
+{ cat $m; printf 'matrix R_x "again"\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\nend\n'; } | case_ duplicate-matrix
+{ cat $m; echo 'product line = T_P1^-1 T_P1'; } | case_ duplicate-product
+sed 's/^inverse T_xz T_xz^-1$/inverse T_xz T_z/' $m | case_ wrong-inverse
+sed '/^matrix T_P1 /,/^end/d; /^inverse T_P1 /d; /^product line/s/T_P1^-1 //; /^product line/s/ T_P1$//' $m | case_ no-t-p1
+sed 's/^  0  0  1  -c$/  0  0  1  -c*sigma/' $m | case_ generator-symbol
+sed 's/^product line = .*/product line = T_P1^-1 T_xz^-1 T_z^-1 R_z T_z T_xz T_P1/' $m | case_ bare-angle
+sed 's/^matrix T_P1 "section 2"$/matrix T_P1 "section 2/' $m | case_ open-quote
+
+for f in "$dir"/data/*.txt; do
+	name=$(basename "$f" .txt)
+	for cmd in "c -o $dir/out/x.c" "verify" "derive --format markdown -o $dir/out/x.md" "expr --matrix line_matrix --entry 1,4"; do
+		case $cmd in verify|derive*) extra=gen/published.txt ;; *) extra= ;; esac
+		timeout 120 $gen $cmd "$f" $extra > "$dir/stdout" 2> "$dir/stderr"
+		rc=$?
+		what="$name: axisrot-gen ${cmd%% *}"
+		if [ "$rc" = 0 ]; then
+			bad "$what exited 0"
+		elif [ "$rc" = 124 ] || [ "$rc" -ge 97 ]; then
+			bad "$what: exit $rc (time limit or sanitizer): $(head -3 "$dir/stderr")"
+		elif ! grep -q "$f:[0-9][0-9]*:" "$dir/stderr"; then
+			bad "$what: no file:line in '$(head -2 "$dir/stderr")'"
+		elif [ -n "$(ls -A "$dir/out")" ]; then
+			bad "$what left $(ls -A "$dir/out")"
+		else
+			ok
+		fi
+		rm -rf "$dir/out" && mkdir -p "$dir/out"
+	done
+	echo "t-gen-input: $name: $(grep -m1 "$f:[0-9]" "$dir/stderr" | cut -c1-160)"
+done
+
+# right, if unusual: the same C as the data file itself
+"$gen" c --type double -o "$dir/want.c" $m || bad "the sanitized generator on $m"
+sed 's/$/\r/' $m > "$dir/crlf.txt"
+awk 'NR == 1 { s = "#"; for (i = 0; i < 20; i++) s = s s; print substr(s, 1, 1048576) } { print }' $m > "$dir/long-comment.txt"
+{ cat $m; for i in $(seq 40); do echo 'inverse T_P1 T_P1^-1'; done; } > "$dir/inverses.txt"
+tail -n +2 "$dir/want.c" > "$dir/want.body"
+for f in crlf long-comment inverses; do
+	"$gen" c --type double -o "$dir/$f.c" "$dir/$f.txt" 2> "$dir/stderr" && tail -n +2 "$dir/$f.c" > "$dir/$f.body" \
+		&& cmp -s "$dir/want.body" "$dir/$f.body" && ok || bad "$f: not the same C ($(head -1 "$dir/stderr"))"
+done
+"$gen" verify "$dir/inverses.txt" gen/published.txt > /dev/null && ok || bad "40 inverse lines do not verify"
+
+# regeneration is all or nothing: a flipped sign writes nothing
+cp -r src docs tests gen build-aux "$dir/gen/" 2>/dev/null
+sed -i 's/^  Ct  -St  0  0$/  Ct  St  0  0/' "$dir/gen/gen/murray.txt"
+(cd "$dir/gen" && find src docs tests -type f | sort | xargs md5sum > ../before.md5 \
+	&& ! build-aux/regen.sh ../axisrot-gen write > ../regen.log 2>&1 \
+	&& find src docs tests -type f | sort | xargs md5sum | cmp -s - ../before.md5) \
+	&& ok || bad "regen with a flipped sign changed files or succeeded"
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]
