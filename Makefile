@@ -51,7 +51,7 @@ MEASURED = t-line t-axis t-elementary
 # keep the objects of the tests, the audit and the benchmark
 .SECONDARY:
 
-.PHONY: all deps regen check-regen verify test check check-sanitize check-parallel install \
+.PHONY: all deps regen check-regen verify test check check-sanitize check-parallel check-compile install \
 	uninstall clean measure bounds testing-doc docs bench audit
 
 all: $(B)/axisrot-gen $(B)/regen.stamp $(B)/verify.log $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
@@ -216,6 +216,9 @@ check: all test $(B)/axisrot-bench $(B)/axisrot-audit
 	tests/t-gen-cli.sh $(B)/axisrot-gen
 	tests/t-products.sh $(B)/axisrot-gen
 	tests/t-printer.sh
+	tests/t-gen-input.sh
+	tests/t-gen-output.sh $(B)/axisrot-gen
+	tests/t-compile.sh $(B)/axisrot-gen quick
 	tests/t-regen.sh $(B)/axisrot-gen $(B)/libaxisrot.a
 	$(B)/axisrot-bench --quick > /dev/null
 	tests/t-audit.sh $(B)/axisrot-audit
@@ -231,6 +234,11 @@ check: all test $(B)/axisrot-bench $(B)/axisrot-audit
 check-sanitize:
 	$(MAKE) B=build/sanitize CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
 	  LDFLAGS="-fsanitize=address,undefined" test
+
+# The whole compile matrix of the emitted code (make check runs a subset):
+# gcc and clang in C99, C11, C17, g++ in C++11 and C++17, nvcc.
+check-compile: $(B)/axisrot-gen
+	tests/t-compile.sh $(B)/axisrot-gen
 
 # Two clean parallel builds of a scratch copy of the tree (CI runs this:
 # make -j from clean must work every time).

@@ -26,7 +26,9 @@ static int product_into(rat_t out[4][4], derivation_t *d, const char *name)
 		error_at(d->art.file, d->art.lines ? d->art.lines : 1, "no product named '%s' (the library needs it)", name);
 		return 0;
 	}
+	error_context(d->art.file, d->art.product[p].line, "product");
 	article_multiply(out, &d->art, p, &d->general);
+	error_context(NULL, 0, NULL);
 	return 1;
 }
 
@@ -98,8 +100,11 @@ int derive(derivation_t *d, const char *file)
 	d->others = xcalloc((size_t)d->art.nproducts, sizeof *d->others);
 	for (int p = 0; p < d->art.nproducts; p++) {
 		matrix_init(d->others[p]);
-		if (!is_named(d->art.product[p].name))
+		if (!is_named(d->art.product[p].name)) {
+			error_context(d->art.file, d->art.product[p].line, "product");
 			article_multiply(d->others[p], &d->art, p, &d->general);
+			error_context(NULL, 0, NULL);
+		}
 	}
 	return 1;
 }

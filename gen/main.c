@@ -572,6 +572,10 @@ static int parse_c_options(int argc, char **argv, const char *cmd, emit_opts_t *
 		} else if (strcmp(a, "--qualifier") == 0) {
 			if (!(v = value_of(argc, argv, &i, cmd)))
 				return 0;
+			if (strpbrk(v, "\n\r;{}#") || strstr(v, "/*") || strstr(v, "*/")) {
+				usage_error(cmd, "--qualifier '%s' is not a list of declaration specifiers", v);
+				return 0;
+			}
 			o->qualifier = v;
 			user = 1;
 		} else if (strcmp(a, "-o") == 0 && outpath) {
