@@ -41,7 +41,7 @@ REGEN_OUT = src/axisrot.h tests/catalog.h docs/functions.md $(GENERATED) docs/de
 	docs/derivation.tex docs/derivation-body.tex $(wildcard tests/golden/*)
 REGEN_IN = $(DATA) gen/published.txt src/axisrot.h.in build-aux/regen.sh
 
-TESTS = t-engine t-cases t-status t-line t-axis t-elementary
+TESTS = t-engine t-cases t-status t-line t-axis t-elementary t-extremes
 TEST_SUPPORT = tests/reference.c tests/rng.c tests/measure.c
 TEST_SUPPORT_OBJ = $(TEST_SUPPORT:tests/%.c=$(B)/tests/obj/%.o)
 TEST_BIN = $(TESTS:%=$(B)/tests/%)
@@ -231,9 +231,13 @@ check: all test $(B)/axisrot-bench $(B)/axisrot-audit
 	@echo "check: valgrind found no error or leak in the generator"
 	@echo "check: all passed"
 
+# The suites under ASan and UBSan; the library from 8 threads under TSan
 check-sanitize:
 	$(MAKE) B=build/sanitize CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
 	  LDFLAGS="-fsanitize=address,undefined" test
+	$(MAKE) B=build/tsan CFLAGS="-O1 -g -fsanitize=thread" LDFLAGS="-fsanitize=thread" build/tsan/libaxisrot.a
+	$(CC) $(WARN) -O1 -g -fsanitize=thread -Isrc tests/t-threads.c build/tsan/libaxisrot.a -lm -lpthread -o build/tsan/t-threads
+	TSAN_OPTIONS=halt_on_error=1 build/tsan/t-threads
 
 # The whole compile matrix of the emitted code (make check runs a subset):
 # gcc and clang in C99, C11, C17, g++ in C++11 and C++17, nvcc.

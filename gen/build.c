@@ -287,18 +287,50 @@ done:
    evaluation for |d| < 2^-20, and *kf and *sf get rho^2 and rho, to
    multiply by.  Modulo u^2 + v^2 + w^2 = 1, d is 0 and rho 1, so what is
    proved is the unit formula. */
+/* The direction scaled by two powers of two, exactly, its largest
+   component into [0.5, 1): sigma, clamped to the type's exponent range,
+   takes it there but for a subnormal direction, which it takes above
+   2^-54; tau, 1 but for those, takes that one the rest of the way.  Both
+   are symbols of their own in the proof, and cancel.  Returns sigma's
+   node and sets *tau's; both -1 where the evaluation type is wider than the
+   argument's (float's squares cannot overflow in double). */
+static int scale_direction(fn_ctx_t *c, int dir[3], int *tau)
+{
+	int sigma;
+	*tau = -1;
+	if (precs[c->prec].accurate_eval != (prec_id)c->prec)
+		return -1;
+	sigma = tree_scale(&c->t, dir[0], dir[1], dir[2], V_sigma);
+	for (int k = 0; k < 3; k++)
+		dir[k] = tree_mul(&c->t, dir[k], sigma);
+	*tau = tree_scale(&c->t, dir[0], dir[1], dir[2], V_tau);
+	for (int k = 0; k < 3; k++)
+		dir[k] = tree_mul(&c->t, dir[k], *tau);
+	tree_name(&c->t, sigma, "sc");
+	tree_name(&c->t, *tau, "sc2");
+	return sigma;
+}
+
+/* value *= sigma tau, the scale of the direction */
+static void times_scale(rat_ptr value)
+{
+	rat_t s;
+	rat_init(s);
+	rat_set_var(s, V_sigma);
+	rat_mul(value, value, s);
+	rat_set_var(s, V_tau);
+	rat_mul(value, value, s);
+	rat_clear(s);
+}
+
 static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 {
 	static const int var[3] = {V_u, V_v, V_w};
-	int sq[3], L, l, e = -1;   /* e: the scale sigma */
+	int sq[3], L, l, e = -1, tau;   /* e: the scale sigma */
 	rat_t val;
-	/* no scale where the evaluation type is wider: float's squares cannot
-	   overflow in double */
-	if (c->fn->form != FORM_UNIT && precs[c->prec].accurate_eval == (prec_id)c->prec)
-		e = tree_scale(&c->t, dir[0], dir[1], dir[2]);
+	if (c->fn->form != FORM_UNIT)
+		e = scale_direction(c, dir, &tau);
 	for (int k = 0; k < 3; k++) {
-		if (e >= 0)
-			dir[k] = tree_mul(&c->t, dir[k], e);   /* exact: a power of two */
 		sq[k] = tree_mul(&c->t, dir[k], dir[k]);
 		c->bind[var[k]] = dir[k];
 	}
@@ -322,16 +354,10 @@ static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 	}
 	tree_name(&c->t, L, "L");
 	rat_init(val);
-	/* sqrt(sigma^2 L) = sigma l */
+	/* sqrt((sigma tau)^2 L) = sigma tau l */
 	rat_set_var(val, V_l);
-	if (e >= 0) {
-		rat_t s;
-		rat_init(s);
-		rat_set_var(s, V_sigma);
-		rat_mul(val, val, s);
-		rat_clear(s);
-		tree_name(&c->t, e, "sc");
-	}
+	if (e >= 0)
+		times_scale(val);
 	{
 		rat_t sq;
 		rat_init(sq);
@@ -552,13 +578,24 @@ static void build_entries(fn_ctx_t *c)
 		}
 	}
 	if (uses_r || uses_l) {
+		/* the entries are of degree 0 in the direction: scaled, exactly,
+		   it can be anything finite */
+		int dir[3] = {c->bind[V_u], c->bind[V_v], c->bind[V_w]}, tau, scaled;
 		rat_t val;
 		rat_init(val);
+		scaled = dir[2] >= 0 && scale_direction(c, dir, &tau) >= 0;
+		if (scaled)
+			for (int k = 0; k < 3; k++)
+				c->bind[V_u + k] = dir[k];
 		rat_set_var(val, V_r);
+		if (scaled)
+			times_scale(val);
 		c->bind[V_r] = tree_call_valued(&c->t, "hypot", c->bind[V_u], c->bind[V_v], val);    /* r^2 = u^2 + v^2 */
 		tree_name(&c->t, c->bind[V_r], "r");
 		if (uses_l) {
 			rat_set_var(val, V_l);
+			if (scaled)
+				times_scale(val);
 			c->bind[V_l] = tree_call_valued(&c->t, "hypot", c->bind[V_r], c->bind[V_w], val);
 			tree_name(&c->t, c->bind[V_l], "l");
 		}

@@ -134,7 +134,7 @@ void display_rat(text_t *b, rat_srcptr r, fmt_t fmt)
 static int name_key(const char *name)
 {
 	static const char *const late[] = {"L", "l", "C", "S", "K", "sh", "ch"};
-	if (strcmp(name, "sc") == 0)
+	if (strcmp(name, "sc") == 0 || strcmp(name, "sc2") == 0)
 		return 99;
 	for (size_t i = 0; i < sizeof late / sizeof late[0]; i++)
 		if (strcmp(late[i], name) == 0)
@@ -370,7 +370,7 @@ const char *display_symbol(const char *name, fmt_t fmt)
 	} map[] = {
 		{"L", "L"}, {"l", "\\ell"}, {"C", "C"}, {"S", "S"}, {"K", "K"},
 		{"sh", "s_h"}, {"ch", "c_h"}, {"U", "\\hat u"}, {"V", "\\hat v"}, {"W", "\\hat w"},
-		{"X", "X"}, {"Y", "Y"}, {"Z", "Z"}, {"sc", "\\sigma"}, {"r", "r"},
+		{"X", "X"}, {"Y", "Y"}, {"Z", "Z"}, {"sc", "\\sigma"}, {"sc2", "\\tau"}, {"r", "r"},
 		{"ca", "\\cos\\alpha"}, {"sa", "\\sin\\alpha"}, {"cb", "\\cos\\beta"},
 		{"sb", "\\sin\\beta"}, {"cg", "\\cos\\gamma"}, {"sg", "\\sin\\gamma"},
 		{"u", "u"}, {"v", "v"}, {"w", "w"}, {"Lm1", "\\delta"}, {"rl", "\\rho"},

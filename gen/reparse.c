@@ -281,7 +281,14 @@ static int call(reader_t *rd, const char *name)
 		i = printed_call(rd, N_SCALE, NULL, args[0], args[1], args[2]);
 		if (i < 0)
 			return fail(rd, "a scale of arguments the printed tree does not scale");
-		return tree_scale(&rd->r, args[0], args[1], args[2]);
+		{
+			rat_srcptr v = tree_value(rd->p->t, i);
+			int var = V_sigma;
+			for (int x = 0; v && v->num->n == 1 && x < NVARS; x++)
+				if (v->num->t[0].m.e[x])
+					var = x;
+			return tree_scale(&rd->r, args[0], args[1], args[2], var);
+		}
 	}
 	return fail(rd, "unknown function %s", name);
 }

@@ -265,11 +265,11 @@ int tree_call_declared(tree_t *t, const char *fn, int a, rat_srcptr value)
 	return id;
 }
 
-int tree_scale(tree_t *t, int a, int b, int c)
+int tree_scale(tree_t *t, int a, int b, int c, int var)
 {
 	int id = intern(t, N_SCALE, a, b, c, NULL, NULL);
 	if (!t->v[id].known) {
-		rat_set_var(t->v[id].value, V_sigma);
+		rat_set_var(t->v[id].value, var);
 		t->v[id].known = 1;
 	}
 	return id;

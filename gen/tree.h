@@ -17,7 +17,7 @@ typedef enum {
 	N_CALL,     /* a libm call with one argument: sqrt, sin, cos, fabs */
 	N_CALL2,    /* a libm call with two arguments: hypot */
 	N_SCALE     /* 2^-e for e the binary exponent of max(|a|,|b|,|c|), clamped to
-		       the type's least: value sigma, a positive symbol */
+		       the type's least: value a positive symbol, sigma or tau */
 } node_op;
 
 /* A node of the graph: an operation on earlier nodes. */
@@ -66,7 +66,9 @@ int tree_call_valued(tree_t *t, const char *fn, int a, int b, rat_srcptr value);
 /* fn(a) whose value is declared, unchecked: for sin and cos, whose value is
    a symbol of its own (the caller has matched the argument). */
 int tree_call_declared(tree_t *t, const char *fn, int a, rat_srcptr value);
-int tree_scale(tree_t *t, int a, int b, int c);
+/* The power of two that scales (a, b, c), whose value is the positive
+   symbol var (sigma, tau): it must cancel from what is proved. */
+int tree_scale(tree_t *t, int a, int b, int c, int var);
 /* Declare a node's value to be the given expression (checked: it must
    equal the computed value); used to name L as l^2.  Returns the node. */
 int tree_declare(tree_t *t, int node, rat_srcptr value);

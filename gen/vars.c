@@ -22,6 +22,7 @@ static const struct {
 	[V_Ct] = {"Ct", "\\cos t"}, [V_St] = {"St", "\\sin t"},
 	[V_sigma] = {"sigma", "\\sigma"},
 	[V_t] = {"t", "t"},
+	[V_tau] = {"tau", "\\tau"},
 };
 
 const char *var_name(int var)

@@ -20,6 +20,7 @@ enum var {
 	V_Ct, V_St,             /* cos t, sin t: the parameter of R_x, R_y, R_z */
 	V_sigma,                /* a power of two that scales <u,v,w> */
 	V_t,                    /* a parameter along the line: P1 + t <u,v,w> */
+	V_tau,                  /* a second power of two that scales <u,v,w> */
 	NVARS
 };
 

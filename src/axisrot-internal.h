@@ -56,9 +56,12 @@ static inline long double axisrot__scalel(long double u, long double v, long dou
    SLP vectorizer stays off in the clones: with it, tests/t-regen.sh finds
    results one ulp apart from the portable build's (in the paper style's
    batch functions, and in the double-word code); the loops are written
-   for the loop vectorizer, which keeps them identical. */
+   for the loop vectorizer, which keeps them identical.  Sanitizer builds
+   (address, thread) get the portable code: their runtimes do not run the
+   clones' resolvers, which are called before they start (ThreadSanitizer
+   crashes in them). */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) \
-	&& !defined(__SANITIZE_ADDRESS__)
+	&& !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 #define AXISROT__CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), \
 	optimize("no-tree-slp-vectorize")))
 #define AXISROT__FMA 1
