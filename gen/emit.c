@@ -327,7 +327,11 @@ static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, cons
 {
 	const fn_spec_t *fn = f->c.fn;
 	char *sig = signature(fn);
-	fprintf(out, "\n/* %s -- %s style.\n   %s.", f->c.name, style_name(f->c.style), fn->summary);
+	/* the rows of one form say none */
+	if (fn->build == BUILD_ROTATION)
+		fprintf(out, "\n/* %s -- %s style.\n   %s.", f->c.name, style_name(f->c.style), fn->summary);
+	else
+		fprintf(out, "\n/* %s -- the article's entries.\n   %s.", f->c.name, fn->summary);
 	if (each || fn->section || fn->anchor)
 		fprintf(out, "\n   %s%s%s", each ? "Each point as " : "", each ? each : "", each ? "; article " : "Article ");
 	fputs(fn->section ? fn->section : "", out);

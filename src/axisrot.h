@@ -19,20 +19,36 @@
      the accurate style corrects that to its full accuracy) and every input
      finite; they check nothing and return nothing.
 
-   The accurate style is correctly rounded but for a few hundredths of an
-   ulp (docs/accuracy.md: at most 0.51 ulp normwise, in every type and over
-   every domain measured).  In double and long double it computes each
-   entry in double-word arithmetic, with its own double-word sin and cos of
-   theta/2, and rounds it once; float is computed in double.  The general
-   form scales <u,v,w> by a power of two, so that any finite non-zero
-   direction works; the _unit forms take the direction's rounding into
-   account (to second order in |<u,v,w>|^2 - 1), so that a direction
-   normalized in the type costs nothing.  The batch functions take R - I
-   from that code, rounded, and apply it to each point in plain arithmetic
-   (a few ulps).  The paper style, two to four times faster, computes the
-   article's formulas in plain arithmetic with libm's sin and cos (up to
-   about 7 ulps), and fails with AXISROT_ERANGE where L = u^2 + v^2 + w^2
-   over- or underflows. */
+   What is promised (docs/accuracy.md has the measurements):
+   - The accurate style's rotations about a line or an axis (matrices,
+     points, two-point) are within 0.51 ulp normwise -- of the largest
+     magnitude among the point, the line point and the result -- in every
+     type and over every domain measured, for any finite non-zero
+     direction, subnormal ones included, and |theta| up to 2e6 (double) or
+     2e9 (long double).  Beyond that sin and cos of theta/2 are libm's,
+     rounded: a few ulps.  The bound is normwise only: an entry
+     that is a sum of terms of opposite sign can be off by tens of ulps of
+     itself.  In double and long double each entry is computed in
+     double-word arithmetic, with the library's own double-word sin and cos
+     of theta/2, and rounded once; float is computed in double.  The general
+     form scales <u,v,w> by powers of two, exactly; the _unit forms take the
+     direction's rounding into account (to second order in |<u,v,w>|^2 - 1),
+     so that a direction normalized in the type costs nothing.  Near the
+     subnormal range (positions below about 2^-1000 in double) the
+     double-word low parts lose bits and the error is larger.
+   - The batch functions compute R - I once, in the accurate (or paper)
+     style, rounded, and give each point p + (R - I)(p - P1) in plain
+     arithmetic: within a few ulps of the point function, not its bits.
+     out may equal in; other overlapping arrays are not allowed.
+   - R_x, R_y, R_z, the composed rotations xyz and zyx, and the step
+     matrices T_P1, T_xz and T_z have one form, the article's entries in
+     plain arithmetic with libm's sin, cos and hypot (under 1.5 ulps of 1;
+     docs/testing.md); their paper_ names are the same code.  T_xz and T_z
+     scale <u,v,w> first, so that any finite direction off the z axis works.
+   - The paper style, two to four times faster, computes the article's
+     formulas in plain arithmetic with libm's sin and cos (up to about 7
+     ulps), and fails with AXISROT_ERANGE where L = u^2 + v^2 + w^2 over-
+     or underflows. */
 #ifndef AXISROT_H
 #define AXISROT_H
 
@@ -108,9 +124,10 @@ int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c, float d,
 int axisrot_two_point_matrixl(long double m[4][4], long double a, long double b, long double c,
 	long double d, long double e, long double f, long double theta);
 
-/* ---- Batch: n points about one line, each as axisrot_line_point computes
-   it.  axisrot_line_points reads and writes (x,y,z) triples (out may equal
-   in); axisrot_line_points_soa rotates three arrays in place.  Every
+/* ---- Batch: n points about one line, p + (R - I)(p - P1) with R - I
+   computed once (see above).  axisrot_line_points reads and writes (x,y,z)
+   triples (out may equal in, or not overlap it at all);
+   axisrot_line_points_soa rotates three arrays in place.  Every
    argument and every coordinate is checked before anything is written:
    AXISROT_EINVAL (NaN or infinite), AXISROT_EZERO, or AXISROT_ERANGE when a
    magnitude exceeds the type's MAX / 32 (below that no result overflows). */

@@ -1013,7 +1013,7 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 	return AXISROT_OK;
 }
 
-/* axisrot_rx -- accurate style.
+/* axisrot_rx -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
 void axisrot_rx(double m[4][4], double alpha)
@@ -1038,7 +1038,7 @@ void axisrot_rx(double m[4][4], double alpha)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_paper_rx -- paper style.
+/* axisrot_paper_rx -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
 void axisrot_paper_rx(double m[4][4], double alpha)
@@ -1063,7 +1063,7 @@ void axisrot_paper_rx(double m[4][4], double alpha)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_ry -- accurate style.
+/* axisrot_ry -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry */
 void axisrot_ry(double m[4][4], double beta)
@@ -1088,7 +1088,7 @@ void axisrot_ry(double m[4][4], double beta)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_paper_ry -- paper style.
+/* axisrot_paper_ry -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry */
 void axisrot_paper_ry(double m[4][4], double beta)
@@ -1113,7 +1113,7 @@ void axisrot_paper_ry(double m[4][4], double beta)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_rz -- accurate style.
+/* axisrot_rz -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
 void axisrot_rz(double m[4][4], double gamma)
@@ -1138,7 +1138,7 @@ void axisrot_rz(double m[4][4], double gamma)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_paper_rz -- paper style.
+/* axisrot_paper_rz -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
 void axisrot_paper_rz(double m[4][4], double gamma)
@@ -1163,7 +1163,7 @@ void axisrot_paper_rz(double m[4][4], double gamma)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_xyz -- accurate style.
+/* axisrot_xyz -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz */
 void axisrot_xyz(double m[4][4], double alpha, double beta, double gamma)
@@ -1194,7 +1194,7 @@ void axisrot_xyz(double m[4][4], double alpha, double beta, double gamma)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_paper_xyz -- paper style.
+/* axisrot_paper_xyz -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz */
 void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
@@ -1226,7 +1226,7 @@ void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
 	m[3][3] = 1.0;
 }
 
-/* axisrot_zyx -- accurate style.
+/* axisrot_zyx -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx */
 void axisrot_zyx(double m[4][4], double alpha, double beta, double gamma)
@@ -1257,7 +1257,7 @@ void axisrot_zyx(double m[4][4], double alpha, double beta, double gamma)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_paper_zyx -- paper style.
+/* axisrot_paper_zyx -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx */
 void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
@@ -1289,7 +1289,7 @@ void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
 	m[3][3] = 1.0;
 }
 
-/* axisrot_t_p1 -- accurate style.
+/* axisrot_t_p1 -- the article's entries.
    T_P1, the translation of P1 = (a,b,c) to the origin.
    Article section 2; derivation: docs/derivation.md#t-p1 */
 void axisrot_t_p1(double m[4][4], double a, double b, double c)
@@ -1312,7 +1312,7 @@ void axisrot_t_p1(double m[4][4], double a, double b, double c)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_t_xz -- accurate style.
+/* axisrot_t_xz -- the article's entries.
    T_xz, the rotation about z that takes <u,v,w> into the xz plane.
    Article section 4; derivation: docs/derivation.md#t-xz */
 int axisrot_t_xz(double m[4][4], double u, double v, double w)
@@ -1348,7 +1348,7 @@ int axisrot_t_xz(double m[4][4], double u, double v, double w)
 	return AXISROT_OK;
 }
 
-/* axisrot_t_z -- accurate style.
+/* axisrot_t_z -- the article's entries.
    T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis.
    Article section 4; derivation: docs/derivation.md#t-z */
 int axisrot_t_z(double m[4][4], double u, double v, double w)

@@ -751,7 +751,7 @@ int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
 	return AXISROT_OK;
 }
 
-/* axisrot_rxf -- accurate style.
+/* axisrot_rxf -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
 void axisrot_rxf(float m[4][4], float alpha)
@@ -776,7 +776,7 @@ void axisrot_rxf(float m[4][4], float alpha)
 	m[3][3] = (float)1.0;
 }
 
-/* axisrot_paper_rxf -- paper style.
+/* axisrot_paper_rxf -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
 void axisrot_paper_rxf(float m[4][4], float alpha)
@@ -801,7 +801,7 @@ void axisrot_paper_rxf(float m[4][4], float alpha)
 	m[3][3] = 1.0f;
 }
 
-/* axisrot_ryf -- accurate style.
+/* axisrot_ryf -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry */
 void axisrot_ryf(float m[4][4], float beta)
@@ -826,7 +826,7 @@ void axisrot_ryf(float m[4][4], float beta)
 	m[3][3] = (float)1.0;
 }
 
-/* axisrot_paper_ryf -- paper style.
+/* axisrot_paper_ryf -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry */
 void axisrot_paper_ryf(float m[4][4], float beta)
@@ -851,7 +851,7 @@ void axisrot_paper_ryf(float m[4][4], float beta)
 	m[3][3] = 1.0f;
 }
 
-/* axisrot_rzf -- accurate style.
+/* axisrot_rzf -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
 void axisrot_rzf(float m[4][4], float gamma)
@@ -876,7 +876,7 @@ void axisrot_rzf(float m[4][4], float gamma)
 	m[3][3] = (float)1.0;
 }
 
-/* axisrot_paper_rzf -- paper style.
+/* axisrot_paper_rzf -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
 void axisrot_paper_rzf(float m[4][4], float gamma)
@@ -901,7 +901,7 @@ void axisrot_paper_rzf(float m[4][4], float gamma)
 	m[3][3] = 1.0f;
 }
 
-/* axisrot_xyzf -- accurate style.
+/* axisrot_xyzf -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz */
 void axisrot_xyzf(float m[4][4], float alpha, float beta, float gamma)
@@ -932,7 +932,7 @@ void axisrot_xyzf(float m[4][4], float alpha, float beta, float gamma)
 	m[3][3] = (float)1.0;
 }
 
-/* axisrot_paper_xyzf -- paper style.
+/* axisrot_paper_xyzf -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz */
 void axisrot_paper_xyzf(float m[4][4], float alpha, float beta, float gamma)
@@ -963,7 +963,7 @@ void axisrot_paper_xyzf(float m[4][4], float alpha, float beta, float gamma)
 	m[3][3] = 1.0f;
 }
 
-/* axisrot_zyxf -- accurate style.
+/* axisrot_zyxf -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx */
 void axisrot_zyxf(float m[4][4], float alpha, float beta, float gamma)
@@ -994,7 +994,7 @@ void axisrot_zyxf(float m[4][4], float alpha, float beta, float gamma)
 	m[3][3] = (float)1.0;
 }
 
-/* axisrot_paper_zyxf -- paper style.
+/* axisrot_paper_zyxf -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx */
 void axisrot_paper_zyxf(float m[4][4], float alpha, float beta, float gamma)
@@ -1025,7 +1025,7 @@ void axisrot_paper_zyxf(float m[4][4], float alpha, float beta, float gamma)
 	m[3][3] = 1.0f;
 }
 
-/* axisrot_t_p1f -- accurate style.
+/* axisrot_t_p1f -- the article's entries.
    T_P1, the translation of P1 = (a,b,c) to the origin.
    Article section 2; derivation: docs/derivation.md#t-p1 */
 void axisrot_t_p1f(float m[4][4], float a, float b, float c)
@@ -1048,7 +1048,7 @@ void axisrot_t_p1f(float m[4][4], float a, float b, float c)
 	m[3][3] = (float)1.0;
 }
 
-/* axisrot_t_xzf -- accurate style.
+/* axisrot_t_xzf -- the article's entries.
    T_xz, the rotation about z that takes <u,v,w> into the xz plane.
    Article section 4; derivation: docs/derivation.md#t-xz */
 int axisrot_t_xzf(float m[4][4], float u, float v, float w)
@@ -1078,7 +1078,7 @@ int axisrot_t_xzf(float m[4][4], float u, float v, float w)
 	return AXISROT_OK;
 }
 
-/* axisrot_t_zf -- accurate style.
+/* axisrot_t_zf -- the article's entries.
    T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis.
    Article section 4; derivation: docs/derivation.md#t-z */
 int axisrot_t_zf(float m[4][4], float u, float v, float w)

@@ -1023,7 +1023,7 @@ int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
 	return AXISROT_OK;
 }
 
-/* axisrot_rxl -- accurate style.
+/* axisrot_rxl -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
 void axisrot_rxl(long double m[4][4], long double alpha)
@@ -1048,7 +1048,7 @@ void axisrot_rxl(long double m[4][4], long double alpha)
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_paper_rxl -- paper style.
+/* axisrot_paper_rxl -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
 void axisrot_paper_rxl(long double m[4][4], long double alpha)
@@ -1073,7 +1073,7 @@ void axisrot_paper_rxl(long double m[4][4], long double alpha)
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_ryl -- accurate style.
+/* axisrot_ryl -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry */
 void axisrot_ryl(long double m[4][4], long double beta)
@@ -1098,7 +1098,7 @@ void axisrot_ryl(long double m[4][4], long double beta)
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_paper_ryl -- paper style.
+/* axisrot_paper_ryl -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry */
 void axisrot_paper_ryl(long double m[4][4], long double beta)
@@ -1123,7 +1123,7 @@ void axisrot_paper_ryl(long double m[4][4], long double beta)
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_rzl -- accurate style.
+/* axisrot_rzl -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
 void axisrot_rzl(long double m[4][4], long double gamma)
@@ -1148,7 +1148,7 @@ void axisrot_rzl(long double m[4][4], long double gamma)
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_paper_rzl -- paper style.
+/* axisrot_paper_rzl -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
 void axisrot_paper_rzl(long double m[4][4], long double gamma)
@@ -1173,7 +1173,7 @@ void axisrot_paper_rzl(long double m[4][4], long double gamma)
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_xyzl -- accurate style.
+/* axisrot_xyzl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz */
 void axisrot_xyzl(long double m[4][4], long double alpha, long double beta,
@@ -1205,7 +1205,7 @@ void axisrot_xyzl(long double m[4][4], long double alpha, long double beta,
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_paper_xyzl -- paper style.
+/* axisrot_paper_xyzl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz */
 void axisrot_paper_xyzl(long double m[4][4], long double alpha, long double beta,
@@ -1237,7 +1237,7 @@ void axisrot_paper_xyzl(long double m[4][4], long double alpha, long double beta
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_zyxl -- accurate style.
+/* axisrot_zyxl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx */
 void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
@@ -1269,7 +1269,7 @@ void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_paper_zyxl -- paper style.
+/* axisrot_paper_zyxl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx */
 void axisrot_paper_zyxl(long double m[4][4], long double alpha, long double beta,
@@ -1301,7 +1301,7 @@ void axisrot_paper_zyxl(long double m[4][4], long double alpha, long double beta
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_t_p1l -- accurate style.
+/* axisrot_t_p1l -- the article's entries.
    T_P1, the translation of P1 = (a,b,c) to the origin.
    Article section 2; derivation: docs/derivation.md#t-p1 */
 void axisrot_t_p1l(long double m[4][4], long double a, long double b,
@@ -1325,7 +1325,7 @@ void axisrot_t_p1l(long double m[4][4], long double a, long double b,
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_t_xzl -- accurate style.
+/* axisrot_t_xzl -- the article's entries.
    T_xz, the rotation about z that takes <u,v,w> into the xz plane.
    Article section 4; derivation: docs/derivation.md#t-xz */
 int axisrot_t_xzl(long double m[4][4], long double u, long double v,
@@ -1362,7 +1362,7 @@ int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 	return AXISROT_OK;
 }
 
-/* axisrot_t_zl -- accurate style.
+/* axisrot_t_zl -- the article's entries.
    T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis.
    Article section 4; derivation: docs/derivation.md#t-z */
 int axisrot_t_zl(long double m[4][4], long double u, long double v,

@@ -4,8 +4,8 @@
    Every expression below was proved equal to the product of the
    article's step matrices when it was generated.  Points are columns
    (x, y, z, 1) unless stated; theta in radians, right-handed. */
-#ifndef gl_rot_ROTATIONS_78fabb99_H
-#define gl_rot_ROTATIONS_78fabb99_H
+#ifndef gl_rot_ROTATIONS_f72d2ced_H
+#define gl_rot_ROTATIONS_f72d2ced_H
 
 #include <float.h>
 #include <math.h>
@@ -458,7 +458,7 @@ static inline int gl_rot_two_point_matrixf(float m[4][4], float a, float b, floa
 	return GL_ROT_OK;
 }
 
-/* gl_rot_rxf -- accurate style.
+/* gl_rot_rxf -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
 /* gl_rot_rxf: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
@@ -484,7 +484,7 @@ static inline void gl_rot_rxf(float m[4][4], float alpha)
 	m[3][3] = (float)1.0;
 }
 
-/* gl_rot_ryf -- accurate style.
+/* gl_rot_ryf -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry */
 /* gl_rot_ryf: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
@@ -510,7 +510,7 @@ static inline void gl_rot_ryf(float m[4][4], float beta)
 	m[3][3] = (float)1.0;
 }
 
-/* gl_rot_rzf -- accurate style.
+/* gl_rot_rzf -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
 /* gl_rot_rzf: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
@@ -536,7 +536,7 @@ static inline void gl_rot_rzf(float m[4][4], float gamma)
 	m[3][3] = (float)1.0;
 }
 
-/* gl_rot_xyzf -- accurate style.
+/* gl_rot_xyzf -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz */
 /* gl_rot_xyzf: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
@@ -568,7 +568,7 @@ static inline void gl_rot_xyzf(float m[4][4], float alpha, float beta, float gam
 	m[3][3] = (float)1.0;
 }
 
-/* gl_rot_zyxf -- accurate style.
+/* gl_rot_zyxf -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx */
 /* gl_rot_zyxf: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
@@ -600,7 +600,7 @@ static inline void gl_rot_zyxf(float m[4][4], float alpha, float beta, float gam
 	m[3][3] = (float)1.0;
 }
 
-/* gl_rot_t_p1f -- accurate style.
+/* gl_rot_t_p1f -- the article's entries.
    T_P1, the translation of P1 = (a,b,c) to the origin.
    Article section 2; derivation: docs/derivation.md#t-p1 */
 /* gl_rot_t_p1f: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
@@ -624,7 +624,7 @@ static inline void gl_rot_t_p1f(float m[4][4], float a, float b, float c)
 	m[3][3] = (float)1.0;
 }
 
-/* gl_rot_t_xzf -- accurate style.
+/* gl_rot_t_xzf -- the article's entries.
    T_xz, the rotation about z that takes <u,v,w> into the xz plane.
    Article section 4; derivation: docs/derivation.md#t-xz */
 /* gl_rot_t_xzf: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
@@ -655,7 +655,7 @@ static inline int gl_rot_t_xzf(float m[4][4], float u, float v, float w)
 	return GL_ROT_OK;
 }
 
-/* gl_rot_t_zf -- accurate style.
+/* gl_rot_t_zf -- the article's entries.
    T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis.
    Article section 4; derivation: docs/derivation.md#t-z */
 /* gl_rot_t_zf: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
@@ -1012,4 +1012,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_78fabb99_H */
+#endif /* gl_rot_ROTATIONS_f72d2ced_H */
