@@ -183,11 +183,76 @@ static const char *const helpers[] = {
 	"\treturn $P_sqrt_q($P_make(a, 0));",
 	"}",
 	"",
+	"/* Payne and Hanek's reduction, for |x| beyond Cody and Waite's: x (2/pi)",
+	"   exactly enough.  |x| = M 2^E with M an integer of 64 bits; 2/pi is",
+	"   sum t[i] 2^-32(i+1), its bits computed by MPFR; the limbs before t[i0]",
+	"   make multiples of 4, so the window of $NW limbs from there gives the",
+	"   quadrant and at least 190 bits of the fraction: more than the 2^-61 (or",
+	"   less) that x comes to a multiple of pi/2, and 2^-106 of the rest.  The",
+	"   fraction, as a double-word, times pi/2 is r; *quadrant gets x's. */",
+	"$Qstatic $INLINE$P $P_reduce_big($T x, int *quadrant)",
+	"{",
+	"\tconst uint32_t t[] = {$TWO_OVER_PI_LIMBS};",
+	"\tuint32_t q[$NW + 2], c[6];",
+	"\tint e, i0, s, k, neg = 0;",
+	"\tuint64_t mant, w[2];",
+	"\t$P r;",
+	"\tmant = (uint64_t)$LDEXP($FREXP($FABS(x), &e), 64);",
+	"\te -= 64;",
+	"\ti0 = e > 34 ? (e - 2) / 32 - 1 : 0;",
+	"\ts = 32 * (i0 + $NW) - e;    /* the bits of q below the point */",
+	"\tw[0] = mant & 0xffffffffu;",
+	"\tw[1] = mant >> 32;",
+	"\tfor (k = 0; k < $NW + 2; k++)",
+	"\t\tq[k] = 0;",
+	"\t/* q = M times the window, least significant limb first */",
+	"\tfor (int l = 0; l < 2; l++) {",
+	"\t\tuint64_t carry = 0;",
+	"\t\tfor (k = 0; k < $NW; k++) {",
+	"\t\t\tuint64_t v = (uint64_t)t[i0 + $NW - 1 - k] * w[l] + q[k + l] + carry;",
+	"\t\t\tq[k + l] = (uint32_t)v;",
+	"\t\t\tcarry = v >> 32;",
+	"\t\t}",
+	"\t\tq[$NW + l] = (uint32_t)carry;",
+	"\t}",
+	"\t/* the quadrant: bits s and s+1; the fraction: the 192 bits below */",
+	"\tfor (k = -1; k < 6; k++) {",
+	"\t\tint b = s - 32 * (k + 1), n = b / 32, o = b % 32;",
+	"\t\tuint32_t v = q[n] >> o;",
+	"\t\tif (o && n + 1 < $NW + 2)",
+	"\t\t\tv |= q[n + 1] << (32 - o);",
+	"\t\tif (k < 0)",
+	"\t\t\t*quadrant = (int)(v & 3);",
+	"\t\telse",
+	"\t\t\tc[k] = v;",
+	"\t}",
+	"\tif (c[0] >> 31) {    /* f >= 1/2: the next quadrant, and f - 1 = -(1 - f) */",
+	"\t\tuint32_t carry = 1;",
+	"\t\t*quadrant = (*quadrant + 1) & 3;",
+	"\t\tneg = 1;",
+	"\t\tfor (k = 5; k >= 0; k--) {",
+	"\t\t\tc[k] = ~c[k] + carry;",
+	"\t\t\tcarry = carry && c[k] == 0 ? 1u : 0u;",
+	"\t\t}",
+	"\t}",
+	"\tr = $P_make(0, 0);",
+	"\tfor (k = 0; k < 6; k++)",
+	"\t\tr = $P_add_qd(r, $LDEXP(($T)c[k], -32 * (k + 1)));",
+	"\tr = $P_mul_qq(r, $P_make($PIO2_HI, $PIO2_LO));",
+	"\tif (neg)",
+	"\t\tr = $P_neg(r);",
+	"\tif (x < 0) {",
+	"\t\t*quadrant = (4 - *quadrant) & 3;",
+	"\t\tr = $P_neg(r);",
+	"\t}",
+	"\treturn r;",
+	"}",
+	"",
 	"/* sin and cos of x as double-words.  x is reduced by Cody and Waite's",
 	"   k pi/2 in four parts, the first three $PBITS bits long so that their",
 	"   products by the integer k are exact for |x| <= $XMAX, and x - k p1 too",
-	"   (Sterbenz); then Taylor series on [-pi/4, pi/4], their leading terms",
-	"   in double-word.  Beyond, the rounded libm values. */",
+	"   (Sterbenz); beyond, by Payne and Hanek's; then Taylor series on",
+	"   [-pi/4, pi/4], their leading terms in double-word. */",
 	"typedef struct {",
 	"\t$P s, c;",
 	"} $P_sc;",
@@ -197,16 +262,22 @@ static const char *const helpers[] = {
 	"\t$P_sc out;",
 	"\t$P r, r2, sr, cr;",
 	"\t$T k, z, ts, tc;",
-	"\tif (!($FABS(x) <= $XMAX)) {",
+	"\tint quadrant;",
+	"\tif (!isfinite(x)) {",
 	"\t\tout.s = $P_make($SIN(x), 0);",
 	"\t\tout.c = $P_make($COS(x), 0);",
 	"\t\treturn out;",
 	"\t}",
-	"d|\t/* to the nearest integer, as rint: adding and subtracting 1.5 2^52 */",
-	"d|\tk = (x * $TWO_OVER_PI + 6755399441055744.0) - 6755399441055744.0;",
-	"l|\tk = rintl(x * $TWO_OVER_PI);",
-	"\tr = $P_sub_dd(x - k * $PIO2_1, k * $PIO2_2);",
-	"\tr = $P_sub_qd($P_sub_qd(r, k * $PIO2_3), k * $PIO2_4);",
+	"\tif ($FABS(x) <= $XMAX) {",
+	"d|\t\t/* to the nearest integer, as rint: adding and subtracting 1.5 2^52 */",
+	"d|\t\tk = (x * $TWO_OVER_PI + 6755399441055744.0) - 6755399441055744.0;",
+	"l|\t\tk = rintl(x * $TWO_OVER_PI);",
+	"\t\tr = $P_sub_dd(x - k * $PIO2_1, k * $PIO2_2);",
+	"\t\tr = $P_sub_qd($P_sub_qd(r, k * $PIO2_3), k * $PIO2_4);",
+	"\t\tquadrant = (int)((long long)k & 3);",
+	"\t} else {",
+	"\t\tr = $P_reduce_big(x, &quadrant);",
+	"\t}",
 	"\tr2 = $P_mul_qq(r, r);",
 	"\tz = r2.hi;",
 	"\t/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */",
@@ -215,7 +286,7 @@ static const char *const helpers[] = {
 	"\t/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */",
 	"\ttc = $COS_TAIL;",
 	"\tcr = $P_add_qd($P_add_qq($P_add_qd($P_mul_qd(r2, ($T)-0.5), ($T)1), $P_mul_qq($P_mul_qq(r2, r2), $P_make($INV4F))), -tc * z * z * z);",
-	"\tswitch ((long long)k & 3) {",
+	"\tswitch (quadrant) {",
 	"\tcase 0: out.s = sr; out.c = cr; break;",
 	"\tcase 1: out.s = cr; out.c = $P_neg(sr); break;",
 	"\tcase 2: out.s = $P_neg(sr); out.c = $P_neg(cr); break;",
@@ -278,7 +349,15 @@ static void print_pair(FILE *out, long n, int p, const char *suffix)
 /* The constants of the sine and cosine kernel for a type of p bits. */
 typedef struct {
 	mpfr_t pio2[4];        /* pi/2 = p1 + p2 + p3 + p4 */
+	mpfr_t pio2_hi, pio2_lo;   /* pi/2 as a double-word of the type */
+	mpz_t two_over_pi;     /* floor(2/pi 2^(32 nlimbs)) */
+	int nlimbs;
 } kernel_t;
+
+/* Limbs of 2/pi beyond the window's start at the type's largest exponent,
+   and the window (see the helpers' Payne-Hanek comment) */
+#define WINDOW_DOUBLE 10
+#define WINDOW_LONG_DOUBLE 12
 
 #define PART_BITS 33
 
@@ -293,14 +372,53 @@ static void kernel_init(kernel_t *k, int p)
 		mpfr_set(k->pio2[i], rest, MPFR_RNDN);
 		mpfr_sub(rest, rest, k->pio2[i], MPFR_RNDN);    /* exact at 512 bits */
 	}
+	/* pi/2 = hi + lo in the type */
+	mpfr_init2(k->pio2_hi, p);
+	mpfr_init2(k->pio2_lo, p);
+	mpfr_div_2ui(rest, pi, 1, MPFR_RNDN);
+	mpfr_set(k->pio2_hi, rest, MPFR_RNDN);
+	mpfr_sub(rest, rest, k->pio2_hi, MPFR_RNDN);
+	mpfr_set(k->pio2_lo, rest, MPFR_RNDN);
+	/* 2/pi in limbs of 32 bits, as many as the largest exponent reaches:
+	   e - 64 < 2^(exponent bits), i0 <= (e - 2) / 32 - 1, and the window */
+	{
+		int emax = p > 53 ? 16384 : 1024, window = p > 53 ? WINDOW_LONG_DOUBLE : WINDOW_DOUBLE;
+		mpfr_t t;
+		k->nlimbs = (emax - 64 - 2) / 32 - 1 + window + 1;
+		mpfr_init2(t, (mpfr_prec_t)(32 * k->nlimbs + 128));
+		mpfr_const_pi(t, MPFR_RNDN);
+		mpfr_ui_div(t, 2, t, MPFR_RNDN);
+		mpfr_mul_2ui(t, t, (unsigned long)(32 * k->nlimbs), MPFR_RNDN);
+		mpz_init(k->two_over_pi);
+		mpfr_get_z(k->two_over_pi, t, MPFR_RNDD);
+		mpfr_clear(t);
+	}
 	mpfr_clears(pi, rest, (mpfr_ptr)0);
 	mpfr_free_cache();    /* of pi */
+}
+
+/* The limbs of 2/pi, most significant first, as C constants. */
+static void print_limbs(FILE *out, const kernel_t *k)
+{
+	mpz_t limb, rest;
+	mpz_init(limb);
+	mpz_init_set(rest, k->two_over_pi);
+	for (int i = 0; i < k->nlimbs; i++) {
+		mpz_tdiv_q_2exp(limb, rest, (mp_bitcnt_t)(32 * (k->nlimbs - 1 - i)));
+		fprintf(out, "%s0x%08lxu", i == 0 ? "" : i % 6 == 0 ? ",\n\t\t" : ", ", mpz_get_ui(limb));
+		mpz_mul_2exp(limb, limb, (mp_bitcnt_t)(32 * (k->nlimbs - 1 - i)));
+		mpz_sub(rest, rest, limb);
+	}
+	mpz_clear(limb);
+	mpz_clear(rest);
 }
 
 static void kernel_clear(kernel_t *k)
 {
 	for (int i = 0; i < 4; i++)
 		mpfr_clear(k->pio2[i]);
+	mpfr_clears(k->pio2_hi, k->pio2_lo, (mpfr_ptr)0);
+	mpz_clear(k->two_over_pi);
 }
 
 /* Horner's form of sum_j (-1)^j x^j / (first + 2j)! for j < terms, in the
@@ -343,7 +461,19 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 				fputc(*s, out);
 				continue;
 			}
-			if (strncmp(s, "$INLINE", 7) == 0)    /* not twice: the qualifier may say it */
+			if (strncmp(s, "$TWO_OVER_PI_LIMBS", 18) == 0)
+				print_limbs(out, &k), s += 17;
+			else if (strncmp(s, "$NW", 3) == 0)
+				fprintf(out, "%d", ld ? WINDOW_LONG_DOUBLE : WINDOW_DOUBLE), s += 2;
+			else if (strncmp(s, "$PIO2_HI", 8) == 0)
+				print_exact(out, k.pio2_hi, L), s += 7;
+			else if (strncmp(s, "$PIO2_LO", 8) == 0)
+				print_exact(out, k.pio2_lo, L), s += 7;
+			else if (strncmp(s, "$FREXP", 6) == 0)
+				fprintf(out, "frexp%s", l), s += 5;
+			else if (strncmp(s, "$LDEXP", 6) == 0)
+				fprintf(out, "ldexp%s", l), s += 5;
+			else if (strncmp(s, "$INLINE", 7) == 0)    /* not twice: the qualifier may say it */
 				fputs(strstr(qualifier, "inline") ? "" : "inline ", out), s += 6;
 			else if (strncmp(s, "$PIO2_", 6) == 0)
 				print_exact(out, k.pio2[s[6] - '1'], L), s += 6;

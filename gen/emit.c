@@ -679,7 +679,7 @@ int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner,
 		fputs("#include <float.h>\n#include <math.h>\n\n#include \"axisrot.h\"\n#include \"axisrot-internal.h\"\n", body);
 		print_dd_helpers(body, o, "axisrot__");
 	} else {
-		fputs("#include <float.h>\n#include <math.h>\n#include <stddef.h>\n", body);
+		fputs("#include <float.h>\n#include <math.h>\n#include <stddef.h>\n#include <stdint.h>\n", body);
 		emit_helpers(body, o, &nm);
 		print_dd_helpers(body, o, nm.helper);
 	}

@@ -24,9 +24,9 @@
      points, two-point) are within 0.51 ulp normwise -- of the largest
      magnitude among the point, the line point and the result -- in every
      type and over every domain measured, for any finite non-zero
-     direction, subnormal ones included, and |theta| up to 2e6 (double) or
-     2e9 (long double).  Beyond that sin and cos of theta/2 are libm's,
-     rounded: a few ulps.  The bound is normwise only: an entry
+     direction, subnormal ones included, and any finite theta (reduced by
+     Cody and Waite's method up to 2e6, or 2e9 in long double, and exactly,
+     by Payne and Hanek's, beyond).  The bound is normwise only: an entry
      that is a sum of terms of opposite sign can be off by tens of ulps of
      itself.  In double and long double each entry is computed in
      double-word arithmetic, with the library's own double-word sin and cos

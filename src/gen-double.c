@@ -178,11 +178,82 @@ axisrot__dd_INLINE axisrot__dd axisrot__dd_sqrt_d(double a)
 	return axisrot__dd_sqrt_q(axisrot__dd_make(a, 0));
 }
 
+/* Payne and Hanek's reduction, for |x| beyond Cody and Waite's: x (2/pi)
+   exactly enough.  |x| = M 2^E with M an integer of 64 bits; 2/pi is
+   sum t[i] 2^-32(i+1), its bits computed by MPFR; the limbs before t[i0]
+   make multiples of 4, so the window of 10 limbs from there gives the
+   quadrant and at least 190 bits of the fraction: more than the 2^-61 (or
+   less) that x comes to a multiple of pi/2, and 2^-106 of the rest.  The
+   fraction, as a double-word, times pi/2 is r; *quadrant gets x's. */
+static inline axisrot__dd axisrot__dd_reduce_big(double x, int *quadrant)
+{
+	const uint32_t t[] = {0xa2f9836eu, 0x4e441529u, 0xfc2757d1u, 0xf534ddc0u, 0xdb629599u, 0x3c439041u,
+		0xfe5163abu, 0xdebbc561u, 0xb7246e3au, 0x424dd2e0u, 0x06492eeau, 0x09d1921cu,
+		0xfe1deb1cu, 0xb129a73eu, 0xe88235f5u, 0x2ebb4484u, 0xe99c7026u, 0xb45f7e41u,
+		0x3991d639u, 0x835339f4u, 0x9c845f8bu, 0xbdf9283bu, 0x1ff897ffu, 0xde05980fu,
+		0xef2f118bu, 0x5a0a6d1fu, 0x6d367ecfu, 0x27cb09b7u, 0x4f463f66u, 0x9e5fea2du,
+		0x7527bac7u, 0xebe5f17bu, 0x3d0739f7u, 0x8a5292eau, 0x6bfb5fb1u, 0x1f8d5d08u,
+		0x56033046u, 0xfc7b6babu, 0xf0cfbc20u};
+	uint32_t q[10 + 2], c[6];
+	int e, i0, s, k, neg = 0;
+	uint64_t mant, w[2];
+	axisrot__dd r;
+	mant = (uint64_t)ldexp(frexp(fabs(x), &e), 64);
+	e -= 64;
+	i0 = e > 34 ? (e - 2) / 32 - 1 : 0;
+	s = 32 * (i0 + 10) - e;    /* the bits of q below the point */
+	w[0] = mant & 0xffffffffu;
+	w[1] = mant >> 32;
+	for (k = 0; k < 10 + 2; k++)
+		q[k] = 0;
+	/* q = M times the window, least significant limb first */
+	for (int l = 0; l < 2; l++) {
+		uint64_t carry = 0;
+		for (k = 0; k < 10; k++) {
+			uint64_t v = (uint64_t)t[i0 + 10 - 1 - k] * w[l] + q[k + l] + carry;
+			q[k + l] = (uint32_t)v;
+			carry = v >> 32;
+		}
+		q[10 + l] = (uint32_t)carry;
+	}
+	/* the quadrant: bits s and s+1; the fraction: the 192 bits below */
+	for (k = -1; k < 6; k++) {
+		int b = s - 32 * (k + 1), n = b / 32, o = b % 32;
+		uint32_t v = q[n] >> o;
+		if (o && n + 1 < 10 + 2)
+			v |= q[n + 1] << (32 - o);
+		if (k < 0)
+			*quadrant = (int)(v & 3);
+		else
+			c[k] = v;
+	}
+	if (c[0] >> 31) {    /* f >= 1/2: the next quadrant, and f - 1 = -(1 - f) */
+		uint32_t carry = 1;
+		*quadrant = (*quadrant + 1) & 3;
+		neg = 1;
+		for (k = 5; k >= 0; k--) {
+			c[k] = ~c[k] + carry;
+			carry = carry && c[k] == 0 ? 1u : 0u;
+		}
+	}
+	r = axisrot__dd_make(0, 0);
+	for (k = 0; k < 6; k++)
+		r = axisrot__dd_add_qd(r, ldexp((double)c[k], -32 * (k + 1)));
+	r = axisrot__dd_mul_qq(r, axisrot__dd_make((884279719003555.0 / 562949953421312.0), (4967757600021511.0 / 18446744073709551616.0 / 4398046511104.0)));
+	if (neg)
+		r = axisrot__dd_neg(r);
+	if (x < 0) {
+		*quadrant = (4 - *quadrant) & 3;
+		r = axisrot__dd_neg(r);
+	}
+	return r;
+}
+
 /* sin and cos of x as double-words.  x is reduced by Cody and Waite's
    k pi/2 in four parts, the first three 33 bits long so that their
    products by the integer k are exact for |x| <= 1e6, and x - k p1 too
-   (Sterbenz); then Taylor series on [-pi/4, pi/4], their leading terms
-   in double-word.  Beyond, the rounded libm values. */
+   (Sterbenz); beyond, by Payne and Hanek's; then Taylor series on
+   [-pi/4, pi/4], their leading terms in double-word. */
 typedef struct {
 	axisrot__dd s, c;
 } axisrot__dd_sc;
@@ -192,15 +263,21 @@ static inline axisrot__dd_sc axisrot__dd_sincos(double x)
 	axisrot__dd_sc out;
 	axisrot__dd r, r2, sr, cr;
 	double k, z, ts, tc;
-	if (!(fabs(x) <= 1e6)) {
+	int quadrant;
+	if (!isfinite(x)) {
 		out.s = axisrot__dd_make(sin(x), 0);
 		out.c = axisrot__dd_make(cos(x), 0);
 		return out;
 	}
-	/* to the nearest integer, as rint: adding and subtracting 1.5 2^52 */
-	k = (x * 0.6366197723675813430755351 + 6755399441055744.0) - 6755399441055744.0;
-	r = axisrot__dd_sub_dd(x - k * (1686629713.0 / 1073741824.0), k * (2242054355.0 / 18446744073709551616.0 / 2.0));
-	r = axisrot__dd_sub_qd(axisrot__dd_sub_qd(r, k * (160220439.0 / 18446744073709551616.0 / 4294967296.0)), k * (7744522442262977.0 / 18446744073709551616.0 / 18446744073709551616.0 / 268435456.0));
+	if (fabs(x) <= 1e6) {
+		/* to the nearest integer, as rint: adding and subtracting 1.5 2^52 */
+		k = (x * 0.6366197723675813430755351 + 6755399441055744.0) - 6755399441055744.0;
+		r = axisrot__dd_sub_dd(x - k * (1686629713.0 / 1073741824.0), k * (2242054355.0 / 18446744073709551616.0 / 2.0));
+		r = axisrot__dd_sub_qd(axisrot__dd_sub_qd(r, k * (160220439.0 / 18446744073709551616.0 / 4294967296.0)), k * (7744522442262977.0 / 18446744073709551616.0 / 18446744073709551616.0 / 268435456.0));
+		quadrant = (int)((long long)k & 3);
+	} else {
+		r = axisrot__dd_reduce_big(x, &quadrant);
+	}
 	r2 = axisrot__dd_mul_qq(r, r);
 	z = r2.hi;
 	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
@@ -209,7 +286,7 @@ static inline axisrot__dd_sc axisrot__dd_sincos(double x)
 	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
 	tc = (1.3888888888888888888888889e-03 + z * (-2.4801587301587301587301587e-05 + z * (2.7557319223985890652557319e-07 + z * (-2.0876756987868098979210090e-09 + z * (1.1470745597729724713851698e-11 + z * (-4.7794773323873852974382075e-14 + z * (1.5619206968586226462216364e-16 + z * (-4.1103176233121648584779906e-19 + z * (8.8967913924505732867488974e-22 + z * -1.6117375710961183490487133e-24)))))))));
 	cr = axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qd(axisrot__dd_mul_qd(r2, (double)-0.5), (double)1), axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r2), axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)))), -tc * z * z * z);
-	switch ((long long)k & 3) {
+	switch (quadrant) {
 	case 0: out.s = sr; out.c = cr; break;
 	case 1: out.s = cr; out.c = axisrot__dd_neg(sr); break;
 	case 2: out.s = axisrot__dd_neg(sr); out.c = axisrot__dd_neg(cr); break;

@@ -107,9 +107,14 @@ static void SFX(dd_sample)(int iter)
 	r = H(sqrt_q)(x.hi < 0 ? H(neg)(x) : x);
 	CHECK_OP("sqrt_q", -(2 * MANT - 6), r, W, sqrtl(sx));
 	/* sin and cos: the Taylor tails are plain, so to 2^-(MANT + 5) absolute,
-	   where |x| <= 1e6 (double) or 1e9 (long double); libm's beyond */
+	   for every finite x: Cody and Waite's reduction where |x| <= 1e6 (double)
+	   or 1e9 (long double), Payne and Hanek's beyond */
 	{
-		T t = (T)rnd_logu(1e-12L, MANT > 53 ? 1e9L : 1e6L) * (rnd_unit() < 0.5 ? -1 : 1);
+		/* Cody and Waite's range, and half the time Payne and Hanek's, up
+		   to the type's largest finite */
+		T t = rnd_unit() < 0.5 ? (T)rnd_logu(1e-12L, MANT > 53 ? 1e9L : 1e6L)
+				       : (T)ldexpl(0.5L + 0.5L * rnd_unit(), rnd_int(20, MANT > 53 ? 16383 : 1023));
+		t *= rnd_unit() < 0.5 ? -1 : 1;
 		H(sc) sc = H(sincos)(t);
 		mpfr_t S, C, A;
 		mpfr_inits2(4 * MANT, S, C, A, (mpfr_ptr)0);

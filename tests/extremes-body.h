@@ -7,7 +7,7 @@
 /* err <= 0.51 ulp of the problem's scale, plus one ulp of the smallest
    subnormal (what rounding to the subnormal range may add) */
 static void SFX(check_near)(const char *fn, int entry, long double got, long double want,
-			    long double scale, long double k, const long double *in, int nin)
+			    long double tail, long double scale, long double k, const long double *in, int nin)
 {
 	long double bound = 0.51L, err, ulp;
 	int e;
@@ -16,7 +16,7 @@ static void SFX(check_near)(const char *fn, int entry, long double got, long dou
 	ulp = ldexpl(EPS, e - 1);
 	if (ulp < TINY)
 		ulp = TINY;
-	err = fabsl(got - want) / ulp;
+	err = fabsl((got - want) - tail) / ulp;    /* want + tail: the reference to 128 bits */
 	bound += TINY / ulp;
 	if (!(err <= bound)) {
 		char buf[512];
@@ -53,19 +53,19 @@ static void SFX(check_scaled)(const T d[3], int k, int j, T theta)
 	scale = SFX(max_abs)(in + 3, 3);
 	for (int r = 0; r < 3; r++)
 		for (int q = 0; q < 4; q++)
-			SFX(check_near)("line_matrix", 4 * r + q, m[r][q], re[r][q] + rt[r][q],
+			SFX(check_near)("line_matrix", 4 * r + q, m[r][q], re[r][q], rt[r][q],
 					q == 3 ? scale : 1, k, in + 3, 7);
 	ck_assert_int_eq(SFX(axisrot_line_point)(p, x, y, z, a, b, c, u, v, w, theta), AXISROT_OK);
 	ref_point_tail(pe, pt, pr, BITS, x, y, z, a, b, c, u, v, w, theta);
 	scale = SFX(max_abs)(in, 6);
 	for (int r = 0; r < 3; r++)
-		SFX(check_near)("line_point", r, p[r], pe[r] + pt[r], scale > fabsl(pe[r]) ? scale : fabsl(pe[r]),
+		SFX(check_near)("line_point", r, p[r], pe[r], pt[r], scale > fabsl(pe[r]) ? scale : fabsl(pe[r]),
 				k, in, 10);
 	ck_assert_int_eq(SFX(axisrot_axis_point)(p, x, y, z, u, v, w, theta), AXISROT_OK);
 	ref_point_tail(pe, pt, pr, BITS, x, y, z, 0, 0, 0, u, v, w, theta);
 	scale = SFX(max_abs)(in, 3);
 	for (int r = 0; r < 3; r++)
-		SFX(check_near)("axis_point", r, p[r], pe[r] + pt[r], scale, k, in, 10);
+		SFX(check_near)("axis_point", r, p[r], pe[r], pt[r], scale, k, in, 10);
 }
 
 /* P2 one ulp (or a few) from P1: the direction is their exact difference,
@@ -84,7 +84,7 @@ static void SFX(check_two_point)(int j, int ulps, T theta)
 	scale = SFX(max_abs)(in, 6);
 	for (int r = 0; r < 3; r++)
 		for (int q = 0; q < 4; q++)
-			SFX(check_near)("two_point_matrix", 4 * r + q, m[r][q], re[r][q] + rt[r][q],
+			SFX(check_near)("two_point_matrix", 4 * r + q, m[r][q], re[r][q], rt[r][q],
 					q == 3 ? scale : 1, j, in, 7);
 }
 
@@ -131,6 +131,11 @@ static void SFX(extremes)(int which)
 		SFX(check_steps)(d, k);
 	}
 	SFX(check_scaled)(d, EMIN, EMIN + 77, theta);
+	/* theta of every exponent, to the largest finite: Payne and Hanek's
+	   reduction beyond Cody and Waite's range */
+	for (int k = 0; k <= EMAX + 7; k += (EMAX + 7) / 61 + 1)
+		SFX(check_scaled)(d, 0, 0, (T)ldexpl(0.5L + 0.0625L * which, k));
+	SFX(check_scaled)(d, 0, 0, (T)(which & 1 ? -1 : 1) * SFX(nextafter)((T)INFINITY, 0));
 	SFX(check_two_point)(EMIN + 78, 1 + which, theta);
 	SFX(check_two_point)(EMIN + 60, 1 + which, theta);
 }

@@ -4,12 +4,13 @@
    Every expression below was proved equal to the product of the
    article's step matrices when it was generated.  Points are columns
    (x, y, z, 1) unless stated; theta in radians, right-handed. */
-#ifndef dx_ROTATIONS_1944e74c_H
-#define dx_ROTATIONS_1944e74c_H
+#ifndef dx_ROTATIONS_8709bc4f_H
+#define dx_ROTATIONS_8709bc4f_H
 
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #ifndef dx__UNUSED
 #if defined(__GNUC__)
@@ -165,4 +166,4 @@ static inline int dx_axis_matrixf(float m[3][3], float u, float v, float w, floa
 	return DX_OK;
 }
 
-#endif /* dx_ROTATIONS_1944e74c_H */
+#endif /* dx_ROTATIONS_8709bc4f_H */

@@ -7,6 +7,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #ifndef md__UNUSED
 #if defined(__GNUC__)
@@ -229,11 +230,162 @@ md__ddl_INLINE md__ddl md__ddl_sqrt_d(long double a)
 	return md__ddl_sqrt_q(md__ddl_make(a, 0));
 }
 
+/* Payne and Hanek's reduction, for |x| beyond Cody and Waite's: x (2/pi)
+   exactly enough.  |x| = M 2^E with M an integer of 64 bits; 2/pi is
+   sum t[i] 2^-32(i+1), its bits computed by MPFR; the limbs before t[i0]
+   make multiples of 4, so the window of 12 limbs from there gives the
+   quadrant and at least 190 bits of the fraction: more than the 2^-61 (or
+   less) that x comes to a multiple of pi/2, and 2^-106 of the rest.  The
+   fraction, as a double-word, times pi/2 is r; *quadrant gets x's. */
+static inline md__ddl md__ddl_reduce_big(long double x, int *quadrant)
+{
+	const uint32_t t[] = {0xa2f9836eu, 0x4e441529u, 0xfc2757d1u, 0xf534ddc0u, 0xdb629599u, 0x3c439041u,
+		0xfe5163abu, 0xdebbc561u, 0xb7246e3au, 0x424dd2e0u, 0x06492eeau, 0x09d1921cu,
+		0xfe1deb1cu, 0xb129a73eu, 0xe88235f5u, 0x2ebb4484u, 0xe99c7026u, 0xb45f7e41u,
+		0x3991d639u, 0x835339f4u, 0x9c845f8bu, 0xbdf9283bu, 0x1ff897ffu, 0xde05980fu,
+		0xef2f118bu, 0x5a0a6d1fu, 0x6d367ecfu, 0x27cb09b7u, 0x4f463f66u, 0x9e5fea2du,
+		0x7527bac7u, 0xebe5f17bu, 0x3d0739f7u, 0x8a5292eau, 0x6bfb5fb1u, 0x1f8d5d08u,
+		0x56033046u, 0xfc7b6babu, 0xf0cfbc20u, 0x9af4361du, 0xa9e39161u, 0x5ee61b08u,
+		0x6599855fu, 0x14a06840u, 0x8dffd880u, 0x4d732731u, 0x06061556u, 0xca73a8c9u,
+		0x60e27bc0u, 0x8c6b47c4u, 0x19c367cdu, 0xdce8092au, 0x8359c476u, 0x8b961ca6u,
+		0xddaf44d1u, 0x5719053eu, 0xa5ff0705u, 0x3f7e33e8u, 0x32c2de4fu, 0x98327dbbu,
+		0xc33d26efu, 0x6b1e5ef8u, 0x9f3a1f35u, 0xcaf27f1du, 0x87f12190u, 0x7c7c246au,
+		0xfa6ed577u, 0x2d30433bu, 0x15c614b5u, 0x9d19c3c2u, 0xc4ad414du, 0x2c5d000cu,
+		0x467d862du, 0x71e39ac6u, 0x9b006233u, 0x7cd2b497u, 0xa7b4d555u, 0x37f63ed7u,
+		0x1810a3fcu, 0x764d2a9du, 0x64abd770u, 0xf87c6357u, 0xb07ae715u, 0x175649c0u,
+		0xd9d63b38u, 0x84a7cb23u, 0x24778ad6u, 0x23545ab9u, 0x1f001b0au, 0xf1dfce19u,
+		0xff319f6au, 0x1e666157u, 0x9947fbacu, 0xd87f7eb7u, 0x652289e8u, 0x3260bfe6u,
+		0xcdc4ef09u, 0x366cd43fu, 0x5dd7de16u, 0xde3b5892u, 0x9bde2822u, 0xd2e88628u,
+		0x4d58e232u, 0xcac616e3u, 0x08cb7de0u, 0x50c017a7u, 0x1df35be0u, 0x1834132eu,
+		0x62128301u, 0x48835b8eu, 0xf57fb0adu, 0xf2e91e43u, 0x4a48d367u, 0x10d8ddaau,
+		0x425faeceu, 0x616aa428u, 0x0ab499d3u, 0xf2a6067fu, 0x775c83c2u, 0xa3883c61u,
+		0x78738a5au, 0x8cafbdd7u, 0x6f63a62du, 0xcbbff4efu, 0x818d67c1u, 0x2645ca55u,
+		0x36d9cad2u, 0xa8288d61u, 0xc277c912u, 0x1426049bu, 0x4612c459u, 0xc444c5c8u,
+		0x91b24df3u, 0x1700ad43u, 0xd4e54929u, 0x10d5fdfcu, 0xbe00cc94u, 0x1eeece70u,
+		0xf53e1380u, 0xf1ecc3e7u, 0xb328f8c7u, 0x9405933eu, 0x71c1b309u, 0x2ef3450bu,
+		0x9c12887bu, 0x20ab9fb5u, 0x2ec29247u, 0x2f327b6du, 0x550c90a7u, 0x721fe76bu,
+		0x96cb314au, 0x1679e279u, 0x4189dff4u, 0x9794e884u, 0xe6e29731u, 0x996bed88u,
+		0x365f5f0eu, 0xfdbbb49au, 0x486ca467u, 0x42727132u, 0x5d8db815u, 0x9f09e5bcu,
+		0x25318d39u, 0x74f71c05u, 0x30010c0du, 0x68084b58u, 0xee2c90aau, 0x4702e774u,
+		0x24d6bda6u, 0x7df77248u, 0x6eef169fu, 0xa6948ef6u, 0x91b45153u, 0xd1f20acfu,
+		0x3398207eu, 0x4bf56863u, 0xb25f3eddu, 0x035d407fu, 0x89852952u, 0x55c06437u,
+		0x10d86d32u, 0x4832754cu, 0x5bd4714eu, 0x6e5445c1u, 0x090b69f5u, 0x2ad56614u,
+		0x9d072750u, 0x045ddb3bu, 0xb4c576eau, 0x17f9877du, 0x6b49ba27u, 0x1d296996u,
+		0xacccc654u, 0x14ad6ae2u, 0x9089d988u, 0x50722cbeu, 0xa4049407u, 0x777030f3u,
+		0x27fc00a8u, 0x71ea49c2u, 0x663de064u, 0x83dd9797u, 0x3fa3fd94u, 0x438c860du,
+		0xde41319du, 0x39928c70u, 0xdde7b717u, 0x3bdf082bu, 0x3715a080u, 0x5c93805au,
+		0x921110d8u, 0xe80faf80u, 0x6c4bffdbu, 0x0f903876u, 0x185915a5u, 0x62bbcb61u,
+		0xb989c7bdu, 0x401004f2u, 0xd2277549u, 0xf6b6ebbbu, 0x22dbaa14u, 0x0a2f2689u,
+		0x76836433u, 0x3b091a94u, 0x0eaa3a51u, 0xc2a31daeu, 0xedaf1226u, 0x5c4dc26du,
+		0x9c7a2d97u, 0x56c0833fu, 0x03f6f009u, 0x8c402b99u, 0x316d07b4u, 0x3915200cu,
+		0x5bc3d8c4u, 0x92f54badu, 0xc6a5ca4eu, 0xcd37a736u, 0xa9e69492u, 0xab6842ddu,
+		0xde6319efu, 0x8c76528bu, 0x6837dbfcu, 0xaba1ae31u, 0x15dfa1aeu, 0x00dafb0cu,
+		0x664d64b7u, 0x05ed3065u, 0x29bf5657u, 0x3aff47b9u, 0xf96af3beu, 0x75df9328u,
+		0x3080abf6u, 0x8c6615cbu, 0x040622fau, 0x1de4d9a4u, 0xb33d8f1bu, 0x5709cd36u,
+		0xe9424ea4u, 0xbe13b523u, 0x331aaaf0u, 0xa8654fa5u, 0xc1d20f3fu, 0x0bcd785bu,
+		0x76f92304u, 0x8b7b7217u, 0x8953a6c6u, 0xe26e6f00u, 0xebef584au, 0x9bb7dac4u,
+		0xba66aacfu, 0xcf761d02u, 0xd12df1b1u, 0xc1998c77u, 0xadc3da48u, 0x86a05df7u,
+		0xf480c62fu, 0xf0ac9aecu, 0xddbc5c3fu, 0x6dded01fu, 0xc790b6dbu, 0x2a3a25a3u,
+		0x9aaf0093u, 0x53ad0457u, 0xb6b42d29u, 0x7e804ba7u, 0x07da0eaau, 0x76a1597bu,
+		0x2a12162du, 0xb7dcfde5u, 0xfafedb89u, 0xfdbe896cu, 0x76e4fca9u, 0x0670803eu,
+		0x156e85ffu, 0x87fd073eu, 0x28336761u, 0x86182aeau, 0xbd4dafe7u, 0xb36e6d8fu,
+		0x3967955bu, 0xbf3148d7u, 0x8416df30u, 0x432dc735u, 0x6125ce70u, 0xc9b8cb30u,
+		0xfd6cbfa2u, 0x00a4e46cu, 0x05a0dd5au, 0x476f21d2u, 0x1262845cu, 0xb9496170u,
+		0xe0566b01u, 0x52993755u, 0x50b7d51eu, 0xc4f1335fu, 0x6e13e430u, 0x5da92e85u,
+		0xc3b21d36u, 0x32a1a4b7u, 0x08d4b1eau, 0x21f716e4u, 0x698f77ffu, 0x2780030cu,
+		0x2d408da0u, 0xcd4f99a5u, 0x20d3a2b3u, 0x0a5d2f42u, 0xf9b4cbdau, 0x11d0be7du,
+		0xc1db9bbdu, 0x17ab81a2u, 0xca5c6a08u, 0x17552e55u, 0x0027f014u, 0x7f8607e1u,
+		0x640b148du, 0x4196debeu, 0x872afddau, 0xb6256b34u, 0x897bfef3u, 0x059ebfb9u,
+		0x4f6a68a8u, 0x2a4a5ac4u, 0x4fbcf82du, 0x985ad795u, 0xc7f48d4du, 0x0da63a20u,
+		0x5f57a4b1u, 0x3f149538u, 0x800120ccu, 0x86dd71b6u, 0xdec9f560u, 0xbf11654du,
+		0x6b0701acu, 0xb08cd0c0u, 0xb2485551u, 0x0efb1ec3u, 0x72953b06u, 0xa33540c0u,
+		0x7bdc06ccu, 0x45e0fa29u, 0x4ec8cad6u, 0x41f3e8deu, 0x647cd864u, 0x9b31bed9u,
+		0xc397a4d4u, 0x5877c5e3u, 0x6913daf0u, 0x3c3aba46u, 0x18465f75u, 0x55f5bdd2u,
+		0xc6926e5du, 0x2eaced44u, 0x0e423e1cu, 0x87c461e9u, 0xfd29f3d6u, 0xe7ca7c22u,
+		0x35916fc5u, 0xe0088dd7u, 0xffe26a6eu, 0xc6fdb0c1u, 0x0893745du, 0x7cb2ad6bu,
+		0x9d6ecd7bu, 0x723e6a11u, 0xc6a9cff7u, 0xdf7329bau, 0xc9b55100u, 0xb70db2e2u,
+		0x24ba7460u, 0x7de58ad8u, 0x742c150du, 0x0c188194u, 0x667e1629u, 0x01767a9fu,
+		0xbefdfdefu, 0x4556367eu, 0xd913d9ecu, 0xb9ba8bfcu, 0x97c427a8u, 0x31c36ef1u,
+		0x36c59456u, 0xa8d8b5a8u, 0xb40ecccfu, 0x2d891234u, 0x576f8956u, 0x2ce3ce99u,
+		0xb920d6aau, 0x5e6b9c2au, 0x3ecc5f11u, 0x4a0bfdfbu, 0xf4e16d3bu, 0x8e2c86e2u,
+		0x84d4e9a9u, 0xb4fcd1eeu, 0xefc9352eu, 0x61392f44u, 0x2138c8d9u, 0x1b0afc81u,
+		0x6a4afbd8u, 0x1c2f84b4u, 0x538c994eu, 0xcc2254dcu, 0x552ad6c6u, 0xc096190bu,
+		0xb8701a64u, 0x9569605au, 0x26ee523fu, 0x0f117f11u, 0xb5f4f5cbu, 0xfc2dbc34u,
+		0xeebc34ccu, 0x5de8605eu, 0xdd9b8e67u, 0xef3392b8u, 0x17c99b58u, 0x61bc57e1u,
+		0xc6835110u, 0x3ed84871u, 0xdddd1c2du, 0xa118af46u, 0x2c21d7f3u, 0x59987ad9u,
+		0xc0549efau, 0x864ffc06u, 0x56ae79e5u, 0x36228922u, 0xad38dc93u, 0x67aae855u,
+		0x3826829bu, 0xe7caa40du, 0x51b13399u, 0x0ed7a948u, 0x0569f0b2u, 0x65a7887fu,
+		0x974c8836u, 0xd1f9b392u, 0x214a827bu, 0x21cf98dcu, 0x9f405547u, 0xdc3a74e1u,
+		0x42eb67dfu, 0x9dfe5fd4u, 0x5ea4677bu, 0x7aacbaa2u, 0xf6552388u, 0x2b55ba41u,
+		0x086e5986u, 0x2a218347u, 0x39e6e389u, 0xd49ee540u, 0xfb49e956u, 0xffca0f1cu,
+		0x8a59c52bu, 0xfa94c5c1u, 0xd3cfc50fu, 0xae5adb86u, 0xc5476243u, 0x853b8621u,
+		0x94792c87u, 0x61107b4cu, 0x2a1a2c80u, 0x12bf4390u, 0x2688893cu, 0x78e4c4a8u,
+		0x7bdbe5c2u, 0x3ac4eaf4u, 0x268a67f7u, 0xbf920d2bu, 0xa365b193u, 0x3d0b7cbdu,
+		0xdc51a463u, 0xdd27dde1u, 0x6919949au, 0x9529a828u, 0xce68b4edu, 0x09209f44u,
+		0xca984e63u, 0x8270237cu, 0x7e32b90fu, 0x8ef5a7e7u, 0x561408f1u, 0x212a9db5u,
+		0x4d7e6f51u, 0x19a5abf9u, 0xb5d6df82u, 0x61dd9602u, 0x36169f3au, 0xc4a1a283u,
+		0x6ded727au, 0x8d39a9b8u, 0x825c326bu, 0x5b2746edu, 0x34007700u, 0xd255f4fcu,
+		0x4d590180u, 0x71e0e13fu, 0x89b295f3u, 0x64a8f1aeu, 0xa74b38fcu};
+	uint32_t q[12 + 2], c[6];
+	int e, i0, s, k, neg = 0;
+	uint64_t mant, w[2];
+	md__ddl r;
+	mant = (uint64_t)ldexpl(frexpl(fabsl(x), &e), 64);
+	e -= 64;
+	i0 = e > 34 ? (e - 2) / 32 - 1 : 0;
+	s = 32 * (i0 + 12) - e;    /* the bits of q below the point */
+	w[0] = mant & 0xffffffffu;
+	w[1] = mant >> 32;
+	for (k = 0; k < 12 + 2; k++)
+		q[k] = 0;
+	/* q = M times the window, least significant limb first */
+	for (int l = 0; l < 2; l++) {
+		uint64_t carry = 0;
+		for (k = 0; k < 12; k++) {
+			uint64_t v = (uint64_t)t[i0 + 12 - 1 - k] * w[l] + q[k + l] + carry;
+			q[k + l] = (uint32_t)v;
+			carry = v >> 32;
+		}
+		q[12 + l] = (uint32_t)carry;
+	}
+	/* the quadrant: bits s and s+1; the fraction: the 192 bits below */
+	for (k = -1; k < 6; k++) {
+		int b = s - 32 * (k + 1), n = b / 32, o = b % 32;
+		uint32_t v = q[n] >> o;
+		if (o && n + 1 < 12 + 2)
+			v |= q[n + 1] << (32 - o);
+		if (k < 0)
+			*quadrant = (int)(v & 3);
+		else
+			c[k] = v;
+	}
+	if (c[0] >> 31) {    /* f >= 1/2: the next quadrant, and f - 1 = -(1 - f) */
+		uint32_t carry = 1;
+		*quadrant = (*quadrant + 1) & 3;
+		neg = 1;
+		for (k = 5; k >= 0; k--) {
+			c[k] = ~c[k] + carry;
+			carry = carry && c[k] == 0 ? 1u : 0u;
+		}
+	}
+	r = md__ddl_make(0, 0);
+	for (k = 0; k < 6; k++)
+		r = md__ddl_add_qd(r, ldexpl((long double)c[k], -32 * (k + 1)));
+	r = md__ddl_mul_qq(r, md__ddl_make((14488038916154245685.0L / 9223372036854775808.0L), (-17070460982340324539.0L / 18446744073709551616.0L / 18446744073709551616.0L / 2.0L)));
+	if (neg)
+		r = md__ddl_neg(r);
+	if (x < 0) {
+		*quadrant = (4 - *quadrant) & 3;
+		r = md__ddl_neg(r);
+	}
+	return r;
+}
+
 /* sin and cos of x as double-words.  x is reduced by Cody and Waite's
    k pi/2 in four parts, the first three 33 bits long so that their
    products by the integer k are exact for |x| <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L), and x - k p1 too
-   (Sterbenz); then Taylor series on [-pi/4, pi/4], their leading terms
-   in double-word.  Beyond, the rounded libm values. */
+   (Sterbenz); beyond, by Payne and Hanek's; then Taylor series on
+   [-pi/4, pi/4], their leading terms in double-word. */
 typedef struct {
 	md__ddl s, c;
 } md__ddl_sc;
@@ -243,14 +395,20 @@ static inline md__ddl_sc md__ddl_sincos(long double x)
 	md__ddl_sc out;
 	md__ddl r, r2, sr, cr;
 	long double k, z, ts, tc;
-	if (!(fabsl(x) <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L))) {
+	int quadrant;
+	if (!isfinite(x)) {
 		out.s = md__ddl_make(sinl(x), 0);
 		out.c = md__ddl_make(cosl(x), 0);
 		return out;
 	}
-	k = rintl(x * 0.6366197723675813430755351L);
-	r = md__ddl_sub_dd(x - k * (1686629713.0L / 1073741824.0L), k * (2242054355.0L / 18446744073709551616.0L / 2.0L));
-	r = md__ddl_sub_qd(md__ddl_sub_qd(r, k * (160220439.0L / 18446744073709551616.0L / 4294967296.0L)), k * (7930390980877288517.0L / 18446744073709551616.0L / 18446744073709551616.0L / 274877906944.0L));
+	if (fabsl(x) <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L)) {
+		k = rintl(x * 0.6366197723675813430755351L);
+		r = md__ddl_sub_dd(x - k * (1686629713.0L / 1073741824.0L), k * (2242054355.0L / 18446744073709551616.0L / 2.0L));
+		r = md__ddl_sub_qd(md__ddl_sub_qd(r, k * (160220439.0L / 18446744073709551616.0L / 4294967296.0L)), k * (7930390980877288517.0L / 18446744073709551616.0L / 18446744073709551616.0L / 274877906944.0L));
+		quadrant = (int)((long long)k & 3);
+	} else {
+		r = md__ddl_reduce_big(x, &quadrant);
+	}
 	r2 = md__ddl_mul_qq(r, r);
 	z = r2.hi;
 	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
@@ -259,7 +417,7 @@ static inline md__ddl_sc md__ddl_sincos(long double x)
 	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
 	tc = (1.3888888888888888888888889e-03L + z * (-2.4801587301587301587301587e-05L + z * (2.7557319223985890652557319e-07L + z * (-2.0876756987868098979210090e-09L + z * (1.1470745597729724713851698e-11L + z * (-4.7794773323873852974382075e-14L + z * (1.5619206968586226462216364e-16L + z * (-4.1103176233121648584779906e-19L + z * (8.8967913924505732867488974e-22L + z * -1.6117375710961183490487133e-24L)))))))));
 	cr = md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qd(md__ddl_mul_qd(r2, (long double)-0.5), (long double)1), md__ddl_mul_qq(md__ddl_mul_qq(r2, r2), md__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
-	switch ((long long)k & 3) {
+	switch (quadrant) {
 	case 0: out.s = sr; out.c = cr; break;
 	case 1: out.s = cr; out.c = md__ddl_neg(sr); break;
 	case 2: out.s = md__ddl_neg(sr); out.c = md__ddl_neg(cr); break;

@@ -4,12 +4,13 @@
    Every expression below was proved equal to the product of the
    article's step matrices when it was generated.  Points are columns
    (x, y, z, 1) unless stated; theta in radians, right-handed. */
-#ifndef gl_rot_ROTATIONS_f72d2ced_H
-#define gl_rot_ROTATIONS_f72d2ced_H
+#ifndef gl_rot_ROTATIONS_7cc1bbb2_H
+#define gl_rot_ROTATIONS_7cc1bbb2_H
 
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #ifndef gl_rot__UNUSED
 #if defined(__GNUC__)
@@ -1012,4 +1013,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_f72d2ced_H */
+#endif /* gl_rot_ROTATIONS_7cc1bbb2_H */

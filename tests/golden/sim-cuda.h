@@ -4,12 +4,13 @@
    Every expression below was proved equal to the product of the
    article's step matrices when it was generated.  Points are columns
    (x, y, z, 1) unless stated; theta in radians, right-handed. */
-#ifndef sim_ROTATIONS_14df2a6f_H
-#define sim_ROTATIONS_14df2a6f_H
+#ifndef sim_ROTATIONS_fd286930_H
+#define sim_ROTATIONS_fd286930_H
 
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #ifndef sim__UNUSED
 #if defined(__GNUC__)
@@ -146,4 +147,4 @@ __host__ __device__ static inline void sim_line_point_unitf(float p[3], float x,
 	p[2] = (float)((double)z + (Kt * ((double)u * t9 + (double)v * (t5 - t4)) + St * (t7 - t8)));
 }
 
-#endif /* sim_ROTATIONS_14df2a6f_H */
+#endif /* sim_ROTATIONS_fd286930_H */
