@@ -107,7 +107,7 @@ static int read_factor(article_t *art, art_factor_t *f, char *word, int line)
    makes for itself (X = x - a, sh = sin(theta/2), the scale sigma, t). */
 static void check_symbols(rat_srcptr r, const char *text, const char *file, int line)
 {
-	static const int own[] = {V_X, V_Y, V_Z, V_sh, V_ch, V_sigma, V_tau, V_t};
+	static const int own[] = {V_X, V_Y, V_Z, V_sh, V_ch, V_sigma, V_tau, V_kappa, V_t};
 	for (size_t k = 0; k < sizeof own / sizeof own[0]; k++) {
 		int used = r->den.e[own[k]] != 0;
 		for (size_t t = 0; t < r->num->n; t++)

@@ -433,13 +433,46 @@ static int any_failed(const fn_ctx_t *c)
 	return 0;
 }
 
+/* Positions below 1 scaled up by a power of two kappa, exactly (at most
+   2^1020), so that the double-word low parts of what they make stay out
+   of the subnormal range; above 1 they stay as they are (kappa = 1).  The
+   point functions' and the translation column's results are divided by it
+   again.  Only where the evaluation type is the argument's and not in the
+   batches (float is evaluated in double, where float's positions are
+   normal).  Returns kappa's node, or -1. */
+static int scale_positions(fn_ctx_t *c)
+{
+	static const int line[3] = {V_a, V_b, V_c}, point[3] = {V_x, V_y, V_z};
+	int has_line = fn_has_role(c->fn, ROLE_LINE_POINT), has_point = c->fn->shape == SHAPE_POINT;
+	int arg[3], ps;
+	if (c->fn->batch || (!has_line && !has_point) || precs[c->prec].accurate_eval != (prec_id)c->prec)
+		return -1;
+	for (int k = 0; k < 3; k++) {
+		if (has_line && has_point)
+			arg[k] = tree_call2(&c->t, "fmax", tree_call(&c->t, "fabs", c->bind[point[k]], -1),
+					    tree_call(&c->t, "fabs", c->bind[line[k]], -1));
+		else
+			arg[k] = c->bind[has_line ? line[k] : point[k]];
+	}
+	ps = tree_scale_up(&c->t, arg[0], arg[1], arg[2], V_kappa);
+	tree_name(&c->t, ps, "sp");
+	for (int k = 0; k < 3; k++) {
+		if (has_line)
+			c->bind[line[k]] = tree_mul(&c->t, c->bind[line[k]], ps);
+		if (has_point)
+			c->bind[point[k]] = tree_mul(&c->t, c->bind[point[k]], ps);
+	}
+	return ps;
+}
+
 static void build_accurate(fn_ctx_t *c)
 {
-	int dir[3], given[3], theta, h, sh, ch, tsh, K, S, kf, sf;
+	int dir[3], given[3], theta, h, sh, ch, tsh, K, S, kf, sf, ps;
 	int relative = c->fn->shape == SHAPE_POINT && fn_has_role(c->fn, ROLE_LINE_POINT);
 	bind_params(c, dir);
 	memcpy(given, dir, sizeof given);
 	direction_accurate(c, dir, &kf, &sf);
+	ps = scale_positions(c);
 	if (relative) {
 		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
 		for (int i = 0; i < 3; i++) {
@@ -490,8 +523,14 @@ static void build_accurate(fn_ctx_t *c)
 		for (int e = 0; e < c->nout; e++)
 			c->root[e] = -1;
 	}
-	for (int e = 0; e < c->nout && !c->fn->batch; e++)
+	for (int e = 0; e < c->nout && !c->fn->batch; e++) {
 		c->root[e] = entry_accurate(c, c->target[e], K, S, relative);
+		/* what the positions scaled, unscaled: exact but where the
+		   result is subnormal, rounded once there */
+		if (ps >= 0 && c->root[e] >= 0 && tree_value(&c->t, c->root[e])
+		    && poly_has_var(tree_value(&c->t, c->root[e])->num, V_kappa))
+			c->root[e] = tree_div(&c->t, c->root[e], ps);
+	}
 	if (c->fn->batch || any_failed(c))
 		build_unsimplified(c, given, tree_sub(&c->t, tree_const_si(&c->t, 1), K), S);
 }

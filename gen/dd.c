@@ -73,6 +73,12 @@ static const char *const helpers[] = {
 	"\treturn $P_make(s.hi, s.lo + (x.lo + y.lo));",
 	"}",
 	"",
+	"/* x / p for p a power of two: exact but for underflow */",
+	"$Q$P_INLINE $P $P_div2_qd($P x, $T p)",
+	"{",
+	"\treturn $P_make(x.hi / p, x.lo / p);",
+	"}",
+	"",
 	"$Q$P_INLINE $P $P_neg($P x)",
 	"{",
 	"\treturn $P_make(-x.hi, -x.lo);",
@@ -102,6 +108,8 @@ static const char *const helpers[] = {
 	"$Q$P_INLINE $P $P_mul_dd($T a, $T b)",
 	"{",
 	"\t$T p = a * b;",
+	"\tif (!($FABS(p) >= $TINY_PRODUCT))    /* see the split's version */",
+	"\t\treturn $P_make(p, 0);",
 	"\treturn $P_make(p, $FMA(a, b, -p));",
 	"}",
 	"#else",
@@ -117,10 +125,18 @@ static const char *const helpers[] = {
 	"}",
 	"",
 	"/* Dekker's exact product, where fma is not an instruction: the same result */",
+	"/* The exact product; below 2^(2p) times the least normal, where its",
+	"   error or the split's partial products could be subnormal and fma and",
+	"   the split would not agree, the rounded product alone, so that every",
+	"   build gives the same bits (such products are far below an ulp of",
+	"   anything the rotations compute from them). */",
 	"$Q$P_INLINE $P $P_mul_dd($T a, $T b)",
 	"{",
-	"\t$P x = $P_split(a), y = $P_split(b);",
+	"\t$P x, y;",
 	"\t$T p = a * b;",
+	"\tif (!($FABS(p) >= $TINY_PRODUCT))",
+	"\t\treturn $P_make(p, 0);",
+	"\tx = $P_split(a), y = $P_split(b);",
 	"\treturn $P_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);",
 	"}",
 	"#endif",
@@ -461,7 +477,10 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 				fputc(*s, out);
 				continue;
 			}
-			if (strncmp(s, "$TWO_OVER_PI_LIMBS", 18) == 0)
+			if (strncmp(s, "$TINY_PRODUCT", 13) == 0)    /* the least normal times 2^(2p) */
+				fputs(ld ? "(LDBL_MIN * 340282366920938463463374607431768211456.0L)"
+					 : "(DBL_MIN * 81129638414606681695789005144064.0)", out), s += 12;
+			else if (strncmp(s, "$TWO_OVER_PI_LIMBS", 18) == 0)
 				print_limbs(out, &k), s += 17;
 			else if (strncmp(s, "$NW", 3) == 0)
 				fprintf(out, "%d", ld ? WINDOW_LONG_DOUBLE : WINDOW_DOUBLE), s += 2;

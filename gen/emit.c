@@ -628,6 +628,16 @@ static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 				"\t(void)frexp%s(m, &e);\n\te = e < %d ? %d : e;\n"
 				"\treturn ldexp%s((%s)1, -e);\n}\n#endif\n", nm->helper, s, nm->helper, s, low,
 				q, sp, inline_word(o), nm->helper, t, nm->helper, s, t, t, t, t, s, s, s, s, s, s, s, low, low, s, t);
+		if (precs[p].accurate_eval == (prec_id)p)
+			fprintf(out, "\n#ifndef %sscale_up%s_DEFINED\n#define %sscale_up%s_DEFINED\n"
+				"/* 2^-e, e the binary exponent of max(|a|, |b|, |c|) if it is negative\n"
+				"   (at least %d), else 1: it scales tiny positions up, exactly */\n"
+				"%s%s%s%sUNUSED %s %sscale_up%s(%s a, %s b, %s c)\n{\n"
+				"\t%s m = fabs%s(a) > fabs%s(b) ? fabs%s(a) : fabs%s(b);\n\tint e;\n"
+				"\tm = m > fabs%s(c) ? m : fabs%s(c);\n"
+				"\t(void)frexp%s(m, &e);\n\tif (e >= 0 || m == 0)\n\t\treturn 1;\n\te = e < %d ? %d : e;\n"
+				"\treturn ldexp%s((%s)1, -e);\n}\n#endif\n", nm->helper, s, nm->helper, s, low,
+				q, sp, inline_word(o), nm->helper, t, nm->helper, s, t, t, t, t, s, s, s, s, s, s, s, low, low, s, t);
 		if ((o->types >> p) & 1)
 			fprintf(out, "\n#ifndef %sfinite%s_DEFINED\n#define %sfinite%s_DEFINED\n"
 				"%s%s%s%sUNUSED int %sfinite%s(const %s *x, int n)\n{\n"

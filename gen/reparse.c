@@ -231,6 +231,8 @@ static int dd_helper(reader_t *rd, const char *op)
 			default: return tree_div(&rd->r, args[0], as_monomial(rd, args[1]));
 			}
 		}
+	if (strcmp(op, "div2_qd") == 0)
+		return arguments(rd, args, 2) ? tree_div(&rd->r, args[0], as_monomial(rd, args[1])) : -1;
 	if (strcmp(op, "neg") == 0)
 		return arguments(rd, args, 1) ? tree_neg(&rd->r, args[0]) : -1;
 	if (strcmp(op, "round") == 0)
@@ -274,11 +276,17 @@ static int call(reader_t *rd, const char *name)
 		return arguments(rd, args, 2) ? root_of(rd, "hypot", args[0], args[1]) : -1;
 	if (strcmp(base, "sin") == 0 || strcmp(base, "cos") == 0)
 		return arguments(rd, args, 1) ? sin_cos(rd, base[0], args[0]) : -1;
-	if (strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "scale") == 0) {
-		int i;
+	if (strcmp(base, "fabs") == 0)
+		return arguments(rd, args, 1) ? tree_call(&rd->r, "fabs", args[0], -1) : -1;
+	if (strcmp(base, "fmax") == 0)
+		return arguments(rd, args, 2) ? tree_call2(&rd->r, "fmax", args[0], args[1]) : -1;
+	if (strncmp(base, p->helper, nh) == 0 && (strcmp(base + nh, "scale") == 0 || strcmp(base + nh, "scale_up") == 0)) {
+		int i, up = strcmp(base + nh, "scale_up") == 0;
 		if (!arguments(rd, args, 3))
 			return -1;
-		i = printed_call(rd, N_SCALE, NULL, args[0], args[1], args[2]);
+		i = printed_call(rd, N_SCALE, up ? "up" : NULL, args[0], args[1], args[2]);
+		if (i >= 0 && !up && rd->p->t->n[i].text)
+			return fail(rd, "scale printed for scale_up");
 		if (i < 0)
 			return fail(rd, "a scale of arguments the printed tree does not scale");
 		{
@@ -287,7 +295,8 @@ static int call(reader_t *rd, const char *name)
 			for (int x = 0; v && v->num->n == 1 && x < NVARS; x++)
 				if (v->num->t[0].m.e[x])
 					var = x;
-			return tree_scale(&rd->r, args[0], args[1], args[2], var);
+			return up ? tree_scale_up(&rd->r, args[0], args[1], args[2], var)
+				  : tree_scale(&rd->r, args[0], args[1], args[2], var);
 		}
 	}
 	return fail(rd, "unknown function %s", name);

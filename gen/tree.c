@@ -258,10 +258,25 @@ int tree_call_valued(tree_t *t, const char *fn, int a, int b, rat_srcptr value)
 	return id;
 }
 
+int tree_call2(tree_t *t, const char *fn, int a, int b)
+{
+	return intern(t, N_CALL2, a, b, -1, fn, NULL);
+}
+
 int tree_call_declared(tree_t *t, const char *fn, int a, rat_srcptr value)
 {
 	int id = intern(t, N_CALL, a, -1, -1, fn, NULL);
 	declare_checked(t, id, value, 0);
+	return id;
+}
+
+int tree_scale_up(tree_t *t, int a, int b, int c, int var)
+{
+	int id = intern(t, N_SCALE, a, b, c, "up", NULL);
+	if (!t->v[id].known) {
+		rat_set_var(t->v[id].value, var);
+		t->v[id].known = 1;
+	}
 	return id;
 }
 
@@ -450,6 +465,15 @@ static void print_dd_node(FILE *out, print_ctx_t *p, const node_t *n)
 		}
 		return;
 	case N_ADD: case N_SUB: case N_MUL: case N_DIV:
+		if (n->op == N_DIV && p->t->n[b].op == N_SCALE && is_dd(p, a)) {
+			/* by a power of two: exact, part by part */
+			fprintf(out, "%s_div2_qd(", p->dd);
+			print_dd_operand(out, p, a);
+			fputs(", ", out);
+			print_dd_operand(out, p, b);
+			fputc(')', out);
+			return;
+		}
 		/* plain first is written second where the operation commutes */
 		if ((n->op == N_ADD || n->op == N_MUL) && !is_dd(p, a) && is_dd(p, b)) {
 			int s = a;
@@ -555,7 +579,7 @@ static void print_node(FILE *out, print_ctx_t *p, int id, int top)
 		fputc(')', out);
 		break;
 	case N_SCALE:
-		fprintf(out, "%sscale%s(", p->helper, sfx);
+		fprintf(out, "%sscale%s%s(", p->helper, n->text ? "_up" : "", sfx);
 		print_operand(out, p, n->a, 0, 0);
 		fputs(", ", out);
 		print_operand(out, p, n->b, 0, 0);

@@ -63,12 +63,17 @@ int tree_neg(tree_t *t, int a);
 int tree_call(tree_t *t, const char *fn, int a, int var);
 /* sqrt or hypot whose result is declared to be value: checked as above. */
 int tree_call_valued(tree_t *t, const char *fn, int a, int b, rat_srcptr value);
+/* fn(a, b) with no value: fmax, where only the scale it feeds is used. */
+int tree_call2(tree_t *t, const char *fn, int a, int b);
 /* fn(a) whose value is declared, unchecked: for sin and cos, whose value is
    a symbol of its own (the caller has matched the argument). */
 int tree_call_declared(tree_t *t, const char *fn, int a, rat_srcptr value);
 /* The power of two that scales (a, b, c), whose value is the positive
    symbol var (sigma, tau): it must cancel from what is proved. */
 int tree_scale(tree_t *t, int a, int b, int c, int var);
+/* The same, but never below 1: it scales tiny positions up, and leaves the
+   others as they are (printed as the helper scale_up). */
+int tree_scale_up(tree_t *t, int a, int b, int c, int var);
 /* Declare a node's value to be the given expression (checked: it must
    equal the computed value); used to name L as l^2.  Returns the node. */
 int tree_declare(tree_t *t, int node, rat_srcptr value);

@@ -23,6 +23,7 @@ static const struct {
 	[V_sigma] = {"sigma", "\\sigma"},
 	[V_t] = {"t", "t"},
 	[V_tau] = {"tau", "\\tau"},
+	[V_kappa] = {"kappa", "\\kappa"},
 };
 
 const char *var_name(int var)

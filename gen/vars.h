@@ -21,6 +21,7 @@ enum var {
 	V_sigma,                /* a power of two that scales <u,v,w> */
 	V_t,                    /* a parameter along the line: P1 + t <u,v,w> */
 	V_tau,                  /* a second power of two that scales <u,v,w> */
+	V_kappa,                /* a power of two that scales tiny positions up */
 	NVARS
 };
 

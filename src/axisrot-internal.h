@@ -46,6 +46,38 @@ static inline long double axisrot__scalel(long double u, long double v, long dou
 	return ldexpl(1, -e);
 }
 
+/* 2^-e for e the binary exponent of max(|a|,|b|,|c|) if it is negative
+   (at least -1020), else 1: scales positions below 1 up, exactly, so that
+   what they make in double-word arithmetic stays out of the subnormal
+   range, and leaves the others. */
+static inline double axisrot__scale_up(double a, double b, double c)
+{
+	double m = fabs(a) > fabs(b) ? fabs(a) : fabs(b), s;
+	uint64_t bits;
+	int e;
+	m = m > fabs(c) ? m : fabs(c);
+	memcpy(&bits, &m, sizeof bits);
+	e = (int)((bits >> 52) & 0x7ff) - 1022;    /* frexp's exponent; subnormals: -1022 */
+	if (e >= 0 || m == 0)
+		return 1;
+	e = e < -1020 ? -1020 : e;
+	bits = (uint64_t)(1023 - e) << 52;
+	memcpy(&s, &bits, sizeof s);
+	return s;
+}
+
+static inline long double axisrot__scale_upl(long double a, long double b, long double c)
+{
+	long double m = fabsl(a) > fabsl(b) ? fabsl(a) : fabsl(b);
+	int e;
+	m = m > fabsl(c) ? m : fabsl(c);
+	(void)frexpl(m, &e);
+	if (e >= 0 || m == 0)
+		return 1;
+	e = e < -16380 ? -16380 : e;
+	return ldexpl(1, -e);
+}
+
 /* The batch functions and the double-word ones are compiled for the CPU
    they run on: AVX-512 (x86-64 v4) and AVX2 with FMA (v3) where the CPU
    has them, chosen at load time.  The double-word products are one fma

@@ -68,6 +68,12 @@ axisrot__dd_INLINE axisrot__dd axisrot__dd_add_qq(axisrot__dd x, axisrot__dd y)
 	return axisrot__dd_make(s.hi, s.lo + (x.lo + y.lo));
 }
 
+/* x / p for p a power of two: exact but for underflow */
+axisrot__dd_INLINE axisrot__dd axisrot__dd_div2_qd(axisrot__dd x, double p)
+{
+	return axisrot__dd_make(x.hi / p, x.lo / p);
+}
+
 axisrot__dd_INLINE axisrot__dd axisrot__dd_neg(axisrot__dd x)
 {
 	return axisrot__dd_make(-x.hi, -x.lo);
@@ -97,6 +103,8 @@ axisrot__dd_INLINE axisrot__dd axisrot__dd_sub_qq(axisrot__dd x, axisrot__dd y)
 axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_dd(double a, double b)
 {
 	double p = a * b;
+	if (!(fabs(p) >= (DBL_MIN * 81129638414606681695789005144064.0)))    /* see the split's version */
+		return axisrot__dd_make(p, 0);
 	return axisrot__dd_make(p, fma(a, b, -p));
 }
 #else
@@ -112,10 +120,18 @@ axisrot__dd_INLINE axisrot__dd axisrot__dd_split(double a)
 }
 
 /* Dekker's exact product, where fma is not an instruction: the same result */
+/* The exact product; below 2^(2p) times the least normal, where its
+   error or the split's partial products could be subnormal and fma and
+   the split would not agree, the rounded product alone, so that every
+   build gives the same bits (such products are far below an ulp of
+   anything the rotations compute from them). */
 axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_dd(double a, double b)
 {
-	axisrot__dd x = axisrot__dd_split(a), y = axisrot__dd_split(b);
+	axisrot__dd x, y;
 	double p = a * b;
+	if (!(fabs(p) >= (DBL_MIN * 81129638414606681695789005144064.0)))
+		return axisrot__dd_make(p, 0);
+	x = axisrot__dd_split(a), y = axisrot__dd_split(b);
 	return axisrot__dd_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);
 }
 #endif
@@ -324,38 +340,42 @@ AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, doub
 	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
 	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const double t10 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t10);
+	const double sp = axisrot__scale_up(a, b, c);
+	const double t10 = a * sp;
+	const double t11 = b * sp;
+	const double t12 = c * sp;
+	const double t13 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t13);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t11 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t11);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t11);
+	const axisrot__dd t14 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t14);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t14);
 	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
 	const axisrot__dd St = axisrot__dd_div_qq(S, l);
-	const axisrot__dd t12 = axisrot__dd_add_qq(t7, t8);
-	const axisrot__dd t13 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t4));
-	const axisrot__dd t14 = axisrot__dd_mul_qd(St, t5);
-	const axisrot__dd t15 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t5));
-	const axisrot__dd t16 = axisrot__dd_mul_qd(St, t4);
-	const axisrot__dd t17 = axisrot__dd_mul_dd(b, t4);
-	const axisrot__dd t18 = axisrot__dd_mul_dd(c, t5);
-	const axisrot__dd t19 = axisrot__dd_add_qq(t6, t8);
-	const axisrot__dd t20 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t4, t5));
-	const axisrot__dd t21 = axisrot__dd_mul_qd(St, t3);
-	const axisrot__dd t22 = axisrot__dd_mul_dd(a, t3);
-	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t12)));
-	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t13, t14));
-	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t15, t16));
-	m[0][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t12, a), axisrot__dd_mul_qd(axisrot__dd_add_qq(t17, t18), t3))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(b, t5), axisrot__dd_mul_dd(c, t4)))));
-	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t13, t14));
-	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t19)));
-	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t20, t21));
-	m[1][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t19, b), axisrot__dd_mul_qd(axisrot__dd_add_qq(t18, t22), t4))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(c, t3), axisrot__dd_mul_dd(a, t5)))));
-	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t15, t16));
-	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t20, t21));
+	const axisrot__dd t15 = axisrot__dd_add_qq(t7, t8);
+	const axisrot__dd t16 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t4));
+	const axisrot__dd t17 = axisrot__dd_mul_qd(St, t5);
+	const axisrot__dd t18 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t5));
+	const axisrot__dd t19 = axisrot__dd_mul_qd(St, t4);
+	const axisrot__dd t20 = axisrot__dd_mul_dd(t4, t11);
+	const axisrot__dd t21 = axisrot__dd_mul_dd(t5, t12);
+	const axisrot__dd t22 = axisrot__dd_add_qq(t6, t8);
+	const axisrot__dd t23 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t4, t5));
+	const axisrot__dd t24 = axisrot__dd_mul_qd(St, t3);
+	const axisrot__dd t25 = axisrot__dd_mul_dd(t3, t10);
+	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t15)));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t16, t17));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t18, t19));
+	m[0][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t15, t10), axisrot__dd_mul_qd(axisrot__dd_add_qq(t20, t21), t3))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(t5, t11), axisrot__dd_mul_dd(t4, t12)))), sp));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t16, t17));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t22)));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t23, t24));
+	m[1][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t22, t11), axisrot__dd_mul_qd(axisrot__dd_add_qq(t21, t25), t4))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(t3, t12), axisrot__dd_mul_dd(t5, t10)))), sp));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t18, t19));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t23, t24));
 	m[2][2] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(t9, Kt)));
-	m[2][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t9, c), axisrot__dd_mul_qd(axisrot__dd_add_qq(t17, t22), t5))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(a, t4), axisrot__dd_mul_dd(b, t3)))));
+	m[2][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t9, t12), axisrot__dd_mul_qd(axisrot__dd_add_qq(t20, t25), t5))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(t4, t10), axisrot__dd_mul_dd(t3, t11)))), sp));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -434,38 +454,42 @@ AXISROT__CLONES void axisrot_line_matrix_unit(double m[4][4], double a, double b
 	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
 	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
-	const double t4 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t4);
+	const double sp = axisrot__scale_up(a, b, c);
+	const double t4 = a * sp;
+	const double t5 = b * sp;
+	const double t6 = c * sp;
+	const double t7 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t7);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t5 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t5);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t5);
+	const axisrot__dd t8 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t8);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t8);
 	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
 	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
-	const axisrot__dd t6 = axisrot__dd_add_qq(t1, t2);
-	const axisrot__dd t7 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, v));
-	const axisrot__dd t8 = axisrot__dd_mul_qd(St, w);
-	const axisrot__dd t9 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, w));
-	const axisrot__dd t10 = axisrot__dd_mul_qd(St, v);
-	const axisrot__dd t11 = axisrot__dd_mul_dd(b, v);
-	const axisrot__dd t12 = axisrot__dd_mul_dd(c, w);
-	const axisrot__dd t13 = axisrot__dd_add_qq(t0, t2);
-	const axisrot__dd t14 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(v, w));
-	const axisrot__dd t15 = axisrot__dd_mul_qd(St, u);
-	const axisrot__dd t16 = axisrot__dd_mul_dd(a, u);
-	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t6)));
-	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t7, t8));
-	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t9, t10));
-	m[0][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t6, a), axisrot__dd_mul_qd(axisrot__dd_add_qq(t11, t12), u))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(b, w), axisrot__dd_mul_dd(c, v)))));
-	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t7, t8));
-	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t13)));
-	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t14, t15));
-	m[1][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t13, b), axisrot__dd_mul_qd(axisrot__dd_add_qq(t12, t16), v))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(c, u), axisrot__dd_mul_dd(a, w)))));
-	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t9, t10));
-	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t14, t15));
+	const axisrot__dd t9 = axisrot__dd_add_qq(t1, t2);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, v));
+	const axisrot__dd t11 = axisrot__dd_mul_qd(St, w);
+	const axisrot__dd t12 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, w));
+	const axisrot__dd t13 = axisrot__dd_mul_qd(St, v);
+	const axisrot__dd t14 = axisrot__dd_mul_dd(v, t5);
+	const axisrot__dd t15 = axisrot__dd_mul_dd(w, t6);
+	const axisrot__dd t16 = axisrot__dd_add_qq(t0, t2);
+	const axisrot__dd t17 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(v, w));
+	const axisrot__dd t18 = axisrot__dd_mul_qd(St, u);
+	const axisrot__dd t19 = axisrot__dd_mul_dd(u, t4);
+	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t9)));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t10, t11));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t12, t13));
+	m[0][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t9, t4), axisrot__dd_mul_qd(axisrot__dd_add_qq(t14, t15), u))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(w, t5), axisrot__dd_mul_dd(v, t6)))), sp));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t10, t11));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t16)));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t17, t18));
+	m[1][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t16, t5), axisrot__dd_mul_qd(axisrot__dd_add_qq(t15, t19), v))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(u, t6), axisrot__dd_mul_dd(w, t4)))), sp));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t12, t13));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t17, t18));
 	m[2][2] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(t3, Kt)));
-	m[2][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t3, c), axisrot__dd_mul_qd(axisrot__dd_add_qq(t11, t16), w))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(a, v), axisrot__dd_mul_dd(b, u)))));
+	m[2][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t3, t6), axisrot__dd_mul_qd(axisrot__dd_add_qq(t14, t19), w))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(v, t4), axisrot__dd_mul_dd(u, t5)))), sp));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -542,27 +566,31 @@ AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z
 	const axisrot__dd t7 = axisrot__dd_mul_dd(t5, t5);
 	const axisrot__dd L = axisrot__dd_add_qq(t7, axisrot__dd_add_qq(axisrot__dd_mul_dd(t3, t3), t6));
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const axisrot__dd X = axisrot__dd_sub_dd(x, a);
-	const axisrot__dd Y = axisrot__dd_sub_dd(y, b);
-	const axisrot__dd Z = axisrot__dd_sub_dd(z, c);
-	const double t8 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t8);
+	const double sp = axisrot__scale_up(fmax(fabs(x), fabs(a)), fmax(fabs(y), fabs(b)), fmax(fabs(z), fabs(c)));
+	const double t8 = x * sp;
+	const double t9 = y * sp;
+	const double t10 = z * sp;
+	const axisrot__dd X = axisrot__dd_sub_dd(t8, (a * sp));
+	const axisrot__dd Y = axisrot__dd_sub_dd(t9, (b * sp));
+	const axisrot__dd Z = axisrot__dd_sub_dd(t10, (c * sp));
+	const double t11 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t11);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t9 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t9);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t9);
+	const axisrot__dd t12 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t12);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t12);
 	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
 	const axisrot__dd St = axisrot__dd_div_qq(S, l);
-	const axisrot__dd t10 = axisrot__dd_mul_qd(Z, t4);
-	const axisrot__dd t11 = axisrot__dd_mul_qd(Y, t5);
-	const axisrot__dd t12 = axisrot__dd_sub_qq(t10, t11);
-	const axisrot__dd t13 = axisrot__dd_mul_qd(Y, t3);
-	const axisrot__dd t14 = axisrot__dd_mul_qd(X, t4);
-	const axisrot__dd t15 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(X, t5), axisrot__dd_mul_qd(Z, t3));
-	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(Y, t4), axisrot__dd_mul_qd(Z, t5)), t3), axisrot__dd_mul_qq(X, axisrot__dd_add_qq(t6, t7)))), axisrot__dd_mul_qq(St, t12)), x));
-	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t14, t13), t3), axisrot__dd_mul_qd(t12, t5))), axisrot__dd_mul_qq(St, t15)), y));
-	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(t15, t3), axisrot__dd_mul_qd(axisrot__dd_sub_qq(t11, t10), t4))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(t13, t14))), z));
+	const axisrot__dd t13 = axisrot__dd_mul_qd(Z, t4);
+	const axisrot__dd t14 = axisrot__dd_mul_qd(Y, t5);
+	const axisrot__dd t15 = axisrot__dd_sub_qq(t13, t14);
+	const axisrot__dd t16 = axisrot__dd_mul_qd(Y, t3);
+	const axisrot__dd t17 = axisrot__dd_mul_qd(X, t4);
+	const axisrot__dd t18 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(X, t5), axisrot__dd_mul_qd(Z, t3));
+	p[0] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(Y, t4), axisrot__dd_mul_qd(Z, t5)), t3), axisrot__dd_mul_qq(X, axisrot__dd_add_qq(t6, t7)))), axisrot__dd_mul_qq(St, t15)), t8), sp));
+	p[1] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t17, t16), t3), axisrot__dd_mul_qd(t15, t5))), axisrot__dd_mul_qq(St, t18)), t9), sp));
+	p[2] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(t18, t3), axisrot__dd_mul_qd(axisrot__dd_sub_qq(t14, t13), t4))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(t16, t17))), t10), sp));
 	return AXISROT_OK;
 }
 
@@ -620,27 +648,31 @@ AXISROT__CLONES void axisrot_line_point_unit(double p[3], double x, double y, do
 	const axisrot__dd t1 = axisrot__dd_mul_dd(w, w);
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t1, axisrot__dd_add_qq(axisrot__dd_mul_dd(u, u), t0)), 1.0);
 	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
-	const axisrot__dd X = axisrot__dd_sub_dd(x, a);
-	const axisrot__dd Y = axisrot__dd_sub_dd(y, b);
-	const axisrot__dd Z = axisrot__dd_sub_dd(z, c);
-	const double t2 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t2);
+	const double sp = axisrot__scale_up(fmax(fabs(x), fabs(a)), fmax(fabs(y), fabs(b)), fmax(fabs(z), fabs(c)));
+	const double t2 = x * sp;
+	const double t3 = y * sp;
+	const double t4 = z * sp;
+	const axisrot__dd X = axisrot__dd_sub_dd(t2, (a * sp));
+	const axisrot__dd Y = axisrot__dd_sub_dd(t3, (b * sp));
+	const axisrot__dd Z = axisrot__dd_sub_dd(t4, (c * sp));
+	const double t5 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t5);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t3 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t3);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t3);
+	const axisrot__dd t6 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t6);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t6);
 	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
 	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
-	const axisrot__dd t4 = axisrot__dd_mul_qd(Z, v);
-	const axisrot__dd t5 = axisrot__dd_mul_qd(Y, w);
-	const axisrot__dd t6 = axisrot__dd_sub_qq(t4, t5);
-	const axisrot__dd t7 = axisrot__dd_mul_qd(Y, u);
-	const axisrot__dd t8 = axisrot__dd_mul_qd(X, v);
-	const axisrot__dd t9 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(X, w), axisrot__dd_mul_qd(Z, u));
-	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(Y, v), axisrot__dd_mul_qd(Z, w)), u), axisrot__dd_mul_qq(X, axisrot__dd_add_qq(t0, t1)))), axisrot__dd_mul_qq(St, t6)), x));
-	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t8, t7), u), axisrot__dd_mul_qd(t6, w))), axisrot__dd_mul_qq(St, t9)), y));
-	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(t9, u), axisrot__dd_mul_qd(axisrot__dd_sub_qq(t5, t4), v))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(t7, t8))), z));
+	const axisrot__dd t7 = axisrot__dd_mul_qd(Z, v);
+	const axisrot__dd t8 = axisrot__dd_mul_qd(Y, w);
+	const axisrot__dd t9 = axisrot__dd_sub_qq(t7, t8);
+	const axisrot__dd t10 = axisrot__dd_mul_qd(Y, u);
+	const axisrot__dd t11 = axisrot__dd_mul_qd(X, v);
+	const axisrot__dd t12 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(X, w), axisrot__dd_mul_qd(Z, u));
+	p[0] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(Y, v), axisrot__dd_mul_qd(Z, w)), u), axisrot__dd_mul_qq(X, axisrot__dd_add_qq(t0, t1)))), axisrot__dd_mul_qq(St, t9)), t2), sp));
+	p[1] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t11, t10), u), axisrot__dd_mul_qd(t9, w))), axisrot__dd_mul_qq(St, t12)), t3), sp));
+	p[2] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(t12, u), axisrot__dd_mul_qd(axisrot__dd_sub_qq(t8, t7), v))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(t10, t11))), t4), sp));
 }
 
 /* axisrot_paper_line_point_unit -- paper style.
@@ -863,21 +895,25 @@ AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z
 	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
 	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const double t10 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t10);
+	const double sp = axisrot__scale_up(x, y, z);
+	const double t10 = x * sp;
+	const double t11 = y * sp;
+	const double t12 = z * sp;
+	const double t13 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t13);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t11 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t11);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t11);
+	const axisrot__dd t14 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t14);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t14);
 	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
 	const axisrot__dd St = axisrot__dd_div_qq(S, l);
-	const axisrot__dd t12 = axisrot__dd_mul_dd(y, t4);
-	const axisrot__dd t13 = axisrot__dd_mul_dd(z, t5);
-	const axisrot__dd t14 = axisrot__dd_mul_dd(x, t3);
-	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t12, t13), t3), axisrot__dd_mul_qd(axisrot__dd_add_qq(t7, t8), x))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(z, t4), axisrot__dd_mul_dd(y, t5)))), x));
-	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t13, t14), t4), axisrot__dd_mul_qd(axisrot__dd_add_qq(t6, t8), y))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(x, t5), axisrot__dd_mul_dd(z, t3)))), y));
-	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t12, t14), t5), axisrot__dd_mul_qd(t9, z))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(y, t3), axisrot__dd_mul_dd(x, t4)))), z));
+	const axisrot__dd t15 = axisrot__dd_mul_dd(t4, t11);
+	const axisrot__dd t16 = axisrot__dd_mul_dd(t5, t12);
+	const axisrot__dd t17 = axisrot__dd_mul_dd(t3, t10);
+	p[0] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t15, t16), t3), axisrot__dd_mul_qd(axisrot__dd_add_qq(t7, t8), t10))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(t4, t12), axisrot__dd_mul_dd(t5, t11)))), t10), sp));
+	p[1] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t16, t17), t4), axisrot__dd_mul_qd(axisrot__dd_add_qq(t6, t8), t11))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(t5, t10), axisrot__dd_mul_dd(t3, t12)))), t11), sp));
+	p[2] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t15, t17), t5), axisrot__dd_mul_qd(t9, t12))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(t3, t11), axisrot__dd_mul_dd(t4, t10)))), t12), sp));
 	return AXISROT_OK;
 }
 
@@ -926,21 +962,25 @@ AXISROT__CLONES void axisrot_axis_point_unit(double p[3], double x, double y, do
 	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
 	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
-	const double t4 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t4);
+	const double sp = axisrot__scale_up(x, y, z);
+	const double t4 = x * sp;
+	const double t5 = y * sp;
+	const double t6 = z * sp;
+	const double t7 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t7);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t5 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t5);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t5);
+	const axisrot__dd t8 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t8);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t8);
 	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
 	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
-	const axisrot__dd t6 = axisrot__dd_mul_dd(y, v);
-	const axisrot__dd t7 = axisrot__dd_mul_dd(z, w);
-	const axisrot__dd t8 = axisrot__dd_mul_dd(x, u);
-	p[0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t6, t7), u), axisrot__dd_mul_qd(axisrot__dd_add_qq(t1, t2), x))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(z, v), axisrot__dd_mul_dd(y, w)))), x));
-	p[1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t7, t8), v), axisrot__dd_mul_qd(axisrot__dd_add_qq(t0, t2), y))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(x, w), axisrot__dd_mul_dd(z, u)))), y));
-	p[2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t6, t8), w), axisrot__dd_mul_qd(t3, z))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(y, u), axisrot__dd_mul_dd(x, v)))), z));
+	const axisrot__dd t9 = axisrot__dd_mul_dd(v, t5);
+	const axisrot__dd t10 = axisrot__dd_mul_dd(w, t6);
+	const axisrot__dd t11 = axisrot__dd_mul_dd(u, t4);
+	p[0] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t9, t10), u), axisrot__dd_mul_qd(axisrot__dd_add_qq(t1, t2), t4))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(v, t6), axisrot__dd_mul_dd(w, t5)))), t4), sp));
+	p[1] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t10, t11), v), axisrot__dd_mul_qd(axisrot__dd_add_qq(t0, t2), t5))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(w, t4), axisrot__dd_mul_dd(u, t6)))), t5), sp));
+	p[2] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t9, t11), w), axisrot__dd_mul_qd(t3, t6))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(u, t5), axisrot__dd_mul_dd(v, t4)))), t6), sp));
 }
 
 /* axisrot_paper_axis_point_unit -- paper style.
@@ -990,38 +1030,42 @@ AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
 	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
 	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const double t10 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t10);
+	const double sp = axisrot__scale_up(a, b, c);
+	const double t10 = a * sp;
+	const double t11 = b * sp;
+	const double t12 = c * sp;
+	const double t13 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t13);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t11 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t11);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t11);
+	const axisrot__dd t14 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t14);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t14);
 	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
 	const axisrot__dd St = axisrot__dd_div_qq(S, l);
-	const axisrot__dd t12 = axisrot__dd_add_qq(t7, t8);
-	const axisrot__dd t13 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_qq(t3, t4));
-	const axisrot__dd t14 = axisrot__dd_mul_qq(t5, St);
-	const axisrot__dd t15 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_qq(t3, t5));
-	const axisrot__dd t16 = axisrot__dd_mul_qq(t4, St);
-	const axisrot__dd t17 = axisrot__dd_mul_qd(t4, b);
-	const axisrot__dd t18 = axisrot__dd_mul_qd(t5, c);
-	const axisrot__dd t19 = axisrot__dd_add_qq(t6, t8);
-	const axisrot__dd t20 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_qq(t4, t5));
-	const axisrot__dd t21 = axisrot__dd_mul_qq(t3, St);
-	const axisrot__dd t22 = axisrot__dd_mul_qd(t3, a);
-	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t12)));
-	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t13, t14));
-	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t15, t16));
-	m[0][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t12, a), axisrot__dd_mul_qq(t3, axisrot__dd_add_qq(t17, t18)))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t5, b), axisrot__dd_mul_qd(t4, c)))));
-	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t13, t14));
-	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t19)));
-	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t20, t21));
-	m[1][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t19, b), axisrot__dd_mul_qq(t4, axisrot__dd_add_qq(t18, t22)))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t3, c), axisrot__dd_mul_qd(t5, a)))));
-	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t15, t16));
-	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t20, t21));
+	const axisrot__dd t15 = axisrot__dd_add_qq(t7, t8);
+	const axisrot__dd t16 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_qq(t3, t4));
+	const axisrot__dd t17 = axisrot__dd_mul_qq(t5, St);
+	const axisrot__dd t18 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_qq(t3, t5));
+	const axisrot__dd t19 = axisrot__dd_mul_qq(t4, St);
+	const axisrot__dd t20 = axisrot__dd_mul_qd(t4, t11);
+	const axisrot__dd t21 = axisrot__dd_mul_qd(t5, t12);
+	const axisrot__dd t22 = axisrot__dd_add_qq(t6, t8);
+	const axisrot__dd t23 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_qq(t4, t5));
+	const axisrot__dd t24 = axisrot__dd_mul_qq(t3, St);
+	const axisrot__dd t25 = axisrot__dd_mul_qd(t3, t10);
+	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t15)));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t16, t17));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t18, t19));
+	m[0][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t15, t10), axisrot__dd_mul_qq(t3, axisrot__dd_add_qq(t20, t21)))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t5, t11), axisrot__dd_mul_qd(t4, t12)))), sp));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t16, t17));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t22)));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t23, t24));
+	m[1][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t22, t11), axisrot__dd_mul_qq(t4, axisrot__dd_add_qq(t21, t25)))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t3, t12), axisrot__dd_mul_qd(t5, t10)))), sp));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t18, t19));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t23, t24));
 	m[2][2] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(t9, Kt)));
-	m[2][3] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t9, c), axisrot__dd_mul_qq(t5, axisrot__dd_add_qq(t17, t22)))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t4, a), axisrot__dd_mul_qd(t3, b)))));
+	m[2][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t9, t12), axisrot__dd_mul_qq(t5, axisrot__dd_add_qq(t20, t25)))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t4, t10), axisrot__dd_mul_qd(t3, t11)))), sp));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;

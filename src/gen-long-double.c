@@ -68,6 +68,12 @@ axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_add_qq(axisrot__ddl x, axisrot__dd
 	return axisrot__ddl_make(s.hi, s.lo + (x.lo + y.lo));
 }
 
+/* x / p for p a power of two: exact but for underflow */
+axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_div2_qd(axisrot__ddl x, long double p)
+{
+	return axisrot__ddl_make(x.hi / p, x.lo / p);
+}
+
 axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_neg(axisrot__ddl x)
 {
 	return axisrot__ddl_make(-x.hi, -x.lo);
@@ -97,6 +103,8 @@ axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_sub_qq(axisrot__ddl x, axisrot__dd
 axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_mul_dd(long double a, long double b)
 {
 	long double p = a * b;
+	if (!(fabsl(p) >= (LDBL_MIN * 340282366920938463463374607431768211456.0L)))    /* see the split's version */
+		return axisrot__ddl_make(p, 0);
 	return axisrot__ddl_make(p, fmal(a, b, -p));
 }
 #else
@@ -112,10 +120,18 @@ axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_split(long double a)
 }
 
 /* Dekker's exact product, where fma is not an instruction: the same result */
+/* The exact product; below 2^(2p) times the least normal, where its
+   error or the split's partial products could be subnormal and fma and
+   the split would not agree, the rounded product alone, so that every
+   build gives the same bits (such products are far below an ulp of
+   anything the rotations compute from them). */
 axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_mul_dd(long double a, long double b)
 {
-	axisrot__ddl x = axisrot__ddl_split(a), y = axisrot__ddl_split(b);
+	axisrot__ddl x, y;
 	long double p = a * b;
+	if (!(fabsl(p) >= (LDBL_MIN * 340282366920938463463374607431768211456.0L)))
+		return axisrot__ddl_make(p, 0);
+	x = axisrot__ddl_split(a), y = axisrot__ddl_split(b);
 	return axisrot__ddl_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);
 }
 #endif
@@ -404,38 +420,42 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 	const axisrot__ddl t9 = axisrot__ddl_add_qq(t6, t7);
 	const axisrot__ddl L = axisrot__ddl_add_qq(t8, t9);
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const long double t10 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t10);
+	const long double sp = axisrot__scale_upl(a, b, c);
+	const long double t10 = a * sp;
+	const long double t11 = b * sp;
+	const long double t12 = c * sp;
+	const long double t13 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t13);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t11 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t11);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t11);
+	const axisrot__ddl t14 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t14);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t14);
 	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
 	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
-	const axisrot__ddl t12 = axisrot__ddl_add_qq(t7, t8);
-	const axisrot__ddl t13 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t4));
-	const axisrot__ddl t14 = axisrot__ddl_mul_qd(St, t5);
-	const axisrot__ddl t15 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t5));
-	const axisrot__ddl t16 = axisrot__ddl_mul_qd(St, t4);
-	const axisrot__ddl t17 = axisrot__ddl_mul_dd(b, t4);
-	const axisrot__ddl t18 = axisrot__ddl_mul_dd(c, t5);
-	const axisrot__ddl t19 = axisrot__ddl_add_qq(t6, t8);
-	const axisrot__ddl t20 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t4, t5));
-	const axisrot__ddl t21 = axisrot__ddl_mul_qd(St, t3);
-	const axisrot__ddl t22 = axisrot__ddl_mul_dd(a, t3);
-	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t12)));
-	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t13, t14));
-	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t15, t16));
-	m[0][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t12, a), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t17, t18), t3))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(b, t5), axisrot__ddl_mul_dd(c, t4)))));
-	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t13, t14));
-	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t19)));
-	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t20, t21));
-	m[1][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t19, b), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t18, t22), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(c, t3), axisrot__ddl_mul_dd(a, t5)))));
-	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t15, t16));
-	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t20, t21));
+	const axisrot__ddl t15 = axisrot__ddl_add_qq(t7, t8);
+	const axisrot__ddl t16 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t4));
+	const axisrot__ddl t17 = axisrot__ddl_mul_qd(St, t5);
+	const axisrot__ddl t18 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t5));
+	const axisrot__ddl t19 = axisrot__ddl_mul_qd(St, t4);
+	const axisrot__ddl t20 = axisrot__ddl_mul_dd(t4, t11);
+	const axisrot__ddl t21 = axisrot__ddl_mul_dd(t5, t12);
+	const axisrot__ddl t22 = axisrot__ddl_add_qq(t6, t8);
+	const axisrot__ddl t23 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t4, t5));
+	const axisrot__ddl t24 = axisrot__ddl_mul_qd(St, t3);
+	const axisrot__ddl t25 = axisrot__ddl_mul_dd(t3, t10);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t15)));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t16, t17));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t18, t19));
+	m[0][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t15, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t20, t21), t3))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t5, t11), axisrot__ddl_mul_dd(t4, t12)))), sp));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t16, t17));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t22)));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t23, t24));
+	m[1][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t22, t11), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t21, t25), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t3, t12), axisrot__ddl_mul_dd(t5, t10)))), sp));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t18, t19));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t23, t24));
 	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t9, Kt)));
-	m[2][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, c), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t17, t22), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(a, t4), axisrot__ddl_mul_dd(b, t3)))));
+	m[2][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t12), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t20, t25), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t4, t10), axisrot__ddl_mul_dd(t3, t11)))), sp));
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -516,38 +536,42 @@ void axisrot_line_matrix_unitl(long double m[4][4], long double a,
 	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
 	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const long double t4 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t4);
+	const long double sp = axisrot__scale_upl(a, b, c);
+	const long double t4 = a * sp;
+	const long double t5 = b * sp;
+	const long double t6 = c * sp;
+	const long double t7 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t7);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t5 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t5);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t5);
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t8);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t8);
 	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
 	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
-	const axisrot__ddl t6 = axisrot__ddl_add_qq(t1, t2);
-	const axisrot__ddl t7 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, v));
-	const axisrot__ddl t8 = axisrot__ddl_mul_qd(St, w);
-	const axisrot__ddl t9 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, w));
-	const axisrot__ddl t10 = axisrot__ddl_mul_qd(St, v);
-	const axisrot__ddl t11 = axisrot__ddl_mul_dd(b, v);
-	const axisrot__ddl t12 = axisrot__ddl_mul_dd(c, w);
-	const axisrot__ddl t13 = axisrot__ddl_add_qq(t0, t2);
-	const axisrot__ddl t14 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(v, w));
-	const axisrot__ddl t15 = axisrot__ddl_mul_qd(St, u);
-	const axisrot__ddl t16 = axisrot__ddl_mul_dd(a, u);
-	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t6)));
-	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t7, t8));
-	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t9, t10));
-	m[0][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t6, a), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t11, t12), u))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(b, w), axisrot__ddl_mul_dd(c, v)))));
-	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t7, t8));
-	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t13)));
-	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t14, t15));
-	m[1][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t13, b), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t12, t16), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(c, u), axisrot__ddl_mul_dd(a, w)))));
-	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t9, t10));
-	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t14, t15));
+	const axisrot__ddl t9 = axisrot__ddl_add_qq(t1, t2);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, v));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, w);
+	const axisrot__ddl t12 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, w));
+	const axisrot__ddl t13 = axisrot__ddl_mul_qd(St, v);
+	const axisrot__ddl t14 = axisrot__ddl_mul_dd(v, t5);
+	const axisrot__ddl t15 = axisrot__ddl_mul_dd(w, t6);
+	const axisrot__ddl t16 = axisrot__ddl_add_qq(t0, t2);
+	const axisrot__ddl t17 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(v, w));
+	const axisrot__ddl t18 = axisrot__ddl_mul_qd(St, u);
+	const axisrot__ddl t19 = axisrot__ddl_mul_dd(u, t4);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t9)));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t10, t11));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t12, t13));
+	m[0][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t14, t15), u))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(w, t5), axisrot__ddl_mul_dd(v, t6)))), sp));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t10, t11));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t16)));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t17, t18));
+	m[1][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t16, t5), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t15, t19), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(u, t6), axisrot__ddl_mul_dd(w, t4)))), sp));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t12, t13));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t17, t18));
 	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t3, Kt)));
-	m[2][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t3, c), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t11, t16), w))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(a, v), axisrot__ddl_mul_dd(b, u)))));
+	m[2][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t3, t6), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t14, t19), w))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(v, t4), axisrot__ddl_mul_dd(u, t5)))), sp));
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -625,27 +649,31 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
 	const axisrot__ddl t7 = axisrot__ddl_mul_dd(t5, t5);
 	const axisrot__ddl L = axisrot__ddl_add_qq(t7, axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t3, t3), t6));
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const axisrot__ddl X = axisrot__ddl_sub_dd(x, a);
-	const axisrot__ddl Y = axisrot__ddl_sub_dd(y, b);
-	const axisrot__ddl Z = axisrot__ddl_sub_dd(z, c);
-	const long double t8 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t8);
+	const long double sp = axisrot__scale_upl(fmaxl(fabsl(x), fabsl(a)), fmaxl(fabsl(y), fabsl(b)), fmaxl(fabsl(z), fabsl(c)));
+	const long double t8 = x * sp;
+	const long double t9 = y * sp;
+	const long double t10 = z * sp;
+	const axisrot__ddl X = axisrot__ddl_sub_dd(t8, (a * sp));
+	const axisrot__ddl Y = axisrot__ddl_sub_dd(t9, (b * sp));
+	const axisrot__ddl Z = axisrot__ddl_sub_dd(t10, (c * sp));
+	const long double t11 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t11);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t9 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t9);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t9);
+	const axisrot__ddl t12 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t12);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t12);
 	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
 	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
-	const axisrot__ddl t10 = axisrot__ddl_mul_qd(Z, t4);
-	const axisrot__ddl t11 = axisrot__ddl_mul_qd(Y, t5);
-	const axisrot__ddl t12 = axisrot__ddl_sub_qq(t10, t11);
-	const axisrot__ddl t13 = axisrot__ddl_mul_qd(Y, t3);
-	const axisrot__ddl t14 = axisrot__ddl_mul_qd(X, t4);
-	const axisrot__ddl t15 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, t5), axisrot__ddl_mul_qd(Z, t3));
-	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, t4), axisrot__ddl_mul_qd(Z, t5)), t3), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t6, t7)))), axisrot__ddl_mul_qq(St, t12)), x));
-	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t14, t13), t3), axisrot__ddl_mul_qd(t12, t5))), axisrot__ddl_mul_qq(St, t15)), y));
-	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t15, t3), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t11, t10), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t13, t14))), z));
+	const axisrot__ddl t13 = axisrot__ddl_mul_qd(Z, t4);
+	const axisrot__ddl t14 = axisrot__ddl_mul_qd(Y, t5);
+	const axisrot__ddl t15 = axisrot__ddl_sub_qq(t13, t14);
+	const axisrot__ddl t16 = axisrot__ddl_mul_qd(Y, t3);
+	const axisrot__ddl t17 = axisrot__ddl_mul_qd(X, t4);
+	const axisrot__ddl t18 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, t5), axisrot__ddl_mul_qd(Z, t3));
+	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, t4), axisrot__ddl_mul_qd(Z, t5)), t3), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t6, t7)))), axisrot__ddl_mul_qq(St, t15)), t8), sp));
+	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t17, t16), t3), axisrot__ddl_mul_qd(t15, t5))), axisrot__ddl_mul_qq(St, t18)), t9), sp));
+	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t18, t3), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t14, t13), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t16, t17))), t10), sp));
 	return AXISROT_OK;
 }
 
@@ -703,27 +731,31 @@ void axisrot_line_point_unitl(long double p[3], long double x, long double y,
 	const axisrot__ddl t1 = axisrot__ddl_mul_dd(w, w);
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t1, axisrot__ddl_add_qq(axisrot__ddl_mul_dd(u, u), t0)), 1.0L);
 	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const axisrot__ddl X = axisrot__ddl_sub_dd(x, a);
-	const axisrot__ddl Y = axisrot__ddl_sub_dd(y, b);
-	const axisrot__ddl Z = axisrot__ddl_sub_dd(z, c);
-	const long double t2 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t2);
+	const long double sp = axisrot__scale_upl(fmaxl(fabsl(x), fabsl(a)), fmaxl(fabsl(y), fabsl(b)), fmaxl(fabsl(z), fabsl(c)));
+	const long double t2 = x * sp;
+	const long double t3 = y * sp;
+	const long double t4 = z * sp;
+	const axisrot__ddl X = axisrot__ddl_sub_dd(t2, (a * sp));
+	const axisrot__ddl Y = axisrot__ddl_sub_dd(t3, (b * sp));
+	const axisrot__ddl Z = axisrot__ddl_sub_dd(t4, (c * sp));
+	const long double t5 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t5);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t3 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t3);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t3);
+	const axisrot__ddl t6 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t6);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t6);
 	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
 	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
-	const axisrot__ddl t4 = axisrot__ddl_mul_qd(Z, v);
-	const axisrot__ddl t5 = axisrot__ddl_mul_qd(Y, w);
-	const axisrot__ddl t6 = axisrot__ddl_sub_qq(t4, t5);
-	const axisrot__ddl t7 = axisrot__ddl_mul_qd(Y, u);
-	const axisrot__ddl t8 = axisrot__ddl_mul_qd(X, v);
-	const axisrot__ddl t9 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, w), axisrot__ddl_mul_qd(Z, u));
-	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, v), axisrot__ddl_mul_qd(Z, w)), u), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t0, t1)))), axisrot__ddl_mul_qq(St, t6)), x));
-	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t8, t7), u), axisrot__ddl_mul_qd(t6, w))), axisrot__ddl_mul_qq(St, t9)), y));
-	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t9, u), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t5, t4), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t7, t8))), z));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qd(Z, v);
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(Y, w);
+	const axisrot__ddl t9 = axisrot__ddl_sub_qq(t7, t8);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qd(Y, u);
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(X, v);
+	const axisrot__ddl t12 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, w), axisrot__ddl_mul_qd(Z, u));
+	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, v), axisrot__ddl_mul_qd(Z, w)), u), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t0, t1)))), axisrot__ddl_mul_qq(St, t9)), t2), sp));
+	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t11, t10), u), axisrot__ddl_mul_qd(t9, w))), axisrot__ddl_mul_qq(St, t12)), t3), sp));
+	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t12, u), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t8, t7), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t10, t11))), t4), sp));
 }
 
 /* axisrot_paper_line_point_unitl -- paper style.
@@ -948,21 +980,25 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
 	const axisrot__ddl t9 = axisrot__ddl_add_qq(t6, t7);
 	const axisrot__ddl L = axisrot__ddl_add_qq(t8, t9);
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const long double t10 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t10);
+	const long double sp = axisrot__scale_upl(x, y, z);
+	const long double t10 = x * sp;
+	const long double t11 = y * sp;
+	const long double t12 = z * sp;
+	const long double t13 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t13);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t11 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t11);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t11);
+	const axisrot__ddl t14 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t14);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t14);
 	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
 	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
-	const axisrot__ddl t12 = axisrot__ddl_mul_dd(y, t4);
-	const axisrot__ddl t13 = axisrot__ddl_mul_dd(z, t5);
-	const axisrot__ddl t14 = axisrot__ddl_mul_dd(x, t3);
-	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t12, t13), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), x))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(z, t4), axisrot__ddl_mul_dd(y, t5)))), x));
-	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t13, t14), t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t6, t8), y))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(x, t5), axisrot__ddl_mul_dd(z, t3)))), y));
-	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t12, t14), t5), axisrot__ddl_mul_qd(t9, z))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(y, t3), axisrot__ddl_mul_dd(x, t4)))), z));
+	const axisrot__ddl t15 = axisrot__ddl_mul_dd(t4, t11);
+	const axisrot__ddl t16 = axisrot__ddl_mul_dd(t5, t12);
+	const axisrot__ddl t17 = axisrot__ddl_mul_dd(t3, t10);
+	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t15, t16), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), t10))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t4, t12), axisrot__ddl_mul_dd(t5, t11)))), t10), sp));
+	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t16, t17), t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t6, t8), t11))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t5, t10), axisrot__ddl_mul_dd(t3, t12)))), t11), sp));
+	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t15, t17), t5), axisrot__ddl_mul_qd(t9, t12))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t3, t11), axisrot__ddl_mul_dd(t4, t10)))), t12), sp));
 	return AXISROT_OK;
 }
 
@@ -1013,21 +1049,25 @@ void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
 	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
 	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const long double t4 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t4);
+	const long double sp = axisrot__scale_upl(x, y, z);
+	const long double t4 = x * sp;
+	const long double t5 = y * sp;
+	const long double t6 = z * sp;
+	const long double t7 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t7);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t5 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t5);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t5);
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t8);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t8);
 	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
 	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
-	const axisrot__ddl t6 = axisrot__ddl_mul_dd(y, v);
-	const axisrot__ddl t7 = axisrot__ddl_mul_dd(z, w);
-	const axisrot__ddl t8 = axisrot__ddl_mul_dd(x, u);
-	p[0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t6, t7), u), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t1, t2), x))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(z, v), axisrot__ddl_mul_dd(y, w)))), x));
-	p[1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), v), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t0, t2), y))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(x, w), axisrot__ddl_mul_dd(z, u)))), y));
-	p[2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t6, t8), w), axisrot__ddl_mul_qd(t3, z))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(y, u), axisrot__ddl_mul_dd(x, v)))), z));
+	const axisrot__ddl t9 = axisrot__ddl_mul_dd(v, t5);
+	const axisrot__ddl t10 = axisrot__ddl_mul_dd(w, t6);
+	const axisrot__ddl t11 = axisrot__ddl_mul_dd(u, t4);
+	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t9, t10), u), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t1, t2), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(v, t6), axisrot__ddl_mul_dd(w, t5)))), t4), sp));
+	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t10, t11), v), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t0, t2), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(w, t4), axisrot__ddl_mul_dd(u, t6)))), t5), sp));
+	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t9, t11), w), axisrot__ddl_mul_qd(t3, t6))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(u, t5), axisrot__ddl_mul_dd(v, t4)))), t6), sp));
 }
 
 /* axisrot_paper_axis_point_unitl -- paper style.
@@ -1079,38 +1119,42 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a,
 	const axisrot__ddl t9 = axisrot__ddl_add_qq(t6, t7);
 	const axisrot__ddl L = axisrot__ddl_add_qq(t8, t9);
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const long double t10 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t10);
+	const long double sp = axisrot__scale_upl(a, b, c);
+	const long double t10 = a * sp;
+	const long double t11 = b * sp;
+	const long double t12 = c * sp;
+	const long double t13 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t13);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t11 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t11);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t11);
+	const axisrot__ddl t14 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t14);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t14);
 	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
 	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
-	const axisrot__ddl t12 = axisrot__ddl_add_qq(t7, t8);
-	const axisrot__ddl t13 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_qq(t3, t4));
-	const axisrot__ddl t14 = axisrot__ddl_mul_qq(t5, St);
-	const axisrot__ddl t15 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_qq(t3, t5));
-	const axisrot__ddl t16 = axisrot__ddl_mul_qq(t4, St);
-	const axisrot__ddl t17 = axisrot__ddl_mul_qd(t4, b);
-	const axisrot__ddl t18 = axisrot__ddl_mul_qd(t5, c);
-	const axisrot__ddl t19 = axisrot__ddl_add_qq(t6, t8);
-	const axisrot__ddl t20 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_qq(t4, t5));
-	const axisrot__ddl t21 = axisrot__ddl_mul_qq(t3, St);
-	const axisrot__ddl t22 = axisrot__ddl_mul_qd(t3, a);
-	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t12)));
-	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t13, t14));
-	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t15, t16));
-	m[0][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t12, a), axisrot__ddl_mul_qq(t3, axisrot__ddl_add_qq(t17, t18)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t5, b), axisrot__ddl_mul_qd(t4, c)))));
-	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t13, t14));
-	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t19)));
-	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t20, t21));
-	m[1][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t19, b), axisrot__ddl_mul_qq(t4, axisrot__ddl_add_qq(t18, t22)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t3, c), axisrot__ddl_mul_qd(t5, a)))));
-	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t15, t16));
-	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t20, t21));
+	const axisrot__ddl t15 = axisrot__ddl_add_qq(t7, t8);
+	const axisrot__ddl t16 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_qq(t3, t4));
+	const axisrot__ddl t17 = axisrot__ddl_mul_qq(t5, St);
+	const axisrot__ddl t18 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_qq(t3, t5));
+	const axisrot__ddl t19 = axisrot__ddl_mul_qq(t4, St);
+	const axisrot__ddl t20 = axisrot__ddl_mul_qd(t4, t11);
+	const axisrot__ddl t21 = axisrot__ddl_mul_qd(t5, t12);
+	const axisrot__ddl t22 = axisrot__ddl_add_qq(t6, t8);
+	const axisrot__ddl t23 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_qq(t4, t5));
+	const axisrot__ddl t24 = axisrot__ddl_mul_qq(t3, St);
+	const axisrot__ddl t25 = axisrot__ddl_mul_qd(t3, t10);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t15)));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t16, t17));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t18, t19));
+	m[0][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t15, t10), axisrot__ddl_mul_qq(t3, axisrot__ddl_add_qq(t20, t21)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t5, t11), axisrot__ddl_mul_qd(t4, t12)))), sp));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t16, t17));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t22)));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t23, t24));
+	m[1][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t22, t11), axisrot__ddl_mul_qq(t4, axisrot__ddl_add_qq(t21, t25)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t3, t12), axisrot__ddl_mul_qd(t5, t10)))), sp));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t18, t19));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t23, t24));
 	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t9, Kt)));
-	m[2][3] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, c), axisrot__ddl_mul_qq(t5, axisrot__ddl_add_qq(t17, t22)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t4, a), axisrot__ddl_mul_qd(t3, b)))));
+	m[2][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t12), axisrot__ddl_mul_qq(t5, axisrot__ddl_add_qq(t20, t25)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t4, t10), axisrot__ddl_mul_qd(t3, t11)))), sp));
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;

@@ -131,6 +131,11 @@ static void SFX(extremes)(int which)
 		SFX(check_steps)(d, k);
 	}
 	SFX(check_scaled)(d, EMIN, EMIN + 77, theta);
+	/* positions in the subnormal range: scaled up, computed, scaled back */
+	for (int j = EMIN + 3; j < EMIN + 80; j += 7) {
+		SFX(check_scaled)(d, 0, j, theta);
+		SFX(check_scaled)(d, j + 20, j, theta);
+	}
 	/* theta of every exponent, to the largest finite: Payne and Hanek's
 	   reduction beyond Cody and Waite's range */
 	for (int k = 0; k <= EMAX + 7; k += (EMAX + 7) / 61 + 1)

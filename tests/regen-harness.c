@@ -4,7 +4,8 @@
    t-regen.sh with GENERATED (the file), PREFIX, STATUS_PREFIX, TYPE_ID (0
    double, 1 float, 2 long double),
    COLMAJOR, ROWVEC, PAPER, FORM (0 every function, 1 general, 2 unit), FMA,
-   and SAMPLES (200 unless defined).
+   SAMPLES (200 unless defined) and EXTREME (inputs of every exponent, half
+   the time).
    Without FMA each entry must equal the library's bit for bit, stored
    where the conventions say; with FMA, within 8 ulps of the results'
    magnitude. */
@@ -39,6 +40,18 @@ static unsigned long long state = 20261212;
 static T rnd(void)
 {
 	state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+#if EXTREME
+	/* half the time of any binary exponent, subnormals and the largest
+	   included (positions stay below MAX/32, where the checked functions
+	   take them) */
+	if (state >> 63) {
+		int lo = TYPE_ID == 0 ? -1074 : TYPE_ID == 1 ? -149 : -16445;
+		int hi = TYPE_ID == 0 ? 1016 : TYPE_ID == 1 ? 120 : 16376;
+		long double m = (long double)((state >> 11) & 0xfffffffffffffULL) / 4503599627370496.0L + 1;
+		int k = lo + (int)((state >> 20) % (unsigned long long)(hi - lo));
+		return (T)(((state >> 10) & 1 ? -1 : 1) * ldexpl(m, k));
+	}
+#endif
 	return (T)(((long double)(state >> 11) / 9007199254740992.0L) * 4 - 2);
 }
 

@@ -58,6 +58,22 @@ done
 # one of them shows here
 run double-differential "--type double --header-only --prefix gen_" \
 	"-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=0 -DCOLMAJOR=0 -DROWVEC=0 -DPAPER=0 -DFORM=0 -DFMA=0 -DSAMPLES=100000" h
+# the same, on inputs of every exponent (subnormal directions and
+# positions, the largest theta), the portable code at -O2 -march=x86-64 and
+# at -O0: the same bits as the library's clones
+for build in "-O2 -march=x86-64" "-O0"; do
+	for t in "double 0" "long-double 2"; do
+		set -- $t
+		name=$1-extreme-$(echo "$build" | tr -dc 'a-zA-Z0-9')
+		"$gen" c --type $1 --style accurate --style paper --header-only --prefix gen_ -o "$dir/$name.h" gen/murray.txt \
+			&& cc -std=c99 $warn $build -Isrc -Itests -I"$dir" -DGENERATED="\"$name.h\"" -DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ \
+				-DTYPE_ID=$2 -DCOLMAJOR=0 -DROWVEC=0 -DPAPER=0 -DFORM=0 -DFMA=0 -DEXTREME=1 -DSAMPLES=20000 \
+				tests/regen-harness.c "$lib" -lm -o "$dir/$name" \
+			&& "$dir/$name" > "$dir/$name.log" && pass=$((pass + 1)) \
+			|| { echo "t-regen: FAIL: $name: $(tail -3 "$dir/$name.log")"; fail=$((fail + 1)); }
+		tail -1 "$dir/$name.log"
+	done
+done
 grep -q 'fma(' "$dir/double-fma.h" && pass=$((pass + 1)) || { echo "t-regen: FAIL: --fma emitted no fma()"; fail=$((fail + 1)); }
 
 # CUDA: __host__ __device__, compiled by nvcc (nothing runs on a GPU)

@@ -4,8 +4,8 @@
    Every expression below was proved equal to the product of the
    article's step matrices when it was generated.  Points are columns
    (x, y, z, 1) unless stated; theta in radians, right-handed. */
-#ifndef dx_ROTATIONS_8709bc4f_H
-#define dx_ROTATIONS_8709bc4f_H
+#ifndef dx_ROTATIONS_b4196150_H
+#define dx_ROTATIONS_b4196150_H
 
 #include <float.h>
 #include <math.h>
@@ -48,6 +48,23 @@ static inline dx__UNUSED double dx__scale(double u, double v, double w)
 	int e;
 	m = m > fabs(w) ? m : fabs(w);
 	(void)frexp(m, &e);
+	e = e < -1020 ? -1020 : e;
+	return ldexp((double)1, -e);
+}
+#endif
+
+#ifndef dx__scale_up_DEFINED
+#define dx__scale_up_DEFINED
+/* 2^-e, e the binary exponent of max(|a|, |b|, |c|) if it is negative
+   (at least -1020), else 1: it scales tiny positions up, exactly */
+static inline dx__UNUSED double dx__scale_up(double a, double b, double c)
+{
+	double m = fabs(a) > fabs(b) ? fabs(a) : fabs(b);
+	int e;
+	m = m > fabs(c) ? m : fabs(c);
+	(void)frexp(m, &e);
+	if (e >= 0 || m == 0)
+		return 1;
 	e = e < -1020 ? -1020 : e;
 	return ldexp((double)1, -e);
 }
@@ -166,4 +183,4 @@ static inline int dx_axis_matrixf(float m[3][3], float u, float v, float w, floa
 	return DX_OK;
 }
 
-#endif /* dx_ROTATIONS_8709bc4f_H */
+#endif /* dx_ROTATIONS_b4196150_H */

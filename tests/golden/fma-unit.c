@@ -50,6 +50,23 @@ static inline md__UNUSED long double md__scalel(long double u, long double v, lo
 }
 #endif
 
+#ifndef md__scale_upl_DEFINED
+#define md__scale_upl_DEFINED
+/* 2^-e, e the binary exponent of max(|a|, |b|, |c|) if it is negative
+   (at least -16380), else 1: it scales tiny positions up, exactly */
+static inline md__UNUSED long double md__scale_upl(long double a, long double b, long double c)
+{
+	long double m = fabsl(a) > fabsl(b) ? fabsl(a) : fabsl(b);
+	int e;
+	m = m > fabsl(c) ? m : fabsl(c);
+	(void)frexpl(m, &e);
+	if (e >= 0 || m == 0)
+		return 1;
+	e = e < -16380 ? -16380 : e;
+	return ldexpl((long double)1, -e);
+}
+#endif
+
 #ifndef md__finitel_DEFINED
 #define md__finitel_DEFINED
 static inline md__UNUSED int md__finitel(const long double *x, int n)
@@ -120,6 +137,12 @@ md__ddl_INLINE md__ddl md__ddl_add_qq(md__ddl x, md__ddl y)
 	return md__ddl_make(s.hi, s.lo + (x.lo + y.lo));
 }
 
+/* x / p for p a power of two: exact but for underflow */
+md__ddl_INLINE md__ddl md__ddl_div2_qd(md__ddl x, long double p)
+{
+	return md__ddl_make(x.hi / p, x.lo / p);
+}
+
 md__ddl_INLINE md__ddl md__ddl_neg(md__ddl x)
 {
 	return md__ddl_make(-x.hi, -x.lo);
@@ -149,6 +172,8 @@ md__ddl_INLINE md__ddl md__ddl_sub_qq(md__ddl x, md__ddl y)
 md__ddl_INLINE md__ddl md__ddl_mul_dd(long double a, long double b)
 {
 	long double p = a * b;
+	if (!(fabsl(p) >= (LDBL_MIN * 340282366920938463463374607431768211456.0L)))    /* see the split's version */
+		return md__ddl_make(p, 0);
 	return md__ddl_make(p, fmal(a, b, -p));
 }
 #else
@@ -164,10 +189,18 @@ md__ddl_INLINE md__ddl md__ddl_split(long double a)
 }
 
 /* Dekker's exact product, where fma is not an instruction: the same result */
+/* The exact product; below 2^(2p) times the least normal, where its
+   error or the split's partial products could be subnormal and fma and
+   the split would not agree, the rounded product alone, so that every
+   build gives the same bits (such products are far below an ulp of
+   anything the rotations compute from them). */
 md__ddl_INLINE md__ddl md__ddl_mul_dd(long double a, long double b)
 {
-	md__ddl x = md__ddl_split(a), y = md__ddl_split(b);
+	md__ddl x, y;
 	long double p = a * b;
+	if (!(fabsl(p) >= (LDBL_MIN * 340282366920938463463374607431768211456.0L)))
+		return md__ddl_make(p, 0);
+	x = md__ddl_split(a), y = md__ddl_split(b);
 	return md__ddl_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);
 }
 #endif
@@ -444,38 +477,42 @@ void md_line_matrix_unitl(long double m[4][4], long double a, long double b,
 	const md__ddl t3 = md__ddl_add_qq(t0, t1);
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
 	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const long double t4 = 0.5L * theta;
-	const md__ddl_sc trig = md__ddl_sincos(t4);
+	const long double sp = md__scale_upl(a, b, c);
+	const long double t4 = a * sp;
+	const long double t5 = b * sp;
+	const long double t6 = c * sp;
+	const long double t7 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t7);
 	const md__ddl sh = trig.s;
 	const md__ddl ch = trig.c;
-	const md__ddl t5 = md__ddl_mul_qd(sh, 2.0L);
-	const md__ddl S = md__ddl_mul_qq(ch, t5);
-	const md__ddl K = md__ddl_mul_qq(sh, t5);
+	const md__ddl t8 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t8);
+	const md__ddl K = md__ddl_mul_qq(sh, t8);
 	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
 	const md__ddl St = md__ddl_mul_qq(rl, S);
-	const md__ddl t6 = md__ddl_add_qq(t1, t2);
-	const md__ddl t7 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, v));
-	const md__ddl t8 = md__ddl_mul_qd(St, w);
-	const md__ddl t9 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, w));
-	const md__ddl t10 = md__ddl_mul_qd(St, v);
-	const md__ddl t11 = md__ddl_mul_dd(b, v);
-	const md__ddl t12 = md__ddl_mul_dd(c, w);
-	const md__ddl t13 = md__ddl_add_qq(t0, t2);
-	const md__ddl t14 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(v, w));
-	const md__ddl t15 = md__ddl_mul_qd(St, u);
-	const md__ddl t16 = md__ddl_mul_dd(a, u);
-	m[0][0] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, t6)));
-	m[0][1] = md__ddl_round(md__ddl_sub_qq(t7, t8));
-	m[0][2] = md__ddl_round(md__ddl_add_qq(t9, t10));
-	m[0][3] = md__ddl_round(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t6, a), md__ddl_mul_qd(md__ddl_add_qq(t11, t12), u))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(b, w), md__ddl_mul_dd(c, v)))));
-	m[1][0] = md__ddl_round(md__ddl_add_qq(t7, t8));
-	m[1][1] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, t13)));
-	m[1][2] = md__ddl_round(md__ddl_sub_qq(t14, t15));
-	m[1][3] = md__ddl_round(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t13, b), md__ddl_mul_qd(md__ddl_add_qq(t12, t16), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(c, u), md__ddl_mul_dd(a, w)))));
-	m[2][0] = md__ddl_round(md__ddl_sub_qq(t9, t10));
-	m[2][1] = md__ddl_round(md__ddl_add_qq(t14, t15));
+	const md__ddl t9 = md__ddl_add_qq(t1, t2);
+	const md__ddl t10 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, v));
+	const md__ddl t11 = md__ddl_mul_qd(St, w);
+	const md__ddl t12 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, w));
+	const md__ddl t13 = md__ddl_mul_qd(St, v);
+	const md__ddl t14 = md__ddl_mul_dd(v, t5);
+	const md__ddl t15 = md__ddl_mul_dd(w, t6);
+	const md__ddl t16 = md__ddl_add_qq(t0, t2);
+	const md__ddl t17 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(v, w));
+	const md__ddl t18 = md__ddl_mul_qd(St, u);
+	const md__ddl t19 = md__ddl_mul_dd(u, t4);
+	m[0][0] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, t9)));
+	m[0][1] = md__ddl_round(md__ddl_sub_qq(t10, t11));
+	m[0][2] = md__ddl_round(md__ddl_add_qq(t12, t13));
+	m[0][3] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t9, t4), md__ddl_mul_qd(md__ddl_add_qq(t14, t15), u))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t5), md__ddl_mul_dd(v, t6)))), sp));
+	m[1][0] = md__ddl_round(md__ddl_add_qq(t10, t11));
+	m[1][1] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, t16)));
+	m[1][2] = md__ddl_round(md__ddl_sub_qq(t17, t18));
+	m[1][3] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t16, t5), md__ddl_mul_qd(md__ddl_add_qq(t15, t19), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t6), md__ddl_mul_dd(w, t4)))), sp));
+	m[2][0] = md__ddl_round(md__ddl_sub_qq(t12, t13));
+	m[2][1] = md__ddl_round(md__ddl_add_qq(t17, t18));
 	m[2][2] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(t3, Kt)));
-	m[2][3] = md__ddl_round(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t3, c), md__ddl_mul_qd(md__ddl_add_qq(t11, t16), w))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(a, v), md__ddl_mul_dd(b, u)))));
+	m[2][3] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t3, t6), md__ddl_mul_qd(md__ddl_add_qq(t14, t19), w))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t4), md__ddl_mul_dd(u, t5)))), sp));
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -497,27 +534,31 @@ void md_line_point_unitl(long double p[3], long double x, long double y,
 	const md__ddl t1 = md__ddl_mul_dd(w, w);
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t1, md__ddl_add_qq(md__ddl_mul_dd(u, u), t0)), 1.0L);
 	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const md__ddl X = md__ddl_sub_dd(x, a);
-	const md__ddl Y = md__ddl_sub_dd(y, b);
-	const md__ddl Z = md__ddl_sub_dd(z, c);
-	const long double t2 = 0.5L * theta;
-	const md__ddl_sc trig = md__ddl_sincos(t2);
+	const long double sp = md__scale_upl(fmaxl(fabsl(x), fabsl(a)), fmaxl(fabsl(y), fabsl(b)), fmaxl(fabsl(z), fabsl(c)));
+	const long double t2 = x * sp;
+	const long double t3 = y * sp;
+	const long double t4 = z * sp;
+	const md__ddl X = md__ddl_sub_dd(t2, (a * sp));
+	const md__ddl Y = md__ddl_sub_dd(t3, (b * sp));
+	const md__ddl Z = md__ddl_sub_dd(t4, (c * sp));
+	const long double t5 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t5);
 	const md__ddl sh = trig.s;
 	const md__ddl ch = trig.c;
-	const md__ddl t3 = md__ddl_mul_qd(sh, 2.0L);
-	const md__ddl S = md__ddl_mul_qq(ch, t3);
-	const md__ddl K = md__ddl_mul_qq(sh, t3);
+	const md__ddl t6 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t6);
+	const md__ddl K = md__ddl_mul_qq(sh, t6);
 	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
 	const md__ddl St = md__ddl_mul_qq(rl, S);
-	const md__ddl t4 = md__ddl_mul_qd(Z, v);
-	const md__ddl t5 = md__ddl_mul_qd(Y, w);
-	const md__ddl t6 = md__ddl_sub_qq(t4, t5);
-	const md__ddl t7 = md__ddl_mul_qd(Y, u);
-	const md__ddl t8 = md__ddl_mul_qd(X, v);
-	const md__ddl t9 = md__ddl_sub_qq(md__ddl_mul_qd(X, w), md__ddl_mul_qd(Z, u));
-	p[0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(md__ddl_mul_qd(Y, v), md__ddl_mul_qd(Z, w)), u), md__ddl_mul_qq(X, md__ddl_add_qq(t0, t1)))), md__ddl_mul_qq(St, t6)), x));
-	p[1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(md__ddl_sub_qq(t8, t7), u), md__ddl_mul_qd(t6, w))), md__ddl_mul_qq(St, t9)), y));
-	p[2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(t9, u), md__ddl_mul_qd(md__ddl_sub_qq(t5, t4), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(t7, t8))), z));
+	const md__ddl t7 = md__ddl_mul_qd(Z, v);
+	const md__ddl t8 = md__ddl_mul_qd(Y, w);
+	const md__ddl t9 = md__ddl_sub_qq(t7, t8);
+	const md__ddl t10 = md__ddl_mul_qd(Y, u);
+	const md__ddl t11 = md__ddl_mul_qd(X, v);
+	const md__ddl t12 = md__ddl_sub_qq(md__ddl_mul_qd(X, w), md__ddl_mul_qd(Z, u));
+	p[0] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(md__ddl_mul_qd(Y, v), md__ddl_mul_qd(Z, w)), u), md__ddl_mul_qq(X, md__ddl_add_qq(t0, t1)))), md__ddl_mul_qq(St, t9)), t2), sp));
+	p[1] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(md__ddl_sub_qq(t11, t10), u), md__ddl_mul_qd(t9, w))), md__ddl_mul_qq(St, t12)), t3), sp));
+	p[2] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(t12, u), md__ddl_mul_qd(md__ddl_sub_qq(t8, t7), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(t10, t11))), t4), sp));
 }
 
 /* md_axis_matrix_unitl -- accurate style.
@@ -578,21 +619,25 @@ void md_axis_point_unitl(long double p[3], long double x, long double y,
 	const md__ddl t3 = md__ddl_add_qq(t0, t1);
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
 	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const long double t4 = 0.5L * theta;
-	const md__ddl_sc trig = md__ddl_sincos(t4);
+	const long double sp = md__scale_upl(x, y, z);
+	const long double t4 = x * sp;
+	const long double t5 = y * sp;
+	const long double t6 = z * sp;
+	const long double t7 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t7);
 	const md__ddl sh = trig.s;
 	const md__ddl ch = trig.c;
-	const md__ddl t5 = md__ddl_mul_qd(sh, 2.0L);
-	const md__ddl S = md__ddl_mul_qq(ch, t5);
-	const md__ddl K = md__ddl_mul_qq(sh, t5);
+	const md__ddl t8 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t8);
+	const md__ddl K = md__ddl_mul_qq(sh, t8);
 	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
 	const md__ddl St = md__ddl_mul_qq(rl, S);
-	const md__ddl t6 = md__ddl_mul_dd(y, v);
-	const md__ddl t7 = md__ddl_mul_dd(z, w);
-	const md__ddl t8 = md__ddl_mul_dd(x, u);
-	p[0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t6, t7), u), md__ddl_mul_qd(md__ddl_add_qq(t1, t2), x))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(z, v), md__ddl_mul_dd(y, w)))), x));
-	p[1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t7, t8), v), md__ddl_mul_qd(md__ddl_add_qq(t0, t2), y))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(x, w), md__ddl_mul_dd(z, u)))), y));
-	p[2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t6, t8), w), md__ddl_mul_qd(t3, z))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(y, u), md__ddl_mul_dd(x, v)))), z));
+	const md__ddl t9 = md__ddl_mul_dd(v, t5);
+	const md__ddl t10 = md__ddl_mul_dd(w, t6);
+	const md__ddl t11 = md__ddl_mul_dd(u, t4);
+	p[0] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t9, t10), u), md__ddl_mul_qd(md__ddl_add_qq(t1, t2), t4))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t6), md__ddl_mul_dd(w, t5)))), t4), sp));
+	p[1] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t10, t11), v), md__ddl_mul_qd(md__ddl_add_qq(t0, t2), t5))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t4), md__ddl_mul_dd(u, t6)))), t5), sp));
+	p[2] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t9, t11), w), md__ddl_mul_qd(t3, t6))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t5), md__ddl_mul_dd(v, t4)))), t6), sp));
 }
 
 /* md_line_points_unitl -- accurate style.

@@ -4,8 +4,8 @@
    Every expression below was proved equal to the product of the
    article's step matrices when it was generated.  Points are columns
    (x, y, z, 1) unless stated; theta in radians, right-handed. */
-#ifndef gl_rot_ROTATIONS_7cc1bbb2_H
-#define gl_rot_ROTATIONS_7cc1bbb2_H
+#ifndef gl_rot_ROTATIONS_7ceeb18b_H
+#define gl_rot_ROTATIONS_7ceeb18b_H
 
 #include <float.h>
 #include <math.h>
@@ -48,6 +48,23 @@ static inline gl_rot__UNUSED double gl_rot__scale(double u, double v, double w)
 	int e;
 	m = m > fabs(w) ? m : fabs(w);
 	(void)frexp(m, &e);
+	e = e < -1020 ? -1020 : e;
+	return ldexp((double)1, -e);
+}
+#endif
+
+#ifndef gl_rot__scale_up_DEFINED
+#define gl_rot__scale_up_DEFINED
+/* 2^-e, e the binary exponent of max(|a|, |b|, |c|) if it is negative
+   (at least -1020), else 1: it scales tiny positions up, exactly */
+static inline gl_rot__UNUSED double gl_rot__scale_up(double a, double b, double c)
+{
+	double m = fabs(a) > fabs(b) ? fabs(a) : fabs(b);
+	int e;
+	m = m > fabs(c) ? m : fabs(c);
+	(void)frexp(m, &e);
+	if (e >= 0 || m == 0)
+		return 1;
 	e = e < -1020 ? -1020 : e;
 	return ldexp((double)1, -e);
 }
@@ -1013,4 +1030,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_7cc1bbb2_H */
+#endif /* gl_rot_ROTATIONS_7ceeb18b_H */

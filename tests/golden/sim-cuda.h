@@ -4,8 +4,8 @@
    Every expression below was proved equal to the product of the
    article's step matrices when it was generated.  Points are columns
    (x, y, z, 1) unless stated; theta in radians, right-handed. */
-#ifndef sim_ROTATIONS_fd286930_H
-#define sim_ROTATIONS_fd286930_H
+#ifndef sim_ROTATIONS_d0b99391_H
+#define sim_ROTATIONS_d0b99391_H
 
 #include <float.h>
 #include <math.h>
@@ -48,6 +48,23 @@ __host__ __device__ static inline sim__UNUSED double sim__scale(double u, double
 	int e;
 	m = m > fabs(w) ? m : fabs(w);
 	(void)frexp(m, &e);
+	e = e < -1020 ? -1020 : e;
+	return ldexp((double)1, -e);
+}
+#endif
+
+#ifndef sim__scale_up_DEFINED
+#define sim__scale_up_DEFINED
+/* 2^-e, e the binary exponent of max(|a|, |b|, |c|) if it is negative
+   (at least -1020), else 1: it scales tiny positions up, exactly */
+__host__ __device__ static inline sim__UNUSED double sim__scale_up(double a, double b, double c)
+{
+	double m = fabs(a) > fabs(b) ? fabs(a) : fabs(b);
+	int e;
+	m = m > fabs(c) ? m : fabs(c);
+	(void)frexp(m, &e);
+	if (e >= 0 || m == 0)
+		return 1;
 	e = e < -1020 ? -1020 : e;
 	return ldexp((double)1, -e);
 }
@@ -147,4 +164,4 @@ __host__ __device__ static inline void sim_line_point_unitf(float p[3], float x,
 	p[2] = (float)((double)z + (Kt * ((double)u * t9 + (double)v * (t5 - t4)) + St * (t7 - t8)));
 }
 
-#endif /* sim_ROTATIONS_fd286930_H */
+#endif /* sim_ROTATIONS_d0b99391_H */
