@@ -134,7 +134,7 @@ void display_rat(text_t *b, rat_srcptr r, fmt_t fmt)
 static int name_key(const char *name)
 {
 	static const char *const late[] = {"L", "l", "C", "S", "K", "sh", "ch"};
-	if (strcmp(name, "sc") == 0 || strcmp(name, "sc2") == 0)
+	if (strcmp(name, "sc") == 0 || strcmp(name, "sc2") == 0 || strcmp(name, "sp") == 0)
 		return 99;
 	for (size_t i = 0; i < sizeof late / sizeof late[0]; i++)
 		if (strcmp(late[i], name) == 0)
@@ -272,7 +272,11 @@ static void node_rec(text_t *b, tree_t *t, int id, fmt_t fmt, symbol_fn sym, int
 		operand(b, t, n->a, fmt, sym, 3, 1);
 		break;
 	case N_CALL:
-		if (fmt == FMT_LATEX && strcmp(n->text, "sqrt") == 0) {
+		if (strcmp(n->text, "fabs") == 0) {
+			text_add(b, "|");
+			node_rec(b, t, n->a, fmt, sym, 0);
+			text_add(b, "|");
+		} else if (fmt == FMT_LATEX && strcmp(n->text, "sqrt") == 0) {
 			text_add(b, "\\sqrt{");
 			node_rec(b, t, n->a, fmt, sym, 0);
 			text_add(b, "}");
@@ -283,7 +287,13 @@ static void node_rec(text_t *b, tree_t *t, int id, fmt_t fmt, symbol_fn sym, int
 		}
 		break;
 	case N_CALL2:
-		if (fmt == FMT_LATEX && strcmp(n->text, "hypot") == 0) {
+		if (strcmp(n->text, "fmax") == 0) {
+			text_add(b, fmt == FMT_LATEX ? "\\max(" : "max(");
+			node_rec(b, t, n->a, fmt, sym, 0);
+			text_add(b, ", ");
+			node_rec(b, t, n->b, fmt, sym, 0);
+			text_add(b, ")");
+		} else if (fmt == FMT_LATEX && strcmp(n->text, "hypot") == 0) {
 			text_add(b, "\\sqrt{");
 			operand(b, t, n->a, fmt, sym, 2, 0);
 			text_add(b, "^2 + ");
@@ -297,10 +307,23 @@ static void node_rec(text_t *b, tree_t *t, int id, fmt_t fmt, symbol_fn sym, int
 			text_add(b, ")");
 		}
 		break;
-	case N_SCALE:
-		text_add(b, fmt == FMT_LATEX ? "2^{-\\operatorname{exponent}(\\max(|u|, |v|, |w|))}"
-					     : "2^-exponent(max(|u|, |v|, |w|))");
+	case N_SCALE: {
+		/* 2^-e, e the exponent of the largest of its operands (for
+		   kappa, never below 1) */
+		const int ops[3] = {n->a, n->b, n->c};
+		text_add(b, "%s", n->text ? (fmt == FMT_LATEX ? "\\max\\bigl(1, " : "max(1, ") : "");
+		text_add(b, fmt == FMT_LATEX ? "2^{-\\operatorname{exponent}(\\max(" : "2^-exponent(max(");
+		for (int k = 0; k < 3; k++) {
+			const node_t *o = &t->n[ops[k]];
+			int bars = !(o->op == N_CALL2 || (o->op == N_CALL && !strcmp(o->text, "fabs")));
+			text_add(b, "%s%s", k ? ", " : "", bars ? "|" : "");
+			node_rec(b, t, ops[k], fmt, sym, 0);
+			text_add(b, "%s", bars ? "|" : "");
+		}
+		text_add(b, fmt == FMT_LATEX ? "))}" : "))");
+		text_add(b, "%s", n->text ? (fmt == FMT_LATEX ? "\\bigr)" : ")") : "");
 		break;
+	}
 	}
 }
 
@@ -370,7 +393,7 @@ const char *display_symbol(const char *name, fmt_t fmt)
 	} map[] = {
 		{"L", "L"}, {"l", "\\ell"}, {"C", "C"}, {"S", "S"}, {"K", "K"},
 		{"sh", "s_h"}, {"ch", "c_h"}, {"U", "\\hat u"}, {"V", "\\hat v"}, {"W", "\\hat w"},
-		{"X", "X"}, {"Y", "Y"}, {"Z", "Z"}, {"sc", "\\sigma"}, {"sc2", "\\tau"}, {"r", "r"},
+		{"X", "X"}, {"Y", "Y"}, {"Z", "Z"}, {"sc", "\\sigma"}, {"sc2", "\\tau"}, {"sp", "\\kappa"}, {"r", "r"},
 		{"ca", "\\cos\\alpha"}, {"sa", "\\sin\\alpha"}, {"cb", "\\cos\\beta"},
 		{"sb", "\\sin\\beta"}, {"cg", "\\cos\\gamma"}, {"sg", "\\sin\\gamma"},
 		{"u", "u"}, {"v", "v"}, {"w", "w"}, {"Lm1", "\\delta"}, {"rl", "\\rho"},

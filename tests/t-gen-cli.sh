@@ -16,7 +16,7 @@ got=$("$gen" expr --matrix line_matrix_unit --entry 1,4 --format text --style pa
 # the C form: the code's statements for that entry alone (the library may
 # share subexpressions with other entries as temporaries)
 "$gen" expr --matrix line_matrix_unit --entry 1,4 --format c $data | tail -n 1 \
-	| grep -qxF 'm[0][3] = Kt * (a * (t0 + t1) - u * (b * v + c * w)) + St * (b * w - c * v);' \
+	| grep -qxF 'm[0][3] = (Kt * (a * sp * (t0 + t1) - u * (v * t2 + w * t3)) + St * (w * t2 - v * t3)) / sp;' \
 	&& ok || bad "expr --format c"
 "$gen" expr --matrix line_point --entry 2 --format latex $data | grep -q "^y' = " && ok || bad "expr latex point"
 
