@@ -82,17 +82,23 @@ static void direction(rng_t *r, long double d[3], int near_axis)
 
 typedef struct {
 	const char *name, *what;
+	int subnormal;    /* results in the subnormal range: bounded on their own */
 } domain_t;
 
 static const domain_t domains[] = {
-	{"uniform", "directions uniform over the sphere, |theta| < pi, line point and point within 10 of the origin"},
-	{"near-axis", "directions within 1e-12 to 1e-3 of a coordinate axis"},
-	{"small-angle", "|theta| log-uniform in [1e-12, 1e-3]"},
-	{"near-pi", "theta within 1e-12 to 1e-3 of +-pi or +-2 pi"},
-	{"large-angle", "|theta| log-uniform in [1, 1e6]"},
-	{"far-line", "line points 1e8 from the origin, points within 1 of them"},
-	{"length", "direction lengths log-uniform in [1e-150, 1e150]"},
-	{"near-line", "points within 1e-9 to 1e-3 of the line"},
+	{"uniform", "directions uniform over the sphere, |theta| < pi, line point and point within 10 of the origin", 0},
+	{"near-axis", "directions within 1e-12 to 1e-3 of a coordinate axis", 0},
+	{"small-angle", "|theta| log-uniform in [1e-12, 1e-3]", 0},
+	{"near-pi", "theta within 1e-12 to 1e-3 of +-pi or +-2 pi", 0},
+	{"large-angle", "|theta| log-uniform in [1, 1e6]", 0},
+	{"far-line", "line points 1e8 from the origin, points within 1 of them", 0},
+	{"length", "direction lengths log-uniform in [1e-150, 1e150]", 0},
+	{"near-line", "points within 1e-9 to 1e-3 of the line", 0},
+	{"subnormal-direction", "direction lengths 2^k, k uniform in [-1074, -1000] (subnormal in double)", 0},
+	{"full-length", "direction lengths 2^k, k uniform over [-1074, 1020]", 0},
+	{"mixed-components", "direction components of exponents uniform in [-500, 500] each", 0},
+	{"huge-angle", "|theta| = m 2^k, k uniform in [21, 1023]: Payne and Hanek's reduction", 0},
+	{"tiny-positions", "line points and points 2^k, k uniform in [-1070, -1000] (near and in double's subnormal range)", 1},
 };
 #define NDOMAINS (int)(sizeof domains / sizeof domains[0])
 
@@ -113,7 +119,16 @@ static void draw(sample_t *s, uint64_t seed, int k, long i)
 	direction(&r, d, !strcmp(n, "near-axis"));
 	if (!strcmp(n, "length"))
 		len = logu(&r, 1e-150L, 1e150L);
+	else if (!strcmp(n, "subnormal-direction"))
+		len = ldexpl(1, -1074 + (int)(next(&r) % 75));
+	else if (!strcmp(n, "full-length"))
+		len = ldexpl(1, -1074 + (int)(next(&r) % 2095));
 	s->u = d[0] * len, s->v = d[1] * len, s->w = d[2] * len;
+	if (!strcmp(n, "mixed-components")) {
+		s->u = ldexpl(d[0], -500 + (int)(next(&r) % 1001));
+		s->v = ldexpl(d[1], -500 + (int)(next(&r) % 1001));
+		s->w = ldexpl(d[2], -500 + (int)(next(&r) % 1001));
+	}
 	s->a = (unit01(&r) * 2 - 1) * 10, s->b = (unit01(&r) * 2 - 1) * 10, s->c = (unit01(&r) * 2 - 1) * 10;
 	if (!strcmp(n, "far-line")) {
 		long double e[3];
@@ -123,6 +138,11 @@ static void draw(sample_t *s, uint64_t seed, int k, long i)
 	s->x = s->a + gauss(&r) * (strcmp(n, "far-line") ? 10 : 1);
 	s->y = s->b + gauss(&r) * (strcmp(n, "far-line") ? 10 : 1);
 	s->z = s->c + gauss(&r) * (strcmp(n, "far-line") ? 10 : 1);
+	if (!strcmp(n, "tiny-positions")) {
+		long double sc = ldexpl(1, -1070 + (int)(next(&r) % 71));
+		s->a *= sc / 10, s->b *= sc / 10, s->c *= sc / 10;
+		s->x = s->a + gauss(&r) * sc, s->y = s->b + gauss(&r) * sc, s->z = s->c + gauss(&r) * sc;
+	}
 	if (!strcmp(n, "near-line")) {
 		/* on the line, then a small step across */
 		long double t = gauss(&r) * 10, e = logu(&r, 1e-9L, 1e-3L);
@@ -137,6 +157,8 @@ static void draw(sample_t *s, uint64_t seed, int k, long i)
 		s->theta = sign(&r) * ((next(&r) & 1 ? PI_L : 2 * PI_L) + sign(&r) * logu(&r, 1e-12L, 1e-3L));
 	else if (!strcmp(n, "large-angle"))
 		s->theta = sign(&r) * logu(&r, 1, 1e6L);
+	else if (!strcmp(n, "huge-angle"))
+		s->theta = sign(&r) * ldexpl(1 + unit01(&r), 21 + (int)(next(&r) % 1003));
 }
 
 /* ------------------------------------------------------------ the metrics */
@@ -612,7 +634,7 @@ static int check_bounds(const char *file, const acc_t *acc)
 		double bound;
 		lineno++;
 		if (sscanf(line, "{\"%31[^\"]\", \"%31[^\"]\", \"%63[^\"]\", \"%31[^\"]\", %lf}", prec, style, fn, what, &bound) != 5
-		    || strcmp(what, "norm"))
+		    || (strcmp(what, "norm") && strcmp(what, "norm-subnormal")))
 			continue;
 		for (int t = 0; t < nsubjects; t++) {
 			const subject_t *sj = &subjects[t];
@@ -620,6 +642,9 @@ static int check_bounds(const char *file, const acc_t *acc)
 				continue;
 			for (int k = 0; k < NDOMAINS; k++) {
 				const acc_t *x = &acc[k * nsubjects + t];
+				/* "norm" bounds the normal range, "norm-subnormal" the rest */
+				if (domains[k].subnormal != (strcmp(what, "norm-subnormal") == 0))
+					continue;
 				if (x->measured && x->max[M_NORM] > bound) {
 					printf("%s:%d: %s %s %s: %.3Lg ulps in domain %s > the tests' bound %g; "
 					       "replay --domain %s --seed ... --sample %ld\n", file, lineno, prec, style, fn,
@@ -853,13 +878,21 @@ int main(int argc, char **argv)
 	if (measure_lines) {
 		/* the normwise maxima over every domain, as the suites print them, for make bounds */
 		for (int t = 0; t < nsubjects; t++) {
-			long double w = 0;
+			long double w = 0, ws = -1;
 			if (!strcmp(subjects[t].style, "peer"))
 				continue;
-			for (int k = 0; k < NDOMAINS; k++)
-				w = fmaxl(w, total[k * nsubjects + t].max[M_NORM]);
+			for (int k = 0; k < NDOMAINS; k++) {
+				long double m = total[k * nsubjects + t].max[M_NORM];
+				if (domains[k].subnormal && total[k * nsubjects + t].measured)
+					ws = fmaxl(ws, m);
+				else if (!domains[k].subnormal)
+					w = fmaxl(w, m);
+			}
 			printf("measure|%s|%s|%s|norm|%.3Lg|0|none|0\n", prec_names[subjects[t].prec], subjects[t].style,
 			       subjects[t].name, w);
+			if (ws >= 0)
+				printf("measure|%s|%s|%s|norm-subnormal|%.3Lg|0|none|0\n", prec_names[subjects[t].prec],
+				       subjects[t].style, subjects[t].name, ws);
 		}
 		return 0;
 	}

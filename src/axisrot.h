@@ -33,9 +33,11 @@
      of theta/2, and rounded once; float is computed in double.  The general
      form scales <u,v,w> by powers of two, exactly; the _unit forms take the
      direction's rounding into account (to second order in |<u,v,w>|^2 - 1),
-     so that a direction normalized in the type costs nothing.  Near the
-     subnormal range (positions below about 2^-1000 in double) the
-     double-word low parts lose bits and the error is larger.
+     so that a direction normalized in the type costs nothing.  Positions
+     below 1 are scaled up by a power of two and the results scaled back,
+     so that where a result is subnormal the error is within one ulp of
+     the smallest subnormal more (docs/accuracy.md, domain tiny-positions),
+     and every build (fma or not, any -march, -O0) gives the same bits.
    - The batch functions compute R - I once, in the accurate (or paper)
      style, rounded, and give each point p + (R - I)(p - P1) in plain
      arithmetic: within a few ulps of the point function, not its bits.
@@ -47,8 +49,9 @@
      scale <u,v,w> first, so that any finite direction off the z axis works.
    - The paper style, two to four times faster, computes the article's
      formulas in plain arithmetic with libm's sin and cos (up to about 7
-     ulps), and fails with AXISROT_ERANGE where L = u^2 + v^2 + w^2 over-
-     or underflows. */
+     ulps; in the subnormal range, about 3 ulps of the smallest subnormal),
+     and fails with AXISROT_ERANGE where L = u^2 + v^2 + w^2 over- or
+     underflows. */
 #ifndef AXISROT_H
 #define AXISROT_H
 

@@ -63,7 +63,7 @@
 {"double", "paper", "line_matrix", "vs-unit", 2.1}, /* measured 2 */
 {"double", "paper", "line_point_unit", "comp", 9600}, /* measured 9.1e+03 */
 {"double", "paper", "line_point_unit", "fixed", 6.4}, /* measured 6 */
-{"double", "paper", "line_point_unit", "norm", 4.1}, /* measured 3.81 */
+{"double", "paper", "line_point_unit", "norm", 4.4}, /* measured 4.15 */
 {"double", "paper", "line_point_unit", "roundtrip", 7.4}, /* measured 7 */
 {"double", "paper", "line_points_unit", "comp", 3900000}, /* measured 3.66e+06 */
 {"double", "paper", "line_points_unit", "in-place", 0}, /* measured 0 */
@@ -75,7 +75,7 @@
 {"double", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"double", "paper", "line_point", "comp", 11000}, /* measured 1.03e+04 */
 {"double", "paper", "line_point", "fixed", 7.4}, /* measured 7 */
-{"double", "paper", "line_point", "norm", 5}, /* measured 4.71 */
+{"double", "paper", "line_point", "norm", 5.1}, /* measured 4.77 */
 {"double", "paper", "line_point", "roundtrip", 7.4}, /* measured 7 */
 {"double", "paper", "two_point_matrix", "comp", 3.2e+16}, /* measured 3.03e+16 */
 {"double", "paper", "two_point_matrix", "det", 2.9}, /* measured 2.69 */
@@ -291,7 +291,7 @@
 {"double", "paper", "axis_matrix", "det", 2.8}, /* measured 2.65 */
 {"double", "paper", "axis_matrix", "fixed", 2.1}, /* measured 1.98 */
 {"double", "paper", "axis_matrix", "inverse", 2.7}, /* measured 2.54 */
-{"double", "paper", "axis_matrix", "norm", 1.4}, /* measured 1.33 */
+{"double", "paper", "axis_matrix", "norm", 1.5}, /* measured 1.41 */
 {"double", "paper", "axis_matrix", "orth", 2.7}, /* measured 2.54 */
 {"double", "paper", "axis_matrix", "period", 5}, /* measured 4.75 */
 {"double", "paper", "axis_matrix", "reverse", 0}, /* measured 0 */
@@ -300,7 +300,7 @@
 {"double", "paper", "axis_matrix", "vs-point", 4.5}, /* measured 4.25 */
 {"double", "paper", "axis_matrix", "vs-unit", 1.1}, /* measured 1 */
 {"double", "paper", "axis_point_unit", "comp", 210000}, /* measured 1.97e+05 */
-{"double", "paper", "axis_point_unit", "norm", 3.8}, /* measured 3.58 */
+{"double", "paper", "axis_point_unit", "norm", 4.6}, /* measured 4.36 */
 {"double", "paper", "axis_point_unit", "roundtrip", 6.4}, /* measured 6 */
 {"double", "paper", "axis_point", "comp", 660000}, /* measured 6.23e+05 */
 {"double", "paper", "axis_point", "norm", 5.2}, /* measured 4.93 */
@@ -421,7 +421,7 @@
 {"long double", "paper", "axis_point_unit", "norm", 5.8}, /* measured 5.52 */
 {"long double", "paper", "axis_point_unit", "roundtrip", 11}, /* measured 10 */
 {"long double", "paper", "axis_point", "comp", 930000}, /* measured 8.79e+05 */
-{"long double", "paper", "axis_point", "norm", 3.7}, /* measured 3.49 */
+{"long double", "paper", "axis_point", "norm", 5.8}, /* measured 5.48 */
 {"long double", "paper", "axis_point", "roundtrip", 6.4}, /* measured 6 */
 {"double", "accurate", "rx", "comp", 1.1}, /* measured 1 */
 {"double", "accurate", "rx", "det", 0.7}, /* measured 0.649 */
@@ -606,3 +606,51 @@
 {"long double", "paper", "zyx", "norm", 1.1}, /* measured 1 */
 {"long double", "paper", "zyx", "orth", 1.9}, /* measured 1.72 */
 {"long double", "paper", "zyx", "vs-product", 0.6}, /* measured 0.5 */
+{"double", "accurate", "line_matrix", "norm-subnormal", 0.6}, /* measured 0.55 */
+{"double", "paper", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
+{"double", "accurate", "line_matrix_unit", "norm-subnormal", 0.6}, /* measured 0.55 */
+{"double", "paper", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
+{"double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.5 */
+{"double", "paper", "line_point", "norm-subnormal", 2.7}, /* measured 2.51 */
+{"double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
+{"double", "paper", "line_point_unit", "norm-subnormal", 2.7}, /* measured 2.51 */
+{"double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.249 */
+{"double", "paper", "axis_matrix", "norm-subnormal", 1}, /* measured 0.936 */
+{"double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.249 */
+{"double", "paper", "axis_matrix_unit", "norm-subnormal", 1}, /* measured 0.927 */
+{"double", "accurate", "axis_point", "norm-subnormal", 1.1}, /* measured 0.989 */
+{"double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.04 */
+{"double", "accurate", "axis_point_unit", "norm-subnormal", 1.1}, /* measured 0.989 */
+{"double", "paper", "axis_point_unit", "norm-subnormal", 2.2}, /* measured 2.04 */
+{"float", "accurate", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "paper", "line_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
+{"float", "accurate", "line_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "paper", "line_matrix_unit", "norm-subnormal", 0.9}, /* measured 0.769 */
+{"float", "accurate", "line_point", "norm-subnormal", 0}, /* measured 0 */
+{"float", "paper", "line_point", "norm-subnormal", 0}, /* measured 0 */
+{"float", "accurate", "line_point_unit", "norm-subnormal", 0}, /* measured 0 */
+{"float", "paper", "line_point_unit", "norm-subnormal", 0}, /* measured 0 */
+{"float", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "paper", "axis_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
+{"float", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "paper", "axis_matrix_unit", "norm-subnormal", 0.9}, /* measured 0.769 */
+{"float", "accurate", "axis_point", "norm-subnormal", 0}, /* measured 0 */
+{"float", "paper", "axis_point", "norm-subnormal", 0}, /* measured 0 */
+{"float", "accurate", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
+{"float", "paper", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
+{"long double", "accurate", "line_matrix", "norm-subnormal", 0.5}, /* measured 0.473 */
+{"long double", "paper", "line_matrix", "norm-subnormal", 2.7}, /* measured 2.54 */
+{"long double", "accurate", "line_matrix_unit", "norm-subnormal", 0.5}, /* measured 0.473 */
+{"long double", "paper", "line_matrix_unit", "norm-subnormal", 3.3}, /* measured 3.14 */
+{"long double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.481 */
+{"long double", "paper", "line_point", "norm-subnormal", 2.5}, /* measured 2.36 */
+{"long double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
+{"long double", "paper", "line_point_unit", "norm-subnormal", 3.4}, /* measured 3.18 */
+{"long double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.255 */
+{"long double", "paper", "axis_matrix", "norm-subnormal", 1.1}, /* measured 0.969 */
+{"long double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.255 */
+{"long double", "paper", "axis_matrix_unit", "norm-subnormal", 1.7}, /* measured 1.61 */
+{"long double", "accurate", "axis_point", "norm-subnormal", 0.6}, /* measured 0.484 */
+{"long double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.03 */
+{"long double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.48 */
+{"long double", "paper", "axis_point_unit", "norm-subnormal", 3.4}, /* measured 3.21 */

@@ -2,6 +2,7 @@
 #ifndef AXISROT_TESTS_ULP_H
 #define AXISROT_TESTS_ULP_H
 
+#include <float.h>
 #include <math.h>
 
 /* Normwise: |got - (want + tail)| in ulps of scale, in a format whose
@@ -11,13 +12,17 @@
 static inline long double ulps_of_tail(long double got, long double want, long double tail,
 				       long double scale, long double eps)
 {
+	/* the format's smallest subnormal: no ulp is smaller */
+	long double tiny = eps == FLT_EPSILON ? FLT_TRUE_MIN : eps == DBL_EPSILON ? DBL_TRUE_MIN : LDBL_TRUE_MIN;
+	long double ulp;
 	int e;
 	if (got == want && tail == 0)
 		return 0;
 	if (!(scale >= 1e-4000L))
 		scale = 1e-4000L;
 	(void)frexpl(scale, &e);
-	return fabsl((got - want) - tail) / ldexpl(eps, e - 1);
+	ulp = ldexpl(eps, e - 1);
+	return fabsl((got - want) - tail) / (ulp > tiny ? ulp : tiny);
 }
 
 /* The same against want alone */
