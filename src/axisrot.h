@@ -22,8 +22,8 @@
    What is promised (docs/accuracy.md has the measurements):
    - The accurate style's rotations about a line or an axis (matrices,
      points, two-point) are within 0.51 ulp normwise -- of the largest
-     magnitude among the point, the line point and the result -- in every
-     type and over every domain measured, for any finite non-zero
+     magnitude among the point, the line point and the result -- in double
+     and float, 0.53 in long double, over every domain measured, for any finite non-zero
      direction, subnormal ones included, and any finite theta (reduced by
      Cody and Waite's method up to 2e6, or 2e9 in long double, and exactly,
      by Payne and Hanek's, beyond).  The bound is normwise only: an entry
