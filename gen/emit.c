@@ -589,6 +589,34 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	release_named(&f);
 }
 
+/* PREFIX_scale (up = 0): 2^-e, e the binary exponent of the largest
+   magnitude of three, clamped to the type's least, for the direction; or
+   PREFIX_scale_up (up = 1): the same but never below 1, for positions.
+   Each guarded, so that it is defined once however many headers of one
+   prefix are included together. */
+static void print_scale_helper(FILE *out, const emit_opts_t *o, const names_t *nm, prec_id p, int up)
+{
+	const char *t = precs[p].type, *s = precs[p].suffix, *name = up ? "scale_up" : "scale";
+	const char *x = up ? "a" : "u", *y = up ? "b" : "v", *z = up ? "c" : "w";
+	int low = precs[p].scale_min;
+	fprintf(out, "\n#ifndef %s%s%s_DEFINED\n#define %s%s%s_DEFINED\n", nm->helper, name, s, nm->helper, name, s);
+	if (up)
+		fprintf(out, "/* 2^-e, e the binary exponent of max(|a|, |b|, |c|) if it is negative\n"
+			"   (at least %d), else 1: it scales tiny positions up, exactly */\n", low);
+	else
+		fprintf(out, "/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least\n"
+			"   %d: it scales the direction exactly, its largest component into\n"
+			"   [0.5, 1) */\n", low);
+	fprintf(out, "%s%s%s%sUNUSED %s %s%s%s(%s %s, %s %s, %s %s)\n{\n", o->qualifier ? o->qualifier : "",
+		o->qualifier ? " " : "", inline_word(o), nm->helper, t, nm->helper, name, s, t, x, t, y, t, z);
+	fprintf(out, "\t%s m = fabs%s(%s) > fabs%s(%s) ? fabs%s(%s) : fabs%s(%s);\n\tint e;\n", t, s, x, s, y, s,
+		x, s, y);
+	fprintf(out, "\tm = m > fabs%s(%s) ? m : fabs%s(%s);\n\t(void)frexp%s(m, &e);\n", s, z, s, z, s);
+	if (up)
+		fputs("\tif (e >= 0 || m == 0)\n\t\treturn 1;\n", out);
+	fprintf(out, "\te = e < %d ? %d : e;\n\treturn ldexp%s((%s)1, -e);\n}\n#endif\n", low, low, s, t);
+}
+
 /* The helpers a caller's file needs, in place of axisrot-internal.h. */
 static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 {
@@ -607,7 +635,6 @@ static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 			nm->status, codes[i].name, codes[i].value);
 	for (int p = 0; p < NPRECS; p++) {
 		const char *t = precs[p].type, *s = precs[p].suffix;
-		int low = precs[p].scale_min;
 		/* the helpers of the type the accurate style evaluates in serve
 		   the types evaluated in it */
 		int needed = (o->types >> p) & 1;
@@ -615,29 +642,10 @@ static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 			needed |= ((o->types >> q2) & 1) && precs[q2].accurate_eval == (prec_id)p;
 		if (!needed)
 			continue;
-		/* each helper once, however many headers of one prefix are
-		   included together */
-		if (precs[p].accurate_eval == (prec_id)p)
-			fprintf(out, "\n#ifndef %sscale%s_DEFINED\n#define %sscale%s_DEFINED\n"
-				"/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least\n"
-				"   %d: it scales the direction exactly, its largest component into\n"
-				"   [0.5, 1) */\n"
-				"%s%s%s%sUNUSED %s %sscale%s(%s u, %s v, %s w)\n{\n"
-				"\t%s m = fabs%s(u) > fabs%s(v) ? fabs%s(u) : fabs%s(v);\n\tint e;\n"
-				"\tm = m > fabs%s(w) ? m : fabs%s(w);\n"
-				"\t(void)frexp%s(m, &e);\n\te = e < %d ? %d : e;\n"
-				"\treturn ldexp%s((%s)1, -e);\n}\n#endif\n", nm->helper, s, nm->helper, s, low,
-				q, sp, inline_word(o), nm->helper, t, nm->helper, s, t, t, t, t, s, s, s, s, s, s, s, low, low, s, t);
-		if (precs[p].accurate_eval == (prec_id)p)
-			fprintf(out, "\n#ifndef %sscale_up%s_DEFINED\n#define %sscale_up%s_DEFINED\n"
-				"/* 2^-e, e the binary exponent of max(|a|, |b|, |c|) if it is negative\n"
-				"   (at least %d), else 1: it scales tiny positions up, exactly */\n"
-				"%s%s%s%sUNUSED %s %sscale_up%s(%s a, %s b, %s c)\n{\n"
-				"\t%s m = fabs%s(a) > fabs%s(b) ? fabs%s(a) : fabs%s(b);\n\tint e;\n"
-				"\tm = m > fabs%s(c) ? m : fabs%s(c);\n"
-				"\t(void)frexp%s(m, &e);\n\tif (e >= 0 || m == 0)\n\t\treturn 1;\n\te = e < %d ? %d : e;\n"
-				"\treturn ldexp%s((%s)1, -e);\n}\n#endif\n", nm->helper, s, nm->helper, s, low,
-				q, sp, inline_word(o), nm->helper, t, nm->helper, s, t, t, t, t, s, s, s, s, s, s, s, low, low, s, t);
+		if (precs[p].accurate_eval == (prec_id)p) {
+			print_scale_helper(out, o, nm, (prec_id)p, 0);
+			print_scale_helper(out, o, nm, (prec_id)p, 1);
+		}
 		if ((o->types >> p) & 1)
 			fprintf(out, "\n#ifndef %sfinite%s_DEFINED\n#define %sfinite%s_DEFINED\n"
 				"%s%s%s%sUNUSED int %sfinite%s(const %s *x, int n)\n{\n"
