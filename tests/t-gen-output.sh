@@ -34,12 +34,18 @@ emit -o want.c && [ "$(stat -c %Y want.c)" = "$(stat -c %Y -d 2000-01-01 2>/dev/
 emit -o ro.c --type float && chmod 444 ro.c && emit -o ro.c && [ "$(stat -c %a ro.c)" = 444 ] && same ro.c want.c \
 	&& ok || bad "mode 444: $(stat -c %a ro.c)"
 chmod 640 ro.c; emit --type float -o ro.c && [ "$(stat -c %a ro.c)" = 640 ] && ok || bad "mode 640 not kept"
-# a file the user cannot write (as nobody), in a directory they can
+# a file the user cannot write (as nobody), in a directory they can: in a
+# scratch directory of its own under /tmp, with the generator and the data
+# copied there, so that the checkout's own permissions do not matter
 if [ "$(id -u)" = 0 ] && command -v runuser > /dev/null; then
-	mkdir -p shared && chmod 777 shared && cp want.c shared/theirs.c && chmod 444 shared/theirs.c
-	runuser -u nobody -- "$gen" c --only rx --prefix o_ --type float -o shared/theirs.c "$data" 2> err
-	[ $? != 0 ] && same shared/theirs.c want.c && grep -q 'shared/theirs.c' err && [ -z "$(ls -A shared | grep -v theirs.c)" ] \
-		&& ok || bad "nobody replaced a mode-444 file: $(cat err)"
+	pub=$(mktemp -d /tmp/t-gen-output.XXXXXX) && chmod 755 "$pub" && cp "$gen" "$data" "$pub/" \
+		&& chmod 755 "$pub/axisrot-gen" && chmod 644 "$pub/murray.txt"
+	mkdir -p "$pub/shared" && chmod 777 "$pub/shared" && cp want.c "$pub/shared/theirs.c" && chmod 444 "$pub/shared/theirs.c"
+	runuser -u nobody -- "$pub/axisrot-gen" c --only rx --prefix o_ --type float -o "$pub/shared/theirs.c" "$pub/murray.txt" 2> err
+	[ $? != 0 ] && same "$pub/shared/theirs.c" want.c && grep -q 'shared/theirs.c: Permission denied' err \
+		&& [ -z "$(ls -A "$pub/shared" | grep -v theirs.c)" ] \
+		&& ok || bad "nobody and a mode-444 file: $(cat err)"
+	rm -rf "$pub"
 fi
 # through a symbolic link, which stays one
 emit --type float -o real.c && ln -s real.c link.c && emit -o link.c && [ -L link.c ] && same real.c want.c \
@@ -64,7 +70,7 @@ rm -f par.c
 for k in 1 2 3 4 5 6; do (emit -o par.c || echo "writer $k failed" >> par.err) & done
 wait
 [ ! -e par.err ] && same par.c want.c && ok || bad "parallel writers: $(cat par.err 2>/dev/null), par.c whole: $(same par.c want.c && echo yes || echo no)"
-left=$(stray want.c ro.c shared real.c link.c dangling.c fifo adir err new.c.tmp new.c par.c)
+left=$(stray want.c ro.c real.c link.c dangling.c fifo adir err new.c.tmp new.c par.c)
 [ -z "$left" ] && ok || bad "files left behind: $left"
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
