@@ -504,24 +504,28 @@ static void build_accurate(fn_ctx_t *c)
 	tree_name(&c->t, S, "St");
 	tree_name(&c->t, K, "Kt");
 	if (c->fn->batch) {
-		/* p' = p + D (p - P1), D = R - I computed once */
-		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z};
-		int D[3][3], failed = 0;
-		for (int i = 0; i < 3; i++)
-			for (int j = 0; j < 3; j++) {
-				D[i][j] = entry_accurate_e0(c, c->d->line[i][j], K, S, 0, 0);
-				failed |= D[i][j] < 0;
-			}
-		for (int i = 0; i < 3 && !failed; i++) {
-			int sum = tree_mul(&c->t, D[i][0], c->bind[rel_[0]]);
-			sum = tree_add(&c->t, sum, tree_mul(&c->t, D[i][1], c->bind[rel_[1]]));
-			sum = tree_add(&c->t, sum, tree_mul(&c->t, D[i][2], c->bind[rel_[2]]));
-			c->root[i] = tree_add(&c->t, c->bind[abs_[i]], sum);
+		/* p' = p + St (d x q) + (Kt d) x (d x q), q = p - P1 and d the
+		   scaled direction: (R - I) q as two cross products, so that a
+		   point whose q is exactly parallel to d (d x q is then exactly
+		   zero, its two products being the same real number rounded) is
+		   left exactly where it is */
+		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, var[3] = {V_u, V_v, V_w};
+		int d[3], q[3], cr[3], e[3];
+		for (int i = 0; i < 3; i++) {
+			d[i] = c->bind[var[i]];
+			q[i] = c->bind[rel_[i]];
+			e[i] = tree_mul(&c->t, K, d[i]);
 		}
-		if (!failed)
-			return;
-		for (int e = 0; e < c->nout; e++)
-			c->root[e] = -1;
+		for (int i = 0; i < 3; i++)
+			cr[i] = tree_sub(&c->t, tree_mul(&c->t, d[(i + 1) % 3], q[(i + 2) % 3]),
+					 tree_mul(&c->t, d[(i + 2) % 3], q[(i + 1) % 3]));
+		for (int i = 0; i < 3; i++) {
+			int ec = tree_sub(&c->t, tree_mul(&c->t, e[(i + 1) % 3], cr[(i + 2) % 3]),
+					  tree_mul(&c->t, e[(i + 2) % 3], cr[(i + 1) % 3]));
+			c->root[i] = tree_add(&c->t, c->bind[abs_[i]],
+					      tree_add(&c->t, tree_mul(&c->t, S, cr[i]), ec));
+		}
+		return;
 	}
 	for (int e = 0; e < c->nout && !c->fn->batch; e++) {
 		c->root[e] = entry_accurate(c, c->target[e], K, S, relative);

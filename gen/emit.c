@@ -333,7 +333,7 @@ static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, cons
 	else
 		fprintf(out, "\n/* %s -- the article's entries.\n   %s.", f->c.name, fn->summary);
 	if (each || fn->section || fn->anchor)
-		fprintf(out, "\n   %s%s%s", each ? "Each point as " : "", each ? each : "", each ? "; article " : "Article ");
+		fprintf(out, "\n   %s%s%s", each ? "Each point " : "", each ? each : "", each ? ".\n   Article " : "Article ");
 	fputs(fn->section ? fn->section : "", out);
 	if (fn->anchor)
 		fprintf(out, "%sderivation: docs/derivation.md#%s", fn->section ? "; " : "", fn->anchor);
@@ -520,7 +520,9 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	build_named(&f, d, fn, style, prec, o, nm, log, failures);
 	type = f.type->type;
 	cast = f.eval != f.type ? type : NULL;
-	print_head(out, &f, o, fn->form == FORM_UNIT ? "axisrot_line_point_unit" : "axisrot_line_point");
+	print_head(out, &f, o, style == STYLE_PAPER ? "M (x, y, z, 1), M the article's matrix"
+		   : fn->form == FORM_UNIT ? "p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>"
+		   : "p + St (d x q) + (Kt d) x (d x q), q = p - P1,\n   d = <u,v,w> scaled by a power of two");
 	print_checks(out, &f, ok, 1);
 	inv = print_part(&f.pr, c->root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
 	fputs(inv, out);

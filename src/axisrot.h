@@ -38,15 +38,28 @@
      so that where a result is subnormal the error is within one ulp of
      the smallest subnormal more (docs/accuracy.md, domain tiny-positions),
      and every build (fma or not, any -march, -O0) gives the same bits.
-   - The batch functions compute R - I once, in the accurate (or paper)
-     style, rounded, and give each point p + (R - I)(p - P1) in plain
-     arithmetic: within a few ulps of the point function, not its bits.
+   - The batch functions compute what does not depend on the point once,
+     and each point in plain arithmetic (float's in double): the accurate
+     style as p + St (d x q) + (Kt d) x (d x q), with q = p - P1, d the
+     direction scaled by a power of two, St = sin(theta)/|d| and
+     Kt = (1 - cos theta)/|d|^2 rounded once; the paper style as the
+     article's matrix times (x, y, z, 1).  Within a few ulps of the point
+     function normwise (docs/testing.md), not its bits.  A point whose
+     p - P1 is exactly a multiple of <u,v,w> in floating point (a point of
+     the line, such as P1 + 2^k <u,v,w> where that sum is exact) is left
+     exactly where it is by the accurate batches, as by the point
+     functions; the paper style's matrix moves it by an ulp or so.
      out may equal in; other overlapping arrays are not allowed.
    - R_x, R_y, R_z, the composed rotations xyz and zyx, and the step
      matrices T_P1, T_xz and T_z have one form, the article's entries in
-     plain arithmetic with libm's sin, cos and hypot (under 1.5 ulps of 1;
-     docs/testing.md); their paper_ names are the same code.  T_xz and T_z
-     scale <u,v,w> first, so that any finite direction off the z axis works.
+     plain arithmetic with libm's sin, cos and hypot; float's are computed
+     in double and rounded once (within 0.26 ulp of 1).  In double and long
+     double, normwise, of 1: R_x, R_y, R_z are libm's sin and cos (0.5
+     ulp); T_P1 is exact; T_xz and T_z within 0.75 ulp; xyz and zyx, products
+     of rounded sines and cosines, within 1 ulp (docs/testing.md).  T_xz
+     and T_z scale <u,v,w> first, so that any finite direction off the z
+     axis works.  Their paper_ names compute the same formulas in the
+     argument's type (float in float).
    - The paper style, two to four times faster, computes the article's
      formulas in plain arithmetic with libm's sin and cos (up to about 7
      ulps; in the subnormal range, about 3 ulps of the smallest subnormal),

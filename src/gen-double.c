@@ -1509,7 +1509,9 @@ int axisrot_t_z(double m[4][4], double u, double v, double w)
 /* axisrot_line_points -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
+   d = <u,v,w> scaled by a power of two.
+   Article section 6; derivation: docs/derivation.md#line-point */
 AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -1543,36 +1545,20 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 	const double t3 = t0 * sc2;
 	const double t4 = t1 * sc2;
 	const double t5 = t2 * sc2;
-	const axisrot__dd t6 = axisrot__dd_mul_dd(t3, t3);
-	const axisrot__dd t7 = axisrot__dd_mul_dd(t4, t4);
-	const axisrot__dd t8 = axisrot__dd_mul_dd(t5, t5);
-	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
-	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
+	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t5, t5), axisrot__dd_add_qq(axisrot__dd_mul_dd(t3, t3), axisrot__dd_mul_dd(t4, t4)));
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const double t10 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t10);
+	const double t6 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t6);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t11 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t11);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t11);
+	const axisrot__dd t7 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t7);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t7);
 	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
 	const axisrot__dd St = axisrot__dd_div_qq(S, l);
-	const axisrot__dd t12 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t7, t8)));
-	const axisrot__dd t13 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t4));
-	const axisrot__dd t14 = axisrot__dd_mul_qd(St, t5);
-	const axisrot__dd t15 = axisrot__dd_sub_qq(t13, t14);
-	const axisrot__dd t16 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t5));
-	const axisrot__dd t17 = axisrot__dd_mul_qd(St, t4);
-	const axisrot__dd t18 = axisrot__dd_add_qq(t16, t17);
-	const axisrot__dd t19 = axisrot__dd_add_qq(t13, t14);
-	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t6, t8)));
-	const axisrot__dd t21 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t4, t5));
-	const axisrot__dd t22 = axisrot__dd_mul_qd(St, t3);
-	const axisrot__dd t23 = axisrot__dd_sub_qq(t21, t22);
-	const axisrot__dd t24 = axisrot__dd_sub_qq(t16, t17);
-	const axisrot__dd t25 = axisrot__dd_add_qq(t21, t22);
-	const axisrot__dd t26 = axisrot__dd_neg(axisrot__dd_mul_qq(t9, Kt));
+	const axisrot__dd t8 = axisrot__dd_mul_qd(Kt, t3);
+	const axisrot__dd t9 = axisrot__dd_mul_qd(Kt, t4);
+	const axisrot__dd t10 = axisrot__dd_mul_qd(Kt, t5);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -1586,9 +1572,12 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * axisrot__dd_round(t12) + Y * axisrot__dd_round(t15) + Z * axisrot__dd_round(t18));
-			res[j][1] = py + (X * axisrot__dd_round(t19) + Y * axisrot__dd_round(t20) + Z * axisrot__dd_round(t23));
-			res[j][2] = pz + (X * axisrot__dd_round(t24) + Y * axisrot__dd_round(t25) + Z * axisrot__dd_round(t26));
+			const double t11 = t4 * Z - t5 * Y;
+			const double t12 = t5 * X - t3 * Z;
+			const double t13 = t3 * Y - t4 * X;
+			res[j][0] = px + (axisrot__dd_round(t9) * t13 - axisrot__dd_round(t10) * t12 + axisrot__dd_round(St) * t11);
+			res[j][1] = py + (axisrot__dd_round(t10) * t11 - axisrot__dd_round(t8) * t13 + axisrot__dd_round(St) * t12);
+			res[j][2] = pz + (axisrot__dd_round(t8) * t12 - axisrot__dd_round(t9) * t11 + axisrot__dd_round(St) * t13);
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1601,9 +1590,12 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		out[i][0] = px + (X * axisrot__dd_round(t12) + Y * axisrot__dd_round(t15) + Z * axisrot__dd_round(t18));
-		out[i][1] = py + (X * axisrot__dd_round(t19) + Y * axisrot__dd_round(t20) + Z * axisrot__dd_round(t23));
-		out[i][2] = pz + (X * axisrot__dd_round(t24) + Y * axisrot__dd_round(t25) + Z * axisrot__dd_round(t26));
+		const double t11 = t4 * Z - t5 * Y;
+		const double t12 = t5 * X - t3 * Z;
+		const double t13 = t3 * Y - t4 * X;
+		out[i][0] = px + (axisrot__dd_round(t9) * t13 - axisrot__dd_round(t10) * t12 + axisrot__dd_round(St) * t11);
+		out[i][1] = py + (axisrot__dd_round(t10) * t11 - axisrot__dd_round(t8) * t13 + axisrot__dd_round(St) * t12);
+		out[i][2] = pz + (axisrot__dd_round(t8) * t12 - axisrot__dd_round(t9) * t11 + axisrot__dd_round(St) * t13);
 	}
 	return AXISROT_OK;
 }
@@ -1611,7 +1603,8 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 /* axisrot_paper_line_points -- paper style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+   Each point M (x, y, z, 1), M the article's matrix.
+   Article section 6; derivation: docs/derivation.md#line-point */
 AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -1704,41 +1697,26 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 /* axisrot_line_points_unit -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
 AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
-	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
-	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
-	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
-	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
-	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(u, u), axisrot__dd_mul_dd(v, v))), 1.0);
 	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
-	const double t4 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t4);
+	const double t0 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t5 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t5);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t5);
+	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
 	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
 	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
-	const axisrot__dd t6 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t1, t2)));
-	const axisrot__dd t7 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, v));
-	const axisrot__dd t8 = axisrot__dd_mul_qd(St, w);
-	const axisrot__dd t9 = axisrot__dd_sub_qq(t7, t8);
-	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, w));
-	const axisrot__dd t11 = axisrot__dd_mul_qd(St, v);
-	const axisrot__dd t12 = axisrot__dd_add_qq(t10, t11);
-	const axisrot__dd t13 = axisrot__dd_add_qq(t7, t8);
-	const axisrot__dd t14 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t0, t2)));
-	const axisrot__dd t15 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(v, w));
-	const axisrot__dd t16 = axisrot__dd_mul_qd(St, u);
-	const axisrot__dd t17 = axisrot__dd_sub_qq(t15, t16);
-	const axisrot__dd t18 = axisrot__dd_sub_qq(t10, t11);
-	const axisrot__dd t19 = axisrot__dd_add_qq(t15, t16);
-	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(t3, Kt));
+	const axisrot__dd t2 = axisrot__dd_mul_qd(Kt, u);
+	const axisrot__dd t3 = axisrot__dd_mul_qd(Kt, v);
+	const axisrot__dd t4 = axisrot__dd_mul_qd(Kt, w);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -1752,9 +1730,12 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * axisrot__dd_round(t6) + Y * axisrot__dd_round(t9) + Z * axisrot__dd_round(t12));
-			res[j][1] = py + (X * axisrot__dd_round(t13) + Y * axisrot__dd_round(t14) + Z * axisrot__dd_round(t17));
-			res[j][2] = pz + (X * axisrot__dd_round(t18) + Y * axisrot__dd_round(t19) + Z * axisrot__dd_round(t20));
+			const double t5 = v * Z - w * Y;
+			const double t6 = w * X - u * Z;
+			const double t7 = u * Y - v * X;
+			res[j][0] = px + (axisrot__dd_round(t3) * t7 - axisrot__dd_round(t4) * t6 + axisrot__dd_round(St) * t5);
+			res[j][1] = py + (axisrot__dd_round(t4) * t5 - axisrot__dd_round(t2) * t7 + axisrot__dd_round(St) * t6);
+			res[j][2] = pz + (axisrot__dd_round(t2) * t6 - axisrot__dd_round(t3) * t5 + axisrot__dd_round(St) * t7);
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1767,16 +1748,20 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		out[i][0] = px + (X * axisrot__dd_round(t6) + Y * axisrot__dd_round(t9) + Z * axisrot__dd_round(t12));
-		out[i][1] = py + (X * axisrot__dd_round(t13) + Y * axisrot__dd_round(t14) + Z * axisrot__dd_round(t17));
-		out[i][2] = pz + (X * axisrot__dd_round(t18) + Y * axisrot__dd_round(t19) + Z * axisrot__dd_round(t20));
+		const double t5 = v * Z - w * Y;
+		const double t6 = w * X - u * Z;
+		const double t7 = u * Y - v * X;
+		out[i][0] = px + (axisrot__dd_round(t3) * t7 - axisrot__dd_round(t4) * t6 + axisrot__dd_round(St) * t5);
+		out[i][1] = py + (axisrot__dd_round(t4) * t5 - axisrot__dd_round(t2) * t7 + axisrot__dd_round(St) * t6);
+		out[i][2] = pz + (axisrot__dd_round(t2) * t6 - axisrot__dd_round(t3) * t5 + axisrot__dd_round(St) * t7);
 	}
 }
 
 /* axisrot_paper_line_points_unit -- paper style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+   Each point M (x, y, z, 1), M the article's matrix.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
 AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -1842,7 +1827,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
 /* axisrot_line_points_soa -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
+   d = <u,v,w> scaled by a power of two.
+   Article section 6; derivation: docs/derivation.md#line-point */
 AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, size_t n,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -1876,36 +1863,20 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 	const double t3 = t0 * sc2;
 	const double t4 = t1 * sc2;
 	const double t5 = t2 * sc2;
-	const axisrot__dd t6 = axisrot__dd_mul_dd(t3, t3);
-	const axisrot__dd t7 = axisrot__dd_mul_dd(t4, t4);
-	const axisrot__dd t8 = axisrot__dd_mul_dd(t5, t5);
-	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
-	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
+	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t5, t5), axisrot__dd_add_qq(axisrot__dd_mul_dd(t3, t3), axisrot__dd_mul_dd(t4, t4)));
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const double t10 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t10);
+	const double t6 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t6);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t11 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t11);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t11);
+	const axisrot__dd t7 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t7);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t7);
 	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
 	const axisrot__dd St = axisrot__dd_div_qq(S, l);
-	const axisrot__dd t12 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t7, t8)));
-	const axisrot__dd t13 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t4));
-	const axisrot__dd t14 = axisrot__dd_mul_qd(St, t5);
-	const axisrot__dd t15 = axisrot__dd_sub_qq(t13, t14);
-	const axisrot__dd t16 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t5));
-	const axisrot__dd t17 = axisrot__dd_mul_qd(St, t4);
-	const axisrot__dd t18 = axisrot__dd_add_qq(t16, t17);
-	const axisrot__dd t19 = axisrot__dd_add_qq(t13, t14);
-	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t6, t8)));
-	const axisrot__dd t21 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t4, t5));
-	const axisrot__dd t22 = axisrot__dd_mul_qd(St, t3);
-	const axisrot__dd t23 = axisrot__dd_sub_qq(t21, t22);
-	const axisrot__dd t24 = axisrot__dd_sub_qq(t16, t17);
-	const axisrot__dd t25 = axisrot__dd_add_qq(t21, t22);
-	const axisrot__dd t26 = axisrot__dd_neg(axisrot__dd_mul_qq(t9, Kt));
+	const axisrot__dd t8 = axisrot__dd_mul_qd(Kt, t3);
+	const axisrot__dd t9 = axisrot__dd_mul_qd(Kt, t4);
+	const axisrot__dd t10 = axisrot__dd_mul_qd(Kt, t5);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -1919,9 +1890,12 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			rx[j] = px + (X * axisrot__dd_round(t12) + Y * axisrot__dd_round(t15) + Z * axisrot__dd_round(t18));
-			ry[j] = py + (X * axisrot__dd_round(t19) + Y * axisrot__dd_round(t20) + Z * axisrot__dd_round(t23));
-			rz[j] = pz + (X * axisrot__dd_round(t24) + Y * axisrot__dd_round(t25) + Z * axisrot__dd_round(t26));
+			const double t11 = t4 * Z - t5 * Y;
+			const double t12 = t5 * X - t3 * Z;
+			const double t13 = t3 * Y - t4 * X;
+			rx[j] = px + (axisrot__dd_round(t9) * t13 - axisrot__dd_round(t10) * t12 + axisrot__dd_round(St) * t11);
+			ry[j] = py + (axisrot__dd_round(t10) * t11 - axisrot__dd_round(t8) * t13 + axisrot__dd_round(St) * t12);
+			rz[j] = pz + (axisrot__dd_round(t8) * t12 - axisrot__dd_round(t9) * t11 + axisrot__dd_round(St) * t13);
 		}
 		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
@@ -1934,9 +1908,12 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		x[i] = px + (X * axisrot__dd_round(t12) + Y * axisrot__dd_round(t15) + Z * axisrot__dd_round(t18));
-		y[i] = py + (X * axisrot__dd_round(t19) + Y * axisrot__dd_round(t20) + Z * axisrot__dd_round(t23));
-		z[i] = pz + (X * axisrot__dd_round(t24) + Y * axisrot__dd_round(t25) + Z * axisrot__dd_round(t26));
+		const double t11 = t4 * Z - t5 * Y;
+		const double t12 = t5 * X - t3 * Z;
+		const double t13 = t3 * Y - t4 * X;
+		x[i] = px + (axisrot__dd_round(t9) * t13 - axisrot__dd_round(t10) * t12 + axisrot__dd_round(St) * t11);
+		y[i] = py + (axisrot__dd_round(t10) * t11 - axisrot__dd_round(t8) * t13 + axisrot__dd_round(St) * t12);
+		z[i] = pz + (axisrot__dd_round(t8) * t12 - axisrot__dd_round(t9) * t11 + axisrot__dd_round(St) * t13);
 	}
 	return AXISROT_OK;
 }
@@ -1944,7 +1921,8 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 /* axisrot_paper_line_points_soa -- paper style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+   Each point M (x, y, z, 1), M the article's matrix.
+   Article section 6; derivation: docs/derivation.md#line-point */
 AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -2037,41 +2015,26 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 /* axisrot_line_points_soa_unit -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
 AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
-	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
-	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
-	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
-	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
-	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(u, u), axisrot__dd_mul_dd(v, v))), 1.0);
 	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
-	const double t4 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t4);
+	const double t0 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t5 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t5);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t5);
+	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
 	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
 	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
-	const axisrot__dd t6 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t1, t2)));
-	const axisrot__dd t7 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, v));
-	const axisrot__dd t8 = axisrot__dd_mul_qd(St, w);
-	const axisrot__dd t9 = axisrot__dd_sub_qq(t7, t8);
-	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, w));
-	const axisrot__dd t11 = axisrot__dd_mul_qd(St, v);
-	const axisrot__dd t12 = axisrot__dd_add_qq(t10, t11);
-	const axisrot__dd t13 = axisrot__dd_add_qq(t7, t8);
-	const axisrot__dd t14 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t0, t2)));
-	const axisrot__dd t15 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(v, w));
-	const axisrot__dd t16 = axisrot__dd_mul_qd(St, u);
-	const axisrot__dd t17 = axisrot__dd_sub_qq(t15, t16);
-	const axisrot__dd t18 = axisrot__dd_sub_qq(t10, t11);
-	const axisrot__dd t19 = axisrot__dd_add_qq(t15, t16);
-	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(t3, Kt));
+	const axisrot__dd t2 = axisrot__dd_mul_qd(Kt, u);
+	const axisrot__dd t3 = axisrot__dd_mul_qd(Kt, v);
+	const axisrot__dd t4 = axisrot__dd_mul_qd(Kt, w);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -2085,9 +2048,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			rx[j] = px + (X * axisrot__dd_round(t6) + Y * axisrot__dd_round(t9) + Z * axisrot__dd_round(t12));
-			ry[j] = py + (X * axisrot__dd_round(t13) + Y * axisrot__dd_round(t14) + Z * axisrot__dd_round(t17));
-			rz[j] = pz + (X * axisrot__dd_round(t18) + Y * axisrot__dd_round(t19) + Z * axisrot__dd_round(t20));
+			const double t5 = v * Z - w * Y;
+			const double t6 = w * X - u * Z;
+			const double t7 = u * Y - v * X;
+			rx[j] = px + (axisrot__dd_round(t3) * t7 - axisrot__dd_round(t4) * t6 + axisrot__dd_round(St) * t5);
+			ry[j] = py + (axisrot__dd_round(t4) * t5 - axisrot__dd_round(t2) * t7 + axisrot__dd_round(St) * t6);
+			rz[j] = pz + (axisrot__dd_round(t2) * t6 - axisrot__dd_round(t3) * t5 + axisrot__dd_round(St) * t7);
 		}
 		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
@@ -2100,16 +2066,20 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		x[i] = px + (X * axisrot__dd_round(t6) + Y * axisrot__dd_round(t9) + Z * axisrot__dd_round(t12));
-		y[i] = py + (X * axisrot__dd_round(t13) + Y * axisrot__dd_round(t14) + Z * axisrot__dd_round(t17));
-		z[i] = pz + (X * axisrot__dd_round(t18) + Y * axisrot__dd_round(t19) + Z * axisrot__dd_round(t20));
+		const double t5 = v * Z - w * Y;
+		const double t6 = w * X - u * Z;
+		const double t7 = u * Y - v * X;
+		x[i] = px + (axisrot__dd_round(t3) * t7 - axisrot__dd_round(t4) * t6 + axisrot__dd_round(St) * t5);
+		y[i] = py + (axisrot__dd_round(t4) * t5 - axisrot__dd_round(t2) * t7 + axisrot__dd_round(St) * t6);
+		z[i] = pz + (axisrot__dd_round(t2) * t6 - axisrot__dd_round(t3) * t5 + axisrot__dd_round(St) * t7);
 	}
 }
 
 /* axisrot_paper_line_points_soa_unit -- paper style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+   Each point M (x, y, z, 1), M the article's matrix.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
 AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)

@@ -1112,7 +1112,9 @@ int axisrot_t_zf(float m[4][4], float u, float v, float w)
 /* axisrot_line_pointsf -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
+   d = <u,v,w> scaled by a power of two.
+   Article section 6; derivation: docs/derivation.md#line-point */
 AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], size_t n,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -1137,35 +1139,19 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const double t0 = (double)u * (double)u;
-	const double t1 = (double)v * (double)v;
-	const double t2 = (double)w * (double)w;
-	const double t3 = t0 + t1;
-	const double L = t2 + t3;
+	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
-	const double t4 = (double)theta * 0.5;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
-	const double t5 = sh * 2.0;
-	const double S = ch * t5;
-	const double K = sh * t5;
+	const double t0 = (double)theta * 0.5;
+	const double sh = sin(t0);
+	const double ch = cos(t0);
+	const double t1 = sh * 2.0;
+	const double S = ch * t1;
+	const double K = sh * t1;
 	const double Kt = K / L;
 	const double St = S / l;
-	const double t6 = -(Kt * (t1 + t2));
-	const double t7 = Kt * ((double)u * (double)v);
-	const double t8 = (double)w * St;
-	const double t9 = t7 - t8;
-	const double t10 = Kt * ((double)u * (double)w);
-	const double t11 = (double)v * St;
-	const double t12 = t10 + t11;
-	const double t13 = t7 + t8;
-	const double t14 = -(Kt * (t0 + t2));
-	const double t15 = Kt * ((double)v * (double)w);
-	const double t16 = (double)u * St;
-	const double t17 = t15 - t16;
-	const double t18 = t10 - t11;
-	const double t19 = t15 + t16;
-	const double t20 = -(t3 * Kt);
+	const double t2 = (double)u * Kt;
+	const double t3 = (double)v * Kt;
+	const double t4 = (double)w * Kt;
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -1179,9 +1165,12 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
-			res[j][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
-			res[j][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+			const double t5 = (double)v * Z - (double)w * Y;
+			const double t6 = (double)w * X - (double)u * Z;
+			const double t7 = (double)u * Y - (double)v * X;
+			res[j][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+			res[j][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+			res[j][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1194,9 +1183,12 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		out[i][0] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
-		out[i][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
-		out[i][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+		const double t5 = (double)v * Z - (double)w * Y;
+		const double t6 = (double)w * X - (double)u * Z;
+		const double t7 = (double)u * Y - (double)v * X;
+		out[i][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+		out[i][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	return AXISROT_OK;
 }
@@ -1204,7 +1196,8 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 /* axisrot_paper_line_pointsf -- paper style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+   Each point M (x, y, z, 1), M the article's matrix.
+   Article section 6; derivation: docs/derivation.md#line-point */
 AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in)[3],
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)
@@ -1297,40 +1290,25 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 /* axisrot_line_points_unitf -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
 AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in)[3],
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)
 {
-	const double t0 = (double)u * (double)u;
-	const double t1 = (double)v * (double)v;
-	const double t2 = (double)w * (double)w;
-	const double t3 = t0 + t1;
-	const double Lm1 = t2 + t3 - 1.0;
+	const double Lm1 = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v) - 1.0;
 	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
-	const double t4 = 0.5 * (double)theta;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
-	const double t5 = sh * 2.0;
-	const double S = ch * t5;
-	const double K = sh * t5;
+	const double t0 = 0.5 * (double)theta;
+	const double sh = sin(t0);
+	const double ch = cos(t0);
+	const double t1 = sh * 2.0;
+	const double S = ch * t1;
+	const double K = sh * t1;
 	const double Kt = rl * rl * K;
 	const double St = rl * S;
-	const double t6 = -(Kt * (t1 + t2));
-	const double t7 = Kt * ((double)u * (double)v);
-	const double t8 = (double)w * St;
-	const double t9 = t7 - t8;
-	const double t10 = Kt * ((double)u * (double)w);
-	const double t11 = (double)v * St;
-	const double t12 = t10 + t11;
-	const double t13 = t7 + t8;
-	const double t14 = -(Kt * (t0 + t2));
-	const double t15 = Kt * ((double)v * (double)w);
-	const double t16 = (double)u * St;
-	const double t17 = t15 - t16;
-	const double t18 = t10 - t11;
-	const double t19 = t15 + t16;
-	const double t20 = -(t3 * Kt);
+	const double t2 = (double)u * Kt;
+	const double t3 = (double)v * Kt;
+	const double t4 = (double)w * Kt;
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
@@ -1344,9 +1322,12 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
-			res[j][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
-			res[j][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+			const double t5 = (double)v * Z - (double)w * Y;
+			const double t6 = (double)w * X - (double)u * Z;
+			const double t7 = (double)u * Y - (double)v * X;
+			res[j][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+			res[j][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+			res[j][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1359,16 +1340,20 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		out[i][0] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
-		out[i][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
-		out[i][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+		const double t5 = (double)v * Z - (double)w * Y;
+		const double t6 = (double)w * X - (double)u * Z;
+		const double t7 = (double)u * Y - (double)v * X;
+		out[i][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+		out[i][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 }
 
 /* axisrot_paper_line_points_unitf -- paper style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+   Each point M (x, y, z, 1), M the article's matrix.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
 AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const float (*in)[3],
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)
@@ -1434,7 +1419,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
 /* axisrot_line_points_soaf -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
+   d = <u,v,w> scaled by a power of two.
+   Article section 6; derivation: docs/derivation.md#line-point */
 AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_t n,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -1459,35 +1446,19 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const double t0 = (double)u * (double)u;
-	const double t1 = (double)v * (double)v;
-	const double t2 = (double)w * (double)w;
-	const double t3 = t0 + t1;
-	const double L = t2 + t3;
+	const double L = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v);
 	const double l = sqrt(L);
-	const double t4 = (double)theta * 0.5;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
-	const double t5 = sh * 2.0;
-	const double S = ch * t5;
-	const double K = sh * t5;
+	const double t0 = (double)theta * 0.5;
+	const double sh = sin(t0);
+	const double ch = cos(t0);
+	const double t1 = sh * 2.0;
+	const double S = ch * t1;
+	const double K = sh * t1;
 	const double Kt = K / L;
 	const double St = S / l;
-	const double t6 = -(Kt * (t1 + t2));
-	const double t7 = Kt * ((double)u * (double)v);
-	const double t8 = (double)w * St;
-	const double t9 = t7 - t8;
-	const double t10 = Kt * ((double)u * (double)w);
-	const double t11 = (double)v * St;
-	const double t12 = t10 + t11;
-	const double t13 = t7 + t8;
-	const double t14 = -(Kt * (t0 + t2));
-	const double t15 = Kt * ((double)v * (double)w);
-	const double t16 = (double)u * St;
-	const double t17 = t15 - t16;
-	const double t18 = t10 - t11;
-	const double t19 = t15 + t16;
-	const double t20 = -(t3 * Kt);
+	const double t2 = (double)u * Kt;
+	const double t3 = (double)v * Kt;
+	const double t4 = (double)w * Kt;
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -1501,9 +1472,12 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			rx[j] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
-			ry[j] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
-			rz[j] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+			const double t5 = (double)v * Z - (double)w * Y;
+			const double t6 = (double)w * X - (double)u * Z;
+			const double t7 = (double)u * Y - (double)v * X;
+			rx[j] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+			ry[j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+			rz[j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
 		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
@@ -1516,9 +1490,12 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		x[i] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
-		y[i] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
-		z[i] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+		const double t5 = (double)v * Z - (double)w * Y;
+		const double t6 = (double)w * X - (double)u * Z;
+		const double t7 = (double)u * Y - (double)v * X;
+		x[i] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+		y[i] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	return AXISROT_OK;
 }
@@ -1526,7 +1503,8 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 /* axisrot_paper_line_points_soaf -- paper style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+   Each point M (x, y, z, 1), M the article's matrix.
+   Article section 6; derivation: docs/derivation.md#line-point */
 AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)
@@ -1619,39 +1597,24 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 /* axisrot_line_points_soa_unitf -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
 AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z, size_t n,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-	const double t0 = (double)u * (double)u;
-	const double t1 = (double)v * (double)v;
-	const double t2 = (double)w * (double)w;
-	const double t3 = t0 + t1;
-	const double Lm1 = t2 + t3 - 1.0;
+	const double Lm1 = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v) - 1.0;
 	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
-	const double t4 = 0.5 * (double)theta;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
-	const double t5 = sh * 2.0;
-	const double S = ch * t5;
-	const double K = sh * t5;
+	const double t0 = 0.5 * (double)theta;
+	const double sh = sin(t0);
+	const double ch = cos(t0);
+	const double t1 = sh * 2.0;
+	const double S = ch * t1;
+	const double K = sh * t1;
 	const double Kt = rl * rl * K;
 	const double St = rl * S;
-	const double t6 = -(Kt * (t1 + t2));
-	const double t7 = Kt * ((double)u * (double)v);
-	const double t8 = (double)w * St;
-	const double t9 = t7 - t8;
-	const double t10 = Kt * ((double)u * (double)w);
-	const double t11 = (double)v * St;
-	const double t12 = t10 + t11;
-	const double t13 = t7 + t8;
-	const double t14 = -(Kt * (t0 + t2));
-	const double t15 = Kt * ((double)v * (double)w);
-	const double t16 = (double)u * St;
-	const double t17 = t15 - t16;
-	const double t18 = t10 - t11;
-	const double t19 = t15 + t16;
-	const double t20 = -(t3 * Kt);
+	const double t2 = (double)u * Kt;
+	const double t3 = (double)v * Kt;
+	const double t4 = (double)w * Kt;
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -1665,9 +1628,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			rx[j] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
-			ry[j] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
-			rz[j] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+			const double t5 = (double)v * Z - (double)w * Y;
+			const double t6 = (double)w * X - (double)u * Z;
+			const double t7 = (double)u * Y - (double)v * X;
+			rx[j] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+			ry[j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+			rz[j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
 		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
@@ -1680,16 +1646,20 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 		const double X = (double)px - (double)a;
 		const double Y = (double)py - (double)b;
 		const double Z = (double)pz - (double)c;
-		x[i] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
-		y[i] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
-		z[i] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+		const double t5 = (double)v * Z - (double)w * Y;
+		const double t6 = (double)w * X - (double)u * Z;
+		const double t7 = (double)u * Y - (double)v * X;
+		x[i] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+		y[i] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 }
 
 /* axisrot_paper_line_points_soa_unitf -- paper style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+   Each point M (x, y, z, 1), M the article's matrix.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
 AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, float *z,
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)

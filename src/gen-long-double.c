@@ -1604,7 +1604,9 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
 /* axisrot_line_pointsl -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
+   d = <u,v,w> scaled by a power of two.
+   Article section 6; derivation: docs/derivation.md#line-point */
 AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -1638,36 +1640,20 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 	const long double t3 = t0 * sc2;
 	const long double t4 = t1 * sc2;
 	const long double t5 = t2 * sc2;
-	const axisrot__ddl t6 = axisrot__ddl_mul_dd(t3, t3);
-	const axisrot__ddl t7 = axisrot__ddl_mul_dd(t4, t4);
-	const axisrot__ddl t8 = axisrot__ddl_mul_dd(t5, t5);
-	const axisrot__ddl t9 = axisrot__ddl_add_qq(t6, t7);
-	const axisrot__ddl L = axisrot__ddl_add_qq(t8, t9);
+	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t5, t5), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t3, t3), axisrot__ddl_mul_dd(t4, t4)));
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const long double t10 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t10);
+	const long double t6 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t6);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t11 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t11);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t11);
+	const axisrot__ddl t7 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t7);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t7);
 	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
 	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
-	const axisrot__ddl t12 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t7, t8)));
-	const axisrot__ddl t13 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t4));
-	const axisrot__ddl t14 = axisrot__ddl_mul_qd(St, t5);
-	const axisrot__ddl t15 = axisrot__ddl_sub_qq(t13, t14);
-	const axisrot__ddl t16 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t5));
-	const axisrot__ddl t17 = axisrot__ddl_mul_qd(St, t4);
-	const axisrot__ddl t18 = axisrot__ddl_add_qq(t16, t17);
-	const axisrot__ddl t19 = axisrot__ddl_add_qq(t13, t14);
-	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t6, t8)));
-	const axisrot__ddl t21 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t4, t5));
-	const axisrot__ddl t22 = axisrot__ddl_mul_qd(St, t3);
-	const axisrot__ddl t23 = axisrot__ddl_sub_qq(t21, t22);
-	const axisrot__ddl t24 = axisrot__ddl_sub_qq(t16, t17);
-	const axisrot__ddl t25 = axisrot__ddl_add_qq(t21, t22);
-	const axisrot__ddl t26 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t9, Kt));
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(Kt, t3);
+	const axisrot__ddl t9 = axisrot__ddl_mul_qd(Kt, t4);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qd(Kt, t5);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1681,9 +1667,12 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * axisrot__ddl_round(t12) + Y * axisrot__ddl_round(t15) + Z * axisrot__ddl_round(t18));
-			res[j][1] = py + (X * axisrot__ddl_round(t19) + Y * axisrot__ddl_round(t20) + Z * axisrot__ddl_round(t23));
-			res[j][2] = pz + (X * axisrot__ddl_round(t24) + Y * axisrot__ddl_round(t25) + Z * axisrot__ddl_round(t26));
+			const long double t11 = t4 * Z - t5 * Y;
+			const long double t12 = t5 * X - t3 * Z;
+			const long double t13 = t3 * Y - t4 * X;
+			res[j][0] = px + (axisrot__ddl_round(t9) * t13 - axisrot__ddl_round(t10) * t12 + axisrot__ddl_round(St) * t11);
+			res[j][1] = py + (axisrot__ddl_round(t10) * t11 - axisrot__ddl_round(t8) * t13 + axisrot__ddl_round(St) * t12);
+			res[j][2] = pz + (axisrot__ddl_round(t8) * t12 - axisrot__ddl_round(t9) * t11 + axisrot__ddl_round(St) * t13);
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1696,9 +1685,12 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (X * axisrot__ddl_round(t12) + Y * axisrot__ddl_round(t15) + Z * axisrot__ddl_round(t18));
-		out[i][1] = py + (X * axisrot__ddl_round(t19) + Y * axisrot__ddl_round(t20) + Z * axisrot__ddl_round(t23));
-		out[i][2] = pz + (X * axisrot__ddl_round(t24) + Y * axisrot__ddl_round(t25) + Z * axisrot__ddl_round(t26));
+		const long double t11 = t4 * Z - t5 * Y;
+		const long double t12 = t5 * X - t3 * Z;
+		const long double t13 = t3 * Y - t4 * X;
+		out[i][0] = px + (axisrot__ddl_round(t9) * t13 - axisrot__ddl_round(t10) * t12 + axisrot__ddl_round(St) * t11);
+		out[i][1] = py + (axisrot__ddl_round(t10) * t11 - axisrot__ddl_round(t8) * t13 + axisrot__ddl_round(St) * t12);
+		out[i][2] = pz + (axisrot__ddl_round(t8) * t12 - axisrot__ddl_round(t9) * t11 + axisrot__ddl_round(St) * t13);
 	}
 	return AXISROT_OK;
 }
@@ -1706,7 +1698,8 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 /* axisrot_paper_line_pointsl -- paper style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+   Each point M (x, y, z, 1), M the article's matrix.
+   Article section 6; derivation: docs/derivation.md#line-point */
 AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -1799,41 +1792,26 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 /* axisrot_line_points_unitl -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
 AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
-	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
-	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
-	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
-	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(u, u), axisrot__ddl_mul_dd(v, v))), 1.0L);
 	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const long double t4 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t4);
+	const long double t0 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t5 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t5);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t5);
+	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
 	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
 	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
-	const axisrot__ddl t6 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t1, t2)));
-	const axisrot__ddl t7 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, v));
-	const axisrot__ddl t8 = axisrot__ddl_mul_qd(St, w);
-	const axisrot__ddl t9 = axisrot__ddl_sub_qq(t7, t8);
-	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, w));
-	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, v);
-	const axisrot__ddl t12 = axisrot__ddl_add_qq(t10, t11);
-	const axisrot__ddl t13 = axisrot__ddl_add_qq(t7, t8);
-	const axisrot__ddl t14 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t0, t2)));
-	const axisrot__ddl t15 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(v, w));
-	const axisrot__ddl t16 = axisrot__ddl_mul_qd(St, u);
-	const axisrot__ddl t17 = axisrot__ddl_sub_qq(t15, t16);
-	const axisrot__ddl t18 = axisrot__ddl_sub_qq(t10, t11);
-	const axisrot__ddl t19 = axisrot__ddl_add_qq(t15, t16);
-	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t3, Kt));
+	const axisrot__ddl t2 = axisrot__ddl_mul_qd(Kt, u);
+	const axisrot__ddl t3 = axisrot__ddl_mul_qd(Kt, v);
+	const axisrot__ddl t4 = axisrot__ddl_mul_qd(Kt, w);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1847,9 +1825,12 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * axisrot__ddl_round(t6) + Y * axisrot__ddl_round(t9) + Z * axisrot__ddl_round(t12));
-			res[j][1] = py + (X * axisrot__ddl_round(t13) + Y * axisrot__ddl_round(t14) + Z * axisrot__ddl_round(t17));
-			res[j][2] = pz + (X * axisrot__ddl_round(t18) + Y * axisrot__ddl_round(t19) + Z * axisrot__ddl_round(t20));
+			const long double t5 = v * Z - w * Y;
+			const long double t6 = w * X - u * Z;
+			const long double t7 = u * Y - v * X;
+			res[j][0] = px + (axisrot__ddl_round(t3) * t7 - axisrot__ddl_round(t4) * t6 + axisrot__ddl_round(St) * t5);
+			res[j][1] = py + (axisrot__ddl_round(t4) * t5 - axisrot__ddl_round(t2) * t7 + axisrot__ddl_round(St) * t6);
+			res[j][2] = pz + (axisrot__ddl_round(t2) * t6 - axisrot__ddl_round(t3) * t5 + axisrot__ddl_round(St) * t7);
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1862,16 +1843,20 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		out[i][0] = px + (X * axisrot__ddl_round(t6) + Y * axisrot__ddl_round(t9) + Z * axisrot__ddl_round(t12));
-		out[i][1] = py + (X * axisrot__ddl_round(t13) + Y * axisrot__ddl_round(t14) + Z * axisrot__ddl_round(t17));
-		out[i][2] = pz + (X * axisrot__ddl_round(t18) + Y * axisrot__ddl_round(t19) + Z * axisrot__ddl_round(t20));
+		const long double t5 = v * Z - w * Y;
+		const long double t6 = w * X - u * Z;
+		const long double t7 = u * Y - v * X;
+		out[i][0] = px + (axisrot__ddl_round(t3) * t7 - axisrot__ddl_round(t4) * t6 + axisrot__ddl_round(St) * t5);
+		out[i][1] = py + (axisrot__ddl_round(t4) * t5 - axisrot__ddl_round(t2) * t7 + axisrot__ddl_round(St) * t6);
+		out[i][2] = pz + (axisrot__ddl_round(t2) * t6 - axisrot__ddl_round(t3) * t5 + axisrot__ddl_round(St) * t7);
 	}
 }
 
 /* axisrot_paper_line_points_unitl -- paper style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+   Each point M (x, y, z, 1), M the article's matrix.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
 AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -1937,7 +1922,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
 /* axisrot_line_points_soal -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
+   d = <u,v,w> scaled by a power of two.
+   Article section 6; derivation: docs/derivation.md#line-point */
 AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -1971,36 +1958,20 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 	const long double t3 = t0 * sc2;
 	const long double t4 = t1 * sc2;
 	const long double t5 = t2 * sc2;
-	const axisrot__ddl t6 = axisrot__ddl_mul_dd(t3, t3);
-	const axisrot__ddl t7 = axisrot__ddl_mul_dd(t4, t4);
-	const axisrot__ddl t8 = axisrot__ddl_mul_dd(t5, t5);
-	const axisrot__ddl t9 = axisrot__ddl_add_qq(t6, t7);
-	const axisrot__ddl L = axisrot__ddl_add_qq(t8, t9);
+	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t5, t5), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t3, t3), axisrot__ddl_mul_dd(t4, t4)));
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const long double t10 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t10);
+	const long double t6 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t6);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t11 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t11);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t11);
+	const axisrot__ddl t7 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t7);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t7);
 	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
 	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
-	const axisrot__ddl t12 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t7, t8)));
-	const axisrot__ddl t13 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t4));
-	const axisrot__ddl t14 = axisrot__ddl_mul_qd(St, t5);
-	const axisrot__ddl t15 = axisrot__ddl_sub_qq(t13, t14);
-	const axisrot__ddl t16 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t5));
-	const axisrot__ddl t17 = axisrot__ddl_mul_qd(St, t4);
-	const axisrot__ddl t18 = axisrot__ddl_add_qq(t16, t17);
-	const axisrot__ddl t19 = axisrot__ddl_add_qq(t13, t14);
-	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t6, t8)));
-	const axisrot__ddl t21 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t4, t5));
-	const axisrot__ddl t22 = axisrot__ddl_mul_qd(St, t3);
-	const axisrot__ddl t23 = axisrot__ddl_sub_qq(t21, t22);
-	const axisrot__ddl t24 = axisrot__ddl_sub_qq(t16, t17);
-	const axisrot__ddl t25 = axisrot__ddl_add_qq(t21, t22);
-	const axisrot__ddl t26 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t9, Kt));
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(Kt, t3);
+	const axisrot__ddl t9 = axisrot__ddl_mul_qd(Kt, t4);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qd(Kt, t5);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -2014,9 +1985,12 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			rx[j] = px + (X * axisrot__ddl_round(t12) + Y * axisrot__ddl_round(t15) + Z * axisrot__ddl_round(t18));
-			ry[j] = py + (X * axisrot__ddl_round(t19) + Y * axisrot__ddl_round(t20) + Z * axisrot__ddl_round(t23));
-			rz[j] = pz + (X * axisrot__ddl_round(t24) + Y * axisrot__ddl_round(t25) + Z * axisrot__ddl_round(t26));
+			const long double t11 = t4 * Z - t5 * Y;
+			const long double t12 = t5 * X - t3 * Z;
+			const long double t13 = t3 * Y - t4 * X;
+			rx[j] = px + (axisrot__ddl_round(t9) * t13 - axisrot__ddl_round(t10) * t12 + axisrot__ddl_round(St) * t11);
+			ry[j] = py + (axisrot__ddl_round(t10) * t11 - axisrot__ddl_round(t8) * t13 + axisrot__ddl_round(St) * t12);
+			rz[j] = pz + (axisrot__ddl_round(t8) * t12 - axisrot__ddl_round(t9) * t11 + axisrot__ddl_round(St) * t13);
 		}
 		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
@@ -2029,9 +2003,12 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (X * axisrot__ddl_round(t12) + Y * axisrot__ddl_round(t15) + Z * axisrot__ddl_round(t18));
-		y[i] = py + (X * axisrot__ddl_round(t19) + Y * axisrot__ddl_round(t20) + Z * axisrot__ddl_round(t23));
-		z[i] = pz + (X * axisrot__ddl_round(t24) + Y * axisrot__ddl_round(t25) + Z * axisrot__ddl_round(t26));
+		const long double t11 = t4 * Z - t5 * Y;
+		const long double t12 = t5 * X - t3 * Z;
+		const long double t13 = t3 * Y - t4 * X;
+		x[i] = px + (axisrot__ddl_round(t9) * t13 - axisrot__ddl_round(t10) * t12 + axisrot__ddl_round(St) * t11);
+		y[i] = py + (axisrot__ddl_round(t10) * t11 - axisrot__ddl_round(t8) * t13 + axisrot__ddl_round(St) * t12);
+		z[i] = pz + (axisrot__ddl_round(t8) * t12 - axisrot__ddl_round(t9) * t11 + axisrot__ddl_round(St) * t13);
 	}
 	return AXISROT_OK;
 }
@@ -2039,7 +2016,8 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 /* axisrot_paper_line_points_soal -- paper style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
-   Each point as axisrot_line_point; article section 6; derivation: docs/derivation.md#line-point */
+   Each point M (x, y, z, 1), M the article's matrix.
+   Article section 6; derivation: docs/derivation.md#line-point */
 AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -2132,41 +2110,26 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 /* axisrot_line_points_soa_unitl -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
 AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
-	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
-	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
-	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
-	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(u, u), axisrot__ddl_mul_dd(v, v))), 1.0L);
 	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
-	const long double t4 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t4);
+	const long double t0 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t5 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t5);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t5);
+	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
 	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
 	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
-	const axisrot__ddl t6 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t1, t2)));
-	const axisrot__ddl t7 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, v));
-	const axisrot__ddl t8 = axisrot__ddl_mul_qd(St, w);
-	const axisrot__ddl t9 = axisrot__ddl_sub_qq(t7, t8);
-	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, w));
-	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, v);
-	const axisrot__ddl t12 = axisrot__ddl_add_qq(t10, t11);
-	const axisrot__ddl t13 = axisrot__ddl_add_qq(t7, t8);
-	const axisrot__ddl t14 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t0, t2)));
-	const axisrot__ddl t15 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(v, w));
-	const axisrot__ddl t16 = axisrot__ddl_mul_qd(St, u);
-	const axisrot__ddl t17 = axisrot__ddl_sub_qq(t15, t16);
-	const axisrot__ddl t18 = axisrot__ddl_sub_qq(t10, t11);
-	const axisrot__ddl t19 = axisrot__ddl_add_qq(t15, t16);
-	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t3, Kt));
+	const axisrot__ddl t2 = axisrot__ddl_mul_qd(Kt, u);
+	const axisrot__ddl t3 = axisrot__ddl_mul_qd(Kt, v);
+	const axisrot__ddl t4 = axisrot__ddl_mul_qd(Kt, w);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -2180,9 +2143,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			rx[j] = px + (X * axisrot__ddl_round(t6) + Y * axisrot__ddl_round(t9) + Z * axisrot__ddl_round(t12));
-			ry[j] = py + (X * axisrot__ddl_round(t13) + Y * axisrot__ddl_round(t14) + Z * axisrot__ddl_round(t17));
-			rz[j] = pz + (X * axisrot__ddl_round(t18) + Y * axisrot__ddl_round(t19) + Z * axisrot__ddl_round(t20));
+			const long double t5 = v * Z - w * Y;
+			const long double t6 = w * X - u * Z;
+			const long double t7 = u * Y - v * X;
+			rx[j] = px + (axisrot__ddl_round(t3) * t7 - axisrot__ddl_round(t4) * t6 + axisrot__ddl_round(St) * t5);
+			ry[j] = py + (axisrot__ddl_round(t4) * t5 - axisrot__ddl_round(t2) * t7 + axisrot__ddl_round(St) * t6);
+			rz[j] = pz + (axisrot__ddl_round(t2) * t6 - axisrot__ddl_round(t3) * t5 + axisrot__ddl_round(St) * t7);
 		}
 		for (size_t j = 0; j < 8; j++) {
 			x[i + j] = rx[j];
@@ -2195,16 +2161,20 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 		const long double X = px - a;
 		const long double Y = py - b;
 		const long double Z = pz - c;
-		x[i] = px + (X * axisrot__ddl_round(t6) + Y * axisrot__ddl_round(t9) + Z * axisrot__ddl_round(t12));
-		y[i] = py + (X * axisrot__ddl_round(t13) + Y * axisrot__ddl_round(t14) + Z * axisrot__ddl_round(t17));
-		z[i] = pz + (X * axisrot__ddl_round(t18) + Y * axisrot__ddl_round(t19) + Z * axisrot__ddl_round(t20));
+		const long double t5 = v * Z - w * Y;
+		const long double t6 = w * X - u * Z;
+		const long double t7 = u * Y - v * X;
+		x[i] = px + (axisrot__ddl_round(t3) * t7 - axisrot__ddl_round(t4) * t6 + axisrot__ddl_round(St) * t5);
+		y[i] = py + (axisrot__ddl_round(t4) * t5 - axisrot__ddl_round(t2) * t7 + axisrot__ddl_round(St) * t6);
+		z[i] = pz + (axisrot__ddl_round(t2) * t6 - axisrot__ddl_round(t3) * t5 + axisrot__ddl_round(St) * t7);
 	}
 }
 
 /* axisrot_paper_line_points_soa_unitl -- paper style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
-   Each point as axisrot_line_point_unit; article section 6; derivation: docs/derivation.md#unit-line-point */
+   Each point M (x, y, z, 1), M the article's matrix.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
 AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)

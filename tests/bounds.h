@@ -23,18 +23,24 @@
 {"double", "accurate", "line_point_unit", "comp", 2.1}, /* measured 2 */
 {"double", "accurate", "line_point_unit", "fixed", 1.1}, /* measured 1 */
 {"double", "accurate", "line_point_unit", "norm", 0.6}, /* measured 0.5 */
+{"double", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
-{"double", "accurate", "line_points_unit", "comp", 3200}, /* measured 2.98e+03 */
+{"double", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
+{"double", "accurate", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
+{"double", "accurate", "line_points_unit", "comp", 1600}, /* measured 1.44e+03 */
 {"double", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"double", "accurate", "line_points_unit", "norm", 3.4}, /* measured 3.23 */
+{"double", "accurate", "line_points_unit", "norm", 4.5}, /* measured 4.21 */
+{"double", "accurate", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"double", "accurate", "line_points", "comp", 440000}, /* measured 4.13e+05 */
+{"double", "accurate", "line_points", "comp", 120000}, /* measured 1.12e+05 */
 {"double", "accurate", "line_points", "in-place", 0}, /* measured 0 */
-{"double", "accurate", "line_points", "norm", 3.3}, /* measured 3.06 */
+{"double", "accurate", "line_points", "norm", 4.5}, /* measured 4.22 */
+{"double", "accurate", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"double", "accurate", "line_point", "comp", 1.1}, /* measured 1 */
 {"double", "accurate", "line_point", "fixed", 2.1}, /* measured 2 */
 {"double", "accurate", "line_point", "norm", 0.6}, /* measured 0.499 */
+{"double", "accurate", "line_point", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
 {"double", "accurate", "two_point_matrix", "comp", 4.2}, /* measured 4 */
 {"double", "accurate", "two_point_matrix", "det", 0.7}, /* measured 0.637 */
@@ -44,38 +50,44 @@
 {"double", "exact", "line_matrix_unit", "dir-share", 1.3}, /* measured 1.15 */
 {"double", "paper", "line_matrix_unit", "comp", 1.3e+16}, /* measured 1.17e+16 */
 {"double", "paper", "line_matrix_unit", "det", 6.4}, /* measured 6 */
-{"double", "paper", "line_matrix_unit", "fixed", 2.9}, /* measured 2.68 */
+{"double", "paper", "line_matrix_unit", "fixed", 3.7}, /* measured 3.49 */
 {"double", "paper", "line_matrix_unit", "inverse", 4.6}, /* measured 4.31 */
 {"double", "paper", "line_matrix_unit", "norm", 3.3}, /* measured 3.12 */
 {"double", "paper", "line_matrix_unit", "orth", 4.2}, /* measured 4 */
 {"double", "paper", "line_matrix", "comp", 6.6e+16}, /* measured 6.27e+16 */
-{"double", "paper", "line_matrix", "compose", 5.4}, /* measured 5.08 */
+{"double", "paper", "line_matrix", "compose", 5.2}, /* measured 4.87 */
 {"double", "paper", "line_matrix", "det", 3.4}, /* measured 3.2 */
-{"double", "paper", "line_matrix", "fixed", 4.2}, /* measured 3.93 */
+{"double", "paper", "line_matrix", "fixed", 3.9}, /* measured 3.63 */
 {"double", "paper", "line_matrix", "inverse", 3.9}, /* measured 3.63 */
 {"double", "paper", "line_matrix", "norm", 2.7}, /* measured 2.53 */
 {"double", "paper", "line_matrix", "orth", 2.8}, /* measured 2.62 */
-{"double", "paper", "line_matrix", "period", 7.4}, /* measured 7 */
+{"double", "paper", "line_matrix", "period", 7.9}, /* measured 7.5 */
 {"double", "paper", "line_matrix", "reverse", 0}, /* measured 0 */
-{"double", "paper", "line_matrix", "scale", 4.2}, /* measured 4 */
+{"double", "paper", "line_matrix", "scale", 3.2}, /* measured 3 */
 {"double", "paper", "line_matrix", "scale2k", 0}, /* measured 0 */
 {"double", "paper", "line_matrix", "vs-point", 3.3}, /* measured 3.07 */
 {"double", "paper", "line_matrix", "vs-unit", 2.1}, /* measured 2 */
 {"double", "paper", "line_point_unit", "comp", 9600}, /* measured 9.1e+03 */
-{"double", "paper", "line_point_unit", "fixed", 6.4}, /* measured 6 */
+{"double", "paper", "line_point_unit", "fixed", 4.2}, /* measured 4 */
 {"double", "paper", "line_point_unit", "norm", 4.4}, /* measured 4.15 */
+{"double", "paper", "line_point_unit", "on-line-moved", 41}, /* measured 39 */
 {"double", "paper", "line_point_unit", "roundtrip", 7.4}, /* measured 7 */
-{"double", "paper", "line_points_unit", "comp", 3900000}, /* measured 3.66e+06 */
+{"double", "paper", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
+{"double", "paper", "line_points_soa", "on-line-moved", 40}, /* measured 38 */
+{"double", "paper", "line_points_unit", "comp", 15000000}, /* measured 1.37e+07 */
 {"double", "paper", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"double", "paper", "line_points_unit", "norm", 5.6}, /* measured 5.27 */
+{"double", "paper", "line_points_unit", "norm", 5.4}, /* measured 5.07 */
+{"double", "paper", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
 {"double", "paper", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"double", "paper", "line_points", "comp", 1400000}, /* measured 1.29e+06 */
+{"double", "paper", "line_points", "comp", 1500000}, /* measured 1.35e+06 */
 {"double", "paper", "line_points", "in-place", 0}, /* measured 0 */
-{"double", "paper", "line_points", "norm", 4.5}, /* measured 4.21 */
+{"double", "paper", "line_points", "norm", 4.4}, /* measured 4.18 */
+{"double", "paper", "line_points", "on-line-moved", 40}, /* measured 38 */
 {"double", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"double", "paper", "line_point", "comp", 11000}, /* measured 1.03e+04 */
-{"double", "paper", "line_point", "fixed", 7.4}, /* measured 7 */
+{"double", "paper", "line_point", "fixed", 5.3}, /* measured 5 */
 {"double", "paper", "line_point", "norm", 5.1}, /* measured 4.77 */
+{"double", "paper", "line_point", "on-line-moved", 41}, /* measured 39 */
 {"double", "paper", "line_point", "roundtrip", 7.4}, /* measured 7 */
 {"double", "paper", "two_point_matrix", "comp", 3.2e+16}, /* measured 3.03e+16 */
 {"double", "paper", "two_point_matrix", "det", 2.9}, /* measured 2.69 */
@@ -83,168 +95,192 @@
 {"double", "paper", "two_point_matrix", "orth", 2.9}, /* measured 2.72 */
 {"double", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"float", "accurate", "line_matrix_unit", "comp", 0}, /* measured 0 */
-{"float", "accurate", "line_matrix_unit", "det", 0.8}, /* measured 0.72 */
-{"float", "accurate", "line_matrix_unit", "fixed", 2}, /* measured 1.82 */
+{"float", "accurate", "line_matrix_unit", "det", 0.7}, /* measured 0.644 */
+{"float", "accurate", "line_matrix_unit", "fixed", 2.6}, /* measured 2.45 */
 {"float", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.499 */
-{"float", "accurate", "line_matrix_unit", "inverse", 1.8}, /* measured 1.69 */
+{"float", "accurate", "line_matrix_unit", "inverse", 2.7}, /* measured 2.54 */
 {"float", "accurate", "line_matrix_unit", "norm", 0.6}, /* measured 0.499 */
-{"float", "accurate", "line_matrix_unit", "orth", 0.7}, /* measured 0.655 */
+{"float", "accurate", "line_matrix_unit", "orth", 0.7}, /* measured 0.644 */
 {"float", "accurate", "line_matrix", "comp", 0}, /* measured 0 */
-{"float", "accurate", "line_matrix", "compose", 2.5}, /* measured 2.34 */
-{"float", "accurate", "line_matrix", "det", 0.7}, /* measured 0.606 */
-{"float", "accurate", "line_matrix", "fixed", 1.9}, /* measured 1.8 */
-{"float", "accurate", "line_matrix", "inverse", 2.2}, /* measured 2.08 */
-{"float", "accurate", "line_matrix", "norm", 0.6}, /* measured 0.5 */
-{"float", "accurate", "line_matrix", "orth", 0.7}, /* measured 0.637 */
-{"float", "accurate", "line_matrix", "period", 8.4}, /* measured 8 */
+{"float", "accurate", "line_matrix", "compose", 2.8}, /* measured 2.6 */
+{"float", "accurate", "line_matrix", "det", 0.7}, /* measured 0.649 */
+{"float", "accurate", "line_matrix", "fixed", 1.5}, /* measured 1.38 */
+{"float", "accurate", "line_matrix", "inverse", 2.4}, /* measured 2.24 */
+{"float", "accurate", "line_matrix", "norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "line_matrix", "orth", 0.7}, /* measured 0.629 */
+{"float", "accurate", "line_matrix", "period", 11}, /* measured 9.75 */
 {"float", "accurate", "line_matrix", "reverse", 0}, /* measured 0 */
 {"float", "accurate", "line_matrix", "scale", 1.1}, /* measured 1 */
-{"float", "accurate", "line_matrix", "scale2k", 0.1}, /* measured 4.55e-13 */
-{"float", "accurate", "line_matrix", "vs-point", 1.6}, /* measured 1.45 */
+{"float", "accurate", "line_matrix", "scale2k", 0}, /* measured 0 */
+{"float", "accurate", "line_matrix", "vs-point", 1.9}, /* measured 1.74 */
 {"float", "accurate", "line_matrix", "vs-unit", 0}, /* measured 0 */
 {"float", "accurate", "line_point_unit", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_point_unit", "fixed", 1.1}, /* measured 1 */
 {"float", "accurate", "line_point_unit", "norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
+{"float", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
+{"float", "accurate", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "in-place", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"float", "accurate", "line_point", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_point", "fixed", 1.1}, /* measured 1 */
 {"float", "accurate", "line_point", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_point", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
 {"float", "accurate", "two_point_matrix", "comp", 0}, /* measured 0 */
-{"float", "accurate", "two_point_matrix", "det", 0.7}, /* measured 0.65 */
-{"float", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.5 */
-{"float", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.644 */
+{"float", "accurate", "two_point_matrix", "det", 0.8}, /* measured 0.746 */
+{"float", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.496 */
+{"float", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.629 */
 {"float", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
-{"float", "exact", "line_matrix_unit", "dir-share", 1.9}, /* measured 1.8 */
-{"float", "paper", "line_matrix_unit", "comp", 910000000}, /* measured 8.6e+08 */
+{"float", "exact", "line_matrix_unit", "dir-share", 1.8}, /* measured 1.63 */
+{"float", "paper", "line_matrix_unit", "comp", 6300000000}, /* measured 5.91e+09 */
 {"float", "paper", "line_matrix_unit", "det", 6.4}, /* measured 6 */
-{"float", "paper", "line_matrix_unit", "fixed", 3.8}, /* measured 3.61 */
-{"float", "paper", "line_matrix_unit", "inverse", 4.3}, /* measured 4.05 */
-{"float", "paper", "line_matrix_unit", "norm", 3.4}, /* measured 3.19 */
-{"float", "paper", "line_matrix_unit", "orth", 4.3}, /* measured 4.05 */
-{"float", "paper", "line_matrix", "comp", 2000000000}, /* measured 1.88e+09 */
-{"float", "paper", "line_matrix", "compose", 5.5}, /* measured 5.17 */
-{"float", "paper", "line_matrix", "det", 3.3}, /* measured 3.11 */
-{"float", "paper", "line_matrix", "fixed", 3.4}, /* measured 3.2 */
-{"float", "paper", "line_matrix", "inverse", 4.3}, /* measured 4.02 */
-{"float", "paper", "line_matrix", "norm", 2.7}, /* measured 2.55 */
-{"float", "paper", "line_matrix", "orth", 2.6}, /* measured 2.47 */
-{"float", "paper", "line_matrix", "period", 12}, /* measured 10.6 */
+{"float", "paper", "line_matrix_unit", "fixed", 5}, /* measured 4.75 */
+{"float", "paper", "line_matrix_unit", "inverse", 4.5}, /* measured 4.23 */
+{"float", "paper", "line_matrix_unit", "norm", 4.2}, /* measured 3.91 */
+{"float", "paper", "line_matrix_unit", "orth", 4.3}, /* measured 4.01 */
+{"float", "paper", "line_matrix", "comp", 220000000}, /* measured 2.01e+08 */
+{"float", "paper", "line_matrix", "compose", 5}, /* measured 4.73 */
+{"float", "paper", "line_matrix", "det", 3.3}, /* measured 3.05 */
+{"float", "paper", "line_matrix", "fixed", 3.6}, /* measured 3.34 */
+{"float", "paper", "line_matrix", "inverse", 3.7}, /* measured 3.44 */
+{"float", "paper", "line_matrix", "norm", 3}, /* measured 2.78 */
+{"float", "paper", "line_matrix", "orth", 3.2}, /* measured 3.04 */
+{"float", "paper", "line_matrix", "period", 10}, /* measured 9.5 */
 {"float", "paper", "line_matrix", "reverse", 0}, /* measured 0 */
-{"float", "paper", "line_matrix", "scale", 4.2}, /* measured 4 */
+{"float", "paper", "line_matrix", "scale", 3.2}, /* measured 3 */
 {"float", "paper", "line_matrix", "scale2k", 0.1}, /* measured 2.98e-08 */
-{"float", "paper", "line_matrix", "vs-point", 3.1}, /* measured 2.95 */
-{"float", "paper", "line_matrix", "vs-unit", 3.2}, /* measured 3 */
-{"float", "paper", "line_point_unit", "comp", 22000}, /* measured 2.06e+04 */
-{"float", "paper", "line_point_unit", "fixed", 5.3}, /* measured 5 */
-{"float", "paper", "line_point_unit", "norm", 6.5}, /* measured 6.11 */
+{"float", "paper", "line_matrix", "vs-point", 4.6}, /* measured 4.33 */
+{"float", "paper", "line_matrix", "vs-unit", 4.2}, /* measured 4 */
+{"float", "paper", "line_point_unit", "comp", 3900}, /* measured 3.62e+03 */
+{"float", "paper", "line_point_unit", "fixed", 7.4}, /* measured 7 */
+{"float", "paper", "line_point_unit", "norm", 7.6}, /* measured 7.17 */
+{"float", "paper", "line_point_unit", "on-line-moved", 41}, /* measured 39 */
 {"float", "paper", "line_point_unit", "roundtrip", 9.5}, /* measured 9 */
-{"float", "paper", "line_points_unit", "comp", 6500000}, /* measured 6.15e+06 */
+{"float", "paper", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
+{"float", "paper", "line_points_soa", "on-line-moved", 41}, /* measured 39 */
+{"float", "paper", "line_points_unit", "comp", 2100000}, /* measured 1.92e+06 */
 {"float", "paper", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"float", "paper", "line_points_unit", "norm", 5.7}, /* measured 5.41 */
+{"float", "paper", "line_points_unit", "norm", 6.1}, /* measured 5.73 */
+{"float", "paper", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
 {"float", "paper", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"float", "paper", "line_points", "comp", 1900000}, /* measured 1.79e+06 */
+{"float", "paper", "line_points", "comp", 14000000}, /* measured 1.32e+07 */
 {"float", "paper", "line_points", "in-place", 0}, /* measured 0 */
-{"float", "paper", "line_points", "norm", 5}, /* measured 4.69 */
+{"float", "paper", "line_points", "norm", 4.2}, /* measured 3.94 */
+{"float", "paper", "line_points", "on-line-moved", 41}, /* measured 39 */
 {"float", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */
-{"float", "paper", "line_point", "comp", 11000}, /* measured 9.84e+03 */
+{"float", "paper", "line_point", "comp", 88}, /* measured 83 */
 {"float", "paper", "line_point", "fixed", 4.2}, /* measured 4 */
-{"float", "paper", "line_point", "norm", 3.6}, /* measured 3.41 */
-{"float", "paper", "line_point", "roundtrip", 4.2}, /* measured 4 */
-{"float", "paper", "two_point_matrix", "comp", 830000000}, /* measured 7.9e+08 */
-{"float", "paper", "two_point_matrix", "det", 2.1}, /* measured 2 */
-{"float", "paper", "two_point_matrix", "norm", 2.1}, /* measured 1.97 */
-{"float", "paper", "two_point_matrix", "orth", 2.3}, /* measured 2.11 */
+{"float", "paper", "line_point", "norm", 4}, /* measured 3.78 */
+{"float", "paper", "line_point", "on-line-moved", 41}, /* measured 39 */
+{"float", "paper", "line_point", "roundtrip", 8.4}, /* measured 8 */
+{"float", "paper", "two_point_matrix", "comp", 18000000}, /* measured 1.66e+07 */
+{"float", "paper", "two_point_matrix", "det", 2.5}, /* measured 2.31 */
+{"float", "paper", "two_point_matrix", "norm", 1.9}, /* measured 1.8 */
+{"float", "paper", "two_point_matrix", "orth", 2.5}, /* measured 2.38 */
 {"float", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix_unit", "comp", 1.1}, /* measured 1 */
-{"long double", "accurate", "line_matrix_unit", "det", 0.8}, /* measured 0.702 */
+{"long double", "accurate", "line_matrix_unit", "det", 0.8}, /* measured 0.729 */
 {"long double", "accurate", "line_matrix_unit", "fixed", 2.1}, /* measured 2 */
-{"long double", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.505 */
-{"long double", "accurate", "line_matrix_unit", "inverse", 2.3}, /* measured 2.16 */
-{"long double", "accurate", "line_matrix_unit", "norm", 0.6}, /* measured 0.506 */
-{"long double", "accurate", "line_matrix_unit", "orth", 0.7}, /* measured 0.654 */
-{"long double", "accurate", "line_matrix", "comp", 4.2}, /* measured 4 */
-{"long double", "accurate", "line_matrix", "compose", 2.3}, /* measured 2.12 */
-{"long double", "accurate", "line_matrix", "det", 0.7}, /* measured 0.642 */
+{"long double", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.499 */
+{"long double", "accurate", "line_matrix_unit", "inverse", 3.2}, /* measured 2.96 */
+{"long double", "accurate", "line_matrix_unit", "norm", 0.6}, /* measured 0.499 */
+{"long double", "accurate", "line_matrix_unit", "orth", 0.8}, /* measured 0.673 */
+{"long double", "accurate", "line_matrix", "comp", 3.2}, /* measured 3 */
+{"long double", "accurate", "line_matrix", "compose", 2.1}, /* measured 2 */
+{"long double", "accurate", "line_matrix", "det", 0.8}, /* measured 0.697 */
 {"long double", "accurate", "line_matrix", "fixed", 2.1}, /* measured 2 */
-{"long double", "accurate", "line_matrix", "inverse", 2.3}, /* measured 2.15 */
-{"long double", "accurate", "line_matrix", "norm", 0.6}, /* measured 0.504 */
-{"long double", "accurate", "line_matrix", "orth", 0.7}, /* measured 0.658 */
-{"long double", "accurate", "line_matrix", "period", 8.4}, /* measured 8 */
+{"long double", "accurate", "line_matrix", "inverse", 2.3}, /* measured 2.11 */
+{"long double", "accurate", "line_matrix", "norm", 0.6}, /* measured 0.499 */
+{"long double", "accurate", "line_matrix", "orth", 0.8}, /* measured 0.672 */
+{"long double", "accurate", "line_matrix", "period", 6.9}, /* measured 6.5 */
 {"long double", "accurate", "line_matrix", "reverse", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix", "scale", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_matrix", "scale2k", 0}, /* measured 0 */
-{"long double", "accurate", "line_matrix", "vs-point", 2.1}, /* measured 2 */
+{"long double", "accurate", "line_matrix", "vs-point", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_matrix", "vs-unit", 0}, /* measured 0 */
 {"long double", "accurate", "line_point_unit", "comp", 1.1}, /* measured 1 */
-{"long double", "accurate", "line_point_unit", "fixed", 2.1}, /* measured 2 */
+{"long double", "accurate", "line_point_unit", "fixed", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_point_unit", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
-{"long double", "accurate", "line_points_unit", "comp", 12000}, /* measured 1.14e+04 */
+{"long double", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
+{"long double", "accurate", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
+{"long double", "accurate", "line_points_unit", "comp", 9100}, /* measured 8.6e+03 */
 {"long double", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"long double", "accurate", "line_points_unit", "norm", 3.5}, /* measured 3.27 */
+{"long double", "accurate", "line_points_unit", "norm", 5.6}, /* measured 5.26 */
+{"long double", "accurate", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "accurate", "line_points", "comp", 5900}, /* measured 5.58e+03 */
+{"long double", "accurate", "line_points", "comp", 1800}, /* measured 1.68e+03 */
 {"long double", "accurate", "line_points", "in-place", 0}, /* measured 0 */
-{"long double", "accurate", "line_points", "norm", 2.9}, /* measured 2.75 */
+{"long double", "accurate", "line_points", "norm", 4.1}, /* measured 3.88 */
+{"long double", "accurate", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"long double", "accurate", "line_point", "comp", 1.1}, /* measured 1 */
-{"long double", "accurate", "line_point", "fixed", 2.1}, /* measured 2 */
+{"long double", "accurate", "line_point", "fixed", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_point", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_point", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
-{"long double", "accurate", "two_point_matrix", "comp", 1.1}, /* measured 1 */
-{"long double", "accurate", "two_point_matrix", "det", 0.8}, /* measured 0.673 */
-{"long double", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.488 */
-{"long double", "accurate", "two_point_matrix", "orth", 0.8}, /* measured 0.679 */
+{"long double", "accurate", "two_point_matrix", "comp", 3.2}, /* measured 3 */
+{"long double", "accurate", "two_point_matrix", "det", 0.8}, /* measured 0.712 */
+{"long double", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.503 */
+{"long double", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.639 */
 {"long double", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
-{"long double", "exact", "line_matrix_unit", "dir-share", 2.1}, /* measured 2 */
-{"long double", "paper", "line_matrix_unit", "comp", 2.7e+20}, /* measured 2.52e+20 */
-{"long double", "paper", "line_matrix_unit", "det", 6.4}, /* measured 6.07 */
-{"long double", "paper", "line_matrix_unit", "fixed", 3.2}, /* measured 3 */
-{"long double", "paper", "line_matrix_unit", "inverse", 4.6}, /* measured 4.37 */
+{"long double", "exact", "line_matrix_unit", "dir-share", 2.7}, /* measured 2.5 */
+{"long double", "paper", "line_matrix_unit", "comp", 2.3e+19}, /* measured 2.15e+19 */
+{"long double", "paper", "line_matrix_unit", "det", 6.4}, /* measured 6 */
+{"long double", "paper", "line_matrix_unit", "fixed", 4.2}, /* measured 4 */
+{"long double", "paper", "line_matrix_unit", "inverse", 4.5}, /* measured 4.2 */
 {"long double", "paper", "line_matrix_unit", "norm", 4.6}, /* measured 4.36 */
-{"long double", "paper", "line_matrix_unit", "orth", 4.3}, /* measured 4.08 */
-{"long double", "paper", "line_matrix", "comp", 6.3e+19}, /* measured 5.92e+19 */
-{"long double", "paper", "line_matrix", "compose", 5.1}, /* measured 4.81 */
-{"long double", "paper", "line_matrix", "det", 3.4}, /* measured 3.17 */
-{"long double", "paper", "line_matrix", "fixed", 4.2}, /* measured 4 */
-{"long double", "paper", "line_matrix", "inverse", 5}, /* measured 4.75 */
+{"long double", "paper", "line_matrix_unit", "orth", 4.8}, /* measured 4.48 */
+{"long double", "paper", "line_matrix", "comp", 4.2e+18}, /* measured 3.96e+18 */
+{"long double", "paper", "line_matrix", "compose", 7.4}, /* measured 7 */
+{"long double", "paper", "line_matrix", "det", 2.8}, /* measured 2.64 */
+{"long double", "paper", "line_matrix", "fixed", 3.2}, /* measured 3 */
+{"long double", "paper", "line_matrix", "inverse", 4.7}, /* measured 4.42 */
 {"long double", "paper", "line_matrix", "norm", 3.6}, /* measured 3.34 */
-{"long double", "paper", "line_matrix", "orth", 2.9}, /* measured 2.72 */
-{"long double", "paper", "line_matrix", "period", 9.5}, /* measured 9 */
+{"long double", "paper", "line_matrix", "orth", 2.8}, /* measured 2.62 */
+{"long double", "paper", "line_matrix", "period", 8.2}, /* measured 7.75 */
 {"long double", "paper", "line_matrix", "reverse", 0}, /* measured 0 */
-{"long double", "paper", "line_matrix", "scale", 4.2}, /* measured 4 */
+{"long double", "paper", "line_matrix", "scale", 3.2}, /* measured 3 */
 {"long double", "paper", "line_matrix", "scale2k", 0}, /* measured 0 */
 {"long double", "paper", "line_matrix", "vs-point", 4.2}, /* measured 4 */
-{"long double", "paper", "line_matrix", "vs-unit", 2.1}, /* measured 2 */
-{"long double", "paper", "line_point_unit", "comp", 26000}, /* measured 2.43e+04 */
-{"long double", "paper", "line_point_unit", "fixed", 5.3}, /* measured 5 */
-{"long double", "paper", "line_point_unit", "norm", 5.7}, /* measured 5.36 */
-{"long double", "paper", "line_point_unit", "roundtrip", 7.4}, /* measured 7 */
-{"long double", "paper", "line_points_unit", "comp", 1700000}, /* measured 1.59e+06 */
+{"long double", "paper", "line_matrix", "vs-unit", 4.2}, /* measured 4 */
+{"long double", "paper", "line_point_unit", "comp", 7700}, /* measured 7.29e+03 */
+{"long double", "paper", "line_point_unit", "fixed", 8.4}, /* measured 8 */
+{"long double", "paper", "line_point_unit", "norm", 6.8}, /* measured 6.44 */
+{"long double", "paper", "line_point_unit", "on-line-moved", 41}, /* measured 39 */
+{"long double", "paper", "line_point_unit", "roundtrip", 9.5}, /* measured 9 */
+{"long double", "paper", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
+{"long double", "paper", "line_points_soa", "on-line-moved", 41}, /* measured 39 */
+{"long double", "paper", "line_points_unit", "comp", 28000000}, /* measured 2.65e+07 */
 {"long double", "paper", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"long double", "paper", "line_points_unit", "norm", 4.7}, /* measured 4.46 */
+{"long double", "paper", "line_points_unit", "norm", 5.2}, /* measured 4.86 */
+{"long double", "paper", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
 {"long double", "paper", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "paper", "line_points", "comp", 40000000}, /* measured 3.75e+07 */
+{"long double", "paper", "line_points", "comp", 1800000}, /* measured 1.71e+06 */
 {"long double", "paper", "line_points", "in-place", 0}, /* measured 0 */
-{"long double", "paper", "line_points", "norm", 5}, /* measured 4.68 */
+{"long double", "paper", "line_points", "norm", 4.5}, /* measured 4.26 */
+{"long double", "paper", "line_points", "on-line-moved", 41}, /* measured 39 */
 {"long double", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "paper", "line_point", "comp", 2300}, /* measured 2.15e+03 */
-{"long double", "paper", "line_point", "fixed", 6.4}, /* measured 6 */
-{"long double", "paper", "line_point", "norm", 4.6}, /* measured 4.38 */
-{"long double", "paper", "line_point", "roundtrip", 9.5}, /* measured 9 */
-{"long double", "paper", "two_point_matrix", "comp", 2.5e+19}, /* measured 2.36e+19 */
-{"long double", "paper", "two_point_matrix", "det", 3.4}, /* measured 3.19 */
-{"long double", "paper", "two_point_matrix", "norm", 2.4}, /* measured 2.22 */
-{"long double", "paper", "two_point_matrix", "orth", 3.2}, /* measured 3.01 */
+{"long double", "paper", "line_point", "comp", 4600}, /* measured 4.33e+03 */
+{"long double", "paper", "line_point", "fixed", 5.3}, /* measured 5 */
+{"long double", "paper", "line_point", "norm", 5.6}, /* measured 5.28 */
+{"long double", "paper", "line_point", "on-line-moved", 39}, /* measured 37 */
+{"long double", "paper", "line_point", "roundtrip", 13}, /* measured 12 */
+{"long double", "paper", "two_point_matrix", "comp", 2e+19}, /* measured 1.81e+19 */
+{"long double", "paper", "two_point_matrix", "det", 2.8}, /* measured 2.64 */
+{"long double", "paper", "two_point_matrix", "norm", 2.4}, /* measured 2.25 */
+{"long double", "paper", "two_point_matrix", "orth", 2.7}, /* measured 2.54 */
 {"long double", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "accurate", "axis_matrix_unit", "comp", 6.4}, /* measured 6 */
 {"double", "accurate", "axis_matrix_unit", "compose", 0.8}, /* measured 0.683 */

@@ -268,6 +268,90 @@ static void SFX(line_point_checks)(const SFX(line_api_t) *api, const SFX(line_in
 /* The batch functions on points around the line: each against the
    reference; three arrays equal to triples, in place equal to out of place. */
 #define NBATCH 13   /* a block of 8 and a remainder */
+
+/* x rounded to its leading bits bits (0 stays 0). */
+static T SFX(leading)(T x, int bits)
+{
+	int e;
+	long double m = frexpl((long double)x, &e);
+	return (T)ldexpl(nearbyintl(ldexpl(m, bits)), e - bits);
+}
+
+/* Points exactly on the line: P1 + t <u,v,w> with t = +-2^k, |t <u,v,w>| a
+   few times |P1|, kept where t <u,v,w> and its sum with P1 are exact (then
+   q - P1 = t <u,v,w> in every precision).  Returns how many of n. */
+static int SFX(exact_on_line)(T q[][3], int n, const SFX(line_in_t) *in)
+{
+	const T p1[3] = {in->a, in->b, in->c}, d[3] = {in->u, in->v, in->w};
+	long double big_p = fmaxl(fmaxl(fabsl(in->a), fabsl(in->b)), fabsl(in->c));
+	long double big_d = fmaxl(fmaxl(fabsl(in->u), fabsl(in->v)), fabsl(in->w));
+	int k0 = big_p == 0 ? -12 : ilogbl(big_p) - ilogbl(big_d), got = 0;
+	for (int k = 0; k < 4 * n && got < n; k++) {
+		T t = (T)ldexpl(rnd_unit() < 0.5 ? -1 : 1, k0 + (int)(rnd_unit() * 24) - (big_p == 0 ? 0 : 4));
+		T tu[3], p[3];
+		int exact = 1;
+		for (int i = 0; i < 3; i++) {
+			volatile T bb, err;     /* 2Sum: err is the rounding error of p1 + tu */
+			tu[i] = t * d[i];
+			p[i] = p1[i] + tu[i];
+			bb = p[i] - p1[i];
+			err = (p1[i] - (p[i] - bb)) + (tu[i] - bb);
+			/* t <u,v,w> exact too: no underflow */
+			exact &= isfinite(p[i]) && err == 0 && tu[i] / t == d[i];
+		}
+		if (exact) {
+			q[got][0] = p[0], q[got][1] = p[1], q[got][2] = p[2];
+			got++;
+		}
+	}
+	return got;
+}
+
+/* The batch (both layouts) and the point function leave exact points of the
+   line exactly where they are: metric "on-line-moved", coordinates moved. */
+static void SFX(on_line_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *in, int unit)
+{
+	const char *st = api->style;
+	T q[NBATCH][3], out[NBATCH][3], x[NBATCH], y[NBATCH], z[NBATCH], r[3];
+	SFX(line_in_t) line = *in;   /* P1 (and a general direction) with short
+					significands, so that many sums are exact */
+	int n, moved_aos = 0, moved_soa = 0, moved_point = 0, ok_point = 1;
+	line.a = SFX(leading)(in->a, BITS / 4);
+	line.b = SFX(leading)(in->b, BITS / 4);
+	line.c = SFX(leading)(in->c, BITS / 4);
+	if (!unit) {
+		line.u = SFX(leading)(in->u, BITS / 2);
+		line.v = SFX(leading)(in->v, BITS / 2);
+		line.w = SFX(leading)(in->w, BITS / 2);
+	}
+	in = &line;
+	n = SFX(exact_on_line)(q, NBATCH, in);
+	if (n == 0)
+		return;
+	for (int k = 0; k < n; k++)
+		x[k] = q[k][0], y[k] = q[k][1], z[k] = q[k][2];
+	if (unit) {
+		api->line_points_unit(out, (const T (*)[3])q, (size_t)n, in->a, in->b, in->c, in->u, in->v, in->w,
+				      in->theta);
+		api->line_points_soa_unit(x, y, z, (size_t)n, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
+	} else if (api->line_points(out, (const T (*)[3])q, (size_t)n, in->a, in->b, in->c, in->u, in->v, in->w,
+				    in->theta) != AXISROT_OK
+		   || api->line_points_soa(x, y, z, (size_t)n, in->a, in->b, in->c, in->u, in->v, in->w,
+					   in->theta) != AXISROT_OK)
+		return;     /* the paper style's range: checked elsewhere */
+	for (int k = 0; k < n; k++) {
+		moved_aos += (out[k][0] != q[k][0]) + (out[k][1] != q[k][1]) + (out[k][2] != q[k][2]);
+		moved_soa += (x[k] != q[k][0]) + (y[k] != q[k][1]) + (z[k] != q[k][2]);
+		if (SFX(call_point)(api, unit, r, q[k][0], q[k][1], q[k][2], in, in->theta, 1) == AXISROT_OK)
+			moved_point += (r[0] != q[k][0]) + (r[1] != q[k][1]) + (r[2] != q[k][2]);
+		else
+			ok_point = 0;
+	}
+	measure(metric(TNAME, st, unit ? "line_points_unit" : "line_points", "on-line-moved"), moved_aos);
+	measure(metric(TNAME, st, unit ? "line_points_soa_unit" : "line_points_soa", "on-line-moved"), moved_soa);
+	if (ok_point)
+		measure(metric(TNAME, st, unit ? "line_point_unit" : "line_point", "on-line-moved"), moved_point);
+}
 static void SFX(batch_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *in, int unit)
 {
 	const char *st = api->style, *fn = unit ? "line_points_unit" : "line_points";
@@ -352,5 +436,7 @@ static void SFX(line_sample)(int iter)
 		SFX(line_point_checks)(&SFX(line_apis)[s], &un, 1);
 		SFX(batch_checks)(&SFX(line_apis)[s], &in, 0);
 		SFX(batch_checks)(&SFX(line_apis)[s], &un, 1);
+		SFX(on_line_checks)(&SFX(line_apis)[s], &in, 0);
+		SFX(on_line_checks)(&SFX(line_apis)[s], &un, 1);
 	}
 }
