@@ -5,7 +5,8 @@
 #   make check        everything make does, then every check and test
 #   make test         the test suites against the committed src/ alone
 #   make regen        rewrite the generated files in src/ that changed
-#   make check-sanitize   the suites under -fsanitize=address,undefined
+#   make check-sanitize   the suites under -fsanitize=address,undefined; TSan,
+#                         MSan (clang), static, PIE and shared links
 #   make install PREFIX=/usr/local    make uninstall
 #
 # Plain GNU make; override CC, CFLAGS, PREFIX on the command line.
@@ -232,12 +233,25 @@ check: all test $(B)/axisrot-bench $(B)/axisrot-audit
 	@echo "check: all passed"
 
 # The suites under ASan and UBSan; the library from 8 threads under TSan
-check-sanitize:
+check-sanitize: $(B)/libaxisrot.a $(B)/libaxisrot.so
 	$(MAKE) B=build/sanitize CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
 	  LDFLAGS="-fsanitize=address,undefined" test
 	$(MAKE) B=build/tsan CFLAGS="-O1 -g -fsanitize=thread" LDFLAGS="-fsanitize=thread" build/tsan/libaxisrot.a
 	$(CC) $(WARN) -O1 -g -fsanitize=thread -Isrc tests/t-threads.c build/tsan/libaxisrot.a -lm -lpthread -o build/tsan/t-threads
 	TSAN_OPTIONS=halt_on_error=1 build/tsan/t-threads
+	@if command -v clang > /dev/null; then \
+	  echo "check-sanitize: clang -fsanitize=memory"; \
+	  clang -std=c11 -O1 -g -fsanitize=memory -fsanitize-memory-track-origins -Isrc tests/t-threads.c \
+	    $(GENERATED) src/strerror.c -lm -lpthread -o build/tsan/t-msan && build/tsan/t-msan; \
+	else echo "check-sanitize: no clang, the MemorySanitizer run is skipped"; fi
+	@# the clones' resolvers in every kind of link: static, PIE, shared
+	$(CC) $(WARN) -O2 -Isrc tests/t-threads.c $(B)/libaxisrot.a -lm -lpthread -static -o build/tsan/t-static
+	build/tsan/t-static
+	$(CC) $(WARN) -O2 -fPIE -pie -Isrc tests/t-threads.c $(B)/libaxisrot.a -lm -lpthread -o build/tsan/t-pie
+	build/tsan/t-pie
+	mkdir -p build/tsan/so && cp $(B)/libaxisrot.so build/tsan/so/libaxisrot.so.0
+	$(CC) $(WARN) -O2 -Isrc tests/t-threads.c -Lbuild/tsan/so -l:libaxisrot.so.0 -lm -lpthread -o build/tsan/t-shared
+	LD_LIBRARY_PATH=build/tsan/so build/tsan/t-shared
 
 # The whole compile matrix of the emitted code (make check runs a subset):
 # gcc and clang in C99, C11, C17, g++ in C++11 and C++17, nvcc.

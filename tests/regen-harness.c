@@ -178,13 +178,13 @@ static void pad3(T out[4][4], T in[3][3])
 	}
 #define CHECK_P3_XLDA(name, sym, ret, form)                                                         \
 	if (!SKIP_##form) {                                                                         \
-		T g[3], l[3];                                                                       \
+		T g[3] = {0}, l[3] = {0};                                                           \
 		CALLS(name, sym, ret, form, g, l, x, y, z, a, b, c, U_##form, th);                  \
 		compare_point(#name, sg, sl, g, l);                                                  \
 	}
 #define CHECK_P3_XDA(name, sym, ret, form)                                                          \
 	if (!SKIP_##form) {                                                                         \
-		T g[3], l[3];                                                                       \
+		T g[3] = {0}, l[3] = {0};                                                           \
 		CALLS(name, sym, ret, form, g, l, x, y, z, U_##form, th);                           \
 		compare_point(#name, sg, sl, g, l);                                                  \
 	}

@@ -62,7 +62,7 @@ run double-differential "--type double --header-only --prefix gen_" \
 # positions, the largest theta), the portable code at -O2 -march=x86-64 and
 # at -O0: the same bits as the library's clones
 for build in "-O2 -march=x86-64" "-O0"; do
-	for t in "double 0" "long-double 2"; do
+	for t in "double 0" "float 1" "long-double 2"; do
 		set -- $t
 		name=$1-extreme-$(echo "$build" | tr -dc 'a-zA-Z0-9')
 		"$gen" c --type $1 --style accurate --style paper --header-only --prefix gen_ -o "$dir/$name.h" gen/murray.txt \
