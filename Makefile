@@ -23,7 +23,8 @@ WARN = -std=c11 -Wall -Wextra -pedantic -Werror=implicit-function-declaration
 # every object records the headers it includes (build/**/*.d)
 DEPFLAGS = -MMD -MP
 COMPILE = $(CC) $(WARN) $(DEPFLAGS) $(CPPFLAGS) $(CFLAGS)
-DEB_PACKAGES = libgmp-dev libmpfr-dev check pkg-config valgrind libcglm-dev
+DEB_PACKAGES = libgmp-dev libmpfr-dev check pkg-config valgrind libcglm-dev libeigen3-dev libglm-dev \
+	libsleef-dev g++
 PKGS = gmp mpfr check
 B = build
 
@@ -66,11 +67,11 @@ $(B)/.deps: build-aux/deps.sh | $(B)
 	@build-aux/deps.sh $(DEB_PACKAGES)
 	@touch $@
 
-BUILD_DIRS = $(B) $(B)/gen $(B)/lib $(B)/tests $(B)/tests/obj $(B)/audit
+BUILD_DIRS = $(B) $(B)/gen $(B)/lib $(B)/tests $(B)/tests/obj $(B)/audit $(B)/bench
 $(BUILD_DIRS):
 	@mkdir -p $@
 
--include $(wildcard $(B)/gen/*.d $(B)/lib/*.d $(B)/tests/*.d $(B)/tests/obj/*.d $(B)/audit/*.d)
+-include $(wildcard $(B)/gen/*.d $(B)/lib/*.d $(B)/tests/*.d $(B)/tests/obj/*.d $(B)/audit/*.d $(B)/bench/*.d)
 
 # ---- the generator
 $(B)/gen/%.o: gen/%.c | $(B)/gen $(B)/.deps
@@ -164,17 +165,27 @@ testing-doc: measure
 	@cmp -s $(B)/testing.md docs/testing.md || cp $(B)/testing.md docs/testing.md
 	@echo "testing-doc: docs/testing.md is current"
 
-# The benchmark: every function beside the floors and the peers (cglm from
-# Debian's libcglm-dev); writes docs/performance.md.  Timings vary from run
-# to run: nothing asserts on them.
-$(B)/axisrot-bench: bench/bench.c $(B)/libaxisrot.a | $(B)/.deps
-	$(COMPILE) -MF $(B)/bench.d -Isrc -Itests -Ibench $(LDFLAGS) bench/bench.c -o $@ $(B)/libaxisrot.a \
-	  $$(pkg-config --cflags --libs cglm) -lm
+# The real peers, Eigen and GLM (Debian's libeigen3-dev, libglm-dev): one
+# C++ translation unit behind C functions, for the benchmark and the audit.
+CXX ?= g++
+$(B)/bench/peers-cxx.o: bench/peers-cxx.cpp bench/peers-cxx.h | $(B)/bench $(B)/.deps
+	$(CXX) -std=c++17 -Wall -Wextra -pedantic $(DEPFLAGS) $(CXXFLAGS) -O2 $$(pkg-config --cflags eigen3) \
+	  -Ibench -c $< -o $@
+
+# The benchmark: every function beside the floors (libm's and SLEEF's
+# sin/cos, memcpy) and the peers (cglm, Eigen, GLM); writes
+# docs/performance.md.  Timings vary from run to run: nothing asserts on them.
+$(B)/axisrot-bench: bench/bench.c $(B)/libaxisrot.a $(B)/bench/peers-cxx.o | $(B)/.deps
+	$(COMPILE) -MF $(B)/bench.d -Isrc -Itests -Ibench $(LDFLAGS) bench/bench.c $(B)/bench/peers-cxx.o -o $@ \
+	  $(B)/libaxisrot.a $$(pkg-config --cflags --libs cglm sleef) -lstdc++ -lm
 -include $(wildcard $(B)/bench.d)
 
-bench: $(B)/.deps $(B)/axisrot-bench
-	$(B)/axisrot-bench --markdown docs/performance.md
-	@echo "bench: wrote docs/performance.md"
+# docs/performance.svg joins the timings with the audit's maxima
+# (docs/accuracy-maxima.tsv, from make audit).
+bench: $(B)/.deps $(B)/.deps-gnuplot $(B)/axisrot-bench
+	$(B)/axisrot-bench --markdown docs/performance.md --plot docs/accuracy-maxima.tsv $(B)/performance.tsv
+	gnuplot -e "data='$(B)/performance.tsv'; out='docs/performance.svg'" build-aux/performance.gp
+	@echo "bench: wrote docs/performance.md and docs/performance.svg"
 
 # The accuracy audit: every function against MPFR over named domains,
 # with the peers; writes docs/accuracy.md and docs/accuracy-*.svg.
@@ -182,12 +193,12 @@ AUDIT_SAMPLES ?= 2000
 AUDIT_OBJ = $(B)/audit/audit.o $(B)/audit/subjects.o $(B)/tests/obj/reference.o
 $(B)/audit/%.o: audit/%.c | $(B)/audit $(B)/.deps
 	$(COMPILE) -Isrc -Itests -Iaudit -Ibench $$(pkg-config --cflags mpfr gmp cglm) -c $< -o $@
-$(B)/axisrot-audit: $(AUDIT_OBJ) $(B)/libaxisrot.a
-	$(CC) $(CFLAGS) $(LDFLAGS) $(AUDIT_OBJ) -o $@ $(B)/libaxisrot.a \
-	  $$(pkg-config --libs mpfr gmp cglm) -lm -lpthread
+$(B)/axisrot-audit: $(AUDIT_OBJ) $(B)/bench/peers-cxx.o $(B)/libaxisrot.a
+	$(CC) $(CFLAGS) $(LDFLAGS) $(AUDIT_OBJ) $(B)/bench/peers-cxx.o -o $@ $(B)/libaxisrot.a \
+	  $$(pkg-config --libs mpfr gmp cglm) -lstdc++ -lm -lpthread
 
 audit: $(B)/.deps $(B)/.deps-gnuplot $(B)/axisrot-audit
-	$(B)/axisrot-audit --samples $(AUDIT_SAMPLES) --markdown docs/accuracy.md
+	$(B)/axisrot-audit --samples $(AUDIT_SAMPLES) --markdown docs/accuracy.md --maxima docs/accuracy-maxima.tsv
 	@for t in double float long-double; do \
 	  $(B)/axisrot-audit sweep --type $$t > $(B)/sweep-$$t.tsv && \
 	  gnuplot -e "data='$(B)/sweep-$$t.tsv'; out='docs/accuracy-$$t.svg'; type='$$t'" build-aux/accuracy.gp || exit 1; done

@@ -484,6 +484,21 @@ static long double worst_of(const acc_t *acc, int m, int prec, const char *style
 	return w;
 }
 
+/* the largest normwise error of one function in one style and precision,
+   over every domain */
+static long double worst_fn(const acc_t *acc, int prec, const char *style, const char *name)
+{
+	long double w = 0;
+	for (int k = 0; k < NDOMAINS; k++)
+		for (int t = 0; t < nsubjects; t++) {
+			const subject_t *sj = &subjects[t];
+			if (sj->prec == prec && !strcmp(sj->style, style) && !strcmp(sj->name, name)
+			    && acc[k * nsubjects + t].count)
+				w = fmaxl(w, acc[k * nsubjects + t].max[M_NORM]);
+		}
+	return w;
+}
+
 static void goal_row(FILE *out, const char *what, long double got, long double goal, long double paper,
 		     long double peer)
 {
@@ -527,6 +542,23 @@ static void goals(FILE *out, const acc_t *acc)
 		 worst_of(acc, M_NORM, 1, "accurate", 0, 0, NULL, 0), 0.6, worst_of(acc, M_NORM, 1, "paper", 0, 0, NULL, 0), peer_f);
 	goal_row(out, "long double: normwise max, every domain",
 		 worst_of(acc, M_NORM, 2, "accurate", 0, 0, NULL, 0), 2, worst_of(acc, M_NORM, 2, "paper", 0, 0, NULL, 0), -1);
+	{
+		static const struct {
+			const char *name;
+			int prec;
+			double goal;
+		} fast[] = {{"line_matrix_unit", 0, 1.5}, {"line_matrix", 0, 1.5}, {"line_point", 0, 1.5},
+			    {"line_point_unit", 0, 1.5}, {"axis_matrix_unit", 0, 1.0}, {"line_matrix_unit", 1, 0.6}};
+		fputs("\n## Goals of the fast style\n\nNormwise max over every domain, with the paper style's "
+		      "figure for the same function and the best peer's (the matrix about a line, same type).\n\n"
+		      "| goal | measured | target | | paper style | best peer |\n|---|---|---|---|---|---|\n", out);
+		for (size_t i = 0; i < sizeof fast / sizeof fast[0]; i++) {
+			char what[96];
+			snprintf(what, sizeof what, "`axisrot_fast_%s%s`", fast[i].name, fast[i].prec ? "f" : "");
+			goal_row(out, what, worst_fn(acc, fast[i].prec, "fast", fast[i].name), fast[i].goal,
+				 worst_fn(acc, fast[i].prec, "paper", fast[i].name), fast[i].prec ? peer_f : peer_d);
+		}
+	}
 }
 
 static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, const char *command)
@@ -664,6 +696,7 @@ static int usage(void)
 {
 	fputs("usage: axisrot-audit [--samples N] [--seed S] [--domain NAME] [--threads T]\n"
 	      "                     [--shard I/N --state FILE] [--markdown FILE] [--bounds FILE]\n"
+	      "                     [--maxima FILE]  (each subject's normwise maximum, for make bench)\n"
 	      "                     [--measure 1]  (normwise maxima as make bounds reads them)\n"
 	      "       axisrot-audit merge [--markdown FILE] STATE...\n"
 	      "       axisrot-audit replay --domain NAME --seed S --sample I\n"
@@ -767,12 +800,31 @@ static int cmd_replay(int argc, char **argv)
 	return 0;
 }
 
+/* Each subject's normwise maximum over every domain, one line each
+   (precision, style, name, ulps), for make bench's plot of speed against
+   accuracy. */
+static int write_maxima(const char *file, const acc_t *acc, const char *command)
+{
+	FILE *f = fopen(file, "w");
+	if (!f)
+		return 0;
+	fprintf(f, "# Written by `%s`; normwise maxima in ulps over every domain.\n", command);
+	for (int t = 0; t < nsubjects; t++) {
+		long double w = 0;
+		for (int k = 0; k < NDOMAINS; k++)
+			if (acc[k * nsubjects + t].count)
+				w = fmaxl(w, acc[k * nsubjects + t].max[M_NORM]);
+		fprintf(f, "%s\t%s\t%s\t%.3Lg\n", prec_names[subjects[t].prec], subjects[t].style, subjects[t].name, w);
+	}
+	return fclose(f) == 0;
+}
+
 int main(int argc, char **argv)
 {
 	static atomic_long done;
 	static atomic_int running;
 	job_t base = {20261212, -1, 200, 0, 1, 0, 1, NULL, &done, &running};
-	const char *md = NULL, *state = NULL, *bounds = NULL;
+	const char *md = NULL, *state = NULL, *bounds = NULL, *maxima = NULL;
 	int measure_lines = 0;
 	int nthreads = (int)sysconf(_SC_NPROCESSORS_ONLN);
 	char *command = join(argc, argv);
@@ -834,6 +886,8 @@ int main(int argc, char **argv)
 			md = v;
 		else if (!strcmp(a, "--bounds"))
 			bounds = v;
+		else if (!strcmp(a, "--maxima"))
+			maxima = v;
 		else if (!strcmp(a, "--measure"))
 			measure_lines = atoi(v);
 		else
@@ -870,6 +924,10 @@ int main(int argc, char **argv)
 			merge_into(total, jobs[t].acc);
 			free(jobs[t].acc);
 		}
+	}
+	if (maxima && !write_maxima(maxima, total, command)) {
+		fprintf(stderr, "axisrot-audit: cannot write %s\n", maxima);
+		return 1;
 	}
 	if (state && !write_state(state, total, base.seed, base.samples)) {
 		fprintf(stderr, "axisrot-audit: cannot write %s\n", state);

@@ -6,6 +6,7 @@
 
 #include "axisrot.h"
 #include "catalog.h"
+#include "peers-cxx.h"
 #include "peers.h"
 
 /* The peers, from bench/peers.h: in double, each given the direction it
@@ -31,13 +32,63 @@ static void unit_double(const sample_t *in, double *u, double *v, double *w)
 	*u /= n, *v /= n, *w /= n;
 }
 
+/* Eigen and GLM, the libraries (bench/peers-cxx.cpp), in double and float */
+static int run_eigen(long double out[16], const sample_t *in, sample_t *seen)
+{
+	double m[4][4], u, v, w;
+	unit_double(in, &u, &v, &w);
+	peer_eigen_line(m, (double)in->a, (double)in->b, (double)in->c, u, v, w, (double)in->theta);
+	to_out(out, m);
+	seen_double(seen, in, u, v, w);
+	return 0;
+}
+
 static int run_glm(long double out[16], const sample_t *in, sample_t *seen)
 {
 	double m[4][4], u, v, w;
 	unit_double(in, &u, &v, &w);
-	peer_glm(m, (double)in->a, (double)in->b, (double)in->c, u, v, w, (double)in->theta);
+	peer_glm_line(m, (double)in->a, (double)in->b, (double)in->c, u, v, w, (double)in->theta);
 	to_out(out, m);
 	seen_double(seen, in, u, v, w);
+	return 0;
+}
+
+/* the float peers: inputs rounded to float, the axis normalized in float */
+static void seen_float(sample_t *seen, const sample_t *in, float p[3], float d[3])
+{
+	float n;
+	p[0] = (float)in->a, p[1] = (float)in->b, p[2] = (float)in->c;
+	d[0] = (float)in->u, d[1] = (float)in->v, d[2] = (float)in->w;
+	n = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+	d[0] /= n, d[1] /= n, d[2] /= n;
+	*seen = *in;
+	seen->a = p[0], seen->b = p[1], seen->c = p[2], seen->u = d[0], seen->v = d[1], seen->w = d[2];
+	seen->theta = (float)in->theta;
+}
+
+static int run_eigen_f(long double out[16], const sample_t *in, sample_t *seen)
+{
+	float m[4][4], p[3], d[3];
+	seen_float(seen, in, p, d);
+	if (!(isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]) && isfinite(d[0]) && isfinite(d[1])
+	      && isfinite(d[2]) && isfinite((float)in->theta)))
+		return -1;
+	peer_eigen_linef(m, p[0], p[1], p[2], d[0], d[1], d[2], (float)in->theta);
+	for (int i = 0; i < 16; i++)
+		out[i] = m[i / 4][i % 4];
+	return 0;
+}
+
+static int run_glm_f(long double out[16], const sample_t *in, sample_t *seen)
+{
+	float m[4][4], p[3], d[3];
+	seen_float(seen, in, p, d);
+	if (!(isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]) && isfinite(d[0]) && isfinite(d[1])
+	      && isfinite(d[2]) && isfinite((float)in->theta)))
+		return -1;
+	peer_glm_linef(m, p[0], p[1], p[2], d[0], d[1], d[2], (float)in->theta);
+	for (int i = 0; i < 16; i++)
+		out[i] = m[i / 4][i % 4];
 	return 0;
 }
 
@@ -203,9 +254,12 @@ AXISROT_CATALOG(WRAP_L)
 
 const subject_t subjects[] = {
 	AXISROT_CATALOG(ROW_D) AXISROT_CATALOG(ROW_F) AXISROT_CATALOG(ROW_L)
-	{"peer: seven step matrices, numerically", "peer", 0, OUT_MATRIX4, 0, 1, run_product},
-	{"peer: Rodrigues, T(p) R T(-p) (GLM, Eigen)", "peer", 0, OUT_MATRIX4, 1, 1, run_glm},
-	{"peer: Rodrigues, p - R p (Gohlke)", "peer", 0, OUT_MATRIX4, 1, 1, run_gohlke},
-	{"peer: cglm glm_rotate_atm", "peer", 1, OUT_MATRIX4, 1, 1, peer_cglm},
+	{"peer: Eigen 3.4, Translation * AngleAxis * Translation", "peer", 0, OUT_MATRIX4, 1, 1, run_eigen},
+	{"peer: GLM 0.9.9, translate * rotate * translate", "peer", 0, OUT_MATRIX4, 1, 1, run_glm},
+	{"peer (hand-written): seven step matrices, numerically", "peer", 0, OUT_MATRIX4, 0, 1, run_product},
+	{"peer (hand-written): Rodrigues, p - R p (Gohlke)", "peer", 0, OUT_MATRIX4, 1, 1, run_gohlke},
+	{"peer: cglm 0.8, glm_rotate_atm", "peer", 1, OUT_MATRIX4, 1, 1, peer_cglm},
+	{"peer: Eigen 3.4, float", "peer", 1, OUT_MATRIX4, 1, 1, run_eigen_f},
+	{"peer: GLM 0.9.9, float", "peer", 1, OUT_MATRIX4, 1, 1, run_glm_f},
 };
 const int nsubjects = sizeof subjects / sizeof subjects[0];

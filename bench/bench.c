@@ -2,7 +2,7 @@
    sin/cos of the same angle; memcpy of the same bytes) and the peers users
    would pick instead, all measured in one run; medians of repeated timings,
    with their spread; every result feeds a checksum that is printed.
-   Usage: axisrot-bench [--quick] [--markdown FILE] */
+   Usage: axisrot-bench [--quick] [--markdown FILE] [--plot MAXIMA DATA] */
 #define _POSIX_C_SOURCE 200809L   /* clock_gettime, sysconf */
 #include <cglm/cglm.h>
 #include <math.h>
@@ -13,8 +13,11 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <sleef.h>
+
 #include "axisrot.h"
 #include "catalog.h"
+#include "peers-cxx.h"
 #include "peers.h"
 
 #define NIN 1024            /* parameter sets, cycled */
@@ -109,10 +112,18 @@ AXISROT_CATALOG(CASE_L)
 SCALAR_CASE(floor_sincos, double, sum += sin(th) + cos(th))
 SCALAR_CASE(floor_sincosf, float, sum += sinf(th) + cosf(th))
 SCALAR_CASE(floor_sincosl, long double, sum += sinl(th) + cosl(th))
+/* SLEEF's scalar sincos (1.0 ulp), the candidate replacement for libm's */
+SCALAR_CASE(sleef_sincos, double, Sleef_double2 r = Sleef_sincos_u10(th); sum += r.x + r.y)
+SCALAR_CASE(sleef_sincosf, float, Sleef_float2 r = Sleef_sincosf_u10(th); sum += r.x + r.y)
 
 /* the peers */
 SCALAR_CASE(peer_rodrigues_d, double, peer_rodrigues(m, a, b, c, u, v, w, th); sum += m[0][0] + m[2][3])
 SCALAR_CASE(peer_product_d, double, peer_product(m, a, b, c, du, dv, dw, th); sum += m[0][0] + m[2][3])
+SCALAR_CASE(peer_eigen_d, double, peer_eigen_line(m, a, b, c, u, v, w, th); sum += m[0][0] + m[2][3])
+SCALAR_CASE(peer_glm_d, double, peer_glm_line(m, a, b, c, u, v, w, th); sum += m[0][0] + m[2][3])
+SCALAR_CASE(peer_eigen_axis_d, double, peer_eigen_axis(m3, u, v, w, th); sum += m3[0][0] + m3[2][1])
+SCALAR_CASE(peer_eigen_f, float, peer_eigen_linef(m, a, b, c, u, v, w, th); sum += m[0][0] + m[2][3])
+SCALAR_CASE(peer_glm_f, float, peer_glm_linef(m, a, b, c, u, v, w, th); sum += m[0][0] + m[2][3])
 static void peer_cglm_f(size_t iters)
 {
 	double sum = 0;
@@ -241,6 +252,7 @@ static void measure(result_t *r, size_t iters, int reps)
 #define R(name, group) {#name, group, name, 0, 0, 0}
 #define NAME_accurate(name) #name
 #define NAME_paper(name) "paper_" #name
+#define NAME_fast(name) "fast_" #name
 #define STR_(x) #x
 #define STR(x) STR_(x)
 #define ROW_SCALAR(S, group, name, style) {NAME_##style(name) STR(S), group, CASE_ID(S, style, name), 0, 0, 0},
@@ -260,10 +272,11 @@ static void measure(result_t *r, size_t iters, int reps)
 #define ROW_L(name, style, sym, sig, ret, form) ROW_##sig(l, "long double", name, style)
 
 static result_t scalars[] = {
-	R(floor_sincos, "double"), AXISROT_CATALOG(ROW_D)
+	R(floor_sincos, "double"), R(sleef_sincos, "double"), AXISROT_CATALOG(ROW_D)
+	R(peer_eigen_d, "double"), R(peer_glm_d, "double"), R(peer_eigen_axis_d, "double"),
 	R(peer_rodrigues_d, "double"), R(peer_product_d, "double"),
-	R(floor_sincosf, "float"), AXISROT_CATALOG(ROW_F)
-	R(peer_cglm_f, "float"),
+	R(floor_sincosf, "float"), R(sleef_sincosf, "float"), AXISROT_CATALOG(ROW_F)
+	R(peer_cglm_f, "float"), R(peer_eigen_f, "float"), R(peer_glm_f, "float"),
 	R(floor_sincosl, "long double"), AXISROT_CATALOG(ROW_L)
 };
 
@@ -283,7 +296,7 @@ static result_t scalars[] = {
 #define BROW_F(name, style, sym, sig, ret, form) BROW_##sig(f, "float", name, style)
 
 typedef struct {
-	result_t r[64];
+	result_t r[96];
 	int n;
 	size_t points;
 } batch_t;
@@ -367,6 +380,84 @@ static void machine(char *buf, size_t size)
 		fclose(f);
 }
 
+/* The plot of speed against accuracy (make bench: docs/performance.svg):
+   the 4x4 matrix about a line in double and float, each style and peer,
+   its median ns here beside its normwise maximum over every domain of the
+   audit (docs/accuracy-maxima.tsv, written by make audit). */
+static const struct {
+	const char *id, *type, *style, *name, *label;
+} plotted[] = {
+	{"line_matrix", "double", "accurate", "line_matrix", "accurate"},
+	{"fast_line_matrix", "double", "fast", "line_matrix", "fast"},
+	{"paper_line_matrix", "double", "paper", "line_matrix", "paper"},
+	{"line_matrix_unit", "double", "accurate", "line_matrix_unit", "accurate, unit"},
+	{"fast_line_matrix_unit", "double", "fast", "line_matrix_unit", "fast, unit"},
+	{"paper_line_matrix_unit", "double", "paper", "line_matrix_unit", "paper, unit"},
+	{"peer_eigen_d", "double", "peer", "peer: Eigen 3.4, Translation * AngleAxis * Translation", "Eigen"},
+	{"peer_glm_d", "double", "peer", "peer: GLM 0.9.9, translate * rotate * translate", "GLM"},
+	{"peer_rodrigues_d", "double", "peer", "peer (hand-written): Rodrigues, p - R p (Gohlke)", "Gohlke (hand-written)"},
+	{"line_matrixf", "float", "accurate", "line_matrix", "accurate"},
+	{"fast_line_matrixf", "float", "fast", "line_matrix", "fast"},
+	{"paper_line_matrixf", "float", "paper", "line_matrix", "paper"},
+	{"line_matrix_unitf", "float", "accurate", "line_matrix_unit", "accurate, unit"},
+	{"fast_line_matrix_unitf", "float", "fast", "line_matrix_unit", "fast, unit"},
+	{"paper_line_matrix_unitf", "float", "paper", "line_matrix_unit", "paper, unit"},
+	{"peer_cglm_f", "float", "peer", "peer: cglm 0.8, glm_rotate_atm", "cglm"},
+	{"peer_eigen_f", "float", "peer", "peer: Eigen 3.4, float", "Eigen"},
+	{"peer_glm_f", "float", "peer", "peer: GLM 0.9.9, float", "GLM"},
+};
+
+/* the audit's maximum for a subject, or -1 */
+static double audit_max(const char *file, const char *type, const char *style, const char *name)
+{
+	char line[512];
+	double v = -1;
+	FILE *f = fopen(file, "r");
+	if (!f)
+		return -1;
+	while (fgets(line, sizeof line, f)) {
+		char *fields[4], *p = line;
+		int n = 0;
+		if (line[0] == '#')
+			continue;
+		line[strcspn(line, "\n")] = 0;
+		while (n < 4 && p) {
+			fields[n++] = p;
+			p = strchr(p, '\t');
+			if (p)
+				*p++ = 0;
+		}
+		if (n == 4 && !strcmp(fields[0], type) && !strcmp(fields[1], style) && !strcmp(fields[2], name)) {
+			v = strtod(fields[3], NULL);
+			break;
+		}
+	}
+	fclose(f);
+	return v;
+}
+
+/* label, type, ns, ulps: one line a subject the audit measured */
+static int write_plot_data(const char *file, const char *maxima)
+{
+	FILE *f = fopen(file, "w");
+	int n = 0;
+	if (!f)
+		return 0;
+	for (size_t i = 0; i < sizeof plotted / sizeof plotted[0]; i++) {
+		const result_t *r = find(plotted[i].id);
+		double u = audit_max(maxima, plotted[i].type, plotted[i].style, plotted[i].name);
+		if (!r || u < 0)
+			continue;
+		fprintf(f, "%s\t%s\t%.2f\t%.3g\n", plotted[i].label, plotted[i].type, r->median, u);
+		n++;
+	}
+	if (fclose(f) != 0 || n == 0) {
+		fprintf(stderr, "axisrot-bench: no subject of the plot is in %s (run make audit)\n", maxima);
+		return 0;
+	}
+	return 1;
+}
+
 static void goal(FILE *out, const char *what, double ratio, double limit, const char *against)
 {
 	fprintf(out, "| %s | %.2f× %s | ≤ %.2f× | %s |\n", what, ratio, against, limit,
@@ -375,7 +466,7 @@ static void goal(FILE *out, const char *what, double ratio, double limit, const 
 
 int main(int argc, char **argv)
 {
-	const char *md = NULL;
+	const char *md = NULL, *maxima = NULL, *plot = NULL;
 	FILE *out;
 	int reps;
 	batch_t small, large;
@@ -385,8 +476,12 @@ int main(int argc, char **argv)
 			quick = 1;
 		else if (!strcmp(argv[i], "--markdown") && i + 1 < argc)
 			md = argv[++i];
+		else if (!strcmp(argv[i], "--plot") && i + 2 < argc)
+			maxima = argv[i + 1], plot = argv[i + 2], i += 2;
 		else {
-			fprintf(stderr, "usage: axisrot-bench [--quick] [--markdown FILE]\n");
+			fprintf(stderr, "usage: axisrot-bench [--quick] [--markdown FILE] [--plot MAXIMA DATA]\n"
+				"  --plot: the audit's maxima (docs/accuracy-maxima.tsv) joined with the timings into\n"
+				"          DATA, for build-aux/performance.gp\n");
 			return 2;
 		}
 	}
@@ -418,22 +513,43 @@ int main(int argc, char **argv)
 
 	fprintf(out, "## Goals\n\n| goal | measured | target | |\n|---|---|---|---|\n");
 	{
-		const result_t *f = find("floor_sincos"), *ff = find("floor_sincosf");
+		const result_t *f = find("floor_sincos"), *cg = find("peer_cglm_f");
 		const result_t *lb, *la;
-		goal(out, "`axisrot_line_matrix_unit` (double)", find("line_matrix_unit")->median / f->median, 1.3, "sin/cos");
-		goal(out, "`axisrot_line_matrix` (general, double)", find("line_matrix")->median / f->median, 1.6, "sin/cos");
-		goal(out, "`axisrot_line_matrix_unitf`", find("line_matrix_unitf")->median / find("peer_cglm_f")->median, 1.0,
+		goal(out, "`axisrot_fast_line_matrix_unit`", find("fast_line_matrix_unit")->median / f->median, 1.3, "sin/cos");
+		goal(out, "`axisrot_fast_line_matrix`", find("fast_line_matrix")->median / f->median, 1.6, "sin/cos");
+		goal(out, "`axisrot_fast_line_matrix_unitf`", find("fast_line_matrix_unitf")->median / cg->median, 0.8,
 		     "cglm `glm_rotate_atm`");
-		lb = find_batch(&large, "line_points", "double"), la = find_batch(&large, "memcpy", "double");
-		goal(out, "`axisrot_line_points` (double), n = 1e7", lb->median / la->median, 1.2, "memcpy");
+		goal(out, "`axisrot_fast_line_matrix_unit`", find("fast_line_matrix_unit")->median / find("peer_eigen_d")->median,
+		     1.0, "Eigen");
+		goal(out, "`axisrot_fast_line_matrix_unit`", find("fast_line_matrix_unit")->median / find("peer_glm_d")->median,
+		     1.0, "GLM");
+		goal(out, "`axisrot_fast_line_point`", find("fast_line_point")->median / f->median, 1.3, "sin/cos");
+		goal(out, "`axisrot_fast_line_point_unit`", find("fast_line_point_unit")->median / f->median, 1.3, "sin/cos");
+		goal(out, "`axisrot_fast_axis_matrix_unit`", find("fast_axis_matrix_unit")->median / f->median, 1.1, "sin/cos");
+		goal(out, "`axisrot_line_matrix_unit` (accurate)", find("line_matrix_unit")->median / f->median, 2.5, "sin/cos");
+		goal(out, "`axisrot_line_matrix` (accurate)", find("line_matrix")->median / f->median, 3.0, "sin/cos");
+		la = find_batch(&large, "memcpy", "double");
 		lb = find_batch(&large, "line_points_unit", "double");
-		goal(out, "`axisrot_line_points_unit` (double), n = 1e7", lb->median / la->median, 1.2, "memcpy");
-		lb = find_batch(&small, "line_points", "double"), la = find_batch(&small, "memcpy", "double");
-		goal(out, "`axisrot_line_points` (double), n = 1e3", lb->median / la->median, 2.0, "memcpy");
+		goal(out, "`axisrot_line_points_unit`, n = 1e7", lb->median / la->median, 1.1, "memcpy");
+		lb = find_batch(&large, "fast_line_points_unit", "double");
+		goal(out, "`axisrot_fast_line_points_unit`, n = 1e7", lb->median / la->median, 1.1, "memcpy");
+		lb = find_batch(&large, "line_points", "double");
+		goal(out, "`axisrot_line_points` (checked), n = 1e7", lb->median / la->median, 1.6, "memcpy");
+		la = find_batch(&small, "memcpy", "double");
 		lb = find_batch(&small, "line_points_unit", "double");
-		goal(out, "`axisrot_line_points_unit` (double), n = 1e3", lb->median / la->median, 2.0, "memcpy");
-		(void)ff;
+		goal(out, "`axisrot_line_points_unit`, n = 1e3", lb->median / la->median, 2.0, "memcpy");
+		lb = find_batch(&small, "fast_line_points_unit", "double");
+		goal(out, "`axisrot_fast_line_points_unit`, n = 1e3", lb->median / la->median, 2.0, "memcpy");
+		lb = find_batch(&small, "fast_line_points_soa_unit", "double");
+		goal(out, "`axisrot_fast_line_points_soa_unit`, n = 1e3", lb->median / la->median, 1.5, "memcpy");
+		lb = find_batch(&small, "line_points", "double");
+		goal(out, "`axisrot_line_points` (checked), n = 1e3", lb->median / la->median, 2.5, "memcpy");
 	}
+	if (plot)
+		fputs("\n## Speed against accuracy\n\n![ns per call against normwise max ulps](performance.svg)\n\n"
+		      "The 4×4 matrix about a line, in double and float: each style's and each peer's median ns "
+		      "per call in this run against its normwise maximum over every domain of the audit "
+		      "(docs/accuracy.md, through docs/accuracy-maxima.tsv). Lower left is better.\n", out);
 
 	{
 		const char *groups[3] = {"double", "float", "long double"};
@@ -447,13 +563,20 @@ int main(int argc, char **argv)
 				if (strcmp(r->group, groups[g]))
 					continue;
 				fprintf(out, "| %s%s%s | %.1f | %.1f–%.1f | %.2f |\n",
-					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) ? "`axisrot_" : "",
+					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) && strncmp(r->name, "sleef", 5) ? "`axisrot_" : "",
 					!strcmp(r->name, "floor_sincos") || !strcmp(r->name, "floor_sincosf") || !strcmp(r->name, "floor_sincosl")
 						? "one sin/cos of θ (the floor)"
-						: !strcmp(r->name, "peer_rodrigues_d") ? "peer: Rodrigues as GLM/Eigen, translation p − Rp (Gohlke)"
-						: !strcmp(r->name, "peer_product_d") ? "peer: the seven step matrices multiplied numerically"
-						: !strcmp(r->name, "peer_cglm_f") ? "peer: cglm `glm_rotate_atm`" : r->name,
-					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) ? "`" : "",
+						: !strcmp(r->name, "sleef_sincos") || !strcmp(r->name, "sleef_sincosf")
+						? "SLEEF `Sleef_sincos(f)_u10`, scalar (a candidate floor)"
+						: !strcmp(r->name, "peer_eigen_d") || !strcmp(r->name, "peer_eigen_f")
+						? "peer: Eigen 3.4, `Translation * AngleAxis * Translation`"
+						: !strcmp(r->name, "peer_eigen_axis_d") ? "peer: Eigen 3.4, `AngleAxisd::toRotationMatrix` (3×3)"
+						: !strcmp(r->name, "peer_glm_d") || !strcmp(r->name, "peer_glm_f")
+						? "peer: GLM 0.9.9, `translate * rotate * translate`"
+						: !strcmp(r->name, "peer_rodrigues_d") ? "peer (hand-written, no library): Rodrigues, translation p − Rp (Gohlke's transformations.py)"
+						: !strcmp(r->name, "peer_product_d") ? "peer (hand-written, no library): the seven step matrices multiplied numerically"
+						: !strcmp(r->name, "peer_cglm_f") ? "peer: cglm 0.8, `glm_rotate_atm`" : r->name,
+					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) && strncmp(r->name, "sleef", 5) ? "`" : "",
 					r->median, r->lo, r->hi, r->median / f->median);
 			}
 		}
@@ -474,13 +597,17 @@ int main(int argc, char **argv)
 		"every point to check it (bad input is reported before anything is written), so they read "
 		"the input twice.\n");
 	fputs("\n## What bounds the goals that are missed\n\n"
-	      "- `axisrot_line_matrix_unit` and `axisrot_line_matrix`: the accurate style is correctly "
-	      "rounded but for a few hundredths of an ulp (docs/accuracy.md), and that is what costs: "
-	      "every operation is a double-word one (a two-sum is 6 additions, an exact product an fma "
-	      "and a multiplication), about 70 of them per matrix, and its own double-word sin and cos "
-	      "of θ/2 replace libm's. The paper style, in plain arithmetic with libm's sin and cos, is "
-	      "2.5 to 4.5 times faster and up to about 7 ulps off; the generator's `--plain` emits the accurate "
-	      "style's expressions in plain arithmetic for callers who want that trade.\n"
+	      "- The fast style: one libm sin/cos of θ/2 and about 40 plain operations; the floor "
+	      "is the sin/cos call, whose result every entry waits for (through K = 2 sin², "
+	      "S = 2 sin cos, the normalization and the products), so the arithmetic cannot hide "
+	      "behind the call. Its accuracy (docs/accuracy.md) is that of plain arithmetic: each "
+	      "diagonal entry goes through about eight roundings, sin(θ/2)'s own among them, "
+	      "doubled by the square in K.\n"
+	      "- `axisrot_line_matrix_unit` and `axisrot_line_matrix` (accurate): within 0.51 ulp "
+	      "normwise in every domain (docs/accuracy.md), and that is what costs: every operation is "
+	      "a double-word one (a two-sum is 6 additions, an exact product an fma and a "
+	      "multiplication), about 70 of them per matrix, and its own double-word sin and cos of "
+	      "θ/2 replace libm's.\n"
 	      "- `axisrot_line_matrix` (general): in addition, the direction's normalization — a "
 	      "double-word square root and two double-word divisions — and the checks of the inputs; "
 	      "the direction scaling costs three multiplications (no libm call).\n"
@@ -496,6 +623,8 @@ int main(int argc, char **argv)
 	      "computed in double (for its accuracy), so it converts every coordinate twice.\n", out);
 	if (md)
 		fclose(out);
+	if (plot && !write_plot_data(plot, maxima))
+		return 1;
 	printf("axisrot-bench: checksum %.17g\n", checksum);
 	return 0;
 }

@@ -1,16 +1,16 @@
-/* peers.h -- what users would write instead of axisrot, as those projects
-   write it, for the benchmark and the accuracy audit: the GLM/Eigen
-   Rodrigues matrix, about a point as GLM users compose it or as Gohlke's
-   transformations.py writes it, and the article's algorithm done
-   numerically.  Written here from the formulas, not taken from those
-   codebases. */
+/* peers.h -- the peers no C or C++ library provides, written here from
+   their formulas for the benchmark and the accuracy audit, and labelled
+   hand-written there: the rotation about a point as Gohlke's
+   transformations.py (Python) writes it, and the article's algorithm done
+   numerically.  Eigen, GLM and cglm are the libraries themselves
+   (peers-cxx.cpp, cglm's header). */
 #ifndef AXISROT_BENCH_PEERS_H
 #define AXISROT_BENCH_PEERS_H
 
 #include <math.h>
 
-/* GLM's rotate / Eigen's AngleAxis: t = 1 - cos, the unit axis times t on
-   the outer product, cos on the diagonal, sin times the axis off it. */
+/* Rodrigues' formula: t = 1 - cos, the unit axis times t on the outer
+   product, cos on the diagonal, sin times the axis off it. */
 static inline void peer_rotation(double r[3][3], double u, double v, double w, double theta)
 {
 	double cs = cos(theta), sn = sin(theta), t = 1 - cs;
@@ -48,21 +48,6 @@ static inline void mat4_mul(double out[4][4], double x[4][4], double y[4][4])
 			out[i][j] = t[i][j];
 }
 
-/* About a point as GLM users compose it: translate(p) R translate(-p),
-   multiplied out in floating point.  u, v, w must be a unit vector. */
-static inline void peer_glm(double m[4][4], double a, double b, double c, double u, double v,
-			    double w, double theta)
-{
-	double r[3][3];
-	double tp[4][4] = {{1, 0, 0, a}, {0, 1, 0, b}, {0, 0, 1, c}, {0, 0, 0, 1}};
-	double tm[4][4] = {{1, 0, 0, -a}, {0, 1, 0, -b}, {0, 0, 1, -c}, {0, 0, 0, 1}};
-	peer_rotation(r, u, v, w, theta);
-	for (int i = 0; i < 4; i++)
-		for (int j = 0; j < 4; j++)
-			m[i][j] = i < 3 && j < 3 ? r[i][j] : i == j;
-	mat4_mul(m, tp, m);
-	mat4_mul(m, m, tm);
-}
 
 /* The article's seven steps, multiplied out numerically: T_P1^-1 T_xz^-1
    T_z^-1 R_z(theta) T_z T_xz T_P1 (u, v not both zero). */

@@ -293,7 +293,9 @@ done:
    2^-54; tau, 1 but for those, takes that one the rest of the way.  Both
    are symbols of their own in the proof, and cancel.  Returns sigma's
    node and sets *tau's; both -1 where the evaluation type is wider than the
-   argument's (float's squares cannot overflow in double). */
+   argument's (float's squares cannot overflow in double).  The fast style
+   takes sigma alone: plain arithmetic has no low parts to keep normal, and
+   a direction above 2^-54 squares to well inside the normal range. */
 static int scale_direction(fn_ctx_t *c, int dir[3], int *tau)
 {
 	int sigma;
@@ -303,23 +305,27 @@ static int scale_direction(fn_ctx_t *c, int dir[3], int *tau)
 	sigma = tree_scale(&c->t, dir[0], dir[1], dir[2], V_sigma);
 	for (int k = 0; k < 3; k++)
 		dir[k] = tree_mul(&c->t, dir[k], sigma);
+	tree_name(&c->t, sigma, "sc");
+	if (c->style == STYLE_FAST)
+		return sigma;
 	*tau = tree_scale(&c->t, dir[0], dir[1], dir[2], V_tau);
 	for (int k = 0; k < 3; k++)
 		dir[k] = tree_mul(&c->t, dir[k], *tau);
-	tree_name(&c->t, sigma, "sc");
 	tree_name(&c->t, *tau, "sc2");
 	return sigma;
 }
 
-/* value *= sigma tau, the scale of the direction */
-static void times_scale(rat_ptr value)
+/* value *= sigma tau, the scale of the direction (tau where there is one) */
+static void times_scale(rat_ptr value, int tau)
 {
 	rat_t s;
 	rat_init(s);
 	rat_set_var(s, V_sigma);
 	rat_mul(value, value, s);
-	rat_set_var(s, V_tau);
-	rat_mul(value, value, s);
+	if (tau >= 0) {
+		rat_set_var(s, V_tau);
+		rat_mul(value, value, s);
+	}
 	rat_clear(s);
 }
 
@@ -357,7 +363,7 @@ static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 	/* sqrt((sigma tau)^2 L) = sigma tau l */
 	rat_set_var(val, V_l);
 	if (e >= 0)
-		times_scale(val);
+		times_scale(val, tau);
 	{
 		rat_t sq;
 		rat_init(sq);
@@ -472,7 +478,19 @@ static void build_accurate(fn_ctx_t *c)
 	bind_params(c, dir);
 	memcpy(given, dir, sizeof given);
 	direction_accurate(c, dir, &kf, &sf);
-	ps = scale_positions(c);
+	/* the fast style's plain arithmetic has no low parts to keep normal */
+	ps = c->style == STYLE_FAST ? -1 : scale_positions(c);
+	if (c->style == STYLE_FAST && c->fn->form != FORM_UNIT) {
+		/* 1/L and 1/l do not wait for sin and cos: two multiplications
+		   after them, where two divisions would be; computed first, so that
+		   they are printed before the call */
+		int one = tree_const_si(&c->t, 1);
+		kf = tree_div(&c->t, one, kf);
+		sf = tree_div(&c->t, one, sf);
+		tree_name(&c->t, kf, "iL");
+		tree_name(&c->t, sf, "il");
+	}
+
 	if (relative) {
 		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
 		for (int i = 0; i < 3; i++) {
@@ -499,11 +517,31 @@ static void build_accurate(fn_ctx_t *c)
 	K = tree_mul(&c->t, tsh, sh);
 	tree_name(&c->t, S, "S");
 	tree_name(&c->t, K, "K");
-	K = c->fn->form == FORM_UNIT ? tree_mul(&c->t, K, kf) : tree_div(&c->t, K, kf);
-	S = c->fn->form == FORM_UNIT ? tree_mul(&c->t, S, sf) : tree_div(&c->t, S, sf);
+	K = c->fn->form == FORM_UNIT || c->style == STYLE_FAST ? tree_mul(&c->t, K, kf) : tree_div(&c->t, K, kf);
+	S = c->fn->form == FORM_UNIT || c->style == STYLE_FAST ? tree_mul(&c->t, S, sf) : tree_div(&c->t, S, sf);
 	tree_name(&c->t, S, "St");
 	tree_name(&c->t, K, "Kt");
-	if (c->fn->batch) {
+	if (c->fn->batch && c->style == STYLE_FAST) {
+		/* p' = p + D (p - P1), D = R - I computed once: nine products a
+		   point, where the cross products below take fifteen */
+		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z};
+		int D[3][3], failed = 0;
+		for (int i = 0; i < 3; i++)
+			for (int j = 0; j < 3; j++) {
+				D[i][j] = entry_accurate_e0(c, c->d->line[i][j], K, S, 0, 0);
+				failed |= D[i][j] < 0;
+			}
+		for (int i = 0; i < 3 && !failed; i++) {
+			int sum = tree_mul(&c->t, D[i][0], c->bind[rel_[0]]);
+			sum = tree_add(&c->t, sum, tree_mul(&c->t, D[i][1], c->bind[rel_[1]]));
+			sum = tree_add(&c->t, sum, tree_mul(&c->t, D[i][2], c->bind[rel_[2]]));
+			c->root[i] = tree_add(&c->t, c->bind[abs_[i]], sum);
+		}
+		if (!failed)
+			return;
+		for (int e = 0; e < c->nout; e++)
+			c->root[e] = -1;
+	} else if (c->fn->batch) {
 		/* p' = p + St (d x q) + (Kt d) x (d x q), q = p - P1 and d the
 		   scaled direction: (R - I) q as two cross products, so that a
 		   point whose q is exactly parallel to d (d x q is then exactly
@@ -632,13 +670,13 @@ static void build_entries(fn_ctx_t *c)
 				c->bind[V_u + k] = dir[k];
 		rat_set_var(val, V_r);
 		if (scaled)
-			times_scale(val);
+			times_scale(val, tau);
 		c->bind[V_r] = tree_call_valued(&c->t, "hypot", c->bind[V_u], c->bind[V_v], val);    /* r^2 = u^2 + v^2 */
 		tree_name(&c->t, c->bind[V_r], "r");
 		if (uses_l) {
 			rat_set_var(val, V_l);
 			if (scaled)
-				times_scale(val);
+				times_scale(val, tau);
 			c->bind[V_l] = tree_call_valued(&c->t, "hypot", c->bind[V_r], c->bind[V_w], val);
 			tree_name(&c->t, c->bind[V_l], "l");
 		}
@@ -659,7 +697,7 @@ int fn_data_line(const fn_ctx_t *c)
 
 void fn_goal(rat_ptr want, const fn_ctx_t *c, int e)
 {
-	if (c->style == STYLE_ACCURATE && c->fn->build == BUILD_ROTATION)
+	if (c->style != STYLE_PAPER && c->fn->build == BUILD_ROTATION)
 		to_half_angle(want, c->goal[e], c->rel);
 	else
 		rat_set(want, c->goal[e]);
@@ -753,7 +791,7 @@ void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, 
 	set_targets(c);
 	if (fn->build == BUILD_ENTRIES)
 		build_entries(c);
-	else if (style == STYLE_ACCURATE)
+	else if (style != STYLE_PAPER)
 		build_accurate(c);
 	else
 		build_paper(c);
@@ -763,7 +801,7 @@ void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, 
 	} else {
 		size_t n = strlen(fn->name) + 32;
 		c->name = xmalloc(n);
-		snprintf(c->name, n, "axisrot_%s%s%s", style == STYLE_PAPER ? "paper_" : "", fn->name,
+		snprintf(c->name, n, "axisrot_%s%s%s", style_infix(style), fn->name,
 			 precs[prec].suffix);
 	}
 }

@@ -33,12 +33,27 @@ const prec_t *prec_by_option(const char *option)
 
 const prec_t *prec_eval(prec_id p, style_t style)
 {
-	return style == STYLE_ACCURATE ? &precs[precs[p].accurate_eval] : &precs[p];
+	return style == STYLE_PAPER ? &precs[p] : &precs[precs[p].accurate_eval];
 }
+
+static const char *const style_names[NSTYLES] = {"accurate", "paper", "fast"};
 
 const char *style_name(style_t s)
 {
-	return s == STYLE_PAPER ? "paper" : "accurate";
+	return style_names[s];
+}
+
+int style_by_name(const char *name)
+{
+	for (int s = 0; s < NSTYLES; s++)
+		if (strcmp(name, style_names[s]) == 0)
+			return s;
+	return -1;
+}
+
+const char *style_infix(style_t s)
+{
+	return s == STYLE_PAPER ? "paper_" : s == STYLE_FAST ? "fast_" : "";
 }
 
 static const param_t params[] = {
@@ -65,66 +80,66 @@ const param_t *param_by_name(const char *name)
 
 const fn_spec_t fn_catalog[] = {
 	{.name = "line_matrix", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
-	 .shape = SHAPE_MATRIX4, .params = LINE, .styles = STYLES_BOTH, .check = CHECK_DIRECTION,
+	 .shape = SHAPE_MATRIX4, .params = LINE, .styles = STYLES_ALL, .check = CHECK_DIRECTION,
 	 .section = "section 6", .anchor = "line-matrix", .group = "line",
 	 .summary = "The 4x4 matrix of the rotation by theta about the line through (a,b,c)\n"
 		    "   with direction <u,v,w>"},
 	{.name = "line_matrix_unit", .product = "line", .build = BUILD_ROTATION, .form = FORM_UNIT,
-	 .shape = SHAPE_MATRIX4, .params = LINE, .styles = STYLES_BOTH, .check = CHECK_NONE,
+	 .shape = SHAPE_MATRIX4, .params = LINE, .styles = STYLES_ALL, .check = CHECK_NONE,
 	 .section = "section 6", .anchor = "unit-line-matrix", .group = "line",
 	 .summary = "The 4x4 matrix of the rotation by theta about the line through (a,b,c)\n"
 		    "   with unit direction <u,v,w>"},
 	{.name = "line_point", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
-	 .shape = SHAPE_POINT, .params = POINT_LINE, .styles = STYLES_BOTH, .check = CHECK_DIRECTION,
+	 .shape = SHAPE_POINT, .params = POINT_LINE, .styles = STYLES_ALL, .check = CHECK_DIRECTION,
 	 .section = "section 6", .anchor = "line-point", .group = "line",
 	 .summary = "f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the\n"
 		    "   line through (a,b,c) with direction <u,v,w>"},
 	{.name = "line_point_unit", .product = "line", .build = BUILD_ROTATION, .form = FORM_UNIT,
-	 .shape = SHAPE_POINT, .params = POINT_LINE, .styles = STYLES_BOTH, .check = CHECK_NONE,
+	 .shape = SHAPE_POINT, .params = POINT_LINE, .styles = STYLES_ALL, .check = CHECK_NONE,
 	 .section = "section 6", .anchor = "unit-line-point", .group = "line",
 	 .summary = "f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the\n"
 		    "   line through (a,b,c) with unit direction <u,v,w>"},
 	{.name = "axis_matrix", .product = "axis", .build = BUILD_ROTATION, .form = FORM_GENERAL,
-	 .shape = SHAPE_MATRIX3, .params = AXIS, .styles = STYLES_BOTH, .check = CHECK_DIRECTION,
+	 .shape = SHAPE_MATRIX3, .params = AXIS, .styles = STYLES_ALL, .check = CHECK_DIRECTION,
 	 .section = "section 5", .anchor = "axis-matrix", .group = "axis",
 	 .summary = "The 3x3 matrix of the rotation by theta about the axis <u,v,w> through\n"
 		    "   the origin"},
 	{.name = "axis_matrix_unit", .product = "axis", .build = BUILD_ROTATION, .form = FORM_UNIT,
-	 .shape = SHAPE_MATRIX3, .params = AXIS, .styles = STYLES_BOTH, .check = CHECK_NONE,
+	 .shape = SHAPE_MATRIX3, .params = AXIS, .styles = STYLES_ALL, .check = CHECK_NONE,
 	 .section = "section 5", .anchor = "unit-axis-matrix", .group = "axis",
 	 .summary = "The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>\n"
 		    "   through the origin"},
 	{.name = "axis_point", .product = "axis", .build = BUILD_ROTATION, .form = FORM_GENERAL,
-	 .shape = SHAPE_POINT, .params = POINT_AXIS, .styles = STYLES_BOTH, .check = CHECK_DIRECTION,
+	 .shape = SHAPE_POINT, .params = POINT_AXIS, .styles = STYLES_ALL, .check = CHECK_DIRECTION,
 	 .section = "section 5", .anchor = "axis-point", .group = "axis",
 	 .summary = "f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis\n"
 		    "   <u,v,w> through the origin"},
 	{.name = "axis_point_unit", .product = "axis", .build = BUILD_ROTATION, .form = FORM_UNIT,
-	 .shape = SHAPE_POINT, .params = POINT_AXIS, .styles = STYLES_BOTH, .check = CHECK_NONE,
+	 .shape = SHAPE_POINT, .params = POINT_AXIS, .styles = STYLES_ALL, .check = CHECK_NONE,
 	 .section = "section 5", .anchor = "unit-axis-point", .group = "axis",
 	 .summary = "f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit\n"
 		    "   axis <u,v,w> through the origin"},
 	{.name = "two_point_matrix", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
-	 .shape = SHAPE_MATRIX4, .params = "a b c d e f theta", .styles = STYLES_BOTH,
+	 .shape = SHAPE_MATRIX4, .params = "a b c d e f theta", .styles = STYLES_ALL,
 	 .check = CHECK_TWO_POINTS, .section = "section 6", .anchor = "two-point-matrix",
 	 .group = "two-point",
 	 .summary = "The 4x4 matrix of the rotation by theta about the line through\n"
 		    "   P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>"},
 	{.name = "rx", .matrix = "R_x", .angle = "alpha", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
-	 .params = "alpha", .styles = STYLES_BOTH, .section = "section 3", .anchor = "rx",
+	 .params = "alpha", .styles = STYLES_ALL, .section = "section 3", .anchor = "rx",
 	 .group = "elementary", .summary = "R_x(alpha), the rotation by alpha about the x axis"},
 	{.name = "ry", .matrix = "R_y", .angle = "beta", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
-	 .params = "beta", .styles = STYLES_BOTH, .section = "section 3", .anchor = "ry",
+	 .params = "beta", .styles = STYLES_ALL, .section = "section 3", .anchor = "ry",
 	 .group = "elementary", .summary = "R_y(beta), the rotation by beta about the y axis"},
 	{.name = "rz", .matrix = "R_z", .angle = "gamma", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
-	 .params = "gamma", .styles = STYLES_BOTH, .section = "section 3", .anchor = "rz",
+	 .params = "gamma", .styles = STYLES_ALL, .section = "section 3", .anchor = "rz",
 	 .group = "elementary", .summary = "R_z(gamma), the rotation by gamma about the z axis"},
 	{.name = "xyz", .product = "xyz", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
-	 .params = "alpha beta gamma", .styles = STYLES_BOTH, .section = "section 3",
+	 .params = "alpha beta gamma", .styles = STYLES_ALL, .section = "section 3",
 	 .anchor = "xyz", .group = "elementary",
 	 .summary = "R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z"},
 	{.name = "zyx", .product = "zyx", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
-	 .params = "alpha beta gamma", .styles = STYLES_BOTH, .section = "section 3",
+	 .params = "alpha beta gamma", .styles = STYLES_ALL, .section = "section 3",
 	 .anchor = "zyx", .group = "elementary",
 	 .summary = "R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x"},
 	{.name = "t_p1", .matrix = "T_P1", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
@@ -140,22 +155,22 @@ const fn_spec_t fn_catalog[] = {
 	 .section = "section 4", .anchor = "t-z", .group = "steps",
 	 .summary = "T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis"},
 	{.name = "line_points", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
-	 .shape = SHAPE_POINT, .batch = BATCH_AOS, .params = LINE, .styles = STYLES_BOTH,
+	 .shape = SHAPE_POINT, .batch = BATCH_AOS, .params = LINE, .styles = STYLES_ALL,
 	 .check = CHECK_DIRECTION, .section = "section 6", .anchor = "line-point", .group = "batch",
 	 .summary = "Rotate n points stored as (x,y,z) triples (out may equal in) by theta\n"
 		    "   about the line through (a,b,c) with direction <u,v,w>"},
 	{.name = "line_points_unit", .product = "line", .build = BUILD_ROTATION, .form = FORM_UNIT,
-	 .shape = SHAPE_POINT, .batch = BATCH_AOS, .params = LINE, .styles = STYLES_BOTH,
+	 .shape = SHAPE_POINT, .batch = BATCH_AOS, .params = LINE, .styles = STYLES_ALL,
 	 .check = CHECK_NONE, .section = "section 6", .anchor = "unit-line-point", .group = "batch",
 	 .summary = "Rotate n points stored as (x,y,z) triples (out may equal in) by theta\n"
 		    "   about the line through (a,b,c) with unit direction <u,v,w>"},
 	{.name = "line_points_soa", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
-	 .shape = SHAPE_POINT, .batch = BATCH_SOA, .params = LINE, .styles = STYLES_BOTH,
+	 .shape = SHAPE_POINT, .batch = BATCH_SOA, .params = LINE, .styles = STYLES_ALL,
 	 .check = CHECK_DIRECTION, .section = "section 6", .anchor = "line-point", .group = "batch",
 	 .summary = "Rotate in place n points stored as three arrays x, y, z by theta about\n"
 		    "   the line through (a,b,c) with direction <u,v,w>"},
 	{.name = "line_points_soa_unit", .product = "line", .build = BUILD_ROTATION, .form = FORM_UNIT,
-	 .shape = SHAPE_POINT, .batch = BATCH_SOA, .params = LINE, .styles = STYLES_BOTH,
+	 .shape = SHAPE_POINT, .batch = BATCH_SOA, .params = LINE, .styles = STYLES_ALL,
 	 .check = CHECK_NONE, .section = "section 6", .anchor = "unit-line-point", .group = "batch",
 	 .summary = "Rotate in place n points stored as three arrays x, y, z by theta about\n"
 		    "   the line through (a,b,c) with unit direction <u,v,w>"},

@@ -8,9 +8,12 @@
 
 #include "article.h"
 
-typedef enum { STYLE_ACCURATE, STYLE_PAPER, NSTYLES } style_t;
+/* accurate: double-word, about half an ulp; paper: the article's formulas
+   as published; fast: the accurate style's rewrites in plain arithmetic */
+typedef enum { STYLE_ACCURATE, STYLE_PAPER, STYLE_FAST, NSTYLES } style_t;
 #define STYLE_BIT(s) (1u << (s))
 #define STYLES_BOTH (STYLE_BIT(STYLE_ACCURATE) | STYLE_BIT(STYLE_PAPER))
+#define STYLES_ALL (STYLES_BOTH | STYLE_BIT(STYLE_FAST))
 
 typedef enum { PREC_DOUBLE, PREC_FLOAT, PREC_LONG_DOUBLE, NPRECS } prec_id;
 
@@ -32,6 +35,10 @@ const prec_t *prec_by_option(const char *option);
 /* The type a style evaluates in. */
 const prec_t *prec_eval(prec_id p, style_t style);
 const char *style_name(style_t s);        /* "accurate" */
+/* The style of a name ("accurate", "paper", "fast"); -1 if none. */
+int style_by_name(const char *name);
+/* The infix of a style's names: "", "paper_", "fast_". */
+const char *style_infix(style_t s);
 
 /* How a function's code is built from its product. */
 typedef enum {

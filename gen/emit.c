@@ -57,7 +57,7 @@ void emit_opts_library(emit_opts_t *o)
 	o->library = 1;
 	o->prefix = "axisrot_";
 	o->types = 1 << PREC_DOUBLE;
-	o->styles = STYLES_BOTH;
+	o->styles = STYLES_ALL;
 }
 
 void emit_opts_user(emit_opts_t *o)
@@ -239,9 +239,11 @@ static void build_named(emitted_t *f, derivation_t *d, const fn_spec_t *fn, styl
 {
 	size_t n = strlen(o->prefix) + strlen(fn->name) + 16;
 	char *name = xmalloc(n);
-	/* paper_ tells the styles apart where both are emitted */
-	int infix = style == STYLE_PAPER && (o->library || (o->styles & fn->styles) == STYLES_BOTH);
-	snprintf(name, n, "%s%s%s%s", o->prefix, infix ? "paper_" : "", fn->name, precs[prec].suffix);
+	/* paper_ and fast_ tell the styles apart where more than one is
+	   emitted */
+	unsigned chosen = o->styles & fn->styles;
+	int infix = style != STYLE_ACCURATE && (o->library || (chosen & (chosen - 1)) != 0);
+	snprintf(name, n, "%s%s%s%s", o->prefix, infix ? style_infix(style) : "", fn->name, precs[prec].suffix);
 	fn_build(&f->c, d, fn, style, prec, name);
 	free(name);
 	{
@@ -258,7 +260,7 @@ static void build_named(emitted_t *f, derivation_t *d, const fn_spec_t *fn, styl
 	if (f->eval != f->type)
 		f->pr.cast = f->eval->type;
 	f->pr.helper = nm->helper;
-	f->pr.fma = o->fma && style == STYLE_ACCURATE;
+	f->pr.fma = o->fma && style != STYLE_PAPER;
 	f->dd = NULL;
 	if (uses_dd(o, fn, style, prec)) {
 		f->dd = xmalloc(strlen(nm->helper) + 8);
@@ -450,7 +452,7 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	int printed[16], roots[16];
 	/* the accurate style writes its output directly (see print_checks);
 	   the paper style computes into a local first, to check its range */
-	int direct = fn->check != CHECK_NONE && (style == STYLE_ACCURATE || fn->build == BUILD_ENTRIES);
+	int direct = fn->check != CHECK_NONE && (style != STYLE_PAPER || fn->build == BUILD_ENTRIES);
 	build_named(&f, d, fn, style, prec, o, nm, log, failures);
 	/* entry e goes to cell cell_of(e) */
 	for (int e = 0; e < c->nout; e++) {
@@ -521,6 +523,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	type = f.type->type;
 	cast = f.eval != f.type ? type : NULL;
 	print_head(out, &f, o, style == STYLE_PAPER ? "M (x, y, z, 1), M the article's matrix"
+		   : style == STYLE_FAST ? "p + D (p - P1), D = R - I computed once"
 		   : fn->form == FORM_UNIT ? "p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>"
 		   : "p + St (d x q) + (Kt d) x (d x q), q = p - P1,\n   d = <u,v,w> scaled by a power of two");
 	print_checks(out, &f, ok, 1);

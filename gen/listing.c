@@ -12,7 +12,7 @@
 /* The library's name of a function in a style and precision. */
 static void symbol(char *buf, size_t size, const fn_spec_t *fn, style_t s, prec_id p)
 {
-	snprintf(buf, size, "axisrot_%s%s%s", s == STYLE_PAPER ? "paper_" : "", fn->name, precs[p].suffix);
+	snprintf(buf, size, "axisrot_%s%s%s", style_infix(s), fn->name, precs[p].suffix);
 }
 
 /* One declaration, broken after a comma before column 96. */
@@ -52,12 +52,11 @@ static int expand(FILE *out, const char *line, const char *file, int lineno, uns
 {
 	char style[32], group[32];
 	int s, any = 0, comments;
-	if (sscanf(line, "@functions %31s %31[^@]@", style, group) != 2
-	    || (strcmp(style, "accurate") && strcmp(style, "paper"))) {
-		error_at(file, lineno, "expected '@functions accurate|paper GROUP@'");
+	if (sscanf(line, "@functions %31s %31[^@]@", style, group) != 2 || style_by_name(style) < 0) {
+		error_at(file, lineno, "expected '@functions accurate|paper|fast GROUP@'");
 		return 0;
 	}
-	s = strcmp(style, "paper") == 0 ? STYLE_PAPER : STYLE_ACCURATE;
+	s = style_by_name(style);
 	comments = strcmp(group, "*") != 0;
 	for (int i = 0; i < fn_count; i++) {
 		const fn_spec_t *fn = &fn_catalog[i];
@@ -155,7 +154,7 @@ void listing_markdown(FILE *out, const char *banner)
 	      "Every function of the library, from the catalog of `axisrot-gen` "
 	      "(`gen/catalog.c`). Each comes in double, float (suffix `f`) and long double "
 	      "(suffix `l`); the accurate style has the plain name, the paper style "
-	      "`axisrot_paper_`. The names are those of `axisrot-gen c --only` and "
+	      "`axisrot_paper_`, the fast style `axisrot_fast_`. The names are those of `axisrot-gen c --only` and "
 	      "`expr --matrix`. `int` functions return a status and leave their output "
 	      "untouched on error; `void` ones trust their caller.\n\n"
 	      "| function | parameters | returns | styles | form | article | derivation |\n"
@@ -166,7 +165,7 @@ void listing_markdown(FILE *out, const char *banner)
 					: fn->shape == SHAPE_POINT ? "p[3]" : fn->shape == SHAPE_MATRIX3 ? "m[3][3]" : "m[4][4]";
 		fprintf(out, "| `axisrot_%s` | %s, %s | %s | %s | %s | %s | ", fn->name, out_param, fn->params,
 			fn->check != CHECK_NONE ? "status" : "void",
-			fn->styles == STYLES_BOTH ? "accurate, paper" : "accurate",
+			fn->styles == STYLES_ALL ? "accurate, paper, fast" : "accurate",
 			fn->form == FORM_GENERAL ? "general" : fn->form == FORM_UNIT ? "unit" : "—",
 			fn->section ? fn->section : "—");
 		if (fn->anchor)

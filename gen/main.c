@@ -21,7 +21,7 @@ static const char summary[] =
 	"       axisrot-gen verify [OPTIONS] DATA PUBLISHED\n"
 	"       axisrot-gen derive --format markdown|latex|latex-body [-o FILE] DATA PUBLISHED\n"
 	"       axisrot-gen expr --matrix NAME --entry I[,J] [--format c|latex|text]\n"
-	"                        [--style accurate|paper] [--type TYPE] DATA\n"
+	"                        [--style accurate|paper|fast] [--type TYPE] DATA\n"
 	"       axisrot-gen header [-o FILE] TEMPLATE\n"
 	"       axisrot-gen catalog --format c|markdown [-o FILE]\n"
 	"       axisrot-gen --help | --version | COMMAND --help\n"
@@ -36,8 +36,10 @@ static const char help_c[] =
 	"          it changes, through a symbolic link, keeping its mode.\n"
 	"          OPTIONS (also for verify, which then proves what c would emit):\n"
 	"    --type double|float|long-double   (repeat, or a comma list; default double)\n"
-	"    --style accurate|paper     (repeat for both, the paper style then named\n"
-	"                               PREFIX_paper_NAME; default accurate)\n"
+	"    --style accurate|paper|fast   (repeat for more than one, the others then\n"
+	"                               named PREFIX_paper_NAME, PREFIX_fast_NAME;\n"
+	"                               default accurate; fast: the accurate style's\n"
+	"                               rewrites in plain arithmetic)\n"
 	"    --form general|unit        the line and axis functions of that form only\n"
 	"    --only NAME,...            just these functions (see NAME below), or a\n"
 	"                               product of DATA that the catalog does not have\n"
@@ -47,7 +49,7 @@ static const char help_c[] =
 	"    --layout row-major|column-major   storage of m (column-major: m[j][i])\n"
 	"    --vectors column|row       M v as in the article, or v M (the transpose)\n"
 	"    --header-only              one .h of static inline functions, C99 and C++\n"
-	"    --fma                      explicit fma() in the accurate style\n"
+	"    --fma                      explicit fma() in the accurate and fast styles\n"
 	"    --plain                    the accurate style without double-word arithmetic\n"
 	"    --qualifier STRING         before each function, e.g. '__host__ __device__'\n"
 	"    --unproved                 emit even where a proof fails, marked so\n"
@@ -270,9 +272,9 @@ static int cmd_expr(int argc, char **argv)
 			const char *s = value_of(argc, argv, &k, "expr");
 			if (!s)
 				return 2;
-			if (strcmp(s, "accurate") && strcmp(s, "paper"))
-				return usage_error("expr", "--style takes accurate or paper, not '%s'", s);
-			style = strcmp(s, "paper") == 0 ? STYLE_PAPER : STYLE_ACCURATE;
+			if (style_by_name(s) < 0)
+				return usage_error("expr", "--style takes accurate, paper or fast, not '%s'", s);
+			style = (style_t)style_by_name(s);
 		} else if (strcmp(a, "--type") == 0) {
 			const char *t = value_of(argc, argv, &k, "expr");
 			if (!t)
@@ -455,7 +457,8 @@ static int check_selection(const emit_opts_t *o, derivation_t *d, const char *cm
 				    fn->form == FORM_UNIT ? "unit" : "general");
 			ok = 0;
 		} else if (!(o->styles & fn->styles)) {
-			usage_error(cmd, "%s has no %s style", fn->name, style_name(STYLE_PAPER));
+			usage_error(cmd, "%s has no %s style", fn->name,
+				    style_name((o->styles & STYLE_BIT(STYLE_PAPER)) ? STYLE_PAPER : STYLE_FAST));
 			ok = 0;
 		}
 	}
@@ -519,11 +522,11 @@ static int parse_c_options(int argc, char **argv, const char *cmd, emit_opts_t *
 		} else if (strcmp(a, "--style") == 0) {
 			if (!(v = value_of(argc, argv, &i, cmd)))
 				return 0;
-			if (strcmp(v, "accurate") && strcmp(v, "paper")) {
-				usage_error(cmd, "--style takes accurate or paper, not '%s'", v);
+			if (style_by_name(v) < 0) {
+				usage_error(cmd, "--style takes accurate, paper or fast, not '%s'", v);
 				return 0;
 			}
-			styles |= STYLE_BIT(strcmp(v, "paper") == 0 ? STYLE_PAPER : STYLE_ACCURATE);
+			styles |= STYLE_BIT(style_by_name(v));
 		} else if (strcmp(a, "--form") == 0) {
 			if (!(v = value_of(argc, argv, &i, cmd)))
 				return 0;
@@ -606,9 +609,14 @@ static int parse_c_options(int argc, char **argv, const char *cmd, emit_opts_t *
 	}
 	if (types)
 		o->types = types;
-	if ((o->fma || o->plain) && !(o->styles & STYLE_BIT(STYLE_ACCURATE))) {
-		usage_error(cmd, "%s changes the accurate style only, and --style paper selects the paper style alone",
-			    o->fma ? "--fma" : "--plain");
+	if (o->plain && !(o->styles & STYLE_BIT(STYLE_ACCURATE))) {
+		usage_error(cmd, "--plain changes the accurate style only, and --style selects %s",
+			    (o->styles & STYLE_BIT(STYLE_FAST)) ? "others" : "the paper style alone");
+		return 0;
+	}
+	if (o->fma && !(o->styles & (STYLE_BIT(STYLE_ACCURATE) | STYLE_BIT(STYLE_FAST)))) {
+		usage_error(cmd, "--fma changes the accurate and fast styles only, and --style paper selects the "
+			    "paper style alone");
 		return 0;
 	}
 	if (customized)

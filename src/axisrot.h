@@ -12,7 +12,8 @@
      (1,1,0) about the x axis by pi/2 goes to (1,0,1).
    - Each function comes in double, float (suffix f) and long double
      (suffix l), as libm's do.  The plain names are the accurate style; the
-     article's own formulas, as published, are axisrot_paper_<same name>.
+     article's own formulas, as published, are axisrot_paper_<same name>;
+     the fast style, in plain arithmetic, axisrot_fast_<same name>.
    - Functions that return int return AXISROT_OK, or an error status and
      then leave their output untouched.  The _unit functions trust their
      caller: <u,v,w> must be a unit vector (|<u,v,w>|^2 within 2^-20 of 1:
@@ -60,6 +61,14 @@
      and T_z scale <u,v,w> first, so that any finite direction off the z
      axis works.  Their paper_ names compute the same formulas in the
      argument's type (float in float).
+   - The fast style (axisrot_fast_<same name>) computes the accurate
+     style's rewrites in plain arithmetic with libm's sin and cos of
+     theta/2: one sin/cos call and about 40 operations for the 4x4 matrix,
+     any finite direction (scaled by a power of two), no range error; within
+     about 6 ulps normwise for the matrices and 7 for the points in double
+     and long double (as the Rodrigues formula of Eigen and GLM, or better),
+     and within 0.5 ulp in float, computed in double (docs/accuracy.md).
+     Its batches apply R - I, rounded, to p - P1.
    - The paper style, two to four times faster, computes the article's
      formulas in plain arithmetic with libm's sin and cos (up to about 7
      ulps; in the subnormal range, about 3 ulps of the smallest subnormal),
@@ -367,6 +376,110 @@ void axisrot_paper_line_points_soa_unit(double *x, double *y, double *z, size_t 
 void axisrot_paper_line_points_soa_unitf(float *x, float *y, float *z, size_t n, float a,
 	float b, float c, float u, float v, float w, float theta);
 void axisrot_paper_line_points_soa_unitl(long double *x, long double *y, long double *z, size_t n,
+	long double a, long double b, long double c, long double u, long double v,
+	long double w, long double theta);
+
+/* ---- The fast style: the accurate style's rewrites -- one sin and cos
+   of theta/2, 1 - cos theta = 2 sin^2(theta/2), the normalization folded
+   into K/L and S/sqrt(L), the translation from P1, the direction scaled by
+   powers of two -- in plain arithmetic (float's in double) with libm's
+   sin and cos.  Any finite direction; same contracts as above. */
+
+int axisrot_fast_line_matrix(double m[4][4], double a, double b, double c, double u, double v,
+	double w, double theta);
+int axisrot_fast_line_matrixf(float m[4][4], float a, float b, float c, float u, float v,
+	float w, float theta);
+int axisrot_fast_line_matrixl(long double m[4][4], long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta);
+void axisrot_fast_line_matrix_unit(double m[4][4], double a, double b, double c, double u,
+	double v, double w, double theta);
+void axisrot_fast_line_matrix_unitf(float m[4][4], float a, float b, float c, float u, float v,
+	float w, float theta);
+void axisrot_fast_line_matrix_unitl(long double m[4][4], long double a, long double b,
+	long double c, long double u, long double v, long double w, long double theta);
+int axisrot_fast_line_point(double p[3], double x, double y, double z, double a, double b,
+	double c, double u, double v, double w, double theta);
+int axisrot_fast_line_pointf(float p[3], float x, float y, float z, float a, float b, float c,
+	float u, float v, float w, float theta);
+int axisrot_fast_line_pointl(long double p[3], long double x, long double y, long double z,
+	long double a, long double b, long double c, long double u, long double v,
+	long double w, long double theta);
+void axisrot_fast_line_point_unit(double p[3], double x, double y, double z, double a, double b,
+	double c, double u, double v, double w, double theta);
+void axisrot_fast_line_point_unitf(float p[3], float x, float y, float z, float a, float b,
+	float c, float u, float v, float w, float theta);
+void axisrot_fast_line_point_unitl(long double p[3], long double x, long double y,
+	long double z, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta);
+int axisrot_fast_axis_matrix(double m[3][3], double u, double v, double w, double theta);
+int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, float w, float theta);
+int axisrot_fast_axis_matrixl(long double m[3][3], long double u, long double v, long double w,
+	long double theta);
+void axisrot_fast_axis_matrix_unit(double m[3][3], double u, double v, double w, double theta);
+void axisrot_fast_axis_matrix_unitf(float m[3][3], float u, float v, float w, float theta);
+void axisrot_fast_axis_matrix_unitl(long double m[3][3], long double u, long double v,
+	long double w, long double theta);
+int axisrot_fast_axis_point(double p[3], double x, double y, double z, double u, double v,
+	double w, double theta);
+int axisrot_fast_axis_pointf(float p[3], float x, float y, float z, float u, float v, float w,
+	float theta);
+int axisrot_fast_axis_pointl(long double p[3], long double x, long double y, long double z,
+	long double u, long double v, long double w, long double theta);
+void axisrot_fast_axis_point_unit(double p[3], double x, double y, double z, double u, double v,
+	double w, double theta);
+void axisrot_fast_axis_point_unitf(float p[3], float x, float y, float z, float u, float v,
+	float w, float theta);
+void axisrot_fast_axis_point_unitl(long double p[3], long double x, long double y,
+	long double z, long double u, long double v, long double w, long double theta);
+int axisrot_fast_two_point_matrix(double m[4][4], double a, double b, double c, double d,
+	double e, double f, double theta);
+int axisrot_fast_two_point_matrixf(float m[4][4], float a, float b, float c, float d, float e,
+	float f, float theta);
+int axisrot_fast_two_point_matrixl(long double m[4][4], long double a, long double b,
+	long double c, long double d, long double e, long double f, long double theta);
+void axisrot_fast_rx(double m[4][4], double alpha);
+void axisrot_fast_rxf(float m[4][4], float alpha);
+void axisrot_fast_rxl(long double m[4][4], long double alpha);
+void axisrot_fast_ry(double m[4][4], double beta);
+void axisrot_fast_ryf(float m[4][4], float beta);
+void axisrot_fast_ryl(long double m[4][4], long double beta);
+void axisrot_fast_rz(double m[4][4], double gamma);
+void axisrot_fast_rzf(float m[4][4], float gamma);
+void axisrot_fast_rzl(long double m[4][4], long double gamma);
+void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma);
+void axisrot_fast_xyzf(float m[4][4], float alpha, float beta, float gamma);
+void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
+	long double gamma);
+void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma);
+void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma);
+void axisrot_fast_zyxl(long double m[4][4], long double alpha, long double beta,
+	long double gamma);
+int axisrot_fast_line_points(double (*out)[3], const double (*in)[3], size_t n, double a,
+	double b, double c, double u, double v, double w, double theta);
+int axisrot_fast_line_pointsf(float (*out)[3], const float (*in)[3], size_t n, float a, float b,
+	float c, float u, float v, float w, float theta);
+int axisrot_fast_line_pointsl(long double (*out)[3], const long double (*in)[3], size_t n,
+	long double a, long double b, long double c, long double u, long double v,
+	long double w, long double theta);
+void axisrot_fast_line_points_unit(double (*out)[3], const double (*in)[3], size_t n, double a,
+	double b, double c, double u, double v, double w, double theta);
+void axisrot_fast_line_points_unitf(float (*out)[3], const float (*in)[3], size_t n, float a,
+	float b, float c, float u, float v, float w, float theta);
+void axisrot_fast_line_points_unitl(long double (*out)[3], const long double (*in)[3], size_t n,
+	long double a, long double b, long double c, long double u, long double v,
+	long double w, long double theta);
+int axisrot_fast_line_points_soa(double *x, double *y, double *z, size_t n, double a, double b,
+	double c, double u, double v, double w, double theta);
+int axisrot_fast_line_points_soaf(float *x, float *y, float *z, size_t n, float a, float b,
+	float c, float u, float v, float w, float theta);
+int axisrot_fast_line_points_soal(long double *x, long double *y, long double *z, size_t n,
+	long double a, long double b, long double c, long double u, long double v,
+	long double w, long double theta);
+void axisrot_fast_line_points_soa_unit(double *x, double *y, double *z, size_t n, double a,
+	double b, double c, double u, double v, double w, double theta);
+void axisrot_fast_line_points_soa_unitf(float *x, float *y, float *z, size_t n, float a,
+	float b, float c, float u, float v, float w, float theta);
+void axisrot_fast_line_points_soa_unitl(long double *x, long double *y, long double *z, size_t n,
 	long double a, long double b, long double c, long double u, long double v,
 	long double w, long double theta);
 

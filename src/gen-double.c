@@ -441,6 +441,70 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_line_matrix -- fast style.
+   The 4x4 matrix of the rotation by theta about the line through (a,b,c)
+   with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-matrix */
+int axisrot_fast_line_matrix(double m[4][4], double a, double b,
+	double c, double u, double v, double w, double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+		return AXISROT_ERANGE;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t0 * t0;
+	const double t4 = t1 * t1;
+	const double t5 = t2 * t2;
+	const double t6 = t3 + t4;
+	const double L = t5 + t6;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t7 = theta * 0.5;
+	const double sh = sin(t7);
+	const double ch = cos(t7);
+	const double t8 = sh * 2.0;
+	const double S = ch * t8;
+	const double K = sh * t8;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t9 = t4 + t5;
+	const double t10 = Kt * (t0 * t1);
+	const double t11 = t2 * St;
+	const double t12 = Kt * (t0 * t2);
+	const double t13 = t1 * St;
+	const double t14 = b * t1;
+	const double t15 = c * t2;
+	const double t16 = t3 + t5;
+	const double t17 = Kt * (t1 * t2);
+	const double t18 = t0 * St;
+	const double t19 = a * t0;
+	m[0][0] = 1.0 - Kt * t9;
+	m[0][1] = t10 - t11;
+	m[0][2] = t12 + t13;
+	m[0][3] = Kt * (a * t9 - t0 * (t14 + t15)) + St * (b * t2 - c * t1);
+	m[1][0] = t10 + t11;
+	m[1][1] = 1.0 - Kt * t16;
+	m[1][2] = t17 - t18;
+	m[1][3] = Kt * (b * t16 - t1 * (t15 + t19)) + St * (c * t0 - a * t2);
+	m[2][0] = t12 - t13;
+	m[2][1] = t17 + t18;
+	m[2][2] = 1.0 - t6 * Kt;
+	m[2][3] = Kt * (c * t6 - t2 * (t14 + t19)) + St * (a * t1 - b * t0);
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+	return AXISROT_OK;
+}
+
 /* axisrot_line_matrix_unit -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
@@ -533,6 +597,56 @@ void axisrot_paper_line_matrix_unit(double m[4][4], double a, double b,
 	m[2][1] = t11 + t12;
 	m[2][2] = t2 + C * t14;
 	m[2][3] = K * (c * t14 - w * (t8 + t13)) + S * (a * v - b * u);
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_fast_line_matrix_unit -- fast style.
+   The 4x4 matrix of the rotation by theta about the line through (a,b,c)
+   with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+void axisrot_fast_line_matrix_unit(double m[4][4], double a, double b,
+	double c, double u, double v, double w, double theta)
+{
+	const double t0 = u * u;
+	const double t1 = v * v;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t4 = 0.5 * theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = t1 + t2;
+	const double t7 = Kt * (u * v);
+	const double t8 = w * St;
+	const double t9 = Kt * (u * w);
+	const double t10 = v * St;
+	const double t11 = b * v;
+	const double t12 = c * w;
+	const double t13 = t0 + t2;
+	const double t14 = Kt * (v * w);
+	const double t15 = u * St;
+	const double t16 = a * u;
+	m[0][0] = 1.0 - Kt * t6;
+	m[0][1] = t7 - t8;
+	m[0][2] = t9 + t10;
+	m[0][3] = Kt * (a * t6 - u * (t11 + t12)) + St * (b * w - c * v);
+	m[1][0] = t7 + t8;
+	m[1][1] = 1.0 - Kt * t13;
+	m[1][2] = t14 - t15;
+	m[1][3] = Kt * (b * t13 - v * (t12 + t16)) + St * (c * u - a * w);
+	m[2][0] = t9 - t10;
+	m[2][1] = t14 + t15;
+	m[2][2] = 1.0 - t3 * Kt;
+	m[2][3] = Kt * (c * t3 - w * (t11 + t16)) + St * (a * v - b * u);
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -636,6 +750,54 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_line_point -- fast style.
+   f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
+   line through (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-point */
+int axisrot_fast_line_point(double p[3], double x, double y, double z,
+	double a, double b, double c, double u, double v, double w,
+	double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim && fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+		return AXISROT_ERANGE;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t1 * t1;
+	const double t4 = t2 * t2;
+	const double L = t4 + (t0 * t0 + t3);
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double X = x - a;
+	const double Y = y - b;
+	const double Z = z - c;
+	const double t5 = theta * 0.5;
+	const double sh = sin(t5);
+	const double ch = cos(t5);
+	const double t6 = sh * 2.0;
+	const double S = ch * t6;
+	const double K = sh * t6;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t7 = t1 * Z;
+	const double t8 = t2 * Y;
+	const double t9 = t7 - t8;
+	const double t10 = t0 * Y;
+	const double t11 = t1 * X;
+	const double t12 = t2 * X - t0 * Z;
+	p[0] = x + (Kt * (t0 * (t1 * Y + t2 * Z) - X * (t3 + t4)) + St * t9);
+	p[1] = y + (Kt * (t0 * (t11 - t10) + t2 * t9) + St * t12);
+	p[2] = z + (Kt * (t0 * t12 + t1 * (t8 - t7)) + St * (t10 - t11));
+	return AXISROT_OK;
+}
+
 /* axisrot_line_point_unit -- accurate style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
@@ -698,6 +860,40 @@ void axisrot_paper_line_point_unit(double p[3], double x, double y,
 	p[0] = K * (u * (t1 + (t3 + x * u)) + a * (t4 + t5)) + x * C + S * (v * t2 + w * (b - y));
 	p[1] = K * (v * (t7 + (t3 + y * v)) + b * (t5 + t8)) + y * C + S * (u * (c - z) + w * t6);
 	p[2] = K * (w * (t7 + (t1 + z * w)) + c * (t4 + t8)) + z * C + S * (u * t0 + v * (a - x));
+}
+
+/* axisrot_fast_line_point_unit -- fast style.
+   f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
+   line through (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+void axisrot_fast_line_point_unit(double p[3], double x, double y,
+	double z, double a, double b, double c, double u, double v,
+	double w, double theta)
+{
+	const double t0 = v * v;
+	const double t1 = w * w;
+	const double Lm1 = t1 + (u * u + t0) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double X = x - a;
+	const double Y = y - b;
+	const double Z = z - c;
+	const double t2 = 0.5 * theta;
+	const double sh = sin(t2);
+	const double ch = cos(t2);
+	const double t3 = sh * 2.0;
+	const double S = ch * t3;
+	const double K = sh * t3;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t4 = v * Z;
+	const double t5 = w * Y;
+	const double t6 = t4 - t5;
+	const double t7 = u * Y;
+	const double t8 = v * X;
+	const double t9 = w * X - u * Z;
+	p[0] = x + (Kt * (u * (v * Y + w * Z) - X * (t0 + t1)) + St * t6);
+	p[1] = y + (Kt * (u * (t8 - t7) + w * t6) + St * t9);
+	p[2] = z + (Kt * (u * t9 + v * (t5 - t4)) + St * (t7 - t8));
 }
 
 /* axisrot_axis_matrix -- accurate style.
@@ -798,6 +994,55 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_axis_matrix -- fast style.
+   The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
+   the origin.
+   Article section 5; derivation: docs/derivation.md#axis-matrix */
+int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
+	double w, double theta)
+{
+	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t0 * t0;
+	const double t4 = t1 * t1;
+	const double t5 = t2 * t2;
+	const double t6 = t3 + t4;
+	const double L = t5 + t6;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t7 = theta * 0.5;
+	const double sh = sin(t7);
+	const double ch = cos(t7);
+	const double t8 = sh * 2.0;
+	const double S = ch * t8;
+	const double K = sh * t8;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t9 = Kt * (t0 * t1);
+	const double t10 = t2 * St;
+	const double t11 = Kt * (t0 * t2);
+	const double t12 = t1 * St;
+	const double t13 = Kt * (t1 * t2);
+	const double t14 = t0 * St;
+	m[0][0] = 1.0 - Kt * (t4 + t5);
+	m[0][1] = t9 - t10;
+	m[0][2] = t11 + t12;
+	m[1][0] = t9 + t10;
+	m[1][1] = 1.0 - Kt * (t3 + t5);
+	m[1][2] = t13 - t14;
+	m[2][0] = t11 - t12;
+	m[2][1] = t13 + t14;
+	m[2][2] = 1.0 - t6 * Kt;
+	return AXISROT_OK;
+}
+
 /* axisrot_axis_matrix_unit -- accurate style.
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
@@ -865,6 +1110,44 @@ void axisrot_paper_axis_matrix_unit(double m[3][3], double u, double v,
 	m[2][0] = t5 - t6;
 	m[2][1] = t7 + t8;
 	m[2][2] = t2 + C * (t0 + t1);
+}
+
+/* axisrot_fast_axis_matrix_unit -- fast style.
+   The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+void axisrot_fast_axis_matrix_unit(double m[3][3], double u, double v,
+	double w, double theta)
+{
+	const double t0 = u * u;
+	const double t1 = v * v;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t4 = 0.5 * theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = Kt * (u * v);
+	const double t7 = w * St;
+	const double t8 = Kt * (u * w);
+	const double t9 = v * St;
+	const double t10 = Kt * (v * w);
+	const double t11 = u * St;
+	m[0][0] = 1.0 - Kt * (t1 + t2);
+	m[0][1] = t6 - t7;
+	m[0][2] = t8 + t9;
+	m[1][0] = t6 + t7;
+	m[1][1] = 1.0 - Kt * (t0 + t2);
+	m[1][2] = t10 - t11;
+	m[2][0] = t8 - t9;
+	m[2][1] = t10 + t11;
+	m[2][2] = 1.0 - t3 * Kt;
 }
 
 /* axisrot_axis_point -- accurate style.
@@ -949,6 +1232,49 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_axis_point -- fast style.
+   f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
+   <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-point */
+int axisrot_fast_axis_point(double p[3], double x, double y, double z,
+	double u, double v, double w, double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim))
+		return AXISROT_ERANGE;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t0 * t0;
+	const double t4 = t1 * t1;
+	const double t5 = t2 * t2;
+	const double t6 = t3 + t4;
+	const double L = t5 + t6;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t7 = theta * 0.5;
+	const double sh = sin(t7);
+	const double ch = cos(t7);
+	const double t8 = sh * 2.0;
+	const double S = ch * t8;
+	const double K = sh * t8;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t9 = y * t1;
+	const double t10 = z * t2;
+	const double t11 = x * t0;
+	p[0] = x + (Kt * (t0 * (t9 + t10) - x * (t4 + t5)) + St * (z * t1 - y * t2));
+	p[1] = y + (Kt * (t1 * (t10 + t11) - y * (t3 + t5)) + St * (x * t2 - z * t0));
+	p[2] = z + (Kt * (t2 * (t9 + t11) - z * t6) + St * (y * t0 - x * t1));
+	return AXISROT_OK;
+}
+
 /* axisrot_axis_point_unit -- accurate style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
@@ -997,6 +1323,35 @@ void axisrot_paper_axis_point_unit(double p[3], double x, double y,
 	p[0] = K * (u * t0) + x * C + S * (z * v - y * w);
 	p[1] = K * (v * t0) + y * C + S * (x * w - z * u);
 	p[2] = K * (w * t0) + z * C + S * (y * u - x * v);
+}
+
+/* axisrot_fast_axis_point_unit -- fast style.
+   f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
+   axis <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+void axisrot_fast_axis_point_unit(double p[3], double x, double y,
+	double z, double u, double v, double w, double theta)
+{
+	const double t0 = u * u;
+	const double t1 = v * v;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t4 = 0.5 * theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = y * v;
+	const double t7 = z * w;
+	const double t8 = x * u;
+	p[0] = x + (Kt * (u * (t6 + t7) - x * (t1 + t2)) + St * (z * v - y * w));
+	p[1] = y + (Kt * (v * (t7 + t8) - y * (t0 + t2)) + St * (x * w - z * u));
+	p[2] = z + (Kt * (w * (t6 + t8) - z * t3) + St * (y * u - x * v));
 }
 
 /* axisrot_two_point_matrix -- accurate style.
@@ -1134,6 +1489,73 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_two_point_matrix -- fast style.
+   The 4x4 matrix of the rotation by theta about the line through
+   P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
+   Article section 6; derivation: docs/derivation.md#two-point-matrix */
+int axisrot_fast_two_point_matrix(double m[4][4], double a, double b,
+	double c, double d, double e, double f, double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (a == d && b == e && c == f)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim && fabs(d) <= lim && fabs(e) <= lim && fabs(f) <= lim))
+		return AXISROT_ERANGE;
+	const double u = d - a;
+	const double v = e - b;
+	const double w = f - c;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t0 * t0;
+	const double t4 = t1 * t1;
+	const double t5 = t2 * t2;
+	const double t6 = t3 + t4;
+	const double L = t5 + t6;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t7 = theta * 0.5;
+	const double sh = sin(t7);
+	const double ch = cos(t7);
+	const double t8 = sh * 2.0;
+	const double S = ch * t8;
+	const double K = sh * t8;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t9 = t4 + t5;
+	const double t10 = Kt * (t0 * t1);
+	const double t11 = t2 * St;
+	const double t12 = Kt * (t0 * t2);
+	const double t13 = t1 * St;
+	const double t14 = b * t1;
+	const double t15 = c * t2;
+	const double t16 = t3 + t5;
+	const double t17 = Kt * (t1 * t2);
+	const double t18 = t0 * St;
+	const double t19 = a * t0;
+	m[0][0] = 1.0 - Kt * t9;
+	m[0][1] = t10 - t11;
+	m[0][2] = t12 + t13;
+	m[0][3] = Kt * (a * t9 - t0 * (t14 + t15)) + St * (b * t2 - c * t1);
+	m[1][0] = t10 + t11;
+	m[1][1] = 1.0 - Kt * t16;
+	m[1][2] = t17 - t18;
+	m[1][3] = Kt * (b * t16 - t1 * (t15 + t19)) + St * (c * t0 - a * t2);
+	m[2][0] = t12 - t13;
+	m[2][1] = t17 + t18;
+	m[2][2] = 1.0 - t6 * Kt;
+	m[2][3] = Kt * (c * t6 - t2 * (t14 + t19)) + St * (a * t1 - b * t0);
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+	return AXISROT_OK;
+}
+
 /* axisrot_rx -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
@@ -1163,6 +1585,31 @@ void axisrot_rx(double m[4][4], double alpha)
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
 void axisrot_paper_rx(double m[4][4], double alpha)
+{
+	const double ca = cos(alpha);
+	const double sa = sin(alpha);
+	m[0][0] = 1.0;
+	m[0][1] = 0.0;
+	m[0][2] = 0.0;
+	m[0][3] = 0.0;
+	m[1][0] = 0.0;
+	m[1][1] = ca;
+	m[1][2] = -sa;
+	m[1][3] = 0.0;
+	m[2][0] = 0.0;
+	m[2][1] = sa;
+	m[2][2] = ca;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_fast_rx -- the article's entries.
+   R_x(alpha), the rotation by alpha about the x axis.
+   Article section 3; derivation: docs/derivation.md#rx */
+void axisrot_fast_rx(double m[4][4], double alpha)
 {
 	const double ca = cos(alpha);
 	const double sa = sin(alpha);
@@ -1234,6 +1681,31 @@ void axisrot_paper_ry(double m[4][4], double beta)
 	m[3][3] = 1.0;
 }
 
+/* axisrot_fast_ry -- the article's entries.
+   R_y(beta), the rotation by beta about the y axis.
+   Article section 3; derivation: docs/derivation.md#ry */
+void axisrot_fast_ry(double m[4][4], double beta)
+{
+	const double cb = cos(beta);
+	const double sb = sin(beta);
+	m[0][0] = cb;
+	m[0][1] = 0.0;
+	m[0][2] = sb;
+	m[0][3] = 0.0;
+	m[1][0] = 0.0;
+	m[1][1] = 1.0;
+	m[1][2] = 0.0;
+	m[1][3] = 0.0;
+	m[2][0] = -sb;
+	m[2][1] = 0.0;
+	m[2][2] = cb;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
 /* axisrot_rz -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
@@ -1263,6 +1735,31 @@ void axisrot_rz(double m[4][4], double gamma)
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
 void axisrot_paper_rz(double m[4][4], double gamma)
+{
+	const double cg = cos(gamma);
+	const double sg = sin(gamma);
+	m[0][0] = cg;
+	m[0][1] = -sg;
+	m[0][2] = 0.0;
+	m[0][3] = 0.0;
+	m[1][0] = sg;
+	m[1][1] = cg;
+	m[1][2] = 0.0;
+	m[1][3] = 0.0;
+	m[2][0] = 0.0;
+	m[2][1] = 0.0;
+	m[2][2] = 1.0;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_fast_rz -- the article's entries.
+   R_z(gamma), the rotation by gamma about the z axis.
+   Article section 3; derivation: docs/derivation.md#rz */
+void axisrot_fast_rz(double m[4][4], double gamma)
 {
 	const double cg = cos(gamma);
 	const double sg = sin(gamma);
@@ -1347,6 +1844,37 @@ void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
 	m[3][3] = 1.0;
 }
 
+/* axisrot_fast_xyz -- the article's entries.
+   R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
+   Article section 3; derivation: docs/derivation.md#xyz */
+void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
+{
+	const double ca = cos(alpha);
+	const double sa = sin(alpha);
+	const double cb = cos(beta);
+	const double sb = sin(beta);
+	const double cg = cos(gamma);
+	const double sg = sin(gamma);
+	const double t0 = sa * sb;
+	const double t1 = ca * sb;
+	m[0][0] = cb * cg;
+	m[0][1] = cg * t0 - ca * sg;
+	m[0][2] = cg * t1 + sa * sg;
+	m[0][3] = 0.0;
+	m[1][0] = cb * sg;
+	m[1][1] = ca * cg + sg * t0;
+	m[1][2] = sg * t1 - sa * cg;
+	m[1][3] = 0.0;
+	m[2][0] = -sb;
+	m[2][1] = sa * cb;
+	m[2][2] = ca * cb;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
 /* axisrot_zyx -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx */
@@ -1383,6 +1911,37 @@ void axisrot_zyx(double m[4][4], double alpha, double beta, double gamma)
    Article section 3; derivation: docs/derivation.md#zyx */
 void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
 	double gamma)
+{
+	const double ca = cos(alpha);
+	const double sa = sin(alpha);
+	const double cb = cos(beta);
+	const double sb = sin(beta);
+	const double cg = cos(gamma);
+	const double sg = sin(gamma);
+	const double t0 = sa * sb;
+	const double t1 = ca * sb;
+	m[0][0] = cb * cg;
+	m[0][1] = -(cb * sg);
+	m[0][2] = sb;
+	m[0][3] = 0.0;
+	m[1][0] = ca * sg + cg * t0;
+	m[1][1] = ca * cg - sg * t0;
+	m[1][2] = -(sa * cb);
+	m[1][3] = 0.0;
+	m[2][0] = sa * sg - cg * t1;
+	m[2][1] = sg * t1 + sa * cg;
+	m[2][2] = ca * cb;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_fast_zyx -- the article's entries.
+   R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
+   Article section 3; derivation: docs/derivation.md#zyx */
+void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
 {
 	const double ca = cos(alpha);
 	const double sa = sin(alpha);
@@ -1694,6 +2253,106 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_line_points -- fast style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with direction <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once.
+   Article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in)[3],
+	size_t n, double a, double b, double c, double u, double v,
+	double w, double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+		out_of_range |= bad;
+	}
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+				return AXISROT_EINVAL;
+		return AXISROT_ERANGE;
+	}
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t0 * t0;
+	const double t4 = t1 * t1;
+	const double t5 = t2 * t2;
+	const double t6 = t3 + t4;
+	const double L = t5 + t6;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t7 = theta * 0.5;
+	const double sh = sin(t7);
+	const double ch = cos(t7);
+	const double t8 = sh * 2.0;
+	const double S = ch * t8;
+	const double K = sh * t8;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t9 = -(Kt * (t4 + t5));
+	const double t10 = Kt * (t0 * t1);
+	const double t11 = t2 * St;
+	const double t12 = t10 - t11;
+	const double t13 = Kt * (t0 * t2);
+	const double t14 = t1 * St;
+	const double t15 = t13 + t14;
+	const double t16 = t10 + t11;
+	const double t17 = -(Kt * (t3 + t5));
+	const double t18 = Kt * (t1 * t2);
+	const double t19 = t0 * St;
+	const double t20 = t18 - t19;
+	const double t21 = t13 - t14;
+	const double t22 = t18 + t19;
+	const double t23 = -(t6 * Kt);
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		double blk[8][3], res[8][3];
+		for (size_t j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (size_t j = 0; j < 8; j++) {
+			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = px - a;
+			const double Y = py - b;
+			const double Z = pz - c;
+			res[j][0] = px + (X * t9 + Y * t12 + Z * t15);
+			res[j][1] = py + (X * t16 + Y * t17 + Z * t20);
+			res[j][2] = pz + (X * t21 + Y * t22 + Z * t23);
+		}
+		for (size_t j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
+		const double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = px - a;
+		const double Y = py - b;
+		const double Z = pz - c;
+		out[i][0] = px + (X * t9 + Y * t12 + Z * t15);
+		out[i][1] = py + (X * t16 + Y * t17 + Z * t20);
+		out[i][2] = pz + (X * t21 + Y * t22 + Z * t23);
+	}
+	return AXISROT_OK;
+}
+
 /* axisrot_line_points_unit -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
@@ -1821,6 +2480,78 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
 		out[i][0] = t13 + (px * t4 + py * t7 + pz * t10);
 		out[i][1] = t21 + (px * t14 + py * t16 + pz * t19);
 		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
+	}
+}
+
+/* axisrot_fast_line_points_unit -- fast style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with unit direction <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const double (*in)[3],
+	size_t n, double a, double b, double c, double u, double v,
+	double w, double theta)
+{
+	const double t0 = u * u;
+	const double t1 = v * v;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t4 = 0.5 * theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = -(Kt * (t1 + t2));
+	const double t7 = Kt * (u * v);
+	const double t8 = w * St;
+	const double t9 = t7 - t8;
+	const double t10 = Kt * (u * w);
+	const double t11 = v * St;
+	const double t12 = t10 + t11;
+	const double t13 = t7 + t8;
+	const double t14 = -(Kt * (t0 + t2));
+	const double t15 = Kt * (v * w);
+	const double t16 = u * St;
+	const double t17 = t15 - t16;
+	const double t18 = t10 - t11;
+	const double t19 = t15 + t16;
+	const double t20 = -(t3 * Kt);
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		double blk[8][3], res[8][3];
+		for (size_t j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (size_t j = 0; j < 8; j++) {
+			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = px - a;
+			const double Y = py - b;
+			const double Z = pz - c;
+			res[j][0] = px + (X * t6 + Y * t9 + Z * t12);
+			res[j][1] = py + (X * t13 + Y * t14 + Z * t17);
+			res[j][2] = pz + (X * t18 + Y * t19 + Z * t20);
+		}
+		for (size_t j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
+		const double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = px - a;
+		const double Y = py - b;
+		const double Z = pz - c;
+		out[i][0] = px + (X * t6 + Y * t9 + Z * t12);
+		out[i][1] = py + (X * t13 + Y * t14 + Z * t17);
+		out[i][2] = pz + (X * t18 + Y * t19 + Z * t20);
 	}
 }
 
@@ -2012,6 +2743,106 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_line_points_soa -- fast style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with direction <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once.
+   Article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z,
+	size_t n, double a, double b, double c, double u, double v,
+	double w, double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabs(x[i]) <= lim) | !(fabs(y[i]) <= lim) | !(fabs(z[i]) <= lim);
+		out_of_range |= bad;
+	}
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabs(x[i]) <= lim) | !(fabs(y[i]) <= lim) | !(fabs(z[i]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+				return AXISROT_EINVAL;
+		return AXISROT_ERANGE;
+	}
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t0 * t0;
+	const double t4 = t1 * t1;
+	const double t5 = t2 * t2;
+	const double t6 = t3 + t4;
+	const double L = t5 + t6;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t7 = theta * 0.5;
+	const double sh = sin(t7);
+	const double ch = cos(t7);
+	const double t8 = sh * 2.0;
+	const double S = ch * t8;
+	const double K = sh * t8;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t9 = -(Kt * (t4 + t5));
+	const double t10 = Kt * (t0 * t1);
+	const double t11 = t2 * St;
+	const double t12 = t10 - t11;
+	const double t13 = Kt * (t0 * t2);
+	const double t14 = t1 * St;
+	const double t15 = t13 + t14;
+	const double t16 = t10 + t11;
+	const double t17 = -(Kt * (t3 + t5));
+	const double t18 = Kt * (t1 * t2);
+	const double t19 = t0 * St;
+	const double t20 = t18 - t19;
+	const double t21 = t13 - t14;
+	const double t22 = t18 + t19;
+	const double t23 = -(t6 * Kt);
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
+		for (size_t j = 0; j < 8; j++) {
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (size_t j = 0; j < 8; j++) {
+			const double px = bx[j], py = by[j], pz = bz[j];
+			const double X = px - a;
+			const double Y = py - b;
+			const double Z = pz - c;
+			rx[j] = px + (X * t9 + Y * t12 + Z * t15);
+			ry[j] = py + (X * t16 + Y * t17 + Z * t20);
+			rz[j] = pz + (X * t21 + Y * t22 + Z * t23);
+		}
+		for (size_t j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
+	}
+	for (; i < n; i++) {
+		const double px = x[i], py = y[i], pz = z[i];
+		const double X = px - a;
+		const double Y = py - b;
+		const double Z = pz - c;
+		x[i] = px + (X * t9 + Y * t12 + Z * t15);
+		y[i] = py + (X * t16 + Y * t17 + Z * t20);
+		z[i] = pz + (X * t21 + Y * t22 + Z * t23);
+	}
+	return AXISROT_OK;
+}
+
 /* axisrot_line_points_soa_unit -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
@@ -2139,5 +2970,77 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
 		x[i] = t13 + (px * t4 + py * t7 + pz * t10);
 		y[i] = t21 + (px * t14 + py * t16 + pz * t19);
 		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
+	}
+}
+
+/* axisrot_fast_line_points_soa_unit -- fast style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with unit direction <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, double *z,
+	size_t n, double a, double b, double c, double u, double v,
+	double w, double theta)
+{
+	const double t0 = u * u;
+	const double t1 = v * v;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t4 = 0.5 * theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = -(Kt * (t1 + t2));
+	const double t7 = Kt * (u * v);
+	const double t8 = w * St;
+	const double t9 = t7 - t8;
+	const double t10 = Kt * (u * w);
+	const double t11 = v * St;
+	const double t12 = t10 + t11;
+	const double t13 = t7 + t8;
+	const double t14 = -(Kt * (t0 + t2));
+	const double t15 = Kt * (v * w);
+	const double t16 = u * St;
+	const double t17 = t15 - t16;
+	const double t18 = t10 - t11;
+	const double t19 = t15 + t16;
+	const double t20 = -(t3 * Kt);
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
+		for (size_t j = 0; j < 8; j++) {
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (size_t j = 0; j < 8; j++) {
+			const double px = bx[j], py = by[j], pz = bz[j];
+			const double X = px - a;
+			const double Y = py - b;
+			const double Z = pz - c;
+			rx[j] = px + (X * t6 + Y * t9 + Z * t12);
+			ry[j] = py + (X * t13 + Y * t14 + Z * t17);
+			rz[j] = pz + (X * t18 + Y * t19 + Z * t20);
+		}
+		for (size_t j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
+	}
+	for (; i < n; i++) {
+		const double px = x[i], py = y[i], pz = z[i];
+		const double X = px - a;
+		const double Y = py - b;
+		const double Z = pz - c;
+		x[i] = px + (X * t6 + Y * t9 + Z * t12);
+		y[i] = py + (X * t13 + Y * t14 + Z * t17);
+		z[i] = pz + (X * t18 + Y * t19 + Z * t20);
 	}
 }

@@ -125,6 +125,66 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_line_matrixf -- fast style.
+   The 4x4 matrix of the rotation by theta about the line through (a,b,c)
+   with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-matrix */
+int axisrot_fast_line_matrixf(float m[4][4], float a, float b, float c,
+	float u, float v, float w, float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+		return AXISROT_ERANGE;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t6 = t1 + t2;
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = Kt * ((double)u * (double)w);
+	const double t10 = (double)v * St;
+	const double t11 = (double)b * (double)v;
+	const double t12 = (double)c * (double)w;
+	const double t13 = t0 + t2;
+	const double t14 = Kt * ((double)v * (double)w);
+	const double t15 = (double)u * St;
+	const double t16 = (double)a * (double)u;
+	m[0][0] = (float)(1.0 - Kt * t6);
+	m[0][1] = (float)(t7 - t8);
+	m[0][2] = (float)(t9 + t10);
+	m[0][3] = (float)(Kt * ((double)a * t6 - (double)u * (t11 + t12)) + St * ((double)b * (double)w - (double)c * (double)v));
+	m[1][0] = (float)(t7 + t8);
+	m[1][1] = (float)(1.0 - Kt * t13);
+	m[1][2] = (float)(t14 - t15);
+	m[1][3] = (float)(Kt * ((double)b * t13 - (double)v * (t12 + t16)) + St * ((double)c * (double)u - (double)a * (double)w));
+	m[2][0] = (float)(t9 - t10);
+	m[2][1] = (float)(t14 + t15);
+	m[2][2] = (float)(1.0 - t3 * Kt);
+	m[2][3] = (float)(Kt * ((double)c * t3 - (double)w * (t11 + t16)) + St * ((double)a * (double)v - (double)b * (double)u));
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+	return AXISROT_OK;
+}
+
 /* axisrot_line_matrix_unitf -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
@@ -218,6 +278,56 @@ void axisrot_paper_line_matrix_unitf(float m[4][4], float a, float b,
 	m[3][3] = 1.0f;
 }
 
+/* axisrot_fast_line_matrix_unitf -- fast style.
+   The 4x4 matrix of the rotation by theta about the line through (a,b,c)
+   with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+void axisrot_fast_line_matrix_unitf(float m[4][4], float a, float b,
+	float c, float u, float v, float w, float theta)
+{
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t4 = 0.5 * (double)theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = t1 + t2;
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = Kt * ((double)u * (double)w);
+	const double t10 = (double)v * St;
+	const double t11 = (double)b * (double)v;
+	const double t12 = (double)c * (double)w;
+	const double t13 = t0 + t2;
+	const double t14 = Kt * ((double)v * (double)w);
+	const double t15 = (double)u * St;
+	const double t16 = (double)a * (double)u;
+	m[0][0] = (float)(1.0 - Kt * t6);
+	m[0][1] = (float)(t7 - t8);
+	m[0][2] = (float)(t9 + t10);
+	m[0][3] = (float)(Kt * ((double)a * t6 - (double)u * (t11 + t12)) + St * ((double)b * (double)w - (double)c * (double)v));
+	m[1][0] = (float)(t7 + t8);
+	m[1][1] = (float)(1.0 - Kt * t13);
+	m[1][2] = (float)(t14 - t15);
+	m[1][3] = (float)(Kt * ((double)b * t13 - (double)v * (t12 + t16)) + St * ((double)c * (double)u - (double)a * (double)w));
+	m[2][0] = (float)(t9 - t10);
+	m[2][1] = (float)(t14 + t15);
+	m[2][2] = (float)(1.0 - t3 * Kt);
+	m[2][3] = (float)(Kt * ((double)c * t3 - (double)w * (t11 + t16)) + St * ((double)a * (double)v - (double)b * (double)u));
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
 /* axisrot_line_pointf -- accurate style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
@@ -300,6 +410,49 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_line_pointf -- fast style.
+   f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
+   line through (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-point */
+int axisrot_fast_line_pointf(float p[3], float x, float y, float z,
+	float a, float b, float c, float u, float v, float w, float theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+		return AXISROT_ERANGE;
+	const double t0 = (double)v * (double)v;
+	const double t1 = (double)w * (double)w;
+	const double L = t1 + ((double)u * (double)u + t0);
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double X = (double)x - (double)a;
+	const double Y = (double)y - (double)b;
+	const double Z = (double)z - (double)c;
+	const double t2 = (double)theta * 0.5;
+	const double sh = sin(t2);
+	const double ch = cos(t2);
+	const double t3 = sh * 2.0;
+	const double S = ch * t3;
+	const double K = sh * t3;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t4 = (double)v * Z;
+	const double t5 = (double)w * Y;
+	const double t6 = t4 - t5;
+	const double t7 = (double)u * Y;
+	const double t8 = (double)v * X;
+	const double t9 = (double)w * X - (double)u * Z;
+	p[0] = (float)((double)x + (Kt * ((double)u * ((double)v * Y + (double)w * Z) - X * (t0 + t1)) + St * t6));
+	p[1] = (float)((double)y + (Kt * ((double)u * (t8 - t7) + (double)w * t6) + St * t9));
+	p[2] = (float)((double)z + (Kt * ((double)u * t9 + (double)v * (t5 - t4)) + St * (t7 - t8)));
+	return AXISROT_OK;
+}
+
 /* axisrot_line_point_unitf -- accurate style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
@@ -356,6 +509,39 @@ void axisrot_paper_line_point_unitf(float p[3], float x, float y,
 	p[0] = K * (u * (t1 + (t3 + x * u)) + a * (t4 + t5)) + x * C + S * (v * t2 + w * (b - y));
 	p[1] = K * (v * (t7 + (t3 + y * v)) + b * (t5 + t8)) + y * C + S * (u * (c - z) + w * t6);
 	p[2] = K * (w * (t7 + (t1 + z * w)) + c * (t4 + t8)) + z * C + S * (u * t0 + v * (a - x));
+}
+
+/* axisrot_fast_line_point_unitf -- fast style.
+   f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
+   line through (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+void axisrot_fast_line_point_unitf(float p[3], float x, float y, float z,
+	float a, float b, float c, float u, float v, float w, float theta)
+{
+	const double t0 = (double)v * (double)v;
+	const double t1 = (double)w * (double)w;
+	const double Lm1 = t1 + ((double)u * (double)u + t0) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double X = (double)x - (double)a;
+	const double Y = (double)y - (double)b;
+	const double Z = (double)z - (double)c;
+	const double t2 = 0.5 * (double)theta;
+	const double sh = sin(t2);
+	const double ch = cos(t2);
+	const double t3 = sh * 2.0;
+	const double S = ch * t3;
+	const double K = sh * t3;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t4 = (double)v * Z;
+	const double t5 = (double)w * Y;
+	const double t6 = t4 - t5;
+	const double t7 = (double)u * Y;
+	const double t8 = (double)v * X;
+	const double t9 = (double)w * X - (double)u * Z;
+	p[0] = (float)((double)x + (Kt * ((double)u * ((double)v * Y + (double)w * Z) - X * (t0 + t1)) + St * t6));
+	p[1] = (float)((double)y + (Kt * ((double)u * (t8 - t7) + (double)w * t6) + St * t9));
+	p[2] = (float)((double)z + (Kt * ((double)u * t9 + (double)v * (t5 - t4)) + St * (t7 - t8)));
 }
 
 /* axisrot_axis_matrixf -- accurate style.
@@ -447,6 +633,51 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_axis_matrixf -- fast style.
+   The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
+   the origin.
+   Article section 5; derivation: docs/derivation.md#axis-matrix */
+int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, float w,
+	float theta)
+{
+	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t6 = Kt * ((double)u * (double)v);
+	const double t7 = (double)w * St;
+	const double t8 = Kt * ((double)u * (double)w);
+	const double t9 = (double)v * St;
+	const double t10 = Kt * ((double)v * (double)w);
+	const double t11 = (double)u * St;
+	m[0][0] = (float)(1.0 - Kt * (t1 + t2));
+	m[0][1] = (float)(t6 - t7);
+	m[0][2] = (float)(t8 + t9);
+	m[1][0] = (float)(t6 + t7);
+	m[1][1] = (float)(1.0 - Kt * (t0 + t2));
+	m[1][2] = (float)(t10 - t11);
+	m[2][0] = (float)(t8 - t9);
+	m[2][1] = (float)(t10 + t11);
+	m[2][2] = (float)(1.0 - t3 * Kt);
+	return AXISROT_OK;
+}
+
 /* axisrot_axis_matrix_unitf -- accurate style.
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
@@ -513,6 +744,44 @@ void axisrot_paper_axis_matrix_unitf(float m[3][3], float u, float v,
 	m[2][0] = t5 - t6;
 	m[2][1] = t7 + t8;
 	m[2][2] = t2 + C * (t0 + t1);
+}
+
+/* axisrot_fast_axis_matrix_unitf -- fast style.
+   The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+void axisrot_fast_axis_matrix_unitf(float m[3][3], float u, float v,
+	float w, float theta)
+{
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t4 = 0.5 * (double)theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = Kt * ((double)u * (double)v);
+	const double t7 = (double)w * St;
+	const double t8 = Kt * ((double)u * (double)w);
+	const double t9 = (double)v * St;
+	const double t10 = Kt * ((double)v * (double)w);
+	const double t11 = (double)u * St;
+	m[0][0] = (float)(1.0 - Kt * (t1 + t2));
+	m[0][1] = (float)(t6 - t7);
+	m[0][2] = (float)(t8 + t9);
+	m[1][0] = (float)(t6 + t7);
+	m[1][1] = (float)(1.0 - Kt * (t0 + t2));
+	m[1][2] = (float)(t10 - t11);
+	m[2][0] = (float)(t8 - t9);
+	m[2][1] = (float)(t10 + t11);
+	m[2][2] = (float)(1.0 - t3 * Kt);
 }
 
 /* axisrot_axis_pointf -- accurate style.
@@ -584,6 +853,45 @@ int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_axis_pointf -- fast style.
+   f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
+   <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-point */
+int axisrot_fast_axis_pointf(float p[3], float x, float y, float z,
+	float u, float v, float w, float theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
+		return AXISROT_ERANGE;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t6 = (double)y * (double)v;
+	const double t7 = (double)z * (double)w;
+	const double t8 = (double)x * (double)u;
+	p[0] = (float)((double)x + (Kt * ((double)u * (t6 + t7) - (double)x * (t1 + t2)) + St * ((double)z * (double)v - (double)y * (double)w)));
+	p[1] = (float)((double)y + (Kt * ((double)v * (t7 + t8) - (double)y * (t0 + t2)) + St * ((double)x * (double)w - (double)z * (double)u)));
+	p[2] = (float)((double)z + (Kt * ((double)w * (t6 + t8) - (double)z * t3) + St * ((double)y * (double)u - (double)x * (double)v)));
+	return AXISROT_OK;
+}
+
 /* axisrot_axis_point_unitf -- accurate style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
@@ -627,6 +935,35 @@ void axisrot_paper_axis_point_unitf(float p[3], float x, float y,
 	p[0] = K * (u * t0) + x * C + S * (z * v - y * w);
 	p[1] = K * (v * t0) + y * C + S * (x * w - z * u);
 	p[2] = K * (w * t0) + z * C + S * (y * u - x * v);
+}
+
+/* axisrot_fast_axis_point_unitf -- fast style.
+   f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
+   axis <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+void axisrot_fast_axis_point_unitf(float p[3], float x, float y, float z,
+	float u, float v, float w, float theta)
+{
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t4 = 0.5 * (double)theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = (double)y * (double)v;
+	const double t7 = (double)z * (double)w;
+	const double t8 = (double)x * (double)u;
+	p[0] = (float)((double)x + (Kt * ((double)u * (t6 + t7) - (double)x * (t1 + t2)) + St * ((double)z * (double)v - (double)y * (double)w)));
+	p[1] = (float)((double)y + (Kt * ((double)v * (t7 + t8) - (double)y * (t0 + t2)) + St * ((double)x * (double)w - (double)z * (double)u)));
+	p[2] = (float)((double)z + (Kt * ((double)w * (t6 + t8) - (double)z * t3) + St * ((double)y * (double)u - (double)x * (double)v)));
 }
 
 /* axisrot_two_point_matrixf -- accurate style.
@@ -751,6 +1088,69 @@ int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_two_point_matrixf -- fast style.
+   The 4x4 matrix of the rotation by theta about the line through
+   P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
+   Article section 6; derivation: docs/derivation.md#two-point-matrix */
+int axisrot_fast_two_point_matrixf(float m[4][4], float a, float b,
+	float c, float d, float e, float f, float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (a == d && b == e && c == f)
+		return AXISROT_EZERO;
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim && fabsf(d) <= lim && fabsf(e) <= lim && fabsf(f) <= lim))
+		return AXISROT_ERANGE;
+	const double u = (double)d - (double)a;
+	const double v = (double)e - (double)b;
+	const double w = (double)f - (double)c;
+	const double t0 = u * u;
+	const double t1 = v * v;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t6 = t1 + t2;
+	const double t7 = Kt * (u * v);
+	const double t8 = w * St;
+	const double t9 = Kt * (u * w);
+	const double t10 = v * St;
+	const double t11 = (double)b * v;
+	const double t12 = (double)c * w;
+	const double t13 = t0 + t2;
+	const double t14 = Kt * (v * w);
+	const double t15 = u * St;
+	const double t16 = (double)a * u;
+	m[0][0] = (float)(1.0 - Kt * t6);
+	m[0][1] = (float)(t7 - t8);
+	m[0][2] = (float)(t9 + t10);
+	m[0][3] = (float)(Kt * ((double)a * t6 - u * (t11 + t12)) + St * ((double)b * w - (double)c * v));
+	m[1][0] = (float)(t7 + t8);
+	m[1][1] = (float)(1.0 - Kt * t13);
+	m[1][2] = (float)(t14 - t15);
+	m[1][3] = (float)(Kt * ((double)b * t13 - v * (t12 + t16)) + St * ((double)c * u - (double)a * w));
+	m[2][0] = (float)(t9 - t10);
+	m[2][1] = (float)(t14 + t15);
+	m[2][2] = (float)(1.0 - t3 * Kt);
+	m[2][3] = (float)(Kt * ((double)c * t3 - w * (t11 + t16)) + St * ((double)a * v - (double)b * u));
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+	return AXISROT_OK;
+}
+
 /* axisrot_rxf -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
@@ -799,6 +1199,31 @@ void axisrot_paper_rxf(float m[4][4], float alpha)
 	m[3][1] = 0.0f;
 	m[3][2] = 0.0f;
 	m[3][3] = 1.0f;
+}
+
+/* axisrot_fast_rxf -- the article's entries.
+   R_x(alpha), the rotation by alpha about the x axis.
+   Article section 3; derivation: docs/derivation.md#rx */
+void axisrot_fast_rxf(float m[4][4], float alpha)
+{
+	const double ca = cos((double)alpha);
+	const double sa = sin((double)alpha);
+	m[0][0] = (float)1.0;
+	m[0][1] = (float)0.0;
+	m[0][2] = (float)0.0;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)0.0;
+	m[1][1] = (float)ca;
+	m[1][2] = (float)-sa;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)0.0;
+	m[2][1] = (float)sa;
+	m[2][2] = (float)ca;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
 }
 
 /* axisrot_ryf -- the article's entries.
@@ -851,6 +1276,31 @@ void axisrot_paper_ryf(float m[4][4], float beta)
 	m[3][3] = 1.0f;
 }
 
+/* axisrot_fast_ryf -- the article's entries.
+   R_y(beta), the rotation by beta about the y axis.
+   Article section 3; derivation: docs/derivation.md#ry */
+void axisrot_fast_ryf(float m[4][4], float beta)
+{
+	const double cb = cos((double)beta);
+	const double sb = sin((double)beta);
+	m[0][0] = (float)cb;
+	m[0][1] = (float)0.0;
+	m[0][2] = (float)sb;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)0.0;
+	m[1][1] = (float)1.0;
+	m[1][2] = (float)0.0;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)-sb;
+	m[2][1] = (float)0.0;
+	m[2][2] = (float)cb;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
 /* axisrot_rzf -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
@@ -899,6 +1349,31 @@ void axisrot_paper_rzf(float m[4][4], float gamma)
 	m[3][1] = 0.0f;
 	m[3][2] = 0.0f;
 	m[3][3] = 1.0f;
+}
+
+/* axisrot_fast_rzf -- the article's entries.
+   R_z(gamma), the rotation by gamma about the z axis.
+   Article section 3; derivation: docs/derivation.md#rz */
+void axisrot_fast_rzf(float m[4][4], float gamma)
+{
+	const double cg = cos((double)gamma);
+	const double sg = sin((double)gamma);
+	m[0][0] = (float)cg;
+	m[0][1] = (float)-sg;
+	m[0][2] = (float)0.0;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)sg;
+	m[1][1] = (float)cg;
+	m[1][2] = (float)0.0;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)0.0;
+	m[2][1] = (float)0.0;
+	m[2][2] = (float)1.0;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
 }
 
 /* axisrot_xyzf -- the article's entries.
@@ -963,6 +1438,37 @@ void axisrot_paper_xyzf(float m[4][4], float alpha, float beta, float gamma)
 	m[3][3] = 1.0f;
 }
 
+/* axisrot_fast_xyzf -- the article's entries.
+   R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
+   Article section 3; derivation: docs/derivation.md#xyz */
+void axisrot_fast_xyzf(float m[4][4], float alpha, float beta, float gamma)
+{
+	const double ca = cos((double)alpha);
+	const double sa = sin((double)alpha);
+	const double cb = cos((double)beta);
+	const double sb = sin((double)beta);
+	const double cg = cos((double)gamma);
+	const double sg = sin((double)gamma);
+	const double t0 = sa * sb;
+	const double t1 = ca * sb;
+	m[0][0] = (float)(cb * cg);
+	m[0][1] = (float)(cg * t0 - ca * sg);
+	m[0][2] = (float)(cg * t1 + sa * sg);
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)(cb * sg);
+	m[1][1] = (float)(ca * cg + sg * t0);
+	m[1][2] = (float)(sg * t1 - sa * cg);
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)-sb;
+	m[2][1] = (float)(sa * cb);
+	m[2][2] = (float)(ca * cb);
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
 /* axisrot_zyxf -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx */
@@ -1023,6 +1529,37 @@ void axisrot_paper_zyxf(float m[4][4], float alpha, float beta, float gamma)
 	m[3][1] = 0.0f;
 	m[3][2] = 0.0f;
 	m[3][3] = 1.0f;
+}
+
+/* axisrot_fast_zyxf -- the article's entries.
+   R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
+   Article section 3; derivation: docs/derivation.md#zyx */
+void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma)
+{
+	const double ca = cos((double)alpha);
+	const double sa = sin((double)alpha);
+	const double cb = cos((double)beta);
+	const double sb = sin((double)beta);
+	const double cg = cos((double)gamma);
+	const double sg = sin((double)gamma);
+	const double t0 = sa * sb;
+	const double t1 = ca * sb;
+	m[0][0] = (float)(cb * cg);
+	m[0][1] = (float)-(cb * sg);
+	m[0][2] = (float)sb;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)(ca * sg + cg * t0);
+	m[1][1] = (float)(ca * cg - sg * t0);
+	m[1][2] = (float)-(sa * cb);
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)(sa * sg - cg * t1);
+	m[2][1] = (float)(sg * t1 + sa * cg);
+	m[2][2] = (float)(ca * cb);
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
 }
 
 /* axisrot_t_p1f -- the article's entries.
@@ -1287,6 +1824,102 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_line_pointsf -- fast style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with direction <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once.
+   Article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_fast_line_pointsf(float (*out)[3], const float (*in)[3],
+	size_t n, float a, float b, float c, float u, float v, float w,
+	float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const float lim = FLT_MAX / 32;
+	int out_of_range = !(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+		out_of_range |= bad;
+	}
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+				return AXISROT_EINVAL;
+		return AXISROT_ERANGE;
+	}
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t6 = -(Kt * (t1 + t2));
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = t7 - t8;
+	const double t10 = Kt * ((double)u * (double)w);
+	const double t11 = (double)v * St;
+	const double t12 = t10 + t11;
+	const double t13 = t7 + t8;
+	const double t14 = -(Kt * (t0 + t2));
+	const double t15 = Kt * ((double)v * (double)w);
+	const double t16 = (double)u * St;
+	const double t17 = t15 - t16;
+	const double t18 = t10 - t11;
+	const double t19 = t15 + t16;
+	const double t20 = -(t3 * Kt);
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (size_t j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (size_t j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = (double)px - (double)a;
+			const double Y = (double)py - (double)b;
+			const double Z = (double)pz - (double)c;
+			res[j][0] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+			res[j][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+			res[j][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+		}
+		for (size_t j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		out[i][0] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+		out[i][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+		out[i][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+	}
+	return AXISROT_OK;
+}
+
 /* axisrot_line_points_unitf -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
@@ -1413,6 +2046,78 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
 		out[i][0] = t13 + (px * t4 + py * t7 + pz * t10);
 		out[i][1] = t21 + (px * t14 + py * t16 + pz * t19);
 		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
+	}
+}
+
+/* axisrot_fast_line_points_unitf -- fast style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with unit direction <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_fast_line_points_unitf(float (*out)[3], const float (*in)[3],
+	size_t n, float a, float b, float c, float u, float v, float w,
+	float theta)
+{
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t4 = 0.5 * (double)theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = -(Kt * (t1 + t2));
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = t7 - t8;
+	const double t10 = Kt * ((double)u * (double)w);
+	const double t11 = (double)v * St;
+	const double t12 = t10 + t11;
+	const double t13 = t7 + t8;
+	const double t14 = -(Kt * (t0 + t2));
+	const double t15 = Kt * ((double)v * (double)w);
+	const double t16 = (double)u * St;
+	const double t17 = t15 - t16;
+	const double t18 = t10 - t11;
+	const double t19 = t15 + t16;
+	const double t20 = -(t3 * Kt);
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float blk[8][3], res[8][3];
+		for (size_t j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (size_t j = 0; j < 8; j++) {
+			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double X = (double)px - (double)a;
+			const double Y = (double)py - (double)b;
+			const double Z = (double)pz - (double)c;
+			res[j][0] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+			res[j][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+			res[j][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+		}
+		for (size_t j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		out[i][0] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+		out[i][1] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+		out[i][2] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 	}
 }
 
@@ -1594,6 +2299,101 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_line_points_soaf -- fast style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with direction <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once.
+   Article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_fast_line_points_soaf(float *x, float *y, float *z, size_t n,
+	float a, float b, float c, float u, float v, float w, float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const float lim = FLT_MAX / 32;
+	int out_of_range = !(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsf(x[i]) <= lim) | !(fabsf(y[i]) <= lim) | !(fabsf(z[i]) <= lim);
+		out_of_range |= bad;
+	}
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsf(x[i]) <= lim) | !(fabsf(y[i]) <= lim) | !(fabsf(z[i]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+				return AXISROT_EINVAL;
+		return AXISROT_ERANGE;
+	}
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t6 = -(Kt * (t1 + t2));
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = t7 - t8;
+	const double t10 = Kt * ((double)u * (double)w);
+	const double t11 = (double)v * St;
+	const double t12 = t10 + t11;
+	const double t13 = t7 + t8;
+	const double t14 = -(Kt * (t0 + t2));
+	const double t15 = Kt * ((double)v * (double)w);
+	const double t16 = (double)u * St;
+	const double t17 = t15 - t16;
+	const double t18 = t10 - t11;
+	const double t19 = t15 + t16;
+	const double t20 = -(t3 * Kt);
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
+		for (size_t j = 0; j < 8; j++) {
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (size_t j = 0; j < 8; j++) {
+			const float px = bx[j], py = by[j], pz = bz[j];
+			const double X = (double)px - (double)a;
+			const double Y = (double)py - (double)b;
+			const double Z = (double)pz - (double)c;
+			rx[j] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+			ry[j] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+			rz[j] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+		}
+		for (size_t j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
+	}
+	for (; i < n; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		x[i] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+		y[i] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+		z[i] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+	}
+	return AXISROT_OK;
+}
+
 /* axisrot_line_points_soa_unitf -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
@@ -1719,5 +2519,77 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 		x[i] = t13 + (px * t4 + py * t7 + pz * t10);
 		y[i] = t21 + (px * t14 + py * t16 + pz * t19);
 		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
+	}
+}
+
+/* axisrot_fast_line_points_soa_unitf -- fast style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with unit direction <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_fast_line_points_soa_unitf(float *x, float *y, float *z,
+	size_t n, float a, float b, float c, float u, float v, float w,
+	float theta)
+{
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t4 = 0.5 * (double)theta;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t6 = -(Kt * (t1 + t2));
+	const double t7 = Kt * ((double)u * (double)v);
+	const double t8 = (double)w * St;
+	const double t9 = t7 - t8;
+	const double t10 = Kt * ((double)u * (double)w);
+	const double t11 = (double)v * St;
+	const double t12 = t10 + t11;
+	const double t13 = t7 + t8;
+	const double t14 = -(Kt * (t0 + t2));
+	const double t15 = Kt * ((double)v * (double)w);
+	const double t16 = (double)u * St;
+	const double t17 = t15 - t16;
+	const double t18 = t10 - t11;
+	const double t19 = t15 + t16;
+	const double t20 = -(t3 * Kt);
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
+		for (size_t j = 0; j < 8; j++) {
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (size_t j = 0; j < 8; j++) {
+			const float px = bx[j], py = by[j], pz = bz[j];
+			const double X = (double)px - (double)a;
+			const double Y = (double)py - (double)b;
+			const double Z = (double)pz - (double)c;
+			rx[j] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+			ry[j] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+			rz[j] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
+		}
+		for (size_t j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
+	}
+	for (; i < n; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		x[i] = (float)((double)px + (X * t6 + Y * t9 + Z * t12));
+		y[i] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
+		z[i] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 	}
 }

@@ -522,6 +522,71 @@ int axisrot_paper_line_matrixl(long double m[4][4], long double a,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_line_matrixl -- fast style.
+   The 4x4 matrix of the rotation by theta about the line through (a,b,c)
+   with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-matrix */
+int axisrot_fast_line_matrixl(long double m[4][4], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+		return AXISROT_ERANGE;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double t3 = t0 * t0;
+	const long double t4 = t1 * t1;
+	const long double t5 = t2 * t2;
+	const long double t6 = t3 + t4;
+	const long double L = t5 + t6;
+	const long double l = sqrtl(L);
+	const long double iL = 1.0L / L;
+	const long double il = 1.0L / l;
+	const long double t7 = theta * 0.5L;
+	const long double sh = sinl(t7);
+	const long double ch = cosl(t7);
+	const long double t8 = sh * 2.0L;
+	const long double S = ch * t8;
+	const long double K = sh * t8;
+	const long double Kt = iL * K;
+	const long double St = il * S;
+	const long double t9 = t4 + t5;
+	const long double t10 = Kt * (t0 * t1);
+	const long double t11 = t2 * St;
+	const long double t12 = Kt * (t0 * t2);
+	const long double t13 = t1 * St;
+	const long double t14 = b * t1;
+	const long double t15 = c * t2;
+	const long double t16 = t3 + t5;
+	const long double t17 = Kt * (t1 * t2);
+	const long double t18 = t0 * St;
+	const long double t19 = a * t0;
+	m[0][0] = 1.0L - Kt * t9;
+	m[0][1] = t10 - t11;
+	m[0][2] = t12 + t13;
+	m[0][3] = Kt * (a * t9 - t0 * (t14 + t15)) + St * (b * t2 - c * t1);
+	m[1][0] = t10 + t11;
+	m[1][1] = 1.0L - Kt * t16;
+	m[1][2] = t17 - t18;
+	m[1][3] = Kt * (b * t16 - t1 * (t15 + t19)) + St * (c * t0 - a * t2);
+	m[2][0] = t12 - t13;
+	m[2][1] = t17 + t18;
+	m[2][2] = 1.0L - t6 * Kt;
+	m[2][3] = Kt * (c * t6 - t2 * (t14 + t19)) + St * (a * t1 - b * t0);
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+	return AXISROT_OK;
+}
+
 /* axisrot_line_matrix_unitl -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
@@ -616,6 +681,57 @@ void axisrot_paper_line_matrix_unitl(long double m[4][4], long double a,
 	m[2][1] = t11 + t12;
 	m[2][2] = t2 + C * t14;
 	m[2][3] = K * (c * t14 - w * (t8 + t13)) + S * (a * v - b * u);
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_fast_line_matrix_unitl -- fast style.
+   The 4x4 matrix of the rotation by theta about the line through (a,b,c)
+   with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+void axisrot_fast_line_matrix_unitl(long double m[4][4], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta)
+{
+	const long double t0 = u * u;
+	const long double t1 = v * v;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double Lm1 = t2 + t3 - 1.0L;
+	const long double rl = 1.0L + Lm1 * (Lm1 * 0.375L - 0.5L);
+	const long double t4 = 0.5L * theta;
+	const long double sh = sinl(t4);
+	const long double ch = cosl(t4);
+	const long double t5 = sh * 2.0L;
+	const long double S = ch * t5;
+	const long double K = sh * t5;
+	const long double Kt = rl * rl * K;
+	const long double St = rl * S;
+	const long double t6 = t1 + t2;
+	const long double t7 = Kt * (u * v);
+	const long double t8 = w * St;
+	const long double t9 = Kt * (u * w);
+	const long double t10 = v * St;
+	const long double t11 = b * v;
+	const long double t12 = c * w;
+	const long double t13 = t0 + t2;
+	const long double t14 = Kt * (v * w);
+	const long double t15 = u * St;
+	const long double t16 = a * u;
+	m[0][0] = 1.0L - Kt * t6;
+	m[0][1] = t7 - t8;
+	m[0][2] = t9 + t10;
+	m[0][3] = Kt * (a * t6 - u * (t11 + t12)) + St * (b * w - c * v);
+	m[1][0] = t7 + t8;
+	m[1][1] = 1.0L - Kt * t13;
+	m[1][2] = t14 - t15;
+	m[1][3] = Kt * (b * t13 - v * (t12 + t16)) + St * (c * u - a * w);
+	m[2][0] = t9 - t10;
+	m[2][1] = t14 + t15;
+	m[2][2] = 1.0L - t3 * Kt;
+	m[2][3] = Kt * (c * t3 - w * (t11 + t16)) + St * (a * v - b * u);
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -719,6 +835,54 @@ int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_line_pointl -- fast style.
+   f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
+   line through (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-point */
+int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
+	long double z, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim && fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+		return AXISROT_ERANGE;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double t3 = t1 * t1;
+	const long double t4 = t2 * t2;
+	const long double L = t4 + (t0 * t0 + t3);
+	const long double l = sqrtl(L);
+	const long double iL = 1.0L / L;
+	const long double il = 1.0L / l;
+	const long double X = x - a;
+	const long double Y = y - b;
+	const long double Z = z - c;
+	const long double t5 = theta * 0.5L;
+	const long double sh = sinl(t5);
+	const long double ch = cosl(t5);
+	const long double t6 = sh * 2.0L;
+	const long double S = ch * t6;
+	const long double K = sh * t6;
+	const long double Kt = iL * K;
+	const long double St = il * S;
+	const long double t7 = t1 * Z;
+	const long double t8 = t2 * Y;
+	const long double t9 = t7 - t8;
+	const long double t10 = t0 * Y;
+	const long double t11 = t1 * X;
+	const long double t12 = t2 * X - t0 * Z;
+	p[0] = x + (Kt * (t0 * (t1 * Y + t2 * Z) - X * (t3 + t4)) + St * t9);
+	p[1] = y + (Kt * (t0 * (t11 - t10) + t2 * t9) + St * t12);
+	p[2] = z + (Kt * (t0 * t12 + t1 * (t8 - t7)) + St * (t10 - t11));
+	return AXISROT_OK;
+}
+
 /* axisrot_line_point_unitl -- accurate style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
@@ -782,6 +946,41 @@ void axisrot_paper_line_point_unitl(long double p[3], long double x,
 	p[0] = K * (u * (t1 + (t3 + x * u)) + a * (t4 + t5)) + x * C + S * (v * t2 + w * (b - y));
 	p[1] = K * (v * (t7 + (t3 + y * v)) + b * (t5 + t8)) + y * C + S * (u * (c - z) + w * t6);
 	p[2] = K * (w * (t7 + (t1 + z * w)) + c * (t4 + t8)) + z * C + S * (u * t0 + v * (a - x));
+}
+
+/* axisrot_fast_line_point_unitl -- fast style.
+   f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
+   line through (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+void axisrot_fast_line_point_unitl(long double p[3], long double x,
+	long double y, long double z, long double a, long double b,
+	long double c, long double u, long double v, long double w,
+	long double theta)
+{
+	const long double t0 = v * v;
+	const long double t1 = w * w;
+	const long double Lm1 = t1 + (u * u + t0) - 1.0L;
+	const long double rl = 1.0L + Lm1 * (Lm1 * 0.375L - 0.5L);
+	const long double X = x - a;
+	const long double Y = y - b;
+	const long double Z = z - c;
+	const long double t2 = 0.5L * theta;
+	const long double sh = sinl(t2);
+	const long double ch = cosl(t2);
+	const long double t3 = sh * 2.0L;
+	const long double S = ch * t3;
+	const long double K = sh * t3;
+	const long double Kt = rl * rl * K;
+	const long double St = rl * S;
+	const long double t4 = v * Z;
+	const long double t5 = w * Y;
+	const long double t6 = t4 - t5;
+	const long double t7 = u * Y;
+	const long double t8 = v * X;
+	const long double t9 = w * X - u * Z;
+	p[0] = x + (Kt * (u * (v * Y + w * Z) - X * (t0 + t1)) + St * t6);
+	p[1] = y + (Kt * (u * (t8 - t7) + w * t6) + St * t9);
+	p[2] = z + (Kt * (u * t9 + v * (t5 - t4)) + St * (t7 - t8));
 }
 
 /* axisrot_axis_matrixl -- accurate style.
@@ -882,6 +1081,55 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_axis_matrixl -- fast style.
+   The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
+   the origin.
+   Article section 5; derivation: docs/derivation.md#axis-matrix */
+int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
+	long double v, long double w, long double theta)
+{
+	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double t3 = t0 * t0;
+	const long double t4 = t1 * t1;
+	const long double t5 = t2 * t2;
+	const long double t6 = t3 + t4;
+	const long double L = t5 + t6;
+	const long double l = sqrtl(L);
+	const long double iL = 1.0L / L;
+	const long double il = 1.0L / l;
+	const long double t7 = theta * 0.5L;
+	const long double sh = sinl(t7);
+	const long double ch = cosl(t7);
+	const long double t8 = sh * 2.0L;
+	const long double S = ch * t8;
+	const long double K = sh * t8;
+	const long double Kt = iL * K;
+	const long double St = il * S;
+	const long double t9 = Kt * (t0 * t1);
+	const long double t10 = t2 * St;
+	const long double t11 = Kt * (t0 * t2);
+	const long double t12 = t1 * St;
+	const long double t13 = Kt * (t1 * t2);
+	const long double t14 = t0 * St;
+	m[0][0] = 1.0L - Kt * (t4 + t5);
+	m[0][1] = t9 - t10;
+	m[0][2] = t11 + t12;
+	m[1][0] = t9 + t10;
+	m[1][1] = 1.0L - Kt * (t3 + t5);
+	m[1][2] = t13 - t14;
+	m[2][0] = t11 - t12;
+	m[2][1] = t13 + t14;
+	m[2][2] = 1.0L - t6 * Kt;
+	return AXISROT_OK;
+}
+
 /* axisrot_axis_matrix_unitl -- accurate style.
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
@@ -949,6 +1197,44 @@ void axisrot_paper_axis_matrix_unitl(long double m[3][3], long double u,
 	m[2][0] = t5 - t6;
 	m[2][1] = t7 + t8;
 	m[2][2] = t2 + C * (t0 + t1);
+}
+
+/* axisrot_fast_axis_matrix_unitl -- fast style.
+   The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+void axisrot_fast_axis_matrix_unitl(long double m[3][3], long double u,
+	long double v, long double w, long double theta)
+{
+	const long double t0 = u * u;
+	const long double t1 = v * v;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double Lm1 = t2 + t3 - 1.0L;
+	const long double rl = 1.0L + Lm1 * (Lm1 * 0.375L - 0.5L);
+	const long double t4 = 0.5L * theta;
+	const long double sh = sinl(t4);
+	const long double ch = cosl(t4);
+	const long double t5 = sh * 2.0L;
+	const long double S = ch * t5;
+	const long double K = sh * t5;
+	const long double Kt = rl * rl * K;
+	const long double St = rl * S;
+	const long double t6 = Kt * (u * v);
+	const long double t7 = w * St;
+	const long double t8 = Kt * (u * w);
+	const long double t9 = v * St;
+	const long double t10 = Kt * (v * w);
+	const long double t11 = u * St;
+	m[0][0] = 1.0L - Kt * (t1 + t2);
+	m[0][1] = t6 - t7;
+	m[0][2] = t8 + t9;
+	m[1][0] = t6 + t7;
+	m[1][1] = 1.0L - Kt * (t0 + t2);
+	m[1][2] = t10 - t11;
+	m[2][0] = t8 - t9;
+	m[2][1] = t10 + t11;
+	m[2][2] = 1.0L - t3 * Kt;
 }
 
 /* axisrot_axis_pointl -- accurate style.
@@ -1035,6 +1321,50 @@ int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_axis_pointl -- fast style.
+   f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
+   <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-point */
+int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
+	long double z, long double u, long double v, long double w,
+	long double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim))
+		return AXISROT_ERANGE;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double t3 = t0 * t0;
+	const long double t4 = t1 * t1;
+	const long double t5 = t2 * t2;
+	const long double t6 = t3 + t4;
+	const long double L = t5 + t6;
+	const long double l = sqrtl(L);
+	const long double iL = 1.0L / L;
+	const long double il = 1.0L / l;
+	const long double t7 = theta * 0.5L;
+	const long double sh = sinl(t7);
+	const long double ch = cosl(t7);
+	const long double t8 = sh * 2.0L;
+	const long double S = ch * t8;
+	const long double K = sh * t8;
+	const long double Kt = iL * K;
+	const long double St = il * S;
+	const long double t9 = y * t1;
+	const long double t10 = z * t2;
+	const long double t11 = x * t0;
+	p[0] = x + (Kt * (t0 * (t9 + t10) - x * (t4 + t5)) + St * (z * t1 - y * t2));
+	p[1] = y + (Kt * (t1 * (t10 + t11) - y * (t3 + t5)) + St * (x * t2 - z * t0));
+	p[2] = z + (Kt * (t2 * (t9 + t11) - z * t6) + St * (y * t0 - x * t1));
+	return AXISROT_OK;
+}
+
 /* axisrot_axis_point_unitl -- accurate style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
@@ -1085,6 +1415,36 @@ void axisrot_paper_axis_point_unitl(long double p[3], long double x,
 	p[0] = K * (u * t0) + x * C + S * (z * v - y * w);
 	p[1] = K * (v * t0) + y * C + S * (x * w - z * u);
 	p[2] = K * (w * t0) + z * C + S * (y * u - x * v);
+}
+
+/* axisrot_fast_axis_point_unitl -- fast style.
+   f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
+   axis <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+void axisrot_fast_axis_point_unitl(long double p[3], long double x,
+	long double y, long double z, long double u, long double v,
+	long double w, long double theta)
+{
+	const long double t0 = u * u;
+	const long double t1 = v * v;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double Lm1 = t2 + t3 - 1.0L;
+	const long double rl = 1.0L + Lm1 * (Lm1 * 0.375L - 0.5L);
+	const long double t4 = 0.5L * theta;
+	const long double sh = sinl(t4);
+	const long double ch = cosl(t4);
+	const long double t5 = sh * 2.0L;
+	const long double S = ch * t5;
+	const long double K = sh * t5;
+	const long double Kt = rl * rl * K;
+	const long double St = rl * S;
+	const long double t6 = y * v;
+	const long double t7 = z * w;
+	const long double t8 = x * u;
+	p[0] = x + (Kt * (u * (t6 + t7) - x * (t1 + t2)) + St * (z * v - y * w));
+	p[1] = y + (Kt * (v * (t7 + t8) - y * (t0 + t2)) + St * (x * w - z * u));
+	p[2] = z + (Kt * (w * (t6 + t8) - z * t3) + St * (y * u - x * v));
 }
 
 /* axisrot_two_point_matrixl -- accurate style.
@@ -1224,6 +1584,74 @@ int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_two_point_matrixl -- fast style.
+   The 4x4 matrix of the rotation by theta about the line through
+   P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
+   Article section 6; derivation: docs/derivation.md#two-point-matrix */
+int axisrot_fast_two_point_matrixl(long double m[4][4], long double a,
+	long double b, long double c, long double d, long double e,
+	long double f, long double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (a == d && b == e && c == f)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim && fabsl(d) <= lim && fabsl(e) <= lim && fabsl(f) <= lim))
+		return AXISROT_ERANGE;
+	const long double u = d - a;
+	const long double v = e - b;
+	const long double w = f - c;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double t3 = t0 * t0;
+	const long double t4 = t1 * t1;
+	const long double t5 = t2 * t2;
+	const long double t6 = t3 + t4;
+	const long double L = t5 + t6;
+	const long double l = sqrtl(L);
+	const long double iL = 1.0L / L;
+	const long double il = 1.0L / l;
+	const long double t7 = theta * 0.5L;
+	const long double sh = sinl(t7);
+	const long double ch = cosl(t7);
+	const long double t8 = sh * 2.0L;
+	const long double S = ch * t8;
+	const long double K = sh * t8;
+	const long double Kt = iL * K;
+	const long double St = il * S;
+	const long double t9 = t4 + t5;
+	const long double t10 = Kt * (t0 * t1);
+	const long double t11 = t2 * St;
+	const long double t12 = Kt * (t0 * t2);
+	const long double t13 = t1 * St;
+	const long double t14 = b * t1;
+	const long double t15 = c * t2;
+	const long double t16 = t3 + t5;
+	const long double t17 = Kt * (t1 * t2);
+	const long double t18 = t0 * St;
+	const long double t19 = a * t0;
+	m[0][0] = 1.0L - Kt * t9;
+	m[0][1] = t10 - t11;
+	m[0][2] = t12 + t13;
+	m[0][3] = Kt * (a * t9 - t0 * (t14 + t15)) + St * (b * t2 - c * t1);
+	m[1][0] = t10 + t11;
+	m[1][1] = 1.0L - Kt * t16;
+	m[1][2] = t17 - t18;
+	m[1][3] = Kt * (b * t16 - t1 * (t15 + t19)) + St * (c * t0 - a * t2);
+	m[2][0] = t12 - t13;
+	m[2][1] = t17 + t18;
+	m[2][2] = 1.0L - t6 * Kt;
+	m[2][3] = Kt * (c * t6 - t2 * (t14 + t19)) + St * (a * t1 - b * t0);
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+	return AXISROT_OK;
+}
+
 /* axisrot_rxl -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
@@ -1253,6 +1681,31 @@ void axisrot_rxl(long double m[4][4], long double alpha)
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
 void axisrot_paper_rxl(long double m[4][4], long double alpha)
+{
+	const long double ca = cosl(alpha);
+	const long double sa = sinl(alpha);
+	m[0][0] = 1.0L;
+	m[0][1] = 0.0L;
+	m[0][2] = 0.0L;
+	m[0][3] = 0.0L;
+	m[1][0] = 0.0L;
+	m[1][1] = ca;
+	m[1][2] = -sa;
+	m[1][3] = 0.0L;
+	m[2][0] = 0.0L;
+	m[2][1] = sa;
+	m[2][2] = ca;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_fast_rxl -- the article's entries.
+   R_x(alpha), the rotation by alpha about the x axis.
+   Article section 3; derivation: docs/derivation.md#rx */
+void axisrot_fast_rxl(long double m[4][4], long double alpha)
 {
 	const long double ca = cosl(alpha);
 	const long double sa = sinl(alpha);
@@ -1324,6 +1777,31 @@ void axisrot_paper_ryl(long double m[4][4], long double beta)
 	m[3][3] = 1.0L;
 }
 
+/* axisrot_fast_ryl -- the article's entries.
+   R_y(beta), the rotation by beta about the y axis.
+   Article section 3; derivation: docs/derivation.md#ry */
+void axisrot_fast_ryl(long double m[4][4], long double beta)
+{
+	const long double cb = cosl(beta);
+	const long double sb = sinl(beta);
+	m[0][0] = cb;
+	m[0][1] = 0.0L;
+	m[0][2] = sb;
+	m[0][3] = 0.0L;
+	m[1][0] = 0.0L;
+	m[1][1] = 1.0L;
+	m[1][2] = 0.0L;
+	m[1][3] = 0.0L;
+	m[2][0] = -sb;
+	m[2][1] = 0.0L;
+	m[2][2] = cb;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
 /* axisrot_rzl -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
@@ -1353,6 +1831,31 @@ void axisrot_rzl(long double m[4][4], long double gamma)
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
 void axisrot_paper_rzl(long double m[4][4], long double gamma)
+{
+	const long double cg = cosl(gamma);
+	const long double sg = sinl(gamma);
+	m[0][0] = cg;
+	m[0][1] = -sg;
+	m[0][2] = 0.0L;
+	m[0][3] = 0.0L;
+	m[1][0] = sg;
+	m[1][1] = cg;
+	m[1][2] = 0.0L;
+	m[1][3] = 0.0L;
+	m[2][0] = 0.0L;
+	m[2][1] = 0.0L;
+	m[2][2] = 1.0L;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_fast_rzl -- the article's entries.
+   R_z(gamma), the rotation by gamma about the z axis.
+   Article section 3; derivation: docs/derivation.md#rz */
+void axisrot_fast_rzl(long double m[4][4], long double gamma)
 {
 	const long double cg = cosl(gamma);
 	const long double sg = sinl(gamma);
@@ -1438,6 +1941,38 @@ void axisrot_paper_xyzl(long double m[4][4], long double alpha, long double beta
 	m[3][3] = 1.0L;
 }
 
+/* axisrot_fast_xyzl -- the article's entries.
+   R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
+   Article section 3; derivation: docs/derivation.md#xyz */
+void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
+	long double gamma)
+{
+	const long double ca = cosl(alpha);
+	const long double sa = sinl(alpha);
+	const long double cb = cosl(beta);
+	const long double sb = sinl(beta);
+	const long double cg = cosl(gamma);
+	const long double sg = sinl(gamma);
+	const long double t0 = sa * sb;
+	const long double t1 = ca * sb;
+	m[0][0] = cb * cg;
+	m[0][1] = cg * t0 - ca * sg;
+	m[0][2] = cg * t1 + sa * sg;
+	m[0][3] = 0.0L;
+	m[1][0] = cb * sg;
+	m[1][1] = ca * cg + sg * t0;
+	m[1][2] = sg * t1 - sa * cg;
+	m[1][3] = 0.0L;
+	m[2][0] = -sb;
+	m[2][1] = sa * cb;
+	m[2][2] = ca * cb;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
 /* axisrot_zyxl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx */
@@ -1474,6 +2009,38 @@ void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx */
 void axisrot_paper_zyxl(long double m[4][4], long double alpha, long double beta,
+	long double gamma)
+{
+	const long double ca = cosl(alpha);
+	const long double sa = sinl(alpha);
+	const long double cb = cosl(beta);
+	const long double sb = sinl(beta);
+	const long double cg = cosl(gamma);
+	const long double sg = sinl(gamma);
+	const long double t0 = sa * sb;
+	const long double t1 = ca * sb;
+	m[0][0] = cb * cg;
+	m[0][1] = -(cb * sg);
+	m[0][2] = sb;
+	m[0][3] = 0.0L;
+	m[1][0] = ca * sg + cg * t0;
+	m[1][1] = ca * cg - sg * t0;
+	m[1][2] = -(sa * cb);
+	m[1][3] = 0.0L;
+	m[2][0] = sa * sg - cg * t1;
+	m[2][1] = sg * t1 + sa * cg;
+	m[2][2] = ca * cb;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_fast_zyxl -- the article's entries.
+   R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
+   Article section 3; derivation: docs/derivation.md#zyx */
+void axisrot_fast_zyxl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
 	const long double ca = cosl(alpha);
@@ -1789,6 +2356,106 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_line_pointsl -- fast style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with direction <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once.
+   Article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long double (*in)[3],
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+		out_of_range |= bad;
+	}
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
+				return AXISROT_EINVAL;
+		return AXISROT_ERANGE;
+	}
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double t3 = t0 * t0;
+	const long double t4 = t1 * t1;
+	const long double t5 = t2 * t2;
+	const long double t6 = t3 + t4;
+	const long double L = t5 + t6;
+	const long double l = sqrtl(L);
+	const long double iL = 1.0L / L;
+	const long double il = 1.0L / l;
+	const long double t7 = theta * 0.5L;
+	const long double sh = sinl(t7);
+	const long double ch = cosl(t7);
+	const long double t8 = sh * 2.0L;
+	const long double S = ch * t8;
+	const long double K = sh * t8;
+	const long double Kt = iL * K;
+	const long double St = il * S;
+	const long double t9 = -(Kt * (t4 + t5));
+	const long double t10 = Kt * (t0 * t1);
+	const long double t11 = t2 * St;
+	const long double t12 = t10 - t11;
+	const long double t13 = Kt * (t0 * t2);
+	const long double t14 = t1 * St;
+	const long double t15 = t13 + t14;
+	const long double t16 = t10 + t11;
+	const long double t17 = -(Kt * (t3 + t5));
+	const long double t18 = Kt * (t1 * t2);
+	const long double t19 = t0 * St;
+	const long double t20 = t18 - t19;
+	const long double t21 = t13 - t14;
+	const long double t22 = t18 + t19;
+	const long double t23 = -(t6 * Kt);
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double blk[8][3], res[8][3];
+		for (size_t j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (size_t j = 0; j < 8; j++) {
+			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double X = px - a;
+			const long double Y = py - b;
+			const long double Z = pz - c;
+			res[j][0] = px + (X * t9 + Y * t12 + Z * t15);
+			res[j][1] = py + (X * t16 + Y * t17 + Z * t20);
+			res[j][2] = pz + (X * t21 + Y * t22 + Z * t23);
+		}
+		for (size_t j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		out[i][0] = px + (X * t9 + Y * t12 + Z * t15);
+		out[i][1] = py + (X * t16 + Y * t17 + Z * t20);
+		out[i][2] = pz + (X * t21 + Y * t22 + Z * t23);
+	}
+	return AXISROT_OK;
+}
+
 /* axisrot_line_points_unitl -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
@@ -1916,6 +2583,78 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
 		out[i][0] = t13 + (px * t4 + py * t7 + pz * t10);
 		out[i][1] = t21 + (px * t14 + py * t16 + pz * t19);
 		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
+	}
+}
+
+/* axisrot_fast_line_points_unitl -- fast style.
+   Rotate n points stored as (x,y,z) triples (out may equal in) by theta
+   about the line through (a,b,c) with unit direction <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const long double (*in)[3],
+	size_t n, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta)
+{
+	const long double t0 = u * u;
+	const long double t1 = v * v;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double Lm1 = t2 + t3 - 1.0L;
+	const long double rl = 1.0L + Lm1 * (Lm1 * 0.375L - 0.5L);
+	const long double t4 = 0.5L * theta;
+	const long double sh = sinl(t4);
+	const long double ch = cosl(t4);
+	const long double t5 = sh * 2.0L;
+	const long double S = ch * t5;
+	const long double K = sh * t5;
+	const long double Kt = rl * rl * K;
+	const long double St = rl * S;
+	const long double t6 = -(Kt * (t1 + t2));
+	const long double t7 = Kt * (u * v);
+	const long double t8 = w * St;
+	const long double t9 = t7 - t8;
+	const long double t10 = Kt * (u * w);
+	const long double t11 = v * St;
+	const long double t12 = t10 + t11;
+	const long double t13 = t7 + t8;
+	const long double t14 = -(Kt * (t0 + t2));
+	const long double t15 = Kt * (v * w);
+	const long double t16 = u * St;
+	const long double t17 = t15 - t16;
+	const long double t18 = t10 - t11;
+	const long double t19 = t15 + t16;
+	const long double t20 = -(t3 * Kt);
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double blk[8][3], res[8][3];
+		for (size_t j = 0; j < 8; j++) {
+			blk[j][0] = in[i + j][0];
+			blk[j][1] = in[i + j][1];
+			blk[j][2] = in[i + j][2];
+		}
+		for (size_t j = 0; j < 8; j++) {
+			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double X = px - a;
+			const long double Y = py - b;
+			const long double Z = pz - c;
+			res[j][0] = px + (X * t6 + Y * t9 + Z * t12);
+			res[j][1] = py + (X * t13 + Y * t14 + Z * t17);
+			res[j][2] = pz + (X * t18 + Y * t19 + Z * t20);
+		}
+		for (size_t j = 0; j < 8; j++) {
+			out[i + j][0] = res[j][0];
+			out[i + j][1] = res[j][1];
+			out[i + j][2] = res[j][2];
+		}
+	}
+	for (; i < n; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		out[i][0] = px + (X * t6 + Y * t9 + Z * t12);
+		out[i][1] = py + (X * t13 + Y * t14 + Z * t17);
+		out[i][2] = pz + (X * t18 + Y * t19 + Z * t20);
 	}
 }
 
@@ -2107,6 +2846,106 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 	return AXISROT_OK;
 }
 
+/* axisrot_fast_line_points_soal -- fast style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with direction <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once.
+   Article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y,
+	long double *z, size_t n, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
+	size_t k = 0;
+	for (; k + 8 <= n; k += 8) {
+		int bad = 0;
+		for (size_t i = k; i < k + 8; i++)
+			bad |= !(fabsl(x[i]) <= lim) | !(fabsl(y[i]) <= lim) | !(fabsl(z[i]) <= lim);
+		out_of_range |= bad;
+	}
+	for (size_t i = k; i < n; i++)
+		out_of_range |= !(fabsl(x[i]) <= lim) | !(fabsl(y[i]) <= lim) | !(fabsl(z[i]) <= lim);
+	if (out_of_range) {
+		for (size_t i = 0; i < n; i++)
+			if (!(isfinite(x[i]) && isfinite(y[i]) && isfinite(z[i])))
+				return AXISROT_EINVAL;
+		return AXISROT_ERANGE;
+	}
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double t3 = t0 * t0;
+	const long double t4 = t1 * t1;
+	const long double t5 = t2 * t2;
+	const long double t6 = t3 + t4;
+	const long double L = t5 + t6;
+	const long double l = sqrtl(L);
+	const long double iL = 1.0L / L;
+	const long double il = 1.0L / l;
+	const long double t7 = theta * 0.5L;
+	const long double sh = sinl(t7);
+	const long double ch = cosl(t7);
+	const long double t8 = sh * 2.0L;
+	const long double S = ch * t8;
+	const long double K = sh * t8;
+	const long double Kt = iL * K;
+	const long double St = il * S;
+	const long double t9 = -(Kt * (t4 + t5));
+	const long double t10 = Kt * (t0 * t1);
+	const long double t11 = t2 * St;
+	const long double t12 = t10 - t11;
+	const long double t13 = Kt * (t0 * t2);
+	const long double t14 = t1 * St;
+	const long double t15 = t13 + t14;
+	const long double t16 = t10 + t11;
+	const long double t17 = -(Kt * (t3 + t5));
+	const long double t18 = Kt * (t1 * t2);
+	const long double t19 = t0 * St;
+	const long double t20 = t18 - t19;
+	const long double t21 = t13 - t14;
+	const long double t22 = t18 + t19;
+	const long double t23 = -(t6 * Kt);
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
+		for (size_t j = 0; j < 8; j++) {
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (size_t j = 0; j < 8; j++) {
+			const long double px = bx[j], py = by[j], pz = bz[j];
+			const long double X = px - a;
+			const long double Y = py - b;
+			const long double Z = pz - c;
+			rx[j] = px + (X * t9 + Y * t12 + Z * t15);
+			ry[j] = py + (X * t16 + Y * t17 + Z * t20);
+			rz[j] = pz + (X * t21 + Y * t22 + Z * t23);
+		}
+		for (size_t j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
+	}
+	for (; i < n; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		x[i] = px + (X * t9 + Y * t12 + Z * t15);
+		y[i] = py + (X * t16 + Y * t17 + Z * t20);
+		z[i] = pz + (X * t21 + Y * t22 + Z * t23);
+	}
+	return AXISROT_OK;
+}
+
 /* axisrot_line_points_soa_unitl -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
@@ -2234,5 +3073,77 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
 		x[i] = t13 + (px * t4 + py * t7 + pz * t10);
 		y[i] = t21 + (px * t14 + py * t16 + pz * t19);
 		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
+	}
+}
+
+/* axisrot_fast_line_points_soa_unitl -- fast style.
+   Rotate in place n points stored as three arrays x, y, z by theta about
+   the line through (a,b,c) with unit direction <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_fast_line_points_soa_unitl(long double *x, long double *y,
+	long double *z, size_t n, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta)
+{
+	const long double t0 = u * u;
+	const long double t1 = v * v;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double Lm1 = t2 + t3 - 1.0L;
+	const long double rl = 1.0L + Lm1 * (Lm1 * 0.375L - 0.5L);
+	const long double t4 = 0.5L * theta;
+	const long double sh = sinl(t4);
+	const long double ch = cosl(t4);
+	const long double t5 = sh * 2.0L;
+	const long double S = ch * t5;
+	const long double K = sh * t5;
+	const long double Kt = rl * rl * K;
+	const long double St = rl * S;
+	const long double t6 = -(Kt * (t1 + t2));
+	const long double t7 = Kt * (u * v);
+	const long double t8 = w * St;
+	const long double t9 = t7 - t8;
+	const long double t10 = Kt * (u * w);
+	const long double t11 = v * St;
+	const long double t12 = t10 + t11;
+	const long double t13 = t7 + t8;
+	const long double t14 = -(Kt * (t0 + t2));
+	const long double t15 = Kt * (v * w);
+	const long double t16 = u * St;
+	const long double t17 = t15 - t16;
+	const long double t18 = t10 - t11;
+	const long double t19 = t15 + t16;
+	const long double t20 = -(t3 * Kt);
+	size_t i = 0;
+	for (; i + 8 <= n; i += 8) {
+		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
+		for (size_t j = 0; j < 8; j++) {
+			bx[j] = x[i + j];
+			by[j] = y[i + j];
+			bz[j] = z[i + j];
+		}
+		for (size_t j = 0; j < 8; j++) {
+			const long double px = bx[j], py = by[j], pz = bz[j];
+			const long double X = px - a;
+			const long double Y = py - b;
+			const long double Z = pz - c;
+			rx[j] = px + (X * t6 + Y * t9 + Z * t12);
+			ry[j] = py + (X * t13 + Y * t14 + Z * t17);
+			rz[j] = pz + (X * t18 + Y * t19 + Z * t20);
+		}
+		for (size_t j = 0; j < 8; j++) {
+			x[i + j] = rx[j];
+			y[i + j] = ry[j];
+			z[i + j] = rz[j];
+		}
+	}
+	for (; i < n; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		x[i] = px + (X * t6 + Y * t9 + Z * t12);
+		y[i] = py + (X * t13 + Y * t14 + Z * t17);
+		z[i] = pz + (X * t18 + Y * t19 + Z * t20);
 	}
 }

@@ -25,7 +25,7 @@ typedef struct {
 #define API_FIELD_M4_AAA API_SKIP
 #define API_FIELD_M4_L API_SKIP
 #define API_FIELD_M4_D API_SKIP
-static const SFX(axis_api_t) SFX(axis_apis)[2] = {API_STYLES, AXISROT_CATALOG(API_ENTRY)};
+static const SFX(axis_api_t) SFX(axis_apis)[API_NSTYLES] = {API_STYLES, AXISROT_CATALOG(API_ENTRY)};
 #undef API_FIELD_M3_DA
 #undef API_FIELD_P3_XDA
 #undef API_FIELD_M4_LDA
@@ -144,7 +144,7 @@ static void SFX(axis_matrix_checks)(const SFX(axis_api_t) *api, const SFX(axis_i
 		int k = rnd_int(-K2, K2);
 		int s = SFX(axis_matrix_of)(api, 0, X, in, (T)ldexpl(in->u, k), (T)ldexpl(in->v, k),
 					    (T)ldexpl(in->w, k), in->theta);
-		if (api == &SFX(axis_apis)[0])
+		if (!API_HAS_RANGE(api))
 			ck_assert_int_eq(s, AXISROT_OK);
 		else
 			ck_assert(s == AXISROT_OK || s == AXISROT_ERANGE);
@@ -196,7 +196,7 @@ static void SFX(axis_sample)(int iter)
 		T d[3] = {un.u, un.v, un.w};
 		SFX(direction_share)("axis_matrix_unit", d, un.theta, ue);
 	}
-	for (int s = 0; s < 2; s++) {
+	for (int s = 0; s < API_NSTYLES; s++) {
 		SFX(axis_matrix_checks)(&SFX(axis_apis)[s], &in, 0, re, rt, rr);
 		SFX(axis_matrix_checks)(&SFX(axis_apis)[s], &un, 1, ue, ut, ur);
 		SFX(axis_point_checks)(&SFX(axis_apis)[s], &in, 0);

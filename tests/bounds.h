@@ -48,6 +48,52 @@
 {"double", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.66 */
 {"double", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "exact", "line_matrix_unit", "dir-share", 1.3}, /* measured 1.15 */
+{"double", "fast", "line_matrix_unit", "comp", 1500}, /* measured 1.35e+03 */
+{"double", "fast", "line_matrix_unit", "det", 4.1}, /* measured 3.87 */
+{"double", "fast", "line_matrix_unit", "fixed", 3.7}, /* measured 3.5 */
+{"double", "fast", "line_matrix_unit", "inverse", 8.1}, /* measured 7.67 */
+{"double", "fast", "line_matrix_unit", "norm", 4.1}, /* measured 3.89 */
+{"double", "fast", "line_matrix_unit", "orth", 5}, /* measured 4.67 */
+{"double", "fast", "line_matrix", "comp", 349}, /* measured 332 */
+{"double", "fast", "line_matrix", "compose", 7.8}, /* measured 7.42 */
+{"double", "fast", "line_matrix", "det", 4.8}, /* measured 4.57 */
+{"double", "fast", "line_matrix", "fixed", 3.6}, /* measured 3.35 */
+{"double", "fast", "line_matrix", "inverse", 7.9}, /* measured 7.48 */
+{"double", "fast", "line_matrix", "norm", 4.6}, /* measured 4.34 */
+{"double", "fast", "line_matrix", "orth", 4.6}, /* measured 4.34 */
+{"double", "fast", "line_matrix", "period", 15}, /* measured 13.5 */
+{"double", "fast", "line_matrix", "reverse", 0}, /* measured 0 */
+{"double", "fast", "line_matrix", "scale", 4.2}, /* measured 4 */
+{"double", "fast", "line_matrix", "scale2k", 0}, /* measured 0 */
+{"double", "fast", "line_matrix", "vs-point", 4.1}, /* measured 3.88 */
+{"double", "fast", "line_matrix", "vs-unit", 2.1}, /* measured 2 */
+{"double", "fast", "line_point_unit", "comp", 180}, /* measured 171 */
+{"double", "fast", "line_point_unit", "fixed", 2.1}, /* measured 2 */
+{"double", "fast", "line_point_unit", "norm", 4}, /* measured 3.79 */
+{"double", "fast", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
+{"double", "fast", "line_point_unit", "roundtrip", 6.4}, /* measured 6 */
+{"double", "fast", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
+{"double", "fast", "line_points_soa", "on-line-moved", 40}, /* measured 38 */
+{"double", "fast", "line_points_unit", "comp", 23000}, /* measured 2.13e+04 */
+{"double", "fast", "line_points_unit", "in-place", 0}, /* measured 0 */
+{"double", "fast", "line_points_unit", "norm", 5}, /* measured 4.71 */
+{"double", "fast", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
+{"double", "fast", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
+{"double", "fast", "line_points", "comp", 63000}, /* measured 5.91e+04 */
+{"double", "fast", "line_points", "in-place", 0}, /* measured 0 */
+{"double", "fast", "line_points", "norm", 5}, /* measured 4.71 */
+{"double", "fast", "line_points", "on-line-moved", 40}, /* measured 38 */
+{"double", "fast", "line_points", "soa-vs-aos", 0}, /* measured 0 */
+{"double", "fast", "line_point", "comp", 473}, /* measured 450 */
+{"double", "fast", "line_point", "fixed", 2.1}, /* measured 2 */
+{"double", "fast", "line_point", "norm", 4.7}, /* measured 4.4 */
+{"double", "fast", "line_point", "on-line-moved", 0}, /* measured 0 */
+{"double", "fast", "line_point", "roundtrip", 7.4}, /* measured 7 */
+{"double", "fast", "two_point_matrix", "comp", 311}, /* measured 296 */
+{"double", "fast", "two_point_matrix", "det", 5}, /* measured 4.68 */
+{"double", "fast", "two_point_matrix", "norm", 2.9}, /* measured 2.76 */
+{"double", "fast", "two_point_matrix", "orth", 5.2}, /* measured 4.86 */
+{"double", "fast", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "paper", "line_matrix_unit", "comp", 1.3e+16}, /* measured 1.17e+16 */
 {"double", "paper", "line_matrix_unit", "det", 6.4}, /* measured 6 */
 {"double", "paper", "line_matrix_unit", "fixed", 3.7}, /* measured 3.49 */
@@ -95,28 +141,28 @@
 {"double", "paper", "two_point_matrix", "orth", 2.9}, /* measured 2.72 */
 {"double", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"float", "accurate", "line_matrix_unit", "comp", 0}, /* measured 0 */
-{"float", "accurate", "line_matrix_unit", "det", 0.7}, /* measured 0.644 */
-{"float", "accurate", "line_matrix_unit", "fixed", 2.6}, /* measured 2.45 */
+{"float", "accurate", "line_matrix_unit", "det", 0.8}, /* measured 0.675 */
+{"float", "accurate", "line_matrix_unit", "fixed", 1.5}, /* measured 1.41 */
 {"float", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.499 */
-{"float", "accurate", "line_matrix_unit", "inverse", 2.7}, /* measured 2.54 */
+{"float", "accurate", "line_matrix_unit", "inverse", 2.5}, /* measured 2.35 */
 {"float", "accurate", "line_matrix_unit", "norm", 0.6}, /* measured 0.499 */
-{"float", "accurate", "line_matrix_unit", "orth", 0.7}, /* measured 0.644 */
+{"float", "accurate", "line_matrix_unit", "orth", 0.7}, /* measured 0.646 */
 {"float", "accurate", "line_matrix", "comp", 0}, /* measured 0 */
-{"float", "accurate", "line_matrix", "compose", 2.8}, /* measured 2.6 */
-{"float", "accurate", "line_matrix", "det", 0.7}, /* measured 0.649 */
-{"float", "accurate", "line_matrix", "fixed", 1.5}, /* measured 1.38 */
-{"float", "accurate", "line_matrix", "inverse", 2.4}, /* measured 2.24 */
-{"float", "accurate", "line_matrix", "norm", 0.6}, /* measured 0.499 */
-{"float", "accurate", "line_matrix", "orth", 0.7}, /* measured 0.629 */
-{"float", "accurate", "line_matrix", "period", 11}, /* measured 9.75 */
+{"float", "accurate", "line_matrix", "compose", 2.5}, /* measured 2.32 */
+{"float", "accurate", "line_matrix", "det", 0.9}, /* measured 0.801 */
+{"float", "accurate", "line_matrix", "fixed", 1.8}, /* measured 1.66 */
+{"float", "accurate", "line_matrix", "inverse", 2.1}, /* measured 1.97 */
+{"float", "accurate", "line_matrix", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_matrix", "orth", 0.8}, /* measured 0.686 */
+{"float", "accurate", "line_matrix", "period", 9.5}, /* measured 9 */
 {"float", "accurate", "line_matrix", "reverse", 0}, /* measured 0 */
 {"float", "accurate", "line_matrix", "scale", 1.1}, /* measured 1 */
 {"float", "accurate", "line_matrix", "scale2k", 0}, /* measured 0 */
-{"float", "accurate", "line_matrix", "vs-point", 1.9}, /* measured 1.74 */
+{"float", "accurate", "line_matrix", "vs-point", 1.6}, /* measured 1.45 */
 {"float", "accurate", "line_matrix", "vs-unit", 0}, /* measured 0 */
 {"float", "accurate", "line_point_unit", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_point_unit", "fixed", 1.1}, /* measured 1 */
-{"float", "accurate", "line_point_unit", "norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "line_point_unit", "norm", 0.6}, /* measured 0.5 */
 {"float", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"float", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
@@ -133,153 +179,245 @@
 {"float", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"float", "accurate", "line_point", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_point", "fixed", 1.1}, /* measured 1 */
-{"float", "accurate", "line_point", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_point", "norm", 0.6}, /* measured 0.498 */
 {"float", "accurate", "line_point", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
 {"float", "accurate", "two_point_matrix", "comp", 0}, /* measured 0 */
-{"float", "accurate", "two_point_matrix", "det", 0.8}, /* measured 0.746 */
-{"float", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.496 */
-{"float", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.629 */
+{"float", "accurate", "two_point_matrix", "det", 0.8}, /* measured 0.668 */
+{"float", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.497 */
+{"float", "accurate", "two_point_matrix", "orth", 0.8}, /* measured 0.668 */
 {"float", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
-{"float", "exact", "line_matrix_unit", "dir-share", 1.8}, /* measured 1.63 */
-{"float", "paper", "line_matrix_unit", "comp", 6300000000}, /* measured 5.91e+09 */
-{"float", "paper", "line_matrix_unit", "det", 6.4}, /* measured 6 */
-{"float", "paper", "line_matrix_unit", "fixed", 5}, /* measured 4.75 */
-{"float", "paper", "line_matrix_unit", "inverse", 4.5}, /* measured 4.23 */
-{"float", "paper", "line_matrix_unit", "norm", 4.2}, /* measured 3.91 */
-{"float", "paper", "line_matrix_unit", "orth", 4.3}, /* measured 4.01 */
-{"float", "paper", "line_matrix", "comp", 220000000}, /* measured 2.01e+08 */
-{"float", "paper", "line_matrix", "compose", 5}, /* measured 4.73 */
-{"float", "paper", "line_matrix", "det", 3.3}, /* measured 3.05 */
-{"float", "paper", "line_matrix", "fixed", 3.6}, /* measured 3.34 */
-{"float", "paper", "line_matrix", "inverse", 3.7}, /* measured 3.44 */
-{"float", "paper", "line_matrix", "norm", 3}, /* measured 2.78 */
-{"float", "paper", "line_matrix", "orth", 3.2}, /* measured 3.04 */
-{"float", "paper", "line_matrix", "period", 10}, /* measured 9.5 */
+{"float", "exact", "line_matrix_unit", "dir-share", 1.9}, /* measured 1.78 */
+{"float", "fast", "line_matrix_unit", "comp", 0}, /* measured 0 */
+{"float", "fast", "line_matrix_unit", "det", 0.8}, /* measured 0.675 */
+{"float", "fast", "line_matrix_unit", "fixed", 2.3}, /* measured 2.14 */
+{"float", "fast", "line_matrix_unit", "inverse", 2.5}, /* measured 2.35 */
+{"float", "fast", "line_matrix_unit", "norm", 0.6}, /* measured 0.499 */
+{"float", "fast", "line_matrix_unit", "orth", 0.7}, /* measured 0.646 */
+{"float", "fast", "line_matrix", "comp", 0}, /* measured 0 */
+{"float", "fast", "line_matrix", "compose", 2.5}, /* measured 2.33 */
+{"float", "fast", "line_matrix", "det", 0.9}, /* measured 0.801 */
+{"float", "fast", "line_matrix", "fixed", 1.8}, /* measured 1.63 */
+{"float", "fast", "line_matrix", "inverse", 2.1}, /* measured 1.97 */
+{"float", "fast", "line_matrix", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_matrix", "orth", 0.8}, /* measured 0.686 */
+{"float", "fast", "line_matrix", "period", 8.4}, /* measured 8 */
+{"float", "fast", "line_matrix", "reverse", 0}, /* measured 0 */
+{"float", "fast", "line_matrix", "scale", 1.1}, /* measured 1 */
+{"float", "fast", "line_matrix", "scale2k", 0}, /* measured 0 */
+{"float", "fast", "line_matrix", "vs-point", 1.6}, /* measured 1.45 */
+{"float", "fast", "line_matrix", "vs-unit", 0}, /* measured 0 */
+{"float", "fast", "line_point_unit", "comp", 0}, /* measured 0 */
+{"float", "fast", "line_point_unit", "fixed", 1.6}, /* measured 1.5 */
+{"float", "fast", "line_point_unit", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
+{"float", "fast", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
+{"float", "fast", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
+{"float", "fast", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
+{"float", "fast", "line_points_unit", "comp", 0}, /* measured 0 */
+{"float", "fast", "line_points_unit", "in-place", 0}, /* measured 0 */
+{"float", "fast", "line_points_unit", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
+{"float", "fast", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
+{"float", "fast", "line_points", "comp", 0}, /* measured 0 */
+{"float", "fast", "line_points", "in-place", 0}, /* measured 0 */
+{"float", "fast", "line_points", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_points", "on-line-moved", 0}, /* measured 0 */
+{"float", "fast", "line_points", "soa-vs-aos", 0}, /* measured 0 */
+{"float", "fast", "line_point", "comp", 0}, /* measured 0 */
+{"float", "fast", "line_point", "fixed", 1.1}, /* measured 1 */
+{"float", "fast", "line_point", "norm", 0.6}, /* measured 0.498 */
+{"float", "fast", "line_point", "on-line-moved", 0}, /* measured 0 */
+{"float", "fast", "line_point", "roundtrip", 1.1}, /* measured 1 */
+{"float", "fast", "two_point_matrix", "comp", 0}, /* measured 0 */
+{"float", "fast", "two_point_matrix", "det", 0.8}, /* measured 0.668 */
+{"float", "fast", "two_point_matrix", "norm", 0.6}, /* measured 0.497 */
+{"float", "fast", "two_point_matrix", "orth", 0.8}, /* measured 0.668 */
+{"float", "fast", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
+{"float", "paper", "line_matrix_unit", "comp", 97000000}, /* measured 9.21e+07 */
+{"float", "paper", "line_matrix_unit", "det", 6.5}, /* measured 6.14 */
+{"float", "paper", "line_matrix_unit", "fixed", 3.8}, /* measured 3.59 */
+{"float", "paper", "line_matrix_unit", "inverse", 5.1}, /* measured 4.82 */
+{"float", "paper", "line_matrix_unit", "norm", 3.3}, /* measured 3.11 */
+{"float", "paper", "line_matrix_unit", "orth", 4.4}, /* measured 4.12 */
+{"float", "paper", "line_matrix", "comp", 110000000}, /* measured 9.98e+07 */
+{"float", "paper", "line_matrix", "compose", 7.2}, /* measured 6.8 */
+{"float", "paper", "line_matrix", "det", 3.2}, /* measured 2.96 */
+{"float", "paper", "line_matrix", "fixed", 3.1}, /* measured 2.87 */
+{"float", "paper", "line_matrix", "inverse", 4.9}, /* measured 4.64 */
+{"float", "paper", "line_matrix", "norm", 2.5}, /* measured 2.36 */
+{"float", "paper", "line_matrix", "orth", 2.9}, /* measured 2.76 */
+{"float", "paper", "line_matrix", "period", 11}, /* measured 10.2 */
 {"float", "paper", "line_matrix", "reverse", 0}, /* measured 0 */
-{"float", "paper", "line_matrix", "scale", 3.2}, /* measured 3 */
-{"float", "paper", "line_matrix", "scale2k", 0.1}, /* measured 2.98e-08 */
-{"float", "paper", "line_matrix", "vs-point", 4.6}, /* measured 4.33 */
-{"float", "paper", "line_matrix", "vs-unit", 4.2}, /* measured 4 */
-{"float", "paper", "line_point_unit", "comp", 3900}, /* measured 3.62e+03 */
-{"float", "paper", "line_point_unit", "fixed", 7.4}, /* measured 7 */
-{"float", "paper", "line_point_unit", "norm", 7.6}, /* measured 7.17 */
+{"float", "paper", "line_matrix", "scale", 4.2}, /* measured 4 */
+{"float", "paper", "line_matrix", "scale2k", 0.1}, /* measured 6.01e-08 */
+{"float", "paper", "line_matrix", "vs-point", 3.8}, /* measured 3.54 */
+{"float", "paper", "line_matrix", "vs-unit", 3.2}, /* measured 3 */
+{"float", "paper", "line_point_unit", "comp", 229}, /* measured 218 */
+{"float", "paper", "line_point_unit", "fixed", 6.4}, /* measured 6 */
+{"float", "paper", "line_point_unit", "norm", 5.1}, /* measured 4.81 */
 {"float", "paper", "line_point_unit", "on-line-moved", 41}, /* measured 39 */
 {"float", "paper", "line_point_unit", "roundtrip", 9.5}, /* measured 9 */
 {"float", "paper", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
-{"float", "paper", "line_points_soa", "on-line-moved", 41}, /* measured 39 */
-{"float", "paper", "line_points_unit", "comp", 2100000}, /* measured 1.92e+06 */
+{"float", "paper", "line_points_soa", "on-line-moved", 40}, /* measured 38 */
+{"float", "paper", "line_points_unit", "comp", 5800000}, /* measured 5.43e+06 */
 {"float", "paper", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"float", "paper", "line_points_unit", "norm", 6.1}, /* measured 5.73 */
+{"float", "paper", "line_points_unit", "norm", 5.3}, /* measured 5 */
 {"float", "paper", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
 {"float", "paper", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"float", "paper", "line_points", "comp", 14000000}, /* measured 1.32e+07 */
+{"float", "paper", "line_points", "comp", 9600000}, /* measured 9.13e+06 */
 {"float", "paper", "line_points", "in-place", 0}, /* measured 0 */
-{"float", "paper", "line_points", "norm", 4.2}, /* measured 3.94 */
-{"float", "paper", "line_points", "on-line-moved", 41}, /* measured 39 */
+{"float", "paper", "line_points", "norm", 3.8}, /* measured 3.57 */
+{"float", "paper", "line_points", "on-line-moved", 40}, /* measured 38 */
 {"float", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */
-{"float", "paper", "line_point", "comp", 88}, /* measured 83 */
+{"float", "paper", "line_point", "comp", 968}, /* measured 921 */
 {"float", "paper", "line_point", "fixed", 4.2}, /* measured 4 */
-{"float", "paper", "line_point", "norm", 4}, /* measured 3.78 */
-{"float", "paper", "line_point", "on-line-moved", 41}, /* measured 39 */
-{"float", "paper", "line_point", "roundtrip", 8.4}, /* measured 8 */
-{"float", "paper", "two_point_matrix", "comp", 18000000}, /* measured 1.66e+07 */
+{"float", "paper", "line_point", "norm", 4.4}, /* measured 4.13 */
+{"float", "paper", "line_point", "on-line-moved", 40}, /* measured 38 */
+{"float", "paper", "line_point", "roundtrip", 5.3}, /* measured 5 */
+{"float", "paper", "two_point_matrix", "comp", 100000000}, /* measured 9.5e+07 */
 {"float", "paper", "two_point_matrix", "det", 2.5}, /* measured 2.31 */
-{"float", "paper", "two_point_matrix", "norm", 1.9}, /* measured 1.8 */
-{"float", "paper", "two_point_matrix", "orth", 2.5}, /* measured 2.38 */
+{"float", "paper", "two_point_matrix", "norm", 2.7}, /* measured 2.57 */
+{"float", "paper", "two_point_matrix", "orth", 2.3}, /* measured 2.15 */
 {"float", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
-{"long double", "accurate", "line_matrix_unit", "comp", 1.1}, /* measured 1 */
-{"long double", "accurate", "line_matrix_unit", "det", 0.8}, /* measured 0.729 */
+{"long double", "accurate", "line_matrix_unit", "comp", 2.1}, /* measured 2 */
+{"long double", "accurate", "line_matrix_unit", "det", 0.8}, /* measured 0.69 */
 {"long double", "accurate", "line_matrix_unit", "fixed", 2.1}, /* measured 2 */
 {"long double", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.499 */
-{"long double", "accurate", "line_matrix_unit", "inverse", 3.2}, /* measured 2.96 */
-{"long double", "accurate", "line_matrix_unit", "norm", 0.6}, /* measured 0.499 */
-{"long double", "accurate", "line_matrix_unit", "orth", 0.8}, /* measured 0.673 */
-{"long double", "accurate", "line_matrix", "comp", 3.2}, /* measured 3 */
-{"long double", "accurate", "line_matrix", "compose", 2.1}, /* measured 2 */
-{"long double", "accurate", "line_matrix", "det", 0.8}, /* measured 0.697 */
+{"long double", "accurate", "line_matrix_unit", "inverse", 2.1}, /* measured 1.97 */
+{"long double", "accurate", "line_matrix_unit", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_matrix_unit", "orth", 0.8}, /* measured 0.692 */
+{"long double", "accurate", "line_matrix", "comp", 7.4}, /* measured 7 */
+{"long double", "accurate", "line_matrix", "compose", 2.3}, /* measured 2.12 */
+{"long double", "accurate", "line_matrix", "det", 0.8}, /* measured 0.706 */
 {"long double", "accurate", "line_matrix", "fixed", 2.1}, /* measured 2 */
-{"long double", "accurate", "line_matrix", "inverse", 2.3}, /* measured 2.11 */
-{"long double", "accurate", "line_matrix", "norm", 0.6}, /* measured 0.499 */
-{"long double", "accurate", "line_matrix", "orth", 0.8}, /* measured 0.672 */
-{"long double", "accurate", "line_matrix", "period", 6.9}, /* measured 6.5 */
+{"long double", "accurate", "line_matrix", "inverse", 2.1}, /* measured 1.97 */
+{"long double", "accurate", "line_matrix", "norm", 0.6}, /* measured 0.498 */
+{"long double", "accurate", "line_matrix", "orth", 0.8}, /* measured 0.687 */
+{"long double", "accurate", "line_matrix", "period", 10}, /* measured 9.5 */
 {"long double", "accurate", "line_matrix", "reverse", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix", "scale", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_matrix", "scale2k", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix", "vs-point", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_matrix", "vs-unit", 0}, /* measured 0 */
-{"long double", "accurate", "line_point_unit", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "line_point_unit", "comp", 2.1}, /* measured 2 */
 {"long double", "accurate", "line_point_unit", "fixed", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_point_unit", "norm", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
-{"long double", "accurate", "line_points_unit", "comp", 9100}, /* measured 8.6e+03 */
+{"long double", "accurate", "line_points_unit", "comp", 7300}, /* measured 6.86e+03 */
 {"long double", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"long double", "accurate", "line_points_unit", "norm", 5.6}, /* measured 5.26 */
+{"long double", "accurate", "line_points_unit", "norm", 4}, /* measured 3.72 */
 {"long double", "accurate", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "accurate", "line_points", "comp", 1800}, /* measured 1.68e+03 */
+{"long double", "accurate", "line_points", "comp", 1600}, /* measured 1.43e+03 */
 {"long double", "accurate", "line_points", "in-place", 0}, /* measured 0 */
-{"long double", "accurate", "line_points", "norm", 4.1}, /* measured 3.88 */
+{"long double", "accurate", "line_points", "norm", 4.3}, /* measured 4.02 */
 {"long double", "accurate", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "accurate", "line_point", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "line_point", "comp", 2.1}, /* measured 2 */
 {"long double", "accurate", "line_point", "fixed", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_point", "norm", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "line_point", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
-{"long double", "accurate", "two_point_matrix", "comp", 3.2}, /* measured 3 */
-{"long double", "accurate", "two_point_matrix", "det", 0.8}, /* measured 0.712 */
-{"long double", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.503 */
-{"long double", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.639 */
+{"long double", "accurate", "two_point_matrix", "comp", 7.4}, /* measured 7 */
+{"long double", "accurate", "two_point_matrix", "det", 0.8}, /* measured 0.676 */
+{"long double", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.51 */
+{"long double", "accurate", "two_point_matrix", "orth", 0.8}, /* measured 0.741 */
 {"long double", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
-{"long double", "exact", "line_matrix_unit", "dir-share", 2.7}, /* measured 2.5 */
-{"long double", "paper", "line_matrix_unit", "comp", 2.3e+19}, /* measured 2.15e+19 */
-{"long double", "paper", "line_matrix_unit", "det", 6.4}, /* measured 6 */
-{"long double", "paper", "line_matrix_unit", "fixed", 4.2}, /* measured 4 */
-{"long double", "paper", "line_matrix_unit", "inverse", 4.5}, /* measured 4.2 */
+{"long double", "exact", "line_matrix_unit", "dir-share", 2.1}, /* measured 2 */
+{"long double", "fast", "line_matrix_unit", "comp", 233}, /* measured 221 */
+{"long double", "fast", "line_matrix_unit", "det", 4.9}, /* measured 4.58 */
+{"long double", "fast", "line_matrix_unit", "fixed", 3.2}, /* measured 3 */
+{"long double", "fast", "line_matrix_unit", "inverse", 8.7}, /* measured 8.23 */
+{"long double", "fast", "line_matrix_unit", "norm", 3.7}, /* measured 3.49 */
+{"long double", "fast", "line_matrix_unit", "orth", 5.3}, /* measured 5.01 */
+{"long double", "fast", "line_matrix", "comp", 1400}, /* measured 1.26e+03 */
+{"long double", "fast", "line_matrix", "compose", 11}, /* measured 10 */
+{"long double", "fast", "line_matrix", "det", 5.3}, /* measured 4.96 */
+{"long double", "fast", "line_matrix", "fixed", 4.2}, /* measured 4 */
+{"long double", "fast", "line_matrix", "inverse", 7.4}, /* measured 7.02 */
+{"long double", "fast", "line_matrix", "norm", 3.7}, /* measured 3.52 */
+{"long double", "fast", "line_matrix", "orth", 5.5}, /* measured 5.21 */
+{"long double", "fast", "line_matrix", "period", 7.4}, /* measured 7 */
+{"long double", "fast", "line_matrix", "reverse", 0}, /* measured 0 */
+{"long double", "fast", "line_matrix", "scale", 4.2}, /* measured 4 */
+{"long double", "fast", "line_matrix", "scale2k", 0}, /* measured 0 */
+{"long double", "fast", "line_matrix", "vs-point", 4.2}, /* measured 4 */
+{"long double", "fast", "line_matrix", "vs-unit", 2.1}, /* measured 2 */
+{"long double", "fast", "line_point_unit", "comp", 517}, /* measured 492 */
+{"long double", "fast", "line_point_unit", "fixed", 2.1}, /* measured 2 */
+{"long double", "fast", "line_point_unit", "norm", 4.6}, /* measured 4.3 */
+{"long double", "fast", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
+{"long double", "fast", "line_point_unit", "roundtrip", 6.4}, /* measured 6 */
+{"long double", "fast", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
+{"long double", "fast", "line_points_soa", "on-line-moved", 41}, /* measured 39 */
+{"long double", "fast", "line_points_unit", "comp", 4700}, /* measured 4.42e+03 */
+{"long double", "fast", "line_points_unit", "in-place", 0}, /* measured 0 */
+{"long double", "fast", "line_points_unit", "norm", 5.4}, /* measured 5.12 */
+{"long double", "fast", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
+{"long double", "fast", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
+{"long double", "fast", "line_points", "comp", 9900}, /* measured 9.34e+03 */
+{"long double", "fast", "line_points", "in-place", 0}, /* measured 0 */
+{"long double", "fast", "line_points", "norm", 6.3}, /* measured 5.96 */
+{"long double", "fast", "line_points", "on-line-moved", 41}, /* measured 39 */
+{"long double", "fast", "line_points", "soa-vs-aos", 0}, /* measured 0 */
+{"long double", "fast", "line_point", "comp", 1400}, /* measured 1.29e+03 */
+{"long double", "fast", "line_point", "fixed", 2.1}, /* measured 2 */
+{"long double", "fast", "line_point", "norm", 6}, /* measured 5.7 */
+{"long double", "fast", "line_point", "on-line-moved", 0}, /* measured 0 */
+{"long double", "fast", "line_point", "roundtrip", 8.4}, /* measured 8 */
+{"long double", "fast", "two_point_matrix", "comp", 1400}, /* measured 1.26e+03 */
+{"long double", "fast", "two_point_matrix", "det", 4.3}, /* measured 4.03 */
+{"long double", "fast", "two_point_matrix", "norm", 2.8}, /* measured 2.62 */
+{"long double", "fast", "two_point_matrix", "orth", 4.3}, /* measured 4.07 */
+{"long double", "fast", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
+{"long double", "paper", "line_matrix_unit", "comp", 2.6e+19}, /* measured 2.43e+19 */
+{"long double", "paper", "line_matrix_unit", "det", 5.5}, /* measured 5.22 */
+{"long double", "paper", "line_matrix_unit", "fixed", 3.2}, /* measured 3 */
+{"long double", "paper", "line_matrix_unit", "inverse", 6.3}, /* measured 5.98 */
 {"long double", "paper", "line_matrix_unit", "norm", 4.6}, /* measured 4.36 */
-{"long double", "paper", "line_matrix_unit", "orth", 4.8}, /* measured 4.48 */
-{"long double", "paper", "line_matrix", "comp", 4.2e+18}, /* measured 3.96e+18 */
-{"long double", "paper", "line_matrix", "compose", 7.4}, /* measured 7 */
-{"long double", "paper", "line_matrix", "det", 2.8}, /* measured 2.64 */
-{"long double", "paper", "line_matrix", "fixed", 3.2}, /* measured 3 */
-{"long double", "paper", "line_matrix", "inverse", 4.7}, /* measured 4.42 */
+{"long double", "paper", "line_matrix_unit", "orth", 4.2}, /* measured 4 */
+{"long double", "paper", "line_matrix", "comp", 1.3e+19}, /* measured 1.15e+19 */
+{"long double", "paper", "line_matrix", "compose", 6.4}, /* measured 6 */
+{"long double", "paper", "line_matrix", "det", 3.4}, /* measured 3.19 */
+{"long double", "paper", "line_matrix", "fixed", 4.2}, /* measured 4 */
+{"long double", "paper", "line_matrix", "inverse", 4.9}, /* measured 4.64 */
 {"long double", "paper", "line_matrix", "norm", 3.6}, /* measured 3.34 */
-{"long double", "paper", "line_matrix", "orth", 2.8}, /* measured 2.62 */
-{"long double", "paper", "line_matrix", "period", 8.2}, /* measured 7.75 */
+{"long double", "paper", "line_matrix", "orth", 2.8}, /* measured 2.64 */
+{"long double", "paper", "line_matrix", "period", 10}, /* measured 9.5 */
 {"long double", "paper", "line_matrix", "reverse", 0}, /* measured 0 */
-{"long double", "paper", "line_matrix", "scale", 3.2}, /* measured 3 */
+{"long double", "paper", "line_matrix", "scale", 4.2}, /* measured 4 */
 {"long double", "paper", "line_matrix", "scale2k", 0}, /* measured 0 */
 {"long double", "paper", "line_matrix", "vs-point", 4.2}, /* measured 4 */
-{"long double", "paper", "line_matrix", "vs-unit", 4.2}, /* measured 4 */
-{"long double", "paper", "line_point_unit", "comp", 7700}, /* measured 7.29e+03 */
-{"long double", "paper", "line_point_unit", "fixed", 8.4}, /* measured 8 */
-{"long double", "paper", "line_point_unit", "norm", 6.8}, /* measured 6.44 */
+{"long double", "paper", "line_matrix", "vs-unit", 3.2}, /* measured 3 */
+{"long double", "paper", "line_point_unit", "comp", 6100}, /* measured 5.8e+03 */
+{"long double", "paper", "line_point_unit", "fixed", 5.3}, /* measured 5 */
+{"long double", "paper", "line_point_unit", "norm", 5.7}, /* measured 5.36 */
 {"long double", "paper", "line_point_unit", "on-line-moved", 41}, /* measured 39 */
-{"long double", "paper", "line_point_unit", "roundtrip", 9.5}, /* measured 9 */
+{"long double", "paper", "line_point_unit", "roundtrip", 7.4}, /* measured 7 */
 {"long double", "paper", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
 {"long double", "paper", "line_points_soa", "on-line-moved", 41}, /* measured 39 */
-{"long double", "paper", "line_points_unit", "comp", 28000000}, /* measured 2.65e+07 */
+{"long double", "paper", "line_points_unit", "comp", 5600000}, /* measured 5.28e+06 */
 {"long double", "paper", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"long double", "paper", "line_points_unit", "norm", 5.2}, /* measured 4.86 */
+{"long double", "paper", "line_points_unit", "norm", 6.5}, /* measured 6.1 */
 {"long double", "paper", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
 {"long double", "paper", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "paper", "line_points", "comp", 1800000}, /* measured 1.71e+06 */
+{"long double", "paper", "line_points", "comp", 1500000}, /* measured 1.39e+06 */
 {"long double", "paper", "line_points", "in-place", 0}, /* measured 0 */
-{"long double", "paper", "line_points", "norm", 4.5}, /* measured 4.26 */
+{"long double", "paper", "line_points", "norm", 4.4}, /* measured 4.13 */
 {"long double", "paper", "line_points", "on-line-moved", 41}, /* measured 39 */
 {"long double", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "paper", "line_point", "comp", 4600}, /* measured 4.33e+03 */
+{"long double", "paper", "line_point", "comp", 2800}, /* measured 2.63e+03 */
 {"long double", "paper", "line_point", "fixed", 5.3}, /* measured 5 */
-{"long double", "paper", "line_point", "norm", 5.6}, /* measured 5.28 */
+{"long double", "paper", "line_point", "norm", 4.8}, /* measured 4.53 */
 {"long double", "paper", "line_point", "on-line-moved", 39}, /* measured 37 */
-{"long double", "paper", "line_point", "roundtrip", 13}, /* measured 12 */
-{"long double", "paper", "two_point_matrix", "comp", 2e+19}, /* measured 1.81e+19 */
-{"long double", "paper", "two_point_matrix", "det", 2.8}, /* measured 2.64 */
-{"long double", "paper", "two_point_matrix", "norm", 2.4}, /* measured 2.25 */
+{"long double", "paper", "line_point", "roundtrip", 6.4}, /* measured 6 */
+{"long double", "paper", "two_point_matrix", "comp", 1.9e+19}, /* measured 1.8e+19 */
+{"long double", "paper", "two_point_matrix", "det", 2.6}, /* measured 2.45 */
+{"long double", "paper", "two_point_matrix", "norm", 2.3}, /* measured 2.19 */
 {"long double", "paper", "two_point_matrix", "orth", 2.7}, /* measured 2.54 */
 {"long double", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "accurate", "axis_matrix_unit", "comp", 6.4}, /* measured 6 */
@@ -312,6 +450,35 @@
 {"double", "accurate", "axis_point", "norm", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point", "roundtrip", 1.1}, /* measured 1 */
 {"double", "exact", "axis_matrix_unit", "dir-share", 1.2}, /* measured 1.05 */
+{"double", "fast", "axis_matrix_unit", "comp", 4500}, /* measured 4.26e+03 */
+{"double", "fast", "axis_matrix_unit", "compose", 3.9}, /* measured 3.67 */
+{"double", "fast", "axis_matrix_unit", "det", 4.9}, /* measured 4.63 */
+{"double", "fast", "axis_matrix_unit", "fixed", 2.8}, /* measured 2.6 */
+{"double", "fast", "axis_matrix_unit", "inverse", 4.8}, /* measured 4.56 */
+{"double", "fast", "axis_matrix_unit", "norm", 3.1}, /* measured 2.88 */
+{"double", "fast", "axis_matrix_unit", "orth", 4.8}, /* measured 4.56 */
+{"double", "fast", "axis_matrix_unit", "period", 5.6}, /* measured 5.25 */
+{"double", "fast", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
+{"double", "fast", "axis_matrix_unit", "vs-point", 2.8}, /* measured 2.61 */
+{"double", "fast", "axis_matrix", "comp", 198}, /* measured 188 */
+{"double", "fast", "axis_matrix", "compose", 4.8}, /* measured 4.56 */
+{"double", "fast", "axis_matrix", "det", 4.9}, /* measured 4.58 */
+{"double", "fast", "axis_matrix", "fixed", 2.6}, /* measured 2.42 */
+{"double", "fast", "axis_matrix", "inverse", 5.3}, /* measured 4.98 */
+{"double", "fast", "axis_matrix", "norm", 2.9}, /* measured 2.71 */
+{"double", "fast", "axis_matrix", "orth", 5.3}, /* measured 4.98 */
+{"double", "fast", "axis_matrix", "period", 6.4}, /* measured 6 */
+{"double", "fast", "axis_matrix", "reverse", 0}, /* measured 0 */
+{"double", "fast", "axis_matrix", "scale", 3.2}, /* measured 3 */
+{"double", "fast", "axis_matrix", "scale2k", 0}, /* measured 0 */
+{"double", "fast", "axis_matrix", "vs-point", 3}, /* measured 2.85 */
+{"double", "fast", "axis_matrix", "vs-unit", 2.1}, /* measured 2 */
+{"double", "fast", "axis_point_unit", "comp", 226}, /* measured 215 */
+{"double", "fast", "axis_point_unit", "norm", 4.6}, /* measured 4.31 */
+{"double", "fast", "axis_point_unit", "roundtrip", 8.4}, /* measured 8 */
+{"double", "fast", "axis_point", "comp", 1600}, /* measured 1.48e+03 */
+{"double", "fast", "axis_point", "norm", 5.3}, /* measured 4.97 */
+{"double", "fast", "axis_point", "roundtrip", 11}, /* measured 10 */
 {"double", "paper", "axis_matrix_unit", "comp", 1.1e+17}, /* measured 9.72e+16 */
 {"double", "paper", "axis_matrix_unit", "compose", 1.9}, /* measured 1.75 */
 {"double", "paper", "axis_matrix_unit", "det", 4.5}, /* measured 4.2 */
@@ -342,81 +509,110 @@
 {"double", "paper", "axis_point", "norm", 5.2}, /* measured 4.93 */
 {"double", "paper", "axis_point", "roundtrip", 9.5}, /* measured 9 */
 {"float", "accurate", "axis_matrix_unit", "comp", 0}, /* measured 0 */
-{"float", "accurate", "axis_matrix_unit", "compose", 0.9}, /* measured 0.765 */
-{"float", "accurate", "axis_matrix_unit", "det", 0.8}, /* measured 0.68 */
-{"float", "accurate", "axis_matrix_unit", "fixed", 1.2}, /* measured 1.05 */
-{"float", "accurate", "axis_matrix_unit", "inverse", 0.8}, /* measured 0.681 */
+{"float", "accurate", "axis_matrix_unit", "compose", 0.9}, /* measured 0.779 */
+{"float", "accurate", "axis_matrix_unit", "det", 0.8}, /* measured 0.685 */
+{"float", "accurate", "axis_matrix_unit", "fixed", 1.4}, /* measured 1.32 */
+{"float", "accurate", "axis_matrix_unit", "inverse", 0.7}, /* measured 0.666 */
 {"float", "accurate", "axis_matrix_unit", "norm", 0.3}, /* measured 0.25 */
-{"float", "accurate", "axis_matrix_unit", "orth", 0.8}, /* measured 0.681 */
-{"float", "accurate", "axis_matrix_unit", "period", 5.4}, /* measured 5.12 */
+{"float", "accurate", "axis_matrix_unit", "orth", 0.7}, /* measured 0.666 */
+{"float", "accurate", "axis_matrix_unit", "period", 5.4}, /* measured 5.09 */
 {"float", "accurate", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
-{"float", "accurate", "axis_matrix_unit", "vs-point", 1}, /* measured 0.923 */
+{"float", "accurate", "axis_matrix_unit", "vs-point", 1.1}, /* measured 0.957 */
 {"float", "accurate", "axis_matrix", "comp", 0}, /* measured 0 */
-{"float", "accurate", "axis_matrix", "compose", 0.8}, /* measured 0.746 */
-{"float", "accurate", "axis_matrix", "det", 0.7}, /* measured 0.659 */
-{"float", "accurate", "axis_matrix", "fixed", 1.2}, /* measured 1.11 */
-{"float", "accurate", "axis_matrix", "inverse", 0.8}, /* measured 0.671 */
+{"float", "accurate", "axis_matrix", "compose", 0.8}, /* measured 0.694 */
+{"float", "accurate", "axis_matrix", "det", 0.9}, /* measured 0.789 */
+{"float", "accurate", "axis_matrix", "fixed", 1.4}, /* measured 1.24 */
+{"float", "accurate", "axis_matrix", "inverse", 0.7}, /* measured 0.659 */
 {"float", "accurate", "axis_matrix", "norm", 0.3}, /* measured 0.25 */
-{"float", "accurate", "axis_matrix", "orth", 0.8}, /* measured 0.671 */
-{"float", "accurate", "axis_matrix", "period", 5.7}, /* measured 5.38 */
+{"float", "accurate", "axis_matrix", "orth", 0.7}, /* measured 0.659 */
+{"float", "accurate", "axis_matrix", "period", 5.8}, /* measured 5.47 */
 {"float", "accurate", "axis_matrix", "reverse", 0}, /* measured 0 */
-{"float", "accurate", "axis_matrix", "scale", 0.6}, /* measured 0.5 */
-{"float", "accurate", "axis_matrix", "scale2k", 0}, /* measured 0 */
-{"float", "accurate", "axis_matrix", "vs-point", 1.1}, /* measured 1.01 */
+{"float", "accurate", "axis_matrix", "scale", 0.6}, /* measured 0.562 */
+{"float", "accurate", "axis_matrix", "scale2k", 0.1}, /* measured 8.67e-19 */
+{"float", "accurate", "axis_matrix", "vs-point", 1}, /* measured 0.893 */
 {"float", "accurate", "axis_matrix", "vs-unit", 0}, /* measured 0 */
 {"float", "accurate", "axis_point_unit", "comp", 0}, /* measured 0 */
 {"float", "accurate", "axis_point_unit", "norm", 0.6}, /* measured 0.499 */
 {"float", "accurate", "axis_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"float", "accurate", "axis_point", "comp", 0}, /* measured 0 */
-{"float", "accurate", "axis_point", "norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "axis_point", "norm", 0.6}, /* measured 0.5 */
 {"float", "accurate", "axis_point", "roundtrip", 1.1}, /* measured 1 */
 {"float", "exact", "axis_matrix_unit", "dir-share", 1.8}, /* measured 1.69 */
-{"float", "paper", "axis_matrix_unit", "comp", 65000000}, /* measured 6.15e+07 */
-{"float", "paper", "axis_matrix_unit", "compose", 3.2}, /* measured 2.99 */
-{"float", "paper", "axis_matrix_unit", "det", 6.5}, /* measured 6.17 */
-{"float", "paper", "axis_matrix_unit", "fixed", 3.6}, /* measured 3.39 */
-{"float", "paper", "axis_matrix_unit", "inverse", 4.4}, /* measured 4.14 */
-{"float", "paper", "axis_matrix_unit", "norm", 2.2}, /* measured 2.07 */
-{"float", "paper", "axis_matrix_unit", "orth", 4.4}, /* measured 4.14 */
-{"float", "paper", "axis_matrix_unit", "period", 5.3}, /* measured 5 */
+{"float", "fast", "axis_matrix_unit", "comp", 0}, /* measured 0 */
+{"float", "fast", "axis_matrix_unit", "compose", 0.8}, /* measured 0.708 */
+{"float", "fast", "axis_matrix_unit", "det", 0.8}, /* measured 0.685 */
+{"float", "fast", "axis_matrix_unit", "fixed", 1.2}, /* measured 1.08 */
+{"float", "fast", "axis_matrix_unit", "inverse", 0.7}, /* measured 0.666 */
+{"float", "fast", "axis_matrix_unit", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "axis_matrix_unit", "orth", 0.7}, /* measured 0.666 */
+{"float", "fast", "axis_matrix_unit", "period", 5.6}, /* measured 5.25 */
+{"float", "fast", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
+{"float", "fast", "axis_matrix_unit", "vs-point", 1.1}, /* measured 0.957 */
+{"float", "fast", "axis_matrix", "comp", 0}, /* measured 0 */
+{"float", "fast", "axis_matrix", "compose", 0.8}, /* measured 0.75 */
+{"float", "fast", "axis_matrix", "det", 0.9}, /* measured 0.789 */
+{"float", "fast", "axis_matrix", "fixed", 1.1}, /* measured 1.02 */
+{"float", "fast", "axis_matrix", "inverse", 0.7}, /* measured 0.659 */
+{"float", "fast", "axis_matrix", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "axis_matrix", "orth", 0.7}, /* measured 0.659 */
+{"float", "fast", "axis_matrix", "period", 5.7}, /* measured 5.38 */
+{"float", "fast", "axis_matrix", "reverse", 0}, /* measured 0 */
+{"float", "fast", "axis_matrix", "scale", 0.6}, /* measured 0.5 */
+{"float", "fast", "axis_matrix", "scale2k", 0.1}, /* measured 1.08e-19 */
+{"float", "fast", "axis_matrix", "vs-point", 1}, /* measured 0.893 */
+{"float", "fast", "axis_matrix", "vs-unit", 0}, /* measured 0 */
+{"float", "fast", "axis_point_unit", "comp", 0}, /* measured 0 */
+{"float", "fast", "axis_point_unit", "norm", 0.6}, /* measured 0.499 */
+{"float", "fast", "axis_point_unit", "roundtrip", 1.1}, /* measured 1 */
+{"float", "fast", "axis_point", "comp", 0}, /* measured 0 */
+{"float", "fast", "axis_point", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "axis_point", "roundtrip", 1.1}, /* measured 1 */
+{"float", "paper", "axis_matrix_unit", "comp", 68000000}, /* measured 6.47e+07 */
+{"float", "paper", "axis_matrix_unit", "compose", 2.6}, /* measured 2.42 */
+{"float", "paper", "axis_matrix_unit", "det", 6.4}, /* measured 6 */
+{"float", "paper", "axis_matrix_unit", "fixed", 4.2}, /* measured 3.95 */
+{"float", "paper", "axis_matrix_unit", "inverse", 4.2}, /* measured 4 */
+{"float", "paper", "axis_matrix_unit", "norm", 2.1}, /* measured 2 */
+{"float", "paper", "axis_matrix_unit", "orth", 4.2}, /* measured 4 */
+{"float", "paper", "axis_matrix_unit", "period", 5.6}, /* measured 5.25 */
 {"float", "paper", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
 {"float", "paper", "axis_matrix_unit", "vs-point", 4.4}, /* measured 4.18 */
-{"float", "paper", "axis_matrix", "comp", 230000000}, /* measured 2.18e+08 */
-{"float", "paper", "axis_matrix", "compose", 2}, /* measured 1.89 */
-{"float", "paper", "axis_matrix", "det", 2.8}, /* measured 2.58 */
-{"float", "paper", "axis_matrix", "fixed", 2.6}, /* measured 2.44 */
-{"float", "paper", "axis_matrix", "inverse", 2.6}, /* measured 2.44 */
+{"float", "paper", "axis_matrix", "comp", 650000000}, /* measured 6.11e+08 */
+{"float", "paper", "axis_matrix", "compose", 2.3}, /* measured 2.16 */
+{"float", "paper", "axis_matrix", "det", 3}, /* measured 2.81 */
+{"float", "paper", "axis_matrix", "fixed", 2.5}, /* measured 2.32 */
+{"float", "paper", "axis_matrix", "inverse", 2.7}, /* measured 2.5 */
 {"float", "paper", "axis_matrix", "norm", 1.4}, /* measured 1.25 */
-{"float", "paper", "axis_matrix", "orth", 2.6}, /* measured 2.44 */
-{"float", "paper", "axis_matrix", "period", 5.8}, /* measured 5.47 */
+{"float", "paper", "axis_matrix", "orth", 2.7}, /* measured 2.5 */
+{"float", "paper", "axis_matrix", "period", 5.8}, /* measured 5.44 */
 {"float", "paper", "axis_matrix", "reverse", 0}, /* measured 0 */
 {"float", "paper", "axis_matrix", "scale", 2.1}, /* measured 2 */
-{"float", "paper", "axis_matrix", "scale2k", 0.1}, /* measured 7.22e-08 */
-{"float", "paper", "axis_matrix", "vs-point", 3.1}, /* measured 2.89 */
+{"float", "paper", "axis_matrix", "scale2k", 0.1}, /* measured 3.17e-08 */
+{"float", "paper", "axis_matrix", "vs-point", 3.1}, /* measured 2.9 */
 {"float", "paper", "axis_matrix", "vs-unit", 2.1}, /* measured 2 */
-{"float", "paper", "axis_point_unit", "comp", 160000}, /* measured 1.46e+05 */
-{"float", "paper", "axis_point_unit", "norm", 4.2}, /* measured 4 */
-{"float", "paper", "axis_point_unit", "roundtrip", 8.4}, /* measured 8 */
-{"float", "paper", "axis_point", "comp", 26000}, /* measured 2.4e+04 */
+{"float", "paper", "axis_point_unit", "comp", 63000}, /* measured 5.99e+04 */
+{"float", "paper", "axis_point_unit", "norm", 5.2}, /* measured 4.9 */
+{"float", "paper", "axis_point_unit", "roundtrip", 9.5}, /* measured 9 */
+{"float", "paper", "axis_point", "comp", 2000000}, /* measured 1.81e+06 */
 {"float", "paper", "axis_point", "norm", 3.7}, /* measured 3.48 */
 {"float", "paper", "axis_point", "roundtrip", 6.4}, /* measured 6 */
-{"long double", "accurate", "axis_matrix_unit", "comp", 4.2}, /* measured 4 */
-{"long double", "accurate", "axis_matrix_unit", "compose", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "axis_matrix_unit", "det", 0.8}, /* measured 0.689 */
-{"long double", "accurate", "axis_matrix_unit", "fixed", 1.6}, /* measured 1.5 */
+{"long double", "accurate", "axis_matrix_unit", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "axis_matrix_unit", "compose", 0.6}, /* measured 0.562 */
+{"long double", "accurate", "axis_matrix_unit", "det", 0.8}, /* measured 0.69 */
+{"long double", "accurate", "axis_matrix_unit", "fixed", 1.1}, /* measured 1 */
 {"long double", "accurate", "axis_matrix_unit", "inverse", 1.1}, /* measured 1 */
-{"long double", "accurate", "axis_matrix_unit", "norm", 0.3}, /* measured 0.252 */
-{"long double", "accurate", "axis_matrix_unit", "orth", 0.7}, /* measured 0.658 */
-{"long double", "accurate", "axis_matrix_unit", "period", 5.2}, /* measured 4.88 */
+{"long double", "accurate", "axis_matrix_unit", "norm", 0.3}, /* measured 0.25 */
+{"long double", "accurate", "axis_matrix_unit", "orth", 0.7}, /* measured 0.646 */
+{"long double", "accurate", "axis_matrix_unit", "period", 5.1}, /* measured 4.83 */
 {"long double", "accurate", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
 {"long double", "accurate", "axis_matrix_unit", "vs-point", 1.1}, /* measured 1 */
-{"long double", "accurate", "axis_matrix", "comp", 5.3}, /* measured 5 */
-{"long double", "accurate", "axis_matrix", "compose", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "axis_matrix", "det", 0.8}, /* measured 0.712 */
+{"long double", "accurate", "axis_matrix", "comp", 11}, /* measured 10 */
+{"long double", "accurate", "axis_matrix", "compose", 0.7}, /* measured 0.625 */
+{"long double", "accurate", "axis_matrix", "det", 0.8}, /* measured 0.751 */
 {"long double", "accurate", "axis_matrix", "fixed", 1.1}, /* measured 1 */
 {"long double", "accurate", "axis_matrix", "inverse", 1.1}, /* measured 1 */
 {"long double", "accurate", "axis_matrix", "norm", 0.3}, /* measured 0.25 */
-{"long double", "accurate", "axis_matrix", "orth", 0.8}, /* measured 0.68 */
+{"long double", "accurate", "axis_matrix", "orth", 0.8}, /* measured 0.677 */
 {"long double", "accurate", "axis_matrix", "period", 5.2}, /* measured 4.88 */
 {"long double", "accurate", "axis_matrix", "reverse", 0}, /* measured 0 */
 {"long double", "accurate", "axis_matrix", "scale", 0.7}, /* measured 0.625 */
@@ -424,41 +620,70 @@
 {"long double", "accurate", "axis_matrix", "vs-point", 1.1}, /* measured 1 */
 {"long double", "accurate", "axis_matrix", "vs-unit", 0}, /* measured 0 */
 {"long double", "accurate", "axis_point_unit", "comp", 1.1}, /* measured 1 */
-{"long double", "accurate", "axis_point_unit", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "axis_point_unit", "norm", 0.6}, /* measured 0.504 */
 {"long double", "accurate", "axis_point_unit", "roundtrip", 1.1}, /* measured 1 */
-{"long double", "accurate", "axis_point", "comp", 63}, /* measured 60 */
+{"long double", "accurate", "axis_point", "comp", 11}, /* measured 10 */
 {"long double", "accurate", "axis_point", "norm", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "axis_point", "roundtrip", 1.1}, /* measured 1 */
-{"long double", "exact", "axis_matrix_unit", "dir-share", 2.7}, /* measured 2.5 */
-{"long double", "paper", "axis_matrix_unit", "comp", 5e+19}, /* measured 4.67e+19 */
-{"long double", "paper", "axis_matrix_unit", "compose", 2.1}, /* measured 2 */
-{"long double", "paper", "axis_matrix_unit", "det", 6.9}, /* measured 6.57 */
-{"long double", "paper", "axis_matrix_unit", "fixed", 3.2}, /* measured 3 */
+{"long double", "exact", "axis_matrix_unit", "dir-share", 2.1}, /* measured 2 */
+{"long double", "fast", "axis_matrix_unit", "comp", 1800}, /* measured 1.71e+03 */
+{"long double", "fast", "axis_matrix_unit", "compose", 4.5}, /* measured 4.25 */
+{"long double", "fast", "axis_matrix_unit", "det", 5.1}, /* measured 4.77 */
+{"long double", "fast", "axis_matrix_unit", "fixed", 2.1}, /* measured 2 */
+{"long double", "fast", "axis_matrix_unit", "inverse", 5.8}, /* measured 5.5 */
+{"long double", "fast", "axis_matrix_unit", "norm", 3}, /* measured 2.81 */
+{"long double", "fast", "axis_matrix_unit", "orth", 5.9}, /* measured 5.57 */
+{"long double", "fast", "axis_matrix_unit", "period", 5.3}, /* measured 5 */
+{"long double", "fast", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
+{"long double", "fast", "axis_matrix_unit", "vs-point", 3.2}, /* measured 3 */
+{"long double", "fast", "axis_matrix", "comp", 281}, /* measured 267 */
+{"long double", "fast", "axis_matrix", "compose", 4.2}, /* measured 4 */
+{"long double", "fast", "axis_matrix", "det", 5.1}, /* measured 4.79 */
+{"long double", "fast", "axis_matrix", "fixed", 2.1}, /* measured 2 */
+{"long double", "fast", "axis_matrix", "inverse", 5.3}, /* measured 5 */
+{"long double", "fast", "axis_matrix", "norm", 2.7}, /* measured 2.53 */
+{"long double", "fast", "axis_matrix", "orth", 5.2}, /* measured 4.91 */
+{"long double", "fast", "axis_matrix", "period", 5.3}, /* measured 5 */
+{"long double", "fast", "axis_matrix", "reverse", 0}, /* measured 0 */
+{"long double", "fast", "axis_matrix", "scale", 3.2}, /* measured 3 */
+{"long double", "fast", "axis_matrix", "scale2k", 0}, /* measured 0 */
+{"long double", "fast", "axis_matrix", "vs-point", 4.2}, /* measured 4 */
+{"long double", "fast", "axis_matrix", "vs-unit", 2.1}, /* measured 2 */
+{"long double", "fast", "axis_point_unit", "comp", 366}, /* measured 348 */
+{"long double", "fast", "axis_point_unit", "norm", 5.8}, /* measured 5.52 */
+{"long double", "fast", "axis_point_unit", "roundtrip", 11}, /* measured 10 */
+{"long double", "fast", "axis_point", "comp", 386}, /* measured 367 */
+{"long double", "fast", "axis_point", "norm", 7}, /* measured 6.58 */
+{"long double", "fast", "axis_point", "roundtrip", 11}, /* measured 10 */
+{"long double", "paper", "axis_matrix_unit", "comp", 9.1e+19}, /* measured 8.66e+19 */
+{"long double", "paper", "axis_matrix_unit", "compose", 2.7}, /* measured 2.5 */
+{"long double", "paper", "axis_matrix_unit", "det", 6.4}, /* measured 6 */
+{"long double", "paper", "axis_matrix_unit", "fixed", 4.2}, /* measured 4 */
 {"long double", "paper", "axis_matrix_unit", "inverse", 4.2}, /* measured 4 */
-{"long double", "paper", "axis_matrix_unit", "norm", 2.4}, /* measured 2.2 */
-{"long double", "paper", "axis_matrix_unit", "orth", 4.7}, /* measured 4.39 */
-{"long double", "paper", "axis_matrix_unit", "period", 5.2}, /* measured 4.88 */
+{"long double", "paper", "axis_matrix_unit", "norm", 2.3}, /* measured 2.16 */
+{"long double", "paper", "axis_matrix_unit", "orth", 4.6}, /* measured 4.32 */
+{"long double", "paper", "axis_matrix_unit", "period", 5.2}, /* measured 4.94 */
 {"long double", "paper", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
-{"long double", "paper", "axis_matrix_unit", "vs-point", 4.2}, /* measured 4 */
-{"long double", "paper", "axis_matrix", "comp", 2.1e+19}, /* measured 1.95e+19 */
-{"long double", "paper", "axis_matrix", "compose", 2.1}, /* measured 2 */
-{"long double", "paper", "axis_matrix", "det", 3.3}, /* measured 3.05 */
-{"long double", "paper", "axis_matrix", "fixed", 2.1}, /* measured 2 */
-{"long double", "paper", "axis_matrix", "inverse", 3.2}, /* measured 3 */
-{"long double", "paper", "axis_matrix", "norm", 1.5}, /* measured 1.35 */
-{"long double", "paper", "axis_matrix", "orth", 2.9}, /* measured 2.69 */
-{"long double", "paper", "axis_matrix", "period", 5.2}, /* measured 4.88 */
+{"long double", "paper", "axis_matrix_unit", "vs-point", 5.3}, /* measured 5 */
+{"long double", "paper", "axis_matrix", "comp", 1.8e+19}, /* measured 1.64e+19 */
+{"long double", "paper", "axis_matrix", "compose", 2.7}, /* measured 2.5 */
+{"long double", "paper", "axis_matrix", "det", 3}, /* measured 2.84 */
+{"long double", "paper", "axis_matrix", "fixed", 3.2}, /* measured 3 */
+{"long double", "paper", "axis_matrix", "inverse", 2.7}, /* measured 2.5 */
+{"long double", "paper", "axis_matrix", "norm", 1.4}, /* measured 1.31 */
+{"long double", "paper", "axis_matrix", "orth", 2.7}, /* measured 2.57 */
+{"long double", "paper", "axis_matrix", "period", 5}, /* measured 4.75 */
 {"long double", "paper", "axis_matrix", "reverse", 0}, /* measured 0 */
 {"long double", "paper", "axis_matrix", "scale", 2.1}, /* measured 2 */
 {"long double", "paper", "axis_matrix", "scale2k", 0}, /* measured 0 */
-{"long double", "paper", "axis_matrix", "vs-point", 3.2}, /* measured 3 */
+{"long double", "paper", "axis_matrix", "vs-point", 4.2}, /* measured 4 */
 {"long double", "paper", "axis_matrix", "vs-unit", 2.1}, /* measured 2 */
-{"long double", "paper", "axis_point_unit", "comp", 7200000}, /* measured 6.78e+06 */
-{"long double", "paper", "axis_point_unit", "norm", 5.8}, /* measured 5.52 */
+{"long double", "paper", "axis_point_unit", "comp", 6100000}, /* measured 5.79e+06 */
+{"long double", "paper", "axis_point_unit", "norm", 6}, /* measured 5.62 */
 {"long double", "paper", "axis_point_unit", "roundtrip", 11}, /* measured 10 */
-{"long double", "paper", "axis_point", "comp", 930000}, /* measured 8.79e+05 */
+{"long double", "paper", "axis_point", "comp", 2500000}, /* measured 2.37e+06 */
 {"long double", "paper", "axis_point", "norm", 5.8}, /* measured 5.48 */
-{"long double", "paper", "axis_point", "roundtrip", 6.4}, /* measured 6 */
+{"long double", "paper", "axis_point", "roundtrip", 8.4}, /* measured 8 */
 {"double", "accurate", "rx", "comp", 1.1}, /* measured 1 */
 {"double", "accurate", "rx", "det", 0.7}, /* measured 0.649 */
 {"double", "accurate", "rx", "inverse", 0.7}, /* measured 0.649 */
@@ -495,6 +720,31 @@
 {"double", "accurate", "zyx", "norm", 1}, /* measured 0.878 */
 {"double", "accurate", "zyx", "orth", 1.9}, /* measured 1.8 */
 {"double", "accurate", "zyx", "vs-product", 0.7}, /* measured 0.619 */
+{"double", "fast", "rx", "comp", 1.1}, /* measured 1 */
+{"double", "fast", "rx", "det", 0.7}, /* measured 0.649 */
+{"double", "fast", "rx", "inverse", 0.7}, /* measured 0.649 */
+{"double", "fast", "rx", "norm", 0.3}, /* measured 0.25 */
+{"double", "fast", "rx", "orth", 0.7}, /* measured 0.649 */
+{"double", "fast", "ry", "comp", 1.1}, /* measured 1 */
+{"double", "fast", "ry", "det", 0.8}, /* measured 0.674 */
+{"double", "fast", "ry", "inverse", 0.8}, /* measured 0.674 */
+{"double", "fast", "ry", "norm", 0.3}, /* measured 0.25 */
+{"double", "fast", "ry", "orth", 0.8}, /* measured 0.674 */
+{"double", "fast", "rz", "comp", 1.1}, /* measured 1 */
+{"double", "fast", "rz", "det", 0.7}, /* measured 0.662 */
+{"double", "fast", "rz", "inverse", 0.7}, /* measured 0.662 */
+{"double", "fast", "rz", "norm", 0.3}, /* measured 0.25 */
+{"double", "fast", "rz", "orth", 0.7}, /* measured 0.662 */
+{"double", "fast", "xyz", "comp", 63}, /* measured 60 */
+{"double", "fast", "xyz", "det", 1.8}, /* measured 1.7 */
+{"double", "fast", "xyz", "norm", 1}, /* measured 0.93 */
+{"double", "fast", "xyz", "orth", 1.9}, /* measured 1.78 */
+{"double", "fast", "xyz", "vs-product", 0.7}, /* measured 0.587 */
+{"double", "fast", "zyx", "comp", 62}, /* measured 59 */
+{"double", "fast", "zyx", "det", 1.9}, /* measured 1.73 */
+{"double", "fast", "zyx", "norm", 1}, /* measured 0.878 */
+{"double", "fast", "zyx", "orth", 1.9}, /* measured 1.8 */
+{"double", "fast", "zyx", "vs-product", 0.7}, /* measured 0.619 */
 {"double", "paper", "rx", "comp", 1.1}, /* measured 1 */
 {"double", "paper", "rx", "det", 0.7}, /* measured 0.649 */
 {"double", "paper", "rx", "inverse", 0.7}, /* measured 0.649 */
@@ -556,6 +806,31 @@
 {"float", "accurate", "zyx", "norm", 0.3}, /* measured 0.25 */
 {"float", "accurate", "zyx", "orth", 0.8}, /* measured 0.689 */
 {"float", "accurate", "zyx", "vs-product", 0.7}, /* measured 0.633 */
+{"float", "fast", "rx", "comp", 0}, /* measured 0 */
+{"float", "fast", "rx", "det", 0.7}, /* measured 0.632 */
+{"float", "fast", "rx", "inverse", 0.7}, /* measured 0.632 */
+{"float", "fast", "rx", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "rx", "orth", 0.7}, /* measured 0.632 */
+{"float", "fast", "ry", "comp", 0}, /* measured 0 */
+{"float", "fast", "ry", "det", 0.7}, /* measured 0.628 */
+{"float", "fast", "ry", "inverse", 0.7}, /* measured 0.628 */
+{"float", "fast", "ry", "norm", 0.3}, /* measured 0.249 */
+{"float", "fast", "ry", "orth", 0.7}, /* measured 0.628 */
+{"float", "fast", "rz", "comp", 0}, /* measured 0 */
+{"float", "fast", "rz", "det", 0.8}, /* measured 0.685 */
+{"float", "fast", "rz", "inverse", 0.8}, /* measured 0.685 */
+{"float", "fast", "rz", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "rz", "orth", 0.8}, /* measured 0.685 */
+{"float", "fast", "xyz", "comp", 0}, /* measured 0 */
+{"float", "fast", "xyz", "det", 0.8}, /* measured 0.711 */
+{"float", "fast", "xyz", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "xyz", "orth", 0.8}, /* measured 0.706 */
+{"float", "fast", "xyz", "vs-product", 0.7}, /* measured 0.647 */
+{"float", "fast", "zyx", "comp", 0}, /* measured 0 */
+{"float", "fast", "zyx", "det", 0.8}, /* measured 0.689 */
+{"float", "fast", "zyx", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "zyx", "orth", 0.8}, /* measured 0.689 */
+{"float", "fast", "zyx", "vs-product", 0.7}, /* measured 0.633 */
 {"float", "paper", "rx", "comp", 1.1}, /* measured 1 */
 {"float", "paper", "rx", "det", 0.7}, /* measured 0.649 */
 {"float", "paper", "rx", "inverse", 0.7}, /* measured 0.649 */
@@ -617,6 +892,31 @@
 {"long double", "accurate", "zyx", "norm", 1.1}, /* measured 1 */
 {"long double", "accurate", "zyx", "orth", 1.9}, /* measured 1.72 */
 {"long double", "accurate", "zyx", "vs-product", 0.6}, /* measured 0.5 */
+{"long double", "fast", "rx", "comp", 1.1}, /* measured 1 */
+{"long double", "fast", "rx", "det", 0.7}, /* measured 0.663 */
+{"long double", "fast", "rx", "inverse", 1.1}, /* measured 1 */
+{"long double", "fast", "rx", "norm", 0.6}, /* measured 0.5 */
+{"long double", "fast", "rx", "orth", 0.7}, /* measured 0.663 */
+{"long double", "fast", "ry", "comp", 1.1}, /* measured 1 */
+{"long double", "fast", "ry", "det", 0.8}, /* measured 0.686 */
+{"long double", "fast", "ry", "inverse", 1.1}, /* measured 1 */
+{"long double", "fast", "ry", "norm", 0.6}, /* measured 0.5 */
+{"long double", "fast", "ry", "orth", 0.8}, /* measured 0.686 */
+{"long double", "fast", "rz", "comp", 1.1}, /* measured 1 */
+{"long double", "fast", "rz", "det", 0.8}, /* measured 0.669 */
+{"long double", "fast", "rz", "inverse", 1.1}, /* measured 1 */
+{"long double", "fast", "rz", "norm", 0.6}, /* measured 0.5 */
+{"long double", "fast", "rz", "orth", 0.8}, /* measured 0.669 */
+{"long double", "fast", "xyz", "comp", 29}, /* measured 27 */
+{"long double", "fast", "xyz", "det", 1.7}, /* measured 1.59 */
+{"long double", "fast", "xyz", "norm", 1.1}, /* measured 1 */
+{"long double", "fast", "xyz", "orth", 2}, /* measured 1.87 */
+{"long double", "fast", "xyz", "vs-product", 0.6}, /* measured 0.5 */
+{"long double", "fast", "zyx", "comp", 331}, /* measured 315 */
+{"long double", "fast", "zyx", "det", 1.8}, /* measured 1.62 */
+{"long double", "fast", "zyx", "norm", 1.1}, /* measured 1 */
+{"long double", "fast", "zyx", "orth", 1.9}, /* measured 1.72 */
+{"long double", "fast", "zyx", "vs-product", 0.6}, /* measured 0.5 */
 {"long double", "paper", "rx", "comp", 1.1}, /* measured 1 */
 {"long double", "paper", "rx", "det", 0.7}, /* measured 0.663 */
 {"long double", "paper", "rx", "inverse", 1.1}, /* measured 1 */
@@ -644,49 +944,73 @@
 {"long double", "paper", "zyx", "vs-product", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix", "norm-subnormal", 0.6}, /* measured 0.55 */
 {"double", "paper", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
+{"double", "fast", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "accurate", "line_matrix_unit", "norm-subnormal", 0.6}, /* measured 0.55 */
 {"double", "paper", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
+{"double", "fast", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.24 */
 {"double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "paper", "line_point", "norm-subnormal", 2.7}, /* measured 2.51 */
+{"double", "fast", "line_point", "norm-subnormal", 3}, /* measured 2.81 */
 {"double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "paper", "line_point_unit", "norm-subnormal", 2.7}, /* measured 2.51 */
+{"double", "fast", "line_point_unit", "norm-subnormal", 3}, /* measured 2.81 */
 {"double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"double", "paper", "axis_matrix", "norm-subnormal", 1}, /* measured 0.936 */
+{"double", "fast", "axis_matrix", "norm-subnormal", 2.1}, /* measured 1.96 */
 {"double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"double", "paper", "axis_matrix_unit", "norm-subnormal", 1}, /* measured 0.927 */
+{"double", "fast", "axis_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.24 */
 {"double", "accurate", "axis_point", "norm-subnormal", 1.1}, /* measured 0.989 */
 {"double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.04 */
+{"double", "fast", "axis_point", "norm-subnormal", 5.3}, /* measured 5.03 */
 {"double", "accurate", "axis_point_unit", "norm-subnormal", 1.1}, /* measured 0.989 */
 {"double", "paper", "axis_point_unit", "norm-subnormal", 2.2}, /* measured 2.04 */
+{"double", "fast", "axis_point_unit", "norm-subnormal", 3.1}, /* measured 2.92 */
 {"float", "accurate", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "paper", "line_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
+{"float", "fast", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "line_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "paper", "line_matrix_unit", "norm-subnormal", 0.9}, /* measured 0.769 */
+{"float", "fast", "line_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "line_point", "norm-subnormal", 0}, /* measured 0 */
 {"float", "paper", "line_point", "norm-subnormal", 0}, /* measured 0 */
+{"float", "fast", "line_point", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "line_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "paper", "line_point_unit", "norm-subnormal", 0}, /* measured 0 */
+{"float", "fast", "line_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "paper", "axis_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
+{"float", "fast", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "paper", "axis_matrix_unit", "norm-subnormal", 0.9}, /* measured 0.769 */
+{"float", "fast", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "axis_point", "norm-subnormal", 0}, /* measured 0 */
 {"float", "paper", "axis_point", "norm-subnormal", 0}, /* measured 0 */
+{"float", "fast", "axis_point", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "paper", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
+{"float", "fast", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix", "norm-subnormal", 0.5}, /* measured 0.473 */
 {"long double", "paper", "line_matrix", "norm-subnormal", 2.7}, /* measured 2.54 */
+{"long double", "fast", "line_matrix", "norm-subnormal", 2.8}, /* measured 2.63 */
 {"long double", "accurate", "line_matrix_unit", "norm-subnormal", 0.5}, /* measured 0.473 */
 {"long double", "paper", "line_matrix_unit", "norm-subnormal", 3.3}, /* measured 3.14 */
+{"long double", "fast", "line_matrix_unit", "norm-subnormal", 2.2}, /* measured 2.09 */
 {"long double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.481 */
 {"long double", "paper", "line_point", "norm-subnormal", 2.5}, /* measured 2.36 */
+{"long double", "fast", "line_point", "norm-subnormal", 5}, /* measured 4.68 */
 {"long double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
 {"long double", "paper", "line_point_unit", "norm-subnormal", 3.4}, /* measured 3.18 */
+{"long double", "fast", "line_point_unit", "norm-subnormal", 2.9}, /* measured 2.75 */
 {"long double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.255 */
 {"long double", "paper", "axis_matrix", "norm-subnormal", 1.1}, /* measured 0.969 */
+{"long double", "fast", "axis_matrix", "norm-subnormal", 2.4}, /* measured 2.23 */
 {"long double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.255 */
 {"long double", "paper", "axis_matrix_unit", "norm-subnormal", 1.7}, /* measured 1.61 */
+{"long double", "fast", "axis_matrix_unit", "norm-subnormal", 2.2}, /* measured 2.09 */
 {"long double", "accurate", "axis_point", "norm-subnormal", 0.6}, /* measured 0.484 */
 {"long double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.03 */
+{"long double", "fast", "axis_point", "norm-subnormal", 4.4}, /* measured 4.19 */
 {"long double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.48 */
 {"long double", "paper", "axis_point_unit", "norm-subnormal", 3.4}, /* measured 3.21 */
+{"long double", "fast", "axis_point_unit", "norm-subnormal", 4.6}, /* measured 4.3 */

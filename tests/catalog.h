@@ -18,43 +18,61 @@
 #define AXISROT_CATALOG(X) \
 	X(line_matrix, accurate, axisrot_line_matrix, M4_LDA, int, general) \
 	X(line_matrix, paper, axisrot_paper_line_matrix, M4_LDA, int, general) \
+	X(line_matrix, fast, axisrot_fast_line_matrix, M4_LDA, int, general) \
 	X(line_matrix_unit, accurate, axisrot_line_matrix_unit, M4_LDA, void, unit) \
 	X(line_matrix_unit, paper, axisrot_paper_line_matrix_unit, M4_LDA, void, unit) \
+	X(line_matrix_unit, fast, axisrot_fast_line_matrix_unit, M4_LDA, void, unit) \
 	X(line_point, accurate, axisrot_line_point, P3_XLDA, int, general) \
 	X(line_point, paper, axisrot_paper_line_point, P3_XLDA, int, general) \
+	X(line_point, fast, axisrot_fast_line_point, P3_XLDA, int, general) \
 	X(line_point_unit, accurate, axisrot_line_point_unit, P3_XLDA, void, unit) \
 	X(line_point_unit, paper, axisrot_paper_line_point_unit, P3_XLDA, void, unit) \
+	X(line_point_unit, fast, axisrot_fast_line_point_unit, P3_XLDA, void, unit) \
 	X(axis_matrix, accurate, axisrot_axis_matrix, M3_DA, int, general) \
 	X(axis_matrix, paper, axisrot_paper_axis_matrix, M3_DA, int, general) \
+	X(axis_matrix, fast, axisrot_fast_axis_matrix, M3_DA, int, general) \
 	X(axis_matrix_unit, accurate, axisrot_axis_matrix_unit, M3_DA, void, unit) \
 	X(axis_matrix_unit, paper, axisrot_paper_axis_matrix_unit, M3_DA, void, unit) \
+	X(axis_matrix_unit, fast, axisrot_fast_axis_matrix_unit, M3_DA, void, unit) \
 	X(axis_point, accurate, axisrot_axis_point, P3_XDA, int, general) \
 	X(axis_point, paper, axisrot_paper_axis_point, P3_XDA, int, general) \
+	X(axis_point, fast, axisrot_fast_axis_point, P3_XDA, int, general) \
 	X(axis_point_unit, accurate, axisrot_axis_point_unit, P3_XDA, void, unit) \
 	X(axis_point_unit, paper, axisrot_paper_axis_point_unit, P3_XDA, void, unit) \
+	X(axis_point_unit, fast, axisrot_fast_axis_point_unit, P3_XDA, void, unit) \
 	X(two_point_matrix, accurate, axisrot_two_point_matrix, M4_LQA, int, general) \
 	X(two_point_matrix, paper, axisrot_paper_two_point_matrix, M4_LQA, int, general) \
+	X(two_point_matrix, fast, axisrot_fast_two_point_matrix, M4_LQA, int, general) \
 	X(rx, accurate, axisrot_rx, M4_A, void, none) \
 	X(rx, paper, axisrot_paper_rx, M4_A, void, none) \
+	X(rx, fast, axisrot_fast_rx, M4_A, void, none) \
 	X(ry, accurate, axisrot_ry, M4_A, void, none) \
 	X(ry, paper, axisrot_paper_ry, M4_A, void, none) \
+	X(ry, fast, axisrot_fast_ry, M4_A, void, none) \
 	X(rz, accurate, axisrot_rz, M4_A, void, none) \
 	X(rz, paper, axisrot_paper_rz, M4_A, void, none) \
+	X(rz, fast, axisrot_fast_rz, M4_A, void, none) \
 	X(xyz, accurate, axisrot_xyz, M4_AAA, void, none) \
 	X(xyz, paper, axisrot_paper_xyz, M4_AAA, void, none) \
+	X(xyz, fast, axisrot_fast_xyz, M4_AAA, void, none) \
 	X(zyx, accurate, axisrot_zyx, M4_AAA, void, none) \
 	X(zyx, paper, axisrot_paper_zyx, M4_AAA, void, none) \
+	X(zyx, fast, axisrot_fast_zyx, M4_AAA, void, none) \
 	X(t_p1, accurate, axisrot_t_p1, M4_L, void, none) \
 	X(t_xz, accurate, axisrot_t_xz, M4_D, int, none) \
 	X(t_z, accurate, axisrot_t_z, M4_D, int, none) \
 	X(line_points, accurate, axisrot_line_points, AOS_LDA, int, general) \
 	X(line_points, paper, axisrot_paper_line_points, AOS_LDA, int, general) \
+	X(line_points, fast, axisrot_fast_line_points, AOS_LDA, int, general) \
 	X(line_points_unit, accurate, axisrot_line_points_unit, AOS_LDA, void, unit) \
 	X(line_points_unit, paper, axisrot_paper_line_points_unit, AOS_LDA, void, unit) \
+	X(line_points_unit, fast, axisrot_fast_line_points_unit, AOS_LDA, void, unit) \
 	X(line_points_soa, accurate, axisrot_line_points_soa, SOA_LDA, int, general) \
 	X(line_points_soa, paper, axisrot_paper_line_points_soa, SOA_LDA, int, general) \
+	X(line_points_soa, fast, axisrot_fast_line_points_soa, SOA_LDA, int, general) \
 	X(line_points_soa_unit, accurate, axisrot_line_points_soa_unit, SOA_LDA, void, unit) \
 	X(line_points_soa_unit, paper, axisrot_paper_line_points_soa_unit, SOA_LDA, void, unit) \
+	X(line_points_soa_unit, fast, axisrot_fast_line_points_soa_unit, SOA_LDA, void, unit) \
 	/* end */
 
 #endif

@@ -29,7 +29,7 @@ typedef struct {
 #define API_FIELD_M4_LQA API_SKIP
 #define API_FIELD_AOS_LDA API_SKIP
 #define API_FIELD_SOA_LDA API_SKIP
-static const SFX(elem_api_t) SFX(elem_apis)[2] = {API_STYLES, AXISROT_CATALOG(API_ENTRY)};
+static const SFX(elem_api_t) SFX(elem_apis)[API_NSTYLES] = {API_STYLES, AXISROT_CATALOG(API_ENTRY)};
 #undef API_FIELD_M4_A
 #undef API_FIELD_M4_AAA
 #undef API_FIELD_M4_L
@@ -134,7 +134,7 @@ static void SFX(elementary_sample)(int iter)
 			TNAME, (long double)angle[0], (long double)angle[1], (long double)angle[2],
 			(long double)u, (long double)v, (long double)w, (long double)a, (long double)b,
 			(long double)c);
-	for (int s = 0; s < 2; s++)
+	for (int s = 0; s < API_NSTYLES; s++)
 		SFX(elementary_checks)(&SFX(elem_apis)[s], angle);
 	if (u != 0 || v != 0)
 		SFX(step_checks)(u, v, w, a, b, c);

@@ -31,7 +31,7 @@ typedef struct {
 #define API_FIELD_M4_AAA API_SKIP
 #define API_FIELD_M4_L API_SKIP
 #define API_FIELD_M4_D API_SKIP
-static const SFX(line_api_t) SFX(line_apis)[2] = {API_STYLES, AXISROT_CATALOG(API_ENTRY)};
+static const SFX(line_api_t) SFX(line_apis)[API_NSTYLES] = {API_STYLES, AXISROT_CATALOG(API_ENTRY)};
 #undef API_FIELD_M4_LDA
 #undef API_FIELD_P3_XLDA
 #undef API_FIELD_M4_LQA
@@ -132,7 +132,7 @@ static void SFX(line_matrix_checks)(const SFX(line_api_t) *api, const SFX(line_i
 		int k = rnd_int(-K2, K2);
 		int s = api->line_matrix(t, in->a, in->b, in->c, (T)ldexpl(in->u, k), (T)ldexpl(in->v, k),
 				    (T)ldexpl(in->w, k), in->theta);
-		if (api == &SFX(line_apis)[0])
+		if (!API_HAS_RANGE(api))
 			ck_assert_int_eq(s, AXISROT_OK);
 		else
 			ck_assert(s == AXISROT_OK || s == AXISROT_ERANGE);   /* paper: L out of range */
@@ -233,7 +233,7 @@ static int SFX(call_point)(const SFX(line_api_t) *api, int unit, T out[3], T x, 
 		api->line_point_unit(out, x, y, z, in->a, in->b, in->c, in->u, in->v, in->w, theta);
 	else
 		s = api->line_point(out, x, y, z, in->a, in->b, in->c, in->u, in->v, in->w, theta);
-	if (range_ok && api != &SFX(line_apis)[0] && s == AXISROT_ERANGE)
+	if (range_ok && API_HAS_RANGE(api) && s == AXISROT_ERANGE)
 		return s;
 	ck_assert_int_eq(s, AXISROT_OK);
 	return s;
@@ -429,7 +429,7 @@ static void SFX(line_sample)(int iter)
 		measure(metric(TNAME, "accurate", "line_matrix_unit", "float-unit"),
 			SFX(mat_dist_tail)(M, ce, ct, 4, SFX(p1_of)(&cu)));
 	}
-	for (int s = 0; s < 2; s++) {
+	for (int s = 0; s < API_NSTYLES; s++) {
 		SFX(line_matrix_checks)(&SFX(line_apis)[s], &in, re, rt, rr);
 		SFX(line_unit_checks)(&SFX(line_apis)[s], &un, ue, ut, ur);
 		SFX(line_point_checks)(&SFX(line_apis)[s], &in, 0);

@@ -3,7 +3,8 @@
    below 2 in magnitude, a zero direction now and then).  Built by
    t-regen.sh with GENERATED (the file), PREFIX, STATUS_PREFIX, TYPE_ID (0
    double, 1 float, 2 long double),
-   COLMAJOR, ROWVEC, PAPER, FORM (0 every function, 1 general, 2 unit), FMA,
+   COLMAJOR, ROWVEC, STYLE (0 accurate, 1 paper, 2 fast, 3 all
+   three), FORM (0 every function, 1 general, 2 unit), FMA,
    SAMPLES (200 unless defined) and EXTREME (inputs of every exponent, half
    the time).
    Without FMA each entry must equal the library's bit for bit, stored
@@ -116,15 +117,32 @@ static void pad3(T out[4][4], T in[3][3])
 }
 
 /* Every function the file emits, from the catalog (tests/catalog.h): those
-   of the style (PAPER) and the form (FORM) the options selected, each
+   of the style (STYLE) and the form (FORM) the options selected, each
    called with the sample's inputs by its signature's macro below, and
    compared with the library's. */
-#if PAPER
+#if STYLE == 1 || STYLE == 3
 #define IN_STYLE_paper(x) x
-#define IN_STYLE_accurate(x)
 #else
 #define IN_STYLE_paper(x)
+#endif
+#if STYLE == 2 || STYLE == 3
+#define IN_STYLE_fast(x) x
+#else
+#define IN_STYLE_fast(x)
+#endif
+#if STYLE == 0 || STYLE == 3
 #define IN_STYLE_accurate(x) x
+#else
+#define IN_STYLE_accurate(x)
+#endif
+/* STYLE 3: every style, emitted together, so named with their infixes */
+#define INFIX_accurate
+#if STYLE == 3
+#define INFIX_paper paper_
+#define INFIX_fast fast_
+#else
+#define INFIX_paper
+#define INFIX_fast
 #endif
 #if FORM == 0
 #define IN_FORM_none(x) x
@@ -230,7 +248,9 @@ static void pad3(T out[4][4], T in[3][3])
 			compare_point(#name, sg, sl, gs, ls);                                       \
 		}                                                                                   \
 	}
-#define CHECK(name, style, sym, sig, ret, form) IN_STYLE_##style(IN_FORM_##form(CHECK_##sig(name, sym, ret, form)))
+#define CHECK_NAMED(sig, name, sym, ret, form) CHECK_##sig(name, sym, ret, form)
+#define CHECK(name, style, sym, sig, ret, form) \
+	IN_STYLE_##style(IN_FORM_##form(CHECK_NAMED(sig, CAT(INFIX_##style, name), sym, ret, form)))
 
 static void sample(int zero_direction)
 {

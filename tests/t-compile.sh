@@ -19,8 +19,9 @@ strict="-Wall -Wextra -pedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble
 sets="plain||
 paper|--style paper|
 both|--style accurate --style paper|
+fast|--style fast|
 header|--header-only|
-header-both-col-row|--header-only --style accurate --style paper --layout column-major --vectors row|
+header-both-col-row|--header-only --style accurate --style paper --style fast --layout column-major --vectors row|
 fma|--fma|
 plain-fma|--plain --fma|
 unit-header|--form unit --header-only|

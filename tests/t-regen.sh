@@ -33,15 +33,18 @@ run() {   # name, emit options, harness defines
 
 for type in double float long-double; do
 	case $type in double) id=0;; float) id=1;; long-double) id=2;; esac
-	for style in accurate paper; do
+	for style in accurate paper fast; do
 		for form in general unit; do
 			for layout in row-major column-major; do
 				for vectors in column row; do
+					# the conventions are the styles' own code: fast in
+					# the article's alone
+					[ $style = fast ] && { [ $layout = row-major ] && [ $vectors = column ] || continue; }
 					for header in 0 1; do
 						name=$type-$style-$form-$layout-$vectors-$header
 						opts="--type $type --style $style --form $form --layout $layout --vectors $vectors --prefix gen_"
 						[ $header = 1 ] && opts="$opts --header-only"
-						defs="-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=$id -DCOLMAJOR=$([ $layout = column-major ] && echo 1 || echo 0) -DROWVEC=$([ $vectors = row ] && echo 1 || echo 0) -DPAPER=$([ $style = paper ] && echo 1 || echo 0) -DFORM=$([ $form = general ] && echo 1 || echo 2) -DFMA=0"
+						defs="-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=$id -DCOLMAJOR=$([ $layout = column-major ] && echo 1 || echo 0) -DROWVEC=$([ $vectors = row ] && echo 1 || echo 0) -DSTYLE=$(case $style in accurate) echo 0;; paper) echo 1;; fast) echo 2;; esac) -DFORM=$([ $form = general ] && echo 1 || echo 2) -DFMA=0"
 						run "$name" "$opts" "$defs" $([ $header = 1 ] && echo h || echo c)
 					done
 				done
@@ -50,14 +53,14 @@ for type in double float long-double; do
 	done
 	# every function, accurate, with fma()
 	run "$type-fma" "--type $type --fma --header-only --prefix gen_" \
-		"-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=$id -DCOLMAJOR=0 -DROWVEC=0 -DPAPER=0 -DFORM=0 -DFMA=1" h
+		"-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=$id -DCOLMAJOR=0 -DROWVEC=0 -DSTYLE=0 -DFORM=0 -DFMA=1" h
 done
 # the library's double-word functions, built with target clones and
 # hardware fma, against the same code compiled portably (Dekker's exact
 # products, no clones), on many more inputs: a compiler that miscompiles
 # one of them shows here
 run double-differential "--type double --header-only --prefix gen_" \
-	"-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=0 -DCOLMAJOR=0 -DROWVEC=0 -DPAPER=0 -DFORM=0 -DFMA=0 -DSAMPLES=100000" h
+	"-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=0 -DCOLMAJOR=0 -DROWVEC=0 -DSTYLE=0 -DFORM=0 -DFMA=0 -DSAMPLES=100000" h
 # the same, on inputs of every exponent (subnormal directions and
 # positions, the largest theta), the portable code at -O2 -march=x86-64 and
 # at -O0: the same bits as the library's clones
@@ -65,9 +68,9 @@ for build in "-O2 -march=x86-64" "-O0"; do
 	for t in "double 0" "float 1" "long-double 2"; do
 		set -- $t
 		name=$1-extreme-$(echo "$build" | tr -dc 'a-zA-Z0-9')
-		"$gen" c --type $1 --style accurate --style paper --header-only --prefix gen_ -o "$dir/$name.h" gen/murray.txt \
+		"$gen" c --type $1 --style accurate --style paper --style fast --header-only --prefix gen_ -o "$dir/$name.h" gen/murray.txt \
 			&& cc -std=c99 $warn $build -Isrc -Itests -I"$dir" -DGENERATED="\"$name.h\"" -DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ \
-				-DTYPE_ID=$2 -DCOLMAJOR=0 -DROWVEC=0 -DPAPER=0 -DFORM=0 -DFMA=0 -DEXTREME=1 -DSAMPLES=20000 \
+				-DTYPE_ID=$2 -DCOLMAJOR=0 -DROWVEC=0 -DSTYLE=3 -DFORM=0 -DFMA=0 -DEXTREME=1 -DSAMPLES=20000 \
 				tests/regen-harness.c "$lib" -lm -o "$dir/$name" \
 			&& "$dir/$name" > "$dir/$name.log" && pass=$((pass + 1)) \
 			|| { echo "t-regen: FAIL: $name: $(tail -3 "$dir/$name.log")"; fail=$((fail + 1)); }
