@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # axisrot -- rotation about an arbitrary axis or line, after G. Murray.
 #
 #   make              set up, build the generator, regenerate and prove the
@@ -14,9 +15,15 @@
 CC ?= cc
 CFLAGS ?= -O2 -g
 PREFIX ?= /usr/local
+BINDIR ?= $(PREFIX)/bin
 LIBDIR ?= $(PREFIX)/lib
 INCLUDEDIR ?= $(PREFIX)/include
 PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
+CMAKEDIR ?= $(LIBDIR)/cmake/axisrot
+DATADIR ?= $(PREFIX)/share/axisrot
+MANDIR ?= $(PREFIX)/share/man
+# the version, in one place: gen/version.h
+VERSION := $(shell sed -n 's/^\#define AXISROT_VERSION_STRING "\(.*\)"/\1/p' gen/version.h)
 VALGRIND ?= valgrind
 
 WARN = -std=c11 -Wall -Wextra -pedantic -Werror=implicit-function-declaration
@@ -24,7 +31,7 @@ WARN = -std=c11 -Wall -Wextra -pedantic -Werror=implicit-function-declaration
 DEPFLAGS = -MMD -MP
 COMPILE = $(CC) $(WARN) $(DEPFLAGS) $(CPPFLAGS) $(CFLAGS)
 DEB_PACKAGES = libgmp-dev libmpfr-dev check pkg-config valgrind libcglm-dev libeigen3-dev libglm-dev \
-	libsleef-dev g++
+	libsleef-dev g++ cmake mandoc
 PKGS = gmp mpfr check
 B = build
 
@@ -53,7 +60,7 @@ MEASURED = t-line t-axis t-elementary
 # keep the objects of the tests, the audit and the benchmark
 .SECONDARY:
 
-.PHONY: all deps regen check-regen verify test check check-sanitize check-parallel check-compile install \
+.PHONY: all deps regen check-regen verify test check check-sanitize check-parallel check-compile install dist distcheck \
 	uninstall clean measure bounds testing-doc docs bench audit
 
 all: $(B)/axisrot-gen $(B)/regen.stamp $(B)/verify.log $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
@@ -115,7 +122,7 @@ $(B)/libaxisrot.so: $(LIB_OBJ)
 	$(CC) $(CFLAGS) -shared -Wl,-soname,libaxisrot.so.0 $(LDFLAGS) $^ -o $@ -lm
 
 $(B)/axisrot.pc: axisrot.pc.in Makefile | $(B)
-	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|' $< > $@
+	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|; s|@VERSION@|$(VERSION)|' $< > $@
 
 # ---- tests
 TEST_CFLAGS = $(WARN) $(DEPFLAGS) $(CPPFLAGS) $(CFLAGS) -Isrc -Itests $$(pkg-config --cflags $(PKGS))
@@ -234,6 +241,7 @@ check: all test $(B)/axisrot-bench $(B)/axisrot-audit
 	tests/t-regen.sh $(B)/axisrot-gen $(B)/libaxisrot.a
 	$(B)/axisrot-bench --quick > /dev/null
 	tests/t-audit.sh $(B)/axisrot-audit
+	tests/t-install.sh
 	$(B)/axisrot-audit $(AUDIT_QUICK) --bounds tests/bounds.h
 	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
 	    "c --header-only --only line_matrix,rx --only t_z --type double,long-double $(DATA)" \
@@ -281,19 +289,58 @@ check-parallel:
 	@rm -rf $(B)/parallel
 
 # ---- installation
-install: $(B)/libaxisrot.a $(B)/libaxisrot.so
-	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(PKGCONFIGDIR)
+# Everything make install writes, relative to $(DESTDIR): make uninstall
+# removes exactly these (and the directories it created, if empty).
+INSTALLED = $(BINDIR)/axisrot-gen $(BINDIR)/axisrot-audit \
+	$(INCLUDEDIR)/axisrot.h $(LIBDIR)/libaxisrot.a $(LIBDIR)/libaxisrot.so.0 $(LIBDIR)/libaxisrot.so \
+	$(PKGCONFIGDIR)/axisrot.pc $(CMAKEDIR)/axisrotConfig.cmake $(CMAKEDIR)/axisrotConfigVersion.cmake \
+	$(DATADIR)/murray.txt $(DATADIR)/published.txt \
+	$(MANDIR)/man1/axisrot-gen.1 $(MANDIR)/man1/axisrot-audit.1 $(MANDIR)/man3/axisrot.3
+# the CMake files find the prefix from their own place: CMAKEDIR relative
+# to PREFIX, and LIBDIR and INCLUDEDIR relative to it
+rel = $(patsubst $(PREFIX)/%,%,$(1))
+install: $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot-gen $(B)/axisrot-audit
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(PKGCONFIGDIR) \
+	  $(DESTDIR)$(CMAKEDIR) $(DESTDIR)$(DATADIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man3
+	install -m 755 $(B)/axisrot-gen $(B)/axisrot-audit $(DESTDIR)$(BINDIR)/
 	install -m 644 src/axisrot.h $(DESTDIR)$(INCLUDEDIR)/axisrot.h
 	install -m 644 $(B)/libaxisrot.a $(DESTDIR)$(LIBDIR)/libaxisrot.a
 	install -m 755 $(B)/libaxisrot.so $(DESTDIR)$(LIBDIR)/libaxisrot.so.0
 	ln -sf libaxisrot.so.0 $(DESTDIR)$(LIBDIR)/libaxisrot.so
-	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|' \
+	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|; s|@VERSION@|$(VERSION)|' \
 	  axisrot.pc.in > $(DESTDIR)$(PKGCONFIGDIR)/axisrot.pc
+	sed -e 's|@CMAKE_TO_PREFIX@|'"$$(echo $(call rel,$(CMAKEDIR)) | sed 's|[^/][^/]*|..|g')"'|' \
+	  -e 's|@LIB_REL@|$(call rel,$(LIBDIR))|; s|@INCLUDE_REL@|$(call rel,$(INCLUDEDIR))|; s|@VERSION@|$(VERSION)|' \
+	  cmake/axisrotConfig.cmake.in > $(DESTDIR)$(CMAKEDIR)/axisrotConfig.cmake
+	sed -e 's|@VERSION@|$(VERSION)|' cmake/axisrotConfigVersion.cmake.in > $(DESTDIR)$(CMAKEDIR)/axisrotConfigVersion.cmake
+	install -m 644 gen/murray.txt gen/published.txt $(DESTDIR)$(DATADIR)/
+	install -m 644 man/axisrot-gen.1 man/axisrot-audit.1 $(DESTDIR)$(MANDIR)/man1/
+	install -m 644 man/axisrot.3 $(DESTDIR)$(MANDIR)/man3/
 
 uninstall:
-	rm -f $(DESTDIR)$(INCLUDEDIR)/axisrot.h $(DESTDIR)$(LIBDIR)/libaxisrot.a \
-	  $(DESTDIR)$(LIBDIR)/libaxisrot.so $(DESTDIR)$(LIBDIR)/libaxisrot.so.0 \
-	  $(DESTDIR)$(PKGCONFIGDIR)/axisrot.pc
+	rm -f $(INSTALLED:%=$(DESTDIR)%)
+	-rmdir $(DESTDIR)$(CMAKEDIR) $(DESTDIR)$(DATADIR) 2> /dev/null
+
+# ---- release
+# make dist: axisrot-VERSION.tar.gz of the files git tracks (generated ones
+# included, so that a build from it needs no regeneration).  make
+# distcheck: unpack it, build, make check, install into a scratch prefix
+# (tests/t-install.sh: the files, the consumers, the man pages), uninstall.
+DIST = axisrot-$(VERSION)
+dist:
+	@git rev-parse --git-dir > /dev/null 2>&1 || { echo "dist: needs the git checkout (it packs what git tracks)"; exit 1; }
+	git ls-files -z | xargs -0 tar --transform 's|^|$(DIST)/|' --owner=0 --group=0 --numeric-owner \
+	  --mtime='1970-01-01 00:00Z' --sort=name -cf - | gzip -n > $(DIST).tar.gz
+	@echo "dist: wrote $(DIST).tar.gz"
+
+distcheck: dist
+	rm -rf $(B)/distcheck && mkdir -p $(B)/distcheck
+	tar -xzf $(DIST).tar.gz -C $(B)/distcheck
+	$(MAKE) -C $(B)/distcheck/$(DIST)
+	$(MAKE) -C $(B)/distcheck/$(DIST) check
+	cd $(B)/distcheck/$(DIST) && tests/t-install.sh
+	rm -rf $(B)/distcheck
+	@echo "distcheck: $(DIST).tar.gz builds, passes make check, installs, is used and uninstalls cleanly"
 
 clean:
 	rm -rf $(B)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* axisrot-audit -- every matrix and point function of axisrot, in every
    precision and both styles, and the peers users would pick instead,
    against the MPFR reference of the article's seven steps, over named

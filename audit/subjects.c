@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* subjects -- the functions the audit measures, behind one convention */
 #include "subjects.h"
 

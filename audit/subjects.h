@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* subjects.h -- what the audit measures: every matrix and point function
    of axisrot in each precision and style, and the peers users would pick
    instead, behind one calling convention.  Inputs arrive in long double;

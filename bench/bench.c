@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* bench -- ns per call of every axisrot function, beside the floors (one
    sin/cos of the same angle; memcpy of the same bytes) and the peers users
    would pick instead, all measured in one run; medians of repeated timings,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // peers-cxx.cpp -- Eigen and GLM as their users write a rotation about a
 // line through a point, for bench/ and audit/ (see peers-cxx.h).
 #include "peers-cxx.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* peers-cxx.h -- the real peers, Eigen 3.4 and GLM 0.9.9 from Debian,
    called as their users call them (bench/peers-cxx.cpp), behind C
    functions for the benchmark and the audit.  Matrices come back row-major,

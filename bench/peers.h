@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* peers.h -- the peers no C or C++ library provides, written here from
    their formulas for the benchmark and the accuracy audit, and labelled
    hand-written there: the rotation about a point as Gohlke's

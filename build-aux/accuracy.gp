@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # accuracy.gp -- normwise error against theta (axisrot-audit sweep), one
 # curve per style and peer.  gnuplot -e "data='F'; out='G.svg'; type='double'" build-aux/accuracy.gp
 set terminal svg size 900,600 dynamic noenhanced font "sans,12" background rgb "white"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # bounds.awk -- turn the suites' "measure|..." lines (AXISROT_MEASURE=1)
 # into tests/bounds.h: each bound the measured maximum rounded up, with 5%
 # headroom for libm builds that differ in the last bit.  Zero stays zero:

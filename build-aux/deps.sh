@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # deps.sh -- make sure the Debian packages the build needs are installed.
 # Usage: build-aux/deps.sh PACKAGE...   Installs the missing ones with
 # apt-get when run as root (or through sudo); otherwise prints the command

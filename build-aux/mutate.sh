@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # mutate.sh -- mutation testing of the generated code: break one thing in
 # one line of src/gen-*.c (a sign, a constant, a variable), run `make test`,
 # restore; report which mutations the tests caught.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # performance.gp -- the 4x4 matrix about a line: ns per call (axisrot-bench)
 # against the normwise maximum over every domain (axisrot-audit), one point
 # per style and per peer, double and float side by side.  Maxima above 100

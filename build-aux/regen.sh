@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # regen.sh -- the generated files and the commands that make them.
 #   build-aux/regen.sh GENERATOR write   rewrite those whose contents changed
 #   build-aux/regen.sh GENERATOR check   regenerate into build/regen and fail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # testing-doc.awk -- the tables of docs/testing.md from the suites'
 # "measure|..." lines: one row per function and metric, one column per
 # precision and style, "max / bound" in each cell.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* article -- the step matrices and products of the article, read from the
    data file (gen/murray.txt) */
 #define _POSIX_C_SOURCE 200809L   /* getline */

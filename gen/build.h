@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* build -- each function's code, as a tree built from the derivation and
    proved equal to its product */
 #ifndef AXISROT_GEN_BUILD_H

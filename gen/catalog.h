@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* catalog -- the library's functions as data: one row per function, read
    by everything that lists them (the emitters, the header, the docs, the
    tests' and the benchmark's tables); and the precisions they come in */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* dd -- the double-word arithmetic that the compensated evaluation of the
    accurate style prints its nodes with */
 #ifndef AXISROT_GEN_DD_H

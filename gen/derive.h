@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* derive -- multiply out the article's products and split each entry into
    the parts the emitters need */
 #ifndef AXISROT_GEN_DERIVE_H

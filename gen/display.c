@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* display -- expressions for people, in LaTeX or plain text */
 #include "display.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* display -- expressions for people: the derivation's rational expressions
    (expanded) and the emitted code's trees (collected, as computed), in
    LaTeX or plain text */

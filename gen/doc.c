@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* doc -- the derivation written out, in the order of the article */
 #include "doc.h"
 
@@ -420,8 +421,8 @@ static void published(doc_t *doc, const char *file)
 	proof_log_t before = doc->log;
 	section(doc, "The published formulas");
 	prove_published(&doc->log, doc->d, file);
-	para(doc, "`%s` transcribes the closed forms the author published with the article (his "
-	     "Java code, as restated in `shared/article/formulas.md`): the unit and general "
+	para(doc, "`%s` transcribes the closed forms the author published with the article (in "
+	     "the Java code that accompanies it, package `arbaxisrot`): the unit and general "
 	     "matrices about a line, and the point functions about a line and about the origin. "
 	     "Each of its %d formulas was proved equal to the entry derived here; %d were not. "
 	     "The transcriptions that circulate with the typos `-c*v+v*w` for `-c*v+b*w`, or "

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* doc -- the derivation written out, in the order of the article, as
    Markdown or LaTeX: every matrix and result below is computed */
 #ifndef AXISROT_GEN_DOC_H

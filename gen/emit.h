@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* emit -- C text: each function of the catalog and each product of the
    data file, built and proved by build.c, printed with its checks in the
    library's conventions or in the caller's */

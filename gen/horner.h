@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* horner -- turn a polynomial into code: greedy multivariate Horner form,
    sharing every repeated subexpression through the tree */
 #ifndef AXISROT_GEN_HORNER_H

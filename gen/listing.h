@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* listing -- the catalog written out for its readers: the declarations of
    src/axisrot.h, the table the tests, the audit and the benchmark are
    built from, and the function list of the docs */

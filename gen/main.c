@@ -1,10 +1,13 @@
+/* SPDX-License-Identifier: MIT */
 /* axisrot-gen -- derive the article's rotations and emit, prove and
    document them */
+#define _POSIX_C_SOURCE 200809L   /* readlink */
 #include <ctype.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "derive.h"
 #include "display.h"
@@ -27,7 +30,8 @@ static const char summary[] =
 	"       axisrot-gen --help | --version | COMMAND --help\n"
 	"\n"
 	"DATA is the article's step matrices (gen/murray.txt), PUBLISHED the\n"
-	"author's formulas (gen/published.txt).\n";
+	"author's formulas (gen/published.txt); installed, both default to\n"
+	"PREFIX/share/axisrot/, beside PREFIX/bin/axisrot-gen.\n";
 
 static const char help_c[] =
 	"  c       emit C, proving every expression equal to the product of the step\n"
@@ -174,6 +178,40 @@ static int help_asked(const char *a)
 
 static int article_holds(derivation_t *d);
 
+/* The data installed with the program, PREFIX/share/axisrot/NAME beside
+   PREFIX/bin/axisrot-gen (found from /proc/self/exe, so that any prefix
+   works), or NULL: the default where the command line names no file. */
+static const char *installed_data(const char *name)
+{
+	static char paths[2][4200];
+	static int next;
+	char exe[4096], *slash, *path;
+	ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+	if (n <= 0)
+		return NULL;
+	exe[n] = 0;
+	slash = strrchr(exe, '/');
+	if (!slash)
+		return NULL;
+	*slash = 0;
+	path = paths[next++ & 1];
+	snprintf(path, sizeof paths[0], "%s/../share/axisrot/%s", exe, name);
+	return access(path, R_OK) == 0 ? path : NULL;
+}
+
+/* files[] given nfiles of want: the missing ones from the installed data
+   (murray.txt, then published.txt); 1 if all are there then. */
+static int default_files(const char **files, int *nfiles, int want)
+{
+	static const char *const names[2] = {"murray.txt", "published.txt"};
+	for (int k = *nfiles; k < want; k++) {
+		if (!(files[k] = installed_data(names[k])))
+			return 0;
+		(*nfiles)++;
+	}
+	return 1;
+}
+
 static int cmd_derive(int argc, char **argv)
 {
 	const char *outpath = NULL, *files[2] = {NULL, NULL};
@@ -206,6 +244,8 @@ static int cmd_derive(int argc, char **argv)
 	}
 	if (format < 0)
 		return usage_error("derive", "--format is needed");
+	if (nfiles < 2 && !default_files(files, &nfiles, 2))
+		return usage_error("derive", "the data file and the published formulas are needed");
 	if (nfiles != 2)
 		return usage_error("derive", "the data file and the published formulas are needed");
 	if (!derive(&d, files[0]) || !article_holds(&d)) {
@@ -289,6 +329,8 @@ static int cmd_expr(int argc, char **argv)
 			data = a;
 		}
 	}
+	if (!data)
+		data = installed_data("murray.txt");
 	if (!matrix || !entry || !data)
 		return usage_error("expr", "--matrix, --entry and the data file are needed");
 	if (strcmp(format, "c") && strcmp(format, "latex") && strcmp(format, "text"))
@@ -651,6 +693,8 @@ static int cmd_c(int argc, char **argv)
 		return usage_error("c", "the data file is needed");
 	if (!parse_c_options(argc, argv, "c", &o, &outpath, files, 1, &nfiles, NULL, &unproved))
 		return 2;
+	if (nfiles == 0 && !default_files(files, &nfiles, 1))
+		return usage_error("c", "the data file is needed (none is installed beside axisrot-gen)");
 	if (nfiles != 1)
 		return usage_error("c", "the data file is needed");
 	if (!derive(&d, files[0])) {
@@ -699,6 +743,8 @@ static int cmd_verify(int argc, char **argv)
 		return usage_error("verify", "the data file and the published formulas are needed");
 	if (!parse_c_options(argc, argv, "verify", &o, NULL, files, 2, &nfiles, &customized, NULL))
 		return 2;
+	if (nfiles < 2 && !default_files(files, &nfiles, 2))
+		return usage_error("verify", "the data file and the published formulas are needed");
 	if (nfiles != 2)
 		return usage_error("verify", "the data file and the published formulas are needed");
 	/* every file can be read before anything is proved */

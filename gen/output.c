@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* output -- the files the generator writes (-o): written whole or not at
    all, only when their contents change */
 #define _XOPEN_SOURCE 700   /* mkstemp, fchmod, realpath */

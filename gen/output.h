@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* output -- the files the generator writes (-o): written whole or not at
    all, only when their contents change, through a symlink, keeping the
    target's mode, never over anything but a regular file */

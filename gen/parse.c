@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* parse -- expressions of the data files: rationals, symbols, + - * / ^ */
 #include "parse.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* parse -- expressions of the data files: rationals, symbols, + - * / ^ */
 #ifndef AXISROT_GEN_PARSE_H
 #define AXISROT_GEN_PARSE_H

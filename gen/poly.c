@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* poly -- sparse multivariate polynomials with exact rational coefficients */
 #include "poly.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* poly -- sparse multivariate polynomials with exact rational coefficients */
 #ifndef AXISROT_GEN_POLY_H
 #define AXISROT_GEN_POLY_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* products -- the data file's own products as functions: a product that no
    row of the catalog computes is emitted as PREFIX_NAME(m, ...), its free
    parameters in alphabetical order, angles first */

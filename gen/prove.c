@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L   /* open_memstream */
 /* prove -- the identities `axisrot-gen verify` proves, exactly */
 #include "prove.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* prove -- the identities `axisrot-gen verify` proves, exactly: one line
    each, "proved" or the remainder that is not zero */
 #ifndef AXISROT_GEN_PROVE_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L   /* open_memstream */
 /* rat -- rational expressions over a monomial, and their normal forms
    modulo the side relations of the derivation */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rat -- rational expressions over a monomial, and their normal forms
    modulo the side relations of the derivation */
 #ifndef AXISROT_GEN_RAT_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* reparse -- the proof of the C printer: the statements printed for a
    tree are read back as C, into a tree of their own, and each assignment
    is proved equal to the node it was printed from, exactly, modulo the

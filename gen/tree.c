@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* tree -- the code the generator emits, as a hash-consed expression DAG in
    which every node also carries its exact symbolic value, so that what is
    printed is what is proved */

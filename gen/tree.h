@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* tree -- the code the generator emits: an expression graph, hash-consed
    so that common subexpressions are one node; beside it, each node's exact
    symbolic value, which the proofs read; and the print context that turns

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* util -- allocation and diagnostics shared by the generator */
 #include "util.h"
 

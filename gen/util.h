@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* util -- allocation and diagnostics shared by the generator */
 #ifndef AXISROT_GEN_UTIL_H
 #define AXISROT_GEN_UTIL_H

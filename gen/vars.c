@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* vars -- the symbols of the derivation: coordinates, the line, the angles */
 #include "vars.h"
 

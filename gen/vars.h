@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* vars -- the symbols of the derivation: coordinates, the line, the angles */
 #ifndef AXISROT_GEN_VARS_H
 #define AXISROT_GEN_VARS_H

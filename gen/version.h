@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* version -- the version of axisrot, in one place (axisrot-gen --version,
    the header's AXISROT_VERSION, axisrot.pc) */
 #ifndef AXISROT_GEN_VERSION_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* axisrot-internal.h -- helpers of the generated code; not installed */
 #ifndef AXISROT_INTERNAL_H
 #define AXISROT_INTERNAL_H

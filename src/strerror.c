@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* axisrot_strerror -- the text of a status */
 #include "axisrot.h"
 

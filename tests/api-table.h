@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* api-table.h -- the random suites' tables of functions, built from the
    catalog (tests/catalog.h): a suite defines API_FIELD_<SIG>(name, style, f)
    for each signature, as "[style].name = f," for the functions it tests

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* axis-body.h -- rotation about an axis through the origin: axis_matrix,
    axis_point and their unit forms, both styles, one precision.  Included by
    t-axis.c with T, SFX, EPS, TINY, BITS, TNAME and K2 defined. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* cases-body.h -- the author's test cases, for one precision.  Included by
    t-cases.c with T (the type), SFX(name) (name with the libm suffix), EPS
    (the type's epsilon), TNAME, COS and SIN (long double libm, for the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* dd-body.h -- the double-word helpers of one type against MPFR.
    Included with T, P (the helpers' prefix, e.g. tdd__dd), SFX, MANT (the
    type's bits) and TNAME defined. */

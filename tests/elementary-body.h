@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* elementary-body.h -- R_x, R_y, R_z, the composed rotations, and the step
    matrices T_P1, T_xz, T_z, one precision.  Included by t-elementary.c with
    T, SFX, EPS, TINY, BITS and TNAME defined. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* extremes-body.h -- the accurate style at the ends of the exponent range,
    one precision: directions of every binary exponent, subnormal ones
    included, against the MPFR reference; the step matrices T_xz and T_z at

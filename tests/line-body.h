@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* line-body.h -- rotation about a line: line_matrix, line_point, their
    unit forms and two_point_matrix, both styles, one precision.  Included by
    t-line.c with T, SFX, EPS, TINY, BITS, TNAME and K2 (the largest |k| for

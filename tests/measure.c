@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* measure -- every error the suites measure, against its stated bound */
 #include "measure.h"
 

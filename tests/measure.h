@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* measure.h -- every error the suites measure, in ulps, against the bound
    stated for it in bounds.h.  A value over its bound fails the test with
    the seed, the iteration and the inputs; a metric without a stated bound

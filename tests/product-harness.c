@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* product-harness -- a product of the data file's own, emitted by
    axisrot-gen as PREFIX_yxz(m, alpha, beta, gamma), against R_y(beta)
    R_x(alpha) R_z(gamma) multiplied out in MPFR (128 bits) from the

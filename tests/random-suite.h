@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* random-suite.h -- a suite of seeded random samples, instantiated for
    double, float and long double.  The including file defines BODY (the
    per-precision header, written with T, SFX, EPS, TINY, BITS, TNAME and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* reference -- the article's algorithm done step by step in MPFR */
 #include "reference.h"
 

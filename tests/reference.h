@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* reference.h -- the article's algorithm done step by step in MPFR, to
    check the library against; it shares nothing with gen/ or src/.  Every
    result comes twice: "exact" (rounded once to long double) and "rounded"

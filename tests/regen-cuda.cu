@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // regen-cuda -- output of `axisrot-gen c --qualifier '__host__ __device__'`
 // compiles for the device (a kernel calls it) and, on the host, equals the
 // library.  Nothing here needs a GPU: the kernel is compiled, not launched.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* regen-harness -- a file that `axisrot-gen c` emitted in a caller's
    conventions, against the library, on seeded inputs (every coordinate
    below 2 in magnitude, a zero direction now and then).  Built by

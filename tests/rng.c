@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rng -- the tests' seeded random numbers and input domains */
 #include "rng.h"
 

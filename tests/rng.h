@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rng.h -- the tests' seeded random numbers and input domains.  The seed
    is AXISROT_SEED (default below); every failure prints it. */
 #ifndef AXISROT_TESTS_RNG_H

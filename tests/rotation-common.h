@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rotation-common.h -- helpers the line and axis suites share, for one
    precision.  Included with T, SFX, EPS, TINY (the smallest subnormal),
    BITS (the precision in bits) and TNAME defined. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* status-body.h -- bad input for one precision: the status, and the output
    left untouched.  Included by t-status.c with T, SFX, TNAME, BIG (a
    finite value whose square overflows T's evaluation), TINY. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* suite.h -- run one Check suite and turn its result into an exit status */
 #ifndef AXISROT_TESTS_SUITE_H
 #define AXISROT_TESTS_SUITE_H

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # t-audit -- axisrot-audit is deterministic: a run split into shards and
 # merged gives exactly the report of one run, the thread count changes
 # nothing, and replaying a reported worst case reproduces its error exactly.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* t-axis -- rotation about an axis through the origin (article section
    5): agreement with the MPFR reference, normwise and componentwise, and
    the article's geometric facts, on seeded random inputs, for every axis

@@ -1,5 +1,7 @@
-/* t-cases -- the author's worked cases (shared/article/formulas.md) for
-   every function, both styles, all three precisions */
+/* SPDX-License-Identifier: MIT */
+/* t-cases -- the cases of the author's own unit tests (in the Java code
+   that accompanies the article) for every function, every style, all
+   three precisions */
 #include <check.h>
 #include <float.h>
 #include <math.h>

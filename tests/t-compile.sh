@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # t-compile -- what axisrot-gen c emits compiles with no warning under
 # callers' strict flags: every option set below, in each type, with gcc and
 # clang in C99, C11 and C17 (-Wall -Wextra -pedantic -Wconversion

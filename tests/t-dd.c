@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* t-dd -- the double-word arithmetic of the accurate style (the helpers
    gen/dd.c prints into every generated file), in double and long double,
    against MPFR: exact sums and products of two numbers, the rest to about

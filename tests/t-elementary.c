@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* t-elementary -- R_x, R_y, R_z, the composed rotations (article section
    3) and the step matrices (sections 2 and 4): agreement with the MPFR
    reference and the article's facts, on seeded random angles and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* t-engine -- the generator's symbolic engine: ring laws, exact division,
    normal forms modulo the side relations, and the article's inverses */
 #include <check.h>

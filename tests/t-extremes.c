@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* t-extremes -- the accurate style at the ends of the exponent range: every
    binary exponent of the direction, subnormal included, and the step
    matrices at the extremes, against the MPFR reference */

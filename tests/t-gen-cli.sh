@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # t-gen-cli -- axisrot-gen's commands: a golden entry from `expr`, the
 # anchors the generated C cites exist in docs/derivation.md, and bad
 # options get a usage message and exit 2.

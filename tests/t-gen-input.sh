@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # t-gen-input -- axisrot-gen on malformed data, built with AddressSanitizer
 # and UBSan: every case of a corpus made here from gen/murray.txt goes
 # through c (with -o), verify, derive and expr, each with a time limit, and

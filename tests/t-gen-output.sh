@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # t-gen-output -- axisrot-gen -o: the file is written whole or not at all,
 # only when it changes; only regular files are written (devices, FIFOs and
 # directories are refused), through a symbolic link, keeping the target's

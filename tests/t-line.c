@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* t-line -- rotation about a line (article section 6): agreement with the
    MPFR reference, normwise and componentwise, and the article's geometric
    facts, on seeded random inputs, for every line function (the batch

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # t-printer -- the proof of the C printer catches a broken printer: a
 # scratch copy of gen/ whose printer swaps the operands of - and / (plain
 # arithmetic), or of the double-word helpers, is built, and verify must

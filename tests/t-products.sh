@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # t-products -- a product of the data file's own becomes a function: the
 # yxz product added to a scratch copy of gen/murray.txt is emitted as
 # my_yxz(m, alpha, beta, gamma), proved by verify, compiled and compared

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # t-regen -- `axisrot-gen c` in callers' conventions: every combination of
 # type x style x form x layout x vectors x header-only is emitted, compiled
 # (gcc -std=c99; g++ too for headers; -Wall -Wextra -pedantic -Werror) and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* t-status -- bad input gets a status and leaves the output untouched */
 #include <check.h>
 #include <float.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* t-threads -- the library from 8 threads at once: every thread computes
    the same seeded inputs with the matrix, point and batch functions, and
    each result must equal, bit for bit, the one computed alone first.  Run

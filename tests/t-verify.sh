@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # t-verify -- a wrong sign anywhere in the article's step matrices or in the
 # published formulas makes `axisrot-gen verify` fail and show a remainder.
 # Each entry of each matrix of gen/murray.txt, and one sign of each

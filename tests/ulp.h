@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* ulp.h -- distances in units in the last place, for the tests */
 #ifndef AXISROT_TESTS_ULP_H
 #define AXISROT_TESTS_ULP_H
