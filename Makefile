@@ -242,6 +242,7 @@ check: all test $(B)/axisrot-bench $(B)/axisrot-audit
 	$(B)/axisrot-bench --quick > /dev/null
 	tests/t-audit.sh $(B)/axisrot-audit
 	tests/t-install.sh
+	tests/t-doc-examples.sh
 	$(B)/axisrot-audit $(AUDIT_QUICK) --bounds tests/bounds.h
 	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
 	    "c --header-only --only line_matrix,rx --only t_z --type double,long-double $(DATA)" \

@@ -439,8 +439,11 @@ static void closing(doc_t *doc)
 	     "results are rotations: $R R^T = I$ and $\\det R = 1$ for every 3x3 block, "
 	     "$M(\\theta) M(-\\theta) = I$, the line $P_1 + t \\langle u,v,w\\rangle$ fixed, "
 	     "$T_z T_{xz} \\langle u,v,w\\rangle = (0, 0, \\sqrt{L})$, the unit product multiplied out "
-	     "on its own equal to the general one at $L = 1$, and the composed rotations equal to "
-	     "the products of $R_x$, $R_y$, $R_z$. `axisrot-gen verify gen/murray.txt "
+	     "on its own equal to the general one at $L = 1$, the composed rotations equal to "
+	     "the products of $R_x$, $R_y$, $R_z$, and the product equal to Rodrigues' form: "
+	     "$R = \\cos\\theta\\, I + (1 - \\cos\\theta)\\, n n^T + \\sin\\theta\\, [n]_\\times$ "
+	     "with $n = \\langle u,v,w\\rangle / \\sqrt{L}$, and the translation $(I - R) P_1$, in "
+	     "the general and the unit form. `axisrot-gen verify gen/murray.txt "
 	     "gen/published.txt` proves them, and every emitted function, one line each.",
 	     doc->log.proved, doc->log.failed);
 	if (doc->f == DOC_LATEX)

@@ -240,6 +240,53 @@ static void prove_homogeneous(proof_log_t *log, const char *name, rat_t m[4][4])
 	matrix_clear(want);
 }
 
+/* Rodrigues' form of the rotation about the line: R = cos I + (1 - cos)
+   n n^T + sin [n]x with n = <u,v,w>/l, and the translation (I - R) P1. */
+static void rodrigues(rat_t m[4][4])
+{
+	static const int dir[3] = {V_u, V_v, V_w}, p1[3] = {V_a, V_b, V_c};
+	/* [n]x: row i, column j has sign cross[i][j] times component k */
+	static const int cross[3][3] = {{0, -1, 1}, {1, 0, -1}, {-1, 1, 0}};
+	rat_t c, k, s, l, L, x, y;
+	rat_init(c); rat_init(k); rat_init(s); rat_init(l); rat_init(L); rat_init(x); rat_init(y);
+	rat_set_var(c, V_C);
+	rat_set_var(s, V_S);
+	rat_set_si(k, 1);
+	rat_sub(k, k, c);
+	rat_set_var(l, V_l);
+	rat_mul(L, l, l);
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++) {
+			rat_set_var(x, dir[i]);
+			rat_set_var(y, dir[j]);
+			rat_mul(x, x, y);
+			rat_mul(x, x, k);
+			rat_div(m[i][j], x, L);
+			if (i == j)
+				rat_add(m[i][j], m[i][j], c);
+			if (cross[i][j]) {
+				rat_set_var(x, dir[3 - i - j]);
+				rat_mul(x, x, s);
+				rat_div(x, x, l);
+				if (cross[i][j] > 0)
+					rat_add(m[i][j], m[i][j], x);
+				else
+					rat_sub(m[i][j], m[i][j], x);
+			}
+		}
+	for (int i = 0; i < 3; i++) {
+		rat_set_var(m[i][3], p1[i]);
+		for (int j = 0; j < 3; j++) {
+			rat_set_var(x, p1[j]);
+			rat_mul(x, x, m[i][j]);
+			rat_sub(m[i][3], m[i][3], x);
+		}
+		rat_set_si(m[3][i], 0);
+	}
+	rat_set_si(m[3][3], 1);
+	rat_clear(c); rat_clear(k); rat_clear(s); rat_clear(l); rat_clear(L); rat_clear(x); rat_clear(y);
+}
+
 void prove_properties(proof_log_t *log, derivation_t *d)
 {
 	rat_t a[4][4], b[4][4], id[4][4], pt[3], diff, t;
@@ -266,6 +313,13 @@ void prove_properties(proof_log_t *log, derivation_t *d)
 	prove_rotation(log, "rz", d->rz, g);
 	prove_rotation(log, "xyz", d->xyz, g);
 	prove_rotation(log, "zyx", d->zyx, g);
+
+	/* the product is Rodrigues' rotation, with the translation (I - R) P1 */
+	rodrigues(a);
+	prove_matrix_equal(log, "line-matrix = cos I + (1 - cos) n n^T + sin [n]x, n = <u,v,w>/l, "
+			   "translation (I - R) P1 (Rodrigues)", a, d->line, 4, g);
+	prove_matrix_equal(log, "unit-line-matrix = cos I + (1 - cos) n n^T + sin [n]x, n = <u,v,w>, "
+			   "translation (I - R) P1 (Rodrigues)", a, d->line, 4, u);
 
 	/* M(theta) M(-theta) = I */
 	at_minus_theta(a, d->line);
