@@ -224,8 +224,19 @@ $(B)/derivation.pdf: docs/derivation.tex docs/derivation-body.tex $(B)/.deps-tex
 	  && pdflatex -interaction=nonstopmode -halt-on-error ../../docs/derivation.tex > pdflatex.log \
 	  || { tail -30 pdflatex.log; exit 1; }
 	@if grep -n 'Overfull \\hbox' $(B)/tex/pdflatex.log; then echo "docs: a line runs off the page"; exit 1; fi
+	@# the body \input into a host paper, in article and article,twocolumn:
+	@# no overfull box, and \eqref{axisrot:ANCHOR} resolved
+	@for opt in "" twocolumn; do \
+	  printf '\\documentclass[%s]{article}\n\\usepackage{amsmath}\n\\begin{document}\nSee \\eqref{axisrot:unit-line-matrix}.\n\\input{derivation-body}\n\\end{document}\n' "$$opt" \
+	    > $(B)/tex/host.tex && cp docs/derivation-body.tex $(B)/tex/ && \
+	  (cd $(B)/tex && pdflatex -interaction=nonstopmode -halt-on-error host.tex > host.log 2>&1 \
+	    && pdflatex -interaction=nonstopmode -halt-on-error host.tex > host.log 2>&1) \
+	    || { tail -20 $(B)/tex/host.log; exit 1; }; \
+	  if grep -n 'Overfull' $(B)/tex/host.log; then echo "docs: the body overflows in article [$$opt]"; exit 1; fi; \
+	  if grep -n 'undefined' $(B)/tex/host.log; then echo "docs: \\eqref{axisrot:...} unresolved in article [$$opt]"; exit 1; fi; \
+	done
 	cp $(B)/tex/derivation.pdf $@
-	@echo "docs: built $@"
+	@echo "docs: built $@; the body fits article and article,twocolumn with no overfull box"
 $(B)/.deps-tex: build-aux/deps.sh | $(B)
 	@build-aux/deps.sh texlive-latex-base texlive-latex-recommended
 	@touch $@

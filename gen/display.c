@@ -313,13 +313,20 @@ static void node_rec(text_t *b, tree_t *t, int id, fmt_t fmt, symbol_fn sym, int
 		   kappa, never below 1) */
 		const int ops[3] = {n->a, n->b, n->c};
 		text_add(b, "%s", n->text ? (fmt == FMT_LATEX ? "\\max\\bigl(1, " : "max(1, ") : "");
-		text_add(b, fmt == FMT_LATEX ? "2^{-\\operatorname{exponent}(\\max(" : "2^-exponent(max(");
-		for (int k = 0; k < 3; k++) {
+		text_add(b, fmt == FMT_LATEX ? "2^{-E(\\max(" : "2^-exponent(max(");
+		for (int k = 0, first = 1; k < 3; k++) {
 			const node_t *o = &t->n[ops[k]];
-			int bars = !(o->op == N_CALL2 || (o->op == N_CALL && !strcmp(o->text, "fabs")));
-			text_add(b, "%s%s", k ? ", " : "", bars ? "|" : "");
-			node_rec(b, t, ops[k], fmt, sym, 0);
-			text_add(b, "%s", bars ? "|" : "");
+			/* max(max(|x|, |a|), ...) flattened: max(|x|, |a|, ...) */
+			int flat = o->op == N_CALL2 && o->text && !strcmp(o->text, "fmax");
+			for (int h = 0; h < (flat ? 2 : 1); h++) {
+				int id = flat ? (h ? o->b : o->a) : ops[k];
+				const node_t *q = &t->n[id];
+				int bars = !(q->op == N_CALL2 || (q->op == N_CALL && !strcmp(q->text, "fabs")));
+				text_add(b, "%s%s", first ? "" : ", ", bars ? "|" : "");
+				node_rec(b, t, id, fmt, sym, 0);
+				text_add(b, "%s", bars ? "|" : "");
+				first = 0;
+			}
 		}
 		text_add(b, fmt == FMT_LATEX ? "))}" : "))");
 		text_add(b, "%s", n->text ? (fmt == FMT_LATEX ? "\\bigr)" : ")") : "");
@@ -360,31 +367,92 @@ int *display_named_deps(tree_t *t, const int *roots, int nroots, int *count)
 
 /* Top-level split points of s: positions of " + " and " - " outside any
    brace or parenthesis. */
-void print_aligned_latex(FILE *out, const char *lhs, const char *rhs, int width)
+/* The end of the brace group that opens at s[0] == '{', or 0. */
+static size_t group_end(const char *s, size_t len)
 {
-	int depth = 0, col = 0;
-	size_t len = strlen(rhs), start = 0;
-	fprintf(out, "%s &= ", lhs);
+	int depth = 0;
 	for (size_t i = 0; i < len; i++) {
-		char ch = rhs[i];
-		if (ch == '{' || ch == '(')
-			depth++;
-		else if (ch == '}' || ch == ')')
-			depth--;
-		else if (!strncmp(rhs + i, "\\left(", 6) || !strncmp(rhs + i, "\\right)", 7)) {
-			/* counted by the parenthesis itself */
+		depth += s[i] == '{';
+		depth -= s[i] == '}';
+		if (depth == 0)
+			return i;
+	}
+	return 0;
+}
+
+/* rhs, broken into lines of about width characters (the first line has
+   col0 of them already) at a + or - outside every brace group: at the last
+   such place that fits, or the first after it where none does.  \left(
+   and \right) become \bigl( and \bigr), which TeX lets a line break
+   separate. */
+static void print_broken(FILE *out, const char *rhs, int width, int col0)
+{
+	text_t t;
+	int depth = 0;
+	size_t len, start = 0, cand = 0, col_at_cand = 0, col = (size_t)col0;
+	text_init(&t);
+	for (size_t i = 0; rhs[i]; i++) {
+		if (!strncmp(rhs + i, "\\left(", 6)) {
+			text_add(&t, "\\bigl(");
+			i += 5;
+		} else if (!strncmp(rhs + i, "\\right)", 7)) {
+			text_add(&t, "\\bigr)");
+			i += 6;
+		} else {
+			char c[2] = {rhs[i], 0};
+			text_add(&t, c);
 		}
-		if (depth == 0 && col > width && i > start && (!strncmp(rhs + i, " + ", 3) || !strncmp(rhs + i, " - ", 3))) {
-			fwrite(rhs + start, 1, i - start, out);
-			fprintf(out, " \\\\\n  &\\quad %c ", rhs[i + 1]);
-			start = i + 3;
-			i += 2;
-			col = 0;
-			continue;
+	}
+	len = strlen(t.s);
+	for (size_t i = 0; i < len; i++) {
+		char ch = t.s[i];
+		if (ch == '{')
+			depth++;
+		else if (ch == '}')
+			depth--;
+		if (depth == 0 && i > start && (!strncmp(t.s + i, " + ", 3) || !strncmp(t.s + i, " - ", 3))) {
+			if (col > (size_t)width && (cand > start || col_at_cand == 0)) {
+				size_t at = cand > start ? cand : i;
+				fwrite(t.s + start, 1, at - start, out);
+				fprintf(out, " \\\\\n  &\\qquad %c ", t.s[at + 1]);
+				start = at + 3;
+				col = i >= start ? i - start : 0;
+				cand = 0;
+				col_at_cand = 0;
+				if (at == i) {
+					i += 2;
+					continue;
+				}
+			}
+			cand = i;
+			col_at_cand = col;
 		}
 		col++;
 	}
-	fputs(rhs + start, out);
+	fputs(t.s + start, out);
+	text_clear(&t);
+}
+
+void print_aligned_latex(FILE *out, const char *lhs, const char *rhs, int width)
+{
+	size_t len = strlen(rhs);
+	fprintf(out, "%s &= ", lhs);
+	if ((int)len > width && !strncmp(rhs, "\\frac{", 6)) {
+		/* \frac{N}{D}, N long: \frac{1}{D} [N], so that N can break */
+		size_t n_end = group_end(rhs + 5, len - 5) + 5, d_end;
+		if (n_end > 5 && rhs[n_end + 1] == '{' && (d_end = group_end(rhs + n_end + 1, len - n_end - 1))
+		    && n_end + 1 + d_end == len - 1) {
+			char *num = xmalloc(n_end - 5);
+			memcpy(num, rhs + 6, n_end - 6);
+			num[n_end - 6] = 0;
+			int col0 = fprintf(out, "\\frac{1}{%.*s} \\bigl[ ", (int)(d_end - 1), rhs + n_end + 2);
+			print_broken(out, num, width, (int)strlen(lhs) + 4 + col0);
+			fputs(" \\bigr]", out);
+			free(num);
+			return;
+		}
+	}
+	print_broken(out, rhs, width, (int)strlen(lhs) + 4);
 }
 
 const char *display_symbol(const char *name, fmt_t fmt)
