@@ -18,6 +18,7 @@ typedef struct {
 	doc_format_t f;
 	derivation_t *d;
 	int eq;            /* the number of the last result */
+	int symbols_at;    /* the result that defined the styles' symbols, or 0 */
 	proof_log_t log;
 } doc_t;
 
@@ -47,8 +48,9 @@ static void put_latex_text(FILE *out, const char *s, int code)
 		case '~': fputs("\\~{}", out); break;
 		case '\\': fputs("\\textbackslash{}", out); break;
 		case '-':
-			/* keep -- and --- from becoming dashes in code */
-			fputs(code ? "-{}" : "-", out);
+			/* keep -- and --- from becoming dashes in code; a long
+			   name or address may break after one */
+			fputs(code ? "-{}\\allowbreak{}" : "-", out);
 			break;
 		default: fputc(*s, out);
 		}
@@ -102,6 +104,19 @@ static void para(doc_t *doc, const char *fmt, ...)
 	fputs("\n\n", doc->out);
 	text_clear(&b);
 	free(chunk);
+}
+
+/* An address on a line of its own; ragged in LaTeX, so that it can break
+   after any / or - without an overfull line. */
+static void url(doc_t *doc, const char *address)
+{
+	if (latex(doc)) {
+		fputs("{\\raggedright\\noindent \\texttt{", doc->out);
+		put_latex_text(doc->out, address, 1);
+		fputs("}\\par}\n\n", doc->out);
+	} else {
+		fprintf(doc->out, "<%s>\n\n", address);
+	}
 }
 
 static void section(doc_t *doc, const char *title)
@@ -267,11 +282,19 @@ static void final_result(doc_t *doc, const char *anchor, const char *title, cons
 	para(doc, "%s Collected on $1 - \\cos\\theta$, $\\cos\\theta$ and $\\sin\\theta$ as the "
 	     "article publishes it (the paper style, `axisrot_paper_%s`):", what, fn->name);
 	show_function(doc, fn, STYLE_PAPER);
-	para(doc, "%s.", paper_symbols);
+	if (!doc->symbols_at)
+		para(doc, "%s.", paper_symbols);
 	para(doc, "The accurate style (`axisrot_%s`) computes the same matrix as", fn->name);
 	show_function(doc, fn, STYLE_ACCURATE);
-	para(doc, "%s. Both were proved equal to the product above, modulo the side relations, "
-	     "when they were emitted.", accurate_symbols);
+	if (!doc->symbols_at) {
+		/* the symbols once, at the first final result; the others refer to it */
+		doc->symbols_at = doc->eq;
+		para(doc, "%s. Both were proved equal to the product above, modulo the side relations, "
+		     "when they were emitted.", accurate_symbols);
+	} else {
+		para(doc, "with the symbols of result (%d). Both were proved equal to the product above, "
+		     "modulo the side relations, when they were emitted.", doc->symbols_at);
+	}
 }
 
 /* -------------------------------------------------------------- document */
@@ -328,7 +351,11 @@ static void front(doc_t *doc, const char *banner)
 	     "Points are columns $(x, y, z, 1)$, matrices act on the left, $\\theta$ is in radians "
 	     "and positive $\\theta$ turns counterclockwise seen from the tip of $\\langle u,v,w\\rangle$. "
 	     "The results are numbered, and their anchors (for example `#unit-line-matrix`) are "
-	     "the ones the comments of the generated C cite.");
+	     "the ones the comments of the generated C cite. The article's text has no section "
+	     "numbers; the ones used here and in the C comments are assigned from its prose, in "
+	     "its order: 2 the translation $T_{P_1}$, 3 the rotations about the coordinate axes, "
+	     "4 the steps $T_{xz}$ and $T_z$, 5 the rotation about an axis through the origin, "
+	     "6 the rotation about an arbitrary line.");
 }
 
 static void step_matrices(doc_t *doc)
@@ -451,7 +478,7 @@ static void closing(doc_t *doc)
 	prove_properties(&doc->log, doc->d);
 	para(doc, "Writing this document proved %d identities (%d failed): the inverses, the "
 	     "published formulas, every displayed code form against its product, and that the "
-	     "results are rotations: $R R^T = I$ and $\\det R = 1$ for every 3x3 block, "
+	     "results are rotations: $R R^T = I$ and $\\det R = 1$ for every $3 \\times 3$ block, "
 	     "$M(\\theta) M(-\\theta) = I$, the line $P_1 + t \\langle u,v,w\\rangle$ fixed, "
 	     "$T_z T_{xz} \\langle u,v,w\\rangle = (0, 0, \\sqrt{L})$, the unit product multiplied out "
 	     "on its own equal to the general one at $L = 1$, the composed rotations equal to "
@@ -461,6 +488,19 @@ static void closing(doc_t *doc)
 	     "the general and the unit form. `axisrot-gen verify gen/murray.txt "
 	     "gen/published.txt` proves them, and every emitted function, one line each.",
 	     doc->log.proved, doc->log.failed);
+	section(doc, "References");
+	para(doc, "G. Murray, *Rotation About an Arbitrary Axis in 3 Dimensions*, 2013, with Java code "
+	     "for its matrices and formulas (package `arbaxisrot`): the algorithm, its step "
+	     "matrices and the closed forms proved here. On the author's page:");
+	url(doc, "https://sites.google.com/site/glennmurray/Home/rotation-matrices-and-formulas");
+	para(doc, "O. Rodrigues, *Des lois géométriques qui régissent les déplacements "
+	     "d'un système solide dans l'espace*, Journal de Mathématiques Pures et "
+	     "Appliquées 5 (1840), 380–440. The form $\\cos\\theta\\, I + (1 - \\cos\\theta)\\, "
+	     "n n^T + \\sin\\theta\\, [n]_\\times$ the product is proved equal to.");
+	para(doc, "R. Goldman, *Matrices and transformations*, in A. S. Glassner (ed.), Graphics Gems, "
+	     "Academic Press, 1990, 472–475; and J. B. Kuipers, *Quaternions and Rotation "
+	     "Sequences*, Princeton University Press, 1999: the axis-angle form in graphics and "
+	     "in aerospace.");
 	if (doc->f == DOC_LATEX)
 		fputs("\\end{document}\n", doc->out);
 	else if (doc->f == DOC_LATEX_BODY)
@@ -470,7 +510,7 @@ static void closing(doc_t *doc)
 int doc_write(FILE *out, derivation_t *d, doc_format_t format, const char *published_file,
 	      const char *banner)
 {
-	doc_t doc = {out, format, d, 0, {NULL, 0, 0, NULL, NULL, 0, ""}};
+	doc_t doc = {out, format, d, 0, 0, {NULL, 0, 0, NULL, NULL, 0, ""}};
 	front(&doc, banner);
 	step_matrices(&doc);
 	elementary(&doc);
