@@ -390,9 +390,13 @@ static void print_broken(FILE *out, const char *rhs, int width, int col0)
 	text_t t;
 	int depth = 0;
 	size_t len, start = 0, cand = 0, col_at_cand = 0, col = (size_t)col0;
+	int fits = col0 + (int)strlen(rhs) <= width;
 	text_init(&t);
 	for (size_t i = 0; rhs[i]; i++) {
-		if (!strncmp(rhs + i, "\\left(", 6)) {
+		if (fits) {     /* one line: \left and \right as they are */
+			char c[2] = {rhs[i], 0};
+			text_add(&t, c);
+		} else if (!strncmp(rhs + i, "\\left(", 6)) {
 			text_add(&t, "\\bigl(");
 			i += 5;
 		} else if (!strncmp(rhs + i, "\\right)", 7)) {

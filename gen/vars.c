@@ -12,8 +12,8 @@ static const struct {
 	[V_d] = {"d", "d"}, [V_e] = {"e", "e"}, [V_f] = {"f", "f"},
 	[V_u] = {"u", "u"}, [V_v] = {"v", "v"}, [V_w] = {"w", "w"},
 	[V_X] = {"X", "X"}, [V_Y] = {"Y", "Y"}, [V_Z] = {"Z", "Z"},
-	[V_r] = {"r", "\\sqrt{u^2+v^2}"},
-	[V_l] = {"l", "\\sqrt{L}"},
+	[V_r] = {"r", "r"},                   /* r = sqrt(u^2 + v^2), defined in the text */
+	[V_l] = {"l", "\\ell"},               /* l = sqrt(L) */
 	[V_C] = {"C", "\\cos\\theta"}, [V_S] = {"S", "\\sin\\theta"},
 	[V_sh] = {"sh", "\\sin\\frac{\\theta}{2}"},
 	[V_ch] = {"ch", "\\cos\\frac{\\theta}{2}"},
