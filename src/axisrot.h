@@ -61,12 +61,13 @@
      of rounded sines and cosines, within 1 ulp (docs/testing.md).  T_xz
      and T_z scale <u,v,w> first, so that any finite direction off the z
      axis works.  Their paper_ names compute the same formulas in the
-     argument's type (float in float).
+     argument's type (float in float); their fast_ names are the plain
+     names' code.
    - The fast style (axisrot_fast_<same name>) computes the accurate
      style's rewrites in plain arithmetic with libm's sin and cos of
      theta/2: one sin/cos call and about 40 operations for the 4x4 matrix,
      any finite direction (scaled by a power of two), no range error; within
-     about 6 ulps normwise for the matrices and 7 for the points in double
+     about 6 ulps normwise for the matrices and 7.5 for the points in double
      and long double (as the Rodrigues formula of Eigen and GLM, or better),
      and within 0.5 ulp in float, computed in double (docs/accuracy.md).
      Its batches apply R - I, rounded, to p - P1.
