@@ -238,7 +238,7 @@ $(B)/derivation.pdf: docs/derivation.tex docs/derivation-body.tex $(B)/.deps-tex
 	cp $(B)/tex/derivation.pdf $@
 	@echo "docs: built $@; the body fits article and article,twocolumn with no overfull box"
 $(B)/.deps-tex: build-aux/deps.sh | $(B)
-	@build-aux/deps.sh texlive-latex-base texlive-latex-recommended
+	@build-aux/deps.sh texlive-latex-base texlive-latex-recommended texlive-pictures
 	@touch $@
 
 check: all test $(B)/axisrot-bench $(B)/axisrot-audit

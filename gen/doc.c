@@ -57,27 +57,10 @@ static void put_latex_text(FILE *out, const char *s, int code)
 	}
 }
 
-static void para(doc_t *doc, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void para(doc_t *doc, const char *fmt, ...)
+/* Markdown's inline markup ($math$, `code`, *emphasis*) as LaTeX. */
+static void put_math_text(doc_t *doc, const char *text)
 {
-	va_list ap;
-	text_t b;
-	char *chunk;
-	va_start(ap, fmt);
-	{
-		int need = vsnprintf(NULL, 0, fmt, ap);
-		va_end(ap);
-		chunk = xmalloc((size_t)need + 1);
-		va_start(ap, fmt);
-		vsnprintf(chunk, (size_t)need + 1, fmt, ap);
-	}
-	va_end(ap);
-	if (!latex(doc)) {
-		fprintf(doc->out, "%s\n\n", chunk);
-		free(chunk);
-		return;
-	}
-	text_init(&b);
+	char *chunk = xstrdup(text);
 	for (char *p = chunk; *p;) {
 		char open = *p, *end;
 		if (open == '$' || open == '`' || open == '*') {
@@ -101,8 +84,30 @@ static void para(doc_t *doc, const char *fmt, ...)
 		}
 		p++;
 	}
+	free(chunk);
+}
+
+static void para(doc_t *doc, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void para(doc_t *doc, const char *fmt, ...)
+{
+	va_list ap;
+	char *chunk;
+	va_start(ap, fmt);
+	{
+		int need = vsnprintf(NULL, 0, fmt, ap);
+		va_end(ap);
+		chunk = xmalloc((size_t)need + 1);
+		va_start(ap, fmt);
+		vsnprintf(chunk, (size_t)need + 1, fmt, ap);
+	}
+	va_end(ap);
+	if (!latex(doc)) {
+		fprintf(doc->out, "%s\n\n", chunk);
+		free(chunk);
+		return;
+	}
+	put_math_text(doc, chunk);
 	fputs("\n\n", doc->out);
-	text_clear(&b);
 	free(chunk);
 }
 
@@ -306,6 +311,7 @@ static void front(doc_t *doc, const char *banner)
 		fputs("\\documentclass[10pt]{article}\n"
 		      "\\usepackage[a4paper,margin=2cm]{geometry}\n"
 		      "\\usepackage{amsmath}\n"
+		      "\\usepackage{tikz}\n"
 		      "\\usepackage{hyperref}\n"
 		      "\\hypersetup{pdftitle={Rotation about an arbitrary axis in three dimensions: the derivation},\n"
 		      "  pdfauthor={axisrot, after G. Murray}}\n"
@@ -356,6 +362,38 @@ static void front(doc_t *doc, const char *banner)
 	     "its order: 2 the translation $T_{P_1}$, 3 the rotations about the coordinate axes, "
 	     "4 the steps $T_{xz}$ and $T_z$, 5 the rotation about an axis through the origin, "
 	     "6 the rotation about an arbitrary line.");
+}
+
+/* The figure of the geometry: the axes, the line through P1 along
+   <u,v,w>, and a point rotated about it (docs/geometry.svg draws the same
+   for the Markdown).  In a host paper, drawn only if it loads tikz. */
+static void figure(doc_t *doc)
+{
+	static const char *const caption =
+		"The line through $P_1 = (a, b, c)$ with direction $\\langle u,v,w\\rangle$, and a point $p$ "
+		"rotated by $\\theta$ about it to $p'$. The seven steps: $T_{P_1}$ takes $P_1$ to the "
+		"origin, $T_{xz}$ turns the line about $z$ into the $xz$ plane, $T_z$ about $y$ onto the "
+		"$z$ axis, $R_z(\\theta)$ rotates, and $T_z^{-1}$, $T_{xz}^{-1}$, $T_{P_1}^{-1}$ undo the "
+		"three steps.";
+	if (!latex(doc)) {
+		fprintf(doc->out, "![%s](geometry.svg)\n\n*Figure.* ", "the line, P1, its direction and a point rotated about it");
+		para(doc, "%s", caption);
+		return;
+	}
+	fputs("\\ifdefined\\tikz\n\\begin{figure}[htbp]\\centering\n"
+	      "\\begin{tikzpicture}[>=stealth, scale=1]\n"
+	      "  \\draw[->] (0,0) -- (3,0) node[right] {$y$};\n"
+	      "  \\draw[->] (0,0) -- (0,2.6) node[above] {$z$};\n"
+	      "  \\draw[->] (0,0) -- (-1.3,-0.44) node[left] {$x$};\n"
+	      "  \\draw[thick] (0.21,-0.28) -- (2.82,2.04);\n"
+	      "  \\draw[->, line width=1.6pt] (1.2,0.6) -- (2.1,1.4) node[midway, above left] {$\\langle u,v,w\\rangle$};\n"
+	      "  \\fill (1.2,0.6) circle (1.6pt) node[below right] {$P_1 = (a,b,c)$};\n"
+	      "  \\fill (2.7,0.9) circle (1.6pt) node[right] {$p$};\n"
+	      "  \\fill (1.6,2.0) circle (1.6pt) node[left] {$p'$};\n"
+	      "  \\draw[->, dashed] (2.7,0.9) .. controls (2.7,2.1) .. (1.6,2.0) node[pos=0.45, right] {$\\theta$};\n"
+	      "\\end{tikzpicture}\n\\caption{", doc->out);
+	put_math_text(doc, caption);
+	fputs("}\\label{axisrot:figure}\n\\end{figure}\n\\fi\n\n", doc->out);
 }
 
 static void step_matrices(doc_t *doc)
@@ -512,6 +550,7 @@ int doc_write(FILE *out, derivation_t *d, doc_format_t format, const char *publi
 {
 	doc_t doc = {out, format, d, 0, 0, {NULL, 0, 0, NULL, NULL, 0, ""}};
 	front(&doc, banner);
+	figure(&doc);
 	step_matrices(&doc);
 	elementary(&doc);
 	about_origin(&doc);
