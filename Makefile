@@ -288,6 +288,16 @@ check-sanitize: $(B)/libaxisrot.a $(B)/libaxisrot.so
 # gcc and clang in C99, C11, C17, g++ in C++11 and C++17, nvcc.
 check-compile: $(B)/axisrot-gen
 	tests/t-compile.sh $(B)/axisrot-gen
+	@# the generator built by clang writes the same files as gcc's: no
+	@# output may depend on the order a compiler evaluates arguments in
+	@if command -v clang > /dev/null; then \
+	  mkdir -p $(B)/clang-gen && \
+	  for f in $(GEN_SRC); do clang -std=c11 -O2 -w $$(pkg-config --cflags gmp mpfr) -c $$f \
+	    -o $(B)/clang-gen/$$(basename $$f .c).o || exit 1; done && \
+	  clang $(B)/clang-gen/*.o -o $(B)/clang-gen/axisrot-gen $$(pkg-config --libs gmp mpfr) -lm && \
+	  build-aux/regen.sh $(B)/clang-gen/axisrot-gen check && \
+	  echo "check-compile: the clang-built generator writes every generated file as committed"; \
+	else echo "check-compile: no clang, the clang-built generator is not compared"; fi
 
 # Two clean parallel builds of a scratch copy of the tree (CI runs this:
 # make -j from clean must work every time).

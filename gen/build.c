@@ -455,9 +455,13 @@ static int scale_positions(fn_ctx_t *c)
 	if (c->fn->batch || (!has_line && !has_point) || precs[c->prec].accurate_eval != (prec_id)c->prec)
 		return -1;
 	for (int k = 0; k < 3; k++) {
-		if (has_line && has_point)
-			arg[k] = tree_call2(&c->t, "fmax", tree_call(&c->t, "fabs", c->bind[point[k]], -1),
-					    tree_call(&c->t, "fabs", c->bind[line[k]], -1));
+		if (has_line && has_point) {
+			/* one node after the other: C leaves the order of a call's
+			   arguments open, and the nodes' order is the printed code's */
+			int ap = tree_call(&c->t, "fabs", c->bind[point[k]], -1);
+			int al = tree_call(&c->t, "fabs", c->bind[line[k]], -1);
+			arg[k] = tree_call2(&c->t, "fmax", ap, al);
+		}
 		else
 			arg[k] = c->bind[has_line ? line[k] : point[k]];
 	}
@@ -555,12 +559,15 @@ static void build_accurate(fn_ctx_t *c)
 			q[i] = c->bind[rel_[i]];
 			e[i] = tree_mul(&c->t, K, d[i]);
 		}
-		for (int i = 0; i < 3; i++)
-			cr[i] = tree_sub(&c->t, tree_mul(&c->t, d[(i + 1) % 3], q[(i + 2) % 3]),
-					 tree_mul(&c->t, d[(i + 2) % 3], q[(i + 1) % 3]));
 		for (int i = 0; i < 3; i++) {
-			int ec = tree_sub(&c->t, tree_mul(&c->t, e[(i + 1) % 3], cr[(i + 2) % 3]),
-					  tree_mul(&c->t, e[(i + 2) % 3], cr[(i + 1) % 3]));
+			int p = tree_mul(&c->t, d[(i + 1) % 3], q[(i + 2) % 3]);
+			int m = tree_mul(&c->t, d[(i + 2) % 3], q[(i + 1) % 3]);
+			cr[i] = tree_sub(&c->t, p, m);
+		}
+		for (int i = 0; i < 3; i++) {
+			int p = tree_mul(&c->t, e[(i + 1) % 3], cr[(i + 2) % 3]);
+			int m = tree_mul(&c->t, e[(i + 2) % 3], cr[(i + 1) % 3]);
+			int ec = tree_sub(&c->t, p, m);
 			c->root[i] = tree_add(&c->t, c->bind[abs_[i]],
 					      tree_add(&c->t, tree_mul(&c->t, S, cr[i]), ec));
 		}
@@ -586,8 +593,8 @@ static void build_paper(fn_ctx_t *c)
 	if (c->fn->form != FORM_UNIT) {
 		rat_t val;
 		rat_init(val);
-		L = tree_add(&c->t, tree_add(&c->t, tree_mul(&c->t, u, u), tree_mul(&c->t, v, v)),
-			     tree_mul(&c->t, w, w));
+		int uu = tree_mul(&c->t, u, u), vv = tree_mul(&c->t, v, v), ww = tree_mul(&c->t, w, w);
+		L = tree_add(&c->t, tree_add(&c->t, uu, vv), ww);
 		rat_set_var(val, V_l);
 		rat_mul(val, val, val);
 		tree_declare(&c->t, L, val);           /* L = l^2 */

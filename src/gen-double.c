@@ -396,16 +396,16 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
 	double res[4][4];
-	const double t0 = w * w;
+	const double t0 = u * u;
 	const double t1 = v * v;
-	const double t2 = u * u;
-	const double t3 = t1 + t2;
-	const double L = t0 + t3;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
 	const double C = cos(theta);
 	const double S = sin(theta);
 	const double K = 1.0 - C;
-	const double t4 = t0 + t1;
+	const double t4 = t1 + t2;
 	const double t5 = l * S;
 	const double t6 = K * (u * v);
 	const double t7 = w * t5;
@@ -417,7 +417,7 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 	const double t13 = K * (v * w);
 	const double t14 = u * t5;
 	const double t15 = a * u;
-	res[0][0] = (t2 + C * t4) / L;
+	res[0][0] = (t0 + C * t4) / L;
 	res[0][1] = (t6 - t7) / L;
 	res[0][2] = (t8 + t9) / L;
 	res[0][3] = (K * (a * t4 - u * (t10 + t11)) + t5 * (b * w - c * v)) / L;
@@ -427,7 +427,7 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 	res[1][3] = (K * (b * t12 - v * (t11 + t15)) + t5 * (c * u - a * w)) / L;
 	res[2][0] = (t8 - t9) / L;
 	res[2][1] = (t13 + t14) / L;
-	res[2][2] = (t0 + t3 * C) / L;
+	res[2][2] = (t2 + t3 * C) / L;
 	res[2][3] = (K * (c * t3 - w * (t10 + t15)) + t5 * (a * v - b * u)) / L;
 	res[3][0] = 0.0;
 	res[3][1] = 0.0;
@@ -722,11 +722,11 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
 	double res[3];
-	const double t0 = w * w;
+	const double t0 = u * u;
 	const double t1 = v * v;
-	const double t2 = u * u;
-	const double t3 = t1 + t2;
-	const double L = t0 + t3;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
 	const double C = cos(theta);
 	const double S = sin(theta);
@@ -739,7 +739,7 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
 	const double t9 = l * S;
 	const double t10 = x - a;
 	const double t11 = u * t10;
-	res[0] = (K * (u * (t5 + (t7 + x * u)) + a * (t0 + t1)) + x * t8 + t9 * (v * t6 + w * (b - y))) / L;
+	res[0] = (K * (u * (t5 + (t7 + x * u)) + a * (t1 + t2)) + x * t8 + t9 * (v * t6 + w * (b - y))) / L;
 	res[1] = (K * (v * (t11 + (t7 + y * v)) + b * (t0 + t2)) + y * t8 + t9 * (u * (c - z) + w * t10)) / L;
 	res[2] = (K * (w * (t11 + (t5 + z * w)) + c * t3) + z * t8 + t9 * (u * t4 + v * (a - x))) / L;
 	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
@@ -961,11 +961,11 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
 	double res[3][3];
-	const double t0 = w * w;
+	const double t0 = u * u;
 	const double t1 = v * v;
-	const double t2 = u * u;
-	const double t3 = t1 + t2;
-	const double L = t0 + t3;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
 	const double C = cos(theta);
 	const double S = sin(theta);
@@ -977,7 +977,7 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
 	const double t8 = v * t4;
 	const double t9 = K * (v * w);
 	const double t10 = u * t4;
-	res[0][0] = (t2 + C * (t0 + t1)) / L;
+	res[0][0] = (t0 + C * (t1 + t2)) / L;
 	res[0][1] = (t5 - t6) / L;
 	res[0][2] = (t7 + t8) / L;
 	res[1][0] = (t5 + t6) / L;
@@ -985,7 +985,7 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
 	res[1][2] = (t9 - t10) / L;
 	res[2][0] = (t7 - t8) / L;
 	res[2][1] = (t9 + t10) / L;
-	res[2][2] = (t0 + t3 * C) / L;
+	res[2][2] = (t2 + t3 * C) / L;
 	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
 		return AXISROT_ERANGE;
 	if (!axisrot__finite(&res[0][0], 9))
@@ -1213,7 +1213,7 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
 	double res[3];
-	const double L = w * w + (v * v + u * u);
+	const double L = w * w + (u * u + v * v);
 	const double l = sqrt(L);
 	const double C = cos(theta);
 	const double S = sin(theta);
@@ -1444,16 +1444,16 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 	const double u = d - a;
 	const double v = e - b;
 	const double w = f - c;
-	const double t0 = w * w;
+	const double t0 = u * u;
 	const double t1 = v * v;
-	const double t2 = u * u;
-	const double t3 = t1 + t2;
-	const double L = t0 + t3;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
 	const double C = cos(theta);
 	const double S = sin(theta);
 	const double K = 1.0 - C;
-	const double t4 = t0 + t1;
+	const double t4 = t1 + t2;
 	const double t5 = l * S;
 	const double t6 = K * (u * v);
 	const double t7 = w * t5;
@@ -1465,7 +1465,7 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 	const double t13 = K * (v * w);
 	const double t14 = u * t5;
 	const double t15 = a * u;
-	res[0][0] = (t2 + C * t4) / L;
+	res[0][0] = (t0 + C * t4) / L;
 	res[0][1] = (t6 - t7) / L;
 	res[0][2] = (t8 + t9) / L;
 	res[0][3] = (K * (a * t4 - u * (t10 + t11)) + t5 * (b * w - c * v)) / L;
@@ -1475,7 +1475,7 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 	res[1][3] = (K * (b * t12 - v * (t11 + t15)) + t5 * (c * u - a * w)) / L;
 	res[2][0] = (t8 - t9) / L;
 	res[2][1] = (t13 + t14) / L;
-	res[2][2] = (t0 + t3 * C) / L;
+	res[2][2] = (t2 + t3 * C) / L;
 	res[2][3] = (K * (c * t3 - w * (t10 + t15)) + t5 * (a * v - b * u)) / L;
 	res[3][0] = 0.0;
 	res[3][1] = 0.0;
@@ -2190,18 +2190,18 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const double t0 = w * w;
+	const double t0 = u * u;
 	const double t1 = v * v;
-	const double t2 = u * u;
-	const double t3 = t1 + t2;
-	const double L = t0 + t3;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
 	const double C = cos(theta);
 	const double S = sin(theta);
 	const double K = 1.0 - C;
-	const double t4 = t0 + t1;
+	const double t4 = t1 + t2;
 	const double t5 = l * S;
-	const double t6 = (t2 + C * t4) / L;
+	const double t6 = (t0 + C * t4) / L;
 	const double t7 = K * (u * v);
 	const double t8 = w * t5;
 	const double t9 = (t7 - t8) / L;
@@ -2221,7 +2221,7 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 	const double t23 = (K * (b * t17 - v * (t14 + t22)) + t5 * (c * u - a * w)) / L;
 	const double t24 = (t10 - t11) / L;
 	const double t25 = (t19 + t20) / L;
-	const double t26 = (t0 + t3 * C) / L;
+	const double t26 = (t2 + t3 * C) / L;
 	const double t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
 		return AXISROT_ERANGE;
@@ -2680,18 +2680,18 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const double t0 = w * w;
+	const double t0 = u * u;
 	const double t1 = v * v;
-	const double t2 = u * u;
-	const double t3 = t1 + t2;
-	const double L = t0 + t3;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
 	const double l = sqrt(L);
 	const double C = cos(theta);
 	const double S = sin(theta);
 	const double K = 1.0 - C;
-	const double t4 = t0 + t1;
+	const double t4 = t1 + t2;
 	const double t5 = l * S;
-	const double t6 = (t2 + C * t4) / L;
+	const double t6 = (t0 + C * t4) / L;
 	const double t7 = K * (u * v);
 	const double t8 = w * t5;
 	const double t9 = (t7 - t8) / L;
@@ -2711,7 +2711,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 	const double t23 = (K * (b * t17 - v * (t14 + t22)) + t5 * (c * u - a * w)) / L;
 	const double t24 = (t10 - t11) / L;
 	const double t25 = (t19 + t20) / L;
-	const double t26 = (t0 + t3 * C) / L;
+	const double t26 = (t2 + t3 * C) / L;
 	const double t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
 		return AXISROT_ERANGE;

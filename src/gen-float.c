@@ -80,16 +80,16 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
 	float res[4][4];
-	const float t0 = w * w;
+	const float t0 = u * u;
 	const float t1 = v * v;
-	const float t2 = u * u;
-	const float t3 = t1 + t2;
-	const float L = t0 + t3;
+	const float t2 = w * w;
+	const float t3 = t0 + t1;
+	const float L = t2 + t3;
 	const float l = sqrtf(L);
 	const float C = cosf(theta);
 	const float S = sinf(theta);
 	const float K = 1.0f - C;
-	const float t4 = t0 + t1;
+	const float t4 = t1 + t2;
 	const float t5 = l * S;
 	const float t6 = K * (u * v);
 	const float t7 = w * t5;
@@ -101,7 +101,7 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 	const float t13 = K * (v * w);
 	const float t14 = u * t5;
 	const float t15 = a * u;
-	res[0][0] = (t2 + C * t4) / L;
+	res[0][0] = (t0 + C * t4) / L;
 	res[0][1] = (t6 - t7) / L;
 	res[0][2] = (t8 + t9) / L;
 	res[0][3] = (K * (a * t4 - u * (t10 + t11)) + t5 * (b * w - c * v)) / L;
@@ -111,7 +111,7 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 	res[1][3] = (K * (b * t12 - v * (t11 + t15)) + t5 * (c * u - a * w)) / L;
 	res[2][0] = (t8 - t9) / L;
 	res[2][1] = (t13 + t14) / L;
-	res[2][2] = (t0 + t3 * C) / L;
+	res[2][2] = (t2 + t3 * C) / L;
 	res[2][3] = (K * (c * t3 - w * (t10 + t15)) + t5 * (a * v - b * u)) / L;
 	res[3][0] = 0.0f;
 	res[3][1] = 0.0f;
@@ -382,11 +382,11 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
 	float res[3];
-	const float t0 = w * w;
+	const float t0 = u * u;
 	const float t1 = v * v;
-	const float t2 = u * u;
-	const float t3 = t1 + t2;
-	const float L = t0 + t3;
+	const float t2 = w * w;
+	const float t3 = t0 + t1;
+	const float L = t2 + t3;
 	const float l = sqrtf(L);
 	const float C = cosf(theta);
 	const float S = sinf(theta);
@@ -399,7 +399,7 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
 	const float t9 = l * S;
 	const float t10 = x - a;
 	const float t11 = u * t10;
-	res[0] = (K * (u * (t5 + (t7 + x * u)) + a * (t0 + t1)) + x * t8 + t9 * (v * t6 + w * (b - y))) / L;
+	res[0] = (K * (u * (t5 + (t7 + x * u)) + a * (t1 + t2)) + x * t8 + t9 * (v * t6 + w * (b - y))) / L;
 	res[1] = (K * (v * (t11 + (t7 + y * v)) + b * (t0 + t2)) + y * t8 + t9 * (u * (c - z) + w * t10)) / L;
 	res[2] = (K * (w * (t11 + (t5 + z * w)) + c * t3) + z * t8 + t9 * (u * t4 + v * (a - x))) / L;
 	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
@@ -600,11 +600,11 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
 	float res[3][3];
-	const float t0 = w * w;
+	const float t0 = u * u;
 	const float t1 = v * v;
-	const float t2 = u * u;
-	const float t3 = t1 + t2;
-	const float L = t0 + t3;
+	const float t2 = w * w;
+	const float t3 = t0 + t1;
+	const float L = t2 + t3;
 	const float l = sqrtf(L);
 	const float C = cosf(theta);
 	const float S = sinf(theta);
@@ -616,7 +616,7 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 	const float t8 = v * t4;
 	const float t9 = K * (v * w);
 	const float t10 = u * t4;
-	res[0][0] = (t2 + C * (t0 + t1)) / L;
+	res[0][0] = (t0 + C * (t1 + t2)) / L;
 	res[0][1] = (t5 - t6) / L;
 	res[0][2] = (t7 + t8) / L;
 	res[1][0] = (t5 + t6) / L;
@@ -624,7 +624,7 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 	res[1][2] = (t9 - t10) / L;
 	res[2][0] = (t7 - t8) / L;
 	res[2][1] = (t9 + t10) / L;
-	res[2][2] = (t0 + t3 * C) / L;
+	res[2][2] = (t2 + t3 * C) / L;
 	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
 		return AXISROT_ERANGE;
 	if (!axisrot__finitef(&res[0][0], 9))
@@ -834,7 +834,7 @@ int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
 	float res[3];
-	const float L = w * w + (v * v + u * u);
+	const float L = w * w + (u * u + v * v);
 	const float l = sqrtf(L);
 	const float C = cosf(theta);
 	const float S = sinf(theta);
@@ -1043,16 +1043,16 @@ int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
 	const float u = d - a;
 	const float v = e - b;
 	const float w = f - c;
-	const float t0 = w * w;
+	const float t0 = u * u;
 	const float t1 = v * v;
-	const float t2 = u * u;
-	const float t3 = t1 + t2;
-	const float L = t0 + t3;
+	const float t2 = w * w;
+	const float t3 = t0 + t1;
+	const float L = t2 + t3;
 	const float l = sqrtf(L);
 	const float C = cosf(theta);
 	const float S = sinf(theta);
 	const float K = 1.0f - C;
-	const float t4 = t0 + t1;
+	const float t4 = t1 + t2;
 	const float t5 = l * S;
 	const float t6 = K * (u * v);
 	const float t7 = w * t5;
@@ -1064,7 +1064,7 @@ int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
 	const float t13 = K * (v * w);
 	const float t14 = u * t5;
 	const float t15 = a * u;
-	res[0][0] = (t2 + C * t4) / L;
+	res[0][0] = (t0 + C * t4) / L;
 	res[0][1] = (t6 - t7) / L;
 	res[0][2] = (t8 + t9) / L;
 	res[0][3] = (K * (a * t4 - u * (t10 + t11)) + t5 * (b * w - c * v)) / L;
@@ -1074,7 +1074,7 @@ int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
 	res[1][3] = (K * (b * t12 - v * (t11 + t15)) + t5 * (c * u - a * w)) / L;
 	res[2][0] = (t8 - t9) / L;
 	res[2][1] = (t13 + t14) / L;
-	res[2][2] = (t0 + t3 * C) / L;
+	res[2][2] = (t2 + t3 * C) / L;
 	res[2][3] = (K * (c * t3 - w * (t10 + t15)) + t5 * (a * v - b * u)) / L;
 	res[3][0] = 0.0f;
 	res[3][1] = 0.0f;
@@ -1761,18 +1761,18 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const float t0 = w * w;
+	const float t0 = u * u;
 	const float t1 = v * v;
-	const float t2 = u * u;
-	const float t3 = t1 + t2;
-	const float L = t0 + t3;
+	const float t2 = w * w;
+	const float t3 = t0 + t1;
+	const float L = t2 + t3;
 	const float l = sqrtf(L);
 	const float C = cosf(theta);
 	const float S = sinf(theta);
 	const float K = 1.0f - C;
-	const float t4 = t0 + t1;
+	const float t4 = t1 + t2;
 	const float t5 = l * S;
-	const float t6 = (t2 + C * t4) / L;
+	const float t6 = (t0 + C * t4) / L;
 	const float t7 = K * (u * v);
 	const float t8 = w * t5;
 	const float t9 = (t7 - t8) / L;
@@ -1792,7 +1792,7 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 	const float t23 = (K * (b * t17 - v * (t14 + t22)) + t5 * (c * u - a * w)) / L;
 	const float t24 = (t10 - t11) / L;
 	const float t25 = (t19 + t20) / L;
-	const float t26 = (t0 + t3 * C) / L;
+	const float t26 = (t2 + t3 * C) / L;
 	const float t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
 		return AXISROT_ERANGE;
@@ -2236,18 +2236,18 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const float t0 = w * w;
+	const float t0 = u * u;
 	const float t1 = v * v;
-	const float t2 = u * u;
-	const float t3 = t1 + t2;
-	const float L = t0 + t3;
+	const float t2 = w * w;
+	const float t3 = t0 + t1;
+	const float L = t2 + t3;
 	const float l = sqrtf(L);
 	const float C = cosf(theta);
 	const float S = sinf(theta);
 	const float K = 1.0f - C;
-	const float t4 = t0 + t1;
+	const float t4 = t1 + t2;
 	const float t5 = l * S;
-	const float t6 = (t2 + C * t4) / L;
+	const float t6 = (t0 + C * t4) / L;
 	const float t7 = K * (u * v);
 	const float t8 = w * t5;
 	const float t9 = (t7 - t8) / L;
@@ -2267,7 +2267,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 	const float t23 = (K * (b * t17 - v * (t14 + t22)) + t5 * (c * u - a * w)) / L;
 	const float t24 = (t10 - t11) / L;
 	const float t25 = (t19 + t20) / L;
-	const float t26 = (t0 + t3 * C) / L;
+	const float t26 = (t2 + t3 * C) / L;
 	const float t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= FLT_MIN / FLT_EPSILON && L <= FLT_MAX))
 		return AXISROT_ERANGE;

@@ -477,16 +477,16 @@ int axisrot_paper_line_matrixl(long double m[4][4], long double a,
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
 	long double res[4][4];
-	const long double t0 = w * w;
+	const long double t0 = u * u;
 	const long double t1 = v * v;
-	const long double t2 = u * u;
-	const long double t3 = t1 + t2;
-	const long double L = t0 + t3;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double L = t2 + t3;
 	const long double l = sqrtl(L);
 	const long double C = cosl(theta);
 	const long double S = sinl(theta);
 	const long double K = 1.0L - C;
-	const long double t4 = t0 + t1;
+	const long double t4 = t1 + t2;
 	const long double t5 = l * S;
 	const long double t6 = K * (u * v);
 	const long double t7 = w * t5;
@@ -498,7 +498,7 @@ int axisrot_paper_line_matrixl(long double m[4][4], long double a,
 	const long double t13 = K * (v * w);
 	const long double t14 = u * t5;
 	const long double t15 = a * u;
-	res[0][0] = (t2 + C * t4) / L;
+	res[0][0] = (t0 + C * t4) / L;
 	res[0][1] = (t6 - t7) / L;
 	res[0][2] = (t8 + t9) / L;
 	res[0][3] = (K * (a * t4 - u * (t10 + t11)) + t5 * (b * w - c * v)) / L;
@@ -508,7 +508,7 @@ int axisrot_paper_line_matrixl(long double m[4][4], long double a,
 	res[1][3] = (K * (b * t12 - v * (t11 + t15)) + t5 * (c * u - a * w)) / L;
 	res[2][0] = (t8 - t9) / L;
 	res[2][1] = (t13 + t14) / L;
-	res[2][2] = (t0 + t3 * C) / L;
+	res[2][2] = (t2 + t3 * C) / L;
 	res[2][3] = (K * (c * t3 - w * (t10 + t15)) + t5 * (a * v - b * u)) / L;
 	res[3][0] = 0.0L;
 	res[3][1] = 0.0L;
@@ -807,11 +807,11 @@ int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
 	long double res[3];
-	const long double t0 = w * w;
+	const long double t0 = u * u;
 	const long double t1 = v * v;
-	const long double t2 = u * u;
-	const long double t3 = t1 + t2;
-	const long double L = t0 + t3;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double L = t2 + t3;
 	const long double l = sqrtl(L);
 	const long double C = cosl(theta);
 	const long double S = sinl(theta);
@@ -824,7 +824,7 @@ int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
 	const long double t9 = l * S;
 	const long double t10 = x - a;
 	const long double t11 = u * t10;
-	res[0] = (K * (u * (t5 + (t7 + x * u)) + a * (t0 + t1)) + x * t8 + t9 * (v * t6 + w * (b - y))) / L;
+	res[0] = (K * (u * (t5 + (t7 + x * u)) + a * (t1 + t2)) + x * t8 + t9 * (v * t6 + w * (b - y))) / L;
 	res[1] = (K * (v * (t11 + (t7 + y * v)) + b * (t0 + t2)) + y * t8 + t9 * (u * (c - z) + w * t10)) / L;
 	res[2] = (K * (w * (t11 + (t5 + z * w)) + c * t3) + z * t8 + t9 * (u * t4 + v * (a - x))) / L;
 	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
@@ -1048,11 +1048,11 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
 	long double res[3][3];
-	const long double t0 = w * w;
+	const long double t0 = u * u;
 	const long double t1 = v * v;
-	const long double t2 = u * u;
-	const long double t3 = t1 + t2;
-	const long double L = t0 + t3;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double L = t2 + t3;
 	const long double l = sqrtl(L);
 	const long double C = cosl(theta);
 	const long double S = sinl(theta);
@@ -1064,7 +1064,7 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 	const long double t8 = v * t4;
 	const long double t9 = K * (v * w);
 	const long double t10 = u * t4;
-	res[0][0] = (t2 + C * (t0 + t1)) / L;
+	res[0][0] = (t0 + C * (t1 + t2)) / L;
 	res[0][1] = (t5 - t6) / L;
 	res[0][2] = (t7 + t8) / L;
 	res[1][0] = (t5 + t6) / L;
@@ -1072,7 +1072,7 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 	res[1][2] = (t9 - t10) / L;
 	res[2][0] = (t7 - t8) / L;
 	res[2][1] = (t9 + t10) / L;
-	res[2][2] = (t0 + t3 * C) / L;
+	res[2][2] = (t2 + t3 * C) / L;
 	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
 		return AXISROT_ERANGE;
 	if (!axisrot__finitel(&res[0][0], 9))
@@ -1302,7 +1302,7 @@ int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
 	if (u == 0 && v == 0 && w == 0)
 		return AXISROT_EZERO;
 	long double res[3];
-	const long double L = w * w + (v * v + u * u);
+	const long double L = w * w + (u * u + v * v);
 	const long double l = sqrtl(L);
 	const long double C = cosl(theta);
 	const long double S = sinl(theta);
@@ -1539,16 +1539,16 @@ int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
 	const long double u = d - a;
 	const long double v = e - b;
 	const long double w = f - c;
-	const long double t0 = w * w;
+	const long double t0 = u * u;
 	const long double t1 = v * v;
-	const long double t2 = u * u;
-	const long double t3 = t1 + t2;
-	const long double L = t0 + t3;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double L = t2 + t3;
 	const long double l = sqrtl(L);
 	const long double C = cosl(theta);
 	const long double S = sinl(theta);
 	const long double K = 1.0L - C;
-	const long double t4 = t0 + t1;
+	const long double t4 = t1 + t2;
 	const long double t5 = l * S;
 	const long double t6 = K * (u * v);
 	const long double t7 = w * t5;
@@ -1560,7 +1560,7 @@ int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
 	const long double t13 = K * (v * w);
 	const long double t14 = u * t5;
 	const long double t15 = a * u;
-	res[0][0] = (t2 + C * t4) / L;
+	res[0][0] = (t0 + C * t4) / L;
 	res[0][1] = (t6 - t7) / L;
 	res[0][2] = (t8 + t9) / L;
 	res[0][3] = (K * (a * t4 - u * (t10 + t11)) + t5 * (b * w - c * v)) / L;
@@ -1570,7 +1570,7 @@ int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
 	res[1][3] = (K * (b * t12 - v * (t11 + t15)) + t5 * (c * u - a * w)) / L;
 	res[2][0] = (t8 - t9) / L;
 	res[2][1] = (t13 + t14) / L;
-	res[2][2] = (t0 + t3 * C) / L;
+	res[2][2] = (t2 + t3 * C) / L;
 	res[2][3] = (K * (c * t3 - w * (t10 + t15)) + t5 * (a * v - b * u)) / L;
 	res[3][0] = 0.0L;
 	res[3][1] = 0.0L;
@@ -2293,18 +2293,18 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const long double t0 = w * w;
+	const long double t0 = u * u;
 	const long double t1 = v * v;
-	const long double t2 = u * u;
-	const long double t3 = t1 + t2;
-	const long double L = t0 + t3;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double L = t2 + t3;
 	const long double l = sqrtl(L);
 	const long double C = cosl(theta);
 	const long double S = sinl(theta);
 	const long double K = 1.0L - C;
-	const long double t4 = t0 + t1;
+	const long double t4 = t1 + t2;
 	const long double t5 = l * S;
-	const long double t6 = (t2 + C * t4) / L;
+	const long double t6 = (t0 + C * t4) / L;
 	const long double t7 = K * (u * v);
 	const long double t8 = w * t5;
 	const long double t9 = (t7 - t8) / L;
@@ -2324,7 +2324,7 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 	const long double t23 = (K * (b * t17 - v * (t14 + t22)) + t5 * (c * u - a * w)) / L;
 	const long double t24 = (t10 - t11) / L;
 	const long double t25 = (t19 + t20) / L;
-	const long double t26 = (t0 + t3 * C) / L;
+	const long double t26 = (t2 + t3 * C) / L;
 	const long double t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
 		return AXISROT_ERANGE;
@@ -2783,18 +2783,18 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 				return AXISROT_EINVAL;
 		return AXISROT_ERANGE;
 	}
-	const long double t0 = w * w;
+	const long double t0 = u * u;
 	const long double t1 = v * v;
-	const long double t2 = u * u;
-	const long double t3 = t1 + t2;
-	const long double L = t0 + t3;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double L = t2 + t3;
 	const long double l = sqrtl(L);
 	const long double C = cosl(theta);
 	const long double S = sinl(theta);
 	const long double K = 1.0L - C;
-	const long double t4 = t0 + t1;
+	const long double t4 = t1 + t2;
 	const long double t5 = l * S;
-	const long double t6 = (t2 + C * t4) / L;
+	const long double t6 = (t0 + C * t4) / L;
 	const long double t7 = K * (u * v);
 	const long double t8 = w * t5;
 	const long double t9 = (t7 - t8) / L;
@@ -2814,7 +2814,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 	const long double t23 = (K * (b * t17 - v * (t14 + t22)) + t5 * (c * u - a * w)) / L;
 	const long double t24 = (t10 - t11) / L;
 	const long double t25 = (t19 + t20) / L;
-	const long double t26 = (t0 + t3 * C) / L;
+	const long double t26 = (t2 + t3 * C) / L;
 	const long double t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
 		return AXISROT_ERANGE;
