@@ -411,7 +411,7 @@ static void step_matrices(doc_t *doc)
 		{"T_z", "T_z", "t-z", "$T_z$: about $y$, taking it onto the $z$ axis"},
 		{"T_z^-1", "T_z^{-1}", "t-z-inverse", "$T_z^{-1}$"},
 	};
-	section(doc, "The step matrices (sections 2 to 4)");
+	section(doc, "The step matrices (the article's sections 2 to 4)");
 	para(doc, "As the article gives them ($r = \\sqrt{u^2+v^2}$, $\\ell = \\sqrt{L}$; $R_x$, $R_y$ "
 	     "and $R_z$ are written with a parameter $t$, instantiated at $\\theta$, $\\alpha$, "
 	     "$\\beta$, $\\gamma$ below). $T_{xz}$ and $T_z$ need $u$ and $v$ not both zero.");
@@ -450,7 +450,7 @@ static void partial(doc_t *doc, const char *product, int k, const char *anchor, 
 
 static void about_origin(doc_t *doc)
 {
-	section(doc, "Rotation about the origin (section 5)");
+	section(doc, "Rotation about the origin (the article's section 5)");
 	partial(doc, "axis", 2, "p-z-xz", "$T_z T_{xz}$",
 		"Steps 2 and 3 take $\\langle u,v,w\\rangle$ onto the $z$ axis: "
 		"$T_z T_{xz} (u, v, w)^T = (0, 0, \\sqrt{L})^T$.", 3);
@@ -472,7 +472,7 @@ static void about_origin(doc_t *doc)
 
 static void about_line(doc_t *doc)
 {
-	section(doc, "Rotation about an arbitrary line (section 6)");
+	section(doc, "Rotation about an arbitrary line (the article's section 6)");
 	partial(doc, "line", 6, "p-line-translated", "$T_{xz}^{-1} T_z^{-1} R_z(\\theta)\\, T_z T_{xz} T_{P_1}$",
 		"Step 1 first: the translation of $P_1 = (a, b, c)$ to the origin.", 4);
 	final_result(doc, "line-matrix", "The rotation about the line through $(a,b,c)$, direction $\\langle u,v,w\\rangle$",
@@ -489,7 +489,7 @@ static void about_line(doc_t *doc)
 
 static void elementary(doc_t *doc)
 {
-	section(doc, "Composed rotations (section 3)");
+	section(doc, "Composed rotations (the article's section 3)");
 	result(doc, "xyz", "About $x$, then $y$, then $z$: $R_z(\\gamma) R_y(\\beta) R_x(\\alpha)$");
 	show_entries(doc, "m", doc->d->xyz, 3, 0);
 	result(doc, "zyx", "About $z$, then $y$, then $x$: $R_x(\\alpha) R_y(\\beta) R_z(\\gamma)$");
