@@ -24,6 +24,9 @@ DATADIR ?= $(PREFIX)/share/axisrot
 MANDIR ?= $(PREFIX)/share/man
 # the version, in one place: gen/version.h
 VERSION := $(shell sed -n 's/^\#define AXISROT_VERSION_STRING "\(.*\)"/\1/p' gen/version.h)
+# axisrot.pc.in filled in: for $(B)/axisrot.pc, and at install time with
+# the PREFIX make install is given
+PC_SED = sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|; s|@VERSION@|$(VERSION)|'
 VALGRIND ?= valgrind
 
 WARN = -std=c11 -Wall -Wextra -pedantic -Werror=implicit-function-declaration
@@ -122,7 +125,7 @@ $(B)/libaxisrot.so: $(LIB_OBJ)
 	$(CC) $(CFLAGS) -shared -Wl,-soname,libaxisrot.so.0 $(LDFLAGS) $^ -o $@ -lm
 
 $(B)/axisrot.pc: axisrot.pc.in Makefile | $(B)
-	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|; s|@VERSION@|$(VERSION)|' $< > $@
+	$(PC_SED) $< > $@
 
 # ---- tests
 TEST_CFLAGS = $(WARN) $(DEPFLAGS) $(CPPFLAGS) $(CFLAGS) -Isrc -Itests $$(pkg-config --cflags $(PKGS))
@@ -329,8 +332,7 @@ install: $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot-gen $(B)/axisrot-audi
 	install -m 644 $(B)/libaxisrot.a $(DESTDIR)$(LIBDIR)/libaxisrot.a
 	install -m 755 $(B)/libaxisrot.so $(DESTDIR)$(LIBDIR)/libaxisrot.so.0
 	ln -sf libaxisrot.so.0 $(DESTDIR)$(LIBDIR)/libaxisrot.so
-	sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|; s|@VERSION@|$(VERSION)|' \
-	  axisrot.pc.in > $(DESTDIR)$(PKGCONFIGDIR)/axisrot.pc
+	$(PC_SED) axisrot.pc.in > $(DESTDIR)$(PKGCONFIGDIR)/axisrot.pc
 	sed -e 's|@CMAKE_TO_PREFIX@|'"$$(echo $(call rel,$(CMAKEDIR)) | sed 's|[^/][^/]*|..|g')"'|' \
 	  -e 's|@LIB_REL@|$(call rel,$(LIBDIR))|; s|@INCLUDE_REL@|$(call rel,$(INCLUDEDIR))|; s|@VERSION@|$(VERSION)|' \
 	  cmake/axisrotConfig.cmake.in > $(DESTDIR)$(CMAKEDIR)/axisrotConfig.cmake

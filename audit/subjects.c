@@ -33,74 +33,65 @@ static void unit_double(const sample_t *in, double *u, double *v, double *w)
 	*u /= n, *v /= n, *w /= n;
 }
 
-/* Eigen and GLM, the libraries (bench/peers-cxx.cpp), in double and float */
-static int run_eigen(long double out[16], const sample_t *in, sample_t *seen)
+/* A peer's 4x4 matrix about a line through a point, in double, given the
+   axis normalized in double: Eigen and GLM, the libraries
+   (bench/peers-cxx.cpp), and Gohlke's formula (bench/peers.h). */
+typedef void peer_line_d(double m[4][4], double a, double b, double c, double u, double v, double w,
+			 double theta);
+static int run_line_d(peer_line_d *peer, long double out[16], const sample_t *in, sample_t *seen)
 {
 	double m[4][4], u, v, w;
 	unit_double(in, &u, &v, &w);
-	peer_eigen_line(m, (double)in->a, (double)in->b, (double)in->c, u, v, w, (double)in->theta);
+	peer(m, (double)in->a, (double)in->b, (double)in->c, u, v, w, (double)in->theta);
 	to_out(out, m);
 	seen_double(seen, in, u, v, w);
 	return 0;
+}
+
+static int run_eigen(long double out[16], const sample_t *in, sample_t *seen)
+{
+	return run_line_d(peer_eigen_line, out, in, seen);
 }
 
 static int run_glm(long double out[16], const sample_t *in, sample_t *seen)
 {
-	double m[4][4], u, v, w;
-	unit_double(in, &u, &v, &w);
-	peer_glm_line(m, (double)in->a, (double)in->b, (double)in->c, u, v, w, (double)in->theta);
-	to_out(out, m);
-	seen_double(seen, in, u, v, w);
-	return 0;
+	return run_line_d(peer_glm_line, out, in, seen);
 }
 
-/* the float peers: inputs rounded to float, the axis normalized in float */
-static void seen_float(sample_t *seen, const sample_t *in, float p[3], float d[3])
+static int run_gohlke(long double out[16], const sample_t *in, sample_t *seen)
 {
-	float n;
-	p[0] = (float)in->a, p[1] = (float)in->b, p[2] = (float)in->c;
-	d[0] = (float)in->u, d[1] = (float)in->v, d[2] = (float)in->w;
+	return run_line_d(peer_rodrigues, out, in, seen);
+}
+
+/* The same in float: inputs rounded to float, the axis normalized in
+   float; -1 where float cannot hold them. */
+typedef void peer_line_f(float m[4][4], float a, float b, float c, float u, float v, float w, float theta);
+static int run_line_f(peer_line_f *peer, long double out[16], const sample_t *in, sample_t *seen)
+{
+	float m[4][4], p[3] = {(float)in->a, (float)in->b, (float)in->c};
+	float d[3] = {(float)in->u, (float)in->v, (float)in->w}, n;
 	n = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 	d[0] /= n, d[1] /= n, d[2] /= n;
 	*seen = *in;
 	seen->a = p[0], seen->b = p[1], seen->c = p[2], seen->u = d[0], seen->v = d[1], seen->w = d[2];
 	seen->theta = (float)in->theta;
+	if (!(isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]) && isfinite(d[0]) && isfinite(d[1])
+	      && isfinite(d[2]) && isfinite((float)in->theta)))
+		return -1;
+	peer(m, p[0], p[1], p[2], d[0], d[1], d[2], (float)in->theta);
+	for (int i = 0; i < 16; i++)
+		out[i] = m[i / 4][i % 4];
+	return 0;
 }
 
 static int run_eigen_f(long double out[16], const sample_t *in, sample_t *seen)
 {
-	float m[4][4], p[3], d[3];
-	seen_float(seen, in, p, d);
-	if (!(isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]) && isfinite(d[0]) && isfinite(d[1])
-	      && isfinite(d[2]) && isfinite((float)in->theta)))
-		return -1;
-	peer_eigen_linef(m, p[0], p[1], p[2], d[0], d[1], d[2], (float)in->theta);
-	for (int i = 0; i < 16; i++)
-		out[i] = m[i / 4][i % 4];
-	return 0;
+	return run_line_f(peer_eigen_linef, out, in, seen);
 }
 
 static int run_glm_f(long double out[16], const sample_t *in, sample_t *seen)
 {
-	float m[4][4], p[3], d[3];
-	seen_float(seen, in, p, d);
-	if (!(isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]) && isfinite(d[0]) && isfinite(d[1])
-	      && isfinite(d[2]) && isfinite((float)in->theta)))
-		return -1;
-	peer_glm_linef(m, p[0], p[1], p[2], d[0], d[1], d[2], (float)in->theta);
-	for (int i = 0; i < 16; i++)
-		out[i] = m[i / 4][i % 4];
-	return 0;
-}
-
-static int run_gohlke(long double out[16], const sample_t *in, sample_t *seen)
-{
-	double m[4][4], u, v, w;
-	unit_double(in, &u, &v, &w);
-	peer_rodrigues(m, (double)in->a, (double)in->b, (double)in->c, u, v, w, (double)in->theta);
-	to_out(out, m);
-	seen_double(seen, in, u, v, w);
-	return 0;
+	return run_line_f(peer_glm_linef, out, in, seen);
 }
 
 /* the article's algorithm in floating point: undefined (0/0) where u = v = 0 */

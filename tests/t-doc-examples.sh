@@ -11,6 +11,13 @@
 # Usage: tests/t-doc-examples.sh
 root=$(pwd)
 pass=0 fail=0
+# in_order WANT GOT [missing]: the lines of WANT but "..." ones are GOT's,
+# in order (exit status); with "missing", print those that are not
+in_order() {
+	awk -v report="${3:-}" 'NR == FNR { if ($0 !~ /^[ \t]*\.\.\.$/) want[++n] = $0; next }
+		i < n && $0 == want[i + 1] { i++ }
+		END { if (report) for (j = i + 1; j <= n; j++) print "  missing: " want[j]; exit i == n ? 0 : 1 }' "$1" "$2"
+}
 dir=$(mktemp -d /tmp/axisrot-docs.XXXXXX) || exit 1
 trap 'rm -rf "$dir"' EXIT
 mkdir -p "$dir/bin" "$dir/work"
@@ -62,15 +69,11 @@ for doc in README.md docs/generator.md docs/README.md; do
 		k=${cmd%.cmd}
 		f=$(cat "$k.file")
 		if (cd "$dir/work" && PATH="$dir/bin:$PATH" sh -e "$cmd") > "$k.log" 2>&1 \
-		    && awk 'NR == FNR { if ($0 !~ /^[ \t]*\.\.\.$/) want[++n] = $0; next }
-			    i < n && $0 == want[i + 1] { i++ }
-			    END { exit i == n ? 0 : 1 }' "$k.want" "$dir/work/$f"; then
+		    && in_order "$k.want" "$dir/work/$f"; then
 			pass=$((pass + 1))
 		else
 			echo "t-doc-examples: FAIL: $(cat "$k.where"): $f has not the lines the docs show:"
-			awk 'NR == FNR { if ($0 !~ /^[ \t]*\.\.\.$/) want[++n] = $0; next }
-			     i < n && $0 == want[i + 1] { i++ }
-			     END { for (j = i + 1; j <= n; j++) print "  missing: " want[j] }' "$k.want" "$dir/work/$f" | head -5
+			in_order "$k.want" "$dir/work/$f" missing | head -5
 			fail=$((fail + 1))
 		fi
 		rm -f "$dir/work/$f" "$dir/work/my.txt"
@@ -82,9 +85,7 @@ for doc in README.md docs/generator.md docs/README.md; do
 		(cd "$dir/work" && PATH="$dir/bin:$PATH" sh -e "$cmd") > "$k.got" 2>&1
 		# "..." in what is shown: the rest must follow in order
 		if grep -qx '\.\.\.' "$k.want"; then
-			awk 'NR == FNR { if ($0 !~ /^[ \t]*\.\.\.$/) want[++n] = $0; next }
-			     i < n && $0 == want[i + 1] { i++ }
-			     END { exit i == n ? 0 : 1 }' "$k.want" "$k.got"
+			in_order "$k.want" "$k.got"
 		else
 			cmp -s "$k.want" "$k.got"
 		fi && pass=$((pass + 1)) || {

@@ -12,6 +12,7 @@ bad() { echo "t-install: FAIL: $*"; fail=$((fail + 1)); }
 dir=$(mktemp -d /tmp/axisrot-install.XXXXXX) || exit 1
 trap 'rm -rf "$dir"' EXIT
 prefix=$dir/prefix
+version=$(sed -n 's/^#define AXISROT_VERSION_STRING "\(.*\)"/\1/p' gen/version.h)
 make -s install PREFIX="$prefix" > "$dir/install.log" 2>&1 || { tail -5 "$dir/install.log"; bad "make install"; }
 
 # the files, and nothing else
@@ -43,7 +44,7 @@ other=$(nm -D --defined-only "$prefix/lib/libaxisrot.so.0" | awk '{print $3}' | 
 "$prefix/bin/axisrot-gen" verify --only line_matrix_unit > "$dir/verify" 2>&1 && tail -1 "$dir/verify" | grep -q ' 0 not' \
 	&& ok || bad "installed axisrot-gen verify without files: $(tail -2 "$dir/verify")"
 "$prefix/bin/axisrot-gen" c --only rx "$dir/none.txt" > /dev/null 2>&1 && bad "an explicit, missing DATA was not used" || ok
-"$prefix/bin/axisrot-gen" --version | grep -q "$(sed -n 's/^#define AXISROT_VERSION_STRING "\(.*\)"/\1/p' gen/version.h)" \
+"$prefix/bin/axisrot-gen" --version | grep -q "$version" \
 	&& ok || bad "axisrot-gen --version"
 
 # consumers
@@ -59,7 +60,7 @@ int main(void)
 	return 0;
 }
 C
-want="$(sed -n 's/^#define AXISROT_VERSION_STRING "\(.*\)"/\1/p' gen/version.h) 1.000000 0.000000 1.000000"
+want="$version 1.000000 0.000000 1.000000"
 PKG_CONFIG_PATH=$prefix/lib/pkgconfig
 export PKG_CONFIG_PATH
 cc -std=c99 -Wall -Werror "$dir/use.c" $(pkg-config --cflags --libs axisrot) -Wl,-rpath,"$prefix/lib" -o "$dir/use-pc" \
