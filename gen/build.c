@@ -192,6 +192,21 @@ static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int r
 			poly_clear(t);
 		}
 	}
+	if (with_e0 && c->cos_node >= 0 && !relative && !poly_is_zero(n1) && poly_is_const(e0->num)
+	    && mpq_cmp_ui(e0->num->t[0].q, 1, 1) == 0) {
+		/* the fast style's diagonal: 1 - K~ (v^2 + w^2) as C + K~ u^2,
+		   C = 1 - K (e0 = 1, so the entry is C + K~ n0): K~ is not
+		   multiplied by a rounded sum of squares */
+		rat_t cN;
+		rat_init(cN);
+		poly_set(cN->num, n0);
+		cN->den = target->den;
+		if (in_unit_direction(pK, cN)) {   /* pK is left as it was if not */
+			add_term(c, &acc, &have, (sterm_t){c->cos_node, 1});
+			with_e0 = 0;
+		}
+		rat_clear(cN);
+	}
 	if (with_e0 && times(c, e0->num, -1, &term))
 		add_term(c, &acc, &have, term);
 	{
@@ -352,6 +367,17 @@ static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 		rho = tree_mul(&c->t, d, tree_const_q(&c->t, q));
 		mpq_set_si(q, 1, 2);
 		rho = tree_mul(&c->t, d, tree_sub(&c->t, rho, tree_const_q(&c->t, q)));
+		if (c->style == STYLE_FAST) {
+			/* rho - 1 and rho^2 - 1 = d (d - 1) to second order, to be
+			   added to S and K as S (rho - 1) + S: the correction is
+			   rounded, not S */
+			*sf = rho;
+			*kf = tree_mul(&c->t, d, tree_sub(&c->t, d, tree_const_si(&c->t, 1)));
+			tree_name(&c->t, *sf, "cS");
+			tree_name(&c->t, *kf, "cK");
+			mpq_clear(q);
+			return;
+		}
 		rho = tree_add(&c->t, tree_const_si(&c->t, 1), rho);
 		tree_name(&c->t, rho, "rl");
 		*kf = tree_mul(&c->t, rho, rho);
@@ -476,9 +502,49 @@ static int scale_positions(fn_ctx_t *c)
 	return ps;
 }
 
+/* The factors of the rotation: one sin/cos evaluation, of theta/2; sin
+   theta = 2 sh ch and 1 - cos theta = 2 sh^2 keep their accuracy for small
+   theta.  *K and *S get K~ and S~.  The fast style rounds a unit form's
+   correction to K and S on its own, K (rho^2 - 1) + K, so that K~ and S~
+   are rounded once, not three times, and its diagonal takes the form
+   C + K~ u^2 with C = 1 - K (entry_accurate_e0): measured, that halves
+   the 3x3 block's worst error. */
+static void rotation_factors(fn_ctx_t *c, int theta, int kf, int sf, int *K, int *S)
+{
+	int h, sh, ch, tsh, fast_unit = c->style == STYLE_FAST && c->fn->form == FORM_UNIT;
+	mpq_t half;
+	mpq_init(half);
+	mpq_set_ui(half, 1, 2);
+	h = tree_mul(&c->t, tree_const_q(&c->t, half), theta);
+	mpq_clear(half);
+	sh = tree_call(&c->t, "sin", h, V_sh);
+	ch = tree_call(&c->t, "cos", h, V_ch);
+	tree_name(&c->t, sh, "sh");
+	tree_name(&c->t, ch, "ch");
+	tsh = tree_mul(&c->t, tree_const_si(&c->t, 2), sh);
+	*S = tree_mul(&c->t, tsh, ch);
+	*K = tree_mul(&c->t, tsh, sh);
+	tree_name(&c->t, *S, "S");
+	tree_name(&c->t, *K, "K");
+	if (c->style == STYLE_FAST) {
+		c->cos_node = tree_sub(&c->t, tree_const_si(&c->t, 1), *K);
+		tree_name(&c->t, c->cos_node, "C");
+	}
+	if (fast_unit) {
+		*K = tree_add(&c->t, tree_mul(&c->t, *K, kf), *K);
+		*S = tree_add(&c->t, tree_mul(&c->t, *S, sf), *S);
+	} else if (c->fn->form == FORM_UNIT || c->style == STYLE_FAST) {
+		*K = tree_mul(&c->t, *K, kf);
+		*S = tree_mul(&c->t, *S, sf);
+	} else {
+		*K = tree_div(&c->t, *K, kf);
+		*S = tree_div(&c->t, *S, sf);
+	}
+}
+
 static void build_accurate(fn_ctx_t *c)
 {
-	int dir[3], given[3], theta, h, sh, ch, tsh, K, S, kf, sf, ps;
+	int dir[3], given[3], theta, K, S, kf, sf, ps;
 	int relative = c->fn->shape == SHAPE_POINT && fn_has_role(c->fn, ROLE_LINE_POINT);
 	bind_params(c, dir);
 	memcpy(given, dir, sizeof given);
@@ -503,27 +569,8 @@ static void build_accurate(fn_ctx_t *c)
 			tree_name(&c->t, c->bind[rel_[i]], var_name(rel_[i]));
 		}
 	}
-	/* one sin/cos evaluation, of theta/2: sin theta = 2 sh ch and
-	   1 - cos theta = 2 sh^2 keep their accuracy for small theta */
 	theta = tree_param(&c->t, "theta", -1);
-	{
-		mpq_t half;
-		mpq_init(half);
-		mpq_set_ui(half, 1, 2);
-		h = tree_mul(&c->t, tree_const_q(&c->t, half), theta);
-		mpq_clear(half);
-	}
-	sh = tree_call(&c->t, "sin", h, V_sh);
-	ch = tree_call(&c->t, "cos", h, V_ch);
-	tree_name(&c->t, sh, "sh");
-	tree_name(&c->t, ch, "ch");
-	tsh = tree_mul(&c->t, tree_const_si(&c->t, 2), sh);
-	S = tree_mul(&c->t, tsh, ch);
-	K = tree_mul(&c->t, tsh, sh);
-	tree_name(&c->t, S, "S");
-	tree_name(&c->t, K, "K");
-	K = c->fn->form == FORM_UNIT || c->style == STYLE_FAST ? tree_mul(&c->t, K, kf) : tree_div(&c->t, K, kf);
-	S = c->fn->form == FORM_UNIT || c->style == STYLE_FAST ? tree_mul(&c->t, S, sf) : tree_div(&c->t, S, sf);
+	rotation_factors(c, theta, kf, sf, &K, &S);
 	tree_name(&c->t, S, "St");
 	tree_name(&c->t, K, "Kt");
 	if (c->fn->batch && c->style == STYLE_FAST) {
@@ -772,6 +819,7 @@ void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, 
 	      const char *name)
 {
 	memset(c, 0, sizeof *c);
+	c->cos_node = -1;
 	c->d = d;
 	c->fn = fn;
 	c->style = style;

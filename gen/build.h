@@ -23,6 +23,7 @@ typedef struct {
 				   two-point form, where u = d - a, ... */
 	int root[16];
 	int unsimplified;       /* built by build_unsimplified */
+	int cos_node;           /* the fast style's cos theta (-1: none) */
 	char *name;             /* axisrot_paper_line_matrixf */
 } fn_ctx_t;
 

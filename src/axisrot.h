@@ -66,10 +66,11 @@
    - The fast style (axisrot_fast_<same name>) computes the accurate
      style's rewrites in plain arithmetic with libm's sin and cos of
      theta/2: one sin/cos call and about 40 operations for the 4x4 matrix,
-     any finite direction (scaled by a power of two), no range error; within
-     about 6 ulps normwise for the matrices and 7.5 for the points in double
-     and long double (as the Rodrigues formula of Eigen and GLM, or better),
-     and within 0.5 ulp in float, computed in double (docs/accuracy.md).
+     any finite direction (scaled by a power of two), no range error;
+     normwise within about 2.5 ulps for the 3x3 matrices, 6 for the 4x4 ones
+     (their translation column) and 7.5 for the points in double and long double
+     (as the Rodrigues formula of Eigen and GLM, or better), and within 0.5
+     ulp in float, computed in double (docs/accuracy.md).
      Its batches apply R - I, rounded, to p - P1.
    - The paper style, two to four times faster, computes the article's
      formulas in plain arithmetic with libm's sin and cos (up to about 7
@@ -385,8 +386,9 @@ void axisrot_paper_line_points_soa_unitl(long double *x, long double *y, long do
 	long double w, long double theta);
 
 /* ---- The fast style: the accurate style's rewrites -- one sin and cos
-   of theta/2, 1 - cos theta = 2 sin^2(theta/2), the normalization folded
-   into K/L and S/sqrt(L), the translation from P1, the direction scaled by
+   of theta/2, 1 - cos theta = 2 sin^2(theta/2), the normalization folded into K/L and S/sqrt(L) (a unit
+   direction's, to second order, rounded apart from K and S), the diagonal
+   as cos theta + K/L u^2, the translation from P1, the direction scaled by
    powers of two -- in plain arithmetic (float's in double) with libm's
    sin and cos.  Any finite direction; same contracts as above. */
 
