@@ -219,6 +219,10 @@ static int bits_of(int prec)
 	return prec == 0 ? 53 : prec == 1 ? 24 : 64;
 }
 
+static void evaluate_reference(const subject_t *sj, const sample_t *in, long double a, long double b,
+			       long double c, long double out[16], long double eps, long double tiny,
+			       long double values[NMETRICS], long double *comp_entries, int *ncomp);
+
 /* The errors of one subject on one sample; values[] gets each metric (-1:
    not measured). */
 static void evaluate(const subject_t *sj, const sample_t *in, long double values[NMETRICS],
@@ -226,7 +230,6 @@ static void evaluate(const subject_t *sj, const sample_t *in, long double values
 {
 	long double out[16], eps = eps_of(sj->prec), tiny = tiny_of(sj->prec);
 	sample_t seen;
-	ldmat_t re, rt, rr;
 	long double a, b, c;
 	for (int m = 0; m < NMETRICS; m++)
 		values[m] = -1;
@@ -243,6 +246,19 @@ static void evaluate(const subject_t *sj, const sample_t *in, long double values
 		return;
 	}
 	a = sj->line ? seen.a : 0, b = sj->line ? seen.b : 0, c = sj->line ? seen.c : 0;
+	ref_angles_in_degrees(sj->degrees);
+	evaluate_reference(sj, &seen, a, b, c, out, eps, tiny, values, comp_entries, ncomp);
+	ref_angles_in_degrees(0);
+}
+
+/* The metrics of one sample against the reference (in the subject's
+   angle unit). */
+static void evaluate_reference(const subject_t *sj, const sample_t *in, long double a, long double b,
+			       long double c, long double out[16], long double eps, long double tiny,
+			       long double values[NMETRICS], long double *comp_entries, int *ncomp)
+{
+	const sample_t seen = *in;
+	ldmat_t re, rt, rr;
 	if (sj->kind == OUT_POINT) {
 		long double pe[3], pt[3], pr[3], scale = 0, worst = 0;
 		ref_point_tail(pe, pt, pr, bits_of(sj->prec), seen.x, seen.y, seen.z, a, b, c, seen.u, seen.v, seen.w,

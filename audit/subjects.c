@@ -213,6 +213,27 @@ static int peer_cglm(long double out[16], const sample_t *in, sample_t *seen)
 	WRAP_POINT(ID(S, style, name), T, s = STATUS_##ret(CAT(sym, S)(p, x, y, z, a, b, c, u, v, w, th)), IS_UNIT_##form)
 #define SUBJECT_P3_XDA(S, T, name, style, sym, ret, form)                                                \
 	WRAP_POINT(ID(S, style, name), T, s = STATUS_##ret(CAT(sym, S)(p, x, y, z, u, v, w, th)), IS_UNIT_##form)
+/* angles in degrees: the sample's theta in degrees, rounded to T (the
+   reference then takes it in degrees: audit.c) */
+#define DEG_CALL(T, CALL)                                                                                \
+	th = (T)(in->theta * 57.295779513082320876798154814105170332L);                                \
+	if (!isfinite(th))                                                                             \
+		return -1;                                                                             \
+	seen->theta = th;                                                                              \
+	CALL
+#define SUBJECT_M4_LDG(S, T, name, style, sym, ret, form)                                                \
+	WRAP_MATRIX4(ID(S, style, name), T, DEG_CALL(T, s = STATUS_##ret(CAT(sym, S)(m, a, b, c, u, v, w, th))), \
+		     IS_UNIT_##form)
+#define SUBJECT_M3_DG(S, T, name, style, sym, ret, form)                                                 \
+	WRAP_MATRIX3(ID(S, style, name), T, DEG_CALL(T, s = STATUS_##ret(CAT(sym, S)(m, u, v, w, th))), IS_UNIT_##form)
+#define SUBJECT_P3_XLDG(S, T, name, style, sym, ret, form)                                               \
+	WRAP_POINT(ID(S, style, name), T,                                                                \
+		   DEG_CALL(T, s = STATUS_##ret(CAT(sym, S)(p, x, y, z, a, b, c, u, v, w, th))), IS_UNIT_##form)
+#define SUBJECT_P3_XDG(S, T, name, style, sym, ret, form)                                                \
+	WRAP_POINT(ID(S, style, name), T, DEG_CALL(T, s = STATUS_##ret(CAT(sym, S)(p, x, y, z, u, v, w, th))), \
+		   IS_UNIT_##form)
+#define SUBJECT_M4_G(S, T, name, style, sym, ret, form)
+#define SUBJECT_M4_GGG(S, T, name, style, sym, ret, form)
 /* no reference for these (the batches are the point function's formulas) */
 #define SUBJECT_M4_LQA(S, T, name, style, sym, ret, form)
 #define SUBJECT_AOS_LDA(S, T, name, style, sym, ret, form)
@@ -221,10 +242,16 @@ static int peer_cglm(long double out[16], const sample_t *in, sample_t *seen)
 #define SUBJECT_M4_AAA(S, T, name, style, sym, ret, form)
 #define SUBJECT_M4_L(S, T, name, style, sym, ret, form)
 #define SUBJECT_M4_D(S, T, name, style, sym, ret, form)
-#define ROW_M4_LDA(S, P, name, style, form) {#name, #style, P, OUT_MATRIX4, IS_UNIT_##form, 1, ID(S, style, name)},
-#define ROW_M3_DA(S, P, name, style, form) {#name, #style, P, OUT_MATRIX3, IS_UNIT_##form, 0, ID(S, style, name)},
-#define ROW_P3_XLDA(S, P, name, style, form) {#name, #style, P, OUT_POINT, IS_UNIT_##form, 1, ID(S, style, name)},
-#define ROW_P3_XDA(S, P, name, style, form) {#name, #style, P, OUT_POINT, IS_UNIT_##form, 0, ID(S, style, name)},
+#define ROW_M4_LDA(S, P, name, style, form) {#name, #style, P, OUT_MATRIX4, IS_UNIT_##form, 1, ID(S, style, name), 0},
+#define ROW_M3_DA(S, P, name, style, form) {#name, #style, P, OUT_MATRIX3, IS_UNIT_##form, 0, ID(S, style, name), 0},
+#define ROW_P3_XLDA(S, P, name, style, form) {#name, #style, P, OUT_POINT, IS_UNIT_##form, 1, ID(S, style, name), 0},
+#define ROW_P3_XDA(S, P, name, style, form) {#name, #style, P, OUT_POINT, IS_UNIT_##form, 0, ID(S, style, name), 0},
+#define ROW_M4_LDG(S, P, name, style, form) {#name, #style, P, OUT_MATRIX4, IS_UNIT_##form, 1, ID(S, style, name), 1},
+#define ROW_M3_DG(S, P, name, style, form) {#name, #style, P, OUT_MATRIX3, IS_UNIT_##form, 0, ID(S, style, name), 1},
+#define ROW_P3_XLDG(S, P, name, style, form) {#name, #style, P, OUT_POINT, IS_UNIT_##form, 1, ID(S, style, name), 1},
+#define ROW_P3_XDG(S, P, name, style, form) {#name, #style, P, OUT_POINT, IS_UNIT_##form, 0, ID(S, style, name), 1},
+#define ROW_M4_G(S, P, name, style, form)
+#define ROW_M4_GGG(S, P, name, style, form)
 #define ROW_M4_LQA(S, P, name, style, form)
 #define ROW_AOS_LDA(S, P, name, style, form)
 #define ROW_SOA_LDA(S, P, name, style, form)
@@ -246,12 +273,12 @@ AXISROT_CATALOG(WRAP_L)
 
 const subject_t subjects[] = {
 	AXISROT_CATALOG(ROW_D) AXISROT_CATALOG(ROW_F) AXISROT_CATALOG(ROW_L)
-	{"peer: Eigen 3.4, Translation * AngleAxis * Translation", "peer", 0, OUT_MATRIX4, 1, 1, run_eigen},
-	{"peer: GLM 0.9.9, translate * rotate * translate", "peer", 0, OUT_MATRIX4, 1, 1, run_glm},
-	{"peer (hand-written): seven step matrices, numerically", "peer", 0, OUT_MATRIX4, 0, 1, run_product},
-	{"peer (hand-written): Rodrigues, p - R p (Gohlke)", "peer", 0, OUT_MATRIX4, 1, 1, run_gohlke},
-	{"peer: cglm 0.8, glm_rotate_atm", "peer", 1, OUT_MATRIX4, 1, 1, peer_cglm},
-	{"peer: Eigen 3.4, float", "peer", 1, OUT_MATRIX4, 1, 1, run_eigen_f},
-	{"peer: GLM 0.9.9, float", "peer", 1, OUT_MATRIX4, 1, 1, run_glm_f},
+	{"peer: Eigen 3.4, Translation * AngleAxis * Translation", "peer", 0, OUT_MATRIX4, 1, 1, run_eigen, 0},
+	{"peer: GLM 0.9.9, translate * rotate * translate", "peer", 0, OUT_MATRIX4, 1, 1, run_glm, 0},
+	{"peer (hand-written): seven step matrices, numerically", "peer", 0, OUT_MATRIX4, 0, 1, run_product, 0},
+	{"peer (hand-written): Rodrigues, p - R p (Gohlke)", "peer", 0, OUT_MATRIX4, 1, 1, run_gohlke, 0},
+	{"peer: cglm 0.8, glm_rotate_atm", "peer", 1, OUT_MATRIX4, 1, 1, peer_cglm, 0},
+	{"peer: Eigen 3.4, float", "peer", 1, OUT_MATRIX4, 1, 1, run_eigen_f, 0},
+	{"peer: GLM 0.9.9, float", "peer", 1, OUT_MATRIX4, 1, 1, run_glm_f, 0},
 };
 const int nsubjects = sizeof subjects / sizeof subjects[0];

@@ -24,6 +24,7 @@ typedef struct {
 	   inputs as the subject saw them go to seen (rounded, normalized).
 	   Returns 0, a status, or -1 when the type cannot hold the input */
 	int (*run)(long double out[16], const sample_t *in, sample_t *seen);
+	int degrees;           /* theta in degrees (the sample's, converted) */
 } subject_t;
 
 extern const subject_t subjects[];

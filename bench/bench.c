@@ -103,6 +103,13 @@ typedef void (*body_fn)(size_t iters);
 #define BENCH_M4_L(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, a, b, c); sum += m[0][3])
 #define BENCH_M4_D(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, du, dv, dw); sum += m[0][0])
 #define BENCH_AOS_LDA(S, T, ID, f, form)
+/* angles in degrees: the same calls (theta is a number of degrees) */
+#define BENCH_M4_LDG BENCH_M4_LDA
+#define BENCH_P3_XLDG BENCH_P3_XLDA
+#define BENCH_M3_DG BENCH_M3_DA
+#define BENCH_P3_XDG BENCH_P3_XDA
+#define BENCH_M4_G BENCH_M4_A
+#define BENCH_M4_GGG BENCH_M4_AAA
 #define BENCH_SOA_LDA(S, T, ID, f, form)
 #define CASE_D(name, style, sym, sig, ret, form) BENCH_##sig(, double, CASE_ID(, style, name), sym, form)
 #define CASE_F(name, style, sym, sig, ret, form) BENCH_##sig(f, float, CASE_ID(f, style, name), CAT(sym, f), form)
@@ -169,6 +176,12 @@ static void *buf_in, *buf_out, *buf_x, *buf_y, *buf_z;
 #define BATCH_M4_AAA(S, T, ID, f, form)
 #define BATCH_M4_L(S, T, ID, f, form)
 #define BATCH_M4_D(S, T, ID, f, form)
+#define BATCH_M4_LDG BATCH_M4_LDA
+#define BATCH_P3_XLDG BATCH_P3_XLDA
+#define BATCH_M3_DG BATCH_M3_DA
+#define BATCH_P3_XDG BATCH_P3_XDA
+#define BATCH_M4_G BATCH_M4_A
+#define BATCH_M4_GGG BATCH_M4_AAA
 #define BATCH_D(name, style, sym, sig, ret, form) BATCH_##sig(, double, CASE_ID(, style, name), sym, form)
 #define BATCH_F(name, style, sym, sig, ret, form) BATCH_##sig(f, float, CASE_ID(f, style, name), CAT(sym, f), form)
 AXISROT_CATALOG(BATCH_D)
@@ -266,6 +279,12 @@ static void measure(result_t *r, size_t iters, int reps)
 #define ROW_M4_AAA ROW_SCALAR
 #define ROW_M4_L ROW_SCALAR
 #define ROW_M4_D ROW_SCALAR
+#define ROW_M4_LDG ROW_M4_LDA
+#define ROW_P3_XLDG ROW_P3_XLDA
+#define ROW_M3_DG ROW_M3_DA
+#define ROW_P3_XDG ROW_P3_XDA
+#define ROW_M4_G ROW_M4_A
+#define ROW_M4_GGG ROW_M4_AAA
 #define ROW_AOS_LDA(S, group, name, style)
 #define ROW_SOA_LDA(S, group, name, style)
 #define ROW_D(name, style, sym, sig, ret, form) ROW_##sig(, "double", name, style)
@@ -293,6 +312,12 @@ static result_t scalars[] = {
 #define BROW_M4_AAA(S, group, name, style)
 #define BROW_M4_L(S, group, name, style)
 #define BROW_M4_D(S, group, name, style)
+#define BROW_M4_LDG BROW_M4_LDA
+#define BROW_P3_XLDG BROW_P3_XLDA
+#define BROW_M3_DG BROW_M3_DA
+#define BROW_P3_XDG BROW_P3_XDA
+#define BROW_M4_G BROW_M4_A
+#define BROW_M4_GGG BROW_M4_AAA
 #define BROW_D(name, style, sym, sig, ret, form) BROW_##sig(, "double", name, style)
 #define BROW_F(name, style, sym, sig, ret, form) BROW_##sig(f, "float", name, style)
 

@@ -502,17 +502,30 @@ static int scale_positions(fn_ctx_t *c)
 	return ps;
 }
 
-/* The factors of the rotation: one sin/cos evaluation, of theta/2; sin
-   theta = 2 sh ch and 1 - cos theta = 2 sh^2 keep their accuracy for small
-   theta.  *K and *S get K~ and S~.  The fast style rounds a unit form's
-   correction to K and S on its own, K (rho^2 - 1) + K, so that K~ and S~
-   are rounded once, not three times, and its diagonal takes the form
-   C + K~ u^2 with C = 1 - K (entry_accurate_e0): measured, that halves
-   the 3x3 block's worst error. */
-static void rotation_factors(fn_ctx_t *c, int theta, int kf, int sf, int *K, int *S)
+/* sin theta and 1 - cos theta.  In radians, from one sin/cos evaluation,
+   of theta/2: sin theta = 2 sh ch and 1 - cos theta = 2 sh^2 keep their
+   accuracy for small theta.  In degrees, from one helper call, which
+   reduces theta exactly (by 360, then to the nearest quarter turn) and
+   takes the rest's sin and cos of half of it, so that both are exact at
+   quarter turns. */
+static void angle_factors(fn_ctx_t *c, int theta, int *K, int *S)
 {
-	int h, sh, ch, tsh, fast_unit = c->style == STYLE_FAST && c->fn->form == FORM_UNIT;
+	int h, sh, ch, tsh;
 	mpq_t half;
+	if (c->fn->degrees) {
+		rat_t one_minus_c, one;
+		rat_init(one_minus_c);
+		rat_init(one);
+		rat_set_var(one_minus_c, V_C);
+		poly_neg(one_minus_c->num, one_minus_c->num);
+		rat_set_si(one, 1);
+		rat_add(one_minus_c, one_minus_c, one);
+		*S = tree_call(&c->t, "sin_deg", theta, V_S);
+		*K = tree_call_declared(&c->t, "vers_deg", theta, one_minus_c);
+		rat_clear(one_minus_c);
+		rat_clear(one);
+		return;
+	}
 	mpq_init(half);
 	mpq_set_ui(half, 1, 2);
 	h = tree_mul(&c->t, tree_const_q(&c->t, half), theta);
@@ -524,13 +537,24 @@ static void rotation_factors(fn_ctx_t *c, int theta, int kf, int sf, int *K, int
 	tsh = tree_mul(&c->t, tree_const_si(&c->t, 2), sh);
 	*S = tree_mul(&c->t, tsh, ch);
 	*K = tree_mul(&c->t, tsh, sh);
+}
+
+/* The factors of the rotation, K~ and S~ into *K and *S: K and S
+   (angle_factors) with the direction's normalization kf and sf.  The fast
+   style rounds a unit form's correction to K and S on its own, K (rho^2 -
+   1) + K, so that K~ and S~ are rounded once, not three times, and its
+   diagonal takes the form C + K~ u^2 with C = 1 - K (entry_accurate_e0):
+   measured, that halves the 3x3 block's worst error. */
+static void rotation_factors(fn_ctx_t *c, int theta, int kf, int sf, int *K, int *S)
+{
+	angle_factors(c, theta, K, S);
 	tree_name(&c->t, *S, "S");
 	tree_name(&c->t, *K, "K");
 	if (c->style == STYLE_FAST) {
 		c->cos_node = tree_sub(&c->t, tree_const_si(&c->t, 1), *K);
 		tree_name(&c->t, c->cos_node, "C");
 	}
-	if (fast_unit) {
+	if (c->style == STYLE_FAST && c->fn->form == FORM_UNIT) {
 		*K = tree_add(&c->t, tree_mul(&c->t, *K, kf), *K);
 		*S = tree_add(&c->t, tree_mul(&c->t, *S, sf), *S);
 	} else if (c->fn->form == FORM_UNIT || c->style == STYLE_FAST) {
@@ -703,8 +727,8 @@ static void build_entries(fn_ctx_t *c)
 		if (p->role == ROLE_ANGLE) {
 			int a = tree_param(&c->t, p->name, -1);
 			char buf[8];
-			c->bind[p->var] = tree_call(&c->t, "cos", a, p->var);
-			c->bind[p->var + 1] = tree_call(&c->t, "sin", a, p->var + 1);
+			c->bind[p->var] = tree_call(&c->t, c->fn->degrees ? "cosd" : "cos", a, p->var);
+			c->bind[p->var + 1] = tree_call(&c->t, c->fn->degrees ? "sind" : "sin", a, p->var + 1);
 			snprintf(buf, sizeof buf, "c%c", p->name[0]);
 			tree_name(&c->t, c->bind[p->var], buf);
 			snprintf(buf, sizeof buf, "s%c", p->name[0]);
@@ -752,7 +776,7 @@ int fn_data_line(const fn_ctx_t *c)
 
 void fn_goal(rat_ptr want, const fn_ctx_t *c, int e)
 {
-	if (c->style != STYLE_PAPER && c->fn->build == BUILD_ROTATION)
+	if (c->style != STYLE_PAPER && c->fn->build == BUILD_ROTATION && !c->fn->degrees)
 		to_half_angle(want, c->goal[e], c->rel);
 	else
 		rat_set(want, c->goal[e]);

@@ -79,6 +79,8 @@ const param_t *param_by_name(const char *name)
 #define AXIS "u v w theta"
 #define POINT_AXIS "x y z u v w theta"
 
+#define DEGREES (STYLE_BIT(STYLE_ACCURATE) | STYLE_BIT(STYLE_FAST))
+
 const fn_spec_t fn_catalog[] = {
 	{.name = "line_matrix", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
 	 .shape = SHAPE_MATRIX4, .params = LINE, .styles = STYLES_ALL, .check = CHECK_DIRECTION,
@@ -143,6 +145,66 @@ const fn_spec_t fn_catalog[] = {
 	 .params = "alpha beta gamma", .styles = STYLES_ALL, .section = "section 3",
 	 .anchor = "zyx", .group = "elementary",
 	 .summary = "R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x"},
+	{.name = "line_matrix_deg", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
+	 .shape = SHAPE_MATRIX4, .params = LINE, .styles = DEGREES, .check = CHECK_DIRECTION,
+	 .section = "section 6", .anchor = "line-matrix", .group = "degrees", .degrees = 1,
+	 .summary = "The 4x4 matrix of the rotation by theta degrees about the line through\n"
+		    "   (a,b,c) with direction <u,v,w>"},
+	{.name = "line_matrix_unit_deg", .product = "line", .build = BUILD_ROTATION, .form = FORM_UNIT,
+	 .shape = SHAPE_MATRIX4, .params = LINE, .styles = DEGREES, .check = CHECK_NONE,
+	 .section = "section 6", .anchor = "unit-line-matrix", .group = "degrees", .degrees = 1,
+	 .summary = "The 4x4 matrix of the rotation by theta degrees about the line through\n"
+		    "   (a,b,c) with unit direction <u,v,w>"},
+	{.name = "line_point_deg", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
+	 .shape = SHAPE_POINT, .params = POINT_LINE, .styles = DEGREES, .check = CHECK_DIRECTION,
+	 .section = "section 6", .anchor = "line-point", .group = "degrees", .degrees = 1,
+	 .summary = "The point (x,y,z) rotated by theta degrees about the line through\n"
+		    "   (a,b,c) with direction <u,v,w>"},
+	{.name = "line_point_unit_deg", .product = "line", .build = BUILD_ROTATION, .form = FORM_UNIT,
+	 .shape = SHAPE_POINT, .params = POINT_LINE, .styles = DEGREES, .check = CHECK_NONE,
+	 .section = "section 6", .anchor = "unit-line-point", .group = "degrees", .degrees = 1,
+	 .summary = "The point (x,y,z) rotated by theta degrees about the line through\n"
+		    "   (a,b,c) with unit direction <u,v,w>"},
+	{.name = "axis_matrix_deg", .product = "axis", .build = BUILD_ROTATION, .form = FORM_GENERAL,
+	 .shape = SHAPE_MATRIX3, .params = AXIS, .styles = DEGREES, .check = CHECK_DIRECTION,
+	 .section = "section 5", .anchor = "axis-matrix", .group = "degrees", .degrees = 1,
+	 .summary = "The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>\n"
+		    "   through the origin"},
+	{.name = "axis_matrix_unit_deg", .product = "axis", .build = BUILD_ROTATION, .form = FORM_UNIT,
+	 .shape = SHAPE_MATRIX3, .params = AXIS, .styles = DEGREES, .check = CHECK_NONE,
+	 .section = "section 5", .anchor = "unit-axis-matrix", .group = "degrees", .degrees = 1,
+	 .summary = "The 3x3 matrix of the rotation by theta degrees about the unit axis\n"
+		    "   <u,v,w> through the origin"},
+	{.name = "axis_point_deg", .product = "axis", .build = BUILD_ROTATION, .form = FORM_GENERAL,
+	 .shape = SHAPE_POINT, .params = POINT_AXIS, .styles = DEGREES, .check = CHECK_DIRECTION,
+	 .section = "section 5", .anchor = "axis-point", .group = "degrees", .degrees = 1,
+	 .summary = "The point (x,y,z) rotated by theta degrees about the axis <u,v,w>\n"
+		    "   through the origin"},
+	{.name = "axis_point_unit_deg", .product = "axis", .build = BUILD_ROTATION, .form = FORM_UNIT,
+	 .shape = SHAPE_POINT, .params = POINT_AXIS, .styles = DEGREES, .check = CHECK_NONE,
+	 .section = "section 5", .anchor = "unit-axis-point", .group = "degrees", .degrees = 1,
+	 .summary = "The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>\n"
+		    "   through the origin"},
+	{.name = "rx_deg", .matrix = "R_x", .angle = "alpha", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
+	 .params = "alpha", .styles = DEGREES, .section = "section 3", .anchor = "rx",
+	 .group = "degrees", .degrees = 1,
+	 .summary = "R_x(alpha), the rotation by alpha degrees about the x axis"},
+	{.name = "ry_deg", .matrix = "R_y", .angle = "beta", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
+	 .params = "beta", .styles = DEGREES, .section = "section 3", .anchor = "ry",
+	 .group = "degrees", .degrees = 1,
+	 .summary = "R_y(beta), the rotation by beta degrees about the y axis"},
+	{.name = "rz_deg", .matrix = "R_z", .angle = "gamma", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
+	 .params = "gamma", .styles = DEGREES, .section = "section 3", .anchor = "rz",
+	 .group = "degrees", .degrees = 1,
+	 .summary = "R_z(gamma), the rotation by gamma degrees about the z axis"},
+	{.name = "xyz_deg", .product = "xyz", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
+	 .params = "alpha beta gamma", .styles = DEGREES, .section = "section 3",
+	 .anchor = "xyz", .group = "degrees", .degrees = 1,
+	 .summary = "R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees"},
+	{.name = "zyx_deg", .product = "zyx", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
+	 .params = "alpha beta gamma", .styles = DEGREES, .section = "section 3",
+	 .anchor = "zyx", .group = "degrees", .degrees = 1,
+	 .summary = "R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees"},
 	{.name = "t_p1", .matrix = "T_P1", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
 	 .params = "a b c", .styles = STYLE_BIT(STYLE_ACCURATE), .section = "section 2",
 	 .anchor = "t-p1", .group = "steps",
@@ -238,7 +300,7 @@ void fn_signature(const fn_spec_t *fn, char *buf)
 		/* a group of three coordinates is one letter */
 		if (p->role != ROLE_ANGLE && i > 0 && param_by_name(names[i - 1])->role == p->role)
 			continue;
-		buf[k++] = letter[p->role];
+		buf[k++] = p->role == ROLE_ANGLE && fn->degrees ? 'G' : letter[p->role];
 	}
 	buf[k] = 0;
 }

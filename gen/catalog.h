@@ -91,6 +91,7 @@ typedef struct {
 	const char *anchor;    /* of docs/derivation.md, or NULL */
 	const char *group;     /* where src/axisrot.h.in declares it */
 	const char *summary;   /* one sentence, for comments and docs */
+	int degrees;           /* its angles in degrees, reduced exactly */
 	int user;              /* a product of the data file outside the catalog */
 } fn_spec_t;
 
@@ -106,8 +107,8 @@ int fn_params(const fn_spec_t *fn, const char *names[FN_MAX_PARAMS]);
 /* Does it take a parameter of this role? */
 int fn_has_role(const fn_spec_t *fn, role_t role);
 /* The signature's code for the tests' tables: the shape, then a letter a
-   group of parameters: X point, L P1, Q P2, D direction, A angle
-   ("M4_LDA", "P3_XLDA", "AOS_LDA").  buf holds at least 24 bytes. */
+   group of parameters: X point, L P1, Q P2, D direction, A angle, G angle
+   in degrees ("M4_LDA", "P3_XLDA", "AOS_LDA", "M4_LDG").  buf holds at least 24 bytes. */
 void fn_signature(const fn_spec_t *fn, char *buf);
 /* The catalog's names, separated by sep (for messages and help). */
 void fn_print_names(FILE *out, const char *sep);

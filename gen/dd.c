@@ -28,8 +28,10 @@ static const char *const helpers[] = {
 	"   compiler (no -ffast-math). */",
 	"#if defined(__GNUC__)",
 	"#define $P_INLINE static $INLINE__attribute__((always_inline, unused))",
+	"#define $P_FN static $INLINE__attribute__((unused))",
 	"#else",
 	"#define $P_INLINE static $INLINE",
+	"#define $P_FN static $INLINE",
 	"#endif",
 	"typedef struct {",
 	"\t$T hi, lo;",
@@ -207,7 +209,7 @@ static const char *const helpers[] = {
 	"   quadrant and at least 190 bits of the fraction: more than the 2^-61 (or",
 	"   less) that x comes to a multiple of pi/2, and 2^-106 of the rest.  The",
 	"   fraction, as a double-word, times pi/2 is r; *quadrant gets x's. */",
-	"$Qstatic $INLINE$P $P_reduce_big($T x, int *quadrant)",
+	"$Q$P_FN $P $P_reduce_big($T x, int *quadrant)",
 	"{",
 	"\tconst uint32_t t[] = {$TWO_OVER_PI_LIMBS};",
 	"\tuint32_t q[$NW + 2], c[6];",
@@ -274,11 +276,26 @@ static const char *const helpers[] = {
 	"\t$P s, c;",
 	"} $P_sc;",
 	"",
-	"$Qstatic $INLINE$P_sc $P_sincos($T x)",
+	"/* sin and cos of r, |r| <= pi/4, a double-word: the series */",
+	"$Q$P_FN $P_sc $P_sincos_small($P r)",
 	"{",
 	"\t$P_sc out;",
-	"\t$P r, r2, sr, cr;",
-	"\t$T k, z, ts, tc;",
+	"\t$P r2 = $P_mul_qq(r, r);",
+	"\t$T z = r2.hi, ts, tc;",
+	"\t/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */",
+	"\tts = $SIN_TAIL;",
+	"\tout.s = $P_add_qd($P_add_qq(r, $P_mul_qq($P_mul_qq(r2, r), $P_make($INV3F))), ts * z * z * r.hi);",
+	"\t/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */",
+	"\ttc = $COS_TAIL;",
+	"\tout.c = $P_add_qd($P_add_qq($P_add_qd($P_mul_qd(r2, ($T)-0.5), ($T)1), $P_mul_qq($P_mul_qq(r2, r2), $P_make($INV4F))), -tc * z * z * z);",
+	"\treturn out;",
+	"}",
+	"",
+	"$Q$P_FN $P_sc $P_sincos($T x)",
+	"{",
+	"\t$P_sc out, sc;",
+	"\t$P r;",
+	"\t$T k;",
 	"\tint quadrant;",
 	"\tif (!isfinite(x)) {",
 	"\t\tout.s = $P_make($SIN(x), 0);",
@@ -295,21 +312,79 @@ static const char *const helpers[] = {
 	"\t} else {",
 	"\t\tr = $P_reduce_big(x, &quadrant);",
 	"\t}",
-	"\tr2 = $P_mul_qq(r, r);",
-	"\tz = r2.hi;",
-	"\t/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */",
-	"\tts = $SIN_TAIL;",
-	"\tsr = $P_add_qd($P_add_qq(r, $P_mul_qq($P_mul_qq(r2, r), $P_make($INV3F))), ts * z * z * r.hi);",
-	"\t/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */",
-	"\ttc = $COS_TAIL;",
-	"\tcr = $P_add_qd($P_add_qq($P_add_qd($P_mul_qd(r2, ($T)-0.5), ($T)1), $P_mul_qq($P_mul_qq(r2, r2), $P_make($INV4F))), -tc * z * z * z);",
+	"\tsc = $P_sincos_small(r);",
 	"\tswitch (quadrant) {",
-	"\tcase 0: out.s = sr; out.c = cr; break;",
-	"\tcase 1: out.s = cr; out.c = $P_neg(sr); break;",
-	"\tcase 2: out.s = $P_neg(sr); out.c = $P_neg(cr); break;",
-	"\tdefault: out.s = $P_neg(cr); out.c = sr; break;",
+	"\tcase 0: out = sc; break;",
+	"\tcase 1: out.s = sc.c; out.c = $P_neg(sc.s); break;",
+	"\tcase 2: out.s = $P_neg(sc.s); out.c = $P_neg(sc.c); break;",
+	"\tdefault: out.s = $P_neg(sc.c); out.c = sc.s; break;",
 	"\t}",
 	"\treturn out;",
+	"}",
+	"",
+	"/* x degrees reduced exactly: x - 360 j by fmod, then to the nearest",
+	"   quarter turn, the rest r in [-45, 45] (x - 90 k is exact: |x| < 360",
+	"   has no bits below 2^-44 where it is 45 or more); *quarter gets k mod 4 */",
+	"$Q$P_FN $T $P_reduce_deg($T x, int *quarter)",
+	"{",
+	"\t$T d = $FMOD(x, ($T)360), k = $RINT(d / ($T)90);",
+	"\t*quarter = ((int)k + 4) & 3;",
+	"\treturn d - k * ($T)90;",
+	"}",
+	"",
+	"/* sin x and 1 - cos x, x in degrees, as double-words: x reduced exactly,",
+	"   sin and cos of half the rest in radians (pi/360 a double-word), then",
+	"   the quarter turns, exactly: at a multiple of 90 both are exact */",
+	"typedef struct {",
+	"\t$P s, v;",
+	"} $P_sv;",
+	"",
+	"$Q$P_FN $P_sv $P_sinvers_deg($T x)",
+	"{",
+	"\t$P_sv out;",
+	"\t$P_sc h;",
+	"\t$P s, k, c;",
+	"\tint quarter;",
+	"\tif (!isfinite(x)) {",
+	"\t\tout.s = out.v = $P_make(x - x, 0);",
+	"\t\treturn out;",
+	"\t}",
+	"\th = $P_sincos_small($P_mul_qd($P_make($PI360_HI, $PI360_LO), $P_reduce_deg(x, &quarter)));",
+	"\ts = $P_mul_qd($P_mul_qq(h.s, h.c), ($T)2);",
+	"\tk = $P_mul_qd($P_mul_qq(h.s, h.s), ($T)2);",
+	"\tc = $P_sub_dq(($T)1, k);",
+	"\tswitch (quarter) {",
+	"\tcase 0: out.s = s; out.v = k; break;",
+	"\tcase 1: out.s = c; out.v = $P_add_qd(s, ($T)1); break;",
+	"\tcase 2: out.s = $P_neg(s); out.v = $P_sub_dq(($T)2, k); break;",
+	"\tdefault: out.s = $P_neg(c); out.v = $P_sub_dq(($T)1, s); break;",
+	"\t}",
+	"\treturn out;",
+	"}",
+	"",
+	"/* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */",
+	"$Q$P_FN $P_sc $P_sincos_deg($T x)",
+	"{",
+	"\t$P_sc out, sc;",
+	"\tint quarter;",
+	"\tsc = $P_sincos_small($P_mul_qd($P_make($PI180_HI, $PI180_LO), $P_reduce_deg(x, &quarter)));",
+	"\tswitch (quarter) {",
+	"\tcase 0: out = sc; break;",
+	"\tcase 1: out.s = sc.c; out.c = $P_neg(sc.s); break;",
+	"\tcase 2: out.s = $P_neg(sc.s); out.c = $P_neg(sc.c); break;",
+	"\tdefault: out.s = $P_neg(sc.c); out.c = sc.s; break;",
+	"\t}",
+	"\treturn out;",
+	"}",
+	"",
+	"$Q$P_FN $T $P_sind($T x)",
+	"{",
+	"\treturn isfinite(x) ? $P_round($P_sincos_deg(x).s) + ($T)0 : x - x;",
+	"}",
+	"",
+	"$Q$P_FN $T $P_cosd($T x)",
+	"{",
+	"\treturn isfinite(x) ? $P_round($P_sincos_deg(x).c) + ($T)0 : x - x;",
 	"}",
 };
 
@@ -361,6 +436,25 @@ static void print_pair(FILE *out, long n, int p, const char *suffix)
 	fputs(", ", out);
 	print_exact(out, lo, suffix);
 	mpfr_clears(x, hi, lo, (mpfr_ptr)0);
+}
+
+/* pi/n as a double-word of p-bit parts: its high part, or (lo) its low
+   part, exactly */
+void print_pi_over(FILE *out, long n, int p, int lo, const char *suffix)
+{
+	mpfr_t x, hi;
+	mpfr_init2(x, 4 * p);
+	mpfr_init2(hi, (mpfr_prec_t)p);
+	mpfr_const_pi(x, MPFR_RNDN);
+	mpfr_div_ui(x, x, (unsigned long)n, MPFR_RNDN);
+	mpfr_set(hi, x, MPFR_RNDN);
+	if (lo) {
+		mpfr_sub(x, x, hi, MPFR_RNDN);
+		mpfr_set(hi, x, MPFR_RNDN);
+	}
+	print_exact(out, hi, suffix);
+	mpfr_clears(x, hi, (mpfr_ptr)0);
+	mpfr_free_cache();
 }
 
 /* The constants of the sine and cosine kernel for a type of p bits. */
@@ -489,6 +583,13 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 				print_exact(out, k.pio2_hi, L), s += 7;
 			else if (strncmp(s, "$PIO2_LO", 8) == 0)
 				print_exact(out, k.pio2_lo, L), s += 7;
+			else if (strncmp(s, "$PI360_HI", 9) == 0 || strncmp(s, "$PI360_LO", 9) == 0
+				 || strncmp(s, "$PI180_HI", 9) == 0 || strncmp(s, "$PI180_LO", 9) == 0)
+				print_pi_over(out, s[3] == '3' ? 360 : 180, ld ? 64 : 53, s[7] == 'L', L), s += 8;
+			else if (strncmp(s, "$FMOD", 5) == 0)
+				fprintf(out, "fmod%s", l), s += 4;
+			else if (strncmp(s, "$RINT", 5) == 0)
+				fprintf(out, "rint%s", l), s += 4;
 			else if (strncmp(s, "$FREXP", 6) == 0)
 				fprintf(out, "frexp%s", l), s += 5;
 			else if (strncmp(s, "$LDEXP", 6) == 0)

@@ -11,4 +11,8 @@
    each function preceded by qualifier ("" or "__host__ __device__ "). */
 void dd_print_helpers(FILE *out, const char *prefix, const char *type, const char *qualifier);
 
+/* pi/n as the high (lo = 0) or low part of a double-word of p-bit parts,
+   exactly, with the constants' suffix */
+void print_pi_over(FILE *out, long n, int p, int lo, const char *suffix);
+
 #endif

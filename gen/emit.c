@@ -195,15 +195,99 @@ static int uses_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, pre
 	return style == STYLE_ACCURATE && fn->build == BUILD_ROTATION && precs[prec].double_word && !o->plain;
 }
 
-/* Does any function the options select use the double-word type of prec? */
+/* "static inline ", or "static " where the qualifier says inline
+   (__forceinline__). */
+static const char *inline_word(const emit_opts_t *o)
+{
+	return o->qualifier && strstr(o->qualifier, "inline") ? "static " : "static inline ";
+}
+
+/* Does the options' selection take an angle in degrees in a type
+   evaluated in prec (double: double's and float's)? */
+static int any_degrees(const emit_opts_t *o, prec_id prec)
+{
+	int types = 0;
+	for (int q = 0; q < NPRECS; q++)
+		if (((o->types >> q) & 1) && precs[q].accurate_eval == prec)
+			types = 1;
+	if (!types || precs[prec].accurate_eval != prec)
+		return 0;
+	for (int i = 0; i < fn_count; i++)
+		if (fn_catalog[i].degrees && emit_selects(o, &fn_catalog[i]) && (o->styles & fn_catalog[i].styles))
+			return 1;
+	return 0;
+}
+
+/* Does any function the options select use the double-word type of prec?
+   The sine and cosine of degrees (rx_deg, ...) take it wherever there is
+   one, in every style, so that they are the same whatever else is
+   emitted. */
 static int any_uses_dd(const emit_opts_t *o, prec_id prec)
 {
+	if (!o->plain && precs[prec].double_word && any_degrees(o, prec))
+		return 1;
 	if (!((o->types >> prec) & 1) || !(o->styles & STYLE_BIT(STYLE_ACCURATE)))
 		return 0;
 	for (int i = 0; i < fn_count; i++)
 		if (emit_selects(o, &fn_catalog[i]) && uses_dd(o, &fn_catalog[i], STYLE_ACCURATE, prec))
 			return 1;
 	return 0;
+}
+
+/* The helpers of angles in degrees, for each type that evaluates them:
+   HELPER_sinvers_deg (sin and 1 - cos, in plain arithmetic, for the fast
+   style and --plain), HELPER_sind and HELPER_cosd (the double-word ones
+   rounded where there are double-words; plain otherwise).  Guarded. */
+static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *helper)
+{
+	for (int p = 0; p < NPRECS; p++) {
+		const char *t = precs[p].type, *s = precs[p].suffix, *L = precs[p].csuffix;
+		const char *q = o->qualifier ? o->qualifier : "", *sp = o->qualifier ? " " : "";
+		int bits = precs[p].bits;
+		if (!any_degrees(o, (prec_id)p))
+			continue;
+		/* a helper a file does not call is no warning */
+		fprintf(out, "\n#ifndef %sUNUSED\n#if defined(__GNUC__)\n#define %sUNUSED __attribute__((unused))\n#else\n"
+			"#define %sUNUSED\n#endif\n#endif\n", helper, helper, helper);
+		fprintf(out, "\n#ifndef %ssinvers_deg%s_DEFINED\n#define %ssinvers_deg%s_DEFINED\n", helper, s, helper, s);
+		fprintf(out, "/* sin x and 1 - cos x, x in degrees, in plain arithmetic: x reduced\n"
+			"   exactly (by fmod, then to the nearest quarter turn: the rest r in\n"
+			"   [-45, 45] is exact), sin and cos of r/2 in radians, then the quarter\n"
+			"   turns, exactly: at a multiple of 90 both are exact */\n");
+		fprintf(out, "typedef struct {\n\t%s s, v;\n} %ssv%s;\n\n", t, helper, s);
+		fprintf(out, "%s%s%s%sUNUSED %ssv%s %ssinvers_deg%s(%s x)\n{\n", q, sp, inline_word(o), helper, helper, s,
+			helper, s, t);
+		fprintf(out, "\t%ssv%s out;\n\t%s d, k, h, sh, ch, sn, vs, cs;\n\tint quarter;\n", helper, s, t);
+		fprintf(out, "\tif (!isfinite(x)) {\n\t\tout.s = out.v = x - x;\n\t\treturn out;\n\t}\n");
+		fprintf(out, "\td = fmod%s(x, (%s)360);\n\tk = rint%s(d / (%s)90);\n\tquarter = ((int)k + 4) & 3;\n",
+			s, t, s, t);
+		fprintf(out, "\th = (d - k * (%s)90) * ", t);
+		print_pi_over(out, 360, bits, 0, L);
+		fprintf(out, ";\n\tsh = sin%s(h);\n\tch = cos%s(h);\n", s, s);
+		fprintf(out, "\tsn = 2 * sh * ch;\n\tvs = 2 * sh * sh;\n\tcs = 1 - vs;\n");
+		fprintf(out, "\tswitch (quarter) {\n\tcase 0: out.s = sn; out.v = vs; break;\n"
+			"\tcase 1: out.s = cs; out.v = 1 + sn; break;\n"
+			"\tcase 2: out.s = -sn; out.v = 2 - vs; break;\n"
+			"\tdefault: out.s = -cs; out.v = 1 - sn; break;\n\t}\n\treturn out;\n}\n");
+		/* sind and cosd */
+		for (int k = 0; k < 2; k++) {
+			const char *fn = k ? "cosd" : "sind";
+			fprintf(out, "\n%s%s%s%sUNUSED %s %s%s%s(%s x)\n{\n", q, sp, inline_word(o), helper, t, helper, fn, s, t);
+			if (any_uses_dd(o, (prec_id)p)) {
+				fprintf(out, "\treturn %sdd%s_%s(x);\n}\n", helper, s, fn);
+			} else {
+				fprintf(out, "\t%s d, k, r;\n\tint quarter;\n\tif (!isfinite(x))\n\t\treturn x - x;\n", t);
+				fprintf(out, "\td = fmod%s(x, (%s)360);\n\tk = rint%s(d / (%s)90);\n"
+					"\tquarter = (((int)k + 4) & 3) + %d;\n\tr = (d - k * (%s)90) * ", s, t, s, t, k, t);
+				print_pi_over(out, 180, bits, 0, L);
+				/* a zero is +0 (cos 90, sin 180), as the double-word one's */
+				fprintf(out, ";\n\tswitch (quarter & 3) {\n\tcase 0: return sin%s(r) + 0;\n"
+					"\tcase 1: return cos%s(r);\n\tcase 2: return -sin%s(r) + 0;\n"
+					"\tdefault: return -cos%s(r);\n\t}\n}\n", s, s, s, s);
+			}
+		}
+		fputs("#endif\n", out);
+	}
 }
 
 static void print_dd_helpers(FILE *out, const emit_opts_t *o, const char *helper)
@@ -316,13 +400,6 @@ static int prove_printed(emitted_t *f, const char *invariant, const char *varian
 	free(why);
 	free(text);
 	return ok;
-}
-
-/* "static inline ", or "static " where the qualifier says inline
-   (__forceinline__). */
-static const char *inline_word(const emit_opts_t *o)
-{
-	return o->qualifier && strstr(o->qualifier, "inline") ? "static " : "static inline ";
 }
 
 /* The comment and the line that opens the function. */
@@ -702,10 +779,12 @@ int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner,
 	if (o->library) {
 		fputs("#include <float.h>\n#include <math.h>\n\n#include \"axisrot.h\"\n#include \"axisrot-internal.h\"\n", body);
 		print_dd_helpers(body, o, "axisrot__");
+		print_degree_helpers(body, o, "axisrot__");
 	} else {
 		fputs("#include <float.h>\n#include <math.h>\n#include <stddef.h>\n#include <stdint.h>\n", body);
 		emit_helpers(body, o, &nm);
 		print_dd_helpers(body, o, nm.helper);
+		print_degree_helpers(body, o, nm.helper);
 	}
 	for (int p = 0; p < NPRECS; p++) {
 		if (!((o->types >> p) & 1))

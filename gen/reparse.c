@@ -33,7 +33,8 @@ typedef struct {
 	tree_t r;                 /* what is read */
 	char **names;             /* the temporaries read: name, and node in ids */
 	int *ids, nnames;
-	int trig;                 /* the node of "trig", a sincos, or -1 */
+	int trig;                 /* the argument of "trig", a sincos, or -1 */
+	int trig_degrees;         /* "trig" is a sinvers_deg (fields s, v) */
 	char *err;
 } reader_t;
 
@@ -190,6 +191,25 @@ static int root_of(reader_t *rd, const char *fn, int a, int b)
 	return fail(rd, "%s of an argument the printed tree has no root of", fn);
 }
 
+/* The printed tree's call fn of the same argument: its value */
+static int printed_fn(reader_t *rd, const char *fn, int a)
+{
+	int i = printed_call(rd, N_CALL, fn, a, -1, -1);
+	if (i < 0 || !tree_value(rd->p->t, i))
+		return fail(rd, "%s of an argument the printed tree does not have", fn);
+	return tree_call_declared(&rd->r, fn, a, tree_value(rd->p->t, i));
+}
+
+/* A field of the degree helpers' pair: .s sin_deg, .v vers_deg */
+static int degree_pair(reader_t *rd, int a)
+{
+	if (accept(rd, "s"))
+		return printed_fn(rd, "sin_deg", a);
+	if (accept(rd, "v"))
+		return printed_fn(rd, "vers_deg", a);
+	return fail(rd, "expected .s or .v");
+}
+
 static int sin_cos(reader_t *rd, char which, int a)
 {
 	const char *fn = which == 's' ? "sin" : "cos";
@@ -240,6 +260,13 @@ static int dd_helper(reader_t *rd, const char *op)
 		return arguments(rd, args, 1) ? args[0] : -1;
 	if (strcmp(op, "sqrt_q") == 0 || strcmp(op, "sqrt_d") == 0)
 		return arguments(rd, args, 1) ? root_of(rd, "sqrt", args[0], -1) : -1;
+	if (strcmp(op, "sinvers_deg") == 0) {
+		if (!arguments(rd, args, 1))
+			return -1;
+		if (!accept(rd, "."))    /* const D_sv trig = D_sinvers_deg(x) */
+			return tree_call(&rd->r, "sinvers_deg", args[0], -1);
+		return degree_pair(rd, args[0]);
+	}
 	if (strcmp(op, "sincos") == 0) {
 		if (!arguments(rd, args, 1))
 			return -1;
@@ -277,6 +304,15 @@ static int call(reader_t *rd, const char *name)
 		return arguments(rd, args, 2) ? root_of(rd, "hypot", args[0], args[1]) : -1;
 	if (strcmp(base, "sin") == 0 || strcmp(base, "cos") == 0)
 		return arguments(rd, args, 1) ? sin_cos(rd, base[0], args[0]) : -1;
+	if (strncmp(base, p->helper, nh) == 0 && (strcmp(base + nh, "sind") == 0 || strcmp(base + nh, "cosd") == 0))
+		return arguments(rd, args, 1) ? printed_fn(rd, base + nh, args[0]) : -1;
+	if (strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "sinvers_deg") == 0) {
+		if (!arguments(rd, args, 1))
+			return -1;
+		if (!accept(rd, "."))    /* const H_sv trig = H_sinvers_deg(x) */
+			return tree_call(&rd->r, "sinvers_deg", args[0], -1);
+		return degree_pair(rd, args[0]);
+	}
 	if (strcmp(base, "fabs") == 0)
 		return arguments(rd, args, 1) ? tree_call(&rd->r, "fabs", args[0], -1) : -1;
 	if (strcmp(base, "fmax") == 0)
@@ -333,6 +369,11 @@ static int primary(reader_t *rd)
 		return fail(rd, "expected an operand");
 	if (accept(rd, "("))
 		return call(rd, name);
+	if (strcmp(name, "trig") == 0 && rd->trig >= 0 && rd->trig_degrees) {
+		if (!accept(rd, "."))
+			return fail(rd, "expected trig.s or trig.v");
+		return degree_pair(rd, rd->trig);
+	}
 	if (strcmp(name, "trig") == 0 && rd->trig >= 0) {
 		if (!expect(rd, "."))
 			return -1;
@@ -444,8 +485,11 @@ static int statement(reader_t *rd, char *lhs, size_t size, int *value)
 		if (e < 0 || !expect(rd, ";"))
 			return 0;
 		if (strcmp(name, "trig") == 0) {
-			/* const D_sc trig = D_sincos(arg): trig.s, trig.c are of arg */
-			rd->trig = rd->r.n[e].op == N_CALL && strcmp(rd->r.n[e].text, "sincos") == 0 ? rd->r.n[e].a : -1;
+			/* const D_sc trig = D_sincos(arg): trig.s, trig.c are of arg;
+			   const D_sv trig = D_sinvers_deg(arg): trig.s, trig.v */
+			const node_t *n = &rd->r.n[e];
+			rd->trig_degrees = n->op == N_CALL && strcmp(n->text, "sinvers_deg") == 0;
+			rd->trig = n->op == N_CALL && (rd->trig_degrees || strcmp(n->text, "sincos") == 0) ? n->a : -1;
 			if (rd->trig < 0)
 				return fail(rd, "trig is not a sincos"), 0;
 			return 1;

@@ -427,6 +427,14 @@ static void print_operand(FILE *out, print_ctx_t *p, int id, int parent_prec, in
 		fputc(')', out);
 }
 
+/* sin and 1 - cos of an angle in degrees, from one call of the helpers'
+   sinvers_deg (its fields s and v): the names' first letters are the
+   fields' */
+int tree_is_degree_pair(const char *fn)
+{
+	return strcmp(fn, "sin_deg") == 0 || strcmp(fn, "vers_deg") == 0;
+}
+
 /* Node id as the double-word helpers take it: in its own kind. */
 static void print_dd_operand(FILE *out, print_ctx_t *p, int id)
 {
@@ -460,7 +468,7 @@ static void print_dd_node(FILE *out, print_ctx_t *p, const node_t *n)
 		} else if (p->sincos_of == a) {    /* sin, cos: of a plain argument */
 			fprintf(out, "trig.%c", n->text[0]);
 		} else {
-			fprintf(out, "%s_sincos(", p->dd);
+			fprintf(out, "%s_%s(", p->dd, tree_is_degree_pair(n->text) ? "sinvers_deg" : "sincos");
 			print_operand(out, p, a, 0, 0);
 			fprintf(out, ").%c", n->text[0]);
 		}
@@ -568,7 +576,19 @@ static void print_node(FILE *out, print_ctx_t *p, int id, int top)
 		print_operand(out, p, n->a, 3, 1);
 		break;
 	case N_CALL:
-		fprintf(out, "%s%s(", n->text, sfx);
+		if (tree_is_degree_pair(n->text)) {
+			if (p->sincos_of == n->a) {
+				fprintf(out, "trig.%c", n->text[0]);
+				break;
+			}
+			fprintf(out, "%ssinvers_deg%s(", p->helper, sfx);
+			print_operand(out, p, n->a, 0, 0);
+			fprintf(out, ").%c", n->text[0]);
+			break;
+		}
+		/* sind and cosd are the helpers' */
+		fprintf(out, "%s%s%s(", strcmp(n->text, "sind") && strcmp(n->text, "cosd") ? "" : p->helper,
+			n->text, sfx);
 		print_operand(out, p, n->a, 0, 0);
 		fputc(')', out);
 		break;
@@ -668,7 +688,17 @@ void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *l
 			/* sin and cos of one angle, from one double-word sincos */
 			if (is_dd(p, i) && n->op == N_CALL && strcmp(n->text, "sqrt") != 0
 			    && p->sincos_of < 0) {
-				fprintf(out, "%sconst %s_sc trig = %s_sincos(", indent, p->dd, p->dd);
+				const char *fn = tree_is_degree_pair(n->text) ? "sinvers_deg" : "sincos";
+				fprintf(out, "%sconst %s_%s trig = %s_%s(", indent, p->dd,
+					tree_is_degree_pair(n->text) ? "sv" : "sc", p->dd, fn);
+				print_operand(out, p, n->a, 0, 0);
+				fputs(");\n", out);
+				p->sincos_of = n->a;
+			} else if (!is_dd(p, i) && n->op == N_CALL && tree_is_degree_pair(n->text)
+				   && p->sincos_of < 0) {
+				/* the plain helpers' pair, of the evaluation type */
+				fprintf(out, "%sconst %ssv%s trig = %ssinvers_deg%s(", indent, p->helper,
+					p->eval->suffix, p->helper, p->eval->suffix);
 				print_operand(out, p, n->a, 0, 0);
 				fputs(");\n", out);
 				p->sincos_of = n->a;

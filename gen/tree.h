@@ -84,6 +84,8 @@ rat_srcptr tree_value(const tree_t *t, int node);
 /* Do nodes x of s and y of t compute the same expression of the same
    parameters?  (Structure, not value: for calls whose value is declared.) */
 int tree_same(const tree_t *s, int x, const tree_t *t, int y);
+/* Is fn sin_deg or vers_deg, the pair of one degree helper call? */
+int tree_is_degree_pair(const char *fn);
 
 /* How a tree is printed as C, and what printing needs to remember between
    its parts: the names of temporaries, the uses of nodes. */

@@ -283,6 +283,114 @@ int axisrot_t_z(double m[4][4], double u, double v, double w);
 int axisrot_t_zf(float m[4][4], float u, float v, float w);
 int axisrot_t_zl(long double m[4][4], long double u, long double v, long double w);
 
+/* ---- Angles in degrees: the functions above with theta (alpha, beta,
+   gamma) in degrees, in the accurate and fast styles.  The angle is
+   reduced exactly -- by 360 (fmod is exact), then to the nearest quarter
+   turn -- before it is converted to radians, so that at every multiple of
+   90 degrees, of any magnitude, sin theta and 1 - cos theta are exactly 0,
+   1 or 2: axisrot_rz_deg(m, 90) is exactly [[0, -1], [1, 0]], and about a
+   coordinate axis the 3x3 block is exactly 0 and +-1.  The sines and
+   cosines of the elementary rotations are correctly rounded at 30, 45 and
+   60 degrees; elsewhere each function is as accurate as its radian form
+   (docs/accuracy.md).  Same contracts and statuses as above. */
+
+/* The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>. */
+int axisrot_line_matrix_deg(double m[4][4], double a, double b, double c, double u, double v,
+	double w, double theta);
+int axisrot_line_matrix_degf(float m[4][4], float a, float b, float c, float u, float v,
+	float w, float theta);
+int axisrot_line_matrix_degl(long double m[4][4], long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta);
+
+/* The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>. */
+void axisrot_line_matrix_unit_deg(double m[4][4], double a, double b, double c, double u,
+	double v, double w, double theta);
+void axisrot_line_matrix_unit_degf(float m[4][4], float a, float b, float c, float u, float v,
+	float w, float theta);
+void axisrot_line_matrix_unit_degl(long double m[4][4], long double a, long double b,
+	long double c, long double u, long double v, long double w, long double theta);
+
+/* The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>. */
+int axisrot_line_point_deg(double p[3], double x, double y, double z, double a, double b,
+	double c, double u, double v, double w, double theta);
+int axisrot_line_point_degf(float p[3], float x, float y, float z, float a, float b, float c,
+	float u, float v, float w, float theta);
+int axisrot_line_point_degl(long double p[3], long double x, long double y, long double z,
+	long double a, long double b, long double c, long double u, long double v,
+	long double w, long double theta);
+
+/* The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>. */
+void axisrot_line_point_unit_deg(double p[3], double x, double y, double z, double a, double b,
+	double c, double u, double v, double w, double theta);
+void axisrot_line_point_unit_degf(float p[3], float x, float y, float z, float a, float b,
+	float c, float u, float v, float w, float theta);
+void axisrot_line_point_unit_degl(long double p[3], long double x, long double y, long double z,
+	long double a, long double b, long double c, long double u, long double v,
+	long double w, long double theta);
+
+/* The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
+   through the origin. */
+int axisrot_axis_matrix_deg(double m[3][3], double u, double v, double w, double theta);
+int axisrot_axis_matrix_degf(float m[3][3], float u, float v, float w, float theta);
+int axisrot_axis_matrix_degl(long double m[3][3], long double u, long double v, long double w,
+	long double theta);
+
+/* The 3x3 matrix of the rotation by theta degrees about the unit axis
+   <u,v,w> through the origin. */
+void axisrot_axis_matrix_unit_deg(double m[3][3], double u, double v, double w, double theta);
+void axisrot_axis_matrix_unit_degf(float m[3][3], float u, float v, float w, float theta);
+void axisrot_axis_matrix_unit_degl(long double m[3][3], long double u, long double v,
+	long double w, long double theta);
+
+/* The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
+   through the origin. */
+int axisrot_axis_point_deg(double p[3], double x, double y, double z, double u, double v,
+	double w, double theta);
+int axisrot_axis_point_degf(float p[3], float x, float y, float z, float u, float v, float w,
+	float theta);
+int axisrot_axis_point_degl(long double p[3], long double x, long double y, long double z,
+	long double u, long double v, long double w, long double theta);
+
+/* The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
+   through the origin. */
+void axisrot_axis_point_unit_deg(double p[3], double x, double y, double z, double u, double v,
+	double w, double theta);
+void axisrot_axis_point_unit_degf(float p[3], float x, float y, float z, float u, float v,
+	float w, float theta);
+void axisrot_axis_point_unit_degl(long double p[3], long double x, long double y, long double z,
+	long double u, long double v, long double w, long double theta);
+
+/* R_x(alpha), the rotation by alpha degrees about the x axis. */
+void axisrot_rx_deg(double m[4][4], double alpha);
+void axisrot_rx_degf(float m[4][4], float alpha);
+void axisrot_rx_degl(long double m[4][4], long double alpha);
+
+/* R_y(beta), the rotation by beta degrees about the y axis. */
+void axisrot_ry_deg(double m[4][4], double beta);
+void axisrot_ry_degf(float m[4][4], float beta);
+void axisrot_ry_degl(long double m[4][4], long double beta);
+
+/* R_z(gamma), the rotation by gamma degrees about the z axis. */
+void axisrot_rz_deg(double m[4][4], double gamma);
+void axisrot_rz_degf(float m[4][4], float gamma);
+void axisrot_rz_degl(long double m[4][4], long double gamma);
+
+/* R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees. */
+void axisrot_xyz_deg(double m[4][4], double alpha, double beta, double gamma);
+void axisrot_xyz_degf(float m[4][4], float alpha, float beta, float gamma);
+void axisrot_xyz_degl(long double m[4][4], long double alpha, long double beta,
+	long double gamma);
+
+/* R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees. */
+void axisrot_zyx_deg(double m[4][4], double alpha, double beta, double gamma);
+void axisrot_zyx_degf(float m[4][4], float alpha, float beta, float gamma);
+void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
+	long double gamma);
+
 /* ---- The paper style: the article's published formulas, evaluated as
    written (cos and sin of theta, 1 - cos theta, division by L), in the
    argument type.  Same contracts as above. */
@@ -386,11 +494,12 @@ void axisrot_paper_line_points_soa_unitl(long double *x, long double *y, long do
 	long double w, long double theta);
 
 /* ---- The fast style: the accurate style's rewrites -- one sin and cos
-   of theta/2, 1 - cos theta = 2 sin^2(theta/2), the normalization folded into K/L and S/sqrt(L) (a unit
-   direction's, to second order, rounded apart from K and S), the diagonal
-   as cos theta + K/L u^2, the translation from P1, the direction scaled by
-   powers of two -- in plain arithmetic (float's in double) with libm's
-   sin and cos.  Any finite direction; same contracts as above. */
+   of theta/2, 1 - cos theta = 2 sin^2(theta/2), the normalization folded
+   into K/L and S/sqrt(L) (a unit direction's, to second order, rounded
+   apart from K and S), the diagonal as cos theta + K/L u^2, the
+   translation from P1, the direction scaled by powers of two -- in plain
+   arithmetic (float's in double) with libm's sin and cos.  Any finite
+   direction; same contracts as above. */
 
 int axisrot_fast_line_matrix(double m[4][4], double a, double b, double c, double u, double v,
 	double w, double theta);
@@ -460,6 +569,70 @@ void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
 void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma);
 void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma);
 void axisrot_fast_zyxl(long double m[4][4], long double alpha, long double beta,
+	long double gamma);
+int axisrot_fast_line_matrix_deg(double m[4][4], double a, double b, double c, double u,
+	double v, double w, double theta);
+int axisrot_fast_line_matrix_degf(float m[4][4], float a, float b, float c, float u, float v,
+	float w, float theta);
+int axisrot_fast_line_matrix_degl(long double m[4][4], long double a, long double b,
+	long double c, long double u, long double v, long double w, long double theta);
+void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a, double b, double c, double u,
+	double v, double w, double theta);
+void axisrot_fast_line_matrix_unit_degf(float m[4][4], float a, float b, float c, float u,
+	float v, float w, float theta);
+void axisrot_fast_line_matrix_unit_degl(long double m[4][4], long double a, long double b,
+	long double c, long double u, long double v, long double w, long double theta);
+int axisrot_fast_line_point_deg(double p[3], double x, double y, double z, double a, double b,
+	double c, double u, double v, double w, double theta);
+int axisrot_fast_line_point_degf(float p[3], float x, float y, float z, float a, float b,
+	float c, float u, float v, float w, float theta);
+int axisrot_fast_line_point_degl(long double p[3], long double x, long double y, long double z,
+	long double a, long double b, long double c, long double u, long double v,
+	long double w, long double theta);
+void axisrot_fast_line_point_unit_deg(double p[3], double x, double y, double z, double a,
+	double b, double c, double u, double v, double w, double theta);
+void axisrot_fast_line_point_unit_degf(float p[3], float x, float y, float z, float a, float b,
+	float c, float u, float v, float w, float theta);
+void axisrot_fast_line_point_unit_degl(long double p[3], long double x, long double y,
+	long double z, long double a, long double b, long double c, long double u,
+	long double v, long double w, long double theta);
+int axisrot_fast_axis_matrix_deg(double m[3][3], double u, double v, double w, double theta);
+int axisrot_fast_axis_matrix_degf(float m[3][3], float u, float v, float w, float theta);
+int axisrot_fast_axis_matrix_degl(long double m[3][3], long double u, long double v,
+	long double w, long double theta);
+void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u, double v, double w,
+	double theta);
+void axisrot_fast_axis_matrix_unit_degf(float m[3][3], float u, float v, float w, float theta);
+void axisrot_fast_axis_matrix_unit_degl(long double m[3][3], long double u, long double v,
+	long double w, long double theta);
+int axisrot_fast_axis_point_deg(double p[3], double x, double y, double z, double u, double v,
+	double w, double theta);
+int axisrot_fast_axis_point_degf(float p[3], float x, float y, float z, float u, float v,
+	float w, float theta);
+int axisrot_fast_axis_point_degl(long double p[3], long double x, long double y, long double z,
+	long double u, long double v, long double w, long double theta);
+void axisrot_fast_axis_point_unit_deg(double p[3], double x, double y, double z, double u,
+	double v, double w, double theta);
+void axisrot_fast_axis_point_unit_degf(float p[3], float x, float y, float z, float u, float v,
+	float w, float theta);
+void axisrot_fast_axis_point_unit_degl(long double p[3], long double x, long double y,
+	long double z, long double u, long double v, long double w, long double theta);
+void axisrot_fast_rx_deg(double m[4][4], double alpha);
+void axisrot_fast_rx_degf(float m[4][4], float alpha);
+void axisrot_fast_rx_degl(long double m[4][4], long double alpha);
+void axisrot_fast_ry_deg(double m[4][4], double beta);
+void axisrot_fast_ry_degf(float m[4][4], float beta);
+void axisrot_fast_ry_degl(long double m[4][4], long double beta);
+void axisrot_fast_rz_deg(double m[4][4], double gamma);
+void axisrot_fast_rz_degf(float m[4][4], float gamma);
+void axisrot_fast_rz_degl(long double m[4][4], long double gamma);
+void axisrot_fast_xyz_deg(double m[4][4], double alpha, double beta, double gamma);
+void axisrot_fast_xyz_degf(float m[4][4], float alpha, float beta, float gamma);
+void axisrot_fast_xyz_degl(long double m[4][4], long double alpha, long double beta,
+	long double gamma);
+void axisrot_fast_zyx_deg(double m[4][4], double alpha, double beta, double gamma);
+void axisrot_fast_zyx_degf(float m[4][4], float alpha, float beta, float gamma);
+void axisrot_fast_zyx_degl(long double m[4][4], long double alpha, long double beta,
 	long double gamma);
 int axisrot_fast_line_points(double (*out)[3], const double (*in)[3], size_t n, double a,
 	double b, double c, double u, double v, double w, double theta);

@@ -23,8 +23,10 @@
    compiler (no -ffast-math). */
 #if defined(__GNUC__)
 #define axisrot__dd_INLINE static inline __attribute__((always_inline, unused))
+#define axisrot__dd_FN static inline __attribute__((unused))
 #else
 #define axisrot__dd_INLINE static inline 
+#define axisrot__dd_FN static inline 
 #endif
 typedef struct {
 	double hi, lo;
@@ -202,7 +204,7 @@ axisrot__dd_INLINE axisrot__dd axisrot__dd_sqrt_d(double a)
    quadrant and at least 190 bits of the fraction: more than the 2^-61 (or
    less) that x comes to a multiple of pi/2, and 2^-106 of the rest.  The
    fraction, as a double-word, times pi/2 is r; *quadrant gets x's. */
-static inline axisrot__dd axisrot__dd_reduce_big(double x, int *quadrant)
+axisrot__dd_FN axisrot__dd axisrot__dd_reduce_big(double x, int *quadrant)
 {
 	const uint32_t t[] = {0xa2f9836eu, 0x4e441529u, 0xfc2757d1u, 0xf534ddc0u, 0xdb629599u, 0x3c439041u,
 		0xfe5163abu, 0xdebbc561u, 0xb7246e3au, 0x424dd2e0u, 0x06492eeau, 0x09d1921cu,
@@ -275,11 +277,26 @@ typedef struct {
 	axisrot__dd s, c;
 } axisrot__dd_sc;
 
-static inline axisrot__dd_sc axisrot__dd_sincos(double x)
+/* sin and cos of r, |r| <= pi/4, a double-word: the series */
+axisrot__dd_FN axisrot__dd_sc axisrot__dd_sincos_small(axisrot__dd r)
 {
 	axisrot__dd_sc out;
-	axisrot__dd r, r2, sr, cr;
-	double k, z, ts, tc;
+	axisrot__dd r2 = axisrot__dd_mul_qq(r, r);
+	double z = r2.hi, ts, tc;
+	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
+	ts = (8.3333333333333333333333333e-03 + z * (-1.9841269841269841269841270e-04 + z * (2.7557319223985890652557319e-06 + z * (-2.5052108385441718775052108e-08 + z * (1.6059043836821614599392377e-10 + z * (-7.6471637318198164759011320e-13 + z * (2.8114572543455207631989456e-15 + z * (-8.2206352466243297169559812e-18 + z * (1.9572941063391261230847574e-20 + z * -3.8681701706306840377169119e-23)))))))));
+	out.s = axisrot__dd_add_qd(axisrot__dd_add_qq(r, axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r), axisrot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)))), ts * z * z * r.hi);
+	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
+	tc = (1.3888888888888888888888889e-03 + z * (-2.4801587301587301587301587e-05 + z * (2.7557319223985890652557319e-07 + z * (-2.0876756987868098979210090e-09 + z * (1.1470745597729724713851698e-11 + z * (-4.7794773323873852974382075e-14 + z * (1.5619206968586226462216364e-16 + z * (-4.1103176233121648584779906e-19 + z * (8.8967913924505732867488974e-22 + z * -1.6117375710961183490487133e-24)))))))));
+	out.c = axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qd(axisrot__dd_mul_qd(r2, (double)-0.5), (double)1), axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r2), axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)))), -tc * z * z * z);
+	return out;
+}
+
+axisrot__dd_FN axisrot__dd_sc axisrot__dd_sincos(double x)
+{
+	axisrot__dd_sc out, sc;
+	axisrot__dd r;
+	double k;
 	int quadrant;
 	if (!isfinite(x)) {
 		out.s = axisrot__dd_make(sin(x), 0);
@@ -295,21 +312,135 @@ static inline axisrot__dd_sc axisrot__dd_sincos(double x)
 	} else {
 		r = axisrot__dd_reduce_big(x, &quadrant);
 	}
-	r2 = axisrot__dd_mul_qq(r, r);
-	z = r2.hi;
-	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
-	ts = (8.3333333333333333333333333e-03 + z * (-1.9841269841269841269841270e-04 + z * (2.7557319223985890652557319e-06 + z * (-2.5052108385441718775052108e-08 + z * (1.6059043836821614599392377e-10 + z * (-7.6471637318198164759011320e-13 + z * (2.8114572543455207631989456e-15 + z * (-8.2206352466243297169559812e-18 + z * (1.9572941063391261230847574e-20 + z * -3.8681701706306840377169119e-23)))))))));
-	sr = axisrot__dd_add_qd(axisrot__dd_add_qq(r, axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r), axisrot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)))), ts * z * z * r.hi);
-	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
-	tc = (1.3888888888888888888888889e-03 + z * (-2.4801587301587301587301587e-05 + z * (2.7557319223985890652557319e-07 + z * (-2.0876756987868098979210090e-09 + z * (1.1470745597729724713851698e-11 + z * (-4.7794773323873852974382075e-14 + z * (1.5619206968586226462216364e-16 + z * (-4.1103176233121648584779906e-19 + z * (8.8967913924505732867488974e-22 + z * -1.6117375710961183490487133e-24)))))))));
-	cr = axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qd(axisrot__dd_mul_qd(r2, (double)-0.5), (double)1), axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r2), axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)))), -tc * z * z * z);
+	sc = axisrot__dd_sincos_small(r);
 	switch (quadrant) {
-	case 0: out.s = sr; out.c = cr; break;
-	case 1: out.s = cr; out.c = axisrot__dd_neg(sr); break;
-	case 2: out.s = axisrot__dd_neg(sr); out.c = axisrot__dd_neg(cr); break;
-	default: out.s = axisrot__dd_neg(cr); out.c = sr; break;
+	case 0: out = sc; break;
+	case 1: out.s = sc.c; out.c = axisrot__dd_neg(sc.s); break;
+	case 2: out.s = axisrot__dd_neg(sc.s); out.c = axisrot__dd_neg(sc.c); break;
+	default: out.s = axisrot__dd_neg(sc.c); out.c = sc.s; break;
 	}
 	return out;
+}
+
+/* x degrees reduced exactly: x - 360 j by fmod, then to the nearest
+   quarter turn, the rest r in [-45, 45] (x - 90 k is exact: |x| < 360
+   has no bits below 2^-44 where it is 45 or more); *quarter gets k mod 4 */
+axisrot__dd_FN double axisrot__dd_reduce_deg(double x, int *quarter)
+{
+	double d = fmod(x, (double)360), k = rint(d / (double)90);
+	*quarter = ((int)k + 4) & 3;
+	return d - k * (double)90;
+}
+
+/* sin x and 1 - cos x, x in degrees, as double-words: x reduced exactly,
+   sin and cos of half the rest in radians (pi/360 a double-word), then
+   the quarter turns, exactly: at a multiple of 90 both are exact */
+typedef struct {
+	axisrot__dd s, v;
+} axisrot__dd_sv;
+
+axisrot__dd_FN axisrot__dd_sv axisrot__dd_sinvers_deg(double x)
+{
+	axisrot__dd_sv out;
+	axisrot__dd_sc h;
+	axisrot__dd s, k, c;
+	int quarter;
+	if (!isfinite(x)) {
+		out.s = out.v = axisrot__dd_make(x - x, 0);
+		return out;
+	}
+	h = axisrot__dd_sincos_small(axisrot__dd_mul_qd(axisrot__dd_make((5030569068109113.0 / 576460752303423488.0), (6124111169180305.0 / 18446744073709551616.0 / 2251799813685248.0)), axisrot__dd_reduce_deg(x, &quarter)));
+	s = axisrot__dd_mul_qd(axisrot__dd_mul_qq(h.s, h.c), (double)2);
+	k = axisrot__dd_mul_qd(axisrot__dd_mul_qq(h.s, h.s), (double)2);
+	c = axisrot__dd_sub_dq((double)1, k);
+	switch (quarter) {
+	case 0: out.s = s; out.v = k; break;
+	case 1: out.s = c; out.v = axisrot__dd_add_qd(s, (double)1); break;
+	case 2: out.s = axisrot__dd_neg(s); out.v = axisrot__dd_sub_dq((double)2, k); break;
+	default: out.s = axisrot__dd_neg(c); out.v = axisrot__dd_sub_dq((double)1, s); break;
+	}
+	return out;
+}
+
+/* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */
+axisrot__dd_FN axisrot__dd_sc axisrot__dd_sincos_deg(double x)
+{
+	axisrot__dd_sc out, sc;
+	int quarter;
+	sc = axisrot__dd_sincos_small(axisrot__dd_mul_qd(axisrot__dd_make((5030569068109113.0 / 288230376151711744.0), (6124111169180305.0 / 18446744073709551616.0 / 1125899906842624.0)), axisrot__dd_reduce_deg(x, &quarter)));
+	switch (quarter) {
+	case 0: out = sc; break;
+	case 1: out.s = sc.c; out.c = axisrot__dd_neg(sc.s); break;
+	case 2: out.s = axisrot__dd_neg(sc.s); out.c = axisrot__dd_neg(sc.c); break;
+	default: out.s = axisrot__dd_neg(sc.c); out.c = sc.s; break;
+	}
+	return out;
+}
+
+axisrot__dd_FN double axisrot__dd_sind(double x)
+{
+	return isfinite(x) ? axisrot__dd_round(axisrot__dd_sincos_deg(x).s) + (double)0 : x - x;
+}
+
+axisrot__dd_FN double axisrot__dd_cosd(double x)
+{
+	return isfinite(x) ? axisrot__dd_round(axisrot__dd_sincos_deg(x).c) + (double)0 : x - x;
+}
+#endif
+
+#ifndef axisrot__UNUSED
+#if defined(__GNUC__)
+#define axisrot__UNUSED __attribute__((unused))
+#else
+#define axisrot__UNUSED
+#endif
+#endif
+
+#ifndef axisrot__sinvers_deg_DEFINED
+#define axisrot__sinvers_deg_DEFINED
+/* sin x and 1 - cos x, x in degrees, in plain arithmetic: x reduced
+   exactly (by fmod, then to the nearest quarter turn: the rest r in
+   [-45, 45] is exact), sin and cos of r/2 in radians, then the quarter
+   turns, exactly: at a multiple of 90 both are exact */
+typedef struct {
+	double s, v;
+} axisrot__sv;
+
+static inline axisrot__UNUSED axisrot__sv axisrot__sinvers_deg(double x)
+{
+	axisrot__sv out;
+	double d, k, h, sh, ch, sn, vs, cs;
+	int quarter;
+	if (!isfinite(x)) {
+		out.s = out.v = x - x;
+		return out;
+	}
+	d = fmod(x, (double)360);
+	k = rint(d / (double)90);
+	quarter = ((int)k + 4) & 3;
+	h = (d - k * (double)90) * (5030569068109113.0 / 576460752303423488.0);
+	sh = sin(h);
+	ch = cos(h);
+	sn = 2 * sh * ch;
+	vs = 2 * sh * sh;
+	cs = 1 - vs;
+	switch (quarter) {
+	case 0: out.s = sn; out.v = vs; break;
+	case 1: out.s = cs; out.v = 1 + sn; break;
+	case 2: out.s = -sn; out.v = 2 - vs; break;
+	default: out.s = -cs; out.v = 1 - sn; break;
+	}
+	return out;
+}
+
+static inline axisrot__UNUSED double axisrot__sind(double x)
+{
+	return axisrot__dd_sind(x);
+}
+
+static inline axisrot__UNUSED double axisrot__cosd(double x)
+{
+	return axisrot__dd_cosd(x);
 }
 #endif
 
@@ -1951,6 +2082,978 @@ void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
 	const double sb = sin(beta);
 	const double cg = cos(gamma);
 	const double sg = sin(gamma);
+	const double t0 = sa * sb;
+	const double t1 = ca * sb;
+	m[0][0] = cb * cg;
+	m[0][1] = -(cb * sg);
+	m[0][2] = sb;
+	m[0][3] = 0.0;
+	m[1][0] = ca * sg + cg * t0;
+	m[1][1] = ca * cg - sg * t0;
+	m[1][2] = -(sa * cb);
+	m[1][3] = 0.0;
+	m[2][0] = sa * sg - cg * t1;
+	m[2][1] = sg * t1 + sa * cg;
+	m[2][2] = ca * cb;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_line_matrix_deg -- accurate style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-matrix */
+AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, double c,
+	double u, double v, double w, double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+		return AXISROT_ERANGE;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double sc2 = axisrot__scale(t0, t1, t2);
+	const double t3 = t0 * sc2;
+	const double t4 = t1 * sc2;
+	const double t5 = t2 * sc2;
+	const axisrot__dd t6 = axisrot__dd_mul_dd(t3, t3);
+	const axisrot__dd t7 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t8 = axisrot__dd_mul_dd(t5, t5);
+	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
+	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const double sp = axisrot__scale_up(a, b, c);
+	const double t10 = a * sp;
+	const double t11 = b * sp;
+	const double t12 = c * sp;
+	const axisrot__dd_sv trig = axisrot__dd_sinvers_deg(theta);
+	const axisrot__dd S = trig.s;
+	const axisrot__dd K = trig.v;
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t13 = axisrot__dd_add_qq(t7, t8);
+	const axisrot__dd t14 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t4));
+	const axisrot__dd t15 = axisrot__dd_mul_qd(St, t5);
+	const axisrot__dd t16 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t5));
+	const axisrot__dd t17 = axisrot__dd_mul_qd(St, t4);
+	const axisrot__dd t18 = axisrot__dd_mul_dd(t4, t11);
+	const axisrot__dd t19 = axisrot__dd_mul_dd(t5, t12);
+	const axisrot__dd t20 = axisrot__dd_add_qq(t6, t8);
+	const axisrot__dd t21 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t4, t5));
+	const axisrot__dd t22 = axisrot__dd_mul_qd(St, t3);
+	const axisrot__dd t23 = axisrot__dd_mul_dd(t3, t10);
+	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t13)));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t14, t15));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t16, t17));
+	m[0][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t13, t10), axisrot__dd_mul_qd(axisrot__dd_add_qq(t18, t19), t3))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(t5, t11), axisrot__dd_mul_dd(t4, t12)))), sp));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t14, t15));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t20)));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t21, t22));
+	m[1][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t20, t11), axisrot__dd_mul_qd(axisrot__dd_add_qq(t19, t23), t4))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(t3, t12), axisrot__dd_mul_dd(t5, t10)))), sp));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t16, t17));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t21, t22));
+	m[2][2] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(t9, Kt)));
+	m[2][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t9, t12), axisrot__dd_mul_qd(axisrot__dd_add_qq(t18, t23), t5))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(t4, t10), axisrot__dd_mul_dd(t3, t11)))), sp));
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_line_matrix_deg -- fast style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-matrix */
+int axisrot_fast_line_matrix_deg(double m[4][4], double a, double b,
+	double c, double u, double v, double w, double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+		return AXISROT_ERANGE;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t0 * t0;
+	const double t4 = t1 * t1;
+	const double t5 = t2 * t2;
+	const double t6 = t3 + t4;
+	const double L = t5 + t6;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double C = 1.0 - K;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t7 = Kt * (t0 * t1);
+	const double t8 = t2 * St;
+	const double t9 = Kt * (t0 * t2);
+	const double t10 = t1 * St;
+	const double t11 = b * t1;
+	const double t12 = c * t2;
+	const double t13 = Kt * (t1 * t2);
+	const double t14 = t0 * St;
+	const double t15 = a * t0;
+	m[0][0] = C + t3 * Kt;
+	m[0][1] = t7 - t8;
+	m[0][2] = t9 + t10;
+	m[0][3] = Kt * (a * (t4 + t5) - t0 * (t11 + t12)) + St * (b * t2 - c * t1);
+	m[1][0] = t7 + t8;
+	m[1][1] = C + t4 * Kt;
+	m[1][2] = t13 - t14;
+	m[1][3] = Kt * (b * (t3 + t5) - t1 * (t12 + t15)) + St * (c * t0 - a * t2);
+	m[2][0] = t9 - t10;
+	m[2][1] = t13 + t14;
+	m[2][2] = C + t5 * Kt;
+	m[2][3] = Kt * (c * t6 - t2 * (t11 + t15)) + St * (a * t1 - b * t0);
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+	return AXISROT_OK;
+}
+
+/* axisrot_line_matrix_unit_deg -- accurate style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+AXISROT__CLONES void axisrot_line_matrix_unit_deg(double m[4][4], double a, double b,
+	double c, double u, double v, double w, double theta)
+{
+	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
+	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
+	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
+	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const double sp = axisrot__scale_up(a, b, c);
+	const double t4 = a * sp;
+	const double t5 = b * sp;
+	const double t6 = c * sp;
+	const axisrot__dd_sv trig = axisrot__dd_sinvers_deg(theta);
+	const axisrot__dd S = trig.s;
+	const axisrot__dd K = trig.v;
+	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
+	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
+	const axisrot__dd t7 = axisrot__dd_add_qq(t1, t2);
+	const axisrot__dd t8 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, v));
+	const axisrot__dd t9 = axisrot__dd_mul_qd(St, w);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, w));
+	const axisrot__dd t11 = axisrot__dd_mul_qd(St, v);
+	const axisrot__dd t12 = axisrot__dd_mul_dd(v, t5);
+	const axisrot__dd t13 = axisrot__dd_mul_dd(w, t6);
+	const axisrot__dd t14 = axisrot__dd_add_qq(t0, t2);
+	const axisrot__dd t15 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(v, w));
+	const axisrot__dd t16 = axisrot__dd_mul_qd(St, u);
+	const axisrot__dd t17 = axisrot__dd_mul_dd(u, t4);
+	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t7)));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t8, t9));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t10, t11));
+	m[0][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t7, t4), axisrot__dd_mul_qd(axisrot__dd_add_qq(t12, t13), u))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(w, t5), axisrot__dd_mul_dd(v, t6)))), sp));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t8, t9));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, t14)));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t15, t16));
+	m[1][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t14, t5), axisrot__dd_mul_qd(axisrot__dd_add_qq(t13, t17), v))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(u, t6), axisrot__dd_mul_dd(w, t4)))), sp));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t10, t11));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t15, t16));
+	m[2][2] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(t3, Kt)));
+	m[2][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t3, t6), axisrot__dd_mul_qd(axisrot__dd_add_qq(t12, t17), w))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(v, t4), axisrot__dd_mul_dd(u, t5)))), sp));
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_fast_line_matrix_unit_deg -- fast style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a, double b,
+	double c, double u, double v, double w, double theta)
+{
+	const double t0 = u * u;
+	const double t1 = v * v;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double cK = Lm1 * (Lm1 - 1.0);
+	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double C = 1.0 - K;
+	const double Kt = K + cK * K;
+	const double St = S + cS * S;
+	const double t4 = Kt * (u * v);
+	const double t5 = w * St;
+	const double t6 = Kt * (u * w);
+	const double t7 = v * St;
+	const double t8 = b * v;
+	const double t9 = c * w;
+	const double t10 = Kt * (v * w);
+	const double t11 = u * St;
+	const double t12 = a * u;
+	m[0][0] = C + t0 * Kt;
+	m[0][1] = t4 - t5;
+	m[0][2] = t6 + t7;
+	m[0][3] = Kt * (a * (t1 + t2) - u * (t8 + t9)) + St * (b * w - c * v);
+	m[1][0] = t4 + t5;
+	m[1][1] = C + t1 * Kt;
+	m[1][2] = t10 - t11;
+	m[1][3] = Kt * (b * (t0 + t2) - v * (t9 + t12)) + St * (c * u - a * w);
+	m[2][0] = t6 - t7;
+	m[2][1] = t10 + t11;
+	m[2][2] = C + t2 * Kt;
+	m[2][3] = Kt * (c * t3 - w * (t8 + t12)) + St * (a * v - b * u);
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_line_point_deg -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-point */
+AXISROT__CLONES int axisrot_line_point_deg(double p[3], double x, double y, double z,
+	double a, double b, double c, double u, double v, double w,
+	double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim && fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+		return AXISROT_ERANGE;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double sc2 = axisrot__scale(t0, t1, t2);
+	const double t3 = t0 * sc2;
+	const double t4 = t1 * sc2;
+	const double t5 = t2 * sc2;
+	const axisrot__dd t6 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t7 = axisrot__dd_mul_dd(t5, t5);
+	const axisrot__dd L = axisrot__dd_add_qq(t7, axisrot__dd_add_qq(axisrot__dd_mul_dd(t3, t3), t6));
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const double sp = axisrot__scale_up(fmax(fabs(x), fabs(a)), fmax(fabs(y), fabs(b)), fmax(fabs(z), fabs(c)));
+	const double t8 = x * sp;
+	const double t9 = y * sp;
+	const double t10 = z * sp;
+	const axisrot__dd X = axisrot__dd_sub_dd(t8, (a * sp));
+	const axisrot__dd Y = axisrot__dd_sub_dd(t9, (b * sp));
+	const axisrot__dd Z = axisrot__dd_sub_dd(t10, (c * sp));
+	const axisrot__dd_sv trig = axisrot__dd_sinvers_deg(theta);
+	const axisrot__dd S = trig.s;
+	const axisrot__dd K = trig.v;
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t11 = axisrot__dd_mul_qd(Z, t4);
+	const axisrot__dd t12 = axisrot__dd_mul_qd(Y, t5);
+	const axisrot__dd t13 = axisrot__dd_sub_qq(t11, t12);
+	const axisrot__dd t14 = axisrot__dd_mul_qd(Y, t3);
+	const axisrot__dd t15 = axisrot__dd_mul_qd(X, t4);
+	const axisrot__dd t16 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(X, t5), axisrot__dd_mul_qd(Z, t3));
+	p[0] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(Y, t4), axisrot__dd_mul_qd(Z, t5)), t3), axisrot__dd_mul_qq(X, axisrot__dd_add_qq(t6, t7)))), axisrot__dd_mul_qq(St, t13)), t8), sp));
+	p[1] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t15, t14), t3), axisrot__dd_mul_qd(t13, t5))), axisrot__dd_mul_qq(St, t16)), t9), sp));
+	p[2] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(t16, t3), axisrot__dd_mul_qd(axisrot__dd_sub_qq(t12, t11), t4))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(t14, t15))), t10), sp));
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_line_point_deg -- fast style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-point */
+int axisrot_fast_line_point_deg(double p[3], double x, double y,
+	double z, double a, double b, double c, double u, double v,
+	double w, double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim && fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+		return AXISROT_ERANGE;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t1 * t1;
+	const double t4 = t2 * t2;
+	const double L = t4 + (t0 * t0 + t3);
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double X = x - a;
+	const double Y = y - b;
+	const double Z = z - c;
+	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t5 = t1 * Z;
+	const double t6 = t2 * Y;
+	const double t7 = t5 - t6;
+	const double t8 = t0 * Y;
+	const double t9 = t1 * X;
+	const double t10 = t2 * X - t0 * Z;
+	p[0] = x + (Kt * (t0 * (t1 * Y + t2 * Z) - X * (t3 + t4)) + St * t7);
+	p[1] = y + (Kt * (t0 * (t9 - t8) + t2 * t7) + St * t10);
+	p[2] = z + (Kt * (t0 * t10 + t1 * (t6 - t5)) + St * (t8 - t9));
+	return AXISROT_OK;
+}
+
+/* axisrot_line_point_unit_deg -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+AXISROT__CLONES void axisrot_line_point_unit_deg(double p[3], double x, double y,
+	double z, double a, double b, double c, double u, double v,
+	double w, double theta)
+{
+	const axisrot__dd t0 = axisrot__dd_mul_dd(v, v);
+	const axisrot__dd t1 = axisrot__dd_mul_dd(w, w);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t1, axisrot__dd_add_qq(axisrot__dd_mul_dd(u, u), t0)), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const double sp = axisrot__scale_up(fmax(fabs(x), fabs(a)), fmax(fabs(y), fabs(b)), fmax(fabs(z), fabs(c)));
+	const double t2 = x * sp;
+	const double t3 = y * sp;
+	const double t4 = z * sp;
+	const axisrot__dd X = axisrot__dd_sub_dd(t2, (a * sp));
+	const axisrot__dd Y = axisrot__dd_sub_dd(t3, (b * sp));
+	const axisrot__dd Z = axisrot__dd_sub_dd(t4, (c * sp));
+	const axisrot__dd_sv trig = axisrot__dd_sinvers_deg(theta);
+	const axisrot__dd S = trig.s;
+	const axisrot__dd K = trig.v;
+	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
+	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
+	const axisrot__dd t5 = axisrot__dd_mul_qd(Z, v);
+	const axisrot__dd t6 = axisrot__dd_mul_qd(Y, w);
+	const axisrot__dd t7 = axisrot__dd_sub_qq(t5, t6);
+	const axisrot__dd t8 = axisrot__dd_mul_qd(Y, u);
+	const axisrot__dd t9 = axisrot__dd_mul_qd(X, v);
+	const axisrot__dd t10 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(X, w), axisrot__dd_mul_qd(Z, u));
+	p[0] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(Y, v), axisrot__dd_mul_qd(Z, w)), u), axisrot__dd_mul_qq(X, axisrot__dd_add_qq(t0, t1)))), axisrot__dd_mul_qq(St, t7)), t2), sp));
+	p[1] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t9, t8), u), axisrot__dd_mul_qd(t7, w))), axisrot__dd_mul_qq(St, t10)), t3), sp));
+	p[2] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(axisrot__dd_mul_qd(t10, u), axisrot__dd_mul_qd(axisrot__dd_sub_qq(t6, t5), v))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(t8, t9))), t4), sp));
+}
+
+/* axisrot_fast_line_point_unit_deg -- fast style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+void axisrot_fast_line_point_unit_deg(double p[3], double x, double y,
+	double z, double a, double b, double c, double u, double v,
+	double w, double theta)
+{
+	const double t0 = v * v;
+	const double t1 = w * w;
+	const double Lm1 = t1 + (u * u + t0) - 1.0;
+	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double cK = Lm1 * (Lm1 - 1.0);
+	const double X = x - a;
+	const double Y = y - b;
+	const double Z = z - c;
+	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = K + cK * K;
+	const double St = S + cS * S;
+	const double t2 = v * Z;
+	const double t3 = w * Y;
+	const double t4 = t2 - t3;
+	const double t5 = u * Y;
+	const double t6 = v * X;
+	const double t7 = w * X - u * Z;
+	p[0] = x + (Kt * (u * (v * Y + w * Z) - X * (t0 + t1)) + St * t4);
+	p[1] = y + (Kt * (u * (t6 - t5) + w * t4) + St * t7);
+	p[2] = z + (Kt * (u * t7 + v * (t3 - t2)) + St * (t5 - t6));
+}
+
+/* axisrot_axis_matrix_deg -- accurate style.
+   The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-matrix */
+AXISROT__CLONES int axisrot_axis_matrix_deg(double m[3][3], double u, double v, double w,
+	double theta)
+{
+	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double sc2 = axisrot__scale(t0, t1, t2);
+	const double t3 = t0 * sc2;
+	const double t4 = t1 * sc2;
+	const double t5 = t2 * sc2;
+	const axisrot__dd t6 = axisrot__dd_mul_dd(t3, t3);
+	const axisrot__dd t7 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t8 = axisrot__dd_mul_dd(t5, t5);
+	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
+	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const axisrot__dd_sv trig = axisrot__dd_sinvers_deg(theta);
+	const axisrot__dd S = trig.s;
+	const axisrot__dd K = trig.v;
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t4));
+	const axisrot__dd t11 = axisrot__dd_mul_qd(St, t5);
+	const axisrot__dd t12 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t5));
+	const axisrot__dd t13 = axisrot__dd_mul_qd(St, t4);
+	const axisrot__dd t14 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t4, t5));
+	const axisrot__dd t15 = axisrot__dd_mul_qd(St, t3);
+	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t7, t8))));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t10, t11));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t12, t13));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t10, t11));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t6, t8))));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t14, t15));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t12, t13));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t14, t15));
+	m[2][2] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(t9, Kt)));
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_axis_matrix_deg -- fast style.
+   The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-matrix */
+int axisrot_fast_axis_matrix_deg(double m[3][3], double u, double v,
+	double w, double theta)
+{
+	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t0 * t0;
+	const double t4 = t1 * t1;
+	const double t5 = t2 * t2;
+	const double L = t5 + (t3 + t4);
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double C = 1.0 - K;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t6 = Kt * (t0 * t1);
+	const double t7 = t2 * St;
+	const double t8 = Kt * (t0 * t2);
+	const double t9 = t1 * St;
+	const double t10 = Kt * (t1 * t2);
+	const double t11 = t0 * St;
+	m[0][0] = C + t3 * Kt;
+	m[0][1] = t6 - t7;
+	m[0][2] = t8 + t9;
+	m[1][0] = t6 + t7;
+	m[1][1] = C + t4 * Kt;
+	m[1][2] = t10 - t11;
+	m[2][0] = t8 - t9;
+	m[2][1] = t10 + t11;
+	m[2][2] = C + t5 * Kt;
+	return AXISROT_OK;
+}
+
+/* axisrot_axis_matrix_unit_deg -- accurate style.
+   The 3x3 matrix of the rotation by theta degrees about the unit axis
+   <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+AXISROT__CLONES void axisrot_axis_matrix_unit_deg(double m[3][3], double u, double v,
+	double w, double theta)
+{
+	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
+	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
+	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
+	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd_sv trig = axisrot__dd_sinvers_deg(theta);
+	const axisrot__dd S = trig.s;
+	const axisrot__dd K = trig.v;
+	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
+	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
+	const axisrot__dd t4 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, v));
+	const axisrot__dd t5 = axisrot__dd_mul_qd(St, w);
+	const axisrot__dd t6 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, w));
+	const axisrot__dd t7 = axisrot__dd_mul_qd(St, v);
+	const axisrot__dd t8 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(v, w));
+	const axisrot__dd t9 = axisrot__dd_mul_qd(St, u);
+	m[0][0] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t1, t2))));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(t4, t5));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(t6, t7));
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t4, t5));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t0, t2))));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(t8, t9));
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(t6, t7));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t8, t9));
+	m[2][2] = axisrot__dd_round(axisrot__dd_sub_dq(1.0, axisrot__dd_mul_qq(t3, Kt)));
+}
+
+/* axisrot_fast_axis_matrix_unit_deg -- fast style.
+   The 3x3 matrix of the rotation by theta degrees about the unit axis
+   <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u, double v,
+	double w, double theta)
+{
+	const double t0 = u * u;
+	const double t1 = v * v;
+	const double t2 = w * w;
+	const double Lm1 = t2 + (t0 + t1) - 1.0;
+	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double cK = Lm1 * (Lm1 - 1.0);
+	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double C = 1.0 - K;
+	const double Kt = K + cK * K;
+	const double St = S + cS * S;
+	const double t3 = Kt * (u * v);
+	const double t4 = w * St;
+	const double t5 = Kt * (u * w);
+	const double t6 = v * St;
+	const double t7 = Kt * (v * w);
+	const double t8 = u * St;
+	m[0][0] = C + t0 * Kt;
+	m[0][1] = t3 - t4;
+	m[0][2] = t5 + t6;
+	m[1][0] = t3 + t4;
+	m[1][1] = C + t1 * Kt;
+	m[1][2] = t7 - t8;
+	m[2][0] = t5 - t6;
+	m[2][1] = t7 + t8;
+	m[2][2] = C + t2 * Kt;
+}
+
+/* axisrot_axis_point_deg -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-point */
+AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, double z,
+	double u, double v, double w, double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim))
+		return AXISROT_ERANGE;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double sc2 = axisrot__scale(t0, t1, t2);
+	const double t3 = t0 * sc2;
+	const double t4 = t1 * sc2;
+	const double t5 = t2 * sc2;
+	const axisrot__dd t6 = axisrot__dd_mul_dd(t3, t3);
+	const axisrot__dd t7 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t8 = axisrot__dd_mul_dd(t5, t5);
+	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
+	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const double sp = axisrot__scale_up(x, y, z);
+	const double t10 = x * sp;
+	const double t11 = y * sp;
+	const double t12 = z * sp;
+	const axisrot__dd_sv trig = axisrot__dd_sinvers_deg(theta);
+	const axisrot__dd S = trig.s;
+	const axisrot__dd K = trig.v;
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t13 = axisrot__dd_mul_dd(t4, t11);
+	const axisrot__dd t14 = axisrot__dd_mul_dd(t5, t12);
+	const axisrot__dd t15 = axisrot__dd_mul_dd(t3, t10);
+	p[0] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t13, t14), t3), axisrot__dd_mul_qd(axisrot__dd_add_qq(t7, t8), t10))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(t4, t12), axisrot__dd_mul_dd(t5, t11)))), t10), sp));
+	p[1] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t14, t15), t4), axisrot__dd_mul_qd(axisrot__dd_add_qq(t6, t8), t11))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(t5, t10), axisrot__dd_mul_dd(t3, t12)))), t11), sp));
+	p[2] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t13, t15), t5), axisrot__dd_mul_qd(t9, t12))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(t3, t11), axisrot__dd_mul_dd(t4, t10)))), t12), sp));
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_axis_point_deg -- fast style.
+   The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-point */
+int axisrot_fast_axis_point_deg(double p[3], double x, double y,
+	double z, double u, double v, double w, double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double lim = DBL_MAX / 32;
+	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim))
+		return AXISROT_ERANGE;
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t0 * t0;
+	const double t4 = t1 * t1;
+	const double t5 = t2 * t2;
+	const double t6 = t3 + t4;
+	const double L = t5 + t6;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t7 = y * t1;
+	const double t8 = z * t2;
+	const double t9 = x * t0;
+	p[0] = x + (Kt * (t0 * (t7 + t8) - x * (t4 + t5)) + St * (z * t1 - y * t2));
+	p[1] = y + (Kt * (t1 * (t8 + t9) - y * (t3 + t5)) + St * (x * t2 - z * t0));
+	p[2] = z + (Kt * (t2 * (t7 + t9) - z * t6) + St * (y * t0 - x * t1));
+	return AXISROT_OK;
+}
+
+/* axisrot_axis_point_unit_deg -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+AXISROT__CLONES void axisrot_axis_point_unit_deg(double p[3], double x, double y,
+	double z, double u, double v, double w, double theta)
+{
+	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
+	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
+	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
+	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const double sp = axisrot__scale_up(x, y, z);
+	const double t4 = x * sp;
+	const double t5 = y * sp;
+	const double t6 = z * sp;
+	const axisrot__dd_sv trig = axisrot__dd_sinvers_deg(theta);
+	const axisrot__dd S = trig.s;
+	const axisrot__dd K = trig.v;
+	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
+	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
+	const axisrot__dd t7 = axisrot__dd_mul_dd(v, t5);
+	const axisrot__dd t8 = axisrot__dd_mul_dd(w, t6);
+	const axisrot__dd t9 = axisrot__dd_mul_dd(u, t4);
+	p[0] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t7, t8), u), axisrot__dd_mul_qd(axisrot__dd_add_qq(t1, t2), t4))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(v, t6), axisrot__dd_mul_dd(w, t5)))), t4), sp));
+	p[1] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t8, t9), v), axisrot__dd_mul_qd(axisrot__dd_add_qq(t0, t2), t5))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(w, t4), axisrot__dd_mul_dd(u, t6)))), t5), sp));
+	p[2] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t7, t9), w), axisrot__dd_mul_qd(t3, t6))), axisrot__dd_mul_qq(St, axisrot__dd_sub_qq(axisrot__dd_mul_dd(u, t5), axisrot__dd_mul_dd(v, t4)))), t6), sp));
+}
+
+/* axisrot_fast_axis_point_unit_deg -- fast style.
+   The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+void axisrot_fast_axis_point_unit_deg(double p[3], double x, double y,
+	double z, double u, double v, double w, double theta)
+{
+	const double t0 = u * u;
+	const double t1 = v * v;
+	const double t2 = w * w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double cK = Lm1 * (Lm1 - 1.0);
+	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = K + cK * K;
+	const double St = S + cS * S;
+	const double t4 = y * v;
+	const double t5 = z * w;
+	const double t6 = x * u;
+	p[0] = x + (Kt * (u * (t4 + t5) - x * (t1 + t2)) + St * (z * v - y * w));
+	p[1] = y + (Kt * (v * (t5 + t6) - y * (t0 + t2)) + St * (x * w - z * u));
+	p[2] = z + (Kt * (w * (t4 + t6) - z * t3) + St * (y * u - x * v));
+}
+
+/* axisrot_rx_deg -- the article's entries.
+   R_x(alpha), the rotation by alpha degrees about the x axis.
+   Article section 3; derivation: docs/derivation.md#rx */
+void axisrot_rx_deg(double m[4][4], double alpha)
+{
+	const double ca = axisrot__cosd(alpha);
+	const double sa = axisrot__sind(alpha);
+	m[0][0] = 1.0;
+	m[0][1] = 0.0;
+	m[0][2] = 0.0;
+	m[0][3] = 0.0;
+	m[1][0] = 0.0;
+	m[1][1] = ca;
+	m[1][2] = -sa;
+	m[1][3] = 0.0;
+	m[2][0] = 0.0;
+	m[2][1] = sa;
+	m[2][2] = ca;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_fast_rx_deg -- the article's entries.
+   R_x(alpha), the rotation by alpha degrees about the x axis.
+   Article section 3; derivation: docs/derivation.md#rx */
+void axisrot_fast_rx_deg(double m[4][4], double alpha)
+{
+	const double ca = axisrot__cosd(alpha);
+	const double sa = axisrot__sind(alpha);
+	m[0][0] = 1.0;
+	m[0][1] = 0.0;
+	m[0][2] = 0.0;
+	m[0][3] = 0.0;
+	m[1][0] = 0.0;
+	m[1][1] = ca;
+	m[1][2] = -sa;
+	m[1][3] = 0.0;
+	m[2][0] = 0.0;
+	m[2][1] = sa;
+	m[2][2] = ca;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_ry_deg -- the article's entries.
+   R_y(beta), the rotation by beta degrees about the y axis.
+   Article section 3; derivation: docs/derivation.md#ry */
+void axisrot_ry_deg(double m[4][4], double beta)
+{
+	const double cb = axisrot__cosd(beta);
+	const double sb = axisrot__sind(beta);
+	m[0][0] = cb;
+	m[0][1] = 0.0;
+	m[0][2] = sb;
+	m[0][3] = 0.0;
+	m[1][0] = 0.0;
+	m[1][1] = 1.0;
+	m[1][2] = 0.0;
+	m[1][3] = 0.0;
+	m[2][0] = -sb;
+	m[2][1] = 0.0;
+	m[2][2] = cb;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_fast_ry_deg -- the article's entries.
+   R_y(beta), the rotation by beta degrees about the y axis.
+   Article section 3; derivation: docs/derivation.md#ry */
+void axisrot_fast_ry_deg(double m[4][4], double beta)
+{
+	const double cb = axisrot__cosd(beta);
+	const double sb = axisrot__sind(beta);
+	m[0][0] = cb;
+	m[0][1] = 0.0;
+	m[0][2] = sb;
+	m[0][3] = 0.0;
+	m[1][0] = 0.0;
+	m[1][1] = 1.0;
+	m[1][2] = 0.0;
+	m[1][3] = 0.0;
+	m[2][0] = -sb;
+	m[2][1] = 0.0;
+	m[2][2] = cb;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_rz_deg -- the article's entries.
+   R_z(gamma), the rotation by gamma degrees about the z axis.
+   Article section 3; derivation: docs/derivation.md#rz */
+void axisrot_rz_deg(double m[4][4], double gamma)
+{
+	const double cg = axisrot__cosd(gamma);
+	const double sg = axisrot__sind(gamma);
+	m[0][0] = cg;
+	m[0][1] = -sg;
+	m[0][2] = 0.0;
+	m[0][3] = 0.0;
+	m[1][0] = sg;
+	m[1][1] = cg;
+	m[1][2] = 0.0;
+	m[1][3] = 0.0;
+	m[2][0] = 0.0;
+	m[2][1] = 0.0;
+	m[2][2] = 1.0;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_fast_rz_deg -- the article's entries.
+   R_z(gamma), the rotation by gamma degrees about the z axis.
+   Article section 3; derivation: docs/derivation.md#rz */
+void axisrot_fast_rz_deg(double m[4][4], double gamma)
+{
+	const double cg = axisrot__cosd(gamma);
+	const double sg = axisrot__sind(gamma);
+	m[0][0] = cg;
+	m[0][1] = -sg;
+	m[0][2] = 0.0;
+	m[0][3] = 0.0;
+	m[1][0] = sg;
+	m[1][1] = cg;
+	m[1][2] = 0.0;
+	m[1][3] = 0.0;
+	m[2][0] = 0.0;
+	m[2][1] = 0.0;
+	m[2][2] = 1.0;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_xyz_deg -- the article's entries.
+   R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
+   Article section 3; derivation: docs/derivation.md#xyz */
+void axisrot_xyz_deg(double m[4][4], double alpha, double beta, double gamma)
+{
+	const double ca = axisrot__cosd(alpha);
+	const double sa = axisrot__sind(alpha);
+	const double cb = axisrot__cosd(beta);
+	const double sb = axisrot__sind(beta);
+	const double cg = axisrot__cosd(gamma);
+	const double sg = axisrot__sind(gamma);
+	const double t0 = sa * sb;
+	const double t1 = ca * sb;
+	m[0][0] = cb * cg;
+	m[0][1] = cg * t0 - ca * sg;
+	m[0][2] = cg * t1 + sa * sg;
+	m[0][3] = 0.0;
+	m[1][0] = cb * sg;
+	m[1][1] = ca * cg + sg * t0;
+	m[1][2] = sg * t1 - sa * cg;
+	m[1][3] = 0.0;
+	m[2][0] = -sb;
+	m[2][1] = sa * cb;
+	m[2][2] = ca * cb;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_fast_xyz_deg -- the article's entries.
+   R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
+   Article section 3; derivation: docs/derivation.md#xyz */
+void axisrot_fast_xyz_deg(double m[4][4], double alpha, double beta,
+	double gamma)
+{
+	const double ca = axisrot__cosd(alpha);
+	const double sa = axisrot__sind(alpha);
+	const double cb = axisrot__cosd(beta);
+	const double sb = axisrot__sind(beta);
+	const double cg = axisrot__cosd(gamma);
+	const double sg = axisrot__sind(gamma);
+	const double t0 = sa * sb;
+	const double t1 = ca * sb;
+	m[0][0] = cb * cg;
+	m[0][1] = cg * t0 - ca * sg;
+	m[0][2] = cg * t1 + sa * sg;
+	m[0][3] = 0.0;
+	m[1][0] = cb * sg;
+	m[1][1] = ca * cg + sg * t0;
+	m[1][2] = sg * t1 - sa * cg;
+	m[1][3] = 0.0;
+	m[2][0] = -sb;
+	m[2][1] = sa * cb;
+	m[2][2] = ca * cb;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_zyx_deg -- the article's entries.
+   R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
+   Article section 3; derivation: docs/derivation.md#zyx */
+void axisrot_zyx_deg(double m[4][4], double alpha, double beta, double gamma)
+{
+	const double ca = axisrot__cosd(alpha);
+	const double sa = axisrot__sind(alpha);
+	const double cb = axisrot__cosd(beta);
+	const double sb = axisrot__sind(beta);
+	const double cg = axisrot__cosd(gamma);
+	const double sg = axisrot__sind(gamma);
+	const double t0 = sa * sb;
+	const double t1 = ca * sb;
+	m[0][0] = cb * cg;
+	m[0][1] = -(cb * sg);
+	m[0][2] = sb;
+	m[0][3] = 0.0;
+	m[1][0] = ca * sg + cg * t0;
+	m[1][1] = ca * cg - sg * t0;
+	m[1][2] = -(sa * cb);
+	m[1][3] = 0.0;
+	m[2][0] = sa * sg - cg * t1;
+	m[2][1] = sg * t1 + sa * cg;
+	m[2][2] = ca * cb;
+	m[2][3] = 0.0;
+	m[3][0] = 0.0;
+	m[3][1] = 0.0;
+	m[3][2] = 0.0;
+	m[3][3] = 1.0;
+}
+
+/* axisrot_fast_zyx_deg -- the article's entries.
+   R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
+   Article section 3; derivation: docs/derivation.md#zyx */
+void axisrot_fast_zyx_deg(double m[4][4], double alpha, double beta,
+	double gamma)
+{
+	const double ca = axisrot__cosd(alpha);
+	const double sa = axisrot__sind(alpha);
+	const double cb = axisrot__cosd(beta);
+	const double sb = axisrot__sind(beta);
+	const double cg = axisrot__cosd(gamma);
+	const double sg = axisrot__sind(gamma);
 	const double t0 = sa * sb;
 	const double t1 = ca * sb;
 	m[0][0] = cb * cg;

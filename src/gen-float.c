@@ -10,6 +10,440 @@
 #include "axisrot.h"
 #include "axisrot-internal.h"
 
+#ifndef axisrot__dd_DEFINED
+#define axisrot__dd_DEFINED
+/* Double-word arithmetic: a value is the unevaluated sum hi + lo.  Sums
+   and products do not renormalize, so lo may reach a few ulps of hi (more
+   after a cancellation); every operation uses both parts, and the result
+   is rounded once, as hi + lo.  Sums by Knuth's two-sum and products by fma
+   (where it is an instruction, or AXISROT__FMA is defined; else by
+   Dekker's split, which gives the same)
+   are exact; the rest rounds to about twice the precision of double.  It
+   needs round to nearest and no contraction or reassociation by the
+   compiler (no -ffast-math). */
+#if defined(__GNUC__)
+#define axisrot__dd_INLINE static inline __attribute__((always_inline, unused))
+#define axisrot__dd_FN static inline __attribute__((unused))
+#else
+#define axisrot__dd_INLINE static inline 
+#define axisrot__dd_FN static inline 
+#endif
+typedef struct {
+	double hi, lo;
+} axisrot__dd;
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_make(double hi, double lo)
+{
+	axisrot__dd r;
+	r.hi = hi;
+	r.lo = lo;
+	return r;
+}
+
+/* the value rounded to double */
+axisrot__dd_INLINE double axisrot__dd_round(axisrot__dd x)
+{
+	return x.hi + x.lo;
+}
+
+/* a + b renormalized, for |a| >= |b| or a = 0 */
+axisrot__dd_INLINE axisrot__dd axisrot__dd_fast(double a, double b)
+{
+	double s = a + b;
+	return axisrot__dd_make(s, b - (s - a));
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_add_dd(double a, double b)
+{
+	double s = a + b, bb = s - a;
+	return axisrot__dd_make(s, (a - (s - bb)) + (b - bb));
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_add_qd(axisrot__dd x, double b)
+{
+	axisrot__dd s = axisrot__dd_add_dd(x.hi, b);
+	return axisrot__dd_make(s.hi, s.lo + x.lo);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_add_qq(axisrot__dd x, axisrot__dd y)
+{
+	axisrot__dd s = axisrot__dd_add_dd(x.hi, y.hi);
+	return axisrot__dd_make(s.hi, s.lo + (x.lo + y.lo));
+}
+
+/* x / p for p a power of two: exact but for underflow */
+axisrot__dd_INLINE axisrot__dd axisrot__dd_div2_qd(axisrot__dd x, double p)
+{
+	return axisrot__dd_make(x.hi / p, x.lo / p);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_neg(axisrot__dd x)
+{
+	return axisrot__dd_make(-x.hi, -x.lo);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_sub_dd(double a, double b)
+{
+	return axisrot__dd_add_dd(a, -b);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_sub_qd(axisrot__dd x, double b)
+{
+	return axisrot__dd_add_qd(x, -b);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_sub_dq(double a, axisrot__dd y)
+{
+	return axisrot__dd_add_qd(axisrot__dd_neg(y), a);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_sub_qq(axisrot__dd x, axisrot__dd y)
+{
+	return axisrot__dd_add_qq(x, axisrot__dd_neg(y));
+}
+
+#if defined(FP_FAST_FMA) || defined(__CUDA_ARCH__) || defined(AXISROT__FMA)
+axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_dd(double a, double b)
+{
+	double p = a * b;
+	if (!(fabs(p) >= (DBL_MIN * 81129638414606681695789005144064.0)))    /* see the split's version */
+		return axisrot__dd_make(p, 0);
+	return axisrot__dd_make(p, fma(a, b, -p));
+}
+#else
+/* Veltkamp's split: hi holds the upper half of the bits of a, lo = a - hi;
+   scaled down first where the product by the splitter would overflow */
+axisrot__dd_INLINE axisrot__dd axisrot__dd_split(double a)
+{
+	const double splitter = (double)(1ULL << ((DBL_MANT_DIG + 1) / 2)) + 1, two64 = 18446744073709551616.0;
+	const int big = fabs(a) > DBL_MAX / two64;
+	double down = big ? 1 / two64 : 1, up = big ? two64 : 1;
+	double as = a * down, c = splitter * as, hi = (c - (c - as)) * up;
+	return axisrot__dd_make(hi, a - hi);
+}
+
+/* Dekker's exact product, where fma is not an instruction: the same result */
+/* The exact product; below 2^(2p) times the least normal, where its
+   error or the split's partial products could be subnormal and fma and
+   the split would not agree, the rounded product alone, so that every
+   build gives the same bits (such products are far below an ulp of
+   anything the rotations compute from them). */
+axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_dd(double a, double b)
+{
+	axisrot__dd x, y;
+	double p = a * b;
+	if (!(fabs(p) >= (DBL_MIN * 81129638414606681695789005144064.0)))
+		return axisrot__dd_make(p, 0);
+	x = axisrot__dd_split(a), y = axisrot__dd_split(b);
+	return axisrot__dd_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);
+}
+#endif
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_qd(axisrot__dd x, double b)
+{
+	axisrot__dd p = axisrot__dd_mul_dd(x.hi, b);
+	return axisrot__dd_make(p.hi, p.lo + x.lo * b);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_qq(axisrot__dd x, axisrot__dd y)
+{
+	axisrot__dd p = axisrot__dd_mul_dd(x.hi, y.hi);
+	return axisrot__dd_make(p.hi, p.lo + (x.hi * y.lo + x.lo * y.hi));
+}
+
+/* quotients: q = a / b, then the remainder a - q b, computed exactly
+   (Sterbenz), divided by b */
+axisrot__dd_INLINE axisrot__dd axisrot__dd_div_dd(double a, double b)
+{
+	double q = a / b;
+	axisrot__dd m = axisrot__dd_mul_dd(q, b);
+	return axisrot__dd_fast(q, ((a - m.hi) - m.lo) / b);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_div_qd(axisrot__dd x, double b)
+{
+	double q = x.hi / b;
+	axisrot__dd m = axisrot__dd_mul_dd(q, b);
+	return axisrot__dd_fast(q, (((x.hi - m.hi) - m.lo) + x.lo) / b);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_div_dq(double a, axisrot__dd y)
+{
+	double q = a / y.hi;
+	axisrot__dd m = axisrot__dd_mul_qd(y, q);
+	return axisrot__dd_fast(q, ((a - m.hi) - m.lo) / y.hi);
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_div_qq(axisrot__dd x, axisrot__dd y)
+{
+	double q = x.hi / y.hi;
+	axisrot__dd m = axisrot__dd_mul_qd(y, q);
+	return axisrot__dd_fast(q, (((x.hi - m.hi) - m.lo) + x.lo) / y.hi);
+}
+
+/* one Newton step from the rounded square root; x >= 0 */
+axisrot__dd_INLINE axisrot__dd axisrot__dd_sqrt_q(axisrot__dd x)
+{
+	double s = sqrt(x.hi);
+	axisrot__dd m;
+	if (s == 0)
+		return axisrot__dd_make(s, 0);
+	m = axisrot__dd_mul_dd(s, s);
+	return axisrot__dd_fast(s, (((x.hi - m.hi) - m.lo) + x.lo) / (2 * s));
+}
+
+axisrot__dd_INLINE axisrot__dd axisrot__dd_sqrt_d(double a)
+{
+	return axisrot__dd_sqrt_q(axisrot__dd_make(a, 0));
+}
+
+/* Payne and Hanek's reduction, for |x| beyond Cody and Waite's: x (2/pi)
+   exactly enough.  |x| = M 2^E with M an integer of 64 bits; 2/pi is
+   sum t[i] 2^-32(i+1), its bits computed by MPFR; the limbs before t[i0]
+   make multiples of 4, so the window of 10 limbs from there gives the
+   quadrant and at least 190 bits of the fraction: more than the 2^-61 (or
+   less) that x comes to a multiple of pi/2, and 2^-106 of the rest.  The
+   fraction, as a double-word, times pi/2 is r; *quadrant gets x's. */
+axisrot__dd_FN axisrot__dd axisrot__dd_reduce_big(double x, int *quadrant)
+{
+	const uint32_t t[] = {0xa2f9836eu, 0x4e441529u, 0xfc2757d1u, 0xf534ddc0u, 0xdb629599u, 0x3c439041u,
+		0xfe5163abu, 0xdebbc561u, 0xb7246e3au, 0x424dd2e0u, 0x06492eeau, 0x09d1921cu,
+		0xfe1deb1cu, 0xb129a73eu, 0xe88235f5u, 0x2ebb4484u, 0xe99c7026u, 0xb45f7e41u,
+		0x3991d639u, 0x835339f4u, 0x9c845f8bu, 0xbdf9283bu, 0x1ff897ffu, 0xde05980fu,
+		0xef2f118bu, 0x5a0a6d1fu, 0x6d367ecfu, 0x27cb09b7u, 0x4f463f66u, 0x9e5fea2du,
+		0x7527bac7u, 0xebe5f17bu, 0x3d0739f7u, 0x8a5292eau, 0x6bfb5fb1u, 0x1f8d5d08u,
+		0x56033046u, 0xfc7b6babu, 0xf0cfbc20u};
+	uint32_t q[10 + 2], c[6];
+	int e, i0, s, k, neg = 0;
+	uint64_t mant, w[2];
+	axisrot__dd r;
+	mant = (uint64_t)ldexp(frexp(fabs(x), &e), 64);
+	e -= 64;
+	i0 = e > 34 ? (e - 2) / 32 - 1 : 0;
+	s = 32 * (i0 + 10) - e;    /* the bits of q below the point */
+	w[0] = mant & 0xffffffffu;
+	w[1] = mant >> 32;
+	for (k = 0; k < 10 + 2; k++)
+		q[k] = 0;
+	/* q = M times the window, least significant limb first */
+	for (int l = 0; l < 2; l++) {
+		uint64_t carry = 0;
+		for (k = 0; k < 10; k++) {
+			uint64_t v = (uint64_t)t[i0 + 10 - 1 - k] * w[l] + q[k + l] + carry;
+			q[k + l] = (uint32_t)v;
+			carry = v >> 32;
+		}
+		q[10 + l] = (uint32_t)carry;
+	}
+	/* the quadrant: bits s and s+1; the fraction: the 192 bits below */
+	for (k = -1; k < 6; k++) {
+		int b = s - 32 * (k + 1), n = b / 32, o = b % 32;
+		uint32_t v = q[n] >> o;
+		if (o && n + 1 < 10 + 2)
+			v |= q[n + 1] << (32 - o);
+		if (k < 0)
+			*quadrant = (int)(v & 3);
+		else
+			c[k] = v;
+	}
+	if (c[0] >> 31) {    /* f >= 1/2: the next quadrant, and f - 1 = -(1 - f) */
+		uint32_t carry = 1;
+		*quadrant = (*quadrant + 1) & 3;
+		neg = 1;
+		for (k = 5; k >= 0; k--) {
+			c[k] = ~c[k] + carry;
+			carry = carry && c[k] == 0 ? 1u : 0u;
+		}
+	}
+	r = axisrot__dd_make(0, 0);
+	for (k = 0; k < 6; k++)
+		r = axisrot__dd_add_qd(r, ldexp((double)c[k], -32 * (k + 1)));
+	r = axisrot__dd_mul_qq(r, axisrot__dd_make((884279719003555.0 / 562949953421312.0), (4967757600021511.0 / 18446744073709551616.0 / 4398046511104.0)));
+	if (neg)
+		r = axisrot__dd_neg(r);
+	if (x < 0) {
+		*quadrant = (4 - *quadrant) & 3;
+		r = axisrot__dd_neg(r);
+	}
+	return r;
+}
+
+/* sin and cos of x as double-words.  x is reduced by Cody and Waite's
+   k pi/2 in four parts, the first three 33 bits long so that their
+   products by the integer k are exact for |x| <= 1e6, and x - k p1 too
+   (Sterbenz); beyond, by Payne and Hanek's; then Taylor series on
+   [-pi/4, pi/4], their leading terms in double-word. */
+typedef struct {
+	axisrot__dd s, c;
+} axisrot__dd_sc;
+
+/* sin and cos of r, |r| <= pi/4, a double-word: the series */
+axisrot__dd_FN axisrot__dd_sc axisrot__dd_sincos_small(axisrot__dd r)
+{
+	axisrot__dd_sc out;
+	axisrot__dd r2 = axisrot__dd_mul_qq(r, r);
+	double z = r2.hi, ts, tc;
+	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
+	ts = (8.3333333333333333333333333e-03 + z * (-1.9841269841269841269841270e-04 + z * (2.7557319223985890652557319e-06 + z * (-2.5052108385441718775052108e-08 + z * (1.6059043836821614599392377e-10 + z * (-7.6471637318198164759011320e-13 + z * (2.8114572543455207631989456e-15 + z * (-8.2206352466243297169559812e-18 + z * (1.9572941063391261230847574e-20 + z * -3.8681701706306840377169119e-23)))))))));
+	out.s = axisrot__dd_add_qd(axisrot__dd_add_qq(r, axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r), axisrot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)))), ts * z * z * r.hi);
+	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
+	tc = (1.3888888888888888888888889e-03 + z * (-2.4801587301587301587301587e-05 + z * (2.7557319223985890652557319e-07 + z * (-2.0876756987868098979210090e-09 + z * (1.1470745597729724713851698e-11 + z * (-4.7794773323873852974382075e-14 + z * (1.5619206968586226462216364e-16 + z * (-4.1103176233121648584779906e-19 + z * (8.8967913924505732867488974e-22 + z * -1.6117375710961183490487133e-24)))))))));
+	out.c = axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qd(axisrot__dd_mul_qd(r2, (double)-0.5), (double)1), axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r2), axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)))), -tc * z * z * z);
+	return out;
+}
+
+axisrot__dd_FN axisrot__dd_sc axisrot__dd_sincos(double x)
+{
+	axisrot__dd_sc out, sc;
+	axisrot__dd r;
+	double k;
+	int quadrant;
+	if (!isfinite(x)) {
+		out.s = axisrot__dd_make(sin(x), 0);
+		out.c = axisrot__dd_make(cos(x), 0);
+		return out;
+	}
+	if (fabs(x) <= 1e6) {
+		/* to the nearest integer, as rint: adding and subtracting 1.5 2^52 */
+		k = (x * 0.6366197723675813430755351 + 6755399441055744.0) - 6755399441055744.0;
+		r = axisrot__dd_sub_dd(x - k * (1686629713.0 / 1073741824.0), k * (2242054355.0 / 18446744073709551616.0 / 2.0));
+		r = axisrot__dd_sub_qd(axisrot__dd_sub_qd(r, k * (160220439.0 / 18446744073709551616.0 / 4294967296.0)), k * (7744522442262977.0 / 18446744073709551616.0 / 18446744073709551616.0 / 268435456.0));
+		quadrant = (int)((long long)k & 3);
+	} else {
+		r = axisrot__dd_reduce_big(x, &quadrant);
+	}
+	sc = axisrot__dd_sincos_small(r);
+	switch (quadrant) {
+	case 0: out = sc; break;
+	case 1: out.s = sc.c; out.c = axisrot__dd_neg(sc.s); break;
+	case 2: out.s = axisrot__dd_neg(sc.s); out.c = axisrot__dd_neg(sc.c); break;
+	default: out.s = axisrot__dd_neg(sc.c); out.c = sc.s; break;
+	}
+	return out;
+}
+
+/* x degrees reduced exactly: x - 360 j by fmod, then to the nearest
+   quarter turn, the rest r in [-45, 45] (x - 90 k is exact: |x| < 360
+   has no bits below 2^-44 where it is 45 or more); *quarter gets k mod 4 */
+axisrot__dd_FN double axisrot__dd_reduce_deg(double x, int *quarter)
+{
+	double d = fmod(x, (double)360), k = rint(d / (double)90);
+	*quarter = ((int)k + 4) & 3;
+	return d - k * (double)90;
+}
+
+/* sin x and 1 - cos x, x in degrees, as double-words: x reduced exactly,
+   sin and cos of half the rest in radians (pi/360 a double-word), then
+   the quarter turns, exactly: at a multiple of 90 both are exact */
+typedef struct {
+	axisrot__dd s, v;
+} axisrot__dd_sv;
+
+axisrot__dd_FN axisrot__dd_sv axisrot__dd_sinvers_deg(double x)
+{
+	axisrot__dd_sv out;
+	axisrot__dd_sc h;
+	axisrot__dd s, k, c;
+	int quarter;
+	if (!isfinite(x)) {
+		out.s = out.v = axisrot__dd_make(x - x, 0);
+		return out;
+	}
+	h = axisrot__dd_sincos_small(axisrot__dd_mul_qd(axisrot__dd_make((5030569068109113.0 / 576460752303423488.0), (6124111169180305.0 / 18446744073709551616.0 / 2251799813685248.0)), axisrot__dd_reduce_deg(x, &quarter)));
+	s = axisrot__dd_mul_qd(axisrot__dd_mul_qq(h.s, h.c), (double)2);
+	k = axisrot__dd_mul_qd(axisrot__dd_mul_qq(h.s, h.s), (double)2);
+	c = axisrot__dd_sub_dq((double)1, k);
+	switch (quarter) {
+	case 0: out.s = s; out.v = k; break;
+	case 1: out.s = c; out.v = axisrot__dd_add_qd(s, (double)1); break;
+	case 2: out.s = axisrot__dd_neg(s); out.v = axisrot__dd_sub_dq((double)2, k); break;
+	default: out.s = axisrot__dd_neg(c); out.v = axisrot__dd_sub_dq((double)1, s); break;
+	}
+	return out;
+}
+
+/* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */
+axisrot__dd_FN axisrot__dd_sc axisrot__dd_sincos_deg(double x)
+{
+	axisrot__dd_sc out, sc;
+	int quarter;
+	sc = axisrot__dd_sincos_small(axisrot__dd_mul_qd(axisrot__dd_make((5030569068109113.0 / 288230376151711744.0), (6124111169180305.0 / 18446744073709551616.0 / 1125899906842624.0)), axisrot__dd_reduce_deg(x, &quarter)));
+	switch (quarter) {
+	case 0: out = sc; break;
+	case 1: out.s = sc.c; out.c = axisrot__dd_neg(sc.s); break;
+	case 2: out.s = axisrot__dd_neg(sc.s); out.c = axisrot__dd_neg(sc.c); break;
+	default: out.s = axisrot__dd_neg(sc.c); out.c = sc.s; break;
+	}
+	return out;
+}
+
+axisrot__dd_FN double axisrot__dd_sind(double x)
+{
+	return isfinite(x) ? axisrot__dd_round(axisrot__dd_sincos_deg(x).s) + (double)0 : x - x;
+}
+
+axisrot__dd_FN double axisrot__dd_cosd(double x)
+{
+	return isfinite(x) ? axisrot__dd_round(axisrot__dd_sincos_deg(x).c) + (double)0 : x - x;
+}
+#endif
+
+#ifndef axisrot__UNUSED
+#if defined(__GNUC__)
+#define axisrot__UNUSED __attribute__((unused))
+#else
+#define axisrot__UNUSED
+#endif
+#endif
+
+#ifndef axisrot__sinvers_deg_DEFINED
+#define axisrot__sinvers_deg_DEFINED
+/* sin x and 1 - cos x, x in degrees, in plain arithmetic: x reduced
+   exactly (by fmod, then to the nearest quarter turn: the rest r in
+   [-45, 45] is exact), sin and cos of r/2 in radians, then the quarter
+   turns, exactly: at a multiple of 90 both are exact */
+typedef struct {
+	double s, v;
+} axisrot__sv;
+
+static inline axisrot__UNUSED axisrot__sv axisrot__sinvers_deg(double x)
+{
+	axisrot__sv out;
+	double d, k, h, sh, ch, sn, vs, cs;
+	int quarter;
+	if (!isfinite(x)) {
+		out.s = out.v = x - x;
+		return out;
+	}
+	d = fmod(x, (double)360);
+	k = rint(d / (double)90);
+	quarter = ((int)k + 4) & 3;
+	h = (d - k * (double)90) * (5030569068109113.0 / 576460752303423488.0);
+	sh = sin(h);
+	ch = cos(h);
+	sn = 2 * sh * ch;
+	vs = 2 * sh * sh;
+	cs = 1 - vs;
+	switch (quarter) {
+	case 0: out.s = sn; out.v = vs; break;
+	case 1: out.s = cs; out.v = 1 + sn; break;
+	case 2: out.s = -sn; out.v = 2 - vs; break;
+	default: out.s = -cs; out.v = 1 - sn; break;
+	}
+	return out;
+}
+
+static inline axisrot__UNUSED double axisrot__sind(double x)
+{
+	return axisrot__dd_sind(x);
+}
+
+static inline axisrot__UNUSED double axisrot__cosd(double x)
+{
+	return axisrot__dd_cosd(x);
+}
+#endif
+
 /* axisrot_line_matrixf -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
@@ -1544,6 +1978,903 @@ void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma)
 	const double sb = sin((double)beta);
 	const double cg = cos((double)gamma);
 	const double sg = sin((double)gamma);
+	const double t0 = sa * sb;
+	const double t1 = ca * sb;
+	m[0][0] = (float)(cb * cg);
+	m[0][1] = (float)-(cb * sg);
+	m[0][2] = (float)sb;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)(ca * sg + cg * t0);
+	m[1][1] = (float)(ca * cg - sg * t0);
+	m[1][2] = (float)-(sa * cb);
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)(sa * sg - cg * t1);
+	m[2][1] = (float)(sg * t1 + sa * cg);
+	m[2][2] = (float)(ca * cb);
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
+/* axisrot_line_matrix_degf -- accurate style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-matrix */
+int axisrot_line_matrix_degf(float m[4][4], float a, float b, float c,
+	float u, float v, float w, float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+		return AXISROT_ERANGE;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t4 = t1 + t2;
+	const double t5 = Kt * ((double)u * (double)v);
+	const double t6 = (double)w * St;
+	const double t7 = Kt * ((double)u * (double)w);
+	const double t8 = (double)v * St;
+	const double t9 = (double)b * (double)v;
+	const double t10 = (double)c * (double)w;
+	const double t11 = t0 + t2;
+	const double t12 = Kt * ((double)v * (double)w);
+	const double t13 = (double)u * St;
+	const double t14 = (double)a * (double)u;
+	m[0][0] = (float)(1.0 - Kt * t4);
+	m[0][1] = (float)(t5 - t6);
+	m[0][2] = (float)(t7 + t8);
+	m[0][3] = (float)(Kt * ((double)a * t4 - (double)u * (t9 + t10)) + St * ((double)b * (double)w - (double)c * (double)v));
+	m[1][0] = (float)(t5 + t6);
+	m[1][1] = (float)(1.0 - Kt * t11);
+	m[1][2] = (float)(t12 - t13);
+	m[1][3] = (float)(Kt * ((double)b * t11 - (double)v * (t10 + t14)) + St * ((double)c * (double)u - (double)a * (double)w));
+	m[2][0] = (float)(t7 - t8);
+	m[2][1] = (float)(t12 + t13);
+	m[2][2] = (float)(1.0 - t3 * Kt);
+	m[2][3] = (float)(Kt * ((double)c * t3 - (double)w * (t9 + t14)) + St * ((double)a * (double)v - (double)b * (double)u));
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_line_matrix_degf -- fast style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-matrix */
+int axisrot_fast_line_matrix_degf(float m[4][4], float a, float b,
+	float c, float u, float v, float w, float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+		return AXISROT_ERANGE;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double C = 1.0 - K;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t4 = Kt * ((double)u * (double)v);
+	const double t5 = (double)w * St;
+	const double t6 = Kt * ((double)u * (double)w);
+	const double t7 = (double)v * St;
+	const double t8 = (double)b * (double)v;
+	const double t9 = (double)c * (double)w;
+	const double t10 = Kt * ((double)v * (double)w);
+	const double t11 = (double)u * St;
+	const double t12 = (double)a * (double)u;
+	m[0][0] = (float)(C + t0 * Kt);
+	m[0][1] = (float)(t4 - t5);
+	m[0][2] = (float)(t6 + t7);
+	m[0][3] = (float)(Kt * ((double)a * (t1 + t2) - (double)u * (t8 + t9)) + St * ((double)b * (double)w - (double)c * (double)v));
+	m[1][0] = (float)(t4 + t5);
+	m[1][1] = (float)(C + t1 * Kt);
+	m[1][2] = (float)(t10 - t11);
+	m[1][3] = (float)(Kt * ((double)b * (t0 + t2) - (double)v * (t9 + t12)) + St * ((double)c * (double)u - (double)a * (double)w));
+	m[2][0] = (float)(t6 - t7);
+	m[2][1] = (float)(t10 + t11);
+	m[2][2] = (float)(C + t2 * Kt);
+	m[2][3] = (float)(Kt * ((double)c * t3 - (double)w * (t8 + t12)) + St * ((double)a * (double)v - (double)b * (double)u));
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+	return AXISROT_OK;
+}
+
+/* axisrot_line_matrix_unit_degf -- accurate style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+void axisrot_line_matrix_unit_degf(float m[4][4], float a, float b,
+	float c, float u, float v, float w, float theta)
+{
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t4 = t1 + t2;
+	const double t5 = Kt * ((double)u * (double)v);
+	const double t6 = (double)w * St;
+	const double t7 = Kt * ((double)u * (double)w);
+	const double t8 = (double)v * St;
+	const double t9 = (double)b * (double)v;
+	const double t10 = (double)c * (double)w;
+	const double t11 = t0 + t2;
+	const double t12 = Kt * ((double)v * (double)w);
+	const double t13 = (double)u * St;
+	const double t14 = (double)a * (double)u;
+	m[0][0] = (float)(1.0 - Kt * t4);
+	m[0][1] = (float)(t5 - t6);
+	m[0][2] = (float)(t7 + t8);
+	m[0][3] = (float)(Kt * ((double)a * t4 - (double)u * (t9 + t10)) + St * ((double)b * (double)w - (double)c * (double)v));
+	m[1][0] = (float)(t5 + t6);
+	m[1][1] = (float)(1.0 - Kt * t11);
+	m[1][2] = (float)(t12 - t13);
+	m[1][3] = (float)(Kt * ((double)b * t11 - (double)v * (t10 + t14)) + St * ((double)c * (double)u - (double)a * (double)w));
+	m[2][0] = (float)(t7 - t8);
+	m[2][1] = (float)(t12 + t13);
+	m[2][2] = (float)(1.0 - t3 * Kt);
+	m[2][3] = (float)(Kt * ((double)c * t3 - (double)w * (t9 + t14)) + St * ((double)a * (double)v - (double)b * (double)u));
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
+/* axisrot_fast_line_matrix_unit_degf -- fast style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+void axisrot_fast_line_matrix_unit_degf(float m[4][4], float a, float b,
+	float c, float u, float v, float w, float theta)
+{
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double cK = Lm1 * (Lm1 - 1.0);
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double C = 1.0 - K;
+	const double Kt = K + cK * K;
+	const double St = S + cS * S;
+	const double t4 = Kt * ((double)u * (double)v);
+	const double t5 = (double)w * St;
+	const double t6 = Kt * ((double)u * (double)w);
+	const double t7 = (double)v * St;
+	const double t8 = (double)b * (double)v;
+	const double t9 = (double)c * (double)w;
+	const double t10 = Kt * ((double)v * (double)w);
+	const double t11 = (double)u * St;
+	const double t12 = (double)a * (double)u;
+	m[0][0] = (float)(C + t0 * Kt);
+	m[0][1] = (float)(t4 - t5);
+	m[0][2] = (float)(t6 + t7);
+	m[0][3] = (float)(Kt * ((double)a * (t1 + t2) - (double)u * (t8 + t9)) + St * ((double)b * (double)w - (double)c * (double)v));
+	m[1][0] = (float)(t4 + t5);
+	m[1][1] = (float)(C + t1 * Kt);
+	m[1][2] = (float)(t10 - t11);
+	m[1][3] = (float)(Kt * ((double)b * (t0 + t2) - (double)v * (t9 + t12)) + St * ((double)c * (double)u - (double)a * (double)w));
+	m[2][0] = (float)(t6 - t7);
+	m[2][1] = (float)(t10 + t11);
+	m[2][2] = (float)(C + t2 * Kt);
+	m[2][3] = (float)(Kt * ((double)c * t3 - (double)w * (t8 + t12)) + St * ((double)a * (double)v - (double)b * (double)u));
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
+/* axisrot_line_point_degf -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-point */
+int axisrot_line_point_degf(float p[3], float x, float y, float z,
+	float a, float b, float c, float u, float v, float w, float theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+		return AXISROT_ERANGE;
+	const double t0 = (double)v * (double)v;
+	const double t1 = (double)w * (double)w;
+	const double L = t1 + ((double)u * (double)u + t0);
+	const double l = sqrt(L);
+	const double X = (double)x - (double)a;
+	const double Y = (double)y - (double)b;
+	const double Z = (double)z - (double)c;
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t2 = (double)v * Z;
+	const double t3 = (double)w * Y;
+	const double t4 = t2 - t3;
+	const double t5 = (double)u * Y;
+	const double t6 = (double)v * X;
+	const double t7 = (double)w * X - (double)u * Z;
+	p[0] = (float)((double)x + (Kt * ((double)u * ((double)v * Y + (double)w * Z) - X * (t0 + t1)) + St * t4));
+	p[1] = (float)((double)y + (Kt * ((double)u * (t6 - t5) + (double)w * t4) + St * t7));
+	p[2] = (float)((double)z + (Kt * ((double)u * t7 + (double)v * (t3 - t2)) + St * (t5 - t6)));
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_line_point_degf -- fast style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-point */
+int axisrot_fast_line_point_degf(float p[3], float x, float y, float z,
+	float a, float b, float c, float u, float v, float w, float theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+		return AXISROT_ERANGE;
+	const double t0 = (double)v * (double)v;
+	const double t1 = (double)w * (double)w;
+	const double L = t1 + ((double)u * (double)u + t0);
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double X = (double)x - (double)a;
+	const double Y = (double)y - (double)b;
+	const double Z = (double)z - (double)c;
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t2 = (double)v * Z;
+	const double t3 = (double)w * Y;
+	const double t4 = t2 - t3;
+	const double t5 = (double)u * Y;
+	const double t6 = (double)v * X;
+	const double t7 = (double)w * X - (double)u * Z;
+	p[0] = (float)((double)x + (Kt * ((double)u * ((double)v * Y + (double)w * Z) - X * (t0 + t1)) + St * t4));
+	p[1] = (float)((double)y + (Kt * ((double)u * (t6 - t5) + (double)w * t4) + St * t7));
+	p[2] = (float)((double)z + (Kt * ((double)u * t7 + (double)v * (t3 - t2)) + St * (t5 - t6)));
+	return AXISROT_OK;
+}
+
+/* axisrot_line_point_unit_degf -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+void axisrot_line_point_unit_degf(float p[3], float x, float y, float z,
+	float a, float b, float c, float u, float v, float w, float theta)
+{
+	const double t0 = (double)v * (double)v;
+	const double t1 = (double)w * (double)w;
+	const double Lm1 = t1 + ((double)u * (double)u + t0) - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double X = (double)x - (double)a;
+	const double Y = (double)y - (double)b;
+	const double Z = (double)z - (double)c;
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t2 = (double)v * Z;
+	const double t3 = (double)w * Y;
+	const double t4 = t2 - t3;
+	const double t5 = (double)u * Y;
+	const double t6 = (double)v * X;
+	const double t7 = (double)w * X - (double)u * Z;
+	p[0] = (float)((double)x + (Kt * ((double)u * ((double)v * Y + (double)w * Z) - X * (t0 + t1)) + St * t4));
+	p[1] = (float)((double)y + (Kt * ((double)u * (t6 - t5) + (double)w * t4) + St * t7));
+	p[2] = (float)((double)z + (Kt * ((double)u * t7 + (double)v * (t3 - t2)) + St * (t5 - t6)));
+}
+
+/* axisrot_fast_line_point_unit_degf -- fast style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+void axisrot_fast_line_point_unit_degf(float p[3], float x, float y,
+	float z, float a, float b, float c, float u, float v, float w,
+	float theta)
+{
+	const double t0 = (double)v * (double)v;
+	const double t1 = (double)w * (double)w;
+	const double Lm1 = t1 + ((double)u * (double)u + t0) - 1.0;
+	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double cK = Lm1 * (Lm1 - 1.0);
+	const double X = (double)x - (double)a;
+	const double Y = (double)y - (double)b;
+	const double Z = (double)z - (double)c;
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = K + cK * K;
+	const double St = S + cS * S;
+	const double t2 = (double)v * Z;
+	const double t3 = (double)w * Y;
+	const double t4 = t2 - t3;
+	const double t5 = (double)u * Y;
+	const double t6 = (double)v * X;
+	const double t7 = (double)w * X - (double)u * Z;
+	p[0] = (float)((double)x + (Kt * ((double)u * ((double)v * Y + (double)w * Z) - X * (t0 + t1)) + St * t4));
+	p[1] = (float)((double)y + (Kt * ((double)u * (t6 - t5) + (double)w * t4) + St * t7));
+	p[2] = (float)((double)z + (Kt * ((double)u * t7 + (double)v * (t3 - t2)) + St * (t5 - t6)));
+}
+
+/* axisrot_axis_matrix_degf -- accurate style.
+   The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-matrix */
+int axisrot_axis_matrix_degf(float m[3][3], float u, float v, float w,
+	float theta)
+{
+	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t4 = Kt * ((double)u * (double)v);
+	const double t5 = (double)w * St;
+	const double t6 = Kt * ((double)u * (double)w);
+	const double t7 = (double)v * St;
+	const double t8 = Kt * ((double)v * (double)w);
+	const double t9 = (double)u * St;
+	m[0][0] = (float)(1.0 - Kt * (t1 + t2));
+	m[0][1] = (float)(t4 - t5);
+	m[0][2] = (float)(t6 + t7);
+	m[1][0] = (float)(t4 + t5);
+	m[1][1] = (float)(1.0 - Kt * (t0 + t2));
+	m[1][2] = (float)(t8 - t9);
+	m[2][0] = (float)(t6 - t7);
+	m[2][1] = (float)(t8 + t9);
+	m[2][2] = (float)(1.0 - t3 * Kt);
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_axis_matrix_degf -- fast style.
+   The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-matrix */
+int axisrot_fast_axis_matrix_degf(float m[3][3], float u, float v,
+	float w, float theta)
+{
+	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double L = t2 + (t0 + t1);
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double C = 1.0 - K;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t3 = Kt * ((double)u * (double)v);
+	const double t4 = (double)w * St;
+	const double t5 = Kt * ((double)u * (double)w);
+	const double t6 = (double)v * St;
+	const double t7 = Kt * ((double)v * (double)w);
+	const double t8 = (double)u * St;
+	m[0][0] = (float)(C + t0 * Kt);
+	m[0][1] = (float)(t3 - t4);
+	m[0][2] = (float)(t5 + t6);
+	m[1][0] = (float)(t3 + t4);
+	m[1][1] = (float)(C + t1 * Kt);
+	m[1][2] = (float)(t7 - t8);
+	m[2][0] = (float)(t5 - t6);
+	m[2][1] = (float)(t7 + t8);
+	m[2][2] = (float)(C + t2 * Kt);
+	return AXISROT_OK;
+}
+
+/* axisrot_axis_matrix_unit_degf -- accurate style.
+   The 3x3 matrix of the rotation by theta degrees about the unit axis
+   <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+void axisrot_axis_matrix_unit_degf(float m[3][3], float u, float v,
+	float w, float theta)
+{
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t4 = Kt * ((double)u * (double)v);
+	const double t5 = (double)w * St;
+	const double t6 = Kt * ((double)u * (double)w);
+	const double t7 = (double)v * St;
+	const double t8 = Kt * ((double)v * (double)w);
+	const double t9 = (double)u * St;
+	m[0][0] = (float)(1.0 - Kt * (t1 + t2));
+	m[0][1] = (float)(t4 - t5);
+	m[0][2] = (float)(t6 + t7);
+	m[1][0] = (float)(t4 + t5);
+	m[1][1] = (float)(1.0 - Kt * (t0 + t2));
+	m[1][2] = (float)(t8 - t9);
+	m[2][0] = (float)(t6 - t7);
+	m[2][1] = (float)(t8 + t9);
+	m[2][2] = (float)(1.0 - t3 * Kt);
+}
+
+/* axisrot_fast_axis_matrix_unit_degf -- fast style.
+   The 3x3 matrix of the rotation by theta degrees about the unit axis
+   <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+void axisrot_fast_axis_matrix_unit_degf(float m[3][3], float u, float v,
+	float w, float theta)
+{
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double Lm1 = t2 + (t0 + t1) - 1.0;
+	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double cK = Lm1 * (Lm1 - 1.0);
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double C = 1.0 - K;
+	const double Kt = K + cK * K;
+	const double St = S + cS * S;
+	const double t3 = Kt * ((double)u * (double)v);
+	const double t4 = (double)w * St;
+	const double t5 = Kt * ((double)u * (double)w);
+	const double t6 = (double)v * St;
+	const double t7 = Kt * ((double)v * (double)w);
+	const double t8 = (double)u * St;
+	m[0][0] = (float)(C + t0 * Kt);
+	m[0][1] = (float)(t3 - t4);
+	m[0][2] = (float)(t5 + t6);
+	m[1][0] = (float)(t3 + t4);
+	m[1][1] = (float)(C + t1 * Kt);
+	m[1][2] = (float)(t7 - t8);
+	m[2][0] = (float)(t5 - t6);
+	m[2][1] = (float)(t7 + t8);
+	m[2][2] = (float)(C + t2 * Kt);
+}
+
+/* axisrot_axis_point_degf -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-point */
+int axisrot_axis_point_degf(float p[3], float x, float y, float z,
+	float u, float v, float w, float theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
+		return AXISROT_ERANGE;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t4 = (double)y * (double)v;
+	const double t5 = (double)z * (double)w;
+	const double t6 = (double)x * (double)u;
+	p[0] = (float)((double)x + (Kt * ((double)u * (t4 + t5) - (double)x * (t1 + t2)) + St * ((double)z * (double)v - (double)y * (double)w)));
+	p[1] = (float)((double)y + (Kt * ((double)v * (t5 + t6) - (double)y * (t0 + t2)) + St * ((double)x * (double)w - (double)z * (double)u)));
+	p[2] = (float)((double)z + (Kt * ((double)w * (t4 + t6) - (double)z * t3) + St * ((double)y * (double)u - (double)x * (double)v)));
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_axis_point_degf -- fast style.
+   The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-point */
+int axisrot_fast_axis_point_degf(float p[3], float x, float y, float z,
+	float u, float v, float w, float theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const float lim = FLT_MAX / 32;
+	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
+		return AXISROT_ERANGE;
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t4 = (double)y * (double)v;
+	const double t5 = (double)z * (double)w;
+	const double t6 = (double)x * (double)u;
+	p[0] = (float)((double)x + (Kt * ((double)u * (t4 + t5) - (double)x * (t1 + t2)) + St * ((double)z * (double)v - (double)y * (double)w)));
+	p[1] = (float)((double)y + (Kt * ((double)v * (t5 + t6) - (double)y * (t0 + t2)) + St * ((double)x * (double)w - (double)z * (double)u)));
+	p[2] = (float)((double)z + (Kt * ((double)w * (t4 + t6) - (double)z * t3) + St * ((double)y * (double)u - (double)x * (double)v)));
+	return AXISROT_OK;
+}
+
+/* axisrot_axis_point_unit_degf -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+void axisrot_axis_point_unit_degf(float p[3], float x, float y, float z,
+	float u, float v, float w, float theta)
+{
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = rl * rl * K;
+	const double St = rl * S;
+	const double t4 = (double)y * (double)v;
+	const double t5 = (double)z * (double)w;
+	const double t6 = (double)x * (double)u;
+	p[0] = (float)((double)x + (Kt * ((double)u * (t4 + t5) - (double)x * (t1 + t2)) + St * ((double)z * (double)v - (double)y * (double)w)));
+	p[1] = (float)((double)y + (Kt * ((double)v * (t5 + t6) - (double)y * (t0 + t2)) + St * ((double)x * (double)w - (double)z * (double)u)));
+	p[2] = (float)((double)z + (Kt * ((double)w * (t4 + t6) - (double)z * t3) + St * ((double)y * (double)u - (double)x * (double)v)));
+}
+
+/* axisrot_fast_axis_point_unit_degf -- fast style.
+   The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+void axisrot_fast_axis_point_unit_degf(float p[3], float x, float y,
+	float z, float u, float v, float w, float theta)
+{
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double Lm1 = t2 + t3 - 1.0;
+	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double cK = Lm1 * (Lm1 - 1.0);
+	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
+	const double S = trig.s;
+	const double K = trig.v;
+	const double Kt = K + cK * K;
+	const double St = S + cS * S;
+	const double t4 = (double)y * (double)v;
+	const double t5 = (double)z * (double)w;
+	const double t6 = (double)x * (double)u;
+	p[0] = (float)((double)x + (Kt * ((double)u * (t4 + t5) - (double)x * (t1 + t2)) + St * ((double)z * (double)v - (double)y * (double)w)));
+	p[1] = (float)((double)y + (Kt * ((double)v * (t5 + t6) - (double)y * (t0 + t2)) + St * ((double)x * (double)w - (double)z * (double)u)));
+	p[2] = (float)((double)z + (Kt * ((double)w * (t4 + t6) - (double)z * t3) + St * ((double)y * (double)u - (double)x * (double)v)));
+}
+
+/* axisrot_rx_degf -- the article's entries.
+   R_x(alpha), the rotation by alpha degrees about the x axis.
+   Article section 3; derivation: docs/derivation.md#rx */
+void axisrot_rx_degf(float m[4][4], float alpha)
+{
+	const double ca = axisrot__cosd((double)alpha);
+	const double sa = axisrot__sind((double)alpha);
+	m[0][0] = (float)1.0;
+	m[0][1] = (float)0.0;
+	m[0][2] = (float)0.0;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)0.0;
+	m[1][1] = (float)ca;
+	m[1][2] = (float)-sa;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)0.0;
+	m[2][1] = (float)sa;
+	m[2][2] = (float)ca;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
+/* axisrot_fast_rx_degf -- the article's entries.
+   R_x(alpha), the rotation by alpha degrees about the x axis.
+   Article section 3; derivation: docs/derivation.md#rx */
+void axisrot_fast_rx_degf(float m[4][4], float alpha)
+{
+	const double ca = axisrot__cosd((double)alpha);
+	const double sa = axisrot__sind((double)alpha);
+	m[0][0] = (float)1.0;
+	m[0][1] = (float)0.0;
+	m[0][2] = (float)0.0;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)0.0;
+	m[1][1] = (float)ca;
+	m[1][2] = (float)-sa;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)0.0;
+	m[2][1] = (float)sa;
+	m[2][2] = (float)ca;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
+/* axisrot_ry_degf -- the article's entries.
+   R_y(beta), the rotation by beta degrees about the y axis.
+   Article section 3; derivation: docs/derivation.md#ry */
+void axisrot_ry_degf(float m[4][4], float beta)
+{
+	const double cb = axisrot__cosd((double)beta);
+	const double sb = axisrot__sind((double)beta);
+	m[0][0] = (float)cb;
+	m[0][1] = (float)0.0;
+	m[0][2] = (float)sb;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)0.0;
+	m[1][1] = (float)1.0;
+	m[1][2] = (float)0.0;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)-sb;
+	m[2][1] = (float)0.0;
+	m[2][2] = (float)cb;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
+/* axisrot_fast_ry_degf -- the article's entries.
+   R_y(beta), the rotation by beta degrees about the y axis.
+   Article section 3; derivation: docs/derivation.md#ry */
+void axisrot_fast_ry_degf(float m[4][4], float beta)
+{
+	const double cb = axisrot__cosd((double)beta);
+	const double sb = axisrot__sind((double)beta);
+	m[0][0] = (float)cb;
+	m[0][1] = (float)0.0;
+	m[0][2] = (float)sb;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)0.0;
+	m[1][1] = (float)1.0;
+	m[1][2] = (float)0.0;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)-sb;
+	m[2][1] = (float)0.0;
+	m[2][2] = (float)cb;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
+/* axisrot_rz_degf -- the article's entries.
+   R_z(gamma), the rotation by gamma degrees about the z axis.
+   Article section 3; derivation: docs/derivation.md#rz */
+void axisrot_rz_degf(float m[4][4], float gamma)
+{
+	const double cg = axisrot__cosd((double)gamma);
+	const double sg = axisrot__sind((double)gamma);
+	m[0][0] = (float)cg;
+	m[0][1] = (float)-sg;
+	m[0][2] = (float)0.0;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)sg;
+	m[1][1] = (float)cg;
+	m[1][2] = (float)0.0;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)0.0;
+	m[2][1] = (float)0.0;
+	m[2][2] = (float)1.0;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
+/* axisrot_fast_rz_degf -- the article's entries.
+   R_z(gamma), the rotation by gamma degrees about the z axis.
+   Article section 3; derivation: docs/derivation.md#rz */
+void axisrot_fast_rz_degf(float m[4][4], float gamma)
+{
+	const double cg = axisrot__cosd((double)gamma);
+	const double sg = axisrot__sind((double)gamma);
+	m[0][0] = (float)cg;
+	m[0][1] = (float)-sg;
+	m[0][2] = (float)0.0;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)sg;
+	m[1][1] = (float)cg;
+	m[1][2] = (float)0.0;
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)0.0;
+	m[2][1] = (float)0.0;
+	m[2][2] = (float)1.0;
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
+/* axisrot_xyz_degf -- the article's entries.
+   R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
+   Article section 3; derivation: docs/derivation.md#xyz */
+void axisrot_xyz_degf(float m[4][4], float alpha, float beta, float gamma)
+{
+	const double ca = axisrot__cosd((double)alpha);
+	const double sa = axisrot__sind((double)alpha);
+	const double cb = axisrot__cosd((double)beta);
+	const double sb = axisrot__sind((double)beta);
+	const double cg = axisrot__cosd((double)gamma);
+	const double sg = axisrot__sind((double)gamma);
+	const double t0 = sa * sb;
+	const double t1 = ca * sb;
+	m[0][0] = (float)(cb * cg);
+	m[0][1] = (float)(cg * t0 - ca * sg);
+	m[0][2] = (float)(cg * t1 + sa * sg);
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)(cb * sg);
+	m[1][1] = (float)(ca * cg + sg * t0);
+	m[1][2] = (float)(sg * t1 - sa * cg);
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)-sb;
+	m[2][1] = (float)(sa * cb);
+	m[2][2] = (float)(ca * cb);
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
+/* axisrot_fast_xyz_degf -- the article's entries.
+   R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
+   Article section 3; derivation: docs/derivation.md#xyz */
+void axisrot_fast_xyz_degf(float m[4][4], float alpha, float beta,
+	float gamma)
+{
+	const double ca = axisrot__cosd((double)alpha);
+	const double sa = axisrot__sind((double)alpha);
+	const double cb = axisrot__cosd((double)beta);
+	const double sb = axisrot__sind((double)beta);
+	const double cg = axisrot__cosd((double)gamma);
+	const double sg = axisrot__sind((double)gamma);
+	const double t0 = sa * sb;
+	const double t1 = ca * sb;
+	m[0][0] = (float)(cb * cg);
+	m[0][1] = (float)(cg * t0 - ca * sg);
+	m[0][2] = (float)(cg * t1 + sa * sg);
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)(cb * sg);
+	m[1][1] = (float)(ca * cg + sg * t0);
+	m[1][2] = (float)(sg * t1 - sa * cg);
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)-sb;
+	m[2][1] = (float)(sa * cb);
+	m[2][2] = (float)(ca * cb);
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
+/* axisrot_zyx_degf -- the article's entries.
+   R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
+   Article section 3; derivation: docs/derivation.md#zyx */
+void axisrot_zyx_degf(float m[4][4], float alpha, float beta, float gamma)
+{
+	const double ca = axisrot__cosd((double)alpha);
+	const double sa = axisrot__sind((double)alpha);
+	const double cb = axisrot__cosd((double)beta);
+	const double sb = axisrot__sind((double)beta);
+	const double cg = axisrot__cosd((double)gamma);
+	const double sg = axisrot__sind((double)gamma);
+	const double t0 = sa * sb;
+	const double t1 = ca * sb;
+	m[0][0] = (float)(cb * cg);
+	m[0][1] = (float)-(cb * sg);
+	m[0][2] = (float)sb;
+	m[0][3] = (float)0.0;
+	m[1][0] = (float)(ca * sg + cg * t0);
+	m[1][1] = (float)(ca * cg - sg * t0);
+	m[1][2] = (float)-(sa * cb);
+	m[1][3] = (float)0.0;
+	m[2][0] = (float)(sa * sg - cg * t1);
+	m[2][1] = (float)(sg * t1 + sa * cg);
+	m[2][2] = (float)(ca * cb);
+	m[2][3] = (float)0.0;
+	m[3][0] = (float)0.0;
+	m[3][1] = (float)0.0;
+	m[3][2] = (float)0.0;
+	m[3][3] = (float)1.0;
+}
+
+/* axisrot_fast_zyx_degf -- the article's entries.
+   R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
+   Article section 3; derivation: docs/derivation.md#zyx */
+void axisrot_fast_zyx_degf(float m[4][4], float alpha, float beta,
+	float gamma)
+{
+	const double ca = axisrot__cosd((double)alpha);
+	const double sa = axisrot__sind((double)alpha);
+	const double cb = axisrot__cosd((double)beta);
+	const double sb = axisrot__sind((double)beta);
+	const double cg = axisrot__cosd((double)gamma);
+	const double sg = axisrot__sind((double)gamma);
 	const double t0 = sa * sb;
 	const double t1 = ca * sb;
 	m[0][0] = (float)(cb * cg);

@@ -23,8 +23,10 @@
    compiler (no -ffast-math). */
 #if defined(__GNUC__)
 #define axisrot__ddl_INLINE static inline __attribute__((always_inline, unused))
+#define axisrot__ddl_FN static inline __attribute__((unused))
 #else
 #define axisrot__ddl_INLINE static inline 
+#define axisrot__ddl_FN static inline 
 #endif
 typedef struct {
 	long double hi, lo;
@@ -202,7 +204,7 @@ axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_sqrt_d(long double a)
    quadrant and at least 190 bits of the fraction: more than the 2^-61 (or
    less) that x comes to a multiple of pi/2, and 2^-106 of the rest.  The
    fraction, as a double-word, times pi/2 is r; *quadrant gets x's. */
-static inline axisrot__ddl axisrot__ddl_reduce_big(long double x, int *quadrant)
+axisrot__ddl_FN axisrot__ddl axisrot__ddl_reduce_big(long double x, int *quadrant)
 {
 	const uint32_t t[] = {0xa2f9836eu, 0x4e441529u, 0xfc2757d1u, 0xf534ddc0u, 0xdb629599u, 0x3c439041u,
 		0xfe5163abu, 0xdebbc561u, 0xb7246e3au, 0x424dd2e0u, 0x06492eeau, 0x09d1921cu,
@@ -355,11 +357,26 @@ typedef struct {
 	axisrot__ddl s, c;
 } axisrot__ddl_sc;
 
-static inline axisrot__ddl_sc axisrot__ddl_sincos(long double x)
+/* sin and cos of r, |r| <= pi/4, a double-word: the series */
+axisrot__ddl_FN axisrot__ddl_sc axisrot__ddl_sincos_small(axisrot__ddl r)
 {
 	axisrot__ddl_sc out;
-	axisrot__ddl r, r2, sr, cr;
-	long double k, z, ts, tc;
+	axisrot__ddl r2 = axisrot__ddl_mul_qq(r, r);
+	long double z = r2.hi, ts, tc;
+	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
+	ts = (8.3333333333333333333333333e-03L + z * (-1.9841269841269841269841270e-04L + z * (2.7557319223985890652557319e-06L + z * (-2.5052108385441718775052108e-08L + z * (1.6059043836821614599392377e-10L + z * (-7.6471637318198164759011320e-13L + z * (2.8114572543455207631989456e-15L + z * (-8.2206352466243297169559812e-18L + z * (1.9572941063391261230847574e-20L + z * -3.8681701706306840377169119e-23L)))))))));
+	out.s = axisrot__ddl_add_qd(axisrot__ddl_add_qq(r, axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r), axisrot__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)))), ts * z * z * r.hi);
+	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
+	tc = (1.3888888888888888888888889e-03L + z * (-2.4801587301587301587301587e-05L + z * (2.7557319223985890652557319e-07L + z * (-2.0876756987868098979210090e-09L + z * (1.1470745597729724713851698e-11L + z * (-4.7794773323873852974382075e-14L + z * (1.5619206968586226462216364e-16L + z * (-4.1103176233121648584779906e-19L + z * (8.8967913924505732867488974e-22L + z * -1.6117375710961183490487133e-24L)))))))));
+	out.c = axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qd(axisrot__ddl_mul_qd(r2, (long double)-0.5), (long double)1), axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r2), axisrot__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
+	return out;
+}
+
+axisrot__ddl_FN axisrot__ddl_sc axisrot__ddl_sincos(long double x)
+{
+	axisrot__ddl_sc out, sc;
+	axisrot__ddl r;
+	long double k;
 	int quadrant;
 	if (!isfinite(x)) {
 		out.s = axisrot__ddl_make(sinl(x), 0);
@@ -374,21 +391,135 @@ static inline axisrot__ddl_sc axisrot__ddl_sincos(long double x)
 	} else {
 		r = axisrot__ddl_reduce_big(x, &quadrant);
 	}
-	r2 = axisrot__ddl_mul_qq(r, r);
-	z = r2.hi;
-	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
-	ts = (8.3333333333333333333333333e-03L + z * (-1.9841269841269841269841270e-04L + z * (2.7557319223985890652557319e-06L + z * (-2.5052108385441718775052108e-08L + z * (1.6059043836821614599392377e-10L + z * (-7.6471637318198164759011320e-13L + z * (2.8114572543455207631989456e-15L + z * (-8.2206352466243297169559812e-18L + z * (1.9572941063391261230847574e-20L + z * -3.8681701706306840377169119e-23L)))))))));
-	sr = axisrot__ddl_add_qd(axisrot__ddl_add_qq(r, axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r), axisrot__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)))), ts * z * z * r.hi);
-	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
-	tc = (1.3888888888888888888888889e-03L + z * (-2.4801587301587301587301587e-05L + z * (2.7557319223985890652557319e-07L + z * (-2.0876756987868098979210090e-09L + z * (1.1470745597729724713851698e-11L + z * (-4.7794773323873852974382075e-14L + z * (1.5619206968586226462216364e-16L + z * (-4.1103176233121648584779906e-19L + z * (8.8967913924505732867488974e-22L + z * -1.6117375710961183490487133e-24L)))))))));
-	cr = axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qd(axisrot__ddl_mul_qd(r2, (long double)-0.5), (long double)1), axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r2), axisrot__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
+	sc = axisrot__ddl_sincos_small(r);
 	switch (quadrant) {
-	case 0: out.s = sr; out.c = cr; break;
-	case 1: out.s = cr; out.c = axisrot__ddl_neg(sr); break;
-	case 2: out.s = axisrot__ddl_neg(sr); out.c = axisrot__ddl_neg(cr); break;
-	default: out.s = axisrot__ddl_neg(cr); out.c = sr; break;
+	case 0: out = sc; break;
+	case 1: out.s = sc.c; out.c = axisrot__ddl_neg(sc.s); break;
+	case 2: out.s = axisrot__ddl_neg(sc.s); out.c = axisrot__ddl_neg(sc.c); break;
+	default: out.s = axisrot__ddl_neg(sc.c); out.c = sc.s; break;
 	}
 	return out;
+}
+
+/* x degrees reduced exactly: x - 360 j by fmod, then to the nearest
+   quarter turn, the rest r in [-45, 45] (x - 90 k is exact: |x| < 360
+   has no bits below 2^-44 where it is 45 or more); *quarter gets k mod 4 */
+axisrot__ddl_FN long double axisrot__ddl_reduce_deg(long double x, int *quarter)
+{
+	long double d = fmodl(x, (long double)360), k = rintl(d / (long double)90);
+	*quarter = ((int)k + 4) & 3;
+	return d - k * (long double)90;
+}
+
+/* sin x and 1 - cos x, x in degrees, as double-words: x reduced exactly,
+   sin and cos of half the rest in radians (pi/360 a double-word), then
+   the quarter turns, exactly: at a multiple of 90 both are exact */
+typedef struct {
+	axisrot__ddl s, v;
+} axisrot__ddl_sv;
+
+axisrot__ddl_FN axisrot__ddl_sv axisrot__ddl_sinvers_deg(long double x)
+{
+	axisrot__ddl_sv out;
+	axisrot__ddl_sc h;
+	axisrot__ddl s, k, c;
+	int quarter;
+	if (!isfinite(x)) {
+		out.s = out.v = axisrot__ddl_make(x - x, 0);
+		return out;
+	}
+	h = axisrot__ddl_sincos_small(axisrot__ddl_mul_qd(axisrot__ddl_make((5151302725743731799.0L / 18446744073709551616.0L / 32.0L), (1064527841741620441.0L / 18446744073709551616.0L / 18446744073709551616.0L / 64.0L)), axisrot__ddl_reduce_deg(x, &quarter)));
+	s = axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(h.s, h.c), (long double)2);
+	k = axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(h.s, h.s), (long double)2);
+	c = axisrot__ddl_sub_dq((long double)1, k);
+	switch (quarter) {
+	case 0: out.s = s; out.v = k; break;
+	case 1: out.s = c; out.v = axisrot__ddl_add_qd(s, (long double)1); break;
+	case 2: out.s = axisrot__ddl_neg(s); out.v = axisrot__ddl_sub_dq((long double)2, k); break;
+	default: out.s = axisrot__ddl_neg(c); out.v = axisrot__ddl_sub_dq((long double)1, s); break;
+	}
+	return out;
+}
+
+/* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */
+axisrot__ddl_FN axisrot__ddl_sc axisrot__ddl_sincos_deg(long double x)
+{
+	axisrot__ddl_sc out, sc;
+	int quarter;
+	sc = axisrot__ddl_sincos_small(axisrot__ddl_mul_qd(axisrot__ddl_make((5151302725743731799.0L / 18446744073709551616.0L / 16.0L), (1064527841741620441.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)), axisrot__ddl_reduce_deg(x, &quarter)));
+	switch (quarter) {
+	case 0: out = sc; break;
+	case 1: out.s = sc.c; out.c = axisrot__ddl_neg(sc.s); break;
+	case 2: out.s = axisrot__ddl_neg(sc.s); out.c = axisrot__ddl_neg(sc.c); break;
+	default: out.s = axisrot__ddl_neg(sc.c); out.c = sc.s; break;
+	}
+	return out;
+}
+
+axisrot__ddl_FN long double axisrot__ddl_sind(long double x)
+{
+	return isfinite(x) ? axisrot__ddl_round(axisrot__ddl_sincos_deg(x).s) + (long double)0 : x - x;
+}
+
+axisrot__ddl_FN long double axisrot__ddl_cosd(long double x)
+{
+	return isfinite(x) ? axisrot__ddl_round(axisrot__ddl_sincos_deg(x).c) + (long double)0 : x - x;
+}
+#endif
+
+#ifndef axisrot__UNUSED
+#if defined(__GNUC__)
+#define axisrot__UNUSED __attribute__((unused))
+#else
+#define axisrot__UNUSED
+#endif
+#endif
+
+#ifndef axisrot__sinvers_degl_DEFINED
+#define axisrot__sinvers_degl_DEFINED
+/* sin x and 1 - cos x, x in degrees, in plain arithmetic: x reduced
+   exactly (by fmod, then to the nearest quarter turn: the rest r in
+   [-45, 45] is exact), sin and cos of r/2 in radians, then the quarter
+   turns, exactly: at a multiple of 90 both are exact */
+typedef struct {
+	long double s, v;
+} axisrot__svl;
+
+static inline axisrot__UNUSED axisrot__svl axisrot__sinvers_degl(long double x)
+{
+	axisrot__svl out;
+	long double d, k, h, sh, ch, sn, vs, cs;
+	int quarter;
+	if (!isfinite(x)) {
+		out.s = out.v = x - x;
+		return out;
+	}
+	d = fmodl(x, (long double)360);
+	k = rintl(d / (long double)90);
+	quarter = ((int)k + 4) & 3;
+	h = (d - k * (long double)90) * (5151302725743731799.0L / 18446744073709551616.0L / 32.0L);
+	sh = sinl(h);
+	ch = cosl(h);
+	sn = 2 * sh * ch;
+	vs = 2 * sh * sh;
+	cs = 1 - vs;
+	switch (quarter) {
+	case 0: out.s = sn; out.v = vs; break;
+	case 1: out.s = cs; out.v = 1 + sn; break;
+	case 2: out.s = -sn; out.v = 2 - vs; break;
+	default: out.s = -cs; out.v = 1 - sn; break;
+	}
+	return out;
+}
+
+static inline axisrot__UNUSED long double axisrot__sindl(long double x)
+{
+	return axisrot__ddl_sind(x);
+}
+
+static inline axisrot__UNUSED long double axisrot__cosdl(long double x)
+{
+	return axisrot__ddl_cosd(x);
 }
 #endif
 
@@ -2051,6 +2182,991 @@ void axisrot_fast_zyxl(long double m[4][4], long double alpha, long double beta,
 	const long double sb = sinl(beta);
 	const long double cg = cosl(gamma);
 	const long double sg = sinl(gamma);
+	const long double t0 = sa * sb;
+	const long double t1 = ca * sb;
+	m[0][0] = cb * cg;
+	m[0][1] = -(cb * sg);
+	m[0][2] = sb;
+	m[0][3] = 0.0L;
+	m[1][0] = ca * sg + cg * t0;
+	m[1][1] = ca * cg - sg * t0;
+	m[1][2] = -(sa * cb);
+	m[1][3] = 0.0L;
+	m[2][0] = sa * sg - cg * t1;
+	m[2][1] = sg * t1 + sa * cg;
+	m[2][2] = ca * cb;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_line_matrix_degl -- accurate style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-matrix */
+int axisrot_line_matrix_degl(long double m[4][4], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+		return AXISROT_ERANGE;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double sc2 = axisrot__scalel(t0, t1, t2);
+	const long double t3 = t0 * sc2;
+	const long double t4 = t1 * sc2;
+	const long double t5 = t2 * sc2;
+	const axisrot__ddl t6 = axisrot__ddl_mul_dd(t3, t3);
+	const axisrot__ddl t7 = axisrot__ddl_mul_dd(t4, t4);
+	const axisrot__ddl t8 = axisrot__ddl_mul_dd(t5, t5);
+	const axisrot__ddl t9 = axisrot__ddl_add_qq(t6, t7);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t8, t9);
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const long double sp = axisrot__scale_upl(a, b, c);
+	const long double t10 = a * sp;
+	const long double t11 = b * sp;
+	const long double t12 = c * sp;
+	const axisrot__ddl_sv trig = axisrot__ddl_sinvers_deg(theta);
+	const axisrot__ddl S = trig.s;
+	const axisrot__ddl K = trig.v;
+	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
+	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
+	const axisrot__ddl t13 = axisrot__ddl_add_qq(t7, t8);
+	const axisrot__ddl t14 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t4));
+	const axisrot__ddl t15 = axisrot__ddl_mul_qd(St, t5);
+	const axisrot__ddl t16 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t5));
+	const axisrot__ddl t17 = axisrot__ddl_mul_qd(St, t4);
+	const axisrot__ddl t18 = axisrot__ddl_mul_dd(t4, t11);
+	const axisrot__ddl t19 = axisrot__ddl_mul_dd(t5, t12);
+	const axisrot__ddl t20 = axisrot__ddl_add_qq(t6, t8);
+	const axisrot__ddl t21 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t4, t5));
+	const axisrot__ddl t22 = axisrot__ddl_mul_qd(St, t3);
+	const axisrot__ddl t23 = axisrot__ddl_mul_dd(t3, t10);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t13)));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t14, t15));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t16, t17));
+	m[0][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t13, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t18, t19), t3))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t5, t11), axisrot__ddl_mul_dd(t4, t12)))), sp));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t14, t15));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t20)));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t21, t22));
+	m[1][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t20, t11), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t19, t23), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t3, t12), axisrot__ddl_mul_dd(t5, t10)))), sp));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t16, t17));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t21, t22));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t9, Kt)));
+	m[2][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t12), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t18, t23), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t4, t10), axisrot__ddl_mul_dd(t3, t11)))), sp));
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_line_matrix_degl -- fast style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-matrix */
+int axisrot_fast_line_matrix_degl(long double m[4][4], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+		return AXISROT_ERANGE;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double t3 = t0 * t0;
+	const long double t4 = t1 * t1;
+	const long double t5 = t2 * t2;
+	const long double t6 = t3 + t4;
+	const long double L = t5 + t6;
+	const long double l = sqrtl(L);
+	const long double iL = 1.0L / L;
+	const long double il = 1.0L / l;
+	const axisrot__svl trig = axisrot__sinvers_degl(theta);
+	const long double S = trig.s;
+	const long double K = trig.v;
+	const long double C = 1.0L - K;
+	const long double Kt = iL * K;
+	const long double St = il * S;
+	const long double t7 = Kt * (t0 * t1);
+	const long double t8 = t2 * St;
+	const long double t9 = Kt * (t0 * t2);
+	const long double t10 = t1 * St;
+	const long double t11 = b * t1;
+	const long double t12 = c * t2;
+	const long double t13 = Kt * (t1 * t2);
+	const long double t14 = t0 * St;
+	const long double t15 = a * t0;
+	m[0][0] = C + t3 * Kt;
+	m[0][1] = t7 - t8;
+	m[0][2] = t9 + t10;
+	m[0][3] = Kt * (a * (t4 + t5) - t0 * (t11 + t12)) + St * (b * t2 - c * t1);
+	m[1][0] = t7 + t8;
+	m[1][1] = C + t4 * Kt;
+	m[1][2] = t13 - t14;
+	m[1][3] = Kt * (b * (t3 + t5) - t1 * (t12 + t15)) + St * (c * t0 - a * t2);
+	m[2][0] = t9 - t10;
+	m[2][1] = t13 + t14;
+	m[2][2] = C + t5 * Kt;
+	m[2][3] = Kt * (c * t6 - t2 * (t11 + t15)) + St * (a * t1 - b * t0);
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+	return AXISROT_OK;
+}
+
+/* axisrot_line_matrix_unit_degl -- accurate style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+void axisrot_line_matrix_unit_degl(long double m[4][4], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta)
+{
+	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
+	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
+	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const long double sp = axisrot__scale_upl(a, b, c);
+	const long double t4 = a * sp;
+	const long double t5 = b * sp;
+	const long double t6 = c * sp;
+	const axisrot__ddl_sv trig = axisrot__ddl_sinvers_deg(theta);
+	const axisrot__ddl S = trig.s;
+	const axisrot__ddl K = trig.v;
+	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
+	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
+	const axisrot__ddl t7 = axisrot__ddl_add_qq(t1, t2);
+	const axisrot__ddl t8 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, v));
+	const axisrot__ddl t9 = axisrot__ddl_mul_qd(St, w);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, w));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, v);
+	const axisrot__ddl t12 = axisrot__ddl_mul_dd(v, t5);
+	const axisrot__ddl t13 = axisrot__ddl_mul_dd(w, t6);
+	const axisrot__ddl t14 = axisrot__ddl_add_qq(t0, t2);
+	const axisrot__ddl t15 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(v, w));
+	const axisrot__ddl t16 = axisrot__ddl_mul_qd(St, u);
+	const axisrot__ddl t17 = axisrot__ddl_mul_dd(u, t4);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t7)));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t8, t9));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t10, t11));
+	m[0][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t7, t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t12, t13), u))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(w, t5), axisrot__ddl_mul_dd(v, t6)))), sp));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t8, t9));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t14)));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t15, t16));
+	m[1][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t14, t5), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t13, t17), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(u, t6), axisrot__ddl_mul_dd(w, t4)))), sp));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t10, t11));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t15, t16));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t3, Kt)));
+	m[2][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t3, t6), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t12, t17), w))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(v, t4), axisrot__ddl_mul_dd(u, t5)))), sp));
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_fast_line_matrix_unit_degl -- fast style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+void axisrot_fast_line_matrix_unit_degl(long double m[4][4], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta)
+{
+	const long double t0 = u * u;
+	const long double t1 = v * v;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double Lm1 = t2 + t3 - 1.0L;
+	const long double cS = Lm1 * (Lm1 * 0.375L - 0.5L);
+	const long double cK = Lm1 * (Lm1 - 1.0L);
+	const axisrot__svl trig = axisrot__sinvers_degl(theta);
+	const long double S = trig.s;
+	const long double K = trig.v;
+	const long double C = 1.0L - K;
+	const long double Kt = K + cK * K;
+	const long double St = S + cS * S;
+	const long double t4 = Kt * (u * v);
+	const long double t5 = w * St;
+	const long double t6 = Kt * (u * w);
+	const long double t7 = v * St;
+	const long double t8 = b * v;
+	const long double t9 = c * w;
+	const long double t10 = Kt * (v * w);
+	const long double t11 = u * St;
+	const long double t12 = a * u;
+	m[0][0] = C + t0 * Kt;
+	m[0][1] = t4 - t5;
+	m[0][2] = t6 + t7;
+	m[0][3] = Kt * (a * (t1 + t2) - u * (t8 + t9)) + St * (b * w - c * v);
+	m[1][0] = t4 + t5;
+	m[1][1] = C + t1 * Kt;
+	m[1][2] = t10 - t11;
+	m[1][3] = Kt * (b * (t0 + t2) - v * (t9 + t12)) + St * (c * u - a * w);
+	m[2][0] = t6 - t7;
+	m[2][1] = t10 + t11;
+	m[2][2] = C + t2 * Kt;
+	m[2][3] = Kt * (c * t3 - w * (t8 + t12)) + St * (a * v - b * u);
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_line_point_degl -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-point */
+int axisrot_line_point_degl(long double p[3], long double x, long double y,
+	long double z, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim && fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+		return AXISROT_ERANGE;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double sc2 = axisrot__scalel(t0, t1, t2);
+	const long double t3 = t0 * sc2;
+	const long double t4 = t1 * sc2;
+	const long double t5 = t2 * sc2;
+	const axisrot__ddl t6 = axisrot__ddl_mul_dd(t4, t4);
+	const axisrot__ddl t7 = axisrot__ddl_mul_dd(t5, t5);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t7, axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t3, t3), t6));
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const long double sp = axisrot__scale_upl(fmaxl(fabsl(x), fabsl(a)), fmaxl(fabsl(y), fabsl(b)), fmaxl(fabsl(z), fabsl(c)));
+	const long double t8 = x * sp;
+	const long double t9 = y * sp;
+	const long double t10 = z * sp;
+	const axisrot__ddl X = axisrot__ddl_sub_dd(t8, (a * sp));
+	const axisrot__ddl Y = axisrot__ddl_sub_dd(t9, (b * sp));
+	const axisrot__ddl Z = axisrot__ddl_sub_dd(t10, (c * sp));
+	const axisrot__ddl_sv trig = axisrot__ddl_sinvers_deg(theta);
+	const axisrot__ddl S = trig.s;
+	const axisrot__ddl K = trig.v;
+	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
+	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(Z, t4);
+	const axisrot__ddl t12 = axisrot__ddl_mul_qd(Y, t5);
+	const axisrot__ddl t13 = axisrot__ddl_sub_qq(t11, t12);
+	const axisrot__ddl t14 = axisrot__ddl_mul_qd(Y, t3);
+	const axisrot__ddl t15 = axisrot__ddl_mul_qd(X, t4);
+	const axisrot__ddl t16 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, t5), axisrot__ddl_mul_qd(Z, t3));
+	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, t4), axisrot__ddl_mul_qd(Z, t5)), t3), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t6, t7)))), axisrot__ddl_mul_qq(St, t13)), t8), sp));
+	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t15, t14), t3), axisrot__ddl_mul_qd(t13, t5))), axisrot__ddl_mul_qq(St, t16)), t9), sp));
+	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t16, t3), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t12, t11), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t14, t15))), t10), sp));
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_line_point_degl -- fast style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#line-point */
+int axisrot_fast_line_point_degl(long double p[3], long double x,
+	long double y, long double z, long double a, long double b,
+	long double c, long double u, long double v, long double w,
+	long double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim && fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+		return AXISROT_ERANGE;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double t3 = t1 * t1;
+	const long double t4 = t2 * t2;
+	const long double L = t4 + (t0 * t0 + t3);
+	const long double l = sqrtl(L);
+	const long double iL = 1.0L / L;
+	const long double il = 1.0L / l;
+	const long double X = x - a;
+	const long double Y = y - b;
+	const long double Z = z - c;
+	const axisrot__svl trig = axisrot__sinvers_degl(theta);
+	const long double S = trig.s;
+	const long double K = trig.v;
+	const long double Kt = iL * K;
+	const long double St = il * S;
+	const long double t5 = t1 * Z;
+	const long double t6 = t2 * Y;
+	const long double t7 = t5 - t6;
+	const long double t8 = t0 * Y;
+	const long double t9 = t1 * X;
+	const long double t10 = t2 * X - t0 * Z;
+	p[0] = x + (Kt * (t0 * (t1 * Y + t2 * Z) - X * (t3 + t4)) + St * t7);
+	p[1] = y + (Kt * (t0 * (t9 - t8) + t2 * t7) + St * t10);
+	p[2] = z + (Kt * (t0 * t10 + t1 * (t6 - t5)) + St * (t8 - t9));
+	return AXISROT_OK;
+}
+
+/* axisrot_line_point_unit_degl -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+void axisrot_line_point_unit_degl(long double p[3], long double x,
+	long double y, long double z, long double a, long double b,
+	long double c, long double u, long double v, long double w,
+	long double theta)
+{
+	const axisrot__ddl t0 = axisrot__ddl_mul_dd(v, v);
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(w, w);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t1, axisrot__ddl_add_qq(axisrot__ddl_mul_dd(u, u), t0)), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const long double sp = axisrot__scale_upl(fmaxl(fabsl(x), fabsl(a)), fmaxl(fabsl(y), fabsl(b)), fmaxl(fabsl(z), fabsl(c)));
+	const long double t2 = x * sp;
+	const long double t3 = y * sp;
+	const long double t4 = z * sp;
+	const axisrot__ddl X = axisrot__ddl_sub_dd(t2, (a * sp));
+	const axisrot__ddl Y = axisrot__ddl_sub_dd(t3, (b * sp));
+	const axisrot__ddl Z = axisrot__ddl_sub_dd(t4, (c * sp));
+	const axisrot__ddl_sv trig = axisrot__ddl_sinvers_deg(theta);
+	const axisrot__ddl S = trig.s;
+	const axisrot__ddl K = trig.v;
+	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
+	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
+	const axisrot__ddl t5 = axisrot__ddl_mul_qd(Z, v);
+	const axisrot__ddl t6 = axisrot__ddl_mul_qd(Y, w);
+	const axisrot__ddl t7 = axisrot__ddl_sub_qq(t5, t6);
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(Y, u);
+	const axisrot__ddl t9 = axisrot__ddl_mul_qd(X, v);
+	const axisrot__ddl t10 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, w), axisrot__ddl_mul_qd(Z, u));
+	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, v), axisrot__ddl_mul_qd(Z, w)), u), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t0, t1)))), axisrot__ddl_mul_qq(St, t7)), t2), sp));
+	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t9, t8), u), axisrot__ddl_mul_qd(t7, w))), axisrot__ddl_mul_qq(St, t10)), t3), sp));
+	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t10, u), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t6, t5), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t8, t9))), t4), sp));
+}
+
+/* axisrot_fast_line_point_unit_degl -- fast style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+void axisrot_fast_line_point_unit_degl(long double p[3], long double x,
+	long double y, long double z, long double a, long double b,
+	long double c, long double u, long double v, long double w,
+	long double theta)
+{
+	const long double t0 = v * v;
+	const long double t1 = w * w;
+	const long double Lm1 = t1 + (u * u + t0) - 1.0L;
+	const long double cS = Lm1 * (Lm1 * 0.375L - 0.5L);
+	const long double cK = Lm1 * (Lm1 - 1.0L);
+	const long double X = x - a;
+	const long double Y = y - b;
+	const long double Z = z - c;
+	const axisrot__svl trig = axisrot__sinvers_degl(theta);
+	const long double S = trig.s;
+	const long double K = trig.v;
+	const long double Kt = K + cK * K;
+	const long double St = S + cS * S;
+	const long double t2 = v * Z;
+	const long double t3 = w * Y;
+	const long double t4 = t2 - t3;
+	const long double t5 = u * Y;
+	const long double t6 = v * X;
+	const long double t7 = w * X - u * Z;
+	p[0] = x + (Kt * (u * (v * Y + w * Z) - X * (t0 + t1)) + St * t4);
+	p[1] = y + (Kt * (u * (t6 - t5) + w * t4) + St * t7);
+	p[2] = z + (Kt * (u * t7 + v * (t3 - t2)) + St * (t5 - t6));
+}
+
+/* axisrot_axis_matrix_degl -- accurate style.
+   The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-matrix */
+int axisrot_axis_matrix_degl(long double m[3][3], long double u,
+	long double v, long double w, long double theta)
+{
+	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double sc2 = axisrot__scalel(t0, t1, t2);
+	const long double t3 = t0 * sc2;
+	const long double t4 = t1 * sc2;
+	const long double t5 = t2 * sc2;
+	const axisrot__ddl t6 = axisrot__ddl_mul_dd(t3, t3);
+	const axisrot__ddl t7 = axisrot__ddl_mul_dd(t4, t4);
+	const axisrot__ddl t8 = axisrot__ddl_mul_dd(t5, t5);
+	const axisrot__ddl t9 = axisrot__ddl_add_qq(t6, t7);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t8, t9);
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const axisrot__ddl_sv trig = axisrot__ddl_sinvers_deg(theta);
+	const axisrot__ddl S = trig.s;
+	const axisrot__ddl K = trig.v;
+	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
+	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t4));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, t5);
+	const axisrot__ddl t12 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t5));
+	const axisrot__ddl t13 = axisrot__ddl_mul_qd(St, t4);
+	const axisrot__ddl t14 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t4, t5));
+	const axisrot__ddl t15 = axisrot__ddl_mul_qd(St, t3);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t7, t8))));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t10, t11));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t12, t13));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t10, t11));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t6, t8))));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t14, t15));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t12, t13));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t14, t15));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t9, Kt)));
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_axis_matrix_degl -- fast style.
+   The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-matrix */
+int axisrot_fast_axis_matrix_degl(long double m[3][3], long double u,
+	long double v, long double w, long double theta)
+{
+	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double t3 = t0 * t0;
+	const long double t4 = t1 * t1;
+	const long double t5 = t2 * t2;
+	const long double L = t5 + (t3 + t4);
+	const long double l = sqrtl(L);
+	const long double iL = 1.0L / L;
+	const long double il = 1.0L / l;
+	const axisrot__svl trig = axisrot__sinvers_degl(theta);
+	const long double S = trig.s;
+	const long double K = trig.v;
+	const long double C = 1.0L - K;
+	const long double Kt = iL * K;
+	const long double St = il * S;
+	const long double t6 = Kt * (t0 * t1);
+	const long double t7 = t2 * St;
+	const long double t8 = Kt * (t0 * t2);
+	const long double t9 = t1 * St;
+	const long double t10 = Kt * (t1 * t2);
+	const long double t11 = t0 * St;
+	m[0][0] = C + t3 * Kt;
+	m[0][1] = t6 - t7;
+	m[0][2] = t8 + t9;
+	m[1][0] = t6 + t7;
+	m[1][1] = C + t4 * Kt;
+	m[1][2] = t10 - t11;
+	m[2][0] = t8 - t9;
+	m[2][1] = t10 + t11;
+	m[2][2] = C + t5 * Kt;
+	return AXISROT_OK;
+}
+
+/* axisrot_axis_matrix_unit_degl -- accurate style.
+   The 3x3 matrix of the rotation by theta degrees about the unit axis
+   <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+void axisrot_axis_matrix_unit_degl(long double m[3][3], long double u,
+	long double v, long double w, long double theta)
+{
+	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
+	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
+	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl_sv trig = axisrot__ddl_sinvers_deg(theta);
+	const axisrot__ddl S = trig.s;
+	const axisrot__ddl K = trig.v;
+	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
+	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
+	const axisrot__ddl t4 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, v));
+	const axisrot__ddl t5 = axisrot__ddl_mul_qd(St, w);
+	const axisrot__ddl t6 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, w));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qd(St, v);
+	const axisrot__ddl t8 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(v, w));
+	const axisrot__ddl t9 = axisrot__ddl_mul_qd(St, u);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t1, t2))));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t4, t5));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t6, t7));
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t4, t5));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t0, t2))));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t8, t9));
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t6, t7));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t8, t9));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t3, Kt)));
+}
+
+/* axisrot_fast_axis_matrix_unit_degl -- fast style.
+   The 3x3 matrix of the rotation by theta degrees about the unit axis
+   <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+void axisrot_fast_axis_matrix_unit_degl(long double m[3][3], long double u,
+	long double v, long double w, long double theta)
+{
+	const long double t0 = u * u;
+	const long double t1 = v * v;
+	const long double t2 = w * w;
+	const long double Lm1 = t2 + (t0 + t1) - 1.0L;
+	const long double cS = Lm1 * (Lm1 * 0.375L - 0.5L);
+	const long double cK = Lm1 * (Lm1 - 1.0L);
+	const axisrot__svl trig = axisrot__sinvers_degl(theta);
+	const long double S = trig.s;
+	const long double K = trig.v;
+	const long double C = 1.0L - K;
+	const long double Kt = K + cK * K;
+	const long double St = S + cS * S;
+	const long double t3 = Kt * (u * v);
+	const long double t4 = w * St;
+	const long double t5 = Kt * (u * w);
+	const long double t6 = v * St;
+	const long double t7 = Kt * (v * w);
+	const long double t8 = u * St;
+	m[0][0] = C + t0 * Kt;
+	m[0][1] = t3 - t4;
+	m[0][2] = t5 + t6;
+	m[1][0] = t3 + t4;
+	m[1][1] = C + t1 * Kt;
+	m[1][2] = t7 - t8;
+	m[2][0] = t5 - t6;
+	m[2][1] = t7 + t8;
+	m[2][2] = C + t2 * Kt;
+}
+
+/* axisrot_axis_point_degl -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-point */
+int axisrot_axis_point_degl(long double p[3], long double x, long double y,
+	long double z, long double u, long double v, long double w,
+	long double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim))
+		return AXISROT_ERANGE;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double sc2 = axisrot__scalel(t0, t1, t2);
+	const long double t3 = t0 * sc2;
+	const long double t4 = t1 * sc2;
+	const long double t5 = t2 * sc2;
+	const axisrot__ddl t6 = axisrot__ddl_mul_dd(t3, t3);
+	const axisrot__ddl t7 = axisrot__ddl_mul_dd(t4, t4);
+	const axisrot__ddl t8 = axisrot__ddl_mul_dd(t5, t5);
+	const axisrot__ddl t9 = axisrot__ddl_add_qq(t6, t7);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t8, t9);
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
+	const long double sp = axisrot__scale_upl(x, y, z);
+	const long double t10 = x * sp;
+	const long double t11 = y * sp;
+	const long double t12 = z * sp;
+	const axisrot__ddl_sv trig = axisrot__ddl_sinvers_deg(theta);
+	const axisrot__ddl S = trig.s;
+	const axisrot__ddl K = trig.v;
+	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
+	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
+	const axisrot__ddl t13 = axisrot__ddl_mul_dd(t4, t11);
+	const axisrot__ddl t14 = axisrot__ddl_mul_dd(t5, t12);
+	const axisrot__ddl t15 = axisrot__ddl_mul_dd(t3, t10);
+	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t13, t14), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), t10))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t4, t12), axisrot__ddl_mul_dd(t5, t11)))), t10), sp));
+	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t14, t15), t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t6, t8), t11))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t5, t10), axisrot__ddl_mul_dd(t3, t12)))), t11), sp));
+	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t13, t15), t5), axisrot__ddl_mul_qd(t9, t12))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t3, t11), axisrot__ddl_mul_dd(t4, t10)))), t12), sp));
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_axis_point_degl -- fast style.
+   The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#axis-point */
+int axisrot_fast_axis_point_degl(long double p[3], long double x,
+	long double y, long double z, long double u, long double v,
+	long double w, long double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	const long double lim = LDBL_MAX / 32;
+	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim))
+		return AXISROT_ERANGE;
+	const long double sc = axisrot__scalel(u, v, w);
+	const long double t0 = u * sc;
+	const long double t1 = v * sc;
+	const long double t2 = w * sc;
+	const long double t3 = t0 * t0;
+	const long double t4 = t1 * t1;
+	const long double t5 = t2 * t2;
+	const long double t6 = t3 + t4;
+	const long double L = t5 + t6;
+	const long double l = sqrtl(L);
+	const long double iL = 1.0L / L;
+	const long double il = 1.0L / l;
+	const axisrot__svl trig = axisrot__sinvers_degl(theta);
+	const long double S = trig.s;
+	const long double K = trig.v;
+	const long double Kt = iL * K;
+	const long double St = il * S;
+	const long double t7 = y * t1;
+	const long double t8 = z * t2;
+	const long double t9 = x * t0;
+	p[0] = x + (Kt * (t0 * (t7 + t8) - x * (t4 + t5)) + St * (z * t1 - y * t2));
+	p[1] = y + (Kt * (t1 * (t8 + t9) - y * (t3 + t5)) + St * (x * t2 - z * t0));
+	p[2] = z + (Kt * (t2 * (t7 + t9) - z * t6) + St * (y * t0 - x * t1));
+	return AXISROT_OK;
+}
+
+/* axisrot_axis_point_unit_degl -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+void axisrot_axis_point_unit_degl(long double p[3], long double x,
+	long double y, long double z, long double u, long double v,
+	long double w, long double theta)
+{
+	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
+	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
+	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const long double sp = axisrot__scale_upl(x, y, z);
+	const long double t4 = x * sp;
+	const long double t5 = y * sp;
+	const long double t6 = z * sp;
+	const axisrot__ddl_sv trig = axisrot__ddl_sinvers_deg(theta);
+	const axisrot__ddl S = trig.s;
+	const axisrot__ddl K = trig.v;
+	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
+	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
+	const axisrot__ddl t7 = axisrot__ddl_mul_dd(v, t5);
+	const axisrot__ddl t8 = axisrot__ddl_mul_dd(w, t6);
+	const axisrot__ddl t9 = axisrot__ddl_mul_dd(u, t4);
+	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), u), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t1, t2), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(v, t6), axisrot__ddl_mul_dd(w, t5)))), t4), sp));
+	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t8, t9), v), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t0, t2), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(w, t4), axisrot__ddl_mul_dd(u, t6)))), t5), sp));
+	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t9), w), axisrot__ddl_mul_qd(t3, t6))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(u, t5), axisrot__ddl_mul_dd(v, t4)))), t6), sp));
+}
+
+/* axisrot_fast_axis_point_unit_degl -- fast style.
+   The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+void axisrot_fast_axis_point_unit_degl(long double p[3], long double x,
+	long double y, long double z, long double u, long double v,
+	long double w, long double theta)
+{
+	const long double t0 = u * u;
+	const long double t1 = v * v;
+	const long double t2 = w * w;
+	const long double t3 = t0 + t1;
+	const long double Lm1 = t2 + t3 - 1.0L;
+	const long double cS = Lm1 * (Lm1 * 0.375L - 0.5L);
+	const long double cK = Lm1 * (Lm1 - 1.0L);
+	const axisrot__svl trig = axisrot__sinvers_degl(theta);
+	const long double S = trig.s;
+	const long double K = trig.v;
+	const long double Kt = K + cK * K;
+	const long double St = S + cS * S;
+	const long double t4 = y * v;
+	const long double t5 = z * w;
+	const long double t6 = x * u;
+	p[0] = x + (Kt * (u * (t4 + t5) - x * (t1 + t2)) + St * (z * v - y * w));
+	p[1] = y + (Kt * (v * (t5 + t6) - y * (t0 + t2)) + St * (x * w - z * u));
+	p[2] = z + (Kt * (w * (t4 + t6) - z * t3) + St * (y * u - x * v));
+}
+
+/* axisrot_rx_degl -- the article's entries.
+   R_x(alpha), the rotation by alpha degrees about the x axis.
+   Article section 3; derivation: docs/derivation.md#rx */
+void axisrot_rx_degl(long double m[4][4], long double alpha)
+{
+	const long double ca = axisrot__cosdl(alpha);
+	const long double sa = axisrot__sindl(alpha);
+	m[0][0] = 1.0L;
+	m[0][1] = 0.0L;
+	m[0][2] = 0.0L;
+	m[0][3] = 0.0L;
+	m[1][0] = 0.0L;
+	m[1][1] = ca;
+	m[1][2] = -sa;
+	m[1][3] = 0.0L;
+	m[2][0] = 0.0L;
+	m[2][1] = sa;
+	m[2][2] = ca;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_fast_rx_degl -- the article's entries.
+   R_x(alpha), the rotation by alpha degrees about the x axis.
+   Article section 3; derivation: docs/derivation.md#rx */
+void axisrot_fast_rx_degl(long double m[4][4], long double alpha)
+{
+	const long double ca = axisrot__cosdl(alpha);
+	const long double sa = axisrot__sindl(alpha);
+	m[0][0] = 1.0L;
+	m[0][1] = 0.0L;
+	m[0][2] = 0.0L;
+	m[0][3] = 0.0L;
+	m[1][0] = 0.0L;
+	m[1][1] = ca;
+	m[1][2] = -sa;
+	m[1][3] = 0.0L;
+	m[2][0] = 0.0L;
+	m[2][1] = sa;
+	m[2][2] = ca;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_ry_degl -- the article's entries.
+   R_y(beta), the rotation by beta degrees about the y axis.
+   Article section 3; derivation: docs/derivation.md#ry */
+void axisrot_ry_degl(long double m[4][4], long double beta)
+{
+	const long double cb = axisrot__cosdl(beta);
+	const long double sb = axisrot__sindl(beta);
+	m[0][0] = cb;
+	m[0][1] = 0.0L;
+	m[0][2] = sb;
+	m[0][3] = 0.0L;
+	m[1][0] = 0.0L;
+	m[1][1] = 1.0L;
+	m[1][2] = 0.0L;
+	m[1][3] = 0.0L;
+	m[2][0] = -sb;
+	m[2][1] = 0.0L;
+	m[2][2] = cb;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_fast_ry_degl -- the article's entries.
+   R_y(beta), the rotation by beta degrees about the y axis.
+   Article section 3; derivation: docs/derivation.md#ry */
+void axisrot_fast_ry_degl(long double m[4][4], long double beta)
+{
+	const long double cb = axisrot__cosdl(beta);
+	const long double sb = axisrot__sindl(beta);
+	m[0][0] = cb;
+	m[0][1] = 0.0L;
+	m[0][2] = sb;
+	m[0][3] = 0.0L;
+	m[1][0] = 0.0L;
+	m[1][1] = 1.0L;
+	m[1][2] = 0.0L;
+	m[1][3] = 0.0L;
+	m[2][0] = -sb;
+	m[2][1] = 0.0L;
+	m[2][2] = cb;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_rz_degl -- the article's entries.
+   R_z(gamma), the rotation by gamma degrees about the z axis.
+   Article section 3; derivation: docs/derivation.md#rz */
+void axisrot_rz_degl(long double m[4][4], long double gamma)
+{
+	const long double cg = axisrot__cosdl(gamma);
+	const long double sg = axisrot__sindl(gamma);
+	m[0][0] = cg;
+	m[0][1] = -sg;
+	m[0][2] = 0.0L;
+	m[0][3] = 0.0L;
+	m[1][0] = sg;
+	m[1][1] = cg;
+	m[1][2] = 0.0L;
+	m[1][3] = 0.0L;
+	m[2][0] = 0.0L;
+	m[2][1] = 0.0L;
+	m[2][2] = 1.0L;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_fast_rz_degl -- the article's entries.
+   R_z(gamma), the rotation by gamma degrees about the z axis.
+   Article section 3; derivation: docs/derivation.md#rz */
+void axisrot_fast_rz_degl(long double m[4][4], long double gamma)
+{
+	const long double cg = axisrot__cosdl(gamma);
+	const long double sg = axisrot__sindl(gamma);
+	m[0][0] = cg;
+	m[0][1] = -sg;
+	m[0][2] = 0.0L;
+	m[0][3] = 0.0L;
+	m[1][0] = sg;
+	m[1][1] = cg;
+	m[1][2] = 0.0L;
+	m[1][3] = 0.0L;
+	m[2][0] = 0.0L;
+	m[2][1] = 0.0L;
+	m[2][2] = 1.0L;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_xyz_degl -- the article's entries.
+   R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
+   Article section 3; derivation: docs/derivation.md#xyz */
+void axisrot_xyz_degl(long double m[4][4], long double alpha, long double beta,
+	long double gamma)
+{
+	const long double ca = axisrot__cosdl(alpha);
+	const long double sa = axisrot__sindl(alpha);
+	const long double cb = axisrot__cosdl(beta);
+	const long double sb = axisrot__sindl(beta);
+	const long double cg = axisrot__cosdl(gamma);
+	const long double sg = axisrot__sindl(gamma);
+	const long double t0 = sa * sb;
+	const long double t1 = ca * sb;
+	m[0][0] = cb * cg;
+	m[0][1] = cg * t0 - ca * sg;
+	m[0][2] = cg * t1 + sa * sg;
+	m[0][3] = 0.0L;
+	m[1][0] = cb * sg;
+	m[1][1] = ca * cg + sg * t0;
+	m[1][2] = sg * t1 - sa * cg;
+	m[1][3] = 0.0L;
+	m[2][0] = -sb;
+	m[2][1] = sa * cb;
+	m[2][2] = ca * cb;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_fast_xyz_degl -- the article's entries.
+   R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
+   Article section 3; derivation: docs/derivation.md#xyz */
+void axisrot_fast_xyz_degl(long double m[4][4], long double alpha,
+	long double beta, long double gamma)
+{
+	const long double ca = axisrot__cosdl(alpha);
+	const long double sa = axisrot__sindl(alpha);
+	const long double cb = axisrot__cosdl(beta);
+	const long double sb = axisrot__sindl(beta);
+	const long double cg = axisrot__cosdl(gamma);
+	const long double sg = axisrot__sindl(gamma);
+	const long double t0 = sa * sb;
+	const long double t1 = ca * sb;
+	m[0][0] = cb * cg;
+	m[0][1] = cg * t0 - ca * sg;
+	m[0][2] = cg * t1 + sa * sg;
+	m[0][3] = 0.0L;
+	m[1][0] = cb * sg;
+	m[1][1] = ca * cg + sg * t0;
+	m[1][2] = sg * t1 - sa * cg;
+	m[1][3] = 0.0L;
+	m[2][0] = -sb;
+	m[2][1] = sa * cb;
+	m[2][2] = ca * cb;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_zyx_degl -- the article's entries.
+   R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
+   Article section 3; derivation: docs/derivation.md#zyx */
+void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
+	long double gamma)
+{
+	const long double ca = axisrot__cosdl(alpha);
+	const long double sa = axisrot__sindl(alpha);
+	const long double cb = axisrot__cosdl(beta);
+	const long double sb = axisrot__sindl(beta);
+	const long double cg = axisrot__cosdl(gamma);
+	const long double sg = axisrot__sindl(gamma);
+	const long double t0 = sa * sb;
+	const long double t1 = ca * sb;
+	m[0][0] = cb * cg;
+	m[0][1] = -(cb * sg);
+	m[0][2] = sb;
+	m[0][3] = 0.0L;
+	m[1][0] = ca * sg + cg * t0;
+	m[1][1] = ca * cg - sg * t0;
+	m[1][2] = -(sa * cb);
+	m[1][3] = 0.0L;
+	m[2][0] = sa * sg - cg * t1;
+	m[2][1] = sg * t1 + sa * cg;
+	m[2][2] = ca * cb;
+	m[2][3] = 0.0L;
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* axisrot_fast_zyx_degl -- the article's entries.
+   R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
+   Article section 3; derivation: docs/derivation.md#zyx */
+void axisrot_fast_zyx_degl(long double m[4][4], long double alpha,
+	long double beta, long double gamma)
+{
+	const long double ca = axisrot__cosdl(alpha);
+	const long double sa = axisrot__sindl(alpha);
+	const long double cb = axisrot__cosdl(beta);
+	const long double sb = axisrot__sindl(beta);
+	const long double cg = axisrot__cosdl(gamma);
+	const long double sg = axisrot__sindl(gamma);
 	const long double t0 = sa * sb;
 	const long double t1 = ca * sb;
 	m[0][0] = cb * cg;

@@ -15,6 +15,13 @@ typedef struct {
 } SFX(axis_api_t);
 
 /* the functions about an axis, from the catalog */
+/* angles in degrees: tests/t-degrees.c */
+#define API_FIELD_M4_LDG API_SKIP
+#define API_FIELD_P3_XLDG API_SKIP
+#define API_FIELD_M3_DG API_SKIP
+#define API_FIELD_P3_XDG API_SKIP
+#define API_FIELD_M4_G API_SKIP
+#define API_FIELD_M4_GGG API_SKIP
 #define API_FIELD_M3_DA API_TAKE
 #define API_FIELD_P3_XDA API_TAKE
 #define API_FIELD_M4_LDA API_SKIP

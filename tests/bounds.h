@@ -942,6 +942,84 @@
 {"long double", "paper", "zyx", "norm", 1.1}, /* measured 1 */
 {"long double", "paper", "zyx", "orth", 1.9}, /* measured 1.72 */
 {"long double", "paper", "zyx", "vs-product", 0.6}, /* measured 0.5 */
+{"double", "accurate", "axis_matrix_deg", "norm", 0.3}, /* measured 0.25 */
+{"double", "accurate", "axis_matrix_unit_deg", "norm", 0.3}, /* measured 0.25 */
+{"double", "accurate", "axis_point_deg", "norm", 0.6}, /* measured 0.5 */
+{"double", "accurate", "axis_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"double", "accurate", "line_matrix_deg", "norm", 0.6}, /* measured 0.5 */
+{"double", "accurate", "line_matrix_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"double", "accurate", "line_point_deg", "norm", 0.6}, /* measured 0.5 */
+{"double", "accurate", "line_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"double", "accurate", "rx_deg", "norm", 0.3}, /* measured 0.251 */
+{"double", "accurate", "ry_deg", "norm", 0.3}, /* measured 0.251 */
+{"double", "accurate", "rz_deg", "norm", 0.3}, /* measured 0.251 */
+{"double", "accurate", "xyz_deg", "norm", 1.3}, /* measured 1.15 */
+{"double", "accurate", "zyx_deg", "norm", 1.2}, /* measured 1.08 */
+{"double", "fast", "axis_matrix_deg", "norm", 2.1}, /* measured 1.93 */
+{"double", "fast", "axis_matrix_unit_deg", "norm", 1.8}, /* measured 1.68 */
+{"double", "fast", "axis_point_deg", "norm", 5.9}, /* measured 5.59 */
+{"double", "fast", "axis_point_unit_deg", "norm", 4.5}, /* measured 4.28 */
+{"double", "fast", "line_matrix_deg", "norm", 4.2}, /* measured 3.96 */
+{"double", "fast", "line_matrix_unit_deg", "norm", 4.4}, /* measured 4.13 */
+{"double", "fast", "line_point_deg", "norm", 5.3}, /* measured 4.96 */
+{"double", "fast", "line_point_unit_deg", "norm", 3.9}, /* measured 3.68 */
+{"double", "fast", "rx_deg", "norm", 0.3}, /* measured 0.25 */
+{"double", "fast", "ry_deg", "norm", 0.3}, /* measured 0.25 */
+{"double", "fast", "rz_deg", "norm", 0.3}, /* measured 0.25 */
+{"double", "fast", "xyz_deg", "norm", 1.1}, /* measured 0.959 */
+{"double", "fast", "zyx_deg", "norm", 1}, /* measured 0.933 */
+{"float", "accurate", "axis_matrix_deg", "norm", 0.3}, /* measured 0.25 */
+{"float", "accurate", "axis_matrix_unit_deg", "norm", 0.3}, /* measured 0.25 */
+{"float", "accurate", "axis_point_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "axis_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_matrix_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_matrix_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_point_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "rx_deg", "norm", 0.3}, /* measured 0.249 */
+{"float", "accurate", "ry_deg", "norm", 0.3}, /* measured 0.249 */
+{"float", "accurate", "rz_deg", "norm", 0.3}, /* measured 0.249 */
+{"float", "accurate", "xyz_deg", "norm", 0.3}, /* measured 0.25 */
+{"float", "accurate", "zyx_deg", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "axis_matrix_deg", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "axis_matrix_unit_deg", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "axis_point_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "axis_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_matrix_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_matrix_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_point_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "rx_deg", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "ry_deg", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "rz_deg", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "xyz_deg", "norm", 0.3}, /* measured 0.25 */
+{"float", "fast", "zyx_deg", "norm", 0.3}, /* measured 0.25 */
+{"long double", "accurate", "axis_matrix_deg", "norm", 0.3}, /* measured 0.25 */
+{"long double", "accurate", "axis_matrix_unit_deg", "norm", 0.3}, /* measured 0.25 */
+{"long double", "accurate", "axis_point_deg", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "axis_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_matrix_deg", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_matrix_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_point_deg", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "rx_deg", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "ry_deg", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "rz_deg", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "xyz_deg", "norm", 1.1}, /* measured 1 */
+{"long double", "accurate", "zyx_deg", "norm", 1.1}, /* measured 1 */
+{"long double", "fast", "axis_matrix_deg", "norm", 2.3}, /* measured 2.15 */
+{"long double", "fast", "axis_matrix_unit_deg", "norm", 1.8}, /* measured 1.64 */
+{"long double", "fast", "axis_point_deg", "norm", 5.7}, /* measured 5.36 */
+{"long double", "fast", "axis_point_unit_deg", "norm", 5.7}, /* measured 5.4 */
+{"long double", "fast", "line_matrix_deg", "norm", 4.4}, /* measured 4.15 */
+{"long double", "fast", "line_matrix_unit_deg", "norm", 4.4}, /* measured 4.15 */
+{"long double", "fast", "line_point_deg", "norm", 7.1}, /* measured 6.68 */
+{"long double", "fast", "line_point_unit_deg", "norm", 3.6}, /* measured 3.41 */
+{"long double", "fast", "rx_deg", "norm", 0.6}, /* measured 0.5 */
+{"long double", "fast", "ry_deg", "norm", 0.6}, /* measured 0.5 */
+{"long double", "fast", "rz_deg", "norm", 0.6}, /* measured 0.5 */
+{"long double", "fast", "xyz_deg", "norm", 1.1}, /* measured 1 */
+{"long double", "fast", "zyx_deg", "norm", 1.1}, /* measured 1 */
 {"double", "accurate", "line_matrix", "norm-subnormal", 0.6}, /* measured 0.55 */
 {"double", "paper", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "fast", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
@@ -966,6 +1044,22 @@
 {"double", "accurate", "axis_point_unit", "norm-subnormal", 1.1}, /* measured 0.989 */
 {"double", "paper", "axis_point_unit", "norm-subnormal", 2.2}, /* measured 2.04 */
 {"double", "fast", "axis_point_unit", "norm-subnormal", 3.2}, /* measured 3.03 */
+{"double", "accurate", "line_matrix_deg", "norm-subnormal", 0.7}, /* measured 0.659 */
+{"double", "fast", "line_matrix_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
+{"double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.7}, /* measured 0.659 */
+{"double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
+{"double", "accurate", "line_point_deg", "norm-subnormal", 0.8}, /* measured 0.714 */
+{"double", "fast", "line_point_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
+{"double", "accurate", "line_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
+{"double", "fast", "line_point_unit_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
+{"double", "accurate", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
+{"double", "fast", "axis_matrix_deg", "norm-subnormal", 1.1}, /* measured 1.01 */
+{"double", "accurate", "axis_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
+{"double", "fast", "axis_matrix_unit_deg", "norm-subnormal", 1.1}, /* measured 1.01 */
+{"double", "accurate", "axis_point_deg", "norm-subnormal", 0.7}, /* measured 0.628 */
+{"double", "fast", "axis_point_deg", "norm-subnormal", 3.6}, /* measured 3.42 */
+{"double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
+{"double", "fast", "axis_point_unit_deg", "norm-subnormal", 3.1}, /* measured 2.92 */
 {"float", "accurate", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "paper", "line_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
 {"float", "fast", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
@@ -990,6 +1084,22 @@
 {"float", "accurate", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "paper", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
+{"float", "accurate", "line_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "fast", "line_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "fast", "line_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "accurate", "line_point_deg", "norm-subnormal", 0}, /* measured 0 */
+{"float", "fast", "line_point_deg", "norm-subnormal", 0}, /* measured 0 */
+{"float", "accurate", "line_point_unit_deg", "norm-subnormal", 0}, /* measured 0 */
+{"float", "fast", "line_point_unit_deg", "norm-subnormal", 0}, /* measured 0 */
+{"float", "accurate", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "fast", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "accurate", "axis_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "fast", "axis_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "accurate", "axis_point_deg", "norm-subnormal", 0}, /* measured 0 */
+{"float", "fast", "axis_point_deg", "norm-subnormal", 0}, /* measured 0 */
+{"float", "accurate", "axis_point_unit_deg", "norm-subnormal", 0}, /* measured 0 */
+{"float", "fast", "axis_point_unit_deg", "norm-subnormal", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix", "norm-subnormal", 0.5}, /* measured 0.473 */
 {"long double", "paper", "line_matrix", "norm-subnormal", 2.7}, /* measured 2.54 */
 {"long double", "fast", "line_matrix", "norm-subnormal", 2.8}, /* measured 2.63 */
@@ -1014,3 +1124,19 @@
 {"long double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.48 */
 {"long double", "paper", "axis_point_unit", "norm-subnormal", 3.4}, /* measured 3.21 */
 {"long double", "fast", "axis_point_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
+{"long double", "accurate", "line_matrix_deg", "norm-subnormal", 0.6}, /* measured 0.499 */
+{"long double", "fast", "line_matrix_deg", "norm-subnormal", 2.9}, /* measured 2.7 */
+{"long double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.499 */
+{"long double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.7}, /* measured 2.55 */
+{"long double", "accurate", "line_point_deg", "norm-subnormal", 0.6}, /* measured 0.49 */
+{"long double", "fast", "line_point_deg", "norm-subnormal", 4.4}, /* measured 4.13 */
+{"long double", "accurate", "line_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.49 */
+{"long double", "fast", "line_point_unit_deg", "norm-subnormal", 3}, /* measured 2.77 */
+{"long double", "accurate", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.249 */
+{"long double", "fast", "axis_matrix_deg", "norm-subnormal", 2}, /* measured 1.86 */
+{"long double", "accurate", "axis_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.249 */
+{"long double", "fast", "axis_matrix_unit_deg", "norm-subnormal", 1.2}, /* measured 1.13 */
+{"long double", "accurate", "axis_point_deg", "norm-subnormal", 0.5}, /* measured 0.47 */
+{"long double", "fast", "axis_point_deg", "norm-subnormal", 4.7}, /* measured 4.44 */
+{"long double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.5}, /* measured 0.47 */
+{"long double", "fast", "axis_point_unit_deg", "norm-subnormal", 1.9}, /* measured 1.74 */

@@ -59,6 +59,32 @@
 	X(zyx, accurate, axisrot_zyx, M4_AAA, void, none) \
 	X(zyx, paper, axisrot_paper_zyx, M4_AAA, void, none) \
 	X(zyx, fast, axisrot_fast_zyx, M4_AAA, void, none) \
+	X(line_matrix_deg, accurate, axisrot_line_matrix_deg, M4_LDG, int, general) \
+	X(line_matrix_deg, fast, axisrot_fast_line_matrix_deg, M4_LDG, int, general) \
+	X(line_matrix_unit_deg, accurate, axisrot_line_matrix_unit_deg, M4_LDG, void, unit) \
+	X(line_matrix_unit_deg, fast, axisrot_fast_line_matrix_unit_deg, M4_LDG, void, unit) \
+	X(line_point_deg, accurate, axisrot_line_point_deg, P3_XLDG, int, general) \
+	X(line_point_deg, fast, axisrot_fast_line_point_deg, P3_XLDG, int, general) \
+	X(line_point_unit_deg, accurate, axisrot_line_point_unit_deg, P3_XLDG, void, unit) \
+	X(line_point_unit_deg, fast, axisrot_fast_line_point_unit_deg, P3_XLDG, void, unit) \
+	X(axis_matrix_deg, accurate, axisrot_axis_matrix_deg, M3_DG, int, general) \
+	X(axis_matrix_deg, fast, axisrot_fast_axis_matrix_deg, M3_DG, int, general) \
+	X(axis_matrix_unit_deg, accurate, axisrot_axis_matrix_unit_deg, M3_DG, void, unit) \
+	X(axis_matrix_unit_deg, fast, axisrot_fast_axis_matrix_unit_deg, M3_DG, void, unit) \
+	X(axis_point_deg, accurate, axisrot_axis_point_deg, P3_XDG, int, general) \
+	X(axis_point_deg, fast, axisrot_fast_axis_point_deg, P3_XDG, int, general) \
+	X(axis_point_unit_deg, accurate, axisrot_axis_point_unit_deg, P3_XDG, void, unit) \
+	X(axis_point_unit_deg, fast, axisrot_fast_axis_point_unit_deg, P3_XDG, void, unit) \
+	X(rx_deg, accurate, axisrot_rx_deg, M4_G, void, none) \
+	X(rx_deg, fast, axisrot_fast_rx_deg, M4_G, void, none) \
+	X(ry_deg, accurate, axisrot_ry_deg, M4_G, void, none) \
+	X(ry_deg, fast, axisrot_fast_ry_deg, M4_G, void, none) \
+	X(rz_deg, accurate, axisrot_rz_deg, M4_G, void, none) \
+	X(rz_deg, fast, axisrot_fast_rz_deg, M4_G, void, none) \
+	X(xyz_deg, accurate, axisrot_xyz_deg, M4_GGG, void, none) \
+	X(xyz_deg, fast, axisrot_fast_xyz_deg, M4_GGG, void, none) \
+	X(zyx_deg, accurate, axisrot_zyx_deg, M4_GGG, void, none) \
+	X(zyx_deg, fast, axisrot_fast_zyx_deg, M4_GGG, void, none) \
 	X(t_p1, accurate, axisrot_t_p1, M4_L, void, none) \
 	X(t_xz, accurate, axisrot_t_xz, M4_D, int, none) \
 	X(t_z, accurate, axisrot_t_z, M4_D, int, none) \

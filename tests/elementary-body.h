@@ -19,6 +19,13 @@ typedef struct {
 } SFX(elem_api_t);
 
 /* the elementary rotations and the step matrices, from the catalog */
+/* angles in degrees: tests/t-degrees.c */
+#define API_FIELD_M4_LDG API_SKIP
+#define API_FIELD_P3_XLDG API_SKIP
+#define API_FIELD_M3_DG API_SKIP
+#define API_FIELD_P3_XDG API_SKIP
+#define API_FIELD_M4_G API_SKIP
+#define API_FIELD_M4_GGG API_SKIP
 #define API_FIELD_M4_A API_TAKE
 #define API_FIELD_M4_AAA API_TAKE
 #define API_FIELD_M4_L API_TAKE

@@ -21,6 +21,13 @@ typedef struct {
 } SFX(line_api_t);
 
 /* the functions about a line, from the catalog */
+/* angles in degrees: tests/t-degrees.c */
+#define API_FIELD_M4_LDG API_SKIP
+#define API_FIELD_P3_XLDG API_SKIP
+#define API_FIELD_M3_DG API_SKIP
+#define API_FIELD_P3_XDG API_SKIP
+#define API_FIELD_M4_G API_SKIP
+#define API_FIELD_M4_GGG API_SKIP
 #define API_FIELD_M4_LDA API_TAKE
 #define API_FIELD_P3_XLDA API_TAKE
 #define API_FIELD_M4_LQA API_TAKE

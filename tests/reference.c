@@ -90,13 +90,33 @@ static void mat_get(ldmat_t exact, ldmat_t tail, ldmat_t rounded, int bits, mat_
 			get_tail(&exact[i][j], tail ? &tail[i][j] : NULL, &rounded[i][j], bits, m[i][j]);
 }
 
+/* Angles in degrees (ref_angles_in_degrees), per thread */
+static _Thread_local int in_degrees;
+
+void ref_angles_in_degrees(int on)
+{
+	in_degrees = on;
+}
+
+/* sin and cos of t, radians or degrees (MPFR's sinu and cosu with u =
+   360 take the degrees exactly, however large) */
+static void sin_cos_of(mpfr_ptr s, mpfr_ptr c, mpfr_srcptr t)
+{
+	if (in_degrees) {
+		mpfr_sinu(s, t, 360, MPFR_RNDN);
+		mpfr_cosu(c, t, 360, MPFR_RNDN);
+	} else {
+		mpfr_sin_cos(s, c, t, MPFR_RNDN);
+	}
+}
+
 /* R_x (axis 0), R_y, R_z as the article writes them */
 static void elementary(mat_t m, int axis, mpfr_srcptr t)
 {
 	mpfr_t s, c;
 	int i = (axis + 1) % 3, j = (axis + 2) % 3;
 	mpfr_inits2(REF_PREC, s, c, (mpfr_ptr)0);
-	mpfr_sin_cos(s, c, t, MPFR_RNDN);
+	sin_cos_of(s, c, t);
 	mat_identity(m);
 	mpfr_set(m[i][i], c, MPFR_RNDN);
 	mpfr_set(m[j][j], c, MPFR_RNDN);
@@ -227,7 +247,7 @@ void ref_unit_formula(ldmat_t out, long double u, long double v, long double w, 
 	mpfr_set_ld(d[1], v, MPFR_RNDN);
 	mpfr_set_ld(d[2], w, MPFR_RNDN);
 	mpfr_set_ld(t, theta, MPFR_RNDN);
-	mpfr_sin_cos(s, c, t, MPFR_RNDN);
+	sin_cos_of(s, c, t);
 	mpfr_ui_sub(k, 1, c, MPFR_RNDN);
 	for (int i = 0; i < 3; i++)
 		for (int j = 0; j < 3; j++) {

@@ -11,6 +11,10 @@
 
 typedef long double ldmat_t[4][4];
 
+/* From now on, in this thread, every angle is in degrees (on = 1) or in
+   radians (0, the default). */
+void ref_angles_in_degrees(int on);
+
 /* T_P1^-1 T_xz^-1 T_z^-1 R_z(theta) T_z T_xz T_P1: the line through (a,b,c)
    with direction <u,v,w> of any non-zero length. */
 void ref_line(ldmat_t exact, ldmat_t rounded, int bits, long double a, long double b,

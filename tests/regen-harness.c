@@ -220,6 +220,13 @@ static void pad3(T out[4][4], T in[3][3])
 		compare4(#name, sg, sl, g, l, 4);                                                    \
 	}
 #define CHECK_M4_L CHECK_M4_AAA
+/* angles in degrees: the same calls */
+#define CHECK_M4_LDG CHECK_M4_LDA
+#define CHECK_P3_XLDG CHECK_P3_XLDA
+#define CHECK_M3_DG CHECK_M3_DA
+#define CHECK_P3_XDG CHECK_P3_XDA
+#define CHECK_M4_G CHECK_M4_A
+#define CHECK_M4_GGG CHECK_M4_AAA
 #define CHECK_M4_D(name, sym, ret, form)                                                            \
 	{                                                                                           \
 		T g[4][4], l[4][4];                                                                 \

@@ -66,6 +66,37 @@ typedef struct {
 #define ST_NOT_BATCH_M4_L(...) __VA_ARGS__
 #define ST_NOT_BATCH_M4_A(...) __VA_ARGS__
 #define ST_NOT_BATCH_M4_AAA(...) __VA_ARGS__
+/* angles in degrees: the same calls and rows */
+#define ST_CALL_M4_LDG ST_CALL_M4_LDA
+#define ST_ROW_M4_LDG ST_ROW_M4_LDA
+#define ST_NOT_BATCH_M4_LDG ST_NOT_BATCH_M4_LDA
+#define ST_AOS_M4_LDG ST_AOS_M4_LDA
+#define ST_SOA_M4_LDG ST_SOA_M4_LDA
+#define ST_CALL_P3_XLDG ST_CALL_P3_XLDA
+#define ST_ROW_P3_XLDG ST_ROW_P3_XLDA
+#define ST_NOT_BATCH_P3_XLDG ST_NOT_BATCH_P3_XLDA
+#define ST_AOS_P3_XLDG ST_AOS_P3_XLDA
+#define ST_SOA_P3_XLDG ST_SOA_P3_XLDA
+#define ST_CALL_M3_DG ST_CALL_M3_DA
+#define ST_ROW_M3_DG ST_ROW_M3_DA
+#define ST_NOT_BATCH_M3_DG ST_NOT_BATCH_M3_DA
+#define ST_AOS_M3_DG ST_AOS_M3_DA
+#define ST_SOA_M3_DG ST_SOA_M3_DA
+#define ST_CALL_P3_XDG ST_CALL_P3_XDA
+#define ST_ROW_P3_XDG ST_ROW_P3_XDA
+#define ST_NOT_BATCH_P3_XDG ST_NOT_BATCH_P3_XDA
+#define ST_AOS_P3_XDG ST_AOS_P3_XDA
+#define ST_SOA_P3_XDG ST_SOA_P3_XDA
+#define ST_CALL_M4_G ST_CALL_M4_A
+#define ST_ROW_M4_G ST_ROW_M4_A
+#define ST_NOT_BATCH_M4_G ST_NOT_BATCH_M4_A
+#define ST_AOS_M4_G ST_AOS_M4_A
+#define ST_SOA_M4_G ST_SOA_M4_A
+#define ST_CALL_M4_GGG ST_CALL_M4_AAA
+#define ST_ROW_M4_GGG ST_ROW_M4_AAA
+#define ST_NOT_BATCH_M4_GGG ST_NOT_BATCH_M4_AAA
+#define ST_AOS_M4_GGG ST_AOS_M4_AAA
+#define ST_SOA_M4_GGG ST_SOA_M4_AAA
 #define ST_IF_int(...) __VA_ARGS__
 #define ST_IF_void(...)
 #define ST_CALLER(name, style, sym, sig, ret, form)                                                  \

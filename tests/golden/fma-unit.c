@@ -93,8 +93,10 @@ static inline md__UNUSED int md__finitel(const long double *x, int n)
    compiler (no -ffast-math). */
 #if defined(__GNUC__)
 #define md__ddl_INLINE static inline __attribute__((always_inline, unused))
+#define md__ddl_FN static inline __attribute__((unused))
 #else
 #define md__ddl_INLINE static inline 
+#define md__ddl_FN static inline 
 #endif
 typedef struct {
 	long double hi, lo;
@@ -272,7 +274,7 @@ md__ddl_INLINE md__ddl md__ddl_sqrt_d(long double a)
    quadrant and at least 190 bits of the fraction: more than the 2^-61 (or
    less) that x comes to a multiple of pi/2, and 2^-106 of the rest.  The
    fraction, as a double-word, times pi/2 is r; *quadrant gets x's. */
-static inline md__ddl md__ddl_reduce_big(long double x, int *quadrant)
+md__ddl_FN md__ddl md__ddl_reduce_big(long double x, int *quadrant)
 {
 	const uint32_t t[] = {0xa2f9836eu, 0x4e441529u, 0xfc2757d1u, 0xf534ddc0u, 0xdb629599u, 0x3c439041u,
 		0xfe5163abu, 0xdebbc561u, 0xb7246e3au, 0x424dd2e0u, 0x06492eeau, 0x09d1921cu,
@@ -425,11 +427,26 @@ typedef struct {
 	md__ddl s, c;
 } md__ddl_sc;
 
-static inline md__ddl_sc md__ddl_sincos(long double x)
+/* sin and cos of r, |r| <= pi/4, a double-word: the series */
+md__ddl_FN md__ddl_sc md__ddl_sincos_small(md__ddl r)
 {
 	md__ddl_sc out;
-	md__ddl r, r2, sr, cr;
-	long double k, z, ts, tc;
+	md__ddl r2 = md__ddl_mul_qq(r, r);
+	long double z = r2.hi, ts, tc;
+	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
+	ts = (8.3333333333333333333333333e-03L + z * (-1.9841269841269841269841270e-04L + z * (2.7557319223985890652557319e-06L + z * (-2.5052108385441718775052108e-08L + z * (1.6059043836821614599392377e-10L + z * (-7.6471637318198164759011320e-13L + z * (2.8114572543455207631989456e-15L + z * (-8.2206352466243297169559812e-18L + z * (1.9572941063391261230847574e-20L + z * -3.8681701706306840377169119e-23L)))))))));
+	out.s = md__ddl_add_qd(md__ddl_add_qq(r, md__ddl_mul_qq(md__ddl_mul_qq(r2, r), md__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)))), ts * z * z * r.hi);
+	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
+	tc = (1.3888888888888888888888889e-03L + z * (-2.4801587301587301587301587e-05L + z * (2.7557319223985890652557319e-07L + z * (-2.0876756987868098979210090e-09L + z * (1.1470745597729724713851698e-11L + z * (-4.7794773323873852974382075e-14L + z * (1.5619206968586226462216364e-16L + z * (-4.1103176233121648584779906e-19L + z * (8.8967913924505732867488974e-22L + z * -1.6117375710961183490487133e-24L)))))))));
+	out.c = md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qd(md__ddl_mul_qd(r2, (long double)-0.5), (long double)1), md__ddl_mul_qq(md__ddl_mul_qq(r2, r2), md__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
+	return out;
+}
+
+md__ddl_FN md__ddl_sc md__ddl_sincos(long double x)
+{
+	md__ddl_sc out, sc;
+	md__ddl r;
+	long double k;
 	int quadrant;
 	if (!isfinite(x)) {
 		out.s = md__ddl_make(sinl(x), 0);
@@ -444,21 +461,135 @@ static inline md__ddl_sc md__ddl_sincos(long double x)
 	} else {
 		r = md__ddl_reduce_big(x, &quadrant);
 	}
-	r2 = md__ddl_mul_qq(r, r);
-	z = r2.hi;
-	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
-	ts = (8.3333333333333333333333333e-03L + z * (-1.9841269841269841269841270e-04L + z * (2.7557319223985890652557319e-06L + z * (-2.5052108385441718775052108e-08L + z * (1.6059043836821614599392377e-10L + z * (-7.6471637318198164759011320e-13L + z * (2.8114572543455207631989456e-15L + z * (-8.2206352466243297169559812e-18L + z * (1.9572941063391261230847574e-20L + z * -3.8681701706306840377169119e-23L)))))))));
-	sr = md__ddl_add_qd(md__ddl_add_qq(r, md__ddl_mul_qq(md__ddl_mul_qq(r2, r), md__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)))), ts * z * z * r.hi);
-	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
-	tc = (1.3888888888888888888888889e-03L + z * (-2.4801587301587301587301587e-05L + z * (2.7557319223985890652557319e-07L + z * (-2.0876756987868098979210090e-09L + z * (1.1470745597729724713851698e-11L + z * (-4.7794773323873852974382075e-14L + z * (1.5619206968586226462216364e-16L + z * (-4.1103176233121648584779906e-19L + z * (8.8967913924505732867488974e-22L + z * -1.6117375710961183490487133e-24L)))))))));
-	cr = md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qd(md__ddl_mul_qd(r2, (long double)-0.5), (long double)1), md__ddl_mul_qq(md__ddl_mul_qq(r2, r2), md__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
+	sc = md__ddl_sincos_small(r);
 	switch (quadrant) {
-	case 0: out.s = sr; out.c = cr; break;
-	case 1: out.s = cr; out.c = md__ddl_neg(sr); break;
-	case 2: out.s = md__ddl_neg(sr); out.c = md__ddl_neg(cr); break;
-	default: out.s = md__ddl_neg(cr); out.c = sr; break;
+	case 0: out = sc; break;
+	case 1: out.s = sc.c; out.c = md__ddl_neg(sc.s); break;
+	case 2: out.s = md__ddl_neg(sc.s); out.c = md__ddl_neg(sc.c); break;
+	default: out.s = md__ddl_neg(sc.c); out.c = sc.s; break;
 	}
 	return out;
+}
+
+/* x degrees reduced exactly: x - 360 j by fmod, then to the nearest
+   quarter turn, the rest r in [-45, 45] (x - 90 k is exact: |x| < 360
+   has no bits below 2^-44 where it is 45 or more); *quarter gets k mod 4 */
+md__ddl_FN long double md__ddl_reduce_deg(long double x, int *quarter)
+{
+	long double d = fmodl(x, (long double)360), k = rintl(d / (long double)90);
+	*quarter = ((int)k + 4) & 3;
+	return d - k * (long double)90;
+}
+
+/* sin x and 1 - cos x, x in degrees, as double-words: x reduced exactly,
+   sin and cos of half the rest in radians (pi/360 a double-word), then
+   the quarter turns, exactly: at a multiple of 90 both are exact */
+typedef struct {
+	md__ddl s, v;
+} md__ddl_sv;
+
+md__ddl_FN md__ddl_sv md__ddl_sinvers_deg(long double x)
+{
+	md__ddl_sv out;
+	md__ddl_sc h;
+	md__ddl s, k, c;
+	int quarter;
+	if (!isfinite(x)) {
+		out.s = out.v = md__ddl_make(x - x, 0);
+		return out;
+	}
+	h = md__ddl_sincos_small(md__ddl_mul_qd(md__ddl_make((5151302725743731799.0L / 18446744073709551616.0L / 32.0L), (1064527841741620441.0L / 18446744073709551616.0L / 18446744073709551616.0L / 64.0L)), md__ddl_reduce_deg(x, &quarter)));
+	s = md__ddl_mul_qd(md__ddl_mul_qq(h.s, h.c), (long double)2);
+	k = md__ddl_mul_qd(md__ddl_mul_qq(h.s, h.s), (long double)2);
+	c = md__ddl_sub_dq((long double)1, k);
+	switch (quarter) {
+	case 0: out.s = s; out.v = k; break;
+	case 1: out.s = c; out.v = md__ddl_add_qd(s, (long double)1); break;
+	case 2: out.s = md__ddl_neg(s); out.v = md__ddl_sub_dq((long double)2, k); break;
+	default: out.s = md__ddl_neg(c); out.v = md__ddl_sub_dq((long double)1, s); break;
+	}
+	return out;
+}
+
+/* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */
+md__ddl_FN md__ddl_sc md__ddl_sincos_deg(long double x)
+{
+	md__ddl_sc out, sc;
+	int quarter;
+	sc = md__ddl_sincos_small(md__ddl_mul_qd(md__ddl_make((5151302725743731799.0L / 18446744073709551616.0L / 16.0L), (1064527841741620441.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)), md__ddl_reduce_deg(x, &quarter)));
+	switch (quarter) {
+	case 0: out = sc; break;
+	case 1: out.s = sc.c; out.c = md__ddl_neg(sc.s); break;
+	case 2: out.s = md__ddl_neg(sc.s); out.c = md__ddl_neg(sc.c); break;
+	default: out.s = md__ddl_neg(sc.c); out.c = sc.s; break;
+	}
+	return out;
+}
+
+md__ddl_FN long double md__ddl_sind(long double x)
+{
+	return isfinite(x) ? md__ddl_round(md__ddl_sincos_deg(x).s) + (long double)0 : x - x;
+}
+
+md__ddl_FN long double md__ddl_cosd(long double x)
+{
+	return isfinite(x) ? md__ddl_round(md__ddl_sincos_deg(x).c) + (long double)0 : x - x;
+}
+#endif
+
+#ifndef md__UNUSED
+#if defined(__GNUC__)
+#define md__UNUSED __attribute__((unused))
+#else
+#define md__UNUSED
+#endif
+#endif
+
+#ifndef md__sinvers_degl_DEFINED
+#define md__sinvers_degl_DEFINED
+/* sin x and 1 - cos x, x in degrees, in plain arithmetic: x reduced
+   exactly (by fmod, then to the nearest quarter turn: the rest r in
+   [-45, 45] is exact), sin and cos of r/2 in radians, then the quarter
+   turns, exactly: at a multiple of 90 both are exact */
+typedef struct {
+	long double s, v;
+} md__svl;
+
+static inline md__UNUSED md__svl md__sinvers_degl(long double x)
+{
+	md__svl out;
+	long double d, k, h, sh, ch, sn, vs, cs;
+	int quarter;
+	if (!isfinite(x)) {
+		out.s = out.v = x - x;
+		return out;
+	}
+	d = fmodl(x, (long double)360);
+	k = rintl(d / (long double)90);
+	quarter = ((int)k + 4) & 3;
+	h = (d - k * (long double)90) * (5151302725743731799.0L / 18446744073709551616.0L / 32.0L);
+	sh = sinl(h);
+	ch = cosl(h);
+	sn = 2 * sh * ch;
+	vs = 2 * sh * sh;
+	cs = 1 - vs;
+	switch (quarter) {
+	case 0: out.s = sn; out.v = vs; break;
+	case 1: out.s = cs; out.v = 1 + sn; break;
+	case 2: out.s = -sn; out.v = 2 - vs; break;
+	default: out.s = -cs; out.v = 1 - sn; break;
+	}
+	return out;
+}
+
+static inline md__UNUSED long double md__sindl(long double x)
+{
+	return md__ddl_sind(x);
+}
+
+static inline md__UNUSED long double md__cosdl(long double x)
+{
+	return md__ddl_cosd(x);
 }
 #endif
 
@@ -640,6 +771,170 @@ void md_axis_point_unitl(long double p[3], long double x, long double y,
 	p[0] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t9, t10), u), md__ddl_mul_qd(md__ddl_add_qq(t1, t2), t4))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t6), md__ddl_mul_dd(w, t5)))), t4), sp));
 	p[1] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t10, t11), v), md__ddl_mul_qd(md__ddl_add_qq(t0, t2), t5))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t4), md__ddl_mul_dd(u, t6)))), t5), sp));
 	p[2] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t9, t11), w), md__ddl_mul_qd(t3, t6))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t5), md__ddl_mul_dd(v, t4)))), t6), sp));
+}
+
+/* md_line_matrix_unit_degl -- accurate style.
+   The 4x4 matrix of the rotation by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+void md_line_matrix_unit_degl(long double m[4][4], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta);
+void md_line_matrix_unit_degl(long double m[4][4], long double a,
+	long double b, long double c, long double u, long double v,
+	long double w, long double theta)
+{
+	const md__ddl t0 = md__ddl_mul_dd(u, u);
+	const md__ddl t1 = md__ddl_mul_dd(v, v);
+	const md__ddl t2 = md__ddl_mul_dd(w, w);
+	const md__ddl t3 = md__ddl_add_qq(t0, t1);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const long double sp = md__scale_upl(a, b, c);
+	const long double t4 = a * sp;
+	const long double t5 = b * sp;
+	const long double t6 = c * sp;
+	const md__ddl_sv trig = md__ddl_sinvers_deg(theta);
+	const md__ddl S = trig.s;
+	const md__ddl K = trig.v;
+	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
+	const md__ddl St = md__ddl_mul_qq(rl, S);
+	const md__ddl t7 = md__ddl_add_qq(t1, t2);
+	const md__ddl t8 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, v));
+	const md__ddl t9 = md__ddl_mul_qd(St, w);
+	const md__ddl t10 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, w));
+	const md__ddl t11 = md__ddl_mul_qd(St, v);
+	const md__ddl t12 = md__ddl_mul_dd(v, t5);
+	const md__ddl t13 = md__ddl_mul_dd(w, t6);
+	const md__ddl t14 = md__ddl_add_qq(t0, t2);
+	const md__ddl t15 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(v, w));
+	const md__ddl t16 = md__ddl_mul_qd(St, u);
+	const md__ddl t17 = md__ddl_mul_dd(u, t4);
+	m[0][0] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, t7)));
+	m[0][1] = md__ddl_round(md__ddl_sub_qq(t8, t9));
+	m[0][2] = md__ddl_round(md__ddl_add_qq(t10, t11));
+	m[0][3] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t7, t4), md__ddl_mul_qd(md__ddl_add_qq(t12, t13), u))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t5), md__ddl_mul_dd(v, t6)))), sp));
+	m[1][0] = md__ddl_round(md__ddl_add_qq(t8, t9));
+	m[1][1] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, t14)));
+	m[1][2] = md__ddl_round(md__ddl_sub_qq(t15, t16));
+	m[1][3] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t14, t5), md__ddl_mul_qd(md__ddl_add_qq(t13, t17), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t6), md__ddl_mul_dd(w, t4)))), sp));
+	m[2][0] = md__ddl_round(md__ddl_sub_qq(t10, t11));
+	m[2][1] = md__ddl_round(md__ddl_add_qq(t15, t16));
+	m[2][2] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(t3, Kt)));
+	m[2][3] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t3, t6), md__ddl_mul_qd(md__ddl_add_qq(t12, t17), w))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t4), md__ddl_mul_dd(u, t5)))), sp));
+	m[3][0] = 0.0L;
+	m[3][1] = 0.0L;
+	m[3][2] = 0.0L;
+	m[3][3] = 1.0L;
+}
+
+/* md_line_point_unit_degl -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the line through
+   (a,b,c) with unit direction <u,v,w>.
+   Article section 6; derivation: docs/derivation.md#unit-line-point */
+void md_line_point_unit_degl(long double p[3], long double x, long double y,
+	long double z, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta);
+void md_line_point_unit_degl(long double p[3], long double x, long double y,
+	long double z, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta)
+{
+	const md__ddl t0 = md__ddl_mul_dd(v, v);
+	const md__ddl t1 = md__ddl_mul_dd(w, w);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t1, md__ddl_add_qq(md__ddl_mul_dd(u, u), t0)), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const long double sp = md__scale_upl(fmaxl(fabsl(x), fabsl(a)), fmaxl(fabsl(y), fabsl(b)), fmaxl(fabsl(z), fabsl(c)));
+	const long double t2 = x * sp;
+	const long double t3 = y * sp;
+	const long double t4 = z * sp;
+	const md__ddl X = md__ddl_sub_dd(t2, (a * sp));
+	const md__ddl Y = md__ddl_sub_dd(t3, (b * sp));
+	const md__ddl Z = md__ddl_sub_dd(t4, (c * sp));
+	const md__ddl_sv trig = md__ddl_sinvers_deg(theta);
+	const md__ddl S = trig.s;
+	const md__ddl K = trig.v;
+	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
+	const md__ddl St = md__ddl_mul_qq(rl, S);
+	const md__ddl t5 = md__ddl_mul_qd(Z, v);
+	const md__ddl t6 = md__ddl_mul_qd(Y, w);
+	const md__ddl t7 = md__ddl_sub_qq(t5, t6);
+	const md__ddl t8 = md__ddl_mul_qd(Y, u);
+	const md__ddl t9 = md__ddl_mul_qd(X, v);
+	const md__ddl t10 = md__ddl_sub_qq(md__ddl_mul_qd(X, w), md__ddl_mul_qd(Z, u));
+	p[0] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(md__ddl_mul_qd(Y, v), md__ddl_mul_qd(Z, w)), u), md__ddl_mul_qq(X, md__ddl_add_qq(t0, t1)))), md__ddl_mul_qq(St, t7)), t2), sp));
+	p[1] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(md__ddl_sub_qq(t9, t8), u), md__ddl_mul_qd(t7, w))), md__ddl_mul_qq(St, t10)), t3), sp));
+	p[2] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(t10, u), md__ddl_mul_qd(md__ddl_sub_qq(t6, t5), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(t8, t9))), t4), sp));
+}
+
+/* md_axis_matrix_unit_degl -- accurate style.
+   The 3x3 matrix of the rotation by theta degrees about the unit axis
+   <u,v,w> through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+void md_axis_matrix_unit_degl(long double m[3][3], long double u,
+	long double v, long double w, long double theta);
+void md_axis_matrix_unit_degl(long double m[3][3], long double u,
+	long double v, long double w, long double theta)
+{
+	const md__ddl t0 = md__ddl_mul_dd(u, u);
+	const md__ddl t1 = md__ddl_mul_dd(v, v);
+	const md__ddl t2 = md__ddl_mul_dd(w, w);
+	const md__ddl t3 = md__ddl_add_qq(t0, t1);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl_sv trig = md__ddl_sinvers_deg(theta);
+	const md__ddl S = trig.s;
+	const md__ddl K = trig.v;
+	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
+	const md__ddl St = md__ddl_mul_qq(rl, S);
+	const md__ddl t4 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, v));
+	const md__ddl t5 = md__ddl_mul_qd(St, w);
+	const md__ddl t6 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, w));
+	const md__ddl t7 = md__ddl_mul_qd(St, v);
+	const md__ddl t8 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(v, w));
+	const md__ddl t9 = md__ddl_mul_qd(St, u);
+	m[0][0] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, md__ddl_add_qq(t1, t2))));
+	m[0][1] = md__ddl_round(md__ddl_sub_qq(t4, t5));
+	m[0][2] = md__ddl_round(md__ddl_add_qq(t6, t7));
+	m[1][0] = md__ddl_round(md__ddl_add_qq(t4, t5));
+	m[1][1] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, md__ddl_add_qq(t0, t2))));
+	m[1][2] = md__ddl_round(md__ddl_sub_qq(t8, t9));
+	m[2][0] = md__ddl_round(md__ddl_sub_qq(t6, t7));
+	m[2][1] = md__ddl_round(md__ddl_add_qq(t8, t9));
+	m[2][2] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(t3, Kt)));
+}
+
+/* md_axis_point_unit_degl -- accurate style.
+   The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
+   through the origin.
+   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+void md_axis_point_unit_degl(long double p[3], long double x, long double y,
+	long double z, long double u, long double v, long double w,
+	long double theta);
+void md_axis_point_unit_degl(long double p[3], long double x, long double y,
+	long double z, long double u, long double v, long double w,
+	long double theta)
+{
+	const md__ddl t0 = md__ddl_mul_dd(u, u);
+	const md__ddl t1 = md__ddl_mul_dd(v, v);
+	const md__ddl t2 = md__ddl_mul_dd(w, w);
+	const md__ddl t3 = md__ddl_add_qq(t0, t1);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const long double sp = md__scale_upl(x, y, z);
+	const long double t4 = x * sp;
+	const long double t5 = y * sp;
+	const long double t6 = z * sp;
+	const md__ddl_sv trig = md__ddl_sinvers_deg(theta);
+	const md__ddl S = trig.s;
+	const md__ddl K = trig.v;
+	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
+	const md__ddl St = md__ddl_mul_qq(rl, S);
+	const md__ddl t7 = md__ddl_mul_dd(v, t5);
+	const md__ddl t8 = md__ddl_mul_dd(w, t6);
+	const md__ddl t9 = md__ddl_mul_dd(u, t4);
+	p[0] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t7, t8), u), md__ddl_mul_qd(md__ddl_add_qq(t1, t2), t4))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t6), md__ddl_mul_dd(w, t5)))), t4), sp));
+	p[1] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t8, t9), v), md__ddl_mul_qd(md__ddl_add_qq(t0, t2), t5))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t4), md__ddl_mul_dd(u, t6)))), t5), sp));
+	p[2] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t7, t9), w), md__ddl_mul_qd(t3, t6))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t5), md__ddl_mul_dd(v, t4)))), t6), sp));
 }
 
 /* md_line_points_unitl -- accurate style.
