@@ -53,12 +53,12 @@ REGEN_OUT = src/axisrot.h tests/catalog.h docs/functions.md $(GENERATED) docs/de
 	docs/derivation.tex docs/derivation-body.tex $(wildcard tests/golden/*)
 REGEN_IN = $(DATA) gen/published.txt src/axisrot.h.in build-aux/regen.sh
 
-TESTS = t-engine t-cases t-status t-line t-axis t-elementary t-degrees t-extremes
-TEST_SUPPORT = tests/reference.c tests/rng.c tests/measure.c
+TESTS = t-engine t-cases t-status t-line t-axis t-elementary t-degrees t-jacobian t-extremes
+TEST_SUPPORT = tests/reference.c tests/reference-dual.c tests/rng.c tests/measure.c
 TEST_SUPPORT_OBJ = $(TEST_SUPPORT:tests/%.c=$(B)/tests/obj/%.o)
 TEST_BIN = $(TESTS:%=$(B)/tests/%)
 
-MEASURED = t-line t-axis t-elementary t-degrees
+MEASURED = t-line t-axis t-elementary t-degrees t-jacobian
 
 # keep the objects of the tests, the audit and the benchmark
 .SECONDARY:

@@ -234,6 +234,13 @@ static int peer_cglm(long double out[16], const sample_t *in, sample_t *seen)
 		   IS_UNIT_##form)
 #define SUBJECT_M4_G(S, T, name, style, sym, ret, form)
 #define SUBJECT_M4_GGG(S, T, name, style, sym, ret, form)
+/* the derivatives: tests/t-jacobian.c measures them */
+#define SUBJECT_J3_XLDA(S, T, name, style, sym, ret, form)
+#define ROW_J3_XLDA(S, P, name, style, form)
+#define SUBJECT_J3_XDA(S, T, name, style, sym, ret, form)
+#define ROW_J3_XDA(S, P, name, style, form)
+#define SUBJECT_D4_LDA(S, T, name, style, sym, ret, form)
+#define ROW_D4_LDA(S, P, name, style, form)
 /* no reference for these (the batches are the point function's formulas) */
 #define SUBJECT_M4_LQA(S, T, name, style, sym, ret, form)
 #define SUBJECT_AOS_LDA(S, T, name, style, sym, ret, form)

@@ -103,6 +103,19 @@ typedef void (*body_fn)(size_t iters);
 #define BENCH_M4_L(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, a, b, c); sum += m[0][3])
 #define BENCH_M4_D(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, du, dv, dw); sum += m[0][0])
 #define BENCH_AOS_LDA(S, T, ID, f, form)
+/* the derivatives: not timed */
+#define BENCH_J3_XLDA(S, T, ID, f, form)
+#define BATCH_J3_XLDA(S, T, ID, f, form)
+#define ROW_J3_XLDA(S, group, name, style)
+#define BROW_J3_XLDA(S, group, name, style)
+#define BENCH_J3_XDA(S, T, ID, f, form)
+#define BATCH_J3_XDA(S, T, ID, f, form)
+#define ROW_J3_XDA(S, group, name, style)
+#define BROW_J3_XDA(S, group, name, style)
+#define BENCH_D4_LDA(S, T, ID, f, form)
+#define BATCH_D4_LDA(S, T, ID, f, form)
+#define ROW_D4_LDA(S, group, name, style)
+#define BROW_D4_LDA(S, group, name, style)
 /* angles in degrees: the same calls (theta is a number of degrees) */
 #define BENCH_M4_LDG BENCH_M4_LDA
 #define BENCH_P3_XLDG BENCH_P3_XLDA

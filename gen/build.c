@@ -36,7 +36,7 @@ static void set_targets(fn_ctx_t *c)
 	}
 	if (!m)
 		fatal("internal: %s: the data file has no product %s", fn->name, fn->product);
-	if (fn->shape == SHAPE_POINT) {
+	if (fn_is_point(fn)) {
 		rat_t p[3];
 		for (int i = 0; i < 3; i++)
 			rat_init(p[i]);
@@ -48,12 +48,27 @@ static void set_targets(fn_ctx_t *c)
 		c->nout = 3;
 		c->rows = 3;
 		c->cols = 0;
+		if (fn->shape == SHAPE_JACOBIAN) {
+			/* J[i][k] = dp_i / dq_k, exactly */
+			const char *names[FN_MAX_PARAMS];
+			int n = fn_params(fn, names);
+			for (int i = 0; i < 3; i++)
+				for (int k = 0; k < n; k++) {
+					const param_t *q = param_by_name(names[k]);
+					rat_diff(c->target[3 + i * n + k], c->target[i],
+						 q->role == ROLE_ANGLE ? DIFF_THETA : q->var, &d->general);
+				}
+			c->nout = 3 + 3 * n;
+		}
 	} else {
 		c->rows = c->cols = fn->shape == SHAPE_MATRIX3 ? 3 : 4;
 		c->nout = c->rows * c->cols;
 		for (int i = 0; i < c->rows; i++)
-			for (int j = 0; j < c->cols; j++)
+			for (int j = 0; j < c->cols; j++) {
 				rat_set(c->target[i * c->cols + j], m[i][j]);
+				if (fn->derivative)    /* dM/dtheta, exactly */
+					rat_diff(c->target[i * c->cols + j], m[i][j], DIFF_THETA, &d->general);
+			}
 	}
 	matrix_clear(inst);
 	if (fn_has_role(fn, ROLE_SECOND_POINT)) {
@@ -87,7 +102,7 @@ static void bind_params(fn_ctx_t *c, int dir[3])
 {
 	const char *names[FN_MAX_PARAMS];
 	int n = fn_params(c->fn, names);
-	if (c->fn->shape == SHAPE_POINT) {
+	if (fn_is_point(c->fn)) {
 		param(c, c->fn->batch ? "px" : "x", V_x);
 		param(c, c->fn->batch ? "py" : "y", V_y);
 		param(c, c->fn->batch ? "pz" : "z", V_z);
@@ -350,8 +365,11 @@ static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 	static const int var[3] = {V_u, V_v, V_w};
 	int sq[3], L, l, e = -1, tau;   /* e: the scale sigma */
 	rat_t val;
-	if (c->fn->form != FORM_UNIT)
+	if (c->fn->form != FORM_UNIT) {
 		e = scale_direction(c, dir, &tau);
+		c->sigma = e;
+		c->tau = tau;
+	}
 	for (int k = 0; k < 3; k++) {
 		sq[k] = tree_mul(&c->t, dir[k], dir[k]);
 		c->bind[var[k]] = dir[k];
@@ -400,6 +418,7 @@ static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 	}
 	l = tree_call_valued(&c->t, "sqrt", L, -1, val);
 	tree_name(&c->t, l, "l");
+	c->l_node = l;
 	*kf = L;
 	*sf = l;
 	rat_clear(val);
@@ -476,7 +495,7 @@ static int any_failed(const fn_ctx_t *c)
 static int scale_positions(fn_ctx_t *c)
 {
 	static const int line[3] = {V_a, V_b, V_c}, point[3] = {V_x, V_y, V_z};
-	int has_line = fn_has_role(c->fn, ROLE_LINE_POINT), has_point = c->fn->shape == SHAPE_POINT;
+	int has_line = fn_has_role(c->fn, ROLE_LINE_POINT), has_point = fn_is_point(c->fn);
 	int arg[3], ps;
 	if (c->fn->batch || (!has_line && !has_point) || precs[c->prec].accurate_eval != (prec_id)c->prec)
 		return -1;
@@ -550,6 +569,8 @@ static void rotation_factors(fn_ctx_t *c, int theta, int kf, int sf, int *K, int
 	angle_factors(c, theta, K, S);
 	tree_name(&c->t, *S, "S");
 	tree_name(&c->t, *K, "K");
+	c->raw_K = *K;
+	c->raw_S = *S;
 	if (c->style == STYLE_FAST) {
 		c->cos_node = tree_sub(&c->t, tree_const_si(&c->t, 1), *K);
 		tree_name(&c->t, c->cos_node, "C");
@@ -566,10 +587,116 @@ static void rotation_factors(fn_ctx_t *c, int theta, int kf, int sf, int *K, int
 	}
 }
 
+/* node times the direction's scale (sigma tau) to the power k, exactly */
+static int times_scale_power(fn_ctx_t *c, int node, int k)
+{
+	for (; k > 0; k--) {
+		if (c->sigma >= 0)
+			node = tree_mul(&c->t, node, c->sigma);
+		if (c->tau >= 0)
+			node = tree_mul(&c->t, node, c->tau);
+	}
+	for (; k < 0; k++) {
+		if (c->sigma >= 0)
+			node = tree_div(&c->t, node, c->sigma);
+		if (c->tau >= 0)
+			node = tree_div(&c->t, node, c->tau);
+	}
+	return node;
+}
+
+/* p with x, y, z written X + a, Y + b, Z + c: the point relative to P1 */
+static void to_relative(poly_ptr p)
+{
+	static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
+	for (int k = 0; k < 3; k++) {
+		poly_t s, t;
+		poly_init(s);
+		poly_init(t);
+		poly_set_var(s, rel_[k]);
+		poly_set_var(t, p1[k]);
+		poly_add(s, s, t);
+		poly_subst(p, p, abs_[k], s);
+		poly_clear(s);
+		poly_clear(t);
+	}
+}
+
+static int direction_degree(const mono_t *m)
+{
+	return m->e[V_u] + m->e[V_v] + m->e[V_w];
+}
+
+/* A derivative's entry (dM/dtheta, a Jacobian's): E + Kc K + Sc S, its
+   coefficients of 1, K = 1 - cos theta and S = sin theta rationals in the
+   direction over a power l^k of l (the derivatives in u, v, w are of degree
+   -1 in the direction, the others of degree 0).  Each term is written
+   N f / l^k, N's part of degree m in the direction evaluated at the scaled
+   direction (value sigma tau u) and corrected by (sigma tau)^(k - m), an
+   exact power of two; il is 1/l.  -1 if the entry is not of that form. */
+static int entry_derived(fn_ctx_t *c, rat_srcptr target, int il, int relative)
+{
+	poly_t n[3], part, t;
+	int factor[3] = {-1, c->raw_K, c->raw_S}, node = -1, have = 0, k = target->den.e[V_l];
+	sterm_t acc, term;
+	for (int f = 0; f < 3; f++)
+		poly_init(n[f]);
+	poly_init(part);
+	poly_init(t);
+	for (int v = 0; v < NVARS; v++)
+		if (v != V_l && target->den.e[v])
+			goto done;
+	if (!split_cs(n[0], n[1], n[2], target))
+		goto done;
+	/* n0 + n1 C + n2 S = (n0 + n1) - n1 K + n2 S */
+	poly_add(n[0], n[0], n[1]);
+	poly_neg(n[1], n[1]);
+	for (int f = 0; f < 3; f++) {
+		int top = 0;
+		if (relative)
+			to_relative(n[f]);
+		for (size_t i = 0; i < n[f]->n; i++)
+			top = direction_degree(&n[f]->t[i].m) > top ? direction_degree(&n[f]->t[i].m) : top;
+		/* by degree m in the direction and power j of l (0 or 1 in the
+		   normal form): N l^j / l^k = N / l^(k - j) */
+		for (int m = 0; m <= top; m++)
+			for (int j = 0; j <= 1; j++) {
+				int power = k - j;
+				poly_zero(part);
+				for (size_t i = 0; i < n[f]->n; i++) {
+					mono_t mo = n[f]->t[i].m;
+					if (direction_degree(&mo) != m || mo.e[V_l] != j)
+						continue;
+					mo.e[V_l] = 0;
+					poly_set_term(t, &mo, n[f]->t[i].q);
+					poly_add(part, part, t);
+				}
+				if (!times(c, part, factor[f], &term))
+					continue;
+				for (int q = 0; q < power; q++)
+					term.node = tree_mul(&c->t, term.node, il);
+				for (int q = power; q < 0; q++)
+					term.node = tree_mul(&c->t, term.node, c->l_node);
+				term.node = times_scale_power(c, term.node, power - m);
+				add_term(c, &acc, &have, term);
+			}
+		for (size_t i = 0; i < n[f]->n; i++)
+			if (n[f]->t[i].m.e[V_l] > 1)
+				goto done;
+	}
+	node = finish(c, acc, have);
+done:
+	for (int f = 0; f < 3; f++)
+		poly_clear(n[f]);
+	poly_clear(part);
+	poly_clear(t);
+	return node;
+}
+
 static void build_accurate(fn_ctx_t *c)
 {
-	int dir[3], given[3], theta, K, S, kf, sf, ps;
-	int relative = c->fn->shape == SHAPE_POINT && fn_has_role(c->fn, ROLE_LINE_POINT);
+	int dir[3], given[3], theta, K, S, kf, sf, ps, il = -1;
+	int relative = fn_is_point(c->fn) && fn_has_role(c->fn, ROLE_LINE_POINT);
 	bind_params(c, dir);
 	memcpy(given, dir, sizeof given);
 	direction_accurate(c, dir, &kf, &sf);
@@ -645,7 +772,11 @@ static void build_accurate(fn_ctx_t *c)
 		return;
 	}
 	for (int e = 0; e < c->nout && !c->fn->batch; e++) {
-		c->root[e] = entry_accurate(c, c->target[e], K, S, relative);
+		int derived = c->fn->derivative || (c->fn->shape == SHAPE_JACOBIAN && e >= 3);
+		if (derived && il < 0)    /* 1/l, once */
+			il = c->style == STYLE_FAST ? sf : tree_div(&c->t, tree_const_si(&c->t, 1), sf);
+		c->root[e] = derived ? entry_derived(c, c->target[e], il, relative)
+				     : entry_accurate(c, c->target[e], K, S, relative);
 		/* what the positions scaled, unscaled: exact but where the
 		   result is subnormal, rounded once there */
 		if (ps >= 0 && c->root[e] >= 0 && tree_value(&c->t, c->root[e])
@@ -843,7 +974,7 @@ void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, 
 	      const char *name)
 {
 	memset(c, 0, sizeof *c);
-	c->cos_node = -1;
+	c->cos_node = c->raw_K = c->raw_S = c->sigma = c->tau = c->l_node = -1;
 	c->d = d;
 	c->fn = fn;
 	c->style = style;
@@ -852,7 +983,7 @@ void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, 
 										: &d->general;
 	for (int v = 0; v < NVARS; v++)
 		c->bind[v] = -1;
-	for (int e = 0; e < 16; e++) {
+	for (int e = 0; e < FN_MAX_OUT; e++) {
 		rat_init(c->target[e]);
 		rat_init(c->goal[e]);
 	}
@@ -890,7 +1021,7 @@ void fn_release(fn_ctx_t *c)
 {
 	tree_clear(&c->t);
 	free(c->name);
-	for (int e = 0; e < 16; e++) {
+	for (int e = 0; e < FN_MAX_OUT; e++) {
 		rat_clear(c->target[e]);
 		rat_clear(c->goal[e]);
 	}

@@ -9,6 +9,9 @@
 #include "prove.h"
 #include "tree.h"
 
+/* outputs: a 4x4 matrix, or a point and its 3 x 10 Jacobian */
+#define FN_MAX_OUT 33
+
 typedef struct {
 	derivation_t *d;
 	const fn_spec_t *fn;
@@ -18,12 +21,15 @@ typedef struct {
 	tree_t t;
 	int bind[NVARS];
 	int nout, rows, cols;   /* outputs: rows x cols matrix, or 3 (cols 0) */
-	rat_t target[16];       /* the product the code is built from */
-	rat_t goal[16];         /* what it must equal: the target, but for the
-				   two-point form, where u = d - a, ... */
-	int root[16];
+	rat_t target[FN_MAX_OUT];   /* the product the code is built from */
+	rat_t goal[FN_MAX_OUT];     /* what it must equal: the target, but for
+				       the two-point form, where u = d - a, ... */
+	int root[FN_MAX_OUT];
 	int unsimplified;       /* built by build_unsimplified */
 	int cos_node;           /* the fast style's cos theta (-1: none) */
+	int raw_K, raw_S;       /* 1 - cos theta and sin theta, unnormalized */
+	int sigma, tau;         /* the direction's scales (-1: none) */
+	int l_node;             /* sqrt(L) of the scaled direction (-1: none) */
 	char *name;             /* axisrot_paper_line_matrixf */
 } fn_ctx_t;
 

@@ -205,6 +205,21 @@ const fn_spec_t fn_catalog[] = {
 	 .params = "alpha beta gamma", .styles = DEGREES, .section = "section 3",
 	 .anchor = "zyx", .group = "degrees", .degrees = 1,
 	 .summary = "R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees"},
+	{.name = "line_point_jacobian", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
+	 .shape = SHAPE_JACOBIAN, .params = POINT_LINE, .styles = DEGREES, .check = CHECK_DIRECTION,
+	 .section = "section 6", .anchor = "line-point-jacobian", .group = "derivatives",
+	 .summary = "p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for\n"
+		    "   q = (x, y, z, a, b, c, u, v, w, theta)"},
+	{.name = "axis_point_jacobian", .product = "axis", .build = BUILD_ROTATION, .form = FORM_GENERAL,
+	 .shape = SHAPE_JACOBIAN, .params = POINT_AXIS, .styles = DEGREES, .check = CHECK_DIRECTION,
+	 .section = "section 5", .anchor = "axis-point-jacobian", .group = "derivatives",
+	 .summary = "p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for\n"
+		    "   q = (x, y, z, u, v, w, theta)"},
+	{.name = "line_matrix_dtheta", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
+	 .shape = SHAPE_MATRIX4, .params = LINE, .styles = DEGREES, .check = CHECK_DIRECTION,
+	 .section = "section 6", .anchor = "line-matrix-dtheta", .group = "derivatives",
+	 .derivative = "theta",
+	 .summary = "dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero)"},
 	{.name = "t_p1", .matrix = "T_P1", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
 	 .params = "a b c", .styles = STYLE_BIT(STYLE_ACCURATE), .section = "section 2",
 	 .anchor = "t-p1", .group = "steps",
@@ -276,6 +291,31 @@ int fn_params(const fn_spec_t *fn, const char *names[FN_MAX_PARAMS])
 	return n;
 }
 
+int fn_is_point(const fn_spec_t *fn)
+{
+	return fn->shape == SHAPE_POINT || fn->shape == SHAPE_JACOBIAN;
+}
+
+void fn_outputs(const fn_spec_t *fn, const char *type, char *buf, size_t size)
+{
+	const char *t = type ? type : "", *sp = type ? " " : "";
+	const char *names[FN_MAX_PARAMS];
+	switch (fn->shape) {
+	case SHAPE_MATRIX4:
+		snprintf(buf, size, "%s%sm[4][4]", t, sp);
+		break;
+	case SHAPE_MATRIX3:
+		snprintf(buf, size, "%s%sm[3][3]", t, sp);
+		break;
+	case SHAPE_POINT:
+		snprintf(buf, size, "%s%sp[3]", t, sp);
+		break;
+	case SHAPE_JACOBIAN:
+		snprintf(buf, size, "%s%sp[3], %s%sJ[3][%d]", t, sp, t, sp, fn_params(fn, names));
+		break;
+	}
+}
+
 int fn_has_role(const fn_spec_t *fn, role_t role)
 {
 	const char *names[FN_MAX_PARAMS];
@@ -294,6 +334,7 @@ void fn_signature(const fn_spec_t *fn, char *buf)
 	const char *names[FN_MAX_PARAMS];
 	int n = fn_params(fn, names), k;
 	k = sprintf(buf, "%s_", fn->batch == BATCH_AOS ? "AOS" : fn->batch == BATCH_SOA ? "SOA"
+			    : fn->shape == SHAPE_JACOBIAN ? "J3" : fn->derivative ? "D4"
 			    : fn->shape == SHAPE_MATRIX4 ? "M4" : fn->shape == SHAPE_MATRIX3 ? "M3" : "P3");
 	for (int i = 0; i < n; i++) {
 		const param_t *p = param_by_name(names[i]);

@@ -49,7 +49,9 @@ typedef enum {
 } build_t;
 
 typedef enum { FORM_NONE, FORM_GENERAL, FORM_UNIT } form_t;
-typedef enum { SHAPE_MATRIX4, SHAPE_MATRIX3, SHAPE_POINT } shape_t;
+/* SHAPE_JACOBIAN: the point p[3] and its derivatives J[3][n] in its n
+   scalar parameters, in their order */
+typedef enum { SHAPE_MATRIX4, SHAPE_MATRIX3, SHAPE_POINT, SHAPE_JACOBIAN } shape_t;
 typedef enum { BATCH_NONE, BATCH_AOS, BATCH_SOA } batch_t;
 
 /* The input checks of a function that returns a status. */
@@ -92,11 +94,19 @@ typedef struct {
 	const char *group;     /* where src/axisrot.h.in declares it */
 	const char *summary;   /* one sentence, for comments and docs */
 	int degrees;           /* its angles in degrees, reduced exactly */
+	const char *derivative; /* a matrix's derivative in this parameter ("theta") */
 	int user;              /* a product of the data file outside the catalog */
 } fn_spec_t;
 
 extern const fn_spec_t fn_catalog[];
 extern const int fn_count;
+
+/* Does it compute a point (a point, or a point and its Jacobian)? */
+int fn_is_point(const fn_spec_t *fn);
+/* Its outputs as C parameters, each of type type ("T" in a signature
+   template): "double m[4][4]", "double p[3], double J[3][10]"; type NULL:
+   "m[4][4]". */
+void fn_outputs(const fn_spec_t *fn, const char *type, char *buf, size_t size);
 
 /* The function named name ("line_matrix_unit"), or NULL. */
 const fn_spec_t *fn_by_name(const char *name);

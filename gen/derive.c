@@ -229,3 +229,73 @@ void to_half_angle(rat_ptr out, rat_srcptr e, const rel_t *rel)
 	rat_clear(s);
 	rat_clear(t);
 }
+
+/* dY/dX for a symbol Y that depends on the input X (as a rational), or 0
+   if it does not: l = sqrt(u^2 + v^2 + w^2), r = sqrt(u^2 + v^2), and
+   cos, sin of theta (X = DIFF_THETA). */
+static int symbol_derivative(rat_ptr out, int y, int x)
+{
+	rat_t t;
+	if ((y == V_l && (x == V_u || x == V_v || x == V_w)) || (y == V_r && (x == V_u || x == V_v))) {
+		/* dl/du = u / l */
+		rat_set_var(out, x);
+		out->den.e[y]++;
+		return 1;
+	}
+	if (x == DIFF_THETA && (y == V_C || y == V_S)) {
+		rat_init(t);
+		rat_set_var(t, y == V_C ? V_S : V_C);
+		if (y == V_C)
+			poly_neg(t->num, t->num);
+		rat_set(out, t);
+		rat_clear(t);
+		return 1;
+	}
+	return 0;
+}
+
+void rat_diff(rat_ptr out, rat_srcptr e, int x, const rel_t *rel)
+{
+	static const int dependent[] = {V_l, V_r, V_C, V_S};
+	rat_t acc, term, dy;
+	poly_t p;
+	rat_init(acc);
+	rat_init(term);
+	rat_init(dy);
+	poly_init(p);
+	/* the numerator: its partial derivative, and through each symbol */
+	if (x != DIFF_THETA) {
+		poly_diff(p, e->num, x);
+		rat_set_poly(acc, p);
+	}
+	for (size_t k = 0; k < sizeof dependent / sizeof dependent[0]; k++) {
+		int y = dependent[k];
+		if (!poly_has_var(e->num, y) || !symbol_derivative(dy, y, x))
+			continue;
+		poly_diff(p, e->num, y);
+		rat_set_poly(term, p);
+		rat_mul(term, term, dy);
+		rat_add(acc, acc, term);
+	}
+	rat_set_si(term, 1);    /* (dN) / m */
+	term->den = e->den;
+	rat_mul(acc, acc, term);
+	/* the denominator m: d(1/m) = -(1/m) sum e_y dy / y */
+	for (size_t k = 0; k < sizeof dependent / sizeof dependent[0]; k++) {
+		int y = dependent[k];
+		if (!e->den.e[y] || !symbol_derivative(dy, y, x))
+			continue;
+		rat_set_poly(term, e->num);
+		poly_mul_si(term->num, term->num, -(long)e->den.e[y]);
+		term->den = e->den;
+		term->den.e[y]++;
+		rat_mul(term, term, dy);
+		rat_add(acc, acc, term);
+	}
+	rat_normalize(acc, rel);
+	rat_set(out, acc);
+	rat_clear(acc);
+	rat_clear(term);
+	rat_clear(dy);
+	poly_clear(p);
+}

@@ -37,4 +37,10 @@ void apply_to_point(rat_t out[3], rat_t m[4][4], const rel_t *rel);
 /* e with C = 1 - 2 sh^2 and S = 2 sh ch: the half-angle form. */
 void to_half_angle(rat_ptr out, rat_srcptr e, const rel_t *rel);
 
+/* The derivative of e in the input x (a variable, or DIFF_THETA for the
+   angle theta, whose cosine and sine are C and S), exactly: the chain rule
+   through l, r, C and S; normalized modulo rel. */
+#define DIFF_THETA (-1)
+void rat_diff(rat_ptr out, rat_srcptr e, int x, const rel_t *rel);
+
 #endif

@@ -496,6 +496,63 @@ static void elementary(doc_t *doc)
 	show_entries(doc, "m", doc->d->zyx, 3, 0);
 }
 
+/* Outputs first .. first + count - 1 of a function's exact targets, one
+   per line, named by lhs (printf format of the index from 0). */
+static void show_targets(doc_t *doc, const fn_spec_t *fn, int first_out, int stride, int count,
+			 const char *lhs_fmt)
+{
+	fn_ctx_t c;
+	int first = 1;
+	fn_build(&c, doc->d, fn, STYLE_ACCURATE, PREC_DOUBLE, NULL);
+	begin_math(doc);
+	for (int k = 0; k < count; k++) {
+		text_t b;
+		char lhs[48];
+		text_init(&b);
+		rat_tex(&b, c.target[first_out + k * stride]);
+		snprintf(lhs, sizeof lhs, lhs_fmt, k + 1);
+		math_line(doc, &first, lhs, b.s);
+		text_clear(&b);
+	}
+	end_math(doc);
+	fn_release(&c);
+}
+
+/* The derivatives: differentiated exactly, by the chain rule through l,
+   cos and sin, from the results above. */
+static void derivatives(doc_t *doc)
+{
+	const fn_spec_t *lp = fn_by_anchor("line-point-jacobian"), *ap = fn_by_anchor("axis-point-jacobian");
+	const fn_spec_t *dm = fn_by_anchor("line-matrix-dtheta");
+	if (!lp || !ap || !dm)
+		fatal("internal: the catalog has no derivative functions");
+	section(doc, "Derivatives");
+	para(doc, "The generator differentiates the results exactly: each entry is a rational "
+	     "function of the parameters, $\\ell = \\sqrt{L}$, $\\cos\\theta$ and $\\sin\\theta$, "
+	     "and its derivative follows by the chain rule through $d\\ell/du = u/\\ell$ (and in "
+	     "$v$, $w$) and $d\\cos\\theta/d\\theta = -\\sin\\theta$, $d\\sin\\theta/d\\theta = "
+	     "\\cos\\theta$, reduced modulo the side relations. The functions that compute them "
+	     "were proved equal to these derivatives when they were emitted.");
+	result(doc, "line-point-jacobian", "The Jacobian of the point about a line");
+	para(doc, "`axisrot_line_point_jacobian` computes the point $p$ as `axisrot_line_point` "
+	     "does, and the derivatives $J_{ik} = \\partial p_i / \\partial q_k$ in its "
+	     "parameters $q$, in the order $x$, $y$, $z$, $a$, $b$, $c$, $u$, $v$, $w$, $\\theta$. In "
+	     "$x$, $y$, $z$ the columns are those of $R$, the $3 \\times 3$ block of the line's "
+	     "matrix; in $a$, $b$, $c$ those of $I - R$; in $u$, $v$, $w$ they are homogeneous of "
+	     "degree $-1$ in the direction and orthogonal to it (the rotation depends on the "
+	     "direction alone); in $\\theta$:");
+	show_targets(doc, lp, 3 + 9, 10, 3, "\\partial p_%d / \\partial\\theta");
+	para(doc, "and in $u$:");
+	show_targets(doc, lp, 3 + 6, 10, 3, "\\partial p_%d / \\partial u");
+	result(doc, "axis-point-jacobian", "The Jacobian of the point about an axis");
+	para(doc, "`axisrot_axis_point_jacobian`: the same at $P_1 = 0$, in $x$, $y$, $z$, $u$, "
+	     "$v$, $w$, $\\theta$; in $\\theta$:");
+	show_targets(doc, ap, 3 + 6, 7, 3, "\\partial p_%d / \\partial\\theta");
+	result(doc, "line-matrix-dtheta", "The derivative of the line's matrix in $\\theta$");
+	para(doc, "`axisrot_line_matrix_dtheta`, $dM/d\\theta$ (its last row zero), row by row:");
+	show_targets(doc, dm, 0, 1, 12, "m'_{%d}");
+}
+
 static void published(doc_t *doc, const char *file)
 {
 	proof_log_t before = doc->log;
@@ -523,7 +580,10 @@ static void closing(doc_t *doc)
 	     "the products of $R_x$, $R_y$, $R_z$, and the product equal to Rodrigues' form: "
 	     "$R = \\cos\\theta\\, I + (1 - \\cos\\theta)\\, n n^T + \\sin\\theta\\, [n]_\\times$ "
 	     "with $n = \\langle u,v,w\\rangle / \\sqrt{L}$, and the translation $(I - R) P_1$, in "
-	     "the general and the unit form. `axisrot-gen verify gen/murray.txt "
+	     "the general and the unit form; of the derivatives, that $\\partial p/\\partial x + "
+	     "\\partial p/\\partial P_1 = I$, that the columns in $u$, $v$, $w$ are orthogonal to "
+	     "the direction, and that $\\partial p/\\partial\\theta = n \\times (p - P_1)$. "
+	     "`axisrot-gen verify gen/murray.txt "
 	     "gen/published.txt` proves them, and every emitted function, one line each.",
 	     doc->log.proved, doc->log.failed);
 	section(doc, "References");
@@ -555,6 +615,7 @@ int doc_write(FILE *out, derivation_t *d, doc_format_t format, const char *publi
 	elementary(&doc);
 	about_origin(&doc);
 	about_line(&doc);
+	derivatives(&doc);
 	published(&doc, published_file);
 	closing(&doc);
 	return doc.log.failed;

@@ -17,17 +17,16 @@
 /* The signature, with T for the type: the output, then the parameters. */
 static char *signature(const fn_spec_t *fn)
 {
-	static const char *const outputs[] = {[SHAPE_MATRIX4] = "T m[4][4]", [SHAPE_MATRIX3] = "T m[3][3]",
-					      [SHAPE_POINT] = "T p[3]"};
 	const char *names[FN_MAX_PARAMS];
 	int n = fn_params(fn, names);
 	size_t size = 64;
-	char *sig;
+	char *sig, outputs[64];
+	fn_outputs(fn, "T", outputs, sizeof outputs);
 	for (int i = 0; i < n; i++)
 		size += strlen(names[i]) + 4;
 	sig = xmalloc(size);
 	strcpy(sig, fn->batch == BATCH_AOS ? "T (*out)[3], const T (*in)[3], size_t n"
-		    : fn->batch == BATCH_SOA ? "T *x, T *y, T *z, size_t n" : outputs[fn->shape]);
+		    : fn->batch == BATCH_SOA ? "T *x, T *y, T *z, size_t n" : outputs);
 	for (int i = 0; i < n; i++) {
 		strcat(sig, ", T ");
 		strcat(sig, names[i]);
@@ -525,12 +524,14 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 {
 	emitted_t f;
 	fn_ctx_t *c = &f.c;
-	char lhs_buf[16][16], *lhs[16];
+	char lhs_buf[FN_MAX_OUT][16], *lhs[FN_MAX_OUT];
 	const char *target_var = fn->shape == SHAPE_POINT ? "p" : "m", *ok = nm->ok;
-	int printed[16], roots[16];
+	int printed[FN_MAX_OUT], roots[FN_MAX_OUT];
 	/* the accurate style writes its output directly (see print_checks);
-	   the paper style computes into a local first, to check its range */
-	int direct = fn->check != CHECK_NONE && (style != STYLE_PAPER || fn->build == BUILD_ENTRIES);
+	   the paper style computes into a local first, to check its range, and
+	   so do the derivatives, which overflow where |q| / |u| does */
+	int derived = fn->shape == SHAPE_JACOBIAN || fn->derivative;
+	int direct = fn->check != CHECK_NONE && !derived && (style != STYLE_PAPER || fn->build == BUILD_ENTRIES);
 	build_named(&f, d, fn, style, prec, o, nm, log, failures);
 	/* entry e goes to cell cell_of(e) */
 	for (int e = 0; e < c->nout; e++) {
@@ -543,7 +544,9 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 		(*failures)++;
 	print_head(out, &f, o, NULL);
 	print_checks(out, &f, ok, direct);
-	if (fn->check != CHECK_NONE && !direct) {
+	if (fn->shape == SHAPE_JACOBIAN) {
+		fprintf(out, "\t%s res[%d];\n", f.type->type, c->nout);
+	} else if (fn->check != CHECK_NONE && !direct) {
 		fprintf(out, "\t%s res[%d]", f.type->type, c->rows);
 		if (c->cols)
 			fprintf(out, "[%d]", c->cols);
@@ -551,7 +554,9 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	}
 	for (int k = 0; k < c->nout; k++) {
 		const char *dst = fn->check != CHECK_NONE && !direct ? "res" : target_var;
-		if (c->cols)
+		if (fn->shape == SHAPE_JACOBIAN)
+			snprintf(lhs_buf[k], sizeof lhs_buf[k], "res[%d]", k);
+		else if (c->cols)
 			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d][%d]", dst, k / c->cols, k % c->cols);
 		else
 			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d]", dst, k);
@@ -572,7 +577,14 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	if (style == STYLE_PAPER && fn->check != CHECK_NONE && fn->form != FORM_UNIT
 	    && fn->build == BUILD_ROTATION && !c->unsimplified)
 		print_paper_range(out, &f, ok);
-	if (fn->check != CHECK_NONE && direct) {
+	if (fn->shape == SHAPE_JACOBIAN) {
+		/* p, then J row by row */
+		fprintf(out, "\tif (!%sfinite%s(res, %d))\n\t\treturn %sERANGE;\n", nm->helper, f.type->suffix,
+			c->nout, ok);
+		fprintf(out, "\tfor (int i = 0; i < 3; i++)\n\t\tp[i] = res[i];\n");
+		fprintf(out, "\tfor (int i = 0; i < %d; i++)\n\t\t(&J[0][0])[i] = res[3 + i];\n\treturn %sOK;\n",
+			c->nout - 3, ok);
+	} else if (fn->check != CHECK_NONE && direct) {
 		fprintf(out, "\treturn %sOK;\n", ok);
 	} else if (fn->check != CHECK_NONE) {
 		const char *cell = c->cols ? "&res[0][0]" : "res", *dst = c->cols ? "&m[0][0]" : "p";

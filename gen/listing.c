@@ -20,8 +20,6 @@ static void symbol(char *buf, size_t size, const fn_spec_t *fn, style_t s, prec_
 /* One declaration, broken after a comma before column 96. */
 static void declare(FILE *out, const fn_spec_t *fn, style_t s, prec_id p)
 {
-	static const char *const outputs[] = {[SHAPE_MATRIX4] = "m[4][4]", [SHAPE_MATRIX3] = "m[3][3]",
-					      [SHAPE_POINT] = "p[3]"};
 	const char *type = precs[p].type, *names[FN_MAX_PARAMS];
 	int n = fn_params(fn, names), col;
 	char name[96], part[96];
@@ -33,7 +31,7 @@ static void declare(FILE *out, const fn_spec_t *fn, style_t s, prec_id p)
 		else if (i < 0 && fn->batch == BATCH_SOA)
 			snprintf(part, sizeof part, "%s *x, %s *y, %s *z, size_t n", type, type, type);
 		else if (i < 0)
-			snprintf(part, sizeof part, "%s %s", type, outputs[fn->shape]);
+			fn_outputs(fn, type, part, sizeof part);
 		else
 			snprintf(part, sizeof part, "%s %s", type, names[i]);
 		if (i >= 0 && col + (int)strlen(part) + 3 > 96) {
@@ -166,11 +164,17 @@ void listing_markdown(FILE *out, const char *banner)
 	      "|---|---|---|---|---|---|---|\n", out);
 	for (int i = 0; i < fn_count; i++) {
 		const fn_spec_t *fn = &fn_catalog[i];
+		char outputs[64], styles[32] = "";
 		const char *out_param = fn->batch == BATCH_AOS ? "out, in, n" : fn->batch == BATCH_SOA ? "x, y, z, n"
-					: fn->shape == SHAPE_POINT ? "p[3]" : fn->shape == SHAPE_MATRIX3 ? "m[3][3]" : "m[4][4]";
+					: outputs;
+		fn_outputs(fn, NULL, outputs, sizeof outputs);
+		for (int st = 0; st < NSTYLES; st++)
+			if (fn->styles & STYLE_BIT(st))
+				snprintf(styles + strlen(styles), sizeof styles - strlen(styles), "%s%s",
+					 *styles ? ", " : "", style_name((style_t)st));
 		fprintf(out, "| `axisrot_%s` | %s, %s | %s | %s | %s | %s | ", fn->name, out_param, fn->params,
 			fn->check != CHECK_NONE ? "status" : "void",
-			fn->styles == STYLES_ALL ? "accurate, paper, fast" : "accurate",
+			styles,
 			fn->form == FORM_GENERAL ? "general" : fn->form == FORM_UNIT ? "unit" : "—",
 			fn->section ? fn->section : "—");
 		if (fn->anchor)

@@ -227,6 +227,29 @@ void poly_neg(poly_ptr p, poly_srcptr a)
 		mpq_neg(p->t[i].q, p->t[i].q);
 }
 
+void poly_diff(poly_ptr p, poly_srcptr a, int var)
+{
+	poly_t r, t;
+	mpq_t q;
+	poly_init(r);
+	poly_init(t);
+	mpq_init(q);
+	for (size_t i = 0; i < a->n; i++) {
+		mono_t m = a->t[i].m;
+		if (!m.e[var])
+			continue;
+		mpq_set_ui(q, m.e[var], 1);
+		mpq_mul(q, q, a->t[i].q);
+		m.e[var]--;
+		poly_set_term(t, &m, q);
+		poly_add(r, r, t);
+	}
+	poly_swap(p, r);
+	poly_clear(r);
+	poly_clear(t);
+	mpq_clear(q);
+}
+
 void poly_mul(poly_ptr p, poly_srcptr a, poly_srcptr b)
 {
 	poly_t r;

@@ -45,6 +45,8 @@ void poly_add(poly_ptr p, poly_srcptr a, poly_srcptr b);
 void poly_sub(poly_ptr p, poly_srcptr a, poly_srcptr b);
 void poly_neg(poly_ptr p, poly_srcptr a);
 void poly_mul(poly_ptr p, poly_srcptr a, poly_srcptr b);
+/* The partial derivative in var. */
+void poly_diff(poly_ptr p, poly_srcptr a, int var);
 void poly_mul_q(poly_ptr p, poly_srcptr a, const mpq_t q);
 void poly_mul_si(poly_ptr p, poly_srcptr a, long n);
 void poly_mul_mono(poly_ptr p, poly_srcptr a, const mono_t *m);

@@ -287,6 +287,74 @@ static void rodrigues(rat_t m[4][4])
 	rat_clear(c); rat_clear(k); rat_clear(s); rat_clear(l); rat_clear(L); rat_clear(x); rat_clear(y);
 }
 
+/* The derivatives of the point about the line (rat_diff): moving the point
+   and the line together moves p with them (dp/dx + dp/dP1 = I); the
+   direction's length does not matter (dp/du u + dp/dv v + dp/dw w = 0);
+   dp/dtheta = n x (p - P1), n = <u,v,w> / l. */
+static void prove_jacobian_facts(proof_log_t *log, derivation_t *d)
+{
+	static const int X[3] = {V_x, V_y, V_z}, P[3] = {V_a, V_b, V_c}, U[3] = {V_u, V_v, V_w};
+	const rel_t *g = &d->general;
+	rat_t p[3], a[4][4], b[4][4], t, s, q[3];
+	matrix_init(a);
+	matrix_init(b);
+	rat_init(t);
+	rat_init(s);
+	for (int i = 0; i < 3; i++) {
+		rat_init(p[i]);
+		rat_init(q[i]);
+	}
+	apply_to_point(p, d->line, g);
+	identity(b);
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++) {
+			rat_diff(a[i][j], p[i], X[j], g);
+			rat_diff(t, p[i], P[j], g);
+			rat_add(a[i][j], a[i][j], t);
+		}
+	prove_matrix_equal(log, "line-point-jacobian: dp/dx + dp/dP1 = I", a, b, 3, g);
+	matrix_clear(a);
+	matrix_clear(b);
+	matrix_init(a);
+	matrix_init(b);
+	for (int i = 0; i < 3; i++) {
+		rat_set_si(a[i][0], 0);
+		for (int k = 0; k < 3; k++) {
+			rat_diff(t, p[i], U[k], g);
+			rat_set_var(s, U[k]);
+			rat_mul(t, t, s);
+			rat_add(a[i][0], a[i][0], t);
+		}
+	}
+	prove_matrix_equal(log, "line-point-jacobian: dp/du u + dp/dv v + dp/dw w = 0 (scale-free)", a, b, 1, g);
+	/* n x (p - P1) */
+	for (int i = 0; i < 3; i++) {
+		rat_set_var(t, P[i]);
+		rat_sub(q[i], p[i], t);
+	}
+	for (int i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+		rat_set_var(t, U[j]);
+		rat_mul(t, t, q[k]);
+		rat_set_var(s, U[k]);
+		rat_mul(s, s, q[j]);
+		rat_sub(b[i][0], t, s);
+		rat_set_si(t, 1);
+		t->den.e[V_l] = 1;
+		rat_mul(b[i][0], b[i][0], t);
+		rat_diff(a[i][0], p[i], DIFF_THETA, g);
+	}
+	prove_matrix_equal(log, "line-point-jacobian: dp/dtheta = n x (p - P1), n = <u,v,w>/l", a, b, 1, g);
+	matrix_clear(a);
+	matrix_clear(b);
+	rat_clear(t);
+	rat_clear(s);
+	for (int i = 0; i < 3; i++) {
+		rat_clear(p[i]);
+		rat_clear(q[i]);
+	}
+}
+
 void prove_properties(proof_log_t *log, derivation_t *d)
 {
 	rat_t a[4][4], b[4][4], id[4][4], pt[3], diff, t;
@@ -320,6 +388,8 @@ void prove_properties(proof_log_t *log, derivation_t *d)
 			   "translation (I - R) P1 (Rodrigues)", a, d->line, 4, g);
 	prove_matrix_equal(log, "unit-line-matrix = cos I + (1 - cos) n n^T + sin [n]x, n = <u,v,w>, "
 			   "translation (I - R) P1 (Rodrigues)", a, d->line, 4, u);
+
+	prove_jacobian_facts(log, d);
 
 	/* M(theta) M(-theta) = I */
 	at_minus_theta(a, d->line);

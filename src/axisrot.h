@@ -391,6 +391,44 @@ void axisrot_zyx_degf(float m[4][4], float alpha, float beta, float gamma);
 void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
 	long double gamma);
 
+/* ---- Derivatives: the point about a line or an axis with its Jacobian
+   in every parameter (J[i][k] = dp_i/dq_k, in the order of the
+   parameters), and the 4x4 matrix's derivative in theta (its last row
+   zero), in the accurate and fast styles.  The direction may have any
+   non-zero length: the rotation depends on its direction alone, so the
+   columns for u, v, w are orthogonal to <u,v,w> (and scale as 1/|u,v,w|).
+   Same checks as above, and AXISROT_ERANGE where an entry overflows (a
+   direction so short that |p - P1| / |u,v,w| does); the outputs are left
+   untouched on every error. */
+
+/* p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   q = (x, y, z, a, b, c, u, v, w, theta). */
+int axisrot_line_point_jacobian(double p[3], double J[3][10], double x, double y, double z,
+	double a, double b, double c, double u, double v, double w, double theta);
+int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x, float y, float z, float a,
+	float b, float c, float u, float v, float w, float theta);
+int axisrot_line_point_jacobianl(long double p[3], long double J[3][10], long double x,
+	long double y, long double z, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta);
+
+/* p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   q = (x, y, z, u, v, w, theta). */
+int axisrot_axis_point_jacobian(double p[3], double J[3][7], double x, double y, double z,
+	double u, double v, double w, double theta);
+int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x, float y, float z, float u,
+	float v, float w, float theta);
+int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7], long double x,
+	long double y, long double z, long double u, long double v, long double w,
+	long double theta);
+
+/* dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero). */
+int axisrot_line_matrix_dtheta(double m[4][4], double a, double b, double c, double u, double v,
+	double w, double theta);
+int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b, float c, float u, float v,
+	float w, float theta);
+int axisrot_line_matrix_dthetal(long double m[4][4], long double a, long double b,
+	long double c, long double u, long double v, long double w, long double theta);
+
 /* ---- The paper style: the article's published formulas, evaluated as
    written (cos and sin of theta, 1 - cos theta, division by L), in the
    argument type.  Same contracts as above. */
@@ -634,6 +672,26 @@ void axisrot_fast_zyx_deg(double m[4][4], double alpha, double beta, double gamm
 void axisrot_fast_zyx_degf(float m[4][4], float alpha, float beta, float gamma);
 void axisrot_fast_zyx_degl(long double m[4][4], long double alpha, long double beta,
 	long double gamma);
+int axisrot_fast_line_point_jacobian(double p[3], double J[3][10], double x, double y, double z,
+	double a, double b, double c, double u, double v, double w, double theta);
+int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10], float x, float y, float z,
+	float a, float b, float c, float u, float v, float w, float theta);
+int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10], long double x,
+	long double y, long double z, long double a, long double b, long double c,
+	long double u, long double v, long double w, long double theta);
+int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7], double x, double y, double z,
+	double u, double v, double w, double theta);
+int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7], float x, float y, float z,
+	float u, float v, float w, float theta);
+int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7], long double x,
+	long double y, long double z, long double u, long double v, long double w,
+	long double theta);
+int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, double b, double c, double u,
+	double v, double w, double theta);
+int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b, float c, float u, float v,
+	float w, float theta);
+int axisrot_fast_line_matrix_dthetal(long double m[4][4], long double a, long double b,
+	long double c, long double u, long double v, long double w, long double theta);
 int axisrot_fast_line_points(double (*out)[3], const double (*in)[3], size_t n, double a,
 	double b, double c, double u, double v, double w, double theta);
 int axisrot_fast_line_pointsf(float (*out)[3], const float (*in)[3], size_t n, float a, float b,

@@ -3074,6 +3074,630 @@ void axisrot_fast_zyx_deg(double m[4][4], double alpha, double beta,
 	m[3][3] = 1.0;
 }
 
+/* axisrot_line_point_jacobian -- accurate style.
+   p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   q = (x, y, z, a, b, c, u, v, w, theta).
+   Article section 6; derivation: docs/derivation.md#line-point-jacobian */
+AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], double x,
+	double y, double z, double a, double b, double c, double u,
+	double v, double w, double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	double res[33];
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double sc2 = axisrot__scale(t0, t1, t2);
+	const double t3 = t0 * sc2;
+	const double t4 = t1 * sc2;
+	const double t5 = t2 * sc2;
+	const axisrot__dd t6 = axisrot__dd_mul_dd(t3, t3);
+	const axisrot__dd t7 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t8 = axisrot__dd_mul_dd(t5, t5);
+	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
+	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const double sp = axisrot__scale_up(fmax(fabs(x), fabs(a)), fmax(fabs(y), fabs(b)), fmax(fabs(z), fabs(c)));
+	const double t10 = x * sp;
+	const double t11 = y * sp;
+	const double t12 = z * sp;
+	const axisrot__dd X = axisrot__dd_sub_dd(t10, (a * sp));
+	const axisrot__dd Y = axisrot__dd_sub_dd(t11, (b * sp));
+	const axisrot__dd Z = axisrot__dd_sub_dd(t12, (c * sp));
+	const double t13 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t13);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t14 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t14);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t14);
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t15 = axisrot__dd_mul_qd(Y, t4);
+	const axisrot__dd t16 = axisrot__dd_mul_qd(Z, t5);
+	const axisrot__dd t17 = axisrot__dd_add_qq(t15, t16);
+	const axisrot__dd t18 = axisrot__dd_add_qq(t7, t8);
+	const axisrot__dd t19 = axisrot__dd_mul_qq(X, t18);
+	const axisrot__dd t20 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(t17, t3), t19);
+	const axisrot__dd t21 = axisrot__dd_mul_qd(Z, t4);
+	const axisrot__dd t22 = axisrot__dd_mul_qd(Y, t5);
+	const axisrot__dd t23 = axisrot__dd_sub_qq(t21, t22);
+	const axisrot__dd t24 = axisrot__dd_mul_qd(Y, t3);
+	const axisrot__dd t25 = axisrot__dd_mul_qd(X, t4);
+	const axisrot__dd t26 = axisrot__dd_sub_qq(t25, t24);
+	const axisrot__dd t27 = axisrot__dd_add_qq(axisrot__dd_mul_qd(t26, t3), axisrot__dd_mul_qd(t23, t5));
+	const axisrot__dd t28 = axisrot__dd_mul_qd(Z, t3);
+	const axisrot__dd t29 = axisrot__dd_mul_qd(X, t5);
+	const axisrot__dd t30 = axisrot__dd_sub_qq(t29, t28);
+	const axisrot__dd t31 = axisrot__dd_sub_qq(t22, t21);
+	const axisrot__dd t32 = axisrot__dd_add_qq(axisrot__dd_mul_qd(t30, t3), axisrot__dd_mul_qd(t31, t4));
+	const axisrot__dd t33 = axisrot__dd_sub_qq(t24, t25);
+	const axisrot__dd t34 = axisrot__dd_div_dq(1.0, l);
+	const axisrot__dd t35 = axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(L, t34));
+	const axisrot__dd t36 = axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, t18)));
+	const axisrot__dd t37 = axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, axisrot__dd_mul_dd(t3, t4))));
+	const axisrot__dd t38 = axisrot__dd_mul_qq(t34, axisrot__dd_mul_qd(S, t5));
+	const axisrot__dd t39 = axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, axisrot__dd_mul_dd(t3, t5))));
+	const axisrot__dd t40 = axisrot__dd_mul_qq(t34, axisrot__dd_mul_qd(S, t4));
+	const axisrot__dd t41 = axisrot__dd_add_qq(t39, t40);
+	const axisrot__dd t42 = axisrot__dd_mul_qd(X, (t3 * 2.0));
+	const axisrot__dd t43 = axisrot__dd_add_qq(t15, t42);
+	const double t44 = t5 * 2.0;
+	const axisrot__dd t45 = axisrot__dd_mul_qq(t8, Z);
+	const axisrot__dd t46 = axisrot__dd_mul_qd(Z, t44);
+	const axisrot__dd t47 = axisrot__dd_add_qq(t6, t8);
+	const axisrot__dd t48 = axisrot__dd_sub_qq(axisrot__dd_mul_qq(Y, t47), axisrot__dd_mul_qd(axisrot__dd_add_qq(t43, t46), t4));
+	const axisrot__dd t49 = axisrot__dd_mul_qd(Y, (t4 * 2.0));
+	const axisrot__dd t50 = axisrot__dd_sub_qq(axisrot__dd_mul_qq(t9, Z), axisrot__dd_mul_qd(axisrot__dd_add_qq(t16, axisrot__dd_add_qq(t42, t49)), t5));
+	const axisrot__dd t51 = axisrot__dd_add_qq(t37, t38);
+	const axisrot__dd t52 = axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, t47)));
+	const axisrot__dd t53 = axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, axisrot__dd_mul_dd(t4, t5))));
+	const axisrot__dd t54 = axisrot__dd_mul_qq(t34, axisrot__dd_mul_qd(S, t3));
+	const axisrot__dd t55 = axisrot__dd_mul_qd(X, t3);
+	const axisrot__dd t56 = axisrot__dd_add_qq(t49, t55);
+	const axisrot__dd t57 = axisrot__dd_sub_qq(t19, axisrot__dd_mul_qd(axisrot__dd_add_qq(t46, t56), t3));
+	const axisrot__dd t58 = axisrot__dd_add_qq(t16, t55);
+	const axisrot__dd t59 = axisrot__dd_sub_qq(t28, t29);
+	const axisrot__dd t60 = axisrot__dd_add_qq(t53, t54);
+	const axisrot__dd t61 = axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t9, K)));
+	const axisrot__dd t62 = axisrot__dd_add_qq(t15, t55);
+	const axisrot__dd t63 = axisrot__dd_mul_qq(t8, Y);
+	res[0] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, t20), axisrot__dd_mul_qq(St, t23)), t10), sp));
+	res[1] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, t27), axisrot__dd_mul_qq(St, t30)), t11), sp));
+	res[2] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, t32), axisrot__dd_mul_qq(St, t33)), t12), sp));
+	res[3] = axisrot__dd_round(axisrot__dd_sub_qq(t35, t36));
+	res[4] = axisrot__dd_round(axisrot__dd_sub_qq(t37, t38));
+	res[5] = axisrot__dd_round(t41);
+	res[6] = axisrot__dd_round(t36);
+	res[7] = axisrot__dd_round(axisrot__dd_sub_qq(t38, t37));
+	res[8] = axisrot__dd_round(axisrot__dd_neg(t41));
+	res[9] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t16, t43), t4), axisrot__dd_mul_qq(Y, axisrot__dd_sub_qq(t8, t6))), t4), axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(X, t44), t28), t3), t45), t5))))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(S, axisrot__dd_mul_qd(t31, t3))))), sc), sc2)), sp));
+	res[10] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, axisrot__dd_mul_qd(t48, t3)))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(S, axisrot__dd_add_qq(axisrot__dd_mul_qd(t17, t5), axisrot__dd_mul_qq(t6, Z)))))), sc), sc2)), sp));
+	res[11] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, axisrot__dd_mul_qd(t50, t3)))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(S, axisrot__dd_add_qq(axisrot__dd_mul_qd(t17, t4), axisrot__dd_mul_qq(t6, Y)))))), sc), sc2)), sp));
+	res[12] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(t23, t34), axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, t31))), axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(S, t20)))), sp));
+	res[13] = axisrot__dd_round(t51);
+	res[14] = axisrot__dd_round(axisrot__dd_sub_qq(t35, t52));
+	res[15] = axisrot__dd_round(axisrot__dd_sub_qq(t53, t54));
+	res[16] = axisrot__dd_round(axisrot__dd_neg(t51));
+	res[17] = axisrot__dd_round(t52);
+	res[18] = axisrot__dd_round(axisrot__dd_sub_qq(t54, t53));
+	res[19] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, axisrot__dd_mul_qd(t57, t4)))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(S, axisrot__dd_add_qq(axisrot__dd_mul_qd(t58, t5), axisrot__dd_mul_qq(t7, Z)))))), sc), sc2)), sp));
+	res[20] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t16, t56), t3), axisrot__dd_mul_qq(X, axisrot__dd_sub_qq(t8, t7))), t3), axisrot__dd_mul_qd(axisrot__dd_add_qq(t45, axisrot__dd_mul_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(Y, t44), t21), t4)), t5))))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(S, axisrot__dd_mul_qd(t59, t4))))), sc), sc2)), sp));
+	res[21] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, axisrot__dd_mul_qd(t50, t4)))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(S, axisrot__dd_add_qq(axisrot__dd_mul_qd(t58, t3), axisrot__dd_mul_qq(t7, X)))))), sc), sc2)), sp));
+	res[22] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(t30, t34), axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, t59))), axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(S, t27)))), sp));
+	res[23] = axisrot__dd_round(axisrot__dd_sub_qq(t39, t40));
+	res[24] = axisrot__dd_round(t60);
+	res[25] = axisrot__dd_round(axisrot__dd_sub_qq(t35, t61));
+	res[26] = axisrot__dd_round(axisrot__dd_sub_qq(t40, t39));
+	res[27] = axisrot__dd_round(axisrot__dd_neg(t60));
+	res[28] = axisrot__dd_round(t61);
+	res[29] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, axisrot__dd_mul_qd(t57, t5)))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(S, axisrot__dd_add_qq(axisrot__dd_mul_qd(t62, t4), t63))))), sc), sc2)), sp));
+	res[30] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, axisrot__dd_mul_qd(t48, t5)))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(S, axisrot__dd_add_qq(axisrot__dd_mul_qd(t62, t3), axisrot__dd_mul_qq(t8, X)))))), sc), sc2)), sp));
+	res[31] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t46, t62), t3), axisrot__dd_mul_qq(X, axisrot__dd_sub_qq(t7, t8))), t3), axisrot__dd_mul_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t15, t46), t4), t63), t4))))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(S, axisrot__dd_mul_qd(t26, t5))))), sc), sc2)), sp));
+	res[32] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(t33, t34), axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K, t26))), axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(S, t32)))), sp));
+	if (!axisrot__finite(res, 33))
+		return AXISROT_ERANGE;
+	for (int i = 0; i < 3; i++)
+		p[i] = res[i];
+	for (int i = 0; i < 30; i++)
+		(&J[0][0])[i] = res[3 + i];
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_line_point_jacobian -- fast style.
+   p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   q = (x, y, z, a, b, c, u, v, w, theta).
+   Article section 6; derivation: docs/derivation.md#line-point-jacobian */
+int axisrot_fast_line_point_jacobian(double p[3], double J[3][10],
+	double x, double y, double z, double a, double b, double c,
+	double u, double v, double w, double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	double res[33];
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t0 * t0;
+	const double t4 = t1 * t1;
+	const double t5 = t2 * t2;
+	const double t6 = t3 + t4;
+	const double L = t5 + t6;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double X = x - a;
+	const double Y = y - b;
+	const double Z = z - c;
+	const double t7 = theta * 0.5;
+	const double sh = sin(t7);
+	const double ch = cos(t7);
+	const double t8 = sh * 2.0;
+	const double S = ch * t8;
+	const double K = sh * t8;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t9 = t1 * Y;
+	const double t10 = t2 * Z;
+	const double t11 = t9 + t10;
+	const double t12 = t4 + t5;
+	const double t13 = X * t12;
+	const double t14 = t0 * t11 - t13;
+	const double t15 = t1 * Z;
+	const double t16 = t2 * Y;
+	const double t17 = t15 - t16;
+	const double t18 = t0 * Y;
+	const double t19 = t1 * X;
+	const double t20 = t19 - t18;
+	const double t21 = t0 * t20 + t2 * t17;
+	const double t22 = t0 * Z;
+	const double t23 = t2 * X;
+	const double t24 = t23 - t22;
+	const double t25 = t16 - t15;
+	const double t26 = t0 * t24 + t1 * t25;
+	const double t27 = t18 - t19;
+	const double t28 = il * (L * il);
+	const double t29 = il * (il * (K * t12));
+	const double t30 = il * (il * (K * (t0 * t1)));
+	const double t31 = il * (t2 * S);
+	const double t32 = il * (il * (K * (t0 * t2)));
+	const double t33 = il * (t1 * S);
+	const double t34 = t32 + t33;
+	const double t35 = X * (t0 * 2.0);
+	const double t36 = t9 + t35;
+	const double t37 = t2 * 2.0;
+	const double t38 = t5 * Z;
+	const double t39 = Z * t37;
+	const double t40 = t3 + t5;
+	const double t41 = Y * t40 - t1 * (t36 + t39);
+	const double t42 = Y * (t1 * 2.0);
+	const double t43 = t6 * Z - t2 * (t10 + (t35 + t42));
+	const double t44 = t30 + t31;
+	const double t45 = il * (il * (K * t40));
+	const double t46 = il * (il * (K * (t1 * t2)));
+	const double t47 = il * (t0 * S);
+	const double t48 = t0 * X;
+	const double t49 = t42 + t48;
+	const double t50 = t13 - t0 * (t39 + t49);
+	const double t51 = t10 + t48;
+	const double t52 = t22 - t23;
+	const double t53 = t46 + t47;
+	const double t54 = il * (il * (t6 * K));
+	const double t55 = t9 + t48;
+	const double t56 = t5 * Y;
+	res[0] = x + (Kt * t14 + St * t17);
+	res[1] = y + (Kt * t21 + St * t24);
+	res[2] = z + (Kt * t26 + St * t27);
+	res[3] = t28 - t29;
+	res[4] = t30 - t31;
+	res[5] = t34;
+	res[6] = t29;
+	res[7] = t31 - t30;
+	res[8] = -t34;
+	res[9] = sc * (il * (il * (il * (il * (K * (t1 * (t1 * (t10 + t36) + Y * (t5 - t3)) + t2 * (t0 * (X * t37 - t22) + t38))))))) + sc * (il * (il * (il * (S * (t0 * t25)))));
+	res[10] = sc * (il * (il * (il * (il * (K * (t0 * t41)))))) + sc * (il * (il * (il * (S * (t2 * t11 + t3 * Z)))));
+	res[11] = sc * (il * (il * (il * (il * (K * (t0 * t43)))))) - sc * (il * (il * (il * (S * (t1 * t11 + t3 * Y)))));
+	res[12] = il * t17 + il * (K * t25) + il * (il * (S * t14));
+	res[13] = t44;
+	res[14] = t28 - t45;
+	res[15] = t46 - t47;
+	res[16] = -t44;
+	res[17] = t45;
+	res[18] = t47 - t46;
+	res[19] = sc * (il * (il * (il * (il * (K * (t1 * t50)))))) - sc * (il * (il * (il * (S * (t2 * t51 + t4 * Z)))));
+	res[20] = sc * (il * (il * (il * (il * (K * (t0 * (t0 * (t10 + t49) + X * (t5 - t4)) + t2 * (t38 + t1 * (Y * t37 - t15)))))))) + sc * (il * (il * (il * (S * (t1 * t52)))));
+	res[21] = sc * (il * (il * (il * (il * (K * (t1 * t43)))))) + sc * (il * (il * (il * (S * (t0 * t51 + t4 * X)))));
+	res[22] = il * t24 + il * (K * t52) + il * (il * (S * t21));
+	res[23] = t32 - t33;
+	res[24] = t53;
+	res[25] = t28 - t54;
+	res[26] = t33 - t32;
+	res[27] = -t53;
+	res[28] = t54;
+	res[29] = sc * (il * (il * (il * (il * (K * (t2 * t50)))))) + sc * (il * (il * (il * (S * (t1 * t55 + t56)))));
+	res[30] = sc * (il * (il * (il * (il * (K * (t2 * t41)))))) - sc * (il * (il * (il * (S * (t0 * t55 + t5 * X)))));
+	res[31] = sc * (il * (il * (il * (il * (K * (t0 * (t0 * (t39 + t55) + X * (t4 - t5)) + t1 * (t1 * (t9 + t39) - t56))))))) + sc * (il * (il * (il * (S * (t2 * t20)))));
+	res[32] = il * t27 + il * (K * t20) + il * (il * (S * t26));
+	if (!axisrot__finite(res, 33))
+		return AXISROT_ERANGE;
+	for (int i = 0; i < 3; i++)
+		p[i] = res[i];
+	for (int i = 0; i < 30; i++)
+		(&J[0][0])[i] = res[3 + i];
+	return AXISROT_OK;
+}
+
+/* axisrot_axis_point_jacobian -- accurate style.
+   p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   q = (x, y, z, u, v, w, theta).
+   Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
+AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], double x,
+	double y, double z, double u, double v, double w, double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	double res[24];
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double sc2 = axisrot__scale(t0, t1, t2);
+	const double t3 = t0 * sc2;
+	const double t4 = t1 * sc2;
+	const double t5 = t2 * sc2;
+	const axisrot__dd t6 = axisrot__dd_mul_dd(t3, t3);
+	const axisrot__dd t7 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t8 = axisrot__dd_mul_dd(t5, t5);
+	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
+	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const double sp = axisrot__scale_up(x, y, z);
+	const double t10 = x * sp;
+	const double t11 = y * sp;
+	const double t12 = z * sp;
+	const double t13 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t13);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t14 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t14);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t14);
+	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
+	const axisrot__dd St = axisrot__dd_div_qq(S, l);
+	const axisrot__dd t15 = axisrot__dd_add_qq(t7, t8);
+	const axisrot__dd t16 = axisrot__dd_mul_dd(t4, t11);
+	const axisrot__dd t17 = axisrot__dd_mul_dd(t5, t12);
+	const axisrot__dd t18 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t16, t17), t3), axisrot__dd_mul_qd(t15, t10));
+	const axisrot__dd t19 = axisrot__dd_mul_dd(t5, t11);
+	const axisrot__dd t20 = axisrot__dd_mul_dd(t4, t12);
+	const axisrot__dd t21 = axisrot__dd_sub_qq(t20, t19);
+	const axisrot__dd t22 = axisrot__dd_add_qq(t6, t8);
+	const axisrot__dd t23 = axisrot__dd_mul_dd(t3, t10);
+	const axisrot__dd t24 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t17, t23), t4), axisrot__dd_mul_qd(t22, t11));
+	const axisrot__dd t25 = axisrot__dd_mul_dd(t5, t10);
+	const axisrot__dd t26 = axisrot__dd_mul_dd(t3, t12);
+	const axisrot__dd t27 = axisrot__dd_sub_qq(t25, t26);
+	const axisrot__dd t28 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t16, t23), t5), axisrot__dd_mul_qd(t9, t12));
+	const axisrot__dd t29 = axisrot__dd_mul_dd(t4, t10);
+	const axisrot__dd t30 = axisrot__dd_mul_dd(t3, t11);
+	const axisrot__dd t31 = axisrot__dd_sub_qq(t30, t29);
+	const axisrot__dd t32 = axisrot__dd_div_dq(1.0, l);
+	const axisrot__dd t33 = axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(L, t32));
+	const axisrot__dd t34 = axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, axisrot__dd_mul_dd(t3, t4))));
+	const axisrot__dd t35 = axisrot__dd_mul_qq(t32, axisrot__dd_mul_qd(S, t5));
+	const axisrot__dd t36 = axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, axisrot__dd_mul_dd(t3, t5))));
+	const axisrot__dd t37 = axisrot__dd_mul_qq(t32, axisrot__dd_mul_qd(S, t4));
+	const axisrot__dd t38 = axisrot__dd_add_qq(t8, axisrot__dd_sub_qq(t7, t6));
+	const axisrot__dd t39 = axisrot__dd_mul_dd(t3, (t10 * 2.0));
+	const axisrot__dd t40 = axisrot__dd_sub_qq(t19, t20);
+	const axisrot__dd t41 = axisrot__dd_add_qq(t8, axisrot__dd_sub_qq(t6, t7));
+	const double t42 = t12 * 2.0;
+	const axisrot__dd t43 = axisrot__dd_mul_dd(t5, t42);
+	const axisrot__dd t44 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(t41, t11), axisrot__dd_mul_qd(axisrot__dd_add_qq(t39, t43), t4));
+	const axisrot__dd t45 = axisrot__dd_sub_qq(t9, t8);
+	const axisrot__dd t46 = axisrot__dd_mul_dd(t4, (t11 * 2.0));
+	const axisrot__dd t47 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(t45, t12), axisrot__dd_mul_qd(axisrot__dd_add_qq(t39, t46), t5));
+	const axisrot__dd t48 = axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, axisrot__dd_mul_dd(t4, t5))));
+	const axisrot__dd t49 = axisrot__dd_mul_qq(t32, axisrot__dd_mul_qd(S, t3));
+	const axisrot__dd t50 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(t38, t10), axisrot__dd_mul_qd(axisrot__dd_add_qq(t43, t46), t3));
+	const axisrot__dd t51 = axisrot__dd_sub_qq(t26, t25);
+	const axisrot__dd t52 = axisrot__dd_sub_qq(t29, t30);
+	res[0] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, t18), axisrot__dd_mul_qq(St, t21)), t10), sp));
+	res[1] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, t24), axisrot__dd_mul_qq(St, t27)), t11), sp));
+	res[2] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_mul_qq(Kt, t28), axisrot__dd_mul_qq(St, t31)), t12), sp));
+	res[3] = axisrot__dd_round(axisrot__dd_sub_qq(t33, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, t15)))));
+	res[4] = axisrot__dd_round(axisrot__dd_sub_qq(t34, t35));
+	res[5] = axisrot__dd_round(axisrot__dd_add_qq(t36, t37));
+	res[6] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(t38, t11), axisrot__dd_mul_qd(axisrot__dd_add_qq(t17, t39), t4)), t4), axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t8, t6), t12), axisrot__dd_mul_qd(t39, t5)), t5))))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S, axisrot__dd_mul_qd(t40, t3))))), sc), sc2)), sp));
+	res[7] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, axisrot__dd_mul_qd(t44, t3)))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S, axisrot__dd_add_qq(axisrot__dd_mul_qd(t22, t12), axisrot__dd_mul_qd(t16, t5)))))), sc), sc2)), sp));
+	res[8] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, axisrot__dd_mul_qd(t47, t3)))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S, axisrot__dd_add_qq(axisrot__dd_mul_qd(t9, t11), axisrot__dd_mul_qd(t20, t5)))))), sc), sc2)), sp));
+	res[9] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(t21, t32), axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, t40))), axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S, t18)))), sp));
+	res[10] = axisrot__dd_round(axisrot__dd_add_qq(t34, t35));
+	res[11] = axisrot__dd_round(axisrot__dd_sub_qq(t33, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, t22)))));
+	res[12] = axisrot__dd_round(axisrot__dd_sub_qq(t48, t49));
+	res[13] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, axisrot__dd_mul_qd(t50, t4)))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S, axisrot__dd_add_qq(axisrot__dd_mul_qd(t15, t12), axisrot__dd_mul_qd(t23, t5)))))), sc), sc2)), sp));
+	res[14] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(t41, t10), axisrot__dd_mul_qd(axisrot__dd_add_qq(t17, t46), t3)), t3), axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t8, t7), t12), axisrot__dd_mul_qd(t46, t5)), t5))))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S, axisrot__dd_mul_qd(t51, t4))))), sc), sc2)), sp));
+	res[15] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, axisrot__dd_mul_qd(t47, t4)))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S, axisrot__dd_add_qq(axisrot__dd_mul_qd(t9, t10), axisrot__dd_mul_qd(t26, t5)))))), sc), sc2)), sp));
+	res[16] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(t27, t32), axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, t51))), axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S, t24)))), sp));
+	res[17] = axisrot__dd_round(axisrot__dd_sub_qq(t36, t37));
+	res[18] = axisrot__dd_round(axisrot__dd_add_qq(t48, t49));
+	res[19] = axisrot__dd_round(axisrot__dd_sub_qq(t33, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t9, K)))));
+	res[20] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, axisrot__dd_mul_qd(t50, t5)))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S, axisrot__dd_add_qq(axisrot__dd_mul_qd(t15, t11), axisrot__dd_mul_qd(t23, t4)))))), sc), sc2)), sp));
+	res[21] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, axisrot__dd_mul_qd(t44, t5)))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S, axisrot__dd_add_qq(axisrot__dd_mul_qd(t22, t10), axisrot__dd_mul_qd(t30, t4)))))), sc), sc2)), sp));
+	res[22] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(t45, t10), axisrot__dd_mul_qd(axisrot__dd_add_qq(t16, t43), t3)), t3), axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t7, t8), t11), axisrot__dd_mul_qd(axisrot__dd_mul_dd(t4, t42), t5)), t4))))))), sc), sc2), axisrot__dd_mul_qd(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S, axisrot__dd_mul_qd(t52, t5))))), sc), sc2)), sp));
+	res[23] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(t31, t32), axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(K, t52))), axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S, t28)))), sp));
+	if (!axisrot__finite(res, 24))
+		return AXISROT_ERANGE;
+	for (int i = 0; i < 3; i++)
+		p[i] = res[i];
+	for (int i = 0; i < 21; i++)
+		(&J[0][0])[i] = res[3 + i];
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_axis_point_jacobian -- fast style.
+   p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   q = (x, y, z, u, v, w, theta).
+   Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
+int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7],
+	double x, double y, double z, double u, double v, double w,
+	double theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	double res[24];
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t0 * t0;
+	const double t4 = t1 * t1;
+	const double t5 = t2 * t2;
+	const double t6 = t3 + t4;
+	const double L = t5 + t6;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t7 = theta * 0.5;
+	const double sh = sin(t7);
+	const double ch = cos(t7);
+	const double t8 = sh * 2.0;
+	const double S = ch * t8;
+	const double K = sh * t8;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t9 = t4 + t5;
+	const double t10 = y * t1;
+	const double t11 = z * t2;
+	const double t12 = t0 * (t10 + t11) - x * t9;
+	const double t13 = y * t2;
+	const double t14 = z * t1;
+	const double t15 = t14 - t13;
+	const double t16 = t3 + t5;
+	const double t17 = x * t0;
+	const double t18 = t1 * (t11 + t17) - y * t16;
+	const double t19 = x * t2;
+	const double t20 = z * t0;
+	const double t21 = t19 - t20;
+	const double t22 = t2 * (t10 + t17) - z * t6;
+	const double t23 = x * t1;
+	const double t24 = y * t0;
+	const double t25 = t24 - t23;
+	const double t26 = il * (L * il);
+	const double t27 = il * (il * (K * (t0 * t1)));
+	const double t28 = il * (t2 * S);
+	const double t29 = il * (il * (K * (t0 * t2)));
+	const double t30 = il * (t1 * S);
+	const double t31 = t5 + (t4 - t3);
+	const double t32 = t0 * (x * 2.0);
+	const double t33 = t13 - t14;
+	const double t34 = t5 + (t3 - t4);
+	const double t35 = z * 2.0;
+	const double t36 = t2 * t35;
+	const double t37 = y * t34 - t1 * (t32 + t36);
+	const double t38 = t6 - t5;
+	const double t39 = t1 * (y * 2.0);
+	const double t40 = z * t38 - t2 * (t32 + t39);
+	const double t41 = il * (il * (K * (t1 * t2)));
+	const double t42 = il * (t0 * S);
+	const double t43 = x * t31 - t0 * (t36 + t39);
+	const double t44 = t20 - t19;
+	const double t45 = t23 - t24;
+	res[0] = x + (Kt * t12 + St * t15);
+	res[1] = y + (Kt * t18 + St * t21);
+	res[2] = z + (Kt * t22 + St * t25);
+	res[3] = t26 - il * (il * (K * t9));
+	res[4] = t27 - t28;
+	res[5] = t29 + t30;
+	res[6] = sc * (il * (il * (il * (il * (K * (t1 * (y * t31 + t1 * (t11 + t32)) + t2 * (z * (t5 - t3) + t2 * t32))))))) + sc * (il * (il * (il * (S * (t0 * t33)))));
+	res[7] = sc * (il * (il * (il * (il * (K * (t0 * t37)))))) + sc * (il * (il * (il * (S * (z * t16 + t2 * t10)))));
+	res[8] = sc * (il * (il * (il * (il * (K * (t0 * t40)))))) - sc * (il * (il * (il * (S * (y * t6 + t2 * t14)))));
+	res[9] = il * t15 + il * (K * t33) + il * (il * (S * t12));
+	res[10] = t27 + t28;
+	res[11] = t26 - il * (il * (K * t16));
+	res[12] = t41 - t42;
+	res[13] = sc * (il * (il * (il * (il * (K * (t1 * t43)))))) - sc * (il * (il * (il * (S * (z * t9 + t2 * t17)))));
+	res[14] = sc * (il * (il * (il * (il * (K * (t0 * (x * t34 + t0 * (t11 + t39)) + t2 * (z * (t5 - t4) + t2 * t39))))))) + sc * (il * (il * (il * (S * (t1 * t44)))));
+	res[15] = sc * (il * (il * (il * (il * (K * (t1 * t40)))))) + sc * (il * (il * (il * (S * (x * t6 + t2 * t20)))));
+	res[16] = il * t21 + il * (K * t44) + il * (il * (S * t18));
+	res[17] = t29 - t30;
+	res[18] = t41 + t42;
+	res[19] = t26 - il * (il * (t6 * K));
+	res[20] = sc * (il * (il * (il * (il * (K * (t2 * t43)))))) + sc * (il * (il * (il * (S * (y * t9 + t1 * t17)))));
+	res[21] = sc * (il * (il * (il * (il * (K * (t2 * t37)))))) - sc * (il * (il * (il * (S * (x * t16 + t1 * t24)))));
+	res[22] = sc * (il * (il * (il * (il * (K * (t0 * (x * t38 + t0 * (t10 + t36)) + t1 * (y * (t4 - t5) + t2 * (t1 * t35)))))))) + sc * (il * (il * (il * (S * (t2 * t45)))));
+	res[23] = il * t25 + il * (K * t45) + il * (il * (S * t22));
+	if (!axisrot__finite(res, 24))
+		return AXISROT_ERANGE;
+	for (int i = 0; i < 3; i++)
+		p[i] = res[i];
+	for (int i = 0; i < 21; i++)
+		(&J[0][0])[i] = res[3 + i];
+	return AXISROT_OK;
+}
+
+/* axisrot_line_matrix_dtheta -- accurate style.
+   dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
+   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta */
+AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double b,
+	double c, double u, double v, double w, double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	double res[4][4];
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double sc2 = axisrot__scale(t0, t1, t2);
+	const double t3 = t0 * sc2;
+	const double t4 = t1 * sc2;
+	const double t5 = t2 * sc2;
+	const axisrot__dd t6 = axisrot__dd_mul_dd(t3, t3);
+	const axisrot__dd t7 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t8 = axisrot__dd_mul_dd(t5, t5);
+	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
+	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
+	const axisrot__dd l = axisrot__dd_sqrt_q(L);
+	const double sp = axisrot__scale_up(a, b, c);
+	const double t10 = a * sp;
+	const double t11 = b * sp;
+	const double t12 = c * sp;
+	const double t13 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t13);
+	const axisrot__dd sh = trig.s;
+	const axisrot__dd ch = trig.c;
+	const axisrot__dd t14 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t14);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t14);
+	const axisrot__dd t15 = axisrot__dd_div_dq(1.0, l);
+	const axisrot__dd t16 = axisrot__dd_add_qq(t7, t8);
+	const axisrot__dd t17 = axisrot__dd_mul_qd(t15, t5);
+	const axisrot__dd t18 = axisrot__dd_mul_qq(t15, axisrot__dd_mul_qd(K, t5));
+	const axisrot__dd t19 = axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(S, axisrot__dd_mul_dd(t3, t4))));
+	const axisrot__dd t20 = axisrot__dd_mul_qd(t15, t4);
+	const axisrot__dd t21 = axisrot__dd_mul_qq(t15, axisrot__dd_mul_qd(K, t4));
+	const axisrot__dd t22 = axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(S, axisrot__dd_mul_dd(t3, t5))));
+	const axisrot__dd t23 = axisrot__dd_mul_dd(t5, t11);
+	const axisrot__dd t24 = axisrot__dd_mul_dd(t4, t12);
+	const axisrot__dd t25 = axisrot__dd_mul_dd(t4, t11);
+	const axisrot__dd t26 = axisrot__dd_mul_dd(t5, t12);
+	const axisrot__dd t27 = axisrot__dd_add_qq(t6, t8);
+	const axisrot__dd t28 = axisrot__dd_mul_qd(t15, t3);
+	const axisrot__dd t29 = axisrot__dd_mul_qq(t15, axisrot__dd_mul_qd(K, t3));
+	const axisrot__dd t30 = axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(S, axisrot__dd_mul_dd(t4, t5))));
+	const axisrot__dd t31 = axisrot__dd_mul_dd(t5, t10);
+	const axisrot__dd t32 = axisrot__dd_mul_dd(t3, t12);
+	const axisrot__dd t33 = axisrot__dd_mul_dd(t3, t10);
+	const axisrot__dd t34 = axisrot__dd_mul_dd(t4, t10);
+	const axisrot__dd t35 = axisrot__dd_mul_dd(t3, t11);
+	res[0][0] = axisrot__dd_round(axisrot__dd_neg(axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(S, t16)))));
+	res[0][1] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_sub_qq(t18, t17), t19));
+	res[0][2] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_sub_qq(t20, t21), t22));
+	res[0][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(t15, axisrot__dd_sub_qq(t23, t24)), axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(t24, t23)))), axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t16, t10), axisrot__dd_mul_qd(axisrot__dd_add_qq(t25, t26), t3)))))), sp));
+	res[1][0] = axisrot__dd_round(axisrot__dd_add_qq(t19, axisrot__dd_sub_qq(t17, t18)));
+	res[1][1] = axisrot__dd_round(axisrot__dd_neg(axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(S, t27)))));
+	res[1][2] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_sub_qq(t29, t28), t30));
+	res[1][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(t15, axisrot__dd_sub_qq(t32, t31)), axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(t31, t32)))), axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t27, t11), axisrot__dd_mul_qd(axisrot__dd_add_qq(t26, t33), t4)))))), sp));
+	res[2][0] = axisrot__dd_round(axisrot__dd_add_qq(t22, axisrot__dd_sub_qq(t21, t20)));
+	res[2][1] = axisrot__dd_round(axisrot__dd_add_qq(t30, axisrot__dd_sub_qq(t28, t29)));
+	res[2][2] = axisrot__dd_round(axisrot__dd_neg(axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(t9, S)))));
+	res[2][3] = axisrot__dd_round(axisrot__dd_div2_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(t15, axisrot__dd_sub_qq(t34, t35)), axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(K, axisrot__dd_sub_qq(t35, t34)))), axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(t15, axisrot__dd_mul_qq(S, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t9, t12), axisrot__dd_mul_qd(axisrot__dd_add_qq(t25, t33), t5)))))), sp));
+	res[3][0] = 0.0;
+	res[3][1] = 0.0;
+	res[3][2] = 0.0;
+	res[3][3] = 0.0;
+	if (!axisrot__finite(&res[0][0], 16))
+		return AXISROT_ERANGE;
+	for (int i = 0; i < 16; i++)
+		(&m[0][0])[i] = (&res[0][0])[i];
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_line_matrix_dtheta -- fast style.
+   dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
+   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta */
+int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, double b,
+	double c, double u, double v, double w, double theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	double res[4][4];
+	const double sc = axisrot__scale(u, v, w);
+	const double t0 = u * sc;
+	const double t1 = v * sc;
+	const double t2 = w * sc;
+	const double t3 = t0 * t0;
+	const double t4 = t1 * t1;
+	const double t5 = t2 * t2;
+	const double t6 = t3 + t4;
+	const double L = t5 + t6;
+	const double l = sqrt(L);
+	const double il = 1.0 / l;
+	const double t7 = theta * 0.5;
+	const double sh = sin(t7);
+	const double ch = cos(t7);
+	const double t8 = sh * 2.0;
+	const double S = ch * t8;
+	const double K = sh * t8;
+	const double t9 = t4 + t5;
+	const double t10 = t2 * il;
+	const double t11 = il * (t2 * K);
+	const double t12 = il * (il * (S * (t0 * t1)));
+	const double t13 = t1 * il;
+	const double t14 = il * (t1 * K);
+	const double t15 = il * (il * (S * (t0 * t2)));
+	const double t16 = b * t2;
+	const double t17 = c * t1;
+	const double t18 = b * t1;
+	const double t19 = c * t2;
+	const double t20 = t3 + t5;
+	const double t21 = t0 * il;
+	const double t22 = il * (t0 * K);
+	const double t23 = il * (il * (S * (t1 * t2)));
+	const double t24 = a * t2;
+	const double t25 = c * t0;
+	const double t26 = a * t0;
+	const double t27 = a * t1;
+	const double t28 = b * t0;
+	res[0][0] = -(il * (il * (S * t9)));
+	res[0][1] = t11 - t10 + t12;
+	res[0][2] = t13 - t14 + t15;
+	res[0][3] = il * (t16 - t17) + il * (K * (t17 - t16)) + il * (il * (S * (a * t9 - t0 * (t18 + t19))));
+	res[1][0] = t12 + (t10 - t11);
+	res[1][1] = -(il * (il * (S * t20)));
+	res[1][2] = t22 - t21 + t23;
+	res[1][3] = il * (t25 - t24) + il * (K * (t24 - t25)) + il * (il * (S * (b * t20 - t1 * (t19 + t26))));
+	res[2][0] = t15 + (t14 - t13);
+	res[2][1] = t23 + (t21 - t22);
+	res[2][2] = -(il * (il * (t6 * S)));
+	res[2][3] = il * (t27 - t28) + il * (K * (t28 - t27)) + il * (il * (S * (c * t6 - t2 * (t18 + t26))));
+	res[3][0] = 0.0;
+	res[3][1] = 0.0;
+	res[3][2] = 0.0;
+	res[3][3] = 0.0;
+	if (!axisrot__finite(&res[0][0], 16))
+		return AXISROT_ERANGE;
+	for (int i = 0; i < 16; i++)
+		(&m[0][0])[i] = (&res[0][0])[i];
+	return AXISROT_OK;
+}
+
 /* axisrot_t_p1 -- the article's entries.
    T_P1, the translation of P1 = (a,b,c) to the origin.
    Article section 2; derivation: docs/derivation.md#t-p1 */

@@ -2895,6 +2895,578 @@ void axisrot_fast_zyx_degf(float m[4][4], float alpha, float beta,
 	m[3][3] = (float)1.0;
 }
 
+/* axisrot_line_point_jacobianf -- accurate style.
+   p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   q = (x, y, z, a, b, c, u, v, w, theta).
+   Article section 6; derivation: docs/derivation.md#line-point-jacobian */
+int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
+	float y, float z, float a, float b, float c, float u, float v,
+	float w, float theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	float res[33];
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double X = (double)x - (double)a;
+	const double Y = (double)y - (double)b;
+	const double Z = (double)z - (double)c;
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t6 = (double)v * Y;
+	const double t7 = (double)w * Z;
+	const double t8 = t6 + t7;
+	const double t9 = t1 + t2;
+	const double t10 = X * t9;
+	const double t11 = (double)u * t8 - t10;
+	const double t12 = (double)v * Z;
+	const double t13 = (double)w * Y;
+	const double t14 = t12 - t13;
+	const double t15 = (double)u * Y;
+	const double t16 = (double)v * X;
+	const double t17 = t16 - t15;
+	const double t18 = (double)u * t17 + (double)w * t14;
+	const double t19 = (double)u * Z;
+	const double t20 = (double)w * X;
+	const double t21 = t20 - t19;
+	const double t22 = t13 - t12;
+	const double t23 = (double)u * t21 + (double)v * t22;
+	const double t24 = t15 - t16;
+	const double t25 = 1.0 / l;
+	const double t26 = t25 * (L * t25);
+	const double t27 = t25 * (t25 * (K * t9));
+	const double t28 = t25 * (t25 * (K * ((double)u * (double)v)));
+	const double t29 = t25 * ((double)w * S);
+	const double t30 = t25 * (t25 * (K * ((double)u * (double)w)));
+	const double t31 = t25 * ((double)v * S);
+	const double t32 = t30 + t31;
+	const double t33 = X * ((double)u * 2.0);
+	const double t34 = t6 + t33;
+	const double t35 = (double)w * 2.0;
+	const double t36 = t2 * Z;
+	const double t37 = Z * t35;
+	const double t38 = t0 + t2;
+	const double t39 = Y * t38 - (double)v * (t34 + t37);
+	const double t40 = Y * ((double)v * 2.0);
+	const double t41 = t3 * Z - (double)w * (t7 + (t33 + t40));
+	const double t42 = t28 + t29;
+	const double t43 = t25 * (t25 * (K * t38));
+	const double t44 = t25 * (t25 * (K * ((double)v * (double)w)));
+	const double t45 = t25 * ((double)u * S);
+	const double t46 = (double)u * X;
+	const double t47 = t40 + t46;
+	const double t48 = t10 - (double)u * (t37 + t47);
+	const double t49 = t7 + t46;
+	const double t50 = t19 - t20;
+	const double t51 = t44 + t45;
+	const double t52 = t25 * (t25 * (t3 * K));
+	const double t53 = t6 + t46;
+	const double t54 = t2 * Y;
+	res[0] = (float)((double)x + (Kt * t11 + St * t14));
+	res[1] = (float)((double)y + (Kt * t18 + St * t21));
+	res[2] = (float)((double)z + (Kt * t23 + St * t24));
+	res[3] = (float)(t26 - t27);
+	res[4] = (float)(t28 - t29);
+	res[5] = (float)t32;
+	res[6] = (float)t27;
+	res[7] = (float)(t29 - t28);
+	res[8] = (float)-t32;
+	res[9] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)v * ((double)v * (t7 + t34) + Y * (t2 - t0)) + (double)w * ((double)u * (X * t35 - t19) + t36)))))) + t25 * (t25 * (t25 * (S * ((double)u * t22)))));
+	res[10] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)u * t39))))) + t25 * (t25 * (t25 * (S * ((double)w * t8 + t0 * Z)))));
+	res[11] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)u * t41))))) - t25 * (t25 * (t25 * (S * ((double)v * t8 + t0 * Y)))));
+	res[12] = (float)(t14 * t25 + t25 * (K * t22) + t25 * (t25 * (S * t11)));
+	res[13] = (float)t42;
+	res[14] = (float)(t26 - t43);
+	res[15] = (float)(t44 - t45);
+	res[16] = (float)-t42;
+	res[17] = (float)t43;
+	res[18] = (float)(t45 - t44);
+	res[19] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)v * t48))))) - t25 * (t25 * (t25 * (S * ((double)w * t49 + t1 * Z)))));
+	res[20] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)u * ((double)u * (t7 + t47) + X * (t2 - t1)) + (double)w * (t36 + (double)v * (Y * t35 - t12))))))) + t25 * (t25 * (t25 * (S * ((double)v * t50)))));
+	res[21] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)v * t41))))) + t25 * (t25 * (t25 * (S * ((double)u * t49 + t1 * X)))));
+	res[22] = (float)(t21 * t25 + t25 * (K * t50) + t25 * (t25 * (S * t18)));
+	res[23] = (float)(t30 - t31);
+	res[24] = (float)t51;
+	res[25] = (float)(t26 - t52);
+	res[26] = (float)(t31 - t30);
+	res[27] = (float)-t51;
+	res[28] = (float)t52;
+	res[29] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)w * t48))))) + t25 * (t25 * (t25 * (S * ((double)v * t53 + t54)))));
+	res[30] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)w * t39))))) - t25 * (t25 * (t25 * (S * ((double)u * t53 + t2 * X)))));
+	res[31] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)u * ((double)u * (t37 + t53) + X * (t1 - t2)) + (double)v * ((double)v * (t6 + t37) - t54)))))) + t25 * (t25 * (t25 * (S * ((double)w * t17)))));
+	res[32] = (float)(t24 * t25 + t25 * (K * t17) + t25 * (t25 * (S * t23)));
+	if (!axisrot__finitef(res, 33))
+		return AXISROT_ERANGE;
+	for (int i = 0; i < 3; i++)
+		p[i] = res[i];
+	for (int i = 0; i < 30; i++)
+		(&J[0][0])[i] = res[3 + i];
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_line_point_jacobianf -- fast style.
+   p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   q = (x, y, z, a, b, c, u, v, w, theta).
+   Article section 6; derivation: docs/derivation.md#line-point-jacobian */
+int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
+	float x, float y, float z, float a, float b, float c, float u,
+	float v, float w, float theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	float res[33];
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double X = (double)x - (double)a;
+	const double Y = (double)y - (double)b;
+	const double Z = (double)z - (double)c;
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t6 = (double)v * Y;
+	const double t7 = (double)w * Z;
+	const double t8 = t6 + t7;
+	const double t9 = t1 + t2;
+	const double t10 = X * t9;
+	const double t11 = (double)u * t8 - t10;
+	const double t12 = (double)v * Z;
+	const double t13 = (double)w * Y;
+	const double t14 = t12 - t13;
+	const double t15 = (double)u * Y;
+	const double t16 = (double)v * X;
+	const double t17 = t16 - t15;
+	const double t18 = (double)u * t17 + (double)w * t14;
+	const double t19 = (double)u * Z;
+	const double t20 = (double)w * X;
+	const double t21 = t20 - t19;
+	const double t22 = t13 - t12;
+	const double t23 = (double)u * t21 + (double)v * t22;
+	const double t24 = t15 - t16;
+	const double t25 = il * (L * il);
+	const double t26 = il * (il * (K * t9));
+	const double t27 = il * (il * (K * ((double)u * (double)v)));
+	const double t28 = il * ((double)w * S);
+	const double t29 = il * (il * (K * ((double)u * (double)w)));
+	const double t30 = il * ((double)v * S);
+	const double t31 = t29 + t30;
+	const double t32 = X * ((double)u * 2.0);
+	const double t33 = t6 + t32;
+	const double t34 = (double)w * 2.0;
+	const double t35 = t2 * Z;
+	const double t36 = Z * t34;
+	const double t37 = t0 + t2;
+	const double t38 = Y * t37 - (double)v * (t33 + t36);
+	const double t39 = Y * ((double)v * 2.0);
+	const double t40 = t3 * Z - (double)w * (t7 + (t32 + t39));
+	const double t41 = t27 + t28;
+	const double t42 = il * (il * (K * t37));
+	const double t43 = il * (il * (K * ((double)v * (double)w)));
+	const double t44 = il * ((double)u * S);
+	const double t45 = (double)u * X;
+	const double t46 = t39 + t45;
+	const double t47 = t10 - (double)u * (t36 + t46);
+	const double t48 = t7 + t45;
+	const double t49 = t19 - t20;
+	const double t50 = t43 + t44;
+	const double t51 = il * (il * (t3 * K));
+	const double t52 = t6 + t45;
+	const double t53 = t2 * Y;
+	res[0] = (float)((double)x + (Kt * t11 + St * t14));
+	res[1] = (float)((double)y + (Kt * t18 + St * t21));
+	res[2] = (float)((double)z + (Kt * t23 + St * t24));
+	res[3] = (float)(t25 - t26);
+	res[4] = (float)(t27 - t28);
+	res[5] = (float)t31;
+	res[6] = (float)t26;
+	res[7] = (float)(t28 - t27);
+	res[8] = (float)-t31;
+	res[9] = (float)(il * (il * (il * (il * (K * ((double)v * ((double)v * (t7 + t33) + Y * (t2 - t0)) + (double)w * ((double)u * (X * t34 - t19) + t35)))))) + il * (il * (il * (S * ((double)u * t22)))));
+	res[10] = (float)(il * (il * (il * (il * (K * ((double)u * t38))))) + il * (il * (il * (S * ((double)w * t8 + t0 * Z)))));
+	res[11] = (float)(il * (il * (il * (il * (K * ((double)u * t40))))) - il * (il * (il * (S * ((double)v * t8 + t0 * Y)))));
+	res[12] = (float)(il * t14 + il * (K * t22) + il * (il * (S * t11)));
+	res[13] = (float)t41;
+	res[14] = (float)(t25 - t42);
+	res[15] = (float)(t43 - t44);
+	res[16] = (float)-t41;
+	res[17] = (float)t42;
+	res[18] = (float)(t44 - t43);
+	res[19] = (float)(il * (il * (il * (il * (K * ((double)v * t47))))) - il * (il * (il * (S * ((double)w * t48 + t1 * Z)))));
+	res[20] = (float)(il * (il * (il * (il * (K * ((double)u * ((double)u * (t7 + t46) + X * (t2 - t1)) + (double)w * (t35 + (double)v * (Y * t34 - t12))))))) + il * (il * (il * (S * ((double)v * t49)))));
+	res[21] = (float)(il * (il * (il * (il * (K * ((double)v * t40))))) + il * (il * (il * (S * ((double)u * t48 + t1 * X)))));
+	res[22] = (float)(il * t21 + il * (K * t49) + il * (il * (S * t18)));
+	res[23] = (float)(t29 - t30);
+	res[24] = (float)t50;
+	res[25] = (float)(t25 - t51);
+	res[26] = (float)(t30 - t29);
+	res[27] = (float)-t50;
+	res[28] = (float)t51;
+	res[29] = (float)(il * (il * (il * (il * (K * ((double)w * t47))))) + il * (il * (il * (S * ((double)v * t52 + t53)))));
+	res[30] = (float)(il * (il * (il * (il * (K * ((double)w * t38))))) - il * (il * (il * (S * ((double)u * t52 + t2 * X)))));
+	res[31] = (float)(il * (il * (il * (il * (K * ((double)u * ((double)u * (t36 + t52) + X * (t1 - t2)) + (double)v * ((double)v * (t6 + t36) - t53)))))) + il * (il * (il * (S * ((double)w * t17)))));
+	res[32] = (float)(il * t24 + il * (K * t17) + il * (il * (S * t23)));
+	if (!axisrot__finitef(res, 33))
+		return AXISROT_ERANGE;
+	for (int i = 0; i < 3; i++)
+		p[i] = res[i];
+	for (int i = 0; i < 30; i++)
+		(&J[0][0])[i] = res[3 + i];
+	return AXISROT_OK;
+}
+
+/* axisrot_axis_point_jacobianf -- accurate style.
+   p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   q = (x, y, z, u, v, w, theta).
+   Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
+int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
+	float y, float z, float u, float v, float w, float theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	float res[24];
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t6 = t1 + t2;
+	const double t7 = (double)y * (double)v;
+	const double t8 = (double)z * (double)w;
+	const double t9 = (double)u * (t7 + t8) - (double)x * t6;
+	const double t10 = (double)y * (double)w;
+	const double t11 = (double)z * (double)v;
+	const double t12 = t11 - t10;
+	const double t13 = t0 + t2;
+	const double t14 = (double)x * (double)u;
+	const double t15 = (double)v * (t8 + t14) - (double)y * t13;
+	const double t16 = (double)x * (double)w;
+	const double t17 = (double)z * (double)u;
+	const double t18 = t16 - t17;
+	const double t19 = (double)w * (t7 + t14) - (double)z * t3;
+	const double t20 = (double)x * (double)v;
+	const double t21 = (double)y * (double)u;
+	const double t22 = t21 - t20;
+	const double t23 = 1.0 / l;
+	const double t24 = t23 * (L * t23);
+	const double t25 = t23 * (t23 * (K * ((double)u * (double)v)));
+	const double t26 = t23 * ((double)w * S);
+	const double t27 = t23 * (t23 * (K * ((double)u * (double)w)));
+	const double t28 = t23 * ((double)v * S);
+	const double t29 = t2 + (t1 - t0);
+	const double t30 = (double)u * ((double)x * 2.0);
+	const double t31 = t10 - t11;
+	const double t32 = t2 + (t0 - t1);
+	const double t33 = (double)z * 2.0;
+	const double t34 = (double)w * t33;
+	const double t35 = (double)y * t32 - (double)v * (t30 + t34);
+	const double t36 = t3 - t2;
+	const double t37 = (double)v * ((double)y * 2.0);
+	const double t38 = (double)z * t36 - (double)w * (t30 + t37);
+	const double t39 = t23 * (t23 * (K * ((double)v * (double)w)));
+	const double t40 = t23 * ((double)u * S);
+	const double t41 = (double)x * t29 - (double)u * (t34 + t37);
+	const double t42 = t17 - t16;
+	const double t43 = t20 - t21;
+	res[0] = (float)((double)x + (Kt * t9 + St * t12));
+	res[1] = (float)((double)y + (Kt * t15 + St * t18));
+	res[2] = (float)((double)z + (Kt * t19 + St * t22));
+	res[3] = (float)(t24 - t23 * (t23 * (K * t6)));
+	res[4] = (float)(t25 - t26);
+	res[5] = (float)(t27 + t28);
+	res[6] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)v * ((double)y * t29 + (double)v * (t8 + t30)) + (double)w * ((double)z * (t2 - t0) + (double)w * t30)))))) + t23 * (t23 * (t23 * (S * ((double)u * t31)))));
+	res[7] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)u * t35))))) + t23 * (t23 * (t23 * (S * ((double)z * t13 + (double)w * t7)))));
+	res[8] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)u * t38))))) - t23 * (t23 * (t23 * (S * ((double)y * t3 + (double)w * t11)))));
+	res[9] = (float)(t12 * t23 + t23 * (K * t31) + t23 * (t23 * (S * t9)));
+	res[10] = (float)(t25 + t26);
+	res[11] = (float)(t24 - t23 * (t23 * (K * t13)));
+	res[12] = (float)(t39 - t40);
+	res[13] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)v * t41))))) - t23 * (t23 * (t23 * (S * ((double)z * t6 + (double)w * t14)))));
+	res[14] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)u * ((double)x * t32 + (double)u * (t8 + t37)) + (double)w * ((double)z * (t2 - t1) + (double)w * t37)))))) + t23 * (t23 * (t23 * (S * ((double)v * t42)))));
+	res[15] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)v * t38))))) + t23 * (t23 * (t23 * (S * ((double)x * t3 + (double)w * t17)))));
+	res[16] = (float)(t18 * t23 + t23 * (K * t42) + t23 * (t23 * (S * t15)));
+	res[17] = (float)(t27 - t28);
+	res[18] = (float)(t39 + t40);
+	res[19] = (float)(t24 - t23 * (t23 * (t3 * K)));
+	res[20] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)w * t41))))) + t23 * (t23 * (t23 * (S * ((double)y * t6 + (double)v * t14)))));
+	res[21] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)w * t35))))) - t23 * (t23 * (t23 * (S * ((double)x * t13 + (double)v * t21)))));
+	res[22] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)u * ((double)x * t36 + (double)u * (t7 + t34)) + (double)v * ((double)y * (t1 - t2) + (double)w * ((double)v * t33))))))) + t23 * (t23 * (t23 * (S * ((double)w * t43)))));
+	res[23] = (float)(t22 * t23 + t23 * (K * t43) + t23 * (t23 * (S * t19)));
+	if (!axisrot__finitef(res, 24))
+		return AXISROT_ERANGE;
+	for (int i = 0; i < 3; i++)
+		p[i] = res[i];
+	for (int i = 0; i < 21; i++)
+		(&J[0][0])[i] = res[3 + i];
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_axis_point_jacobianf -- fast style.
+   p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   q = (x, y, z, u, v, w, theta).
+   Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
+int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
+	float x, float y, float z, float u, float v, float w, float theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	float res[24];
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double iL = 1.0 / L;
+	const double il = 1.0 / l;
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = iL * K;
+	const double St = il * S;
+	const double t6 = t1 + t2;
+	const double t7 = (double)y * (double)v;
+	const double t8 = (double)z * (double)w;
+	const double t9 = (double)u * (t7 + t8) - (double)x * t6;
+	const double t10 = (double)y * (double)w;
+	const double t11 = (double)z * (double)v;
+	const double t12 = t11 - t10;
+	const double t13 = t0 + t2;
+	const double t14 = (double)x * (double)u;
+	const double t15 = (double)v * (t8 + t14) - (double)y * t13;
+	const double t16 = (double)x * (double)w;
+	const double t17 = (double)z * (double)u;
+	const double t18 = t16 - t17;
+	const double t19 = (double)w * (t7 + t14) - (double)z * t3;
+	const double t20 = (double)x * (double)v;
+	const double t21 = (double)y * (double)u;
+	const double t22 = t21 - t20;
+	const double t23 = il * (L * il);
+	const double t24 = il * (il * (K * ((double)u * (double)v)));
+	const double t25 = il * ((double)w * S);
+	const double t26 = il * (il * (K * ((double)u * (double)w)));
+	const double t27 = il * ((double)v * S);
+	const double t28 = t2 + (t1 - t0);
+	const double t29 = (double)u * ((double)x * 2.0);
+	const double t30 = t10 - t11;
+	const double t31 = t2 + (t0 - t1);
+	const double t32 = (double)z * 2.0;
+	const double t33 = (double)w * t32;
+	const double t34 = (double)y * t31 - (double)v * (t29 + t33);
+	const double t35 = t3 - t2;
+	const double t36 = (double)v * ((double)y * 2.0);
+	const double t37 = (double)z * t35 - (double)w * (t29 + t36);
+	const double t38 = il * (il * (K * ((double)v * (double)w)));
+	const double t39 = il * ((double)u * S);
+	const double t40 = (double)x * t28 - (double)u * (t33 + t36);
+	const double t41 = t17 - t16;
+	const double t42 = t20 - t21;
+	res[0] = (float)((double)x + (Kt * t9 + St * t12));
+	res[1] = (float)((double)y + (Kt * t15 + St * t18));
+	res[2] = (float)((double)z + (Kt * t19 + St * t22));
+	res[3] = (float)(t23 - il * (il * (K * t6)));
+	res[4] = (float)(t24 - t25);
+	res[5] = (float)(t26 + t27);
+	res[6] = (float)(il * (il * (il * (il * (K * ((double)v * ((double)y * t28 + (double)v * (t8 + t29)) + (double)w * ((double)z * (t2 - t0) + (double)w * t29)))))) + il * (il * (il * (S * ((double)u * t30)))));
+	res[7] = (float)(il * (il * (il * (il * (K * ((double)u * t34))))) + il * (il * (il * (S * ((double)z * t13 + (double)w * t7)))));
+	res[8] = (float)(il * (il * (il * (il * (K * ((double)u * t37))))) - il * (il * (il * (S * ((double)y * t3 + (double)w * t11)))));
+	res[9] = (float)(il * t12 + il * (K * t30) + il * (il * (S * t9)));
+	res[10] = (float)(t24 + t25);
+	res[11] = (float)(t23 - il * (il * (K * t13)));
+	res[12] = (float)(t38 - t39);
+	res[13] = (float)(il * (il * (il * (il * (K * ((double)v * t40))))) - il * (il * (il * (S * ((double)z * t6 + (double)w * t14)))));
+	res[14] = (float)(il * (il * (il * (il * (K * ((double)u * ((double)x * t31 + (double)u * (t8 + t36)) + (double)w * ((double)z * (t2 - t1) + (double)w * t36)))))) + il * (il * (il * (S * ((double)v * t41)))));
+	res[15] = (float)(il * (il * (il * (il * (K * ((double)v * t37))))) + il * (il * (il * (S * ((double)x * t3 + (double)w * t17)))));
+	res[16] = (float)(il * t18 + il * (K * t41) + il * (il * (S * t15)));
+	res[17] = (float)(t26 - t27);
+	res[18] = (float)(t38 + t39);
+	res[19] = (float)(t23 - il * (il * (t3 * K)));
+	res[20] = (float)(il * (il * (il * (il * (K * ((double)w * t40))))) + il * (il * (il * (S * ((double)y * t6 + (double)v * t14)))));
+	res[21] = (float)(il * (il * (il * (il * (K * ((double)w * t34))))) - il * (il * (il * (S * ((double)x * t13 + (double)v * t21)))));
+	res[22] = (float)(il * (il * (il * (il * (K * ((double)u * ((double)x * t35 + (double)u * (t7 + t33)) + (double)v * ((double)y * (t1 - t2) + (double)w * ((double)v * t32))))))) + il * (il * (il * (S * ((double)w * t42)))));
+	res[23] = (float)(il * t22 + il * (K * t42) + il * (il * (S * t19)));
+	if (!axisrot__finitef(res, 24))
+		return AXISROT_ERANGE;
+	for (int i = 0; i < 3; i++)
+		p[i] = res[i];
+	for (int i = 0; i < 21; i++)
+		(&J[0][0])[i] = res[3 + i];
+	return AXISROT_OK;
+}
+
+/* axisrot_line_matrix_dthetaf -- accurate style.
+   dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
+   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta */
+int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b,
+	float c, float u, float v, float w, float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	float res[4][4];
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double t6 = 1.0 / l;
+	const double t7 = t1 + t2;
+	const double t8 = (double)w * t6;
+	const double t9 = t6 * ((double)w * K);
+	const double t10 = t6 * (t6 * (S * ((double)u * (double)v)));
+	const double t11 = (double)v * t6;
+	const double t12 = t6 * ((double)v * K);
+	const double t13 = t6 * (t6 * (S * ((double)u * (double)w)));
+	const double t14 = (double)b * (double)w;
+	const double t15 = (double)c * (double)v;
+	const double t16 = (double)b * (double)v;
+	const double t17 = (double)c * (double)w;
+	const double t18 = t0 + t2;
+	const double t19 = (double)u * t6;
+	const double t20 = t6 * ((double)u * K);
+	const double t21 = t6 * (t6 * (S * ((double)v * (double)w)));
+	const double t22 = (double)a * (double)w;
+	const double t23 = (double)c * (double)u;
+	const double t24 = (double)a * (double)u;
+	const double t25 = (double)a * (double)v;
+	const double t26 = (double)b * (double)u;
+	res[0][0] = (float)-(t6 * (t6 * (S * t7)));
+	res[0][1] = (float)(t9 - t8 + t10);
+	res[0][2] = (float)(t11 - t12 + t13);
+	res[0][3] = (float)(t6 * (t14 - t15) + t6 * (K * (t15 - t14)) + t6 * (t6 * (S * ((double)a * t7 - (double)u * (t16 + t17)))));
+	res[1][0] = (float)(t10 + (t8 - t9));
+	res[1][1] = (float)-(t6 * (t6 * (S * t18)));
+	res[1][2] = (float)(t20 - t19 + t21);
+	res[1][3] = (float)(t6 * (t23 - t22) + t6 * (K * (t22 - t23)) + t6 * (t6 * (S * ((double)b * t18 - (double)v * (t17 + t24)))));
+	res[2][0] = (float)(t13 + (t12 - t11));
+	res[2][1] = (float)(t21 + (t19 - t20));
+	res[2][2] = (float)-(t6 * (t6 * (t3 * S)));
+	res[2][3] = (float)(t6 * (t25 - t26) + t6 * (K * (t26 - t25)) + t6 * (t6 * (S * ((double)c * t3 - (double)w * (t16 + t24)))));
+	res[3][0] = (float)0.0;
+	res[3][1] = (float)0.0;
+	res[3][2] = (float)0.0;
+	res[3][3] = (float)0.0;
+	if (!axisrot__finitef(&res[0][0], 16))
+		return AXISROT_ERANGE;
+	for (int i = 0; i < 16; i++)
+		(&m[0][0])[i] = (&res[0][0])[i];
+	return AXISROT_OK;
+}
+
+/* axisrot_fast_line_matrix_dthetaf -- fast style.
+   dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
+   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta */
+int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b,
+	float c, float u, float v, float w, float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return AXISROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return AXISROT_EZERO;
+	float res[4][4];
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double il = 1.0 / l;
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double t6 = t1 + t2;
+	const double t7 = (double)w * il;
+	const double t8 = il * ((double)w * K);
+	const double t9 = il * (il * (S * ((double)u * (double)v)));
+	const double t10 = (double)v * il;
+	const double t11 = il * ((double)v * K);
+	const double t12 = il * (il * (S * ((double)u * (double)w)));
+	const double t13 = (double)b * (double)w;
+	const double t14 = (double)c * (double)v;
+	const double t15 = (double)b * (double)v;
+	const double t16 = (double)c * (double)w;
+	const double t17 = t0 + t2;
+	const double t18 = (double)u * il;
+	const double t19 = il * ((double)u * K);
+	const double t20 = il * (il * (S * ((double)v * (double)w)));
+	const double t21 = (double)a * (double)w;
+	const double t22 = (double)c * (double)u;
+	const double t23 = (double)a * (double)u;
+	const double t24 = (double)a * (double)v;
+	const double t25 = (double)b * (double)u;
+	res[0][0] = (float)-(il * (il * (S * t6)));
+	res[0][1] = (float)(t8 - t7 + t9);
+	res[0][2] = (float)(t10 - t11 + t12);
+	res[0][3] = (float)(il * (t13 - t14) + il * (K * (t14 - t13)) + il * (il * (S * ((double)a * t6 - (double)u * (t15 + t16)))));
+	res[1][0] = (float)(t9 + (t7 - t8));
+	res[1][1] = (float)-(il * (il * (S * t17)));
+	res[1][2] = (float)(t19 - t18 + t20);
+	res[1][3] = (float)(il * (t22 - t21) + il * (K * (t21 - t22)) + il * (il * (S * ((double)b * t17 - (double)v * (t16 + t23)))));
+	res[2][0] = (float)(t12 + (t11 - t10));
+	res[2][1] = (float)(t20 + (t18 - t19));
+	res[2][2] = (float)-(il * (il * (t3 * S)));
+	res[2][3] = (float)(il * (t24 - t25) + il * (K * (t25 - t24)) + il * (il * (S * ((double)c * t3 - (double)w * (t15 + t23)))));
+	res[3][0] = (float)0.0;
+	res[3][1] = (float)0.0;
+	res[3][2] = (float)0.0;
+	res[3][3] = (float)0.0;
+	if (!axisrot__finitef(&res[0][0], 16))
+		return AXISROT_ERANGE;
+	for (int i = 0; i < 16; i++)
+		(&m[0][0])[i] = (&res[0][0])[i];
+	return AXISROT_OK;
+}
+
 /* axisrot_t_p1f -- the article's entries.
    T_P1, the translation of P1 = (a,b,c) to the origin.
    Article section 2; derivation: docs/derivation.md#t-p1 */

@@ -1020,6 +1020,66 @@
 {"long double", "fast", "rz_deg", "norm", 0.6}, /* measured 0.5 */
 {"long double", "fast", "xyz_deg", "norm", 1.1}, /* measured 1 */
 {"long double", "fast", "zyx_deg", "norm", 1.1}, /* measured 1 */
+{"double", "accurate", "axis_point_jacobian", "J-norm", 0.6}, /* measured 0.501 */
+{"double", "accurate", "axis_point_jacobian", "norm", 0.6}, /* measured 0.506 */
+{"double", "accurate", "line_matrix_dtheta", "norm", 0.6}, /* measured 0.501 */
+{"double", "accurate", "line_point_jacobian", "J-direction", 0.6}, /* measured 0.495 */
+{"double", "accurate", "line_point_jacobian", "J-position", 0.6}, /* measured 0.501 */
+{"double", "accurate", "line_point_jacobian", "J-theta", 0.6}, /* measured 0.499 */
+{"double", "accurate", "line_point_jacobian", "norm", 0.6}, /* measured 0.5 */
+{"double", "accurate", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.43 */
+{"double", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
+{"double", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
+{"double", "fast", "axis_point_jacobian", "J-norm", 9.1}, /* measured 8.6 */
+{"double", "fast", "axis_point_jacobian", "norm", 5.2}, /* measured 4.87 */
+{"double", "fast", "line_matrix_dtheta", "norm", 4.4}, /* measured 4.17 */
+{"double", "fast", "line_point_jacobian", "J-direction", 8.8}, /* measured 8.35 */
+{"double", "fast", "line_point_jacobian", "J-position", 5.4}, /* measured 5.1 */
+{"double", "fast", "line_point_jacobian", "J-theta", 5.4}, /* measured 5.09 */
+{"double", "fast", "line_point_jacobian", "norm", 4.8}, /* measured 4.51 */
+{"double", "fast", "line_point_jacobian", "scale-free", 1.6}, /* measured 1.47 */
+{"double", "fast", "line_point_jacobian", "translation-sum", 1.4}, /* measured 1.31 */
+{"double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
+{"float", "accurate", "axis_point_jacobian", "J-norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "axis_point_jacobian", "norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "line_matrix_dtheta", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_point_jacobian", "J-direction", 0.6}, /* measured 0.498 */
+{"float", "accurate", "line_point_jacobian", "J-position", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_point_jacobian", "J-theta", 0.6}, /* measured 0.499 */
+{"float", "accurate", "line_point_jacobian", "norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.456 */
+{"float", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
+{"float", "fast", "axis_point_jacobian", "J-norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "axis_point_jacobian", "norm", 0.6}, /* measured 0.498 */
+{"float", "fast", "line_matrix_dtheta", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_point_jacobian", "J-direction", 0.6}, /* measured 0.499 */
+{"float", "fast", "line_point_jacobian", "J-position", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_point_jacobian", "J-theta", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_point_jacobian", "norm", 0.6}, /* measured 0.498 */
+{"float", "fast", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.44 */
+{"float", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
+{"long double", "accurate", "axis_point_jacobian", "J-norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "axis_point_jacobian", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_matrix_dtheta", "norm", 0.6}, /* measured 0.497 */
+{"long double", "accurate", "line_point_jacobian", "J-direction", 0.6}, /* measured 0.501 */
+{"long double", "accurate", "line_point_jacobian", "J-position", 0.6}, /* measured 0.501 */
+{"long double", "accurate", "line_point_jacobian", "J-theta", 0.6}, /* measured 0.497 */
+{"long double", "accurate", "line_point_jacobian", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_point_jacobian", "scale-free", 1.2}, /* measured 1.12 */
+{"long double", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
+{"long double", "fast", "axis_point_jacobian", "J-norm", 9.1}, /* measured 8.63 */
+{"long double", "fast", "axis_point_jacobian", "norm", 5.9}, /* measured 5.58 */
+{"long double", "fast", "line_matrix_dtheta", "norm", 3.6}, /* measured 3.34 */
+{"long double", "fast", "line_point_jacobian", "J-direction", 12}, /* measured 11.1 */
+{"long double", "fast", "line_point_jacobian", "J-position", 4.9}, /* measured 4.59 */
+{"long double", "fast", "line_point_jacobian", "J-theta", 4.3}, /* measured 4.03 */
+{"long double", "fast", "line_point_jacobian", "norm", 4.9}, /* measured 4.65 */
+{"long double", "fast", "line_point_jacobian", "scale-free", 2.7}, /* measured 2.57 */
+{"long double", "fast", "line_point_jacobian", "translation-sum", 1.1}, /* measured 1 */
+{"long double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"double", "accurate", "line_matrix", "norm-subnormal", 0.6}, /* measured 0.55 */
 {"double", "paper", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "fast", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */

@@ -85,6 +85,12 @@
 	X(xyz_deg, fast, axisrot_fast_xyz_deg, M4_GGG, void, none) \
 	X(zyx_deg, accurate, axisrot_zyx_deg, M4_GGG, void, none) \
 	X(zyx_deg, fast, axisrot_fast_zyx_deg, M4_GGG, void, none) \
+	X(line_point_jacobian, accurate, axisrot_line_point_jacobian, J3_XLDA, int, general) \
+	X(line_point_jacobian, fast, axisrot_fast_line_point_jacobian, J3_XLDA, int, general) \
+	X(axis_point_jacobian, accurate, axisrot_axis_point_jacobian, J3_XDA, int, general) \
+	X(axis_point_jacobian, fast, axisrot_fast_axis_point_jacobian, J3_XDA, int, general) \
+	X(line_matrix_dtheta, accurate, axisrot_line_matrix_dtheta, D4_LDA, int, general) \
+	X(line_matrix_dtheta, fast, axisrot_fast_line_matrix_dtheta, D4_LDA, int, general) \
 	X(t_p1, accurate, axisrot_t_p1, M4_L, void, none) \
 	X(t_xz, accurate, axisrot_t_xz, M4_D, int, none) \
 	X(t_z, accurate, axisrot_t_z, M4_D, int, none) \

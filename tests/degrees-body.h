@@ -27,6 +27,10 @@ typedef struct {
 } SFX(deg_api_t);
 
 /* the functions in degrees, from the catalog */
+/* derivatives: tests/t-jacobian.c */
+#define API_FIELD_J3_XLDA API_SKIP
+#define API_FIELD_J3_XDA API_SKIP
+#define API_FIELD_D4_LDA API_SKIP
 #define API_FIELD_M4_LDG API_TAKE
 #define API_FIELD_P3_XLDG API_TAKE
 #define API_FIELD_M3_DG API_TAKE

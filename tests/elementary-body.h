@@ -20,6 +20,10 @@ typedef struct {
 
 /* the elementary rotations and the step matrices, from the catalog */
 /* angles in degrees: tests/t-degrees.c */
+/* derivatives: tests/t-jacobian.c */
+#define API_FIELD_J3_XLDA API_SKIP
+#define API_FIELD_J3_XDA API_SKIP
+#define API_FIELD_D4_LDA API_SKIP
 #define API_FIELD_M4_LDG API_SKIP
 #define API_FIELD_P3_XLDG API_SKIP
 #define API_FIELD_M3_DG API_SKIP

@@ -43,6 +43,17 @@ void ref_composed(ldmat_t exact, ldmat_t rounded, int bits, int xyz, long double
 void ref_t_xz(ldmat_t exact, ldmat_t rounded, int bits, long double u, long double v, long double w);
 void ref_t_z(ldmat_t exact, ldmat_t rounded, int bits, long double u, long double v, long double w);
 
+/* The point rotated about the line (u = v = w = 0 is not allowed) and its
+   derivatives J[i][k] = dp_i/dq_k, q = (x, y, z, a, b, c, u, v, w, theta),
+   by dual numbers over the seven steps (reference-dual.c); each as long
+   double plus its tail.  Radians. */
+void ref_point_jacobian(long double p[3], long double p_tail[3], long double J[3][10], long double J_tail[3][10],
+			long double x, long double y, long double z, long double a, long double b, long double c,
+			long double u, long double v, long double w, long double theta);
+/* dM/dtheta of the line's 4x4 matrix, the same way. */
+void ref_line_dtheta(ldmat_t exact, ldmat_t tail, long double a, long double b, long double c, long double u,
+		     long double v, long double w, long double theta);
+
 /* Exact arithmetic on matrices the library returned (n = 3 or 4), rounded
    once to long double. */
 void mp_matmul(ldmat_t out, ldmat_t a, ldmat_t b, int n);

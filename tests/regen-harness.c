@@ -110,6 +110,23 @@ static void compare_point(const char *fn, int sg, int sl, const T g[3], const T 
 }
 
 
+/* n values in a row, as a point and its Jacobian are written */
+static __attribute__((unused)) void compare_flat(const char *fn, int sg, int sl, const T *g, const T *l, int n)
+{
+	checks++;
+	if (sg != sl) {
+		printf("%s: status %d, library %d\n", fn, sg, sl);
+		failures++;
+		return;
+	}
+	for (int k = 0; sg == 0 && k < n; k++)
+		if (!same(g[k], l[k])) {
+			printf("%s: output %d = %La, expected %La\n", fn, k, (long double)g[k], (long double)l[k]);
+			failures++;
+			return;
+		}
+}
+
 static void pad3(T out[4][4], T in[3][3])
 {
 	for (int i = 0; i < 4; i++)
@@ -220,6 +237,22 @@ static void pad3(T out[4][4], T in[3][3])
 		compare4(#name, sg, sl, g, l, 4);                                                    \
 	}
 #define CHECK_M4_L CHECK_M4_AAA
+/* a point and its Jacobian; the derivative of the matrix in theta */
+#define CHECK_J3_XLDA(name, sym, ret, form)                                                         \
+	{                                                                                           \
+		T g[33] = {0}, l[33] = {0};                                                         \
+		int sg = STATUS_##ret(GEN(name)(g, (T (*)[10])(g + 3), x, y, z, a, b, c, u, v, w, th)); \
+		int sl = STATUS_##ret(LIB(sym)(l, (T (*)[10])(l + 3), x, y, z, a, b, c, u, v, w, th)); \
+		compare_flat(#name, sg, sl, g, l, 33);                                               \
+	}
+#define CHECK_J3_XDA(name, sym, ret, form)                                                          \
+	{                                                                                           \
+		T g[24] = {0}, l[24] = {0};                                                         \
+		int sg = STATUS_##ret(GEN(name)(g, (T (*)[7])(g + 3), x, y, z, u, v, w, th));         \
+		int sl = STATUS_##ret(LIB(sym)(l, (T (*)[7])(l + 3), x, y, z, u, v, w, th));          \
+		compare_flat(#name, sg, sl, g, l, 24);                                               \
+	}
+#define CHECK_D4_LDA CHECK_M4_LDA
 /* angles in degrees: the same calls */
 #define CHECK_M4_LDG CHECK_M4_LDA
 #define CHECK_P3_XLDG CHECK_P3_XLDA

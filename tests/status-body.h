@@ -97,6 +97,22 @@ typedef struct {
 #define ST_NOT_BATCH_M4_GGG ST_NOT_BATCH_M4_AAA
 #define ST_AOS_M4_GGG ST_AOS_M4_AAA
 #define ST_SOA_M4_GGG ST_SOA_M4_AAA
+/* a point and its Jacobian: o holds p, then J */
+#define ST_CALL_J3_XLDA(f) f(o, (T (*)[10])(o + 3), x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9])
+#define ST_CALL_J3_XDA(f) f(o, (T (*)[7])(o + 3), x[0], x[1], x[2], x[3], x[4], x[5], x[6])
+#define ST_ROW_J3_XLDA 10, 33, 6, {4, 5, 6, 1, 2, 3, 0.5, -1, 2, 0.25}
+#define ST_ROW_J3_XDA 7, 24, 3, {4, 5, 6, 0.5, -1, 2, 0.25}
+#define ST_CALL_D4_LDA ST_CALL_M4_LDA
+#define ST_ROW_D4_LDA ST_ROW_M4_LDA
+#define ST_NOT_BATCH_J3_XLDA(...) __VA_ARGS__
+#define ST_AOS_J3_XLDA(f)
+#define ST_SOA_J3_XLDA(f)
+#define ST_NOT_BATCH_J3_XDA(...) __VA_ARGS__
+#define ST_AOS_J3_XDA(f)
+#define ST_SOA_J3_XDA(f)
+#define ST_NOT_BATCH_D4_LDA(...) __VA_ARGS__
+#define ST_AOS_D4_LDA(f)
+#define ST_SOA_D4_LDA(f)
 #define ST_IF_int(...) __VA_ARGS__
 #define ST_IF_void(...)
 #define ST_CALLER(name, style, sym, sig, ret, form)                                                  \
@@ -146,7 +162,7 @@ static void SFX(check_bad_input)(int i)
 {
 	const SFX(fn_t) *f = &SFX(fns)[i];
 	const T bad[3] = {(T)NAN, (T)INFINITY, -(T)INFINITY};
-	T out[16], arg[10];
+	T out[40], arg[10];
 	for (int pos = 0; pos < f->nargs; pos++)
 		for (int k = 0; k < 3; k++) {
 			memcpy(arg, f->good, sizeof arg);
@@ -219,11 +235,20 @@ static void SFX(check_batch)(void)
 /* Results out of range, and the paper style's L out of range. */
 static void SFX(check_range)(void)
 {
-	T out[16];
+	T out[40];
 	SFX(fill)(out, 3);
 	/* X = x - a overflows */
 	ck_assert_int_eq(SFX(axisrot_line_point)(out, BIG, 0, 0, -BIG, 0, 0, 0, 0, 1, 1), AXISROT_ERANGE);
 	SFX(assert_untouched)(out, 3, "line_point", 0, BIG);
+	/* a direction so short that dp/du = O(|p - P1| / |u|) overflows */
+	SFX(fill)(out, 33);
+	ck_assert_int_eq(SFX(axisrot_line_point_jacobian)(out, (T (*)[10])(out + 3), BIG / 64, 0, 0, 0, 0, 0, 0,
+							    TINY, 0, 1), AXISROT_ERANGE);
+	SFX(assert_untouched)(out, 33, "line_point_jacobian", 7, TINY);
+	SFX(fill)(out, 33);
+	ck_assert_int_eq(SFX(axisrot_fast_line_point_jacobian)(out, (T (*)[10])(out + 3), BIG / 64, 0, 0, 0, 0, 0, 0,
+								 TINY, 0, 1), AXISROT_ERANGE);
+	SFX(assert_untouched)(out, 33, "fast_line_point_jacobian", 7, TINY);
 	/* the paper style squares u: L overflows; the accurate style scales */
 	SFX(fill)(out, 16);
 	ck_assert_int_eq(SFX(axisrot_paper_line_matrix)((T (*)[4])out, 0, 0, 0, BIG, BIG, 0, 1), AXISROT_ERANGE);

@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_122424b6_H
-#define gl_rot_ROTATIONS_122424b6_H
+#ifndef gl_rot_ROTATIONS_5629622c_H
+#define gl_rot_ROTATIONS_5629622c_H
 
 #include <float.h>
 #include <math.h>
@@ -1505,6 +1505,292 @@ static inline void gl_rot_zyx_degf(float m[4][4], float alpha, float beta, float
 	m[3][3] = (float)1.0;
 }
 
+/* gl_rot_line_point_jacobianf -- accurate style.
+   p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   q = (x, y, z, a, b, c, u, v, w, theta).
+   Article section 6; derivation: docs/derivation.md#line-point-jacobian */
+static inline int gl_rot_line_point_jacobianf(float p[3], float J[3][10], float x,
+	float y, float z, float a, float b, float c, float u, float v,
+	float w, float theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return GL_ROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return GL_ROT_EZERO;
+	float res[33];
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double X = (double)x - (double)a;
+	const double Y = (double)y - (double)b;
+	const double Z = (double)z - (double)c;
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t6 = (double)v * Y;
+	const double t7 = (double)w * Z;
+	const double t8 = t6 + t7;
+	const double t9 = t1 + t2;
+	const double t10 = X * t9;
+	const double t11 = (double)u * t8 - t10;
+	const double t12 = (double)v * Z;
+	const double t13 = (double)w * Y;
+	const double t14 = t12 - t13;
+	const double t15 = (double)u * Y;
+	const double t16 = (double)v * X;
+	const double t17 = t16 - t15;
+	const double t18 = (double)u * t17 + (double)w * t14;
+	const double t19 = (double)u * Z;
+	const double t20 = (double)w * X;
+	const double t21 = t20 - t19;
+	const double t22 = t13 - t12;
+	const double t23 = (double)u * t21 + (double)v * t22;
+	const double t24 = t15 - t16;
+	const double t25 = 1.0 / l;
+	const double t26 = t25 * (L * t25);
+	const double t27 = t25 * (t25 * (K * t9));
+	const double t28 = t25 * (t25 * (K * ((double)u * (double)v)));
+	const double t29 = t25 * ((double)w * S);
+	const double t30 = t25 * (t25 * (K * ((double)u * (double)w)));
+	const double t31 = t25 * ((double)v * S);
+	const double t32 = t30 + t31;
+	const double t33 = X * ((double)u * 2.0);
+	const double t34 = t6 + t33;
+	const double t35 = (double)w * 2.0;
+	const double t36 = t2 * Z;
+	const double t37 = Z * t35;
+	const double t38 = t0 + t2;
+	const double t39 = Y * t38 - (double)v * (t34 + t37);
+	const double t40 = Y * ((double)v * 2.0);
+	const double t41 = t3 * Z - (double)w * (t7 + (t33 + t40));
+	const double t42 = t28 + t29;
+	const double t43 = t25 * (t25 * (K * t38));
+	const double t44 = t25 * (t25 * (K * ((double)v * (double)w)));
+	const double t45 = t25 * ((double)u * S);
+	const double t46 = (double)u * X;
+	const double t47 = t40 + t46;
+	const double t48 = t10 - (double)u * (t37 + t47);
+	const double t49 = t7 + t46;
+	const double t50 = t19 - t20;
+	const double t51 = t44 + t45;
+	const double t52 = t25 * (t25 * (t3 * K));
+	const double t53 = t6 + t46;
+	const double t54 = t2 * Y;
+	res[0] = (float)((double)x + (Kt * t11 + St * t14));
+	res[1] = (float)((double)y + (Kt * t18 + St * t21));
+	res[2] = (float)((double)z + (Kt * t23 + St * t24));
+	res[3] = (float)(t26 - t27);
+	res[4] = (float)(t28 - t29);
+	res[5] = (float)t32;
+	res[6] = (float)t27;
+	res[7] = (float)(t29 - t28);
+	res[8] = (float)-t32;
+	res[9] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)v * ((double)v * (t7 + t34) + Y * (t2 - t0)) + (double)w * ((double)u * (X * t35 - t19) + t36)))))) + t25 * (t25 * (t25 * (S * ((double)u * t22)))));
+	res[10] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)u * t39))))) + t25 * (t25 * (t25 * (S * ((double)w * t8 + t0 * Z)))));
+	res[11] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)u * t41))))) - t25 * (t25 * (t25 * (S * ((double)v * t8 + t0 * Y)))));
+	res[12] = (float)(t14 * t25 + t25 * (K * t22) + t25 * (t25 * (S * t11)));
+	res[13] = (float)t42;
+	res[14] = (float)(t26 - t43);
+	res[15] = (float)(t44 - t45);
+	res[16] = (float)-t42;
+	res[17] = (float)t43;
+	res[18] = (float)(t45 - t44);
+	res[19] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)v * t48))))) - t25 * (t25 * (t25 * (S * ((double)w * t49 + t1 * Z)))));
+	res[20] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)u * ((double)u * (t7 + t47) + X * (t2 - t1)) + (double)w * (t36 + (double)v * (Y * t35 - t12))))))) + t25 * (t25 * (t25 * (S * ((double)v * t50)))));
+	res[21] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)v * t41))))) + t25 * (t25 * (t25 * (S * ((double)u * t49 + t1 * X)))));
+	res[22] = (float)(t21 * t25 + t25 * (K * t50) + t25 * (t25 * (S * t18)));
+	res[23] = (float)(t30 - t31);
+	res[24] = (float)t51;
+	res[25] = (float)(t26 - t52);
+	res[26] = (float)(t31 - t30);
+	res[27] = (float)-t51;
+	res[28] = (float)t52;
+	res[29] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)w * t48))))) + t25 * (t25 * (t25 * (S * ((double)v * t53 + t54)))));
+	res[30] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)w * t39))))) - t25 * (t25 * (t25 * (S * ((double)u * t53 + t2 * X)))));
+	res[31] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)u * ((double)u * (t37 + t53) + X * (t1 - t2)) + (double)v * ((double)v * (t6 + t37) - t54)))))) + t25 * (t25 * (t25 * (S * ((double)w * t17)))));
+	res[32] = (float)(t24 * t25 + t25 * (K * t17) + t25 * (t25 * (S * t23)));
+	if (!gl_rot__finitef(res, 33))
+		return GL_ROT_ERANGE;
+	for (int i = 0; i < 3; i++)
+		p[i] = res[i];
+	for (int i = 0; i < 30; i++)
+		(&J[0][0])[i] = res[3 + i];
+	return GL_ROT_OK;
+}
+
+/* gl_rot_axis_point_jacobianf -- accurate style.
+   p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   q = (x, y, z, u, v, w, theta).
+   Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
+static inline int gl_rot_axis_point_jacobianf(float p[3], float J[3][7], float x,
+	float y, float z, float u, float v, float w, float theta)
+{
+	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return GL_ROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return GL_ROT_EZERO;
+	float res[24];
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double Kt = K / L;
+	const double St = S / l;
+	const double t6 = t1 + t2;
+	const double t7 = (double)y * (double)v;
+	const double t8 = (double)z * (double)w;
+	const double t9 = (double)u * (t7 + t8) - (double)x * t6;
+	const double t10 = (double)y * (double)w;
+	const double t11 = (double)z * (double)v;
+	const double t12 = t11 - t10;
+	const double t13 = t0 + t2;
+	const double t14 = (double)x * (double)u;
+	const double t15 = (double)v * (t8 + t14) - (double)y * t13;
+	const double t16 = (double)x * (double)w;
+	const double t17 = (double)z * (double)u;
+	const double t18 = t16 - t17;
+	const double t19 = (double)w * (t7 + t14) - (double)z * t3;
+	const double t20 = (double)x * (double)v;
+	const double t21 = (double)y * (double)u;
+	const double t22 = t21 - t20;
+	const double t23 = 1.0 / l;
+	const double t24 = t23 * (L * t23);
+	const double t25 = t23 * (t23 * (K * ((double)u * (double)v)));
+	const double t26 = t23 * ((double)w * S);
+	const double t27 = t23 * (t23 * (K * ((double)u * (double)w)));
+	const double t28 = t23 * ((double)v * S);
+	const double t29 = t2 + (t1 - t0);
+	const double t30 = (double)u * ((double)x * 2.0);
+	const double t31 = t10 - t11;
+	const double t32 = t2 + (t0 - t1);
+	const double t33 = (double)z * 2.0;
+	const double t34 = (double)w * t33;
+	const double t35 = (double)y * t32 - (double)v * (t30 + t34);
+	const double t36 = t3 - t2;
+	const double t37 = (double)v * ((double)y * 2.0);
+	const double t38 = (double)z * t36 - (double)w * (t30 + t37);
+	const double t39 = t23 * (t23 * (K * ((double)v * (double)w)));
+	const double t40 = t23 * ((double)u * S);
+	const double t41 = (double)x * t29 - (double)u * (t34 + t37);
+	const double t42 = t17 - t16;
+	const double t43 = t20 - t21;
+	res[0] = (float)((double)x + (Kt * t9 + St * t12));
+	res[1] = (float)((double)y + (Kt * t15 + St * t18));
+	res[2] = (float)((double)z + (Kt * t19 + St * t22));
+	res[3] = (float)(t24 - t23 * (t23 * (K * t6)));
+	res[4] = (float)(t25 - t26);
+	res[5] = (float)(t27 + t28);
+	res[6] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)v * ((double)y * t29 + (double)v * (t8 + t30)) + (double)w * ((double)z * (t2 - t0) + (double)w * t30)))))) + t23 * (t23 * (t23 * (S * ((double)u * t31)))));
+	res[7] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)u * t35))))) + t23 * (t23 * (t23 * (S * ((double)z * t13 + (double)w * t7)))));
+	res[8] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)u * t38))))) - t23 * (t23 * (t23 * (S * ((double)y * t3 + (double)w * t11)))));
+	res[9] = (float)(t12 * t23 + t23 * (K * t31) + t23 * (t23 * (S * t9)));
+	res[10] = (float)(t25 + t26);
+	res[11] = (float)(t24 - t23 * (t23 * (K * t13)));
+	res[12] = (float)(t39 - t40);
+	res[13] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)v * t41))))) - t23 * (t23 * (t23 * (S * ((double)z * t6 + (double)w * t14)))));
+	res[14] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)u * ((double)x * t32 + (double)u * (t8 + t37)) + (double)w * ((double)z * (t2 - t1) + (double)w * t37)))))) + t23 * (t23 * (t23 * (S * ((double)v * t42)))));
+	res[15] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)v * t38))))) + t23 * (t23 * (t23 * (S * ((double)x * t3 + (double)w * t17)))));
+	res[16] = (float)(t18 * t23 + t23 * (K * t42) + t23 * (t23 * (S * t15)));
+	res[17] = (float)(t27 - t28);
+	res[18] = (float)(t39 + t40);
+	res[19] = (float)(t24 - t23 * (t23 * (t3 * K)));
+	res[20] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)w * t41))))) + t23 * (t23 * (t23 * (S * ((double)y * t6 + (double)v * t14)))));
+	res[21] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)w * t35))))) - t23 * (t23 * (t23 * (S * ((double)x * t13 + (double)v * t21)))));
+	res[22] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)u * ((double)x * t36 + (double)u * (t7 + t34)) + (double)v * ((double)y * (t1 - t2) + (double)w * ((double)v * t33))))))) + t23 * (t23 * (t23 * (S * ((double)w * t43)))));
+	res[23] = (float)(t22 * t23 + t23 * (K * t43) + t23 * (t23 * (S * t19)));
+	if (!gl_rot__finitef(res, 24))
+		return GL_ROT_ERANGE;
+	for (int i = 0; i < 3; i++)
+		p[i] = res[i];
+	for (int i = 0; i < 21; i++)
+		(&J[0][0])[i] = res[3 + i];
+	return GL_ROT_OK;
+}
+
+/* gl_rot_line_matrix_dthetaf -- accurate style.
+   dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
+   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta */
+/* gl_rot_line_matrix_dthetaf: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
+static inline int gl_rot_line_matrix_dthetaf(float m[4][4], float a, float b, float c,
+	float u, float v, float w, float theta)
+{
+	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+		return GL_ROT_EINVAL;
+	if (u == 0 && v == 0 && w == 0)
+		return GL_ROT_EZERO;
+	float res[4][4];
+	const double t0 = (double)u * (double)u;
+	const double t1 = (double)v * (double)v;
+	const double t2 = (double)w * (double)w;
+	const double t3 = t0 + t1;
+	const double L = t2 + t3;
+	const double l = sqrt(L);
+	const double t4 = (double)theta * 0.5;
+	const double sh = sin(t4);
+	const double ch = cos(t4);
+	const double t5 = sh * 2.0;
+	const double S = ch * t5;
+	const double K = sh * t5;
+	const double t6 = 1.0 / l;
+	const double t7 = t1 + t2;
+	const double t8 = (double)w * t6;
+	const double t9 = t6 * ((double)w * K);
+	const double t10 = t6 * (t6 * (S * ((double)u * (double)v)));
+	const double t11 = (double)v * t6;
+	const double t12 = t6 * ((double)v * K);
+	const double t13 = t6 * (t6 * (S * ((double)u * (double)w)));
+	const double t14 = (double)b * (double)w;
+	const double t15 = (double)c * (double)v;
+	const double t16 = (double)b * (double)v;
+	const double t17 = (double)c * (double)w;
+	const double t18 = t0 + t2;
+	const double t19 = (double)u * t6;
+	const double t20 = t6 * ((double)u * K);
+	const double t21 = t6 * (t6 * (S * ((double)v * (double)w)));
+	const double t22 = (double)a * (double)w;
+	const double t23 = (double)c * (double)u;
+	const double t24 = (double)a * (double)u;
+	const double t25 = (double)a * (double)v;
+	const double t26 = (double)b * (double)u;
+	res[0][0] = (float)-(t6 * (t6 * (S * t7)));
+	res[0][1] = (float)(t10 + (t8 - t9));
+	res[0][2] = (float)(t13 + (t12 - t11));
+	res[0][3] = (float)0.0;
+	res[1][0] = (float)(t9 - t8 + t10);
+	res[1][1] = (float)-(t6 * (t6 * (S * t18)));
+	res[1][2] = (float)(t21 + (t19 - t20));
+	res[1][3] = (float)0.0;
+	res[2][0] = (float)(t11 - t12 + t13);
+	res[2][1] = (float)(t20 - t19 + t21);
+	res[2][2] = (float)-(t6 * (t6 * (t3 * S)));
+	res[2][3] = (float)0.0;
+	res[3][0] = (float)(t6 * (t14 - t15) + t6 * (K * (t15 - t14)) + t6 * (t6 * (S * ((double)a * t7 - (double)u * (t16 + t17)))));
+	res[3][1] = (float)(t6 * (t23 - t22) + t6 * (K * (t22 - t23)) + t6 * (t6 * (S * ((double)b * t18 - (double)v * (t17 + t24)))));
+	res[3][2] = (float)(t6 * (t25 - t26) + t6 * (K * (t26 - t25)) + t6 * (t6 * (S * ((double)c * t3 - (double)w * (t16 + t24)))));
+	res[3][3] = (float)0.0;
+	if (!gl_rot__finitef(&res[0][0], 16))
+		return GL_ROT_ERANGE;
+	for (int i = 0; i < 16; i++)
+		(&m[0][0])[i] = (&res[0][0])[i];
+	return GL_ROT_OK;
+}
+
 /* gl_rot_t_p1f -- the article's entries.
    T_P1, the translation of P1 = (a,b,c) to the origin.
    Article section 2; derivation: docs/derivation.md#t-p1 */
@@ -1883,4 +2169,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_122424b6_H */
+#endif /* gl_rot_ROTATIONS_5629622c_H */
