@@ -625,7 +625,12 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	      "are that final rounding, half an ulp, and a few hundredths. The batch functions "
 	      "(`line_points` and the like) are not audited here: they take R − I from the double-word "
 	      "code, rounded, and apply it to each point in plain arithmetic; docs/testing.md gives "
-	      "their errors, a few ulps.\n", out);
+	      "their errors, a few ulps. Nor are the derivatives (`line_point_jacobian`, "
+	      "`axis_point_jacobian`, `line_matrix_dtheta`): tests/t-jacobian.c measures them against "
+	      "dual numbers in MPFR, and docs/testing.md gives their errors (accurate within 0.51 ulp, "
+	      "fast within about 11). The functions in degrees (`_deg`) are audited with the "
+	      "samples' angles converted to degrees and the reference in degrees (MPFR's sinu and "
+	      "cosu).\n", out);
 	/* the headline: line_matrix in double, accurate against paper and peers */
 	fputs("\n## Headline: the 4×4 matrix about a line, double, normwise max in ulps\n\n| | ", out);
 	for (int k = 0; k < NDOMAINS; k++)

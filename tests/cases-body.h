@@ -63,6 +63,39 @@ static void SFX(apply3)(T out[3], T m[3][3], T x, T y, T z)
 		out[i] = m[i][0] * x + m[i][1] * y + m[i][2] * z;
 }
 
+/* The Jacobian of the case (in both styles, direction of length 3)
+   against central differences in MPFR: each column within bound ulps of
+   its largest entry, or of 1 (x, y, z, P1), the largest magnitude s
+   (theta) or s / 3 (u, v, w) if larger. */
+static void SFX(check_jacobian)(const SFX(case_t) *k, T U, T V, T W)
+{
+	T x = (T)k->x, y = (T)k->y, z = (T)k->z, a = (T)k->a, b = (T)k->b, c = (T)k->c, th = (T)k->theta;
+	T p[3], J[3][10];
+	long double Jc[3][10], s = 1;
+	int (*const f[2])(T[3], T[3][10], T, T, T, T, T, T, T, T, T, T) = {
+		SFX(axisrot_line_point_jacobian), SFX(axisrot_fast_line_point_jacobian)};
+	static const char *const names[2] = {"line_point_jacobian", "fast_line_point_jacobian"};
+	const long double bounds[2] = {1, 4};
+	ref_point_central(Jc, x, y, z, a, b, c, U, V, W, th);
+	for (int st = 0; st < 2; st++) {
+		ck_assert_int_eq(f[st](p, J, x, y, z, a, b, c, U, V, W, th), AXISROT_OK);
+		for (int i = 0; i < 3; i++)
+			s = fmaxl(s, fmaxl(fmaxl(fabsl((long double)p[i]), fabsl(k->a)), fmaxl(fabsl(k->b), fabsl(k->c))));
+		for (int col = 0; col < 10; col++) {
+			long double scale = col < 6 ? 1 : col < 9 ? s / 3 : s;
+			for (int i = 0; i < 3; i++)
+				scale = fmaxl(scale, fabsl(Jc[i][col]));
+			for (int i = 0; i < 3; i++) {
+				long double d = ulps_of(J[i][col], Jc[i][col], scale, EPS);
+				if (!(d <= bounds[st]))
+					ck_abort_msg("%s %s, case %s: J[%d][%d] = %La, central differences %La (%.2Lf ulps > %.0Lf)",
+						     TNAME, names[st], k->name, i, col, (long double)J[i][col], Jc[i][col], d,
+						     bounds[st]);
+			}
+		}
+	}
+}
+
 /* Every function that can express the case, both styles. */
 static void SFX(run_case)(const SFX(case_t) *k)
 {
@@ -73,6 +106,7 @@ static void SFX(run_case)(const SFX(case_t) *k)
 	T U = 3 * u, V = 3 * v, W = 3 * w;
 	const long double bound = 4;   /* ulps of the largest magnitude */
 
+	SFX(check_jacobian)(k, U, V, W);
 	ck_assert_int_eq(SFX(axisrot_line_matrix)(m, a, b, c, U, V, W, th), AXISROT_OK);
 	SFX(apply4)(q, m, x, y, z);
 	SFX(check_point)("line_matrix", k, q, bound);

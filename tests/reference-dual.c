@@ -5,6 +5,7 @@
    generator's formulas (nor with reference.c's code but its idea). */
 #include "reference.h"
 
+#include <math.h>
 #include <mpfr.h>
 
 /* x + eps dx, eps^2 = 0 */
@@ -24,12 +25,6 @@ static void d_init(dual_t *x)
 static void d_clear(dual_t *x)
 {
 	mpfr_clears(x->v, x->d, (mpfr_ptr)0);
-}
-
-static void d_set_ld(dual_t *x, long double v, int seeded)
-{
-	mpfr_set_ld(x->v, v, MPFR_RNDN);
-	mpfr_set_ui(x->d, seeded ? 1 : 0, MPFR_RNDN);
 }
 
 static void d_set(dual_t *r, const dual_t *x)
@@ -137,16 +132,17 @@ static void dm_transpose3(dmat_t r, dmat_t x)
 			d_set(&r[i][j], (i < 3 && j < 3) ? &x[j][i] : &x[i][j]);
 }
 
-/* The seven steps on duals: inputs q = (a, b, c, u, v, w, theta), the
-   derivative in q[seed] (-1: none) */
-static void dual_product(dmat_t acc, const long double q[7], int seed)
+/* The seven steps on duals: inputs q = (a, b, c, u, v, w, theta) at 256
+   bits, the derivative in q[seed] (-1: none) */
+static void dual_product_mp(dmat_t acc, mpfr_t q[7], int seed)
 {
 	dmat_t tp1, txz, tz, rz, inv;
 	dual_t in[7], r, l, t, s, c;
 	dm_init(tp1); dm_init(txz); dm_init(tz); dm_init(rz); dm_init(inv);
 	for (int k = 0; k < 7; k++) {
 		d_init(&in[k]);
-		d_set_ld(&in[k], q[k], k == seed);
+		mpfr_set(in[k].v, q[k], MPFR_RNDN);
+		mpfr_set_ui(in[k].d, k == seed, MPFR_RNDN);
 	}
 	d_init(&r); d_init(&l); d_init(&t); d_init(&s); d_init(&c);
 	/* (1) T_P1 */
@@ -202,6 +198,18 @@ static void dual_product(dmat_t acc, const long double q[7], int seed)
 		d_clear(&in[k]);
 	d_clear(&r); d_clear(&l); d_clear(&t); d_clear(&s); d_clear(&c);
 	dm_clear(tp1); dm_clear(txz); dm_clear(tz); dm_clear(rz); dm_clear(inv);
+}
+
+static void dual_product(dmat_t acc, const long double q[7], int seed)
+{
+	mpfr_t m[7];
+	for (int k = 0; k < 7; k++) {
+		mpfr_init2(m[k], REF_PREC);
+		mpfr_set_ld(m[k], q[k], MPFR_RNDN);
+	}
+	dual_product_mp(acc, m, seed);
+	for (int k = 0; k < 7; k++)
+		mpfr_clear(m[k]);
 }
 
 /* x as long double, and the rest of it rounded */
@@ -262,5 +270,48 @@ void ref_line_dtheta(ldmat_t exact, ldmat_t tail, long double a, long double b, 
 	for (int i = 0; i < 4; i++)
 		for (int j = 0; j < 4; j++)
 			get2(&exact[i][j], &tail[i][j], acc[i][j].d);
+	dm_clear(acc);
+}
+
+void ref_point_central(long double J[3][10], long double x, long double y, long double z, long double a,
+		       long double b, long double c, long double u, long double v, long double w, long double theta)
+{
+	const long double in[10] = {x, y, z, a, b, c, u, v, w, theta};
+	mpfr_t q[10], h, sum, t, p[2][3];
+	dmat_t acc;
+	dm_init(acc);
+	mpfr_inits2(REF_PREC, h, sum, t, p[0][0], p[0][1], p[0][2], p[1][0], p[1][1], p[1][2], (mpfr_ptr)0);
+	for (int k = 0; k < 10; k++)
+		mpfr_init2(q[k], REF_PREC);
+	for (int k = 0; k < 10; k++) {
+		/* h = 2^-80 max(|q_k|, 1): the error, O(h^2), is far below long
+		   double's, and p's change, about h |dp/dq_k|, far above 256 bits' */
+		mpfr_set_ld(h, fabsl(in[k]) > 1 ? fabsl(in[k]) : 1, MPFR_RNDN);
+		mpfr_mul_2si(h, h, -80, MPFR_RNDN);
+		for (int side = 0; side < 2; side++) {
+			for (int j = 0; j < 10; j++)
+				mpfr_set_ld(q[j], in[j], MPFR_RNDN);
+			if (side)
+				mpfr_sub(q[k], q[k], h, MPFR_RNDN);
+			else
+				mpfr_add(q[k], q[k], h, MPFR_RNDN);
+			dual_product_mp(acc, q + 3, -1);
+			for (int i = 0; i < 3; i++) {
+				mpfr_set(sum, acc[i][3].v, MPFR_RNDN);
+				for (int j = 0; j < 3; j++)
+					mpfr_fma(sum, acc[i][j].v, q[j], sum, MPFR_RNDN);
+				mpfr_set(p[side][i], sum, MPFR_RNDN);
+			}
+		}
+		for (int i = 0; i < 3; i++) {
+			mpfr_sub(t, p[0][i], p[1][i], MPFR_RNDN);
+			mpfr_div(t, t, h, MPFR_RNDN);
+			mpfr_div_2ui(t, t, 1, MPFR_RNDN);
+			J[i][k] = mpfr_get_ld(t, MPFR_RNDN);
+		}
+	}
+	for (int k = 0; k < 10; k++)
+		mpfr_clear(q[k]);
+	mpfr_clears(h, sum, t, p[0][0], p[0][1], p[0][2], p[1][0], p[1][1], p[1][2], (mpfr_ptr)0);
 	dm_clear(acc);
 }

@@ -50,6 +50,10 @@ void ref_t_z(ldmat_t exact, ldmat_t rounded, int bits, long double u, long doubl
 void ref_point_jacobian(long double p[3], long double p_tail[3], long double J[3][10], long double J_tail[3][10],
 			long double x, long double y, long double z, long double a, long double b, long double c,
 			long double u, long double v, long double w, long double theta);
+/* The same Jacobian by central differences in MPFR (h = 2^-80 max(|q_k|, 1)), for
+   hand cases: independent of the dual numbers too. */
+void ref_point_central(long double J[3][10], long double x, long double y, long double z, long double a,
+		       long double b, long double c, long double u, long double v, long double w, long double theta);
 /* dM/dtheta of the line's 4x4 matrix, the same way. */
 void ref_line_dtheta(ldmat_t exact, ldmat_t tail, long double a, long double b, long double c, long double u,
 		     long double v, long double w, long double theta);

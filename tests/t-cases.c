@@ -8,6 +8,7 @@
 #include <stdlib.h>
 
 #include "axisrot.h"
+#include "reference.h"
 #include "ulp.h"
 
 #define T double
