@@ -56,10 +56,26 @@ static void set_targets(fn_ctx_t *c)
 				for (int k = 0; k < n; k++) {
 					const param_t *q = param_by_name(names[k]);
 					rat_diff(c->target[3 + i * n + k], c->target[i],
-						 q->role == ROLE_ANGLE ? DIFF_THETA : q->var, &d->general);
+						 q->role == ROLE_ANGLE ? DIFF_ANGLE(q->var) : q->var, &d->general);
 				}
 			c->nout = 3 + 3 * n;
 		}
+	} else if (fn->shape == SHAPE_MATRIX_DERIV) {
+		/* m, then D[k] = dm/dq_k, each row by row */
+		const char *names[FN_MAX_PARAMS];
+		int n = fn_params(fn, names), r = fn->jacobian_of->shape == SHAPE_MATRIX3 ? 3 : 4;
+		for (int i = 0; i < r; i++)
+			for (int j = 0; j < r; j++) {
+				rat_set(c->target[i * r + j], m[i][j]);
+				for (int k = 0; k < n; k++) {
+					const param_t *q = param_by_name(names[k]);
+					rat_diff(c->target[r * r * (k + 1) + i * r + j], m[i][j],
+						 q->role == ROLE_ANGLE ? DIFF_ANGLE(q->var) : q->var, &d->general);
+				}
+			}
+		c->nout = r * r * (n + 1);
+		c->rows = r;
+		c->cols = 0;
 	} else {
 		c->rows = c->cols = fn->shape == SHAPE_MATRIX3 ? 3 : 4;
 		c->nout = c->rows * c->cols;
@@ -772,9 +788,18 @@ static void build_accurate(fn_ctx_t *c)
 		return;
 	}
 	for (int e = 0; e < c->nout && !c->fn->batch; e++) {
-		int derived = c->fn->derivative || (c->fn->shape == SHAPE_JACOBIAN && e >= 3);
+		int derived = c->fn->derivative || (c->fn->shape == SHAPE_JACOBIAN && e >= 3)
+			      || (c->fn->shape == SHAPE_MATRIX_DERIV && e >= c->rows * c->rows);
 		if (derived && il < 0)    /* 1/l, once */
 			il = c->style == STYLE_FAST ? sf : tree_div(&c->t, tree_const_si(&c->t, 1), sf);
+		/* the point's derivatives in x, y, z and P1 are entries of R
+		   and I - R: written in the rotation's form, as they are */
+		if (derived && c->fn->shape == SHAPE_JACOBIAN) {
+			const char *names[FN_MAX_PARAMS];
+			int n = fn_params(c->fn, names);
+			role_t role = param_by_name(names[(e - 3) % n])->role;
+			derived = role != ROLE_POINT && role != ROLE_LINE_POINT;
+		}
 		c->root[e] = derived ? entry_derived(c, c->target[e], il, relative)
 				     : entry_accurate(c, c->target[e], K, S, relative);
 		/* what the positions scaled, unscaled: exact but where the

@@ -10,7 +10,7 @@
 #include "tree.h"
 
 /* outputs: a 4x4 matrix, or a point and its 3 x 10 Jacobian */
-#define FN_MAX_OUT 33
+#define FN_MAX_OUT 128
 
 typedef struct {
 	derivation_t *d;

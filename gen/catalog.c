@@ -313,6 +313,11 @@ void fn_outputs(const fn_spec_t *fn, const char *type, char *buf, size_t size)
 	case SHAPE_JACOBIAN:
 		snprintf(buf, size, "%s%sp[3], %s%sJ[3][%d]", t, sp, t, sp, fn_params(fn, names));
 		break;
+	case SHAPE_MATRIX_DERIV: {
+		int r = fn->jacobian_of && fn->jacobian_of->shape == SHAPE_MATRIX3 ? 3 : 4;
+		snprintf(buf, size, "%s%sm[%d][%d], %s%sD[%d][%d][%d]", t, sp, r, r, t, sp, fn_params(fn, names), r, r);
+		break;
+	}
 	}
 }
 

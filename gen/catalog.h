@@ -51,7 +51,9 @@ typedef enum {
 typedef enum { FORM_NONE, FORM_GENERAL, FORM_UNIT } form_t;
 /* SHAPE_JACOBIAN: the point p[3] and its derivatives J[3][n] in its n
    scalar parameters, in their order */
-typedef enum { SHAPE_MATRIX4, SHAPE_MATRIX3, SHAPE_POINT, SHAPE_JACOBIAN } shape_t;
+/* SHAPE_MATRIX_DERIV: a matrix m and its derivatives D[n] in its n
+   parameters (axisrot-gen c --jacobian) */
+typedef enum { SHAPE_MATRIX4, SHAPE_MATRIX3, SHAPE_POINT, SHAPE_JACOBIAN, SHAPE_MATRIX_DERIV } shape_t;
 typedef enum { BATCH_NONE, BATCH_AOS, BATCH_SOA } batch_t;
 
 /* The input checks of a function that returns a status. */
@@ -77,7 +79,7 @@ const param_t *param_by_name(const char *name);
 
 #define FN_MAX_PARAMS 16
 
-typedef struct {
+typedef struct fn_spec {
 	const char *name;      /* line_matrix: axisrot_[paper_]line_matrix[f|l] */
 	const char *product;   /* the data file's product it computes ("line"), */
 	const char *matrix;    /* or one of its matrices ("T_xz", "R_x") */
@@ -95,6 +97,7 @@ typedef struct {
 	const char *summary;   /* one sentence, for comments and docs */
 	int degrees;           /* its angles in degrees, reduced exactly */
 	const char *derivative; /* a matrix's derivative in this parameter ("theta") */
+	const struct fn_spec *jacobian_of;   /* --jacobian: the function differentiated */
 	int user;              /* a product of the data file outside the catalog */
 } fn_spec_t;
 

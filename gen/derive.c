@@ -242,10 +242,11 @@ static int symbol_derivative(rat_ptr out, int y, int x)
 		out->den.e[y]++;
 		return 1;
 	}
-	if (x == DIFF_THETA && (y == V_C || y == V_S)) {
+	if (x < 0 && (y == -2 - x || y == -1 - x)) {
+		int cv = -2 - x;    /* d cos = -sin, d sin = cos */
 		rat_init(t);
-		rat_set_var(t, y == V_C ? V_S : V_C);
-		if (y == V_C)
+		rat_set_var(t, y == cv ? cv + 1 : cv);
+		if (y == cv)
 			poly_neg(t->num, t->num);
 		rat_set(out, t);
 		rat_clear(t);
@@ -256,7 +257,7 @@ static int symbol_derivative(rat_ptr out, int y, int x)
 
 void rat_diff(rat_ptr out, rat_srcptr e, int x, const rel_t *rel)
 {
-	static const int dependent[] = {V_l, V_r, V_C, V_S};
+	static const int dependent[] = {V_l, V_r, V_C, V_S, V_Ca, V_Sa, V_Cb, V_Sb, V_Cg, V_Sg, V_Ct, V_St};
 	rat_t acc, term, dy;
 	poly_t p;
 	rat_init(acc);
@@ -264,7 +265,7 @@ void rat_diff(rat_ptr out, rat_srcptr e, int x, const rel_t *rel)
 	rat_init(dy);
 	poly_init(p);
 	/* the numerator: its partial derivative, and through each symbol */
-	if (x != DIFF_THETA) {
+	if (x >= 0) {
 		poly_diff(p, e->num, x);
 		rat_set_poly(acc, p);
 	}

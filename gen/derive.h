@@ -37,10 +37,12 @@ void apply_to_point(rat_t out[3], rat_t m[4][4], const rel_t *rel);
 /* e with C = 1 - 2 sh^2 and S = 2 sh ch: the half-angle form. */
 void to_half_angle(rat_ptr out, rat_srcptr e, const rel_t *rel);
 
-/* The derivative of e in the input x (a variable, or DIFF_THETA for the
-   angle theta, whose cosine and sine are C and S), exactly: the chain rule
-   through l, r, C and S; normalized modulo rel. */
-#define DIFF_THETA (-1)
+/* The derivative of e in the input x (a variable, or DIFF_ANGLE(C) for
+   the angle whose cosine and sine are the symbols C and C + 1: DIFF_THETA
+   for theta), exactly: the chain rule through l, r and the angles' cosines
+   and sines; normalized modulo rel. */
+#define DIFF_ANGLE(cos_var) (-2 - (cos_var))   /* the angle of that cosine */
+#define DIFF_THETA DIFF_ANGLE(V_C)
 void rat_diff(rat_ptr out, rat_srcptr e, int x, const rel_t *rel);
 
 #endif

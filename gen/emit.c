@@ -530,7 +530,8 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	/* the accurate style writes its output directly (see print_checks);
 	   the paper style computes into a local first, to check its range, and
 	   so do the derivatives, which overflow where |q| / |u| does */
-	int derived = fn->shape == SHAPE_JACOBIAN || fn->derivative;
+	int flat = fn->shape == SHAPE_JACOBIAN || fn->shape == SHAPE_MATRIX_DERIV;
+	int derived = flat || fn->derivative;
 	int direct = fn->check != CHECK_NONE && !derived && (style != STYLE_PAPER || fn->build == BUILD_ENTRIES);
 	build_named(&f, d, fn, style, prec, o, nm, log, failures);
 	/* entry e goes to cell cell_of(e) */
@@ -544,7 +545,7 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 		(*failures)++;
 	print_head(out, &f, o, NULL);
 	print_checks(out, &f, ok, direct);
-	if (fn->shape == SHAPE_JACOBIAN) {
+	if (flat) {
 		fprintf(out, "\t%s res[%d];\n", f.type->type, c->nout);
 	} else if (fn->check != CHECK_NONE && !direct) {
 		fprintf(out, "\t%s res[%d]", f.type->type, c->rows);
@@ -554,7 +555,7 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	}
 	for (int k = 0; k < c->nout; k++) {
 		const char *dst = fn->check != CHECK_NONE && !direct ? "res" : target_var;
-		if (fn->shape == SHAPE_JACOBIAN)
+		if (flat)
 			snprintf(lhs_buf[k], sizeof lhs_buf[k], "res[%d]", k);
 		else if (c->cols)
 			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d][%d]", dst, k / c->cols, k % c->cols);
@@ -577,13 +578,18 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	if (style == STYLE_PAPER && fn->check != CHECK_NONE && fn->form != FORM_UNIT
 	    && fn->build == BUILD_ROTATION && !c->unsimplified)
 		print_paper_range(out, &f, ok);
-	if (fn->shape == SHAPE_JACOBIAN) {
-		/* p, then J row by row */
-		fprintf(out, "\tif (!%sfinite%s(res, %d))\n\t\treturn %sERANGE;\n", nm->helper, f.type->suffix,
-			c->nout, ok);
-		fprintf(out, "\tfor (int i = 0; i < 3; i++)\n\t\tp[i] = res[i];\n");
-		fprintf(out, "\tfor (int i = 0; i < %d; i++)\n\t\t(&J[0][0])[i] = res[3 + i];\n\treturn %sOK;\n",
-			c->nout - 3, ok);
+	if (flat) {
+		/* p, then J row by row; or m, then each D[k] */
+		int head = fn->shape == SHAPE_JACOBIAN ? 3 : c->rows * c->rows;
+		if (fn->check != CHECK_NONE)
+			fprintf(out, "\tif (!%sfinite%s(res, %d))\n\t\treturn %sERANGE;\n", nm->helper,
+				f.type->suffix, c->nout, ok);
+		fprintf(out, "\tfor (int i = 0; i < %d; i++)\n\t\t(%s)[i] = res[i];\n", head,
+			fn->shape == SHAPE_JACOBIAN ? "p" : "&m[0][0]");
+		fprintf(out, "\tfor (int i = 0; i < %d; i++)\n\t\t(%s)[i] = res[%d + i];\n", c->nout - head,
+			fn->shape == SHAPE_JACOBIAN ? "&J[0][0]" : "&D[0][0][0]", head);
+		if (fn->check != CHECK_NONE)
+			fprintf(out, "\treturn %sOK;\n", ok);
 	} else if (fn->check != CHECK_NONE && direct) {
 		fprintf(out, "\treturn %sOK;\n", ok);
 	} else if (fn->check != CHECK_NONE) {
@@ -764,6 +770,61 @@ static void emit_one(FILE *out, derivation_t *d, const fn_spec_t *fn, prec_id p,
 	}
 }
 
+/* Why the function cannot be differentiated by --jacobian, or NULL */
+static const char *jacobian_problem(const fn_spec_t *fn, const emit_opts_t *o)
+{
+	if (fn->batch)
+		return "a batch function: differentiate the point function (line_point)";
+	if (fn->form == FORM_UNIT)
+		return "a unit form, whose direction is not free to vary: differentiate the general form";
+	if (fn->degrees)
+		return "its angles are in degrees: differentiate the radian function";
+	if (fn_has_role(fn, ROLE_SECOND_POINT))
+		return "the line through two points: differentiate line_matrix";
+	if (fn->shape == SHAPE_JACOBIAN || fn->derivative || fn->jacobian_of)
+		return "already a derivative";
+	if (fn->build == BUILD_ROTATION && (o->styles & STYLE_BIT(STYLE_PAPER)))
+		return "the paper style has no derivatives: --style accurate or fast";
+	if (o->column_major || o->row_vectors)
+		return "derivatives are written row-major, for column vectors (the default) only";
+	return NULL;
+}
+
+/* The functions of --jacobian, each the function it differentiates with
+   the shape of its derivatives; NULL after an error. */
+static fn_spec_t *jacobian_specs(const emit_opts_t *o, const fn_spec_t *user, int nuser)
+{
+	fn_spec_t *out = xcalloc((size_t)o->njacobian + 1, sizeof *out);
+	for (int k = 0; k < o->njacobian; k++) {
+		const fn_spec_t *base = fn_by_name(o->jacobian[k]);
+		const char *why;
+		char *name;
+		for (int i = 0; !base && i < nuser; i++)
+			if (strcmp(user[i].name, o->jacobian[k]) == 0)
+				base = &user[i];
+		if (!base) {
+			fprintf(stderr, "axisrot-gen: c: --jacobian: no function named '%s'\n", o->jacobian[k]);
+			free(out);
+			return NULL;
+		}
+		if ((why = jacobian_problem(base, o))) {
+			fprintf(stderr, "axisrot-gen: c: --jacobian %s: %s\n", base->name, why);
+			free(out);
+			return NULL;
+		}
+		out[k] = *base;
+		name = xmalloc(strlen(base->name) + 16);
+		sprintf(name, "%s_jacobian", base->name);
+		out[k].name = name;
+		out[k].shape = fn_is_point(base) ? SHAPE_JACOBIAN : SHAPE_MATRIX_DERIV;
+		out[k].jacobian_of = base;
+		out[k].anchor = NULL;
+		out[k].summary = "The function and its derivatives in each of its parameters, in their order";
+		out[k].user = 1;
+	}
+	return out;
+}
+
 /* FNV-1a of a text: what makes the include guard of a header its own. */
 static unsigned long text_hash(const char *s)
 {
@@ -777,7 +838,7 @@ int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner,
 {
 	int failures = 0, nuser = 0;
 	names_t nm;
-	fn_spec_t *user = NULL;
+	fn_spec_t *user = NULL, *jac = NULL;
 	char *text = NULL;
 	size_t size = 0;
 	FILE *body;
@@ -798,14 +859,29 @@ int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner,
 		print_dd_helpers(body, o, nm.helper);
 		print_degree_helpers(body, o, nm.helper);
 	}
+	if (o->njacobian && !(jac = jacobian_specs(o, user, nuser))) {
+		fclose(body);
+		free(text);
+		fn_user_products_free(user, nuser);
+		free_names(&nm);
+		return 1;
+	}
 	for (int p = 0; p < NPRECS; p++) {
 		if (!((o->types >> p) & 1))
 			continue;
-		for (int i = 0; i < fn_count; i++)
+		/* --jacobian alone emits the derivatives alone */
+		for (int i = 0; i < fn_count && (o->nonly || !o->njacobian); i++)
 			emit_one(body, d, &fn_catalog[i], (prec_id)p, o, &nm, log, &failures);
-		for (int i = 0; i < nuser; i++)
+		for (int i = 0; i < nuser && (o->nonly || !o->njacobian); i++)
 			emit_one(body, d, &user[i], (prec_id)p, o, &nm, log, &failures);
+		for (int k = 0; k < o->njacobian; k++)
+			for (int s = 0; s < NSTYLES; s++)
+				if (o->styles & jac[k].styles & STYLE_BIT(s))
+					emit_function(body, d, &jac[k], (style_t)s, (prec_id)p, o, &nm, log, &failures);
 	}
+	for (int k = 0; k < o->njacobian; k++)
+		free((char *)jac[k].name);
+	free(jac);
 	if (fclose(body) != 0)
 		fatal("out of memory");
 	fprintf(out, "/* Generated by `%s`; do not edit. */\n", banner);

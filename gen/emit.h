@@ -17,6 +17,8 @@ typedef struct {
 	int forms;              /* bit 0: general, bit 1: unit; 0: everything */
 	const char **only;      /* --only: the functions' names, or NULL */
 	int nonly;
+	const char **jacobian;  /* --jacobian: the functions to differentiate */
+	int njacobian;
 	int column_major;       /* m[j][i] holds row i, column j */
 	int row_vectors;        /* v' = v M: the transpose of the article's M */
 	int header_only;        /* one .h of static inline functions */

@@ -47,6 +47,10 @@ static const char help_c[] =
 	"    --form general|unit        the line and axis functions of that form only\n"
 	"    --only NAME,...            just these functions (see NAME below), or a\n"
 	"                               product of DATA that the catalog does not have\n"
+	"    --jacobian NAME,...        PREFIX_NAME_jacobian: the function and its\n"
+	"                               derivatives in each of its parameters, in their\n"
+	"                               order (a point's J[3][n], a matrix's D[n][r][r];\n"
+	"                               radians, general forms; with --only, besides those)\n"
 	"    --prefix NAME              of the names (default axisrot_; a C identifier\n"
 	"                               of at most 36 characters, not beginning with _);\n"
 	"                               status codes and helpers take it too (NAME_OK)\n"
@@ -430,7 +434,7 @@ static const char *prefix_problem(const char *s)
    the array of names: kept to exit, and freed then. */
 static char **only_lists;
 static int nonly_lists;
-static const char **only_names;
+static const char **only_names, **jacobian_names;
 
 static void free_only_lists(void)
 {
@@ -438,10 +442,25 @@ static void free_only_lists(void)
 		free(only_lists[--nonly_lists]);
 	free(only_lists);
 	free((void *)only_names);
+	free((void *)jacobian_names);
 }
 
-/* Split a comma list into o->only; 0 for an empty name. */
+/* Split a comma list into a list of names (o->only or o->jacobian); 0 for
+   an empty name. */
+static int add_names(const char ***names, int *count, const char *arg);
+
+
 static int add_only(emit_opts_t *o, const char *arg)
+{
+	return add_names(&only_names, &o->nonly, arg) && (o->only = only_names, 1);
+}
+
+static int add_jacobian(emit_opts_t *o, const char *arg)
+{
+	return add_names(&jacobian_names, &o->njacobian, arg) && (o->jacobian = jacobian_names, 1);
+}
+
+static int add_names(const char ***names, int *count, const char *arg)
 {
 	char *list, *p;
 	if (nonly_lists == 0)
@@ -454,13 +473,12 @@ static int add_only(emit_opts_t *o, const char *arg)
 			*comma = 0;
 		if (!*p)
 			return 0;
-		only_names = xrealloc((void *)only_names, (size_t)(o->nonly + 1) * sizeof *only_names);
-		only_names[o->nonly++] = p;
+		*names = xrealloc((void *)*names, (size_t)(*count + 1) * sizeof **names);
+		(*names)[(*count)++] = p;
 		if (!comma)
 			break;
 		p = comma;
 	}
-	o->only = only_names;
 	return 1;
 }
 
@@ -593,6 +611,14 @@ static int parse_c_options(int argc, char **argv, const char *cmd, emit_opts_t *
 				return 0;
 			if (!add_only(o, v)) {
 				usage_error(cmd, "--only '%s' has an empty name", v);
+				return 0;
+			}
+			user = 1;
+		} else if (strcmp(a, "--jacobian") == 0) {
+			if (!(v = value_of(argc, argv, &i, cmd)))
+				return 0;
+			if (!add_jacobian(o, v)) {
+				usage_error(cmd, "--jacobian '%s' has an empty name", v);
 				return 0;
 			}
 			user = 1;

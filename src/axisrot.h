@@ -399,7 +399,14 @@ void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
    columns for u, v, w are orthogonal to <u,v,w> (and scale as 1/|u,v,w|).
    Same checks as above, and AXISROT_ERANGE where an entry overflows (a
    direction so short that |p - P1| / |u,v,w| does); the outputs are left
-   untouched on every error. */
+   untouched on every error.  Measured against dual numbers in MPFR
+   (docs/testing.md), normwise per column (in ulps of its largest entry or
+   of its unit: 1, the problem's scale, or that over |u,v,w|): the accurate
+   style within 0.51 ulp in every type, the fast style within about 11 in
+   double and long double (0.5 in float, computed in double); small angles
+   lose nothing (dp/dtheta at theta = 1e-300 to the ulp).  axisrot-gen c
+   --jacobian NAME emits the same for any function or product of the data
+   file. */
 
 /* p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta). */

@@ -955,30 +955,30 @@
 {"double", "accurate", "rz_deg", "norm", 0.3}, /* measured 0.251 */
 {"double", "accurate", "xyz_deg", "norm", 1.3}, /* measured 1.15 */
 {"double", "accurate", "zyx_deg", "norm", 1.2}, /* measured 1.08 */
-{"double", "fast", "axis_matrix_deg", "norm", 2.1}, /* measured 1.93 */
-{"double", "fast", "axis_matrix_unit_deg", "norm", 1.8}, /* measured 1.68 */
-{"double", "fast", "axis_point_deg", "norm", 5.9}, /* measured 5.59 */
+{"double", "fast", "axis_matrix_deg", "norm", 2}, /* measured 1.83 */
+{"double", "fast", "axis_matrix_unit_deg", "norm", 1.7}, /* measured 1.53 */
+{"double", "fast", "axis_point_deg", "norm", 5.4}, /* measured 5.11 */
 {"double", "fast", "axis_point_unit_deg", "norm", 4.5}, /* measured 4.28 */
-{"double", "fast", "line_matrix_deg", "norm", 4.2}, /* measured 3.96 */
+{"double", "fast", "line_matrix_deg", "norm", 3.8}, /* measured 3.61 */
 {"double", "fast", "line_matrix_unit_deg", "norm", 4.4}, /* measured 4.13 */
-{"double", "fast", "line_point_deg", "norm", 5.3}, /* measured 4.96 */
-{"double", "fast", "line_point_unit_deg", "norm", 3.9}, /* measured 3.68 */
-{"double", "fast", "rx_deg", "norm", 0.3}, /* measured 0.25 */
-{"double", "fast", "ry_deg", "norm", 0.3}, /* measured 0.25 */
-{"double", "fast", "rz_deg", "norm", 0.3}, /* measured 0.25 */
-{"double", "fast", "xyz_deg", "norm", 1.1}, /* measured 0.959 */
-{"double", "fast", "zyx_deg", "norm", 1}, /* measured 0.933 */
+{"double", "fast", "line_point_deg", "norm", 5.5}, /* measured 5.21 */
+{"double", "fast", "line_point_unit_deg", "norm", 5.7}, /* measured 5.34 */
+{"double", "fast", "rx_deg", "norm", 0.3}, /* measured 0.251 */
+{"double", "fast", "ry_deg", "norm", 0.3}, /* measured 0.251 */
+{"double", "fast", "rz_deg", "norm", 0.3}, /* measured 0.251 */
+{"double", "fast", "xyz_deg", "norm", 1}, /* measured 0.932 */
+{"double", "fast", "zyx_deg", "norm", 1}, /* measured 0.914 */
 {"float", "accurate", "axis_matrix_deg", "norm", 0.3}, /* measured 0.25 */
 {"float", "accurate", "axis_matrix_unit_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "accurate", "axis_point_deg", "norm", 0.6}, /* measured 0.5 */
-{"float", "accurate", "axis_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "axis_point_deg", "norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "axis_point_unit_deg", "norm", 0.6}, /* measured 0.499 */
 {"float", "accurate", "line_matrix_deg", "norm", 0.6}, /* measured 0.5 */
 {"float", "accurate", "line_matrix_unit_deg", "norm", 0.6}, /* measured 0.5 */
 {"float", "accurate", "line_point_deg", "norm", 0.6}, /* measured 0.5 */
 {"float", "accurate", "line_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
-{"float", "accurate", "rx_deg", "norm", 0.3}, /* measured 0.249 */
-{"float", "accurate", "ry_deg", "norm", 0.3}, /* measured 0.249 */
-{"float", "accurate", "rz_deg", "norm", 0.3}, /* measured 0.249 */
+{"float", "accurate", "rx_deg", "norm", 0.3}, /* measured 0.25 */
+{"float", "accurate", "ry_deg", "norm", 0.3}, /* measured 0.25 */
+{"float", "accurate", "rz_deg", "norm", 0.3}, /* measured 0.25 */
 {"float", "accurate", "xyz_deg", "norm", 0.3}, /* measured 0.25 */
 {"float", "accurate", "zyx_deg", "norm", 0.3}, /* measured 0.25 */
 {"float", "fast", "axis_matrix_deg", "norm", 0.3}, /* measured 0.25 */
@@ -1007,14 +1007,14 @@
 {"long double", "accurate", "rz_deg", "norm", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "xyz_deg", "norm", 1.1}, /* measured 1 */
 {"long double", "accurate", "zyx_deg", "norm", 1.1}, /* measured 1 */
-{"long double", "fast", "axis_matrix_deg", "norm", 2.3}, /* measured 2.15 */
-{"long double", "fast", "axis_matrix_unit_deg", "norm", 1.8}, /* measured 1.64 */
-{"long double", "fast", "axis_point_deg", "norm", 5.7}, /* measured 5.36 */
-{"long double", "fast", "axis_point_unit_deg", "norm", 5.7}, /* measured 5.4 */
-{"long double", "fast", "line_matrix_deg", "norm", 4.4}, /* measured 4.15 */
-{"long double", "fast", "line_matrix_unit_deg", "norm", 4.4}, /* measured 4.15 */
-{"long double", "fast", "line_point_deg", "norm", 7.1}, /* measured 6.68 */
-{"long double", "fast", "line_point_unit_deg", "norm", 3.6}, /* measured 3.41 */
+{"long double", "fast", "axis_matrix_deg", "norm", 2.1}, /* measured 1.93 */
+{"long double", "fast", "axis_matrix_unit_deg", "norm", 2}, /* measured 1.81 */
+{"long double", "fast", "axis_point_deg", "norm", 5.8}, /* measured 5.47 */
+{"long double", "fast", "axis_point_unit_deg", "norm", 4.7}, /* measured 4.45 */
+{"long double", "fast", "line_matrix_deg", "norm", 5.2}, /* measured 4.94 */
+{"long double", "fast", "line_matrix_unit_deg", "norm", 4.2}, /* measured 3.94 */
+{"long double", "fast", "line_point_deg", "norm", 5.3}, /* measured 5 */
+{"long double", "fast", "line_point_unit_deg", "norm", 5}, /* measured 4.7 */
 {"long double", "fast", "rx_deg", "norm", 0.6}, /* measured 0.5 */
 {"long double", "fast", "ry_deg", "norm", 0.6}, /* measured 0.5 */
 {"long double", "fast", "rz_deg", "norm", 0.6}, /* measured 0.5 */
@@ -1034,11 +1034,11 @@
 {"double", "fast", "axis_point_jacobian", "norm", 5.2}, /* measured 4.87 */
 {"double", "fast", "line_matrix_dtheta", "norm", 4.4}, /* measured 4.17 */
 {"double", "fast", "line_point_jacobian", "J-direction", 8.8}, /* measured 8.35 */
-{"double", "fast", "line_point_jacobian", "J-position", 5.4}, /* measured 5.1 */
+{"double", "fast", "line_point_jacobian", "J-position", 3.3}, /* measured 3.1 */
 {"double", "fast", "line_point_jacobian", "J-theta", 5.4}, /* measured 5.09 */
 {"double", "fast", "line_point_jacobian", "norm", 4.8}, /* measured 4.51 */
 {"double", "fast", "line_point_jacobian", "scale-free", 1.6}, /* measured 1.47 */
-{"double", "fast", "line_point_jacobian", "translation-sum", 1.4}, /* measured 1.31 */
+{"double", "fast", "line_point_jacobian", "translation-sum", 0.3}, /* measured 0.25 */
 {"double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"float", "accurate", "axis_point_jacobian", "J-norm", 0.6}, /* measured 0.5 */
 {"float", "accurate", "axis_point_jacobian", "norm", 0.6}, /* measured 0.499 */
@@ -1074,11 +1074,11 @@
 {"long double", "fast", "axis_point_jacobian", "norm", 5.9}, /* measured 5.58 */
 {"long double", "fast", "line_matrix_dtheta", "norm", 3.6}, /* measured 3.34 */
 {"long double", "fast", "line_point_jacobian", "J-direction", 12}, /* measured 11.1 */
-{"long double", "fast", "line_point_jacobian", "J-position", 4.9}, /* measured 4.59 */
+{"long double", "fast", "line_point_jacobian", "J-position", 2.7}, /* measured 2.51 */
 {"long double", "fast", "line_point_jacobian", "J-theta", 4.3}, /* measured 4.03 */
 {"long double", "fast", "line_point_jacobian", "norm", 4.9}, /* measured 4.65 */
 {"long double", "fast", "line_point_jacobian", "scale-free", 2.7}, /* measured 2.57 */
-{"long double", "fast", "line_point_jacobian", "translation-sum", 1.1}, /* measured 1 */
+{"long double", "fast", "line_point_jacobian", "translation-sum", 0}, /* measured 0 */
 {"long double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"double", "accurate", "line_matrix", "norm-subnormal", 0.6}, /* measured 0.55 */
 {"double", "paper", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */

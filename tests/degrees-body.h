@@ -296,6 +296,32 @@ static void SFX(deg_special)(const SFX(deg_api_t) *api)
 	}
 }
 
+/* The same angles about a coordinate axis (either sense, unit or of any
+   length) in the accurate style: every entry of the 3x3 block is a sine,
+   a cosine, 0 or 1, correctly rounded. */
+static void SFX(deg_special_axes)(const SFX(deg_api_t) *api)
+{
+	static const int special[3] = {30, 45, 60};
+	T th = (T)((special[rnd_int(0, 2)] + 360 * (long double)rnd_int(-1000, 1000)) * (rnd_int(0, 1) ? 1 : -1));
+	T g[3] = {0, 0, 0}, n[3] = {0, 0, 0}, m4[4][4], m3[3][3];
+	int axis = rnd_int(0, 2), sign = rnd_int(0, 1) ? 1 : -1;
+	ldmat_t re, rt, rr;
+	g[axis] = (T)ldexpl(sign, rnd_int(-30, 30));
+	n[axis] = (T)sign;
+	ref_line_tail(re, rt, rr, BITS, 0, 0, 0, g[0], g[1], g[2], th);
+	ck_assert_int_eq(api->axis_matrix_deg(m3, g[0], g[1], g[2], th), AXISROT_OK);
+	api->line_matrix_unit_deg(m4, 0, 0, 0, n[0], n[1], n[2], th);
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++) {
+			ck_assert_msg(m3[i][j] == rr[i][j], "%s %s axis_matrix_deg about axis %d at %La degrees: m[%d][%d] = %La, "
+				      "correctly rounded %La", TNAME, api->style, axis, (long double)th, i, j,
+				      (long double)m3[i][j], rr[i][j]);
+			ck_assert_msg(m4[i][j] == rr[i][j], "%s %s line_matrix_unit_deg about axis %d at %La degrees: m[%d][%d] = "
+				      "%La, correctly rounded %La", TNAME, api->style, axis, (long double)th, i, j,
+				      (long double)m4[i][j], rr[i][j]);
+		}
+}
+
 static void SFX(degrees_sample)(int iter)
 {
 	ref_angles_in_degrees(1);
@@ -306,6 +332,8 @@ static void SFX(degrees_sample)(int iter)
 		SFX(deg_random)(api, iter);
 		SFX(deg_quarter_turns)(api);
 		SFX(deg_special)(api);
+		if (!strcmp(api->style, "accurate"))
+			SFX(deg_special_axes)(api);
 	}
 	ref_angles_in_degrees(0);
 }

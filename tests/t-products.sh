@@ -27,6 +27,26 @@ cc -std=c99 -Wall -Wextra -pedantic -Werror -I"$dir" -DGENERATED='"yxz.h"' tests
 # every option of c applies: float, column-major, a .c file
 "$gen" c --only yxz --type float,long-double --layout column-major --prefix my_ -o "$dir/yxz.c" "$data" \
 	&& cc -std=c99 -Wall -Wextra -pedantic -Werror -c "$dir/yxz.c" -o "$dir/yxz.o" && ok || bad "yxz in float and long double, column-major"
+# --jacobian: the derivatives of a product of the data file's, of a point
+# function and of a 3x3 matrix, proved, and against central differences
+"$gen" c --only yxz,line_point,axis_matrix --jacobian yxz,line_point,axis_matrix --header-only --prefix my_ \
+	-o "$dir/jacobian.h" "$data" && ok || bad "emit --jacobian"
+grep -q '^static inline void my_yxz_jacobian(double m\[4\]\[4\], double D\[3\]\[4\]\[4\], double alpha,' "$dir/jacobian.h" \
+	&& grep -q '^static inline int my_line_point_jacobian(double p\[3\], double J\[3\]\[10\], double x,' "$dir/jacobian.h" \
+	&& ok || bad "the signatures of the Jacobians: $(grep '_jacobian(' "$dir/jacobian.h" | head -2)"
+"$gen" verify "$data" gen/published.txt --jacobian yxz > "$dir/verify-jacobian.log" 2>&1 \
+	&& grep -q '^proved: emitted axisrot_yxz_jacobian = its product (64 outputs' "$dir/verify-jacobian.log" \
+	&& ok || bad "verify --jacobian yxz: $(tail -1 "$dir/verify-jacobian.log")"
+cc -std=c99 -Wall -Wextra -pedantic -Wconversion -Werror -I"$dir" -DGENERATED='"jacobian.h"' tests/jacobian-harness.c \
+	-o "$dir/jacobian-harness" -lm && "$dir/jacobian-harness" > /dev/null && ok || bad "the Jacobians against central differences"
+for name in line_matrix_unit line_points rx_deg two_point_matrix nothing; do
+	if "$gen" c --jacobian $name "$data" > /dev/null 2> "$dir/jacobian.err"; then
+		bad "--jacobian $name: accepted"
+	else
+		grep -q "^axisrot-gen: c: --jacobian" "$dir/jacobian.err" && ok || bad "--jacobian $name: $(head -1 "$dir/jacobian.err")"
+	fi
+done
+
 # a step matrix in a product: its direction is checked
 cp gen/murray.txt "$dir/steps.txt"
 echo 'product xzplane = T_z T_xz' >> "$dir/steps.txt"
