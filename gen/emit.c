@@ -787,6 +787,12 @@ static const char *jacobian_problem(const fn_spec_t *fn, const emit_opts_t *o)
 		return "the paper style has no derivatives: --style accurate or fast";
 	if (o->column_major || o->row_vectors)
 		return "derivatives are written row-major, for column vectors (the default) only";
+	{
+		const char *names[FN_MAX_PARAMS];
+		int n = fn_params(fn, names), r = fn->shape == SHAPE_MATRIX3 ? 3 : 4;
+		if ((fn_is_point(fn) ? 3 * (n + 1) : r * r * (n + 1)) > FN_MAX_OUT)
+			return "too many outputs (a matrix's derivatives in more than 7 parameters)";
+	}
 	return NULL;
 }
 

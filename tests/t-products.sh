@@ -47,6 +47,14 @@ for name in line_matrix_unit line_points rx_deg two_point_matrix nothing; do
 	fi
 done
 
+cp gen/murray.txt "$dir/big.txt"
+echo 'product big = T_P1^-1 R_x(alpha) R_y(beta) R_z(gamma) T_z T_xz T_P1' >> "$dir/big.txt"
+if "$gen" c --jacobian big "$dir/big.txt" > /dev/null 2> "$dir/jacobian.err"; then
+	bad "--jacobian of a product in 9 parameters: accepted"
+else
+	grep -q "^axisrot-gen: c: --jacobian big: too many outputs" "$dir/jacobian.err" && ok || bad "--jacobian big: $(head -1 "$dir/jacobian.err")"
+fi
+
 # a step matrix in a product: its direction is checked
 cp gen/murray.txt "$dir/steps.txt"
 echo 'product xzplane = T_z T_xz' >> "$dir/steps.txt"
