@@ -17,6 +17,14 @@ static int param(fn_ctx_t *c, const char *name, int var)
 	return n;
 }
 
+/* What rat_diff differentiates in for the parameter named name: its
+   symbol, or for an angle the angle of its cosine */
+static int diff_var(const char *name)
+{
+	const param_t *q = param_by_name(name);
+	return q->role == ROLE_ANGLE ? DIFF_ANGLE(q->var) : q->var;
+}
+
 /* The outputs of the function, from the general derivation: its product
    or matrix, as a matrix or applied to the point. */
 static void set_targets(fn_ctx_t *c)
@@ -54,9 +62,7 @@ static void set_targets(fn_ctx_t *c)
 			int n = fn_params(fn, names);
 			for (int i = 0; i < 3; i++)
 				for (int k = 0; k < n; k++) {
-					const param_t *q = param_by_name(names[k]);
-					rat_diff(c->target[3 + i * n + k], c->target[i],
-						 q->role == ROLE_ANGLE ? DIFF_ANGLE(q->var) : q->var, &d->general);
+					rat_diff(c->target[3 + i * n + k], c->target[i], diff_var(names[k]), &d->general);
 				}
 			c->nout = 3 + 3 * n;
 		}
@@ -68,9 +74,8 @@ static void set_targets(fn_ctx_t *c)
 			for (int j = 0; j < r; j++) {
 				rat_set(c->target[i * r + j], m[i][j]);
 				for (int k = 0; k < n; k++) {
-					const param_t *q = param_by_name(names[k]);
-					rat_diff(c->target[r * r * (k + 1) + i * r + j], m[i][j],
-						 q->role == ROLE_ANGLE ? DIFF_ANGLE(q->var) : q->var, &d->general);
+					rat_diff(c->target[r * r * (k + 1) + i * r + j], m[i][j], diff_var(names[k]),
+						 &d->general);
 				}
 			}
 		c->nout = r * r * (n + 1);
@@ -185,6 +190,23 @@ static int finish(fn_ctx_t *c, sterm_t acc, int have)
 	return apply_sign(&c->t, acc.node, acc.sign);
 }
 
+/* p with x, y, z written X + a, Y + b, Z + c: the point relative to P1 */
+static void to_relative(poly_ptr p)
+{
+	static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
+	for (int k = 0; k < 3; k++) {
+		poly_t s, t;
+		poly_init(s);
+		poly_init(t);
+		poly_set_var(s, rel_[k]);
+		poly_set_var(t, p1[k]);
+		poly_add(s, s, t);
+		poly_subst(p, p, abs_[k], s);
+		poly_clear(s);
+		poly_clear(t);
+	}
+}
+
 /* entry = e0 + pK(u,v,w) K~ + pS(u,v,w) S~, from the general product, with
    pK and pS its coefficients in the unit direction, homogeneous of degree 2
    and 1.  with_e0 = 0: the entry minus its value at theta = 0 (R - I). */
@@ -209,19 +231,8 @@ static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int r
 	    || poly_has_var(e0->num, V_w) || !in_unit_direction(pK, cK) || !in_unit_direction(pS, cS))
 		goto done;
 	if (relative) {
-		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
-		for (int k = 0; k < 3; k++) {
-			poly_t s, t;
-			poly_init(s);
-			poly_init(t);
-			poly_set_var(s, rel_[k]);
-			poly_set_var(t, p1[k]);
-			poly_add(s, s, t);
-			poly_subst(pK, pK, abs_[k], s);
-			poly_subst(pS, pS, abs_[k], s);
-			poly_clear(s);
-			poly_clear(t);
-		}
+		to_relative(pK);
+		to_relative(pS);
 	}
 	if (with_e0 && c->cos_node >= 0 && !relative && !poly_is_zero(n1) && poly_is_const(e0->num)
 	    && mpq_cmp_ui(e0->num->t[0].q, 1, 1) == 0) {
@@ -619,23 +630,6 @@ static int times_scale_power(fn_ctx_t *c, int node, int k)
 			node = tree_div(&c->t, node, c->tau);
 	}
 	return node;
-}
-
-/* p with x, y, z written X + a, Y + b, Z + c: the point relative to P1 */
-static void to_relative(poly_ptr p)
-{
-	static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
-	for (int k = 0; k < 3; k++) {
-		poly_t s, t;
-		poly_init(s);
-		poly_init(t);
-		poly_set_var(s, rel_[k]);
-		poly_set_var(t, p1[k]);
-		poly_add(s, s, t);
-		poly_subst(p, p, abs_[k], s);
-		poly_clear(s);
-		poly_clear(t);
-	}
 }
 
 static int direction_degree(const mono_t *m)

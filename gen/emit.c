@@ -201,6 +201,13 @@ static const char *inline_word(const emit_opts_t *o)
 	return o->qualifier && strstr(o->qualifier, "inline") ? "static " : "static inline ";
 }
 
+/* HELPER_UNUSED, once: a helper a file does not call is no warning */
+static void print_unused_macro(FILE *out, const char *helper)
+{
+	fprintf(out, "\n#ifndef %sUNUSED\n#if defined(__GNUC__)\n#define %sUNUSED __attribute__((unused))\n#else\n"
+		"#define %sUNUSED\n#endif\n#endif\n", helper, helper, helper);
+}
+
 /* Does the options' selection take an angle in degrees in a type
    evaluated in prec (double: double's and float's)? */
 static int any_degrees(const emit_opts_t *o, prec_id prec)
@@ -245,9 +252,7 @@ static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *he
 		int bits = precs[p].bits;
 		if (!any_degrees(o, (prec_id)p))
 			continue;
-		/* a helper a file does not call is no warning */
-		fprintf(out, "\n#ifndef %sUNUSED\n#if defined(__GNUC__)\n#define %sUNUSED __attribute__((unused))\n#else\n"
-			"#define %sUNUSED\n#endif\n#endif\n", helper, helper, helper);
+		print_unused_macro(out, helper);
 		fprintf(out, "\n#ifndef %ssinvers_deg%s_DEFINED\n#define %ssinvers_deg%s_DEFINED\n", helper, s, helper, s);
 		fprintf(out, "/* sin x and 1 - cos x, x in degrees, in plain arithmetic: x reduced\n"
 			"   exactly (by fmod, then to the nearest quarter turn: the rest r in\n"
@@ -727,9 +732,7 @@ static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 		const char *name;
 		int value;
 	} codes[] = {{"OK", 0}, {"EZERO", 1}, {"EINVAL", 2}, {"ERANGE", 3}, {"EPARALLEL", 4}};
-	/* a helper a file does not call is no warning */
-	fprintf(out, "\n#ifndef %sUNUSED\n#if defined(__GNUC__)\n#define %sUNUSED __attribute__((unused))\n#else\n"
-		"#define %sUNUSED\n#endif\n#endif\n", nm->helper, nm->helper, nm->helper);
+	print_unused_macro(out, nm->helper);
 	fputs("\n/* Status: 0 on success; on an error the output is left untouched. */\n", out);
 	for (size_t i = 0; i < sizeof codes / sizeof codes[0]; i++)
 		fprintf(out, "#ifndef %s%s\n#define %s%s %d\n#endif\n", nm->status, codes[i].name,

@@ -210,6 +210,20 @@ static int degree_pair(reader_t *rd, int a)
 	return fail(rd, "expected .s or .v");
 }
 
+static int arguments(reader_t *rd, int *args, int count);
+
+/* A call of sinvers_deg (the double-word helpers' or the plain one),
+   after its name: trig's declaration, or one of its fields */
+static int sinvers_deg(reader_t *rd)
+{
+	int arg;
+	if (!arguments(rd, &arg, 1))
+		return -1;
+	if (!accept(rd, "."))    /* const D_sv trig = D_sinvers_deg(x) */
+		return tree_call(&rd->r, "sinvers_deg", arg, -1);
+	return degree_pair(rd, arg);
+}
+
 static int sin_cos(reader_t *rd, char which, int a)
 {
 	const char *fn = which == 's' ? "sin" : "cos";
@@ -260,13 +274,8 @@ static int dd_helper(reader_t *rd, const char *op)
 		return arguments(rd, args, 1) ? args[0] : -1;
 	if (strcmp(op, "sqrt_q") == 0 || strcmp(op, "sqrt_d") == 0)
 		return arguments(rd, args, 1) ? root_of(rd, "sqrt", args[0], -1) : -1;
-	if (strcmp(op, "sinvers_deg") == 0) {
-		if (!arguments(rd, args, 1))
-			return -1;
-		if (!accept(rd, "."))    /* const D_sv trig = D_sinvers_deg(x) */
-			return tree_call(&rd->r, "sinvers_deg", args[0], -1);
-		return degree_pair(rd, args[0]);
-	}
+	if (strcmp(op, "sinvers_deg") == 0)
+		return sinvers_deg(rd);
 	if (strcmp(op, "sincos") == 0) {
 		if (!arguments(rd, args, 1))
 			return -1;
@@ -306,13 +315,8 @@ static int call(reader_t *rd, const char *name)
 		return arguments(rd, args, 1) ? sin_cos(rd, base[0], args[0]) : -1;
 	if (strncmp(base, p->helper, nh) == 0 && (strcmp(base + nh, "sind") == 0 || strcmp(base + nh, "cosd") == 0))
 		return arguments(rd, args, 1) ? printed_fn(rd, base + nh, args[0]) : -1;
-	if (strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "sinvers_deg") == 0) {
-		if (!arguments(rd, args, 1))
-			return -1;
-		if (!accept(rd, "."))    /* const H_sv trig = H_sinvers_deg(x) */
-			return tree_call(&rd->r, "sinvers_deg", args[0], -1);
-		return degree_pair(rd, args[0]);
-	}
+	if (strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "sinvers_deg") == 0)
+		return sinvers_deg(rd);
 	if (strcmp(base, "fabs") == 0)
 		return arguments(rd, args, 1) ? tree_call(&rd->r, "fabs", args[0], -1) : -1;
 	if (strcmp(base, "fmax") == 0)
