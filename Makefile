@@ -88,7 +88,7 @@ $(B)/gen/%.o: gen/%.c | $(B)/gen $(B)/.deps
 	$(COMPILE) -c $< -o $@
 
 $(B)/axisrot-gen: $(GEN_OBJ)
-	$(CC) $(CFLAGS) $(LDFLAGS) $^ -o $@ $$(pkg-config --libs mpfr gmp)
+	$(CC) $(CFLAGS) $(LDFLAGS) $^ -o $@ $$(pkg-config --libs mpfr gmp) -lm
 
 # Committed output must be current: regenerate into build/ and compare
 # (once for each change of the generator or its inputs).
@@ -244,27 +244,51 @@ $(B)/.deps-tex: build-aux/deps.sh | $(B)
 	@build-aux/deps.sh texlive-latex-base texlive-latex-recommended texlive-pictures
 	@touch $@
 
-check: all test $(B)/axisrot-bench $(B)/axisrot-audit
+# make check: each part a target of its own, run as many at a time as
+# there are processors, each one's output together (-O).
+NPROC := $(shell getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
+CHECK_PARTS = check-suites check-verify check-gen-cli check-products check-printer check-gen-input \
+	check-gen-output check-compile-quick check-conventions check-bench-quick check-audit-cli check-install \
+	check-doc-examples check-audit-bounds check-valgrind
+check: all $(B)/.deps $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma $(B)/axisrot-bench $(B)/axisrot-audit
+	@$(MAKE) --no-print-directory -O -j$(NPROC) $(CHECK_PARTS)
+	@echo "check: all passed"
+check-suites:
+	@fail=0; for t in $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma; do $$t || fail=1; done; exit $$fail
+check-verify:
 	tests/t-verify.sh $(B)/axisrot-gen $(DATA) gen/published.txt
+check-gen-cli:
 	tests/t-gen-cli.sh $(B)/axisrot-gen
+check-products:
 	tests/t-products.sh $(B)/axisrot-gen
+check-printer:
 	tests/t-printer.sh
+check-gen-input:
 	tests/t-gen-input.sh
+check-gen-output:
 	tests/t-gen-output.sh $(B)/axisrot-gen
+check-compile-quick:
 	tests/t-compile.sh $(B)/axisrot-gen quick
+check-conventions:
 	tests/t-regen.sh $(B)/axisrot-gen $(B)/libaxisrot.a
+check-bench-quick:
 	$(B)/axisrot-bench --quick > /dev/null
+check-audit-cli:
 	tests/t-audit.sh $(B)/axisrot-audit
+check-install:
 	tests/t-install.sh
+check-doc-examples:
 	tests/t-doc-examples.sh
+check-audit-bounds:
 	$(B)/axisrot-audit $(AUDIT_QUICK) --bounds tests/bounds.h
+check-valgrind:
 	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
 	    "c --header-only --only line_matrix,rx --only t_z --type double,long-double $(DATA)" \
 	    "derive --format latex $(DATA) gen/published.txt" "expr --matrix line_point --entry 2 --format latex $(DATA)"; do \
 	  $(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \
 	    $(B)/axisrot-gen $$cmd > /dev/null || exit 1; done
 	@echo "check: valgrind found no error or leak in the generator"
-	@echo "check: all passed"
+.PHONY: check $(CHECK_PARTS)
 
 # The suites under ASan and UBSan; the library from 8 threads under TSan
 check-sanitize: $(B)/libaxisrot.a $(B)/libaxisrot.so

@@ -16,7 +16,7 @@ bad() { echo "t-gen-input: FAIL: $*"; fail=$((fail + 1)); }
 
 # the sanitized generator
 cc -std=c11 -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all \
-	gen/*.c -o "$dir/axisrot-gen" $(pkg-config --libs mpfr gmp) || { echo "t-gen-input: cannot build"; exit 1; }
+	gen/*.c -o "$dir/axisrot-gen" $(pkg-config --libs mpfr gmp) -lm || { echo "t-gen-input: cannot build"; exit 1; }
 gen=$dir/axisrot-gen
 export ASAN_OPTIONS=detect_leaks=1:exitcode=99 UBSAN_OPTIONS=halt_on_error=1:exitcode=98
 

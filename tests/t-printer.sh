@@ -17,7 +17,7 @@ build() {   # name, perl substitution on gen/tree.c
 	mkdir -p "$dir/$1"
 	cp gen/*.c gen/*.h "$dir/$1/"
 	perl -0pi -e "$2" "$dir/$1/tree.c" || return 1
-	cc -std=c11 -O0 -w "$dir/$1"/*.c -o "$dir/$1/axisrot-gen" $(pkg-config --libs mpfr gmp)
+	cc -std=c11 -O0 -w "$dir/$1"/*.c -o "$dir/$1/axisrot-gen" $(pkg-config --libs mpfr gmp) -lm
 }
 
 # the plain printer: a - b printed as b - a, a / b as b / a

@@ -5,32 +5,62 @@
 # (gcc -std=c99; g++ too for headers; -Wall -Wextra -pedantic -Werror) and
 # checked against the library by regen-harness.c; --fma likewise, within
 # 8 ulps normwise; --qualifier '__host__ __device__' compiles with nvcc where it is
-# installed; and `verify` proves what each combination emits.
+# installed; and `verify` proves what each combination emits.  The
+# combinations run as many at a time as there are processors (each one is
+# this script again, with --job).
 # Usage: tests/t-regen.sh GENERATOR LIBRARY.a
 gen=$1 lib=$2
 dir=build/t-regen
-mkdir -p "$dir"
-pass=0 fail=0
 warn="-Wall -Wextra -pedantic -Werror -ffp-contract=off"
 
-run() {   # name, emit options, harness defines
+# Each check appends "pass" or its failure to $dir/NAME.result; the
+# results are counted at the end.
+ok() { echo pass >> "$dir/$1.result"; }
+bad() { name=$1; shift; echo "t-regen: FAIL: $*" | tee -a "$dir/$name.result"; }
+
+# A check for later: one line of the job list, its arguments separated by |.
+spawn() {
+	(IFS='|'; echo "$*") >> "$dir/jobs"
+}
+
+run() {   # name, emit options, harness defines, extension
 	name=$1 opts=$2 defs=$3 ext=$4
 	out=$dir/$name.$ext
 	if ! "$gen" c $opts -o "$out" gen/murray.txt; then
-		echo "t-regen: FAIL: emit $name"; fail=$((fail + 1)); return
+		bad "$name" "emit $name"; return
 	fi
 	if ! "$gen" verify gen/murray.txt gen/published.txt $opts > "$dir/$name.verify"; then
-		echo "t-regen: FAIL: verify $opts"; fail=$((fail + 1)); return
+		bad "$name" "verify $opts"; return
 	fi
 	cc -std=c99 $warn -Isrc -Itests -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c "$lib" -lm \
 		-o "$dir/$name" && "$dir/$name" > "$dir/$name.log" \
-		&& pass=$((pass + 1)) || { echo "t-regen: FAIL: $name (gcc)"; tail -3 "$dir/$name.log"; fail=$((fail + 1)); }
+		&& ok "$name" || bad "$name" "$name (gcc): $(tail -3 "$dir/$name.log" 2>/dev/null)"
 	if [ "$ext" = h ]; then
 		g++ -x c++ -std=c++11 $warn -Isrc -Itests -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c -x none \
 			"$lib" -lm -o "$dir/$name-cxx" && "$dir/$name-cxx" > "$dir/$name-cxx.log" \
-			&& pass=$((pass + 1)) || { echo "t-regen: FAIL: $name (g++)"; fail=$((fail + 1)); }
+			&& ok "$name" || bad "$name" "$name (g++)"
 	fi
 }
+
+extreme() {   # name, type, type id, build flags
+	name=$1
+	"$gen" c --type $2 --style accurate --style paper --style fast --header-only --prefix gen_ -o "$dir/$name.h" gen/murray.txt \
+		&& cc -std=c99 $warn $4 -Isrc -Itests -I"$dir" -DGENERATED="\"$name.h\"" -DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ \
+			-DTYPE_ID=$3 -DCOLMAJOR=0 -DROWVEC=0 -DSTYLE=3 -DFORM=0 -DFMA=0 -DEXTREME=1 -DSAMPLES=20000 \
+			tests/regen-harness.c "$lib" -lm -o "$dir/$name" \
+		&& "$dir/$name" > "$dir/$name.log" && ok "$name" \
+		|| bad "$name" "$name: $(tail -3 "$dir/$name.log" 2>/dev/null)"
+}
+
+if [ "$3" = --job ]; then
+	IFS='|'
+	set -- $4
+	unset IFS
+	"$@"
+	exit 0
+fi
+rm -rf "$dir"
+mkdir -p "$dir"
 
 for type in double float long-double; do
 	case $type in double) id=0;; float) id=1;; long-double) id=2;; esac
@@ -46,21 +76,21 @@ for type in double float long-double; do
 						opts="--type $type --style $style --form $form --layout $layout --vectors $vectors --prefix gen_"
 						[ $header = 1 ] && opts="$opts --header-only"
 						defs="-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=$id -DCOLMAJOR=$([ $layout = column-major ] && echo 1 || echo 0) -DROWVEC=$([ $vectors = row ] && echo 1 || echo 0) -DSTYLE=$(case $style in accurate) echo 0;; paper) echo 1;; fast) echo 2;; esac) -DFORM=$([ $form = general ] && echo 1 || echo 2) -DFMA=0"
-						run "$name" "$opts" "$defs" $([ $header = 1 ] && echo h || echo c)
+						spawn run "$name" "$opts" "$defs" $([ $header = 1 ] && echo h || echo c)
 					done
 				done
 			done
 		done
 	done
 	# every function, accurate, with fma()
-	run "$type-fma" "--type $type --fma --header-only --prefix gen_" \
+	spawn run "$type-fma" "--type $type --fma --header-only --prefix gen_" \
 		"-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=$id -DCOLMAJOR=0 -DROWVEC=0 -DSTYLE=0 -DFORM=0 -DFMA=1" h
 done
 # the library's double-word functions, built with target clones and
 # hardware fma, against the same code compiled portably (Dekker's exact
 # products, no clones), on many more inputs: a compiler that miscompiles
 # one of them shows here
-run double-differential "--type double --header-only --prefix gen_" \
+spawn run double-differential "--type double --header-only --prefix gen_" \
 	"-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=0 -DCOLMAJOR=0 -DROWVEC=0 -DSTYLE=0 -DFORM=0 -DFMA=0 -DSAMPLES=100000" h
 # the same, on inputs of every exponent (subnormal directions and
 # positions, the largest theta), the portable code at -O2 -march=x86-64 and
@@ -68,17 +98,12 @@ run double-differential "--type double --header-only --prefix gen_" \
 for build in "-O2 -march=x86-64" "-O0"; do
 	for t in "double 0" "float 1" "long-double 2"; do
 		set -- $t
-		name=$1-extreme-$(echo "$build" | tr -dc 'a-zA-Z0-9')
-		"$gen" c --type $1 --style accurate --style paper --style fast --header-only --prefix gen_ -o "$dir/$name.h" gen/murray.txt \
-			&& cc -std=c99 $warn $build -Isrc -Itests -I"$dir" -DGENERATED="\"$name.h\"" -DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ \
-				-DTYPE_ID=$2 -DCOLMAJOR=0 -DROWVEC=0 -DSTYLE=3 -DFORM=0 -DFMA=0 -DEXTREME=1 -DSAMPLES=20000 \
-				tests/regen-harness.c "$lib" -lm -o "$dir/$name" \
-			&& "$dir/$name" > "$dir/$name.log" && pass=$((pass + 1)) \
-			|| { echo "t-regen: FAIL: $name: $(tail -3 "$dir/$name.log")"; fail=$((fail + 1)); }
-		tail -1 "$dir/$name.log"
+		spawn extreme "$1-extreme-$(echo "$build" | tr -dc 'a-zA-Z0-9')" $1 $2 "$build"
 	done
 done
-grep -q 'fma(' "$dir/double-fma.h" && pass=$((pass + 1)) || { echo "t-regen: FAIL: --fma emitted no fma()"; fail=$((fail + 1)); }
+xargs -d '\n' -n 1 -P "$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)" "$0" "$gen" "$lib" --job < "$dir/jobs"
+for f in "$dir"/*-extreme-*.log; do tail -1 "$f"; done
+grep -q 'fma(' "$dir/double-fma.h" && ok fma-emitted || bad fma-emitted "--fma emitted no fma()"
 
 # CUDA: __host__ __device__, compiled by nvcc (nothing runs on a GPU)
 nvcc=$(command -v nvcc || ls /usr/local/cuda/bin/nvcc 2>/dev/null)
@@ -87,9 +112,11 @@ if [ -n "$nvcc" ]; then
 		--qualifier "__host__ __device__" -o "$dir/sim_rot.h" gen/murray.txt \
 		&& "$nvcc" -I"$dir" -Isrc -o "$dir/cuda" tests/regen-cuda.cu "$lib" 2> "$dir/nvcc.log" \
 		&& "$dir/cuda" > "$dir/cuda.log" \
-		&& pass=$((pass + 1)) || { echo "t-regen: FAIL: nvcc"; tail -5 "$dir/nvcc.log" "$dir/cuda.log" 2>/dev/null; fail=$((fail + 1)); }
+		&& ok cuda || { bad cuda "nvcc"; tail -5 "$dir/nvcc.log" "$dir/cuda.log" 2>/dev/null; }
 else
 	echo "t-regen: nvcc not found: the CUDA compile is skipped"
 fi
+pass=$(cat "$dir"/*.result | grep -c '^pass$')
+fail=$(cat "$dir"/*.result | grep -vc '^pass$')
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
