@@ -63,7 +63,7 @@ MEASURED = t-line t-axis t-elementary t-degrees t-jacobian
 # keep the objects of the tests, the audit and the benchmark
 .SECONDARY:
 
-.PHONY: all deps regen check-regen verify test check check-sanitize check-parallel check-compile install dist distcheck \
+.PHONY: all deps regen check-regen verify proved-bounds test check check-sanitize check-parallel check-compile install dist distcheck \
 	uninstall clean measure bounds testing-doc docs bench audit
 
 all: $(B)/axisrot-gen $(B)/regen.stamp $(B)/verify.log $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
@@ -106,6 +106,16 @@ regen: $(B)/axisrot-gen
 
 verify: $(B)/axisrot-gen
 	$(B)/axisrot-gen verify $(DATA) gen/published.txt
+
+# The proved bounds (docs/bounds.md): minutes of branch and bound, so not
+# part of make regen; make check checks that each row is still the code's.
+# A row's fingerprint holds the analysis's own source (bound.c, affine.c),
+# so that changing it makes every row stale.
+BOUND_ENGINE_SRC = gen/bound.c gen/affine.c gen/affine.h gen/bound.h
+$(B)/gen/bound-table.o: $(BOUND_ENGINE_SRC)
+$(B)/gen/bound-table.o: CPPFLAGS += -DBOUND_ENGINE_HASH=$$(cat $(BOUND_ENGINE_SRC) | cksum | cut -d' ' -f1)ul
+proved-bounds: $(B)/axisrot-gen
+	$(B)/axisrot-gen bounds --format tsv -o docs/bounds.tsv --markdown docs/bounds.md $(DATA)
 
 # make proves every identity once, and says so; the full list is in the log
 $(B)/verify.log: $(B)/axisrot-gen $(DATA) gen/published.txt
@@ -249,7 +259,7 @@ $(B)/.deps-tex: build-aux/deps.sh | $(B)
 NPROC := $(shell getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
 CHECK_PARTS = check-suites check-verify check-gen-cli check-products check-printer check-gen-input \
 	check-gen-output check-compile-quick check-conventions check-bench-quick check-audit-cli check-install \
-	check-doc-examples check-audit-bounds check-valgrind
+	check-doc-examples check-audit-bounds check-valgrind check-proved-bounds
 check: all $(B)/.deps $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma $(B)/axisrot-bench $(B)/axisrot-audit
 	@$(MAKE) --no-print-directory -O -j$(NPROC) $(CHECK_PARTS)
 	@echo "check: all passed"
@@ -280,7 +290,9 @@ check-install:
 check-doc-examples:
 	tests/t-doc-examples.sh
 check-audit-bounds:
-	$(B)/axisrot-audit $(AUDIT_QUICK) --bounds tests/bounds.h
+	$(B)/axisrot-audit $(AUDIT_QUICK) --bounds tests/bounds.h --proved docs/bounds.tsv
+check-proved-bounds:
+	tests/t-bounds.sh $(B)/axisrot-gen
 check-valgrind:
 	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
 	    "c --header-only --only line_matrix,rx --only t_z --type double,long-double $(DATA)" \

@@ -630,7 +630,10 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	      "dual numbers in MPFR, and docs/testing.md gives their errors (accurate within 0.51 ulp, "
 	      "fast within about 11). The functions in degrees (`_deg`) are audited with the "
 	      "samples' angles converted to degrees and the reference in degrees (MPFR's sinu and "
-	      "cosu).\n", out);
+	      "cosu).\n\nWhat is measured here is sampled. docs/bounds.md gives, for the paper and fast "
+	      "styles of the rotations, matrices and points, a bound proved over every input "
+	      "(`axisrot-gen bounds`); `make check` fails if a maximum measured on a domain of the "
+	      "normal range exceeds it (`axisrot-audit --proved docs/bounds.tsv`).\n", out);
 	/* the headline: line_matrix in double, accurate against paper and peers */
 	fputs("\n## Headline: the 4×4 matrix about a line, double, normwise max in ulps\n\n| | ", out);
 	for (int k = 0; k < NDOMAINS; k++)
@@ -712,12 +715,56 @@ static int check_bounds(const char *file, const acc_t *acc)
 	return bad;
 }
 
+/* Each normwise maximum (the domains of the normal range: the bounds
+   assume no underflow) against the proved bound docs/bounds.tsv states for
+   the same function, type and style (axisrot-gen bounds); the violations
+   are listed.  Returns their number, or -1 if the file cannot be read.
+   *rows gets the number of bounds compared. */
+static int check_proved(const char *file, const acc_t *acc, int *rows)
+{
+	FILE *f = fopen(file, "r");
+	char line[512];
+	int bad = 0, lineno = 0;
+	*rows = 0;
+	if (!f) {
+		fprintf(stderr, "axisrot-audit: cannot read %s\n", file);
+		return -1;
+	}
+	while (fgets(line, sizeof line, f)) {
+		char fn[64], type[32], style[32];
+		double proved;
+		lineno++;
+		if (line[0] == '#' || sscanf(line, "%63s %31s %31s %*s %lf", fn, type, style, &proved) != 4)
+			continue;
+		if (!strcmp(type, "long-double"))
+			strcpy(type, "long double");
+		for (int t = 0; t < nsubjects; t++) {
+			const subject_t *sj = &subjects[t];
+			if (strcmp(sj->name, fn) || strcmp(sj->style, style) || strcmp(prec_names[sj->prec], type))
+				continue;
+			(*rows)++;
+			for (int k = 0; k < NDOMAINS; k++) {
+				const acc_t *x = &acc[k * nsubjects + t];
+				if (domains[k].subnormal || !x->measured || x->max[M_NORM] <= proved)
+					continue;
+				printf("%s:%d: %s %s %s: %.4Lg ulps in domain %s > the proved bound %g; "
+				       "replay --domain %s --seed ... --sample %ld\n", file, lineno, type, style, fn,
+				       x->max[M_NORM], domains[k].name, proved, domains[k].name, x->worst[M_NORM]);
+				bad++;
+			}
+		}
+	}
+	fclose(f);
+	return bad;
+}
+
 /* ------------------------------------------------------------ commands */
 
 static int usage(void)
 {
 	fputs("usage: axisrot-audit [--samples N] [--seed S] [--domain NAME] [--threads T]\n"
 	      "                     [--shard I/N --state FILE] [--markdown FILE] [--bounds FILE]\n"
+	      "                     [--proved FILE]  (docs/bounds.tsv: fail where a measure exceeds it)\n"
 	      "                     [--maxima FILE]  (each subject's normwise maximum, for make bench)\n"
 	      "                     [--measure 1]  (normwise maxima as make bounds reads them)\n"
 	      "       axisrot-audit merge [--markdown FILE] STATE...\n"
@@ -846,7 +893,7 @@ int main(int argc, char **argv)
 	static atomic_long done;
 	static atomic_int running;
 	job_t base = {20261212, -1, 200, 0, 1, 0, 1, NULL, &done, &running};
-	const char *md = NULL, *state = NULL, *bounds = NULL, *maxima = NULL;
+	const char *md = NULL, *state = NULL, *bounds = NULL, *maxima = NULL, *proved = NULL;
 	int measure_lines = 0;
 	int nthreads = (int)sysconf(_SC_NPROCESSORS_ONLN);
 	char *command = join(argc, argv);
@@ -908,6 +955,8 @@ int main(int argc, char **argv)
 			md = v;
 		else if (!strcmp(a, "--bounds"))
 			bounds = v;
+		else if (!strcmp(a, "--proved"))
+			proved = v;
 		else if (!strcmp(a, "--maxima"))
 			maxima = v;
 		else if (!strcmp(a, "--measure"))
@@ -976,14 +1025,26 @@ int main(int argc, char **argv)
 		}
 		return 0;
 	}
-	if (bounds) {
-		int bad = check_bounds(bounds, total);
+	if (bounds || proved) {
+		int bad = 0, rows = 0;
+		if (bounds) {
+			int b = check_bounds(bounds, total);
+			if (b)
+				printf("axisrot-audit: %d normwise maxima over the tests' bounds\n", b);
+			else
+				printf("axisrot-audit: every normwise maximum within the tests' bounds\n");
+			bad += b != 0;
+		}
+		if (proved) {
+			int b = check_proved(proved, total, &rows);
+			if (b)
+				printf("axisrot-audit: %d normwise maxima over the proved bounds\n", b);
+			else
+				printf("axisrot-audit: every normwise maximum within the proved bounds (%d compared)\n", rows);
+			bad += b != 0 || rows == 0;
+		}
 		free(total);
 		free(command);
-		if (bad)
-			printf("axisrot-audit: %d normwise maxima over the tests' bounds\n", bad);
-		else
-			printf("axisrot-audit: every normwise maximum within the tests' bounds\n");
 		return bad != 0;
 	}
 	if (!state || md) {

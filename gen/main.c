@@ -9,6 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "bound-table.h"
 #include "derive.h"
 #include "display.h"
 #include "doc.h"
@@ -27,6 +28,7 @@ static const char summary[] =
 	"                        [--style accurate|paper|fast] [--type TYPE] DATA\n"
 	"       axisrot-gen header [-o FILE] TEMPLATE\n"
 	"       axisrot-gen catalog --format c|markdown [-o FILE]\n"
+	"       axisrot-gen bounds [--format text|tsv|markdown] [--check FILE] [OPTIONS] DATA\n"
 	"       axisrot-gen --help | --version | COMMAND --help\n"
 	"\n"
 	"DATA is the article's step matrices (gen/murray.txt), PUBLISHED the\n"
@@ -87,6 +89,23 @@ static const char help_catalog[] =
 	"  catalog the catalog of functions as the X-macro table of the tests, the\n"
 	"          audit and the benchmark (c), or as the docs' table (markdown)\n";
 
+static const char help_bounds[] =
+	"  bounds  prove a bound on the rounding error of each function of the library\n"
+	"          (normwise, in ulps of the problem's scale, over every input of its\n"
+	"          contract), from the expression graph of its code; one row each\n"
+	"          (docs/bounds.md says what the bounds rest on).  With --check FILE,\n"
+	"          compare FILE, a tsv table, with the code instead: a row whose\n"
+	"          function's code changed is stale.  OPTIONS:\n"
+	"    --type TYPE,...            double, float, long-double (default every one)\n"
+	"    --style STYLE,...          paper, fast, accurate (default every one)\n"
+	"    --only NAME,...            just these functions\n"
+	"    --libm-ulps F,D,L          sin and cos within F, D, L ulps in float,\n"
+	"                               double, long double (default 1,1,2: glibc's\n"
+	"                               on x86-64)\n"
+	"    --boxes N                  the branch and bound's budget (default 3000)\n"
+	"    --markdown FILE            the table as markdown into FILE too\n"
+	"    -o FILE                    the table into FILE (written only if it changes)\n";
+
 static void print_names(FILE *out)
 {
 	fputs("\nNAME, of --only and --matrix, is one of the library's functions:\n", out);
@@ -95,8 +114,8 @@ static void print_names(FILE *out)
 
 static int full_help(void)
 {
-	printf("%s\n%s%s%s%s%s%s", summary, help_c, help_verify, help_derive, help_expr, help_header,
-	       help_catalog);
+	printf("%s\n%s%s%s%s%s%s%s", summary, help_c, help_verify, help_derive, help_expr, help_header,
+	       help_catalog, help_bounds);
 	print_names(stdout);
 	return 0;
 }
@@ -109,10 +128,11 @@ static int command_help(const char *cmd)
 	} helps[] = {
 		{"c", help_c, 1}, {"verify", help_verify, 1}, {"derive", help_derive, 0},
 		{"expr", help_expr, 1}, {"header", help_header, 0}, {"catalog", help_catalog, 0},
+		{"bounds", help_bounds, 1},
 	};
 	for (size_t i = 0; i < sizeof helps / sizeof helps[0]; i++)
 		if (strcmp(helps[i].cmd, cmd) == 0) {
-			const char *line = strstr(summary, cmd);
+			const char *line = strstr(summary, cmd);   /* the first: "c" is in "catalog" only after "c " */
 			/* the command's usage line, then its text */
 			printf("usage: axisrot-gen %.*s\n\n%s", (int)strcspn(line, "\n"), line, helps[i].text);
 			if (strcmp(cmd, "verify") == 0)
@@ -878,6 +898,159 @@ static int cmd_catalog(int argc, char **argv)
 	return output_close(&o, 1) ? 0 : 1;
 }
 
+/* A comma list of names into bits (1 << index by lookup); 0 after a usage error. */
+static int name_bits(const char *list, int (*lookup)(const char *), int *bits)
+{
+	char *copy = xstrdup(list), *save = NULL;
+	for (char *t = strtok_r(copy, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+		int k = lookup(t);
+		if (k < 0) {
+			free(copy);
+			return 0;
+		}
+		*bits |= 1 << k;
+	}
+	free(copy);
+	return 1;
+}
+
+static int prec_index(const char *name)
+{
+	const prec_t *p = prec_by_option(name);
+	return p ? (int)(p - precs) : -1;
+}
+
+static int cmd_bounds(int argc, char **argv)
+{
+	const char *data = NULL, *outpath = NULL, *check = NULL, *format = "text", *mdpath = NULL;
+	table_opts_t o;
+	derivation_t d;
+	char *only = NULL;
+	int rc;
+	memset(&o, 0, sizeof o);
+	bound_opts_default(&o.bound);
+	for (int k = 2; k < argc; k++) {
+		const char *a = argv[k], *v = NULL;
+		if (help_asked(a))
+			return command_help("bounds");
+		if (strcmp(a, "--format") && strcmp(a, "--type") && strcmp(a, "--style") && strcmp(a, "--only")
+		    && strcmp(a, "--libm-ulps") && strcmp(a, "--boxes") && strcmp(a, "--check") && strcmp(a, "-o")
+		    && strcmp(a, "--markdown")) {
+			if (!is_file_arg(a)) {
+				free(only);
+				return usage_error("bounds", "unknown option '%s'", a);
+			}
+			if (data) {
+				free(only);
+				return usage_error("bounds", "one file too many: '%s'", a);
+			}
+			data = a;
+			continue;
+		}
+		if (!(v = value_of(argc, argv, &k, "bounds"))) {
+			free(only);
+			return 2;
+		}
+		if (strcmp(a, "--format") == 0) {
+			format = v;
+		} else if (strcmp(a, "--type") == 0) {
+			if (!name_bits(v, prec_index, &o.types)) {
+				free(only);
+				return usage_error("bounds", "--type takes double, float or long-double (or a comma list), not '%s'", v);
+			}
+		} else if (strcmp(a, "--style") == 0) {
+			if (!name_bits(v, style_by_name, &o.styles)) {
+				free(only);
+				return usage_error("bounds", "--style takes accurate, paper or fast (or a comma list), not '%s'", v);
+			}
+		} else if (strcmp(a, "--only") == 0) {
+			free(only);
+			only = xstrdup(v);
+		} else if (strcmp(a, "--libm-ulps") == 0) {
+			double f, dd, l;
+			char end;
+			if (sscanf(v, "%lf,%lf,%lf%c", &f, &dd, &l, &end) != 3 || !(f >= 0 && dd >= 0 && l >= 0)) {
+				free(only);
+				return usage_error("bounds", "--libm-ulps takes FLOAT,DOUBLE,LONG-DOUBLE, three numbers >= 0, not '%s'", v);
+			}
+			o.bound.libm_ulps[PREC_FLOAT] = f;
+			o.bound.libm_ulps[PREC_DOUBLE] = dd;
+			o.bound.libm_ulps[PREC_LONG_DOUBLE] = l;
+		} else if (strcmp(a, "--boxes") == 0) {
+			char *end;
+			long n = strtol(v, &end, 10);
+			if (*end || n < 1 || n > 10000000) {
+				free(only);
+				return usage_error("bounds", "--boxes takes a number from 1 to 10000000, not '%s'", v);
+			}
+			o.bound.max_boxes = (int)n;
+		} else if (strcmp(a, "--check") == 0) {
+			check = v;
+		} else if (strcmp(a, "--markdown") == 0) {
+			mdpath = v;
+		} else {
+			outpath = v;
+		}
+	}
+	o.format = !strcmp(format, "tsv") ? TABLE_TSV : !strcmp(format, "markdown") ? TABLE_MARKDOWN
+		   : !strcmp(format, "text") ? TABLE_TEXT : (table_format_t)-1;
+	if ((int)o.format < 0) {
+		free(only);
+		return usage_error("bounds", "--format takes text, tsv or markdown, not '%s'", format);
+	}
+	if (only) {
+		char *save = NULL;
+		o.only = xmalloc((strlen(only) / 2 + 2) * sizeof *o.only);
+		for (char *t = strtok_r(only, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+			if (!fn_by_name(t)) {
+				free(o.only);
+				free(only);
+				return usage_error("bounds", "--only: no function named '%s'", t);
+			}
+			o.only[o.nonly++] = t;
+		}
+	}
+	if (!data)
+		data = installed_data("murray.txt");
+	if (!data) {
+		free(o.only);
+		free(only);
+		return usage_error("bounds", "the data file is needed");
+	}
+	if (!derive(&d, data)) {
+		free(o.only);
+		free(only);
+		derivation_clear(&d);
+		return 1;
+	}
+	if (check) {
+		int bad = bound_table_check(check, &d, &o);
+		if (bad < 0)
+			error_at(check, 0, "cannot read it");
+		else if (bad == 0)
+			printf("bounds: every row of %s is the code's, and every bounded function has one\n", check);
+		rc = bad == 0 ? 0 : 1;
+	} else {
+		output_t out, md;
+		FILE *f = output_open(&out, outpath), *m = f && mdpath ? output_open(&md, mdpath) : NULL;
+		rc = 1;
+		if (f && (m || !mdpath)) {
+			o.banner = join_command(argc, argv);
+			bound_table(f, m, &d, &o);
+			rc = output_close(&out, error_count() == 0) ? 0 : 1;
+			if (m && !output_close(&md, error_count() == 0))
+				rc = 1;
+			free((char *)o.banner);
+		} else if (f) {
+			output_close(&out, 0);
+		}
+	}
+	derivation_clear(&d);
+	free(o.only);
+	free(only);
+	return rc;
+}
+
 int main(int argc, char **argv)
 {
 	static const struct {
@@ -885,7 +1058,7 @@ int main(int argc, char **argv)
 		int (*run)(int, char **);
 	} commands[] = {
 		{"c", cmd_c}, {"verify", cmd_verify}, {"derive", cmd_derive}, {"expr", cmd_expr},
-		{"header", cmd_header}, {"catalog", cmd_catalog},
+		{"header", cmd_header}, {"catalog", cmd_catalog}, {"bounds", cmd_bounds},
 	};
 	if (argc < 2)
 		return usage_error(NULL, "a command is needed");

@@ -1,0 +1,292 @@
+/* SPDX-License-Identifier: MIT */
+/* bound-table -- the table of proved bounds (bound-table.h) */
+#define _POSIX_C_SOURCE 200809L   /* open_memstream */
+#include "bound-table.h"
+
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "build.h"
+#include "display.h"
+#include "util.h"
+
+/* The analysis's own source, hashed by the Makefile: a row made by
+   another version of it is stale.  (A build without it: 0.) */
+#ifndef BOUND_ENGINE_HASH
+#define BOUND_ENGINE_HASH 0ul
+#endif
+
+static uint64_t fnv(uint64_t h, const void *p, size_t n)
+{
+	const unsigned char *s = p;
+	for (size_t i = 0; i < n; i++)
+		h = (h ^ s[i]) * 1099511628211u;
+	return h;
+}
+
+/* What the bound depends on: the graph (every node's operation, operands,
+   constant, call and parameter), the outputs, the types, the options and
+   the engine's version. */
+static uint64_t fingerprint(const fn_ctx_t *c, const bound_opts_t *o)
+{
+	uint64_t h = 14695981039346656037u;
+	unsigned long v = BOUND_ENGINE_HASH;
+	int head[4] = {c->t.count, c->nout, (int)c->prec, (int)c->style};
+	h = fnv(h, &v, sizeof v);
+	h = fnv(h, head, sizeof head);
+	for (int i = 0; i < c->t.count; i++) {
+		const node_t *n = &c->t.n[i];
+		int ops[4] = {(int)n->op, n->a, n->b, n->c};
+		h = fnv(h, ops, sizeof ops);
+		if (n->text)
+			h = fnv(h, n->text, strlen(n->text) + 1);
+		if (n->op == N_CONST) {
+			char *q = mpq_get_str(NULL, 16, n->q);
+			h = fnv(h, q, strlen(q) + 1);
+			free(q);
+		}
+	}
+	h = fnv(h, c->root, (size_t)c->nout * sizeof *c->root);
+	{
+		char opts[128];
+		int k = snprintf(opts, sizeof opts, "%a %a %a %d %a", o->libm_ulps[0], o->libm_ulps[1], o->libm_ulps[2],
+				 o->max_boxes, o->tolerance);
+		h = fnv(h, opts, (size_t)k);
+	}
+	return h;
+}
+
+static int selected(const table_opts_t *o, const fn_spec_t *fn, int s, int p)
+{
+	int named = !o->only;
+	for (int i = 0; i < o->nonly; i++)
+		named |= strcmp(o->only[i], fn->name) == 0;
+	return named && (fn->styles & STYLE_BIT(s)) && (!o->styles || (o->styles & (1 << s)))
+	       && (!o->types || (o->types & (1 << p)));
+}
+
+static void entry_name(const fn_ctx_t *c, int e, char *buf, size_t size)
+{
+	if (c->cols)
+		snprintf(buf, size, "m[%d][%d]", e / c->cols, e % c->cols);
+	else
+		snprintf(buf, size, "p[%d]", e);
+}
+
+static const char *form_name(const fn_spec_t *fn)
+{
+	return fn->form == FORM_UNIT ? "unit" : fn->form == FORM_GENERAL ? "general" : "-";
+}
+
+static void header(FILE *out, table_format_t format, const table_opts_t *o)
+{
+	const bound_opts_t *b = &o->bound;
+	switch (format) {
+	case TABLE_TSV:
+		fprintf(out, "# Written by `%s`; proved normwise bounds in ulps of the scale (docs/bounds.md).\n", o->banner);
+		fputs("# function\ttype\tstyle\tform\tproved\tworst\tfirst-order\tboxes\tfingerprint\n", out);
+		break;
+	case TABLE_MARKDOWN:
+		fprintf(out, "<!-- Written by `%s`. -->\n", o->banner);
+		fputs("# Proved error bounds\n\n", out);
+		fputs("Each row bounds the rounding error of one function of the library, in one type and style, over "
+		      "every input of its contract: the largest normwise error that the code as printed can make against "
+		      "the exact rotation of its inputs as they are, in ulps of the problem's scale.  The scale is 1 in "
+		      "the 3×3 block, as docs/accuracy.md measures it; in the translation column and for points it is "
+		      "the largest coordinate of the positions given (the line point, and the point), which the audit's "
+		      "scale is never below, so that the bound holds for its measure too, and is looser where the result "
+		      "is larger than the positions.  `axisrot-gen bounds` computes them from the expression graph of "
+		      "the emitted code (docs/generator.md, \"Proved bounds\"); the audit and the tests fail where a "
+		      "measured error exceeds one.\n\n", out);
+		fprintf(out, "What they rest on: every operation rounded to nearest in the type it is evaluated in, "
+			     "no fma contraction (the library is built so); no result of an operation subnormal (the "
+			     "audit's subnormal domains are not held to them); "
+			     "libm's sin and cos within %g ulp (float), %g ulp (double), %g ulp (long double) of the "
+			     "exact value, glibc's published maxima on x86-64 (`--libm-ulps`); the angle any finite "
+			     "value.  The first-order column is the error the roundings can make, at worst, at the worst "
+			     "point found: the proved bound is within its factor of the supremum the analysis can "
+			     "reach (the branch and bound stops at a factor of %g, or after %d boxes).\n\n",
+			b->libm_ulps[PREC_FLOAT], b->libm_ulps[PREC_DOUBLE], b->libm_ulps[PREC_LONG_DOUBLE], b->tolerance,
+			b->max_boxes);
+		fputs("| function | type | style | proved (ulps) | worst entry | first-order at the worst point | boxes |\n", out);
+		fputs("|---|---|---|---|---|---|---|\n", out);
+		break;
+	case TABLE_TEXT:
+		fprintf(out, "%-22s %-12s %-9s %10s  %-9s %12s %7s\n", "function", "type", "style", "proved", "worst",
+			"first-order", "boxes");
+		break;
+	}
+}
+
+static void row(FILE *out, table_format_t format, const fn_ctx_t *c, const bound_t *b, const table_opts_t *o)
+{
+	char worst[32];
+	const fn_spec_t *fn = c->fn;
+	entry_name(c, b->worst, worst, sizeof worst);
+	switch (format) {
+	case TABLE_TSV:
+		fprintf(out, "%s\t%s\t%s\t%s\t%.4g\t%s\t%.4g\t%d\t%016llx\n", fn->name, precs[c->prec].option,
+			style_name(c->style), form_name(fn), b->norm, worst, b->attained, b->boxes,
+			(unsigned long long)fingerprint(c, &o->bound));
+		break;
+	case TABLE_MARKDOWN:
+		fprintf(out, "| `%s` | %s | %s | %.3g | `%s` | %.3g | %d |\n", fn->name, precs[c->prec].type,
+			style_name(c->style), b->norm, worst, b->attained, b->boxes);
+		break;
+	case TABLE_TEXT:
+		fprintf(out, "%-22s %-12s %-9s %10.3f  %-9s %12.3f %7d\n", fn->name, precs[c->prec].type,
+			style_name(c->style), b->norm, worst, b->attained, b->boxes);
+		break;
+	}
+}
+
+/* The functions not bounded, by reason: "reason: `f` (styles), ..." */
+enum { MAX_REASONS = 8 };
+typedef struct {
+	const char *why[MAX_REASONS];
+	text_t list[MAX_REASONS];
+	int n;
+} skipped_t;
+
+static void skip(skipped_t *k, const fn_spec_t *fn, style_t s, const char *why)
+{
+	int i = 0;
+	while (i < k->n && strcmp(k->why[i], why))
+		i++;
+	if (i == k->n) {
+		if (k->n == MAX_REASONS)
+			i = k->n - 1;
+		else
+			k->why[k->n++] = why, text_init(&k->list[i]);
+	}
+	if (s == STYLE_ACCURATE) {    /* the whole style: no list */
+		if (!k->list[i].n)
+			text_add(&k->list[i], "every function");
+		return;
+	}
+	text_add(&k->list[i], "%s`%s` (%s)", k->list[i].n ? ", " : "", fn->name, style_name(s));
+}
+
+static void print_skipped(FILE *out, skipped_t *k)
+{
+	if (!k->n)
+		return;
+	fputs("\nNot bounded, in any type:\n\n", out);
+	for (int i = 0; i < k->n; i++)
+		fprintf(out, "- %s: %s.\n", k->why[i], k->list[i].s);
+}
+
+int bound_table(FILE *out, FILE *md, derivation_t *d, const table_opts_t *o)
+{
+	int rows = 0;
+	skipped_t skipped = {0};
+	header(out, o->format, o);
+	if (md)
+		header(md, TABLE_MARKDOWN, o);
+	for (int f = 0; f < fn_count; f++) {
+		const fn_spec_t *fn = &fn_catalog[f];
+		for (int s = 0; s < NSTYLES; s++)
+			for (int p = 0; p < NPRECS; p++) {
+				fn_ctx_t c;
+				bound_t b;
+				if (!selected(o, fn, s, p))
+					continue;
+				fn_build(&c, d, fn, (style_t)s, (prec_id)p, NULL);
+				fn_bound(&c, &o->bound, &b);
+				if (!b.supported) {
+					if (o->format == TABLE_TEXT)
+						fprintf(out, "%-22s %-12s %-9s %10s  (%s)\n", fn->name, precs[p].type,
+							style_name((style_t)s), "-", b.why);
+					if (p == (o->types ? __builtin_ctz((unsigned)o->types) : 0))    /* once, not per type */
+						skip(&skipped, fn, (style_t)s, b.why);
+					fn_release(&c);
+					continue;
+				}
+				row(out, o->format, &c, &b, o);
+				if (md)
+					row(md, TABLE_MARKDOWN, &c, &b, o);
+				rows++;
+				fn_release(&c);
+			}
+	}
+	if (o->format == TABLE_MARKDOWN)
+		print_skipped(out, &skipped);
+	if (md)
+		print_skipped(md, &skipped);
+	for (int i = 0; i < skipped.n; i++)
+		text_clear(&skipped.list[i]);
+	return rows;
+}
+
+int bound_table_check(const char *file, derivation_t *d, const table_opts_t *o)
+{
+	FILE *f = fopen(file, "r");
+	char line[512];
+	int lineno = 0, bad = 0;
+	unsigned char *seen = xcalloc((size_t)fn_count * NSTYLES * NPRECS, 1);
+	if (!f) {
+		free(seen);
+		return -1;
+	}
+	while (fgets(line, sizeof line, f)) {
+		char name[64], type[32], style[32], form[16], worst[32], fp[32];
+		double proved, attained;
+		int boxes, s, k;
+		const fn_spec_t *fn;
+		const prec_t *prec;
+		fn_ctx_t c;
+		bound_t b;
+		lineno++;
+		if (line[0] == '#')
+			continue;
+		if (sscanf(line, "%63s %31s %31s %15s %lf %31s %lf %d %31s", name, type, style, form, &proved, worst,
+			   &attained, &boxes, fp) != 9) {
+			error_at(file, lineno, "not a row of the bounds table");
+			bad++;
+			continue;
+		}
+		fn = fn_by_name(name);
+		prec = prec_by_option(type);
+		s = style_by_name(style);
+		if (!fn || !prec || s < 0 || !(fn->styles & STYLE_BIT(s))) {
+			error_at(file, lineno, "%s %s %s: no such function of the library", name, type, style);
+			bad++;
+			continue;
+		}
+		k = ((int)(fn - fn_catalog) * NSTYLES + s) * NPRECS + (int)(prec - precs);
+		seen[k] = 1;
+		fn_build(&c, d, fn, (style_t)s, (prec_id)(prec - precs), NULL);
+		if (!fn_bound_supported(&c, &o->bound, &b.why)) {
+			error_at(file, lineno, "%s %s %s: has no bound now (%s)", name, type, style, b.why);
+			bad++;
+		} else {
+			char want[32];
+			snprintf(want, sizeof want, "%016llx", (unsigned long long)fingerprint(&c, &o->bound));
+			if (strcmp(want, fp)) {
+				error_at(file, lineno, "%s %s %s: stale (the code or the analysis changed): run make proved-bounds",
+					 name, type, style);
+				bad++;
+			}
+		}
+		fn_release(&c);
+	}
+	fclose(f);
+	for (int i = 0; i < fn_count; i++)
+		for (int s = 0; s < NSTYLES; s++)
+			for (int p = 0; p < NPRECS; p++) {
+				fn_ctx_t c;
+				const char *why;
+				if (!selected(o, &fn_catalog[i], s, p) || seen[(i * NSTYLES + s) * NPRECS + p])
+					continue;
+				fn_build(&c, d, &fn_catalog[i], (style_t)s, (prec_id)p, NULL);
+				if (fn_bound_supported(&c, &o->bound, &why)) {
+					error_at(file, lineno, "%s %s %s: bounded, but not in the table: run make proved-bounds",
+						 fn_catalog[i].name, precs[p].option, style_name((style_t)s));
+					bad++;
+				}
+				fn_release(&c);
+			}
+	free(seen);
+	return bad;
+}

@@ -1,0 +1,763 @@
+/* SPDX-License-Identifier: MIT */
+/* bound -- the rounding-error bound of a function's code (bound.h).
+
+   Every node's computed value is X + E: X the exact value of the node's
+   expression at the exact inputs, an affine form over the box, and E its
+   error, written E = sum_k c_k e_k + R with one e_k in [-1, 1] per
+   rounding (node k's, an output's last rounding, a libm call's error),
+   c_k affine forms over the box (affine.h) and R >= 0 what is of second
+   order.  The output's error is at most sum_k |c_k| + R.  The forms
+   enclose every rounding of their own arithmetic (affine.c).
+
+   The inputs are scaled first, which changes no rounding (barring
+   underflow, which is assumed away): the direction so that its largest
+   component is 1 exactly, every other one in [-1, 1] (the faces of a
+   cube; the code's own scaling leaves it so), which holds every direction
+   but for a factor rho in [1, 2) that setup() shows the bound does not
+   depend on; the positions so that the largest of them is in [1, 2).
+   The angles enter only through sin and cos of their exact multiples by
+   a power of two, so the argument of the calls is taken anywhere in
+   [-pi, pi].
+
+   The positions (the point, the line's points) enter every output
+   linearly, and are no variables of the boxes: each output's first-order
+   error is sum_k |c_k|, each c_k affine in them where the roundings of
+   what depends on them are taken as u |x| (relative), so its largest over
+   the positions' box is at a vertex; every vertex is evaluated.  The
+   second-order part comes from one evaluation with the positions as
+   variables of the affine forms.  A box is bounded by its worst vertex;
+   the branch and bound splits the box with the largest bound, at the
+   middle of its widest variable (relative to the domain), until that
+   bound is within the tolerance of the largest first-order error found
+   at a box's centre, or the budget of boxes is spent. */
+#include "bound.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "affine.h"
+#include "util.h"
+
+void bound_opts_default(bound_opts_t *o)
+{
+	/* glibc's sysdeps/x86_64/fpu/libm-test-ulps: sin and cos, 1 ulp in
+	   float and double, 2 in long double (the "ldouble" lines) */
+	o->libm_ulps[PREC_DOUBLE] = 1;
+	o->libm_ulps[PREC_FLOAT] = 1;
+	o->libm_ulps[PREC_LONG_DOUBLE] = 2;
+	o->max_boxes = 3000;
+	o->tolerance = 1.05;
+}
+
+static double up(double x)
+{
+	return x + fabs(x) * 0x1p-51 + 0x1p-1074;
+}
+
+/* Half an ulp of the binade of m, in a format of p bits: the largest error
+   of rounding to nearest a value of magnitude at most m (no underflow). */
+static double half_ulp(double m, int p)
+{
+	int e;
+	if (m == 0)
+		return 0;
+	(void)frexp(m, &e);
+	return ldexp(1.0, e - 1 - p);
+}
+
+/* ---- error forms */
+
+typedef struct {
+	af_t *c;       /* c[k] for k in [first, last) */
+	int first, last;
+	double R;
+} err_t;
+
+typedef enum { VAR_DIRECTION, VAR_ANGLE } var_kind_t;
+
+#define MAX_POSITIONS 9
+
+typedef struct {
+	const fn_ctx_t *c;
+	const bound_opts_t *o;
+	int nnodes, nnoise;
+	int p_eval, p_out;             /* significand bits */
+	int cast_out;                  /* outputs rounded again to the output type */
+	double libm;                   /* sin, cos: error in ulps of the eval type */
+	int nvars;                     /* the boxes' variables: direction, angles */
+	var_kind_t kind[AF_MAX];
+	double lo[AF_MAX], hi[AF_MAX]; /* the domain */
+	int npos;                      /* positions: the vertices' coordinates */
+	int *var_of;                   /* node -> box variable, or -1 */
+	int *pos_of;                   /* node -> position, or -1 */
+	char *posdep;                  /* node depends on a position */
+	char *relative;                /* its roundings taken relative (see setup) */
+	af_t *X;
+	err_t *E;
+	af_t *pool;                    /* the coefficients, nnoise per node */
+} engine_t;
+
+static double err_total(const err_t *e, int n)
+{
+	double s = e->R;
+	for (int k = e->first; k < e->last; k++)
+		s = up_add(s, af_mag(&e->c[k], n));
+	return s;
+}
+
+/* The first-order part, tighter: each c_k is affine in the box's
+   variables x, so sum_k |c_k(x)| is convex in x and largest at a vertex of
+   the box; every vertex is tried (a Gray code: one variable flips from
+   each to the next).  R is left out. */
+static double err_first_order(const err_t *e, int n)
+{
+	int m = e->last - e->first;
+	double best = 0, *v, rest = 0;
+	if (m == 0)
+		return 0;
+	v = xmalloc((size_t)m * sizeof *v);
+	for (int k = 0; k < m; k++) {
+		const af_t *c = &e->c[e->first + k];
+		v[k] = c->c;
+		for (int j = 0; j < n; j++)
+			v[k] -= c->l[j];    /* the vertex x = (-1, ..., -1) */
+		rest = up_add(rest, c->r);
+	}
+	for (unsigned long g = 0;; g++) {
+		double s = 0;
+		int j;
+		for (int k = 0; k < m; k++)
+			s += fabs(v[k]);
+		best = fmax(best, s);
+		if (g + 1 == 1ul << n)
+			break;
+		/* the bit that flips from g's Gray code to g + 1's */
+		j = __builtin_ctzl(g + 1);
+		{
+			int to_plus = !(((g + 1) ^ ((g + 1) >> 1)) >> j & 1) ? 0 : 1;
+			for (int k = 0; k < m; k++) {
+				double d = 2 * e->c[e->first + k].l[j];
+				v[k] += to_plus ? d : -d;
+			}
+		}
+	}
+	free(v);
+	/* the sums above were rounded: m terms, m roundings, and the
+	   coefficients' own rounding at the vertices, 2n per term */
+	best = up_mul(best, 1 + (double)(m + 2 * n + 4) * 0x1p-52);
+	return up_add(best, rest);
+}
+
+static void err_zero(err_t *e)
+{
+	e->first = e->last = 0;
+	e->R = 0;
+}
+
+/* r = x a + y b (b may be NULL) */
+static void err_lin(err_t *r, const af_t *x, const err_t *a, const af_t *y, const err_t *b, int n)
+{
+	int first = a->first, last = a->last;
+	if (b && b->last > b->first) {
+		if (a->last == a->first) {
+			first = b->first, last = b->last;
+		} else {
+			first = first < b->first ? first : b->first;
+			last = last > b->last ? last : b->last;
+		}
+	}
+	for (int k = first; k < last; k++) {
+		int in_a = k >= a->first && k < a->last, in_b = b && k >= b->first && k < b->last;
+		if (in_a && in_b)
+			af_mul_add(&r->c[k], x, &a->c[k], y, &b->c[k], n);
+		else if (in_a)
+			af_mul_add(&r->c[k], x, &a->c[k], NULL, NULL, n);
+		else if (in_b)
+			af_mul_add(&r->c[k], y, &b->c[k], NULL, NULL, n);
+		else {
+			af_const(&r->c[k], 0, n);
+		}
+	}
+	r->first = first;
+	r->last = last;
+	r->R = up_mul(af_mag(x, n), a->R);
+	if (b)
+		r->R = up_add(r->R, up_mul(af_mag(y, n), b->R));
+}
+
+/* A new error, variable k (the last): at most ulps half-ulps of the
+   value, which is X plus an error of at most e (so within X's range
+   widened by e).  Within one binade that is a constant; across binades
+   ulps u |x| (u = 2^-p), an affine form in the box's variables that
+   follows x where the constant would take the top binade's everywhere;
+   and always where x depends on the positions (relative: linear in them). */
+static void err_round(err_t *r, int k, const af_t *X, double e, double ulps, int p, int relative, int n)
+{
+	double lo = fabs(X->lo) < fabs(X->hi) ? fabs(X->lo) : fabs(X->hi);
+	double hi = af_mag(X, n), m = up_add(hi, e), h;
+	int e_lo, e_hi;
+	if (m == 0)
+		return;
+	if (r->last == r->first)
+		r->first = k;
+	for (int j = r->last; j <= k; j++)
+		af_const(&r->c[j], 0, n);
+	r->last = k + 1;
+	lo = X->lo <= 0 && X->hi >= 0 ? 0 : nextafter(lo - e, 0);
+	(void)frexp(m, &e_hi);
+	(void)frexp(lo, &e_lo);
+	h = up_mul(ulps, half_ulp(m, p));
+	if (lo > 0 && e_lo == e_hi && !relative) {
+		/* h e_k: the coefficient of e_k, signed (not a radius), so that
+		   the same error reaching an output by two paths cancels as it does */
+		af_const(&r->c[k], h, n);
+	} else {
+		/* ulps 2^-p (X + error): X's part affine, the error's in r */
+		af_t t, s;
+		af_const(&s, ulps * ldexp(1.0, -p), n);
+		af_mul_add(&t, &s, X, NULL, NULL, n);
+		t.r = up_add(t.r, up_mul(ulps * ldexp(1.0, -p), e));
+		r->c[k] = t;
+	}
+}
+
+static int is_pow2_const(const node_t *n)
+{
+	mpz_srcptr num = mpq_numref(n->q);
+	return n->op == N_CONST && mpz_sgn(num) != 0 && mpz_scan1(num, 0) == mpz_sizeinbase(num, 2) - 1;
+}
+
+static int exact_factor(const node_t *n)
+{
+	return n->op == N_SCALE || is_pow2_const(n);
+}
+
+/* Evaluate the graph on a box (nv variables): the positions at the
+   vertex given (bit j of vertex: position j is +2, else -2), or, vertex
+   < 0, as the variables after the box's; returns 0 (with why) where it
+   cannot. */
+static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const char **why)
+{
+	const tree_t *t = &g->c->t;
+	af_t one, minus_one;
+	af_const(&one, 1, nv);
+	af_const(&minus_one, -1, nv);
+	for (int i = 0; i < g->nnodes; i++) {
+		const node_t *n = &t->n[i];
+		err_t *E = &g->E[i];
+		af_t *X = &g->X[i];
+		err_zero(E);
+		switch (n->op) {
+		case N_PARAM:
+			if (g->var_of[i] >= 0)
+				*X = box[g->var_of[i]];
+			else if (g->pos_of[i] >= 0 && vertex >= 0)
+				af_const(X, vertex >> g->pos_of[i] & 1 ? 2 : -2, nv);
+			else if (g->pos_of[i] >= 0)
+				*X = box[g->nvars + g->pos_of[i]];
+			else    /* an angle, seen only through sin and cos */
+				af_const(X, 0, nv);
+			break;
+		case N_CONST:
+			af_const(X, mpq_get_d(n->q), nv);   /* dyadic, at most 53 bits: exact */
+			break;
+		case N_SCALE:
+			af_const(X, 1, nv);
+			break;
+		case N_NEG:
+			af_neg(X, &g->X[n->a], nv);
+			err_lin(E, &minus_one, &g->E[n->a], NULL, NULL, nv);
+			break;
+		case N_ADD: case N_SUB:
+			if (n->op == N_ADD)
+				af_add(X, &g->X[n->a], &g->X[n->b], nv);
+			else
+				af_sub(X, &g->X[n->a], &g->X[n->b], nv);
+			err_lin(E, &one, &g->E[n->a], n->op == N_ADD ? &one : &minus_one, &g->E[n->b], nv);
+			err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
+			break;
+		case N_MUL: {
+			const err_t *ea = &g->E[n->a], *eb = &g->E[n->b];
+			af_mul(X, &g->X[n->a], &g->X[n->b], nv);
+			err_lin(E, &g->X[n->b], ea, &g->X[n->a], eb, nv);
+			E->R = up_add(E->R, up_mul(err_total(ea, nv), err_total(eb, nv)));
+			if (!(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b]))) {
+				err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
+			}
+			break;
+		}
+		case N_DIV: {
+			/* a~/b~ - A/B = F/(1 + eta), F = (Ea - Q Eb)/B, eta = Eb/B */
+			const err_t *ea = &g->E[n->a], *eb = &g->E[n->b];
+			af_t inv, Q, mQinv;
+			double eta, F;
+			if (!af_recip(&inv, &g->X[n->b], nv)) {
+				*why = "a divisor's range holds zero";
+				return 0;
+			}
+			af_mul(&Q, &g->X[n->a], &inv, nv);
+			*X = Q;
+			af_mul(&mQinv, &Q, &inv, nv);
+			af_neg(&mQinv, &mQinv, nv);
+			err_lin(E, &inv, ea, &mQinv, eb, nv);
+			eta = up(err_total(eb, nv) / af_mig(&g->X[n->b], nv));
+			if (!(eta < 0.5)) {
+				*why = "a divisor's error is not small beside it";
+				return 0;
+			}
+			F = err_total(E, nv);
+			E->R = up_add(E->R, up(up_mul(F, eta) / (1 - eta)));
+			if (!exact_factor(&t->n[n->b])) {
+				err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
+			}
+			break;
+		}
+		case N_CALL:
+			if (strcmp(n->text, "sqrt") == 0) {
+				/* sqrt(A + e) - sqrt(A) = e/(2 sqrt A) - e^2/(2 sqrt A (sqrt(A + e) + sqrt A)^2) */
+				const err_t *ea = &g->E[n->a];
+				af_t two_s, inv;
+				double e = err_total(ea, nv), alo = af_lo(&g->X[n->a], nv), slo, d;
+				if (!(alo > 0) || !(e < alo / 2) || !af_sqrt(X, &g->X[n->a], nv)) {
+					*why = "a square root's argument is not away from zero";
+					return 0;
+				}
+				af_add(&two_s, X, X, nv);
+				if (!af_recip(&inv, &two_s, nv)) {
+					*why = "a square root's argument is not away from zero";
+					return 0;
+				}
+				err_lin(E, &inv, ea, NULL, NULL, nv);
+				slo = nextafter(sqrt(alo), 0);
+				d = nextafter(sqrt(nextafter(alo - e, 0)), 0) + slo;
+				E->R = up_add(E->R, up(up_mul(e, e) / nextafter(2 * slo * nextafter(d * d, 0), 0)));
+				err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
+			} else if (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0) {
+				if (n->text[0] == 's')
+					af_sin(X, &box[g->var_of[n->a]], nv);
+				else
+					af_cos(X, &box[g->var_of[n->a]], nv);
+				/* libm: within libm ulps of the exact value */
+				err_round(E, i, X, 0, 2 * g->libm, g->p_eval, 0, nv);
+			} else {
+				*why = "a call the bound does not model";
+				return 0;
+			}
+			break;
+		default:
+			*why = "an operation the bound does not model";
+			return 0;
+		}
+	}
+	return 1;
+}
+
+/* ---- the domain */
+
+static int is_trig(const node_t *n)
+{
+	return n->op == N_CALL && (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0);
+}
+
+static int add_var(engine_t *g, var_kind_t kind, double lo, double hi, const char **why)
+{
+	if (g->nvars + g->npos >= AF_MAX) {
+		*why = "too many inputs";
+		return -1;
+	}
+	g->kind[g->nvars] = kind;
+	g->lo[g->nvars] = lo;
+	g->hi[g->nvars] = hi;
+	return g->nvars++;
+}
+
+static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const char **why)
+{
+	const tree_t *t = &c->t;
+	const prec_t *eval = prec_eval(c->prec, c->style);
+	memset(g, 0, sizeof *g);
+	g->c = c;
+	g->o = o;
+	g->nnodes = t->count;
+	g->nnoise = t->count + c->nout;
+	g->p_eval = eval->bits;
+	g->p_out = precs[c->prec].bits;
+	g->cast_out = eval != &precs[c->prec];
+	g->libm = o->libm_ulps[eval - precs];
+	if (c->style == STYLE_ACCURATE) {
+		*why = "the accurate style is not bounded yet";
+		return 0;
+	}
+	if (c->fn->form == FORM_UNIT) {
+		*why = "the unit forms are not bounded yet";
+		return 0;
+	}
+	if (c->fn->degrees) {
+		*why = "the angles in degrees are not bounded yet";
+		return 0;
+	}
+	if (c->fn->batch) {
+		*why = "the batches are not bounded yet";
+		return 0;
+	}
+	if (c->fn->shape == SHAPE_JACOBIAN || c->fn->derivative || c->fn->shape == SHAPE_MATRIX_DERIV) {
+		*why = "the derivatives are not bounded yet";
+		return 0;
+	}
+	if (fn_has_role(c->fn, ROLE_SECOND_POINT)) {
+		*why = "the line through two points is not bounded yet";
+		return 0;
+	}
+	g->var_of = xmalloc((size_t)t->count * sizeof *g->var_of);
+	g->pos_of = xmalloc((size_t)t->count * sizeof *g->pos_of);
+	g->posdep = xmalloc((size_t)t->count);
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		g->var_of[i] = g->pos_of[i] = -1;
+		g->posdep[i] = 0;
+		if (n->op == N_PARAM) {
+			const param_t *p = param_by_name(n->text);
+			if (!p) {
+				*why = "a parameter of no known role";
+				return 0;
+			}
+			if (p->role == ROLE_DIRECTION) {
+				if ((g->var_of[i] = add_var(g, VAR_DIRECTION, -1, 1, why)) < 0)
+					return 0;
+			} else if (p->role != ROLE_ANGLE) {
+				if (g->npos == MAX_POSITIONS || g->nvars + g->npos + 1 > AF_MAX) {
+					*why = "too many inputs";
+					return 0;
+				}
+				g->pos_of[i] = g->npos++;
+				g->posdep[i] = 1;
+			}
+			continue;
+		}
+		if (is_trig(n)) {
+			/* the argument: an angle, or an angle times a power of two */
+			const node_t *a = &t->n[n->a];
+			int ok = a->op == N_PARAM
+				 || (a->op == N_MUL && ((t->n[a->a].op == N_PARAM && is_pow2_const(&t->n[a->b]))
+							|| (t->n[a->b].op == N_PARAM && is_pow2_const(&t->n[a->a]))));
+			if (!ok || (a->op == N_PARAM && param_by_name(a->text)->role != ROLE_ANGLE)) {
+				*why = "a sine or cosine of something but an angle";
+				return 0;
+			}
+			if (g->var_of[n->a] < 0
+			    && (g->var_of[n->a] = add_var(g, VAR_ANGLE, -3.1415926535897936, 3.1415926535897936, why)) < 0)
+				return 0;
+			continue;
+		}
+		/* linear in the positions: no product, quotient or call of two
+		   things that depend on them */
+		{
+			int da = n->a >= 0 && g->posdep[n->a], db = n->b >= 0 && g->posdep[n->b];
+			g->posdep[i] = da || db;
+			if ((n->op == N_MUL && da && db) || (n->op == N_DIV && db) || (n->op == N_CALL && da)
+			    || n->op == N_CALL2 || (n->op == N_SCALE && (da || db))) {
+				*why = "not linear in the positions";
+				return 0;
+			}
+		}
+	}
+	/* The direction is taken with its largest component exactly 1 (the
+	   code's scaling then leaves it as it is); the real one is rho times
+	   that, rho in [1, 2), times a power of two.  The bound is the same for
+	   every rho where each rounding of a value that scales with rho (of
+	   degree k != 0 in the direction) is taken relative, u |x| (then it
+	   scales as rho^k, as the value's effect on an output scales as
+	   rho^-k): in the ulps of its binade only where the value does not
+	   depend on rho.  The same holds for the positions, of which the
+	   outputs are of degree 1. */
+	{
+		int *deg = xmalloc((size_t)t->count * sizeof *deg);
+		enum { MIXED = 1000 };
+		for (int i = 0; i < t->count; i++) {
+			const node_t *n = &t->n[i];
+			int da = n->a >= 0 ? deg[n->a] : 0, db = n->b >= 0 ? deg[n->b] : 0;
+			switch (n->op) {
+			case N_PARAM:
+				deg[i] = g->var_of[i] >= 0 && g->kind[g->var_of[i]] == VAR_DIRECTION;
+				break;
+			case N_CONST: case N_SCALE:
+				deg[i] = 0;
+				break;
+			case N_MUL:
+				deg[i] = da == MIXED || db == MIXED ? MIXED : da + db;
+				break;
+			case N_DIV:
+				deg[i] = da == MIXED || db == MIXED ? MIXED : da - db;
+				break;
+			case N_ADD: case N_SUB:
+				deg[i] = da == db ? da : MIXED;
+				break;
+			case N_NEG:
+				deg[i] = da;
+				break;
+			case N_CALL:
+				deg[i] = is_trig(n) ? 0 : strcmp(n->text, "sqrt") == 0 && da != MIXED && da % 2 == 0 ? da / 2 : MIXED;
+				break;
+			default:
+				deg[i] = MIXED;
+			}
+		}
+		g->relative = xmalloc((size_t)t->count);
+		for (int i = 0; i < t->count; i++)
+			g->relative[i] = g->posdep[i] || deg[i] != 0;
+		free(deg);
+	}
+	/* an angle is used only through sin and cos (and the multiple they take) */
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		int operands[2] = {n->a, n->b};
+		if (is_trig(n) || n->op == N_PARAM || n->op == N_CONST)
+			continue;
+		for (int k = 0; k < 2; k++) {
+			int a = operands[k];
+			int angle_param = a >= 0 && t->n[a].op == N_PARAM && param_by_name(t->n[a].text)->role == ROLE_ANGLE;
+			int trig_arg = a >= 0 && g->var_of[a] >= 0 && g->kind[g->var_of[a]] == VAR_ANGLE;
+			if ((trig_arg && t->n[a].op != N_PARAM) || (angle_param && g->var_of[i] < 0)) {
+				*why = "an angle used but through sin and cos";
+				return 0;
+			}
+		}
+	}
+	g->X = xmalloc((size_t)t->count * sizeof *g->X);
+	g->E = xmalloc((size_t)t->count * sizeof *g->E);
+	g->pool = xmalloc((size_t)t->count * (size_t)g->nnoise * sizeof *g->pool);
+	for (int i = 0; i < t->count; i++)
+		g->E[i].c = g->pool + (size_t)i * (size_t)g->nnoise;
+	return 1;
+}
+
+static void release(engine_t *g)
+{
+	free(g->var_of);
+	free(g->pos_of);
+	free(g->posdep);
+	free(g->relative);
+	free(g->X);
+	free(g->E);
+	free(g->pool);
+}
+
+/* Each output's bound on the box lo..hi, in ulps of its scale, into
+   entry[]; returns the largest: +inf if the box is too wide to see its
+   divisors and square roots away from zero (it must be split), -1 if a
+   point is (why says what). */
+static double box_bound(engine_t *g, const double *lo, const double *hi, double *entry, const char **why)
+{
+	double worst = 0, eps = ldexp(1.0, 1 - g->p_out);
+	int nout = g->c->nout, point = 1;
+	af_t box[AF_MAX];
+	for (int k = 0; k < g->nvars; k++) {
+		af_var(&box[k], lo[k], hi[k], k, g->nvars + g->npos);
+		point &= lo[k] == hi[k];
+	}
+	for (int e = 0; e < nout; e++)
+		entry[e] = 0;
+	for (long v = 0; v < 1L << g->npos; v++) {
+		if (!evaluate(g, box, g->nvars, v, why))
+			return point ? -1 : INFINITY;
+		for (int e = 0; e < nout; e++) {
+			int r = g->c->root[e];
+			double total = err_first_order(&g->E[r], g->nvars);
+			if (g->cast_out) {
+				/* the last rounding, to the output type: relative where
+				   the output depends on the positions, so that it stays
+				   convex in them */
+				double m = up_add(af_mag(&g->X[r], g->nvars), up_add(total, g->E[r].R));
+				total = up_add(total, g->posdep[r] ? up_mul(m, ldexp(1.0, -g->p_out)) : half_ulp(m, g->p_out));
+			}
+			entry[e] = fmax(entry[e], total);
+		}
+	}
+	/* the second-order part over the whole box, positions included */
+	if (g->npos) {
+		for (int j = 0; j < g->npos; j++)
+			af_var(&box[g->nvars + j], -2, 2, g->nvars + j, g->nvars + g->npos);
+		if (!evaluate(g, box, g->nvars + g->npos, -1, why))
+			return point ? -1 : INFINITY;
+	}
+	for (int e = 0; e < nout; e++) {
+		entry[e] = up(up_add(entry[e], g->E[g->c->root[e]].R) / eps);
+		worst = fmax(worst, entry[e]);
+	}
+	return worst;
+}
+
+/* ---- branch and bound */
+
+typedef struct {
+	double lo[AF_MAX], hi[AF_MAX];
+	double bound;
+	double entry[FN_MAX_OUT];
+} box_t;
+
+typedef struct {
+	box_t *b;
+	int n, alloc;
+} heap_t;    /* a max-heap on the bound */
+
+static void heap_push(heap_t *h, const box_t *b)
+{
+	int i;
+	if (h->n == h->alloc) {
+		h->alloc = h->alloc ? 2 * h->alloc : 256;
+		h->b = xrealloc(h->b, (size_t)h->alloc * sizeof *h->b);
+	}
+	for (i = h->n++; i > 0 && h->b[(i - 1) / 2].bound < b->bound; i = (i - 1) / 2)
+		h->b[i] = h->b[(i - 1) / 2];
+	h->b[i] = *b;
+}
+
+static box_t heap_pop(heap_t *h)
+{
+	box_t top = h->b[0], last = h->b[--h->n];
+	int i = 0;
+	for (;;) {
+		int l = 2 * i + 1, r = l + 1, m = i;
+		double mb = last.bound;
+		if (l < h->n && h->b[l].bound > mb)
+			m = l, mb = h->b[l].bound;
+		if (r < h->n && h->b[r].bound > mb)
+			m = r;
+		if (m == i)
+			break;
+		h->b[i] = h->b[m];
+		i = m;
+	}
+	if (h->n)
+		h->b[i] = last;
+	return top;
+}
+
+static int push_box(engine_t *g, heap_t *h, box_t *b, bound_t *res, const char **why)
+{
+	b->bound = box_bound(g, b->lo, b->hi, b->entry, why);
+	res->boxes++;
+	if (b->bound < 0)
+		return 0;
+	heap_push(h, b);
+	return 1;
+}
+
+/* The bound at a box's centre: what the worst rounding errors cost there
+   to first order, which the box's bound cannot be below. */
+static double centre_value(engine_t *g, const box_t *b, const char **why)
+{
+	double p[AF_MAX], entry[FN_MAX_OUT];
+	for (int k = 0; k < g->nvars; k++)
+		p[k] = b->lo[k] + (b->hi[k] - b->lo[k]) / 2;
+	return box_bound(g, p, p, entry, why);
+}
+
+/* The first boxes: the direction on each face of the cube [-1, 1]^3 (one
+   component exactly -1 or 1, see setup), the others in [-1, 0] or [0, 1];
+   each angle in one of 16 pieces of [-pi, pi] (8 where there are more
+   angles than one). */
+
+static int first_boxes(engine_t *g, heap_t *h, bound_t *res, const char **why)
+{
+	int ndir = 0, dir[3], nangle = 0, angle[AF_MAX];
+	long combos;
+	for (int k = 0; k < g->nvars; k++) {
+		if (g->kind[k] == VAR_DIRECTION)
+			dir[ndir++] = k;
+		else
+			angle[nangle++] = k;
+	}
+	const int ANGLE_PIECES = nangle > 1 ? 8 : 16;
+	combos = 1L << (ndir ? ndir - 1 : 0);
+	for (int k = 0; k < nangle; k++)
+		combos *= ANGLE_PIECES;
+	for (int f = 0; f < (ndir ? 2 * ndir : 1); f++)
+		for (long m = 0; m < combos; m++) {
+			box_t b;
+			long rest = m;
+			for (int k = 0; k < ndir; k++) {
+				int j = dir[k];
+				if (k == f / 2) {
+					b.lo[j] = b.hi[j] = f % 2 ? 1 : -1;
+				} else {
+					b.lo[j] = rest % 2 ? 0 : -1;
+					b.hi[j] = b.lo[j] + 1;
+					rest /= 2;
+				}
+			}
+			for (int k = 0; k < nangle; k++) {
+				int j = angle[k], q = (int)(rest % ANGLE_PIECES);
+				const double step = (g->hi[j] - g->lo[j]) / ANGLE_PIECES;
+				rest /= ANGLE_PIECES;
+				b.lo[j] = q == 0 ? g->lo[j] : g->lo[j] + q * step;
+				b.hi[j] = q == ANGLE_PIECES - 1 ? g->hi[j] : g->lo[j] + (q + 1) * step;
+			}
+			if (!push_box(g, h, &b, res, why))
+				return 0;
+		}
+	return 1;
+}
+
+int fn_bound_supported(const fn_ctx_t *c, const bound_opts_t *o, const char **why)
+{
+	engine_t g;
+	int ok = setup(&g, c, o, why);
+	release(&g);
+	return ok;
+}
+
+void fn_bound(const fn_ctx_t *c, const bound_opts_t *o, bound_t *res)
+{
+	engine_t g;
+	heap_t h = {0};
+	const char *why = NULL;
+	memset(res, 0, sizeof *res);
+	if (!setup(&g, c, o, &why) || !first_boxes(&g, &h, res, &why))
+		goto fail;
+	while (res->boxes < o->max_boxes) {
+		box_t top = heap_pop(&h), kid;
+		int split = 0;
+		double width = -1, cv = centre_value(&g, &top, &why), mid;
+		if (cv < 0)
+			goto fail;
+		res->attained = fmax(res->attained, cv);
+		if (top.bound <= res->attained * o->tolerance) {
+			heap_push(&h, &top);
+			break;
+		}
+		for (int k = 0; k < g.nvars; k++) {
+			double w = (top.hi[k] - top.lo[k]) / (g.hi[k] - g.lo[k]);
+			if (w > width)
+				width = w, split = k;
+		}
+		if (width <= 0)    /* a point: nothing to split */
+			break;
+		mid = top.lo[split] + (top.hi[split] - top.lo[split]) / 2;
+		kid = top;
+		kid.hi[split] = mid;
+		if (!push_box(&g, &h, &kid, res, &why))
+			goto fail;
+		kid = top;
+		kid.lo[split] = mid;
+		if (!push_box(&g, &h, &kid, res, &why))
+			goto fail;
+	}
+	res->supported = 1;
+	res->norm = h.b[0].bound;
+	for (int i = 0; i < h.n; i++)
+		for (int e = 0; e < c->nout; e++)
+			res->entry[e] = fmax(res->entry[e], h.b[i].entry[e]);
+	for (int e = 0; e < c->nout; e++)
+		if (res->entry[e] == res->norm)
+			res->worst = e;
+	free(h.b);
+	release(&g);
+	return;
+fail:
+	res->supported = 0;
+	res->why = why;
+	free(h.b);
+	release(&g);
+}

@@ -1,0 +1,42 @@
+/* SPDX-License-Identifier: MIT */
+/* bound -- a rigorous bound on the rounding error of a function's code:
+   the expression graph it prints, each operation rounded to nearest in the
+   type it is evaluated in, the libm calls within their stated error, over
+   every input of the contract (scaled, exactly, so that the problem's scale
+   is in [1, 2)); by first-order error terms kept apart per rounding, so that
+   errors that cancel do, and a second-order remainder, both enclosed in
+   affine arithmetic on boxes that a branch and bound refines until the
+   bound is within a stated factor of what is attained at a box's centre */
+#ifndef AXISROT_GEN_BOUND_H
+#define AXISROT_GEN_BOUND_H
+
+#include "build.h"
+
+typedef struct {
+	double libm_ulps[NPRECS];   /* the error of sin and cos of each type, in
+				       ulps of the exact value: glibc's published
+				       maxima on x86-64 by default */
+	int max_boxes;              /* the branch and bound's budget */
+	double tolerance;           /* stop when the bound is within this factor of
+				       the largest value found at a centre */
+} bound_opts_t;
+
+void bound_opts_default(bound_opts_t *o);
+
+typedef struct {
+	int supported;              /* 0: no bound (why says why) */
+	const char *why;
+	double norm;                /* proved normwise bound, ulps of the scale */
+	double attained;            /* the first-order error at the worst centre:
+				       the bound is at most this far from tight */
+	int worst;                  /* the output it is attained at */
+	double entry[FN_MAX_OUT];   /* each output's bound, ulps of its scale */
+	int boxes;                  /* boxes evaluated */
+} bound_t;
+
+/* The bound of c's code (built and proved). */
+void fn_bound(const fn_ctx_t *c, const bound_opts_t *o, bound_t *b);
+/* Can c's code be bounded?  If not, why says why. */
+int fn_bound_supported(const fn_ctx_t *c, const bound_opts_t *o, const char **why);
+
+#endif

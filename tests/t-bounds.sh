@@ -1,0 +1,65 @@
+#!/bin/sh
+# SPDX-License-Identifier: MIT
+# t-bounds -- axisrot-gen bounds: docs/bounds.tsv is the code's (every
+# row's fingerprint, every bounded function in it); a few rows computed
+# again give the same numbers; the bounds the analysis must find exactly
+# (an elementary rotation's entries are libm's sin and cos: their error
+# and no more: with exact ones, 0 but for the analysis's own rounding,
+# below 1e-12 ulp); a stale row and bad options are reported.
+# Usage: tests/t-bounds.sh GENERATOR
+gen=$1
+dir=build/t-bounds
+rm -rf "$dir"
+mkdir -p "$dir"
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { echo "t-bounds: FAIL: $*"; fail=$((fail + 1)); }
+table=docs/bounds.tsv
+
+"$gen" bounds --check $table gen/murray.txt > "$dir/check.log" 2>&1 && ok || { bad "--check $table"; cat "$dir/check.log"; }
+
+# the same numbers again (the fingerprints hold the inputs, not the results)
+"$gen" bounds --format tsv --only rx,axis_matrix --type double,float -o "$dir/again.tsv" gen/murray.txt \
+	&& grep -v '^#' "$dir/again.tsv" | while IFS= read -r line; do
+		grep -qxF "$line" $table || { echo "t-bounds: not in $table: $line"; exit 1; }
+	done && ok || bad "rx and axis_matrix computed again differ from $table"
+
+# rx: cos and sin from libm, negated: the bound is libm's error exactly;
+# in float, computed in double and rounded once, half an ulp
+"$gen" bounds --format tsv --only rx --style paper,fast --libm-ulps 3,0.75,2.5 gen/murray.txt > "$dir/rx.tsv"
+want='double paper 0.75
+float paper 3
+long-double paper 2.5
+double fast 0.75
+float fast 0.5
+long-double fast 2.5'
+got=$(grep -v '^#' "$dir/rx.tsv" | awk -F'\t' '{ print $2, $3, $5 }')
+[ "$got" = "$want" ] && ok || bad "rx's bounds with --libm-ulps 3,0.75,2.5: $got"
+"$gen" bounds --format tsv --only rx --style paper --type double --libm-ulps 1,0,2 gen/murray.txt \
+	| grep -v '^#' | awk -F'\t' '{ exit !($5 < 1e-12) }' && ok || bad "rx with exact sin and cos is not bounded by 0 (to the analysis's own rounding)"
+
+# a bound that depends on the rounding: axis_matrix in double is above 1
+# ulp and below 20 (the measured maximum is 2.26 in docs/accuracy.md)
+awk -F'\t' '$1 == "axis_matrix" && $2 == "double" && ($5 <= 1 || $5 >= 20) { exit 1 }' $table \
+	&& ok || bad "axis_matrix's double bounds out of [1, 20]"
+
+# a stale row: file:line, exit 1
+awk -F'\t' 'BEGIN { OFS = "\t" } !/^#/ && !done { $9 = "0000000000000000"; done = 1 } { print }' $table > "$dir/stale.tsv"
+"$gen" bounds --check "$dir/stale.tsv" gen/murray.txt > "$dir/stale.log" 2>&1
+rc=$?
+{ [ $rc = 1 ] && grep -q "^$dir/stale.tsv:3: .*stale" "$dir/stale.log"; } && ok || bad "a stale row: exit $rc, $(head -2 "$dir/stale.log")"
+# a missing row
+grep -v '^rx	double	paper' $table > "$dir/missing.tsv"
+"$gen" bounds --check "$dir/missing.tsv" gen/murray.txt > "$dir/missing.log" 2>&1
+rc=$?
+{ [ $rc = 1 ] && grep -q "rx double paper: bounded, but not in the table" "$dir/missing.log"; } && ok \
+	|| bad "a missing row: exit $rc, $(head -2 "$dir/missing.log")"
+
+# usage errors: one line, exit 2
+for args in "--format pdf" "--libm-ulps 1,2" "--libm-ulps 1,-1,2" "--boxes 0" "--only no_such" "--type half" "--style nice" "--bogus"; do
+	"$gen" bounds $args gen/murray.txt > /dev/null 2> "$dir/usage.log"
+	rc=$?
+	{ [ $rc = 2 ] && [ "$(wc -l < "$dir/usage.log")" -le 3 ]; } && ok || bad "bounds $args: exit $rc: $(head -1 "$dir/usage.log")"
+done
+echo "t-bounds: $pass passed, $fail failed"
+[ "$fail" = 0 ]
