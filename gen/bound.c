@@ -113,15 +113,18 @@ static double err_total(const err_t *e, int n)
 static double err_first_order(const err_t *e, int n)
 {
 	int m = e->last - e->first;
-	double best = 0, *v, rest = 0;
+	double best = 0, *v, rest = 0, size = 0;
 	if (m == 0)
 		return 0;
 	v = xmalloc((size_t)m * sizeof *v);
 	for (int k = 0; k < m; k++) {
 		const af_t *c = &e->c[e->first + k];
 		v[k] = c->c;
-		for (int j = 0; j < n; j++)
+		size = up_add(size, fabs(c->c));
+		for (int j = 0; j < n; j++) {
 			v[k] -= c->l[j];    /* the vertex x = (-1, ..., -1) */
+			size = up_add(size, 2 * fabs(c->l[j]));
+		}
 		rest = up_add(rest, c->r);
 	}
 	for (unsigned long g = 0;; g++) {
@@ -143,9 +146,11 @@ static double err_first_order(const err_t *e, int n)
 		}
 	}
 	free(v);
-	/* the sums above were rounded: m terms, m roundings, and the
-	   coefficients' own rounding at the vertices, 2n per term */
-	best = up_mul(best, 1 + (double)(m + 2 * n + 4) * 0x1p-52);
+	/* what the sums above rounded: each vertex's terms reached through
+	   at most n + 2^n additions of magnitude at most size (the sum of
+	   every |c| and 2|l|), then m of them summed */
+	best = up_mul(best, 1 + (double)(m + 2) * 0x1p-52);
+	best = up_add(best, up_mul(size, (double)(n + (1L << n) + 2) * 0x1p-52));
 	return up_add(best, rest);
 }
 
@@ -459,6 +464,15 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 			    || n->op == N_CALL2 || (n->op == N_SCALE && (da || db))) {
 				*why = "not linear in the positions";
 				return 0;
+			}
+			/* the scale is 1: only the direction's (see the face below) */
+			if (n->op == N_SCALE) {
+				int ops[3] = {n->a, n->b, n->c};
+				for (int k = 0; k < 3; k++)
+					if (ops[k] < 0 || g->var_of[ops[k]] < 0 || g->kind[g->var_of[ops[k]]] != VAR_DIRECTION) {
+						*why = "a scale of something but the direction";
+						return 0;
+					}
 			}
 		}
 	}
