@@ -34,7 +34,7 @@ WARN = -std=c11 -Wall -Wextra -pedantic -Werror=implicit-function-declaration
 DEPFLAGS = -MMD -MP
 COMPILE = $(CC) $(WARN) $(DEPFLAGS) $(CPPFLAGS) $(CFLAGS)
 DEB_PACKAGES = libgmp-dev libmpfr-dev check pkg-config valgrind libcglm-dev libeigen3-dev libglm-dev \
-	libsleef-dev g++ cmake mandoc
+	libsleef-dev g++ cmake mandoc gappa
 PKGS = gmp mpfr check
 B = build
 
@@ -50,8 +50,8 @@ LIB_OBJ = $(LIB_SRC:src/%.c=$(B)/lib/%.o)
 DATA = gen/murray.txt
 # the files build-aux/regen.sh writes, and what they are made from
 REGEN_OUT = src/axisrot.h tests/catalog.h docs/functions.md $(GENERATED) docs/derivation.md \
-	docs/derivation.tex docs/derivation-body.tex $(wildcard tests/golden/*)
-REGEN_IN = $(DATA) gen/published.txt src/axisrot.h.in build-aux/regen.sh
+	docs/derivation.tex docs/derivation-body.tex docs/bounds.md $(wildcard tests/golden/*)
+REGEN_IN = $(DATA) gen/published.txt src/axisrot.h.in build-aux/regen.sh docs/bounds.tsv docs/gappa.tsv
 
 TESTS = t-engine t-cases t-status t-line t-axis t-elementary t-degrees t-jacobian t-extremes
 TEST_SUPPORT = tests/reference.c tests/reference-dual.c tests/rng.c tests/measure.c
@@ -63,7 +63,7 @@ MEASURED = t-line t-axis t-elementary t-degrees t-jacobian
 # keep the objects of the tests, the audit and the benchmark
 .SECONDARY:
 
-.PHONY: all deps regen check-regen verify proved-bounds test check check-sanitize check-parallel check-compile install dist distcheck \
+.PHONY: all deps regen check-regen verify proved-bounds gappa-bounds prove-bounds check-gappa check-fpcore test check check-sanitize check-parallel check-compile install dist distcheck \
 	uninstall clean measure bounds testing-doc docs bench audit
 
 all: $(B)/axisrot-gen $(B)/regen.stamp $(B)/verify.log $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
@@ -115,7 +115,38 @@ BOUND_ENGINE_SRC = gen/bound.c gen/affine.c gen/affine.h gen/bound.h
 $(B)/gen/bound-table.o: $(BOUND_ENGINE_SRC)
 $(B)/gen/bound-table.o: CPPFLAGS += -DBOUND_ENGINE_HASH=$$(cat $(BOUND_ENGINE_SRC) | cksum | cut -d' ' -f1)ul
 proved-bounds: $(B)/axisrot-gen
-	$(B)/axisrot-gen bounds --format tsv -o docs/bounds.tsv --markdown docs/bounds.md $(DATA)
+	$(B)/axisrot-gen bounds --format tsv -o docs/bounds.tsv $(DATA)
+	@build-aux/regen.sh $(B)/axisrot-gen write
+
+# The Gappa certificates (docs/bounds.md, "Gappa certificates").  make
+# gappa-bounds asks Gappa for its own enclosure of every output of every
+# function with a bound (minutes) and writes what it found into
+# docs/gappa.tsv; make prove-bounds writes the scripts that state those
+# bounds and has Gappa prove every one, and fails if one is not; make check
+# proves a stated subset (GAPPA_QUICK), CI all of them.
+GAPPA_SELECT = --type double,float,long-double --style paper,fast
+GAPPA_QUICK = --only axis_matrix,rx,xyz --type double --style paper
+gappa-bounds: $(B)/axisrot-gen $(B)/.deps
+	rm -rf $(B)/gappa-find && mkdir -p $(B)/gappa-find
+	$(B)/axisrot-gen gappa $(GAPPA_SELECT) -o $(B)/gappa-find $(DATA)
+	build-aux/gappa-run.sh $(B)/gappa-find
+	awk -f build-aux/gappa-table.awk -v banner='make gappa-bounds' $(B)/gappa-find/*.g.out > docs/gappa.tsv.new
+	mv docs/gappa.tsv.new docs/gappa.tsv
+	@# where Gappa cannot prove a bound stated that it found (it proves less,
+	@# at times, with the goal given), the table takes what it did prove
+	-$(MAKE) --no-print-directory prove-bounds
+	awk -f build-aux/gappa-table.awk -v banner='make gappa-bounds' $(B)/gappa-find/*.g.out stated=1 $(B)/gappa/*.g.out > docs/gappa.tsv.new
+	mv docs/gappa.tsv.new docs/gappa.tsv
+	$(MAKE) --no-print-directory prove-bounds
+	@build-aux/regen.sh $(B)/axisrot-gen write
+prove-bounds: $(B)/axisrot-gen $(B)/.deps
+	rm -rf $(B)/gappa && mkdir -p $(B)/gappa
+	$(B)/axisrot-gen gappa $(GAPPA_SELECT) --certified docs/gappa.tsv -o $(B)/gappa $(DATA)
+	build-aux/gappa-run.sh $(B)/gappa
+check-gappa: $(B)/.deps
+	rm -rf $(B)/gappa-quick && mkdir -p $(B)/gappa-quick
+	$(B)/axisrot-gen gappa $(GAPPA_QUICK) --certified docs/gappa.tsv -o $(B)/gappa-quick $(DATA)
+	build-aux/gappa-run.sh $(B)/gappa-quick
 
 # make proves every identity once, and says so; the full list is in the log
 $(B)/verify.log: $(B)/axisrot-gen $(DATA) gen/published.txt
@@ -149,6 +180,12 @@ $(B)/tests/t-engine: tests/t-engine.c $(GEN_LIB_OBJ) | $(B)/tests
 
 $(B)/tests/%: tests/%.c $(TEST_SUPPORT_OBJ) $(B)/libaxisrot.a | $(B)/tests
 	$(CC) $(TEST_CFLAGS) $(LDFLAGS) $< $(TEST_SUPPORT_OBJ) -o $@ $(B)/libaxisrot.a $(TEST_LIBS)
+
+# FPCore read back (tests/sexp.c) and evaluated in MPFR against the library
+$(B)/tests/t-fpcore: tests/t-fpcore.c $(B)/tests/obj/sexp.o $(TEST_SUPPORT_OBJ) $(B)/libaxisrot.a | $(B)/tests
+	$(CC) $(TEST_CFLAGS) $(LDFLAGS) $< $(B)/tests/obj/sexp.o $(TEST_SUPPORT_OBJ) -o $@ $(B)/libaxisrot.a $(TEST_LIBS)
+$(B)/axisrot.fpcore: $(B)/axisrot-gen $(DATA)
+	$(B)/axisrot-gen fpcore -o $@ $(DATA)
 
 # The double-word helpers, from a generated header, twice: Dekker's
 # products and fma's.
@@ -218,7 +255,8 @@ $(B)/axisrot-audit: $(AUDIT_OBJ) $(B)/bench/peers-cxx.o $(B)/libaxisrot.a
 	  $$(pkg-config --libs mpfr gmp cglm) -lstdc++ -lm -lpthread
 
 audit: $(B)/.deps $(B)/.deps-gnuplot $(B)/axisrot-audit
-	$(B)/axisrot-audit --samples $(AUDIT_SAMPLES) --markdown docs/accuracy.md --maxima docs/accuracy-maxima.tsv
+	$(B)/axisrot-audit --samples $(AUDIT_SAMPLES) --proved docs/bounds.tsv --certified docs/gappa.tsv \
+	  --markdown docs/accuracy.md --maxima docs/accuracy-maxima.tsv
 	@for t in double float long-double; do \
 	  $(B)/axisrot-audit sweep --type $$t > $(B)/sweep-$$t.tsv && \
 	  gnuplot -e "data='$(B)/sweep-$$t.tsv'; out='docs/accuracy-$$t.svg'; type='$$t'" build-aux/accuracy.gp || exit 1; done
@@ -259,8 +297,9 @@ $(B)/.deps-tex: build-aux/deps.sh | $(B)
 NPROC := $(shell getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
 CHECK_PARTS = check-suites check-verify check-gen-cli check-products check-printer check-gen-input \
 	check-gen-output check-compile-quick check-conventions check-bench-quick check-audit-cli check-install \
-	check-doc-examples check-audit-bounds check-valgrind check-proved-bounds
-check: all $(B)/.deps $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma $(B)/axisrot-bench $(B)/axisrot-audit
+	check-doc-examples check-audit-bounds check-valgrind check-proved-bounds check-fpcore check-gappa
+check: all $(B)/.deps $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma $(B)/axisrot-bench $(B)/axisrot-audit \
+	$(B)/tests/t-fpcore $(B)/axisrot.fpcore
 	@$(MAKE) --no-print-directory -O -j$(NPROC) $(CHECK_PARTS)
 	@echo "check: all passed"
 check-suites:
@@ -290,9 +329,11 @@ check-install:
 check-doc-examples:
 	tests/t-doc-examples.sh
 check-audit-bounds:
-	$(B)/axisrot-audit $(AUDIT_QUICK) --bounds tests/bounds.h --proved docs/bounds.tsv
+	$(B)/axisrot-audit $(AUDIT_QUICK) --bounds tests/bounds.h --proved docs/bounds.tsv --certified docs/gappa.tsv
 check-proved-bounds:
 	tests/t-bounds.sh $(B)/axisrot-gen
+check-fpcore:
+	$(B)/tests/t-fpcore $(B)/axisrot.fpcore
 check-valgrind:
 	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
 	    "c --header-only --only line_matrix,rx --only t_z --type double,long-double $(DATA)" \

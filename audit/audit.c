@@ -578,6 +578,63 @@ static void goals(FILE *out, const acc_t *acc)
 	}
 }
 
+/* The bound the tsv file states for fn, type, style in its column (5:
+   docs/bounds.tsv, 4: docs/gappa.tsv); 0 if it has none. */
+static double bound_in(const char *file, int column, const char *fn, const char *type, const char *style)
+{
+	FILE *f = file ? fopen(file, "r") : NULL;
+	char line[512];
+	double found = 0;
+	while (f && !found && fgets(line, sizeof line, f)) {
+		char a[64], b[32], c[32];
+		double v;
+		if (line[0] != '#'
+		    && sscanf(line, column == 5 ? "%63s %31s %31s %*s %lf" : "%63s %31s %31s %lf", a, b, c, &v) == 4
+		    && !strcmp(a, fn) && !strcmp(b, type) && !strcmp(c, style))
+			found = v;
+	}
+	if (f)
+		fclose(f);
+	return found;
+}
+
+/* The bounds proved (docs/bounds.tsv) and certified by Gappa
+   (docs/gappa.tsv) beside the largest normwise error measured on the
+   domains of the normal range, and their ratios. */
+static void proved_section(FILE *out, const acc_t *acc, const char *proved, const char *certified)
+{
+	fputs("\n## Proved against measured\n\nThe proved bound (docs/bounds.md, `axisrot-gen bounds`) and the "
+	      "bound Gappa certifies (`make prove-bounds`) of each function that has one, beside the largest "
+	      "normwise error measured over the domains of the normal range (the tables below), in ulps; the "
+	      "ratios say how far sampling is from the worst case the proofs allow.\n\n"
+	      "| function | type | style | measured max | proved | proved / measured | Gappa | Gappa / measured |\n"
+	      "|---|---|---|---|---|---|---|---|\n", out);
+	for (int t = 0; t < nsubjects; t++) {
+		const subject_t *sj = &subjects[t];
+		const char *type = sj->prec == 0 ? "double" : sj->prec == 1 ? "float" : "long-double";
+		double p = bound_in(proved, 5, sj->name, type, sj->style), g = bound_in(certified, 4, sj->name, type, sj->style);
+		long double m = 0;
+		if (!p && !g)
+			continue;
+		for (int k = 0; k < NDOMAINS; k++) {
+			const acc_t *x = &acc[k * nsubjects + t];
+			if (!domains[k].subnormal && x->measured && x->max[M_NORM] > m)
+				m = x->max[M_NORM];
+		}
+		fprintf(out, "| `%s` | %s | %s | %.3Lg |", sj->name, prec_names[sj->prec], sj->style, m);
+		if (p)
+			fprintf(out, " %.4g | %.3Lg× |", p, m > 0 ? (long double)p / m : 0);
+		else
+			fputs(" – | |", out);
+		if (g)
+			fprintf(out, " %.4g | %.3Lg× |\n", g, m > 0 ? (long double)g / m : 0);
+		else
+			fputs(" – | |\n", out);
+	}
+}
+
+static const char *report_proved, *report_certified;
+
 static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, const char *command)
 {
 	fprintf(out, "<!-- Written by `%s`. -->\n", command);
@@ -652,6 +709,8 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 		fputc('\n', out);
 	}
 	goals(out, acc);
+	if (report_proved || report_certified)
+		proved_section(out, acc, report_proved, report_certified);
 	for (int k = 0; k < NDOMAINS; k++) {
 		fprintf(out, "\n## `%s`\n\n| function | style | type | measured | norm max | comp 99.9%% | comp max | orth | det | drift | dir-share | worst norm: replay |\n"
 			"|---|---|---|---|---|---|---|---|---|---|---|---|\n", domains[k].name);
@@ -720,7 +779,7 @@ static int check_bounds(const char *file, const acc_t *acc)
    the same function, type and style (axisrot-gen bounds); the violations
    are listed.  Returns their number, or -1 if the file cannot be read.
    *rows gets the number of bounds compared. */
-static int check_proved(const char *file, const acc_t *acc, int *rows)
+static int check_proved(const char *file, int column, const acc_t *acc, int *rows)
 {
 	FILE *f = fopen(file, "r");
 	char line[512];
@@ -734,7 +793,8 @@ static int check_proved(const char *file, const acc_t *acc, int *rows)
 		char fn[64], type[32], style[32];
 		double proved;
 		lineno++;
-		if (line[0] == '#' || sscanf(line, "%63s %31s %31s %*s %lf", fn, type, style, &proved) != 4)
+		if (line[0] == '#' || sscanf(line, column == 5 ? "%63s %31s %31s %*s %lf" : "%63s %31s %31s %lf", fn, type,
+					     style, &proved) != 4)
 			continue;
 		if (!strcmp(type, "long-double"))
 			strcpy(type, "long double");
@@ -765,6 +825,7 @@ static int usage(void)
 	fputs("usage: axisrot-audit [--samples N] [--seed S] [--domain NAME] [--threads T]\n"
 	      "                     [--shard I/N --state FILE] [--markdown FILE] [--bounds FILE]\n"
 	      "                     [--proved FILE]  (docs/bounds.tsv: fail where a measure exceeds it)\n"
+	      "                     [--certified FILE]  (docs/gappa.tsv: the same for Gappa's bounds)\n"
 	      "                     [--maxima FILE]  (each subject's normwise maximum, for make bench)\n"
 	      "                     [--measure 1]  (normwise maxima as make bounds reads them)\n"
 	      "       axisrot-audit merge [--markdown FILE] STATE...\n"
@@ -893,7 +954,7 @@ int main(int argc, char **argv)
 	static atomic_long done;
 	static atomic_int running;
 	job_t base = {20261212, -1, 200, 0, 1, 0, 1, NULL, &done, &running};
-	const char *md = NULL, *state = NULL, *bounds = NULL, *maxima = NULL, *proved = NULL;
+	const char *md = NULL, *state = NULL, *bounds = NULL, *maxima = NULL, *proved = NULL, *certified = NULL;
 	int measure_lines = 0;
 	int nthreads = (int)sysconf(_SC_NPROCESSORS_ONLN);
 	char *command = join(argc, argv);
@@ -957,6 +1018,8 @@ int main(int argc, char **argv)
 			bounds = v;
 		else if (!strcmp(a, "--proved"))
 			proved = v;
+		else if (!strcmp(a, "--certified"))
+			certified = v;
 		else if (!strcmp(a, "--maxima"))
 			maxima = v;
 		else if (!strcmp(a, "--measure"))
@@ -1025,7 +1088,7 @@ int main(int argc, char **argv)
 		}
 		return 0;
 	}
-	if (bounds || proved) {
+	if (bounds || proved || certified) {
 		int bad = 0, rows = 0;
 		if (bounds) {
 			int b = check_bounds(bounds, total);
@@ -1036,21 +1099,35 @@ int main(int argc, char **argv)
 			bad += b != 0;
 		}
 		if (proved) {
-			int b = check_proved(proved, total, &rows);
+			int b = check_proved(proved, 5, total, &rows);
 			if (b)
 				printf("axisrot-audit: %d normwise maxima over the proved bounds\n", b);
 			else
 				printf("axisrot-audit: every normwise maximum within the proved bounds (%d compared)\n", rows);
 			bad += b != 0 || rows == 0;
 		}
-		free(total);
-		free(command);
-		return bad != 0;
+		if (certified) {
+			int b = check_proved(certified, 4, total, &rows);
+			if (b)
+				printf("axisrot-audit: %d normwise maxima over the bounds Gappa certifies\n", b);
+			else
+				printf("axisrot-audit: every normwise maximum within the bounds Gappa certifies (%d compared)\n", rows);
+			bad += b != 0 || rows == 0;
+		}
+		if (bad || !md) {
+			free(total);
+			free(command);
+			return bad != 0;
+		}
 	}
+	report_proved = proved;
+	report_certified = certified;
 	if (!state || md) {
 		FILE *out = md ? fopen(md, "w") : stdout;
-		char cmd[128];
-		snprintf(cmd, sizeof cmd, "axisrot-audit --samples %ld --seed %llu", base.samples, (unsigned long long)base.seed);
+		char cmd[512];
+		snprintf(cmd, sizeof cmd, "axisrot-audit --samples %ld --seed %llu%s%s%s%s", base.samples,
+			 (unsigned long long)base.seed, proved ? " --proved " : "", proved ? proved : "",
+			 certified ? " --certified " : "", certified ? certified : "");
 		if (!out)
 			return 1;
 		report(out, total, base.seed, base.samples, base.nshards == 1 && base.domain < 0 ? cmd : command);

@@ -10,19 +10,20 @@ status=0
 
 # path|arguments (without -o).  tests/golden/ holds the exact output of a
 # few callers' option sets: check fails when the generator changes them.
-targets="src/axisrot.h|header src/axisrot.h.in
+targets="src/axisrot.h|header --bounds docs/bounds.tsv --certified docs/gappa.tsv src/axisrot.h.in
 tests/catalog.h|catalog --format c
 docs/functions.md|catalog --format markdown
-src/gen-double.c|c --library --type double $data
-src/gen-float.c|c --library --type float $data
-src/gen-long-double.c|c --library --type long-double $data
+src/gen-double.c|c --library --type double --bounds docs/bounds.tsv --certified docs/gappa.tsv $data
+src/gen-float.c|c --library --type float --bounds docs/bounds.tsv --certified docs/gappa.tsv $data
+src/gen-long-double.c|c --library --type long-double --bounds docs/bounds.tsv --certified docs/gappa.tsv $data
 docs/derivation.md|derive --format markdown $data $published
 docs/derivation.tex|derive --format latex $data $published
 docs/derivation-body.tex|derive --format latex-body $data $published
 tests/golden/opengl.h|c --header-only --type float --layout column-major --prefix gl_rot_ $data
 tests/golden/directx.h|c --header-only --type float --vectors row --prefix dx_ --only line_matrix,axis_matrix $data
 tests/golden/sim-cuda.h|c --header-only --type float --prefix sim_ --only line_matrix_unit,line_point_unit --qualifier '__host__ __device__' $data
-tests/golden/fma-unit.c|c --type long-double --form unit --fma --prefix md_ $data"
+tests/golden/fma-unit.c|c --type long-double --form unit --fma --prefix md_ $data
+docs/bounds.md|bounds --table docs/bounds.tsv --certified docs/gappa.tsv --format markdown $data"
 
 case $mode in
 write|check) ;;

@@ -3,12 +3,14 @@
 #define _POSIX_C_SOURCE 200809L   /* open_memstream */
 #include "bound-table.h"
 
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "build.h"
 #include "display.h"
+#include "gappa-table.h"
 #include "util.h"
 
 /* The analysis's own source, hashed by the Makefile: a row made by
@@ -57,13 +59,38 @@ static uint64_t fingerprint(const fn_ctx_t *c, const bound_opts_t *o)
 	return h;
 }
 
-static int selected(const table_opts_t *o, const fn_spec_t *fn, int s, int p)
+int table_selects(const table_opts_t *o, const fn_spec_t *fn, int s, int p)
 {
 	int named = !o->only;
 	for (int i = 0; i < o->nonly; i++)
 		named |= strcmp(o->only[i], fn->name) == 0;
 	return named && (fn->styles & STYLE_BIT(s)) && (!o->styles || (o->styles & (1 << s)))
 	       && (!o->types || (o->types & (1 << p)));
+}
+
+/* x rounded up to a decimal of the given significant digits, as text: a
+   bound shown is never below the bound. */
+static const char *up_digits(char buf[32], double x, int digits)
+{
+	double k, m;
+	if (!(x > 0) || !isfinite(x)) {
+		snprintf(buf, 32, "%g", x);
+		return buf;
+	}
+	k = floor(log10(x)) - (digits - 1);
+	m = ceil(x / pow(10, k) * (1 + 1e-12));
+	snprintf(buf, 32, "%.*g", digits, m * pow(10, k));
+	return buf;
+}
+
+/* A bound as the table shows it: computed, rounded up; read from a table
+   (--table), as it is there (rounded up already). */
+static const char *shown(char buf[32], double x, const table_opts_t *o)
+{
+	if (!o->table)
+		return up_digits(buf, x, 4);
+	snprintf(buf, 32, "%.4g", x);
+	return buf;
 }
 
 static void entry_name(const fn_ctx_t *c, int e, char *buf, size_t size)
@@ -109,8 +136,13 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "reach (the branch and bound stops at a factor of %g, or after %d boxes).\n\n",
 			b->libm_ulps[PREC_FLOAT], b->libm_ulps[PREC_DOUBLE], b->libm_ulps[PREC_LONG_DOUBLE], b->tolerance,
 			b->max_boxes);
-		fputs("| function | type | style | proved (ulps) | worst entry | first-order at the worst point | boxes |\n", out);
-		fputs("|---|---|---|---|---|---|---|\n", out);
+		if (o->certified)
+			fputs("The Gappa column is the bound an independent prover, Gappa, certifies for the same code "
+			      "over the same inputs, from scripts the generator writes (\"Gappa certificates\" "
+			      "below).\n\n", out);
+		fprintf(out, "| function | type | style | proved (ulps) |%s worst entry | first-order at the worst point | boxes |\n",
+			o->certified ? " Gappa (ulps) |" : "");
+		fprintf(out, "|---|---|---|---|%s---|---|---|\n", o->certified ? "---|" : "");
 		break;
 	case TABLE_TEXT:
 		fprintf(out, "%-22s %-12s %-9s %10s  %-9s %12s %7s\n", "function", "type", "style", "proved", "worst",
@@ -119,24 +151,32 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 	}
 }
 
-static void row(FILE *out, table_format_t format, const fn_ctx_t *c, const bound_t *b, const table_opts_t *o)
+static void row(FILE *out, table_format_t format, const fn_ctx_t *c, const bound_t *b, const table_opts_t *o,
+		certified_t *certified)
 {
-	char worst[32];
+	char worst[32], gappa[48] = "", norm[32];
 	const fn_spec_t *fn = c->fn;
 	entry_name(c, b->worst, worst, sizeof worst);
 	switch (format) {
 	case TABLE_TSV:
-		fprintf(out, "%s\t%s\t%s\t%s\t%.4g\t%s\t%.4g\t%d\t%016llx\n", fn->name, precs[c->prec].option,
-			style_name(c->style), form_name(fn), b->norm, worst, b->attained, b->boxes,
+		fprintf(out, "%s\t%s\t%s\t%s\t%s\t%s\t%.4g\t%d\t%016llx\n", fn->name, precs[c->prec].option,
+			style_name(c->style), form_name(fn), shown(norm, b->norm, o), worst, b->attained, b->boxes,
 			(unsigned long long)fingerprint(c, &o->bound));
 		break;
 	case TABLE_MARKDOWN:
-		fprintf(out, "| `%s` | %s | %s | %.3g | `%s` | %.3g | %d |\n", fn->name, precs[c->prec].type,
-			style_name(c->style), b->norm, worst, b->attained, b->boxes);
+		if (o->certified) {
+			certified_row_t *r = certified_find(certified, c);
+			if (r)
+				snprintf(gappa, sizeof gappa, " %.4g |", r->bound);    /* rounded up already */
+			else
+				snprintf(gappa, sizeof gappa, " – |");
+		}
+		fprintf(out, "| `%s` | %s | %s | %s |%s `%s` | %.3g | %d |\n", fn->name, precs[c->prec].type,
+			style_name(c->style), shown(norm, b->norm, o), gappa, worst, b->attained, b->boxes);
 		break;
 	case TABLE_TEXT:
-		fprintf(out, "%-22s %-12s %-9s %10.3f  %-9s %12.3f %7d\n", fn->name, precs[c->prec].type,
-			style_name(c->style), b->norm, worst, b->attained, b->boxes);
+		fprintf(out, "%-22s %-12s %-9s %10s  %-9s %12.3f %7d\n", fn->name, precs[c->prec].type,
+			style_name(c->style), shown(norm, b->norm, o), worst, b->attained, b->boxes);
 		break;
 	}
 }
@@ -177,10 +217,82 @@ static void print_skipped(FILE *out, skipped_t *k)
 		fprintf(out, "- %s: %s.\n", k->why[i], k->list[i].s);
 }
 
+/* The bound of c from a tsv table's row, as fn_bound would give it (but
+   why, the reason of a function with no bound); 0 if it has no row. */
+static int bound_from_table(const char *file, const fn_ctx_t *c, bound_t *b)
+{
+	FILE *f = fopen(file, "r");
+	char line[512];
+	int found = 0;
+	memset(b, 0, sizeof *b);
+	if (!f)
+		return 0;
+	while (!found && fgets(line, sizeof line, f)) {
+		char name[64], type[32], style[32], form[16], worst[32], fp[32];
+		int i, j;
+		if (line[0] == '#'
+		    || sscanf(line, "%63s %31s %31s %15s %lf %31s %lf %d %31s", name, type, style, form, &b->norm, worst,
+			      &b->attained, &b->boxes, fp) != 9
+		    || strcmp(name, c->fn->name) || strcmp(type, precs[c->prec].option) || strcmp(style, style_name(c->style)))
+			continue;
+		found = 1;
+		b->supported = 1;
+		if (sscanf(worst, "m[%d][%d]", &i, &j) == 2 && c->cols)
+			b->worst = i * c->cols + j;
+		else if (sscanf(worst, "p[%d]", &i) == 1)
+			b->worst = i;
+	}
+	fclose(f);
+	return found;
+}
+
+/* What the Gappa column rests on. */
+static void print_gappa(FILE *out)
+{
+	fputs("\n## Gappa certificates\n\n"
+	      "`axisrot-gen gappa -o DIR` writes one Gappa script (https://gappa.gitlabpages.inria.fr) per output of "
+	      "each function above, type and style, and face of the direction's domain.  A script is the output's "
+	      "code twice: each operation rounded to nearest in its type (Gappa's own model of `float<ieee_32>`, "
+	      "`float<ieee_64>` and `float<x86_80>`, subnormals included), and the same in exact arithmetic, "
+	      "operation for operation, so that Gappa sees each error as one rounding plus its operands' errors.  "
+	      "Its hypotheses:\n\n"
+	      "- the direction's largest component in [1, 2] (u, v or w: three faces, or six where the code is not "
+	      "even in the direction; the others in [−2, 2], a superset of the face), each position in [−2, 2].  "
+	      "Both enter the code homogeneously: a power of two times them gives the same bits times that power "
+	      "(without overflow or underflow; the fast style's scale of the direction is such a power, so it is "
+	      "taken to be 1), so these boxes hold every input, with the positions' scale in [1, 2) where the "
+	      "outputs depend on them;\n"
+	      "- each sine and cosine that libm returns within `--libm-ulps` ulps of 1 (2^−p each) of an exact value "
+	      "in [−1, 1], about which nothing else is known (not cos² + sin² = 1);\n"
+	      "- each exact entry of the 3×3 block in [−1, 1]: it is a rotation (`verify` proves the product equal "
+	      "to Rodrigues' form);\n\n"
+	      "and two hints: each quotient's error written relative to its divisor, a/b − A/B = (a − A)/b − "
+	      "(A/B)(b − B)/b, and each direction component split in 8 pieces (the largest in 4).  One output a "
+	      "script: Gappa's search is faster and tighter so.\n\n"
+	      "`make gappa-bounds` asks Gappa for its own enclosure of each output (`in ?`) and writes the largest, "
+	      "per function, type and style, in ulps of the scale and rounded up to three digits, into "
+	      "`docs/gappa.tsv`; `make prove-bounds` writes the scripts that state those bounds and fails unless "
+	      "Gappa proves every one (CI runs it; `make check` runs a subset: `axis_matrix`, `rx` and `xyz` in double, "
+	      "paper style).  Gappa's figure is looser than the first column where errors cancel or the positions "
+	      "enter (it bounds each error by intervals, and sees the positions' box whole), and can be tighter "
+	      "where the analysis above takes a rounding relative that Gappa sees in its binade.\n", out);
+}
+
 int bound_table(FILE *out, FILE *md, derivation_t *d, const table_opts_t *o)
 {
 	int rows = 0;
 	skipped_t skipped = {0};
+	certified_t certified = {0};
+	if (o->certified && !certified_read(o->certified, &certified))
+		return 0;
+	if (o->table) {
+		FILE *f = fopen(o->table, "r");
+		if (!f) {
+			error_at(o->table, 0, "cannot read it");
+			return 0;
+		}
+		fclose(f);
+	}
 	header(out, o->format, o);
 	if (md)
 		header(md, TABLE_MARKDOWN, o);
@@ -190,10 +302,15 @@ int bound_table(FILE *out, FILE *md, derivation_t *d, const table_opts_t *o)
 			for (int p = 0; p < NPRECS; p++) {
 				fn_ctx_t c;
 				bound_t b;
-				if (!selected(o, fn, s, p))
+				if (!table_selects(o, fn, s, p))
 					continue;
 				fn_build(&c, d, fn, (style_t)s, (prec_id)p, NULL);
-				fn_bound(&c, &o->bound, &b);
+				if (!o->table)
+					fn_bound(&c, &o->bound, &b);
+				else if (!fn_bound_supported(&c, &o->bound, &b.why))
+					b.supported = 0;
+				else if (!bound_from_table(o->table, &c, &b))
+					b.supported = 0, b.why = "no row in the table given";
 				if (!b.supported) {
 					if (o->format == TABLE_TEXT)
 						fprintf(out, "%-22s %-12s %-9s %10s  (%s)\n", fn->name, precs[p].type,
@@ -203,20 +320,50 @@ int bound_table(FILE *out, FILE *md, derivation_t *d, const table_opts_t *o)
 					fn_release(&c);
 					continue;
 				}
-				row(out, o->format, &c, &b, o);
+				row(out, o->format, &c, &b, o, &certified);
 				if (md)
-					row(md, TABLE_MARKDOWN, &c, &b, o);
+					row(md, TABLE_MARKDOWN, &c, &b, o, &certified);
 				rows++;
 				fn_release(&c);
 			}
 	}
-	if (o->format == TABLE_MARKDOWN)
+	if (o->format == TABLE_MARKDOWN) {
 		print_skipped(out, &skipped);
-	if (md)
+		if (o->certified)
+			print_gappa(out);
+	}
+	if (md) {
 		print_skipped(md, &skipped);
+		if (o->certified)
+			print_gappa(md);
+	}
+	certified_free(&certified);
 	for (int i = 0; i < skipped.n; i++)
 		text_clear(&skipped.list[i]);
 	return rows;
+}
+
+int bound_table_lookup(const char *file, const fn_ctx_t *c, double *bound)
+{
+	FILE *f = fopen(file, "r");
+	char line[512], want[32];
+	int found = 0;
+	bound_opts_t o;
+	bound_opts_default(&o);
+	snprintf(want, sizeof want, "%016llx", (unsigned long long)fingerprint(c, &o));
+	while (f && !found && fgets(line, sizeof line, f)) {
+		char name[64], type[32], style[32], form[16], worst[32], fp[32];
+		double attained;
+		int boxes;
+		found = line[0] != '#'
+			&& sscanf(line, "%63s %31s %31s %15s %lf %31s %lf %d %31s", name, type, style, form, bound, worst,
+				  &attained, &boxes, fp) == 9
+			&& !strcmp(name, c->fn->name) && !strcmp(type, precs[c->prec].option)
+			&& !strcmp(style, style_name(c->style)) && !strcmp(fp, want);
+	}
+	if (f)
+		fclose(f);
+	return found;
 }
 
 int bound_table_check(const char *file, derivation_t *d, const table_opts_t *o)
@@ -277,7 +424,7 @@ int bound_table_check(const char *file, derivation_t *d, const table_opts_t *o)
 			for (int p = 0; p < NPRECS; p++) {
 				fn_ctx_t c;
 				const char *why;
-				if (!selected(o, &fn_catalog[i], s, p) || seen[(i * NSTYLES + s) * NPRECS + p])
+				if (!table_selects(o, &fn_catalog[i], s, p) || seen[(i * NSTYLES + s) * NPRECS + p])
 					continue;
 				fn_build(&c, d, &fn_catalog[i], (style_t)s, (prec_id)p, NULL);
 				if (fn_bound_supported(&c, &o->bound, &why)) {

@@ -10,7 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "bound-table.h"
 #include "dd.h"
+#include "gappa-table.h"
 #include "reparse.h"
 #include "util.h"
 
@@ -406,6 +408,29 @@ static int prove_printed(emitted_t *f, const char *invariant, const char *varian
 	return ok;
 }
 
+/* Where a table proves a bound for this very code: the sentence that
+   states it (and Gappa's, if certified has one). */
+static void print_bounds(FILE *out, const emitted_t *f, const emit_opts_t *o)
+{
+	double b, g = 0;
+	bound_opts_t defaults;
+	if (!o->bounds || o->fma || !bound_table_lookup(o->bounds, &f->c, &b))
+		return;
+	bound_opts_default(&defaults);
+	if (o->certified) {
+		certified_t t;
+		certified_row_t *r;
+		if (certified_read(o->certified, &t) && (r = certified_find(&t, &f->c)))
+			g = r->bound;
+		certified_free(&t);
+	}
+	fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
+		     "   (libm's sin and cos within %g ulp, no underflow; docs/bounds.md)", b,
+		defaults.libm_ulps[prec_eval(f->c.prec, f->c.style) - precs]);
+	if (g)
+		fprintf(out, ";\n   Gappa certifies %.4g", g);
+}
+
 /* The comment and the line that opens the function. */
 static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, const char *each)
 {
@@ -421,6 +446,7 @@ static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, cons
 	fputs(fn->section ? fn->section : "", out);
 	if (fn->anchor)
 		fprintf(out, "%sderivation: docs/derivation.md#%s", fn->section ? "; " : "", fn->anchor);
+	print_bounds(out, f, o);
 	fputs(" */\n", out);
 	if (!o->library && (o->column_major || o->row_vectors) && f->c.cols)
 		fprintf(out, "/* %s: m[%s] is row i, column j of %s. */\n", f->c.name,

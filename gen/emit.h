@@ -26,6 +26,9 @@ typedef struct {
 	int plain;              /* the accurate style without double-word arithmetic */
 	const char *qualifier;  /* before each function, e.g. "__host__ __device__" */
 	int unproved;           /* --unproved: proofs were not required */
+	const char *bounds;     /* NULL, or the proved bounds (docs/bounds.tsv) each
+				   comment states, where the row is the code's */
+	const char *certified;  /* NULL, or the bounds Gappa certifies (docs/gappa.tsv) */
 } emit_opts_t;
 
 /* The library's defaults: everything, both styles, row-major, column

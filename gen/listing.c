@@ -80,7 +80,85 @@ static int expand(FILE *out, const char *line, const char *file, int lineno, uns
 	return 1;
 }
 
-int listing_header(FILE *out, const char *template_file, const char *banner)
+/* The bounds of a tsv table (docs/bounds.tsv: column 5; docs/gappa.tsv:
+   column 4) as a table of the header's comment: a row per function, the
+   paper then the fast style, double, float and long double.  Returns 0 if
+   the file cannot be read. */
+static int bounds_rows(FILE *out, const char *file, int column, const char *indent)
+{
+	FILE *f = fopen(file, "r");
+	char line[512], names[64][64];
+	double v[64][2][NPRECS] = {{{0}}};
+	int n = 0;
+	if (!f) {
+		error_at(file, 0, "cannot read it");
+		return 0;
+	}
+	while (fgets(line, sizeof line, f)) {
+		char name[64], type[32], style[32];
+		double b;
+		const prec_t *p;
+		int k = 0, st;
+		if (line[0] == '#'
+		    || sscanf(line, column == 5 ? "%63s %31s %31s %*s %lf" : "%63s %31s %31s %lf", name, type, style, &b) != 4
+		    || !(p = prec_by_option(type)) || (st = style_by_name(style)) == STYLE_ACCURATE || st < 0)
+			continue;
+		while (k < n && strcmp(names[k], name))
+			k++;
+		if (k == n && n < 64)
+			snprintf(names[n++], sizeof names[0], "%s", name);
+		if (k < 64)
+			v[k][st == STYLE_FAST][p - precs] = b;
+	}
+	fclose(f);
+	fprintf(out, "%s%-14s %-26s %s\n", indent, "", "paper", "fast");
+	fprintf(out, "%s%-14s %-8s %-8s %-8s %-8s %-8s %s\n", indent, "", "double", "float", "long d.", "double", "float",
+		"long d.");
+	for (int k = 0; k < n; k++) {
+		char row[160];
+		size_t len = (size_t)snprintf(row, sizeof row, "%s%-14s", indent, names[k]);
+		for (int st = 0; st < 2; st++)
+			for (int p = 0; p < NPRECS; p++) {
+				static const int order[NPRECS] = {PREC_DOUBLE, PREC_FLOAT, PREC_LONG_DOUBLE};
+				double b = v[k][st][order[p]];
+				char cell[16];
+				if (b > 0)
+					snprintf(cell, sizeof cell, "%.4g", b);
+				else
+					snprintf(cell, sizeof cell, "-");
+				len += (size_t)snprintf(row + len, sizeof row - len, " %-8s", cell);
+			}
+		while (len && row[len - 1] == ' ')
+			row[--len] = 0;
+		fprintf(out, "%s\n", row);
+	}
+	return 1;
+}
+
+/* The @bounds@ line: the proved bounds, and Gappa's. */
+static int expand_bounds(FILE *out, const char *bounds, const char *certified, const char *template_file,
+			 int lineno)
+{
+	int ok = 1;
+	if (!bounds || !certified) {
+		error_at(template_file, lineno, "@bounds@ needs --bounds FILE and --certified FILE");
+		return 0;
+	}
+	fputs("   - Proved, over every input (docs/bounds.md, axisrot-gen bounds): the\n"
+	      "     normwise rounding error of the paper and fast styles, in ulps of the\n"
+	      "     problem's scale (1 in the 3x3 block, the positions' largest coordinate\n"
+	      "     in the translation and for points), is at most (libm's sin and cos\n"
+	      "     within 1 ulp, 2 in long double; no result subnormal):\n", out);
+	ok &= bounds_rows(out, bounds, 5, "       ");
+	fputs("     and an independent prover, Gappa, certifies from the scripts the\n"
+	      "     generator writes for the same code (make prove-bounds):\n", out);
+	ok &= bounds_rows(out, certified, 4, "       ");
+	fputs("     The other functions' figures are measured, not proved.\n", out);
+	return ok;
+}
+
+int listing_header(FILE *out, const char *template_file, const char *banner, const char *bounds,
+		   const char *certified)
 {
 	FILE *in = fopen(template_file, "r");
 	unsigned *declared = xcalloc((size_t)fn_count, sizeof *declared);
@@ -99,6 +177,8 @@ int listing_header(FILE *out, const char *template_file, const char *banner)
 		char *at = strstr(line, "@version@");
 		if (strncmp(line, "@functions", 10) == 0)
 			ok &= expand(out, line, template_file, lineno, declared);
+		else if (strcmp(line, "@bounds@\n") == 0)
+			ok &= expand_bounds(out, bounds, certified, template_file, lineno);
 		else if (at)    /* the version, from gen/version.h */
 			fprintf(out, "%.*s%s%s", (int)(at - line), line, AXISROT_VERSION_STRING, at + 9);
 		else

@@ -13,7 +13,8 @@
    replaced by the declarations of that group's functions.  Every function
    of the catalog must be declared once in each of its styles.  Returns 0
    after file:line errors. */
-int listing_header(FILE *out, const char *template_file, const char *banner);
+int listing_header(FILE *out, const char *template_file, const char *banner, const char *bounds,
+		   const char *certified);
 /* tests/catalog.h: the X-macro table AXISROT_CATALOG(X). */
 void listing_table(FILE *out, const char *banner);
 /* docs/functions.md: the table of functions. */

@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include "bound-table.h"
+#include "fpcore.h"
+#include "gappa-table.h"
 #include "derive.h"
 #include "display.h"
 #include "doc.h"
@@ -26,9 +28,11 @@ static const char summary[] =
 	"       axisrot-gen derive --format markdown|latex|latex-body [-o FILE] DATA PUBLISHED\n"
 	"       axisrot-gen expr --matrix NAME --entry I[,J] [--format c|latex|text]\n"
 	"                        [--style accurate|paper|fast] [--type TYPE] DATA\n"
-	"       axisrot-gen header [-o FILE] TEMPLATE\n"
+	"       axisrot-gen header [--bounds FILE --certified FILE] [-o FILE] TEMPLATE\n"
 	"       axisrot-gen catalog --format c|markdown [-o FILE]\n"
 	"       axisrot-gen bounds [--format text|tsv|markdown] [--check FILE] [OPTIONS] DATA\n"
+	"       axisrot-gen gappa -o DIR [--certified FILE] [--split N] [OPTIONS] DATA\n"
+	"       axisrot-gen fpcore [-o FILE] [OPTIONS] DATA\n"
 	"       axisrot-gen --help | --version | COMMAND --help\n"
 	"\n"
 	"DATA is the article's step matrices (gen/murray.txt), PUBLISHED the\n"
@@ -63,6 +67,10 @@ static const char help_c[] =
 	"    --plain                    the accurate style without double-word arithmetic\n"
 	"    --qualifier STRING         before each function, e.g. '__host__ __device__'\n"
 	"    --unproved                 emit even where a proof fails, marked so\n"
+	"    --bounds FILE              state in each function's comment the bound\n"
+	"                               FILE (docs/bounds.tsv) proves for its code, where\n"
+	"                               FILE's row is this very code's (not with --fma)\n"
+	"    --certified FILE           and the bound Gappa certifies (docs/gappa.tsv)\n"
 	"    --library                  the library's own file (src/gen-*.c)\n";
 
 static const char help_verify[] =
@@ -83,7 +91,9 @@ static const char help_expr[] =
 
 static const char help_header[] =
 	"  header  the library's header: TEMPLATE (src/axisrot.h.in) with each\n"
-	"          '@functions STYLE GROUP@' line replaced by the declarations\n";
+	"          '@functions STYLE GROUP@' line replaced by the declarations, and an\n"
+	"          '@bounds@' line by the tables of --bounds FILE (docs/bounds.tsv) and\n"
+	"          --certified FILE (docs/gappa.tsv)\n";
 
 static const char help_catalog[] =
 	"  catalog the catalog of functions as the X-macro table of the tests, the\n"
@@ -104,7 +114,32 @@ static const char help_bounds[] =
 	"                               on x86-64)\n"
 	"    --boxes N                  the branch and bound's budget (default 3000)\n"
 	"    --markdown FILE            the table as markdown into FILE too\n"
+	"    --certified FILE           the bounds Gappa certifies (docs/gappa.tsv,\n"
+	"                               make gappa-bounds): a column of the markdown\n"
+	"    --table FILE               print FILE's rows (a tsv table, docs/bounds.tsv)\n"
+	"                               instead of computing them: docs/bounds.md\n"
 	"    -o FILE                    the table into FILE (written only if it changes)\n";
+
+static const char help_gappa[] =
+	"  gappa   write a Gappa script for each function that bounds has (and each\n"
+	"          face of its direction's domain), DIR/NAME-TYPE-STYLE[-FACE].g: its\n"
+	"          code rounded beside the same in exact arithmetic, the hypotheses,\n"
+	"          and the goal that every output is within the bound of its exact\n"
+	"          value (docs/bounds.md, \"Gappa certificates\").  OPTIONS: --type,\n"
+	"          --style, --only and --libm-ulps as for bounds, and\n"
+	"    --certified FILE           the bound each script states: FILE's rows,\n"
+	"                               \"function type style ulps\" (docs/gappa.tsv);\n"
+	"                               without it, each goal asks Gappa for its own\n"
+	"    --split N                  each direction component in N pieces (the\n"
+	"                               largest in N/2; default 8)\n"
+	"    -o DIR                     the directory the scripts are written in\n";
+
+static const char help_fpcore[] =
+	"  fpcore  write each output of each function as an FPCore 2.0 core (the\n"
+	"          FPBench format of Herbie, FPTaylor, Daisy): the expression graph its\n"
+	"          code is printed from, its type's precision (real for the accurate\n"
+	"          style), the contract as :pre.  OPTIONS: --type, --style, --only\n"
+	"          as for bounds (default every one), -o FILE\n";
 
 static void print_names(FILE *out)
 {
@@ -114,8 +149,8 @@ static void print_names(FILE *out)
 
 static int full_help(void)
 {
-	printf("%s\n%s%s%s%s%s%s%s", summary, help_c, help_verify, help_derive, help_expr, help_header,
-	       help_catalog, help_bounds);
+	printf("%s\n%s%s%s%s%s%s%s%s%s", summary, help_c, help_verify, help_derive, help_expr, help_header,
+	       help_catalog, help_bounds, help_gappa, help_fpcore);
 	print_names(stdout);
 	return 0;
 }
@@ -128,7 +163,8 @@ static int command_help(const char *cmd)
 	} helps[] = {
 		{"c", help_c, 1}, {"verify", help_verify, 1}, {"derive", help_derive, 0},
 		{"expr", help_expr, 1}, {"header", help_header, 0}, {"catalog", help_catalog, 0},
-		{"bounds", help_bounds, 1},
+		{"bounds", help_bounds, 1}, {"gappa", help_gappa, 1},
+		{"fpcore", help_fpcore, 1},
 	};
 	for (size_t i = 0; i < sizeof helps / sizeof helps[0]; i++)
 		if (strcmp(helps[i].cmd, cmd) == 0) {
@@ -669,6 +705,13 @@ static int parse_c_options(int argc, char **argv, const char *cmd, emit_opts_t *
 			}
 			o->qualifier = v;
 			user = 1;
+		} else if (strcmp(a, "--bounds") == 0 || strcmp(a, "--certified") == 0) {
+			if (!(v = value_of(argc, argv, &i, cmd)))
+				return 0;
+			if (a[2] == 'b')
+				o->bounds = v;
+			else
+				o->certified = v;
 		} else if (strcmp(a, "-o") == 0 && outpath) {
 			if (!(*outpath = value_of(argc, argv, &i, cmd)))
 				return 0;
@@ -690,8 +733,11 @@ static int parse_c_options(int argc, char **argv, const char *cmd, emit_opts_t *
 		return 0;
 	}
 	if (library) {
+		const char *bounds = o->bounds, *certified = o->certified;
 		emit_opts_library(o);
 		o->styles = styles ? styles : o->styles;
+		o->bounds = bounds;
+		o->certified = certified;
 	} else if (styles) {
 		o->styles = styles;
 	}
@@ -837,7 +883,7 @@ static int cmd_verify(int argc, char **argv)
 
 static int cmd_header(int argc, char **argv)
 {
-	const char *outpath = NULL, *template_file = NULL;
+	const char *outpath = NULL, *template_file = NULL, *bounds = NULL, *certified = NULL;
 	output_t o;
 	char *banner;
 	FILE *out;
@@ -847,6 +893,12 @@ static int cmd_header(int argc, char **argv)
 			return command_help("header");
 		else if (strcmp(argv[i], "-o") == 0) {
 			if (!(outpath = value_of(argc, argv, &i, "header")))
+				return 2;
+		} else if (strcmp(argv[i], "--bounds") == 0) {
+			if (!(bounds = value_of(argc, argv, &i, "header")))
+				return 2;
+		} else if (strcmp(argv[i], "--certified") == 0) {
+			if (!(certified = value_of(argc, argv, &i, "header")))
 				return 2;
 		} else if (!is_file_arg(argv[i]))
 			return usage_error("header", "unknown option '%s'", argv[i]);
@@ -861,7 +913,7 @@ static int cmd_header(int argc, char **argv)
 	if (!out)
 		return 1;
 	banner = join_command(argc, argv);
-	ok = listing_header(out, template_file, banner);
+	ok = listing_header(out, template_file, banner, bounds, certified);
 	free(banner);
 	return output_close(&o, ok) ? 0 : 1;
 }
@@ -920,74 +972,130 @@ static int prec_index(const char *name)
 	return p ? (int)(p - precs) : -1;
 }
 
+/* A command's data file: a, which is no option of cmd, into *data.
+   Returns 0, or 2 after a usage error. */
+static int take_data(const char *cmd, const char *a, const char **data)
+{
+	if (!is_file_arg(a))
+		return usage_error(cmd, "unknown option '%s'", a);
+	if (*data)
+		return usage_error(cmd, "one file too many: '%s'", a);
+	*data = a;
+	return 0;
+}
+
+/* The data file named, or the installed one; NULL after a usage error. */
+static const char *data_file(const char *cmd, const char *data)
+{
+	if (!data)
+		data = installed_data("murray.txt");
+	if (!data)
+		usage_error(cmd, "the data file is needed");
+	return data;
+}
+
+/* The value v of option name, a number from lo to hi; -1 after a usage
+   error. */
+static long take_count(const char *cmd, const char *name, const char *v, long lo, long hi)
+{
+	char *end;
+	long n = strtol(v, &end, 10);
+	if (*end || !*v || n < lo || n > hi) {
+		usage_error(cmd, "%s takes a number from %ld to %ld, not '%s'", name, lo, hi, v);
+		return -1;
+	}
+	return n;
+}
+
+/* The options that choose functions, which bounds and gappa share:
+   --type, --style, --only, --libm-ulps. */
+static int is_selection_option(const char *a)
+{
+	return !strcmp(a, "--type") || !strcmp(a, "--style") || !strcmp(a, "--only") || !strcmp(a, "--libm-ulps");
+}
+
+/* Take one (a, its value v) into o; the names of --only are kept in *only
+   until select_only.  Returns 0, or 2 after a usage error. */
+static int take_selection(const char *cmd, const char *a, const char *v, table_opts_t *o, char **only)
+{
+	if (strcmp(a, "--type") == 0) {
+		if (!name_bits(v, prec_index, &o->types))
+			return usage_error(cmd, "--type takes double, float or long-double (or a comma list), not '%s'", v);
+	} else if (strcmp(a, "--style") == 0) {
+		if (!name_bits(v, style_by_name, &o->styles))
+			return usage_error(cmd, "--style takes accurate, paper or fast (or a comma list), not '%s'", v);
+	} else if (strcmp(a, "--only") == 0) {
+		free(*only);
+		*only = xstrdup(v);
+	} else {
+		double f, dd, l;
+		char end;
+		if (sscanf(v, "%lf,%lf,%lf%c", &f, &dd, &l, &end) != 3 || !(f >= 0 && dd >= 0 && l >= 0))
+			return usage_error(cmd, "--libm-ulps takes FLOAT,DOUBLE,LONG-DOUBLE, three numbers >= 0, not '%s'", v);
+		o->bound.libm_ulps[PREC_FLOAT] = f;
+		o->bound.libm_ulps[PREC_DOUBLE] = dd;
+		o->bound.libm_ulps[PREC_LONG_DOUBLE] = l;
+	}
+	return 0;
+}
+
+/* Split --only's names (in only, which o then points into) into o.
+   Returns 0, or 2 after a usage error. */
+static int select_only(const char *cmd, char *only, table_opts_t *o)
+{
+	char *save = NULL;
+	if (!only)
+		return 0;
+	o->only = xmalloc((strlen(only) / 2 + 2) * sizeof *o->only);
+	for (char *t = strtok_r(only, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+		if (!fn_by_name(t))
+			return usage_error(cmd, "--only: no function named '%s'", t);
+		o->only[o->nonly++] = t;
+	}
+	return 0;
+}
+
 static int cmd_bounds(int argc, char **argv)
 {
 	const char *data = NULL, *outpath = NULL, *check = NULL, *format = "text", *mdpath = NULL;
 	table_opts_t o;
 	derivation_t d;
 	char *only = NULL;
-	int rc;
+	int rc = 2;
 	memset(&o, 0, sizeof o);
 	bound_opts_default(&o.bound);
 	for (int k = 2; k < argc; k++) {
 		const char *a = argv[k], *v = NULL;
-		if (help_asked(a))
+		if (help_asked(a)) {
+			free(only);
 			return command_help("bounds");
-		if (strcmp(a, "--format") && strcmp(a, "--type") && strcmp(a, "--style") && strcmp(a, "--only")
-		    && strcmp(a, "--libm-ulps") && strcmp(a, "--boxes") && strcmp(a, "--check") && strcmp(a, "-o")
-		    && strcmp(a, "--markdown")) {
-			if (!is_file_arg(a)) {
-				free(only);
-				return usage_error("bounds", "unknown option '%s'", a);
-			}
-			if (data) {
-				free(only);
-				return usage_error("bounds", "one file too many: '%s'", a);
-			}
-			data = a;
+		}
+		if (strcmp(a, "--format") && !is_selection_option(a) && strcmp(a, "--boxes") && strcmp(a, "--check")
+		    && strcmp(a, "-o") && strcmp(a, "--markdown") && strcmp(a, "--certified") && strcmp(a, "--table")) {
+			if (take_data("bounds", a, &data))
+				goto done;
 			continue;
 		}
-		if (!(v = value_of(argc, argv, &k, "bounds"))) {
-			free(only);
-			return 2;
-		}
-		if (strcmp(a, "--format") == 0) {
+		if (!(v = value_of(argc, argv, &k, "bounds")))
+			goto done;
+		if (is_selection_option(a)) {
+			if (take_selection("bounds", a, v, &o, &only))
+				goto done;
+		} else if (strcmp(a, "--format") == 0) {
 			format = v;
-		} else if (strcmp(a, "--type") == 0) {
-			if (!name_bits(v, prec_index, &o.types)) {
-				free(only);
-				return usage_error("bounds", "--type takes double, float or long-double (or a comma list), not '%s'", v);
-			}
-		} else if (strcmp(a, "--style") == 0) {
-			if (!name_bits(v, style_by_name, &o.styles)) {
-				free(only);
-				return usage_error("bounds", "--style takes accurate, paper or fast (or a comma list), not '%s'", v);
-			}
-		} else if (strcmp(a, "--only") == 0) {
-			free(only);
-			only = xstrdup(v);
-		} else if (strcmp(a, "--libm-ulps") == 0) {
-			double f, dd, l;
-			char end;
-			if (sscanf(v, "%lf,%lf,%lf%c", &f, &dd, &l, &end) != 3 || !(f >= 0 && dd >= 0 && l >= 0)) {
-				free(only);
-				return usage_error("bounds", "--libm-ulps takes FLOAT,DOUBLE,LONG-DOUBLE, three numbers >= 0, not '%s'", v);
-			}
-			o.bound.libm_ulps[PREC_FLOAT] = f;
-			o.bound.libm_ulps[PREC_DOUBLE] = dd;
-			o.bound.libm_ulps[PREC_LONG_DOUBLE] = l;
 		} else if (strcmp(a, "--boxes") == 0) {
-			char *end;
-			long n = strtol(v, &end, 10);
-			if (*end || n < 1 || n > 10000000) {
-				free(only);
-				return usage_error("bounds", "--boxes takes a number from 1 to 10000000, not '%s'", v);
-			}
+			long n = take_count("bounds", a, v, 1, 10000000);
+			if (n < 0)
+				goto done;
 			o.bound.max_boxes = (int)n;
 		} else if (strcmp(a, "--check") == 0) {
 			check = v;
 		} else if (strcmp(a, "--markdown") == 0) {
 			mdpath = v;
+		} else if (strcmp(a, "--certified") == 0) {
+			o.certified = v;
+		} else if (strcmp(a, "--table") == 0) {
+			o.table = v;
 		} else {
 			outpath = v;
 		}
@@ -995,33 +1103,17 @@ static int cmd_bounds(int argc, char **argv)
 	o.format = !strcmp(format, "tsv") ? TABLE_TSV : !strcmp(format, "markdown") ? TABLE_MARKDOWN
 		   : !strcmp(format, "text") ? TABLE_TEXT : (table_format_t)-1;
 	if ((int)o.format < 0) {
-		free(only);
-		return usage_error("bounds", "--format takes text, tsv or markdown, not '%s'", format);
+		usage_error("bounds", "--format takes text, tsv or markdown, not '%s'", format);
+		goto done;
 	}
-	if (only) {
-		char *save = NULL;
-		o.only = xmalloc((strlen(only) / 2 + 2) * sizeof *o.only);
-		for (char *t = strtok_r(only, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
-			if (!fn_by_name(t)) {
-				free(o.only);
-				free(only);
-				return usage_error("bounds", "--only: no function named '%s'", t);
-			}
-			o.only[o.nonly++] = t;
-		}
-	}
-	if (!data)
-		data = installed_data("murray.txt");
-	if (!data) {
-		free(o.only);
-		free(only);
-		return usage_error("bounds", "the data file is needed");
-	}
+	if (select_only("bounds", only, &o))
+		goto done;
+	if (!(data = data_file("bounds", data)))
+		goto done;
+	rc = 1;
 	if (!derive(&d, data)) {
-		free(o.only);
-		free(only);
 		derivation_clear(&d);
-		return 1;
+		goto done;
 	}
 	if (check) {
 		int bad = bound_table_check(check, &d, &o);
@@ -1033,7 +1125,6 @@ static int cmd_bounds(int argc, char **argv)
 	} else {
 		output_t out, md;
 		FILE *f = output_open(&out, outpath), *m = f && mdpath ? output_open(&md, mdpath) : NULL;
-		rc = 1;
 		if (f && (m || !mdpath)) {
 			o.banner = join_command(argc, argv);
 			bound_table(f, m, &d, &o);
@@ -1046,6 +1137,117 @@ static int cmd_bounds(int argc, char **argv)
 		}
 	}
 	derivation_clear(&d);
+done:
+	free(o.only);
+	free(only);
+	return rc;
+}
+
+static int cmd_gappa(int argc, char **argv)
+{
+	const char *data = NULL, *dir = NULL, *certified = NULL;
+	table_opts_t o;
+	gappa_opts_t g;
+	derivation_t d;
+	char *only = NULL;
+	int rc = 2;
+	memset(&o, 0, sizeof o);
+	bound_opts_default(&o.bound);
+	gappa_opts_default(&g);
+	for (int k = 2; k < argc; k++) {
+		const char *a = argv[k], *v = NULL;
+		if (help_asked(a)) {
+			free(only);
+			return command_help("gappa");
+		}
+		if (!is_selection_option(a) && strcmp(a, "--split") && strcmp(a, "--certified") && strcmp(a, "-o")) {
+			if (take_data("gappa", a, &data))
+				goto done;
+			continue;
+		}
+		if (!(v = value_of(argc, argv, &k, "gappa")))
+			goto done;
+		if (is_selection_option(a)) {
+			if (take_selection("gappa", a, v, &o, &only))
+				goto done;
+		} else if (strcmp(a, "--split") == 0) {
+			long n = take_count("gappa", a, v, 1, 64);
+			if (n < 0)
+				goto done;
+			g.split = (int)n;
+		} else if (strcmp(a, "--certified") == 0) {
+			certified = v;
+		} else {
+			dir = v;
+		}
+	}
+	if (select_only("gappa", only, &o))
+		goto done;
+	if (!dir) {
+		usage_error("gappa", "-o DIR is needed: the scripts are written there");
+		goto done;
+	}
+	if (!(data = data_file("gappa", data)))
+		goto done;
+	memcpy(g.libm_ulps, o.bound.libm_ulps, sizeof g.libm_ulps);
+	rc = 1;
+	if (!derive(&d, data)) {
+		derivation_clear(&d);
+		goto done;
+	}
+	o.banner = join_command(argc, argv);
+	rc = gappa_write(dir, certified, &d, &o, &g) ? 0 : 1;
+	free((char *)o.banner);
+	derivation_clear(&d);
+done:
+	free(o.only);
+	free(only);
+	return rc;
+}
+
+static int cmd_fpcore(int argc, char **argv)
+{
+	const char *data = NULL, *outpath = NULL;
+	table_opts_t o;
+	derivation_t d;
+	char *only = NULL;
+	int rc = 2;
+	memset(&o, 0, sizeof o);
+	for (int k = 2; k < argc; k++) {
+		const char *a = argv[k], *v = NULL;
+		if (help_asked(a)) {
+			free(only);
+			return command_help("fpcore");
+		}
+		if ((!is_selection_option(a) || !strcmp(a, "--libm-ulps")) && strcmp(a, "-o")) {
+			if (take_data("fpcore", a, &data))
+				goto done;
+			continue;
+		}
+		if (!(v = value_of(argc, argv, &k, "fpcore")))
+			goto done;
+		if (strcmp(a, "-o") == 0)
+			outpath = v;
+		else if (take_selection("fpcore", a, v, &o, &only))
+			goto done;
+	}
+	if (select_only("fpcore", only, &o))
+		goto done;
+	if (!(data = data_file("fpcore", data)))
+		goto done;
+	rc = 1;
+	if (derive(&d, data)) {
+		output_t out;
+		FILE *f = output_open(&out, outpath);
+		if (f) {
+			o.banner = join_command(argc, argv);
+			fpcore_write(f, &d, &o);
+			rc = output_close(&out, error_count() == 0) ? 0 : 1;
+			free((char *)o.banner);
+		}
+	}
+	derivation_clear(&d);
+done:
 	free(o.only);
 	free(only);
 	return rc;
@@ -1058,7 +1260,7 @@ int main(int argc, char **argv)
 		int (*run)(int, char **);
 	} commands[] = {
 		{"c", cmd_c}, {"verify", cmd_verify}, {"derive", cmd_derive}, {"expr", cmd_expr},
-		{"header", cmd_header}, {"catalog", cmd_catalog}, {"bounds", cmd_bounds},
+		{"header", cmd_header}, {"catalog", cmd_catalog}, {"bounds", cmd_bounds}, {"gappa", cmd_gappa}, {"fpcore", cmd_fpcore},
 	};
 	if (argc < 2)
 		return usage_error(NULL, "a command is needed");

@@ -430,6 +430,24 @@ static void print_operand(FILE *out, print_ctx_t *p, int id, int parent_prec, in
 /* sin and 1 - cos of an angle in degrees, from one call of the helpers'
    sinvers_deg (its fields s and v): the names' first letters are the
    fields' */
+unsigned char *tree_cone(const tree_t *t, int root, int trig_args)
+{
+	unsigned char *in = xcalloc((size_t)t->count, 1);
+	in[root] = 1;
+	for (int i = root; i >= 0; i--) {
+		const node_t *n = &t->n[i];
+		if (!in[i] || (!trig_args && n->op == N_CALL && (!strcmp(n->text, "sin") || !strcmp(n->text, "cos"))))
+			continue;
+		if (n->a >= 0)
+			in[n->a] = 1;
+		if (n->b >= 0)
+			in[n->b] = 1;
+		if (n->c >= 0)
+			in[n->c] = 1;
+	}
+	return in;
+}
+
 int tree_is_degree_pair(const char *fn)
 {
 	return strcmp(fn, "sin_deg") == 0 || strcmp(fn, "vers_deg") == 0;

@@ -84,6 +84,10 @@ rat_srcptr tree_value(const tree_t *t, int node);
 /* Do nodes x of s and y of t compute the same expression of the same
    parameters?  (Structure, not value: for calls whose value is declared.) */
 int tree_same(const tree_t *s, int x, const tree_t *t, int y);
+/* The nodes root depends on, root included: an array of t->count flags,
+   which the caller frees.  trig_args 0: not through the arguments of sin
+   and cos (what sees an angle only through them). */
+unsigned char *tree_cone(const tree_t *t, int root, int trig_args);
 /* Is fn sin_deg or vers_deg, the pair of one degree helper call? */
 int tree_is_degree_pair(const char *fn);
 

@@ -1,0 +1,401 @@
+/* SPDX-License-Identifier: MIT */
+/* gappa -- Gappa scripts of the library's functions (gappa.h)
+
+   The script states what the bound of bound.c rests on, in Gappa's terms:
+   each operation of the graph rounded to nearest in its format (Gappa's
+   own model of it, subnormals included), sin and cos within their error of
+   exact values about which nothing else is assumed, the inputs in a box.
+   The exact graph beside the rounded one has the same shape, operation for
+   operation, so that Gappa's rules see each error as the rounding of one
+   node plus the errors of its operands.
+
+   The domain.  Both are homogeneous in the direction and the positions:
+   scaling either by a power of two scales every value that depends on it
+   by that power, exactly, as long as nothing overflows or underflows (the
+   fast style's scale sigma, a power of two of the direction's, is then the
+   same factor: the code computes the same bits for every power of two, so
+   it is taken to be 1).  So the direction is taken with its largest
+   component in [1, 2], on one of six faces (that component u, v or w, of
+   either sign; the others in [-2, 2], a superset of the face), and each
+   position in [-2, 2], where the scale of the outputs that depend on them,
+   their largest coordinate, is taken in [1, 2): an error of b is then b
+   over the ulp of 1, at most, in ulps of the scale.  The exact 3x3 block
+   of every function is a rotation (verify proves it equal to Rodrigues'
+   form), so its entries are stated in [-1, 1]: Gappa, which knows nothing
+   of cos^2 + sin^2 = 1, could not find it.
+
+   Hints.  A quotient's error is written relative to its divisor,
+   a/b - A/B = (a - A)/b - (A/B)(b - B)/b, which Gappa does not find by
+   itself; every direction component is split in pieces. */
+#include "gappa.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bound.h"
+#include "util.h"
+
+void gappa_opts_default(gappa_opts_t *o)
+{
+	o->libm_ulps[PREC_FLOAT] = 1;
+	o->libm_ulps[PREC_DOUBLE] = 1;
+	o->libm_ulps[PREC_LONG_DOUBLE] = 2;
+	o->split = 8;
+}
+
+static const char *format_of(const prec_t *p)
+{
+	return p->bits == 24 ? "ieee_32" : p->bits == 53 ? "ieee_64" : p->bits == 64 ? "x86_80" : NULL;
+}
+
+static int is_trig(const node_t *n)
+{
+	return n->op == N_CALL && (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0);
+}
+
+/* The direction's parameters in u, v, w order: how many. */
+static int direction_params(const fn_ctx_t *c, int node[3])
+{
+	int n = 0;
+	static const char *const names[3] = {"u", "v", "w"};
+	for (int k = 0; k < 3; k++) {
+		node[k] = -1;
+		for (int i = 0; i < c->t.count; i++)
+			if (c->t.n[i].op == N_PARAM && strcmp(c->t.n[i].text, names[k]) == 0)
+				node[k] = i;
+		n += node[k] >= 0;
+	}
+	return n;
+}
+
+/* Is the code even under (u, v, w, sin) -> -(u, v, w, sin), every node's
+   value then its own or its negative, and every output its own?  Rounding
+   to nearest is odd, so the computed outputs are then the same bits, and
+   the negative faces need no script: the set of values sin and its exact
+   value take in the script is symmetric. */
+static int even_code(const fn_ctx_t *c)
+{
+	const tree_t *t = &c->t;
+	int ok = 1;
+	unsigned char *odd = xcalloc((size_t)t->count, 1);
+	for (int i = 0; i < t->count && ok; i++) {
+		const node_t *n = &t->n[i];
+		int a = n->a >= 0 ? odd[n->a] : 0, b = n->b >= 0 ? odd[n->b] : 0;
+		switch (n->op) {
+		case N_PARAM:
+			odd[i] = param_by_name(n->text)->role == ROLE_DIRECTION;
+			break;
+		case N_CONST: case N_SCALE:
+			break;
+		case N_ADD: case N_SUB:
+			ok = a == b;
+			odd[i] = (unsigned char)a;
+			break;
+		case N_MUL: case N_DIV:
+			odd[i] = (unsigned char)(a ^ b);
+			break;
+		case N_NEG:
+			odd[i] = (unsigned char)a;
+			break;
+		case N_CALL:
+			odd[i] = n->text[0] == 's' && n->text[1] == 'i';    /* sin; sqrt and cos even */
+			ok = is_trig(n) || !a;
+			break;
+		default:
+			ok = 0;
+		}
+	}
+	for (int e = 0; e < c->nout && ok; e++)
+		ok = !odd[c->root[e]];
+	free(odd);
+	return ok;
+}
+
+int gappa_faces(const fn_ctx_t *c, const char **why)
+{
+	int dir[3], n;
+	bound_opts_t b;
+	bound_opts_default(&b);
+	if (!fn_bound_supported(c, &b, why))
+		return 0;
+	if (!format_of(prec_eval(c->prec, c->style)) || !format_of(&precs[c->prec])) {
+		*why = "a type Gappa has no format for";
+		return 0;
+	}
+	for (int i = 0; i < c->t.count; i++) {
+		const node_t *n = &c->t.n[i];
+		if ((n->op == N_CALL && !is_trig(n) && strcmp(n->text, "sqrt")) || n->op == N_CALL2) {
+			*why = "a call Gappa does not model";
+			return 0;
+		}
+		/* a constant is the script's exactly: the code's must be too */
+		if (n->op == N_CONST && mpz_sgn(mpq_numref(n->q))) {
+			mpz_srcptr num = mpq_numref(n->q);
+			if ((int)(mpz_sizeinbase(num, 2) - mpz_scan1(num, 0)) > prec_eval(c->prec, c->style)->bits) {
+				*why = "a constant its type does not hold";
+				return 0;
+			}
+		}
+	}
+	n = direction_params(c, dir);
+	if (n != 0 && n != 3) {
+		*why = "a direction of other than three components";
+		return 0;
+	}
+	return !n ? 1 : even_code(c) ? 3 : 6;
+}
+
+const char *gappa_face_name(const fn_ctx_t *c, int face)
+{
+	static const char *const names[2][6] = {{"u+", "u-", "v+", "v-", "w+", "w-"}, {"u", "v", "w"}};
+	int dir[3];
+	return !direction_params(c, dir) ? "" : even_code(c) ? names[1][face] : names[0][face];
+}
+
+/* The face's component (0, 1, 2) and sign. */
+static int face_axis(const fn_ctx_t *c, int face, int *negative)
+{
+	int even = even_code(c);
+	*negative = !even && face % 2;
+	return even ? face : face / 2;
+}
+
+/* An exact dyadic constant in Gappa's notation: 3b-2. */
+static void print_const(FILE *out, const mpq_t q)
+{
+	mpz_srcptr den = mpq_denref(q);
+	long e = (long)mpz_sizeinbase(den, 2) - 1;
+	int paren = mpz_sgn(mpq_numref(q)) < 0;
+	gmp_fprintf(out, "%s%Zd", paren ? "(" : "", mpq_numref(q));
+	if (e)
+		fprintf(out, "b-%ld", e);
+	if (paren)
+		fputc(')', out);
+}
+
+/* A double in Gappa's binary notation, exactly: m b e. */
+static void print_double(FILE *out, double x)
+{
+	int e;
+	double m = ldexp(frexp(x, &e), 53);
+	e -= 53;
+	while (m != 0 && fmod(m, 2) == 0)
+		m /= 2, e++;
+	fprintf(out, "%.0fb%d", m, e);
+}
+
+static int is_pow2_const(const node_t *n)
+{
+	mpz_srcptr num = mpq_numref(n->q);
+	return n->op == N_CONST && mpz_sgn(num) != 0 && mpz_scan1(num, 0) == mpz_sizeinbase(num, 2) - 1;
+}
+
+static int exact_factor(const node_t *n)
+{
+	return n->op == N_SCALE || is_pow2_const(n);
+}
+
+/* Is node i's value in the code its exact value: no rounding in it? */
+static int rounding_free(const tree_t *t, int i)
+{
+	const node_t *n = &t->n[i];
+	switch (n->op) {
+	case N_PARAM: case N_CONST: case N_SCALE:
+		return 1;
+	case N_NEG:
+		return rounding_free(t, n->a);
+	case N_MUL:
+		return (exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b])) && rounding_free(t, n->a)
+		       && rounding_free(t, n->b);
+	case N_DIV:
+		return exact_factor(&t->n[n->b]) && rounding_free(t, n->a) && rounding_free(t, n->b);
+	default:
+		return 0;
+	}
+}
+
+/* Node i's name in the rounded graph (r) or the exact one (x). */
+static void ref(FILE *out, const tree_t *t, int i, char side)
+{
+	const node_t *n = &t->n[i];
+	if (n->op == N_PARAM)
+		fprintf(out, "p_%s", n->text);
+	else if (n->op == N_CONST)
+		print_const(out, n->q);
+	else if (n->op == N_SCALE)
+		fputs("1", out);
+	else
+		fprintf(out, "%c%d", rounding_free(t, i) ? 'r' : side, i);
+}
+
+static void define(FILE *out, const tree_t *t, int i, char side)
+{
+	const node_t *n = &t->n[i];
+	int round = side == 'r';
+	const char *op = NULL;
+	if (side == 'x' && rounding_free(t, i))
+		return;    /* the same as the code's */
+	switch (n->op) {
+	case N_ADD: op = " + "; break;
+	case N_SUB: op = " - "; break;
+	case N_MUL:
+		op = " * ";
+		round &= !(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b]));
+		break;
+	case N_DIV:
+		op = " / ";
+		round &= !exact_factor(&t->n[n->b]);
+		break;
+	case N_NEG:
+		round = 0;
+		break;
+	default:
+		break;
+	}
+	fprintf(out, "%c%d = %s", side, i, round ? "rnd(" : "");
+	if (n->op == N_NEG) {
+		fputc('-', out);
+		ref(out, t, n->a, side);
+	} else if (n->op == N_CALL) {
+		fputs("sqrt(", out);
+		ref(out, t, n->a, side);
+		fputc(')', out);
+	} else {
+		ref(out, t, n->a, side);
+		fputs(op, out);
+		ref(out, t, n->b, side);
+	}
+	fputs(round ? ");\n" : ";\n", out);
+}
+
+static int in_rotation_block(const fn_ctx_t *c, int e)
+{
+	return c->cols && e / c->cols < 3 && e % c->cols < 3;
+}
+
+static int defined(const node_t *n)
+{
+	return n->op != N_PARAM && n->op != N_CONST && n->op != N_SCALE && !is_trig(n);
+}
+
+static void print_hint(FILE *out, const tree_t *t, int i)
+{
+	const node_t *n = &t->n[i];
+	fputc('(', out), ref(out, t, n->a, 'r'), fputs(") / ", out), ref(out, t, n->b, 'r'), fputs(" - (", out);
+	ref(out, t, n->a, 'x'), fputs(") / ", out), ref(out, t, n->b, 'x'), fputs("\n  -> ((", out);
+	ref(out, t, n->a, 'r'), fputs(") - (", out), ref(out, t, n->a, 'x'), fputs(")) / ", out);
+	ref(out, t, n->b, 'r'), fputs(" - ((", out), ref(out, t, n->a, 'x'), fputs(") / ", out);
+	ref(out, t, n->b, 'x'), fputs(") * ((", out), ref(out, t, n->b, 'r'), fputs(" - ", out);
+	ref(out, t, n->b, 'x'), fputs(") / ", out), ref(out, t, n->b, 'r'), fputs(")\n  { ", out);
+	ref(out, t, n->b, 'r'), fputs(" <> 0, ", out), ref(out, t, n->b, 'x'), fputs(" <> 0 };\n", out);
+}
+
+int gappa_entry_exact(const fn_ctx_t *c, int e)
+{
+	node_op op = c->t.n[c->root[e]].op;
+	return op == N_CONST || op == N_PARAM || op == N_SCALE;
+}
+
+void gappa_entry_name(const fn_ctx_t *c, int e, char *buf, size_t size)
+{
+	if (c->cols)
+		snprintf(buf, size, "m%d%d", e / c->cols, e % c->cols);
+	else
+		snprintf(buf, size, "p%d", e);
+}
+
+void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face, int e, double bound,
+		  const char *banner)
+{
+	const tree_t *t = &c->t;
+	const prec_t *eval = prec_eval(c->prec, c->style), *res = &precs[c->prec];
+	int cast = eval != res, dir[3], ndir = direction_params(c, dir), negative, axis = face_axis(c, face, &negative);
+	double eps = ldexp(1.0, 1 - res->bits), libm = o->libm_ulps[eval - precs] * ldexp(1.0, -eval->bits);
+	unsigned char *in = tree_cone(&c->t, c->root[e], 0);
+	const char *sep = "";
+	char entry[16];
+	gappa_entry_name(c, e, entry, sizeof entry);
+	fprintf(out, "# Written by `%s`.\n", banner);
+	fprintf(out, "# %s (%s, %s style), output %s%s%s: the error of its code.\n", c->name, res->type,
+		style_name(c->style), entry, ndir ? ", direction face " : "", ndir ? gappa_face_name(c, face) : "");
+	fputs("# The domain, the model and the hints: docs/bounds.md, \"Gappa certificates\".\n\n", out);
+	fprintf(out, "@rnd = float<%s, ne>;\n", format_of(eval));
+	if (cast)
+		fprintf(out, "@out = float<%s, ne>;\n", format_of(res));
+	fputs("\n# the code, each operation rounded\n", out);
+	for (int i = 0; i < t->count; i++)
+		if (in[i] && defined(&t->n[i]))
+			define(out, t, i, 'r');
+	if (cast) {
+		fputs("o = out(", out);
+		ref(out, t, c->root[e], 'r');
+		fputs(");\n", out);
+	}
+	fputs("\n# the same in exact arithmetic\n", out);
+	for (int i = 0; i < t->count; i++)
+		if (in[i] && defined(&t->n[i]))
+			define(out, t, i, 'x');
+	fputs("\n{\n", out);
+	/* the inputs */
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		const param_t *p;
+		if (!in[i] || n->op != N_PARAM || !(p = param_by_name(n->text)) || p->role == ROLE_ANGLE)
+			continue;
+		fprintf(out, "  %sp_%s in ", sep, n->text);
+		if (p->role == ROLE_DIRECTION && i == dir[axis])
+			fputs(negative ? "[-2, -1]\n" : "[1, 2]\n", out);
+		else
+			fputs("[-2, 2]\n", out);
+		sep = "/\\ ";
+	}
+	/* libm's sin and cos: within libm of exact values in [-1, 1] */
+	for (int i = 0; i < t->count; i++) {
+		if (!in[i] || !is_trig(&t->n[i]))
+			continue;
+		fprintf(out, "  %sr%d in [-1, 1] /\\ x%d in [-1, 1] /\\ r%d - x%d in [-", sep, i, i, i, i);
+		print_double(out, libm);
+		fputs(", ", out);
+		print_double(out, libm);
+		fprintf(out, "]   # %s\n", t->n[i].text);
+		sep = "/\\ ";
+	}
+	if (in_rotation_block(c, e)) {
+		fprintf(out, "  %s", sep);
+		ref(out, t, c->root[e], 'x');
+		fputs(" in [-1, 1]   # an entry of a rotation\n", out);
+	}
+	fputs("  ->\n  ", out);
+	if (cast)
+		fputs("o", out);
+	else
+		ref(out, t, c->root[e], 'r');
+	fputs(" - ", out);
+	ref(out, t, c->root[e], 'x');
+	if (bound > 0) {
+		fputs(" in [-", out);
+		print_double(out, bound * eps);
+		fputs(", ", out);
+		print_double(out, bound * eps);
+		fputs("]\n}\n", out);
+	} else {
+		fputs(" in ?\n}\n", out);
+	}
+	sep = "\n# a quotient's error, relative to its divisor\n";
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		if (!in[i] || n->op != N_DIV || exact_factor(&t->n[n->b]))
+			continue;
+		fputs(sep, out);
+		sep = "";
+		print_hint(out, t, i);
+	}
+	if (ndir && o->split > 1) {
+		fputs("\n# the direction in pieces\n$ ", out);
+		for (int k = 0; k < 3; k++)
+			fprintf(out, "%sp_%s in %d", k ? ", " : "", t->n[dir[k]].text, k == axis ? (o->split + 1) / 2 : o->split);
+		fputs(";\n", out);
+	}
+	free(in);
+}
