@@ -113,7 +113,8 @@ verify: $(B)/axisrot-gen
 # so that changing it makes every row stale.
 BOUND_ENGINE_SRC = gen/bound.c gen/affine.c gen/affine.h gen/bound.h
 $(B)/gen/bound-table.o: $(BOUND_ENGINE_SRC)
-$(B)/gen/bound-table.o: CPPFLAGS += -DBOUND_ENGINE_HASH=$$(cat $(BOUND_ENGINE_SRC) | cksum | cut -d' ' -f1)ul
+BOUND_ENGINE_HASH = -DBOUND_ENGINE_HASH=$$(cat $(BOUND_ENGINE_SRC) | cksum | cut -d' ' -f1)ul
+$(B)/gen/bound-table.o: CPPFLAGS += $(BOUND_ENGINE_HASH)
 proved-bounds: $(B)/axisrot-gen
 	$(B)/axisrot-gen bounds --format tsv -o docs/bounds.tsv $(DATA)
 	@build-aux/regen.sh $(B)/axisrot-gen write
@@ -372,7 +373,7 @@ check-compile: $(B)/axisrot-gen
 	@# output may depend on the order a compiler evaluates arguments in
 	@if command -v clang > /dev/null; then \
 	  mkdir -p $(B)/clang-gen && \
-	  for f in $(GEN_SRC); do clang -std=c11 -O2 -w $$(pkg-config --cflags gmp mpfr) -c $$f \
+	  for f in $(GEN_SRC); do clang -std=c11 -O2 -w $(BOUND_ENGINE_HASH) $$(pkg-config --cflags gmp mpfr) -c $$f \
 	    -o $(B)/clang-gen/$$(basename $$f .c).o || exit 1; done && \
 	  clang $(B)/clang-gen/*.o -o $(B)/clang-gen/axisrot-gen $$(pkg-config --libs gmp mpfr) -lm && \
 	  build-aux/regen.sh $(B)/clang-gen/axisrot-gen check && \
