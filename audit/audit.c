@@ -580,6 +580,15 @@ static void goals(FILE *out, const acc_t *acc)
 
 /* The bound the tsv file states for fn, type, style in its column (5:
    docs/bounds.tsv, 4: docs/gappa.tsv); 0 if it has none. */
+/* A row of a bounds table: function, type, style and the bound in its
+   column (5: docs/bounds.tsv, 4: docs/gappa.tsv); 0 for a comment or
+   anything else. */
+static int tsv_bound(const char *line, int column, char fn[64], char type[32], char style[32], double *v)
+{
+	return line[0] != '#'
+	       && sscanf(line, column == 5 ? "%63s %31s %31s %*s %lf" : "%63s %31s %31s %lf", fn, type, style, v) == 4;
+}
+
 static double bound_in(const char *file, int column, const char *fn, const char *type, const char *style)
 {
 	FILE *f = file ? fopen(file, "r") : NULL;
@@ -588,9 +597,7 @@ static double bound_in(const char *file, int column, const char *fn, const char 
 	while (f && !found && fgets(line, sizeof line, f)) {
 		char a[64], b[32], c[32];
 		double v;
-		if (line[0] != '#'
-		    && sscanf(line, column == 5 ? "%63s %31s %31s %*s %lf" : "%63s %31s %31s %lf", a, b, c, &v) == 4
-		    && !strcmp(a, fn) && !strcmp(b, type) && !strcmp(c, style))
+		if (tsv_bound(line, column, a, b, c, &v) && !strcmp(a, fn) && !strcmp(b, type) && !strcmp(c, style))
 			found = v;
 	}
 	if (f)
@@ -793,8 +800,7 @@ static int check_proved(const char *file, int column, const acc_t *acc, int *row
 		char fn[64], type[32], style[32];
 		double proved;
 		lineno++;
-		if (line[0] == '#' || sscanf(line, column == 5 ? "%63s %31s %31s %*s %lf" : "%63s %31s %31s %lf", fn, type,
-					     style, &proved) != 4)
+		if (!tsv_bound(line, column, fn, type, style, &proved))
 			continue;
 		if (!strcmp(type, "long-double"))
 			strcpy(type, "long double");
