@@ -121,22 +121,18 @@ proved-bounds: $(B)/axisrot-gen
 
 # The Gappa certificates (docs/bounds.md, "Gappa certificates").  make
 # gappa-bounds asks Gappa for its own enclosure of every output of every
-# function with a bound (minutes) and writes what it found into
+# function with a bound (minutes) and writes what it found, 5% larger (its
+# search varies by about 1% with where its terms lie in memory), into
 # docs/gappa.tsv; make prove-bounds writes the scripts that state those
-# bounds and has Gappa prove every one, and fails if one is not; make check
-# proves a stated subset (GAPPA_QUICK), CI all of them.
+# bounds and has Gappa prove every one (build-aux/gappa-run.sh), and fails
+# if one is not; make check proves a stated subset (GAPPA_QUICK), CI all.
 GAPPA_SELECT = --type double,float,long-double --style paper,fast
 GAPPA_QUICK = --only axis_matrix,rx,xyz --type double --style paper
 gappa-bounds: $(B)/axisrot-gen $(B)/.deps
 	rm -rf $(B)/gappa-find && mkdir -p $(B)/gappa-find
 	$(B)/axisrot-gen gappa $(GAPPA_SELECT) -o $(B)/gappa-find $(DATA)
 	build-aux/gappa-run.sh $(B)/gappa-find
-	awk -f build-aux/gappa-table.awk -v banner='make gappa-bounds' $(B)/gappa-find/*.g.out > docs/gappa.tsv.new
-	mv docs/gappa.tsv.new docs/gappa.tsv
-	@# where Gappa cannot prove a bound stated that it found (it proves less,
-	@# at times, with the goal given), the table takes what it did prove
-	-$(MAKE) --no-print-directory prove-bounds
-	awk -f build-aux/gappa-table.awk -v banner='make gappa-bounds' $(B)/gappa-find/*.g.out stated=1 $(B)/gappa/*.g.out > docs/gappa.tsv.new
+	awk -f build-aux/gappa-number.awk -f build-aux/gappa-table.awk -v banner='make gappa-bounds' $(B)/gappa-find/*.g.out > docs/gappa.tsv.new
 	mv docs/gappa.tsv.new docs/gappa.tsv
 	$(MAKE) --no-print-directory prove-bounds
 	@build-aux/regen.sh $(B)/axisrot-gen write
@@ -248,7 +244,7 @@ bench: $(B)/.deps $(B)/.deps-gnuplot $(B)/axisrot-bench
 # The accuracy audit: every function against MPFR over named domains,
 # with the peers; writes docs/accuracy.md and docs/accuracy-*.svg.
 AUDIT_SAMPLES ?= 2000
-AUDIT_OBJ = $(B)/audit/audit.o $(B)/audit/subjects.o $(B)/tests/obj/reference.o
+AUDIT_OBJ = $(B)/audit/audit.o $(B)/audit/subjects.o $(B)/tests/obj/reference.o $(B)/tests/obj/reference-dual.o
 $(B)/audit/%.o: audit/%.c | $(B)/audit $(B)/.deps
 	$(COMPILE) -Isrc -Itests -Iaudit -Ibench $$(pkg-config --cflags mpfr gmp cglm) -c $< -o $@
 $(B)/axisrot-audit: $(AUDIT_OBJ) $(B)/bench/peers-cxx.o $(B)/libaxisrot.a

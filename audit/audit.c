@@ -220,15 +220,63 @@ static int bits_of(int prec)
 }
 
 static void evaluate_reference(const subject_t *sj, const sample_t *in, long double a, long double b,
-			       long double c, long double out[16], long double eps, long double tiny,
+			       long double c, long double out[SUBJECT_OUT], long double eps, long double tiny,
 			       long double values[NMETRICS], long double *comp_entries, int *ncomp);
+
+/* A point and its Jacobian: the normwise error of each column of J, in
+   ulps of its largest entry or, if larger, of the column's unit: 1 for x,
+   y, z and P1 (their columns are entries of R and I - R), the problem's
+   scale s for theta (a length), s / |u,v,w| for the direction (a length
+   over a length).  The largest is the norm; no componentwise figure.  The
+   point is the point function's, bit for bit (tests/t-jacobian.c), and is
+   audited as that function. */
+static void jacobian_errors(const subject_t *sj, const sample_t *in, long double a, long double b, long double c,
+			    const long double out[SUBJECT_OUT], long double eps, long double values[NMETRICS])
+{
+	/* the axis function's columns: x, y, z, u, v, w, theta */
+	static const int line_from[10] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, axis_from[7] = {0, 1, 2, 6, 7, 8, 9};
+	const int *from = sj->line ? line_from : axis_from, n = sj->line ? 10 : 7;
+	long double pe[3], pt[3], Je[3][10], Jt[3][10], worst = 0;
+	long double dlen = sqrtl(in->u * in->u + in->v * in->v + in->w * in->w);
+	long double s = fmaxl(fmaxl(fabsl(in->x), fabsl(in->y)), fmaxl(fabsl(in->z), fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c))));
+	ref_point_jacobian(pe, pt, Je, Jt, in->x, in->y, in->z, a, b, c, in->u, in->v, in->w, in->theta);
+	for (int i = 0; i < 3; i++)
+		s = fmaxl(s, fabsl(pe[i]));
+	for (int k = 0; k < n; k++) {
+		int q = from[k];
+		long double unit = q < 6 ? 1 : q == 9 ? s : s / dlen;
+		for (int i = 0; i < 3; i++)
+			unit = fmaxl(unit, fabsl(Je[i][q]));
+		for (int i = 0; i < 3; i++)
+			worst = fmaxl(worst, ulps_of_tail(out[3 + i * n + k], Je[i][q], Jt[i][q], unit, eps));
+	}
+	values[M_NORM] = worst;
+}
+
+/* dM/dtheta of the 4x4 matrix about a line: normwise as the matrix (1 in
+   the 3x3 block, max(|P1|, |entry|) in the translation), its last row
+   exactly zero. */
+static void dtheta_errors(const sample_t *in, long double a, long double b, long double c,
+			  const long double out[SUBJECT_OUT], long double eps, long double values[NMETRICS])
+{
+	ldmat_t me, mt;
+	long double worst = 0, p1 = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
+	ref_line_dtheta(me, mt, a, b, c, in->u, in->v, in->w, in->theta);
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++) {
+			long double sc = j == 3 && i < 3 ? fmaxl(p1, fabsl(me[i][j])) : 1;
+			worst = fmaxl(worst, i == 3 ? (out[12 + j] == 0 ? 0 : INFINITY)
+						    : ulps_of_tail(out[i * 4 + j], me[i][j], mt[i][j], sc, eps));
+		}
+	values[M_NORM] = worst;
+}
 
 /* The errors of one subject on one sample; values[] gets each metric (-1:
    not measured). */
 static void evaluate(const subject_t *sj, const sample_t *in, long double values[NMETRICS],
 		     long double *comp_entries, int *ncomp)
 {
-	long double out[16], eps = eps_of(sj->prec), tiny = tiny_of(sj->prec);
+	long double out[SUBJECT_OUT], eps = eps_of(sj->prec), tiny = tiny_of(sj->prec);
 	sample_t seen;
 	long double a, b, c;
 	for (int m = 0; m < NMETRICS; m++)
@@ -254,11 +302,15 @@ static void evaluate(const subject_t *sj, const sample_t *in, long double values
 /* The metrics of one sample against the reference (in the subject's
    angle unit). */
 static void evaluate_reference(const subject_t *sj, const sample_t *in, long double a, long double b,
-			       long double c, long double out[16], long double eps, long double tiny,
+			       long double c, long double out[SUBJECT_OUT], long double eps, long double tiny,
 			       long double values[NMETRICS], long double *comp_entries, int *ncomp)
 {
 	const sample_t seen = *in;
 	ldmat_t re, rt, rr;
+	if (sj->kind == OUT_JACOBIAN) {
+		jacobian_errors(sj, &seen, a, b, c, out, eps, values);
+		return;
+	}
 	if (sj->kind == OUT_POINT) {
 		long double pe[3], pt[3], pr[3], scale = 0, worst = 0;
 		ref_point_tail(pe, pt, pr, bits_of(sj->prec), seen.x, seen.y, seen.z, a, b, c, seen.u, seen.v, seen.w,
@@ -271,6 +323,10 @@ static void evaluate_reference(const subject_t *sj, const sample_t *in, long dou
 			comp_entries[(*ncomp)++] = ulps_comp(out[i], pr[i], eps, tiny);
 		}
 		values[M_NORM] = worst;
+		return;
+	}
+	if (sj->kind == OUT_DTHETA) {
+		dtheta_errors(&seen, a, b, c, out, eps, values);
 		return;
 	}
 	ref_line_tail(re, rt, rr, bits_of(sj->prec), a, b, c, seen.u, seen.v, seen.w, seen.theta);
@@ -343,7 +399,7 @@ static acc_t *acc_new(void)
 static void *work(void *arg)
 {
 	job_t *j = arg;
-	long double comp[16], values[NMETRICS];
+	long double comp[SUBJECT_OUT], values[NMETRICS];
 	for (int k = 0; k < NDOMAINS; k++) {
 		if (j->domain >= 0 && k != j->domain)
 			continue;
@@ -480,8 +536,13 @@ static int read_state(const char *path, acc_t *acc, uint64_t *seed, long *sample
 
 static const char *prec_names[3] = {"double", "float", "long double"};
 
+static int is_derivative(const subject_t *sj)
+{
+	return sj->kind == OUT_JACOBIAN || sj->kind == OUT_DTHETA;
+}
+
 /* the largest value of metric m over the subjects that match, in the
-   domains that match (NULL: all) */
+   domains that match (NULL: all; the derivatives have goals of their own) */
 static long double worst_of(const acc_t *acc, int m, int prec, const char *style, int general_only,
 			    int matrices_only, const char *domain, int pct)
 {
@@ -493,7 +554,7 @@ static long double worst_of(const acc_t *acc, int m, int prec, const char *style
 			const subject_t *sj = &subjects[t];
 			const acc_t *a = &acc[k * nsubjects + t];
 			if (sj->prec != prec || strcmp(sj->style, style) || (general_only && sj->unit)
-			    || (matrices_only && sj->kind == OUT_POINT) || !a->count)
+			    || (matrices_only && sj->kind == OUT_POINT) || is_derivative(sj) || !a->count)
 				continue;
 			w = fmaxl(w, pct ? p999(a) : a->max[m]);
 		}
@@ -575,6 +636,22 @@ static void goals(FILE *out, const acc_t *acc)
 			goal_row(out, what, worst_fn(acc, fast[i].prec, "fast", fast[i].name), fast[i].goal,
 				 worst_fn(acc, fast[i].prec, "paper", fast[i].name), fast[i].prec ? peer_f : peer_d);
 		}
+	}
+	fputs("\n## Goals of the derivatives\n\nNormwise max over every domain: each column of "
+	      "a Jacobian in ulps of the column's largest entry or, if larger, of its unit (1 for the point's and "
+	      "P1's columns, the problem's scale for θ's, the scale over |u, v, w| for the direction's); dM/dθ as "
+	      "the matrix. The point the Jacobian functions return is the point function's, bit for bit, and is "
+	      "audited as that function. Goals: the accurate style within 1 ulp, the fast style within 4.\n\n"
+	      "| function | type | accurate | | fast | |\n|---|---|---|---|---|---|\n", out);
+	for (int t = 0; t < nsubjects; t++) {
+		const subject_t *sj = &subjects[t];
+		long double acc_max, fast_max;
+		if (!is_derivative(sj) || strcmp(sj->style, "accurate"))
+			continue;
+		acc_max = worst_fn(acc, sj->prec, "accurate", sj->name);
+		fast_max = worst_fn(acc, sj->prec, "fast", sj->name);
+		fprintf(out, "| `%s` | %s | %.3Lg | %s | %.3Lg | %s |\n", sj->name, prec_names[sj->prec], acc_max,
+			acc_max <= 1 ? "met" : "missed", fast_max, fast_max <= 4 ? "met" : "missed");
 	}
 }
 
@@ -689,10 +766,10 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	      "are that final rounding, half an ulp, and a few hundredths. The batch functions "
 	      "(`line_points` and the like) are not audited here: they take R − I from the double-word "
 	      "code, rounded, and apply it to each point in plain arithmetic; docs/testing.md gives "
-	      "their errors, a few ulps. Nor are the derivatives (`line_point_jacobian`, "
-	      "`axis_point_jacobian`, `line_matrix_dtheta`): tests/t-jacobian.c measures them against "
-	      "dual numbers in MPFR, and docs/testing.md gives their errors (accurate within 0.51 ulp, "
-	      "fast within about 11). The functions in degrees (`_deg`) are audited with the "
+	      "their errors, a few ulps. The derivatives (`line_point_jacobian`, "
+	      "`axis_point_jacobian`, `line_matrix_dtheta`) are held to the derivatives of the seven "
+	      "steps by dual numbers in MPFR (`tests/reference-dual.c`), normwise only (see their goals "
+	      "below). The functions in degrees (`_deg`) are audited with the "
 	      "samples' angles converted to degrees and the reference in degrees (MPFR's sinu and "
 	      "cosu).\n\nWhat is measured here is sampled. docs/bounds.md gives, for the paper and fast "
 	      "styles of the rotations, matrices and points, a bound proved over every input "
@@ -726,8 +803,12 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 			const subject_t *sj = &subjects[t];
 			if (!a->count)
 				continue;
-			fprintf(out, "| %s | %s | %s | %ld | %.3Lg | %.3Lg | %.3Lg |", sj->name, sj->style, prec_names[sj->prec],
-				a->measured, a->max[M_NORM], p999(a), a->max[M_COMP]);
+			fprintf(out, "| %s | %s | %s | %ld | %.3Lg |", sj->name, sj->style, prec_names[sj->prec],
+				a->measured, a->max[M_NORM]);
+			if (a->worst[M_COMP] >= 0)
+				fprintf(out, " %.3Lg | %.3Lg |", p999(a), a->max[M_COMP]);
+			else
+				fputs(" – | – |", out);
 			for (int m = M_ORTH; m <= M_SHARE; m++) {
 				if (a->worst[m] >= 0)
 					fprintf(out, " %.3Lg |", a->max[m]);
@@ -738,6 +819,16 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 				(unsigned long long)seed, a->worst[M_NORM]);
 		}
 	}
+}
+
+/* The name of a subject's normwise metric in tests/bounds.h, over the
+   normal range or (subnormal) the rest: "norm"; for the derivatives
+   "audit-norm", since their suite's "norm" is the point's alone. */
+static const char *norm_metric(const subject_t *sj, int subnormal)
+{
+	if (is_derivative(sj))
+		return subnormal ? "audit-norm-subnormal" : "audit-norm";
+	return subnormal ? "norm-subnormal" : "norm";
 }
 
 /* Each normwise maximum against the bound tests/bounds.h states for the
@@ -756,17 +847,18 @@ static int check_bounds(const char *file, const acc_t *acc)
 		char prec[32], style[32], fn[64], what[32];
 		double bound;
 		lineno++;
-		if (sscanf(line, "{\"%31[^\"]\", \"%31[^\"]\", \"%63[^\"]\", \"%31[^\"]\", %lf}", prec, style, fn, what, &bound) != 5
-		    || (strcmp(what, "norm") && strcmp(what, "norm-subnormal")))
+		if (sscanf(line, "{\"%31[^\"]\", \"%31[^\"]\", \"%63[^\"]\", \"%31[^\"]\", %lf}", prec, style, fn, what, &bound) != 5)
 			continue;
 		for (int t = 0; t < nsubjects; t++) {
 			const subject_t *sj = &subjects[t];
-			if (strcmp(sj->name, fn) || strcmp(sj->style, style) || strcmp(prec_names[sj->prec], prec))
+			int sub = !strcmp(what, norm_metric(sj, 1));
+			if (strcmp(sj->name, fn) || strcmp(sj->style, style) || strcmp(prec_names[sj->prec], prec)
+			    || (!sub && strcmp(what, norm_metric(sj, 0))))
 				continue;
 			for (int k = 0; k < NDOMAINS; k++) {
 				const acc_t *x = &acc[k * nsubjects + t];
 				/* "norm" bounds the normal range, "norm-subnormal" the rest */
-				if (domains[k].subnormal != (strcmp(what, "norm-subnormal") == 0))
+				if (domains[k].subnormal != sub)
 					continue;
 				if (x->measured && x->max[M_NORM] > bound) {
 					printf("%s:%d: %s %s %s: %.3Lg ulps in domain %s > the tests' bound %g; "
@@ -885,7 +977,7 @@ static int cmd_sweep(int argc, char **argv)
 		long double theta = powl(10, -12 + i / 6.0L), worst[16] = {0};
 		for (long k = 0; k < 16; k++) {
 			sample_t s;
-			long double values[NMETRICS], comp[16];
+			long double values[NMETRICS], comp[SUBJECT_OUT];
 			int n;
 			draw(&s, seed, 0, k);
 			s.theta = theta;
@@ -925,7 +1017,7 @@ static int cmd_replay(int argc, char **argv)
 	       "  x,y,z = %La %La %La\n  theta = %La\n", domains[k].name, (unsigned long long)seed, i,
 	       s.a, s.b, s.c, s.u, s.v, s.w, s.x, s.y, s.z, s.theta);
 	for (int t = 0; t < nsubjects; t++) {
-		long double values[NMETRICS], comp[16], cmax = 0;
+		long double values[NMETRICS], comp[SUBJECT_OUT], cmax = 0;
 		int n;
 		evaluate(&subjects[t], &s, values, comp, &n);
 		for (int e = 0; e < n; e++)
@@ -1086,11 +1178,11 @@ int main(int argc, char **argv)
 				else if (!domains[k].subnormal)
 					w = fmaxl(w, m);
 			}
-			printf("measure|%s|%s|%s|norm|%.3Lg|0|none|0\n", prec_names[subjects[t].prec], subjects[t].style,
-			       subjects[t].name, w);
+			printf("measure|%s|%s|%s|%s|%.3Lg|0|none|0\n", prec_names[subjects[t].prec], subjects[t].style,
+			       subjects[t].name, norm_metric(&subjects[t], 0), w);
 			if (ws >= 0)
-				printf("measure|%s|%s|%s|norm-subnormal|%.3Lg|0|none|0\n", prec_names[subjects[t].prec],
-				       subjects[t].style, subjects[t].name, ws);
+				printf("measure|%s|%s|%s|%s|%.3Lg|0|none|0\n", prec_names[subjects[t].prec],
+				       subjects[t].style, subjects[t].name, norm_metric(&subjects[t], 1), ws);
 		}
 		return 0;
 	}

@@ -12,7 +12,7 @@
 
 /* The peers, from bench/peers.h: in double, each given the direction it
    expects (normalized in double for the Rodrigues forms). */
-static void to_out(long double out[16], double m[4][4])
+static void to_out(long double out[SUBJECT_OUT], double m[4][4])
 {
 	for (int i = 0; i < 16; i++)
 		out[i] = m[i / 4][i % 4];
@@ -38,7 +38,7 @@ static void unit_double(const sample_t *in, double *u, double *v, double *w)
    (bench/peers-cxx.cpp), and Gohlke's formula (bench/peers.h). */
 typedef void peer_line_d(double m[4][4], double a, double b, double c, double u, double v, double w,
 			 double theta);
-static int run_line_d(peer_line_d *peer, long double out[16], const sample_t *in, sample_t *seen)
+static int run_line_d(peer_line_d *peer, long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)
 {
 	double m[4][4], u, v, w;
 	unit_double(in, &u, &v, &w);
@@ -48,17 +48,17 @@ static int run_line_d(peer_line_d *peer, long double out[16], const sample_t *in
 	return 0;
 }
 
-static int run_eigen(long double out[16], const sample_t *in, sample_t *seen)
+static int run_eigen(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)
 {
 	return run_line_d(peer_eigen_line, out, in, seen);
 }
 
-static int run_glm(long double out[16], const sample_t *in, sample_t *seen)
+static int run_glm(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)
 {
 	return run_line_d(peer_glm_line, out, in, seen);
 }
 
-static int run_gohlke(long double out[16], const sample_t *in, sample_t *seen)
+static int run_gohlke(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)
 {
 	return run_line_d(peer_rodrigues, out, in, seen);
 }
@@ -66,7 +66,7 @@ static int run_gohlke(long double out[16], const sample_t *in, sample_t *seen)
 /* The same in float: inputs rounded to float, the axis normalized in
    float; -1 where float cannot hold them. */
 typedef void peer_line_f(float m[4][4], float a, float b, float c, float u, float v, float w, float theta);
-static int run_line_f(peer_line_f *peer, long double out[16], const sample_t *in, sample_t *seen)
+static int run_line_f(peer_line_f *peer, long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)
 {
 	float m[4][4], p[3] = {(float)in->a, (float)in->b, (float)in->c};
 	float d[3] = {(float)in->u, (float)in->v, (float)in->w}, n;
@@ -84,18 +84,18 @@ static int run_line_f(peer_line_f *peer, long double out[16], const sample_t *in
 	return 0;
 }
 
-static int run_eigen_f(long double out[16], const sample_t *in, sample_t *seen)
+static int run_eigen_f(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)
 {
 	return run_line_f(peer_eigen_linef, out, in, seen);
 }
 
-static int run_glm_f(long double out[16], const sample_t *in, sample_t *seen)
+static int run_glm_f(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)
 {
 	return run_line_f(peer_glm_linef, out, in, seen);
 }
 
 /* the article's algorithm in floating point: undefined (0/0) where u = v = 0 */
-static int run_product(long double out[16], const sample_t *in, sample_t *seen)
+static int run_product(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)
 {
 	double m[4][4], u = (double)in->u, v = (double)in->v, w = (double)in->w;
 	peer_product(m, (double)in->a, (double)in->b, (double)in->c, u, v, w, (double)in->theta);
@@ -105,7 +105,7 @@ static int run_product(long double out[16], const sample_t *in, sample_t *seen)
 }
 
 /* cglm's glm_rotate_atm, in float (cglm's mat4 is column-major). */
-static int peer_cglm(long double out[16], const sample_t *in, sample_t *seen)
+static int peer_cglm(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)
 {
 	float u = (float)in->u, v = (float)in->v, w = (float)in->w, n;
 	mat4 m;
@@ -149,7 +149,7 @@ static int peer_cglm(long double out[16], const sample_t *in, sample_t *seen)
 	 seen->y = y, seen->z = z, seen->theta = th)
 
 #define WRAP_MATRIX4(ID, T, CALL, UNIT)                                                               \
-	static int ID(long double out[16], const sample_t *in, sample_t *seen)                        \
+	static int ID(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)                        \
 	{                                                                                             \
 		ROUND_IN(T);                                                                          \
 		T m[4][4];                                                                            \
@@ -164,7 +164,7 @@ static int peer_cglm(long double out[16], const sample_t *in, sample_t *seen)
 		return s;                                                                             \
 	}
 #define WRAP_MATRIX3(ID, T, CALL, UNIT)                                                               \
-	static int ID(long double out[16], const sample_t *in, sample_t *seen)                        \
+	static int ID(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)                        \
 	{                                                                                             \
 		ROUND_IN(T);                                                                          \
 		T m[3][3];                                                                            \
@@ -179,7 +179,7 @@ static int peer_cglm(long double out[16], const sample_t *in, sample_t *seen)
 		return s;                                                                             \
 	}
 #define WRAP_POINT(ID, T, CALL, UNIT)                                                                 \
-	static int ID(long double out[16], const sample_t *in, sample_t *seen)                        \
+	static int ID(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)                        \
 	{                                                                                             \
 		ROUND_IN(T);                                                                          \
 		T p[3];                                                                               \
@@ -191,6 +191,23 @@ static int peer_cglm(long double out[16], const sample_t *in, sample_t *seen)
 		CALL;                                                                                 \
 		for (int i = 0; i < 3; i++)                                                           \
 			out[i] = p[i];                                                                \
+		return s;                                                                             \
+	}
+
+/* p, then J row by row (N columns) */
+#define WRAP_JACOBIAN(ID, T, N, CALL)                                                                 \
+	static int ID(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)               \
+	{                                                                                             \
+		ROUND_IN(T);                                                                          \
+		T p[3], J[3][N];                                                                      \
+		int s = 0;                                                                            \
+		REPRESENTABLE();                                                                      \
+		SEEN();                                                                               \
+		CALL;                                                                                 \
+		for (int i = 0; i < 3; i++)                                                           \
+			out[i] = p[i];                                                                \
+		for (int i = 0; i < 3 * N; i++)                                                       \
+			out[3 + i] = (&J[0][0])[i];                                                   \
 		return s;                                                                             \
 	}
 
@@ -234,13 +251,16 @@ static int peer_cglm(long double out[16], const sample_t *in, sample_t *seen)
 		   IS_UNIT_##form)
 #define SUBJECT_M4_G(S, T, name, style, sym, ret, form)
 #define SUBJECT_M4_GGG(S, T, name, style, sym, ret, form)
-/* the derivatives: tests/t-jacobian.c measures them */
-#define SUBJECT_J3_XLDA(S, T, name, style, sym, ret, form)
-#define ROW_J3_XLDA(S, P, name, style, form)
-#define SUBJECT_J3_XDA(S, T, name, style, sym, ret, form)
-#define ROW_J3_XDA(S, P, name, style, form)
-#define SUBJECT_D4_LDA(S, T, name, style, sym, ret, form)
-#define ROW_D4_LDA(S, P, name, style, form)
+/* the derivatives, against dual numbers in MPFR (tests/reference-dual.c) */
+#define SUBJECT_J3_XLDA(S, T, name, style, sym, ret, form)                                               \
+	WRAP_JACOBIAN(ID(S, style, name), T, 10, s = CAT(sym, S)(p, J, x, y, z, a, b, c, u, v, w, th))
+#define SUBJECT_J3_XDA(S, T, name, style, sym, ret, form)                                                \
+	WRAP_JACOBIAN(ID(S, style, name), T, 7, s = CAT(sym, S)(p, J, x, y, z, u, v, w, th))
+#define SUBJECT_D4_LDA(S, T, name, style, sym, ret, form)                                                \
+	WRAP_MATRIX4(ID(S, style, name), T, s = CAT(sym, S)(m, a, b, c, u, v, w, th), 0)
+#define ROW_J3_XLDA(S, P, name, style, form) {#name, #style, P, OUT_JACOBIAN, 0, 1, ID(S, style, name), 0},
+#define ROW_J3_XDA(S, P, name, style, form) {#name, #style, P, OUT_JACOBIAN, 0, 0, ID(S, style, name), 0},
+#define ROW_D4_LDA(S, P, name, style, form) {#name, #style, P, OUT_DTHETA, 0, 1, ID(S, style, name), 0},
 /* no reference for these (the batches are the point function's formulas) */
 #define SUBJECT_M4_LQA(S, T, name, style, sym, ret, form)
 #define SUBJECT_AOS_LDA(S, T, name, style, sym, ret, form)

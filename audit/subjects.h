@@ -11,7 +11,13 @@ typedef struct {
 	long double a, b, c, u, v, w, x, y, z, theta;
 } sample_t;
 
-typedef enum { OUT_MATRIX4, OUT_MATRIX3, OUT_POINT } out_kind_t;
+/* the derivatives: a point and its Jacobian about a line (J[3][10], q = x,
+   y, z, a, b, c, u, v, w, theta) or an axis (J[3][7], q = x, y, z, u, v, w,
+   theta), and dM/dtheta of the 4x4 matrix about a line */
+typedef enum { OUT_MATRIX4, OUT_MATRIX3, OUT_POINT, OUT_JACOBIAN, OUT_DTHETA } out_kind_t;
+
+/* the most outputs of a subject: p and a 3x10 Jacobian */
+#define SUBJECT_OUT 33
 
 typedef struct {
 	const char *name;      /* "line_matrix", "peer: Rodrigues (GLM, Eigen)" */
@@ -20,10 +26,11 @@ typedef struct {
 	out_kind_t kind;
 	int unit;              /* takes a unit direction */
 	int line;              /* about a line (a, b, c), not the origin */
-	/* out: 16 (matrices, row-major 4x4; 3x3 padded) or 3 values; the
+	/* out: 16 (matrices, row-major 4x4; 3x3 padded), 3 values (points)
+	   or 3 + 3 n (a point, then its Jacobian row by row); the
 	   inputs as the subject saw them go to seen (rounded, normalized).
 	   Returns 0, a status, or -1 when the type cannot hold the input */
-	int (*run)(long double out[16], const sample_t *in, sample_t *seen);
+	int (*run)(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen);
 	int degrees;           /* theta in degrees (the sample's, converted) */
 } subject_t;
 

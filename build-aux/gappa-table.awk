@@ -3,23 +3,13 @@
 # argument is the output of `gappa NAME-TYPE-STYLE-ENTRY[-FACE].g` for a
 # script whose goal asks for Gappa's own enclosure ("in ?").  Prints, per
 # function, type and style, the largest enclosure over its outputs and
-# faces, in ulps of the scale, rounded up to 3 digits: the bound that the
-# scripts of make prove-bounds then state.  The files after an argument
-# stated=1 are the answers to scripts that stated a bound: Gappa proves
-# less with the bound stated than it finds without, at times, and where it
-# failed, what it did prove ("best: [lo, hi]", to 6 digits, so taken 1e-5
-# larger) is taken instead.  Usage:
-#   awk -f build-aux/gappa-table.awk -v banner='COMMAND' FILE.out... [stated=1 FILE.out...]
-function value(s,   m, e, k) {
-	sub(/^[[(]/, "", s)
-	k = index(s, "b")
-	if (k == 0)
-		return s + 0
-	m = substr(s, 1, k - 1) + 0
-	e = substr(s, k + 1) + 0
-	return m * 2 ^ e
-}
-function abs(x) { return x < 0 ? -x : x }
+# faces, in ulps of the scale, made larger by the margin (-v margin=M, 5%
+# unless told) and rounded up to 3 digits: the bound that the scripts of
+# make prove-bounds then state.  The margin is there because Gappa's
+# search meets its terms in an order that depends on where they lie in
+# memory, so that the same script, run from another directory or machine,
+# finds an enclosure up to about 1% apart.  Usage:
+#   awk -f build-aux/gappa-number.awk -f build-aux/gappa-table.awk -v banner='COMMAND' [-v margin=M] FILE.out...
 function round_up(x,   k, p) {
 	x *= 1 + 2 ^ -40        # the awk's own rounding of m * 2^e, and more
 	k = int(log(x) / log(10)); if (10 ^ k > x) k--
@@ -39,22 +29,11 @@ FNR == 1 {
 	bits = type == "float" ? 24 : type == "double" ? 53 : 64
 	key = fn "\t" type "\t" style
 	if (!(key in worst)) { order[++keys] = key; worst[key] = -1 }
-	if (!stated) {
-		scripts[key]++
-		found[file] = 0
-		files[++nfiles] = file
-	}
+	scripts[key]++
+	found[file] = 0
+	files[++nfiles] = file
 }
-stated && /BND\(.*\), best: \[/ {
-	line = $0
-	sub(/.*best: \[/, "", line); sub(/\].*/, "", line)
-	split(line, ends, ",")
-	u = abs(ends[1] + 0); if (abs(ends[2] + 0) > u) u = abs(ends[2] + 0)
-	u *= 1 + 1e-5
-	u /= 2 ^ (1 - bits)
-	if (u > worst[key]) { worst[key] = u; at[key] = entry }
-}
-!stated && / in \[/ && prev ~ /^Results:/ {
+/ in \[/ && prev ~ /^Results:/ {
 	line = $0
 	sub(/.* in \[/, "", line)
 	split(line, ends, ",")
@@ -67,6 +46,8 @@ stated && /BND\(.*\), best: \[/ {
 }
 { prev = $0 }
 END {
+	if (margin == "")
+		margin = 0.05
 	bad = 0
 	for (k = 1; k <= nfiles; k++)
 		if (!found[files[k]]) {
@@ -74,8 +55,8 @@ END {
 			bad = 1
 		}
 	if (bad) exit 1
-	printf "# Written by `%s`; the bounds Gappa certifies, normwise in ulps of the scale (docs/bounds.md, \"Gappa certificates\").\n", banner
+	printf "# Written by `%s`; the bounds Gappa certifies, normwise in ulps of the scale: %g%% over what it found (docs/bounds.md, \"Gappa certificates\").\n", banner, 100 * margin
 	print "# function\ttype\tstyle\tcertified\tworst\tscripts"
 	for (k = 1; k <= keys; k++)
-		printf "%s\t%.4g\t%s\t%d\n", order[k], round_up(worst[order[k]]), at[order[k]], scripts[order[k]]
+		printf "%s\t%.4g\t%s\t%d\n", order[k], round_up(worst[order[k]] * (1 + margin)), at[order[k]], scripts[order[k]]
 }

@@ -270,10 +270,15 @@ static void print_gappa(FILE *out)
 	      "(A/B)(b − B)/b, and each direction component split in 8 pieces (the largest in 4).  One output a "
 	      "script: Gappa's search is faster and tighter so.\n\n"
 	      "`make gappa-bounds` asks Gappa for its own enclosure of each output (`in ?`) and writes the largest, "
-	      "per function, type and style, in ulps of the scale and rounded up to three digits, into "
+	      "per function, type and style, in ulps of the scale, 5% larger and rounded up to three digits, into "
 	      "`docs/gappa.tsv`; `make prove-bounds` writes the scripts that state those bounds and fails unless "
 	      "Gappa proves every one (CI runs it; `make check` runs a subset: `axis_matrix`, `rx` and `xyz` in double, "
-	      "paper style).  Gappa's figure is looser than the first column where errors cancel or the positions "
+	      "paper style).  The 5% is there because Gappa's search meets its terms in an order that depends on "
+	      "where they lie in memory: the same script, run from another directory or on another machine, finds an "
+	      "enclosure up to about 1% apart, and with its goal stated it can fail where the same goal left open "
+	      "(`in ?`) is proved within it.  A stated script that fails is therefore run once more with its goal "
+	      "left open, and is proved if the enclosure Gappa then finds lies within the bound (build-aux/gappa-run.sh): "
+	      "Gappa's enclosure is as much a theorem as a stated goal.  Gappa's figure is looser than the first column where errors cancel or the positions "
 	      "enter (it bounds each error by intervals, and sees the positions' box whole), and can be tighter "
 	      "where the analysis above takes a rounding relative that Gappa sees in its binade.\n", out);
 }

@@ -637,14 +637,26 @@ static int direction_degree(const mono_t *m)
 	return m->e[V_u] + m->e[V_v] + m->e[V_w];
 }
 
-/* A derivative's entry (dM/dtheta, a Jacobian's): E + Kc K + Sc S, its
-   coefficients of 1, K = 1 - cos theta and S = sin theta rationals in the
+/* A derivative's entry (dM/dtheta, a Jacobian's): E + Kc K + Sc S (or Cc C
+   + Sc S), its coefficients of 1, K = 1 - cos theta (or C = cos theta) and
+   S = sin theta rationals in the
    direction over a power l^k of l (the derivatives in u, v, w are of degree
    -1 in the direction, the others of degree 0).  Each term is written
    N f / l^k, N's part of degree m in the direction evaluated at the scaled
    direction (value sigma tau u) and corrected by (sigma tau)^(k - m), an
    exact power of two; il is 1/l.  -1 if the entry is not of that form. */
-static int entry_derived(fn_ctx_t *c, rat_srcptr target, int il, int relative)
+/* 1/l^power, power >= 1, from iL = 1/L and il = 1/l: iL^(power/2), times il
+   if power is odd.  1/l^4 is so one product of two quotients, each of one
+   rounding over L's, where four products by 1/l carry eight roundings. */
+static int inverse_power(fn_ctx_t *c, int il, int iL, int power)
+{
+	int node = power % 2 ? il : -1;
+	for (int q = 0; q < power / 2; q++)
+		node = node < 0 ? iL : tree_mul(&c->t, node, iL);
+	return node;
+}
+
+static int entry_derived(fn_ctx_t *c, rat_srcptr target, int il, int iL, int relative)
 {
 	poly_t n[3], part, t;
 	int factor[3] = {-1, c->raw_K, c->raw_S}, node = -1, have = 0, k = target->den.e[V_l];
@@ -658,9 +670,15 @@ static int entry_derived(fn_ctx_t *c, rat_srcptr target, int il, int relative)
 			goto done;
 	if (!split_cs(n[0], n[1], n[2], target))
 		goto done;
-	/* n0 + n1 C + n2 S = (n0 + n1) - n1 K + n2 S */
-	poly_add(n[0], n[0], n[1]);
-	poly_neg(n[1], n[1]);
+	/* n0 + n1 C + n2 S = (n0 + n1) - n1 K + n2 S: but where n0 = 0 (dM/dtheta:
+	   K' = S, S' = C) the fast style keeps n1 C, C = 1 - K, one term where
+	   n1 - n1 K would be two, rounded apart, that cancel as cos theta -> 0 */
+	if (c->cos_node >= 0 && poly_is_zero(n[0])) {
+		factor[1] = c->cos_node;
+	} else {
+		poly_add(n[0], n[0], n[1]);
+		poly_neg(n[1], n[1]);
+	}
 	for (int f = 0; f < 3; f++) {
 		int top = 0;
 		if (relative)
@@ -683,7 +701,9 @@ static int entry_derived(fn_ctx_t *c, rat_srcptr target, int il, int relative)
 				}
 				if (!times(c, part, factor[f], &term))
 					continue;
-				for (int q = 0; q < power; q++)
+				if (power > 0 && iL >= 0)
+					term.node = tree_mul(&c->t, term.node, inverse_power(c, il, iL, power));
+				for (int q = 0; q < power && iL < 0; q++)
 					term.node = tree_mul(&c->t, term.node, il);
 				for (int q = power; q < 0; q++)
 					term.node = tree_mul(&c->t, term.node, c->l_node);
@@ -705,7 +725,7 @@ done:
 
 static void build_accurate(fn_ctx_t *c)
 {
-	int dir[3], given[3], theta, K, S, kf, sf, ps, il = -1;
+	int dir[3], given[3], theta, K, S, kf, sf, ps, il = -1, iL = -1;
 	int relative = fn_is_point(c->fn) && fn_has_role(c->fn, ROLE_LINE_POINT);
 	bind_params(c, dir);
 	memcpy(given, dir, sizeof given);
@@ -721,6 +741,7 @@ static void build_accurate(fn_ctx_t *c)
 		sf = tree_div(&c->t, one, sf);
 		tree_name(&c->t, kf, "iL");
 		tree_name(&c->t, sf, "il");
+		iL = kf;
 	}
 
 	if (relative) {
@@ -794,7 +815,7 @@ static void build_accurate(fn_ctx_t *c)
 			role_t role = param_by_name(names[(e - 3) % n])->role;
 			derived = role != ROLE_POINT && role != ROLE_LINE_POINT;
 		}
-		c->root[e] = derived ? entry_derived(c, c->target[e], il, relative)
+		c->root[e] = derived ? entry_derived(c, c->target[e], il, iL, relative)
 				     : entry_accurate(c, c->target[e], K, S, relative);
 		/* what the positions scaled, unscaled: exact but where the
 		   result is subnormal, rounded once there */

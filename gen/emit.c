@@ -116,6 +116,32 @@ static int entry_of(const emit_opts_t *o, int k, int n)
 	return mi * n + mj;
 }
 
+/* The storage cell of output e: a matrix's entry by cell_of; a matrix's
+   derivatives (m, then each D[k]) each r x r slab so, as m is stored; a
+   point and its Jacobian as they are (p is no matrix, J[i][k] = dp_i/dq_k
+   in every convention). */
+static int out_cell(const fn_ctx_t *c, const emit_opts_t *o, int e)
+{
+	int r = c->rows;
+	if (c->cols)
+		return cell_of(o, e / c->cols, e % c->cols, c->cols);
+	if (c->fn->shape == SHAPE_MATRIX_DERIV)
+		return e / (r * r) * r * r + cell_of(o, e % (r * r) / r, e % r, r);
+	return e;
+}
+
+/* The output that storage cell k must hold: out_cell's inverse, from
+   entry_of. */
+static int out_entry(const fn_ctx_t *c, const emit_opts_t *o, int k)
+{
+	int r = c->rows;
+	if (c->cols)
+		return entry_of(o, k, c->cols);
+	if (c->fn->shape == SHAPE_MATRIX_DERIV)
+		return k / (r * r) * r * r + entry_of(o, k % (r * r), r);
+	return k;
+}
+
 static void log_line(proof_log_t *log, const fn_ctx_t *c, int bad, const char *fmt, ...)
 	__attribute__((format(printf, 4, 5)));
 
@@ -140,18 +166,19 @@ static int prove_cells(fn_ctx_t *c, const emit_opts_t *o, const int *printed, pr
 {
 	int bad = 0;
 	rat_t want, diff;
-	if (!c->cols || (!o->column_major && !o->row_vectors))
+	if ((!c->cols && c->fn->shape != SHAPE_MATRIX_DERIV) || (!o->column_major && !o->row_vectors))
 		return 1;    /* nothing moved: fn_prove covered it */
 	rat_init(want);
 	rat_init(diff);
 	for (int k = 0; k < c->nout; k++) {
-		fn_goal(want, c, entry_of(o, k, c->cols));
+		fn_goal(want, c, out_entry(c, o, k));
 		rat_sub(diff, tree_value(&c->t, c->root[printed[k]]), want);
 		rat_normalize(diff, c->rel);
 		bad |= !poly_is_zero(diff->num);
 	}
-	log_line(log, c, bad, "emitted %s stores the entries of %s in %s order", c->name,
-		 o->row_vectors ? "M^T (row vectors)" : "M", o->column_major ? "column-major" : "row-major");
+	log_line(log, c, bad, "emitted %s stores the entries of %s%s in %s order", c->name,
+		 o->row_vectors ? "M^T (row vectors)" : "M", c->cols ? "" : " and of each dM/dq",
+		 o->column_major ? "column-major" : "row-major");
 	rat_clear(want);
 	rat_clear(diff);
 	return !bad;
@@ -448,9 +475,10 @@ static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, cons
 		fprintf(out, "%sderivation: docs/derivation.md#%s", fn->section ? "; " : "", fn->anchor);
 	print_bounds(out, f, o);
 	fputs(" */\n", out);
-	if (!o->library && (o->column_major || o->row_vectors) && f->c.cols)
-		fprintf(out, "/* %s: m[%s] is row i, column j of %s. */\n", f->c.name,
-			o->column_major ? "j][i" : "i][j", o->row_vectors ? "the transpose (row vectors, v' = v m)" : "the matrix (column vectors, v' = m v)");
+	if (!o->library && (o->column_major || o->row_vectors) && (f->c.cols || fn->shape == SHAPE_MATRIX_DERIV))
+		fprintf(out, "/* %s: m[%s] is row i, column j of %s%s. */\n", f->c.name,
+			o->column_major ? "j][i" : "i][j", o->row_vectors ? "the transpose (row vectors, v' = v m)" : "the matrix (column vectors, v' = m v)",
+			f->c.cols ? "" : o->column_major ? ", and D[k][j][i] of its derivative in q_k" : ", and D[k][i][j] of its derivative in q_k");
 	if (!o->library && !o->header_only) {
 		/* its declaration first, as a header would give it */
 		if (o->qualifier)
@@ -566,10 +594,8 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	int direct = fn->check != CHECK_NONE && !derived && (style != STYLE_PAPER || fn->build == BUILD_ENTRIES);
 	build_named(&f, d, fn, style, prec, o, nm, log, failures);
 	/* entry e goes to cell cell_of(e) */
-	for (int e = 0; e < c->nout; e++) {
-		int k = c->cols ? cell_of(o, e / c->cols, e % c->cols, c->cols) : e;
-		printed[k] = e;
-	}
+	for (int e = 0; e < c->nout; e++)
+		printed[out_cell(c, o, e)] = e;
 	for (int k = 0; k < c->nout; k++)
 		roots[k] = c->root[printed[k]];
 	if (!prove_cells(c, o, printed, log))
@@ -814,8 +840,6 @@ static const char *jacobian_problem(const fn_spec_t *fn, const emit_opts_t *o)
 		return "already a derivative";
 	if (fn->build == BUILD_ROTATION && (o->styles & STYLE_BIT(STYLE_PAPER)))
 		return "the paper style has no derivatives: --style accurate or fast";
-	if (o->column_major || o->row_vectors)
-		return "derivatives are written row-major, for column vectors (the default) only";
 	{
 		const char *names[FN_MAX_PARAMS];
 		int n = fn_params(fn, names), r = fn->shape == SHAPE_MATRIX3 ? 3 : 4;

@@ -99,15 +99,15 @@
      generator writes for the same code (make prove-bounds):
                       paper                      fast
                       double   float    long d.  double   float    long d.
-       axis_matrix    8.56     8.6      9.52     17.5     0.251    22.4
-       axis_point     111      110      117      165      8.01     192
-       line_matrix    99.6     99.9     106      118      8.01     134
-       line_point     221      221      234      388      16.1     475
-       rx             0.501    0.501    1.01     0.501    0.251    1.01
-       ry             0.501    0.501    1.01     0.501    0.251    1.01
-       rz             0.501    0.501    1.01     0.501    0.251    1.01
-       xyz            3.76     3.76     6.26     3.76     0.251    6.26
-       zyx            3.76     3.76     6.26     3.76     0.251    6.26
+       axis_matrix    8.99     9.03     10       18.4     0.263    23.5
+       axis_point     116      115      123      130      8.41     151
+       line_matrix    105      105      111      117      8.41     141
+       line_point     232      233      246      292      16.9     311
+       rx             0.526    0.526    1.06     0.526    0.263    1.06
+       ry             0.526    0.526    1.06     0.526    0.263    1.06
+       rz             0.526    0.526    1.06     0.526    0.263    1.06
+       xyz            3.94     3.94     6.57     3.94     0.263    6.57
+       zyx            3.94     3.94     6.57     3.94     0.263    6.57
      The other functions' figures are measured, not proved.
  */
 #ifndef AXISROT_H

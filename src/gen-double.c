@@ -521,7 +521,7 @@ AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, doub
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 42.07 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 99.6 */
+   Gappa certifies 105 */
 int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -582,7 +582,7 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 60.49 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 118 */
+   Gappa certifies 117 */
 int axisrot_fast_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -851,7 +851,7 @@ AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 89.57 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 221 */
+   Gappa certifies 232 */
 int axisrot_paper_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -896,7 +896,7 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 142.3 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 388 */
+   Gappa certifies 292 */
 int axisrot_fast_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -1098,7 +1098,7 @@ AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, doub
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 7.476 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 8.56 */
+   Gappa certifies 8.99 */
 int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -1147,7 +1147,7 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 9.417 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 17.5 */
+   Gappa certifies 18.4 */
 int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -1357,7 +1357,7 @@ AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 42.27 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 111 */
+   Gappa certifies 116 */
 int axisrot_paper_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1392,7 +1392,7 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 63.31 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 165 */
+   Gappa certifies 130 */
 int axisrot_fast_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1743,7 +1743,7 @@ void axisrot_rx(double m[4][4], double alpha)
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.501 */
+   Gappa certifies 0.526 */
 void axisrot_paper_rx(double m[4][4], double alpha)
 {
 	const double ca = cos(alpha);
@@ -1771,7 +1771,7 @@ void axisrot_paper_rx(double m[4][4], double alpha)
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.501 */
+   Gappa certifies 0.526 */
 void axisrot_fast_rx(double m[4][4], double alpha)
 {
 	const double ca = cos(alpha);
@@ -1824,7 +1824,7 @@ void axisrot_ry(double m[4][4], double beta)
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.501 */
+   Gappa certifies 0.526 */
 void axisrot_paper_ry(double m[4][4], double beta)
 {
 	const double cb = cos(beta);
@@ -1852,7 +1852,7 @@ void axisrot_paper_ry(double m[4][4], double beta)
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.501 */
+   Gappa certifies 0.526 */
 void axisrot_fast_ry(double m[4][4], double beta)
 {
 	const double cb = cos(beta);
@@ -1905,7 +1905,7 @@ void axisrot_rz(double m[4][4], double gamma)
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.501 */
+   Gappa certifies 0.526 */
 void axisrot_paper_rz(double m[4][4], double gamma)
 {
 	const double cg = cos(gamma);
@@ -1933,7 +1933,7 @@ void axisrot_paper_rz(double m[4][4], double gamma)
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.501 */
+   Gappa certifies 0.526 */
 void axisrot_fast_rz(double m[4][4], double gamma)
 {
 	const double cg = cos(gamma);
@@ -1992,7 +1992,7 @@ void axisrot_xyz(double m[4][4], double alpha, double beta, double gamma)
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 5.616 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 3.76 */
+   Gappa certifies 3.94 */
 void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
 	double gamma)
 {
@@ -2027,7 +2027,7 @@ void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 5.616 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 3.76 */
+   Gappa certifies 3.94 */
 void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
 {
 	const double ca = cos(alpha);
@@ -2092,7 +2092,7 @@ void axisrot_zyx(double m[4][4], double alpha, double beta, double gamma)
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 5.616 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 3.76 */
+   Gappa certifies 3.94 */
 void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
 	double gamma)
 {
@@ -2127,7 +2127,7 @@ void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 5.616 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 3.76 */
+   Gappa certifies 3.94 */
 void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
 {
 	const double ca = cos(alpha);
@@ -3295,6 +3295,7 @@ int axisrot_fast_line_point_jacobian(double p[3], double J[3][10],
 	const double t8 = sh * 2.0;
 	const double S = ch * t8;
 	const double K = sh * t8;
+	const double C = 1.0 - K;
 	const double Kt = iL * K;
 	const double St = il * S;
 	const double t9 = t1 * Y;
@@ -3326,24 +3327,25 @@ int axisrot_fast_line_point_jacobian(double p[3], double J[3][10],
 	const double t35 = t9 + t34;
 	const double t36 = t2 * 2.0;
 	const double t37 = t5 * Z;
-	const double t38 = Z * t36;
-	const double t39 = t3 + t5;
-	const double t40 = Y * t39 - t1 * (t35 + t38);
-	const double t41 = Y * (t1 * 2.0);
-	const double t42 = t6 * Z - t2 * (t10 + (t34 + t41));
-	const double t43 = t29 + t30;
-	const double t44 = Kt * t39;
-	const double t45 = Kt * (t1 * t2);
-	const double t46 = t0 * St;
-	const double t47 = t0 * X;
-	const double t48 = t41 + t47;
-	const double t49 = t13 - t0 * (t38 + t48);
-	const double t50 = t10 + t47;
-	const double t51 = t22 - t23;
-	const double t52 = t45 + t46;
-	const double t53 = t6 * Kt;
-	const double t54 = t9 + t47;
-	const double t55 = t5 * Y;
+	const double t38 = iL * iL;
+	const double t39 = iL * il;
+	const double t40 = Z * t36;
+	const double t41 = t3 + t5;
+	const double t42 = Y * t41 - t1 * (t35 + t40);
+	const double t43 = Y * (t1 * 2.0);
+	const double t44 = t6 * Z - t2 * (t10 + (t34 + t43));
+	const double t45 = t29 + t30;
+	const double t46 = Kt * t41;
+	const double t47 = Kt * (t1 * t2);
+	const double t48 = t0 * St;
+	const double t49 = t0 * X;
+	const double t50 = t43 + t49;
+	const double t51 = t13 - t0 * (t40 + t50);
+	const double t52 = t10 + t49;
+	const double t53 = t47 + t48;
+	const double t54 = t6 * Kt;
+	const double t55 = t9 + t49;
+	const double t56 = t5 * Y;
 	res[0] = x + (Kt * t14 + St * t17);
 	res[1] = y + (Kt * t21 + St * t24);
 	res[2] = z + (Kt * t26 + St * t27);
@@ -3353,30 +3355,30 @@ int axisrot_fast_line_point_jacobian(double p[3], double J[3][10],
 	res[6] = t28;
 	res[7] = t30 - t29;
 	res[8] = -t33;
-	res[9] = sc * (il * (il * (il * (il * (K * (t1 * (t1 * (t10 + t35) + Y * (t5 - t3)) + t2 * (t0 * (X * t36 - t22) + t37))))))) + sc * (il * (il * (il * (S * (t0 * t25)))));
-	res[10] = sc * (il * (il * (il * (il * (K * (t0 * t40)))))) + sc * (il * (il * (il * (S * (t2 * t11 + t3 * Z)))));
-	res[11] = sc * (il * (il * (il * (il * (K * (t0 * t42)))))) - sc * (il * (il * (il * (S * (t1 * t11 + t3 * Y)))));
-	res[12] = il * t17 + il * (K * t25) + il * (il * (S * t14));
-	res[13] = t43;
-	res[14] = 1.0 - t44;
-	res[15] = t45 - t46;
-	res[16] = -t43;
-	res[17] = t44;
-	res[18] = t46 - t45;
-	res[19] = sc * (il * (il * (il * (il * (K * (t1 * t49)))))) - sc * (il * (il * (il * (S * (t2 * t50 + t4 * Z)))));
-	res[20] = sc * (il * (il * (il * (il * (K * (t0 * (t0 * (t10 + t48) + X * (t5 - t4)) + t2 * (t37 + t1 * (Y * t36 - t15)))))))) + sc * (il * (il * (il * (S * (t1 * t51)))));
-	res[21] = sc * (il * (il * (il * (il * (K * (t1 * t42)))))) + sc * (il * (il * (il * (S * (t0 * t50 + t4 * X)))));
-	res[22] = il * t24 + il * (K * t51) + il * (il * (S * t21));
+	res[9] = sc * (K * (t1 * (t1 * (t10 + t35) + Y * (t5 - t3)) + t2 * (t0 * (X * t36 - t22) + t37)) * t38) + sc * (S * (t0 * t25) * t39);
+	res[10] = sc * (t38 * (K * (t0 * t42))) + sc * (t39 * (S * (t2 * t11 + t3 * Z)));
+	res[11] = sc * (t38 * (K * (t0 * t44))) - sc * (t39 * (S * (t1 * t11 + t3 * Y)));
+	res[12] = il * (C * t17) + iL * (S * t14);
+	res[13] = t45;
+	res[14] = 1.0 - t46;
+	res[15] = t47 - t48;
+	res[16] = -t45;
+	res[17] = t46;
+	res[18] = t48 - t47;
+	res[19] = sc * (t38 * (K * (t1 * t51))) - sc * (t39 * (S * (t2 * t52 + t4 * Z)));
+	res[20] = sc * (t38 * (K * (t0 * (t0 * (t10 + t50) + X * (t5 - t4)) + t2 * (t37 + t1 * (Y * t36 - t15))))) + sc * (t39 * (S * (t1 * (t22 - t23))));
+	res[21] = sc * (t38 * (K * (t1 * t44))) + sc * (t39 * (S * (t0 * t52 + t4 * X)));
+	res[22] = il * (C * t24) + iL * (S * t21);
 	res[23] = t31 - t32;
-	res[24] = t52;
-	res[25] = 1.0 - t53;
+	res[24] = t53;
+	res[25] = 1.0 - t54;
 	res[26] = t32 - t31;
-	res[27] = -t52;
-	res[28] = t53;
-	res[29] = sc * (il * (il * (il * (il * (K * (t2 * t49)))))) + sc * (il * (il * (il * (S * (t1 * t54 + t55)))));
-	res[30] = sc * (il * (il * (il * (il * (K * (t2 * t40)))))) - sc * (il * (il * (il * (S * (t0 * t54 + t5 * X)))));
-	res[31] = sc * (il * (il * (il * (il * (K * (t0 * (t0 * (t38 + t54) + X * (t4 - t5)) + t1 * (t1 * (t9 + t38) - t55))))))) + sc * (il * (il * (il * (S * (t2 * t20)))));
-	res[32] = il * t27 + il * (K * t20) + il * (il * (S * t26));
+	res[27] = -t53;
+	res[28] = t54;
+	res[29] = sc * (t38 * (K * (t2 * t51))) + sc * (t39 * (S * (t1 * t55 + t56)));
+	res[30] = sc * (t38 * (K * (t2 * t42))) - sc * (t39 * (S * (t0 * t55 + t5 * X)));
+	res[31] = sc * (t38 * (K * (t0 * (t0 * (t40 + t55) + X * (t4 - t5)) + t1 * (t1 * (t9 + t40) - t56)))) + sc * (t39 * (S * (t2 * t20)));
+	res[32] = il * (C * t27) + iL * (S * t26);
 	if (!axisrot__finite(res, 33))
 		return AXISROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -3552,43 +3554,42 @@ int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7],
 	const double t29 = t1 * St;
 	const double t30 = t5 + (t4 - t3);
 	const double t31 = t0 * (x * 2.0);
-	const double t32 = t13 - t14;
-	const double t33 = t5 + (t3 - t4);
-	const double t34 = z * 2.0;
-	const double t35 = t2 * t34;
-	const double t36 = y * t33 - t1 * (t31 + t35);
-	const double t37 = t6 - t5;
-	const double t38 = t1 * (y * 2.0);
-	const double t39 = z * t37 - t2 * (t31 + t38);
-	const double t40 = Kt * (t1 * t2);
-	const double t41 = t0 * St;
-	const double t42 = x * t30 - t0 * (t35 + t38);
-	const double t43 = t20 - t19;
-	const double t44 = t23 - t24;
+	const double t32 = iL * iL;
+	const double t33 = iL * il;
+	const double t34 = t5 + (t3 - t4);
+	const double t35 = z * 2.0;
+	const double t36 = t2 * t35;
+	const double t37 = y * t34 - t1 * (t31 + t36);
+	const double t38 = t6 - t5;
+	const double t39 = t1 * (y * 2.0);
+	const double t40 = z * t38 - t2 * (t31 + t39);
+	const double t41 = Kt * (t1 * t2);
+	const double t42 = t0 * St;
+	const double t43 = x * t30 - t0 * (t36 + t39);
 	res[0] = x + (Kt * t12 + St * t15);
 	res[1] = y + (Kt * t18 + St * t21);
 	res[2] = z + (Kt * t22 + St * t25);
 	res[3] = C + t3 * Kt;
 	res[4] = t26 - t27;
 	res[5] = t28 + t29;
-	res[6] = sc * (il * (il * (il * (il * (K * (t1 * (y * t30 + t1 * (t11 + t31)) + t2 * (z * (t5 - t3) + t2 * t31))))))) + sc * (il * (il * (il * (S * (t0 * t32)))));
-	res[7] = sc * (il * (il * (il * (il * (K * (t0 * t36)))))) + sc * (il * (il * (il * (S * (z * t16 + t2 * t10)))));
-	res[8] = sc * (il * (il * (il * (il * (K * (t0 * t39)))))) - sc * (il * (il * (il * (S * (y * t6 + t2 * t14)))));
-	res[9] = il * t15 + il * (K * t32) + il * (il * (S * t12));
+	res[6] = sc * (K * (t1 * (y * t30 + t1 * (t11 + t31)) + t2 * (z * (t5 - t3) + t2 * t31)) * t32) + sc * (S * (t0 * (t13 - t14)) * t33);
+	res[7] = sc * (t32 * (K * (t0 * t37))) + sc * (t33 * (S * (z * t16 + t2 * t10)));
+	res[8] = sc * (t32 * (K * (t0 * t40))) - sc * (t33 * (S * (y * t6 + t2 * t14)));
+	res[9] = il * (C * t15) + iL * (S * t12);
 	res[10] = t26 + t27;
 	res[11] = C + t4 * Kt;
-	res[12] = t40 - t41;
-	res[13] = sc * (il * (il * (il * (il * (K * (t1 * t42)))))) - sc * (il * (il * (il * (S * (z * t9 + t2 * t17)))));
-	res[14] = sc * (il * (il * (il * (il * (K * (t0 * (x * t33 + t0 * (t11 + t38)) + t2 * (z * (t5 - t4) + t2 * t38))))))) + sc * (il * (il * (il * (S * (t1 * t43)))));
-	res[15] = sc * (il * (il * (il * (il * (K * (t1 * t39)))))) + sc * (il * (il * (il * (S * (x * t6 + t2 * t20)))));
-	res[16] = il * t21 + il * (K * t43) + il * (il * (S * t18));
+	res[12] = t41 - t42;
+	res[13] = sc * (t32 * (K * (t1 * t43))) - sc * (t33 * (S * (z * t9 + t2 * t17)));
+	res[14] = sc * (t32 * (K * (t0 * (x * t34 + t0 * (t11 + t39)) + t2 * (z * (t5 - t4) + t2 * t39)))) + sc * (t33 * (S * (t1 * (t20 - t19))));
+	res[15] = sc * (t32 * (K * (t1 * t40))) + sc * (t33 * (S * (x * t6 + t2 * t20)));
+	res[16] = il * (C * t21) + iL * (S * t18);
 	res[17] = t28 - t29;
-	res[18] = t40 + t41;
+	res[18] = t41 + t42;
 	res[19] = C + t5 * Kt;
-	res[20] = sc * (il * (il * (il * (il * (K * (t2 * t42)))))) + sc * (il * (il * (il * (S * (y * t9 + t1 * t17)))));
-	res[21] = sc * (il * (il * (il * (il * (K * (t2 * t36)))))) - sc * (il * (il * (il * (S * (x * t16 + t1 * t24)))));
-	res[22] = sc * (il * (il * (il * (il * (K * (t0 * (x * t37 + t0 * (t10 + t35)) + t1 * (y * (t4 - t5) + t2 * (t1 * t34)))))))) + sc * (il * (il * (il * (S * (t2 * t44)))));
-	res[23] = il * t25 + il * (K * t44) + il * (il * (S * t22));
+	res[20] = sc * (t32 * (K * (t2 * t43))) + sc * (t33 * (S * (y * t9 + t1 * t17)));
+	res[21] = sc * (t32 * (K * (t2 * t37))) - sc * (t33 * (S * (x * t16 + t1 * t24)));
+	res[22] = sc * (t32 * (K * (t0 * (x * t38 + t0 * (t10 + t36)) + t1 * (y * (t4 - t5) + t2 * (t1 * t35))))) + sc * (t33 * (S * (t2 * (t23 - t24))));
+	res[23] = il * (C * t25) + iL * (S * t22);
 	if (!axisrot__finite(res, 24))
 		return AXISROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -3699,6 +3700,7 @@ int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, double b,
 	const double t6 = t3 + t4;
 	const double L = t5 + t6;
 	const double l = sqrt(L);
+	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t7 = theta * 0.5;
 	const double sh = sin(t7);
@@ -3706,38 +3708,30 @@ int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, double b,
 	const double t8 = sh * 2.0;
 	const double S = ch * t8;
 	const double K = sh * t8;
+	const double C = 1.0 - K;
 	const double t9 = t4 + t5;
-	const double t10 = t2 * il;
-	const double t11 = il * (t2 * K);
-	const double t12 = il * (il * (S * (t0 * t1)));
-	const double t13 = t1 * il;
-	const double t14 = il * (t1 * K);
-	const double t15 = il * (il * (S * (t0 * t2)));
-	const double t16 = b * t2;
-	const double t17 = c * t1;
-	const double t18 = b * t1;
-	const double t19 = c * t2;
-	const double t20 = t3 + t5;
-	const double t21 = t0 * il;
-	const double t22 = il * (t0 * K);
-	const double t23 = il * (il * (S * (t1 * t2)));
-	const double t24 = a * t2;
-	const double t25 = c * t0;
-	const double t26 = a * t0;
-	const double t27 = a * t1;
-	const double t28 = b * t0;
-	res[0][0] = -(il * (il * (S * t9)));
-	res[0][1] = t11 - t10 + t12;
-	res[0][2] = t13 - t14 + t15;
-	res[0][3] = il * (t16 - t17) + il * (K * (t17 - t16)) + il * (il * (S * (a * t9 - t0 * (t18 + t19))));
-	res[1][0] = t12 + (t10 - t11);
-	res[1][1] = -(il * (il * (S * t20)));
-	res[1][2] = t22 - t21 + t23;
-	res[1][3] = il * (t25 - t24) + il * (K * (t24 - t25)) + il * (il * (S * (b * t20 - t1 * (t19 + t26))));
-	res[2][0] = t15 + (t14 - t13);
-	res[2][1] = t23 + (t21 - t22);
-	res[2][2] = -(il * (il * (t6 * S)));
-	res[2][3] = il * (t27 - t28) + il * (K * (t28 - t27)) + il * (il * (S * (c * t6 - t2 * (t18 + t26))));
+	const double t10 = il * (t2 * C);
+	const double t11 = iL * (S * (t0 * t1));
+	const double t12 = il * (t1 * C);
+	const double t13 = iL * (S * (t0 * t2));
+	const double t14 = b * t1;
+	const double t15 = c * t2;
+	const double t16 = t3 + t5;
+	const double t17 = il * (t0 * C);
+	const double t18 = iL * (S * (t1 * t2));
+	const double t19 = a * t0;
+	res[0][0] = -(iL * (S * t9));
+	res[0][1] = t11 - t10;
+	res[0][2] = t12 + t13;
+	res[0][3] = il * (C * (b * t2 - c * t1)) + iL * (S * (a * t9 - t0 * (t14 + t15)));
+	res[1][0] = t10 + t11;
+	res[1][1] = -(iL * (S * t16));
+	res[1][2] = t18 - t17;
+	res[1][3] = il * (C * (c * t0 - a * t2)) + iL * (S * (b * t16 - t1 * (t15 + t19)));
+	res[2][0] = t13 - t12;
+	res[2][1] = t17 + t18;
+	res[2][2] = -(iL * (t6 * S));
+	res[2][3] = il * (C * (a * t1 - b * t0)) + iL * (S * (c * t6 - t2 * (t14 + t19)));
 	res[3][0] = 0.0;
 	res[3][1] = 0.0;
 	res[3][2] = 0.0;

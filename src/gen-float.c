@@ -508,7 +508,7 @@ int axisrot_line_matrixf(float m[4][4], float a, float b, float c,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 42.07 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 99.9 */
+   Gappa certifies 105 */
 int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
@@ -569,7 +569,7 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 4.008 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 8.01 */
+   Gappa certifies 8.41 */
 int axisrot_fast_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
@@ -815,7 +815,7 @@ int axisrot_line_pointf(float p[3], float x, float y, float z, float a,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 89.57 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 221 */
+   Gappa certifies 233 */
 int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -859,7 +859,7 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 7.015 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 16.1 */
+   Gappa certifies 16.9 */
 int axisrot_fast_line_pointf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -1040,7 +1040,7 @@ int axisrot_axis_matrixf(float m[3][3], float u, float v, float w,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 7.476 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 8.6 */
+   Gappa certifies 9.03 */
 int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
@@ -1089,7 +1089,7 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.251 */
+   Gappa certifies 0.263 */
 int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
@@ -1281,7 +1281,7 @@ int axisrot_axis_pointf(float p[3], float x, float y, float z, float u,
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 42.27 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 110 */
+   Gappa certifies 115 */
 int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
@@ -1316,7 +1316,7 @@ int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 3.008 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 8.01 */
+   Gappa certifies 8.41 */
 int axisrot_fast_axis_pointf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
@@ -1641,7 +1641,7 @@ void axisrot_rxf(float m[4][4], float alpha)
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.501 */
+   Gappa certifies 0.526 */
 void axisrot_paper_rxf(float m[4][4], float alpha)
 {
 	const float ca = cosf(alpha);
@@ -1669,7 +1669,7 @@ void axisrot_paper_rxf(float m[4][4], float alpha)
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.251 */
+   Gappa certifies 0.263 */
 void axisrot_fast_rxf(float m[4][4], float alpha)
 {
 	const double ca = cos((double)alpha);
@@ -1722,7 +1722,7 @@ void axisrot_ryf(float m[4][4], float beta)
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.501 */
+   Gappa certifies 0.526 */
 void axisrot_paper_ryf(float m[4][4], float beta)
 {
 	const float cb = cosf(beta);
@@ -1750,7 +1750,7 @@ void axisrot_paper_ryf(float m[4][4], float beta)
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.251 */
+   Gappa certifies 0.263 */
 void axisrot_fast_ryf(float m[4][4], float beta)
 {
 	const double cb = cos((double)beta);
@@ -1803,7 +1803,7 @@ void axisrot_rzf(float m[4][4], float gamma)
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.501 */
+   Gappa certifies 0.526 */
 void axisrot_paper_rzf(float m[4][4], float gamma)
 {
 	const float cg = cosf(gamma);
@@ -1831,7 +1831,7 @@ void axisrot_paper_rzf(float m[4][4], float gamma)
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.251 */
+   Gappa certifies 0.263 */
 void axisrot_fast_rzf(float m[4][4], float gamma)
 {
 	const double cg = cos((double)gamma);
@@ -1890,7 +1890,7 @@ void axisrot_xyzf(float m[4][4], float alpha, float beta, float gamma)
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 5.616 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 3.76 */
+   Gappa certifies 3.94 */
 void axisrot_paper_xyzf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const float ca = cosf(alpha);
@@ -1924,7 +1924,7 @@ void axisrot_paper_xyzf(float m[4][4], float alpha, float beta, float gamma)
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.251 */
+   Gappa certifies 0.263 */
 void axisrot_fast_xyzf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const double ca = cos((double)alpha);
@@ -1989,7 +1989,7 @@ void axisrot_zyxf(float m[4][4], float alpha, float beta, float gamma)
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 5.616 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 3.76 */
+   Gappa certifies 3.94 */
 void axisrot_paper_zyxf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const float ca = cosf(alpha);
@@ -2023,7 +2023,7 @@ void axisrot_paper_zyxf(float m[4][4], float alpha, float beta, float gamma)
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.251 */
+   Gappa certifies 0.263 */
 void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const double ca = cos((double)alpha);
@@ -3099,6 +3099,7 @@ int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
+	const double C = 1.0 - K;
 	const double Kt = iL * K;
 	const double St = il * S;
 	const double t6 = (double)v * Y;
@@ -3130,24 +3131,25 @@ int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
 	const double t32 = t6 + t31;
 	const double t33 = (double)w * 2.0;
 	const double t34 = t2 * Z;
-	const double t35 = Z * t33;
-	const double t36 = t0 + t2;
-	const double t37 = Y * t36 - (double)v * (t32 + t35);
-	const double t38 = Y * ((double)v * 2.0);
-	const double t39 = t3 * Z - (double)w * (t7 + (t31 + t38));
-	const double t40 = t26 + t27;
-	const double t41 = Kt * t36;
-	const double t42 = Kt * ((double)v * (double)w);
-	const double t43 = (double)u * St;
-	const double t44 = (double)u * X;
-	const double t45 = t38 + t44;
-	const double t46 = t10 - (double)u * (t35 + t45);
-	const double t47 = t7 + t44;
-	const double t48 = t19 - t20;
-	const double t49 = t42 + t43;
-	const double t50 = t3 * Kt;
-	const double t51 = t6 + t44;
-	const double t52 = t2 * Y;
+	const double t35 = iL * iL;
+	const double t36 = iL * il;
+	const double t37 = Z * t33;
+	const double t38 = t0 + t2;
+	const double t39 = Y * t38 - (double)v * (t32 + t37);
+	const double t40 = Y * ((double)v * 2.0);
+	const double t41 = t3 * Z - (double)w * (t7 + (t31 + t40));
+	const double t42 = t26 + t27;
+	const double t43 = Kt * t38;
+	const double t44 = Kt * ((double)v * (double)w);
+	const double t45 = (double)u * St;
+	const double t46 = (double)u * X;
+	const double t47 = t40 + t46;
+	const double t48 = t10 - (double)u * (t37 + t47);
+	const double t49 = t7 + t46;
+	const double t50 = t44 + t45;
+	const double t51 = t3 * Kt;
+	const double t52 = t6 + t46;
+	const double t53 = t2 * Y;
 	res[0] = (float)((double)x + (Kt * t11 + St * t14));
 	res[1] = (float)((double)y + (Kt * t18 + St * t21));
 	res[2] = (float)((double)z + (Kt * t23 + St * t24));
@@ -3157,30 +3159,30 @@ int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
 	res[6] = (float)t25;
 	res[7] = (float)(t27 - t26);
 	res[8] = (float)-t30;
-	res[9] = (float)(il * (il * (il * (il * (K * ((double)v * ((double)v * (t7 + t32) + Y * (t2 - t0)) + (double)w * ((double)u * (X * t33 - t19) + t34)))))) + il * (il * (il * (S * ((double)u * t22)))));
-	res[10] = (float)(il * (il * (il * (il * (K * ((double)u * t37))))) + il * (il * (il * (S * ((double)w * t8 + t0 * Z)))));
-	res[11] = (float)(il * (il * (il * (il * (K * ((double)u * t39))))) - il * (il * (il * (S * ((double)v * t8 + t0 * Y)))));
-	res[12] = (float)(il * t14 + il * (K * t22) + il * (il * (S * t11)));
-	res[13] = (float)t40;
-	res[14] = (float)(1.0 - t41);
-	res[15] = (float)(t42 - t43);
-	res[16] = (float)-t40;
-	res[17] = (float)t41;
-	res[18] = (float)(t43 - t42);
-	res[19] = (float)(il * (il * (il * (il * (K * ((double)v * t46))))) - il * (il * (il * (S * ((double)w * t47 + t1 * Z)))));
-	res[20] = (float)(il * (il * (il * (il * (K * ((double)u * ((double)u * (t7 + t45) + X * (t2 - t1)) + (double)w * (t34 + (double)v * (Y * t33 - t12))))))) + il * (il * (il * (S * ((double)v * t48)))));
-	res[21] = (float)(il * (il * (il * (il * (K * ((double)v * t39))))) + il * (il * (il * (S * ((double)u * t47 + t1 * X)))));
-	res[22] = (float)(il * t21 + il * (K * t48) + il * (il * (S * t18)));
+	res[9] = (float)(K * ((double)v * ((double)v * (t7 + t32) + Y * (t2 - t0)) + (double)w * ((double)u * (X * t33 - t19) + t34)) * t35 + S * ((double)u * t22) * t36);
+	res[10] = (float)(t35 * (K * ((double)u * t39)) + t36 * (S * ((double)w * t8 + t0 * Z)));
+	res[11] = (float)(t35 * (K * ((double)u * t41)) - t36 * (S * ((double)v * t8 + t0 * Y)));
+	res[12] = (float)(il * (C * t14) + iL * (S * t11));
+	res[13] = (float)t42;
+	res[14] = (float)(1.0 - t43);
+	res[15] = (float)(t44 - t45);
+	res[16] = (float)-t42;
+	res[17] = (float)t43;
+	res[18] = (float)(t45 - t44);
+	res[19] = (float)(t35 * (K * ((double)v * t48)) - t36 * (S * ((double)w * t49 + t1 * Z)));
+	res[20] = (float)(t35 * (K * ((double)u * ((double)u * (t7 + t47) + X * (t2 - t1)) + (double)w * (t34 + (double)v * (Y * t33 - t12)))) + t36 * (S * ((double)v * (t19 - t20))));
+	res[21] = (float)(t35 * (K * ((double)v * t41)) + t36 * (S * ((double)u * t49 + t1 * X)));
+	res[22] = (float)(il * (C * t21) + iL * (S * t18));
 	res[23] = (float)(t28 - t29);
-	res[24] = (float)t49;
-	res[25] = (float)(1.0 - t50);
+	res[24] = (float)t50;
+	res[25] = (float)(1.0 - t51);
 	res[26] = (float)(t29 - t28);
-	res[27] = (float)-t49;
-	res[28] = (float)t50;
-	res[29] = (float)(il * (il * (il * (il * (K * ((double)w * t46))))) + il * (il * (il * (S * ((double)v * t51 + t52)))));
-	res[30] = (float)(il * (il * (il * (il * (K * ((double)w * t37))))) - il * (il * (il * (S * ((double)u * t51 + t2 * X)))));
-	res[31] = (float)(il * (il * (il * (il * (K * ((double)u * ((double)u * (t35 + t51) + X * (t1 - t2)) + (double)v * ((double)v * (t6 + t35) - t52)))))) + il * (il * (il * (S * ((double)w * t17)))));
-	res[32] = (float)(il * t24 + il * (K * t17) + il * (il * (S * t23)));
+	res[27] = (float)-t50;
+	res[28] = (float)t51;
+	res[29] = (float)(t35 * (K * ((double)w * t48)) + t36 * (S * ((double)v * t52 + t53)));
+	res[30] = (float)(t35 * (K * ((double)w * t39)) - t36 * (S * ((double)u * t52 + t2 * X)));
+	res[31] = (float)(t35 * (K * ((double)u * ((double)u * (t37 + t52) + X * (t1 - t2)) + (double)v * ((double)v * (t6 + t37) - t53))) + t36 * (S * ((double)w * t17)));
+	res[32] = (float)(il * (C * t24) + iL * (S * t23));
 	if (!axisrot__finitef(res, 33))
 		return AXISROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -3338,43 +3340,42 @@ int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
 	const double t26 = (double)v * St;
 	const double t27 = t2 + (t1 - t0);
 	const double t28 = (double)u * ((double)x * 2.0);
-	const double t29 = t10 - t11;
-	const double t30 = t2 + (t0 - t1);
-	const double t31 = (double)z * 2.0;
-	const double t32 = (double)w * t31;
-	const double t33 = (double)y * t30 - (double)v * (t28 + t32);
-	const double t34 = t3 - t2;
-	const double t35 = (double)v * ((double)y * 2.0);
-	const double t36 = (double)z * t34 - (double)w * (t28 + t35);
-	const double t37 = Kt * ((double)v * (double)w);
-	const double t38 = (double)u * St;
-	const double t39 = (double)x * t27 - (double)u * (t32 + t35);
-	const double t40 = t17 - t16;
-	const double t41 = t20 - t21;
+	const double t29 = iL * iL;
+	const double t30 = iL * il;
+	const double t31 = t2 + (t0 - t1);
+	const double t32 = (double)z * 2.0;
+	const double t33 = (double)w * t32;
+	const double t34 = (double)y * t31 - (double)v * (t28 + t33);
+	const double t35 = t3 - t2;
+	const double t36 = (double)v * ((double)y * 2.0);
+	const double t37 = (double)z * t35 - (double)w * (t28 + t36);
+	const double t38 = Kt * ((double)v * (double)w);
+	const double t39 = (double)u * St;
+	const double t40 = (double)x * t27 - (double)u * (t33 + t36);
 	res[0] = (float)((double)x + (Kt * t9 + St * t12));
 	res[1] = (float)((double)y + (Kt * t15 + St * t18));
 	res[2] = (float)((double)z + (Kt * t19 + St * t22));
 	res[3] = (float)(C + t0 * Kt);
 	res[4] = (float)(t23 - t24);
 	res[5] = (float)(t25 + t26);
-	res[6] = (float)(il * (il * (il * (il * (K * ((double)v * ((double)y * t27 + (double)v * (t8 + t28)) + (double)w * ((double)z * (t2 - t0) + (double)w * t28)))))) + il * (il * (il * (S * ((double)u * t29)))));
-	res[7] = (float)(il * (il * (il * (il * (K * ((double)u * t33))))) + il * (il * (il * (S * ((double)z * t13 + (double)w * t7)))));
-	res[8] = (float)(il * (il * (il * (il * (K * ((double)u * t36))))) - il * (il * (il * (S * ((double)y * t3 + (double)w * t11)))));
-	res[9] = (float)(il * t12 + il * (K * t29) + il * (il * (S * t9)));
+	res[6] = (float)(K * ((double)v * ((double)y * t27 + (double)v * (t8 + t28)) + (double)w * ((double)z * (t2 - t0) + (double)w * t28)) * t29 + S * ((double)u * (t10 - t11)) * t30);
+	res[7] = (float)(t29 * (K * ((double)u * t34)) + t30 * (S * ((double)z * t13 + (double)w * t7)));
+	res[8] = (float)(t29 * (K * ((double)u * t37)) - t30 * (S * ((double)y * t3 + (double)w * t11)));
+	res[9] = (float)(il * (C * t12) + iL * (S * t9));
 	res[10] = (float)(t23 + t24);
 	res[11] = (float)(C + t1 * Kt);
-	res[12] = (float)(t37 - t38);
-	res[13] = (float)(il * (il * (il * (il * (K * ((double)v * t39))))) - il * (il * (il * (S * ((double)z * t6 + (double)w * t14)))));
-	res[14] = (float)(il * (il * (il * (il * (K * ((double)u * ((double)x * t30 + (double)u * (t8 + t35)) + (double)w * ((double)z * (t2 - t1) + (double)w * t35)))))) + il * (il * (il * (S * ((double)v * t40)))));
-	res[15] = (float)(il * (il * (il * (il * (K * ((double)v * t36))))) + il * (il * (il * (S * ((double)x * t3 + (double)w * t17)))));
-	res[16] = (float)(il * t18 + il * (K * t40) + il * (il * (S * t15)));
+	res[12] = (float)(t38 - t39);
+	res[13] = (float)(t29 * (K * ((double)v * t40)) - t30 * (S * ((double)z * t6 + (double)w * t14)));
+	res[14] = (float)(t29 * (K * ((double)u * ((double)x * t31 + (double)u * (t8 + t36)) + (double)w * ((double)z * (t2 - t1) + (double)w * t36))) + t30 * (S * ((double)v * (t17 - t16))));
+	res[15] = (float)(t29 * (K * ((double)v * t37)) + t30 * (S * ((double)x * t3 + (double)w * t17)));
+	res[16] = (float)(il * (C * t18) + iL * (S * t15));
 	res[17] = (float)(t25 - t26);
-	res[18] = (float)(t37 + t38);
+	res[18] = (float)(t38 + t39);
 	res[19] = (float)(C + t2 * Kt);
-	res[20] = (float)(il * (il * (il * (il * (K * ((double)w * t39))))) + il * (il * (il * (S * ((double)y * t6 + (double)v * t14)))));
-	res[21] = (float)(il * (il * (il * (il * (K * ((double)w * t33))))) - il * (il * (il * (S * ((double)x * t13 + (double)v * t21)))));
-	res[22] = (float)(il * (il * (il * (il * (K * ((double)u * ((double)x * t34 + (double)u * (t7 + t32)) + (double)v * ((double)y * (t1 - t2) + (double)w * ((double)v * t31))))))) + il * (il * (il * (S * ((double)w * t41)))));
-	res[23] = (float)(il * t22 + il * (K * t41) + il * (il * (S * t19)));
+	res[20] = (float)(t29 * (K * ((double)w * t40)) + t30 * (S * ((double)y * t6 + (double)v * t14)));
+	res[21] = (float)(t29 * (K * ((double)w * t34)) - t30 * (S * ((double)x * t13 + (double)v * t21)));
+	res[22] = (float)(t29 * (K * ((double)u * ((double)x * t35 + (double)u * (t7 + t33)) + (double)v * ((double)y * (t1 - t2) + (double)w * ((double)v * t32)))) + t30 * (S * ((double)w * (t20 - t21))));
+	res[23] = (float)(il * (C * t22) + iL * (S * t19));
 	if (!axisrot__finitef(res, 24))
 		return AXISROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -3468,6 +3469,7 @@ int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b,
 	const double t3 = t0 + t1;
 	const double L = t2 + t3;
 	const double l = sqrt(L);
+	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t4 = (double)theta * 0.5;
 	const double sh = sin(t4);
@@ -3475,38 +3477,30 @@ int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b,
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
+	const double C = 1.0 - K;
 	const double t6 = t1 + t2;
-	const double t7 = (double)w * il;
-	const double t8 = il * ((double)w * K);
-	const double t9 = il * (il * (S * ((double)u * (double)v)));
-	const double t10 = (double)v * il;
-	const double t11 = il * ((double)v * K);
-	const double t12 = il * (il * (S * ((double)u * (double)w)));
-	const double t13 = (double)b * (double)w;
-	const double t14 = (double)c * (double)v;
-	const double t15 = (double)b * (double)v;
-	const double t16 = (double)c * (double)w;
-	const double t17 = t0 + t2;
-	const double t18 = (double)u * il;
-	const double t19 = il * ((double)u * K);
-	const double t20 = il * (il * (S * ((double)v * (double)w)));
-	const double t21 = (double)a * (double)w;
-	const double t22 = (double)c * (double)u;
-	const double t23 = (double)a * (double)u;
-	const double t24 = (double)a * (double)v;
-	const double t25 = (double)b * (double)u;
-	res[0][0] = (float)-(il * (il * (S * t6)));
-	res[0][1] = (float)(t8 - t7 + t9);
-	res[0][2] = (float)(t10 - t11 + t12);
-	res[0][3] = (float)(il * (t13 - t14) + il * (K * (t14 - t13)) + il * (il * (S * ((double)a * t6 - (double)u * (t15 + t16)))));
-	res[1][0] = (float)(t9 + (t7 - t8));
-	res[1][1] = (float)-(il * (il * (S * t17)));
-	res[1][2] = (float)(t19 - t18 + t20);
-	res[1][3] = (float)(il * (t22 - t21) + il * (K * (t21 - t22)) + il * (il * (S * ((double)b * t17 - (double)v * (t16 + t23)))));
-	res[2][0] = (float)(t12 + (t11 - t10));
-	res[2][1] = (float)(t20 + (t18 - t19));
-	res[2][2] = (float)-(il * (il * (t3 * S)));
-	res[2][3] = (float)(il * (t24 - t25) + il * (K * (t25 - t24)) + il * (il * (S * ((double)c * t3 - (double)w * (t15 + t23)))));
+	const double t7 = il * ((double)w * C);
+	const double t8 = iL * (S * ((double)u * (double)v));
+	const double t9 = il * ((double)v * C);
+	const double t10 = iL * (S * ((double)u * (double)w));
+	const double t11 = (double)b * (double)v;
+	const double t12 = (double)c * (double)w;
+	const double t13 = t0 + t2;
+	const double t14 = il * ((double)u * C);
+	const double t15 = iL * (S * ((double)v * (double)w));
+	const double t16 = (double)a * (double)u;
+	res[0][0] = (float)-(iL * (S * t6));
+	res[0][1] = (float)(t8 - t7);
+	res[0][2] = (float)(t9 + t10);
+	res[0][3] = (float)(il * (C * ((double)b * (double)w - (double)c * (double)v)) + iL * (S * ((double)a * t6 - (double)u * (t11 + t12))));
+	res[1][0] = (float)(t7 + t8);
+	res[1][1] = (float)-(iL * (S * t13));
+	res[1][2] = (float)(t15 - t14);
+	res[1][3] = (float)(il * (C * ((double)c * (double)u - (double)a * (double)w)) + iL * (S * ((double)b * t13 - (double)v * (t12 + t16))));
+	res[2][0] = (float)(t10 - t9);
+	res[2][1] = (float)(t14 + t15);
+	res[2][2] = (float)-(iL * (t3 * S));
+	res[2][3] = (float)(il * (C * ((double)a * (double)v - (double)b * (double)u)) + iL * (S * ((double)c * t3 - (double)w * (t11 + t16))));
 	res[3][0] = (float)0.0;
 	res[3][1] = (float)0.0;
 	res[3][2] = (float)0.0;

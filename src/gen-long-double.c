@@ -601,7 +601,7 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 46.33 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 106 */
+   Gappa certifies 111 */
 int axisrot_paper_line_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -663,7 +663,7 @@ int axisrot_paper_line_matrixl(long double m[4][4], long double a,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 75.62 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 134 */
+   Gappa certifies 141 */
 int axisrot_fast_line_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -936,7 +936,7 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 94.15 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 234 */
+   Gappa certifies 246 */
 int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -981,7 +981,7 @@ int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 170.6 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 475 */
+   Gappa certifies 311 */
 int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -1185,7 +1185,7 @@ int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 8.342 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 9.52 */
+   Gappa certifies 10 */
 int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -1234,7 +1234,7 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 13.26 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 22.4 */
+   Gappa certifies 23.5 */
 int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -1445,7 +1445,7 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 44 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 117 */
+   Gappa certifies 123 */
 int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -1481,7 +1481,7 @@ int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 78.4 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 192 */
+   Gappa certifies 151 */
 int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -1839,7 +1839,7 @@ void axisrot_rxl(long double m[4][4], long double alpha)
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 2.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.01 */
+   Gappa certifies 1.06 */
 void axisrot_paper_rxl(long double m[4][4], long double alpha)
 {
 	const long double ca = cosl(alpha);
@@ -1867,7 +1867,7 @@ void axisrot_paper_rxl(long double m[4][4], long double alpha)
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 2.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.01 */
+   Gappa certifies 1.06 */
 void axisrot_fast_rxl(long double m[4][4], long double alpha)
 {
 	const long double ca = cosl(alpha);
@@ -1920,7 +1920,7 @@ void axisrot_ryl(long double m[4][4], long double beta)
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 2.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.01 */
+   Gappa certifies 1.06 */
 void axisrot_paper_ryl(long double m[4][4], long double beta)
 {
 	const long double cb = cosl(beta);
@@ -1948,7 +1948,7 @@ void axisrot_paper_ryl(long double m[4][4], long double beta)
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 2.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.01 */
+   Gappa certifies 1.06 */
 void axisrot_fast_ryl(long double m[4][4], long double beta)
 {
 	const long double cb = cosl(beta);
@@ -2001,7 +2001,7 @@ void axisrot_rzl(long double m[4][4], long double gamma)
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 2.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.01 */
+   Gappa certifies 1.06 */
 void axisrot_paper_rzl(long double m[4][4], long double gamma)
 {
 	const long double cg = cosl(gamma);
@@ -2029,7 +2029,7 @@ void axisrot_paper_rzl(long double m[4][4], long double gamma)
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 2.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.01 */
+   Gappa certifies 1.06 */
 void axisrot_fast_rzl(long double m[4][4], long double gamma)
 {
 	const long double cg = cosl(gamma);
@@ -2089,7 +2089,7 @@ void axisrot_xyzl(long double m[4][4], long double alpha, long double beta,
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 9.186 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 6.26 */
+   Gappa certifies 6.57 */
 void axisrot_paper_xyzl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -2124,7 +2124,7 @@ void axisrot_paper_xyzl(long double m[4][4], long double alpha, long double beta
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 9.186 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 6.26 */
+   Gappa certifies 6.57 */
 void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -2191,7 +2191,7 @@ void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 9.186 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 6.26 */
+   Gappa certifies 6.57 */
 void axisrot_paper_zyxl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -2226,7 +2226,7 @@ void axisrot_paper_zyxl(long double m[4][4], long double alpha, long double beta
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 9.186 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 6.26 */
+   Gappa certifies 6.57 */
 void axisrot_fast_zyxl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -3410,6 +3410,7 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
 	const long double t8 = sh * 2.0L;
 	const long double S = ch * t8;
 	const long double K = sh * t8;
+	const long double C = 1.0L - K;
 	const long double Kt = iL * K;
 	const long double St = il * S;
 	const long double t9 = t1 * Y;
@@ -3441,24 +3442,25 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
 	const long double t35 = t9 + t34;
 	const long double t36 = t2 * 2.0L;
 	const long double t37 = t5 * Z;
-	const long double t38 = Z * t36;
-	const long double t39 = t3 + t5;
-	const long double t40 = Y * t39 - t1 * (t35 + t38);
-	const long double t41 = Y * (t1 * 2.0L);
-	const long double t42 = t6 * Z - t2 * (t10 + (t34 + t41));
-	const long double t43 = t29 + t30;
-	const long double t44 = Kt * t39;
-	const long double t45 = Kt * (t1 * t2);
-	const long double t46 = t0 * St;
-	const long double t47 = t0 * X;
-	const long double t48 = t41 + t47;
-	const long double t49 = t13 - t0 * (t38 + t48);
-	const long double t50 = t10 + t47;
-	const long double t51 = t22 - t23;
-	const long double t52 = t45 + t46;
-	const long double t53 = t6 * Kt;
-	const long double t54 = t9 + t47;
-	const long double t55 = t5 * Y;
+	const long double t38 = iL * iL;
+	const long double t39 = iL * il;
+	const long double t40 = Z * t36;
+	const long double t41 = t3 + t5;
+	const long double t42 = Y * t41 - t1 * (t35 + t40);
+	const long double t43 = Y * (t1 * 2.0L);
+	const long double t44 = t6 * Z - t2 * (t10 + (t34 + t43));
+	const long double t45 = t29 + t30;
+	const long double t46 = Kt * t41;
+	const long double t47 = Kt * (t1 * t2);
+	const long double t48 = t0 * St;
+	const long double t49 = t0 * X;
+	const long double t50 = t43 + t49;
+	const long double t51 = t13 - t0 * (t40 + t50);
+	const long double t52 = t10 + t49;
+	const long double t53 = t47 + t48;
+	const long double t54 = t6 * Kt;
+	const long double t55 = t9 + t49;
+	const long double t56 = t5 * Y;
 	res[0] = x + (Kt * t14 + St * t17);
 	res[1] = y + (Kt * t21 + St * t24);
 	res[2] = z + (Kt * t26 + St * t27);
@@ -3468,30 +3470,30 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
 	res[6] = t28;
 	res[7] = t30 - t29;
 	res[8] = -t33;
-	res[9] = sc * (il * (il * (il * (il * (K * (t1 * (t1 * (t10 + t35) + Y * (t5 - t3)) + t2 * (t0 * (X * t36 - t22) + t37))))))) + sc * (il * (il * (il * (S * (t0 * t25)))));
-	res[10] = sc * (il * (il * (il * (il * (K * (t0 * t40)))))) + sc * (il * (il * (il * (S * (t2 * t11 + t3 * Z)))));
-	res[11] = sc * (il * (il * (il * (il * (K * (t0 * t42)))))) - sc * (il * (il * (il * (S * (t1 * t11 + t3 * Y)))));
-	res[12] = il * t17 + il * (K * t25) + il * (il * (S * t14));
-	res[13] = t43;
-	res[14] = 1.0L - t44;
-	res[15] = t45 - t46;
-	res[16] = -t43;
-	res[17] = t44;
-	res[18] = t46 - t45;
-	res[19] = sc * (il * (il * (il * (il * (K * (t1 * t49)))))) - sc * (il * (il * (il * (S * (t2 * t50 + t4 * Z)))));
-	res[20] = sc * (il * (il * (il * (il * (K * (t0 * (t0 * (t10 + t48) + X * (t5 - t4)) + t2 * (t37 + t1 * (Y * t36 - t15)))))))) + sc * (il * (il * (il * (S * (t1 * t51)))));
-	res[21] = sc * (il * (il * (il * (il * (K * (t1 * t42)))))) + sc * (il * (il * (il * (S * (t0 * t50 + t4 * X)))));
-	res[22] = il * t24 + il * (K * t51) + il * (il * (S * t21));
+	res[9] = sc * (K * (t1 * (t1 * (t10 + t35) + Y * (t5 - t3)) + t2 * (t0 * (X * t36 - t22) + t37)) * t38) + sc * (S * (t0 * t25) * t39);
+	res[10] = sc * (t38 * (K * (t0 * t42))) + sc * (t39 * (S * (t2 * t11 + t3 * Z)));
+	res[11] = sc * (t38 * (K * (t0 * t44))) - sc * (t39 * (S * (t1 * t11 + t3 * Y)));
+	res[12] = il * (C * t17) + iL * (S * t14);
+	res[13] = t45;
+	res[14] = 1.0L - t46;
+	res[15] = t47 - t48;
+	res[16] = -t45;
+	res[17] = t46;
+	res[18] = t48 - t47;
+	res[19] = sc * (t38 * (K * (t1 * t51))) - sc * (t39 * (S * (t2 * t52 + t4 * Z)));
+	res[20] = sc * (t38 * (K * (t0 * (t0 * (t10 + t50) + X * (t5 - t4)) + t2 * (t37 + t1 * (Y * t36 - t15))))) + sc * (t39 * (S * (t1 * (t22 - t23))));
+	res[21] = sc * (t38 * (K * (t1 * t44))) + sc * (t39 * (S * (t0 * t52 + t4 * X)));
+	res[22] = il * (C * t24) + iL * (S * t21);
 	res[23] = t31 - t32;
-	res[24] = t52;
-	res[25] = 1.0L - t53;
+	res[24] = t53;
+	res[25] = 1.0L - t54;
 	res[26] = t32 - t31;
-	res[27] = -t52;
-	res[28] = t53;
-	res[29] = sc * (il * (il * (il * (il * (K * (t2 * t49)))))) + sc * (il * (il * (il * (S * (t1 * t54 + t55)))));
-	res[30] = sc * (il * (il * (il * (il * (K * (t2 * t40)))))) - sc * (il * (il * (il * (S * (t0 * t54 + t5 * X)))));
-	res[31] = sc * (il * (il * (il * (il * (K * (t0 * (t0 * (t38 + t54) + X * (t4 - t5)) + t1 * (t1 * (t9 + t38) - t55))))))) + sc * (il * (il * (il * (S * (t2 * t20)))));
-	res[32] = il * t27 + il * (K * t20) + il * (il * (S * t26));
+	res[27] = -t53;
+	res[28] = t54;
+	res[29] = sc * (t38 * (K * (t2 * t51))) + sc * (t39 * (S * (t1 * t55 + t56)));
+	res[30] = sc * (t38 * (K * (t2 * t42))) - sc * (t39 * (S * (t0 * t55 + t5 * X)));
+	res[31] = sc * (t38 * (K * (t0 * (t0 * (t40 + t55) + X * (t4 - t5)) + t1 * (t1 * (t9 + t40) - t56)))) + sc * (t39 * (S * (t2 * t20)));
+	res[32] = il * (C * t27) + iL * (S * t26);
 	if (!axisrot__finitel(res, 33))
 		return AXISROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -3668,43 +3670,42 @@ int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7],
 	const long double t29 = t1 * St;
 	const long double t30 = t5 + (t4 - t3);
 	const long double t31 = t0 * (x * 2.0L);
-	const long double t32 = t13 - t14;
-	const long double t33 = t5 + (t3 - t4);
-	const long double t34 = z * 2.0L;
-	const long double t35 = t2 * t34;
-	const long double t36 = y * t33 - t1 * (t31 + t35);
-	const long double t37 = t6 - t5;
-	const long double t38 = t1 * (y * 2.0L);
-	const long double t39 = z * t37 - t2 * (t31 + t38);
-	const long double t40 = Kt * (t1 * t2);
-	const long double t41 = t0 * St;
-	const long double t42 = x * t30 - t0 * (t35 + t38);
-	const long double t43 = t20 - t19;
-	const long double t44 = t23 - t24;
+	const long double t32 = iL * iL;
+	const long double t33 = iL * il;
+	const long double t34 = t5 + (t3 - t4);
+	const long double t35 = z * 2.0L;
+	const long double t36 = t2 * t35;
+	const long double t37 = y * t34 - t1 * (t31 + t36);
+	const long double t38 = t6 - t5;
+	const long double t39 = t1 * (y * 2.0L);
+	const long double t40 = z * t38 - t2 * (t31 + t39);
+	const long double t41 = Kt * (t1 * t2);
+	const long double t42 = t0 * St;
+	const long double t43 = x * t30 - t0 * (t36 + t39);
 	res[0] = x + (Kt * t12 + St * t15);
 	res[1] = y + (Kt * t18 + St * t21);
 	res[2] = z + (Kt * t22 + St * t25);
 	res[3] = C + t3 * Kt;
 	res[4] = t26 - t27;
 	res[5] = t28 + t29;
-	res[6] = sc * (il * (il * (il * (il * (K * (t1 * (y * t30 + t1 * (t11 + t31)) + t2 * (z * (t5 - t3) + t2 * t31))))))) + sc * (il * (il * (il * (S * (t0 * t32)))));
-	res[7] = sc * (il * (il * (il * (il * (K * (t0 * t36)))))) + sc * (il * (il * (il * (S * (z * t16 + t2 * t10)))));
-	res[8] = sc * (il * (il * (il * (il * (K * (t0 * t39)))))) - sc * (il * (il * (il * (S * (y * t6 + t2 * t14)))));
-	res[9] = il * t15 + il * (K * t32) + il * (il * (S * t12));
+	res[6] = sc * (K * (t1 * (y * t30 + t1 * (t11 + t31)) + t2 * (z * (t5 - t3) + t2 * t31)) * t32) + sc * (S * (t0 * (t13 - t14)) * t33);
+	res[7] = sc * (t32 * (K * (t0 * t37))) + sc * (t33 * (S * (z * t16 + t2 * t10)));
+	res[8] = sc * (t32 * (K * (t0 * t40))) - sc * (t33 * (S * (y * t6 + t2 * t14)));
+	res[9] = il * (C * t15) + iL * (S * t12);
 	res[10] = t26 + t27;
 	res[11] = C + t4 * Kt;
-	res[12] = t40 - t41;
-	res[13] = sc * (il * (il * (il * (il * (K * (t1 * t42)))))) - sc * (il * (il * (il * (S * (z * t9 + t2 * t17)))));
-	res[14] = sc * (il * (il * (il * (il * (K * (t0 * (x * t33 + t0 * (t11 + t38)) + t2 * (z * (t5 - t4) + t2 * t38))))))) + sc * (il * (il * (il * (S * (t1 * t43)))));
-	res[15] = sc * (il * (il * (il * (il * (K * (t1 * t39)))))) + sc * (il * (il * (il * (S * (x * t6 + t2 * t20)))));
-	res[16] = il * t21 + il * (K * t43) + il * (il * (S * t18));
+	res[12] = t41 - t42;
+	res[13] = sc * (t32 * (K * (t1 * t43))) - sc * (t33 * (S * (z * t9 + t2 * t17)));
+	res[14] = sc * (t32 * (K * (t0 * (x * t34 + t0 * (t11 + t39)) + t2 * (z * (t5 - t4) + t2 * t39)))) + sc * (t33 * (S * (t1 * (t20 - t19))));
+	res[15] = sc * (t32 * (K * (t1 * t40))) + sc * (t33 * (S * (x * t6 + t2 * t20)));
+	res[16] = il * (C * t21) + iL * (S * t18);
 	res[17] = t28 - t29;
-	res[18] = t40 + t41;
+	res[18] = t41 + t42;
 	res[19] = C + t5 * Kt;
-	res[20] = sc * (il * (il * (il * (il * (K * (t2 * t42)))))) + sc * (il * (il * (il * (S * (y * t9 + t1 * t17)))));
-	res[21] = sc * (il * (il * (il * (il * (K * (t2 * t36)))))) - sc * (il * (il * (il * (S * (x * t16 + t1 * t24)))));
-	res[22] = sc * (il * (il * (il * (il * (K * (t0 * (x * t37 + t0 * (t10 + t35)) + t1 * (y * (t4 - t5) + t2 * (t1 * t34)))))))) + sc * (il * (il * (il * (S * (t2 * t44)))));
-	res[23] = il * t25 + il * (K * t44) + il * (il * (S * t22));
+	res[20] = sc * (t32 * (K * (t2 * t43))) + sc * (t33 * (S * (y * t9 + t1 * t17)));
+	res[21] = sc * (t32 * (K * (t2 * t37))) - sc * (t33 * (S * (x * t16 + t1 * t24)));
+	res[22] = sc * (t32 * (K * (t0 * (x * t38 + t0 * (t10 + t36)) + t1 * (y * (t4 - t5) + t2 * (t1 * t35))))) + sc * (t33 * (S * (t2 * (t23 - t24))));
+	res[23] = il * (C * t25) + iL * (S * t22);
 	if (!axisrot__finitel(res, 24))
 		return AXISROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -3817,6 +3818,7 @@ int axisrot_fast_line_matrix_dthetal(long double m[4][4], long double a,
 	const long double t6 = t3 + t4;
 	const long double L = t5 + t6;
 	const long double l = sqrtl(L);
+	const long double iL = 1.0L / L;
 	const long double il = 1.0L / l;
 	const long double t7 = theta * 0.5L;
 	const long double sh = sinl(t7);
@@ -3824,38 +3826,30 @@ int axisrot_fast_line_matrix_dthetal(long double m[4][4], long double a,
 	const long double t8 = sh * 2.0L;
 	const long double S = ch * t8;
 	const long double K = sh * t8;
+	const long double C = 1.0L - K;
 	const long double t9 = t4 + t5;
-	const long double t10 = t2 * il;
-	const long double t11 = il * (t2 * K);
-	const long double t12 = il * (il * (S * (t0 * t1)));
-	const long double t13 = t1 * il;
-	const long double t14 = il * (t1 * K);
-	const long double t15 = il * (il * (S * (t0 * t2)));
-	const long double t16 = b * t2;
-	const long double t17 = c * t1;
-	const long double t18 = b * t1;
-	const long double t19 = c * t2;
-	const long double t20 = t3 + t5;
-	const long double t21 = t0 * il;
-	const long double t22 = il * (t0 * K);
-	const long double t23 = il * (il * (S * (t1 * t2)));
-	const long double t24 = a * t2;
-	const long double t25 = c * t0;
-	const long double t26 = a * t0;
-	const long double t27 = a * t1;
-	const long double t28 = b * t0;
-	res[0][0] = -(il * (il * (S * t9)));
-	res[0][1] = t11 - t10 + t12;
-	res[0][2] = t13 - t14 + t15;
-	res[0][3] = il * (t16 - t17) + il * (K * (t17 - t16)) + il * (il * (S * (a * t9 - t0 * (t18 + t19))));
-	res[1][0] = t12 + (t10 - t11);
-	res[1][1] = -(il * (il * (S * t20)));
-	res[1][2] = t22 - t21 + t23;
-	res[1][3] = il * (t25 - t24) + il * (K * (t24 - t25)) + il * (il * (S * (b * t20 - t1 * (t19 + t26))));
-	res[2][0] = t15 + (t14 - t13);
-	res[2][1] = t23 + (t21 - t22);
-	res[2][2] = -(il * (il * (t6 * S)));
-	res[2][3] = il * (t27 - t28) + il * (K * (t28 - t27)) + il * (il * (S * (c * t6 - t2 * (t18 + t26))));
+	const long double t10 = il * (t2 * C);
+	const long double t11 = iL * (S * (t0 * t1));
+	const long double t12 = il * (t1 * C);
+	const long double t13 = iL * (S * (t0 * t2));
+	const long double t14 = b * t1;
+	const long double t15 = c * t2;
+	const long double t16 = t3 + t5;
+	const long double t17 = il * (t0 * C);
+	const long double t18 = iL * (S * (t1 * t2));
+	const long double t19 = a * t0;
+	res[0][0] = -(iL * (S * t9));
+	res[0][1] = t11 - t10;
+	res[0][2] = t12 + t13;
+	res[0][3] = il * (C * (b * t2 - c * t1)) + iL * (S * (a * t9 - t0 * (t14 + t15)));
+	res[1][0] = t10 + t11;
+	res[1][1] = -(iL * (S * t16));
+	res[1][2] = t18 - t17;
+	res[1][3] = il * (C * (c * t0 - a * t2)) + iL * (S * (b * t16 - t1 * (t15 + t19)));
+	res[2][0] = t13 - t12;
+	res[2][1] = t17 + t18;
+	res[2][2] = -(iL * (t6 * S));
+	res[2][3] = il * (C * (a * t1 - b * t0)) + iL * (S * (c * t6 - t2 * (t14 + t19)));
 	res[3][0] = 0.0L;
 	res[3][1] = 0.0L;
 	res[3][2] = 0.0L;

@@ -1030,12 +1030,12 @@
 {"double", "accurate", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.43 */
 {"double", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
-{"double", "fast", "axis_point_jacobian", "J-norm", 9.1}, /* measured 8.6 */
+{"double", "fast", "axis_point_jacobian", "J-norm", 5}, /* measured 4.67 */
 {"double", "fast", "axis_point_jacobian", "norm", 5.2}, /* measured 4.87 */
-{"double", "fast", "line_matrix_dtheta", "norm", 4.4}, /* measured 4.17 */
-{"double", "fast", "line_point_jacobian", "J-direction", 8.8}, /* measured 8.35 */
+{"double", "fast", "line_matrix_dtheta", "norm", 4.3}, /* measured 4.06 */
+{"double", "fast", "line_point_jacobian", "J-direction", 4.8}, /* measured 4.48 */
 {"double", "fast", "line_point_jacobian", "J-position", 3.3}, /* measured 3.1 */
-{"double", "fast", "line_point_jacobian", "J-theta", 5.4}, /* measured 5.09 */
+{"double", "fast", "line_point_jacobian", "J-theta", 3.8}, /* measured 3.59 */
 {"double", "fast", "line_point_jacobian", "norm", 4.8}, /* measured 4.51 */
 {"double", "fast", "line_point_jacobian", "scale-free", 1.6}, /* measured 1.47 */
 {"double", "fast", "line_point_jacobian", "translation-sum", 0.3}, /* measured 0.25 */
@@ -1070,14 +1070,14 @@
 {"long double", "accurate", "line_point_jacobian", "scale-free", 1.2}, /* measured 1.12 */
 {"long double", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
-{"long double", "fast", "axis_point_jacobian", "J-norm", 9.1}, /* measured 8.63 */
+{"long double", "fast", "axis_point_jacobian", "J-norm", 5.5}, /* measured 5.21 */
 {"long double", "fast", "axis_point_jacobian", "norm", 5.9}, /* measured 5.58 */
-{"long double", "fast", "line_matrix_dtheta", "norm", 3.6}, /* measured 3.34 */
-{"long double", "fast", "line_point_jacobian", "J-direction", 12}, /* measured 11.1 */
+{"long double", "fast", "line_matrix_dtheta", "norm", 3.5}, /* measured 3.28 */
+{"long double", "fast", "line_point_jacobian", "J-direction", 7.5}, /* measured 7.06 */
 {"long double", "fast", "line_point_jacobian", "J-position", 2.7}, /* measured 2.51 */
 {"long double", "fast", "line_point_jacobian", "J-theta", 4.3}, /* measured 4.03 */
 {"long double", "fast", "line_point_jacobian", "norm", 4.9}, /* measured 4.65 */
-{"long double", "fast", "line_point_jacobian", "scale-free", 2.7}, /* measured 2.57 */
+{"long double", "fast", "line_point_jacobian", "scale-free", 1.7}, /* measured 1.57 */
 {"long double", "fast", "line_point_jacobian", "translation-sum", 0}, /* measured 0 */
 {"long double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"double", "accurate", "line_matrix", "norm-subnormal", 0.6}, /* measured 0.55 */
@@ -1120,6 +1120,18 @@
 {"double", "fast", "axis_point_deg", "norm-subnormal", 3.6}, /* measured 3.42 */
 {"double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "fast", "axis_point_unit_deg", "norm-subnormal", 3.1}, /* measured 2.92 */
+{"double", "accurate", "line_point_jacobian", "audit-norm", 0.6}, /* measured 0.503 */
+{"double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.7}, /* measured 0.607 */
+{"double", "fast", "line_point_jacobian", "audit-norm", 4.7}, /* measured 4.46 */
+{"double", "fast", "line_point_jacobian", "audit-norm-subnormal", 3.7}, /* measured 3.43 */
+{"double", "accurate", "axis_point_jacobian", "audit-norm", 0.6}, /* measured 0.505 */
+{"double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.9}, /* measured 0.791 */
+{"double", "fast", "axis_point_jacobian", "audit-norm", 5}, /* measured 4.76 */
+{"double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 2.6}, /* measured 2.47 */
+{"double", "accurate", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.494 */
+{"double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.7}, /* measured 0.624 */
+{"double", "fast", "line_matrix_dtheta", "audit-norm", 3}, /* measured 2.84 */
+{"double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 2}, /* measured 1.83 */
 {"float", "accurate", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "paper", "line_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
 {"float", "fast", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
@@ -1160,6 +1172,18 @@
 {"float", "fast", "axis_point_deg", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "axis_point_unit_deg", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "axis_point_unit_deg", "norm-subnormal", 0}, /* measured 0 */
+{"float", "accurate", "line_point_jacobian", "audit-norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.488 */
+{"float", "fast", "line_point_jacobian", "audit-norm", 0.6}, /* measured 0.499 */
+{"float", "fast", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.488 */
+{"float", "accurate", "axis_point_jacobian", "audit-norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "fast", "axis_point_jacobian", "audit-norm", 0.6}, /* measured 0.499 */
+{"float", "fast", "axis_point_jacobian", "audit-norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "accurate", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.498 */
+{"float", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.3}, /* measured 0.248 */
+{"float", "fast", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.498 */
+{"float", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 0.3}, /* measured 0.248 */
 {"long double", "accurate", "line_matrix", "norm-subnormal", 0.5}, /* measured 0.473 */
 {"long double", "paper", "line_matrix", "norm-subnormal", 2.7}, /* measured 2.54 */
 {"long double", "fast", "line_matrix", "norm-subnormal", 2.8}, /* measured 2.63 */
@@ -1200,3 +1224,15 @@
 {"long double", "fast", "axis_point_deg", "norm-subnormal", 4.7}, /* measured 4.44 */
 {"long double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.5}, /* measured 0.47 */
 {"long double", "fast", "axis_point_unit_deg", "norm-subnormal", 1.9}, /* measured 1.74 */
+{"long double", "accurate", "line_point_jacobian", "audit-norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.494 */
+{"long double", "fast", "line_point_jacobian", "audit-norm", 4.2}, /* measured 3.98 */
+{"long double", "fast", "line_point_jacobian", "audit-norm-subnormal", 3.9}, /* measured 3.66 */
+{"long double", "accurate", "axis_point_jacobian", "audit-norm", 0.6}, /* measured 0.501 */
+{"long double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
+{"long double", "fast", "axis_point_jacobian", "audit-norm", 5.2}, /* measured 4.91 */
+{"long double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 4.1}, /* measured 3.9 */
+{"long double", "accurate", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
+{"long double", "fast", "line_matrix_dtheta", "audit-norm", 3.2}, /* measured 3 */
+{"long double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 2.5}, /* measured 2.31 */

@@ -8,6 +8,28 @@
 #include <math.h>
 #include <mpfr.h>
 
+/* The working precision, per thread: REF_PREC bits, and twice the spread
+   of the direction's exponents more.  With u = 2^-88, v = 2^-337 and
+   w = 2^177, the steps' terms span 2^530 before they cancel to dp/dv, and
+   256 bits alone give dp/dv 400 times too large. */
+static _Thread_local mpfr_prec_t dual_prec = REF_PREC;
+
+static void set_precision(long double u, long double v, long double w)
+{
+	const long double d[3] = {u, v, w};
+	int lo = 0, hi = 0, any = 0;
+	for (int i = 0; i < 3; i++) {
+		int e;
+		if (d[i] == 0 || !isfinite(d[i]))
+			continue;
+		frexpl(d[i], &e);
+		lo = any && lo < e ? lo : e;
+		hi = any && hi > e ? hi : e;
+		any = 1;
+	}
+	dual_prec = REF_PREC + 2 * (hi - lo);
+}
+
 /* x + eps dx, eps^2 = 0 */
 typedef struct {
 	mpfr_t v, d;
@@ -17,7 +39,7 @@ typedef dual_t dmat_t[4][4];
 
 static void d_init(dual_t *x)
 {
-	mpfr_inits2(REF_PREC, x->v, x->d, (mpfr_ptr)0);
+	mpfr_inits2(dual_prec, x->v, x->d, (mpfr_ptr)0);
 	mpfr_set_ui(x->v, 0, MPFR_RNDN);
 	mpfr_set_ui(x->d, 0, MPFR_RNDN);
 }
@@ -49,7 +71,7 @@ static void d_neg(dual_t *r, const dual_t *x)
 static void d_mul(dual_t *r, const dual_t *x, const dual_t *y)
 {
 	mpfr_t a, b;
-	mpfr_inits2(REF_PREC, a, b, (mpfr_ptr)0);
+	mpfr_inits2(dual_prec, a, b, (mpfr_ptr)0);
 	mpfr_mul(a, x->d, y->v, MPFR_RNDN);
 	mpfr_mul(b, x->v, y->d, MPFR_RNDN);
 	mpfr_mul(r->v, x->v, y->v, MPFR_RNDN);
@@ -61,7 +83,7 @@ static void d_mul(dual_t *r, const dual_t *x, const dual_t *y)
 static void d_div(dual_t *r, const dual_t *x, const dual_t *y)
 {
 	mpfr_t q, t;
-	mpfr_inits2(REF_PREC, q, t, (mpfr_ptr)0);
+	mpfr_inits2(dual_prec, q, t, (mpfr_ptr)0);
 	mpfr_div(q, x->v, y->v, MPFR_RNDN);
 	mpfr_mul(t, q, y->d, MPFR_RNDN);
 	mpfr_sub(t, x->d, t, MPFR_RNDN);
@@ -74,7 +96,7 @@ static void d_div(dual_t *r, const dual_t *x, const dual_t *y)
 static void d_sqrt(dual_t *r, const dual_t *x)
 {
 	mpfr_t s;
-	mpfr_init2(s, REF_PREC);
+	mpfr_init2(s, dual_prec);
 	mpfr_sqrt(s, x->v, MPFR_RNDN);
 	mpfr_div(r->d, x->d, s, MPFR_RNDN);
 	mpfr_div_2ui(r->d, r->d, 1, MPFR_RNDN);
@@ -132,8 +154,8 @@ static void dm_transpose3(dmat_t r, dmat_t x)
 			d_set(&r[i][j], (i < 3 && j < 3) ? &x[j][i] : &x[i][j]);
 }
 
-/* The seven steps on duals: inputs q = (a, b, c, u, v, w, theta) at 256
-   bits, the derivative in q[seed] (-1: none) */
+/* The seven steps on duals: inputs q = (a, b, c, u, v, w, theta) at
+   dual_prec bits, the derivative in q[seed] (-1: none) */
 static void dual_product_mp(dmat_t acc, mpfr_t q[7], int seed)
 {
 	dmat_t tp1, txz, tz, rz, inv;
@@ -204,7 +226,7 @@ static void dual_product(dmat_t acc, const long double q[7], int seed)
 {
 	mpfr_t m[7];
 	for (int k = 0; k < 7; k++) {
-		mpfr_init2(m[k], REF_PREC);
+		mpfr_init2(m[k], dual_prec);
 		mpfr_set_ld(m[k], q[k], MPFR_RNDN);
 	}
 	dual_product_mp(acc, m, seed);
@@ -216,7 +238,7 @@ static void dual_product(dmat_t acc, const long double q[7], int seed)
 static void get2(long double *exact, long double *tail, mpfr_srcptr x)
 {
 	mpfr_t e;
-	mpfr_init2(e, REF_PREC);
+	mpfr_init2(e, dual_prec);
 	*exact = mpfr_get_ld(x, MPFR_RNDN);
 	mpfr_set_ld(e, *exact, MPFR_RNDN);
 	mpfr_sub(e, x, e, MPFR_RNDN);
@@ -231,8 +253,9 @@ void ref_point_jacobian(long double p[3], long double p_tail[3], long double J[3
 	const long double q[7] = {a, b, c, u, v, w, theta}, X[3] = {x, y, z};
 	dmat_t acc;
 	mpfr_t sum, t;
+	set_precision(u, v, w);
 	dm_init(acc);
-	mpfr_inits2(REF_PREC, sum, t, (mpfr_ptr)0);
+	mpfr_inits2(dual_prec, sum, t, (mpfr_ptr)0);
 	/* p = M (x, y, z, 1); dp/dx_k = M's column k */
 	dual_product(acc, q, -1);
 	for (int i = 0; i < 3; i++) {
@@ -265,6 +288,7 @@ void ref_line_dtheta(ldmat_t exact, ldmat_t tail, long double a, long double b, 
 {
 	const long double q[7] = {a, b, c, u, v, w, theta};
 	dmat_t acc;
+	set_precision(u, v, w);
 	dm_init(acc);
 	dual_product(acc, q, 6);
 	for (int i = 0; i < 4; i++)
@@ -279,10 +303,11 @@ void ref_point_central(long double J[3][10], long double x, long double y, long 
 	const long double in[10] = {x, y, z, a, b, c, u, v, w, theta};
 	mpfr_t q[10], h, sum, t, p[2][3];
 	dmat_t acc;
+	dual_prec = REF_PREC;    /* h below is chosen for it */
 	dm_init(acc);
-	mpfr_inits2(REF_PREC, h, sum, t, p[0][0], p[0][1], p[0][2], p[1][0], p[1][1], p[1][2], (mpfr_ptr)0);
+	mpfr_inits2(dual_prec, h, sum, t, p[0][0], p[0][1], p[0][2], p[1][0], p[1][1], p[1][2], (mpfr_ptr)0);
 	for (int k = 0; k < 10; k++)
-		mpfr_init2(q[k], REF_PREC);
+		mpfr_init2(q[k], dual_prec);
 	for (int k = 0; k < 10; k++) {
 		/* h = 2^-80 max(|q_k|, 1): the error, O(h^2), is far below long
 		   double's, and p's change, about h |dp/dq_k|, far above 256 bits' */

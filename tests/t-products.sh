@@ -39,6 +39,14 @@ grep -q '^static inline void my_yxz_jacobian(double m\[4\]\[4\], double D\[3\]\[
 	&& ok || bad "verify --jacobian yxz: $(tail -1 "$dir/verify-jacobian.log")"
 cc -std=c99 -Wall -Wextra -pedantic -Wconversion -Werror -I"$dir" -DGENERATED='"jacobian.h"' tests/jacobian-harness.c \
 	-o "$dir/jacobian-harness" -lm && "$dir/jacobian-harness" > /dev/null && ok || bad "the Jacobians against central differences"
+# in the other conventions each D[k] is stored as m is: the same harness,
+# cell by cell, against central differences of m so stored
+for conv in "--layout column-major" "--vectors row" "--layout column-major --vectors row"; do
+	"$gen" c --only yxz,line_point,axis_matrix --jacobian yxz,line_point,axis_matrix --header-only --prefix my_ \
+		$conv -o "$dir/jacobian-conv.h" "$data" \
+	&& cc -std=c99 -Wall -Wextra -pedantic -Wconversion -Werror -I"$dir" -DGENERATED='"jacobian-conv.h"' tests/jacobian-harness.c \
+		-o "$dir/jacobian-conv" -lm && "$dir/jacobian-conv" > /dev/null && ok || bad "the Jacobians ($conv) against central differences"
+done
 for name in line_matrix_unit line_points rx_deg two_point_matrix nothing; do
 	if "$gen" c --jacobian $name "$data" > /dev/null 2> "$dir/jacobian.err"; then
 		bad "--jacobian $name: accepted"
