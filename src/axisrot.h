@@ -194,7 +194,12 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a, long double b,
    axisrot_line_points_soa rotates three arrays in place.  Every
    argument and every coordinate is checked before anything is written:
    AXISROT_EINVAL (NaN or infinite), AXISROT_EZERO, or AXISROT_ERANGE when a
-   magnitude exceeds the type's MAX / 32 (below that no result overflows). */
+   magnitude exceeds the type's MAX / 32 (below that no result overflows).
+   "Nothing written on error" has a floor: the input is read twice
+   (checked, then rotated) and the output written once, at best 1.5 times
+   a memcpy of the array.  The _unit batches check nothing (void): one
+   read and one write, a memcpy's floor (docs/performance.md measures
+   both). */
 
 /* Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>. */
