@@ -121,8 +121,8 @@ proved-bounds: $(B)/axisrot-gen
 
 # The Gappa certificates (docs/bounds.md, "Gappa certificates").  make
 # gappa-bounds asks Gappa for its own enclosure of every output of every
-# function with a bound (minutes) and writes what it found, 5% larger (its
-# search varies by about 1% with where its terms lie in memory), into
+# function with a bound (minutes) and writes what it found, 20% larger (its
+# search varies by up to 16% with where its terms lie in memory), into
 # docs/gappa.tsv; make prove-bounds writes the scripts that state those
 # bounds and has Gappa prove every one (build-aux/gappa-run.sh), and fails
 # if one is not; make check proves a stated subset (GAPPA_QUICK), CI all.

@@ -5,12 +5,14 @@
 # (NAME.g.out).  Fails, naming each script and what Gappa said, if one is
 # not proved.  Usage: build-aux/gappa-run.sh DIR
 #
-# A script that states its bound and is not proved is run once more with
-# its goal left open ("in ?", NAME.open.g): it is proved if the enclosure
-# Gappa then finds lies within the bound stated.  Gappa's search, with a
-# goal given, stops splitting the domain by what it meets first, and that
-# depends on where its terms lie in memory: the same script can fail in one
-# directory and pass in another.  Its own enclosure is as much a theorem.
+# A script that states its bound and is not proved is run again with its
+# goal left open ("in ?", NAME.open.g), under Gappa's default settings and
+# then three other thresholds for new results (-Echange-threshold): it is
+# proved by the first run whose enclosure lies within the bound stated.
+# Gappa's search depends on the order in which it meets its terms, and so
+# on where they lie in memory: the same script, from another directory or
+# machine, can fail where it passed, and its enclosure can differ by 16%.
+# Each enclosure Gappa proves is as much a theorem as a stated goal.
 set -u
 dir=${1:?usage: build-aux/gappa-run.sh DIR}
 here=$(dirname "$0")
@@ -32,12 +34,19 @@ for s in "$dir"/*.g; do
 	*' in ['*)
 		open=${s%.g}.open.g
 		awk 'prev ~ /^ *->/ { sub(/ in \[.*\]/, " in ?") } { print; prev = $0 }' "$s" > "$open"
-		gappa "$open" > "$open.out" 2>&1
-		if awk -v goal="$goal" -f "$here/gappa-number.awk" -f "$here/gappa-within.awk" "$open.out"; then
+		within=0
+		for setting in -Echange-threshold=0.01 -Echange-threshold=0.02 -Echange-threshold=0.005 -Echange-threshold=0.001; do
+			gappa "$setting" "$open" > "$open.out" 2>&1
+			if awk -v goal="$goal" -f "$here/gappa-number.awk" -f "$here/gappa-within.awk" "$open.out"; then
+				within=1
+				break
+			fi
+		done
+		if [ "$within" = 1 ]; then
 			opened=$((opened + 1))
 			continue
 		fi
-		said="stated: $(grep -v '^Warning' "$s.out" | tr '\n' ' ' | cut -c1-200); open: $(grep -v '^Warning' "$open.out" | tr '\n' ' ' | cut -c1-200)"
+		said="stated: $(grep -v '^Warning' "$s.out" | tr '\n' ' ' | cut -c1-200); open (the last of four settings): $(grep -v '^Warning' "$open.out" | tr '\n' ' ' | cut -c1-200)"
 		;;
 	*)
 		said=$(grep -v '^Warning' "$s.out" | tr '\n' ' ' | cut -c1-300)

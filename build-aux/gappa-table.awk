@@ -3,12 +3,13 @@
 # argument is the output of `gappa NAME-TYPE-STYLE-ENTRY[-FACE].g` for a
 # script whose goal asks for Gappa's own enclosure ("in ?").  Prints, per
 # function, type and style, the largest enclosure over its outputs and
-# faces, in ulps of the scale, made larger by the margin (-v margin=M, 5%
+# faces, in ulps of the scale, made larger by the margin (-v margin=M, 20%
 # unless told) and rounded up to 3 digits: the bound that the scripts of
 # make prove-bounds then state.  The margin is there because Gappa's
 # search meets its terms in an order that depends on where they lie in
 # memory, so that the same script, run from another directory or machine,
-# finds an enclosure up to about 1% apart.  Usage:
+# finds an enclosure up to 16% apart (line_point, long double,
+# fast style: 2.94e-17 in one directory, 3.41e-17 in another).  Usage:
 #   awk -f build-aux/gappa-number.awk -f build-aux/gappa-table.awk -v banner='COMMAND' [-v margin=M] FILE.out...
 function round_up(x,   k, p) {
 	x *= 1 + 2 ^ -40        # the awk's own rounding of m * 2^e, and more
@@ -47,7 +48,7 @@ FNR == 1 {
 { prev = $0 }
 END {
 	if (margin == "")
-		margin = 0.05
+		margin = 0.2
 	bad = 0
 	for (k = 1; k <= nfiles; k++)
 		if (!found[files[k]]) {

@@ -99,15 +99,15 @@
      generator writes for the same code (make prove-bounds):
                       paper                      fast
                       double   float    long d.  double   float    long d.
-       axis_matrix    8.99     9.03     10       18.4     0.263    23.5
-       axis_point     116      115      123      130      8.41     151
-       line_matrix    105      105      111      117      8.41     141
-       line_point     232      233      246      292      16.9     311
-       rx             0.526    0.526    1.06     0.526    0.263    1.06
-       ry             0.526    0.526    1.06     0.526    0.263    1.06
-       rz             0.526    0.526    1.06     0.526    0.263    1.06
-       xyz            3.94     3.94     6.57     3.94     0.263    6.57
-       zyx            3.94     3.94     6.57     3.94     0.263    6.57
+       axis_matrix    10.3     10.4     11.5     21       0.301    26.9
+       axis_point     133      132      140      148      9.61     172
+       line_matrix    120      120      127      133      9.61     161
+       line_point     265      266      281      333      19.3     355
+       rx             0.601    0.601    1.21     0.601    0.301    1.21
+       ry             0.601    0.601    1.21     0.601    0.301    1.21
+       rz             0.601    0.601    1.21     0.601    0.301    1.21
+       xyz            4.51     4.51     7.51     4.51     0.301    7.51
+       zyx            4.51     4.51     7.51     4.51     0.301    7.51
      The other functions' figures are measured, not proved.
  */
 #ifndef AXISROT_H

@@ -521,7 +521,7 @@ AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, doub
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 42.07 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 105 */
+   Gappa certifies 120 */
 int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -582,7 +582,7 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 60.49 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 117 */
+   Gappa certifies 133 */
 int axisrot_fast_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -851,7 +851,7 @@ AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 89.57 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 232 */
+   Gappa certifies 265 */
 int axisrot_paper_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -896,7 +896,7 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 142.3 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 292 */
+   Gappa certifies 333 */
 int axisrot_fast_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -1098,7 +1098,7 @@ AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, doub
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 7.476 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 8.99 */
+   Gappa certifies 10.3 */
 int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -1147,7 +1147,7 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 9.417 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 18.4 */
+   Gappa certifies 21 */
 int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -1357,7 +1357,7 @@ AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 42.27 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 116 */
+   Gappa certifies 133 */
 int axisrot_paper_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1392,7 +1392,7 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 63.31 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 130 */
+   Gappa certifies 148 */
 int axisrot_fast_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1743,7 +1743,7 @@ void axisrot_rx(double m[4][4], double alpha)
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.526 */
+   Gappa certifies 0.601 */
 void axisrot_paper_rx(double m[4][4], double alpha)
 {
 	const double ca = cos(alpha);
@@ -1771,7 +1771,7 @@ void axisrot_paper_rx(double m[4][4], double alpha)
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.526 */
+   Gappa certifies 0.601 */
 void axisrot_fast_rx(double m[4][4], double alpha)
 {
 	const double ca = cos(alpha);
@@ -1824,7 +1824,7 @@ void axisrot_ry(double m[4][4], double beta)
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.526 */
+   Gappa certifies 0.601 */
 void axisrot_paper_ry(double m[4][4], double beta)
 {
 	const double cb = cos(beta);
@@ -1852,7 +1852,7 @@ void axisrot_paper_ry(double m[4][4], double beta)
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.526 */
+   Gappa certifies 0.601 */
 void axisrot_fast_ry(double m[4][4], double beta)
 {
 	const double cb = cos(beta);
@@ -1905,7 +1905,7 @@ void axisrot_rz(double m[4][4], double gamma)
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.526 */
+   Gappa certifies 0.601 */
 void axisrot_paper_rz(double m[4][4], double gamma)
 {
 	const double cg = cos(gamma);
@@ -1933,7 +1933,7 @@ void axisrot_paper_rz(double m[4][4], double gamma)
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.526 */
+   Gappa certifies 0.601 */
 void axisrot_fast_rz(double m[4][4], double gamma)
 {
 	const double cg = cos(gamma);
@@ -1992,7 +1992,7 @@ void axisrot_xyz(double m[4][4], double alpha, double beta, double gamma)
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 5.616 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 3.94 */
+   Gappa certifies 4.51 */
 void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
 	double gamma)
 {
@@ -2027,7 +2027,7 @@ void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 5.616 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 3.94 */
+   Gappa certifies 4.51 */
 void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
 {
 	const double ca = cos(alpha);
@@ -2092,7 +2092,7 @@ void axisrot_zyx(double m[4][4], double alpha, double beta, double gamma)
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 5.616 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 3.94 */
+   Gappa certifies 4.51 */
 void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
 	double gamma)
 {
@@ -2127,7 +2127,7 @@ void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 5.616 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 3.94 */
+   Gappa certifies 4.51 */
 void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
 {
 	const double ca = cos(alpha);

@@ -508,7 +508,7 @@ int axisrot_line_matrixf(float m[4][4], float a, float b, float c,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 42.07 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 105 */
+   Gappa certifies 120 */
 int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
@@ -569,7 +569,7 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 4.008 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 8.41 */
+   Gappa certifies 9.61 */
 int axisrot_fast_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
@@ -815,7 +815,7 @@ int axisrot_line_pointf(float p[3], float x, float y, float z, float a,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 89.57 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 233 */
+   Gappa certifies 266 */
 int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -859,7 +859,7 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 7.015 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 16.9 */
+   Gappa certifies 19.3 */
 int axisrot_fast_line_pointf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -1040,7 +1040,7 @@ int axisrot_axis_matrixf(float m[3][3], float u, float v, float w,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 7.476 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 9.03 */
+   Gappa certifies 10.4 */
 int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
@@ -1089,7 +1089,7 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.263 */
+   Gappa certifies 0.301 */
 int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
@@ -1281,7 +1281,7 @@ int axisrot_axis_pointf(float p[3], float x, float y, float z, float u,
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 42.27 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 115 */
+   Gappa certifies 132 */
 int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
@@ -1316,7 +1316,7 @@ int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 3.008 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 8.41 */
+   Gappa certifies 9.61 */
 int axisrot_fast_axis_pointf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
@@ -1641,7 +1641,7 @@ void axisrot_rxf(float m[4][4], float alpha)
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.526 */
+   Gappa certifies 0.601 */
 void axisrot_paper_rxf(float m[4][4], float alpha)
 {
 	const float ca = cosf(alpha);
@@ -1669,7 +1669,7 @@ void axisrot_paper_rxf(float m[4][4], float alpha)
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.263 */
+   Gappa certifies 0.301 */
 void axisrot_fast_rxf(float m[4][4], float alpha)
 {
 	const double ca = cos((double)alpha);
@@ -1722,7 +1722,7 @@ void axisrot_ryf(float m[4][4], float beta)
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.526 */
+   Gappa certifies 0.601 */
 void axisrot_paper_ryf(float m[4][4], float beta)
 {
 	const float cb = cosf(beta);
@@ -1750,7 +1750,7 @@ void axisrot_paper_ryf(float m[4][4], float beta)
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.263 */
+   Gappa certifies 0.301 */
 void axisrot_fast_ryf(float m[4][4], float beta)
 {
 	const double cb = cos((double)beta);
@@ -1803,7 +1803,7 @@ void axisrot_rzf(float m[4][4], float gamma)
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.526 */
+   Gappa certifies 0.601 */
 void axisrot_paper_rzf(float m[4][4], float gamma)
 {
 	const float cg = cosf(gamma);
@@ -1831,7 +1831,7 @@ void axisrot_paper_rzf(float m[4][4], float gamma)
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.263 */
+   Gappa certifies 0.301 */
 void axisrot_fast_rzf(float m[4][4], float gamma)
 {
 	const double cg = cos((double)gamma);
@@ -1890,7 +1890,7 @@ void axisrot_xyzf(float m[4][4], float alpha, float beta, float gamma)
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 5.616 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 3.94 */
+   Gappa certifies 4.51 */
 void axisrot_paper_xyzf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const float ca = cosf(alpha);
@@ -1924,7 +1924,7 @@ void axisrot_paper_xyzf(float m[4][4], float alpha, float beta, float gamma)
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.263 */
+   Gappa certifies 0.301 */
 void axisrot_fast_xyzf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const double ca = cos((double)alpha);
@@ -1989,7 +1989,7 @@ void axisrot_zyxf(float m[4][4], float alpha, float beta, float gamma)
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 5.616 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 3.94 */
+   Gappa certifies 4.51 */
 void axisrot_paper_zyxf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const float ca = cosf(alpha);
@@ -2023,7 +2023,7 @@ void axisrot_paper_zyxf(float m[4][4], float alpha, float beta, float gamma)
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.263 */
+   Gappa certifies 0.301 */
 void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const double ca = cos((double)alpha);

@@ -601,7 +601,7 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 46.33 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 111 */
+   Gappa certifies 127 */
 int axisrot_paper_line_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -663,7 +663,7 @@ int axisrot_paper_line_matrixl(long double m[4][4], long double a,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 75.62 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 141 */
+   Gappa certifies 161 */
 int axisrot_fast_line_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -936,7 +936,7 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 94.15 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 246 */
+   Gappa certifies 281 */
 int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -981,7 +981,7 @@ int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 170.6 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 311 */
+   Gappa certifies 355 */
 int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -1185,7 +1185,7 @@ int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 8.342 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 10 */
+   Gappa certifies 11.5 */
 int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -1234,7 +1234,7 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 13.26 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 23.5 */
+   Gappa certifies 26.9 */
 int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -1445,7 +1445,7 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 44 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 123 */
+   Gappa certifies 140 */
 int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -1481,7 +1481,7 @@ int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 78.4 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 151 */
+   Gappa certifies 172 */
 int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -1839,7 +1839,7 @@ void axisrot_rxl(long double m[4][4], long double alpha)
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 2.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.06 */
+   Gappa certifies 1.21 */
 void axisrot_paper_rxl(long double m[4][4], long double alpha)
 {
 	const long double ca = cosl(alpha);
@@ -1867,7 +1867,7 @@ void axisrot_paper_rxl(long double m[4][4], long double alpha)
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 2.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.06 */
+   Gappa certifies 1.21 */
 void axisrot_fast_rxl(long double m[4][4], long double alpha)
 {
 	const long double ca = cosl(alpha);
@@ -1920,7 +1920,7 @@ void axisrot_ryl(long double m[4][4], long double beta)
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 2.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.06 */
+   Gappa certifies 1.21 */
 void axisrot_paper_ryl(long double m[4][4], long double beta)
 {
 	const long double cb = cosl(beta);
@@ -1948,7 +1948,7 @@ void axisrot_paper_ryl(long double m[4][4], long double beta)
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 2.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.06 */
+   Gappa certifies 1.21 */
 void axisrot_fast_ryl(long double m[4][4], long double beta)
 {
 	const long double cb = cosl(beta);
@@ -2001,7 +2001,7 @@ void axisrot_rzl(long double m[4][4], long double gamma)
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 2.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.06 */
+   Gappa certifies 1.21 */
 void axisrot_paper_rzl(long double m[4][4], long double gamma)
 {
 	const long double cg = cosl(gamma);
@@ -2029,7 +2029,7 @@ void axisrot_paper_rzl(long double m[4][4], long double gamma)
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 2.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.06 */
+   Gappa certifies 1.21 */
 void axisrot_fast_rzl(long double m[4][4], long double gamma)
 {
 	const long double cg = cosl(gamma);
@@ -2089,7 +2089,7 @@ void axisrot_xyzl(long double m[4][4], long double alpha, long double beta,
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 9.186 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 6.57 */
+   Gappa certifies 7.51 */
 void axisrot_paper_xyzl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -2124,7 +2124,7 @@ void axisrot_paper_xyzl(long double m[4][4], long double alpha, long double beta
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 9.186 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 6.57 */
+   Gappa certifies 7.51 */
 void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -2191,7 +2191,7 @@ void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 9.186 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 6.57 */
+   Gappa certifies 7.51 */
 void axisrot_paper_zyxl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -2226,7 +2226,7 @@ void axisrot_paper_zyxl(long double m[4][4], long double alpha, long double beta
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 9.186 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 6.57 */
+   Gappa certifies 7.51 */
 void axisrot_fast_zyxl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {

@@ -94,7 +94,7 @@ if command -v gappa > /dev/null 2>&1; then
 	# holds Gappa's own enclosure to the bound stated
 	mkdir -p "$dir/fake-bin"
 	real=$(command -v gappa)
-	printf '#!/bin/sh\ncase $1 in *.open.g) exec %s "$@";; esac\necho "Error: some properties were not satisfied:"; exit 1\n' "$real" > "$dir/fake-bin/gappa"
+	printf '#!/bin/sh\nfor a; do last=$a; done\ncase $last in *.open.g) exec %s "$@";; esac\necho "Error: some properties were not satisfied:"; exit 1\n' "$real" > "$dir/fake-bin/gappa"
 	chmod +x "$dir/fake-bin/gappa"
 	for t in ok tight; do
 		rm -f "$dir/gappa"/*
@@ -104,7 +104,7 @@ if command -v gappa > /dev/null 2>&1; then
 	done
 	{ [ "$(cat "$dir/gappa-ok.rc")" = 0 ] && grep -q "4 of them with the goal left open" "$dir/gappa-ok.log"; } && ok \
 		|| bad "a stated goal Gappa fails, its open enclosure within: exit $(cat "$dir/gappa-ok.rc"), $(tail -2 "$dir/gappa-ok.log")"
-	{ [ "$(cat "$dir/gappa-tight.rc")" = 1 ] && grep -q "rx-double-paper-m11.g:1: not proved: stated: .*open: Results:" "$dir/gappa-tight.log"; } && ok \
+	{ [ "$(cat "$dir/gappa-tight.rc")" = 1 ] && grep -q "rx-double-paper-m11.g:1: not proved: stated: .*open (the last of four settings): Results:" "$dir/gappa-tight.log"; } && ok \
 		|| bad "a stated goal Gappa fails, its open enclosure beyond: exit $(cat "$dir/gappa-tight.rc"), $(tail -2 "$dir/gappa-tight.log")"
 else
 	bad "gappa is not installed (apt-get install gappa)"
