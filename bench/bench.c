@@ -103,18 +103,17 @@ typedef void (*body_fn)(size_t iters);
 #define BENCH_M4_L(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, a, b, c); sum += m[0][3])
 #define BENCH_M4_D(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, du, dv, dw); sum += m[0][0])
 #define BENCH_AOS_LDA(S, T, ID, f, form)
-/* the derivatives: not timed */
-#define BENCH_J3_XLDA(S, T, ID, f, form)
+/* the derivatives: the point and its Jacobian, dM/dtheta */
+#define BENCH_J3_XLDA(S, T, ID, f, form) \
+	SCALAR_CASE(ID, T, T J[3][10]; f(q, J, x, y, z, a, b, c, DIR_##form, th); sum += q[0] + J[1][7])
 #define BATCH_J3_XLDA(S, T, ID, f, form)
-#define ROW_J3_XLDA(S, group, name, style)
 #define BROW_J3_XLDA(S, group, name, style)
-#define BENCH_J3_XDA(S, T, ID, f, form)
+#define BENCH_J3_XDA(S, T, ID, f, form) \
+	SCALAR_CASE(ID, T, T J[3][7]; f(q, J, x, y, z, DIR_##form, th); sum += q[0] + J[1][4])
 #define BATCH_J3_XDA(S, T, ID, f, form)
-#define ROW_J3_XDA(S, group, name, style)
 #define BROW_J3_XDA(S, group, name, style)
-#define BENCH_D4_LDA(S, T, ID, f, form)
+#define BENCH_D4_LDA(S, T, ID, f, form) SCALAR_CASE(ID, T, f(m, a, b, c, DIR_##form, th); sum += m[0][1] + m[2][3])
 #define BATCH_D4_LDA(S, T, ID, f, form)
-#define ROW_D4_LDA(S, group, name, style)
 #define BROW_D4_LDA(S, group, name, style)
 /* angles in degrees: the same calls (theta is a number of degrees) */
 #define BENCH_M4_LDG BENCH_M4_LDA
@@ -292,6 +291,9 @@ static void measure(result_t *r, size_t iters, int reps)
 #define ROW_M4_AAA ROW_SCALAR
 #define ROW_M4_L ROW_SCALAR
 #define ROW_M4_D ROW_SCALAR
+#define ROW_J3_XLDA ROW_SCALAR
+#define ROW_J3_XDA ROW_SCALAR
+#define ROW_D4_LDA ROW_SCALAR
 #define ROW_M4_LDG ROW_M4_LDA
 #define ROW_P3_XLDG ROW_P3_XLDA
 #define ROW_M3_DG ROW_M3_DA

@@ -723,9 +723,36 @@ done:
 	return node;
 }
 
+/* The relative coordinates X = x - a, ... of the positions bound */
+static void bind_relative(fn_ctx_t *c)
+{
+	static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
+	for (int i = 0; i < 3; i++) {
+		c->bind[rel_[i]] = tree_sub(&c->t, c->bind[abs_[i]], c->bind[p1[i]]);
+		tree_name(&c->t, c->bind[rel_[i]], var_name(rel_[i]));
+	}
+}
+
+int fn_output_derived(const fn_ctx_t *c, int e)
+{
+	if (c->fn->derivative)
+		return 1;
+	if (c->fn->shape == SHAPE_MATRIX_DERIV)
+		return e >= c->rows * c->rows;
+	if (c->fn->shape == SHAPE_JACOBIAN && e >= 3) {
+		/* the point's derivatives in x, y, z and P1 are entries of R
+		   and I - R: written in the rotation's form, as they are */
+		const char *names[FN_MAX_PARAMS];
+		int n = fn_params(c->fn, names);
+		role_t role = param_by_name(names[(e - 3) % n])->role;
+		return role != ROLE_POINT && role != ROLE_LINE_POINT;
+	}
+	return 0;
+}
+
 static void build_accurate(fn_ctx_t *c)
 {
-	int dir[3], given[3], theta, K, S, kf, sf, ps, il = -1, iL = -1;
+	int dir[3], given[3], theta, K, S, kf, sf, ps, il = -1, iL = -1, two_pass;
 	int relative = fn_is_point(c->fn) && fn_has_role(c->fn, ROLE_LINE_POINT);
 	bind_params(c, dir);
 	memcpy(given, dir, sizeof given);
@@ -744,13 +771,8 @@ static void build_accurate(fn_ctx_t *c)
 		iL = kf;
 	}
 
-	if (relative) {
-		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z}, p1[3] = {V_a, V_b, V_c};
-		for (int i = 0; i < 3; i++) {
-			c->bind[rel_[i]] = tree_sub(&c->t, c->bind[abs_[i]], c->bind[p1[i]]);
-			tree_name(&c->t, c->bind[rel_[i]], var_name(rel_[i]));
-		}
-	}
+	if (relative)
+		bind_relative(c);
 	theta = tree_param(&c->t, "theta", -1);
 	rotation_factors(c, theta, kf, sf, &K, &S);
 	tree_name(&c->t, S, "St");
@@ -802,26 +824,29 @@ static void build_accurate(fn_ctx_t *c)
 		}
 		return;
 	}
-	for (int e = 0; e < c->nout && !c->fn->batch; e++) {
-		int derived = c->fn->derivative || (c->fn->shape == SHAPE_JACOBIAN && e >= 3)
-			      || (c->fn->shape == SHAPE_MATRIX_DERIV && e >= c->rows * c->rows);
-		if (derived && il < 0)    /* 1/l, once */
-			il = c->style == STYLE_FAST ? sf : tree_div(&c->t, tree_const_si(&c->t, 1), sf);
-		/* the point's derivatives in x, y, z and P1 are entries of R
-		   and I - R: written in the rotation's form, as they are */
-		if (derived && c->fn->shape == SHAPE_JACOBIAN) {
-			const char *names[FN_MAX_PARAMS];
-			int n = fn_params(c->fn, names);
-			role_t role = param_by_name(names[(e - 3) % n])->role;
-			derived = role != ROLE_POINT && role != ROLE_LINE_POINT;
+	/* The fast style's derivatives in two passes: what its plain
+	   arithmetic computes (the point, R and I - R), then, from the
+	   positions scaled as the accurate style scales them, the others,
+	   which the emitter prints in double-word arithmetic (emit.c,
+	   fast_derived_dd), whose low parts must stay normal */
+	two_pass = c->style == STYLE_FAST && fn_is_derivative(c->fn);
+	for (int pass = 0; pass < 1 + two_pass; pass++) {
+		if (pass == 1 && (ps = scale_positions(c)) >= 0 && relative)
+			bind_relative(c);
+		for (int e = 0; e < c->nout && !c->fn->batch; e++) {
+			int derived = fn_output_derived(c, e);
+			if (two_pass && derived != pass)
+				continue;
+			if (derived && il < 0)    /* 1/l, once */
+				il = c->style == STYLE_FAST ? sf : tree_div(&c->t, tree_const_si(&c->t, 1), sf);
+			c->root[e] = derived ? entry_derived(c, c->target[e], il, iL, relative)
+					     : entry_accurate(c, c->target[e], K, S, relative);
+			/* what the positions scaled, unscaled: exact but where the
+			   result is subnormal, rounded once there */
+			if (ps >= 0 && c->root[e] >= 0 && tree_value(&c->t, c->root[e])
+			    && poly_has_var(tree_value(&c->t, c->root[e])->num, V_kappa))
+				c->root[e] = tree_div(&c->t, c->root[e], ps);
 		}
-		c->root[e] = derived ? entry_derived(c, c->target[e], il, iL, relative)
-				     : entry_accurate(c, c->target[e], K, S, relative);
-		/* what the positions scaled, unscaled: exact but where the
-		   result is subnormal, rounded once there */
-		if (ps >= 0 && c->root[e] >= 0 && tree_value(&c->t, c->root[e])
-		    && poly_has_var(tree_value(&c->t, c->root[e])->num, V_kappa))
-			c->root[e] = tree_div(&c->t, c->root[e], ps);
 	}
 	if (c->fn->batch || any_failed(c))
 		build_unsimplified(c, given, tree_sub(&c->t, tree_const_si(&c->t, 1), K), S);

@@ -41,6 +41,10 @@ void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, 
    accurate style's rotations are in sin and cos of theta/2). */
 void fn_goal(rat_ptr want, const fn_ctx_t *c, int e);
 void fn_release(fn_ctx_t *c);
+/* Is output e a derivative that is not an entry of the rotation: an
+   entry of dM/dtheta or of a matrix's derivative, or a column of a point's
+   Jacobian but those in the point and P1 (entries of R and I - R)? */
+int fn_output_derived(const fn_ctx_t *c, int e);
 /* The data file's line of the product or matrix the function computes. */
 int fn_data_line(const fn_ctx_t *c);
 /* Every output's value must equal its product; one line in log (or NULL).

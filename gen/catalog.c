@@ -291,6 +291,11 @@ int fn_params(const fn_spec_t *fn, const char *names[FN_MAX_PARAMS])
 	return n;
 }
 
+int fn_is_derivative(const fn_spec_t *fn)
+{
+	return fn->shape == SHAPE_JACOBIAN || fn->shape == SHAPE_MATRIX_DERIV || fn->derivative;
+}
+
 int fn_is_point(const fn_spec_t *fn)
 {
 	return fn->shape == SHAPE_POINT || fn->shape == SHAPE_JACOBIAN;

@@ -104,6 +104,8 @@ typedef struct fn_spec {
 extern const fn_spec_t fn_catalog[];
 extern const int fn_count;
 
+/* A derivative: a Jacobian, a matrix's derivatives, or dM/dtheta? */
+int fn_is_derivative(const fn_spec_t *fn);
 /* Does it compute a point (a point, or a point and its Jacobian)? */
 int fn_is_point(const fn_spec_t *fn);
 /* Its outputs as C parameters, each of type type ("T" in a signature

@@ -223,6 +223,17 @@ static int uses_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, pre
 	return style == STYLE_ACCURATE && fn->build == BUILD_ROTATION && precs[prec].double_word && !o->plain;
 }
 
+/* The fast style's derivatives: the point and its derivatives in the
+   point and P1 (entries of R and I - R) in plain arithmetic, as the point
+   function computes them; the other derivatives, polynomials of degree up
+   to five whose plain evaluation loses some 6 ulps, in double-word
+   arithmetic from libm's sin and cos (see emit_function). */
+static int fast_derived_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, prec_id prec)
+{
+	return style == STYLE_FAST && fn_is_derivative(fn) && fn->build == BUILD_ROTATION && precs[prec].double_word
+	       && !o->plain;
+}
+
 /* "static inline ", or "static " where the qualifier says inline
    (__forceinline__). */
 static const char *inline_word(const emit_opts_t *o)
@@ -261,10 +272,16 @@ static int any_uses_dd(const emit_opts_t *o, prec_id prec)
 {
 	if (!o->plain && precs[prec].double_word && any_degrees(o, prec))
 		return 1;
-	if (!((o->types >> prec) & 1) || !(o->styles & STYLE_BIT(STYLE_ACCURATE)))
+	if (!((o->types >> prec) & 1))
 		return 0;
+	/* --jacobian's functions are the catalog's or the data file's */
+	if ((o->styles & STYLE_BIT(STYLE_FAST)) && o->njacobian && precs[prec].double_word && !o->plain)
+		return 1;
 	for (int i = 0; i < fn_count; i++)
-		if (emit_selects(o, &fn_catalog[i]) && uses_dd(o, &fn_catalog[i], STYLE_ACCURATE, prec))
+		if (emit_selects(o, &fn_catalog[i])
+		    && (((o->styles & STYLE_BIT(STYLE_ACCURATE)) && uses_dd(o, &fn_catalog[i], STYLE_ACCURATE, prec))
+			|| ((o->styles & fn_catalog[i].styles & STYLE_BIT(STYLE_FAST))
+			    && fast_derived_dd(o, &fn_catalog[i], STYLE_FAST, prec))))
 			return 1;
 	return 0;
 }
@@ -380,10 +397,12 @@ static void build_named(emitted_t *f, derivation_t *d, const fn_spec_t *fn, styl
 	f->pr.helper = nm->helper;
 	f->pr.fma = o->fma && style != STYLE_PAPER;
 	f->dd = NULL;
-	if (uses_dd(o, fn, style, prec)) {
+	if (uses_dd(o, fn, style, prec) || fast_derived_dd(o, fn, style, prec)) {
 		f->dd = xmalloc(strlen(nm->helper) + 8);
 		sprintf(f->dd, "%sdd%s", nm->helper, precs[prec].suffix);
-		f->pr.dd = f->dd;
+		/* the fast derivatives print their two parts apart */
+		if (uses_dd(o, fn, style, prec))
+			f->pr.dd = f->dd;
 	}
 	if (!fn_prove(&f->c, log))
 		(*failures)++;
@@ -414,15 +433,15 @@ static char *print_part(print_ctx_t *p, const int *roots, char *const *lhs, int 
 
 /* The printed statements, read back as C, compute the roots: see reparse.c.
    text is the invariant part and then the part with the assignments. */
-static int prove_printed(emitted_t *f, const char *invariant, const char *variant, const int *roots,
-			 char *const *lhs, int n, proof_log_t *log, int *failures)
+static int prove_printed(emitted_t *f, const print_ctx_t *pr, const char *invariant, const char *variant,
+			 const int *roots, char *const *lhs, int n, proof_log_t *log, int *failures)
 {
 	size_t a = strlen(invariant), b = strlen(variant);
 	char *text = xmalloc(a + b + 1), *why = NULL;
 	int ok;
 	memcpy(text, invariant, a);
 	memcpy(text + a, variant, b + 1);
-	ok = reparse_prove(text, &f->pr, roots, lhs, n, &why);
+	ok = reparse_prove(text, pr, roots, lhs, n, &why);
 	if (!ok) {
 		error_at(f->c.d->art.file, fn_data_line(&f->c), "%s: the printed C is not the proved tree: %s",
 			 f->c.name, why);
@@ -577,6 +596,65 @@ static void print_paper_range(FILE *out, const emitted_t *f, const char *ok)
 	fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn %sERANGE;\n", p, p, p, ok);
 }
 
+/* A fast derivative's statements (fast_derived_dd): the outputs the
+   rotation's entries give, and the point, in plain arithmetic; then the
+   others from the same tree printed again in double-word arithmetic, with
+   libm's sin and cos, reading what the first part declared that it would
+   compute the same (the scaled direction, sin and cos); its own named
+   temporaries are K_dd, L_dd, ....  The two parts are proved together. */
+static void print_fast_derived(FILE *out, emitted_t *f, const int *roots, const int *printed,
+			       char *const *lhs, proof_log_t *log, int *failures)
+{
+	static const char *const none[] = {NULL};
+	const fn_ctx_t *c = &f->c;
+	int n = c->nout, nplain = 0, nwide = 0;
+	int *order = xmalloc((size_t)n * sizeof *order), *ordered = xmalloc((size_t)n * sizeof *ordered);
+	char **lhs_ordered = xmalloc((size_t)n * sizeof *lhs_ordered);
+	char *text[4], *head, *tail;
+	print_ctx_t wide;
+	/* the printed outputs, plain ones first: printed output k is built
+	   entry printed[k], whose flag says which part */
+	for (int k = 0; k < n; k++)
+		if (!fn_output_derived(c, printed[k]))
+			order[nplain++] = k;
+	for (int k = 0; k < n; k++)
+		if (fn_output_derived(c, printed[k]))
+			order[nplain + nwide++] = k;
+	for (int k = 0; k < n; k++) {
+		ordered[k] = roots[order[k]];
+		lhs_ordered[k] = lhs[order[k]];
+	}
+	const char *cast = f->eval != f->type ? f->type->type : NULL;
+	text[0] = print_part(&f->pr, ordered, lhs_ordered, nplain, "\t", cast, none, PRINT_INVARIANT);
+	text[1] = print_part(&f->pr, ordered, lhs_ordered, nplain, "\t", cast, none, PRINT_VARIANT);
+	print_ctx_init(&wide, &c->t, f->eval);
+	wide.helper = f->pr.helper;
+	wide.dd = f->dd;
+	wide.plain_trig = 1;
+	wide.suffix = nplain ? "_dd" : NULL;    /* apart from the plain part's names */
+	wide.temps = f->pr.temps;    /* t0, t1, ... go on where the plain part stopped */
+	wide.reuse = tree_reused_names(&f->pr, &wide);
+	text[2] = print_part(&wide, ordered + nplain, lhs_ordered + nplain, nwide, "\t", cast, none,
+			     PRINT_INVARIANT);
+	text[3] = print_part(&wide, ordered + nplain, lhs_ordered + nplain, nwide, "\t", cast, none,
+			     PRINT_VARIANT);
+	head = xmalloc(strlen(text[0]) + strlen(text[1]) + strlen(text[2]) + 1);
+	strcat(strcat(strcpy(head, text[0]), text[1]), text[2]);
+	tail = text[3];
+	/* read back with the double-word printing's names of the helpers */
+	if (prove_printed(f, &wide, head, tail, ordered, lhs_ordered, n, log, failures))
+		log_line(log, c, 0, "printed C of %s = its tree (%d outputs, %d in double-word)", c->name, n, nwide);
+	fputs(head, out);
+	fputs(tail, out);
+	for (int i = 0; i < 4; i++)
+		free(text[i]);
+	free(head);
+	print_ctx_clear(&wide);
+	free(order);
+	free(ordered);
+	free(lhs_ordered);
+}
+
 static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t style,
 			  prec_id prec, const emit_opts_t *o, const names_t *nm, proof_log_t *log,
 			  int *failures)
@@ -620,12 +698,14 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d]", dst, k);
 		lhs[k] = lhs_buf[k];
 	}
-	{
+	if (fast_derived_dd(o, fn, style, prec))
+		print_fast_derived(out, &f, roots, printed, lhs, log, failures);
+	else {
 		static const char *const none[] = {NULL};
 		const char *cast = f.eval != f.type ? f.type->type : NULL;
 		char *inv = print_part(&f.pr, roots, lhs, c->nout, "\t", cast, none, PRINT_INVARIANT);
 		char *var = print_part(&f.pr, roots, lhs, c->nout, "\t", cast, none, PRINT_VARIANT);
-		if (prove_printed(&f, inv, var, roots, lhs, c->nout, log, failures))
+		if (prove_printed(&f, &f.pr, inv, var, roots, lhs, c->nout, log, failures))
 			log_line(log, c, 0, "printed C of %s = its tree (%d outputs)", c->name, c->nout);
 		fputs(inv, out);
 		fputs(var, out);
@@ -710,7 +790,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 		lhs[k] = lhs_buf[k];
 	}
 	var = print_part(&f.pr, c->root, lhs, 3, "\t\t\t", cast, loop, PRINT_VARIANT);
-	proved = prove_printed(&f, inv, var, c->root, lhs, 3, log, failures);
+	proved = prove_printed(&f, &f.pr, inv, var, c->root, lhs, 3, log, failures);
 	fputs(var, out);
 	free(var);
 	fputs("\t\t}\n", out);
@@ -735,7 +815,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 		lhs[k] = lhs_buf[k];
 	}
 	var = print_part(&f.pr, c->root, lhs, 3, "\t\t", cast, loop, PRINT_VARIANT);
-	if (proved && prove_printed(&f, inv, var, c->root, lhs, 3, log, failures))
+	if (proved && prove_printed(&f, &f.pr, inv, var, c->root, lhs, 3, log, failures))
 		log_line(log, c, 0, "printed C of %s = its tree (blocks and remainder, 3 outputs)", c->name);
 	fputs(var, out);
 	free(var);

@@ -329,6 +329,11 @@ void print_ctx_clear(print_ctx_t *p)
 	if (p->names)
 		for (int i = 0; i < p->t->count; i++)
 			free(p->names[i]);
+	if (p->reuse)
+		for (int i = 0; i < p->t->count; i++)
+			free(p->reuse[i]);
+	free(p->reuse);
+	p->reuse = NULL;
 	free(p->names);
 	free(p->uses);
 	p->names = NULL;
@@ -348,7 +353,8 @@ static int prec(const node_t *n)
 static void count_uses(print_ctx_t *p, int id)
 {
 	const node_t *n = &p->t->n[id];
-	if (p->uses[id]++ > 0)
+	/* what an earlier printing computed is read, not computed again */
+	if (p->uses[id]++ > 0 || (p->reuse && p->reuse[id]))
 		return;
 	if (n->a >= 0) count_uses(p, n->a);
 	if (n->b >= 0) count_uses(p, n->b);
@@ -360,7 +366,7 @@ static int is_temp(const print_ctx_t *p, int id)
 	const node_t *n = &p->t->n[id];
 	if (n->op == N_PARAM || n->op == N_CONST)
 		return 0;
-	return n->name != NULL || p->uses[id] > 1 || n->op == N_SCALE;
+	return n->name != NULL || p->uses[id] > 1 || n->op == N_SCALE || (p->reuse && p->reuse[id]);
 }
 
 static void print_const(FILE *out, const print_ctx_t *p, const mpq_t q)
@@ -388,16 +394,19 @@ static int is_power_of_two(const node_t *n)
 
 /* In the compensated evaluation, is node id a double-word value?  Plain
    are the parameters, constants, exact scalings (products by a power of
-   two of plain values), and, in a loop over points, everything per point. */
+   two of plain values), in a loop over points everything per point, with
+   plain_trig sin and cos, and what an earlier printing declared. */
 static int is_dd(const print_ctx_t *p, int id)
 {
 	const node_t *n = &p->t->n[id];
-	if (!p->dd || (p->variant && p->variant[id]))
+	if (!p->dd || (p->variant && p->variant[id]) || (p->reuse && p->reuse[id]))
 		return 0;
 	switch (n->op) {
 	case N_PARAM: case N_CONST: case N_SCALE: case N_CALL2:
 		return 0;
 	case N_CALL:    /* sqrt, sin and cos have double-word forms */
+		if (p->plain_trig && (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0))
+			return 0;
 		return strcmp(n->text, "fabs") != 0;
 	case N_NEG:
 		return is_dd(p, n->a);
@@ -407,6 +416,15 @@ static int is_dd(const print_ctx_t *p, int id)
 	default:
 		return 1;
 	}
+}
+
+char **tree_reused_names(const print_ctx_t *from, const print_ctx_t *to)
+{
+	char **reuse = xcalloc((size_t)to->t->count, sizeof *reuse);
+	for (int i = 0; i < to->t->count && from->names; i++)
+		if (from->names[i] && !is_dd(to, i))
+			reuse[i] = xstrdup(from->names[i]);
+	return reuse;
 }
 
 static void print_operand(FILE *out, print_ctx_t *p, int id, int parent_prec, int right)
@@ -693,14 +711,18 @@ void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *l
 		const node_t *n = &t->n[i];
 		if (!p->uses[i] || !is_temp(p, i))
 			continue;
+		if (p->reuse && p->reuse[i]) {    /* declared by the earlier printing */
+			if (!p->names[i])
+				p->names[i] = xstrdup(p->reuse[i]);
+			continue;
+		}
 		if (!p->names[i]) {
-			char buf[32];
+			char buf[64];
 			if (n->name)
-				p->names[i] = xstrdup(n->name);
-			else {
+				snprintf(buf, sizeof buf, "%s%s", n->name, p->suffix ? p->suffix : "");
+			else
 				snprintf(buf, sizeof buf, "t%d", p->temps++);
-				p->names[i] = xstrdup(buf);
-			}
+			p->names[i] = xstrdup(buf);
 		}
 		if ((part == PRINT_INVARIANT) == !variant[i]) {
 			/* sin and cos of one angle, from one double-word sincos */

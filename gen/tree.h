@@ -103,6 +103,13 @@ typedef struct {
 	   node but the parameters, constants, libm calls and exact scalings
 	   is computed as an unevaluated sum hi + lo, rounded once at the end */
 	const char *dd;
+	/* with dd: sin and cos by libm, plain, the rest in double-word */
+	int plain_trig;
+	/* NULL, or for each node the name another printing of the same tree
+	   gave it, in the same function before this one (NULL: none), from
+	   tree_reused_names: those this printing reads as they are */
+	char **reuse;
+	const char *suffix;   /* appended to the names of this printing's named temporaries */
 	/* the state of one function's printing */
 	const tree_t *t;
 	char **names;         /* each temporary's name */
@@ -113,6 +120,10 @@ typedef struct {
 } print_ctx_t;
 
 void print_ctx_init(print_ctx_t *p, const tree_t *t, const prec_t *eval);
+/* The temporaries that printing from declared and that to, of the same
+   tree, would compute in the same plain arithmetic (parameters, exact
+   scalings, libm's calls): to's reuse, freed by print_ctx_clear. */
+char **tree_reused_names(const print_ctx_t *from, const print_ctx_t *to);
 void print_ctx_clear(print_ctx_t *p);
 
 /* Print the statements that compute the roots: temporaries first, then

@@ -1030,14 +1030,14 @@
 {"double", "accurate", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.43 */
 {"double", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
-{"double", "fast", "axis_point_jacobian", "J-norm", 5}, /* measured 4.67 */
+{"double", "fast", "axis_point_jacobian", "J-norm", 2}, /* measured 1.83 */
 {"double", "fast", "axis_point_jacobian", "norm", 5.2}, /* measured 4.87 */
-{"double", "fast", "line_matrix_dtheta", "norm", 4.3}, /* measured 4.06 */
-{"double", "fast", "line_point_jacobian", "J-direction", 4.8}, /* measured 4.48 */
+{"double", "fast", "line_matrix_dtheta", "norm", 2.1}, /* measured 1.93 */
+{"double", "fast", "line_point_jacobian", "J-direction", 1.6}, /* measured 1.48 */
 {"double", "fast", "line_point_jacobian", "J-position", 3.3}, /* measured 3.1 */
-{"double", "fast", "line_point_jacobian", "J-theta", 3.8}, /* measured 3.59 */
+{"double", "fast", "line_point_jacobian", "J-theta", 2.2}, /* measured 2.07 */
 {"double", "fast", "line_point_jacobian", "norm", 4.8}, /* measured 4.51 */
-{"double", "fast", "line_point_jacobian", "scale-free", 1.6}, /* measured 1.47 */
+{"double", "fast", "line_point_jacobian", "scale-free", 0.6}, /* measured 0.555 */
 {"double", "fast", "line_point_jacobian", "translation-sum", 0.3}, /* measured 0.25 */
 {"double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"float", "accurate", "axis_point_jacobian", "J-norm", 0.6}, /* measured 0.5 */
@@ -1070,14 +1070,14 @@
 {"long double", "accurate", "line_point_jacobian", "scale-free", 1.2}, /* measured 1.12 */
 {"long double", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
-{"long double", "fast", "axis_point_jacobian", "J-norm", 5.5}, /* measured 5.21 */
+{"long double", "fast", "axis_point_jacobian", "J-norm", 2.5}, /* measured 2.31 */
 {"long double", "fast", "axis_point_jacobian", "norm", 5.9}, /* measured 5.58 */
-{"long double", "fast", "line_matrix_dtheta", "norm", 3.5}, /* measured 3.28 */
-{"long double", "fast", "line_point_jacobian", "J-direction", 7.5}, /* measured 7.06 */
+{"long double", "fast", "line_matrix_dtheta", "norm", 1.9}, /* measured 1.78 */
+{"long double", "fast", "line_point_jacobian", "J-direction", 1.6}, /* measured 1.44 */
 {"long double", "fast", "line_point_jacobian", "J-position", 2.7}, /* measured 2.51 */
-{"long double", "fast", "line_point_jacobian", "J-theta", 4.3}, /* measured 4.03 */
+{"long double", "fast", "line_point_jacobian", "J-theta", 2.2}, /* measured 2.03 */
 {"long double", "fast", "line_point_jacobian", "norm", 4.9}, /* measured 4.65 */
-{"long double", "fast", "line_point_jacobian", "scale-free", 1.7}, /* measured 1.57 */
+{"long double", "fast", "line_point_jacobian", "scale-free", 1.2}, /* measured 1.1 */
 {"long double", "fast", "line_point_jacobian", "translation-sum", 0}, /* measured 0 */
 {"long double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"double", "accurate", "line_matrix", "norm-subnormal", 0.6}, /* measured 0.55 */
@@ -1122,16 +1122,16 @@
 {"double", "fast", "axis_point_unit_deg", "norm-subnormal", 3.1}, /* measured 2.92 */
 {"double", "accurate", "line_point_jacobian", "audit-norm", 0.6}, /* measured 0.503 */
 {"double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.7}, /* measured 0.607 */
-{"double", "fast", "line_point_jacobian", "audit-norm", 4.7}, /* measured 4.46 */
-{"double", "fast", "line_point_jacobian", "audit-norm-subnormal", 3.7}, /* measured 3.43 */
+{"double", "fast", "line_point_jacobian", "audit-norm", 2.9}, /* measured 2.71 */
+{"double", "fast", "line_point_jacobian", "audit-norm-subnormal", 2.1}, /* measured 1.96 */
 {"double", "accurate", "axis_point_jacobian", "audit-norm", 0.6}, /* measured 0.505 */
 {"double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.9}, /* measured 0.791 */
-{"double", "fast", "axis_point_jacobian", "audit-norm", 5}, /* measured 4.76 */
-{"double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 2.6}, /* measured 2.47 */
+{"double", "fast", "axis_point_jacobian", "audit-norm", 2}, /* measured 1.86 */
+{"double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 1.5}, /* measured 1.38 */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.494 */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.7}, /* measured 0.624 */
-{"double", "fast", "line_matrix_dtheta", "audit-norm", 3}, /* measured 2.84 */
-{"double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 2}, /* measured 1.83 */
+{"double", "fast", "line_matrix_dtheta", "audit-norm", 2.5}, /* measured 2.37 */
+{"double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.4}, /* measured 1.33 */
 {"float", "accurate", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "paper", "line_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
 {"float", "fast", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
@@ -1226,13 +1226,13 @@
 {"long double", "fast", "axis_point_unit_deg", "norm-subnormal", 1.9}, /* measured 1.74 */
 {"long double", "accurate", "line_point_jacobian", "audit-norm", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.494 */
-{"long double", "fast", "line_point_jacobian", "audit-norm", 4.2}, /* measured 3.98 */
-{"long double", "fast", "line_point_jacobian", "audit-norm-subnormal", 3.9}, /* measured 3.66 */
+{"long double", "fast", "line_point_jacobian", "audit-norm", 2.5}, /* measured 2.32 */
+{"long double", "fast", "line_point_jacobian", "audit-norm-subnormal", 2.4}, /* measured 2.23 */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm", 0.6}, /* measured 0.501 */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
-{"long double", "fast", "axis_point_jacobian", "audit-norm", 5.2}, /* measured 4.91 */
-{"long double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 4.1}, /* measured 3.9 */
+{"long double", "fast", "axis_point_jacobian", "audit-norm", 2.3}, /* measured 2.15 */
+{"long double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 2}, /* measured 1.86 */
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
-{"long double", "fast", "line_matrix_dtheta", "audit-norm", 3.2}, /* measured 3 */
-{"long double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 2.5}, /* measured 2.31 */
+{"long double", "fast", "line_matrix_dtheta", "audit-norm", 2}, /* measured 1.87 */
+{"long double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.6}, /* measured 1.51 */

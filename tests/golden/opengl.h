@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_36ce1337_H
-#define gl_rot_ROTATIONS_36ce1337_H
+#ifndef gl_rot_ROTATIONS_16cd67b9_H
+#define gl_rot_ROTATIONS_16cd67b9_H
 
 #include <float.h>
 #include <math.h>
@@ -1554,13 +1554,13 @@ static inline int gl_rot_line_point_jacobianf(float p[3], float J[3][10], float 
 	const double t22 = t13 - t12;
 	const double t23 = (double)u * t21 + (double)v * t22;
 	const double t24 = t15 - t16;
-	const double t25 = 1.0 / l;
-	const double t26 = Kt * t9;
-	const double t27 = Kt * ((double)u * (double)v);
-	const double t28 = (double)w * St;
-	const double t29 = Kt * ((double)u * (double)w);
-	const double t30 = (double)v * St;
-	const double t31 = t29 + t30;
+	const double t25 = Kt * t9;
+	const double t26 = Kt * ((double)u * (double)v);
+	const double t27 = (double)w * St;
+	const double t28 = Kt * ((double)u * (double)w);
+	const double t29 = (double)v * St;
+	const double t30 = t28 + t29;
+	const double t31 = 1.0 / l;
 	const double t32 = X * ((double)u * 2.0);
 	const double t33 = t6 + t32;
 	const double t34 = (double)w * 2.0;
@@ -1570,7 +1570,7 @@ static inline int gl_rot_line_point_jacobianf(float p[3], float J[3][10], float 
 	const double t38 = Y * t37 - (double)v * (t33 + t36);
 	const double t39 = Y * ((double)v * 2.0);
 	const double t40 = t3 * Z - (double)w * (t7 + (t32 + t39));
-	const double t41 = t27 + t28;
+	const double t41 = t26 + t27;
 	const double t42 = Kt * t37;
 	const double t43 = Kt * ((double)v * (double)w);
 	const double t44 = (double)u * St;
@@ -1586,36 +1586,36 @@ static inline int gl_rot_line_point_jacobianf(float p[3], float J[3][10], float 
 	res[0] = (float)((double)x + (Kt * t11 + St * t14));
 	res[1] = (float)((double)y + (Kt * t18 + St * t21));
 	res[2] = (float)((double)z + (Kt * t23 + St * t24));
-	res[3] = (float)(1.0 - t26);
-	res[4] = (float)(t27 - t28);
-	res[5] = (float)t31;
-	res[6] = (float)t26;
-	res[7] = (float)(t28 - t27);
-	res[8] = (float)-t31;
-	res[9] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)v * ((double)v * (t7 + t33) + Y * (t2 - t0)) + (double)w * ((double)u * (X * t34 - t19) + t35)))))) + t25 * (t25 * (t25 * (S * ((double)u * t22)))));
-	res[10] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)u * t38))))) + t25 * (t25 * (t25 * (S * ((double)w * t8 + t0 * Z)))));
-	res[11] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)u * t40))))) - t25 * (t25 * (t25 * (S * ((double)v * t8 + t0 * Y)))));
-	res[12] = (float)(t14 * t25 + t25 * (K * t22) + t25 * (t25 * (S * t11)));
+	res[3] = (float)(1.0 - t25);
+	res[4] = (float)(t26 - t27);
+	res[5] = (float)t30;
+	res[6] = (float)t25;
+	res[7] = (float)(t27 - t26);
+	res[8] = (float)-t30;
+	res[9] = (float)(t31 * (t31 * (t31 * (t31 * (K * ((double)v * ((double)v * (t7 + t33) + Y * (t2 - t0)) + (double)w * ((double)u * (X * t34 - t19) + t35)))))) + t31 * (t31 * (t31 * (S * ((double)u * t22)))));
+	res[10] = (float)(t31 * (t31 * (t31 * (t31 * (K * ((double)u * t38))))) + t31 * (t31 * (t31 * (S * ((double)w * t8 + t0 * Z)))));
+	res[11] = (float)(t31 * (t31 * (t31 * (t31 * (K * ((double)u * t40))))) - t31 * (t31 * (t31 * (S * ((double)v * t8 + t0 * Y)))));
+	res[12] = (float)(t14 * t31 + t31 * (K * t22) + t31 * (t31 * (S * t11)));
 	res[13] = (float)t41;
 	res[14] = (float)(1.0 - t42);
 	res[15] = (float)(t43 - t44);
 	res[16] = (float)-t41;
 	res[17] = (float)t42;
 	res[18] = (float)(t44 - t43);
-	res[19] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)v * t47))))) - t25 * (t25 * (t25 * (S * ((double)w * t48 + t1 * Z)))));
-	res[20] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)u * ((double)u * (t7 + t46) + X * (t2 - t1)) + (double)w * (t35 + (double)v * (Y * t34 - t12))))))) + t25 * (t25 * (t25 * (S * ((double)v * t49)))));
-	res[21] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)v * t40))))) + t25 * (t25 * (t25 * (S * ((double)u * t48 + t1 * X)))));
-	res[22] = (float)(t21 * t25 + t25 * (K * t49) + t25 * (t25 * (S * t18)));
-	res[23] = (float)(t29 - t30);
+	res[19] = (float)(t31 * (t31 * (t31 * (t31 * (K * ((double)v * t47))))) - t31 * (t31 * (t31 * (S * ((double)w * t48 + t1 * Z)))));
+	res[20] = (float)(t31 * (t31 * (t31 * (t31 * (K * ((double)u * ((double)u * (t7 + t46) + X * (t2 - t1)) + (double)w * (t35 + (double)v * (Y * t34 - t12))))))) + t31 * (t31 * (t31 * (S * ((double)v * t49)))));
+	res[21] = (float)(t31 * (t31 * (t31 * (t31 * (K * ((double)v * t40))))) + t31 * (t31 * (t31 * (S * ((double)u * t48 + t1 * X)))));
+	res[22] = (float)(t21 * t31 + t31 * (K * t49) + t31 * (t31 * (S * t18)));
+	res[23] = (float)(t28 - t29);
 	res[24] = (float)t50;
 	res[25] = (float)(1.0 - t51);
-	res[26] = (float)(t30 - t29);
+	res[26] = (float)(t29 - t28);
 	res[27] = (float)-t50;
 	res[28] = (float)t51;
-	res[29] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)w * t47))))) + t25 * (t25 * (t25 * (S * ((double)v * t52 + t53)))));
-	res[30] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)w * t38))))) - t25 * (t25 * (t25 * (S * ((double)u * t52 + t2 * X)))));
-	res[31] = (float)(t25 * (t25 * (t25 * (t25 * (K * ((double)u * ((double)u * (t36 + t52) + X * (t1 - t2)) + (double)v * ((double)v * (t6 + t36) - t53)))))) + t25 * (t25 * (t25 * (S * ((double)w * t17)))));
-	res[32] = (float)(t24 * t25 + t25 * (K * t17) + t25 * (t25 * (S * t23)));
+	res[29] = (float)(t31 * (t31 * (t31 * (t31 * (K * ((double)w * t47))))) + t31 * (t31 * (t31 * (S * ((double)v * t52 + t53)))));
+	res[30] = (float)(t31 * (t31 * (t31 * (t31 * (K * ((double)w * t38))))) - t31 * (t31 * (t31 * (S * ((double)u * t52 + t2 * X)))));
+	res[31] = (float)(t31 * (t31 * (t31 * (t31 * (K * ((double)u * ((double)u * (t36 + t52) + X * (t1 - t2)) + (double)v * ((double)v * (t6 + t36) - t53)))))) + t31 * (t31 * (t31 * (S * ((double)w * t17)))));
+	res[32] = (float)(t24 * t31 + t31 * (K * t17) + t31 * (t31 * (S * t23)));
 	if (!gl_rot__finitef(res, 33))
 		return GL_ROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -1668,11 +1668,11 @@ static inline int gl_rot_axis_point_jacobianf(float p[3], float J[3][7], float x
 	const double t20 = (double)x * (double)v;
 	const double t21 = (double)y * (double)u;
 	const double t22 = t21 - t20;
-	const double t23 = 1.0 / l;
-	const double t24 = Kt * ((double)u * (double)v);
-	const double t25 = (double)w * St;
-	const double t26 = Kt * ((double)u * (double)w);
-	const double t27 = (double)v * St;
+	const double t23 = Kt * ((double)u * (double)v);
+	const double t24 = (double)w * St;
+	const double t25 = Kt * ((double)u * (double)w);
+	const double t26 = (double)v * St;
+	const double t27 = 1.0 / l;
 	const double t28 = t2 + (t1 - t0);
 	const double t29 = (double)u * ((double)x * 2.0);
 	const double t30 = t10 - t11;
@@ -1692,26 +1692,26 @@ static inline int gl_rot_axis_point_jacobianf(float p[3], float J[3][7], float x
 	res[1] = (float)((double)y + (Kt * t15 + St * t18));
 	res[2] = (float)((double)z + (Kt * t19 + St * t22));
 	res[3] = (float)(1.0 - Kt * t6);
-	res[4] = (float)(t24 - t25);
-	res[5] = (float)(t26 + t27);
-	res[6] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)v * ((double)y * t28 + (double)v * (t8 + t29)) + (double)w * ((double)z * (t2 - t0) + (double)w * t29)))))) + t23 * (t23 * (t23 * (S * ((double)u * t30)))));
-	res[7] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)u * t34))))) + t23 * (t23 * (t23 * (S * ((double)z * t13 + (double)w * t7)))));
-	res[8] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)u * t37))))) - t23 * (t23 * (t23 * (S * ((double)y * t3 + (double)w * t11)))));
-	res[9] = (float)(t12 * t23 + t23 * (K * t30) + t23 * (t23 * (S * t9)));
-	res[10] = (float)(t24 + t25);
+	res[4] = (float)(t23 - t24);
+	res[5] = (float)(t25 + t26);
+	res[6] = (float)(t27 * (t27 * (t27 * (t27 * (K * ((double)v * ((double)y * t28 + (double)v * (t8 + t29)) + (double)w * ((double)z * (t2 - t0) + (double)w * t29)))))) + t27 * (t27 * (t27 * (S * ((double)u * t30)))));
+	res[7] = (float)(t27 * (t27 * (t27 * (t27 * (K * ((double)u * t34))))) + t27 * (t27 * (t27 * (S * ((double)z * t13 + (double)w * t7)))));
+	res[8] = (float)(t27 * (t27 * (t27 * (t27 * (K * ((double)u * t37))))) - t27 * (t27 * (t27 * (S * ((double)y * t3 + (double)w * t11)))));
+	res[9] = (float)(t12 * t27 + t27 * (K * t30) + t27 * (t27 * (S * t9)));
+	res[10] = (float)(t23 + t24);
 	res[11] = (float)(1.0 - Kt * t13);
 	res[12] = (float)(t38 - t39);
-	res[13] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)v * t40))))) - t23 * (t23 * (t23 * (S * ((double)z * t6 + (double)w * t14)))));
-	res[14] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)u * ((double)x * t31 + (double)u * (t8 + t36)) + (double)w * ((double)z * (t2 - t1) + (double)w * t36)))))) + t23 * (t23 * (t23 * (S * ((double)v * t41)))));
-	res[15] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)v * t37))))) + t23 * (t23 * (t23 * (S * ((double)x * t3 + (double)w * t17)))));
-	res[16] = (float)(t18 * t23 + t23 * (K * t41) + t23 * (t23 * (S * t15)));
-	res[17] = (float)(t26 - t27);
+	res[13] = (float)(t27 * (t27 * (t27 * (t27 * (K * ((double)v * t40))))) - t27 * (t27 * (t27 * (S * ((double)z * t6 + (double)w * t14)))));
+	res[14] = (float)(t27 * (t27 * (t27 * (t27 * (K * ((double)u * ((double)x * t31 + (double)u * (t8 + t36)) + (double)w * ((double)z * (t2 - t1) + (double)w * t36)))))) + t27 * (t27 * (t27 * (S * ((double)v * t41)))));
+	res[15] = (float)(t27 * (t27 * (t27 * (t27 * (K * ((double)v * t37))))) + t27 * (t27 * (t27 * (S * ((double)x * t3 + (double)w * t17)))));
+	res[16] = (float)(t18 * t27 + t27 * (K * t41) + t27 * (t27 * (S * t15)));
+	res[17] = (float)(t25 - t26);
 	res[18] = (float)(t38 + t39);
 	res[19] = (float)(1.0 - t3 * Kt);
-	res[20] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)w * t40))))) + t23 * (t23 * (t23 * (S * ((double)y * t6 + (double)v * t14)))));
-	res[21] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)w * t34))))) - t23 * (t23 * (t23 * (S * ((double)x * t13 + (double)v * t21)))));
-	res[22] = (float)(t23 * (t23 * (t23 * (t23 * (K * ((double)u * ((double)x * t35 + (double)u * (t7 + t33)) + (double)v * ((double)y * (t1 - t2) + (double)w * ((double)v * t32))))))) + t23 * (t23 * (t23 * (S * ((double)w * t42)))));
-	res[23] = (float)(t22 * t23 + t23 * (K * t42) + t23 * (t23 * (S * t19)));
+	res[20] = (float)(t27 * (t27 * (t27 * (t27 * (K * ((double)w * t40))))) + t27 * (t27 * (t27 * (S * ((double)y * t6 + (double)v * t14)))));
+	res[21] = (float)(t27 * (t27 * (t27 * (t27 * (K * ((double)w * t34))))) - t27 * (t27 * (t27 * (S * ((double)x * t13 + (double)v * t21)))));
+	res[22] = (float)(t27 * (t27 * (t27 * (t27 * (K * ((double)u * ((double)x * t35 + (double)u * (t7 + t33)) + (double)v * ((double)y * (t1 - t2) + (double)w * ((double)v * t32))))))) + t27 * (t27 * (t27 * (S * ((double)w * t42)))));
+	res[23] = (float)(t22 * t27 + t27 * (K * t42) + t27 * (t27 * (S * t19)));
 	if (!gl_rot__finitef(res, 24))
 		return GL_ROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -2167,4 +2167,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_36ce1337_H */
+#endif /* gl_rot_ROTATIONS_16cd67b9_H */
