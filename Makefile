@@ -126,7 +126,7 @@ proved-bounds: $(B)/axisrot-gen
 # docs/gappa.tsv; make prove-bounds writes the scripts that state those
 # bounds and has Gappa prove every one (build-aux/gappa-run.sh), and fails
 # if one is not; make check proves a stated subset (GAPPA_QUICK), CI all.
-GAPPA_SELECT = --type double,float,long-double --style paper,fast
+GAPPA_SELECT = --type double,float,long-double --style paper,fast,accurate
 GAPPA_QUICK = --only axis_matrix,rx,xyz --type double --style paper
 gappa-bounds: $(B)/axisrot-gen $(B)/.deps
 	rm -rf $(B)/gappa-find && mkdir -p $(B)/gappa-find

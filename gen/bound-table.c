@@ -212,7 +212,7 @@ static void print_skipped(FILE *out, skipped_t *k)
 {
 	if (!k->n)
 		return;
-	fputs("\nNot bounded, in any type:\n\n", out);
+	fputs("\nNot bounded (in any type, where the reason names none):\n\n", out);
 	for (int i = 0; i < k->n; i++)
 		fprintf(out, "- %s: %s.\n", k->why[i], k->list[i].s);
 }

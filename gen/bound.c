@@ -390,8 +390,8 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	g->p_out = precs[c->prec].bits;
 	g->cast_out = eval != &precs[c->prec];
 	g->libm = o->libm_ulps[eval - precs];
-	if (c->style == STYLE_ACCURATE) {
-		*why = "the accurate style is not bounded yet";
+	if (c->style == STYLE_ACCURATE && precs[c->prec].double_word) {
+		*why = "the accurate style in double and long double (its double-word arithmetic) is not bounded yet";
 		return 0;
 	}
 	if (c->fn->form == FORM_UNIT) {

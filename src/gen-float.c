@@ -447,7 +447,10 @@ static inline axisrot__UNUSED double axisrot__cosd(double x)
 /* axisrot_line_matrixf -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-matrix */
+   Article section 6; derivation: docs/derivation.md#line-matrix
+   Rounding error: at most 4.008 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 9.61 */
 int axisrot_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
@@ -771,7 +774,10 @@ void axisrot_fast_line_matrix_unitf(float m[4][4], float a, float b,
 /* axisrot_line_pointf -- accurate style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 7.015 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 19.3 */
 int axisrot_line_pointf(float p[3], float x, float y, float z, float a,
 	float b, float c, float u, float v, float w, float theta)
 {
@@ -994,7 +1000,10 @@ void axisrot_fast_line_point_unitf(float p[3], float x, float y, float z,
 /* axisrot_axis_matrixf -- accurate style.
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
-   Article section 5; derivation: docs/derivation.md#axis-matrix */
+   Article section 5; derivation: docs/derivation.md#axis-matrix
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 int axisrot_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
@@ -1241,7 +1250,10 @@ void axisrot_fast_axis_matrix_unitf(float m[3][3], float u, float v,
 /* axisrot_axis_pointf -- accurate style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-point */
+   Article section 5; derivation: docs/derivation.md#axis-point
+   Rounding error: at most 3.008 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 9.61 */
 int axisrot_axis_pointf(float p[3], float x, float y, float z, float u,
 	float v, float w, float theta)
 {
@@ -1613,7 +1625,10 @@ int axisrot_fast_two_point_matrixf(float m[4][4], float a, float b,
 
 /* axisrot_rxf -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
-   Article section 3; derivation: docs/derivation.md#rx */
+   Article section 3; derivation: docs/derivation.md#rx
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_rxf(float m[4][4], float alpha)
 {
 	const double ca = cos((double)alpha);
@@ -1694,7 +1709,10 @@ void axisrot_fast_rxf(float m[4][4], float alpha)
 
 /* axisrot_ryf -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
-   Article section 3; derivation: docs/derivation.md#ry */
+   Article section 3; derivation: docs/derivation.md#ry
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_ryf(float m[4][4], float beta)
 {
 	const double cb = cos((double)beta);
@@ -1775,7 +1793,10 @@ void axisrot_fast_ryf(float m[4][4], float beta)
 
 /* axisrot_rzf -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
-   Article section 3; derivation: docs/derivation.md#rz */
+   Article section 3; derivation: docs/derivation.md#rz
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_rzf(float m[4][4], float gamma)
 {
 	const double cg = cos((double)gamma);
@@ -1856,7 +1877,10 @@ void axisrot_fast_rzf(float m[4][4], float gamma)
 
 /* axisrot_xyzf -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
-   Article section 3; derivation: docs/derivation.md#xyz */
+   Article section 3; derivation: docs/derivation.md#xyz
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_xyzf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const double ca = cos((double)alpha);
@@ -1955,7 +1979,10 @@ void axisrot_fast_xyzf(float m[4][4], float alpha, float beta, float gamma)
 
 /* axisrot_zyxf -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
-   Article section 3; derivation: docs/derivation.md#zyx */
+   Article section 3; derivation: docs/derivation.md#zyx
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_zyxf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const double ca = cos((double)alpha);
@@ -3514,7 +3541,10 @@ int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b,
 
 /* axisrot_t_p1f -- the article's entries.
    T_P1, the translation of P1 = (a,b,c) to the origin.
-   Article section 2; derivation: docs/derivation.md#t-p1 */
+   Article section 2; derivation: docs/derivation.md#t-p1
+   Rounding error: at most 1.001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.601 */
 void axisrot_t_p1f(float m[4][4], float a, float b, float c)
 {
 	m[0][0] = (float)1.0;
