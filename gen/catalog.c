@@ -208,12 +208,14 @@ const fn_spec_t fn_catalog[] = {
 	{.name = "line_point_jacobian", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
 	 .shape = SHAPE_JACOBIAN, .params = POINT_LINE, .styles = DEGREES, .check = CHECK_DIRECTION,
 	 .section = "section 6", .anchor = "line-point-jacobian", .group = "derivatives",
-	 .summary = "p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for\n"
+	 .summary = "p as axisrot_line_point (axisrot_fast_line_point in the fast style)\n"
+		    "   computes it, and J[i][k] = dp_i/dq_k for\n"
 		    "   q = (x, y, z, a, b, c, u, v, w, theta)"},
 	{.name = "axis_point_jacobian", .product = "axis", .build = BUILD_ROTATION, .form = FORM_GENERAL,
 	 .shape = SHAPE_JACOBIAN, .params = POINT_AXIS, .styles = DEGREES, .check = CHECK_DIRECTION,
 	 .section = "section 5", .anchor = "axis-point-jacobian", .group = "derivatives",
-	 .summary = "p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for\n"
+	 .summary = "p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)\n"
+		    "   computes it, and J[i][k] = dp_i/dq_k for\n"
 		    "   q = (x, y, z, u, v, w, theta)"},
 	{.name = "line_matrix_dtheta", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
 	 .shape = SHAPE_MATRIX4, .params = LINE, .styles = DEGREES, .check = CHECK_DIRECTION,

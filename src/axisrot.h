@@ -450,7 +450,8 @@ void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
    --jacobian NAME emits the same for any function or product of the data
    file. */
 
-/* p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+/* p as axisrot_line_point (axisrot_fast_line_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta). */
 int axisrot_line_point_jacobian(double p[3], double J[3][10], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w, double theta);
@@ -460,7 +461,8 @@ int axisrot_line_point_jacobianl(long double p[3], long double J[3][10], long do
 	long double y, long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta);
 
-/* p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+/* p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta). */
 int axisrot_axis_point_jacobian(double p[3], double J[3][7], double x, double y, double z,
 	double u, double v, double w, double theta);

@@ -3129,7 +3129,8 @@ void axisrot_fast_zyx_deg(double m[4][4], double alpha, double beta,
 }
 
 /* axisrot_line_point_jacobian -- accurate style.
-   p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_line_point (axisrot_fast_line_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian */
 AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], double x,
@@ -3262,7 +3263,8 @@ AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], do
 }
 
 /* axisrot_fast_line_point_jacobian -- fast style.
-   p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_line_point (axisrot_fast_line_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian */
 AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10],
@@ -3404,7 +3406,8 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
 }
 
 /* axisrot_axis_point_jacobian -- accurate style.
-   p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
 AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], double x,
@@ -3513,7 +3516,8 @@ AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], dou
 }
 
 /* axisrot_fast_axis_point_jacobian -- fast style.
-   p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
 AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7],

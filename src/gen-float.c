@@ -2977,7 +2977,8 @@ void axisrot_fast_zyx_degf(float m[4][4], float alpha, float beta,
 }
 
 /* axisrot_line_point_jacobianf -- accurate style.
-   p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_line_point (axisrot_fast_line_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian */
 int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
@@ -3097,7 +3098,8 @@ int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
 }
 
 /* axisrot_fast_line_point_jacobianf -- fast style.
-   p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_line_point (axisrot_fast_line_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian */
 int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
@@ -3220,7 +3222,8 @@ int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
 }
 
 /* axisrot_axis_point_jacobianf -- accurate style.
-   p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
 int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
@@ -3316,7 +3319,8 @@ int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
 }
 
 /* axisrot_fast_axis_point_jacobianf -- fast style.
-   p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
 int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],

@@ -3242,7 +3242,8 @@ void axisrot_fast_zyx_degl(long double m[4][4], long double alpha,
 }
 
 /* axisrot_line_point_jacobianl -- accurate style.
-   p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_line_point (axisrot_fast_line_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian */
 int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
@@ -3376,7 +3377,8 @@ int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
 }
 
 /* axisrot_fast_line_point_jacobianl -- fast style.
-   p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_line_point (axisrot_fast_line_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian */
 int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
@@ -3519,7 +3521,8 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
 }
 
 /* axisrot_axis_point_jacobianl -- accurate style.
-   p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
 int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
@@ -3629,7 +3632,8 @@ int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
 }
 
 /* axisrot_fast_axis_point_jacobianl -- fast style.
-   p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
 int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7],

@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_16cd67b9_H
-#define gl_rot_ROTATIONS_16cd67b9_H
+#ifndef gl_rot_ROTATIONS_c2b0294e_H
+#define gl_rot_ROTATIONS_c2b0294e_H
 
 #include <float.h>
 #include <math.h>
@@ -1506,7 +1506,8 @@ static inline void gl_rot_zyx_degf(float m[4][4], float alpha, float beta, float
 }
 
 /* gl_rot_line_point_jacobianf -- accurate style.
-   p as axisrot_line_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_line_point (axisrot_fast_line_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian */
 static inline int gl_rot_line_point_jacobianf(float p[3], float J[3][10], float x,
@@ -1626,7 +1627,8 @@ static inline int gl_rot_line_point_jacobianf(float p[3], float J[3][10], float 
 }
 
 /* gl_rot_axis_point_jacobianf -- accurate style.
-   p as axisrot_axis_point computes it, and J[i][k] = dp_i/dq_k for
+   p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
+   computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
 static inline int gl_rot_axis_point_jacobianf(float p[3], float J[3][7], float x,
@@ -2167,4 +2169,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_16cd67b9_H */
+#endif /* gl_rot_ROTATIONS_c2b0294e_H */
