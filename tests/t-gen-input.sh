@@ -64,6 +64,58 @@ for f in "$dir"/data/*.txt; do
 	echo "t-gen-input: $name: $(grep -m1 "$f:[0-9]" "$dir/stderr" | cut -c1-160)"
 done
 
+# random mutants of the data file and of the published formulas (seeded,
+# AXISROT_FUZZ of them, 40 unless told; CI runs more): one to three edits
+# each -- a token replaced by one of the file's or a hostile one, a line
+# deleted, repeated, swapped or cut short, a character dropped or
+# inserted.  Each may be right (exit 0) or wrong, but then with a message
+# naming the file and a line (or the tool); never a crash, a sanitizer's
+# report or a hang, and never a file left by a failed c -o.
+fuzz_seed=${AXISROT_FUZZ_SEED:-20261216} fuzz_n=${AXISROT_FUZZ:-40}
+i=0
+while [ "$i" -lt "$fuzz_n" ]; do
+	for src in $m gen/published.txt; do
+		awk -v seed=$((fuzz_seed + i)) -v edits=$((i % 3 + 1)) '
+		BEGIN { srand(seed); ntok = split("u v w a b c x y z l L r Ct St C S Ca Sa 0 1 -1 1/2 1/0 0/0 ( ) * / + - ^ ^-1 ^100 " \
+			"sqrt( end matrix product inverse = \" # R_z T_xz T_P1^-1 theta alpha u/r r/l 1/l " \
+			"99999999999999999999999999 1e400 0x10", tok, " ") }
+		{ line[++n] = $0 }
+		END {
+			for (e = 0; e < edits; e++) {
+				k = 1 + int(rand() * n); op = int(rand() * 7)
+				if (op == 0) { c = split(line[k], f, " "); if (c) { f[1 + int(rand() * c)] = tok[1 + int(rand() * ntok)]; s = f[1]; for (j = 2; j <= c; j++) s = s " " f[j]; line[k] = s } }
+				else if (op == 1) { for (j = k; j < n; j++) line[j] = line[j + 1]; n-- }
+				else if (op == 2) { n++; for (j = n; j > k; j--) line[j] = line[j - 1] }
+				else if (op == 3) { j = 1 + int(rand() * n); t = line[j]; line[j] = line[k]; line[k] = t }
+				else if (op == 4) line[k] = substr(line[k], 1, int(rand() * length(line[k])))
+				else if (op == 5) { j = int(rand() * (length(line[k]) + 1)); line[k] = substr(line[k], 1, j) tok[1 + int(rand() * ntok)] substr(line[k], j + 1) }
+				else if (length(line[k])) { j = 1 + int(rand() * length(line[k])); line[k] = substr(line[k], 1, j - 1) substr(line[k], j + 1) }
+				if (n < 1) n = 1
+			}
+			for (j = 1; j <= n; j++) print line[j]
+		}' "$src" > "$dir/data/fuzz-$(basename "$src")"
+	done
+	f=$dir/data/fuzz-murray.txt p=$dir/data/fuzz-published.txt
+	for cmd in "c --only line_matrix,axis_point_jacobian,rx --style accurate -o $dir/out/x.c" "derive --format latex" "verify"; do
+		case $cmd in verify|derive*) extra=$p ;; *) extra= ;; esac
+		timeout 120 $gen $cmd "$f" $extra > "$dir/stdout" 2> "$dir/stderr"
+		rc=$?
+		what="mutant $i (AXISROT_FUZZ_SEED=$((fuzz_seed + i))): axisrot-gen ${cmd%% *}"
+		if [ "$rc" = 124 ] || [ "$rc" -ge 97 ]; then
+			bad "$what: exit $rc (time limit, sanitizer or signal): $(head -3 "$dir/stderr")"
+		elif [ "$rc" != 0 ] && ! grep -q -e "^$f:[0-9][0-9]*:" -e "^$p:[0-9][0-9]*:" -e "^axisrot-gen: " "$dir/stderr"; then
+			bad "$what: exit $rc with no file:line in '$(head -2 "$dir/stderr")'"
+		elif [ "$rc" != 0 ] && [ -n "$(ls -A "$dir/out")" ]; then
+			bad "$what failed and left $(ls -A "$dir/out")"
+		else
+			ok
+		fi
+		rm -rf "$dir/out" && mkdir -p "$dir/out"
+	done
+	i=$((i + 1))
+done
+echo "t-gen-input: $fuzz_n random mutants (AXISROT_FUZZ_SEED=$fuzz_seed and on)"
+
 # right, if unusual: the same C as the data file itself
 "$gen" c --type double -o "$dir/want.c" $m || bad "the sanitized generator on $m"
 sed 's/$/\r/' $m > "$dir/crlf.txt"
