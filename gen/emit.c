@@ -227,7 +227,7 @@ static int uses_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, pre
    point and P1 (entries of R and I - R) in plain arithmetic, as the point
    function computes them; the other derivatives, polynomials of degree up
    to five whose plain evaluation loses some 6 ulps, in double-word
-   arithmetic from libm's sin and cos (see emit_function). */
+   arithmetic from libm's sin and cos (print_fast_derived). */
 static int fast_derived_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, prec_id prec)
 {
 	return style == STYLE_FAST && fn_is_derivative(fn) && fn->build == BUILD_ROTATION && precs[prec].double_word
@@ -611,6 +611,7 @@ static void print_fast_derived(FILE *out, emitted_t *f, const int *roots, const 
 	int *order = xmalloc((size_t)n * sizeof *order), *ordered = xmalloc((size_t)n * sizeof *ordered);
 	char **lhs_ordered = xmalloc((size_t)n * sizeof *lhs_ordered);
 	char *text[4], *head, *tail;
+	const char *cast = f->eval != f->type ? f->type->type : NULL;
 	print_ctx_t wide;
 	/* the printed outputs, plain ones first: printed output k is built
 	   entry printed[k], whose flag says which part */
@@ -624,7 +625,6 @@ static void print_fast_derived(FILE *out, emitted_t *f, const int *roots, const 
 		ordered[k] = roots[order[k]];
 		lhs_ordered[k] = lhs[order[k]];
 	}
-	const char *cast = f->eval != f->type ? f->type->type : NULL;
 	text[0] = print_part(&f->pr, ordered, lhs_ordered, nplain, "\t", cast, none, PRINT_INVARIANT);
 	text[1] = print_part(&f->pr, ordered, lhs_ordered, nplain, "\t", cast, none, PRINT_VARIANT);
 	print_ctx_init(&wide, &c->t, f->eval);
