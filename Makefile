@@ -207,7 +207,7 @@ measure: $(MEASURED:%=$(B)/tests/%)
 AUDIT_QUICK = --samples 40 --seed 20261212
 bounds: measure $(B)/axisrot-audit
 	@$(B)/axisrot-audit $(AUDIT_QUICK) --measure 1 > $(B)/measure/audit.measure
-	@cat $(MEASURED:%=$(B)/measure/%.measure) $(B)/measure/audit.measure | awk -f build-aux/bounds.awk > $(B)/bounds.h
+	@cat $(MEASURED:%=$(B)/measure/%.measure) $(B)/measure/audit.measure | awk -v proved=docs/bounds.tsv -f build-aux/bounds.awk > $(B)/bounds.h
 	@cmp -s $(B)/bounds.h tests/bounds.h || cp $(B)/bounds.h tests/bounds.h
 	@echo "bounds: tests/bounds.h is current"
 

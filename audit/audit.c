@@ -184,6 +184,8 @@ static int bin_of(long double v)
 		return NBINS - 1;
 	if (v < 16)
 		return (int)(v * 16);
+	if (!(v < 0x1p60L))    /* the last bin, infinity included */
+		return NBINS - 1;
 	b = 256 + (int)(log2l(v / 16) * 8);
 	return b < NBINS ? b : NBINS - 1;
 }
@@ -764,9 +766,10 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	      "kernel, the direction's normalization on the factors of 1 − cos θ and sin θ, and a unit "
 	      "direction taken to second order in its rounding; each result is rounded once. Its errors "
 	      "are that final rounding, half an ulp, and a few hundredths. The batch functions "
-	      "(`line_points` and the like) are not audited here: they take R − I from the double-word "
-	      "code, rounded, and apply it to each point in plain arithmetic; docs/testing.md gives "
-	      "their errors, a few ulps. The derivatives (`line_point_jacobian`, "
+	      "(`line_points` and the like) are audited on a batch of one point, whose arithmetic is every "
+	      "point's: they take R − I (the paper style M) once, rounded, and apply it to each point in "
+	      "plain arithmetic, so that in double and long double even the accurate style's are a few "
+	      "ulps off. The derivatives (`line_point_jacobian`, "
 	      "`axis_point_jacobian`, `line_matrix_dtheta`) are held to the derivatives of the seven "
 	      "steps by dual numbers in MPFR (`tests/reference-dual.c`), normwise only (see their goals "
 	      "below). The functions in degrees (`_deg`) are audited with the "

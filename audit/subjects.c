@@ -261,10 +261,52 @@ static int peer_cglm(long double out[SUBJECT_OUT], const sample_t *in, sample_t 
 #define ROW_J3_XLDA(S, P, name, style, form) {#name, #style, P, OUT_JACOBIAN, 0, 1, ID(S, style, name), 0},
 #define ROW_J3_XDA(S, P, name, style, form) {#name, #style, P, OUT_JACOBIAN, 0, 0, ID(S, style, name), 0},
 #define ROW_D4_LDA(S, P, name, style, form) {#name, #style, P, OUT_DTHETA, 0, 1, ID(S, style, name), 0},
-/* no reference for these (the batches are the point function's formulas) */
-#define SUBJECT_M4_LQA(S, T, name, style, sym, ret, form)
-#define SUBJECT_AOS_LDA(S, T, name, style, sym, ret, form)
-#define SUBJECT_SOA_LDA(S, T, name, style, sym, ret, form)
+/* the batches, on a batch of one point: their own formulas, the same
+   for every point of a batch */
+#define AOS_CALL(T, S, sym, ret)                                                                         \
+	const T in1[1][3] = {{x, y, z}};                                                               \
+	T out1[1][3];                                                                                  \
+	s = STATUS_##ret(CAT(sym, S)(out1, in1, 1, a, b, c, u, v, w, th));                             \
+	for (int i = 0; i < 3; i++)                                                                    \
+		p[i] = out1[0][i]
+#define SOA_CALL(T, S, sym, ret)                                                                         \
+	T px1[1] = {x}, py1[1] = {y}, pz1[1] = {z};                                                    \
+	s = STATUS_##ret(CAT(sym, S)(px1, py1, pz1, 1, a, b, c, u, v, w, th));                         \
+	p[0] = px1[0], p[1] = py1[0], p[2] = pz1[0]
+#define SUBJECT_AOS_LDA(S, T, name, style, sym, ret, form)                                               \
+	WRAP_POINT(ID(S, style, name), T, AOS_CALL(T, S, sym, ret), IS_UNIT_##form)
+#define SUBJECT_SOA_LDA(S, T, name, style, sym, ret, form)                                               \
+	WRAP_POINT(ID(S, style, name), T, SOA_CALL(T, S, sym, ret), IS_UNIT_##form)
+/* the line through two points: P2 = P1 + <u,v,w> rounded to T, and the
+   reference's direction P2 - P1 as the function sees it, where that
+   difference is exact in long double (by two-sum; else not measured) */
+#define WRAP_TWO_POINT(ID, T, CALL)                                                                   \
+	static int ID(long double out[SUBJECT_OUT], const sample_t *in, sample_t *seen)               \
+	{                                                                                             \
+		ROUND_IN(T);                                                                          \
+		T m[4][4], q[3] = {(T)(in->a + in->u), (T)(in->b + in->v), (T)(in->c + in->w)};          \
+		long double dir[3];                                                                   \
+		const T p[3] = {a, b, c};                                                             \
+		int s = 0;                                                                            \
+		REPRESENTABLE();                                                                      \
+		for (int k = 0; k < 3; k++) {                                                         \
+			long double x = q[k], y = -(long double)p[k], t = x + y, bb = t - x;          \
+			if (!isfinite(q[k]) || (x - (t - bb)) + (y - bb) != 0)                          \
+				return -1;                                                            \
+			dir[k] = t;                                                                   \
+		}                                                                                     \
+		if (dir[0] == 0 && dir[1] == 0 && dir[2] == 0)                                        \
+			return -1;                                                                    \
+		SEEN();                                                                               \
+		seen->u = dir[0], seen->v = dir[1], seen->w = dir[2];                                 \
+		CALL;                                                                                 \
+		for (int i = 0; i < 16; i++)                                                          \
+			out[i] = m[i / 4][i % 4];                                                     \
+		return s;                                                                             \
+	}
+#define SUBJECT_M4_LQA(S, T, name, style, sym, ret, form)                                                \
+	WRAP_TWO_POINT(ID(S, style, name), T, s = STATUS_##ret(CAT(sym, S)(m, a, b, c, q[0], q[1], q[2], th)))
+/* no reference for these */
 #define SUBJECT_M4_A(S, T, name, style, sym, ret, form)
 #define SUBJECT_M4_AAA(S, T, name, style, sym, ret, form)
 #define SUBJECT_M4_L(S, T, name, style, sym, ret, form)
@@ -279,9 +321,9 @@ static int peer_cglm(long double out[SUBJECT_OUT], const sample_t *in, sample_t 
 #define ROW_P3_XDG(S, P, name, style, form) {#name, #style, P, OUT_POINT, IS_UNIT_##form, 0, ID(S, style, name), 1},
 #define ROW_M4_G(S, P, name, style, form)
 #define ROW_M4_GGG(S, P, name, style, form)
-#define ROW_M4_LQA(S, P, name, style, form)
-#define ROW_AOS_LDA(S, P, name, style, form)
-#define ROW_SOA_LDA(S, P, name, style, form)
+#define ROW_M4_LQA(S, P, name, style, form) {#name, #style, P, OUT_MATRIX4, 0, 1, ID(S, style, name), 0},
+#define ROW_AOS_LDA(S, P, name, style, form) {#name, #style, P, OUT_POINT, IS_UNIT_##form, 1, ID(S, style, name), 0},
+#define ROW_SOA_LDA(S, P, name, style, form) {#name, #style, P, OUT_POINT, IS_UNIT_##form, 1, ID(S, style, name), 0},
 #define ROW_M4_A(S, P, name, style, form)
 #define ROW_M4_AAA(S, P, name, style, form)
 #define ROW_M4_L(S, P, name, style, form)

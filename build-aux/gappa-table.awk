@@ -9,7 +9,11 @@
 # search meets its terms in an order that depends on where they lie in
 # memory, so that the same script, run from another directory or machine,
 # finds an enclosure up to 16% apart (line_point, long double,
-# fast style: 2.94e-17 in one directory, 3.41e-17 in another).  Usage:
+# fast style: 2.94e-17 in one directory, 3.41e-17 in another).  A script
+# whose goal is the error before the output's last rounding (its marker
+# line "# goal: before the last rounding", beside the answer as NAME.g)
+# counts it as gen/bound.c does: b ulps before it, b + max(1/2, min(b, 1))
+# after, b with the margin.  Usage:
 #   awk -f build-aux/gappa-number.awk -f build-aux/gappa-table.awk -v banner='COMMAND' [-v margin=M] FILE.out...
 function round_up(x,   k, p) {
 	x *= 1 + 2 ^ -40        # the awk's own rounding of m * 2^e, and more
@@ -17,8 +21,22 @@ function round_up(x,   k, p) {
 	p = 10 ^ (k - 2)
 	return int(x / p) == x / p ? x : (int(x / p) + 1) * p
 }
+BEGIN {
+	if (margin == "")
+		margin = 0.2
+}
+# after b ulps of the scale, the last rounding (bound_last_rounding)
+function with_last(b, bits) {
+	return b + (b < 2 ^ (bits - 1) ? (b < 0.5 ? 0.5 : b > 1 ? 1 : b) : b)
+}
 FNR == 1 {
 	file = FILENAME
+	script = file; sub(/\.out$/, "", script)
+	apart = 0
+	while ((getline line < script) > 0)
+		if (line ~ /^# goal: before the last rounding/)
+			apart = 1
+	close(script)
 	name = file; sub(/.*\//, "", name); sub(/\.g\.out$/, "", name)
 	n = split(name, part, "-")
 	i = 1
@@ -41,14 +59,14 @@ FNR == 1 {
 	a = ends[1]; sub(/ .*/, "", a)
 	b = line; sub(/^[^,]*,[^,]*, /, "", b); sub(/ .*/, "", b); sub(/\]$/, "", b)
 	u = abs(value(a)); if (abs(value(b)) > u) u = abs(value(b))
-	u /= 2 ^ (1 - bits)
+	u = u / 2 ^ (1 - bits) * (1 + margin)
+	if (apart)
+		u = with_last(u, bits)
 	if (u > worst[key]) { worst[key] = u; at[key] = entry }
 	found[file] = 1
 }
 { prev = $0 }
 END {
-	if (margin == "")
-		margin = 0.2
 	bad = 0
 	for (k = 1; k <= nfiles; k++)
 		if (!found[files[k]]) {
@@ -59,5 +77,5 @@ END {
 	printf "# Written by `%s`; the bounds Gappa certifies, normwise in ulps of the scale: %g%% over what it found (docs/bounds.md, \"Gappa certificates\").\n", banner, 100 * margin
 	print "# function\ttype\tstyle\tcertified\tworst\tscripts"
 	for (k = 1; k <= keys; k++)
-		printf "%s\t%.4g\t%s\t%d\n", order[k], round_up(worst[order[k]] * (1 + margin)), at[order[k]], scripts[order[k]]
+		printf "%s\t%.4g\t%s\t%d\n", order[k], round_up(worst[order[k]]), at[order[k]], scripts[order[k]]
 }

@@ -52,11 +52,22 @@ static uint64_t fingerprint(const fn_ctx_t *c, const bound_opts_t *o)
 	h = fnv(h, c->root, (size_t)c->nout * sizeof *c->root);
 	{
 		char opts[128];
-		int k = snprintf(opts, sizeof opts, "%a %a %a %d %a", o->libm_ulps[0], o->libm_ulps[1], o->libm_ulps[2],
-				 o->max_boxes, o->tolerance);
+		int k = snprintf(opts, sizeof opts, "%a %a %a %d %a %a", o->libm_ulps[0], o->libm_ulps[1], o->libm_ulps[2],
+				 o->max_boxes, o->tolerance, o->unit_tolerance);
 		h = fnv(h, opts, (size_t)k);
 	}
 	return h;
+}
+
+/* x as 2^k where it is a power of two, else as %g. */
+static const char *power_or_number(double x, char *buf, size_t size)
+{
+	int e;
+	if (frexp(x, &e) == 0.5)
+		snprintf(buf, size, "2^%d", e - 1);
+	else
+		snprintf(buf, size, "%g", x);
+	return buf;
 }
 
 int table_selects(const table_opts_t *o, const fn_spec_t *fn, int s, int p)
@@ -114,16 +125,19 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 		fprintf(out, "# Written by `%s`; proved normwise bounds in ulps of the scale (docs/bounds.md).\n", o->banner);
 		fputs("# function\ttype\tstyle\tform\tproved\tworst\tfirst-order\tboxes\tfingerprint\n", out);
 		break;
-	case TABLE_MARKDOWN:
+	case TABLE_MARKDOWN: {
+		char tol[32];
 		fprintf(out, "<!-- Written by `%s`. -->\n", o->banner);
 		fputs("# Proved error bounds\n\n", out);
 		fputs("Each row bounds the rounding error of one function of the library, in one type and style, over "
 		      "every input of its contract: the largest normwise error that the code as printed can make against "
 		      "the exact rotation of its inputs as they are, in ulps of the problem's scale.  The scale is 1 in "
 		      "the 3×3 block, as docs/accuracy.md measures it; in the translation column and for points it is "
-		      "the largest coordinate of the positions given (the line point, and the point), which the audit's "
-		      "scale is never below, so that the bound holds for its measure too, and is looser where the result "
-		      "is larger than the positions.  `axisrot-gen bounds` computes them from the expression graph of "
+		      "the largest of the positions' coordinates (the line point, and the point) and the result's, as "
+		      "the audit's.  There the bound counts every error but the output's last rounding in ulps of the "
+		      "positions' scale, which is never above the audit's, and that last rounding in ulps of the output "
+		      "itself: half an ulp of the audit's scale, or at most one where the computed value crossed into "
+		      "the binade above it.  `axisrot-gen bounds` computes them from the expression graph of "
 		      "the emitted code (docs/generator.md, \"Proved bounds\"); the audit and the tests fail where a "
 		      "measured error exceeds one.\n\n", out);
 		fprintf(out, "What they rest on: every operation rounded to nearest in the type it is evaluated in, "
@@ -131,11 +145,16 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "audit's subnormal domains are not held to them); "
 			     "libm's sin and cos within %g ulp (float), %g ulp (double), %g ulp (long double) of the "
 			     "exact value, glibc's published maxima on x86-64 (`--libm-ulps`); the angle any finite "
-			     "value.  The first-order column is the error the roundings can make, at worst, at the worst "
+			     "value; for the unit forms, |u² + v² + w² − 1| at most %s (`--unit-tolerance`), their "
+			     "bound being against the rotation about the direction normalized exactly, as the audit "
+			     "measures them, so that it holds what the code's correction for the length leaves (to third "
+			     "order: in long double, up to 16 ulps of it at that tolerance; none in float); for the line "
+			     "through two points, its direction P2 − P1 as the code computes it, rounded once, the bound "
+			     "in ulps of P1's scale (and the result's).  The first-order column is the error the roundings can make, at worst, at the worst "
 			     "point found: the proved bound is within its factor of the supremum the analysis can "
 			     "reach (the branch and bound stops at a factor of %g, or after %d boxes).\n\n",
-			b->libm_ulps[PREC_FLOAT], b->libm_ulps[PREC_DOUBLE], b->libm_ulps[PREC_LONG_DOUBLE], b->tolerance,
-			b->max_boxes);
+			b->libm_ulps[PREC_FLOAT], b->libm_ulps[PREC_DOUBLE], b->libm_ulps[PREC_LONG_DOUBLE],
+			power_or_number(b->unit_tolerance, tol, sizeof tol), b->tolerance, b->max_boxes);
 		if (o->certified)
 			fputs("The Gappa column is the bound an independent prover, Gappa, certifies for the same code "
 			      "over the same inputs, from scripts the generator writes (\"Gappa certificates\" "
@@ -144,6 +163,7 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			o->certified ? " Gappa (ulps) |" : "");
 		fprintf(out, "|---|---|---|---|%s---|---|---|\n", o->certified ? "---|" : "");
 		break;
+	}
 	case TABLE_TEXT:
 		fprintf(out, "%-22s %-12s %-9s %10s  %-9s %12s %7s\n", "function", "type", "style", "proved", "worst",
 			"first-order", "boxes");
@@ -265,12 +285,16 @@ static void print_gappa(FILE *out)
 	      "- each sine and cosine that libm returns within `--libm-ulps` ulps of 1 (2^−p each) of an exact value "
 	      "in [−1, 1], about which nothing else is known (not cos² + sin² = 1);\n"
 	      "- each exact entry of the 3×3 block in [−1, 1]: it is a rotation (`verify` proves the product equal "
-	      "to Rodrigues' form);\n\n"
+	      "to Rodrigues' form);\n"
+	      "- where an output depends on the positions, the goal is its error before its last rounding (the "
+	      "cast to the output type, or its own last operation), which is then added as the first column adds "
+	      "it: half an ulp of the scale, or one where the computed value crossed into the binade above;\n\n"
 	      "and two hints: each quotient's error written relative to its divisor, a/b − A/B = (a − A)/b − "
 	      "(A/B)(b − B)/b, and each direction component split in 8 pieces (the largest in 4).  One output a "
 	      "script: Gappa's search is faster and tighter so.\n\n"
 	      "`make gappa-bounds` asks Gappa for its own enclosure of each output (`in ?`) and writes the largest, "
-	      "per function, type and style, in ulps of the scale, 20% larger and rounded up to three digits, into "
+	      "per function, type and style, in ulps of the scale, 20% larger (before a last rounding counted apart, "
+	      "which is added after) and rounded up to three digits, into "
 	      "`docs/gappa.tsv`; `make prove-bounds` writes the scripts that state those bounds and fails unless "
 	      "Gappa proves every one (CI runs it; `make check` runs a subset: `axis_matrix`, `rx` and `xyz` in double, "
 	      "paper style).  The 20% is there because Gappa's search meets its terms in an order that depends on "

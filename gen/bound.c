@@ -29,12 +29,21 @@
    the branch and bound splits the box with the largest bound, at the
    middle of its widest variable (relative to the domain), until that
    bound is within the tolerance of the largest first-order error found
-   at a box's centre, or the budget of boxes is spent. */
+   at a box's centre, or the budget of boxes is spent.
+
+   An output that depends on the positions has its last rounding counted
+   apart, in ulps of its own magnitude (last_rounding_apart).  The line
+   through two points takes its direction P2 - P1, rounded once, as a
+   direction variable (is_direction_difference); a unit form takes its
+   direction on a shell about the unit sphere (unit_setup). */
 #include "bound.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include <gmp.h>
+#include <mpfr.h>
 
 #include "affine.h"
 #include "util.h"
@@ -48,6 +57,7 @@ void bound_opts_default(bound_opts_t *o)
 	o->libm_ulps[PREC_LONG_DOUBLE] = 2;
 	o->max_boxes = 3000;
 	o->tolerance = 1.05;
+	o->unit_tolerance = 0x1p-20;
 }
 
 static double up(double x)
@@ -74,7 +84,7 @@ typedef struct {
 	double R;
 } err_t;
 
-typedef enum { VAR_DIRECTION, VAR_ANGLE } var_kind_t;
+typedef enum { VAR_DIRECTION, VAR_ANGLE, VAR_LENGTH } var_kind_t;
 
 #define MAX_POSITIONS 9
 
@@ -96,6 +106,12 @@ typedef struct {
 	af_t *X;
 	err_t *E;
 	af_t *pool;                    /* the coefficients, nnoise per node */
+	/* a unit form (see unit_setup): its direction on the sphere's shell */
+	int unit;
+	int length;                    /* the box variable L = u^2 + v^2 + w^2 */
+	int lm1, kt, st, raw_k, raw_s; /* the nodes L - 1, Kt, St, K, S */
+	int noise_k, noise_s;          /* the noises of Kt's and St's model error */
+	double model_k, model_s;       /* |P(L - 1) - L^-1|, |Q(L - 1) - L^-1/2| */
 } engine_t;
 
 static double err_total(const err_t *e, int n)
@@ -238,6 +254,237 @@ static int exact_factor(const node_t *n)
 	return n->op == N_SCALE || is_pow2_const(n);
 }
 
+/* ---- the unit forms
+
+   A unit form takes its direction to be of length 1, and corrects for
+   L = u^2 + v^2 + w^2 near 1 (build.c, direction_accurate): Kt = K P(L-1)
+   and St = S Q(L-1), polynomials where the general forms have K/L and
+   S/sqrt(L).  The bound is against the rotation about the direction
+   normalized exactly, for |L - 1| <= delta (the option unit_tolerance):
+   the direction is the face's point p (one component +-1, as for the
+   general forms) times sqrt(L/|p|^2), L a variable of every box (never
+   split); Kt's and St's values are taken to be K/L and S/sqrt(L), and
+   what the code's exact ones differ by, K (P - 1/L) and S (Q - L^-1/2),
+   is an error of its own (one noise each, the index of a parameter's
+   node, which rounds nothing), at most |K| model_k and |S| model_s,
+   bounded from the polynomials' coefficients (unit_factor). */
+
+static int add_var(engine_t *g, var_kind_t kind, double lo, double hi, const char **why);
+
+/* A polynomial c[i][j] k^i e^j of a node's exact value in the leaves k
+   (K or S) and e (L - 1), from its subtree; 0 if it is not one. */
+#define KDEG 3
+#define EDEG 10
+typedef struct {
+	mpq_t c[KDEG][EDEG];
+} kpoly_t;
+
+static void kpoly_init(kpoly_t *p)
+{
+	for (int i = 0; i < KDEG; i++)
+		for (int j = 0; j < EDEG; j++)
+			mpq_init(p->c[i][j]);
+}
+
+static void kpoly_clear(kpoly_t *p)
+{
+	for (int i = 0; i < KDEG; i++)
+		for (int j = 0; j < EDEG; j++)
+			mpq_clear(p->c[i][j]);
+}
+
+static int kpoly_of(const tree_t *t, int node, int k, int e, kpoly_t *r)
+{
+	const node_t *n = &t->n[node];
+	kpoly_t a, b;
+	int ok = 1;
+	if (node == k || node == e) {
+		mpq_set_ui(r->c[node == k][node == e], 1, 1);
+		return 1;
+	}
+	if (n->op == N_CONST) {
+		mpq_set(r->c[0][0], n->q);
+		return 1;
+	}
+	if (n->op != N_ADD && n->op != N_SUB && n->op != N_MUL && n->op != N_NEG)
+		return 0;
+	kpoly_init(&a);
+	kpoly_init(&b);
+	ok = kpoly_of(t, n->a, k, e, &a) && (n->op == N_NEG || kpoly_of(t, n->b, k, e, &b));
+	for (int i = 0; ok && i < KDEG; i++)
+		for (int j = 0; ok && j < EDEG; j++) {
+			if (n->op == N_ADD)
+				mpq_add(r->c[i][j], a.c[i][j], b.c[i][j]);
+			else if (n->op == N_SUB)
+				mpq_sub(r->c[i][j], a.c[i][j], b.c[i][j]);
+			else if (n->op == N_NEG)
+				mpq_neg(r->c[i][j], a.c[i][j]);
+			else if (mpq_sgn(a.c[i][j]))
+				for (int i2 = 0; ok && i2 < KDEG; i2++)
+					for (int j2 = 0; ok && j2 < EDEG; j2++) {
+						mpq_t m;
+						if (!mpq_sgn(b.c[i2][j2]))
+							continue;
+						if (i + i2 >= KDEG || j + j2 >= EDEG) {
+							ok = 0;
+							break;
+						}
+						mpq_init(m);
+						mpq_mul(m, a.c[i][j], b.c[i2][j2]);
+						mpq_add(r->c[i + i2][j + j2], r->c[i + i2][j + j2], m);
+						mpq_clear(m);
+					}
+		}
+	kpoly_clear(&a);
+	kpoly_clear(&b);
+	return ok;
+}
+
+/* Node f's value is leaf k times P(e): an upper bound of |P(e) - (1 +
+   e)^power| over |e| <= delta, power -1 or -1/2, into *bound: the
+   coefficients' differences from the binomial series, and past P's degree
+   the series' tail, each |b_j| <= 1, at most delta^(D+1)/(1 - delta). */
+static int unit_factor(const tree_t *t, int f, int k, int e, int half, double delta, double *bound)
+{
+	kpoly_t p;
+	mpq_t b, d, dj, sum, m;
+	mpfr_t r;
+	int ok, deg = 0;
+	kpoly_init(&p);
+	ok = kpoly_of(t, f, k, e, &p);
+	for (int i = 0; ok && i < KDEG; i++)
+		for (int j = 0; ok && j < EDEG; j++)
+			if (i != 1 && mpq_sgn(p.c[i][j]))
+				ok = 0;    /* not K times a polynomial in L - 1 */
+	if (!ok) {
+		kpoly_clear(&p);
+		return 0;
+	}
+	mpq_inits(b, d, dj, sum, m, NULL);
+	mpq_set_d(d, delta);
+	mpq_set_ui(dj, 1, 1);
+	mpq_set_ui(b, 1, 1);
+	for (int j = 0; j < EDEG; j++)
+		if (mpq_sgn(p.c[1][j]))
+			deg = j;
+	for (int j = 0; j <= deg; j++) {
+		/* |p_j - b_j| delta^j; b_(j+1) = b_j (power - j)/(j + 1) */
+		mpq_sub(m, p.c[1][j], b);
+		mpq_abs(m, m);
+		mpq_mul(m, m, dj);
+		mpq_add(sum, sum, m);
+		mpq_mul(dj, dj, d);
+		mpq_set_si(m, half ? -(2 * j + 1) : -(j + 1), half ? 2u * (unsigned)(j + 1) : (unsigned)(j + 1));
+		mpq_canonicalize(m);
+		mpq_mul(b, b, m);
+	}
+	/* the tail: delta^(deg+1) / (1 - delta) */
+	mpq_set_ui(m, 1, 1);
+	mpq_sub(m, m, d);
+	mpq_div(m, dj, m);
+	mpq_add(sum, sum, m);
+	mpfr_init2(r, 53);
+	mpfr_set_q(r, sum, MPFR_RNDU);
+	*bound = mpfr_get_d(r, MPFR_RNDU);
+	mpfr_clear(r);
+	mpq_clears(b, d, dj, sum, m, NULL);
+	kpoly_clear(&p);
+	return 1;
+}
+
+static int named(const tree_t *t, const char *name)
+{
+	for (int i = 0; i < t->count; i++)
+		if (t->n[i].name && strcmp(t->n[i].name, name) == 0)
+			return i;
+	return -1;
+}
+
+static int unit_setup(engine_t *g, const fn_ctx_t *c, const char **why)
+{
+	const tree_t *t = &c->t;
+	int params = 0;
+	g->unit = 1;
+	g->lm1 = named(t, "Lm1");
+	g->kt = named(t, "Kt");
+	g->st = named(t, "St");
+	g->raw_k = c->raw_K;
+	g->raw_s = c->raw_S;
+	g->noise_k = g->noise_s = -1;
+	for (int i = 0; i < t->count; i++)
+		if (t->n[i].op == N_PARAM && params++ < 2)
+			*(params == 1 ? &g->noise_k : &g->noise_s) = i;
+	if (g->lm1 < 0 || g->kt < 0 || g->st < 0 || g->raw_k < 0 || g->raw_s < 0 || g->noise_s < 0
+	    || !unit_factor(t, g->kt, g->raw_k, g->lm1, 0, g->o->unit_tolerance, &g->model_k)
+	    || !unit_factor(t, g->st, g->raw_s, g->lm1, 1, g->o->unit_tolerance, &g->model_s)) {
+		*why = "a unit form's correction for |<u,v,w>| != 1 the bound does not model";
+		return 0;
+	}
+	g->length = add_var(g, VAR_LENGTH, 1 - g->o->unit_tolerance, 1 + g->o->unit_tolerance, why);
+	return g->length >= 0;
+}
+
+/* The direction on the box: the face's point p times sqrt(L/|p|^2). */
+static int unit_direction(const engine_t *g, const af_t *box, int nv, af_t *dir)
+{
+	af_t n2, sq, r;
+	int first = 1;
+	for (int k = 0; k < g->nvars; k++) {
+		if (g->kind[k] != VAR_DIRECTION)
+			continue;
+		af_mul(&sq, &box[k], &box[k], nv);
+		if (first)
+			n2 = sq, first = 0;
+		else
+			af_add(&n2, &n2, &sq, nv);
+	}
+	if (!af_recip(&r, &n2, nv))
+		return 0;
+	af_mul(&r, &r, &box[g->length], nv);
+	if (!af_sqrt(&r, &r, nv))
+		return 0;
+	for (int k = 0; k < g->nvars; k++)
+		if (g->kind[k] == VAR_DIRECTION)
+			af_mul(&dir[k], &box[k], &r, nv);
+	return 1;
+}
+
+/* At Kt or St: its value taken to be K/L or S/sqrt(L), and the code's
+   exact value's difference from it an error: at most |K| model_k. */
+static int unit_model(engine_t *g, int i, int nv, const char **why)
+{
+	int kt = i == g->kt, j = kt ? g->noise_k : g->noise_s, leaf = kt ? g->raw_k : g->raw_s;
+	err_t *E = &g->E[i];
+	af_t L, f, m, one;
+	af_const(&one, 1, nv);
+	af_add(&L, &g->X[g->lm1], &one, nv);
+	if (!kt && !af_sqrt(&L, &L, nv)) {
+		*why = "the direction's length is not away from zero";
+		return 0;
+	}
+	if (!af_recip(&f, &L, nv)) {
+		*why = "the direction's length is not away from zero";
+		return 0;
+	}
+	af_mul(&g->X[i], &g->X[leaf], &f, nv);
+	af_const(&m, kt ? g->model_k : g->model_s, nv);
+	if (E->last == E->first) {
+		E->first = j;
+		E->last = j + 1;
+		af_const(&E->c[j], 0, nv);
+	} else if (j < E->first) {
+		for (int k = j; k < E->first; k++)
+			af_const(&E->c[k], 0, nv);
+		E->first = j;
+	}
+	{
+		af_t sum;
+		af_mul_add(&sum, &g->X[leaf], &m, &one, &E->c[j], nv);
+		E->c[j] = sum;
+	}
+	return 1;
+}
+
 /* Evaluate the graph on a box (nv variables): the positions at the
    vertex given (bit j of vertex: position j is +2, else -2), or, vertex
    < 0, as the variables after the box's; returns 0 (with why) where it
@@ -245,9 +492,13 @@ static int exact_factor(const node_t *n)
 static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const char **why)
 {
 	const tree_t *t = &g->c->t;
-	af_t one, minus_one;
+	af_t one, minus_one, dir[AF_MAX];
 	af_const(&one, 1, nv);
 	af_const(&minus_one, -1, nv);
+	if (g->unit && !unit_direction(g, box, nv, dir)) {
+		*why = "the direction's length is not away from zero";
+		return 0;
+	}
 	for (int i = 0; i < g->nnodes; i++) {
 		const node_t *n = &t->n[i];
 		err_t *E = &g->E[i];
@@ -255,7 +506,9 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 		err_zero(E);
 		switch (n->op) {
 		case N_PARAM:
-			if (g->var_of[i] >= 0)
+			if (g->var_of[i] >= 0 && g->unit && g->kind[g->var_of[i]] == VAR_DIRECTION)
+				*X = dir[g->var_of[i]];
+			else if (g->var_of[i] >= 0)
 				*X = box[g->var_of[i]];
 			else if (g->pos_of[i] >= 0 && vertex >= 0)
 				af_const(X, vertex >> g->pos_of[i] & 1 ? 2 : -2, nv);
@@ -275,6 +528,12 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 			err_lin(E, &minus_one, &g->E[n->a], NULL, NULL, nv);
 			break;
 		case N_ADD: case N_SUB:
+			if (g->var_of[i] >= 0) {
+				/* P2 - P1, exact on the box, rounded once */
+				*X = box[g->var_of[i]];
+				err_round(E, i, X, 0, 1, g->p_eval, 1, nv);
+				break;
+			}
 			if (n->op == N_ADD)
 				af_add(X, &g->X[n->a], &g->X[n->b], nv);
 			else
@@ -354,6 +613,8 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 			*why = "an operation the bound does not model";
 			return 0;
 		}
+		if (g->unit && (i == g->kt || i == g->st) && !unit_model(g, i, nv, why))
+			return 0;
 	}
 	return 1;
 }
@@ -377,6 +638,21 @@ static int add_var(engine_t *g, var_kind_t kind, double lo, double hi, const cha
 	return g->nvars++;
 }
 
+/* Is node i a component of the direction P2 - P1: a coordinate of the
+   second point less the same of the first? */
+static int is_direction_difference(const tree_t *t, int i)
+{
+	static const char pairs[3][2] = {{'d', 'a'}, {'e', 'b'}, {'f', 'c'}};
+	const node_t *n = &t->n[i];
+	if (n->op != N_SUB || t->n[n->a].op != N_PARAM || t->n[n->b].op != N_PARAM)
+		return 0;
+	for (int k = 0; k < 3; k++)
+		if (strcmp(t->n[n->a].text, (char[]){pairs[k][0], 0}) == 0
+		    && strcmp(t->n[n->b].text, (char[]){pairs[k][1], 0}) == 0)
+			return 1;
+	return 0;
+}
+
 static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const char **why)
 {
 	const tree_t *t = &c->t;
@@ -394,24 +670,17 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 		*why = "the accurate style in double and long double (its double-word arithmetic) is not bounded yet";
 		return 0;
 	}
-	if (c->fn->form == FORM_UNIT) {
-		*why = "the unit forms are not bounded yet";
+	if (c->fn->form == FORM_UNIT && c->style == STYLE_PAPER) {
+		*why = "the paper style's unit forms take |<u,v,w>| = 1 exactly, and are off by what |<u,v,w>| - 1 makes "
+		       "(docs/accuracy.md, dir-share): not bounded";
 		return 0;
 	}
 	if (c->fn->degrees) {
 		*why = "the angles in degrees are not bounded yet";
 		return 0;
 	}
-	if (c->fn->batch) {
-		*why = "the batches are not bounded yet";
-		return 0;
-	}
 	if (c->fn->shape == SHAPE_JACOBIAN || c->fn->derivative || c->fn->shape == SHAPE_MATRIX_DERIV) {
 		*why = "the derivatives are not bounded yet";
-		return 0;
-	}
-	if (fn_has_role(c->fn, ROLE_SECOND_POINT)) {
-		*why = "the line through two points is not bounded yet";
 		return 0;
 	}
 	g->var_of = xmalloc((size_t)t->count * sizeof *g->var_of);
@@ -430,6 +699,8 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 			if (p->role == ROLE_DIRECTION) {
 				if ((g->var_of[i] = add_var(g, VAR_DIRECTION, -1, 1, why)) < 0)
 					return 0;
+			} else if (p->role == ROLE_SECOND_POINT) {
+				/* seen only through the direction P2 - P1 (below) */
 			} else if (p->role != ROLE_ANGLE) {
 				if (g->npos == MAX_POSITIONS || g->nvars + g->npos + 1 > AF_MAX) {
 					*why = "too many inputs";
@@ -438,6 +709,14 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 				g->pos_of[i] = g->npos++;
 				g->posdep[i] = 1;
 			}
+			continue;
+		}
+		if (is_direction_difference(t, i)) {
+			/* the line through two points: its direction, d - a,
+			   rounded once, is a variable of the boxes as a direction
+			   given is (every direction is some P2 - P1) */
+			if ((g->var_of[i] = add_var(g, VAR_DIRECTION, -1, 1, why)) < 0)
+				return 0;
 			continue;
 		}
 		if (is_trig(n)) {
@@ -495,6 +774,13 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 			case N_PARAM:
 				deg[i] = g->var_of[i] >= 0 && g->kind[g->var_of[i]] == VAR_DIRECTION;
 				break;
+			case N_SUB:
+				if (g->var_of[i] >= 0) {    /* a direction, P2 - P1 */
+					deg[i] = 1;
+					break;
+				}
+				deg[i] = da == db ? da : MIXED;
+				break;
 			case N_CONST: case N_SCALE:
 				deg[i] = 0;
 				break;
@@ -504,7 +790,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 			case N_DIV:
 				deg[i] = da == MIXED || db == MIXED ? MIXED : da - db;
 				break;
-			case N_ADD: case N_SUB:
+			case N_ADD:
 				deg[i] = da == db ? da : MIXED;
 				break;
 			case N_NEG:
@@ -538,6 +824,21 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 			}
 		}
 	}
+	/* the second point is used only in the direction's differences */
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		int operands[2] = {n->a, n->b};
+		if (is_direction_difference(t, i))
+			continue;
+		for (int k = 0; k < 2; k++)
+			if (operands[k] >= 0 && t->n[operands[k]].op == N_PARAM
+			    && param_by_name(t->n[operands[k]].text)->role == ROLE_SECOND_POINT) {
+				*why = "the second point used but in the direction P2 - P1";
+				return 0;
+			}
+	}
+	if (c->fn->form == FORM_UNIT && !unit_setup(g, c, why))
+		return 0;
 	g->X = xmalloc((size_t)t->count * sizeof *g->X);
 	g->E = xmalloc((size_t)t->count * sizeof *g->E);
 	g->pool = xmalloc((size_t)t->count * (size_t)g->nnoise * sizeof *g->pool);
@@ -555,6 +856,39 @@ static void release(engine_t *g)
 	free(g->X);
 	free(g->E);
 	free(g->pool);
+}
+
+/* Is the last rounding of output root r counted apart, in ulps of the
+   output itself?  Where r depends on the positions, the scale of the
+   audit (docs/accuracy.md) is the largest of the positions' coordinates
+   and of |r's exact value|: never below either, so that an error in ulps
+   of the positions' (the engine's unit) is at most as many of it, and the
+   last rounding, to nearest, of a value y~ within b of the exact y is at
+   most half its ulp, that is half an ulp of the scale, or, where y~ is
+   in a binade above the scale's (y is then within b of the power of two
+   between them), at most b and at most one ulp of the scale (half an ulp
+   of the binade above, the only one y~ can reach while b is below 2^(p-1)
+   ulps).  The relative rounding u |y~| would count up to 3.5 of the
+   engine's unit, for a result 3.5 times larger than the positions.  The
+   last rounding is the cast to the output type, or the root's own
+   (noise r: no other node makes it). */
+static int last_rounding_apart(const engine_t *g, int r)
+{
+	return g->posdep[r] && (g->cast_out || g->E[r].last == r + 1);
+}
+
+double bound_last_rounding(double b, int p)
+{
+	return b < ldexp(1.0, p - 1) ? fmax(0.5, fmin(b, 1)) : b;
+}
+
+double bound_before_last(double B, int p)
+{
+	/* the inverse of b + bound_last_rounding(b, p), increasing */
+	double b = B <= 1 ? B - 0.5 : B <= 2 ? B / 2 : B - 1;
+	if (!(b < ldexp(1.0, p - 1)))
+		b = B / 2;
+	return b > 0 ? b : 0;
 }
 
 /* Each output's bound on the box lo..hi, in ulps of its scale, into
@@ -577,13 +911,17 @@ static double box_bound(engine_t *g, const double *lo, const double *hi, double 
 			return point ? -1 : INFINITY;
 		for (int e = 0; e < nout; e++) {
 			int r = g->c->root[e];
-			double total = err_first_order(&g->E[r], g->nvars);
-			if (g->cast_out) {
-				/* the last rounding, to the output type: relative where
-				   the output depends on the positions, so that it stays
-				   convex in them */
+			err_t before = g->E[r];
+			double total;
+			/* where the last rounding is apart (added at the end), all
+			   but it */
+			if (last_rounding_apart(g, r) && !g->cast_out)
+				before.last = r;
+			total = err_first_order(&before, g->nvars);
+			if (g->cast_out && !g->posdep[r]) {
+				/* the last rounding, to the output type */
 				double m = up_add(af_mag(&g->X[r], g->nvars), up_add(total, g->E[r].R));
-				total = up_add(total, g->posdep[r] ? up_mul(m, ldexp(1.0, -g->p_out)) : half_ulp(m, g->p_out));
+				total = up_add(total, half_ulp(m, g->p_out));
 			}
 			entry[e] = fmax(entry[e], total);
 		}
@@ -596,7 +934,10 @@ static double box_bound(engine_t *g, const double *lo, const double *hi, double 
 			return point ? -1 : INFINITY;
 	}
 	for (int e = 0; e < nout; e++) {
-		entry[e] = up(up_add(entry[e], g->E[g->c->root[e]].R) / eps);
+		int r = g->c->root[e];
+		entry[e] = up(up_add(entry[e], g->E[r].R) / eps);
+		if (last_rounding_apart(g, r))
+			entry[e] = up_add(entry[e], bound_last_rounding(entry[e], g->p_out));
 		worst = fmax(worst, entry[e]);
 	}
 	return worst;
@@ -680,7 +1021,7 @@ static int first_boxes(engine_t *g, heap_t *h, bound_t *res, const char **why)
 	for (int k = 0; k < g->nvars; k++) {
 		if (g->kind[k] == VAR_DIRECTION)
 			dir[ndir++] = k;
-		else
+		else if (g->kind[k] == VAR_ANGLE)
 			angle[nangle++] = k;
 	}
 	const int ANGLE_PIECES = nangle > 1 ? 8 : 16;
@@ -700,6 +1041,10 @@ static int first_boxes(engine_t *g, heap_t *h, bound_t *res, const char **why)
 					b.hi[j] = b.lo[j] + 1;
 					rest /= 2;
 				}
+			}
+			if (g->unit) {
+				b.lo[g->length] = g->lo[g->length];
+				b.hi[g->length] = g->hi[g->length];
 			}
 			for (int k = 0; k < nangle; k++) {
 				int j = angle[k], q = (int)(rest % ANGLE_PIECES);
@@ -743,6 +1088,8 @@ void fn_bound(const fn_ctx_t *c, const bound_opts_t *o, bound_t *res)
 		}
 		for (int k = 0; k < g.nvars; k++) {
 			double w = (top.hi[k] - top.lo[k]) / (g.hi[k] - g.lo[k]);
+			if (g.kind[k] == VAR_LENGTH)
+				continue;    /* thin: what it changes is smooth and tiny */
 			if (w > width)
 				width = w, split = k;
 		}

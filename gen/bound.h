@@ -19,6 +19,8 @@ typedef struct {
 	int max_boxes;              /* the branch and bound's budget */
 	double tolerance;           /* stop when the bound is within this factor of
 				       the largest value found at a centre */
+	double unit_tolerance;      /* the unit forms: |u^2 + v^2 + w^2 - 1| at most
+				       this (2^-20) */
 } bound_opts_t;
 
 void bound_opts_default(bound_opts_t *o);
@@ -33,6 +35,13 @@ typedef struct {
 	double entry[FN_MAX_OUT];   /* each output's bound, ulps of its scale */
 	int boxes;                  /* boxes evaluated */
 } bound_t;
+
+/* Where an output depends on the positions, its last rounding is counted
+   apart: after an error of b ulps of the scale before it, in a format of
+   p bits, it is at most bound_last_rounding(b, p) more (bound.c says why);
+   bound_before_last(B, p) is the largest b with b + that at most B. */
+double bound_last_rounding(double b, int p);
+double bound_before_last(double B, int p);
 
 /* The bound of c's code (built and proved). */
 void fn_bound(const fn_ctx_t *c, const bound_opts_t *o, bound_t *b);

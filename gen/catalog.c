@@ -64,6 +64,8 @@ static const param_t params[] = {
 	{"u", ROLE_DIRECTION, V_u}, {"v", ROLE_DIRECTION, V_v}, {"w", ROLE_DIRECTION, V_w},
 	{"theta", ROLE_ANGLE, V_C}, {"alpha", ROLE_ANGLE, V_Ca}, {"beta", ROLE_ANGLE, V_Cb},
 	{"gamma", ROLE_ANGLE, V_Cg},
+	/* a batch's point, read from its arrays (build.c): in no signature */
+	{"px", ROLE_POINT, V_x}, {"py", ROLE_POINT, V_y}, {"pz", ROLE_POINT, V_z},
 };
 
 const param_t *param_by_name(const char *name)

@@ -596,6 +596,50 @@ static void print_paper_range(FILE *out, const emitted_t *f, const char *ok)
 	fprintf(out, "\tif (!(L >= %s_MIN / %s_EPSILON && L <= %s_MAX))\n\t\treturn %sERANGE;\n", p, p, p, ok);
 }
 
+/* The paper style's batch: what it computes once, the article's matrix,
+   is checked finite too (besides L, print_paper_range).  Unscaled, an
+   entry can overflow where L does not (a (v^2 + w^2) near MAX), and the
+   point function, which checks its result, then fails: so does the
+   batch, before it writes anything.  The names checked are the
+   invariant temporaries that the per-point expressions read. */
+static void print_invariants_finite(FILE *out, const emitted_t *f, const char *const *loop, const char *ok)
+{
+	const tree_t *t = &f->c.t;
+	char *variant = xcalloc((size_t)t->count, 1), *seen = xcalloc((size_t)t->count, 1);
+	const char *sep = "";
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		if (n->op == N_PARAM) {
+			for (int k = 0; loop[k]; k++)
+				variant[i] |= strcmp(n->text, loop[k]) == 0;
+		} else {
+			variant[i] = (n->a >= 0 && variant[n->a]) || (n->b >= 0 && variant[n->b])
+				     || (n->c >= 0 && variant[n->c]);
+		}
+	}
+	fputs("	if (!(", out);
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		int ops[3] = {n->a, n->b, n->c};
+		if (!variant[i] || !f->pr.uses || !f->pr.uses[i])
+			continue;
+		for (int k = 0; k < 3; k++) {
+			int o = ops[k];
+			if (o < 0 || variant[o] || seen[o] || t->n[o].op == N_PARAM || t->n[o].op == N_CONST
+			    || !f->pr.names[o])
+				continue;
+			seen[o] = 1;
+			fprintf(out, "%sisfinite(%s)", sep, f->pr.names[o]);
+			sep = " && ";
+		}
+	}
+	if (!*sep)
+		fputs("1", out);
+	fprintf(out, "))\n\t\treturn %sERANGE;\n", ok);
+	free(variant);
+	free(seen);
+}
+
 /* A fast derivative's statements (fast_derived_dd): the outputs the
    rotation's entries give, and the point, in plain arithmetic; then the
    others from the same tree printed again in double-word arithmetic, with
@@ -762,8 +806,10 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	print_checks(out, &f, ok, 1);
 	inv = print_part(&f.pr, c->root, NULL, 3, "\t", cast, loop, PRINT_INVARIANT);
 	fputs(inv, out);
-	if (style == STYLE_PAPER && fn->check != CHECK_NONE && !c->unsimplified)
+	if (style == STYLE_PAPER && fn->check != CHECK_NONE && !c->unsimplified) {
 		print_paper_range(out, &f, ok);
+		print_invariants_finite(out, &f, loop, ok);
+	}
 	/* Blocks of 8 points, read into a local block and computed into a
 	   local result, then copied out: the loops have a fixed count and no
 	   stores through the caller's pointers, so the compiler's cheapest

@@ -119,6 +119,14 @@ int gappa_faces(const fn_ctx_t *c, const char **why)
 	bound_opts_default(&b);
 	if (!fn_bound_supported(c, &b, why))
 		return 0;
+	if (c->fn->form == FORM_UNIT) {
+		*why = "the unit forms have no Gappa script yet (their direction is on a sphere's shell, not a cube's face)";
+		return 0;
+	}
+	if (fn_has_role(c->fn, ROLE_SECOND_POINT)) {
+		*why = "the line through two points has no Gappa script yet (its direction is the points' difference)";
+		return 0;
+	}
 	if (!format_of(prec_eval(c->prec, c->style)) || !format_of(&precs[c->prec])) {
 		*why = "a type Gappa has no format for";
 		return 0;
@@ -229,11 +237,14 @@ static void ref(FILE *out, const tree_t *t, int i, char side)
 		fprintf(out, "%c%d", rounding_free(t, i) ? 'r' : side, i);
 }
 
+/* Node i's definition in the rounded graph (r), the exact one (x), or, y,
+   the rounded graph's operands with node i's own operation exact. */
 static void define(FILE *out, const tree_t *t, int i, char side)
 {
 	const node_t *n = &t->n[i];
 	int round = side == 'r';
 	const char *op = NULL;
+	char operands = side == 'y' ? 'r' : side;
 	if (side == 'x' && rounding_free(t, i))
 		return;    /* the same as the code's */
 	switch (n->op) {
@@ -256,15 +267,15 @@ static void define(FILE *out, const tree_t *t, int i, char side)
 	fprintf(out, "%c%d = %s", side, i, round ? "rnd(" : "");
 	if (n->op == N_NEG) {
 		fputc('-', out);
-		ref(out, t, n->a, side);
+		ref(out, t, n->a, operands);
 	} else if (n->op == N_CALL) {
 		fputs("sqrt(", out);
-		ref(out, t, n->a, side);
+		ref(out, t, n->a, operands);
 		fputc(')', out);
 	} else {
-		ref(out, t, n->a, side);
+		ref(out, t, n->a, operands);
 		fputs(op, out);
-		ref(out, t, n->b, side);
+		ref(out, t, n->b, operands);
 	}
 	fputs(round ? ");\n" : ";\n", out);
 }
@@ -272,6 +283,38 @@ static void define(FILE *out, const tree_t *t, int i, char side)
 static int in_rotation_block(const fn_ctx_t *c, int e)
 {
 	return c->cols && e / c->cols < 3 && e % c->cols < 3;
+}
+
+/* Does node i round (in the code's type)? */
+static int rounds(const tree_t *t, int i)
+{
+	const node_t *n = &t->n[i];
+	switch (n->op) {
+	case N_ADD: case N_SUB: case N_CALL:
+		return !is_trig(n);
+	case N_MUL:
+		return !(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b]));
+	case N_DIV:
+		return !exact_factor(&t->n[n->b]);
+	default:
+		return 0;
+	}
+}
+
+/* Is output e's last rounding left out of its script's goal, as bound.c
+   counts it apart (bound_last_rounding): where it depends on the
+   positions, the cast to the output type or the root's own rounding. */
+static int last_rounding_apart(const fn_ctx_t *c, int e, const unsigned char *in, int cast)
+{
+	int posdep = 0;
+	for (int i = 0; i < c->t.count; i++) {
+		const node_t *n = &c->t.n[i];
+		const param_t *p;
+		if (in[i] && n->op == N_PARAM && (p = param_by_name(n->text)) && p->role != ROLE_DIRECTION
+		    && p->role != ROLE_ANGLE)
+			posdep = 1;
+	}
+	return posdep && (cast || rounds(&c->t, c->root[e]));
 }
 
 static int defined(const node_t *n)
@@ -315,19 +358,28 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	unsigned char *in = tree_cone(&c->t, c->root[e], 0);
 	const char *sep = "";
 	char entry[16];
+	int apart = last_rounding_apart(c, e, in, cast), root = c->root[e];
 	gappa_entry_name(c, e, entry, sizeof entry);
 	fprintf(out, "# Written by `%s`.\n", banner);
-	fprintf(out, "# %s (%s, %s style), output %s%s%s: the error of its code.\n", c->name, res->type,
-		style_name(c->style), entry, ndir ? ", direction face " : "", ndir ? gappa_face_name(c, face) : "");
-	fputs("# The domain, the model and the hints: docs/bounds.md, \"Gappa certificates\".\n\n", out);
-	fprintf(out, "@rnd = float<%s, ne>;\n", format_of(eval));
-	if (cast)
+	fprintf(out, "# %s (%s, %s style), output %s%s%s: the error of its code%s.\n", c->name, res->type,
+		style_name(c->style), entry, ndir ? ", direction face " : "", ndir ? gappa_face_name(c, face) : "",
+		apart ? " before its last rounding" : "");
+	fputs("# The domain, the model and the hints: docs/bounds.md, \"Gappa certificates\".\n", out);
+	if (apart) {
+		/* the marker build-aux/gappa-table.awk reads */
+		fputs("# goal: before the last rounding, which docs/bounds.md adds apart.\n", out);
+		bound = bound_before_last(bound, res->bits);
+	}
+	fprintf(out, "\n@rnd = float<%s, ne>;\n", format_of(eval));
+	if (cast && !apart)
 		fprintf(out, "@out = float<%s, ne>;\n", format_of(res));
 	fputs("\n# the code, each operation rounded\n", out);
 	for (int i = 0; i < t->count; i++)
-		if (in[i] && defined(&t->n[i]))
+		if (in[i] && defined(&t->n[i]) && !(apart && !cast && i == root))
 			define(out, t, i, 'r');
-	if (cast) {
+	if (apart && !cast)
+		define(out, t, root, 'y');
+	if (cast && !apart) {
 		fputs("o = out(", out);
 		ref(out, t, c->root[e], 'r');
 		fputs(");\n", out);
@@ -367,10 +419,12 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		fputs(" in [-1, 1]   # an entry of a rotation\n", out);
 	}
 	fputs("  ->\n  ", out);
-	if (cast)
+	if (cast && !apart)
 		fputs("o", out);
+	else if (apart && !cast)
+		fprintf(out, "y%d", root);
 	else
-		ref(out, t, c->root[e], 'r');
+		ref(out, t, root, 'r');
 	fputs(" - ", out);
 	ref(out, t, c->root[e], 'x');
 	if (bound > 0) {

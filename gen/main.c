@@ -113,6 +113,8 @@ static const char help_bounds[] =
 	"                               double, long double (default 1,1,2: glibc's\n"
 	"                               on x86-64)\n"
 	"    --boxes N                  the branch and bound's budget (default 3000)\n"
+	"    --unit-tolerance D         the unit forms' directions: |u^2+v^2+w^2 - 1|\n"
+	"                               at most D, in (0, 2^-8] (default 2^-20)\n"
 	"    --markdown FILE            the table as markdown into FILE too\n"
 	"    --certified FILE           the bounds Gappa certifies (docs/gappa.tsv,\n"
 	"                               make gappa-bounds): a column of the markdown\n"
@@ -1070,7 +1072,7 @@ static int cmd_bounds(int argc, char **argv)
 			free(only);
 			return command_help("bounds");
 		}
-		if (strcmp(a, "--format") && !is_selection_option(a) && strcmp(a, "--boxes") && strcmp(a, "--check")
+		if (strcmp(a, "--format") && !is_selection_option(a) && strcmp(a, "--boxes") && strcmp(a, "--unit-tolerance") && strcmp(a, "--check")
 		    && strcmp(a, "-o") && strcmp(a, "--markdown") && strcmp(a, "--certified") && strcmp(a, "--table")) {
 			if (take_data("bounds", a, &data))
 				goto done;
@@ -1088,6 +1090,14 @@ static int cmd_bounds(int argc, char **argv)
 			if (n < 0)
 				goto done;
 			o.bound.max_boxes = (int)n;
+		} else if (strcmp(a, "--unit-tolerance") == 0) {
+			char *end;
+			double t = strtod(v, &end);
+			if (*end || end == v || !(t > 0 && t <= 0x1p-8)) {
+				usage_error("bounds", "--unit-tolerance takes a number in (0, 2^-8], not '%s'", v);
+				goto done;
+			}
+			o.bound.unit_tolerance = t;
 		} else if (strcmp(a, "--check") == 0) {
 			check = v;
 		} else if (strcmp(a, "--markdown") == 0) {

@@ -46,8 +46,10 @@
      style as p + St (d x q) + (Kt d) x (d x q), with q = p - P1, d the
      direction scaled by a power of two, St = sin(theta)/|d| and
      Kt = (1 - cos theta)/|d|^2 rounded once; the paper style as the
-     article's matrix times (x, y, z, 1).  Within a few ulps of the point
-     function normwise (docs/testing.md), not its bits.  A point whose
+     article's matrix times (x, y, z, 1).  Within a few ulps normwise
+     (audited on a batch of one point, docs/accuracy.md; proved in the
+     paper and fast styles, and the accurate in float, below), not the
+     point function's bits.  A point whose
      p - P1 is exactly a multiple of <u,v,w> in floating point (a point of
      the line, such as P1 + 2^k <u,v,w> where that sum is exact) is left
      exactly where it is by the accurate batches, as by the point
@@ -86,23 +88,34 @@
      within 1 ulp, 2 in long double; no result subnormal):
                       paper                      fast
                       double   float    long d.  double   float    long d.
-       line_matrix    42.07    42.07    46.33    60.49    4.008    75.62
-       line_point     89.57    89.57    94.15    142.3    7.015    170.6
+       line_matrix    39.7     39.7     43.73    57.64    0.5001   72.84
+       line_matrix_unit -        -        -        74.29    0.5001   155.4
+       line_point     85.26    85.26    89.56    136.3    0.5001   165.3
+       line_point_unit -        -        -        173.6    0.5001   336.1
        axis_matrix    7.476    7.476    8.342    9.417    0.5001   13.26
-       axis_point     42.27    42.27    44       63.31    3.008    78.4
+       axis_matrix_unit -        -        -        13.4     0.5001   30.28
+       axis_point     40.95    40.95    42.42    61.49    0.5001   76.62
+       axis_point_unit -        -        -        79.16    0.5001   160.2
+       two_point_matrix 47.66    47.66    51.89    67.74    0.5001   80.37
        rx             1.001    1.001    2.001    1.001    0.5001   2.001
        ry             1.001    1.001    2.001    1.001    0.5001   2.001
        rz             1.001    1.001    2.001    1.001    0.5001   2.001
        xyz            5.616    5.616    9.186    5.616    0.5001   9.186
        zyx            5.616    5.616    9.186    5.616    0.5001   9.186
+       line_points    81.39    81.39    89.58    134.2    0.5001   164.6
+       line_points_unit -        -        -        183      0.5001   348.3
+       line_points_soa 81.39    81.39    89.58    134.2    0.5001   164.6
+       line_points_soa_unit -        -        -        183      0.5001   348.3
      and an independent prover, Gappa, certifies from the scripts the
      generator writes for the same code (make prove-bounds):
                       paper                      fast
                       double   float    long d.  double   float    long d.
        axis_matrix    10.3     10.4     11.5     21       0.301    26.9
-       axis_point     133      132      140      148      9.61     172
-       line_matrix    120      120      127      133      9.61     161
-       line_point     265      266      281      333      19.3     355
+       axis_point     123      123      132      134      0.501    162
+       line_matrix    111      112      119      124      0.501    149
+       line_point     247      248      263      288      0.501    360
+       line_points    395      382      397      310      0.501    366
+       line_points_soa 372      384      417      310      0.501    393
        rx             0.601    0.601    1.21     0.601    0.301    1.21
        ry             0.601    0.601    1.21     0.601    0.301    1.21
        rz             0.601    0.601    1.21     0.601    0.301    1.21

@@ -519,9 +519,9 @@ AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, doub
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 42.07 ulps normwise over every input, proved
+   Rounding error: at most 39.7 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 120 */
+   Gappa certifies 111 */
 int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -580,9 +580,9 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 60.49 ulps normwise over every input, proved
+   Rounding error: at most 57.64 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 133 */
+   Gappa certifies 124 */
 int axisrot_fast_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -743,7 +743,9 @@ void axisrot_paper_line_matrix_unit(double m[4][4], double a, double b,
 /* axisrot_fast_line_matrix_unit -- fast style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 74.29 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_line_matrix_unit(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -849,9 +851,9 @@ AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 89.57 ulps normwise over every input, proved
+   Rounding error: at most 85.26 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 265 */
+   Gappa certifies 247 */
 int axisrot_paper_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -894,9 +896,9 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 142.3 ulps normwise over every input, proved
+   Rounding error: at most 136.3 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 333 */
+   Gappa certifies 288 */
 int axisrot_fast_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -1008,7 +1010,9 @@ void axisrot_paper_line_point_unit(double p[3], double x, double y,
 /* axisrot_fast_line_point_unit -- fast style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 173.6 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_line_point_unit(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -1265,7 +1269,9 @@ void axisrot_paper_axis_matrix_unit(double m[3][3], double u, double v,
 /* axisrot_fast_axis_matrix_unit -- fast style.
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 13.4 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_axis_matrix_unit(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -1355,9 +1361,9 @@ AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 42.27 ulps normwise over every input, proved
+   Rounding error: at most 40.95 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 133 */
+   Gappa certifies 123 */
 int axisrot_paper_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1390,9 +1396,9 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 63.31 ulps normwise over every input, proved
+   Rounding error: at most 61.49 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 148 */
+   Gappa certifies 134 */
 int axisrot_fast_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1485,7 +1491,9 @@ void axisrot_paper_axis_point_unit(double p[3], double x, double y,
 /* axisrot_fast_axis_point_unit -- fast style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 79.16 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_axis_point_unit(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -1589,7 +1597,9 @@ AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
 /* axisrot_paper_two_point_matrix -- paper style.
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
-   Article section 6; derivation: docs/derivation.md#two-point-matrix */
+   Article section 6; derivation: docs/derivation.md#two-point-matrix
+   Rounding error: at most 47.66 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
@@ -1650,7 +1660,9 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 /* axisrot_fast_two_point_matrix -- fast style.
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
-   Article section 6; derivation: docs/derivation.md#two-point-matrix */
+   Article section 6; derivation: docs/derivation.md#two-point-matrix
+   Rounding error: at most 67.74 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 int axisrot_fast_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
@@ -3972,7 +3984,10 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 81.39 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 395 */
 AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4033,6 +4048,8 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 	const double t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
 		return AXISROT_ERANGE;
+	if (!(isfinite(t6) && isfinite(t9) && isfinite(t12) && isfinite(t15) && isfinite(t16) && isfinite(t18) && isfinite(t21) && isfinite(t23) && isfinite(t24) && isfinite(t25) && isfinite(t26) && isfinite(t27)))
+		return AXISROT_ERANGE;
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -4066,7 +4083,10 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 134.2 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 310 */
 AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4296,7 +4316,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 183 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4463,7 +4485,10 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 81.39 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 372 */
 AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4524,6 +4549,8 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 	const double t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= DBL_MIN / DBL_EPSILON && L <= DBL_MAX))
 		return AXISROT_ERANGE;
+	if (!(isfinite(t6) && isfinite(t9) && isfinite(t12) && isfinite(t15) && isfinite(t16) && isfinite(t18) && isfinite(t21) && isfinite(t23) && isfinite(t24) && isfinite(t25) && isfinite(t26) && isfinite(t27)))
+		return AXISROT_ERANGE;
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -4557,7 +4584,10 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 134.2 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 310 */
 AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4787,7 +4817,9 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 183 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)

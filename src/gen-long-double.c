@@ -599,9 +599,9 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 46.33 ulps normwise over every input, proved
+   Rounding error: at most 43.73 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 127 */
+   Gappa certifies 119 */
 int axisrot_paper_line_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -661,9 +661,9 @@ int axisrot_paper_line_matrixl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 75.62 ulps normwise over every input, proved
+   Rounding error: at most 72.84 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 161 */
+   Gappa certifies 149 */
 int axisrot_fast_line_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -827,7 +827,9 @@ void axisrot_paper_line_matrix_unitl(long double m[4][4], long double a,
 /* axisrot_fast_line_matrix_unitl -- fast style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 155.4 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_line_matrix_unitl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -934,9 +936,9 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 94.15 ulps normwise over every input, proved
+   Rounding error: at most 89.56 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 281 */
+   Gappa certifies 263 */
 int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -979,9 +981,9 @@ int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 170.6 ulps normwise over every input, proved
+   Rounding error: at most 165.3 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 355 */
+   Gappa certifies 360 */
 int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -1094,7 +1096,9 @@ void axisrot_paper_line_point_unitl(long double p[3], long double x,
 /* axisrot_fast_line_point_unitl -- fast style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 336.1 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_line_point_unitl(long double p[3], long double x,
 	long double y, long double z, long double a, long double b,
 	long double c, long double u, long double v, long double w,
@@ -1352,7 +1356,9 @@ void axisrot_paper_axis_matrix_unitl(long double m[3][3], long double u,
 /* axisrot_fast_axis_matrix_unitl -- fast style.
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 30.28 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_axis_matrix_unitl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -1443,9 +1449,9 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 44 ulps normwise over every input, proved
+   Rounding error: at most 42.42 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 140 */
+   Gappa certifies 132 */
 int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -1479,9 +1485,9 @@ int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 78.4 ulps normwise over every input, proved
+   Rounding error: at most 76.62 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 172 */
+   Gappa certifies 162 */
 int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -1577,7 +1583,9 @@ void axisrot_paper_axis_point_unitl(long double p[3], long double x,
 /* axisrot_fast_axis_point_unitl -- fast style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 160.2 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_axis_point_unitl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -1683,7 +1691,9 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a,
 /* axisrot_paper_two_point_matrixl -- paper style.
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
-   Article section 6; derivation: docs/derivation.md#two-point-matrix */
+   Article section 6; derivation: docs/derivation.md#two-point-matrix
+   Rounding error: at most 51.89 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
@@ -1745,7 +1755,9 @@ int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
 /* axisrot_fast_two_point_matrixl -- fast style.
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
-   Article section 6; derivation: docs/derivation.md#two-point-matrix */
+   Article section 6; derivation: docs/derivation.md#two-point-matrix
+   Rounding error: at most 80.37 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 int axisrot_fast_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
@@ -4093,7 +4105,10 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 89.58 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 397 */
 AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4154,6 +4169,8 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 	const long double t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
 		return AXISROT_ERANGE;
+	if (!(isfinite(t6) && isfinite(t9) && isfinite(t12) && isfinite(t15) && isfinite(t16) && isfinite(t18) && isfinite(t21) && isfinite(t23) && isfinite(t24) && isfinite(t25) && isfinite(t26) && isfinite(t27)))
+		return AXISROT_ERANGE;
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -4187,7 +4204,10 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 164.6 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 366 */
 AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4417,7 +4437,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 348.3 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4584,7 +4606,10 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 89.58 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 417 */
 AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -4645,6 +4670,8 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 	const long double t27 = (K * (c * t3 - w * (t13 + t22)) + t5 * (a * v - b * u)) / L;
 	if (!(L >= LDBL_MIN / LDBL_EPSILON && L <= LDBL_MAX))
 		return AXISROT_ERANGE;
+	if (!(isfinite(t6) && isfinite(t9) && isfinite(t12) && isfinite(t15) && isfinite(t16) && isfinite(t18) && isfinite(t21) && isfinite(t23) && isfinite(t24) && isfinite(t25) && isfinite(t26) && isfinite(t27)))
+		return AXISROT_ERANGE;
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -4678,7 +4705,10 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 164.6 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 393 */
 AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -4908,7 +4938,9 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 348.3 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unitl(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)

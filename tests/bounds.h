@@ -44,7 +44,7 @@
 {"double", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
 {"double", "accurate", "two_point_matrix", "comp", 4.2}, /* measured 4 */
 {"double", "accurate", "two_point_matrix", "det", 0.7}, /* measured 0.637 */
-{"double", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.493 */
+{"double", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.5 */
 {"double", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.66 */
 {"double", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "exact", "line_matrix_unit", "dir-share", 1.3}, /* measured 1.15 */
@@ -91,7 +91,7 @@
 {"double", "fast", "line_point", "roundtrip", 7.4}, /* measured 7 */
 {"double", "fast", "two_point_matrix", "comp", 430}, /* measured 409 */
 {"double", "fast", "two_point_matrix", "det", 4.5}, /* measured 4.27 */
-{"double", "fast", "two_point_matrix", "norm", 2.9}, /* measured 2.76 */
+{"double", "fast", "two_point_matrix", "norm", 3.1}, /* measured 2.94 */
 {"double", "fast", "two_point_matrix", "orth", 3.9}, /* measured 3.62 */
 {"double", "fast", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "paper", "line_matrix_unit", "comp", 1.3e+16}, /* measured 1.17e+16 */
@@ -137,7 +137,7 @@
 {"double", "paper", "line_point", "roundtrip", 7.4}, /* measured 7 */
 {"double", "paper", "two_point_matrix", "comp", 3.2e+16}, /* measured 3.03e+16 */
 {"double", "paper", "two_point_matrix", "det", 2.9}, /* measured 2.69 */
-{"double", "paper", "two_point_matrix", "norm", 2.1}, /* measured 1.93 */
+{"double", "paper", "two_point_matrix", "norm", 3.2}, /* measured 3.02 */
 {"double", "paper", "two_point_matrix", "orth", 2.9}, /* measured 2.72 */
 {"double", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"float", "accurate", "line_matrix_unit", "comp", 0}, /* measured 0 */
@@ -145,14 +145,14 @@
 {"float", "accurate", "line_matrix_unit", "fixed", 1.5}, /* measured 1.41 */
 {"float", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.499 */
 {"float", "accurate", "line_matrix_unit", "inverse", 2.5}, /* measured 2.35 */
-{"float", "accurate", "line_matrix_unit", "norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "line_matrix_unit", "norm", 0.5001}, /* measured 0.499, proved */
 {"float", "accurate", "line_matrix_unit", "orth", 0.7}, /* measured 0.646 */
 {"float", "accurate", "line_matrix", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_matrix", "compose", 2.5}, /* measured 2.32 */
 {"float", "accurate", "line_matrix", "det", 0.9}, /* measured 0.801 */
 {"float", "accurate", "line_matrix", "fixed", 1.8}, /* measured 1.66 */
 {"float", "accurate", "line_matrix", "inverse", 2.1}, /* measured 1.97 */
-{"float", "accurate", "line_matrix", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_matrix", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_matrix", "orth", 0.8}, /* measured 0.686 */
 {"float", "accurate", "line_matrix", "period", 9.5}, /* measured 9 */
 {"float", "accurate", "line_matrix", "reverse", 0}, /* measured 0 */
@@ -162,29 +162,29 @@
 {"float", "accurate", "line_matrix", "vs-unit", 0}, /* measured 0 */
 {"float", "accurate", "line_point_unit", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_point_unit", "fixed", 1.1}, /* measured 1 */
-{"float", "accurate", "line_point_unit", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_point_unit", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"float", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"float", "accurate", "line_points_unit", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_points_unit", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "in-place", 0}, /* measured 0 */
-{"float", "accurate", "line_points", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "line_points", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"float", "accurate", "line_point", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_point", "fixed", 1.1}, /* measured 1 */
-{"float", "accurate", "line_point", "norm", 0.6}, /* measured 0.498 */
+{"float", "accurate", "line_point", "norm", 0.5001}, /* measured 0.498, proved */
 {"float", "accurate", "line_point", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
 {"float", "accurate", "two_point_matrix", "comp", 0}, /* measured 0 */
 {"float", "accurate", "two_point_matrix", "det", 0.8}, /* measured 0.668 */
-{"float", "accurate", "two_point_matrix", "norm", 0.6}, /* measured 0.497 */
+{"float", "accurate", "two_point_matrix", "norm", 0.5001}, /* measured 0.499, proved */
 {"float", "accurate", "two_point_matrix", "orth", 0.8}, /* measured 0.668 */
 {"float", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"float", "exact", "line_matrix_unit", "dir-share", 1.9}, /* measured 1.78 */
@@ -192,14 +192,14 @@
 {"float", "fast", "line_matrix_unit", "det", 0.8}, /* measured 0.675 */
 {"float", "fast", "line_matrix_unit", "fixed", 2.3}, /* measured 2.14 */
 {"float", "fast", "line_matrix_unit", "inverse", 2.5}, /* measured 2.35 */
-{"float", "fast", "line_matrix_unit", "norm", 0.6}, /* measured 0.499 */
+{"float", "fast", "line_matrix_unit", "norm", 0.5001}, /* measured 0.499, proved */
 {"float", "fast", "line_matrix_unit", "orth", 0.7}, /* measured 0.646 */
 {"float", "fast", "line_matrix", "comp", 0}, /* measured 0 */
 {"float", "fast", "line_matrix", "compose", 2.5}, /* measured 2.33 */
 {"float", "fast", "line_matrix", "det", 0.9}, /* measured 0.801 */
 {"float", "fast", "line_matrix", "fixed", 1.8}, /* measured 1.63 */
 {"float", "fast", "line_matrix", "inverse", 2.1}, /* measured 1.97 */
-{"float", "fast", "line_matrix", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_matrix", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "fast", "line_matrix", "orth", 0.8}, /* measured 0.686 */
 {"float", "fast", "line_matrix", "period", 8.4}, /* measured 8 */
 {"float", "fast", "line_matrix", "reverse", 0}, /* measured 0 */
@@ -209,29 +209,29 @@
 {"float", "fast", "line_matrix", "vs-unit", 0}, /* measured 0 */
 {"float", "fast", "line_point_unit", "comp", 0}, /* measured 0 */
 {"float", "fast", "line_point_unit", "fixed", 1.6}, /* measured 1.5 */
-{"float", "fast", "line_point_unit", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_point_unit", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "fast", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "fast", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"float", "fast", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "fast", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
 {"float", "fast", "line_points_unit", "comp", 0}, /* measured 0 */
 {"float", "fast", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"float", "fast", "line_points_unit", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_points_unit", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "fast", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "fast", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"float", "fast", "line_points", "comp", 0}, /* measured 0 */
 {"float", "fast", "line_points", "in-place", 0}, /* measured 0 */
-{"float", "fast", "line_points", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_points", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "fast", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"float", "fast", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"float", "fast", "line_point", "comp", 0}, /* measured 0 */
 {"float", "fast", "line_point", "fixed", 1.1}, /* measured 1 */
-{"float", "fast", "line_point", "norm", 0.6}, /* measured 0.498 */
+{"float", "fast", "line_point", "norm", 0.5001}, /* measured 0.498, proved */
 {"float", "fast", "line_point", "on-line-moved", 0}, /* measured 0 */
 {"float", "fast", "line_point", "roundtrip", 1.1}, /* measured 1 */
 {"float", "fast", "two_point_matrix", "comp", 0}, /* measured 0 */
 {"float", "fast", "two_point_matrix", "det", 0.8}, /* measured 0.668 */
-{"float", "fast", "two_point_matrix", "norm", 0.6}, /* measured 0.497 */
+{"float", "fast", "two_point_matrix", "norm", 0.5001}, /* measured 0.499, proved */
 {"float", "fast", "two_point_matrix", "orth", 0.8}, /* measured 0.668 */
 {"float", "fast", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"float", "paper", "line_matrix_unit", "comp", 97000000}, /* measured 9.21e+07 */
@@ -277,7 +277,7 @@
 {"float", "paper", "line_point", "roundtrip", 5.3}, /* measured 5 */
 {"float", "paper", "two_point_matrix", "comp", 100000000}, /* measured 9.5e+07 */
 {"float", "paper", "two_point_matrix", "det", 2.5}, /* measured 2.31 */
-{"float", "paper", "two_point_matrix", "norm", 2.7}, /* measured 2.57 */
+{"float", "paper", "two_point_matrix", "norm", 3}, /* measured 2.79 */
 {"float", "paper", "two_point_matrix", "orth", 2.3}, /* measured 2.15 */
 {"float", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix_unit", "comp", 2.1}, /* measured 2 */
@@ -417,7 +417,7 @@
 {"long double", "paper", "line_point", "roundtrip", 6.4}, /* measured 6 */
 {"long double", "paper", "two_point_matrix", "comp", 1.9e+19}, /* measured 1.8e+19 */
 {"long double", "paper", "two_point_matrix", "det", 2.6}, /* measured 2.45 */
-{"long double", "paper", "two_point_matrix", "norm", 2.3}, /* measured 2.19 */
+{"long double", "paper", "two_point_matrix", "norm", 2.6}, /* measured 2.39 */
 {"long double", "paper", "two_point_matrix", "orth", 2.7}, /* measured 2.54 */
 {"long double", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "accurate", "axis_matrix_unit", "comp", 6.4}, /* measured 6 */
@@ -532,10 +532,10 @@
 {"float", "accurate", "axis_matrix", "vs-point", 1}, /* measured 0.893 */
 {"float", "accurate", "axis_matrix", "vs-unit", 0}, /* measured 0 */
 {"float", "accurate", "axis_point_unit", "comp", 0}, /* measured 0 */
-{"float", "accurate", "axis_point_unit", "norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "axis_point_unit", "norm", 0.5001}, /* measured 0.499, proved */
 {"float", "accurate", "axis_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"float", "accurate", "axis_point", "comp", 0}, /* measured 0 */
-{"float", "accurate", "axis_point", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "axis_point", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "axis_point", "roundtrip", 1.1}, /* measured 1 */
 {"float", "exact", "axis_matrix_unit", "dir-share", 1.8}, /* measured 1.69 */
 {"float", "fast", "axis_matrix_unit", "comp", 0}, /* measured 0 */
@@ -562,10 +562,10 @@
 {"float", "fast", "axis_matrix", "vs-point", 1}, /* measured 0.893 */
 {"float", "fast", "axis_matrix", "vs-unit", 0}, /* measured 0 */
 {"float", "fast", "axis_point_unit", "comp", 0}, /* measured 0 */
-{"float", "fast", "axis_point_unit", "norm", 0.6}, /* measured 0.499 */
+{"float", "fast", "axis_point_unit", "norm", 0.5001}, /* measured 0.499, proved */
 {"float", "fast", "axis_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"float", "fast", "axis_point", "comp", 0}, /* measured 0 */
-{"float", "fast", "axis_point", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "axis_point", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "fast", "axis_point", "roundtrip", 1.1}, /* measured 1 */
 {"float", "paper", "axis_matrix_unit", "comp", 68000000}, /* measured 6.47e+07 */
 {"float", "paper", "axis_matrix_unit", "compose", 2.6}, /* measured 2.42 */
@@ -1132,6 +1132,24 @@
 {"double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.7}, /* measured 0.624 */
 {"double", "fast", "line_matrix_dtheta", "audit-norm", 2.5}, /* measured 2.37 */
 {"double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.4}, /* measured 1.33 */
+{"double", "accurate", "line_points", "norm-subnormal", 2.1}, /* measured 1.93 */
+{"double", "paper", "line_points", "norm-subnormal", 2.4}, /* measured 2.27 */
+{"double", "fast", "line_points", "norm-subnormal", 2.1}, /* measured 2 */
+{"double", "accurate", "line_points_unit", "norm-subnormal", 2.1}, /* measured 1.93 */
+{"double", "paper", "line_points_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
+{"double", "fast", "line_points_unit", "norm-subnormal", 1.8}, /* measured 1.66 */
+{"double", "accurate", "line_points_soa", "norm", 3.8}, /* measured 3.58 */
+{"double", "accurate", "line_points_soa", "norm-subnormal", 2.1}, /* measured 1.93 */
+{"double", "paper", "line_points_soa", "norm", 3.7}, /* measured 3.45 */
+{"double", "paper", "line_points_soa", "norm-subnormal", 2.4}, /* measured 2.27 */
+{"double", "fast", "line_points_soa", "norm", 3.4}, /* measured 3.2 */
+{"double", "fast", "line_points_soa", "norm-subnormal", 2.1}, /* measured 2 */
+{"double", "accurate", "line_points_soa_unit", "norm", 3.8}, /* measured 3.58 */
+{"double", "accurate", "line_points_soa_unit", "norm-subnormal", 2.1}, /* measured 1.93 */
+{"double", "paper", "line_points_soa_unit", "norm", 3.7}, /* measured 3.45 */
+{"double", "paper", "line_points_soa_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
+{"double", "fast", "line_points_soa_unit", "norm", 3.2}, /* measured 3 */
+{"double", "fast", "line_points_soa_unit", "norm-subnormal", 1.8}, /* measured 1.66 */
 {"float", "accurate", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "paper", "line_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
 {"float", "fast", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
@@ -1156,6 +1174,9 @@
 {"float", "accurate", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "paper", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
+{"float", "accurate", "two_point_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
+{"float", "paper", "two_point_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
+{"float", "fast", "two_point_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "line_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "fast", "line_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
@@ -1184,6 +1205,24 @@
 {"float", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.3}, /* measured 0.248 */
 {"float", "fast", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.498 */
 {"float", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 0.3}, /* measured 0.248 */
+{"float", "accurate", "line_points", "norm-subnormal", 0}, /* measured 0 */
+{"float", "paper", "line_points", "norm-subnormal", 0}, /* measured 0 */
+{"float", "fast", "line_points", "norm-subnormal", 0}, /* measured 0 */
+{"float", "accurate", "line_points_unit", "norm-subnormal", 0}, /* measured 0 */
+{"float", "paper", "line_points_unit", "norm-subnormal", 0}, /* measured 0 */
+{"float", "fast", "line_points_unit", "norm-subnormal", 0}, /* measured 0 */
+{"float", "accurate", "line_points_soa", "norm", 0.5001}, /* measured 0.497, proved */
+{"float", "accurate", "line_points_soa", "norm-subnormal", 0}, /* measured 0 */
+{"float", "paper", "line_points_soa", "norm", 3.2}, /* measured 3.04 */
+{"float", "paper", "line_points_soa", "norm-subnormal", 0}, /* measured 0 */
+{"float", "fast", "line_points_soa", "norm", 0.5001}, /* measured 0.497, proved */
+{"float", "fast", "line_points_soa", "norm-subnormal", 0}, /* measured 0 */
+{"float", "accurate", "line_points_soa_unit", "norm", 0.5001}, /* measured 0.497, proved */
+{"float", "accurate", "line_points_soa_unit", "norm-subnormal", 0}, /* measured 0 */
+{"float", "paper", "line_points_soa_unit", "norm", 2.8}, /* measured 2.61 */
+{"float", "paper", "line_points_soa_unit", "norm-subnormal", 0}, /* measured 0 */
+{"float", "fast", "line_points_soa_unit", "norm", 0.5001}, /* measured 0.497, proved */
+{"float", "fast", "line_points_soa_unit", "norm-subnormal", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix", "norm-subnormal", 0.5}, /* measured 0.473 */
 {"long double", "paper", "line_matrix", "norm-subnormal", 2.7}, /* measured 2.54 */
 {"long double", "fast", "line_matrix", "norm-subnormal", 2.8}, /* measured 2.63 */
@@ -1236,3 +1275,21 @@
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm", 2}, /* measured 1.87 */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.6}, /* measured 1.51 */
+{"long double", "accurate", "line_points", "norm-subnormal", 2.9}, /* measured 2.68 */
+{"long double", "paper", "line_points", "norm-subnormal", 2.5}, /* measured 2.36 */
+{"long double", "fast", "line_points", "norm-subnormal", 3.2}, /* measured 3 */
+{"long double", "accurate", "line_points_unit", "norm-subnormal", 1.7}, /* measured 1.59 */
+{"long double", "paper", "line_points_unit", "norm-subnormal", 2.6}, /* measured 2.41 */
+{"long double", "fast", "line_points_unit", "norm-subnormal", 2.3}, /* measured 2.11 */
+{"long double", "accurate", "line_points_soa", "norm", 3}, /* measured 2.77 */
+{"long double", "accurate", "line_points_soa", "norm-subnormal", 2.9}, /* measured 2.68 */
+{"long double", "paper", "line_points_soa", "norm", 3.6}, /* measured 3.34 */
+{"long double", "paper", "line_points_soa", "norm-subnormal", 2.5}, /* measured 2.36 */
+{"long double", "fast", "line_points_soa", "norm", 3.9}, /* measured 3.67 */
+{"long double", "fast", "line_points_soa", "norm-subnormal", 3.2}, /* measured 3 */
+{"long double", "accurate", "line_points_soa_unit", "norm", 2.7}, /* measured 2.49 */
+{"long double", "accurate", "line_points_soa_unit", "norm-subnormal", 1.7}, /* measured 1.59 */
+{"long double", "paper", "line_points_soa_unit", "norm", 3.8}, /* measured 3.54 */
+{"long double", "paper", "line_points_soa_unit", "norm-subnormal", 2.6}, /* measured 2.41 */
+{"long double", "fast", "line_points_soa_unit", "norm", 3.9}, /* measured 3.67 */
+{"long double", "fast", "line_points_soa_unit", "norm-subnormal", 2.3}, /* measured 2.11 */

@@ -249,6 +249,20 @@ static void SFX(check_range)(void)
 	ck_assert_int_eq(SFX(axisrot_fast_line_point_jacobian)(out, (T (*)[10])(out + 3), BIG / 64, 0, 0, 0, 0, 0, 0,
 								 TINY, 0, 1), AXISROT_ERANGE);
 	SFX(assert_untouched)(out, 33, "fast_line_point_jacobian", 7, TINY);
+	/* the paper style's matrix: L = BIG/8 holds, a (v^2 + w^2) = 2 BIG does
+	   not; the point function fails, and so does the batch, which computes
+	   the matrix once (nothing written) */
+	{
+		T half = SQRTL_OF(BIG / 16), q[2][3] = {{1, 2, 3}, {4, 5, 6}}, r[2][3];
+		SFX(fill)(out, 3);
+		ck_assert_int_eq(SFX(axisrot_paper_line_point)(out, 1, 2, 3, 16, 0, 0, 0, half, half, 1), AXISROT_ERANGE);
+		SFX(fill)(&r[0][0], 6);
+		ck_assert_int_eq(SFX(axisrot_paper_line_points)(r, (const T (*)[3])q, 2, 16, 0, 0, 0, half, half, 1),
+				 AXISROT_ERANGE);
+		SFX(assert_untouched)(&r[0][0], 6, "paper_line_points", 3, half);
+		ck_assert_int_eq(SFX(axisrot_line_points)(r, (const T (*)[3])q, 2, 16, 0, 0, 0, half, half, 1), AXISROT_OK);
+		ck_assert(isfinite(r[0][0]) && isfinite(r[1][2]));
+	}
 	/* the paper style squares u: L overflows; the accurate style scales */
 	SFX(fill)(out, 16);
 	ck_assert_int_eq(SFX(axisrot_paper_line_matrix)((T (*)[4])out, 0, 0, 0, BIG, BIG, 0, 1), AXISROT_ERANGE);

@@ -58,8 +58,36 @@ rc=$?
 { [ $rc = 1 ] && grep -q "rx double paper: bounded, but not in the table" "$dir/missing.log"; } && ok \
 	|| bad "a missing row: exit $rc, $(head -2 "$dir/missing.log")"
 
+# a point's last rounding counted in ulps of the point itself: the
+# accurate style in float (computed in double) is within half an ulp and
+# a little, where in ulps of the positions alone it was 3
+"$gen" bounds --format tsv --only axis_point --type float --style accurate gen/murray.txt \
+	| grep -v '^#' | awk -F'\t' '{ exit !($5 >= 0.5 && $5 <= 0.52) }' && ok \
+	|| bad "axis_point's float accurate bound out of [0.5, 0.52]"
+
+# a unit form: against the rotation about its direction normalized, for
+# |L - 1| <= delta; the code corrects for L to second order, so with
+# delta = 2^-10 what it cannot correct, K (L - 1)^3 with |K| <= 2, is
+# about 2^-29, 2^23 ulps of double, and the bound is that or a little
+# more; the paper style's unit forms, which do not correct, are not bounded
+"$gen" bounds --format tsv --only axis_matrix_unit --type double --style fast --unit-tolerance 0x1p-10 gen/murray.txt \
+	| grep -v '^#' | awk -F'\t' '{ exit !($5 >= 2 ^ 23 && $5 <= 2 ^ 23 * 1.25) }' && ok \
+	|| bad "axis_matrix_unit's bound with |L - 1| <= 2^-10 is not about 2^23 ulps"
+"$gen" bounds --format tsv --only axis_matrix_unit --type float --style fast gen/murray.txt \
+	| grep -v '^#' | awk -F'\t' '{ exit !($4 == "unit" && $5 >= 0.5 && $5 <= 0.52) }' && ok \
+	|| bad "axis_matrix_unit's float fast bound out of [0.5, 0.52]"
+"$gen" bounds --format text --only axis_matrix_unit --type double --style paper gen/murray.txt \
+	| grep -q "paper .*take |<u,v,w>| = 1 exactly" && ok || bad "the paper style's unit forms bounded, or no reason given"
+
+# the line through two points: its direction P2 - P1 is rounded once
+# more than a direction given, so its bound is above line_matrix's (the
+# same budget of boxes, small to be quick)
+"$gen" bounds --format tsv --only two_point_matrix,line_matrix --type double --style paper --boxes 300 gen/murray.txt \
+	| awk -F'\t' '!/^#/ { b[$1] = $5 } END { exit !(b["two_point_matrix"] > b["line_matrix"] * 1.05 && b["line_matrix"] > 0) }' \
+	&& ok || bad "two_point_matrix's bound not above line_matrix's"
+
 # usage errors: one line, exit 2
-for args in "--format pdf" "--libm-ulps 1,2" "--libm-ulps 1,-1,2" "--boxes 0" "--only no_such" "--type half" "--style nice" "--bogus"; do
+for args in "--unit-tolerance 0" "--unit-tolerance 0.5" "--unit-tolerance x" "--format pdf" "--libm-ulps 1,2" "--libm-ulps 1,-1,2" "--boxes 0" "--only no_such" "--type half" "--style nice" "--bogus"; do
 	"$gen" bounds $args gen/murray.txt > /dev/null 2> "$dir/usage.log"
 	rc=$?
 	{ [ $rc = 2 ] && [ "$(wc -l < "$dir/usage.log")" -le 3 ]; } && ok || bad "bounds $args: exit $rc: $(head -1 "$dir/usage.log")"
@@ -109,6 +137,32 @@ if command -v gappa > /dev/null 2>&1; then
 else
 	bad "gappa is not installed (apt-get install gappa)"
 fi
+# a point's script: the goal before the last rounding (the root's own
+# operation exact, or in float no cast), marked for gappa-table.awk, and
+# the bound it states what is left of the certified one after that
+# rounding: 0.8 ulps less max(1/2, min(b, 1)) is 0.3
+rm -rf "$dir/pt" && mkdir -p "$dir/pt"
+printf '# function\ttype\tstyle\tcertified\naxis_point\tdouble\tpaper\t0.8\naxis_point\tfloat\taccurate\t0.8\n' > "$dir/pt.tsv"
+"$gen" gappa --only axis_point --type double --style paper --certified "$dir/pt.tsv" -o "$dir/pt" gen/murray.txt
+"$gen" gappa --only axis_point --type float --style accurate --certified "$dir/pt.tsv" -o "$dir/pt" gen/murray.txt
+s=$dir/pt/axis_point-double-paper-p0-u.g
+printf '%s\n' '/^  y[0-9]* - x[0-9]* in \[-/ { b = $0; sub(/.*, /, "", b); sub(/\]/, "", b); v = value(b); found = 1 }' \
+	'END { exit !(found && v >= want * 0.999 && v <= want * 1.001) }' > "$dir/goal.awk"
+{ grep -q '^# goal: before the last rounding' "$s" && grep -q '^y[0-9]* = r[0-9]* [-+*/] r[0-9]*;$' "$s" \
+	&& awk -v want="$(awk 'BEGIN { print 0.3 * 2 ^ -52 }')" -f build-aux/gappa-number.awk -f "$dir/goal.awk" "$s"; } && ok \
+	|| bad "axis_point's double paper script: its goal not before the last rounding, or not 0.3 ulp: $(grep -n ' in \[' "$s" | tail -1)"
+f=$dir/pt/axis_point-float-accurate-p0-u.g
+{ grep -q '^# goal: before the last rounding' "$f" && ! grep -q '@out' "$f" && grep -q '^  r[0-9]* - x[0-9]* in \[-' "$f"; } && ok \
+	|| bad "axis_point's float accurate script: a goal after the cast to float"
+# gappa-table.awk: an enclosure of 0.25 ulp, 20% over, is 0.3 (0.301 as
+# it rounds up); with the last rounding apart, 0.8 (0.801)
+printf 'Results:\n  y9 - x9 in [-1b-54, 1b-54]\n' > "$s.out"
+cp "$s.out" "$dir/pt/rx-double-paper-m00.g.out"
+printf '# no marker\n' > "$dir/pt/rx-double-paper-m00.g"
+got=$(awk -f build-aux/gappa-number.awk -f build-aux/gappa-table.awk -v banner=t "$s.out" "$dir/pt/rx-double-paper-m00.g.out" \
+	| awk -F'\t' '!/^#/ { printf "%s %s %s;", $1, $3, $4 }')
+[ "$got" = "axis_point paper 0.801;rx paper 0.301;" ] && ok || bad "gappa-table.awk with and without the last rounding apart: $got"
+
 "$gen" gappa --only rx --type float --certified "$dir/rx-ok.tsv" -o "$dir/gappa" gen/murray.txt > "$dir/nocert.log" 2>&1
 rc=$?
 { [ $rc = 1 ] && grep -q "^$dir/rx-ok.tsv:0: rx float paper: no certified bound" "$dir/nocert.log"; } && ok \

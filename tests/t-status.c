@@ -13,12 +13,14 @@
 #define SFX(n) n
 #define TNAME "double"
 #define BIG 1e308
+#define SQRTL_OF(x) sqrt(x)
 #define TINY 1e-300
 #include "status-body.h"
 #undef T
 #undef SFX
 #undef TNAME
 #undef BIG
+#undef SQRTL_OF
 #undef TINY
 #undef SENTINEL
 
@@ -26,12 +28,14 @@
 #define SFX(n) n##f
 #define TNAME "float"
 #define BIG 3e38f
+#define SQRTL_OF(x) sqrtf(x)
 #define TINY 1e-40f
 #include "status-body.h"
 #undef T
 #undef SFX
 #undef TNAME
 #undef BIG
+#undef SQRTL_OF
 #undef TINY
 #undef SENTINEL
 
@@ -39,6 +43,7 @@
 #define SFX(n) n##l
 #define TNAME "long double"
 #define BIG 1e4932L
+#define SQRTL_OF(x) sqrtl(x)
 #define TINY 1e-4900L
 #include "status-body.h"
 #include "suite.h"
