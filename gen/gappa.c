@@ -237,33 +237,32 @@ static void ref(FILE *out, const tree_t *t, int i, char side)
 		fprintf(out, "%c%d", rounding_free(t, i) ? 'r' : side, i);
 }
 
+/* Does node i round (in the code's type)? */
+static int rounds(const tree_t *t, int i)
+{
+	const node_t *n = &t->n[i];
+	switch (n->op) {
+	case N_ADD: case N_SUB: case N_CALL:
+		return !is_trig(n);
+	case N_MUL:
+		return !(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b]));
+	case N_DIV:
+		return !exact_factor(&t->n[n->b]);
+	default:
+		return 0;
+	}
+}
+
 /* Node i's definition in the rounded graph (r), the exact one (x), or, y,
    the rounded graph's operands with node i's own operation exact. */
 static void define(FILE *out, const tree_t *t, int i, char side)
 {
 	const node_t *n = &t->n[i];
-	int round = side == 'r';
-	const char *op = NULL;
+	int round = side == 'r' && rounds(t, i);
+	const char *op = n->op == N_ADD ? " + " : n->op == N_SUB ? " - " : n->op == N_MUL ? " * " : " / ";
 	char operands = side == 'y' ? 'r' : side;
 	if (side == 'x' && rounding_free(t, i))
 		return;    /* the same as the code's */
-	switch (n->op) {
-	case N_ADD: op = " + "; break;
-	case N_SUB: op = " - "; break;
-	case N_MUL:
-		op = " * ";
-		round &= !(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b]));
-		break;
-	case N_DIV:
-		op = " / ";
-		round &= !exact_factor(&t->n[n->b]);
-		break;
-	case N_NEG:
-		round = 0;
-		break;
-	default:
-		break;
-	}
 	fprintf(out, "%c%d = %s", side, i, round ? "rnd(" : "");
 	if (n->op == N_NEG) {
 		fputc('-', out);
@@ -283,22 +282,6 @@ static void define(FILE *out, const tree_t *t, int i, char side)
 static int in_rotation_block(const fn_ctx_t *c, int e)
 {
 	return c->cols && e / c->cols < 3 && e % c->cols < 3;
-}
-
-/* Does node i round (in the code's type)? */
-static int rounds(const tree_t *t, int i)
-{
-	const node_t *n = &t->n[i];
-	switch (n->op) {
-	case N_ADD: case N_SUB: case N_CALL:
-		return !is_trig(n);
-	case N_MUL:
-		return !(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b]));
-	case N_DIV:
-		return !exact_factor(&t->n[n->b]);
-	default:
-		return 0;
-	}
 }
 
 /* Is output e's last rounding left out of its script's goal, as bound.c
