@@ -322,10 +322,13 @@ static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *he
 		/* sind and cosd */
 		for (int k = 0; k < 2; k++) {
 			const char *fn = k ? "cosd" : "sind";
-			fprintf(out, "\n%s%s%s%sUNUSED %s %s%s%s(%s x)\n{\n", q, sp, inline_word(o), helper, t, helper, fn, s, t);
 			if (any_uses_dd(o, (prec_id)p)) {
+				/* inlined as the double-word helpers are, into the caller's clone */
+				fprintf(out, "\n%s%s%sdd%s_INLINE %s %s%s%s(%s x)\n{\n", q, sp, helper, s, t, helper, fn, s, t);
 				fprintf(out, "\treturn %sdd%s_%s(x);\n}\n", helper, s, fn);
 			} else {
+				fprintf(out, "\n%s%s%s%sUNUSED %s %s%s%s(%s x)\n{\n", q, sp, inline_word(o), helper, t, helper,
+					fn, s, t);
 				fprintf(out, "\t%s d, k, r;\n\tint quarter;\n\tif (!isfinite(x))\n\t\treturn x - x;\n", t);
 				fprintf(out, "\td = fmod%s(x, (%s)360);\n\tk = rint%s(d / (%s)90);\n"
 					"\tquarter = (((int)k + 4) & 3) + %d;\n\tr = (d - k * (%s)90) * ", s, t, s, t, k, t);
@@ -510,8 +513,10 @@ static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, cons
 		fprintf(out, "%s ", o->qualifier);
 	if (o->header_only)
 		fputs(inline_word(o), out);
-	else if (o->library && (fn->batch || (f->dd && f->c.prec == PREC_DOUBLE)))
-		fputs("AXISROT__CLONES ", out);    /* fma and vector units, where the CPU has them */
+	else if (o->library && (fn->batch || (f->dd && f->c.prec == PREC_DOUBLE)
+				 || (fn->degrees && f->c.prec != PREC_LONG_DOUBLE)))
+		fputs("AXISROT__CLONES ", out);    /* fma and vector units, where the CPU has them
+						      (the degrees' sin and cos are double-word) */
 	fprintf(out, "%s %s(", fn->check != CHECK_NONE ? "int" : "void", f->c.name);
 	print_params(out, sig, f->type->type, (int)strlen(f->c.name) + 6);
 	fputs(")\n{\n", out);

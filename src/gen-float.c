@@ -21,6 +21,10 @@
    are exact; the rest rounds to about twice the precision of double.  It
    needs round to nearest and no contraction or reassociation by the
    compiler (no -ffast-math). */
+/* Every helper but the rare reductions is inlined where it is called, the
+   sin and cos too: a function of its own would be compiled for the
+   baseline, not for the caller's clone, and call libm's fma for each
+   exact product instead of the clone's fma instruction. */
 #if defined(__GNUC__)
 #define axisrot__dd_INLINE static inline __attribute__((always_inline, unused))
 #define axisrot__dd_FN static inline __attribute__((unused))
@@ -106,8 +110,6 @@ axisrot__dd_INLINE axisrot__dd axisrot__dd_sub_qq(axisrot__dd x, axisrot__dd y)
 axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_dd(double a, double b)
 {
 	double p = a * b;
-	if (!(fabs(p) >= (DBL_MIN * 81129638414606681695789005144064.0)))    /* see the split's version */
-		return axisrot__dd_make(p, 0);
 	return axisrot__dd_make(p, fma(a, b, -p));
 }
 #else
@@ -122,18 +124,43 @@ axisrot__dd_INLINE axisrot__dd axisrot__dd_split(double a)
 	return axisrot__dd_make(hi, a - hi);
 }
 
+/* The error of p = a b, |p| below 2^(2p) times the least normal, as fma
+   gives it: exact down to 2^-969, below rounded once to the subnormal
+   grid.  With the smaller factor scaled by 2^1000, the split gives
+   a b 2^1000 = P + E exactly, and D = P - p 2^1000 is exact (Sterbenz),
+   so the error is (D + E) 2^-1000, rounded twice: no other value.  For
+   a normal p it has p's bits, so D + E is exact; for a subnormal p it is
+   at most half the grid, 2^-1075, the one midpoint in reach, which D + E
+   reaches only from below (a tie, to 2^-1075) and which rounds to zero
+   as the exact value does. */
+axisrot__dd_FN double axisrot__dd_tiny_error(double a, double b, double p)
+{
+	const double up = 3.2733906078961419e150, down = 3.0549363634996047e-151;    /* 2^500, 2^-500 */
+	double s = a, t = b, big;
+	axisrot__dd x, z;
+	if (a == 0 || b == 0)
+		return 0;
+	if (fabs(a) <= fabs(b))
+		s = a * up * up;
+	else
+		t = b * up * up;
+	big = s * t;
+	if (!(fabs(big) >= (DBL_MIN * 81129638414606681695789005144064.0)))    /* |a b| < 2^-1916: a zero of its sign, as p */
+		return p;
+	x = axisrot__dd_split(s), z = axisrot__dd_split(t);
+	return ((big - p * up * up) + (((x.hi * z.hi - big) + x.hi * z.lo + x.lo * z.hi) + x.lo * z.lo)) * down * down;
+}
+
 /* Dekker's exact product, where fma is not an instruction: the same result */
-/* The exact product; below 2^(2p) times the least normal, where its
-   error or the split's partial products could be subnormal and fma and
-   the split would not agree, the rounded product alone, so that every
-   build gives the same bits (such products are far below an ulp of
-   anything the rotations compute from them). */
+/* The exact product; below 2^(2p) times the least normal, where the
+   split's partial products could be subnormal, its error as fma rounds
+   it, so that every build gives the same bits. */
 axisrot__dd_INLINE axisrot__dd axisrot__dd_mul_dd(double a, double b)
 {
 	axisrot__dd x, y;
 	double p = a * b;
 	if (!(fabs(p) >= (DBL_MIN * 81129638414606681695789005144064.0)))
-		return axisrot__dd_make(p, 0);
+		return axisrot__dd_make(p, axisrot__dd_tiny_error(a, b, p));
 	x = axisrot__dd_split(a), y = axisrot__dd_split(b);
 	return axisrot__dd_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);
 }
@@ -278,7 +305,7 @@ typedef struct {
 } axisrot__dd_sc;
 
 /* sin and cos of r, |r| <= pi/4, a double-word: the series */
-axisrot__dd_FN axisrot__dd_sc axisrot__dd_sincos_small(axisrot__dd r)
+axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos_small(axisrot__dd r)
 {
 	axisrot__dd_sc out;
 	axisrot__dd r2 = axisrot__dd_mul_qq(r, r);
@@ -292,7 +319,7 @@ axisrot__dd_FN axisrot__dd_sc axisrot__dd_sincos_small(axisrot__dd r)
 	return out;
 }
 
-axisrot__dd_FN axisrot__dd_sc axisrot__dd_sincos(double x)
+axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos(double x)
 {
 	axisrot__dd_sc out, sc;
 	axisrot__dd r;
@@ -339,7 +366,7 @@ typedef struct {
 	axisrot__dd s, v;
 } axisrot__dd_sv;
 
-axisrot__dd_FN axisrot__dd_sv axisrot__dd_sinvers_deg(double x)
+axisrot__dd_INLINE axisrot__dd_sv axisrot__dd_sinvers_deg(double x)
 {
 	axisrot__dd_sv out;
 	axisrot__dd_sc h;
@@ -363,7 +390,7 @@ axisrot__dd_FN axisrot__dd_sv axisrot__dd_sinvers_deg(double x)
 }
 
 /* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */
-axisrot__dd_FN axisrot__dd_sc axisrot__dd_sincos_deg(double x)
+axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos_deg(double x)
 {
 	axisrot__dd_sc out, sc;
 	int quarter;
@@ -377,12 +404,12 @@ axisrot__dd_FN axisrot__dd_sc axisrot__dd_sincos_deg(double x)
 	return out;
 }
 
-axisrot__dd_FN double axisrot__dd_sind(double x)
+axisrot__dd_INLINE double axisrot__dd_sind(double x)
 {
 	return isfinite(x) ? axisrot__dd_round(axisrot__dd_sincos_deg(x).s) + (double)0 : x - x;
 }
 
-axisrot__dd_FN double axisrot__dd_cosd(double x)
+axisrot__dd_INLINE double axisrot__dd_cosd(double x)
 {
 	return isfinite(x) ? axisrot__dd_round(axisrot__dd_sincos_deg(x).c) + (double)0 : x - x;
 }
@@ -433,12 +460,12 @@ static inline axisrot__UNUSED axisrot__sv axisrot__sinvers_deg(double x)
 	return out;
 }
 
-static inline axisrot__UNUSED double axisrot__sind(double x)
+axisrot__dd_INLINE double axisrot__sind(double x)
 {
 	return axisrot__dd_sind(x);
 }
 
-static inline axisrot__UNUSED double axisrot__cosd(double x)
+axisrot__dd_INLINE double axisrot__cosd(double x)
 {
 	return axisrot__dd_cosd(x);
 }
@@ -2105,7 +2132,7 @@ void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma)
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix */
-int axisrot_line_matrix_degf(float m[4][4], float a, float b, float c,
+AXISROT__CLONES int axisrot_line_matrix_degf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
 	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -2160,7 +2187,7 @@ int axisrot_line_matrix_degf(float m[4][4], float a, float b, float c,
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix */
-int axisrot_fast_line_matrix_degf(float m[4][4], float a, float b,
+AXISROT__CLONES int axisrot_fast_line_matrix_degf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
 	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -2216,7 +2243,7 @@ int axisrot_fast_line_matrix_degf(float m[4][4], float a, float b,
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix */
-void axisrot_line_matrix_unit_degf(float m[4][4], float a, float b,
+AXISROT__CLONES void axisrot_line_matrix_unit_degf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
 	const double t0 = (double)u * (double)u;
@@ -2263,7 +2290,7 @@ void axisrot_line_matrix_unit_degf(float m[4][4], float a, float b,
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix */
-void axisrot_fast_line_matrix_unit_degf(float m[4][4], float a, float b,
+AXISROT__CLONES void axisrot_fast_line_matrix_unit_degf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
 	const double t0 = (double)u * (double)u;
@@ -2310,7 +2337,7 @@ void axisrot_fast_line_matrix_unit_degf(float m[4][4], float a, float b,
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point */
-int axisrot_line_point_degf(float p[3], float x, float y, float z,
+AXISROT__CLONES int axisrot_line_point_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
 	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -2348,7 +2375,7 @@ int axisrot_line_point_degf(float p[3], float x, float y, float z,
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point */
-int axisrot_fast_line_point_degf(float p[3], float x, float y, float z,
+AXISROT__CLONES int axisrot_fast_line_point_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
 	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -2388,7 +2415,7 @@ int axisrot_fast_line_point_degf(float p[3], float x, float y, float z,
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point */
-void axisrot_line_point_unit_degf(float p[3], float x, float y, float z,
+AXISROT__CLONES void axisrot_line_point_unit_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
 	const double t0 = (double)v * (double)v;
@@ -2418,7 +2445,7 @@ void axisrot_line_point_unit_degf(float p[3], float x, float y, float z,
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point */
-void axisrot_fast_line_point_unit_degf(float p[3], float x, float y,
+AXISROT__CLONES void axisrot_fast_line_point_unit_degf(float p[3], float x, float y,
 	float z, float a, float b, float c, float u, float v, float w,
 	float theta)
 {
@@ -2450,7 +2477,7 @@ void axisrot_fast_line_point_unit_degf(float p[3], float x, float y,
    The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix */
-int axisrot_axis_matrix_degf(float m[3][3], float u, float v, float w,
+AXISROT__CLONES int axisrot_axis_matrix_degf(float m[3][3], float u, float v, float w,
 	float theta)
 {
 	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -2490,7 +2517,7 @@ int axisrot_axis_matrix_degf(float m[3][3], float u, float v, float w,
    The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix */
-int axisrot_fast_axis_matrix_degf(float m[3][3], float u, float v,
+AXISROT__CLONES int axisrot_fast_axis_matrix_degf(float m[3][3], float u, float v,
 	float w, float theta)
 {
 	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -2532,7 +2559,7 @@ int axisrot_fast_axis_matrix_degf(float m[3][3], float u, float v,
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
-void axisrot_axis_matrix_unit_degf(float m[3][3], float u, float v,
+AXISROT__CLONES void axisrot_axis_matrix_unit_degf(float m[3][3], float u, float v,
 	float w, float theta)
 {
 	const double t0 = (double)u * (double)u;
@@ -2567,7 +2594,7 @@ void axisrot_axis_matrix_unit_degf(float m[3][3], float u, float v,
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
-void axisrot_fast_axis_matrix_unit_degf(float m[3][3], float u, float v,
+AXISROT__CLONES void axisrot_fast_axis_matrix_unit_degf(float m[3][3], float u, float v,
 	float w, float theta)
 {
 	const double t0 = (double)u * (double)u;
@@ -2603,7 +2630,7 @@ void axisrot_fast_axis_matrix_unit_degf(float m[3][3], float u, float v,
    The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point */
-int axisrot_axis_point_degf(float p[3], float x, float y, float z,
+AXISROT__CLONES int axisrot_axis_point_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
 	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -2637,7 +2664,7 @@ int axisrot_axis_point_degf(float p[3], float x, float y, float z,
    The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point */
-int axisrot_fast_axis_point_degf(float p[3], float x, float y, float z,
+AXISROT__CLONES int axisrot_fast_axis_point_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
 	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -2673,7 +2700,7 @@ int axisrot_fast_axis_point_degf(float p[3], float x, float y, float z,
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point */
-void axisrot_axis_point_unit_degf(float p[3], float x, float y, float z,
+AXISROT__CLONES void axisrot_axis_point_unit_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
 	const double t0 = (double)u * (double)u;
@@ -2699,7 +2726,7 @@ void axisrot_axis_point_unit_degf(float p[3], float x, float y, float z,
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point */
-void axisrot_fast_axis_point_unit_degf(float p[3], float x, float y,
+AXISROT__CLONES void axisrot_fast_axis_point_unit_degf(float p[3], float x, float y,
 	float z, float u, float v, float w, float theta)
 {
 	const double t0 = (double)u * (double)u;
@@ -2725,7 +2752,7 @@ void axisrot_fast_axis_point_unit_degf(float p[3], float x, float y,
 /* axisrot_rx_degf -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
-void axisrot_rx_degf(float m[4][4], float alpha)
+AXISROT__CLONES void axisrot_rx_degf(float m[4][4], float alpha)
 {
 	const double ca = axisrot__cosd((double)alpha);
 	const double sa = axisrot__sind((double)alpha);
@@ -2750,7 +2777,7 @@ void axisrot_rx_degf(float m[4][4], float alpha)
 /* axisrot_fast_rx_degf -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
    Article section 3; derivation: docs/derivation.md#rx */
-void axisrot_fast_rx_degf(float m[4][4], float alpha)
+AXISROT__CLONES void axisrot_fast_rx_degf(float m[4][4], float alpha)
 {
 	const double ca = axisrot__cosd((double)alpha);
 	const double sa = axisrot__sind((double)alpha);
@@ -2775,7 +2802,7 @@ void axisrot_fast_rx_degf(float m[4][4], float alpha)
 /* axisrot_ry_degf -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
    Article section 3; derivation: docs/derivation.md#ry */
-void axisrot_ry_degf(float m[4][4], float beta)
+AXISROT__CLONES void axisrot_ry_degf(float m[4][4], float beta)
 {
 	const double cb = axisrot__cosd((double)beta);
 	const double sb = axisrot__sind((double)beta);
@@ -2800,7 +2827,7 @@ void axisrot_ry_degf(float m[4][4], float beta)
 /* axisrot_fast_ry_degf -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
    Article section 3; derivation: docs/derivation.md#ry */
-void axisrot_fast_ry_degf(float m[4][4], float beta)
+AXISROT__CLONES void axisrot_fast_ry_degf(float m[4][4], float beta)
 {
 	const double cb = axisrot__cosd((double)beta);
 	const double sb = axisrot__sind((double)beta);
@@ -2825,7 +2852,7 @@ void axisrot_fast_ry_degf(float m[4][4], float beta)
 /* axisrot_rz_degf -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
-void axisrot_rz_degf(float m[4][4], float gamma)
+AXISROT__CLONES void axisrot_rz_degf(float m[4][4], float gamma)
 {
 	const double cg = axisrot__cosd((double)gamma);
 	const double sg = axisrot__sind((double)gamma);
@@ -2850,7 +2877,7 @@ void axisrot_rz_degf(float m[4][4], float gamma)
 /* axisrot_fast_rz_degf -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
    Article section 3; derivation: docs/derivation.md#rz */
-void axisrot_fast_rz_degf(float m[4][4], float gamma)
+AXISROT__CLONES void axisrot_fast_rz_degf(float m[4][4], float gamma)
 {
 	const double cg = axisrot__cosd((double)gamma);
 	const double sg = axisrot__sind((double)gamma);
@@ -2875,7 +2902,7 @@ void axisrot_fast_rz_degf(float m[4][4], float gamma)
 /* axisrot_xyz_degf -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#xyz */
-void axisrot_xyz_degf(float m[4][4], float alpha, float beta, float gamma)
+AXISROT__CLONES void axisrot_xyz_degf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const double ca = axisrot__cosd((double)alpha);
 	const double sa = axisrot__sind((double)alpha);
@@ -2906,7 +2933,7 @@ void axisrot_xyz_degf(float m[4][4], float alpha, float beta, float gamma)
 /* axisrot_fast_xyz_degf -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#xyz */
-void axisrot_fast_xyz_degf(float m[4][4], float alpha, float beta,
+AXISROT__CLONES void axisrot_fast_xyz_degf(float m[4][4], float alpha, float beta,
 	float gamma)
 {
 	const double ca = axisrot__cosd((double)alpha);
@@ -2938,7 +2965,7 @@ void axisrot_fast_xyz_degf(float m[4][4], float alpha, float beta,
 /* axisrot_zyx_degf -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#zyx */
-void axisrot_zyx_degf(float m[4][4], float alpha, float beta, float gamma)
+AXISROT__CLONES void axisrot_zyx_degf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const double ca = axisrot__cosd((double)alpha);
 	const double sa = axisrot__sind((double)alpha);
@@ -2969,7 +2996,7 @@ void axisrot_zyx_degf(float m[4][4], float alpha, float beta, float gamma)
 /* axisrot_fast_zyx_degf -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#zyx */
-void axisrot_fast_zyx_degf(float m[4][4], float alpha, float beta,
+AXISROT__CLONES void axisrot_fast_zyx_degf(float m[4][4], float alpha, float beta,
 	float gamma)
 {
 	const double ca = axisrot__cosd((double)alpha);

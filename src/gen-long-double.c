@@ -21,6 +21,10 @@
    are exact; the rest rounds to about twice the precision of long double.  It
    needs round to nearest and no contraction or reassociation by the
    compiler (no -ffast-math). */
+/* Every helper but the rare reductions is inlined where it is called, the
+   sin and cos too: a function of its own would be compiled for the
+   baseline, not for the caller's clone, and call libm's fma for each
+   exact product instead of the clone's fma instruction. */
 #if defined(__GNUC__)
 #define axisrot__ddl_INLINE static inline __attribute__((always_inline, unused))
 #define axisrot__ddl_FN static inline __attribute__((unused))
@@ -121,6 +125,7 @@ axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_split(long double a)
 	long double as = a * down, c = splitter * as, hi = (c - (c - as)) * up;
 	return axisrot__ddl_make(hi, a - hi);
 }
+
 
 /* Dekker's exact product, where fma is not an instruction: the same result */
 /* The exact product; below 2^(2p) times the least normal, where its
@@ -358,7 +363,7 @@ typedef struct {
 } axisrot__ddl_sc;
 
 /* sin and cos of r, |r| <= pi/4, a double-word: the series */
-axisrot__ddl_FN axisrot__ddl_sc axisrot__ddl_sincos_small(axisrot__ddl r)
+axisrot__ddl_INLINE axisrot__ddl_sc axisrot__ddl_sincos_small(axisrot__ddl r)
 {
 	axisrot__ddl_sc out;
 	axisrot__ddl r2 = axisrot__ddl_mul_qq(r, r);
@@ -372,7 +377,7 @@ axisrot__ddl_FN axisrot__ddl_sc axisrot__ddl_sincos_small(axisrot__ddl r)
 	return out;
 }
 
-axisrot__ddl_FN axisrot__ddl_sc axisrot__ddl_sincos(long double x)
+axisrot__ddl_INLINE axisrot__ddl_sc axisrot__ddl_sincos(long double x)
 {
 	axisrot__ddl_sc out, sc;
 	axisrot__ddl r;
@@ -418,7 +423,7 @@ typedef struct {
 	axisrot__ddl s, v;
 } axisrot__ddl_sv;
 
-axisrot__ddl_FN axisrot__ddl_sv axisrot__ddl_sinvers_deg(long double x)
+axisrot__ddl_INLINE axisrot__ddl_sv axisrot__ddl_sinvers_deg(long double x)
 {
 	axisrot__ddl_sv out;
 	axisrot__ddl_sc h;
@@ -442,7 +447,7 @@ axisrot__ddl_FN axisrot__ddl_sv axisrot__ddl_sinvers_deg(long double x)
 }
 
 /* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */
-axisrot__ddl_FN axisrot__ddl_sc axisrot__ddl_sincos_deg(long double x)
+axisrot__ddl_INLINE axisrot__ddl_sc axisrot__ddl_sincos_deg(long double x)
 {
 	axisrot__ddl_sc out, sc;
 	int quarter;
@@ -456,12 +461,12 @@ axisrot__ddl_FN axisrot__ddl_sc axisrot__ddl_sincos_deg(long double x)
 	return out;
 }
 
-axisrot__ddl_FN long double axisrot__ddl_sind(long double x)
+axisrot__ddl_INLINE long double axisrot__ddl_sind(long double x)
 {
 	return isfinite(x) ? axisrot__ddl_round(axisrot__ddl_sincos_deg(x).s) + (long double)0 : x - x;
 }
 
-axisrot__ddl_FN long double axisrot__ddl_cosd(long double x)
+axisrot__ddl_INLINE long double axisrot__ddl_cosd(long double x)
 {
 	return isfinite(x) ? axisrot__ddl_round(axisrot__ddl_sincos_deg(x).c) + (long double)0 : x - x;
 }
@@ -512,12 +517,12 @@ static inline axisrot__UNUSED axisrot__svl axisrot__sinvers_degl(long double x)
 	return out;
 }
 
-static inline axisrot__UNUSED long double axisrot__sindl(long double x)
+axisrot__ddl_INLINE long double axisrot__sindl(long double x)
 {
 	return axisrot__ddl_sind(x);
 }
 
-static inline axisrot__UNUSED long double axisrot__cosdl(long double x)
+axisrot__ddl_INLINE long double axisrot__cosdl(long double x)
 {
 	return axisrot__ddl_cosd(x);
 }

@@ -91,6 +91,10 @@ static inline md__UNUSED int md__finitel(const long double *x, int n)
    are exact; the rest rounds to about twice the precision of long double.  It
    needs round to nearest and no contraction or reassociation by the
    compiler (no -ffast-math). */
+/* Every helper but the rare reductions is inlined where it is called, the
+   sin and cos too: a function of its own would be compiled for the
+   baseline, not for the caller's clone, and call libm's fma for each
+   exact product instead of the clone's fma instruction. */
 #if defined(__GNUC__)
 #define md__ddl_INLINE static inline __attribute__((always_inline, unused))
 #define md__ddl_FN static inline __attribute__((unused))
@@ -191,6 +195,7 @@ md__ddl_INLINE md__ddl md__ddl_split(long double a)
 	long double as = a * down, c = splitter * as, hi = (c - (c - as)) * up;
 	return md__ddl_make(hi, a - hi);
 }
+
 
 /* Dekker's exact product, where fma is not an instruction: the same result */
 /* The exact product; below 2^(2p) times the least normal, where its
@@ -428,7 +433,7 @@ typedef struct {
 } md__ddl_sc;
 
 /* sin and cos of r, |r| <= pi/4, a double-word: the series */
-md__ddl_FN md__ddl_sc md__ddl_sincos_small(md__ddl r)
+md__ddl_INLINE md__ddl_sc md__ddl_sincos_small(md__ddl r)
 {
 	md__ddl_sc out;
 	md__ddl r2 = md__ddl_mul_qq(r, r);
@@ -442,7 +447,7 @@ md__ddl_FN md__ddl_sc md__ddl_sincos_small(md__ddl r)
 	return out;
 }
 
-md__ddl_FN md__ddl_sc md__ddl_sincos(long double x)
+md__ddl_INLINE md__ddl_sc md__ddl_sincos(long double x)
 {
 	md__ddl_sc out, sc;
 	md__ddl r;
@@ -488,7 +493,7 @@ typedef struct {
 	md__ddl s, v;
 } md__ddl_sv;
 
-md__ddl_FN md__ddl_sv md__ddl_sinvers_deg(long double x)
+md__ddl_INLINE md__ddl_sv md__ddl_sinvers_deg(long double x)
 {
 	md__ddl_sv out;
 	md__ddl_sc h;
@@ -512,7 +517,7 @@ md__ddl_FN md__ddl_sv md__ddl_sinvers_deg(long double x)
 }
 
 /* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */
-md__ddl_FN md__ddl_sc md__ddl_sincos_deg(long double x)
+md__ddl_INLINE md__ddl_sc md__ddl_sincos_deg(long double x)
 {
 	md__ddl_sc out, sc;
 	int quarter;
@@ -526,12 +531,12 @@ md__ddl_FN md__ddl_sc md__ddl_sincos_deg(long double x)
 	return out;
 }
 
-md__ddl_FN long double md__ddl_sind(long double x)
+md__ddl_INLINE long double md__ddl_sind(long double x)
 {
 	return isfinite(x) ? md__ddl_round(md__ddl_sincos_deg(x).s) + (long double)0 : x - x;
 }
 
-md__ddl_FN long double md__ddl_cosd(long double x)
+md__ddl_INLINE long double md__ddl_cosd(long double x)
 {
 	return isfinite(x) ? md__ddl_round(md__ddl_sincos_deg(x).c) + (long double)0 : x - x;
 }
@@ -582,12 +587,12 @@ static inline md__UNUSED md__svl md__sinvers_degl(long double x)
 	return out;
 }
 
-static inline md__UNUSED long double md__sindl(long double x)
+md__ddl_INLINE long double md__sindl(long double x)
 {
 	return md__ddl_sind(x);
 }
 
-static inline md__UNUSED long double md__cosdl(long double x)
+md__ddl_INLINE long double md__cosdl(long double x)
 {
 	return md__ddl_cosd(x);
 }

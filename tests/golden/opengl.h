@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_c2b0294e_H
-#define gl_rot_ROTATIONS_c2b0294e_H
+#ifndef gl_rot_ROTATIONS_48127527_H
+#define gl_rot_ROTATIONS_48127527_H
 
 #include <float.h>
 #include <math.h>
@@ -94,6 +94,10 @@ static inline gl_rot__UNUSED int gl_rot__finitef(const float *x, int n)
    are exact; the rest rounds to about twice the precision of double.  It
    needs round to nearest and no contraction or reassociation by the
    compiler (no -ffast-math). */
+/* Every helper but the rare reductions is inlined where it is called, the
+   sin and cos too: a function of its own would be compiled for the
+   baseline, not for the caller's clone, and call libm's fma for each
+   exact product instead of the clone's fma instruction. */
 #if defined(__GNUC__)
 #define gl_rot__dd_INLINE static inline __attribute__((always_inline, unused))
 #define gl_rot__dd_FN static inline __attribute__((unused))
@@ -179,8 +183,6 @@ gl_rot__dd_INLINE gl_rot__dd gl_rot__dd_sub_qq(gl_rot__dd x, gl_rot__dd y)
 gl_rot__dd_INLINE gl_rot__dd gl_rot__dd_mul_dd(double a, double b)
 {
 	double p = a * b;
-	if (!(fabs(p) >= (DBL_MIN * 81129638414606681695789005144064.0)))    /* see the split's version */
-		return gl_rot__dd_make(p, 0);
 	return gl_rot__dd_make(p, fma(a, b, -p));
 }
 #else
@@ -195,18 +197,43 @@ gl_rot__dd_INLINE gl_rot__dd gl_rot__dd_split(double a)
 	return gl_rot__dd_make(hi, a - hi);
 }
 
+/* The error of p = a b, |p| below 2^(2p) times the least normal, as fma
+   gives it: exact down to 2^-969, below rounded once to the subnormal
+   grid.  With the smaller factor scaled by 2^1000, the split gives
+   a b 2^1000 = P + E exactly, and D = P - p 2^1000 is exact (Sterbenz),
+   so the error is (D + E) 2^-1000, rounded twice: no other value.  For
+   a normal p it has p's bits, so D + E is exact; for a subnormal p it is
+   at most half the grid, 2^-1075, the one midpoint in reach, which D + E
+   reaches only from below (a tie, to 2^-1075) and which rounds to zero
+   as the exact value does. */
+gl_rot__dd_FN double gl_rot__dd_tiny_error(double a, double b, double p)
+{
+	const double up = 3.2733906078961419e150, down = 3.0549363634996047e-151;    /* 2^500, 2^-500 */
+	double s = a, t = b, big;
+	gl_rot__dd x, z;
+	if (a == 0 || b == 0)
+		return 0;
+	if (fabs(a) <= fabs(b))
+		s = a * up * up;
+	else
+		t = b * up * up;
+	big = s * t;
+	if (!(fabs(big) >= (DBL_MIN * 81129638414606681695789005144064.0)))    /* |a b| < 2^-1916: a zero of its sign, as p */
+		return p;
+	x = gl_rot__dd_split(s), z = gl_rot__dd_split(t);
+	return ((big - p * up * up) + (((x.hi * z.hi - big) + x.hi * z.lo + x.lo * z.hi) + x.lo * z.lo)) * down * down;
+}
+
 /* Dekker's exact product, where fma is not an instruction: the same result */
-/* The exact product; below 2^(2p) times the least normal, where its
-   error or the split's partial products could be subnormal and fma and
-   the split would not agree, the rounded product alone, so that every
-   build gives the same bits (such products are far below an ulp of
-   anything the rotations compute from them). */
+/* The exact product; below 2^(2p) times the least normal, where the
+   split's partial products could be subnormal, its error as fma rounds
+   it, so that every build gives the same bits. */
 gl_rot__dd_INLINE gl_rot__dd gl_rot__dd_mul_dd(double a, double b)
 {
 	gl_rot__dd x, y;
 	double p = a * b;
 	if (!(fabs(p) >= (DBL_MIN * 81129638414606681695789005144064.0)))
-		return gl_rot__dd_make(p, 0);
+		return gl_rot__dd_make(p, gl_rot__dd_tiny_error(a, b, p));
 	x = gl_rot__dd_split(a), y = gl_rot__dd_split(b);
 	return gl_rot__dd_make(p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo);
 }
@@ -351,7 +378,7 @@ typedef struct {
 } gl_rot__dd_sc;
 
 /* sin and cos of r, |r| <= pi/4, a double-word: the series */
-gl_rot__dd_FN gl_rot__dd_sc gl_rot__dd_sincos_small(gl_rot__dd r)
+gl_rot__dd_INLINE gl_rot__dd_sc gl_rot__dd_sincos_small(gl_rot__dd r)
 {
 	gl_rot__dd_sc out;
 	gl_rot__dd r2 = gl_rot__dd_mul_qq(r, r);
@@ -365,7 +392,7 @@ gl_rot__dd_FN gl_rot__dd_sc gl_rot__dd_sincos_small(gl_rot__dd r)
 	return out;
 }
 
-gl_rot__dd_FN gl_rot__dd_sc gl_rot__dd_sincos(double x)
+gl_rot__dd_INLINE gl_rot__dd_sc gl_rot__dd_sincos(double x)
 {
 	gl_rot__dd_sc out, sc;
 	gl_rot__dd r;
@@ -412,7 +439,7 @@ typedef struct {
 	gl_rot__dd s, v;
 } gl_rot__dd_sv;
 
-gl_rot__dd_FN gl_rot__dd_sv gl_rot__dd_sinvers_deg(double x)
+gl_rot__dd_INLINE gl_rot__dd_sv gl_rot__dd_sinvers_deg(double x)
 {
 	gl_rot__dd_sv out;
 	gl_rot__dd_sc h;
@@ -436,7 +463,7 @@ gl_rot__dd_FN gl_rot__dd_sv gl_rot__dd_sinvers_deg(double x)
 }
 
 /* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */
-gl_rot__dd_FN gl_rot__dd_sc gl_rot__dd_sincos_deg(double x)
+gl_rot__dd_INLINE gl_rot__dd_sc gl_rot__dd_sincos_deg(double x)
 {
 	gl_rot__dd_sc out, sc;
 	int quarter;
@@ -450,12 +477,12 @@ gl_rot__dd_FN gl_rot__dd_sc gl_rot__dd_sincos_deg(double x)
 	return out;
 }
 
-gl_rot__dd_FN double gl_rot__dd_sind(double x)
+gl_rot__dd_INLINE double gl_rot__dd_sind(double x)
 {
 	return isfinite(x) ? gl_rot__dd_round(gl_rot__dd_sincos_deg(x).s) + (double)0 : x - x;
 }
 
-gl_rot__dd_FN double gl_rot__dd_cosd(double x)
+gl_rot__dd_INLINE double gl_rot__dd_cosd(double x)
 {
 	return isfinite(x) ? gl_rot__dd_round(gl_rot__dd_sincos_deg(x).c) + (double)0 : x - x;
 }
@@ -506,12 +533,12 @@ static inline gl_rot__UNUSED gl_rot__sv gl_rot__sinvers_deg(double x)
 	return out;
 }
 
-static inline gl_rot__UNUSED double gl_rot__sind(double x)
+gl_rot__dd_INLINE double gl_rot__sind(double x)
 {
 	return gl_rot__dd_sind(x);
 }
 
-static inline gl_rot__UNUSED double gl_rot__cosd(double x)
+gl_rot__dd_INLINE double gl_rot__cosd(double x)
 {
 	return gl_rot__dd_cosd(x);
 }
@@ -2169,4 +2196,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_c2b0294e_H */
+#endif /* gl_rot_ROTATIONS_48127527_H */
