@@ -576,14 +576,27 @@ static void print_checks(FILE *out, const emitted_t *f, const char *ok, int posi
 		int soa = fn->batch == BATCH_SOA;
 		const char *X = soa ? "x[i]" : "in[i][0]", *Y = soa ? "y[i]" : "in[i][1]", *Z = soa ? "z[i]" : "in[i][2]";
 		fputs(");\n", out);
-		/* in blocks of 8, a fixed count, so that it vectorizes at -O2 */
-		fprintf(out, "\tsize_t k = 0;\n\tfor (; k + 8 <= n; k += 8) {\n\t\tint bad = 0;\n"
-			"\t\tfor (size_t i = k; i < k + 8; i++)\n"
-			"\t\t\tbad |= !(fabs%s(%s) <= lim) | !(fabs%s(%s) <= lim) | !(fabs%s(%s) <= lim);\n"
-			"\t\tout_of_range |= bad;\n\t}\n"
-			"\tfor (size_t i = k; i < n; i++)\n"
-			"\t\tout_of_range |= !(fabs%s(%s) <= lim) | !(fabs%s(%s) <= lim) | !(fabs%s(%s) <= lim);\n",
-			s, X, s, Y, s, Z, s, X, s, Y, s, Z);
+		if (!soa) {
+			/* the 3n coordinates in a row, in blocks of 32, a fixed count,
+			   so that it vectorizes at -O2, with no shuffles: a point's
+			   three coordinates are checked alike */
+			fprintf(out, "\tconst %s *coords = (const %s *)in;\n\tsize_t k = 0;\n"
+				"\tfor (; k + 32 <= 3 * n; k += 32) {\n\t\tint bad = 0;\n"
+				"\t\tfor (size_t i = k; i < k + 32; i++)\n"
+				"\t\t\tbad |= !(fabs%s(coords[i]) <= lim);\n"
+				"\t\tout_of_range |= bad;\n\t}\n"
+				"\tfor (size_t i = k; i < 3 * n; i++)\n"
+				"\t\tout_of_range |= !(fabs%s(coords[i]) <= lim);\n", type, type, s, s);
+		} else {
+			/* in blocks of 8, a fixed count, so that it vectorizes at -O2 */
+			fprintf(out, "\tsize_t k = 0;\n\tfor (; k + 8 <= n; k += 8) {\n\t\tint bad = 0;\n"
+				"\t\tfor (size_t i = k; i < k + 8; i++)\n"
+				"\t\t\tbad |= !(fabs%s(%s) <= lim) | !(fabs%s(%s) <= lim) | !(fabs%s(%s) <= lim);\n"
+				"\t\tout_of_range |= bad;\n\t}\n"
+				"\tfor (size_t i = k; i < n; i++)\n"
+				"\t\tout_of_range |= !(fabs%s(%s) <= lim) | !(fabs%s(%s) <= lim) | !(fabs%s(%s) <= lim);\n",
+				s, X, s, Y, s, Z, s, X, s, Y, s, Z);
+		}
 		fprintf(out, "\tif (out_of_range) {\n"
 			"\t\tfor (size_t i = 0; i < n; i++)\n"
 			"\t\t\tif (!(isfinite(%s) && isfinite(%s) && isfinite(%s)))\n"

@@ -3929,15 +3929,16 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 		return AXISROT_EZERO;
 	const double lim = DBL_MAX / 32;
 	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
+	const double *coords = (const double *)in;
 	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
+	for (; k + 32 <= 3 * n; k += 32) {
 		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+		for (size_t i = k; i < k + 32; i++)
+			bad |= !(fabs(coords[i]) <= lim);
 		out_of_range |= bad;
 	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+	for (size_t i = k; i < 3 * n; i++)
+		out_of_range |= !(fabs(coords[i]) <= lim);
 	if (out_of_range) {
 		for (size_t i = 0; i < n; i++)
 			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
@@ -4025,15 +4026,16 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 		return AXISROT_EZERO;
 	const double lim = DBL_MAX / 32;
 	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
+	const double *coords = (const double *)in;
 	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
+	for (; k + 32 <= 3 * n; k += 32) {
 		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+		for (size_t i = k; i < k + 32; i++)
+			bad |= !(fabs(coords[i]) <= lim);
 		out_of_range |= bad;
 	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+	for (size_t i = k; i < 3 * n; i++)
+		out_of_range |= !(fabs(coords[i]) <= lim);
 	if (out_of_range) {
 		for (size_t i = 0; i < n; i++)
 			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
@@ -4124,15 +4126,16 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
 		return AXISROT_EZERO;
 	const double lim = DBL_MAX / 32;
 	int out_of_range = !(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim);
+	const double *coords = (const double *)in;
 	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
+	for (; k + 32 <= 3 * n; k += 32) {
 		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+		for (size_t i = k; i < k + 32; i++)
+			bad |= !(fabs(coords[i]) <= lim);
 		out_of_range |= bad;
 	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabs(in[i][0]) <= lim) | !(fabs(in[i][1]) <= lim) | !(fabs(in[i][2]) <= lim);
+	for (size_t i = k; i < 3 * n; i++)
+		out_of_range |= !(fabs(coords[i]) <= lim);
 	if (out_of_range) {
 		for (size_t i = 0; i < n; i++)
 			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))

@@ -3697,15 +3697,16 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 		return AXISROT_EZERO;
 	const float lim = FLT_MAX / 32;
 	int out_of_range = !(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim);
+	const float *coords = (const float *)in;
 	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
+	for (; k + 32 <= 3 * n; k += 32) {
 		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+		for (size_t i = k; i < k + 32; i++)
+			bad |= !(fabsf(coords[i]) <= lim);
 		out_of_range |= bad;
 	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+	for (size_t i = k; i < 3 * n; i++)
+		out_of_range |= !(fabsf(coords[i]) <= lim);
 	if (out_of_range) {
 		for (size_t i = 0; i < n; i++)
 			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
@@ -3784,15 +3785,16 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 		return AXISROT_EZERO;
 	const float lim = FLT_MAX / 32;
 	int out_of_range = !(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim);
+	const float *coords = (const float *)in;
 	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
+	for (; k + 32 <= 3 * n; k += 32) {
 		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+		for (size_t i = k; i < k + 32; i++)
+			bad |= !(fabsf(coords[i]) <= lim);
 		out_of_range |= bad;
 	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+	for (size_t i = k; i < 3 * n; i++)
+		out_of_range |= !(fabsf(coords[i]) <= lim);
 	if (out_of_range) {
 		for (size_t i = 0; i < n; i++)
 			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
@@ -3883,15 +3885,16 @@ AXISROT__CLONES int axisrot_fast_line_pointsf(float (*out)[3], const float (*in)
 		return AXISROT_EZERO;
 	const float lim = FLT_MAX / 32;
 	int out_of_range = !(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim);
+	const float *coords = (const float *)in;
 	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
+	for (; k + 32 <= 3 * n; k += 32) {
 		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+		for (size_t i = k; i < k + 32; i++)
+			bad |= !(fabsf(coords[i]) <= lim);
 		out_of_range |= bad;
 	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+	for (size_t i = k; i < 3 * n; i++)
+		out_of_range |= !(fabsf(coords[i]) <= lim);
 	if (out_of_range) {
 		for (size_t i = 0; i < n; i++)
 			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))

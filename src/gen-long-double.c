@@ -4028,15 +4028,16 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 		return AXISROT_EZERO;
 	const long double lim = LDBL_MAX / 32;
 	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
+	const long double *coords = (const long double *)in;
 	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
+	for (; k + 32 <= 3 * n; k += 32) {
 		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+		for (size_t i = k; i < k + 32; i++)
+			bad |= !(fabsl(coords[i]) <= lim);
 		out_of_range |= bad;
 	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+	for (size_t i = k; i < 3 * n; i++)
+		out_of_range |= !(fabsl(coords[i]) <= lim);
 	if (out_of_range) {
 		for (size_t i = 0; i < n; i++)
 			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
@@ -4124,15 +4125,16 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 		return AXISROT_EZERO;
 	const long double lim = LDBL_MAX / 32;
 	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
+	const long double *coords = (const long double *)in;
 	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
+	for (; k + 32 <= 3 * n; k += 32) {
 		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+		for (size_t i = k; i < k + 32; i++)
+			bad |= !(fabsl(coords[i]) <= lim);
 		out_of_range |= bad;
 	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+	for (size_t i = k; i < 3 * n; i++)
+		out_of_range |= !(fabsl(coords[i]) <= lim);
 	if (out_of_range) {
 		for (size_t i = 0; i < n; i++)
 			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
@@ -4223,15 +4225,16 @@ AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long 
 		return AXISROT_EZERO;
 	const long double lim = LDBL_MAX / 32;
 	int out_of_range = !(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim);
+	const long double *coords = (const long double *)in;
 	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
+	for (; k + 32 <= 3 * n; k += 32) {
 		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+		for (size_t i = k; i < k + 32; i++)
+			bad |= !(fabsl(coords[i]) <= lim);
 		out_of_range |= bad;
 	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabsl(in[i][0]) <= lim) | !(fabsl(in[i][1]) <= lim) | !(fabsl(in[i][2]) <= lim);
+	for (size_t i = k; i < 3 * n; i++)
+		out_of_range |= !(fabsl(coords[i]) <= lim);
 	if (out_of_range) {
 		for (size_t i = 0; i < n; i++)
 			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))

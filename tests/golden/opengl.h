@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_48127527_H
-#define gl_rot_ROTATIONS_48127527_H
+#ifndef gl_rot_ROTATIONS_1f4b655d_H
+#define gl_rot_ROTATIONS_1f4b655d_H
 
 #include <float.h>
 #include <math.h>
@@ -1920,15 +1920,16 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 		return GL_ROT_EZERO;
 	const float lim = FLT_MAX / 32;
 	int out_of_range = !(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim);
+	const float *coords = (const float *)in;
 	size_t k = 0;
-	for (; k + 8 <= n; k += 8) {
+	for (; k + 32 <= 3 * n; k += 32) {
 		int bad = 0;
-		for (size_t i = k; i < k + 8; i++)
-			bad |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+		for (size_t i = k; i < k + 32; i++)
+			bad |= !(fabsf(coords[i]) <= lim);
 		out_of_range |= bad;
 	}
-	for (size_t i = k; i < n; i++)
-		out_of_range |= !(fabsf(in[i][0]) <= lim) | !(fabsf(in[i][1]) <= lim) | !(fabsf(in[i][2]) <= lim);
+	for (size_t i = k; i < 3 * n; i++)
+		out_of_range |= !(fabsf(coords[i]) <= lim);
 	if (out_of_range) {
 		for (size_t i = 0; i < n; i++)
 			if (!(isfinite(in[i][0]) && isfinite(in[i][1]) && isfinite(in[i][2])))
@@ -2196,4 +2197,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_48127527_H */
+#endif /* gl_rot_ROTATIONS_1f4b655d_H */
