@@ -127,12 +127,12 @@ axisrot__dd_INLINE axisrot__dd axisrot__dd_split(double a)
 /* The error of p = a b, |p| below 2^(2p) times the least normal, as fma
    gives it: exact down to 2^-969, below rounded once to the subnormal
    grid.  With the smaller factor scaled by 2^1000, the split gives
-   a b 2^1000 = P + E exactly, and D = P - p 2^1000 is exact (Sterbenz),
-   so the error is (D + E) 2^-1000, rounded twice: no other value.  For
-   a normal p it has p's bits, so D + E is exact; for a subnormal p it is
-   at most half the grid, 2^-1075, the one midpoint in reach, which D + E
-   reaches only from below (a tie, to 2^-1075) and which rounds to zero
-   as the exact value does. */
+   a b 2^1000 = P + E exactly, and D = P - p 2^1000 is exact (Sterbenz).
+   D + E is rounded to double, then scaled back, which rounds again, and
+   the two give fma's one rounding: for a normal p the error has at most
+   p's 53 bits, so D + E is exact; for a subnormal p it is at most half
+   the grid, 2^-1075, the one midpoint within reach, which D + E can
+   round to only from below, and which rounds to zero as those values do. */
 axisrot__dd_FN double axisrot__dd_tiny_error(double a, double b, double p)
 {
 	const double up = 3.2733906078961419e150, down = 3.0549363634996047e-151;    /* 2^500, 2^-500 */

@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_1f4b655d_H
-#define gl_rot_ROTATIONS_1f4b655d_H
+#ifndef gl_rot_ROTATIONS_bb0f08d1_H
+#define gl_rot_ROTATIONS_bb0f08d1_H
 
 #include <float.h>
 #include <math.h>
@@ -200,12 +200,12 @@ gl_rot__dd_INLINE gl_rot__dd gl_rot__dd_split(double a)
 /* The error of p = a b, |p| below 2^(2p) times the least normal, as fma
    gives it: exact down to 2^-969, below rounded once to the subnormal
    grid.  With the smaller factor scaled by 2^1000, the split gives
-   a b 2^1000 = P + E exactly, and D = P - p 2^1000 is exact (Sterbenz),
-   so the error is (D + E) 2^-1000, rounded twice: no other value.  For
-   a normal p it has p's bits, so D + E is exact; for a subnormal p it is
-   at most half the grid, 2^-1075, the one midpoint in reach, which D + E
-   reaches only from below (a tie, to 2^-1075) and which rounds to zero
-   as the exact value does. */
+   a b 2^1000 = P + E exactly, and D = P - p 2^1000 is exact (Sterbenz).
+   D + E is rounded to double, then scaled back, which rounds again, and
+   the two give fma's one rounding: for a normal p the error has at most
+   p's 53 bits, so D + E is exact; for a subnormal p it is at most half
+   the grid, 2^-1075, the one midpoint within reach, which D + E can
+   round to only from below, and which rounds to zero as those values do. */
 gl_rot__dd_FN double gl_rot__dd_tiny_error(double a, double b, double p)
 {
 	const double up = 3.2733906078961419e150, down = 3.0549363634996047e-151;    /* 2^500, 2^-500 */
@@ -2197,4 +2197,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_1f4b655d_H */
+#endif /* gl_rot_ROTATIONS_bb0f08d1_H */
