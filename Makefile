@@ -109,9 +109,10 @@ verify: $(B)/axisrot-gen
 
 # The proved bounds (docs/bounds.md): minutes of branch and bound, so not
 # part of make regen; make check checks that each row is still the code's.
-# A row's fingerprint holds the analysis's own source (bound.c, affine.c),
+# A row's fingerprint holds the analysis's own source (bound.c, affine.c,
+# and the double-word helpers with their error analysis: dd.c, dd-bound.c),
 # so that changing it makes every row stale.
-BOUND_ENGINE_SRC = gen/bound.c gen/affine.c gen/affine.h gen/bound.h
+BOUND_ENGINE_SRC = gen/bound.c gen/affine.c gen/affine.h gen/bound.h gen/dd-bound.c gen/dd-bound.h gen/dd.c
 $(B)/gen/bound-table.o: $(BOUND_ENGINE_SRC)
 BOUND_ENGINE_HASH = -DBOUND_ENGINE_HASH=$$(cat $(BOUND_ENGINE_SRC) | cksum | cut -d' ' -f1)ul
 $(B)/gen/bound-table.o: CPPFLAGS += $(BOUND_ENGINE_HASH)
@@ -189,11 +190,12 @@ $(B)/axisrot.fpcore: $(B)/axisrot-gen $(DATA)
 $(B)/tests/dd-helpers.h: $(B)/axisrot-gen $(DATA) | $(B)/tests
 	$(B)/axisrot-gen c --header-only --type double,long-double --only axis_matrix --prefix tdd_ -o $@ $(DATA)
 
-$(B)/tests/t-dd: tests/t-dd.c $(B)/tests/dd-helpers.h $(B)/tests/obj/rng.o
-	$(CC) $(TEST_CFLAGS) -I$(B)/tests $(LDFLAGS) tests/t-dd.c $(B)/tests/obj/rng.o -o $@ $(TEST_LIBS)
+# t-dd also holds the helpers to their proved bounds (gen/dd-bound.c, dd.c)
+$(B)/tests/t-dd: tests/t-dd.c tests/dd-body.h $(B)/tests/dd-helpers.h $(B)/tests/obj/rng.o $(GEN_LIB_OBJ)
+	$(CC) $(TEST_CFLAGS) -I$(B)/tests -Igen $(LDFLAGS) tests/t-dd.c $(B)/tests/obj/rng.o $(GEN_LIB_OBJ) -o $@ $(TEST_LIBS)
 
-$(B)/tests/t-dd-fma: tests/t-dd.c $(B)/tests/dd-helpers.h $(B)/tests/obj/rng.o
-	$(CC) $(TEST_CFLAGS) -DAXISROT__FMA -I$(B)/tests $(LDFLAGS) tests/t-dd.c $(B)/tests/obj/rng.o -o $@ $(TEST_LIBS)
+$(B)/tests/t-dd-fma: tests/t-dd.c tests/dd-body.h $(B)/tests/dd-helpers.h $(B)/tests/obj/rng.o $(GEN_LIB_OBJ)
+	$(CC) $(TEST_CFLAGS) -DAXISROT__FMA -I$(B)/tests -Igen $(LDFLAGS) tests/t-dd.c $(B)/tests/obj/rng.o $(GEN_LIB_OBJ) -o $@ $(TEST_LIBS)
 
 test: $(B)/.deps $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma
 	@fail=0; for t in $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma; do $$t || fail=1; done; exit $$fail

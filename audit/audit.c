@@ -764,7 +764,7 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	      "The accurate style evaluates every entry in double-word arithmetic (in double and long "
 	      "double; float is computed in double), with sin and cos of θ/2 from its own double-word "
 	      "kernel, the direction's normalization on the factors of 1 − cos θ and sin θ, and a unit "
-	      "direction taken to second order in its rounding; each result is rounded once. Its errors "
+	      "direction taken to third order in its rounding; each result is rounded once. Its errors "
 	      "are that final rounding, half an ulp, and a few hundredths. The batch functions "
 	      "(`line_points` and the like) are audited on a batch of one point, whose arithmetic is every "
 	      "point's: they take R − I (the paper style M) once, rounded, and apply it to each point in "
@@ -774,8 +774,10 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	      "steps by dual numbers in MPFR (`tests/reference-dual.c`), normwise only (see their goals "
 	      "below). The functions in degrees (`_deg`) are audited with the "
 	      "samples' angles converted to degrees and the reference in degrees (MPFR's sinu and "
-	      "cosu).\n\nWhat is measured here is sampled. docs/bounds.md gives, for the paper and fast "
-	      "styles of the rotations, matrices and points, a bound proved over every input "
+	      "cosu).\n\nWhat is measured here is sampled. docs/bounds.md gives, for the three "
+	      "styles of the rotations, matrices and points (but the degrees', the derivatives', the "
+	      "paper style's unit forms' and the accurate style's batches in double and long double), "
+	      "a bound proved over every input "
 	      "(`axisrot-gen bounds`); `make check` fails if a maximum measured on a domain of the "
 	      "normal range exceeds it (`axisrot-audit --proved docs/bounds.tsv`).\n", out);
 	/* the headline: line_matrix in double, accurate against paper and peers */

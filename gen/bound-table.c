@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "build.h"
+#include "dd.h"
 #include "display.h"
 #include "gappa-table.h"
 #include "util.h"
@@ -98,6 +99,8 @@ static const char *up_digits(char buf[32], double x, int digits)
    (--table), as it is there (rounded up already). */
 static const char *shown(char buf[32], double x, const table_opts_t *o)
 {
+	if (x < 1e-300)    /* exact: the analysis's own rounding, 2^-1074, is all */
+		return "0";
 	if (!o->table)
 		return up_digits(buf, x, 4);
 	snprintf(buf, 32, "%.4g", x);
@@ -117,6 +120,18 @@ static const char *form_name(const fn_spec_t *fn)
 	return fn->form == FORM_UNIT ? "unit" : fn->form == FORM_GENERAL ? "general" : "-";
 }
 
+/* The sine and cosine helpers' proved error for p bits, as 2^k. */
+static const char *kernel_text(int p, char *buf, size_t size)
+{
+	double e, lo;
+	const char *why;
+	if (!dd_kernel_bound(p, &e, &lo, &why))
+		snprintf(buf, size, "(no bound: %s)", why);
+	else
+		snprintf(buf, size, "2^%.1f", floor(log2(e) * 10) / 10 + 0.1);
+	return buf;
+}
+
 static void header(FILE *out, table_format_t format, const table_opts_t *o)
 {
 	const bound_opts_t *b = &o->bound;
@@ -126,7 +141,7 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 		fputs("# function\ttype\tstyle\tform\tproved\tworst\tfirst-order\tboxes\tfingerprint\n", out);
 		break;
 	case TABLE_MARKDOWN: {
-		char tol[32];
+		char tol[32], kd[32], kl[32];
 		fprintf(out, "<!-- Written by `%s`. -->\n", o->banner);
 		fputs("# Proved error bounds\n\n", out);
 		fputs("Each row bounds the rounding error of one function of the library, in one type and style, over "
@@ -144,7 +159,12 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "no fma contraction (the library is built so); no result of an operation subnormal (the "
 			     "audit's subnormal domains are not held to them); "
 			     "libm's sin and cos within %g ulp (float), %g ulp (double), %g ulp (long double) of the "
-			     "exact value, glibc's published maxima on x86-64 (`--libm-ulps`); the angle any finite "
+			     "exact value, glibc's published maxima on x86-64 (`--libm-ulps`), in the paper and fast styles "
+			     "and the accurate style's float, which evaluates in double; the accurate style in double and "
+			     "long double, in double-word, rests on no libm error: its sine and cosine helpers are proved "
+			     "within %s (double) and %s (long double) of sin and cos for every finite argument, and each "
+			     "double-word helper's own error bounded from its operands' magnitudes (docs/generator.md, "
+			     "\"Proved bounds\"); the angle any finite "
 			     "value; for the unit forms, |u² + v² + w² − 1| at most %s (`--unit-tolerance`), their "
 			     "bound being against the rotation about the direction normalized exactly, as the audit "
 			     "measures them, so that it holds what the code's correction for the length leaves (to third "
@@ -154,6 +174,7 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "point found: the proved bound is within its factor of the supremum the analysis can "
 			     "reach (the branch and bound stops at a factor of %g, or after %d boxes).\n\n",
 			b->libm_ulps[PREC_FLOAT], b->libm_ulps[PREC_DOUBLE], b->libm_ulps[PREC_LONG_DOUBLE],
+			kernel_text(53, kd, sizeof kd), kernel_text(64, kl, sizeof kl),
 			power_or_number(b->unit_tolerance, tol, sizeof tol), b->tolerance, b->max_boxes);
 		if (o->certified)
 			fputs("The Gappa column is the bound an independent prover, Gappa, certifies for the same code "

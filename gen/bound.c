@@ -32,7 +32,10 @@
    at a box's centre, or the budget of boxes is spent.
 
    An output that depends on the positions has its last rounding counted
-   apart, in ulps of its own magnitude (last_rounding_apart).  The line
+   apart, in ulps of its own magnitude (last_rounding_apart); an entry of a
+   rotation's 3x3 block, at most 1 in magnitude, rounds within half an ulp
+   of [1/2, 1) unless it reaches 1 (block_rounding).  The accurate style in
+   double and long double evaluates in double-word: see dd_evaluate.  The line
    through two points takes its direction P2 - P1, rounded once, as a
    direction variable (is_direction_difference); a unit form takes its
    direction on a shell about the unit sphere (unit_setup). */
@@ -46,6 +49,9 @@
 #include <mpfr.h>
 
 #include "affine.h"
+#include "dd.h"
+#include "dd-bound.h"
+#include "tree.h"
 #include "util.h"
 
 void bound_opts_default(bound_opts_t *o)
@@ -112,6 +118,12 @@ typedef struct {
 	int lm1, kt, st, raw_k, raw_s; /* the nodes L - 1, Kt, St, K, S */
 	int noise_k, noise_s;          /* the noises of Kt's and St's model error */
 	double model_k, model_s;       /* |P(L - 1) - L^-1|, |Q(L - 1) - L^-1/2| */
+	/* the accurate style in double-word (see dd_evaluate) */
+	int dd;
+	char *isdd;                    /* node is a double-word */
+	char *unused;                  /* node is only a scale's operand */
+	double *dlo;                   /* a double-word's |lo| */
+	double kernel_err, kernel_lo;  /* the sine and cosine helpers' */
 } engine_t;
 
 static double err_total(const err_t *e, int n)
@@ -485,6 +497,145 @@ static int unit_model(engine_t *g, int i, int nv, const char **why)
 	return 1;
 }
 
+/* ---- the accurate style in double-word
+
+   Where the accurate style evaluates in double-word (double and long
+   double), each node's computed value is a double-word hi + lo, exact
+   where the helper is (two-sums, two-products, negations, scalings by a
+   power of two); a helper's own error, bounded from its operands'
+   magnitudes (dd-bound.h), at most a few u^2 of them, goes to R, the
+   second-order part, as does the sine and cosine helpers' error, proved
+   once for the type (dd_kernel_bound).  Each lo part is bounded apart
+   (g->dlo): the helpers do not renormalize.  The outputs are rounded once,
+   to the type, as a cast is (cast_out). */
+
+/* A double-word operand's magnitudes: |hi| <= |X| + |E| + |lo| */
+static ddmag_t dd_mag(const engine_t *g, int k, int nv)
+{
+	double m = up_add(af_mag(&g->X[k], nv), err_total(&g->E[k], nv));
+	return (ddmag_t){up_add(m, g->dlo[k]), g->dlo[k]};
+}
+
+/* a lower bound of |y.hi| and |y.hi + y.lo|, or 0 */
+static double dd_mig(const engine_t *g, int k, int nv)
+{
+	double m = af_mig(&g->X[k], nv) - err_total(&g->E[k], nv) - g->dlo[k];
+	return m > 0 ? nextafter(m * (1 - 0x1p-50), 0) : 0;
+}
+
+static int dd_evaluate(engine_t *g, int i, int nv, const af_t *box, const char **why)
+{
+	const tree_t *t = &g->c->t;
+	const node_t *n = &t->n[i];
+	err_t *E = &g->E[i];
+	af_t *X = &g->X[i], one, minus_one;
+	const int p = g->p_eval;
+	double own = 0;
+	af_const(&one, 1, nv);
+	af_const(&minus_one, -1, nv);
+	switch (n->op) {
+	case N_NEG:
+		af_neg(X, &g->X[n->a], nv);
+		err_lin(E, &minus_one, &g->E[n->a], NULL, NULL, nv);
+		g->dlo[i] = g->dlo[n->a];
+		return 1;
+	case N_ADD: case N_SUB:
+		if (g->var_of[i] >= 0) {
+			/* P2 - P1 as a two-sum: exact on the box, its lo at most u |X| */
+			*X = box[g->var_of[i]];
+			g->dlo[i] = up_mul(ldexp(1.0, -p), up_mul(1 + 0x1p-50, af_mag(X, nv)));
+			return 1;
+		}
+		if (n->op == N_ADD)
+			af_add(X, &g->X[n->a], &g->X[n->b], nv);
+		else
+			af_sub(X, &g->X[n->a], &g->X[n->b], nv);
+		err_lin(E, &one, &g->E[n->a], n->op == N_ADD ? &one : &minus_one, &g->E[n->b], nv);
+		own = ddb_add(dd_mag(g, n->a, nv), dd_mag(g, n->b, nv), p, &g->dlo[i]);
+		break;
+	case N_MUL: {
+		const err_t *ea = &g->E[n->a], *eb = &g->E[n->b];
+		af_mul(X, &g->X[n->a], &g->X[n->b], nv);
+		err_lin(E, &g->X[n->b], ea, &g->X[n->a], eb, nv);
+		E->R = up_add(E->R, up_mul(err_total(ea, nv), err_total(eb, nv)));
+		if (t->n[n->a].op == N_SCALE || t->n[n->b].op == N_SCALE) {
+			g->dlo[i] = g->dlo[t->n[n->a].op == N_SCALE ? n->b : n->a];
+			return 1;    /* by a power of two, part by part */
+		}
+		own = ddb_mul(dd_mag(g, n->a, nv), dd_mag(g, n->b, nv), p, &g->dlo[i]);
+		break;
+	}
+	case N_DIV: {
+		const err_t *ea = &g->E[n->a], *eb = &g->E[n->b];
+		af_t inv, Q, mQinv;
+		double eta, F;
+		if (!af_recip(&inv, &g->X[n->b], nv)) {
+			*why = "a divisor's range holds zero";
+			return 0;
+		}
+		af_mul(&Q, &g->X[n->a], &inv, nv);
+		*X = Q;
+		af_mul(&mQinv, &Q, &inv, nv);
+		af_neg(&mQinv, &mQinv, nv);
+		err_lin(E, &inv, ea, &mQinv, eb, nv);
+		eta = up(err_total(eb, nv) / af_mig(&g->X[n->b], nv));
+		if (!(eta < 0.5)) {
+			*why = "a divisor's error is not small beside it";
+			return 0;
+		}
+		F = err_total(E, nv);
+		E->R = up_add(E->R, up(up_mul(F, eta) / (1 - eta)));
+		if (t->n[n->b].op == N_SCALE) {
+			g->dlo[i] = g->dlo[n->a];
+			return 1;    /* div2_qd: exact */
+		}
+		own = ddb_div(dd_mag(g, n->a, nv), dd_mag(g, n->b, nv), dd_mig(g, n->b, nv), p, &g->dlo[i]);
+		break;
+	}
+	case N_CALL:
+		if (strcmp(n->text, "sqrt") == 0) {
+			const err_t *ea = &g->E[n->a];
+			af_t two_s, inv;
+			double e = err_total(ea, nv), alo = af_lo(&g->X[n->a], nv), slo, d;
+			if (!(alo > 0) || !(e < alo / 2) || !af_sqrt(X, &g->X[n->a], nv)) {
+				*why = "a square root's argument is not away from zero";
+				return 0;
+			}
+			af_add(&two_s, X, X, nv);
+			if (!af_recip(&inv, &two_s, nv)) {
+				*why = "a square root's argument is not away from zero";
+				return 0;
+			}
+			err_lin(E, &inv, ea, NULL, NULL, nv);
+			slo = nextafter(sqrt(alo), 0);
+			d = nextafter(sqrt(nextafter(alo - e, 0)), 0) + slo;
+			E->R = up_add(E->R, up(up_mul(e, e) / nextafter(2 * slo * nextafter(d * d, 0), 0)));
+			own = ddb_sqrt(dd_mag(g, n->a, nv), dd_mig(g, n->a, nv), p, &g->dlo[i]);
+			break;
+		}
+		if (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0) {
+			if (n->text[0] == 's')
+				af_sin(X, &box[g->var_of[n->a]], nv);
+			else
+				af_cos(X, &box[g->var_of[n->a]], nv);
+			E->R = g->kernel_err;
+			g->dlo[i] = g->kernel_lo;
+			return 1;
+		}
+		*why = "a call the bound does not model";
+		return 0;
+	default:
+		*why = "an operation the bound does not model in double-word";
+		return 0;
+	}
+	if (!isfinite(own)) {
+		*why = "a double-word divisor or square root not away from zero";
+		return 0;
+	}
+	E->R = up_add(E->R, own);
+	return 1;
+}
+
 /* Evaluate the graph on a box (nv variables): the positions at the
    vertex given (bit j of vertex: position j is +2, else -2), or, vertex
    < 0, as the variables after the box's; returns 0 (with why) where it
@@ -504,6 +655,18 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 		err_t *E = &g->E[i];
 		af_t *X = &g->X[i];
 		err_zero(E);
+		g->dlo[i] = 0;
+		if (g->unused[i]) {
+			af_const(X, 0, nv);
+			continue;
+		}
+		if (g->isdd[i]) {
+			if (!dd_evaluate(g, i, nv, box, why))
+				return 0;
+			if (g->unit && (i == g->kt || i == g->st) && !unit_model(g, i, nv, why))
+				return 0;
+			continue;
+		}
 		switch (n->op) {
 		case N_PARAM:
 			if (g->var_of[i] >= 0 && g->unit && g->kind[g->var_of[i]] == VAR_DIRECTION)
@@ -666,9 +829,17 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	g->p_out = precs[c->prec].bits;
 	g->cast_out = eval != &precs[c->prec];
 	g->libm = o->libm_ulps[eval - precs];
-	if (c->style == STYLE_ACCURATE && precs[c->prec].double_word) {
-		*why = "the accurate style in double and long double (its double-word arithmetic) is not bounded yet";
-		return 0;
+	/* as emit.c evaluates: the rotations' accurate style in double-word */
+	if (c->style == STYLE_ACCURATE && c->fn->build == BUILD_ROTATION && precs[c->prec].double_word) {
+		if (c->fn->batch != BATCH_NONE) {
+			*why = "the accurate style's batches in double and long double (double-word, then each point plain) "
+			       "are not bounded yet";
+			return 0;
+		}
+		g->dd = 1;
+		g->cast_out = 1;    /* each output a double-word, rounded once to the type */
+		if (!dd_kernel_bound(g->p_out, &g->kernel_err, &g->kernel_lo, why))
+			return 0;
 	}
 	if (c->fn->form == FORM_UNIT && c->style == STYLE_PAPER) {
 		*why = "the paper style's unit forms take |<u,v,w>| = 1 exactly, and are off by what |<u,v,w>| - 1 makes "
@@ -686,10 +857,52 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	g->var_of = xmalloc((size_t)t->count * sizeof *g->var_of);
 	g->pos_of = xmalloc((size_t)t->count * sizeof *g->pos_of);
 	g->posdep = xmalloc((size_t)t->count);
+	g->isdd = xcalloc((size_t)t->count, 1);
+	g->dlo = xcalloc((size_t)t->count, sizeof *g->dlo);
+	/* A scale (N_SCALE) is a power of two the code picks from its inputs
+	   (the direction, the positions) and multiplies or divides by: it
+	   changes no rounding (barring overflow and underflow, assumed away),
+	   so it is taken as 1, and what it is computed from is not used. */
+	g->unused = xmalloc((size_t)t->count);
+	memset(g->unused, 1, (size_t)t->count);
+	for (int e = 0; e < c->nout; e++)
+		g->unused[c->root[e]] = 0;
+	for (int i = t->count - 1; i >= 0; i--) {
+		const node_t *n = &t->n[i];
+		if (g->unused[i] || n->op == N_SCALE)
+			continue;
+		if (n->a >= 0)
+			g->unused[n->a] = 0;
+		if (n->b >= 0)
+			g->unused[n->b] = 0;
+		if (n->c >= 0)
+			g->unused[n->c] = 0;
+	}
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		if (g->unused[i])
+			continue;
+		{
+			int ops[3] = {n->a, n->b, n->c};
+			for (int k = 0; k < 3 && n->op != N_SCALE; k++)
+				if (ops[k] >= 0 && t->n[ops[k]].op == N_SCALE && !(n->op == N_MUL || (n->op == N_DIV && k == 1))) {
+					*why = "a scale used but as a factor or a divisor";
+					return 0;
+				}
+		}
+		g->isdd[i] = g->dd && tree_dd_node(t, i);
+		if (!g->isdd[i] && n->op != N_SCALE
+		    && ((n->a >= 0 && g->isdd[n->a]) || (n->b >= 0 && g->isdd[n->b]) || (n->c >= 0 && g->isdd[n->c]))) {
+			*why = "a plain operation on a double-word value";
+			return 0;
+		}
+	}
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
 		g->var_of[i] = g->pos_of[i] = -1;
 		g->posdep[i] = 0;
+		if (g->unused[i])
+			continue;
 		if (n->op == N_PARAM) {
 			const param_t *p = param_by_name(n->text);
 			if (!p) {
@@ -739,19 +952,14 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 		{
 			int da = n->a >= 0 && g->posdep[n->a], db = n->b >= 0 && g->posdep[n->b];
 			g->posdep[i] = da || db;
+			if (n->op == N_SCALE) {
+				g->posdep[i] = 0;    /* taken as 1 (above) */
+				continue;
+			}
 			if ((n->op == N_MUL && da && db) || (n->op == N_DIV && db) || (n->op == N_CALL && da)
-			    || n->op == N_CALL2 || (n->op == N_SCALE && (da || db))) {
+			    || n->op == N_CALL2) {
 				*why = "not linear in the positions";
 				return 0;
-			}
-			/* the scale is 1: only the direction's (see the face below) */
-			if (n->op == N_SCALE) {
-				int ops[3] = {n->a, n->b, n->c};
-				for (int k = 0; k < 3; k++)
-					if (ops[k] < 0 || g->var_of[ops[k]] < 0 || g->kind[g->var_of[ops[k]]] != VAR_DIRECTION) {
-						*why = "a scale of something but the direction";
-						return 0;
-					}
 			}
 		}
 	}
@@ -853,6 +1061,9 @@ static void release(engine_t *g)
 	free(g->pos_of);
 	free(g->posdep);
 	free(g->relative);
+	free(g->isdd);
+	free(g->unused);
+	free(g->dlo);
 	free(g->X);
 	free(g->E);
 	free(g->pool);
@@ -891,6 +1102,33 @@ double bound_before_last(double B, int p)
 	return b > 0 ? b : 0;
 }
 
+/* Is output e an entry of a rotation's 3x3 block, so that its exact
+   value is at most 1 in magnitude (a rotation matrix is orthogonal; T_P1's
+   block is the identity)? */
+static int in_rotation_block(const fn_ctx_t *c, int e)
+{
+	const fn_spec_t *fn = c->fn;
+	return (fn->shape == SHAPE_MATRIX3 || fn->shape == SHAPE_MATRIX4) && !fn->derivative && c->cols
+	       && e / c->cols < 3 && e % c->cols < 3;
+}
+
+/* The last rounding, to p bits, of a value within b of an exact y, |y| <=
+   mx: half an ulp of mx's binade, or, where y + b can reach the binade
+   above, at most b there too (its power of two is within b of it, and
+   representable), and at most half an ulp of that binade. */
+static double block_rounding(double mx, double b, int p)
+{
+	double m = up_add(mx, b);
+	int e_x, e_m;
+	if (mx == 0)
+		return half_ulp(m, p);
+	(void)frexp(mx, &e_x);
+	(void)frexp(m, &e_m);
+	if (e_x == e_m)
+		return half_ulp(m, p);
+	return fmax(half_ulp(mx, p), fmin(b, half_ulp(m, p)));
+}
+
 /* Each output's bound on the box lo..hi, in ulps of its scale, into
    entry[]; returns the largest: +inf if the box is too wide to see its
    divisors and square roots away from zero (it must be split), -1 if a
@@ -918,10 +1156,15 @@ static double box_bound(engine_t *g, const double *lo, const double *hi, double 
 			if (last_rounding_apart(g, r) && !g->cast_out)
 				before.last = r;
 			total = err_first_order(&before, g->nvars);
-			if (g->cast_out && !g->posdep[r]) {
+			if (g->cast_out && !g->posdep[r] && g->c->t.n[r].op != N_CONST) {    /* a constant is exact */
 				/* the last rounding, to the output type */
-				double m = up_add(af_mag(&g->X[r], g->nvars), up_add(total, g->E[r].R));
-				total = up_add(total, half_ulp(m, g->p_out));
+				double mx = af_mag(&g->X[r], g->nvars), b = up_add(total, g->E[r].R);
+				if (in_rotation_block(g->c, e) && mx >= 1)
+					/* |y| <= 1: y~ below 1 rounds within half an ulp
+					   of [1/2, 1), from 1 to 1 + b within b */
+					total = up_add(total, fmax(half_ulp(0.75, g->p_out), fmin(b, half_ulp(1.5, g->p_out))));
+				else
+					total = up_add(total, block_rounding(mx, b, g->p_out));
 			}
 			entry[e] = fmax(entry[e], total);
 		}

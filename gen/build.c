@@ -340,9 +340,10 @@ done:
 
    A unit direction as given is unit only to its rounding: |u|^2 = 1 + d
    with d near the type's epsilon, which the exact unit formula would turn
-   into an error of about an ulp.  The unit form takes 1/|u| to second
-   order, rho = 1 + d (3/8 d - 1/2), exact to the precision of the
-   evaluation for |d| < 2^-20, and *kf and *sf get rho^2 and rho, to
+   into an error of about an ulp.  The unit form takes 1/|u| to third
+   order, rho = 1 + d ((3/8 - 5/16 d) d - 1/2), within 35/128 d^4 of it:
+   below double-word's precision for |d| < 2^-20 (the fast style takes it
+   to second order, below plain arithmetic's), and *kf and *sf get rho^2 and rho, to
    multiply by.  Modulo u^2 + v^2 + w^2 = 1, d is 0 and rho 1, so what is
    proved is the unit formula. */
 /* The direction scaled by two powers of two, exactly, its largest
@@ -408,8 +409,17 @@ static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 		mpq_init(q);
 		d = tree_sub(&c->t, L, tree_const_si(&c->t, 1));
 		tree_name(&c->t, d, "Lm1");
-		mpq_set_si(q, 3, 8);
-		rho = tree_mul(&c->t, d, tree_const_q(&c->t, q));
+		if (c->style == STYLE_FAST) {
+			mpq_set_si(q, 3, 8);
+			rho = tree_mul(&c->t, d, tree_const_q(&c->t, q));
+		} else {
+			/* to third order: d^3 is 2^-60 at |d| = 2^-20, far above
+			   double-word's precision */
+			mpq_set_si(q, 5, 16);
+			rho = tree_mul(&c->t, d, tree_const_q(&c->t, q));
+			mpq_set_si(q, 3, 8);
+			rho = tree_mul(&c->t, d, tree_sub(&c->t, tree_const_q(&c->t, q), rho));
+		}
 		mpq_set_si(q, 1, 2);
 		rho = tree_mul(&c->t, d, tree_sub(&c->t, rho, tree_const_q(&c->t, q)));
 		if (c->style == STYLE_FAST) {

@@ -3,12 +3,15 @@
    accurate style prints its nodes with */
 #include "dd.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <gmp.h>
 #include <mpfr.h>
 
+#include "affine.h"
+#include "dd-bound.h"
 #include "util.h"
 
 /* Each line of the helpers, with $P for the prefix, $T for the type, $Q
@@ -311,18 +314,22 @@ static const char *const helpers[] = {
 	"\t$P s, c;",
 	"} $P_sc;",
 	"",
-	"/* sin and cos of r, |r| <= pi/4, a double-word: the series */",
+	"/* sin and cos of r, |r| <= pi/4, a double-word: the series, by Horner's",
+	"   rule in double-word to the terms in r^5 and r^6, so that the rest, in",
+	"   plain arithmetic (by Estrin's scheme in z = r^2), is below 2^-14 of",
+	"   the result and its rounding errors far below the double-word's (the",
+	"   kernel's error is proved: gen/dd.c, dd_kernel_bound) */",
 	"$Q$P_INLINE $P_sc $P_sincos_small($P r)",
 	"{",
 	"\t$P_sc out;",
 	"\t$P r2 = $P_mul_qq(r, r);",
-	"\t$T z = r2.hi, ts, tc;",
-	"\t/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */",
+	"\t$T z = r2.hi, z2 = z * z, z4 = z2 * z2, ts, tc;",
+	"\t/* sin r = r + r^3 (-1/3! + r^2 (1/5! - r^2 (1/7! - r^2/9! + ...))) */",
 	"\tts = $SIN_TAIL;",
-	"\tout.s = $P_add_qd($P_add_qq(r, $P_mul_qq($P_mul_qq(r2, r), $P_make($INV3F))), ts * z * z * r.hi);",
-	"\t/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */",
+	"\tout.s = $P_add_qq(r, $P_mul_qq($P_mul_qq(r2, r), $P_add_qq($P_make($INV3F), $P_mul_qq(r2, $P_add_qd($P_make($INV5F), -ts * z)))));",
+	"\t/* cos r = 1 + r^2 (-1/2! + r^2 (1/4! + r^2 (-1/6! + r^2 (1/8! - r^2/10! + ...)))) */",
 	"\ttc = $COS_TAIL;",
-	"\tout.c = $P_add_qd($P_add_qq($P_add_qd($P_mul_qd(r2, ($T)-0.5), ($T)1), $P_mul_qq($P_mul_qq(r2, r2), $P_make($INV4F))), -tc * z * z * z);",
+	"\tout.c = $P_add_qd($P_mul_qq(r2, $P_add_qd($P_mul_qq(r2, $P_add_qq($P_make($INV4F), $P_mul_qq(r2, $P_add_qd($P_make($INV6F), tc * z)))), ($T)-0.5)), ($T)1);",
 	"\treturn out;",
 	"}",
 	"",
@@ -507,6 +514,13 @@ typedef struct {
 
 #define PART_BITS 33
 
+/* The plain tails of the series: sin from r^7/7!, cos from r^8/8!, to
+   r^21 and r^22 (the first term left off is below 2^-80 of the result
+   on [-pi/4, pi/4]) */
+#define SIN_TAIL_FIRST 7
+#define COS_TAIL_FIRST 8
+#define TAIL_TERMS 8
+
 static void kernel_init(kernel_t *k, int p)
 {
 	mpfr_t pi, rest;
@@ -567,26 +581,42 @@ static void kernel_clear(kernel_t *k)
 	mpz_clear(k->two_over_pi);
 }
 
-/* Horner's form of sum_j (-1)^j x^j / (first + 2j)! for j < terms, in the
-   type (suffix), with the coefficients to 25 digits. */
-static void print_taylor(FILE *out, int first, int terms, const char *suffix)
+/* The kernel's series: the double-word terms' factorials, signed, for
+   $INV3F to $INV6F (1/n as a double-word pair), and the plain tails. */
+static const long kernel_factorials[] = {-6, 24, 120, -720};
+
+/* Coefficient j of a tail: (-1)^j / (first + 2j)!, to 128 bits. */
+static void tail_coefficient(mpfr_t c, int first, int j)
 {
-	mpfr_t c;
-	mpfr_init2(c, 128);
-	for (int j = 0; j < terms; j++) {
-		mpfr_fac_ui(c, (unsigned long)(first + 2 * j), MPFR_RNDN);
-		mpfr_ui_div(c, 1, c, MPFR_RNDN);
-		if (j % 2)
-			mpfr_neg(c, c, MPFR_RNDN);
-		if (j)
-			fputs(" + z * ", out);
-		if (j + 1 < terms)
-			fputc('(', out);
+	mpfr_fac_ui(c, (unsigned long)(first + 2 * j), MPFR_RNDN);
+	mpfr_ui_div(c, 1, c, MPFR_RNDN);
+	if (j % 2)
+		mpfr_neg(c, c, MPFR_RNDN);
+}
+
+/* Estrin's scheme for the coefficients first .. first + n - 1 (n a power
+   of two) of a tail, in z and its squares z2, z4. */
+static void print_estrin_part(FILE *out, int first, int from, int n, const char *suffix)
+{
+	static const char *const powers[] = {"", "z", "z2", "", "z4"};
+	if (n == 1) {
+		mpfr_t c;
+		mpfr_init2(c, 128);
+		tail_coefficient(c, first, from);
 		mpfr_fprintf(out, "%.25Re%s", c, suffix);
+		mpfr_clear(c);
+		return;
 	}
-	for (int j = 1; j < terms; j++)
-		fputc(')', out);
-	mpfr_clear(c);
+	fputc('(', out);
+	print_estrin_part(out, first, from, n / 2, suffix);
+	fprintf(out, " + %s * ", powers[n / 2]);
+	print_estrin_part(out, first, from + n / 2, n / 2, suffix);
+	fputc(')', out);
+}
+
+static void print_estrin(FILE *out, int first, int terms, const char *suffix)
+{
+	print_estrin_part(out, first, 0, terms, suffix);
 }
 
 void dd_print_helpers(FILE *out, const char *prefix, const char *type, const char *qualifier)
@@ -633,8 +663,8 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 				fputs(strstr(qualifier, "inline") ? "" : "inline ", out), s += 6;
 			else if (strncmp(s, "$PIO2_", 6) == 0)
 				print_exact(out, k.pio2[s[6] - '1'], L), s += 6;
-			else if (strncmp(s, "$INV3F", 6) == 0 || strncmp(s, "$INV4F", 6) == 0)
-				print_pair(out, s[4] == '3' ? -6 : 24, ld ? 64 : 53, L), s += 5;
+			else if (strncmp(s, "$INV", 4) == 0 && s[5] == 'F' && strchr("3456", s[4]))
+				print_pair(out, kernel_factorials[s[4] - '3'], ld ? 64 : 53, L), s += 5;
 			else if (strncmp(s, "$PBITS", 6) == 0)
 				fprintf(out, "%d", PART_BITS), s += 5;
 			else if (strncmp(s, "$XMAX", 5) == 0)    /* |k| < 2^20; long double: 2^31 */
@@ -642,9 +672,9 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 			else if (strncmp(s, "$TWO_OVER_PI", 12) == 0)
 				fprintf(out, "0.6366197723675813430755351%s", L), s += 11;
 			else if (strncmp(s, "$SIN_TAIL", 9) == 0)
-				print_taylor(out, 5, 10, L), s += 8;
+				print_estrin(out, SIN_TAIL_FIRST, TAIL_TERMS, L), s += 8;
 			else if (strncmp(s, "$COS_TAIL", 9) == 0)
-				print_taylor(out, 6, 10, L), s += 8;
+				print_estrin(out, COS_TAIL_FIRST, TAIL_TERMS, L), s += 8;
 			else if (strncmp(s, "$FMA_SWITCH", 11) == 0)    /* the library's x86-64 clones */
 				fputs(ld ? "" : " || defined(AXISROT__FMA)", out), s += 10;
 			else if (strncmp(s, "$FAST_FMA", 9) == 0)
@@ -677,4 +707,260 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 		fputc('\n', out);
 	}
 	kernel_clear(&k);
+}
+
+/* ---- the kernel's error bound
+
+   The sine and cosine helpers are followed step by step, each step's
+   error bounded from its operands' magnitudes (dd-bound.h), on the widest
+   reduced argument the reductions can give; the result bounds |sin x -
+   s~| and |cos x - c~| for every finite x of the type. */
+
+/* The helpers as this analysis and dd-bound.c read them: an edit to any of
+   them makes it refuse until it is read again (and this sum updated). */
+#define HELPERS_SUM_DOUBLE_WORD 0xd1b660ful
+
+static unsigned long helpers_sum(void)
+{
+	unsigned long h = 5381;
+	for (size_t i = 0; i < sizeof helpers / sizeof helpers[0]; i++)
+		for (const char *s = helpers[i]; *s; s++)
+			h = (h * 33 + (unsigned char)*s) & 0xfffffffful;
+	return h;
+}
+
+static double mpfr_up(mpfr_srcptr x)
+{
+	return mpfr_get_d(x, MPFR_RNDU);
+}
+
+/* |c - v| for the constant v as the type holds it: the decimal string
+   rounded to p bits, or a double-word pair (hi + lo) */
+static double rep_error_decimal(mpfr_srcptr exact, int first, int j, int p)
+{
+	char buf[64];
+	mpfr_t c, d;
+	double r;
+	mpfr_init2(c, 128);
+	tail_coefficient(c, first, j);
+	mpfr_snprintf(buf, sizeof buf, "%.25Re", c);
+	mpfr_init2(d, (mpfr_prec_t)p);
+	mpfr_set_str(d, buf, 10, MPFR_RNDN);
+	mpfr_set_prec(c, 512);
+	mpfr_sub(c, exact, d, MPFR_RNDA);
+	mpfr_abs(c, c, MPFR_RNDU);
+	r = mpfr_up(c);
+	mpfr_clears(c, d, (mpfr_ptr)0);
+	return r;
+}
+
+/* 1/n as the helpers hold it (print_pair): its magnitude, error, lo */
+static ddq_t pair_constant(long n, int p)
+{
+	mpfr_t x, hi, lo;
+	ddq_t q;
+	/* hi and lo as print_pair makes them, from 1/n to 4p bits */
+	mpfr_init2(x, 4 * p);
+	mpfr_inits2((mpfr_prec_t)p, hi, lo, (mpfr_ptr)0);
+	mpfr_set_si(x, n, MPFR_RNDN);
+	mpfr_ui_div(x, 1, x, MPFR_RNDN);
+	mpfr_set(hi, x, MPFR_RNDN);
+	mpfr_sub(x, x, hi, MPFR_RNDN);
+	mpfr_set(lo, x, MPFR_RNDN);
+	/* 1/n - hi - lo, exactly at 1024 bits */
+	mpfr_set_prec(x, 1024);
+	mpfr_set_si(x, n, MPFR_RNDN);
+	mpfr_ui_div(x, 1, x, MPFR_RNDN);
+	mpfr_sub(x, x, hi, MPFR_RNDN);
+	mpfr_sub(x, x, lo, MPFR_RNDN);
+	mpfr_abs(x, x, MPFR_RNDN);
+	/* what 1/n to 1024 bits is off by: far below 2^-1000 */
+	q.e = up_add(mpfr_up(x), 0x1p-1000);
+	mpfr_abs(lo, lo, MPFR_RNDN);
+	q.l = mpfr_up(lo);
+	mpfr_abs(hi, hi, MPFR_RNDN);
+	q.m = mpfr_up(hi);    /* |1/n| <= |hi| (1 + 2^-p) */
+	q.m = up_add(q.m, q.m * 0x1p-52);
+	mpfr_clears(x, hi, lo, (mpfr_ptr)0);
+	return q;
+}
+
+/* A tail's coefficient j as a plain constant */
+static ddq_t tail_constant(int first, int j, int p)
+{
+	mpfr_t c;
+	ddq_t q;
+	mpfr_init2(c, 512);
+	tail_coefficient(c, first, j);
+	q.e = rep_error_decimal(c, first, j, p);
+	mpfr_abs(c, c, MPFR_RNDU);
+	q.m = mpfr_up(c);
+	q.l = 0;
+	mpfr_clear(c);
+	return q;
+}
+
+/* Estrin's scheme as print_estrin_part prints it */
+static ddq_t estrin_bound(int first, int from, int n, const ddq_t *zp, int p)
+{
+	ddq_t a, b;
+	if (n == 1)
+		return tail_constant(first, from, p);
+	a = estrin_bound(first, from, n / 2, zp, p);
+	b = estrin_bound(first, from + n / 2, n / 2, zp, p);
+	return ddq_fadd(a, ddq_fmul(zp[n / 2], b, p), p);
+}
+
+/* |r|^n / n!, rounded up: the first term a series left off, at r */
+static double series_rest(double r, int n)
+{
+	mpfr_t x, f;
+	double d;
+	mpfr_inits2(128, x, f, (mpfr_ptr)0);
+	mpfr_set_d(x, r, MPFR_RNDU);
+	mpfr_pow_ui(x, x, (unsigned long)n, MPFR_RNDU);
+	mpfr_fac_ui(f, (unsigned long)n, MPFR_RNDD);
+	mpfr_div(x, x, f, MPFR_RNDU);
+	d = mpfr_up(x);
+	mpfr_clears(x, f, (mpfr_ptr)0);
+	return d;
+}
+
+/* The kernel on a reduced argument r, |r| <= R, its lo part at most l:
+   how far s~ and c~ are from sin r and cos r (r the double-word's value),
+   and their lo parts' bound. */
+static void small_bound(double R, double l, int p, double *err, double *lo)
+{
+	ddq_t r = ddq_exact(R, 0, l), r2, z, zp[5], ts, tc, s, c;
+	r2 = ddq_mul(r, r, p);
+	z = ddq_hi(r2);
+	zp[1] = z;
+	zp[2] = ddq_fmul(z, z, p);
+	zp[4] = ddq_fmul(zp[2], zp[2], p);
+	/* sin: r + r^3 (c3 + r^2 (c5 - ts z)) */
+	ts = estrin_bound(SIN_TAIL_FIRST, 0, TAIL_TERMS, zp, p);
+	s = ddq_add(pair_constant(kernel_factorials[2], p), ddq_fmul(ts, z, p), p);
+	s = ddq_add(pair_constant(kernel_factorials[0], p), ddq_mul(r2, s, p), p);
+	s = ddq_add(r, ddq_mul(ddq_mul(r2, r, p), s, p), p);
+	/* cos: 1 + r^2 (-1/2 + r^2 (c4 + r^2 (c6 + tc z))) */
+	tc = estrin_bound(COS_TAIL_FIRST, 0, TAIL_TERMS, zp, p);
+	c = ddq_add(pair_constant(kernel_factorials[3], p), ddq_fmul(tc, z, p), p);
+	c = ddq_add(pair_constant(kernel_factorials[1], p), ddq_mul(r2, c, p), p);
+	c = ddq_add(ddq_mul(r2, c, p), ddq_exact(0.5, 0, 0), p);
+	c = ddq_add(ddq_mul(r2, c, p), ddq_exact(1, 0, 0), p);
+	/* the series left off: alternating, of terms decreasing for |r| < 1 */
+	s.e = up_add(s.e, series_rest(R, SIN_TAIL_FIRST + 2 * TAIL_TERMS));
+	c.e = up_add(c.e, series_rest(R, COS_TAIL_FIRST + 2 * TAIL_TERMS));
+	*err = fmax(s.e, c.e);
+	*lo = fmax(s.l, c.l);
+}
+
+/* Cody and Waite's reduction, |x| <= XMAX: k = x c rounded to an integer
+   (c = 2/pi as the type holds it), so that |x - k pi/2| <= (pi/2)(1/2 +
+   eta), eta what x c is off x 2/pi by.  x - k p1 is exact (k p1 has at
+   most p bits; for k != 0 the difference is within a binade at or below
+   x's), k p2 and k p3 are exact, their sum exact (a two-sum); k p4 is
+   rounded, and pi/2 - (p1 + p2 + p3 + p4) = rho is left off. */
+static void cody_waite_bound(const kernel_t *k, int p, double *R, double *err, double *lo)
+{
+	const double u = ldexp(1.0, -p), xmax = p > 53 ? 1e9 : 1e6;
+	mpfr_t t, c;
+	double dc, cd, eta, kmax, rex, rho, p2, p3, p4, h, l, e2, e3, l2, l3;
+	mpfr_inits2(512, t, c, (mpfr_ptr)0);
+	mpfr_set_prec(c, (mpfr_prec_t)p);
+	mpfr_set_str(c, "0.6366197723675813430755351", 10, MPFR_RNDN);
+	cd = mpfr_up(c);
+	mpfr_const_pi(t, MPFR_RNDN);
+	mpfr_ui_div(t, 2, t, MPFR_RNDN);
+	mpfr_sub(t, t, c, MPFR_RNDN);
+	mpfr_abs(t, t, MPFR_RNDN);
+	dc = up_add(mpfr_up(t), 0x1p-500);
+	eta = up_mul(xmax, up_add(dc, up_mul(u, up_mul(cd, 1 + 0x1p-50))));
+	kmax = up_add(up_mul(up_mul(xmax, cd), 1 + 0x1p-50), 1);
+	mpfr_const_pi(t, MPFR_RNDU);
+	rex = up_mul(up_mul(mpfr_up(t), 0.5), up_add(0.5, eta));
+	mpfr_const_pi(t, MPFR_RNDN);
+	mpfr_div_2ui(t, t, 1, MPFR_RNDN);
+	for (int i = 0; i < 4; i++)
+		mpfr_sub(t, t, k->pio2[i], MPFR_RNDN);    /* exact at 512 bits */
+	mpfr_abs(t, t, MPFR_RNDN);
+	rho = up_add(mpfr_up(t), 0x1p-500);
+	mpfr_clears(t, c, (mpfr_ptr)0);
+	p2 = fabs(mpfr_get_d(k->pio2[1], MPFR_RNDA));
+	p3 = fabs(mpfr_get_d(k->pio2[2], MPFR_RNDA));
+	p4 = fabs(mpfr_get_d(k->pio2[3], MPFR_RNDA));
+	/* r1 = (x - k p1) - k p2, a two-sum: its value x - k pi/2 + k (p3 + p4
+	   + rho), its lo at most u (1 + u)(|x - k p1| + |k p2|) */
+	h = up_add(rex, up_mul(kmax, up_add(up_add(p3, p4), rho)));
+	l = up_mul(u, up_mul(1 + 0x1p-50, up_add(h, up_mul(kmax, p2))));
+	h = up_add(h, l);
+	e2 = ddb_add((ddmag_t){h, l}, (ddmag_t){up_mul(kmax, p3), 0}, p, &l2);
+	h = up_add(up_add(up_add(rex, up_mul(kmax, up_add(p4, rho))), e2), l2);
+	e3 = ddb_add((ddmag_t){h, l2}, (ddmag_t){up_mul(up_mul(kmax, p4), 1 + 0x1p-50), 0}, p, &l3);
+	*err = up_add(up_add(up_mul(kmax, rho), up_mul(u, up_mul(up_mul(kmax, p4), 1 + 0x1p-50))), up_add(e2, e3));
+	*R = up_add(rex, *err);
+	*lo = l3;
+}
+
+/* Payne and Hanek's reduction, |x| > XMAX: x = M 2^e, M < 2^64; the
+   window of W limbs from i0 leaves off less than M 2^e 2^-32(i0 + W) =
+   2^(64 - s) of x 2/pi, s = 32 (i0 + W) - e, and the 192 bits of the
+   fraction taken leave off less than 2^-192; both round down, so the
+   fraction f (|f| <= 1/2 once centred, exactly in integers) is within
+   eps of x's.  Its six pieces summed as a double-word, then times pi/2 as
+   a double-word. */
+static void payne_hanek_bound(const kernel_t *k, int p, double *R, double *err, double *lo)
+{
+	const int window = p > 53 ? WINDOW_LONG_DOUBLE : WINDOW_DOUBLE, emax = p > 53 ? 16384 : 1024;
+	const double xmax = p > 53 ? 1e9 : 1e6;
+	double eps = 0x1p-192, f = 0.5, fe = 0, fl = 0, e_pio2, own, l;
+	int e_lo;
+	mpfr_t t;
+	(void)frexp(xmax, &e_lo);
+	for (int e = e_lo - 64; e <= emax - 64; e++) {
+		int i0 = e > 34 ? (e - 2) / 32 - 1 : 0, s = 32 * (i0 + window) - e;
+		eps = fmax(eps, ldexp(1.0, 64 - s));
+	}
+	eps = up_add(eps, 0x1p-192);
+	f = up_add(f, eps);
+	/* r = (0, 0), then r + c[j] 2^-32(j+1), six times */
+	for (int j = 0; j < 6; j++) {
+		double lj;
+		own = ddb_add((ddmag_t){up_add(up_add(f, fe), fl), fl}, (ddmag_t){ldexp(1.0, -32 * j), 0}, p, &lj);
+		fe = up_add(fe, own);
+		fl = lj;
+	}
+	/* times pi/2 = pio2_hi + pio2_lo + its error */
+	mpfr_init2(t, 512);
+	mpfr_const_pi(t, MPFR_RNDN);
+	mpfr_div_2ui(t, t, 1, MPFR_RNDN);
+	mpfr_sub(t, t, k->pio2_hi, MPFR_RNDN);
+	mpfr_sub(t, t, k->pio2_lo, MPFR_RNDN);
+	mpfr_abs(t, t, MPFR_RNDN);
+	e_pio2 = up_add(mpfr_up(t), 0x1p-500);
+	mpfr_clear(t);
+	own = ddb_mul((ddmag_t){up_add(up_add(f, fe), fl), fl},
+		      (ddmag_t){mpfr_get_d(k->pio2_hi, MPFR_RNDU), fabs(mpfr_get_d(k->pio2_lo, MPFR_RNDA))}, p, &l);
+	*err = up_add(up_add(own, up_mul(f, e_pio2)), up_mul(1.5707963267948968, up_add(eps, fe)));
+	*R = up_add(up_mul(1.5707963267948968, 0.5), up_add(up_mul(1.5707963267948968, eps), *err));
+	*lo = l;
+}
+
+int dd_kernel_bound(int p, double *err, double *lo, const char **why)
+{
+	kernel_t k;
+	double R1, e1, l1, R2, e2, l2, ek, lk;
+	if (helpers_sum() != HELPERS_SUM_DOUBLE_WORD) {
+		*why = "the double-word helpers changed since their error analysis was written (dd.c, dd-bound.c)";
+		return 0;
+	}
+	kernel_init(&k, p);
+	cody_waite_bound(&k, p, &R1, &e1, &l1);
+	payne_hanek_bound(&k, p, &R2, &e2, &l2);
+	kernel_clear(&k);
+	mpfr_free_cache();
+	small_bound(fmax(R1, R2), fmax(l1, l2), p, &ek, &lk);
+	*err = up_add(ek, fmax(e1, e2));
+	*lo = lk;
+	return 1;
 }

@@ -15,4 +15,10 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
    exactly, with the constants' suffix */
 void print_pi_over(FILE *out, long n, int p, int lo, const char *suffix);
 
+/* The sine and cosine helpers' error, for a type of p bits (53, 64): for
+   every finite x, the double-words they return are within *err of sin x
+   and cos x, their lo parts at most *lo; 0 (why says why) if the helpers
+   are not the ones the analysis was written for. */
+int dd_kernel_bound(int p, double *err, double *lo, const char **why);
+
 #endif

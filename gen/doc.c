@@ -272,7 +272,8 @@ static const char *accurate_symbols =
 	"$\\ell$ those of the scaled direction $u\\sigma\\tau, v\\sigma\\tau, w\\sigma\\tau$, whose products are "
 	"exact in double-word arithmetic; in the unit form, whose direction "
 	"is unit only to its rounding, $\\delta = u^2 + v^2 + w^2 - 1$ and $\\rho = 1 - \\delta/2 + "
-	"3\\delta^2/8$, $1/\\sqrt{1 + \\delta}$ to second order, $\\tilde K = \\rho^2 K$ and "
+	"3\\delta^2/8 - 5\\delta^3/16$, $1/\\sqrt{1 + \\delta}$ to third order (the fast style's to second, "
+	"without the $\\delta^3$ term), $\\tilde K = \\rho^2 K$ and "
 	"$\\tilde S = \\rho S$, which the unit relation makes $\\delta = 0$, $\\rho = 1$. In double and long double every operation but the products by "
 	"powers of two is evaluated in double-word arithmetic, with $s_h$ and $c_h$ from a "
 	"double-word sine and cosine, and each entry is rounded once";

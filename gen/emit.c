@@ -473,9 +473,16 @@ static void print_bounds(FILE *out, const emitted_t *f, const emit_opts_t *o)
 			g = r->bound;
 		certified_free(&t);
 	}
-	fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
-		     "   (libm's sin and cos within %g ulp, no underflow; docs/bounds.md)", b,
-		defaults.libm_ulps[prec_eval(f->c.prec, f->c.style) - precs]);
+	if (b < 1e-300)    /* exact: the analysis's own rounding, 2^-1074, is all */
+		fputs("\n   Rounding error: none, proved over every input (no underflow;\n"
+		      "   docs/bounds.md)", out);
+	else if (f->c.style == STYLE_ACCURATE && f->c.fn->build == BUILD_ROTATION && precs[f->c.prec].double_word)
+		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
+			     "   (its double-word sin and cos proved too; no underflow; docs/bounds.md)", b);
+	else
+		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
+			     "   (libm's sin and cos within %g ulp, no underflow; docs/bounds.md)", b,
+			defaults.libm_ulps[prec_eval(f->c.prec, f->c.style) - precs]);
 	if (g)
 		fprintf(out, ";\n   Gappa certifies %.4g", g);
 }

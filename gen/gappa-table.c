@@ -25,8 +25,8 @@ int certified_read(const char *file, certified_t *t)
 		lineno++;
 		if (line[0] == '#' || line[0] == '\n')
 			continue;
-		if (sscanf(line, "%63s %31s %15s %lf", r.name, r.type, r.style, &r.bound) != 4 || !(r.bound > 0)) {
-			error_at(file, lineno, "not a row \"function type style bound\" (a bound > 0, ulps)");
+		if (sscanf(line, "%63s %31s %15s %lf", r.name, r.type, r.style, &r.bound) != 4 || !(r.bound >= 0)) {
+			error_at(file, lineno, "not a row \"function type style bound\" (a bound >= 0, ulps)");
 			ok = 0;
 			continue;
 		}

@@ -119,6 +119,10 @@ int gappa_faces(const fn_ctx_t *c, const char **why)
 	bound_opts_default(&b);
 	if (!fn_bound_supported(c, &b, why))
 		return 0;
+	if (c->style == STYLE_ACCURATE && c->fn->build == BUILD_ROTATION && precs[c->prec].double_word) {
+		*why = "the double-word arithmetic of the accurate style has no Gappa script yet";
+		return 0;
+	}
 	if (c->fn->form == FORM_UNIT) {
 		*why = "the unit forms have no Gappa script yet (their direction is on a sphere's shell, not a cube's face)";
 		return 0;

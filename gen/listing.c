@@ -82,9 +82,9 @@ static int expand(FILE *out, const char *line, const char *file, int lineno, uns
 
 /* The bounds of a tsv table (docs/bounds.tsv: column 5; docs/gappa.tsv:
    column 4) as a table of the header's comment: a row per function, the
-   paper then the fast style, double, float and long double.  Returns 0 if
-   the file cannot be read. */
-static int bounds_rows(FILE *out, const char *file, int column, const char *indent)
+   paper then the fast style (or, accurate, the accurate style alone),
+   double, float and long double.  Returns 0 if the file cannot be read. */
+static int bounds_rows(FILE *out, const char *file, int column, const char *indent, int accurate)
 {
 	FILE *f = fopen(file, "r");
 	char line[512], names[64][64];
@@ -101,7 +101,8 @@ static int bounds_rows(FILE *out, const char *file, int column, const char *inde
 		int k = 0, st;
 		if (line[0] == '#'
 		    || sscanf(line, column == 5 ? "%63s %31s %31s %*s %lf" : "%63s %31s %31s %lf", name, type, style, &b) != 4
-		    || !(p = prec_by_option(type)) || (st = style_by_name(style)) == STYLE_ACCURATE || st < 0)
+		    || !(p = prec_by_option(type)) || (st = style_by_name(style)) < 0
+		    || (st == STYLE_ACCURATE) != accurate)
 			continue;
 		while (k < n && strcmp(names[k], name))
 			k++;
@@ -111,18 +112,25 @@ static int bounds_rows(FILE *out, const char *file, int column, const char *inde
 			v[k][st == STYLE_FAST][p - precs] = b;
 	}
 	fclose(f);
-	fprintf(out, "%s%-14s %-26s %s\n", indent, "", "paper", "fast");
-	fprintf(out, "%s%-14s %-8s %-8s %-8s %-8s %-8s %s\n", indent, "", "double", "float", "long d.", "double", "float",
-		"long d.");
+	if (accurate) {
+		fprintf(out, "%s%-14s %s\n", indent, "", "accurate");
+		fprintf(out, "%s%-14s %-8s %-8s %s\n", indent, "", "double", "float", "long d.");
+	} else {
+		fprintf(out, "%s%-14s %-26s %s\n", indent, "", "paper", "fast");
+		fprintf(out, "%s%-14s %-8s %-8s %-8s %-8s %-8s %s\n", indent, "", "double", "float", "long d.", "double",
+			"float", "long d.");
+	}
 	for (int k = 0; k < n; k++) {
 		char row[160];
 		size_t len = (size_t)snprintf(row, sizeof row, "%s%-14s", indent, names[k]);
-		for (int st = 0; st < 2; st++)
+		for (int st = 0; st < (accurate ? 1 : 2); st++)
 			for (int p = 0; p < NPRECS; p++) {
 				static const int order[NPRECS] = {PREC_DOUBLE, PREC_FLOAT, PREC_LONG_DOUBLE};
 				double b = v[k][st][order[p]];
 				char cell[16];
-				if (b > 0)
+				if (b > 0 && b < 1e-300)    /* exact: the analysis's own rounding */
+					snprintf(cell, sizeof cell, "0");
+				else if (b > 0)
 					snprintf(cell, sizeof cell, "%.4g", b);
 				else
 					snprintf(cell, sizeof cell, "-");
@@ -149,10 +157,13 @@ static int expand_bounds(FILE *out, const char *bounds, const char *certified, c
 	      "     problem's scale (1 in the 3x3 block, the positions' largest coordinate\n"
 	      "     in the translation and for points), is at most (libm's sin and cos\n"
 	      "     within 1 ulp, 2 in long double; no result subnormal):\n", out);
-	ok &= bounds_rows(out, bounds, 5, "       ");
+	ok &= bounds_rows(out, bounds, 5, "       ", 0);
+	fputs("     and of the accurate style (in double and long double in double-word,\n"
+	      "     its own sin and cos proved too; float computed in double):\n", out);
+	ok &= bounds_rows(out, bounds, 5, "       ", 1);
 	fputs("     and an independent prover, Gappa, certifies from the scripts the\n"
 	      "     generator writes for the same code (make prove-bounds):\n", out);
-	ok &= bounds_rows(out, certified, 4, "       ");
+	ok &= bounds_rows(out, certified, 4, "       ", 0);
 	fputs("     The other functions' figures are measured, not proved.\n", out);
 	return ok;
 }

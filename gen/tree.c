@@ -396,26 +396,36 @@ static int is_power_of_two(const node_t *n)
    are the parameters, constants, exact scalings (products by a power of
    two of plain values), in a loop over points everything per point, with
    plain_trig sin and cos, and what an earlier printing declared. */
-static int is_dd(const print_ctx_t *p, int id)
+static int dd_of(const tree_t *t, int id, const char *variant, char *const *reuse, int plain_trig)
 {
-	const node_t *n = &p->t->n[id];
-	if (!p->dd || (p->variant && p->variant[id]) || (p->reuse && p->reuse[id]))
+	const node_t *n = &t->n[id];
+	if ((variant && variant[id]) || (reuse && reuse[id]))
 		return 0;
 	switch (n->op) {
 	case N_PARAM: case N_CONST: case N_SCALE: case N_CALL2:
 		return 0;
 	case N_CALL:    /* sqrt, sin and cos have double-word forms */
-		if (p->plain_trig && (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0))
+		if (plain_trig && (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0))
 			return 0;
 		return strcmp(n->text, "fabs") != 0;
 	case N_NEG:
-		return is_dd(p, n->a);
+		return dd_of(t, n->a, variant, reuse, plain_trig);
 	case N_MUL:
-		return is_dd(p, n->a) || is_dd(p, n->b)
-		       || !(is_power_of_two(&p->t->n[n->a]) || is_power_of_two(&p->t->n[n->b]));
+		return dd_of(t, n->a, variant, reuse, plain_trig) || dd_of(t, n->b, variant, reuse, plain_trig)
+		       || !(is_power_of_two(&t->n[n->a]) || is_power_of_two(&t->n[n->b]));
 	default:
 		return 1;
 	}
+}
+
+static int is_dd(const print_ctx_t *p, int id)
+{
+	return p->dd && dd_of(p->t, id, p->variant, p->reuse, p->plain_trig);
+}
+
+int tree_dd_node(const tree_t *t, int id)
+{
+	return dd_of(t, id, NULL, NULL, 0);
 }
 
 char **tree_reused_names(const print_ctx_t *from, const print_ctx_t *to)

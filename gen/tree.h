@@ -124,6 +124,9 @@ void print_ctx_init(print_ctx_t *p, const tree_t *t, const prec_t *eval);
    tree, would compute in the same plain arithmetic (parameters, exact
    scalings, libm's calls): to's reuse, freed by print_ctx_clear. */
 char **tree_reused_names(const print_ctx_t *from, const print_ctx_t *to);
+/* Is node id a double-word value where the accurate style evaluates in
+   double-word and there is no loop over points? */
+int tree_dd_node(const tree_t *t, int id);
 void print_ctx_clear(print_ctx_t *p);
 
 /* Print the statements that compute the roots: temporaries first, then

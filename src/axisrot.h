@@ -26,7 +26,9 @@
    - The accurate style's rotations about a line or an axis (matrices,
      points, two-point) are within 0.51 ulp normwise -- of the largest
      magnitude among the point, the line point and the result -- in double
-     and float, 0.53 in long double, over every domain measured, for any finite non-zero
+     and float, 0.53 in long double, over every domain measured, and
+     proved within the bounds below (0.54 ulp at most, 0.5001 in float,
+     over every input whose results are normal), for any finite non-zero
      direction, subnormal ones included, and any finite theta (reduced by
      Cody and Waite's method up to 2e6, or 2e9 in long double, and exactly,
      by Payne and Hanek's, beyond).  The bound is normwise only: an entry
@@ -35,7 +37,7 @@
      double-word arithmetic, with the library's own double-word sin and cos
      of theta/2, and rounded once; float is computed in double.  The general
      form scales <u,v,w> by powers of two, exactly; the _unit forms take the
-     direction's rounding into account (to second order in |<u,v,w>|^2 - 1),
+     direction's rounding into account (to third order in |<u,v,w>|^2 - 1),
      so that a direction normalized in the type costs nothing.  Positions
      below 1 are scaled up by a power of two and the results scaled back,
      so that where a result is subnormal the error is within one ulp of
@@ -92,20 +94,43 @@
        line_matrix_unit -        -        -        74.29    0.5001   155.4
        line_point     85.26    85.26    89.56    136.3    0.5001   165.3
        line_point_unit -        -        -        173.6    0.5001   336.1
-       axis_matrix    7.476    7.476    8.342    9.417    0.5001   13.26
-       axis_matrix_unit -        -        -        13.4     0.5001   30.28
+       axis_matrix    7.476    7.476    8.342    9.417    0.2501   13.26
+       axis_matrix_unit -        -        -        13.4     0.2501   30.28
        axis_point     40.95    40.95    42.42    61.49    0.5001   76.62
        axis_point_unit -        -        -        79.16    0.5001   160.2
        two_point_matrix 47.66    47.66    51.89    67.74    0.5001   80.37
-       rx             1.001    1.001    2.001    1.001    0.5001   2.001
-       ry             1.001    1.001    2.001    1.001    0.5001   2.001
-       rz             1.001    1.001    2.001    1.001    0.5001   2.001
-       xyz            5.616    5.616    9.186    5.616    0.5001   9.186
-       zyx            5.616    5.616    9.186    5.616    0.5001   9.186
+       rx             1.001    1.001    2.001    1.001    0.2501   2.001
+       ry             1.001    1.001    2.001    1.001    0.2501   2.001
+       rz             1.001    1.001    2.001    1.001    0.2501   2.001
+       xyz            5.616    5.616    9.186    5.616    0.2501   9.186
+       zyx            5.616    5.616    9.186    5.616    0.2501   9.186
        line_points    81.39    81.39    89.58    134.2    0.5001   164.6
        line_points_unit -        -        -        183      0.5001   348.3
        line_points_soa 81.39    81.39    89.58    134.2    0.5001   164.6
        line_points_soa_unit -        -        -        183      0.5001   348.3
+     and of the accurate style (in double and long double in double-word,
+     its own sin and cos proved too; float computed in double):
+                      accurate
+                      double   float    long d.
+       line_matrix    0.513    0.5001   0.5146
+       line_matrix_unit 0.528    0.5001   0.5259
+       line_point     0.5259   0.5001   0.5291
+       line_point_unit 0.5346   0.5001   0.5348
+       axis_matrix    0.2524   0.2501   0.2527
+       axis_matrix_unit 0.2557   0.2501   0.2564
+       axis_point     0.513    0.5001   0.5146
+       axis_point_unit 0.528    0.5001   0.5259
+       two_point_matrix 0.513    0.5001   0.5146
+       rx             1.001    0.2501   2.001
+       ry             1.001    0.2501   2.001
+       rz             1.001    0.2501   2.001
+       xyz            5.616    0.2501   9.186
+       zyx            5.616    0.2501   9.186
+       t_p1           0        0.5001   0
+       line_points    -        0.5001   -
+       line_points_unit -        0.5001   -
+       line_points_soa -        0.5001   -
+       line_points_soa_unit -        0.5001   -
      and an independent prover, Gappa, certifies from the scripts the
      generator writes for the same code (make prove-bounds):
                       paper                      fast

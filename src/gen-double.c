@@ -304,18 +304,22 @@ typedef struct {
 	axisrot__dd s, c;
 } axisrot__dd_sc;
 
-/* sin and cos of r, |r| <= pi/4, a double-word: the series */
+/* sin and cos of r, |r| <= pi/4, a double-word: the series, by Horner's
+   rule in double-word to the terms in r^5 and r^6, so that the rest, in
+   plain arithmetic (by Estrin's scheme in z = r^2), is below 2^-14 of
+   the result and its rounding errors far below the double-word's (the
+   kernel's error is proved: gen/dd.c, dd_kernel_bound) */
 axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos_small(axisrot__dd r)
 {
 	axisrot__dd_sc out;
 	axisrot__dd r2 = axisrot__dd_mul_qq(r, r);
-	double z = r2.hi, ts, tc;
-	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
-	ts = (8.3333333333333333333333333e-03 + z * (-1.9841269841269841269841270e-04 + z * (2.7557319223985890652557319e-06 + z * (-2.5052108385441718775052108e-08 + z * (1.6059043836821614599392377e-10 + z * (-7.6471637318198164759011320e-13 + z * (2.8114572543455207631989456e-15 + z * (-8.2206352466243297169559812e-18 + z * (1.9572941063391261230847574e-20 + z * -3.8681701706306840377169119e-23)))))))));
-	out.s = axisrot__dd_add_qd(axisrot__dd_add_qq(r, axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r), axisrot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)))), ts * z * z * r.hi);
-	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
-	tc = (1.3888888888888888888888889e-03 + z * (-2.4801587301587301587301587e-05 + z * (2.7557319223985890652557319e-07 + z * (-2.0876756987868098979210090e-09 + z * (1.1470745597729724713851698e-11 + z * (-4.7794773323873852974382075e-14 + z * (1.5619206968586226462216364e-16 + z * (-4.1103176233121648584779906e-19 + z * (8.8967913924505732867488974e-22 + z * -1.6117375710961183490487133e-24)))))))));
-	out.c = axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qd(axisrot__dd_mul_qd(r2, (double)-0.5), (double)1), axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r2), axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)))), -tc * z * z * z);
+	double z = r2.hi, z2 = z * z, z4 = z2 * z2, ts, tc;
+	/* sin r = r + r^3 (-1/3! + r^2 (1/5! - r^2 (1/7! - r^2/9! + ...))) */
+	ts = (((1.9841269841269841269841270e-04 + z * -2.7557319223985890652557319e-06) + z2 * (2.5052108385441718775052108e-08 + z * -1.6059043836821614599392377e-10)) + z4 * ((7.6471637318198164759011320e-13 + z * -2.8114572543455207631989456e-15) + z2 * (8.2206352466243297169559812e-18 + z * -1.9572941063391261230847574e-20)));
+	out.s = axisrot__dd_add_qq(r, axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r), axisrot__dd_add_qq(axisrot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)), axisrot__dd_mul_qq(r2, axisrot__dd_add_qd(axisrot__dd_make((4803839602528529.0 / 576460752303423488.0), (4803839602528529.0 / 18446744073709551616.0 / 2251799813685248.0)), -ts * z)))));
+	/* cos r = 1 + r^2 (-1/2! + r^2 (1/4! + r^2 (-1/6! + r^2 (1/8! - r^2/10! + ...)))) */
+	tc = (((2.4801587301587301587301587e-05 + z * -2.7557319223985890652557319e-07) + z2 * (2.0876756987868098979210090e-09 + z * -1.1470745597729724713851698e-11)) + z4 * ((4.7794773323873852974382075e-14 + z * -1.5619206968586226462216364e-16) + z2 * (4.1103176233121648584779906e-19 + z * -8.8967913924505732867488974e-22)));
+	out.c = axisrot__dd_add_qd(axisrot__dd_mul_qq(r2, axisrot__dd_add_qd(axisrot__dd_mul_qq(r2, axisrot__dd_add_qq(axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)), axisrot__dd_mul_qq(r2, axisrot__dd_add_qd(axisrot__dd_make((-6405119470038039.0 / 4611686018427387904.0), (8807039271302303.0 / 18446744073709551616.0 / 9007199254740992.0)), tc * z)))), (double)-0.5)), (double)1);
 	return out;
 }
 
@@ -474,7 +478,9 @@ axisrot__dd_INLINE double axisrot__cosd(double x)
 /* axisrot_line_matrix -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-matrix */
+   Article section 6; derivation: docs/derivation.md#line-matrix
+   Rounding error: at most 0.513 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, double c,
 	double u, double v, double w, double theta)
 {
@@ -672,7 +678,9 @@ int axisrot_fast_line_matrix(double m[4][4], double a, double b,
 /* axisrot_line_matrix_unit -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 0.528 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_line_matrix_unit(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -681,7 +689,7 @@ AXISROT__CLONES void axisrot_line_matrix_unit(double m[4][4], double a, double b
 	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
 	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
-	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_dq(0.375, axisrot__dd_mul_qd(Lm1, 0.3125))), 0.5)), 1.0);
 	const double sp = axisrot__scale_up(a, b, c);
 	const double t4 = a * sp;
 	const double t5 = b * sp;
@@ -822,7 +830,9 @@ void axisrot_fast_line_matrix_unit(double m[4][4], double a, double b,
 /* axisrot_line_point -- accurate style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 0.5259 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -973,7 +983,9 @@ int axisrot_fast_line_point(double p[3], double x, double y, double z,
 /* axisrot_line_point_unit -- accurate style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 0.5346 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_line_point_unit(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -981,7 +993,7 @@ AXISROT__CLONES void axisrot_line_point_unit(double p[3], double x, double y, do
 	const axisrot__dd t0 = axisrot__dd_mul_dd(v, v);
 	const axisrot__dd t1 = axisrot__dd_mul_dd(w, w);
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t1, axisrot__dd_add_qq(axisrot__dd_mul_dd(u, u), t0)), 1.0);
-	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_dq(0.375, axisrot__dd_mul_qd(Lm1, 0.3125))), 0.5)), 1.0);
 	const double sp = axisrot__scale_up(fmax(fabs(x), fabs(a)), fmax(fabs(y), fabs(b)), fmax(fabs(z), fabs(c)));
 	const double t2 = x * sp;
 	const double t3 = y * sp;
@@ -1074,7 +1086,9 @@ void axisrot_fast_line_point_unit(double p[3], double x, double y,
 /* axisrot_axis_matrix -- accurate style.
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
-   Article section 5; derivation: docs/derivation.md#axis-matrix */
+   Article section 5; derivation: docs/derivation.md#axis-matrix
+   Rounding error: at most 0.2524 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, double w,
 	double theta)
 {
@@ -1227,7 +1241,9 @@ int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
 /* axisrot_axis_matrix_unit -- accurate style.
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 0.2557 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_axis_matrix_unit(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -1236,7 +1252,7 @@ AXISROT__CLONES void axisrot_axis_matrix_unit(double m[3][3], double u, double v
 	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
 	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
-	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_dq(0.375, axisrot__dd_mul_qd(Lm1, 0.3125))), 0.5)), 1.0);
 	const double t4 = 0.5 * theta;
 	const axisrot__dd_sc trig = axisrot__dd_sincos(t4);
 	const axisrot__dd sh = trig.s;
@@ -1337,7 +1353,9 @@ void axisrot_fast_axis_matrix_unit(double m[3][3], double u, double v,
 /* axisrot_axis_point -- accurate style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-point */
+   Article section 5; derivation: docs/derivation.md#axis-point
+   Rounding error: at most 0.513 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1468,7 +1486,9 @@ int axisrot_fast_axis_point(double p[3], double x, double y, double z,
 /* axisrot_axis_point_unit -- accurate style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 0.528 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_axis_point_unit(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1477,7 +1497,7 @@ AXISROT__CLONES void axisrot_axis_point_unit(double p[3], double x, double y, do
 	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
 	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
-	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_dq(0.375, axisrot__dd_mul_qd(Lm1, 0.3125))), 0.5)), 1.0);
 	const double sp = axisrot__scale_up(x, y, z);
 	const double t4 = x * sp;
 	const double t5 = y * sp;
@@ -1550,7 +1570,9 @@ void axisrot_fast_axis_point_unit(double p[3], double x, double y,
 /* axisrot_two_point_matrix -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
-   Article section 6; derivation: docs/derivation.md#two-point-matrix */
+   Article section 6; derivation: docs/derivation.md#two-point-matrix
+   Rounding error: at most 0.513 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
@@ -1754,7 +1776,10 @@ int axisrot_fast_two_point_matrix(double m[4][4], double a, double b,
 
 /* axisrot_rx -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
-   Article section 3; derivation: docs/derivation.md#rx */
+   Article section 3; derivation: docs/derivation.md#rx
+   Rounding error: at most 1.001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.601 */
 void axisrot_rx(double m[4][4], double alpha)
 {
 	const double ca = cos(alpha);
@@ -1835,7 +1860,10 @@ void axisrot_fast_rx(double m[4][4], double alpha)
 
 /* axisrot_ry -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
-   Article section 3; derivation: docs/derivation.md#ry */
+   Article section 3; derivation: docs/derivation.md#ry
+   Rounding error: at most 1.001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.601 */
 void axisrot_ry(double m[4][4], double beta)
 {
 	const double cb = cos(beta);
@@ -1916,7 +1944,10 @@ void axisrot_fast_ry(double m[4][4], double beta)
 
 /* axisrot_rz -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
-   Article section 3; derivation: docs/derivation.md#rz */
+   Article section 3; derivation: docs/derivation.md#rz
+   Rounding error: at most 1.001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.601 */
 void axisrot_rz(double m[4][4], double gamma)
 {
 	const double cg = cos(gamma);
@@ -1997,7 +2028,10 @@ void axisrot_fast_rz(double m[4][4], double gamma)
 
 /* axisrot_xyz -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
-   Article section 3; derivation: docs/derivation.md#xyz */
+   Article section 3; derivation: docs/derivation.md#xyz
+   Rounding error: at most 5.616 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 4.51 */
 void axisrot_xyz(double m[4][4], double alpha, double beta, double gamma)
 {
 	const double ca = cos(alpha);
@@ -2097,7 +2131,10 @@ void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
 
 /* axisrot_zyx -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
-   Article section 3; derivation: docs/derivation.md#zyx */
+   Article section 3; derivation: docs/derivation.md#zyx
+   Rounding error: at most 5.616 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 4.51 */
 void axisrot_zyx(double m[4][4], double alpha, double beta, double gamma)
 {
 	const double ca = cos(alpha);
@@ -2334,7 +2371,7 @@ AXISROT__CLONES void axisrot_line_matrix_unit_deg(double m[4][4], double a, doub
 	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
 	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
-	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_dq(0.375, axisrot__dd_mul_qd(Lm1, 0.3125))), 0.5)), 1.0);
 	const double sp = axisrot__scale_up(a, b, c);
 	const double t4 = a * sp;
 	const double t5 = b * sp;
@@ -2527,7 +2564,7 @@ AXISROT__CLONES void axisrot_line_point_unit_deg(double p[3], double x, double y
 	const axisrot__dd t0 = axisrot__dd_mul_dd(v, v);
 	const axisrot__dd t1 = axisrot__dd_mul_dd(w, w);
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t1, axisrot__dd_add_qq(axisrot__dd_mul_dd(u, u), t0)), 1.0);
-	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_dq(0.375, axisrot__dd_mul_qd(Lm1, 0.3125))), 0.5)), 1.0);
 	const double sp = axisrot__scale_up(fmax(fabs(x), fabs(a)), fmax(fabs(y), fabs(b)), fmax(fabs(z), fabs(c)));
 	const double t2 = x * sp;
 	const double t3 = y * sp;
@@ -2689,7 +2726,7 @@ AXISROT__CLONES void axisrot_axis_matrix_unit_deg(double m[3][3], double u, doub
 	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
 	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
-	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_dq(0.375, axisrot__dd_mul_qd(Lm1, 0.3125))), 0.5)), 1.0);
 	const axisrot__dd_sv trig = axisrot__dd_sinvers_deg(theta);
 	const axisrot__dd S = trig.s;
 	const axisrot__dd K = trig.v;
@@ -2846,7 +2883,7 @@ AXISROT__CLONES void axisrot_axis_point_unit_deg(double p[3], double x, double y
 	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
 	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
-	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_dq(0.375, axisrot__dd_mul_qd(Lm1, 0.3125))), 0.5)), 1.0);
 	const double sp = axisrot__scale_up(x, y, z);
 	const double t4 = x * sp;
 	const double t5 = y * sp;
@@ -3819,7 +3856,9 @@ AXISROT__CLONES int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, do
 
 /* axisrot_t_p1 -- the article's entries.
    T_P1, the translation of P1 = (a,b,c) to the origin.
-   Article section 2; derivation: docs/derivation.md#t-p1 */
+   Article section 2; derivation: docs/derivation.md#t-p1
+   Rounding error: none, proved over every input (no underflow;
+   docs/bounds.md) */
 void axisrot_t_p1(double m[4][4], double a, double b, double c)
 {
 	m[0][0] = 1.0;
@@ -4222,7 +4261,7 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 	double w, double theta)
 {
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(u, u), axisrot__dd_mul_dd(v, v))), 1.0);
-	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_dq(0.375, axisrot__dd_mul_qd(Lm1, 0.3125))), 0.5)), 1.0);
 	const double t0 = 0.5 * theta;
 	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
 	const axisrot__dd sh = trig.s;
@@ -4723,7 +4762,7 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 	double w, double theta)
 {
 	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(u, u), axisrot__dd_mul_dd(v, v))), 1.0);
-	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qd(Lm1, 0.375), 0.5)), 1.0);
+	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_dq(0.375, axisrot__dd_mul_qd(Lm1, 0.3125))), 0.5)), 1.0);
 	const double t0 = 0.5 * theta;
 	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
 	const axisrot__dd sh = trig.s;

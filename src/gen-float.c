@@ -304,18 +304,22 @@ typedef struct {
 	axisrot__dd s, c;
 } axisrot__dd_sc;
 
-/* sin and cos of r, |r| <= pi/4, a double-word: the series */
+/* sin and cos of r, |r| <= pi/4, a double-word: the series, by Horner's
+   rule in double-word to the terms in r^5 and r^6, so that the rest, in
+   plain arithmetic (by Estrin's scheme in z = r^2), is below 2^-14 of
+   the result and its rounding errors far below the double-word's (the
+   kernel's error is proved: gen/dd.c, dd_kernel_bound) */
 axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos_small(axisrot__dd r)
 {
 	axisrot__dd_sc out;
 	axisrot__dd r2 = axisrot__dd_mul_qq(r, r);
-	double z = r2.hi, ts, tc;
-	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
-	ts = (8.3333333333333333333333333e-03 + z * (-1.9841269841269841269841270e-04 + z * (2.7557319223985890652557319e-06 + z * (-2.5052108385441718775052108e-08 + z * (1.6059043836821614599392377e-10 + z * (-7.6471637318198164759011320e-13 + z * (2.8114572543455207631989456e-15 + z * (-8.2206352466243297169559812e-18 + z * (1.9572941063391261230847574e-20 + z * -3.8681701706306840377169119e-23)))))))));
-	out.s = axisrot__dd_add_qd(axisrot__dd_add_qq(r, axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r), axisrot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)))), ts * z * z * r.hi);
-	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
-	tc = (1.3888888888888888888888889e-03 + z * (-2.4801587301587301587301587e-05 + z * (2.7557319223985890652557319e-07 + z * (-2.0876756987868098979210090e-09 + z * (1.1470745597729724713851698e-11 + z * (-4.7794773323873852974382075e-14 + z * (1.5619206968586226462216364e-16 + z * (-4.1103176233121648584779906e-19 + z * (8.8967913924505732867488974e-22 + z * -1.6117375710961183490487133e-24)))))))));
-	out.c = axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qd(axisrot__dd_mul_qd(r2, (double)-0.5), (double)1), axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r2), axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)))), -tc * z * z * z);
+	double z = r2.hi, z2 = z * z, z4 = z2 * z2, ts, tc;
+	/* sin r = r + r^3 (-1/3! + r^2 (1/5! - r^2 (1/7! - r^2/9! + ...))) */
+	ts = (((1.9841269841269841269841270e-04 + z * -2.7557319223985890652557319e-06) + z2 * (2.5052108385441718775052108e-08 + z * -1.6059043836821614599392377e-10)) + z4 * ((7.6471637318198164759011320e-13 + z * -2.8114572543455207631989456e-15) + z2 * (8.2206352466243297169559812e-18 + z * -1.9572941063391261230847574e-20)));
+	out.s = axisrot__dd_add_qq(r, axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r), axisrot__dd_add_qq(axisrot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)), axisrot__dd_mul_qq(r2, axisrot__dd_add_qd(axisrot__dd_make((4803839602528529.0 / 576460752303423488.0), (4803839602528529.0 / 18446744073709551616.0 / 2251799813685248.0)), -ts * z)))));
+	/* cos r = 1 + r^2 (-1/2! + r^2 (1/4! + r^2 (-1/6! + r^2 (1/8! - r^2/10! + ...)))) */
+	tc = (((2.4801587301587301587301587e-05 + z * -2.7557319223985890652557319e-07) + z2 * (2.0876756987868098979210090e-09 + z * -1.1470745597729724713851698e-11)) + z4 * ((4.7794773323873852974382075e-14 + z * -1.5619206968586226462216364e-16) + z2 * (4.1103176233121648584779906e-19 + z * -8.8967913924505732867488974e-22)));
+	out.c = axisrot__dd_add_qd(axisrot__dd_mul_qq(r2, axisrot__dd_add_qd(axisrot__dd_mul_qq(r2, axisrot__dd_add_qq(axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)), axisrot__dd_mul_qq(r2, axisrot__dd_add_qd(axisrot__dd_make((-6405119470038039.0 / 4611686018427387904.0), (8807039271302303.0 / 18446744073709551616.0 / 9007199254740992.0)), tc * z)))), (double)-0.5)), (double)1);
 	return out;
 }
 
@@ -669,7 +673,7 @@ void axisrot_line_matrix_unitf(float m[4][4], float a, float b, float c,
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double t4 = 0.5 * (double)theta;
 	const double sh = sin(t4);
 	const double ch = cos(t4);
@@ -948,7 +952,7 @@ void axisrot_line_point_unitf(float p[3], float x, float y, float z,
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double Lm1 = t1 + ((double)u * (double)u + t0) - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double X = (double)x - (double)a;
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
@@ -1036,7 +1040,7 @@ void axisrot_fast_line_point_unitf(float p[3], float x, float y, float z,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 int axisrot_axis_matrixf(float m[3][3], float u, float v, float w,
@@ -1131,7 +1135,7 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, float w,
@@ -1179,7 +1183,7 @@ int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, float w,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 void axisrot_axis_matrix_unitf(float m[3][3], float u, float v, float w,
 	float theta)
@@ -1189,7 +1193,7 @@ void axisrot_axis_matrix_unitf(float m[3][3], float u, float v, float w,
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double t4 = 0.5 * (double)theta;
 	const double sh = sin(t4);
 	const double ch = cos(t4);
@@ -1249,7 +1253,7 @@ void axisrot_paper_axis_matrix_unitf(float m[3][3], float u, float v,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_axis_matrix_unitf(float m[3][3], float u, float v,
 	float w, float theta)
@@ -1417,7 +1421,7 @@ void axisrot_axis_point_unitf(float p[3], float x, float y, float z,
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double t4 = 0.5 * (double)theta;
 	const double sh = sin(t4);
 	const double ch = cos(t4);
@@ -1675,7 +1679,7 @@ int axisrot_fast_two_point_matrixf(float m[4][4], float a, float b,
 /* axisrot_rxf -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_rxf(float m[4][4], float alpha)
@@ -1731,7 +1735,7 @@ void axisrot_paper_rxf(float m[4][4], float alpha)
 /* axisrot_fast_rxf -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_rxf(float m[4][4], float alpha)
@@ -1759,7 +1763,7 @@ void axisrot_fast_rxf(float m[4][4], float alpha)
 /* axisrot_ryf -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_ryf(float m[4][4], float beta)
@@ -1815,7 +1819,7 @@ void axisrot_paper_ryf(float m[4][4], float beta)
 /* axisrot_fast_ryf -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_ryf(float m[4][4], float beta)
@@ -1843,7 +1847,7 @@ void axisrot_fast_ryf(float m[4][4], float beta)
 /* axisrot_rzf -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_rzf(float m[4][4], float gamma)
@@ -1899,7 +1903,7 @@ void axisrot_paper_rzf(float m[4][4], float gamma)
 /* axisrot_fast_rzf -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_rzf(float m[4][4], float gamma)
@@ -1927,7 +1931,7 @@ void axisrot_fast_rzf(float m[4][4], float gamma)
 /* axisrot_xyzf -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_xyzf(float m[4][4], float alpha, float beta, float gamma)
@@ -1995,7 +1999,7 @@ void axisrot_paper_xyzf(float m[4][4], float alpha, float beta, float gamma)
 /* axisrot_fast_xyzf -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_xyzf(float m[4][4], float alpha, float beta, float gamma)
@@ -2029,7 +2033,7 @@ void axisrot_fast_xyzf(float m[4][4], float alpha, float beta, float gamma)
 /* axisrot_zyxf -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_zyxf(float m[4][4], float alpha, float beta, float gamma)
@@ -2097,7 +2101,7 @@ void axisrot_paper_zyxf(float m[4][4], float alpha, float beta, float gamma)
 /* axisrot_fast_zyxf -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma)
@@ -2251,7 +2255,7 @@ AXISROT__CLONES void axisrot_line_matrix_unit_degf(float m[4][4], float a, float
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
 	const double S = trig.s;
 	const double K = trig.v;
@@ -2421,7 +2425,7 @@ AXISROT__CLONES void axisrot_line_point_unit_degf(float p[3], float x, float y, 
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double Lm1 = t1 + ((double)u * (double)u + t0) - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double X = (double)x - (double)a;
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
@@ -2567,7 +2571,7 @@ AXISROT__CLONES void axisrot_axis_matrix_unit_degf(float m[3][3], float u, float
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
 	const double S = trig.s;
 	const double K = trig.v;
@@ -2708,7 +2712,7 @@ AXISROT__CLONES void axisrot_axis_point_unit_degf(float p[3], float x, float y, 
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const axisrot__sv trig = axisrot__sinvers_deg((double)theta);
 	const double S = trig.s;
 	const double K = trig.v;
@@ -3979,7 +3983,7 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 	float theta)
 {
 	const double Lm1 = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v) - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
@@ -4468,7 +4472,7 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
 	const double Lm1 = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v) - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);

@@ -362,18 +362,22 @@ typedef struct {
 	axisrot__ddl s, c;
 } axisrot__ddl_sc;
 
-/* sin and cos of r, |r| <= pi/4, a double-word: the series */
+/* sin and cos of r, |r| <= pi/4, a double-word: the series, by Horner's
+   rule in double-word to the terms in r^5 and r^6, so that the rest, in
+   plain arithmetic (by Estrin's scheme in z = r^2), is below 2^-14 of
+   the result and its rounding errors far below the double-word's (the
+   kernel's error is proved: gen/dd.c, dd_kernel_bound) */
 axisrot__ddl_INLINE axisrot__ddl_sc axisrot__ddl_sincos_small(axisrot__ddl r)
 {
 	axisrot__ddl_sc out;
 	axisrot__ddl r2 = axisrot__ddl_mul_qq(r, r);
-	long double z = r2.hi, ts, tc;
-	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
-	ts = (8.3333333333333333333333333e-03L + z * (-1.9841269841269841269841270e-04L + z * (2.7557319223985890652557319e-06L + z * (-2.5052108385441718775052108e-08L + z * (1.6059043836821614599392377e-10L + z * (-7.6471637318198164759011320e-13L + z * (2.8114572543455207631989456e-15L + z * (-8.2206352466243297169559812e-18L + z * (1.9572941063391261230847574e-20L + z * -3.8681701706306840377169119e-23L)))))))));
-	out.s = axisrot__ddl_add_qd(axisrot__ddl_add_qq(r, axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r), axisrot__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)))), ts * z * z * r.hi);
-	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
-	tc = (1.3888888888888888888888889e-03L + z * (-2.4801587301587301587301587e-05L + z * (2.7557319223985890652557319e-07L + z * (-2.0876756987868098979210090e-09L + z * (1.1470745597729724713851698e-11L + z * (-4.7794773323873852974382075e-14L + z * (1.5619206968586226462216364e-16L + z * (-4.1103176233121648584779906e-19L + z * (8.8967913924505732867488974e-22L + z * -1.6117375710961183490487133e-24L)))))))));
-	out.c = axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qd(axisrot__ddl_mul_qd(r2, (long double)-0.5), (long double)1), axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r2), axisrot__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
+	long double z = r2.hi, z2 = z * z, z4 = z2 * z2, ts, tc;
+	/* sin r = r + r^3 (-1/3! + r^2 (1/5! - r^2 (1/7! - r^2/9! + ...))) */
+	ts = (((1.9841269841269841269841270e-04L + z * -2.7557319223985890652557319e-06L) + z2 * (2.5052108385441718775052108e-08L + z * -1.6059043836821614599392377e-10L)) + z4 * ((7.6471637318198164759011320e-13L + z * -2.8114572543455207631989456e-15L) + z2 * (8.2206352466243297169559812e-18L + z * -1.9572941063391261230847574e-20L)));
+	out.s = axisrot__ddl_add_qq(r, axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r), axisrot__ddl_add_qq(axisrot__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)), axisrot__ddl_mul_qq(r2, axisrot__ddl_add_qd(axisrot__ddl_make((9838263505978427529.0L / 18446744073709551616.0L / 64.0L), (-17216961135462248175.0L / 18446744073709551616.0L / 18446744073709551616.0L / 128.0L)), -ts * z)))));
+	/* cos r = 1 + r^2 (-1/2! + r^2 (1/4! + r^2 (-1/6! + r^2 (1/8! - r^2/10! + ...)))) */
+	tc = (((2.4801587301587301587301587e-05L + z * -2.7557319223985890652557319e-07L) + z2 * (2.0876756987868098979210090e-09L + z * -1.1470745597729724713851698e-11L)) + z4 * ((4.7794773323873852974382075e-14L + z * -1.5619206968586226462216364e-16L) + z2 * (4.1103176233121648584779906e-19L + z * -8.8967913924505732867488974e-22L)));
+	out.c = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(r2, axisrot__ddl_add_qd(axisrot__ddl_mul_qq(r2, axisrot__ddl_add_qq(axisrot__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)), axisrot__ddl_mul_qq(r2, axisrot__ddl_add_qd(axisrot__ddl_make((-13117684674637903371.0L / 18446744073709551616.0L / 512.0L), (-3484384991700693083.0L / 18446744073709551616.0L / 18446744073709551616.0L / 256.0L)), tc * z)))), (long double)-0.5)), (long double)1);
 	return out;
 }
 
@@ -531,7 +535,9 @@ axisrot__ddl_INLINE long double axisrot__cosdl(long double x)
 /* axisrot_line_matrixl -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-matrix */
+   Article section 6; derivation: docs/derivation.md#line-matrix
+   Rounding error: at most 0.5146 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 	long double c, long double u, long double v, long double w,
 	long double theta)
@@ -732,7 +738,9 @@ int axisrot_fast_line_matrixl(long double m[4][4], long double a,
 /* axisrot_line_matrix_unitl -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 0.5259 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 void axisrot_line_matrix_unitl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -742,7 +750,7 @@ void axisrot_line_matrix_unitl(long double m[4][4], long double a,
 	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
 	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
-	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_dq(0.375L, axisrot__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double sp = axisrot__scale_upl(a, b, c);
 	const long double t4 = a * sp;
 	const long double t5 = b * sp;
@@ -885,7 +893,9 @@ void axisrot_fast_line_matrix_unitl(long double m[4][4], long double a,
 /* axisrot_line_pointl -- accurate style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 0.5291 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -1036,7 +1046,9 @@ int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
 /* axisrot_line_point_unitl -- accurate style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 0.5348 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 void axisrot_line_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -1044,7 +1056,7 @@ void axisrot_line_point_unitl(long double p[3], long double x, long double y,
 	const axisrot__ddl t0 = axisrot__ddl_mul_dd(v, v);
 	const axisrot__ddl t1 = axisrot__ddl_mul_dd(w, w);
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t1, axisrot__ddl_add_qq(axisrot__ddl_mul_dd(u, u), t0)), 1.0L);
-	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_dq(0.375L, axisrot__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double sp = axisrot__scale_upl(fmaxl(fabsl(x), fabsl(a)), fmaxl(fabsl(y), fabsl(b)), fmaxl(fabsl(z), fabsl(c)));
 	const long double t2 = x * sp;
 	const long double t3 = y * sp;
@@ -1139,7 +1151,9 @@ void axisrot_fast_line_point_unitl(long double p[3], long double x,
 /* axisrot_axis_matrixl -- accurate style.
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
-   Article section 5; derivation: docs/derivation.md#axis-matrix */
+   Article section 5; derivation: docs/derivation.md#axis-matrix
+   Rounding error: at most 0.2527 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 	long double w, long double theta)
 {
@@ -1292,7 +1306,9 @@ int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
 /* axisrot_axis_matrix_unitl -- accurate style.
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 0.2564 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 void axisrot_axis_matrix_unitl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -1301,7 +1317,7 @@ void axisrot_axis_matrix_unitl(long double m[3][3], long double u,
 	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
 	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
-	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_dq(0.375L, axisrot__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double t4 = 0.5L * theta;
 	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t4);
 	const axisrot__ddl sh = trig.s;
@@ -1402,7 +1418,9 @@ void axisrot_fast_axis_matrix_unitl(long double m[3][3], long double u,
 /* axisrot_axis_pointl -- accurate style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-point */
+   Article section 5; derivation: docs/derivation.md#axis-point
+   Rounding error: at most 0.5146 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -1536,7 +1554,9 @@ int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
 /* axisrot_axis_point_unitl -- accurate style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 0.5259 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -1546,7 +1566,7 @@ void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
 	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
 	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
-	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_dq(0.375L, axisrot__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double sp = axisrot__scale_upl(x, y, z);
 	const long double t4 = x * sp;
 	const long double t5 = y * sp;
@@ -1621,7 +1641,9 @@ void axisrot_fast_axis_point_unitl(long double p[3], long double x,
 /* axisrot_two_point_matrixl -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
-   Article section 6; derivation: docs/derivation.md#two-point-matrix */
+   Article section 6; derivation: docs/derivation.md#two-point-matrix
+   Rounding error: at most 0.5146 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
@@ -1828,7 +1850,10 @@ int axisrot_fast_two_point_matrixl(long double m[4][4], long double a,
 
 /* axisrot_rxl -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
-   Article section 3; derivation: docs/derivation.md#rx */
+   Article section 3; derivation: docs/derivation.md#rx
+   Rounding error: at most 2.001 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 1.21 */
 void axisrot_rxl(long double m[4][4], long double alpha)
 {
 	const long double ca = cosl(alpha);
@@ -1909,7 +1934,10 @@ void axisrot_fast_rxl(long double m[4][4], long double alpha)
 
 /* axisrot_ryl -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
-   Article section 3; derivation: docs/derivation.md#ry */
+   Article section 3; derivation: docs/derivation.md#ry
+   Rounding error: at most 2.001 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 1.21 */
 void axisrot_ryl(long double m[4][4], long double beta)
 {
 	const long double cb = cosl(beta);
@@ -1990,7 +2018,10 @@ void axisrot_fast_ryl(long double m[4][4], long double beta)
 
 /* axisrot_rzl -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
-   Article section 3; derivation: docs/derivation.md#rz */
+   Article section 3; derivation: docs/derivation.md#rz
+   Rounding error: at most 2.001 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 1.21 */
 void axisrot_rzl(long double m[4][4], long double gamma)
 {
 	const long double cg = cosl(gamma);
@@ -2071,7 +2102,10 @@ void axisrot_fast_rzl(long double m[4][4], long double gamma)
 
 /* axisrot_xyzl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
-   Article section 3; derivation: docs/derivation.md#xyz */
+   Article section 3; derivation: docs/derivation.md#xyz
+   Rounding error: at most 9.186 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 7.51 */
 void axisrot_xyzl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -2173,7 +2207,10 @@ void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
 
 /* axisrot_zyxl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
-   Article section 3; derivation: docs/derivation.md#zyx */
+   Article section 3; derivation: docs/derivation.md#zyx
+   Rounding error: at most 9.186 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 7.51 */
 void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -2415,7 +2452,7 @@ void axisrot_line_matrix_unit_degl(long double m[4][4], long double a,
 	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
 	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
-	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_dq(0.375L, axisrot__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double sp = axisrot__scale_upl(a, b, c);
 	const long double t4 = a * sp;
 	const long double t5 = b * sp;
@@ -2611,7 +2648,7 @@ void axisrot_line_point_unit_degl(long double p[3], long double x,
 	const axisrot__ddl t0 = axisrot__ddl_mul_dd(v, v);
 	const axisrot__ddl t1 = axisrot__ddl_mul_dd(w, w);
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t1, axisrot__ddl_add_qq(axisrot__ddl_mul_dd(u, u), t0)), 1.0L);
-	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_dq(0.375L, axisrot__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double sp = axisrot__scale_upl(fmaxl(fabsl(x), fabsl(a)), fmaxl(fabsl(y), fabsl(b)), fmaxl(fabsl(z), fabsl(c)));
 	const long double t2 = x * sp;
 	const long double t3 = y * sp;
@@ -2774,7 +2811,7 @@ void axisrot_axis_matrix_unit_degl(long double m[3][3], long double u,
 	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
 	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
-	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_dq(0.375L, axisrot__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const axisrot__ddl_sv trig = axisrot__ddl_sinvers_deg(theta);
 	const axisrot__ddl S = trig.s;
 	const axisrot__ddl K = trig.v;
@@ -2934,7 +2971,7 @@ void axisrot_axis_point_unit_degl(long double p[3], long double x,
 	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
 	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
-	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_dq(0.375L, axisrot__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double sp = axisrot__scale_upl(x, y, z);
 	const long double t4 = x * sp;
 	const long double t5 = y * sp;
@@ -3915,7 +3952,9 @@ int axisrot_fast_line_matrix_dthetal(long double m[4][4], long double a,
 
 /* axisrot_t_p1l -- the article's entries.
    T_P1, the translation of P1 = (a,b,c) to the origin.
-   Article section 2; derivation: docs/derivation.md#t-p1 */
+   Article section 2; derivation: docs/derivation.md#t-p1
+   Rounding error: none, proved over every input (no underflow;
+   docs/bounds.md) */
 void axisrot_t_p1l(long double m[4][4], long double a, long double b,
 	long double c)
 {
@@ -4321,7 +4360,7 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 	long double v, long double w, long double theta)
 {
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(u, u), axisrot__ddl_mul_dd(v, v))), 1.0L);
-	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_dq(0.375L, axisrot__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double t0 = 0.5L * theta;
 	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
 	const axisrot__ddl sh = trig.s;
@@ -4822,7 +4861,7 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 	long double u, long double v, long double w, long double theta)
 {
 	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(u, u), axisrot__ddl_mul_dd(v, v))), 1.0L);
-	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_dq(0.375L, axisrot__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double t0 = 0.5L * theta;
 	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
 	const axisrot__ddl sh = trig.s;

@@ -132,6 +132,142 @@ static void SFX(dd_sample)(int iter)
 	mpfr_clears(X, Y, W, B, (mpfr_ptr)0);
 }
 
+/* ---- the helpers held to their proved bounds (gen/dd-bound.c, gen/dd.c) */
+
+/* |v| as a double, rounded up (down: mag_down) */
+static double SFX(mag_up)(T v)
+{
+	double d = (double)fabsl((long double)v);
+	return (long double)d < fabsl((long double)v) ? nextafter(d, INFINITY) : d;
+}
+
+static double SFX(mag_down)(T v)
+{
+	double d = (double)fabsl((long double)v);
+	return (long double)d > fabsl((long double)v) ? nextafter(d, 0) : d;
+}
+
+static ddmag_t SFX(mag_of)(P x)
+{
+	return (ddmag_t){SFX(mag_up)(x.hi), SFX(mag_up)(x.lo)};
+}
+
+/* |got - want| against bound, and |got.lo| against lo */
+#define CHECK_PROVED(name, got, want, bnd_, lobnd_)                                                       \
+	do {                                                                                           \
+		mpfr_t g_;                                                                             \
+		double e_;                                                                             \
+		mpfr_init2(g_, 4 * MANT);                                                              \
+		SFX(dd_value)(g_, (got).hi, (got).lo);                                                  \
+		mpfr_sub(g_, g_, want, MPFR_RNDA);                                                      \
+		e_ = fabs(mpfr_get_d(g_, MPFR_RNDA));                                                  \
+		mpfr_clear(g_);                                                                        \
+		if (!(e_ <= (bnd_)) || !(SFX(mag_up)((got).lo) <= (lobnd_)))                               \
+			ck_abort_msg("%s %s: error %a (bound %a), lo %La (bound %a) (AXISROT_SEED=%llu " \
+				     "AXISROT_ITERATION=%d; x = %La + %La, y = %La + %La)", TNAME, name, e_, \
+				     (double)(bnd_), (long double)(got).lo, (double)(lobnd_),              \
+				     (unsigned long long)rng_seed, iter, (long double)x.hi,             \
+				     (long double)x.lo, (long double)y.hi, (long double)y.lo);          \
+	} while (0)
+
+/* a double-word whose lo part is up to 2^k of half an ulp of its hi: the
+   helpers do not renormalize, and their bounds hold for any lo */
+static P SFX(rnd_loose)(int e)
+{
+	T hi = (T)rnd_logu(ldexpl(1, -e), ldexpl(1, e)) * (rnd_unit() < 0.5 ? -1 : 1);
+	T lo = hi * (T)((rnd_unit() - 0.5L) * ldexpl(1, -MANT + rnd_int(0, 4)));
+	return H(make)(hi, lo);
+}
+
+static void SFX(proved_sample)(int iter)
+{
+	const int p = MANT;
+	P x, y, r;
+	mpfr_t X, Y, W;
+	double bound, lo;
+	rng_start_at(iter);
+	x = SFX(rnd_loose)(20);
+	y = SFX(rnd_loose)(20);
+	if (rnd_unit() < 0.25)    /* cancellation: y near -x */
+		y = H(make)(-x.hi * (T)(1 + rnd_int(-8, 8) * ldexpl(1, -MANT)), y.lo * (T)ldexpl(1, -rnd_int(0, 30)));
+	mpfr_inits2(4 * MANT, X, Y, W, (mpfr_ptr)0);
+	SFX(dd_value)(X, x.hi, x.lo);
+	SFX(dd_value)(Y, y.hi, y.lo);
+	mpfr_add(W, X, Y, MPFR_RNDN);
+	r = H(add_qq)(x, y);
+	bound = ddb_add(SFX(mag_of)(x), SFX(mag_of)(y), p, &lo);
+	CHECK_PROVED("add_qq", r, W, bound, lo);
+	mpfr_mul(W, X, Y, MPFR_RNDN);
+	r = H(mul_qq)(x, y);
+	bound = ddb_mul(SFX(mag_of)(x), SFX(mag_of)(y), p, &lo);
+	CHECK_PROVED("mul_qq", r, W, bound, lo);
+	mpfr_set_ld(W, x.hi, MPFR_RNDN);
+	mpfr_add(W, W, Y, MPFR_RNDN);
+	r = H(add_qd)(y, x.hi);
+	bound = ddb_add(SFX(mag_of)(y), (ddmag_t){SFX(mag_up)(x.hi), 0}, p, &lo);
+	CHECK_PROVED("add_qd", r, W, bound, lo);
+	mpfr_set_ld(W, y.hi, MPFR_RNDN);
+	mpfr_mul(W, X, W, MPFR_RNDN);
+	r = H(mul_qd)(x, y.hi);
+	bound = ddb_mul(SFX(mag_of)(x), (ddmag_t){SFX(mag_up)(y.hi), 0}, p, &lo);
+	CHECK_PROVED("mul_qd", r, W, bound, lo);
+	/* quotients: the divisor's hi and value away from zero (no cancellation) */
+	y = SFX(rnd_loose)(20);
+	SFX(dd_value)(Y, y.hi, y.lo);
+	{
+		double ymin = fmin(SFX(mag_down)(y.hi), SFX(mag_down)(y.hi + y.lo)) * (1 - 0x1p-50);
+		mpfr_div(W, X, Y, MPFR_RNDN);
+		r = H(div_qq)(x, y);
+		bound = ddb_div(SFX(mag_of)(x), SFX(mag_of)(y), ymin, p, &lo);
+		CHECK_PROVED("div_qq", r, W, bound, lo);
+		mpfr_set_ld(W, x.hi, MPFR_RNDN);
+		mpfr_div(W, W, Y, MPFR_RNDN);
+		r = H(div_dq)(x.hi, y);
+		bound = ddb_div((ddmag_t){SFX(mag_up)(x.hi), 0}, SFX(mag_of)(y), ymin, p, &lo);
+		CHECK_PROVED("div_dq", r, W, bound, lo);
+	}
+	{
+		P a = x.hi < 0 ? H(neg)(x) : x;
+		double amin = fmin(SFX(mag_down)(a.hi), SFX(mag_down)(a.hi + a.lo)) * (1 - 0x1p-50);
+		mpfr_abs(W, X, MPFR_RNDN);
+		mpfr_sqrt(W, W, MPFR_RNDN);
+		r = H(sqrt_q)(a);
+		bound = ddb_sqrt(SFX(mag_of)(a), amin, p, &lo);
+		CHECK_PROVED("sqrt_q", r, W, bound, lo);
+	}
+	/* sin and cos within the kernel's proved bound, for every finite
+	   argument: small, Cody and Waite's, near multiples of pi/2, Payne
+	   and Hanek's */
+	{
+		double kerr, klo;
+		const char *why;
+		T t;
+		int kind = rnd_int(0, 3);
+		mpfr_t S, C, A;
+		ck_assert_msg(dd_kernel_bound(p, &kerr, &klo, &why), "%s", why);
+		if (kind == 0)
+			t = (T)rnd_logu(1e-12L, 1);
+		else if (kind == 1)
+			t = (T)rnd_logu(1, MANT > 53 ? 1e9L : 1e6L);
+		else if (kind == 2)
+			t = (T)(rnd_int(1, 1000000) * 1.5707963267948966192313216916397514L
+				+ (rnd_unit() - 0.5L) * ldexpl(1, -rnd_int(10, 40)));
+		else
+			t = (T)ldexpl(0.5L + 0.5L * rnd_unit(), rnd_int(20, MANT > 53 ? 16383 : 1023));
+		t *= rnd_unit() < 0.5 ? -1 : 1;
+		H(sc) sc = H(sincos)(t);
+		mpfr_inits2(4 * MANT, S, C, A, (mpfr_ptr)0);
+		mpfr_set_ld(A, t, MPFR_RNDN);
+		mpfr_sin_cos(S, C, A, MPFR_RNDN);
+		x.hi = t, x.lo = 0, y = x;
+		CHECK_PROVED("sincos (sin)", sc.s, S, kerr, klo);
+		CHECK_PROVED("sincos (cos)", sc.c, C, kerr, klo);
+		mpfr_clears(S, C, A, (mpfr_ptr)0);
+	}
+	mpfr_clears(X, Y, W, (mpfr_ptr)0);
+}
+
+#undef CHECK_PROVED
 #undef PF_
 #undef PF
 #undef H

@@ -427,7 +427,7 @@ static void SFX(line_sample)(int iter)
 	}
 	{
 		/* a direction unit only to float's precision, |d|^2 - 1 near 1e-7: the
-		   accurate unit form corrects it to second order, so its error is
+		   accurate unit form corrects it to third order, so its error is
 		   its rounding still (the paper style's is the 1e-7) */
 		SFX(line_in_t) cu = un;
 		float f[3] = {(float)un.u, (float)un.v, (float)un.w};

@@ -26,13 +26,15 @@ table=docs/bounds.tsv
 
 # rx: cos and sin from libm, negated: the bound is libm's error exactly
 # (shown rounded up to 4 digits, so at most 1 in the 4th digit above it);
-# in float, computed in double and rounded once, half an ulp
+# in float, computed in double and rounded once, a quarter of an ulp of
+# the scale: an entry of a rotation is at most 1, so below 1 it rounds
+# within half an ulp of [1/2, 1), and at 1 it stays
 "$gen" bounds --format tsv --only rx --style paper,fast --libm-ulps 3,0.75,2.5 gen/murray.txt > "$dir/rx.tsv"
 want='double paper 0.75
 float paper 3
 long-double paper 2.5
 double fast 0.75
-float fast 0.5
+float fast 0.25
 long-double fast 2.5'
 got=$(grep -v '^#' "$dir/rx.tsv" | awk -F'\t' '{ print $2, $3, $5 }')
 { echo "$want"; echo "$got"; } | awk 'NR <= 6 { w[NR] = $3; k[NR] = $1 " " $2; next }
@@ -41,9 +43,9 @@ got=$(grep -v '^#' "$dir/rx.tsv" | awk -F'\t' '{ print $2, $3, $5 }')
 "$gen" bounds --format tsv --only rx --style paper --type double --libm-ulps 1,0,2 gen/murray.txt \
 	| grep -v '^#' | awk -F'\t' '{ exit !($5 < 1e-12) }' && ok || bad "rx with exact sin and cos is not bounded by 0 (to the analysis's own rounding)"
 
-# a bound that depends on the rounding: axis_matrix in double is above 1
-# ulp and below 20 (the measured maximum is 2.26 in docs/accuracy.md)
-awk -F'\t' '$1 == "axis_matrix" && $2 == "double" && ($5 <= 1 || $5 >= 20) { exit 1 }' $table \
+# a bound that depends on the rounding: axis_matrix in double (paper,
+# fast) is above 1 ulp and below 20 (the measured maximum is 2.26 in docs/accuracy.md)
+awk -F'\t' '$1 == "axis_matrix" && $2 == "double" && $3 != "accurate" && ($5 <= 1 || $5 >= 20) { exit 1 }' $table \
 	&& ok || bad "axis_matrix's double bounds out of [1, 20]"
 
 # a stale row: file:line, exit 1
@@ -74,8 +76,18 @@ rc=$?
 	| grep -v '^#' | awk -F'\t' '{ exit !($5 >= 2 ^ 23 && $5 <= 2 ^ 23 * 1.25) }' && ok \
 	|| bad "axis_matrix_unit's bound with |L - 1| <= 2^-10 is not about 2^23 ulps"
 "$gen" bounds --format tsv --only axis_matrix_unit --type float --style fast gen/murray.txt \
-	| grep -v '^#' | awk -F'\t' '{ exit !($4 == "unit" && $5 >= 0.5 && $5 <= 0.52) }' && ok \
-	|| bad "axis_matrix_unit's float fast bound out of [0.5, 0.52]"
+	| grep -v '^#' | awk -F'\t' '{ exit !($4 == "unit" && $5 >= 0.25 && $5 <= 0.26) }' && ok \
+	|| bad "axis_matrix_unit's float fast bound out of [0.25, 0.26]"
+
+# the accurate style in double and long double (double-word, its own sin
+# and cos proved): every rotation about a line or an axis within [0.25,
+# 0.54] in the table, the 3x3 matrices within 0.26 (a quarter of an ulp,
+# their last rounding, and a little)
+awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis|two_point)/ { n++; if ($5 < 0.25 || $5 > 0.54) bad = 1 }
+	END { exit bad || n != 18 }' $table && ok || bad "an accurate double or long double bound out of [0.25, 0.54], or not 18 rows (9 functions, 2 types)"
+"$gen" bounds --format tsv --only axis_matrix --type double --style accurate gen/murray.txt \
+	| grep -v '^#' | awk -F'\t' '{ exit !($5 >= 0.25 && $5 <= 0.26) }' && ok \
+	|| bad "axis_matrix's double accurate bound out of [0.25, 0.26]"
 "$gen" bounds --format text --only axis_matrix_unit --type double --style paper gen/murray.txt \
 	| grep -q "paper .*take |<u,v,w>| = 1 exactly" && ok || bad "the paper style's unit forms bounded, or no reason given"
 

@@ -11,7 +11,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "dd-bound.h"
 #include "dd-helpers.h"
+#include "dd.h"
 #include "rng.h"
 #include "suite.h"
 
@@ -38,6 +40,8 @@
 
 START_TEST(double_word) { dd_sample(_i); }
 START_TEST(double_wordl) { dd_samplel(_i); }
+START_TEST(within_proved) { proved_sample(_i); }
+START_TEST(within_provedl) { proved_samplel(_i); }
 
 /* A factor of n significant bits (1 to the type's), of either sign, at
    2^e. */
@@ -97,6 +101,8 @@ int main(void)
 	rng_range(SAMPLES, &first, &end);
 	tcase_add_loop_test(tc, double_word, first, end);
 	tcase_add_loop_test(tc, double_wordl, first, end);
+	tcase_add_loop_test(tc, within_proved, first, end);
+	tcase_add_loop_test(tc, within_provedl, first, end);
 	rng_range(SAMPLES / 50, &first, &end);    /* 1000 products each */
 	tcase_add_loop_test(tc, tiny_products, first, end);
 	tcase_set_timeout(tc, 600);

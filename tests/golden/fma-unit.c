@@ -432,18 +432,22 @@ typedef struct {
 	md__ddl s, c;
 } md__ddl_sc;
 
-/* sin and cos of r, |r| <= pi/4, a double-word: the series */
+/* sin and cos of r, |r| <= pi/4, a double-word: the series, by Horner's
+   rule in double-word to the terms in r^5 and r^6, so that the rest, in
+   plain arithmetic (by Estrin's scheme in z = r^2), is below 2^-14 of
+   the result and its rounding errors far below the double-word's (the
+   kernel's error is proved: gen/dd.c, dd_kernel_bound) */
 md__ddl_INLINE md__ddl_sc md__ddl_sincos_small(md__ddl r)
 {
 	md__ddl_sc out;
 	md__ddl r2 = md__ddl_mul_qq(r, r);
-	long double z = r2.hi, ts, tc;
-	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
-	ts = (8.3333333333333333333333333e-03L + z * (-1.9841269841269841269841270e-04L + z * (2.7557319223985890652557319e-06L + z * (-2.5052108385441718775052108e-08L + z * (1.6059043836821614599392377e-10L + z * (-7.6471637318198164759011320e-13L + z * (2.8114572543455207631989456e-15L + z * (-8.2206352466243297169559812e-18L + z * (1.9572941063391261230847574e-20L + z * -3.8681701706306840377169119e-23L)))))))));
-	out.s = md__ddl_add_qd(md__ddl_add_qq(r, md__ddl_mul_qq(md__ddl_mul_qq(r2, r), md__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)))), ts * z * z * r.hi);
-	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
-	tc = (1.3888888888888888888888889e-03L + z * (-2.4801587301587301587301587e-05L + z * (2.7557319223985890652557319e-07L + z * (-2.0876756987868098979210090e-09L + z * (1.1470745597729724713851698e-11L + z * (-4.7794773323873852974382075e-14L + z * (1.5619206968586226462216364e-16L + z * (-4.1103176233121648584779906e-19L + z * (8.8967913924505732867488974e-22L + z * -1.6117375710961183490487133e-24L)))))))));
-	out.c = md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qd(md__ddl_mul_qd(r2, (long double)-0.5), (long double)1), md__ddl_mul_qq(md__ddl_mul_qq(r2, r2), md__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)))), -tc * z * z * z);
+	long double z = r2.hi, z2 = z * z, z4 = z2 * z2, ts, tc;
+	/* sin r = r + r^3 (-1/3! + r^2 (1/5! - r^2 (1/7! - r^2/9! + ...))) */
+	ts = (((1.9841269841269841269841270e-04L + z * -2.7557319223985890652557319e-06L) + z2 * (2.5052108385441718775052108e-08L + z * -1.6059043836821614599392377e-10L)) + z4 * ((7.6471637318198164759011320e-13L + z * -2.8114572543455207631989456e-15L) + z2 * (8.2206352466243297169559812e-18L + z * -1.9572941063391261230847574e-20L)));
+	out.s = md__ddl_add_qq(r, md__ddl_mul_qq(md__ddl_mul_qq(r2, r), md__ddl_add_qq(md__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)), md__ddl_mul_qq(r2, md__ddl_add_qd(md__ddl_make((9838263505978427529.0L / 18446744073709551616.0L / 64.0L), (-17216961135462248175.0L / 18446744073709551616.0L / 18446744073709551616.0L / 128.0L)), -ts * z)))));
+	/* cos r = 1 + r^2 (-1/2! + r^2 (1/4! + r^2 (-1/6! + r^2 (1/8! - r^2/10! + ...)))) */
+	tc = (((2.4801587301587301587301587e-05L + z * -2.7557319223985890652557319e-07L) + z2 * (2.0876756987868098979210090e-09L + z * -1.1470745597729724713851698e-11L)) + z4 * ((4.7794773323873852974382075e-14L + z * -1.5619206968586226462216364e-16L) + z2 * (4.1103176233121648584779906e-19L + z * -8.8967913924505732867488974e-22L)));
+	out.c = md__ddl_add_qd(md__ddl_mul_qq(r2, md__ddl_add_qd(md__ddl_mul_qq(r2, md__ddl_add_qq(md__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)), md__ddl_mul_qq(r2, md__ddl_add_qd(md__ddl_make((-13117684674637903371.0L / 18446744073709551616.0L / 512.0L), (-3484384991700693083.0L / 18446744073709551616.0L / 18446744073709551616.0L / 256.0L)), tc * z)))), (long double)-0.5)), (long double)1);
 	return out;
 }
 
@@ -614,7 +618,7 @@ void md_line_matrix_unitl(long double m[4][4], long double a, long double b,
 	const md__ddl t2 = md__ddl_mul_dd(w, w);
 	const md__ddl t3 = md__ddl_add_qq(t0, t1);
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
-	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_dq(0.375L, md__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double sp = md__scale_upl(a, b, c);
 	const long double t4 = a * sp;
 	const long double t5 = b * sp;
@@ -671,7 +675,7 @@ void md_line_point_unitl(long double p[3], long double x, long double y,
 	const md__ddl t0 = md__ddl_mul_dd(v, v);
 	const md__ddl t1 = md__ddl_mul_dd(w, w);
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t1, md__ddl_add_qq(md__ddl_mul_dd(u, u), t0)), 1.0L);
-	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_dq(0.375L, md__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double sp = md__scale_upl(fmaxl(fabsl(x), fabsl(a)), fmaxl(fabsl(y), fabsl(b)), fmaxl(fabsl(z), fabsl(c)));
 	const long double t2 = x * sp;
 	const long double t3 = y * sp;
@@ -713,7 +717,7 @@ void md_axis_matrix_unitl(long double m[3][3], long double u, long double v,
 	const md__ddl t2 = md__ddl_mul_dd(w, w);
 	const md__ddl t3 = md__ddl_add_qq(t0, t1);
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
-	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_dq(0.375L, md__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double t4 = 0.5L * theta;
 	const md__ddl_sc trig = md__ddl_sincos(t4);
 	const md__ddl sh = trig.s;
@@ -756,7 +760,7 @@ void md_axis_point_unitl(long double p[3], long double x, long double y,
 	const md__ddl t2 = md__ddl_mul_dd(w, w);
 	const md__ddl t3 = md__ddl_add_qq(t0, t1);
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
-	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_dq(0.375L, md__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double sp = md__scale_upl(x, y, z);
 	const long double t4 = x * sp;
 	const long double t5 = y * sp;
@@ -794,7 +798,7 @@ void md_line_matrix_unit_degl(long double m[4][4], long double a,
 	const md__ddl t2 = md__ddl_mul_dd(w, w);
 	const md__ddl t3 = md__ddl_add_qq(t0, t1);
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
-	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_dq(0.375L, md__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double sp = md__scale_upl(a, b, c);
 	const long double t4 = a * sp;
 	const long double t5 = b * sp;
@@ -847,7 +851,7 @@ void md_line_point_unit_degl(long double p[3], long double x, long double y,
 	const md__ddl t0 = md__ddl_mul_dd(v, v);
 	const md__ddl t1 = md__ddl_mul_dd(w, w);
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t1, md__ddl_add_qq(md__ddl_mul_dd(u, u), t0)), 1.0L);
-	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_dq(0.375L, md__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double sp = md__scale_upl(fmaxl(fabsl(x), fabsl(a)), fmaxl(fabsl(y), fabsl(b)), fmaxl(fabsl(z), fabsl(c)));
 	const long double t2 = x * sp;
 	const long double t3 = y * sp;
@@ -885,7 +889,7 @@ void md_axis_matrix_unit_degl(long double m[3][3], long double u,
 	const md__ddl t2 = md__ddl_mul_dd(w, w);
 	const md__ddl t3 = md__ddl_add_qq(t0, t1);
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
-	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_dq(0.375L, md__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const md__ddl_sv trig = md__ddl_sinvers_deg(theta);
 	const md__ddl S = trig.s;
 	const md__ddl K = trig.v;
@@ -924,7 +928,7 @@ void md_axis_point_unit_degl(long double p[3], long double x, long double y,
 	const md__ddl t2 = md__ddl_mul_dd(w, w);
 	const md__ddl t3 = md__ddl_add_qq(t0, t1);
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
-	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_dq(0.375L, md__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double sp = md__scale_upl(x, y, z);
 	const long double t4 = x * sp;
 	const long double t5 = y * sp;
@@ -955,7 +959,7 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	long double v, long double w, long double theta)
 {
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(u, u), md__ddl_mul_dd(v, v))), 1.0L);
-	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_dq(0.375L, md__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double t0 = 0.5L * theta;
 	const md__ddl_sc trig = md__ddl_sincos(t0);
 	const md__ddl sh = trig.s;
@@ -1021,7 +1025,7 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 	long double v, long double w, long double theta)
 {
 	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(u, u), md__ddl_mul_dd(v, v))), 1.0L);
-	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qd(Lm1, 0.375L), 0.5L)), 1.0L);
+	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_dq(0.375L, md__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
 	const long double t0 = 0.5L * theta;
 	const md__ddl_sc trig = md__ddl_sincos(t0);
 	const md__ddl sh = trig.s;

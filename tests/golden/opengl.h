@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_bb0f08d1_H
-#define gl_rot_ROTATIONS_bb0f08d1_H
+#ifndef gl_rot_ROTATIONS_b68c8b65_H
+#define gl_rot_ROTATIONS_b68c8b65_H
 
 #include <float.h>
 #include <math.h>
@@ -377,18 +377,22 @@ typedef struct {
 	gl_rot__dd s, c;
 } gl_rot__dd_sc;
 
-/* sin and cos of r, |r| <= pi/4, a double-word: the series */
+/* sin and cos of r, |r| <= pi/4, a double-word: the series, by Horner's
+   rule in double-word to the terms in r^5 and r^6, so that the rest, in
+   plain arithmetic (by Estrin's scheme in z = r^2), is below 2^-14 of
+   the result and its rounding errors far below the double-word's (the
+   kernel's error is proved: gen/dd.c, dd_kernel_bound) */
 gl_rot__dd_INLINE gl_rot__dd_sc gl_rot__dd_sincos_small(gl_rot__dd r)
 {
 	gl_rot__dd_sc out;
 	gl_rot__dd r2 = gl_rot__dd_mul_qq(r, r);
-	double z = r2.hi, ts, tc;
-	/* sin r = r - r^3/3! + r^5 (1/5! - r^2/7! + ...) */
-	ts = (8.3333333333333333333333333e-03 + z * (-1.9841269841269841269841270e-04 + z * (2.7557319223985890652557319e-06 + z * (-2.5052108385441718775052108e-08 + z * (1.6059043836821614599392377e-10 + z * (-7.6471637318198164759011320e-13 + z * (2.8114572543455207631989456e-15 + z * (-8.2206352466243297169559812e-18 + z * (1.9572941063391261230847574e-20 + z * -3.8681701706306840377169119e-23)))))))));
-	out.s = gl_rot__dd_add_qd(gl_rot__dd_add_qq(r, gl_rot__dd_mul_qq(gl_rot__dd_mul_qq(r2, r), gl_rot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)))), ts * z * z * r.hi);
-	/* cos r = 1 - r^2/2! + r^4/4! - r^6 (1/6! - r^2/8! + ...) */
-	tc = (1.3888888888888888888888889e-03 + z * (-2.4801587301587301587301587e-05 + z * (2.7557319223985890652557319e-07 + z * (-2.0876756987868098979210090e-09 + z * (1.1470745597729724713851698e-11 + z * (-4.7794773323873852974382075e-14 + z * (1.5619206968586226462216364e-16 + z * (-4.1103176233121648584779906e-19 + z * (8.8967913924505732867488974e-22 + z * -1.6117375710961183490487133e-24)))))))));
-	out.c = gl_rot__dd_add_qd(gl_rot__dd_add_qq(gl_rot__dd_add_qd(gl_rot__dd_mul_qd(r2, (double)-0.5), (double)1), gl_rot__dd_mul_qq(gl_rot__dd_mul_qq(r2, r2), gl_rot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)))), -tc * z * z * z);
+	double z = r2.hi, z2 = z * z, z4 = z2 * z2, ts, tc;
+	/* sin r = r + r^3 (-1/3! + r^2 (1/5! - r^2 (1/7! - r^2/9! + ...))) */
+	ts = (((1.9841269841269841269841270e-04 + z * -2.7557319223985890652557319e-06) + z2 * (2.5052108385441718775052108e-08 + z * -1.6059043836821614599392377e-10)) + z4 * ((7.6471637318198164759011320e-13 + z * -2.8114572543455207631989456e-15) + z2 * (8.2206352466243297169559812e-18 + z * -1.9572941063391261230847574e-20)));
+	out.s = gl_rot__dd_add_qq(r, gl_rot__dd_mul_qq(gl_rot__dd_mul_qq(r2, r), gl_rot__dd_add_qq(gl_rot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)), gl_rot__dd_mul_qq(r2, gl_rot__dd_add_qd(gl_rot__dd_make((4803839602528529.0 / 576460752303423488.0), (4803839602528529.0 / 18446744073709551616.0 / 2251799813685248.0)), -ts * z)))));
+	/* cos r = 1 + r^2 (-1/2! + r^2 (1/4! + r^2 (-1/6! + r^2 (1/8! - r^2/10! + ...)))) */
+	tc = (((2.4801587301587301587301587e-05 + z * -2.7557319223985890652557319e-07) + z2 * (2.0876756987868098979210090e-09 + z * -1.1470745597729724713851698e-11)) + z4 * ((4.7794773323873852974382075e-14 + z * -1.5619206968586226462216364e-16) + z2 * (4.1103176233121648584779906e-19 + z * -8.8967913924505732867488974e-22)));
+	out.c = gl_rot__dd_add_qd(gl_rot__dd_mul_qq(r2, gl_rot__dd_add_qd(gl_rot__dd_mul_qq(r2, gl_rot__dd_add_qq(gl_rot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)), gl_rot__dd_mul_qq(r2, gl_rot__dd_add_qd(gl_rot__dd_make((-6405119470038039.0 / 4611686018427387904.0), (8807039271302303.0 / 18446744073709551616.0 / 9007199254740992.0)), tc * z)))), (double)-0.5)), (double)1);
 	return out;
 }
 
@@ -616,7 +620,7 @@ static inline void gl_rot_line_matrix_unitf(float m[4][4], float a, float b, flo
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double t4 = 0.5 * (double)theta;
 	const double sh = sin(t4);
 	const double ch = cos(t4);
@@ -705,7 +709,7 @@ static inline void gl_rot_line_point_unitf(float p[3], float x, float y, float z
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double Lm1 = t1 + ((double)u * (double)u + t0) - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double X = (double)x - (double)a;
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
@@ -785,7 +789,7 @@ static inline void gl_rot_axis_matrix_unitf(float m[3][3], float u, float v, flo
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double t4 = 0.5 * (double)theta;
 	const double sh = sin(t4);
 	const double ch = cos(t4);
@@ -860,7 +864,7 @@ static inline void gl_rot_axis_point_unitf(float p[3], float x, float y, float z
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double t4 = 0.5 * (double)theta;
 	const double sh = sin(t4);
 	const double ch = cos(t4);
@@ -1150,7 +1154,7 @@ static inline void gl_rot_line_matrix_unit_degf(float m[4][4], float a, float b,
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const gl_rot__sv trig = gl_rot__sinvers_deg((double)theta);
 	const double S = trig.s;
 	const double K = trig.v;
@@ -1233,7 +1237,7 @@ static inline void gl_rot_line_point_unit_degf(float p[3], float x, float y, flo
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double Lm1 = t1 + ((double)u * (double)u + t0) - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double X = (double)x - (double)a;
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
@@ -1307,7 +1311,7 @@ static inline void gl_rot_axis_matrix_unit_degf(float m[3][3], float u, float v,
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const gl_rot__sv trig = gl_rot__sinvers_deg((double)theta);
 	const double S = trig.s;
 	const double K = trig.v;
@@ -1376,7 +1380,7 @@ static inline void gl_rot_axis_point_unit_degf(float p[3], float x, float y, flo
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const gl_rot__sv trig = gl_rot__sinvers_deg((double)theta);
 	const double S = trig.s;
 	const double K = trig.v;
@@ -2000,7 +2004,7 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 	float theta)
 {
 	const double Lm1 = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v) - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
@@ -2145,7 +2149,7 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	float a, float b, float c, float u, float v, float w, float theta)
 {
 	const double Lm1 = (double)w * (double)w + ((double)u * (double)u + (double)v * (double)v) - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double t0 = 0.5 * (double)theta;
 	const double sh = sin(t0);
 	const double ch = cos(t0);
@@ -2197,4 +2201,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_bb0f08d1_H */
+#endif /* gl_rot_ROTATIONS_b68c8b65_H */

@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef sim_ROTATIONS_d0b99391_H
-#define sim_ROTATIONS_d0b99391_H
+#ifndef sim_ROTATIONS_bc90478f_H
+#define sim_ROTATIONS_bc90478f_H
 
 #include <float.h>
 #include <math.h>
@@ -95,7 +95,7 @@ __host__ __device__ static inline void sim_line_matrix_unitf(float m[4][4], floa
 	const double t2 = (double)w * (double)w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double t4 = 0.5 * (double)theta;
 	const double sh = sin(t4);
 	const double ch = cos(t4);
@@ -143,7 +143,7 @@ __host__ __device__ static inline void sim_line_point_unitf(float p[3], float x,
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double Lm1 = t1 + ((double)u * (double)u + t0) - 1.0;
-	const double rl = 1.0 + Lm1 * (Lm1 * 0.375 - 0.5);
+	const double rl = 1.0 + Lm1 * (Lm1 * (0.375 - Lm1 * 0.3125) - 0.5);
 	const double X = (double)x - (double)a;
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
@@ -166,4 +166,4 @@ __host__ __device__ static inline void sim_line_point_unitf(float p[3], float x,
 	p[2] = (float)((double)z + (Kt * ((double)u * t9 + (double)v * (t5 - t4)) + St * (t7 - t8)));
 }
 
-#endif /* sim_ROTATIONS_d0b99391_H */
+#endif /* sim_ROTATIONS_bc90478f_H */
