@@ -157,6 +157,33 @@ static int full_help(void)
 	return 0;
 }
 
+/* The start of CMD's usage line in summary, just after "axisrot-gen ":
+   the line whose first word is CMD ("c" is also in "catalog"). */
+static const char *usage_line(const char *cmd)
+{
+	static const char prog[] = "axisrot-gen ";
+	size_t n = strlen(cmd);
+	for (const char *p = strstr(summary, prog); p; p = strstr(p + 1, prog)) {
+		p += sizeof prog - 1;
+		if (strncmp(p, cmd, n) == 0 && p[n] == ' ')
+			return p;
+	}
+	return "";   /* not reached: every command has a usage line */
+}
+
+/* The length of the usage starting at LINE, with its newline: through the
+   lines that continue it (indented past "       axisrot-gen "). */
+static size_t usage_length(const char *line)
+{
+	const char *end = line;
+	do {
+		end += strcspn(end, "\n");
+		if (*end == '\n')
+			end++;
+	} while (strncmp(end, "                   ", 19) == 0 && end[19] == ' ');
+	return (size_t)(end - line);
+}
+
 static int command_help(const char *cmd)
 {
 	static const struct {
@@ -170,9 +197,10 @@ static int command_help(const char *cmd)
 	};
 	for (size_t i = 0; i < sizeof helps / sizeof helps[0]; i++)
 		if (strcmp(helps[i].cmd, cmd) == 0) {
-			const char *line = strstr(summary, cmd);   /* the first: "c" is in "catalog" only after "c " */
-			/* the command's usage line, then its text */
-			printf("usage: axisrot-gen %.*s\n\n%s", (int)strcspn(line, "\n"), line, helps[i].text);
+			/* the command's usage line, and the lines that continue it,
+			   then its text */
+			const char *line = usage_line(cmd);
+			printf("usage: axisrot-gen %.*s\n%s", (int)usage_length(line), line, helps[i].text);
 			if (strcmp(cmd, "verify") == 0)
 				fputs("          OPTIONS: those of c (axisrot-gen c --help)\n", stdout);
 			if (helps[i].names)

@@ -26,6 +26,16 @@ for a in $(grep -oh 'derivation.md#[a-z0-9-]*' src/gen-*.c | sort -u | sed 's/.*
 	grep -q "<a id=\"$a\"></a>" docs/derivation.md && ok || bad "anchor #$a cited in src/ is not in docs/derivation.md"
 done
 
+# each command's help begins with that command's own usage
+# (the line of the summary that `axisrot-gen --help` prints for it)
+for cmd in c verify derive expr header catalog bounds gappa fpcore; do
+	first=$("$gen" $cmd --help | head -n 1 | sed 's/^usage: *//')
+	want=$("$gen" --help | sed -n "s/^usage: *//; s/^ *//; /^axisrot-gen $cmd /p")
+	[ -n "$want" ] && [ "$first" = "$want" ] && ok || bad "'axisrot-gen $cmd --help' begins '$first'"
+done
+"$gen" expr --help | sed -n 2p | grep -q '^ *\[--style accurate|paper|fast\] \[--type TYPE\] DATA$' \
+	&& ok || bad "'axisrot-gen expr --help' lost its usage's second line"
+
 # usage errors
 for args in "" "frobnicate" "c --type quad $data" "c --nope $data" "expr --matrix nope --entry 1 $data" \
 	    "expr --matrix line_matrix --entry 5,5 $data" "derive --format html $data gen/published.txt" \
