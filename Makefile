@@ -112,7 +112,8 @@ verify: $(B)/axisrot-gen
 # A row's fingerprint holds the analysis's own source (bound.c, affine.c,
 # and the double-word helpers with their error analysis: dd.c, dd-bound.c),
 # so that changing it makes every row stale.
-BOUND_ENGINE_SRC = gen/bound.c gen/affine.c gen/affine.h gen/bound.h gen/dd-bound.c gen/dd-bound.h gen/dd.c
+BOUND_ENGINE_SRC = gen/bound.c gen/affine.c gen/affine.h gen/bound.h gen/dd-bound.c gen/dd-bound.h gen/dd.c \
+	gen/deg-bound.c gen/deg-bound.h
 $(B)/gen/bound-table.o: $(BOUND_ENGINE_SRC)
 BOUND_ENGINE_HASH = -DBOUND_ENGINE_HASH=$$(cat $(BOUND_ENGINE_SRC) | cksum | cut -d' ' -f1)ul
 $(B)/gen/bound-table.o: CPPFLAGS += $(BOUND_ENGINE_HASH)

@@ -775,8 +775,9 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	      "below). The functions in degrees (`_deg`) are audited with the "
 	      "samples' angles converted to degrees and the reference in degrees (MPFR's sinu and "
 	      "cosu).\n\nWhat is measured here is sampled. docs/bounds.md gives, for the three "
-	      "styles of the rotations, matrices and points (but the degrees', the derivatives', the "
-	      "paper style's unit forms' and the accurate style's batches in double and long double), "
+	      "styles of the rotations, matrices and points, in radians and in degrees (but the "
+	      "derivatives', the paper style's unit forms' and the accurate style's batches in double and "
+	      "long double), "
 	      "a bound proved over every input "
 	      "(`axisrot-gen bounds`); `make check` fails if a maximum measured on a domain of the "
 	      "normal range exceeds it (`axisrot-audit --proved docs/bounds.tsv`).\n", out);

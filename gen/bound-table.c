@@ -159,7 +159,9 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "no fma contraction (the library is built so); no result of an operation subnormal (the "
 			     "audit's subnormal domains are not held to them); "
 			     "libm's sin and cos within %g ulp (float), %g ulp (double), %g ulp (long double) of the "
-			     "exact value, glibc's published maxima on x86-64 (`--libm-ulps`), in the paper and fast styles "
+			     "exact value, glibc's published maxima on x86-64 (`--libm-ulps`), and exact where that is ±1 "
+			     "(cos 0 = 1: no other floating-point argument has a sine or cosine of ±1, so that every "
+			     "other is below 1 and its ulp [1/2, 1)'s at most), in the paper and fast styles "
 			     "and the accurate style's float, which evaluates in double; the accurate style in double and "
 			     "long double, in double-word, rests on no libm error: its sine and cosine helpers are proved "
 			     "within %s (double) and %s (long double) of sin and cos for every finite argument, and each "
@@ -172,10 +174,12 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "through two points, its direction P2 − P1 as the code computes it, rounded once, the bound "
 			     "in ulps of P1's scale (and the result's).  The first-order column is the error the roundings can make, at worst, at the worst "
 			     "point found: the proved bound is within its factor of the supremum the analysis can "
-			     "reach (the branch and bound stops at a factor of %g, or after %d boxes).\n\n",
+			     "reach (the branch and bound stops at a factor of %g, or after %d boxes; in double-word, "
+			     "where the bound is half an ulp and a few hundredths, at %g or after %ld).\n\n",
 			b->libm_ulps[PREC_FLOAT], b->libm_ulps[PREC_DOUBLE], b->libm_ulps[PREC_LONG_DOUBLE],
 			kernel_text(53, kd, sizeof kd), kernel_text(64, kl, sizeof kl),
-			power_or_number(b->unit_tolerance, tol, sizeof tol), b->tolerance, b->max_boxes);
+			power_or_number(b->unit_tolerance, tol, sizeof tol), b->tolerance, b->max_boxes,
+			bound_dd_tolerance(b), bound_dd_budget(b));
 		if (o->certified)
 			fputs("The Gappa column is the bound an independent prover, Gappa, certifies for the same code "
 			      "over the same inputs, from scripts the generator writes (\"Gappa certificates\" "

@@ -29,7 +29,10 @@
    the branch and bound splits the box with the largest bound, at the
    middle of its widest variable (relative to the domain), until that
    bound is within the tolerance of the largest first-order error found
-   at a box's centre, or the budget of boxes is spent.
+   at a box's centre, or the budget of boxes is spent.  In double-word
+   (the accurate style in double and long double) the bound is half an ulp
+   and a few hundredths: there the tolerance is a tenth of the option's,
+   and the budget four times (DD_TOLERANCE_DIVISOR, DD_BUDGET_FACTOR).
 
    An output that depends on the positions has its last rounding counted
    apart, in ulps of its own magnitude (last_rounding_apart); an entry of a
@@ -51,8 +54,23 @@
 #include "affine.h"
 #include "dd.h"
 #include "dd-bound.h"
+#include "deg-bound.h"
 #include "tree.h"
 #include "util.h"
+
+/* the branch and bound in double-word: a tighter tolerance, a larger budget */
+#define DD_TOLERANCE_DIVISOR 10
+#define DD_BUDGET_FACTOR 4
+
+double bound_dd_tolerance(const bound_opts_t *o)
+{
+	return 1 + (o->tolerance - 1) / DD_TOLERANCE_DIVISOR;
+}
+
+long bound_dd_budget(const bound_opts_t *o)
+{
+	return DD_BUDGET_FACTOR * (long)o->max_boxes;
+}
 
 void bound_opts_default(bound_opts_t *o)
 {
@@ -124,6 +142,11 @@ typedef struct {
 	char *unused;                  /* node is only a scale's operand */
 	double *dlo;                   /* a double-word's |lo| */
 	double kernel_err, kernel_lo;  /* the sine and cosine helpers' */
+	/* angles in degrees: the helpers' errors (deg-bound.h), as the code
+	   evaluates them: sinvers_deg in double-word or plain, sind and cosd
+	   the double-word ones where the type has them */
+	deg_bound_t deg;
+	int deg_sc_dd;
 } engine_t;
 
 static double err_total(const err_t *e, int n)
@@ -219,6 +242,17 @@ static void err_lin(err_t *r, const af_t *x, const err_t *a, const af_t *y, cons
 		r->R = up_add(r->R, up_mul(af_mag(y, n), b->R));
 }
 
+/* Variable k (the last) as the error's newest, its coefficient 0 (set by
+   the caller), those between 0 too */
+static void err_open(err_t *r, int k, int n)
+{
+	if (r->last == r->first)
+		r->first = k;
+	for (int j = r->last; j <= k; j++)
+		af_const(&r->c[j], 0, n);
+	r->last = k + 1;
+}
+
 /* A new error, variable k (the last): at most ulps half-ulps of the
    value, which is X plus an error of at most e (so within X's range
    widened by e).  Within one binade that is a constant; across binades
@@ -232,11 +266,7 @@ static void err_round(err_t *r, int k, const af_t *X, double e, double ulps, int
 	int e_lo, e_hi;
 	if (m == 0)
 		return;
-	if (r->last == r->first)
-		r->first = k;
-	for (int j = r->last; j <= k; j++)
-		af_const(&r->c[j], 0, n);
-	r->last = k + 1;
+	err_open(r, k, n);
 	lo = X->lo <= 0 && X->hi >= 0 ? 0 : nextafter(lo - e, 0);
 	(void)frexp(m, &e_hi);
 	(void)frexp(lo, &e_lo);
@@ -253,6 +283,46 @@ static void err_round(err_t *r, int k, const af_t *X, double e, double ulps, int
 		t.r = up_add(t.r, up_mul(ulps * ldexp(1.0, -p), e));
 		r->c[k] = t;
 	}
+}
+
+/* An angle's function, the exact one, on the box: of its variable, the
+   angle in radians (a multiple of the one in degrees, reduced exactly to
+   [-pi, pi]) */
+static void trig_value(af_t *X, const node_t *n, const af_t *angle, int nv)
+{
+	if (strcmp(n->text, "vers_deg") == 0) {
+		af_t c, one;
+		af_cos(&c, angle, nv);
+		af_const(&one, 1, nv);
+		af_sub(X, &one, &c, nv);
+	} else if (n->text[0] == 's') {
+		af_sin(X, angle, nv);
+	} else {
+		af_cos(X, angle, nv);
+	}
+}
+
+/* A new error, variable k (the last): at most h, whatever the value */
+static void err_fixed(err_t *r, int k, double h, int n)
+{
+	if (h == 0)
+		return;
+	err_open(r, k, n);
+	af_const(&r->c[k], h, n);
+}
+
+/* A sine's or cosine's error, variable k: at most ulps half-ulps of its
+   exact value, within e of X.  That value is at most 1 in magnitude, and
+   is 1 only where the code's is exact (cos 0 = 1, sind 90 = 1: no
+   floating-point argument has another), so that its ulp is at most
+   [1/2, 1)'s: a constant where the value reaches 1/2, else as
+   err_round. */
+static void err_trig(err_t *r, int k, const af_t *X, double e, double ulps, int p, int n)
+{
+	if (up_add(af_mag(X, n), e) >= 0.5)
+		err_fixed(r, k, up_mul(ulps, half_ulp(0.75, p)), n);
+	else
+		err_round(r, k, X, e, ulps, p, 0, n);
 }
 
 static int is_pow2_const(const node_t *n)
@@ -497,6 +567,61 @@ static int unit_model(engine_t *g, int i, int nv, const char **why)
 	return 1;
 }
 
+/* ---- the operations whose propagation both evaluations share */
+
+/* Node i = a / b: its range, and its error from its operands' before any
+   rounding of its own: a~/b~ - A/B = F/(1 + eta), F = (Ea - Q Eb)/B,
+   eta = Eb/B. */
+static int propagate_div(engine_t *g, int i, int nv, const char **why)
+{
+	const node_t *n = &g->c->t.n[i];
+	const err_t *ea = &g->E[n->a], *eb = &g->E[n->b];
+	err_t *E = &g->E[i];
+	af_t inv, mQinv;
+	double eta, F;
+	if (!af_recip(&inv, &g->X[n->b], nv)) {
+		*why = "a divisor's range holds zero";
+		return 0;
+	}
+	af_mul(&g->X[i], &g->X[n->a], &inv, nv);
+	af_mul(&mQinv, &g->X[i], &inv, nv);
+	af_neg(&mQinv, &mQinv, nv);
+	err_lin(E, &inv, ea, &mQinv, eb, nv);
+	eta = up(err_total(eb, nv) / af_mig(&g->X[n->b], nv));
+	if (!(eta < 0.5)) {
+		*why = "a divisor's error is not small beside it";
+		return 0;
+	}
+	F = err_total(E, nv);
+	E->R = up_add(E->R, up(up_mul(F, eta) / (1 - eta)));
+	return 1;
+}
+
+/* Node i = sqrt(a), likewise:
+   sqrt(A + e) - sqrt(A) = e/(2 sqrt A) - e^2/(2 sqrt A (sqrt(A + e) + sqrt A)^2) */
+static int propagate_sqrt(engine_t *g, int i, int nv, const char **why)
+{
+	const node_t *n = &g->c->t.n[i];
+	const err_t *ea = &g->E[n->a];
+	err_t *E = &g->E[i];
+	af_t two_s, inv;
+	double e = err_total(ea, nv), alo = af_lo(&g->X[n->a], nv), slo, d;
+	if (!(alo > 0) || !(e < alo / 2) || !af_sqrt(&g->X[i], &g->X[n->a], nv)) {
+		*why = "a square root's argument is not away from zero";
+		return 0;
+	}
+	af_add(&two_s, &g->X[i], &g->X[i], nv);
+	if (!af_recip(&inv, &two_s, nv)) {
+		*why = "a square root's argument is not away from zero";
+		return 0;
+	}
+	err_lin(E, &inv, ea, NULL, NULL, nv);
+	slo = nextafter(sqrt(alo), 0);
+	d = nextafter(sqrt(nextafter(alo - e, 0)), 0) + slo;
+	E->R = up_add(E->R, up(up_mul(e, e) / nextafter(2 * slo * nextafter(d * d, 0), 0)));
+	return 1;
+}
+
 /* ---- the accurate style in double-word
 
    Where the accurate style evaluates in double-word (double and long
@@ -565,61 +690,32 @@ static int dd_evaluate(engine_t *g, int i, int nv, const af_t *box, const char *
 		own = ddb_mul(dd_mag(g, n->a, nv), dd_mag(g, n->b, nv), p, &g->dlo[i]);
 		break;
 	}
-	case N_DIV: {
-		const err_t *ea = &g->E[n->a], *eb = &g->E[n->b];
-		af_t inv, Q, mQinv;
-		double eta, F;
-		if (!af_recip(&inv, &g->X[n->b], nv)) {
-			*why = "a divisor's range holds zero";
+	case N_DIV:
+		if (!propagate_div(g, i, nv, why))
 			return 0;
-		}
-		af_mul(&Q, &g->X[n->a], &inv, nv);
-		*X = Q;
-		af_mul(&mQinv, &Q, &inv, nv);
-		af_neg(&mQinv, &mQinv, nv);
-		err_lin(E, &inv, ea, &mQinv, eb, nv);
-		eta = up(err_total(eb, nv) / af_mig(&g->X[n->b], nv));
-		if (!(eta < 0.5)) {
-			*why = "a divisor's error is not small beside it";
-			return 0;
-		}
-		F = err_total(E, nv);
-		E->R = up_add(E->R, up(up_mul(F, eta) / (1 - eta)));
 		if (t->n[n->b].op == N_SCALE) {
 			g->dlo[i] = g->dlo[n->a];
 			return 1;    /* div2_qd: exact */
 		}
 		own = ddb_div(dd_mag(g, n->a, nv), dd_mag(g, n->b, nv), dd_mig(g, n->b, nv), p, &g->dlo[i]);
 		break;
-	}
 	case N_CALL:
 		if (strcmp(n->text, "sqrt") == 0) {
-			const err_t *ea = &g->E[n->a];
-			af_t two_s, inv;
-			double e = err_total(ea, nv), alo = af_lo(&g->X[n->a], nv), slo, d;
-			if (!(alo > 0) || !(e < alo / 2) || !af_sqrt(X, &g->X[n->a], nv)) {
-				*why = "a square root's argument is not away from zero";
+			if (!propagate_sqrt(g, i, nv, why))
 				return 0;
-			}
-			af_add(&two_s, X, X, nv);
-			if (!af_recip(&inv, &two_s, nv)) {
-				*why = "a square root's argument is not away from zero";
-				return 0;
-			}
-			err_lin(E, &inv, ea, NULL, NULL, nv);
-			slo = nextafter(sqrt(alo), 0);
-			d = nextafter(sqrt(nextafter(alo - e, 0)), 0) + slo;
-			E->R = up_add(E->R, up(up_mul(e, e) / nextafter(2 * slo * nextafter(d * d, 0), 0)));
 			own = ddb_sqrt(dd_mag(g, n->a, nv), dd_mig(g, n->a, nv), p, &g->dlo[i]);
 			break;
 		}
 		if (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0) {
-			if (n->text[0] == 's')
-				af_sin(X, &box[g->var_of[n->a]], nv);
-			else
-				af_cos(X, &box[g->var_of[n->a]], nv);
+			trig_value(X, n, &box[g->var_of[n->a]], nv);
 			E->R = g->kernel_err;
 			g->dlo[i] = g->kernel_lo;
+			return 1;
+		}
+		if (tree_is_degree_pair(n->text)) {
+			trig_value(X, n, &box[g->var_of[n->a]], nv);
+			E->R = n->text[0] == 's' ? g->deg.s : g->deg.v;
+			g->dlo[i] = g->deg.lo;
 			return 1;
 		}
 		*why = "a call the bound does not model";
@@ -714,59 +810,36 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 			}
 			break;
 		}
-		case N_DIV: {
-			/* a~/b~ - A/B = F/(1 + eta), F = (Ea - Q Eb)/B, eta = Eb/B */
-			const err_t *ea = &g->E[n->a], *eb = &g->E[n->b];
-			af_t inv, Q, mQinv;
-			double eta, F;
-			if (!af_recip(&inv, &g->X[n->b], nv)) {
-				*why = "a divisor's range holds zero";
+		case N_DIV:
+			if (!propagate_div(g, i, nv, why))
 				return 0;
-			}
-			af_mul(&Q, &g->X[n->a], &inv, nv);
-			*X = Q;
-			af_mul(&mQinv, &Q, &inv, nv);
-			af_neg(&mQinv, &mQinv, nv);
-			err_lin(E, &inv, ea, &mQinv, eb, nv);
-			eta = up(err_total(eb, nv) / af_mig(&g->X[n->b], nv));
-			if (!(eta < 0.5)) {
-				*why = "a divisor's error is not small beside it";
-				return 0;
-			}
-			F = err_total(E, nv);
-			E->R = up_add(E->R, up(up_mul(F, eta) / (1 - eta)));
 			if (!exact_factor(&t->n[n->b])) {
 				err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
 			}
 			break;
-		}
 		case N_CALL:
 			if (strcmp(n->text, "sqrt") == 0) {
-				/* sqrt(A + e) - sqrt(A) = e/(2 sqrt A) - e^2/(2 sqrt A (sqrt(A + e) + sqrt A)^2) */
-				const err_t *ea = &g->E[n->a];
-				af_t two_s, inv;
-				double e = err_total(ea, nv), alo = af_lo(&g->X[n->a], nv), slo, d;
-				if (!(alo > 0) || !(e < alo / 2) || !af_sqrt(X, &g->X[n->a], nv)) {
-					*why = "a square root's argument is not away from zero";
+				if (!propagate_sqrt(g, i, nv, why))
 					return 0;
-				}
-				af_add(&two_s, X, X, nv);
-				if (!af_recip(&inv, &two_s, nv)) {
-					*why = "a square root's argument is not away from zero";
-					return 0;
-				}
-				err_lin(E, &inv, ea, NULL, NULL, nv);
-				slo = nextafter(sqrt(alo), 0);
-				d = nextafter(sqrt(nextafter(alo - e, 0)), 0) + slo;
-				E->R = up_add(E->R, up(up_mul(e, e) / nextafter(2 * slo * nextafter(d * d, 0), 0)));
 				err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
 			} else if (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0) {
-				if (n->text[0] == 's')
-					af_sin(X, &box[g->var_of[n->a]], nv);
-				else
-					af_cos(X, &box[g->var_of[n->a]], nv);
+				trig_value(X, n, &box[g->var_of[n->a]], nv);
 				/* libm: within libm ulps of the exact value */
-				err_round(E, i, X, 0, 2 * g->libm, g->p_eval, 0, nv);
+				err_trig(E, i, X, 0, 2 * g->libm, g->p_eval, nv);
+			} else if (tree_is_degree_pair(n->text)) {
+				/* sinvers_deg in plain arithmetic */
+				trig_value(X, n, &box[g->var_of[n->a]], nv);
+				err_fixed(E, i, n->text[0] == 's' ? g->deg.s : g->deg.v, nv);
+			} else if (strcmp(n->text, "sind") == 0 || strcmp(n->text, "cosd") == 0) {
+				trig_value(X, n, &box[g->var_of[n->a]], nv);
+				if (g->deg_sc_dd) {
+					/* a double-word within deg.sc, rounded once */
+					err_trig(E, i, X, g->deg.sc, 1, g->p_eval, nv);
+				} else {
+					/* libm's, of an argument within deg.sc (1-Lipschitz) */
+					err_trig(E, i, X, g->deg.sc, 2 * g->libm, g->p_eval, nv);
+				}
+				E->R = up_add(E->R, g->deg.sc);
 			} else {
 				*why = "a call the bound does not model";
 				return 0;
@@ -783,11 +856,6 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 }
 
 /* ---- the domain */
-
-static int is_trig(const node_t *n)
-{
-	return n->op == N_CALL && (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0);
-}
 
 static int add_var(engine_t *g, var_kind_t kind, double lo, double hi, const char **why)
 {
@@ -847,8 +915,22 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 		return 0;
 	}
 	if (c->fn->degrees) {
-		*why = "the angles in degrees are not bounded yet";
-		return 0;
+		/* the helpers as emit.c prints them: sind and cosd in double-word
+		   where the evaluation type has it, sinvers_deg in double-word
+		   in the double-word evaluation (above), else plain */
+		deg_bound_t plain;
+		deg_bound_plain(g->p_eval, g->libm, &plain);
+		g->deg_sc_dd = eval->double_word;
+		if (g->dd || g->deg_sc_dd) {
+			if (!deg_bound_dd(g->p_eval, &g->deg, why))
+				return 0;
+		}
+		if (!g->dd) {
+			double sc = g->deg.sc;
+			g->deg = plain;
+			if (g->deg_sc_dd)
+				g->deg.sc = sc;
+		}
 	}
 	if (c->fn->shape == SHAPE_JACOBIAN || c->fn->derivative || c->fn->shape == SHAPE_MATRIX_DERIV) {
 		*why = "the derivatives are not bounded yet";
@@ -932,7 +1014,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 				return 0;
 			continue;
 		}
-		if (is_trig(n)) {
+		if (tree_is_trig(n)) {
 			/* the argument: an angle, or an angle times a power of two */
 			const node_t *a = &t->n[n->a];
 			int ok = a->op == N_PARAM
@@ -1005,7 +1087,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 				deg[i] = da;
 				break;
 			case N_CALL:
-				deg[i] = is_trig(n) ? 0 : strcmp(n->text, "sqrt") == 0 && da != MIXED && da % 2 == 0 ? da / 2 : MIXED;
+				deg[i] = tree_is_trig(n) ? 0 : strcmp(n->text, "sqrt") == 0 && da != MIXED && da % 2 == 0 ? da / 2 : MIXED;
 				break;
 			default:
 				deg[i] = MIXED;
@@ -1020,7 +1102,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
 		int operands[2] = {n->a, n->b};
-		if (is_trig(n) || n->op == N_PARAM || n->op == N_CONST)
+		if (tree_is_trig(n) || n->op == N_PARAM || n->op == N_CONST)
 			continue;
 		for (int k = 0; k < 2; k++) {
 			int a = operands[k];
@@ -1316,16 +1398,20 @@ void fn_bound(const fn_ctx_t *c, const bound_opts_t *o, bound_t *res)
 	heap_t h = {0};
 	const char *why = NULL;
 	memset(res, 0, sizeof *res);
+	double tolerance;
+	long budget;
 	if (!setup(&g, c, o, &why) || !first_boxes(&g, &h, res, &why))
 		goto fail;
-	while (res->boxes < o->max_boxes) {
+	tolerance = g.dd ? bound_dd_tolerance(o) : o->tolerance;
+	budget = g.dd ? bound_dd_budget(o) : (long)o->max_boxes;
+	while (res->boxes < budget) {
 		box_t top = heap_pop(&h), kid;
 		int split = 0;
 		double width = -1, cv = centre_value(&g, &top, &why), mid;
 		if (cv < 0)
 			goto fail;
 		res->attained = fmax(res->attained, cv);
-		if (top.bound <= res->attained * o->tolerance) {
+		if (top.bound <= res->attained * tolerance) {
 			heap_push(&h, &top);
 			break;
 		}

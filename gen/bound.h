@@ -25,6 +25,13 @@ typedef struct {
 
 void bound_opts_default(bound_opts_t *o);
 
+/* The tolerance and the budget the branch and bound takes in double-word
+   (the accurate style in double and long double), where the bound is half
+   an ulp and a few hundredths: a tenth of the tolerance's excess over 1,
+   four times the budget */
+double bound_dd_tolerance(const bound_opts_t *o);
+long bound_dd_budget(const bound_opts_t *o);
+
 typedef struct {
 	int supported;              /* 0: no bound (why says why) */
 	const char *why;

@@ -464,38 +464,53 @@ static void print_exact(FILE *out, mpfr_srcptr v, const char *suffix)
 }
 
 /* 1/n as a double-word of p-bit parts: "hi, lo", exactly */
-static void print_pair(FILE *out, long n, int p, const char *suffix)
+/* 1/n as a pair of p-bit numbers, hi + lo, from 1/n to 4p bits: the pair
+   print_pair prints and the analysis takes (hi and lo initialized to p
+   bits) */
+static void split_pair(long n, int p, mpfr_t hi, mpfr_t lo)
 {
-	mpfr_t x, hi, lo;
+	mpfr_t x;
 	mpfr_init2(x, 4 * p);
-	mpfr_inits2((mpfr_prec_t)p, hi, lo, (mpfr_ptr)0);
 	mpfr_set_si(x, n, MPFR_RNDN);
 	mpfr_ui_div(x, 1, x, MPFR_RNDN);
 	mpfr_set(hi, x, MPFR_RNDN);
 	mpfr_sub(x, x, hi, MPFR_RNDN);
 	mpfr_set(lo, x, MPFR_RNDN);
+	mpfr_clear(x);
+}
+
+static void print_pair(FILE *out, long n, int p, const char *suffix)
+{
+	mpfr_t hi, lo;
+	mpfr_inits2((mpfr_prec_t)p, hi, lo, (mpfr_ptr)0);
+	split_pair(n, p, hi, lo);
 	print_exact(out, hi, suffix);
 	fputs(", ", out);
 	print_exact(out, lo, suffix);
-	mpfr_clears(x, hi, lo, (mpfr_ptr)0);
+	mpfr_clears(hi, lo, (mpfr_ptr)0);
 }
 
 /* pi/n as a double-word of p-bit parts: its high part, or (lo) its low
    part, exactly */
-void print_pi_over(FILE *out, long n, int p, int lo, const char *suffix)
+void pi_over_split(long n, int p, mpfr_t hi, mpfr_t lo)
 {
-	mpfr_t x, hi;
+	mpfr_t x;
 	mpfr_init2(x, 4 * p);
-	mpfr_init2(hi, (mpfr_prec_t)p);
 	mpfr_const_pi(x, MPFR_RNDN);
 	mpfr_div_ui(x, x, (unsigned long)n, MPFR_RNDN);
 	mpfr_set(hi, x, MPFR_RNDN);
-	if (lo) {
-		mpfr_sub(x, x, hi, MPFR_RNDN);
-		mpfr_set(hi, x, MPFR_RNDN);
-	}
-	print_exact(out, hi, suffix);
-	mpfr_clears(x, hi, (mpfr_ptr)0);
+	mpfr_sub(x, x, hi, MPFR_RNDN);
+	mpfr_set(lo, x, MPFR_RNDN);
+	mpfr_clear(x);
+}
+
+void print_pi_over(FILE *out, long n, int p, int lo, const char *suffix)
+{
+	mpfr_t hi, lo_part;
+	mpfr_inits2((mpfr_prec_t)p, hi, lo_part, (mpfr_ptr)0);
+	pi_over_split(n, p, hi, lo_part);
+	print_exact(out, lo ? lo_part : hi, suffix);
+	mpfr_clears(hi, lo_part, (mpfr_ptr)0);
 	mpfr_free_cache();
 }
 
@@ -759,16 +774,10 @@ static ddq_t pair_constant(long n, int p)
 {
 	mpfr_t x, hi, lo;
 	ddq_t q;
-	/* hi and lo as print_pair makes them, from 1/n to 4p bits */
-	mpfr_init2(x, 4 * p);
 	mpfr_inits2((mpfr_prec_t)p, hi, lo, (mpfr_ptr)0);
-	mpfr_set_si(x, n, MPFR_RNDN);
-	mpfr_ui_div(x, 1, x, MPFR_RNDN);
-	mpfr_set(hi, x, MPFR_RNDN);
-	mpfr_sub(x, x, hi, MPFR_RNDN);
-	mpfr_set(lo, x, MPFR_RNDN);
+	split_pair(n, p, hi, lo);    /* the very pair printed */
 	/* 1/n - hi - lo, exactly at 1024 bits */
-	mpfr_set_prec(x, 1024);
+	mpfr_init2(x, 1024);
 	mpfr_set_si(x, n, MPFR_RNDN);
 	mpfr_ui_div(x, 1, x, MPFR_RNDN);
 	mpfr_sub(x, x, hi, MPFR_RNDN);
@@ -826,10 +835,7 @@ static double series_rest(double r, int n)
 	return d;
 }
 
-/* The kernel on a reduced argument r, |r| <= R, its lo part at most l:
-   how far s~ and c~ are from sin r and cos r (r the double-word's value),
-   and their lo parts' bound. */
-static void small_bound(double R, double l, int p, double *err, double *lo)
+void dd_small_bound(double R, double l, int p, ddq_t *sin_r, ddq_t *cos_r)
 {
 	ddq_t r = ddq_exact(R, 0, l), r2, z, zp[5], ts, tc, s, c;
 	r2 = ddq_mul(r, r, p);
@@ -851,8 +857,8 @@ static void small_bound(double R, double l, int p, double *err, double *lo)
 	/* the series left off: alternating, of terms decreasing for |r| < 1 */
 	s.e = up_add(s.e, series_rest(R, SIN_TAIL_FIRST + 2 * TAIL_TERMS));
 	c.e = up_add(c.e, series_rest(R, COS_TAIL_FIRST + 2 * TAIL_TERMS));
-	*err = fmax(s.e, c.e);
-	*lo = fmax(s.l, c.l);
+	*sin_r = s;
+	*cos_r = c;
 }
 
 /* Cody and Waite's reduction, |x| <= XMAX: k = x c rounded to an integer
@@ -949,7 +955,8 @@ static void payne_hanek_bound(const kernel_t *k, int p, double *R, double *err, 
 int dd_kernel_bound(int p, double *err, double *lo, const char **why)
 {
 	kernel_t k;
-	double R1, e1, l1, R2, e2, l2, ek, lk;
+	ddq_t s, c;
+	double R1, e1, l1, R2, e2, l2;
 	if (helpers_sum() != HELPERS_SUM_DOUBLE_WORD) {
 		*why = "the double-word helpers changed since their error analysis was written (dd.c, dd-bound.c)";
 		return 0;
@@ -959,8 +966,8 @@ int dd_kernel_bound(int p, double *err, double *lo, const char **why)
 	payne_hanek_bound(&k, p, &R2, &e2, &l2);
 	kernel_clear(&k);
 	mpfr_free_cache();
-	small_bound(fmax(R1, R2), fmax(l1, l2), p, &ek, &lk);
-	*err = up_add(ek, fmax(e1, e2));
-	*lo = lk;
+	dd_small_bound(fmax(R1, R2), fmax(l1, l2), p, &s, &c);
+	*err = up_add(fmax(s.e, c.e), fmax(e1, e2));
+	*lo = fmax(s.l, c.l);
 	return 1;
 }

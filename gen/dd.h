@@ -6,13 +6,22 @@
 
 #include <stdio.h>
 
+#include <gmp.h>
+#include <mpfr.h>
+
+#include "dd-bound.h"
+
 /* Print the type and helpers named prefix ("axisrot__dd") for type
    ("double": exact products by fma; "long double": by Dekker's split),
    each function preceded by qualifier ("" or "__host__ __device__ "). */
 void dd_print_helpers(FILE *out, const char *prefix, const char *type, const char *qualifier);
 
-/* pi/n as the high (lo = 0) or low part of a double-word of p-bit parts,
-   exactly, with the constants' suffix */
+/* pi/n as a double-word of p-bit parts hi + lo (initialized to p bits),
+   from pi/n to 4p bits */
+void pi_over_split(long n, int p, mpfr_t hi, mpfr_t lo);
+
+/* pi/n as the high (lo = 0) or low part of that double-word, exactly, with
+   the constants' suffix */
 void print_pi_over(FILE *out, long n, int p, int lo, const char *suffix);
 
 /* The sine and cosine helpers' error, for a type of p bits (53, 64): for
@@ -20,5 +29,10 @@ void print_pi_over(FILE *out, long n, int p, int lo, const char *suffix);
    and cos x, their lo parts at most *lo; 0 (why says why) if the helpers
    are not the ones the analysis was written for. */
 int dd_kernel_bound(int p, double *err, double *lo, const char **why);
+
+/* The kernel, sincos_small, on a double-word r, |r| <= R < 1, its lo part
+   at most l: its sine and cosine, each within its e of sin r and cos r
+   (r the double-word's value), its lo part at most its l. */
+void dd_small_bound(double R, double l, int p, ddq_t *sin_r, ddq_t *cos_r);
 
 #endif

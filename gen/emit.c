@@ -311,6 +311,8 @@ static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *he
 		fprintf(out, "\tif (!isfinite(x)) {\n\t\tout.s = out.v = x - x;\n\t\treturn out;\n\t}\n");
 		fprintf(out, "\td = fmod%s(x, (%s)360);\n\tk = rint%s(d / (%s)90);\n\tquarter = ((int)k + 4) & 3;\n",
 			s, t, s, t);
+		/* deg-bound.c (deg_bound_plain) bounds these operations' error:
+		   an edit here must be followed there */
 		fprintf(out, "\th = (d - k * (%s)90) * ", t);
 		print_pi_over(out, 360, bits, 0, L);
 		fprintf(out, ";\n\tsh = sin%s(h);\n\tch = cos%s(h);\n", s, s);
@@ -479,6 +481,10 @@ static void print_bounds(FILE *out, const emitted_t *f, const emit_opts_t *o)
 	else if (f->c.style == STYLE_ACCURATE && f->c.fn->build == BUILD_ROTATION && precs[f->c.prec].double_word)
 		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
 			     "   (its double-word sin and cos proved too; no underflow; docs/bounds.md)", b);
+	else if (f->c.fn->degrees && f->c.fn->build == BUILD_ENTRIES && prec_eval(f->c.prec, f->c.style)->double_word)
+		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
+			     "   (its double-word sin and cos of degrees proved too; no underflow;\n"
+			     "   docs/bounds.md)", b);
 	else
 		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
 			     "   (libm's sin and cos within %g ulp, no underflow; docs/bounds.md)", b,
@@ -521,9 +527,14 @@ static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, cons
 	if (o->header_only)
 		fputs(inline_word(o), out);
 	else if (o->library && (fn->batch || (f->dd && f->c.prec == PREC_DOUBLE)
-				 || (fn->degrees && f->c.prec != PREC_LONG_DOUBLE)))
-		fputs("AXISROT__CLONES ", out);    /* fma and vector units, where the CPU has them
-						      (the degrees' sin and cos are double-word) */
+				 || (fn->degrees && f->c.prec != PREC_LONG_DOUBLE)
+				 || (fn->build == BUILD_ROTATION && f->c.style == STYLE_FAST
+				     && f->c.prec != PREC_LONG_DOUBLE)))
+		/* fma and vector units, where the CPU has them (the degrees' sin
+		   and cos are double-word); the fast style's rotations for the
+		   VEX encoding's three operands, fewer moves (3 to 10% faster
+		   measured; the paper style's line matrix 7% slower) */
+		fputs("AXISROT__CLONES ", out);
 	fprintf(out, "%s %s(", fn->check != CHECK_NONE ? "int" : "void", f->c.name);
 	print_params(out, sig, f->type->type, (int)strlen(f->c.name) + 6);
 	fputs(")\n{\n", out);

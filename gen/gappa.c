@@ -34,6 +34,8 @@
 #include <string.h>
 
 #include "bound.h"
+#include "deg-bound.h"
+#include "tree.h"
 #include "util.h"
 
 void gappa_opts_default(gappa_opts_t *o)
@@ -49,9 +51,25 @@ static const char *format_of(const prec_t *p)
 	return p->bits == 24 ? "ieee_32" : p->bits == 53 ? "ieee_64" : p->bits == 64 ? "x86_80" : NULL;
 }
 
-static int is_trig(const node_t *n)
+/* How far the code's value of the angle's function n can be from the exact
+   one, as bound.c takes it: libm's sin and cos, or the helpers of degrees
+   (deg-bound.h): sinvers_deg's in plain arithmetic (the double-word one
+   has no script), sind's and cosd's double-word ones rounded once where
+   the type has them (half an ulp of a value at most 1, and theirs). */
+static double trig_error(const fn_ctx_t *c, const gappa_opts_t *o, const node_t *n)
 {
-	return n->op == N_CALL && (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0);
+	const prec_t *eval = prec_eval(c->prec, c->style);
+	const double ulps = o->libm_ulps[eval - precs], libm = ulps * ldexp(1.0, -eval->bits);
+	deg_bound_t plain, dd;
+	const char *why;
+	if (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0)
+		return libm;
+	deg_bound_plain(eval->bits, ulps, &plain);
+	if (tree_is_degree_pair(n->text))
+		return n->text[0] == 's' ? plain.s : plain.v;
+	if (eval->double_word && deg_bound_dd(eval->bits, &dd, &why))
+		return nextafter(ldexp(1.0, -eval->bits - 1) + dd.sc, INFINITY);
+	return nextafter(libm + plain.sc, INFINITY);
 }
 
 /* The direction's parameters in u, v, w order: how many. */
@@ -100,7 +118,7 @@ static int even_code(const fn_ctx_t *c)
 			break;
 		case N_CALL:
 			odd[i] = n->text[0] == 's' && n->text[1] == 'i';    /* sin; sqrt and cos even */
-			ok = is_trig(n) || !a;
+			ok = tree_is_trig(n) || !a;
 			break;
 		default:
 			ok = 0;
@@ -137,7 +155,7 @@ int gappa_faces(const fn_ctx_t *c, const char **why)
 	}
 	for (int i = 0; i < c->t.count; i++) {
 		const node_t *n = &c->t.n[i];
-		if ((n->op == N_CALL && !is_trig(n) && strcmp(n->text, "sqrt")) || n->op == N_CALL2) {
+		if ((n->op == N_CALL && !tree_is_trig(n) && strcmp(n->text, "sqrt")) || n->op == N_CALL2) {
 			*why = "a call Gappa does not model";
 			return 0;
 		}
@@ -247,7 +265,7 @@ static int rounds(const tree_t *t, int i)
 	const node_t *n = &t->n[i];
 	switch (n->op) {
 	case N_ADD: case N_SUB: case N_CALL:
-		return !is_trig(n);
+		return !tree_is_trig(n);
 	case N_MUL:
 		return !(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b]));
 	case N_DIV:
@@ -306,7 +324,7 @@ static int last_rounding_apart(const fn_ctx_t *c, int e, const unsigned char *in
 
 static int defined(const node_t *n)
 {
-	return n->op != N_PARAM && n->op != N_CONST && n->op != N_SCALE && !is_trig(n);
+	return n->op != N_PARAM && n->op != N_CONST && n->op != N_SCALE && !tree_is_trig(n);
 }
 
 static void print_hint(FILE *out, const tree_t *t, int i)
@@ -341,7 +359,7 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	const tree_t *t = &c->t;
 	const prec_t *eval = prec_eval(c->prec, c->style), *res = &precs[c->prec];
 	int cast = eval != res, dir[3], ndir = direction_params(c, dir), negative, axis = face_axis(c, face, &negative);
-	double eps = ldexp(1.0, 1 - res->bits), libm = o->libm_ulps[eval - precs] * ldexp(1.0, -eval->bits);
+	double eps = ldexp(1.0, 1 - res->bits);
 	unsigned char *in = tree_cone(&c->t, c->root[e], 0);
 	const char *sep = "";
 	char entry[16];
@@ -389,14 +407,19 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 			fputs("[-2, 2]\n", out);
 		sep = "/\\ ";
 	}
-	/* libm's sin and cos: within libm of exact values in [-1, 1] */
+	/* libm's sin and cos, the degrees' helpers: within their error of
+	   exact values in [-1, 1] (1 - cos: in [0, 2]) */
 	for (int i = 0; i < t->count; i++) {
-		if (!in[i] || !is_trig(&t->n[i]))
+		const char *range;
+		double err;
+		if (!in[i] || !tree_is_trig(&t->n[i]))
 			continue;
-		fprintf(out, "  %sr%d in [-1, 1] /\\ x%d in [-1, 1] /\\ r%d - x%d in [-", sep, i, i, i, i);
-		print_double(out, libm);
+		range = strcmp(t->n[i].text, "vers_deg") == 0 ? "[0, 2]" : "[-1, 1]";
+		err = trig_error(c, o, &t->n[i]);
+		fprintf(out, "  %sr%d in %s /\\ x%d in %s /\\ r%d - x%d in [-", sep, i, range, i, range, i, i);
+		print_double(out, err);
 		fputs(", ", out);
-		print_double(out, libm);
+		print_double(out, err);
 		fprintf(out, "]   # %s\n", t->n[i].text);
 		sep = "/\\ ";
 	}

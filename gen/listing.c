@@ -89,7 +89,7 @@ static int bounds_rows(FILE *out, const char *file, int column, const char *inde
 	FILE *f = fopen(file, "r");
 	char line[512], names[64][64];
 	double v[64][2][NPRECS] = {{{0}}};
-	int n = 0;
+	int n = 0, width = 14;
 	if (!f) {
 		error_at(file, 0, "cannot read it");
 		return 0;
@@ -112,17 +112,19 @@ static int bounds_rows(FILE *out, const char *file, int column, const char *inde
 			v[k][st == STYLE_FAST][p - precs] = b;
 	}
 	fclose(f);
+	for (int k = 0; k < n; k++)    /* the names' column: as wide as the longest */
+		width = (int)strlen(names[k]) > width ? (int)strlen(names[k]) : width;
 	if (accurate) {
-		fprintf(out, "%s%-14s %s\n", indent, "", "accurate");
-		fprintf(out, "%s%-14s %-8s %-8s %s\n", indent, "", "double", "float", "long d.");
+		fprintf(out, "%s%-*s %s\n", indent, width, "", "accurate");
+		fprintf(out, "%s%-*s %-8s %-8s %s\n", indent, width, "", "double", "float", "long d.");
 	} else {
-		fprintf(out, "%s%-14s %-26s %s\n", indent, "", "paper", "fast");
-		fprintf(out, "%s%-14s %-8s %-8s %-8s %-8s %-8s %s\n", indent, "", "double", "float", "long d.", "double",
-			"float", "long d.");
+		fprintf(out, "%s%-*s %-26s %s\n", indent, width, "", "paper", "fast");
+		fprintf(out, "%s%-*s %-8s %-8s %-8s %-8s %-8s %s\n", indent, width, "", "double", "float", "long d.",
+			"double", "float", "long d.");
 	}
 	for (int k = 0; k < n; k++) {
 		char row[160];
-		size_t len = (size_t)snprintf(row, sizeof row, "%s%-14s", indent, names[k]);
+		size_t len = (size_t)snprintf(row, sizeof row, "%s%-*s", indent, width, names[k]);
 		for (int st = 0; st < (accurate ? 1 : 2); st++)
 			for (int p = 0; p < NPRECS; p++) {
 				static const int order[NPRECS] = {PREC_DOUBLE, PREC_FLOAT, PREC_LONG_DOUBLE};

@@ -476,6 +476,17 @@ unsigned char *tree_cone(const tree_t *t, int root, int trig_args)
 	return in;
 }
 
+int tree_is_trig(const node_t *n)
+{
+	static const char *const names[] = {"sin", "cos", "sind", "cosd", "sin_deg", "vers_deg"};
+	if (n->op != N_CALL)
+		return 0;
+	for (size_t k = 0; k < sizeof names / sizeof names[0]; k++)
+		if (strcmp(n->text, names[k]) == 0)
+			return 1;
+	return 0;
+}
+
 int tree_is_degree_pair(const char *fn)
 {
 	return strcmp(fn, "sin_deg") == 0 || strcmp(fn, "vers_deg") == 0;

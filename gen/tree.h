@@ -90,6 +90,9 @@ int tree_same(const tree_t *s, int x, const tree_t *t, int y);
 unsigned char *tree_cone(const tree_t *t, int root, int trig_args);
 /* Is fn sin_deg or vers_deg, the pair of one degree helper call? */
 int tree_is_degree_pair(const char *fn);
+/* Is n a sine or cosine of an angle: in radians (sin, cos), in degrees
+   (sind, cosd, and sinvers_deg's sin_deg and vers_deg, 1 - cos)? */
+int tree_is_trig(const node_t *n);
 
 /* How a tree is printed as C, and what printing needs to remember between
    its parts: the names of temporaries, the uses of nodes. */

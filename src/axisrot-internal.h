@@ -81,11 +81,14 @@ static inline long double axisrot__scale_upl(long double a, long double b, long 
 
 /* The batch functions and the double-word ones are compiled for the CPU
    they run on: AVX-512 (x86-64 v4) and AVX2 with FMA (v3) where the CPU
-   has them, chosen at load time.  The double-word products are one fma
-   instruction there (AXISROT__FMA: a call to fma in the default version,
-   and Dekker's split where the library is built without the clones; all
-   are exact, so all agree).  C11 does not contract a*b + c, so every
-   version computes the same results, bit for bit -- with gcc 12 only if its
+   has them, chosen at load time; so are the fast style's rotations, for
+   the VEX encoding (three operands: fewer moves).  The double-word
+   products are one fma instruction there (AXISROT__FMA: a call to fma in
+   the default version, and Dekker's split where the library is built
+   without the clones; all are exact, so all agree).  No version contracts
+   a*b + c (ISO C's default; fp-contract=off holds it under -std=gnu11
+   too, whose default contracts), so every version computes the same
+   results, bit for bit -- with gcc 12 only if its
    SLP vectorizer stays off in the clones: with it, tests/t-regen.sh finds
    results one ulp apart from the portable build's (in the paper style's
    batch functions, and in the double-word code); the loops are written
@@ -96,7 +99,7 @@ static inline long double axisrot__scale_upl(long double a, long double b, long 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) \
 	&& !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 #define AXISROT__CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), \
-	optimize("no-tree-slp-vectorize")))
+	optimize("no-tree-slp-vectorize", "fp-contract=off")))
 #define AXISROT__FMA 1
 #else
 #define AXISROT__CLONES

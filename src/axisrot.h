@@ -27,7 +27,7 @@
      points, two-point) are within 0.51 ulp normwise -- of the largest
      magnitude among the point, the line point and the result -- in double
      and float, 0.53 in long double, over every domain measured, and
-     proved within the bounds below (0.54 ulp at most, 0.5001 in float,
+     proved within the bounds below (0.516 ulp at most, 0.5001 in float,
      over every input whose results are normal), for any finite non-zero
      direction, subnormal ones included, and any finite theta (reduced by
      Cody and Waite's method up to 2e6, or 2e9 in long double, and exactly,
@@ -88,64 +88,99 @@
      problem's scale (1 in the 3x3 block, the positions' largest coordinate
      in the translation and for points), is at most (libm's sin and cos
      within 1 ulp, 2 in long double; no result subnormal):
-                      paper                      fast
-                      double   float    long d.  double   float    long d.
-       line_matrix    39.7     39.7     43.73    57.64    0.5001   72.84
-       line_matrix_unit -        -        -        74.29    0.5001   155.4
-       line_point     85.26    85.26    89.56    136.3    0.5001   165.3
-       line_point_unit -        -        -        173.6    0.5001   336.1
-       axis_matrix    7.476    7.476    8.342    9.417    0.2501   13.26
-       axis_matrix_unit -        -        -        13.4     0.2501   30.28
-       axis_point     40.95    40.95    42.42    61.49    0.5001   76.62
-       axis_point_unit -        -        -        79.16    0.5001   160.2
-       two_point_matrix 47.66    47.66    51.89    67.74    0.5001   80.37
-       rx             1.001    1.001    2.001    1.001    0.2501   2.001
-       ry             1.001    1.001    2.001    1.001    0.2501   2.001
-       rz             1.001    1.001    2.001    1.001    0.2501   2.001
-       xyz            5.616    5.616    9.186    5.616    0.2501   9.186
-       zyx            5.616    5.616    9.186    5.616    0.2501   9.186
-       line_points    81.39    81.39    89.58    134.2    0.5001   164.6
-       line_points_unit -        -        -        183      0.5001   348.3
-       line_points_soa 81.39    81.39    89.58    134.2    0.5001   164.6
-       line_points_soa_unit -        -        -        183      0.5001   348.3
+                            paper                      fast
+                            double   float    long d.  double   float    long d.
+       line_matrix          38.58    38.58    41.12    53.96    0.5001   62.33
+       line_matrix_unit     -        -        -        67.07    0.5001   137.9
+       line_point           84.78    84.78    87.65    128.2    0.5001   146.7
+       line_point_unit      -        -        -        160.6    0.5001   301.1
+       axis_matrix          7.131    7.131    7.722    9.206    0.2501   10.9
+       axis_matrix_unit     -        -        -        11.81    0.2501   27.87
+       axis_point           40.39    40.39    41.37    57.96    0.5001   66.46
+       axis_point_unit      -        -        -        72.07    0.5001   142.8
+       two_point_matrix     46.31    46.31    49.43    64.01    0.5001   72.23
+       rx                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
+       ry                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
+       rz                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
+       xyz                  3.942    3.942    5.949    3.942    0.2501   5.949
+       zyx                  3.942    3.942    5.949    3.942    0.2501   5.949
+       line_matrix_deg      -        -        -        48.63    0.5001   54.82
+       line_matrix_unit_deg -        -        -        64.07    0.5001   126.7
+       line_point_deg       -        -        -        114      0.5001   127.7
+       line_point_unit_deg  -        -        -        151.7    0.5001   276.5
+       axis_matrix_deg      -        -        -        8.25     0.2501   9.382
+       axis_matrix_unit_deg -        -        -        10.98    0.2501   24.96
+       axis_point_deg       -        -        -        51.6     0.5001   58.34
+       axis_point_unit_deg  -        -        -        68.59    0.5001   131
+       rx_deg               -        -        -        0.2502   0.2501   0.2502
+       ry_deg               -        -        -        0.2502   0.2501   0.2502
+       rz_deg               -        -        -        0.2502   0.2501   0.2502
+       xyz_deg              -        -        -        2.939    0.2501   2.939
+       zyx_deg              -        -        -        2.939    0.2501   2.939
+       line_points          78.96    78.96    84.47    128.6    0.5001   146.5
+       line_points_unit     -        -        -        166.1    0.5001   319.3
+       line_points_soa      78.96    78.96    84.47    128.6    0.5001   146.5
+       line_points_soa_unit -        -        -        166.1    0.5001   319.3
      and of the accurate style (in double and long double in double-word,
      its own sin and cos proved too; float computed in double):
-                      accurate
-                      double   float    long d.
-       line_matrix    0.513    0.5001   0.5146
-       line_matrix_unit 0.528    0.5001   0.5259
-       line_point     0.5259   0.5001   0.5291
-       line_point_unit 0.5346   0.5001   0.5348
-       axis_matrix    0.2524   0.2501   0.2527
-       axis_matrix_unit 0.2557   0.2501   0.2564
-       axis_point     0.513    0.5001   0.5146
-       axis_point_unit 0.528    0.5001   0.5259
-       two_point_matrix 0.513    0.5001   0.5146
-       rx             1.001    0.2501   2.001
-       ry             1.001    0.2501   2.001
-       rz             1.001    0.2501   2.001
-       xyz            5.616    0.2501   9.186
-       zyx            5.616    0.2501   9.186
-       t_p1           0        0.5001   0
-       line_points    -        0.5001   -
-       line_points_unit -        0.5001   -
-       line_points_soa -        0.5001   -
+                            accurate
+                            double   float    long d.
+       line_matrix          0.5073   0.5001   0.508
+       line_matrix_unit     0.5074   0.5001   0.508
+       line_point           0.5136   0.5001   0.5153
+       line_point_unit      0.5133   0.5001   0.515
+       axis_matrix          0.2524   0.2501   0.2522
+       axis_matrix_unit     0.2519   0.2501   0.2521
+       axis_point           0.5073   0.5001   0.508
+       axis_point_unit      0.5074   0.5001   0.508
+       two_point_matrix     0.5073   0.5001   0.508
+       rx                   0.5001   0.2501   1.001
+       ry                   0.5001   0.2501   1.001
+       rz                   0.5001   0.2501   1.001
+       xyz                  3.942    0.2501   5.949
+       zyx                  3.942    0.2501   5.949
+       line_matrix_deg      0.5001   0.5001   0.5001
+       line_matrix_unit_deg 0.5001   0.5001   0.5002
+       line_point_deg       0.5001   0.5001   0.5001
+       line_point_unit_deg  0.5002   0.5001   0.5003
+       axis_matrix_deg      0.2501   0.2501   0.2501
+       axis_matrix_unit_deg 0.2501   0.2501   0.2501
+       axis_point_deg       0.5001   0.5001   0.5001
+       axis_point_unit_deg  0.5001   0.5001   0.5002
+       rx_deg               0.2502   0.2501   0.2502
+       ry_deg               0.2502   0.2501   0.2502
+       rz_deg               0.2502   0.2501   0.2502
+       xyz_deg              2.939    0.2501   2.939
+       zyx_deg              2.939    0.2501   2.939
+       t_p1                 -        0.5001   -
+       line_points          -        0.5001   -
+       line_points_unit     -        0.5001   -
+       line_points_soa      -        0.5001   -
        line_points_soa_unit -        0.5001   -
      and an independent prover, Gappa, certifies from the scripts the
      generator writes for the same code (make prove-bounds):
-                      paper                      fast
-                      double   float    long d.  double   float    long d.
-       axis_matrix    10.3     10.4     11.5     21       0.301    26.9
-       axis_point     123      123      132      134      0.501    162
-       line_matrix    111      112      119      124      0.501    149
-       line_point     247      248      263      288      0.501    360
-       line_points    395      382      397      310      0.501    366
+                       paper                      fast
+                       double   float    long d.  double   float    long d.
+       axis_matrix     10.3     10.4     11.5     21       0.301    26.9
+       axis_matrix_deg -        -        -        23       0.301    27.5
+       axis_point      123      123      132      134      0.501    162
+       axis_point_deg  -        -        -        126      0.501    146
+       line_matrix     111      112      119      124      0.501    149
+       line_matrix_deg -        -        -        116      0.501    137
+       line_point      247      248      263      288      0.501    360
+       line_point_deg  -        -        -        260      0.501    304
+       line_points     395      382      397      310      0.501    366
        line_points_soa 372      384      417      310      0.501    393
-       rx             0.601    0.601    1.21     0.601    0.301    1.21
-       ry             0.601    0.601    1.21     0.601    0.301    1.21
-       rz             0.601    0.601    1.21     0.601    0.301    1.21
-       xyz            4.51     4.51     7.51     4.51     0.301    7.51
-       zyx            4.51     4.51     7.51     4.51     0.301    7.51
+       rx              0.601    0.601    1.21     0.601    0.301    1.21
+       rx_deg          -        -        -        0.301    0.301    0.301
+       ry              0.601    0.601    1.21     0.601    0.301    1.21
+       ry_deg          -        -        -        0.301    0.301    0.301
+       rz              0.601    0.601    1.21     0.601    0.301    1.21
+       rz_deg          -        -        -        0.301    0.301    0.301
+       xyz             4.51     4.51     7.51     4.51     0.301    7.51
+       xyz_deg         -        -        -        3.01     0.301    3.01
+       zyx             4.51     4.51     7.51     4.51     0.301    7.51
+       zyx_deg         -        -        -        3.01     0.301    3.01
      The other functions' figures are measured, not proved.
  */
 #ifndef AXISROT_H
@@ -368,7 +403,11 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v, long double 
    coordinate axis the 3x3 block is exactly 0 and +-1.  The sines and
    cosines of the elementary rotations are correctly rounded at 30, 45 and
    60 degrees; elsewhere each function is as accurate as its radian form
-   (docs/accuracy.md).  Same contracts and statuses as above. */
+   (docs/accuracy.md), and proved so (below; docs/bounds.md): the
+   elementary rotations' sines and cosines of degrees, in every style, are
+   double-word ones rounded once (within half an ulp and 2^-64 of 1), the
+   accurate style's sin and 1 - cos within 2^-70.  Same contracts and
+   statuses as above. */
 
 /* The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>. */

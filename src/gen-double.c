@@ -479,7 +479,7 @@ axisrot__dd_INLINE double axisrot__cosd(double x)
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 0.513 ulps normwise over every input, proved
+   Rounding error: at most 0.5073 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, double c,
 	double u, double v, double w, double theta)
@@ -552,7 +552,7 @@ AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, doub
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 39.7 ulps normwise over every input, proved
+   Rounding error: at most 38.58 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 111 */
 int axisrot_paper_line_matrix(double m[4][4], double a, double b,
@@ -613,10 +613,10 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 57.64 ulps normwise over every input, proved
+   Rounding error: at most 53.96 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 124 */
-int axisrot_fast_line_matrix(double m[4][4], double a, double b,
+AXISROT__CLONES int axisrot_fast_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
 	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -679,7 +679,7 @@ int axisrot_fast_line_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 0.528 ulps normwise over every input, proved
+   Rounding error: at most 0.5074 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_line_matrix_unit(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
@@ -779,9 +779,9 @@ void axisrot_paper_line_matrix_unit(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 74.29 ulps normwise over every input, proved
+   Rounding error: at most 67.07 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
-void axisrot_fast_line_matrix_unit(double m[4][4], double a, double b,
+AXISROT__CLONES void axisrot_fast_line_matrix_unit(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
 	const double t0 = u * u;
@@ -831,7 +831,7 @@ void axisrot_fast_line_matrix_unit(double m[4][4], double a, double b,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5259 ulps normwise over every input, proved
+   Rounding error: at most 0.5136 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
@@ -888,7 +888,7 @@ AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 85.26 ulps normwise over every input, proved
+   Rounding error: at most 84.78 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 247 */
 int axisrot_paper_line_point(double p[3], double x, double y, double z,
@@ -933,10 +933,10 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 136.3 ulps normwise over every input, proved
+   Rounding error: at most 128.2 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 288 */
-int axisrot_fast_line_point(double p[3], double x, double y, double z,
+AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
 {
@@ -984,7 +984,7 @@ int axisrot_fast_line_point(double p[3], double x, double y, double z,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5346 ulps normwise over every input, proved
+   Rounding error: at most 0.5133 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_line_point_unit(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
@@ -1050,9 +1050,9 @@ void axisrot_paper_line_point_unit(double p[3], double x, double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 173.6 ulps normwise over every input, proved
+   Rounding error: at most 160.6 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
-void axisrot_fast_line_point_unit(double p[3], double x, double y,
+AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
@@ -1141,7 +1141,7 @@ AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, doub
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 7.476 ulps normwise over every input, proved
+   Rounding error: at most 7.131 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 10.3 */
 int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
@@ -1190,10 +1190,10 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 9.417 ulps normwise over every input, proved
+   Rounding error: at most 9.206 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 21 */
-int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
+AXISROT__CLONES int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
 	double w, double theta)
 {
 	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -1242,7 +1242,7 @@ int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 0.2557 ulps normwise over every input, proved
+   Rounding error: at most 0.2519 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_axis_matrix_unit(double m[3][3], double u, double v,
 	double w, double theta)
@@ -1313,9 +1313,9 @@ void axisrot_paper_axis_matrix_unit(double m[3][3], double u, double v,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 13.4 ulps normwise over every input, proved
+   Rounding error: at most 11.81 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
-void axisrot_fast_axis_matrix_unit(double m[3][3], double u, double v,
+AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, double v,
 	double w, double theta)
 {
 	const double t0 = u * u;
@@ -1354,7 +1354,7 @@ void axisrot_fast_axis_matrix_unit(double m[3][3], double u, double v,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 0.513 ulps normwise over every input, proved
+   Rounding error: at most 0.5073 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
@@ -1406,7 +1406,7 @@ AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 40.95 ulps normwise over every input, proved
+   Rounding error: at most 40.39 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 123 */
 int axisrot_paper_axis_point(double p[3], double x, double y, double z,
@@ -1441,10 +1441,10 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 61.49 ulps normwise over every input, proved
+   Rounding error: at most 57.96 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 134 */
-int axisrot_fast_axis_point(double p[3], double x, double y, double z,
+AXISROT__CLONES int axisrot_fast_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
 	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -1487,7 +1487,7 @@ int axisrot_fast_axis_point(double p[3], double x, double y, double z,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 0.528 ulps normwise over every input, proved
+   Rounding error: at most 0.5074 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_axis_point_unit(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
@@ -1539,9 +1539,9 @@ void axisrot_paper_axis_point_unit(double p[3], double x, double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 79.16 ulps normwise over every input, proved
+   Rounding error: at most 72.07 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
-void axisrot_fast_axis_point_unit(double p[3], double x, double y,
+AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
 	const double t0 = u * u;
@@ -1571,7 +1571,7 @@ void axisrot_fast_axis_point_unit(double p[3], double x, double y,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 0.513 ulps normwise over every input, proved
+   Rounding error: at most 0.5073 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
@@ -1647,7 +1647,7 @@ AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 47.66 ulps normwise over every input, proved
+   Rounding error: at most 46.31 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
@@ -1710,9 +1710,9 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 67.74 ulps normwise over every input, proved
+   Rounding error: at most 64.01 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
-int axisrot_fast_two_point_matrix(double m[4][4], double a, double b,
+AXISROT__CLONES int axisrot_fast_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
 	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
@@ -1777,7 +1777,7 @@ int axisrot_fast_two_point_matrix(double m[4][4], double a, double b,
 /* axisrot_rx -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_rx(double m[4][4], double alpha)
@@ -1805,7 +1805,7 @@ void axisrot_rx(double m[4][4], double alpha)
 /* axisrot_paper_rx -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_paper_rx(double m[4][4], double alpha)
@@ -1833,7 +1833,7 @@ void axisrot_paper_rx(double m[4][4], double alpha)
 /* axisrot_fast_rx -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_fast_rx(double m[4][4], double alpha)
@@ -1861,7 +1861,7 @@ void axisrot_fast_rx(double m[4][4], double alpha)
 /* axisrot_ry -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_ry(double m[4][4], double beta)
@@ -1889,7 +1889,7 @@ void axisrot_ry(double m[4][4], double beta)
 /* axisrot_paper_ry -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_paper_ry(double m[4][4], double beta)
@@ -1917,7 +1917,7 @@ void axisrot_paper_ry(double m[4][4], double beta)
 /* axisrot_fast_ry -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_fast_ry(double m[4][4], double beta)
@@ -1945,7 +1945,7 @@ void axisrot_fast_ry(double m[4][4], double beta)
 /* axisrot_rz -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_rz(double m[4][4], double gamma)
@@ -1973,7 +1973,7 @@ void axisrot_rz(double m[4][4], double gamma)
 /* axisrot_paper_rz -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_paper_rz(double m[4][4], double gamma)
@@ -2001,7 +2001,7 @@ void axisrot_paper_rz(double m[4][4], double gamma)
 /* axisrot_fast_rz -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_fast_rz(double m[4][4], double gamma)
@@ -2029,7 +2029,7 @@ void axisrot_fast_rz(double m[4][4], double gamma)
 /* axisrot_xyz -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 5.616 ulps normwise over every input, proved
+   Rounding error: at most 3.942 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 4.51 */
 void axisrot_xyz(double m[4][4], double alpha, double beta, double gamma)
@@ -2063,7 +2063,7 @@ void axisrot_xyz(double m[4][4], double alpha, double beta, double gamma)
 /* axisrot_paper_xyz -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 5.616 ulps normwise over every input, proved
+   Rounding error: at most 3.942 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 4.51 */
 void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
@@ -2098,7 +2098,7 @@ void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
 /* axisrot_fast_xyz -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 5.616 ulps normwise over every input, proved
+   Rounding error: at most 3.942 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 4.51 */
 void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
@@ -2132,7 +2132,7 @@ void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
 /* axisrot_zyx -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 5.616 ulps normwise over every input, proved
+   Rounding error: at most 3.942 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 4.51 */
 void axisrot_zyx(double m[4][4], double alpha, double beta, double gamma)
@@ -2166,7 +2166,7 @@ void axisrot_zyx(double m[4][4], double alpha, double beta, double gamma)
 /* axisrot_paper_zyx -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 5.616 ulps normwise over every input, proved
+   Rounding error: at most 3.942 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 4.51 */
 void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
@@ -2201,7 +2201,7 @@ void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
 /* axisrot_fast_zyx -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 5.616 ulps normwise over every input, proved
+   Rounding error: at most 3.942 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 4.51 */
 void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
@@ -2235,7 +2235,9 @@ void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
 /* axisrot_line_matrix_deg -- accurate style.
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-matrix */
+   Article section 6; derivation: docs/derivation.md#line-matrix
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, double c,
 	double u, double v, double w, double theta)
 {
@@ -2302,7 +2304,10 @@ AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, 
 /* axisrot_fast_line_matrix_deg -- fast style.
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-matrix */
+   Article section 6; derivation: docs/derivation.md#line-matrix
+   Rounding error: at most 48.63 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 116 */
 AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -2362,7 +2367,9 @@ AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, doubl
 /* axisrot_line_matrix_unit_deg -- accurate style.
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_line_matrix_unit_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -2413,7 +2420,9 @@ AXISROT__CLONES void axisrot_line_matrix_unit_deg(double m[4][4], double a, doub
 /* axisrot_fast_line_matrix_unit_deg -- fast style.
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 64.07 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -2460,7 +2469,9 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a,
 /* axisrot_line_point_deg -- accurate style.
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_point_deg(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -2511,7 +2522,10 @@ AXISROT__CLONES int axisrot_line_point_deg(double p[3], double x, double y, doub
 /* axisrot_fast_line_point_deg -- fast style.
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 114 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 260 */
 AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -2556,7 +2570,9 @@ AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
 /* axisrot_line_point_unit_deg -- accurate style.
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_line_point_unit_deg(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -2591,7 +2607,9 @@ AXISROT__CLONES void axisrot_line_point_unit_deg(double p[3], double x, double y
 /* axisrot_fast_line_point_unit_deg -- fast style.
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 151.7 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -2623,7 +2641,9 @@ AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, dou
 /* axisrot_axis_matrix_deg -- accurate style.
    The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-matrix */
+   Article section 5; derivation: docs/derivation.md#axis-matrix
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_axis_matrix_deg(double m[3][3], double u, double v, double w,
 	double theta)
 {
@@ -2671,7 +2691,10 @@ AXISROT__CLONES int axisrot_axis_matrix_deg(double m[3][3], double u, double v, 
 /* axisrot_fast_axis_matrix_deg -- fast style.
    The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-matrix */
+   Article section 5; derivation: docs/derivation.md#axis-matrix
+   Rounding error: at most 8.25 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 23 */
 AXISROT__CLONES int axisrot_fast_axis_matrix_deg(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -2717,7 +2740,9 @@ AXISROT__CLONES int axisrot_fast_axis_matrix_deg(double m[3][3], double u, doubl
 /* axisrot_axis_matrix_unit_deg -- accurate style.
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_axis_matrix_unit_deg(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -2752,7 +2777,9 @@ AXISROT__CLONES void axisrot_axis_matrix_unit_deg(double m[3][3], double u, doub
 /* axisrot_fast_axis_matrix_unit_deg -- fast style.
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 10.98 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -2788,7 +2815,9 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u,
 /* axisrot_axis_point_deg -- accurate style.
    The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-point */
+   Article section 5; derivation: docs/derivation.md#axis-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -2834,7 +2863,10 @@ AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, doub
 /* axisrot_fast_axis_point_deg -- fast style.
    The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-point */
+   Article section 5; derivation: docs/derivation.md#axis-point
+   Rounding error: at most 51.6 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 126 */
 AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -2874,7 +2906,9 @@ AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
 /* axisrot_axis_point_unit_deg -- accurate style.
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_axis_point_unit_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -2904,7 +2938,9 @@ AXISROT__CLONES void axisrot_axis_point_unit_deg(double p[3], double x, double y
 /* axisrot_fast_axis_point_unit_deg -- fast style.
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 68.59 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_axis_point_unit_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -2930,7 +2966,11 @@ AXISROT__CLONES void axisrot_fast_axis_point_unit_deg(double p[3], double x, dou
 
 /* axisrot_rx_deg -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
-   Article section 3; derivation: docs/derivation.md#rx */
+   Article section 3; derivation: docs/derivation.md#rx
+   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_rx_deg(double m[4][4], double alpha)
 {
 	const double ca = axisrot__cosd(alpha);
@@ -2955,7 +2995,11 @@ AXISROT__CLONES void axisrot_rx_deg(double m[4][4], double alpha)
 
 /* axisrot_fast_rx_deg -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
-   Article section 3; derivation: docs/derivation.md#rx */
+   Article section 3; derivation: docs/derivation.md#rx
+   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_fast_rx_deg(double m[4][4], double alpha)
 {
 	const double ca = axisrot__cosd(alpha);
@@ -2980,7 +3024,11 @@ AXISROT__CLONES void axisrot_fast_rx_deg(double m[4][4], double alpha)
 
 /* axisrot_ry_deg -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
-   Article section 3; derivation: docs/derivation.md#ry */
+   Article section 3; derivation: docs/derivation.md#ry
+   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_ry_deg(double m[4][4], double beta)
 {
 	const double cb = axisrot__cosd(beta);
@@ -3005,7 +3053,11 @@ AXISROT__CLONES void axisrot_ry_deg(double m[4][4], double beta)
 
 /* axisrot_fast_ry_deg -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
-   Article section 3; derivation: docs/derivation.md#ry */
+   Article section 3; derivation: docs/derivation.md#ry
+   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_fast_ry_deg(double m[4][4], double beta)
 {
 	const double cb = axisrot__cosd(beta);
@@ -3030,7 +3082,11 @@ AXISROT__CLONES void axisrot_fast_ry_deg(double m[4][4], double beta)
 
 /* axisrot_rz_deg -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
-   Article section 3; derivation: docs/derivation.md#rz */
+   Article section 3; derivation: docs/derivation.md#rz
+   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_rz_deg(double m[4][4], double gamma)
 {
 	const double cg = axisrot__cosd(gamma);
@@ -3055,7 +3111,11 @@ AXISROT__CLONES void axisrot_rz_deg(double m[4][4], double gamma)
 
 /* axisrot_fast_rz_deg -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
-   Article section 3; derivation: docs/derivation.md#rz */
+   Article section 3; derivation: docs/derivation.md#rz
+   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_fast_rz_deg(double m[4][4], double gamma)
 {
 	const double cg = axisrot__cosd(gamma);
@@ -3080,7 +3140,11 @@ AXISROT__CLONES void axisrot_fast_rz_deg(double m[4][4], double gamma)
 
 /* axisrot_xyz_deg -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
-   Article section 3; derivation: docs/derivation.md#xyz */
+   Article section 3; derivation: docs/derivation.md#xyz
+   Rounding error: at most 2.939 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 3.01 */
 AXISROT__CLONES void axisrot_xyz_deg(double m[4][4], double alpha, double beta, double gamma)
 {
 	const double ca = axisrot__cosd(alpha);
@@ -3111,7 +3175,11 @@ AXISROT__CLONES void axisrot_xyz_deg(double m[4][4], double alpha, double beta, 
 
 /* axisrot_fast_xyz_deg -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
-   Article section 3; derivation: docs/derivation.md#xyz */
+   Article section 3; derivation: docs/derivation.md#xyz
+   Rounding error: at most 2.939 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 3.01 */
 AXISROT__CLONES void axisrot_fast_xyz_deg(double m[4][4], double alpha, double beta,
 	double gamma)
 {
@@ -3143,7 +3211,11 @@ AXISROT__CLONES void axisrot_fast_xyz_deg(double m[4][4], double alpha, double b
 
 /* axisrot_zyx_deg -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
-   Article section 3; derivation: docs/derivation.md#zyx */
+   Article section 3; derivation: docs/derivation.md#zyx
+   Rounding error: at most 2.939 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 3.01 */
 AXISROT__CLONES void axisrot_zyx_deg(double m[4][4], double alpha, double beta, double gamma)
 {
 	const double ca = axisrot__cosd(alpha);
@@ -3174,7 +3246,11 @@ AXISROT__CLONES void axisrot_zyx_deg(double m[4][4], double alpha, double beta, 
 
 /* axisrot_fast_zyx_deg -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
-   Article section 3; derivation: docs/derivation.md#zyx */
+   Article section 3; derivation: docs/derivation.md#zyx
+   Rounding error: at most 2.939 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 3.01 */
 AXISROT__CLONES void axisrot_fast_zyx_deg(double m[4][4], double alpha, double beta,
 	double gamma)
 {
@@ -4052,7 +4128,7 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
    about the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 81.39 ulps normwise over every input, proved
+   Rounding error: at most 78.96 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 395 */
 AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*in)[3],
@@ -4152,7 +4228,7 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
    about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 134.2 ulps normwise over every input, proved
+   Rounding error: at most 128.6 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 310 */
 AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in)[3],
@@ -4386,7 +4462,7 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 183 ulps normwise over every input, proved
+   Rounding error: at most 166.1 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
@@ -4555,7 +4631,7 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
    the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 81.39 ulps normwise over every input, proved
+   Rounding error: at most 78.96 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 372 */
 AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *z,
@@ -4654,7 +4730,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
    the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 134.2 ulps normwise over every input, proved
+   Rounding error: at most 128.6 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 310 */
 AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z,
@@ -4887,7 +4963,7 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 183 ulps normwise over every input, proved
+   Rounding error: at most 166.1 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,

@@ -540,7 +540,7 @@ int axisrot_line_matrixf(float m[4][4], float a, float b, float c,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 39.7 ulps normwise over every input, proved
+   Rounding error: at most 38.58 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 112 */
 int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
@@ -604,7 +604,7 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
-int axisrot_fast_line_matrixf(float m[4][4], float a, float b, float c,
+AXISROT__CLONES int axisrot_fast_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
 	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -760,7 +760,7 @@ void axisrot_paper_line_matrix_unitf(float m[4][4], float a, float b,
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
-void axisrot_fast_line_matrix_unitf(float m[4][4], float a, float b,
+AXISROT__CLONES void axisrot_fast_line_matrix_unitf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
 	const double t0 = (double)u * (double)u;
@@ -854,7 +854,7 @@ int axisrot_line_pointf(float p[3], float x, float y, float z, float a,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 85.26 ulps normwise over every input, proved
+   Rounding error: at most 84.78 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 248 */
 int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
@@ -901,7 +901,7 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
-int axisrot_fast_line_pointf(float p[3], float x, float y, float z,
+AXISROT__CLONES int axisrot_fast_line_pointf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
 	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -1006,7 +1006,7 @@ void axisrot_paper_line_point_unitf(float p[3], float x, float y,
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
-void axisrot_fast_line_point_unitf(float p[3], float x, float y, float z,
+AXISROT__CLONES void axisrot_fast_line_point_unitf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
 	const double t0 = (double)v * (double)v;
@@ -1086,7 +1086,7 @@ int axisrot_axis_matrixf(float m[3][3], float u, float v, float w,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 7.476 ulps normwise over every input, proved
+   Rounding error: at most 7.131 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 10.4 */
 int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
@@ -1138,7 +1138,7 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
    Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
-int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, float w,
+AXISROT__CLONES int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
 	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -1255,7 +1255,7 @@ void axisrot_paper_axis_matrix_unitf(float m[3][3], float u, float v,
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
-void axisrot_fast_axis_matrix_unitf(float m[3][3], float u, float v,
+AXISROT__CLONES void axisrot_fast_axis_matrix_unitf(float m[3][3], float u, float v,
 	float w, float theta)
 {
 	const double t0 = (double)u * (double)u;
@@ -1334,7 +1334,7 @@ int axisrot_axis_pointf(float p[3], float x, float y, float z, float u,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 40.95 ulps normwise over every input, proved
+   Rounding error: at most 40.39 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 123 */
 int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
@@ -1372,7 +1372,7 @@ int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
-int axisrot_fast_axis_pointf(float p[3], float x, float y, float z,
+AXISROT__CLONES int axisrot_fast_axis_pointf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
 	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -1460,7 +1460,7 @@ void axisrot_paper_axis_point_unitf(float p[3], float x, float y,
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
-void axisrot_fast_axis_point_unitf(float p[3], float x, float y, float z,
+AXISROT__CLONES void axisrot_fast_axis_point_unitf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
 	const double t0 = (double)u * (double)u;
@@ -1553,7 +1553,7 @@ int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 47.66 ulps normwise over every input, proved
+   Rounding error: at most 46.31 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
 	float c, float d, float e, float f, float theta)
@@ -1618,7 +1618,7 @@ int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
-int axisrot_fast_two_point_matrixf(float m[4][4], float a, float b,
+AXISROT__CLONES int axisrot_fast_two_point_matrixf(float m[4][4], float a, float b,
 	float c, float d, float e, float f, float theta)
 {
 	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
@@ -1707,7 +1707,7 @@ void axisrot_rxf(float m[4][4], float alpha)
 /* axisrot_paper_rxf -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_paper_rxf(float m[4][4], float alpha)
@@ -1791,7 +1791,7 @@ void axisrot_ryf(float m[4][4], float beta)
 /* axisrot_paper_ryf -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_paper_ryf(float m[4][4], float beta)
@@ -1875,7 +1875,7 @@ void axisrot_rzf(float m[4][4], float gamma)
 /* axisrot_paper_rzf -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_paper_rzf(float m[4][4], float gamma)
@@ -1965,7 +1965,7 @@ void axisrot_xyzf(float m[4][4], float alpha, float beta, float gamma)
 /* axisrot_paper_xyzf -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 5.616 ulps normwise over every input, proved
+   Rounding error: at most 3.942 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 4.51 */
 void axisrot_paper_xyzf(float m[4][4], float alpha, float beta, float gamma)
@@ -2067,7 +2067,7 @@ void axisrot_zyxf(float m[4][4], float alpha, float beta, float gamma)
 /* axisrot_paper_zyxf -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 5.616 ulps normwise over every input, proved
+   Rounding error: at most 3.942 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 4.51 */
 void axisrot_paper_zyxf(float m[4][4], float alpha, float beta, float gamma)
@@ -2135,7 +2135,10 @@ void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma)
 /* axisrot_line_matrix_degf -- accurate style.
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-matrix */
+   Article section 6; derivation: docs/derivation.md#line-matrix
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_line_matrix_degf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
@@ -2190,7 +2193,10 @@ AXISROT__CLONES int axisrot_line_matrix_degf(float m[4][4], float a, float b, fl
 /* axisrot_fast_line_matrix_degf -- fast style.
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-matrix */
+   Article section 6; derivation: docs/derivation.md#line-matrix
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_line_matrix_degf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
@@ -2246,7 +2252,9 @@ AXISROT__CLONES int axisrot_fast_line_matrix_degf(float m[4][4], float a, float 
 /* axisrot_line_matrix_unit_degf -- accurate style.
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_line_matrix_unit_degf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
@@ -2293,7 +2301,9 @@ AXISROT__CLONES void axisrot_line_matrix_unit_degf(float m[4][4], float a, float
 /* axisrot_fast_line_matrix_unit_degf -- fast style.
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit_degf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
@@ -2340,7 +2350,10 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit_degf(float m[4][4], float a, 
 /* axisrot_line_point_degf -- accurate style.
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_line_point_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -2378,7 +2391,10 @@ AXISROT__CLONES int axisrot_line_point_degf(float p[3], float x, float y, float 
 /* axisrot_fast_line_point_degf -- fast style.
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_line_point_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -2418,7 +2434,9 @@ AXISROT__CLONES int axisrot_fast_line_point_degf(float p[3], float x, float y, f
 /* axisrot_line_point_unit_degf -- accurate style.
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_line_point_unit_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -2448,7 +2466,9 @@ AXISROT__CLONES void axisrot_line_point_unit_degf(float p[3], float x, float y, 
 /* axisrot_fast_line_point_unit_degf -- fast style.
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_line_point_unit_degf(float p[3], float x, float y,
 	float z, float a, float b, float c, float u, float v, float w,
 	float theta)
@@ -2480,7 +2500,10 @@ AXISROT__CLONES void axisrot_fast_line_point_unit_degf(float p[3], float x, floa
 /* axisrot_axis_matrix_degf -- accurate style.
    The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-matrix */
+   Article section 5; derivation: docs/derivation.md#axis-matrix
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES int axisrot_axis_matrix_degf(float m[3][3], float u, float v, float w,
 	float theta)
 {
@@ -2520,7 +2543,10 @@ AXISROT__CLONES int axisrot_axis_matrix_degf(float m[3][3], float u, float v, fl
 /* axisrot_fast_axis_matrix_degf -- fast style.
    The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-matrix */
+   Article section 5; derivation: docs/derivation.md#axis-matrix
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES int axisrot_fast_axis_matrix_degf(float m[3][3], float u, float v,
 	float w, float theta)
 {
@@ -2562,7 +2588,9 @@ AXISROT__CLONES int axisrot_fast_axis_matrix_degf(float m[3][3], float u, float 
 /* axisrot_axis_matrix_unit_degf -- accurate style.
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_axis_matrix_unit_degf(float m[3][3], float u, float v,
 	float w, float theta)
 {
@@ -2597,7 +2625,9 @@ AXISROT__CLONES void axisrot_axis_matrix_unit_degf(float m[3][3], float u, float
 /* axisrot_fast_axis_matrix_unit_degf -- fast style.
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unit_degf(float m[3][3], float u, float v,
 	float w, float theta)
 {
@@ -2633,7 +2663,10 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit_degf(float m[3][3], float u, 
 /* axisrot_axis_point_degf -- accurate style.
    The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-point */
+   Article section 5; derivation: docs/derivation.md#axis-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_axis_point_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
@@ -2667,7 +2700,10 @@ AXISROT__CLONES int axisrot_axis_point_degf(float p[3], float x, float y, float 
 /* axisrot_fast_axis_point_degf -- fast style.
    The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-point */
+   Article section 5; derivation: docs/derivation.md#axis-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_axis_point_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
@@ -2703,7 +2739,9 @@ AXISROT__CLONES int axisrot_fast_axis_point_degf(float p[3], float x, float y, f
 /* axisrot_axis_point_unit_degf -- accurate style.
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_axis_point_unit_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
@@ -2729,7 +2767,9 @@ AXISROT__CLONES void axisrot_axis_point_unit_degf(float p[3], float x, float y, 
 /* axisrot_fast_axis_point_unit_degf -- fast style.
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_axis_point_unit_degf(float p[3], float x, float y,
 	float z, float u, float v, float w, float theta)
 {
@@ -2755,7 +2795,11 @@ AXISROT__CLONES void axisrot_fast_axis_point_unit_degf(float p[3], float x, floa
 
 /* axisrot_rx_degf -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
-   Article section 3; derivation: docs/derivation.md#rx */
+   Article section 3; derivation: docs/derivation.md#rx
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_rx_degf(float m[4][4], float alpha)
 {
 	const double ca = axisrot__cosd((double)alpha);
@@ -2780,7 +2824,11 @@ AXISROT__CLONES void axisrot_rx_degf(float m[4][4], float alpha)
 
 /* axisrot_fast_rx_degf -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
-   Article section 3; derivation: docs/derivation.md#rx */
+   Article section 3; derivation: docs/derivation.md#rx
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_fast_rx_degf(float m[4][4], float alpha)
 {
 	const double ca = axisrot__cosd((double)alpha);
@@ -2805,7 +2853,11 @@ AXISROT__CLONES void axisrot_fast_rx_degf(float m[4][4], float alpha)
 
 /* axisrot_ry_degf -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
-   Article section 3; derivation: docs/derivation.md#ry */
+   Article section 3; derivation: docs/derivation.md#ry
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_ry_degf(float m[4][4], float beta)
 {
 	const double cb = axisrot__cosd((double)beta);
@@ -2830,7 +2882,11 @@ AXISROT__CLONES void axisrot_ry_degf(float m[4][4], float beta)
 
 /* axisrot_fast_ry_degf -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
-   Article section 3; derivation: docs/derivation.md#ry */
+   Article section 3; derivation: docs/derivation.md#ry
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_fast_ry_degf(float m[4][4], float beta)
 {
 	const double cb = axisrot__cosd((double)beta);
@@ -2855,7 +2911,11 @@ AXISROT__CLONES void axisrot_fast_ry_degf(float m[4][4], float beta)
 
 /* axisrot_rz_degf -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
-   Article section 3; derivation: docs/derivation.md#rz */
+   Article section 3; derivation: docs/derivation.md#rz
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_rz_degf(float m[4][4], float gamma)
 {
 	const double cg = axisrot__cosd((double)gamma);
@@ -2880,7 +2940,11 @@ AXISROT__CLONES void axisrot_rz_degf(float m[4][4], float gamma)
 
 /* axisrot_fast_rz_degf -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
-   Article section 3; derivation: docs/derivation.md#rz */
+   Article section 3; derivation: docs/derivation.md#rz
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_fast_rz_degf(float m[4][4], float gamma)
 {
 	const double cg = axisrot__cosd((double)gamma);
@@ -2905,7 +2969,11 @@ AXISROT__CLONES void axisrot_fast_rz_degf(float m[4][4], float gamma)
 
 /* axisrot_xyz_degf -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
-   Article section 3; derivation: docs/derivation.md#xyz */
+   Article section 3; derivation: docs/derivation.md#xyz
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_xyz_degf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const double ca = axisrot__cosd((double)alpha);
@@ -2936,7 +3004,11 @@ AXISROT__CLONES void axisrot_xyz_degf(float m[4][4], float alpha, float beta, fl
 
 /* axisrot_fast_xyz_degf -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
-   Article section 3; derivation: docs/derivation.md#xyz */
+   Article section 3; derivation: docs/derivation.md#xyz
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_fast_xyz_degf(float m[4][4], float alpha, float beta,
 	float gamma)
 {
@@ -2968,7 +3040,11 @@ AXISROT__CLONES void axisrot_fast_xyz_degf(float m[4][4], float alpha, float bet
 
 /* axisrot_zyx_degf -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
-   Article section 3; derivation: docs/derivation.md#zyx */
+   Article section 3; derivation: docs/derivation.md#zyx
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_zyx_degf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const double ca = axisrot__cosd((double)alpha);
@@ -2999,7 +3075,11 @@ AXISROT__CLONES void axisrot_zyx_degf(float m[4][4], float alpha, float beta, fl
 
 /* axisrot_fast_zyx_degf -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
-   Article section 3; derivation: docs/derivation.md#zyx */
+   Article section 3; derivation: docs/derivation.md#zyx
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_fast_zyx_degf(float m[4][4], float alpha, float beta,
 	float gamma)
 {
@@ -3155,7 +3235,7 @@ int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian */
-int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
+AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
 	float x, float y, float z, float a, float b, float c, float u,
 	float v, float w, float theta)
 {
@@ -3376,7 +3456,7 @@ int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
-int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
+AXISROT__CLONES int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
 	float x, float y, float z, float u, float v, float w, float theta)
 {
 	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -3539,7 +3619,7 @@ int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b,
 /* axisrot_fast_line_matrix_dthetaf -- fast style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta */
-int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b,
+AXISROT__CLONES int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
 	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
@@ -3776,7 +3856,7 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
    about the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 81.39 ulps normwise over every input, proved
+   Rounding error: at most 78.96 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 382 */
 AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in)[3],
@@ -4269,7 +4349,7 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
    the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 81.39 ulps normwise over every input, proved
+   Rounding error: at most 78.96 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 384 */
 AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,

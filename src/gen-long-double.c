@@ -536,7 +536,7 @@ axisrot__ddl_INLINE long double axisrot__cosdl(long double x)
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 0.5146 ulps normwise over every input, proved
+   Rounding error: at most 0.508 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 	long double c, long double u, long double v, long double w,
@@ -610,7 +610,7 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 43.73 ulps normwise over every input, proved
+   Rounding error: at most 41.12 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 119 */
 int axisrot_paper_line_matrixl(long double m[4][4], long double a,
@@ -672,7 +672,7 @@ int axisrot_paper_line_matrixl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 72.84 ulps normwise over every input, proved
+   Rounding error: at most 62.33 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 149 */
 int axisrot_fast_line_matrixl(long double m[4][4], long double a,
@@ -739,7 +739,7 @@ int axisrot_fast_line_matrixl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 0.5259 ulps normwise over every input, proved
+   Rounding error: at most 0.508 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 void axisrot_line_matrix_unitl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
@@ -841,7 +841,7 @@ void axisrot_paper_line_matrix_unitl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 155.4 ulps normwise over every input, proved
+   Rounding error: at most 137.9 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_line_matrix_unitl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
@@ -894,7 +894,7 @@ void axisrot_fast_line_matrix_unitl(long double m[4][4], long double a,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5291 ulps normwise over every input, proved
+   Rounding error: at most 0.5153 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
@@ -951,7 +951,7 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 89.56 ulps normwise over every input, proved
+   Rounding error: at most 87.65 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 263 */
 int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
@@ -996,7 +996,7 @@ int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 165.3 ulps normwise over every input, proved
+   Rounding error: at most 146.7 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 360 */
 int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
@@ -1047,7 +1047,7 @@ int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5348 ulps normwise over every input, proved
+   Rounding error: at most 0.515 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 void axisrot_line_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
@@ -1114,7 +1114,7 @@ void axisrot_paper_line_point_unitl(long double p[3], long double x,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 336.1 ulps normwise over every input, proved
+   Rounding error: at most 301.1 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_line_point_unitl(long double p[3], long double x,
 	long double y, long double z, long double a, long double b,
@@ -1152,7 +1152,7 @@ void axisrot_fast_line_point_unitl(long double p[3], long double x,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 0.2527 ulps normwise over every input, proved
+   Rounding error: at most 0.2522 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 	long double w, long double theta)
@@ -1206,7 +1206,7 @@ int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 8.342 ulps normwise over every input, proved
+   Rounding error: at most 7.722 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 11.5 */
 int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
@@ -1255,7 +1255,7 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 13.26 ulps normwise over every input, proved
+   Rounding error: at most 10.9 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 26.9 */
 int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
@@ -1307,7 +1307,7 @@ int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 0.2564 ulps normwise over every input, proved
+   Rounding error: at most 0.2521 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 void axisrot_axis_matrix_unitl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
@@ -1378,7 +1378,7 @@ void axisrot_paper_axis_matrix_unitl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 30.28 ulps normwise over every input, proved
+   Rounding error: at most 27.87 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_axis_matrix_unitl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
@@ -1419,7 +1419,7 @@ void axisrot_fast_axis_matrix_unitl(long double m[3][3], long double u,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 0.5146 ulps normwise over every input, proved
+   Rounding error: at most 0.508 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
@@ -1472,7 +1472,7 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 42.42 ulps normwise over every input, proved
+   Rounding error: at most 41.37 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 132 */
 int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
@@ -1508,7 +1508,7 @@ int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 76.62 ulps normwise over every input, proved
+   Rounding error: at most 66.46 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 162 */
 int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
@@ -1555,7 +1555,7 @@ int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 0.5259 ulps normwise over every input, proved
+   Rounding error: at most 0.508 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
@@ -1609,7 +1609,7 @@ void axisrot_paper_axis_point_unitl(long double p[3], long double x,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 160.2 ulps normwise over every input, proved
+   Rounding error: at most 142.8 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_axis_point_unitl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
@@ -1642,7 +1642,7 @@ void axisrot_fast_axis_point_unitl(long double p[3], long double x,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 0.5146 ulps normwise over every input, proved
+   Rounding error: at most 0.508 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
@@ -1719,7 +1719,7 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 51.89 ulps normwise over every input, proved
+   Rounding error: at most 49.43 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
@@ -1783,7 +1783,7 @@ int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 80.37 ulps normwise over every input, proved
+   Rounding error: at most 72.23 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 int axisrot_fast_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
@@ -1851,7 +1851,7 @@ int axisrot_fast_two_point_matrixl(long double m[4][4], long double a,
 /* axisrot_rxl -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 2.001 ulps normwise over every input, proved
+   Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 1.21 */
 void axisrot_rxl(long double m[4][4], long double alpha)
@@ -1879,7 +1879,7 @@ void axisrot_rxl(long double m[4][4], long double alpha)
 /* axisrot_paper_rxl -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 2.001 ulps normwise over every input, proved
+   Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 1.21 */
 void axisrot_paper_rxl(long double m[4][4], long double alpha)
@@ -1907,7 +1907,7 @@ void axisrot_paper_rxl(long double m[4][4], long double alpha)
 /* axisrot_fast_rxl -- the article's entries.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 2.001 ulps normwise over every input, proved
+   Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 1.21 */
 void axisrot_fast_rxl(long double m[4][4], long double alpha)
@@ -1935,7 +1935,7 @@ void axisrot_fast_rxl(long double m[4][4], long double alpha)
 /* axisrot_ryl -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 2.001 ulps normwise over every input, proved
+   Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 1.21 */
 void axisrot_ryl(long double m[4][4], long double beta)
@@ -1963,7 +1963,7 @@ void axisrot_ryl(long double m[4][4], long double beta)
 /* axisrot_paper_ryl -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 2.001 ulps normwise over every input, proved
+   Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 1.21 */
 void axisrot_paper_ryl(long double m[4][4], long double beta)
@@ -1991,7 +1991,7 @@ void axisrot_paper_ryl(long double m[4][4], long double beta)
 /* axisrot_fast_ryl -- the article's entries.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 2.001 ulps normwise over every input, proved
+   Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 1.21 */
 void axisrot_fast_ryl(long double m[4][4], long double beta)
@@ -2019,7 +2019,7 @@ void axisrot_fast_ryl(long double m[4][4], long double beta)
 /* axisrot_rzl -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 2.001 ulps normwise over every input, proved
+   Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 1.21 */
 void axisrot_rzl(long double m[4][4], long double gamma)
@@ -2047,7 +2047,7 @@ void axisrot_rzl(long double m[4][4], long double gamma)
 /* axisrot_paper_rzl -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 2.001 ulps normwise over every input, proved
+   Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 1.21 */
 void axisrot_paper_rzl(long double m[4][4], long double gamma)
@@ -2075,7 +2075,7 @@ void axisrot_paper_rzl(long double m[4][4], long double gamma)
 /* axisrot_fast_rzl -- the article's entries.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 2.001 ulps normwise over every input, proved
+   Rounding error: at most 1.001 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 1.21 */
 void axisrot_fast_rzl(long double m[4][4], long double gamma)
@@ -2103,7 +2103,7 @@ void axisrot_fast_rzl(long double m[4][4], long double gamma)
 /* axisrot_xyzl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 9.186 ulps normwise over every input, proved
+   Rounding error: at most 5.949 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 7.51 */
 void axisrot_xyzl(long double m[4][4], long double alpha, long double beta,
@@ -2138,7 +2138,7 @@ void axisrot_xyzl(long double m[4][4], long double alpha, long double beta,
 /* axisrot_paper_xyzl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 9.186 ulps normwise over every input, proved
+   Rounding error: at most 5.949 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 7.51 */
 void axisrot_paper_xyzl(long double m[4][4], long double alpha, long double beta,
@@ -2173,7 +2173,7 @@ void axisrot_paper_xyzl(long double m[4][4], long double alpha, long double beta
 /* axisrot_fast_xyzl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 9.186 ulps normwise over every input, proved
+   Rounding error: at most 5.949 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 7.51 */
 void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
@@ -2208,7 +2208,7 @@ void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
 /* axisrot_zyxl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 9.186 ulps normwise over every input, proved
+   Rounding error: at most 5.949 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 7.51 */
 void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
@@ -2243,7 +2243,7 @@ void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
 /* axisrot_paper_zyxl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 9.186 ulps normwise over every input, proved
+   Rounding error: at most 5.949 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 7.51 */
 void axisrot_paper_zyxl(long double m[4][4], long double alpha, long double beta,
@@ -2278,7 +2278,7 @@ void axisrot_paper_zyxl(long double m[4][4], long double alpha, long double beta
 /* axisrot_fast_zyxl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 9.186 ulps normwise over every input, proved
+   Rounding error: at most 5.949 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 7.51 */
 void axisrot_fast_zyxl(long double m[4][4], long double alpha, long double beta,
@@ -2313,7 +2313,9 @@ void axisrot_fast_zyxl(long double m[4][4], long double alpha, long double beta,
 /* axisrot_line_matrix_degl -- accurate style.
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-matrix */
+   Article section 6; derivation: docs/derivation.md#line-matrix
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_line_matrix_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -2381,7 +2383,10 @@ int axisrot_line_matrix_degl(long double m[4][4], long double a,
 /* axisrot_fast_line_matrix_degl -- fast style.
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-matrix */
+   Article section 6; derivation: docs/derivation.md#line-matrix
+   Rounding error: at most 54.82 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 137 */
 int axisrot_fast_line_matrix_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -2442,7 +2447,9 @@ int axisrot_fast_line_matrix_degl(long double m[4][4], long double a,
 /* axisrot_line_matrix_unit_degl -- accurate style.
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 void axisrot_line_matrix_unit_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -2494,7 +2501,9 @@ void axisrot_line_matrix_unit_degl(long double m[4][4], long double a,
 /* axisrot_fast_line_matrix_unit_degl -- fast style.
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 126.7 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_line_matrix_unit_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -2542,7 +2551,9 @@ void axisrot_fast_line_matrix_unit_degl(long double m[4][4], long double a,
 /* axisrot_line_point_degl -- accurate style.
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_line_point_degl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -2593,7 +2604,10 @@ int axisrot_line_point_degl(long double p[3], long double x, long double y,
 /* axisrot_fast_line_point_degl -- fast style.
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 127.7 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 304 */
 int axisrot_fast_line_point_degl(long double p[3], long double x,
 	long double y, long double z, long double a, long double b,
 	long double c, long double u, long double v, long double w,
@@ -2639,7 +2653,9 @@ int axisrot_fast_line_point_degl(long double p[3], long double x,
 /* axisrot_line_point_unit_degl -- accurate style.
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 0.5003 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 void axisrot_line_point_unit_degl(long double p[3], long double x,
 	long double y, long double z, long double a, long double b,
 	long double c, long double u, long double v, long double w,
@@ -2675,7 +2691,9 @@ void axisrot_line_point_unit_degl(long double p[3], long double x,
 /* axisrot_fast_line_point_unit_degl -- fast style.
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 276.5 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_line_point_unit_degl(long double p[3], long double x,
 	long double y, long double z, long double a, long double b,
 	long double c, long double u, long double v, long double w,
@@ -2708,7 +2726,9 @@ void axisrot_fast_line_point_unit_degl(long double p[3], long double x,
 /* axisrot_axis_matrix_degl -- accurate style.
    The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-matrix */
+   Article section 5; derivation: docs/derivation.md#axis-matrix
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_axis_matrix_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -2756,7 +2776,10 @@ int axisrot_axis_matrix_degl(long double m[3][3], long double u,
 /* axisrot_fast_axis_matrix_degl -- fast style.
    The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-matrix */
+   Article section 5; derivation: docs/derivation.md#axis-matrix
+   Rounding error: at most 9.382 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 27.5 */
 int axisrot_fast_axis_matrix_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -2802,7 +2825,9 @@ int axisrot_fast_axis_matrix_degl(long double m[3][3], long double u,
 /* axisrot_axis_matrix_unit_degl -- accurate style.
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 void axisrot_axis_matrix_unit_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -2837,7 +2862,9 @@ void axisrot_axis_matrix_unit_degl(long double m[3][3], long double u,
 /* axisrot_fast_axis_matrix_unit_degl -- fast style.
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 24.96 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_axis_matrix_unit_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -2873,7 +2900,9 @@ void axisrot_fast_axis_matrix_unit_degl(long double m[3][3], long double u,
 /* axisrot_axis_point_degl -- accurate style.
    The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-point */
+   Article section 5; derivation: docs/derivation.md#axis-point
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_axis_point_degl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -2920,7 +2949,10 @@ int axisrot_axis_point_degl(long double p[3], long double x, long double y,
 /* axisrot_fast_axis_point_degl -- fast style.
    The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#axis-point */
+   Article section 5; derivation: docs/derivation.md#axis-point
+   Rounding error: at most 58.34 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 146 */
 int axisrot_fast_axis_point_degl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -2961,7 +2993,9 @@ int axisrot_fast_axis_point_degl(long double p[3], long double x,
 /* axisrot_axis_point_unit_degl -- accurate style.
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 void axisrot_axis_point_unit_degl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -2992,7 +3026,9 @@ void axisrot_axis_point_unit_degl(long double p[3], long double x,
 /* axisrot_fast_axis_point_unit_degl -- fast style.
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 131 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 void axisrot_fast_axis_point_unit_degl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -3019,7 +3055,11 @@ void axisrot_fast_axis_point_unit_degl(long double p[3], long double x,
 
 /* axisrot_rx_degl -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
-   Article section 3; derivation: docs/derivation.md#rx */
+   Article section 3; derivation: docs/derivation.md#rx
+   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_rx_degl(long double m[4][4], long double alpha)
 {
 	const long double ca = axisrot__cosdl(alpha);
@@ -3044,7 +3084,11 @@ void axisrot_rx_degl(long double m[4][4], long double alpha)
 
 /* axisrot_fast_rx_degl -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
-   Article section 3; derivation: docs/derivation.md#rx */
+   Article section 3; derivation: docs/derivation.md#rx
+   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_fast_rx_degl(long double m[4][4], long double alpha)
 {
 	const long double ca = axisrot__cosdl(alpha);
@@ -3069,7 +3113,11 @@ void axisrot_fast_rx_degl(long double m[4][4], long double alpha)
 
 /* axisrot_ry_degl -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
-   Article section 3; derivation: docs/derivation.md#ry */
+   Article section 3; derivation: docs/derivation.md#ry
+   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_ry_degl(long double m[4][4], long double beta)
 {
 	const long double cb = axisrot__cosdl(beta);
@@ -3094,7 +3142,11 @@ void axisrot_ry_degl(long double m[4][4], long double beta)
 
 /* axisrot_fast_ry_degl -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
-   Article section 3; derivation: docs/derivation.md#ry */
+   Article section 3; derivation: docs/derivation.md#ry
+   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_fast_ry_degl(long double m[4][4], long double beta)
 {
 	const long double cb = axisrot__cosdl(beta);
@@ -3119,7 +3171,11 @@ void axisrot_fast_ry_degl(long double m[4][4], long double beta)
 
 /* axisrot_rz_degl -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
-   Article section 3; derivation: docs/derivation.md#rz */
+   Article section 3; derivation: docs/derivation.md#rz
+   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_rz_degl(long double m[4][4], long double gamma)
 {
 	const long double cg = axisrot__cosdl(gamma);
@@ -3144,7 +3200,11 @@ void axisrot_rz_degl(long double m[4][4], long double gamma)
 
 /* axisrot_fast_rz_degl -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
-   Article section 3; derivation: docs/derivation.md#rz */
+   Article section 3; derivation: docs/derivation.md#rz
+   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_fast_rz_degl(long double m[4][4], long double gamma)
 {
 	const long double cg = axisrot__cosdl(gamma);
@@ -3169,7 +3229,11 @@ void axisrot_fast_rz_degl(long double m[4][4], long double gamma)
 
 /* axisrot_xyz_degl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
-   Article section 3; derivation: docs/derivation.md#xyz */
+   Article section 3; derivation: docs/derivation.md#xyz
+   Rounding error: at most 2.939 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 3.01 */
 void axisrot_xyz_degl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -3201,7 +3265,11 @@ void axisrot_xyz_degl(long double m[4][4], long double alpha, long double beta,
 
 /* axisrot_fast_xyz_degl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
-   Article section 3; derivation: docs/derivation.md#xyz */
+   Article section 3; derivation: docs/derivation.md#xyz
+   Rounding error: at most 2.939 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 3.01 */
 void axisrot_fast_xyz_degl(long double m[4][4], long double alpha,
 	long double beta, long double gamma)
 {
@@ -3233,7 +3301,11 @@ void axisrot_fast_xyz_degl(long double m[4][4], long double alpha,
 
 /* axisrot_zyx_degl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
-   Article section 3; derivation: docs/derivation.md#zyx */
+   Article section 3; derivation: docs/derivation.md#zyx
+   Rounding error: at most 2.939 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 3.01 */
 void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -3265,7 +3337,11 @@ void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
 
 /* axisrot_fast_zyx_degl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
-   Article section 3; derivation: docs/derivation.md#zyx */
+   Article section 3; derivation: docs/derivation.md#zyx
+   Rounding error: at most 2.939 ulps normwise over every input, proved
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
+   Gappa certifies 3.01 */
 void axisrot_fast_zyx_degl(long double m[4][4], long double alpha,
 	long double beta, long double gamma)
 {
@@ -4151,7 +4227,7 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
    about the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 89.58 ulps normwise over every input, proved
+   Rounding error: at most 84.47 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 397 */
 AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long double (*in)[3],
@@ -4251,7 +4327,7 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
    about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 164.6 ulps normwise over every input, proved
+   Rounding error: at most 146.5 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 366 */
 AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long double (*in)[3],
@@ -4485,7 +4561,7 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 348.3 ulps normwise over every input, proved
+   Rounding error: at most 319.3 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
@@ -4654,7 +4730,7 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
    the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 89.58 ulps normwise over every input, proved
+   Rounding error: at most 84.47 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 417 */
 AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *y,
@@ -4753,7 +4829,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
    the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 164.6 ulps normwise over every input, proved
+   Rounding error: at most 146.5 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 393 */
 AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y,
@@ -4986,7 +5062,7 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 348.3 ulps normwise over every input, proved
+   Rounding error: at most 319.3 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unitl(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,

@@ -5,14 +5,14 @@
 {"double", "accurate", "line_matrix_unit", "fixed", 2}, /* measured 1.87 */
 {"double", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit", "inverse", 2.5}, /* measured 2.38 */
-{"double", "accurate", "line_matrix_unit", "norm", 0.528}, /* measured 0.499, proved */
+{"double", "accurate", "line_matrix_unit", "norm", 0.5074}, /* measured 0.499, proved */
 {"double", "accurate", "line_matrix_unit", "orth", 0.7}, /* measured 0.666 */
 {"double", "accurate", "line_matrix", "comp", 0}, /* measured 0 */
 {"double", "accurate", "line_matrix", "compose", 2.5}, /* measured 2.33 */
 {"double", "accurate", "line_matrix", "det", 0.8}, /* measured 0.682 */
 {"double", "accurate", "line_matrix", "fixed", 1.6}, /* measured 1.47 */
 {"double", "accurate", "line_matrix", "inverse", 2.3}, /* measured 2.15 */
-{"double", "accurate", "line_matrix", "norm", 0.513}, /* measured 0.499, proved */
+{"double", "accurate", "line_matrix", "norm", 0.5073}, /* measured 0.499, proved */
 {"double", "accurate", "line_matrix", "orth", 0.7}, /* measured 0.65 */
 {"double", "accurate", "line_matrix", "period", 12}, /* measured 11 */
 {"double", "accurate", "line_matrix", "reverse", 0}, /* measured 0 */
@@ -22,7 +22,7 @@
 {"double", "accurate", "line_matrix", "vs-unit", 0}, /* measured 0 */
 {"double", "accurate", "line_point_unit", "comp", 0}, /* measured 0 */
 {"double", "accurate", "line_point_unit", "fixed", 1.1}, /* measured 1 */
-{"double", "accurate", "line_point_unit", "norm", 0.5346}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_unit", "norm", 0.5133}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"double", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
@@ -39,12 +39,12 @@
 {"double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"double", "accurate", "line_point", "comp", 0}, /* measured 0 */
 {"double", "accurate", "line_point", "fixed", 2.1}, /* measured 2 */
-{"double", "accurate", "line_point", "norm", 0.5259}, /* measured 0.499, proved */
+{"double", "accurate", "line_point", "norm", 0.5136}, /* measured 0.499, proved */
 {"double", "accurate", "line_point", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
 {"double", "accurate", "two_point_matrix", "comp", 0}, /* measured 0 */
 {"double", "accurate", "two_point_matrix", "det", 0.7}, /* measured 0.637 */
-{"double", "accurate", "two_point_matrix", "norm", 0.513}, /* measured 0.5, proved */
+{"double", "accurate", "two_point_matrix", "norm", 0.5073}, /* measured 0.5, proved */
 {"double", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.66 */
 {"double", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "exact", "line_matrix_unit", "dir-share", 1.3}, /* measured 1.15 */
@@ -285,14 +285,14 @@
 {"long double", "accurate", "line_matrix_unit", "fixed", 2.1}, /* measured 2 */
 {"long double", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.499 */
 {"long double", "accurate", "line_matrix_unit", "inverse", 2.1}, /* measured 1.97 */
-{"long double", "accurate", "line_matrix_unit", "norm", 0.5259}, /* measured 0.5, proved */
+{"long double", "accurate", "line_matrix_unit", "norm", 0.508}, /* measured 0.5, proved */
 {"long double", "accurate", "line_matrix_unit", "orth", 0.8}, /* measured 0.692 */
 {"long double", "accurate", "line_matrix", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix", "compose", 2.3}, /* measured 2.12 */
 {"long double", "accurate", "line_matrix", "det", 0.8}, /* measured 0.706 */
 {"long double", "accurate", "line_matrix", "fixed", 2.1}, /* measured 2 */
 {"long double", "accurate", "line_matrix", "inverse", 2.1}, /* measured 1.97 */
-{"long double", "accurate", "line_matrix", "norm", 0.5146}, /* measured 0.498, proved */
+{"long double", "accurate", "line_matrix", "norm", 0.508}, /* measured 0.498, proved */
 {"long double", "accurate", "line_matrix", "orth", 0.8}, /* measured 0.691 */
 {"long double", "accurate", "line_matrix", "period", 10}, /* measured 9.5 */
 {"long double", "accurate", "line_matrix", "reverse", 0}, /* measured 0 */
@@ -302,7 +302,7 @@
 {"long double", "accurate", "line_matrix", "vs-unit", 0}, /* measured 0 */
 {"long double", "accurate", "line_point_unit", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_point_unit", "fixed", 1.1}, /* measured 1 */
-{"long double", "accurate", "line_point_unit", "norm", 0.5348}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_unit", "norm", 0.515}, /* measured 0.5, proved */
 {"long double", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
@@ -319,12 +319,12 @@
 {"long double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"long double", "accurate", "line_point", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_point", "fixed", 1.1}, /* measured 1 */
-{"long double", "accurate", "line_point", "norm", 0.5291}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point", "norm", 0.5153}, /* measured 0.5, proved */
 {"long double", "accurate", "line_point", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
 {"long double", "accurate", "two_point_matrix", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "two_point_matrix", "det", 0.8}, /* measured 0.676 */
-{"long double", "accurate", "two_point_matrix", "norm", 0.5146}, /* measured 0.498, proved */
+{"long double", "accurate", "two_point_matrix", "norm", 0.508}, /* measured 0.498, proved */
 {"long double", "accurate", "two_point_matrix", "orth", 0.8}, /* measured 0.741 */
 {"long double", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"long double", "exact", "line_matrix_unit", "dir-share", 2.1}, /* measured 2 */
@@ -425,7 +425,7 @@
 {"double", "accurate", "axis_matrix_unit", "det", 0.8}, /* measured 0.695 */
 {"double", "accurate", "axis_matrix_unit", "fixed", 1.6}, /* measured 1.45 */
 {"double", "accurate", "axis_matrix_unit", "inverse", 0.7}, /* measured 0.653 */
-{"double", "accurate", "axis_matrix_unit", "norm", 0.2557}, /* measured 0.25, proved */
+{"double", "accurate", "axis_matrix_unit", "norm", 0.2519}, /* measured 0.25, proved */
 {"double", "accurate", "axis_matrix_unit", "orth", 0.7}, /* measured 0.653 */
 {"double", "accurate", "axis_matrix_unit", "period", 5}, /* measured 4.75 */
 {"double", "accurate", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
@@ -444,10 +444,10 @@
 {"double", "accurate", "axis_matrix", "vs-point", 1.1}, /* measured 0.98 */
 {"double", "accurate", "axis_matrix", "vs-unit", 0}, /* measured 0 */
 {"double", "accurate", "axis_point_unit", "comp", 0}, /* measured 0 */
-{"double", "accurate", "axis_point_unit", "norm", 0.528}, /* measured 0.5, proved */
+{"double", "accurate", "axis_point_unit", "norm", 0.5074}, /* measured 0.5, proved */
 {"double", "accurate", "axis_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"double", "accurate", "axis_point", "comp", 0}, /* measured 0 */
-{"double", "accurate", "axis_point", "norm", 0.513}, /* measured 0.5, proved */
+{"double", "accurate", "axis_point", "norm", 0.5073}, /* measured 0.5, proved */
 {"double", "accurate", "axis_point", "roundtrip", 1.1}, /* measured 1 */
 {"double", "exact", "axis_matrix_unit", "dir-share", 1.2}, /* measured 1.05 */
 {"double", "fast", "axis_matrix_unit", "comp", 3400}, /* measured 3.23e+03 */
@@ -601,7 +601,7 @@
 {"long double", "accurate", "axis_matrix_unit", "det", 0.8}, /* measured 0.69 */
 {"long double", "accurate", "axis_matrix_unit", "fixed", 1.1}, /* measured 1 */
 {"long double", "accurate", "axis_matrix_unit", "inverse", 1.1}, /* measured 1 */
-{"long double", "accurate", "axis_matrix_unit", "norm", 0.2564}, /* measured 0.25, proved */
+{"long double", "accurate", "axis_matrix_unit", "norm", 0.2521}, /* measured 0.25, proved */
 {"long double", "accurate", "axis_matrix_unit", "orth", 0.7}, /* measured 0.646 */
 {"long double", "accurate", "axis_matrix_unit", "period", 5.1}, /* measured 4.83 */
 {"long double", "accurate", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
@@ -611,7 +611,7 @@
 {"long double", "accurate", "axis_matrix", "det", 0.8}, /* measured 0.751 */
 {"long double", "accurate", "axis_matrix", "fixed", 1.1}, /* measured 1 */
 {"long double", "accurate", "axis_matrix", "inverse", 1.1}, /* measured 1 */
-{"long double", "accurate", "axis_matrix", "norm", 0.2527}, /* measured 0.25, proved */
+{"long double", "accurate", "axis_matrix", "norm", 0.2522}, /* measured 0.25, proved */
 {"long double", "accurate", "axis_matrix", "orth", 0.8}, /* measured 0.677 */
 {"long double", "accurate", "axis_matrix", "period", 5.2}, /* measured 4.88 */
 {"long double", "accurate", "axis_matrix", "reverse", 0}, /* measured 0 */
@@ -620,10 +620,10 @@
 {"long double", "accurate", "axis_matrix", "vs-point", 1.1}, /* measured 1 */
 {"long double", "accurate", "axis_matrix", "vs-unit", 0}, /* measured 0 */
 {"long double", "accurate", "axis_point_unit", "comp", 0}, /* measured 0 */
-{"long double", "accurate", "axis_point_unit", "norm", 0.5259}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_unit", "norm", 0.508}, /* measured 0.5, proved */
 {"long double", "accurate", "axis_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"long double", "accurate", "axis_point", "comp", 0}, /* measured 0 */
-{"long double", "accurate", "axis_point", "norm", 0.5146}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point", "norm", 0.508}, /* measured 0.5, proved */
 {"long double", "accurate", "axis_point", "roundtrip", 1.1}, /* measured 1 */
 {"long double", "exact", "axis_matrix_unit", "dir-share", 2.1}, /* measured 2 */
 {"long double", "fast", "axis_matrix_unit", "comp", 1800}, /* measured 1.71e+03 */
@@ -942,17 +942,17 @@
 {"long double", "paper", "zyx", "norm", 1.1}, /* measured 1 */
 {"long double", "paper", "zyx", "orth", 1.9}, /* measured 1.72 */
 {"long double", "paper", "zyx", "vs-product", 0.6}, /* measured 0.5 */
-{"double", "accurate", "axis_matrix_deg", "norm", 0.3}, /* measured 0.25 */
-{"double", "accurate", "axis_matrix_unit_deg", "norm", 0.3}, /* measured 0.25 */
-{"double", "accurate", "axis_point_deg", "norm", 0.6}, /* measured 0.5 */
-{"double", "accurate", "axis_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_matrix_deg", "norm", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_matrix_unit_deg", "norm", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_point_deg", "norm", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
-{"double", "accurate", "rx_deg", "norm", 0.3}, /* measured 0.25 */
-{"double", "accurate", "ry_deg", "norm", 0.3}, /* measured 0.25 */
-{"double", "accurate", "rz_deg", "norm", 0.3}, /* measured 0.25 */
+{"double", "accurate", "axis_matrix_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"double", "accurate", "axis_matrix_unit_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"double", "accurate", "axis_point_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"double", "accurate", "axis_point_unit_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"double", "accurate", "line_matrix_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"double", "accurate", "line_matrix_unit_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_unit_deg", "norm", 0.5002}, /* measured 0.5, proved */
+{"double", "accurate", "rx_deg", "norm", 0.2502}, /* measured 0.25, proved */
+{"double", "accurate", "ry_deg", "norm", 0.2502}, /* measured 0.25, proved */
+{"double", "accurate", "rz_deg", "norm", 0.2502}, /* measured 0.25, proved */
 {"double", "accurate", "xyz_deg", "norm", 1.3}, /* measured 1.15 */
 {"double", "accurate", "zyx_deg", "norm", 1.2}, /* measured 1.08 */
 {"double", "fast", "axis_matrix_deg", "norm", 2}, /* measured 1.83 */
@@ -963,45 +963,45 @@
 {"double", "fast", "line_matrix_unit_deg", "norm", 4.4}, /* measured 4.13 */
 {"double", "fast", "line_point_deg", "norm", 5.5}, /* measured 5.21 */
 {"double", "fast", "line_point_unit_deg", "norm", 5.7}, /* measured 5.34 */
-{"double", "fast", "rx_deg", "norm", 0.3}, /* measured 0.249 */
-{"double", "fast", "ry_deg", "norm", 0.3}, /* measured 0.249 */
-{"double", "fast", "rz_deg", "norm", 0.3}, /* measured 0.249 */
+{"double", "fast", "rx_deg", "norm", 0.2502}, /* measured 0.249, proved */
+{"double", "fast", "ry_deg", "norm", 0.2502}, /* measured 0.249, proved */
+{"double", "fast", "rz_deg", "norm", 0.2502}, /* measured 0.249, proved */
 {"double", "fast", "xyz_deg", "norm", 1}, /* measured 0.932 */
 {"double", "fast", "zyx_deg", "norm", 1}, /* measured 0.914 */
-{"float", "accurate", "axis_matrix_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "accurate", "axis_matrix_unit_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "accurate", "axis_point_deg", "norm", 0.6}, /* measured 0.499 */
-{"float", "accurate", "axis_point_unit_deg", "norm", 0.6}, /* measured 0.499 */
-{"float", "accurate", "line_matrix_deg", "norm", 0.6}, /* measured 0.5 */
-{"float", "accurate", "line_matrix_unit_deg", "norm", 0.6}, /* measured 0.5 */
-{"float", "accurate", "line_point_deg", "norm", 0.6}, /* measured 0.5 */
-{"float", "accurate", "line_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
-{"float", "accurate", "rx_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "accurate", "ry_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "accurate", "rz_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "accurate", "xyz_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "accurate", "zyx_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "fast", "axis_matrix_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "fast", "axis_matrix_unit_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "fast", "axis_point_deg", "norm", 0.6}, /* measured 0.5 */
-{"float", "fast", "axis_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
-{"float", "fast", "line_matrix_deg", "norm", 0.6}, /* measured 0.5 */
-{"float", "fast", "line_matrix_unit_deg", "norm", 0.6}, /* measured 0.5 */
-{"float", "fast", "line_point_deg", "norm", 0.6}, /* measured 0.5 */
-{"float", "fast", "line_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
-{"float", "fast", "rx_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "fast", "ry_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "fast", "rz_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "fast", "xyz_deg", "norm", 0.3}, /* measured 0.25 */
-{"float", "fast", "zyx_deg", "norm", 0.3}, /* measured 0.25 */
-{"long double", "accurate", "axis_matrix_deg", "norm", 0.3}, /* measured 0.25 */
-{"long double", "accurate", "axis_matrix_unit_deg", "norm", 0.3}, /* measured 0.25 */
-{"long double", "accurate", "axis_point_deg", "norm", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "axis_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "line_matrix_deg", "norm", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "line_matrix_unit_deg", "norm", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "line_point_deg", "norm", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "line_point_unit_deg", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "axis_matrix_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "accurate", "axis_matrix_unit_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "accurate", "axis_point_deg", "norm", 0.5001}, /* measured 0.499, proved */
+{"float", "accurate", "axis_point_unit_deg", "norm", 0.5001}, /* measured 0.499, proved */
+{"float", "accurate", "line_matrix_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"float", "accurate", "line_matrix_unit_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"float", "accurate", "line_point_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"float", "accurate", "line_point_unit_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"float", "accurate", "rx_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "accurate", "ry_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "accurate", "rz_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "accurate", "xyz_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "accurate", "zyx_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "fast", "axis_matrix_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "fast", "axis_matrix_unit_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "fast", "axis_point_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"float", "fast", "axis_point_unit_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"float", "fast", "line_matrix_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"float", "fast", "line_matrix_unit_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"float", "fast", "line_point_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"float", "fast", "line_point_unit_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"float", "fast", "rx_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "fast", "ry_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "fast", "rz_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "fast", "xyz_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"float", "fast", "zyx_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"long double", "accurate", "axis_matrix_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"long double", "accurate", "axis_matrix_unit_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"long double", "accurate", "axis_point_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_unit_deg", "norm", 0.5002}, /* measured 0.5, proved */
+{"long double", "accurate", "line_matrix_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"long double", "accurate", "line_matrix_unit_deg", "norm", 0.5002}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_unit_deg", "norm", 0.5003}, /* measured 0.5, proved */
 {"long double", "accurate", "rx_deg", "norm", 0}, /* measured 0 */
 {"long double", "accurate", "ry_deg", "norm", 0}, /* measured 0 */
 {"long double", "accurate", "rz_deg", "norm", 0}, /* measured 0 */

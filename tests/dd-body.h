@@ -264,6 +264,39 @@ static void SFX(proved_sample)(int iter)
 		CHECK_PROVED("sincos (cos)", sc.c, C, kerr, klo);
 		mpfr_clears(S, C, A, (mpfr_ptr)0);
 	}
+	/* in degrees: sin and 1 - cos (sinvers_deg), sin and cos (sincos_deg,
+	   before sind's and cosd's rounding) within deg_bound_dd's bounds, for
+	   every finite angle: small, up to a million, near quarter turns, huge */
+	{
+		deg_bound_t db;
+		const char *why;
+		T t;
+		int kind = rnd_int(0, 3);
+		mpfr_t S, C, A;
+		ck_assert_msg(deg_bound_dd(p, &db, &why), "%s", why);
+		if (kind == 0)
+			t = (T)rnd_logu(1e-12L, 1);
+		else if (kind == 1)
+			t = (T)rnd_logu(1, 1e6L);
+		else if (kind == 2)
+			t = (T)(rnd_int(1, 100000) * 90 + (rnd_unit() - 0.5L) * ldexpl(1, -rnd_int(0, 40)));
+		else
+			t = (T)ldexpl(0.5L + 0.5L * rnd_unit(), rnd_int(20, MANT > 53 ? 16383 : 1023));
+		t *= rnd_unit() < 0.5 ? -1 : 1;
+		H(sv) sv = H(sinvers_deg)(t);
+		H(sc) sc = H(sincos_deg)(t);
+		mpfr_inits2(4 * MANT, S, C, A, (mpfr_ptr)0);
+		mpfr_set_ld(A, t, MPFR_RNDN);
+		mpfr_sinu(S, A, 360, MPFR_RNDN);
+		mpfr_cosu(C, A, 360, MPFR_RNDN);
+		x.hi = t, x.lo = 0, y = x;
+		CHECK_PROVED("sincos_deg (sin)", sc.s, S, db.sc, db.sc_lo);
+		CHECK_PROVED("sincos_deg (cos)", sc.c, C, db.sc, db.sc_lo);
+		CHECK_PROVED("sinvers_deg (sin)", sv.s, S, db.s, db.lo);
+		mpfr_ui_sub(C, 1, C, MPFR_RNDN);
+		CHECK_PROVED("sinvers_deg (1 - cos)", sv.v, C, db.v, db.lo);
+		mpfr_clears(S, C, A, (mpfr_ptr)0);
+	}
 	mpfr_clears(X, Y, W, (mpfr_ptr)0);
 }
 

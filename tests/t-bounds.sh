@@ -24,18 +24,20 @@ table=docs/bounds.tsv
 		grep -qxF "$line" $table || { echo "t-bounds: not in $table: $line"; exit 1; }
 	done && ok || bad "rx and axis_matrix computed again differ from $table"
 
-# rx: cos and sin from libm, negated: the bound is libm's error exactly
-# (shown rounded up to 4 digits, so at most 1 in the 4th digit above it);
-# in float, computed in double and rounded once, a quarter of an ulp of
-# the scale: an entry of a rotation is at most 1, so below 1 it rounds
-# within half an ulp of [1/2, 1), and at 1 it stays
+# rx: cos and sin from libm, negated: the bound is libm's error exactly,
+# in ulps of a value below 1 (a sine or cosine is 1 only at cos 0, where
+# libm is exact), half as many ulps of 1 (shown rounded up to 4 digits,
+# so at most 1 in the 4th digit above it); in float, computed in double
+# and rounded once, a quarter of an ulp of the scale: an entry of a
+# rotation is at most 1, so below 1 it rounds within half an ulp of
+# [1/2, 1), and at 1 it stays
 "$gen" bounds --format tsv --only rx --style paper,fast --libm-ulps 3,0.75,2.5 gen/murray.txt > "$dir/rx.tsv"
-want='double paper 0.75
-float paper 3
-long-double paper 2.5
-double fast 0.75
+want='double paper 0.375
+float paper 1.5
+long-double paper 1.25
+double fast 0.375
 float fast 0.25
-long-double fast 2.5'
+long-double fast 1.25'
 got=$(grep -v '^#' "$dir/rx.tsv" | awk -F'\t' '{ print $2, $3, $5 }')
 { echo "$want"; echo "$got"; } | awk 'NR <= 6 { w[NR] = $3; k[NR] = $1 " " $2; next }
 	{ i = NR - 6; if ($1 " " $2 != k[i] || !($3 >= w[i] && $3 <= w[i] * 1.0011)) bad = 1 }
@@ -81,10 +83,23 @@ rc=$?
 
 # the accurate style in double and long double (double-word, its own sin
 # and cos proved): every rotation about a line or an axis within [0.25,
-# 0.54] in the table, the 3x3 matrices within 0.26 (a quarter of an ulp,
-# their last rounding, and a little)
-awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis|two_point)/ { n++; if ($5 < 0.25 || $5 > 0.54) bad = 1 }
-	END { exit bad || n != 18 }' $table && ok || bad "an accurate double or long double bound out of [0.25, 0.54], or not 18 rows (9 functions, 2 types)"
+# 0.52] in the table (the goal: half an ulp and 0.02), in radians and in
+# degrees, the 3x3 matrices within 0.26 (a quarter of an ulp, their last
+# rounding, and a little)
+awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis|two_point)/ && $1 !~ /_deg$/ { n++; if ($5 < 0.25 || $5 > 0.52) bad = 1 }
+	END { exit bad || n != 18 }' $table && ok || bad "an accurate double or long double bound out of [0.25, 0.52], or not 18 rows (9 functions, 2 types)"
+awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis)_.*_deg$/ { n++; if ($5 < 0.25 || $5 > 0.52) bad = 1 }
+	END { exit bad || n != 16 }' $table && ok || bad "an accurate double or long double bound in degrees out of [0.25, 0.52], or not 16 rows (8 functions, 2 types)"
+
+# degrees: rx_deg's entries are the double-word sind and cosd rounded
+# once, in every style: half an ulp of a value below 1, a quarter of 1,
+# and what the double-word leaves (2^-64 of 1: below 0.001 ulp); the fast
+# style's rotations are bounded too (sin and 1 - cos from libm's of half
+# the angle)
+awk -F'\t' '!/^#/ && $1 == "rx_deg" { n++; if ($5 < 0.25 || $5 > 0.251) bad = 1 }
+	END { exit bad || n != 6 }' $table && ok || bad "rx_deg's bounds not a quarter of an ulp, or not 6 rows"
+awk -F'\t' '!/^#/ && $3 == "fast" && $2 == "double" && $1 ~ /^(line|axis)_.*_deg$/ { n++; if ($5 < 1 || $5 > 1000) bad = 1 }
+	END { exit bad || n != 8 }' $table && ok || bad "a fast double bound in degrees out of [1, 1000], or not 8 rows"
 "$gen" bounds --format tsv --only axis_matrix --type double --style accurate gen/murray.txt \
 	| grep -v '^#' | awk -F'\t' '{ exit !($5 >= 0.25 && $5 <= 0.26) }' && ok \
 	|| bad "axis_matrix's double accurate bound out of [0.25, 0.26]"
@@ -149,6 +164,19 @@ if command -v gappa > /dev/null 2>&1; then
 else
 	bad "gappa is not installed (apt-get install gappa)"
 fi
+# degrees: rx_deg's script takes its cosine as the double-word cosd
+# rounded once (half an ulp of 1, 2^-54, and 2^-64 at most more), the
+# fast axis_matrix_deg's its 1 - cos as sinvers_deg's (a few ulps of 1)
+rm -rf "$dir/deg" && mkdir -p "$dir/deg"
+"$gen" gappa --only rx_deg,axis_matrix_deg --type double --style accurate,fast -o "$dir/deg" gen/murray.txt
+printf '%s\n' '/# (cosd|vers_deg)$/ { b = $0; sub(/.* - x[0-9]* in \[-/, "", b); sub(/,.*/, "", b); v = value(b); found = 1 }' \
+	'END { exit !(found && v >= lo && v <= hi) }' > "$dir/deg.awk"
+{ awk -v lo="$(awk 'BEGIN { print 2 ^ -54 }')" -v hi="$(awk 'BEGIN { print 2 ^ -54 + 2 ^ -64 }')" \
+	-f build-aux/gappa-number.awk -f "$dir/deg.awk" "$dir/deg/rx_deg-double-accurate-m11.g" \
+	&& awk -v lo="$(awk 'BEGIN { print 2 ^ -53 }')" -v hi="$(awk 'BEGIN { print 2 ^ -50 }')" \
+	-f build-aux/gappa-number.awk -f "$dir/deg.awk" "$dir/deg/axis_matrix_deg-double-fast-m00-u.g"; } && ok \
+	|| bad "the degrees' scripts: their helpers' error not stated, or not theirs: $(grep -h '# cosd\|# vers_deg' "$dir/deg"/rx_deg-double-accurate-m11.g "$dir/deg"/axis_matrix_deg-double-fast-m00-u.g)"
+
 # a point's script: the goal before the last rounding (the root's own
 # operation exact, or in float no cast), marked for gappa-table.awk, and
 # the bound it states what is left of the certified one after that

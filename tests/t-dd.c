@@ -14,6 +14,7 @@
 #include "dd-bound.h"
 #include "dd-helpers.h"
 #include "dd.h"
+#include "deg-bound.h"
 #include "rng.h"
 #include "suite.h"
 
