@@ -434,14 +434,20 @@ dist:
 	  --mtime='1970-01-01 00:00Z' --sort=name -cf - | gzip -n > $(DIST).tar.gz
 	@echo "dist: wrote $(DIST).tar.gz"
 
+# The tarball's make check: the parts that read the sources, the data and
+# the tables, so that a file left out of it fails; the rest (valgrind, the
+# compile matrix, Gappa, the benchmark and the audit's) runs the same
+# binaries on the same files as the tree's make check.
+DISTCHECK_PARTS = check-suites check-verify check-gen-cli check-products check-printer check-gen-input \
+	check-gen-output check-conventions check-doc-examples check-proved-bounds check-fpcore
 distcheck: dist
 	rm -rf $(B)/distcheck && mkdir -p $(B)/distcheck
 	tar -xzf $(DIST).tar.gz -C $(B)/distcheck
 	$(MAKE) -C $(B)/distcheck/$(DIST)
-	$(MAKE) -C $(B)/distcheck/$(DIST) check
+	$(MAKE) -C $(B)/distcheck/$(DIST) check CHECK_PARTS='$(DISTCHECK_PARTS)'
 	cd $(B)/distcheck/$(DIST) && tests/t-install.sh
 	rm -rf $(B)/distcheck
-	@echo "distcheck: $(DIST).tar.gz builds, passes make check, installs, is used and uninstalls cleanly"
+	@echo "distcheck: $(DIST).tar.gz builds, passes the parts of make check that read its files, installs, is used and uninstalls cleanly"
 
 clean:
 	rm -rf $(B)

@@ -174,8 +174,8 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "through two points, its direction P2 − P1 as the code computes it, rounded once, the bound "
 			     "in ulps of P1's scale (and the result's).  The first-order column is the error the roundings can make, at worst, at the worst "
 			     "point found: the proved bound is within its factor of the supremum the analysis can "
-			     "reach (the branch and bound stops at a factor of %g, or after %d boxes; in double-word, "
-			     "where the bound is half an ulp and a few hundredths, at %g or after %ld).\n\n",
+			     "reach (the branch and bound stops at a factor of %g, or after %d boxes; where the outputs "
+			     "are double-words, rounded once, and the bound is half an ulp and a few hundredths, at %g or after %ld).\n\n",
 			b->libm_ulps[PREC_FLOAT], b->libm_ulps[PREC_DOUBLE], b->libm_ulps[PREC_LONG_DOUBLE],
 			kernel_text(53, kd, sizeof kd), kernel_text(64, kl, sizeof kl),
 			power_or_number(b->unit_tolerance, tol, sizeof tol), b->tolerance, b->max_boxes,
@@ -302,7 +302,9 @@ static void print_gappa(FILE *out)
 	      "operation for operation, so that Gappa sees each error as one rounding plus its operands' errors.  "
 	      "Its hypotheses:\n\n"
 	      "- the direction's largest component in [1, 2] (u, v or w: three faces, or six where the code is not "
-	      "even in the direction; the others in [−2, 2], a superset of the face), each position in [−2, 2].  "
+	      "even in the direction; the others in [−2, 2], a superset of the face), each position in [−2, 2]; "
+	      "for the line through two points, the direction is P2 − P1 exactly, which the code rounds once "
+	      "(P2 is seen only in it).  "
 	      "Both enter the code homogeneously: a power of two times them gives the same bits times that power "
 	      "(without overflow or underflow; the fast style's scale of the direction is such a power, so it is "
 	      "taken to be 1), so these boxes hold every input, with the positions' scale in [1, 2) where the "
@@ -315,7 +317,8 @@ static void print_gappa(FILE *out)
 	      "cast to the output type, or its own last operation), which is then added as the first column adds "
 	      "it: half an ulp of the scale, or one where the computed value crossed into the binade above;\n\n"
 	      "and two hints: each quotient's error written relative to its divisor, a/b − A/B = (a − A)/b − "
-	      "(A/B)(b − B)/b, and each direction component split in 8 pieces (the largest in 4).  One output a "
+	      "(A/B)(b − B)/b, and each direction component split in 8 pieces (the largest in 4; for the line through two points, "
+	      "whose scripts are the heaviest, 4 and 2).  One output a "
 	      "script: Gappa's search is faster and tighter so.\n\n"
 	      "`make gappa-bounds` asks Gappa for its own enclosure of each output (`in ?`) and writes the largest, "
 	      "per function, type and style, in ulps of the scale, 20% larger (before a last rounding counted apart, "

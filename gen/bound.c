@@ -139,6 +139,8 @@ typedef struct {
 	/* the accurate style in double-word (see dd_evaluate) */
 	int dd;
 	char *isdd;                    /* node is a double-word */
+	char *per_point;               /* node depends on a batch's point */
+	char *rounds;                  /* a double-word read by plain operations */
 	char *unused;                  /* node is only a scale's operand */
 	double *dlo;                   /* a double-word's |lo| */
 	double kernel_err, kernel_lo;  /* the sine and cosine helpers' */
@@ -569,6 +571,32 @@ static int unit_model(engine_t *g, int i, int nv, const char **why)
 
 /* ---- the operations whose propagation both evaluations share */
 
+/* Node i = a + b or a - b: its range, and its error, its operands' */
+static void propagate_addsub(engine_t *g, int i, int nv)
+{
+	const node_t *n = &g->c->t.n[i];
+	af_t one, sign;
+	af_const(&one, 1, nv);
+	af_const(&sign, n->op == N_ADD ? 1 : -1, nv);
+	if (n->op == N_ADD)
+		af_add(&g->X[i], &g->X[n->a], &g->X[n->b], nv);
+	else
+		af_sub(&g->X[i], &g->X[n->a], &g->X[n->b], nv);
+	err_lin(&g->E[i], &one, &g->E[n->a], &sign, &g->E[n->b], nv);
+}
+
+/* Node i = a b: its range, and its error from its operands': B Ea + A Eb,
+   and Ea Eb in R */
+static void propagate_mul(engine_t *g, int i, int nv)
+{
+	const node_t *n = &g->c->t.n[i];
+	const err_t *ea = &g->E[n->a], *eb = &g->E[n->b];
+	err_t *E = &g->E[i];
+	af_mul(&g->X[i], &g->X[n->a], &g->X[n->b], nv);
+	err_lin(E, &g->X[n->b], ea, &g->X[n->a], eb, nv);
+	E->R = up_add(E->R, up_mul(err_total(ea, nv), err_total(eb, nv)));
+}
+
 /* Node i = a / b: its range, and its error from its operands' before any
    rounding of its own: a~/b~ - A/B = F/(1 + eta), F = (Ea - Q Eb)/B,
    eta = Eb/B. */
@@ -653,10 +681,9 @@ static int dd_evaluate(engine_t *g, int i, int nv, const af_t *box, const char *
 	const tree_t *t = &g->c->t;
 	const node_t *n = &t->n[i];
 	err_t *E = &g->E[i];
-	af_t *X = &g->X[i], one, minus_one;
+	af_t *X = &g->X[i], minus_one;
 	const int p = g->p_eval;
 	double own = 0;
-	af_const(&one, 1, nv);
 	af_const(&minus_one, -1, nv);
 	switch (n->op) {
 	case N_NEG:
@@ -671,25 +698,17 @@ static int dd_evaluate(engine_t *g, int i, int nv, const af_t *box, const char *
 			g->dlo[i] = up_mul(ldexp(1.0, -p), up_mul(1 + 0x1p-50, af_mag(X, nv)));
 			return 1;
 		}
-		if (n->op == N_ADD)
-			af_add(X, &g->X[n->a], &g->X[n->b], nv);
-		else
-			af_sub(X, &g->X[n->a], &g->X[n->b], nv);
-		err_lin(E, &one, &g->E[n->a], n->op == N_ADD ? &one : &minus_one, &g->E[n->b], nv);
+		propagate_addsub(g, i, nv);
 		own = ddb_add(dd_mag(g, n->a, nv), dd_mag(g, n->b, nv), p, &g->dlo[i]);
 		break;
-	case N_MUL: {
-		const err_t *ea = &g->E[n->a], *eb = &g->E[n->b];
-		af_mul(X, &g->X[n->a], &g->X[n->b], nv);
-		err_lin(E, &g->X[n->b], ea, &g->X[n->a], eb, nv);
-		E->R = up_add(E->R, up_mul(err_total(ea, nv), err_total(eb, nv)));
+	case N_MUL:
+		propagate_mul(g, i, nv);
 		if (t->n[n->a].op == N_SCALE || t->n[n->b].op == N_SCALE) {
 			g->dlo[i] = g->dlo[t->n[n->a].op == N_SCALE ? n->b : n->a];
 			return 1;    /* by a power of two, part by part */
 		}
 		own = ddb_mul(dd_mag(g, n->a, nv), dd_mag(g, n->b, nv), p, &g->dlo[i]);
 		break;
-	}
 	case N_DIV:
 		if (!propagate_div(g, i, nv, why))
 			return 0;
@@ -739,8 +758,7 @@ static int dd_evaluate(engine_t *g, int i, int nv, const af_t *box, const char *
 static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const char **why)
 {
 	const tree_t *t = &g->c->t;
-	af_t one, minus_one, dir[AF_MAX];
-	af_const(&one, 1, nv);
+	af_t minus_one, dir[AF_MAX];
 	af_const(&minus_one, -1, nv);
 	if (g->unit && !unit_direction(g, box, nv, dir)) {
 		*why = "the direction's length is not away from zero";
@@ -761,6 +779,12 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 				return 0;
 			if (g->unit && (i == g->kt || i == g->st) && !unit_model(g, i, nv, why))
 				return 0;
+			if (g->rounds[i]) {
+				/* hi + lo rounded once: one rounding, variable i (a
+				   double-word opens none of its own) */
+				err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
+				g->dlo[i] = 0;
+			}
 			continue;
 		}
 		switch (n->op) {
@@ -793,23 +817,15 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 				err_round(E, i, X, 0, 1, g->p_eval, 1, nv);
 				break;
 			}
-			if (n->op == N_ADD)
-				af_add(X, &g->X[n->a], &g->X[n->b], nv);
-			else
-				af_sub(X, &g->X[n->a], &g->X[n->b], nv);
-			err_lin(E, &one, &g->E[n->a], n->op == N_ADD ? &one : &minus_one, &g->E[n->b], nv);
+			propagate_addsub(g, i, nv);
 			err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
 			break;
-		case N_MUL: {
-			const err_t *ea = &g->E[n->a], *eb = &g->E[n->b];
-			af_mul(X, &g->X[n->a], &g->X[n->b], nv);
-			err_lin(E, &g->X[n->b], ea, &g->X[n->a], eb, nv);
-			E->R = up_add(E->R, up_mul(err_total(ea, nv), err_total(eb, nv)));
+		case N_MUL:
+			propagate_mul(g, i, nv);
 			if (!(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b]))) {
 				err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
 			}
 			break;
-		}
 		case N_DIV:
 			if (!propagate_div(g, i, nv, why))
 				return 0;
@@ -899,13 +915,10 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	g->libm = o->libm_ulps[eval - precs];
 	/* as emit.c evaluates: the rotations' accurate style in double-word */
 	if (c->style == STYLE_ACCURATE && c->fn->build == BUILD_ROTATION && precs[c->prec].double_word) {
-		if (c->fn->batch != BATCH_NONE) {
-			*why = "the accurate style's batches in double and long double (double-word, then each point plain) "
-			       "are not bounded yet";
-			return 0;
-		}
 		g->dd = 1;
-		g->cast_out = 1;    /* each output a double-word, rounded once to the type */
+		/* each output a double-word, rounded once to the type; a batch's
+		   are the per-point part's, plain (see rounds) */
+		g->cast_out = c->fn->batch == BATCH_NONE;
 		if (!dd_kernel_bound(g->p_out, &g->kernel_err, &g->kernel_lo, why))
 			return 0;
 	}
@@ -918,19 +931,9 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 		/* the helpers as emit.c prints them: sind and cosd in double-word
 		   where the evaluation type has it, sinvers_deg in double-word
 		   in the double-word evaluation (above), else plain */
-		deg_bound_t plain;
-		deg_bound_plain(g->p_eval, g->libm, &plain);
 		g->deg_sc_dd = eval->double_word;
-		if (g->dd || g->deg_sc_dd) {
-			if (!deg_bound_dd(g->p_eval, &g->deg, why))
-				return 0;
-		}
-		if (!g->dd) {
-			double sc = g->deg.sc;
-			g->deg = plain;
-			if (g->deg_sc_dd)
-				g->deg.sc = sc;
-		}
+		if (!deg_bound_printed(g->p_eval, g->libm, g->dd, g->deg_sc_dd, &g->deg, why))
+			return 0;
 	}
 	if (c->fn->shape == SHAPE_JACOBIAN || c->fn->derivative || c->fn->shape == SHAPE_MATRIX_DERIV) {
 		*why = "the derivatives are not bounded yet";
@@ -940,6 +943,8 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	g->pos_of = xmalloc((size_t)t->count * sizeof *g->pos_of);
 	g->posdep = xmalloc((size_t)t->count);
 	g->isdd = xcalloc((size_t)t->count, 1);
+	g->per_point = xcalloc((size_t)t->count, 1);
+	g->rounds = xcalloc((size_t)t->count, 1);
 	g->dlo = xcalloc((size_t)t->count, sizeof *g->dlo);
 	/* A scale (N_SCALE) is a power of two the code picks from its inputs
 	   (the direction, the positions) and multiplies or divides by: it
@@ -972,12 +977,38 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 					return 0;
 				}
 		}
-		g->isdd[i] = g->dd && tree_dd_node(t, i);
-		if (!g->isdd[i] && n->op != N_SCALE
-		    && ((n->a >= 0 && g->isdd[n->a]) || (n->b >= 0 && g->isdd[n->b]) || (n->c >= 0 && g->isdd[n->c]))) {
-			*why = "a plain operation on a double-word value";
-			return 0;
+		/* as emit.c prints it: in a batch, what depends on the point is
+		   plain, and reads the double-words before the loop rounded */
+		if (n->op == N_PARAM)
+			g->per_point[i] = c->fn->batch != BATCH_NONE && param_by_name(n->text)
+					  && param_by_name(n->text)->role == ROLE_POINT;
+		else
+			g->per_point[i] = (n->a >= 0 && g->per_point[n->a]) || (n->b >= 0 && g->per_point[n->b])
+					  || (n->c >= 0 && g->per_point[n->c]);
+		g->isdd[i] = g->dd && !g->per_point[i] && tree_dd_node(t, i);
+		if (!g->isdd[i] && n->op != N_SCALE) {
+			int ops[3] = {n->a, n->b, n->c};
+			for (int k = 0; k < 3; k++) {
+				if (ops[k] < 0 || !g->isdd[ops[k]])
+					continue;
+				if (!g->per_point[i]) {
+					*why = "a plain operation on a double-word value";
+					return 0;
+				}
+				g->rounds[ops[k]] = 1;
+			}
 		}
+	}
+	/* a double-word read rounded is rounded in place (evaluate), so its
+	   double-word value must have no other reader */
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		int ops[3] = {n->a, n->b, n->c};
+		for (int k = 0; k < 3; k++)
+			if (g->isdd[i] && ops[k] >= 0 && g->rounds[ops[k]]) {
+				*why = "a double-word value read both rounded and as a double-word";
+				return 0;
+			}
 	}
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
@@ -1144,6 +1175,8 @@ static void release(engine_t *g)
 	free(g->posdep);
 	free(g->relative);
 	free(g->isdd);
+	free(g->per_point);
+	free(g->rounds);
 	free(g->unused);
 	free(g->dlo);
 	free(g->X);
@@ -1402,8 +1435,9 @@ void fn_bound(const fn_ctx_t *c, const bound_opts_t *o, bound_t *res)
 	long budget;
 	if (!setup(&g, c, o, &why) || !first_boxes(&g, &h, res, &why))
 		goto fail;
-	tolerance = g.dd ? bound_dd_tolerance(o) : o->tolerance;
-	budget = g.dd ? bound_dd_budget(o) : (long)o->max_boxes;
+	/* where the outputs are double-words (a batch's points are plain) */
+	tolerance = g.dd && g.cast_out ? bound_dd_tolerance(o) : o->tolerance;
+	budget = g.dd && g.cast_out ? bound_dd_budget(o) : (long)o->max_boxes;
 	while (res->boxes < budget) {
 		box_t top = heap_pop(&h), kid;
 		int split = 0;

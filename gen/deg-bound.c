@@ -116,3 +116,21 @@ void deg_bound_plain(int p, double libm_ulps, deg_bound_t *b)
 	h = ddq_fmul(rest, pi_over(180, p, 0), p);
 	b->sc = h.e;
 }
+
+int deg_bound_printed(int p, double libm_ulps, int dd_sinvers, int dd_sc, deg_bound_t *b, const char **why)
+{
+	deg_bound_t plain;
+	deg_bound_plain(p, libm_ulps, &plain);
+	if (!dd_sinvers && !dd_sc) {
+		*b = plain;
+		return 1;
+	}
+	if (!deg_bound_dd(p, b, why))
+		return 0;
+	if (!dd_sinvers) {
+		double sc = b->sc;
+		*b = plain;
+		b->sc = sc;
+	}
+	return 1;
+}

@@ -24,4 +24,10 @@ int deg_bound_dd(int p, deg_bound_t *b, const char **why);
 /* The plain helpers, libm's sin and cos within libm_ulps ulps */
 void deg_bound_plain(int p, double libm_ulps, deg_bound_t *b);
 
+/* The helpers as emit.c prints them for code that evaluates in p bits:
+   sinvers_deg in double-word where dd_sinvers (the accurate style's
+   double-word evaluation), else plain; sind and cosd the double-word ones
+   where dd_sc (the type has them), else plain; 0 as deg_bound_dd */
+int deg_bound_printed(int p, double libm_ulps, int dd_sinvers, int dd_sc, deg_bound_t *b, const char **why);
+
 #endif

@@ -60,19 +60,36 @@ static double trig_error(const fn_ctx_t *c, const gappa_opts_t *o, const node_t 
 {
 	const prec_t *eval = prec_eval(c->prec, c->style);
 	const double ulps = o->libm_ulps[eval - precs], libm = ulps * ldexp(1.0, -eval->bits);
-	deg_bound_t plain, dd;
+	deg_bound_t deg;
 	const char *why;
 	if (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0)
 		return libm;
-	deg_bound_plain(eval->bits, ulps, &plain);
+	/* no script has sinvers_deg in double-word (gappa_faces) */
+	if (!deg_bound_printed(eval->bits, ulps, 0, eval->double_word, &deg, &why))
+		fatal("internal: %s", why);    /* gappa_faces' setup took them */
 	if (tree_is_degree_pair(n->text))
-		return n->text[0] == 's' ? plain.s : plain.v;
-	if (eval->double_word && deg_bound_dd(eval->bits, &dd, &why))
-		return nextafter(ldexp(1.0, -eval->bits - 1) + dd.sc, INFINITY);
-	return nextafter(libm + plain.sc, INFINITY);
+		return n->text[0] == 's' ? deg.s : deg.v;
+	/* sind, cosd: the double-word one rounded, or libm's of an argument off by sc */
+	return nextafter((eval->double_word ? ldexp(1.0, -eval->bits - 1) : libm) + deg.sc, INFINITY);
 }
 
-/* The direction's parameters in u, v, w order: how many. */
+/* Is node i component k of the direction of the line through two points,
+   P2 - P1 (d - a, e - b, f - c)?  k, or -1.  (bound.c's
+   is_direction_difference reads the same nodes.) */
+static int direction_difference(const tree_t *t, int i)
+{
+	static const char *const pairs[3][2] = {{"d", "a"}, {"e", "b"}, {"f", "c"}};
+	const node_t *n = &t->n[i];
+	if (n->op != N_SUB || t->n[n->a].op != N_PARAM || t->n[n->b].op != N_PARAM)
+		return -1;
+	for (int k = 0; k < 3; k++)
+		if (strcmp(t->n[n->a].text, pairs[k][0]) == 0 && strcmp(t->n[n->b].text, pairs[k][1]) == 0)
+			return k;
+	return -1;
+}
+
+/* The direction's nodes in u, v, w order, the parameters or the two
+   points' differences: how many. */
 static int direction_params(const fn_ctx_t *c, int node[3])
 {
 	int n = 0;
@@ -80,7 +97,8 @@ static int direction_params(const fn_ctx_t *c, int node[3])
 	for (int k = 0; k < 3; k++) {
 		node[k] = -1;
 		for (int i = 0; i < c->t.count; i++)
-			if (c->t.n[i].op == N_PARAM && strcmp(c->t.n[i].text, names[k]) == 0)
+			if ((c->t.n[i].op == N_PARAM && strcmp(c->t.n[i].text, names[k]) == 0)
+			    || direction_difference(&c->t, i) == k)
 				node[k] = i;
 		n += node[k] >= 0;
 	}
@@ -107,6 +125,10 @@ static int even_code(const fn_ctx_t *c)
 		case N_CONST: case N_SCALE:
 			break;
 		case N_ADD: case N_SUB:
+			if (direction_difference(t, i) >= 0) {
+				odd[i] = 1;    /* the direction: P2 - P1 -> -(P2 - P1) */
+				break;
+			}
 			ok = a == b;
 			odd[i] = (unsigned char)a;
 			break;
@@ -143,10 +165,6 @@ int gappa_faces(const fn_ctx_t *c, const char **why)
 	}
 	if (c->fn->form == FORM_UNIT) {
 		*why = "the unit forms have no Gappa script yet (their direction is on a sphere's shell, not a cube's face)";
-		return 0;
-	}
-	if (fn_has_role(c->fn, ROLE_SECOND_POINT)) {
-		*why = "the line through two points has no Gappa script yet (its direction is the points' difference)";
 		return 0;
 	}
 	if (!format_of(prec_eval(c->prec, c->style)) || !format_of(&precs[c->prec])) {
@@ -309,17 +327,21 @@ static int in_rotation_block(const fn_ctx_t *c, int e)
 /* Is output e's last rounding left out of its script's goal, as bound.c
    counts it apart (bound_last_rounding): where it depends on the
    positions, the cast to the output type or the root's own rounding. */
-static int last_rounding_apart(const fn_ctx_t *c, int e, const unsigned char *in, int cast)
+static int depends_on_positions(const tree_t *t, int i)
 {
-	int posdep = 0;
-	for (int i = 0; i < c->t.count; i++) {
-		const node_t *n = &c->t.n[i];
-		const param_t *p;
-		if (in[i] && n->op == N_PARAM && (p = param_by_name(n->text)) && p->role != ROLE_DIRECTION
-		    && p->role != ROLE_ANGLE)
-			posdep = 1;
-	}
-	return posdep && (cast || rounds(&c->t, c->root[e]));
+	const node_t *n = &t->n[i];
+	const param_t *p;
+	if (n->op == N_PARAM)
+		return (p = param_by_name(n->text)) && p->role != ROLE_DIRECTION && p->role != ROLE_ANGLE;
+	if (direction_difference(t, i) >= 0)
+		return 0;    /* P2 - P1: the direction, as bound.c takes it */
+	return (n->a >= 0 && depends_on_positions(t, n->a)) || (n->b >= 0 && depends_on_positions(t, n->b))
+	       || (n->c >= 0 && depends_on_positions(t, n->c));
+}
+
+static int last_rounding_apart(const fn_ctx_t *c, int e, int cast)
+{
+	return depends_on_positions(&c->t, c->root[e]) && (cast || rounds(&c->t, c->root[e]));
 }
 
 static int defined(const node_t *n)
@@ -363,7 +385,7 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	unsigned char *in = tree_cone(&c->t, c->root[e], 0);
 	const char *sep = "";
 	char entry[16];
-	int apart = last_rounding_apart(c, e, in, cast), root = c->root[e];
+	int apart = last_rounding_apart(c, e, cast), root = c->root[e], split;
 	gappa_entry_name(c, e, entry, sizeof entry);
 	fprintf(out, "# Written by `%s`.\n", banner);
 	fprintf(out, "# %s (%s, %s style), output %s%s%s: the error of its code%s.\n", c->name, res->type,
@@ -397,11 +419,22 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	/* the inputs */
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
-		const param_t *p;
-		if (!in[i] || n->op != N_PARAM || !(p = param_by_name(n->text)) || p->role == ROLE_ANGLE)
+		const param_t *p = NULL;
+		int k = direction_difference(t, i);
+		if (!in[i] || (n->op != N_PARAM && k < 0))
 			continue;
-		fprintf(out, "  %sp_%s in ", sep, n->text);
-		if (p->role == ROLE_DIRECTION && i == dir[axis])
+		if (k >= 0) {
+			/* the two points' difference, exact: the direction (the code
+			   rounds it once); the second point is seen only in it */
+			fprintf(out, "  %s", sep);
+			ref(out, t, i, 'x');
+			fputs(" in ", out);
+		} else {
+			if (!(p = param_by_name(n->text)) || p->role == ROLE_ANGLE || p->role == ROLE_SECOND_POINT)
+				continue;
+			fprintf(out, "  %sp_%s in ", sep, n->text);
+		}
+		if ((k >= 0 || p->role == ROLE_DIRECTION) && i == dir[axis])
 			fputs(negative ? "[-2, -1]\n" : "[1, 2]\n", out);
 		else
 			fputs("[-2, 2]\n", out);
@@ -455,10 +488,17 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		sep = "";
 		print_hint(out, t, i);
 	}
-	if (ndir && o->split > 1) {
+	/* the line through two points in half as many pieces: its scripts
+	   are the heaviest (each component of the direction a rounded
+	   difference), eight times faster so */
+	split = fn_has_role(c->fn, ROLE_SECOND_POINT) ? (o->split + 1) / 2 : o->split;
+	if (ndir && split > 1) {
 		fputs("\n# the direction in pieces\n$ ", out);
-		for (int k = 0; k < 3; k++)
-			fprintf(out, "%sp_%s in %d", k ? ", " : "", t->n[dir[k]].text, k == axis ? (o->split + 1) / 2 : o->split);
+		for (int k = 0; k < 3; k++) {
+			fputs(k ? ", " : "", out);
+			ref(out, t, dir[k], 'x');
+			fprintf(out, " in %d", k == axis ? (split + 1) / 2 : split);
+		}
 		fputs(";\n", out);
 	}
 	free(in);

@@ -49,9 +49,10 @@
      direction scaled by a power of two, St = sin(theta)/|d| and
      Kt = (1 - cos theta)/|d|^2 rounded once; the paper style as the
      article's matrix times (x, y, z, 1).  Within a few ulps normwise
-     (audited on a batch of one point, docs/accuracy.md; proved in the
-     paper and fast styles, and the accurate in float, below), not the
-     point function's bits.  A point whose
+     (audited on a batch of one point, docs/accuracy.md, and proved in
+     every style, below: the accurate style's in double and long double
+     within 57 ulps, 77 for the unit forms, most of it each point's plain
+     arithmetic), not the point function's bits.  A point whose
      p - P1 is exactly a multiple of <u,v,w> in floating point (a point of
      the line, such as P1 + 2^k <u,v,w> where that sum is exact) is left
      exactly where it is by the accurate batches, as by the point
@@ -153,34 +154,35 @@
        xyz_deg              2.939    0.2501   2.939
        zyx_deg              2.939    0.2501   2.939
        t_p1                 -        0.5001   -
-       line_points          -        0.5001   -
-       line_points_unit     -        0.5001   -
-       line_points_soa      -        0.5001   -
-       line_points_soa_unit -        0.5001   -
+       line_points          56.53    0.5001   56.53
+       line_points_unit     76.67    0.5001   76.67
+       line_points_soa      56.53    0.5001   56.53
+       line_points_soa_unit 76.67    0.5001   76.67
      and an independent prover, Gappa, certifies from the scripts the
      generator writes for the same code (make prove-bounds):
-                       paper                      fast
-                       double   float    long d.  double   float    long d.
-       axis_matrix     10.3     10.4     11.5     21       0.301    26.9
-       axis_matrix_deg -        -        -        23       0.301    27.5
-       axis_point      123      123      132      134      0.501    162
-       axis_point_deg  -        -        -        126      0.501    146
-       line_matrix     111      112      119      124      0.501    149
-       line_matrix_deg -        -        -        116      0.501    137
-       line_point      247      248      263      288      0.501    360
-       line_point_deg  -        -        -        260      0.501    304
-       line_points     395      382      397      310      0.501    366
-       line_points_soa 372      384      417      310      0.501    393
-       rx              0.601    0.601    1.21     0.601    0.301    1.21
-       rx_deg          -        -        -        0.301    0.301    0.301
-       ry              0.601    0.601    1.21     0.601    0.301    1.21
-       ry_deg          -        -        -        0.301    0.301    0.301
-       rz              0.601    0.601    1.21     0.601    0.301    1.21
-       rz_deg          -        -        -        0.301    0.301    0.301
-       xyz             4.51     4.51     7.51     4.51     0.301    7.51
-       xyz_deg         -        -        -        3.01     0.301    3.01
-       zyx             4.51     4.51     7.51     4.51     0.301    7.51
-       zyx_deg         -        -        -        3.01     0.301    3.01
+                        paper                      fast
+                        double   float    long d.  double   float    long d.
+       axis_matrix      10.3     10.4     11.5     21       0.301    26.9
+       axis_matrix_deg  -        -        -        23       0.301    27.5
+       axis_point       123      123      132      134      0.501    162
+       axis_point_deg   -        -        -        126      0.501    146
+       line_matrix      111      112      119      124      0.501    149
+       line_matrix_deg  -        -        -        116      0.501    137
+       line_point       247      248      263      288      0.501    360
+       line_point_deg   -        -        -        260      0.501    304
+       line_points      395      382      397      310      0.501    366
+       line_points_soa  372      384      417      310      0.501    393
+       rx               0.601    0.601    1.21     0.601    0.301    1.21
+       rx_deg           -        -        -        0.301    0.301    0.301
+       ry               0.601    0.601    1.21     0.601    0.301    1.21
+       ry_deg           -        -        -        0.301    0.301    0.301
+       rz               0.601    0.601    1.21     0.601    0.301    1.21
+       rz_deg           -        -        -        0.301    0.301    0.301
+       two_point_matrix 437      437      452      350      0.501    394
+       xyz              4.51     4.51     7.51     4.51     0.301    7.51
+       xyz_deg          -        -        -        3.01     0.301    3.01
+       zyx              4.51     4.51     7.51     4.51     0.301    7.51
+       zyx_deg          -        -        -        3.01     0.301    3.01
      The other functions' figures are measured, not proved.
  */
 #ifndef AXISROT_H

@@ -1491,7 +1491,8 @@ AXISROT__CLONES void axisrot_fast_axis_point_unitf(float p[3], float x, float y,
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c,
 	float d, float e, float f, float theta)
 {
@@ -1554,7 +1555,8 @@ int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c,
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 46.31 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 437 */
 int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
 	float c, float d, float e, float f, float theta)
 {
@@ -1617,7 +1619,8 @@ int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_two_point_matrixf(float m[4][4], float a, float b,
 	float c, float d, float e, float f, float theta)
 {

@@ -1720,7 +1720,8 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a,
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 49.43 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 452 */
 int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
@@ -1784,7 +1785,8 @@ int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 72.23 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 394 */
 int axisrot_fast_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
@@ -4132,7 +4134,9 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
    about the line through (a,b,c) with direction <u,v,w>.
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
    d = <u,v,w> scaled by a power of two.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 56.53 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4430,7 +4434,9 @@ AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long 
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 76.67 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4636,7 +4642,9 @@ AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const
    the line through (a,b,c) with direction <u,v,w>.
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
    d = <u,v,w> scaled by a power of two.
-   Article section 6; derivation: docs/derivation.md#line-point */
+   Article section 6; derivation: docs/derivation.md#line-point
+   Rounding error: at most 56.53 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4931,7 +4939,9 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 76.67 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)

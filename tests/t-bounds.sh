@@ -86,10 +86,21 @@ rc=$?
 # 0.52] in the table (the goal: half an ulp and 0.02), in radians and in
 # degrees, the 3x3 matrices within 0.26 (a quarter of an ulp, their last
 # rounding, and a little)
-awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis|two_point)/ && $1 !~ /_deg$/ { n++; if ($5 < 0.25 || $5 > 0.52) bad = 1 }
+awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis|two_point)/ && $1 !~ /_deg$|_points/ { n++; if ($5 < 0.25 || $5 > 0.52) bad = 1 }
 	END { exit bad || n != 18 }' $table && ok || bad "an accurate double or long double bound out of [0.25, 0.52], or not 18 rows (9 functions, 2 types)"
 awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis)_.*_deg$/ { n++; if ($5 < 0.25 || $5 > 0.52) bad = 1 }
 	END { exit bad || n != 16 }' $table && ok || bad "an accurate double or long double bound in degrees out of [0.25, 0.52], or not 16 rows (8 functions, 2 types)"
+
+# the accurate style's batches in double and long double: what does not
+# depend on the point in double-word, rounded once where each point's
+# plain arithmetic reads it; bounded (8 rows), and within the fast style's
+# (which rounds R - I, a matrix of plain arithmetic), but not half an ulp:
+# the points' own roundings are most of it
+awk -F'\t' '!/^#/ && $1 ~ /_points/ && $2 != "float" { b[$1 " " $2 " " $3] = $5 }
+	END { for (k in b) if (k ~ / accurate$/) { n++; f = k; sub(/ accurate$/, " fast", f)
+		if (!(f in b) || b[k] <= 1 || b[k] >= b[f]) bad = 1 }
+	      exit bad || n != 8 }' $table && ok \
+	|| bad "an accurate batch in double or long double unbounded, not above an ulp, or not within the fast style's, or not 8 rows"
 
 # degrees: rx_deg's entries are the double-word sind and cosd rounded
 # once, in every style: half an ulp of a value below 1, a quarter of 1,
@@ -176,6 +187,20 @@ printf '%s\n' '/# (cosd|vers_deg)$/ { b = $0; sub(/.* - x[0-9]* in \[-/, "", b);
 	&& awk -v lo="$(awk 'BEGIN { print 2 ^ -53 }')" -v hi="$(awk 'BEGIN { print 2 ^ -50 }')" \
 	-f build-aux/gappa-number.awk -f "$dir/deg.awk" "$dir/deg/axis_matrix_deg-double-fast-m00-u.g"; } && ok \
 	|| bad "the degrees' scripts: their helpers' error not stated, or not theirs: $(grep -h '# cosd\|# vers_deg' "$dir/deg"/rx_deg-double-accurate-m11.g "$dir/deg"/axis_matrix_deg-double-fast-m00-u.g)"
+
+# the line through two points: its scripts state the direction, the two
+# points' exact difference, on the face (the code rounds it once), the
+# second point in nothing else, the direction's pieces half as many; the
+# rotation block's goals with no last rounding apart (it is the
+# direction's), the translation column's with one
+rm -rf "$dir/tp" && mkdir -p "$dir/tp"
+"$gen" gappa --only two_point_matrix --type double --style fast -o "$dir/tp" gen/murray.txt
+s=$dir/tp/two_point_matrix-double-fast-m01-u.g
+{ grep -q '^r[0-9]* = rnd(p_d - p_a);$' "$s" && grep -Eq '^  (/\\ )?x[0-9]* in \[1, 2\]$' "$s" \
+	&& ! grep -q 'p_[def] in' "$s" && grep -q '^\$ x[0-9]* in 2, x[0-9]* in 4, x[0-9]* in 4;$' "$s" \
+	&& ! grep -q '^# goal: before' "$s" && grep -q '^# goal: before' "$dir/tp/two_point_matrix-double-fast-m03-u.g" \
+	&& [ "$(ls "$dir/tp" | wc -l)" = 36 ]; } && ok \
+	|| bad "the two-point matrix's scripts: the direction not the points' difference on the face, or the goals or pieces not as stated: $(grep -n 'p_d\|in \[1, 2\]\|^\$' "$s")"
 
 # a point's script: the goal before the last rounding (the root's own
 # operation exact, or in float no cast), marked for gappa-table.awk, and
