@@ -40,7 +40,7 @@
    of [1/2, 1) unless it reaches 1 (block_rounding).  The accurate style in
    double and long double evaluates in double-word: see dd_evaluate.  The line
    through two points takes its direction P2 - P1, rounded once, as a
-   direction variable (is_direction_difference); a unit form takes its
+   direction variable (tree_direction_difference); a unit form takes its
    direction on a shell about the unit sphere (unit_setup). */
 #include "bound.h"
 
@@ -885,21 +885,6 @@ static int add_var(engine_t *g, var_kind_t kind, double lo, double hi, const cha
 	return g->nvars++;
 }
 
-/* Is node i a component of the direction P2 - P1: a coordinate of the
-   second point less the same of the first? */
-static int is_direction_difference(const tree_t *t, int i)
-{
-	static const char pairs[3][2] = {{'d', 'a'}, {'e', 'b'}, {'f', 'c'}};
-	const node_t *n = &t->n[i];
-	if (n->op != N_SUB || t->n[n->a].op != N_PARAM || t->n[n->b].op != N_PARAM)
-		return 0;
-	for (int k = 0; k < 3; k++)
-		if (strcmp(t->n[n->a].text, (char[]){pairs[k][0], 0}) == 0
-		    && strcmp(t->n[n->b].text, (char[]){pairs[k][1], 0}) == 0)
-			return 1;
-	return 0;
-}
-
 static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const char **why)
 {
 	const tree_t *t = &c->t;
@@ -943,7 +928,8 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	g->pos_of = xmalloc((size_t)t->count * sizeof *g->pos_of);
 	g->posdep = xmalloc((size_t)t->count);
 	g->isdd = xcalloc((size_t)t->count, 1);
-	g->per_point = xcalloc((size_t)t->count, 1);
+	g->per_point = c->fn->batch != BATCH_NONE ? tree_loop_variant(t, tree_batch_loop)
+						   : xcalloc((size_t)t->count, 1);
 	g->rounds = xcalloc((size_t)t->count, 1);
 	g->dlo = xcalloc((size_t)t->count, sizeof *g->dlo);
 	/* A scale (N_SCALE) is a power of two the code picks from its inputs
@@ -979,12 +965,6 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 		}
 		/* as emit.c prints it: in a batch, what depends on the point is
 		   plain, and reads the double-words before the loop rounded */
-		if (n->op == N_PARAM)
-			g->per_point[i] = c->fn->batch != BATCH_NONE && param_by_name(n->text)
-					  && param_by_name(n->text)->role == ROLE_POINT;
-		else
-			g->per_point[i] = (n->a >= 0 && g->per_point[n->a]) || (n->b >= 0 && g->per_point[n->b])
-					  || (n->c >= 0 && g->per_point[n->c]);
 		g->isdd[i] = g->dd && !g->per_point[i] && tree_dd_node(t, i);
 		if (!g->isdd[i] && n->op != N_SCALE) {
 			int ops[3] = {n->a, n->b, n->c};
@@ -1037,7 +1017,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 			}
 			continue;
 		}
-		if (is_direction_difference(t, i)) {
+		if (tree_direction_difference(t, i) >= 0) {
 			/* the line through two points: its direction, d - a,
 			   rounded once, is a variable of the boxes as a direction
 			   given is (every direction is some P2 - P1) */
@@ -1149,7 +1129,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
 		int operands[2] = {n->a, n->b};
-		if (is_direction_difference(t, i))
+		if (tree_direction_difference(t, i) >= 0)
 			continue;
 		for (int k = 0; k < 2; k++)
 			if (operands[k] >= 0 && t->n[operands[k]].op == N_PARAM

@@ -641,18 +641,8 @@ static void print_paper_range(FILE *out, const emitted_t *f, const char *ok)
 static void print_invariants_finite(FILE *out, const emitted_t *f, const char *const *loop, const char *ok)
 {
 	const tree_t *t = &f->c.t;
-	char *variant = xcalloc((size_t)t->count, 1), *seen = xcalloc((size_t)t->count, 1);
+	char *variant = tree_loop_variant(t, loop), *seen = xcalloc((size_t)t->count, 1);
 	const char *sep = "";
-	for (int i = 0; i < t->count; i++) {
-		const node_t *n = &t->n[i];
-		if (n->op == N_PARAM) {
-			for (int k = 0; loop[k]; k++)
-				variant[i] |= strcmp(n->text, loop[k]) == 0;
-		} else {
-			variant[i] = (n->a >= 0 && variant[n->a]) || (n->b >= 0 && variant[n->b])
-				     || (n->c >= 0 && variant[n->c]);
-		}
-	}
 	fputs("	if (!(", out);
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
@@ -826,7 +816,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 		       prec_id prec, const emit_opts_t *o, const names_t *nm, proof_log_t *log,
 		       int *failures)
 {
-	static const char *const loop[] = {"px", "py", "pz", NULL};
+	const char *const *loop = tree_batch_loop;
 	emitted_t f;
 	fn_ctx_t *c = &f.c;
 	const char *type, *cast, *ok = nm->ok;

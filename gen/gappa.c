@@ -73,21 +73,6 @@ static double trig_error(const fn_ctx_t *c, const gappa_opts_t *o, const node_t 
 	return nextafter((eval->double_word ? ldexp(1.0, -eval->bits - 1) : libm) + deg.sc, INFINITY);
 }
 
-/* Is node i component k of the direction of the line through two points,
-   P2 - P1 (d - a, e - b, f - c)?  k, or -1.  (bound.c's
-   is_direction_difference reads the same nodes.) */
-static int direction_difference(const tree_t *t, int i)
-{
-	static const char *const pairs[3][2] = {{"d", "a"}, {"e", "b"}, {"f", "c"}};
-	const node_t *n = &t->n[i];
-	if (n->op != N_SUB || t->n[n->a].op != N_PARAM || t->n[n->b].op != N_PARAM)
-		return -1;
-	for (int k = 0; k < 3; k++)
-		if (strcmp(t->n[n->a].text, pairs[k][0]) == 0 && strcmp(t->n[n->b].text, pairs[k][1]) == 0)
-			return k;
-	return -1;
-}
-
 /* The direction's nodes in u, v, w order, the parameters or the two
    points' differences: how many. */
 static int direction_params(const fn_ctx_t *c, int node[3])
@@ -98,7 +83,7 @@ static int direction_params(const fn_ctx_t *c, int node[3])
 		node[k] = -1;
 		for (int i = 0; i < c->t.count; i++)
 			if ((c->t.n[i].op == N_PARAM && strcmp(c->t.n[i].text, names[k]) == 0)
-			    || direction_difference(&c->t, i) == k)
+			    || tree_direction_difference(&c->t, i) == k)
 				node[k] = i;
 		n += node[k] >= 0;
 	}
@@ -125,7 +110,7 @@ static int even_code(const fn_ctx_t *c)
 		case N_CONST: case N_SCALE:
 			break;
 		case N_ADD: case N_SUB:
-			if (direction_difference(t, i) >= 0) {
+			if (tree_direction_difference(t, i) >= 0) {
 				odd[i] = 1;    /* the direction: P2 - P1 -> -(P2 - P1) */
 				break;
 			}
@@ -333,7 +318,7 @@ static int depends_on_positions(const tree_t *t, int i)
 	const param_t *p;
 	if (n->op == N_PARAM)
 		return (p = param_by_name(n->text)) && p->role != ROLE_DIRECTION && p->role != ROLE_ANGLE;
-	if (direction_difference(t, i) >= 0)
+	if (tree_direction_difference(t, i) >= 0)
 		return 0;    /* P2 - P1: the direction, as bound.c takes it */
 	return (n->a >= 0 && depends_on_positions(t, n->a)) || (n->b >= 0 && depends_on_positions(t, n->b))
 	       || (n->c >= 0 && depends_on_positions(t, n->c));
@@ -420,7 +405,7 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
 		const param_t *p = NULL;
-		int k = direction_difference(t, i);
+		int k = tree_direction_difference(t, i);
 		if (!in[i] || (n->op != N_PARAM && k < 0))
 			continue;
 		if (k >= 0) {

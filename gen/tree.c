@@ -487,6 +487,36 @@ int tree_is_trig(const node_t *n)
 	return 0;
 }
 
+int tree_direction_difference(const tree_t *t, int i)
+{
+	static const char *const pairs[3][2] = {{"d", "a"}, {"e", "b"}, {"f", "c"}};
+	const node_t *n = &t->n[i];
+	if (n->op != N_SUB || t->n[n->a].op != N_PARAM || t->n[n->b].op != N_PARAM)
+		return -1;
+	for (int k = 0; k < 3; k++)
+		if (strcmp(t->n[n->a].text, pairs[k][0]) == 0 && strcmp(t->n[n->b].text, pairs[k][1]) == 0)
+			return k;
+	return -1;
+}
+
+const char *const tree_batch_loop[] = {"px", "py", "pz", NULL};
+
+char *tree_loop_variant(const tree_t *t, const char *const *loop)
+{
+	char *variant = xcalloc((size_t)t->count, 1);
+	/* operands come before the nodes that use them */
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		if (n->op == N_PARAM)
+			for (const char *const *l = loop; *l; l++)
+				variant[i] |= strcmp(*l, n->text) == 0;
+		if (n->a >= 0) variant[i] |= variant[n->a];
+		if (n->b >= 0) variant[i] |= variant[n->b];
+		if (n->c >= 0) variant[i] |= variant[n->c];
+	}
+	return variant;
+}
+
 int tree_is_degree_pair(const char *fn)
 {
 	return strcmp(fn, "sin_deg") == 0 || strcmp(fn, "vers_deg") == 0;
@@ -686,21 +716,11 @@ static void print_assignments(FILE *out, print_ctx_t *p, const int *roots, char 
 static char *mark_variant(print_ctx_t *p, const int *roots, int nroots, const char *const *loop)
 {
 	const tree_t *t = p->t;
-	char *variant = xcalloc((size_t)t->count, 1);
+	char *variant = tree_loop_variant(t, loop);
 	for (int i = 0; i < t->count; i++)
 		p->uses[i] = 0;
 	for (int k = 0; k < nroots; k++)
 		count_uses(p, roots[k]);
-	/* operands come before the nodes that use them */
-	for (int i = 0; i < t->count; i++) {
-		const node_t *n = &t->n[i];
-		if (n->op == N_PARAM)
-			for (const char *const *l = loop; *l; l++)
-				variant[i] |= strcmp(*l, n->text) == 0;
-		if (n->a >= 0) variant[i] |= variant[n->a];
-		if (n->b >= 0) variant[i] |= variant[n->b];
-		if (n->c >= 0) variant[i] |= variant[n->c];
-	}
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
 		int ops[3] = {n->a, n->b, n->c};

@@ -93,6 +93,14 @@ int tree_is_degree_pair(const char *fn);
 /* Is n a sine or cosine of an angle: in radians (sin, cos), in degrees
    (sind, cosd, and sinvers_deg's sin_deg and vers_deg, 1 - cos)? */
 int tree_is_trig(const node_t *n);
+/* Is node i component k (0, 1, 2) of the direction of the line through
+   two points, P2 - P1 (d - a, e - b, f - c)?  k, or -1. */
+int tree_direction_difference(const tree_t *t, int i);
+/* A batch's point, the parameters its loop reads (NULL-terminated) */
+extern const char *const tree_batch_loop[];
+/* The nodes that depend on the parameters named in loop[] (NULL-
+   terminated): a loop's per-point part, 1 each, which the caller frees */
+char *tree_loop_variant(const tree_t *t, const char *const *loop);
 
 /* How a tree is printed as C, and what printing needs to remember between
    its parts: the names of temporaries, the uses of nodes. */
