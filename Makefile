@@ -63,7 +63,7 @@ MEASURED = t-line t-axis t-elementary t-degrees t-jacobian
 # keep the objects of the tests, the audit and the benchmark
 .SECONDARY:
 
-.PHONY: all deps regen check-regen verify proved-bounds gappa-bounds prove-bounds check-gappa check-fpcore test check check-sanitize check-parallel check-compile install dist distcheck \
+.PHONY: all deps regen check-regen verify proved-bounds gappa-bounds prove-bounds search check-gappa check-fpcore test check check-sanitize check-parallel check-compile install dist distcheck \
 	uninstall clean measure bounds testing-doc docs bench audit
 
 all: $(B)/axisrot-gen $(B)/regen.stamp $(B)/verify.log $(B)/libaxisrot.a $(B)/libaxisrot.so $(B)/axisrot.pc
@@ -207,7 +207,7 @@ measure: $(MEASURED:%=$(B)/tests/%)
 	@for t in $(MEASURED); do AXISROT_MEASURE=1 $(B)/tests/$$t > $(B)/measure/$$t.measure || exit 1; done
 
 # tests/bounds.h: each bound the measured maximum, rounded up.
-AUDIT_QUICK = --samples 40 --seed 20261212
+AUDIT_QUICK = --samples 40 --seed 20261212 --corpus $(AUDIT_CORPUS)
 bounds: measure $(B)/axisrot-audit
 	@$(B)/axisrot-audit $(AUDIT_QUICK) --measure 1 > $(B)/measure/audit.measure
 	@cat $(MEASURED:%=$(B)/measure/%.measure) $(B)/measure/audit.measure | awk -v proved=docs/bounds.tsv -f build-aux/bounds.awk > $(B)/bounds.h
@@ -247,16 +247,26 @@ bench: $(B)/.deps $(B)/.deps-gnuplot $(B)/axisrot-bench
 # The accuracy audit: every function against MPFR over named domains,
 # with the peers; writes docs/accuracy.md and docs/accuracy-*.svg.
 AUDIT_SAMPLES ?= 2000
-AUDIT_OBJ = $(B)/audit/audit.o $(B)/audit/subjects.o $(B)/tests/obj/reference.o $(B)/tests/obj/reference-dual.o
+# the inputs make search climbed to: the audit's domain "searched"
+AUDIT_CORPUS = docs/worst-inputs.tsv
+AUDIT_OBJ = $(B)/audit/audit.o $(B)/audit/search.o $(B)/audit/subjects.o $(B)/tests/obj/reference.o $(B)/tests/obj/reference-dual.o
 $(B)/audit/%.o: audit/%.c | $(B)/audit $(B)/.deps
 	$(COMPILE) -Isrc -Itests -Iaudit -Ibench $$(pkg-config --cflags mpfr gmp cglm) -c $< -o $@
 $(B)/axisrot-audit: $(AUDIT_OBJ) $(B)/bench/peers-cxx.o $(B)/libaxisrot.a
 	$(CC) $(CFLAGS) $(LDFLAGS) $(AUDIT_OBJ) $(B)/bench/peers-cxx.o -o $@ $(B)/libaxisrot.a \
 	  $$(pkg-config --libs mpfr gmp cglm) -lstdc++ -lm -lpthread
 
+# The search for the inputs of the largest errors (audit/search.c), for
+# every function, type and style: nine minutes on two cores; writes
+# the corpus the audit measures as its domain "searched".  Any inputs are
+# valid there, so the corpus stays usable when the code changes; run it
+# again to look further.
+search: $(B)/axisrot-audit
+	$(B)/axisrot-audit search --seed 20261217 -o $(AUDIT_CORPUS)
+
 audit: $(B)/.deps $(B)/.deps-gnuplot $(B)/axisrot-audit
-	$(B)/axisrot-audit --samples $(AUDIT_SAMPLES) --proved docs/bounds.tsv --certified docs/gappa.tsv \
-	  --markdown docs/accuracy.md --maxima docs/accuracy-maxima.tsv
+	$(B)/axisrot-audit --samples $(AUDIT_SAMPLES) --corpus $(AUDIT_CORPUS) --proved docs/bounds.tsv \
+	  --certified docs/gappa.tsv --markdown docs/accuracy.md --maxima docs/accuracy-maxima.tsv
 	@for t in double float long-double; do \
 	  $(B)/axisrot-audit sweep --type $$t > $(B)/sweep-$$t.tsv && \
 	  gnuplot -e "data='$(B)/sweep-$$t.tsv'; out='docs/accuracy-$$t.svg'; type='$$t'" build-aux/accuracy.gp || exit 1; done

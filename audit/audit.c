@@ -9,8 +9,9 @@
 
    usage: axisrot-audit [--samples N] [--seed S] [--domain NAME] [--threads T]
                         [--shard I/N --state FILE] [--markdown FILE]
-          axisrot-audit merge --markdown FILE STATE...
-          axisrot-audit replay --domain NAME --seed S --sample I
+          axisrot-audit merge --markdown FILE [--corpus FILE] STATE...
+          axisrot-audit replay --domain NAME --seed S --sample I [--corpus FILE]
+          axisrot-audit search [--seed S] [--starts N] [--steps N] -o FILE
           axisrot-audit sweep [--type double|float|long-double]  (data for plots) */
 #define _POSIX_C_SOURCE 200809L
 #include <float.h>
@@ -24,15 +25,13 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "measure.h"
 #include "reference.h"
+#include "search.h"
 #include "subjects.h"
 #include "ulp.h"
 
 /* ----------------------------------------------------------- the domains */
-
-typedef struct {
-	uint64_t s;
-} rng_t;
 
 static uint64_t next(rng_t *r)
 {
@@ -84,22 +83,24 @@ static void direction(rng_t *r, long double d[3], int near_axis)
 typedef struct {
 	const char *name, *what;
 	int subnormal;    /* results in the subnormal range: bounded on their own */
+	int corpus;       /* the samples are the corpus's rows (--corpus), all of them */
 } domain_t;
 
 static const domain_t domains[] = {
-	{"uniform", "directions uniform over the sphere, |theta| < pi, line point and point within 10 of the origin", 0},
-	{"near-axis", "directions within 1e-12 to 1e-3 of a coordinate axis", 0},
-	{"small-angle", "|theta| log-uniform in [1e-12, 1e-3]", 0},
-	{"near-pi", "theta within 1e-12 to 1e-3 of +-pi or +-2 pi", 0},
-	{"large-angle", "|theta| log-uniform in [1, 1e6]", 0},
-	{"far-line", "line points 1e8 from the origin, points within 1 of them", 0},
-	{"length", "direction lengths log-uniform in [1e-150, 1e150]", 0},
-	{"near-line", "points within 1e-9 to 1e-3 of the line", 0},
-	{"subnormal-direction", "direction lengths 2^k, k uniform in [-1074, -1000] (subnormal in double)", 0},
-	{"full-length", "direction lengths 2^k, k uniform over [-1074, 1020]", 0},
-	{"mixed-components", "direction components of exponents uniform in [-500, 500] each", 0},
-	{"huge-angle", "|theta| = m 2^k, k uniform in [21, 1023]: Payne and Hanek's reduction", 0},
-	{"tiny-positions", "line points and points 2^k, k uniform in [-1070, -1000] (near and in double's subnormal range)", 1},
+	{"uniform", "directions uniform over the sphere, |theta| < pi, line point and point within 10 of the origin", 0, 0},
+	{"near-axis", "directions within 1e-12 to 1e-3 of a coordinate axis", 0, 0},
+	{"small-angle", "|theta| log-uniform in [1e-12, 1e-3]", 0, 0},
+	{"near-pi", "theta within 1e-12 to 1e-3 of +-pi or +-2 pi", 0, 0},
+	{"large-angle", "|theta| log-uniform in [1, 1e6]", 0, 0},
+	{"far-line", "line points 1e8 from the origin, points within 1 of them", 0, 0},
+	{"length", "direction lengths log-uniform in [1e-150, 1e150]", 0, 0},
+	{"near-line", "points within 1e-9 to 1e-3 of the line", 0, 0},
+	{"subnormal-direction", "direction lengths 2^k, k uniform in [-1074, -1000] (subnormal in double)", 0, 0},
+	{"full-length", "direction lengths 2^k, k uniform over [-1074, 1020]", 0, 0},
+	{"mixed-components", "direction components of exponents uniform in [-500, 500] each", 0, 0},
+	{"huge-angle", "|theta| = m 2^k, k uniform in [21, 1023]: Payne and Hanek's reduction", 0, 0},
+	{"tiny-positions", "line points and points 2^k, k uniform in [-1070, -1000] (near and in double's subnormal range)", 1, 0},
+	{"searched", "the inputs `axisrot-audit search` climbed to (docs/worst-inputs.tsv, `--corpus`): the worst it found for each function, type and style, every one measured on every function", 0, 1},
 };
 #define NDOMAINS (int)(sizeof domains / sizeof domains[0])
 
@@ -111,9 +112,25 @@ static int domain_lookup(const char *name)
 	return -1;
 }
 
-/* Sample i of domain k: a function of (seed, k, i) alone. */
+/* the rows of --corpus, the samples of its domain */
+static sample_t *corpus;
+static long ncorpus;
+static const char *corpus_path;
+
+/* How many samples domain k has in a run of `samples` each. */
+static long domain_samples(int k, long samples)
+{
+	return domains[k].corpus ? ncorpus : samples;
+}
+
+/* Sample i of domain k: a function of (seed, k, i) alone, or the corpus's
+   row i. */
 static void draw(sample_t *s, uint64_t seed, int k, long i)
 {
+	if (domains[k].corpus) {
+		*s = corpus[i];
+		return;
+	}
 	rng_t r = {seed * 0x9e3779b97f4a7c15u + (uint64_t)k * 0xd1b54a32d192ed03u + (uint64_t)i * 0x8cb92ba72f3d8dd7u};
 	long double d[3], len = 1;
 	const char *n = domains[k].name;
@@ -225,6 +242,36 @@ static void evaluate_reference(const subject_t *sj, const sample_t *in, long dou
 			       long double c, long double out[SUBJECT_OUT], long double eps, long double tiny,
 			       long double values[NMETRICS], long double *comp_entries, int *ncomp);
 
+/* The normwise error of a point against want + tail: in ulps of the
+   largest magnitude among the point, the line point and the result. */
+static long double point_norm(const sample_t *in, long double a, long double b, long double c,
+			      const long double out[SUBJECT_OUT], const long double want[3],
+			      const long double tail[3], long double eps)
+{
+	long double scale = fmaxl(fmaxl(fmaxl(fabsl(in->x), fabsl(in->y)), fabsl(in->z)),
+				  fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c))), worst = 0;
+	for (int i = 0; i < 3; i++)
+		scale = fmaxl(scale, fabsl(want[i]));
+	for (int i = 0; i < 3; i++)
+		worst = fmaxl(worst, ulps_of_tail(out[i], want[i], tail[i], scale, eps));
+	return worst;
+}
+
+/* The normwise error of an n x n matrix (n = 4 or 3, row-major in out)
+   against want + tail: in ulps of 1 in the 3x3 block, of max(|P1|,
+   |entry|) in the translation. */
+static long double matrix_norm(int n, long double p1, const long double out[SUBJECT_OUT], ldmat_t want,
+			       ldmat_t tail, long double eps)
+{
+	long double worst = 0;
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++) {
+			long double s = j == 3 && i < 3 ? fmaxl(p1, fabsl(want[i][j])) : 1;
+			worst = fmaxl(worst, ulps_of_tail(out[i * 4 + j], want[i][j], tail[i][j], s, eps));
+		}
+	return worst;
+}
+
 /* A point and its Jacobian: the normwise error of each column of J, in
    ulps of its largest entry or, if larger, of the column's unit: 1 for x,
    y, z and P1 (their columns are entries of R and I - R), the problem's
@@ -314,17 +361,12 @@ static void evaluate_reference(const subject_t *sj, const sample_t *in, long dou
 		return;
 	}
 	if (sj->kind == OUT_POINT) {
-		long double pe[3], pt[3], pr[3], scale = 0, worst = 0;
+		long double pe[3], pt[3], pr[3];
 		ref_point_tail(pe, pt, pr, bits_of(sj->prec), seen.x, seen.y, seen.z, a, b, c, seen.u, seen.v, seen.w,
 			       seen.theta);
-		scale = fmaxl(fmaxl(fmaxl(fabsl(seen.x), fabsl(seen.y)), fabsl(seen.z)), fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c)));
+		values[M_NORM] = point_norm(&seen, a, b, c, out, pe, pt, eps);
 		for (int i = 0; i < 3; i++)
-			scale = fmaxl(scale, fabsl(pe[i]));
-		for (int i = 0; i < 3; i++) {
-			worst = fmaxl(worst, ulps_of_tail(out[i], pe[i], pt[i], scale, eps));
 			comp_entries[(*ncomp)++] = ulps_comp(out[i], pr[i], eps, tiny);
-		}
-		values[M_NORM] = worst;
 		return;
 	}
 	if (sj->kind == OUT_DTHETA) {
@@ -333,19 +375,16 @@ static void evaluate_reference(const subject_t *sj, const sample_t *in, long dou
 	}
 	ref_line_tail(re, rt, rr, bits_of(sj->prec), a, b, c, seen.u, seen.v, seen.w, seen.theta);
 	{
-		long double worst = 0, p1 = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
+		long double p1 = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
 		int n = sj->kind == OUT_MATRIX4 ? 4 : 3;
 		ldmat_t g;
 		for (int i = 0; i < 4; i++)
 			for (int j = 0; j < 4; j++)
 				g[i][j] = out[i * 4 + j];
+		values[M_NORM] = matrix_norm(n, p1, out, re, rt, eps);
 		for (int i = 0; i < n; i++)
-			for (int j = 0; j < n; j++) {
-				long double s = j == 3 && i < 3 ? fmaxl(p1, fabsl(re[i][j])) : 1;
-				worst = fmaxl(worst, ulps_of_tail(g[i][j], re[i][j], rt[i][j], s, eps));
+			for (int j = 0; j < n; j++)
 				comp_entries[(*ncomp)++] = ulps_comp(g[i][j], rr[i][j], eps, tiny);
-			}
-		values[M_NORM] = worst;
 		values[M_ORTH] = mp_orth_defect(g) / eps;
 		values[M_DET] = mp_det_defect(g) / eps;
 		/* drift of a point of the axis: P1 + t <u,v,w>, t = 10 */
@@ -370,6 +409,87 @@ static void evaluate_reference(const subject_t *sj, const sample_t *in, long dou
 			values[M_SHARE] = share;
 		}
 	}
+}
+
+/* ------------------------------------------- for the search (measure.h) */
+
+long double audit_norm(const subject_t *sj, const sample_t *in)
+{
+	long double values[NMETRICS], comp[SUBJECT_OUT];
+	int n;
+	evaluate(sj, in, values, comp, &n);
+	return values[M_NORM];
+}
+
+long double audit_norm_against(const subject_t *sj, const subject_t *ref, const sample_t *in)
+{
+	long double out[SUBJECT_OUT], want[SUBJECT_OUT], eps = eps_of(sj->prec);
+	sample_t seen, seen_ref;
+	long double a, b, c;
+	switch (sj->run(out, in, &seen)) {
+	case 0:
+		break;
+	case -1:
+	case 3:
+		return -1;
+	default:
+		return INFINITY;
+	}
+	if (ref->run(want, &seen, &seen_ref) != 0)
+		return -1;
+	a = sj->line ? seen.a : 0, b = sj->line ? seen.b : 0, c = sj->line ? seen.c : 0;
+	if (sj->kind == OUT_POINT) {
+		static const long double none[3];
+		return point_norm(&seen, a, b, c, out, want, none, eps);
+	}
+	{
+		ldmat_t w, none = {{0}};
+		for (int i = 0; i < 16; i++)
+			w[i / 4][i % 4] = want[i];
+		return matrix_norm(sj->kind == OUT_MATRIX4 ? 4 : 3, fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c)), out, w,
+				   none, eps);
+	}
+}
+
+const subject_t *audit_wider(const subject_t *sj)
+{
+	int prec = sj->prec == 1 ? 0 : sj->prec == 0 ? 2 : -1;
+	if (prec < 0 || sj->degrees || sj->kind == OUT_JACOBIAN || sj->kind == OUT_DTHETA)
+		return NULL;
+	/* the same rotation: a batch's is its point function's, the line
+	   through two points' the line matrix's at its direction as seen */
+	for (int t = 0; t < nsubjects; t++) {
+		const subject_t *r = &subjects[t];
+		if (r->prec == prec && !strcmp(r->style, "accurate") && r->kind == sj->kind && r->line == sj->line
+		    && r->unit == sj->unit && !r->degrees && !strstr(r->name, "points") && !strstr(r->name, "two_point"))
+			return r;
+	}
+	return NULL;
+}
+
+uint64_t audit_next(rng_t *r)
+{
+	return next(r);
+}
+
+int audit_ndomains(void)
+{
+	return NDOMAINS;
+}
+
+const char *audit_domain_name(int k)
+{
+	return domains[k].name;
+}
+
+int audit_domain_starts(int k)
+{
+	return !domains[k].subnormal && !domains[k].corpus;
+}
+
+void audit_draw(sample_t *s, uint64_t seed, int k, long i)
+{
+	draw(s, seed, k, i);
 }
 
 /* ------------------------------------------------------------- the run */
@@ -405,7 +525,7 @@ static void *work(void *arg)
 	for (int k = 0; k < NDOMAINS; k++) {
 		if (j->domain >= 0 && k != j->domain)
 			continue;
-		for (long i = 0; i < j->samples; i++) {
+		for (long i = 0; i < domain_samples(k, j->samples); i++) {
 			sample_t s;
 			/* this shard's samples, split among the threads */
 			if (i % j->nshards != j->shard || (i / j->nshards) % j->nthreads != j->thread)
@@ -691,23 +811,33 @@ static void proved_section(FILE *out, const acc_t *acc, const char *proved, cons
 {
 	fputs("\n## Proved against measured\n\nThe proved bound (docs/bounds.md, `axisrot-gen bounds`) and the "
 	      "bound Gappa certifies (`make prove-bounds`) of each function that has one, beside the largest "
-	      "normwise error measured over the domains of the normal range (the tables below), in ulps; the "
-	      "ratios say how far sampling is from the worst case the proofs allow.\n\n"
-	      "| function | type | style | measured max | proved | proved / measured | Gappa | Gappa / measured |\n"
-	      "|---|---|---|---|---|---|---|---|\n", out);
+	      "normwise error measured over the random domains of the normal range (sampled) and at the inputs "
+	      "the search found (domain `searched`), in ulps; the ratios, to the larger of the two, say how far "
+	      "the errors found are from the worst case the proofs allow.\n\n"
+	      "| function | type | style | sampled max | searched max | proved | proved / measured | Gappa | Gappa / measured |\n"
+	      "|---|---|---|---|---|---|---|---|---|\n", out);
 	for (int t = 0; t < nsubjects; t++) {
 		const subject_t *sj = &subjects[t];
 		const char *type = sj->prec == 0 ? "double" : sj->prec == 1 ? "float" : "long-double";
 		double p = bound_in(proved, 5, sj->name, type, sj->style), g = bound_in(certified, 4, sj->name, type, sj->style);
-		long double m = 0;
+		long double m = 0, sampled = 0, searched = -1;
 		if (!p && !g)
 			continue;
 		for (int k = 0; k < NDOMAINS; k++) {
 			const acc_t *x = &acc[k * nsubjects + t];
-			if (!domains[k].subnormal && x->measured && x->max[M_NORM] > m)
-				m = x->max[M_NORM];
+			if (domains[k].subnormal || !x->measured)
+				continue;
+			if (domains[k].corpus)
+				searched = x->max[M_NORM];
+			else
+				sampled = fmaxl(sampled, x->max[M_NORM]);
 		}
-		fprintf(out, "| `%s` | %s | %s | %.3Lg |", sj->name, prec_names[sj->prec], sj->style, m);
+		m = fmaxl(sampled, searched);
+		fprintf(out, "| `%s` | %s | %s | %.3Lg |", sj->name, prec_names[sj->prec], sj->style, sampled);
+		if (searched >= 0)
+			fprintf(out, " %.3Lg |", searched);
+		else
+			fputs(" – |", out);
 		if (p)
 			fprintf(out, " %.4g | %.3Lg× |", p, m > 0 ? (long double)p / m : 0);
 		else
@@ -742,8 +872,12 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	}
 	fprintf(out, "Every matrix and point function of axisrot, in each precision and style, and the "
 		"peers users would pick instead, against the MPFR reference of the article's seven steps "
-		"(`tests/reference.c`, 256 bits), on %ld samples of each domain, seed %llu.\n\n",
+		"(`tests/reference.c`, 256 bits), on %ld samples of each domain, seed %llu",
 		samples, (unsigned long long)seed);
+	for (int k = 0; k < NDOMAINS; k++)
+		if (domains[k].corpus && acc[k * nsubjects].count)
+			fprintf(out, ", and at the %ld inputs of the domain `searched`", acc[k * nsubjects].count);
+	fputs(".\n\n", out);
 	fputs("| domain | inputs |\n|---|---|\n", out);
 	for (int k = 0; k < NDOMAINS; k++)
 		fprintf(out, "| `%s` | %s |\n", domains[k].name, domains[k].what);
@@ -774,7 +908,12 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	      "steps by dual numbers in MPFR (`tests/reference-dual.c`), normwise only (see their goals "
 	      "below). The functions in degrees (`_deg`) are audited with the "
 	      "samples' angles converted to degrees and the reference in degrees (MPFR's sinu and "
-	      "cosu).\n\nWhat is measured here is sampled. docs/bounds.md gives, for the three "
+	      "cosu).\n\nWhat is measured here is sampled, or searched: a random input seldom lines up "
+	      "the roundings that make an error large, so `make search` (`axisrot-audit search`, "
+	      "audit/search.c) climbs, for each function, type and style, from thousands of random inputs "
+	      "to larger errors, moving the inputs by ulps, and keeps the worst input it reached for each "
+	      "(docs/worst-inputs.tsv); the domain `searched` measures every function at every one of them. "
+	      "Its maxima are errors the functions make, found, not bounded. docs/bounds.md gives, for the three "
 	      "styles of the rotations, matrices and points, in radians and in degrees (but the "
 	      "derivatives', the paper style's unit forms' and the accurate style's batches in double and "
 	      "long double), "
@@ -821,20 +960,33 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 				else
 					fputs(" |", out);
 			}
-			fprintf(out, " `replay --domain %s --seed %llu --sample %ld` |\n", domains[k].name,
-				(unsigned long long)seed, a->worst[M_NORM]);
+			fprintf(out, " `replay --domain %s --seed %llu --sample %ld%s%s` |\n", domains[k].name,
+				(unsigned long long)seed, a->worst[M_NORM], domains[k].corpus ? " --corpus " : "",
+				domains[k].corpus && corpus_path ? corpus_path : "");
 		}
 	}
 }
 
-/* The name of a subject's normwise metric in tests/bounds.h, over the
-   normal range or (subnormal) the rest: "norm"; for the derivatives
-   "audit-norm", since their suite's "norm" is the point's alone. */
-static const char *norm_metric(const subject_t *sj, int subnormal)
+/* The domains' three classes, each with its own bounds in tests/bounds.h:
+   the random domains of the normal range, those of the subnormal range, and
+   the corpus's (whose maxima are above the random ones': its own bounds
+   keep the suites', which share "norm", as tight as their samples). */
+enum { CLASS_NORMAL, CLASS_SUBNORMAL, CLASS_SEARCHED, NCLASSES };
+
+static int domain_class(int k)
 {
-	if (is_derivative(sj))
-		return subnormal ? "audit-norm-subnormal" : "audit-norm";
-	return subnormal ? "norm-subnormal" : "norm";
+	return domains[k].corpus ? CLASS_SEARCHED : domains[k].subnormal ? CLASS_SUBNORMAL : CLASS_NORMAL;
+}
+
+/* The name of a subject's normwise metric in tests/bounds.h for a class
+   of domains: "norm", "norm-subnormal", "norm-searched"; for the
+   derivatives "audit-norm" and so on, since their suite's "norm" is the
+   point's alone. */
+static const char *norm_metric(const subject_t *sj, int cls)
+{
+	static const char *names[2][NCLASSES] = {{"norm", "norm-subnormal", "norm-searched"},
+						 {"audit-norm", "audit-norm-subnormal", "audit-norm-searched"}};
+	return names[is_derivative(sj)][cls];
 }
 
 /* Each normwise maximum against the bound tests/bounds.h states for the
@@ -857,14 +1009,15 @@ static int check_bounds(const char *file, const acc_t *acc)
 			continue;
 		for (int t = 0; t < nsubjects; t++) {
 			const subject_t *sj = &subjects[t];
-			int sub = !strcmp(what, norm_metric(sj, 1));
+			int cls = 0;
+			while (cls < NCLASSES && strcmp(what, norm_metric(sj, cls)))
+				cls++;
 			if (strcmp(sj->name, fn) || strcmp(sj->style, style) || strcmp(prec_names[sj->prec], prec)
-			    || (!sub && strcmp(what, norm_metric(sj, 0))))
+			    || cls == NCLASSES)
 				continue;
 			for (int k = 0; k < NDOMAINS; k++) {
 				const acc_t *x = &acc[k * nsubjects + t];
-				/* "norm" bounds the normal range, "norm-subnormal" the rest */
-				if (domains[k].subnormal != sub)
+				if (domain_class(k) != cls)
 					continue;
 				if (x->measured && x->max[M_NORM] > bound) {
 					printf("%s:%d: %s %s %s: %.3Lg ulps in domain %s > the tests' bound %g; "
@@ -932,8 +1085,10 @@ static int usage(void)
 	      "                     [--certified FILE]  (docs/gappa.tsv: the same for Gappa's bounds)\n"
 	      "                     [--maxima FILE]  (each subject's normwise maximum, for make bench)\n"
 	      "                     [--measure 1]  (normwise maxima as make bounds reads them)\n"
-	      "       axisrot-audit merge [--markdown FILE] STATE...\n"
-	      "       axisrot-audit replay --domain NAME --seed S --sample I\n"
+	      "                     [--corpus FILE]  (docs/worst-inputs.tsv: the domain searched)\n"
+	      "       axisrot-audit merge [--markdown FILE] [--corpus FILE] STATE...\n"
+	      "       axisrot-audit replay --domain NAME --seed S --sample I [--corpus FILE]\n"
+	      "       axisrot-audit search [--seed S] [--starts N] [--steps N] [--threads T] [--only NAME] -o FILE\n"
 	      "       axisrot-audit sweep [--type double|float|long-double] [--seed S]\n", stderr);
 	return 2;
 }
@@ -1013,10 +1168,13 @@ static int cmd_replay(int argc, char **argv)
 			seed = strtoull(argv[a + 1], NULL, 0);
 		else if (!strcmp(argv[a], "--sample"))
 			i = strtol(argv[a + 1], NULL, 0);
-		else
+		else if (!strcmp(argv[a], "--corpus")) {
+			if (!corpus_read(argv[a + 1], &corpus, &ncorpus))
+				return 1;
+		} else
 			return usage();
 	}
-	if (k < 0 || i < 0)
+	if (k < 0 || i < 0 || i >= domain_samples(k, i + 1))
 		return usage();
 	draw(&s, seed, k, i);
 	printf("domain %s, seed %llu, sample %ld:\n  a,b,c = %La %La %La\n  u,v,w = %La %La %La\n"
@@ -1063,6 +1221,8 @@ int main(int argc, char **argv)
 	int nthreads = (int)sysconf(_SC_NPROCESSORS_ONLN);
 	char *command = join(argc, argv);
 	acc_t *total;
+	if (argc > 1 && !strcmp(argv[1], "search"))
+		return cmd_search(argc, argv);
 	if (argc > 1 && !strcmp(argv[1], "replay"))
 		return cmd_replay(argc, argv);
 	if (argc > 1 && !strcmp(argv[1], "sweep"))
@@ -1077,6 +1237,11 @@ int main(int argc, char **argv)
 				md = argv[++i];
 				continue;
 			}
+			/* the corpus the shards measured: named in the report's replays */
+			if (!strcmp(argv[i], "--corpus") && i + 1 < argc) {
+				corpus_path = argv[++i];
+				continue;
+			}
 			if (!read_state(argv[i], total, &seed, &samples))
 				return 1;
 			files++;
@@ -1085,8 +1250,9 @@ int main(int argc, char **argv)
 			return usage();
 		{
 			FILE *out = md ? fopen(md, "w") : stdout;
-			char cmd[128];
-			snprintf(cmd, sizeof cmd, "axisrot-audit --samples %ld --seed %llu", samples, (unsigned long long)seed);
+			char cmd[512];
+			snprintf(cmd, sizeof cmd, "axisrot-audit --samples %ld --seed %llu%s%s", samples,
+				 (unsigned long long)seed, corpus_path ? " --corpus " : "", corpus_path ? corpus_path : "");
 			if (!out)
 				return 1;
 			report(out, total, seed, samples, cmd);
@@ -1128,7 +1294,11 @@ int main(int argc, char **argv)
 			maxima = v;
 		else if (!strcmp(a, "--measure"))
 			measure_lines = atoi(v);
-		else
+		else if (!strcmp(a, "--corpus")) {
+			if (!corpus_read(v, &corpus, &ncorpus))
+				return 1;
+			corpus_path = v;
+		} else
 			return usage();
 	}
 	if (nthreads < 1 || nthreads > 64 || base.samples < 1)
@@ -1137,7 +1307,10 @@ int main(int argc, char **argv)
 		pthread_t tid[64];
 		job_t jobs[64];
 		time_t start = time(NULL), last = start;
-		long total_samples = base.samples * (base.domain >= 0 ? 1 : NDOMAINS) / base.nshards;
+		long total_samples = 0;
+		for (int k = 0; k < NDOMAINS; k++)
+			if (base.domain < 0 || k == base.domain)
+				total_samples += domain_samples(k, base.samples) / base.nshards;
 		total = acc_new();
 		atomic_store(&running, nthreads);
 		for (int t = 0; t < nthreads; t++) {
@@ -1174,21 +1347,19 @@ int main(int argc, char **argv)
 	if (measure_lines) {
 		/* the normwise maxima over every domain, as the suites print them, for make bounds */
 		for (int t = 0; t < nsubjects; t++) {
-			long double w = 0, ws = -1;
+			/* the normal range's always, the others where measured */
+			long double w[NCLASSES] = {0, -1, -1};
 			if (!strcmp(subjects[t].style, "peer"))
 				continue;
 			for (int k = 0; k < NDOMAINS; k++) {
-				long double m = total[k * nsubjects + t].max[M_NORM];
-				if (domains[k].subnormal && total[k * nsubjects + t].measured)
-					ws = fmaxl(ws, m);
-				else if (!domains[k].subnormal)
-					w = fmaxl(w, m);
+				const acc_t *x = &total[k * nsubjects + t];
+				if (domain_class(k) == CLASS_NORMAL || x->measured)
+					w[domain_class(k)] = fmaxl(w[domain_class(k)], x->max[M_NORM]);
 			}
-			printf("measure|%s|%s|%s|%s|%.3Lg|0|none|0\n", prec_names[subjects[t].prec], subjects[t].style,
-			       subjects[t].name, norm_metric(&subjects[t], 0), w);
-			if (ws >= 0)
-				printf("measure|%s|%s|%s|%s|%.3Lg|0|none|0\n", prec_names[subjects[t].prec],
-				       subjects[t].style, subjects[t].name, norm_metric(&subjects[t], 1), ws);
+			for (int cls = 0; cls < NCLASSES; cls++)
+				if (w[cls] >= 0)
+					printf("measure|%s|%s|%s|%s|%.3Lg|0|none|0\n", prec_names[subjects[t].prec],
+					       subjects[t].style, subjects[t].name, norm_metric(&subjects[t], cls), w[cls]);
 		}
 		return 0;
 	}
@@ -1229,9 +1400,10 @@ int main(int argc, char **argv)
 	if (!state || md) {
 		FILE *out = md ? fopen(md, "w") : stdout;
 		char cmd[512];
-		snprintf(cmd, sizeof cmd, "axisrot-audit --samples %ld --seed %llu%s%s%s%s", base.samples,
-			 (unsigned long long)base.seed, proved ? " --proved " : "", proved ? proved : "",
-			 certified ? " --certified " : "", certified ? certified : "");
+		snprintf(cmd, sizeof cmd, "axisrot-audit --samples %ld --seed %llu%s%s%s%s%s%s", base.samples,
+			 (unsigned long long)base.seed, corpus_path ? " --corpus " : "", corpus_path ? corpus_path : "",
+			 proved ? " --proved " : "", proved ? proved : "", certified ? " --certified " : "",
+			 certified ? certified : "");
 		if (!out)
 			return 1;
 		report(out, total, base.seed, base.samples, base.nshards == 1 && base.domain < 0 ? cmd : command);

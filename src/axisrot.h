@@ -48,9 +48,11 @@
      style as p + St (d x q) + (Kt d) x (d x q), with q = p - P1, d the
      direction scaled by a power of two, St = sin(theta)/|d| and
      Kt = (1 - cos theta)/|d|^2 rounded once; the paper style as the
-     article's matrix times (x, y, z, 1).  Within a few ulps normwise
-     (audited on a batch of one point, docs/accuracy.md, and proved in
-     every style, below: the accurate style's in double and long double
+     article's matrix times (x, y, z, 1).  Within about 10 ulps normwise
+     in the accurate style and 15 in the others at the worst inputs a
+     search found (audited on a batch of one point, docs/accuracy.md,
+     and proved in every style, below: the accurate style's in double and
+     long double
      within 57 ulps, 77 for the unit forms, most of it each point's plain
      arithmetic), not the point function's bits.  A point whose
      p - P1 is exactly a multiple of <u,v,w> in floating point (a point of
@@ -73,15 +75,17 @@
      style's rewrites in plain arithmetic with libm's sin and cos of
      theta/2: one sin/cos call and about 40 operations for the 4x4 matrix,
      any finite direction (scaled by a power of two), no range error;
-     proved within the bounds below, and measured within about 2.5 ulps
-     for the 3x3 matrices, 6 for the 4x4 ones (their translation column)
-     and 7.5 for the points in double and long double (as the Rodrigues
-     formula of Eigen and GLM, or better), and within 0.5 ulp in float,
-     computed in double (docs/accuracy.md).
+     proved within the bounds below, and measured within about 3 ulps
+     for the 3x3 matrices, 9 for the 4x4 ones (their translation column)
+     and 16 for the points in double and long double at the worst inputs
+     a search found, half that at random ones (as the Rodrigues formula of
+     Eigen and GLM, or better), and within 0.5 ulp in float, computed in
+     double (docs/accuracy.md).
      Its batches apply R - I, rounded, to p - P1.
    - The paper style, two to four times faster, computes the article's
      formulas in plain arithmetic with libm's sin and cos (proved within
-     the bounds below; measured up to about 7 ulps, and in the subnormal
+     the bounds below; measured up to about 13 ulps at the worst inputs a
+     search found, 7 at random ones, and in the subnormal
      range about 3 ulps of the smallest subnormal), and fails with
      AXISROT_ERANGE where L = u^2 + v^2 + w^2 over- or underflows.
    - Proved, over every input (docs/bounds.md, axisrot-gen bounds): the

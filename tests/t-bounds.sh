@@ -130,11 +130,12 @@ for args in "--unit-tolerance 0" "--unit-tolerance 0.5" "--unit-tolerance x" "--
 	rc=$?
 	{ [ $rc = 2 ] && [ "$(wc -l < "$dir/usage.log")" -le 3 ]; } && ok || bad "bounds $args: exit $rc: $(head -1 "$dir/usage.log")"
 done
-# the tests' sampled thresholds (tests/bounds.h, "norm") are never above
-# the proved bound of the same function: the suites fail before the proof
+# the tests' sampled thresholds (tests/bounds.h, "norm" and, at the
+# corpus's inputs, "norm-searched") are never above the proved bound of the
+# same function: the suites fail before the proof
 awk -F'\t' 'FNR == NR { if (!/^#/) { t = $2; sub(/-/, " ", t); p[$1 "|" t "|" $3] = $5 }; next }
-	match($0, /^\{"[^"]*", "[^"]*", "[^"]*", "norm", [0-9.e+-]+\}/) {
-		split($0, f, "\""); v = $0; sub(/.*"norm", /, "", v); sub(/\}.*/, "", v)
+	match($0, /^\{"[^"]*", "[^"]*", "[^"]*", "norm(-searched)?", [0-9.e+-]+\}/) {
+		split($0, f, "\""); v = $0; sub(/.*"norm(-searched)?", /, "", v); sub(/\}.*/, "", v)
 		k = f[6] "|" f[2] "|" f[4]
 		if ((k in p) && v + 0 > p[k] + 0) { print "tests/bounds.h: " k ": " v " > proved " p[k]; bad = 1 }
 	} END { exit bad }' $table tests/bounds.h > "$dir/thresholds.log" \
