@@ -257,7 +257,7 @@ $(B)/axisrot-audit: $(AUDIT_OBJ) $(B)/bench/peers-cxx.o $(B)/libaxisrot.a
 	  $$(pkg-config --libs mpfr gmp cglm) -lstdc++ -lm -lpthread
 
 # The search for the inputs of the largest errors (audit/search.c), for
-# every function, type and style: nine minutes on two cores; writes
+# every function, type and style: a quarter of an hour on two cores; writes
 # the corpus the audit measures as its domain "searched".  Any inputs are
 # valid there, so the corpus stays usable when the code changes; run it
 # again to look further.

@@ -272,23 +272,31 @@ static long double matrix_norm(int n, long double p1, const long double out[SUBJ
 	return worst;
 }
 
+/* The n columns of a Jacobian subject's J, as indices of q = x, y, z, a,
+   b, c, u, v, w, theta (the axis function's: x, y, z, u, v, w, theta). */
+static const int *jacobian_columns(const subject_t *sj, int *n)
+{
+	static const int line_cols[10] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, axis_cols[7] = {0, 1, 2, 6, 7, 8, 9};
+	*n = sj->line ? 10 : 7;
+	return sj->line ? line_cols : axis_cols;
+}
+
 /* A point and its Jacobian: the normwise error of each column of J, in
    ulps of its largest entry or, if larger, of the column's unit: 1 for x,
    y, z and P1 (their columns are entries of R and I - R), the problem's
    scale s for theta (a length), s / |u,v,w| for the direction (a length
    over a length).  The largest is the norm; no componentwise figure.  The
    point is the point function's, bit for bit (tests/t-jacobian.c), and is
-   audited as that function. */
-static void jacobian_errors(const subject_t *sj, const sample_t *in, long double a, long double b, long double c,
-			    const long double out[SUBJECT_OUT], long double eps, long double values[NMETRICS])
+   audited as that function.  Against the point pe and J = Je + Jt. */
+static long double jacobian_norm(const subject_t *sj, const sample_t *in, long double a, long double b, long double c,
+				 const long double out[SUBJECT_OUT], const long double pe[3], long double Je[3][10],
+				 long double Jt[3][10], long double eps)
 {
-	/* the axis function's columns: x, y, z, u, v, w, theta */
-	static const int line_from[10] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, axis_from[7] = {0, 1, 2, 6, 7, 8, 9};
-	const int *from = sj->line ? line_from : axis_from, n = sj->line ? 10 : 7;
-	long double pe[3], pt[3], Je[3][10], Jt[3][10], worst = 0;
+	int n;
+	const int *from = jacobian_columns(sj, &n);
+	long double worst = 0;
 	long double dlen = sqrtl(in->u * in->u + in->v * in->v + in->w * in->w);
 	long double s = fmaxl(fmaxl(fabsl(in->x), fabsl(in->y)), fmaxl(fabsl(in->z), fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c))));
-	ref_point_jacobian(pe, pt, Je, Jt, in->x, in->y, in->z, a, b, c, in->u, in->v, in->w, in->theta);
 	for (int i = 0; i < 3; i++)
 		s = fmaxl(s, fabsl(pe[i]));
 	for (int k = 0; k < n; k++) {
@@ -299,25 +307,39 @@ static void jacobian_errors(const subject_t *sj, const sample_t *in, long double
 		for (int i = 0; i < 3; i++)
 			worst = fmaxl(worst, ulps_of_tail(out[3 + i * n + k], Je[i][q], Jt[i][q], unit, eps));
 	}
-	values[M_NORM] = worst;
+	return worst;
+}
+
+static void jacobian_errors(const subject_t *sj, const sample_t *in, long double a, long double b, long double c,
+			    const long double out[SUBJECT_OUT], long double eps, long double values[NMETRICS])
+{
+	long double pe[3], pt[3], Je[3][10], Jt[3][10];
+	ref_point_jacobian(pe, pt, Je, Jt, in->x, in->y, in->z, a, b, c, in->u, in->v, in->w, in->theta);
+	values[M_NORM] = jacobian_norm(sj, in, a, b, c, out, pe, Je, Jt, eps);
 }
 
 /* dM/dtheta of the 4x4 matrix about a line: normwise as the matrix (1 in
    the 3x3 block, max(|P1|, |entry|) in the translation), its last row
-   exactly zero. */
+   exactly zero; against me + mt. */
+static long double dtheta_norm(long double p1, const long double out[SUBJECT_OUT], ldmat_t me, ldmat_t mt,
+			       long double eps)
+{
+	long double worst = matrix_norm(3, p1, out, me, mt, eps);
+	for (int i = 0; i < 3; i++) {
+		long double sc = fmaxl(p1, fabsl(me[i][3]));
+		worst = fmaxl(worst, ulps_of_tail(out[i * 4 + 3], me[i][3], mt[i][3], sc, eps));
+	}
+	for (int j = 0; j < 4; j++)
+		worst = fmaxl(worst, out[12 + j] == 0 ? 0 : INFINITY);
+	return worst;
+}
+
 static void dtheta_errors(const sample_t *in, long double a, long double b, long double c,
 			  const long double out[SUBJECT_OUT], long double eps, long double values[NMETRICS])
 {
 	ldmat_t me, mt;
-	long double worst = 0, p1 = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
 	ref_line_dtheta(me, mt, a, b, c, in->u, in->v, in->w, in->theta);
-	for (int i = 0; i < 4; i++)
-		for (int j = 0; j < 4; j++) {
-			long double sc = j == 3 && i < 3 ? fmaxl(p1, fabsl(me[i][j])) : 1;
-			worst = fmaxl(worst, i == 3 ? (out[12 + j] == 0 ? 0 : INFINITY)
-						    : ulps_of_tail(out[i * 4 + j], me[i][j], mt[i][j], sc, eps));
-		}
-	values[M_NORM] = worst;
+	values[M_NORM] = dtheta_norm(fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c)), out, me, mt, eps);
 }
 
 /* The errors of one subject on one sample; values[] gets each metric (-1:
@@ -442,19 +464,31 @@ long double audit_norm_against(const subject_t *sj, const subject_t *ref, const 
 		static const long double none[3];
 		return point_norm(&seen, a, b, c, out, want, none, eps);
 	}
+	if (sj->kind == OUT_JACOBIAN) {
+		/* want: p, then J row by row in sj's columns */
+		int n;
+		const int *from = jacobian_columns(sj, &n);
+		long double J[3][10] = {{0}}, none[3][10] = {{0}};
+		for (int i = 0; i < 3; i++)
+			for (int k = 0; k < n; k++)
+				J[i][from[k]] = want[3 + i * n + k];
+		return jacobian_norm(sj, &seen, a, b, c, out, want, J, none, eps);
+	}
 	{
 		ldmat_t w, none = {{0}};
+		long double p1 = fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c));
 		for (int i = 0; i < 16; i++)
 			w[i / 4][i % 4] = want[i];
-		return matrix_norm(sj->kind == OUT_MATRIX4 ? 4 : 3, fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c)), out, w,
-				   none, eps);
+		if (sj->kind == OUT_DTHETA)
+			return dtheta_norm(p1, out, w, none, eps);
+		return matrix_norm(sj->kind == OUT_MATRIX4 ? 4 : 3, p1, out, w, none, eps);
 	}
 }
 
 const subject_t *audit_wider(const subject_t *sj)
 {
 	int prec = sj->prec == 1 ? 0 : sj->prec == 0 ? 2 : -1;
-	if (prec < 0 || sj->degrees || sj->kind == OUT_JACOBIAN || sj->kind == OUT_DTHETA)
+	if (prec < 0 || sj->degrees)
 		return NULL;
 	/* the same rotation: a batch's is its point function's, the line
 	   through two points' the line matrix's at its direction as seen */

@@ -5,20 +5,19 @@
    Random samples find an error as large as the luck of their draw: a
    normwise error is a sum of many roundings, and its worst case needs
    them to line up, which a random input rarely does.  So for every
-   function, type and style the audit measures (and the peers; not the
-   derivatives, whose metric is per column), hill climbs: `starts` of
-   them (many short climbs find more than a few long ones), each from the
-   worst of SCREEN samples of the audit's random domains of the normal
-   range; each step
-   moves one to three of the inputs the function reads by a random number
-   of ulps of its type (1 to 2^k, k uniform: small moves and large) and
-   keeps the move if the normwise error does not decrease; then one more
-   climb from the best input found.  The error is measured against the
-   same rotation in the accurate style of the next wider type
-   (audit_norm_against: a few thousandths of an ulp off, at a hundredth
-   of the MPFR reference's cost) or, where there is none (long double,
-   angles in degrees), against the MPFR reference with a sixteenth of the
-   steps.  The best input is then measured against MPFR, and written.
+   function, type and style the audit measures (and the peers), hill
+   climbs: `starts` of them (many short climbs find more than a few long
+   ones), each from the worst of SCREEN samples of the audit's random
+   domains of the normal range.  Each step moves one to three of the
+   inputs the function reads by a random number of ulps of its type (1 to
+   2^k, k uniform: small moves and large) and keeps the move if the
+   normwise error does not decrease; then one more climb from the best
+   input found.  The error is measured against the same function in the
+   accurate style of the next wider type (audit_norm_against: a few
+   thousandths of an ulp off, at a hundredth of the MPFR reference's
+   cost) or, where there is none (long double, angles in degrees),
+   against the MPFR reference with a sixteenth of the steps.  The best
+   input is then measured against MPFR, and written.
 
    Deterministic: a function's climb depends on the seed and on its name,
    type and style alone, whatever the threads. */
@@ -51,18 +50,13 @@ static uint64_t hash(const char *s, uint64_t h)
 	return h;
 }
 
-static int skipped(const subject_t *sj)
-{
-	return sj->kind == OUT_JACOBIAN || sj->kind == OUT_DTHETA;
-}
-
 /* The sample's fields a subject reads, in sample_t's order: a, b, c, u,
    v, w, x, y, z, theta. */
 static int fields_read(const subject_t *sj, int field[10])
 {
 	int n = 0;
 	for (int f = 0; f < 10; f++)
-		if ((f >= 3 || sj->line) && (f < 6 || f > 8 || sj->kind == OUT_POINT))
+		if ((f >= 3 || sj->line) && (f < 6 || f > 8 || sj->kind == OUT_POINT || sj->kind == OUT_JACOBIAN))
 			field[n++] = f;
 	return n;
 }
@@ -177,7 +171,7 @@ static void *worker(void *arg)
 	search_t *g = arg;
 	int t;
 	while ((t = atomic_fetch_add(&g->next_subject, 1)) < nsubjects)
-		if (!skipped(&subjects[t]) && (!g->only || !strcmp(g->only, subjects[t].name)))
+		if (!g->only || !strcmp(g->only, subjects[t].name))
 			search_one(g, t);
 	return NULL;
 }

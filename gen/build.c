@@ -234,11 +234,12 @@ static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int r
 		to_relative(pK);
 		to_relative(pS);
 	}
-	if (with_e0 && c->cos_node >= 0 && !relative && !poly_is_zero(n1) && poly_is_const(e0->num)
+	if (with_e0 && c->cos_node >= 0 && !poly_is_zero(n1) && poly_is_const(e0->num)
 	    && mpq_cmp_ui(e0->num->t[0].q, 1, 1) == 0) {
 		/* the fast style's diagonal: 1 - K~ (v^2 + w^2) as C + K~ u^2,
 		   C = 1 - K (e0 = 1, so the entry is C + K~ n0): K~ is not
-		   multiplied by a rounded sum of squares */
+		   multiplied by a rounded sum of squares (a point's e0 is x, not
+		   1: this is a matrix's entry, or a Jacobian's dp/dx) */
 		rat_t cN;
 		rat_init(cN);
 		poly_set(cN->num, n0);
@@ -248,6 +249,26 @@ static int entry_accurate_e0(fn_ctx_t *c, rat_srcptr target, int K, int S, int r
 			with_e0 = 0;
 		}
 		rat_clear(cN);
+	}
+	if (with_e0 && c->cos_node >= 0 && poly_is_zero(e0->num) && !poly_is_zero(n1) && pK->n > 1) {
+		/* and the diagonal of I - R (a Jacobian's dp/dP1): K~ (v^2 + w^2)
+		   as K - K~ u^2, since K~ L = K: K alone carries libm's error,
+		   where K~ (v^2 + w^2) carries L's, 1/L's and the sum's too */
+		poly_t d, sq;
+		poly_init(d);
+		poly_init(sq);
+		poly_set(d, pK);
+		for (int v = V_u; v <= V_w; v++) {
+			poly_set_var(sq, v);
+			poly_mul(sq, sq, sq);
+			poly_sub(d, d, sq);
+		}
+		if (d->n == 1) {
+			add_term(c, &acc, &have, (sterm_t){c->raw_K, 1});
+			poly_set(pK, d);
+		}
+		poly_clear(d);
+		poly_clear(sq);
 	}
 	if (with_e0 && times(c, e0->num, -1, &term))
 		add_term(c, &acc, &have, term);

@@ -1034,11 +1034,11 @@
 {"double", "fast", "axis_point_jacobian", "norm", 5.2}, /* measured 4.87 */
 {"double", "fast", "line_matrix_dtheta", "norm", 2.1}, /* measured 1.93 */
 {"double", "fast", "line_point_jacobian", "J-direction", 1.6}, /* measured 1.48 */
-{"double", "fast", "line_point_jacobian", "J-position", 3.3}, /* measured 3.1 */
+{"double", "fast", "line_point_jacobian", "J-position", 2}, /* measured 1.87 */
 {"double", "fast", "line_point_jacobian", "J-theta", 2.2}, /* measured 2.07 */
 {"double", "fast", "line_point_jacobian", "norm", 4.8}, /* measured 4.51 */
 {"double", "fast", "line_point_jacobian", "scale-free", 0.6}, /* measured 0.555 */
-{"double", "fast", "line_point_jacobian", "translation-sum", 0.3}, /* measured 0.25 */
+{"double", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"float", "accurate", "axis_point_jacobian", "J-norm", 0.6}, /* measured 0.5 */
 {"float", "accurate", "axis_point_jacobian", "norm", 0.6}, /* measured 0.499 */
@@ -1074,11 +1074,11 @@
 {"long double", "fast", "axis_point_jacobian", "norm", 5.9}, /* measured 5.58 */
 {"long double", "fast", "line_matrix_dtheta", "norm", 1.9}, /* measured 1.78 */
 {"long double", "fast", "line_point_jacobian", "J-direction", 1.6}, /* measured 1.44 */
-{"long double", "fast", "line_point_jacobian", "J-position", 2.7}, /* measured 2.51 */
+{"long double", "fast", "line_point_jacobian", "J-position", 2.5}, /* measured 2.31 */
 {"long double", "fast", "line_point_jacobian", "J-theta", 2.2}, /* measured 2.03 */
 {"long double", "fast", "line_point_jacobian", "norm", 4.9}, /* measured 4.65 */
 {"long double", "fast", "line_point_jacobian", "scale-free", 1.2}, /* measured 1.1 */
-{"long double", "fast", "line_point_jacobian", "translation-sum", 0}, /* measured 0 */
+{"long double", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"long double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"double", "accurate", "line_matrix", "norm-subnormal", 0.6}, /* measured 0.55 */
 {"double", "accurate", "line_matrix", "norm-searched", 0.5073}, /* measured 0.5, proved */
@@ -1109,7 +1109,7 @@
 {"double", "paper", "axis_matrix", "norm-subnormal", 1}, /* measured 0.936 */
 {"double", "paper", "axis_matrix", "norm-searched", 3}, /* measured 2.78 */
 {"double", "fast", "axis_matrix", "norm-subnormal", 1.2}, /* measured 1.08 */
-{"double", "fast", "axis_matrix", "norm-searched", 3.3}, /* measured 3.07 */
+{"double", "fast", "axis_matrix", "norm-searched", 3.3}, /* measured 3.12 */
 {"double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"double", "accurate", "axis_matrix_unit", "norm-searched", 0.2519}, /* measured 0.25, proved */
 {"double", "paper", "axis_matrix_unit", "norm-subnormal", 1}, /* measured 0.927 */
@@ -1166,21 +1166,21 @@
 {"double", "accurate", "line_point_jacobian", "audit-norm", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.7}, /* measured 0.607 */
 {"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.6}, /* measured 0.5 */
-{"double", "fast", "line_point_jacobian", "audit-norm", 2.9}, /* measured 2.71 */
-{"double", "fast", "line_point_jacobian", "audit-norm-subnormal", 2.1}, /* measured 1.96 */
-{"double", "fast", "line_point_jacobian", "audit-norm-searched", 4}, /* measured 3.79 */
+{"double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.94 */
+{"double", "fast", "line_point_jacobian", "audit-norm-subnormal", 1.6}, /* measured 1.5 */
+{"double", "fast", "line_point_jacobian", "audit-norm-searched", 3.4}, /* measured 3.21 */
 {"double", "accurate", "axis_point_jacobian", "audit-norm", 0.6}, /* measured 0.498 */
 {"double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.9}, /* measured 0.791 */
-{"double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.6}, /* measured 0.498 */
+{"double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.6}, /* measured 0.5 */
 {"double", "fast", "axis_point_jacobian", "audit-norm", 2}, /* measured 1.86 */
 {"double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 1.5}, /* measured 1.38 */
-{"double", "fast", "axis_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.07 */
+{"double", "fast", "axis_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.12 */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.494 */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.6}, /* measured 0.495 */
+{"double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.6}, /* measured 0.5 */
 {"double", "fast", "line_matrix_dtheta", "audit-norm", 2.5}, /* measured 2.37 */
 {"double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.4}, /* measured 1.33 */
-{"double", "fast", "line_matrix_dtheta", "audit-norm-searched", 2.2}, /* measured 2.08 */
+{"double", "fast", "line_matrix_dtheta", "audit-norm-searched", 3.5}, /* measured 3.25 */
 {"double", "accurate", "line_points", "norm-subnormal", 2.1}, /* measured 1.93 */
 {"double", "accurate", "line_points", "norm-searched", 9.8}, /* measured 9.28 */
 {"double", "paper", "line_points", "norm-subnormal", 2.4}, /* measured 2.27 */
@@ -1311,10 +1311,10 @@
 {"float", "fast", "axis_point_jacobian", "audit-norm-searched", 0.6}, /* measured 0.5 */
 {"float", "accurate", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.498 */
 {"float", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.3}, /* measured 0.248 */
-{"float", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.6}, /* measured 0.499 */
+{"float", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.6}, /* measured 0.5 */
 {"float", "fast", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.498 */
 {"float", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 0.3}, /* measured 0.248 */
-{"float", "fast", "line_matrix_dtheta", "audit-norm-searched", 0.6}, /* measured 0.499 */
+{"float", "fast", "line_matrix_dtheta", "audit-norm-searched", 0.6}, /* measured 0.5 */
 {"float", "accurate", "line_points", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_points", "norm-subnormal", 0}, /* measured 0 */
@@ -1431,9 +1431,9 @@
 {"long double", "accurate", "line_point_jacobian", "audit-norm", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.494 */
 {"long double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.6}, /* measured 0.5 */
-{"long double", "fast", "line_point_jacobian", "audit-norm", 2.5}, /* measured 2.32 */
-{"long double", "fast", "line_point_jacobian", "audit-norm-subnormal", 2.4}, /* measured 2.23 */
-{"long double", "fast", "line_point_jacobian", "audit-norm-searched", 3.6}, /* measured 3.4 */
+{"long double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.93 */
+{"long double", "fast", "line_point_jacobian", "audit-norm-subnormal", 2}, /* measured 1.86 */
+{"long double", "fast", "line_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.08 */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.6}, /* measured 0.5 */
@@ -1442,10 +1442,10 @@
 {"long double", "fast", "axis_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.08 */
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
-{"long double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.6}, /* measured 0.487 */
+{"long double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.6}, /* measured 0.5 */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm", 2}, /* measured 1.87 */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.6}, /* measured 1.51 */
-{"long double", "fast", "line_matrix_dtheta", "audit-norm-searched", 1.9}, /* measured 1.79 */
+{"long double", "fast", "line_matrix_dtheta", "audit-norm-searched", 3.3}, /* measured 3.09 */
 {"long double", "accurate", "line_points", "norm-subnormal", 2.9}, /* measured 2.68 */
 {"long double", "accurate", "line_points", "norm-searched", 8.2}, /* measured 7.77 */
 {"long double", "paper", "line_points", "norm-subnormal", 2.5}, /* measured 2.36 */
