@@ -511,11 +511,6 @@ int audit_ndomains(void)
 	return NDOMAINS;
 }
 
-const char *audit_domain_name(int k)
-{
-	return domains[k].name;
-}
-
 int audit_domain_starts(int k)
 {
 	return !domains[k].subnormal && !domains[k].corpus;

@@ -30,11 +30,10 @@ long double audit_norm_against(const subject_t *sj, const subject_t *ref, const 
    in degrees (a subject takes its sample's angle in radians). */
 const subject_t *audit_wider(const subject_t *sj);
 
-/* The domains: their number, names, and whether a search may start from
-   them (the normal range's random domains); sample i of domain k drawn
-   with seed. */
+/* The domains: their number, and whether a search may start from them
+   (the normal range's random domains); sample i of domain k drawn with
+   seed. */
 int audit_ndomains(void);
-const char *audit_domain_name(int k);
 int audit_domain_starts(int k);
 void audit_draw(sample_t *s, uint64_t seed, int k, long i);
 

@@ -214,6 +214,15 @@ int cmd_search(int argc, char **argv)
 	}
 	if (!path || g.starts < 1 || g.steps < 0 || nthreads < 1 || nthreads > 64)
 		return usage();
+	if (g.only) {
+		int found = 0;
+		for (int t = 0; t < nsubjects; t++)
+			found |= !strcmp(g.only, subjects[t].name);
+		if (!found) {
+			fprintf(stderr, "axisrot-audit: search --only: the audit measures no function named '%s'\n", g.only);
+			return 2;
+		}
+	}
 	g.best = calloc((size_t)nsubjects, sizeof *g.best);
 	g.found = malloc((size_t)nsubjects * sizeof *g.found);
 	if (!g.best || !g.found) {

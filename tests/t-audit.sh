@@ -54,5 +54,6 @@ msg=$("$audit" --samples 1 --corpus "$dir/bad.tsv" 2>&1 > /dev/null); st=$?
 [ $st = 1 ] && case $msg in "$dir/bad.tsv:1: "*) true ;; *) false ;; esac && pass=$((pass + 1)) || { echo "t-audit: FAIL: a bad corpus gave status $st, '$msg'"; fail=$((fail + 1)); }
 "$audit" --frobnicate 2> /dev/null; [ $? = 2 ] && pass=$((pass + 1)) || { echo "t-audit: FAIL: bad option"; fail=$((fail + 1)); }
 "$audit" search --steps 2> /dev/null; [ $? = 2 ] && pass=$((pass + 1)) || { echo "t-audit: FAIL: search without a value"; fail=$((fail + 1)); }
+"$audit" search --only no_such -o "$dir/none.tsv" 2> /dev/null; [ $? = 2 ] && [ ! -e "$dir/none.tsv" ] && pass=$((pass + 1)) || { echo "t-audit: FAIL: search --only no_such"; fail=$((fail + 1)); }
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
