@@ -256,7 +256,24 @@ static int cmp_double(const void *x, const void *y)
 	return (a > b) - (a < b);
 }
 
-/* median, 10th and 90th percentile of REPS timings of iters calls */
+/* median, 10th and 90th percentile of reps timings t (ns per call) */
+static void summarize(result_t *r, double *t, int reps)
+{
+	qsort(t, (size_t)reps, sizeof t[0], cmp_double);
+	r->median = t[reps / 2];
+	r->lo = t[reps / 10];
+	r->hi = t[reps - 1 - reps / 10];
+}
+
+/* ns per call of one call of a case's body, iters calls timed at once */
+static double time_once(const result_t *r, size_t iters)
+{
+	double t0 = now_ns();
+	r->body(iters);
+	return (now_ns() - t0) / (double)iters;
+}
+
+/* REPS timings of iters calls */
 #define MAX_REPS 256
 static void measure(result_t *r, size_t iters, int reps)
 {
@@ -264,15 +281,32 @@ static void measure(result_t *r, size_t iters, int reps)
 	if (reps > MAX_REPS)
 		reps = MAX_REPS;
 	r->body(iters < 8 ? iters : 8);     /* warm up */
-	for (int k = 0; k < reps; k++) {
-		double t0 = now_ns();
-		r->body(iters);
-		t[k] = (now_ns() - t0) / (double)iters;
+	for (int k = 0; k < reps; k++)
+		t[k] = time_once(r, iters);
+	summarize(r, t, reps);
+}
+
+/* The same for n cases, their timings taken in turn, one of each case a
+   round: a load that comes and goes on a shared machine falls on every
+   case alike, the floors included, so that the ratios hold. */
+static void measure_all(result_t *r, size_t n, size_t iters, int reps)
+{
+	double *t = malloc(n * (size_t)reps * sizeof *t);
+	if (!t) {
+		fputs("axisrot-bench: out of memory\n", stderr);
+		exit(1);
 	}
-	qsort(t, (size_t)reps, sizeof t[0], cmp_double);
-	r->median = t[reps / 2];
-	r->lo = t[reps / 10];
-	r->hi = t[reps - 1 - reps / 10];
+	for (size_t k = 0; k < n; k++)
+		r[k].body(iters < 8 ? iters : 8);     /* warm up */
+	for (int j = 0; j < reps; j++) {
+		if (reps > 3)
+			fprintf(stderr, "axisrot-bench: round %d of %d\n", j + 1, reps);
+		for (size_t k = 0; k < n; k++)
+			t[k * (size_t)reps + (size_t)j] = time_once(&r[k], iters);
+	}
+	for (size_t k = 0; k < n; k++)
+		summarize(&r[k], t + k * (size_t)reps, reps);
+	free(t);
 }
 
 #define R(name, group) {#name, group, name, 0, 0, 0}
@@ -528,11 +562,7 @@ int main(int argc, char **argv)
 	}
 	make_inputs();
 	reps = quick ? 3 : 21;
-	for (size_t k = 0; k < sizeof scalars / sizeof scalars[0]; k++) {
-		if (!quick && (k + 1) % 10 == 0)
-			fprintf(stderr, "axisrot-bench: %zu of %zu functions\n", k + 1, sizeof scalars / sizeof scalars[0]);
-		measure(&scalars[k], quick ? 2000 : 200000, reps);
-	}
+	measure_all(scalars, sizeof scalars / sizeof scalars[0], quick ? 2000 : 200000, reps);
 	run_batch(&small, 1000, quick ? 3 : 201);
 	run_batch(&large, quick ? 100000 : 10000000, quick ? 3 : 9);
 
@@ -549,7 +579,9 @@ int main(int argc, char **argv)
 		"default flags (`-O2`, ISO C11, no `-march`; the batch functions also carry AVX2 "
 		"and AVX-512 clones, chosen at load time). Each figure is the median of %d timings "
 		"of the same loop, with the 10th–90th percentile beside it; the machine is shared, so "
-		"read the ratios, which are measured side by side. Checksum of every result: %.17g.\n\n",
+		"read the ratios, which are measured side by side: the calls' timings in rounds, one "
+		"of each function and floor a round, so that a passing load weighs on all alike. "
+		"Checksum of every result: %.17g.\n\n",
 		cpu, sysconf(_SC_NPROCESSORS_ONLN), __VERSION__, reps, checksum);
 
 	fprintf(out, "## Goals\n\n| goal | measured | target | |\n|---|---|---|---|\n");
