@@ -286,6 +286,28 @@ static int any_uses_dd(const emit_opts_t *o, prec_id prec)
 	return 0;
 }
 
+/* sin and cos of x degrees, each the double-word one rounded, from one
+   evaluation of both: where the compiler can be told (GCC's and clang's
+   attribute const, in C: a complex return is a value it can reuse; not in
+   C++ or CUDA), a rotation's sind and cosd of one angle are one call.
+   It is const: it reads and writes no memory, and calls fmod only on a
+   finite x, which sets no errno. */
+static void print_sincosd_pair(FILE *out, const char *q, const char *sp, const char *helper, const char *s,
+	const char *t)
+{
+	fprintf(out, "\n#if defined(__GNUC__) && !defined(__cplusplus) && !defined(__CUDACC__) "
+		"&& !defined(__STDC_NO_COMPLEX__)\n#define %ssincosd%s_PAIR 1\n", helper, s);
+	fprintf(out, "/* sin x and cos x, x in degrees, as the real and imaginary parts: one\n"
+		"   evaluation, which the compiler reuses for every call of the same x */\n");
+	fprintf(out, "%s%sstatic __attribute__((const, noinline, unused)) %s _Complex %ssincosd%s(%s x)\n{\n", q, sp,
+		t, helper, s, t);
+	fprintf(out, "\t%s _Complex z;\n\t%sdd%s_sc sc;\n", t, helper, s);
+	fprintf(out, "\tif (!isfinite(x)) {\n\t\t__real__ z = x - x;\n\t\t__imag__ z = x - x;\n\t\treturn z;\n\t}\n");
+	fprintf(out, "\tsc = %sdd%s_sincos_deg(x);\n", helper, s);
+	fprintf(out, "\t__real__ z = %sdd%s_round(sc.s) + (%s)0;\n\t__imag__ z = %sdd%s_round(sc.c) + (%s)0;\n"
+		"\treturn z;\n}\n#endif\n", helper, s, t, helper, s, t);
+}
+
 /* The helpers of angles in degrees, for each type that evaluates them:
    HELPER_sinvers_deg (sin and 1 - cos, in plain arithmetic, for the fast
    style and --plain), HELPER_sind and HELPER_cosd (the double-word ones
@@ -322,12 +344,18 @@ static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *he
 			"\tcase 2: out.s = -sn; out.v = 2 - vs; break;\n"
 			"\tdefault: out.s = -cs; out.v = 1 - sn; break;\n\t}\n\treturn out;\n}\n");
 		/* sind and cosd */
+		if (any_uses_dd(o, (prec_id)p))
+			print_sincosd_pair(out, q, sp, helper, s, t);
 		for (int k = 0; k < 2; k++) {
 			const char *fn = k ? "cosd" : "sind";
 			if (any_uses_dd(o, (prec_id)p)) {
-				/* inlined as the double-word helpers are, into the caller's clone */
+				/* inlined as the double-word helpers are, into the caller's
+				   clone; in C with GCC or clang, both parts of one call of
+				   the pair above */
 				fprintf(out, "\n%s%s%sdd%s_INLINE %s %s%s%s(%s x)\n{\n", q, sp, helper, s, t, helper, fn, s, t);
-				fprintf(out, "\treturn %sdd%s_%s(x);\n}\n", helper, s, fn);
+				fprintf(out, "#ifdef %ssincosd%s_PAIR\n\treturn __%s__ %ssincosd%s(x);\n#else\n", helper, s,
+					k ? "imag" : "real", helper, s);
+				fprintf(out, "\treturn %sdd%s_%s(x);\n#endif\n}\n", helper, s, fn);
 			} else {
 				fprintf(out, "\n%s%s%s%sUNUSED %s %s%s%s(%s x)\n{\n", q, sp, inline_word(o), helper, t, helper,
 					fn, s, t);

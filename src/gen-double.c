@@ -464,14 +464,42 @@ static inline axisrot__UNUSED axisrot__sv axisrot__sinvers_deg(double x)
 	return out;
 }
 
+#if defined(__GNUC__) && !defined(__cplusplus) && !defined(__CUDACC__) && !defined(__STDC_NO_COMPLEX__)
+#define axisrot__sincosd_PAIR 1
+/* sin x and cos x, x in degrees, as the real and imaginary parts: one
+   evaluation, which the compiler reuses for every call of the same x */
+static __attribute__((const, noinline, unused)) double _Complex axisrot__sincosd(double x)
+{
+	double _Complex z;
+	axisrot__dd_sc sc;
+	if (!isfinite(x)) {
+		__real__ z = x - x;
+		__imag__ z = x - x;
+		return z;
+	}
+	sc = axisrot__dd_sincos_deg(x);
+	__real__ z = axisrot__dd_round(sc.s) + (double)0;
+	__imag__ z = axisrot__dd_round(sc.c) + (double)0;
+	return z;
+}
+#endif
+
 axisrot__dd_INLINE double axisrot__sind(double x)
 {
+#ifdef axisrot__sincosd_PAIR
+	return __real__ axisrot__sincosd(x);
+#else
 	return axisrot__dd_sind(x);
+#endif
 }
 
 axisrot__dd_INLINE double axisrot__cosd(double x)
 {
+#ifdef axisrot__sincosd_PAIR
+	return __imag__ axisrot__sincosd(x);
+#else
 	return axisrot__dd_cosd(x);
+#endif
 }
 #endif
 

@@ -521,14 +521,42 @@ static inline axisrot__UNUSED axisrot__svl axisrot__sinvers_degl(long double x)
 	return out;
 }
 
+#if defined(__GNUC__) && !defined(__cplusplus) && !defined(__CUDACC__) && !defined(__STDC_NO_COMPLEX__)
+#define axisrot__sincosdl_PAIR 1
+/* sin x and cos x, x in degrees, as the real and imaginary parts: one
+   evaluation, which the compiler reuses for every call of the same x */
+static __attribute__((const, noinline, unused)) long double _Complex axisrot__sincosdl(long double x)
+{
+	long double _Complex z;
+	axisrot__ddl_sc sc;
+	if (!isfinite(x)) {
+		__real__ z = x - x;
+		__imag__ z = x - x;
+		return z;
+	}
+	sc = axisrot__ddl_sincos_deg(x);
+	__real__ z = axisrot__ddl_round(sc.s) + (long double)0;
+	__imag__ z = axisrot__ddl_round(sc.c) + (long double)0;
+	return z;
+}
+#endif
+
 axisrot__ddl_INLINE long double axisrot__sindl(long double x)
 {
+#ifdef axisrot__sincosdl_PAIR
+	return __real__ axisrot__sincosdl(x);
+#else
 	return axisrot__ddl_sind(x);
+#endif
 }
 
 axisrot__ddl_INLINE long double axisrot__cosdl(long double x)
 {
+#ifdef axisrot__sincosdl_PAIR
+	return __imag__ axisrot__sincosdl(x);
+#else
 	return axisrot__ddl_cosd(x);
+#endif
 }
 #endif
 

@@ -591,14 +591,42 @@ static inline md__UNUSED md__svl md__sinvers_degl(long double x)
 	return out;
 }
 
+#if defined(__GNUC__) && !defined(__cplusplus) && !defined(__CUDACC__) && !defined(__STDC_NO_COMPLEX__)
+#define md__sincosdl_PAIR 1
+/* sin x and cos x, x in degrees, as the real and imaginary parts: one
+   evaluation, which the compiler reuses for every call of the same x */
+static __attribute__((const, noinline, unused)) long double _Complex md__sincosdl(long double x)
+{
+	long double _Complex z;
+	md__ddl_sc sc;
+	if (!isfinite(x)) {
+		__real__ z = x - x;
+		__imag__ z = x - x;
+		return z;
+	}
+	sc = md__ddl_sincos_deg(x);
+	__real__ z = md__ddl_round(sc.s) + (long double)0;
+	__imag__ z = md__ddl_round(sc.c) + (long double)0;
+	return z;
+}
+#endif
+
 md__ddl_INLINE long double md__sindl(long double x)
 {
+#ifdef md__sincosdl_PAIR
+	return __real__ md__sincosdl(x);
+#else
 	return md__ddl_sind(x);
+#endif
 }
 
 md__ddl_INLINE long double md__cosdl(long double x)
 {
+#ifdef md__sincosdl_PAIR
+	return __imag__ md__sincosdl(x);
+#else
 	return md__ddl_cosd(x);
+#endif
 }
 #endif
 

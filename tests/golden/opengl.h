@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_b68c8b65_H
-#define gl_rot_ROTATIONS_b68c8b65_H
+#ifndef gl_rot_ROTATIONS_d040e3a9_H
+#define gl_rot_ROTATIONS_d040e3a9_H
 
 #include <float.h>
 #include <math.h>
@@ -537,14 +537,42 @@ static inline gl_rot__UNUSED gl_rot__sv gl_rot__sinvers_deg(double x)
 	return out;
 }
 
+#if defined(__GNUC__) && !defined(__cplusplus) && !defined(__CUDACC__) && !defined(__STDC_NO_COMPLEX__)
+#define gl_rot__sincosd_PAIR 1
+/* sin x and cos x, x in degrees, as the real and imaginary parts: one
+   evaluation, which the compiler reuses for every call of the same x */
+static __attribute__((const, noinline, unused)) double _Complex gl_rot__sincosd(double x)
+{
+	double _Complex z;
+	gl_rot__dd_sc sc;
+	if (!isfinite(x)) {
+		__real__ z = x - x;
+		__imag__ z = x - x;
+		return z;
+	}
+	sc = gl_rot__dd_sincos_deg(x);
+	__real__ z = gl_rot__dd_round(sc.s) + (double)0;
+	__imag__ z = gl_rot__dd_round(sc.c) + (double)0;
+	return z;
+}
+#endif
+
 gl_rot__dd_INLINE double gl_rot__sind(double x)
 {
+#ifdef gl_rot__sincosd_PAIR
+	return __real__ gl_rot__sincosd(x);
+#else
 	return gl_rot__dd_sind(x);
+#endif
 }
 
 gl_rot__dd_INLINE double gl_rot__cosd(double x)
 {
+#ifdef gl_rot__sincosd_PAIR
+	return __imag__ gl_rot__sincosd(x);
+#else
 	return gl_rot__dd_cosd(x);
+#endif
 }
 #endif
 
@@ -2201,4 +2229,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_b68c8b65_H */
+#endif /* gl_rot_ROTATIONS_d040e3a9_H */
