@@ -28,6 +28,12 @@ VERSION := $(shell sed -n 's/^\#define AXISROT_VERSION_STRING "\(.*\)"/\1/p' gen
 # the PREFIX make install is given
 PC_SED = sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|; s|@VERSION@|$(VERSION)|'
 VALGRIND ?= valgrind
+# as many jobs at a time as there are processors, unless the command line
+# says (make -j1, make -j8); a sub-make shares the top one's jobs
+NPROC := $(shell getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
+ifeq ($(MAKELEVEL),0)
+MAKEFLAGS += -j$(NPROC)
+endif
 
 WARN = -std=c11 -Wall -Wextra -pedantic -Werror=implicit-function-declaration
 # every object records the headers it includes (build/**/*.d)
@@ -304,13 +310,12 @@ $(B)/.deps-tex: build-aux/deps.sh | $(B)
 
 # make check: each part a target of its own, run as many at a time as
 # there are processors, each one's output together (-O).
-NPROC := $(shell getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
 CHECK_PARTS = check-suites check-verify check-gen-cli check-products check-printer check-gen-input \
 	check-gen-output check-compile-quick check-conventions check-bench-quick check-audit-cli check-install \
 	check-doc-examples check-audit-bounds check-valgrind check-proved-bounds check-fpcore check-gappa
 check: all $(B)/.deps $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma $(B)/axisrot-bench $(B)/axisrot-audit \
 	$(B)/tests/t-fpcore $(B)/axisrot.fpcore
-	@$(MAKE) --no-print-directory -O -j$(NPROC) $(CHECK_PARTS)
+	@$(MAKE) --no-print-directory -O $(CHECK_PARTS)
 	@echo "check: all passed"
 check-suites:
 	@fail=0; for t in $(TEST_BIN) $(B)/tests/t-dd $(B)/tests/t-dd-fma; do $$t || fail=1; done; exit $$fail
@@ -353,9 +358,13 @@ check-valgrind:
 	@echo "check: valgrind found no error or leak in the generator"
 .PHONY: check $(CHECK_PARTS)
 
-# The suites under ASan and UBSan; the library from 8 threads under TSan
+# The suites under ASan and UBSan, each random one on its first
+# SANITIZE_SAMPLES samples (make check runs all of them unsanitized); the
+# library from 8 threads under TSan
+SANITIZE_SAMPLES = 300
 check-sanitize: $(B)/libaxisrot.a $(B)/libaxisrot.so
-	$(MAKE) B=build/sanitize CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
+	AXISROT_SAMPLES=$(SANITIZE_SAMPLES) $(MAKE) B=build/sanitize \
+	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
 	  LDFLAGS="-fsanitize=address,undefined" test
 	$(MAKE) B=build/tsan CFLAGS="-O1 -g -fsanitize=thread" LDFLAGS="-fsanitize=thread" build/tsan/libaxisrot.a
 	$(CC) $(WARN) -O1 -g -fsanitize=thread -Isrc tests/t-threads.c build/tsan/libaxisrot.a -lm -lpthread -o build/tsan/t-threads
@@ -389,15 +398,15 @@ check-compile: $(B)/axisrot-gen
 	  echo "check-compile: the clang-built generator writes every generated file as committed"; \
 	else echo "check-compile: no clang, the clang-built generator is not compared"; fi
 
-# Two clean parallel builds of a scratch copy of the tree (CI runs this:
-# make -j from clean must work every time).
+# A clean parallel build of a scratch copy of the tree (CI runs this, and
+# make distcheck another, as many jobs as processors: make -j from clean
+# must work every time).
 check-parallel:
-	@for k in 1 2; do \
-	  rm -rf $(B)/parallel && mkdir -p $(B)/parallel && \
-	  git ls-files -z | xargs -0 cp --parents -t $(B)/parallel && \
-	  $(MAKE) -C $(B)/parallel -j4 > $(B)/parallel-$$k.log 2>&1 \
-	    || { tail -20 $(B)/parallel-$$k.log; echo "check-parallel: make -j4 from clean failed (run $$k)"; exit 1; }; \
-	  echo "check-parallel: make -j4 from clean, run $$k: passed"; done
+	@rm -rf $(B)/parallel && mkdir -p $(B)/parallel && \
+	git ls-files -z | xargs -0 cp --parents -t $(B)/parallel && \
+	$(MAKE) -C $(B)/parallel -j4 > $(B)/parallel.log 2>&1 \
+	  || { tail -20 $(B)/parallel.log; echo "check-parallel: make -j4 from clean failed"; exit 1; }
+	@echo "check-parallel: make -j4 from clean: passed"
 	@rm -rf $(B)/parallel
 
 # ---- installation
@@ -444,12 +453,13 @@ dist:
 	  --mtime='1970-01-01 00:00Z' --sort=name -cf - | gzip -n > $(DIST).tar.gz
 	@echo "dist: wrote $(DIST).tar.gz"
 
-# The tarball's make check: the parts that read the sources, the data and
-# the tables, so that a file left out of it fails; the rest (valgrind, the
-# compile matrix, Gappa, the benchmark and the audit's) runs the same
-# binaries on the same files as the tree's make check.
-DISTCHECK_PARTS = check-suites check-verify check-gen-cli check-products check-printer check-gen-input \
-	check-gen-output check-conventions check-doc-examples check-proved-bounds check-fpcore
+# The tarball's make check: its build (make) proves and compiles what it
+# carries; these parts read its data, tables and documents, each in
+# seconds.  The tarball holds what git tracks, as a clone does, so the
+# rest (the suites, the conventions, the sanitized generator, valgrind,
+# Gappa) would run the same code on the same files as a clone's make check.
+DISTCHECK_PARTS = check-gen-cli check-products check-printer check-gen-output check-doc-examples \
+	check-proved-bounds check-fpcore check-audit-cli check-bench-quick
 distcheck: dist
 	rm -rf $(B)/distcheck && mkdir -p $(B)/distcheck
 	tar -xzf $(DIST).tar.gz -C $(B)/distcheck

@@ -15,9 +15,11 @@ void rng_start_at(int iteration)
 
 void rng_range(int n, int *first, int *end)
 {
-	const char *env = getenv("AXISROT_ITERATION");
+	const char *env = getenv("AXISROT_ITERATION"), *cap = getenv("AXISROT_SAMPLES");
 	*first = 0;
 	*end = n;
+	if (cap && atoi(cap) > 0 && atoi(cap) < n)
+		*end = atoi(cap);
 	if (env) {
 		*first = atoi(env);
 		*end = *first + 1;

@@ -15,7 +15,9 @@ extern uint64_t rng_seed;
 /* Start iteration i of a seeded loop: the state depends on the seed
    (AXISROT_SEED) and i alone, so any iteration replays by itself. */
 void rng_start_at(int iteration);
-/* The iterations to run: [0, n), or just AXISROT_ITERATION if set. */
+/* The iterations to run: [0, n), the first AXISROT_SAMPLES of them if
+   that is set and smaller (the sanitizers' run), or just
+   AXISROT_ITERATION if set. */
 void rng_range(int n, int *first, int *end);
 uint64_t rnd_u64(void);
 long double rnd_unit(void);    /* uniform in [0, 1) */

@@ -3,7 +3,9 @@
 # t-regen -- `axisrot-gen c` in callers' conventions: every combination of
 # type x style x form x layout x vectors x header-only is emitted, compiled
 # (gcc -std=c99; g++ too for headers; -Wall -Wextra -pedantic -Werror) and
-# checked against the library by regen-harness.c; --fma likewise, within
+# checked against the library by regen-harness.c, but for column-major
+# storage, whose code must be its row-major transposed twin's (compared,
+# comments aside: the same bits); --fma likewise, within
 # 8 ulps normwise; --qualifier '__host__ __device__' compiles with nvcc where it is
 # installed; and `verify` proves what each combination emits.  The
 # combinations run as many at a time as there are processors (each one is
@@ -42,6 +44,29 @@ run() {   # name, emit options, harness defines, extension
 	fi
 }
 
+# The transposed twin of a combination: column-major storage of row
+# vectors' matrix is row-major storage of column vectors' (M^T's entries
+# where M's were), so the generator must emit the same code for the two,
+# comments and the header's include guard (a hash of the options) aside;
+# the row-major one is compiled and run, this one emitted, proved and
+# compared.
+twin() {   # name, emit options, the twin's emit options, extension
+	name=$1 opts=$2 twin_opts=$3 ext=$4
+	out=$dir/$name.$ext
+	if ! "$gen" c $opts -o "$out" gen/murray.txt || ! "$gen" c $twin_opts -o "$out.twin" gen/murray.txt; then
+		bad "$name" "emit $name or its twin"; return
+	fi
+	if ! "$gen" verify gen/murray.txt gen/published.txt $opts > "$dir/$name.verify"; then
+		bad "$name" "verify $opts"; return
+	fi
+	for f in "$out" "$out.twin"; do
+		cc -x c -fpreprocessed -dD -E -P "$f" > "$f.pp" || { bad "$name" "$name: cc -E of $f"; return; }
+		sed 's/_ROTATIONS_[0-9a-f]*_H/_ROTATIONS_H/' "$f.pp" > "$f.code"
+	done
+	cmp -s "$out.code" "$out.twin.code" && ok "$name" \
+		|| bad "$name" "$name: not the code of its transposed twin ($twin_opts)"
+}
+
 extreme() {   # name, type, type id, build flags
 	name=$1
 	"$gen" c --type $2 --style accurate --style paper --style fast --header-only --prefix gen_ -o "$dir/$name.h" gen/murray.txt \
@@ -75,6 +100,12 @@ for type in double float long-double; do
 						name=$type-$style-$form-$layout-$vectors-$header
 						opts="--type $type --style $style --form $form --layout $layout --vectors $vectors --prefix gen_"
 						[ $header = 1 ] && opts="$opts --header-only"
+						if [ $layout = column-major ] && [ $style != fast ]; then
+							twin_vectors=$([ $vectors = column ] && echo row || echo column)
+							spawn twin "$name" "$opts" "$(echo "$opts" | sed "s/column-major --vectors $vectors/row-major --vectors $twin_vectors/")" \
+								$([ $header = 1 ] && echo h || echo c)
+							continue
+						fi
 						defs="-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=$id -DCOLMAJOR=$([ $layout = column-major ] && echo 1 || echo 0) -DROWVEC=$([ $vectors = row ] && echo 1 || echo 0) -DSTYLE=$(case $style in accurate) echo 0;; paper) echo 1;; fast) echo 2;; esac) -DFORM=$([ $form = general ] && echo 1 || echo 2) -DFMA=0"
 						spawn run "$name" "$opts" "$defs" $([ $header = 1 ] && echo h || echo c)
 					done
