@@ -3,7 +3,7 @@
    precision: against the MPFR reference in degrees (MPFR's sinu and cosu,
    which reduce any number of degrees exactly), at random angles of every
    magnitude, exactly at quarter turns, correctly rounded at 30, 45 and 60
-   degrees.  Included by t-degrees.c with T, SFX, EPS, TINY, BITS and TNAME
+   degrees, NaN where the angle is NaN or infinite.  Included by t-degrees.c with T, SFX, EPS, TINY, BITS and TNAME
    defined. */
 
 #include "api-table.h"
@@ -322,6 +322,27 @@ static void SFX(deg_special_axes)(const SFX(deg_api_t) *api)
 		}
 }
 
+/* A NaN or infinite angle, as libm's sin and cos of one: the rotation's
+   2x2 block is NaN, the rest of the matrix the identity's, exactly. */
+static void SFX(deg_not_finite)(const SFX(deg_api_t) *api)
+{
+	void (*const r[3])(T[4][4], T) = {api->rx_deg, api->ry_deg, api->rz_deg};
+	const T bad[3] = {(T)INFINITY, -(T)INFINITY, (T)NAN};
+	T m4[4][4];
+	for (int a = 0; a < 3; a++)
+		for (int k = 0; k < 3; k++) {
+			r[a](m4, bad[k]);
+			for (int i = 0; i < 4; i++)
+				for (int j = 0; j < 4; j++) {
+					int in_block = i != a && j != a && i < 3 && j < 3;
+					ck_assert_msg(in_block ? isnan(m4[i][j]) : m4[i][j] == (i == j),
+						      "%s %s axis %d at %La degrees: m[%d][%d] = %La, want %s", TNAME,
+						      api->style, a, (long double)bad[k], i, j, (long double)m4[i][j],
+						      in_block ? "NaN" : i == j ? "1" : "0");
+				}
+		}
+}
+
 static void SFX(degrees_sample)(int iter)
 {
 	ref_angles_in_degrees(1);
@@ -332,6 +353,8 @@ static void SFX(degrees_sample)(int iter)
 		SFX(deg_random)(api, iter);
 		SFX(deg_quarter_turns)(api);
 		SFX(deg_special)(api);
+		if (iter == 0)
+			SFX(deg_not_finite)(api);
 		if (!strcmp(api->style, "accurate"))
 			SFX(deg_special_axes)(api);
 	}
