@@ -29,9 +29,10 @@ VERSION := $(shell sed -n 's/^\#define AXISROT_VERSION_STRING "\(.*\)"/\1/p' gen
 PC_SED = sed -e 's|@PREFIX@|$(PREFIX)|; s|@LIBDIR@|$(LIBDIR)|; s|@INCLUDEDIR@|$(INCLUDEDIR)|; s|@VERSION@|$(VERSION)|'
 VALGRIND ?= valgrind
 # as many jobs at a time as there are processors, unless the command line
-# says (make -j1, make -j8); a sub-make shares the top one's jobs
+# says (make -j1, make -j8); a sub-make shares the top one's jobs.  Not
+# with clean among the goals: make clean all must clean first.
 NPROC := $(shell getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
-ifeq ($(MAKELEVEL),0)
+ifeq ($(MAKELEVEL)$(filter clean,$(MAKECMDGOALS)),0)
 MAKEFLAGS += -j$(NPROC)
 endif
 

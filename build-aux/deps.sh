@@ -19,6 +19,9 @@ else
 	echo "deps.sh: run: sudo apt-get update && sudo apt-get install -y$missing" >&2
 	exit 1
 fi
-$sudo apt-get update -qq || exit 1
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq$missing || exit 1
+# another install (make's parallel jobs: make docs bench) holds the lock:
+# wait for it, up to ten minutes
+wait_lock="-o DPkg::Lock::Timeout=600"
+$sudo apt-get $wait_lock update -qq || exit 1
+DEBIAN_FRONTEND=noninteractive $sudo apt-get $wait_lock install -y -qq$missing || exit 1
 echo "deps.sh: installed$missing"
