@@ -3,8 +3,8 @@
    precision: against the MPFR reference in degrees (MPFR's sinu and cosu,
    which reduce any number of degrees exactly), at random angles of every
    magnitude, exactly at quarter turns, correctly rounded at 30, 45 and 60
-   degrees, NaN where the angle is NaN or infinite.  Included by t-degrees.c with T, SFX, EPS, TINY, BITS and TNAME
-   defined. */
+   degrees, NaN where the angle is NaN or infinite.  Included by
+   t-degrees.c with T, SFX, EPS, TINY, BITS and TNAME defined. */
 
 #include "api-table.h"
 #include "rotation-common.h"

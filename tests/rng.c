@@ -16,10 +16,9 @@ void rng_start_at(int iteration)
 void rng_range(int n, int *first, int *end)
 {
 	const char *env = getenv("AXISROT_ITERATION"), *cap = getenv("AXISROT_SAMPLES");
+	int most = cap ? atoi(cap) : 0;
 	*first = 0;
-	*end = n;
-	if (cap && atoi(cap) > 0 && atoi(cap) < n)
-		*end = atoi(cap);
+	*end = most > 0 && most < n ? most : n;
 	if (env) {
 		*first = atoi(env);
 		*end = *first + 1;

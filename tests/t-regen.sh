@@ -25,15 +25,15 @@ spawn() {
 	(IFS='|'; echo "$*") >> "$dir/jobs"
 }
 
+emit_proved() {   # name, emit options, output file: emitted, and proved by verify
+	"$gen" c $2 -o "$3" gen/murray.txt || { bad "$1" "emit $1"; return 1; }
+	"$gen" verify gen/murray.txt gen/published.txt $2 > "$dir/$1.verify" || { bad "$1" "verify $2"; return 1; }
+}
+
 run() {   # name, emit options, harness defines, extension
 	name=$1 opts=$2 defs=$3 ext=$4
 	out=$dir/$name.$ext
-	if ! "$gen" c $opts -o "$out" gen/murray.txt; then
-		bad "$name" "emit $name"; return
-	fi
-	if ! "$gen" verify gen/murray.txt gen/published.txt $opts > "$dir/$name.verify"; then
-		bad "$name" "verify $opts"; return
-	fi
+	emit_proved "$name" "$opts" "$out" || return
 	cc -std=c99 $warn -Isrc -Itests -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c "$lib" -lm \
 		-o "$dir/$name" && "$dir/$name" > "$dir/$name.log" \
 		&& ok "$name" || bad "$name" "$name (gcc): $(tail -3 "$dir/$name.log" 2>/dev/null)"
@@ -53,12 +53,8 @@ run() {   # name, emit options, harness defines, extension
 twin() {   # name, emit options, the twin's emit options, extension
 	name=$1 opts=$2 twin_opts=$3 ext=$4
 	out=$dir/$name.$ext
-	if ! "$gen" c $opts -o "$out" gen/murray.txt || ! "$gen" c $twin_opts -o "$out.twin" gen/murray.txt; then
-		bad "$name" "emit $name or its twin"; return
-	fi
-	if ! "$gen" verify gen/murray.txt gen/published.txt $opts > "$dir/$name.verify"; then
-		bad "$name" "verify $opts"; return
-	fi
+	emit_proved "$name" "$opts" "$out" || return
+	"$gen" c $twin_opts -o "$out.twin" gen/murray.txt || { bad "$name" "emit the twin of $name"; return; }
 	for f in "$out" "$out.twin"; do
 		cc -x c -fpreprocessed -dD -E -P "$f" > "$f.pp" || { bad "$name" "$name: cc -E of $f"; return; }
 		sed 's/_ROTATIONS_[0-9a-f]*_H/_ROTATIONS_H/' "$f.pp" > "$f.code"
@@ -98,11 +94,12 @@ for type in double float long-double; do
 					[ $style = fast ] && { [ $layout = row-major ] && [ $vectors = column ] || continue; }
 					for header in 0 1; do
 						name=$type-$style-$form-$layout-$vectors-$header
-						opts="--type $type --style $style --form $form --layout $layout --vectors $vectors --prefix gen_"
-						[ $header = 1 ] && opts="$opts --header-only"
+						what="--type $type --style $style --form $form" rest=" --prefix gen_"
+						[ $header = 1 ] && rest="$rest --header-only"
+						opts="$what --layout $layout --vectors $vectors$rest"
 						if [ $layout = column-major ] && [ $style != fast ]; then
 							twin_vectors=$([ $vectors = column ] && echo row || echo column)
-							spawn twin "$name" "$opts" "$(echo "$opts" | sed "s/column-major --vectors $vectors/row-major --vectors $twin_vectors/")" \
+							spawn twin "$name" "$opts" "$what --layout row-major --vectors $twin_vectors$rest" \
 								$([ $header = 1 ] && echo h || echo c)
 							continue
 						fi
