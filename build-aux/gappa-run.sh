@@ -15,6 +15,9 @@
 # machine, can fail where it passed, and its enclosure can differ by 16%.
 # Each enclosure Gappa proves is as much a theorem as a stated goal.
 #
+# A script where Gappa says a hint is not an identity ("not trivially
+# equal") is not proved, whatever else Gappa says.
+#
 # Scripts that differ only in their comments and in the bound their goal
 # states (the same code of another function, type or face: rx's and ry's,
 # a batch's in AoS and in SoA) are one theorem and its weakenings: Gappa
@@ -34,7 +37,11 @@ if [ "${1:-}" = --one ]; then
 	st=$?
 	# the goal: the line after "->"; stated if it is "EXPR in [LO, HI]"
 	goal=$(awk 'prev ~ /^ *->/ { print; exit } { prev = $0 }' "$s")
-	if [ "$st" != 0 ]; then
+	if grep -q 'are not trivially equal' "$s.out"; then
+		# a hint that is not an identity proves nothing, opened or not
+		st=1
+		grep -A 1 'are not trivially equal' "$s.out" | tr '\n' ' ' | cut -c1-300 > "$s.said"
+	elif [ "$st" != 0 ]; then
 		case $goal in
 		*' in ['*)
 			open=${s%.g}.open.g

@@ -40,6 +40,9 @@
 
 void gappa_opts_default(gappa_opts_t *o)
 {
+	bound_opts_t b;
+	bound_opts_default(&b);
+	o->unit_tolerance = b.unit_tolerance;
 	o->libm_ulps[PREC_FLOAT] = 1;
 	o->libm_ulps[PREC_DOUBLE] = 1;
 	o->libm_ulps[PREC_LONG_DOUBLE] = 2;
@@ -148,10 +151,6 @@ int gappa_faces(const fn_ctx_t *c, const char **why)
 		*why = "the double-word arithmetic of the accurate style has no Gappa script yet";
 		return 0;
 	}
-	if (c->fn->form == FORM_UNIT) {
-		*why = "the unit forms have no Gappa script yet (their direction is on a sphere's shell, not a cube's face)";
-		return 0;
-	}
 	if (!format_of(prec_eval(c->prec, c->style)) || !format_of(&precs[c->prec])) {
 		*why = "a type Gappa has no format for";
 		return 0;
@@ -176,14 +175,16 @@ int gappa_faces(const fn_ctx_t *c, const char **why)
 		*why = "a direction of other than three components";
 		return 0;
 	}
-	return !n ? 1 : even_code(c) ? 3 : 6;
+	return !n || c->fn->form == FORM_UNIT ? 1 : even_code(c) ? 3 : 6;
 }
 
 const char *gappa_face_name(const fn_ctx_t *c, int face)
 {
 	static const char *const names[2][6] = {{"u+", "u-", "v+", "v-", "w+", "w-"}, {"u", "v", "w"}};
 	int dir[3];
-	return !direction_params(c, dir) ? "" : even_code(c) ? names[1][face] : names[0][face];
+	if (!direction_params(c, dir) || c->fn->form == FORM_UNIT)
+		return "";
+	return even_code(c) ? names[1][face] : names[0][face];
 }
 
 /* The face's component (0, 1, 2) and sign. */
@@ -279,13 +280,15 @@ static int rounds(const tree_t *t, int i)
 }
 
 /* Node i's definition in the rounded graph (r), the exact one (x), or, y,
-   the rounded graph's operands with node i's own operation exact. */
+   the rounded graph's operands with node i's own operation exact, or, z,
+   the exact one's where x is the exact rotation's instead (a unit form's
+   Kt and St). */
 static void define(FILE *out, const tree_t *t, int i, char side)
 {
 	const node_t *n = &t->n[i];
 	int round = side == 'r' && rounds(t, i);
 	const char *op = n->op == N_ADD ? " + " : n->op == N_SUB ? " - " : n->op == N_MUL ? " * " : " / ";
-	char operands = side == 'y' ? 'r' : side;
+	char operands = side == 'y' ? 'r' : side == 'z' ? 'x' : side;
 	if (side == 'x' && rounding_free(t, i))
 		return;    /* the same as the code's */
 	fprintf(out, "%c%d = %s", side, i, round ? "rnd(" : "");
@@ -346,6 +349,255 @@ static void print_hint(FILE *out, const tree_t *t, int i)
 	ref(out, t, n->b, 'r'), fputs(" <> 0, ", out), ref(out, t, n->b, 'x'), fputs(" <> 0 };\n", out);
 }
 
+/* ---- the unit forms
+
+   A unit form's code takes its direction d to be of length 1 and corrects
+   for L = |d|^2 near 1 (build.c, direction_accurate): Kt = K P(e) and
+   St = S Q(e), e = L - 1, polynomials where the general forms have K/L
+   and S/sqrt(L).  Its script's exact graph is the rotation about d/|d|
+   itself, as the bound's is (bound.c, unit_setup): Kt's exact value is
+   K/(1 + e) and St's S r, with e (the code's Lm1 without its roundings)
+   in [-delta, delta] and r a variable of which r^2 (1 + e) = 1 is all
+   that is stated.  The code's exact Kt and St (z) differ from these by
+   what the polynomials leave out, which two hints write as polynomials
+   in e whose low terms cancel exactly, for Gappa to bound in intervals:
+     K P - K/(1 + e) = K (P (1 + e) - 1) / (1 + e),
+     S Q - S r = S (Q^2 (1 + e) - 1 + (1 - r^2 (1 + e))) / ((Q + r) (1 + e)).
+   Gappa checks that each hint is an identity (gappa-run.sh fails a
+   script where it says one is not).  The direction's box is the cube
+   [-(1 + delta/2), 1 + delta/2]^3 about the shell, split in pieces:
+   Gappa drops a piece where e cannot be in [-delta, delta].  Each
+   component is cut in half as many pieces as a face's other components,
+   as wide as theirs (in 4: the bound 8% looser than in 8, five times
+   faster). */
+#define UNIT_DEGREE 32
+
+typedef struct {
+	int lm1, kt, st, k, s;          /* the nodes of e, Kt, St, K and S */
+	mpq_t p[UNIT_DEGREE];           /* Kt = K p(e) */
+	mpq_t q[UNIT_DEGREE];           /* St = S q(e) */
+} unit_t;
+
+static int node_named(const tree_t *t, const char *name)
+{
+	for (int i = 0; i < t->count; i++)
+		if (t->n[i].name && strcmp(t->n[i].name, name) == 0)
+			return i;
+	return -1;
+}
+
+/* Node's exact value as a polynomial in node e, node leaf taken as 1,
+   into c; 0 if it is not one (of degree below UNIT_DEGREE). */
+static int poly_in(const tree_t *t, int node, int leaf, int e, mpq_t *c)
+{
+	const node_t *n = &t->n[node];
+	mpq_t a[UNIT_DEGREE], b[UNIT_DEGREE], m;
+	int ok;
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_set_ui(c[j], 0, 1);
+	if (node == leaf || node == e) {
+		mpq_set_ui(c[node == e], 1, 1);
+		return 1;
+	}
+	if (n->op == N_CONST) {
+		mpq_set(c[0], n->q);
+		return 1;
+	}
+	if (n->op != N_ADD && n->op != N_SUB && n->op != N_MUL && n->op != N_NEG)
+		return 0;
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_init(a[j]), mpq_init(b[j]);
+	mpq_init(m);
+	ok = poly_in(t, n->a, leaf, e, a) && (n->op == N_NEG || poly_in(t, n->b, leaf, e, b));
+	for (int j = 0; ok && j < UNIT_DEGREE; j++)
+		if (n->op == N_ADD)
+			mpq_add(c[j], a[j], b[j]);
+		else if (n->op == N_SUB)
+			mpq_sub(c[j], a[j], b[j]);
+		else if (n->op == N_NEG)
+			mpq_neg(c[j], a[j]);
+		else
+			for (int i = 0; ok && i <= j; i++) {
+				mpq_mul(m, a[i], b[j - i]);
+				mpq_add(c[j], c[j], m);
+			}
+	/* what the product leaves past the degree */
+	for (int i = 0; ok && n->op == N_MUL && i < UNIT_DEGREE; i++)
+		for (int j = UNIT_DEGREE - i; j < UNIT_DEGREE; j++)
+			if (mpq_sgn(a[i]) && mpq_sgn(b[j]))
+				ok = 0;
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_clear(a[j]), mpq_clear(b[j]);
+	mpq_clear(m);
+	return ok;
+}
+
+/* r = a b, truncated nowhere: 0 if past the degree */
+static int series_mul(mpq_t *r, mpq_t *const a, mpq_t *const b)
+{
+	mpq_t m;
+	int ok = 1;
+	mpq_init(m);
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_set_ui(r[j], 0, 1);
+	for (int i = 0; i < UNIT_DEGREE; i++)
+		for (int j = 0; j < UNIT_DEGREE; j++) {
+			if (!mpq_sgn(a[i]) || !mpq_sgn(b[j]))
+				continue;
+			if (i + j >= UNIT_DEGREE) {
+				ok = 0;
+				continue;
+			}
+			mpq_mul(m, a[i], b[j]);
+			mpq_add(r[i + j], r[i + j], m);
+		}
+	mpq_clear(m);
+	return ok;
+}
+
+static int unit_init(const fn_ctx_t *c, unit_t *u)
+{
+	const tree_t *t = &c->t;
+	u->lm1 = node_named(t, "Lm1");
+	u->kt = node_named(t, "Kt");
+	u->st = node_named(t, "St");
+	u->k = c->raw_K;
+	u->s = c->raw_S;
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_init(u->p[j]), mpq_init(u->q[j]);
+	return u->lm1 >= 0 && u->kt >= 0 && u->st >= 0 && u->k >= 0 && u->s >= 0
+	       && poly_in(t, u->kt, u->k, u->lm1, u->p) && poly_in(t, u->st, u->s, u->lm1, u->q);
+}
+
+static void unit_clear(unit_t *u)
+{
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_clear(u->p[j]), mpq_clear(u->q[j]);
+}
+
+/* A rational constant: dyadic in Gappa's notation, else a quotient. */
+static void print_rational(FILE *out, const mpq_t q)
+{
+	mpz_srcptr den = mpq_denref(q);
+	if (mpz_popcount(den) == 1)
+		print_const(out, q);
+	else
+		gmp_fprintf(out, "(%Zd/%Zd)", mpq_numref(q), den);
+}
+
+/* c(e) in Horner's form, e the exact graph's node */
+static void print_poly(FILE *out, const tree_t *t, int e, mpq_t *const c)
+{
+	int deg = 0, open = 0;
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		if (mpq_sgn(c[j]))
+			deg = j;
+	for (int j = 0; j < deg; j++) {
+		if (mpq_sgn(c[j])) {
+			print_rational(out, c[j]);
+			fputs(" + ", out);
+		}
+		ref(out, t, e, 'x');
+		fputs(" * (", out);
+		open++;
+	}
+	print_rational(out, c[deg]);
+	while (open--)
+		fputc(')', out);
+}
+
+/* p(e) (1 + e)^n - 1, n = 1 or 2 (for q^2 (1 + e) - 1: q squared first) */
+static int unit_residue(mpq_t *r, mpq_t *const p, int square)
+{
+	mpq_t a[UNIT_DEGREE], l[UNIT_DEGREE];
+	int ok;
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_init(a[j]), mpq_init(l[j]);
+	mpq_set_ui(l[0], 1, 1);
+	mpq_set_ui(l[1], 1, 1);
+	ok = square ? series_mul(a, p, p) : 1;
+	if (!square)
+		for (int j = 0; j < UNIT_DEGREE; j++)
+			mpq_set(a[j], p[j]);
+	ok = ok && series_mul(r, a, l);
+	mpq_sub(r[0], r[0], l[0]);
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_clear(a[j]), mpq_clear(l[j]);
+	return ok;
+}
+
+/* The exact rotation's Kt and St, the code's beside them (z) */
+static void unit_define(FILE *out, const tree_t *t, const unit_t *u, int i)
+{
+	define(out, t, i, 'z');
+	fprintf(out, "x%d = ", i);
+	ref(out, t, i == u->kt ? u->k : u->s, 'x');
+	if (i == u->kt) {
+		fputs(" / (1 + ", out);
+		ref(out, t, u->lm1, 'x');
+		fputs(");\n", out);
+	} else {
+		fputs(" * inv_len;\n", out);
+	}
+}
+
+static void unit_hypotheses(FILE *out, const tree_t *t, const unit_t *u, double delta)
+{
+	fputs("  /\\ ", out);
+	ref(out, t, u->lm1, 'x');
+	fputs(" in [-", out);
+	print_double(out, delta);
+	fputs(", ", out);
+	print_double(out, delta);
+	fputs("]   # |u^2 + v^2 + w^2 - 1| at most that\n  /\\ inv_len in [", out);
+	print_double(out, 1 - delta);
+	fputs(", ", out);
+	print_double(out, 1 + delta);
+	fputs("] /\\ inv_len * inv_len * (1 + ", out);
+	ref(out, t, u->lm1, 'x');
+	fputs(") in [1, 1]   # 1/sqrt(u^2 + v^2 + w^2)\n", out);
+}
+
+static void unit_hints(FILE *out, const tree_t *t, unit_t *u, const unsigned char *in)
+{
+	mpq_t r[UNIT_DEGREE];
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_init(r[j]);
+	fputs("\n# the unit direction's correction: the code's exact value (z) and the rotation's (x)\n", out);
+	for (int pass = 0; pass < 2; pass++) {
+		int i = pass ? u->st : u->kt;
+		if (!in[i])
+			continue;
+		if (!unit_residue(r, pass ? u->q : u->p, pass))
+			fatal("internal: a unit form's correction of too high a degree");
+		fprintf(out, "r%d - x%d -> (r%d - z%d) + (z%d - x%d);\n", i, i, i, i, i, i);
+		fprintf(out, "z%d - x%d -> ", i, i);
+		ref(out, t, pass ? u->s : u->k, 'x');
+		fputs(" * (", out);
+		print_poly(out, t, u->lm1, r);
+		if (pass) {
+			fputs(" + (1 - inv_len * inv_len * (1 + ", out);
+			ref(out, t, u->lm1, 'x');
+			fputs("))) / ((", out);
+			print_poly(out, t, u->lm1, u->q);
+			fputs(" + inv_len) * (1 + ", out);
+		} else {
+			fputs(") / ((1 + ", out);
+		}
+		ref(out, t, u->lm1, 'x');
+		fputs("))\n  { 1 + ", out);
+		ref(out, t, u->lm1, 'x');
+		if (pass) {
+			fputs(" <> 0, ", out);
+			print_poly(out, t, u->lm1, u->q);
+			fputs(" + inv_len", out);
+		}
+		fputs(" <> 0 };\n", out);
+	}
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_clear(r[j]);
+}
+
 int gappa_entry_exact(const fn_ctx_t *c, int e)
 {
 	node_op op = c->t.n[c->root[e]].op;
@@ -371,11 +623,16 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	const char *sep = "";
 	char entry[16];
 	int apart = last_rounding_apart(c, e, cast), root = c->root[e], split;
+	int unit = c->fn->form == FORM_UNIT, corrected;
+	unit_t u;
+	if (unit && !unit_init(c, &u))
+		fatal("internal: %s: a unit form whose correction is not K and S times polynomials in L - 1", c->name);
+	corrected = unit && (in[u.kt] || in[u.st]);
 	gappa_entry_name(c, e, entry, sizeof entry);
 	fprintf(out, "# Written by `%s`.\n", banner);
 	fprintf(out, "# %s (%s, %s style), output %s%s%s: the error of its code%s.\n", c->name, res->type,
-		style_name(c->style), entry, ndir ? ", direction face " : "", ndir ? gappa_face_name(c, face) : "",
-		apart ? " before its last rounding" : "");
+		style_name(c->style), entry, ndir && !unit ? ", direction face " : unit ? ", unit direction" : "",
+		ndir && !unit ? gappa_face_name(c, face) : "", apart ? " before its last rounding" : "");
 	fputs("# The domain, the model and the hints: docs/bounds.md, \"Gappa certificates\".\n", out);
 	if (apart) {
 		/* the marker build-aux/gappa-table.awk reads */
@@ -398,7 +655,9 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	}
 	fputs("\n# the same in exact arithmetic\n", out);
 	for (int i = 0; i < t->count; i++)
-		if (in[i] && defined(&t->n[i]))
+		if (in[i] && defined(&t->n[i]) && corrected && (i == u.kt || i == u.st))
+			unit_define(out, t, &u, i);
+		else if (in[i] && defined(&t->n[i]))
 			define(out, t, i, 'x');
 	fputs("\n{\n", out);
 	/* the inputs */
@@ -419,7 +678,13 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 				continue;
 			fprintf(out, "  %sp_%s in ", sep, n->text);
 		}
-		if ((k >= 0 || p->role == ROLE_DIRECTION) && i == dir[axis])
+		if (unit && (k >= 0 || p->role == ROLE_DIRECTION)) {
+			fputs("[-", out);
+			print_double(out, 1 + o->unit_tolerance / 2);
+			fputs(", ", out);
+			print_double(out, 1 + o->unit_tolerance / 2);
+			fputs("]\n", out);
+		} else if ((k >= 0 || p->role == ROLE_DIRECTION) && i == dir[axis])
 			fputs(negative ? "[-2, -1]\n" : "[1, 2]\n", out);
 		else
 			fputs("[-2, 2]\n", out);
@@ -441,6 +706,8 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		fprintf(out, "]   # %s\n", t->n[i].text);
 		sep = "/\\ ";
 	}
+	if (corrected)
+		unit_hypotheses(out, t, &u, o->unit_tolerance);
 	if (in_rotation_block(c, e)) {
 		fprintf(out, "  %s", sep);
 		ref(out, t, c->root[e], 'x');
@@ -473,6 +740,8 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		sep = "";
 		print_hint(out, t, i);
 	}
+	if (corrected)
+		unit_hints(out, t, &u, in);
 	/* the line through two points in half as many pieces: its scripts
 	   are the heaviest (each component of the direction a rounded
 	   difference), eight times faster so */
@@ -482,9 +751,11 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		for (int k = 0; k < 3; k++) {
 			fputs(k ? ", " : "", out);
 			ref(out, t, dir[k], 'x');
-			fprintf(out, " in %d", k == axis ? (split + 1) / 2 : split);
+			fprintf(out, " in %d", k == axis || unit ? (split + 1) / 2 : split);
 		}
 		fputs(";\n", out);
 	}
+	if (unit)
+		unit_clear(&u);
 	free(in);
 }

@@ -164,29 +164,39 @@
        line_points_soa_unit 76.67    0.5001   76.67
      and an independent prover, Gappa, certifies from the scripts the
      generator writes for the same code (make prove-bounds):
-                        paper                      fast
-                        double   float    long d.  double   float    long d.
-       axis_matrix      10.3     10.4     11.5     21       0.301    26.9
-       axis_matrix_deg  -        -        -        23       0.301    27.5
-       axis_point       123      123      132      134      0.501    162
-       axis_point_deg   -        -        -        126      0.501    146
-       line_matrix      111      112      119      124      0.501    149
-       line_matrix_deg  -        -        -        116      0.501    137
-       line_point       247      248      263      288      0.501    360
-       line_point_deg   -        -        -        260      0.501    304
-       line_points      395      382      397      310      0.501    366
-       line_points_soa  372      384      417      310      0.501    393
-       rx               0.601    0.601    1.21     0.601    0.301    1.21
-       rx_deg           -        -        -        0.301    0.301    0.301
-       ry               0.601    0.601    1.21     0.601    0.301    1.21
-       ry_deg           -        -        -        0.301    0.301    0.301
-       rz               0.601    0.601    1.21     0.601    0.301    1.21
-       rz_deg           -        -        -        0.301    0.301    0.301
-       two_point_matrix 437      437      452      350      0.501    394
-       xyz              4.51     4.51     7.51     4.51     0.301    7.51
-       xyz_deg          -        -        -        3.01     0.301    3.01
-       zyx              4.51     4.51     7.51     4.51     0.301    7.51
-       zyx_deg          -        -        -        3.01     0.301    3.01
+                            paper                      fast
+                            double   float    long d.  double   float    long d.
+       axis_matrix          10.3     10.4     11.5     21       0.301    26.9
+       axis_matrix_deg      -        -        -        23       0.301    27.5
+       axis_matrix_unit     -        -        -        15.5     0.301    39.5
+       axis_matrix_unit_deg -        -        -        16       0.301    38
+       axis_point           123      123      132      134      0.501    162
+       axis_point_deg       -        -        -        126      0.501    146
+       axis_point_unit      -        -        -        97.4     0.501    233
+       axis_point_unit_deg  -        -        -        86.8     0.501    202
+       line_matrix          111      112      119      124      0.501    149
+       line_matrix_deg      -        -        -        116      0.501    137
+       line_matrix_unit     -        -        -        87.8     0.501    224
+       line_matrix_unit_deg -        -        -        82       0.501    197
+       line_point           247      248      263      288      0.501    360
+       line_point_deg       -        -        -        260      0.501    304
+       line_point_unit      -        -        -        204      0.501    475
+       line_point_unit_deg  -        -        -        181      0.501    416
+       line_points          395      382      397      310      0.501    366
+       line_points_soa      372      384      417      310      0.501    393
+       line_points_soa_unit -        -        -        207      0.501    480
+       line_points_unit     -        -        -        207      0.501    480
+       rx                   0.601    0.601    1.21     0.601    0.301    1.21
+       rx_deg               -        -        -        0.301    0.301    0.301
+       ry                   0.601    0.601    1.21     0.601    0.301    1.21
+       ry_deg               -        -        -        0.301    0.301    0.301
+       rz                   0.601    0.601    1.21     0.601    0.301    1.21
+       rz_deg               -        -        -        0.301    0.301    0.301
+       two_point_matrix     437      437      452      350      0.501    394
+       xyz                  4.51     4.51     7.51     4.51     0.301    7.51
+       xyz_deg              -        -        -        3.01     0.301    3.01
+       zyx                  4.51     4.51     7.51     4.51     0.301    7.51
+       zyx_deg              -        -        -        3.01     0.301    3.01
      The other functions' figures are measured, not proved.
  */
 #ifndef AXISROT_H

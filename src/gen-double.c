@@ -808,7 +808,8 @@ void axisrot_paper_line_matrix_unit(double m[4][4], double a, double b,
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 67.07 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 87.8 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -1079,7 +1080,8 @@ void axisrot_paper_line_point_unit(double p[3], double x, double y,
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 160.6 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 204 */
 AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -1342,7 +1344,8 @@ void axisrot_paper_axis_matrix_unit(double m[3][3], double u, double v,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 11.81 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 15.5 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -1568,7 +1571,8 @@ void axisrot_paper_axis_point_unit(double p[3], double x, double y,
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 72.07 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 97.4 */
 AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -2452,7 +2456,8 @@ AXISROT__CLONES void axisrot_line_matrix_unit_deg(double m[4][4], double a, doub
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 64.07 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 82 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -2639,7 +2644,8 @@ AXISROT__CLONES void axisrot_line_point_unit_deg(double p[3], double x, double y
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 151.7 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 181 */
 AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -2809,7 +2815,8 @@ AXISROT__CLONES void axisrot_axis_matrix_unit_deg(double m[3][3], double u, doub
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 10.98 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 16 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -2970,7 +2977,8 @@ AXISROT__CLONES void axisrot_axis_point_unit_deg(double p[3], double x, double y
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 68.59 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 86.8 */
 AXISROT__CLONES void axisrot_fast_axis_point_unit_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -4496,7 +4504,8 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 166.1 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 207 */
 AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -5001,7 +5010,8 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 166.1 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 207 */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)

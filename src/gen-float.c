@@ -692,7 +692,8 @@ AXISROT__CLONES int axisrot_fast_line_matrixf(float m[4][4], float a, float b, f
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 void axisrot_line_matrix_unitf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
@@ -787,7 +788,8 @@ void axisrot_paper_line_matrix_unitf(float m[4][4], float a, float b,
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unitf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
@@ -973,7 +975,8 @@ AXISROT__CLONES int axisrot_fast_line_pointf(float p[3], float x, float y, float
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 void axisrot_line_point_unitf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -1033,7 +1036,8 @@ void axisrot_paper_line_point_unitf(float p[3], float x, float y,
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_point_unitf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -1212,7 +1216,8 @@ AXISROT__CLONES int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, f
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_axis_matrix_unitf(float m[3][3], float u, float v, float w,
 	float theta)
 {
@@ -1282,7 +1287,8 @@ void axisrot_paper_axis_matrix_unitf(float m[3][3], float u, float v,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unitf(float m[3][3], float u, float v,
 	float w, float theta)
 {
@@ -1440,7 +1446,8 @@ AXISROT__CLONES int axisrot_fast_axis_pointf(float p[3], float x, float y, float
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 void axisrot_axis_point_unitf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
@@ -1487,7 +1494,8 @@ void axisrot_paper_axis_point_unitf(float p[3], float x, float y,
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_axis_point_unitf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
@@ -2285,7 +2293,8 @@ AXISROT__CLONES int axisrot_fast_line_matrix_degf(float m[4][4], float a, float 
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.601 */
 AXISROT__CLONES void axisrot_line_matrix_unit_degf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
@@ -2334,7 +2343,8 @@ AXISROT__CLONES void axisrot_line_matrix_unit_degf(float m[4][4], float a, float
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit_degf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
@@ -2467,7 +2477,8 @@ AXISROT__CLONES int axisrot_fast_line_point_degf(float p[3], float x, float y, f
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_line_point_unit_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -2499,7 +2510,8 @@ AXISROT__CLONES void axisrot_line_point_unit_degf(float p[3], float x, float y, 
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_point_unit_degf(float p[3], float x, float y,
 	float z, float a, float b, float c, float u, float v, float w,
 	float theta)
@@ -2621,7 +2633,8 @@ AXISROT__CLONES int axisrot_fast_axis_matrix_degf(float m[3][3], float u, float 
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.601 */
 AXISROT__CLONES void axisrot_axis_matrix_unit_degf(float m[3][3], float u, float v,
 	float w, float theta)
 {
@@ -2658,7 +2671,8 @@ AXISROT__CLONES void axisrot_axis_matrix_unit_degf(float m[3][3], float u, float
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unit_degf(float m[3][3], float u, float v,
 	float w, float theta)
 {
@@ -2772,7 +2786,8 @@ AXISROT__CLONES int axisrot_fast_axis_point_degf(float p[3], float x, float y, f
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_axis_point_unit_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
@@ -2800,7 +2815,8 @@ AXISROT__CLONES void axisrot_axis_point_unit_degf(float p[3], float x, float y, 
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_axis_point_unit_degf(float p[3], float x, float y,
 	float z, float u, float v, float w, float theta)
 {
@@ -4086,7 +4102,8 @@ AXISROT__CLONES int axisrot_fast_line_pointsf(float (*out)[3], const float (*in)
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in)[3],
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)
@@ -4217,7 +4234,8 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_points_unitf(float (*out)[3], const float (*in)[3],
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)
@@ -4576,7 +4594,8 @@ AXISROT__CLONES int axisrot_fast_line_points_soaf(float *x, float *y, float *z, 
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z, size_t n,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
@@ -4706,7 +4725,8 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unitf(float *x, float *y, float *z,
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)

@@ -870,7 +870,8 @@ void axisrot_paper_line_matrix_unitl(long double m[4][4], long double a,
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 137.9 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 224 */
 void axisrot_fast_line_matrix_unitl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -1143,7 +1144,8 @@ void axisrot_paper_line_point_unitl(long double p[3], long double x,
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 301.1 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 475 */
 void axisrot_fast_line_point_unitl(long double p[3], long double x,
 	long double y, long double z, long double a, long double b,
 	long double c, long double u, long double v, long double w,
@@ -1407,7 +1409,8 @@ void axisrot_paper_axis_matrix_unitl(long double m[3][3], long double u,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 27.87 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 39.5 */
 void axisrot_fast_axis_matrix_unitl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -1638,7 +1641,8 @@ void axisrot_paper_axis_point_unitl(long double p[3], long double x,
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 142.8 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 233 */
 void axisrot_fast_axis_point_unitl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -2533,7 +2537,8 @@ void axisrot_line_matrix_unit_degl(long double m[4][4], long double a,
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 126.7 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 197 */
 void axisrot_fast_line_matrix_unit_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -2723,7 +2728,8 @@ void axisrot_line_point_unit_degl(long double p[3], long double x,
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 276.5 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 416 */
 void axisrot_fast_line_point_unit_degl(long double p[3], long double x,
 	long double y, long double z, long double a, long double b,
 	long double c, long double u, long double v, long double w,
@@ -2894,7 +2900,8 @@ void axisrot_axis_matrix_unit_degl(long double m[3][3], long double u,
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 24.96 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 38 */
 void axisrot_fast_axis_matrix_unit_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -3058,7 +3065,8 @@ void axisrot_axis_point_unit_degl(long double p[3], long double x,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 131 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 202 */
 void axisrot_fast_axis_point_unit_degl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -4595,7 +4603,8 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 319.3 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 480 */
 AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -5100,7 +5109,8 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 319.3 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 480 */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unitl(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
