@@ -369,7 +369,9 @@ static void print_hint(FILE *out, const tree_t *t, int i)
    Gappa drops a piece where e cannot be in [-delta, delta].  Each
    component is cut in half as many pieces as a face's other components,
    as wide as theirs (in 4: the bound 8% looser than in 8, five times
-   faster). */
+   faster).  Where the code is even in the direction (even_code), u is
+   taken in [0, 1 + delta/2] only, in half as many pieces: -d is then
+   every other direction, and gives the same bits. */
 #define UNIT_DEGREE 32
 
 typedef struct {
@@ -623,7 +625,7 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	const char *sep = "";
 	char entry[16];
 	int apart = last_rounding_apart(c, e, cast), root = c->root[e], split;
-	int unit = c->fn->form == FORM_UNIT, corrected;
+	int unit = c->fn->form == FORM_UNIT, corrected, half = unit && even_code(c);
 	unit_t u;
 	if (unit && !unit_init(c, &u))
 		fatal("internal: %s: a unit form whose correction is not K and S times polynomials in L - 1", c->name);
@@ -679,8 +681,10 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 			fprintf(out, "  %sp_%s in ", sep, n->text);
 		}
 		if (unit && (k >= 0 || p->role == ROLE_DIRECTION)) {
-			fputs("[-", out);
-			print_double(out, 1 + o->unit_tolerance / 2);
+			/* even code: u >= 0 is every direction, up to its sign */
+			fputs(half && i == dir[0] ? "[0" : "[-", out);
+			if (!(half && i == dir[0]))
+				print_double(out, 1 + o->unit_tolerance / 2);
 			fputs(", ", out);
 			print_double(out, 1 + o->unit_tolerance / 2);
 			fputs("]\n", out);
@@ -751,7 +755,10 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		for (int k = 0; k < 3; k++) {
 			fputs(k ? ", " : "", out);
 			ref(out, t, dir[k], 'x');
-			fprintf(out, " in %d", k == axis || unit ? (split + 1) / 2 : split);
+			if (half && k == 0)
+				fprintf(out, " in %d", split > 2 ? (split + 1) / 4 : 1);
+			else
+				fprintf(out, " in %d", k == axis || unit ? (split + 1) / 2 : split);
 		}
 		fputs(";\n", out);
 	}

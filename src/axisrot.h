@@ -172,20 +172,20 @@
        axis_matrix_unit_deg -        -        -        16       0.301    38
        axis_point           123      123      132      134      0.501    162
        axis_point_deg       -        -        -        126      0.501    146
-       axis_point_unit      -        -        -        97.4     0.501    233
-       axis_point_unit_deg  -        -        -        86.8     0.501    202
+       axis_point_unit      -        -        -        97.4     0.501    234
+       axis_point_unit_deg  -        -        -        86.8     0.501    203
        line_matrix          111      112      119      124      0.501    149
        line_matrix_deg      -        -        -        116      0.501    137
        line_matrix_unit     -        -        -        87.8     0.501    224
-       line_matrix_unit_deg -        -        -        82       0.501    197
+       line_matrix_unit_deg -        -        -        82.2     0.501    198
        line_point           247      248      263      288      0.501    360
        line_point_deg       -        -        -        260      0.501    304
        line_point_unit      -        -        -        204      0.501    475
-       line_point_unit_deg  -        -        -        181      0.501    416
+       line_point_unit_deg  -        -        -        181      0.501    413
        line_points          395      382      397      310      0.501    366
        line_points_soa      372      384      417      310      0.501    393
-       line_points_soa_unit -        -        -        207      0.501    480
-       line_points_unit     -        -        -        207      0.501    480
+       line_points_soa_unit -        -        -        207      0.501    476
+       line_points_unit     -        -        -        207      0.501    476
        rx                   0.601    0.601    1.21     0.601    0.301    1.21
        rx_deg               -        -        -        0.301    0.301    0.301
        ry                   0.601    0.601    1.21     0.601    0.301    1.21

@@ -2457,7 +2457,7 @@ AXISROT__CLONES void axisrot_line_matrix_unit_deg(double m[4][4], double a, doub
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 64.07 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 82 */
+   Gappa certifies 82.2 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {

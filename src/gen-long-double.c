@@ -1642,7 +1642,7 @@ void axisrot_paper_axis_point_unitl(long double p[3], long double x,
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 142.8 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 233 */
+   Gappa certifies 234 */
 void axisrot_fast_axis_point_unitl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -2538,7 +2538,7 @@ void axisrot_line_matrix_unit_degl(long double m[4][4], long double a,
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 126.7 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 197 */
+   Gappa certifies 198 */
 void axisrot_fast_line_matrix_unit_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -2729,7 +2729,7 @@ void axisrot_line_point_unit_degl(long double p[3], long double x,
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 276.5 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 416 */
+   Gappa certifies 413 */
 void axisrot_fast_line_point_unit_degl(long double p[3], long double x,
 	long double y, long double z, long double a, long double b,
 	long double c, long double u, long double v, long double w,
@@ -3066,7 +3066,7 @@ void axisrot_axis_point_unit_degl(long double p[3], long double x,
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 131 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 202 */
+   Gappa certifies 203 */
 void axisrot_fast_axis_point_unit_degl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -4604,7 +4604,7 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 319.3 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 480 */
+   Gappa certifies 476 */
 AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -5110,7 +5110,7 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 319.3 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 480 */
+   Gappa certifies 476 */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unitl(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)

@@ -233,7 +233,8 @@ got=$(awk -f build-aux/gappa-number.awk -f build-aux/gappa-table.awk -v banner=t
 # about the unit sphere's shell with |L - 1| <= 2^-20 and 1/|d| stated,
 # the exact Kt and St the normalized rotation's (K/L, S/|d|), and what the
 # code's polynomials leave out as hints (for the fast style's Kt, K e^3 /
-# (1 + e)), each component in 4 pieces; Gappa proves m00 within 15 ulps
+# (1 + e)), each component in 4 pieces but u, which the code is even in,
+# in [0, 1 + 2^-21] and 2 pieces; Gappa proves m00 within 15 ulps
 # (it finds 12.8), and fails the same script with that hint's residue
 # cut to e^2, which is no identity
 rm -rf "$dir/unit" "$dir/unit-bad" && mkdir -p "$dir/unit" "$dir/unit-bad"
@@ -241,11 +242,11 @@ printf '# function\ttype\tstyle\tcertified\naxis_matrix_unit\tdouble\tfast\t15\n
 "$gen" gappa --only axis_matrix_unit --type double --style fast --certified "$dir/unit.tsv" -o "$dir/unit" gen/murray.txt
 s=$dir/unit/axis_matrix_unit-double-fast-m00.g
 { [ "$(ls "$dir/unit" | wc -l)" = 9 ] && grep -Eq '^  /\\ x[0-9]+ in \[-1b-20, 1b-20\]' "$s" \
-	&& grep -Eq '^  p_u in \[-2097153b-21, 2097153b-21\]$' "$s" \
+	&& grep -Eq '^  p_u in \[0, 2097153b-21\]$' "$s" && grep -Eq '^  /\\ p_v in \[-2097153b-21, 2097153b-21\]$' "$s" \
 	&& grep -Eq 'inv_len \* inv_len \* \(1 \+ x[0-9]+\) in \[1, 1\]' "$s" \
 	&& grep -Eq '^x[0-9]+ = x[0-9]+ / \(1 \+ x[0-9]+\);$' "$s" && grep -Eq '^z[0-9]+ = x[0-9]+ \+ x[0-9]+;$' "$s" \
 	&& grep -Eq '^z[0-9]+ - x[0-9]+ -> x[0-9]+ \* \(x[0-9]+ \* \(x[0-9]+ \* \(x[0-9]+ \* \(1\)\)\)\) / ' "$s" \
-	&& grep -q '^\$ p_u in 4, p_v in 4, p_w in 4;$' "$s"; } && ok \
+	&& grep -q '^\$ p_u in 2, p_v in 4, p_w in 4;$' "$s"; } && ok \
 	|| bad "the unit axis matrix's scripts: not one an output, or the shell, the normalized rotation or its hints not as stated: $(grep -n 'inv_len\|^z' "$s" | head -4)"
 if command -v gappa > /dev/null 2>&1; then
 	sed 's/\* (x\([0-9]*\) \* (x[0-9]* \* (1))))/* (x\1 * (1)))/' "$s" > "$dir/unit-bad/axis_matrix_unit-double-fast-m00.g"
