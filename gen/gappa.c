@@ -388,53 +388,7 @@ static int node_named(const tree_t *t, const char *name)
 	return -1;
 }
 
-/* Node's exact value as a polynomial in node e, node leaf taken as 1,
-   into c; 0 if it is not one (of degree below UNIT_DEGREE). */
-static int poly_in(const tree_t *t, int node, int leaf, int e, mpq_t *c)
-{
-	const node_t *n = &t->n[node];
-	mpq_t a[UNIT_DEGREE], b[UNIT_DEGREE], m;
-	int ok;
-	for (int j = 0; j < UNIT_DEGREE; j++)
-		mpq_set_ui(c[j], 0, 1);
-	if (node == leaf || node == e) {
-		mpq_set_ui(c[node == e], 1, 1);
-		return 1;
-	}
-	if (n->op == N_CONST) {
-		mpq_set(c[0], n->q);
-		return 1;
-	}
-	if (n->op != N_ADD && n->op != N_SUB && n->op != N_MUL && n->op != N_NEG)
-		return 0;
-	for (int j = 0; j < UNIT_DEGREE; j++)
-		mpq_init(a[j]), mpq_init(b[j]);
-	mpq_init(m);
-	ok = poly_in(t, n->a, leaf, e, a) && (n->op == N_NEG || poly_in(t, n->b, leaf, e, b));
-	for (int j = 0; ok && j < UNIT_DEGREE; j++)
-		if (n->op == N_ADD)
-			mpq_add(c[j], a[j], b[j]);
-		else if (n->op == N_SUB)
-			mpq_sub(c[j], a[j], b[j]);
-		else if (n->op == N_NEG)
-			mpq_neg(c[j], a[j]);
-		else
-			for (int i = 0; ok && i <= j; i++) {
-				mpq_mul(m, a[i], b[j - i]);
-				mpq_add(c[j], c[j], m);
-			}
-	/* what the product leaves past the degree */
-	for (int i = 0; ok && n->op == N_MUL && i < UNIT_DEGREE; i++)
-		for (int j = UNIT_DEGREE - i; j < UNIT_DEGREE; j++)
-			if (mpq_sgn(a[i]) && mpq_sgn(b[j]))
-				ok = 0;
-	for (int j = 0; j < UNIT_DEGREE; j++)
-		mpq_clear(a[j]), mpq_clear(b[j]);
-	mpq_clear(m);
-	return ok;
-}
-
-/* r = a b, truncated nowhere: 0 if past the degree */
+/* r = a b: 0 if it is past the degree */
 static int series_mul(mpq_t *r, mpq_t *const a, mpq_t *const b)
 {
 	mpq_t m;
@@ -454,6 +408,42 @@ static int series_mul(mpq_t *r, mpq_t *const a, mpq_t *const b)
 			mpq_add(r[i + j], r[i + j], m);
 		}
 	mpq_clear(m);
+	return ok;
+}
+
+/* Node's exact value as a polynomial in node e, node leaf taken as 1,
+   into c; 0 if it is not one (of degree below UNIT_DEGREE). */
+static int poly_in(const tree_t *t, int node, int leaf, int e, mpq_t *c)
+{
+	const node_t *n = &t->n[node];
+	mpq_t a[UNIT_DEGREE], b[UNIT_DEGREE];
+	int ok;
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_set_ui(c[j], 0, 1);
+	if (node == leaf || node == e) {
+		mpq_set_ui(c[node == e], 1, 1);
+		return 1;
+	}
+	if (n->op == N_CONST) {
+		mpq_set(c[0], n->q);
+		return 1;
+	}
+	if (n->op != N_ADD && n->op != N_SUB && n->op != N_MUL && n->op != N_NEG)
+		return 0;
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_init(a[j]), mpq_init(b[j]);
+	ok = poly_in(t, n->a, leaf, e, a) && (n->op == N_NEG || poly_in(t, n->b, leaf, e, b));
+	if (ok && n->op == N_MUL)
+		ok = series_mul(c, a, b);
+	for (int j = 0; ok && n->op != N_MUL && j < UNIT_DEGREE; j++)
+		if (n->op == N_ADD)
+			mpq_add(c[j], a[j], b[j]);
+		else if (n->op == N_SUB)
+			mpq_sub(c[j], a[j], b[j]);
+		else
+			mpq_neg(c[j], a[j]);
+	for (int j = 0; j < UNIT_DEGREE; j++)
+		mpq_clear(a[j]), mpq_clear(b[j]);
 	return ok;
 }
 
@@ -508,7 +498,7 @@ static void print_poly(FILE *out, const tree_t *t, int e, mpq_t *const c)
 		fputc(')', out);
 }
 
-/* p(e) (1 + e)^n - 1, n = 1 or 2 (for q^2 (1 + e) - 1: q squared first) */
+/* p (1 + e) - 1, or, square, p^2 (1 + e) - 1 */
 static int unit_residue(mpq_t *r, mpq_t *const p, int square)
 {
 	mpq_t a[UNIT_DEGREE], l[UNIT_DEGREE];
@@ -517,8 +507,10 @@ static int unit_residue(mpq_t *r, mpq_t *const p, int square)
 		mpq_init(a[j]), mpq_init(l[j]);
 	mpq_set_ui(l[0], 1, 1);
 	mpq_set_ui(l[1], 1, 1);
-	ok = square ? series_mul(a, p, p) : 1;
-	if (!square)
+	ok = 1;
+	if (square)
+		ok = series_mul(a, p, p);
+	else
 		for (int j = 0; j < UNIT_DEGREE; j++)
 			mpq_set(a[j], p[j]);
 	ok = ok && series_mul(r, a, l);
