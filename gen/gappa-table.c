@@ -74,7 +74,7 @@ int gappa_write(const char *dir, const char *certified, derivation_t *d, const t
 				if (!table_selects(o, fn, s, p))
 					continue;
 				fn_build(&c, d, fn, (style_t)s, (prec_id)p, NULL);
-				faces = gappa_faces(&c, &why);
+				faces = gappa_faces(&c, g, &why);
 				if (faces && certified) {
 					certified_row_t *r = certified_find(&rows, &c);
 					if (!r) {

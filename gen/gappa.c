@@ -35,8 +35,21 @@
 
 #include "bound.h"
 #include "deg-bound.h"
+#include "gappa-dd.h"
 #include "tree.h"
 #include "util.h"
+
+/* The graph a script prints: the tree, and where the code is double-word,
+   its model (gappa-dd.h) */
+typedef struct {
+	const tree_t *t;
+	const gappa_dd_t *dd;
+} graph_t;
+
+static int is_dd(const graph_t *g, int i)
+{
+	return g->dd->on && g->dd->dd[i];
+}
 
 void gappa_opts_default(gappa_opts_t *o)
 {
@@ -140,24 +153,46 @@ static int even_code(const fn_ctx_t *c)
 	return ok;
 }
 
-int gappa_faces(const fn_ctx_t *c, const char **why)
+/* The nodes the outputs depend on, but through a scale: what a scale is
+   computed from (fmax, fabs) is not used, the scale taken as 1 */
+static unsigned char *used_nodes(const fn_ctx_t *c)
 {
-	int dir[3], n;
+	const tree_t *t = &c->t;
+	unsigned char *used = xcalloc((size_t)t->count, 1);
+	for (int e = 0; e < c->nout; e++)
+		used[c->root[e]] = 1;
+	for (int i = t->count - 1; i >= 0; i--) {
+		const node_t *n = &t->n[i];
+		int ops[3] = {n->a, n->b, n->c};
+		if (!used[i] || n->op == N_SCALE)
+			continue;
+		for (int k = 0; k < 3; k++)
+			if (ops[k] >= 0)
+				used[ops[k]] = 1;
+	}
+	return used;
+}
+
+/* The faces (gappa_faces), the double-word model aside */
+static int script_faces(const fn_ctx_t *c, const char **why)
+{
+	int dir[3], ndir;
+	unsigned char *used;
 	bound_opts_t b;
 	bound_opts_default(&b);
 	if (!fn_bound_supported(c, &b, why))
 		return 0;
-	if (c->style == STYLE_ACCURATE && c->fn->build == BUILD_ROTATION && precs[c->prec].double_word) {
-		*why = "the double-word arithmetic of the accurate style has no Gappa script yet";
-		return 0;
-	}
 	if (!format_of(prec_eval(c->prec, c->style)) || !format_of(&precs[c->prec])) {
 		*why = "a type Gappa has no format for";
 		return 0;
 	}
+	used = used_nodes(c);
 	for (int i = 0; i < c->t.count; i++) {
 		const node_t *n = &c->t.n[i];
+		if (!used[i])
+			continue;
 		if ((n->op == N_CALL && !tree_is_trig(n) && strcmp(n->text, "sqrt")) || n->op == N_CALL2) {
+			free(used);
 			*why = "a call Gappa does not model";
 			return 0;
 		}
@@ -165,17 +200,19 @@ int gappa_faces(const fn_ctx_t *c, const char **why)
 		if (n->op == N_CONST && mpz_sgn(mpq_numref(n->q))) {
 			mpz_srcptr num = mpq_numref(n->q);
 			if ((int)(mpz_sizeinbase(num, 2) - mpz_scan1(num, 0)) > prec_eval(c->prec, c->style)->bits) {
+				free(used);
 				*why = "a constant its type does not hold";
 				return 0;
 			}
 		}
 	}
-	n = direction_params(c, dir);
-	if (n != 0 && n != 3) {
+	free(used);
+	ndir = direction_params(c, dir);
+	if (ndir != 0 && ndir != 3) {
 		*why = "a direction of other than three components";
 		return 0;
 	}
-	return !n || c->fn->form == FORM_UNIT ? 1 : even_code(c) ? 3 : 6;
+	return !ndir || c->fn->form == FORM_UNIT ? 1 : even_code(c) ? 3 : 6;
 }
 
 const char *gappa_face_name(const fn_ctx_t *c, int face)
@@ -231,27 +268,31 @@ static int exact_factor(const node_t *n)
 }
 
 /* Is node i's value in the code its exact value: no rounding in it? */
-static int rounding_free(const tree_t *t, int i)
+static int rounding_free(const graph_t *g, int i)
 {
+	const tree_t *t = g->t;
 	const node_t *n = &t->n[i];
+	if (is_dd(g, i) && tree_direction_difference(t, i) >= 0)
+		return 1;    /* P2 - P1 as a two-sum, exact */
 	switch (n->op) {
 	case N_PARAM: case N_CONST: case N_SCALE:
 		return 1;
 	case N_NEG:
-		return rounding_free(t, n->a);
+		return rounding_free(g, n->a);
 	case N_MUL:
-		return (exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b])) && rounding_free(t, n->a)
-		       && rounding_free(t, n->b);
+		return (exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b])) && rounding_free(g, n->a)
+		       && rounding_free(g, n->b);
 	case N_DIV:
-		return exact_factor(&t->n[n->b]) && rounding_free(t, n->a) && rounding_free(t, n->b);
+		return exact_factor(&t->n[n->b]) && rounding_free(g, n->a) && rounding_free(g, n->b);
 	default:
 		return 0;
 	}
 }
 
 /* Node i's name in the rounded graph (r) or the exact one (x). */
-static void ref(FILE *out, const tree_t *t, int i, char side)
+static void ref(FILE *out, const graph_t *g, int i, char side)
 {
+	const tree_t *t = g->t;
 	const node_t *n = &t->n[i];
 	if (n->op == N_PARAM)
 		fprintf(out, "p_%s", n->text);
@@ -260,13 +301,17 @@ static void ref(FILE *out, const tree_t *t, int i, char side)
 	else if (n->op == N_SCALE)
 		fputs("1", out);
 	else
-		fprintf(out, "%c%d", rounding_free(t, i) ? 'r' : side, i);
+		fprintf(out, "%c%d", rounding_free(g, i) ? 'r' : side, i);
 }
 
-/* Does node i round (in the code's type)? */
-static int rounds(const tree_t *t, int i)
+/* Does node i round (in the code's type)?  A double-word: where it is
+   rounded to the type (gappa-dd.h). */
+static int rounds(const graph_t *g, int i)
 {
+	const tree_t *t = g->t;
 	const node_t *n = &t->n[i];
+	if (is_dd(g, i))
+		return g->dd->rounded[i];
 	switch (n->op) {
 	case N_ADD: case N_SUB: case N_CALL:
 		return !tree_is_trig(n);
@@ -279,31 +324,63 @@ static int rounds(const tree_t *t, int i)
 	}
 }
 
+/* Node i's operation on its operands of the graph side */
+static void print_operation(FILE *out, const graph_t *g, int i, char side)
+{
+	const node_t *n = &g->t->n[i];
+	const char *op = n->op == N_ADD ? " + " : n->op == N_SUB ? " - " : n->op == N_MUL ? " * " : " / ";
+	if (n->op == N_NEG) {
+		fputc('-', out);
+		ref(out, g, n->a, side);
+	} else if (n->op == N_CALL) {
+		fputs("sqrt(", out);
+		ref(out, g, n->a, side);
+		fputc(')', out);
+	} else {
+		ref(out, g, n->a, side);
+		fputs(op, out);
+		ref(out, g, n->b, side);
+	}
+}
+
+/* A double-word node's value: d where it is then rounded (r = rnd(d)),
+   else r */
+static char dd_side(const graph_t *g, int i)
+{
+	return g->dd->rounded[i] ? 'd' : 'r';
+}
+
+/* A double-word helper's result: exact (a negation, a scaling), its
+   operation on its operands; else a variable, which the hypotheses hold
+   within the helper's own error of that operation (dd_hypotheses); then,
+   where it is rounded and round says so, its rounding. */
+static void define_dd(FILE *out, const graph_t *g, int i, int round)
+{
+	if (!(g->dd->own[i] > 0)) {
+		fprintf(out, "%c%d = ", dd_side(g, i), i);
+		print_operation(out, g, i, 'r');
+		fputs(";\n", out);
+	}
+	if (round && g->dd->rounded[i])
+		fprintf(out, "r%d = rnd(d%d);\n", i, i);
+}
+
 /* Node i's definition in the rounded graph (r), the exact one (x), or, y,
    the rounded graph's operands with node i's own operation exact, or, z,
    the exact one's where x is the exact rotation's instead (a unit form's
-   Kt and St). */
-static void define(FILE *out, const tree_t *t, int i, char side)
+   Kt and St), or, d, a double-word's value before its rounding. */
+static void define(FILE *out, const graph_t *g, int i, char side)
 {
-	const node_t *n = &t->n[i];
-	int round = side == 'r' && rounds(t, i);
-	const char *op = n->op == N_ADD ? " + " : n->op == N_SUB ? " - " : n->op == N_MUL ? " * " : " / ";
+	int round = side == 'r' && rounds(g, i);
 	char operands = side == 'y' ? 'r' : side == 'z' ? 'x' : side;
-	if (side == 'x' && rounding_free(t, i))
+	if (side == 'x' && rounding_free(g, i))
 		return;    /* the same as the code's */
-	fprintf(out, "%c%d = %s", side, i, round ? "rnd(" : "");
-	if (n->op == N_NEG) {
-		fputc('-', out);
-		ref(out, t, n->a, operands);
-	} else if (n->op == N_CALL) {
-		fputs("sqrt(", out);
-		ref(out, t, n->a, operands);
-		fputc(')', out);
-	} else {
-		ref(out, t, n->a, operands);
-		fputs(op, out);
-		ref(out, t, n->b, operands);
+	if ((side == 'r' || side == 'd') && is_dd(g, i) && !rounding_free(g, i)) {
+		define_dd(out, g, i, side == 'r');
+		return;
 	}
+	fprintf(out, "%c%d = %s", side, i, round ? "rnd(" : "");
+	print_operation(out, g, i, operands);
 	fputs(round ? ");\n" : ";\n", out);
 }
 
@@ -327,9 +404,9 @@ static int depends_on_positions(const tree_t *t, int i)
 	       || (n->c >= 0 && depends_on_positions(t, n->c));
 }
 
-static int last_rounding_apart(const fn_ctx_t *c, int e, int cast)
+static int last_rounding_apart(const fn_ctx_t *c, const graph_t *g, int e, int cast)
 {
-	return depends_on_positions(&c->t, c->root[e]) && (cast || rounds(&c->t, c->root[e]));
+	return depends_on_positions(&c->t, c->root[e]) && (cast || rounds(g, c->root[e]));
 }
 
 static int defined(const node_t *n)
@@ -337,16 +414,16 @@ static int defined(const node_t *n)
 	return n->op != N_PARAM && n->op != N_CONST && n->op != N_SCALE && !tree_is_trig(n);
 }
 
-static void print_hint(FILE *out, const tree_t *t, int i)
+static void print_hint(FILE *out, const graph_t *g, int i)
 {
-	const node_t *n = &t->n[i];
-	fputc('(', out), ref(out, t, n->a, 'r'), fputs(") / ", out), ref(out, t, n->b, 'r'), fputs(" - (", out);
-	ref(out, t, n->a, 'x'), fputs(") / ", out), ref(out, t, n->b, 'x'), fputs("\n  -> ((", out);
-	ref(out, t, n->a, 'r'), fputs(") - (", out), ref(out, t, n->a, 'x'), fputs(")) / ", out);
-	ref(out, t, n->b, 'r'), fputs(" - ((", out), ref(out, t, n->a, 'x'), fputs(") / ", out);
-	ref(out, t, n->b, 'x'), fputs(") * ((", out), ref(out, t, n->b, 'r'), fputs(" - ", out);
-	ref(out, t, n->b, 'x'), fputs(") / ", out), ref(out, t, n->b, 'r'), fputs(")\n  { ", out);
-	ref(out, t, n->b, 'r'), fputs(" <> 0, ", out), ref(out, t, n->b, 'x'), fputs(" <> 0 };\n", out);
+	const node_t *n = &g->t->n[i];
+	fputc('(', out), ref(out, g, n->a, 'r'), fputs(") / ", out), ref(out, g, n->b, 'r'), fputs(" - (", out);
+	ref(out, g, n->a, 'x'), fputs(") / ", out), ref(out, g, n->b, 'x'), fputs("\n  -> ((", out);
+	ref(out, g, n->a, 'r'), fputs(") - (", out), ref(out, g, n->a, 'x'), fputs(")) / ", out);
+	ref(out, g, n->b, 'r'), fputs(" - ((", out), ref(out, g, n->a, 'x'), fputs(") / ", out);
+	ref(out, g, n->b, 'x'), fputs(") * ((", out), ref(out, g, n->b, 'r'), fputs(" - ", out);
+	ref(out, g, n->b, 'x'), fputs(") / ", out), ref(out, g, n->b, 'r'), fputs(")\n  { ", out);
+	ref(out, g, n->b, 'r'), fputs(" <> 0, ", out), ref(out, g, n->b, 'x'), fputs(" <> 0 };\n", out);
 }
 
 /* ---- the unit forms
@@ -478,7 +555,7 @@ static void print_rational(FILE *out, const mpq_t q)
 }
 
 /* c(e) in Horner's form, e the exact graph's node */
-static void print_poly(FILE *out, const tree_t *t, int e, mpq_t *const c)
+static void print_poly(FILE *out, const graph_t *g, int e, mpq_t *const c)
 {
 	int deg = 0, open = 0;
 	for (int j = 0; j < UNIT_DEGREE; j++)
@@ -489,7 +566,7 @@ static void print_poly(FILE *out, const tree_t *t, int e, mpq_t *const c)
 			print_rational(out, c[j]);
 			fputs(" + ", out);
 		}
-		ref(out, t, e, 'x');
+		ref(out, g, e, 'x');
 		fputs(" * (", out);
 		open++;
 	}
@@ -521,24 +598,24 @@ static int unit_residue(mpq_t *r, mpq_t *const p, int square)
 }
 
 /* The exact rotation's Kt and St, the code's beside them (z) */
-static void unit_define(FILE *out, const tree_t *t, const unit_t *u, int i)
+static void unit_define(FILE *out, const graph_t *g, const unit_t *u, int i)
 {
-	define(out, t, i, 'z');
+	define(out, g, i, 'z');
 	fprintf(out, "x%d = ", i);
-	ref(out, t, i == u->kt ? u->k : u->s, 'x');
+	ref(out, g, i == u->kt ? u->k : u->s, 'x');
 	if (i == u->kt) {
 		fputs(" / (1 + ", out);
-		ref(out, t, u->lm1, 'x');
+		ref(out, g, u->lm1, 'x');
 		fputs(");\n", out);
 	} else {
 		fputs(" * inv_len;\n", out);
 	}
 }
 
-static void unit_hypotheses(FILE *out, const tree_t *t, const unit_t *u, double delta)
+static void unit_hypotheses(FILE *out, const graph_t *g, const unit_t *u, double delta)
 {
 	fputs("  /\\ ", out);
-	ref(out, t, u->lm1, 'x');
+	ref(out, g, u->lm1, 'x');
 	fputs(" in [-", out);
 	print_double(out, delta);
 	fputs(", ", out);
@@ -548,11 +625,11 @@ static void unit_hypotheses(FILE *out, const tree_t *t, const unit_t *u, double 
 	fputs(", ", out);
 	print_double(out, 1 + delta);
 	fputs("] /\\ inv_len * inv_len * (1 + ", out);
-	ref(out, t, u->lm1, 'x');
+	ref(out, g, u->lm1, 'x');
 	fputs(") in [1, 1]   # 1/sqrt(u^2 + v^2 + w^2)\n", out);
 }
 
-static void unit_hints(FILE *out, const tree_t *t, unit_t *u, const unsigned char *in)
+static void unit_hints(FILE *out, const graph_t *g, unit_t *u, const unsigned char *in)
 {
 	mpq_t r[UNIT_DEGREE];
 	for (int j = 0; j < UNIT_DEGREE; j++)
@@ -566,24 +643,24 @@ static void unit_hints(FILE *out, const tree_t *t, unit_t *u, const unsigned cha
 			fatal("internal: a unit form's correction of too high a degree");
 		fprintf(out, "r%d - x%d -> (r%d - z%d) + (z%d - x%d);\n", i, i, i, i, i, i);
 		fprintf(out, "z%d - x%d -> ", i, i);
-		ref(out, t, pass ? u->s : u->k, 'x');
+		ref(out, g, pass ? u->s : u->k, 'x');
 		fputs(" * (", out);
-		print_poly(out, t, u->lm1, r);
+		print_poly(out, g, u->lm1, r);
 		if (pass) {
 			fputs(" + (1 - inv_len * inv_len * (1 + ", out);
-			ref(out, t, u->lm1, 'x');
+			ref(out, g, u->lm1, 'x');
 			fputs("))) / ((", out);
-			print_poly(out, t, u->lm1, u->q);
+			print_poly(out, g, u->lm1, u->q);
 			fputs(" + inv_len) * (1 + ", out);
 		} else {
 			fputs(") / ((1 + ", out);
 		}
-		ref(out, t, u->lm1, 'x');
+		ref(out, g, u->lm1, 'x');
 		fputs("))\n  { 1 + ", out);
-		ref(out, t, u->lm1, 'x');
+		ref(out, g, u->lm1, 'x');
 		if (pass) {
 			fputs(" <> 0, ", out);
-			print_poly(out, t, u->lm1, u->q);
+			print_poly(out, g, u->lm1, u->q);
 			fputs(" + inv_len", out);
 		}
 		fputs(" <> 0 };\n", out);
@@ -606,19 +683,127 @@ void gappa_entry_name(const fn_ctx_t *c, int e, char *buf, size_t size)
 		snprintf(buf, size, "p%d", e);
 }
 
+/* The script's box: node i's interval, where it is an input (a parameter
+   of the direction or the positions, or the direction P2 - P1); 0 if it is
+   not one. */
+static int input_interval(const fn_ctx_t *c, const gappa_opts_t *o, int face, int i, double *lo, double *hi)
+{
+	const tree_t *t = &c->t;
+	const node_t *n = &t->n[i];
+	const param_t *p = NULL;
+	int k = tree_direction_difference(t, i), dir[3], negative, axis = face_axis(c, face, &negative);
+	int direction, unit = c->fn->form == FORM_UNIT;
+	double rim = 1 + o->unit_tolerance / 2;
+	direction_params(c, dir);
+	if (n->op != N_PARAM && k < 0)
+		return 0;
+	if (k < 0 && (!(p = param_by_name(n->text)) || p->role == ROLE_ANGLE || p->role == ROLE_SECOND_POINT))
+		return 0;
+	direction = k >= 0 || p->role == ROLE_DIRECTION;
+	if (unit && direction) {
+		/* even code: u >= 0 is every direction, up to its sign */
+		*lo = even_code(c) && i == dir[0] ? 0 : -rim;
+		*hi = rim;
+	} else if (direction && i == dir[axis]) {
+		*lo = negative ? -2 : 1;
+		*hi = negative ? -1 : 2;
+	} else {
+		*lo = -2;
+		*hi = 2;
+	}
+	return 1;
+}
+
+/* A bound of the box: an integer as one, else exactly in binary */
+static void print_end(FILE *out, double x)
+{
+	if (x == floor(x) && fabs(x) < 0x1p53)
+		fprintf(out, "%.0f", x);
+	else
+		print_double(out, x);
+}
+
+/* The double-word model of the code on the face's box (gappa-dd.h) */
+static int dd_model(gappa_dd_t *m, const fn_ctx_t *c, const gappa_opts_t *o, int face, const char **why)
+{
+	const tree_t *t = &c->t;
+	double *lo = xmalloc((size_t)t->count * sizeof *lo), *hi = xmalloc((size_t)t->count * sizeof *hi);
+	int lm1 = c->fn->form == FORM_UNIT ? node_named(t, "Lm1") : -1, ok;
+	for (int i = 0; i < t->count; i++)
+		if (!input_interval(c, o, face, i, &lo[i], &hi[i]))
+			lo[i] = hi[i] = NAN;
+	ok = gappa_dd_init(m, c, lo, hi, lm1, o->unit_tolerance, why);
+	free(lo);
+	free(hi);
+	return ok;
+}
+
+int gappa_faces(const fn_ctx_t *c, const gappa_opts_t *o, const char **why)
+{
+	int faces = script_faces(c, why);
+	gappa_dd_t m;
+	for (int f = 0; f < faces; f++) {
+		int ok = dd_model(&m, c, o, f, why);
+		gappa_dd_clear(&m);
+		if (!ok)
+			return 0;
+	}
+	return faces;
+}
+
+/* Each double-word helper's result within its own error of the exact
+   operation on its operands (a hypothesis), and the hint that takes that
+   error apart from the operands' */
+static void dd_hypotheses(FILE *out, const graph_t *g, const unsigned char *in)
+{
+	for (int i = 0; i < g->t->count; i++)
+		if (in[i] && is_dd(g, i) && defined(&g->t->n[i]) && g->dd->own[i] > 0) {
+			fprintf(out, "  /\\ %c%d - (", dd_side(g, i), i);
+			print_operation(out, g, i, 'r');
+			fputs(") in [-", out);
+			print_double(out, g->dd->own[i]);
+			fputs(", ", out);
+			print_double(out, g->dd->own[i]);
+			fputs("]\n", out);
+		}
+}
+
+static void dd_hints(FILE *out, const graph_t *g, const unsigned char *in, const unit_t *u)
+{
+	const char *sep = "\n# each double-word helper: its own error, and the exact operation's on its operands\n";
+	for (int i = 0; i < g->t->count; i++) {
+		char exact = u && (i == u->kt || i == u->st) ? 'z' : 'x', side = dd_side(g, i);
+		if (!in[i] || !is_dd(g, i) || !defined(&g->t->n[i]) || !(g->dd->own[i] > 0))
+			continue;
+		fputs(sep, out);
+		sep = "";
+		fprintf(out, "%c%d - %c%d -> (%c%d - (", side, i, exact, i, side, i);
+		print_operation(out, g, i, 'r');
+		fputs(")) + ((", out);
+		print_operation(out, g, i, 'r');
+		fprintf(out, ") - %c%d);\n", exact, i);
+	}
+}
+
 void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face, int e, double bound,
 		  const char *banner)
 {
 	const tree_t *t = &c->t;
 	const prec_t *eval = prec_eval(c->prec, c->style), *res = &precs[c->prec];
 	int cast = eval != res, dir[3], ndir = direction_params(c, dir), negative, axis = face_axis(c, face, &negative);
-	double eps = ldexp(1.0, 1 - res->bits);
+	double eps = ldexp(1.0, 1 - res->bits), lo, hi;
 	unsigned char *in = tree_cone(&c->t, c->root[e], 0);
-	const char *sep = "";
+	const char *sep = "", *why;
 	char entry[16];
-	int apart = last_rounding_apart(c, e, cast), root = c->root[e], split;
+	gappa_dd_t dd;
+	graph_t graph = {t, &dd}, *g = &graph;
+	int apart, root = c->root[e], split, dd_root;
 	int unit = c->fn->form == FORM_UNIT, corrected, half = unit && even_code(c);
 	unit_t u;
+	if (!dd_model(&dd, c, o, face, &why))
+		fatal("internal: %s: %s", c->name, why);    /* gappa_faces took it */
+	apart = last_rounding_apart(c, g, e, cast);
+	dd_root = is_dd(g, root);
 	if (unit && !unit_init(c, &u))
 		fatal("internal: %s: a unit form whose correction is not K and S times polynomials in L - 1", c->name);
 	corrected = unit && (in[u.kt] || in[u.st]);
@@ -636,88 +821,80 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	fprintf(out, "\n@rnd = float<%s, ne>;\n", format_of(eval));
 	if (cast && !apart)
 		fprintf(out, "@out = float<%s, ne>;\n", format_of(res));
-	fputs("\n# the code, each operation rounded\n", out);
+	fputs(dd.on ? "\n# the code, each operation rounded; each double-word helper's result a variable\n"
+		    : "\n# the code, each operation rounded\n", out);
 	for (int i = 0; i < t->count; i++)
 		if (in[i] && defined(&t->n[i]) && !(apart && !cast && i == root))
-			define(out, t, i, 'r');
+			define(out, g, i, 'r');
+		else if (in[i] && is_dd(g, i) && tree_is_trig(&t->n[i]) && rounds(g, i))
+			fprintf(out, "r%d = rnd(d%d);\n", i, i);
 	if (apart && !cast)
-		define(out, t, root, 'y');
+		define(out, g, root, dd_root ? 'd' : 'y');
 	if (cast && !apart) {
 		fputs("o = out(", out);
-		ref(out, t, c->root[e], 'r');
+		ref(out, g, c->root[e], 'r');
 		fputs(");\n", out);
 	}
 	fputs("\n# the same in exact arithmetic\n", out);
 	for (int i = 0; i < t->count; i++)
 		if (in[i] && defined(&t->n[i]) && corrected && (i == u.kt || i == u.st))
-			unit_define(out, t, &u, i);
+			unit_define(out, g, &u, i);
 		else if (in[i] && defined(&t->n[i]))
-			define(out, t, i, 'x');
+			define(out, g, i, 'x');
 	fputs("\n{\n", out);
 	/* the inputs */
 	for (int i = 0; i < t->count; i++) {
-		const node_t *n = &t->n[i];
-		const param_t *p = NULL;
-		int k = tree_direction_difference(t, i);
-		if (!in[i] || (n->op != N_PARAM && k < 0))
+		if (!in[i] || !input_interval(c, o, face, i, &lo, &hi))
 			continue;
-		if (k >= 0) {
-			/* the two points' difference, exact: the direction (the code
-			   rounds it once); the second point is seen only in it */
-			fprintf(out, "  %s", sep);
-			ref(out, t, i, 'x');
-			fputs(" in ", out);
-		} else {
-			if (!(p = param_by_name(n->text)) || p->role == ROLE_ANGLE || p->role == ROLE_SECOND_POINT)
-				continue;
-			fprintf(out, "  %sp_%s in ", sep, n->text);
-		}
-		if (unit && (k >= 0 || p->role == ROLE_DIRECTION)) {
-			/* even code: u >= 0 is every direction, up to its sign */
-			fputs(half && i == dir[0] ? "[0" : "[-", out);
-			if (!(half && i == dir[0]))
-				print_double(out, 1 + o->unit_tolerance / 2);
-			fputs(", ", out);
-			print_double(out, 1 + o->unit_tolerance / 2);
-			fputs("]\n", out);
-		} else if ((k >= 0 || p->role == ROLE_DIRECTION) && i == dir[axis])
-			fputs(negative ? "[-2, -1]\n" : "[1, 2]\n", out);
-		else
-			fputs("[-2, 2]\n", out);
+		/* a difference P2 - P1, exact: the direction (the code rounds it
+		   once); the second point is seen only in it */
+		fprintf(out, "  %s", sep);
+		ref(out, g, i, 'x');
+		fputs(" in [", out);
+		print_end(out, lo);
+		fputs(", ", out);
+		print_end(out, hi);
+		fputs("]\n", out);
 		sep = "/\\ ";
 	}
 	/* libm's sin and cos, the degrees' helpers: within their error of
-	   exact values in [-1, 1] (1 - cos: in [0, 2]) */
+	   exact values in [-1, 1] (1 - cos: in [0, 2]); the double-word ones
+	   within theirs, hi + lo left to Gappa's reckoning */
 	for (int i = 0; i < t->count; i++) {
 		const char *range;
 		double err;
 		if (!in[i] || !tree_is_trig(&t->n[i]))
 			continue;
 		range = strcmp(t->n[i].text, "vers_deg") == 0 ? "[0, 2]" : "[-1, 1]";
-		err = trig_error(c, o, &t->n[i]);
-		fprintf(out, "  %sr%d in %s /\\ x%d in %s /\\ r%d - x%d in [-", sep, i, range, i, range, i, i);
+		err = is_dd(g, i) ? dd.own[i] : trig_error(c, o, &t->n[i]);
+		if (is_dd(g, i))
+			fprintf(out, "  %sx%d in %s /\\ %c%d - x%d in [-", sep, i, range, dd_side(g, i), i, i);
+		else
+			fprintf(out, "  %sr%d in %s /\\ x%d in %s /\\ r%d - x%d in [-", sep, i, range, i, range, i, i);
 		print_double(out, err);
 		fputs(", ", out);
 		print_double(out, err);
 		fprintf(out, "]   # %s\n", t->n[i].text);
 		sep = "/\\ ";
 	}
+	if (dd.on)
+		dd_hypotheses(out, g, in);
 	if (corrected)
-		unit_hypotheses(out, t, &u, o->unit_tolerance);
+		unit_hypotheses(out, g, &u, o->unit_tolerance);
 	if (in_rotation_block(c, e)) {
 		fprintf(out, "  %s", sep);
-		ref(out, t, c->root[e], 'x');
+		ref(out, g, c->root[e], 'x');
 		fputs(" in [-1, 1]   # an entry of a rotation\n", out);
 	}
 	fputs("  ->\n  ", out);
 	if (cast && !apart)
 		fputs("o", out);
 	else if (apart && !cast)
-		fprintf(out, "y%d", root);
+		fprintf(out, "%c%d", dd_root ? 'd' : 'y', root);
 	else
-		ref(out, t, root, 'r');
+		ref(out, g, root, 'r');
 	fputs(" - ", out);
-	ref(out, t, c->root[e], 'x');
+	ref(out, g, c->root[e], 'x');
 	if (bound > 0) {
 		fputs(" in [-", out);
 		print_double(out, bound * eps);
@@ -734,19 +911,26 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 			continue;
 		fputs(sep, out);
 		sep = "";
-		print_hint(out, t, i);
+		print_hint(out, g, i);
 	}
+	if (dd.on)
+		dd_hints(out, g, in, corrected ? &u : NULL);
 	if (corrected)
-		unit_hints(out, t, &u, in);
+		unit_hints(out, g, &u, in);
 	/* the line through two points in half as many pieces: its scripts
 	   are the heaviest (each component of the direction a rounded
-	   difference), eight times faster so */
+	   difference), eight times faster so; double-word code in none, but
+	   a batch's plain part: the errors it propagates are of the order of
+	   u^2, which the pieces shrink by no ulp that matters (line_matrix:
+	   0.524 ulps in 4 and 2 pieces, 0.557 in one, twice as fast) */
 	split = fn_has_role(c->fn, ROLE_SECOND_POINT) ? (o->split + 1) / 2 : o->split;
+	if (dd.on && c->fn->batch == BATCH_NONE)
+		split = 1;
 	if (ndir && split > 1) {
 		fputs("\n# the direction in pieces\n$ ", out);
 		for (int k = 0; k < 3; k++) {
 			fputs(k ? ", " : "", out);
-			ref(out, t, dir[k], 'x');
+			ref(out, g, dir[k], 'x');
 			if (half && k == 0)
 				fprintf(out, " in %d", split > 2 ? (split + 1) / 4 : 1);
 			else
@@ -756,5 +940,6 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	}
 	if (unit)
 		unit_clear(&u);
+	gappa_dd_clear(&dd);
 	free(in);
 }

@@ -25,7 +25,7 @@ void gappa_opts_default(gappa_opts_t *o);
    in the direction, its sign: 3 or 6), or one if it has none or is a unit
    form (its direction about the unit sphere); 0 if it has no script (why
    says why). */
-int gappa_faces(const fn_ctx_t *c, const char **why);
+int gappa_faces(const fn_ctx_t *c, const gappa_opts_t *o, const char **why);
 /* The face's name in file names: "u+", "w-", "v", or "" for the only one. */
 const char *gappa_face_name(const fn_ctx_t *c, int face);
 /* Is output e exact, a constant or a parameter (no script)? */

@@ -508,7 +508,8 @@ axisrot__dd_INLINE double axisrot__cosd(double x)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 0.5073 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.557 */
 AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, double c,
 	double u, double v, double w, double theta)
 {
@@ -708,7 +709,8 @@ AXISROT__CLONES int axisrot_fast_line_matrix(double m[4][4], double a, double b,
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5074 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.517 */
 AXISROT__CLONES void axisrot_line_matrix_unit(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -861,7 +863,8 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit(double m[4][4], double a, dou
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5136 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.613 */
 AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -1014,7 +1017,8 @@ AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, dou
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5133 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.534 */
 AXISROT__CLONES void axisrot_line_point_unit(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -1118,7 +1122,8 @@ AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double 
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.2524 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.312 */
 AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, double w,
 	double theta)
 {
@@ -1273,7 +1278,8 @@ AXISROT__CLONES int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2519 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.303 */
 AXISROT__CLONES void axisrot_axis_matrix_unit(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -1386,7 +1392,8 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, dou
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 0.5073 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.557 */
 AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1519,7 +1526,8 @@ AXISROT__CLONES int axisrot_fast_axis_point(double p[3], double x, double y, dou
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5074 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.517 */
 AXISROT__CLONES void axisrot_axis_point_unit(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1604,7 +1612,8 @@ AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double 
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 0.5073 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.557 */
 AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
@@ -2271,7 +2280,8 @@ void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, double c,
 	double u, double v, double w, double theta)
 {
@@ -2403,7 +2413,8 @@ AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, doubl
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.601 */
 AXISROT__CLONES void axisrot_line_matrix_unit_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -2506,7 +2517,8 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a,
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_line_point_deg(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -2607,7 +2619,8 @@ AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5002 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_line_point_unit_deg(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -2679,7 +2692,8 @@ AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, dou
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 AXISROT__CLONES int axisrot_axis_matrix_deg(double m[3][3], double u, double v, double w,
 	double theta)
 {
@@ -2778,7 +2792,8 @@ AXISROT__CLONES int axisrot_fast_axis_matrix_deg(double m[3][3], double u, doubl
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.601 */
 AXISROT__CLONES void axisrot_axis_matrix_unit_deg(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -2854,7 +2869,8 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u,
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -2945,7 +2961,8 @@ AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_axis_point_unit_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -4072,7 +4089,8 @@ int axisrot_t_z(double m[4][4], double u, double v, double w)
    d = <u,v,w> scaled by a power of two.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 56.53 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 135 */
 AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4372,7 +4390,8 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 76.67 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 96.5 */
 AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4581,7 +4600,8 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
    d = <u,v,w> scaled by a power of two.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 56.53 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 135 */
 AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, size_t n,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -4878,7 +4898,8 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 76.67 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 96.5 */
 AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)

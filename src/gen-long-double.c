@@ -565,7 +565,8 @@ axisrot__ddl_INLINE long double axisrot__cosdl(long double x)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 0.508 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.613 */
 int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 	long double c, long double u, long double v, long double w,
 	long double theta)
@@ -768,7 +769,8 @@ int axisrot_fast_line_matrixl(long double m[4][4], long double a,
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.508 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.604 */
 void axisrot_line_matrix_unitl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -924,7 +926,8 @@ void axisrot_fast_line_matrix_unitl(long double m[4][4], long double a,
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5153 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.627 */
 int axisrot_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -1077,7 +1080,8 @@ int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.515 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.539 */
 void axisrot_line_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -1183,7 +1187,8 @@ void axisrot_fast_line_point_unitl(long double p[3], long double x,
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.2522 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.613 */
 int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 	long double w, long double theta)
 {
@@ -1338,7 +1343,8 @@ int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2521 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.604 */
 void axisrot_axis_matrix_unitl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -1451,7 +1457,8 @@ void axisrot_fast_axis_matrix_unitl(long double m[3][3], long double u,
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 0.508 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.564 */
 int axisrot_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -1587,7 +1594,8 @@ int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.508 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.52 */
 void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -1675,7 +1683,8 @@ void axisrot_fast_axis_point_unitl(long double p[3], long double x,
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 0.508 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.613 */
 int axisrot_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
@@ -2349,7 +2358,8 @@ void axisrot_fast_zyxl(long double m[4][4], long double alpha, long double beta,
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.601 */
 int axisrot_line_matrix_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -2483,7 +2493,8 @@ int axisrot_fast_line_matrix_degl(long double m[4][4], long double a,
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5002 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.601 */
 void axisrot_line_matrix_unit_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -2588,7 +2599,8 @@ void axisrot_fast_line_matrix_unit_degl(long double m[4][4], long double a,
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 int axisrot_line_point_degl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -2690,7 +2702,8 @@ int axisrot_fast_line_point_degl(long double p[3], long double x,
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5003 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 void axisrot_line_point_unit_degl(long double p[3], long double x,
 	long double y, long double z, long double a, long double b,
 	long double c, long double u, long double v, long double w,
@@ -2764,7 +2777,8 @@ void axisrot_fast_line_point_unit_degl(long double p[3], long double x,
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.601 */
 int axisrot_axis_matrix_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -2863,7 +2877,8 @@ int axisrot_fast_axis_matrix_degl(long double m[3][3], long double u,
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.601 */
 void axisrot_axis_matrix_unit_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -2939,7 +2954,8 @@ void axisrot_fast_axis_matrix_unit_degl(long double m[3][3], long double u,
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 int axisrot_axis_point_degl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -3032,7 +3048,8 @@ int axisrot_fast_axis_point_degl(long double p[3], long double x,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5002 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.501 */
 void axisrot_axis_point_unit_degl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -4171,7 +4188,8 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
    d = <u,v,w> scaled by a power of two.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 56.53 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 140 */
 AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4471,7 +4489,8 @@ AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long 
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 76.67 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 96.5 */
 AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4680,7 +4699,8 @@ AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const
    d = <u,v,w> scaled by a power of two.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 56.53 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 140 */
 AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4977,7 +4997,8 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 76.67 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 96.5 */
 AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)

@@ -259,6 +259,38 @@ if command -v gappa > /dev/null 2>&1; then
 		|| bad "a unit script whose hint is not an identity: exit $rc, $(tail -2 "$dir/unit-bad.log")"
 fi
 
+# the accurate style in double-word: each helper's result a variable
+# within its own error of the exact operation on its operands (a few u^2
+# of them: a square of a component in [1, 2] within 2^-100), with a hint
+# that takes that error apart; the double-word sine within the kernel's
+# proved error (2^-63.7); no pieces; the translation column's goal before
+# its last rounding.  Gappa proves m01 and m03 within 0.6 ulps, and fails
+# m03 when one helper is taken as plain double arithmetic (its own error
+# 2^-50): the proof rests on the helpers' accuracy
+rm -rf "$dir/dd" "$dir/dd-bad" && mkdir -p "$dir/dd" "$dir/dd-bad"
+printf '# function\ttype\tstyle\tcertified\nline_matrix\tdouble\taccurate\t0.6\nline_matrix\tlong-double\taccurate\t0.6\n' > "$dir/dd.tsv"
+"$gen" gappa --only line_matrix --type double,long-double --style accurate --certified "$dir/dd.tsv" -o "$dir/dd" gen/murray.txt
+s=$dir/dd/line_matrix-double-accurate-m03-u.g
+printf '%s\n' '/^  \/\\ r[0-9]+ - \(p_u \* 1\)|^  \/\\ r[0-9]+ - \(r[0-9]+ \* r[0-9]+\) in/ && !sq { b = $0; sub(/.* in \[-/, "", b); sub(/,.*/, "", b); sq = value(b) }' \
+	'/# sin$/ { b = $0; sub(/.* - x[0-9]* in \[-/, "", b); sub(/,.*/, "", b); sn = value(b) }' \
+	'END { exit !(sq > 2 ^ -110 && sq < 2 ^ -100 && sn > 2 ^ -64 && sn < 2 ^ -63) }' > "$dir/dd.awk"
+{ [ "$(ls "$dir/dd" | grep -c '^line_matrix-double-accurate')" = 36 ] && grep -q '^# goal: before the last rounding' "$s" \
+	&& grep -Eq '^  d([0-9]+) - x[0-9]+ in \[-' "$s" && ! grep -q '^\$' "$s" \
+	&& grep -Eq '^r([0-9]+) - x([0-9]+) -> \(r[0-9]+ - \(r[0-9]+ \* r[0-9]+\)\) \+ \(\(r[0-9]+ \* r[0-9]+\) - x[0-9]+\);$' "$s" \
+	&& grep -q 'float<x86_80, ne>' "$dir/dd/line_matrix-long-double-accurate-m03-u.g" \
+	&& awk -f build-aux/gappa-number.awk -f "$dir/dd.awk" "$s"; } && ok \
+	|| bad "the double-word line matrix's scripts: its helpers, their errors, hints or goal not as stated: $(grep -n '# sin\|^  d\|^\$' "$s" | head -3)"
+if command -v gappa > /dev/null 2>&1; then
+	awk '/^  \/\\ r[0-9]+ - \(/ && !done { sub(/ in \[.*/, " in [-1b-50, 1b-50]"); done = 1 } { print }' "$s" > "$dir/dd-bad/line_matrix-double-accurate-m03-u.g"
+	find "$dir/dd" -name '*.g' ! -name 'line_matrix-double-accurate-m0[13]-u.g' -exec rm -f {} +
+	build-aux/gappa-run.sh "$dir/dd" > "$dir/dd.log" 2>&1 && ok || bad "the double-word line matrix's m01 and m03 not proved: $(tail -2 "$dir/dd.log")"
+	build-aux/gappa-run.sh "$dir/dd-bad" > "$dir/dd-bad.log" 2>&1
+	rc=$?
+	{ ! cmp -s "$s" "$dir/dd-bad/line_matrix-double-accurate-m03-u.g" && [ $rc = 1 ] \
+		&& grep -q "m03-u.g:1: not proved" "$dir/dd-bad.log"; } && ok \
+		|| bad "a double-word script with a helper as plain arithmetic: exit $rc, $(tail -2 "$dir/dd-bad.log")"
+fi
+
 "$gen" gappa --only rx --type float --certified "$dir/rx-ok.tsv" -o "$dir/gappa" gen/murray.txt > "$dir/nocert.log" 2>&1
 rc=$?
 { [ $rc = 1 ] && grep -q "^$dir/rx-ok.tsv:0: rx float paper: no certified bound" "$dir/nocert.log"; } && ok \
