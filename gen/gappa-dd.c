@@ -144,6 +144,16 @@ static int classify(gappa_dd_t *m, const fn_ctx_t *c, const char **why)
 	return ok;
 }
 
+/* a scale, or a constant power of two: a product by it is exact */
+static int exact_factor(const node_t *n)
+{
+	mpz_srcptr num = mpq_numref(n->q), den = mpq_denref(n->q);
+	if (n->op == N_SCALE)
+		return 1;
+	return n->op == N_CONST && mpz_sgn(num) && mpz_popcount(den) == 1
+	       && mpz_scan1(num, 0) == mpz_sizeinbase(num, 2) - 1;
+}
+
 /* Node i, a double-word: its interval, error and lo part, and its own
    error, from its operands' (x[]). */
 static int evaluate(gappa_dd_t *m, const fn_ctx_t *c, int i, mag_t *x, const char **why)
@@ -163,6 +173,8 @@ static int evaluate(gappa_dd_t *m, const fn_ctx_t *c, int i, mag_t *x, const cha
 		r->lo = down(n->op == N_ADD ? a->lo + b->lo : a->lo - b->hi);
 		r->hi = upward(n->op == N_ADD ? a->hi + b->hi : a->hi - b->lo);
 		own = ddb_add(operand(a), operand(b), p, &r->l);
+		if (!m->dd[n->a] && !m->dd[n->b])
+			own = 0;    /* a two-sum of plain values: exact */
 		r->e = up_add(up_add(a->e, b->e), own);
 		break;
 	case N_MUL:
@@ -173,6 +185,10 @@ static int evaluate(gappa_dd_t *m, const fn_ctx_t *c, int i, mag_t *x, const cha
 		}
 		iv_mul(r, a, b, n->a == n->b);
 		own = ddb_mul(operand(a), operand(b), p, &r->l);
+		/* a two-product of plain values, or a product by a power of two
+		   part by part: exact (no underflow) */
+		if ((!m->dd[n->a] && !m->dd[n->b]) || exact_factor(&c->t.n[n->a]) || exact_factor(&c->t.n[n->b]))
+			own = 0;
 		r->e = up_add(up_add(up_mul(mag(a), b->e), up_mul(mag(b), a->e)), up_add(up_mul(a->e, b->e), own));
 		break;
 	case N_DIV:
@@ -221,16 +237,6 @@ static int evaluate(gappa_dd_t *m, const fn_ctx_t *c, int i, mag_t *x, const cha
 	}
 	m->own[i] = own;
 	return 1;
-}
-
-/* a scale, or a constant power of two: a product by it is exact */
-static int exact_factor(const node_t *n)
-{
-	mpz_srcptr num = mpq_numref(n->q), den = mpq_denref(n->q);
-	if (n->op == N_SCALE)
-		return 1;
-	return n->op == N_CONST && mpz_sgn(num) && mpz_popcount(den) == 1
-	       && mpz_scan1(num, 0) == mpz_sizeinbase(num, 2) - 1;
 }
 
 /* A plain node a double-word may read, exact (a constant, a scale, a

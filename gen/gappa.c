@@ -919,13 +919,15 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		unit_hints(out, g, &u, in);
 	/* the line through two points in half as many pieces: its scripts
 	   are the heaviest (each component of the direction a rounded
-	   difference), eight times faster so; double-word code in none, but
-	   a batch's plain part: the errors it propagates are of the order of
-	   u^2, which the pieces shrink by no ulp that matters (line_matrix:
-	   0.524 ulps in 4 and 2 pieces, 0.557 in one, twice as fast) */
+	   difference), eight times faster so; double-word code in none: the
+	   errors it propagates are of the order of u^2, which the pieces
+	   shrink by no ulp that matters (line_matrix: 0.524 ulps in 4 and 2
+	   pieces, 0.557 in one, twice as fast); a double-word batch, whose
+	   points are plain arithmetic, in half as many (line_points: 183
+	   ulps, and 135 in 8 and 4 pieces, ten times slower) */
 	split = fn_has_role(c->fn, ROLE_SECOND_POINT) ? (o->split + 1) / 2 : o->split;
-	if (dd.on && c->fn->batch == BATCH_NONE)
-		split = 1;
+	if (dd.on)
+		split = c->fn->batch == BATCH_NONE ? 1 : (split + 1) / 2;
 	if (ndir && split > 1) {
 		fputs("\n# the direction in pieces\n$ ", out);
 		for (int k = 0; k < 3; k++) {

@@ -166,6 +166,9 @@ static int expand_bounds(FILE *out, const char *bounds, const char *certified, c
 	fputs("     and an independent prover, Gappa, certifies from the scripts the\n"
 	      "     generator writes for the same code (make prove-bounds):\n", out);
 	ok &= bounds_rows(out, certified, 4, "       ", 0);
+	fputs("     and for the accurate style (each double-word helper within its own\n"
+	      "     proved error, as above):\n", out);
+	ok &= bounds_rows(out, certified, 4, "       ", 1);
 	fputs("     The other functions' figures are measured, not proved.\n", out);
 	return ok;
 }

@@ -197,6 +197,42 @@
        xyz_deg              -        -        -        3.01     0.301    3.01
        zyx                  4.51     4.51     7.51     4.51     0.301    7.51
        zyx_deg              -        -        -        3.01     0.301    3.01
+     and for the accurate style (each double-word helper within its own
+     proved error, as above):
+                            accurate
+                            double   float    long d.
+       axis_matrix          0.312    0.301    0.613
+       axis_matrix_deg      0.301    0.301    0.601
+       axis_matrix_unit     0.303    0.301    0.604
+       axis_matrix_unit_deg 0.601    0.601    0.601
+       axis_point           0.557    0.501    0.564
+       axis_point_deg       0.501    0.501    0.501
+       axis_point_unit      0.517    0.501    0.52
+       axis_point_unit_deg  0.501    0.501    0.501
+       line_matrix          0.557    0.501    0.613
+       line_matrix_deg      0.501    0.501    0.601
+       line_matrix_unit     0.517    0.501    0.604
+       line_matrix_unit_deg 0.601    0.601    0.601
+       line_point           0.613    0.501    0.627
+       line_point_deg       0.501    0.501    0.501
+       line_point_unit      0.534    0.501    0.539
+       line_point_unit_deg  0.501    0.501    0.501
+       line_points          183      0.501    195
+       line_points_soa      183      0.501    195
+       line_points_soa_unit 170      0.501    170
+       line_points_unit     170      0.501    170
+       rx                   0.601    0.301    1.21
+       rx_deg               0.301    0.301    0.301
+       ry                   0.601    0.301    1.21
+       ry_deg               0.301    0.301    0.301
+       rz                   0.601    0.301    1.21
+       rz_deg               0.301    0.301    0.301
+       t_p1                 -        0.501    -
+       two_point_matrix     0.557    0.501    0.613
+       xyz                  4.51     0.301    7.51
+       xyz_deg              3.01     0.301    3.01
+       zyx                  4.51     0.301    7.51
+       zyx_deg              3.01     0.301    3.01
      The other functions' figures are measured, not proved.
  */
 #ifndef AXISROT_H

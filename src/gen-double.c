@@ -4090,7 +4090,7 @@ int axisrot_t_z(double m[4][4], double u, double v, double w)
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 56.53 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 135 */
+   Gappa certifies 183 */
 AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4391,7 +4391,7 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 76.67 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 96.5 */
+   Gappa certifies 170 */
 AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4601,7 +4601,7 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 56.53 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 135 */
+   Gappa certifies 183 */
 AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, size_t n,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -4899,7 +4899,7 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 76.67 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 96.5 */
+   Gappa certifies 170 */
 AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)

@@ -4189,7 +4189,7 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 56.53 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 140 */
+   Gappa certifies 195 */
 AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4490,7 +4490,7 @@ AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long 
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 76.67 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 96.5 */
+   Gappa certifies 170 */
 AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4700,7 +4700,7 @@ AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 56.53 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 140 */
+   Gappa certifies 195 */
 AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4998,7 +4998,7 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 76.67 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 96.5 */
+   Gappa certifies 170 */
 AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)

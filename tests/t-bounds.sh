@@ -259,23 +259,26 @@ if command -v gappa > /dev/null 2>&1; then
 		|| bad "a unit script whose hint is not an identity: exit $rc, $(tail -2 "$dir/unit-bad.log")"
 fi
 
-# the accurate style in double-word: each helper's result a variable
-# within its own error of the exact operation on its operands (a few u^2
-# of them: a square of a component in [1, 2] within 2^-100), with a hint
-# that takes that error apart; the double-word sine within the kernel's
-# proved error (2^-63.7); no pieces; the translation column's goal before
-# its last rounding.  Gappa proves m01 and m03 within 0.6 ulps, and fails
-# m03 when one helper is taken as plain double arithmetic (its own error
-# 2^-50): the proof rests on the helpers' accuracy
+# the accurate style in double-word: each exact helper (a two-product of
+# plain values: the square of a component) its exact operation, each other
+# helper's result a variable within its own error of the exact operation
+# on its operands (a few u^2 of them: the sum of two squares of components
+# in [-2, 2] within 2^-98), with a hint that takes that error apart; the
+# double-word sine within the kernel's proved error (2^-63.7); no pieces;
+# the translation column's goal before its last rounding.  Gappa proves
+# m01 and m03 within 0.6 ulps, and fails m03 when one helper is taken as
+# plain double arithmetic (its own error 2^-50): the proof rests on the
+# helpers' accuracy
 rm -rf "$dir/dd" "$dir/dd-bad" && mkdir -p "$dir/dd" "$dir/dd-bad"
 printf '# function\ttype\tstyle\tcertified\nline_matrix\tdouble\taccurate\t0.6\nline_matrix\tlong-double\taccurate\t0.6\n' > "$dir/dd.tsv"
 "$gen" gappa --only line_matrix --type double,long-double --style accurate --certified "$dir/dd.tsv" -o "$dir/dd" gen/murray.txt
 s=$dir/dd/line_matrix-double-accurate-m03-u.g
-printf '%s\n' '/^  \/\\ r[0-9]+ - \(p_u \* 1\)|^  \/\\ r[0-9]+ - \(r[0-9]+ \* r[0-9]+\) in/ && !sq { b = $0; sub(/.* in \[-/, "", b); sub(/,.*/, "", b); sq = value(b) }' \
+printf '%s\n' '/^  \/\\ r[0-9]+ - \(r[0-9]+ \+ r[0-9]+\) in/ && !sq { b = $0; sub(/.* in \[-/, "", b); sub(/,.*/, "", b); sq = value(b) }' \
 	'/# sin$/ { b = $0; sub(/.* - x[0-9]* in \[-/, "", b); sub(/,.*/, "", b); sn = value(b) }' \
-	'END { exit !(sq > 2 ^ -110 && sq < 2 ^ -100 && sn > 2 ^ -64 && sn < 2 ^ -63) }' > "$dir/dd.awk"
+	'END { exit !(sq > 2 ^ -110 && sq < 2 ^ -98 && sn > 2 ^ -64 && sn < 2 ^ -63) }' > "$dir/dd.awk"
 { [ "$(ls "$dir/dd" | grep -c '^line_matrix-double-accurate')" = 36 ] && grep -q '^# goal: before the last rounding' "$s" \
 	&& grep -Eq '^  d([0-9]+) - x[0-9]+ in \[-' "$s" && ! grep -q '^\$' "$s" \
+	&& grep -Eq '^r[0-9]+ = r[0-9]+ \* r[0-9]+;$' "$s" && ! grep -Eq '^  /\\ r[0-9]+ - \(r([0-9]+) \* r\1\) in' "$s" \
 	&& grep -Eq '^r([0-9]+) - x([0-9]+) -> \(r[0-9]+ - \(r[0-9]+ \* r[0-9]+\)\) \+ \(\(r[0-9]+ \* r[0-9]+\) - x[0-9]+\);$' "$s" \
 	&& grep -q 'float<x86_80, ne>' "$dir/dd/line_matrix-long-double-accurate-m03-u.g" \
 	&& awk -f build-aux/gappa-number.awk -f "$dir/dd.awk" "$s"; } && ok \
