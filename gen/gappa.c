@@ -24,6 +24,11 @@
    form), so its entries are stated in [-1, 1]: Gappa, which knows nothing
    of cos^2 + sin^2 = 1, could not find it.
 
+   Double-word code (the accurate style in double and long double) has no
+   model in Gappa: an inexact helper's result is a variable, stated within
+   the helper's own error of the exact operation on its operands
+   (gappa-dd.h), with a hint that takes that error apart (dd_hints).
+
    Hints.  A quotient's error is written relative to its divisor,
    a/b - A/B = (a - A)/b - (A/B)(b - B)/b, which Gappa does not find by
    itself; every direction component is split in pieces. */
@@ -821,7 +826,7 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	fprintf(out, "\n@rnd = float<%s, ne>;\n", format_of(eval));
 	if (cast && !apart)
 		fprintf(out, "@out = float<%s, ne>;\n", format_of(res));
-	fputs(dd.on ? "\n# the code, each operation rounded; each double-word helper's result a variable\n"
+	fputs(dd.on ? "\n# the code, each operation rounded; each inexact double-word helper's result a variable\n"
 		    : "\n# the code, each operation rounded\n", out);
 	for (int i = 0; i < t->count; i++)
 		if (in[i] && defined(&t->n[i]) && !(apart && !cast && i == root))
