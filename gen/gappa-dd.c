@@ -144,16 +144,6 @@ static int classify(gappa_dd_t *m, const fn_ctx_t *c, const char **why)
 	return ok;
 }
 
-/* a scale, or a constant power of two: a product by it is exact */
-static int exact_factor(const node_t *n)
-{
-	mpz_srcptr num = mpq_numref(n->q), den = mpq_denref(n->q);
-	if (n->op == N_SCALE)
-		return 1;
-	return n->op == N_CONST && mpz_sgn(num) && mpz_popcount(den) == 1
-	       && mpz_scan1(num, 0) == mpz_sizeinbase(num, 2) - 1;
-}
-
 /* Node i, a double-word: its interval, error and lo part, and its own
    error, from its operands' (x[]). */
 static int evaluate(gappa_dd_t *m, const fn_ctx_t *c, int i, mag_t *x, const char **why)
@@ -187,7 +177,7 @@ static int evaluate(gappa_dd_t *m, const fn_ctx_t *c, int i, mag_t *x, const cha
 		own = ddb_mul(operand(a), operand(b), p, &r->l);
 		/* a two-product of plain values, or a product by a power of two
 		   part by part: exact (no underflow) */
-		if ((!m->dd[n->a] && !m->dd[n->b]) || exact_factor(&c->t.n[n->a]) || exact_factor(&c->t.n[n->b]))
+		if ((!m->dd[n->a] && !m->dd[n->b]) || tree_is_power_of_two(&c->t.n[n->a]) || tree_is_power_of_two(&c->t.n[n->b]))
 			own = 0;
 		r->e = up_add(up_add(up_mul(mag(a), b->e), up_mul(mag(b), a->e)), up_add(up_mul(a->e, b->e), own));
 		break;
@@ -260,7 +250,7 @@ static int plain_exact(const tree_t *t, int i, mag_t *x, const unsigned char *kn
 		x[i] = (mag_t){-x[n->a].hi, -x[n->a].lo, 0, 0};
 		return known[n->a];
 	case N_MUL:
-		if (!known[n->a] || !known[n->b] || !(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b])))
+		if (!known[n->a] || !known[n->b] || !(tree_is_power_of_two(&t->n[n->a]) || tree_is_power_of_two(&t->n[n->b])))
 			return 0;
 		iv_mul(&x[i], &x[n->a], &x[n->b], 0);
 		return 1;

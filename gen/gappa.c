@@ -261,17 +261,6 @@ static void print_double(FILE *out, double x)
 	fprintf(out, "%.0fb%d", m, e);
 }
 
-static int is_pow2_const(const node_t *n)
-{
-	mpz_srcptr num = mpq_numref(n->q);
-	return n->op == N_CONST && mpz_sgn(num) != 0 && mpz_scan1(num, 0) == mpz_sizeinbase(num, 2) - 1;
-}
-
-static int exact_factor(const node_t *n)
-{
-	return n->op == N_SCALE || is_pow2_const(n);
-}
-
 /* Is node i's value in the code its exact value: no rounding in it? */
 static int rounding_free(const graph_t *g, int i)
 {
@@ -285,10 +274,10 @@ static int rounding_free(const graph_t *g, int i)
 	case N_NEG:
 		return rounding_free(g, n->a);
 	case N_MUL:
-		return (exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b])) && rounding_free(g, n->a)
+		return (tree_is_power_of_two(&t->n[n->a]) || tree_is_power_of_two(&t->n[n->b])) && rounding_free(g, n->a)
 		       && rounding_free(g, n->b);
 	case N_DIV:
-		return exact_factor(&t->n[n->b]) && rounding_free(g, n->a) && rounding_free(g, n->b);
+		return tree_is_power_of_two(&t->n[n->b]) && rounding_free(g, n->a) && rounding_free(g, n->b);
 	default:
 		return 0;
 	}
@@ -321,9 +310,9 @@ static int rounds(const graph_t *g, int i)
 	case N_ADD: case N_SUB: case N_CALL:
 		return !tree_is_trig(n);
 	case N_MUL:
-		return !(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b]));
+		return !(tree_is_power_of_two(&t->n[n->a]) || tree_is_power_of_two(&t->n[n->b]));
 	case N_DIV:
-		return !exact_factor(&t->n[n->b]);
+		return !tree_is_power_of_two(&t->n[n->b]);
 	default:
 		return 0;
 	}
@@ -912,7 +901,7 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	sep = "\n# a quotient's error, relative to its divisor\n";
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
-		if (!in[i] || n->op != N_DIV || exact_factor(&t->n[n->b]))
+		if (!in[i] || n->op != N_DIV || tree_is_power_of_two(&t->n[n->b]))
 			continue;
 		fputs(sep, out);
 		sep = "";

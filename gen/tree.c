@@ -382,7 +382,7 @@ static void print_const(FILE *out, const print_ctx_t *p, const mpq_t q)
 static void print_node(FILE *out, print_ctx_t *p, int id, int top);
 static int print_fma(FILE *out, print_ctx_t *p, const node_t *n);
 
-static int is_power_of_two(const node_t *n)
+int tree_is_power_of_two(const node_t *n)
 {
 	mpz_srcptr num = mpq_numref(n->q);
 	if (n->op == N_SCALE)
@@ -412,7 +412,7 @@ static int dd_of(const tree_t *t, int id, const char *variant, char *const *reus
 		return dd_of(t, n->a, variant, reuse, plain_trig);
 	case N_MUL:
 		return dd_of(t, n->a, variant, reuse, plain_trig) || dd_of(t, n->b, variant, reuse, plain_trig)
-		       || !(is_power_of_two(&t->n[n->a]) || is_power_of_two(&t->n[n->b]));
+		       || !(tree_is_power_of_two(&t->n[n->a]) || tree_is_power_of_two(&t->n[n->b]));
 	default:
 		return 1;
 	}

@@ -88,6 +88,9 @@ int tree_same(const tree_t *s, int x, const tree_t *t, int y);
    which the caller frees.  trig_args 0: not through the arguments of sin
    and cos (what sees an angle only through them). */
 unsigned char *tree_cone(const tree_t *t, int root, int trig_args);
+/* Is n a scale or a constant +-2^k: is a product by it exact (barring
+   overflow and underflow)? */
+int tree_is_power_of_two(const node_t *n);
 /* Is fn sin_deg or vers_deg, the pair of one degree helper call? */
 int tree_is_degree_pair(const char *fn);
 /* Is n a sine or cosine of an angle: in radians (sin, cos), in degrees
