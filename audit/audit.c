@@ -943,12 +943,14 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	      "to larger errors, moving the inputs by ulps, and keeps the worst input it reached for each "
 	      "(docs/worst-inputs.tsv); the domain `searched` measures every function at every one of them. "
 	      "Its maxima are errors the functions make, found, not bounded. docs/bounds.md gives, for the three "
-	      "styles of the rotations, matrices and points, in radians and in degrees (but the "
-	      "derivatives', the paper style's unit forms' and the accurate style's batches in double and "
-	      "long double), "
+	      "styles of the rotations, matrices, points and batches, in radians and in degrees (but the "
+	      "derivatives' and the paper style's unit forms'), "
 	      "a bound proved over every input "
 	      "(`axisrot-gen bounds`); `make check` fails if a maximum measured on a domain of the "
-	      "normal range exceeds it (`axisrot-audit --proved docs/bounds.tsv`).\n", out);
+	      "normal range exceeds it (`axisrot-audit --proved docs/bounds.tsv`). Below the normal range "
+	      "(`tiny-positions`) the accurate style rounds each result once, to the subnormal grid, so "
+	      "that it stays within half an ulp of the scale and a few hundredths there too "
+	      "(tests/t-extremes.c holds it to 0.51).\n", out);
 	/* the headline: line_matrix in double, accurate against paper and peers */
 	fputs("\n## Headline: the 4×4 matrix about a line, double, normwise max in ulps\n\n| | ", out);
 	for (int k = 0; k < NDOMAINS; k++)

@@ -174,12 +174,15 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "through two points, its direction P2 − P1 as the code computes it, rounded once, the bound "
 			     "in ulps of P1's scale (and the result's).  The first-order column is the error the roundings can make, at worst, at the worst "
 			     "point found: the proved bound is within its factor of the supremum the analysis can "
-			     "reach (the branch and bound stops at a factor of %g, or after %d boxes; where the outputs "
-			     "are double-words, rounded once, and the bound is half an ulp and a few hundredths, at %g or after %ld).\n\n",
+			     "reach (the branch and bound stops at a factor of %g, or after %d boxes, %ld where the outputs "
+			     "depend on no position, as in a 3×3 block, and a box costs one evaluation of the code, not "
+			     "nine; where the outputs "
+			     "are double-words, rounded once, and the bound is half an ulp and a few hundredths, at %g or "
+			     "after %ld).\n\n",
 			b->libm_ulps[PREC_FLOAT], b->libm_ulps[PREC_DOUBLE], b->libm_ulps[PREC_LONG_DOUBLE],
 			kernel_text(53, kd, sizeof kd), kernel_text(64, kl, sizeof kl),
 			power_or_number(b->unit_tolerance, tol, sizeof tol), b->tolerance, b->max_boxes,
-			bound_dd_tolerance(b), bound_dd_budget(b));
+			bound_no_position_budget(b), bound_dd_tolerance(b), bound_dd_budget(b));
 		if (o->certified)
 			fputs("The Gappa column is the bound an independent prover, Gappa, certifies for the same code "
 			      "over the same inputs, from scripts the generator writes (\"Gappa certificates\" "

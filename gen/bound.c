@@ -29,7 +29,8 @@
    the branch and bound splits the box with the largest bound, at the
    middle of its widest variable (relative to the domain), until that
    bound is within the tolerance of the largest first-order error found
-   at a box's centre, or the budget of boxes is spent.  In double-word
+   at a box's centre, or the budget of boxes is spent (thirty times where
+   the outputs depend on no position, NO_POSITION_BUDGET_FACTOR).  In double-word
    (the accurate style in double and long double) the bound is half an ulp
    and a few hundredths: there the tolerance is a tenth of the option's,
    and the budget four times (DD_TOLERANCE_DIVISOR, DD_BUDGET_FACTOR).
@@ -61,6 +62,13 @@
 /* the branch and bound in double-word: a tighter tolerance, a larger budget */
 #define DD_TOLERANCE_DIVISOR 10
 #define DD_BUDGET_FACTOR 4
+/* Where the outputs depend on no position (a 3x3 block: axis_matrix, the
+   compositions), a box costs one evaluation of the code, not one per
+   vertex of the positions' box and one more (nine for a point function's
+   three positions), and the bound converges only after tens of thousands
+   of boxes (axis_matrix, paper style, double: 7.13 ulps after 3000, 4.25,
+   within the tolerance, after 85000): there the budget is thirty times. */
+#define NO_POSITION_BUDGET_FACTOR 30
 
 double bound_dd_tolerance(const bound_opts_t *o)
 {
@@ -70,6 +78,11 @@ double bound_dd_tolerance(const bound_opts_t *o)
 long bound_dd_budget(const bound_opts_t *o)
 {
 	return DD_BUDGET_FACTOR * (long)o->max_boxes;
+}
+
+long bound_no_position_budget(const bound_opts_t *o)
+{
+	return NO_POSITION_BUDGET_FACTOR * (long)o->max_boxes;
 }
 
 void bound_opts_default(bound_opts_t *o)
@@ -1417,7 +1430,9 @@ void fn_bound(const fn_ctx_t *c, const bound_opts_t *o, bound_t *res)
 		goto fail;
 	/* where the outputs are double-words (a batch's points are plain) */
 	tolerance = g.dd && g.cast_out ? bound_dd_tolerance(o) : o->tolerance;
-	budget = g.dd && g.cast_out ? bound_dd_budget(o) : (long)o->max_boxes;
+	budget = g.npos == 0 ? bound_no_position_budget(o) : (long)o->max_boxes;
+	if (g.dd && g.cast_out)
+		budget *= DD_BUDGET_FACTOR;    /* bound_dd_budget */
 	while (res->boxes < budget) {
 		box_t top = heap_pop(&h), kid;
 		int split = 0;

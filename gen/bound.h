@@ -31,6 +31,8 @@ void bound_opts_default(bound_opts_t *o);
    four times the budget */
 double bound_dd_tolerance(const bound_opts_t *o);
 long bound_dd_budget(const bound_opts_t *o);
+/* the budget where the outputs depend on no position: a box costs less */
+long bound_no_position_budget(const bound_opts_t *o);
 
 typedef struct {
 	int supported;              /* 0: no bound (why says why) */

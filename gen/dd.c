@@ -89,6 +89,24 @@ static const char *const helpers[] = {
 	"\treturn $P_make(x.hi / p, x.lo / p);",
 	"}",
 	"",
+	"/* (x.hi + x.lo) / p rounded once, p a power of two at least 1: the sum",
+	"   rounded, then divided, which is exact unless the quotient is below",
+	"   the least normal, where it rounds again, to the subnormal grid g.",
+	"   That second rounding is wrong only where s / p was a tie, half way",
+	"   between two multiples of g (no such midpoint lies strictly between s",
+	"   and the exact sum, which is within half an ulp of s, finer than g p/2):",
+	"   then the sum's error e says which side the exact value is on. */",
+	"$Q$P_INLINE $T $P_round_div2($P x, $T p)",
+	"{",
+	"\t$T s = x.hi + x.lo, q = s / p;",
+	"\tif ($FABS(q) <= $MIN) {",
+	"\t\t$T g = $MIN * $EPSILON, bb = s - x.hi, e = (x.hi - (s - bb)) + (x.lo - bb), d = s - q * p;",
+	"\t\tif (2 * $FABS(d) == g * p && ((d > 0 && e > 0) || (d < 0 && e < 0)))",
+	"\t\t\tq += d > 0 ? g : -g;",
+	"\t}",
+	"\treturn q;",
+	"}",
+	"",
 	"$Q$P_INLINE $P $P_neg($P x)",
 	"{",
 	"\treturn $P_make(-x.hi, -x.lo);",
@@ -700,6 +718,10 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 				fputs(ld ? "LDBL_MANT_DIG" : "DBL_MANT_DIG", out), s += 4;
 			else if (strncmp(s, "$MAX", 4) == 0)
 				fputs(ld ? "LDBL_MAX" : "DBL_MAX", out), s += 3;
+			else if (strncmp(s, "$MIN", 4) == 0)
+				fputs(ld ? "LDBL_MIN" : "DBL_MIN", out), s += 3;
+			else if (strncmp(s, "$EPSILON", 8) == 0)
+				fputs(ld ? "LDBL_EPSILON" : "DBL_EPSILON", out), s += 7;
 			else if (strncmp(s, "$L", 2) == 0)
 				fputs(L, out), s++;
 			else if (strncmp(s, "$P", 2) == 0)
@@ -733,7 +755,7 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 
 /* The helpers as this analysis and dd-bound.c read them: an edit to any of
    them makes it refuse until it is read again (and this sum updated). */
-#define HELPERS_SUM_DOUBLE_WORD 0xd1b660ful
+#define HELPERS_SUM_DOUBLE_WORD 0x576a3630ul
 
 static unsigned long helpers_sum(void)
 {

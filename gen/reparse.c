@@ -266,7 +266,7 @@ static int dd_helper(reader_t *rd, const char *op)
 			default: return tree_div(&rd->r, args[0], as_monomial(rd, args[1]));
 			}
 		}
-	if (strcmp(op, "div2_qd") == 0)
+	if (strcmp(op, "div2_qd") == 0 || strcmp(op, "round_div2") == 0)
 		return arguments(rd, args, 2) ? tree_div(&rd->r, args[0], as_monomial(rd, args[1])) : -1;
 	if (strcmp(op, "neg") == 0)
 		return arguments(rd, args, 1) ? tree_neg(&rd->r, args[0]) : -1;

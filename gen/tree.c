@@ -380,6 +380,7 @@ static void print_const(FILE *out, const print_ctx_t *p, const mpq_t q)
 }
 
 static void print_node(FILE *out, print_ctx_t *p, int id, int top);
+static void print_dd_operand(FILE *out, print_ctx_t *p, int id);
 static int print_fma(FILE *out, print_ctx_t *p, const node_t *n);
 
 int tree_is_power_of_two(const node_t *n)
@@ -442,6 +443,15 @@ static void print_operand(FILE *out, print_ctx_t *p, int id, int parent_prec, in
 	const node_t *n = &p->t->n[id];
 	int pr = is_temp(p, id) || is_dd(p, id) ? 4 : prec(n);
 	int paren = right ? pr <= parent_prec : pr < parent_prec;
+	if (is_dd(p, id) && !is_temp(p, id) && n->op == N_DIV && p->t->n[n->b].op == N_SCALE && is_dd(p, n->a)) {
+		/* rounded, then scaled back: rounded once where that underflows */
+		fprintf(out, "%s_round_div2(", p->dd);
+		print_dd_operand(out, p, n->a);
+		fputs(", ", out);
+		print_dd_operand(out, p, n->b);
+		fputc(')', out);
+		return;
+	}
 	if (is_dd(p, id)) {    /* a plain use of a double-word value */
 		fprintf(out, "%s_round(", p->dd);
 		print_node(out, p, id, 0);

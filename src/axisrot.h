@@ -40,9 +40,10 @@
      direction's rounding into account (to third order in |<u,v,w>|^2 - 1),
      so that a direction normalized in the type costs nothing.  Positions
      below 1 are scaled up by a power of two and the results scaled back,
-     so that where a result is subnormal the error is within one ulp of
-     the smallest subnormal more (docs/accuracy.md, domain tiny-positions),
-     and every build (fma or not, any -march, -O0) gives the same bits.
+     and a result below the least normal is rounded once, to the subnormal
+     grid, so that it is within the same half an ulp of the scale there
+     (docs/accuracy.md, domain tiny-positions); every build (fma or not,
+     any -march, -O0) gives the same bits.
    - The batch functions compute what does not depend on the point once,
      and each point in plain arithmetic (float's in double): the accurate
      style as p + St (d x q) + (Kt d) x (d x q), with q = p - P1, d the
@@ -99,29 +100,29 @@
        line_matrix_unit     -        -        -        67.07    0.5001   137.9
        line_point           84.78    84.78    87.65    128.2    0.5001   146.7
        line_point_unit      -        -        -        160.6    0.5001   301.1
-       axis_matrix          7.131    7.131    7.722    9.206    0.2501   10.9
-       axis_matrix_unit     -        -        -        11.81    0.2501   27.87
+       axis_matrix          4.251    4.251    4.501    6.001    0.2501   7.146
+       axis_matrix_unit     -        -        -        5.216    0.2501   21.57
        axis_point           40.39    40.39    41.37    57.96    0.5001   66.46
        axis_point_unit      -        -        -        72.07    0.5001   142.8
        two_point_matrix     46.31    46.31    49.43    64.01    0.5001   72.23
        rx                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        ry                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        rz                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
-       xyz                  3.942    3.942    5.949    3.942    0.2501   5.949
-       zyx                  3.942    3.942    5.949    3.942    0.2501   5.949
+       xyz                  3.001    3.001    4.574    3.001    0.2501   4.574
+       zyx                  3.001    3.001    4.574    3.001    0.2501   4.574
        line_matrix_deg      -        -        -        48.63    0.5001   54.82
        line_matrix_unit_deg -        -        -        64.07    0.5001   126.7
        line_point_deg       -        -        -        114      0.5001   127.7
        line_point_unit_deg  -        -        -        151.7    0.5001   276.5
-       axis_matrix_deg      -        -        -        8.25     0.2501   9.382
-       axis_matrix_unit_deg -        -        -        10.98    0.2501   24.96
+       axis_matrix_deg      -        -        -        6.001    0.2501   6.853
+       axis_matrix_unit_deg -        -        -        5.594    0.2501   21.54
        axis_point_deg       -        -        -        51.6     0.5001   58.34
        axis_point_unit_deg  -        -        -        68.59    0.5001   131
        rx_deg               -        -        -        0.2502   0.2501   0.2502
        ry_deg               -        -        -        0.2502   0.2501   0.2502
        rz_deg               -        -        -        0.2502   0.2501   0.2502
-       xyz_deg              -        -        -        2.939    0.2501   2.939
-       zyx_deg              -        -        -        2.939    0.2501   2.939
+       xyz_deg              -        -        -        2.251    0.2501   2.251
+       zyx_deg              -        -        -        2.251    0.2501   2.251
        line_points          78.96    78.96    84.47    128.6    0.5001   146.5
        line_points_unit     -        -        -        166.1    0.5001   319.3
        line_points_soa      78.96    78.96    84.47    128.6    0.5001   146.5
@@ -142,8 +143,8 @@
        rx                   0.5001   0.2501   1.001
        ry                   0.5001   0.2501   1.001
        rz                   0.5001   0.2501   1.001
-       xyz                  3.942    0.2501   5.949
-       zyx                  3.942    0.2501   5.949
+       xyz                  3.001    0.2501   4.574
+       zyx                  3.001    0.2501   4.574
        line_matrix_deg      0.5001   0.5001   0.5001
        line_matrix_unit_deg 0.5001   0.5001   0.5002
        line_point_deg       0.5001   0.5001   0.5001
@@ -155,8 +156,8 @@
        rx_deg               0.2502   0.2501   0.2502
        ry_deg               0.2502   0.2501   0.2502
        rz_deg               0.2502   0.2501   0.2502
-       xyz_deg              2.939    0.2501   2.939
-       zyx_deg              2.939    0.2501   2.939
+       xyz_deg              2.251    0.2501   2.251
+       zyx_deg              2.251    0.2501   2.251
        t_p1                 -        0.5001   -
        line_points          56.53    0.5001   56.53
        line_points_unit     76.67    0.5001   76.67

@@ -81,6 +81,24 @@ axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_div2_qd(axisrot__ddl x, long doubl
 	return axisrot__ddl_make(x.hi / p, x.lo / p);
 }
 
+/* (x.hi + x.lo) / p rounded once, p a power of two at least 1: the sum
+   rounded, then divided, which is exact unless the quotient is below
+   the least normal, where it rounds again, to the subnormal grid g.
+   That second rounding is wrong only where s / p was a tie, half way
+   between two multiples of g (no such midpoint lies strictly between s
+   and the exact sum, which is within half an ulp of s, finer than g p/2):
+   then the sum's error e says which side the exact value is on. */
+axisrot__ddl_INLINE long double axisrot__ddl_round_div2(axisrot__ddl x, long double p)
+{
+	long double s = x.hi + x.lo, q = s / p;
+	if (fabsl(q) <= LDBL_MIN) {
+		long double g = LDBL_MIN * LDBL_EPSILON, bb = s - x.hi, e = (x.hi - (s - bb)) + (x.lo - bb), d = s - q * p;
+		if (2 * fabsl(d) == g * p && ((d > 0 && e > 0) || (d < 0 && e < 0)))
+			q += d > 0 ? g : -g;
+	}
+	return q;
+}
+
 axisrot__ddl_INLINE axisrot__ddl axisrot__ddl_neg(axisrot__ddl x)
 {
 	return axisrot__ddl_make(-x.hi, -x.lo);
@@ -619,15 +637,15 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t15)));
 	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t16, t17));
 	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t18, t19));
-	m[0][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t15, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t20, t21), t3))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t5, t11), axisrot__ddl_mul_dd(t4, t12)))), sp));
+	m[0][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t15, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t20, t21), t3))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t5, t11), axisrot__ddl_mul_dd(t4, t12)))), sp);
 	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t16, t17));
 	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t22)));
 	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t23, t24));
-	m[1][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t22, t11), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t21, t25), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t3, t12), axisrot__ddl_mul_dd(t5, t10)))), sp));
+	m[1][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t22, t11), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t21, t25), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t3, t12), axisrot__ddl_mul_dd(t5, t10)))), sp);
 	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t18, t19));
 	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t23, t24));
 	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t9, Kt)));
-	m[2][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t12), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t20, t25), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t4, t10), axisrot__ddl_mul_dd(t3, t11)))), sp));
+	m[2][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t12), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t20, t25), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t4, t10), axisrot__ddl_mul_dd(t3, t11)))), sp);
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -808,15 +826,15 @@ void axisrot_line_matrix_unitl(long double m[4][4], long double a,
 	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t9)));
 	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t10, t11));
 	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t12, t13));
-	m[0][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t14, t15), u))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(w, t5), axisrot__ddl_mul_dd(v, t6)))), sp));
+	m[0][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t14, t15), u))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(w, t5), axisrot__ddl_mul_dd(v, t6)))), sp);
 	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t10, t11));
 	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t16)));
 	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t17, t18));
-	m[1][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t16, t5), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t15, t19), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(u, t6), axisrot__ddl_mul_dd(w, t4)))), sp));
+	m[1][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t16, t5), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t15, t19), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(u, t6), axisrot__ddl_mul_dd(w, t4)))), sp);
 	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t12, t13));
 	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t17, t18));
 	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t3, Kt)));
-	m[2][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t3, t6), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t14, t19), w))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(v, t4), axisrot__ddl_mul_dd(u, t5)))), sp));
+	m[2][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t3, t6), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t14, t19), w))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(v, t4), axisrot__ddl_mul_dd(u, t5)))), sp);
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -973,9 +991,9 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
 	const axisrot__ddl t16 = axisrot__ddl_mul_qd(Y, t3);
 	const axisrot__ddl t17 = axisrot__ddl_mul_qd(X, t4);
 	const axisrot__ddl t18 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, t5), axisrot__ddl_mul_qd(Z, t3));
-	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, t4), axisrot__ddl_mul_qd(Z, t5)), t3), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t6, t7)))), axisrot__ddl_mul_qq(St, t15)), t8), sp));
-	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t17, t16), t3), axisrot__ddl_mul_qd(t15, t5))), axisrot__ddl_mul_qq(St, t18)), t9), sp));
-	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t18, t3), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t14, t13), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t16, t17))), t10), sp));
+	p[0] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, t4), axisrot__ddl_mul_qd(Z, t5)), t3), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t6, t7)))), axisrot__ddl_mul_qq(St, t15)), t8), sp);
+	p[1] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t17, t16), t3), axisrot__ddl_mul_qd(t15, t5))), axisrot__ddl_mul_qq(St, t18)), t9), sp);
+	p[2] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t18, t3), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t14, t13), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t16, t17))), t10), sp);
 	return AXISROT_OK;
 }
 
@@ -1112,9 +1130,9 @@ void axisrot_line_point_unitl(long double p[3], long double x, long double y,
 	const axisrot__ddl t10 = axisrot__ddl_mul_qd(Y, u);
 	const axisrot__ddl t11 = axisrot__ddl_mul_qd(X, v);
 	const axisrot__ddl t12 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, w), axisrot__ddl_mul_qd(Z, u));
-	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, v), axisrot__ddl_mul_qd(Z, w)), u), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t0, t1)))), axisrot__ddl_mul_qq(St, t9)), t2), sp));
-	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t11, t10), u), axisrot__ddl_mul_qd(t9, w))), axisrot__ddl_mul_qq(St, t12)), t3), sp));
-	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t12, u), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t8, t7), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t10, t11))), t4), sp));
+	p[0] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, v), axisrot__ddl_mul_qd(Z, w)), u), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t0, t1)))), axisrot__ddl_mul_qq(St, t9)), t2), sp);
+	p[1] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t11, t10), u), axisrot__ddl_mul_qd(t9, w))), axisrot__ddl_mul_qq(St, t12)), t3), sp);
+	p[2] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t12, u), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t8, t7), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t10, t11))), t4), sp);
 }
 
 /* axisrot_paper_line_point_unitl -- paper style.
@@ -1241,7 +1259,7 @@ int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 7.722 ulps normwise over every input, proved
+   Rounding error: at most 4.501 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 11.5 */
 int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
@@ -1290,7 +1308,7 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 10.9 ulps normwise over every input, proved
+   Rounding error: at most 7.146 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 26.9 */
 int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
@@ -1414,7 +1432,7 @@ void axisrot_paper_axis_matrix_unitl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 27.87 ulps normwise over every input, proved
+   Rounding error: at most 21.57 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 39.5 */
 void axisrot_fast_axis_matrix_unitl(long double m[3][3], long double u,
@@ -1500,9 +1518,9 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
 	const axisrot__ddl t15 = axisrot__ddl_mul_dd(t4, t11);
 	const axisrot__ddl t16 = axisrot__ddl_mul_dd(t5, t12);
 	const axisrot__ddl t17 = axisrot__ddl_mul_dd(t3, t10);
-	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t15, t16), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), t10))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t4, t12), axisrot__ddl_mul_dd(t5, t11)))), t10), sp));
-	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t16, t17), t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t6, t8), t11))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t5, t10), axisrot__ddl_mul_dd(t3, t12)))), t11), sp));
-	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t15, t17), t5), axisrot__ddl_mul_qd(t9, t12))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t3, t11), axisrot__ddl_mul_dd(t4, t10)))), t12), sp));
+	p[0] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t15, t16), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), t10))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t4, t12), axisrot__ddl_mul_dd(t5, t11)))), t10), sp);
+	p[1] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t16, t17), t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t6, t8), t11))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t5, t10), axisrot__ddl_mul_dd(t3, t12)))), t11), sp);
+	p[2] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t15, t17), t5), axisrot__ddl_mul_qd(t9, t12))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t3, t11), axisrot__ddl_mul_dd(t4, t10)))), t12), sp);
 	return AXISROT_OK;
 }
 
@@ -1622,9 +1640,9 @@ void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
 	const axisrot__ddl t9 = axisrot__ddl_mul_dd(v, t5);
 	const axisrot__ddl t10 = axisrot__ddl_mul_dd(w, t6);
 	const axisrot__ddl t11 = axisrot__ddl_mul_dd(u, t4);
-	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t9, t10), u), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t1, t2), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(v, t6), axisrot__ddl_mul_dd(w, t5)))), t4), sp));
-	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t10, t11), v), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t0, t2), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(w, t4), axisrot__ddl_mul_dd(u, t6)))), t5), sp));
-	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t9, t11), w), axisrot__ddl_mul_qd(t3, t6))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(u, t5), axisrot__ddl_mul_dd(v, t4)))), t6), sp));
+	p[0] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t9, t10), u), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t1, t2), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(v, t6), axisrot__ddl_mul_dd(w, t5)))), t4), sp);
+	p[1] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t10, t11), v), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t0, t2), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(w, t4), axisrot__ddl_mul_dd(u, t6)))), t5), sp);
+	p[2] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t9, t11), w), axisrot__ddl_mul_qd(t3, t6))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(u, t5), axisrot__ddl_mul_dd(v, t4)))), t6), sp);
 }
 
 /* axisrot_paper_axis_point_unitl -- paper style.
@@ -1740,15 +1758,15 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a,
 	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t15)));
 	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t16, t17));
 	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t18, t19));
-	m[0][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t15, t10), axisrot__ddl_mul_qq(t3, axisrot__ddl_add_qq(t20, t21)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t5, t11), axisrot__ddl_mul_qd(t4, t12)))), sp));
+	m[0][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t15, t10), axisrot__ddl_mul_qq(t3, axisrot__ddl_add_qq(t20, t21)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t5, t11), axisrot__ddl_mul_qd(t4, t12)))), sp);
 	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t16, t17));
 	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t22)));
 	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t23, t24));
-	m[1][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t22, t11), axisrot__ddl_mul_qq(t4, axisrot__ddl_add_qq(t21, t25)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t3, t12), axisrot__ddl_mul_qd(t5, t10)))), sp));
+	m[1][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t22, t11), axisrot__ddl_mul_qq(t4, axisrot__ddl_add_qq(t21, t25)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t3, t12), axisrot__ddl_mul_qd(t5, t10)))), sp);
 	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t18, t19));
 	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t23, t24));
 	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t9, Kt)));
-	m[2][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t12), axisrot__ddl_mul_qq(t5, axisrot__ddl_add_qq(t20, t25)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t4, t10), axisrot__ddl_mul_qd(t3, t11)))), sp));
+	m[2][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t12), axisrot__ddl_mul_qq(t5, axisrot__ddl_add_qq(t20, t25)))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t4, t10), axisrot__ddl_mul_qd(t3, t11)))), sp);
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -2146,7 +2164,7 @@ void axisrot_fast_rzl(long double m[4][4], long double gamma)
 /* axisrot_xyzl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 5.949 ulps normwise over every input, proved
+   Rounding error: at most 4.574 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 7.51 */
 void axisrot_xyzl(long double m[4][4], long double alpha, long double beta,
@@ -2181,7 +2199,7 @@ void axisrot_xyzl(long double m[4][4], long double alpha, long double beta,
 /* axisrot_paper_xyzl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 5.949 ulps normwise over every input, proved
+   Rounding error: at most 4.574 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 7.51 */
 void axisrot_paper_xyzl(long double m[4][4], long double alpha, long double beta,
@@ -2216,7 +2234,7 @@ void axisrot_paper_xyzl(long double m[4][4], long double alpha, long double beta
 /* axisrot_fast_xyzl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 5.949 ulps normwise over every input, proved
+   Rounding error: at most 4.574 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 7.51 */
 void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
@@ -2251,7 +2269,7 @@ void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
 /* axisrot_zyxl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 5.949 ulps normwise over every input, proved
+   Rounding error: at most 4.574 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 7.51 */
 void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
@@ -2286,7 +2304,7 @@ void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
 /* axisrot_paper_zyxl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 5.949 ulps normwise over every input, proved
+   Rounding error: at most 4.574 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 7.51 */
 void axisrot_paper_zyxl(long double m[4][4], long double alpha, long double beta,
@@ -2321,7 +2339,7 @@ void axisrot_paper_zyxl(long double m[4][4], long double alpha, long double beta
 /* axisrot_fast_zyxl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 5.949 ulps normwise over every input, proved
+   Rounding error: at most 4.574 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 7.51 */
 void axisrot_fast_zyxl(long double m[4][4], long double alpha, long double beta,
@@ -2408,15 +2426,15 @@ int axisrot_line_matrix_degl(long double m[4][4], long double a,
 	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t13)));
 	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t14, t15));
 	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t16, t17));
-	m[0][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t13, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t18, t19), t3))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t5, t11), axisrot__ddl_mul_dd(t4, t12)))), sp));
+	m[0][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t13, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t18, t19), t3))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t5, t11), axisrot__ddl_mul_dd(t4, t12)))), sp);
 	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t14, t15));
 	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t20)));
 	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t21, t22));
-	m[1][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t20, t11), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t19, t23), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t3, t12), axisrot__ddl_mul_dd(t5, t10)))), sp));
+	m[1][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t20, t11), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t19, t23), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t3, t12), axisrot__ddl_mul_dd(t5, t10)))), sp);
 	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t16, t17));
 	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t21, t22));
 	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t9, Kt)));
-	m[2][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t12), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t18, t23), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t4, t10), axisrot__ddl_mul_dd(t3, t11)))), sp));
+	m[2][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t12), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t18, t23), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t4, t10), axisrot__ddl_mul_dd(t3, t11)))), sp);
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -2528,15 +2546,15 @@ void axisrot_line_matrix_unit_degl(long double m[4][4], long double a,
 	m[0][0] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t7)));
 	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t8, t9));
 	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t10, t11));
-	m[0][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t7, t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t12, t13), u))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(w, t5), axisrot__ddl_mul_dd(v, t6)))), sp));
+	m[0][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t7, t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t12, t13), u))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(w, t5), axisrot__ddl_mul_dd(v, t6)))), sp);
 	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t8, t9));
 	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t14)));
 	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t15, t16));
-	m[1][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t14, t5), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t13, t17), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(u, t6), axisrot__ddl_mul_dd(w, t4)))), sp));
+	m[1][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t14, t5), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t13, t17), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(u, t6), axisrot__ddl_mul_dd(w, t4)))), sp);
 	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t10, t11));
 	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t15, t16));
 	m[2][2] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t3, Kt)));
-	m[2][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t3, t6), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t12, t17), w))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(v, t4), axisrot__ddl_mul_dd(u, t5)))), sp));
+	m[2][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t3, t6), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t12, t17), w))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(v, t4), axisrot__ddl_mul_dd(u, t5)))), sp);
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -2642,9 +2660,9 @@ int axisrot_line_point_degl(long double p[3], long double x, long double y,
 	const axisrot__ddl t14 = axisrot__ddl_mul_qd(Y, t3);
 	const axisrot__ddl t15 = axisrot__ddl_mul_qd(X, t4);
 	const axisrot__ddl t16 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, t5), axisrot__ddl_mul_qd(Z, t3));
-	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, t4), axisrot__ddl_mul_qd(Z, t5)), t3), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t6, t7)))), axisrot__ddl_mul_qq(St, t13)), t8), sp));
-	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t15, t14), t3), axisrot__ddl_mul_qd(t13, t5))), axisrot__ddl_mul_qq(St, t16)), t9), sp));
-	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t16, t3), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t12, t11), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t14, t15))), t10), sp));
+	p[0] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, t4), axisrot__ddl_mul_qd(Z, t5)), t3), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t6, t7)))), axisrot__ddl_mul_qq(St, t13)), t8), sp);
+	p[1] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t15, t14), t3), axisrot__ddl_mul_qd(t13, t5))), axisrot__ddl_mul_qq(St, t16)), t9), sp);
+	p[2] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t16, t3), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t12, t11), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t14, t15))), t10), sp);
 	return AXISROT_OK;
 }
 
@@ -2731,9 +2749,9 @@ void axisrot_line_point_unit_degl(long double p[3], long double x,
 	const axisrot__ddl t8 = axisrot__ddl_mul_qd(Y, u);
 	const axisrot__ddl t9 = axisrot__ddl_mul_qd(X, v);
 	const axisrot__ddl t10 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, w), axisrot__ddl_mul_qd(Z, u));
-	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, v), axisrot__ddl_mul_qd(Z, w)), u), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t0, t1)))), axisrot__ddl_mul_qq(St, t7)), t2), sp));
-	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t9, t8), u), axisrot__ddl_mul_qd(t7, w))), axisrot__ddl_mul_qq(St, t10)), t3), sp));
-	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t10, u), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t6, t5), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t8, t9))), t4), sp));
+	p[0] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(Y, v), axisrot__ddl_mul_qd(Z, w)), u), axisrot__ddl_mul_qq(X, axisrot__ddl_add_qq(t0, t1)))), axisrot__ddl_mul_qq(St, t7)), t2), sp);
+	p[1] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t9, t8), u), axisrot__ddl_mul_qd(t7, w))), axisrot__ddl_mul_qq(St, t10)), t3), sp);
+	p[2] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t10, u), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t6, t5), v))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(t8, t9))), t4), sp);
 }
 
 /* axisrot_fast_line_point_unit_degl -- fast style.
@@ -2827,7 +2845,7 @@ int axisrot_axis_matrix_degl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 9.382 ulps normwise over every input, proved
+   Rounding error: at most 6.853 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 27.5 */
 int axisrot_fast_axis_matrix_degl(long double m[3][3], long double u,
@@ -2914,7 +2932,7 @@ void axisrot_axis_matrix_unit_degl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 24.96 ulps normwise over every input, proved
+   Rounding error: at most 21.54 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 38 */
 void axisrot_fast_axis_matrix_unit_degl(long double m[3][3], long double u,
@@ -2993,9 +3011,9 @@ int axisrot_axis_point_degl(long double p[3], long double x, long double y,
 	const axisrot__ddl t13 = axisrot__ddl_mul_dd(t4, t11);
 	const axisrot__ddl t14 = axisrot__ddl_mul_dd(t5, t12);
 	const axisrot__ddl t15 = axisrot__ddl_mul_dd(t3, t10);
-	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t13, t14), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), t10))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t4, t12), axisrot__ddl_mul_dd(t5, t11)))), t10), sp));
-	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t14, t15), t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t6, t8), t11))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t5, t10), axisrot__ddl_mul_dd(t3, t12)))), t11), sp));
-	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t13, t15), t5), axisrot__ddl_mul_qd(t9, t12))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t3, t11), axisrot__ddl_mul_dd(t4, t10)))), t12), sp));
+	p[0] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t13, t14), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), t10))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t4, t12), axisrot__ddl_mul_dd(t5, t11)))), t10), sp);
+	p[1] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t14, t15), t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t6, t8), t11))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t5, t10), axisrot__ddl_mul_dd(t3, t12)))), t11), sp);
+	p[2] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t13, t15), t5), axisrot__ddl_mul_qd(t9, t12))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t3, t11), axisrot__ddl_mul_dd(t4, t10)))), t12), sp);
 	return AXISROT_OK;
 }
 
@@ -3072,9 +3090,9 @@ void axisrot_axis_point_unit_degl(long double p[3], long double x,
 	const axisrot__ddl t7 = axisrot__ddl_mul_dd(v, t5);
 	const axisrot__ddl t8 = axisrot__ddl_mul_dd(w, t6);
 	const axisrot__ddl t9 = axisrot__ddl_mul_dd(u, t4);
-	p[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), u), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t1, t2), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(v, t6), axisrot__ddl_mul_dd(w, t5)))), t4), sp));
-	p[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t8, t9), v), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t0, t2), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(w, t4), axisrot__ddl_mul_dd(u, t6)))), t5), sp));
-	p[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t9), w), axisrot__ddl_mul_qd(t3, t6))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(u, t5), axisrot__ddl_mul_dd(v, t4)))), t6), sp));
+	p[0] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t8), u), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t1, t2), t4))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(v, t6), axisrot__ddl_mul_dd(w, t5)))), t4), sp);
+	p[1] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t8, t9), v), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t0, t2), t5))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(w, t4), axisrot__ddl_mul_dd(u, t6)))), t5), sp);
+	p[2] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t7, t9), w), axisrot__ddl_mul_qd(t3, t6))), axisrot__ddl_mul_qq(St, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(u, t5), axisrot__ddl_mul_dd(v, t4)))), t6), sp);
 }
 
 /* axisrot_fast_axis_point_unit_degl -- fast style.
@@ -3285,7 +3303,7 @@ void axisrot_fast_rz_degl(long double m[4][4], long double gamma)
 /* axisrot_xyz_degl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 2.939 ulps normwise over every input, proved
+   Rounding error: at most 2.251 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 3.01 */
@@ -3321,7 +3339,7 @@ void axisrot_xyz_degl(long double m[4][4], long double alpha, long double beta,
 /* axisrot_fast_xyz_degl -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 2.939 ulps normwise over every input, proved
+   Rounding error: at most 2.251 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 3.01 */
@@ -3357,7 +3375,7 @@ void axisrot_fast_xyz_degl(long double m[4][4], long double alpha,
 /* axisrot_zyx_degl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 2.939 ulps normwise over every input, proved
+   Rounding error: at most 2.251 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 3.01 */
@@ -3393,7 +3411,7 @@ void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
 /* axisrot_fast_zyx_degl -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 2.939 ulps normwise over every input, proved
+   Rounding error: at most 2.251 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 3.01 */
@@ -3519,39 +3537,39 @@ int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
 	const axisrot__ddl t60 = axisrot__ddl_mul_qq(t9, Kt);
 	const axisrot__ddl t61 = axisrot__ddl_add_qq(t15, t54);
 	const axisrot__ddl t62 = axisrot__ddl_mul_qq(t8, Y);
-	res[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, t20), axisrot__ddl_mul_qq(St, t23)), t10), sp));
-	res[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, t27), axisrot__ddl_mul_qq(St, t30)), t11), sp));
-	res[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, t32), axisrot__ddl_mul_qq(St, t33)), t12), sp));
+	res[0] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, t20), axisrot__ddl_mul_qq(St, t23)), t10), sp);
+	res[1] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, t27), axisrot__ddl_mul_qq(St, t30)), t11), sp);
+	res[2] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, t32), axisrot__ddl_mul_qq(St, t33)), t12), sp);
 	res[3] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, t34));
 	res[4] = axisrot__ddl_round(axisrot__ddl_sub_qq(t35, t36));
 	res[5] = axisrot__ddl_round(t39);
 	res[6] = axisrot__ddl_round(t34);
 	res[7] = axisrot__ddl_round(axisrot__ddl_sub_qq(t36, t35));
 	res[8] = axisrot__ddl_round(axisrot__ddl_neg(t39));
-	res[9] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t16, t42), t4), axisrot__ddl_mul_qq(Y, axisrot__ddl_sub_qq(t8, t6))), t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, t43), t28), t3), t44), t5))))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_mul_qd(t31, t3))))), sc), sc2)), sp));
-	res[10] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t47, t3)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t17, t5), axisrot__ddl_mul_qq(t6, Z)))))), sc), sc2)), sp));
-	res[11] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t49, t3)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t17, t4), axisrot__ddl_mul_qq(t6, Y)))))), sc), sc2)), sp));
-	res[12] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t23, t40), axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, t31))), axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, t20)))), sp));
+	res[9] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t16, t42), t4), axisrot__ddl_mul_qq(Y, axisrot__ddl_sub_qq(t8, t6))), t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X, t43), t28), t3), t44), t5))))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_mul_qd(t31, t3))))), sc), sc2)), sp);
+	res[10] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t47, t3)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t17, t5), axisrot__ddl_mul_qq(t6, Z)))))), sc), sc2)), sp);
+	res[11] = axisrot__ddl_round_div2(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t49, t3)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t17, t4), axisrot__ddl_mul_qq(t6, Y)))))), sc), sc2)), sp);
+	res[12] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t23, t40), axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, t31))), axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, t20)))), sp);
 	res[13] = axisrot__ddl_round(t50);
 	res[14] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, t51));
 	res[15] = axisrot__ddl_round(axisrot__ddl_sub_qq(t52, t53));
 	res[16] = axisrot__ddl_round(axisrot__ddl_neg(t50));
 	res[17] = axisrot__ddl_round(t51);
 	res[18] = axisrot__ddl_round(axisrot__ddl_sub_qq(t53, t52));
-	res[19] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t56, t4)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t57, t5), axisrot__ddl_mul_qq(t7, Z)))))), sc), sc2)), sp));
-	res[20] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t16, t55), t3), axisrot__ddl_mul_qq(X, axisrot__ddl_sub_qq(t8, t7))), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t44, axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(Y, t43), t21), t4)), t5))))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_mul_qd(t58, t4))))), sc), sc2)), sp));
-	res[21] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t49, t4)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t57, t3), axisrot__ddl_mul_qq(t7, X)))))), sc), sc2)), sp));
-	res[22] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t30, t40), axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, t58))), axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, t27)))), sp));
+	res[19] = axisrot__ddl_round_div2(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t56, t4)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t57, t5), axisrot__ddl_mul_qq(t7, Z)))))), sc), sc2)), sp);
+	res[20] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t16, t55), t3), axisrot__ddl_mul_qq(X, axisrot__ddl_sub_qq(t8, t7))), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t44, axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(Y, t43), t21), t4)), t5))))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_mul_qd(t58, t4))))), sc), sc2)), sp);
+	res[21] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t49, t4)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t57, t3), axisrot__ddl_mul_qq(t7, X)))))), sc), sc2)), sp);
+	res[22] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t30, t40), axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, t58))), axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, t27)))), sp);
 	res[23] = axisrot__ddl_round(axisrot__ddl_sub_qq(t37, t38));
 	res[24] = axisrot__ddl_round(t59);
 	res[25] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, t60));
 	res[26] = axisrot__ddl_round(axisrot__ddl_sub_qq(t38, t37));
 	res[27] = axisrot__ddl_round(axisrot__ddl_neg(t59));
 	res[28] = axisrot__ddl_round(t60);
-	res[29] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t56, t5)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t61, t4), t62))))), sc), sc2)), sp));
-	res[30] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t47, t5)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t61, t3), axisrot__ddl_mul_qq(t8, X)))))), sc), sc2)), sp));
-	res[31] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t45, t61), t3), axisrot__ddl_mul_qq(X, axisrot__ddl_sub_qq(t7, t8))), t3), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t15, t45), t4), t62), t4))))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_mul_qd(t26, t5))))), sc), sc2)), sp));
-	res[32] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t33, t40), axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, t26))), axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, t32)))), sp));
+	res[29] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t56, t5)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t61, t4), t62))))), sc), sc2)), sp);
+	res[30] = axisrot__ddl_round_div2(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t47, t5)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t61, t3), axisrot__ddl_mul_qq(t8, X)))))), sc), sc2)), sp);
+	res[31] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t45, t61), t3), axisrot__ddl_mul_qq(X, axisrot__ddl_sub_qq(t7, t8))), t3), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t15, t45), t4), t62), t4))))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, axisrot__ddl_mul_qd(t26, t5))))), sc), sc2)), sp);
+	res[32] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t33, t40), axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(K, t26))), axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(t40, axisrot__ddl_mul_qq(S, t32)))), sp);
 	if (!axisrot__finitel(res, 33))
 		return AXISROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -3683,18 +3701,18 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
 	const axisrot__ddl t57 = axisrot__ddl_sub_qq(t56, t55);
 	const axisrot__ddl t58 = axisrot__ddl_add_qq(t31, t49);
 	const axisrot__ddl t59 = axisrot__ddl_mul_qq(t28, Y_dd);
-	res[9] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(K_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t32, t33), t1), axisrot__ddl_mul_qq(Y_dd, axisrot__ddl_sub_qq(t28, t26))), t1), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X_dd, t35), t34), t0), t36), t2))), t37), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(S_dd, axisrot__ddl_mul_qd(t40, t0)), t41), sc)), sp_dd));
-	res[10] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t43, t0))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t44, t2), axisrot__ddl_mul_qq(t26, Z_dd)))), sc)), sp_dd));
-	res[11] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t46, t0))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t44, t1), axisrot__ddl_mul_qq(t26, Y_dd)))), sc)), sp_dd));
-	res[12] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il_dd, axisrot__ddl_mul_qq(C_dd, t47)), axisrot__ddl_mul_qq(iL_dd, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t44, t0), t48)))), sp_dd));
-	res[19] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t51, t1))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t52, t2), axisrot__ddl_mul_qq(t27, Z_dd)))), sc)), sp_dd));
-	res[20] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t33, t50), t0), axisrot__ddl_mul_qq(X_dd, axisrot__ddl_sub_qq(t28, t27))), t0), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t36, axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(Y_dd, t35), t38), t1)), t2)))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t34, t53), t1))), sc)), sp_dd));
-	res[21] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t46, t1))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t52, t0), axisrot__ddl_mul_qq(t27, X_dd)))), sc)), sp_dd));
-	res[22] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il_dd, axisrot__ddl_mul_qq(C_dd, t54)), axisrot__ddl_mul_qq(iL_dd, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t57, t0), axisrot__ddl_mul_qd(t47, t2))))), sp_dd));
-	res[29] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t51, t2))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t58, t1), t59))), sc)), sp_dd));
-	res[30] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t43, t2))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t58, t0), axisrot__ddl_mul_qq(t28, X_dd)))), sc)), sp_dd));
-	res[31] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t42, t58), t0), axisrot__ddl_mul_qq(X_dd, axisrot__ddl_sub_qq(t27, t28))), t0), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t31, t42), t1), t59), t1)))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_mul_qd(t57, t2))), sc)), sp_dd));
-	res[32] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il_dd, axisrot__ddl_mul_qq(C_dd, axisrot__ddl_sub_qq(t55, t56))), axisrot__ddl_mul_qq(iL_dd, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t54, t0), axisrot__ddl_mul_qd(t40, t1))))), sp_dd));
+	res[9] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(K_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t32, t33), t1), axisrot__ddl_mul_qq(Y_dd, axisrot__ddl_sub_qq(t28, t26))), t1), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(X_dd, t35), t34), t0), t36), t2))), t37), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(S_dd, axisrot__ddl_mul_qd(t40, t0)), t41), sc)), sp_dd);
+	res[10] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t43, t0))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t44, t2), axisrot__ddl_mul_qq(t26, Z_dd)))), sc)), sp_dd);
+	res[11] = axisrot__ddl_round_div2(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t46, t0))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t44, t1), axisrot__ddl_mul_qq(t26, Y_dd)))), sc)), sp_dd);
+	res[12] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il_dd, axisrot__ddl_mul_qq(C_dd, t47)), axisrot__ddl_mul_qq(iL_dd, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t44, t0), t48)))), sp_dd);
+	res[19] = axisrot__ddl_round_div2(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t51, t1))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t52, t2), axisrot__ddl_mul_qq(t27, Z_dd)))), sc)), sp_dd);
+	res[20] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t33, t50), t0), axisrot__ddl_mul_qq(X_dd, axisrot__ddl_sub_qq(t28, t27))), t0), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t36, axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(Y_dd, t35), t38), t1)), t2)))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t34, t53), t1))), sc)), sp_dd);
+	res[21] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t46, t1))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t52, t0), axisrot__ddl_mul_qq(t27, X_dd)))), sc)), sp_dd);
+	res[22] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il_dd, axisrot__ddl_mul_qq(C_dd, t54)), axisrot__ddl_mul_qq(iL_dd, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t57, t0), axisrot__ddl_mul_qd(t47, t2))))), sp_dd);
+	res[29] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t51, t2))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t58, t1), t59))), sc)), sp_dd);
+	res[30] = axisrot__ddl_round_div2(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t43, t2))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t58, t0), axisrot__ddl_mul_qq(t28, X_dd)))), sc)), sp_dd);
+	res[31] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t37, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t42, t58), t0), axisrot__ddl_mul_qq(X_dd, axisrot__ddl_sub_qq(t27, t28))), t0), axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t31, t42), t1), t59), t1)))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t41, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_mul_qd(t57, t2))), sc)), sp_dd);
+	res[32] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il_dd, axisrot__ddl_mul_qq(C_dd, axisrot__ddl_sub_qq(t55, t56))), axisrot__ddl_mul_qq(iL_dd, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t54, t0), axisrot__ddl_mul_qd(t40, t1))))), sp_dd);
 	if (!axisrot__finitel(res, 33))
 		return AXISROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -3782,30 +3800,30 @@ int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
 	const axisrot__ddl t49 = axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t37, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t42, t45), t3));
 	const axisrot__ddl t50 = axisrot__ddl_sub_qq(t26, t25);
 	const axisrot__ddl t51 = axisrot__ddl_sub_qq(t29, t30);
-	res[0] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, t18), axisrot__ddl_mul_qq(St, t21)), t10), sp));
-	res[1] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, t24), axisrot__ddl_mul_qq(St, t27)), t11), sp));
-	res[2] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, t28), axisrot__ddl_mul_qq(St, t31)), t12), sp));
+	res[0] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, t18), axisrot__ddl_mul_qq(St, t21)), t10), sp);
+	res[1] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, t24), axisrot__ddl_mul_qq(St, t27)), t11), sp);
+	res[2] = axisrot__ddl_round_div2(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(Kt, t28), axisrot__ddl_mul_qq(St, t31)), t12), sp);
 	res[3] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t15)));
 	res[4] = axisrot__ddl_round(axisrot__ddl_sub_qq(t32, t33));
 	res[5] = axisrot__ddl_round(axisrot__ddl_add_qq(t34, t35));
-	res[6] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t37, t11), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t17, t38), t4)), t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t8, t6), t12), axisrot__ddl_mul_qd(t38, t5)), t5))))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_mul_qd(t39, t3))))), sc), sc2)), sp));
-	res[7] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t43, t3)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t22, t12), axisrot__ddl_mul_qd(t16, t5)))))), sc), sc2)), sp));
-	res[8] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t46, t3)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t9, t11), axisrot__ddl_mul_qd(t20, t5)))))), sc), sc2)), sp));
-	res[9] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t21, t36), axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, t39))), axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, t18)))), sp));
+	res[6] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t37, t11), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t17, t38), t4)), t4), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t8, t6), t12), axisrot__ddl_mul_qd(t38, t5)), t5))))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_mul_qd(t39, t3))))), sc), sc2)), sp);
+	res[7] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t43, t3)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t22, t12), axisrot__ddl_mul_qd(t16, t5)))))), sc), sc2)), sp);
+	res[8] = axisrot__ddl_round_div2(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t46, t3)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t9, t11), axisrot__ddl_mul_qd(t20, t5)))))), sc), sc2)), sp);
+	res[9] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t21, t36), axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, t39))), axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, t18)))), sp);
 	res[10] = axisrot__ddl_round(axisrot__ddl_add_qq(t32, t33));
 	res[11] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(Kt, t22)));
 	res[12] = axisrot__ddl_round(axisrot__ddl_sub_qq(t47, t48));
-	res[13] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t49, t4)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t15, t12), axisrot__ddl_mul_qd(t23, t5)))))), sc), sc2)), sp));
-	res[14] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t40, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t17, t45), t3)), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t8, t7), t12), axisrot__ddl_mul_qd(t45, t5)), t5))))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_mul_qd(t50, t4))))), sc), sc2)), sp));
-	res[15] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t46, t4)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t9, t10), axisrot__ddl_mul_qd(t26, t5)))))), sc), sc2)), sp));
-	res[16] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t27, t36), axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, t50))), axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, t24)))), sp));
+	res[13] = axisrot__ddl_round_div2(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t49, t4)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t15, t12), axisrot__ddl_mul_qd(t23, t5)))))), sc), sc2)), sp);
+	res[14] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t40, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t17, t45), t3)), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t8, t7), t12), axisrot__ddl_mul_qd(t45, t5)), t5))))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_mul_qd(t50, t4))))), sc), sc2)), sp);
+	res[15] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t46, t4)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t9, t10), axisrot__ddl_mul_qd(t26, t5)))))), sc), sc2)), sp);
+	res[16] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t27, t36), axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, t50))), axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, t24)))), sp);
 	res[17] = axisrot__ddl_round(axisrot__ddl_sub_qq(t34, t35));
 	res[18] = axisrot__ddl_round(axisrot__ddl_add_qq(t47, t48));
 	res[19] = axisrot__ddl_round(axisrot__ddl_sub_dq(1.0L, axisrot__ddl_mul_qq(t9, Kt)));
-	res[20] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t49, t5)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t15, t11), axisrot__ddl_mul_qd(t23, t4)))))), sc), sc2)), sp));
-	res[21] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t43, t5)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t22, t10), axisrot__ddl_mul_qd(t30, t4)))))), sc), sc2)), sp));
-	res[22] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t44, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t16, t42), t3)), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t7, t8), t11), axisrot__ddl_mul_qd(axisrot__ddl_mul_dd(t4, t41), t5)), t4))))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_mul_qd(t51, t5))))), sc), sc2)), sp));
-	res[23] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t31, t36), axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, t51))), axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, t28)))), sp));
+	res[20] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t49, t5)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t15, t11), axisrot__ddl_mul_qd(t23, t4)))))), sc), sc2)), sp);
+	res[21] = axisrot__ddl_round_div2(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_mul_qd(t43, t5)))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t22, t10), axisrot__ddl_mul_qd(t30, t4)))))), sc), sc2)), sp);
+	res[22] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t44, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t16, t42), t3)), t3), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t7, t8), t11), axisrot__ddl_mul_qd(axisrot__ddl_mul_dd(t4, t41), t5)), t4))))))), sc), sc2), axisrot__ddl_mul_qd(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, axisrot__ddl_mul_qd(t51, t5))))), sc), sc2)), sp);
+	res[23] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t31, t36), axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(K, t51))), axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(t36, axisrot__ddl_mul_qq(S, t28)))), sp);
 	if (!axisrot__finitel(res, 24))
 		return AXISROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -3909,18 +3927,18 @@ int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7],
 	const axisrot__ddl t45 = axisrot__ddl_mul_dd(t0, t26);
 	const axisrot__ddl t46 = axisrot__ddl_mul_dd(t0, t25);
 	const axisrot__ddl t47 = axisrot__ddl_mul_dd(t1, t24);
-	res[6] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(K_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t27, t25), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t28, t29), t1)), t1), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t20, t18), t26), axisrot__ddl_mul_qd(t28, t2)), t2))), t30), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(S_dd, axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t31, t32), t0)), t33), sc)), sp_dd));
-	res[7] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t37, t0))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t23, t26), axisrot__ddl_mul_qd(t38, t2)))), sc)), sp_dd));
-	res[8] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t41, t0))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t21, t25), axisrot__ddl_mul_qd(t32, t2)))), sc)), sp_dd));
-	res[9] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il_dd, axisrot__ddl_mul_qq(C_dd, axisrot__ddl_sub_qq(t32, t31))), axisrot__ddl_mul_qq(iL_dd, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t29, t38), t0), axisrot__ddl_mul_qd(t22, t24))))), sp_dd));
-	res[13] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t42, t1))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t22, t26), axisrot__ddl_mul_qd(t43, t2)))), sc)), sp_dd));
-	res[14] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t34, t24), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t29, t40), t0)), t0), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t20, t19), t26), axisrot__ddl_mul_qd(t40, t2)), t2)))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t45, t44), t1))), sc)), sp_dd));
-	res[15] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t41, t1))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t21, t24), axisrot__ddl_mul_qd(t45, t2)))), sc)), sp_dd));
-	res[16] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il_dd, axisrot__ddl_mul_qq(C_dd, axisrot__ddl_sub_qq(t44, t45))), axisrot__ddl_mul_qq(iL_dd, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t29, t43), t1), axisrot__ddl_mul_qd(t23, t25))))), sp_dd));
-	res[20] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t42, t2))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t22, t25), axisrot__ddl_mul_qd(t43, t1)))), sc)), sp_dd));
-	res[21] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t37, t2))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t23, t24), axisrot__ddl_mul_qd(t46, t1)))), sc)), sp_dd));
-	res[22] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t39, t24), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t36, t38), t0)), t0), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t19, t20), t25), axisrot__ddl_mul_qd(axisrot__ddl_mul_dd(t1, t35), t2)), t1)))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t47, t46), t2))), sc)), sp_dd));
-	res[23] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il_dd, axisrot__ddl_mul_qq(C_dd, axisrot__ddl_sub_qq(t46, t47))), axisrot__ddl_mul_qq(iL_dd, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t38, t43), t2), axisrot__ddl_mul_qd(t21, t26))))), sp_dd));
+	res[6] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(K_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t27, t25), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t28, t29), t1)), t1), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t20, t18), t26), axisrot__ddl_mul_qd(t28, t2)), t2))), t30), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(S_dd, axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t31, t32), t0)), t33), sc)), sp_dd);
+	res[7] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t37, t0))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t23, t26), axisrot__ddl_mul_qd(t38, t2)))), sc)), sp_dd);
+	res[8] = axisrot__ddl_round_div2(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t41, t0))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t21, t25), axisrot__ddl_mul_qd(t32, t2)))), sc)), sp_dd);
+	res[9] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il_dd, axisrot__ddl_mul_qq(C_dd, axisrot__ddl_sub_qq(t32, t31))), axisrot__ddl_mul_qq(iL_dd, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t29, t38), t0), axisrot__ddl_mul_qd(t22, t24))))), sp_dd);
+	res[13] = axisrot__ddl_round_div2(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t42, t1))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t22, t26), axisrot__ddl_mul_qd(t43, t2)))), sc)), sp_dd);
+	res[14] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t34, t24), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t29, t40), t0)), t0), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t20, t19), t26), axisrot__ddl_mul_qd(t40, t2)), t2)))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t45, t44), t1))), sc)), sp_dd);
+	res[15] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t41, t1))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t21, t24), axisrot__ddl_mul_qd(t45, t2)))), sc)), sp_dd);
+	res[16] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il_dd, axisrot__ddl_mul_qq(C_dd, axisrot__ddl_sub_qq(t44, t45))), axisrot__ddl_mul_qq(iL_dd, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t29, t43), t1), axisrot__ddl_mul_qd(t23, t25))))), sp_dd);
+	res[20] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t42, t2))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t22, t25), axisrot__ddl_mul_qd(t43, t1)))), sc)), sp_dd);
+	res[21] = axisrot__ddl_round_div2(axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_mul_qd(t37, t2))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t23, t24), axisrot__ddl_mul_qd(t46, t1)))), sc)), sp_dd);
+	res[22] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t30, axisrot__ddl_mul_qq(K_dd, axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(t39, t24), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t36, t38), t0)), t0), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t19, t20), t25), axisrot__ddl_mul_qd(axisrot__ddl_mul_dd(t1, t35), t2)), t1)))), sc), axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(t33, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_mul_qd(axisrot__ddl_sub_qq(t47, t46), t2))), sc)), sp_dd);
+	res[23] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il_dd, axisrot__ddl_mul_qq(C_dd, axisrot__ddl_sub_qq(t46, t47))), axisrot__ddl_mul_qq(iL_dd, axisrot__ddl_mul_qq(S_dd, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t38, t43), t2), axisrot__ddl_mul_qd(t21, t26))))), sp_dd);
 	if (!axisrot__finitel(res, 24))
 		return AXISROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -3991,15 +4009,15 @@ int axisrot_line_matrix_dthetal(long double m[4][4], long double a,
 	res[0][0] = axisrot__ddl_round(axisrot__ddl_neg(axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(S, t16)))));
 	res[0][1] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_sub_qq(t18, t17), t19));
 	res[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_sub_qq(t20, t21), t22));
-	res[0][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t15, axisrot__ddl_sub_qq(t23, t24)), axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(t24, t23)))), axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t16, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t25, t26), t3)))))), sp));
+	res[0][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t15, axisrot__ddl_sub_qq(t23, t24)), axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(t24, t23)))), axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t16, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t25, t26), t3)))))), sp);
 	res[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t19, axisrot__ddl_sub_qq(t17, t18)));
 	res[1][1] = axisrot__ddl_round(axisrot__ddl_neg(axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(S, t27)))));
 	res[1][2] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_sub_qq(t29, t28), t30));
-	res[1][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t15, axisrot__ddl_sub_qq(t32, t31)), axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(t31, t32)))), axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t27, t11), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t26, t33), t4)))))), sp));
+	res[1][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t15, axisrot__ddl_sub_qq(t32, t31)), axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(t31, t32)))), axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t27, t11), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t26, t33), t4)))))), sp);
 	res[2][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t22, axisrot__ddl_sub_qq(t21, t20)));
 	res[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t30, axisrot__ddl_sub_qq(t28, t29)));
 	res[2][2] = axisrot__ddl_round(axisrot__ddl_neg(axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(t9, S)))));
-	res[2][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t15, axisrot__ddl_sub_qq(t34, t35)), axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(t35, t34)))), axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t12), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t25, t33), t5)))))), sp));
+	res[2][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(t15, axisrot__ddl_sub_qq(t34, t35)), axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(K, axisrot__ddl_sub_qq(t35, t34)))), axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(t15, axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t9, t12), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t25, t33), t5)))))), sp);
 	res[3][0] = 0.0L;
 	res[3][1] = 0.0L;
 	res[3][2] = 0.0L;
@@ -4060,15 +4078,15 @@ int axisrot_fast_line_matrix_dthetal(long double m[4][4], long double a,
 	res[0][0] = axisrot__ddl_round(axisrot__ddl_neg(axisrot__ddl_mul_qq(iL, axisrot__ddl_mul_qq(S, t12))));
 	res[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(t14, t13));
 	res[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(t15, t16));
-	res[0][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il, axisrot__ddl_mul_qq(C, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t2, t10), axisrot__ddl_mul_dd(t1, t11)))), axisrot__ddl_mul_qq(iL, axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t12, t9), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t17, t18), t0))))), sp));
+	res[0][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il, axisrot__ddl_mul_qq(C, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t2, t10), axisrot__ddl_mul_dd(t1, t11)))), axisrot__ddl_mul_qq(iL, axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t12, t9), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t17, t18), t0))))), sp);
 	res[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(t13, t14));
 	res[1][1] = axisrot__ddl_round(axisrot__ddl_neg(axisrot__ddl_mul_qq(iL, axisrot__ddl_mul_qq(S, t19))));
 	res[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(t21, t20));
-	res[1][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il, axisrot__ddl_mul_qq(C, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t0, t11), axisrot__ddl_mul_dd(t2, t9)))), axisrot__ddl_mul_qq(iL, axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t19, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t18, t22), t1))))), sp));
+	res[1][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il, axisrot__ddl_mul_qq(C, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t0, t11), axisrot__ddl_mul_dd(t2, t9)))), axisrot__ddl_mul_qq(iL, axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t19, t10), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t18, t22), t1))))), sp);
 	res[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(t16, t15));
 	res[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(t20, t21));
 	res[2][2] = axisrot__ddl_round(axisrot__ddl_neg(axisrot__ddl_mul_qq(iL, axisrot__ddl_mul_qq(t6, S))));
-	res[2][3] = axisrot__ddl_round(axisrot__ddl_div2_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il, axisrot__ddl_mul_qq(C, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t1, t9), axisrot__ddl_mul_dd(t0, t10)))), axisrot__ddl_mul_qq(iL, axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t6, t11), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t17, t22), t2))))), sp));
+	res[2][3] = axisrot__ddl_round_div2(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(il, axisrot__ddl_mul_qq(C, axisrot__ddl_sub_qq(axisrot__ddl_mul_dd(t1, t9), axisrot__ddl_mul_dd(t0, t10)))), axisrot__ddl_mul_qq(iL, axisrot__ddl_mul_qq(S, axisrot__ddl_sub_qq(axisrot__ddl_mul_qd(t6, t11), axisrot__ddl_mul_qd(axisrot__ddl_add_qq(t17, t22), t2))))), sp);
 	res[3][0] = 0.0L;
 	res[3][1] = 0.0L;
 	res[3][2] = 0.0L;

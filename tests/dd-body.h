@@ -132,6 +132,52 @@ static void SFX(dd_sample)(int iter)
 	mpfr_clears(X, Y, W, B, (mpfr_ptr)0);
 }
 
+/* round_div2: (hi + lo) / p rounded once to the type, p = 2^k, where the
+   quotient is below the least normal too (rounded to the subnormal grid
+   g = 2^(emin - MANT + 1)): at random around the least normal, and at
+   the grid's midpoints (hi / p half way between two multiples of g, lo of
+   either sign or 0, which decides the tie) */
+static void SFX(round_div2_sample)(int iter)
+{
+	const int emin = (MANT > 53 ? LDBL_MIN_EXP : DBL_MIN_EXP) - 1;    /* the least normal, 2^emin */
+	rng_start_at(iter);
+	for (int j = 0; j < 200; j++) {
+		int k = rnd_int(0, 120), tie = k > 0 && rnd_int(0, 1);
+		T p = (T)ldexpl(1, k), hi, lo, got;
+		long double want;
+		mpfr_t v, n;
+		if (tie) {    /* (2m + 1) g/2 p, m below 2^(MANT-1) */
+			uint64_t m = rnd_u64() >> rnd_int(64 - MANT + 1, 63);
+			int side = rnd_int(-1, 1);
+			hi = (T)ldexpl((long double)(2 * m + 1), emin - MANT + k);
+			lo = side ? (T)(side * hi * ldexpl(1, -MANT - rnd_int(1, 12))) : 0;
+		} else {
+			hi = (T)ldexpl(0.5L + 0.5L * rnd_unit(), rnd_int(emin - MANT - 2, emin + 2) + k);
+			lo = hi * (T)((rnd_unit() - 0.5L) * ldexpl(1, -MANT + rnd_int(0, 3)));
+		}
+		if (rnd_unit() < 0.5)
+			hi = -hi, lo = -lo;
+		got = H(round_div2)(H(make)(hi, lo), p);
+		mpfr_inits2(4 * MANT, v, n, (mpfr_ptr)0);
+		SFX(dd_value)(v, hi, lo);
+		mpfr_div_2si(v, v, k, MPFR_RNDN);    /* exact */
+		if (mpfr_zero_p(v) || mpfr_get_exp(v) <= emin + 1) {    /* below 2^(emin+1), on the grid g: */
+			mpfr_mul_2si(n, v, MANT - 1 - emin, MPFR_RNDN);    /* to the nearest, ties to even */
+			mpfr_rint(n, n, MPFR_RNDN);
+			mpfr_mul_2si(n, n, emin - MANT + 1, MPFR_RNDN);
+			want = mpfr_get_ld(n, MPFR_RNDN);    /* on the grid: exact */
+		} else {
+			mpfr_prec_round(v, MANT, MPFR_RNDN);
+			want = mpfr_get_ld(v, MPFR_RNDN);
+		}
+		mpfr_clears(v, n, (mpfr_ptr)0);
+		if (!((long double)got == want && !signbit(got) == !signbit(want)))
+			ck_abort_msg("%s round_div2(%La + %La, 2^%d) = %La, want %La (AXISROT_SEED=%llu AXISROT_ITERATION=%d)",
+				     TNAME, (long double)hi, (long double)lo, k, (long double)got, want,
+				     (unsigned long long)rng_seed, iter);
+	}
+}
+
 /* ---- the helpers held to their proved bounds (gen/dd-bound.c, gen/dd.c) */
 
 /* |v| as a double, rounded up (down: mag_down) */

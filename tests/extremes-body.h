@@ -5,8 +5,9 @@
    the extremes.  Included by t-extremes.c with T, SFX, EPS, TINY, EMIN
    (the least exponent of a subnormal), EMAX and TNAME defined. */
 
-/* err <= 0.51 ulp of the problem's scale, plus one ulp of the smallest
-   subnormal (what rounding to the subnormal range may add) */
+/* err <= 0.51 ulp of the problem's scale, in the subnormal range too: a
+   result below the least normal is rounded once, to its grid (the ulp of
+   the smallest subnormal), not twice */
 static void SFX(check_near)(const char *fn, int entry, long double got, long double want,
 			    long double tail, long double scale, long double k, const long double *in, int nin)
 {
@@ -18,7 +19,6 @@ static void SFX(check_near)(const char *fn, int entry, long double got, long dou
 	if (ulp < TINY)
 		ulp = TINY;
 	err = fabsl((got - want) - tail) / ulp;    /* want + tail: the reference to 128 bits */
-	bound += TINY / ulp;
 	if (!(err <= bound)) {
 		char buf[512];
 		int n = snprintf(buf, sizeof buf, "%s %s (2^%Lg): entry %d is %La, MPFR %La (%.3Lg ulps); inputs",

@@ -43,6 +43,8 @@ START_TEST(double_word) { dd_sample(_i); }
 START_TEST(double_wordl) { dd_samplel(_i); }
 START_TEST(within_proved) { proved_sample(_i); }
 START_TEST(within_provedl) { proved_samplel(_i); }
+START_TEST(round_div2) { round_div2_sample(_i); }
+START_TEST(round_div2l) { round_div2_samplel(_i); }
 
 /* A factor of n significant bits (1 to the type's), of either sign, at
    2^e. */
@@ -104,7 +106,9 @@ int main(void)
 	tcase_add_loop_test(tc, double_wordl, first, end);
 	tcase_add_loop_test(tc, within_proved, first, end);
 	tcase_add_loop_test(tc, within_provedl, first, end);
-	rng_range(SAMPLES / 50, &first, &end);    /* 1000 products each */
+	rng_range(SAMPLES / 50, &first, &end);    /* 1000 products each, 200 quotients */
+	tcase_add_loop_test(tc, round_div2, first, end);
+	tcase_add_loop_test(tc, round_div2l, first, end);
 	tcase_add_loop_test(tc, tiny_products, first, end);
 	tcase_set_timeout(tc, 600);
 	suite_add_tcase(s, tc);

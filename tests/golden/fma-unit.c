@@ -151,6 +151,24 @@ md__ddl_INLINE md__ddl md__ddl_div2_qd(md__ddl x, long double p)
 	return md__ddl_make(x.hi / p, x.lo / p);
 }
 
+/* (x.hi + x.lo) / p rounded once, p a power of two at least 1: the sum
+   rounded, then divided, which is exact unless the quotient is below
+   the least normal, where it rounds again, to the subnormal grid g.
+   That second rounding is wrong only where s / p was a tie, half way
+   between two multiples of g (no such midpoint lies strictly between s
+   and the exact sum, which is within half an ulp of s, finer than g p/2):
+   then the sum's error e says which side the exact value is on. */
+md__ddl_INLINE long double md__ddl_round_div2(md__ddl x, long double p)
+{
+	long double s = x.hi + x.lo, q = s / p;
+	if (fabsl(q) <= LDBL_MIN) {
+		long double g = LDBL_MIN * LDBL_EPSILON, bb = s - x.hi, e = (x.hi - (s - bb)) + (x.lo - bb), d = s - q * p;
+		if (2 * fabsl(d) == g * p && ((d > 0 && e > 0) || (d < 0 && e < 0)))
+			q += d > 0 ? g : -g;
+	}
+	return q;
+}
+
 md__ddl_INLINE md__ddl md__ddl_neg(md__ddl x)
 {
 	return md__ddl_make(-x.hi, -x.lo);
@@ -674,15 +692,15 @@ void md_line_matrix_unitl(long double m[4][4], long double a, long double b,
 	m[0][0] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, t9)));
 	m[0][1] = md__ddl_round(md__ddl_sub_qq(t10, t11));
 	m[0][2] = md__ddl_round(md__ddl_add_qq(t12, t13));
-	m[0][3] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t9, t4), md__ddl_mul_qd(md__ddl_add_qq(t14, t15), u))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t5), md__ddl_mul_dd(v, t6)))), sp));
+	m[0][3] = md__ddl_round_div2(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t9, t4), md__ddl_mul_qd(md__ddl_add_qq(t14, t15), u))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t5), md__ddl_mul_dd(v, t6)))), sp);
 	m[1][0] = md__ddl_round(md__ddl_add_qq(t10, t11));
 	m[1][1] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, t16)));
 	m[1][2] = md__ddl_round(md__ddl_sub_qq(t17, t18));
-	m[1][3] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t16, t5), md__ddl_mul_qd(md__ddl_add_qq(t15, t19), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t6), md__ddl_mul_dd(w, t4)))), sp));
+	m[1][3] = md__ddl_round_div2(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t16, t5), md__ddl_mul_qd(md__ddl_add_qq(t15, t19), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t6), md__ddl_mul_dd(w, t4)))), sp);
 	m[2][0] = md__ddl_round(md__ddl_sub_qq(t12, t13));
 	m[2][1] = md__ddl_round(md__ddl_add_qq(t17, t18));
 	m[2][2] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(t3, Kt)));
-	m[2][3] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t3, t6), md__ddl_mul_qd(md__ddl_add_qq(t14, t19), w))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t4), md__ddl_mul_dd(u, t5)))), sp));
+	m[2][3] = md__ddl_round_div2(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t3, t6), md__ddl_mul_qd(md__ddl_add_qq(t14, t19), w))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t4), md__ddl_mul_dd(u, t5)))), sp);
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -726,9 +744,9 @@ void md_line_point_unitl(long double p[3], long double x, long double y,
 	const md__ddl t10 = md__ddl_mul_qd(Y, u);
 	const md__ddl t11 = md__ddl_mul_qd(X, v);
 	const md__ddl t12 = md__ddl_sub_qq(md__ddl_mul_qd(X, w), md__ddl_mul_qd(Z, u));
-	p[0] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(md__ddl_mul_qd(Y, v), md__ddl_mul_qd(Z, w)), u), md__ddl_mul_qq(X, md__ddl_add_qq(t0, t1)))), md__ddl_mul_qq(St, t9)), t2), sp));
-	p[1] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(md__ddl_sub_qq(t11, t10), u), md__ddl_mul_qd(t9, w))), md__ddl_mul_qq(St, t12)), t3), sp));
-	p[2] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(t12, u), md__ddl_mul_qd(md__ddl_sub_qq(t8, t7), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(t10, t11))), t4), sp));
+	p[0] = md__ddl_round_div2(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(md__ddl_mul_qd(Y, v), md__ddl_mul_qd(Z, w)), u), md__ddl_mul_qq(X, md__ddl_add_qq(t0, t1)))), md__ddl_mul_qq(St, t9)), t2), sp);
+	p[1] = md__ddl_round_div2(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(md__ddl_sub_qq(t11, t10), u), md__ddl_mul_qd(t9, w))), md__ddl_mul_qq(St, t12)), t3), sp);
+	p[2] = md__ddl_round_div2(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(t12, u), md__ddl_mul_qd(md__ddl_sub_qq(t8, t7), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(t10, t11))), t4), sp);
 }
 
 /* md_axis_matrix_unitl -- accurate style.
@@ -805,9 +823,9 @@ void md_axis_point_unitl(long double p[3], long double x, long double y,
 	const md__ddl t9 = md__ddl_mul_dd(v, t5);
 	const md__ddl t10 = md__ddl_mul_dd(w, t6);
 	const md__ddl t11 = md__ddl_mul_dd(u, t4);
-	p[0] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t9, t10), u), md__ddl_mul_qd(md__ddl_add_qq(t1, t2), t4))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t6), md__ddl_mul_dd(w, t5)))), t4), sp));
-	p[1] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t10, t11), v), md__ddl_mul_qd(md__ddl_add_qq(t0, t2), t5))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t4), md__ddl_mul_dd(u, t6)))), t5), sp));
-	p[2] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t9, t11), w), md__ddl_mul_qd(t3, t6))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t5), md__ddl_mul_dd(v, t4)))), t6), sp));
+	p[0] = md__ddl_round_div2(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t9, t10), u), md__ddl_mul_qd(md__ddl_add_qq(t1, t2), t4))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t6), md__ddl_mul_dd(w, t5)))), t4), sp);
+	p[1] = md__ddl_round_div2(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t10, t11), v), md__ddl_mul_qd(md__ddl_add_qq(t0, t2), t5))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t4), md__ddl_mul_dd(u, t6)))), t5), sp);
+	p[2] = md__ddl_round_div2(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t9, t11), w), md__ddl_mul_qd(t3, t6))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t5), md__ddl_mul_dd(v, t4)))), t6), sp);
 }
 
 /* md_line_matrix_unit_degl -- accurate style.
@@ -850,15 +868,15 @@ void md_line_matrix_unit_degl(long double m[4][4], long double a,
 	m[0][0] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, t7)));
 	m[0][1] = md__ddl_round(md__ddl_sub_qq(t8, t9));
 	m[0][2] = md__ddl_round(md__ddl_add_qq(t10, t11));
-	m[0][3] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t7, t4), md__ddl_mul_qd(md__ddl_add_qq(t12, t13), u))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t5), md__ddl_mul_dd(v, t6)))), sp));
+	m[0][3] = md__ddl_round_div2(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t7, t4), md__ddl_mul_qd(md__ddl_add_qq(t12, t13), u))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t5), md__ddl_mul_dd(v, t6)))), sp);
 	m[1][0] = md__ddl_round(md__ddl_add_qq(t8, t9));
 	m[1][1] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(Kt, t14)));
 	m[1][2] = md__ddl_round(md__ddl_sub_qq(t15, t16));
-	m[1][3] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t14, t5), md__ddl_mul_qd(md__ddl_add_qq(t13, t17), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t6), md__ddl_mul_dd(w, t4)))), sp));
+	m[1][3] = md__ddl_round_div2(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t14, t5), md__ddl_mul_qd(md__ddl_add_qq(t13, t17), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t6), md__ddl_mul_dd(w, t4)))), sp);
 	m[2][0] = md__ddl_round(md__ddl_sub_qq(t10, t11));
 	m[2][1] = md__ddl_round(md__ddl_add_qq(t15, t16));
 	m[2][2] = md__ddl_round(md__ddl_sub_dq(1.0L, md__ddl_mul_qq(t3, Kt)));
-	m[2][3] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t3, t6), md__ddl_mul_qd(md__ddl_add_qq(t12, t17), w))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t4), md__ddl_mul_dd(u, t5)))), sp));
+	m[2][3] = md__ddl_round_div2(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(t3, t6), md__ddl_mul_qd(md__ddl_add_qq(t12, t17), w))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t4), md__ddl_mul_dd(u, t5)))), sp);
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
 	m[3][2] = 0.0L;
@@ -898,9 +916,9 @@ void md_line_point_unit_degl(long double p[3], long double x, long double y,
 	const md__ddl t8 = md__ddl_mul_qd(Y, u);
 	const md__ddl t9 = md__ddl_mul_qd(X, v);
 	const md__ddl t10 = md__ddl_sub_qq(md__ddl_mul_qd(X, w), md__ddl_mul_qd(Z, u));
-	p[0] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(md__ddl_mul_qd(Y, v), md__ddl_mul_qd(Z, w)), u), md__ddl_mul_qq(X, md__ddl_add_qq(t0, t1)))), md__ddl_mul_qq(St, t7)), t2), sp));
-	p[1] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(md__ddl_sub_qq(t9, t8), u), md__ddl_mul_qd(t7, w))), md__ddl_mul_qq(St, t10)), t3), sp));
-	p[2] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(t10, u), md__ddl_mul_qd(md__ddl_sub_qq(t6, t5), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(t8, t9))), t4), sp));
+	p[0] = md__ddl_round_div2(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(md__ddl_mul_qd(Y, v), md__ddl_mul_qd(Z, w)), u), md__ddl_mul_qq(X, md__ddl_add_qq(t0, t1)))), md__ddl_mul_qq(St, t7)), t2), sp);
+	p[1] = md__ddl_round_div2(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(md__ddl_sub_qq(t9, t8), u), md__ddl_mul_qd(t7, w))), md__ddl_mul_qq(St, t10)), t3), sp);
+	p[2] = md__ddl_round_div2(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_add_qq(md__ddl_mul_qd(t10, u), md__ddl_mul_qd(md__ddl_sub_qq(t6, t5), v))), md__ddl_mul_qq(St, md__ddl_sub_qq(t8, t9))), t4), sp);
 }
 
 /* md_axis_matrix_unit_degl -- accurate style.
@@ -969,9 +987,9 @@ void md_axis_point_unit_degl(long double p[3], long double x, long double y,
 	const md__ddl t7 = md__ddl_mul_dd(v, t5);
 	const md__ddl t8 = md__ddl_mul_dd(w, t6);
 	const md__ddl t9 = md__ddl_mul_dd(u, t4);
-	p[0] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t7, t8), u), md__ddl_mul_qd(md__ddl_add_qq(t1, t2), t4))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t6), md__ddl_mul_dd(w, t5)))), t4), sp));
-	p[1] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t8, t9), v), md__ddl_mul_qd(md__ddl_add_qq(t0, t2), t5))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t4), md__ddl_mul_dd(u, t6)))), t5), sp));
-	p[2] = md__ddl_round(md__ddl_div2_qd(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t7, t9), w), md__ddl_mul_qd(t3, t6))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t5), md__ddl_mul_dd(v, t4)))), t6), sp));
+	p[0] = md__ddl_round_div2(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t7, t8), u), md__ddl_mul_qd(md__ddl_add_qq(t1, t2), t4))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(v, t6), md__ddl_mul_dd(w, t5)))), t4), sp);
+	p[1] = md__ddl_round_div2(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t8, t9), v), md__ddl_mul_qd(md__ddl_add_qq(t0, t2), t5))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(w, t4), md__ddl_mul_dd(u, t6)))), t5), sp);
+	p[2] = md__ddl_round_div2(md__ddl_add_qd(md__ddl_add_qq(md__ddl_mul_qq(Kt, md__ddl_sub_qq(md__ddl_mul_qd(md__ddl_add_qq(t7, t9), w), md__ddl_mul_qd(t3, t6))), md__ddl_mul_qq(St, md__ddl_sub_qq(md__ddl_mul_dd(u, t5), md__ddl_mul_dd(v, t4)))), t6), sp);
 }
 
 /* md_line_points_unitl -- accurate style.

@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_d040e3a9_H
-#define gl_rot_ROTATIONS_d040e3a9_H
+#ifndef gl_rot_ROTATIONS_8be48131_H
+#define gl_rot_ROTATIONS_8be48131_H
 
 #include <float.h>
 #include <math.h>
@@ -152,6 +152,24 @@ gl_rot__dd_INLINE gl_rot__dd gl_rot__dd_add_qq(gl_rot__dd x, gl_rot__dd y)
 gl_rot__dd_INLINE gl_rot__dd gl_rot__dd_div2_qd(gl_rot__dd x, double p)
 {
 	return gl_rot__dd_make(x.hi / p, x.lo / p);
+}
+
+/* (x.hi + x.lo) / p rounded once, p a power of two at least 1: the sum
+   rounded, then divided, which is exact unless the quotient is below
+   the least normal, where it rounds again, to the subnormal grid g.
+   That second rounding is wrong only where s / p was a tie, half way
+   between two multiples of g (no such midpoint lies strictly between s
+   and the exact sum, which is within half an ulp of s, finer than g p/2):
+   then the sum's error e says which side the exact value is on. */
+gl_rot__dd_INLINE double gl_rot__dd_round_div2(gl_rot__dd x, double p)
+{
+	double s = x.hi + x.lo, q = s / p;
+	if (fabs(q) <= DBL_MIN) {
+		double g = DBL_MIN * DBL_EPSILON, bb = s - x.hi, e = (x.hi - (s - bb)) + (x.lo - bb), d = s - q * p;
+		if (2 * fabs(d) == g * p && ((d > 0 && e > 0) || (d < 0 && e < 0)))
+			q += d > 0 ? g : -g;
+	}
+	return q;
 }
 
 gl_rot__dd_INLINE gl_rot__dd gl_rot__dd_neg(gl_rot__dd x)
@@ -2229,4 +2247,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_d040e3a9_H */
+#endif /* gl_rot_ROTATIONS_8be48131_H */
