@@ -812,6 +812,10 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		fputs("# goal: before the last rounding, which docs/bounds.md adds apart.\n", out);
 		bound = bound_before_last(bound, res->bits);
 	}
+	if (eval->bits > 53 || res->bits > 53)
+		/* else its intervals, at 60 bits, bound the rounding of a value
+		   within [-1, 1] by half an ulp of [1, 2), not of [1/2, 1) */
+		fputs("\n# Gappa's own precision, 60 bits unless told, above the format's 64\n#@-Eprecision=100\n", out);
 	fprintf(out, "\n@rnd = float<%s, ne>;\n", format_of(eval));
 	if (cast && !apart)
 		fprintf(out, "@out = float<%s, ne>;\n", format_of(res));

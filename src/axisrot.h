@@ -168,23 +168,23 @@
                             paper                      fast
                             double   float    long d.  double   float    long d.
        axis_matrix          10.3     10.4     11.5     21       0.301    26.9
-       axis_matrix_deg      -        -        -        23       0.301    27.5
+       axis_matrix_deg      -        -        -        23       0.301    25.2
        axis_matrix_unit     -        -        -        15.5     0.301    39.5
        axis_matrix_unit_deg -        -        -        16       0.301    38
        axis_point           123      123      132      134      0.501    162
-       axis_point_deg       -        -        -        126      0.501    146
-       axis_point_unit      -        -        -        97.4     0.501    234
+       axis_point_deg       -        -        -        126      0.501    140
+       axis_point_unit      -        -        -        97.4     0.501    233
        axis_point_unit_deg  -        -        -        86.8     0.501    203
        line_matrix          111      112      119      124      0.501    149
-       line_matrix_deg      -        -        -        116      0.501    137
+       line_matrix_deg      -        -        -        116      0.501    126
        line_matrix_unit     -        -        -        87.8     0.501    224
        line_matrix_unit_deg -        -        -        82.2     0.501    198
-       line_point           247      248      263      288      0.501    360
-       line_point_deg       -        -        -        260      0.501    304
+       line_point           247      248      262      288      0.501    360
+       line_point_deg       -        -        -        260      0.501    283
        line_point_unit      -        -        -        204      0.501    475
        line_point_unit_deg  -        -        -        181      0.501    413
-       line_points          395      382      397      310      0.501    366
-       line_points_soa      372      384      417      310      0.501    393
+       line_points          395      382      417      310      0.501    364
+       line_points_soa      372      384      417      310      0.501    364
        line_points_soa_unit -        -        -        207      0.501    476
        line_points_unit     -        -        -        207      0.501    476
        rx                   0.601    0.601    1.21     0.601    0.301    1.21
@@ -202,24 +202,24 @@
      proved error, as above):
                             accurate
                             double   float    long d.
-       axis_matrix          0.312    0.301    0.613
-       axis_matrix_deg      0.301    0.301    0.601
-       axis_matrix_unit     0.303    0.301    0.604
+       axis_matrix          0.312    0.301    0.313
+       axis_matrix_deg      0.301    0.301    0.301
+       axis_matrix_unit     0.303    0.301    0.304
        axis_matrix_unit_deg 0.601    0.601    0.601
        axis_point           0.557    0.501    0.564
        axis_point_deg       0.501    0.501    0.501
        axis_point_unit      0.517    0.501    0.52
        axis_point_unit_deg  0.501    0.501    0.501
-       line_matrix          0.557    0.501    0.613
-       line_matrix_deg      0.501    0.501    0.601
-       line_matrix_unit     0.517    0.501    0.604
+       line_matrix          0.557    0.501    0.564
+       line_matrix_deg      0.501    0.501    0.501
+       line_matrix_unit     0.517    0.501    0.52
        line_matrix_unit_deg 0.601    0.601    0.601
        line_point           0.613    0.501    0.627
        line_point_deg       0.501    0.501    0.501
        line_point_unit      0.534    0.501    0.539
        line_point_unit_deg  0.501    0.501    0.501
-       line_points          183      0.501    195
-       line_points_soa      183      0.501    195
+       line_points          183      0.501    183
+       line_points_soa      183      0.501    183
        line_points_soa_unit 170      0.501    170
        line_points_unit     170      0.501    170
        rx                   0.601    0.301    1.21
@@ -229,7 +229,7 @@
        rz                   0.601    0.301    1.21
        rz_deg               0.301    0.301    0.301
        t_p1                 -        0.501    -
-       two_point_matrix     0.557    0.501    0.613
+       two_point_matrix     0.557    0.501    0.564
        xyz                  4.51     0.301    7.51
        xyz_deg              3.01     0.301    3.01
        zyx                  4.51     0.301    7.51

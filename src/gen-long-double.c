@@ -584,7 +584,7 @@ axisrot__ddl_INLINE long double axisrot__cosdl(long double x)
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 0.508 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.613 */
+   Gappa certifies 0.564 */
 int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 	long double c, long double u, long double v, long double w,
 	long double theta)
@@ -788,7 +788,7 @@ int axisrot_fast_line_matrixl(long double m[4][4], long double a,
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.508 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.604 */
+   Gappa certifies 0.52 */
 void axisrot_line_matrix_unitl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -1003,7 +1003,7 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 87.65 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 263 */
+   Gappa certifies 262 */
 int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -1206,7 +1206,7 @@ void axisrot_fast_line_point_unitl(long double p[3], long double x,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.2522 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.613 */
+   Gappa certifies 0.313 */
 int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 	long double w, long double theta)
 {
@@ -1362,7 +1362,7 @@ int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2521 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.604 */
+   Gappa certifies 0.304 */
 void axisrot_axis_matrix_unitl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -1668,7 +1668,7 @@ void axisrot_paper_axis_point_unitl(long double p[3], long double x,
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 142.8 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 234 */
+   Gappa certifies 233 */
 void axisrot_fast_axis_point_unitl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -1702,7 +1702,7 @@ void axisrot_fast_axis_point_unitl(long double p[3], long double x,
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 0.508 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.613 */
+   Gappa certifies 0.564 */
 int axisrot_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
@@ -2377,7 +2377,7 @@ void axisrot_fast_zyxl(long double m[4][4], long double alpha, long double beta,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.601 */
+   Gappa certifies 0.501 */
 int axisrot_line_matrix_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -2448,7 +2448,7 @@ int axisrot_line_matrix_degl(long double m[4][4], long double a,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 54.82 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 137 */
+   Gappa certifies 126 */
 int axisrot_fast_line_matrix_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -2672,7 +2672,7 @@ int axisrot_line_point_degl(long double p[3], long double x, long double y,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 127.7 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 304 */
+   Gappa certifies 283 */
 int axisrot_fast_line_point_degl(long double p[3], long double x,
 	long double y, long double z, long double a, long double b,
 	long double c, long double u, long double v, long double w,
@@ -2796,7 +2796,7 @@ void axisrot_fast_line_point_unit_degl(long double p[3], long double x,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.601 */
+   Gappa certifies 0.301 */
 int axisrot_axis_matrix_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -2847,7 +2847,7 @@ int axisrot_axis_matrix_degl(long double m[3][3], long double u,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 6.853 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 27.5 */
+   Gappa certifies 25.2 */
 int axisrot_fast_axis_matrix_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -3023,7 +3023,7 @@ int axisrot_axis_point_degl(long double p[3], long double x, long double y,
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 58.34 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 146 */
+   Gappa certifies 140 */
 int axisrot_fast_axis_point_degl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -4207,7 +4207,7 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 56.53 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 195 */
+   Gappa certifies 183 */
 AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4304,7 +4304,7 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 84.47 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 397 */
+   Gappa certifies 417 */
 AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4404,7 +4404,7 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 146.5 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 366 */
+   Gappa certifies 364 */
 AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4718,7 +4718,7 @@ AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 56.53 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 195 */
+   Gappa certifies 183 */
 AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4913,7 +4913,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 146.5 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 393 */
+   Gappa certifies 364 */
 AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
