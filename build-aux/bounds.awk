@@ -4,8 +4,9 @@
 # headroom for libm builds that differ in the last bit.  Zero stays zero:
 # those properties are exact.  With -v proved=FILE (docs/bounds.tsv), a
 # normwise bound is never above the bound proved for the same function,
-# type and style ("norm", and "norm-searched" at the corpus's inputs):
-# the proof replaces the sample where it is tighter.
+# type and style ("norm", and "norm-searched" at the corpus's inputs; a
+# derivative's, "audit-norm" and its columns, "J-*", in the units of its
+# proof): the proof replaces the sample where it is tighter.
 BEGIN {
 	if (proved != "") {
 		while ((getline line < proved) > 0) {
@@ -15,6 +16,9 @@ BEGIN {
 			t = c[2]; sub(/-/, " ", t)
 			cap[t "|" c[3] "|" c[1] "|norm"] = c[5] + 0
 			cap[t "|" c[3] "|" c[1] "|norm-searched"] = c[5] + 0
+			split("J-norm J-position J-theta J-direction audit-norm audit-norm-searched", jm, " ")
+			for (k in jm)
+				cap[t "|" c[3] "|" c[1] "|" jm[k]] = c[5] + 0
 		}
 		close(proved)
 	}

@@ -107,14 +107,6 @@ static const char *shown(char buf[32], double x, const table_opts_t *o)
 	return buf;
 }
 
-static void entry_name(const fn_ctx_t *c, int e, char *buf, size_t size)
-{
-	if (c->cols)
-		snprintf(buf, size, "m[%d][%d]", e / c->cols, e % c->cols);
-	else
-		snprintf(buf, size, "p[%d]", e);
-}
-
 static const char *form_name(const fn_spec_t *fn)
 {
 	return fn->form == FORM_UNIT ? "unit" : fn->form == FORM_GENERAL ? "general" : "-";
@@ -178,11 +170,15 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "depend on no position, as in a 3×3 block, and a box costs one evaluation of the code, not "
 			     "nine; where the outputs "
 			     "are double-words, rounded once, and the bound is half an ulp and a few hundredths, at %g or "
-			     "after %ld).\n\n",
+			     "after %ld; fewer where the boxes would cost more than %.2g in all, each its evaluations "
+			     "times the operations evaluated times the noises, as a Jacobian's would).  A Jacobian's column is "
+			     "in ulps of its unit, as the audit measures it: 1 for the derivatives in x, y, z and P1 "
+			     "(entries of R and I − R), the positions' scale for θ's, the scale over |<u, v, w>| "
+			     "for the direction's; dM/dθ as the matrix.\n\n",
 			b->libm_ulps[PREC_FLOAT], b->libm_ulps[PREC_DOUBLE], b->libm_ulps[PREC_LONG_DOUBLE],
 			kernel_text(53, kd, sizeof kd), kernel_text(64, kl, sizeof kl),
 			power_or_number(b->unit_tolerance, tol, sizeof tol), b->tolerance, b->max_boxes,
-			bound_no_position_budget(b), bound_dd_tolerance(b), bound_dd_budget(b));
+			bound_no_position_budget(b), bound_dd_tolerance(b), bound_dd_budget(b), bound_work_budget());
 		if (o->certified)
 			fputs("The Gappa column is the bound an independent prover, Gappa, certifies for the same code "
 			      "over the same inputs, from scripts the generator writes (\"Gappa certificates\" "
@@ -204,7 +200,7 @@ static void row(FILE *out, table_format_t format, const fn_ctx_t *c, const bound
 {
 	char worst[32], gappa[48] = "", norm[32];
 	const fn_spec_t *fn = c->fn;
-	entry_name(c, b->worst, worst, sizeof worst);
+	fn_output_name(c, b->worst, worst, sizeof worst);
 	switch (format) {
 	case TABLE_TSV:
 		fprintf(out, "%s\t%s\t%s\t%s\t%s\t%s\t%.4g\t%d\t%016llx\n", fn->name, precs[c->prec].option,
@@ -277,7 +273,6 @@ static int bound_from_table(const char *file, const fn_ctx_t *c, bound_t *b)
 		return 0;
 	while (!found && fgets(line, sizeof line, f)) {
 		char name[64], type[32], style[32], form[16], worst[32], fp[32];
-		int i, j;
 		if (line[0] == '#'
 		    || sscanf(line, "%63s %31s %31s %15s %lf %31s %lf %d %31s", name, type, style, form, &b->norm, worst,
 			      &b->attained, &b->boxes, fp) != 9
@@ -285,10 +280,9 @@ static int bound_from_table(const char *file, const fn_ctx_t *c, bound_t *b)
 			continue;
 		found = 1;
 		b->supported = 1;
-		if (sscanf(worst, "m[%d][%d]", &i, &j) == 2 && c->cols)
-			b->worst = i * c->cols + j;
-		else if (sscanf(worst, "p[%d]", &i) == 1)
-			b->worst = i;
+		b->worst = fn_output_by_name(c, worst);
+		if (b->worst < 0)
+			b->worst = 0;
 	}
 	fclose(f);
 	return found;

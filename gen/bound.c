@@ -34,6 +34,12 @@
    (the accurate style in double and long double) the bound is half an ulp
    and a few hundredths: there the tolerance is a tenth of the option's,
    and the budget four times (DD_TOLERANCE_DIVISOR, DD_BUDGET_FACTOR).
+   No function's boxes cost more than WORK_BUDGET in all: the Jacobians'
+   budget is smaller.
+
+   A Jacobian's columns are in the audit's units (jacobian_setup): a
+   derivative in the direction is bounded in ulps of the positions'
+   scale, then times the direction's length.
 
    An output that depends on the positions has its last rounding counted
    apart, in ulps of its own magnitude (last_rounding_apart); an entry of a
@@ -69,6 +75,14 @@
    of boxes (axis_matrix, paper style, double: 7.13 ulps after 3000, 4.25,
    within the tolerance, after 85000): there the budget is thirty times. */
 #define NO_POSITION_BUDGET_FACTOR 30
+/* A box costs its evaluations (one per vertex of the positions' box)
+   times the nodes they evaluate times the noises (one a node): at most
+   about 750000 for a point or a matrix (line_points: 2^6 x 107 x 110),
+   ten times that for the Jacobian about a line (2^6 x 371 x 404 in
+   double-word), whose 12000 boxes would take two hours.  No function's
+   boxes cost more than WORK_BUDGET in all (3000 boxes of 4e6): the
+   Jacobians' budget is smaller (1250 boxes about a line). */
+#define WORK_BUDGET 1.2e10
 
 double bound_dd_tolerance(const bound_opts_t *o)
 {
@@ -83,6 +97,11 @@ long bound_dd_budget(const bound_opts_t *o)
 long bound_no_position_budget(const bound_opts_t *o)
 {
 	return NO_POSITION_BUDGET_FACTOR * (long)o->max_boxes;
+}
+
+double bound_work_budget(void)
+{
+	return WORK_BUDGET;
 }
 
 void bound_opts_default(bound_opts_t *o)
@@ -151,7 +170,14 @@ typedef struct {
 	double model_k, model_s;       /* |P(L - 1) - L^-1|, |Q(L - 1) - L^-1/2| */
 	/* the accurate style in double-word (see dd_evaluate) */
 	int dd;
-	char *isdd;                    /* node is a double-word */
+	char *isdd;                    /* node is a double-word: the pass's */
+	/* a fast derivative (fast_derived): two passes over the graph, the
+	   plain outputs' in plain arithmetic, the others' in double-word with
+	   plain sin and cos, as emit.c prints them; one pass elsewhere */
+	int fast_derived;
+	char *isdd_pass[2];
+	char *out_pass;                /* the pass of each output */
+	char *skip_pass[2], *skip;     /* what a pass does not evaluate (unused_by) */
 	char *per_point;               /* node depends on a batch's point */
 	char *rounds;                  /* a double-word read by plain operations */
 	char *unused;                  /* node is only a scale's operand */
@@ -162,6 +188,9 @@ typedef struct {
 	   the double-word ones where the type has them */
 	deg_bound_t deg;
 	int deg_sc_dd;
+	double *second;                /* each output's second-order part (box_bound) */
+	/* a Jacobian: the role of each output's parameter (see jacobian_setup) */
+	char *out_role;                /* -1 for the point itself */
 } engine_t;
 
 static double err_total(const err_t *e, int n)
@@ -783,7 +812,7 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 		af_t *X = &g->X[i];
 		err_zero(E);
 		g->dlo[i] = 0;
-		if (g->unused[i]) {
+		if (g->unused[i] || g->skip[i]) {
 			af_const(X, 0, nv);
 			continue;
 		}
@@ -898,6 +927,88 @@ static int add_var(engine_t *g, var_kind_t kind, double lo, double hi, const cha
 	return g->nvars++;
 }
 
+/* A Jacobian's columns, in the metric of the audit (docs/accuracy.md):
+   the derivatives in x, y, z and P1 are entries of R and I - R, in ulps
+   of 1; in theta, a length, in ulps of the positions' scale, as the point;
+   in the direction, a length over a length, in ulps of the scale over
+   |<u, v, w>| (box_bound).  The audit's unit is the larger of that and of
+   the column's largest entry, never below it. */
+static int jacobian_setup(engine_t *g, const fn_ctx_t *c, const char **why)
+{
+	const char *names[FN_MAX_PARAMS];
+	int n = fn_params(c->fn, names);
+	if (c->fn->shape == SHAPE_MATRIX_DERIV) {
+		*why = "a matrix's derivatives in its parameters (--jacobian): not bounded";
+		return 0;
+	}
+	if (c->fn->shape != SHAPE_JACOBIAN)
+		return 1;
+	if (c->fn->form == FORM_UNIT) {
+		*why = "a unit form's derivatives: not bounded";
+		return 0;
+	}
+	g->out_role = xmalloc((size_t)c->nout);
+	for (int e = 0; e < c->nout; e++) {
+		role_t role = e < 3 ? ROLE_POINT : param_by_name(names[(e - 3) % n])->role;
+		if (role == ROLE_SECOND_POINT) {
+			*why = "a derivative in the second point: not bounded";
+			return 0;
+		}
+		g->out_role[e] = e < 3 ? -1 : (char)role;
+	}
+	return 1;
+}
+
+/* Is output e a Jacobian's derivative in the direction? */
+static int direction_column(const engine_t *g, int e)
+{
+	return g->out_role && g->out_role[e] == ROLE_DIRECTION;
+}
+
+/* Is it one in x, y or z, an entry of the rotation R, at most 1 in
+   magnitude? */
+static int rotation_column(const engine_t *g, int e)
+{
+	return g->out_role && g->out_role[e] == ROLE_POINT;
+}
+
+/* The direction's largest length on the box: the engine's unit over the
+   audit's for a derivative in the direction (jacobian_setup). */
+static double direction_length(const engine_t *g, const double *lo, const double *hi)
+{
+	double s = 0;
+	for (int k = 0; k < g->nvars; k++)
+		if (g->kind[k] == VAR_DIRECTION) {
+			double m = fmax(fabs(lo[k]), fabs(hi[k]));
+			s = up_add(s, up(m * m));
+		}
+	return up(sqrt(s) * (1 + 0x1p-52));
+}
+
+/* The nodes that the outputs of a pass (all, pass < 0) do not read,
+   or read only through a scale (the scale taken as 1, below) */
+static char *unused_by(const engine_t *g, int pass)
+{
+	const tree_t *t = &g->c->t;
+	char *unused = xmalloc((size_t)t->count);
+	memset(unused, 1, (size_t)t->count);
+	for (int e = 0; e < g->c->nout; e++)
+		if (pass < 0 || g->out_pass[e] == pass)
+			unused[g->c->root[e]] = 0;
+	for (int i = t->count - 1; i >= 0; i--) {
+		const node_t *n = &t->n[i];
+		if (unused[i] || n->op == N_SCALE)
+			continue;
+		if (n->a >= 0)
+			unused[n->a] = 0;
+		if (n->b >= 0)
+			unused[n->b] = 0;
+		if (n->c >= 0)
+			unused[n->c] = 0;
+	}
+	return unused;
+}
+
 static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const char **why)
 {
 	const tree_t *t = &c->t;
@@ -920,6 +1031,13 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 		if (!dd_kernel_bound(g->p_out, &g->kernel_err, &g->kernel_lo, why))
 			return 0;
 	}
+	/* as emit.c prints a fast derivative (fast_derived_dd): the outputs
+	   that are entries of the rotation, and the point, in plain
+	   arithmetic; the others from the same graph in double-word, with
+	   libm's sin and cos, each rounded once to the type */
+	if (c->style == STYLE_FAST && fn_is_derivative(c->fn) && c->fn->build == BUILD_ROTATION
+	    && precs[c->prec].double_word)
+		g->dd = g->fast_derived = 1;
 	if (c->fn->form == FORM_UNIT && c->style == STYLE_PAPER) {
 		*why = "the paper style's unit forms take |<u,v,w>| = 1 exactly, and are off by what |<u,v,w>| - 1 makes "
 		       "(docs/accuracy.md, dir-share): not bounded";
@@ -933,14 +1051,18 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 		if (!deg_bound_printed(g->p_eval, g->libm, g->dd, g->deg_sc_dd, &g->deg, why))
 			return 0;
 	}
-	if (c->fn->shape == SHAPE_JACOBIAN || c->fn->derivative || c->fn->shape == SHAPE_MATRIX_DERIV) {
-		*why = "the derivatives are not bounded yet";
+	if (!jacobian_setup(g, c, why))
 		return 0;
-	}
 	g->var_of = xmalloc((size_t)t->count * sizeof *g->var_of);
 	g->pos_of = xmalloc((size_t)t->count * sizeof *g->pos_of);
 	g->posdep = xmalloc((size_t)t->count);
-	g->isdd = xcalloc((size_t)t->count, 1);
+	g->isdd_pass[0] = xcalloc((size_t)t->count, 1);
+	g->isdd_pass[1] = xcalloc((size_t)t->count, 1);
+	g->isdd = g->isdd_pass[g->fast_derived];
+	g->out_pass = xcalloc((size_t)c->nout, 1);
+	g->second = xcalloc((size_t)c->nout, sizeof *g->second);
+	for (int e = 0; e < c->nout; e++)
+		g->out_pass[e] = (char)(g->fast_derived && fn_output_derived(c, e));
 	g->per_point = c->fn->batch != BATCH_NONE ? tree_loop_variant(t, tree_batch_loop)
 						   : xcalloc((size_t)t->count, 1);
 	g->rounds = xcalloc((size_t)t->count, 1);
@@ -949,21 +1071,11 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	   (the direction, the positions) and multiplies or divides by: it
 	   changes no rounding (barring overflow and underflow, assumed away),
 	   so it is taken as 1, and what it is computed from is not used. */
-	g->unused = xmalloc((size_t)t->count);
-	memset(g->unused, 1, (size_t)t->count);
-	for (int e = 0; e < c->nout; e++)
-		g->unused[c->root[e]] = 0;
-	for (int i = t->count - 1; i >= 0; i--) {
-		const node_t *n = &t->n[i];
-		if (g->unused[i] || n->op == N_SCALE)
-			continue;
-		if (n->a >= 0)
-			g->unused[n->a] = 0;
-		if (n->b >= 0)
-			g->unused[n->b] = 0;
-		if (n->c >= 0)
-			g->unused[n->c] = 0;
-	}
+	g->unused = unused_by(g, -1);
+	/* a pass evaluates only what its outputs read */
+	for (int pass = 0; pass < 2; pass++)
+		g->skip_pass[pass] = unused_by(g, pass);
+	g->skip = g->skip_pass[g->fast_derived];
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
 		if (g->unused[i])
@@ -978,7 +1090,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 		}
 		/* as emit.c prints it: in a batch, what depends on the point is
 		   plain, and reads the double-words before the loop rounded */
-		g->isdd[i] = g->dd && !g->per_point[i] && tree_dd_node(t, i);
+		g->isdd[i] = g->dd && !g->per_point[i] && (g->fast_derived ? tree_dd_node_plain_trig(t, i) : tree_dd_node(t, i));
 		if (!g->isdd[i] && n->op != N_SCALE) {
 			int ops[3] = {n->a, n->b, n->c};
 			for (int k = 0; k < 3; k++) {
@@ -1167,14 +1279,27 @@ static void release(engine_t *g)
 	free(g->pos_of);
 	free(g->posdep);
 	free(g->relative);
-	free(g->isdd);
+	free(g->isdd_pass[0]);
+	free(g->isdd_pass[1]);
+	free(g->out_pass);
+	free(g->skip_pass[0]);
+	free(g->skip_pass[1]);
+	free(g->second);
 	free(g->per_point);
 	free(g->rounds);
 	free(g->unused);
 	free(g->dlo);
+	free(g->out_role);
 	free(g->X);
 	free(g->E);
 	free(g->pool);
+}
+
+/* Is output e rounded to the output type, from the evaluation type or
+   from a double-word (a fast derivative's double-word outputs)? */
+static int rounded_to_type(const engine_t *g, int e)
+{
+	return g->cast_out || g->out_pass[e];
 }
 
 /* Is the last rounding of output root r counted apart, in ulps of the
@@ -1191,9 +1316,9 @@ static void release(engine_t *g)
    engine's unit, for a result 3.5 times larger than the positions.  The
    last rounding is the cast to the output type, or the root's own
    (noise r: no other node makes it). */
-static int last_rounding_apart(const engine_t *g, int r)
+static int last_rounding_apart(const engine_t *g, int e, int r)
 {
-	return g->posdep[r] && (g->cast_out || g->E[r].last == r + 1);
+	return g->posdep[r] && (rounded_to_type(g, e) || g->E[r].last == r + 1);
 }
 
 double bound_last_rounding(double b, int p)
@@ -1252,42 +1377,58 @@ static double box_bound(engine_t *g, const double *lo, const double *hi, double 
 	}
 	for (int e = 0; e < nout; e++)
 		entry[e] = 0;
-	for (long v = 0; v < 1L << g->npos; v++) {
-		if (!evaluate(g, box, g->nvars, v, why))
-			return point ? -1 : INFINITY;
-		for (int e = 0; e < nout; e++) {
-			int r = g->c->root[e];
-			err_t before = g->E[r];
-			double total;
-			/* where the last rounding is apart (added at the end), all
-			   but it */
-			if (last_rounding_apart(g, r) && !g->cast_out)
-				before.last = r;
-			total = err_first_order(&before, g->nvars);
-			if (g->cast_out && !g->posdep[r] && g->c->t.n[r].op != N_CONST) {    /* a constant is exact */
-				/* the last rounding, to the output type */
-				double mx = af_mag(&g->X[r], g->nvars), b = up_add(total, g->E[r].R);
-				if (in_rotation_block(g->c, e) && mx >= 1)
-					/* |y| <= 1: y~ below 1 rounds within half an ulp
-					   of [1/2, 1), from 1 to 1 + b within b */
-					total = up_add(total, fmax(half_ulp(0.75, g->p_out), fmin(b, half_ulp(1.5, g->p_out))));
-				else
-					total = up_add(total, block_rounding(mx, b, g->p_out));
+	for (int pass = 0; pass < 2; pass++) {
+		int any = 0;
+		for (int e = 0; e < nout; e++)
+			any |= g->out_pass[e] == pass;
+		if (!any)
+			continue;
+		g->isdd = g->isdd_pass[pass];
+		g->skip = g->skip_pass[pass];
+		for (long v = 0; v < 1L << g->npos; v++) {
+			if (!evaluate(g, box, g->nvars, v, why))
+				return point ? -1 : INFINITY;
+			for (int e = 0; e < nout; e++) {
+				int r = g->c->root[e];
+				err_t before = g->E[r];
+				double total;
+				if (g->out_pass[e] != pass)
+					continue;
+				/* where the last rounding is apart (added at the end),
+				   all but it */
+				if (last_rounding_apart(g, e, r) && !rounded_to_type(g, e))
+					before.last = r;
+				total = err_first_order(&before, g->nvars);
+				if (rounded_to_type(g, e) && !g->posdep[r] && g->c->t.n[r].op != N_CONST) {    /* a constant is exact */
+					/* the last rounding, to the output type */
+					double mx = af_mag(&g->X[r], g->nvars), b = up_add(total, g->E[r].R);
+					if ((in_rotation_block(g->c, e) || rotation_column(g, e)) && mx >= 1)
+						/* |y| <= 1: y~ below 1 rounds within half an
+						   ulp of [1/2, 1), from 1 to 1 + b within b */
+						total = up_add(total, fmax(half_ulp(0.75, g->p_out), fmin(b, half_ulp(1.5, g->p_out))));
+					else
+						total = up_add(total, block_rounding(mx, b, g->p_out));
+				}
+				entry[e] = fmax(entry[e], total);
 			}
-			entry[e] = fmax(entry[e], total);
 		}
-	}
-	/* the second-order part over the whole box, positions included */
-	if (g->npos) {
-		for (int j = 0; j < g->npos; j++)
-			af_var(&box[g->nvars + j], -2, 2, g->nvars + j, g->nvars + g->npos);
-		if (!evaluate(g, box, g->nvars + g->npos, -1, why))
-			return point ? -1 : INFINITY;
+		/* the second-order part over the whole box, positions included */
+		if (g->npos) {
+			for (int j = 0; j < g->npos; j++)
+				af_var(&box[g->nvars + j], -2, 2, g->nvars + j, g->nvars + g->npos);
+			if (!evaluate(g, box, g->nvars + g->npos, -1, why))
+				return point ? -1 : INFINITY;
+		}
+		for (int e = 0; e < nout; e++)
+			if (g->out_pass[e] == pass)
+				g->second[e] = g->E[g->c->root[e]].R;
 	}
 	for (int e = 0; e < nout; e++) {
 		int r = g->c->root[e];
-		entry[e] = up(up_add(entry[e], g->E[r].R) / eps);
-		if (last_rounding_apart(g, r))
+		entry[e] = up(up_add(entry[e], g->second[e]) / eps);
+		if (direction_column(g, e))
+			entry[e] = up(entry[e] * direction_length(g, lo, hi));
+		if (last_rounding_apart(g, e, r))
 			entry[e] = up_add(entry[e], bound_last_rounding(entry[e], g->p_out));
 		worst = fmax(worst, entry[e]);
 	}
@@ -1433,6 +1574,15 @@ void fn_bound(const fn_ctx_t *c, const bound_opts_t *o, bound_t *res)
 	budget = g.npos == 0 ? bound_no_position_budget(o) : (long)o->max_boxes;
 	if (g.dd && g.cast_out)
 		budget *= DD_BUDGET_FACTOR;    /* bound_dd_budget */
+	{
+		double work = 0;
+		for (int pass = 0; pass < 2; pass++)
+			for (int i = 0; i < g.nnodes; i++)
+				work += !g.skip_pass[pass][i];
+		work *= (double)(1L << g.npos) * g.nnoise;
+		if ((double)budget * work > WORK_BUDGET)
+			budget = (long)(WORK_BUDGET / work);
+	}
 	while (res->boxes < budget) {
 		box_t top = heap_pop(&h), kid;
 		int split = 0;

@@ -33,6 +33,10 @@ double bound_dd_tolerance(const bound_opts_t *o);
 long bound_dd_budget(const bound_opts_t *o);
 /* the budget where the outputs depend on no position: a box costs less */
 long bound_no_position_budget(const bound_opts_t *o);
+/* The most the boxes of a function may cost in all, each its evaluations
+   times the nodes evaluated times the noises: the Jacobians' budget is
+   smaller. */
+double bound_work_budget(void);
 
 typedef struct {
 	int supported;              /* 0: no bound (why says why) */

@@ -3,6 +3,7 @@
    proved equal to its product */
 #include "build.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -762,6 +763,35 @@ static void bind_relative(fn_ctx_t *c)
 		c->bind[rel_[i]] = tree_sub(&c->t, c->bind[abs_[i]], c->bind[p1[i]]);
 		tree_name(&c->t, c->bind[rel_[i]], var_name(rel_[i]));
 	}
+}
+
+void fn_output_name(const fn_ctx_t *c, int e, char *buf, size_t size)
+{
+	const char *names[FN_MAX_PARAMS];
+	int n = fn_params(c->fn, names);
+	if (c->cols)
+		snprintf(buf, size, "m[%d][%d]", e / c->cols, e % c->cols);
+	else if (c->fn->shape == SHAPE_MATRIX_DERIV) {
+		int r = c->rows, k = e / (r * r) - 1, ij = e % (r * r);
+		if (k < 0)
+			snprintf(buf, size, "m[%d][%d]", ij / r, ij % r);
+		else
+			snprintf(buf, size, "D[%d][%d][%d]", k, ij / r, ij % r);
+	} else if (e < 3 || c->fn->shape != SHAPE_JACOBIAN)
+		snprintf(buf, size, "p[%d]", e);
+	else
+		snprintf(buf, size, "J[%d][%d]", (e - 3) / n, (e - 3) % n);
+}
+
+int fn_output_by_name(const fn_ctx_t *c, const char *name)
+{
+	char buf[32];
+	for (int e = 0; e < c->nout; e++) {
+		fn_output_name(c, e, buf, sizeof buf);
+		if (strcmp(buf, name) == 0)
+			return e;
+	}
+	return -1;
 }
 
 int fn_output_derived(const fn_ctx_t *c, int e)

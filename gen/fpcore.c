@@ -127,24 +127,6 @@ static void print_pre(FILE *out, const fn_spec_t *fn)
 		fputs(" :pre (not (and (== u 0) (== v 0)))\n", out);
 }
 
-static void output_name(const fn_ctx_t *c, int e, char *buf, size_t size)
-{
-	const char *names[FN_MAX_PARAMS];
-	int n = fn_params(c->fn, names);
-	if (c->cols)
-		snprintf(buf, size, "m[%d][%d]", e / c->cols, e % c->cols);
-	else if (c->fn->shape == SHAPE_MATRIX_DERIV) {
-		int r = c->rows, k = e / (r * r) - 1, ij = e % (r * r);
-		if (k < 0)
-			snprintf(buf, size, "m[%d][%d]", ij / r, ij % r);
-		else
-			snprintf(buf, size, "D[%d][%d][%d]", k, ij / r, ij % r);
-	} else if (e < 3)
-		snprintf(buf, size, "p[%d]", e);
-	else
-		snprintf(buf, size, "J[%d][%d]", (e - 3) / n, (e - 3) % n);
-}
-
 static void core(FILE *out, const fn_ctx_t *c, int e)
 {
 	const tree_t *t = &c->t;
@@ -152,7 +134,7 @@ static void core(FILE *out, const fn_ctx_t *c, int e)
 	int n = fn_params(c->fn, names), first = 1;
 	unsigned char *in = tree_cone(t, c->root[e], 1);
 	char entry[32];
-	output_name(c, e, entry, sizeof entry);
+	fn_output_name(c, e, entry, sizeof entry);
 	fputs("(FPCore (", out);
 	for (int k = 0; k < n; k++)
 		fprintf(out, "%s%s", k ? " " : "", names[k]);

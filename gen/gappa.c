@@ -187,6 +187,12 @@ static int script_faces(const fn_ctx_t *c, const char **why)
 	bound_opts_default(&b);
 	if (!fn_bound_supported(c, &b, why))
 		return 0;
+	if (fn_is_derivative(c->fn)) {
+		/* dM/dtheta's 144 scripts a type take Gappa 11 minutes in the
+		   fast style, double: more than CI has beside the rest */
+		*why = "the derivatives: proved by the generator's analysis (bounds), no Gappa script yet";
+		return 0;
+	}
 	if (!format_of(prec_eval(c->prec, c->style)) || !format_of(&precs[c->prec])) {
 		*why = "a type Gappa has no format for";
 		return 0;

@@ -157,7 +157,8 @@ static int expand_bounds(FILE *out, const char *bounds, const char *certified, c
 	fputs("   - Proved, over every input (docs/bounds.md, axisrot-gen bounds): the\n"
 	      "     normwise rounding error of the paper and fast styles, in ulps of the\n"
 	      "     problem's scale (1 in the 3x3 block, the positions' largest coordinate\n"
-	      "     in the translation and for points), is at most (libm's sin and cos\n"
+	      "     in the translation and for points; a Jacobian's column in its unit,\n"
+	      "     as \"Derivatives\" below measures it), is at most (libm's sin and cos\n"
 	      "     within 1 ulp, 2 in long double; no result subnormal):\n", out);
 	ok &= bounds_rows(out, bounds, 5, "       ", 0);
 	fputs("     and of the accurate style (in double and long double in double-word,\n"

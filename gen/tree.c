@@ -429,6 +429,11 @@ int tree_dd_node(const tree_t *t, int id)
 	return dd_of(t, id, NULL, NULL, 0);
 }
 
+int tree_dd_node_plain_trig(const tree_t *t, int id)
+{
+	return dd_of(t, id, NULL, NULL, 1);
+}
+
 char **tree_reused_names(const print_ctx_t *from, const print_ctx_t *to)
 {
 	char **reuse = xcalloc((size_t)to->t->count, sizeof *reuse);

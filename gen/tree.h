@@ -141,6 +141,9 @@ char **tree_reused_names(const print_ctx_t *from, const print_ctx_t *to);
 /* Is node id a double-word value where the accurate style evaluates in
    double-word and there is no loop over points? */
 int tree_dd_node(const tree_t *t, int id);
+/* The same where sin and cos are libm's, plain (a fast derivative's
+   double-word part). */
+int tree_dd_node_plain_trig(const tree_t *t, int id);
 void print_ctx_clear(print_ctx_t *p);
 
 /* Print the statements that compute the roots: temporaries first, then

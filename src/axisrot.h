@@ -92,7 +92,8 @@
    - Proved, over every input (docs/bounds.md, axisrot-gen bounds): the
      normwise rounding error of the paper and fast styles, in ulps of the
      problem's scale (1 in the 3x3 block, the positions' largest coordinate
-     in the translation and for points), is at most (libm's sin and cos
+     in the translation and for points; a Jacobian's column in its unit,
+     as "Derivatives" below measures it), is at most (libm's sin and cos
      within 1 ulp, 2 in long double; no result subnormal):
                             paper                      fast
                             double   float    long d.  double   float    long d.
@@ -123,6 +124,9 @@
        rz_deg               -        -        -        0.2502   0.2501   0.2502
        xyz_deg              -        -        -        2.251    0.2501   2.251
        zyx_deg              -        -        -        2.251    0.2501   2.251
+       line_point_jacobian  -        -        -        188.3    1.001    209.3
+       axis_point_jacobian  -        -        -        56.96    0.5001   65.46
+       line_matrix_dtheta   -        -        -        10.7     0.5001   20.39
        line_points          78.96    78.96    84.47    128.6    0.5001   146.5
        line_points_unit     -        -        -        166.1    0.5001   319.3
        line_points_soa      78.96    78.96    84.47    128.6    0.5001   146.5
@@ -158,6 +162,9 @@
        rz_deg               0.2502   0.2501   0.2502
        xyz_deg              2.251    0.2501   2.251
        zyx_deg              2.251    0.2501   2.251
+       line_point_jacobian  1.002    1.001    1.003
+       axis_point_jacobian  0.5087   0.5001   0.5098
+       line_matrix_dtheta   0.5074   0.5001   0.508
        t_p1                 -        0.5001   -
        line_points          56.53    0.5001   56.53
        line_points_unit     76.67    0.5001   76.67
@@ -576,9 +583,13 @@ void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
    in plain arithmetic, the point bit for bit the fast point function's,
    and the others in double-word arithmetic from libm's sin and cos, in
    about 0.6 of the accurate style's time; small angles lose nothing
-   (dp/dtheta at theta = 1e-300 to the ulp).  axisrot-gen c
-   --jacobian NAME emits the same for any function or product of the data
-   file. */
+   (dp/dtheta at theta = 1e-300 to the ulp).  Proved in the same units
+   (the list at the top, docs/bounds.md): the accurate style within 0.51
+   ulp but the Jacobian about a line, 1.01 (its branch and bound stops
+   early: a box costs ten times a point's); the fast style's bound is the
+   point's plain arithmetic's, as loose as the point function's, and
+   dM/dtheta's 10.7 ulps in double.  axisrot-gen c --jacobian NAME emits
+   the same for any function or product of the data file. */
 
 /* p as axisrot_line_point (axisrot_fast_line_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for

@@ -3357,7 +3357,9 @@ AXISROT__CLONES void axisrot_fast_zyx_deg(double m[4][4], double alpha, double b
    p as axisrot_line_point (axisrot_fast_line_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
-   Article section 6; derivation: docs/derivation.md#line-point-jacobian */
+   Article section 6; derivation: docs/derivation.md#line-point-jacobian
+   Rounding error: at most 1.002 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], double x,
 	double y, double z, double a, double b, double c, double u,
 	double v, double w, double theta)
@@ -3491,7 +3493,9 @@ AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], do
    p as axisrot_line_point (axisrot_fast_line_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
-   Article section 6; derivation: docs/derivation.md#line-point-jacobian */
+   Article section 6; derivation: docs/derivation.md#line-point-jacobian
+   Rounding error: at most 188.3 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10],
 	double x, double y, double z, double a, double b, double c,
 	double u, double v, double w, double theta)
@@ -3633,7 +3637,9 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
    p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
-   Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
+   Article section 5; derivation: docs/derivation.md#axis-point-jacobian
+   Rounding error: at most 0.5087 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], double x,
 	double y, double z, double u, double v, double w, double theta)
 {
@@ -3743,7 +3749,9 @@ AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], dou
    p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
-   Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
+   Article section 5; derivation: docs/derivation.md#axis-point-jacobian
+   Rounding error: at most 56.96 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7],
 	double x, double y, double z, double u, double v, double w,
 	double theta)
@@ -3856,7 +3864,9 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7]
 
 /* axisrot_line_matrix_dtheta -- accurate style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
-   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta */
+   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
+   Rounding error: at most 0.5074 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -3936,7 +3946,9 @@ AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double 
 
 /* axisrot_fast_line_matrix_dtheta -- fast style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
-   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta */
+   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
+   Rounding error: at most 10.7 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {

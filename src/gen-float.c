@@ -3178,7 +3178,9 @@ AXISROT__CLONES void axisrot_fast_zyx_degf(float m[4][4], float alpha, float bet
    p as axisrot_line_point (axisrot_fast_line_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
-   Article section 6; derivation: docs/derivation.md#line-point-jacobian */
+   Article section 6; derivation: docs/derivation.md#line-point-jacobian
+   Rounding error: at most 1.001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
 	float y, float z, float a, float b, float c, float u, float v,
 	float w, float theta)
@@ -3299,7 +3301,9 @@ int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
    p as axisrot_line_point (axisrot_fast_line_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
-   Article section 6; derivation: docs/derivation.md#line-point-jacobian */
+   Article section 6; derivation: docs/derivation.md#line-point-jacobian
+   Rounding error: at most 1.001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
 	float x, float y, float z, float a, float b, float c, float u,
 	float v, float w, float theta)
@@ -3421,7 +3425,9 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10]
    p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
-   Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
+   Article section 5; derivation: docs/derivation.md#axis-point-jacobian
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
 	float y, float z, float u, float v, float w, float theta)
 {
@@ -3518,7 +3524,9 @@ int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
    p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
-   Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
+   Article section 5; derivation: docs/derivation.md#axis-point-jacobian
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
 	float x, float y, float z, float u, float v, float w, float theta)
 {
@@ -3614,7 +3622,9 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
 
 /* axisrot_line_matrix_dthetaf -- accurate style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
-   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta */
+   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
@@ -3681,7 +3691,9 @@ int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b,
 
 /* axisrot_fast_line_matrix_dthetaf -- fast style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
-   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta */
+   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {

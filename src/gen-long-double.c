@@ -3448,7 +3448,9 @@ void axisrot_fast_zyx_degl(long double m[4][4], long double alpha,
    p as axisrot_line_point (axisrot_fast_line_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
-   Article section 6; derivation: docs/derivation.md#line-point-jacobian */
+   Article section 6; derivation: docs/derivation.md#line-point-jacobian
+   Rounding error: at most 1.003 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
 	long double x, long double y, long double z, long double a,
 	long double b, long double c, long double u, long double v,
@@ -3583,7 +3585,9 @@ int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
    p as axisrot_line_point (axisrot_fast_line_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
-   Article section 6; derivation: docs/derivation.md#line-point-jacobian */
+   Article section 6; derivation: docs/derivation.md#line-point-jacobian
+   Rounding error: at most 209.3 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
 	long double x, long double y, long double z, long double a,
 	long double b, long double c, long double u, long double v,
@@ -3726,7 +3730,9 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
    p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
-   Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
+   Article section 5; derivation: docs/derivation.md#axis-point-jacobian
+   Rounding error: at most 0.5098 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
 	long double x, long double y, long double z, long double u,
 	long double v, long double w, long double theta)
@@ -3837,7 +3843,9 @@ int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
    p as axisrot_axis_point (axisrot_fast_axis_point in the fast style)
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
-   Article section 5; derivation: docs/derivation.md#axis-point-jacobian */
+   Article section 5; derivation: docs/derivation.md#axis-point-jacobian
+   Rounding error: at most 65.46 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7],
 	long double x, long double y, long double z, long double u,
 	long double v, long double w, long double theta)
@@ -3950,7 +3958,9 @@ int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7],
 
 /* axisrot_line_matrix_dthetal -- accurate style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
-   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta */
+   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
+   Rounding error: at most 0.508 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_line_matrix_dthetal(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -4031,7 +4041,9 @@ int axisrot_line_matrix_dthetal(long double m[4][4], long double a,
 
 /* axisrot_fast_line_matrix_dthetal -- fast style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
-   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta */
+   Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
+   Rounding error: at most 20.39 ulps normwise over every input, proved
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
 int axisrot_fast_line_matrix_dthetal(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)

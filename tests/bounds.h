@@ -1020,9 +1020,9 @@
 {"long double", "fast", "rz_deg", "norm", 0}, /* measured 0 */
 {"long double", "fast", "xyz_deg", "norm", 1.1}, /* measured 1 */
 {"long double", "fast", "zyx_deg", "norm", 1.1}, /* measured 1 */
-{"double", "accurate", "axis_point_jacobian", "J-norm", 0.6}, /* measured 0.5 */
-{"double", "accurate", "axis_point_jacobian", "norm", 0.6}, /* measured 0.498 */
-{"double", "accurate", "line_matrix_dtheta", "norm", 0.6}, /* measured 0.499 */
+{"double", "accurate", "axis_point_jacobian", "J-norm", 0.5087}, /* measured 0.5, proved */
+{"double", "accurate", "axis_point_jacobian", "norm", 0.5087}, /* measured 0.498, proved */
+{"double", "accurate", "line_matrix_dtheta", "norm", 0.5074}, /* measured 0.499, proved */
 {"double", "accurate", "line_point_jacobian", "J-direction", 0.6}, /* measured 0.495 */
 {"double", "accurate", "line_point_jacobian", "J-position", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_jacobian", "J-theta", 0.6}, /* measured 0.499 */
@@ -1040,9 +1040,9 @@
 {"double", "fast", "line_point_jacobian", "scale-free", 0.6}, /* measured 0.555 */
 {"double", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
-{"float", "accurate", "axis_point_jacobian", "J-norm", 0.6}, /* measured 0.5 */
-{"float", "accurate", "axis_point_jacobian", "norm", 0.6}, /* measured 0.499 */
-{"float", "accurate", "line_matrix_dtheta", "norm", 0.6}, /* measured 0.5 */
+{"float", "accurate", "axis_point_jacobian", "J-norm", 0.5001}, /* measured 0.5, proved */
+{"float", "accurate", "axis_point_jacobian", "norm", 0.5001}, /* measured 0.499, proved */
+{"float", "accurate", "line_matrix_dtheta", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_point_jacobian", "J-direction", 0.6}, /* measured 0.498 */
 {"float", "accurate", "line_point_jacobian", "J-position", 0.6}, /* measured 0.5 */
 {"float", "accurate", "line_point_jacobian", "J-theta", 0.6}, /* measured 0.499 */
@@ -1050,9 +1050,9 @@
 {"float", "accurate", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.456 */
 {"float", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"float", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
-{"float", "fast", "axis_point_jacobian", "J-norm", 0.6}, /* measured 0.5 */
-{"float", "fast", "axis_point_jacobian", "norm", 0.6}, /* measured 0.498 */
-{"float", "fast", "line_matrix_dtheta", "norm", 0.6}, /* measured 0.5 */
+{"float", "fast", "axis_point_jacobian", "J-norm", 0.5001}, /* measured 0.5, proved */
+{"float", "fast", "axis_point_jacobian", "norm", 0.5001}, /* measured 0.498, proved */
+{"float", "fast", "line_matrix_dtheta", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "fast", "line_point_jacobian", "J-direction", 0.6}, /* measured 0.499 */
 {"float", "fast", "line_point_jacobian", "J-position", 0.6}, /* measured 0.5 */
 {"float", "fast", "line_point_jacobian", "J-theta", 0.6}, /* measured 0.5 */
@@ -1060,9 +1060,9 @@
 {"float", "fast", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.44 */
 {"float", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"float", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
-{"long double", "accurate", "axis_point_jacobian", "J-norm", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "axis_point_jacobian", "norm", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "line_matrix_dtheta", "norm", 0.6}, /* measured 0.497 */
+{"long double", "accurate", "axis_point_jacobian", "J-norm", 0.5098}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_jacobian", "norm", 0.5098}, /* measured 0.5, proved */
+{"long double", "accurate", "line_matrix_dtheta", "norm", 0.508}, /* measured 0.497, proved */
 {"long double", "accurate", "line_point_jacobian", "J-direction", 0.6}, /* measured 0.499 */
 {"long double", "accurate", "line_point_jacobian", "J-position", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "line_point_jacobian", "J-theta", 0.6}, /* measured 0.497 */
@@ -1080,13 +1080,13 @@
 {"long double", "fast", "line_point_jacobian", "scale-free", 1.2}, /* measured 1.1 */
 {"long double", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"long double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
-{"double", "accurate", "line_matrix", "norm-subnormal", 0.6}, /* measured 0.55 */
+{"double", "accurate", "line_matrix", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix", "norm-searched", 0.5073}, /* measured 0.5, proved */
 {"double", "paper", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "paper", "line_matrix", "norm-searched", 8.7}, /* measured 8.27 */
 {"double", "fast", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "fast", "line_matrix", "norm-searched", 9.7}, /* measured 9.21 */
-{"double", "accurate", "line_matrix_unit", "norm-subnormal", 0.6}, /* measured 0.55 */
+{"double", "accurate", "line_matrix_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit", "norm-searched", 0.5074}, /* measured 0.5, proved */
 {"double", "paper", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "paper", "line_matrix_unit", "norm-searched", 8.4}, /* measured 7.93 */
@@ -1116,13 +1116,13 @@
 {"double", "paper", "axis_matrix_unit", "norm-searched", 2.1}, /* measured 1.97 */
 {"double", "fast", "axis_matrix_unit", "norm-subnormal", 1.2}, /* measured 1.08 */
 {"double", "fast", "axis_matrix_unit", "norm-searched", 2.5}, /* measured 2.29 */
-{"double", "accurate", "axis_point", "norm-subnormal", 1.1}, /* measured 0.989 */
+{"double", "accurate", "axis_point", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point", "norm-searched", 0.5073}, /* measured 0.5, proved */
 {"double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.04 */
 {"double", "paper", "axis_point", "norm-searched", 13}, /* measured 11.7 */
 {"double", "fast", "axis_point", "norm-subnormal", 5.3}, /* measured 5.03 */
 {"double", "fast", "axis_point", "norm-searched", 13}, /* measured 11.5 */
-{"double", "accurate", "axis_point_unit", "norm-subnormal", 1.1}, /* measured 0.989 */
+{"double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_unit", "norm-searched", 0.5074}, /* measured 0.5, proved */
 {"double", "paper", "axis_point_unit", "norm-subnormal", 2.2}, /* measured 2.04 */
 {"double", "paper", "axis_point_unit", "norm-searched", 9.4}, /* measured 8.9 */
@@ -1131,15 +1131,15 @@
 {"double", "accurate", "two_point_matrix", "norm-searched", 0.5073}, /* measured 0.5, proved */
 {"double", "paper", "two_point_matrix", "norm-searched", 8.4}, /* measured 7.98 */
 {"double", "fast", "two_point_matrix", "norm-searched", 9.5}, /* measured 8.96 */
-{"double", "accurate", "line_matrix_deg", "norm-subnormal", 0.7}, /* measured 0.659 */
+{"double", "accurate", "line_matrix_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "fast", "line_matrix_deg", "norm-searched", 7.9}, /* measured 7.48 */
-{"double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.7}, /* measured 0.659 */
+{"double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "fast", "line_matrix_unit_deg", "norm-searched", 6.2}, /* measured 5.87 */
-{"double", "accurate", "line_point_deg", "norm-subnormal", 0.8}, /* measured 0.714 */
+{"double", "accurate", "line_point_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "line_point_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
 {"double", "fast", "line_point_deg", "norm-searched", 17}, /* measured 15.9 */
@@ -1155,7 +1155,7 @@
 {"double", "accurate", "axis_matrix_unit_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_unit_deg", "norm-subnormal", 1.1}, /* measured 1.01 */
 {"double", "fast", "axis_matrix_unit_deg", "norm-searched", 2.2}, /* measured 2.04 */
-{"double", "accurate", "axis_point_deg", "norm-subnormal", 0.7}, /* measured 0.628 */
+{"double", "accurate", "axis_point_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "axis_point_deg", "norm-subnormal", 3.6}, /* measured 3.42 */
 {"double", "fast", "axis_point_deg", "norm-searched", 10}, /* measured 9.47 */
@@ -1164,22 +1164,22 @@
 {"double", "fast", "axis_point_unit_deg", "norm-subnormal", 3.1}, /* measured 2.92 */
 {"double", "fast", "axis_point_unit_deg", "norm-searched", 7.3}, /* measured 6.86 */
 {"double", "accurate", "line_point_jacobian", "audit-norm", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.7}, /* measured 0.607 */
+{"double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.6}, /* measured 0.5 */
 {"double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.94 */
 {"double", "fast", "line_point_jacobian", "audit-norm-subnormal", 1.6}, /* measured 1.5 */
 {"double", "fast", "line_point_jacobian", "audit-norm-searched", 3.4}, /* measured 3.21 */
-{"double", "accurate", "axis_point_jacobian", "audit-norm", 0.6}, /* measured 0.498 */
-{"double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.9}, /* measured 0.791 */
-{"double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.6}, /* measured 0.5 */
+{"double", "accurate", "axis_point_jacobian", "audit-norm", 0.5087}, /* measured 0.498, proved */
+{"double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
+{"double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5087}, /* measured 0.5, proved */
 {"double", "fast", "axis_point_jacobian", "audit-norm", 2}, /* measured 1.86 */
 {"double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 1.5}, /* measured 1.38 */
 {"double", "fast", "axis_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.12 */
-{"double", "accurate", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.494 */
+{"double", "accurate", "line_matrix_dtheta", "audit-norm", 0.5074}, /* measured 0.494, proved */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.6}, /* measured 0.5 */
+{"double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.5074}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_dtheta", "audit-norm", 2.5}, /* measured 2.37 */
-{"double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.4}, /* measured 1.33 */
+{"double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.4}, /* measured 1.32 */
 {"double", "fast", "line_matrix_dtheta", "audit-norm-searched", 3.5}, /* measured 3.25 */
 {"double", "accurate", "line_points", "norm-subnormal", 2.1}, /* measured 1.93 */
 {"double", "accurate", "line_points", "norm-searched", 9.8}, /* measured 9.28 */
@@ -1303,18 +1303,18 @@
 {"float", "fast", "line_point_jacobian", "audit-norm", 0.6}, /* measured 0.499 */
 {"float", "fast", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.488 */
 {"float", "fast", "line_point_jacobian", "audit-norm-searched", 0.6}, /* measured 0.5 */
-{"float", "accurate", "axis_point_jacobian", "audit-norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "axis_point_jacobian", "audit-norm", 0.5001}, /* measured 0.499, proved */
 {"float", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.3}, /* measured 0.25 */
-{"float", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.6}, /* measured 0.5 */
-{"float", "fast", "axis_point_jacobian", "audit-norm", 0.6}, /* measured 0.499 */
+{"float", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5001}, /* measured 0.5, proved */
+{"float", "fast", "axis_point_jacobian", "audit-norm", 0.5001}, /* measured 0.499, proved */
 {"float", "fast", "axis_point_jacobian", "audit-norm-subnormal", 0.3}, /* measured 0.25 */
-{"float", "fast", "axis_point_jacobian", "audit-norm-searched", 0.6}, /* measured 0.5 */
-{"float", "accurate", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.498 */
+{"float", "fast", "axis_point_jacobian", "audit-norm-searched", 0.5001}, /* measured 0.5, proved */
+{"float", "accurate", "line_matrix_dtheta", "audit-norm", 0.5001}, /* measured 0.498, proved */
 {"float", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.3}, /* measured 0.248 */
-{"float", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.6}, /* measured 0.5 */
-{"float", "fast", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.498 */
+{"float", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.5001}, /* measured 0.5, proved */
+{"float", "fast", "line_matrix_dtheta", "audit-norm", 0.5001}, /* measured 0.498, proved */
 {"float", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 0.3}, /* measured 0.248 */
-{"float", "fast", "line_matrix_dtheta", "audit-norm-searched", 0.6}, /* measured 0.5 */
+{"float", "fast", "line_matrix_dtheta", "audit-norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_points", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_points", "norm-subnormal", 0}, /* measured 0 */
@@ -1434,15 +1434,15 @@
 {"long double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.93 */
 {"long double", "fast", "line_point_jacobian", "audit-norm-subnormal", 2}, /* measured 1.86 */
 {"long double", "fast", "line_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.08 */
-{"long double", "accurate", "axis_point_jacobian", "audit-norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "axis_point_jacobian", "audit-norm", 0.5098}, /* measured 0.5, proved */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
-{"long double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5098}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_jacobian", "audit-norm", 2.3}, /* measured 2.15 */
 {"long double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 2}, /* measured 1.86 */
 {"long double", "fast", "axis_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.08 */
-{"long double", "accurate", "line_matrix_dtheta", "audit-norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_matrix_dtheta", "audit-norm", 0.508}, /* measured 0.5, proved */
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
-{"long double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.508}, /* measured 0.5, proved */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm", 2}, /* measured 1.87 */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.6}, /* measured 1.51 */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm-searched", 3.3}, /* measured 3.09 */

@@ -2,10 +2,11 @@
 # SPDX-License-Identifier: MIT
 # t-bounds -- axisrot-gen bounds: docs/bounds.tsv is the code's (every
 # row's fingerprint, every bounded function in it); a few rows computed
-# again give the same numbers; the bounds the analysis must find exactly
-# (an elementary rotation's entries are libm's sin and cos: their error
-# and no more: with exact ones, 0 but for the analysis's own rounding,
-# below 1e-12 ulp); a stale row and bad options are reported.
+# again give the same numbers (a fast derivative's among them, its
+# double-word part as the code has it); the bounds the analysis must
+# find exactly (an elementary rotation's entries are libm's sin and cos:
+# their error and no more: with exact ones, 0 but for the analysis's own
+# rounding, below 1e-12 ulp); a stale row and bad options are reported.
 # Usage: tests/t-bounds.sh GENERATOR
 gen=$1
 dir=build/t-bounds
@@ -23,6 +24,14 @@ table=docs/bounds.tsv
 	&& grep -v '^#' "$dir/again.tsv" | while IFS= read -r line; do
 		grep -qxF "$line" $table || { echo "t-bounds: not in $table: $line"; exit 1; }
 	done && ok || bad "rx and axis_matrix computed again differ from $table"
+
+# a fast derivative, as the code has it: dM/dtheta's entries in
+# double-word from libm's sin and cos, the same row again; modelled as
+# plain arithmetic, its bound was 42 ulps, in double-word below 20
+"$gen" bounds --format tsv --only line_matrix_dtheta --type double --style fast -o "$dir/dtheta.tsv" gen/murray.txt \
+	&& line=$(grep -v '^#' "$dir/dtheta.tsv") && grep -qxF "$line" $table \
+	&& echo "$line" | awk -F'\t' '{ exit !($5 > 3.25 && $5 < 20) }' \
+	&& ok || bad "line_matrix_dtheta (fast, double) computed again: $(grep -v '^#' "$dir/dtheta.tsv"), not as in $table or not in (3.25, 20)"
 
 # rx: cos and sin from libm, negated: the bound is libm's error exactly,
 # in ulps of a value below 1 (a sine or cosine is 1 only at cos 0, where
@@ -86,8 +95,13 @@ rc=$?
 # 0.52] in the table (the goal: half an ulp and 0.02), in radians and in
 # degrees, the 3x3 matrices within 0.26 (a quarter of an ulp, their last
 # rounding, and a little)
-awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis|two_point)/ && $1 !~ /_deg$|_points/ { n++; if ($5 < 0.25 || $5 > 0.52) bad = 1 }
+awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis|two_point)/ && $1 !~ /_deg$|_points|_jacobian$|_dtheta$/ { n++; if ($5 < 0.25 || $5 > 0.52) bad = 1 }
 	END { exit bad || n != 18 }' $table && ok || bad "an accurate double or long double bound out of [0.25, 0.52], or not 18 rows (9 functions, 2 types)"
+# the derivatives too, in the units of their columns, but the Jacobian
+# about a line, whose branch and bound stops early (a box costs ten times
+# a point's: 1282 boxes), within 1.05
+awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /_jacobian$|_dtheta$/ { n++; if ($5 < 0.25 || $5 > ($1 == "line_point_jacobian" ? 1.05 : 0.52)) bad = 1 }
+	END { exit bad || n != 6 }' $table && ok || bad "an accurate double or long double derivative's bound out of [0.25, 0.52] (1.05 about a line), or not 6 rows"
 awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis)_.*_deg$/ { n++; if ($5 < 0.25 || $5 > 0.52) bad = 1 }
 	END { exit bad || n != 16 }' $table && ok || bad "an accurate double or long double bound in degrees out of [0.25, 0.52], or not 16 rows (8 functions, 2 types)"
 
