@@ -349,7 +349,7 @@ check-audit-bounds:
 check-proved-bounds:
 	tests/t-bounds.sh $(B)/axisrot-gen
 check-fpcore:
-	$(B)/tests/t-fpcore $(B)/axisrot.fpcore
+	$(B)/tests/t-fpcore $(B)/axisrot.fpcore docs/bounds.tsv
 check-valgrind:
 	@for cmd in "verify $(DATA) gen/published.txt" "c --type long-double $(DATA)" \
 	    "c --header-only --only line_matrix,rx --only t_z --type double,long-double $(DATA)" \

@@ -833,6 +833,16 @@ static double bound_in(const char *file, int column, const char *fn, const char 
 	return found;
 }
 
+/* Is the subject's bound against its own formula, not the rotation: the
+   paper style's unit forms, which take the direction as unit?  Their
+   error here, against the rotation, is that bound's rounding and what the
+   formula is off by where |<u,v,w>| is not 1 (dir-share): the rounding
+   alone is held to the bound by tests/t-fpcore.c, against the formula. */
+static int formula_bound(const subject_t *sj)
+{
+	return sj->unit && !strcmp(sj->style, "paper");
+}
+
 /* The bounds proved (docs/bounds.tsv) and certified by Gappa
    (docs/gappa.tsv) beside the largest normwise error measured on the
    domains of the normal range, and their ratios. */
@@ -845,6 +855,7 @@ static void proved_section(FILE *out, const acc_t *acc, const char *proved, cons
 	      "the errors found are from the worst case the proofs allow.\n\n"
 	      "| function | type | style | sampled max | searched max | proved | proved / measured | Gappa | Gappa / measured |\n"
 	      "|---|---|---|---|---|---|---|---|---|\n", out);
+	int formulas = 0;
 	for (int t = 0; t < nsubjects; t++) {
 		const subject_t *sj = &subjects[t];
 		const char *type = sj->prec == 0 ? "double" : sj->prec == 1 ? "float" : "long-double";
@@ -875,7 +886,14 @@ static void proved_section(FILE *out, const acc_t *acc, const char *proved, cons
 			fprintf(out, " %.4g | %.3Lg× |\n", g, m > 0 ? (long double)g / m : 0);
 		else
 			fputs(" – | |\n", out);
+		formulas += formula_bound(sj);
 	}
+	if (formulas)
+		fputs("\nThe paper style's unit forms take their direction to be unit: their bounds are of the rounding "
+		      "error against the article's unit formula at the direction as given, while the errors measured here "
+		      "are against the rotation, and hold what the formula is off by where |⟨u,v,w⟩| is not 1 too "
+		      "(dir-share); `make check` holds their rounding to the bounds against the formula "
+		      "(tests/t-fpcore.c), and `--proved` does not compare them.\n", out);
 }
 
 static const char *report_proved, *report_certified;
@@ -944,10 +962,12 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	      "(docs/worst-inputs.tsv); the domain `searched` measures every function at every one of them. "
 	      "Its maxima are errors the functions make, found, not bounded. docs/bounds.md gives, for the three "
 	      "styles of the rotations, matrices, points and batches, in radians and in degrees, and of the "
-	      "derivatives, in the units of their goals (but the paper style's unit forms'), "
+	      "derivatives, in the units of their goals (the paper style's unit forms' against their own "
+	      "formula, which takes the direction as unit), "
 	      "a bound proved over every input "
 	      "(`axisrot-gen bounds`); `make check` fails if a maximum measured on a domain of the "
-	      "normal range exceeds it (`axisrot-audit --proved docs/bounds.tsv`). Below the normal range "
+	      "normal range exceeds it (`axisrot-audit --proved docs/bounds.tsv`; tests/t-fpcore.c for the "
+	      "paper style's unit forms, against their formula). Below the normal range "
 	      "(`tiny-positions`) the accurate style rounds each result once, to the subnormal grid, so "
 	      "that it stays within half an ulp of the scale and a few hundredths there too "
 	      "(tests/t-extremes.c holds it to 0.51).\n", out);
@@ -1089,6 +1109,8 @@ static int check_proved(const char *file, int column, const acc_t *acc, int *row
 		for (int t = 0; t < nsubjects; t++) {
 			const subject_t *sj = &subjects[t];
 			if (strcmp(sj->name, fn) || strcmp(sj->style, style) || strcmp(prec_names[sj->prec], type))
+				continue;
+			if (formula_bound(sj))
 				continue;
 			(*rows)++;
 			for (int k = 0; k < NDOMAINS; k++) {

@@ -6,13 +6,19 @@
 # normwise bound is never above the bound proved for the same function,
 # type and style ("norm", and "norm-searched" at the corpus's inputs; a
 # derivative's, "audit-norm" and its columns, "J-*", in the units of its
-# proof): the proof replaces the sample where it is tighter.
+# proof): the proof replaces the sample where it is tighter; but for the
+# paper style's unit forms, whose bound is against their own formula.
 BEGIN {
 	if (proved != "") {
 		while ((getline line < proved) > 0) {
 			if (line ~ /^#/)
 				continue
 			split(line, c, "\t")
+			# the paper style's unit forms: bounded against their own
+			# formula, which the suites' "norm" (against the rotation)
+			# is not; t-fpcore holds them to it
+			if (c[3] == "paper" && c[4] == "unit")
+				continue
 			t = c[2]; sub(/-/, " ", t)
 			cap[t "|" c[3] "|" c[1] "|norm"] = c[5] + 0
 			cap[t "|" c[3] "|" c[1] "|norm-searched"] = c[5] + 0

@@ -531,6 +531,14 @@ static int unit_setup(engine_t *g, const fn_ctx_t *c, const char **why)
 	const tree_t *t = &c->t;
 	int params = 0;
 	g->unit = 1;
+	if (c->style == STYLE_PAPER) {
+		/* the article's unit formula, with no correction: bounded
+		   against its own exact value at the direction as given, which
+		   is off the rotation by what |L - 1| makes (not a rounding) */
+		g->lm1 = g->kt = g->st = g->raw_k = g->raw_s = g->noise_k = g->noise_s = -1;
+		g->length = add_var(g, VAR_LENGTH, 1 - g->o->unit_tolerance, 1 + g->o->unit_tolerance, why);
+		return g->length >= 0;
+	}
 	g->lm1 = named(t, "Lm1");
 	g->kt = named(t, "Kt");
 	g->st = named(t, "St");
@@ -935,8 +943,6 @@ static int add_var(engine_t *g, var_kind_t kind, double lo, double hi, const cha
    the column's largest entry, never below it. */
 static int jacobian_setup(engine_t *g, const fn_ctx_t *c, const char **why)
 {
-	const char *names[FN_MAX_PARAMS];
-	int n = fn_params(c->fn, names);
 	if (c->fn->shape == SHAPE_MATRIX_DERIV) {
 		*why = "a matrix's derivatives in its parameters (--jacobian): not bounded";
 		return 0;
@@ -949,12 +955,12 @@ static int jacobian_setup(engine_t *g, const fn_ctx_t *c, const char **why)
 	}
 	g->out_role = xmalloc((size_t)c->nout);
 	for (int e = 0; e < c->nout; e++) {
-		role_t role = e < 3 ? ROLE_POINT : param_by_name(names[(e - 3) % n])->role;
+		int role = fn_output_role(c, e);
 		if (role == ROLE_SECOND_POINT) {
 			*why = "a derivative in the second point: not bounded";
 			return 0;
 		}
-		g->out_role[e] = e < 3 ? -1 : (char)role;
+		g->out_role[e] = (char)role;
 	}
 	return 1;
 }
@@ -970,6 +976,13 @@ static int direction_column(const engine_t *g, int e)
 static int rotation_column(const engine_t *g, int e)
 {
 	return g->out_role && g->out_role[e] == ROLE_POINT;
+}
+
+/* Or one in the line's point, an entry of I - R, at most 2 in magnitude
+   (1 - R_ii in [0, 2], -R_ij in [-1, 1])? */
+static int line_point_column(const engine_t *g, int e)
+{
+	return g->out_role && g->out_role[e] == ROLE_LINE_POINT;
 }
 
 /* The direction's largest length on the box: the engine's unit over the
@@ -1038,11 +1051,6 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	if (c->style == STYLE_FAST && fn_is_derivative(c->fn) && c->fn->build == BUILD_ROTATION
 	    && precs[c->prec].double_word)
 		g->dd = g->fast_derived = 1;
-	if (c->fn->form == FORM_UNIT && c->style == STYLE_PAPER) {
-		*why = "the paper style's unit forms take |<u,v,w>| = 1 exactly, and are off by what |<u,v,w>| - 1 makes "
-		       "(docs/accuracy.md, dir-share): not bounded";
-		return 0;
-	}
 	if (c->fn->degrees) {
 		/* the helpers as emit.c prints them: sind and cosd in double-word
 		   where the evaluation type has it, sinvers_deg in double-word
@@ -1337,12 +1345,13 @@ double bound_before_last(double B, int p)
 
 /* Is output e an entry of a rotation's 3x3 block, so that its exact
    value is at most 1 in magnitude (a rotation matrix is orthogonal; T_P1's
-   block is the identity)? */
+   block is the identity; not the paper style's unit formula, off the
+   rotation where |<u,v,w>| is not 1)? */
 static int in_rotation_block(const fn_ctx_t *c, int e)
 {
 	const fn_spec_t *fn = c->fn;
 	return (fn->shape == SHAPE_MATRIX3 || fn->shape == SHAPE_MATRIX4) && !fn->derivative && c->cols
-	       && e / c->cols < 3 && e % c->cols < 3;
+	       && e / c->cols < 3 && e % c->cols < 3 && !(fn->form == FORM_UNIT && c->style == STYLE_PAPER);
 }
 
 /* The last rounding, to p bits, of a value within b of an exact y, |y| <=
@@ -1402,10 +1411,12 @@ static double box_bound(engine_t *g, const double *lo, const double *hi, double 
 				if (rounded_to_type(g, e) && !g->posdep[r] && g->c->t.n[r].op != N_CONST) {    /* a constant is exact */
 					/* the last rounding, to the output type */
 					double mx = af_mag(&g->X[r], g->nvars), b = up_add(total, g->E[r].R);
-					if ((in_rotation_block(g->c, e) || rotation_column(g, e)) && mx >= 1)
-						/* |y| <= 1: y~ below 1 rounds within half an
-						   ulp of [1/2, 1), from 1 to 1 + b within b */
-						total = up_add(total, fmax(half_ulp(0.75, g->p_out), fmin(b, half_ulp(1.5, g->p_out))));
+					double y = in_rotation_block(g->c, e) || rotation_column(g, e) ? 1 : line_point_column(g, e) ? 2 : 0;
+					if (y > 0 && mx >= y)
+						/* |y| <= Y, a power of two: y~ below Y rounds
+						   within half an ulp of [Y/2, Y), from Y to
+						   Y + b within b */
+						total = up_add(total, fmax(half_ulp(0.75 * y, g->p_out), fmin(b, half_ulp(1.5 * y, g->p_out))));
 					else
 						total = up_add(total, block_rounding(mx, b, g->p_out));
 				}

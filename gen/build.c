@@ -800,15 +800,23 @@ int fn_output_derived(const fn_ctx_t *c, int e)
 		return 1;
 	if (c->fn->shape == SHAPE_MATRIX_DERIV)
 		return e >= c->rows * c->rows;
-	if (c->fn->shape == SHAPE_JACOBIAN && e >= 3) {
+	if (fn_output_role(c, e) >= 0) {
 		/* the point's derivatives in x, y, z and P1 are entries of R
 		   and I - R: written in the rotation's form, as they are */
-		const char *names[FN_MAX_PARAMS];
-		int n = fn_params(c->fn, names);
-		role_t role = param_by_name(names[(e - 3) % n])->role;
+		role_t role = (role_t)fn_output_role(c, e);
 		return role != ROLE_POINT && role != ROLE_LINE_POINT;
 	}
 	return 0;
+}
+
+int fn_output_role(const fn_ctx_t *c, int e)
+{
+	const char *names[FN_MAX_PARAMS];
+	int n;
+	if (c->fn->shape != SHAPE_JACOBIAN || e < 3)
+		return -1;
+	n = fn_params(c->fn, names);
+	return (int)param_by_name(names[(e - 3) % n])->role;
 }
 
 static void build_accurate(fn_ctx_t *c)

@@ -45,6 +45,9 @@ void fn_release(fn_ctx_t *c);
    entry of dM/dtheta or of a matrix's derivative, or a column of a point's
    Jacobian but those in the point and P1 (entries of R and I - R)? */
 int fn_output_derived(const fn_ctx_t *c, int e);
+/* The role of the parameter a Jacobian's output e is a derivative in, or
+   -1 (the point itself, or not a Jacobian) */
+int fn_output_role(const fn_ctx_t *c, int e);
 /* Output e's name in the emitted C: m[i][j], p[i], J[i][k] or D[k][i][j]. */
 void fn_output_name(const fn_ctx_t *c, int e, char *buf, size_t size);
 /* The output of that name, or -1. */

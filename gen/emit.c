@@ -513,6 +513,14 @@ static void print_bounds(FILE *out, const emitted_t *f, const emit_opts_t *o)
 		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
 			     "   (its double-word sin and cos of degrees proved too; no underflow;\n"
 			     "   docs/bounds.md)", b);
+	else if (f->c.fn->form == FORM_UNIT && f->c.style == STYLE_PAPER)
+		/* the formula takes the direction as unit: off the rotation by
+		   what |<u,v,w>| - 1 makes, which is not a rounding */
+		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise against the article's unit\n"
+			     "   formula at <u,v,w> as given, over every input, proved (libm's sin and\n"
+			     "   cos within %g ulp, no underflow; docs/bounds.md); the formula's own\n"
+			     "   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share)", b,
+			defaults.libm_ulps[prec_eval(f->c.prec, f->c.style) - precs]);
 	else
 		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
 			     "   (libm's sin and cos within %g ulp, no underflow; docs/bounds.md)", b,

@@ -384,9 +384,19 @@ static void define(FILE *out, const graph_t *g, int i, char side)
 	fputs(round ? ");\n" : ";\n", out);
 }
 
+/* Is it the paper style's unit form: the article's formula, which takes
+   the direction as unit, with no correction for |<u,v,w>| != 1?  Its
+   script's exact graph is the code's own (the formula's exact value at the
+   direction as given), as its bound's is (bound.c, unit_setup); its 3x3
+   block is not a rotation where |<u,v,w>| is not 1. */
+static int formula_unit(const fn_ctx_t *c)
+{
+	return c->fn->form == FORM_UNIT && c->style == STYLE_PAPER;
+}
+
 static int in_rotation_block(const fn_ctx_t *c, int e)
 {
-	return c->cols && e / c->cols < 3 && e % c->cols < 3;
+	return c->cols && e / c->cols < 3 && e % c->cols < 3 && !formula_unit(c);
 }
 
 /* Is output e's last rounding left out of its script's goal, as bound.c
@@ -798,15 +808,15 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	gappa_dd_t dd;
 	graph_t graph = {t, &dd}, *g = &graph;
 	int apart, root = c->root[e], split, dd_root;
-	int unit = c->fn->form == FORM_UNIT, corrected, half = unit && even_code(c);
+	int unit = c->fn->form == FORM_UNIT, corrected, half = unit && even_code(c), model = unit && !formula_unit(c);
 	unit_t u;
 	if (!dd_model(&dd, c, o, face, &why))
 		fatal("internal: %s: %s", c->name, why);    /* gappa_faces took it */
 	apart = last_rounding_apart(c, g, e, cast);
 	dd_root = is_dd(g, root);
-	if (unit && !unit_init(c, &u))
+	if (model && !unit_init(c, &u))
 		fatal("internal: %s: a unit form whose correction is not K and S times polynomials in L - 1", c->name);
-	corrected = unit && (in[u.kt] || in[u.st]);
+	corrected = model && (in[u.kt] || in[u.st]);
 	gappa_entry_name(c, e, entry, sizeof entry);
 	fprintf(out, "# Written by `%s`.\n", banner);
 	fprintf(out, "# %s (%s, %s style), output %s%s%s: the error of its code%s.\n", c->name, res->type,
@@ -885,6 +895,22 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		dd_hypotheses(out, g, in);
 	if (corrected)
 		unit_hypotheses(out, g, &u, o->unit_tolerance);
+	if (formula_unit(c)) {
+		/* the direction about the unit sphere's shell: the code does not
+		   compute its length, so the script states it */
+		fputs("  /\\ ", out);
+		for (int k = 0; k < 3; k++) {
+			fputs(k ? " + " : "(", out);
+			ref(out, g, dir[k], 'x');
+			fputs(" * ", out);
+			ref(out, g, dir[k], 'x');
+		}
+		fputs(" - 1) in [-", out);
+		print_double(out, o->unit_tolerance);
+		fputs(", ", out);
+		print_double(out, o->unit_tolerance);
+		fputs("]   # |u^2 + v^2 + w^2 - 1| at most that\n", out);
+	}
 	if (in_rotation_block(c, e)) {
 		fprintf(out, "  %s", sep);
 		ref(out, g, c->root[e], 'x');
@@ -944,7 +970,7 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		}
 		fputs(";\n", out);
 	}
-	if (unit)
+	if (model)
 		unit_clear(&u);
 	gappa_dd_clear(&dd);
 	free(in);

@@ -159,7 +159,9 @@ static int expand_bounds(FILE *out, const char *bounds, const char *certified, c
 	      "     problem's scale (1 in the 3x3 block, the positions' largest coordinate\n"
 	      "     in the translation and for points; a Jacobian's column in its unit,\n"
 	      "     as \"Derivatives\" below measures it), is at most (libm's sin and cos\n"
-	      "     within 1 ulp, 2 in long double; no result subnormal):\n", out);
+	      "     within 1 ulp, 2 in long double; no result subnormal; the paper\n"
+	      "     style's unit forms against the article's formula at <u,v,w> as given,\n"
+	      "     whose own error where |<u,v,w>| is not 1 comes on top):\n", out);
 	ok &= bounds_rows(out, bounds, 5, "       ", 0);
 	fputs("     and of the accurate style (in double and long double in double-word,\n"
 	      "     its own sin and cos proved too; float computed in double):\n", out);

@@ -94,17 +94,19 @@
      problem's scale (1 in the 3x3 block, the positions' largest coordinate
      in the translation and for points; a Jacobian's column in its unit,
      as "Derivatives" below measures it), is at most (libm's sin and cos
-     within 1 ulp, 2 in long double; no result subnormal):
+     within 1 ulp, 2 in long double; no result subnormal; the paper
+     style's unit forms against the article's formula at <u,v,w> as given,
+     whose own error where |<u,v,w>| is not 1 comes on top):
                             paper                      fast
                             double   float    long d.  double   float    long d.
        line_matrix          38.58    38.58    41.12    53.96    0.5001   62.33
-       line_matrix_unit     -        -        -        67.07    0.5001   137.9
+       line_matrix_unit     21.82    21.82    24.05    67.07    0.5001   137.9
        line_point           84.78    84.78    87.65    128.2    0.5001   146.7
-       line_point_unit      -        -        -        160.6    0.5001   301.1
+       line_point_unit      48.68    48.68    51.47    160.6    0.5001   301.1
        axis_matrix          4.251    4.251    4.501    6.001    0.2501   7.146
-       axis_matrix_unit     -        -        -        5.216    0.2501   21.57
+       axis_matrix_unit     2.584    2.584    3.106    5.216    0.2501   21.57
        axis_point           40.39    40.39    41.37    57.96    0.5001   66.46
-       axis_point_unit      -        -        -        72.07    0.5001   142.8
+       axis_point_unit      21.44    21.44    22.17    72.07    0.5001   142.8
        two_point_matrix     46.31    46.31    49.43    64.01    0.5001   72.23
        rx                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        ry                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
@@ -124,13 +126,13 @@
        rz_deg               -        -        -        0.2502   0.2501   0.2502
        xyz_deg              -        -        -        2.251    0.2501   2.251
        zyx_deg              -        -        -        2.251    0.2501   2.251
-       line_point_jacobian  -        -        -        188.3    1.001    209.3
+       line_point_jacobian  -        -        -        188.3    0.5001   209.3
        axis_point_jacobian  -        -        -        56.96    0.5001   65.46
        line_matrix_dtheta   -        -        -        10.7     0.5001   20.39
        line_points          78.96    78.96    84.47    128.6    0.5001   146.5
-       line_points_unit     -        -        -        166.1    0.5001   319.3
+       line_points_unit     43.02    43.02    47.45    166.1    0.5001   319.3
        line_points_soa      78.96    78.96    84.47    128.6    0.5001   146.5
-       line_points_soa_unit -        -        -        166.1    0.5001   319.3
+       line_points_soa_unit 43.02    43.02    47.45    166.1    0.5001   319.3
      and of the accurate style (in double and long double in double-word,
      its own sin and cos proved too; float computed in double):
                             accurate
@@ -162,7 +164,7 @@
        rz_deg               0.2502   0.2501   0.2502
        xyz_deg              2.251    0.2501   2.251
        zyx_deg              2.251    0.2501   2.251
-       line_point_jacobian  1.002    1.001    1.003
+       line_point_jacobian  0.5509   0.5001   0.5572
        axis_point_jacobian  0.5087   0.5001   0.5098
        line_matrix_dtheta   0.5074   0.5001   0.508
        t_p1                 -        0.5001   -
@@ -176,24 +178,24 @@
                             double   float    long d.  double   float    long d.
        axis_matrix          10.3     10.4     11.5     21       0.301    26.9
        axis_matrix_deg      -        -        -        23       0.301    25.2
-       axis_matrix_unit     -        -        -        15.5     0.301    39.5
+       axis_matrix_unit     3.94     3.94     4.76     15.5     0.301    39.5
        axis_matrix_unit_deg -        -        -        16       0.301    38
        axis_point           123      123      132      134      0.501    162
        axis_point_deg       -        -        -        126      0.501    140
-       axis_point_unit      -        -        -        97.4     0.501    233
+       axis_point_unit      38.9     38.9     43.7     97.4     0.501    233
        axis_point_unit_deg  -        -        -        86.8     0.501    203
        line_matrix          111      112      119      124      0.501    149
        line_matrix_deg      -        -        -        116      0.501    126
-       line_matrix_unit     -        -        -        87.8     0.501    224
+       line_matrix_unit     35.6     35.6     40.7     87.8     0.501    224
        line_matrix_unit_deg -        -        -        82.2     0.501    198
        line_point           247      248      262      288      0.501    360
        line_point_deg       -        -        -        260      0.501    283
-       line_point_unit      -        -        -        204      0.501    475
+       line_point_unit      82.9     82.9     93       204      0.501    475
        line_point_unit_deg  -        -        -        181      0.501    413
        line_points          395      382      417      310      0.501    364
        line_points_soa      372      384      417      310      0.501    364
-       line_points_soa_unit -        -        -        207      0.501    476
-       line_points_unit     -        -        -        207      0.501    476
+       line_points_soa_unit 76.7     76.7     86.3     207      0.501    476
+       line_points_unit     76.7     76.7     86.3     207      0.501    476
        rx                   0.601    0.601    1.21     0.601    0.301    1.21
        rx_deg               -        -        -        0.301    0.301    0.301
        ry                   0.601    0.601    1.21     0.601    0.301    1.21

@@ -783,7 +783,12 @@ AXISROT__CLONES void axisrot_line_matrix_unit(double m[4][4], double a, double b
 /* axisrot_paper_line_matrix_unit -- paper style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 21.82 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 35.6 */
 void axisrot_paper_line_matrix_unit(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -1075,7 +1080,12 @@ AXISROT__CLONES void axisrot_line_point_unit(double p[3], double x, double y, do
 /* axisrot_paper_line_point_unit -- paper style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 48.68 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 82.9 */
 void axisrot_paper_line_point_unit(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -1336,7 +1346,12 @@ AXISROT__CLONES void axisrot_axis_matrix_unit(double m[3][3], double u, double v
 /* axisrot_paper_axis_matrix_unit -- paper style.
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 2.584 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 3.94 */
 void axisrot_paper_axis_matrix_unit(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -1579,7 +1594,12 @@ AXISROT__CLONES void axisrot_axis_point_unit(double p[3], double x, double y, do
 /* axisrot_paper_axis_point_unit -- paper style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 21.44 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 38.9 */
 void axisrot_paper_axis_point_unit(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -3358,7 +3378,7 @@ AXISROT__CLONES void axisrot_fast_zyx_deg(double m[4][4], double alpha, double b
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 1.002 ulps normwise over every input, proved
+   Rounding error: at most 0.5509 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], double x,
 	double y, double z, double a, double b, double c, double u,
@@ -4484,7 +4504,12 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 43.02 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 76.7 */
 AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4992,7 +5017,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 43.02 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 76.7 */
 AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)

@@ -761,7 +761,12 @@ void axisrot_line_matrix_unitf(float m[4][4], float a, float b, float c,
 /* axisrot_paper_line_matrix_unitf -- paper style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 21.82 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 35.6 */
 void axisrot_paper_line_matrix_unitf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
@@ -1027,7 +1032,12 @@ void axisrot_line_point_unitf(float p[3], float x, float y, float z,
 /* axisrot_paper_line_point_unitf -- paper style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 48.68 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 82.9 */
 void axisrot_paper_line_point_unitf(float p[3], float x, float y,
 	float z, float a, float b, float c, float u, float v, float w,
 	float theta)
@@ -1273,7 +1283,12 @@ void axisrot_axis_matrix_unitf(float m[3][3], float u, float v, float w,
 /* axisrot_paper_axis_matrix_unitf -- paper style.
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 2.584 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 3.94 */
 void axisrot_paper_axis_matrix_unitf(float m[3][3], float u, float v,
 	float w, float theta)
 {
@@ -1494,7 +1509,12 @@ void axisrot_axis_point_unitf(float p[3], float x, float y, float z,
 /* axisrot_paper_axis_point_unitf -- paper style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 21.44 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 38.9 */
 void axisrot_paper_axis_point_unitf(float p[3], float x, float y,
 	float z, float u, float v, float w, float theta)
 {
@@ -3179,7 +3199,7 @@ AXISROT__CLONES void axisrot_fast_zyx_degf(float m[4][4], float alpha, float bet
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
 	float y, float z, float a, float b, float c, float u, float v,
@@ -3302,7 +3322,7 @@ int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 1.001 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
 	float x, float y, float z, float a, float b, float c, float u,
@@ -4195,7 +4215,12 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 43.02 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 76.7 */
 AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const float (*in)[3],
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)
@@ -4686,7 +4711,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 43.02 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 76.7 */
 AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, float *z,
 	size_t n, float a, float b, float c, float u, float v, float w,
 	float theta)

@@ -844,7 +844,12 @@ void axisrot_line_matrix_unitl(long double m[4][4], long double a,
 /* axisrot_paper_line_matrix_unitl -- paper style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-matrix */
+   Article section 6; derivation: docs/derivation.md#unit-line-matrix
+   Rounding error: at most 24.05 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 2 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 40.7 */
 void axisrot_paper_line_matrix_unitl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -1138,7 +1143,12 @@ void axisrot_line_point_unitl(long double p[3], long double x, long double y,
 /* axisrot_paper_line_point_unitl -- paper style.
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 51.47 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 2 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 93 */
 void axisrot_paper_line_point_unitl(long double p[3], long double x,
 	long double y, long double z, long double a, long double b,
 	long double c, long double u, long double v, long double w,
@@ -1401,7 +1411,12 @@ void axisrot_axis_matrix_unitl(long double m[3][3], long double u,
 /* axisrot_paper_axis_matrix_unitl -- paper style.
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-matrix */
+   Article section 5; derivation: docs/derivation.md#unit-axis-matrix
+   Rounding error: at most 3.106 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 2 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 4.76 */
 void axisrot_paper_axis_matrix_unitl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -1648,7 +1663,12 @@ void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
 /* axisrot_paper_axis_point_unitl -- paper style.
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
-   Article section 5; derivation: docs/derivation.md#unit-axis-point */
+   Article section 5; derivation: docs/derivation.md#unit-axis-point
+   Rounding error: at most 22.17 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 2 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 43.7 */
 void axisrot_paper_axis_point_unitl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -3449,7 +3469,7 @@ void axisrot_fast_zyx_degl(long double m[4][4], long double alpha,
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 1.003 ulps normwise over every input, proved
+   Rounding error: at most 0.5572 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
 	long double x, long double y, long double z, long double a,
@@ -4583,7 +4603,12 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 47.45 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 2 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 86.3 */
 AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -5091,7 +5116,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
-   Article section 6; derivation: docs/derivation.md#unit-line-point */
+   Article section 6; derivation: docs/derivation.md#unit-line-point
+   Rounding error: at most 47.45 ulps normwise against the article's unit
+   formula at <u,v,w> as given, over every input, proved (libm's sin and
+   cos within 2 ulp, no underflow; docs/bounds.md); the formula's own
+   error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
+   Gappa certifies 86.3 */
 AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)

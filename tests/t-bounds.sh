@@ -82,7 +82,8 @@ rc=$?
 # |L - 1| <= delta; the code corrects for L to second order, so with
 # delta = 2^-10 what it cannot correct, K (L - 1)^3 with |K| <= 2, is
 # about 2^-29, 2^23 ulps of double, and the bound is that or a little
-# more; the paper style's unit forms, which do not correct, are not bounded
+# more; the paper style's unit forms, which do not correct, are bounded
+# against their own formula: their rounding, about the same at 2^-10
 "$gen" bounds --format tsv --only axis_matrix_unit --type double --style fast --unit-tolerance 0x1p-10 gen/murray.txt \
 	| grep -v '^#' | awk -F'\t' '{ exit !($5 >= 2 ^ 23 && $5 <= 2 ^ 23 * 1.25) }' && ok \
 	|| bad "axis_matrix_unit's bound with |L - 1| <= 2^-10 is not about 2^23 ulps"
@@ -128,8 +129,9 @@ awk -F'\t' '!/^#/ && $3 == "fast" && $2 == "double" && $1 ~ /^(line|axis)_.*_deg
 "$gen" bounds --format tsv --only axis_matrix --type double --style accurate gen/murray.txt \
 	| grep -v '^#' | awk -F'\t' '{ exit !($5 >= 0.25 && $5 <= 0.26) }' && ok \
 	|| bad "axis_matrix's double accurate bound out of [0.25, 0.26]"
-"$gen" bounds --format text --only axis_matrix_unit --type double --style paper gen/murray.txt \
-	| grep -q "paper .*take |<u,v,w>| = 1 exactly" && ok || bad "the paper style's unit forms bounded, or no reason given"
+"$gen" bounds --format tsv --only axis_matrix_unit --type double --style paper --boxes 100 --unit-tolerance 0x1p-10 \
+	gen/murray.txt | grep -v '^#' | awk -F'\t' '{ exit !($4 == "unit" && $5 >= 2 && $5 <= 4) }' && ok \
+	|| bad "the paper style's axis_matrix_unit, with |L - 1| <= 2^-10, not bounded in [2, 4] ulps against its formula"
 
 # the line through two points: its direction P2 - P1 is rounded once
 # more than a direction given, so its bound is above line_matrix's (the
@@ -146,8 +148,10 @@ for args in "--unit-tolerance 0" "--unit-tolerance 0.5" "--unit-tolerance x" "--
 done
 # the tests' sampled thresholds (tests/bounds.h, "norm" and, at the
 # corpus's inputs, "norm-searched") are never above the proved bound of the
-# same function: the suites fail before the proof
-awk -F'\t' 'FNR == NR { if (!/^#/) { t = $2; sub(/-/, " ", t); p[$1 "|" t "|" $3] = $5 }; next }
+# same function: the suites fail before the proof (but for the paper
+# style's unit forms: their "norm" is against the rotation, their bound
+# against their own formula, which t-fpcore holds them to)
+awk -F'\t' 'FNR == NR { if (!/^#/ && !($3 == "paper" && $4 == "unit")) { t = $2; sub(/-/, " ", t); p[$1 "|" t "|" $3] = $5 }; next }
 	match($0, /^\{"[^"]*", "[^"]*", "[^"]*", "norm(-searched)?", [0-9.e+-]+\}/) {
 		split($0, f, "\""); v = $0; sub(/.*"norm(-searched)?", /, "", v); sub(/\}.*/, "", v)
 		k = f[6] "|" f[2] "|" f[4]

@@ -4,9 +4,16 @@
    in real arithmetic as FPCore defines it, at seeded random points of
    each core's precondition, against the library function its :name
    names: the same output to within 2^12 ulps of the problem's magnitude
-   (a core of another function, output or formula is off by far more; the
-   accuracy itself is the audit's and the suites').
-   Usage: t-fpcore FILE.  AXISROT_SEED=N AXISROT_ITERATION=I replays core I. */
+   (a core of another function, output or formula is off by far more).
+   With BOUNDS (docs/bounds.tsv), an output of a matrix or a point whose
+   function has a proved bound is held to it, in its metric: ulps of 1 in
+   a rotation's 3x3 block, else of the positions' scale (or the output's
+   magnitude, if larger).  A core is the code's own exact value, so this is
+   the rounding error the bound is of, also where the audit cannot tell it
+   apart: the paper style's unit forms, whose formula is off the rotation
+   where |<u,v,w>| is not 1 (the audit measures them against the rotation).
+   Usage: t-fpcore FILE [BOUNDS].  AXISROT_SEED=N AXISROT_ITERATION=I
+   replays core I. */
 #include <check.h>
 #include <float.h>
 #include <math.h>
@@ -40,10 +47,62 @@
 #define TSUFFIX "l"
 #include "fpcore-body.h"
 
-enum { PREC = 256, POINTS = 3, MAX_VARS = 512 };
+enum { PREC = 256, POINTS = 16, MAX_VARS = 512, MAX_BOUNDS = 1024 };
 
 static sexp_t **cores;
 static int ncores;
+
+/* the proved bounds: "function type style", ulps */
+static struct {
+	char key[160];
+	double ulps;
+} bounds[MAX_BOUNDS];
+static int nbounds;
+
+static void read_bounds(const char *file)
+{
+	FILE *f = fopen(file, "r");
+	char line[512], fn[64], type[32], style[32], form[32];
+	double b;
+	if (!f) {
+		fprintf(stderr, "t-fpcore: cannot read %s\n", file);
+		exit(2);
+	}
+	while (fgets(line, sizeof line, f))
+		if (line[0] != '#' && sscanf(line, "%63s %31s %31s %31s %lf", fn, type, style, form, &b) == 5) {
+			if (nbounds == MAX_BOUNDS) {
+				fprintf(stderr, "t-fpcore: %s: more than %d rows\n", file, MAX_BOUNDS);
+				exit(2);
+			}
+			snprintf(bounds[nbounds].key, sizeof bounds[nbounds].key, "%s %s %s", fn, type, style);
+			bounds[nbounds++].ulps = b;
+		}
+	fclose(f);
+}
+
+/* The proved bound of the library symbol sym (of bits bits), or -1. */
+static double bound_of(const char *sym, int bits)
+{
+	char fn[64], key[160];
+	const char *style = "accurate", *name = sym + strlen("axisrot_");
+	size_t len;
+	if (strncmp(sym, "axisrot_", strlen("axisrot_")) != 0)
+		return -1;
+	if (!strncmp(name, "paper_", 6))
+		style = "paper", name += 6;
+	else if (!strncmp(name, "fast_", 5))
+		style = "fast", name += 5;
+	len = strlen(name) - (bits == 53 ? 0 : 1);    /* the type's suffix */
+	if (len >= sizeof fn)
+		return -1;
+	memcpy(fn, name, len);
+	fn[len] = 0;
+	snprintf(key, sizeof key, "%s %s %s", fn, bits == 24 ? "float" : bits == 53 ? "double" : "long-double", style);
+	for (int i = 0; i < nbounds; i++)
+		if (!strcmp(bounds[i].key, key))
+			return bounds[i].ulps;
+	return -1;
+}
 
 /* ---- evaluation, in real arithmetic */
 
@@ -320,7 +379,8 @@ START_TEST(each_core)
 	core_t c;
 	char err[256];
 	const char *sig;
-	int bits, n, idx, status;
+	int bits, n, idx, status, block;
+	double proved;
 	env_t *e = calloc(1, sizeof *e);
 	ck_assert(e);
 	rng_start_at(_i);
@@ -330,6 +390,10 @@ START_TEST(each_core)
 	n = c.args->n;
 	idx = output_index(&c, sig, n);
 	ck_assert_msg(idx >= 0, "line %d: %s: no output %s", c.line, c.sym, c.output);
+	/* a matrix's or a point's output (not a derivative's) held to its
+	   function's proved bound; in the rotation's 3x3 block, in ulps of 1 */
+	proved = sig[0] == 'M' || sig[0] == 'P' ? bound_of(c.sym, bits) : -1;
+	block = sig[0] == 'M' && c.output[2] < '3' && c.output[5] < '3';
 	for (int point = 0; point < POINTS; point++) {
 		long double in[16], out[64], dir[3], scale = 1, lib;
 		mpfr_t v, x;
@@ -361,21 +425,39 @@ START_TEST(each_core)
 			 : bits == 24 ? fp_callf(c.sym, n, in, out, 64) : fp_calll(c.sym, n, in, out, 64);
 		ck_assert_msg(status != -100 && status != -200, "line %d: %s cannot be called", c.line, c.sym);
 		lib = out[idx];
-		for (int k = 0; k < n; k++)
-			if (strchr("xyzabcdef", c.args->item[k]->text[0]))
-				scale = fmaxl(scale, fabsl(in[k]));
-		scale = fmaxl(scale, fabsl(mpfr_get_ld(v, MPFR_RNDN)));
+		if (proved >= 0) {
+			/* the bound's scale: the positions' (and the output's, where
+			   larger; none in the 3x3 block, or without positions: 1) */
+			int positions = 0;
+			scale = 0;
+			for (int k = 0; k < n; k++)
+				if (strchr("xyzabcdef", c.args->item[k]->text[0]) && !c.args->item[k]->text[1]) {
+					scale = fmaxl(scale, fabsl(in[k]));
+					positions = 1;
+				}
+			if (block || !positions)
+				scale = 1;
+			else
+				scale = fmaxl(scale, fabsl(mpfr_get_ld(v, MPFR_RNDN)));
+		} else {
+			for (int k = 0; k < n; k++)
+				if (strchr("xyzabcdef", c.args->item[k]->text[0]))
+					scale = fmaxl(scale, fabsl(in[k]));
+			scale = fmaxl(scale, fabsl(mpfr_get_ld(v, MPFR_RNDN)));
+		}
 		mpfr_set_ld(x, lib, MPFR_RNDN);
 		mpfr_sub(x, x, v, MPFR_RNDN);
 		err_ulps = fabs(mpfr_get_d(x, MPFR_RNDN)) / (double)(scale * ldexpl(1, 1 - bits));
-		if (status != 0 || !(err_ulps <= 4096)) {
-			fprintf(stderr, "t-fpcore: seed %llu core %d (line %d) %s %s, point %d: status %d, library %La, core %La (%.3g ulps); inputs",
+		if (status != 0 || !(err_ulps <= (proved >= 0 ? proved : 4096))) {
+			fprintf(stderr, "t-fpcore: seed %llu core %d (line %d) %s %s, point %d: status %d, library %La, core %La (%.3g ulps%s%.4g); inputs",
 				(unsigned long long)rng_seed, _i, c.line, c.sym, c.output, point, status, lib,
-				mpfr_get_ld(v, MPFR_RNDN), err_ulps);
+				mpfr_get_ld(v, MPFR_RNDN), err_ulps, proved >= 0 ? ", proved " : ", allowed ",
+				proved >= 0 ? proved : 4096);
 			for (int k = 0; k < n; k++)
 				fprintf(stderr, " %s=%La", c.args->item[k]->text, in[k]);
 			fputc('\n', stderr);
-			ck_abort_msg("%s %s: the core and the library disagree", c.sym, c.output);
+			ck_abort_msg("%s %s: %s", c.sym, c.output,
+				     proved >= 0 ? "the library's error exceeds its proved bound" : "the core and the library disagree");
 		}
 		mpfr_clear(v);
 		mpfr_clear(x);
@@ -391,10 +473,12 @@ int main(int argc, char **argv)
 	TCase *tc = tcase_create("cores");
 	char err[512];
 	int first, end, rc;
-	if (argc != 2) {
-		fputs("usage: t-fpcore FILE.fpcore\n", stderr);
+	if (argc != 2 && argc != 3) {
+		fputs("usage: t-fpcore FILE.fpcore [BOUNDS.tsv]\n", stderr);
 		return 2;
 	}
+	if (argc == 3)
+		read_bounds(argv[2]);
 	if ((ncores = sexp_read_file(argv[1], &cores, err, sizeof err)) < 0) {
 		fprintf(stderr, "%s\n", err);
 		return 1;
@@ -408,7 +492,8 @@ int main(int argc, char **argv)
 	tcase_set_timeout(tc, 600);
 	suite_add_tcase(s, tc);
 	rc = run_suite(s, CK_NOFORK);
-	printf("t-fpcore: %d cores of %s read back and evaluated at %d points each\n", end - first, argv[1], POINTS);
+	printf("t-fpcore: %d cores of %s read back and evaluated at %d points each%s%s\n", end - first, argv[1], POINTS,
+	       argc == 3 ? ", the matrices' and points' held to the bounds of " : "", argc == 3 ? argv[2] : "");
 	for (int i = 0; i < ncores; i++)
 		sexp_free(cores[i]);
 	free(cores);
