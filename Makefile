@@ -348,6 +348,8 @@ check-audit-bounds:
 	$(B)/axisrot-audit $(AUDIT_QUICK) --bounds tests/bounds.h --proved docs/bounds.tsv --certified docs/gappa.tsv
 check-proved-bounds:
 	tests/t-bounds.sh $(B)/axisrot-gen
+check-bounds-current:
+	$(B)/axisrot-gen bounds --check docs/bounds.tsv $(DATA)
 check-fpcore:
 	$(B)/tests/t-fpcore $(B)/axisrot.fpcore docs/bounds.tsv
 check-valgrind:
@@ -357,7 +359,7 @@ check-valgrind:
 	  $(VALGRIND) -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=all \
 	    $(B)/axisrot-gen $$cmd > /dev/null || exit 1; done
 	@echo "check: valgrind found no error or leak in the generator"
-.PHONY: check $(CHECK_PARTS)
+.PHONY: check $(CHECK_PARTS) check-bounds-current
 
 # The suites under ASan and UBSan, each random one on its first
 # SANITIZE_SAMPLES samples (make check runs all of them unsanitized); the
@@ -459,8 +461,10 @@ dist:
 # seconds.  The tarball holds what git tracks, as a clone does, so the
 # rest (the suites, the conventions, the sanitized generator, valgrind,
 # Gappa) would run the same code on the same files as a clone's make check.
+# (the tarball's bounds current with its code: make check's t-bounds.sh,
+# which recomputes some, has run on the same sources)
 DISTCHECK_PARTS = check-gen-cli check-products check-printer check-gen-output check-doc-examples \
-	check-proved-bounds check-fpcore check-audit-cli check-bench-quick
+	check-bounds-current check-fpcore check-audit-cli check-bench-quick
 distcheck: dist
 	rm -rf $(B)/distcheck && mkdir -p $(B)/distcheck
 	tar -xzf $(DIST).tar.gz -C $(B)/distcheck
