@@ -875,12 +875,17 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	/* Blocks of 8 points, read into a local block and computed into a
 	   local result, then copied out: the loops have a fixed count and no
 	   stores through the caller's pointers, so the compiler's cheapest
-	   vector cost model (-O2) vectorizes them, and out may equal in. */
+	   vector cost model (-O2) vectorizes them, and out may equal in.  The
+	   three arrays of SoA each in a loop of its own, one vector load or
+	   store: interleaved, as AoS's must be, they cost a third more
+	   (fast_line_points_soa_unit in L1, 0.34 ns a point against 0.25, on
+	   this project's AVX-512 machine). */
 	fputs("\tsize_t i = 0;\n\tfor (; i + 8 <= n; i += 8) {\n", out);
 	if (soa)    /* three unit-stride blocks */
 		fprintf(out, "\t\t%s bx[8], by[8], bz[8], rx[8], ry[8], rz[8];\n"
-			"\t\tfor (size_t j = 0; j < 8; j++) {\n\t\t\tbx[j] = x[i + j];\n"
-			"\t\t\tby[j] = y[i + j];\n\t\t\tbz[j] = z[i + j];\n\t\t}\n", type);
+			"\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\tbx[j] = x[i + j];\n"
+			"\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\tby[j] = y[i + j];\n"
+			"\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\tbz[j] = z[i + j];\n", type);
 	else
 		fprintf(out, "\t\t%s blk[8][3], res[8][3];\n"
 			"\t\tfor (size_t j = 0; j < 8; j++) {\n\t\t\tblk[j][0] = in[i + j][0];\n"
@@ -903,8 +908,9 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	free(var);
 	fputs("\t\t}\n", out);
 	if (soa)
-		fputs("\t\tfor (size_t j = 0; j < 8; j++) {\n\t\t\tx[i + j] = rx[j];\n"
-		      "\t\t\ty[i + j] = ry[j];\n\t\t\tz[i + j] = rz[j];\n\t\t}\n", out);
+		fputs("\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\tx[i + j] = rx[j];\n"
+		      "\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\ty[i + j] = ry[j];\n"
+		      "\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\tz[i + j] = rz[j];\n", out);
 	else
 		fputs("\t\tfor (size_t j = 0; j < 8; j++) {\n\t\t\tout[i + j][0] = res[j][0];\n"
 		      "\t\t\tout[i + j][1] = res[j][1];\n\t\t\tout[i + j][2] = res[j][2];\n\t\t}\n", out);

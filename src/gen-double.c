@@ -4707,11 +4707,12 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const double px = bx[j], py = by[j], pz = bz[j];
 			const double X = px - a;
@@ -4724,11 +4725,12 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 			ry[j] = py + (axisrot__dd_round(t10) * t11 - axisrot__dd_round(t8) * t13 + axisrot__dd_round(St) * t12);
 			rz[j] = pz + (axisrot__dd_round(t8) * t12 - axisrot__dd_round(t9) * t11 + axisrot__dd_round(St) * t13);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
@@ -4818,22 +4820,24 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const double px = bx[j], py = by[j], pz = bz[j];
 			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
 			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
 			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
@@ -4915,11 +4919,12 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const double px = bx[j], py = by[j], pz = bz[j];
 			const double X = px - a;
@@ -4929,11 +4934,12 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
 			ry[j] = py + (X * t16 + Y * t17 + Z * t20);
 			rz[j] = pz + (X * t21 + Y * t22 + Z * t23);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
@@ -4976,11 +4982,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const double px = bx[j], py = by[j], pz = bz[j];
 			const double X = px - a;
@@ -4993,11 +5000,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 			ry[j] = py + (axisrot__dd_round(t4) * t5 - axisrot__dd_round(t2) * t7 + axisrot__dd_round(St) * t6);
 			rz[j] = pz + (axisrot__dd_round(t2) * t6 - axisrot__dd_round(t3) * t5 + axisrot__dd_round(St) * t7);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
@@ -5060,22 +5068,24 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const double px = bx[j], py = by[j], pz = bz[j];
 			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
 			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
 			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
@@ -5130,11 +5140,12 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, dou
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const double px = bx[j], py = by[j], pz = bz[j];
 			const double X = px - a;
@@ -5144,11 +5155,12 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, dou
 			ry[j] = py + (X * t13 + Y * t14 + Z * t17);
 			rz[j] = pz + (X * t18 + Y * t19 + Z * t20);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];

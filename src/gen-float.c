@@ -4408,11 +4408,12 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			const double X = (double)px - (double)a;
@@ -4425,11 +4426,12 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 			ry[j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
 			rz[j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -4519,22 +4521,24 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
 			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
 			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -4611,11 +4615,12 @@ AXISROT__CLONES int axisrot_fast_line_points_soaf(float *x, float *y, float *z, 
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			const double X = (double)px - (double)a;
@@ -4625,11 +4630,12 @@ AXISROT__CLONES int axisrot_fast_line_points_soaf(float *x, float *y, float *z, 
 			ry[j] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
 			rz[j] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -4670,11 +4676,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			const double X = (double)px - (double)a;
@@ -4687,11 +4694,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 			ry[j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
 			rz[j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -4754,22 +4762,24 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
 			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
 			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -4824,11 +4834,12 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitf(float *x, float *y, floa
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			const double X = (double)px - (double)a;
@@ -4838,11 +4849,12 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitf(float *x, float *y, floa
 			ry[j] = (float)((double)py + (X * t13 + Y * t14 + Z * t17));
 			rz[j] = (float)((double)pz + (X * t18 + Y * t19 + Z * t20));
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];

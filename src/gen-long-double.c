@@ -4806,11 +4806,12 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
 			const long double X = px - a;
@@ -4823,11 +4824,12 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 			ry[j] = py + (axisrot__ddl_round(t10) * t11 - axisrot__ddl_round(t8) * t13 + axisrot__ddl_round(St) * t12);
 			rz[j] = pz + (axisrot__ddl_round(t8) * t12 - axisrot__ddl_round(t9) * t11 + axisrot__ddl_round(St) * t13);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
@@ -4917,22 +4919,24 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
 			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
 			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
 			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
@@ -5014,11 +5018,12 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
 			const long double X = px - a;
@@ -5028,11 +5033,12 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
 			ry[j] = py + (X * t16 + Y * t17 + Z * t20);
 			rz[j] = pz + (X * t21 + Y * t22 + Z * t23);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
@@ -5075,11 +5081,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
 			const long double X = px - a;
@@ -5092,11 +5099,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 			ry[j] = py + (axisrot__ddl_round(t4) * t5 - axisrot__ddl_round(t2) * t7 + axisrot__ddl_round(St) * t6);
 			rz[j] = pz + (axisrot__ddl_round(t2) * t6 - axisrot__ddl_round(t3) * t5 + axisrot__ddl_round(St) * t7);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
@@ -5159,22 +5167,24 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
 			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
 			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
 			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
@@ -5229,11 +5239,12 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitl(long double *x, long dou
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
 			const long double X = px - a;
@@ -5243,11 +5254,12 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitl(long double *x, long dou
 			ry[j] = py + (X * t13 + Y * t14 + Z * t17);
 			rz[j] = pz + (X * t18 + Y * t19 + Z * t20);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];

@@ -1087,11 +1087,12 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
 			const long double X = px - a;
@@ -1104,11 +1105,12 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 			ry[j] = py + (md__ddl_round(t4) * t5 - md__ddl_round(t2) * t7 + md__ddl_round(St) * t6);
 			rz[j] = pz + (md__ddl_round(t2) * t6 - md__ddl_round(t3) * t5 + md__ddl_round(St) * t7);
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];

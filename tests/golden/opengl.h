@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_8be48131_H
-#define gl_rot_ROTATIONS_8be48131_H
+#ifndef gl_rot_ROTATIONS_2f926ba1_H
+#define gl_rot_ROTATIONS_2f926ba1_H
 
 #include <float.h>
 #include <math.h>
@@ -2148,11 +2148,12 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			const double X = (double)px - (double)a;
@@ -2165,11 +2166,12 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 			ry[j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
 			rz[j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -2210,11 +2212,12 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			bx[j] = x[i + j];
+		for (size_t j = 0; j < 8; j++)
 			by[j] = y[i + j];
+		for (size_t j = 0; j < 8; j++)
 			bz[j] = z[i + j];
-		}
 		for (size_t j = 0; j < 8; j++) {
 			const float px = bx[j], py = by[j], pz = bz[j];
 			const double X = (double)px - (double)a;
@@ -2227,11 +2230,12 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 			ry[j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
 			rz[j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
+		for (size_t j = 0; j < 8; j++)
 			y[i + j] = ry[j];
+		for (size_t j = 0; j < 8; j++)
 			z[i + j] = rz[j];
-		}
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -2247,4 +2251,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	}
 }
 
-#endif /* gl_rot_ROTATIONS_8be48131_H */
+#endif /* gl_rot_ROTATIONS_2f926ba1_H */
