@@ -699,7 +699,10 @@ int main(int argc, char **argv)
 	      "through the cache.\n"
 	      "- At n = 1e3 the points are in L1, where memcpy runs at load/store bandwidth; the "
 	      "rotation's 3 subtractions, 9 multiplications and 9 additions per point are vectorized "
-	      "(blocks of 8, AVX-512 on this machine) but still take more than the copy. float is "
+	      "(blocks of 8, AVX-512 on this machine) but still take more than the copy: in SoA, each "
+	      "array a vector load and store (1.5× memcpy), in AoS, whose blocks interleave the three "
+	      "coordinates, also the shuffles that take them apart and put them back (other block "
+	      "layouts, measured, were no faster). float is "
 	      "computed in double (for its accuracy), so it converts every coordinate twice.\n", out);
 	if (md)
 		fclose(out);
