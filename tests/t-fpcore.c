@@ -379,7 +379,7 @@ START_TEST(each_core)
 	core_t c;
 	char err[256];
 	const char *sig;
-	int bits, n, idx, status, block;
+	int bits, n, idx, status, block, row, col;
 	double proved;
 	env_t *e = calloc(1, sizeof *e);
 	ck_assert(e);
@@ -393,7 +393,7 @@ START_TEST(each_core)
 	/* a matrix's or a point's output (not a derivative's) held to its
 	   function's proved bound; in the rotation's 3x3 block, in ulps of 1 */
 	proved = sig[0] == 'M' || sig[0] == 'P' ? bound_of(c.sym, bits) : -1;
-	block = sig[0] == 'M' && c.output[2] < '3' && c.output[5] < '3';
+	block = sig[0] == 'M' && sscanf(c.output, "m[%d][%d]", &row, &col) == 2 && row < 3 && col < 3;
 	for (int point = 0; point < POINTS; point++) {
 		long double in[16], out[64], dir[3], scale = 1, lib;
 		mpfr_t v, x;
