@@ -131,15 +131,6 @@ static int classify(gappa_dd_t *m, const fn_ctx_t *c, const char **why)
 	for (int e = 0; e < c->nout && c->fn->batch == BATCH_NONE; e++)
 		if (m->dd[c->root[e]])
 			m->rounded[c->root[e]] = 1;
-	for (int i = 0; i < t->count && ok; i++) {
-		const node_t *n = &t->n[i];
-		int ops[3] = {n->a, n->b, n->c};
-		for (int k = 0; k < 3; k++)
-			if (m->dd[i] && ops[k] >= 0 && m->rounded[ops[k]]) {
-				*why = "a double-word value read both rounded and as a double-word";
-				ok = 0;
-			}
-	}
 	free(per_point);
 	return ok;
 }

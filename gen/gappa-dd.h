@@ -18,7 +18,9 @@ typedef struct {
 	int on;                  /* the code evaluates in double-word */
 	unsigned char *dd;       /* node i is a double-word value */
 	unsigned char *rounded;  /* ... rounded once to the type: a plain
-				    operation reads it, or an output */
+				    operation reads it, or an output (a
+				    double-word helper reading it too reads
+				    it before the rounding) */
 	double *own;             /* its helper's own error at most own[i] (0:
 				    exact); a sine's or cosine's, its error */
 } gappa_dd_t;

@@ -22,7 +22,12 @@
    over the ulp of 1, at most, in ulps of the scale.  The exact 3x3 block
    of every function is a rotation (verify proves it equal to Rodrigues'
    form), so its entries are stated in [-1, 1]: Gappa, which knows nothing
-   of cos^2 + sin^2 = 1, could not find it.
+   of cos^2 + sin^2 = 1, could not find it; a Jacobian's derivatives in
+   the point are R's entries, in P1 those of I - R, in [-1, 2]
+   (exact_range).  A derivative in the direction is a length over a
+   length, homogeneous of degree -1 in the direction: its goal is its
+   error times |<u,v,w>|, in ulps of the positions' scale, as bound.c
+   takes it.
 
    Double-word code (the accurate style in double and long double) has no
    model in Gappa: an inexact helper's result is a variable, stated within
@@ -49,6 +54,9 @@
 typedef struct {
 	const tree_t *t;
 	const gappa_dd_t *dd;
+	const unsigned char *read_rounded;  /* node i's rounding is read in the
+					       script: the output, or a plain
+					       operation's operand */
 } graph_t;
 
 static int is_dd(const graph_t *g, int i)
@@ -187,10 +195,11 @@ static int script_faces(const fn_ctx_t *c, const char **why)
 	bound_opts_default(&b);
 	if (!fn_bound_supported(c, &b, why))
 		return 0;
-	if (fn_is_derivative(c->fn)) {
-		/* dM/dtheta's 144 scripts a type take Gappa 11 minutes in the
-		   fast style, double: more than CI has beside the rest */
-		*why = "the derivatives: proved by the generator's analysis (bounds), no Gappa script yet";
+	if (fn_is_derivative(c->fn) && c->prec == PREC_LONG_DOUBLE) {
+		/* their 828 scripts take Gappa 330 s of processor time with
+		   their bounds stated, and double's and float's 1656 take 540:
+		   more than CI has beside the rest for both */
+		*why = "long double's derivatives: proved by the generator's analysis (bounds), no Gappa script (CI's time)";
 		return 0;
 	}
 	if (!format_of(prec_eval(c->prec, c->style)) || !format_of(&precs[c->prec])) {
@@ -289,11 +298,15 @@ static int rounding_free(const graph_t *g, int i)
 	}
 }
 
-/* Node i's name in the rounded graph (r) or the exact one (x). */
+/* Node i's name in the rounded graph (r), the exact one (x), or, q, as an
+   operand of a double-word helper: a double-word's value before its
+   rounding (d), where an output or a plain operation reads it rounded. */
 static void ref(FILE *out, const graph_t *g, int i, char side)
 {
 	const tree_t *t = g->t;
 	const node_t *n = &t->n[i];
+	if (side == 'q')
+		side = is_dd(g, i) && g->dd->rounded[i] ? 'd' : 'r';
 	if (n->op == N_PARAM)
 		fprintf(out, "p_%s", n->text);
 	else if (n->op == N_CONST)
@@ -358,10 +371,10 @@ static void define_dd(FILE *out, const graph_t *g, int i, int round)
 {
 	if (!(g->dd->own[i] > 0)) {
 		fprintf(out, "%c%d = ", dd_side(g, i), i);
-		print_operation(out, g, i, 'r');
+		print_operation(out, g, i, 'q');
 		fputs(";\n", out);
 	}
-	if (round && g->dd->rounded[i])
+	if (round && g->dd->rounded[i] && g->read_rounded[i])
 		fprintf(out, "r%d = rnd(d%d);\n", i, i);
 }
 
@@ -394,9 +407,30 @@ static int formula_unit(const fn_ctx_t *c)
 	return c->fn->form == FORM_UNIT && c->style == STYLE_PAPER;
 }
 
-static int in_rotation_block(const fn_ctx_t *c, int e)
+/* The exact output's range the script states, as bound.c takes it for
+   its last rounding: an entry of a rotation's 3x3 block, or a Jacobian's
+   derivative in x, y or z (an entry of R) or in P1 (of I - R: 1 - R_ii
+   in [0, 2], -R_ij in [-1, 1]); NULL where none is (a derivative in
+   theta, the paper style's unit formula, which is not a rotation where
+   |<u,v,w>| != 1). */
+static const char *exact_range(const fn_ctx_t *c, int e)
 {
-	return c->cols && e / c->cols < 3 && e % c->cols < 3 && !formula_unit(c);
+	int role = fn_output_role(c, e);
+	if (role == ROLE_POINT)
+		return "[-1, 1]   # an entry of the rotation R";
+	if (role == ROLE_LINE_POINT)
+		return "[-1, 2]   # an entry of I - R";
+	if (c->cols && !c->fn->derivative && e / c->cols < 3 && e % c->cols < 3 && !formula_unit(c))
+		return "[-1, 1]   # an entry of a rotation";
+	return NULL;
+}
+
+/* Is output e a Jacobian's derivative in the direction?  Its metric is
+   ulps of the positions' scale over |<u,v,w>| (bound.c, jacobian_setup):
+   its goal is its error times that length. */
+static int direction_output(const fn_ctx_t *c, int e)
+{
+	return fn_output_role(c, e) == ROLE_DIRECTION;
 }
 
 /* Is output e's last rounding left out of its script's goal, as bound.c
@@ -427,13 +461,14 @@ static int defined(const node_t *n)
 static void print_hint(FILE *out, const graph_t *g, int i)
 {
 	const node_t *n = &g->t->n[i];
-	fputc('(', out), ref(out, g, n->a, 'r'), fputs(") / ", out), ref(out, g, n->b, 'r'), fputs(" - (", out);
+	const char r = is_dd(g, i) ? 'q' : 'r';    /* the code's operands */
+	fputc('(', out), ref(out, g, n->a, r), fputs(") / ", out), ref(out, g, n->b, r), fputs(" - (", out);
 	ref(out, g, n->a, 'x'), fputs(") / ", out), ref(out, g, n->b, 'x'), fputs("\n  -> ((", out);
-	ref(out, g, n->a, 'r'), fputs(") - (", out), ref(out, g, n->a, 'x'), fputs(")) / ", out);
-	ref(out, g, n->b, 'r'), fputs(" - ((", out), ref(out, g, n->a, 'x'), fputs(") / ", out);
-	ref(out, g, n->b, 'x'), fputs(") * ((", out), ref(out, g, n->b, 'r'), fputs(" - ", out);
-	ref(out, g, n->b, 'x'), fputs(") / ", out), ref(out, g, n->b, 'r'), fputs(")\n  { ", out);
-	ref(out, g, n->b, 'r'), fputs(" <> 0, ", out), ref(out, g, n->b, 'x'), fputs(" <> 0 };\n", out);
+	ref(out, g, n->a, r), fputs(") - (", out), ref(out, g, n->a, 'x'), fputs(")) / ", out);
+	ref(out, g, n->b, r), fputs(" - ((", out), ref(out, g, n->a, 'x'), fputs(") / ", out);
+	ref(out, g, n->b, 'x'), fputs(") * ((", out), ref(out, g, n->b, r), fputs(" - ", out);
+	ref(out, g, n->b, 'x'), fputs(") / ", out), ref(out, g, n->b, r), fputs(")\n  { ", out);
+	ref(out, g, n->b, r), fputs(" <> 0, ", out), ref(out, g, n->b, 'x'), fputs(" <> 0 };\n", out);
 }
 
 /* ---- the unit forms
@@ -769,7 +804,7 @@ static void dd_hypotheses(FILE *out, const graph_t *g, const unsigned char *in)
 	for (int i = 0; i < g->t->count; i++)
 		if (in[i] && is_dd(g, i) && defined(&g->t->n[i]) && g->dd->own[i] > 0) {
 			fprintf(out, "  /\\ %c%d - (", dd_side(g, i), i);
-			print_operation(out, g, i, 'r');
+			print_operation(out, g, i, 'q');
 			fputs(") in [-", out);
 			print_double(out, g->dd->own[i]);
 			fputs(", ", out);
@@ -788,9 +823,9 @@ static void dd_hints(FILE *out, const graph_t *g, const unsigned char *in, const
 		fputs(sep, out);
 		sep = "";
 		fprintf(out, "%c%d - %c%d -> (%c%d - (", side, i, exact, i, side, i);
-		print_operation(out, g, i, 'r');
+		print_operation(out, g, i, 'q');
 		fputs(")) + ((", out);
-		print_operation(out, g, i, 'r');
+		print_operation(out, g, i, 'q');
 		fprintf(out, ") - %c%d);\n", exact, i);
 	}
 }
@@ -806,12 +841,24 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	const char *sep = "", *why;
 	char entry[16];
 	gappa_dd_t dd;
-	graph_t graph = {t, &dd}, *g = &graph;
+	unsigned char *read_rounded = xcalloc((size_t)t->count, 1);
+	graph_t graph = {t, &dd, read_rounded}, *g = &graph;
 	int apart, root = c->root[e], split, dd_root;
 	int unit = c->fn->form == FORM_UNIT, corrected, half = unit && even_code(c), model = unit && !formula_unit(c);
 	unit_t u;
 	if (!dd_model(&dd, c, o, face, &why))
 		fatal("internal: %s: %s", c->name, why);    /* gappa_faces took it */
+	/* a double-word that a double-word helper reads and an output or a
+	   plain operation reads rounded: its rounding only where the latter
+	   is in the script */
+	read_rounded[root] = 1;
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		int ops[3] = {n->a, n->b, n->c};
+		for (int k = 0; k < 3; k++)
+			if (in[i] && !is_dd(g, i) && ops[k] >= 0)
+				read_rounded[ops[k]] = 1;
+	}
 	apart = last_rounding_apart(c, g, e, cast);
 	dd_root = is_dd(g, root);
 	if (model && !unit_init(c, &u))
@@ -840,7 +887,7 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	for (int i = 0; i < t->count; i++)
 		if (in[i] && defined(&t->n[i]) && !(apart && !cast && i == root))
 			define(out, g, i, 'r');
-		else if (in[i] && is_dd(g, i) && tree_is_trig(&t->n[i]) && rounds(g, i))
+		else if (in[i] && is_dd(g, i) && tree_is_trig(&t->n[i]) && rounds(g, i) && read_rounded[i])
 			fprintf(out, "r%d = rnd(d%d);\n", i, i);
 	if (apart && !cast)
 		define(out, g, root, dd_root ? 'd' : 'y');
@@ -855,6 +902,16 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 			unit_define(out, g, &u, i);
 		else if (in[i] && defined(&t->n[i]))
 			define(out, g, i, 'x');
+	if (direction_output(c, e)) {
+		fputs("\n# the direction's length: a derivative in it in ulps of the positions' scale over it\nlength = sqrt(", out);
+		for (int k = 0; k < 3; k++) {
+			fputs(k ? " + " : "", out);
+			ref(out, g, dir[k], 'x');
+			fputs(" * ", out);
+			ref(out, g, dir[k], 'x');
+		}
+		fputs(");\n", out);
+	}
 	fputs("\n{\n", out);
 	/* the inputs */
 	for (int i = 0; i < t->count; i++) {
@@ -911,12 +968,14 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		print_double(out, o->unit_tolerance);
 		fputs("]   # |u^2 + v^2 + w^2 - 1| at most that\n", out);
 	}
-	if (in_rotation_block(c, e)) {
+	if (exact_range(c, e)) {
 		fprintf(out, "  %s", sep);
 		ref(out, g, c->root[e], 'x');
-		fputs(" in [-1, 1]   # an entry of a rotation\n", out);
+		fprintf(out, " in %s\n", exact_range(c, e));
 	}
 	fputs("  ->\n  ", out);
+	if (direction_output(c, e))
+		fputc('(', out);
 	if (cast && !apart)
 		fputs("o", out);
 	else if (apart && !cast)
@@ -925,6 +984,8 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		ref(out, g, root, 'r');
 	fputs(" - ", out);
 	ref(out, g, c->root[e], 'x');
+	if (direction_output(c, e))
+		fputs(") * length", out);
 	if (bound > 0) {
 		fputs(" in [-", out);
 		print_double(out, bound * eps);
@@ -954,8 +1015,11 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	   shrink by no ulp that matters (line_matrix: 0.524 ulps in 4 and 2
 	   pieces, 0.557 in one, twice as fast); a double-word batch, whose
 	   points are plain arithmetic, in half as many (line_points: 183
-	   ulps, and 135 in 8 and 4 pieces, ten times slower) */
-	split = fn_has_role(c->fn, ROLE_SECOND_POINT) ? (o->split + 1) / 2 : o->split;
+	   ulps, and 135 in 8 and 4 pieces, ten times slower); the
+	   derivatives in half as many, nine times faster (dM/dtheta, fast
+	   style, double: 240 ulps found in 46 s of Gappa's time, 127 in 8
+	   pieces in 420 s) */
+	split = fn_has_role(c->fn, ROLE_SECOND_POINT) || fn_is_derivative(c->fn) ? (o->split + 1) / 2 : o->split;
 	if (dd.on)
 		split = c->fn->batch == BATCH_NONE ? 1 : (split + 1) / 2;
 	if (ndir && split > 1) {
@@ -973,5 +1037,6 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	if (model)
 		unit_clear(&u);
 	gappa_dd_clear(&dd);
+	free(read_rounded);
 	free(in);
 }

@@ -4,9 +4,12 @@
 # callers' strict flags: every option set below, in each type, with gcc and
 # clang in C99, C11 and C17 (-Wall -Wextra -pedantic -Wconversion
 # -Wsign-conversion -Wshadow -Wdouble-promotion -Wmissing-prototypes
-# -Werror), headers with g++ in C++11 and C++17, and CUDA headers with nvcc
-# (-Werror all-warnings) for three qualifiers in float and double, a kernel
-# calling them.  Usage: tests/t-compile.sh GENERATOR [quick]
+# -Werror; the standard changes only what the front end sees, so each
+# compiler generates the code in one, gcc in C11 and clang in C17, and
+# checks it with -fsyntax-only in the others), headers with g++ in C++11
+# and C++17, and CUDA headers with nvcc (-Werror all-warnings) for three
+# qualifiers in float and double, a kernel calling them.
+# Usage: tests/t-compile.sh GENERATOR [quick]
 # quick (make check): a subset; without it (CI: make check-compile), all.
 gen=$1 quick=$2
 dir=build/t-compile
@@ -27,18 +30,18 @@ fma|--fma|
 plain-fma|--plain --fma|
 unit-header|--form unit --header-only|
 some|--prefix my_ --only line_matrix,line_points_soa,rx|"
-compilers="gcc -std=c99
-gcc -std=c11
-gcc -std=c17
-clang -std=c99
-clang -std=c11
-clang -std=c17"
+compilers="gcc -std=c99 -fsyntax-only
+gcc -std=c11 -c
+gcc -std=c17 -fsyntax-only
+clang -std=c99 -fsyntax-only
+clang -std=c11 -fsyntax-only
+clang -std=c17 -c"
 cxx="g++ -std=c++11
 g++ -std=c++17"
 if [ "$quick" = quick ]; then
 	sets=$(echo "$sets" | grep -E '^(both|header-both-col-row|fma|some)\|')
-	compilers="gcc -std=c11
-clang -std=c17"
+	compilers="gcc -std=c11 -c
+clang -std=c17 -c"
 	cxx="g++ -std=c++17"
 fi
 nsets=0
@@ -54,8 +57,8 @@ for type in double float long-double; do
 		else
 			src=$f
 		fi
-		echo "$compilers" | while read -r cc std; do
-			$cc $std $strict -c "$src" -I"$dir" -o "$f.o" 2> "$f.log" \
+		echo "$compilers" | while read -r cc std mode; do
+			$cc $std $strict $mode "$src" -I"$dir" -o "$f.o" 2> "$f.log" \
 				&& echo ok >> "$dir/passed" \
 				|| { echo "t-compile: FAIL: $cc $std $type $name: $(grep -m2 -E 'warning|error' "$f.log")"; echo x >> "$dir/failed"; }
 		done
