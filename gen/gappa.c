@@ -73,6 +73,7 @@ void gappa_opts_default(gappa_opts_t *o)
 	o->libm_ulps[PREC_DOUBLE] = 1;
 	o->libm_ulps[PREC_LONG_DOUBLE] = 2;
 	o->split = 8;
+	o->derivatives = 0;
 }
 
 static const char *format_of(const prec_t *p)
@@ -187,7 +188,7 @@ static unsigned char *used_nodes(const fn_ctx_t *c)
 }
 
 /* The faces (gappa_faces), the double-word model aside */
-static int script_faces(const fn_ctx_t *c, const char **why)
+static int script_faces(const fn_ctx_t *c, const gappa_opts_t *o, const char **why)
 {
 	int dir[3], ndir;
 	unsigned char *used;
@@ -195,11 +196,11 @@ static int script_faces(const fn_ctx_t *c, const char **why)
 	bound_opts_default(&b);
 	if (!fn_bound_supported(c, &b, why))
 		return 0;
-	if (fn_is_derivative(c->fn) && c->prec == PREC_LONG_DOUBLE) {
-		/* their 828 scripts take Gappa 330 s of processor time with
-		   their bounds stated, and double's and float's 1656 take 540:
-		   more than CI has beside the rest for both */
-		*why = "long double's derivatives: proved by the generator's analysis (bounds), no Gappa script (CI's time)";
+	if (fn_is_derivative(c->fn) && !o->derivatives) {
+		/* their 2484 scripts take Gappa 870 s of processor time with
+		   their bounds stated (double's and float's 1656, 540 s): CI,
+		   which runs every script, took 30.7 minutes with those */
+		*why = "the derivatives: their scripts only with --derivatives (not in CI: no time)";
 		return 0;
 	}
 	if (!format_of(prec_eval(c->prec, c->style)) || !format_of(&precs[c->prec])) {
@@ -785,7 +786,7 @@ static int dd_model(gappa_dd_t *m, const fn_ctx_t *c, const gappa_opts_t *o, int
 
 int gappa_faces(const fn_ctx_t *c, const gappa_opts_t *o, const char **why)
 {
-	int faces = script_faces(c, why);
+	int faces = script_faces(c, o, why);
 	gappa_dd_t m;
 	for (int f = 0; f < faces; f++) {
 		int ok = dd_model(&m, c, o, f, why);

@@ -16,6 +16,7 @@ typedef struct {
 	int split;                  /* pieces each direction component is split in */
 	double unit_tolerance;      /* the unit forms: |u^2 + v^2 + w^2 - 1| at most
 				       this (the bound's, bound.h) */
+	int derivatives;            /* the derivatives' scripts too (--derivatives) */
 } gappa_opts_t;
 
 void gappa_opts_default(gappa_opts_t *o);

@@ -31,7 +31,7 @@ static const char summary[] =
 	"       axisrot-gen header [--bounds FILE --certified FILE] [-o FILE] TEMPLATE\n"
 	"       axisrot-gen catalog --format c|markdown [-o FILE]\n"
 	"       axisrot-gen bounds [--format text|tsv|markdown] [--check FILE] [OPTIONS] DATA\n"
-	"       axisrot-gen gappa -o DIR [--certified FILE] [--split N] [OPTIONS] DATA\n"
+	"       axisrot-gen gappa -o DIR [--certified FILE] [--split N] [--derivatives] [OPTIONS] DATA\n"
 	"       axisrot-gen fpcore [-o FILE] [OPTIONS] DATA\n"
 	"       axisrot-gen --help | --version | COMMAND --help\n"
 	"\n"
@@ -137,6 +137,8 @@ static const char help_gappa[] =
 	"                               without it, each goal asks Gappa for its own\n"
 	"    --split N                  each direction component in N pieces (the\n"
 	"                               largest in N/2; default 8)\n"
+	"    --derivatives              the derivatives' scripts too (dM/dtheta, the\n"
+	"                               Jacobians: not in make prove-bounds)\n"
 	"    -o DIR                     the directory the scripts are written in\n";
 
 static const char help_fpcore[] =
@@ -1200,6 +1202,10 @@ static int cmd_gappa(int argc, char **argv)
 		if (help_asked(a)) {
 			free(only);
 			return command_help("gappa");
+		}
+		if (strcmp(a, "--derivatives") == 0) {
+			g.derivatives = 1;
+			continue;
 		}
 		if (!is_selection_option(a) && strcmp(a, "--split") && strcmp(a, "--certified") && strcmp(a, "-o")) {
 			if (take_data("gappa", a, &data))

@@ -3379,8 +3379,7 @@ AXISROT__CLONES void axisrot_fast_zyx_deg(double m[4][4], double alpha, double b
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
    Rounding error: at most 0.5509 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 2.56 */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], double x,
 	double y, double z, double a, double b, double c, double u,
 	double v, double w, double theta)
@@ -3516,8 +3515,7 @@ AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], do
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
    Rounding error: at most 188.3 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 4320 */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10],
 	double x, double y, double z, double a, double b, double c,
 	double u, double v, double w, double theta)
@@ -3661,8 +3659,7 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
    Rounding error: at most 0.5087 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 1.4 */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], double x,
 	double y, double z, double u, double v, double w, double theta)
 {
@@ -3774,8 +3771,7 @@ AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], dou
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
    Rounding error: at most 56.96 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1850 */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7],
 	double x, double y, double z, double u, double v, double w,
 	double theta)
@@ -3890,8 +3886,7 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7]
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
    Rounding error: at most 0.5074 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 4.82 */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -3973,8 +3968,7 @@ AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double 
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
    Rounding error: at most 10.7 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 288 */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {

@@ -3200,8 +3200,7 @@ AXISROT__CLONES void axisrot_fast_zyx_degf(float m[4][4], float alpha, float bet
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.601 */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
 	float y, float z, float a, float b, float c, float u, float v,
 	float w, float theta)
@@ -3324,8 +3323,7 @@ int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.601 */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
 	float x, float y, float z, float a, float b, float c, float u,
 	float v, float w, float theta)
@@ -3449,8 +3447,7 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10]
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.501 */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
 	float y, float z, float u, float v, float w, float theta)
 {
@@ -3549,8 +3546,7 @@ int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.501 */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
 	float x, float y, float z, float u, float v, float w, float theta)
 {
@@ -3648,8 +3644,7 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 2.41 */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
@@ -3718,8 +3713,7 @@ int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b,
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 2.41 */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
 AXISROT__CLONES int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
