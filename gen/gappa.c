@@ -434,6 +434,17 @@ static int direction_output(const fn_ctx_t *c, int e)
 	return fn_output_role(c, e) == ROLE_DIRECTION;
 }
 
+/* The direction's exact squared length, u * u + v * v + w * w */
+static void print_length2(FILE *out, const graph_t *g, const int dir[3])
+{
+	for (int k = 0; k < 3; k++) {
+		fputs(k ? " + " : "", out);
+		ref(out, g, dir[k], 'x');
+		fputs(" * ", out);
+		ref(out, g, dir[k], 'x');
+	}
+}
+
 /* Is output e's last rounding left out of its script's goal, as bound.c
    counts it apart (bound_last_rounding): where it depends on the
    positions, the cast to the output type or the root's own rounding. */
@@ -905,12 +916,7 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 			define(out, g, i, 'x');
 	if (direction_output(c, e)) {
 		fputs("\n# the direction's length: a derivative in it in ulps of the positions' scale over it\nlength = sqrt(", out);
-		for (int k = 0; k < 3; k++) {
-			fputs(k ? " + " : "", out);
-			ref(out, g, dir[k], 'x');
-			fputs(" * ", out);
-			ref(out, g, dir[k], 'x');
-		}
+		print_length2(out, g, dir);
 		fputs(");\n", out);
 	}
 	fputs("\n{\n", out);
@@ -956,13 +962,8 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	if (formula_unit(c)) {
 		/* the direction about the unit sphere's shell: the code does not
 		   compute its length, so the script states it */
-		fputs("  /\\ ", out);
-		for (int k = 0; k < 3; k++) {
-			fputs(k ? " + " : "(", out);
-			ref(out, g, dir[k], 'x');
-			fputs(" * ", out);
-			ref(out, g, dir[k], 'x');
-		}
+		fputs("  /\\ (", out);
+		print_length2(out, g, dir);
 		fputs(" - 1) in [-", out);
 		print_double(out, o->unit_tolerance);
 		fputs(", ", out);
