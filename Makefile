@@ -135,15 +135,15 @@ proved-bounds: $(B)/axisrot-gen
 # docs/gappa.tsv; make prove-bounds writes the scripts that state those
 # bounds and has Gappa prove every one (build-aux/gappa-run.sh), and fails
 # if one is not; make check proves a stated subset (GAPPA_QUICK), CI all.
-GAPPA_SELECT = --type double,float,long-double --style paper,fast,accurate
+# The derivatives' in double and float: long double's 414 more scripts
+# would take Gappa about 170 s of processor time, which CI has not got.
+GAPPA_SELECT = --type double,float,long-double --style paper,fast,accurate --derivative-types double,float
 GAPPA_QUICK = --only axis_matrix,rx,xyz --type double --style paper
-# and three of the Jacobian about a line's (axisrot-gen gappa --derivatives:
-# no derivative's script is in prove-bounds, CI has no time for them), each
-# asking Gappa for its enclosure: in the accurate style, an entry of R from
-# a double-word that I - R reads too, and that entry of I - R; in the fast
-# style, a derivative in the direction
-GAPPA_QUICK_JACOBIAN = line_point_jacobian-double-accurate-p3-u+ line_point_jacobian-double-accurate-p6-u+ \
-	line_point_jacobian-double-fast-p31-w-
+# and three of the Jacobian about a line's: in the accurate style, an entry
+# of R from a double-word that I - R reads too, and that entry of I - R; in
+# the fast style, a derivative in the direction
+GAPPA_QUICK_JACOBIAN = line_point_jacobian-double-accurate-p3-u line_point_jacobian-double-accurate-p6-u \
+	line_point_jacobian-double-fast-p31-w
 gappa-bounds: $(B)/axisrot-gen $(B)/.deps
 	rm -rf $(B)/gappa-find && mkdir -p $(B)/gappa-find
 	$(B)/axisrot-gen gappa $(GAPPA_SELECT) -o $(B)/gappa-find $(DATA)
@@ -159,7 +159,7 @@ prove-bounds: $(B)/axisrot-gen $(B)/.deps
 check-gappa: $(B)/.deps
 	rm -rf $(B)/gappa-quick $(B)/gappa-jacobian && mkdir -p $(B)/gappa-quick $(B)/gappa-jacobian
 	$(B)/axisrot-gen gappa $(GAPPA_QUICK) --certified docs/gappa.tsv -o $(B)/gappa-quick $(DATA)
-	$(B)/axisrot-gen gappa --derivatives --only line_point_jacobian --type double --style accurate,fast \
+	$(B)/axisrot-gen gappa --only line_point_jacobian --type double --style accurate,fast --certified docs/gappa.tsv \
 	  -o $(B)/gappa-jacobian $(DATA)
 	cp $(patsubst %,$(B)/gappa-jacobian/%.g,$(GAPPA_QUICK_JACOBIAN)) $(B)/gappa-quick
 	rm -rf $(B)/gappa-jacobian

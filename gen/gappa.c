@@ -16,7 +16,8 @@
    same factor: the code computes the same bits for every power of two, so
    it is taken to be 1).  So the direction is taken with its largest
    component in [1, 2], on one of six faces (that component u, v or w, of
-   either sign; the others in [-2, 2], a superset of the face), and each
+   either sign; the others in [-2, 2], a superset of the face; the three
+   positive ones where the code is symmetric, symmetric_code), and each
    position in [-2, 2], where the scale of the outputs that depend on them,
    their largest coordinate, is taken in [1, 2): an error of b is then b
    over the ulp of 1, at most, in ulps of the scale.  The exact 3x3 block
@@ -73,7 +74,7 @@ void gappa_opts_default(gappa_opts_t *o)
 	o->libm_ulps[PREC_DOUBLE] = 1;
 	o->libm_ulps[PREC_LONG_DOUBLE] = 2;
 	o->split = 8;
-	o->derivatives = 0;
+	o->derivative_types = 0;
 }
 
 static const char *format_of(const prec_t *p)
@@ -120,12 +121,19 @@ static int direction_params(const fn_ctx_t *c, int node[3])
 	return n;
 }
 
-/* Is the code even under (u, v, w, sin) -> -(u, v, w, sin), every node's
-   value then its own or its negative, and every output its own?  Rounding
-   to nearest is odd, so the computed outputs are then the same bits, and
-   the negative faces need no script: the set of values sin and its exact
-   value take in the script is symmetric. */
-static int even_code(const fn_ctx_t *c)
+static const char *exact_range(const fn_ctx_t *c, int e);
+
+/* Is the code symmetric under (u, v, w, sin) -> -(u, v, w, sin), every
+   node's value then its own or its negative?  Rounding to nearest is odd,
+   so each computed output is then the same bits or their negative, as its
+   exact value is, and its error the same or its negative: the negative
+   faces need no script, as long as what a script states of an odd value
+   is symmetric too.  The values sin and its exact value take, the box of
+   the other components, each helper's error (gappa-dd.h) and the goal
+   are; an exact range is, but for an entry of I - R, [-1, 2], which is
+   even.  (An output is odd where it is a derivative in the direction of
+   an even one, or dM/dtheta's.) */
+static int symmetric_code(const fn_ctx_t *c)
 {
 	const tree_t *t = &c->t;
 	int ok = 1;
@@ -155,14 +163,18 @@ static int even_code(const fn_ctx_t *c)
 			break;
 		case N_CALL:
 			odd[i] = n->text[0] == 's' && n->text[1] == 'i';    /* sin; sqrt and cos even */
-			ok = tree_is_trig(n) || !a;
+			ok = tree_is_trig(n) || strcmp(n->text, "fabs") == 0 || !a;
+			break;
+		case N_CALL2:
+			/* hypot even; fmax of even values (a scale's) even */
+			ok = strcmp(n->text, "hypot") == 0 || (!a && !b);
 			break;
 		default:
 			ok = 0;
 		}
 	}
 	for (int e = 0; e < c->nout && ok; e++)
-		ok = !odd[c->root[e]];
+		ok = !odd[c->root[e]] || !exact_range(c, e) || fn_output_role(c, e) != ROLE_LINE_POINT;
 	free(odd);
 	return ok;
 }
@@ -196,11 +208,8 @@ static int script_faces(const fn_ctx_t *c, const gappa_opts_t *o, const char **w
 	bound_opts_default(&b);
 	if (!fn_bound_supported(c, &b, why))
 		return 0;
-	if (fn_is_derivative(c->fn) && !o->derivatives) {
-		/* their 2484 scripts take Gappa 870 s of processor time with
-		   their bounds stated (double's and float's 1656, 540 s): CI,
-		   which runs every script, took 30.7 minutes with those */
-		*why = "the derivatives: their scripts only with --derivatives (not in CI: no time)";
+	if (fn_is_derivative(c->fn) && o->derivative_types && !(o->derivative_types >> c->prec & 1)) {
+		*why = "a derivative in a type --derivative-types leaves out";
 		return 0;
 	}
 	if (!format_of(prec_eval(c->prec, c->style)) || !format_of(&precs[c->prec])) {
@@ -233,7 +242,7 @@ static int script_faces(const fn_ctx_t *c, const gappa_opts_t *o, const char **w
 		*why = "a direction of other than three components";
 		return 0;
 	}
-	return !ndir || c->fn->form == FORM_UNIT ? 1 : even_code(c) ? 3 : 6;
+	return !ndir || c->fn->form == FORM_UNIT ? 1 : symmetric_code(c) ? 3 : 6;
 }
 
 const char *gappa_face_name(const fn_ctx_t *c, int face)
@@ -242,15 +251,15 @@ const char *gappa_face_name(const fn_ctx_t *c, int face)
 	int dir[3];
 	if (!direction_params(c, dir) || c->fn->form == FORM_UNIT)
 		return "";
-	return even_code(c) ? names[1][face] : names[0][face];
+	return symmetric_code(c) ? names[1][face] : names[0][face];
 }
 
 /* The face's component (0, 1, 2) and sign. */
 static int face_axis(const fn_ctx_t *c, int face, int *negative)
 {
-	int even = even_code(c);
-	*negative = !even && face % 2;
-	return even ? face : face / 2;
+	int symmetric = symmetric_code(c);
+	*negative = !symmetric && face % 2;
+	return symmetric ? face : face / 2;
 }
 
 /* An exact dyadic constant in Gappa's notation: 3b-2. */
@@ -503,9 +512,10 @@ static void print_hint(FILE *out, const graph_t *g, int i)
    Gappa drops a piece where e cannot be in [-delta, delta].  Each
    component is cut in half as many pieces as a face's other components,
    as wide as theirs (in 4: the bound 8% looser than in 8, five times
-   faster).  Where the code is even in the direction (even_code), u is
-   taken in [0, 1 + delta/2] only, in half as many pieces: -d is then
-   every other direction, and gives the same bits. */
+   faster).  Where the code is symmetric in the direction
+   (symmetric_code), u is taken in [0, 1 + delta/2] only, in half as many
+   pieces: -d is then every other direction, and gives the same bits or
+   their negative. */
 #define UNIT_DEGREE 32
 
 typedef struct {
@@ -758,8 +768,8 @@ static int input_interval(const fn_ctx_t *c, const gappa_opts_t *o, int face, in
 		return 0;
 	direction = k >= 0 || p->role == ROLE_DIRECTION;
 	if (unit && direction) {
-		/* even code: u >= 0 is every direction, up to its sign */
-		*lo = even_code(c) && i == dir[0] ? 0 : -rim;
+		/* symmetric code: u >= 0 is every direction, up to its sign */
+		*lo = symmetric_code(c) && i == dir[0] ? 0 : -rim;
 		*hi = rim;
 	} else if (direction && i == dir[axis]) {
 		*lo = negative ? -2 : 1;
@@ -856,7 +866,7 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	unsigned char *read_rounded = xcalloc((size_t)t->count, 1);
 	graph_t graph = {t, &dd, read_rounded}, *g = &graph;
 	int apart, root = c->root[e], split, dd_root;
-	int unit = c->fn->form == FORM_UNIT, corrected, half = unit && even_code(c), model = unit && !formula_unit(c);
+	int unit = c->fn->form == FORM_UNIT, corrected, half = unit && symmetric_code(c), model = unit && !formula_unit(c);
 	unit_t u;
 	if (!dd_model(&dd, c, o, face, &why))
 		fatal("internal: %s: %s", c->name, why);    /* gappa_faces took it */
@@ -1015,15 +1025,18 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	   difference), eight times faster so; double-word code in none: the
 	   errors it propagates are of the order of u^2, which the pieces
 	   shrink by no ulp that matters (line_matrix: 0.524 ulps in 4 and 2
-	   pieces, 0.557 in one, twice as fast); a double-word batch, whose
-	   points are plain arithmetic, in half as many (line_points: 183
-	   ulps, and 135 in 8 and 4 pieces, ten times slower); the
-	   derivatives in half as many, nine times faster (dM/dtheta, fast
-	   style, double: 240 ulps found in 46 s of Gappa's time, 127 in 8
-	   pieces in 420 s) */
-	split = fn_has_role(c->fn, ROLE_SECOND_POINT) || fn_is_derivative(c->fn) ? (o->split + 1) / 2 : o->split;
+	   pieces, 0.557 in one, twice as fast); a batch in half as many, its
+	   points' errors bounded over the positions' whole box in every
+	   piece (line_points, fast style, double: 538 ulps found in 15 s of
+	   Gappa's time, 310 in 8 and 4 pieces in 75 s), and a double-word
+	   one too, whose points are plain arithmetic (183 ulps, 135 in 8 and
+	   4, ten times slower); the derivatives in half as many, nine times
+	   faster (dM/dtheta, fast style, double: 240 ulps found in 46 s, 127
+	   in 8 pieces in 420 s) */
+	split = fn_has_role(c->fn, ROLE_SECOND_POINT) || fn_is_derivative(c->fn)
+		|| (c->fn->batch != BATCH_NONE && !unit) ? (o->split + 1) / 2 : o->split;
 	if (dd.on)
-		split = c->fn->batch == BATCH_NONE ? 1 : (split + 1) / 2;
+		split = c->fn->batch == BATCH_NONE ? 1 : (o->split + 1) / 2;
 	if (ndir && split > 1) {
 		fputs("\n# the direction in pieces\n$ ", out);
 		for (int k = 0; k < 3; k++) {

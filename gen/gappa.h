@@ -16,14 +16,15 @@ typedef struct {
 	int split;                  /* pieces each direction component is split in */
 	double unit_tolerance;      /* the unit forms: |u^2 + v^2 + w^2 - 1| at most
 				       this (the bound's, bound.h) */
-	int derivatives;            /* the derivatives' scripts too (--derivatives) */
+	int derivative_types;       /* bit p: the derivatives' scripts in precision
+				       p; 0: in every one (--derivative-types) */
 } gappa_opts_t;
 
 void gappa_opts_default(gappa_opts_t *o);
 
 /* The pieces a function's domain is cut in: the faces of the direction
-   (its largest component in +-[1, 2]: u, v or w, and where the code is odd
-   in the direction, its sign: 3 or 6), or one if it has none or is a unit
+   (its largest component in +-[1, 2]: u, v or w, and where the code is not
+   symmetric in the direction, its sign: 3 or 6), or one if it has none or is a unit
    form (its direction about the unit sphere); 0 if it has no script (why
    says why). */
 int gappa_faces(const fn_ctx_t *c, const gappa_opts_t *o, const char **why);

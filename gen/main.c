@@ -31,7 +31,8 @@ static const char summary[] =
 	"       axisrot-gen header [--bounds FILE --certified FILE] [-o FILE] TEMPLATE\n"
 	"       axisrot-gen catalog --format c|markdown [-o FILE]\n"
 	"       axisrot-gen bounds [--format text|tsv|markdown] [--check FILE] [OPTIONS] DATA\n"
-	"       axisrot-gen gappa -o DIR [--certified FILE] [--split N] [--derivatives] [OPTIONS] DATA\n"
+	"       axisrot-gen gappa -o DIR [--certified FILE] [--split N] [--derivative-types TYPE,...]\n"
+	"                         [OPTIONS] DATA\n"
 	"       axisrot-gen fpcore [-o FILE] [OPTIONS] DATA\n"
 	"       axisrot-gen --help | --version | COMMAND --help\n"
 	"\n"
@@ -137,8 +138,9 @@ static const char help_gappa[] =
 	"                               without it, each goal asks Gappa for its own\n"
 	"    --split N                  each direction component in N pieces (the\n"
 	"                               largest in N/2; default 8)\n"
-	"    --derivatives              the derivatives' scripts too (dM/dtheta, the\n"
-	"                               Jacobians: not in make prove-bounds)\n"
+	"    --derivative-types TYPE,...  the derivatives' scripts (dM/dtheta, the\n"
+	"                               Jacobians) in these of the types only (make\n"
+	"                               prove-bounds: double and float)\n"
 	"    -o DIR                     the directory the scripts are written in\n";
 
 static const char help_fpcore[] =
@@ -1203,11 +1205,8 @@ static int cmd_gappa(int argc, char **argv)
 			free(only);
 			return command_help("gappa");
 		}
-		if (strcmp(a, "--derivatives") == 0) {
-			g.derivatives = 1;
-			continue;
-		}
-		if (!is_selection_option(a) && strcmp(a, "--split") && strcmp(a, "--certified") && strcmp(a, "-o")) {
+		if (!is_selection_option(a) && strcmp(a, "--split") && strcmp(a, "--certified") && strcmp(a, "-o")
+		    && strcmp(a, "--derivative-types")) {
 			if (take_data("gappa", a, &data))
 				goto done;
 			continue;
@@ -1224,6 +1223,12 @@ static int cmd_gappa(int argc, char **argv)
 			g.split = (int)n;
 		} else if (strcmp(a, "--certified") == 0) {
 			certified = v;
+		} else if (strcmp(a, "--derivative-types") == 0) {
+			if (!name_bits(v, prec_index, &g.derivative_types)) {
+				usage_error("gappa", "--derivative-types takes double, float or long-double (or a comma "
+					    "list), not '%s'", v);
+				goto done;
+			}
 		} else {
 			dir = v;
 		}

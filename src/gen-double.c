@@ -3379,7 +3379,8 @@ AXISROT__CLONES void axisrot_fast_zyx_deg(double m[4][4], double alpha, double b
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
    Rounding error: at most 0.5509 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 2.56 */
 AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], double x,
 	double y, double z, double a, double b, double c, double u,
 	double v, double w, double theta)
@@ -3515,7 +3516,8 @@ AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], do
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
    Rounding error: at most 188.3 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 4320 */
 AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10],
 	double x, double y, double z, double a, double b, double c,
 	double u, double v, double w, double theta)
@@ -3659,7 +3661,8 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
    Rounding error: at most 0.5087 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 1.4 */
 AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], double x,
 	double y, double z, double u, double v, double w, double theta)
 {
@@ -3771,7 +3774,8 @@ AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], dou
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
    Rounding error: at most 56.96 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 1830 */
 AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7],
 	double x, double y, double z, double u, double v, double w,
 	double theta)
@@ -3886,7 +3890,8 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7]
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
    Rounding error: at most 0.5074 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 4.82 */
 AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -3968,7 +3973,8 @@ AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double 
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
    Rounding error: at most 10.7 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 285 */
 AXISROT__CLONES int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -4237,7 +4243,7 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 78.96 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 395 */
+   Gappa certifies 613 */
 AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4337,7 +4343,7 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 128.6 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 310 */
+   Gappa certifies 538 */
 AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4754,7 +4760,7 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 78.96 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 372 */
+   Gappa certifies 613 */
 AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4855,7 +4861,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 128.6 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 310 */
+   Gappa certifies 538 */
 AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)

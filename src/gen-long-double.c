@@ -4336,7 +4336,7 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 84.47 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 417 */
+   Gappa certifies 641 */
 AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4436,7 +4436,7 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 146.5 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 364 */
+   Gappa certifies 638 */
 AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4853,7 +4853,7 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 84.47 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 417 */
+   Gappa certifies 641 */
 AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -4954,7 +4954,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 146.5 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 364 */
+   Gappa certifies 638 */
 AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)

@@ -194,6 +194,17 @@ if command -v gappa > /dev/null 2>&1; then
 else
 	bad "gappa is not installed (apt-get install gappa)"
 fi
+# the faces: dM/dtheta's code is symmetric in the direction, its outputs
+# odd, and has three faces as the matrix's has; --derivative-types keeps
+# the derivatives' of the types it names, and every other function's
+rm -rf "$dir/faces" && mkdir -p "$dir/faces"
+"$gen" gappa --only line_matrix_dtheta,line_matrix --type double,float --style fast --derivative-types double \
+	-o "$dir/faces" gen/murray.txt
+{ [ "$(ls "$dir/faces" | grep -c '^line_matrix_dtheta-double-fast-m[0-3][0-3]-[uvw]\.g$')" = 36 ] \
+  && [ "$(ls "$dir/faces" | grep -c '^line_matrix_dtheta-')" = 36 ] \
+  && [ "$(ls "$dir/faces" | grep -c '^line_matrix-float-fast-m[0-3][0-3]-[uvw]\.g$')" = 36 ]; } && ok \
+	|| bad "dM/dtheta's and the matrix's faces, or --derivative-types: $(ls "$dir/faces" | sed 's/-m.*//' | sort | uniq -c | tr '\n' ' ')"
+
 # degrees: rx_deg's script takes its cosine as the double-word cosd
 # rounded once (half an ulp of 1, 2^-54, and 2^-64 at most more), the
 # fast axis_matrix_deg's its 1 - cos as sinvers_deg's (a few ulps of 1)

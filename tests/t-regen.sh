@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: MIT
 # t-regen -- `axisrot-gen c` in callers' conventions: every combination of
 # type x style x form x layout x vectors x header-only is emitted, compiled
-# (gcc -std=c99; g++ too for headers; -Wall -Wextra -pedantic -Werror) and
-# checked against the library by regen-harness.c, but for column-major
+# (gcc -std=c99, a header's checked by gcc and built by g++; -Wall -Wextra
+# -pedantic -Werror) and checked against the library by regen-harness.c, but for column-major
 # storage, whose code must be its row-major transposed twin's (compared,
 # comments aside: the same bits); --fma likewise, within
 # 8 ulps normwise; --qualifier '__host__ __device__' compiles with nvcc where it is
@@ -34,10 +34,18 @@ run() {   # name, emit options, harness defines, extension
 	name=$1 opts=$2 defs=$3 ext=$4
 	out=$dir/$name.$ext
 	emit_proved "$name" "$opts" "$out" || return
-	cc -std=c99 $warn -Isrc -Itests -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c "$lib" -lm \
-		-o "$dir/$name" && "$dir/$name" > "$dir/$name.log" \
-		&& ok "$name" || bad "$name" "$name (gcc): $(tail -3 "$dir/$name.log" 2>/dev/null)"
-	if [ "$ext" = h ]; then
+	if [ "$ext" = c ]; then
+		cc -std=c99 $warn -Isrc -Itests -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c "$lib" -lm \
+			-o "$dir/$name" && "$dir/$name" > "$dir/$name.log" \
+			&& ok "$name" || bad "$name" "$name (gcc): $(tail -3 "$dir/$name.log" 2>/dev/null)"
+	else
+		# a header's code is its .c twin's, which gcc builds and runs:
+		# gcc checks the header as C, g++ builds and runs it (and warns
+		# of what only a whole build sees, an unused static function);
+		# the double-word helpers, always inline, make each build of
+		# the harness seconds long
+		cc -std=c99 $warn -fsyntax-only -Isrc -Itests -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c \
+			&& ok "$name" || bad "$name" "$name (gcc -fsyntax-only)"
 		g++ -x c++ -std=c++11 $warn -Isrc -Itests -I"$dir" -DGENERATED="\"$name.$ext\"" $defs tests/regen-harness.c -x none \
 			"$lib" -lm -o "$dir/$name-cxx" && "$dir/$name-cxx" > "$dir/$name-cxx.log" \
 			&& ok "$name" || bad "$name" "$name (g++)"
