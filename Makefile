@@ -135,9 +135,7 @@ proved-bounds: $(B)/axisrot-gen
 # docs/gappa.tsv; make prove-bounds writes the scripts that state those
 # bounds and has Gappa prove every one (build-aux/gappa-run.sh), and fails
 # if one is not; make check proves a stated subset (GAPPA_QUICK), CI all.
-# The derivatives' in double and float: long double's 414 more scripts
-# would take Gappa about 170 s of processor time, which CI has not got.
-GAPPA_SELECT = --type double,float,long-double --style paper,fast,accurate --derivative-types double,float
+GAPPA_SELECT = --type double,float,long-double --style paper,fast,accurate
 GAPPA_QUICK = --only axis_matrix,rx,xyz --type double --style paper
 # and three of the Jacobian about a line's: in the accurate style, an entry
 # of R from a double-word that I - R reads too, and that entry of I - R; in

@@ -298,9 +298,8 @@ static void print_gappa(FILE *out)
 {
 	fputs("\n## Gappa certificates\n\n"
 	      "`axisrot-gen gappa -o DIR` writes one Gappa script (https://gappa.gitlabpages.inria.fr) per output of "
-	      "each function above, type and style, and face of the direction's domain (`make prove-bounds` passes "
-	      "`--derivative-types double,float`: long double's derivatives' 414 scripts would take Gappa some "
-	      "170 s more of processor time than CI has).  "
+	      "each function above, type and style, and face of the direction's domain (`--derivative-types` keeps "
+	      "the derivatives' to some of the types).  "
 	      "A script is the output's "
 	      "code twice: each operation rounded to nearest in its type (Gappa's own model of `float<ieee_32>`, "
 	      "`float<ieee_64>` and `float<x86_80>`, subnormals included), and the same in exact arithmetic, "

@@ -139,8 +139,7 @@ static const char help_gappa[] =
 	"    --split N                  each direction component in N pieces (the\n"
 	"                               largest in N/2; default 8)\n"
 	"    --derivative-types TYPE,...  the derivatives' scripts (dM/dtheta, the\n"
-	"                               Jacobians) in these of the types only (make\n"
-	"                               prove-bounds: double and float)\n"
+	"                               Jacobians) in these of the types only\n"
 	"    -o DIR                     the directory the scripts are written in\n";
 
 static const char help_fpcore[] =

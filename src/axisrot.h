@@ -182,17 +182,17 @@
        axis_matrix_unit_deg -        -        -        16       0.301    38
        axis_point           123      123      132      134      0.501    162
        axis_point_deg       -        -        -        126      0.501    140
-       axis_point_jacobian  -        -        -        1830     0.501    -
+       axis_point_jacobian  -        -        -        1830     0.501    2020
        axis_point_unit      38.9     38.9     43.7     97.4     0.501    233
        axis_point_unit_deg  -        -        -        86.8     0.501    203
        line_matrix          111      112      119      124      0.501    149
        line_matrix_deg      -        -        -        116      0.501    126
-       line_matrix_dtheta   -        -        -        285      2.41     -
+       line_matrix_dtheta   -        -        -        285      2.41     338
        line_matrix_unit     35.6     35.6     40.7     87.8     0.501    224
        line_matrix_unit_deg -        -        -        82.2     0.501    198
        line_point           247      248      262      288      0.501    360
        line_point_deg       -        -        -        260      0.501    283
-       line_point_jacobian  -        -        -        4320     0.601    -
+       line_point_jacobian  -        -        -        4320     0.601    4720
        line_point_unit      82.9     82.9     93       204      0.501    475
        line_point_unit_deg  -        -        -        181      0.501    413
        line_points          613      612      641      538      0.501    638
@@ -220,17 +220,17 @@
        axis_matrix_unit_deg 0.601    0.601    0.601
        axis_point           0.557    0.501    0.564
        axis_point_deg       0.501    0.501    0.501
-       axis_point_jacobian  1.4      0.501    -
+       axis_point_jacobian  1.4      0.501    1.58
        axis_point_unit      0.517    0.501    0.52
        axis_point_unit_deg  0.501    0.501    0.501
        line_matrix          0.557    0.501    0.564
        line_matrix_deg      0.501    0.501    0.501
-       line_matrix_dtheta   4.82     2.41     -
+       line_matrix_dtheta   4.82     2.41     4.82
        line_matrix_unit     0.517    0.501    0.52
        line_matrix_unit_deg 0.601    0.601    0.601
        line_point           0.613    0.501    0.627
        line_point_deg       0.501    0.501    0.501
-       line_point_jacobian  2.56     0.601    -
+       line_point_jacobian  2.56     0.601    2.75
        line_point_unit      0.534    0.501    0.539
        line_point_unit_deg  0.501    0.501    0.501
        line_points          183      0.501    183

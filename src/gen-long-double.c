@@ -3470,7 +3470,8 @@ void axisrot_fast_zyx_degl(long double m[4][4], long double alpha,
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
    Rounding error: at most 0.5572 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 2.75 */
 int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
 	long double x, long double y, long double z, long double a,
 	long double b, long double c, long double u, long double v,
@@ -3607,7 +3608,8 @@ int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
    Rounding error: at most 209.3 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 4720 */
 int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
 	long double x, long double y, long double z, long double a,
 	long double b, long double c, long double u, long double v,
@@ -3752,7 +3754,8 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
    Rounding error: at most 0.5098 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 1.58 */
 int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
 	long double x, long double y, long double z, long double u,
 	long double v, long double w, long double theta)
@@ -3865,7 +3868,8 @@ int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
    Rounding error: at most 65.46 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 2020 */
 int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7],
 	long double x, long double y, long double z, long double u,
 	long double v, long double w, long double theta)
@@ -3980,7 +3984,8 @@ int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7],
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
    Rounding error: at most 0.508 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md) */
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 4.82 */
 int axisrot_line_matrix_dthetal(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -4063,7 +4068,8 @@ int axisrot_line_matrix_dthetal(long double m[4][4], long double a,
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
    Rounding error: at most 20.39 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md) */
+   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 338 */
 int axisrot_fast_line_matrix_dthetal(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
