@@ -107,7 +107,7 @@ awk 'NR == FNR { lo[$1] = $2; hi[$1] = $3; next } { print $2, hi[$1], lo[$1], $1
 			print $4, $4
 	}' | sort > "$dir/.first"
 
-# four scripts a process, two processes at the end: the heaviest take half a minute
+# four scripts a process: its start costs as much as a light script
 awk '$1 == $2 { print $1 }' "$dir/.first" | xargs -P "$jobs" -n 4 sh "$here/gappa-run.sh" --one
 # the others: proved by their class's proof, or, if it failed, on their own
 awk '$1 != $2' "$dir/.first" | while read -r s rep; do

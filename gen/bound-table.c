@@ -313,7 +313,7 @@ static void print_gappa(FILE *out)
 	      "the code is not symmetric in the direction: where it is, every value it computes from (u, v, w, "
 	      "sin θ) is its own or its negative at −(u, v, w, sin θ), exactly, rounding to nearest being odd, and "
 	      "so is each output's error, which a face and its opposite then share (the derivatives in the "
-	      "direction and dM/dθ are odd, the rest even); "
+	      "direction and in θ are odd, the rest even); "
 	      "for the line through two points, the direction is P2 − P1 exactly, which the code rounds once "
 	      "(P2 is seen only in it).  "
 	      "Both enter the code homogeneously: a power of two times them gives the same bits times that power "

@@ -131,8 +131,8 @@ static const char *exact_range(const fn_ctx_t *c, int e);
    is symmetric too.  The values sin and its exact value take, the box of
    the other components, each helper's error (gappa-dd.h) and the goal
    are; an exact range is, but for an entry of I - R, [-1, 2], which is
-   even.  (An output is odd where it is a derivative in the direction of
-   an even one, or dM/dtheta's.) */
+   even.  (An output is odd where it is a derivative in the direction or
+   in theta of an even one.) */
 static int symmetric_code(const fn_ctx_t *c)
 {
 	const tree_t *t = &c->t;
