@@ -376,21 +376,24 @@ done:
    node and sets *tau's; both -1 where the evaluation type is wider than the
    argument's (float's squares cannot overflow in double).  The fast style
    takes sigma alone: plain arithmetic has no low parts to keep normal, and
-   a direction above 2^-54 squares to well inside the normal range. */
-static int scale_direction(fn_ctx_t *c, int dir[3], int *tau)
+   a direction above 2^-54 squares to well inside the normal range.
+   Only the first n components (2 or 3) are scaled and looked at: T_xz
+   normalizes <u,v> alone, which a scale that w set could take below the
+   least subnormal (u = v = 2^-1000, w = 2^1000 would make r = 0). */
+static int scale_direction(fn_ctx_t *c, int dir[3], int n, int *tau)
 {
 	int sigma;
 	*tau = -1;
 	if (precs[c->prec].accurate_eval != (prec_id)c->prec)
 		return -1;
-	sigma = tree_scale(&c->t, dir[0], dir[1], dir[2], V_sigma);
-	for (int k = 0; k < 3; k++)
+	sigma = tree_scale(&c->t, dir[0], dir[1], dir[n - 1], V_sigma);
+	for (int k = 0; k < n; k++)
 		dir[k] = tree_mul(&c->t, dir[k], sigma);
 	tree_name(&c->t, sigma, "sc");
 	if (c->style == STYLE_FAST)
 		return sigma;
-	*tau = tree_scale(&c->t, dir[0], dir[1], dir[2], V_tau);
-	for (int k = 0; k < 3; k++)
+	*tau = tree_scale(&c->t, dir[0], dir[1], dir[n - 1], V_tau);
+	for (int k = 0; k < n; k++)
 		dir[k] = tree_mul(&c->t, dir[k], *tau);
 	tree_name(&c->t, *tau, "sc2");
 	return sigma;
@@ -416,7 +419,7 @@ static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 	int sq[3], L, l, e = -1, tau;   /* e: the scale sigma */
 	rat_t val;
 	if (c->fn->form != FORM_UNIT) {
-		e = scale_direction(c, dir, &tau);
+		e = scale_direction(c, dir, 3, &tau);
 		c->sigma = e;
 		c->tau = tau;
 	}
@@ -1008,7 +1011,7 @@ static void build_entries(fn_ctx_t *c)
 		int dir[3] = {c->bind[V_u], c->bind[V_v], c->bind[V_w]}, tau, scaled;
 		rat_t val;
 		rat_init(val);
-		scaled = dir[2] >= 0 && scale_direction(c, dir, &tau) >= 0;
+		scaled = dir[2] >= 0 && scale_direction(c, dir, uses_l ? 3 : 2, &tau) >= 0;
 		if (scaled)
 			for (int k = 0; k < 3; k++)
 				c->bind[V_u + k] = dir[k];

@@ -4074,10 +4074,10 @@ int axisrot_t_xz(double m[4][4], double u, double v, double w)
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0)
 		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
-	const double sc = axisrot__scale(u, v, w);
+	const double sc = axisrot__scale(u, v, v);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
-	const double sc2 = axisrot__scale(t0, t1, w * sc);
+	const double sc2 = axisrot__scale(t0, t1, t1);
 	const double t2 = t0 * sc2;
 	const double t3 = t1 * sc2;
 	const double r = hypot(t2, t3);

@@ -4172,10 +4172,10 @@ int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 		return AXISROT_EINVAL;
 	if (u == 0 && v == 0)
 		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
-	const long double sc = axisrot__scalel(u, v, w);
+	const long double sc = axisrot__scalel(u, v, v);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
-	const long double sc2 = axisrot__scalel(t0, t1, w * sc);
+	const long double sc2 = axisrot__scalel(t0, t1, t1);
 	const long double t2 = t0 * sc2;
 	const long double t3 = t1 * sc2;
 	const long double r = hypotl(t2, t3);

@@ -89,11 +89,11 @@ static void SFX(check_two_point)(int j, int ulps, T theta)
 					q == 3 ? scale : 1, j, in, 7);
 }
 
-/* T_xz and T_z of directions of every exponent: within an ulp and a half
-   (hypot and one division), and orthogonal. */
-static void SFX(check_steps)(const T d[3], int k)
+/* T_xz and T_z of <u,v,w>: within an ulp and a half (hypot and one
+   division) and two and a half, of 1 */
+static void SFX(check_steps_at)(T u, T v, T w, int k)
 {
-	T u = (T)ldexpl(d[0], k), v = (T)ldexpl(d[1], k), w = (T)ldexpl(d[2], k), m[4][4];
+	T m[4][4];
 	ldmat_t re, rr;
 	long double in[3] = {u, v, w};
 	if (u == 0 && v == 0)
@@ -112,6 +112,25 @@ static void SFX(check_steps)(const T d[3], int k)
 			if (!(fabsl(m[r][q] - re[r][q]) <= 2.5L * EPS))
 				ck_abort_msg("%s t_z(%La, %La, %La) (2^%d): m[%d][%d] = %La, MPFR %La", TNAME, in[0],
 					     in[1], in[2], k, r, q, (long double)m[r][q], re[r][q]);
+}
+
+/* directions of every exponent */
+static void SFX(check_steps)(const T d[3], int k)
+{
+	SFX(check_steps_at)((T)ldexpl(d[0], k), (T)ldexpl(d[1], k), (T)ldexpl(d[2], k), k);
+}
+
+/* u and v of one exponent, w of another, and u and v of two: T_xz reads
+   <u,v> alone, whatever w's magnitude (u = v = 2^-1000 beside w = 2^1000
+   once made it 0/0) */
+static void SFX(steps_mixed)(int which)
+{
+	const int step = (EMAX - EMIN) / 23 + 1;
+	for (int i = EMIN + which; i <= EMAX; i += step)
+		for (int j = EMIN; j <= EMAX; j += step) {
+			SFX(check_steps_at)((T)ldexpl(0.6L, i), (T)ldexpl(-0.8L, i), (T)ldexpl(0.75L, j), i - j);
+			SFX(check_steps_at)((T)ldexpl(-0.75L, i), (T)ldexpl(0.625L, j), (T)ldexpl(0.5L, i), i - j);
+		}
 }
 
 /* every exponent of the direction, from the subnormals to the largest
@@ -144,4 +163,5 @@ static void SFX(extremes)(int which)
 	SFX(check_scaled)(d, 0, 0, (T)(which & 1 ? -1 : 1) * SFX(nextafter)((T)INFINITY, 0));
 	SFX(check_two_point)(EMIN + 78, 1 + which, theta);
 	SFX(check_two_point)(EMIN + 60, 1 + which, theta);
+	SFX(steps_mixed)(which);
 }
