@@ -137,6 +137,8 @@ proved-bounds: $(B)/axisrot-gen
 # if one is not; make check proves a stated subset (GAPPA_QUICK), CI all.
 GAPPA_SELECT = --type double,float,long-double --style paper,fast,accurate
 GAPPA_QUICK = --only axis_matrix,rx,xyz --type double --style paper
+# and T_z's, whose hypot of a hypot's result takes that error apart
+GAPPA_QUICK_STEPS = --only t_z --type double
 # and three of the Jacobian about a line's: in the accurate style, an entry
 # of R from a double-word that I - R reads too, and that entry of I - R; in
 # the fast style, a derivative in the direction
@@ -157,6 +159,7 @@ prove-bounds: $(B)/axisrot-gen $(B)/.deps
 check-gappa: $(B)/.deps
 	rm -rf $(B)/gappa-quick $(B)/gappa-jacobian && mkdir -p $(B)/gappa-quick $(B)/gappa-jacobian
 	$(B)/axisrot-gen gappa $(GAPPA_QUICK) --certified docs/gappa.tsv -o $(B)/gappa-quick $(DATA)
+	$(B)/axisrot-gen gappa $(GAPPA_QUICK_STEPS) --certified docs/gappa.tsv -o $(B)/gappa-quick $(DATA)
 	$(B)/axisrot-gen gappa --only line_point_jacobian --type double --style accurate,fast --certified docs/gappa.tsv \
 	  -o $(B)/gappa-jacobian $(DATA)
 	cp $(patsubst %,$(B)/gappa-jacobian/%.g,$(GAPPA_QUICK_JACOBIAN)) $(B)/gappa-quick

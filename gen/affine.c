@@ -253,6 +253,29 @@ int af_sqrt(af_t *z, const af_t *a, int n)
 	return 1;
 }
 
+/* sqrt(a^2 + b^2), which a sum of squares whose range reaches 0 still has:
+   there the interval [0, sqrt(hi)], with no dependence on the variables */
+void af_hypot(af_t *z, const af_t *a, const af_t *b, int n)
+{
+	af_t aa, bb, s;
+	double ma = af_mig(a, n), mb = af_mig(b, n);
+	af_mul(&aa, a, a, n);
+	af_mul(&bb, b, b, n);
+	/* a square is at least the least magnitude's: the product's
+	   interval, of a range that holds 0, reaches below 0 */
+	aa.lo = fmax(aa.lo, next_down(ma * ma));
+	bb.lo = fmax(bb.lo, next_down(mb * mb));
+	af_add(&s, &aa, &bb, n);
+	s.lo = fmax(s.lo, 0);
+	if (!af_sqrt(z, &s, n)) {
+		double top = next_up(sqrt(s.hi));
+		af_const(z, top / 2, n);
+		z->r = next_up(top / 2);
+		z->lo = 0;
+		z->hi = top;
+	}
+}
+
 /* sin or cos of c + h: f(c) + f'(c) h + remainder at most |h|^2 / 2 */
 static void trig(af_t *z, const af_t *a, int n, int cosine)
 {

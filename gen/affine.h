@@ -28,6 +28,9 @@ void af_mul(af_t *z, const af_t *a, const af_t *b, int n);
    for sqrt is not positive). */
 int af_recip(af_t *z, const af_t *a, int n);
 int af_sqrt(af_t *z, const af_t *a, int n);
+/* sqrt(a^2 + b^2): defined everywhere (the interval [0, ...] where it
+   can be 0) */
+void af_hypot(af_t *z, const af_t *a, const af_t *b, int n);
 void af_sin(af_t *z, const af_t *a, int n);
 void af_cos(af_t *z, const af_t *a, int n);
 /* x a + y b (y and b may be NULL), with no interval enclosure beside

@@ -53,8 +53,9 @@ static uint64_t fingerprint(const fn_ctx_t *c, const bound_opts_t *o)
 	h = fnv(h, c->root, (size_t)c->nout * sizeof *c->root);
 	{
 		char opts[128];
-		int k = snprintf(opts, sizeof opts, "%a %a %a %d %a %a", o->libm_ulps[0], o->libm_ulps[1], o->libm_ulps[2],
-				 o->max_boxes, o->tolerance, o->unit_tolerance);
+		int k = snprintf(opts, sizeof opts, "%a %a %a %a %a %a %d %a %a", o->libm_ulps[0], o->libm_ulps[1],
+				 o->libm_ulps[2], o->hypot_ulps[0], o->hypot_ulps[1], o->hypot_ulps[2], o->max_boxes,
+				 o->tolerance, o->unit_tolerance);
 		h = fnv(h, opts, (size_t)k);
 	}
 	return h;
@@ -154,7 +155,10 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "exact value, glibc's published maxima on x86-64 (`--libm-ulps`), and exact where that is ±1 "
 			     "(cos 0 = 1: no other floating-point argument has a sine or cosine of ±1, so that every "
 			     "other is below 1 and its ulp [1/2, 1)'s at most), in the paper and fast styles "
-			     "and the accurate style's float, which evaluates in double; the accurate style in double and "
+			     "and the accurate style's float, which evaluates in double; "
+			     "libm's hypot (T_xz and T_z) within %g ulp (double) and %g ulp (long double) of the exact "
+			     "value, glibc's published maxima on x86-64 (`--hypot-ulps`; float's T_xz and T_z evaluate in "
+			     "double); the accurate style in double and "
 			     "long double, in double-word, rests on no libm error: its sine and cosine helpers are proved "
 			     "within %s (double) and %s (long double) of sin and cos for every finite argument, and each "
 			     "double-word helper's own error bounded from its operands' magnitudes (docs/generator.md, "
@@ -181,7 +185,7 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "(entries of R and I − R), the positions' scale for θ's, the scale over |<u, v, w>| "
 			     "for the direction's; dM/dθ as the matrix.\n\n",
 			b->libm_ulps[PREC_FLOAT], b->libm_ulps[PREC_DOUBLE], b->libm_ulps[PREC_LONG_DOUBLE],
-			kernel_text(53, kd, sizeof kd), kernel_text(64, kl, sizeof kl),
+			b->hypot_ulps[PREC_DOUBLE], b->hypot_ulps[PREC_LONG_DOUBLE], kernel_text(53, kd, sizeof kd), kernel_text(64, kl, sizeof kl),
 			power_or_number(b->unit_tolerance, tol, sizeof tol), b->tolerance, b->max_boxes,
 			bound_no_position_budget(b), bound_dd_tolerance(b), bound_dd_budget(b), bound_work_budget());
 		if (o->certified)
@@ -249,11 +253,6 @@ static void skip(skipped_t *k, const fn_spec_t *fn, style_t s, const char *why)
 		else
 			k->why[k->n++] = why, text_init(&k->list[i]);
 	}
-	if (s == STYLE_ACCURATE) {    /* the whole style: no list */
-		if (!k->list[i].n)
-			text_add(&k->list[i], "every function");
-		return;
-	}
 	text_add(&k->list[i], "%s`%s` (%s)", k->list[i].n ? ", " : "", fn->name, style_name(s));
 }
 
@@ -309,7 +308,8 @@ static void print_gappa(FILE *out)
 	      "[1, 2), twice that of [1/2, 1)).  "
 	      "Its hypotheses:\n\n"
 	      "- the direction's largest component in [1, 2] (u, v or w: three faces; the others in [−2, 2], a superset "
-	      "of the face), each position in [−2, 2]; the three faces where that component is negative too where "
+	      "of the face; of the components the outputs use: T_xz reads w only in its scale, and has two faces, "
+	      "u and v), each position in [−2, 2]; the faces where that component is negative too where "
 	      "the code is not symmetric in the direction: where it is, every value it computes from (u, v, w, "
 	      "sin θ) is its own or its negative at −(u, v, w, sin θ), exactly, rounding to nearest being odd, and "
 	      "so is each output's error, which a face and its opposite then share (the derivatives in the "
@@ -337,7 +337,11 @@ static void print_gappa(FILE *out)
 	      "negative); a piece "
 	      "where e cannot be in [−δ, δ] Gappa drops;\n"
 	      "- each sine and cosine that libm returns within `--libm-ulps` ulps of 1 (2^−p each) of an exact value "
-	      "in [−1, 1], about which nothing else is known (not cos² + sin² = 1);\n", out);
+	      "in [−1, 1], about which nothing else is known (not cos² + sin² = 1);\n"
+	      "- each hypot that libm returns (T_xz's and T_z's r and l) a variable r within `--hypot-ulps` ulps of "
+	      "it (2^(1−p) each), relative, of y, the exact hypot of its operands as the code has them (r −/ y, "
+	      "Gappa's relative error), and a hint that takes its own error apart from its operands', "
+	      "r − x = (r − y) + (y − x), x the exact graph's hypot;\n", out);
 	fputs("- for the accurate style in double and long double (double-word arithmetic, which Gappa has no "
 	      "model of), each helper's result the exact operation on its operands where the helper is exact (a two-sum "
 	      "or two-product of plain values, a product by a power of two; no underflow), else a variable within "
@@ -369,7 +373,7 @@ static void print_gappa(FILE *out)
 	      "which is added after) and rounded up to three digits, into "
 	      "`docs/gappa.tsv`; `make prove-bounds` writes the scripts that state those bounds and fails unless "
 	      "Gappa proves every one (CI runs it; `make check` runs a subset: `axis_matrix`, `rx` and `xyz` in double, "
-	      "paper style, and three of `line_point_jacobian`'s).  The 20% is there because Gappa's search meets its terms in an order that depends on "
+	      "paper style, `t_z` in double, and three of `line_point_jacobian`'s).  The 20% is there because Gappa's search meets its terms in an order that depends on "
 	      "where they lie in memory: the same script, run from another directory or on another machine, finds an "
 	      "enclosure up to 16% apart, and with its goal stated it can fail where the same goal left open "
 	      "(`in ?`) is proved within it.  A stated script that fails is therefore run again with its goal "

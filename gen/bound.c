@@ -111,6 +111,11 @@ void bound_opts_default(bound_opts_t *o)
 	o->libm_ulps[PREC_DOUBLE] = 1;
 	o->libm_ulps[PREC_FLOAT] = 1;
 	o->libm_ulps[PREC_LONG_DOUBLE] = 2;
+	/* and hypot: 1 ulp in double and long double (the "ldouble" line);
+	   float evaluates it in double */
+	o->hypot_ulps[PREC_DOUBLE] = 1;
+	o->hypot_ulps[PREC_FLOAT] = 1;
+	o->hypot_ulps[PREC_LONG_DOUBLE] = 1;
 	o->max_boxes = 3000;
 	o->tolerance = 1.05;
 	o->unit_tolerance = 0x1p-20;
@@ -151,6 +156,7 @@ typedef struct {
 	int p_eval, p_out;             /* significand bits */
 	int cast_out;                  /* outputs rounded again to the output type */
 	double libm;                   /* sin, cos: error in ulps of the eval type */
+	double hypot;                  /* hypot's */
 	int nvars;                     /* the boxes' variables: direction, angles */
 	var_kind_t kind[AF_MAX];
 	double lo[AF_MAX], hi[AF_MAX]; /* the domain */
@@ -700,6 +706,32 @@ static int propagate_sqrt(engine_t *g, int i, int nv, const char **why)
 	return 1;
 }
 
+/* hypot(a, b): X = sqrt(A^2 + B^2); its error (A Ea + B Eb)/X to first
+   order, and the rest at most |e|^2 / (2 (X - |e|)), |e| <= |Ea| + |Eb|
+   (the norm's Hessian is at most 1/|x| at x); where X can be 0 (T_z's
+   r on the face w = 1, of u and v scaled, exact but for the forms' own
+   roundings), at most |e|, hypot being 1-Lipschitz. */
+static void propagate_hypot(engine_t *g, int i, int nv)
+{
+	const node_t *n = &g->c->t.n[i];
+	const err_t *ea = &g->E[n->a], *eb = &g->E[n->b];
+	err_t *E = &g->E[i];
+	af_t inv, ca, cb;
+	double e = up_add(err_total(ea, nv), err_total(eb, nv)), xlo;
+	af_hypot(&g->X[i], &g->X[n->a], &g->X[n->b], nv);
+	xlo = af_lo(&g->X[i], nv);
+	if (!(e < xlo / 2) || !af_recip(&inv, &g->X[i], nv)) {
+		/* hypot is 1-Lipschitz: at most |e| */
+		err_zero(E);
+		E->R = e;
+		return;
+	}
+	af_mul(&ca, &g->X[n->a], &inv, nv);
+	af_mul(&cb, &g->X[n->b], &inv, nv);
+	err_lin(E, &ca, ea, &cb, eb, nv);
+	E->R = up_add(E->R, up(up_mul(e, e) / nextafter(2 * nextafter(xlo - e, 0), 0)));
+}
+
 /* ---- the accurate style in double-word
 
    Where the accurate style evaluates in double-word (double and long
@@ -911,6 +943,15 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 				return 0;
 			}
 			break;
+		case N_CALL2:
+			if (strcmp(n->text, "hypot") != 0) {
+				*why = "a call the bound does not model";
+				return 0;
+			}
+			propagate_hypot(g, i, nv);
+			/* libm: within hypot ulps of the exact value */
+			err_round(E, i, X, err_total(E, nv), 2 * g->hypot, g->p_eval, g->relative[i], nv);
+			break;
 		default:
 			*why = "an operation the bound does not model";
 			return 0;
@@ -1035,6 +1076,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	g->p_out = precs[c->prec].bits;
 	g->cast_out = eval != &precs[c->prec];
 	g->libm = o->libm_ulps[eval - precs];
+	g->hypot = o->hypot_ulps[eval - precs];
 	/* as emit.c evaluates: the rotations' accurate style in double-word */
 	if (c->style == STYLE_ACCURATE && c->fn->build == BUILD_ROTATION && precs[c->prec].double_word) {
 		g->dd = 1;
@@ -1182,8 +1224,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 				g->posdep[i] = 0;    /* taken as 1 (above) */
 				continue;
 			}
-			if ((n->op == N_MUL && da && db) || (n->op == N_DIV && db) || (n->op == N_CALL && da)
-			    || n->op == N_CALL2) {
+			if ((n->op == N_MUL && da && db) || (n->op == N_DIV && db) || ((n->op == N_CALL || n->op == N_CALL2) && (da || db))) {
 				*why = "not linear in the positions";
 				return 0;
 			}
@@ -1232,6 +1273,9 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 				break;
 			case N_CALL:
 				deg[i] = tree_is_trig(n) ? 0 : strcmp(n->text, "sqrt") == 0 && da != MIXED && da % 2 == 0 ? da / 2 : MIXED;
+				break;
+			case N_CALL2:    /* hypot, the rest unused (a scale's fmax) */
+				deg[i] = strcmp(n->text, "hypot") == 0 && da == db ? da : MIXED;
 				break;
 			default:
 				deg[i] = MIXED;

@@ -16,6 +16,7 @@ typedef struct {
 	double libm_ulps[NPRECS];   /* the error of sin and cos of each type, in
 				       ulps of the exact value: glibc's published
 				       maxima on x86-64 by default */
+	double hypot_ulps[NPRECS];  /* hypot's, the same way */
 	int max_boxes;              /* the branch and bound's budget */
 	double tolerance;           /* stop when the bound is within this factor of
 				       the largest value found at a centre */

@@ -487,6 +487,15 @@ static int prove_printed(emitted_t *f, const print_ctx_t *pr, const char *invari
 	return ok;
 }
 
+/* Does the code call libm's hypot (T_xz, T_z)? */
+static int calls_hypot(const tree_t *t)
+{
+	for (int i = 0; i < t->count; i++)
+		if (t->n[i].op == N_CALL2 && strcmp(t->n[i].text, "hypot") == 0)
+			return 1;
+	return 0;
+}
+
 /* Where a table proves a bound for this very code: the sentence that
    states it (and Gappa's, if certified has one). */
 static void print_bounds(FILE *out, const emitted_t *f, const emit_opts_t *o)
@@ -513,6 +522,10 @@ static void print_bounds(FILE *out, const emitted_t *f, const emit_opts_t *o)
 		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
 			     "   (its double-word sin and cos of degrees proved too; no underflow;\n"
 			     "   docs/bounds.md)", b);
+	else if (calls_hypot(&f->c.t))
+		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
+			     "   (libm's hypot within %g ulp, no underflow; docs/bounds.md)", b,
+			defaults.hypot_ulps[prec_eval(f->c.prec, f->c.style) - precs]);
 	else if (f->c.fn->form == FORM_UNIT && f->c.style == STYLE_PAPER)
 		/* the formula takes the direction as unit: off the rotation by
 		   what |<u,v,w>| - 1 makes, which is not a rounding */

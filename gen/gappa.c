@@ -73,6 +73,7 @@ void gappa_opts_default(gappa_opts_t *o)
 	o->libm_ulps[PREC_FLOAT] = 1;
 	o->libm_ulps[PREC_DOUBLE] = 1;
 	o->libm_ulps[PREC_LONG_DOUBLE] = 2;
+	memcpy(o->hypot_ulps, b.hypot_ulps, sizeof o->hypot_ulps);
 	o->split = 8;
 	o->derivative_types = 0;
 }
@@ -104,20 +105,44 @@ static double trig_error(const fn_ctx_t *c, const gappa_opts_t *o, const node_t 
 	return nextafter((eval->double_word ? ldexp(1.0, -eval->bits - 1) : libm) + deg.sc, INFINITY);
 }
 
+/* The nodes the outputs depend on, but through a scale: what a scale is
+   computed from (fmax, fabs) is not used, the scale taken as 1 */
+static unsigned char *used_nodes(const fn_ctx_t *c)
+{
+	const tree_t *t = &c->t;
+	unsigned char *used = xcalloc((size_t)t->count, 1);
+	for (int e = 0; e < c->nout; e++)
+		used[c->root[e]] = 1;
+	for (int i = t->count - 1; i >= 0; i--) {
+		const node_t *n = &t->n[i];
+		int ops[3] = {n->a, n->b, n->c};
+		if (!used[i] || n->op == N_SCALE)
+			continue;
+		for (int k = 0; k < 3; k++)
+			if (ops[k] >= 0)
+				used[ops[k]] = 1;
+	}
+	return used;
+}
+
 /* The direction's nodes in u, v, w order, the parameters or the two
-   points' differences: how many. */
+   points' differences, that the outputs use (-1 for one they do not:
+   T_xz's w, seen only by a scale): how many. */
 static int direction_params(const fn_ctx_t *c, int node[3])
 {
 	int n = 0;
 	static const char *const names[3] = {"u", "v", "w"};
+	unsigned char *used = used_nodes(c);
 	for (int k = 0; k < 3; k++) {
 		node[k] = -1;
 		for (int i = 0; i < c->t.count; i++)
-			if ((c->t.n[i].op == N_PARAM && strcmp(c->t.n[i].text, names[k]) == 0)
-			    || tree_direction_difference(&c->t, i) == k)
+			if (((c->t.n[i].op == N_PARAM && strcmp(c->t.n[i].text, names[k]) == 0)
+			     || tree_direction_difference(&c->t, i) == k)
+			    && used[i])
 				node[k] = i;
 		n += node[k] >= 0;
 	}
+	free(used);
 	return n;
 }
 
@@ -179,26 +204,6 @@ static int symmetric_code(const fn_ctx_t *c)
 	return ok;
 }
 
-/* The nodes the outputs depend on, but through a scale: what a scale is
-   computed from (fmax, fabs) is not used, the scale taken as 1 */
-static unsigned char *used_nodes(const fn_ctx_t *c)
-{
-	const tree_t *t = &c->t;
-	unsigned char *used = xcalloc((size_t)t->count, 1);
-	for (int e = 0; e < c->nout; e++)
-		used[c->root[e]] = 1;
-	for (int i = t->count - 1; i >= 0; i--) {
-		const node_t *n = &t->n[i];
-		int ops[3] = {n->a, n->b, n->c};
-		if (!used[i] || n->op == N_SCALE)
-			continue;
-		for (int k = 0; k < 3; k++)
-			if (ops[k] >= 0)
-				used[ops[k]] = 1;
-	}
-	return used;
-}
-
 /* The faces (gappa_faces), the double-word model aside */
 static int script_faces(const fn_ctx_t *c, const gappa_opts_t *o, const char **why)
 {
@@ -221,7 +226,8 @@ static int script_faces(const fn_ctx_t *c, const gappa_opts_t *o, const char **w
 		const node_t *n = &c->t.n[i];
 		if (!used[i])
 			continue;
-		if ((n->op == N_CALL && !tree_is_trig(n) && strcmp(n->text, "sqrt")) || n->op == N_CALL2) {
+		if ((n->op == N_CALL && !tree_is_trig(n) && strcmp(n->text, "sqrt"))
+		    || (n->op == N_CALL2 && strcmp(n->text, "hypot"))) {
 			free(used);
 			*why = "a call Gappa does not model";
 			return 0;
@@ -238,28 +244,33 @@ static int script_faces(const fn_ctx_t *c, const gappa_opts_t *o, const char **w
 	}
 	free(used);
 	ndir = direction_params(c, dir);
-	if (ndir != 0 && ndir != 3) {
-		*why = "a direction of other than three components";
+	if (ndir == 1 || (ndir == 2 && c->fn->form == FORM_UNIT)) {
+		*why = "a direction of one component, or a unit one of two";
 		return 0;
 	}
-	return !ndir || c->fn->form == FORM_UNIT ? 1 : symmetric_code(c) ? 3 : 6;
+	return !ndir || c->fn->form == FORM_UNIT ? 1 : symmetric_code(c) ? ndir : 2 * ndir;
+}
+
+/* The face's component (0, 1, 2: the k-th that the outputs use) and sign. */
+static int face_axis(const fn_ctx_t *c, int face, int *negative)
+{
+	int symmetric = symmetric_code(c), dir[3], k = symmetric ? face : face / 2;
+	*negative = !symmetric && face % 2;
+	direction_params(c, dir);
+	for (int axis = 0; axis < 3; axis++)
+		if (dir[axis] >= 0 && k-- == 0)
+			return axis;
+	return 0;    /* no face: a unit direction, or none */
 }
 
 const char *gappa_face_name(const fn_ctx_t *c, int face)
 {
 	static const char *const names[2][6] = {{"u+", "u-", "v+", "v-", "w+", "w-"}, {"u", "v", "w"}};
-	int dir[3];
+	int dir[3], negative, axis;
 	if (!direction_params(c, dir) || c->fn->form == FORM_UNIT)
 		return "";
-	return symmetric_code(c) ? names[1][face] : names[0][face];
-}
-
-/* The face's component (0, 1, 2) and sign. */
-static int face_axis(const fn_ctx_t *c, int face, int *negative)
-{
-	int symmetric = symmetric_code(c);
-	*negative = !symmetric && face % 2;
-	return symmetric ? face : face / 2;
+	axis = face_axis(c, face, &negative);
+	return symmetric_code(c) ? names[1][axis] : names[0][2 * axis + negative];
 }
 
 /* An exact dyadic constant in Gappa's notation: 3b-2. */
@@ -284,6 +295,13 @@ static void print_double(FILE *out, double x)
 	while (m != 0 && fmod(m, 2) == 0)
 		m /= 2, e++;
 	fprintf(out, "%.0fb%d", m, e);
+}
+
+/* libm's hypot (the other two-argument call, fmax, is a scale's: no
+   script reads it) */
+static int is_hypot(const node_t *n)
+{
+	return n->op == N_CALL2 && strcmp(n->text, "hypot") == 0;
 }
 
 /* Is node i's value in the code its exact value: no rounding in it? */
@@ -359,6 +377,12 @@ static void print_operation(FILE *out, const graph_t *g, int i, char side)
 		fputs("sqrt(", out);
 		ref(out, g, n->a, side);
 		fputc(')', out);
+	} else if (is_hypot(n)) {
+		fputs("sqrt(", out);
+		ref(out, g, n->a, side), fputs(" * ", out), ref(out, g, n->a, side);
+		fputs(" + ", out);
+		ref(out, g, n->b, side), fputs(" * ", out), ref(out, g, n->b, side);
+		fputc(')', out);
 	} else {
 		ref(out, g, n->a, side);
 		fputs(op, out);
@@ -401,6 +425,12 @@ static void define(FILE *out, const graph_t *g, int i, char side)
 	if ((side == 'r' || side == 'd') && is_dd(g, i) && !rounding_free(g, i)) {
 		define_dd(out, g, i, side == 'r');
 		return;
+	}
+	if (side == 'r' && is_hypot(&g->t->n[i])) {
+		/* libm's hypot: r, a variable within its error of y, the exact
+		   hypot of the code's operands (the hypotheses) */
+		side = 'y';
+		operands = 'r';
 	}
 	fprintf(out, "%c%d = %s", side, i, round ? "rnd(" : "");
 	print_operation(out, g, i, operands);
@@ -446,8 +476,11 @@ static int direction_output(const fn_ctx_t *c, int e)
 /* The direction's exact squared length, u * u + v * v + w * w */
 static void print_length2(FILE *out, const graph_t *g, const int dir[3])
 {
-	for (int k = 0; k < 3; k++) {
-		fputs(k ? " + " : "", out);
+	for (int k = 0, first = 1; k < 3; k++) {
+		if (dir[k] < 0)
+			continue;
+		fputs(first ? "" : " + ", out);
+		first = 0;
 		ref(out, g, dir[k], 'x');
 		fputs(" * ", out);
 		ref(out, g, dir[k], 'x');
@@ -965,6 +998,18 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		fprintf(out, "]   # %s\n", t->n[i].text);
 		sep = "/\\ ";
 	}
+	/* libm's hypot: within its error, relative, of the exact hypot of its
+	   operands (y) */
+	for (int i = 0; i < t->count; i++) {
+		if (!in[i] || !is_hypot(&t->n[i]))
+			continue;
+		fprintf(out, "  %sr%d -/ y%d in [-", sep, i, i);
+		print_double(out, o->hypot_ulps[eval - precs] * ldexp(1.0, 1 - eval->bits));
+		fputs(", ", out);
+		print_double(out, o->hypot_ulps[eval - precs] * ldexp(1.0, 1 - eval->bits));
+		fputs("]   # hypot\n", out);
+		sep = "/\\ ";
+	}
 	if (dd.on)
 		dd_hypotheses(out, g, in);
 	if (corrected)
@@ -1016,6 +1061,15 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		sep = "";
 		print_hint(out, g, i);
 	}
+	sep = "\n# a hypot's error: its own, and its operands'\n";
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		if (!in[i] || !is_hypot(n) || (rounding_free(g, n->a) && rounding_free(g, n->b)))
+			continue;
+		fputs(sep, out);
+		sep = "";
+		fprintf(out, "r%d - x%d -> (r%d - y%d) + (y%d - x%d);\n", i, i, i, i, i, i);
+	}
 	if (dd.on)
 		dd_hints(out, g, in, corrected ? &u : NULL);
 	if (corrected)
@@ -1039,8 +1093,11 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		split = c->fn->batch == BATCH_NONE ? 1 : (o->split + 1) / 2;
 	if (ndir && split > 1) {
 		fputs("\n# the direction in pieces\n$ ", out);
-		for (int k = 0; k < 3; k++) {
-			fputs(k ? ", " : "", out);
+		for (int k = 0, first = 1; k < 3; k++) {
+			if (dir[k] < 0)
+				continue;    /* a component the outputs do not use */
+			fputs(first ? "" : ", ", out);
+			first = 0;
 			ref(out, g, dir[k], 'x');
 			if (half && k == 0)
 				fprintf(out, " in %d", split > 2 ? (split + 1) / 4 : 1);

@@ -13,6 +13,7 @@
 
 typedef struct {
 	double libm_ulps[NPRECS];   /* the error of sin and cos, as the bound's */
+	double hypot_ulps[NPRECS];  /* hypot's */
 	int split;                  /* pieces each direction component is split in */
 	double unit_tolerance;      /* the unit forms: |u^2 + v^2 + w^2 - 1| at most
 				       this (the bound's, bound.h) */

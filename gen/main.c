@@ -113,6 +113,8 @@ static const char help_bounds[] =
 	"    --libm-ulps F,D,L          sin and cos within F, D, L ulps in float,\n"
 	"                               double, long double (default 1,1,2: glibc's\n"
 	"                               on x86-64)\n"
+	"    --hypot-ulps F,D,L         hypot within F, D, L ulps (default 1,1,1:\n"
+	"                               glibc's; float's T_xz and T_z call double's)\n"
 	"    --boxes N                  the branch and bound's budget (default 3000;\n"
 	"                               30 N where no output depends on a position;\n"
 	"                               fewer where the boxes would cost too much,\n"
@@ -132,7 +134,7 @@ static const char help_gappa[] =
 	"          code rounded beside the same in exact arithmetic, the hypotheses,\n"
 	"          and the goal that every output is within the bound of its exact\n"
 	"          value (docs/bounds.md, \"Gappa certificates\").  OPTIONS: --type,\n"
-	"          --style, --only and --libm-ulps as for bounds, and\n"
+	"          --style, --only, --libm-ulps and --hypot-ulps as for bounds, and\n"
 	"    --certified FILE           the bound each script states: FILE's rows,\n"
 	"                               \"function type style ulps\" (docs/gappa.tsv);\n"
 	"                               without it, each goal asks Gappa for its own\n"
@@ -1043,11 +1045,17 @@ static long take_count(const char *cmd, const char *name, const char *v, long lo
 	return n;
 }
 
+/* The assumptions on libm: sin and cos's error, hypot's */
+static int is_ulps_option(const char *a)
+{
+	return !strcmp(a, "--libm-ulps") || !strcmp(a, "--hypot-ulps");
+}
+
 /* The options that choose functions, which bounds and gappa share:
-   --type, --style, --only, --libm-ulps. */
+   --type, --style, --only, --libm-ulps, --hypot-ulps. */
 static int is_selection_option(const char *a)
 {
-	return !strcmp(a, "--type") || !strcmp(a, "--style") || !strcmp(a, "--only") || !strcmp(a, "--libm-ulps");
+	return !strcmp(a, "--type") || !strcmp(a, "--style") || !strcmp(a, "--only") || is_ulps_option(a);
 }
 
 /* Take one (a, its value v) into o; the names of --only are kept in *only
@@ -1066,11 +1074,12 @@ static int take_selection(const char *cmd, const char *a, const char *v, table_o
 	} else {
 		double f, dd, l;
 		char end;
+		double *ulps = strcmp(a, "--libm-ulps") == 0 ? o->bound.libm_ulps : o->bound.hypot_ulps;
 		if (sscanf(v, "%lf,%lf,%lf%c", &f, &dd, &l, &end) != 3 || !(f >= 0 && dd >= 0 && l >= 0))
-			return usage_error(cmd, "--libm-ulps takes FLOAT,DOUBLE,LONG-DOUBLE, three numbers >= 0, not '%s'", v);
-		o->bound.libm_ulps[PREC_FLOAT] = f;
-		o->bound.libm_ulps[PREC_DOUBLE] = dd;
-		o->bound.libm_ulps[PREC_LONG_DOUBLE] = l;
+			return usage_error(cmd, "%s takes FLOAT,DOUBLE,LONG-DOUBLE, three numbers >= 0, not '%s'", a, v);
+		ulps[PREC_FLOAT] = f;
+		ulps[PREC_DOUBLE] = dd;
+		ulps[PREC_LONG_DOUBLE] = l;
 	}
 	return 0;
 }
@@ -1241,6 +1250,7 @@ static int cmd_gappa(int argc, char **argv)
 	if (!(data = data_file("gappa", data)))
 		goto done;
 	memcpy(g.libm_ulps, o.bound.libm_ulps, sizeof g.libm_ulps);
+	memcpy(g.hypot_ulps, o.bound.hypot_ulps, sizeof g.hypot_ulps);
 	rc = 1;
 	if (!derive(&d, data)) {
 		derivation_clear(&d);
@@ -1270,7 +1280,7 @@ static int cmd_fpcore(int argc, char **argv)
 			free(only);
 			return command_help("fpcore");
 		}
-		if ((!is_selection_option(a) || !strcmp(a, "--libm-ulps")) && strcmp(a, "-o")) {
+		if ((!is_selection_option(a) || is_ulps_option(a)) && strcmp(a, "-o")) {
 			if (take_data("fpcore", a, &data))
 				goto done;
 			continue;

@@ -66,10 +66,11 @@
      plain arithmetic with libm's sin, cos and hypot; float's are computed
      in double and rounded once (within 0.26 ulp of 1).  In double and long
      double, normwise, of 1: R_x, R_y, R_z are libm's sin and cos (0.5
-     ulp); T_P1 is exact; T_xz and T_z within 0.75 ulp; xyz and zyx, products
-     of rounded sines and cosines, within 1 ulp (docs/testing.md).  T_xz
-     and T_z scale <u,v,w> first, so that any finite direction off the z
-     axis works.  Their paper_ names compute the same formulas in the
+     ulp); T_P1 is exact; T_xz and T_z within 0.75 ulp (proved within 1.5:
+     libm's hypot within 1 ulp, one division); xyz and zyx, products of
+     rounded sines and cosines, within 1 ulp (docs/testing.md).  T_xz
+     scales <u,v> first and T_z <u,v,w>, so that any finite direction off
+     the z axis works.  Their paper_ names compute the same formulas in the
      argument's type (float in float); their fast_ names are the plain
      names' code.
    - The fast style (axisrot_fast_<same name>) computes the accurate
@@ -168,6 +169,8 @@
        axis_point_jacobian  0.5087   0.5001   0.5098
        line_matrix_dtheta   0.5074   0.5001   0.508
        t_p1                 -        0.5001   -
+       t_xz                 1.501    0.2501   1.501
+       t_z                  1.501    0.2501   1.501
        line_points          56.53    0.5001   56.53
        line_points_unit     76.67    0.5001   76.67
        line_points_soa      56.53    0.5001   56.53
@@ -244,6 +247,8 @@
        rz                   0.601    0.301    1.21
        rz_deg               0.301    0.301    0.301
        t_p1                 -        0.501    -
+       t_xz                 1.81     0.301    1.81
+       t_z                  4.21     0.301    5.47
        two_point_matrix     0.557    0.501    0.564
        xyz                  4.51     0.301    7.51
        xyz_deg              3.01     0.301    3.01

@@ -4164,7 +4164,10 @@ void axisrot_t_p1l(long double m[4][4], long double a, long double b,
 
 /* axisrot_t_xzl -- the article's entries.
    T_xz, the rotation about z that takes <u,v,w> into the xz plane.
-   Article section 4; derivation: docs/derivation.md#t-xz */
+   Article section 4; derivation: docs/derivation.md#t-xz
+   Rounding error: at most 1.501 ulps normwise over every input, proved
+   (libm's hypot within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 1.81 */
 int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 	long double w)
 {
@@ -4201,7 +4204,10 @@ int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 
 /* axisrot_t_zl -- the article's entries.
    T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis.
-   Article section 4; derivation: docs/derivation.md#t-z */
+   Article section 4; derivation: docs/derivation.md#t-z
+   Rounding error: at most 1.501 ulps normwise over every input, proved
+   (libm's hypot within 1 ulp, no underflow; docs/bounds.md);
+   Gappa certifies 5.47 */
 int axisrot_t_zl(long double m[4][4], long double u, long double v,
 	long double w)
 {

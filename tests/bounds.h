@@ -789,12 +789,12 @@
 {"float", "accurate", "t_p1", "norm", 0}, /* measured 0 */
 {"float", "accurate", "t_xz", "comp", 0}, /* measured 0 */
 {"float", "accurate", "t_xz", "det", 0.7}, /* measured 0.641 */
-{"float", "accurate", "t_xz", "norm", 0.3}, /* measured 0.25 */
+{"float", "accurate", "t_xz", "norm", 0.2501}, /* measured 0.25, proved */
 {"float", "accurate", "t_xz", "orth", 0.7}, /* measured 0.641 */
 {"float", "accurate", "t_z t_xz", "maps-to-z", 1}, /* measured 0.901 */
 {"float", "accurate", "t_z", "comp", 0}, /* measured 0 */
 {"float", "accurate", "t_z", "det", 0.7}, /* measured 0.615 */
-{"float", "accurate", "t_z", "norm", 0.3}, /* measured 0.25 */
+{"float", "accurate", "t_z", "norm", 0.2501}, /* measured 0.25, proved */
 {"float", "accurate", "t_z", "orth", 0.7}, /* measured 0.615 */
 {"float", "accurate", "xyz", "comp", 0}, /* measured 0 */
 {"float", "accurate", "xyz", "det", 0.8}, /* measured 0.711 */

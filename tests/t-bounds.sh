@@ -54,6 +54,14 @@ got=$(grep -v '^#' "$dir/rx.tsv" | awk -F'\t' '{ print $2, $3, $5 }')
 "$gen" bounds --format tsv --only rx --style paper --type double --libm-ulps 1,0,2 gen/murray.txt \
 	| grep -v '^#' | awk -F'\t' '{ exit !($5 < 1e-12) }' && ok || bad "rx with exact sin and cos is not bounded by 0 (to the analysis's own rounding)"
 
+# T_xz: u/r and v/r, r libm's hypot: its error, relative, and the
+# division's half an ulp (of [1, 2): the engine does not see that the
+# quotient stays at most 1); --hypot-ulps moves the first alone
+"$gen" bounds --format tsv --only t_xz --type double,long-double --hypot-ulps 1,2,0 gen/murray.txt > "$dir/t_xz.tsv"
+got=$(grep -v '^#' "$dir/t_xz.tsv" | awk -F'\t' '{ print $2, $5 }' | tr '\n' ' ')
+echo "$got" | awk '{ exit !($1 == "double" && $2 >= 2.5 && $2 <= 2.5011 && $3 == "long-double" && $4 >= 0.5 && $4 <= 0.5011) }' \
+	&& ok || bad "T_xz's bounds with --hypot-ulps 1,2,0: $got (want 2.5 and 0.5)"
+
 # a bound that depends on the rounding: axis_matrix in double (paper,
 # fast) is above 1 ulp and below 20 (the measured maximum is 2.26 in docs/accuracy.md)
 awk -F'\t' '$1 == "axis_matrix" && $2 == "double" && $3 != "accurate" && ($5 <= 1 || $5 >= 20) { exit 1 }' $table \
@@ -141,7 +149,7 @@ awk -F'\t' '!/^#/ && $3 == "fast" && $2 == "double" && $1 ~ /^(line|axis)_.*_deg
 	&& ok || bad "two_point_matrix's bound not above line_matrix's"
 
 # usage errors: one line, exit 2
-for args in "--unit-tolerance 0" "--unit-tolerance 0.5" "--unit-tolerance x" "--format pdf" "--libm-ulps 1,2" "--libm-ulps 1,-1,2" "--boxes 0" "--only no_such" "--type half" "--style nice" "--bogus"; do
+for args in "--unit-tolerance 0" "--unit-tolerance 0.5" "--unit-tolerance x" "--format pdf" "--libm-ulps 1,2" "--libm-ulps 1,-1,2" "--hypot-ulps 1,2" "--boxes 0" "--only no_such" "--type half" "--style nice" "--bogus"; do
 	"$gen" bounds $args gen/murray.txt > /dev/null 2> "$dir/usage.log"
 	rc=$?
 	{ [ $rc = 2 ] && [ "$(wc -l < "$dir/usage.log")" -le 3 ]; } && ok || bad "bounds $args: exit $rc: $(head -1 "$dir/usage.log")"
@@ -204,6 +212,14 @@ rm -rf "$dir/faces" && mkdir -p "$dir/faces"
   && [ "$(ls "$dir/faces" | grep -c '^line_matrix_dtheta-')" = 36 ] \
   && [ "$(ls "$dir/faces" | grep -c '^line_matrix-float-fast-m[0-3][0-3]-[uvw]\.g$')" = 36 ]; } && ok \
 	|| bad "dM/dtheta's and the matrix's faces, or --derivative-types: $(ls "$dir/faces" | sed 's/-m.*//' | sort | uniq -c | tr '\n' ' ')"
+# T_xz reads u and v, and w only through its scale: two faces, u and v;
+# r = hypot(u, v) within libm's error, relative, of the exact hypot
+rm -f "$dir/faces"/*
+"$gen" gappa --only t_xz --type double -o "$dir/faces" gen/murray.txt
+{ [ "$(ls "$dir/faces" | grep -c '^t_xz-double-accurate-m[01][01]-[uv]\.g$')" = 8 ] && [ "$(ls "$dir/faces" | wc -l)" = 8 ] \
+  && grep -q '^  /\\ r[0-9]* -/ y[0-9]* in \[-1b-52, 1b-52\]   # hypot$' "$dir/faces/t_xz-double-accurate-m01-u.g" \
+  && ! grep -q 'p_w' "$dir/faces/t_xz-double-accurate-m01-u.g"; } && ok \
+	|| bad "T_xz's faces or its hypot: $(ls "$dir/faces" | tr '\n' ' ')"
 
 # degrees: rx_deg's script takes its cosine as the double-word cosd
 # rounded once (half an ulp of 1, 2^-54, and 2^-64 at most more), the

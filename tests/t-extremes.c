@@ -19,6 +19,7 @@
 #define EMAX 1016
 #define BITS 53
 #define TNAME "double"
+#define STEPS_BOUND 1.501L    /* T_xz's and T_z's proved bounds (docs/bounds.tsv) */
 #include "extremes-body.h"
 #undef T
 #undef SFX
@@ -28,6 +29,7 @@
 #undef EMAX
 #undef BITS
 #undef TNAME
+#undef STEPS_BOUND
 
 #define T float
 #define SFX(n) n##f
@@ -37,6 +39,7 @@
 #define EMAX 120
 #define BITS 24
 #define TNAME "float"
+#define STEPS_BOUND 0.2501L    /* computed in double, rounded once */
 #include "extremes-body.h"
 #undef T
 #undef SFX
@@ -46,6 +49,7 @@
 #undef EMAX
 #undef BITS
 #undef TNAME
+#undef STEPS_BOUND
 
 #define T long double
 #define SFX(n) n##l
@@ -55,6 +59,9 @@
 #define EMAX 16376
 #define BITS 64
 #define TNAME "long double"
+/* and the reference's own rounding to long double, a quarter of an ulp
+   of 1 at most */
+#define STEPS_BOUND (1.501L + 0.25L)
 #include "extremes-body.h"
 
 START_TEST(every_exponent)
