@@ -79,10 +79,11 @@
    times the nodes they evaluate times the noises (one a node): at most
    about 750000 for a point or a matrix (line_points: 2^6 x 107 x 110),
    ten times that for the Jacobian about a line (2^6 x 371 x 404 in
-   double-word), whose 12000 boxes would take two hours.  No function's
-   boxes cost more than WORK_BUDGET in all (3000 boxes of 4e6): the
-   Jacobians' budget is smaller (1250 boxes about a line). */
-#define WORK_BUDGET 1.2e10
+   double-word), whose 12000 boxes take about a minute (accurate style,
+   double: 0.518 ulps; 0.551 after 1282).  No function's boxes cost more
+   than WORK_BUDGET in all (30000 boxes of 4e6), which only the
+   Jacobians' reach. */
+#define WORK_BUDGET 1.2e11
 
 double bound_dd_tolerance(const bound_opts_t *o)
 {

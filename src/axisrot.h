@@ -127,7 +127,7 @@
        rz_deg               -        -        -        0.2502   0.2501   0.2502
        xyz_deg              -        -        -        2.251    0.2501   2.251
        zyx_deg              -        -        -        2.251    0.2501   2.251
-       line_point_jacobian  -        -        -        188.3    0.5001   209.3
+       line_point_jacobian  -        -        -        127.2    0.5001   145.7
        axis_point_jacobian  -        -        -        56.96    0.5001   65.46
        line_matrix_dtheta   -        -        -        10.7     0.5001   20.39
        line_points          78.96    78.96    84.47    128.6    0.5001   146.5
@@ -165,8 +165,8 @@
        rz_deg               0.2502   0.2501   0.2502
        xyz_deg              2.251    0.2501   2.251
        zyx_deg              2.251    0.2501   2.251
-       line_point_jacobian  0.5509   0.5001   0.5572
-       axis_point_jacobian  0.5087   0.5001   0.5098
+       line_point_jacobian  0.5176   0.5001   0.5197
+       axis_point_jacobian  0.5087   0.5001   0.5097
        line_matrix_dtheta   0.5074   0.5001   0.508
        t_p1                 -        0.5001   -
        t_xz                 1.501    0.2501   1.501

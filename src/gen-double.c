@@ -3378,7 +3378,7 @@ AXISROT__CLONES void axisrot_fast_zyx_deg(double m[4][4], double alpha, double b
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 0.5509 ulps normwise over every input, proved
+   Rounding error: at most 0.5176 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 2.56 */
 AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], double x,
@@ -3515,7 +3515,7 @@ AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], do
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 188.3 ulps normwise over every input, proved
+   Rounding error: at most 127.2 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 4320 */
 AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10],

@@ -3469,7 +3469,7 @@ void axisrot_fast_zyx_degl(long double m[4][4], long double alpha,
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 0.5572 ulps normwise over every input, proved
+   Rounding error: at most 0.5197 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 2.75 */
 int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
@@ -3607,7 +3607,7 @@ int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 209.3 ulps normwise over every input, proved
+   Rounding error: at most 145.7 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 4720 */
 int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
@@ -3753,7 +3753,7 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
-   Rounding error: at most 0.5098 ulps normwise over every input, proved
+   Rounding error: at most 0.5097 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 1.58 */
 int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],

@@ -1023,10 +1023,10 @@
 {"double", "accurate", "axis_point_jacobian", "J-norm", 0.5087}, /* measured 0.5, proved */
 {"double", "accurate", "axis_point_jacobian", "norm", 0.5087}, /* measured 0.498, proved */
 {"double", "accurate", "line_matrix_dtheta", "norm", 0.5074}, /* measured 0.499, proved */
-{"double", "accurate", "line_point_jacobian", "J-direction", 0.5509}, /* measured 0.495, proved */
-{"double", "accurate", "line_point_jacobian", "J-position", 0.5509}, /* measured 0.5, proved */
-{"double", "accurate", "line_point_jacobian", "J-theta", 0.5509}, /* measured 0.499, proved */
-{"double", "accurate", "line_point_jacobian", "norm", 0.5509}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_jacobian", "J-direction", 0.5176}, /* measured 0.495, proved */
+{"double", "accurate", "line_point_jacobian", "J-position", 0.5176}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_jacobian", "J-theta", 0.5176}, /* measured 0.499, proved */
+{"double", "accurate", "line_point_jacobian", "norm", 0.5176}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.43 */
 {"double", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
@@ -1060,13 +1060,13 @@
 {"float", "fast", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.44 */
 {"float", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"float", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
-{"long double", "accurate", "axis_point_jacobian", "J-norm", 0.5098}, /* measured 0.5, proved */
-{"long double", "accurate", "axis_point_jacobian", "norm", 0.5098}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_jacobian", "J-norm", 0.5097}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_jacobian", "norm", 0.5097}, /* measured 0.5, proved */
 {"long double", "accurate", "line_matrix_dtheta", "norm", 0.508}, /* measured 0.497, proved */
-{"long double", "accurate", "line_point_jacobian", "J-direction", 0.5572}, /* measured 0.499, proved */
-{"long double", "accurate", "line_point_jacobian", "J-position", 0.5572}, /* measured 0.5, proved */
-{"long double", "accurate", "line_point_jacobian", "J-theta", 0.5572}, /* measured 0.497, proved */
-{"long double", "accurate", "line_point_jacobian", "norm", 0.5572}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_jacobian", "J-direction", 0.5197}, /* measured 0.499, proved */
+{"long double", "accurate", "line_point_jacobian", "J-position", 0.5197}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_jacobian", "J-theta", 0.5197}, /* measured 0.497, proved */
+{"long double", "accurate", "line_point_jacobian", "norm", 0.5197}, /* measured 0.5, proved */
 {"long double", "accurate", "line_point_jacobian", "scale-free", 1.2}, /* measured 1.12 */
 {"long double", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
@@ -1163,9 +1163,9 @@
 {"double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "axis_point_unit_deg", "norm-subnormal", 3.1}, /* measured 2.92 */
 {"double", "fast", "axis_point_unit_deg", "norm-searched", 7.3}, /* measured 6.86 */
-{"double", "accurate", "line_point_jacobian", "audit-norm", 0.5509}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_jacobian", "audit-norm", 0.5176}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5509}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5176}, /* measured 0.5, proved */
 {"double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.94 */
 {"double", "fast", "line_point_jacobian", "audit-norm-subnormal", 1.6}, /* measured 1.5 */
 {"double", "fast", "line_point_jacobian", "audit-norm-searched", 3.4}, /* measured 3.21 */
@@ -1428,15 +1428,15 @@
 {"long double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_unit_deg", "norm-subnormal", 1.9}, /* measured 1.74 */
 {"long double", "fast", "axis_point_unit_deg", "norm-searched", 8.1}, /* measured 7.68 */
-{"long double", "accurate", "line_point_jacobian", "audit-norm", 0.5572}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_jacobian", "audit-norm", 0.5197}, /* measured 0.5, proved */
 {"long double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.494 */
-{"long double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5572}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5197}, /* measured 0.5, proved */
 {"long double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.93 */
 {"long double", "fast", "line_point_jacobian", "audit-norm-subnormal", 2}, /* measured 1.86 */
 {"long double", "fast", "line_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.08 */
-{"long double", "accurate", "axis_point_jacobian", "audit-norm", 0.5098}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_jacobian", "audit-norm", 0.5097}, /* measured 0.5, proved */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
-{"long double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5098}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5097}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_jacobian", "audit-norm", 2.3}, /* measured 2.15 */
 {"long double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 2}, /* measured 1.86 */
 {"long double", "fast", "axis_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.08 */

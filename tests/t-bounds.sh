@@ -106,11 +106,10 @@ rc=$?
 # rounding, and a little)
 awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis|two_point)/ && $1 !~ /_deg$|_points|_jacobian$|_dtheta$/ { n++; if ($5 < 0.25 || $5 > 0.52) bad = 1 }
 	END { exit bad || n != 18 }' $table && ok || bad "an accurate double or long double bound out of [0.25, 0.52], or not 18 rows (9 functions, 2 types)"
-# the derivatives too, in the units of their columns, but the Jacobian
-# about a line, whose branch and bound stops early (a box costs ten times
-# a point's: 1282 boxes), within 1.05
-awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /_jacobian$|_dtheta$/ { n++; if ($5 < 0.25 || $5 > ($1 == "line_point_jacobian" ? 1.05 : 0.52)) bad = 1 }
-	END { exit bad || n != 6 }' $table && ok || bad "an accurate double or long double derivative's bound out of [0.25, 0.52] (1.05 about a line), or not 6 rows"
+# the derivatives too, in the units of their columns (the Jacobian about
+# a line, whose box costs ten times a point's, after 12000 boxes)
+awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /_jacobian$|_dtheta$/ { n++; if ($5 < 0.25 || $5 > 0.52) bad = 1 }
+	END { exit bad || n != 6 }' $table && ok || bad "an accurate double or long double derivative's bound out of [0.25, 0.52], or not 6 rows"
 awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis)_.*_deg$/ { n++; if ($5 < 0.25 || $5 > 0.52) bad = 1 }
 	END { exit bad || n != 16 }' $table && ok || bad "an accurate double or long double bound in degrees out of [0.25, 0.52], or not 16 rows (8 functions, 2 types)"
 
