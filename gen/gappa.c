@@ -1001,12 +1001,13 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	/* libm's hypot: within its error, relative, of the exact hypot of its
 	   operands (y) */
 	for (int i = 0; i < t->count; i++) {
+		const double rel = o->hypot_ulps[eval - precs] * ldexp(1.0, 1 - eval->bits);
 		if (!in[i] || !is_hypot(&t->n[i]))
 			continue;
 		fprintf(out, "  %sr%d -/ y%d in [-", sep, i, i);
-		print_double(out, o->hypot_ulps[eval - precs] * ldexp(1.0, 1 - eval->bits));
+		print_double(out, rel);
 		fputs(", ", out);
-		print_double(out, o->hypot_ulps[eval - precs] * ldexp(1.0, 1 - eval->bits));
+		print_double(out, rel);
 		fputs("]   # hypot\n", out);
 		sep = "/\\ ";
 	}
