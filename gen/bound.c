@@ -820,6 +820,13 @@ static int dd_evaluate(engine_t *g, int i, int nv, const af_t *box, const char *
 			g->dlo[i] = g->deg.lo;
 			return 1;
 		}
+		if (strcmp(n->text, "sind") == 0 || strcmp(n->text, "cosd") == 0) {
+			/* sincos_deg's double-words */
+			trig_value(X, n, &box[g->var_of[n->a]], nv);
+			E->R = g->deg.sc;
+			g->dlo[i] = g->deg.sc_lo;
+			return 1;
+		}
 		*why = "a call the bound does not model";
 		return 0;
 	default:
@@ -1078,8 +1085,8 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	g->cast_out = eval != &precs[c->prec];
 	g->libm = o->libm_ulps[eval - precs];
 	g->hypot = o->hypot_ulps[eval - precs];
-	/* as emit.c evaluates: the rotations' accurate style in double-word */
-	if (c->style == STYLE_ACCURATE && c->fn->build == BUILD_ROTATION && precs[c->prec].double_word) {
+	/* as emit.c evaluates: the accurate style in double-word (fn_double_word) */
+	if (fn_double_word(c->fn, c->style, c->prec)) {
 		g->dd = 1;
 		/* each output a double-word, rounded once to the type; a batch's
 		   are the per-point part's, plain (see rounds) */

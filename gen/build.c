@@ -978,14 +978,28 @@ static void build_paper(fn_ctx_t *c)
 		build_unsimplified(c, (int[3]){u, v, w}, C, S);
 }
 
+/* The node of a sum of squares is the square of value (a monomial in the
+   lengths and the scales, modulo the relations): what the printed C's
+   square root is checked against. */
+static void declare_square(fn_ctx_t *c, int node, rat_srcptr value)
+{
+	rat_t sq;
+	rat_init(sq);
+	rat_mul(sq, value, value);
+	tree_declare(&c->t, node, sq);
+	rat_clear(sq);
+}
+
 /* The elementary rotations, their products, the step matrices and the data
    file's own products: each entry as its polynomial over its monomial
    denominator, with the angles' cosines and sines, r = hypot(u, v) and
-   l = hypot(r, w) computed once where the entries use them. */
+   l = hypot(r, w) computed once where the entries use them (in
+   double-word, fn_double_word, r and l as square roots of sums of exact
+   squares). */
 static void build_entries(fn_ctx_t *c)
 {
 	const char *names[FN_MAX_PARAMS];
-	int n = fn_params(c->fn, names), uses_r = 0, uses_l = 0;
+	int n = fn_params(c->fn, names), uses_r = 0, uses_l = 0, dd = fn_double_word(c->fn, c->style, c->prec);
 	for (int e = 0; e < c->nout; e++) {
 		uses_r |= poly_has_var(c->target[e]->num, V_r) || c->target[e]->den.e[V_r];
 		uses_l |= poly_has_var(c->target[e]->num, V_l) || c->target[e]->den.e[V_l];
@@ -1018,15 +1032,33 @@ static void build_entries(fn_ctx_t *c)
 		rat_set_var(val, V_r);
 		if (scaled)
 			times_scale(val, tau);
-		c->bind[V_r] = tree_call_valued(&c->t, "hypot", c->bind[V_u], c->bind[V_v], val);    /* r^2 = u^2 + v^2 */
-		tree_name(&c->t, c->bind[V_r], "r");
-		if (uses_l) {
-			rat_set_var(val, V_l);
-			if (scaled)
-				times_scale(val, tau);
-			c->bind[V_l] = tree_call_valued(&c->t, "hypot", c->bind[V_r], c->bind[V_w], val);
-			tree_name(&c->t, c->bind[V_l], "l");
+		if (dd) {
+			/* in double-word: r = sqrt(u^2 + v^2), l = sqrt(u^2 + v^2 + w^2),
+			   the sums of exact squares */
+			int r2 = tree_add(&c->t, tree_mul(&c->t, c->bind[V_u], c->bind[V_u]),
+					  tree_mul(&c->t, c->bind[V_v], c->bind[V_v]));
+			declare_square(c, r2, val);
+			c->bind[V_r] = tree_call_valued(&c->t, "sqrt", r2, -1, val);
+			if (uses_l) {
+				int l2 = tree_add(&c->t, r2, tree_mul(&c->t, c->bind[V_w], c->bind[V_w]));
+				rat_set_var(val, V_l);
+				if (scaled)
+					times_scale(val, tau);
+				declare_square(c, l2, val);
+				c->bind[V_l] = tree_call_valued(&c->t, "sqrt", l2, -1, val);
+			}
+		} else {
+			c->bind[V_r] = tree_call_valued(&c->t, "hypot", c->bind[V_u], c->bind[V_v], val);    /* r^2 = u^2 + v^2 */
+			if (uses_l) {
+				rat_set_var(val, V_l);
+				if (scaled)
+					times_scale(val, tau);
+				c->bind[V_l] = tree_call_valued(&c->t, "hypot", c->bind[V_r], c->bind[V_w], val);
+			}
 		}
+		tree_name(&c->t, c->bind[V_r], "r");
+		if (uses_l)
+			tree_name(&c->t, c->bind[V_l], "l");
 		rat_clear(val);
 	}
 	entries_as_written(c);

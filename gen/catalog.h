@@ -99,6 +99,10 @@ typedef struct fn_spec {
 	const char *derivative; /* a matrix's derivative in this parameter ("theta") */
 	const struct fn_spec *jacobian_of;   /* --jacobian: the function differentiated */
 	int user;              /* a product of the data file outside the catalog */
+	/* its accurate style in plain arithmetic, not in double-word (T_z:
+	   r = |<u,v>| can be 0, where a double-word square root's error is
+	   not bounded) */
+	int plain_accurate;
 } fn_spec_t;
 
 extern const fn_spec_t fn_catalog[];
@@ -108,6 +112,12 @@ extern const int fn_count;
 int fn_is_derivative(const fn_spec_t *fn);
 /* Does it compute a point (a point, or a point and its Jacobian)? */
 int fn_is_point(const fn_spec_t *fn);
+/* Is its style in prec evaluated in double-word arithmetic, each output
+   rounded once?  The accurate style of the rotations about an axis or a
+   line, and of R_x, R_y, R_z (in radians), their products (xyz, zyx)
+   and T_xz, in a type that has a double-word form (double, long
+   double). */
+int fn_double_word(const fn_spec_t *fn, style_t style, prec_id prec);
 /* Its outputs as C parameters, each of type type ("T" in a signature
    template): "double m[4][4]", "double p[3], double J[3][10]"; type NULL:
    "m[4][4]". */

@@ -215,12 +215,10 @@ static void free_names(names_t *nm)
 	free(nm->status);
 }
 
-/* The accurate style of the rotations about an axis or line is evaluated
-   in double-word arithmetic, but for float (evaluated in double) and with
-   --plain. */
+/* Double-word arithmetic where fn_double_word says so, but with --plain. */
 static int uses_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, prec_id prec)
 {
-	return style == STYLE_ACCURATE && fn->build == BUILD_ROTATION && precs[prec].double_word && !o->plain;
+	return fn_double_word(fn, style, prec) && !o->plain;
 }
 
 /* The fast style's derivatives: the point and its derivatives in the
@@ -264,11 +262,19 @@ static int any_degrees(const emit_opts_t *o, prec_id prec)
 	return 0;
 }
 
-/* Does any function the options select use the double-word type of prec?
-   The sine and cosine of degrees (rx_deg, ...) take it wherever there is
-   one, in every style, so that they are the same whatever else is
-   emitted. */
-static int any_uses_dd(const emit_opts_t *o, prec_id prec)
+/* Does uses_dd say so for one of the functions the options select? */
+static int selected_uses_dd(const emit_opts_t *o, const fn_spec_t *fn, prec_id prec)
+{
+	return emit_selects(o, fn)
+	       && (((o->styles & fn->styles & STYLE_BIT(STYLE_ACCURATE)) && uses_dd(o, fn, STYLE_ACCURATE, prec))
+		   || ((o->styles & fn->styles & STYLE_BIT(STYLE_FAST)) && fast_derived_dd(o, fn, STYLE_FAST, prec)));
+}
+
+/* Does any function the options select, of the catalog or of the data
+   file (user, nuser), use the double-word type of prec?  The sine and
+   cosine of degrees (rx_deg, ...) take it wherever there is one, in every
+   style, so that they are the same whatever else is emitted. */
+static int any_uses_dd(const emit_opts_t *o, prec_id prec, const fn_spec_t *user, int nuser)
 {
 	if (!o->plain && precs[prec].double_word && any_degrees(o, prec))
 		return 1;
@@ -278,10 +284,10 @@ static int any_uses_dd(const emit_opts_t *o, prec_id prec)
 	if ((o->styles & STYLE_BIT(STYLE_FAST)) && o->njacobian && precs[prec].double_word && !o->plain)
 		return 1;
 	for (int i = 0; i < fn_count; i++)
-		if (emit_selects(o, &fn_catalog[i])
-		    && (((o->styles & STYLE_BIT(STYLE_ACCURATE)) && uses_dd(o, &fn_catalog[i], STYLE_ACCURATE, prec))
-			|| ((o->styles & fn_catalog[i].styles & STYLE_BIT(STYLE_FAST))
-			    && fast_derived_dd(o, &fn_catalog[i], STYLE_FAST, prec))))
+		if (selected_uses_dd(o, &fn_catalog[i], prec))
+			return 1;
+	for (int i = 0; i < nuser; i++)
+		if (selected_uses_dd(o, &user[i], prec))
 			return 1;
 	return 0;
 }
@@ -312,7 +318,8 @@ static void print_sincosd_pair(FILE *out, const char *q, const char *sp, const c
    HELPER_sinvers_deg (sin and 1 - cos, in plain arithmetic, for the fast
    style and --plain), HELPER_sind and HELPER_cosd (the double-word ones
    rounded where there are double-words; plain otherwise).  Guarded. */
-static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *helper)
+static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *helper, const fn_spec_t *user,
+				 int nuser)
 {
 	for (int p = 0; p < NPRECS; p++) {
 		const char *t = precs[p].type, *s = precs[p].suffix, *L = precs[p].csuffix;
@@ -344,11 +351,11 @@ static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *he
 			"\tcase 2: out.s = -sn; out.v = 2 - vs; break;\n"
 			"\tdefault: out.s = -cs; out.v = 1 - sn; break;\n\t}\n\treturn out;\n}\n");
 		/* sind and cosd */
-		if (any_uses_dd(o, (prec_id)p))
+		if (any_uses_dd(o, (prec_id)p, user, nuser))
 			print_sincosd_pair(out, q, sp, helper, s, t);
 		for (int k = 0; k < 2; k++) {
 			const char *fn = k ? "cosd" : "sind";
-			if (any_uses_dd(o, (prec_id)p)) {
+			if (any_uses_dd(o, (prec_id)p, user, nuser)) {
 				/* inlined as the double-word helpers are, into the caller's
 				   clone; in C with GCC or clang, both parts of one call of
 				   the pair above */
@@ -373,11 +380,11 @@ static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *he
 	}
 }
 
-static void print_dd_helpers(FILE *out, const emit_opts_t *o, const char *helper)
+static void print_dd_helpers(FILE *out, const emit_opts_t *o, const char *helper, const fn_spec_t *user, int nuser)
 {
 	for (int p = 0; p < NPRECS; p++) {
 		char *prefix, *qual;
-		if (!any_uses_dd(o, (prec_id)p))
+		if (!any_uses_dd(o, (prec_id)p, user, nuser))
 			continue;
 		prefix = xmalloc(strlen(helper) + 8);
 		sprintf(prefix, "%sdd%s", helper, precs[p].suffix);
@@ -487,11 +494,20 @@ static int prove_printed(emitted_t *f, const print_ctx_t *pr, const char *invari
 	return ok;
 }
 
-/* Does the code call libm's hypot (T_xz, T_z)? */
+/* Does the code call libm's hypot (T_z, and T_xz in float)? */
 static int calls_hypot(const tree_t *t)
 {
 	for (int i = 0; i < t->count; i++)
 		if (t->n[i].op == N_CALL2 && strcmp(t->n[i].text, "hypot") == 0)
+			return 1;
+	return 0;
+}
+
+/* Does the code take a sine or a cosine? */
+static int calls_trig(const tree_t *t)
+{
+	for (int i = 0; i < t->count; i++)
+		if (tree_is_trig(&t->n[i]))
 			return 1;
 	return 0;
 }
@@ -515,10 +531,14 @@ static void print_bounds(FILE *out, const emitted_t *f, const emit_opts_t *o)
 	if (b < 1e-300)    /* exact: the analysis's own rounding, 2^-1074, is all */
 		fputs("\n   Rounding error: none, proved over every input (no underflow;\n"
 		      "   docs/bounds.md)", out);
-	else if (f->c.style == STYLE_ACCURATE && f->c.fn->build == BUILD_ROTATION && precs[f->c.prec].double_word)
+	else if (fn_double_word(f->c.fn, f->c.style, f->c.prec) && !f->c.fn->degrees && calls_trig(&f->c.t))
 		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
 			     "   (its double-word sin and cos proved too; no underflow; docs/bounds.md)", b);
-	else if (f->c.fn->degrees && f->c.fn->build == BUILD_ENTRIES && prec_eval(f->c.prec, f->c.style)->double_word)
+	else if (fn_double_word(f->c.fn, f->c.style, f->c.prec) && !f->c.fn->degrees)
+		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
+			     "   (in double-word arithmetic; no underflow; docs/bounds.md)", b);
+	else if (f->c.fn->degrees && (fn_double_word(f->c.fn, f->c.style, f->c.prec)
+				      || (f->c.fn->build == BUILD_ENTRIES && prec_eval(f->c.prec, f->c.style)->double_word)))
 		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
 			     "   (its double-word sin and cos of degrees proved too; no underflow;\n"
 			     "   docs/bounds.md)", b);
@@ -547,11 +567,12 @@ static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, cons
 {
 	const fn_spec_t *fn = f->c.fn;
 	char *sig = signature(fn);
-	/* the rows of one form say none */
+	/* the rows of one form say none; the entries in double-word say so */
 	if (fn->build == BUILD_ROTATION)
 		fprintf(out, "\n/* %s -- %s style.\n   %s.", f->c.name, style_name(f->c.style), fn->summary);
 	else
-		fprintf(out, "\n/* %s -- the article's entries.\n   %s.", f->c.name, fn->summary);
+		fprintf(out, "\n/* %s -- the article's entries%s.\n   %s.", f->c.name,
+			f->pr.dd ? ", in double-word arithmetic" : "", fn->summary);
 	if (each || fn->section || fn->anchor)
 		fprintf(out, "\n   %s%s%s", each ? "Each point " : "", each ? each : "", each ? ".\n   Article " : "Article ");
 	fputs(fn->section ? fn->section : "", out);
@@ -1117,13 +1138,13 @@ int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner,
 		fatal("out of memory");
 	if (o->library) {
 		fputs("#include <float.h>\n#include <math.h>\n\n#include \"axisrot.h\"\n#include \"axisrot-internal.h\"\n", body);
-		print_dd_helpers(body, o, "axisrot__");
-		print_degree_helpers(body, o, "axisrot__");
+		print_dd_helpers(body, o, "axisrot__", NULL, 0);
+		print_degree_helpers(body, o, "axisrot__", NULL, 0);
 	} else {
 		fputs("#include <float.h>\n#include <math.h>\n#include <stddef.h>\n#include <stdint.h>\n", body);
 		emit_helpers(body, o, &nm);
-		print_dd_helpers(body, o, nm.helper);
-		print_degree_helpers(body, o, nm.helper);
+		print_dd_helpers(body, o, nm.helper, user, nuser);
+		print_degree_helpers(body, o, nm.helper, user, nuser);
 	}
 	if (o->njacobian && !(jac = jacobian_specs(o, user, nuser))) {
 		fclose(body);

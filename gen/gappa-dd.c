@@ -86,22 +86,23 @@ static int trig_of(const fn_ctx_t *c, const node_t *n, double *err, double *lo, 
 {
 	const prec_t *eval = prec_eval(c->prec, c->style);
 	deg_bound_t deg;
+	int sc = strcmp(n->text, "sind") == 0 || strcmp(n->text, "cosd") == 0;
 	if (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0)
 		return dd_kernel_bound(eval->bits, err, lo, why);
-	if (!tree_is_degree_pair(n->text)) {
+	if (!tree_is_degree_pair(n->text) && !sc) {
 		*why = "a call the double-word script does not model";
 		return 0;
 	}
 	if (!deg_bound_printed(eval->bits, 0, 1, eval->double_word, &deg, why))
 		return 0;
-	*err = n->text[0] == 's' ? deg.s : deg.v;
-	*lo = deg.lo;
+	*err = sc ? deg.sc : n->text[0] == 's' ? deg.s : deg.v;
+	*lo = sc ? deg.sc_lo : deg.lo;
 	return 1;
 }
 
 int gappa_dd_applies(const fn_ctx_t *c)
 {
-	return c->style == STYLE_ACCURATE && c->fn->build == BUILD_ROTATION && precs[c->prec].double_word;
+	return fn_double_word(c->fn, c->style, c->prec);
 }
 
 /* Which nodes are double-words, which are rounded (as bound.c's setup). */

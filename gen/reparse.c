@@ -25,7 +25,8 @@
      sin, cos         the printed tree's value of sin or cos of the same
                       argument, structurally
      H scale(a, b, c) the printed tree's scale of the same arguments
-     D_add_qd(x, y)   and sub, mul, div, neg, round, sqrt_q/d, sincos(x).s:
+     D_add_qd(x, y)   and sub, mul, div, neg, round, sqrt_q/d, sincos(x).s,
+                      sincos_deg(x).s:
                       the double-word helpers, as the operations they are */
 typedef struct {
 	const char *s;            /* the text, at the current position */
@@ -33,8 +34,9 @@ typedef struct {
 	tree_t r;                 /* what is read */
 	char **names;             /* the temporaries read: name, and node in ids */
 	int *ids, nnames;
-	int trig;                 /* the argument of "trig", a sincos, or -1 */
-	int trig_degrees;         /* "trig" is a sinvers_deg (fields s, v) */
+	int trig[TREE_MAX_TRIG];  /* the argument of "trig", "trig2", ..., a sincos, or -1 */
+	int trig_degrees[TREE_MAX_TRIG];   /* it is a sinvers_deg (fields s, v) */
+	int trig_deg_sc[TREE_MAX_TRIG];    /* it is a sincos_deg (of degrees) */
 	char *err;
 } reader_t;
 
@@ -212,6 +214,16 @@ static int degree_pair(reader_t *rd, int a)
 
 static int arguments(reader_t *rd, int *args, int count);
 
+/* k for the name of the k-th pair of sin and cos (tree_trig_name), or -1 */
+static int trig_pair(const char *name)
+{
+	char buf[16];
+	for (int k = 0; k < TREE_MAX_TRIG; k++)
+		if (strcmp(name, tree_trig_name(k, buf)) == 0)
+			return k;
+	return -1;
+}
+
 /* A call of sinvers_deg (the double-word helpers' or the plain one),
    after its name: trig's declaration, or one of its fields */
 static int sinvers_deg(reader_t *rd)
@@ -224,13 +236,10 @@ static int sinvers_deg(reader_t *rd)
 	return degree_pair(rd, arg);
 }
 
-static int sin_cos(reader_t *rd, char which, int a)
+/* sin or cos (sind or cosd, degrees) of a */
+static int sin_cos(reader_t *rd, char which, int a, int degrees)
 {
-	const char *fn = which == 's' ? "sin" : "cos";
-	int i = printed_call(rd, N_CALL, fn, a, -1, -1);
-	if (i < 0 || !tree_value(rd->p->t, i))
-		return fail(rd, "%s of an argument the printed tree does not have", fn);
-	return tree_call_declared(&rd->r, fn, a, tree_value(rd->p->t, i));
+	return printed_fn(rd, which == 's' ? (degrees ? "sind" : "sin") : (degrees ? "cosd" : "cos"), a);
 }
 
 /* The arguments of a call: count expressions in parentheses, after the
@@ -276,15 +285,16 @@ static int dd_helper(reader_t *rd, const char *op)
 		return arguments(rd, args, 1) ? root_of(rd, "sqrt", args[0], -1) : -1;
 	if (strcmp(op, "sinvers_deg") == 0)
 		return sinvers_deg(rd);
-	if (strcmp(op, "sincos") == 0) {
+	if (strcmp(op, "sincos") == 0 || strcmp(op, "sincos_deg") == 0) {
+		int degrees = strcmp(op, "sincos_deg") == 0;
 		if (!arguments(rd, args, 1))
 			return -1;
 		if (!accept(rd, "."))    /* const D_sc trig = D_sincos(x) */
-			return tree_call(&rd->r, "sincos", args[0], -1);
+			return tree_call(&rd->r, op, args[0], -1);
 		if (accept(rd, "s"))
-			return sin_cos(rd, 's', args[0]);
+			return sin_cos(rd, 's', args[0], degrees);
 		if (accept(rd, "c"))
-			return sin_cos(rd, 'c', args[0]);
+			return sin_cos(rd, 'c', args[0], degrees);
 		return fail(rd, "expected .s or .c");
 	}
 	return fail(rd, "unknown double-word helper %s", op);
@@ -312,7 +322,7 @@ static int call(reader_t *rd, const char *name)
 	if (strcmp(base, "hypot") == 0)
 		return arguments(rd, args, 2) ? root_of(rd, "hypot", args[0], args[1]) : -1;
 	if (strcmp(base, "sin") == 0 || strcmp(base, "cos") == 0)
-		return arguments(rd, args, 1) ? sin_cos(rd, base[0], args[0]) : -1;
+		return arguments(rd, args, 1) ? sin_cos(rd, base[0], args[0], 0) : -1;
 	if (strncmp(base, p->helper, nh) == 0 && (strcmp(base + nh, "sind") == 0 || strcmp(base + nh, "cosd") == 0))
 		return arguments(rd, args, 1) ? printed_fn(rd, base + nh, args[0]) : -1;
 	if (strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "sinvers_deg") == 0)
@@ -373,19 +383,22 @@ static int primary(reader_t *rd)
 		return fail(rd, "expected an operand");
 	if (accept(rd, "("))
 		return call(rd, name);
-	if (strcmp(name, "trig") == 0 && rd->trig >= 0 && rd->trig_degrees) {
-		if (!accept(rd, "."))
-			return fail(rd, "expected trig.s or trig.v");
-		return degree_pair(rd, rd->trig);
-	}
-	if (strcmp(name, "trig") == 0 && rd->trig >= 0) {
-		if (!expect(rd, "."))
-			return -1;
-		if (accept(rd, "s"))
-			return sin_cos(rd, 's', rd->trig);
-		if (accept(rd, "c"))
-			return sin_cos(rd, 'c', rd->trig);
-		return fail(rd, "expected trig.s or trig.c");
+	{
+		int k = trig_pair(name);
+		if (k >= 0 && rd->trig[k] >= 0 && rd->trig_degrees[k]) {
+			if (!accept(rd, "."))
+				return fail(rd, "expected %s.s or %s.v", name, name);
+			return degree_pair(rd, rd->trig[k]);
+		}
+		if (k >= 0 && rd->trig[k] >= 0) {
+			if (!expect(rd, "."))
+				return -1;
+			if (accept(rd, "s"))
+				return sin_cos(rd, 's', rd->trig[k], rd->trig_deg_sc[k]);
+			if (accept(rd, "c"))
+				return sin_cos(rd, 'c', rd->trig[k], rd->trig_deg_sc[k]);
+			return fail(rd, "expected %s.s or %s.c", name, name);
+		}
 	}
 	for (int k = rd->nnames - 1; k >= 0; k--)
 		if (strcmp(rd->names[k], name) == 0)
@@ -488,14 +501,17 @@ static int statement(reader_t *rd, char *lhs, size_t size, int *value)
 		e = expr(rd);
 		if (e < 0 || !expect(rd, ";"))
 			return 0;
-		if (strcmp(name, "trig") == 0) {
+		if (trig_pair(name) >= 0) {
 			/* const D_sc trig = D_sincos(arg): trig.s, trig.c are of arg;
 			   const D_sv trig = D_sinvers_deg(arg): trig.s, trig.v */
 			const node_t *n = &rd->r.n[e];
-			rd->trig_degrees = n->op == N_CALL && strcmp(n->text, "sinvers_deg") == 0;
-			rd->trig = n->op == N_CALL && (rd->trig_degrees || strcmp(n->text, "sincos") == 0) ? n->a : -1;
-			if (rd->trig < 0)
-				return fail(rd, "trig is not a sincos"), 0;
+			int k = trig_pair(name);
+			rd->trig_degrees[k] = n->op == N_CALL && strcmp(n->text, "sinvers_deg") == 0;
+			rd->trig_deg_sc[k] = n->op == N_CALL && strcmp(n->text, "sincos_deg") == 0;
+			rd->trig[k] = n->op == N_CALL && (rd->trig_degrees[k] || rd->trig_deg_sc[k] || strcmp(n->text, "sincos") == 0)
+					      ? n->a : -1;
+			if (rd->trig[k] < 0)
+				return fail(rd, "%s is not a sincos", name), 0;
 			return 1;
 		}
 		rd->names = xrealloc(rd->names, (size_t)(rd->nnames + 1) * sizeof *rd->names);
@@ -533,7 +549,8 @@ int reparse_prove(const char *text, const print_ctx_t *p, const int *roots, char
 	memset(&rd, 0, sizeof rd);
 	rd.s = text;
 	rd.p = p;
-	rd.trig = -1;
+	for (int k = 0; k < TREE_MAX_TRIG; k++)
+		rd.trig[k] = -1;
 	tree_init(&rd.r, p->t->rel);
 	rat_init(diff);
 	*why = NULL;

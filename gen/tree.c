@@ -321,7 +321,48 @@ void print_ctx_init(print_ctx_t *p, const tree_t *t, const prec_t *eval)
 	p->t = t;
 	p->eval = eval;
 	p->helper = "axisrot__";
-	p->sincos_of = -1;
+}
+
+const char *tree_trig_name(int k, char *buf)
+{
+	if (k == 0)
+		return "trig";
+	snprintf(buf, 16, "trig%d", k + 1);
+	return buf;
+}
+
+/* The pair printed for angle a, or -1. */
+static int trig_index(const print_ctx_t *p, int a)
+{
+	for (int k = 0; k < p->ntrig; k++)
+		if (p->trig_of[k] == a)
+			return k;
+	return -1;
+}
+
+/* The double-word helper of a sine or cosine call: of radians, of
+   degrees, or the pair sin and 1 - cos of degrees */
+static const char *dd_trig_helper(const char *fn)
+{
+	if (tree_is_degree_pair(fn))
+		return "sinvers_deg";
+	return strcmp(fn, "sind") == 0 || strcmp(fn, "cosd") == 0 ? "sincos_deg" : "sincos";
+}
+
+/* the field of a's pair: trig.c, trig2.s, ... */
+static void print_trig_field(FILE *out, const print_ctx_t *p, int a, char field)
+{
+	char buf[16];
+	fprintf(out, "%s.%c", tree_trig_name(trig_index(p, a), buf), field);
+}
+
+/* A pair of sin and cos of a to declare: its name, or NULL. */
+static const char *new_trig(print_ctx_t *p, int a, char *buf)
+{
+	if (trig_index(p, a) >= 0 || p->ntrig == TREE_MAX_TRIG)
+		return NULL;
+	p->trig_of[p->ntrig] = a;
+	return tree_trig_name(p->ntrig++, buf);
 }
 
 void print_ctx_clear(print_ctx_t *p)
@@ -567,10 +608,10 @@ static void print_dd_node(FILE *out, print_ctx_t *p, const node_t *n)
 			fprintf(out, "%s_sqrt_%c(", p->dd, is_dd(p, a) ? 'q' : 'd');
 			print_dd_operand(out, p, a);
 			fputc(')', out);
-		} else if (p->sincos_of == a) {    /* sin, cos: of a plain argument */
-			fprintf(out, "trig.%c", n->text[0]);
+		} else if (trig_index(p, a) >= 0) {    /* sin, cos: of a plain argument */
+			print_trig_field(out, p, a, n->text[0]);
 		} else {
-			fprintf(out, "%s_%s(", p->dd, tree_is_degree_pair(n->text) ? "sinvers_deg" : "sincos");
+			fprintf(out, "%s_%s(", p->dd, dd_trig_helper(n->text));
 			print_operand(out, p, a, 0, 0);
 			fprintf(out, ").%c", n->text[0]);
 		}
@@ -679,8 +720,8 @@ static void print_node(FILE *out, print_ctx_t *p, int id, int top)
 		break;
 	case N_CALL:
 		if (tree_is_degree_pair(n->text)) {
-			if (p->sincos_of == n->a) {
-				fprintf(out, "trig.%c", n->text[0]);
+			if (trig_index(p, n->a) >= 0) {
+				print_trig_field(out, p, n->a, n->text[0]);
 				break;
 			}
 			fprintf(out, "%ssinvers_deg%s(", p->helper, sfx);
@@ -762,7 +803,7 @@ void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *l
 	variant = mark_variant(p, roots, nroots, loop);
 	p->variant = variant;
 	if (part == PRINT_INVARIANT)
-		p->sincos_of = -1;
+		p->ntrig = 0;
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
 		if (!p->uses[i] || !is_temp(p, i))
@@ -781,23 +822,22 @@ void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *l
 			p->names[i] = xstrdup(buf);
 		}
 		if ((part == PRINT_INVARIANT) == !variant[i]) {
-			/* sin and cos of one angle, from one double-word sincos */
+			/* sin and cos of each angle, from one double-word sincos */
+			char buf[16];
+			const char *pair;
 			if (is_dd(p, i) && n->op == N_CALL && strcmp(n->text, "sqrt") != 0
-			    && p->sincos_of < 0) {
-				const char *fn = tree_is_degree_pair(n->text) ? "sinvers_deg" : "sincos";
-				fprintf(out, "%sconst %s_%s trig = %s_%s(", indent, p->dd,
-					tree_is_degree_pair(n->text) ? "sv" : "sc", p->dd, fn);
+			    && (pair = new_trig(p, n->a, buf))) {
+				fprintf(out, "%sconst %s_%s %s = %s_%s(", indent, p->dd,
+					tree_is_degree_pair(n->text) ? "sv" : "sc", pair, p->dd, dd_trig_helper(n->text));
 				print_operand(out, p, n->a, 0, 0);
 				fputs(");\n", out);
-				p->sincos_of = n->a;
 			} else if (!is_dd(p, i) && n->op == N_CALL && tree_is_degree_pair(n->text)
-				   && p->sincos_of < 0) {
+				   && (pair = new_trig(p, n->a, buf))) {
 				/* the plain helpers' pair, of the evaluation type */
-				fprintf(out, "%sconst %ssv%s trig = %ssinvers_deg%s(", indent, p->helper,
-					p->eval->suffix, p->helper, p->eval->suffix);
+				fprintf(out, "%sconst %ssv%s %s = %ssinvers_deg%s(", indent, p->helper,
+					p->eval->suffix, pair, p->helper, p->eval->suffix);
 				print_operand(out, p, n->a, 0, 0);
 				fputs(");\n", out);
-				p->sincos_of = n->a;
 			}
 			fprintf(out, "%sconst %s %s = ", indent, is_dd(p, i) ? p->dd : p->eval->type, p->names[i]);
 			print_node(out, p, i, 1);

@@ -6,6 +6,9 @@
 #ifndef AXISROT_GEN_TREE_H
 #define AXISROT_GEN_TREE_H
 
+/* the most pairs of sin and cos a printing declares (one per angle) */
+#define TREE_MAX_TRIG 8
+
 #include <stdio.h>
 
 #include "catalog.h"
@@ -130,10 +133,15 @@ typedef struct {
 	int *uses;
 	int temps;            /* t0, t1, ... given so far */
 	const char *variant;  /* while printing: the nodes that depend on the loop */
-	int sincos_of;        /* while printing: the angle whose sincos is printed, or -1 */
+	/* while printing: the angles whose sincos is printed, one pair each
+	   (trig, trig2, trig3, ...) */
+	int trig_of[TREE_MAX_TRIG], ntrig;
 } print_ctx_t;
 
 void print_ctx_init(print_ctx_t *p, const tree_t *t, const prec_t *eval);
+/* The name of the k-th pair of sin and cos printed: "trig", "trig2", ...
+   (buf holds 16 bytes). */
+const char *tree_trig_name(int k, char *buf);
 /* The temporaries that printing from declared and that to, of the same
    tree, would compute in the same plain arithmetic (parameters, exact
    scalings, libm's calls): to's reuse, freed by print_ctx_clear. */

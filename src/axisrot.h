@@ -62,17 +62,25 @@
      functions; the paper style's matrix moves it by an ulp or so.
      out may equal in; other overlapping arrays are not allowed.
    - R_x, R_y, R_z, the composed rotations xyz and zyx, and the step
-     matrices T_P1, T_xz and T_z have one form, the article's entries in
-     plain arithmetic with libm's sin, cos and hypot; float's are computed
-     in double and rounded once (within 0.26 ulp of 1).  In double and long
-     double, normwise, of 1: R_x, R_y, R_z are libm's sin and cos (0.5
-     ulp); T_P1 is exact; T_xz and T_z within 0.75 ulp (proved within 1.5:
-     libm's hypot within 1 ulp, one division); xyz and zyx, products of
-     rounded sines and cosines, within 1 ulp (docs/testing.md).  T_xz
-     scales <u,v> first and T_z <u,v,w>, so that any finite direction off
-     the z axis works.  Their paper_ names compute the same formulas in the
-     argument's type (float in float); their fast_ names are the plain
-     names' code.
+     matrices T_P1, T_xz and T_z are the article's entries.  In the
+     accurate style (the plain names), in double and long double, each
+     entry is computed in double-word arithmetic, from the library's own
+     double-word sin and cos of the angles (sin and cos of degrees for
+     xyz_deg and zyx_deg) and, for T_xz, |<u,v>| as a double-word square
+     root, and rounded once: within 0.2516 ulp of 1 normwise, proved (the
+     bounds below); float is computed in double and rounded once (within
+     0.26 ulp of 1).  T_P1 is exact.  T_z is plain arithmetic with libm's
+     hypot (its r = |<u,v>| can be 0, where the double-word square root's
+     error has no bound that the proof can use): within 0.75 ulp of 1
+     measured (docs/testing.md), proved within 1.501 (libm's hypot within
+     1 ulp, one division).  R_x, R_y, R_z in degrees are the double-word
+     sin and cos of degrees rounded once, in every style.  T_xz scales
+     <u,v> first and T_z <u,v,w>, so that any finite direction off the z
+     axis works.  The rotations' fast_ names compute the same entries in
+     plain arithmetic from libm's sin and cos (in degrees, from the
+     double-word ones rounded), in double for float: xyz and zyx within
+     3.001 ulps of 1 in double, proved; their paper_ names the same in the
+     argument's type (float in float).
    - The fast style (axisrot_fast_<same name>) computes the accurate
      style's rewrites in plain arithmetic with libm's sin and cos of
      theta/2: one sin/cos call and about 40 operations for the 4x4 matrix,
@@ -147,11 +155,11 @@
        axis_point           0.5073   0.5001   0.508
        axis_point_unit      0.5074   0.5001   0.508
        two_point_matrix     0.5073   0.5001   0.508
-       rx                   0.5001   0.2501   1.001
-       ry                   0.5001   0.2501   1.001
-       rz                   0.5001   0.2501   1.001
-       xyz                  3.001    0.2501   4.574
-       zyx                  3.001    0.2501   4.574
+       rx                   0.2503   0.2501   0.2504
+       ry                   0.2503   0.2501   0.2504
+       rz                   0.2503   0.2501   0.2504
+       xyz                  0.2514   0.2501   0.2516
+       zyx                  0.2514   0.2501   0.2516
        line_matrix_deg      0.5001   0.5001   0.5001
        line_matrix_unit_deg 0.5001   0.5001   0.5002
        line_point_deg       0.5001   0.5001   0.5001
@@ -163,13 +171,13 @@
        rx_deg               0.2502   0.2501   0.2502
        ry_deg               0.2502   0.2501   0.2502
        rz_deg               0.2502   0.2501   0.2502
-       xyz_deg              2.251    0.2501   2.251
-       zyx_deg              2.251    0.2501   2.251
+       xyz_deg              0.2507   0.2501   0.2507
+       zyx_deg              0.2507   0.2501   0.2507
        line_point_jacobian  0.5176   0.5001   0.5197
        axis_point_jacobian  0.5087   0.5001   0.5097
        line_matrix_dtheta   0.5074   0.5001   0.508
        t_p1                 -        0.5001   -
-       t_xz                 1.501    0.2501   1.501
+       t_xz                 0.2501   0.2501   0.2501
        t_z                  1.501    0.2501   1.501
        line_points          56.53    0.5001   56.53
        line_points_unit     76.67    0.5001   76.67
@@ -240,20 +248,20 @@
        line_points_soa      183      0.501    183
        line_points_soa_unit 170      0.501    170
        line_points_unit     170      0.501    170
-       rx                   0.601    0.301    1.21
+       rx                   0.301    0.301    0.301
        rx_deg               0.301    0.301    0.301
-       ry                   0.601    0.301    1.21
+       ry                   0.301    0.301    0.301
        ry_deg               0.301    0.301    0.301
-       rz                   0.601    0.301    1.21
+       rz                   0.301    0.301    0.301
        rz_deg               0.301    0.301    0.301
        t_p1                 -        0.501    -
-       t_xz                 1.81     0.301    1.81
+       t_xz                 0.301    0.301    0.301
        t_z                  4.21     0.301    5.47
        two_point_matrix     0.557    0.501    0.564
-       xyz                  4.51     0.301    7.51
-       xyz_deg              3.01     0.301    3.01
-       zyx                  4.51     0.301    7.51
-       zyx_deg              3.01     0.301    3.01
+       xyz                  0.302    0.301    0.302
+       xyz_deg              0.301    0.301    0.301
+       zyx                  0.302    0.301    0.302
+       zyx_deg              0.301    0.301    0.301
      The other functions' figures are measured, not proved.
  */
 #ifndef AXISROT_H

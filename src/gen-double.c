@@ -1855,27 +1855,28 @@ AXISROT__CLONES int axisrot_fast_two_point_matrix(double m[4][4], double a, doub
 	return AXISROT_OK;
 }
 
-/* axisrot_rx -- the article's entries.
+/* axisrot_rx -- the article's entries, in double-word arithmetic.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.601 */
-void axisrot_rx(double m[4][4], double alpha)
+   Rounding error: at most 0.2503 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
+AXISROT__CLONES void axisrot_rx(double m[4][4], double alpha)
 {
-	const double ca = cos(alpha);
-	const double sa = sin(alpha);
+	const axisrot__dd_sc trig = axisrot__dd_sincos(alpha);
+	const axisrot__dd ca = trig.c;
+	const axisrot__dd sa = trig.s;
 	m[0][0] = 1.0;
 	m[0][1] = 0.0;
 	m[0][2] = 0.0;
 	m[0][3] = 0.0;
 	m[1][0] = 0.0;
-	m[1][1] = ca;
-	m[1][2] = -sa;
+	m[1][1] = axisrot__dd_round(ca);
+	m[1][2] = axisrot__dd_round(axisrot__dd_neg(sa));
 	m[1][3] = 0.0;
 	m[2][0] = 0.0;
-	m[2][1] = sa;
-	m[2][2] = ca;
+	m[2][1] = axisrot__dd_round(sa);
+	m[2][2] = axisrot__dd_round(ca);
 	m[2][3] = 0.0;
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
@@ -1939,27 +1940,28 @@ void axisrot_fast_rx(double m[4][4], double alpha)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_ry -- the article's entries.
+/* axisrot_ry -- the article's entries, in double-word arithmetic.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.601 */
-void axisrot_ry(double m[4][4], double beta)
+   Rounding error: at most 0.2503 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
+AXISROT__CLONES void axisrot_ry(double m[4][4], double beta)
 {
-	const double cb = cos(beta);
-	const double sb = sin(beta);
-	m[0][0] = cb;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(beta);
+	const axisrot__dd cb = trig.c;
+	const axisrot__dd sb = trig.s;
+	m[0][0] = axisrot__dd_round(cb);
 	m[0][1] = 0.0;
-	m[0][2] = sb;
+	m[0][2] = axisrot__dd_round(sb);
 	m[0][3] = 0.0;
 	m[1][0] = 0.0;
 	m[1][1] = 1.0;
 	m[1][2] = 0.0;
 	m[1][3] = 0.0;
-	m[2][0] = -sb;
+	m[2][0] = axisrot__dd_round(axisrot__dd_neg(sb));
 	m[2][1] = 0.0;
-	m[2][2] = cb;
+	m[2][2] = axisrot__dd_round(cb);
 	m[2][3] = 0.0;
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
@@ -2023,22 +2025,23 @@ void axisrot_fast_ry(double m[4][4], double beta)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_rz -- the article's entries.
+/* axisrot_rz -- the article's entries, in double-word arithmetic.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 0.601 */
-void axisrot_rz(double m[4][4], double gamma)
+   Rounding error: at most 0.2503 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
+AXISROT__CLONES void axisrot_rz(double m[4][4], double gamma)
 {
-	const double cg = cos(gamma);
-	const double sg = sin(gamma);
-	m[0][0] = cg;
-	m[0][1] = -sg;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(gamma);
+	const axisrot__dd cg = trig.c;
+	const axisrot__dd sg = trig.s;
+	m[0][0] = axisrot__dd_round(cg);
+	m[0][1] = axisrot__dd_round(axisrot__dd_neg(sg));
 	m[0][2] = 0.0;
 	m[0][3] = 0.0;
-	m[1][0] = sg;
-	m[1][1] = cg;
+	m[1][0] = axisrot__dd_round(sg);
+	m[1][1] = axisrot__dd_round(cg);
 	m[1][2] = 0.0;
 	m[1][3] = 0.0;
 	m[2][0] = 0.0;
@@ -2107,33 +2110,36 @@ void axisrot_fast_rz(double m[4][4], double gamma)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_xyz -- the article's entries.
+/* axisrot_xyz -- the article's entries, in double-word arithmetic.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 3.001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 4.51 */
-void axisrot_xyz(double m[4][4], double alpha, double beta, double gamma)
+   Rounding error: at most 0.2514 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.302 */
+AXISROT__CLONES void axisrot_xyz(double m[4][4], double alpha, double beta, double gamma)
 {
-	const double ca = cos(alpha);
-	const double sa = sin(alpha);
-	const double cb = cos(beta);
-	const double sb = sin(beta);
-	const double cg = cos(gamma);
-	const double sg = sin(gamma);
-	const double t0 = sa * sb;
-	const double t1 = ca * sb;
-	m[0][0] = cb * cg;
-	m[0][1] = cg * t0 - ca * sg;
-	m[0][2] = cg * t1 + sa * sg;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(alpha);
+	const axisrot__dd ca = trig.c;
+	const axisrot__dd sa = trig.s;
+	const axisrot__dd_sc trig2 = axisrot__dd_sincos(beta);
+	const axisrot__dd cb = trig2.c;
+	const axisrot__dd sb = trig2.s;
+	const axisrot__dd_sc trig3 = axisrot__dd_sincos(gamma);
+	const axisrot__dd cg = trig3.c;
+	const axisrot__dd sg = trig3.s;
+	const axisrot__dd t0 = axisrot__dd_mul_qq(sa, sb);
+	const axisrot__dd t1 = axisrot__dd_mul_qq(ca, sb);
+	m[0][0] = axisrot__dd_round(axisrot__dd_mul_qq(cb, cg));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(axisrot__dd_mul_qq(cg, t0), axisrot__dd_mul_qq(ca, sg)));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(cg, t1), axisrot__dd_mul_qq(sa, sg)));
 	m[0][3] = 0.0;
-	m[1][0] = cb * sg;
-	m[1][1] = ca * cg + sg * t0;
-	m[1][2] = sg * t1 - sa * cg;
+	m[1][0] = axisrot__dd_round(axisrot__dd_mul_qq(cb, sg));
+	m[1][1] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(ca, cg), axisrot__dd_mul_qq(sg, t0)));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(axisrot__dd_mul_qq(sg, t1), axisrot__dd_mul_qq(sa, cg)));
 	m[1][3] = 0.0;
-	m[2][0] = -sb;
-	m[2][1] = sa * cb;
-	m[2][2] = ca * cb;
+	m[2][0] = axisrot__dd_round(axisrot__dd_neg(sb));
+	m[2][1] = axisrot__dd_round(axisrot__dd_mul_qq(sa, cb));
+	m[2][2] = axisrot__dd_round(axisrot__dd_mul_qq(ca, cb));
 	m[2][3] = 0.0;
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
@@ -2210,33 +2216,36 @@ void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_zyx -- the article's entries.
+/* axisrot_zyx -- the article's entries, in double-word arithmetic.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 3.001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 4.51 */
-void axisrot_zyx(double m[4][4], double alpha, double beta, double gamma)
+   Rounding error: at most 0.2514 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.302 */
+AXISROT__CLONES void axisrot_zyx(double m[4][4], double alpha, double beta, double gamma)
 {
-	const double ca = cos(alpha);
-	const double sa = sin(alpha);
-	const double cb = cos(beta);
-	const double sb = sin(beta);
-	const double cg = cos(gamma);
-	const double sg = sin(gamma);
-	const double t0 = sa * sb;
-	const double t1 = ca * sb;
-	m[0][0] = cb * cg;
-	m[0][1] = -(cb * sg);
-	m[0][2] = sb;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(alpha);
+	const axisrot__dd ca = trig.c;
+	const axisrot__dd sa = trig.s;
+	const axisrot__dd_sc trig2 = axisrot__dd_sincos(beta);
+	const axisrot__dd cb = trig2.c;
+	const axisrot__dd sb = trig2.s;
+	const axisrot__dd_sc trig3 = axisrot__dd_sincos(gamma);
+	const axisrot__dd cg = trig3.c;
+	const axisrot__dd sg = trig3.s;
+	const axisrot__dd t0 = axisrot__dd_mul_qq(sa, sb);
+	const axisrot__dd t1 = axisrot__dd_mul_qq(ca, sb);
+	m[0][0] = axisrot__dd_round(axisrot__dd_mul_qq(cb, cg));
+	m[0][1] = axisrot__dd_round(axisrot__dd_neg(axisrot__dd_mul_qq(cb, sg)));
+	m[0][2] = axisrot__dd_round(sb);
 	m[0][3] = 0.0;
-	m[1][0] = ca * sg + cg * t0;
-	m[1][1] = ca * cg - sg * t0;
-	m[1][2] = -(sa * cb);
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(ca, sg), axisrot__dd_mul_qq(cg, t0)));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_qq(axisrot__dd_mul_qq(ca, cg), axisrot__dd_mul_qq(sg, t0)));
+	m[1][2] = axisrot__dd_round(axisrot__dd_neg(axisrot__dd_mul_qq(sa, cb)));
 	m[1][3] = 0.0;
-	m[2][0] = sa * sg - cg * t1;
-	m[2][1] = sg * t1 + sa * cg;
-	m[2][2] = ca * cb;
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(axisrot__dd_mul_qq(sa, sg), axisrot__dd_mul_qq(cg, t1)));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(sg, t1), axisrot__dd_mul_qq(sa, cg)));
+	m[2][2] = axisrot__dd_round(axisrot__dd_mul_qq(ca, cb));
 	m[2][3] = 0.0;
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
@@ -2318,7 +2327,8 @@ void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, double c,
 	double u, double v, double w, double theta)
@@ -2451,7 +2461,8 @@ AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, doubl
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.601 */
 AXISROT__CLONES void axisrot_line_matrix_unit_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
@@ -2555,7 +2566,8 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a,
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_line_point_deg(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
@@ -2657,7 +2669,8 @@ AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5002 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_line_point_unit_deg(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
@@ -2730,7 +2743,8 @@ AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, dou
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.301 */
 AXISROT__CLONES int axisrot_axis_matrix_deg(double m[3][3], double u, double v, double w,
 	double theta)
@@ -2830,7 +2844,8 @@ AXISROT__CLONES int axisrot_fast_axis_matrix_deg(double m[3][3], double u, doubl
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.601 */
 AXISROT__CLONES void axisrot_axis_matrix_unit_deg(double m[3][3], double u, double v,
 	double w, double theta)
@@ -2907,7 +2922,8 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u,
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
@@ -2999,7 +3015,8 @@ AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_axis_point_unit_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
@@ -3231,34 +3248,37 @@ AXISROT__CLONES void axisrot_fast_rz_deg(double m[4][4], double gamma)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_xyz_deg -- the article's entries.
+/* axisrot_xyz_deg -- the article's entries, in double-word arithmetic.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 2.251 ulps normwise over every input, proved
+   Rounding error: at most 0.2507 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
-   Gappa certifies 3.01 */
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_xyz_deg(double m[4][4], double alpha, double beta, double gamma)
 {
-	const double ca = axisrot__cosd(alpha);
-	const double sa = axisrot__sind(alpha);
-	const double cb = axisrot__cosd(beta);
-	const double sb = axisrot__sind(beta);
-	const double cg = axisrot__cosd(gamma);
-	const double sg = axisrot__sind(gamma);
-	const double t0 = sa * sb;
-	const double t1 = ca * sb;
-	m[0][0] = cb * cg;
-	m[0][1] = cg * t0 - ca * sg;
-	m[0][2] = cg * t1 + sa * sg;
+	const axisrot__dd_sc trig = axisrot__dd_sincos_deg(alpha);
+	const axisrot__dd ca = trig.c;
+	const axisrot__dd sa = trig.s;
+	const axisrot__dd_sc trig2 = axisrot__dd_sincos_deg(beta);
+	const axisrot__dd cb = trig2.c;
+	const axisrot__dd sb = trig2.s;
+	const axisrot__dd_sc trig3 = axisrot__dd_sincos_deg(gamma);
+	const axisrot__dd cg = trig3.c;
+	const axisrot__dd sg = trig3.s;
+	const axisrot__dd t0 = axisrot__dd_mul_qq(sa, sb);
+	const axisrot__dd t1 = axisrot__dd_mul_qq(ca, sb);
+	m[0][0] = axisrot__dd_round(axisrot__dd_mul_qq(cb, cg));
+	m[0][1] = axisrot__dd_round(axisrot__dd_sub_qq(axisrot__dd_mul_qq(cg, t0), axisrot__dd_mul_qq(ca, sg)));
+	m[0][2] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(cg, t1), axisrot__dd_mul_qq(sa, sg)));
 	m[0][3] = 0.0;
-	m[1][0] = cb * sg;
-	m[1][1] = ca * cg + sg * t0;
-	m[1][2] = sg * t1 - sa * cg;
+	m[1][0] = axisrot__dd_round(axisrot__dd_mul_qq(cb, sg));
+	m[1][1] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(ca, cg), axisrot__dd_mul_qq(sg, t0)));
+	m[1][2] = axisrot__dd_round(axisrot__dd_sub_qq(axisrot__dd_mul_qq(sg, t1), axisrot__dd_mul_qq(sa, cg)));
 	m[1][3] = 0.0;
-	m[2][0] = -sb;
-	m[2][1] = sa * cb;
-	m[2][2] = ca * cb;
+	m[2][0] = axisrot__dd_round(axisrot__dd_neg(sb));
+	m[2][1] = axisrot__dd_round(axisrot__dd_mul_qq(sa, cb));
+	m[2][2] = axisrot__dd_round(axisrot__dd_mul_qq(ca, cb));
 	m[2][3] = 0.0;
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
@@ -3302,34 +3322,37 @@ AXISROT__CLONES void axisrot_fast_xyz_deg(double m[4][4], double alpha, double b
 	m[3][3] = 1.0;
 }
 
-/* axisrot_zyx_deg -- the article's entries.
+/* axisrot_zyx_deg -- the article's entries, in double-word arithmetic.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 2.251 ulps normwise over every input, proved
+   Rounding error: at most 0.2507 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
-   Gappa certifies 3.01 */
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_zyx_deg(double m[4][4], double alpha, double beta, double gamma)
 {
-	const double ca = axisrot__cosd(alpha);
-	const double sa = axisrot__sind(alpha);
-	const double cb = axisrot__cosd(beta);
-	const double sb = axisrot__sind(beta);
-	const double cg = axisrot__cosd(gamma);
-	const double sg = axisrot__sind(gamma);
-	const double t0 = sa * sb;
-	const double t1 = ca * sb;
-	m[0][0] = cb * cg;
-	m[0][1] = -(cb * sg);
-	m[0][2] = sb;
+	const axisrot__dd_sc trig = axisrot__dd_sincos_deg(alpha);
+	const axisrot__dd ca = trig.c;
+	const axisrot__dd sa = trig.s;
+	const axisrot__dd_sc trig2 = axisrot__dd_sincos_deg(beta);
+	const axisrot__dd cb = trig2.c;
+	const axisrot__dd sb = trig2.s;
+	const axisrot__dd_sc trig3 = axisrot__dd_sincos_deg(gamma);
+	const axisrot__dd cg = trig3.c;
+	const axisrot__dd sg = trig3.s;
+	const axisrot__dd t0 = axisrot__dd_mul_qq(sa, sb);
+	const axisrot__dd t1 = axisrot__dd_mul_qq(ca, sb);
+	m[0][0] = axisrot__dd_round(axisrot__dd_mul_qq(cb, cg));
+	m[0][1] = axisrot__dd_round(axisrot__dd_neg(axisrot__dd_mul_qq(cb, sg)));
+	m[0][2] = axisrot__dd_round(sb);
 	m[0][3] = 0.0;
-	m[1][0] = ca * sg + cg * t0;
-	m[1][1] = ca * cg - sg * t0;
-	m[1][2] = -(sa * cb);
+	m[1][0] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(ca, sg), axisrot__dd_mul_qq(cg, t0)));
+	m[1][1] = axisrot__dd_round(axisrot__dd_sub_qq(axisrot__dd_mul_qq(ca, cg), axisrot__dd_mul_qq(sg, t0)));
+	m[1][2] = axisrot__dd_round(axisrot__dd_neg(axisrot__dd_mul_qq(sa, cb)));
 	m[1][3] = 0.0;
-	m[2][0] = sa * sg - cg * t1;
-	m[2][1] = sg * t1 + sa * cg;
-	m[2][2] = ca * cb;
+	m[2][0] = axisrot__dd_round(axisrot__dd_sub_qq(axisrot__dd_mul_qq(sa, sg), axisrot__dd_mul_qq(cg, t1)));
+	m[2][1] = axisrot__dd_round(axisrot__dd_add_qq(axisrot__dd_mul_qq(sg, t1), axisrot__dd_mul_qq(sa, cg)));
+	m[2][2] = axisrot__dd_round(axisrot__dd_mul_qq(ca, cb));
 	m[2][3] = 0.0;
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
@@ -4065,13 +4088,13 @@ void axisrot_t_p1(double m[4][4], double a, double b, double c)
 	m[3][3] = 1.0;
 }
 
-/* axisrot_t_xz -- the article's entries.
+/* axisrot_t_xz -- the article's entries, in double-word arithmetic.
    T_xz, the rotation about z that takes <u,v,w> into the xz plane.
    Article section 4; derivation: docs/derivation.md#t-xz
-   Rounding error: at most 1.501 ulps normwise over every input, proved
-   (libm's hypot within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.81 */
-int axisrot_t_xz(double m[4][4], double u, double v, double w)
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (in double-word arithmetic; no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
+AXISROT__CLONES int axisrot_t_xz(double m[4][4], double u, double v, double w)
 {
 	if (!(isfinite(u) && isfinite(v) && isfinite(w)))
 		return AXISROT_EINVAL;
@@ -4083,14 +4106,14 @@ int axisrot_t_xz(double m[4][4], double u, double v, double w)
 	const double sc2 = axisrot__scale(t0, t1, t1);
 	const double t2 = t0 * sc2;
 	const double t3 = t1 * sc2;
-	const double r = hypot(t2, t3);
-	const double t4 = t2 / r;
-	m[0][0] = t4;
-	m[0][1] = t3 / r;
+	const axisrot__dd r = axisrot__dd_sqrt_q(axisrot__dd_add_qq(axisrot__dd_mul_dd(t3, t3), axisrot__dd_mul_dd(t2, t2)));
+	const axisrot__dd t4 = axisrot__dd_div_dq(t2, r);
+	m[0][0] = axisrot__dd_round(t4);
+	m[0][1] = axisrot__dd_round(axisrot__dd_div_dq(t3, r));
 	m[0][2] = 0.0;
 	m[0][3] = 0.0;
-	m[1][0] = -t3 / r;
-	m[1][1] = t4;
+	m[1][0] = axisrot__dd_round(axisrot__dd_div_dq((-t3), r));
+	m[1][1] = axisrot__dd_round(t4);
 	m[1][2] = 0.0;
 	m[1][3] = 0.0;
 	m[2][0] = 0.0;

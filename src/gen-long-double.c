@@ -1929,27 +1929,28 @@ int axisrot_fast_two_point_matrixl(long double m[4][4], long double a,
 	return AXISROT_OK;
 }
 
-/* axisrot_rxl -- the article's entries.
+/* axisrot_rxl -- the article's entries, in double-word arithmetic.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 1.001 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.21 */
+   Rounding error: at most 0.2504 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_rxl(long double m[4][4], long double alpha)
 {
-	const long double ca = cosl(alpha);
-	const long double sa = sinl(alpha);
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(alpha);
+	const axisrot__ddl ca = trig.c;
+	const axisrot__ddl sa = trig.s;
 	m[0][0] = 1.0L;
 	m[0][1] = 0.0L;
 	m[0][2] = 0.0L;
 	m[0][3] = 0.0L;
 	m[1][0] = 0.0L;
-	m[1][1] = ca;
-	m[1][2] = -sa;
+	m[1][1] = axisrot__ddl_round(ca);
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_neg(sa));
 	m[1][3] = 0.0L;
 	m[2][0] = 0.0L;
-	m[2][1] = sa;
-	m[2][2] = ca;
+	m[2][1] = axisrot__ddl_round(sa);
+	m[2][2] = axisrot__ddl_round(ca);
 	m[2][3] = 0.0L;
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
@@ -2013,27 +2014,28 @@ void axisrot_fast_rxl(long double m[4][4], long double alpha)
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_ryl -- the article's entries.
+/* axisrot_ryl -- the article's entries, in double-word arithmetic.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 1.001 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.21 */
+   Rounding error: at most 0.2504 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_ryl(long double m[4][4], long double beta)
 {
-	const long double cb = cosl(beta);
-	const long double sb = sinl(beta);
-	m[0][0] = cb;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(beta);
+	const axisrot__ddl cb = trig.c;
+	const axisrot__ddl sb = trig.s;
+	m[0][0] = axisrot__ddl_round(cb);
 	m[0][1] = 0.0L;
-	m[0][2] = sb;
+	m[0][2] = axisrot__ddl_round(sb);
 	m[0][3] = 0.0L;
 	m[1][0] = 0.0L;
 	m[1][1] = 1.0L;
 	m[1][2] = 0.0L;
 	m[1][3] = 0.0L;
-	m[2][0] = -sb;
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_neg(sb));
 	m[2][1] = 0.0L;
-	m[2][2] = cb;
+	m[2][2] = axisrot__ddl_round(cb);
 	m[2][3] = 0.0L;
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
@@ -2097,22 +2099,23 @@ void axisrot_fast_ryl(long double m[4][4], long double beta)
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_rzl -- the article's entries.
+/* axisrot_rzl -- the article's entries, in double-word arithmetic.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 1.001 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.21 */
+   Rounding error: at most 0.2504 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 void axisrot_rzl(long double m[4][4], long double gamma)
 {
-	const long double cg = cosl(gamma);
-	const long double sg = sinl(gamma);
-	m[0][0] = cg;
-	m[0][1] = -sg;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(gamma);
+	const axisrot__ddl cg = trig.c;
+	const axisrot__ddl sg = trig.s;
+	m[0][0] = axisrot__ddl_round(cg);
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_neg(sg));
 	m[0][2] = 0.0L;
 	m[0][3] = 0.0L;
-	m[1][0] = sg;
-	m[1][1] = cg;
+	m[1][0] = axisrot__ddl_round(sg);
+	m[1][1] = axisrot__ddl_round(cg);
 	m[1][2] = 0.0L;
 	m[1][3] = 0.0L;
 	m[2][0] = 0.0L;
@@ -2181,34 +2184,37 @@ void axisrot_fast_rzl(long double m[4][4], long double gamma)
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_xyzl -- the article's entries.
+/* axisrot_xyzl -- the article's entries, in double-word arithmetic.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 4.574 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 7.51 */
+   Rounding error: at most 0.2516 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.302 */
 void axisrot_xyzl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
-	const long double ca = cosl(alpha);
-	const long double sa = sinl(alpha);
-	const long double cb = cosl(beta);
-	const long double sb = sinl(beta);
-	const long double cg = cosl(gamma);
-	const long double sg = sinl(gamma);
-	const long double t0 = sa * sb;
-	const long double t1 = ca * sb;
-	m[0][0] = cb * cg;
-	m[0][1] = cg * t0 - ca * sg;
-	m[0][2] = cg * t1 + sa * sg;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(alpha);
+	const axisrot__ddl ca = trig.c;
+	const axisrot__ddl sa = trig.s;
+	const axisrot__ddl_sc trig2 = axisrot__ddl_sincos(beta);
+	const axisrot__ddl cb = trig2.c;
+	const axisrot__ddl sb = trig2.s;
+	const axisrot__ddl_sc trig3 = axisrot__ddl_sincos(gamma);
+	const axisrot__ddl cg = trig3.c;
+	const axisrot__ddl sg = trig3.s;
+	const axisrot__ddl t0 = axisrot__ddl_mul_qq(sa, sb);
+	const axisrot__ddl t1 = axisrot__ddl_mul_qq(ca, sb);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_mul_qq(cb, cg));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(cg, t0), axisrot__ddl_mul_qq(ca, sg)));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(cg, t1), axisrot__ddl_mul_qq(sa, sg)));
 	m[0][3] = 0.0L;
-	m[1][0] = cb * sg;
-	m[1][1] = ca * cg + sg * t0;
-	m[1][2] = sg * t1 - sa * cg;
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_mul_qq(cb, sg));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(ca, cg), axisrot__ddl_mul_qq(sg, t0)));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(sg, t1), axisrot__ddl_mul_qq(sa, cg)));
 	m[1][3] = 0.0L;
-	m[2][0] = -sb;
-	m[2][1] = sa * cb;
-	m[2][2] = ca * cb;
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_neg(sb));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_mul_qq(sa, cb));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_mul_qq(ca, cb));
 	m[2][3] = 0.0L;
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
@@ -2286,34 +2292,37 @@ void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_zyxl -- the article's entries.
+/* axisrot_zyxl -- the article's entries, in double-word arithmetic.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 4.574 ulps normwise over every input, proved
-   (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 7.51 */
+   Rounding error: at most 0.2516 ulps normwise over every input, proved
+   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   Gappa certifies 0.302 */
 void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
-	const long double ca = cosl(alpha);
-	const long double sa = sinl(alpha);
-	const long double cb = cosl(beta);
-	const long double sb = sinl(beta);
-	const long double cg = cosl(gamma);
-	const long double sg = sinl(gamma);
-	const long double t0 = sa * sb;
-	const long double t1 = ca * sb;
-	m[0][0] = cb * cg;
-	m[0][1] = -(cb * sg);
-	m[0][2] = sb;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(alpha);
+	const axisrot__ddl ca = trig.c;
+	const axisrot__ddl sa = trig.s;
+	const axisrot__ddl_sc trig2 = axisrot__ddl_sincos(beta);
+	const axisrot__ddl cb = trig2.c;
+	const axisrot__ddl sb = trig2.s;
+	const axisrot__ddl_sc trig3 = axisrot__ddl_sincos(gamma);
+	const axisrot__ddl cg = trig3.c;
+	const axisrot__ddl sg = trig3.s;
+	const axisrot__ddl t0 = axisrot__ddl_mul_qq(sa, sb);
+	const axisrot__ddl t1 = axisrot__ddl_mul_qq(ca, sb);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_mul_qq(cb, cg));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_neg(axisrot__ddl_mul_qq(cb, sg)));
+	m[0][2] = axisrot__ddl_round(sb);
 	m[0][3] = 0.0L;
-	m[1][0] = ca * sg + cg * t0;
-	m[1][1] = ca * cg - sg * t0;
-	m[1][2] = -(sa * cb);
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(ca, sg), axisrot__ddl_mul_qq(cg, t0)));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(ca, cg), axisrot__ddl_mul_qq(sg, t0)));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_neg(axisrot__ddl_mul_qq(sa, cb)));
 	m[1][3] = 0.0L;
-	m[2][0] = sa * sg - cg * t1;
-	m[2][1] = sg * t1 + sa * cg;
-	m[2][2] = ca * cb;
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(sa, sg), axisrot__ddl_mul_qq(cg, t1)));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(sg, t1), axisrot__ddl_mul_qq(sa, cg)));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_mul_qq(ca, cb));
 	m[2][3] = 0.0L;
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
@@ -2396,7 +2405,8 @@ void axisrot_fast_zyxl(long double m[4][4], long double alpha, long double beta,
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.501 */
 int axisrot_line_matrix_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
@@ -2531,7 +2541,8 @@ int axisrot_fast_line_matrix_degl(long double m[4][4], long double a,
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5002 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_line_matrix_unit_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
@@ -2637,7 +2648,8 @@ void axisrot_fast_line_matrix_unit_degl(long double m[4][4], long double a,
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.501 */
 int axisrot_line_point_degl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
@@ -2740,7 +2752,8 @@ int axisrot_fast_line_point_degl(long double p[3], long double x,
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5003 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.501 */
 void axisrot_line_point_unit_degl(long double p[3], long double x,
 	long double y, long double z, long double a, long double b,
@@ -2815,7 +2828,8 @@ void axisrot_fast_line_point_unit_degl(long double p[3], long double x,
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.301 */
 int axisrot_axis_matrix_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
@@ -2915,7 +2929,8 @@ int axisrot_fast_axis_matrix_degl(long double m[3][3], long double u,
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_axis_matrix_unit_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
@@ -2992,7 +3007,8 @@ void axisrot_fast_axis_matrix_unit_degl(long double m[3][3], long double u,
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.501 */
 int axisrot_axis_point_degl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
@@ -3086,7 +3102,8 @@ int axisrot_fast_axis_point_degl(long double p[3], long double x,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5002 ulps normwise over every input, proved
-   (its double-word sin and cos proved too; no underflow; docs/bounds.md);
+   (its double-word sin and cos of degrees proved too; no underflow;
+   docs/bounds.md);
    Gappa certifies 0.501 */
 void axisrot_axis_point_unit_degl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
@@ -3320,35 +3337,38 @@ void axisrot_fast_rz_degl(long double m[4][4], long double gamma)
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_xyz_degl -- the article's entries.
+/* axisrot_xyz_degl -- the article's entries, in double-word arithmetic.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 2.251 ulps normwise over every input, proved
+   Rounding error: at most 0.2507 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
-   Gappa certifies 3.01 */
+   Gappa certifies 0.301 */
 void axisrot_xyz_degl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
-	const long double ca = axisrot__cosdl(alpha);
-	const long double sa = axisrot__sindl(alpha);
-	const long double cb = axisrot__cosdl(beta);
-	const long double sb = axisrot__sindl(beta);
-	const long double cg = axisrot__cosdl(gamma);
-	const long double sg = axisrot__sindl(gamma);
-	const long double t0 = sa * sb;
-	const long double t1 = ca * sb;
-	m[0][0] = cb * cg;
-	m[0][1] = cg * t0 - ca * sg;
-	m[0][2] = cg * t1 + sa * sg;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos_deg(alpha);
+	const axisrot__ddl ca = trig.c;
+	const axisrot__ddl sa = trig.s;
+	const axisrot__ddl_sc trig2 = axisrot__ddl_sincos_deg(beta);
+	const axisrot__ddl cb = trig2.c;
+	const axisrot__ddl sb = trig2.s;
+	const axisrot__ddl_sc trig3 = axisrot__ddl_sincos_deg(gamma);
+	const axisrot__ddl cg = trig3.c;
+	const axisrot__ddl sg = trig3.s;
+	const axisrot__ddl t0 = axisrot__ddl_mul_qq(sa, sb);
+	const axisrot__ddl t1 = axisrot__ddl_mul_qq(ca, sb);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_mul_qq(cb, cg));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(cg, t0), axisrot__ddl_mul_qq(ca, sg)));
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(cg, t1), axisrot__ddl_mul_qq(sa, sg)));
 	m[0][3] = 0.0L;
-	m[1][0] = cb * sg;
-	m[1][1] = ca * cg + sg * t0;
-	m[1][2] = sg * t1 - sa * cg;
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_mul_qq(cb, sg));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(ca, cg), axisrot__ddl_mul_qq(sg, t0)));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(sg, t1), axisrot__ddl_mul_qq(sa, cg)));
 	m[1][3] = 0.0L;
-	m[2][0] = -sb;
-	m[2][1] = sa * cb;
-	m[2][2] = ca * cb;
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_neg(sb));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_mul_qq(sa, cb));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_mul_qq(ca, cb));
 	m[2][3] = 0.0L;
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
@@ -3392,35 +3412,38 @@ void axisrot_fast_xyz_degl(long double m[4][4], long double alpha,
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_zyx_degl -- the article's entries.
+/* axisrot_zyx_degl -- the article's entries, in double-word arithmetic.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 2.251 ulps normwise over every input, proved
+   Rounding error: at most 0.2507 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
-   Gappa certifies 3.01 */
+   Gappa certifies 0.301 */
 void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
-	const long double ca = axisrot__cosdl(alpha);
-	const long double sa = axisrot__sindl(alpha);
-	const long double cb = axisrot__cosdl(beta);
-	const long double sb = axisrot__sindl(beta);
-	const long double cg = axisrot__cosdl(gamma);
-	const long double sg = axisrot__sindl(gamma);
-	const long double t0 = sa * sb;
-	const long double t1 = ca * sb;
-	m[0][0] = cb * cg;
-	m[0][1] = -(cb * sg);
-	m[0][2] = sb;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos_deg(alpha);
+	const axisrot__ddl ca = trig.c;
+	const axisrot__ddl sa = trig.s;
+	const axisrot__ddl_sc trig2 = axisrot__ddl_sincos_deg(beta);
+	const axisrot__ddl cb = trig2.c;
+	const axisrot__ddl sb = trig2.s;
+	const axisrot__ddl_sc trig3 = axisrot__ddl_sincos_deg(gamma);
+	const axisrot__ddl cg = trig3.c;
+	const axisrot__ddl sg = trig3.s;
+	const axisrot__ddl t0 = axisrot__ddl_mul_qq(sa, sb);
+	const axisrot__ddl t1 = axisrot__ddl_mul_qq(ca, sb);
+	m[0][0] = axisrot__ddl_round(axisrot__ddl_mul_qq(cb, cg));
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_neg(axisrot__ddl_mul_qq(cb, sg)));
+	m[0][2] = axisrot__ddl_round(sb);
 	m[0][3] = 0.0L;
-	m[1][0] = ca * sg + cg * t0;
-	m[1][1] = ca * cg - sg * t0;
-	m[1][2] = -(sa * cb);
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(ca, sg), axisrot__ddl_mul_qq(cg, t0)));
+	m[1][1] = axisrot__ddl_round(axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(ca, cg), axisrot__ddl_mul_qq(sg, t0)));
+	m[1][2] = axisrot__ddl_round(axisrot__ddl_neg(axisrot__ddl_mul_qq(sa, cb)));
 	m[1][3] = 0.0L;
-	m[2][0] = sa * sg - cg * t1;
-	m[2][1] = sg * t1 + sa * cg;
-	m[2][2] = ca * cb;
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_sub_qq(axisrot__ddl_mul_qq(sa, sg), axisrot__ddl_mul_qq(cg, t1)));
+	m[2][1] = axisrot__ddl_round(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(sg, t1), axisrot__ddl_mul_qq(sa, cg)));
+	m[2][2] = axisrot__ddl_round(axisrot__ddl_mul_qq(ca, cb));
 	m[2][3] = 0.0L;
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;
@@ -4162,12 +4185,12 @@ void axisrot_t_p1l(long double m[4][4], long double a, long double b,
 	m[3][3] = 1.0L;
 }
 
-/* axisrot_t_xzl -- the article's entries.
+/* axisrot_t_xzl -- the article's entries, in double-word arithmetic.
    T_xz, the rotation about z that takes <u,v,w> into the xz plane.
    Article section 4; derivation: docs/derivation.md#t-xz
-   Rounding error: at most 1.501 ulps normwise over every input, proved
-   (libm's hypot within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 1.81 */
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (in double-word arithmetic; no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 	long double w)
 {
@@ -4181,14 +4204,14 @@ int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 	const long double sc2 = axisrot__scalel(t0, t1, t1);
 	const long double t2 = t0 * sc2;
 	const long double t3 = t1 * sc2;
-	const long double r = hypotl(t2, t3);
-	const long double t4 = t2 / r;
-	m[0][0] = t4;
-	m[0][1] = t3 / r;
+	const axisrot__ddl r = axisrot__ddl_sqrt_q(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t3, t3), axisrot__ddl_mul_dd(t2, t2)));
+	const axisrot__ddl t4 = axisrot__ddl_div_dq(t2, r);
+	m[0][0] = axisrot__ddl_round(t4);
+	m[0][1] = axisrot__ddl_round(axisrot__ddl_div_dq(t3, r));
 	m[0][2] = 0.0L;
 	m[0][3] = 0.0L;
-	m[1][0] = -t3 / r;
-	m[1][1] = t4;
+	m[1][0] = axisrot__ddl_round(axisrot__ddl_div_dq((-t3), r));
+	m[1][1] = axisrot__ddl_round(t4);
 	m[1][2] = 0.0L;
 	m[1][3] = 0.0L;
 	m[2][0] = 0.0L;

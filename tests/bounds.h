@@ -684,42 +684,42 @@
 {"long double", "paper", "axis_point", "comp", 2500000}, /* measured 2.37e+06 */
 {"long double", "paper", "axis_point", "norm", 5.8}, /* measured 5.48 */
 {"long double", "paper", "axis_point", "roundtrip", 8.4}, /* measured 8 */
-{"double", "accurate", "rx", "comp", 1.1}, /* measured 1 */
-{"double", "accurate", "rx", "det", 0.7}, /* measured 0.649 */
-{"double", "accurate", "rx", "inverse", 0.7}, /* measured 0.649 */
-{"double", "accurate", "rx", "norm", 0.3}, /* measured 0.25 */
-{"double", "accurate", "rx", "orth", 0.7}, /* measured 0.649 */
-{"double", "accurate", "ry", "comp", 1.1}, /* measured 1 */
+{"double", "accurate", "rx", "comp", 0}, /* measured 0 */
+{"double", "accurate", "rx", "det", 0.7}, /* measured 0.651 */
+{"double", "accurate", "rx", "inverse", 0.7}, /* measured 0.651 */
+{"double", "accurate", "rx", "norm", 0.2503}, /* measured 0.25, proved */
+{"double", "accurate", "rx", "orth", 0.7}, /* measured 0.651 */
+{"double", "accurate", "ry", "comp", 0}, /* measured 0 */
 {"double", "accurate", "ry", "det", 0.8}, /* measured 0.674 */
 {"double", "accurate", "ry", "inverse", 0.8}, /* measured 0.674 */
-{"double", "accurate", "ry", "norm", 0.3}, /* measured 0.25 */
+{"double", "accurate", "ry", "norm", 0.2503}, /* measured 0.25, proved */
 {"double", "accurate", "ry", "orth", 0.8}, /* measured 0.674 */
-{"double", "accurate", "rz", "comp", 1.1}, /* measured 1 */
+{"double", "accurate", "rz", "comp", 0}, /* measured 0 */
 {"double", "accurate", "rz", "det", 0.7}, /* measured 0.662 */
 {"double", "accurate", "rz", "inverse", 0.7}, /* measured 0.662 */
-{"double", "accurate", "rz", "norm", 0.3}, /* measured 0.25 */
+{"double", "accurate", "rz", "norm", 0.2503}, /* measured 0.25, proved */
 {"double", "accurate", "rz", "orth", 0.7}, /* measured 0.662 */
 {"double", "accurate", "t_p1", "comp", 0}, /* measured 0 */
 {"double", "accurate", "t_p1", "norm", 0}, /* measured 0 */
-{"double", "accurate", "t_xz", "comp", 1.1}, /* measured 1 */
-{"double", "accurate", "t_xz", "det", 1.3}, /* measured 1.2 */
-{"double", "accurate", "t_xz", "norm", 0.7}, /* measured 0.597 */
-{"double", "accurate", "t_xz", "orth", 1.3}, /* measured 1.2 */
-{"double", "accurate", "t_z t_xz", "maps-to-z", 1.7}, /* measured 1.53 */
+{"double", "accurate", "t_xz", "comp", 0}, /* measured 0 */
+{"double", "accurate", "t_xz", "det", 0.7}, /* measured 0.648 */
+{"double", "accurate", "t_xz", "norm", 0.2501}, /* measured 0.25, proved */
+{"double", "accurate", "t_xz", "orth", 0.7}, /* measured 0.648 */
+{"double", "accurate", "t_z t_xz", "maps-to-z", 1.1}, /* measured 1.02 */
 {"double", "accurate", "t_z", "comp", 1.1}, /* measured 1 */
 {"double", "accurate", "t_z", "det", 1.1}, /* measured 0.954 */
 {"double", "accurate", "t_z", "norm", 0.6}, /* measured 0.477 */
 {"double", "accurate", "t_z", "orth", 1.1}, /* measured 0.954 */
-{"double", "accurate", "xyz", "comp", 63}, /* measured 60 */
-{"double", "accurate", "xyz", "det", 1.8}, /* measured 1.7 */
-{"double", "accurate", "xyz", "norm", 1}, /* measured 0.93 */
-{"double", "accurate", "xyz", "orth", 1.9}, /* measured 1.78 */
-{"double", "accurate", "xyz", "vs-product", 0.7}, /* measured 0.587 */
-{"double", "accurate", "zyx", "comp", 62}, /* measured 59 */
-{"double", "accurate", "zyx", "det", 1.9}, /* measured 1.73 */
-{"double", "accurate", "zyx", "norm", 1}, /* measured 0.878 */
-{"double", "accurate", "zyx", "orth", 1.9}, /* measured 1.8 */
-{"double", "accurate", "zyx", "vs-product", 0.7}, /* measured 0.619 */
+{"double", "accurate", "xyz", "comp", 0}, /* measured 0 */
+{"double", "accurate", "xyz", "det", 0.8}, /* measured 0.723 */
+{"double", "accurate", "xyz", "norm", 0.2514}, /* measured 0.25, proved */
+{"double", "accurate", "xyz", "orth", 0.8}, /* measured 0.691 */
+{"double", "accurate", "xyz", "vs-product", 0.8}, /* measured 0.74 */
+{"double", "accurate", "zyx", "comp", 0}, /* measured 0 */
+{"double", "accurate", "zyx", "det", 0.7}, /* measured 0.639 */
+{"double", "accurate", "zyx", "norm", 0.2514}, /* measured 0.25, proved */
+{"double", "accurate", "zyx", "orth", 0.8}, /* measured 0.671 */
+{"double", "accurate", "zyx", "vs-product", 0.8}, /* measured 0.754 */
 {"double", "fast", "rx", "comp", 1.1}, /* measured 1 */
 {"double", "fast", "rx", "det", 0.7}, /* measured 0.649 */
 {"double", "fast", "rx", "inverse", 0.7}, /* measured 0.649 */
@@ -856,42 +856,42 @@
 {"float", "paper", "zyx", "norm", 1.1}, /* measured 0.992 */
 {"float", "paper", "zyx", "orth", 2}, /* measured 1.82 */
 {"float", "paper", "zyx", "vs-product", 0.8}, /* measured 0.681 */
-{"long double", "accurate", "rx", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "rx", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "rx", "det", 0.7}, /* measured 0.663 */
 {"long double", "accurate", "rx", "inverse", 1.1}, /* measured 1 */
-{"long double", "accurate", "rx", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "rx", "norm", 0}, /* measured 0 */
 {"long double", "accurate", "rx", "orth", 0.7}, /* measured 0.663 */
-{"long double", "accurate", "ry", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "ry", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "ry", "det", 0.8}, /* measured 0.686 */
 {"long double", "accurate", "ry", "inverse", 1.1}, /* measured 1 */
-{"long double", "accurate", "ry", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "ry", "norm", 0}, /* measured 0 */
 {"long double", "accurate", "ry", "orth", 0.8}, /* measured 0.686 */
-{"long double", "accurate", "rz", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "rz", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "rz", "det", 0.8}, /* measured 0.669 */
 {"long double", "accurate", "rz", "inverse", 1.1}, /* measured 1 */
-{"long double", "accurate", "rz", "norm", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "rz", "norm", 0}, /* measured 0 */
 {"long double", "accurate", "rz", "orth", 0.8}, /* measured 0.669 */
 {"long double", "accurate", "t_p1", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "t_p1", "norm", 0}, /* measured 0 */
-{"long double", "accurate", "t_xz", "comp", 1.1}, /* measured 1 */
-{"long double", "accurate", "t_xz", "det", 1.4}, /* measured 1.31 */
-{"long double", "accurate", "t_xz", "norm", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "t_xz", "orth", 1.4}, /* measured 1.31 */
-{"long double", "accurate", "t_z t_xz", "maps-to-z", 3.2}, /* measured 3 */
+{"long double", "accurate", "t_xz", "comp", 0}, /* measured 0 */
+{"long double", "accurate", "t_xz", "det", 0.7}, /* measured 0.64 */
+{"long double", "accurate", "t_xz", "norm", 0}, /* measured 0 */
+{"long double", "accurate", "t_xz", "orth", 0.7}, /* measured 0.64 */
+{"long double", "accurate", "t_z t_xz", "maps-to-z", 2.1}, /* measured 2 */
 {"long double", "accurate", "t_z", "comp", 2.1}, /* measured 2 */
 {"long double", "accurate", "t_z", "det", 1.3}, /* measured 1.23 */
 {"long double", "accurate", "t_z", "norm", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "t_z", "orth", 1.3}, /* measured 1.23 */
-{"long double", "accurate", "xyz", "comp", 29}, /* measured 27 */
-{"long double", "accurate", "xyz", "det", 1.7}, /* measured 1.59 */
-{"long double", "accurate", "xyz", "norm", 1.1}, /* measured 1 */
-{"long double", "accurate", "xyz", "orth", 2}, /* measured 1.87 */
+{"long double", "accurate", "xyz", "comp", 0}, /* measured 0 */
+{"long double", "accurate", "xyz", "det", 0.9}, /* measured 0.78 */
+{"long double", "accurate", "xyz", "norm", 0}, /* measured 0 */
+{"long double", "accurate", "xyz", "orth", 0.8}, /* measured 0.668 */
 {"long double", "accurate", "xyz", "vs-product", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "zyx", "comp", 331}, /* measured 315 */
-{"long double", "accurate", "zyx", "det", 1.8}, /* measured 1.62 */
-{"long double", "accurate", "zyx", "norm", 1.1}, /* measured 1 */
-{"long double", "accurate", "zyx", "orth", 1.9}, /* measured 1.72 */
-{"long double", "accurate", "zyx", "vs-product", 0.6}, /* measured 0.5 */
+{"long double", "accurate", "zyx", "comp", 0}, /* measured 0 */
+{"long double", "accurate", "zyx", "det", 0.8}, /* measured 0.695 */
+{"long double", "accurate", "zyx", "norm", 0}, /* measured 0 */
+{"long double", "accurate", "zyx", "orth", 0.9}, /* measured 0.763 */
+{"long double", "accurate", "zyx", "vs-product", 1.1}, /* measured 1 */
 {"long double", "fast", "rx", "comp", 1.1}, /* measured 1 */
 {"long double", "fast", "rx", "det", 0.7}, /* measured 0.663 */
 {"long double", "fast", "rx", "inverse", 1.1}, /* measured 1 */
@@ -953,8 +953,8 @@
 {"double", "accurate", "rx_deg", "norm", 0.2502}, /* measured 0.25, proved */
 {"double", "accurate", "ry_deg", "norm", 0.2502}, /* measured 0.25, proved */
 {"double", "accurate", "rz_deg", "norm", 0.2502}, /* measured 0.25, proved */
-{"double", "accurate", "xyz_deg", "norm", 1.3}, /* measured 1.15 */
-{"double", "accurate", "zyx_deg", "norm", 1.2}, /* measured 1.08 */
+{"double", "accurate", "xyz_deg", "norm", 0.2507}, /* measured 0.25, proved */
+{"double", "accurate", "zyx_deg", "norm", 0.2507}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_deg", "norm", 2}, /* measured 1.83 */
 {"double", "fast", "axis_matrix_unit_deg", "norm", 1.7}, /* measured 1.53 */
 {"double", "fast", "axis_point_deg", "norm", 5.4}, /* measured 5.11 */
@@ -1005,8 +1005,8 @@
 {"long double", "accurate", "rx_deg", "norm", 0}, /* measured 0 */
 {"long double", "accurate", "ry_deg", "norm", 0}, /* measured 0 */
 {"long double", "accurate", "rz_deg", "norm", 0}, /* measured 0 */
-{"long double", "accurate", "xyz_deg", "norm", 1.1}, /* measured 1 */
-{"long double", "accurate", "zyx_deg", "norm", 1.1}, /* measured 1 */
+{"long double", "accurate", "xyz_deg", "norm", 0}, /* measured 0 */
+{"long double", "accurate", "zyx_deg", "norm", 0}, /* measured 0 */
 {"long double", "fast", "axis_matrix_deg", "norm", 2.1}, /* measured 1.93 */
 {"long double", "fast", "axis_matrix_unit_deg", "norm", 2}, /* measured 1.81 */
 {"long double", "fast", "axis_point_deg", "norm", 5.8}, /* measured 5.47 */

@@ -3,7 +3,8 @@
    one precision: directions of every binary exponent, subnormal ones
    included, against the MPFR reference; the step matrices T_xz and T_z at
    the extremes.  Included by t-extremes.c with T, SFX, EPS, TINY, EMIN
-   (the least exponent of a subnormal), EMAX, TNAME and STEPS_BOUND defined. */
+   (the least exponent of a subnormal), EMAX, TNAME, T_XZ_BOUND and
+   T_Z_BOUND defined. */
 
 /* err <= 0.51 ulp of the problem's scale, in the subnormal range too: a
    result below the least normal is rounded once, to its grid (the ulp of
@@ -89,8 +90,9 @@ static void SFX(check_two_point)(int j, int ulps, T theta)
 					q == 3 ? scale : 1, j, in, 7);
 }
 
-/* T_xz and T_z of <u,v,w>: within their proved bounds, STEPS_BOUND ulps
-   of 1 (docs/bounds.md: libm's hypot within an ulp, one division) */
+/* T_xz and T_z of <u,v,w>: within their proved bounds, T_XZ_BOUND and
+   T_Z_BOUND ulps of 1 (docs/bounds.md: T_xz in double-word, rounded once;
+   T_z with libm's hypot within an ulp, one division) */
 static void SFX(check_steps_at)(T u, T v, T w, int k)
 {
 	T m[4][4];
@@ -102,14 +104,14 @@ static void SFX(check_steps_at)(T u, T v, T w, int k)
 	ref_t_xz(re, rr, BITS, u, v, w);
 	for (int r = 0; r < 4; r++)
 		for (int q = 0; q < 4; q++)
-			if (!(fabsl(m[r][q] - re[r][q]) <= STEPS_BOUND * EPS))
+			if (!(fabsl(m[r][q] - re[r][q]) <= T_XZ_BOUND * EPS))
 				ck_abort_msg("%s t_xz(%La, %La, %La) (2^%d): m[%d][%d] = %La, MPFR %La", TNAME, in[0],
 					     in[1], in[2], k, r, q, (long double)m[r][q], re[r][q]);
 	ck_assert_int_eq(SFX(axisrot_t_z)(m, u, v, w), AXISROT_OK);
 	ref_t_z(re, rr, BITS, u, v, w);
 	for (int r = 0; r < 4; r++)
 		for (int q = 0; q < 4; q++)
-			if (!(fabsl(m[r][q] - re[r][q]) <= STEPS_BOUND * EPS))
+			if (!(fabsl(m[r][q] - re[r][q]) <= T_Z_BOUND * EPS))
 				ck_abort_msg("%s t_z(%La, %La, %La) (2^%d): m[%d][%d] = %La, MPFR %La", TNAME, in[0],
 					     in[1], in[2], k, r, q, (long double)m[r][q], re[r][q]);
 }

@@ -80,7 +80,11 @@ int main(void)
 				double err = fabs(m[i][j] - want) / DBL_EPSILON;
 				if (err > worst)
 					worst = err;
-				if (err > 4) {
+				/* in double-word, rounded once: within a quarter of an
+				   ulp of 1 and a little of the exact entry (as xyz's,
+				   proved within 0.2514), so within half of MPFR's
+				   rounding of it, and a little */
+				if (err > 0.51) {
 					printf("product-harness: FAIL: yxz(%a, %a, %a) m[%d][%d] = %a, MPFR %a\n",
 					       angle[0], angle[1], angle[2], i, j, m[i][j], want);
 					failures++;

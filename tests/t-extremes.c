@@ -19,7 +19,10 @@
 #define EMAX 1016
 #define BITS 53
 #define TNAME "double"
-#define STEPS_BOUND 1.501L    /* T_xz's and T_z's proved bounds (docs/bounds.tsv) */
+/* the proved bounds (docs/bounds.tsv): T_xz in double-word, T_z with
+   libm's hypot */
+#define T_XZ_BOUND 0.2501L
+#define T_Z_BOUND 1.501L
 #include "extremes-body.h"
 #undef T
 #undef SFX
@@ -29,7 +32,8 @@
 #undef EMAX
 #undef BITS
 #undef TNAME
-#undef STEPS_BOUND
+#undef T_XZ_BOUND
+#undef T_Z_BOUND
 
 #define T float
 #define SFX(n) n##f
@@ -39,7 +43,8 @@
 #define EMAX 120
 #define BITS 24
 #define TNAME "float"
-#define STEPS_BOUND 0.2501L    /* computed in double, rounded once */
+#define T_XZ_BOUND 0.2501L    /* computed in double, rounded once */
+#define T_Z_BOUND 0.2501L
 #include "extremes-body.h"
 #undef T
 #undef SFX
@@ -49,7 +54,8 @@
 #undef EMAX
 #undef BITS
 #undef TNAME
-#undef STEPS_BOUND
+#undef T_XZ_BOUND
+#undef T_Z_BOUND
 
 #define T long double
 #define SFX(n) n##l
@@ -61,7 +67,8 @@
 #define TNAME "long double"
 /* and the reference's own rounding to long double, a quarter of an ulp
    of 1 at most */
-#define STEPS_BOUND (1.501L + 0.25L)
+#define T_XZ_BOUND (0.2501L + 0.25L)
+#define T_Z_BOUND (1.501L + 0.25L)
 #include "extremes-body.h"
 
 START_TEST(every_exponent)
