@@ -1035,12 +1035,16 @@ static void build_entries(fn_ctx_t *c)
 		if (dd) {
 			/* in double-word: r = sqrt(u^2 + v^2), l = sqrt(u^2 + v^2 + w^2),
 			   the sums of exact squares */
-			int r2 = tree_add(&c->t, tree_mul(&c->t, c->bind[V_u], c->bind[V_u]),
-					  tree_mul(&c->t, c->bind[V_v], c->bind[V_v]));
+			/* one node after the other: not in the order a compiler
+			   evaluates arguments in */
+			int uu = tree_mul(&c->t, c->bind[V_u], c->bind[V_u]);
+			int vv = tree_mul(&c->t, c->bind[V_v], c->bind[V_v]);
+			int r2 = tree_add(&c->t, uu, vv);
 			declare_square(c, r2, val);
 			c->bind[V_r] = tree_call_valued(&c->t, "sqrt", r2, -1, val);
 			if (uses_l) {
-				int l2 = tree_add(&c->t, r2, tree_mul(&c->t, c->bind[V_w], c->bind[V_w]));
+				int ww = tree_mul(&c->t, c->bind[V_w], c->bind[V_w]);
+				int l2 = tree_add(&c->t, r2, ww);
 				rat_set_var(val, V_l);
 				if (scaled)
 					times_scale(val, tau);

@@ -4106,7 +4106,7 @@ AXISROT__CLONES int axisrot_t_xz(double m[4][4], double u, double v, double w)
 	const double sc2 = axisrot__scale(t0, t1, t1);
 	const double t2 = t0 * sc2;
 	const double t3 = t1 * sc2;
-	const axisrot__dd r = axisrot__dd_sqrt_q(axisrot__dd_add_qq(axisrot__dd_mul_dd(t3, t3), axisrot__dd_mul_dd(t2, t2)));
+	const axisrot__dd r = axisrot__dd_sqrt_q(axisrot__dd_add_qq(axisrot__dd_mul_dd(t2, t2), axisrot__dd_mul_dd(t3, t3)));
 	const axisrot__dd t4 = axisrot__dd_div_dq(t2, r);
 	m[0][0] = axisrot__dd_round(t4);
 	m[0][1] = axisrot__dd_round(axisrot__dd_div_dq(t3, r));

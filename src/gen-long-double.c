@@ -4204,7 +4204,7 @@ int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 	const long double sc2 = axisrot__scalel(t0, t1, t1);
 	const long double t2 = t0 * sc2;
 	const long double t3 = t1 * sc2;
-	const axisrot__ddl r = axisrot__ddl_sqrt_q(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t3, t3), axisrot__ddl_mul_dd(t2, t2)));
+	const axisrot__ddl r = axisrot__ddl_sqrt_q(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t2, t2), axisrot__ddl_mul_dd(t3, t3)));
 	const axisrot__ddl t4 = axisrot__ddl_div_dq(t2, r);
 	m[0][0] = axisrot__ddl_round(t4);
 	m[0][1] = axisrot__ddl_round(axisrot__ddl_div_dq(t3, r));
