@@ -413,6 +413,18 @@ static void times_scale(rat_ptr value, int tau)
 	rat_clear(s);
 }
 
+/* The node of a sum of squares is the square of value (a monomial in the
+   lengths and the scales, modulo the relations): what the printed C's
+   square root is checked against. */
+static void declare_square(fn_ctx_t *c, int node, rat_srcptr value)
+{
+	rat_t sq;
+	rat_init(sq);
+	rat_mul(sq, value, value);
+	tree_declare(&c->t, node, sq);
+	rat_clear(sq);
+}
+
 static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 {
 	static const int var[3] = {V_u, V_v, V_w};
@@ -471,13 +483,7 @@ static void direction_accurate(fn_ctx_t *c, int dir[3], int *kf, int *sf)
 	rat_set_var(val, V_l);
 	if (e >= 0)
 		times_scale(val, tau);
-	{
-		rat_t sq;
-		rat_init(sq);
-		rat_mul(sq, val, val);
-		tree_declare(&c->t, L, sq);           /* sigma^2 l^2, a monomial */
-		rat_clear(sq);
-	}
+	declare_square(c, L, val);    /* sigma^2 l^2, a monomial */
 	l = tree_call_valued(&c->t, "sqrt", L, -1, val);
 	tree_name(&c->t, l, "l");
 	c->l_node = l;
@@ -976,18 +982,6 @@ static void build_paper(fn_ctx_t *c)
 		c->root[e] = entry_paper(c, c->target[e], C, S, K, L, l);
 	if (any_failed(c))
 		build_unsimplified(c, (int[3]){u, v, w}, C, S);
-}
-
-/* The node of a sum of squares is the square of value (a monomial in the
-   lengths and the scales, modulo the relations): what the printed C's
-   square root is checked against. */
-static void declare_square(fn_ctx_t *c, int node, rat_srcptr value)
-{
-	rat_t sq;
-	rat_init(sq);
-	rat_mul(sq, value, value);
-	tree_declare(&c->t, node, sq);
-	rat_clear(sq);
 }
 
 /* The elementary rotations, their products, the step matrices and the data
