@@ -698,11 +698,15 @@ int main(int argc, char **argv)
 	      "1.47×, and `line_points_soa_unit` in place 0.90× became 1.38×, so the batches write "
 	      "through the cache.\n"
 	      "- At n = 1e3 the points are in L1, where memcpy runs at load/store bandwidth; the "
-	      "rotation's 3 subtractions, 9 multiplications and 9 additions per point are vectorized "
-	      "(blocks of 8, AVX-512 on this machine) but still take more than the copy: in SoA, each "
-	      "array a vector load and store (1.5× memcpy), in AoS, whose blocks interleave the three "
-	      "coordinates, also the shuffles that take them apart and put them back (other block "
-	      "layouts, measured, were no faster). float is "
+	      "fast and paper styles' 3 subtractions, 9 multiplications and 9 additions per point are "
+	      "vectorized (blocks of 8, AVX-512 on this machine) but still take more than the copy: in "
+	      "SoA, each array a vector load and store (1.5× memcpy), in AoS, whose blocks interleave "
+	      "the three coordinates, also the shuffles that take them apart and put them back (other "
+	      "block layouts, measured, were no faster). The accurate style's points are double-word "
+	      "arithmetic (p − P1 three two-sums, R − I times it nine double-word products and six "
+	      "sums, each coordinate rounded once: some 140 operations a point, vectorized the same "
+	      "way), about four times the fast style's time in cache; at n = 1e7, where the memory "
+	      "is the limit, 1.2 to 1.3 times. float is "
 	      "computed in double (for its accuracy), so it converts every coordinate twice.\n", out);
 	if (md)
 		fclose(out);

@@ -185,8 +185,6 @@ typedef struct {
 	char *isdd_pass[2];
 	char *out_pass;                /* the pass of each output */
 	char *skip_pass[2], *skip;     /* what a pass does not evaluate (unused_by) */
-	char *per_point;               /* node depends on a batch's point */
-	char *rounds;                  /* a double-word read by plain operations */
 	char *unused;                  /* node is only a scale's operand */
 	double *dlo;                   /* a double-word's |lo| */
 	double kernel_err, kernel_lo;  /* the sine and cosine helpers' */
@@ -869,12 +867,6 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 				return 0;
 			if (g->unit && (i == g->kt || i == g->st) && !unit_model(g, i, nv, why))
 				return 0;
-			if (g->rounds[i]) {
-				/* hi + lo rounded once: one rounding, variable i (a
-				   double-word opens none of its own) */
-				err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
-				g->dlo[i] = 0;
-			}
 			continue;
 		}
 		switch (n->op) {
@@ -1088,9 +1080,9 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	/* as emit.c evaluates: the accurate style in double-word (fn_double_word) */
 	if (fn_double_word(c->fn, c->style, c->prec)) {
 		g->dd = 1;
-		/* each output a double-word, rounded once to the type; a batch's
-		   are the per-point part's, plain (see rounds) */
-		g->cast_out = c->fn->batch == BATCH_NONE;
+		/* each output a double-word, rounded once to the type, a
+		   batch's in its loop too */
+		g->cast_out = 1;
 		if (!dd_kernel_bound(g->p_out, &g->kernel_err, &g->kernel_lo, why))
 			return 0;
 	}
@@ -1121,9 +1113,6 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	g->second = xcalloc((size_t)c->nout, sizeof *g->second);
 	for (int e = 0; e < c->nout; e++)
 		g->out_pass[e] = (char)(g->fast_derived && fn_output_derived(c, e));
-	g->per_point = c->fn->batch != BATCH_NONE ? tree_loop_variant(t, tree_batch_loop)
-						   : xcalloc((size_t)t->count, 1);
-	g->rounds = xcalloc((size_t)t->count, 1);
 	g->dlo = xcalloc((size_t)t->count, sizeof *g->dlo);
 	/* A scale (N_SCALE) is a power of two the code picks from its inputs
 	   (the direction, the positions) and multiplies or divides by: it
@@ -1146,32 +1135,16 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 					return 0;
 				}
 		}
-		/* as emit.c prints it: in a batch, what depends on the point is
-		   plain, and reads the double-words before the loop rounded */
-		g->isdd[i] = g->dd && !g->per_point[i] && (g->fast_derived ? tree_dd_node_plain_trig(t, i) : tree_dd_node(t, i));
+		/* as emit.c prints it (a batch's points too, in the loop) */
+		g->isdd[i] = g->dd && (g->fast_derived ? tree_dd_node_plain_trig(t, i) : tree_dd_node(t, i));
 		if (!g->isdd[i] && n->op != N_SCALE) {
 			int ops[3] = {n->a, n->b, n->c};
-			for (int k = 0; k < 3; k++) {
-				if (ops[k] < 0 || !g->isdd[ops[k]])
-					continue;
-				if (!g->per_point[i]) {
+			for (int k = 0; k < 3; k++)
+				if (ops[k] >= 0 && g->isdd[ops[k]]) {
 					*why = "a plain operation on a double-word value";
 					return 0;
 				}
-				g->rounds[ops[k]] = 1;
-			}
 		}
-	}
-	/* a double-word read rounded is rounded in place (evaluate), so its
-	   double-word value must have no other reader */
-	for (int i = 0; i < t->count; i++) {
-		const node_t *n = &t->n[i];
-		int ops[3] = {n->a, n->b, n->c};
-		for (int k = 0; k < 3; k++)
-			if (g->isdd[i] && ops[k] >= 0 && g->rounds[ops[k]]) {
-				*why = "a double-word value read both rounded and as a double-word";
-				return 0;
-			}
 	}
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
@@ -1345,8 +1318,6 @@ static void release(engine_t *g)
 	free(g->skip_pass[0]);
 	free(g->skip_pass[1]);
 	free(g->second);
-	free(g->per_point);
-	free(g->rounds);
 	free(g->unused);
 	free(g->dlo);
 	free(g->out_role);
@@ -1632,7 +1603,8 @@ void fn_bound(const fn_ctx_t *c, const bound_opts_t *o, bound_t *res)
 	long budget;
 	if (!setup(&g, c, o, &why) || !first_boxes(&g, &h, res, &why))
 		goto fail;
-	/* where the outputs are double-words (a batch's points are plain) */
+	/* where the outputs are double-words, each rounded once (not a fast
+	   derivative's, whose plain outputs are not) */
 	tolerance = g.dd && g.cast_out ? bound_dd_tolerance(o) : o->tolerance;
 	budget = g.npos == 0 ? bound_no_position_budget(o) : (long)o->max_boxes;
 	if (g.dd && g.cast_out)

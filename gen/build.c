@@ -855,9 +855,11 @@ static void build_accurate(fn_ctx_t *c)
 	rotation_factors(c, theta, kf, sf, &K, &S);
 	tree_name(&c->t, S, "St");
 	tree_name(&c->t, K, "Kt");
-	if (c->fn->batch && c->style == STYLE_FAST) {
+	if (c->fn->batch && (c->style == STYLE_FAST || fn_double_word(c->fn, c->style, c->prec))) {
 		/* p' = p + D (p - P1), D = R - I computed once: nine products a
-		   point, where the cross products below take fifteen */
+		   point, where the cross products below take fifteen; in
+		   double-word (the accurate style in double and long double),
+		   p - P1 exact and each point rounded once */
 		static const int abs_[3] = {V_x, V_y, V_z}, rel_[3] = {V_X, V_Y, V_Z};
 		int D[3][3], failed = 0;
 		for (int i = 0; i < 3; i++)
@@ -876,7 +878,8 @@ static void build_accurate(fn_ctx_t *c)
 		for (int e = 0; e < c->nout; e++)
 			c->root[e] = -1;
 	} else if (c->fn->batch) {
-		/* p' = p + St (d x q) + (Kt d) x (d x q), q = p - P1 and d the
+		/* the accurate style in float, evaluated in plain double:
+		   p' = p + St (d x q) + (Kt d) x (d x q), q = p - P1 and d the
 		   scaled direction: (R - I) q as two cross products, so that a
 		   point whose q is exactly parallel to d (d x q is then exactly
 		   zero, its two products being the same real number rounded) is

@@ -896,7 +896,9 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	type = f.type->type;
 	cast = f.eval != f.type ? type : NULL;
 	print_head(out, &f, o, style == STYLE_PAPER ? "M (x, y, z, 1), M the article's matrix"
-		   : style == STYLE_FAST ? "p + D (p - P1), D = R - I computed once"
+		   : f.dd ? "p + D (p - P1), D = R - I computed once, in double-word\n"
+			    "   arithmetic, p - P1 exact, each point rounded once"
+		   : style == STYLE_FAST || fn_double_word(fn, style, prec) ? "p + D (p - P1), D = R - I computed once"
 		   : fn->form == FORM_UNIT ? "p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>"
 		   : "p + St (d x q) + (Kt d) x (d x q), q = p - P1,\n   d = <u,v,w> scaled by a power of two");
 	print_checks(out, &f, ok, 1);

@@ -109,30 +109,23 @@ int gappa_dd_applies(const fn_ctx_t *c)
 static int classify(gappa_dd_t *m, const fn_ctx_t *c, const char **why)
 {
 	const tree_t *t = &c->t;
-	char *per_point = c->fn->batch != BATCH_NONE ? tree_loop_variant(t, tree_batch_loop)
-						     : xcalloc((size_t)t->count, 1);
 	int ok = 1;
 	for (int i = 0; i < t->count && ok; i++) {
 		const node_t *n = &t->n[i];
 		int ops[3] = {n->a, n->b, n->c};
-		m->dd[i] = !per_point[i] && tree_dd_node(t, i);
+		m->dd[i] = tree_dd_node(t, i);
 		if (m->dd[i] || n->op == N_SCALE)
 			continue;
-		for (int k = 0; k < 3; k++) {
-			if (ops[k] < 0 || !m->dd[ops[k]])
-				continue;
-			if (!per_point[i]) {
+		for (int k = 0; k < 3; k++)
+			if (ops[k] >= 0 && m->dd[ops[k]]) {
 				*why = "a plain operation on a double-word value";
 				ok = 0;
 			}
-			m->rounded[ops[k]] = 1;
-		}
 	}
-	/* each output of a single call, a double-word, rounded once */
-	for (int e = 0; e < c->nout && c->fn->batch == BATCH_NONE; e++)
+	/* each output, a double-word, rounded once (a batch's in its loop) */
+	for (int e = 0; e < c->nout; e++)
 		if (m->dd[c->root[e]])
 			m->rounded[c->root[e]] = 1;
-	free(per_point);
 	return ok;
 }
 

@@ -1084,10 +1084,10 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	   points' errors bounded over the positions' whole box in every
 	   piece (line_points, fast style, double: 538 ulps found in 15 s of
 	   Gappa's time, 310 in 8 and 4 pieces in 75 s), and a double-word
-	   one too, whose points are plain arithmetic (183 ulps, 135 in 8 and
-	   4, ten times slower); the derivatives in half as many, nine times
-	   faster (dM/dtheta, fast style, double: 240 ulps found in 46 s, 127
-	   in 8 pieces in 420 s) */
+	   one too, its points double-words (line_points, double: 0.547 ulps
+	   in 8 and 4 pieces, 0.613 in one); the derivatives in half as
+	   many, nine times faster (dM/dtheta, fast style, double: 240 ulps
+	   found in 46 s, 127 in 8 pieces in 420 s) */
 	split = fn_has_role(c->fn, ROLE_SECOND_POINT) || fn_is_derivative(c->fn)
 		|| (c->fn->batch != BATCH_NONE && !unit) ? (o->split + 1) / 2 : o->split;
 	if (dd.on)

@@ -436,12 +436,13 @@ int tree_is_power_of_two(const node_t *n)
 
 /* In the compensated evaluation, is node id a double-word value?  Plain
    are the parameters, constants, exact scalings (products by a power of
-   two of plain values), in a loop over points everything per point, with
-   plain_trig sin and cos, and what an earlier printing declared. */
-static int dd_of(const tree_t *t, int id, const char *variant, char *const *reuse, int plain_trig)
+   two of plain values), with plain_trig sin and cos, and what an earlier
+   printing declared; in a loop over points, what depends on the point is
+   a double-word as the rest is. */
+static int dd_of(const tree_t *t, int id, char *const *reuse, int plain_trig)
 {
 	const node_t *n = &t->n[id];
-	if ((variant && variant[id]) || (reuse && reuse[id]))
+	if (reuse && reuse[id])
 		return 0;
 	switch (n->op) {
 	case N_PARAM: case N_CONST: case N_SCALE: case N_CALL2:
@@ -451,9 +452,9 @@ static int dd_of(const tree_t *t, int id, const char *variant, char *const *reus
 			return 0;
 		return strcmp(n->text, "fabs") != 0;
 	case N_NEG:
-		return dd_of(t, n->a, variant, reuse, plain_trig);
+		return dd_of(t, n->a, reuse, plain_trig);
 	case N_MUL:
-		return dd_of(t, n->a, variant, reuse, plain_trig) || dd_of(t, n->b, variant, reuse, plain_trig)
+		return dd_of(t, n->a, reuse, plain_trig) || dd_of(t, n->b, reuse, plain_trig)
 		       || !(tree_is_power_of_two(&t->n[n->a]) || tree_is_power_of_two(&t->n[n->b]));
 	default:
 		return 1;
@@ -462,17 +463,17 @@ static int dd_of(const tree_t *t, int id, const char *variant, char *const *reus
 
 static int is_dd(const print_ctx_t *p, int id)
 {
-	return p->dd && dd_of(p->t, id, p->variant, p->reuse, p->plain_trig);
+	return p->dd && dd_of(p->t, id, p->reuse, p->plain_trig);
 }
 
 int tree_dd_node(const tree_t *t, int id)
 {
-	return dd_of(t, id, NULL, NULL, 0);
+	return dd_of(t, id, NULL, 0);
 }
 
 int tree_dd_node_plain_trig(const tree_t *t, int id)
 {
-	return dd_of(t, id, NULL, NULL, 1);
+	return dd_of(t, id, NULL, 1);
 }
 
 char **tree_reused_names(const print_ctx_t *from, const print_ctx_t *to)
@@ -801,7 +802,6 @@ void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *l
 		p->uses = xcalloc((size_t)t->count, sizeof *p->uses);
 	}
 	variant = mark_variant(p, roots, nroots, loop);
-	p->variant = variant;
 	if (part == PRINT_INVARIANT)
 		p->ntrig = 0;
 	for (int i = 0; i < t->count; i++) {
@@ -846,7 +846,6 @@ void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *l
 	}
 	if (part == PRINT_VARIANT)
 		print_assignments(out, p, roots, lhs, nroots, indent, cast_out);
-	p->variant = NULL;
 	free(variant);
 }
 

@@ -132,7 +132,6 @@ typedef struct {
 	char **names;         /* each temporary's name */
 	int *uses;
 	int temps;            /* t0, t1, ... given so far */
-	const char *variant;  /* while printing: the nodes that depend on the loop */
 	/* while printing: the angles whose sincos is printed, one pair each
 	   (trig, trig2, trig3, ...) */
 	int trig_of[TREE_MAX_TRIG], ntrig;

@@ -45,21 +45,29 @@
      (docs/accuracy.md, domain tiny-positions); every build (fma or not,
      any -march, -O0) gives the same bits.
    - The batch functions compute what does not depend on the point once,
-     and each point in plain arithmetic (float's in double): the accurate
-     style as p + St (d x q) + (Kt d) x (d x q), with q = p - P1, d the
-     direction scaled by a power of two, St = sin(theta)/|d| and
-     Kt = (1 - cos theta)/|d|^2 rounded once; the paper style as the
-     article's matrix times (x, y, z, 1).  Within about 10 ulps normwise
-     in the accurate style and 15 in the others at the worst inputs a
-     search found (audited on a batch of one point, docs/accuracy.md,
-     and proved in every style, below: the accurate style's in double and
-     long double
-     within 57 ulps, 77 for the unit forms, most of it each point's plain
-     arithmetic), not the point function's bits.  A point whose
-     p - P1 is exactly a multiple of <u,v,w> in floating point (a point of
-     the line, such as P1 + 2^k <u,v,w> where that sum is exact) is left
-     exactly where it is by the accurate batches, as by the point
-     functions; the paper style's matrix moves it by an ulp or so.
+     R - I among it, and apply it to each point.  The accurate style, in
+     double and long double, computes each point in double-word
+     arithmetic as p + (R - I)(p - P1), p - P1 exact, and rounds it once:
+     within 0.5136 ulp of the scale normwise (0.5153 in long double),
+     proved (below), as its point functions, at some four times the fast
+     style's time a point (double, in cache: docs/performance.md).  Its
+     positions are not scaled up as the point functions' are: where they
+     are below about 2^-969 (2^-16318 in long double), the low parts
+     underflow and a result can be off by more than half an ulp of the
+     subnormal grid (1.49 ulps at most measured, docs/accuracy.md's
+     tiny-positions).  Its float computes each point in double as
+     p + St (d x q) + (Kt d) x (d x q), q = p - P1, d the direction scaled
+     by a power of two, St = sin(theta)/|d| and
+     Kt = (1 - cos theta)/|d|^2, and rounds it once.  The fast style
+     applies R - I rounded, the paper style the article's matrix times
+     (x, y, z, 1), in plain arithmetic: within about 15 ulps normwise at
+     the worst inputs a search found (audited on a batch of one point,
+     docs/accuracy.md; proved below), not the point function's bits.  A
+     point whose p - P1 is exactly a multiple of <u,v,w> in floating point
+     (a point of the line, such as P1 + 2^k <u,v,w> where that sum is
+     exact) is left where it is by the accurate batches, as by the point
+     functions (tests/line-body.h measures it); the paper style's matrix
+     moves it by an ulp or so.
      out may equal in; other overlapping arrays are not allowed.
    - R_x, R_y, R_z, the composed rotations xyz and zyx, and the step
      matrices T_P1, T_xz and T_z are the article's entries.  In the
@@ -179,10 +187,10 @@
        t_p1                 -        0.5001   -
        t_xz                 0.2501   0.2501   0.2501
        t_z                  1.501    0.2501   1.501
-       line_points          56.53    0.5001   56.53
-       line_points_unit     76.67    0.5001   76.67
-       line_points_soa      56.53    0.5001   56.53
-       line_points_soa_unit 76.67    0.5001   76.67
+       line_points          0.5136   0.5001   0.5153
+       line_points_unit     0.5129   0.5001   0.5145
+       line_points_soa      0.5136   0.5001   0.5153
+       line_points_soa_unit 0.5129   0.5001   0.5145
      and an independent prover, Gappa, certifies from the scripts the
      generator writes for the same code (make prove-bounds):
                             paper                      fast
@@ -244,10 +252,10 @@
        line_point_jacobian  2.56     0.601    2.75
        line_point_unit      0.534    0.501    0.539
        line_point_unit_deg  0.501    0.501    0.501
-       line_points          183      0.501    183
-       line_points_soa      183      0.501    183
-       line_points_soa_unit 170      0.501    170
-       line_points_unit     170      0.501    170
+       line_points          0.547    0.501    0.552
+       line_points_soa      0.547    0.501    0.552
+       line_points_soa_unit 0.534    0.501    0.539
+       line_points_unit     0.534    0.501    0.539
        rx                   0.301    0.301    0.301
        rx_deg               0.301    0.301    0.301
        ry                   0.301    0.301    0.301

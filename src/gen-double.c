@@ -4170,12 +4170,12 @@ int axisrot_t_z(double m[4][4], double u, double v, double w)
 /* axisrot_line_points -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
-   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
-   d = <u,v,w> scaled by a power of two.
+   Each point p + D (p - P1), D = R - I computed once, in double-word
+   arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 56.53 ulps normwise over every input, proved
+   Rounding error: at most 0.5136 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 183 */
+   Gappa certifies 0.547 */
 AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4210,20 +4210,36 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 	const double t3 = t0 * sc2;
 	const double t4 = t1 * sc2;
 	const double t5 = t2 * sc2;
-	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t5, t5), axisrot__dd_add_qq(axisrot__dd_mul_dd(t3, t3), axisrot__dd_mul_dd(t4, t4)));
+	const axisrot__dd t6 = axisrot__dd_mul_dd(t3, t3);
+	const axisrot__dd t7 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t8 = axisrot__dd_mul_dd(t5, t5);
+	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
+	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const double t6 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t6);
+	const double t10 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t10);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t7 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t7);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t7);
+	const axisrot__dd t11 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t11);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t11);
 	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
 	const axisrot__dd St = axisrot__dd_div_qq(S, l);
-	const axisrot__dd t8 = axisrot__dd_mul_qd(Kt, t3);
-	const axisrot__dd t9 = axisrot__dd_mul_qd(Kt, t4);
-	const axisrot__dd t10 = axisrot__dd_mul_qd(Kt, t5);
+	const axisrot__dd t12 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t7, t8)));
+	const axisrot__dd t13 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t4));
+	const axisrot__dd t14 = axisrot__dd_mul_qd(St, t5);
+	const axisrot__dd t15 = axisrot__dd_sub_qq(t13, t14);
+	const axisrot__dd t16 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t5));
+	const axisrot__dd t17 = axisrot__dd_mul_qd(St, t4);
+	const axisrot__dd t18 = axisrot__dd_add_qq(t16, t17);
+	const axisrot__dd t19 = axisrot__dd_add_qq(t13, t14);
+	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t6, t8)));
+	const axisrot__dd t21 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t4, t5));
+	const axisrot__dd t22 = axisrot__dd_mul_qd(St, t3);
+	const axisrot__dd t23 = axisrot__dd_sub_qq(t21, t22);
+	const axisrot__dd t24 = axisrot__dd_sub_qq(t16, t17);
+	const axisrot__dd t25 = axisrot__dd_add_qq(t21, t22);
+	const axisrot__dd t26 = axisrot__dd_neg(axisrot__dd_mul_qq(t9, Kt));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -4234,15 +4250,12 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 		}
 		for (size_t j = 0; j < 8; j++) {
 			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			const double X = px - a;
-			const double Y = py - b;
-			const double Z = pz - c;
-			const double t11 = t4 * Z - t5 * Y;
-			const double t12 = t5 * X - t3 * Z;
-			const double t13 = t3 * Y - t4 * X;
-			res[j][0] = px + (axisrot__dd_round(t9) * t13 - axisrot__dd_round(t10) * t12 + axisrot__dd_round(St) * t11);
-			res[j][1] = py + (axisrot__dd_round(t10) * t11 - axisrot__dd_round(t8) * t13 + axisrot__dd_round(St) * t12);
-			res[j][2] = pz + (axisrot__dd_round(t8) * t12 - axisrot__dd_round(t9) * t11 + axisrot__dd_round(St) * t13);
+			const axisrot__dd X = axisrot__dd_sub_dd(px, a);
+			const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
+			const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
+			res[j][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t12), axisrot__dd_mul_qq(Y, t15)), axisrot__dd_mul_qq(Z, t18)), px));
+			res[j][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t19), axisrot__dd_mul_qq(Y, t20)), axisrot__dd_mul_qq(Z, t23)), py));
+			res[j][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -4252,15 +4265,12 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 	}
 	for (; i < n; i++) {
 		const double px = in[i][0], py = in[i][1], pz = in[i][2];
-		const double X = px - a;
-		const double Y = py - b;
-		const double Z = pz - c;
-		const double t11 = t4 * Z - t5 * Y;
-		const double t12 = t5 * X - t3 * Z;
-		const double t13 = t3 * Y - t4 * X;
-		out[i][0] = px + (axisrot__dd_round(t9) * t13 - axisrot__dd_round(t10) * t12 + axisrot__dd_round(St) * t11);
-		out[i][1] = py + (axisrot__dd_round(t10) * t11 - axisrot__dd_round(t8) * t13 + axisrot__dd_round(St) * t12);
-		out[i][2] = pz + (axisrot__dd_round(t8) * t12 - axisrot__dd_round(t9) * t11 + axisrot__dd_round(St) * t13);
+		const axisrot__dd X = axisrot__dd_sub_dd(px, a);
+		const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
+		const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
+		out[i][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t12), axisrot__dd_mul_qq(Y, t15)), axisrot__dd_mul_qq(Z, t18)), px));
+		out[i][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t19), axisrot__dd_mul_qq(Y, t20)), axisrot__dd_mul_qq(Z, t23)), py));
+		out[i][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
 	}
 	return AXISROT_OK;
 }
@@ -4472,29 +4482,46 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
 /* axisrot_line_points_unit -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
-   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once, in double-word
+   arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 76.67 ulps normwise over every input, proved
+   Rounding error: at most 0.5129 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 170 */
+   Gappa certifies 0.534 */
 AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
-	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(u, u), axisrot__dd_mul_dd(v, v))), 1.0);
+	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
+	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
+	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
+	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
 	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_dq(0.375, axisrot__dd_mul_qd(Lm1, 0.3125))), 0.5)), 1.0);
-	const double t0 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
+	const double t4 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t4);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
+	const axisrot__dd t5 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t5);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t5);
 	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
 	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
-	const axisrot__dd t2 = axisrot__dd_mul_qd(Kt, u);
-	const axisrot__dd t3 = axisrot__dd_mul_qd(Kt, v);
-	const axisrot__dd t4 = axisrot__dd_mul_qd(Kt, w);
+	const axisrot__dd t6 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t1, t2)));
+	const axisrot__dd t7 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, v));
+	const axisrot__dd t8 = axisrot__dd_mul_qd(St, w);
+	const axisrot__dd t9 = axisrot__dd_sub_qq(t7, t8);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, w));
+	const axisrot__dd t11 = axisrot__dd_mul_qd(St, v);
+	const axisrot__dd t12 = axisrot__dd_add_qq(t10, t11);
+	const axisrot__dd t13 = axisrot__dd_add_qq(t7, t8);
+	const axisrot__dd t14 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t0, t2)));
+	const axisrot__dd t15 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(v, w));
+	const axisrot__dd t16 = axisrot__dd_mul_qd(St, u);
+	const axisrot__dd t17 = axisrot__dd_sub_qq(t15, t16);
+	const axisrot__dd t18 = axisrot__dd_sub_qq(t10, t11);
+	const axisrot__dd t19 = axisrot__dd_add_qq(t15, t16);
+	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(t3, Kt));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -4505,15 +4532,12 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 		}
 		for (size_t j = 0; j < 8; j++) {
 			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			const double X = px - a;
-			const double Y = py - b;
-			const double Z = pz - c;
-			const double t5 = v * Z - w * Y;
-			const double t6 = w * X - u * Z;
-			const double t7 = u * Y - v * X;
-			res[j][0] = px + (axisrot__dd_round(t3) * t7 - axisrot__dd_round(t4) * t6 + axisrot__dd_round(St) * t5);
-			res[j][1] = py + (axisrot__dd_round(t4) * t5 - axisrot__dd_round(t2) * t7 + axisrot__dd_round(St) * t6);
-			res[j][2] = pz + (axisrot__dd_round(t2) * t6 - axisrot__dd_round(t3) * t5 + axisrot__dd_round(St) * t7);
+			const axisrot__dd X = axisrot__dd_sub_dd(px, a);
+			const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
+			const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
+			res[j][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t6), axisrot__dd_mul_qq(Y, t9)), axisrot__dd_mul_qq(Z, t12)), px));
+			res[j][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t13), axisrot__dd_mul_qq(Y, t14)), axisrot__dd_mul_qq(Z, t17)), py));
+			res[j][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -4523,15 +4547,12 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 	}
 	for (; i < n; i++) {
 		const double px = in[i][0], py = in[i][1], pz = in[i][2];
-		const double X = px - a;
-		const double Y = py - b;
-		const double Z = pz - c;
-		const double t5 = v * Z - w * Y;
-		const double t6 = w * X - u * Z;
-		const double t7 = u * Y - v * X;
-		out[i][0] = px + (axisrot__dd_round(t3) * t7 - axisrot__dd_round(t4) * t6 + axisrot__dd_round(St) * t5);
-		out[i][1] = py + (axisrot__dd_round(t4) * t5 - axisrot__dd_round(t2) * t7 + axisrot__dd_round(St) * t6);
-		out[i][2] = pz + (axisrot__dd_round(t2) * t6 - axisrot__dd_round(t3) * t5 + axisrot__dd_round(St) * t7);
+		const axisrot__dd X = axisrot__dd_sub_dd(px, a);
+		const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
+		const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
+		out[i][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t6), axisrot__dd_mul_qq(Y, t9)), axisrot__dd_mul_qq(Z, t12)), px));
+		out[i][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t13), axisrot__dd_mul_qq(Y, t14)), axisrot__dd_mul_qq(Z, t17)), py));
+		out[i][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
 	}
 }
 
@@ -4686,12 +4707,12 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
 /* axisrot_line_points_soa -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
-   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
-   d = <u,v,w> scaled by a power of two.
+   Each point p + D (p - P1), D = R - I computed once, in double-word
+   arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 56.53 ulps normwise over every input, proved
+   Rounding error: at most 0.5136 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 183 */
+   Gappa certifies 0.547 */
 AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, size_t n,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -4725,20 +4746,36 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 	const double t3 = t0 * sc2;
 	const double t4 = t1 * sc2;
 	const double t5 = t2 * sc2;
-	const axisrot__dd L = axisrot__dd_add_qq(axisrot__dd_mul_dd(t5, t5), axisrot__dd_add_qq(axisrot__dd_mul_dd(t3, t3), axisrot__dd_mul_dd(t4, t4)));
+	const axisrot__dd t6 = axisrot__dd_mul_dd(t3, t3);
+	const axisrot__dd t7 = axisrot__dd_mul_dd(t4, t4);
+	const axisrot__dd t8 = axisrot__dd_mul_dd(t5, t5);
+	const axisrot__dd t9 = axisrot__dd_add_qq(t6, t7);
+	const axisrot__dd L = axisrot__dd_add_qq(t8, t9);
 	const axisrot__dd l = axisrot__dd_sqrt_q(L);
-	const double t6 = theta * 0.5;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t6);
+	const double t10 = theta * 0.5;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t10);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t7 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t7);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t7);
+	const axisrot__dd t11 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t11);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t11);
 	const axisrot__dd Kt = axisrot__dd_div_qq(K, L);
 	const axisrot__dd St = axisrot__dd_div_qq(S, l);
-	const axisrot__dd t8 = axisrot__dd_mul_qd(Kt, t3);
-	const axisrot__dd t9 = axisrot__dd_mul_qd(Kt, t4);
-	const axisrot__dd t10 = axisrot__dd_mul_qd(Kt, t5);
+	const axisrot__dd t12 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t7, t8)));
+	const axisrot__dd t13 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t4));
+	const axisrot__dd t14 = axisrot__dd_mul_qd(St, t5);
+	const axisrot__dd t15 = axisrot__dd_sub_qq(t13, t14);
+	const axisrot__dd t16 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t3, t5));
+	const axisrot__dd t17 = axisrot__dd_mul_qd(St, t4);
+	const axisrot__dd t18 = axisrot__dd_add_qq(t16, t17);
+	const axisrot__dd t19 = axisrot__dd_add_qq(t13, t14);
+	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t6, t8)));
+	const axisrot__dd t21 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(t4, t5));
+	const axisrot__dd t22 = axisrot__dd_mul_qd(St, t3);
+	const axisrot__dd t23 = axisrot__dd_sub_qq(t21, t22);
+	const axisrot__dd t24 = axisrot__dd_sub_qq(t16, t17);
+	const axisrot__dd t25 = axisrot__dd_add_qq(t21, t22);
+	const axisrot__dd t26 = axisrot__dd_neg(axisrot__dd_mul_qq(t9, Kt));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -4750,15 +4787,12 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 			bz[j] = z[i + j];
 		for (size_t j = 0; j < 8; j++) {
 			const double px = bx[j], py = by[j], pz = bz[j];
-			const double X = px - a;
-			const double Y = py - b;
-			const double Z = pz - c;
-			const double t11 = t4 * Z - t5 * Y;
-			const double t12 = t5 * X - t3 * Z;
-			const double t13 = t3 * Y - t4 * X;
-			rx[j] = px + (axisrot__dd_round(t9) * t13 - axisrot__dd_round(t10) * t12 + axisrot__dd_round(St) * t11);
-			ry[j] = py + (axisrot__dd_round(t10) * t11 - axisrot__dd_round(t8) * t13 + axisrot__dd_round(St) * t12);
-			rz[j] = pz + (axisrot__dd_round(t8) * t12 - axisrot__dd_round(t9) * t11 + axisrot__dd_round(St) * t13);
+			const axisrot__dd X = axisrot__dd_sub_dd(px, a);
+			const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
+			const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
+			rx[j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t12), axisrot__dd_mul_qq(Y, t15)), axisrot__dd_mul_qq(Z, t18)), px));
+			ry[j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t19), axisrot__dd_mul_qq(Y, t20)), axisrot__dd_mul_qq(Z, t23)), py));
+			rz[j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
 		}
 		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
@@ -4769,15 +4803,12 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
-		const double X = px - a;
-		const double Y = py - b;
-		const double Z = pz - c;
-		const double t11 = t4 * Z - t5 * Y;
-		const double t12 = t5 * X - t3 * Z;
-		const double t13 = t3 * Y - t4 * X;
-		x[i] = px + (axisrot__dd_round(t9) * t13 - axisrot__dd_round(t10) * t12 + axisrot__dd_round(St) * t11);
-		y[i] = py + (axisrot__dd_round(t10) * t11 - axisrot__dd_round(t8) * t13 + axisrot__dd_round(St) * t12);
-		z[i] = pz + (axisrot__dd_round(t8) * t12 - axisrot__dd_round(t9) * t11 + axisrot__dd_round(St) * t13);
+		const axisrot__dd X = axisrot__dd_sub_dd(px, a);
+		const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
+		const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
+		x[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t12), axisrot__dd_mul_qq(Y, t15)), axisrot__dd_mul_qq(Z, t18)), px));
+		y[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t19), axisrot__dd_mul_qq(Y, t20)), axisrot__dd_mul_qq(Z, t23)), py));
+		z[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
 	}
 	return AXISROT_OK;
 }
@@ -4991,29 +5022,46 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
 /* axisrot_line_points_soa_unit -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
-   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once, in double-word
+   arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 76.67 ulps normwise over every input, proved
+   Rounding error: at most 0.5129 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 170 */
+   Gappa certifies 0.534 */
 AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
-	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(axisrot__dd_mul_dd(w, w), axisrot__dd_add_qq(axisrot__dd_mul_dd(u, u), axisrot__dd_mul_dd(v, v))), 1.0);
+	const axisrot__dd t0 = axisrot__dd_mul_dd(u, u);
+	const axisrot__dd t1 = axisrot__dd_mul_dd(v, v);
+	const axisrot__dd t2 = axisrot__dd_mul_dd(w, w);
+	const axisrot__dd t3 = axisrot__dd_add_qq(t0, t1);
+	const axisrot__dd Lm1 = axisrot__dd_sub_qd(axisrot__dd_add_qq(t2, t3), 1.0);
 	const axisrot__dd rl = axisrot__dd_add_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_qd(axisrot__dd_mul_qq(Lm1, axisrot__dd_sub_dq(0.375, axisrot__dd_mul_qd(Lm1, 0.3125))), 0.5)), 1.0);
-	const double t0 = 0.5 * theta;
-	const axisrot__dd_sc trig = axisrot__dd_sincos(t0);
+	const double t4 = 0.5 * theta;
+	const axisrot__dd_sc trig = axisrot__dd_sincos(t4);
 	const axisrot__dd sh = trig.s;
 	const axisrot__dd ch = trig.c;
-	const axisrot__dd t1 = axisrot__dd_mul_qd(sh, 2.0);
-	const axisrot__dd S = axisrot__dd_mul_qq(ch, t1);
-	const axisrot__dd K = axisrot__dd_mul_qq(sh, t1);
+	const axisrot__dd t5 = axisrot__dd_mul_qd(sh, 2.0);
+	const axisrot__dd S = axisrot__dd_mul_qq(ch, t5);
+	const axisrot__dd K = axisrot__dd_mul_qq(sh, t5);
 	const axisrot__dd Kt = axisrot__dd_mul_qq(axisrot__dd_mul_qq(rl, rl), K);
 	const axisrot__dd St = axisrot__dd_mul_qq(rl, S);
-	const axisrot__dd t2 = axisrot__dd_mul_qd(Kt, u);
-	const axisrot__dd t3 = axisrot__dd_mul_qd(Kt, v);
-	const axisrot__dd t4 = axisrot__dd_mul_qd(Kt, w);
+	const axisrot__dd t6 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t1, t2)));
+	const axisrot__dd t7 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, v));
+	const axisrot__dd t8 = axisrot__dd_mul_qd(St, w);
+	const axisrot__dd t9 = axisrot__dd_sub_qq(t7, t8);
+	const axisrot__dd t10 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(u, w));
+	const axisrot__dd t11 = axisrot__dd_mul_qd(St, v);
+	const axisrot__dd t12 = axisrot__dd_add_qq(t10, t11);
+	const axisrot__dd t13 = axisrot__dd_add_qq(t7, t8);
+	const axisrot__dd t14 = axisrot__dd_neg(axisrot__dd_mul_qq(Kt, axisrot__dd_add_qq(t0, t2)));
+	const axisrot__dd t15 = axisrot__dd_mul_qq(Kt, axisrot__dd_mul_dd(v, w));
+	const axisrot__dd t16 = axisrot__dd_mul_qd(St, u);
+	const axisrot__dd t17 = axisrot__dd_sub_qq(t15, t16);
+	const axisrot__dd t18 = axisrot__dd_sub_qq(t10, t11);
+	const axisrot__dd t19 = axisrot__dd_add_qq(t15, t16);
+	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(t3, Kt));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -5025,15 +5073,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 			bz[j] = z[i + j];
 		for (size_t j = 0; j < 8; j++) {
 			const double px = bx[j], py = by[j], pz = bz[j];
-			const double X = px - a;
-			const double Y = py - b;
-			const double Z = pz - c;
-			const double t5 = v * Z - w * Y;
-			const double t6 = w * X - u * Z;
-			const double t7 = u * Y - v * X;
-			rx[j] = px + (axisrot__dd_round(t3) * t7 - axisrot__dd_round(t4) * t6 + axisrot__dd_round(St) * t5);
-			ry[j] = py + (axisrot__dd_round(t4) * t5 - axisrot__dd_round(t2) * t7 + axisrot__dd_round(St) * t6);
-			rz[j] = pz + (axisrot__dd_round(t2) * t6 - axisrot__dd_round(t3) * t5 + axisrot__dd_round(St) * t7);
+			const axisrot__dd X = axisrot__dd_sub_dd(px, a);
+			const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
+			const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
+			rx[j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t6), axisrot__dd_mul_qq(Y, t9)), axisrot__dd_mul_qq(Z, t12)), px));
+			ry[j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t13), axisrot__dd_mul_qq(Y, t14)), axisrot__dd_mul_qq(Z, t17)), py));
+			rz[j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
 		}
 		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
@@ -5044,15 +5089,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
-		const double X = px - a;
-		const double Y = py - b;
-		const double Z = pz - c;
-		const double t5 = v * Z - w * Y;
-		const double t6 = w * X - u * Z;
-		const double t7 = u * Y - v * X;
-		x[i] = px + (axisrot__dd_round(t3) * t7 - axisrot__dd_round(t4) * t6 + axisrot__dd_round(St) * t5);
-		y[i] = py + (axisrot__dd_round(t4) * t5 - axisrot__dd_round(t2) * t7 + axisrot__dd_round(St) * t6);
-		z[i] = pz + (axisrot__dd_round(t2) * t6 - axisrot__dd_round(t3) * t5 + axisrot__dd_round(St) * t7);
+		const axisrot__dd X = axisrot__dd_sub_dd(px, a);
+		const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
+		const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
+		x[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t6), axisrot__dd_mul_qq(Y, t9)), axisrot__dd_mul_qq(Z, t12)), px));
+		y[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t13), axisrot__dd_mul_qq(Y, t14)), axisrot__dd_mul_qq(Z, t17)), py));
+		z[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
 	}
 }
 

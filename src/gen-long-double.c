@@ -4269,12 +4269,12 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
 /* axisrot_line_pointsl -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>.
-   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
-   d = <u,v,w> scaled by a power of two.
+   Each point p + D (p - P1), D = R - I computed once, in double-word
+   arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 56.53 ulps normwise over every input, proved
+   Rounding error: at most 0.5153 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 183 */
+   Gappa certifies 0.552 */
 AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4309,20 +4309,36 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 	const long double t3 = t0 * sc2;
 	const long double t4 = t1 * sc2;
 	const long double t5 = t2 * sc2;
-	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t5, t5), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t3, t3), axisrot__ddl_mul_dd(t4, t4)));
+	const axisrot__ddl t6 = axisrot__ddl_mul_dd(t3, t3);
+	const axisrot__ddl t7 = axisrot__ddl_mul_dd(t4, t4);
+	const axisrot__ddl t8 = axisrot__ddl_mul_dd(t5, t5);
+	const axisrot__ddl t9 = axisrot__ddl_add_qq(t6, t7);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t8, t9);
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const long double t6 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t6);
+	const long double t10 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t10);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t7 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t7);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t7);
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t11);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t11);
 	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
 	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
-	const axisrot__ddl t8 = axisrot__ddl_mul_qd(Kt, t3);
-	const axisrot__ddl t9 = axisrot__ddl_mul_qd(Kt, t4);
-	const axisrot__ddl t10 = axisrot__ddl_mul_qd(Kt, t5);
+	const axisrot__ddl t12 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t7, t8)));
+	const axisrot__ddl t13 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t4));
+	const axisrot__ddl t14 = axisrot__ddl_mul_qd(St, t5);
+	const axisrot__ddl t15 = axisrot__ddl_sub_qq(t13, t14);
+	const axisrot__ddl t16 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t5));
+	const axisrot__ddl t17 = axisrot__ddl_mul_qd(St, t4);
+	const axisrot__ddl t18 = axisrot__ddl_add_qq(t16, t17);
+	const axisrot__ddl t19 = axisrot__ddl_add_qq(t13, t14);
+	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t6, t8)));
+	const axisrot__ddl t21 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t4, t5));
+	const axisrot__ddl t22 = axisrot__ddl_mul_qd(St, t3);
+	const axisrot__ddl t23 = axisrot__ddl_sub_qq(t21, t22);
+	const axisrot__ddl t24 = axisrot__ddl_sub_qq(t16, t17);
+	const axisrot__ddl t25 = axisrot__ddl_add_qq(t21, t22);
+	const axisrot__ddl t26 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t9, Kt));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -4333,15 +4349,12 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 		}
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			const long double X = px - a;
-			const long double Y = py - b;
-			const long double Z = pz - c;
-			const long double t11 = t4 * Z - t5 * Y;
-			const long double t12 = t5 * X - t3 * Z;
-			const long double t13 = t3 * Y - t4 * X;
-			res[j][0] = px + (axisrot__ddl_round(t9) * t13 - axisrot__ddl_round(t10) * t12 + axisrot__ddl_round(St) * t11);
-			res[j][1] = py + (axisrot__ddl_round(t10) * t11 - axisrot__ddl_round(t8) * t13 + axisrot__ddl_round(St) * t12);
-			res[j][2] = pz + (axisrot__ddl_round(t8) * t12 - axisrot__ddl_round(t9) * t11 + axisrot__ddl_round(St) * t13);
+			const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
+			const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
+			const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
+			res[j][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t12), axisrot__ddl_mul_qq(Y, t15)), axisrot__ddl_mul_qq(Z, t18)), px));
+			res[j][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t19), axisrot__ddl_mul_qq(Y, t20)), axisrot__ddl_mul_qq(Z, t23)), py));
+			res[j][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -4351,15 +4364,12 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 	}
 	for (; i < n; i++) {
 		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
-		const long double X = px - a;
-		const long double Y = py - b;
-		const long double Z = pz - c;
-		const long double t11 = t4 * Z - t5 * Y;
-		const long double t12 = t5 * X - t3 * Z;
-		const long double t13 = t3 * Y - t4 * X;
-		out[i][0] = px + (axisrot__ddl_round(t9) * t13 - axisrot__ddl_round(t10) * t12 + axisrot__ddl_round(St) * t11);
-		out[i][1] = py + (axisrot__ddl_round(t10) * t11 - axisrot__ddl_round(t8) * t13 + axisrot__ddl_round(St) * t12);
-		out[i][2] = pz + (axisrot__ddl_round(t8) * t12 - axisrot__ddl_round(t9) * t11 + axisrot__ddl_round(St) * t13);
+		const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
+		const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
+		const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
+		out[i][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t12), axisrot__ddl_mul_qq(Y, t15)), axisrot__ddl_mul_qq(Z, t18)), px));
+		out[i][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t19), axisrot__ddl_mul_qq(Y, t20)), axisrot__ddl_mul_qq(Z, t23)), py));
+		out[i][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
 	}
 	return AXISROT_OK;
 }
@@ -4571,29 +4581,46 @@ AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long 
 /* axisrot_line_points_unitl -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
-   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once, in double-word
+   arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 76.67 ulps normwise over every input, proved
+   Rounding error: at most 0.5145 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 170 */
+   Gappa certifies 0.539 */
 AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(u, u), axisrot__ddl_mul_dd(v, v))), 1.0L);
+	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
+	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
+	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
 	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_dq(0.375L, axisrot__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
-	const long double t0 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
+	const long double t4 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t4);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
+	const axisrot__ddl t5 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t5);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t5);
 	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
 	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
-	const axisrot__ddl t2 = axisrot__ddl_mul_qd(Kt, u);
-	const axisrot__ddl t3 = axisrot__ddl_mul_qd(Kt, v);
-	const axisrot__ddl t4 = axisrot__ddl_mul_qd(Kt, w);
+	const axisrot__ddl t6 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t1, t2)));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, v));
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(St, w);
+	const axisrot__ddl t9 = axisrot__ddl_sub_qq(t7, t8);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, w));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, v);
+	const axisrot__ddl t12 = axisrot__ddl_add_qq(t10, t11);
+	const axisrot__ddl t13 = axisrot__ddl_add_qq(t7, t8);
+	const axisrot__ddl t14 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t0, t2)));
+	const axisrot__ddl t15 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(v, w));
+	const axisrot__ddl t16 = axisrot__ddl_mul_qd(St, u);
+	const axisrot__ddl t17 = axisrot__ddl_sub_qq(t15, t16);
+	const axisrot__ddl t18 = axisrot__ddl_sub_qq(t10, t11);
+	const axisrot__ddl t19 = axisrot__ddl_add_qq(t15, t16);
+	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t3, Kt));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -4604,15 +4631,12 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 		}
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			const long double X = px - a;
-			const long double Y = py - b;
-			const long double Z = pz - c;
-			const long double t5 = v * Z - w * Y;
-			const long double t6 = w * X - u * Z;
-			const long double t7 = u * Y - v * X;
-			res[j][0] = px + (axisrot__ddl_round(t3) * t7 - axisrot__ddl_round(t4) * t6 + axisrot__ddl_round(St) * t5);
-			res[j][1] = py + (axisrot__ddl_round(t4) * t5 - axisrot__ddl_round(t2) * t7 + axisrot__ddl_round(St) * t6);
-			res[j][2] = pz + (axisrot__ddl_round(t2) * t6 - axisrot__ddl_round(t3) * t5 + axisrot__ddl_round(St) * t7);
+			const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
+			const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
+			const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
+			res[j][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t6), axisrot__ddl_mul_qq(Y, t9)), axisrot__ddl_mul_qq(Z, t12)), px));
+			res[j][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t13), axisrot__ddl_mul_qq(Y, t14)), axisrot__ddl_mul_qq(Z, t17)), py));
+			res[j][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -4622,15 +4646,12 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 	}
 	for (; i < n; i++) {
 		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
-		const long double X = px - a;
-		const long double Y = py - b;
-		const long double Z = pz - c;
-		const long double t5 = v * Z - w * Y;
-		const long double t6 = w * X - u * Z;
-		const long double t7 = u * Y - v * X;
-		out[i][0] = px + (axisrot__ddl_round(t3) * t7 - axisrot__ddl_round(t4) * t6 + axisrot__ddl_round(St) * t5);
-		out[i][1] = py + (axisrot__ddl_round(t4) * t5 - axisrot__ddl_round(t2) * t7 + axisrot__ddl_round(St) * t6);
-		out[i][2] = pz + (axisrot__ddl_round(t2) * t6 - axisrot__ddl_round(t3) * t5 + axisrot__ddl_round(St) * t7);
+		const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
+		const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
+		const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
+		out[i][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t6), axisrot__ddl_mul_qq(Y, t9)), axisrot__ddl_mul_qq(Z, t12)), px));
+		out[i][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t13), axisrot__ddl_mul_qq(Y, t14)), axisrot__ddl_mul_qq(Z, t17)), py));
+		out[i][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
 	}
 }
 
@@ -4785,12 +4806,12 @@ AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const
 /* axisrot_line_points_soal -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with direction <u,v,w>.
-   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
-   d = <u,v,w> scaled by a power of two.
+   Each point p + D (p - P1), D = R - I computed once, in double-word
+   arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 56.53 ulps normwise over every input, proved
+   Rounding error: at most 0.5153 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 183 */
+   Gappa certifies 0.552 */
 AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4824,20 +4845,36 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 	const long double t3 = t0 * sc2;
 	const long double t4 = t1 * sc2;
 	const long double t5 = t2 * sc2;
-	const axisrot__ddl L = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t5, t5), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t3, t3), axisrot__ddl_mul_dd(t4, t4)));
+	const axisrot__ddl t6 = axisrot__ddl_mul_dd(t3, t3);
+	const axisrot__ddl t7 = axisrot__ddl_mul_dd(t4, t4);
+	const axisrot__ddl t8 = axisrot__ddl_mul_dd(t5, t5);
+	const axisrot__ddl t9 = axisrot__ddl_add_qq(t6, t7);
+	const axisrot__ddl L = axisrot__ddl_add_qq(t8, t9);
 	const axisrot__ddl l = axisrot__ddl_sqrt_q(L);
-	const long double t6 = theta * 0.5L;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t6);
+	const long double t10 = theta * 0.5L;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t10);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t7 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t7);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t7);
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t11);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t11);
 	const axisrot__ddl Kt = axisrot__ddl_div_qq(K, L);
 	const axisrot__ddl St = axisrot__ddl_div_qq(S, l);
-	const axisrot__ddl t8 = axisrot__ddl_mul_qd(Kt, t3);
-	const axisrot__ddl t9 = axisrot__ddl_mul_qd(Kt, t4);
-	const axisrot__ddl t10 = axisrot__ddl_mul_qd(Kt, t5);
+	const axisrot__ddl t12 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t7, t8)));
+	const axisrot__ddl t13 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t4));
+	const axisrot__ddl t14 = axisrot__ddl_mul_qd(St, t5);
+	const axisrot__ddl t15 = axisrot__ddl_sub_qq(t13, t14);
+	const axisrot__ddl t16 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t3, t5));
+	const axisrot__ddl t17 = axisrot__ddl_mul_qd(St, t4);
+	const axisrot__ddl t18 = axisrot__ddl_add_qq(t16, t17);
+	const axisrot__ddl t19 = axisrot__ddl_add_qq(t13, t14);
+	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t6, t8)));
+	const axisrot__ddl t21 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(t4, t5));
+	const axisrot__ddl t22 = axisrot__ddl_mul_qd(St, t3);
+	const axisrot__ddl t23 = axisrot__ddl_sub_qq(t21, t22);
+	const axisrot__ddl t24 = axisrot__ddl_sub_qq(t16, t17);
+	const axisrot__ddl t25 = axisrot__ddl_add_qq(t21, t22);
+	const axisrot__ddl t26 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t9, Kt));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -4849,15 +4886,12 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 			bz[j] = z[i + j];
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
-			const long double X = px - a;
-			const long double Y = py - b;
-			const long double Z = pz - c;
-			const long double t11 = t4 * Z - t5 * Y;
-			const long double t12 = t5 * X - t3 * Z;
-			const long double t13 = t3 * Y - t4 * X;
-			rx[j] = px + (axisrot__ddl_round(t9) * t13 - axisrot__ddl_round(t10) * t12 + axisrot__ddl_round(St) * t11);
-			ry[j] = py + (axisrot__ddl_round(t10) * t11 - axisrot__ddl_round(t8) * t13 + axisrot__ddl_round(St) * t12);
-			rz[j] = pz + (axisrot__ddl_round(t8) * t12 - axisrot__ddl_round(t9) * t11 + axisrot__ddl_round(St) * t13);
+			const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
+			const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
+			const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
+			rx[j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t12), axisrot__ddl_mul_qq(Y, t15)), axisrot__ddl_mul_qq(Z, t18)), px));
+			ry[j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t19), axisrot__ddl_mul_qq(Y, t20)), axisrot__ddl_mul_qq(Z, t23)), py));
+			rz[j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
 		}
 		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
@@ -4868,15 +4902,12 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
-		const long double X = px - a;
-		const long double Y = py - b;
-		const long double Z = pz - c;
-		const long double t11 = t4 * Z - t5 * Y;
-		const long double t12 = t5 * X - t3 * Z;
-		const long double t13 = t3 * Y - t4 * X;
-		x[i] = px + (axisrot__ddl_round(t9) * t13 - axisrot__ddl_round(t10) * t12 + axisrot__ddl_round(St) * t11);
-		y[i] = py + (axisrot__ddl_round(t10) * t11 - axisrot__ddl_round(t8) * t13 + axisrot__ddl_round(St) * t12);
-		z[i] = pz + (axisrot__ddl_round(t8) * t12 - axisrot__ddl_round(t9) * t11 + axisrot__ddl_round(St) * t13);
+		const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
+		const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
+		const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
+		x[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t12), axisrot__ddl_mul_qq(Y, t15)), axisrot__ddl_mul_qq(Z, t18)), px));
+		y[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t19), axisrot__ddl_mul_qq(Y, t20)), axisrot__ddl_mul_qq(Z, t23)), py));
+		z[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
 	}
 	return AXISROT_OK;
 }
@@ -5090,29 +5121,46 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
 /* axisrot_line_points_soa_unitl -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
-   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once, in double-word
+   arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 76.67 ulps normwise over every input, proved
+   Rounding error: at most 0.5145 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 170 */
+   Gappa certifies 0.539 */
 AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(axisrot__ddl_mul_dd(w, w), axisrot__ddl_add_qq(axisrot__ddl_mul_dd(u, u), axisrot__ddl_mul_dd(v, v))), 1.0L);
+	const axisrot__ddl t0 = axisrot__ddl_mul_dd(u, u);
+	const axisrot__ddl t1 = axisrot__ddl_mul_dd(v, v);
+	const axisrot__ddl t2 = axisrot__ddl_mul_dd(w, w);
+	const axisrot__ddl t3 = axisrot__ddl_add_qq(t0, t1);
+	const axisrot__ddl Lm1 = axisrot__ddl_sub_qd(axisrot__ddl_add_qq(t2, t3), 1.0L);
 	const axisrot__ddl rl = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_qd(axisrot__ddl_mul_qq(Lm1, axisrot__ddl_sub_dq(0.375L, axisrot__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
-	const long double t0 = 0.5L * theta;
-	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t0);
+	const long double t4 = 0.5L * theta;
+	const axisrot__ddl_sc trig = axisrot__ddl_sincos(t4);
 	const axisrot__ddl sh = trig.s;
 	const axisrot__ddl ch = trig.c;
-	const axisrot__ddl t1 = axisrot__ddl_mul_qd(sh, 2.0L);
-	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t1);
-	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t1);
+	const axisrot__ddl t5 = axisrot__ddl_mul_qd(sh, 2.0L);
+	const axisrot__ddl S = axisrot__ddl_mul_qq(ch, t5);
+	const axisrot__ddl K = axisrot__ddl_mul_qq(sh, t5);
 	const axisrot__ddl Kt = axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(rl, rl), K);
 	const axisrot__ddl St = axisrot__ddl_mul_qq(rl, S);
-	const axisrot__ddl t2 = axisrot__ddl_mul_qd(Kt, u);
-	const axisrot__ddl t3 = axisrot__ddl_mul_qd(Kt, v);
-	const axisrot__ddl t4 = axisrot__ddl_mul_qd(Kt, w);
+	const axisrot__ddl t6 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t1, t2)));
+	const axisrot__ddl t7 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, v));
+	const axisrot__ddl t8 = axisrot__ddl_mul_qd(St, w);
+	const axisrot__ddl t9 = axisrot__ddl_sub_qq(t7, t8);
+	const axisrot__ddl t10 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(u, w));
+	const axisrot__ddl t11 = axisrot__ddl_mul_qd(St, v);
+	const axisrot__ddl t12 = axisrot__ddl_add_qq(t10, t11);
+	const axisrot__ddl t13 = axisrot__ddl_add_qq(t7, t8);
+	const axisrot__ddl t14 = axisrot__ddl_neg(axisrot__ddl_mul_qq(Kt, axisrot__ddl_add_qq(t0, t2)));
+	const axisrot__ddl t15 = axisrot__ddl_mul_qq(Kt, axisrot__ddl_mul_dd(v, w));
+	const axisrot__ddl t16 = axisrot__ddl_mul_qd(St, u);
+	const axisrot__ddl t17 = axisrot__ddl_sub_qq(t15, t16);
+	const axisrot__ddl t18 = axisrot__ddl_sub_qq(t10, t11);
+	const axisrot__ddl t19 = axisrot__ddl_add_qq(t15, t16);
+	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t3, Kt));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -5124,15 +5172,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 			bz[j] = z[i + j];
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
-			const long double X = px - a;
-			const long double Y = py - b;
-			const long double Z = pz - c;
-			const long double t5 = v * Z - w * Y;
-			const long double t6 = w * X - u * Z;
-			const long double t7 = u * Y - v * X;
-			rx[j] = px + (axisrot__ddl_round(t3) * t7 - axisrot__ddl_round(t4) * t6 + axisrot__ddl_round(St) * t5);
-			ry[j] = py + (axisrot__ddl_round(t4) * t5 - axisrot__ddl_round(t2) * t7 + axisrot__ddl_round(St) * t6);
-			rz[j] = pz + (axisrot__ddl_round(t2) * t6 - axisrot__ddl_round(t3) * t5 + axisrot__ddl_round(St) * t7);
+			const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
+			const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
+			const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
+			rx[j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t6), axisrot__ddl_mul_qq(Y, t9)), axisrot__ddl_mul_qq(Z, t12)), px));
+			ry[j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t13), axisrot__ddl_mul_qq(Y, t14)), axisrot__ddl_mul_qq(Z, t17)), py));
+			rz[j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
 		}
 		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
@@ -5143,15 +5188,12 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
-		const long double X = px - a;
-		const long double Y = py - b;
-		const long double Z = pz - c;
-		const long double t5 = v * Z - w * Y;
-		const long double t6 = w * X - u * Z;
-		const long double t7 = u * Y - v * X;
-		x[i] = px + (axisrot__ddl_round(t3) * t7 - axisrot__ddl_round(t4) * t6 + axisrot__ddl_round(St) * t5);
-		y[i] = py + (axisrot__ddl_round(t4) * t5 - axisrot__ddl_round(t2) * t7 + axisrot__ddl_round(St) * t6);
-		z[i] = pz + (axisrot__ddl_round(t2) * t6 - axisrot__ddl_round(t3) * t5 + axisrot__ddl_round(St) * t7);
+		const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
+		const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
+		const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
+		x[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t6), axisrot__ddl_mul_qq(Y, t9)), axisrot__ddl_mul_qq(Z, t12)), px));
+		y[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t13), axisrot__ddl_mul_qq(Y, t14)), axisrot__ddl_mul_qq(Z, t17)), py));
+		z[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
 	}
 }
 

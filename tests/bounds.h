@@ -27,14 +27,14 @@
 {"double", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"double", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
-{"double", "accurate", "line_points_unit", "comp", 1600}, /* measured 1.44e+03 */
+{"double", "accurate", "line_points_unit", "comp", 1.1}, /* measured 1 */
 {"double", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"double", "accurate", "line_points_unit", "norm", 4.5}, /* measured 4.21 */
+{"double", "accurate", "line_points_unit", "norm", 0.5129}, /* measured 0.5, proved */
 {"double", "accurate", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"double", "accurate", "line_points", "comp", 120000}, /* measured 1.12e+05 */
+{"double", "accurate", "line_points", "comp", 4.2}, /* measured 4 */
 {"double", "accurate", "line_points", "in-place", 0}, /* measured 0 */
-{"double", "accurate", "line_points", "norm", 4.5}, /* measured 4.22 */
+{"double", "accurate", "line_points", "norm", 0.5136}, /* measured 0.5, proved */
 {"double", "accurate", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"double", "accurate", "line_point", "comp", 0}, /* measured 0 */
@@ -307,14 +307,14 @@
 {"long double", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
-{"long double", "accurate", "line_points_unit", "comp", 7300}, /* measured 6.86e+03 */
+{"long double", "accurate", "line_points_unit", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"long double", "accurate", "line_points_unit", "norm", 4}, /* measured 3.72 */
+{"long double", "accurate", "line_points_unit", "norm", 0.5145}, /* measured 0.5, proved */
 {"long double", "accurate", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "accurate", "line_points", "comp", 1600}, /* measured 1.43e+03 */
+{"long double", "accurate", "line_points", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_points", "in-place", 0}, /* measured 0 */
-{"long double", "accurate", "line_points", "norm", 4.3}, /* measured 4.02 */
+{"long double", "accurate", "line_points", "norm", 0.5153}, /* measured 0.5, proved */
 {"long double", "accurate", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"long double", "accurate", "line_point", "comp", 0}, /* measured 0 */
@@ -1181,30 +1181,30 @@
 {"double", "fast", "line_matrix_dtheta", "audit-norm", 2.5}, /* measured 2.37 */
 {"double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.4}, /* measured 1.32 */
 {"double", "fast", "line_matrix_dtheta", "audit-norm-searched", 3.5}, /* measured 3.25 */
-{"double", "accurate", "line_points", "norm-subnormal", 2.1}, /* measured 1.93 */
-{"double", "accurate", "line_points", "norm-searched", 9.8}, /* measured 9.28 */
+{"double", "accurate", "line_points", "norm-subnormal", 1.4}, /* measured 1.27 */
+{"double", "accurate", "line_points", "norm-searched", 0.5136}, /* measured 0.5, proved */
 {"double", "paper", "line_points", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points", "norm-searched", 14}, /* measured 13.3 */
 {"double", "fast", "line_points", "norm-subnormal", 2.1}, /* measured 2 */
 {"double", "fast", "line_points", "norm-searched", 16}, /* measured 14.3 */
-{"double", "accurate", "line_points_unit", "norm-subnormal", 2.1}, /* measured 1.93 */
-{"double", "accurate", "line_points_unit", "norm-searched", 11}, /* measured 9.81 */
+{"double", "accurate", "line_points_unit", "norm-subnormal", 1.4}, /* measured 1.27 */
+{"double", "accurate", "line_points_unit", "norm-searched", 0.5129}, /* measured 0.5, proved */
 {"double", "paper", "line_points_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points_unit", "norm-searched", 13}, /* measured 11.6 */
 {"double", "fast", "line_points_unit", "norm-subnormal", 1.8}, /* measured 1.66 */
 {"double", "fast", "line_points_unit", "norm-searched", 12}, /* measured 11.4 */
-{"double", "accurate", "line_points_soa", "norm", 3.8}, /* measured 3.58 */
-{"double", "accurate", "line_points_soa", "norm-subnormal", 2.1}, /* measured 1.93 */
-{"double", "accurate", "line_points_soa", "norm-searched", 9.8}, /* measured 9.28 */
+{"double", "accurate", "line_points_soa", "norm", 0.5136}, /* measured 0.498, proved */
+{"double", "accurate", "line_points_soa", "norm-subnormal", 1.4}, /* measured 1.27 */
+{"double", "accurate", "line_points_soa", "norm-searched", 0.5136}, /* measured 0.5, proved */
 {"double", "paper", "line_points_soa", "norm", 3.7}, /* measured 3.45 */
 {"double", "paper", "line_points_soa", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points_soa", "norm-searched", 14}, /* measured 13.3 */
 {"double", "fast", "line_points_soa", "norm", 3.4}, /* measured 3.2 */
 {"double", "fast", "line_points_soa", "norm-subnormal", 2.1}, /* measured 2 */
 {"double", "fast", "line_points_soa", "norm-searched", 16}, /* measured 14.3 */
-{"double", "accurate", "line_points_soa_unit", "norm", 3.8}, /* measured 3.58 */
-{"double", "accurate", "line_points_soa_unit", "norm-subnormal", 2.1}, /* measured 1.93 */
-{"double", "accurate", "line_points_soa_unit", "norm-searched", 11}, /* measured 9.81 */
+{"double", "accurate", "line_points_soa_unit", "norm", 0.5129}, /* measured 0.498, proved */
+{"double", "accurate", "line_points_soa_unit", "norm-subnormal", 1.4}, /* measured 1.27 */
+{"double", "accurate", "line_points_soa_unit", "norm-searched", 0.5129}, /* measured 0.5, proved */
 {"double", "paper", "line_points_soa_unit", "norm", 3.7}, /* measured 3.45 */
 {"double", "paper", "line_points_soa_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points_soa_unit", "norm-searched", 13}, /* measured 11.6 */
@@ -1446,30 +1446,30 @@
 {"long double", "fast", "line_matrix_dtheta", "audit-norm", 2}, /* measured 1.87 */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.6}, /* measured 1.51 */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm-searched", 3.3}, /* measured 3.09 */
-{"long double", "accurate", "line_points", "norm-subnormal", 2.9}, /* measured 2.68 */
-{"long double", "accurate", "line_points", "norm-searched", 8.2}, /* measured 7.77 */
+{"long double", "accurate", "line_points", "norm-subnormal", 0.6}, /* measured 0.481 */
+{"long double", "accurate", "line_points", "norm-searched", 0.5153}, /* measured 0.5, proved */
 {"long double", "paper", "line_points", "norm-subnormal", 2.5}, /* measured 2.36 */
 {"long double", "paper", "line_points", "norm-searched", 11}, /* measured 9.9 */
 {"long double", "fast", "line_points", "norm-subnormal", 3.2}, /* measured 3 */
 {"long double", "fast", "line_points", "norm-searched", 12}, /* measured 10.6 */
-{"long double", "accurate", "line_points_unit", "norm-subnormal", 1.7}, /* measured 1.59 */
-{"long double", "accurate", "line_points_unit", "norm-searched", 7.5}, /* measured 7.11 */
+{"long double", "accurate", "line_points_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
+{"long double", "accurate", "line_points_unit", "norm-searched", 0.5145}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_unit", "norm-subnormal", 2.6}, /* measured 2.41 */
 {"long double", "paper", "line_points_unit", "norm-searched", 13}, /* measured 12.3 */
 {"long double", "fast", "line_points_unit", "norm-subnormal", 2.3}, /* measured 2.11 */
 {"long double", "fast", "line_points_unit", "norm-searched", 11}, /* measured 10 */
-{"long double", "accurate", "line_points_soa", "norm", 3}, /* measured 2.77 */
-{"long double", "accurate", "line_points_soa", "norm-subnormal", 2.9}, /* measured 2.68 */
-{"long double", "accurate", "line_points_soa", "norm-searched", 8.2}, /* measured 7.77 */
+{"long double", "accurate", "line_points_soa", "norm", 0.5153}, /* measured 0.5, proved */
+{"long double", "accurate", "line_points_soa", "norm-subnormal", 0.6}, /* measured 0.481 */
+{"long double", "accurate", "line_points_soa", "norm-searched", 0.5153}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_soa", "norm", 3.6}, /* measured 3.34 */
 {"long double", "paper", "line_points_soa", "norm-subnormal", 2.5}, /* measured 2.36 */
 {"long double", "paper", "line_points_soa", "norm-searched", 11}, /* measured 9.9 */
 {"long double", "fast", "line_points_soa", "norm", 3.9}, /* measured 3.67 */
 {"long double", "fast", "line_points_soa", "norm-subnormal", 3.2}, /* measured 3 */
 {"long double", "fast", "line_points_soa", "norm-searched", 12}, /* measured 10.6 */
-{"long double", "accurate", "line_points_soa_unit", "norm", 2.7}, /* measured 2.49 */
-{"long double", "accurate", "line_points_soa_unit", "norm-subnormal", 1.7}, /* measured 1.59 */
-{"long double", "accurate", "line_points_soa_unit", "norm-searched", 7.5}, /* measured 7.11 */
+{"long double", "accurate", "line_points_soa_unit", "norm", 0.5145}, /* measured 0.5, proved */
+{"long double", "accurate", "line_points_soa_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
+{"long double", "accurate", "line_points_soa_unit", "norm-searched", 0.5145}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_soa_unit", "norm", 3.8}, /* measured 3.54 */
 {"long double", "paper", "line_points_soa_unit", "norm-subnormal", 2.6}, /* measured 2.41 */
 {"long double", "paper", "line_points_soa_unit", "norm-searched", 13}, /* measured 12.3 */

@@ -118,16 +118,15 @@ awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /_jacobian$|_dthe
 awk -F'\t' '!/^#/ && $3 == "accurate" && $2 != "float" && $1 ~ /^(line|axis)_.*_deg$/ { n++; if ($5 < 0.25 || $5 > 0.52) bad = 1 }
 	END { exit bad || n != 16 }' $table && ok || bad "an accurate double or long double bound in degrees out of [0.25, 0.52], or not 16 rows (8 functions, 2 types)"
 
-# the accurate style's batches in double and long double: what does not
-# depend on the point in double-word, rounded once where each point's
-# plain arithmetic reads it; bounded (8 rows), and within the fast style's
-# (which rounds R - I, a matrix of plain arithmetic), but not half an ulp:
-# the points' own roundings are most of it
+# the accurate style's batches in double and long double: R - I once,
+# each point in double-word and rounded once, as the point functions: half
+# an ulp and a few hundredths (8 rows), far within the fast style's, which
+# applies R - I rounded in plain arithmetic
 awk -F'\t' '!/^#/ && $1 ~ /_points/ && $2 != "float" { b[$1 " " $2 " " $3] = $5 }
 	END { for (k in b) if (k ~ / accurate$/) { n++; f = k; sub(/ accurate$/, " fast", f)
-		if (!(f in b) || b[k] <= 1 || b[k] >= b[f]) bad = 1 }
+		if (!(f in b) || b[k] < 0.5 || b[k] > 0.52 || 10 * b[k] >= b[f]) bad = 1 }
 	      exit bad || n != 8 }' $table && ok \
-	|| bad "an accurate batch in double or long double unbounded, not above an ulp, or not within the fast style's, or not 8 rows"
+	|| bad "an accurate batch in double or long double out of [0.5, 0.52], not a tenth of the fast style's, or not 8 rows"
 
 # degrees: rx_deg's entries are the double-word sind and cosd rounded
 # once, in every style: half an ulp of a value below 1, a quarter of 1,

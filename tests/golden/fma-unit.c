@@ -995,7 +995,8 @@ void md_axis_point_unit_degl(long double p[3], long double x, long double y,
 /* md_line_points_unitl -- accurate style.
    Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with unit direction <u,v,w>.
-   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once, in double-word
+   arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point */
 void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
@@ -1004,20 +1005,36 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(u, u), md__ddl_mul_dd(v, v))), 1.0L);
+	const md__ddl t0 = md__ddl_mul_dd(u, u);
+	const md__ddl t1 = md__ddl_mul_dd(v, v);
+	const md__ddl t2 = md__ddl_mul_dd(w, w);
+	const md__ddl t3 = md__ddl_add_qq(t0, t1);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
 	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_dq(0.375L, md__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
-	const long double t0 = 0.5L * theta;
-	const md__ddl_sc trig = md__ddl_sincos(t0);
+	const long double t4 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t4);
 	const md__ddl sh = trig.s;
 	const md__ddl ch = trig.c;
-	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
-	const md__ddl S = md__ddl_mul_qq(ch, t1);
-	const md__ddl K = md__ddl_mul_qq(sh, t1);
+	const md__ddl t5 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t5);
+	const md__ddl K = md__ddl_mul_qq(sh, t5);
 	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
 	const md__ddl St = md__ddl_mul_qq(rl, S);
-	const md__ddl t2 = md__ddl_mul_qd(Kt, u);
-	const md__ddl t3 = md__ddl_mul_qd(Kt, v);
-	const md__ddl t4 = md__ddl_mul_qd(Kt, w);
+	const md__ddl t6 = md__ddl_neg(md__ddl_mul_qq(Kt, md__ddl_add_qq(t1, t2)));
+	const md__ddl t7 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, v));
+	const md__ddl t8 = md__ddl_mul_qd(St, w);
+	const md__ddl t9 = md__ddl_sub_qq(t7, t8);
+	const md__ddl t10 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, w));
+	const md__ddl t11 = md__ddl_mul_qd(St, v);
+	const md__ddl t12 = md__ddl_add_qq(t10, t11);
+	const md__ddl t13 = md__ddl_add_qq(t7, t8);
+	const md__ddl t14 = md__ddl_neg(md__ddl_mul_qq(Kt, md__ddl_add_qq(t0, t2)));
+	const md__ddl t15 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(v, w));
+	const md__ddl t16 = md__ddl_mul_qd(St, u);
+	const md__ddl t17 = md__ddl_sub_qq(t15, t16);
+	const md__ddl t18 = md__ddl_sub_qq(t10, t11);
+	const md__ddl t19 = md__ddl_add_qq(t15, t16);
+	const md__ddl t20 = md__ddl_neg(md__ddl_mul_qq(t3, Kt));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
@@ -1028,15 +1045,12 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 		}
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
-			const long double X = px - a;
-			const long double Y = py - b;
-			const long double Z = pz - c;
-			const long double t5 = v * Z - w * Y;
-			const long double t6 = w * X - u * Z;
-			const long double t7 = u * Y - v * X;
-			res[j][0] = px + (md__ddl_round(t3) * t7 - md__ddl_round(t4) * t6 + md__ddl_round(St) * t5);
-			res[j][1] = py + (md__ddl_round(t4) * t5 - md__ddl_round(t2) * t7 + md__ddl_round(St) * t6);
-			res[j][2] = pz + (md__ddl_round(t2) * t6 - md__ddl_round(t3) * t5 + md__ddl_round(St) * t7);
+			const md__ddl X = md__ddl_sub_dd(px, a);
+			const md__ddl Y = md__ddl_sub_dd(py, b);
+			const md__ddl Z = md__ddl_sub_dd(pz, c);
+			res[j][0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t6), md__ddl_mul_qq(Y, t9)), md__ddl_mul_qq(Z, t12)), px));
+			res[j][1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t13), md__ddl_mul_qq(Y, t14)), md__ddl_mul_qq(Z, t17)), py));
+			res[j][2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -1046,22 +1060,20 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	}
 	for (; i < n; i++) {
 		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
-		const long double X = px - a;
-		const long double Y = py - b;
-		const long double Z = pz - c;
-		const long double t5 = v * Z - w * Y;
-		const long double t6 = w * X - u * Z;
-		const long double t7 = u * Y - v * X;
-		out[i][0] = px + (md__ddl_round(t3) * t7 - md__ddl_round(t4) * t6 + md__ddl_round(St) * t5);
-		out[i][1] = py + (md__ddl_round(t4) * t5 - md__ddl_round(t2) * t7 + md__ddl_round(St) * t6);
-		out[i][2] = pz + (md__ddl_round(t2) * t6 - md__ddl_round(t3) * t5 + md__ddl_round(St) * t7);
+		const md__ddl X = md__ddl_sub_dd(px, a);
+		const md__ddl Y = md__ddl_sub_dd(py, b);
+		const md__ddl Z = md__ddl_sub_dd(pz, c);
+		out[i][0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t6), md__ddl_mul_qq(Y, t9)), md__ddl_mul_qq(Z, t12)), px));
+		out[i][1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t13), md__ddl_mul_qq(Y, t14)), md__ddl_mul_qq(Z, t17)), py));
+		out[i][2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
 	}
 }
 
 /* md_line_points_soa_unitl -- accurate style.
    Rotate in place n points stored as three arrays x, y, z by theta about
    the line through (a,b,c) with unit direction <u,v,w>.
-   Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
+   Each point p + D (p - P1), D = R - I computed once, in double-word
+   arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point */
 void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
@@ -1070,20 +1082,36 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
 {
-	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(md__ddl_mul_dd(w, w), md__ddl_add_qq(md__ddl_mul_dd(u, u), md__ddl_mul_dd(v, v))), 1.0L);
+	const md__ddl t0 = md__ddl_mul_dd(u, u);
+	const md__ddl t1 = md__ddl_mul_dd(v, v);
+	const md__ddl t2 = md__ddl_mul_dd(w, w);
+	const md__ddl t3 = md__ddl_add_qq(t0, t1);
+	const md__ddl Lm1 = md__ddl_sub_qd(md__ddl_add_qq(t2, t3), 1.0L);
 	const md__ddl rl = md__ddl_add_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_qd(md__ddl_mul_qq(Lm1, md__ddl_sub_dq(0.375L, md__ddl_mul_qd(Lm1, 0.3125L))), 0.5L)), 1.0L);
-	const long double t0 = 0.5L * theta;
-	const md__ddl_sc trig = md__ddl_sincos(t0);
+	const long double t4 = 0.5L * theta;
+	const md__ddl_sc trig = md__ddl_sincos(t4);
 	const md__ddl sh = trig.s;
 	const md__ddl ch = trig.c;
-	const md__ddl t1 = md__ddl_mul_qd(sh, 2.0L);
-	const md__ddl S = md__ddl_mul_qq(ch, t1);
-	const md__ddl K = md__ddl_mul_qq(sh, t1);
+	const md__ddl t5 = md__ddl_mul_qd(sh, 2.0L);
+	const md__ddl S = md__ddl_mul_qq(ch, t5);
+	const md__ddl K = md__ddl_mul_qq(sh, t5);
 	const md__ddl Kt = md__ddl_mul_qq(md__ddl_mul_qq(rl, rl), K);
 	const md__ddl St = md__ddl_mul_qq(rl, S);
-	const md__ddl t2 = md__ddl_mul_qd(Kt, u);
-	const md__ddl t3 = md__ddl_mul_qd(Kt, v);
-	const md__ddl t4 = md__ddl_mul_qd(Kt, w);
+	const md__ddl t6 = md__ddl_neg(md__ddl_mul_qq(Kt, md__ddl_add_qq(t1, t2)));
+	const md__ddl t7 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, v));
+	const md__ddl t8 = md__ddl_mul_qd(St, w);
+	const md__ddl t9 = md__ddl_sub_qq(t7, t8);
+	const md__ddl t10 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(u, w));
+	const md__ddl t11 = md__ddl_mul_qd(St, v);
+	const md__ddl t12 = md__ddl_add_qq(t10, t11);
+	const md__ddl t13 = md__ddl_add_qq(t7, t8);
+	const md__ddl t14 = md__ddl_neg(md__ddl_mul_qq(Kt, md__ddl_add_qq(t0, t2)));
+	const md__ddl t15 = md__ddl_mul_qq(Kt, md__ddl_mul_dd(v, w));
+	const md__ddl t16 = md__ddl_mul_qd(St, u);
+	const md__ddl t17 = md__ddl_sub_qq(t15, t16);
+	const md__ddl t18 = md__ddl_sub_qq(t10, t11);
+	const md__ddl t19 = md__ddl_add_qq(t15, t16);
+	const md__ddl t20 = md__ddl_neg(md__ddl_mul_qq(t3, Kt));
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -1095,15 +1123,12 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 			bz[j] = z[i + j];
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = bx[j], py = by[j], pz = bz[j];
-			const long double X = px - a;
-			const long double Y = py - b;
-			const long double Z = pz - c;
-			const long double t5 = v * Z - w * Y;
-			const long double t6 = w * X - u * Z;
-			const long double t7 = u * Y - v * X;
-			rx[j] = px + (md__ddl_round(t3) * t7 - md__ddl_round(t4) * t6 + md__ddl_round(St) * t5);
-			ry[j] = py + (md__ddl_round(t4) * t5 - md__ddl_round(t2) * t7 + md__ddl_round(St) * t6);
-			rz[j] = pz + (md__ddl_round(t2) * t6 - md__ddl_round(t3) * t5 + md__ddl_round(St) * t7);
+			const md__ddl X = md__ddl_sub_dd(px, a);
+			const md__ddl Y = md__ddl_sub_dd(py, b);
+			const md__ddl Z = md__ddl_sub_dd(pz, c);
+			rx[j] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t6), md__ddl_mul_qq(Y, t9)), md__ddl_mul_qq(Z, t12)), px));
+			ry[j] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t13), md__ddl_mul_qq(Y, t14)), md__ddl_mul_qq(Z, t17)), py));
+			rz[j] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
 		}
 		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
@@ -1114,14 +1139,11 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
-		const long double X = px - a;
-		const long double Y = py - b;
-		const long double Z = pz - c;
-		const long double t5 = v * Z - w * Y;
-		const long double t6 = w * X - u * Z;
-		const long double t7 = u * Y - v * X;
-		x[i] = px + (md__ddl_round(t3) * t7 - md__ddl_round(t4) * t6 + md__ddl_round(St) * t5);
-		y[i] = py + (md__ddl_round(t4) * t5 - md__ddl_round(t2) * t7 + md__ddl_round(St) * t6);
-		z[i] = pz + (md__ddl_round(t2) * t6 - md__ddl_round(t3) * t5 + md__ddl_round(St) * t7);
+		const md__ddl X = md__ddl_sub_dd(px, a);
+		const md__ddl Y = md__ddl_sub_dd(py, b);
+		const md__ddl Z = md__ddl_sub_dd(pz, c);
+		x[i] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t6), md__ddl_mul_qq(Y, t9)), md__ddl_mul_qq(Z, t12)), px));
+		y[i] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t13), md__ddl_mul_qq(Y, t14)), md__ddl_mul_qq(Z, t17)), py));
+		z[i] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
 	}
 }
