@@ -137,8 +137,10 @@ proved-bounds: $(B)/axisrot-gen
 # if one is not; make check proves a stated subset (GAPPA_QUICK), CI all.
 GAPPA_SELECT = --type double,float,long-double --style paper,fast,accurate
 GAPPA_QUICK = --only axis_matrix,rx,xyz --type double --style paper
-# and T_z's, whose hypot of a hypot's result takes that error apart
-GAPPA_QUICK_STEPS = --only t_z --type double
+# and T_z's: in double, its double-word square root of a sum of squares,
+# which can be 0, within its error relative to the exact one; in float,
+# computed in double, libm's hypot of a hypot's result
+GAPPA_QUICK_STEPS = --only t_z --type double,float
 # and three of the Jacobian about a line's: in the accurate style, an entry
 # of R from a double-word that I - R reads too, and that entry of I - R; in
 # the fast style, a derivative in the direction

@@ -757,6 +757,31 @@ static double dd_mig(const engine_t *g, int k, int nv)
 	return m > 0 ? nextafter(m * (1 - 0x1p-50), 0) : 0;
 }
 
+/* Node i = sqrt(a^2 + b^2), a and b exact: its error relative to the
+   exact value at each point (ddb_sqrt_squares), times the largest value on
+   the box, where that is below the error bounded from the argument's
+   magnitudes (than), which holds only away from 0 (T_z's r, on the face
+   w = 1, reaches 0).  0 where node i is not one, or that is not below. */
+static int dd_sqrt_squares(engine_t *g, int i, int nv, double than)
+{
+	const node_t *n = &g->c->t.n[i];
+	int a, b;
+	double rel, lo_rel, m;
+	af_t x;
+	if (!tree_sum_of_squares(&g->c->t, n->a, &a, &b) || g->isdd[a] || g->isdd[b])
+		return 0;
+	af_hypot(&x, &g->X[a], &g->X[b], nv);
+	m = af_mag(&x, nv);
+	rel = ddb_sqrt_squares(g->p_eval, &lo_rel);
+	if (!(up_mul(rel, m) < than))
+		return 0;
+	g->X[i] = x;
+	err_zero(&g->E[i]);
+	g->E[i].R = up_mul(rel, m);
+	g->dlo[i] = up_mul(lo_rel, m);
+	return 1;
+}
+
 static int dd_evaluate(engine_t *g, int i, int nv, const af_t *box, const char **why)
 {
 	const tree_t *t = &g->c->t;
@@ -801,9 +826,13 @@ static int dd_evaluate(engine_t *g, int i, int nv, const af_t *box, const char *
 		break;
 	case N_CALL:
 		if (strcmp(n->text, "sqrt") == 0) {
-			if (!propagate_sqrt(g, i, nv, why))
+			int ok = propagate_sqrt(g, i, nv, why);
+			if (ok)
+				own = ddb_sqrt(dd_mag(g, n->a, nv), dd_mig(g, n->a, nv), p, &g->dlo[i]);
+			if (dd_sqrt_squares(g, i, nv, ok && isfinite(own) ? up_add(err_total(E, nv), own) : INFINITY))
+				return 1;
+			if (!ok)
 				return 0;
-			own = ddb_sqrt(dd_mag(g, n->a, nv), dd_mig(g, n->a, nv), p, &g->dlo[i]);
 			break;
 		}
 		if (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0) {
@@ -1137,13 +1166,9 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 		}
 		/* as emit.c prints it (a batch's points too, in the loop) */
 		g->isdd[i] = g->dd && (g->fast_derived ? tree_dd_node_plain_trig(t, i) : tree_dd_node(t, i));
-		if (!g->isdd[i] && n->op != N_SCALE) {
-			int ops[3] = {n->a, n->b, n->c};
-			for (int k = 0; k < 3; k++)
-				if (ops[k] >= 0 && g->isdd[ops[k]]) {
-					*why = "a plain operation on a double-word value";
-					return 0;
-				}
+		if (!g->isdd[i] && n->op != N_SCALE && tree_reads(t, i, g->isdd)) {
+			*why = "a plain operation on a double-word value";
+			return 0;
 		}
 	}
 	for (int i = 0; i < t->count; i++) {

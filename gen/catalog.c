@@ -234,7 +234,6 @@ const fn_spec_t fn_catalog[] = {
 	 .summary = "T_xz, the rotation about z that takes <u,v,w> into the xz plane"},
 	{.name = "t_z", .matrix = "T_z", .build = BUILD_ENTRIES, .shape = SHAPE_MATRIX4,
 	 .params = "u v w", .styles = STYLE_BIT(STYLE_ACCURATE), .check = CHECK_XZ,
-	 .plain_accurate = 1,
 	 .section = "section 4", .anchor = "t-z", .group = "steps",
 	 .summary = "T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis"},
 	{.name = "line_points", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
@@ -314,13 +313,14 @@ int fn_double_word(const fn_spec_t *fn, style_t style, prec_id prec)
 		return 0;
 	if (fn->build == BUILD_ROTATION)
 		return 1;
-	/* the elementary rotations, their products and the step T_xz (and the
-	   data file's products of them): each entry a product or a quotient
-	   of sines and cosines, or of the direction's components and lengths.
+	/* the elementary rotations, their products and the steps T_xz and T_z
+	   (and the data file's products of them): each entry a product or a
+	   quotient of sines and cosines, or of the direction's components and
+	   lengths.
 	   Not R_x, R_y, R_z in degrees: their entries are the double-word
 	   sind and cosd rounded once already, in every style (and a zero of
 	   theirs is +0) */
-	if (fn->build != BUILD_ENTRIES || fn->plain_accurate || (fn->degrees && !fn->product))
+	if (fn->build != BUILD_ENTRIES || (fn->degrees && !fn->product))
 		return 0;
 	n = fn_params(fn, names);
 	for (int i = 0; i < n; i++)

@@ -99,10 +99,6 @@ typedef struct fn_spec {
 	const char *derivative; /* a matrix's derivative in this parameter ("theta") */
 	const struct fn_spec *jacobian_of;   /* --jacobian: the function differentiated */
 	int user;              /* a product of the data file outside the catalog */
-	/* its accurate style in plain arithmetic, not in double-word (T_z:
-	   r = |<u,v>| can be 0, where a double-word square root's error is
-	   not bounded) */
-	int plain_accurate;
 } fn_spec_t;
 
 extern const fn_spec_t fn_catalog[];

@@ -131,6 +131,55 @@ double ddb_sqrt(ddmag_t x, double xmin, int p, double *lo)
 	return up_add(err, fe);
 }
 
+/* x / y and sqrt(x) rounded up, for x, y > 0 */
+static double up_div(double x, double y)
+{
+	return up(x / y);
+}
+
+static double down_sqrt(double x)
+{
+	return nextafter(sqrt(x), 0) * (1 - 0x1p-50);
+}
+
+/* sqrt_q(add_qq(mul_dd(a, a), mul_dd(b, b))), relative to sqrt(X), X =
+   a^2 + b^2, the operands exact.  The two-products are exact, their lo
+   parts at most u their hi parts.  add_qq: s = two_sum(P.hi, Q.hi), |s.lo|
+   <= u s.hi; t = P.lo + Q.lo within u^2 (1 + u) s.hi of the exact sum and
+   at most u (1 + u)^2 s.hi; lo = s.lo + t within u^2 (2 + 2u + u^2) s.hi;
+   so the argument x = s.hi + lo is within delta X of X, delta = u^2 (3 +
+   3u + u^2)/(1 - 2u - u^2) (s.hi >= X (1 - 2u - u^2)), and its lo part
+   within kappa x.hi, kappa = u (1 + u)(2 + 2u + u^2): pointwise, down to
+   X = 0, where s = sqrt(x.hi) = 0 and the helper returns 0.  sqrt_q, as
+   ddb_sqrt follows it, in units of x.hi (every term below is homogeneous
+   in it: x.hi = 1 is the general case): s = sqrt(x.hi)(1 + alpha),
+   |alpha| <= u; x.hi - m.hi exact (Sterbenz); D = x.hi - s^2 at most 2u
+   + u^2, its rounding e_1 at most u D; n = (D + e_1) + x.lo at most nu =
+   2u + u^2 + u (2u + u^2) + kappa, its rounding e_2 at most u nu; r = n/(2s) (1 + theta); Fast2Sum(s, r) exact, |r| far below
+   s.  With N = x - s^2 (|N| <= mu = 2u + u^2 + kappa) and Y = sqrt(x) =
+   s + N/(Y + s) >= sqrt(1 - kappa), the result s + r is off Y by N^2/(2s
+   (Y + s)^2) + (e_1 + e_2)/(2s) + theta n/(2s): relative to Y at most
+   eps = mu^2/(2 (1 - u) (sqrt(1 - kappa) + 1 - u)^2 sqrt(1 - kappa)) + u
+   (2u + u^2 + 2 nu)/(2 (1 - u) sqrt(1 - kappa)).  Y = sqrt(X) sqrt(1 +
+   d), |d| <= delta: the result is within (1 + eps)(1 + eta) - 1 of
+   sqrt(X), eta = delta/(1 + sqrt(1 - delta)).  Its lo part, Fast2Sum's,
+   is at most u (1 + u) times its value. */
+double ddb_sqrt_squares(int p, double *lo_rel)
+{
+	const double u = ldexp(1.0, -p);
+	double kappa = up_mul(up_mul(u, ONE_U), up_add(up_add(2, 2 * u), up_mul(u, u)));
+	double w = up_add(2 * u, up_mul(u, u));    /* 2u + u^2 */
+	double delta = up_div(up_mul(u * u, up_add(up_add(3, 3 * u), up_mul(u, u))), (1 - 0x1p-48));    /* at most 1 - 2u - u^2 for p >= 50 */
+	double nu = add3(w, up_mul(u, w), kappa), mu = up_add(w, kappa);
+	double sk = down_sqrt(1 - kappa), one_u = 1 - 0x1p-50;    /* at most 1 - u */
+	double t1 = up_div(up_mul(mu, mu), 2 * one_u * (sk + one_u) * (sk + one_u) * sk * (1 - 0x1p-50));
+	double t2 = up_div(up_mul(u, up_add(w, 2 * nu)), 2 * one_u * sk * (1 - 0x1p-50));
+	double eps = up_add(t1, t2), eta = up_div(delta, 1 + down_sqrt(1 - delta));
+	double rel = add3(eps, eta, up_mul(eps, eta));
+	*lo_rel = up_mul(up_mul(u, ONE_U), 1 + rel + 0x1p-50);
+	return rel;
+}
+
 /* ---- the kernel's quantities */
 
 ddq_t ddq_exact(double m, double e, double l)

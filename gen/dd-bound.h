@@ -22,6 +22,10 @@ double ddb_mul(ddmag_t x, ddmag_t y, int p, double *lo);
 double ddb_div(ddmag_t x, ddmag_t y, double ymin, int p, double *lo);
 /* sqrt(x) (sqrt_d, sqrt_q); xmin > 0 at most x.hi and x.hi + x.lo */
 double ddb_sqrt(ddmag_t x, double xmin, int p, double *lo);
+/* sqrt(a^2 + b^2) from a and b exact (mul_dd, add_qq, sqrt_q), its
+   argument's range reaching 0: the error relative to the exact value,
+   and *lo_rel its lo part's, at every point (T_z's r) */
+double ddb_sqrt_squares(int p, double *lo_rel);
 
 /* A value as the kernel's analysis follows it (dd.c): |exact| <= m, the
    computed value within e of it, its lo part at most l. */

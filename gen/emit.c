@@ -494,7 +494,7 @@ static int prove_printed(emitted_t *f, const print_ctx_t *pr, const char *invari
 	return ok;
 }
 
-/* Does the code call libm's hypot (T_z, and T_xz in float)? */
+/* Does the code call libm's hypot (T_xz and T_z in float)? */
 static int calls_hypot(const tree_t *t)
 {
 	for (int i = 0; i < t->count; i++)

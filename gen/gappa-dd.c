@@ -111,22 +111,40 @@ static int classify(gappa_dd_t *m, const fn_ctx_t *c, const char **why)
 	const tree_t *t = &c->t;
 	int ok = 1;
 	for (int i = 0; i < t->count && ok; i++) {
-		const node_t *n = &t->n[i];
-		int ops[3] = {n->a, n->b, n->c};
 		m->dd[i] = tree_dd_node(t, i);
-		if (m->dd[i] || n->op == N_SCALE)
-			continue;
-		for (int k = 0; k < 3; k++)
-			if (ops[k] >= 0 && m->dd[ops[k]]) {
-				*why = "a plain operation on a double-word value";
-				ok = 0;
-			}
+		if (!m->dd[i] && t->n[i].op != N_SCALE && tree_reads(t, i, m->dd)) {
+			*why = "a plain operation on a double-word value";
+			ok = 0;
+		}
 	}
 	/* each output, a double-word, rounded once (a batch's in its loop) */
 	for (int e = 0; e < c->nout; e++)
 		if (m->dd[c->root[e]])
 			m->rounded[c->root[e]] = 1;
 	return ok;
+}
+
+/* Node i = sqrt(a^2 + b^2), a and b exact, as bound.c's dd_sqrt_squares
+   takes it: within ddb_sqrt_squares's error relative to the exact value,
+   where that is below the error bounded from the argument's magnitudes
+   (than), which holds only away from 0 (T_z's r).  0 where it is not
+   one, or that is not below. */
+static int sqrt_squares(gappa_dd_t *m, const fn_ctx_t *c, int i, mag_t *x, double than)
+{
+	const node_t *n = &c->t.n[i];
+	const mag_t *arg = &x[n->a];
+	int a, b;
+	double rel, lo_rel, hi;
+	if (!tree_sum_of_squares(&c->t, n->a, &a, &b) || m->dd[a] || m->dd[b])
+		return 0;
+	rel = ddb_sqrt_squares(prec_eval(c->prec, c->style)->bits, &lo_rel);
+	hi = upward(upward(sqrt(arg->hi)));
+	if (!(up_mul(rel, hi) < than))
+		return 0;
+	x[i] = (mag_t){arg->lo > 0 ? down(down(sqrt(arg->lo))) : 0, hi, up_mul(rel, hi), up_mul(lo_rel, hi)};
+	m->own[i] = rel;
+	m->relative[i] = 1;
+	return 1;
 }
 
 /* Node i, a double-word: its interval, error and lo part, and its own
@@ -184,16 +202,21 @@ static int evaluate(gappa_dd_t *m, const fn_ctx_t *c, int i, mag_t *x, const cha
 	case N_CALL:
 		if (strcmp(n->text, "sqrt") == 0) {
 			double amin = mig(a), slo;
-			if (!(a->lo > 0) || !(operand_min(a) > 0) || !(amin > a->e)) {
+			int away = a->lo > 0 && operand_min(a) > 0 && amin > a->e;
+			if (away) {
+				r->lo = down(down(sqrt(a->lo)));
+				r->hi = upward(upward(sqrt(a->hi)));
+				own = ddb_sqrt(operand(a), operand_min(a), p, &r->l);
+				/* sqrt(a~) - sqrt(A) = (a~ - A)/(sqrt(a~) + sqrt(A)) */
+				slo = down(down(sqrt(amin))) + down(down(sqrt(down(amin - a->e))));
+				r->e = up_add(upward(a->e / down(slo)), own);
+			}
+			if (sqrt_squares(m, c, i, x, away ? r->e : INFINITY))
+				return 1;
+			if (!away) {
 				*why = "a double-word square root's argument not away from zero on the box";
 				return 0;
 			}
-			r->lo = down(down(sqrt(a->lo)));
-			r->hi = upward(upward(sqrt(a->hi)));
-			own = ddb_sqrt(operand(a), operand_min(a), p, &r->l);
-			/* sqrt(a~) - sqrt(A) = (a~ - A)/(sqrt(a~) + sqrt(A)) */
-			slo = down(down(sqrt(amin))) + down(down(sqrt(down(amin - a->e))));
-			r->e = up_add(upward(a->e / down(slo)), own);
 			break;
 		}
 		if (!trig_of(c, n, &own, &r->l, why))
@@ -259,6 +282,7 @@ int gappa_dd_init(gappa_dd_t *m, const fn_ctx_t *c, const double *lo, const doub
 	m->dd = xcalloc((size_t)t->count, 1);
 	m->rounded = xcalloc((size_t)t->count, 1);
 	m->own = xcalloc((size_t)t->count, sizeof *m->own);
+	m->relative = xcalloc((size_t)t->count, 1);
 	if (!classify(m, c, why))
 		return 0;
 	x = xcalloc((size_t)t->count, sizeof *x);
@@ -300,5 +324,6 @@ void gappa_dd_clear(gappa_dd_t *m)
 	free(m->dd);
 	free(m->rounded);
 	free(m->own);
+	free(m->relative);
 	memset(m, 0, sizeof *m);
 }

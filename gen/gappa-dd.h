@@ -16,13 +16,16 @@
 
 typedef struct {
 	int on;                  /* the code evaluates in double-word */
-	unsigned char *dd;       /* node i is a double-word value */
+	char *dd;                /* node i is a double-word value */
 	unsigned char *rounded;  /* ... rounded once to the type: a plain
 				    operation reads it, or an output (a
 				    double-word helper reading it too reads
 				    it before the rounding) */
 	double *own;             /* its helper's own error at most own[i] (0:
 				    exact); a sine's or cosine's, its error */
+	unsigned char *relative; /* own[i] is its error relative to the exact
+				    value (a square root of a sum of exact
+				    squares that can be 0: T_z's r) */
 } gappa_dd_t;
 
 /* Does the function evaluate in double-word (the accurate style of a

@@ -857,7 +857,14 @@ int gappa_faces(const fn_ctx_t *c, const gappa_opts_t *o, const char **why)
 static void dd_hypotheses(FILE *out, const graph_t *g, const unsigned char *in)
 {
 	for (int i = 0; i < g->t->count; i++)
-		if (in[i] && is_dd(g, i) && defined(&g->t->n[i]) && g->dd->own[i] > 0) {
+		if (in[i] && is_dd(g, i) && defined(&g->t->n[i]) && g->dd->relative[i]) {
+			/* within its error, relative, of the exact value */
+			fprintf(out, "  /\\ %c%d -/ x%d in [-", dd_side(g, i), i, i);
+			print_double(out, g->dd->own[i]);
+			fputs(", ", out);
+			print_double(out, g->dd->own[i]);
+			fputs("]   # the square root of a sum of exact squares\n", out);
+		} else if (in[i] && is_dd(g, i) && defined(&g->t->n[i]) && g->dd->own[i] > 0) {
 			fprintf(out, "  /\\ %c%d - (", dd_side(g, i), i);
 			print_operation(out, g, i, 'q');
 			fputs(") in [-", out);
@@ -873,7 +880,7 @@ static void dd_hints(FILE *out, const graph_t *g, const unsigned char *in, const
 	const char *sep = "\n# each double-word helper: its own error, and the exact operation's on its operands\n";
 	for (int i = 0; i < g->t->count; i++) {
 		char exact = u && (i == u->kt || i == u->st) ? 'z' : 'x', side = dd_side(g, i);
-		if (!in[i] || !is_dd(g, i) || !defined(&g->t->n[i]) || !(g->dd->own[i] > 0))
+		if (!in[i] || !is_dd(g, i) || !defined(&g->t->n[i]) || !(g->dd->own[i] > 0) || g->dd->relative[i])
 			continue;
 		fputs(sep, out);
 		sep = "";

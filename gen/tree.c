@@ -556,6 +556,38 @@ int tree_direction_difference(const tree_t *t, int i)
 	return -1;
 }
 
+int tree_reads(const tree_t *t, int i, const char *flag)
+{
+	const node_t *n = &t->n[i];
+	int ops[3] = {n->a, n->b, n->c};
+	for (int k = 0; k < 3; k++)
+		if (ops[k] >= 0 && flag[ops[k]])
+			return 1;
+	return 0;
+}
+
+/* a parameter, or a product of one by powers of two */
+static int scaled_param(const tree_t *t, int i)
+{
+	const node_t *n = &t->n[i];
+	if (n->op == N_PARAM)
+		return 1;
+	if (n->op != N_MUL)
+		return 0;
+	return (tree_is_power_of_two(&t->n[n->a]) && scaled_param(t, n->b))
+	       || (tree_is_power_of_two(&t->n[n->b]) && scaled_param(t, n->a));
+}
+
+int tree_sum_of_squares(const tree_t *t, int i, int *a, int *b)
+{
+	const node_t *n = &t->n[i];
+	if (n->op != N_ADD || t->n[n->a].op != N_MUL || t->n[n->b].op != N_MUL)
+		return 0;
+	*a = t->n[n->a].a;
+	*b = t->n[n->b].a;
+	return t->n[n->a].b == *a && t->n[n->b].b == *b && scaled_param(t, *a) && scaled_param(t, *b);
+}
+
 const char *const tree_batch_loop[] = {"px", "py", "pz", NULL};
 
 char *tree_loop_variant(const tree_t *t, const char *const *loop)

@@ -102,6 +102,12 @@ int tree_is_trig(const node_t *n);
 /* Is node i component k (0, 1, 2) of the direction of the line through
    two points, P2 - P1 (d - a, e - b, f - c)?  k, or -1. */
 int tree_direction_difference(const tree_t *t, int i);
+/* Does node i read an operand whose flag[] is set (a double-word, for a
+   plain operation: which no code printed does)? */
+int tree_reads(const tree_t *t, int i, const char *flag);
+/* Is node i a * a + b * b, a and b parameters or parameters scaled by
+   powers of two (exact, barring overflow and underflow)?  Its a and b. */
+int tree_sum_of_squares(const tree_t *t, int i, int *a, int *b);
 /* A batch's point, the parameters its loop reads (NULL-terminated) */
 extern const char *const tree_batch_loop[];
 /* The nodes that depend on the parameters named in loop[] (NULL-

@@ -74,21 +74,19 @@
      accurate style (the plain names), in double and long double, each
      entry is computed in double-word arithmetic, from the library's own
      double-word sin and cos of the angles (sin and cos of degrees for
-     xyz_deg and zyx_deg) and, for T_xz, |<u,v>| as a double-word square
-     root, and rounded once: within 0.2516 ulp of 1 normwise, proved (the
-     bounds below); float is computed in double and rounded once (within
-     0.26 ulp of 1).  T_P1 is exact.  T_z is plain arithmetic with libm's
-     hypot (its r = |<u,v>| can be 0, where the double-word square root's
-     error has no bound that the proof can use): within 0.75 ulp of 1
-     measured (docs/testing.md), proved within 1.501 (libm's hypot within
-     1 ulp, one division).  R_x, R_y, R_z in degrees are the double-word
-     sin and cos of degrees rounded once, in every style.  T_xz scales
-     <u,v> first and T_z <u,v,w>, so that any finite direction off the z
-     axis works.  The rotations' fast_ names compute the same entries in
-     plain arithmetic from libm's sin and cos (in degrees, from the
-     double-word ones rounded), in double for float: xyz and zyx within
-     3.001 ulps of 1 in double, proved; their paper_ names the same in the
-     argument's type (float in float).
+     xyz_deg and zyx_deg) and, for T_xz and T_z, |<u,v>| and |<u,v,w>|
+     as double-word square roots, and rounded once: within 0.2516 ulp of
+     1 normwise, proved (the bounds below; T_z's |<u,v>|, which can be
+     near 0 beside |w|, within its error relative to the exact one);
+     float is computed in double (T_xz and T_z with libm's hypot) and
+     rounded once (within 0.26 ulp of 1).  T_P1 is exact.  R_x, R_y, R_z
+     in degrees are the double-word sin and cos of degrees rounded once,
+     in every style.  T_xz scales <u,v> first and T_z <u,v,w>, so that
+     any finite direction off the z axis works.  The rotations' fast_
+     names compute the same entries in plain arithmetic from libm's sin
+     and cos (in degrees, from the double-word ones rounded), in double
+     for float: xyz and zyx within 3.001 ulps of 1 in double, proved;
+     their paper_ names the same in the argument's type (float in float).
    - The fast style (axisrot_fast_<same name>) computes the accurate
      style's rewrites in plain arithmetic with libm's sin and cos of
      theta/2: one sin/cos call and about 40 operations for the 4x4 matrix,
@@ -186,7 +184,7 @@
        line_matrix_dtheta   0.5074   0.5001   0.508
        t_p1                 -        0.5001   -
        t_xz                 0.2501   0.2501   0.2501
-       t_z                  1.501    0.2501   1.501
+       t_z                  0.2501   0.2501   0.2501
        line_points          0.5136   0.5001   0.5153
        line_points_unit     0.5129   0.5001   0.5145
        line_points_soa      0.5136   0.5001   0.5153
@@ -264,7 +262,7 @@
        rz_deg               0.301    0.301    0.301
        t_p1                 -        0.501    -
        t_xz                 0.301    0.301    0.301
-       t_z                  4.21     0.301    5.47
+       t_z                  0.301    0.301    0.301
        two_point_matrix     0.557    0.501    0.564
        xyz                  0.302    0.301    0.302
        xyz_deg              0.301    0.301    0.301

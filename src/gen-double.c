@@ -4127,13 +4127,13 @@ AXISROT__CLONES int axisrot_t_xz(double m[4][4], double u, double v, double w)
 	return AXISROT_OK;
 }
 
-/* axisrot_t_z -- the article's entries.
+/* axisrot_t_z -- the article's entries, in double-word arithmetic.
    T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis.
    Article section 4; derivation: docs/derivation.md#t-z
-   Rounding error: at most 1.501 ulps normwise over every input, proved
-   (libm's hypot within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 4.21 */
-int axisrot_t_z(double m[4][4], double u, double v, double w)
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (in double-word arithmetic; no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
+AXISROT__CLONES int axisrot_t_z(double m[4][4], double u, double v, double w)
 {
 	if (!(isfinite(u) && isfinite(v) && isfinite(w)))
 		return AXISROT_EINVAL;
@@ -4144,21 +4144,24 @@ int axisrot_t_z(double m[4][4], double u, double v, double w)
 	const double t1 = v * sc;
 	const double t2 = w * sc;
 	const double sc2 = axisrot__scale(t0, t1, t2);
-	const double t3 = t2 * sc2;
-	const double r = hypot(t0 * sc2, t1 * sc2);
-	const double l = hypot(r, t3);
-	const double t4 = t3 / l;
-	m[0][0] = t4;
+	const double t3 = t0 * sc2;
+	const double t4 = t1 * sc2;
+	const double t5 = t2 * sc2;
+	const axisrot__dd t6 = axisrot__dd_add_qq(axisrot__dd_mul_dd(t3, t3), axisrot__dd_mul_dd(t4, t4));
+	const axisrot__dd r = axisrot__dd_sqrt_q(t6);
+	const axisrot__dd l = axisrot__dd_sqrt_q(axisrot__dd_add_qq(t6, axisrot__dd_mul_dd(t5, t5)));
+	const axisrot__dd t7 = axisrot__dd_div_dq(t5, l);
+	m[0][0] = axisrot__dd_round(t7);
 	m[0][1] = 0.0;
-	m[0][2] = -r / l;
+	m[0][2] = axisrot__dd_round(axisrot__dd_div_qq(axisrot__dd_neg(r), l));
 	m[0][3] = 0.0;
 	m[1][0] = 0.0;
 	m[1][1] = 1.0;
 	m[1][2] = 0.0;
 	m[1][3] = 0.0;
-	m[2][0] = r / l;
+	m[2][0] = axisrot__dd_round(axisrot__dd_div_qq(r, l));
 	m[2][1] = 0.0;
-	m[2][2] = t4;
+	m[2][2] = axisrot__dd_round(t7);
 	m[2][3] = 0.0;
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;

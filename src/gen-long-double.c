@@ -4225,12 +4225,12 @@ int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 	return AXISROT_OK;
 }
 
-/* axisrot_t_zl -- the article's entries.
+/* axisrot_t_zl -- the article's entries, in double-word arithmetic.
    T_z, the rotation about y that takes T_xz <u,v,w> onto the z axis.
    Article section 4; derivation: docs/derivation.md#t-z
-   Rounding error: at most 1.501 ulps normwise over every input, proved
-   (libm's hypot within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 5.47 */
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
+   (in double-word arithmetic; no underflow; docs/bounds.md);
+   Gappa certifies 0.301 */
 int axisrot_t_zl(long double m[4][4], long double u, long double v,
 	long double w)
 {
@@ -4243,21 +4243,24 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
 	const long double t1 = v * sc;
 	const long double t2 = w * sc;
 	const long double sc2 = axisrot__scalel(t0, t1, t2);
-	const long double t3 = t2 * sc2;
-	const long double r = hypotl(t0 * sc2, t1 * sc2);
-	const long double l = hypotl(r, t3);
-	const long double t4 = t3 / l;
-	m[0][0] = t4;
+	const long double t3 = t0 * sc2;
+	const long double t4 = t1 * sc2;
+	const long double t5 = t2 * sc2;
+	const axisrot__ddl t6 = axisrot__ddl_add_qq(axisrot__ddl_mul_dd(t3, t3), axisrot__ddl_mul_dd(t4, t4));
+	const axisrot__ddl r = axisrot__ddl_sqrt_q(t6);
+	const axisrot__ddl l = axisrot__ddl_sqrt_q(axisrot__ddl_add_qq(t6, axisrot__ddl_mul_dd(t5, t5)));
+	const axisrot__ddl t7 = axisrot__ddl_div_dq(t5, l);
+	m[0][0] = axisrot__ddl_round(t7);
 	m[0][1] = 0.0L;
-	m[0][2] = -r / l;
+	m[0][2] = axisrot__ddl_round(axisrot__ddl_div_qq(axisrot__ddl_neg(r), l));
 	m[0][3] = 0.0L;
 	m[1][0] = 0.0L;
 	m[1][1] = 1.0L;
 	m[1][2] = 0.0L;
 	m[1][3] = 0.0L;
-	m[2][0] = r / l;
+	m[2][0] = axisrot__ddl_round(axisrot__ddl_div_qq(r, l));
 	m[2][1] = 0.0L;
-	m[2][2] = t4;
+	m[2][2] = axisrot__ddl_round(t7);
 	m[2][3] = 0.0L;
 	m[3][0] = 0.0L;
 	m[3][1] = 0.0L;

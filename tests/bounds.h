@@ -705,11 +705,11 @@
 {"double", "accurate", "t_xz", "det", 0.7}, /* measured 0.648 */
 {"double", "accurate", "t_xz", "norm", 0.2501}, /* measured 0.25, proved */
 {"double", "accurate", "t_xz", "orth", 0.7}, /* measured 0.648 */
-{"double", "accurate", "t_z t_xz", "maps-to-z", 1.1}, /* measured 1.02 */
-{"double", "accurate", "t_z", "comp", 1.1}, /* measured 1 */
-{"double", "accurate", "t_z", "det", 1.1}, /* measured 0.954 */
-{"double", "accurate", "t_z", "norm", 0.6}, /* measured 0.477 */
-{"double", "accurate", "t_z", "orth", 1.1}, /* measured 0.954 */
+{"double", "accurate", "t_z t_xz", "maps-to-z", 1}, /* measured 0.868 */
+{"double", "accurate", "t_z", "comp", 0}, /* measured 0 */
+{"double", "accurate", "t_z", "det", 0.7}, /* measured 0.627 */
+{"double", "accurate", "t_z", "norm", 0.2501}, /* measured 0.249, proved */
+{"double", "accurate", "t_z", "orth", 0.7}, /* measured 0.627 */
 {"double", "accurate", "xyz", "comp", 0}, /* measured 0 */
 {"double", "accurate", "xyz", "det", 0.8}, /* measured 0.723 */
 {"double", "accurate", "xyz", "norm", 0.2514}, /* measured 0.25, proved */
@@ -878,10 +878,10 @@
 {"long double", "accurate", "t_xz", "norm", 0}, /* measured 0 */
 {"long double", "accurate", "t_xz", "orth", 0.7}, /* measured 0.64 */
 {"long double", "accurate", "t_z t_xz", "maps-to-z", 2.1}, /* measured 2 */
-{"long double", "accurate", "t_z", "comp", 2.1}, /* measured 2 */
-{"long double", "accurate", "t_z", "det", 1.3}, /* measured 1.23 */
-{"long double", "accurate", "t_z", "norm", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "t_z", "orth", 1.3}, /* measured 1.23 */
+{"long double", "accurate", "t_z", "comp", 0}, /* measured 0 */
+{"long double", "accurate", "t_z", "det", 0.7}, /* measured 0.651 */
+{"long double", "accurate", "t_z", "norm", 0}, /* measured 0 */
+{"long double", "accurate", "t_z", "orth", 0.7}, /* measured 0.651 */
 {"long double", "accurate", "xyz", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "xyz", "det", 0.9}, /* measured 0.78 */
 {"long double", "accurate", "xyz", "norm", 0}, /* measured 0 */

@@ -281,6 +281,23 @@ static void SFX(proved_sample)(int iter)
 		bound = ddb_sqrt(SFX(mag_of)(a), amin, p, &lo);
 		CHECK_PROVED("sqrt_q", r, W, bound, lo);
 	}
+	/* sqrt(a^2 + b^2) of a and b exact (T_z's r), b down to 2^-200 of a
+	   or 0 (where the argument's bound above has none): within
+	   ddb_sqrt_squares's error relative to the exact value */
+	{
+		T a = x.hi, b = (T)(a * rnd_logu(ldexpl(1, -200), 2)) * (rnd_unit() < 0.5 ? -1 : 1);
+		double rel, lo_rel, top;
+		if (rnd_unit() < 0.1)
+			b = 0;
+		mpfr_set_ld(Y, b, MPFR_RNDN);
+		mpfr_set_ld(W, a, MPFR_RNDN);
+		mpfr_hypot(W, W, Y, MPFR_RNDN);
+		r = H(sqrt_q)(H(add_qq)(H(mul_dd)(a, a), H(mul_dd)(b, b)));
+		rel = ddb_sqrt_squares(p, &lo_rel);
+		top = mpfr_get_d(W, MPFR_RNDU) * (1 + 0x1p-50);
+		y = H(make)(b, 0);    /* x and y: a and b, in a failure's message */
+		CHECK_PROVED("sqrt_q(add_qq(mul_dd(a, a), mul_dd(b, b)))", r, W, rel * top, lo_rel * top);
+	}
 	/* sin and cos within the kernel's proved bound, for every finite
 	   argument: small, Cody and Waite's, near multiples of pi/2, Payne
 	   and Hanek's */

@@ -91,8 +91,8 @@ static void SFX(check_two_point)(int j, int ulps, T theta)
 }
 
 /* T_xz and T_z of <u,v,w>: within their proved bounds, T_XZ_BOUND and
-   T_Z_BOUND ulps of 1 (docs/bounds.md: T_xz in double-word, rounded once;
-   T_z with libm's hypot within an ulp, one division) */
+   T_Z_BOUND ulps of 1 (docs/bounds.md: in double-word, rounded once;
+   float's in double, T_z's with libm's hypot) */
 static void SFX(check_steps_at)(T u, T v, T w, int k)
 {
 	T m[4][4];

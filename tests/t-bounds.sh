@@ -54,18 +54,19 @@ got=$(grep -v '^#' "$dir/rx.tsv" | awk -F'\t' '{ print $2, $3, $5 }')
 "$gen" bounds --format tsv --only rx --style paper --type double --libm-ulps 1,0,2 gen/murray.txt \
 	| grep -v '^#' | awk -F'\t' '{ exit !($5 < 1e-12) }' && ok || bad "rx with exact sin and cos is not bounded by 0 (to the analysis's own rounding)"
 
-# T_xz: u/r and v/r in double-word, r a double-word square root, each
-# rounded once: a quarter of an ulp of 1 (an entry below 1 rounds within
-# half an ulp of [1/2, 1)), whatever --hypot-ulps says (it calls none).
-# T_z: w/l and r/l, r = hypot(u, v) and l = hypot(r, w) libm's: with an
-# exact hypot (long double's 0 here) the divisions' half an ulp alone (of
-# [1, 2): the engine does not see that a quotient stays at most 1); with
-# 2 ulps (double's) more than the default 1's 1.501
-"$gen" bounds --format tsv --only t_xz,t_z --type double,long-double --hypot-ulps 1,2,0 gen/murray.txt > "$dir/steps.tsv"
-got=$(grep -v '^#' "$dir/steps.tsv" | awk -F'\t' '{ print $1, $2, $5 }' | tr '\n' ' ')
-echo "$got" | awk '{ exit !($1 $2 == "t_xzdouble" && $3 >= 0.25 && $3 <= 0.2501 && $4 $5 == "t_xzlong-double" && $6 >= 0.25 && $6 <= 0.2501 \
-	&& $7 $8 == "t_zdouble" && $9 > 2 && $9 < 3 && $10 $11 == "t_zlong-double" && $12 >= 0.5 && $12 <= 0.5011) }' \
-	&& ok || bad "T_xz's and T_z's bounds with --hypot-ulps 1,2,0: $got (want 0.25, 0.25, 2 to 3, 0.5)"
+# T_xz and T_z: u/r, v/r, w/l and r/l in double-word in double and long
+# double, r and l double-word square roots of sums of exact squares (T_z's
+# r can be 0: its error relative to the exact one), each rounded once: a
+# quarter of an ulp of 1 (an entry below 1 rounds within half an ulp of
+# [1/2, 1)), whatever --hypot-ulps says (they call none).  Float's are
+# computed in double with libm's hypot, the double's: 1e8 ulps of it are
+# 0.19 ulp of float's 1, above the quarter (T_z's two hypots more)
+"$gen" bounds --format tsv --only t_xz,t_z --hypot-ulps 1,1e8,0 gen/murray.txt > "$dir/steps.tsv"
+got=$(grep -v '^#' "$dir/steps.tsv" | awk -F'\t' '{ print $1 "/" $2, $5 }' | tr '\n' ' ')
+echo "$got" | awk '{ for (i = 1; i < NF; i += 2) { quarter = $(i + 1) >= 0.25 && $(i + 1) <= 0.2501; more = $(i + 1) > 0.4 && $(i + 1) < 0.5
+		if ($i ~ /float$/ ? !more : !quarter) bad = 1 }
+	exit bad || NF != 12 }' \
+	&& ok || bad "T_xz's and T_z's bounds with --hypot-ulps 1,1e8,0: $got (want 0.25, 0.4 to 0.5 in float)"
 
 # a bound that depends on the rounding: axis_matrix in double (paper,
 # fast) is above 1 ulp and below 20 (the measured maximum is 2.26 in docs/accuracy.md)
@@ -216,15 +217,23 @@ rm -rf "$dir/faces" && mkdir -p "$dir/faces"
   && [ "$(ls "$dir/faces" | grep -c '^line_matrix-float-fast-m[0-3][0-3]-[uvw]\.g$')" = 36 ]; } && ok \
 	|| bad "dM/dtheta's and the matrix's faces, or --derivative-types: $(ls "$dir/faces" | sed 's/-m.*//' | sort | uniq -c | tr '\n' ' ')"
 # T_xz reads u and v, and w only through its scale: two faces, u and v;
-# in double-word, its square root's and quotients' own errors stated;
-# T_z's r = hypot(u, v) within libm's error, relative, of the exact hypot
+# in double-word, its quotients' own errors stated, and its r, the square
+# root of u^2 + v^2, within its error relative to the exact one (tighter
+# than its error from the argument's magnitudes), as T_z's r, which can be
+# 0; no hint takes them apart; in float, computed in double, libm's hypot
+# within its error, relative
 rm -f "$dir/faces"/*
-"$gen" gappa --only t_xz,t_z --type double -o "$dir/faces" gen/murray.txt
-{ [ "$(ls "$dir/faces" | grep -c '^t_xz-double-accurate-m[01][01]-[uv]\.g$')" = 8 ] && [ "$(ls "$dir/faces" | grep -c '^t_xz')" = 8 ] \
+"$gen" gappa --only t_xz,t_z --type double,float -o "$dir/faces" gen/murray.txt
+sq='in \[-[0-9]*b-1[0-9][0-9], [0-9]*b-1[0-9][0-9]\]   # the square root of a sum of exact squares$'
+{ [ "$(ls "$dir/faces" | grep -c '^t_xz-double-accurate-m[01][01]-[uv]\.g$')" = 8 ] && [ "$(ls "$dir/faces" | grep -c '^t_xz-double')" = 8 ] \
   && ! grep -q 'p_w\|hypot' "$dir/faces/t_xz-double-accurate-m01-u.g" \
-  && grep -q '^  /\\ r[0-9]* - (sqrt(' "$dir/faces/t_xz-double-accurate-m01-u.g" \
-  && grep -q '^  /\\ r[0-9]* -/ y[0-9]* in \[-1b-52, 1b-52\]   # hypot$' "$dir/faces/t_z-double-accurate-m20-w.g"; } && ok \
-	|| bad "T_xz's faces or square root, or T_z's hypot: $(ls "$dir/faces" | tr '\n' ' ')"
+  && grep -q "^  /\\\\ r12 -/ x12 $sq" "$dir/faces/t_xz-double-accurate-m01-u.g" \
+  && grep -q '^  /\\ d14 - (r8 / r12) in' "$dir/faces/t_xz-double-accurate-m01-u.g" \
+  && ! grep -q 'hypot\|^r12 - x12 ->' "$dir/faces/t_xz-double-accurate-m01-u.g" \
+  && ! grep -q 'hypot\|^r14 - x14 ->' "$dir/faces/t_z-double-accurate-m20-w.g" \
+  && grep -q "^  /\\\\ r14 -/ x14 $sq" "$dir/faces/t_z-double-accurate-m20-w.g" \
+  && grep -q '^  /\\ r[0-9]* -/ y[0-9]* in \[-1b-52, 1b-52\]   # hypot$' "$dir/faces/t_z-float-accurate-m20-w.g"; } && ok \
+	|| bad "T_xz's faces or square root, or T_z's: $(ls "$dir/faces" | tr '\n' ' ')"
 
 # degrees: rx_deg's script takes its cosine as the double-word cosd
 # rounded once (half an ulp of 1, 2^-54, and 2^-64 at most more), the

@@ -19,10 +19,10 @@
 #define EMAX 1016
 #define BITS 53
 #define TNAME "double"
-/* the proved bounds (docs/bounds.tsv): T_xz in double-word, T_z with
-   libm's hypot */
+/* the proved bounds (docs/bounds.tsv): T_xz and T_z in double-word,
+   rounded once */
 #define T_XZ_BOUND 0.2501L
-#define T_Z_BOUND 1.501L
+#define T_Z_BOUND 0.2501L
 #include "extremes-body.h"
 #undef T
 #undef SFX
@@ -68,7 +68,7 @@
 /* and the reference's own rounding to long double, a quarter of an ulp
    of 1 at most */
 #define T_XZ_BOUND (0.2501L + 0.25L)
-#define T_Z_BOUND (1.501L + 0.25L)
+#define T_Z_BOUND (0.2501L + 0.25L)
 #include "extremes-body.h"
 
 START_TEST(every_exponent)

@@ -64,7 +64,9 @@ twin() {   # name, emit options, the twin's emit options, extension
 	emit_proved "$name" "$opts" "$out" || return
 	"$gen" c $twin_opts -o "$out.twin" gen/murray.txt || { bad "$name" "emit the twin of $name"; return; }
 	for f in "$out" "$out.twin"; do
-		cc -x c -fpreprocessed -dD -E -P "$f" > "$f.pp" || { bad "$name" "$name: cc -E of $f"; return; }
+		# comments dropped, directives kept as text (-w: taken as text,
+		# the two arms of an #if define a helper twice)
+		cc -x c -fpreprocessed -dD -E -P -w "$f" > "$f.pp" || { bad "$name" "$name: cc -E of $f"; return; }
 		sed 's/_ROTATIONS_[0-9a-f]*_H/_ROTATIONS_H/' "$f.pp" > "$f.code"
 	done
 	cmp -s "$out.code" "$out.twin.code" && ok "$name" \
