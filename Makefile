@@ -117,10 +117,11 @@ verify: $(B)/axisrot-gen
 # The proved bounds (docs/bounds.md): minutes of branch and bound, so not
 # part of make regen; make check checks that each row is still the code's.
 # A row's fingerprint holds the analysis's own source (bound.c, affine.c,
-# and the double-word helpers with their error analysis: dd.c, dd-bound.c),
-# so that changing it makes every row stale.
+# and the helpers with their error analysis: dd.c, dd-bound.c, the fast
+# style's sine and cosine in fast-trig.c), so that changing it makes every
+# row stale.
 BOUND_ENGINE_SRC = gen/bound.c gen/affine.c gen/affine.h gen/bound.h gen/dd-bound.c gen/dd-bound.h gen/dd.c \
-	gen/deg-bound.c gen/deg-bound.h
+	gen/deg-bound.c gen/deg-bound.h gen/fast-trig.c gen/fast-trig.h
 $(B)/gen/bound-table.o: $(BOUND_ENGINE_SRC)
 BOUND_ENGINE_HASH = -DBOUND_ENGINE_HASH=$$(cat $(BOUND_ENGINE_SRC) | cksum | cut -d' ' -f1)ul
 $(B)/gen/bound-table.o: CPPFLAGS += $(BOUND_ENGINE_HASH)
@@ -208,9 +209,10 @@ $(B)/axisrot.fpcore: $(B)/axisrot-gen $(DATA)
 	$(B)/axisrot-gen fpcore -o $@ $(DATA)
 
 # The double-word helpers, from a generated header, twice: Dekker's
-# products and fma's.
+# products and fma's; and, from the fast style, its sine and cosine.
 $(B)/tests/dd-helpers.h: $(B)/axisrot-gen $(DATA) | $(B)/tests
-	$(B)/axisrot-gen c --header-only --type double,long-double --only axis_matrix --prefix tdd_ -o $@ $(DATA)
+	$(B)/axisrot-gen c --header-only --type double,long-double --only axis_matrix --style accurate --style fast \
+	  --prefix tdd_ -o $@ $(DATA)
 
 # t-dd also holds the helpers to their proved bounds (gen/dd-bound.c, dd.c)
 $(B)/tests/t-dd: tests/t-dd.c tests/dd-body.h $(B)/tests/dd-helpers.h $(B)/tests/obj/rng.o $(GEN_LIB_OBJ)
@@ -253,10 +255,14 @@ $(B)/bench/peers-cxx.o: bench/peers-cxx.cpp bench/peers-cxx.h | $(B)/bench $(B)/
 # The benchmark: every function beside the floors (libm's and SLEEF's
 # sin/cos, memcpy) and the peers (cglm, Eigen, GLM); writes
 # docs/performance.md.  Timings vary from run to run: nothing asserts on them.
-$(B)/axisrot-bench: bench/bench.c $(B)/libaxisrot.a $(B)/bench/peers-cxx.o | $(B)/.deps
-	$(COMPILE) -MF $(B)/bench.d -Isrc -Itests -Ibench $(LDFLAGS) bench/bench.c $(B)/bench/peers-cxx.o -o $@ \
+$(B)/axisrot-bench: bench/bench.c $(B)/libaxisrot.a $(B)/bench/peers-cxx.o $(B)/bench/fast-trig.h | $(B)/.deps
+	$(COMPILE) -MF $(B)/bench.d -Isrc -Itests -Ibench -I$(B)/bench $(LDFLAGS) bench/bench.c $(B)/bench/peers-cxx.o -o $@ \
 	  $(B)/libaxisrot.a $$(pkg-config --cflags --libs cglm sleef) -lstdc++ -lm
 -include $(wildcard $(B)/bench.d)
+# the fast style's sin and cos helper, a floor of its own: from a header of
+# one fast function that takes it
+$(B)/bench/fast-trig.h: $(B)/axisrot-gen $(DATA) | $(B)/bench
+	$(B)/axisrot-gen c --header-only --only rx --style fast --prefix bft_ -o $@ $(DATA)
 
 # docs/performance.svg joins the timings with the audit's maxima
 # (docs/accuracy-maxima.tsv, from make audit).

@@ -18,6 +18,7 @@
 
 #include "axisrot.h"
 #include "catalog.h"
+#include "fast-trig.h"    /* generated: the fast style's sin and cos helper */
 #include "peers-cxx.h"
 #include "peers.h"
 
@@ -132,6 +133,9 @@ AXISROT_CATALOG(CASE_L)
 SCALAR_CASE(floor_sincos, double, sum += sin(th) + cos(th))
 SCALAR_CASE(floor_sincosf, float, sum += sinf(th) + cosf(th))
 SCALAR_CASE(floor_sincosl, long double, sum += sinl(th) + cosl(th))
+/* the fast style's own sin and cos in double (gen/fast-trig.c), as the
+   library's fast functions inline it */
+SCALAR_CASE(fast_sincos, double, bft__sc r = bft__sincos(th); sum += r.s + r.c)
 /* SLEEF's scalar sincos (1.0 ulp), the candidate replacement for libm's */
 SCALAR_CASE(sleef_sincos, double, Sleef_double2 r = Sleef_sincos_u10(th); sum += r.x + r.y)
 SCALAR_CASE(sleef_sincosf, float, Sleef_float2 r = Sleef_sincosf_u10(th); sum += r.x + r.y)
@@ -341,7 +345,7 @@ static void measure_all(result_t *r, size_t n, size_t iters, int reps)
 #define ROW_L(name, style, sym, sig, ret, form) ROW_##sig(l, "long double", name, style)
 
 static result_t scalars[] = {
-	R(floor_sincos, "double"), R(sleef_sincos, "double"), AXISROT_CATALOG(ROW_D)
+	R(floor_sincos, "double"), R(fast_sincos, "double"), R(sleef_sincos, "double"), AXISROT_CATALOG(ROW_D)
 	R(peer_eigen_d, "double"), R(peer_glm_d, "double"), R(peer_eigen_axis_d, "double"),
 	R(peer_rodrigues_d, "double"), R(peer_product_d, "double"),
 	R(floor_sincosf, "float"), R(sleef_sincosf, "float"), AXISROT_CATALOG(ROW_F)
@@ -636,9 +640,11 @@ int main(int argc, char **argv)
 				if (strcmp(r->group, groups[g]))
 					continue;
 				fprintf(out, "| %s%s%s | %.1f | %.1f–%.1f | %.2f |\n",
-					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) && strncmp(r->name, "sleef", 5) ? "`axisrot_" : "",
+					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) && strncmp(r->name, "sleef", 5) && strcmp(r->name, "fast_sincos") ? "`axisrot_" : "",
 					!strcmp(r->name, "floor_sincos") || !strcmp(r->name, "floor_sincosf") || !strcmp(r->name, "floor_sincosl")
 						? "one sin/cos of θ (the floor)"
+						: !strcmp(r->name, "fast_sincos")
+						? "the fast style's own sin/cos of θ (`gen/fast-trig.c`, inlined)"
 						: !strcmp(r->name, "sleef_sincos") || !strcmp(r->name, "sleef_sincosf")
 						? "SLEEF `Sleef_sincos(f)_u10`, scalar (a candidate floor)"
 						: !strcmp(r->name, "peer_eigen_d") || !strcmp(r->name, "peer_eigen_f")
@@ -649,7 +655,7 @@ int main(int argc, char **argv)
 						: !strcmp(r->name, "peer_rodrigues_d") ? "peer (hand-written, no library): Rodrigues, translation p − Rp (Gohlke's transformations.py)"
 						: !strcmp(r->name, "peer_product_d") ? "peer (hand-written, no library): the seven step matrices multiplied numerically"
 						: !strcmp(r->name, "peer_cglm_f") ? "peer: cglm 0.8, `glm_rotate_atm`" : r->name,
-					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) && strncmp(r->name, "sleef", 5) ? "`" : "",
+					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) && strncmp(r->name, "sleef", 5) && strcmp(r->name, "fast_sincos") ? "`" : "",
 					r->median, r->lo, r->hi, r->median / f->median);
 			}
 		}
@@ -670,11 +676,13 @@ int main(int argc, char **argv)
 		"every point to check it (bad input is reported before anything is written), so they read "
 		"the input twice.\n");
 	fputs("\n## What bounds the goals that are missed\n\n"
-	      "- The fast style: one libm sin/cos of θ/2 and about 40 plain operations; the floor "
-	      "is the sin/cos call, whose result every entry waits for (through K = 2 sin², "
-	      "S = 2 sin cos, the normalization and the products), so the arithmetic cannot hide "
-	      "behind the call. Its accuracy (docs/accuracy.md) is that of plain arithmetic: with "
-	      "libm's sin and cos (each within half an ulp) and the rest exact, the 3×3 block "
+	      "- The fast style: one sin and cos of θ/2 from its own helper (gen/fast-trig.c, inlined: "
+	      "one reduction for both in plain double arithmetic, proved within 0.906 ulp of 1; its "
+	      "row above) and about 40 plain operations; every entry waits for the sine and cosine "
+	      "(through K = 2 sin², S = 2 sin cos, the normalization and the products), so the "
+	      "arithmetic cannot hide behind them, and the point functions add the point's products "
+	      "on that path. Its accuracy (docs/accuracy.md) is that of plain arithmetic: with "
+	      "sin and cos each within half an ulp and the rest exact, the 3×3 block "
 	      "would be within about 0.5 ulp (sin and cos of θ) to 1.2 (of θ/2), and the translation "
 	      "column within 1.2 (measured); each rounding of a product of magnitude up to 2‖P1‖ in "
 	      "the translation adds up to an ulp of P1. An error-free evaluation of it (exact products "

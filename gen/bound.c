@@ -62,6 +62,7 @@
 #include "dd.h"
 #include "dd-bound.h"
 #include "deg-bound.h"
+#include "fast-trig.h"
 #include "tree.h"
 #include "util.h"
 
@@ -157,6 +158,8 @@ typedef struct {
 	int p_eval, p_out;             /* significand bits */
 	int cast_out;                  /* outputs rounded again to the output type */
 	double libm;                   /* sin, cos: error in ulps of the eval type */
+	double fast_trig;              /* 0, or the fast style's sine and cosine
+					  helper's error (fast-trig.c), absolute */
 	double hypot;                  /* hypot's */
 	int nvars;                     /* the boxes' variables: direction, angles */
 	var_kind_t kind[AF_MAX];
@@ -372,6 +375,16 @@ static void err_trig(err_t *r, int k, const af_t *X, double e, double ulps, int 
 		err_fixed(r, k, up_mul(ulps, half_ulp(0.75, p)), n);
 	else
 		err_round(r, k, X, e, ulps, p, 0, n);
+}
+
+/* The fast style's sine or cosine, the helper's (fast-trig.c): within its
+   bound of the exact value, absolutely, where it computes them, and libm's
+   (err_trig's model) beyond 2^19, where the reduced angle can be any. */
+static void err_fast_trig(err_t *r, int k, const af_t *X, double kernel, double ulps, int p, int n)
+{
+	double m = af_mag(X, n);
+	double lib = m >= 0.5 ? up_mul(ulps, half_ulp(0.75, p)) : up_mul(up_mul(ulps, ldexp(1.0, -p)), m);
+	err_fixed(r, k, fmax(kernel, lib), n);
 }
 
 static int is_pow2_const(const node_t *n)
@@ -951,8 +964,10 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 				err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
 			} else if (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0) {
 				trig_value(X, n, &box[g->var_of[n->a]], nv);
-				/* libm: within libm ulps of the exact value */
-				err_trig(E, i, X, 0, 2 * g->libm, g->p_eval, nv);
+				if (g->fast_trig > 0)
+					err_fast_trig(E, i, X, g->fast_trig, 2 * g->libm, g->p_eval, nv);
+				else    /* libm: within libm ulps of the exact value */
+					err_trig(E, i, X, 0, 2 * g->libm, g->p_eval, nv);
 			} else if (tree_is_degree_pair(n->text)) {
 				/* sinvers_deg in plain arithmetic */
 				trig_value(X, n, &box[g->var_of[n->a]], nv);
@@ -1118,10 +1133,15 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	/* as emit.c prints a fast derivative (fast_derived_dd): the outputs
 	   that are entries of the rotation, and the point, in plain
 	   arithmetic; the others from the same graph in double-word, with
-	   libm's sin and cos, each rounded once to the type */
+	   plain sin and cos, each rounded once to the type */
 	if (c->style == STYLE_FAST && fn_is_derivative(c->fn) && c->fn->build == BUILD_ROTATION
 	    && precs[c->prec].double_word)
 		g->dd = g->fast_derived = 1;
+	/* as emit.c prints the fast style in double (uses_fast_trig), a
+	   derivative's double-word part too: sin and cos of radians by
+	   fast-trig.c's helper */
+	if (c->style == STYLE_FAST && eval == &precs[PREC_DOUBLE])
+		g->fast_trig = ldexp(fast_trig_bound(), -53);
 	if (c->fn->degrees) {
 		/* the helpers as emit.c prints them: sind and cosd in double-word
 		   where the evaluation type has it, sinvers_deg in double-word

@@ -12,6 +12,7 @@
 
 #include "bound-table.h"
 #include "dd.h"
+#include "fast-trig.h"
 #include "gappa-table.h"
 #include "reparse.h"
 #include "util.h"
@@ -225,11 +226,39 @@ static int uses_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, pre
    point and P1 (entries of R and I - R) in plain arithmetic, as the point
    function computes them; the other derivatives, polynomials of degree up
    to five whose plain evaluation loses some 6 ulps, in double-word
-   arithmetic from libm's sin and cos (print_fast_derived). */
+   arithmetic from the same plain sin and cos (print_fast_derived). */
 static int fast_derived_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, prec_id prec)
 {
 	return style == STYLE_FAST && fn_is_derivative(fn) && fn->build == BUILD_ROTATION && precs[prec].double_word
 	       && !o->plain;
+}
+
+/* Does the function take sin and cos of radians from the helper of
+   fast-trig.c: the fast style evaluated in double (a derivative's
+   double-word part reads them plain, as its plain part), but with
+   --libm-trig */
+static int uses_fast_trig(const emit_opts_t *o, style_t style, prec_id prec)
+{
+	return style == STYLE_FAST && prec_eval(prec, style) == &precs[PREC_DOUBLE] && !o->libm_trig;
+}
+
+/* Does a function of the selection (the catalog's, or the data file's:
+   user, nuser) take them? */
+static int any_fast_trig(const emit_opts_t *o, const fn_spec_t *user, int nuser)
+{
+	for (int p = 0; p < NPRECS; p++) {
+		if (!((o->types >> p) & 1))
+			continue;
+		for (int i = 0; i < fn_count + nuser; i++) {
+			const fn_spec_t *fn = i < fn_count ? &fn_catalog[i] : &user[i - fn_count];
+			if (emit_selects(o, fn) && (o->styles & fn->styles & STYLE_BIT(STYLE_FAST))
+			    && uses_fast_trig(o, STYLE_FAST, (prec_id)p))
+				return 1;
+		}
+		if (o->njacobian && (o->styles & STYLE_BIT(STYLE_FAST)) && uses_fast_trig(o, STYLE_FAST, (prec_id)p))
+			return 1;
+	}
+	return 0;
 }
 
 /* "static inline ", or "static " where the qualifier says inline
@@ -380,6 +409,32 @@ static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *he
 	}
 }
 
+/* The fast style's sine and cosine in double, once, where one takes them */
+static void print_fast_trig(FILE *out, const emit_opts_t *o, const char *helper, const fn_spec_t *user, int nuser)
+{
+	char *qual;
+	if (!any_fast_trig(o, user, nuser))
+		return;
+	qual = xmalloc((o->qualifier ? strlen(o->qualifier) : 0) + 2);
+	sprintf(qual, "%s%s", o->qualifier ? o->qualifier : "", o->qualifier ? " " : "");
+	print_unused_macro(out, helper);
+	if (o->qualifier && strstr(o->qualifier, "inline")) {
+		fast_trig_print(out, helper, qual, inline_word(o));
+	} else {
+		/* inlined where it is called, as the double-word helpers are: a
+		   function of its own would be compiled for the baseline, not
+		   for the caller's clone (and GCC inlines only part of it) */
+		char *word = xmalloc(strlen(helper) + 16);
+		sprintf(word, "%ssincos_INLINE ", helper);
+		fprintf(out, "\n#ifndef %ssincos_INLINE\n#if defined(__GNUC__)\n"
+			"#define %ssincos_INLINE static inline __attribute__((always_inline))\n#else\n"
+			"#define %ssincos_INLINE static inline\n#endif\n#endif\n", helper, helper, helper);
+		fast_trig_print(out, helper, qual, word);
+		free(word);
+	}
+	free(qual);
+}
+
 static void print_dd_helpers(FILE *out, const emit_opts_t *o, const char *helper, const fn_spec_t *user, int nuser)
 {
 	for (int p = 0; p < NPRECS; p++) {
@@ -436,6 +491,7 @@ static void build_named(emitted_t *f, derivation_t *d, const fn_spec_t *fn, styl
 		f->pr.cast = f->eval->type;
 	f->pr.helper = nm->helper;
 	f->pr.fma = o->fma && style != STYLE_PAPER;
+	f->pr.fast_trig = uses_fast_trig(o, style, prec);
 	f->dd = NULL;
 	if (uses_dd(o, fn, style, prec) || fast_derived_dd(o, fn, style, prec)) {
 		f->dd = xmalloc(strlen(nm->helper) + 8);
@@ -512,6 +568,16 @@ static int calls_trig(const tree_t *t)
 	return 0;
 }
 
+/* Does the code take sin or cos of radians (the fast style's helper's in
+   double)? */
+static int calls_radian_trig(const tree_t *t)
+{
+	for (int i = 0; i < t->count; i++)
+		if (t->n[i].op == N_CALL && (strcmp(t->n[i].text, "sin") == 0 || strcmp(t->n[i].text, "cos") == 0))
+			return 1;
+	return 0;
+}
+
 /* Where a table proves a bound for this very code: the sentence that
    states it (and Gappa's, if certified has one). */
 static void print_bounds(FILE *out, const emitted_t *f, const emit_opts_t *o)
@@ -546,6 +612,11 @@ static void print_bounds(FILE *out, const emitted_t *f, const emit_opts_t *o)
 		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
 			     "   (libm's hypot within %g ulp, no underflow; docs/bounds.md)", b,
 			defaults.hypot_ulps[prec_eval(f->c.prec, f->c.style) - precs]);
+	else if (f->pr.fast_trig && calls_radian_trig(&f->c.t))
+		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
+			     "   (its sin and cos within %g ulp: the helper's, proved within %.3g for\n"
+			     "   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md)", b,
+			defaults.libm_ulps[prec_eval(f->c.prec, f->c.style) - precs], fast_trig_bound());
 	else if (f->c.fn->form == FORM_UNIT && f->c.style == STYLE_PAPER)
 		/* the formula takes the direction as unit: off the rotation by
 		   what |<u,v,w>| - 1 makes, which is not a rounding */
@@ -739,7 +810,7 @@ static void print_invariants_finite(FILE *out, const emitted_t *f, const char *c
 /* A fast derivative's statements (fast_derived_dd): the outputs the
    rotation's entries give, and the point, in plain arithmetic; then the
    others from the same tree printed again in double-word arithmetic, with
-   libm's sin and cos, reading what the first part declared that it would
+   plain sin and cos (fast-trig.c's helper's in double), reading what the first part declared that it would
    compute the same (the scaled direction, sin and cos); its own named
    temporaries are K_dd, L_dd, ....  The two parts are proved together. */
 static void print_fast_derived(FILE *out, emitted_t *f, const int *roots, const int *printed,
@@ -771,6 +842,7 @@ static void print_fast_derived(FILE *out, emitted_t *f, const int *roots, const 
 	wide.helper = f->pr.helper;
 	wide.dd = f->dd;
 	wide.plain_trig = 1;
+	wide.fast_trig = f->pr.fast_trig;
 	wide.suffix = nplain ? "_dd" : NULL;    /* apart from the plain part's names */
 	wide.temps = f->pr.temps;    /* t0, t1, ... go on where the plain part stopped */
 	wide.reuse = tree_reused_names(&f->pr, &wide);
@@ -1142,11 +1214,13 @@ int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner,
 		fputs("#include <float.h>\n#include <math.h>\n\n#include \"axisrot.h\"\n#include \"axisrot-internal.h\"\n", body);
 		print_dd_helpers(body, o, "axisrot__", NULL, 0);
 		print_degree_helpers(body, o, "axisrot__", NULL, 0);
+		print_fast_trig(body, o, "axisrot__", NULL, 0);
 	} else {
 		fputs("#include <float.h>\n#include <math.h>\n#include <stddef.h>\n#include <stdint.h>\n", body);
 		emit_helpers(body, o, &nm);
 		print_dd_helpers(body, o, nm.helper, user, nuser);
 		print_degree_helpers(body, o, nm.helper, user, nuser);
+		print_fast_trig(body, o, nm.helper, user, nuser);
 	}
 	if (o->njacobian && !(jac = jacobian_specs(o, user, nuser))) {
 		fclose(body);

@@ -24,6 +24,7 @@ typedef struct {
 	int header_only;        /* one .h of static inline functions */
 	int fma;                /* explicit fma() in the accurate style */
 	int plain;              /* the accurate style without double-word arithmetic */
+	int libm_trig;          /* the fast style's sin and cos from libm, not fast-trig.c's */
 	const char *qualifier;  /* before each function, e.g. "__host__ __device__" */
 	int unproved;           /* --unproved: proofs were not required */
 	const char *bounds;     /* NULL, or the proved bounds (docs/bounds.tsv) each

@@ -46,6 +46,7 @@
 
 #include "bound.h"
 #include "deg-bound.h"
+#include "fast-trig.h"
 #include "gappa-dd.h"
 #include "tree.h"
 #include "util.h"
@@ -84,7 +85,9 @@ static const char *format_of(const prec_t *p)
 }
 
 /* How far the code's value of the angle's function n can be from the exact
-   one, as bound.c takes it: libm's sin and cos, or the helpers of degrees
+   one, as bound.c takes it: libm's sin and cos (and the fast style's in
+   double, fast-trig.c's helper's, libm's beyond 2^19: the larger error,
+   absolute, as here for libm's too), or the helpers of degrees
    (deg-bound.h): sinvers_deg's in plain arithmetic (the double-word one
    has no script), sind's and cosd's double-word ones rounded once where
    the type has them (half an ulp of a value at most 1, and theirs). */
@@ -94,6 +97,9 @@ static double trig_error(const fn_ctx_t *c, const gappa_opts_t *o, const node_t 
 	const double ulps = o->libm_ulps[eval - precs], libm = ulps * ldexp(1.0, -eval->bits);
 	deg_bound_t deg;
 	const char *why;
+	if ((strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0) && c->style == STYLE_FAST
+	    && eval == &precs[PREC_DOUBLE])
+		return fmax(libm, ldexp(fast_trig_bound(), -53));
 	if (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0)
 		return libm;
 	/* no script has sinvers_deg in double-word (gappa_faces) */

@@ -66,6 +66,8 @@ static const char help_c[] =
 	"    --header-only              one .h of static inline functions, C99 and C++\n"
 	"    --fma                      explicit fma() in the accurate and fast styles\n"
 	"    --plain                    the accurate style without double-word arithmetic\n"
+	"    --libm-trig                the fast style's sin and cos from libm, not from its\n"
+	"                               own helper (PREFIX_sincos, gen/fast-trig.c)\n"
 	"    --qualifier STRING         before each function, e.g. '__host__ __device__'\n"
 	"    --unproved                 emit even where a proof fails, marked so\n"
 	"    --bounds FILE              state in each function's comment the bound\n"
@@ -650,6 +652,8 @@ static int parse_c_options(int argc, char **argv, const char *cmd, emit_opts_t *
 			o->fma = user = 1;
 		} else if (strcmp(a, "--plain") == 0) {
 			o->plain = user = 1;
+		} else if (strcmp(a, "--libm-trig") == 0) {
+			o->libm_trig = user = 1;
 		} else if (strcmp(a, "--unproved") == 0 && unproved) {
 			*unproved = 1;
 		} else if (strcmp(a, "--type") == 0) {
@@ -784,6 +788,10 @@ static int parse_c_options(int argc, char **argv, const char *cmd, emit_opts_t *
 	if (o->plain && !(o->styles & STYLE_BIT(STYLE_ACCURATE))) {
 		usage_error(cmd, "--plain changes the accurate style only, and --style selects %s",
 			    (o->styles & STYLE_BIT(STYLE_FAST)) ? "others" : "the paper style alone");
+		return 0;
+	}
+	if (o->libm_trig && !(o->styles & STYLE_BIT(STYLE_FAST))) {
+		usage_error(cmd, "--libm-trig changes the fast style only, and --style does not select it");
 		return 0;
 	}
 	if (o->fma && !(o->styles & (STYLE_BIT(STYLE_ACCURATE) | STYLE_BIT(STYLE_FAST)))) {

@@ -23,7 +23,8 @@
      fma(x, y, z)     x*y + z
      sqrt, hypot      a value whose square is the argument's (checked)
      sin, cos         the printed tree's value of sin or cos of the same
-                      argument, structurally
+                      argument, structurally (and H sincos(x).s, .c: the
+                      fast style's helper)
      H scale(a, b, c) the printed tree's scale of the same arguments
      D_add_qd(x, y)   and sub, mul, div, neg, round, sqrt_q/d, sincos(x).s,
                       sincos_deg(x).s:
@@ -327,6 +328,19 @@ static int call(reader_t *rd, const char *name)
 		return arguments(rd, args, 1) ? printed_fn(rd, base + nh, args[0]) : -1;
 	if (strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "sinvers_deg") == 0)
 		return sinvers_deg(rd);
+	if (p->fast_trig && strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "sincos") == 0) {
+		/* the fast style's plain sincos: const HELPERsc trig =
+		   HELPERsincos(x), or one of its fields */
+		if (!arguments(rd, args, 1))
+			return -1;
+		if (!accept(rd, "."))
+			return tree_call(&rd->r, "sincos", args[0], -1);
+		if (accept(rd, "s"))
+			return sin_cos(rd, 's', args[0], 0);
+		if (accept(rd, "c"))
+			return sin_cos(rd, 'c', args[0], 0);
+		return fail(rd, "expected .s or .c");
+	}
 	if (strcmp(base, "fabs") == 0)
 		return arguments(rd, args, 1) ? tree_call(&rd->r, "fabs", args[0], -1) : -1;
 	if (strcmp(base, "fmax") == 0)

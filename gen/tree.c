@@ -356,6 +356,12 @@ static void print_trig_field(FILE *out, const print_ctx_t *p, int a, char field)
 	fprintf(out, "%s.%c", tree_trig_name(trig_index(p, a), buf), field);
 }
 
+/* Is n a sine or cosine of radians that the helper HELPERsincos gives? */
+static int fast_trig_call(const print_ctx_t *p, const node_t *n)
+{
+	return p->fast_trig && n->op == N_CALL && (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0);
+}
+
 /* A pair of sin and cos of a to declare: its name, or NULL. */
 static const char *new_trig(print_ctx_t *p, int a, char *buf)
 {
@@ -762,6 +768,16 @@ static void print_node(FILE *out, print_ctx_t *p, int id, int top)
 			fprintf(out, ").%c", n->text[0]);
 			break;
 		}
+		if (fast_trig_call(p, n)) {
+			if (trig_index(p, n->a) >= 0) {
+				print_trig_field(out, p, n->a, n->text[0]);
+				break;
+			}
+			fprintf(out, "%ssincos(", p->helper);
+			print_operand(out, p, n->a, 0, 0);
+			fprintf(out, ").%c", n->text[0]);
+			break;
+		}
 		/* sind and cosd are the helpers' */
 		fprintf(out, "%s%s%s(", strcmp(n->text, "sind") && strcmp(n->text, "cosd") ? "" : p->helper,
 			n->text, sfx);
@@ -861,6 +877,11 @@ void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *l
 			    && (pair = new_trig(p, n->a, buf))) {
 				fprintf(out, "%sconst %s_%s %s = %s_%s(", indent, p->dd,
 					tree_is_degree_pair(n->text) ? "sv" : "sc", pair, p->dd, dd_trig_helper(n->text));
+				print_operand(out, p, n->a, 0, 0);
+				fputs(");\n", out);
+			} else if (!is_dd(p, i) && n->op == N_CALL && fast_trig_call(p, n)
+				   && (pair = new_trig(p, n->a, buf))) {
+				fprintf(out, "%sconst %ssc %s = %ssincos(", indent, p->helper, pair, p->helper);
 				print_operand(out, p, n->a, 0, 0);
 				fputs(");\n", out);
 			} else if (!is_dd(p, i) && n->op == N_CALL && tree_is_degree_pair(n->text)

@@ -126,8 +126,12 @@ typedef struct {
 	   node but the parameters, constants, libm calls and exact scalings
 	   is computed as an unevaluated sum hi + lo, rounded once at the end */
 	const char *dd;
-	/* with dd: sin and cos by libm, plain, the rest in double-word */
+	/* with dd: sin and cos plain (libm's, or fast_trig's), the rest in
+	   double-word */
 	int plain_trig;
+	/* sin and cos of radians, plain, by the helper HELPERsincos, one
+	   reduction for both (the fast style in double: fast-trig.c) */
+	int fast_trig;
 	/* NULL, or for each node the name another printing of the same tree
 	   gave it, in the same function before this one (NULL: none), from
 	   tree_reused_names: those this printing reads as they are */

@@ -83,13 +83,17 @@
      in degrees are the double-word sin and cos of degrees rounded once,
      in every style.  T_xz scales <u,v> first and T_z <u,v,w>, so that
      any finite direction off the z axis works.  The rotations' fast_
-     names compute the same entries in plain arithmetic from libm's sin
-     and cos (in degrees, from the double-word ones rounded), in double
+     names compute the same entries in plain arithmetic from the fast
+     style's sin and cos (below; in degrees, from the double-word ones
+     rounded), in double
      for float: xyz and zyx within 3.001 ulps of 1 in double, proved;
      their paper_ names the same in the argument's type (float in float).
    - The fast style (axisrot_fast_<same name>) computes the accurate
-     style's rewrites in plain arithmetic with libm's sin and cos of
-     theta/2: one sin/cos call and about 40 operations for the 4x4 matrix,
+     style's rewrites in plain arithmetic with sin and cos of theta/2
+     from its own helper, in double (float's too), one reduction for both
+     and about 0.7 of libm's sin and cos' time, proved within 0.906 ulp of
+     1 for |theta/2| <= 2^19 (libm's beyond; long double's are libm's):
+     that and about 40 operations for the 4x4 matrix,
      any finite direction (scaled by a power of two), no range error;
      proved within the bounds below, and measured within about 3 ulps
      for the 3x3 matrices, 9 for the 4x4 ones (their translation column)
@@ -114,14 +118,14 @@
      whose own error where |<u,v,w>| is not 1 comes on top):
                             paper                      fast
                             double   float    long d.  double   float    long d.
-       line_matrix          38.58    38.58    41.12    53.96    0.5001   62.33
-       line_matrix_unit     21.82    21.82    24.05    67.07    0.5001   137.9
-       line_point           84.78    84.78    87.65    128.2    0.5001   146.7
-       line_point_unit      48.68    48.68    51.47    160.6    0.5001   301.1
+       line_matrix          38.58    38.58    41.12    53.98    0.5001   62.33
+       line_matrix_unit     21.82    21.82    24.05    67.58    0.5001   137.9
+       line_point           84.78    84.78    87.65    128.4    0.5001   146.7
+       line_point_unit      48.68    48.68    51.47    160.4    0.5001   301.1
        axis_matrix          4.251    4.251    4.501    6.001    0.2501   7.146
-       axis_matrix_unit     2.584    2.584    3.106    5.216    0.2501   21.57
-       axis_point           40.39    40.39    41.37    57.96    0.5001   66.46
-       axis_point_unit      21.44    21.44    22.17    72.07    0.5001   142.8
+       axis_matrix_unit     2.584    2.584    3.106    5.229    0.2501   21.57
+       axis_point           40.39    40.39    41.37    58.11    0.5001   66.46
+       axis_point_unit      21.44    21.44    22.17    72.41    0.5001   142.8
        two_point_matrix     46.31    46.31    49.43    64.01    0.5001   72.23
        rx                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        ry                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
@@ -141,13 +145,13 @@
        rz_deg               -        -        -        0.2502   0.2501   0.2502
        xyz_deg              -        -        -        2.251    0.2501   2.251
        zyx_deg              -        -        -        2.251    0.2501   2.251
-       line_point_jacobian  -        -        -        127.2    0.5001   145.7
-       axis_point_jacobian  -        -        -        56.96    0.5001   65.46
-       line_matrix_dtheta   -        -        -        10.7     0.5001   20.39
-       line_points          78.96    78.96    84.47    128.6    0.5001   146.5
-       line_points_unit     43.02    43.02    47.45    166.1    0.5001   319.3
-       line_points_soa      78.96    78.96    84.47    128.6    0.5001   146.5
-       line_points_soa_unit 43.02    43.02    47.45    166.1    0.5001   319.3
+       line_point_jacobian  -        -        -        127.4    0.5001   145.7
+       axis_point_jacobian  -        -        -        57.11    0.5001   65.46
+       line_matrix_dtheta   -        -        -        10.69    0.5001   20.39
+       line_points          78.96    78.96    84.47    127.5    0.5001   146.5
+       line_points_unit     43.02    43.02    47.45    166.5    0.5001   319.3
+       line_points_soa      78.96    78.96    84.47    127.5    0.5001   146.5
+       line_points_soa_unit 43.02    43.02    47.45    166.5    0.5001   319.3
      and of the accurate style (in double and long double in double-word,
      its own sin and cos proved too; float computed in double):
                             accurate
@@ -608,8 +612,8 @@ void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
    double and long double (0.5 in float, computed in double), computes the
    point and its derivatives in the point and P1 (entries of R and I - R)
    in plain arithmetic, the point bit for bit the fast point function's,
-   and the others in double-word arithmetic from libm's sin and cos, in
-   about 0.6 of the accurate style's time; small angles lose nothing
+   and the others in double-word arithmetic from the same plain sin and
+   cos, in about 0.6 of the accurate style's time; small angles lose nothing
    (dp/dtheta at theta = 1e-300 to the ulp).  Proved in the same units
    (the list at the top, docs/bounds.md): the accurate style within 0.51
    ulp but the Jacobian about a line, 1.01 (its branch and bound stops
@@ -755,8 +759,8 @@ void axisrot_paper_line_points_soa_unitl(long double *x, long double *y, long do
    into K/L and S/sqrt(L) (a unit direction's, to second order, rounded
    apart from K and S), the diagonal as cos theta + K/L u^2, the
    translation from P1, the direction scaled by powers of two -- in plain
-   arithmetic (float's in double) with libm's sin and cos.  Any finite
-   direction; same contracts as above. */
+   arithmetic (float's in double) with the helper's sin and cos (libm's
+   in long double).  Any finite direction; same contracts as above. */
 
 int axisrot_fast_line_matrix(double m[4][4], double a, double b, double c, double u, double v,
 	double w, double theta);

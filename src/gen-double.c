@@ -521,6 +521,94 @@ axisrot__dd_INLINE double axisrot__cosd(double x)
 }
 #endif
 
+#ifndef axisrot__UNUSED
+#if defined(__GNUC__)
+#define axisrot__UNUSED __attribute__((unused))
+#else
+#define axisrot__UNUSED
+#endif
+#endif
+
+#ifndef axisrot__sincos_INLINE
+#if defined(__GNUC__)
+#define axisrot__sincos_INLINE static inline __attribute__((always_inline))
+#else
+#define axisrot__sincos_INLINE static inline
+#endif
+#endif
+
+#ifndef axisrot__sincos_DEFINED
+#define axisrot__sincos_DEFINED
+#include <stdint.h>
+#include <string.h>
+/* sin x and cos x in plain double arithmetic, for the fast style, one
+   reduction for both (gen/fast-trig.c proves them within 0.906 ulp of 1,
+   2^-53 each, for 2^-27 <= |x| <= 2^19): x - k pi/2 as hi + lo by Cody
+   and Waite's reduction, Taylor's series economized on [-pi/4, pi/4],
+   the quarter turns exactly; below, (x, 1); beyond, and infinities and
+   NaN, libm's */
+typedef struct {
+	double s, c;
+} axisrot__sc;
+
+static axisrot__UNUSED axisrot__sc axisrot__sincos_rare(double x)
+{
+	axisrot__sc out;
+	if (fabs(x) < 7.450580596923828125e-9) {
+		out.s = x;
+		out.c = 1;
+	} else {
+		out.s = sin(x);
+		out.c = cos(x);
+	}
+	return out;
+}
+
+axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
+{
+	axisrot__sc out;
+	uint64_t bs, bc, odd, ns, nc, rs, rc, kq;
+	double kd, y, w, rh, rl, z, z2, hz, ps, pc, s, cw, c;
+	if (!(fabs(x) >= 7.450580596923828125e-9 && fabs(x) <= 524288.0))
+		return axisrot__sincos_rare(x);
+#if defined(__FAST_MATH__)
+	{
+		const int k = (int)(x * 0.63661977236758138 + copysign(0.5, x));
+		kd = (double)k;
+		kq = (uint64_t)(int64_t)k;
+	}
+#else
+	kd = x * 0.63661977236758138 + 6755399441055744.0;
+	memcpy(&kq, &kd, sizeof kq);
+	kd -= 6755399441055744.0;
+#endif
+	y = x - kd * 1.5707963267341256;    /* exact */
+	w = kd * 6.0771005065061922e-11;
+	rh = y - w;
+	rl = (y - rh) - w;
+	z = rh * rh;
+	z2 = z * z;
+	hz = 0.5 * z;
+	ps = (0.0083333333333333072 + z * -0.00019841269841242536) + z2 * ((2.7557319209226547e-06 + z * -2.5052103859027127e-08) + z2 * (1.6058252998607408e-10 + z * -7.5737921461395568e-13));
+	pc = (0.041666666666666664 + z * -0.0013888888888888859) + z2 * ((2.4801587301563198e-05 + z * -2.7557319212694749e-07) + z2 * ((2.0876753880322977e-09 + z * -1.1470247001804915e-11) + z2 * 4.7363066510489799e-14));
+	s = rh + ((rl - hz * rl) + z * rh * (-0.16666666666666666 + z * ps));
+	cw = 1 - hz;
+	c = cw + (((1 - cw) - hz) + (z2 * pc - rh * rl));
+	/* k mod 4 quarter turns (kq's low bits): sin and cos exchanged where k
+	   is odd, and negated, on their bits */
+	memcpy(&bs, &s, sizeof bs);
+	memcpy(&bc, &c, sizeof bc);
+	odd = (uint64_t)0 - (kq & 1);
+	ns = (kq & 2) << 62;
+	nc = ((kq + 1) & 2) << 62;
+	rs = ((bs & ~odd) | (bc & odd)) ^ ns;
+	rc = ((bc & ~odd) | (bs & odd)) ^ nc;
+	memcpy(&out.s, &rs, sizeof rs);
+	memcpy(&out.c, &rc, sizeof rc);
+	return out;
+}
+#endif
+
 /* axisrot_line_matrix -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
@@ -660,8 +748,9 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 53.96 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 53.98 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 124 */
 AXISROT__CLONES int axisrot_fast_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
@@ -686,8 +775,9 @@ AXISROT__CLONES int axisrot_fast_line_matrix(double m[4][4], double a, double b,
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t7 = theta * 0.5;
-	const double sh = sin(t7);
-	const double ch = cos(t7);
+	const axisrot__sc trig = axisrot__sincos(t7);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t8 = sh * 2.0;
 	const double S = ch * t8;
 	const double K = sh * t8;
@@ -832,8 +922,9 @@ void axisrot_paper_line_matrix_unit(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 67.07 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 67.58 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 87.8 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
@@ -846,8 +937,9 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit(double m[4][4], double a, dou
 	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double t4 = 0.5 * theta;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -988,8 +1080,9 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 128.2 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 128.4 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 288 */
 AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
@@ -1016,8 +1109,9 @@ AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, dou
 	const double Y = y - b;
 	const double Z = z - c;
 	const double t5 = theta * 0.5;
-	const double sh = sin(t5);
-	const double ch = cos(t5);
+	const axisrot__sc trig = axisrot__sincos(t5);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t6 = sh * 2.0;
 	const double S = ch * t6;
 	const double K = sh * t6;
@@ -1111,8 +1205,9 @@ void axisrot_paper_line_point_unit(double p[3], double x, double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 160.6 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 160.4 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 204 */
 AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
@@ -1127,8 +1222,9 @@ AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double 
 	const double Y = y - b;
 	const double Z = z - c;
 	const double t2 = 0.5 * theta;
-	const double sh = sin(t2);
-	const double ch = cos(t2);
+	const axisrot__sc trig = axisrot__sincos(t2);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t3 = sh * 2.0;
 	const double S = ch * t3;
 	const double K = sh * t3;
@@ -1254,7 +1350,8 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 6.001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 21 */
 AXISROT__CLONES int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
 	double w, double theta)
@@ -1275,8 +1372,9 @@ AXISROT__CLONES int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t6 = theta * 0.5;
-	const double sh = sin(t6);
-	const double ch = cos(t6);
+	const axisrot__sc trig = axisrot__sincos(t6);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t7 = sh * 2.0;
 	const double S = ch * t7;
 	const double K = sh * t7;
@@ -1382,8 +1480,9 @@ void axisrot_paper_axis_matrix_unit(double m[3][3], double u, double v,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 5.216 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 5.229 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 15.5 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, double v,
 	double w, double theta)
@@ -1395,8 +1494,9 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, dou
 	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double t3 = 0.5 * theta;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
+	const axisrot__sc trig = axisrot__sincos(t3);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t4 = sh * 2.0;
 	const double S = ch * t4;
 	const double K = sh * t4;
@@ -1512,8 +1612,9 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 57.96 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 58.11 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 134 */
 AXISROT__CLONES int axisrot_fast_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
@@ -1538,8 +1639,9 @@ AXISROT__CLONES int axisrot_fast_axis_point(double p[3], double x, double y, dou
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t7 = theta * 0.5;
-	const double sh = sin(t7);
-	const double ch = cos(t7);
+	const axisrot__sc trig = axisrot__sincos(t7);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t8 = sh * 2.0;
 	const double S = ch * t8;
 	const double K = sh * t8;
@@ -1616,8 +1718,9 @@ void axisrot_paper_axis_point_unit(double p[3], double x, double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 72.07 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 72.41 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 97.4 */
 AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
@@ -1630,8 +1733,9 @@ AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double 
 	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double t4 = 0.5 * theta;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -1791,7 +1895,8 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 64.01 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 350 */
 AXISROT__CLONES int axisrot_fast_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
@@ -1819,8 +1924,9 @@ AXISROT__CLONES int axisrot_fast_two_point_matrix(double m[4][4], double a, doub
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t7 = theta * 0.5;
-	const double sh = sin(t7);
-	const double ch = cos(t7);
+	const axisrot__sc trig = axisrot__sincos(t7);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t8 = sh * 2.0;
 	const double S = ch * t8;
 	const double K = sh * t8;
@@ -1916,12 +2022,14 @@ void axisrot_paper_rx(double m[4][4], double alpha)
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_fast_rx(double m[4][4], double alpha)
 {
-	const double ca = cos(alpha);
-	const double sa = sin(alpha);
+	const axisrot__sc trig = axisrot__sincos(alpha);
+	const double ca = trig.c;
+	const double sa = trig.s;
 	m[0][0] = 1.0;
 	m[0][1] = 0.0;
 	m[0][2] = 0.0;
@@ -2001,12 +2109,14 @@ void axisrot_paper_ry(double m[4][4], double beta)
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_fast_ry(double m[4][4], double beta)
 {
-	const double cb = cos(beta);
-	const double sb = sin(beta);
+	const axisrot__sc trig = axisrot__sincos(beta);
+	const double cb = trig.c;
+	const double sb = trig.s;
 	m[0][0] = cb;
 	m[0][1] = 0.0;
 	m[0][2] = sb;
@@ -2086,12 +2196,14 @@ void axisrot_paper_rz(double m[4][4], double gamma)
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_fast_rz(double m[4][4], double gamma)
 {
-	const double cg = cos(gamma);
-	const double sg = sin(gamma);
+	const axisrot__sc trig = axisrot__sincos(gamma);
+	const double cg = trig.c;
+	const double sg = trig.s;
 	m[0][0] = cg;
 	m[0][1] = -sg;
 	m[0][2] = 0.0;
@@ -2186,16 +2298,20 @@ void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 3.001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 4.51 */
 void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
 {
-	const double ca = cos(alpha);
-	const double sa = sin(alpha);
-	const double cb = cos(beta);
-	const double sb = sin(beta);
-	const double cg = cos(gamma);
-	const double sg = sin(gamma);
+	const axisrot__sc trig = axisrot__sincos(alpha);
+	const double ca = trig.c;
+	const double sa = trig.s;
+	const axisrot__sc trig2 = axisrot__sincos(beta);
+	const double cb = trig2.c;
+	const double sb = trig2.s;
+	const axisrot__sc trig3 = axisrot__sincos(gamma);
+	const double cg = trig3.c;
+	const double sg = trig3.s;
 	const double t0 = sa * sb;
 	const double t1 = ca * sb;
 	m[0][0] = cb * cg;
@@ -2292,16 +2408,20 @@ void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 3.001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 4.51 */
 void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
 {
-	const double ca = cos(alpha);
-	const double sa = sin(alpha);
-	const double cb = cos(beta);
-	const double sb = sin(beta);
-	const double cg = cos(gamma);
-	const double sg = sin(gamma);
+	const axisrot__sc trig = axisrot__sincos(alpha);
+	const double ca = trig.c;
+	const double sa = trig.s;
+	const axisrot__sc trig2 = axisrot__sincos(beta);
+	const double cb = trig2.c;
+	const double sb = trig2.s;
+	const axisrot__sc trig3 = axisrot__sincos(gamma);
+	const double cg = trig3.c;
+	const double sg = trig3.s;
 	const double t0 = sa * sb;
 	const double t1 = ca * sb;
 	m[0][0] = cb * cg;
@@ -3538,8 +3658,9 @@ AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], do
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 127.2 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 127.4 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 4320 */
 AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10],
 	double x, double y, double z, double a, double b, double c,
@@ -3565,8 +3686,9 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
 	const double Y = y - b;
 	const double Z = z - c;
 	const double t6 = theta * 0.5;
-	const double sh = sin(t6);
-	const double ch = cos(t6);
+	const axisrot__sc trig = axisrot__sincos(t6);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t7 = sh * 2.0;
 	const double S = ch * t7;
 	const double K = sh * t7;
@@ -3796,8 +3918,9 @@ AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], dou
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
-   Rounding error: at most 56.96 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 57.11 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 1830 */
 AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7],
 	double x, double y, double z, double u, double v, double w,
@@ -3821,8 +3944,9 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7]
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t7 = theta * 0.5;
-	const double sh = sin(t7);
-	const double ch = cos(t7);
+	const axisrot__sc trig = axisrot__sincos(t7);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t8 = sh * 2.0;
 	const double S = ch * t8;
 	const double K = sh * t8;
@@ -3995,8 +4119,9 @@ AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double 
 /* axisrot_fast_line_matrix_dtheta -- fast style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
-   Rounding error: at most 10.7 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 10.69 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 285 */
 AXISROT__CLONES int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
@@ -4019,8 +4144,9 @@ AXISROT__CLONES int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, do
 	const axisrot__dd iL = axisrot__dd_div_dq(1.0, L);
 	const axisrot__dd il = axisrot__dd_div_dq(1.0, l);
 	const double t7 = theta * 0.5;
-	const double sh = sin(t7);
-	const double ch = cos(t7);
+	const axisrot__sc trig = axisrot__sincos(t7);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t8 = sh * 2.0;
 	const axisrot__dd S = axisrot__dd_mul_dd(ch, t8);
 	const axisrot__dd K = axisrot__dd_mul_dd(sh, t8);
@@ -4383,8 +4509,9 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
    about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 128.6 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 127.5 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 538 */
 AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
@@ -4425,8 +4552,9 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t7 = theta * 0.5;
-	const double sh = sin(t7);
-	const double ch = cos(t7);
+	const axisrot__sc trig = axisrot__sincos(t7);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t8 = sh * 2.0;
 	const double S = ch * t8;
 	const double K = sh * t8;
@@ -4636,8 +4764,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 166.1 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 166.5 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 207 */
 AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
@@ -4651,8 +4780,9 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
 	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double t4 = 0.5 * theta;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -4922,8 +5052,9 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
    the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 128.6 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 127.5 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 538 */
 AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
@@ -4963,8 +5094,9 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t7 = theta * 0.5;
-	const double sh = sin(t7);
-	const double ch = cos(t7);
+	const axisrot__sc trig = axisrot__sincos(t7);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t8 = sh * 2.0;
 	const double S = ch * t8;
 	const double K = sh * t8;
@@ -5180,8 +5312,9 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 166.1 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   Rounding error: at most 166.5 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 207 */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
@@ -5195,8 +5328,9 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, dou
 	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double t4 = 0.5 * theta;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;

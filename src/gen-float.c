@@ -521,6 +521,94 @@ axisrot__dd_INLINE double axisrot__cosd(double x)
 }
 #endif
 
+#ifndef axisrot__UNUSED
+#if defined(__GNUC__)
+#define axisrot__UNUSED __attribute__((unused))
+#else
+#define axisrot__UNUSED
+#endif
+#endif
+
+#ifndef axisrot__sincos_INLINE
+#if defined(__GNUC__)
+#define axisrot__sincos_INLINE static inline __attribute__((always_inline))
+#else
+#define axisrot__sincos_INLINE static inline
+#endif
+#endif
+
+#ifndef axisrot__sincos_DEFINED
+#define axisrot__sincos_DEFINED
+#include <stdint.h>
+#include <string.h>
+/* sin x and cos x in plain double arithmetic, for the fast style, one
+   reduction for both (gen/fast-trig.c proves them within 0.906 ulp of 1,
+   2^-53 each, for 2^-27 <= |x| <= 2^19): x - k pi/2 as hi + lo by Cody
+   and Waite's reduction, Taylor's series economized on [-pi/4, pi/4],
+   the quarter turns exactly; below, (x, 1); beyond, and infinities and
+   NaN, libm's */
+typedef struct {
+	double s, c;
+} axisrot__sc;
+
+static axisrot__UNUSED axisrot__sc axisrot__sincos_rare(double x)
+{
+	axisrot__sc out;
+	if (fabs(x) < 7.450580596923828125e-9) {
+		out.s = x;
+		out.c = 1;
+	} else {
+		out.s = sin(x);
+		out.c = cos(x);
+	}
+	return out;
+}
+
+axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
+{
+	axisrot__sc out;
+	uint64_t bs, bc, odd, ns, nc, rs, rc, kq;
+	double kd, y, w, rh, rl, z, z2, hz, ps, pc, s, cw, c;
+	if (!(fabs(x) >= 7.450580596923828125e-9 && fabs(x) <= 524288.0))
+		return axisrot__sincos_rare(x);
+#if defined(__FAST_MATH__)
+	{
+		const int k = (int)(x * 0.63661977236758138 + copysign(0.5, x));
+		kd = (double)k;
+		kq = (uint64_t)(int64_t)k;
+	}
+#else
+	kd = x * 0.63661977236758138 + 6755399441055744.0;
+	memcpy(&kq, &kd, sizeof kq);
+	kd -= 6755399441055744.0;
+#endif
+	y = x - kd * 1.5707963267341256;    /* exact */
+	w = kd * 6.0771005065061922e-11;
+	rh = y - w;
+	rl = (y - rh) - w;
+	z = rh * rh;
+	z2 = z * z;
+	hz = 0.5 * z;
+	ps = (0.0083333333333333072 + z * -0.00019841269841242536) + z2 * ((2.7557319209226547e-06 + z * -2.5052103859027127e-08) + z2 * (1.6058252998607408e-10 + z * -7.5737921461395568e-13));
+	pc = (0.041666666666666664 + z * -0.0013888888888888859) + z2 * ((2.4801587301563198e-05 + z * -2.7557319212694749e-07) + z2 * ((2.0876753880322977e-09 + z * -1.1470247001804915e-11) + z2 * 4.7363066510489799e-14));
+	s = rh + ((rl - hz * rl) + z * rh * (-0.16666666666666666 + z * ps));
+	cw = 1 - hz;
+	c = cw + (((1 - cw) - hz) + (z2 * pc - rh * rl));
+	/* k mod 4 quarter turns (kq's low bits): sin and cos exchanged where k
+	   is odd, and negated, on their bits */
+	memcpy(&bs, &s, sizeof bs);
+	memcpy(&bc, &c, sizeof bc);
+	odd = (uint64_t)0 - (kq & 1);
+	ns = (kq & 2) << 62;
+	nc = ((kq + 1) & 2) << 62;
+	rs = ((bs & ~odd) | (bc & odd)) ^ ns;
+	rc = ((bc & ~odd) | (bs & odd)) ^ nc;
+	memcpy(&out.s, &rs, sizeof rs);
+	memcpy(&out.c, &rc, sizeof rc);
+	return out;
+}
+#endif
+
 /* axisrot_line_matrixf -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
@@ -648,7 +736,8 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
@@ -669,8 +758,9 @@ AXISROT__CLONES int axisrot_fast_line_matrixf(float m[4][4], float a, float b, f
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t4 = (double)theta * 0.5;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -811,7 +901,8 @@ void axisrot_paper_line_matrix_unitf(float m[4][4], float a, float b,
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unitf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
@@ -824,8 +915,9 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unitf(float m[4][4], float a, floa
 	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double t4 = 0.5 * (double)theta;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -952,7 +1044,8 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_line_pointf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
@@ -974,8 +1067,9 @@ AXISROT__CLONES int axisrot_fast_line_pointf(float p[3], float x, float y, float
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
 	const double t2 = (double)theta * 0.5;
-	const double sh = sin(t2);
-	const double ch = cos(t2);
+	const axisrot__sc trig = axisrot__sincos(t2);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t3 = sh * 2.0;
 	const double S = ch * t3;
 	const double K = sh * t3;
@@ -1064,7 +1158,8 @@ void axisrot_paper_line_point_unitf(float p[3], float x, float y,
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_point_unitf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
@@ -1078,8 +1173,9 @@ AXISROT__CLONES void axisrot_fast_line_point_unitf(float p[3], float x, float y,
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
 	const double t2 = 0.5 * (double)theta;
-	const double sh = sin(t2);
-	const double ch = cos(t2);
+	const axisrot__sc trig = axisrot__sincos(t2);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t3 = sh * 2.0;
 	const double S = ch * t3;
 	const double K = sh * t3;
@@ -1196,7 +1292,8 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 AXISROT__CLONES int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
@@ -1213,8 +1310,9 @@ AXISROT__CLONES int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, f
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t3 = (double)theta * 0.5;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
+	const axisrot__sc trig = axisrot__sincos(t3);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t4 = sh * 2.0;
 	const double S = ch * t4;
 	const double K = sh * t4;
@@ -1320,7 +1418,8 @@ void axisrot_paper_axis_matrix_unitf(float m[3][3], float u, float v,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unitf(float m[3][3], float u, float v,
 	float w, float theta)
@@ -1332,8 +1431,9 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unitf(float m[3][3], float u, floa
 	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double t3 = 0.5 * (double)theta;
-	const double sh = sin(t3);
-	const double ch = cos(t3);
+	const axisrot__sc trig = axisrot__sincos(t3);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t4 = sh * 2.0;
 	const double S = ch * t4;
 	const double K = sh * t4;
@@ -1437,7 +1537,8 @@ int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_axis_pointf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
@@ -1458,8 +1559,9 @@ AXISROT__CLONES int axisrot_fast_axis_pointf(float p[3], float x, float y, float
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t4 = (double)theta * 0.5;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -1532,7 +1634,8 @@ void axisrot_paper_axis_point_unitf(float p[3], float x, float y,
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_axis_point_unitf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
@@ -1545,8 +1648,9 @@ AXISROT__CLONES void axisrot_fast_axis_point_unitf(float p[3], float x, float y,
 	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double t4 = 0.5 * (double)theta;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -1693,7 +1797,8 @@ int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_two_point_matrixf(float m[4][4], float a, float b,
 	float c, float d, float e, float f, float theta)
@@ -1717,8 +1822,9 @@ AXISROT__CLONES int axisrot_fast_two_point_matrixf(float m[4][4], float a, float
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t4 = (double)theta * 0.5;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -1813,12 +1919,14 @@ void axisrot_paper_rxf(float m[4][4], float alpha)
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_rxf(float m[4][4], float alpha)
 {
-	const double ca = cos((double)alpha);
-	const double sa = sin((double)alpha);
+	const axisrot__sc trig = axisrot__sincos((double)alpha);
+	const double ca = trig.c;
+	const double sa = trig.s;
 	m[0][0] = (float)1.0;
 	m[0][1] = (float)0.0;
 	m[0][2] = (float)0.0;
@@ -1897,12 +2005,14 @@ void axisrot_paper_ryf(float m[4][4], float beta)
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_ryf(float m[4][4], float beta)
 {
-	const double cb = cos((double)beta);
-	const double sb = sin((double)beta);
+	const axisrot__sc trig = axisrot__sincos((double)beta);
+	const double cb = trig.c;
+	const double sb = trig.s;
 	m[0][0] = (float)cb;
 	m[0][1] = (float)0.0;
 	m[0][2] = (float)sb;
@@ -1981,12 +2091,14 @@ void axisrot_paper_rzf(float m[4][4], float gamma)
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_rzf(float m[4][4], float gamma)
 {
-	const double cg = cos((double)gamma);
-	const double sg = sin((double)gamma);
+	const axisrot__sc trig = axisrot__sincos((double)gamma);
+	const double cg = trig.c;
+	const double sg = trig.s;
 	m[0][0] = (float)cg;
 	m[0][1] = (float)-sg;
 	m[0][2] = (float)0.0;
@@ -2077,16 +2189,20 @@ void axisrot_paper_xyzf(float m[4][4], float alpha, float beta, float gamma)
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_xyzf(float m[4][4], float alpha, float beta, float gamma)
 {
-	const double ca = cos((double)alpha);
-	const double sa = sin((double)alpha);
-	const double cb = cos((double)beta);
-	const double sb = sin((double)beta);
-	const double cg = cos((double)gamma);
-	const double sg = sin((double)gamma);
+	const axisrot__sc trig = axisrot__sincos((double)alpha);
+	const double ca = trig.c;
+	const double sa = trig.s;
+	const axisrot__sc trig2 = axisrot__sincos((double)beta);
+	const double cb = trig2.c;
+	const double sb = trig2.s;
+	const axisrot__sc trig3 = axisrot__sincos((double)gamma);
+	const double cg = trig3.c;
+	const double sg = trig3.s;
 	const double t0 = sa * sb;
 	const double t1 = ca * sb;
 	m[0][0] = (float)(cb * cg);
@@ -2179,16 +2295,20 @@ void axisrot_paper_zyxf(float m[4][4], float alpha, float beta, float gamma)
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma)
 {
-	const double ca = cos((double)alpha);
-	const double sa = sin((double)alpha);
-	const double cb = cos((double)beta);
-	const double sb = sin((double)beta);
-	const double cg = cos((double)gamma);
-	const double sg = sin((double)gamma);
+	const axisrot__sc trig = axisrot__sincos((double)alpha);
+	const double ca = trig.c;
+	const double sa = trig.s;
+	const axisrot__sc trig2 = axisrot__sincos((double)beta);
+	const double cb = trig2.c;
+	const double sb = trig2.s;
+	const axisrot__sc trig3 = axisrot__sincos((double)gamma);
+	const double cg = trig3.c;
+	const double sg = trig3.s;
 	const double t0 = sa * sb;
 	const double t1 = ca * sb;
 	m[0][0] = (float)(cb * cg);
@@ -3324,7 +3444,8 @@ int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
 	float x, float y, float z, float a, float b, float c, float u,
@@ -3347,8 +3468,9 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10]
 	const double Y = (double)y - (double)b;
 	const double Z = (double)z - (double)c;
 	const double t4 = (double)theta * 0.5;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -3549,7 +3671,8 @@ int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
 	float x, float y, float z, float u, float v, float w, float theta)
@@ -3568,8 +3691,9 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t4 = (double)theta * 0.5;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -3718,7 +3842,8 @@ int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b,
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 2.41 */
 AXISROT__CLONES int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
@@ -3737,8 +3862,9 @@ AXISROT__CLONES int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, flo
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t4 = (double)theta * 0.5;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -4064,7 +4190,8 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_line_pointsf(float (*out)[3], const float (*in)[3],
 	size_t n, float a, float b, float c, float u, float v, float w,
@@ -4101,8 +4228,9 @@ AXISROT__CLONES int axisrot_fast_line_pointsf(float (*out)[3], const float (*in)
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t4 = (double)theta * 0.5;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -4301,7 +4429,8 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_points_unitf(float (*out)[3], const float (*in)[3],
 	size_t n, float a, float b, float c, float u, float v, float w,
@@ -4315,8 +4444,9 @@ AXISROT__CLONES void axisrot_fast_line_points_unitf(float (*out)[3], const float
 	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double t4 = 0.5 * (double)theta;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -4567,7 +4697,8 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_line_points_soaf(float *x, float *y, float *z, size_t n,
 	float a, float b, float c, float u, float v, float w, float theta)
@@ -4602,8 +4733,9 @@ AXISROT__CLONES int axisrot_fast_line_points_soaf(float *x, float *y, float *z, 
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
 	const double t4 = (double)theta * 0.5;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;
@@ -4807,7 +4939,8 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
+   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unitf(float *x, float *y, float *z,
 	size_t n, float a, float b, float c, float u, float v, float w,
@@ -4821,8 +4954,9 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitf(float *x, float *y, floa
 	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double t4 = 0.5 * (double)theta;
-	const double sh = sin(t4);
-	const double ch = cos(t4);
+	const axisrot__sc trig = axisrot__sincos(t4);
+	const double sh = trig.s;
+	const double ch = trig.c;
 	const double t5 = sh * 2.0;
 	const double S = ch * t5;
 	const double K = sh * t5;

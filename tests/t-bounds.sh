@@ -39,18 +39,23 @@ table=docs/bounds.tsv
 # so at most 1 in the 4th digit above it); in float, computed in double
 # and rounded once, a quarter of an ulp of the scale: an entry of a
 # rotation is at most 1, so below 1 it rounds within half an ulp of
-# [1/2, 1), and at 1 it stays
+# [1/2, 1), and at 1 it stays.  The fast style's in double are its own
+# helper's (gen/fast-trig.c), within 0.906 ulp of 1 where it computes them
+# and libm's beyond: the larger of the two, 0.906 half-ulps of 1 here, and
+# libm's 2 below
 "$gen" bounds --format tsv --only rx --style paper,fast --libm-ulps 3,0.75,2.5 gen/murray.txt > "$dir/rx.tsv"
+"$gen" bounds --format tsv --only rx --style fast --type double --libm-ulps 3,2,2.5 gen/murray.txt | grep -v '^#' >> "$dir/rx.tsv"
 want='double paper 0.375
 float paper 1.5
 long-double paper 1.25
-double fast 0.375
+double fast 0.453
 float fast 0.25
-long-double fast 1.25'
+long-double fast 1.25
+double fast 1'
 got=$(grep -v '^#' "$dir/rx.tsv" | awk -F'\t' '{ print $2, $3, $5 }')
-{ echo "$want"; echo "$got"; } | awk 'NR <= 6 { w[NR] = $3; k[NR] = $1 " " $2; next }
-	{ i = NR - 6; if ($1 " " $2 != k[i] || !($3 >= w[i] && $3 <= w[i] * 1.0011)) bad = 1 }
-	END { exit bad || NR != 12 }' && ok || bad "rx's bounds with --libm-ulps 3,0.75,2.5: $got"
+{ echo "$want"; echo "$got"; } | awk 'NR <= 7 { w[NR] = $3; k[NR] = $1 " " $2; next }
+	{ i = NR - 7; if ($1 " " $2 != k[i] || !($3 >= w[i] && $3 <= w[i] * 1.0011)) bad = 1 }
+	END { exit bad || NR != 14 }' && ok || bad "rx's bounds with --libm-ulps 3,0.75,2.5 (and 3,2,2.5): $got"
 "$gen" bounds --format tsv --only rx --style paper --type double --libm-ulps 1,0,2 gen/murray.txt \
 	| grep -v '^#' | awk -F'\t' '{ exit !($5 < 1e-12) }' && ok || bad "rx with exact sin and cos is not bounded by 0 (to the analysis's own rounding)"
 

@@ -24,6 +24,7 @@ sets="plain||
 paper|--style paper|
 both|--style accurate --style paper|
 fast|--style fast|
+fast-libm|--style fast --libm-trig|
 header|--header-only|
 header-both-col-row|--header-only --style accurate --style paper --style fast --layout column-major --vectors row|
 fma|--fma|

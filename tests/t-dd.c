@@ -2,8 +2,10 @@
 /* t-dd -- the double-word arithmetic of the accurate style (the helpers
    gen/dd.c prints into every generated file), in double and long double,
    against MPFR: exact sums and products of two numbers, the rest to about
-   twice the type's precision, sin and cos of theta/2 to 2^-(p+5).  Built
-   twice: with Dekker's exact product, and with -DAXISROT__FMA (fma). */
+   twice the type's precision, sin and cos of theta/2 to 2^-(p+5); and the
+   fast style's plain sine and cosine (gen/fast-trig.c) within their proved
+   error.  Built twice: with Dekker's exact product, and with
+   -DAXISROT__FMA (fma). */
 #include <check.h>
 #include <float.h>
 #include <math.h>
@@ -15,6 +17,7 @@
 #include "dd-helpers.h"
 #include "dd.h"
 #include "deg-bound.h"
+#include "fast-trig.h"
 #include "rng.h"
 #include "suite.h"
 
@@ -38,6 +41,67 @@
 #define MANT LDBL_MANT_DIG
 #define TNAME "long double"
 #include "dd-body.h"
+
+/* The fast style's sine and cosine (gen/fast-trig.c, tdd__sincos): for
+   2^-27 <= |x| <= 2^19 within fast_trig_bound() units 2^-53 of MPFR's;
+   below, (x, 1) exactly (a zero's sign kept); beyond, and for infinities
+   and NaN, libm's, bit for bit.  x uniform over [-pi, pi] (theta/2 for
+   |theta| <= 2 pi), log-uniform up to 2^19, near multiples of pi/2 (where
+   the reduction cancels), and at the ends of the ranges. */
+START_TEST(fast_sincos)
+{
+	const double bound = ldexp(fast_trig_bound(), -53);
+	int iter = _i;
+	mpfr_t X, S, C;
+	mpfr_inits2(256, X, S, C, (mpfr_ptr)0);
+	rng_start_at(iter);
+	for (int j = 0; j < 20; j++) {
+		int kind = rnd_int(0, 5);
+		double x, es, ec;
+		tdd__sc r;
+		if (kind == 0)
+			x = (2 * rnd_unit() - 1) * 3.141592653589793;
+		else if (kind == 1)
+			x = (double)rnd_logu(0x1p-27L, 0x1p19L);
+		else if (kind == 2)
+			x = (double)(rnd_int(1, 333000) * 1.5707963267948966192313216916397514L)
+			    + ldexp(2 * rnd_unit() - 1, -rnd_int(10, 60));
+		else if (kind == 3) {
+			static const double ends[] = {0x1p-27, 0x1p19, 0.78539816339744828, 2.3561944901923448};
+			x = ends[rnd_int(0, 3)];
+			for (int steps = rnd_int(-3, 3); steps != 0; steps += steps < 0 ? 1 : -1)
+				x = nextafter(x, steps < 0 ? 0 : INFINITY);
+		} else if (kind == 4)
+			x = (double)rnd_logu(0x1p19L, 1e300L) * (rnd_unit() < 0.5 ? 1 : 0x1p-46 * 0x1p-300);
+		else {
+			static const double odd[] = {0.0, 0x1p-1074, 1e-10, INFINITY, NAN};
+			x = odd[rnd_int(0, 4)];
+		}
+		if (rnd_unit() < 0.5)
+			x = -x;
+		r = tdd__sincos(x);
+		if (!(fabs(x) >= 0x1p-27 && fabs(x) <= 0x1p19)) {
+			double ws = fabs(x) < 0x1p-27 ? x : sin(x), wc = fabs(x) < 0x1p-27 ? 1 : cos(x);
+			ck_assert_msg(memcmp(&r.s, &ws, sizeof ws) == 0 && memcmp(&r.c, &wc, sizeof wc) == 0,
+				      "fast sincos(%a) = %a, %a, want %a, %a (AXISROT_SEED=%llu AXISROT_ITERATION=%d)", x,
+				      r.s, r.c, ws, wc, (unsigned long long)rng_seed, iter);
+			continue;
+		}
+		mpfr_set_d(X, x, MPFR_RNDN);
+		mpfr_sin_cos(S, C, X, MPFR_RNDN);
+		mpfr_sub_d(S, S, r.s, MPFR_RNDN);
+		mpfr_sub_d(C, C, r.c, MPFR_RNDN);
+		es = fabs(mpfr_get_d(S, MPFR_RNDA));
+		ec = fabs(mpfr_get_d(C, MPFR_RNDA));
+		ck_assert_msg(es <= bound && ec <= bound,
+			      "fast sincos(%a) = %a, %a: errors %g and %g units 2^-53, proved %g (AXISROT_SEED=%llu "
+			      "AXISROT_ITERATION=%d)", x, r.s, r.c, ldexp(es, 53), ldexp(ec, 53), fast_trig_bound(),
+			      (unsigned long long)rng_seed, iter);
+	}
+	mpfr_clears(X, S, C, (mpfr_ptr)0);
+	mpfr_free_cache();
+}
+END_TEST
 
 START_TEST(double_word) { dd_sample(_i); }
 START_TEST(double_wordl) { dd_samplel(_i); }
@@ -106,6 +170,7 @@ int main(void)
 	tcase_add_loop_test(tc, double_wordl, first, end);
 	tcase_add_loop_test(tc, within_proved, first, end);
 	tcase_add_loop_test(tc, within_provedl, first, end);
+	tcase_add_loop_test(tc, fast_sincos, first, end);
 	rng_range(SAMPLES / 50, &first, &end);    /* 1000 products each, 200 quotients */
 	tcase_add_loop_test(tc, round_div2, first, end);
 	tcase_add_loop_test(tc, round_div2l, first, end);

@@ -1,0 +1,22 @@
+/* SPDX-License-Identifier: MIT */
+/* fast-trig -- the fast style's sine and cosine in double: one reduction
+   for both, in plain arithmetic, printed and proved here */
+#ifndef AXISROT_GEN_FAST_TRIG_H
+#define AXISROT_GEN_FAST_TRIG_H
+
+#include <stdio.h>
+
+/* Print the helper HELPERsincos (and its type HELPERsc and its rare
+   arguments' HELPERsincos_rare), guarded; qualifier is "" or, say,
+   "__host__ __device__ ", inline_word "static inline " or "static ". */
+void fast_trig_print(FILE *out, const char *helper, const char *qualifier, const char *inline_word);
+
+/* Its error for 2^-27 <= |x| <= 2^19 (FAST_TRIG_XMAX), where it computes
+   them itself: its sine and cosine within the returned number of units
+   2^-53 of sin x and cos x; below, (x, 1), within 2^-55; beyond, and for
+   infinities and NaN, libm's sin and cos.  Rounded up. */
+double fast_trig_bound(void);
+
+#define FAST_TRIG_XMAX 524288.0
+
+#endif
