@@ -409,14 +409,21 @@ static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *he
 	}
 }
 
+/* The qualifier and a space, or "", to free */
+static char *qualifier_word(const emit_opts_t *o)
+{
+	char *qual = xmalloc((o->qualifier ? strlen(o->qualifier) : 0) + 2);
+	sprintf(qual, "%s%s", o->qualifier ? o->qualifier : "", o->qualifier ? " " : "");
+	return qual;
+}
+
 /* The fast style's sine and cosine in double, once, where one takes them */
 static void print_fast_trig(FILE *out, const emit_opts_t *o, const char *helper, const fn_spec_t *user, int nuser)
 {
 	char *qual;
 	if (!any_fast_trig(o, user, nuser))
 		return;
-	qual = xmalloc((o->qualifier ? strlen(o->qualifier) : 0) + 2);
-	sprintf(qual, "%s%s", o->qualifier ? o->qualifier : "", o->qualifier ? " " : "");
+	qual = qualifier_word(o);
 	print_unused_macro(out, helper);
 	if (o->qualifier && strstr(o->qualifier, "inline")) {
 		fast_trig_print(out, helper, qual, inline_word(o));
@@ -443,8 +450,7 @@ static void print_dd_helpers(FILE *out, const emit_opts_t *o, const char *helper
 			continue;
 		prefix = xmalloc(strlen(helper) + 8);
 		sprintf(prefix, "%sdd%s", helper, precs[p].suffix);
-		qual = xmalloc((o->qualifier ? strlen(o->qualifier) : 0) + 2);
-		sprintf(qual, "%s%s", o->qualifier ? o->qualifier : "", o->qualifier ? " " : "");
+		qual = qualifier_word(o);
 		/* once, however many headers of one prefix are included */
 		fprintf(out, "\n#ifndef %s_DEFINED\n#define %s_DEFINED", prefix, prefix);
 		dd_print_helpers(out, prefix, precs[p].type, qual);

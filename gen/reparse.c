@@ -257,6 +257,23 @@ static int arguments(reader_t *rd, int *args, int count)
 	return expect(rd, ")");
 }
 
+/* A call of a sincos helper, op ("sincos", "sincos_deg": the double-word
+   ones, or the fast style's plain one), after its name: the pair's
+   declaration (const D_sc trig = D_sincos(x)), or one of its fields */
+static int sincos_pair(reader_t *rd, const char *op)
+{
+	int arg, degrees = strcmp(op, "sincos_deg") == 0;
+	if (!arguments(rd, &arg, 1))
+		return -1;
+	if (!accept(rd, "."))
+		return tree_call(&rd->r, op, arg, -1);
+	if (accept(rd, "s"))
+		return sin_cos(rd, 's', arg, degrees);
+	if (accept(rd, "c"))
+		return sin_cos(rd, 'c', arg, degrees);
+	return fail(rd, "expected .s or .c");
+}
+
 /* A double-word helper D_op_xy(...) (prefix already read: op is the rest). */
 static int dd_helper(reader_t *rd, const char *op)
 {
@@ -286,18 +303,8 @@ static int dd_helper(reader_t *rd, const char *op)
 		return arguments(rd, args, 1) ? root_of(rd, "sqrt", args[0], -1) : -1;
 	if (strcmp(op, "sinvers_deg") == 0)
 		return sinvers_deg(rd);
-	if (strcmp(op, "sincos") == 0 || strcmp(op, "sincos_deg") == 0) {
-		int degrees = strcmp(op, "sincos_deg") == 0;
-		if (!arguments(rd, args, 1))
-			return -1;
-		if (!accept(rd, "."))    /* const D_sc trig = D_sincos(x) */
-			return tree_call(&rd->r, op, args[0], -1);
-		if (accept(rd, "s"))
-			return sin_cos(rd, 's', args[0], degrees);
-		if (accept(rd, "c"))
-			return sin_cos(rd, 'c', args[0], degrees);
-		return fail(rd, "expected .s or .c");
-	}
+	if (strcmp(op, "sincos") == 0 || strcmp(op, "sincos_deg") == 0)
+		return sincos_pair(rd, op);
 	return fail(rd, "unknown double-word helper %s", op);
 }
 
@@ -328,19 +335,8 @@ static int call(reader_t *rd, const char *name)
 		return arguments(rd, args, 1) ? printed_fn(rd, base + nh, args[0]) : -1;
 	if (strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "sinvers_deg") == 0)
 		return sinvers_deg(rd);
-	if (p->fast_trig && strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "sincos") == 0) {
-		/* the fast style's plain sincos: const HELPERsc trig =
-		   HELPERsincos(x), or one of its fields */
-		if (!arguments(rd, args, 1))
-			return -1;
-		if (!accept(rd, "."))
-			return tree_call(&rd->r, "sincos", args[0], -1);
-		if (accept(rd, "s"))
-			return sin_cos(rd, 's', args[0], 0);
-		if (accept(rd, "c"))
-			return sin_cos(rd, 'c', args[0], 0);
-		return fail(rd, "expected .s or .c");
-	}
+	if (p->fast_trig && strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "sincos") == 0)
+		return sincos_pair(rd, "sincos");    /* the fast style's plain one */
 	if (strcmp(base, "fabs") == 0)
 		return arguments(rd, args, 1) ? tree_call(&rd->r, "fabs", args[0], -1) : -1;
 	if (strcmp(base, "fmax") == 0)
