@@ -60,7 +60,7 @@ REGEN_OUT = src/axisrot.h tests/catalog.h docs/functions.md $(GENERATED) docs/de
 	docs/derivation.tex docs/derivation-body.tex docs/bounds.md $(wildcard tests/golden/*)
 REGEN_IN = $(DATA) gen/published.txt src/axisrot.h.in build-aux/regen.sh docs/bounds.tsv docs/gappa.tsv
 
-TESTS = t-engine t-cases t-status t-line t-axis t-elementary t-degrees t-jacobian t-extremes
+TESTS = t-engine t-cases t-status t-line t-axis t-elementary t-degrees t-jacobian t-extremes t-symmetry
 TEST_SUPPORT = tests/reference.c tests/reference-dual.c tests/rng.c tests/measure.c
 TEST_SUPPORT_OBJ = $(TEST_SUPPORT:tests/%.c=$(B)/tests/obj/%.o)
 TEST_BIN = $(TESTS:%=$(B)/tests/%)

@@ -185,7 +185,9 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "nine; where the outputs "
 			     "are double-words, rounded once, and the bound is half an ulp and a few hundredths, at %g or "
 			     "after %ld; fewer where the boxes would cost more than %.2g in all, each its evaluations "
-			     "times the operations evaluated times the noises, as a Jacobian's would).  A Jacobian's column is "
+			     "times the operations evaluated times the noises, as a Jacobian's would; the boxes cover the "
+			     "directions and angles the code's symmetries do not map to others, docs/generator.md, "
+			     "\"Proved bounds\").  A Jacobian's column is "
 			     "in ulps of its unit, as the audit measures it: 1 for the derivatives in x, y, z and P1 "
 			     "(entries of R and I − R), the positions' scale for θ's, the scale over |<u, v, w>| "
 			     "for the direction's; dM/dθ as the matrix.\n\n",

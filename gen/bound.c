@@ -21,11 +21,15 @@
 
    The positions (the point, the line's points) enter every output
    linearly, and are no variables of the boxes: each output's first-order
-   error is sum_k |c_k|, each c_k affine in them where the roundings of
-   what depends on them are taken as u |x| (relative), so its largest over
-   the positions' box is at a vertex; every vertex is evaluated.  The
-   second-order part comes from one evaluation with the positions as
-   variables of the affine forms.  A box is bounded by its worst vertex;
+   error is sum_k |c_k|, each c_k affine in them (the rounding of a value
+   that depends on them is taken as half an ulp of the binade of its
+   largest magnitude over the positions' box, a constant, round_node), so
+   its largest over the positions' box is at a vertex; every vertex is
+   evaluated, what depends on no position once (evaluate's reuse).  The
+   second-order part, and those magnitudes, come from one evaluation with
+   the positions as variables of the affine forms.  The code's symmetries
+   (symmetry_setup) spare the boxes their images.  A box is bounded by its
+   worst vertex;
    the branch and bound splits the box with the largest bound, at the
    middle of its widest variable (relative to the domain), until that
    bound is within the tolerance of the largest first-order error found
@@ -73,15 +77,16 @@
    compositions), a box costs one evaluation of the code, not one per
    vertex of the positions' box and one more (nine for a point function's
    three positions), and the bound converges only after tens of thousands
-   of boxes (axis_matrix, paper style, double: 7.13 ulps after 3000, 4.25,
-   within the tolerance, after 85000): there the budget is thirty times. */
+   of boxes (axis_matrix, paper style, double: 4.25, within the
+   tolerance, after 10626, 84992 without the symmetries of
+   symmetry_setup): there the budget is thirty times. */
 #define NO_POSITION_BUDGET_FACTOR 30
 /* A box costs its evaluations (one per vertex of the positions' box)
    times the nodes they evaluate times the noises (one a node): at most
    about 750000 for a point or a matrix (line_points: 2^6 x 107 x 110),
    ten times that for the Jacobian about a line (2^6 x 371 x 404 in
-   double-word), whose 12000 boxes take about a minute (accurate style,
-   double: 0.518 ulps; 0.551 after 1282).  No function's boxes cost more
+   double-word), which converges after 4062 boxes in 18 s (accurate
+   style, double: 0.5124 ulps).  No function's boxes cost more
    than WORK_BUDGET in all (30000 boxes of 4e6), which only the
    Jacobians' reach. */
 #define WORK_BUDGET 1.2e11
@@ -197,6 +202,10 @@ typedef struct {
 	deg_bound_t deg;
 	int deg_sc_dd;
 	double *second;                /* each output's second-order part (box_bound) */
+	int reflections, mirror;       /* the code's symmetries: symmetry_setup */
+	double *mag_pos;               /* a node that depends on the positions:
+					  its largest magnitude over the box and
+					  the positions' (box_bound), or -1 */
 	/* a Jacobian: the role of each output's parameter (see jacobian_setup) */
 	char *out_role;                /* -1 for the point itself */
 } engine_t;
@@ -881,11 +890,36 @@ static int dd_evaluate(engine_t *g, int i, int nv, const af_t *box, const char *
 	return 1;
 }
 
+/* Half an ulp of the binade of the values of magnitude at most m, in a
+   format of p bits: half_ulp's, but where m is a power of two, which
+   rounds exactly, that of the binade below. */
+static double half_ulp_upto(double m, int p)
+{
+	int e;
+	return frexp(m, &e) == 0.5 ? half_ulp(m, p) / 2 : half_ulp(m, p);
+}
+
+/* Node i's rounding (a sum, product or quotient's).  At a vertex of the
+   positions, one that depends on them is within half an ulp of the
+   binade of its largest magnitude over the positions' box (mag_pos), a
+   constant: the first-order part stays convex in the positions (the
+   coefficient of a node that depends on them does not, the outputs being
+   linear in them), so that its vertices still bound it. */
+static void round_node(engine_t *g, int i, long vertex, int nv)
+{
+	if (vertex >= 0 && g->posdep[i] && g->mag_pos[i] >= 0)
+		err_fixed(&g->E[i], i, half_ulp_upto(g->mag_pos[i], g->p_eval), nv);
+	else
+		err_round(&g->E[i], i, &g->X[i], err_total(&g->E[i], nv), 1, g->p_eval, g->relative[i], nv);
+}
+
 /* Evaluate the graph on a box (nv variables): the positions at the
    vertex given (bit j of vertex: position j is +2, else -2), or, vertex
    < 0, as the variables after the box's; returns 0 (with why) where it
-   cannot. */
-static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const char **why)
+   cannot.  reuse: the nodes that depend on no position are as the last
+   call left them (the same box and pass, another vertex), and only the
+   others are evaluated again. */
+static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, int reuse, const char **why)
 {
 	const tree_t *t = &g->c->t;
 	af_t minus_one, dir[AF_MAX];
@@ -898,6 +932,8 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 		const node_t *n = &t->n[i];
 		err_t *E = &g->E[i];
 		af_t *X = &g->X[i];
+		if (reuse && !g->posdep[i])
+			continue;
 		err_zero(E);
 		g->dlo[i] = 0;
 		if (g->unused[i] || g->skip[i]) {
@@ -942,20 +978,18 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, const cha
 				break;
 			}
 			propagate_addsub(g, i, nv);
-			err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
+			round_node(g, i, vertex, nv);
 			break;
 		case N_MUL:
 			propagate_mul(g, i, nv);
-			if (!(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b]))) {
-				err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
-			}
+			if (!(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b])))
+				round_node(g, i, vertex, nv);
 			break;
 		case N_DIV:
 			if (!propagate_div(g, i, nv, why))
 				return 0;
-			if (!exact_factor(&t->n[n->b])) {
-				err_round(E, i, X, err_total(E, nv), 1, g->p_eval, g->relative[i], nv);
-			}
+			if (!exact_factor(&t->n[n->b]))
+				round_node(g, i, vertex, nv);
 			break;
 		case N_CALL:
 			if (strcmp(n->text, "sqrt") == 0) {
@@ -1107,6 +1141,110 @@ static char *unused_by(const engine_t *g, int pass)
 	return unused;
 }
 
+/* The symmetries of the code, which spare the boxes their images.  The
+   reflection in the plane x_k = 0 (k = 0, 1, 2) negates component k of
+   the direction and of every position and every angle (a reflection
+   turns a rotation's sense); the mirror (d, theta) -> (-d, -theta) is the
+   same rotation.  Where under one of them every node the code evaluates
+   is even or odd (the parameters it negates odd, the others, the
+   constants and the scales even; a sum of two of one parity, a product
+   or quotient of any; sin odd in an odd argument, cos, sqrt, fabs and
+   hypot even), each rounding to nearest at the image of an input is the
+   negation or the copy of the original's, fl(-x) = -fl(x), and each libm
+   call or helper is modelled by a bound on its error that depends only
+   on the exact value's magnitude: the image's errors are those of an
+   admissible evaluation at the original input, with the odd nodes'
+   signs flipped.  So a bound over a box is a bound over its image, and
+   the boxes need cover one of them: with the three reflections, the
+   directions whose components are all at least 0 (the face +1 of the
+   cube, the others in [0, 1]); with the mirror alone, the faces +1
+   (first_boxes).  The angles' range [-pi, pi] is its own image, and so
+   is the positions' box.  The half turn adds pi to the argument of the
+   sines and cosines of the one angle: it negates every sine and cosine
+   (their errors' models depend on the magnitudes only); where every node
+   is even or odd under it (the sines and cosines odd, every parameter
+   even), the argument's range is [0, pi], its image the rest. */
+static int symmetric_under(const engine_t *g, int axis)    /* -1: the mirror; -2: the half turn */
+{
+	const tree_t *t = &g->c->t;
+	enum { EVEN, ODD, NONE };
+	char *par = xmalloc((size_t)t->count);
+	int ok = 1;
+	for (int i = 0; i < t->count; i++) {
+		const node_t *n = &t->n[i];
+		int pa = n->a >= 0 ? par[n->a] : NONE, pb = n->b >= 0 ? par[n->b] : NONE;
+		int both = pa != NONE && pb != NONE, k = tree_direction_difference(t, i);
+		switch (n->op) {
+		case N_PARAM: {
+			const param_t *p = param_by_name(n->text);
+			if (axis == -2)
+				par[i] = EVEN;    /* an angle: seen only through sin and cos */
+			else if (p->role == ROLE_ANGLE)
+				par[i] = ODD;
+			else if (p->role == ROLE_SECOND_POINT)    /* seen only through P2 - P1 (setup) */
+				par[i] = axis >= 0 && p->var % 3 == axis ? ODD : EVEN;
+			else if (axis < 0)
+				par[i] = p->role == ROLE_DIRECTION ? ODD : EVEN;
+			else
+				par[i] = p->var % 3 == axis ? ODD : EVEN;    /* x y z, a b c, u v w */
+			break;
+		}
+		case N_CONST: case N_SCALE:
+			par[i] = EVEN;
+			break;
+		case N_NEG:
+			par[i] = (char)pa;
+			break;
+		case N_ADD: case N_SUB:
+			if (k >= 0)    /* P2 - P1: a direction */
+				par[i] = axis == -2 ? EVEN : axis < 0 || k == axis ? ODD : EVEN;
+			else
+				par[i] = pa == pb ? (char)pa : NONE;
+			break;
+		case N_MUL: case N_DIV:
+			par[i] = both ? (char)(pa ^ pb) : NONE;
+			break;
+		case N_CALL:
+			if (axis == -2 && tree_is_trig(n))
+				par[i] = strcmp(n->text, "vers_deg") ? ODD : NONE;    /* 1 - cos: no parity */
+			else if (pa == NONE)
+				par[i] = NONE;
+			else if (!strcmp(n->text, "sin") || !strcmp(n->text, "sind") || !strcmp(n->text, "sin_deg"))
+				par[i] = (char)pa;
+			else if (tree_is_trig(n) || !strcmp(n->text, "fabs"))
+				par[i] = EVEN;
+			else
+				par[i] = !strcmp(n->text, "sqrt") && pa == EVEN ? EVEN : NONE;
+			break;
+		case N_CALL2:
+			par[i] = !strcmp(n->text, "hypot") && both ? EVEN : NONE;
+			break;
+		default:
+			par[i] = NONE;
+		}
+		if (par[i] == NONE && !g->unused[i])
+			ok = 0;
+	}
+	free(par);
+	return ok;
+}
+
+static void symmetry_setup(engine_t *g)
+{
+	int ndir = 0, nangle = 0, angle = -1;
+	for (int k = 0; k < g->nvars; k++) {
+		ndir += g->kind[k] == VAR_DIRECTION;
+		if (g->kind[k] == VAR_ANGLE)
+			nangle++, angle = k;
+	}
+	g->reflections = ndir == 3;
+	for (int axis = 0; axis < 3 && g->reflections; axis++)
+		g->reflections = symmetric_under(g, axis);
+	g->mirror = ndir > 0 && symmetric_under(g, -1);
+	if (nangle == 1 && symmetric_under(g, -2))
+		g->lo[angle] = 0;
+}
+
 static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const char **why)
 {
 	const tree_t *t = &c->t;
@@ -1160,6 +1298,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	g->isdd = g->isdd_pass[g->fast_derived];
 	g->out_pass = xcalloc((size_t)c->nout, 1);
 	g->second = xcalloc((size_t)c->nout, sizeof *g->second);
+	g->mag_pos = xcalloc((size_t)t->count, sizeof *g->mag_pos);
 	for (int e = 0; e < c->nout; e++)
 		g->out_pass[e] = (char)(g->fast_derived && fn_output_derived(c, e));
 	g->dlo = xcalloc((size_t)t->count, sizeof *g->dlo);
@@ -1307,9 +1446,11 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 				deg[i] = MIXED;
 			}
 		}
+		/* a unit form's direction is on the sphere's shell as given
+		   (unit_direction): no rho, and each value's binade is its own */
 		g->relative = xmalloc((size_t)t->count);
 		for (int i = 0; i < t->count; i++)
-			g->relative[i] = g->posdep[i] || deg[i] != 0;
+			g->relative[i] = g->posdep[i] || (deg[i] != 0 && c->fn->form != FORM_UNIT);
 		free(deg);
 	}
 	/* an angle is used only through sin and cos (and the multiple they take) */
@@ -1343,6 +1484,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	}
 	if (c->fn->form == FORM_UNIT && !unit_setup(g, c, why))
 		return 0;
+	symmetry_setup(g);
 	g->X = xmalloc((size_t)t->count * sizeof *g->X);
 	g->E = xmalloc((size_t)t->count * sizeof *g->E);
 	g->pool = xmalloc((size_t)t->count * (size_t)g->nnoise * sizeof *g->pool);
@@ -1363,6 +1505,7 @@ static void release(engine_t *g)
 	free(g->skip_pass[0]);
 	free(g->skip_pass[1]);
 	free(g->second);
+	free(g->mag_pos);
 	free(g->unused);
 	free(g->dlo);
 	free(g->out_role);
@@ -1462,15 +1605,32 @@ static double box_bound(engine_t *g, const double *lo, const double *hi, double 
 			continue;
 		g->isdd = g->isdd_pass[pass];
 		g->skip = g->skip_pass[pass];
+		/* the second-order part over the whole box, positions included,
+		   and each node's largest magnitude there (round_node) */
+		if (g->npos) {
+			for (int i = 0; i < g->c->t.count; i++)
+				g->mag_pos[i] = -1;
+			for (int j = 0; j < g->npos; j++)
+				af_var(&box[g->nvars + j], -2, 2, g->nvars + j, g->nvars + g->npos);
+			if (!evaluate(g, box, g->nvars + g->npos, -1, 0, why))
+				return point ? -1 : INFINITY;
+			for (int i = 0; i < g->c->t.count; i++)
+				if (g->posdep[i] && !g->unused[i] && !g->skip[i])
+					g->mag_pos[i] = up_add(af_mag(&g->X[i], g->nvars + g->npos),
+							       err_total(&g->E[i], g->nvars + g->npos));
+			for (int e = 0; e < nout; e++)
+				if (g->out_pass[e] == pass)
+					g->second[e] = g->E[g->c->root[e]].R;
+		}
 		for (long v = 0; v < 1L << g->npos; v++) {
-			if (!evaluate(g, box, g->nvars, v, why))
+			if (!evaluate(g, box, g->nvars, v, v > 0, why))
 				return point ? -1 : INFINITY;
 			for (int e = 0; e < nout; e++) {
 				int r = g->c->root[e];
 				err_t before = g->E[r];
 				double total;
-				if (g->out_pass[e] != pass)
-					continue;
+				if (g->out_pass[e] != pass || (v > 0 && !g->posdep[r]))
+					continue;    /* another pass's, or as at vertex 0 */
 				/* where the last rounding is apart (added at the end),
 				   all but it */
 				if (last_rounding_apart(g, e, r) && !rounded_to_type(g, e))
@@ -1491,16 +1651,10 @@ static double box_bound(engine_t *g, const double *lo, const double *hi, double 
 				entry[e] = fmax(entry[e], total);
 			}
 		}
-		/* the second-order part over the whole box, positions included */
-		if (g->npos) {
-			for (int j = 0; j < g->npos; j++)
-				af_var(&box[g->nvars + j], -2, 2, g->nvars + j, g->nvars + g->npos);
-			if (!evaluate(g, box, g->nvars + g->npos, -1, why))
-				return point ? -1 : INFINITY;
-		}
-		for (int e = 0; e < nout; e++)
-			if (g->out_pass[e] == pass)
-				g->second[e] = g->E[g->c->root[e]].R;
+		if (!g->npos)    /* the second-order part: the one evaluation's */
+			for (int e = 0; e < nout; e++)
+				if (g->out_pass[e] == pass)
+					g->second[e] = g->E[g->c->root[e]].R;
 	}
 	for (int e = 0; e < nout; e++) {
 		int r = g->c->root[e];
@@ -1581,9 +1735,10 @@ static double centre_value(engine_t *g, const box_t *b, const char **why)
 }
 
 /* The first boxes: the direction on each face of the cube [-1, 1]^3 (one
-   component exactly -1 or 1, see setup), the others in [-1, 0] or [0, 1];
-   each angle in one of 16 pieces of [-pi, pi] (8 where there are more
-   angles than one). */
+   component exactly -1 or 1, see setup), the others in [-1, 0] or [0, 1]
+   (where the code has the symmetries of symmetry_setup, only the faces
+   +1, and with the reflections only [0, 1]); each angle in one of 16
+   pieces of [-pi, pi] (8 where there are more angles than one). */
 
 static int first_boxes(engine_t *g, heap_t *h, bound_t *res, const char **why)
 {
@@ -1596,17 +1751,19 @@ static int first_boxes(engine_t *g, heap_t *h, bound_t *res, const char **why)
 			angle[nangle++] = k;
 	}
 	const int ANGLE_PIECES = nangle > 1 ? 8 : 16;
-	combos = 1L << (ndir ? ndir - 1 : 0);
+	combos = g->reflections ? 1 : 1L << (ndir ? ndir - 1 : 0);
 	for (int k = 0; k < nangle; k++)
 		combos *= ANGLE_PIECES;
 	for (int f = 0; f < (ndir ? 2 * ndir : 1); f++)
-		for (long m = 0; m < combos; m++) {
+		for (long m = 0; m < combos && !((g->reflections || g->mirror) && f % 2 == 0); m++) {    /* -1: an image's */
 			box_t b;
 			long rest = m;
 			for (int k = 0; k < ndir; k++) {
 				int j = dir[k];
 				if (k == f / 2) {
 					b.lo[j] = b.hi[j] = f % 2 ? 1 : -1;
+				} else if (g->reflections) {
+					b.lo[j] = 0, b.hi[j] = 1;
 				} else {
 					b.lo[j] = rest % 2 ? 0 : -1;
 					b.hi[j] = b.lo[j] + 1;

@@ -118,53 +118,53 @@
      whose own error where |<u,v,w>| is not 1 comes on top):
                             paper                      fast
                             double   float    long d.  double   float    long d.
-       line_matrix          38.58    38.58    41.12    53.98    0.5001   62.33
-       line_matrix_unit     21.82    21.82    24.05    67.58    0.5001   137.9
-       line_point           84.78    84.78    87.65    128.4    0.5001   146.7
-       line_point_unit      48.68    48.68    51.47    160.4    0.5001   301.1
-       axis_matrix          4.251    4.251    4.501    6.001    0.2501   7.146
-       axis_matrix_unit     2.584    2.584    3.106    5.229    0.2501   21.57
-       axis_point           40.39    40.39    41.37    58.11    0.5001   66.46
-       axis_point_unit      21.44    21.44    22.17    72.41    0.5001   142.8
-       two_point_matrix     46.31    46.31    49.43    64.01    0.5001   72.23
+       line_matrix          26.37    26.37    28.4     33.35    0.5001   39.93
+       line_matrix_unit     16.47    16.47    18.53    28.14    0.5001   79.08
+       line_point           56.42    56.42    58.52    80.87    0.5001   94.35
+       line_point_unit      37.91    37.91    40.32    70.51    0.5001   172.9
+       axis_matrix          4.251    4.251    4.501    6.001    0.2501   6.579
+       axis_matrix_unit     2.501    2.501    3.001    5.008    0.2501   21.01
+       axis_point           28.43    28.43    28.93    35.36    0.5001   41.94
+       axis_point_unit      15.8     15.8     16.73    30.14    0.5001   81.08
+       two_point_matrix     28.04    28.04    30.09    34.69    0.5001   41.18
        rx                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        ry                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        rz                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        xyz                  3.001    3.001    4.574    3.001    0.2501   4.574
        zyx                  3.001    3.001    4.574    3.001    0.2501   4.574
-       line_matrix_deg      -        -        -        48.63    0.5001   54.82
-       line_matrix_unit_deg -        -        -        64.07    0.5001   126.7
-       line_point_deg       -        -        -        114      0.5001   127.7
-       line_point_unit_deg  -        -        -        151.7    0.5001   276.5
-       axis_matrix_deg      -        -        -        6.001    0.2501   6.853
-       axis_matrix_unit_deg -        -        -        5.594    0.2501   21.54
-       axis_point_deg       -        -        -        51.6     0.5001   58.34
-       axis_point_unit_deg  -        -        -        68.59    0.5001   131
+       line_matrix_deg      -        -        -        36.23    0.5001   41.62
+       line_matrix_unit_deg -        -        -        30.46    0.5001   80.24
+       line_point_deg       -        -        -        87.49    0.5001   98.51
+       line_point_unit_deg  -        -        -        75       0.5001   175
+       axis_matrix_deg      -        -        -        6.001    0.2501   6.851
+       axis_matrix_unit_deg -        -        -        5.051    0.2501   21.01
+       axis_point_deg       -        -        -        38.33    0.5001   43.72
+       axis_point_unit_deg  -        -        -        32.46    0.5001   82.24
        rx_deg               -        -        -        0.2502   0.2501   0.2502
        ry_deg               -        -        -        0.2502   0.2501   0.2502
        rz_deg               -        -        -        0.2502   0.2501   0.2502
        xyz_deg              -        -        -        2.251    0.2501   2.251
        zyx_deg              -        -        -        2.251    0.2501   2.251
-       line_point_jacobian  -        -        -        127.4    0.5001   145.7
-       axis_point_jacobian  -        -        -        57.11    0.5001   65.46
-       line_matrix_dtheta   -        -        -        10.69    0.5001   20.39
-       line_points          78.96    78.96    84.47    127.5    0.5001   146.5
-       line_points_unit     43.02    43.02    47.45    166.5    0.5001   319.3
-       line_points_soa      78.96    78.96    84.47    127.5    0.5001   146.5
-       line_points_soa_unit 43.02    43.02    47.45    166.5    0.5001   319.3
+       line_point_jacobian  -        -        -        79.87    0.5001   93.35
+       axis_point_jacobian  -        -        -        34.36    0.5001   40.94
+       line_matrix_dtheta   -        -        -        9.099    0.5001   16.61
+       line_points          48.38    48.38    52.49    73.78    0.5001   87.15
+       line_points_unit     31.04    31.04    35.06    65.52    0.5001   168.4
+       line_points_soa      48.38    48.38    52.49    73.78    0.5001   87.15
+       line_points_soa_unit 31.04    31.04    35.06    65.52    0.5001   168.4
      and of the accurate style (in double and long double in double-word,
      its own sin and cos proved too; float computed in double):
                             accurate
                             double   float    long d.
-       line_matrix          0.5073   0.5001   0.508
-       line_matrix_unit     0.5074   0.5001   0.508
-       line_point           0.5136   0.5001   0.5153
-       line_point_unit      0.5133   0.5001   0.515
-       axis_matrix          0.2524   0.2501   0.2522
-       axis_matrix_unit     0.2519   0.2501   0.2521
-       axis_point           0.5073   0.5001   0.508
-       axis_point_unit      0.5074   0.5001   0.508
-       two_point_matrix     0.5073   0.5001   0.508
+       line_matrix          0.5075   0.5001   0.508
+       line_matrix_unit     0.5075   0.5001   0.5081
+       line_point           0.5124   0.5001   0.5137
+       line_point_unit      0.5124   0.5001   0.5137
+       axis_matrix          0.2524   0.2501   0.2525
+       axis_matrix_unit     0.2522   0.2501   0.2525
+       axis_point           0.5075   0.5001   0.508
+       axis_point_unit      0.5075   0.5001   0.5081
+       two_point_matrix     0.5075   0.5001   0.508
        rx                   0.2503   0.2501   0.2504
        ry                   0.2503   0.2501   0.2504
        rz                   0.2503   0.2501   0.2504
@@ -183,16 +183,16 @@
        rz_deg               0.2502   0.2501   0.2502
        xyz_deg              0.2507   0.2501   0.2507
        zyx_deg              0.2507   0.2501   0.2507
-       line_point_jacobian  0.5176   0.5001   0.5197
-       axis_point_jacobian  0.5087   0.5001   0.5097
+       line_point_jacobian  0.5124   0.5001   0.5137
+       axis_point_jacobian  0.5075   0.5001   0.5081
        line_matrix_dtheta   0.5074   0.5001   0.508
        t_p1                 -        0.5001   -
        t_xz                 0.2501   0.2501   0.2501
        t_z                  0.2501   0.2501   0.2501
-       line_points          0.5136   0.5001   0.5153
-       line_points_unit     0.5129   0.5001   0.5145
-       line_points_soa      0.5136   0.5001   0.5153
-       line_points_soa_unit 0.5129   0.5001   0.5145
+       line_points          0.5124   0.5001   0.5137
+       line_points_unit     0.5124   0.5001   0.5137
+       line_points_soa      0.5124   0.5001   0.5137
+       line_points_soa_unit 0.5124   0.5001   0.5137
      and an independent prover, Gappa, certifies from the scripts the
      generator writes for the same code (make prove-bounds):
                             paper                      fast
@@ -615,11 +615,10 @@ void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
    and the others in double-word arithmetic from the same plain sin and
    cos, in about 0.6 of the accurate style's time; small angles lose nothing
    (dp/dtheta at theta = 1e-300 to the ulp).  Proved in the same units
-   (the list at the top, docs/bounds.md): the accurate style within 0.51
-   ulp but the Jacobian about a line, 1.01 (its branch and bound stops
-   early: a box costs ten times a point's); the fast style's bound is the
+   (the list at the top, docs/bounds.md): the accurate style within 0.514
+   ulp, the Jacobian about a line too; the fast style's bound is the
    point's plain arithmetic's, as loose as the point function's, and
-   dM/dtheta's 10.7 ulps in double.  axisrot-gen c --jacobian NAME emits
+   dM/dtheta's 9.1 ulps in double.  axisrot-gen c --jacobian NAME emits
    the same for any function or product of the data file. */
 
 /* p as axisrot_line_point (axisrot_fast_line_point in the fast style)

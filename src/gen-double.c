@@ -613,7 +613,7 @@ axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 0.5073 ulps normwise over every input, proved
+   Rounding error: at most 0.5075 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.557 */
 AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, double c,
@@ -687,7 +687,7 @@ AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, doub
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 38.58 ulps normwise over every input, proved
+   Rounding error: at most 26.37 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 111 */
 int axisrot_paper_line_matrix(double m[4][4], double a, double b,
@@ -748,7 +748,7 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 53.98 ulps normwise over every input, proved
+   Rounding error: at most 33.35 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 124 */
@@ -816,7 +816,7 @@ AXISROT__CLONES int axisrot_fast_line_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 0.5074 ulps normwise over every input, proved
+   Rounding error: at most 0.5075 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.517 */
 AXISROT__CLONES void axisrot_line_matrix_unit(double m[4][4], double a, double b,
@@ -874,7 +874,7 @@ AXISROT__CLONES void axisrot_line_matrix_unit(double m[4][4], double a, double b
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 21.82 ulps normwise against the article's unit
+   Rounding error: at most 16.47 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -922,7 +922,7 @@ void axisrot_paper_line_matrix_unit(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 67.58 ulps normwise over every input, proved
+   Rounding error: at most 28.14 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 87.8 */
@@ -977,7 +977,7 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit(double m[4][4], double a, dou
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5136 ulps normwise over every input, proved
+   Rounding error: at most 0.5124 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.613 */
 AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z,
@@ -1035,7 +1035,7 @@ AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 84.78 ulps normwise over every input, proved
+   Rounding error: at most 56.42 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 247 */
 int axisrot_paper_line_point(double p[3], double x, double y, double z,
@@ -1080,7 +1080,7 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 128.4 ulps normwise over every input, proved
+   Rounding error: at most 80.87 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 288 */
@@ -1133,7 +1133,7 @@ AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, dou
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5133 ulps normwise over every input, proved
+   Rounding error: at most 0.5124 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.534 */
 AXISROT__CLONES void axisrot_line_point_unit(double p[3], double x, double y, double z,
@@ -1175,7 +1175,7 @@ AXISROT__CLONES void axisrot_line_point_unit(double p[3], double x, double y, do
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 48.68 ulps normwise against the article's unit
+   Rounding error: at most 37.91 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -1205,7 +1205,7 @@ void axisrot_paper_line_point_unit(double p[3], double x, double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 160.4 ulps normwise over every input, proved
+   Rounding error: at most 70.51 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 204 */
@@ -1403,7 +1403,7 @@ AXISROT__CLONES int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 0.2519 ulps normwise over every input, proved
+   Rounding error: at most 0.2522 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.303 */
 AXISROT__CLONES void axisrot_axis_matrix_unit(double m[3][3], double u, double v,
@@ -1445,7 +1445,7 @@ AXISROT__CLONES void axisrot_axis_matrix_unit(double m[3][3], double u, double v
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 2.584 ulps normwise against the article's unit
+   Rounding error: at most 2.501 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -1480,7 +1480,7 @@ void axisrot_paper_axis_matrix_unit(double m[3][3], double u, double v,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 5.229 ulps normwise over every input, proved
+   Rounding error: at most 5.008 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 15.5 */
@@ -1524,7 +1524,7 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, dou
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 0.5073 ulps normwise over every input, proved
+   Rounding error: at most 0.5075 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.557 */
 AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z,
@@ -1577,7 +1577,7 @@ AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 40.39 ulps normwise over every input, proved
+   Rounding error: at most 28.43 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 123 */
 int axisrot_paper_axis_point(double p[3], double x, double y, double z,
@@ -1612,7 +1612,7 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 58.11 ulps normwise over every input, proved
+   Rounding error: at most 35.36 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 134 */
@@ -1660,7 +1660,7 @@ AXISROT__CLONES int axisrot_fast_axis_point(double p[3], double x, double y, dou
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 0.5074 ulps normwise over every input, proved
+   Rounding error: at most 0.5075 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.517 */
 AXISROT__CLONES void axisrot_axis_point_unit(double p[3], double x, double y, double z,
@@ -1697,7 +1697,7 @@ AXISROT__CLONES void axisrot_axis_point_unit(double p[3], double x, double y, do
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 21.44 ulps normwise against the article's unit
+   Rounding error: at most 15.8 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -1718,7 +1718,7 @@ void axisrot_paper_axis_point_unit(double p[3], double x, double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 72.41 ulps normwise over every input, proved
+   Rounding error: at most 30.14 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 97.4 */
@@ -1753,7 +1753,7 @@ AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double 
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 0.5073 ulps normwise over every input, proved
+   Rounding error: at most 0.5075 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.557 */
 AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
@@ -1830,7 +1830,7 @@ AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 46.31 ulps normwise over every input, proved
+   Rounding error: at most 28.04 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 437 */
 int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
@@ -1894,7 +1894,7 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 64.01 ulps normwise over every input, proved
+   Rounding error: at most 34.69 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 350 */
@@ -2517,7 +2517,7 @@ AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, 
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 48.63 ulps normwise over every input, proved
+   Rounding error: at most 36.23 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 116 */
 AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, double b,
@@ -2635,7 +2635,7 @@ AXISROT__CLONES void axisrot_line_matrix_unit_deg(double m[4][4], double a, doub
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 64.07 ulps normwise over every input, proved
+   Rounding error: at most 30.46 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 82.2 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a, double b,
@@ -2740,7 +2740,7 @@ AXISROT__CLONES int axisrot_line_point_deg(double p[3], double x, double y, doub
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 114 ulps normwise over every input, proved
+   Rounding error: at most 87.49 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 260 */
 AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
@@ -2827,7 +2827,7 @@ AXISROT__CLONES void axisrot_line_point_unit_deg(double p[3], double x, double y
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 151.7 ulps normwise over every input, proved
+   Rounding error: at most 75 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 181 */
 AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, double y,
@@ -3002,7 +3002,7 @@ AXISROT__CLONES void axisrot_axis_matrix_unit_deg(double m[3][3], double u, doub
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 5.594 ulps normwise over every input, proved
+   Rounding error: at most 5.051 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 16 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u, double v,
@@ -3091,7 +3091,7 @@ AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, doub
    The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 51.6 ulps normwise over every input, proved
+   Rounding error: at most 38.33 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 126 */
 AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
@@ -3168,7 +3168,7 @@ AXISROT__CLONES void axisrot_axis_point_unit_deg(double p[3], double x, double y
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 68.59 ulps normwise over every input, proved
+   Rounding error: at most 32.46 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 86.8 */
 AXISROT__CLONES void axisrot_fast_axis_point_unit_deg(double p[3], double x, double y,
@@ -3521,7 +3521,7 @@ AXISROT__CLONES void axisrot_fast_zyx_deg(double m[4][4], double alpha, double b
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 0.5176 ulps normwise over every input, proved
+   Rounding error: at most 0.5124 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 2.56 */
 AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], double x,
@@ -3658,7 +3658,7 @@ AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], do
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 127.4 ulps normwise over every input, proved
+   Rounding error: at most 79.87 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 4320 */
@@ -3805,7 +3805,7 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
-   Rounding error: at most 0.5087 ulps normwise over every input, proved
+   Rounding error: at most 0.5075 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 1.4 */
 AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], double x,
@@ -3918,7 +3918,7 @@ AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], dou
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
-   Rounding error: at most 57.11 ulps normwise over every input, proved
+   Rounding error: at most 34.36 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 1830 */
@@ -4119,7 +4119,7 @@ AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double 
 /* axisrot_fast_line_matrix_dtheta -- fast style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
-   Rounding error: at most 10.69 ulps normwise over every input, proved
+   Rounding error: at most 9.099 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 285 */
@@ -4302,7 +4302,7 @@ AXISROT__CLONES int axisrot_t_z(double m[4][4], double u, double v, double w)
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5136 ulps normwise over every input, proved
+   Rounding error: at most 0.5124 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.547 */
 AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
@@ -4409,7 +4409,7 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
    about the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 78.96 ulps normwise over every input, proved
+   Rounding error: at most 48.38 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 613 */
 AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*in)[3],
@@ -4509,7 +4509,7 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
    about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 127.5 ulps normwise over every input, proved
+   Rounding error: at most 73.78 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 538 */
@@ -4616,7 +4616,7 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5129 ulps normwise over every input, proved
+   Rounding error: at most 0.5124 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.534 */
 AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*in)[3],
@@ -4692,7 +4692,7 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 43.02 ulps normwise against the article's unit
+   Rounding error: at most 31.04 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -4764,7 +4764,7 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 166.5 ulps normwise over every input, proved
+   Rounding error: at most 65.52 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 207 */
@@ -4843,7 +4843,7 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5136 ulps normwise over every input, proved
+   Rounding error: at most 0.5124 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.547 */
 AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, size_t n,
@@ -4951,7 +4951,7 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
    the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 78.96 ulps normwise over every input, proved
+   Rounding error: at most 48.38 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 613 */
 AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *z,
@@ -5052,7 +5052,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
    the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 127.5 ulps normwise over every input, proved
+   Rounding error: at most 73.78 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 538 */
@@ -5160,7 +5160,7 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5129 ulps normwise over every input, proved
+   Rounding error: at most 0.5124 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.534 */
 AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *z,
@@ -5238,7 +5238,7 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 43.02 ulps normwise against the article's unit
+   Rounding error: at most 31.04 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -5312,7 +5312,7 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 166.5 ulps normwise over every input, proved
+   Rounding error: at most 65.52 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 207 */

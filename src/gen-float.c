@@ -674,7 +674,7 @@ int axisrot_line_matrixf(float m[4][4], float a, float b, float c,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 38.58 ulps normwise over every input, proved
+   Rounding error: at most 26.37 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 112 */
 int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
@@ -852,7 +852,7 @@ void axisrot_line_matrix_unitf(float m[4][4], float a, float b, float c,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 21.82 ulps normwise against the article's unit
+   Rounding error: at most 16.47 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -999,7 +999,7 @@ int axisrot_line_pointf(float p[3], float x, float y, float z, float a,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 84.78 ulps normwise over every input, proved
+   Rounding error: at most 56.42 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 248 */
 int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
@@ -1127,7 +1127,7 @@ void axisrot_line_point_unitf(float p[3], float x, float y, float z,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 48.68 ulps normwise against the article's unit
+   Rounding error: at most 37.91 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -1382,7 +1382,7 @@ void axisrot_axis_matrix_unitf(float m[3][3], float u, float v, float w,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 2.584 ulps normwise against the article's unit
+   Rounding error: at most 2.501 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -1501,7 +1501,7 @@ int axisrot_axis_pointf(float p[3], float x, float y, float z, float u,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 40.39 ulps normwise over every input, proved
+   Rounding error: at most 28.43 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 123 */
 int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
@@ -1612,7 +1612,7 @@ void axisrot_axis_point_unitf(float p[3], float x, float y, float z,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 21.44 ulps normwise against the article's unit
+   Rounding error: at most 15.8 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -1732,7 +1732,7 @@ int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 46.31 ulps normwise over every input, proved
+   Rounding error: at most 28.04 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 437 */
 int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
@@ -4089,7 +4089,7 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
    about the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 78.96 ulps normwise over every input, proved
+   Rounding error: at most 48.38 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 612 */
 AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in)[3],
@@ -4356,7 +4356,7 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 43.02 ulps normwise against the article's unit
+   Rounding error: at most 31.04 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -4595,7 +4595,7 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
    the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 78.96 ulps normwise over every input, proved
+   Rounding error: at most 48.38 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 612 */
 AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
@@ -4864,7 +4864,7 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 43.02 ulps normwise against the article's unit
+   Rounding error: at most 31.04 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 1 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);

@@ -657,7 +657,7 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 41.12 ulps normwise over every input, proved
+   Rounding error: at most 28.4 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 119 */
 int axisrot_paper_line_matrixl(long double m[4][4], long double a,
@@ -719,7 +719,7 @@ int axisrot_paper_line_matrixl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 62.33 ulps normwise over every input, proved
+   Rounding error: at most 39.93 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 149 */
 int axisrot_fast_line_matrixl(long double m[4][4], long double a,
@@ -786,7 +786,7 @@ int axisrot_fast_line_matrixl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 0.508 ulps normwise over every input, proved
+   Rounding error: at most 0.5081 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.52 */
 void axisrot_line_matrix_unitl(long double m[4][4], long double a,
@@ -845,7 +845,7 @@ void axisrot_line_matrix_unitl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 24.05 ulps normwise against the article's unit
+   Rounding error: at most 18.53 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 2 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -894,7 +894,7 @@ void axisrot_paper_line_matrix_unitl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 137.9 ulps normwise over every input, proved
+   Rounding error: at most 79.08 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 224 */
 void axisrot_fast_line_matrix_unitl(long double m[4][4], long double a,
@@ -948,7 +948,7 @@ void axisrot_fast_line_matrix_unitl(long double m[4][4], long double a,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5153 ulps normwise over every input, proved
+   Rounding error: at most 0.5137 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.627 */
 int axisrot_line_pointl(long double p[3], long double x, long double y,
@@ -1006,7 +1006,7 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 87.65 ulps normwise over every input, proved
+   Rounding error: at most 58.52 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 262 */
 int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
@@ -1051,7 +1051,7 @@ int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 146.7 ulps normwise over every input, proved
+   Rounding error: at most 94.35 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 360 */
 int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
@@ -1102,7 +1102,7 @@ int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.515 ulps normwise over every input, proved
+   Rounding error: at most 0.5137 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.539 */
 void axisrot_line_point_unitl(long double p[3], long double x, long double y,
@@ -1144,7 +1144,7 @@ void axisrot_line_point_unitl(long double p[3], long double x, long double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 51.47 ulps normwise against the article's unit
+   Rounding error: at most 40.32 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 2 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -1175,7 +1175,7 @@ void axisrot_paper_line_point_unitl(long double p[3], long double x,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 301.1 ulps normwise over every input, proved
+   Rounding error: at most 172.9 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 475 */
 void axisrot_fast_line_point_unitl(long double p[3], long double x,
@@ -1214,7 +1214,7 @@ void axisrot_fast_line_point_unitl(long double p[3], long double x,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 0.2522 ulps normwise over every input, proved
+   Rounding error: at most 0.2525 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.313 */
 int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
@@ -1318,7 +1318,7 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 7.146 ulps normwise over every input, proved
+   Rounding error: at most 6.579 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 26.9 */
 int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
@@ -1370,7 +1370,7 @@ int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 0.2521 ulps normwise over every input, proved
+   Rounding error: at most 0.2525 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.304 */
 void axisrot_axis_matrix_unitl(long double m[3][3], long double u,
@@ -1412,7 +1412,7 @@ void axisrot_axis_matrix_unitl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 3.106 ulps normwise against the article's unit
+   Rounding error: at most 3.001 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 2 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -1447,7 +1447,7 @@ void axisrot_paper_axis_matrix_unitl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 21.57 ulps normwise over every input, proved
+   Rounding error: at most 21.01 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 39.5 */
 void axisrot_fast_axis_matrix_unitl(long double m[3][3], long double u,
@@ -1543,7 +1543,7 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 41.37 ulps normwise over every input, proved
+   Rounding error: at most 28.93 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 132 */
 int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
@@ -1579,7 +1579,7 @@ int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 66.46 ulps normwise over every input, proved
+   Rounding error: at most 41.94 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 162 */
 int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
@@ -1626,7 +1626,7 @@ int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 0.508 ulps normwise over every input, proved
+   Rounding error: at most 0.5081 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.52 */
 void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
@@ -1664,7 +1664,7 @@ void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 22.17 ulps normwise against the article's unit
+   Rounding error: at most 16.73 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 2 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -1686,7 +1686,7 @@ void axisrot_paper_axis_point_unitl(long double p[3], long double x,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 142.8 ulps normwise over every input, proved
+   Rounding error: at most 81.08 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 233 */
 void axisrot_fast_axis_point_unitl(long double p[3], long double x,
@@ -1798,7 +1798,7 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 49.43 ulps normwise over every input, proved
+   Rounding error: at most 30.09 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 452 */
 int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
@@ -1863,7 +1863,7 @@ int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 72.23 ulps normwise over every input, proved
+   Rounding error: at most 41.18 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 394 */
 int axisrot_fast_two_point_matrixl(long double m[4][4], long double a,
@@ -2476,7 +2476,7 @@ int axisrot_line_matrix_degl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 54.82 ulps normwise over every input, proved
+   Rounding error: at most 41.62 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 126 */
 int axisrot_fast_line_matrix_degl(long double m[4][4], long double a,
@@ -2596,7 +2596,7 @@ void axisrot_line_matrix_unit_degl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 126.7 ulps normwise over every input, proved
+   Rounding error: at most 80.24 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 198 */
 void axisrot_fast_line_matrix_unit_degl(long double m[4][4], long double a,
@@ -2702,7 +2702,7 @@ int axisrot_line_point_degl(long double p[3], long double x, long double y,
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 127.7 ulps normwise over every input, proved
+   Rounding error: at most 98.51 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 283 */
 int axisrot_fast_line_point_degl(long double p[3], long double x,
@@ -2791,7 +2791,7 @@ void axisrot_line_point_unit_degl(long double p[3], long double x,
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 276.5 ulps normwise over every input, proved
+   Rounding error: at most 175 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 413 */
 void axisrot_fast_line_point_unit_degl(long double p[3], long double x,
@@ -2879,7 +2879,7 @@ int axisrot_axis_matrix_degl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 6.853 ulps normwise over every input, proved
+   Rounding error: at most 6.851 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 25.2 */
 int axisrot_fast_axis_matrix_degl(long double m[3][3], long double u,
@@ -2967,7 +2967,7 @@ void axisrot_axis_matrix_unit_degl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 21.54 ulps normwise over every input, proved
+   Rounding error: at most 21.01 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 38 */
 void axisrot_fast_axis_matrix_unit_degl(long double m[3][3], long double u,
@@ -3057,7 +3057,7 @@ int axisrot_axis_point_degl(long double p[3], long double x, long double y,
    The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 58.34 ulps normwise over every input, proved
+   Rounding error: at most 43.72 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 140 */
 int axisrot_fast_axis_point_degl(long double p[3], long double x,
@@ -3136,7 +3136,7 @@ void axisrot_axis_point_unit_degl(long double p[3], long double x,
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 131 ulps normwise over every input, proved
+   Rounding error: at most 82.24 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 203 */
 void axisrot_fast_axis_point_unit_degl(long double p[3], long double x,
@@ -3492,7 +3492,7 @@ void axisrot_fast_zyx_degl(long double m[4][4], long double alpha,
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 0.5197 ulps normwise over every input, proved
+   Rounding error: at most 0.5137 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 2.75 */
 int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
@@ -3630,7 +3630,7 @@ int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 145.7 ulps normwise over every input, proved
+   Rounding error: at most 93.35 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 4720 */
 int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
@@ -3776,7 +3776,7 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
-   Rounding error: at most 0.5097 ulps normwise over every input, proved
+   Rounding error: at most 0.5081 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 1.58 */
 int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
@@ -3890,7 +3890,7 @@ int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
-   Rounding error: at most 65.46 ulps normwise over every input, proved
+   Rounding error: at most 40.94 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 2020 */
 int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7],
@@ -4090,7 +4090,7 @@ int axisrot_line_matrix_dthetal(long double m[4][4], long double a,
 /* axisrot_fast_line_matrix_dthetal -- fast style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
-   Rounding error: at most 20.39 ulps normwise over every input, proved
+   Rounding error: at most 16.61 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 338 */
 int axisrot_fast_line_matrix_dthetal(long double m[4][4], long double a,
@@ -4275,7 +4275,7 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5153 ulps normwise over every input, proved
+   Rounding error: at most 0.5137 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.552 */
 AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3],
@@ -4382,7 +4382,7 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
    about the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 84.47 ulps normwise over every input, proved
+   Rounding error: at most 52.49 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 641 */
 AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long double (*in)[3],
@@ -4482,7 +4482,7 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
    about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 146.5 ulps normwise over every input, proved
+   Rounding error: at most 87.15 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 638 */
 AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long double (*in)[3],
@@ -4587,7 +4587,7 @@ AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long 
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5145 ulps normwise over every input, proved
+   Rounding error: at most 0.5137 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.539 */
 AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3],
@@ -4663,7 +4663,7 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 47.45 ulps normwise against the article's unit
+   Rounding error: at most 35.06 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 2 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -4735,7 +4735,7 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 319.3 ulps normwise over every input, proved
+   Rounding error: at most 168.4 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 476 */
 AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const long double (*in)[3],
@@ -4812,7 +4812,7 @@ AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5153 ulps normwise over every input, proved
+   Rounding error: at most 0.5137 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.552 */
 AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, long double *z,
@@ -4920,7 +4920,7 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
    the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 84.47 ulps normwise over every input, proved
+   Rounding error: at most 52.49 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 641 */
 AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *y,
@@ -5021,7 +5021,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
    the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 146.5 ulps normwise over every input, proved
+   Rounding error: at most 87.15 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 638 */
 AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y,
@@ -5127,7 +5127,7 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5145 ulps normwise over every input, proved
+   Rounding error: at most 0.5137 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.539 */
 AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *y,
@@ -5205,7 +5205,7 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 47.45 ulps normwise against the article's unit
+   Rounding error: at most 35.06 ulps normwise against the article's unit
    formula at <u,v,w> as given, over every input, proved (libm's sin and
    cos within 2 ulp, no underflow; docs/bounds.md); the formula's own
    error where |<u,v,w>| is not 1 comes on top (docs/accuracy.md, dir-share);
@@ -5279,7 +5279,7 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 319.3 ulps normwise over every input, proved
+   Rounding error: at most 168.4 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
    Gappa certifies 476 */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unitl(long double *x, long double *y,
