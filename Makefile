@@ -284,12 +284,15 @@ $(B)/axisrot-audit: $(AUDIT_OBJ) $(B)/bench/peers-cxx.o $(B)/libaxisrot.a
 	  $$(pkg-config --libs mpfr gmp cglm) -lstdc++ -lm -lpthread
 
 # The search for the inputs of the largest errors (audit/search.c), for
-# every function, type and style: a quarter of an hour on two cores; writes
-# the corpus the audit measures as its domain "searched".  Any inputs are
-# valid there, so the corpus stays usable when the code changes; run it
-# again to look further.
+# every function, type and style: half an hour on two cores; writes the
+# corpus the audit measures as its domain "searched", going on from the
+# one there (each row climbs again, and stays where the search finds
+# nothing worse).  Any inputs are valid there, so the corpus stays usable
+# when the code changes; run it again to look further (SEARCH_SEED another
+# seed).
+SEARCH_SEED ?= 20261224
 search: $(B)/axisrot-audit
-	$(B)/axisrot-audit search --seed 20261217 -o $(AUDIT_CORPUS)
+	$(B)/axisrot-audit search --seed $(SEARCH_SEED) --steps 1250 --from $(AUDIT_CORPUS) -o $(AUDIT_CORPUS)
 
 audit: $(B)/.deps $(B)/.deps-gnuplot $(B)/axisrot-audit
 	$(B)/axisrot-audit --samples $(AUDIT_SAMPLES) --corpus $(AUDIT_CORPUS) --proved docs/bounds.tsv \

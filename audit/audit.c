@@ -11,7 +11,7 @@
                         [--shard I/N --state FILE] [--markdown FILE]
           axisrot-audit merge --markdown FILE [--corpus FILE] STATE...
           axisrot-audit replay --domain NAME --seed S --sample I [--corpus FILE]
-          axisrot-audit search [--seed S] [--starts N] [--steps N] -o FILE
+          axisrot-audit search [--seed S] [--starts N] [--steps N] [--from FILE] -o FILE
           axisrot-audit sweep [--type double|float|long-double]  (data for plots) */
 #define _POSIX_C_SOURCE 200809L
 #include <float.h>
@@ -959,8 +959,8 @@ static void report(FILE *out, const acc_t *acc, uint64_t seed, long samples, con
 	      "cosu).\n\nWhat is measured here is sampled, or searched: a random input seldom lines up "
 	      "the roundings that make an error large, so `make search` (`axisrot-audit search`, "
 	      "audit/search.c) climbs, for each function, type and style, from thousands of random inputs "
-	      "to larger errors, moving the inputs by ulps, and keeps the worst input it reached for each "
-	      "(docs/worst-inputs.tsv); the domain `searched` measures every function at every one of them. "
+	      "and from the worst input a run before it kept, to larger errors, moving the inputs by ulps, "
+	      "and keeps the worst input it reached for each (docs/worst-inputs.tsv); the domain `searched` measures every function at every one of them. "
 	      "Its maxima are errors the functions make, found, not bounded. docs/bounds.md gives, for the three "
 	      "styles of the rotations, matrices, points and batches, in radians and in degrees, and of the "
 	      "derivatives, in the units of their goals (the paper style's unit forms' against their own "
@@ -1142,7 +1142,7 @@ static int usage(void)
 	      "                     [--corpus FILE]  (docs/worst-inputs.tsv: the domain searched)\n"
 	      "       axisrot-audit merge [--markdown FILE] [--corpus FILE] STATE...\n"
 	      "       axisrot-audit replay --domain NAME --seed S --sample I [--corpus FILE]\n"
-	      "       axisrot-audit search [--seed S] [--starts N] [--steps N] [--threads T] [--only NAME] -o FILE\n"
+	      "       axisrot-audit search [--seed S] [--starts N] [--steps N] [--threads T] [--only NAME] [--from FILE] -o FILE\n"
 	      "       axisrot-audit sweep [--type double|float|long-double] [--seed S]\n", stderr);
 	return 2;
 }

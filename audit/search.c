@@ -12,15 +12,19 @@
    inputs the function reads by a random number of ulps of its type (1 to
    2^k, k uniform: small moves and large) and keeps the move if the
    normwise error does not decrease; then one more climb from the best
-   input found.  The error is measured against the same function in the
-   accurate style of the next wider type (audit_norm_against: a few
-   thousandths of an ulp off, at a hundredth of the MPFR reference's
-   cost) or, where there is none (long double, angles in degrees),
+   input found (with --from a corpus, the better of it and of the
+   subject's row there, itself climbed first: a run finds at least what
+   the corpus it goes on from holds).  The error is measured against the
+   same function in the accurate style of the next wider type
+   (audit_norm_against: a few thousandths of an ulp off, at a hundredth
+   of the MPFR reference's cost) or, where there is none (long double,
+   angles in degrees),
    against the MPFR reference with a sixteenth of the steps.  The best
    input is then measured against MPFR, and written.
 
-   Deterministic: a function's climb depends on the seed and on its name,
-   type and style alone, whatever the threads. */
+   Deterministic: a function's climb depends on the seed, on its name,
+   type and style and on the corpus gone on from alone, whatever the
+   threads. */
 #define _POSIX_C_SOURCE 200809L
 #include "search.h"
 
@@ -122,7 +126,13 @@ typedef struct {
 	atomic_int next_subject;
 	sample_t *best;        /* per subject */
 	long double *found;    /* its error against MPFR; -1: none measured */
+	const char *from;      /* a corpus to go on from, or NULL */
+	sample_t *from_rows;
+	char **from_labels;    /* "name\ttype\tstyle" a row */
+	long nfrom;
 } search_t;
+
+static int corpus_read_labelled(const char *path, sample_t **rows, long *n, char ***labels);
 
 static void search_one(search_t *g, int t)
 {
@@ -159,6 +169,26 @@ static void search_one(search_t *g, int t)
 			best_e = e;
 		}
 	}
+	/* the corpus gone on from: its row for this subject climbs too, and
+	   the better of it and the best of the starts climbs last, so that
+	   each run finds at least what the last one did */
+	for (long r = 0; r < g->nfrom; r++) {
+		char label[256];
+		snprintf(label, sizeof label, "%s\t%s\t%s", sj->name, type_names[sj->prec], sj->style);
+		if (strcmp(label, g->from_labels[r]) == 0) {
+			sample_t s = g->from_rows[r];
+			long double e;
+			for (int f = 0; f < 10; f++)
+				*field_of(&s, f) = in_type(*field_of(&s, f), sj->prec);
+			e = error_at(&c, &s);
+			climb(&c, &s, &e, steps);
+			if (e > best_e) {
+				best = s;
+				best_e = e;
+			}
+			break;
+		}
+	}
 	if (best_e >= 0) {
 		climb(&c, &best, &best_e, steps);
 		g->best[t] = best;
@@ -178,14 +208,14 @@ static void *worker(void *arg)
 
 static int usage(void)
 {
-	fputs("usage: axisrot-audit search [--seed S] [--starts N] [--steps N] [--threads T] [--only NAME] -o FILE\n",
+	fputs("usage: axisrot-audit search [--seed S] [--starts N] [--steps N] [--threads T] [--only NAME] [--from FILE] -o FILE\n",
 	      stderr);
 	return 2;
 }
 
 int cmd_search(int argc, char **argv)
 {
-	search_t g = {20261217, 4096, 625, NULL, 0, NULL, NULL};
+	search_t g = {20261217, 4096, 625, NULL, 0, NULL, NULL, NULL, NULL, NULL, 0};
 	const char *path = NULL;
 	int nthreads = (int)sysconf(_SC_NPROCESSORS_ONLN);
 	pthread_t tid[64];
@@ -205,6 +235,8 @@ int cmd_search(int argc, char **argv)
 			nthreads = (int)strtol(v, &end, 0);
 		else if (!strcmp(argv[a], "--only"))
 			g.only = v;
+		else if (!strcmp(argv[a], "--from"))
+			g.from = v;
 		else if (!strcmp(argv[a], "-o"))
 			path = v;
 		else
@@ -223,6 +255,8 @@ int cmd_search(int argc, char **argv)
 			return 2;
 		}
 	}
+	if (g.from && !corpus_read_labelled(g.from, &g.from_rows, &g.nfrom, &g.from_labels))
+		return 1;
 	g.best = calloc((size_t)nsubjects, sizeof *g.best);
 	g.found = malloc((size_t)nsubjects * sizeof *g.found);
 	if (!g.best || !g.found) {
@@ -242,10 +276,11 @@ int cmd_search(int argc, char **argv)
 		free(g.found);
 		return 1;
 	}
-	fprintf(f, "# Written by `axisrot-audit search --seed %llu --starts %ld --steps %ld%s%s`: for each "
+	fprintf(f, "# Written by `axisrot-audit search --seed %llu --starts %ld --steps %ld%s%s%s%s`: for each "
 		"function, type and style, the input of the largest normwise error its search found (docs/accuracy.md, "
 		"domain searched).\n# function\ttype\tstyle\ta\tb\tc\tu\tv\tw\tx\ty\tz\ttheta\n",
-		(unsigned long long)g.seed, g.starts, g.steps, g.only ? " --only " : "", g.only ? g.only : "");
+		(unsigned long long)g.seed, g.starts, g.steps, g.only ? " --only " : "", g.only ? g.only : "",
+		g.from ? " --from " : "", g.from ? g.from : "");
 	for (int t = 0; t < nsubjects; t++) {
 		const subject_t *sj = &subjects[t];
 		const sample_t *s = &g.best[t];
@@ -257,6 +292,10 @@ int cmd_search(int argc, char **argv)
 	}
 	free(g.best);
 	free(g.found);
+	for (long r = 0; r < g.nfrom; r++)
+		free(g.from_labels[r]);
+	free(g.from_labels);
+	free(g.from_rows);
 	if (fclose(f) != 0) {
 		fprintf(stderr, "axisrot-audit: cannot write %s\n", path);
 		return 1;
@@ -264,19 +303,23 @@ int cmd_search(int argc, char **argv)
 	return 0;
 }
 
-int corpus_read(const char *path, sample_t **rows, long *n)
+/* corpus_read, and where labels is not NULL each row's function, type and
+   style, "name\ttype\tstyle", into (*labels)[row] (malloc'd) */
+static int corpus_read_labelled(const char *path, sample_t **rows, long *n, char ***labels)
 {
 	FILE *f = fopen(path, "r");
 	char line[2048];
 	long cap = 0, lineno = 0;
 	*rows = NULL;
 	*n = 0;
+	if (labels)
+		*labels = NULL;
 	if (!f) {
 		fprintf(stderr, "%s: cannot read: %s\n", path, strerror(errno));
 		return 0;
 	}
 	while (fgets(line, sizeof line, f)) {
-		char *p = line, *end;
+		char *p = line, *end, *label_end;
 		long double v[10];
 		lineno++;
 		if (line[0] == '#' || line[0] == '\n')
@@ -284,6 +327,7 @@ int corpus_read(const char *path, sample_t **rows, long *n)
 		/* function, type, style: labels */
 		for (int k = 0; k < 3 && p; k++)
 			p = strchr(p, '\t') ? strchr(p, '\t') + 1 : NULL;
+		label_end = p ? p - 1 : NULL;
 		for (int k = 0; k < 10 && p; k++) {
 			v[k] = strtold(p, &end);
 			p = end != p && isfinite(v[k]) && (*end == '\t' || (k == 9 && (*end == '\n' || !*end))) ? end + 1 : NULL;
@@ -293,15 +337,27 @@ int corpus_read(const char *path, sample_t **rows, long *n)
 				path, lineno);
 			fclose(f);
 			free(*rows);
+			if (labels) {
+				for (long i = 0; i < *n; i++)
+					free((*labels)[i]);
+				free(*labels);
+			}
 			return 0;
 		}
 		if (*n == cap) {
 			sample_t *r = realloc(*rows, (size_t)(cap = 2 * cap + 64) * sizeof *r);
-			if (!r) {
+			char **l = labels ? realloc(*labels, (size_t)cap * sizeof *l) : NULL;
+			if (!r || (labels && !l)) {
 				fputs("axisrot-audit: out of memory\n", stderr);
 				exit(1);
 			}
 			*rows = r;
+			if (labels)
+				*labels = l;
+		}
+		if (labels && !((*labels)[*n] = strndup(line, (size_t)(label_end - line)))) {
+			fputs("axisrot-audit: out of memory\n", stderr);
+			exit(1);
 		}
 		{
 			sample_t *s = &(*rows)[(*n)++];
@@ -311,4 +367,9 @@ int corpus_read(const char *path, sample_t **rows, long *n)
 	}
 	fclose(f);
 	return 1;
+}
+
+int corpus_read(const char *path, sample_t **rows, long *n)
+{
+	return corpus_read_labelled(path, rows, n, NULL);
 }

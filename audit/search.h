@@ -6,9 +6,10 @@
 #include "subjects.h"
 
 /* axisrot-audit search [--seed S] [--starts N] [--steps N] [--threads T]
-   [--only NAME] [-o FILE]: for every function, type and style, a hill
-   climb from random samples to the input of its largest normwise error;
-   writes the corpus (one row each).  Returns the exit status. */
+   [--only NAME] [--from FILE] -o FILE: for every function, type and
+   style, a hill climb from random samples (and from its row of the
+   corpus FILE) to the input of its largest normwise error; writes the
+   corpus (one row each).  Returns the exit status. */
 int cmd_search(int argc, char **argv);
 
 /* Reads a corpus file into *rows (malloc'd), *n of them; on an error,

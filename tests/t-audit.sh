@@ -48,10 +48,21 @@ short=$(awk 'NR == FNR {found[$1 " " $2 " " $3] = $4; next}
 		k = "axis_matrix " t " " c[3]; n++; if (!(k in found) || c[6] + 0 < found[k] * 0.995) bad = bad " " k }
 	END {print n == 9 ? bad : " rows " n}' "$dir/search1.out" "$dir/searched.md")
 [ -z "$short" ] && pass=$((pass + 1)) || { echo "t-audit: FAIL: the audit measured less than the search found:$short"; fail=$((fail + 1)); }
+# going on from a corpus: a short search of another seed from search1's
+# rows finds at least what it found (to the wider type's few thousandths)
+"$audit" search --only axis_matrix --seed 7 --starts 1 --steps 10 --threads 2 --from "$dir/search1.tsv" \
+	-o "$dir/search3.tsv" > "$dir/search3.out" || exit 1
+less=$(awk 'NR == FNR {old[$1 " " $2 " " $3] = $4; next} {k = $1 " " $2 " " $3; n++; if (!(k in old) || $4 < old[k] * 0.99) bad = bad " " k}
+	END {print n == 9 ? bad : " rows " n}' "$dir/search1.out" "$dir/search3.out")
+{ [ -z "$less" ] && head -1 "$dir/search3.tsv" | grep -q -- "--from $dir/search1.tsv"; } && pass=$((pass + 1)) \
+	|| { echo "t-audit: FAIL: search --from found less than the corpus it went on from:$less"; fail=$((fail + 1)); }
 # a corpus that is not one: file:line and a failure
 printf 'line_matrix\tdouble\tfast\t1\t2\n' > "$dir/bad.tsv"
 msg=$("$audit" --samples 1 --corpus "$dir/bad.tsv" 2>&1 > /dev/null); st=$?
 [ $st = 1 ] && case $msg in "$dir/bad.tsv:1: "*) true ;; *) false ;; esac && pass=$((pass + 1)) || { echo "t-audit: FAIL: a bad corpus gave status $st, '$msg'"; fail=$((fail + 1)); }
+msg=$("$audit" search --only axis_matrix --starts 1 --steps 1 --from "$dir/bad.tsv" -o "$dir/none.tsv" 2>&1 > /dev/null); st=$?
+[ $st = 1 ] && [ ! -e "$dir/none.tsv" ] && case $msg in "$dir/bad.tsv:1: "*) true ;; *) false ;; esac && pass=$((pass + 1)) \
+	|| { echo "t-audit: FAIL: search --from a bad corpus gave status $st, '$msg'"; fail=$((fail + 1)); }
 "$audit" --frobnicate 2> /dev/null; [ $? = 2 ] && pass=$((pass + 1)) || { echo "t-audit: FAIL: bad option"; fail=$((fail + 1)); }
 "$audit" search --steps 2> /dev/null; [ $? = 2 ] && pass=$((pass + 1)) || { echo "t-audit: FAIL: search without a value"; fail=$((fail + 1)); }
 "$audit" search --only no_such -o "$dir/none.tsv" 2> /dev/null; [ $? = 2 ] && [ ! -e "$dir/none.tsv" ] && pass=$((pass + 1)) || { echo "t-audit: FAIL: search --only no_such"; fail=$((fail + 1)); }
