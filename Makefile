@@ -284,7 +284,7 @@ $(B)/axisrot-audit: $(AUDIT_OBJ) $(B)/bench/peers-cxx.o $(B)/libaxisrot.a
 	  $$(pkg-config --libs mpfr gmp cglm) -lstdc++ -lm -lpthread
 
 # The search for the inputs of the largest errors (audit/search.c), for
-# every function, type and style: half an hour on two cores; writes the
+# every function, type and style: about 17 minutes on two cores; writes the
 # corpus the audit measures as its domain "searched", going on from the
 # one there (each row climbs again, and stays where the search finds
 # nothing worse).  Any inputs are valid there, so the corpus stays usable
