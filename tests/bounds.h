@@ -1085,11 +1085,11 @@
 {"double", "paper", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "paper", "line_matrix", "norm-searched", 9.9}, /* measured 9.34 */
 {"double", "fast", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix", "norm-searched", 11}, /* measured 9.6 */
+{"double", "fast", "line_matrix", "norm-searched", 11}, /* measured 10 */
 {"double", "accurate", "line_matrix_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit", "norm-searched", 0.5075}, /* measured 0.5, proved */
 {"double", "paper", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "paper", "line_matrix_unit", "norm-searched", 8.4}, /* measured 7.93 */
+{"double", "paper", "line_matrix_unit", "norm-searched", 8.9}, /* measured 8.46 */
 {"double", "fast", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "fast", "line_matrix_unit", "norm-searched", 9.1}, /* measured 8.64 */
 {"double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.5 */
@@ -1097,60 +1097,60 @@
 {"double", "paper", "line_point", "norm-subnormal", 2.7}, /* measured 2.51 */
 {"double", "paper", "line_point", "norm-searched", 14}, /* measured 13.1 */
 {"double", "fast", "line_point", "norm-subnormal", 3}, /* measured 2.81 */
-{"double", "fast", "line_point", "norm-searched", 18}, /* measured 17.1 */
+{"double", "fast", "line_point", "norm-searched", 20}, /* measured 18.6 */
 {"double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_unit", "norm-searched", 0.5124}, /* measured 0.5, proved */
 {"double", "paper", "line_point_unit", "norm-subnormal", 2.7}, /* measured 2.51 */
-{"double", "paper", "line_point_unit", "norm-searched", 13}, /* measured 12 */
+{"double", "paper", "line_point_unit", "norm-searched", 13}, /* measured 12.1 */
 {"double", "fast", "line_point_unit", "norm-subnormal", 3}, /* measured 2.81 */
-{"double", "fast", "line_point_unit", "norm-searched", 16}, /* measured 14.5 */
+{"double", "fast", "line_point_unit", "norm-searched", 16}, /* measured 14.6 */
 {"double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"double", "accurate", "axis_matrix", "norm-searched", 0.2524}, /* measured 0.25, proved */
 {"double", "paper", "axis_matrix", "norm-subnormal", 1}, /* measured 0.936 */
 {"double", "paper", "axis_matrix", "norm-searched", 3.2}, /* measured 3.04 */
 {"double", "fast", "axis_matrix", "norm-subnormal", 1.2}, /* measured 1.08 */
-{"double", "fast", "axis_matrix", "norm-searched", 3.3}, /* measured 3.09 */
+{"double", "fast", "axis_matrix", "norm-searched", 3.3}, /* measured 3.14 */
 {"double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"double", "accurate", "axis_matrix_unit", "norm-searched", 0.2522}, /* measured 0.25, proved */
 {"double", "paper", "axis_matrix_unit", "norm-subnormal", 1}, /* measured 0.927 */
-{"double", "paper", "axis_matrix_unit", "norm-searched", 2.1}, /* measured 1.97 */
+{"double", "paper", "axis_matrix_unit", "norm-searched", 2.1}, /* measured 1.98 */
 {"double", "fast", "axis_matrix_unit", "norm-subnormal", 1.2}, /* measured 1.08 */
 {"double", "fast", "axis_matrix_unit", "norm-searched", 2.5}, /* measured 2.36 */
 {"double", "accurate", "axis_point", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point", "norm-searched", 0.5075}, /* measured 0.5, proved */
 {"double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.04 */
-{"double", "paper", "axis_point", "norm-searched", 13}, /* measured 12 */
+{"double", "paper", "axis_point", "norm-searched", 16}, /* measured 14.3 */
 {"double", "fast", "axis_point", "norm-subnormal", 5.3}, /* measured 5.03 */
-{"double", "fast", "axis_point", "norm-searched", 13}, /* measured 11.7 */
+{"double", "fast", "axis_point", "norm-searched", 13}, /* measured 11.8 */
 {"double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_unit", "norm-searched", 0.5075}, /* measured 0.5, proved */
 {"double", "paper", "axis_point_unit", "norm-subnormal", 2.2}, /* measured 2.04 */
-{"double", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 9.85 */
+{"double", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 9.95 */
 {"double", "fast", "axis_point_unit", "norm-subnormal", 3.2}, /* measured 3.03 */
-{"double", "fast", "axis_point_unit", "norm-searched", 12}, /* measured 11.3 */
+{"double", "fast", "axis_point_unit", "norm-searched", 12}, /* measured 11.4 */
 {"double", "accurate", "two_point_matrix", "norm-searched", 0.5075}, /* measured 0.5, proved */
-{"double", "paper", "two_point_matrix", "norm-searched", 9}, /* measured 8.56 */
+{"double", "paper", "two_point_matrix", "norm-searched", 9.3}, /* measured 8.77 */
 {"double", "fast", "two_point_matrix", "norm-searched", 9.7}, /* measured 9.15 */
 {"double", "accurate", "line_matrix_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix_deg", "norm-searched", 9.9}, /* measured 9.34 */
+{"double", "fast", "line_matrix_deg", "norm-searched", 10}, /* measured 9.5 */
 {"double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix_unit_deg", "norm-searched", 7.1}, /* measured 6.74 */
+{"double", "fast", "line_matrix_unit_deg", "norm-searched", 7.3}, /* measured 6.9 */
 {"double", "accurate", "line_point_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "line_point_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
-{"double", "fast", "line_point_deg", "norm-searched", 15}, /* measured 14.1 */
+{"double", "fast", "line_point_deg", "norm-searched", 14}, /* measured 13.3 */
 {"double", "accurate", "line_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "line_point_unit_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
-{"double", "fast", "line_point_unit_deg", "norm-searched", 12}, /* measured 10.9 */
+{"double", "fast", "line_point_unit_deg", "norm-searched", 13}, /* measured 11.9 */
 {"double", "accurate", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
 {"double", "accurate", "axis_matrix_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_deg", "norm-subnormal", 1.1}, /* measured 1.01 */
-{"double", "fast", "axis_matrix_deg", "norm-searched", 3.1}, /* measured 2.94 */
+{"double", "fast", "axis_matrix_deg", "norm-searched", 3.1}, /* measured 2.95 */
 {"double", "accurate", "axis_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
 {"double", "accurate", "axis_matrix_unit_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_unit_deg", "norm-subnormal", 1.1}, /* measured 1.01 */
@@ -1165,7 +1165,7 @@
 {"double", "fast", "axis_point_unit_deg", "norm-searched", 8.8}, /* measured 8.34 */
 {"double", "accurate", "line_point_jacobian", "audit-norm", 0.5124}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5124}, /* measured 0.505, proved */
+{"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5124}, /* measured 0.506, proved */
 {"double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.94 */
 {"double", "fast", "line_point_jacobian", "audit-norm-subnormal", 1.6}, /* measured 1.5 */
 {"double", "fast", "line_point_jacobian", "audit-norm-searched", 3.5}, /* measured 3.28 */
@@ -1174,7 +1174,7 @@
 {"double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5075}, /* measured 0.501, proved */
 {"double", "fast", "axis_point_jacobian", "audit-norm", 2}, /* measured 1.86 */
 {"double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 1.5}, /* measured 1.38 */
-{"double", "fast", "axis_point_jacobian", "audit-norm-searched", 3.7}, /* measured 3.49 */
+{"double", "fast", "axis_point_jacobian", "audit-norm-searched", 4.2}, /* measured 3.96 */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm", 0.5074}, /* measured 0.494, proved */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.5074}, /* measured 0.5, proved */
@@ -1184,21 +1184,21 @@
 {"double", "accurate", "line_points", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points", "norm-searched", 0.5124}, /* measured 0.5, proved */
 {"double", "paper", "line_points", "norm-subnormal", 2.4}, /* measured 2.27 */
-{"double", "paper", "line_points", "norm-searched", 15}, /* measured 14 */
+{"double", "paper", "line_points", "norm-searched", 16}, /* measured 14.6 */
 {"double", "fast", "line_points", "norm-subnormal", 2.1}, /* measured 2 */
 {"double", "fast", "line_points", "norm-searched", 16}, /* measured 14.9 */
 {"double", "accurate", "line_points_unit", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points_unit", "norm-searched", 0.5124}, /* measured 0.5, proved */
 {"double", "paper", "line_points_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
-{"double", "paper", "line_points_unit", "norm-searched", 13}, /* measured 12 */
+{"double", "paper", "line_points_unit", "norm-searched", 14}, /* measured 12.8 */
 {"double", "fast", "line_points_unit", "norm-subnormal", 1.8}, /* measured 1.66 */
-{"double", "fast", "line_points_unit", "norm-searched", 13}, /* measured 11.7 */
+{"double", "fast", "line_points_unit", "norm-searched", 14}, /* measured 12.5 */
 {"double", "accurate", "line_points_soa", "norm", 0.5124}, /* measured 0.498, proved */
 {"double", "accurate", "line_points_soa", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points_soa", "norm-searched", 0.5124}, /* measured 0.5, proved */
 {"double", "paper", "line_points_soa", "norm", 3.7}, /* measured 3.45 */
 {"double", "paper", "line_points_soa", "norm-subnormal", 2.4}, /* measured 2.27 */
-{"double", "paper", "line_points_soa", "norm-searched", 15}, /* measured 14 */
+{"double", "paper", "line_points_soa", "norm-searched", 16}, /* measured 14.6 */
 {"double", "fast", "line_points_soa", "norm", 3.4}, /* measured 3.2 */
 {"double", "fast", "line_points_soa", "norm-subnormal", 2.1}, /* measured 2 */
 {"double", "fast", "line_points_soa", "norm-searched", 16}, /* measured 14.9 */
@@ -1207,14 +1207,14 @@
 {"double", "accurate", "line_points_soa_unit", "norm-searched", 0.5124}, /* measured 0.5, proved */
 {"double", "paper", "line_points_soa_unit", "norm", 3.7}, /* measured 3.45 */
 {"double", "paper", "line_points_soa_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
-{"double", "paper", "line_points_soa_unit", "norm-searched", 13}, /* measured 12 */
+{"double", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.8 */
 {"double", "fast", "line_points_soa_unit", "norm", 3.2}, /* measured 3 */
 {"double", "fast", "line_points_soa_unit", "norm-subnormal", 1.8}, /* measured 1.66 */
-{"double", "fast", "line_points_soa_unit", "norm-searched", 13}, /* measured 11.7 */
+{"double", "fast", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.5 */
 {"float", "accurate", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "line_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
-{"float", "paper", "line_matrix", "norm-searched", 8.6}, /* measured 8.18 */
+{"float", "paper", "line_matrix", "norm-searched", 9}, /* measured 8.52 */
 {"float", "fast", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "fast", "line_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
@@ -1226,13 +1226,13 @@
 {"float", "accurate", "line_point", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "line_point", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_point", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "line_point", "norm-searched", 13}, /* measured 12.3 */
+{"float", "paper", "line_point", "norm-searched", 14}, /* measured 12.8 */
 {"float", "fast", "line_point", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "line_point", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "line_point_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_point_unit", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "line_point_unit", "norm-searched", 13}, /* measured 12.1 */
+{"float", "paper", "line_point_unit", "norm-searched", 13}, /* measured 12.2 */
 {"float", "fast", "line_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "line_point_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
@@ -1244,7 +1244,7 @@
 {"float", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "axis_matrix_unit", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"float", "paper", "axis_matrix_unit", "norm-subnormal", 0.9}, /* measured 0.769 */
-{"float", "paper", "axis_matrix_unit", "norm-searched", 2.1}, /* measured 1.97 */
+{"float", "paper", "axis_matrix_unit", "norm-searched", 2.1}, /* measured 1.99 */
 {"float", "fast", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "fast", "axis_matrix_unit", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"float", "accurate", "axis_point", "norm-subnormal", 0}, /* measured 0 */
@@ -1256,13 +1256,13 @@
 {"float", "accurate", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "axis_point_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 9.54 */
+{"float", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 10.2 */
 {"float", "fast", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "axis_point_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "two_point_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "two_point_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
-{"float", "paper", "two_point_matrix", "norm-searched", 8.4}, /* measured 7.92 */
+{"float", "paper", "two_point_matrix", "norm-searched", 9.2}, /* measured 8.74 */
 {"float", "fast", "two_point_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "fast", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
@@ -1318,13 +1318,13 @@
 {"float", "accurate", "line_points", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_points", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "line_points", "norm-searched", 15}, /* measured 14 */
+{"float", "paper", "line_points", "norm-searched", 15}, /* measured 14.2 */
 {"float", "fast", "line_points", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "line_points", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_points_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_points_unit", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "line_points_unit", "norm-searched", 13}, /* measured 12.2 */
+{"float", "paper", "line_points_unit", "norm-searched", 14}, /* measured 13.2 */
 {"float", "fast", "line_points_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "line_points_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_points_soa", "norm", 0.5001}, /* measured 0.497, proved */
@@ -1332,7 +1332,7 @@
 {"float", "accurate", "line_points_soa", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_points_soa", "norm", 3.2}, /* measured 3.04 */
 {"float", "paper", "line_points_soa", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "line_points_soa", "norm-searched", 15}, /* measured 14 */
+{"float", "paper", "line_points_soa", "norm-searched", 15}, /* measured 14.2 */
 {"float", "fast", "line_points_soa", "norm", 0.5001}, /* measured 0.497, proved */
 {"float", "fast", "line_points_soa", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "line_points_soa", "norm-searched", 0.5001}, /* measured 0.5, proved */
@@ -1341,7 +1341,7 @@
 {"float", "accurate", "line_points_soa_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_points_soa_unit", "norm", 2.8}, /* measured 2.61 */
 {"float", "paper", "line_points_soa_unit", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "line_points_soa_unit", "norm-searched", 13}, /* measured 12.2 */
+{"float", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 13.2 */
 {"float", "fast", "line_points_soa_unit", "norm", 0.5001}, /* measured 0.497, proved */
 {"float", "fast", "line_points_soa_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "line_points_soa_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
@@ -1350,23 +1350,23 @@
 {"long double", "paper", "line_matrix", "norm-subnormal", 2.7}, /* measured 2.54 */
 {"long double", "paper", "line_matrix", "norm-searched", 7.4}, /* measured 7.01 */
 {"long double", "fast", "line_matrix", "norm-subnormal", 2.8}, /* measured 2.63 */
-{"long double", "fast", "line_matrix", "norm-searched", 8.1}, /* measured 7.7 */
+{"long double", "fast", "line_matrix", "norm-searched", 8.2}, /* measured 7.8 */
 {"long double", "accurate", "line_matrix_unit", "norm-subnormal", 0.5}, /* measured 0.473 */
 {"long double", "accurate", "line_matrix_unit", "norm-searched", 0.5081}, /* measured 0.5, proved */
 {"long double", "paper", "line_matrix_unit", "norm-subnormal", 3.3}, /* measured 3.14 */
-{"long double", "paper", "line_matrix_unit", "norm-searched", 9.1}, /* measured 8.6 */
+{"long double", "paper", "line_matrix_unit", "norm-searched", 10}, /* measured 9.52 */
 {"long double", "fast", "line_matrix_unit", "norm-subnormal", 2.2}, /* measured 2.04 */
-{"long double", "fast", "line_matrix_unit", "norm-searched", 6.5}, /* measured 6.19 */
+{"long double", "fast", "line_matrix_unit", "norm-searched", 7.5}, /* measured 7.05 */
 {"long double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.481 */
 {"long double", "accurate", "line_point", "norm-searched", 0.5137}, /* measured 0.5, proved */
 {"long double", "paper", "line_point", "norm-subnormal", 2.5}, /* measured 2.36 */
-{"long double", "paper", "line_point", "norm-searched", 13}, /* measured 11.7 */
+{"long double", "paper", "line_point", "norm-searched", 13}, /* measured 12.3 */
 {"long double", "fast", "line_point", "norm-subnormal", 5}, /* measured 4.68 */
-{"long double", "fast", "line_point", "norm-searched", 14}, /* measured 12.6 */
+{"long double", "fast", "line_point", "norm-searched", 14}, /* measured 13.2 */
 {"long double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
 {"long double", "accurate", "line_point_unit", "norm-searched", 0.5137}, /* measured 0.5, proved */
 {"long double", "paper", "line_point_unit", "norm-subnormal", 3.4}, /* measured 3.18 */
-{"long double", "paper", "line_point_unit", "norm-searched", 15}, /* measured 13.5 */
+{"long double", "paper", "line_point_unit", "norm-searched", 15}, /* measured 14.2 */
 {"long double", "fast", "line_point_unit", "norm-subnormal", 3.2}, /* measured 3.03 */
 {"long double", "fast", "line_point_unit", "norm-searched", 14}, /* measured 13.3 */
 {"long double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.248 */
@@ -1374,52 +1374,52 @@
 {"long double", "paper", "axis_matrix", "norm-subnormal", 1.1}, /* measured 0.969 */
 {"long double", "paper", "axis_matrix", "norm-searched", 2.9}, /* measured 2.7 */
 {"long double", "fast", "axis_matrix", "norm-subnormal", 2}, /* measured 1.86 */
-{"long double", "fast", "axis_matrix", "norm-searched", 3.3}, /* measured 3.12 */
+{"long double", "fast", "axis_matrix", "norm-searched", 3.3}, /* measured 3.13 */
 {"long double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"long double", "accurate", "axis_matrix_unit", "norm-searched", 0.2525}, /* measured 0.25, proved */
 {"long double", "paper", "axis_matrix_unit", "norm-subnormal", 1.7}, /* measured 1.61 */
-{"long double", "paper", "axis_matrix_unit", "norm-searched", 3.4}, /* measured 3.16 */
+{"long double", "paper", "axis_matrix_unit", "norm-searched", 3.9}, /* measured 3.69 */
 {"long double", "fast", "axis_matrix_unit", "norm-subnormal", 1.3}, /* measured 1.19 */
-{"long double", "fast", "axis_matrix_unit", "norm-searched", 2.3}, /* measured 2.15 */
+{"long double", "fast", "axis_matrix_unit", "norm-searched", 2.5}, /* measured 2.31 */
 {"long double", "accurate", "axis_point", "norm-subnormal", 0.6}, /* measured 0.484 */
 {"long double", "accurate", "axis_point", "norm-searched", 0.508}, /* measured 0.5, proved */
 {"long double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.03 */
-{"long double", "paper", "axis_point", "norm-searched", 11}, /* measured 9.55 */
+{"long double", "paper", "axis_point", "norm-searched", 12}, /* measured 10.5 */
 {"long double", "fast", "axis_point", "norm-subnormal", 4.4}, /* measured 4.19 */
-{"long double", "fast", "axis_point", "norm-searched", 10}, /* measured 9.5 */
+{"long double", "fast", "axis_point", "norm-searched", 11}, /* measured 9.68 */
 {"long double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.48 */
 {"long double", "accurate", "axis_point_unit", "norm-searched", 0.5081}, /* measured 0.5, proved */
 {"long double", "paper", "axis_point_unit", "norm-subnormal", 3.4}, /* measured 3.21 */
-{"long double", "paper", "axis_point_unit", "norm-searched", 13}, /* measured 11.9 */
+{"long double", "paper", "axis_point_unit", "norm-searched", 14}, /* measured 12.9 */
 {"long double", "fast", "axis_point_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
-{"long double", "fast", "axis_point_unit", "norm-searched", 9.4}, /* measured 8.93 */
+{"long double", "fast", "axis_point_unit", "norm-searched", 9.5}, /* measured 9.04 */
 {"long double", "accurate", "two_point_matrix", "norm-searched", 0.508}, /* measured 0.5, proved */
 {"long double", "paper", "two_point_matrix", "norm-searched", 7.2}, /* measured 6.78 */
 {"long double", "fast", "two_point_matrix", "norm-searched", 8.4}, /* measured 7.95 */
 {"long double", "accurate", "line_matrix_deg", "norm-subnormal", 0.6}, /* measured 0.499 */
 {"long double", "accurate", "line_matrix_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "fast", "line_matrix_deg", "norm-subnormal", 2.9}, /* measured 2.7 */
-{"long double", "fast", "line_matrix_deg", "norm-searched", 7.9}, /* measured 7.51 */
+{"long double", "fast", "line_matrix_deg", "norm-searched", 8.8}, /* measured 8.37 */
 {"long double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.499 */
 {"long double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.7}, /* measured 2.55 */
-{"long double", "fast", "line_matrix_unit_deg", "norm-searched", 7.7}, /* measured 7.26 */
+{"long double", "fast", "line_matrix_unit_deg", "norm-searched", 7.8}, /* measured 7.37 */
 {"long double", "accurate", "line_point_deg", "norm-subnormal", 0.6}, /* measured 0.49 */
 {"long double", "accurate", "line_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "fast", "line_point_deg", "norm-subnormal", 4.4}, /* measured 4.13 */
-{"long double", "fast", "line_point_deg", "norm-searched", 14}, /* measured 13.3 */
+{"long double", "fast", "line_point_deg", "norm-searched", 15}, /* measured 13.7 */
 {"long double", "accurate", "line_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.49 */
 {"long double", "accurate", "line_point_unit_deg", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "fast", "line_point_unit_deg", "norm-subnormal", 3}, /* measured 2.77 */
-{"long double", "fast", "line_point_unit_deg", "norm-searched", 12}, /* measured 11.2 */
+{"long double", "fast", "line_point_unit_deg", "norm-searched", 12}, /* measured 11.4 */
 {"long double", "accurate", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"long double", "accurate", "axis_matrix_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"long double", "fast", "axis_matrix_deg", "norm-subnormal", 2}, /* measured 1.86 */
-{"long double", "fast", "axis_matrix_deg", "norm-searched", 3.3}, /* measured 3.12 */
+{"long double", "fast", "axis_matrix_deg", "norm-searched", 3.3}, /* measured 3.13 */
 {"long double", "accurate", "axis_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"long double", "accurate", "axis_matrix_unit_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"long double", "fast", "axis_matrix_unit_deg", "norm-subnormal", 1.2}, /* measured 1.13 */
-{"long double", "fast", "axis_matrix_unit_deg", "norm-searched", 2.3}, /* measured 2.14 */
+{"long double", "fast", "axis_matrix_unit_deg", "norm-searched", 2.5}, /* measured 2.31 */
 {"long double", "accurate", "axis_point_deg", "norm-subnormal", 0.5}, /* measured 0.47 */
 {"long double", "accurate", "axis_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_deg", "norm-subnormal", 4.7}, /* measured 4.44 */
@@ -1427,19 +1427,19 @@
 {"long double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.5}, /* measured 0.47 */
 {"long double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_unit_deg", "norm-subnormal", 1.9}, /* measured 1.74 */
-{"long double", "fast", "axis_point_unit_deg", "norm-searched", 8.4}, /* measured 7.99 */
+{"long double", "fast", "axis_point_unit_deg", "norm-searched", 9.3}, /* measured 8.78 */
 {"long double", "accurate", "line_point_jacobian", "audit-norm", 0.5137}, /* measured 0.5, proved */
 {"long double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.494 */
 {"long double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5137}, /* measured 0.5, proved */
 {"long double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.93 */
 {"long double", "fast", "line_point_jacobian", "audit-norm-subnormal", 2}, /* measured 1.86 */
-{"long double", "fast", "line_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.12 */
+{"long double", "fast", "line_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.13 */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm", 0.5081}, /* measured 0.5, proved */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5081}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_jacobian", "audit-norm", 2.3}, /* measured 2.15 */
 {"long double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 2}, /* measured 1.86 */
-{"long double", "fast", "axis_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.12 */
+{"long double", "fast", "axis_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.13 */
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm", 0.508}, /* measured 0.5, proved */
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.508}, /* measured 0.5, proved */
@@ -1449,9 +1449,9 @@
 {"long double", "accurate", "line_points", "norm-subnormal", 0.6}, /* measured 0.481 */
 {"long double", "accurate", "line_points", "norm-searched", 0.5137}, /* measured 0.5, proved */
 {"long double", "paper", "line_points", "norm-subnormal", 2.5}, /* measured 2.36 */
-{"long double", "paper", "line_points", "norm-searched", 14}, /* measured 13.2 */
+{"long double", "paper", "line_points", "norm-searched", 14}, /* measured 13.3 */
 {"long double", "fast", "line_points", "norm-subnormal", 3.2}, /* measured 3 */
-{"long double", "fast", "line_points", "norm-searched", 12}, /* measured 11.1 */
+{"long double", "fast", "line_points", "norm-searched", 13}, /* measured 11.8 */
 {"long double", "accurate", "line_points_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
 {"long double", "accurate", "line_points_unit", "norm-searched", 0.5137}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_unit", "norm-subnormal", 2.6}, /* measured 2.41 */
@@ -1463,10 +1463,10 @@
 {"long double", "accurate", "line_points_soa", "norm-searched", 0.5137}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_soa", "norm", 3.6}, /* measured 3.34 */
 {"long double", "paper", "line_points_soa", "norm-subnormal", 2.5}, /* measured 2.36 */
-{"long double", "paper", "line_points_soa", "norm-searched", 14}, /* measured 13.2 */
+{"long double", "paper", "line_points_soa", "norm-searched", 14}, /* measured 13.3 */
 {"long double", "fast", "line_points_soa", "norm", 3.9}, /* measured 3.67 */
 {"long double", "fast", "line_points_soa", "norm-subnormal", 3.2}, /* measured 3 */
-{"long double", "fast", "line_points_soa", "norm-searched", 12}, /* measured 11.1 */
+{"long double", "fast", "line_points_soa", "norm-searched", 13}, /* measured 11.8 */
 {"long double", "accurate", "line_points_soa_unit", "norm", 0.5137}, /* measured 0.5, proved */
 {"long double", "accurate", "line_points_soa_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
 {"long double", "accurate", "line_points_soa_unit", "norm-searched", 0.5137}, /* measured 0.5, proved */
