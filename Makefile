@@ -255,7 +255,8 @@ $(B)/bench/peers-cxx.o: bench/peers-cxx.cpp bench/peers-cxx.h | $(B)/bench $(B)/
 # The benchmark: every function beside the floors (libm's and SLEEF's
 # sin/cos, memcpy) and the peers (cglm, Eigen, GLM); writes
 # docs/performance.md.  Timings vary from run to run: nothing asserts on them.
-$(B)/axisrot-bench: bench/bench.c $(B)/libaxisrot.a $(B)/bench/peers-cxx.o $(B)/bench/fast-trig.h | $(B)/.deps
+$(B)/axisrot-bench: bench/bench.c $(B)/libaxisrot.a $(B)/bench/peers-cxx.o $(B)/bench/fast-trig.h $(B)/bench/dd-trig.h \
+	  | $(B)/.deps
 	$(COMPILE) -MF $(B)/bench.d -Isrc -Itests -Ibench -I$(B)/bench $(LDFLAGS) bench/bench.c $(B)/bench/peers-cxx.o -o $@ \
 	  $(B)/libaxisrot.a $$(pkg-config --cflags --libs cglm sleef) -lstdc++ -lm
 -include $(wildcard $(B)/bench.d)
@@ -263,6 +264,9 @@ $(B)/axisrot-bench: bench/bench.c $(B)/libaxisrot.a $(B)/bench/peers-cxx.o $(B)/
 # one fast function that takes it
 $(B)/bench/fast-trig.h: $(B)/axisrot-gen $(DATA) | $(B)/bench
 	$(B)/axisrot-gen c --header-only --only rx --style fast --prefix bft_ -o $@ $(DATA)
+# and the accurate style's double-word one
+$(B)/bench/dd-trig.h: $(B)/axisrot-gen $(DATA) | $(B)/bench
+	$(B)/axisrot-gen c --header-only --only axis_matrix --style accurate --type double --prefix bdd_ -o $@ $(DATA)
 
 # docs/performance.svg joins the timings with the audit's maxima
 # (docs/accuracy-maxima.tsv, from make audit).

@@ -181,7 +181,10 @@ static void draw(sample_t *s, uint64_t seed, int k, long i)
 
 /* ------------------------------------------------------------ the metrics */
 
-enum { M_NORM, M_COMP, M_ORTH, M_DET, M_DRIFT, M_SHARE, NMETRICS };
+/* M_HELD: the normwise error the proved bounds are held to, M_NORM's but
+   for what lies outside their assumption of no underflow while the results
+   are normal (jacobian_norm) */
+enum { M_NORM, M_COMP, M_ORTH, M_DET, M_DRIFT, M_SHARE, M_HELD, NMETRICS };
 
 /* the 99.9th percentile of comp: 1/16 ulp up to 16, then 1/8 of a binade */
 #define NBINS 1024
@@ -287,14 +290,20 @@ static const int *jacobian_columns(const subject_t *sj, int *n)
    scale s for theta (a length), s / |u,v,w| for the direction (a length
    over a length).  The largest is the norm; no componentwise figure.  The
    point is the point function's, bit for bit (tests/t-jacobian.c), and is
-   audited as that function.  Against the point pe and J = Je + Jt. */
+   audited as that function.  Against the point pe and J = Je + Jt.  *held
+   (if not NULL) gets the norm without the direction's columns whose unit
+   is below 2^(2p) times the least normal of the type the code evaluates
+   in (2^-916 in double, float's included): there the double-word's lo
+   parts, and a plain product's error, are subnormal, outside the proved
+   bounds' assumption, though the results are normal. */
 static long double jacobian_norm(const subject_t *sj, const sample_t *in, long double a, long double b, long double c,
 				 const long double out[SUBJECT_OUT], const long double pe[3], long double Je[3][10],
-				 long double Jt[3][10], long double eps)
+				 long double Jt[3][10], long double eps, long double *held)
 {
 	int n;
 	const int *from = jacobian_columns(sj, &n);
-	long double worst = 0;
+	const long double floor = sj->prec == 2 ? LDBL_MIN * 0x1p128L : DBL_MIN * 0x1p106L;
+	long double worst = 0, kept = 0;
 	long double dlen = sqrtl(in->u * in->u + in->v * in->v + in->w * in->w);
 	long double s = fmaxl(fmaxl(fabsl(in->x), fabsl(in->y)), fmaxl(fabsl(in->z), fmaxl(fmaxl(fabsl(a), fabsl(b)), fabsl(c))));
 	for (int i = 0; i < 3; i++)
@@ -304,9 +313,15 @@ static long double jacobian_norm(const subject_t *sj, const sample_t *in, long d
 		long double unit = q < 6 ? 1 : q == 9 ? s : s / dlen;
 		for (int i = 0; i < 3; i++)
 			unit = fmaxl(unit, fabsl(Je[i][q]));
-		for (int i = 0; i < 3; i++)
-			worst = fmaxl(worst, ulps_of_tail(out[3 + i * n + k], Je[i][q], Jt[i][q], unit, eps));
+		for (int i = 0; i < 3; i++) {
+			long double e = ulps_of_tail(out[3 + i * n + k], Je[i][q], Jt[i][q], unit, eps);
+			worst = fmaxl(worst, e);
+			if (!(q >= 6 && q < 9 && unit < floor))
+				kept = fmaxl(kept, e);
+		}
 	}
+	if (held)
+		*held = kept;
 	return worst;
 }
 
@@ -315,7 +330,7 @@ static void jacobian_errors(const subject_t *sj, const sample_t *in, long double
 {
 	long double pe[3], pt[3], Je[3][10], Jt[3][10];
 	ref_point_jacobian(pe, pt, Je, Jt, in->x, in->y, in->z, a, b, c, in->u, in->v, in->w, in->theta);
-	values[M_NORM] = jacobian_norm(sj, in, a, b, c, out, pe, Je, Jt, eps);
+	values[M_NORM] = jacobian_norm(sj, in, a, b, c, out, pe, Je, Jt, eps, &values[M_HELD]);
 }
 
 /* dM/dtheta of the 4x4 matrix about a line: normwise as the matrix (1 in
@@ -361,13 +376,15 @@ static void evaluate(const subject_t *sj, const sample_t *in, long double values
 	case 3:
 		return;   /* AXISROT_ERANGE: outside the paper style's documented range */
 	default:
-		values[M_NORM] = INFINITY;   /* a status on a valid input */
+		values[M_NORM] = values[M_HELD] = INFINITY;   /* a status on a valid input */
 		return;
 	}
 	a = sj->line ? seen.a : 0, b = sj->line ? seen.b : 0, c = sj->line ? seen.c : 0;
 	ref_angles_in_degrees(sj->degrees);
 	evaluate_reference(sj, &seen, a, b, c, out, eps, tiny, values, comp_entries, ncomp);
 	ref_angles_in_degrees(0);
+	if (values[M_HELD] < 0)
+		values[M_HELD] = values[M_NORM];
 }
 
 /* The metrics of one sample against the reference (in the subject's
@@ -472,7 +489,7 @@ long double audit_norm_against(const subject_t *sj, const subject_t *ref, const 
 		for (int i = 0; i < 3; i++)
 			for (int k = 0; k < n; k++)
 				J[i][from[k]] = want[3 + i * n + k];
-		return jacobian_norm(sj, &seen, a, b, c, out, want, J, none, eps);
+		return jacobian_norm(sj, &seen, a, b, c, out, want, J, none, eps, NULL);
 	}
 	{
 		ldmat_t w, none = {{0}};
@@ -852,7 +869,11 @@ static void proved_section(FILE *out, const acc_t *acc, const char *proved, cons
 	      "bound Gappa certifies (`make prove-bounds`) of each function that has one, beside the largest "
 	      "normwise error measured over the random domains of the normal range (sampled) and at the inputs "
 	      "the search found (domain `searched`), in ulps; the ratios, to the larger of the two, say how far "
-	      "the errors found are from the worst case the proofs allow.\n\n"
+	      "the errors found are from the worst case the proofs allow. The proofs assume no underflow: a "
+	      "Jacobian's derivatives in the direction, whose unit s/|<u,v,w>| can be below 2^-916 (a direction "
+	      "longer than about 2^916 times the positions' scale, in double; 2^-16254 in long double) while "
+	      "the results are normal, are left out of these maxima there, as the double-word's lo parts and a "
+	      "product's error are subnormal (they are in the tables above).\n\n"
 	      "| function | type | style | sampled max | searched max | proved | proved / measured | Gappa | Gappa / measured |\n"
 	      "|---|---|---|---|---|---|---|---|---|\n", out);
 	int formulas = 0;
@@ -868,9 +889,9 @@ static void proved_section(FILE *out, const acc_t *acc, const char *proved, cons
 			if (domains[k].subnormal || !x->measured)
 				continue;
 			if (domains[k].corpus)
-				searched = x->max[M_NORM];
+				searched = x->max[M_HELD];
 			else
-				sampled = fmaxl(sampled, x->max[M_NORM]);
+				sampled = fmaxl(sampled, x->max[M_HELD]);
 		}
 		m = fmaxl(sampled, searched);
 		fprintf(out, "| `%s` | %s | %s | %.3Lg |", sj->name, prec_names[sj->prec], sj->style, sampled);
@@ -1041,8 +1062,9 @@ static const char *norm_metric(const subject_t *sj, int cls)
 	return names[is_derivative(sj)][cls];
 }
 
-/* Each normwise maximum against the bound tests/bounds.h states for the
-   same function, type and style ("norm"); the violations are listed.
+/* Each normwise maximum (M_HELD, as the proved bounds the file takes for
+   its thresholds) against the bound tests/bounds.h states for the same
+   function, type and style ("norm"); the violations are listed.
    Returns their number, or -1 if the file cannot be read. */
 static int check_bounds(const char *file, const acc_t *acc)
 {
@@ -1071,10 +1093,10 @@ static int check_bounds(const char *file, const acc_t *acc)
 				const acc_t *x = &acc[k * nsubjects + t];
 				if (domain_class(k) != cls)
 					continue;
-				if (x->measured && x->max[M_NORM] > bound) {
+				if (x->measured && x->max[M_HELD] > bound) {
 					printf("%s:%d: %s %s %s: %.3Lg ulps in domain %s > the tests' bound %g; "
 					       "replay --domain %s --seed ... --sample %ld\n", file, lineno, prec, style, fn,
-					       x->max[M_NORM], domains[k].name, bound, domains[k].name, x->worst[M_NORM]);
+					       x->max[M_HELD], domains[k].name, bound, domains[k].name, x->worst[M_HELD]);
 					bad++;
 				}
 			}
@@ -1084,8 +1106,8 @@ static int check_bounds(const char *file, const acc_t *acc)
 	return bad;
 }
 
-/* Each normwise maximum (the domains of the normal range: the bounds
-   assume no underflow) against the proved bound docs/bounds.tsv states for
+/* Each normwise maximum (the domains of the normal range, M_HELD: the
+   bounds assume no underflow) against the proved bound docs/bounds.tsv states for
    the same function, type and style (axisrot-gen bounds); the violations
    are listed.  Returns their number, or -1 if the file cannot be read.
    *rows gets the number of bounds compared. */
@@ -1116,11 +1138,11 @@ static int check_proved(const char *file, int column, const acc_t *acc, int *row
 			(*rows)++;
 			for (int k = 0; k < NDOMAINS; k++) {
 				const acc_t *x = &acc[k * nsubjects + t];
-				if (domains[k].subnormal || !x->measured || x->max[M_NORM] <= proved)
+				if (domains[k].subnormal || !x->measured || x->max[M_HELD] <= proved)
 					continue;
 				printf("%s:%d: %s %s %s: %.4Lg ulps in domain %s > the proved bound %g; "
 				       "replay --domain %s --seed ... --sample %ld\n", file, lineno, type, style, fn,
-				       x->max[M_NORM], domains[k].name, proved, domains[k].name, x->worst[M_NORM]);
+				       x->max[M_HELD], domains[k].name, proved, domains[k].name, x->worst[M_HELD]);
 				bad++;
 			}
 		}

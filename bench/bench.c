@@ -19,6 +19,10 @@
 #include "axisrot.h"
 #include "catalog.h"
 #include "fast-trig.h"    /* generated: the fast style's sin and cos helper */
+/* generated: the accurate style's double-word helpers, their exact
+   products by fma() as in the library's clones */
+#define AXISROT__FMA 1
+#include "dd-trig.h"
 #include "peers-cxx.h"
 #include "peers.h"
 
@@ -136,6 +140,16 @@ SCALAR_CASE(floor_sincosl, long double, sum += sinl(th) + cosl(th))
 /* the fast style's own sin and cos in double (gen/fast-trig.c), as the
    library's fast functions inline it */
 SCALAR_CASE(fast_sincos, double, bft__sc r = bft__sincos(th); sum += r.s + r.c)
+/* the accurate style's double-word sin and cos in double (gen/dd.c),
+   compiled as the library compiles its double-word functions: for
+   AVX-512, for AVX2 with FMA and for the baseline, chosen at load time */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define BENCH_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), \
+	optimize("no-tree-slp-vectorize", "fp-contract=off")))
+#else
+#define BENCH_CLONES
+#endif
+BENCH_CLONES SCALAR_CASE(dd_sincos, double, bdd__dd_sc r = bdd__dd_sincos(th); sum += r.s.hi + r.c.hi + (r.s.lo + r.c.lo))
 /* SLEEF's scalar sincos (1.0 ulp), the candidate replacement for libm's */
 SCALAR_CASE(sleef_sincos, double, Sleef_double2 r = Sleef_sincos_u10(th); sum += r.x + r.y)
 SCALAR_CASE(sleef_sincosf, float, Sleef_float2 r = Sleef_sincosf_u10(th); sum += r.x + r.y)
@@ -345,7 +359,8 @@ static void measure_all(result_t *r, size_t n, size_t iters, int reps)
 #define ROW_L(name, style, sym, sig, ret, form) ROW_##sig(l, "long double", name, style)
 
 static result_t scalars[] = {
-	R(floor_sincos, "double"), R(fast_sincos, "double"), R(sleef_sincos, "double"), AXISROT_CATALOG(ROW_D)
+	R(floor_sincos, "double"), R(fast_sincos, "double"), R(dd_sincos, "double"), R(sleef_sincos, "double"),
+	AXISROT_CATALOG(ROW_D)
 	R(peer_eigen_d, "double"), R(peer_glm_d, "double"), R(peer_eigen_axis_d, "double"),
 	R(peer_rodrigues_d, "double"), R(peer_product_d, "double"),
 	R(floor_sincosf, "float"), R(sleef_sincosf, "float"), AXISROT_CATALOG(ROW_F)
@@ -640,11 +655,13 @@ int main(int argc, char **argv)
 				if (strcmp(r->group, groups[g]))
 					continue;
 				fprintf(out, "| %s%s%s | %.1f | %.1f–%.1f | %.2f |\n",
-					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) && strncmp(r->name, "sleef", 5) && strcmp(r->name, "fast_sincos") ? "`axisrot_" : "",
+					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) && strncmp(r->name, "sleef", 5) && strcmp(r->name, "fast_sincos") && strcmp(r->name, "dd_sincos") ? "`axisrot_" : "",
 					!strcmp(r->name, "floor_sincos") || !strcmp(r->name, "floor_sincosf") || !strcmp(r->name, "floor_sincosl")
 						? "one sin/cos of θ (the floor)"
 						: !strcmp(r->name, "fast_sincos")
 						? "the fast style's own sin/cos of θ (`gen/fast-trig.c`, inlined)"
+						: !strcmp(r->name, "dd_sincos")
+						? "the accurate style's double-word sin/cos of θ (`gen/dd.c`, inlined)"
 						: !strcmp(r->name, "sleef_sincos") || !strcmp(r->name, "sleef_sincosf")
 						? "SLEEF `Sleef_sincos(f)_u10`, scalar (a candidate floor)"
 						: !strcmp(r->name, "peer_eigen_d") || !strcmp(r->name, "peer_eigen_f")
@@ -655,7 +672,7 @@ int main(int argc, char **argv)
 						: !strcmp(r->name, "peer_rodrigues_d") ? "peer (hand-written, no library): Rodrigues, translation p − Rp (Gohlke's transformations.py)"
 						: !strcmp(r->name, "peer_product_d") ? "peer (hand-written, no library): the seven step matrices multiplied numerically"
 						: !strcmp(r->name, "peer_cglm_f") ? "peer: cglm 0.8, `glm_rotate_atm`" : r->name,
-					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) && strncmp(r->name, "sleef", 5) && strcmp(r->name, "fast_sincos") ? "`" : "",
+					strncmp(r->name, "floor", 5) && strncmp(r->name, "peer", 4) && strncmp(r->name, "sleef", 5) && strcmp(r->name, "fast_sincos") && strcmp(r->name, "dd_sincos") ? "`" : "",
 					r->median, r->lo, r->hi, r->median / f->median);
 			}
 		}

@@ -323,11 +323,7 @@ static const char *const helpers[] = {
 	"\treturn r;",
 	"}",
 	"",
-	"/* sin and cos of x as double-words.  x is reduced by Cody and Waite's",
-	"   k pi/2 in four parts, the first three $PBITS bits long so that their",
-	"   products by the integer k are exact for |x| <= $XMAX, and x - k p1 too",
-	"   (Sterbenz); beyond, by Payne and Hanek's; then Taylor series on",
-	"   [-pi/4, pi/4], their leading terms in double-word. */",
+	"/* sin and cos as double-words */",
 	"typedef struct {",
 	"\t$P s, c;",
 	"} $P_sc;",
@@ -335,8 +331,8 @@ static const char *const helpers[] = {
 	"/* sin and cos of r, |r| <= pi/4, a double-word: the series, by Horner's",
 	"   rule in double-word to the terms in r^5 and r^6, so that the rest, in",
 	"   plain arithmetic (by Estrin's scheme in z = r^2), is below 2^-14 of",
-	"   the result and its rounding errors far below the double-word's (the",
-	"   kernel's error is proved: gen/dd.c, dd_kernel_bound) */",
+	"   the result and its rounding errors far below the double-word's (its",
+	"   error is proved: gen/dd.c, dd_small_bound); for the degrees' helpers */",
 	"$Q$P_INLINE $P_sc $P_sincos_small($P r)",
 	"{",
 	"\t$P_sc out;",
@@ -351,34 +347,62 @@ static const char *const helpers[] = {
 	"\treturn out;",
 	"}",
 	"",
+	"/* sin and cos of x.  x = n pi/128 + d: n to the nearest integer, d by",
+	"   Cody and Waite's reduction with pi/128 in four parts, the first three",
+	"   $TBITS bits long so that their products by n are exact, and x - n p1 too",
+	"   (Sterbenz), for |x| <= $XMAX; beyond, the same reduction of the",
+	"   double-word y + yl = x - q pi/2 (|y| <= pi/4) of Payne and Hanek's, and",
+	"   n + 64 q.  Then, with |d| <= pi/256 and A, B the table's sin and cos of",
+	"   n pi/128 (its entries n and n + 64, mod 256), sin x = A cos d + B sin d",
+	"   and cos x = B cos d - A sin d: the products by d and d^2/2 exact, added",
+	"   to A and B exactly (|A|, |B| are 0 or at least sin(pi/128), about twice",
+	"   |d|), the series' rests (d^3/3! ... d^7/7!, d^4/4! ... d^8/8!, at most",
+	"   2^-21) in plain arithmetic, and the sum renormalized.  The error is",
+	"   proved (gen/dd.c, dd_kernel_bound). */",
 	"$Q$P_INLINE $P_sc $P_sincos($T x)",
 	"{",
-	"\t$P_sc out, sc;",
-	"\t$P r;",
-	"\t$T k;",
-	"\tint quadrant;",
-	"\tif (!isfinite(x)) {",
+	"\t/* sin(n pi/128) as a double-word, n = 0 .. 255, from MPFR */",
+	"\tstatic const $T tab[256][2] = {$SIN_TABLE};",
+	"\t$P_sc out;",
+	"\t$P r, z, pa, pb, pc, ph, s1, s2, c1, c2;",
+	"\t$T y = x, yl = 0, k, dh, dl, hz, sl, cr, ah, al, bh, bl;",
+	"\tunsigned n, m;",
+	"\tint quadrant = 0;",
+	"\tif (!isfinite(x) || x == 0) {    /* sin(-0) = -0 */",
 	"\t\tout.s = $P_make($SIN(x), 0);",
 	"\t\tout.c = $P_make($COS(x), 0);",
 	"\t\treturn out;",
 	"\t}",
-	"\tif ($FABS(x) <= $XMAX) {",
-	"d|\t\t/* to the nearest integer, as rint: adding and subtracting 1.5 2^52 */",
-	"d|\t\tk = (x * $TWO_OVER_PI + 6755399441055744.0) - 6755399441055744.0;",
-	"l|\t\tk = rintl(x * $TWO_OVER_PI);",
-	"\t\tr = $P_sub_dd(x - k * $PIO2_1, k * $PIO2_2);",
-	"\t\tr = $P_sub_qd($P_sub_qd(r, k * $PIO2_3), k * $PIO2_4);",
-	"\t\tquadrant = (int)((long long)k & 3);",
-	"\t} else {",
+	"\tif (!($FABS(x) <= $XMAX)) {    /* y + yl = x - quadrant pi/2, |y| <= pi/4 */",
 	"\t\tr = $P_reduce_big(x, &quadrant);",
+	"\t\ty = r.hi;",
+	"\t\tyl = r.lo;",
 	"\t}",
-	"\tsc = $P_sincos_small(r);",
-	"\tswitch (quadrant) {",
-	"\tcase 0: out = sc; break;",
-	"\tcase 1: out.s = sc.c; out.c = $P_neg(sc.s); break;",
-	"\tcase 2: out.s = $P_neg(sc.s); out.c = $P_neg(sc.c); break;",
-	"\tdefault: out.s = $P_neg(sc.c); out.c = sc.s; break;",
-	"\t}",
+	"d|\t/* to the nearest integer, as rint: adding and subtracting 1.5 2^52 */",
+	"d|\tk = (y * $INV_PI128 + 6755399441055744.0) - 6755399441055744.0;",
+	"l|\tk = rintl(y * $INV_PI128);",
+	"\tr = $P_sub_dd(y - k * $PI128_1, k * $PI128_2);",
+	"\tr = $P_sub_qd($P_sub_qd(r, k * $PI128_3), k * $PI128_4);",
+	"\tn = (unsigned)((unsigned long long)(long long)k + 64u * (unsigned)quadrant) & 255u;",
+	"\tm = (n + 64) & 255u;",
+	"\tah = tab[n][0], al = tab[n][1], bh = tab[m][0], bl = tab[m][1];",
+	"\tdh = r.hi, dl = r.lo + yl;",
+	"\t/* d^2 = z.hi + z.lo exactly; sin d - dh and cos d - 1 + z.hi/2, the",
+	"\t   lo part dl to first order (sin d = sin dh + dl cos dh + ...) */",
+	"\tz = $P_mul_dd(dh, dh);",
+	"\thz = ($T)0.5 * z.hi;",
+	"\tsl = dl - (dh * z.hi * $SIN_REST + dl * hz);",
+	"\tcr = z.hi * z.hi * $COS_REST - (($T)0.5 * z.lo + dh * dl);",
+	"\tpb = $P_mul_dd(bh, dh);",
+	"\tph = $P_mul_dd(ah, hz);",
+	"\ts1 = $P_fast(ah, pb.hi);",
+	"\ts2 = $P_fast(s1.hi, -ph.hi);",
+	"\tout.s = $P_add_dd(s2.hi, s2.lo + (s1.lo + ((pb.lo - ph.lo) + (al + (bl * dh + (ah * cr + bh * sl))))));",
+	"\tpa = $P_mul_dd(ah, dh);",
+	"\tpc = $P_mul_dd(bh, hz);",
+	"\tc1 = $P_fast(bh, -pa.hi);",
+	"\tc2 = $P_fast(c1.hi, -pc.hi);",
+	"\tout.c = $P_add_dd(c2.hi, c2.lo + (c1.lo + ((-pa.lo - pc.lo) + (bl - (al * dh - (bh * cr - ah * sl))))));",
 	"\treturn out;",
 	"}",
 	"",
@@ -534,7 +558,7 @@ void print_pi_over(FILE *out, long n, int p, int lo, const char *suffix)
 
 /* The constants of the sine and cosine kernel for a type of p bits. */
 typedef struct {
-	mpfr_t pio2[4];        /* pi/2 = p1 + p2 + p3 + p4 */
+	mpfr_t pired[4];       /* pi/128 = p1 + p2 + p3 + p4 */
 	mpfr_t pio2_hi, pio2_lo;   /* pi/2 as a double-word of the type */
 	mpz_t two_over_pi;     /* floor(2/pi 2^(32 nlimbs)) */
 	int nlimbs;
@@ -545,7 +569,12 @@ typedef struct {
 #define WINDOW_DOUBLE 10
 #define WINDOW_LONG_DOUBLE 12
 
-#define PART_BITS 33
+/* Cody and Waite's reduction: x = n pi/128 + d for |x| <= XMAX, n below
+   2^26 (double, 1e6) or 2^36 (long double, 1e9), so that the products of
+   n by parts of TBITS bits are exact; 128/pi as the type holds it */
+#define RED_N 128
+#define TBITS 27
+#define INV_PI128 "40.74366543152520595683424342"
 
 /* The plain tails of the series: sin from r^7/7!, cos from r^8/8!, to
    r^21 and r^22 (the first term left off is below 2^-80 of the result
@@ -559,11 +588,11 @@ static void kernel_init(kernel_t *k, int p)
 	mpfr_t pi, rest;
 	mpfr_inits2(512, pi, rest, (mpfr_ptr)0);
 	mpfr_const_pi(pi, MPFR_RNDN);
-	mpfr_div_2ui(rest, pi, 1, MPFR_RNDN);
+	mpfr_div_ui(rest, pi, RED_N, MPFR_RNDN);
 	for (int i = 0; i < 4; i++) {
-		mpfr_init2(k->pio2[i], i < 3 ? PART_BITS : p);
-		mpfr_set(k->pio2[i], rest, MPFR_RNDN);
-		mpfr_sub(rest, rest, k->pio2[i], MPFR_RNDN);    /* exact at 512 bits */
+		mpfr_init2(k->pired[i], i < 3 ? TBITS : p);
+		mpfr_set(k->pired[i], rest, MPFR_RNDN);
+		mpfr_sub(rest, rest, k->pired[i], MPFR_RNDN);    /* exact at 512 bits */
 	}
 	/* pi/2 = hi + lo in the type */
 	mpfr_init2(k->pio2_hi, p);
@@ -609,7 +638,7 @@ static void print_limbs(FILE *out, const kernel_t *k)
 static void kernel_clear(kernel_t *k)
 {
 	for (int i = 0; i < 4; i++)
-		mpfr_clear(k->pio2[i]);
+		mpfr_clear(k->pired[i]);
 	mpfr_clears(k->pio2_hi, k->pio2_lo, (mpfr_ptr)0);
 	mpz_clear(k->two_over_pi);
 }
@@ -650,6 +679,93 @@ static void print_estrin_part(FILE *out, int first, int from, int n, const char 
 static void print_estrin(FILE *out, int first, int terms, const char *suffix)
 {
 	print_estrin_part(out, first, 0, terms, suffix);
+}
+
+/* sin(n pi/128) as a pair of p-bit numbers hi + lo (initialized to p
+   bits), from MPFR's value to 8p bits, and *err at least its distance to
+   the exact value; the multiples of pi/2 exactly, and the entries beyond
+   the first quadrant its entries' images, exactly, so that the helper is
+   odd (sin) and even (cos) bit for bit */
+static void sin_entry(int n, int p, mpfr_t hi, mpfr_t lo, double *err)
+{
+	mpfr_t x;
+	n &= 2 * RED_N - 1;
+	*err = 0;
+	mpfr_set_zero(lo, 1);
+	if (n >= RED_N) {    /* sin(pi + a) = -sin a */
+		sin_entry(n - RED_N, p, hi, lo, err);
+		mpfr_neg(hi, hi, MPFR_RNDN);
+		mpfr_neg(lo, lo, MPFR_RNDN);
+		return;
+	}
+	if (n > RED_N / 2) {    /* sin(pi - a) = sin a */
+		sin_entry(RED_N - n, p, hi, lo, err);
+		return;
+	}
+	if (n == 0 || n == RED_N / 2) {
+		mpfr_set_si(hi, n ? 1 : 0, MPFR_RNDN);
+		return;
+	}
+	mpfr_init2(x, (mpfr_prec_t)(8 * p));
+	mpfr_const_pi(x, MPFR_RNDN);
+	mpfr_mul_ui(x, x, (unsigned long)n, MPFR_RNDN);
+	mpfr_div_ui(x, x, RED_N, MPFR_RNDN);
+	mpfr_sin(x, x, MPFR_RNDN);
+	mpfr_set(hi, x, MPFR_RNDN);
+	mpfr_sub(x, x, hi, MPFR_RNDN);
+	mpfr_set(lo, x, MPFR_RNDN);
+	mpfr_sub(x, x, lo, MPFR_RNDN);
+	mpfr_abs(x, x, MPFR_RNDN);
+	/* pi, the product, the quotient and the sine, each within 2^-8p of itself */
+	*err = up_add(mpfr_get_d(x, MPFR_RNDU), ldexp(1.0, 4 - 8 * p));
+	mpfr_clear(x);
+}
+
+static void print_sin_table(FILE *out, int p, const char *suffix)
+{
+	mpfr_t hi, lo;
+	double e;
+	mpfr_inits2((mpfr_prec_t)p, hi, lo, (mpfr_ptr)0);
+	for (int n = 0; n < 2 * RED_N; n++) {
+		sin_entry(n, p, hi, lo, &e);
+		fputs(n == 0 ? "\n\t\t{" : n % 2 ? ", {" : ",\n\t\t{", out);
+		if (mpfr_zero_p(hi))
+			fprintf(out, "0.0%s", suffix);
+		else
+			print_exact(out, hi, suffix);
+		fputs(", ", out);
+		if (mpfr_zero_p(lo))    /* a zero as +0 */
+			fprintf(out, "0.0%s", suffix);
+		else
+			print_exact(out, lo, suffix);
+		fputc('}', out);
+	}
+	mpfr_clears(hi, lo, (mpfr_ptr)0);
+	mpfr_free_cache();
+}
+
+/* The table kernel's series rests, by Horner's rule in z = d^2: sin d - d
+   = -d z (1/3! - z/5! + z^2/7!), cos d - 1 + z/2 = z^2 (1/4! - z/6! +
+   z^2/8!); coefficient j of the sine's (cos = 0) or the cosine's */
+#define REST_TERMS 3
+static int rest_first(int cos)
+{
+	return cos ? 4 : 3;
+}
+
+static void print_rest(FILE *out, int cos, const char *suffix)
+{
+	mpfr_t c;
+	mpfr_init2(c, 128);
+	fputc('(', out);
+	for (int j = 0; j < REST_TERMS; j++) {
+		tail_coefficient(c, rest_first(cos), j);
+		mpfr_fprintf(out, "%.25Re%s", c, suffix);
+		fputs(j + 2 < REST_TERMS ? " + z.hi * (" : j + 1 < REST_TERMS ? " + z.hi * " : "", out);
+	}
+	for (int j = 1; j < REST_TERMS; j++)
+		fputc(')', out);
+	mpfr_clear(c);
 }
 
 void dd_print_helpers(FILE *out, const char *prefix, const char *type, const char *qualifier)
@@ -694,16 +810,22 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 				fprintf(out, "ldexp%s", l), s += 5;
 			else if (strncmp(s, "$INLINE", 7) == 0)    /* not twice: the qualifier may say it */
 				fputs(strstr(qualifier, "inline") ? "" : "inline ", out), s += 6;
-			else if (strncmp(s, "$PIO2_", 6) == 0)
-				print_exact(out, k.pio2[s[6] - '1'], L), s += 6;
+			else if (strncmp(s, "$PI128_", 7) == 0)
+				print_exact(out, k.pired[s[7] - '1'], L), s += 7;
 			else if (strncmp(s, "$INV", 4) == 0 && s[5] == 'F' && strchr("3456", s[4]))
 				print_pair(out, kernel_factorials[s[4] - '3'], ld ? 64 : 53, L), s += 5;
-			else if (strncmp(s, "$PBITS", 6) == 0)
-				fprintf(out, "%d", PART_BITS), s += 5;
-			else if (strncmp(s, "$XMAX", 5) == 0)    /* |k| < 2^20; long double: 2^31 */
+			else if (strncmp(s, "$TBITS", 6) == 0)
+				fprintf(out, "%d", TBITS), s += 5;
+			else if (strncmp(s, "$XMAX", 5) == 0)    /* |n| < 2^26; long double: 2^36 */
 				fputs(ld ? "(LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L)" : "1e6", out), s += 4;
-			else if (strncmp(s, "$TWO_OVER_PI", 12) == 0)
-				fprintf(out, "0.6366197723675813430755351%s", L), s += 11;
+			else if (strncmp(s, "$INV_PI128", 10) == 0)
+				fprintf(out, "%s%s", INV_PI128, L), s += 9;
+			else if (strncmp(s, "$SIN_TABLE", 10) == 0)
+				print_sin_table(out, ld ? 64 : 53, L), s += 9;
+			else if (strncmp(s, "$SIN_REST", 9) == 0)
+				print_rest(out, 0, L), s += 8;
+			else if (strncmp(s, "$COS_REST", 9) == 0)
+				print_rest(out, 1, L), s += 8;
 			else if (strncmp(s, "$SIN_TAIL", 9) == 0)
 				print_estrin(out, SIN_TAIL_FIRST, TAIL_TERMS, L), s += 8;
 			else if (strncmp(s, "$COS_TAIL", 9) == 0)
@@ -755,7 +877,7 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 
 /* The helpers as this analysis and dd-bound.c read them: an edit to any of
    them makes it refuse until it is read again (and this sum updated). */
-#define HELPERS_SUM_DOUBLE_WORD 0x576a3630ul
+#define HELPERS_SUM_DOUBLE_WORD 0xbf02728ful
 
 static unsigned long helpers_sum(void)
 {
@@ -883,42 +1005,49 @@ void dd_small_bound(double R, double l, int p, ddq_t *sin_r, ddq_t *cos_r)
 	*cos_r = c;
 }
 
-/* Cody and Waite's reduction, |x| <= XMAX: k = x c rounded to an integer
-   (c = 2/pi as the type holds it), so that |x - k pi/2| <= (pi/2)(1/2 +
-   eta), eta what x c is off x 2/pi by.  x - k p1 is exact (k p1 has at
-   most p bits; for k != 0 the difference is within a binade at or below
-   x's), k p2 and k p3 are exact, their sum exact (a two-sum); k p4 is
-   rounded, and pi/2 - (p1 + p2 + p3 + p4) = rho is left off. */
-static void cody_waite_bound(const kernel_t *k, int p, double *R, double *err, double *lo)
+/* Cody and Waite's reduction of y + yl, |y| <= ymax, |yl| <= ylo (x and 0
+   for |x| <= XMAX, Payne and Hanek's double-word beyond): n = y c rounded
+   to an integer (c = 128/pi as the type holds it), so that |y - n pi/128|
+   <= (pi/128)(1/2 + eta), eta what y c is off y 128/pi by.  y - n p1 is
+   exact (n p1 has at most p bits; for n != 0 the difference is within a
+   binade at or below y's), n p2 and n p3 are exact, their sum exact (a
+   two-sum); n p4 is
+   rounded, and pi/128 - (p1 + p2 + p3 + p4) = rho is left off; yl is added
+   to the lo part.  *R bounds the reduced double-word's value, *err its
+   distance to y + yl - n pi/128, *lo its lo part; 0 if n's products are not
+   exact. */
+static int cody_waite_bound(const kernel_t *k, int p, double ymax, double ylo, double *R, double *err, double *lo)
 {
-	const double u = ldexp(1.0, -p), xmax = p > 53 ? 1e9 : 1e6;
+	const double u = ldexp(1.0, -p), xmax = ymax;
 	mpfr_t t, c;
 	double dc, cd, eta, kmax, rex, rho, p2, p3, p4, h, l, e2, e3, l2, l3;
 	mpfr_inits2(512, t, c, (mpfr_ptr)0);
 	mpfr_set_prec(c, (mpfr_prec_t)p);
-	mpfr_set_str(c, "0.6366197723675813430755351", 10, MPFR_RNDN);
+	mpfr_set_str(c, INV_PI128, 10, MPFR_RNDN);
 	cd = mpfr_up(c);
 	mpfr_const_pi(t, MPFR_RNDN);
-	mpfr_ui_div(t, 2, t, MPFR_RNDN);
+	mpfr_ui_div(t, RED_N, t, MPFR_RNDN);
 	mpfr_sub(t, t, c, MPFR_RNDN);
 	mpfr_abs(t, t, MPFR_RNDN);
 	dc = up_add(mpfr_up(t), 0x1p-500);
 	eta = up_mul(xmax, up_add(dc, up_mul(u, up_mul(cd, 1 + 0x1p-50))));
 	kmax = up_add(up_mul(up_mul(xmax, cd), 1 + 0x1p-50), 1);
 	mpfr_const_pi(t, MPFR_RNDU);
-	rex = up_mul(up_mul(mpfr_up(t), 0.5), up_add(0.5, eta));
+	rex = up_mul(mpfr_up(t) / RED_N, up_add(0.5, eta));    /* a division by a power of two */
 	mpfr_const_pi(t, MPFR_RNDN);
-	mpfr_div_2ui(t, t, 1, MPFR_RNDN);
+	mpfr_div_ui(t, t, RED_N, MPFR_RNDN);
 	for (int i = 0; i < 4; i++)
-		mpfr_sub(t, t, k->pio2[i], MPFR_RNDN);    /* exact at 512 bits */
+		mpfr_sub(t, t, k->pired[i], MPFR_RNDN);    /* exact at 512 bits */
 	mpfr_abs(t, t, MPFR_RNDN);
 	rho = up_add(mpfr_up(t), 0x1p-500);
 	mpfr_clears(t, c, (mpfr_ptr)0);
-	p2 = fabs(mpfr_get_d(k->pio2[1], MPFR_RNDA));
-	p3 = fabs(mpfr_get_d(k->pio2[2], MPFR_RNDA));
-	p4 = fabs(mpfr_get_d(k->pio2[3], MPFR_RNDA));
-	/* r1 = (x - k p1) - k p2, a two-sum: its value x - k pi/2 + k (p3 + p4
-	   + rho), its lo at most u (1 + u)(|x - k p1| + |k p2|) */
+	if (!(ldexp(kmax, TBITS) <= ldexp(1.0, p)))
+		return 0;
+	p2 = fabs(mpfr_get_d(k->pired[1], MPFR_RNDA));
+	p3 = fabs(mpfr_get_d(k->pired[2], MPFR_RNDA));
+	p4 = fabs(mpfr_get_d(k->pired[3], MPFR_RNDA));
+	/* r1 = (x - n p1) - n p2, a two-sum: its value x - n pi/128 + n (p3 +
+	   p4 + rho), its lo at most u (1 + u)(|x - n p1| + |n p2|) */
 	h = up_add(rex, up_mul(kmax, up_add(up_add(p3, p4), rho)));
 	l = up_mul(u, up_mul(1 + 0x1p-50, up_add(h, up_mul(kmax, p2))));
 	h = up_add(h, l);
@@ -926,8 +1055,133 @@ static void cody_waite_bound(const kernel_t *k, int p, double *R, double *err, d
 	h = up_add(up_add(up_add(rex, up_mul(kmax, up_add(p4, rho))), e2), l2);
 	e3 = ddb_add((ddmag_t){h, l2}, (ddmag_t){up_mul(up_mul(kmax, p4), 1 + 0x1p-50), 0}, p, &l3);
 	*err = up_add(up_add(up_mul(kmax, rho), up_mul(u, up_mul(up_mul(kmax, p4), 1 + 0x1p-50))), up_add(e2, e3));
-	*R = up_add(rex, *err);
+	if (ylo > 0) {    /* r.lo + yl, rounded */
+		l3 = up_mul(up_add(l3, ylo), 1 + 0x1p-50);
+		*err = up_add(*err, up_mul(u, l3));
+	}
+	*R = up_add(up_add(rex, *err), ylo);
 	*lo = l3;
+	return 1;
+}
+
+/* fl(a op b) for operands within a and b: its magnitude, *e += its rounding */
+static double rounded_sum(double a, double b, int p, double *e)
+{
+	double m = up_mul(up_add(a, b), 1 + ldexp(1.0, 1 - p));
+	*e = up_add(*e, up_mul(ldexp(1.0, -p), m));
+	return m;
+}
+
+static double rounded_product(double a, double b, int p, double *e)
+{
+	double m = up_mul(up_mul(a, b), 1 + ldexp(1.0, 1 - p));
+	*e = up_add(*e, up_mul(ldexp(1.0, -p), m));
+	return m;
+}
+
+/* A rest's polynomial by Horner's rule, in z.hi as a plain value z */
+static ddq_t rest_poly(int cos, ddq_t z, int p)
+{
+	int first = rest_first(cos);
+	ddq_t poly = tail_constant(first, REST_TERMS - 1, p);
+	for (int j = REST_TERMS - 2; j >= 0; j--)
+		poly = ddq_fadd(tail_constant(first, j, p), ddq_fmul(z, poly, p), p);
+	return poly;
+}
+
+/* The rests of the series as sincos prints them (print_rest): sl = dl -
+   (dh z.hi Ps(z.hi) + dl z.hi/2) within *e_sl of sin d - dh, cr = z.hi^2
+   Pc(z.hi) - (z.lo/2 + dh dl) within *e_cr of cos d - 1 + z.hi/2, for |dh|
+   <= R, |dl| <= L, d = dh + dl; *m_sl, *m_cr bound the computed values. */
+static void rest_bound(double R, double L, int p, double *e_sl, double *m_sl, double *e_cr, double *m_cr)
+{
+	const double u = ldexp(1.0, -p), RL = up_add(R, L);
+	/* z.hi = dh^2 - z.lo, within u R^2 of dh^2 */
+	ddq_t dh = ddq_exact(R, 0, 0), dl = ddq_exact(L, 0, 0), z = ddq_exact(up_mul(R, R), up_mul(u, up_mul(R, R)), 0), hz, t, w;
+	/* dl - ((dh z) Ps + dl hz): against dl - dh^3 Ps*(dh^2) - dl dh^2/2, then
+	   the series left off at d^9/9!, and sin(dh + dl) - sin dh - dl (1 -
+	   dh^2/2), at most |dl| (R^4/4! + |dl| (R + L)/2) */
+	hz = ddq_exact(up_mul(0.5, z.m), up_mul(0.5, z.e), 0);
+	t = ddq_fadd(dl, ddq_fadd(ddq_fmul(ddq_fmul(dh, z, p), rest_poly(0, z, p), p), ddq_fmul(dl, hz, p), p), p);
+	*e_sl = up_add(up_add(t.e, series_rest(R, rest_first(0) + 2 * REST_TERMS)),
+		       up_mul(L, up_add(up_mul(up_mul(z.m, z.m), 1.0 / 24 * (1 + 0x1p-50)), up_mul(L, up_mul(0.5, RL)))));
+	*m_sl = up_add(t.m, t.e);
+	/* z z Pc - (z.lo/2 + dh dl): against dh^4 Pc*(dh^2) - z.lo/2 - dh dl
+	   (z.lo/2 exact), the series left off at d^10/10!, and cos(dh + dl) -
+	   cos dh + dh dl, at most |dl| (|dl| + (R + L)^3/6) */
+	w = ddq_fadd(ddq_exact(up_mul(0.5, up_mul(u, up_mul(R, R))), 0, 0), ddq_fmul(dh, dl, p), p);
+	t = ddq_fadd(ddq_fmul(ddq_fmul(z, z, p), rest_poly(1, z, p), p), w, p);
+	*e_cr = up_add(up_add(t.e, series_rest(R, rest_first(1) + 2 * REST_TERMS)),
+		       up_mul(L, up_add(L, up_mul(up_mul(RL, up_mul(RL, RL)), 1.0 / 6 * (1 + 0x1p-50)))));
+	*m_cr = up_add(t.m, t.e);
+}
+
+/* X cos d + Y sin d as sincos computes it, X and Y two entries of the
+   table (hi xh, lo xl, within ex of the exact value): its error against
+   the exact sum at d, and *lo its result's lo part; -1 if a fast two-sum's
+   condition fails (|X| is 0 or larger than the products it is added to) */
+static double combination_bound(double xh, double xl, double ex, double yh, double yl, double ey, double D,
+				double e_sl, double m_sl, double e_cr, double m_cr, int p, double *lo)
+{
+	const double u = ldexp(1.0, -p);
+	const double grow = 1 + 4 * u;    /* a rounding or two, up */
+	double hz = up_mul(up_mul(0.5, up_mul(D, D)), grow), py = up_mul(up_mul(yh, D), grow), px = up_mul(up_mul(xh, hz), grow);
+	double s1 = up_mul(up_add(xh, py), grow), s2 = up_mul(up_add(s1, px), grow), e = 0, c, g, sigma;
+	if (xh != 0 && !(xh * (1 - 4 * u) >= py && (xh - py) * (1 - 4 * u) >= px))
+		return -1;
+	/* the chain s2.lo + (s1.lo + ((py.lo - px.lo) + (xl + (yl d + (xh cr + yh sl))))) */
+	c = rounded_sum(rounded_product(xh, m_cr, p, &e), rounded_product(yh, m_sl, p, &e), p, &e);
+	c = rounded_sum(rounded_product(yl, D, p, &e), c, p, &e);
+	c = rounded_sum(xl, c, p, &e);
+	c = rounded_sum(rounded_sum(up_mul(u, py), up_mul(u, px), p, &e), c, p, &e);
+	c = rounded_sum(up_mul(u, s1), c, p, &e);
+	c = rounded_sum(up_mul(u, s2), c, p, &e);
+	/* the value: X.hi + X.lo + (Y.hi + Y.lo) dh - X.hi z.hi/2 + X.hi cr + Y.hi sl,
+	   against X (1 + (cos d - 1)) + Y (dh + (sin d - dh)): the entries' errors,
+	   the rests', and the entries' lo parts times the rests (|cos d - 1| <= hz
+	   + m_cr, |sin d - dh| <= m_sl) */
+	g = up_add(hz, up_add(m_cr, e_cr));
+	sigma = up_add(m_sl, e_sl);
+	e = up_add(e, up_add(up_add(ex, up_mul(ey, D)), up_add(up_mul(xh, e_cr), up_mul(yh, e_sl))));
+	e = up_add(e, up_add(up_mul(up_add(xl, ex), g), up_mul(up_add(yl, ey), sigma)));
+	/* the last two-sum: its lo at most u |hi| */
+	*lo = up_mul(u, up_mul(up_add(s2, c), grow));
+	return e;
+}
+
+/* The table kernel on x = n pi/128 + d, |d| <= R, its lo part at most L
+   (so |dh| <= R + L):
+   the worst error over the 256 entries, sin's and cos's. */
+static int table_bound(int p, double R, double L, double *err, double *lo)
+{
+	mpfr_t hi[2], lop[2];
+	double e_sl = 0, m_sl = 0, e_cr = 0, m_cr = 0, worst = 0, wlo = 0;
+	int ok = 1;
+	const double D = up_add(R, L);    /* |dh| */
+	rest_bound(D, L, p, &e_sl, &m_sl, &e_cr, &m_cr);
+	for (int i = 0; i < 2; i++)
+		mpfr_inits2((mpfr_prec_t)p, hi[i], lop[i], (mpfr_ptr)0);
+	for (int n = 0; n < 2 * RED_N && ok; n++) {
+		double ea, eb, ah, al, bh, bl, l, e;
+		sin_entry(n, p, hi[0], lop[0], &ea);
+		sin_entry(n + RED_N / 2, p, hi[1], lop[1], &eb);
+		ah = fabs(mpfr_get_d(hi[0], MPFR_RNDA)), al = fabs(mpfr_get_d(lop[0], MPFR_RNDA));
+		bh = fabs(mpfr_get_d(hi[1], MPFR_RNDA)), bl = fabs(mpfr_get_d(lop[1], MPFR_RNDA));
+		/* sin x = A cos d + B sin d, cos x = B cos d - A sin d */
+		for (int k = 0; k < 2 && ok; k++) {
+			e = k == 0 ? combination_bound(ah, al, ea, bh, bl, eb, D, e_sl, m_sl, e_cr, m_cr, p, &l)
+				   : combination_bound(bh, bl, eb, ah, al, ea, D, e_sl, m_sl, e_cr, m_cr, p, &l);
+			ok = e >= 0;
+			worst = fmax(worst, e);
+			wlo = fmax(wlo, l);
+		}
+	}
+	for (int i = 0; i < 2; i++)
+		mpfr_clears(hi[i], lop[i], (mpfr_ptr)0);
+	mpfr_free_cache();
+	*err = worst;
+	*lo = wlo;
+	return ok;
 }
 
 /* Payne and Hanek's reduction, |x| > XMAX: x = M 2^e, M < 2^64; the
@@ -976,20 +1230,39 @@ static void payne_hanek_bound(const kernel_t *k, int p, double *R, double *err, 
 
 int dd_kernel_bound(int p, double *err, double *lo, const char **why)
 {
+	/* once per precision: the table's 512 sines to 8p bits take a while */
+	static struct {
+		int p;
+		double err, lo;
+	} known[4];
+	static int nknown;
 	kernel_t k;
-	ddq_t s, c;
-	double R1, e1, l1, R2, e2, l2;
+	double R1, e1, l1, R2, e2, l2, R3, e3, l3, et, lt;
+	int ok;
 	if (helpers_sum() != HELPERS_SUM_DOUBLE_WORD) {
 		*why = "the double-word helpers changed since their error analysis was written (dd.c, dd-bound.c)";
 		return 0;
 	}
+	for (int i = 0; i < nknown; i++)
+		if (known[i].p == p) {
+			*err = known[i].err;
+			*lo = known[i].lo;
+			return 1;
+		}
 	kernel_init(&k, p);
-	cody_waite_bound(&k, p, &R1, &e1, &l1);
+	/* |x| <= XMAX; beyond, Payne and Hanek's r, then the same reduction */
+	ok = cody_waite_bound(&k, p, p > 53 ? 1e9 : 1e6, 0, &R1, &e1, &l1);
 	payne_hanek_bound(&k, p, &R2, &e2, &l2);
+	ok = ok && cody_waite_bound(&k, p, up_add(R2, l2), l2, &R3, &e3, &l3);
 	kernel_clear(&k);
 	mpfr_free_cache();
-	dd_small_bound(fmax(R1, R2), fmax(l1, l2), p, &s, &c);
-	*err = up_add(fmax(s.e, c.e), fmax(e1, e2));
-	*lo = fmax(s.l, c.l);
+	if (!ok || !table_bound(p, fmax(R1, R3), fmax(l1, l3), &et, &lt)) {
+		*why = "the table kernel's products by the reduction's n are not exact, or its two-sums' operands are not ordered";
+		return 0;
+	}
+	*err = up_add(et, fmax(e1, up_add(e2, e3)));
+	*lo = lt;
+	if (nknown < (int)(sizeof known / sizeof known[0]))
+		known[nknown].p = p, known[nknown].err = *err, known[nknown++].lo = *lo;
 	return 1;
 }

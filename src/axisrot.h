@@ -27,15 +27,16 @@
      points, two-point) are within 0.51 ulp normwise -- of the largest
      magnitude among the point, the line point and the result -- in double
      and float, 0.53 in long double, over every domain measured, and
-     proved within the bounds below (0.516 ulp at most, 0.5001 in float,
-     over every input whose results are normal), for any finite non-zero
-     direction, subnormal ones included, and any finite theta (reduced by
-     Cody and Waite's method up to 2e6, or 2e9 in long double, and exactly,
-     by Payne and Hanek's, beyond).  The bound is normwise only: an entry
-     that is a sum of terms of opposite sign can be off by tens of ulps of
-     itself.  In double and long double each entry is computed in
-     double-word arithmetic, with the library's own double-word sin and cos
-     of theta/2, and rounded once; float is computed in double.  The general
+     proved within the bounds below (0.5032 ulp at most in double, 0.5081
+     in long double, 0.5001 in float, over every input whose results are
+     normal), for any finite non-zero direction, subnormal ones included,
+     and any finite theta (reduced by Cody and Waite's method up to 2e6,
+     or 2e9 in long double, and exactly, by Payne and Hanek's, beyond).
+     The bound is normwise only: an entry that is a sum of terms of
+     opposite sign can be off by tens of ulps of itself.  In double and
+     long double each entry is computed in double-word arithmetic, with the
+     library's own double-word sin and cos of theta/2 (from a table of sin
+     k pi/128), and rounded once; float is computed in double.  The general
      form scales <u,v,w> by powers of two, exactly; the _unit forms take the
      direction's rounding into account (to third order in |<u,v,w>|^2 - 1),
      so that a direction normalized in the type costs nothing.  Positions
@@ -48,7 +49,7 @@
      R - I among it, and apply it to each point.  The accurate style, in
      double and long double, computes each point in double-word
      arithmetic as p + (R - I)(p - P1), p - P1 exact, and rounds it once:
-     within 0.5136 ulp of the scale normwise (0.5153 in long double),
+     within 0.5031 ulp of the scale normwise (0.5081 in long double),
      proved (below), as its point functions, at some four times the fast
      style's time a point (double, in cache: docs/performance.md).  Its
      positions are not scaled up as the point functions' are: where they
@@ -156,20 +157,20 @@
      its own sin and cos proved too; float computed in double):
                             accurate
                             double   float    long d.
-       line_matrix          0.5075   0.5001   0.508
-       line_matrix_unit     0.5075   0.5001   0.5081
-       line_point           0.5124   0.5001   0.5137
-       line_point_unit      0.5124   0.5001   0.5137
-       axis_matrix          0.2524   0.2501   0.2525
-       axis_matrix_unit     0.2522   0.2501   0.2525
-       axis_point           0.5075   0.5001   0.508
-       axis_point_unit      0.5075   0.5001   0.5081
-       two_point_matrix     0.5075   0.5001   0.508
-       rx                   0.2503   0.2501   0.2504
-       ry                   0.2503   0.2501   0.2504
-       rz                   0.2503   0.2501   0.2504
-       xyz                  0.2514   0.2501   0.2516
-       zyx                  0.2514   0.2501   0.2516
+       line_matrix          0.5009   0.5001   0.505
+       line_matrix_unit     0.502    0.5001   0.5053
+       line_point           0.5018   0.5001   0.508
+       line_point_unit      0.5032   0.5001   0.5081
+       axis_matrix          0.2502   0.2501   0.2514
+       axis_matrix_unit     0.2504   0.2501   0.2519
+       axis_point           0.5009   0.5001   0.505
+       axis_point_unit      0.502    0.5001   0.5053
+       two_point_matrix     0.5009   0.5001   0.505
+       rx                   0.2501   0.2501   0.2502
+       ry                   0.2501   0.2501   0.2502
+       rz                   0.2501   0.2501   0.2502
+       xyz                  0.2501   0.2501   0.2508
+       zyx                  0.2501   0.2501   0.2508
        line_matrix_deg      0.5001   0.5001   0.5001
        line_matrix_unit_deg 0.5001   0.5001   0.5002
        line_point_deg       0.5001   0.5001   0.5001
@@ -183,16 +184,16 @@
        rz_deg               0.2502   0.2501   0.2502
        xyz_deg              0.2507   0.2501   0.2507
        zyx_deg              0.2507   0.2501   0.2507
-       line_point_jacobian  0.5124   0.5001   0.5137
-       axis_point_jacobian  0.5075   0.5001   0.5081
-       line_matrix_dtheta   0.5074   0.5001   0.508
+       line_point_jacobian  0.5032   0.5001   0.5081
+       axis_point_jacobian  0.5027   0.5001   0.5053
+       line_matrix_dtheta   0.5008   0.5001   0.5053
        t_p1                 -        0.5001   -
        t_xz                 0.2501   0.2501   0.2501
        t_z                  0.2501   0.2501   0.2501
-       line_points          0.5124   0.5001   0.5137
-       line_points_unit     0.5124   0.5001   0.5137
-       line_points_soa      0.5124   0.5001   0.5137
-       line_points_soa_unit 0.5124   0.5001   0.5137
+       line_points          0.5018   0.5001   0.508
+       line_points_unit     0.5031   0.5001   0.5081
+       line_points_soa      0.5018   0.5001   0.508
+       line_points_soa_unit 0.5031   0.5001   0.5081
      and an independent prover, Gappa, certifies from the scripts the
      generator writes for the same code (make prove-bounds):
                             paper                      fast
@@ -615,8 +616,12 @@ void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
    and the others in double-word arithmetic from the same plain sin and
    cos, in about 0.6 of the accurate style's time; small angles lose nothing
    (dp/dtheta at theta = 1e-300 to the ulp).  Proved in the same units
-   (the list at the top, docs/bounds.md): the accurate style within 0.514
-   ulp, the Jacobian about a line too; the fast style's bound is the
+   (the list at the top, docs/bounds.md): the accurate style within 0.5032
+   ulp in double (0.5081 in long double), the Jacobian about a line too,
+   but for the derivatives in the direction where |<u,v,w>| exceeds about
+   2^916 times the positions' scale (2^16254 in long double): there their
+   double-word parts underflow, outside the proof, though the results are
+   normal (0.506 ulp measured at worst); the fast style's bound is the
    point's plain arithmetic's, as loose as the point function's, and
    dM/dtheta's 9.1 ulps in double.  axisrot-gen c --jacobian NAME emits
    the same for any function or product of the data file. */

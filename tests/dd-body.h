@@ -300,12 +300,14 @@ static void SFX(proved_sample)(int iter)
 	}
 	/* sin and cos within the kernel's proved bound, for every finite
 	   argument: small, Cody and Waite's, near multiples of pi/2, Payne
-	   and Hanek's */
+	   and Hanek's, near the table's points n pi/128 and half way between
+	   them (where n changes); odd and even bit for bit */
 	{
 		double kerr, klo;
 		const char *why;
 		T t;
-		int kind = rnd_int(0, 3);
+		int kind = rnd_int(0, 5);
+		H(sc) neg;
 		mpfr_t S, C, A;
 		ck_assert_msg(dd_kernel_bound(p, &kerr, &klo, &why), "%s", why);
 		if (kind == 0)
@@ -315,10 +317,18 @@ static void SFX(proved_sample)(int iter)
 		else if (kind == 2)
 			t = (T)(rnd_int(1, 1000000) * 1.5707963267948966192313216916397514L
 				+ (rnd_unit() - 0.5L) * ldexpl(1, -rnd_int(10, 40)));
-		else
+		else if (kind == 3)
 			t = (T)ldexpl(0.5L + 0.5L * rnd_unit(), rnd_int(20, MANT > 53 ? 16383 : 1023));
+		else
+			t = (T)((rnd_int(0, 40000) + (kind == 5 ? 0.5L : 0)) * 0.0245436926061702596754894014L
+				+ (rnd_unit() - 0.5L) * ldexpl(1, -rnd_int(10, 60)));
 		t *= rnd_unit() < 0.5 ? -1 : 1;
 		H(sc) sc = H(sincos)(t);
+		neg = H(sincos)(-t);
+		ck_assert_msg(neg.s.hi == -sc.s.hi && neg.s.lo == -sc.s.lo && neg.c.hi == sc.c.hi && neg.c.lo == sc.c.lo
+				      && !signbit(neg.s.hi) == !!signbit(sc.s.hi),
+			      "%s sincos(-%La) is not (-s, c) of sincos(%La) (AXISROT_SEED=%llu AXISROT_ITERATION=%d)", TNAME,
+			      (long double)t, (long double)t, (unsigned long long)rng_seed, iter);
 		mpfr_inits2(4 * MANT, S, C, A, (mpfr_ptr)0);
 		mpfr_set_ld(A, t, MPFR_RNDN);
 		mpfr_sin_cos(S, C, A, MPFR_RNDN);
