@@ -328,56 +328,26 @@ static const char *const helpers[] = {
 	"\t$P s, c;",
 	"} $P_sc;",
 	"",
-	"/* sin and cos of r, |r| <= pi/4, a double-word: the series, by Horner's",
-	"   rule in double-word to the terms in r^5 and r^6, so that the rest, in",
-	"   plain arithmetic (by Estrin's scheme in z = r^2), is below 2^-14 of",
-	"   the result and its rounding errors far below the double-word's (its",
-	"   error is proved: gen/dd.c, dd_small_bound); for the degrees' helpers */",
-	"$Q$P_INLINE $P_sc $P_sincos_small($P r)",
-	"{",
-	"\t$P_sc out;",
-	"\t$P r2 = $P_mul_qq(r, r);",
-	"\t$T z = r2.hi, z2 = z * z, z4 = z2 * z2, ts, tc;",
-	"\t/* sin r = r + r^3 (-1/3! + r^2 (1/5! - r^2 (1/7! - r^2/9! + ...))) */",
-	"\tts = $SIN_TAIL;",
-	"\tout.s = $P_add_qq(r, $P_mul_qq($P_mul_qq(r2, r), $P_add_qq($P_make($INV3F), $P_mul_qq(r2, $P_add_qd($P_make($INV5F), -ts * z)))));",
-	"\t/* cos r = 1 + r^2 (-1/2! + r^2 (1/4! + r^2 (-1/6! + r^2 (1/8! - r^2/10! + ...)))) */",
-	"\ttc = $COS_TAIL;",
-	"\tout.c = $P_add_qd($P_mul_qq(r2, $P_add_qd($P_mul_qq(r2, $P_add_qq($P_make($INV4F), $P_mul_qq(r2, $P_add_qd($P_make($INV6F), tc * z)))), ($T)-0.5)), ($T)1);",
-	"\treturn out;",
-	"}",
-	"",
-	"/* sin and cos of x.  x = n pi/128 + d: n to the nearest integer, d by",
+	"/* sin and cos of x = q pi/2 + y + yl, for y + yl a double-word (or yl =",
+	"   0), |y| <= $XMAX.  y + yl = n pi/128 + d: n to the nearest integer, d by",
 	"   Cody and Waite's reduction with pi/128 in four parts, the first three",
-	"   $TBITS bits long so that their products by n are exact, and x - n p1 too",
-	"   (Sterbenz), for |x| <= $XMAX; beyond, the same reduction of the",
-	"   double-word y + yl = x - q pi/2 (|y| <= pi/4) of Payne and Hanek's, and",
-	"   n + 64 q.  Then, with |d| <= pi/256 and A, B the table's sin and cos of",
-	"   n pi/128 (its entries n and n + 64, mod 256), sin x = A cos d + B sin d",
-	"   and cos x = B cos d - A sin d: the products by d and d^2/2 exact, added",
-	"   to A and B exactly (|A|, |B| are 0 or at least sin(pi/128), about twice",
-	"   |d|), the series' rests (d^3/3! ... d^7/7!, d^4/4! ... d^8/8!, at most",
-	"   2^-21) in plain arithmetic, and the sum renormalized.  The error is",
-	"   proved (gen/dd.c, dd_kernel_bound). */",
-	"$Q$P_INLINE $P_sc $P_sincos($T x)",
+	"   $TBITS bits long so that their products by n are exact, and y - n p1 too",
+	"   (Sterbenz); n + 64 q from here on.  Then, with |d| <= pi/256 and A, B",
+	"   the table's sin and cos of n pi/128 (its entries n and n + 64, mod",
+	"   256), sin x = A cos d + B sin d and cos x = B cos d - A sin d: the",
+	"   products by d and d^2/2 exact, added to A and B exactly (|A|, |B| are 0",
+	"   or at least sin(pi/128), about twice |d|), the series' rests from",
+	"   d^3/3! and d^4/4! (at most 2^-21) in plain arithmetic, the lo parts to",
+	"   first order, and the sum renormalized.  The error is proved (gen/dd.c,",
+	"   dd_kernel_bound and dd_table_bound). */",
+	"$Q$P_INLINE $P_sc $P_sincos_table($T y, $T yl, int quadrant)",
 	"{",
 	"\t/* sin(n pi/128) as a double-word, n = 0 .. 255, from MPFR */",
 	"\tstatic const $T tab[256][2] = {$SIN_TABLE};",
 	"\t$P_sc out;",
 	"\t$P r, z, pa, pb, pc, ph, s1, s2, c1, c2;",
-	"\t$T y = x, yl = 0, k, dh, dl, hz, sl, cr, ah, al, bh, bl;",
+	"\t$T k, dh, dl, hz, sl, cr, ah, al, bh, bl;",
 	"\tunsigned n, m;",
-	"\tint quadrant = 0;",
-	"\tif (!isfinite(x) || x == 0) {    /* sin(-0) = -0 */",
-	"\t\tout.s = $P_make($SIN(x), 0);",
-	"\t\tout.c = $P_make($COS(x), 0);",
-	"\t\treturn out;",
-	"\t}",
-	"\tif (!($FABS(x) <= $XMAX)) {    /* y + yl = x - quadrant pi/2, |y| <= pi/4 */",
-	"\t\tr = $P_reduce_big(x, &quadrant);",
-	"\t\ty = r.hi;",
-	"\t\tyl = r.lo;",
-	"\t}",
 	"d|\t/* to the nearest integer, as rint: adding and subtracting 1.5 2^52 */",
 	"d|\tk = (y * $INV_PI128 + 6755399441055744.0) - 6755399441055744.0;",
 	"l|\tk = rintl(y * $INV_PI128);",
@@ -397,13 +367,31 @@ static const char *const helpers[] = {
 	"\tph = $P_mul_dd(ah, hz);",
 	"\ts1 = $P_fast(ah, pb.hi);",
 	"\ts2 = $P_fast(s1.hi, -ph.hi);",
-	"\tout.s = $P_add_dd(s2.hi, s2.lo + (s1.lo + ((pb.lo - ph.lo) + (al + (bl * dh + (ah * cr + bh * sl))))));",
+	"\tout.s = $P_add_dd(s2.hi, s2.lo + (s1.lo + ((pb.lo - ph.lo) + ((al - al * hz) + (bl * dh + (ah * cr + bh * sl))))));",
 	"\tpa = $P_mul_dd(ah, dh);",
 	"\tpc = $P_mul_dd(bh, hz);",
 	"\tc1 = $P_fast(bh, -pa.hi);",
 	"\tc2 = $P_fast(c1.hi, -pc.hi);",
-	"\tout.c = $P_add_dd(c2.hi, c2.lo + (c1.lo + ((-pa.lo - pc.lo) + (bl - (al * dh - (bh * cr - ah * sl))))));",
+	"\tout.c = $P_add_dd(c2.hi, c2.lo + (c1.lo + ((-pa.lo - pc.lo) + ((bl - bl * hz) - (al * dh - (bh * cr - ah * sl))))));",
 	"\treturn out;",
+	"}",
+	"",
+	"/* sin and cos of x: for |x| <= $XMAX the table's on x; beyond, on Payne",
+	"   and Hanek's y + yl = x - q pi/2, |y| <= pi/4 */",
+	"$Q$P_INLINE $P_sc $P_sincos($T x)",
+	"{",
+	"\t$P_sc out;",
+	"\t$P r;",
+	"\tint quadrant;",
+	"\tif (!isfinite(x) || x == 0) {    /* sin(-0) = -0 */",
+	"\t\tout.s = $P_make($SIN(x), 0);",
+	"\t\tout.c = $P_make($COS(x), 0);",
+	"\t\treturn out;",
+	"\t}",
+	"\tif ($FABS(x) <= $XMAX)",
+	"\t\treturn $P_sincos_table(x, 0, 0);",
+	"\tr = $P_reduce_big(x, &quadrant);",
+	"\treturn $P_sincos_table(r.hi, r.lo, quadrant);",
 	"}",
 	"",
 	"/* x degrees reduced exactly: x - 360 j by fmod, then to the nearest",
@@ -427,13 +415,14 @@ static const char *const helpers[] = {
 	"{",
 	"\t$P_sv out;",
 	"\t$P_sc h;",
-	"\t$P s, k, c;",
+	"\t$P r, s, k, c;",
 	"\tint quarter;",
 	"\tif (!isfinite(x)) {",
 	"\t\tout.s = out.v = $P_make(x - x, 0);",
 	"\t\treturn out;",
 	"\t}",
-	"\th = $P_sincos_small($P_mul_qd($P_make($PI360_HI, $PI360_LO), $P_reduce_deg(x, &quarter)));",
+	"\tr = $P_mul_qd($P_make($PI360_HI, $PI360_LO), $P_reduce_deg(x, &quarter));",
+	"\th = $P_sincos_table(r.hi, r.lo, 0);",
 	"\ts = $P_mul_qd($P_mul_qq(h.s, h.c), ($T)2);",
 	"\tk = $P_mul_qd($P_mul_qq(h.s, h.s), ($T)2);",
 	"\tc = $P_sub_dq(($T)1, k);",
@@ -446,19 +435,20 @@ static const char *const helpers[] = {
 	"\treturn out;",
 	"}",
 	"",
-	"/* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */",
+	"/* sin and cos of x degrees: the rest in radians, the quarter turns in",
+	"   the table's index; each zero (cos 90, sin 180) a zero, made +0 by the",
+	"   callers */",
 	"$Q$P_INLINE $P_sc $P_sincos_deg($T x)",
 	"{",
-	"\t$P_sc out, sc;",
+	"\t$P_sc out;",
+	"\t$P r;",
 	"\tint quarter;",
-	"\tsc = $P_sincos_small($P_mul_qd($P_make($PI180_HI, $PI180_LO), $P_reduce_deg(x, &quarter)));",
-	"\tswitch (quarter) {",
-	"\tcase 0: out = sc; break;",
-	"\tcase 1: out.s = sc.c; out.c = $P_neg(sc.s); break;",
-	"\tcase 2: out.s = $P_neg(sc.s); out.c = $P_neg(sc.c); break;",
-	"\tdefault: out.s = $P_neg(sc.c); out.c = sc.s; break;",
+	"\tif (!isfinite(x)) {    /* NaN, with no conversion of it to an integer */",
+	"\t\tout.s = out.c = $P_make(x - x, 0);",
+	"\t\treturn out;",
 	"\t}",
-	"\treturn out;",
+	"\tr = $P_mul_qd($P_make($PI180_HI, $PI180_LO), $P_reduce_deg(x, &quarter));",
+	"\treturn $P_sincos_table(r.hi, r.lo, quarter);",
 	"}",
 	"",
 	"$Q$P_INLINE $T $P_sind($T x)",
@@ -505,33 +495,6 @@ static void print_exact(FILE *out, mpfr_srcptr v, const char *suffix)
 	mpz_clear(m);
 }
 
-/* 1/n as a double-word of p-bit parts: "hi, lo", exactly */
-/* 1/n as a pair of p-bit numbers, hi + lo, from 1/n to 4p bits: the pair
-   print_pair prints and the analysis takes (hi and lo initialized to p
-   bits) */
-static void split_pair(long n, int p, mpfr_t hi, mpfr_t lo)
-{
-	mpfr_t x;
-	mpfr_init2(x, 4 * p);
-	mpfr_set_si(x, n, MPFR_RNDN);
-	mpfr_ui_div(x, 1, x, MPFR_RNDN);
-	mpfr_set(hi, x, MPFR_RNDN);
-	mpfr_sub(x, x, hi, MPFR_RNDN);
-	mpfr_set(lo, x, MPFR_RNDN);
-	mpfr_clear(x);
-}
-
-static void print_pair(FILE *out, long n, int p, const char *suffix)
-{
-	mpfr_t hi, lo;
-	mpfr_inits2((mpfr_prec_t)p, hi, lo, (mpfr_ptr)0);
-	split_pair(n, p, hi, lo);
-	print_exact(out, hi, suffix);
-	fputs(", ", out);
-	print_exact(out, lo, suffix);
-	mpfr_clears(hi, lo, (mpfr_ptr)0);
-}
-
 /* pi/n as a double-word of p-bit parts: its high part, or (lo) its low
    part, exactly */
 void pi_over_split(long n, int p, mpfr_t hi, mpfr_t lo)
@@ -575,13 +538,6 @@ typedef struct {
 #define RED_N 128
 #define TBITS 27
 #define INV_PI128 "40.74366543152520595683424342"
-
-/* The plain tails of the series: sin from r^7/7!, cos from r^8/8!, to
-   r^21 and r^22 (the first term left off is below 2^-80 of the result
-   on [-pi/4, pi/4]) */
-#define SIN_TAIL_FIRST 7
-#define COS_TAIL_FIRST 8
-#define TAIL_TERMS 8
 
 static void kernel_init(kernel_t *k, int p)
 {
@@ -643,42 +599,13 @@ static void kernel_clear(kernel_t *k)
 	mpz_clear(k->two_over_pi);
 }
 
-/* The kernel's series: the double-word terms' factorials, signed, for
-   $INV3F to $INV6F (1/n as a double-word pair), and the plain tails. */
-static const long kernel_factorials[] = {-6, 24, 120, -720};
-
-/* Coefficient j of a tail: (-1)^j / (first + 2j)!, to 128 bits. */
+/* Coefficient j of a series' tail: (-1)^j / (first + 2j)!, to 128 bits. */
 static void tail_coefficient(mpfr_t c, int first, int j)
 {
 	mpfr_fac_ui(c, (unsigned long)(first + 2 * j), MPFR_RNDN);
 	mpfr_ui_div(c, 1, c, MPFR_RNDN);
 	if (j % 2)
 		mpfr_neg(c, c, MPFR_RNDN);
-}
-
-/* Estrin's scheme for the coefficients first .. first + n - 1 (n a power
-   of two) of a tail, in z and its squares z2, z4. */
-static void print_estrin_part(FILE *out, int first, int from, int n, const char *suffix)
-{
-	static const char *const powers[] = {"", "z", "z2", "", "z4"};
-	if (n == 1) {
-		mpfr_t c;
-		mpfr_init2(c, 128);
-		tail_coefficient(c, first, from);
-		mpfr_fprintf(out, "%.25Re%s", c, suffix);
-		mpfr_clear(c);
-		return;
-	}
-	fputc('(', out);
-	print_estrin_part(out, first, from, n / 2, suffix);
-	fprintf(out, " + %s * ", powers[n / 2]);
-	print_estrin_part(out, first, from + n / 2, n / 2, suffix);
-	fputc(')', out);
-}
-
-static void print_estrin(FILE *out, int first, int terms, const char *suffix)
-{
-	print_estrin_part(out, first, 0, terms, suffix);
 }
 
 /* sin(n pi/128) as a pair of p-bit numbers hi + lo (initialized to p
@@ -745,25 +672,32 @@ static void print_sin_table(FILE *out, int p, const char *suffix)
 }
 
 /* The table kernel's series rests, by Horner's rule in z = d^2: sin d - d
-   = -d z (1/3! - z/5! + z^2/7!), cos d - 1 + z/2 = z^2 (1/4! - z/6! +
-   z^2/8!); coefficient j of the sine's (cos = 0) or the cosine's */
-#define REST_TERMS 3
+   = -d z (1/3! - z/5! + z^2/7! ...), cos d - 1 + z/2 = z^2 (1/4! - z/6! +
+   z^2/8! ...), to z^2 in double, z^3 in long double (the first term left
+   off 2^-75 of d, 2^-89, beside a u^2 of 2^-106 or 2^-128); coefficient j
+   of the sine's (cos = 0) or the cosine's */
+static int rest_terms(int p)
+{
+	return p > 53 ? 4 : 3;
+}
+
 static int rest_first(int cos)
 {
 	return cos ? 4 : 3;
 }
 
-static void print_rest(FILE *out, int cos, const char *suffix)
+static void print_rest(FILE *out, int cos, int p, const char *suffix)
 {
+	const int n = rest_terms(p);
 	mpfr_t c;
 	mpfr_init2(c, 128);
 	fputc('(', out);
-	for (int j = 0; j < REST_TERMS; j++) {
+	for (int j = 0; j < n; j++) {
 		tail_coefficient(c, rest_first(cos), j);
 		mpfr_fprintf(out, "%.25Re%s", c, suffix);
-		fputs(j + 2 < REST_TERMS ? " + z.hi * (" : j + 1 < REST_TERMS ? " + z.hi * " : "", out);
+		fputs(j + 2 < n ? " + z.hi * (" : j + 1 < n ? " + z.hi * " : "", out);
 	}
-	for (int j = 1; j < REST_TERMS; j++)
+	for (int j = 1; j < n; j++)
 		fputc(')', out);
 	mpfr_clear(c);
 }
@@ -812,8 +746,6 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 				fputs(strstr(qualifier, "inline") ? "" : "inline ", out), s += 6;
 			else if (strncmp(s, "$PI128_", 7) == 0)
 				print_exact(out, k.pired[s[7] - '1'], L), s += 7;
-			else if (strncmp(s, "$INV", 4) == 0 && s[5] == 'F' && strchr("3456", s[4]))
-				print_pair(out, kernel_factorials[s[4] - '3'], ld ? 64 : 53, L), s += 5;
 			else if (strncmp(s, "$TBITS", 6) == 0)
 				fprintf(out, "%d", TBITS), s += 5;
 			else if (strncmp(s, "$XMAX", 5) == 0)    /* |n| < 2^26; long double: 2^36 */
@@ -823,13 +755,9 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 			else if (strncmp(s, "$SIN_TABLE", 10) == 0)
 				print_sin_table(out, ld ? 64 : 53, L), s += 9;
 			else if (strncmp(s, "$SIN_REST", 9) == 0)
-				print_rest(out, 0, L), s += 8;
+				print_rest(out, 0, ld ? 64 : 53, L), s += 8;
 			else if (strncmp(s, "$COS_REST", 9) == 0)
-				print_rest(out, 1, L), s += 8;
-			else if (strncmp(s, "$SIN_TAIL", 9) == 0)
-				print_estrin(out, SIN_TAIL_FIRST, TAIL_TERMS, L), s += 8;
-			else if (strncmp(s, "$COS_TAIL", 9) == 0)
-				print_estrin(out, COS_TAIL_FIRST, TAIL_TERMS, L), s += 8;
+				print_rest(out, 1, ld ? 64 : 53, L), s += 8;
 			else if (strncmp(s, "$FMA_SWITCH", 11) == 0)    /* the library's x86-64 clones */
 				fputs(ld ? "" : " || defined(AXISROT__FMA)", out), s += 10;
 			else if (strncmp(s, "$FAST_FMA", 9) == 0)
@@ -877,7 +805,7 @@ void dd_print_helpers(FILE *out, const char *prefix, const char *type, const cha
 
 /* The helpers as this analysis and dd-bound.c read them: an edit to any of
    them makes it refuse until it is read again (and this sum updated). */
-#define HELPERS_SUM_DOUBLE_WORD 0xbf02728ful
+#define HELPERS_SUM_DOUBLE_WORD 0x33c907e5ul
 
 static unsigned long helpers_sum(void)
 {
@@ -913,32 +841,7 @@ static double rep_error_decimal(mpfr_srcptr exact, int first, int j, int p)
 	return r;
 }
 
-/* 1/n as the helpers hold it (print_pair): its magnitude, error, lo */
-static ddq_t pair_constant(long n, int p)
-{
-	mpfr_t x, hi, lo;
-	ddq_t q;
-	mpfr_inits2((mpfr_prec_t)p, hi, lo, (mpfr_ptr)0);
-	split_pair(n, p, hi, lo);    /* the very pair printed */
-	/* 1/n - hi - lo, exactly at 1024 bits */
-	mpfr_init2(x, 1024);
-	mpfr_set_si(x, n, MPFR_RNDN);
-	mpfr_ui_div(x, 1, x, MPFR_RNDN);
-	mpfr_sub(x, x, hi, MPFR_RNDN);
-	mpfr_sub(x, x, lo, MPFR_RNDN);
-	mpfr_abs(x, x, MPFR_RNDN);
-	/* what 1/n to 1024 bits is off by: far below 2^-1000 */
-	q.e = up_add(mpfr_up(x), 0x1p-1000);
-	mpfr_abs(lo, lo, MPFR_RNDN);
-	q.l = mpfr_up(lo);
-	mpfr_abs(hi, hi, MPFR_RNDN);
-	q.m = mpfr_up(hi);    /* |1/n| <= |hi| (1 + 2^-p) */
-	q.m = up_add(q.m, q.m * 0x1p-52);
-	mpfr_clears(x, hi, lo, (mpfr_ptr)0);
-	return q;
-}
-
-/* A tail's coefficient j as a plain constant */
+/* A series' coefficient j as a plain constant */
 static ddq_t tail_constant(int first, int j, int p)
 {
 	mpfr_t c;
@@ -951,17 +854,6 @@ static ddq_t tail_constant(int first, int j, int p)
 	q.l = 0;
 	mpfr_clear(c);
 	return q;
-}
-
-/* Estrin's scheme as print_estrin_part prints it */
-static ddq_t estrin_bound(int first, int from, int n, const ddq_t *zp, int p)
-{
-	ddq_t a, b;
-	if (n == 1)
-		return tail_constant(first, from, p);
-	a = estrin_bound(first, from, n / 2, zp, p);
-	b = estrin_bound(first, from + n / 2, n / 2, zp, p);
-	return ddq_fadd(a, ddq_fmul(zp[n / 2], b, p), p);
 }
 
 /* |r|^n / n!, rounded up: the first term a series left off, at r */
@@ -977,32 +869,6 @@ static double series_rest(double r, int n)
 	d = mpfr_up(x);
 	mpfr_clears(x, f, (mpfr_ptr)0);
 	return d;
-}
-
-void dd_small_bound(double R, double l, int p, ddq_t *sin_r, ddq_t *cos_r)
-{
-	ddq_t r = ddq_exact(R, 0, l), r2, z, zp[5], ts, tc, s, c;
-	r2 = ddq_mul(r, r, p);
-	z = ddq_hi(r2);
-	zp[1] = z;
-	zp[2] = ddq_fmul(z, z, p);
-	zp[4] = ddq_fmul(zp[2], zp[2], p);
-	/* sin: r + r^3 (c3 + r^2 (c5 - ts z)) */
-	ts = estrin_bound(SIN_TAIL_FIRST, 0, TAIL_TERMS, zp, p);
-	s = ddq_add(pair_constant(kernel_factorials[2], p), ddq_fmul(ts, z, p), p);
-	s = ddq_add(pair_constant(kernel_factorials[0], p), ddq_mul(r2, s, p), p);
-	s = ddq_add(r, ddq_mul(ddq_mul(r2, r, p), s, p), p);
-	/* cos: 1 + r^2 (-1/2 + r^2 (c4 + r^2 (c6 + tc z))) */
-	tc = estrin_bound(COS_TAIL_FIRST, 0, TAIL_TERMS, zp, p);
-	c = ddq_add(pair_constant(kernel_factorials[3], p), ddq_fmul(tc, z, p), p);
-	c = ddq_add(pair_constant(kernel_factorials[1], p), ddq_mul(r2, c, p), p);
-	c = ddq_add(ddq_mul(r2, c, p), ddq_exact(0.5, 0, 0), p);
-	c = ddq_add(ddq_mul(r2, c, p), ddq_exact(1, 0, 0), p);
-	/* the series left off: alternating, of terms decreasing for |r| < 1 */
-	s.e = up_add(s.e, series_rest(R, SIN_TAIL_FIRST + 2 * TAIL_TERMS));
-	c.e = up_add(c.e, series_rest(R, COS_TAIL_FIRST + 2 * TAIL_TERMS));
-	*sin_r = s;
-	*cos_r = c;
 }
 
 /* Cody and Waite's reduction of y + yl, |y| <= ymax, |yl| <= ylo (x and 0
@@ -1083,8 +949,8 @@ static double rounded_product(double a, double b, int p, double *e)
 static ddq_t rest_poly(int cos, ddq_t z, int p)
 {
 	int first = rest_first(cos);
-	ddq_t poly = tail_constant(first, REST_TERMS - 1, p);
-	for (int j = REST_TERMS - 2; j >= 0; j--)
+	ddq_t poly = tail_constant(first, rest_terms(p) - 1, p);
+	for (int j = rest_terms(p) - 2; j >= 0; j--)
 		poly = ddq_fadd(tail_constant(first, j, p), ddq_fmul(z, poly, p), p);
 	return poly;
 }
@@ -1103,7 +969,7 @@ static void rest_bound(double R, double L, int p, double *e_sl, double *m_sl, do
 	   dh^2/2), at most |dl| (R^4/4! + |dl| (R + L)/2) */
 	hz = ddq_exact(up_mul(0.5, z.m), up_mul(0.5, z.e), 0);
 	t = ddq_fadd(dl, ddq_fadd(ddq_fmul(ddq_fmul(dh, z, p), rest_poly(0, z, p), p), ddq_fmul(dl, hz, p), p), p);
-	*e_sl = up_add(up_add(t.e, series_rest(R, rest_first(0) + 2 * REST_TERMS)),
+	*e_sl = up_add(up_add(t.e, series_rest(R, rest_first(0) + 2 * rest_terms(p))),
 		       up_mul(L, up_add(up_mul(up_mul(z.m, z.m), 1.0 / 24 * (1 + 0x1p-50)), up_mul(L, up_mul(0.5, RL)))));
 	*m_sl = up_add(t.m, t.e);
 	/* z z Pc - (z.lo/2 + dh dl): against dh^4 Pc*(dh^2) - z.lo/2 - dh dl
@@ -1111,7 +977,7 @@ static void rest_bound(double R, double L, int p, double *e_sl, double *m_sl, do
 	   cos dh + dh dl, at most |dl| (|dl| + (R + L)^3/6) */
 	w = ddq_fadd(ddq_exact(up_mul(0.5, up_mul(u, up_mul(R, R))), 0, 0), ddq_fmul(dh, dl, p), p);
 	t = ddq_fadd(ddq_fmul(ddq_fmul(z, z, p), rest_poly(1, z, p), p), w, p);
-	*e_cr = up_add(up_add(t.e, series_rest(R, rest_first(1) + 2 * REST_TERMS)),
+	*e_cr = up_add(up_add(t.e, series_rest(R, rest_first(1) + 2 * rest_terms(p))),
 		       up_mul(L, up_add(L, up_mul(up_mul(RL, up_mul(RL, RL)), 1.0 / 6 * (1 + 0x1p-50)))));
 	*m_cr = up_add(t.m, t.e);
 }
@@ -1129,18 +995,20 @@ static double combination_bound(double xh, double xl, double ex, double yh, doub
 	double s1 = up_mul(up_add(xh, py), grow), s2 = up_mul(up_add(s1, px), grow), e = 0, c, g, sigma;
 	if (xh != 0 && !(xh * (1 - 4 * u) >= py && (xh - py) * (1 - 4 * u) >= px))
 		return -1;
-	/* the chain s2.lo + (s1.lo + ((py.lo - px.lo) + (xl + (yl d + (xh cr + yh sl))))) */
+	/* the chain s2.lo + (s1.lo + ((py.lo - px.lo) + ((xl - xl hz) + (yl d + (xh cr
+	   + yh sl))))) */
 	c = rounded_sum(rounded_product(xh, m_cr, p, &e), rounded_product(yh, m_sl, p, &e), p, &e);
 	c = rounded_sum(rounded_product(yl, D, p, &e), c, p, &e);
-	c = rounded_sum(xl, c, p, &e);
+	c = rounded_sum(rounded_sum(xl, rounded_product(xl, hz, p, &e), p, &e), c, p, &e);
 	c = rounded_sum(rounded_sum(up_mul(u, py), up_mul(u, px), p, &e), c, p, &e);
 	c = rounded_sum(up_mul(u, s1), c, p, &e);
 	c = rounded_sum(up_mul(u, s2), c, p, &e);
-	/* the value: X.hi + X.lo + (Y.hi + Y.lo) dh - X.hi z.hi/2 + X.hi cr + Y.hi sl,
-	   against X (1 + (cos d - 1)) + Y (dh + (sin d - dh)): the entries' errors,
-	   the rests', and the entries' lo parts times the rests (|cos d - 1| <= hz
-	   + m_cr, |sin d - dh| <= m_sl) */
-	g = up_add(hz, up_add(m_cr, e_cr));
+	/* the value: (X.hi + X.lo)(1 - z.hi/2) + (Y.hi + Y.lo) dh + X.hi cr + Y.hi
+	   sl, against X (1 - z.hi/2 + (cos d - 1 + z.hi/2)) + Y (dh + (sin d -
+	   dh)): the entries' errors, the rests', and the entries' lo parts
+	   times the rests (|cos d - 1 + z.hi/2| <= m_cr + e_cr, |sin d - dh| <=
+	   m_sl + e_sl) */
+	g = up_add(m_cr, e_cr);
 	sigma = up_add(m_sl, e_sl);
 	e = up_add(e, up_add(up_add(ex, up_mul(ey, D)), up_add(up_mul(xh, e_cr), up_mul(yh, e_sl))));
 	e = up_add(e, up_add(up_mul(up_add(xl, ex), g), up_mul(up_add(yl, ey), sigma)));
@@ -1264,5 +1132,21 @@ int dd_kernel_bound(int p, double *err, double *lo, const char **why)
 	*lo = lt;
 	if (nknown < (int)(sizeof known / sizeof known[0]))
 		known[nknown].p = p, known[nknown].err = *err, known[nknown++].lo = *lo;
+	return 1;
+}
+
+int dd_table_bound(double R, double l, int p, ddq_t *sin_r, ddq_t *cos_r)
+{
+	kernel_t k;
+	double R3, e3, l3, et, lt;
+	int ok;
+	kernel_init(&k, p);
+	ok = cody_waite_bound(&k, p, up_add(R, l), l, &R3, &e3, &l3);
+	kernel_clear(&k);
+	mpfr_free_cache();
+	if (!ok || !table_bound(p, R3, l3, &et, &lt))
+		return 0;
+	*sin_r = ddq_exact(fmin(up_add(R, l), 1), up_add(et, e3), lt);
+	*cos_r = ddq_exact(1, up_add(et, e3), lt);
 	return 1;
 }

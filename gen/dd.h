@@ -30,9 +30,10 @@ void print_pi_over(FILE *out, long n, int p, int lo, const char *suffix);
    are not the ones the analysis was written for. */
 int dd_kernel_bound(int p, double *err, double *lo, const char **why);
 
-/* The kernel, sincos_small, on a double-word r, |r| <= R < 1, its lo part
-   at most l: its sine and cosine, each within its e of sin r and cos r
-   (r the double-word's value), its lo part at most its l. */
-void dd_small_bound(double R, double l, int p, ddq_t *sin_r, ddq_t *cos_r);
+/* The kernel, sincos_table, on a double-word y + yl, |y + yl| <= R <= 1,
+   |yl| <= l (the degrees' helpers' argument, no quarter turn): its sine
+   and cosine, each within its e of the exact sin and cos of y + yl (m
+   bounds that, l its lo part); 0 if the kernel's conditions fail. */
+int dd_table_bound(double R, double l, int p, ddq_t *sin_r, ddq_t *cos_r);
 
 #endif

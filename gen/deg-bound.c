@@ -66,7 +66,10 @@ int deg_bound_dd(int p, deg_bound_t *b, const char **why)
 	   the kernel's error of sin and cos of the computed h, within h.e of
 	   the exact h's (sin and cos are 1-Lipschitz) */
 	h = ddq_mul(pi_over(360, p, 1), rest, p);
-	dd_small_bound(up_add(h.m, h.e), h.l, p, &hs, &hc);
+	if (!dd_table_bound(up_add(h.m, h.e), h.l, p, &hs, &hc)) {
+		*why = "the degrees' argument is outside the table kernel's conditions";
+		return 0;
+	}
 	hs.e = up_add(hs.e, h.e);
 	hc.e = up_add(hc.e, h.e);
 	s = twice(ddq_mul(hs, hc, p));    /* sin 2h */
@@ -77,10 +80,13 @@ int deg_bound_dd(int p, deg_bound_t *b, const char **why)
 	b->s = fmax(s.e, c.e);
 	b->v = max4(k.e, vs1.e, vs2.e, 0);
 	b->lo = max4(s.l, c.l, k.l, fmax(vs1.l, vs2.l));
-	/* sincos_deg: h = (pi/180) r, |h| <= pi/4, then the quarter turns by
-	   negation and exchange, exact */
+	/* sincos_deg: h = (pi/180) r, |h| <= pi/4, the quarter turns in the
+	   table's index (its entries' images, exactly) */
 	h = ddq_mul(pi_over(180, p, 1), rest, p);
-	dd_small_bound(up_add(h.m, h.e), h.l, p, &hs, &hc);
+	if (!dd_table_bound(up_add(h.m, h.e), h.l, p, &hs, &hc)) {
+		*why = "the degrees' argument is outside the table kernel's conditions";
+		return 0;
+	}
 	b->sc = up_add(fmax(hs.e, hc.e), h.e);
 	b->sc_lo = fmax(hs.l, hc.l);
 	return 1;

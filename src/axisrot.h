@@ -27,7 +27,7 @@
      points, two-point) are within 0.51 ulp normwise -- of the largest
      magnitude among the point, the line point and the result -- in double
      and float, 0.53 in long double, over every domain measured, and
-     proved within the bounds below (0.5032 ulp at most in double, 0.5081
+     proved within the bounds below (0.5005 ulp at most in double, 0.5006
      in long double, 0.5001 in float, over every input whose results are
      normal), for any finite non-zero direction, subnormal ones included,
      and any finite theta (reduced by Cody and Waite's method up to 2e6,
@@ -49,7 +49,7 @@
      R - I among it, and apply it to each point.  The accurate style, in
      double and long double, computes each point in double-word
      arithmetic as p + (R - I)(p - P1), p - P1 exact, and rounds it once:
-     within 0.5031 ulp of the scale normwise (0.5081 in long double),
+     within 0.5005 ulp of the scale normwise (0.5006 in long double),
      proved (below), as its point functions, at some four times the fast
      style's time a point (double, in cache: docs/performance.md).  Its
      positions are not scaled up as the point functions' are: where they
@@ -141,9 +141,9 @@
        axis_matrix_unit_deg -        -        -        5.051    0.2501   21.01
        axis_point_deg       -        -        -        38.33    0.5001   43.72
        axis_point_unit_deg  -        -        -        32.46    0.5001   82.24
-       rx_deg               -        -        -        0.2502   0.2501   0.2502
-       ry_deg               -        -        -        0.2502   0.2501   0.2502
-       rz_deg               -        -        -        0.2502   0.2501   0.2502
+       rx_deg               -        -        -        0.2501   0.2501   0.2501
+       ry_deg               -        -        -        0.2501   0.2501   0.2501
+       rz_deg               -        -        -        0.2501   0.2501   0.2501
        xyz_deg              -        -        -        2.251    0.2501   2.251
        zyx_deg              -        -        -        2.251    0.2501   2.251
        line_point_jacobian  -        -        -        79.87    0.5001   93.35
@@ -157,43 +157,43 @@
      its own sin and cos proved too; float computed in double):
                             accurate
                             double   float    long d.
-       line_matrix          0.5009   0.5001   0.505
-       line_matrix_unit     0.502    0.5001   0.5053
-       line_point           0.5018   0.5001   0.508
-       line_point_unit      0.5032   0.5001   0.5081
-       axis_matrix          0.2502   0.2501   0.2514
-       axis_matrix_unit     0.2504   0.2501   0.2519
-       axis_point           0.5009   0.5001   0.505
-       axis_point_unit      0.502    0.5001   0.5053
-       two_point_matrix     0.5009   0.5001   0.505
-       rx                   0.2501   0.2501   0.2502
-       ry                   0.2501   0.2501   0.2502
-       rz                   0.2501   0.2501   0.2502
-       xyz                  0.2501   0.2501   0.2508
-       zyx                  0.2501   0.2501   0.2508
+       line_matrix          0.5001   0.5001   0.5001
+       line_matrix_unit     0.5003   0.5001   0.5003
+       line_point           0.5002   0.5001   0.5002
+       line_point_unit      0.5005   0.5001   0.5006
+       axis_matrix          0.2501   0.2501   0.2501
+       axis_matrix_unit     0.2501   0.2501   0.2501
+       axis_point           0.5001   0.5001   0.5001
+       axis_point_unit      0.5003   0.5001   0.5003
+       two_point_matrix     0.5001   0.5001   0.5001
+       rx                   0.2501   0.2501   0.2501
+       ry                   0.2501   0.2501   0.2501
+       rz                   0.2501   0.2501   0.2501
+       xyz                  0.2501   0.2501   0.2501
+       zyx                  0.2501   0.2501   0.2501
        line_matrix_deg      0.5001   0.5001   0.5001
-       line_matrix_unit_deg 0.5001   0.5001   0.5002
-       line_point_deg       0.5001   0.5001   0.5001
-       line_point_unit_deg  0.5002   0.5001   0.5003
+       line_matrix_unit_deg 0.5002   0.5001   0.5003
+       line_point_deg       0.5002   0.5001   0.5002
+       line_point_unit_deg  0.5004   0.5001   0.5005
        axis_matrix_deg      0.2501   0.2501   0.2501
        axis_matrix_unit_deg 0.2501   0.2501   0.2501
        axis_point_deg       0.5001   0.5001   0.5001
-       axis_point_unit_deg  0.5001   0.5001   0.5002
-       rx_deg               0.2502   0.2501   0.2502
-       ry_deg               0.2502   0.2501   0.2502
-       rz_deg               0.2502   0.2501   0.2502
-       xyz_deg              0.2507   0.2501   0.2507
-       zyx_deg              0.2507   0.2501   0.2507
-       line_point_jacobian  0.5032   0.5001   0.5081
-       axis_point_jacobian  0.5027   0.5001   0.5053
-       line_matrix_dtheta   0.5008   0.5001   0.5053
+       axis_point_unit_deg  0.5002   0.5001   0.5003
+       rx_deg               0.2501   0.2501   0.2501
+       ry_deg               0.2501   0.2501   0.2501
+       rz_deg               0.2501   0.2501   0.2501
+       xyz_deg              0.2501   0.2501   0.2501
+       zyx_deg              0.2501   0.2501   0.2501
+       line_point_jacobian  0.5007   0.5001   0.5007
+       axis_point_jacobian  0.5003   0.5001   0.5003
+       line_matrix_dtheta   0.5001   0.5001   0.5001
        t_p1                 -        0.5001   -
        t_xz                 0.2501   0.2501   0.2501
        t_z                  0.2501   0.2501   0.2501
-       line_points          0.5018   0.5001   0.508
-       line_points_unit     0.5031   0.5001   0.5081
-       line_points_soa      0.5018   0.5001   0.508
-       line_points_soa_unit 0.5031   0.5001   0.5081
+       line_points          0.5002   0.5001   0.5002
+       line_points_unit     0.5005   0.5001   0.5006
+       line_points_soa      0.5002   0.5001   0.5002
+       line_points_soa_unit 0.5005   0.5001   0.5006
      and an independent prover, Gappa, certifies from the scripts the
      generator writes for the same code (make prove-bounds):
                             paper                      fast
@@ -616,8 +616,8 @@ void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
    and the others in double-word arithmetic from the same plain sin and
    cos, in about 0.6 of the accurate style's time; small angles lose nothing
    (dp/dtheta at theta = 1e-300 to the ulp).  Proved in the same units
-   (the list at the top, docs/bounds.md): the accurate style within 0.5032
-   ulp in double (0.5081 in long double), the Jacobian about a line too,
+   (the list at the top, docs/bounds.md): the accurate style within 0.5007
+   ulp in double and long double, the Jacobian about a line too,
    but for the derivatives in the direction where |<u,v,w>| exceeds about
    2^916 times the positions' scale (2^16254 in long double): there their
    double-word parts underflow, outside the proof, though the results are

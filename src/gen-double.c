@@ -318,38 +318,19 @@ typedef struct {
 	axisrot__dd s, c;
 } axisrot__dd_sc;
 
-/* sin and cos of r, |r| <= pi/4, a double-word: the series, by Horner's
-   rule in double-word to the terms in r^5 and r^6, so that the rest, in
-   plain arithmetic (by Estrin's scheme in z = r^2), is below 2^-14 of
-   the result and its rounding errors far below the double-word's (its
-   error is proved: gen/dd.c, dd_small_bound); for the degrees' helpers */
-axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos_small(axisrot__dd r)
-{
-	axisrot__dd_sc out;
-	axisrot__dd r2 = axisrot__dd_mul_qq(r, r);
-	double z = r2.hi, z2 = z * z, z4 = z2 * z2, ts, tc;
-	/* sin r = r + r^3 (-1/3! + r^2 (1/5! - r^2 (1/7! - r^2/9! + ...))) */
-	ts = (((1.9841269841269841269841270e-04 + z * -2.7557319223985890652557319e-06) + z2 * (2.5052108385441718775052108e-08 + z * -1.6059043836821614599392377e-10)) + z4 * ((7.6471637318198164759011320e-13 + z * -2.8114572543455207631989456e-15) + z2 * (8.2206352466243297169559812e-18 + z * -1.9572941063391261230847574e-20)));
-	out.s = axisrot__dd_add_qq(r, axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r), axisrot__dd_add_qq(axisrot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)), axisrot__dd_mul_qq(r2, axisrot__dd_add_qd(axisrot__dd_make((4803839602528529.0 / 576460752303423488.0), (4803839602528529.0 / 18446744073709551616.0 / 2251799813685248.0)), -ts * z)))));
-	/* cos r = 1 + r^2 (-1/2! + r^2 (1/4! + r^2 (-1/6! + r^2 (1/8! - r^2/10! + ...)))) */
-	tc = (((2.4801587301587301587301587e-05 + z * -2.7557319223985890652557319e-07) + z2 * (2.0876756987868098979210090e-09 + z * -1.1470745597729724713851698e-11)) + z4 * ((4.7794773323873852974382075e-14 + z * -1.5619206968586226462216364e-16) + z2 * (4.1103176233121648584779906e-19 + z * -8.8967913924505732867488974e-22)));
-	out.c = axisrot__dd_add_qd(axisrot__dd_mul_qq(r2, axisrot__dd_add_qd(axisrot__dd_mul_qq(r2, axisrot__dd_add_qq(axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)), axisrot__dd_mul_qq(r2, axisrot__dd_add_qd(axisrot__dd_make((-6405119470038039.0 / 4611686018427387904.0), (8807039271302303.0 / 18446744073709551616.0 / 9007199254740992.0)), tc * z)))), (double)-0.5)), (double)1);
-	return out;
-}
-
-/* sin and cos of x.  x = n pi/128 + d: n to the nearest integer, d by
+/* sin and cos of x = q pi/2 + y + yl, for y + yl a double-word (or yl =
+   0), |y| <= 1e6.  y + yl = n pi/128 + d: n to the nearest integer, d by
    Cody and Waite's reduction with pi/128 in four parts, the first three
-   27 bits long so that their products by n are exact, and x - n p1 too
-   (Sterbenz), for |x| <= 1e6; beyond, the same reduction of the
-   double-word y + yl = x - q pi/2 (|y| <= pi/4) of Payne and Hanek's, and
-   n + 64 q.  Then, with |d| <= pi/256 and A, B the table's sin and cos of
-   n pi/128 (its entries n and n + 64, mod 256), sin x = A cos d + B sin d
-   and cos x = B cos d - A sin d: the products by d and d^2/2 exact, added
-   to A and B exactly (|A|, |B| are 0 or at least sin(pi/128), about twice
-   |d|), the series' rests (d^3/3! ... d^7/7!, d^4/4! ... d^8/8!, at most
-   2^-21) in plain arithmetic, and the sum renormalized.  The error is
-   proved (gen/dd.c, dd_kernel_bound). */
-axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos(double x)
+   27 bits long so that their products by n are exact, and y - n p1 too
+   (Sterbenz); n + 64 q from here on.  Then, with |d| <= pi/256 and A, B
+   the table's sin and cos of n pi/128 (its entries n and n + 64, mod
+   256), sin x = A cos d + B sin d and cos x = B cos d - A sin d: the
+   products by d and d^2/2 exact, added to A and B exactly (|A|, |B| are 0
+   or at least sin(pi/128), about twice |d|), the series' rests from
+   d^3/3! and d^4/4! (at most 2^-21) in plain arithmetic, the lo parts to
+   first order, and the sum renormalized.  The error is proved (gen/dd.c,
+   dd_kernel_bound and dd_table_bound). */
+axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos_table(double y, double yl, int quadrant)
 {
 	/* sin(n pi/128) as a double-word, n = 0 .. 255, from MPFR */
 	static const double tab[256][2] = {
@@ -483,19 +464,8 @@ axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos(double x)
 		{(-1767849278535173.0 / 36028797018963968.0), (441092349979049.0 / 18446744073709551616.0 / 35184372088832.0)}, {(-3536763764192063.0 / 144115188075855872.0), (477008472678419.0 / 18446744073709551616.0 / 281474976710656.0)}};
 	axisrot__dd_sc out;
 	axisrot__dd r, z, pa, pb, pc, ph, s1, s2, c1, c2;
-	double y = x, yl = 0, k, dh, dl, hz, sl, cr, ah, al, bh, bl;
+	double k, dh, dl, hz, sl, cr, ah, al, bh, bl;
 	unsigned n, m;
-	int quadrant = 0;
-	if (!isfinite(x) || x == 0) {    /* sin(-0) = -0 */
-		out.s = axisrot__dd_make(sin(x), 0);
-		out.c = axisrot__dd_make(cos(x), 0);
-		return out;
-	}
-	if (!(fabs(x) <= 1e6)) {    /* y + yl = x - quadrant pi/2, |y| <= pi/4 */
-		r = axisrot__dd_reduce_big(x, &quadrant);
-		y = r.hi;
-		yl = r.lo;
-	}
 	/* to the nearest integer, as rint: adding and subtracting 1.5 2^52 */
 	k = (y * 40.74366543152520595683424342 + 6755399441055744.0) - 6755399441055744.0;
 	r = axisrot__dd_sub_dd(y - k * (105414357.0 / 4294967296.0), k * (17871969.0 / 1152921504606846976.0));
@@ -514,13 +484,31 @@ axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos(double x)
 	ph = axisrot__dd_mul_dd(ah, hz);
 	s1 = axisrot__dd_fast(ah, pb.hi);
 	s2 = axisrot__dd_fast(s1.hi, -ph.hi);
-	out.s = axisrot__dd_add_dd(s2.hi, s2.lo + (s1.lo + ((pb.lo - ph.lo) + (al + (bl * dh + (ah * cr + bh * sl))))));
+	out.s = axisrot__dd_add_dd(s2.hi, s2.lo + (s1.lo + ((pb.lo - ph.lo) + ((al - al * hz) + (bl * dh + (ah * cr + bh * sl))))));
 	pa = axisrot__dd_mul_dd(ah, dh);
 	pc = axisrot__dd_mul_dd(bh, hz);
 	c1 = axisrot__dd_fast(bh, -pa.hi);
 	c2 = axisrot__dd_fast(c1.hi, -pc.hi);
-	out.c = axisrot__dd_add_dd(c2.hi, c2.lo + (c1.lo + ((-pa.lo - pc.lo) + (bl - (al * dh - (bh * cr - ah * sl))))));
+	out.c = axisrot__dd_add_dd(c2.hi, c2.lo + (c1.lo + ((-pa.lo - pc.lo) + ((bl - bl * hz) - (al * dh - (bh * cr - ah * sl))))));
 	return out;
+}
+
+/* sin and cos of x: for |x| <= 1e6 the table's on x; beyond, on Payne
+   and Hanek's y + yl = x - q pi/2, |y| <= pi/4 */
+axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos(double x)
+{
+	axisrot__dd_sc out;
+	axisrot__dd r;
+	int quadrant;
+	if (!isfinite(x) || x == 0) {    /* sin(-0) = -0 */
+		out.s = axisrot__dd_make(sin(x), 0);
+		out.c = axisrot__dd_make(cos(x), 0);
+		return out;
+	}
+	if (fabs(x) <= 1e6)
+		return axisrot__dd_sincos_table(x, 0, 0);
+	r = axisrot__dd_reduce_big(x, &quadrant);
+	return axisrot__dd_sincos_table(r.hi, r.lo, quadrant);
 }
 
 /* x degrees reduced exactly: x - 360 j by fmod, then to the nearest
@@ -544,13 +532,14 @@ axisrot__dd_INLINE axisrot__dd_sv axisrot__dd_sinvers_deg(double x)
 {
 	axisrot__dd_sv out;
 	axisrot__dd_sc h;
-	axisrot__dd s, k, c;
+	axisrot__dd r, s, k, c;
 	int quarter;
 	if (!isfinite(x)) {
 		out.s = out.v = axisrot__dd_make(x - x, 0);
 		return out;
 	}
-	h = axisrot__dd_sincos_small(axisrot__dd_mul_qd(axisrot__dd_make((5030569068109113.0 / 576460752303423488.0), (6124111169180305.0 / 18446744073709551616.0 / 2251799813685248.0)), axisrot__dd_reduce_deg(x, &quarter)));
+	r = axisrot__dd_mul_qd(axisrot__dd_make((5030569068109113.0 / 576460752303423488.0), (6124111169180305.0 / 18446744073709551616.0 / 2251799813685248.0)), axisrot__dd_reduce_deg(x, &quarter));
+	h = axisrot__dd_sincos_table(r.hi, r.lo, 0);
 	s = axisrot__dd_mul_qd(axisrot__dd_mul_qq(h.s, h.c), (double)2);
 	k = axisrot__dd_mul_qd(axisrot__dd_mul_qq(h.s, h.s), (double)2);
 	c = axisrot__dd_sub_dq((double)1, k);
@@ -563,19 +552,20 @@ axisrot__dd_INLINE axisrot__dd_sv axisrot__dd_sinvers_deg(double x)
 	return out;
 }
 
-/* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */
+/* sin and cos of x degrees: the rest in radians, the quarter turns in
+   the table's index; each zero (cos 90, sin 180) a zero, made +0 by the
+   callers */
 axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos_deg(double x)
 {
-	axisrot__dd_sc out, sc;
+	axisrot__dd_sc out;
+	axisrot__dd r;
 	int quarter;
-	sc = axisrot__dd_sincos_small(axisrot__dd_mul_qd(axisrot__dd_make((5030569068109113.0 / 288230376151711744.0), (6124111169180305.0 / 18446744073709551616.0 / 1125899906842624.0)), axisrot__dd_reduce_deg(x, &quarter)));
-	switch (quarter) {
-	case 0: out = sc; break;
-	case 1: out.s = sc.c; out.c = axisrot__dd_neg(sc.s); break;
-	case 2: out.s = axisrot__dd_neg(sc.s); out.c = axisrot__dd_neg(sc.c); break;
-	default: out.s = axisrot__dd_neg(sc.c); out.c = sc.s; break;
+	if (!isfinite(x)) {    /* NaN, with no conversion of it to an integer */
+		out.s = out.c = axisrot__dd_make(x - x, 0);
+		return out;
 	}
-	return out;
+	r = axisrot__dd_mul_qd(axisrot__dd_make((5030569068109113.0 / 288230376151711744.0), (6124111169180305.0 / 18446744073709551616.0 / 1125899906842624.0)), axisrot__dd_reduce_deg(x, &quarter));
+	return axisrot__dd_sincos_table(r.hi, r.lo, quarter);
 }
 
 axisrot__dd_INLINE double axisrot__dd_sind(double x)
@@ -765,7 +755,7 @@ axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 0.5009 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.557 */
 AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, double c,
@@ -968,7 +958,7 @@ AXISROT__CLONES int axisrot_fast_line_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 0.502 ulps normwise over every input, proved
+   Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.517 */
 AXISROT__CLONES void axisrot_line_matrix_unit(double m[4][4], double a, double b,
@@ -1129,7 +1119,7 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit(double m[4][4], double a, dou
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5018 ulps normwise over every input, proved
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.613 */
 AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z,
@@ -1285,7 +1275,7 @@ AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, dou
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5032 ulps normwise over every input, proved
+   Rounding error: at most 0.5005 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.534 */
 AXISROT__CLONES void axisrot_line_point_unit(double p[3], double x, double y, double z,
@@ -1397,7 +1387,7 @@ AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double 
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.312 */
 AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, double w,
@@ -1555,7 +1545,7 @@ AXISROT__CLONES int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 0.2504 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.303 */
 AXISROT__CLONES void axisrot_axis_matrix_unit(double m[3][3], double u, double v,
@@ -1676,7 +1666,7 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, dou
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 0.5009 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.557 */
 AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z,
@@ -1812,7 +1802,7 @@ AXISROT__CLONES int axisrot_fast_axis_point(double p[3], double x, double y, dou
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 0.502 ulps normwise over every input, proved
+   Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.517 */
 AXISROT__CLONES void axisrot_axis_point_unit(double p[3], double x, double y, double z,
@@ -1905,7 +1895,7 @@ AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double 
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 0.5009 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.557 */
 AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
@@ -2732,7 +2722,7 @@ AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, doubl
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.601 */
@@ -2837,7 +2827,7 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a,
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.501 */
@@ -2940,7 +2930,7 @@ AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5002 ulps normwise over every input, proved
+   Rounding error: at most 0.5004 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.501 */
@@ -3286,7 +3276,7 @@ AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.501 */
@@ -3349,7 +3339,7 @@ AXISROT__CLONES void axisrot_fast_axis_point_unit_deg(double p[3], double x, dou
 /* axisrot_rx_deg -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3378,7 +3368,7 @@ AXISROT__CLONES void axisrot_rx_deg(double m[4][4], double alpha)
 /* axisrot_fast_rx_deg -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3407,7 +3397,7 @@ AXISROT__CLONES void axisrot_fast_rx_deg(double m[4][4], double alpha)
 /* axisrot_ry_deg -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3436,7 +3426,7 @@ AXISROT__CLONES void axisrot_ry_deg(double m[4][4], double beta)
 /* axisrot_fast_ry_deg -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3465,7 +3455,7 @@ AXISROT__CLONES void axisrot_fast_ry_deg(double m[4][4], double beta)
 /* axisrot_rz_deg -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3494,7 +3484,7 @@ AXISROT__CLONES void axisrot_rz_deg(double m[4][4], double gamma)
 /* axisrot_fast_rz_deg -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3523,7 +3513,7 @@ AXISROT__CLONES void axisrot_fast_rz_deg(double m[4][4], double gamma)
 /* axisrot_xyz_deg -- the article's entries, in double-word arithmetic.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 0.2507 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3597,7 +3587,7 @@ AXISROT__CLONES void axisrot_fast_xyz_deg(double m[4][4], double alpha, double b
 /* axisrot_zyx_deg -- the article's entries, in double-word arithmetic.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 0.2507 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3673,7 +3663,7 @@ AXISROT__CLONES void axisrot_fast_zyx_deg(double m[4][4], double alpha, double b
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 0.5032 ulps normwise over every input, proved
+   Rounding error: at most 0.5007 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 2.56 */
 AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], double x,
@@ -3957,7 +3947,7 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
-   Rounding error: at most 0.5027 ulps normwise over every input, proved
+   Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 1.4 */
 AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], double x,
@@ -4188,7 +4178,7 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7]
 /* axisrot_line_matrix_dtheta -- accurate style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
-   Rounding error: at most 0.5008 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 4.82 */
 AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double b,
@@ -4454,7 +4444,7 @@ AXISROT__CLONES int axisrot_t_z(double m[4][4], double u, double v, double w)
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5018 ulps normwise over every input, proved
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.547 */
 AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
@@ -4768,7 +4758,7 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5031 ulps normwise over every input, proved
+   Rounding error: at most 0.5005 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.534 */
 AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*in)[3],
@@ -4995,7 +4985,7 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5018 ulps normwise over every input, proved
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.547 */
 AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, size_t n,
@@ -5312,7 +5302,7 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5031 ulps normwise over every input, proved
+   Rounding error: at most 0.5005 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.534 */
 AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *z,

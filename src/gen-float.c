@@ -318,38 +318,19 @@ typedef struct {
 	axisrot__dd s, c;
 } axisrot__dd_sc;
 
-/* sin and cos of r, |r| <= pi/4, a double-word: the series, by Horner's
-   rule in double-word to the terms in r^5 and r^6, so that the rest, in
-   plain arithmetic (by Estrin's scheme in z = r^2), is below 2^-14 of
-   the result and its rounding errors far below the double-word's (its
-   error is proved: gen/dd.c, dd_small_bound); for the degrees' helpers */
-axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos_small(axisrot__dd r)
-{
-	axisrot__dd_sc out;
-	axisrot__dd r2 = axisrot__dd_mul_qq(r, r);
-	double z = r2.hi, z2 = z * z, z4 = z2 * z2, ts, tc;
-	/* sin r = r + r^3 (-1/3! + r^2 (1/5! - r^2 (1/7! - r^2/9! + ...))) */
-	ts = (((1.9841269841269841269841270e-04 + z * -2.7557319223985890652557319e-06) + z2 * (2.5052108385441718775052108e-08 + z * -1.6059043836821614599392377e-10)) + z4 * ((7.6471637318198164759011320e-13 + z * -2.8114572543455207631989456e-15) + z2 * (8.2206352466243297169559812e-18 + z * -1.9572941063391261230847574e-20)));
-	out.s = axisrot__dd_add_qq(r, axisrot__dd_mul_qq(axisrot__dd_mul_qq(r2, r), axisrot__dd_add_qq(axisrot__dd_make((-6004799503160661.0 / 36028797018963968.0), (-6004799503160661.0 / 18446744073709551616.0 / 35184372088832.0)), axisrot__dd_mul_qq(r2, axisrot__dd_add_qd(axisrot__dd_make((4803839602528529.0 / 576460752303423488.0), (4803839602528529.0 / 18446744073709551616.0 / 2251799813685248.0)), -ts * z)))));
-	/* cos r = 1 + r^2 (-1/2! + r^2 (1/4! + r^2 (-1/6! + r^2 (1/8! - r^2/10! + ...)))) */
-	tc = (((2.4801587301587301587301587e-05 + z * -2.7557319223985890652557319e-07) + z2 * (2.0876756987868098979210090e-09 + z * -1.1470745597729724713851698e-11)) + z4 * ((4.7794773323873852974382075e-14 + z * -1.5619206968586226462216364e-16) + z2 * (4.1103176233121648584779906e-19 + z * -8.8967913924505732867488974e-22)));
-	out.c = axisrot__dd_add_qd(axisrot__dd_mul_qq(r2, axisrot__dd_add_qd(axisrot__dd_mul_qq(r2, axisrot__dd_add_qq(axisrot__dd_make((6004799503160661.0 / 144115188075855872.0), (6004799503160661.0 / 18446744073709551616.0 / 140737488355328.0)), axisrot__dd_mul_qq(r2, axisrot__dd_add_qd(axisrot__dd_make((-6405119470038039.0 / 4611686018427387904.0), (8807039271302303.0 / 18446744073709551616.0 / 9007199254740992.0)), tc * z)))), (double)-0.5)), (double)1);
-	return out;
-}
-
-/* sin and cos of x.  x = n pi/128 + d: n to the nearest integer, d by
+/* sin and cos of x = q pi/2 + y + yl, for y + yl a double-word (or yl =
+   0), |y| <= 1e6.  y + yl = n pi/128 + d: n to the nearest integer, d by
    Cody and Waite's reduction with pi/128 in four parts, the first three
-   27 bits long so that their products by n are exact, and x - n p1 too
-   (Sterbenz), for |x| <= 1e6; beyond, the same reduction of the
-   double-word y + yl = x - q pi/2 (|y| <= pi/4) of Payne and Hanek's, and
-   n + 64 q.  Then, with |d| <= pi/256 and A, B the table's sin and cos of
-   n pi/128 (its entries n and n + 64, mod 256), sin x = A cos d + B sin d
-   and cos x = B cos d - A sin d: the products by d and d^2/2 exact, added
-   to A and B exactly (|A|, |B| are 0 or at least sin(pi/128), about twice
-   |d|), the series' rests (d^3/3! ... d^7/7!, d^4/4! ... d^8/8!, at most
-   2^-21) in plain arithmetic, and the sum renormalized.  The error is
-   proved (gen/dd.c, dd_kernel_bound). */
-axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos(double x)
+   27 bits long so that their products by n are exact, and y - n p1 too
+   (Sterbenz); n + 64 q from here on.  Then, with |d| <= pi/256 and A, B
+   the table's sin and cos of n pi/128 (its entries n and n + 64, mod
+   256), sin x = A cos d + B sin d and cos x = B cos d - A sin d: the
+   products by d and d^2/2 exact, added to A and B exactly (|A|, |B| are 0
+   or at least sin(pi/128), about twice |d|), the series' rests from
+   d^3/3! and d^4/4! (at most 2^-21) in plain arithmetic, the lo parts to
+   first order, and the sum renormalized.  The error is proved (gen/dd.c,
+   dd_kernel_bound and dd_table_bound). */
+axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos_table(double y, double yl, int quadrant)
 {
 	/* sin(n pi/128) as a double-word, n = 0 .. 255, from MPFR */
 	static const double tab[256][2] = {
@@ -483,19 +464,8 @@ axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos(double x)
 		{(-1767849278535173.0 / 36028797018963968.0), (441092349979049.0 / 18446744073709551616.0 / 35184372088832.0)}, {(-3536763764192063.0 / 144115188075855872.0), (477008472678419.0 / 18446744073709551616.0 / 281474976710656.0)}};
 	axisrot__dd_sc out;
 	axisrot__dd r, z, pa, pb, pc, ph, s1, s2, c1, c2;
-	double y = x, yl = 0, k, dh, dl, hz, sl, cr, ah, al, bh, bl;
+	double k, dh, dl, hz, sl, cr, ah, al, bh, bl;
 	unsigned n, m;
-	int quadrant = 0;
-	if (!isfinite(x) || x == 0) {    /* sin(-0) = -0 */
-		out.s = axisrot__dd_make(sin(x), 0);
-		out.c = axisrot__dd_make(cos(x), 0);
-		return out;
-	}
-	if (!(fabs(x) <= 1e6)) {    /* y + yl = x - quadrant pi/2, |y| <= pi/4 */
-		r = axisrot__dd_reduce_big(x, &quadrant);
-		y = r.hi;
-		yl = r.lo;
-	}
 	/* to the nearest integer, as rint: adding and subtracting 1.5 2^52 */
 	k = (y * 40.74366543152520595683424342 + 6755399441055744.0) - 6755399441055744.0;
 	r = axisrot__dd_sub_dd(y - k * (105414357.0 / 4294967296.0), k * (17871969.0 / 1152921504606846976.0));
@@ -514,13 +484,31 @@ axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos(double x)
 	ph = axisrot__dd_mul_dd(ah, hz);
 	s1 = axisrot__dd_fast(ah, pb.hi);
 	s2 = axisrot__dd_fast(s1.hi, -ph.hi);
-	out.s = axisrot__dd_add_dd(s2.hi, s2.lo + (s1.lo + ((pb.lo - ph.lo) + (al + (bl * dh + (ah * cr + bh * sl))))));
+	out.s = axisrot__dd_add_dd(s2.hi, s2.lo + (s1.lo + ((pb.lo - ph.lo) + ((al - al * hz) + (bl * dh + (ah * cr + bh * sl))))));
 	pa = axisrot__dd_mul_dd(ah, dh);
 	pc = axisrot__dd_mul_dd(bh, hz);
 	c1 = axisrot__dd_fast(bh, -pa.hi);
 	c2 = axisrot__dd_fast(c1.hi, -pc.hi);
-	out.c = axisrot__dd_add_dd(c2.hi, c2.lo + (c1.lo + ((-pa.lo - pc.lo) + (bl - (al * dh - (bh * cr - ah * sl))))));
+	out.c = axisrot__dd_add_dd(c2.hi, c2.lo + (c1.lo + ((-pa.lo - pc.lo) + ((bl - bl * hz) - (al * dh - (bh * cr - ah * sl))))));
 	return out;
+}
+
+/* sin and cos of x: for |x| <= 1e6 the table's on x; beyond, on Payne
+   and Hanek's y + yl = x - q pi/2, |y| <= pi/4 */
+axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos(double x)
+{
+	axisrot__dd_sc out;
+	axisrot__dd r;
+	int quadrant;
+	if (!isfinite(x) || x == 0) {    /* sin(-0) = -0 */
+		out.s = axisrot__dd_make(sin(x), 0);
+		out.c = axisrot__dd_make(cos(x), 0);
+		return out;
+	}
+	if (fabs(x) <= 1e6)
+		return axisrot__dd_sincos_table(x, 0, 0);
+	r = axisrot__dd_reduce_big(x, &quadrant);
+	return axisrot__dd_sincos_table(r.hi, r.lo, quadrant);
 }
 
 /* x degrees reduced exactly: x - 360 j by fmod, then to the nearest
@@ -544,13 +532,14 @@ axisrot__dd_INLINE axisrot__dd_sv axisrot__dd_sinvers_deg(double x)
 {
 	axisrot__dd_sv out;
 	axisrot__dd_sc h;
-	axisrot__dd s, k, c;
+	axisrot__dd r, s, k, c;
 	int quarter;
 	if (!isfinite(x)) {
 		out.s = out.v = axisrot__dd_make(x - x, 0);
 		return out;
 	}
-	h = axisrot__dd_sincos_small(axisrot__dd_mul_qd(axisrot__dd_make((5030569068109113.0 / 576460752303423488.0), (6124111169180305.0 / 18446744073709551616.0 / 2251799813685248.0)), axisrot__dd_reduce_deg(x, &quarter)));
+	r = axisrot__dd_mul_qd(axisrot__dd_make((5030569068109113.0 / 576460752303423488.0), (6124111169180305.0 / 18446744073709551616.0 / 2251799813685248.0)), axisrot__dd_reduce_deg(x, &quarter));
+	h = axisrot__dd_sincos_table(r.hi, r.lo, 0);
 	s = axisrot__dd_mul_qd(axisrot__dd_mul_qq(h.s, h.c), (double)2);
 	k = axisrot__dd_mul_qd(axisrot__dd_mul_qq(h.s, h.s), (double)2);
 	c = axisrot__dd_sub_dq((double)1, k);
@@ -563,19 +552,20 @@ axisrot__dd_INLINE axisrot__dd_sv axisrot__dd_sinvers_deg(double x)
 	return out;
 }
 
-/* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */
+/* sin and cos of x degrees: the rest in radians, the quarter turns in
+   the table's index; each zero (cos 90, sin 180) a zero, made +0 by the
+   callers */
 axisrot__dd_INLINE axisrot__dd_sc axisrot__dd_sincos_deg(double x)
 {
-	axisrot__dd_sc out, sc;
+	axisrot__dd_sc out;
+	axisrot__dd r;
 	int quarter;
-	sc = axisrot__dd_sincos_small(axisrot__dd_mul_qd(axisrot__dd_make((5030569068109113.0 / 288230376151711744.0), (6124111169180305.0 / 18446744073709551616.0 / 1125899906842624.0)), axisrot__dd_reduce_deg(x, &quarter)));
-	switch (quarter) {
-	case 0: out = sc; break;
-	case 1: out.s = sc.c; out.c = axisrot__dd_neg(sc.s); break;
-	case 2: out.s = axisrot__dd_neg(sc.s); out.c = axisrot__dd_neg(sc.c); break;
-	default: out.s = axisrot__dd_neg(sc.c); out.c = sc.s; break;
+	if (!isfinite(x)) {    /* NaN, with no conversion of it to an integer */
+		out.s = out.c = axisrot__dd_make(x - x, 0);
+		return out;
 	}
-	return out;
+	r = axisrot__dd_mul_qd(axisrot__dd_make((5030569068109113.0 / 288230376151711744.0), (6124111169180305.0 / 18446744073709551616.0 / 1125899906842624.0)), axisrot__dd_reduce_deg(x, &quarter));
+	return axisrot__dd_sincos_table(r.hi, r.lo, quarter);
 }
 
 axisrot__dd_INLINE double axisrot__dd_sind(double x)

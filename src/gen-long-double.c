@@ -376,38 +376,19 @@ typedef struct {
 	axisrot__ddl s, c;
 } axisrot__ddl_sc;
 
-/* sin and cos of r, |r| <= pi/4, a double-word: the series, by Horner's
-   rule in double-word to the terms in r^5 and r^6, so that the rest, in
-   plain arithmetic (by Estrin's scheme in z = r^2), is below 2^-14 of
-   the result and its rounding errors far below the double-word's (its
-   error is proved: gen/dd.c, dd_small_bound); for the degrees' helpers */
-axisrot__ddl_INLINE axisrot__ddl_sc axisrot__ddl_sincos_small(axisrot__ddl r)
-{
-	axisrot__ddl_sc out;
-	axisrot__ddl r2 = axisrot__ddl_mul_qq(r, r);
-	long double z = r2.hi, z2 = z * z, z4 = z2 * z2, ts, tc;
-	/* sin r = r + r^3 (-1/3! + r^2 (1/5! - r^2 (1/7! - r^2/9! + ...))) */
-	ts = (((1.9841269841269841269841270e-04L + z * -2.7557319223985890652557319e-06L) + z2 * (2.5052108385441718775052108e-08L + z * -1.6059043836821614599392377e-10L)) + z4 * ((7.6471637318198164759011320e-13L + z * -2.8114572543455207631989456e-15L) + z2 * (8.2206352466243297169559812e-18L + z * -1.9572941063391261230847574e-20L)));
-	out.s = axisrot__ddl_add_qq(r, axisrot__ddl_mul_qq(axisrot__ddl_mul_qq(r2, r), axisrot__ddl_add_qq(axisrot__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)), axisrot__ddl_mul_qq(r2, axisrot__ddl_add_qd(axisrot__ddl_make((9838263505978427529.0L / 18446744073709551616.0L / 64.0L), (-17216961135462248175.0L / 18446744073709551616.0L / 18446744073709551616.0L / 128.0L)), -ts * z)))));
-	/* cos r = 1 + r^2 (-1/2! + r^2 (1/4! + r^2 (-1/6! + r^2 (1/8! - r^2/10! + ...)))) */
-	tc = (((2.4801587301587301587301587e-05L + z * -2.7557319223985890652557319e-07L) + z2 * (2.0876756987868098979210090e-09L + z * -1.1470745597729724713851698e-11L)) + z4 * ((4.7794773323873852974382075e-14L + z * -1.5619206968586226462216364e-16L) + z2 * (4.1103176233121648584779906e-19L + z * -8.8967913924505732867488974e-22L)));
-	out.c = axisrot__ddl_add_qd(axisrot__ddl_mul_qq(r2, axisrot__ddl_add_qd(axisrot__ddl_mul_qq(r2, axisrot__ddl_add_qq(axisrot__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)), axisrot__ddl_mul_qq(r2, axisrot__ddl_add_qd(axisrot__ddl_make((-13117684674637903371.0L / 18446744073709551616.0L / 512.0L), (-3484384991700693083.0L / 18446744073709551616.0L / 18446744073709551616.0L / 256.0L)), tc * z)))), (long double)-0.5)), (long double)1);
-	return out;
-}
-
-/* sin and cos of x.  x = n pi/128 + d: n to the nearest integer, d by
+/* sin and cos of x = q pi/2 + y + yl, for y + yl a double-word (or yl =
+   0), |y| <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L).  y + yl = n pi/128 + d: n to the nearest integer, d by
    Cody and Waite's reduction with pi/128 in four parts, the first three
-   27 bits long so that their products by n are exact, and x - n p1 too
-   (Sterbenz), for |x| <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L); beyond, the same reduction of the
-   double-word y + yl = x - q pi/2 (|y| <= pi/4) of Payne and Hanek's, and
-   n + 64 q.  Then, with |d| <= pi/256 and A, B the table's sin and cos of
-   n pi/128 (its entries n and n + 64, mod 256), sin x = A cos d + B sin d
-   and cos x = B cos d - A sin d: the products by d and d^2/2 exact, added
-   to A and B exactly (|A|, |B| are 0 or at least sin(pi/128), about twice
-   |d|), the series' rests (d^3/3! ... d^7/7!, d^4/4! ... d^8/8!, at most
-   2^-21) in plain arithmetic, and the sum renormalized.  The error is
-   proved (gen/dd.c, dd_kernel_bound). */
-axisrot__ddl_INLINE axisrot__ddl_sc axisrot__ddl_sincos(long double x)
+   27 bits long so that their products by n are exact, and y - n p1 too
+   (Sterbenz); n + 64 q from here on.  Then, with |d| <= pi/256 and A, B
+   the table's sin and cos of n pi/128 (its entries n and n + 64, mod
+   256), sin x = A cos d + B sin d and cos x = B cos d - A sin d: the
+   products by d and d^2/2 exact, added to A and B exactly (|A|, |B| are 0
+   or at least sin(pi/128), about twice |d|), the series' rests from
+   d^3/3! and d^4/4! (at most 2^-21) in plain arithmetic, the lo parts to
+   first order, and the sum renormalized.  The error is proved (gen/dd.c,
+   dd_kernel_bound and dd_table_bound). */
+axisrot__ddl_INLINE axisrot__ddl_sc axisrot__ddl_sincos_table(long double y, long double yl, int quadrant)
 {
 	/* sin(n pi/128) as a double-word, n = 0 .. 255, from MPFR */
 	static const long double tab[256][2] = {
@@ -541,19 +522,8 @@ axisrot__ddl_INLINE axisrot__ddl_sc axisrot__ddl_sincos(long double x)
 		{(-14482221289760137015.0L / 18446744073709551616.0L / 16.0L), (-7644743042569359729.0L / 18446744073709551616.0L / 18446744073709551616.0L / 16.0L)}, {(-7243292189065344997.0L / 18446744073709551616.0L / 16.0L), (16940370056703689551.0L / 18446744073709551616.0L / 18446744073709551616.0L / 128.0L)}};
 	axisrot__ddl_sc out;
 	axisrot__ddl r, z, pa, pb, pc, ph, s1, s2, c1, c2;
-	long double y = x, yl = 0, k, dh, dl, hz, sl, cr, ah, al, bh, bl;
+	long double k, dh, dl, hz, sl, cr, ah, al, bh, bl;
 	unsigned n, m;
-	int quadrant = 0;
-	if (!isfinite(x) || x == 0) {    /* sin(-0) = -0 */
-		out.s = axisrot__ddl_make(sinl(x), 0);
-		out.c = axisrot__ddl_make(cosl(x), 0);
-		return out;
-	}
-	if (!(fabsl(x) <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L))) {    /* y + yl = x - quadrant pi/2, |y| <= pi/4 */
-		r = axisrot__ddl_reduce_big(x, &quadrant);
-		y = r.hi;
-		yl = r.lo;
-	}
 	k = rintl(y * 40.74366543152520595683424342L);
 	r = axisrot__ddl_sub_dd(y - k * (105414357.0L / 4294967296.0L), k * (17871969.0L / 1152921504606846976.0L));
 	r = axisrot__ddl_sub_qd(axisrot__ddl_sub_qd(r, k * (27665971.0L / 18446744073709551616.0L / 16777216.0L)), k * (2934110283252273189.0L / 18446744073709551616.0L / 18446744073709551616.0L / 33554432.0L));
@@ -565,19 +535,37 @@ axisrot__ddl_INLINE axisrot__ddl_sc axisrot__ddl_sincos(long double x)
 	   lo part dl to first order (sin d = sin dh + dl cos dh + ...) */
 	z = axisrot__ddl_mul_dd(dh, dh);
 	hz = (long double)0.5 * z.hi;
-	sl = dl - (dh * z.hi * (1.6666666666666666666666667e-01L + z.hi * (-8.3333333333333333333333333e-03L + z.hi * 1.9841269841269841269841270e-04L)) + dl * hz);
-	cr = z.hi * z.hi * (4.1666666666666666666666667e-02L + z.hi * (-1.3888888888888888888888889e-03L + z.hi * 2.4801587301587301587301587e-05L)) - ((long double)0.5 * z.lo + dh * dl);
+	sl = dl - (dh * z.hi * (1.6666666666666666666666667e-01L + z.hi * (-8.3333333333333333333333333e-03L + z.hi * (1.9841269841269841269841270e-04L + z.hi * -2.7557319223985890652557319e-06L))) + dl * hz);
+	cr = z.hi * z.hi * (4.1666666666666666666666667e-02L + z.hi * (-1.3888888888888888888888889e-03L + z.hi * (2.4801587301587301587301587e-05L + z.hi * -2.7557319223985890652557319e-07L))) - ((long double)0.5 * z.lo + dh * dl);
 	pb = axisrot__ddl_mul_dd(bh, dh);
 	ph = axisrot__ddl_mul_dd(ah, hz);
 	s1 = axisrot__ddl_fast(ah, pb.hi);
 	s2 = axisrot__ddl_fast(s1.hi, -ph.hi);
-	out.s = axisrot__ddl_add_dd(s2.hi, s2.lo + (s1.lo + ((pb.lo - ph.lo) + (al + (bl * dh + (ah * cr + bh * sl))))));
+	out.s = axisrot__ddl_add_dd(s2.hi, s2.lo + (s1.lo + ((pb.lo - ph.lo) + ((al - al * hz) + (bl * dh + (ah * cr + bh * sl))))));
 	pa = axisrot__ddl_mul_dd(ah, dh);
 	pc = axisrot__ddl_mul_dd(bh, hz);
 	c1 = axisrot__ddl_fast(bh, -pa.hi);
 	c2 = axisrot__ddl_fast(c1.hi, -pc.hi);
-	out.c = axisrot__ddl_add_dd(c2.hi, c2.lo + (c1.lo + ((-pa.lo - pc.lo) + (bl - (al * dh - (bh * cr - ah * sl))))));
+	out.c = axisrot__ddl_add_dd(c2.hi, c2.lo + (c1.lo + ((-pa.lo - pc.lo) + ((bl - bl * hz) - (al * dh - (bh * cr - ah * sl))))));
 	return out;
+}
+
+/* sin and cos of x: for |x| <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L) the table's on x; beyond, on Payne
+   and Hanek's y + yl = x - q pi/2, |y| <= pi/4 */
+axisrot__ddl_INLINE axisrot__ddl_sc axisrot__ddl_sincos(long double x)
+{
+	axisrot__ddl_sc out;
+	axisrot__ddl r;
+	int quadrant;
+	if (!isfinite(x) || x == 0) {    /* sin(-0) = -0 */
+		out.s = axisrot__ddl_make(sinl(x), 0);
+		out.c = axisrot__ddl_make(cosl(x), 0);
+		return out;
+	}
+	if (fabsl(x) <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L))
+		return axisrot__ddl_sincos_table(x, 0, 0);
+	r = axisrot__ddl_reduce_big(x, &quadrant);
+	return axisrot__ddl_sincos_table(r.hi, r.lo, quadrant);
 }
 
 /* x degrees reduced exactly: x - 360 j by fmod, then to the nearest
@@ -601,13 +589,14 @@ axisrot__ddl_INLINE axisrot__ddl_sv axisrot__ddl_sinvers_deg(long double x)
 {
 	axisrot__ddl_sv out;
 	axisrot__ddl_sc h;
-	axisrot__ddl s, k, c;
+	axisrot__ddl r, s, k, c;
 	int quarter;
 	if (!isfinite(x)) {
 		out.s = out.v = axisrot__ddl_make(x - x, 0);
 		return out;
 	}
-	h = axisrot__ddl_sincos_small(axisrot__ddl_mul_qd(axisrot__ddl_make((5151302725743731799.0L / 18446744073709551616.0L / 32.0L), (1064527841741620441.0L / 18446744073709551616.0L / 18446744073709551616.0L / 64.0L)), axisrot__ddl_reduce_deg(x, &quarter)));
+	r = axisrot__ddl_mul_qd(axisrot__ddl_make((5151302725743731799.0L / 18446744073709551616.0L / 32.0L), (1064527841741620441.0L / 18446744073709551616.0L / 18446744073709551616.0L / 64.0L)), axisrot__ddl_reduce_deg(x, &quarter));
+	h = axisrot__ddl_sincos_table(r.hi, r.lo, 0);
 	s = axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(h.s, h.c), (long double)2);
 	k = axisrot__ddl_mul_qd(axisrot__ddl_mul_qq(h.s, h.s), (long double)2);
 	c = axisrot__ddl_sub_dq((long double)1, k);
@@ -620,19 +609,20 @@ axisrot__ddl_INLINE axisrot__ddl_sv axisrot__ddl_sinvers_deg(long double x)
 	return out;
 }
 
-/* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */
+/* sin and cos of x degrees: the rest in radians, the quarter turns in
+   the table's index; each zero (cos 90, sin 180) a zero, made +0 by the
+   callers */
 axisrot__ddl_INLINE axisrot__ddl_sc axisrot__ddl_sincos_deg(long double x)
 {
-	axisrot__ddl_sc out, sc;
+	axisrot__ddl_sc out;
+	axisrot__ddl r;
 	int quarter;
-	sc = axisrot__ddl_sincos_small(axisrot__ddl_mul_qd(axisrot__ddl_make((5151302725743731799.0L / 18446744073709551616.0L / 16.0L), (1064527841741620441.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)), axisrot__ddl_reduce_deg(x, &quarter)));
-	switch (quarter) {
-	case 0: out = sc; break;
-	case 1: out.s = sc.c; out.c = axisrot__ddl_neg(sc.s); break;
-	case 2: out.s = axisrot__ddl_neg(sc.s); out.c = axisrot__ddl_neg(sc.c); break;
-	default: out.s = axisrot__ddl_neg(sc.c); out.c = sc.s; break;
+	if (!isfinite(x)) {    /* NaN, with no conversion of it to an integer */
+		out.s = out.c = axisrot__ddl_make(x - x, 0);
+		return out;
 	}
-	return out;
+	r = axisrot__ddl_mul_qd(axisrot__ddl_make((5151302725743731799.0L / 18446744073709551616.0L / 16.0L), (1064527841741620441.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)), axisrot__ddl_reduce_deg(x, &quarter));
+	return axisrot__ddl_sincos_table(r.hi, r.lo, quarter);
 }
 
 axisrot__ddl_INLINE long double axisrot__ddl_sind(long double x)
@@ -734,7 +724,7 @@ axisrot__ddl_INLINE long double axisrot__cosdl(long double x)
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 0.505 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.564 */
 int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
@@ -938,7 +928,7 @@ int axisrot_fast_line_matrixl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 0.5053 ulps normwise over every input, proved
+   Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.52 */
 void axisrot_line_matrix_unitl(long double m[4][4], long double a,
@@ -1100,7 +1090,7 @@ void axisrot_fast_line_matrix_unitl(long double m[4][4], long double a,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.508 ulps normwise over every input, proved
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.627 */
 int axisrot_line_pointl(long double p[3], long double x, long double y,
@@ -1254,7 +1244,7 @@ int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5081 ulps normwise over every input, proved
+   Rounding error: at most 0.5006 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.539 */
 void axisrot_line_point_unitl(long double p[3], long double x, long double y,
@@ -1366,7 +1356,7 @@ void axisrot_fast_line_point_unitl(long double p[3], long double x,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 0.2514 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.313 */
 int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
@@ -1522,7 +1512,7 @@ int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 0.2519 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.304 */
 void axisrot_axis_matrix_unitl(long double m[3][3], long double u,
@@ -1641,7 +1631,7 @@ void axisrot_fast_axis_matrix_unitl(long double m[3][3], long double u,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 0.505 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.564 */
 int axisrot_axis_pointl(long double p[3], long double x, long double y,
@@ -1778,7 +1768,7 @@ int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 0.5053 ulps normwise over every input, proved
+   Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.52 */
 void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
@@ -1872,7 +1862,7 @@ void axisrot_fast_axis_point_unitl(long double p[3], long double x,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 0.505 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.564 */
 int axisrot_two_point_matrixl(long double m[4][4], long double a,
@@ -2084,7 +2074,7 @@ int axisrot_fast_two_point_matrixl(long double m[4][4], long double a,
 /* axisrot_rxl -- the article's entries, in double-word arithmetic.
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_rxl(long double m[4][4], long double alpha)
@@ -2169,7 +2159,7 @@ void axisrot_fast_rxl(long double m[4][4], long double alpha)
 /* axisrot_ryl -- the article's entries, in double-word arithmetic.
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_ryl(long double m[4][4], long double beta)
@@ -2254,7 +2244,7 @@ void axisrot_fast_ryl(long double m[4][4], long double beta)
 /* axisrot_rzl -- the article's entries, in double-word arithmetic.
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_rzl(long double m[4][4], long double gamma)
@@ -2339,7 +2329,7 @@ void axisrot_fast_rzl(long double m[4][4], long double gamma)
 /* axisrot_xyzl -- the article's entries, in double-word arithmetic.
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 0.2508 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.302 */
 void axisrot_xyzl(long double m[4][4], long double alpha, long double beta,
@@ -2447,7 +2437,7 @@ void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
 /* axisrot_zyxl -- the article's entries, in double-word arithmetic.
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 0.2508 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.302 */
 void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
@@ -2692,7 +2682,7 @@ int axisrot_fast_line_matrix_degl(long double m[4][4], long double a,
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 0.5002 ulps normwise over every input, proved
+   Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.601 */
@@ -2799,7 +2789,7 @@ void axisrot_fast_line_matrix_unit_degl(long double m[4][4], long double a,
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.5001 ulps normwise over every input, proved
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.501 */
@@ -2903,7 +2893,7 @@ int axisrot_fast_line_point_degl(long double p[3], long double x,
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5003 ulps normwise over every input, proved
+   Rounding error: at most 0.5005 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.501 */
@@ -3253,7 +3243,7 @@ int axisrot_fast_axis_point_degl(long double p[3], long double x,
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 0.5002 ulps normwise over every input, proved
+   Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.501 */
@@ -3318,7 +3308,7 @@ void axisrot_fast_axis_point_unit_degl(long double p[3], long double x,
 /* axisrot_rx_degl -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3347,7 +3337,7 @@ void axisrot_rx_degl(long double m[4][4], long double alpha)
 /* axisrot_fast_rx_degl -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3376,7 +3366,7 @@ void axisrot_fast_rx_degl(long double m[4][4], long double alpha)
 /* axisrot_ry_degl -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3405,7 +3395,7 @@ void axisrot_ry_degl(long double m[4][4], long double beta)
 /* axisrot_fast_ry_degl -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3434,7 +3424,7 @@ void axisrot_fast_ry_degl(long double m[4][4], long double beta)
 /* axisrot_rz_degl -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3463,7 +3453,7 @@ void axisrot_rz_degl(long double m[4][4], long double gamma)
 /* axisrot_fast_rz_degl -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 0.2502 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3492,7 +3482,7 @@ void axisrot_fast_rz_degl(long double m[4][4], long double gamma)
 /* axisrot_xyz_degl -- the article's entries, in double-word arithmetic.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 0.2507 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3567,7 +3557,7 @@ void axisrot_fast_xyz_degl(long double m[4][4], long double alpha,
 /* axisrot_zyx_degl -- the article's entries, in double-word arithmetic.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 0.2507 ulps normwise over every input, proved
+   Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
    Gappa certifies 0.301 */
@@ -3644,7 +3634,7 @@ void axisrot_fast_zyx_degl(long double m[4][4], long double alpha,
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 0.5081 ulps normwise over every input, proved
+   Rounding error: at most 0.5007 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 2.75 */
 int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
@@ -3928,7 +3918,7 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
-   Rounding error: at most 0.5053 ulps normwise over every input, proved
+   Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 1.58 */
 int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
@@ -4158,7 +4148,7 @@ int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7],
 /* axisrot_line_matrix_dthetal -- accurate style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
-   Rounding error: at most 0.5053 ulps normwise over every input, proved
+   Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 4.82 */
 int axisrot_line_matrix_dthetal(long double m[4][4], long double a,
@@ -4427,7 +4417,7 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.508 ulps normwise over every input, proved
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.552 */
 AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3],
@@ -4739,7 +4729,7 @@ AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long 
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5081 ulps normwise over every input, proved
+   Rounding error: at most 0.5006 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.539 */
 AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3],
@@ -4964,7 +4954,7 @@ AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 0.508 ulps normwise over every input, proved
+   Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.552 */
 AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, long double *z,
@@ -5279,7 +5269,7 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 0.5081 ulps normwise over every input, proved
+   Rounding error: at most 0.5006 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
    Gappa certifies 0.539 */
 AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *y,

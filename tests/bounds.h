@@ -5,14 +5,14 @@
 {"double", "accurate", "line_matrix_unit", "fixed", 2}, /* measured 1.87 */
 {"double", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit", "inverse", 2.5}, /* measured 2.38 */
-{"double", "accurate", "line_matrix_unit", "norm", 0.502}, /* measured 0.499, proved */
+{"double", "accurate", "line_matrix_unit", "norm", 0.5003}, /* measured 0.499, proved */
 {"double", "accurate", "line_matrix_unit", "orth", 0.7}, /* measured 0.666 */
 {"double", "accurate", "line_matrix", "comp", 0}, /* measured 0 */
 {"double", "accurate", "line_matrix", "compose", 2.5}, /* measured 2.33 */
 {"double", "accurate", "line_matrix", "det", 0.8}, /* measured 0.682 */
 {"double", "accurate", "line_matrix", "fixed", 1.6}, /* measured 1.47 */
 {"double", "accurate", "line_matrix", "inverse", 2.3}, /* measured 2.15 */
-{"double", "accurate", "line_matrix", "norm", 0.5009}, /* measured 0.499, proved */
+{"double", "accurate", "line_matrix", "norm", 0.5001}, /* measured 0.499, proved */
 {"double", "accurate", "line_matrix", "orth", 0.7}, /* measured 0.65 */
 {"double", "accurate", "line_matrix", "period", 12}, /* measured 11 */
 {"double", "accurate", "line_matrix", "reverse", 0}, /* measured 0 */
@@ -22,29 +22,29 @@
 {"double", "accurate", "line_matrix", "vs-unit", 0}, /* measured 0 */
 {"double", "accurate", "line_point_unit", "comp", 0}, /* measured 0 */
 {"double", "accurate", "line_point_unit", "fixed", 1.1}, /* measured 1 */
-{"double", "accurate", "line_point_unit", "norm", 0.5032}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_unit", "norm", 0.5005}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"double", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
-{"double", "accurate", "line_points_unit", "comp", 1.1}, /* measured 1 */
+{"double", "accurate", "line_points_unit", "comp", 0}, /* measured 0 */
 {"double", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"double", "accurate", "line_points_unit", "norm", 0.5031}, /* measured 0.5, proved */
+{"double", "accurate", "line_points_unit", "norm", 0.5005}, /* measured 0.5, proved */
 {"double", "accurate", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"double", "accurate", "line_points", "comp", 5.3}, /* measured 5 */
+{"double", "accurate", "line_points", "comp", 1.1}, /* measured 1 */
 {"double", "accurate", "line_points", "in-place", 0}, /* measured 0 */
-{"double", "accurate", "line_points", "norm", 0.5018}, /* measured 0.5, proved */
+{"double", "accurate", "line_points", "norm", 0.5002}, /* measured 0.5, proved */
 {"double", "accurate", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"double", "accurate", "line_point", "comp", 0}, /* measured 0 */
 {"double", "accurate", "line_point", "fixed", 2.1}, /* measured 2 */
-{"double", "accurate", "line_point", "norm", 0.5018}, /* measured 0.499, proved */
+{"double", "accurate", "line_point", "norm", 0.5002}, /* measured 0.499, proved */
 {"double", "accurate", "line_point", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
 {"double", "accurate", "two_point_matrix", "comp", 0}, /* measured 0 */
 {"double", "accurate", "two_point_matrix", "det", 0.7}, /* measured 0.637 */
-{"double", "accurate", "two_point_matrix", "norm", 0.5009}, /* measured 0.5, proved */
+{"double", "accurate", "two_point_matrix", "norm", 0.5001}, /* measured 0.5, proved */
 {"double", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.66 */
 {"double", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "exact", "line_matrix_unit", "dir-share", 1.3}, /* measured 1.15 */
@@ -280,19 +280,19 @@
 {"float", "paper", "two_point_matrix", "norm", 3}, /* measured 2.79 */
 {"float", "paper", "two_point_matrix", "orth", 2.3}, /* measured 2.15 */
 {"float", "paper", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
-{"long double", "accurate", "line_matrix_unit", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "line_matrix_unit", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix_unit", "det", 0.8}, /* measured 0.69 */
 {"long double", "accurate", "line_matrix_unit", "fixed", 2.1}, /* measured 2 */
 {"long double", "accurate", "line_matrix_unit", "float-unit", 0.6}, /* measured 0.499 */
 {"long double", "accurate", "line_matrix_unit", "inverse", 2.1}, /* measured 1.97 */
-{"long double", "accurate", "line_matrix_unit", "norm", 0.5053}, /* measured 0.5, proved */
+{"long double", "accurate", "line_matrix_unit", "norm", 0.5003}, /* measured 0.5, proved */
 {"long double", "accurate", "line_matrix_unit", "orth", 0.8}, /* measured 0.692 */
-{"long double", "accurate", "line_matrix", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "line_matrix", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix", "compose", 2.3}, /* measured 2.12 */
 {"long double", "accurate", "line_matrix", "det", 0.8}, /* measured 0.706 */
 {"long double", "accurate", "line_matrix", "fixed", 2.1}, /* measured 2 */
 {"long double", "accurate", "line_matrix", "inverse", 2.1}, /* measured 1.97 */
-{"long double", "accurate", "line_matrix", "norm", 0.505}, /* measured 0.498, proved */
+{"long double", "accurate", "line_matrix", "norm", 0.5001}, /* measured 0.498, proved */
 {"long double", "accurate", "line_matrix", "orth", 0.8}, /* measured 0.691 */
 {"long double", "accurate", "line_matrix", "period", 10}, /* measured 9.5 */
 {"long double", "accurate", "line_matrix", "reverse", 0}, /* measured 0 */
@@ -300,31 +300,31 @@
 {"long double", "accurate", "line_matrix", "scale2k", 0}, /* measured 0 */
 {"long double", "accurate", "line_matrix", "vs-point", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_matrix", "vs-unit", 0}, /* measured 0 */
-{"long double", "accurate", "line_point_unit", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "line_point_unit", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_point_unit", "fixed", 1.1}, /* measured 1 */
-{"long double", "accurate", "line_point_unit", "norm", 0.5081}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_unit", "norm", 0.5006}, /* measured 0.5, proved */
 {"long double", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"long double", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
-{"long double", "accurate", "line_points_unit", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "line_points_unit", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"long double", "accurate", "line_points_unit", "norm", 0.5081}, /* measured 0.5, proved */
+{"long double", "accurate", "line_points_unit", "norm", 0.5006}, /* measured 0.5, proved */
 {"long double", "accurate", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"long double", "accurate", "line_points", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "line_points", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_points", "in-place", 0}, /* measured 0 */
-{"long double", "accurate", "line_points", "norm", 0.508}, /* measured 0.5, proved */
+{"long double", "accurate", "line_points", "norm", 0.5002}, /* measured 0.5, proved */
 {"long double", "accurate", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
 {"long double", "accurate", "line_point", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_point", "fixed", 1.1}, /* measured 1 */
-{"long double", "accurate", "line_point", "norm", 0.508}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point", "norm", 0.5002}, /* measured 0.5, proved */
 {"long double", "accurate", "line_point", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_point", "roundtrip", 1.1}, /* measured 1 */
 {"long double", "accurate", "two_point_matrix", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "two_point_matrix", "det", 0.8}, /* measured 0.676 */
-{"long double", "accurate", "two_point_matrix", "norm", 0.505}, /* measured 0.498, proved */
+{"long double", "accurate", "two_point_matrix", "norm", 0.5001}, /* measured 0.498, proved */
 {"long double", "accurate", "two_point_matrix", "orth", 0.8}, /* measured 0.741 */
 {"long double", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"long double", "exact", "line_matrix_unit", "dir-share", 2.1}, /* measured 2 */
@@ -425,17 +425,17 @@
 {"double", "accurate", "axis_matrix_unit", "det", 0.8}, /* measured 0.695 */
 {"double", "accurate", "axis_matrix_unit", "fixed", 1.6}, /* measured 1.45 */
 {"double", "accurate", "axis_matrix_unit", "inverse", 0.7}, /* measured 0.653 */
-{"double", "accurate", "axis_matrix_unit", "norm", 0.2504}, /* measured 0.25, proved */
+{"double", "accurate", "axis_matrix_unit", "norm", 0.2501}, /* measured 0.25, proved */
 {"double", "accurate", "axis_matrix_unit", "orth", 0.7}, /* measured 0.653 */
 {"double", "accurate", "axis_matrix_unit", "period", 5}, /* measured 4.75 */
 {"double", "accurate", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
 {"double", "accurate", "axis_matrix_unit", "vs-point", 1.1}, /* measured 0.955 */
-{"double", "accurate", "axis_matrix", "comp", 1.1}, /* measured 1 */
+{"double", "accurate", "axis_matrix", "comp", 0}, /* measured 0 */
 {"double", "accurate", "axis_matrix", "compose", 0.8}, /* measured 0.714 */
 {"double", "accurate", "axis_matrix", "det", 0.8}, /* measured 0.718 */
 {"double", "accurate", "axis_matrix", "fixed", 1.3}, /* measured 1.16 */
 {"double", "accurate", "axis_matrix", "inverse", 0.8}, /* measured 0.76 */
-{"double", "accurate", "axis_matrix", "norm", 0.2502}, /* measured 0.25, proved */
+{"double", "accurate", "axis_matrix", "norm", 0.2501}, /* measured 0.25, proved */
 {"double", "accurate", "axis_matrix", "orth", 0.8}, /* measured 0.76 */
 {"double", "accurate", "axis_matrix", "period", 5.4}, /* measured 5.06 */
 {"double", "accurate", "axis_matrix", "reverse", 0}, /* measured 0 */
@@ -444,10 +444,10 @@
 {"double", "accurate", "axis_matrix", "vs-point", 1.1}, /* measured 0.98 */
 {"double", "accurate", "axis_matrix", "vs-unit", 0}, /* measured 0 */
 {"double", "accurate", "axis_point_unit", "comp", 0}, /* measured 0 */
-{"double", "accurate", "axis_point_unit", "norm", 0.502}, /* measured 0.5, proved */
+{"double", "accurate", "axis_point_unit", "norm", 0.5003}, /* measured 0.5, proved */
 {"double", "accurate", "axis_point_unit", "roundtrip", 1.1}, /* measured 1 */
 {"double", "accurate", "axis_point", "comp", 0}, /* measured 0 */
-{"double", "accurate", "axis_point", "norm", 0.5009}, /* measured 0.5, proved */
+{"double", "accurate", "axis_point", "norm", 0.5001}, /* measured 0.5, proved */
 {"double", "accurate", "axis_point", "roundtrip", 1.1}, /* measured 1 */
 {"double", "exact", "axis_matrix_unit", "dir-share", 1.2}, /* measured 1.05 */
 {"double", "fast", "axis_matrix_unit", "comp", 3400}, /* measured 3.23e+03 */
@@ -596,22 +596,22 @@
 {"float", "paper", "axis_point", "comp", 2000000}, /* measured 1.81e+06 */
 {"float", "paper", "axis_point", "norm", 3.7}, /* measured 3.48 */
 {"float", "paper", "axis_point", "roundtrip", 6.4}, /* measured 6 */
-{"long double", "accurate", "axis_matrix_unit", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "axis_matrix_unit", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "axis_matrix_unit", "compose", 0.6}, /* measured 0.562 */
 {"long double", "accurate", "axis_matrix_unit", "det", 0.8}, /* measured 0.69 */
 {"long double", "accurate", "axis_matrix_unit", "fixed", 1.1}, /* measured 1 */
 {"long double", "accurate", "axis_matrix_unit", "inverse", 1.1}, /* measured 1 */
-{"long double", "accurate", "axis_matrix_unit", "norm", 0.2519}, /* measured 0.25, proved */
+{"long double", "accurate", "axis_matrix_unit", "norm", 0.2501}, /* measured 0.25, proved */
 {"long double", "accurate", "axis_matrix_unit", "orth", 0.7}, /* measured 0.646 */
 {"long double", "accurate", "axis_matrix_unit", "period", 5.1}, /* measured 4.83 */
 {"long double", "accurate", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
 {"long double", "accurate", "axis_matrix_unit", "vs-point", 1.1}, /* measured 1 */
-{"long double", "accurate", "axis_matrix", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "axis_matrix", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "axis_matrix", "compose", 0.7}, /* measured 0.625 */
 {"long double", "accurate", "axis_matrix", "det", 0.8}, /* measured 0.751 */
 {"long double", "accurate", "axis_matrix", "fixed", 1.1}, /* measured 1 */
 {"long double", "accurate", "axis_matrix", "inverse", 1.1}, /* measured 1 */
-{"long double", "accurate", "axis_matrix", "norm", 0.2514}, /* measured 0.25, proved */
+{"long double", "accurate", "axis_matrix", "norm", 0.2501}, /* measured 0.25, proved */
 {"long double", "accurate", "axis_matrix", "orth", 0.8}, /* measured 0.677 */
 {"long double", "accurate", "axis_matrix", "period", 5.2}, /* measured 4.88 */
 {"long double", "accurate", "axis_matrix", "reverse", 0}, /* measured 0 */
@@ -619,11 +619,11 @@
 {"long double", "accurate", "axis_matrix", "scale2k", 0}, /* measured 0 */
 {"long double", "accurate", "axis_matrix", "vs-point", 1.1}, /* measured 1 */
 {"long double", "accurate", "axis_matrix", "vs-unit", 0}, /* measured 0 */
-{"long double", "accurate", "axis_point_unit", "comp", 1.1}, /* measured 1 */
-{"long double", "accurate", "axis_point_unit", "norm", 0.5053}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_unit", "comp", 0}, /* measured 0 */
+{"long double", "accurate", "axis_point_unit", "norm", 0.5003}, /* measured 0.5, proved */
 {"long double", "accurate", "axis_point_unit", "roundtrip", 1.1}, /* measured 1 */
-{"long double", "accurate", "axis_point", "comp", 1.1}, /* measured 1 */
-{"long double", "accurate", "axis_point", "norm", 0.505}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point", "comp", 0}, /* measured 0 */
+{"long double", "accurate", "axis_point", "norm", 0.5001}, /* measured 0.5, proved */
 {"long double", "accurate", "axis_point", "roundtrip", 1.1}, /* measured 1 */
 {"long double", "exact", "axis_matrix_unit", "dir-share", 2.1}, /* measured 2 */
 {"long double", "fast", "axis_matrix_unit", "comp", 1800}, /* measured 1.71e+03 */
@@ -887,9 +887,9 @@
 {"long double", "accurate", "xyz", "norm", 0}, /* measured 0 */
 {"long double", "accurate", "xyz", "orth", 0.8}, /* measured 0.668 */
 {"long double", "accurate", "xyz", "vs-product", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "zyx", "comp", 1.1}, /* measured 1 */
+{"long double", "accurate", "zyx", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "zyx", "det", 0.8}, /* measured 0.695 */
-{"long double", "accurate", "zyx", "norm", 0.1}, /* measured 0.00781 */
+{"long double", "accurate", "zyx", "norm", 0}, /* measured 0 */
 {"long double", "accurate", "zyx", "orth", 0.9}, /* measured 0.763 */
 {"long double", "accurate", "zyx", "vs-product", 1.1}, /* measured 1 */
 {"long double", "fast", "rx", "comp", 1.1}, /* measured 1 */
@@ -945,16 +945,16 @@
 {"double", "accurate", "axis_matrix_deg", "norm", 0.2501}, /* measured 0.25, proved */
 {"double", "accurate", "axis_matrix_unit_deg", "norm", 0.2501}, /* measured 0.25, proved */
 {"double", "accurate", "axis_point_deg", "norm", 0.5001}, /* measured 0.5, proved */
-{"double", "accurate", "axis_point_unit_deg", "norm", 0.5001}, /* measured 0.5, proved */
+{"double", "accurate", "axis_point_unit_deg", "norm", 0.5002}, /* measured 0.5, proved */
 {"double", "accurate", "line_matrix_deg", "norm", 0.5001}, /* measured 0.5, proved */
-{"double", "accurate", "line_matrix_unit_deg", "norm", 0.5001}, /* measured 0.5, proved */
-{"double", "accurate", "line_point_deg", "norm", 0.5001}, /* measured 0.5, proved */
-{"double", "accurate", "line_point_unit_deg", "norm", 0.5002}, /* measured 0.5, proved */
-{"double", "accurate", "rx_deg", "norm", 0.2502}, /* measured 0.25, proved */
-{"double", "accurate", "ry_deg", "norm", 0.2502}, /* measured 0.25, proved */
-{"double", "accurate", "rz_deg", "norm", 0.2502}, /* measured 0.25, proved */
-{"double", "accurate", "xyz_deg", "norm", 0.2507}, /* measured 0.25, proved */
-{"double", "accurate", "zyx_deg", "norm", 0.2507}, /* measured 0.25, proved */
+{"double", "accurate", "line_matrix_unit_deg", "norm", 0.5002}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_deg", "norm", 0.5002}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_unit_deg", "norm", 0.5004}, /* measured 0.5, proved */
+{"double", "accurate", "rx_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"double", "accurate", "ry_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"double", "accurate", "rz_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"double", "accurate", "xyz_deg", "norm", 0.2501}, /* measured 0.25, proved */
+{"double", "accurate", "zyx_deg", "norm", 0.2501}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_deg", "norm", 2}, /* measured 1.83 */
 {"double", "fast", "axis_matrix_unit_deg", "norm", 1.7}, /* measured 1.53 */
 {"double", "fast", "axis_point_deg", "norm", 5.4}, /* measured 5.11 */
@@ -963,9 +963,9 @@
 {"double", "fast", "line_matrix_unit_deg", "norm", 4.4}, /* measured 4.13 */
 {"double", "fast", "line_point_deg", "norm", 5.5}, /* measured 5.21 */
 {"double", "fast", "line_point_unit_deg", "norm", 5.7}, /* measured 5.34 */
-{"double", "fast", "rx_deg", "norm", 0.2502}, /* measured 0.249, proved */
-{"double", "fast", "ry_deg", "norm", 0.2502}, /* measured 0.249, proved */
-{"double", "fast", "rz_deg", "norm", 0.2502}, /* measured 0.249, proved */
+{"double", "fast", "rx_deg", "norm", 0.2501}, /* measured 0.249, proved */
+{"double", "fast", "ry_deg", "norm", 0.2501}, /* measured 0.249, proved */
+{"double", "fast", "rz_deg", "norm", 0.2501}, /* measured 0.249, proved */
 {"double", "fast", "xyz_deg", "norm", 1}, /* measured 0.932 */
 {"double", "fast", "zyx_deg", "norm", 1}, /* measured 0.914 */
 {"float", "accurate", "axis_matrix_deg", "norm", 0.2501}, /* measured 0.25, proved */
@@ -997,11 +997,11 @@
 {"long double", "accurate", "axis_matrix_deg", "norm", 0.2501}, /* measured 0.25, proved */
 {"long double", "accurate", "axis_matrix_unit_deg", "norm", 0.2501}, /* measured 0.25, proved */
 {"long double", "accurate", "axis_point_deg", "norm", 0.5001}, /* measured 0.5, proved */
-{"long double", "accurate", "axis_point_unit_deg", "norm", 0.5002}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_unit_deg", "norm", 0.5003}, /* measured 0.5, proved */
 {"long double", "accurate", "line_matrix_deg", "norm", 0.5001}, /* measured 0.5, proved */
-{"long double", "accurate", "line_matrix_unit_deg", "norm", 0.5002}, /* measured 0.5, proved */
-{"long double", "accurate", "line_point_deg", "norm", 0.5001}, /* measured 0.5, proved */
-{"long double", "accurate", "line_point_unit_deg", "norm", 0.5003}, /* measured 0.5, proved */
+{"long double", "accurate", "line_matrix_unit_deg", "norm", 0.5003}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_deg", "norm", 0.5002}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_unit_deg", "norm", 0.5005}, /* measured 0.5, proved */
 {"long double", "accurate", "rx_deg", "norm", 0}, /* measured 0 */
 {"long double", "accurate", "ry_deg", "norm", 0}, /* measured 0 */
 {"long double", "accurate", "rz_deg", "norm", 0}, /* measured 0 */
@@ -1020,13 +1020,13 @@
 {"long double", "fast", "rz_deg", "norm", 0}, /* measured 0 */
 {"long double", "fast", "xyz_deg", "norm", 1.1}, /* measured 1 */
 {"long double", "fast", "zyx_deg", "norm", 1.1}, /* measured 1 */
-{"double", "accurate", "axis_point_jacobian", "J-norm", 0.5027}, /* measured 0.5, proved */
-{"double", "accurate", "axis_point_jacobian", "norm", 0.5027}, /* measured 0.498, proved */
-{"double", "accurate", "line_matrix_dtheta", "norm", 0.5008}, /* measured 0.499, proved */
-{"double", "accurate", "line_point_jacobian", "J-direction", 0.5032}, /* measured 0.495, proved */
-{"double", "accurate", "line_point_jacobian", "J-position", 0.5032}, /* measured 0.5, proved */
-{"double", "accurate", "line_point_jacobian", "J-theta", 0.5032}, /* measured 0.499, proved */
-{"double", "accurate", "line_point_jacobian", "norm", 0.5032}, /* measured 0.5, proved */
+{"double", "accurate", "axis_point_jacobian", "J-norm", 0.5003}, /* measured 0.5, proved */
+{"double", "accurate", "axis_point_jacobian", "norm", 0.5003}, /* measured 0.498, proved */
+{"double", "accurate", "line_matrix_dtheta", "norm", 0.5001}, /* measured 0.499, proved */
+{"double", "accurate", "line_point_jacobian", "J-direction", 0.5007}, /* measured 0.495, proved */
+{"double", "accurate", "line_point_jacobian", "J-position", 0.5007}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_jacobian", "J-theta", 0.5007}, /* measured 0.499, proved */
+{"double", "accurate", "line_point_jacobian", "norm", 0.5007}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.43 */
 {"double", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
@@ -1060,13 +1060,13 @@
 {"float", "fast", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.44 */
 {"float", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"float", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
-{"long double", "accurate", "axis_point_jacobian", "J-norm", 0.5053}, /* measured 0.5, proved */
-{"long double", "accurate", "axis_point_jacobian", "norm", 0.5053}, /* measured 0.5, proved */
-{"long double", "accurate", "line_matrix_dtheta", "norm", 0.5053}, /* measured 0.497, proved */
-{"long double", "accurate", "line_point_jacobian", "J-direction", 0.5081}, /* measured 0.499, proved */
-{"long double", "accurate", "line_point_jacobian", "J-position", 0.5081}, /* measured 0.5, proved */
-{"long double", "accurate", "line_point_jacobian", "J-theta", 0.5081}, /* measured 0.497, proved */
-{"long double", "accurate", "line_point_jacobian", "norm", 0.5081}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_jacobian", "J-norm", 0.5003}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_jacobian", "norm", 0.5003}, /* measured 0.5, proved */
+{"long double", "accurate", "line_matrix_dtheta", "norm", 0.5001}, /* measured 0.497, proved */
+{"long double", "accurate", "line_point_jacobian", "J-direction", 0.5007}, /* measured 0.499, proved */
+{"long double", "accurate", "line_point_jacobian", "J-position", 0.5007}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_jacobian", "J-theta", 0.5007}, /* measured 0.497, proved */
+{"long double", "accurate", "line_point_jacobian", "norm", 0.5007}, /* measured 0.5, proved */
 {"long double", "accurate", "line_point_jacobian", "scale-free", 1.2}, /* measured 1.12 */
 {"long double", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"long double", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
@@ -1081,54 +1081,54 @@
 {"long double", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
 {"long double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"double", "accurate", "line_matrix", "norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_matrix", "norm-searched", 0.5009}, /* measured 0.5, proved */
+{"double", "accurate", "line_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "paper", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "paper", "line_matrix", "norm-searched", 9.9}, /* measured 9.34 */
 {"double", "fast", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "fast", "line_matrix", "norm-searched", 11}, /* measured 10 */
 {"double", "accurate", "line_matrix_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_matrix_unit", "norm-searched", 0.502}, /* measured 0.5, proved */
+{"double", "accurate", "line_matrix_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"double", "paper", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "paper", "line_matrix_unit", "norm-searched", 8.9}, /* measured 8.46 */
 {"double", "fast", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "fast", "line_matrix_unit", "norm-searched", 9.1}, /* measured 8.64 */
 {"double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_point", "norm-searched", 0.5018}, /* measured 0.5, proved */
+{"double", "accurate", "line_point", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "paper", "line_point", "norm-subnormal", 2.7}, /* measured 2.51 */
 {"double", "paper", "line_point", "norm-searched", 14}, /* measured 13.1 */
 {"double", "fast", "line_point", "norm-subnormal", 3}, /* measured 2.81 */
 {"double", "fast", "line_point", "norm-searched", 20}, /* measured 18.6 */
 {"double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_point_unit", "norm-searched", 0.5032}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"double", "paper", "line_point_unit", "norm-subnormal", 2.7}, /* measured 2.51 */
 {"double", "paper", "line_point_unit", "norm-searched", 13}, /* measured 12.1 */
 {"double", "fast", "line_point_unit", "norm-subnormal", 3}, /* measured 2.81 */
 {"double", "fast", "line_point_unit", "norm-searched", 16}, /* measured 14.6 */
 {"double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.249 */
-{"double", "accurate", "axis_matrix", "norm-searched", 0.2502}, /* measured 0.25, proved */
+{"double", "accurate", "axis_matrix", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "paper", "axis_matrix", "norm-subnormal", 1}, /* measured 0.936 */
 {"double", "paper", "axis_matrix", "norm-searched", 3.2}, /* measured 3.04 */
 {"double", "fast", "axis_matrix", "norm-subnormal", 1.2}, /* measured 1.08 */
 {"double", "fast", "axis_matrix", "norm-searched", 3.3}, /* measured 3.14 */
 {"double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.249 */
-{"double", "accurate", "axis_matrix_unit", "norm-searched", 0.2504}, /* measured 0.25, proved */
+{"double", "accurate", "axis_matrix_unit", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "paper", "axis_matrix_unit", "norm-subnormal", 1}, /* measured 0.927 */
 {"double", "paper", "axis_matrix_unit", "norm-searched", 2.1}, /* measured 1.98 */
 {"double", "fast", "axis_matrix_unit", "norm-subnormal", 1.2}, /* measured 1.08 */
 {"double", "fast", "axis_matrix_unit", "norm-searched", 2.5}, /* measured 2.36 */
 {"double", "accurate", "axis_point", "norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "axis_point", "norm-searched", 0.5009}, /* measured 0.5, proved */
+{"double", "accurate", "axis_point", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.04 */
 {"double", "paper", "axis_point", "norm-searched", 16}, /* measured 14.3 */
 {"double", "fast", "axis_point", "norm-subnormal", 5.3}, /* measured 5.03 */
 {"double", "fast", "axis_point", "norm-searched", 13}, /* measured 11.8 */
 {"double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "axis_point_unit", "norm-searched", 0.502}, /* measured 0.5, proved */
+{"double", "accurate", "axis_point_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"double", "paper", "axis_point_unit", "norm-subnormal", 2.2}, /* measured 2.04 */
 {"double", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 9.95 */
 {"double", "fast", "axis_point_unit", "norm-subnormal", 3.2}, /* measured 3.03 */
 {"double", "fast", "axis_point_unit", "norm-searched", 12}, /* measured 11.4 */
-{"double", "accurate", "two_point_matrix", "norm-searched", 0.5009}, /* measured 0.5, proved */
+{"double", "accurate", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "paper", "two_point_matrix", "norm-searched", 9.3}, /* measured 8.77 */
 {"double", "fast", "two_point_matrix", "norm-searched", 9.7}, /* measured 9.15 */
 {"double", "accurate", "line_matrix_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
@@ -1136,15 +1136,15 @@
 {"double", "fast", "line_matrix_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "fast", "line_matrix_deg", "norm-searched", 10}, /* measured 9.5 */
 {"double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
+{"double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "fast", "line_matrix_unit_deg", "norm-searched", 7.3}, /* measured 6.9 */
 {"double", "accurate", "line_point_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "line_point_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
 {"double", "fast", "line_point_deg", "norm-searched", 14}, /* measured 13.3 */
 {"double", "accurate", "line_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_point_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_unit_deg", "norm-searched", 0.5004}, /* measured 0.5, proved */
 {"double", "fast", "line_point_unit_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
 {"double", "fast", "line_point_unit_deg", "norm-searched", 13}, /* measured 11.9 */
 {"double", "accurate", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
@@ -1160,51 +1160,51 @@
 {"double", "fast", "axis_point_deg", "norm-subnormal", 3.6}, /* measured 3.42 */
 {"double", "fast", "axis_point_deg", "norm-searched", 11}, /* measured 9.93 */
 {"double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
+{"double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "axis_point_unit_deg", "norm-subnormal", 3.1}, /* measured 2.92 */
 {"double", "fast", "axis_point_unit_deg", "norm-searched", 8.8}, /* measured 8.34 */
-{"double", "accurate", "line_point_jacobian", "audit-norm", 0.5032}, /* measured 0.5, proved */
+{"double", "accurate", "line_point_jacobian", "audit-norm", 0.5007}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5032}, /* measured 0.506, proved */
+{"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5007}, /* measured 0.506, proved */
 {"double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.94 */
 {"double", "fast", "line_point_jacobian", "audit-norm-subnormal", 1.6}, /* measured 1.5 */
 {"double", "fast", "line_point_jacobian", "audit-norm-searched", 3.5}, /* measured 3.28 */
-{"double", "accurate", "axis_point_jacobian", "audit-norm", 0.5027}, /* measured 0.498, proved */
+{"double", "accurate", "axis_point_jacobian", "audit-norm", 0.5003}, /* measured 0.498, proved */
 {"double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5027}, /* measured 0.501, proved */
+{"double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5003}, /* measured 0.501, proved */
 {"double", "fast", "axis_point_jacobian", "audit-norm", 2}, /* measured 1.86 */
 {"double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 1.5}, /* measured 1.38 */
 {"double", "fast", "axis_point_jacobian", "audit-norm-searched", 4.2}, /* measured 3.96 */
-{"double", "accurate", "line_matrix_dtheta", "audit-norm", 0.5008}, /* measured 0.494, proved */
+{"double", "accurate", "line_matrix_dtheta", "audit-norm", 0.5001}, /* measured 0.494, proved */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.5008}, /* measured 0.5, proved */
+{"double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_dtheta", "audit-norm", 2.1}, /* measured 2 */
 {"double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.4}, /* measured 1.32 */
 {"double", "fast", "line_matrix_dtheta", "audit-norm-searched", 4.7}, /* measured 4.46 */
 {"double", "accurate", "line_points", "norm-subnormal", 1.4}, /* measured 1.27 */
-{"double", "accurate", "line_points", "norm-searched", 0.5018}, /* measured 0.5, proved */
+{"double", "accurate", "line_points", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "paper", "line_points", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points", "norm-searched", 16}, /* measured 14.6 */
 {"double", "fast", "line_points", "norm-subnormal", 2.1}, /* measured 2 */
 {"double", "fast", "line_points", "norm-searched", 16}, /* measured 14.9 */
 {"double", "accurate", "line_points_unit", "norm-subnormal", 1.4}, /* measured 1.27 */
-{"double", "accurate", "line_points_unit", "norm-searched", 0.5031}, /* measured 0.5, proved */
+{"double", "accurate", "line_points_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"double", "paper", "line_points_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points_unit", "norm-searched", 14}, /* measured 12.8 */
 {"double", "fast", "line_points_unit", "norm-subnormal", 1.8}, /* measured 1.66 */
 {"double", "fast", "line_points_unit", "norm-searched", 14}, /* measured 12.5 */
-{"double", "accurate", "line_points_soa", "norm", 0.5018}, /* measured 0.498, proved */
+{"double", "accurate", "line_points_soa", "norm", 0.5002}, /* measured 0.498, proved */
 {"double", "accurate", "line_points_soa", "norm-subnormal", 1.4}, /* measured 1.27 */
-{"double", "accurate", "line_points_soa", "norm-searched", 0.5018}, /* measured 0.5, proved */
+{"double", "accurate", "line_points_soa", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "paper", "line_points_soa", "norm", 3.7}, /* measured 3.45 */
 {"double", "paper", "line_points_soa", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points_soa", "norm-searched", 16}, /* measured 14.6 */
 {"double", "fast", "line_points_soa", "norm", 3.4}, /* measured 3.2 */
 {"double", "fast", "line_points_soa", "norm-subnormal", 2.1}, /* measured 2 */
 {"double", "fast", "line_points_soa", "norm-searched", 16}, /* measured 14.9 */
-{"double", "accurate", "line_points_soa_unit", "norm", 0.5031}, /* measured 0.498, proved */
+{"double", "accurate", "line_points_soa_unit", "norm", 0.5005}, /* measured 0.498, proved */
 {"double", "accurate", "line_points_soa_unit", "norm-subnormal", 1.4}, /* measured 1.27 */
-{"double", "accurate", "line_points_soa_unit", "norm-searched", 0.5031}, /* measured 0.5, proved */
+{"double", "accurate", "line_points_soa_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"double", "paper", "line_points_soa_unit", "norm", 3.7}, /* measured 3.45 */
 {"double", "paper", "line_points_soa_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.8 */
@@ -1346,54 +1346,54 @@
 {"float", "fast", "line_points_soa_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "line_points_soa_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "accurate", "line_matrix", "norm-subnormal", 0.5}, /* measured 0.473 */
-{"long double", "accurate", "line_matrix", "norm-searched", 0.505}, /* measured 0.5, proved */
+{"long double", "accurate", "line_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "paper", "line_matrix", "norm-subnormal", 2.7}, /* measured 2.54 */
 {"long double", "paper", "line_matrix", "norm-searched", 7.4}, /* measured 7.01 */
 {"long double", "fast", "line_matrix", "norm-subnormal", 2.8}, /* measured 2.63 */
 {"long double", "fast", "line_matrix", "norm-searched", 8.2}, /* measured 7.8 */
 {"long double", "accurate", "line_matrix_unit", "norm-subnormal", 0.5}, /* measured 0.473 */
-{"long double", "accurate", "line_matrix_unit", "norm-searched", 0.5053}, /* measured 0.5, proved */
+{"long double", "accurate", "line_matrix_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "paper", "line_matrix_unit", "norm-subnormal", 3.3}, /* measured 3.14 */
 {"long double", "paper", "line_matrix_unit", "norm-searched", 10}, /* measured 9.52 */
 {"long double", "fast", "line_matrix_unit", "norm-subnormal", 2.2}, /* measured 2.04 */
 {"long double", "fast", "line_matrix_unit", "norm-searched", 7.5}, /* measured 7.05 */
 {"long double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.481 */
-{"long double", "accurate", "line_point", "norm-searched", 0.508}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "paper", "line_point", "norm-subnormal", 2.5}, /* measured 2.36 */
 {"long double", "paper", "line_point", "norm-searched", 13}, /* measured 12.3 */
 {"long double", "fast", "line_point", "norm-subnormal", 5}, /* measured 4.68 */
 {"long double", "fast", "line_point", "norm-searched", 14}, /* measured 13.2 */
 {"long double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
-{"long double", "accurate", "line_point_unit", "norm-searched", 0.5081}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_unit", "norm-searched", 0.5006}, /* measured 0.5, proved */
 {"long double", "paper", "line_point_unit", "norm-subnormal", 3.4}, /* measured 3.18 */
 {"long double", "paper", "line_point_unit", "norm-searched", 15}, /* measured 14.2 */
 {"long double", "fast", "line_point_unit", "norm-subnormal", 3.2}, /* measured 3.03 */
 {"long double", "fast", "line_point_unit", "norm-searched", 14}, /* measured 13.3 */
 {"long double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.248 */
-{"long double", "accurate", "axis_matrix", "norm-searched", 0.2514}, /* measured 0.25, proved */
+{"long double", "accurate", "axis_matrix", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"long double", "paper", "axis_matrix", "norm-subnormal", 1.1}, /* measured 0.969 */
 {"long double", "paper", "axis_matrix", "norm-searched", 2.9}, /* measured 2.7 */
 {"long double", "fast", "axis_matrix", "norm-subnormal", 2}, /* measured 1.86 */
 {"long double", "fast", "axis_matrix", "norm-searched", 3.3}, /* measured 3.13 */
 {"long double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
-{"long double", "accurate", "axis_matrix_unit", "norm-searched", 0.2519}, /* measured 0.25, proved */
+{"long double", "accurate", "axis_matrix_unit", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"long double", "paper", "axis_matrix_unit", "norm-subnormal", 1.7}, /* measured 1.61 */
 {"long double", "paper", "axis_matrix_unit", "norm-searched", 3.9}, /* measured 3.69 */
 {"long double", "fast", "axis_matrix_unit", "norm-subnormal", 1.3}, /* measured 1.19 */
 {"long double", "fast", "axis_matrix_unit", "norm-searched", 2.5}, /* measured 2.31 */
 {"long double", "accurate", "axis_point", "norm-subnormal", 0.6}, /* measured 0.484 */
-{"long double", "accurate", "axis_point", "norm-searched", 0.505}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.03 */
 {"long double", "paper", "axis_point", "norm-searched", 12}, /* measured 10.5 */
 {"long double", "fast", "axis_point", "norm-subnormal", 4.4}, /* measured 4.19 */
 {"long double", "fast", "axis_point", "norm-searched", 11}, /* measured 9.68 */
 {"long double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.48 */
-{"long double", "accurate", "axis_point_unit", "norm-searched", 0.5053}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "paper", "axis_point_unit", "norm-subnormal", 3.4}, /* measured 3.21 */
 {"long double", "paper", "axis_point_unit", "norm-searched", 14}, /* measured 12.9 */
 {"long double", "fast", "axis_point_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"long double", "fast", "axis_point_unit", "norm-searched", 9.5}, /* measured 9.04 */
-{"long double", "accurate", "two_point_matrix", "norm-searched", 0.505}, /* measured 0.5, proved */
+{"long double", "accurate", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "paper", "two_point_matrix", "norm-searched", 7.2}, /* measured 6.78 */
 {"long double", "fast", "two_point_matrix", "norm-searched", 8.4}, /* measured 7.95 */
 {"long double", "accurate", "line_matrix_deg", "norm-subnormal", 0.6}, /* measured 0.499 */
@@ -1401,15 +1401,15 @@
 {"long double", "fast", "line_matrix_deg", "norm-subnormal", 2.9}, /* measured 2.7 */
 {"long double", "fast", "line_matrix_deg", "norm-searched", 8.8}, /* measured 8.37 */
 {"long double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.499 */
-{"long double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
+{"long double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.7}, /* measured 2.55 */
 {"long double", "fast", "line_matrix_unit_deg", "norm-searched", 7.8}, /* measured 7.37 */
 {"long double", "accurate", "line_point_deg", "norm-subnormal", 0.6}, /* measured 0.49 */
-{"long double", "accurate", "line_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "fast", "line_point_deg", "norm-subnormal", 4.4}, /* measured 4.13 */
 {"long double", "fast", "line_point_deg", "norm-searched", 15}, /* measured 13.7 */
 {"long double", "accurate", "line_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.49 */
-{"long double", "accurate", "line_point_unit_deg", "norm-searched", 0.5003}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_unit_deg", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"long double", "fast", "line_point_unit_deg", "norm-subnormal", 3}, /* measured 2.77 */
 {"long double", "fast", "line_point_unit_deg", "norm-searched", 12}, /* measured 11.4 */
 {"long double", "accurate", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.249 */
@@ -1425,51 +1425,51 @@
 {"long double", "fast", "axis_point_deg", "norm-subnormal", 4.7}, /* measured 4.44 */
 {"long double", "fast", "axis_point_deg", "norm-searched", 11}, /* measured 9.78 */
 {"long double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.5}, /* measured 0.47 */
-{"long double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_unit_deg", "norm-subnormal", 1.9}, /* measured 1.74 */
 {"long double", "fast", "axis_point_unit_deg", "norm-searched", 9.3}, /* measured 8.78 */
-{"long double", "accurate", "line_point_jacobian", "audit-norm", 0.5081}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_jacobian", "audit-norm", 0.5007}, /* measured 0.5, proved */
 {"long double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.494 */
-{"long double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5081}, /* measured 0.5, proved */
+{"long double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5007}, /* measured 0.5, proved */
 {"long double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.93 */
 {"long double", "fast", "line_point_jacobian", "audit-norm-subnormal", 2}, /* measured 1.86 */
 {"long double", "fast", "line_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.13 */
-{"long double", "accurate", "axis_point_jacobian", "audit-norm", 0.5053}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_jacobian", "audit-norm", 0.5003}, /* measured 0.5, proved */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
-{"long double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5053}, /* measured 0.5, proved */
+{"long double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_jacobian", "audit-norm", 2.3}, /* measured 2.15 */
 {"long double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 2}, /* measured 1.86 */
 {"long double", "fast", "axis_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.13 */
-{"long double", "accurate", "line_matrix_dtheta", "audit-norm", 0.5053}, /* measured 0.5, proved */
+{"long double", "accurate", "line_matrix_dtheta", "audit-norm", 0.5001}, /* measured 0.5, proved */
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
-{"long double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.5053}, /* measured 0.5, proved */
+{"long double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm", 2}, /* measured 1.87 */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.6}, /* measured 1.51 */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm-searched", 3.3}, /* measured 3.09 */
 {"long double", "accurate", "line_points", "norm-subnormal", 0.6}, /* measured 0.481 */
-{"long double", "accurate", "line_points", "norm-searched", 0.508}, /* measured 0.5, proved */
+{"long double", "accurate", "line_points", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "paper", "line_points", "norm-subnormal", 2.5}, /* measured 2.36 */
 {"long double", "paper", "line_points", "norm-searched", 14}, /* measured 13.3 */
 {"long double", "fast", "line_points", "norm-subnormal", 3.2}, /* measured 3 */
 {"long double", "fast", "line_points", "norm-searched", 13}, /* measured 11.8 */
 {"long double", "accurate", "line_points_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
-{"long double", "accurate", "line_points_unit", "norm-searched", 0.5081}, /* measured 0.5, proved */
+{"long double", "accurate", "line_points_unit", "norm-searched", 0.5006}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_unit", "norm-subnormal", 2.6}, /* measured 2.41 */
 {"long double", "paper", "line_points_unit", "norm-searched", 14}, /* measured 12.5 */
 {"long double", "fast", "line_points_unit", "norm-subnormal", 2.3}, /* measured 2.11 */
 {"long double", "fast", "line_points_unit", "norm-searched", 13}, /* measured 11.7 */
-{"long double", "accurate", "line_points_soa", "norm", 0.508}, /* measured 0.5, proved */
+{"long double", "accurate", "line_points_soa", "norm", 0.5002}, /* measured 0.5, proved */
 {"long double", "accurate", "line_points_soa", "norm-subnormal", 0.6}, /* measured 0.481 */
-{"long double", "accurate", "line_points_soa", "norm-searched", 0.508}, /* measured 0.5, proved */
+{"long double", "accurate", "line_points_soa", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_soa", "norm", 3.6}, /* measured 3.34 */
 {"long double", "paper", "line_points_soa", "norm-subnormal", 2.5}, /* measured 2.36 */
 {"long double", "paper", "line_points_soa", "norm-searched", 14}, /* measured 13.3 */
 {"long double", "fast", "line_points_soa", "norm", 3.9}, /* measured 3.67 */
 {"long double", "fast", "line_points_soa", "norm-subnormal", 3.2}, /* measured 3 */
 {"long double", "fast", "line_points_soa", "norm-searched", 13}, /* measured 11.8 */
-{"long double", "accurate", "line_points_soa_unit", "norm", 0.5081}, /* measured 0.5, proved */
+{"long double", "accurate", "line_points_soa_unit", "norm", 0.5006}, /* measured 0.5, proved */
 {"long double", "accurate", "line_points_soa_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
-{"long double", "accurate", "line_points_soa_unit", "norm-searched", 0.5081}, /* measured 0.5, proved */
+{"long double", "accurate", "line_points_soa_unit", "norm-searched", 0.5006}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_soa_unit", "norm", 3.8}, /* measured 3.54 */
 {"long double", "paper", "line_points_soa_unit", "norm-subnormal", 2.6}, /* measured 2.41 */
 {"long double", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.5 */

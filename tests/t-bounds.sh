@@ -328,7 +328,7 @@ fi
 # helper's result a variable within its own error of the exact operation
 # on its operands (a few u^2 of them: the sum of two squares of components
 # in [-2, 2] within 2^-98), with a hint that takes that error apart; the
-# double-word sine within the kernel's proved error (2^-67.5); no pieces;
+# double-word sine within the kernel's proved error (2^-70.7); no pieces;
 # the translation column's goal before its last rounding.  Gappa proves
 # m01 and m03 within 0.6 ulps, and fails m03 when one helper is taken as
 # plain double arithmetic (its own error 2^-50): the proof rests on the
@@ -339,7 +339,7 @@ printf '# function\ttype\tstyle\tcertified\nline_matrix\tdouble\taccurate\t0.6\n
 s=$dir/dd/line_matrix-double-accurate-m03-u.g
 printf '%s\n' '/^  \/\\ r[0-9]+ - \(r[0-9]+ \+ r[0-9]+\) in/ && !sq { b = $0; sub(/.* in \[-/, "", b); sub(/,.*/, "", b); sq = value(b) }' \
 	'/# sin$/ { b = $0; sub(/.* - x[0-9]* in \[-/, "", b); sub(/,.*/, "", b); sn = value(b) }' \
-	'END { exit !(sq > 2 ^ -110 && sq < 2 ^ -98 && sn > 2 ^ -68 && sn < 2 ^ -67) }' > "$dir/dd.awk"
+	'END { exit !(sq > 2 ^ -110 && sq < 2 ^ -98 && sn > 2 ^ -71 && sn < 2 ^ -70) }' > "$dir/dd.awk"
 { [ "$(ls "$dir/dd" | grep -c '^line_matrix-double-accurate')" = 36 ] && grep -q '^# goal: before the last rounding' "$s" \
 	&& grep -Eq '^  d([0-9]+) - x[0-9]+ in \[-' "$s" && ! grep -q '^\$' "$s" \
 	&& grep -Eq '^r[0-9]+ = r[0-9]+ \* r[0-9]+;$' "$s" && ! grep -Eq '^  /\\ r[0-9]+ - \(r([0-9]+) \* r\1\) in' "$s" \

@@ -446,38 +446,19 @@ typedef struct {
 	md__ddl s, c;
 } md__ddl_sc;
 
-/* sin and cos of r, |r| <= pi/4, a double-word: the series, by Horner's
-   rule in double-word to the terms in r^5 and r^6, so that the rest, in
-   plain arithmetic (by Estrin's scheme in z = r^2), is below 2^-14 of
-   the result and its rounding errors far below the double-word's (its
-   error is proved: gen/dd.c, dd_small_bound); for the degrees' helpers */
-md__ddl_INLINE md__ddl_sc md__ddl_sincos_small(md__ddl r)
-{
-	md__ddl_sc out;
-	md__ddl r2 = md__ddl_mul_qq(r, r);
-	long double z = r2.hi, z2 = z * z, z4 = z2 * z2, ts, tc;
-	/* sin r = r + r^3 (-1/3! + r^2 (1/5! - r^2 (1/7! - r^2/9! + ...))) */
-	ts = (((1.9841269841269841269841270e-04L + z * -2.7557319223985890652557319e-06L) + z2 * (2.5052108385441718775052108e-08L + z * -1.6059043836821614599392377e-10L)) + z4 * ((7.6471637318198164759011320e-13L + z * -2.8114572543455207631989456e-15L) + z2 * (8.2206352466243297169559812e-18L + z * -1.9572941063391261230847574e-20L)));
-	out.s = md__ddl_add_qq(r, md__ddl_mul_qq(md__ddl_mul_qq(r2, r), md__ddl_add_qq(md__ddl_make((-12297829382473034411.0L / 18446744073709551616.0L / 4.0L), (12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 8.0L)), md__ddl_mul_qq(r2, md__ddl_add_qd(md__ddl_make((9838263505978427529.0L / 18446744073709551616.0L / 64.0L), (-17216961135462248175.0L / 18446744073709551616.0L / 18446744073709551616.0L / 128.0L)), -ts * z)))));
-	/* cos r = 1 + r^2 (-1/2! + r^2 (1/4! + r^2 (-1/6! + r^2 (1/8! - r^2/10! + ...)))) */
-	tc = (((2.4801587301587301587301587e-05L + z * -2.7557319223985890652557319e-07L) + z2 * (2.0876756987868098979210090e-09L + z * -1.1470745597729724713851698e-11L)) + z4 * ((4.7794773323873852974382075e-14L + z * -1.5619206968586226462216364e-16L) + z2 * (4.1103176233121648584779906e-19L + z * -8.8967913924505732867488974e-22L)));
-	out.c = md__ddl_add_qd(md__ddl_mul_qq(r2, md__ddl_add_qd(md__ddl_mul_qq(r2, md__ddl_add_qq(md__ddl_make((12297829382473034411.0L / 18446744073709551616.0L / 16.0L), (-12297829382473034411.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)), md__ddl_mul_qq(r2, md__ddl_add_qd(md__ddl_make((-13117684674637903371.0L / 18446744073709551616.0L / 512.0L), (-3484384991700693083.0L / 18446744073709551616.0L / 18446744073709551616.0L / 256.0L)), tc * z)))), (long double)-0.5)), (long double)1);
-	return out;
-}
-
-/* sin and cos of x.  x = n pi/128 + d: n to the nearest integer, d by
+/* sin and cos of x = q pi/2 + y + yl, for y + yl a double-word (or yl =
+   0), |y| <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L).  y + yl = n pi/128 + d: n to the nearest integer, d by
    Cody and Waite's reduction with pi/128 in four parts, the first three
-   27 bits long so that their products by n are exact, and x - n p1 too
-   (Sterbenz), for |x| <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L); beyond, the same reduction of the
-   double-word y + yl = x - q pi/2 (|y| <= pi/4) of Payne and Hanek's, and
-   n + 64 q.  Then, with |d| <= pi/256 and A, B the table's sin and cos of
-   n pi/128 (its entries n and n + 64, mod 256), sin x = A cos d + B sin d
-   and cos x = B cos d - A sin d: the products by d and d^2/2 exact, added
-   to A and B exactly (|A|, |B| are 0 or at least sin(pi/128), about twice
-   |d|), the series' rests (d^3/3! ... d^7/7!, d^4/4! ... d^8/8!, at most
-   2^-21) in plain arithmetic, and the sum renormalized.  The error is
-   proved (gen/dd.c, dd_kernel_bound). */
-md__ddl_INLINE md__ddl_sc md__ddl_sincos(long double x)
+   27 bits long so that their products by n are exact, and y - n p1 too
+   (Sterbenz); n + 64 q from here on.  Then, with |d| <= pi/256 and A, B
+   the table's sin and cos of n pi/128 (its entries n and n + 64, mod
+   256), sin x = A cos d + B sin d and cos x = B cos d - A sin d: the
+   products by d and d^2/2 exact, added to A and B exactly (|A|, |B| are 0
+   or at least sin(pi/128), about twice |d|), the series' rests from
+   d^3/3! and d^4/4! (at most 2^-21) in plain arithmetic, the lo parts to
+   first order, and the sum renormalized.  The error is proved (gen/dd.c,
+   dd_kernel_bound and dd_table_bound). */
+md__ddl_INLINE md__ddl_sc md__ddl_sincos_table(long double y, long double yl, int quadrant)
 {
 	/* sin(n pi/128) as a double-word, n = 0 .. 255, from MPFR */
 	static const long double tab[256][2] = {
@@ -611,19 +592,8 @@ md__ddl_INLINE md__ddl_sc md__ddl_sincos(long double x)
 		{(-14482221289760137015.0L / 18446744073709551616.0L / 16.0L), (-7644743042569359729.0L / 18446744073709551616.0L / 18446744073709551616.0L / 16.0L)}, {(-7243292189065344997.0L / 18446744073709551616.0L / 16.0L), (16940370056703689551.0L / 18446744073709551616.0L / 18446744073709551616.0L / 128.0L)}};
 	md__ddl_sc out;
 	md__ddl r, z, pa, pb, pc, ph, s1, s2, c1, c2;
-	long double y = x, yl = 0, k, dh, dl, hz, sl, cr, ah, al, bh, bl;
+	long double k, dh, dl, hz, sl, cr, ah, al, bh, bl;
 	unsigned n, m;
-	int quadrant = 0;
-	if (!isfinite(x) || x == 0) {    /* sin(-0) = -0 */
-		out.s = md__ddl_make(sinl(x), 0);
-		out.c = md__ddl_make(cosl(x), 0);
-		return out;
-	}
-	if (!(fabsl(x) <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L))) {    /* y + yl = x - quadrant pi/2, |y| <= pi/4 */
-		r = md__ddl_reduce_big(x, &quadrant);
-		y = r.hi;
-		yl = r.lo;
-	}
 	k = rintl(y * 40.74366543152520595683424342L);
 	r = md__ddl_sub_dd(y - k * (105414357.0L / 4294967296.0L), k * (17871969.0L / 1152921504606846976.0L));
 	r = md__ddl_sub_qd(md__ddl_sub_qd(r, k * (27665971.0L / 18446744073709551616.0L / 16777216.0L)), k * (2934110283252273189.0L / 18446744073709551616.0L / 18446744073709551616.0L / 33554432.0L));
@@ -635,19 +605,37 @@ md__ddl_INLINE md__ddl_sc md__ddl_sincos(long double x)
 	   lo part dl to first order (sin d = sin dh + dl cos dh + ...) */
 	z = md__ddl_mul_dd(dh, dh);
 	hz = (long double)0.5 * z.hi;
-	sl = dl - (dh * z.hi * (1.6666666666666666666666667e-01L + z.hi * (-8.3333333333333333333333333e-03L + z.hi * 1.9841269841269841269841270e-04L)) + dl * hz);
-	cr = z.hi * z.hi * (4.1666666666666666666666667e-02L + z.hi * (-1.3888888888888888888888889e-03L + z.hi * 2.4801587301587301587301587e-05L)) - ((long double)0.5 * z.lo + dh * dl);
+	sl = dl - (dh * z.hi * (1.6666666666666666666666667e-01L + z.hi * (-8.3333333333333333333333333e-03L + z.hi * (1.9841269841269841269841270e-04L + z.hi * -2.7557319223985890652557319e-06L))) + dl * hz);
+	cr = z.hi * z.hi * (4.1666666666666666666666667e-02L + z.hi * (-1.3888888888888888888888889e-03L + z.hi * (2.4801587301587301587301587e-05L + z.hi * -2.7557319223985890652557319e-07L))) - ((long double)0.5 * z.lo + dh * dl);
 	pb = md__ddl_mul_dd(bh, dh);
 	ph = md__ddl_mul_dd(ah, hz);
 	s1 = md__ddl_fast(ah, pb.hi);
 	s2 = md__ddl_fast(s1.hi, -ph.hi);
-	out.s = md__ddl_add_dd(s2.hi, s2.lo + (s1.lo + ((pb.lo - ph.lo) + (al + (bl * dh + (ah * cr + bh * sl))))));
+	out.s = md__ddl_add_dd(s2.hi, s2.lo + (s1.lo + ((pb.lo - ph.lo) + ((al - al * hz) + (bl * dh + (ah * cr + bh * sl))))));
 	pa = md__ddl_mul_dd(ah, dh);
 	pc = md__ddl_mul_dd(bh, hz);
 	c1 = md__ddl_fast(bh, -pa.hi);
 	c2 = md__ddl_fast(c1.hi, -pc.hi);
-	out.c = md__ddl_add_dd(c2.hi, c2.lo + (c1.lo + ((-pa.lo - pc.lo) + (bl - (al * dh - (bh * cr - ah * sl))))));
+	out.c = md__ddl_add_dd(c2.hi, c2.lo + (c1.lo + ((-pa.lo - pc.lo) + ((bl - bl * hz) - (al * dh - (bh * cr - ah * sl))))));
 	return out;
+}
+
+/* sin and cos of x: for |x| <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L) the table's on x; beyond, on Payne
+   and Hanek's y + yl = x - q pi/2, |y| <= pi/4 */
+md__ddl_INLINE md__ddl_sc md__ddl_sincos(long double x)
+{
+	md__ddl_sc out;
+	md__ddl r;
+	int quadrant;
+	if (!isfinite(x) || x == 0) {    /* sin(-0) = -0 */
+		out.s = md__ddl_make(sinl(x), 0);
+		out.c = md__ddl_make(cosl(x), 0);
+		return out;
+	}
+	if (fabsl(x) <= (LDBL_MANT_DIG >= 64 ? 1e9L : 1e6L))
+		return md__ddl_sincos_table(x, 0, 0);
+	r = md__ddl_reduce_big(x, &quadrant);
+	return md__ddl_sincos_table(r.hi, r.lo, quadrant);
 }
 
 /* x degrees reduced exactly: x - 360 j by fmod, then to the nearest
@@ -671,13 +659,14 @@ md__ddl_INLINE md__ddl_sv md__ddl_sinvers_deg(long double x)
 {
 	md__ddl_sv out;
 	md__ddl_sc h;
-	md__ddl s, k, c;
+	md__ddl r, s, k, c;
 	int quarter;
 	if (!isfinite(x)) {
 		out.s = out.v = md__ddl_make(x - x, 0);
 		return out;
 	}
-	h = md__ddl_sincos_small(md__ddl_mul_qd(md__ddl_make((5151302725743731799.0L / 18446744073709551616.0L / 32.0L), (1064527841741620441.0L / 18446744073709551616.0L / 18446744073709551616.0L / 64.0L)), md__ddl_reduce_deg(x, &quarter)));
+	r = md__ddl_mul_qd(md__ddl_make((5151302725743731799.0L / 18446744073709551616.0L / 32.0L), (1064527841741620441.0L / 18446744073709551616.0L / 18446744073709551616.0L / 64.0L)), md__ddl_reduce_deg(x, &quarter));
+	h = md__ddl_sincos_table(r.hi, r.lo, 0);
 	s = md__ddl_mul_qd(md__ddl_mul_qq(h.s, h.c), (long double)2);
 	k = md__ddl_mul_qd(md__ddl_mul_qq(h.s, h.s), (long double)2);
 	c = md__ddl_sub_dq((long double)1, k);
@@ -690,19 +679,20 @@ md__ddl_INLINE md__ddl_sv md__ddl_sinvers_deg(long double x)
 	return out;
 }
 
-/* sin and cos of x degrees, rounded once; a zero is +0 (cos 90, sin 180) */
+/* sin and cos of x degrees: the rest in radians, the quarter turns in
+   the table's index; each zero (cos 90, sin 180) a zero, made +0 by the
+   callers */
 md__ddl_INLINE md__ddl_sc md__ddl_sincos_deg(long double x)
 {
-	md__ddl_sc out, sc;
+	md__ddl_sc out;
+	md__ddl r;
 	int quarter;
-	sc = md__ddl_sincos_small(md__ddl_mul_qd(md__ddl_make((5151302725743731799.0L / 18446744073709551616.0L / 16.0L), (1064527841741620441.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)), md__ddl_reduce_deg(x, &quarter)));
-	switch (quarter) {
-	case 0: out = sc; break;
-	case 1: out.s = sc.c; out.c = md__ddl_neg(sc.s); break;
-	case 2: out.s = md__ddl_neg(sc.s); out.c = md__ddl_neg(sc.c); break;
-	default: out.s = md__ddl_neg(sc.c); out.c = sc.s; break;
+	if (!isfinite(x)) {    /* NaN, with no conversion of it to an integer */
+		out.s = out.c = md__ddl_make(x - x, 0);
+		return out;
 	}
-	return out;
+	r = md__ddl_mul_qd(md__ddl_make((5151302725743731799.0L / 18446744073709551616.0L / 16.0L), (1064527841741620441.0L / 18446744073709551616.0L / 18446744073709551616.0L / 32.0L)), md__ddl_reduce_deg(x, &quarter));
+	return md__ddl_sincos_table(r.hi, r.lo, quarter);
 }
 
 md__ddl_INLINE long double md__ddl_sind(long double x)
