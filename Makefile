@@ -118,10 +118,10 @@ verify: $(B)/axisrot-gen
 # part of make regen; make check checks that each row is still the code's.
 # A row's fingerprint holds the analysis's own source (bound.c, affine.c,
 # and the helpers with their error analysis: dd.c, dd-bound.c, the fast
-# style's sine and cosine in fast-trig.c), so that changing it makes every
-# row stale.
+# style's sine and cosine in fast-trig.c, the products fused by fma in
+# fma.c), so that changing it makes every row stale.
 BOUND_ENGINE_SRC = gen/bound.c gen/affine.c gen/affine.h gen/bound.h gen/dd-bound.c gen/dd-bound.h gen/dd.c \
-	gen/deg-bound.c gen/deg-bound.h gen/fast-trig.c gen/fast-trig.h
+	gen/deg-bound.c gen/deg-bound.h gen/fast-trig.c gen/fast-trig.h gen/fma.c gen/fma.h
 $(B)/gen/bound-table.o: $(BOUND_ENGINE_SRC)
 BOUND_ENGINE_HASH = -DBOUND_ENGINE_HASH=$$(cat $(BOUND_ENGINE_SRC) | cksum | cut -d' ' -f1)ul
 $(B)/gen/bound-table.o: CPPFLAGS += $(BOUND_ENGINE_HASH)

@@ -25,6 +25,16 @@ static double next_down(double x)
 	return x - fabs(x) * 0x1p-51 - 0x1p-1074;
 }
 
+double up_next(double x)
+{
+	return nextafter(x, INFINITY);
+}
+
+double up_rounded(double x)
+{
+	return next_up(x);
+}
+
 double up_add(double x, double y)
 {
 	return next_up(x + y);

@@ -47,5 +47,10 @@ double af_hi(const af_t *a, int n);
 /* Upper bounds of x + y, x * y, for x, y >= 0. */
 double up_add(double x, double y);
 double up_mul(double x, double y);
+/* The next double above x. */
+double up_next(double x);
+/* x, computed rounded to nearest from exact operations, moved past the
+   exact value (by |x| 2^-51 and the least subnormal: two ulps at least). */
+double up_rounded(double x);
 
 #endif

@@ -36,7 +36,7 @@ static uint64_t fingerprint(const fn_ctx_t *c, const bound_opts_t *o)
 {
 	uint64_t h = 14695981039346656037u;
 	unsigned long v = BOUND_ENGINE_HASH;
-	int head[4] = {c->t.count, c->nout, (int)c->prec, (int)c->style};
+	int head[5] = {c->t.count, c->nout, (int)c->prec, (int)c->style, c->fma};
 	h = fnv(h, &v, sizeof v);
 	h = fnv(h, head, sizeof head);
 	for (int i = 0; i < c->t.count; i++) {
@@ -150,7 +150,9 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 		      "the emitted code (docs/generator.md, \"Proved bounds\"); the audit and the tests fail where a "
 		      "measured error exceeds one.\n\n", out);
 		fprintf(out, "What they rest on: every operation rounded to nearest in the type it is evaluated in, "
-			     "no fma contraction (the library is built so); no result of an operation subnormal (the "
+			     "fma where the code calls it (the fast style in double and float, which evaluates in "
+			     "double: a product and the sum that reads it, rounded once) and no contraction elsewhere "
+			     "(the library is built so); no result of an operation subnormal (the "
 			     "audit's subnormal domains are not held to them); "
 			     "libm's sin and cos within %g ulp (float), %g ulp (double), %g ulp (long double) of the "
 			     "exact value, glibc's published maxima on x86-64 (`--libm-ulps`), and exact where that is ±1 "

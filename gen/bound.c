@@ -67,6 +67,7 @@
 #include "dd-bound.h"
 #include "deg-bound.h"
 #include "fast-trig.h"
+#include "fma.h"
 #include "tree.h"
 #include "util.h"
 
@@ -128,10 +129,6 @@ void bound_opts_default(bound_opts_t *o)
 	o->unit_tolerance = 0x1p-20;
 }
 
-static double up(double x)
-{
-	return x + fabs(x) * 0x1p-51 + 0x1p-1074;
-}
 
 /* Half an ulp of the binade of m, in a format of p bits: the largest error
    of rounding to nearest a value of magnitude at most m (no underflow). */
@@ -193,6 +190,8 @@ typedef struct {
 	char *isdd_pass[2];
 	char *out_pass;                /* the pass of each output */
 	char *skip_pass[2], *skip;     /* what a pass does not evaluate (unused_by) */
+	char *fused_pass[2], *fused;   /* a product fused into the sums that read it
+					  (fma.h): the plain printing's, with fma */
 	char *unused;                  /* node is only a scale's operand */
 	double *dlo;                   /* a double-word's |lo| */
 	double kernel_err, kernel_lo;  /* the sine and cosine helpers' */
@@ -692,13 +691,13 @@ static int propagate_div(engine_t *g, int i, int nv, const char **why)
 	af_mul(&mQinv, &g->X[i], &inv, nv);
 	af_neg(&mQinv, &mQinv, nv);
 	err_lin(E, &inv, ea, &mQinv, eb, nv);
-	eta = up(err_total(eb, nv) / af_mig(&g->X[n->b], nv));
+	eta = up_rounded(err_total(eb, nv) / af_mig(&g->X[n->b], nv));
 	if (!(eta < 0.5)) {
 		*why = "a divisor's error is not small beside it";
 		return 0;
 	}
 	F = err_total(E, nv);
-	E->R = up_add(E->R, up(up_mul(F, eta) / (1 - eta)));
+	E->R = up_add(E->R, up_rounded(up_mul(F, eta) / (1 - eta)));
 	return 1;
 }
 
@@ -723,7 +722,7 @@ static int propagate_sqrt(engine_t *g, int i, int nv, const char **why)
 	err_lin(E, &inv, ea, NULL, NULL, nv);
 	slo = nextafter(sqrt(alo), 0);
 	d = nextafter(sqrt(nextafter(alo - e, 0)), 0) + slo;
-	E->R = up_add(E->R, up(up_mul(e, e) / nextafter(2 * slo * nextafter(d * d, 0), 0)));
+	E->R = up_add(E->R, up_rounded(up_mul(e, e) / nextafter(2 * slo * nextafter(d * d, 0), 0)));
 	return 1;
 }
 
@@ -750,7 +749,7 @@ static void propagate_hypot(engine_t *g, int i, int nv)
 	af_mul(&ca, &g->X[n->a], &inv, nv);
 	af_mul(&cb, &g->X[n->b], &inv, nv);
 	err_lin(E, &ca, ea, &cb, eb, nv);
-	E->R = up_add(E->R, up(up_mul(e, e) / nextafter(2 * nextafter(xlo - e, 0), 0)));
+	E->R = up_add(E->R, up_rounded(up_mul(e, e) / nextafter(2 * nextafter(xlo - e, 0), 0)));
 }
 
 /* ---- the accurate style in double-word
@@ -982,7 +981,8 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, int reuse
 			break;
 		case N_MUL:
 			propagate_mul(g, i, nv);
-			if (!(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b])))
+			/* fused: exact, and the sum that reads it rounds once */
+			if (!(exact_factor(&t->n[n->a]) || exact_factor(&t->n[n->b]) || g->fused[i]))
 				round_node(g, i, vertex, nv);
 			break;
 		case N_DIV:
@@ -1112,9 +1112,9 @@ static double direction_length(const engine_t *g, const double *lo, const double
 	for (int k = 0; k < g->nvars; k++)
 		if (g->kind[k] == VAR_DIRECTION) {
 			double m = fmax(fabs(lo[k]), fabs(hi[k]));
-			s = up_add(s, up(m * m));
+			s = up_add(s, up_rounded(m * m));
 		}
-	return up(sqrt(s) * (1 + 0x1p-52));
+	return up_rounded(sqrt(s) * (1 + 0x1p-52));
 }
 
 /* The nodes that the outputs of a pass (all, pass < 0) do not read,
@@ -1245,6 +1245,17 @@ static void symmetry_setup(engine_t *g)
 		g->lo[angle] = 0;
 }
 
+/* As emit.c prints with fma (fma.h): the plain printing's products fused,
+   in a fast derivative's first pass (the double-word one has none). */
+static void fma_setup(engine_t *g)
+{
+	const int count = g->c->t.count;
+	g->fused_pass[0] = xmalloc((size_t)count);
+	g->fused_pass[1] = xcalloc((size_t)count, 1);
+	g->fused = g->fused_pass[0];
+	fma_fused(g->c, g->fused_pass[0]);
+}
+
 static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const char **why)
 {
 	const tree_t *t = &c->t;
@@ -1272,8 +1283,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	   that are entries of the rotation, and the point, in plain
 	   arithmetic; the others from the same graph in double-word, with
 	   plain sin and cos, each rounded once to the type */
-	if (c->style == STYLE_FAST && fn_is_derivative(c->fn) && c->fn->build == BUILD_ROTATION
-	    && precs[c->prec].double_word)
+	if (fn_fast_double_word_part(c->fn, c->style, c->prec))
 		g->dd = g->fast_derived = 1;
 	/* as emit.c prints the fast style in double (uses_fast_trig), a
 	   derivative's double-word part too: sin and cos of radians by
@@ -1330,6 +1340,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 			return 0;
 		}
 	}
+	fma_setup(g);
 	for (int i = 0; i < t->count; i++) {
 		const node_t *n = &t->n[i];
 		g->var_of[i] = g->pos_of[i] = -1;
@@ -1504,6 +1515,8 @@ static void release(engine_t *g)
 	free(g->out_pass);
 	free(g->skip_pass[0]);
 	free(g->skip_pass[1]);
+	free(g->fused_pass[0]);
+	free(g->fused_pass[1]);
 	free(g->second);
 	free(g->mag_pos);
 	free(g->unused);
@@ -1605,6 +1618,7 @@ static double box_bound(engine_t *g, const double *lo, const double *hi, double 
 			continue;
 		g->isdd = g->isdd_pass[pass];
 		g->skip = g->skip_pass[pass];
+		g->fused = g->fused_pass[pass];
 		/* the second-order part over the whole box, positions included,
 		   and each node's largest magnitude there (round_node) */
 		if (g->npos) {
@@ -1658,9 +1672,9 @@ static double box_bound(engine_t *g, const double *lo, const double *hi, double 
 	}
 	for (int e = 0; e < nout; e++) {
 		int r = g->c->root[e];
-		entry[e] = up(up_add(entry[e], g->second[e]) / eps);
+		entry[e] = up_rounded(up_add(entry[e], g->second[e]) / eps);
 		if (direction_column(g, e))
-			entry[e] = up(entry[e] * direction_length(g, lo, hi));
+			entry[e] = up_rounded(entry[e] * direction_length(g, lo, hi));
 		if (last_rounding_apart(g, e, r))
 			entry[e] = up_add(entry[e], bound_last_rounding(entry[e], g->p_out));
 		worst = fmax(worst, entry[e]);

@@ -1149,6 +1149,7 @@ void fn_build(fn_ctx_t *c, derivation_t *d, const fn_spec_t *fn, style_t style, 
 	c->fn = fn;
 	c->style = style;
 	c->prec = prec;
+	c->fma = fn_fma(style, prec);
 	c->rel = fn->form == FORM_UNIT ? &d->unit : fn_has_role(fn, ROLE_SECOND_POINT) ? &d->two_point
 										: &d->general;
 	for (int v = 0; v < NVARS; v++)

@@ -26,6 +26,8 @@ typedef struct {
 				       the two-point form, where u = d - a, ... */
 	int root[FN_MAX_OUT];
 	int unsimplified;       /* built by build_unsimplified */
+	int fma;                /* printed with fma (fma.h): fn_fma's default, or
+				   the caller's choice */
 	int cos_node;           /* the fast style's cos theta (-1: none) */
 	int raw_K, raw_S;       /* 1 - cos theta and sin theta, unnormalized */
 	int sigma, tau;         /* the direction's scales (-1: none) */

@@ -305,6 +305,16 @@ int fn_is_point(const fn_spec_t *fn)
 	return fn->shape == SHAPE_POINT || fn->shape == SHAPE_JACOBIAN;
 }
 
+int fn_fma(style_t style, prec_id prec)
+{
+	return style == STYLE_FAST && prec_eval(prec, style) == &precs[PREC_DOUBLE];
+}
+
+int fn_fast_double_word_part(const fn_spec_t *fn, style_t style, prec_id prec)
+{
+	return style == STYLE_FAST && fn_is_derivative(fn) && fn->build == BUILD_ROTATION && precs[prec].double_word;
+}
+
 int fn_double_word(const fn_spec_t *fn, style_t style, prec_id prec)
 {
 	const char *names[FN_MAX_PARAMS];

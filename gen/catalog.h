@@ -114,6 +114,16 @@ int fn_is_point(const fn_spec_t *fn);
    and T_xz, in a type that has a double-word form (double, long
    double). */
 int fn_double_word(const fn_spec_t *fn, style_t style, prec_id prec);
+/* Does the code of a style in prec fuse products into the sums that read
+   them, as fma (fma.h), unless the caller says otherwise?  The fast style
+   evaluated in double (float's too): one instruction from x86-64-v3 and
+   ARMv8 on, libm's fma where there is none, the same bits either way.
+   Not long double, where no x86-64 has it. */
+int fn_fma(style_t style, prec_id prec);
+/* Is it a fast derivative whose outputs but the rotation's entries and the
+   point are computed from the same graph in double-word, printed apart
+   (emit.c), in a type that has a double-word form? */
+int fn_fast_double_word_part(const fn_spec_t *fn, style_t style, prec_id prec);
 /* Its outputs as C parameters, each of type type ("T" in a signature
    template): "double m[4][4]", "double p[3], double J[3][10]"; type NULL:
    "m[4][4]". */

@@ -18,11 +18,6 @@
 /* 1 + u, rounded up, for every p >= 50 */
 #define ONE_U (1 + 0x1p-50)
 
-/* x, computed rounded to nearest, moved past the exact value */
-static double up(double x)
-{
-	return x + fabs(x) * 0x1p-51 + 0x1p-1074;
-}
 
 static double add3(double a, double b, double c)
 {
@@ -85,7 +80,7 @@ double ddb_div(ddmag_t x, ddmag_t y, double ymin, int p, double *lo)
 	double q, ml, em, nN, a1, a2, a3, n3, r, err, fe, flo;
 	if (!(ymin > 0))
 		return INFINITY;
-	q = up_mul(ONE_U, up(x.h / ymin));
+	q = up_mul(ONE_U, up_rounded(x.h / ymin));
 	em = ddb_mul(y, (ddmag_t){q, 0}, p, &ml);
 	nN = add3(x.l, up_mul(u, x.h), up_mul(y.l, q));
 	/* x.hi - m.hi = N - x.lo - e_m + m.lo exactly */
@@ -93,9 +88,9 @@ double ddb_div(ddmag_t x, ddmag_t y, double ymin, int p, double *lo)
 	a2 = up_add(up_mul(ONE_U, a1), ml);
 	a3 = up_add(up_mul(ONE_U, a2), x.l);
 	n3 = up_mul(ONE_U, a3);
-	r = up_mul(ONE_U, up(n3 / ymin));
-	err = up(up_mul(nN, y.l) / ymin / ymin);
-	err = up_add(err, up(add3(up_mul(u, add3(a1, a2, a3)), em, 0) / ymin));
+	r = up_mul(ONE_U, up_rounded(n3 / ymin));
+	err = up_rounded(up_mul(nN, y.l) / ymin / ymin);
+	err = up_add(err, up_rounded(add3(up_mul(u, add3(a1, a2, a3)), em, 0) / ymin));
 	err = up_add(err, up_mul(u, r));
 	fe = fast_sum(q, r, p, &flo);
 	*lo = flo;
@@ -115,16 +110,16 @@ double ddb_sqrt(ddmag_t x, double xmin, int p, double *lo)
 	if (!(xmin > 0))
 		return INFINITY;
 	smin = nextafter(sqrt(xmin), 0) * (1 - 0x1p-50);
-	s = up_mul(ONE_U, up(sqrt(x.h)));
+	s = up_mul(ONE_U, up_rounded(sqrt(x.h)));
 	ml = up_mul(u, up_mul(ONE_U, up_mul(s, s)));
 	nN = up_add(up_mul(up_mul(ONE_U, 2 * u), x.h), x.l);
 	/* x.hi - m.hi = (x.hi - s^2) + m.lo exactly */
 	a1 = up_add(up_mul(up_mul(ONE_U, 2 * u), x.h), ml);
 	a2 = up_add(up_mul(ONE_U, a1), ml);
 	a3 = up_add(up_mul(ONE_U, a2), x.l);
-	r = up_mul(ONE_U, up(up_mul(ONE_U, a3) / (2 * smin)));
-	err = up(up_mul(nN, nN) / (8 * smin * smin * smin * (1 - 0x1p-50)));
-	err = up_add(err, up(up_mul(u, add3(a1, a2, a3)) / (2 * smin)));
+	r = up_mul(ONE_U, up_rounded(up_mul(ONE_U, a3) / (2 * smin)));
+	err = up_rounded(up_mul(nN, nN) / (8 * smin * smin * smin * (1 - 0x1p-50)));
+	err = up_add(err, up_rounded(up_mul(u, add3(a1, a2, a3)) / (2 * smin)));
 	err = up_add(err, up_mul(u, r));
 	fe = fast_sum(s, r, p, &flo);
 	*lo = flo;
@@ -134,7 +129,7 @@ double ddb_sqrt(ddmag_t x, double xmin, int p, double *lo)
 /* x / y and sqrt(x) rounded up, for x, y > 0 */
 static double up_div(double x, double y)
 {
-	return up(x / y);
+	return up_rounded(x / y);
 }
 
 static double down_sqrt(double x)

@@ -931,18 +931,10 @@ static int cody_waite_bound(const kernel_t *k, int p, double ymax, double ylo, d
 }
 
 /* fl(a op b) for operands within a and b: its magnitude, *e += its rounding */
-static double rounded_sum(double a, double b, int p, double *e)
+/* a value of magnitude at most m, exact where the chain reads it */
+static ddq_t at_most(double m)
 {
-	double m = up_mul(up_add(a, b), 1 + ldexp(1.0, 1 - p));
-	*e = up_add(*e, up_mul(ldexp(1.0, -p), m));
-	return m;
-}
-
-static double rounded_product(double a, double b, int p, double *e)
-{
-	double m = up_mul(up_mul(a, b), 1 + ldexp(1.0, 1 - p));
-	*e = up_add(*e, up_mul(ldexp(1.0, -p), m));
-	return m;
+	return ddq_exact(m, 0, 0);
 }
 
 /* A rest's polynomial by Horner's rule, in z.hi as a plain value z */
@@ -992,17 +984,19 @@ static double combination_bound(double xh, double xl, double ex, double yh, doub
 	const double u = ldexp(1.0, -p);
 	const double grow = 1 + 4 * u;    /* a rounding or two, up */
 	double hz = up_mul(up_mul(0.5, up_mul(D, D)), grow), py = up_mul(up_mul(yh, D), grow), px = up_mul(up_mul(xh, hz), grow);
-	double s1 = up_mul(up_add(xh, py), grow), s2 = up_mul(up_add(s1, px), grow), e = 0, c, g, sigma;
+	double s1 = up_mul(up_add(xh, py), grow), s2 = up_mul(up_add(s1, px), grow), e, g, sigma;
+	ddq_t c;
 	if (xh != 0 && !(xh * (1 - 4 * u) >= py && (xh - py) * (1 - 4 * u) >= px))
 		return -1;
 	/* the chain s2.lo + (s1.lo + ((py.lo - px.lo) + ((xl - xl hz) + (yl d + (xh cr
 	   + yh sl))))) */
-	c = rounded_sum(rounded_product(xh, m_cr, p, &e), rounded_product(yh, m_sl, p, &e), p, &e);
-	c = rounded_sum(rounded_product(yl, D, p, &e), c, p, &e);
-	c = rounded_sum(rounded_sum(xl, rounded_product(xl, hz, p, &e), p, &e), c, p, &e);
-	c = rounded_sum(rounded_sum(up_mul(u, py), up_mul(u, px), p, &e), c, p, &e);
-	c = rounded_sum(up_mul(u, s1), c, p, &e);
-	c = rounded_sum(up_mul(u, s2), c, p, &e);
+	c = ddq_fadd(ddq_fmul(at_most(xh), at_most(m_cr), p), ddq_fmul(at_most(yh), at_most(m_sl), p), p);
+	c = ddq_fadd(ddq_fmul(at_most(yl), at_most(D), p), c, p);
+	c = ddq_fadd(ddq_fadd(at_most(xl), ddq_fmul(at_most(xl), at_most(hz), p), p), c, p);
+	c = ddq_fadd(ddq_fadd(at_most(up_mul(u, py)), at_most(up_mul(u, px)), p), c, p);
+	c = ddq_fadd(at_most(up_mul(u, s1)), c, p);
+	c = ddq_fadd(at_most(up_mul(u, s2)), c, p);
+	e = c.e;
 	/* the value: (X.hi + X.lo)(1 - z.hi/2) + (Y.hi + Y.lo) dh + X.hi cr + Y.hi
 	   sl, against X (1 - z.hi/2 + (cos d - 1 + z.hi/2)) + Y (dh + (sin d -
 	   dh)): the entries' errors, the rests', and the entries' lo parts
@@ -1013,7 +1007,7 @@ static double combination_bound(double xh, double xl, double ex, double yh, doub
 	e = up_add(e, up_add(up_add(ex, up_mul(ey, D)), up_add(up_mul(xh, e_cr), up_mul(yh, e_sl))));
 	e = up_add(e, up_add(up_mul(up_add(xl, ex), g), up_mul(up_add(yl, ey), sigma)));
 	/* the last two-sum: its lo at most u |hi| */
-	*lo = up_mul(u, up_mul(up_add(s2, c), grow));
+	*lo = up_mul(u, up_mul(up_add(s2, up_add(c.m, c.e)), grow));
 	return e;
 }
 

@@ -229,8 +229,7 @@ static int uses_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, pre
    arithmetic from the same plain sin and cos (print_fast_derived). */
 static int fast_derived_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, prec_id prec)
 {
-	return style == STYLE_FAST && fn_is_derivative(fn) && fn->build == BUILD_ROTATION && precs[prec].double_word
-	       && !o->plain;
+	return fn_fast_double_word_part(fn, style, prec) && !o->plain;
 }
 
 /* Does the function take sin and cos of radians from the helper of
@@ -496,7 +495,9 @@ static void build_named(emitted_t *f, derivation_t *d, const fn_spec_t *fn, styl
 	if (f->eval != f->type)
 		f->pr.cast = f->eval->type;
 	f->pr.helper = nm->helper;
-	f->pr.fma = o->fma && style != STYLE_PAPER;
+	if (o->fma)
+		f->c.fma = o->fma > 0 && style != STYLE_PAPER;
+	f->pr.fma = f->c.fma;
 	f->pr.fast_trig = uses_fast_trig(o, style, prec);
 	f->dd = NULL;
 	if (uses_dd(o, fn, style, prec) || fast_derived_dd(o, fn, style, prec)) {
@@ -590,7 +591,7 @@ static void print_bounds(FILE *out, const emitted_t *f, const emit_opts_t *o)
 {
 	double b, g = 0;
 	bound_opts_t defaults;
-	if (!o->bounds || o->fma || !bound_table_lookup(o->bounds, &f->c, &b))
+	if (!o->bounds || !bound_table_lookup(o->bounds, &f->c, &b))
 		return;
 	bound_opts_default(&defaults);
 	if (o->certified) {

@@ -22,7 +22,9 @@ typedef struct {
 	int column_major;       /* m[j][i] holds row i, column j */
 	int row_vectors;        /* v' = v M: the transpose of the article's M */
 	int header_only;        /* one .h of static inline functions */
-	int fma;                /* explicit fma() in the accurate style */
+	int fma;                /* 0: fma where fn_fma says (the fast style in
+				   double); 1 (--fma): in the accurate style's plain
+				   arithmetic too; -1 (--no-fma): nowhere */
 	int plain;              /* the accurate style without double-word arithmetic */
 	int libm_trig;          /* the fast style's sin and cos from libm, not fast-trig.c's */
 	const char *qualifier;  /* before each function, e.g. "__host__ __device__" */

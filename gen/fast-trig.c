@@ -48,11 +48,6 @@ typedef struct {
 	double approx_s, approx_c;          /* |poly - sin|, |poly - cos| on [-R, R] */
 } constants_t;
 
-static double up(double x)
-{
-	return nextafter(x, INFINITY);
-}
-
 static double mpfr_up(mpfr_srcptr x)
 {
 	return mpfr_get_d(x, MPFR_RNDU);
@@ -192,7 +187,7 @@ static double rounded(mpfr_srcptr v, mpfr_prec_t bits, double *rest)
 	mpfr_set(h, v, MPFR_RNDN);
 	mpfr_sub(d, v, h, MPFR_RNDN);    /* exact */
 	mpfr_abs(d, d, MPFR_RNDN);
-	*rest = up(mpfr_up(d));
+	*rest = up_next(mpfr_up(d));
 	r = mpfr_get_d(h, MPFR_RNDN);
 	mpfr_clears(h, d, (mpfr_ptr)0);
 	return r;
@@ -211,12 +206,12 @@ static const constants_t *constants(void)
 	k.p1 = rounded(v, P1_BITS, &k.p1_rest);
 	mpfr_sub_d(rest, v, k.p1, MPFR_RNDN);    /* exact */
 	k.p2 = rounded(rest, P, &k.pi2_rest);
-	k.pi2_rest = up(k.pi2_rest + 0x1p-500);    /* pi to 512 bits */
-	k.p1_rest = up(k.p1_rest + 0x1p-500);
+	k.pi2_rest = up_next(k.pi2_rest + 0x1p-500);    /* pi to 512 bits */
+	k.p1_rest = up_next(k.p1_rest + 0x1p-500);
 	mpfr_const_pi(v, MPFR_RNDN);
 	mpfr_ui_div(v, 2, v, MPFR_RNDN);
 	k.two_over_pi = rounded(v, P, &k.c_rest);
-	k.c_rest = up(k.c_rest + 0x1p-500);
+	k.c_rest = up_next(k.c_rest + 0x1p-500);
 	mpfr_clears(v, rest, (mpfr_ptr)0);
 	mpfr_free_cache();
 	k.approx_s = economized(1, SIN_TAYLOR, SIN_DEGREE, k.s);
@@ -338,7 +333,7 @@ static void evaluation(const constants_t *k, double lo, double hi, double L, dou
 	   that reaches 1: there, within its excess over 1 of 1 */
 	gap = lo * lo / 2 * (1 - lo * lo / 12) * (1 - 0x1p-50);    /* at most 1 - cos(lo) */
 	excess = up_add(up_add(k->approx_c, up_mul(hi, L)), pre) - gap;
-	last = excess <= 0 ? 0x1p-54 : fmax(0x1p-54, fmin(up(excess), 0x1p-53));
+	last = excess <= 0 ? 0x1p-54 : fmax(0x1p-54, fmin(up_next(excess), 0x1p-53));
 	*ec = up_add(pre, last);
 }
 
@@ -354,20 +349,20 @@ double fast_trig_bound(void)
 	if (!(R <= (double)R_NUM / R_DEN * (1 - 0x1p-50)))
 		fatal("internal: the fast sine's polynomials do not cover the reduced argument");
 	for (int i = 0; i < PIECES; i++) {
-		double lo = R * i / PIECES, hi = up(R * (i + 1) / PIECES), es, ec, l2, L;
+		double lo = R * i / PIECES, hi = up_next(R * (i + 1) / PIECES), es, ec, l2, L;
 		/* rl: rh's rounding (at most half an ulp of |y - w| <= hi (1 +
 		   2^-52)) and the two of its own */
-		L = up_add(rnd(up(hi * (1 + 0x1p-52))), lo_own);
+		L = up_add(rnd(up_next(hi * (1 + 0x1p-52))), lo_own);
 		l2 = up_mul(L, L) / 2 + up_mul(L, L * L) / 6;
 		evaluation(k, lo, hi, L, &es, &ec);
 		/* sin(rh + rl) - sin rh - rl (1 - rh^2/2): at most L rh^4/24 +
 		   L^2/2 + L^3/6; cos(rh + rl) - cos rh + rh rl: L rh^3/6 + the same */
-		es = up_add(up_add(es, k->approx_s), up_add(up_mul(L, up_mul(up_mul(hi, hi), up_mul(hi, hi))) / 24 * (1 + 0x1p-50), up(l2)));
-		ec = up_add(up_add(ec, k->approx_c), up_add(up_mul(L, up_mul(up_mul(hi, hi), hi)) / 6 * (1 + 0x1p-50), up(l2)));
+		es = up_add(up_add(es, k->approx_s), up_add(up_mul(L, up_mul(up_mul(hi, hi), up_mul(hi, hi))) / 24 * (1 + 0x1p-50), up_next(l2)));
+		ec = up_add(up_add(ec, k->approx_c), up_add(up_mul(L, up_mul(up_mul(hi, hi), hi)) / 6 * (1 + 0x1p-50), up_next(l2)));
 		worst = fmax(worst, fmax(es, ec));
 	}
 	worst = up_add(worst, delta);
-	bound = up(fmax(worst, 0x1p-55) * 0x1p53);
+	bound = up_next(fmax(worst, 0x1p-55) * 0x1p53);
 	return bound;
 }
 

@@ -7,7 +7,8 @@
    the code evaluates in (real for the accurate style, whose double-word
    arithmetic FPCore has no precision for: its cores are the exact values
    the code rounds once), :pre the contract, and a let* of the graph's nodes
-   the output depends on, in the code's order.  The helpers are written out:
+   the output depends on, in the code's order, a sum that the code computes
+   as an fma (fma.h) written (fma x y z).  The helpers are written out:
    the direction's power-of-two scale from its largest component's
    exponent, the angles in degrees as sin and 1 - cos of pi/180 times them.
    The outputs of a rotation are the same real numbers in every style; they
@@ -19,6 +20,7 @@
 
 #include "build.h"
 #include "display.h"
+#include "fma.h"
 #include "util.h"
 
 static const char *precision_of(const fn_ctx_t *c)
@@ -48,12 +50,35 @@ static void ref(FILE *out, const tree_t *t, int i)
 		fprintf(out, "t%d", i);
 }
 
+/* A sum that fuses a product (fused[], fma.h): (fma x y z), z or the
+   product negated for a difference. */
+static int fused_sum(FILE *out, const tree_t *t, int i, const char *fused)
+{
+	const node_t *n = &t->n[i];
+	int m, z, minus;
+	if ((n->op != N_ADD && n->op != N_SUB) || !(fused[n->a] || fused[n->b]))
+		return 0;
+	m = fused[n->a] ? n->a : n->b;
+	z = fused[n->a] ? n->b : n->a;
+	minus = n->op == N_SUB;
+	fputs(minus && m == n->b ? "(fma (- " : "(fma ", out);
+	ref(out, t, t->n[m].a);
+	fputs(minus && m == n->b ? ") " : " ", out);
+	ref(out, t, t->n[m].b);
+	fputs(minus && m == n->a ? " (- " : " ", out);
+	ref(out, t, z);
+	fputs(minus && m == n->a ? "))" : ")", out);
+	return 1;
+}
+
 /* The value of a node of the graph, in terms of the earlier ones. */
-static void expr(FILE *out, const fn_ctx_t *c, int i)
+static void expr(FILE *out, const fn_ctx_t *c, int i, const char *fused)
 {
 	const tree_t *t = &c->t;
 	const node_t *n = &t->n[i];
 	static const char *const ops[] = {[N_ADD] = "+", [N_SUB] = "-", [N_MUL] = "*", [N_DIV] = "/"};
+	if (fused_sum(out, t, i, fused))
+		return;
 	switch (n->op) {
 	case N_ADD: case N_SUB: case N_MUL: case N_DIV:
 		fprintf(out, "(%s ", ops[n->op]);
@@ -133,7 +158,11 @@ static void core(FILE *out, const fn_ctx_t *c, int e)
 	const char *names[FN_MAX_PARAMS];
 	int n = fn_params(c->fn, names), first = 1;
 	unsigned char *in = tree_cone(t, c->root[e], 1);
+	char *fused = xcalloc((size_t)t->count, 1);
 	char entry[32];
+	/* as the code computes it: a fast derivative's double-word part with no fma */
+	if (!(fn_fast_double_word_part(c->fn, c->style, c->prec) && fn_output_derived(c, e)))
+		fma_fused(c, fused);
 	fn_output_name(c, e, entry, sizeof entry);
 	fputs("(FPCore (", out);
 	for (int k = 0; k < n; k++)
@@ -143,10 +172,10 @@ static void core(FILE *out, const fn_ctx_t *c, int e)
 	fputs(" (let* (", out);
 	for (int i = 0; i < t->count; i++) {
 		const node_t *nd = &t->n[i];
-		if (!in[i] || nd->op == N_PARAM || nd->op == N_CONST)
+		if (!in[i] || nd->op == N_PARAM || nd->op == N_CONST || fused[i])
 			continue;
 		fprintf(out, "%s[t%d ", first ? "" : "\n        ", i);
-		expr(out, c, i);
+		expr(out, c, i, fused);
 		fputc(']', out);
 		first = 0;
 	}
@@ -154,6 +183,7 @@ static void core(FILE *out, const fn_ctx_t *c, int e)
 	ref(out, t, c->root[e]);
 	fputs("))\n\n", out);
 	free(in);
+	free(fused);
 }
 
 int fpcore_write(FILE *out, derivation_t *d, const table_opts_t *o)

@@ -47,6 +47,7 @@
 #include "bound.h"
 #include "deg-bound.h"
 #include "fast-trig.h"
+#include "fma.h"
 #include "gappa-dd.h"
 #include "tree.h"
 #include "util.h"
@@ -59,6 +60,8 @@ typedef struct {
 	const unsigned char *read_rounded;  /* node i's rounding is read in the
 					       script: the output, or a plain
 					       operation's operand */
+	const char *fused;                  /* a product fused into the sums that
+					       read it (fma.h), unrounded */
 } graph_t;
 
 static int is_dd(const graph_t *g, int i)
@@ -363,7 +366,7 @@ static int rounds(const graph_t *g, int i)
 	case N_ADD: case N_SUB: case N_CALL:
 		return !tree_is_trig(n);
 	case N_MUL:
-		return !(tree_is_power_of_two(&t->n[n->a]) || tree_is_power_of_two(&t->n[n->b]));
+		return !(tree_is_power_of_two(&t->n[n->a]) || tree_is_power_of_two(&t->n[n->b]) || g->fused[i]);
 	case N_DIV:
 		return !tree_is_power_of_two(&t->n[n->b]);
 	default:
@@ -910,12 +913,16 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	char entry[16];
 	gappa_dd_t dd;
 	unsigned char *read_rounded = xcalloc((size_t)t->count, 1);
-	graph_t graph = {t, &dd, read_rounded}, *g = &graph;
+	char *fused = xcalloc((size_t)t->count, 1);
+	graph_t graph = {t, &dd, read_rounded, fused}, *g = &graph;
 	int apart, root = c->root[e], split, dd_root;
 	int unit = c->fn->form == FORM_UNIT, corrected, half = unit && symmetric_code(c), model = unit && !formula_unit(c);
 	unit_t u;
 	if (!dd_model(&dd, c, o, face, &why))
 		fatal("internal: %s: %s", c->name, why);    /* gappa_faces took it */
+	/* as emit.c prints it: a fast derivative's double-word part with no fma */
+	if (!(fn_fast_double_word_part(c->fn, c->style, c->prec) && fn_output_derived(c, e)))
+		fma_fused(c, fused);
 	/* a double-word that a double-word helper reads and an output or a
 	   plain operation reads rounded: its rounding only where the latter
 	   is in the script */
@@ -1124,5 +1131,6 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 		unit_clear(&u);
 	gappa_dd_clear(&dd);
 	free(read_rounded);
+	free(fused);
 	free(in);
 }

@@ -64,7 +64,11 @@ static const char help_c[] =
 	"    --layout row-major|column-major   storage of m (column-major: m[j][i])\n"
 	"    --vectors column|row       M v as in the article, or v M (the transpose)\n"
 	"    --header-only              one .h of static inline functions, C99 and C++\n"
-	"    --fma                      explicit fma() in the accurate and fast styles\n"
+	"    --fma                      fma() in the accurate style's plain arithmetic too\n"
+	"                               (the fast style in double and float has it)\n"
+	"    --no-fma                   no fma(), products and sums apart (for machines\n"
+	"                               with no fma instruction, where libm's is slow;\n"
+	"                               the results differ in their last bits)\n"
 	"    --plain                    the accurate style without double-word arithmetic\n"
 	"    --libm-trig                the fast style's sin and cos from libm, not from its\n"
 	"                               own helper (PREFIX_sincos, gen/fast-trig.c)\n"
@@ -72,7 +76,7 @@ static const char help_c[] =
 	"    --unproved                 emit even where a proof fails, marked so\n"
 	"    --bounds FILE              state in each function's comment the bound\n"
 	"                               FILE (docs/bounds.tsv) proves for its code, where\n"
-	"                               FILE's row is this very code's (not with --fma)\n"
+	"                               FILE's row is this very code's\n"
 	"    --certified FILE           and the bound Gappa certifies (docs/gappa.tsv)\n"
 	"    --library                  the library's own file (src/gen-*.c)\n";
 
@@ -650,6 +654,9 @@ static int parse_c_options(int argc, char **argv, const char *cmd, emit_opts_t *
 			o->header_only = user = 1;
 		} else if (strcmp(a, "--fma") == 0) {
 			o->fma = user = 1;
+		} else if (strcmp(a, "--no-fma") == 0) {
+			o->fma = -1;
+			user = 1;
 		} else if (strcmp(a, "--plain") == 0) {
 			o->plain = user = 1;
 		} else if (strcmp(a, "--libm-trig") == 0) {
@@ -794,7 +801,11 @@ static int parse_c_options(int argc, char **argv, const char *cmd, emit_opts_t *
 		usage_error(cmd, "--libm-trig changes the fast style only, and --style does not select it");
 		return 0;
 	}
-	if (o->fma && !(o->styles & (STYLE_BIT(STYLE_ACCURATE) | STYLE_BIT(STYLE_FAST)))) {
+	if (o->fma < 0 && !(o->styles & STYLE_BIT(STYLE_FAST))) {
+		usage_error(cmd, "--no-fma changes the fast style only, and --style does not select it");
+		return 0;
+	}
+	if (o->fma > 0 && !(o->styles & (STYLE_BIT(STYLE_ACCURATE) | STYLE_BIT(STYLE_FAST)))) {
 		usage_error(cmd, "--fma changes the accurate and fast styles only, and --style paper selects the "
 			    "paper style alone");
 		return 0;

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fma.h"
 #include "util.h"
 
 static unsigned long hash_node(node_op op, int a, int b, int c, const char *text, const mpq_t q)
@@ -383,8 +384,12 @@ void print_ctx_clear(print_ctx_t *p)
 	p->reuse = NULL;
 	free(p->names);
 	free(p->uses);
+	free(p->side);
+	free(p->fused);
 	p->names = NULL;
 	p->uses = NULL;
+	p->side = NULL;
+	p->fused = NULL;
 }
 
 static int prec(const node_t *n)
@@ -411,7 +416,7 @@ static void count_uses(print_ctx_t *p, int id)
 static int is_temp(const print_ctx_t *p, int id)
 {
 	const node_t *n = &p->t->n[id];
-	if (n->op == N_PARAM || n->op == N_CONST)
+	if (n->op == N_PARAM || n->op == N_CONST || (p->fused && p->fused[id]))
 		return 0;
 	return n->name != NULL || p->uses[id] > 1 || n->op == N_SCALE || (p->reuse && p->reuse[id]);
 }
@@ -428,7 +433,7 @@ static void print_const(FILE *out, const print_ctx_t *p, const mpq_t q)
 
 static void print_node(FILE *out, print_ctx_t *p, int id, int top);
 static void print_dd_operand(FILE *out, print_ctx_t *p, int id);
-static int print_fma(FILE *out, print_ctx_t *p, const node_t *n);
+static int print_fma(FILE *out, print_ctx_t *p, int id);
 
 int tree_is_power_of_two(const node_t *n)
 {
@@ -682,25 +687,24 @@ static void print_dd_node(FILE *out, print_ctx_t *p, const node_t *n)
 	}
 }
 
-/* x*y + z, x*y - z, z - x*y as one fma, when the product is printed inline
-   (not a temporary): fma(x, y, z) is x*y + z exactly, so the value proved
-   for the sum is the value of the call. */
-static int print_fma(FILE *out, print_ctx_t *p, const node_t *n)
+/* x*y + z, x*y - z, z - x*y as one fma, where the plan (fma.h) fuses the
+   product: fma(x, y, z) is x*y + z exactly, so the value proved for the
+   sum is the value of the call. */
+static int print_fma(FILE *out, print_ctx_t *p, int id)
 {
-	const node_t *a = &p->t->n[n->a], *b = &p->t->n[n->b];
-	int mul_left = a->op == N_MUL && !is_temp(p, n->a), mul_right = b->op == N_MUL && !is_temp(p, n->b);
+	const node_t *n = &p->t->n[id];
 	const node_t *m;
 	int z, negate_product = 0, negate_z = 0;
-	if (mul_left) {
-		m = a;
+	if (!p->side || !p->side[id])
+		return 0;
+	if (p->side[id] == 1) {
+		m = &p->t->n[n->a];
 		z = n->b;
 		negate_z = n->op == N_SUB;
-	} else if (mul_right) {
-		m = b;
+	} else {
+		m = &p->t->n[n->b];
 		z = n->a;
 		negate_product = n->op == N_SUB;
-	} else {
-		return 0;
 	}
 	fprintf(out, "fma%s(", p->eval->suffix);
 	if (negate_product)
@@ -743,7 +747,7 @@ static void print_node(FILE *out, print_ctx_t *p, int id, int top)
 			fputc(')', out);
 		break;
 	case N_ADD: case N_SUB:
-		if (p->fma && !p->dd && print_fma(out, p, n))
+		if (print_fma(out, p, id))
 			break;
 		/* fall through */
 	case N_MUL: case N_DIV: {
@@ -840,6 +844,42 @@ static char *mark_variant(print_ctx_t *p, const int *roots, int nroots, const ch
 	return variant;
 }
 
+/* The products fused into the sums that read them (fma.h); one that more
+   than one sum computes again makes its operands temporaries, computed
+   once. */
+static void plan_fma(print_ctx_t *p, const char *variant)
+{
+	const tree_t *t = p->t;
+	if (!p->side) {
+		p->side = xcalloc((size_t)t->count, sizeof *p->side);
+		p->fused = xcalloc((size_t)t->count, 1);
+	}
+	fma_plan(t, p->uses, variant, p->side, p->fused);
+	for (int m = 0; m < t->count; m++) {
+		const node_t *n = &t->n[m];
+		if (!p->fused[m] || p->uses[m] < 2)
+			continue;
+		if (t->n[n->a].op != N_PARAM && t->n[n->a].op != N_CONST && p->uses[n->a] < 2)
+			p->uses[n->a] = 2;
+		if (t->n[n->b].op != N_PARAM && t->n[n->b].op != N_CONST && p->uses[n->b] < 2)
+			p->uses[n->b] = 2;
+	}
+}
+
+void tree_fma_plan(const tree_t *t, const int *roots, int nroots, const char *const *loop, signed char *side,
+		   char *fused)
+{
+	print_ctx_t p;
+	char *variant;
+	print_ctx_init(&p, t, &precs[PREC_DOUBLE]);
+	p.names = xcalloc((size_t)t->count, sizeof *p.names);
+	p.uses = xcalloc((size_t)t->count, sizeof *p.uses);
+	variant = mark_variant(&p, roots, nroots, loop);
+	fma_plan(t, p.uses, variant, side, fused);
+	free(variant);
+	print_ctx_clear(&p);
+}
+
 void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *lhs, int nroots,
 		     const char *indent, const char *cast_out, const char *const *loop, print_part_t part)
 {
@@ -850,6 +890,8 @@ void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *l
 		p->uses = xcalloc((size_t)t->count, sizeof *p->uses);
 	}
 	variant = mark_variant(p, roots, nroots, loop);
+	if (p->fma && !p->dd)
+		plan_fma(p, variant);
 	if (part == PRINT_INVARIANT)
 		p->ntrig = 0;
 	for (int i = 0; i < t->count; i++) {

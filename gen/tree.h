@@ -120,7 +120,7 @@ typedef struct {
 	const prec_t *eval;   /* the type the expressions are evaluated in */
 	const char *cast;     /* NULL, or the type parameters are cast to */
 	const char *helper;   /* prefix of the helper functions: "axisrot__" */
-	int fma;              /* print x*y + z as fma(x, y, z) */
+	int fma;              /* print x*y + z as fma(x, y, z), as fma.h plans */
 	/* compensated evaluation: NULL, or the prefix of the double-word type
 	   and its helpers ("axisrot__dd", helpers "axisrot__dd_mul_qq"): every
 	   node but the parameters, constants, libm calls and exact scalings
@@ -141,6 +141,8 @@ typedef struct {
 	const tree_t *t;
 	char **names;         /* each temporary's name */
 	int *uses;
+	signed char *side;    /* with fma: fma.h's plan of the part printed */
+	char *fused;
 	int temps;            /* t0, t1, ... given so far */
 	/* while printing: the angles whose sincos is printed, one pair each
 	   (trig, trig2, trig3, ...) */
@@ -162,6 +164,12 @@ int tree_dd_node(const tree_t *t, int id);
    double-word part). */
 int tree_dd_node_plain_trig(const tree_t *t, int id);
 void print_ctx_clear(print_ctx_t *p);
+/* The plan (fma.h) of a printing with fma of the roots, plain (not in
+   double-word), around a loop over the points whose coordinates loop[]
+   names (NULL-terminated; none: {NULL}): what the bound, Gappa and the
+   FPCore read of it. */
+void tree_fma_plan(const tree_t *t, const int *roots, int nroots, const char *const *loop, signed char *side,
+		   char *fused);
 
 /* Print the statements that compute the roots: temporaries first, then
    "lhs[k] = expr;" for each root, one statement a line.  cast_out: NULL,

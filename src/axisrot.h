@@ -94,7 +94,10 @@
      from its own helper, in double (float's too), one reduction for both
      and about 0.7 of libm's sin and cos' time, proved within 0.906 ulp of
      1 for |theta/2| <= 2^19 (libm's beyond; long double's are libm's):
-     that and about 40 operations for the 4x4 matrix,
+     that and about 40 operations for the 4x4 matrix, a product and the
+     sum that reads it one fma in double (float's too): an instruction
+     from x86-64-v3 on, libm's fma on older machines (the same bits,
+     slowly; axisrot-gen's --no-fma code has none),
      any finite direction (scaled by a power of two), no range error;
      proved within the bounds below, and measured within about 3 ulps
      for the 3x3 matrices, 9 for the 4x4 ones (their translation column)
@@ -119,40 +122,40 @@
      whose own error where |<u,v,w>| is not 1 comes on top):
                             paper                      fast
                             double   float    long d.  double   float    long d.
-       line_matrix          26.37    26.37    28.4     33.35    0.5001   39.93
-       line_matrix_unit     16.47    16.47    18.53    28.14    0.5001   79.08
-       line_point           56.42    56.42    58.52    80.87    0.5001   94.35
-       line_point_unit      37.91    37.91    40.32    70.51    0.5001   172.9
-       axis_matrix          4.251    4.251    4.501    6.001    0.2501   6.579
-       axis_matrix_unit     2.501    2.501    3.001    5.008    0.2501   21.01
-       axis_point           28.43    28.43    28.93    35.36    0.5001   41.94
-       axis_point_unit      15.8     15.8     16.73    30.14    0.5001   81.08
-       two_point_matrix     28.04    28.04    30.09    34.69    0.5001   41.18
+       line_matrix          26.37    26.37    28.4     29.35    0.5001   39.93
+       line_matrix_unit     16.47    16.47    18.53    24.71    0.5001   79.08
+       line_point           56.42    56.42    58.52    75.04    0.5001   94.35
+       line_point_unit      37.91    37.91    40.32    63.11    0.5001   172.9
+       axis_matrix          4.251    4.251    4.501    5.165    0.2501   6.579
+       axis_matrix_unit     2.501    2.501    3.001    4.504    0.2501   21.01
+       axis_point           28.43    28.43    28.93    31.75    0.5001   41.94
+       axis_point_unit      15.8     15.8     16.73    26.73    0.5001   81.08
+       two_point_matrix     28.04    28.04    30.09    30.77    0.5001   41.18
        rx                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        ry                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        rz                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        xyz                  3.001    3.001    4.574    3.001    0.2501   4.574
        zyx                  3.001    3.001    4.574    3.001    0.2501   4.574
-       line_matrix_deg      -        -        -        36.23    0.5001   41.62
-       line_matrix_unit_deg -        -        -        30.46    0.5001   80.24
-       line_point_deg       -        -        -        87.49    0.5001   98.51
-       line_point_unit_deg  -        -        -        75       0.5001   175
-       axis_matrix_deg      -        -        -        6.001    0.2501   6.851
-       axis_matrix_unit_deg -        -        -        5.051    0.2501   21.01
-       axis_point_deg       -        -        -        38.33    0.5001   43.72
-       axis_point_unit_deg  -        -        -        32.46    0.5001   82.24
+       line_matrix_deg      -        -        -        32.16    0.5001   41.62
+       line_matrix_unit_deg -        -        -        26.95    0.5001   80.24
+       line_point_deg       -        -        -        81.92    0.5001   98.51
+       line_point_unit_deg  -        -        -        67.72    0.5001   175
+       axis_matrix_deg      -        -        -        5.573    0.2501   6.851
+       axis_matrix_unit_deg -        -        -        4.553    0.2501   21.01
+       axis_point_deg       -        -        -        35.15    0.5001   43.72
+       axis_point_unit_deg  -        -        -        29.3     0.5001   82.24
        rx_deg               -        -        -        0.2501   0.2501   0.2501
        ry_deg               -        -        -        0.2501   0.2501   0.2501
        rz_deg               -        -        -        0.2501   0.2501   0.2501
        xyz_deg              -        -        -        2.251    0.2501   2.251
        zyx_deg              -        -        -        2.251    0.2501   2.251
-       line_point_jacobian  -        -        -        79.87    0.5001   93.35
-       axis_point_jacobian  -        -        -        34.36    0.5001   40.94
+       line_point_jacobian  -        -        -        74.06    0.5001   93.35
+       axis_point_jacobian  -        -        -        31.26    0.5001   40.94
        line_matrix_dtheta   -        -        -        9.099    0.5001   16.61
-       line_points          48.38    48.38    52.49    73.78    0.5001   87.15
-       line_points_unit     31.04    31.04    35.06    65.52    0.5001   168.4
-       line_points_soa      48.38    48.38    52.49    73.78    0.5001   87.15
-       line_points_soa_unit 31.04    31.04    35.06    65.52    0.5001   168.4
+       line_points          48.38    48.38    52.49    69.04    0.5001   87.15
+       line_points_unit     31.04    31.04    35.06    60.8     0.5001   168.4
+       line_points_soa      48.38    48.38    52.49    69.04    0.5001   87.15
+       line_points_soa_unit 31.04    31.04    35.06    60.8     0.5001   168.4
      and of the accurate style (in double and long double in double-word,
      its own sin and cos proved too; float computed in double):
                             accurate
@@ -763,8 +766,9 @@ void axisrot_paper_line_points_soa_unitl(long double *x, long double *y, long do
    into K/L and S/sqrt(L) (a unit direction's, to second order, rounded
    apart from K and S), the diagonal as cos theta + K/L u^2, the
    translation from P1, the direction scaled by powers of two -- in plain
-   arithmetic (float's in double) with the helper's sin and cos (libm's
-   in long double).  Any finite direction; same contracts as above. */
+   arithmetic (float's in double, products fused into the sums that read
+   them by fma) with the helper's sin and cos (libm's in long double).
+   Any finite direction; same contracts as above. */
 
 int axisrot_fast_line_matrix(double m[4][4], double a, double b, double c, double u, double v,
 	double w, double theta);

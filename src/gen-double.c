@@ -890,7 +890,7 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 33.35 ulps normwise over every input, proved
+   Rounding error: at most 29.35 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 124 */
@@ -926,27 +926,26 @@ AXISROT__CLONES int axisrot_fast_line_matrix(double m[4][4], double a, double b,
 	const double C = 1.0 - K;
 	const double Kt = iL * K;
 	const double St = il * S;
-	const double t9 = Kt * (t0 * t1);
+	const double t9 = t0 * t1;
 	const double t10 = t2 * St;
-	const double t11 = Kt * (t0 * t2);
+	const double t11 = t0 * t2;
 	const double t12 = t1 * St;
-	const double t13 = b * t1;
-	const double t14 = c * t2;
-	const double t15 = Kt * (t1 * t2);
-	const double t16 = t0 * St;
-	const double t17 = a * t0;
-	m[0][0] = C + t3 * Kt;
-	m[0][1] = t9 - t10;
-	m[0][2] = t11 + t12;
-	m[0][3] = Kt * (a * (t4 + t5) - t0 * (t13 + t14)) + St * (b * t2 - c * t1);
-	m[1][0] = t9 + t10;
-	m[1][1] = C + t4 * Kt;
-	m[1][2] = t15 - t16;
-	m[1][3] = Kt * (b * (t3 + t5) - t1 * (t14 + t17)) + St * (c * t0 - a * t2);
-	m[2][0] = t11 - t12;
-	m[2][1] = t15 + t16;
-	m[2][2] = C + t5 * Kt;
-	m[2][3] = Kt * (c * t6 - t2 * (t13 + t17)) + St * (a * t1 - b * t0);
+	const double t13 = c * t2;
+	const double t14 = t1 * t2;
+	const double t15 = t0 * St;
+	const double t16 = a * t0;
+	m[0][0] = fma(t3, Kt, C);
+	m[0][1] = fma(Kt, t9, -t10);
+	m[0][2] = fma(Kt, t11, t12);
+	m[0][3] = fma(Kt, fma(a, t4 + t5, -(t0 * (fma(b, t1, t13)))), St * (fma(b, t2, -(c * t1))));
+	m[1][0] = fma(Kt, t9, t10);
+	m[1][1] = fma(t4, Kt, C);
+	m[1][2] = fma(Kt, t14, -t15);
+	m[1][3] = fma(Kt, fma(b, t3 + t5, -(t1 * (t13 + t16))), St * (fma(c, t0, -(a * t2))));
+	m[2][0] = fma(Kt, t11, -t12);
+	m[2][1] = fma(Kt, t14, t15);
+	m[2][2] = fma(t5, Kt, C);
+	m[2][3] = fma(Kt, fma(c, t6, -(t2 * (fma(b, t1, t16)))), St * (fma(a, t1, -(b * t0))));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -1064,7 +1063,7 @@ void axisrot_paper_line_matrix_unit(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 28.14 ulps normwise over every input, proved
+   Rounding error: at most 24.71 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 87.8 */
@@ -1076,7 +1075,7 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit(double m[4][4], double a, dou
 	const double t2 = w * w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double t4 = 0.5 * theta;
 	const axisrot__sc trig = axisrot__sincos(t4);
@@ -1086,29 +1085,28 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit(double m[4][4], double a, dou
 	const double S = ch * t5;
 	const double K = sh * t5;
 	const double C = 1.0 - K;
-	const double Kt = K + cK * K;
-	const double St = S + cS * S;
-	const double t6 = Kt * (u * v);
+	const double Kt = fma(cK, K, K);
+	const double St = fma(cS, S, S);
+	const double t6 = u * v;
 	const double t7 = w * St;
-	const double t8 = Kt * (u * w);
+	const double t8 = u * w;
 	const double t9 = v * St;
-	const double t10 = b * v;
-	const double t11 = c * w;
-	const double t12 = Kt * (v * w);
-	const double t13 = u * St;
-	const double t14 = a * u;
-	m[0][0] = C + t0 * Kt;
-	m[0][1] = t6 - t7;
-	m[0][2] = t8 + t9;
-	m[0][3] = Kt * (a * (t1 + t2) - u * (t10 + t11)) + St * (b * w - c * v);
-	m[1][0] = t6 + t7;
-	m[1][1] = C + t1 * Kt;
-	m[1][2] = t12 - t13;
-	m[1][3] = Kt * (b * (t0 + t2) - v * (t11 + t14)) + St * (c * u - a * w);
-	m[2][0] = t8 - t9;
-	m[2][1] = t12 + t13;
-	m[2][2] = C + t2 * Kt;
-	m[2][3] = Kt * (c * t3 - w * (t10 + t14)) + St * (a * v - b * u);
+	const double t10 = c * w;
+	const double t11 = v * w;
+	const double t12 = u * St;
+	const double t13 = a * u;
+	m[0][0] = fma(t0, Kt, C);
+	m[0][1] = fma(Kt, t6, -t7);
+	m[0][2] = fma(Kt, t8, t9);
+	m[0][3] = fma(Kt, fma(a, t1 + t2, -(u * (fma(b, v, t10)))), St * (fma(b, w, -(c * v))));
+	m[1][0] = fma(Kt, t6, t7);
+	m[1][1] = fma(t1, Kt, C);
+	m[1][2] = fma(Kt, t11, -t12);
+	m[1][3] = fma(Kt, fma(b, t0 + t2, -(v * (t10 + t13))), St * (fma(c, u, -(a * w))));
+	m[2][0] = fma(Kt, t8, -t9);
+	m[2][1] = fma(Kt, t11, t12);
+	m[2][2] = fma(t2, Kt, C);
+	m[2][3] = fma(Kt, fma(c, t3, -(w * (fma(b, v, t13)))), St * (fma(a, v, -(b * u))));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -1222,7 +1220,7 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 80.87 ulps normwise over every input, proved
+   Rounding error: at most 75.04 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 288 */
@@ -1243,7 +1241,7 @@ AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, dou
 	const double t2 = w * sc;
 	const double t3 = t1 * t1;
 	const double t4 = t2 * t2;
-	const double L = t4 + (t0 * t0 + t3);
+	const double L = t4 + (fma(t0, t0, t3));
 	const double l = sqrt(L);
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
@@ -1264,10 +1262,10 @@ AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, dou
 	const double t9 = t7 - t8;
 	const double t10 = t0 * Y;
 	const double t11 = t1 * X;
-	const double t12 = t2 * X - t0 * Z;
-	p[0] = x + (Kt * (t0 * (t1 * Y + t2 * Z) - X * (t3 + t4)) + St * t9);
-	p[1] = y + (Kt * (t0 * (t11 - t10) + t2 * t9) + St * t12);
-	p[2] = z + (Kt * (t0 * t12 + t1 * (t8 - t7)) + St * (t10 - t11));
+	const double t12 = fma(t2, X, -(t0 * Z));
+	p[0] = x + (fma(Kt, fma(t0, fma(t1, Y, t2 * Z), -(X * (t3 + t4))), St * t9));
+	p[1] = y + (fma(Kt, fma(t0, t11 - t10, t2 * t9), St * t12));
+	p[2] = z + (fma(Kt, fma(t0, t12, t1 * (t8 - t7)), St * (t10 - t11)));
 	return AXISROT_OK;
 }
 
@@ -1347,7 +1345,7 @@ void axisrot_paper_line_point_unit(double p[3], double x, double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 70.51 ulps normwise over every input, proved
+   Rounding error: at most 63.11 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 204 */
@@ -1357,8 +1355,8 @@ AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double 
 {
 	const double t0 = v * v;
 	const double t1 = w * w;
-	const double Lm1 = t1 + (u * u + t0) - 1.0;
-	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double Lm1 = t1 + (fma(u, u, t0)) - 1.0;
+	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double X = x - a;
 	const double Y = y - b;
@@ -1370,17 +1368,17 @@ AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double 
 	const double t3 = sh * 2.0;
 	const double S = ch * t3;
 	const double K = sh * t3;
-	const double Kt = K + cK * K;
-	const double St = S + cS * S;
+	const double Kt = fma(cK, K, K);
+	const double St = fma(cS, S, S);
 	const double t4 = v * Z;
 	const double t5 = w * Y;
 	const double t6 = t4 - t5;
 	const double t7 = u * Y;
 	const double t8 = v * X;
-	const double t9 = w * X - u * Z;
-	p[0] = x + (Kt * (u * (v * Y + w * Z) - X * (t0 + t1)) + St * t6);
-	p[1] = y + (Kt * (u * (t8 - t7) + w * t6) + St * t9);
-	p[2] = z + (Kt * (u * t9 + v * (t5 - t4)) + St * (t7 - t8));
+	const double t9 = fma(w, X, -(u * Z));
+	p[0] = x + (fma(Kt, fma(u, fma(v, Y, w * Z), -(X * (t0 + t1))), St * t6));
+	p[1] = y + (fma(Kt, fma(u, t8 - t7, w * t6), St * t9));
+	p[2] = z + (fma(Kt, fma(u, t9, v * (t5 - t4)), St * (t7 - t8)));
 }
 
 /* axisrot_axis_matrix -- accurate style.
@@ -1491,7 +1489,7 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
    The 3x3 matrix of the rotation by theta about the axis <u,v,w> through
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 6.001 ulps normwise over every input, proved
+   Rounding error: at most 5.165 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 21 */
@@ -1523,21 +1521,21 @@ AXISROT__CLONES int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
 	const double C = 1.0 - K;
 	const double Kt = iL * K;
 	const double St = il * S;
-	const double t8 = Kt * (t0 * t1);
+	const double t8 = t0 * t1;
 	const double t9 = t2 * St;
-	const double t10 = Kt * (t0 * t2);
+	const double t10 = t0 * t2;
 	const double t11 = t1 * St;
-	const double t12 = Kt * (t1 * t2);
+	const double t12 = t1 * t2;
 	const double t13 = t0 * St;
-	m[0][0] = C + t3 * Kt;
-	m[0][1] = t8 - t9;
-	m[0][2] = t10 + t11;
-	m[1][0] = t8 + t9;
-	m[1][1] = C + t4 * Kt;
-	m[1][2] = t12 - t13;
-	m[2][0] = t10 - t11;
-	m[2][1] = t12 + t13;
-	m[2][2] = C + t5 * Kt;
+	m[0][0] = fma(t3, Kt, C);
+	m[0][1] = fma(Kt, t8, -t9);
+	m[0][2] = fma(Kt, t10, t11);
+	m[1][0] = fma(Kt, t8, t9);
+	m[1][1] = fma(t4, Kt, C);
+	m[1][2] = fma(Kt, t12, -t13);
+	m[2][0] = fma(Kt, t10, -t11);
+	m[2][1] = fma(Kt, t12, t13);
+	m[2][2] = fma(t5, Kt, C);
 	return AXISROT_OK;
 }
 
@@ -1622,7 +1620,7 @@ void axisrot_paper_axis_matrix_unit(double m[3][3], double u, double v,
    The 3x3 matrix of the rotation by theta about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 5.008 ulps normwise over every input, proved
+   Rounding error: at most 4.504 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 15.5 */
@@ -1633,7 +1631,7 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, dou
 	const double t1 = v * v;
 	const double t2 = w * w;
 	const double Lm1 = t2 + (t0 + t1) - 1.0;
-	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double t3 = 0.5 * theta;
 	const axisrot__sc trig = axisrot__sincos(t3);
@@ -1643,23 +1641,23 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, dou
 	const double S = ch * t4;
 	const double K = sh * t4;
 	const double C = 1.0 - K;
-	const double Kt = K + cK * K;
-	const double St = S + cS * S;
-	const double t5 = Kt * (u * v);
+	const double Kt = fma(cK, K, K);
+	const double St = fma(cS, S, S);
+	const double t5 = u * v;
 	const double t6 = w * St;
-	const double t7 = Kt * (u * w);
+	const double t7 = u * w;
 	const double t8 = v * St;
-	const double t9 = Kt * (v * w);
+	const double t9 = v * w;
 	const double t10 = u * St;
-	m[0][0] = C + t0 * Kt;
-	m[0][1] = t5 - t6;
-	m[0][2] = t7 + t8;
-	m[1][0] = t5 + t6;
-	m[1][1] = C + t1 * Kt;
-	m[1][2] = t9 - t10;
-	m[2][0] = t7 - t8;
-	m[2][1] = t9 + t10;
-	m[2][2] = C + t2 * Kt;
+	m[0][0] = fma(t0, Kt, C);
+	m[0][1] = fma(Kt, t5, -t6);
+	m[0][2] = fma(Kt, t7, t8);
+	m[1][0] = fma(Kt, t5, t6);
+	m[1][1] = fma(t1, Kt, C);
+	m[1][2] = fma(Kt, t9, -t10);
+	m[2][0] = fma(Kt, t7, -t8);
+	m[2][1] = fma(Kt, t9, t10);
+	m[2][2] = fma(t2, Kt, C);
 }
 
 /* axisrot_axis_point -- accurate style.
@@ -1754,7 +1752,7 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 35.36 ulps normwise over every input, proved
+   Rounding error: at most 31.75 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 134 */
@@ -1772,29 +1770,27 @@ AXISROT__CLONES int axisrot_fast_axis_point(double p[3], double x, double y, dou
 	const double t0 = u * sc;
 	const double t1 = v * sc;
 	const double t2 = w * sc;
-	const double t3 = t0 * t0;
-	const double t4 = t1 * t1;
-	const double t5 = t2 * t2;
-	const double t6 = t3 + t4;
-	const double L = t5 + t6;
+	const double t3 = t1 * t1;
+	const double t4 = t2 * t2;
+	const double t5 = fma(t0, t0, t3);
+	const double L = t4 + t5;
 	const double l = sqrt(L);
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
-	const double t7 = theta * 0.5;
-	const axisrot__sc trig = axisrot__sincos(t7);
+	const double t6 = theta * 0.5;
+	const axisrot__sc trig = axisrot__sincos(t6);
 	const double sh = trig.s;
 	const double ch = trig.c;
-	const double t8 = sh * 2.0;
-	const double S = ch * t8;
-	const double K = sh * t8;
+	const double t7 = sh * 2.0;
+	const double S = ch * t7;
+	const double K = sh * t7;
 	const double Kt = iL * K;
 	const double St = il * S;
-	const double t9 = y * t1;
-	const double t10 = z * t2;
-	const double t11 = x * t0;
-	p[0] = x + (Kt * (t0 * (t9 + t10) - x * (t4 + t5)) + St * (z * t1 - y * t2));
-	p[1] = y + (Kt * (t1 * (t10 + t11) - y * (t3 + t5)) + St * (x * t2 - z * t0));
-	p[2] = z + (Kt * (t2 * (t9 + t11) - z * t6) + St * (y * t0 - x * t1));
+	const double t8 = z * t2;
+	const double t9 = x * t0;
+	p[0] = x + (fma(Kt, fma(t0, fma(y, t1, t8), -(x * (t3 + t4))), St * (fma(z, t1, -(y * t2)))));
+	p[1] = y + (fma(Kt, fma(t1, t8 + t9, -(y * (fma(t0, t0, t4)))), St * (fma(x, t2, -(z * t0)))));
+	p[2] = z + (fma(Kt, fma(t2, fma(y, t1, t9), -(z * t5)), St * (fma(y, t0, -(x * t1)))));
 	return AXISROT_OK;
 }
 
@@ -1860,35 +1856,33 @@ void axisrot_paper_axis_point_unit(double p[3], double x, double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 30.14 ulps normwise over every input, proved
+   Rounding error: at most 26.73 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 97.4 */
 AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
-	const double t0 = u * u;
-	const double t1 = v * v;
-	const double t2 = w * w;
-	const double t3 = t0 + t1;
-	const double Lm1 = t2 + t3 - 1.0;
-	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t0 = v * v;
+	const double t1 = w * w;
+	const double t2 = fma(u, u, t0);
+	const double Lm1 = t1 + t2 - 1.0;
+	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
-	const double t4 = 0.5 * theta;
-	const axisrot__sc trig = axisrot__sincos(t4);
+	const double t3 = 0.5 * theta;
+	const axisrot__sc trig = axisrot__sincos(t3);
 	const double sh = trig.s;
 	const double ch = trig.c;
-	const double t5 = sh * 2.0;
-	const double S = ch * t5;
-	const double K = sh * t5;
-	const double Kt = K + cK * K;
-	const double St = S + cS * S;
-	const double t6 = y * v;
-	const double t7 = z * w;
-	const double t8 = x * u;
-	p[0] = x + (Kt * (u * (t6 + t7) - x * (t1 + t2)) + St * (z * v - y * w));
-	p[1] = y + (Kt * (v * (t7 + t8) - y * (t0 + t2)) + St * (x * w - z * u));
-	p[2] = z + (Kt * (w * (t6 + t8) - z * t3) + St * (y * u - x * v));
+	const double t4 = sh * 2.0;
+	const double S = ch * t4;
+	const double K = sh * t4;
+	const double Kt = fma(cK, K, K);
+	const double St = fma(cS, S, S);
+	const double t5 = z * w;
+	const double t6 = x * u;
+	p[0] = x + (fma(Kt, fma(u, fma(y, v, t5), -(x * (t0 + t1))), St * (fma(z, v, -(y * w)))));
+	p[1] = y + (fma(Kt, fma(v, t5 + t6, -(y * (fma(u, u, t1)))), St * (fma(x, w, -(z * u)))));
+	p[2] = z + (fma(Kt, fma(w, fma(y, v, t6), -(z * t2)), St * (fma(y, u, -(x * v)))));
 }
 
 /* axisrot_two_point_matrix -- accurate style.
@@ -2036,7 +2030,7 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 34.69 ulps normwise over every input, proved
+   Rounding error: at most 30.77 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 350 */
@@ -2075,27 +2069,26 @@ AXISROT__CLONES int axisrot_fast_two_point_matrix(double m[4][4], double a, doub
 	const double C = 1.0 - K;
 	const double Kt = iL * K;
 	const double St = il * S;
-	const double t9 = Kt * (t0 * t1);
+	const double t9 = t0 * t1;
 	const double t10 = t2 * St;
-	const double t11 = Kt * (t0 * t2);
+	const double t11 = t0 * t2;
 	const double t12 = t1 * St;
-	const double t13 = b * t1;
-	const double t14 = c * t2;
-	const double t15 = Kt * (t1 * t2);
-	const double t16 = t0 * St;
-	const double t17 = a * t0;
-	m[0][0] = C + t3 * Kt;
-	m[0][1] = t9 - t10;
-	m[0][2] = t11 + t12;
-	m[0][3] = Kt * (a * (t4 + t5) - t0 * (t13 + t14)) + St * (b * t2 - c * t1);
-	m[1][0] = t9 + t10;
-	m[1][1] = C + t4 * Kt;
-	m[1][2] = t15 - t16;
-	m[1][3] = Kt * (b * (t3 + t5) - t1 * (t14 + t17)) + St * (c * t0 - a * t2);
-	m[2][0] = t11 - t12;
-	m[2][1] = t15 + t16;
-	m[2][2] = C + t5 * Kt;
-	m[2][3] = Kt * (c * t6 - t2 * (t13 + t17)) + St * (a * t1 - b * t0);
+	const double t13 = c * t2;
+	const double t14 = t1 * t2;
+	const double t15 = t0 * St;
+	const double t16 = a * t0;
+	m[0][0] = fma(t3, Kt, C);
+	m[0][1] = fma(Kt, t9, -t10);
+	m[0][2] = fma(Kt, t11, t12);
+	m[0][3] = fma(Kt, fma(a, t4 + t5, -(t0 * (fma(b, t1, t13)))), St * (fma(b, t2, -(c * t1))));
+	m[1][0] = fma(Kt, t9, t10);
+	m[1][1] = fma(t4, Kt, C);
+	m[1][2] = fma(Kt, t14, -t15);
+	m[1][3] = fma(Kt, fma(b, t3 + t5, -(t1 * (t13 + t16))), St * (fma(c, t0, -(a * t2))));
+	m[2][0] = fma(Kt, t11, -t12);
+	m[2][1] = fma(Kt, t14, t15);
+	m[2][2] = fma(t5, Kt, C);
+	m[2][3] = fma(Kt, fma(c, t6, -(t2 * (fma(b, t1, t16)))), St * (fma(a, t1, -(b * t0))));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -2457,12 +2450,12 @@ void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
 	const double t0 = sa * sb;
 	const double t1 = ca * sb;
 	m[0][0] = cb * cg;
-	m[0][1] = cg * t0 - ca * sg;
-	m[0][2] = cg * t1 + sa * sg;
+	m[0][1] = fma(cg, t0, -(ca * sg));
+	m[0][2] = fma(cg, t1, sa * sg);
 	m[0][3] = 0.0;
 	m[1][0] = cb * sg;
-	m[1][1] = ca * cg + sg * t0;
-	m[1][2] = sg * t1 - sa * cg;
+	m[1][1] = fma(ca, cg, sg * t0);
+	m[1][2] = fma(sg, t1, -(sa * cg));
 	m[1][3] = 0.0;
 	m[2][0] = -sb;
 	m[2][1] = sa * cb;
@@ -2570,12 +2563,12 @@ void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
 	m[0][1] = -(cb * sg);
 	m[0][2] = sb;
 	m[0][3] = 0.0;
-	m[1][0] = ca * sg + cg * t0;
-	m[1][1] = ca * cg - sg * t0;
+	m[1][0] = fma(ca, sg, cg * t0);
+	m[1][1] = fma(ca, cg, -(sg * t0));
 	m[1][2] = -(sa * cb);
 	m[1][3] = 0.0;
-	m[2][0] = sa * sg - cg * t1;
-	m[2][1] = sg * t1 + sa * cg;
+	m[2][0] = fma(sa, sg, -(cg * t1));
+	m[2][1] = fma(sg, t1, sa * cg);
 	m[2][2] = ca * cb;
 	m[2][3] = 0.0;
 	m[3][0] = 0.0;
@@ -2659,7 +2652,7 @@ AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, 
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 36.23 ulps normwise over every input, proved
+   Rounding error: at most 32.16 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 116 */
 AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, double b,
@@ -2690,27 +2683,26 @@ AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, doubl
 	const double C = 1.0 - K;
 	const double Kt = iL * K;
 	const double St = il * S;
-	const double t7 = Kt * (t0 * t1);
+	const double t7 = t0 * t1;
 	const double t8 = t2 * St;
-	const double t9 = Kt * (t0 * t2);
+	const double t9 = t0 * t2;
 	const double t10 = t1 * St;
-	const double t11 = b * t1;
-	const double t12 = c * t2;
-	const double t13 = Kt * (t1 * t2);
-	const double t14 = t0 * St;
-	const double t15 = a * t0;
-	m[0][0] = C + t3 * Kt;
-	m[0][1] = t7 - t8;
-	m[0][2] = t9 + t10;
-	m[0][3] = Kt * (a * (t4 + t5) - t0 * (t11 + t12)) + St * (b * t2 - c * t1);
-	m[1][0] = t7 + t8;
-	m[1][1] = C + t4 * Kt;
-	m[1][2] = t13 - t14;
-	m[1][3] = Kt * (b * (t3 + t5) - t1 * (t12 + t15)) + St * (c * t0 - a * t2);
-	m[2][0] = t9 - t10;
-	m[2][1] = t13 + t14;
-	m[2][2] = C + t5 * Kt;
-	m[2][3] = Kt * (c * t6 - t2 * (t11 + t15)) + St * (a * t1 - b * t0);
+	const double t11 = c * t2;
+	const double t12 = t1 * t2;
+	const double t13 = t0 * St;
+	const double t14 = a * t0;
+	m[0][0] = fma(t3, Kt, C);
+	m[0][1] = fma(Kt, t7, -t8);
+	m[0][2] = fma(Kt, t9, t10);
+	m[0][3] = fma(Kt, fma(a, t4 + t5, -(t0 * (fma(b, t1, t11)))), St * (fma(b, t2, -(c * t1))));
+	m[1][0] = fma(Kt, t7, t8);
+	m[1][1] = fma(t4, Kt, C);
+	m[1][2] = fma(Kt, t12, -t13);
+	m[1][3] = fma(Kt, fma(b, t3 + t5, -(t1 * (t11 + t14))), St * (fma(c, t0, -(a * t2))));
+	m[2][0] = fma(Kt, t9, -t10);
+	m[2][1] = fma(Kt, t12, t13);
+	m[2][2] = fma(t5, Kt, C);
+	m[2][3] = fma(Kt, fma(c, t6, -(t2 * (fma(b, t1, t14)))), St * (fma(a, t1, -(b * t0))));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -2777,7 +2769,7 @@ AXISROT__CLONES void axisrot_line_matrix_unit_deg(double m[4][4], double a, doub
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 30.46 ulps normwise over every input, proved
+   Rounding error: at most 26.95 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 82.2 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a, double b,
@@ -2788,35 +2780,34 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a,
 	const double t2 = w * w;
 	const double t3 = t0 + t1;
 	const double Lm1 = t2 + t3 - 1.0;
-	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const axisrot__sv trig = axisrot__sinvers_deg(theta);
 	const double S = trig.s;
 	const double K = trig.v;
 	const double C = 1.0 - K;
-	const double Kt = K + cK * K;
-	const double St = S + cS * S;
-	const double t4 = Kt * (u * v);
+	const double Kt = fma(cK, K, K);
+	const double St = fma(cS, S, S);
+	const double t4 = u * v;
 	const double t5 = w * St;
-	const double t6 = Kt * (u * w);
+	const double t6 = u * w;
 	const double t7 = v * St;
-	const double t8 = b * v;
-	const double t9 = c * w;
-	const double t10 = Kt * (v * w);
-	const double t11 = u * St;
-	const double t12 = a * u;
-	m[0][0] = C + t0 * Kt;
-	m[0][1] = t4 - t5;
-	m[0][2] = t6 + t7;
-	m[0][3] = Kt * (a * (t1 + t2) - u * (t8 + t9)) + St * (b * w - c * v);
-	m[1][0] = t4 + t5;
-	m[1][1] = C + t1 * Kt;
-	m[1][2] = t10 - t11;
-	m[1][3] = Kt * (b * (t0 + t2) - v * (t9 + t12)) + St * (c * u - a * w);
-	m[2][0] = t6 - t7;
-	m[2][1] = t10 + t11;
-	m[2][2] = C + t2 * Kt;
-	m[2][3] = Kt * (c * t3 - w * (t8 + t12)) + St * (a * v - b * u);
+	const double t8 = c * w;
+	const double t9 = v * w;
+	const double t10 = u * St;
+	const double t11 = a * u;
+	m[0][0] = fma(t0, Kt, C);
+	m[0][1] = fma(Kt, t4, -t5);
+	m[0][2] = fma(Kt, t6, t7);
+	m[0][3] = fma(Kt, fma(a, t1 + t2, -(u * (fma(b, v, t8)))), St * (fma(b, w, -(c * v))));
+	m[1][0] = fma(Kt, t4, t5);
+	m[1][1] = fma(t1, Kt, C);
+	m[1][2] = fma(Kt, t9, -t10);
+	m[1][3] = fma(Kt, fma(b, t0 + t2, -(v * (t8 + t11))), St * (fma(c, u, -(a * w))));
+	m[2][0] = fma(Kt, t6, -t7);
+	m[2][1] = fma(Kt, t9, t10);
+	m[2][2] = fma(t2, Kt, C);
+	m[2][3] = fma(Kt, fma(c, t3, -(w * (fma(b, v, t11)))), St * (fma(a, v, -(b * u))));
 	m[3][0] = 0.0;
 	m[3][1] = 0.0;
 	m[3][2] = 0.0;
@@ -2882,7 +2873,7 @@ AXISROT__CLONES int axisrot_line_point_deg(double p[3], double x, double y, doub
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 87.49 ulps normwise over every input, proved
+   Rounding error: at most 81.92 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 260 */
 AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
@@ -2902,7 +2893,7 @@ AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
 	const double t2 = w * sc;
 	const double t3 = t1 * t1;
 	const double t4 = t2 * t2;
-	const double L = t4 + (t0 * t0 + t3);
+	const double L = t4 + (fma(t0, t0, t3));
 	const double l = sqrt(L);
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
@@ -2919,10 +2910,10 @@ AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
 	const double t7 = t5 - t6;
 	const double t8 = t0 * Y;
 	const double t9 = t1 * X;
-	const double t10 = t2 * X - t0 * Z;
-	p[0] = x + (Kt * (t0 * (t1 * Y + t2 * Z) - X * (t3 + t4)) + St * t7);
-	p[1] = y + (Kt * (t0 * (t9 - t8) + t2 * t7) + St * t10);
-	p[2] = z + (Kt * (t0 * t10 + t1 * (t6 - t5)) + St * (t8 - t9));
+	const double t10 = fma(t2, X, -(t0 * Z));
+	p[0] = x + (fma(Kt, fma(t0, fma(t1, Y, t2 * Z), -(X * (t3 + t4))), St * t7));
+	p[1] = y + (fma(Kt, fma(t0, t9 - t8, t2 * t7), St * t10));
+	p[2] = z + (fma(Kt, fma(t0, t10, t1 * (t6 - t5)), St * (t8 - t9)));
 	return AXISROT_OK;
 }
 
@@ -2969,7 +2960,7 @@ AXISROT__CLONES void axisrot_line_point_unit_deg(double p[3], double x, double y
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 75 ulps normwise over every input, proved
+   Rounding error: at most 67.72 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 181 */
 AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, double y,
@@ -2978,8 +2969,8 @@ AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, dou
 {
 	const double t0 = v * v;
 	const double t1 = w * w;
-	const double Lm1 = t1 + (u * u + t0) - 1.0;
-	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double Lm1 = t1 + (fma(u, u, t0)) - 1.0;
+	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const double X = x - a;
 	const double Y = y - b;
@@ -2987,17 +2978,17 @@ AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, dou
 	const axisrot__sv trig = axisrot__sinvers_deg(theta);
 	const double S = trig.s;
 	const double K = trig.v;
-	const double Kt = K + cK * K;
-	const double St = S + cS * S;
+	const double Kt = fma(cK, K, K);
+	const double St = fma(cS, S, S);
 	const double t2 = v * Z;
 	const double t3 = w * Y;
 	const double t4 = t2 - t3;
 	const double t5 = u * Y;
 	const double t6 = v * X;
-	const double t7 = w * X - u * Z;
-	p[0] = x + (Kt * (u * (v * Y + w * Z) - X * (t0 + t1)) + St * t4);
-	p[1] = y + (Kt * (u * (t6 - t5) + w * t4) + St * t7);
-	p[2] = z + (Kt * (u * t7 + v * (t3 - t2)) + St * (t5 - t6));
+	const double t7 = fma(w, X, -(u * Z));
+	p[0] = x + (fma(Kt, fma(u, fma(v, Y, w * Z), -(X * (t0 + t1))), St * t4));
+	p[1] = y + (fma(Kt, fma(u, t6 - t5, w * t4), St * t7));
+	p[2] = z + (fma(Kt, fma(u, t7, v * (t3 - t2)), St * (t5 - t6)));
 }
 
 /* axisrot_axis_matrix_deg -- accurate style.
@@ -3056,7 +3047,7 @@ AXISROT__CLONES int axisrot_axis_matrix_deg(double m[3][3], double u, double v, 
    The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 6.001 ulps normwise over every input, proved
+   Rounding error: at most 5.573 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 23 */
 AXISROT__CLONES int axisrot_fast_axis_matrix_deg(double m[3][3], double u, double v,
@@ -3083,21 +3074,21 @@ AXISROT__CLONES int axisrot_fast_axis_matrix_deg(double m[3][3], double u, doubl
 	const double C = 1.0 - K;
 	const double Kt = iL * K;
 	const double St = il * S;
-	const double t6 = Kt * (t0 * t1);
+	const double t6 = t0 * t1;
 	const double t7 = t2 * St;
-	const double t8 = Kt * (t0 * t2);
+	const double t8 = t0 * t2;
 	const double t9 = t1 * St;
-	const double t10 = Kt * (t1 * t2);
+	const double t10 = t1 * t2;
 	const double t11 = t0 * St;
-	m[0][0] = C + t3 * Kt;
-	m[0][1] = t6 - t7;
-	m[0][2] = t8 + t9;
-	m[1][0] = t6 + t7;
-	m[1][1] = C + t4 * Kt;
-	m[1][2] = t10 - t11;
-	m[2][0] = t8 - t9;
-	m[2][1] = t10 + t11;
-	m[2][2] = C + t5 * Kt;
+	m[0][0] = fma(t3, Kt, C);
+	m[0][1] = fma(Kt, t6, -t7);
+	m[0][2] = fma(Kt, t8, t9);
+	m[1][0] = fma(Kt, t6, t7);
+	m[1][1] = fma(t4, Kt, C);
+	m[1][2] = fma(Kt, t10, -t11);
+	m[2][0] = fma(Kt, t8, -t9);
+	m[2][1] = fma(Kt, t10, t11);
+	m[2][2] = fma(t5, Kt, C);
 	return AXISROT_OK;
 }
 
@@ -3144,7 +3135,7 @@ AXISROT__CLONES void axisrot_axis_matrix_unit_deg(double m[3][3], double u, doub
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 5.051 ulps normwise over every input, proved
+   Rounding error: at most 4.553 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 16 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u, double v,
@@ -3154,29 +3145,29 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u,
 	const double t1 = v * v;
 	const double t2 = w * w;
 	const double Lm1 = t2 + (t0 + t1) - 1.0;
-	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const axisrot__sv trig = axisrot__sinvers_deg(theta);
 	const double S = trig.s;
 	const double K = trig.v;
 	const double C = 1.0 - K;
-	const double Kt = K + cK * K;
-	const double St = S + cS * S;
-	const double t3 = Kt * (u * v);
+	const double Kt = fma(cK, K, K);
+	const double St = fma(cS, S, S);
+	const double t3 = u * v;
 	const double t4 = w * St;
-	const double t5 = Kt * (u * w);
+	const double t5 = u * w;
 	const double t6 = v * St;
-	const double t7 = Kt * (v * w);
+	const double t7 = v * w;
 	const double t8 = u * St;
-	m[0][0] = C + t0 * Kt;
-	m[0][1] = t3 - t4;
-	m[0][2] = t5 + t6;
-	m[1][0] = t3 + t4;
-	m[1][1] = C + t1 * Kt;
-	m[1][2] = t7 - t8;
-	m[2][0] = t5 - t6;
-	m[2][1] = t7 + t8;
-	m[2][2] = C + t2 * Kt;
+	m[0][0] = fma(t0, Kt, C);
+	m[0][1] = fma(Kt, t3, -t4);
+	m[0][2] = fma(Kt, t5, t6);
+	m[1][0] = fma(Kt, t3, t4);
+	m[1][1] = fma(t1, Kt, C);
+	m[1][2] = fma(Kt, t7, -t8);
+	m[2][0] = fma(Kt, t5, -t6);
+	m[2][1] = fma(Kt, t7, t8);
+	m[2][2] = fma(t2, Kt, C);
 }
 
 /* axisrot_axis_point_deg -- accurate style.
@@ -3233,7 +3224,7 @@ AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, doub
    The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 38.33 ulps normwise over every input, proved
+   Rounding error: at most 35.15 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 126 */
 AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
@@ -3250,11 +3241,10 @@ AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
 	const double t0 = u * sc;
 	const double t1 = v * sc;
 	const double t2 = w * sc;
-	const double t3 = t0 * t0;
-	const double t4 = t1 * t1;
-	const double t5 = t2 * t2;
-	const double t6 = t3 + t4;
-	const double L = t5 + t6;
+	const double t3 = t1 * t1;
+	const double t4 = t2 * t2;
+	const double t5 = fma(t0, t0, t3);
+	const double L = t4 + t5;
 	const double l = sqrt(L);
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
@@ -3263,12 +3253,11 @@ AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
 	const double K = trig.v;
 	const double Kt = iL * K;
 	const double St = il * S;
-	const double t7 = y * t1;
-	const double t8 = z * t2;
-	const double t9 = x * t0;
-	p[0] = x + (Kt * (t0 * (t7 + t8) - x * (t4 + t5)) + St * (z * t1 - y * t2));
-	p[1] = y + (Kt * (t1 * (t8 + t9) - y * (t3 + t5)) + St * (x * t2 - z * t0));
-	p[2] = z + (Kt * (t2 * (t7 + t9) - z * t6) + St * (y * t0 - x * t1));
+	const double t6 = z * t2;
+	const double t7 = x * t0;
+	p[0] = x + (fma(Kt, fma(t0, fma(y, t1, t6), -(x * (t3 + t4))), St * (fma(z, t1, -(y * t2)))));
+	p[1] = y + (fma(Kt, fma(t1, t6 + t7, -(y * (fma(t0, t0, t4)))), St * (fma(x, t2, -(z * t0)))));
+	p[2] = z + (fma(Kt, fma(t2, fma(y, t1, t7), -(z * t5)), St * (fma(y, t0, -(x * t1)))));
 	return AXISROT_OK;
 }
 
@@ -3310,30 +3299,28 @@ AXISROT__CLONES void axisrot_axis_point_unit_deg(double p[3], double x, double y
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 32.46 ulps normwise over every input, proved
+   Rounding error: at most 29.3 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
    Gappa certifies 86.8 */
 AXISROT__CLONES void axisrot_fast_axis_point_unit_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
-	const double t0 = u * u;
-	const double t1 = v * v;
-	const double t2 = w * w;
-	const double t3 = t0 + t1;
-	const double Lm1 = t2 + t3 - 1.0;
-	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t0 = v * v;
+	const double t1 = w * w;
+	const double t2 = fma(u, u, t0);
+	const double Lm1 = t1 + t2 - 1.0;
+	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
 	const axisrot__sv trig = axisrot__sinvers_deg(theta);
 	const double S = trig.s;
 	const double K = trig.v;
-	const double Kt = K + cK * K;
-	const double St = S + cS * S;
-	const double t4 = y * v;
-	const double t5 = z * w;
-	const double t6 = x * u;
-	p[0] = x + (Kt * (u * (t4 + t5) - x * (t1 + t2)) + St * (z * v - y * w));
-	p[1] = y + (Kt * (v * (t5 + t6) - y * (t0 + t2)) + St * (x * w - z * u));
-	p[2] = z + (Kt * (w * (t4 + t6) - z * t3) + St * (y * u - x * v));
+	const double Kt = fma(cK, K, K);
+	const double St = fma(cS, S, S);
+	const double t3 = z * w;
+	const double t4 = x * u;
+	p[0] = x + (fma(Kt, fma(u, fma(y, v, t3), -(x * (t0 + t1))), St * (fma(z, v, -(y * w)))));
+	p[1] = y + (fma(Kt, fma(v, t3 + t4, -(y * (fma(u, u, t1)))), St * (fma(x, w, -(z * u)))));
+	p[2] = z + (fma(Kt, fma(w, fma(y, v, t4), -(z * t2)), St * (fma(y, u, -(x * v)))));
 }
 
 /* axisrot_rx_deg -- the article's entries.
@@ -3567,12 +3554,12 @@ AXISROT__CLONES void axisrot_fast_xyz_deg(double m[4][4], double alpha, double b
 	const double t0 = sa * sb;
 	const double t1 = ca * sb;
 	m[0][0] = cb * cg;
-	m[0][1] = cg * t0 - ca * sg;
-	m[0][2] = cg * t1 + sa * sg;
+	m[0][1] = fma(cg, t0, -(ca * sg));
+	m[0][2] = fma(cg, t1, sa * sg);
 	m[0][3] = 0.0;
 	m[1][0] = cb * sg;
-	m[1][1] = ca * cg + sg * t0;
-	m[1][2] = sg * t1 - sa * cg;
+	m[1][1] = fma(ca, cg, sg * t0);
+	m[1][2] = fma(sg, t1, -(sa * cg));
 	m[1][3] = 0.0;
 	m[2][0] = -sb;
 	m[2][1] = sa * cb;
@@ -3644,12 +3631,12 @@ AXISROT__CLONES void axisrot_fast_zyx_deg(double m[4][4], double alpha, double b
 	m[0][1] = -(cb * sg);
 	m[0][2] = sb;
 	m[0][3] = 0.0;
-	m[1][0] = ca * sg + cg * t0;
-	m[1][1] = ca * cg - sg * t0;
+	m[1][0] = fma(ca, sg, cg * t0);
+	m[1][1] = fma(ca, cg, -(sg * t0));
 	m[1][2] = -(sa * cb);
 	m[1][3] = 0.0;
-	m[2][0] = sa * sg - cg * t1;
-	m[2][1] = sg * t1 + sa * cg;
+	m[2][0] = fma(sa, sg, -(cg * t1));
+	m[2][1] = fma(sg, t1, sa * cg);
 	m[2][2] = ca * cb;
 	m[2][3] = 0.0;
 	m[3][0] = 0.0;
@@ -3800,7 +3787,7 @@ AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], do
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 79.87 ulps normwise over every input, proved
+   Rounding error: at most 74.06 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 4320 */
@@ -3842,45 +3829,42 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
 	const double t10 = t8 - t9;
 	const double t11 = t0 * Y;
 	const double t12 = t1 * X;
-	const double t13 = t2 * X - t0 * Z;
-	const double t14 = t3 * Kt;
-	const double t15 = Kt * (t0 * t1);
-	const double t16 = t2 * St;
-	const double t17 = Kt * (t0 * t2);
-	const double t18 = t1 * St;
-	const double t19 = t17 + t18;
-	const double t20 = t15 + t16;
-	const double t21 = t4 * Kt;
-	const double t22 = Kt * (t1 * t2);
-	const double t23 = t0 * St;
-	const double t24 = t22 + t23;
-	const double t25 = t5 * Kt;
-	res[0] = x + (Kt * (t0 * (t1 * Y + t2 * Z) - X * (t4 + t5)) + St * t10);
-	res[1] = y + (Kt * (t0 * (t12 - t11) + t2 * t10) + St * t13);
-	res[2] = z + (Kt * (t0 * t13 + t1 * (t9 - t8)) + St * (t11 - t12));
-	res[3] = C + t14;
-	res[4] = t15 - t16;
-	res[5] = t19;
-	res[6] = K - t14;
-	res[7] = t16 - t15;
-	res[8] = -t19;
-	res[13] = t20;
-	res[14] = C + t21;
-	res[15] = t22 - t23;
-	res[16] = -t20;
-	res[17] = K - t21;
-	res[18] = t23 - t22;
-	res[23] = t17 - t18;
-	res[24] = t24;
-	res[25] = C + t25;
-	res[26] = t18 - t17;
-	res[27] = -t24;
-	res[28] = K - t25;
-	const axisrot__dd t26 = axisrot__dd_mul_dd(t0, t0);
-	const axisrot__dd t27 = axisrot__dd_mul_dd(t1, t1);
-	const axisrot__dd t28 = axisrot__dd_mul_dd(t2, t2);
-	const axisrot__dd t29 = axisrot__dd_add_qq(t26, t27);
-	const axisrot__dd L_dd = axisrot__dd_add_qq(t28, t29);
+	const double t13 = fma(t2, X, -(t0 * Z));
+	const double t14 = Kt * (t0 * t1);
+	const double t15 = t2 * St;
+	const double t16 = Kt * (t0 * t2);
+	const double t17 = t1 * St;
+	const double t18 = t16 + t17;
+	const double t19 = t14 + t15;
+	const double t20 = Kt * (t1 * t2);
+	const double t21 = t0 * St;
+	const double t22 = t20 + t21;
+	res[0] = x + (fma(Kt, fma(t0, fma(t1, Y, t2 * Z), -(X * (t4 + t5))), St * t10));
+	res[1] = y + (fma(Kt, fma(t0, t12 - t11, t2 * t10), St * t13));
+	res[2] = z + (fma(Kt, fma(t0, t13, t1 * (t9 - t8)), St * (t11 - t12)));
+	res[3] = fma(t3, Kt, C);
+	res[4] = t14 - t15;
+	res[5] = t18;
+	res[6] = fma(-t3, Kt, K);
+	res[7] = t15 - t14;
+	res[8] = -t18;
+	res[13] = t19;
+	res[14] = fma(t4, Kt, C);
+	res[15] = t20 - t21;
+	res[16] = -t19;
+	res[17] = fma(-t4, Kt, K);
+	res[18] = t21 - t20;
+	res[23] = t16 - t17;
+	res[24] = t22;
+	res[25] = fma(t5, Kt, C);
+	res[26] = t17 - t16;
+	res[27] = -t22;
+	res[28] = fma(-t5, Kt, K);
+	const axisrot__dd t23 = axisrot__dd_mul_dd(t0, t0);
+	const axisrot__dd t24 = axisrot__dd_mul_dd(t1, t1);
+	const axisrot__dd t25 = axisrot__dd_mul_dd(t2, t2);
+	const axisrot__dd t26 = axisrot__dd_add_qq(t23, t24);
+	const axisrot__dd L_dd = axisrot__dd_add_qq(t25, t26);
 	const axisrot__dd l_dd = axisrot__dd_sqrt_q(L_dd);
 	const axisrot__dd iL_dd = axisrot__dd_div_dq(1.0, L_dd);
 	const axisrot__dd il_dd = axisrot__dd_div_dq(1.0, l_dd);
@@ -3891,48 +3875,48 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
 	const axisrot__dd X_dd = axisrot__dd_sub_dd((x * sp_dd), (a * sp_dd));
 	const axisrot__dd Y_dd = axisrot__dd_sub_dd((y * sp_dd), (b * sp_dd));
 	const axisrot__dd Z_dd = axisrot__dd_sub_dd((z * sp_dd), (c * sp_dd));
-	const axisrot__dd t30 = axisrot__dd_mul_qd(X_dd, (t0 * 2.0));
-	const axisrot__dd t31 = axisrot__dd_mul_qd(Y_dd, t1);
-	const axisrot__dd t32 = axisrot__dd_add_qq(t30, t31);
-	const axisrot__dd t33 = axisrot__dd_mul_qd(Z_dd, t2);
-	const axisrot__dd t34 = axisrot__dd_mul_qd(Z_dd, t0);
-	const double t35 = t2 * 2.0;
-	const axisrot__dd t36 = axisrot__dd_mul_qq(t28, Z_dd);
-	const axisrot__dd t37 = axisrot__dd_mul_qq(iL_dd, iL_dd);
-	const axisrot__dd t38 = axisrot__dd_mul_qd(Z_dd, t1);
-	const axisrot__dd t39 = axisrot__dd_mul_qd(Y_dd, t2);
-	const axisrot__dd t40 = axisrot__dd_sub_qq(t39, t38);
-	const axisrot__dd t41 = axisrot__dd_mul_qq(iL_dd, il_dd);
-	const axisrot__dd t42 = axisrot__dd_mul_qd(Z_dd, t35);
-	const axisrot__dd t43 = axisrot__dd_sub_qq(axisrot__dd_mul_qq(Y_dd, axisrot__dd_add_qq(t26, t28)), axisrot__dd_mul_qd(axisrot__dd_add_qq(t32, t42), t1));
-	const axisrot__dd t44 = axisrot__dd_add_qq(t31, t33);
-	const axisrot__dd t45 = axisrot__dd_mul_qd(Y_dd, (t1 * 2.0));
-	const axisrot__dd t46 = axisrot__dd_sub_qq(axisrot__dd_mul_qq(t29, Z_dd), axisrot__dd_mul_qd(axisrot__dd_add_qq(t33, axisrot__dd_add_qq(t30, t45)), t2));
-	const axisrot__dd t47 = axisrot__dd_sub_qq(t38, t39);
-	const axisrot__dd t48 = axisrot__dd_mul_qq(axisrot__dd_add_qq(t27, t28), X_dd);
-	const axisrot__dd t49 = axisrot__dd_mul_qd(X_dd, t0);
-	const axisrot__dd t50 = axisrot__dd_add_qq(t45, t49);
-	const axisrot__dd t51 = axisrot__dd_sub_qq(t48, axisrot__dd_mul_qd(axisrot__dd_add_qq(t42, t50), t0));
-	const axisrot__dd t52 = axisrot__dd_add_qq(t33, t49);
-	const axisrot__dd t53 = axisrot__dd_mul_qd(X_dd, t2);
-	const axisrot__dd t54 = axisrot__dd_sub_qq(t53, t34);
-	const axisrot__dd t55 = axisrot__dd_mul_qd(Y_dd, t0);
-	const axisrot__dd t56 = axisrot__dd_mul_qd(X_dd, t1);
-	const axisrot__dd t57 = axisrot__dd_sub_qq(t56, t55);
-	const axisrot__dd t58 = axisrot__dd_add_qq(t31, t49);
-	const axisrot__dd t59 = axisrot__dd_mul_qq(t28, Y_dd);
-	res[9] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(axisrot__dd_mul_qq(K_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t32, t33), t1), axisrot__dd_mul_qq(Y_dd, axisrot__dd_sub_qq(t28, t26))), t1), axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(X_dd, t35), t34), t0), t36), t2))), t37), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(axisrot__dd_mul_qq(S_dd, axisrot__dd_mul_qd(t40, t0)), t41), sc)), sp_dd);
-	res[10] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t37, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t43, t0))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t41, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t44, t2), axisrot__dd_mul_qq(t26, Z_dd)))), sc)), sp_dd);
-	res[11] = axisrot__dd_round_div2(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t37, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t46, t0))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t41, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t44, t1), axisrot__dd_mul_qq(t26, Y_dd)))), sc)), sp_dd);
-	res[12] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qq(il_dd, axisrot__dd_mul_qq(C_dd, t47)), axisrot__dd_mul_qq(iL_dd, axisrot__dd_mul_qq(S_dd, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t44, t0), t48)))), sp_dd);
-	res[19] = axisrot__dd_round_div2(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t37, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t51, t1))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t41, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t52, t2), axisrot__dd_mul_qq(t27, Z_dd)))), sc)), sp_dd);
-	res[20] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t37, axisrot__dd_mul_qq(K_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t33, t50), t0), axisrot__dd_mul_qq(X_dd, axisrot__dd_sub_qq(t28, t27))), t0), axisrot__dd_mul_qd(axisrot__dd_add_qq(t36, axisrot__dd_mul_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(Y_dd, t35), t38), t1)), t2)))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t41, axisrot__dd_mul_qq(S_dd, axisrot__dd_mul_qd(axisrot__dd_sub_qq(t34, t53), t1))), sc)), sp_dd);
-	res[21] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t37, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t46, t1))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t41, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t52, t0), axisrot__dd_mul_qq(t27, X_dd)))), sc)), sp_dd);
-	res[22] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qq(il_dd, axisrot__dd_mul_qq(C_dd, t54)), axisrot__dd_mul_qq(iL_dd, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t57, t0), axisrot__dd_mul_qd(t47, t2))))), sp_dd);
-	res[29] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t37, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t51, t2))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t41, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t58, t1), t59))), sc)), sp_dd);
-	res[30] = axisrot__dd_round_div2(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t37, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t43, t2))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t41, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t58, t0), axisrot__dd_mul_qq(t28, X_dd)))), sc)), sp_dd);
-	res[31] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t37, axisrot__dd_mul_qq(K_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t42, t58), t0), axisrot__dd_mul_qq(X_dd, axisrot__dd_sub_qq(t27, t28))), t0), axisrot__dd_mul_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t31, t42), t1), t59), t1)))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t41, axisrot__dd_mul_qq(S_dd, axisrot__dd_mul_qd(t57, t2))), sc)), sp_dd);
-	res[32] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qq(il_dd, axisrot__dd_mul_qq(C_dd, axisrot__dd_sub_qq(t55, t56))), axisrot__dd_mul_qq(iL_dd, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t54, t0), axisrot__dd_mul_qd(t40, t1))))), sp_dd);
+	const axisrot__dd t27 = axisrot__dd_mul_qd(X_dd, (t0 * 2.0));
+	const axisrot__dd t28 = axisrot__dd_mul_qd(Y_dd, t1);
+	const axisrot__dd t29 = axisrot__dd_add_qq(t27, t28);
+	const axisrot__dd t30 = axisrot__dd_mul_qd(Z_dd, t2);
+	const axisrot__dd t31 = axisrot__dd_mul_qd(Z_dd, t0);
+	const double t32 = t2 * 2.0;
+	const axisrot__dd t33 = axisrot__dd_mul_qq(t25, Z_dd);
+	const axisrot__dd t34 = axisrot__dd_mul_qq(iL_dd, iL_dd);
+	const axisrot__dd t35 = axisrot__dd_mul_qd(Z_dd, t1);
+	const axisrot__dd t36 = axisrot__dd_mul_qd(Y_dd, t2);
+	const axisrot__dd t37 = axisrot__dd_sub_qq(t36, t35);
+	const axisrot__dd t38 = axisrot__dd_mul_qq(iL_dd, il_dd);
+	const axisrot__dd t39 = axisrot__dd_mul_qd(Z_dd, t32);
+	const axisrot__dd t40 = axisrot__dd_sub_qq(axisrot__dd_mul_qq(Y_dd, axisrot__dd_add_qq(t23, t25)), axisrot__dd_mul_qd(axisrot__dd_add_qq(t29, t39), t1));
+	const axisrot__dd t41 = axisrot__dd_add_qq(t28, t30);
+	const axisrot__dd t42 = axisrot__dd_mul_qd(Y_dd, (t1 * 2.0));
+	const axisrot__dd t43 = axisrot__dd_sub_qq(axisrot__dd_mul_qq(t26, Z_dd), axisrot__dd_mul_qd(axisrot__dd_add_qq(t30, axisrot__dd_add_qq(t27, t42)), t2));
+	const axisrot__dd t44 = axisrot__dd_sub_qq(t35, t36);
+	const axisrot__dd t45 = axisrot__dd_mul_qq(axisrot__dd_add_qq(t24, t25), X_dd);
+	const axisrot__dd t46 = axisrot__dd_mul_qd(X_dd, t0);
+	const axisrot__dd t47 = axisrot__dd_add_qq(t42, t46);
+	const axisrot__dd t48 = axisrot__dd_sub_qq(t45, axisrot__dd_mul_qd(axisrot__dd_add_qq(t39, t47), t0));
+	const axisrot__dd t49 = axisrot__dd_add_qq(t30, t46);
+	const axisrot__dd t50 = axisrot__dd_mul_qd(X_dd, t2);
+	const axisrot__dd t51 = axisrot__dd_sub_qq(t50, t31);
+	const axisrot__dd t52 = axisrot__dd_mul_qd(Y_dd, t0);
+	const axisrot__dd t53 = axisrot__dd_mul_qd(X_dd, t1);
+	const axisrot__dd t54 = axisrot__dd_sub_qq(t53, t52);
+	const axisrot__dd t55 = axisrot__dd_add_qq(t28, t46);
+	const axisrot__dd t56 = axisrot__dd_mul_qq(t25, Y_dd);
+	res[9] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(axisrot__dd_mul_qq(K_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t29, t30), t1), axisrot__dd_mul_qq(Y_dd, axisrot__dd_sub_qq(t25, t23))), t1), axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(X_dd, t32), t31), t0), t33), t2))), t34), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(axisrot__dd_mul_qq(S_dd, axisrot__dd_mul_qd(t37, t0)), t38), sc)), sp_dd);
+	res[10] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t40, t0))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t38, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t41, t2), axisrot__dd_mul_qq(t23, Z_dd)))), sc)), sp_dd);
+	res[11] = axisrot__dd_round_div2(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t43, t0))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t38, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t41, t1), axisrot__dd_mul_qq(t23, Y_dd)))), sc)), sp_dd);
+	res[12] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qq(il_dd, axisrot__dd_mul_qq(C_dd, t44)), axisrot__dd_mul_qq(iL_dd, axisrot__dd_mul_qq(S_dd, axisrot__dd_sub_qq(axisrot__dd_mul_qd(t41, t0), t45)))), sp_dd);
+	res[19] = axisrot__dd_round_div2(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t48, t1))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t38, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t49, t2), axisrot__dd_mul_qq(t24, Z_dd)))), sc)), sp_dd);
+	res[20] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t30, t47), t0), axisrot__dd_mul_qq(X_dd, axisrot__dd_sub_qq(t25, t24))), t0), axisrot__dd_mul_qd(axisrot__dd_add_qq(t33, axisrot__dd_mul_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(Y_dd, t32), t35), t1)), t2)))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t38, axisrot__dd_mul_qq(S_dd, axisrot__dd_mul_qd(axisrot__dd_sub_qq(t31, t50), t1))), sc)), sp_dd);
+	res[21] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t43, t1))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t38, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t49, t0), axisrot__dd_mul_qq(t24, X_dd)))), sc)), sp_dd);
+	res[22] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qq(il_dd, axisrot__dd_mul_qq(C_dd, t51)), axisrot__dd_mul_qq(iL_dd, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t54, t0), axisrot__dd_mul_qd(t44, t2))))), sp_dd);
+	res[29] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t48, t2))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t38, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t55, t1), t56))), sc)), sp_dd);
+	res[30] = axisrot__dd_round_div2(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t40, t2))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t38, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t55, t0), axisrot__dd_mul_qq(t25, X_dd)))), sc)), sp_dd);
+	res[31] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t34, axisrot__dd_mul_qq(K_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t39, t55), t0), axisrot__dd_mul_qq(X_dd, axisrot__dd_sub_qq(t24, t25))), t0), axisrot__dd_mul_qd(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t28, t39), t1), t56), t1)))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t38, axisrot__dd_mul_qq(S_dd, axisrot__dd_mul_qd(t54, t2))), sc)), sp_dd);
+	res[32] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qq(il_dd, axisrot__dd_mul_qq(C_dd, axisrot__dd_sub_qq(t52, t53))), axisrot__dd_mul_qq(iL_dd, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t51, t0), axisrot__dd_mul_qd(t37, t1))))), sp_dd);
 	if (!axisrot__finite(res, 33))
 		return AXISROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -4060,7 +4044,7 @@ AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], dou
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
-   Rounding error: at most 34.36 ulps normwise over every input, proved
+   Rounding error: at most 31.26 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 1830 */
@@ -4095,77 +4079,76 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7]
 	const double C = 1.0 - K;
 	const double Kt = iL * K;
 	const double St = il * S;
-	const double t9 = y * t1;
-	const double t10 = z * t2;
-	const double t11 = x * t0;
-	const double t12 = Kt * (t0 * t1);
-	const double t13 = t2 * St;
-	const double t14 = Kt * (t0 * t2);
-	const double t15 = t1 * St;
-	const double t16 = Kt * (t1 * t2);
-	const double t17 = t0 * St;
-	res[0] = x + (Kt * (t0 * (t9 + t10) - x * (t4 + t5)) + St * (z * t1 - y * t2));
-	res[1] = y + (Kt * (t1 * (t10 + t11) - y * (t3 + t5)) + St * (x * t2 - z * t0));
-	res[2] = z + (Kt * (t2 * (t9 + t11) - z * t6) + St * (y * t0 - x * t1));
-	res[3] = C + t3 * Kt;
-	res[4] = t12 - t13;
-	res[5] = t14 + t15;
-	res[10] = t12 + t13;
-	res[11] = C + t4 * Kt;
-	res[12] = t16 - t17;
-	res[17] = t14 - t15;
-	res[18] = t16 + t17;
-	res[19] = C + t5 * Kt;
-	const axisrot__dd t18 = axisrot__dd_mul_dd(t0, t0);
-	const axisrot__dd t19 = axisrot__dd_mul_dd(t1, t1);
-	const axisrot__dd t20 = axisrot__dd_mul_dd(t2, t2);
-	const axisrot__dd t21 = axisrot__dd_add_qq(t18, t19);
-	const axisrot__dd L_dd = axisrot__dd_add_qq(t20, t21);
+	const double t9 = z * t2;
+	const double t10 = x * t0;
+	const double t11 = t0 * t1;
+	const double t12 = t2 * St;
+	const double t13 = t0 * t2;
+	const double t14 = t1 * St;
+	const double t15 = t1 * t2;
+	const double t16 = t0 * St;
+	res[0] = x + (fma(Kt, fma(t0, fma(y, t1, t9), -(x * (t4 + t5))), St * (fma(z, t1, -(y * t2)))));
+	res[1] = y + (fma(Kt, fma(t1, t9 + t10, -(y * (t3 + t5))), St * (fma(x, t2, -(z * t0)))));
+	res[2] = z + (fma(Kt, fma(t2, fma(y, t1, t10), -(z * t6)), St * (fma(y, t0, -(x * t1)))));
+	res[3] = fma(t3, Kt, C);
+	res[4] = fma(Kt, t11, -t12);
+	res[5] = fma(Kt, t13, t14);
+	res[10] = fma(Kt, t11, t12);
+	res[11] = fma(t4, Kt, C);
+	res[12] = fma(Kt, t15, -t16);
+	res[17] = fma(Kt, t13, -t14);
+	res[18] = fma(Kt, t15, t16);
+	res[19] = fma(t5, Kt, C);
+	const axisrot__dd t17 = axisrot__dd_mul_dd(t0, t0);
+	const axisrot__dd t18 = axisrot__dd_mul_dd(t1, t1);
+	const axisrot__dd t19 = axisrot__dd_mul_dd(t2, t2);
+	const axisrot__dd t20 = axisrot__dd_add_qq(t17, t18);
+	const axisrot__dd L_dd = axisrot__dd_add_qq(t19, t20);
 	const axisrot__dd l_dd = axisrot__dd_sqrt_q(L_dd);
 	const axisrot__dd iL_dd = axisrot__dd_div_dq(1.0, L_dd);
 	const axisrot__dd il_dd = axisrot__dd_div_dq(1.0, l_dd);
 	const axisrot__dd S_dd = axisrot__dd_mul_dd(ch, t8);
 	const axisrot__dd K_dd = axisrot__dd_mul_dd(sh, t8);
 	const axisrot__dd C_dd = axisrot__dd_sub_dq(1.0, K_dd);
-	const axisrot__dd t22 = axisrot__dd_add_qq(t19, t20);
-	const axisrot__dd t23 = axisrot__dd_add_qq(t18, t20);
+	const axisrot__dd t21 = axisrot__dd_add_qq(t18, t19);
+	const axisrot__dd t22 = axisrot__dd_add_qq(t17, t19);
 	const double sp_dd = axisrot__scale_up(x, y, z);
-	const double t24 = x * sp_dd;
-	const double t25 = y * sp_dd;
-	const double t26 = z * sp_dd;
-	const axisrot__dd t27 = axisrot__dd_add_qq(t20, axisrot__dd_sub_qq(t19, t18));
-	const axisrot__dd t28 = axisrot__dd_mul_dd(t0, (2.0 * t24));
-	const axisrot__dd t29 = axisrot__dd_mul_dd(t2, t26);
-	const axisrot__dd t30 = axisrot__dd_mul_qq(iL_dd, iL_dd);
-	const axisrot__dd t31 = axisrot__dd_mul_dd(t2, t25);
-	const axisrot__dd t32 = axisrot__dd_mul_dd(t1, t26);
-	const axisrot__dd t33 = axisrot__dd_mul_qq(iL_dd, il_dd);
-	const axisrot__dd t34 = axisrot__dd_add_qq(t20, axisrot__dd_sub_qq(t18, t19));
-	const double t35 = 2.0 * t26;
-	const axisrot__dd t36 = axisrot__dd_mul_dd(t2, t35);
-	const axisrot__dd t37 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(t34, t25), axisrot__dd_mul_qd(axisrot__dd_add_qq(t28, t36), t1));
-	const axisrot__dd t38 = axisrot__dd_mul_dd(t1, t25);
-	const axisrot__dd t39 = axisrot__dd_sub_qq(t21, t20);
-	const axisrot__dd t40 = axisrot__dd_mul_dd(t1, (2.0 * t25));
-	const axisrot__dd t41 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(t39, t26), axisrot__dd_mul_qd(axisrot__dd_add_qq(t28, t40), t2));
-	const axisrot__dd t42 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(t27, t24), axisrot__dd_mul_qd(axisrot__dd_add_qq(t36, t40), t0));
-	const axisrot__dd t43 = axisrot__dd_mul_dd(t0, t24);
-	const axisrot__dd t44 = axisrot__dd_mul_dd(t2, t24);
-	const axisrot__dd t45 = axisrot__dd_mul_dd(t0, t26);
-	const axisrot__dd t46 = axisrot__dd_mul_dd(t0, t25);
-	const axisrot__dd t47 = axisrot__dd_mul_dd(t1, t24);
-	res[6] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(axisrot__dd_mul_qq(K_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(t27, t25), axisrot__dd_mul_qd(axisrot__dd_add_qq(t28, t29), t1)), t1), axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t20, t18), t26), axisrot__dd_mul_qd(t28, t2)), t2))), t30), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(axisrot__dd_mul_qq(S_dd, axisrot__dd_mul_qd(axisrot__dd_sub_qq(t31, t32), t0)), t33), sc)), sp_dd);
-	res[7] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t30, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t37, t0))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t33, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t23, t26), axisrot__dd_mul_qd(t38, t2)))), sc)), sp_dd);
-	res[8] = axisrot__dd_round_div2(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t30, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t41, t0))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t33, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t21, t25), axisrot__dd_mul_qd(t32, t2)))), sc)), sp_dd);
-	res[9] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qq(il_dd, axisrot__dd_mul_qq(C_dd, axisrot__dd_sub_qq(t32, t31))), axisrot__dd_mul_qq(iL_dd, axisrot__dd_mul_qq(S_dd, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t29, t38), t0), axisrot__dd_mul_qd(t22, t24))))), sp_dd);
-	res[13] = axisrot__dd_round_div2(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t30, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t42, t1))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t33, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t22, t26), axisrot__dd_mul_qd(t43, t2)))), sc)), sp_dd);
-	res[14] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t30, axisrot__dd_mul_qq(K_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(t34, t24), axisrot__dd_mul_qd(axisrot__dd_add_qq(t29, t40), t0)), t0), axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t20, t19), t26), axisrot__dd_mul_qd(t40, t2)), t2)))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t33, axisrot__dd_mul_qq(S_dd, axisrot__dd_mul_qd(axisrot__dd_sub_qq(t45, t44), t1))), sc)), sp_dd);
-	res[15] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t30, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t41, t1))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t33, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t21, t24), axisrot__dd_mul_qd(t45, t2)))), sc)), sp_dd);
-	res[16] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qq(il_dd, axisrot__dd_mul_qq(C_dd, axisrot__dd_sub_qq(t44, t45))), axisrot__dd_mul_qq(iL_dd, axisrot__dd_mul_qq(S_dd, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t29, t43), t1), axisrot__dd_mul_qd(t23, t25))))), sp_dd);
-	res[20] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t30, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t42, t2))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t33, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t22, t25), axisrot__dd_mul_qd(t43, t1)))), sc)), sp_dd);
-	res[21] = axisrot__dd_round_div2(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t30, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t37, t2))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t33, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t23, t24), axisrot__dd_mul_qd(t46, t1)))), sc)), sp_dd);
-	res[22] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t30, axisrot__dd_mul_qq(K_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(t39, t24), axisrot__dd_mul_qd(axisrot__dd_add_qq(t36, t38), t0)), t0), axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t19, t20), t25), axisrot__dd_mul_qd(axisrot__dd_mul_dd(t1, t35), t2)), t1)))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t33, axisrot__dd_mul_qq(S_dd, axisrot__dd_mul_qd(axisrot__dd_sub_qq(t47, t46), t2))), sc)), sp_dd);
-	res[23] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qq(il_dd, axisrot__dd_mul_qq(C_dd, axisrot__dd_sub_qq(t46, t47))), axisrot__dd_mul_qq(iL_dd, axisrot__dd_mul_qq(S_dd, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t38, t43), t2), axisrot__dd_mul_qd(t21, t26))))), sp_dd);
+	const double t23 = x * sp_dd;
+	const double t24 = y * sp_dd;
+	const double t25 = z * sp_dd;
+	const axisrot__dd t26 = axisrot__dd_add_qq(t19, axisrot__dd_sub_qq(t18, t17));
+	const axisrot__dd t27 = axisrot__dd_mul_dd(t0, (2.0 * t23));
+	const axisrot__dd t28 = axisrot__dd_mul_dd(t2, t25);
+	const axisrot__dd t29 = axisrot__dd_mul_qq(iL_dd, iL_dd);
+	const axisrot__dd t30 = axisrot__dd_mul_dd(t2, t24);
+	const axisrot__dd t31 = axisrot__dd_mul_dd(t1, t25);
+	const axisrot__dd t32 = axisrot__dd_mul_qq(iL_dd, il_dd);
+	const axisrot__dd t33 = axisrot__dd_add_qq(t19, axisrot__dd_sub_qq(t17, t18));
+	const double t34 = 2.0 * t25;
+	const axisrot__dd t35 = axisrot__dd_mul_dd(t2, t34);
+	const axisrot__dd t36 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(t33, t24), axisrot__dd_mul_qd(axisrot__dd_add_qq(t27, t35), t1));
+	const axisrot__dd t37 = axisrot__dd_mul_dd(t1, t24);
+	const axisrot__dd t38 = axisrot__dd_sub_qq(t20, t19);
+	const axisrot__dd t39 = axisrot__dd_mul_dd(t1, (2.0 * t24));
+	const axisrot__dd t40 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(t38, t25), axisrot__dd_mul_qd(axisrot__dd_add_qq(t27, t39), t2));
+	const axisrot__dd t41 = axisrot__dd_sub_qq(axisrot__dd_mul_qd(t26, t23), axisrot__dd_mul_qd(axisrot__dd_add_qq(t35, t39), t0));
+	const axisrot__dd t42 = axisrot__dd_mul_dd(t0, t23);
+	const axisrot__dd t43 = axisrot__dd_mul_dd(t2, t23);
+	const axisrot__dd t44 = axisrot__dd_mul_dd(t0, t25);
+	const axisrot__dd t45 = axisrot__dd_mul_dd(t0, t24);
+	const axisrot__dd t46 = axisrot__dd_mul_dd(t1, t23);
+	res[6] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(axisrot__dd_mul_qq(K_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(t26, t24), axisrot__dd_mul_qd(axisrot__dd_add_qq(t27, t28), t1)), t1), axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t19, t17), t25), axisrot__dd_mul_qd(t27, t2)), t2))), t29), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(axisrot__dd_mul_qq(S_dd, axisrot__dd_mul_qd(axisrot__dd_sub_qq(t30, t31), t0)), t32), sc)), sp_dd);
+	res[7] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t29, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t36, t0))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t22, t25), axisrot__dd_mul_qd(t37, t2)))), sc)), sp_dd);
+	res[8] = axisrot__dd_round_div2(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t29, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t40, t0))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t20, t24), axisrot__dd_mul_qd(t31, t2)))), sc)), sp_dd);
+	res[9] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qq(il_dd, axisrot__dd_mul_qq(C_dd, axisrot__dd_sub_qq(t31, t30))), axisrot__dd_mul_qq(iL_dd, axisrot__dd_mul_qq(S_dd, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t28, t37), t0), axisrot__dd_mul_qd(t21, t23))))), sp_dd);
+	res[13] = axisrot__dd_round_div2(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t29, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t41, t1))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t21, t25), axisrot__dd_mul_qd(t42, t2)))), sc)), sp_dd);
+	res[14] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t29, axisrot__dd_mul_qq(K_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(t33, t23), axisrot__dd_mul_qd(axisrot__dd_add_qq(t28, t39), t0)), t0), axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t19, t18), t25), axisrot__dd_mul_qd(t39, t2)), t2)))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S_dd, axisrot__dd_mul_qd(axisrot__dd_sub_qq(t44, t43), t1))), sc)), sp_dd);
+	res[15] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t29, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t40, t1))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t20, t23), axisrot__dd_mul_qd(t44, t2)))), sc)), sp_dd);
+	res[16] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qq(il_dd, axisrot__dd_mul_qq(C_dd, axisrot__dd_sub_qq(t43, t44))), axisrot__dd_mul_qq(iL_dd, axisrot__dd_mul_qq(S_dd, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t28, t42), t1), axisrot__dd_mul_qd(t22, t24))))), sp_dd);
+	res[20] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t29, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t41, t2))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t21, t24), axisrot__dd_mul_qd(t42, t1)))), sc)), sp_dd);
+	res[21] = axisrot__dd_round_div2(axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t29, axisrot__dd_mul_qq(K_dd, axisrot__dd_mul_qd(t36, t2))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(t22, t23), axisrot__dd_mul_qd(t45, t1)))), sc)), sp_dd);
+	res[22] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_mul_qq(t29, axisrot__dd_mul_qq(K_dd, axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(t38, t23), axisrot__dd_mul_qd(axisrot__dd_add_qq(t35, t37), t0)), t0), axisrot__dd_mul_qd(axisrot__dd_add_qq(axisrot__dd_mul_qd(axisrot__dd_sub_qq(t18, t19), t24), axisrot__dd_mul_qd(axisrot__dd_mul_dd(t1, t34), t2)), t1)))), sc), axisrot__dd_mul_qd(axisrot__dd_mul_qq(t32, axisrot__dd_mul_qq(S_dd, axisrot__dd_mul_qd(axisrot__dd_sub_qq(t46, t45), t2))), sc)), sp_dd);
+	res[23] = axisrot__dd_round_div2(axisrot__dd_add_qq(axisrot__dd_mul_qq(il_dd, axisrot__dd_mul_qq(C_dd, axisrot__dd_sub_qq(t45, t46))), axisrot__dd_mul_qq(iL_dd, axisrot__dd_mul_qq(S_dd, axisrot__dd_sub_qq(axisrot__dd_mul_qd(axisrot__dd_add_qq(t37, t42), t2), axisrot__dd_mul_qd(t20, t25))))), sp_dd);
 	if (!axisrot__finite(res, 24))
 		return AXISROT_ERANGE;
 	for (int i = 0; i < 3; i++)
@@ -4651,7 +4634,7 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
    about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 73.78 ulps normwise over every input, proved
+   Rounding error: at most 69.04 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 538 */
@@ -4685,38 +4668,37 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
 	const double t0 = u * sc;
 	const double t1 = v * sc;
 	const double t2 = w * sc;
-	const double t3 = t0 * t0;
-	const double t4 = t1 * t1;
-	const double t5 = t2 * t2;
-	const double t6 = t3 + t4;
-	const double L = t5 + t6;
+	const double t3 = t1 * t1;
+	const double t4 = t2 * t2;
+	const double t5 = fma(t0, t0, t3);
+	const double L = t4 + t5;
 	const double l = sqrt(L);
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
-	const double t7 = theta * 0.5;
-	const axisrot__sc trig = axisrot__sincos(t7);
+	const double t6 = theta * 0.5;
+	const axisrot__sc trig = axisrot__sincos(t6);
 	const double sh = trig.s;
 	const double ch = trig.c;
-	const double t8 = sh * 2.0;
-	const double S = ch * t8;
-	const double K = sh * t8;
+	const double t7 = sh * 2.0;
+	const double S = ch * t7;
+	const double K = sh * t7;
 	const double Kt = iL * K;
 	const double St = il * S;
-	const double t9 = -(Kt * (t4 + t5));
-	const double t10 = Kt * (t0 * t1);
-	const double t11 = t2 * St;
-	const double t12 = t10 - t11;
-	const double t13 = Kt * (t0 * t2);
-	const double t14 = t1 * St;
-	const double t15 = t13 + t14;
-	const double t16 = t10 + t11;
-	const double t17 = -(Kt * (t3 + t5));
-	const double t18 = Kt * (t1 * t2);
-	const double t19 = t0 * St;
-	const double t20 = t18 - t19;
-	const double t21 = t13 - t14;
-	const double t22 = t18 + t19;
-	const double t23 = -(t6 * Kt);
+	const double t8 = -(Kt * (t3 + t4));
+	const double t9 = t0 * t1;
+	const double t10 = t2 * St;
+	const double t11 = fma(Kt, t9, -t10);
+	const double t12 = t0 * t2;
+	const double t13 = t1 * St;
+	const double t14 = fma(Kt, t12, t13);
+	const double t15 = fma(Kt, t9, t10);
+	const double t16 = -(Kt * (fma(t0, t0, t4)));
+	const double t17 = t1 * t2;
+	const double t18 = t0 * St;
+	const double t19 = fma(Kt, t17, -t18);
+	const double t20 = fma(Kt, t12, -t13);
+	const double t21 = fma(Kt, t17, t18);
+	const double t22 = -(t5 * Kt);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -4730,9 +4712,9 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * t9 + Y * t12 + Z * t15);
-			res[j][1] = py + (X * t16 + Y * t17 + Z * t20);
-			res[j][2] = pz + (X * t21 + Y * t22 + Z * t23);
+			res[j][0] = px + (fma(Z, t14, fma(X, t8, Y * t11)));
+			res[j][1] = py + (fma(Z, t19, fma(X, t15, Y * t16)));
+			res[j][2] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -4745,9 +4727,9 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		out[i][0] = px + (X * t9 + Y * t12 + Z * t15);
-		out[i][1] = py + (X * t16 + Y * t17 + Z * t20);
-		out[i][2] = pz + (X * t21 + Y * t22 + Z * t23);
+		out[i][0] = px + (fma(Z, t14, fma(X, t8, Y * t11)));
+		out[i][1] = py + (fma(Z, t19, fma(X, t15, Y * t16)));
+		out[i][2] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
 	}
 	return AXISROT_OK;
 }
@@ -4906,7 +4888,7 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 65.52 ulps normwise over every input, proved
+   Rounding error: at most 60.8 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 207 */
@@ -4914,37 +4896,36 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
-	const double t0 = u * u;
-	const double t1 = v * v;
-	const double t2 = w * w;
-	const double t3 = t0 + t1;
-	const double Lm1 = t2 + t3 - 1.0;
-	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t0 = v * v;
+	const double t1 = w * w;
+	const double t2 = fma(u, u, t0);
+	const double Lm1 = t1 + t2 - 1.0;
+	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
-	const double t4 = 0.5 * theta;
-	const axisrot__sc trig = axisrot__sincos(t4);
+	const double t3 = 0.5 * theta;
+	const axisrot__sc trig = axisrot__sincos(t3);
 	const double sh = trig.s;
 	const double ch = trig.c;
-	const double t5 = sh * 2.0;
-	const double S = ch * t5;
-	const double K = sh * t5;
-	const double Kt = K + cK * K;
-	const double St = S + cS * S;
-	const double t6 = -(Kt * (t1 + t2));
-	const double t7 = Kt * (u * v);
-	const double t8 = w * St;
-	const double t9 = t7 - t8;
-	const double t10 = Kt * (u * w);
-	const double t11 = v * St;
-	const double t12 = t10 + t11;
-	const double t13 = t7 + t8;
-	const double t14 = -(Kt * (t0 + t2));
-	const double t15 = Kt * (v * w);
-	const double t16 = u * St;
-	const double t17 = t15 - t16;
-	const double t18 = t10 - t11;
-	const double t19 = t15 + t16;
-	const double t20 = -(t3 * Kt);
+	const double t4 = sh * 2.0;
+	const double S = ch * t4;
+	const double K = sh * t4;
+	const double Kt = fma(cK, K, K);
+	const double St = fma(cS, S, S);
+	const double t5 = -(Kt * (t0 + t1));
+	const double t6 = u * v;
+	const double t7 = w * St;
+	const double t8 = fma(Kt, t6, -t7);
+	const double t9 = u * w;
+	const double t10 = v * St;
+	const double t11 = fma(Kt, t9, t10);
+	const double t12 = fma(Kt, t6, t7);
+	const double t13 = -(Kt * (fma(u, u, t1)));
+	const double t14 = v * w;
+	const double t15 = u * St;
+	const double t16 = fma(Kt, t14, -t15);
+	const double t17 = fma(Kt, t9, -t10);
+	const double t18 = fma(Kt, t14, t15);
+	const double t19 = -(t2 * Kt);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
@@ -4958,9 +4939,9 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (X * t6 + Y * t9 + Z * t12);
-			res[j][1] = py + (X * t13 + Y * t14 + Z * t17);
-			res[j][2] = pz + (X * t18 + Y * t19 + Z * t20);
+			res[j][0] = px + (fma(Z, t11, fma(X, t5, Y * t8)));
+			res[j][1] = py + (fma(Z, t16, fma(X, t12, Y * t13)));
+			res[j][2] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
 		}
 		for (size_t j = 0; j < 8; j++) {
 			out[i + j][0] = res[j][0];
@@ -4973,9 +4954,9 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		out[i][0] = px + (X * t6 + Y * t9 + Z * t12);
-		out[i][1] = py + (X * t13 + Y * t14 + Z * t17);
-		out[i][2] = pz + (X * t18 + Y * t19 + Z * t20);
+		out[i][0] = px + (fma(Z, t11, fma(X, t5, Y * t8)));
+		out[i][1] = py + (fma(Z, t16, fma(X, t12, Y * t13)));
+		out[i][2] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
 	}
 }
 
@@ -5194,7 +5175,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
    the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 73.78 ulps normwise over every input, proved
+   Rounding error: at most 69.04 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 538 */
@@ -5227,38 +5208,37 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
 	const double t0 = u * sc;
 	const double t1 = v * sc;
 	const double t2 = w * sc;
-	const double t3 = t0 * t0;
-	const double t4 = t1 * t1;
-	const double t5 = t2 * t2;
-	const double t6 = t3 + t4;
-	const double L = t5 + t6;
+	const double t3 = t1 * t1;
+	const double t4 = t2 * t2;
+	const double t5 = fma(t0, t0, t3);
+	const double L = t4 + t5;
 	const double l = sqrt(L);
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
-	const double t7 = theta * 0.5;
-	const axisrot__sc trig = axisrot__sincos(t7);
+	const double t6 = theta * 0.5;
+	const axisrot__sc trig = axisrot__sincos(t6);
 	const double sh = trig.s;
 	const double ch = trig.c;
-	const double t8 = sh * 2.0;
-	const double S = ch * t8;
-	const double K = sh * t8;
+	const double t7 = sh * 2.0;
+	const double S = ch * t7;
+	const double K = sh * t7;
 	const double Kt = iL * K;
 	const double St = il * S;
-	const double t9 = -(Kt * (t4 + t5));
-	const double t10 = Kt * (t0 * t1);
-	const double t11 = t2 * St;
-	const double t12 = t10 - t11;
-	const double t13 = Kt * (t0 * t2);
-	const double t14 = t1 * St;
-	const double t15 = t13 + t14;
-	const double t16 = t10 + t11;
-	const double t17 = -(Kt * (t3 + t5));
-	const double t18 = Kt * (t1 * t2);
-	const double t19 = t0 * St;
-	const double t20 = t18 - t19;
-	const double t21 = t13 - t14;
-	const double t22 = t18 + t19;
-	const double t23 = -(t6 * Kt);
+	const double t8 = -(Kt * (t3 + t4));
+	const double t9 = t0 * t1;
+	const double t10 = t2 * St;
+	const double t11 = fma(Kt, t9, -t10);
+	const double t12 = t0 * t2;
+	const double t13 = t1 * St;
+	const double t14 = fma(Kt, t12, t13);
+	const double t15 = fma(Kt, t9, t10);
+	const double t16 = -(Kt * (fma(t0, t0, t4)));
+	const double t17 = t1 * t2;
+	const double t18 = t0 * St;
+	const double t19 = fma(Kt, t17, -t18);
+	const double t20 = fma(Kt, t12, -t13);
+	const double t21 = fma(Kt, t17, t18);
+	const double t22 = -(t5 * Kt);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -5273,9 +5253,9 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			rx[j] = px + (X * t9 + Y * t12 + Z * t15);
-			ry[j] = py + (X * t16 + Y * t17 + Z * t20);
-			rz[j] = pz + (X * t21 + Y * t22 + Z * t23);
+			rx[j] = px + (fma(Z, t14, fma(X, t8, Y * t11)));
+			ry[j] = py + (fma(Z, t19, fma(X, t15, Y * t16)));
+			rz[j] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
 		}
 		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
@@ -5289,9 +5269,9 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		x[i] = px + (X * t9 + Y * t12 + Z * t15);
-		y[i] = py + (X * t16 + Y * t17 + Z * t20);
-		z[i] = pz + (X * t21 + Y * t22 + Z * t23);
+		x[i] = px + (fma(Z, t14, fma(X, t8, Y * t11)));
+		y[i] = py + (fma(Z, t19, fma(X, t15, Y * t16)));
+		z[i] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
 	}
 	return AXISROT_OK;
 }
@@ -5454,7 +5434,7 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 65.52 ulps normwise over every input, proved
+   Rounding error: at most 60.8 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 207 */
@@ -5462,37 +5442,36 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, dou
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
-	const double t0 = u * u;
-	const double t1 = v * v;
-	const double t2 = w * w;
-	const double t3 = t0 + t1;
-	const double Lm1 = t2 + t3 - 1.0;
-	const double cS = Lm1 * (Lm1 * 0.375 - 0.5);
+	const double t0 = v * v;
+	const double t1 = w * w;
+	const double t2 = fma(u, u, t0);
+	const double Lm1 = t1 + t2 - 1.0;
+	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
-	const double t4 = 0.5 * theta;
-	const axisrot__sc trig = axisrot__sincos(t4);
+	const double t3 = 0.5 * theta;
+	const axisrot__sc trig = axisrot__sincos(t3);
 	const double sh = trig.s;
 	const double ch = trig.c;
-	const double t5 = sh * 2.0;
-	const double S = ch * t5;
-	const double K = sh * t5;
-	const double Kt = K + cK * K;
-	const double St = S + cS * S;
-	const double t6 = -(Kt * (t1 + t2));
-	const double t7 = Kt * (u * v);
-	const double t8 = w * St;
-	const double t9 = t7 - t8;
-	const double t10 = Kt * (u * w);
-	const double t11 = v * St;
-	const double t12 = t10 + t11;
-	const double t13 = t7 + t8;
-	const double t14 = -(Kt * (t0 + t2));
-	const double t15 = Kt * (v * w);
-	const double t16 = u * St;
-	const double t17 = t15 - t16;
-	const double t18 = t10 - t11;
-	const double t19 = t15 + t16;
-	const double t20 = -(t3 * Kt);
+	const double t4 = sh * 2.0;
+	const double S = ch * t4;
+	const double K = sh * t4;
+	const double Kt = fma(cK, K, K);
+	const double St = fma(cS, S, S);
+	const double t5 = -(Kt * (t0 + t1));
+	const double t6 = u * v;
+	const double t7 = w * St;
+	const double t8 = fma(Kt, t6, -t7);
+	const double t9 = u * w;
+	const double t10 = v * St;
+	const double t11 = fma(Kt, t9, t10);
+	const double t12 = fma(Kt, t6, t7);
+	const double t13 = -(Kt * (fma(u, u, t1)));
+	const double t14 = v * w;
+	const double t15 = u * St;
+	const double t16 = fma(Kt, t14, -t15);
+	const double t17 = fma(Kt, t9, -t10);
+	const double t18 = fma(Kt, t14, t15);
+	const double t19 = -(t2 * Kt);
 	size_t i = 0;
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
@@ -5507,9 +5486,9 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, dou
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			rx[j] = px + (X * t6 + Y * t9 + Z * t12);
-			ry[j] = py + (X * t13 + Y * t14 + Z * t17);
-			rz[j] = pz + (X * t18 + Y * t19 + Z * t20);
+			rx[j] = px + (fma(Z, t11, fma(X, t5, Y * t8)));
+			ry[j] = py + (fma(Z, t16, fma(X, t12, Y * t13)));
+			rz[j] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
 		}
 		for (size_t j = 0; j < 8; j++)
 			x[i + j] = rx[j];
@@ -5523,8 +5502,8 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, dou
 		const double X = px - a;
 		const double Y = py - b;
 		const double Z = pz - c;
-		x[i] = px + (X * t6 + Y * t9 + Z * t12);
-		y[i] = py + (X * t13 + Y * t14 + Z * t17);
-		z[i] = pz + (X * t18 + Y * t19 + Z * t20);
+		x[i] = px + (fma(Z, t11, fma(X, t5, Y * t8)));
+		y[i] = py + (fma(Z, t16, fma(X, t12, Y * t13)));
+		z[i] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
 	}
 }

@@ -48,50 +48,50 @@
 {"double", "accurate", "two_point_matrix", "orth", 0.7}, /* measured 0.66 */
 {"double", "accurate", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "exact", "line_matrix_unit", "dir-share", 1.3}, /* measured 1.15 */
-{"double", "fast", "line_matrix_unit", "comp", 1500}, /* measured 1.35e+03 */
-{"double", "fast", "line_matrix_unit", "det", 3.4}, /* measured 3.19 */
-{"double", "fast", "line_matrix_unit", "fixed", 4.3}, /* measured 4.08 */
-{"double", "fast", "line_matrix_unit", "inverse", 6.3}, /* measured 5.92 */
-{"double", "fast", "line_matrix_unit", "norm", 3.5}, /* measured 3.25 */
-{"double", "fast", "line_matrix_unit", "orth", 3.4}, /* measured 3.15 */
+{"double", "fast", "line_matrix_unit", "comp", 875}, /* measured 833 */
+{"double", "fast", "line_matrix_unit", "det", 3.7}, /* measured 3.52 */
+{"double", "fast", "line_matrix_unit", "fixed", 2.9}, /* measured 2.76 */
+{"double", "fast", "line_matrix_unit", "inverse", 5.2}, /* measured 4.92 */
+{"double", "fast", "line_matrix_unit", "norm", 3.1}, /* measured 2.88 */
+{"double", "fast", "line_matrix_unit", "orth", 2.9}, /* measured 2.71 */
 {"double", "fast", "line_matrix", "comp", 430}, /* measured 409 */
-{"double", "fast", "line_matrix", "compose", 7.8}, /* measured 7.35 */
-{"double", "fast", "line_matrix", "det", 4.5}, /* measured 4.22 */
-{"double", "fast", "line_matrix", "fixed", 4.2}, /* measured 4 */
-{"double", "fast", "line_matrix", "inverse", 5.8}, /* measured 5.52 */
-{"double", "fast", "line_matrix", "norm", 4.6}, /* measured 4.34 */
+{"double", "fast", "line_matrix", "compose", 7.6}, /* measured 7.16 */
+{"double", "fast", "line_matrix", "det", 4.2}, /* measured 3.98 */
+{"double", "fast", "line_matrix", "fixed", 3.5}, /* measured 3.31 */
+{"double", "fast", "line_matrix", "inverse", 5.9}, /* measured 5.61 */
+{"double", "fast", "line_matrix", "norm", 3.3}, /* measured 3.13 */
 {"double", "fast", "line_matrix", "orth", 3.8}, /* measured 3.57 */
 {"double", "fast", "line_matrix", "period", 15}, /* measured 13.5 */
 {"double", "fast", "line_matrix", "reverse", 0}, /* measured 0 */
 {"double", "fast", "line_matrix", "scale", 4.2}, /* measured 4 */
 {"double", "fast", "line_matrix", "scale2k", 0}, /* measured 0 */
-{"double", "fast", "line_matrix", "vs-point", 5.1}, /* measured 4.8 */
+{"double", "fast", "line_matrix", "vs-point", 5}, /* measured 4.74 */
 {"double", "fast", "line_matrix", "vs-unit", 2.1}, /* measured 2 */
 {"double", "fast", "line_point_unit", "comp", 180}, /* measured 171 */
 {"double", "fast", "line_point_unit", "fixed", 2.1}, /* measured 2 */
-{"double", "fast", "line_point_unit", "norm", 3.4}, /* measured 3.2 */
-{"double", "fast", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
-{"double", "fast", "line_point_unit", "roundtrip", 4.2}, /* measured 4 */
+{"double", "fast", "line_point_unit", "norm", 4.3}, /* measured 4.06 */
+{"double", "fast", "line_point_unit", "on-line-moved", 28}, /* measured 26 */
+{"double", "fast", "line_point_unit", "roundtrip", 6.4}, /* measured 6 */
 {"double", "fast", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
-{"double", "fast", "line_points_soa", "on-line-moved", 40}, /* measured 38 */
+{"double", "fast", "line_points_soa", "on-line-moved", 41}, /* measured 39 */
 {"double", "fast", "line_points_unit", "comp", 23000}, /* measured 2.13e+04 */
 {"double", "fast", "line_points_unit", "in-place", 0}, /* measured 0 */
-{"double", "fast", "line_points_unit", "norm", 5}, /* measured 4.71 */
+{"double", "fast", "line_points_unit", "norm", 4.8}, /* measured 4.53 */
 {"double", "fast", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
 {"double", "fast", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
-{"double", "fast", "line_points", "comp", 63000}, /* measured 5.91e+04 */
+{"double", "fast", "line_points", "comp", 76000}, /* measured 7.2e+04 */
 {"double", "fast", "line_points", "in-place", 0}, /* measured 0 */
-{"double", "fast", "line_points", "norm", 5}, /* measured 4.71 */
-{"double", "fast", "line_points", "on-line-moved", 40}, /* measured 38 */
+{"double", "fast", "line_points", "norm", 6.9}, /* measured 6.48 */
+{"double", "fast", "line_points", "on-line-moved", 41}, /* measured 39 */
 {"double", "fast", "line_points", "soa-vs-aos", 0}, /* measured 0 */
-{"double", "fast", "line_point", "comp", 473}, /* measured 450 */
-{"double", "fast", "line_point", "fixed", 2.1}, /* measured 2 */
-{"double", "fast", "line_point", "norm", 4.7}, /* measured 4.4 */
-{"double", "fast", "line_point", "on-line-moved", 0}, /* measured 0 */
-{"double", "fast", "line_point", "roundtrip", 7.4}, /* measured 7 */
+{"double", "fast", "line_point", "comp", 204}, /* measured 194 */
+{"double", "fast", "line_point", "fixed", 1.1}, /* measured 1 */
+{"double", "fast", "line_point", "norm", 4.5}, /* measured 4.24 */
+{"double", "fast", "line_point", "on-line-moved", 14}, /* measured 13 */
+{"double", "fast", "line_point", "roundtrip", 6.4}, /* measured 6 */
 {"double", "fast", "two_point_matrix", "comp", 430}, /* measured 409 */
-{"double", "fast", "two_point_matrix", "det", 4.5}, /* measured 4.27 */
-{"double", "fast", "two_point_matrix", "norm", 3.1}, /* measured 2.94 */
+{"double", "fast", "two_point_matrix", "det", 4}, /* measured 3.77 */
+{"double", "fast", "two_point_matrix", "norm", 3.9}, /* measured 3.65 */
 {"double", "fast", "two_point_matrix", "orth", 3.9}, /* measured 3.62 */
 {"double", "fast", "two_point_matrix", "vs-direction", 0}, /* measured 0 */
 {"double", "paper", "line_matrix_unit", "comp", 1.3e+16}, /* measured 1.17e+16 */
@@ -450,35 +450,35 @@
 {"double", "accurate", "axis_point", "norm", 0.5001}, /* measured 0.5, proved */
 {"double", "accurate", "axis_point", "roundtrip", 1.1}, /* measured 1 */
 {"double", "exact", "axis_matrix_unit", "dir-share", 1.2}, /* measured 1.05 */
-{"double", "fast", "axis_matrix_unit", "comp", 3400}, /* measured 3.23e+03 */
-{"double", "fast", "axis_matrix_unit", "compose", 3.4}, /* measured 3.21 */
+{"double", "fast", "axis_matrix_unit", "comp", 3300}, /* measured 3.11e+03 */
+{"double", "fast", "axis_matrix_unit", "compose", 3}, /* measured 2.82 */
 {"double", "fast", "axis_matrix_unit", "det", 3.4}, /* measured 3.23 */
-{"double", "fast", "axis_matrix_unit", "fixed", 3.6}, /* measured 3.34 */
+{"double", "fast", "axis_matrix_unit", "fixed", 3.4}, /* measured 3.2 */
 {"double", "fast", "axis_matrix_unit", "inverse", 3.1}, /* measured 2.89 */
-{"double", "fast", "axis_matrix_unit", "norm", 1.7}, /* measured 1.56 */
+{"double", "fast", "axis_matrix_unit", "norm", 1.7}, /* measured 1.54 */
 {"double", "fast", "axis_matrix_unit", "orth", 3.1}, /* measured 2.89 */
 {"double", "fast", "axis_matrix_unit", "period", 5.4}, /* measured 5.12 */
 {"double", "fast", "axis_matrix_unit", "reverse", 0}, /* measured 0 */
-{"double", "fast", "axis_matrix_unit", "vs-point", 4}, /* measured 3.8 */
+{"double", "fast", "axis_matrix_unit", "vs-point", 3.9}, /* measured 3.63 */
 {"double", "fast", "axis_matrix", "comp", 192}, /* measured 182 */
-{"double", "fast", "axis_matrix", "compose", 3.8}, /* measured 3.61 */
-{"double", "fast", "axis_matrix", "det", 4.5}, /* measured 4.26 */
+{"double", "fast", "axis_matrix", "compose", 4.6}, /* measured 4.29 */
+{"double", "fast", "axis_matrix", "det", 4.8}, /* measured 4.57 */
 {"double", "fast", "axis_matrix", "fixed", 4.6}, /* measured 4.34 */
 {"double", "fast", "axis_matrix", "inverse", 4}, /* measured 3.79 */
 {"double", "fast", "axis_matrix", "norm", 2.2}, /* measured 2.01 */
 {"double", "fast", "axis_matrix", "orth", 4}, /* measured 3.79 */
 {"double", "fast", "axis_matrix", "period", 6.4}, /* measured 6 */
 {"double", "fast", "axis_matrix", "reverse", 0}, /* measured 0 */
-{"double", "fast", "axis_matrix", "scale", 4.2}, /* measured 4 */
+{"double", "fast", "axis_matrix", "scale", 3.2}, /* measured 3 */
 {"double", "fast", "axis_matrix", "scale2k", 0}, /* measured 0 */
-{"double", "fast", "axis_matrix", "vs-point", 5.7}, /* measured 5.42 */
+{"double", "fast", "axis_matrix", "vs-point", 4.1}, /* measured 3.85 */
 {"double", "fast", "axis_matrix", "vs-unit", 1.1}, /* measured 1 */
 {"double", "fast", "axis_point_unit", "comp", 226}, /* measured 215 */
-{"double", "fast", "axis_point_unit", "norm", 4.6}, /* measured 4.31 */
+{"double", "fast", "axis_point_unit", "norm", 4.6}, /* measured 4.3 */
 {"double", "fast", "axis_point_unit", "roundtrip", 6.4}, /* measured 6 */
-{"double", "fast", "axis_point", "comp", 1600}, /* measured 1.48e+03 */
-{"double", "fast", "axis_point", "norm", 5.3}, /* measured 4.97 */
-{"double", "fast", "axis_point", "roundtrip", 11}, /* measured 10 */
+{"double", "fast", "axis_point", "comp", 600}, /* measured 571 */
+{"double", "fast", "axis_point", "norm", 5.4}, /* measured 5.13 */
+{"double", "fast", "axis_point", "roundtrip", 8.4}, /* measured 8 */
 {"double", "paper", "axis_matrix_unit", "comp", 1.1e+17}, /* measured 9.72e+16 */
 {"double", "paper", "axis_matrix_unit", "compose", 1.9}, /* measured 1.75 */
 {"double", "paper", "axis_matrix_unit", "det", 4.5}, /* measured 4.2 */
@@ -735,16 +735,16 @@
 {"double", "fast", "rz", "inverse", 0.8}, /* measured 0.758 */
 {"double", "fast", "rz", "norm", 0.4}, /* measured 0.316 */
 {"double", "fast", "rz", "orth", 0.8}, /* measured 0.758 */
-{"double", "fast", "xyz", "comp", 63}, /* measured 60 */
-{"double", "fast", "xyz", "det", 1.8}, /* measured 1.71 */
-{"double", "fast", "xyz", "norm", 1}, /* measured 0.93 */
-{"double", "fast", "xyz", "orth", 1.9}, /* measured 1.78 */
-{"double", "fast", "xyz", "vs-product", 0.7}, /* measured 0.587 */
-{"double", "fast", "zyx", "comp", 62}, /* measured 59 */
+{"double", "fast", "xyz", "comp", 49}, /* measured 46 */
+{"double", "fast", "xyz", "det", 1.9}, /* measured 1.75 */
+{"double", "fast", "xyz", "norm", 0.9}, /* measured 0.782 */
+{"double", "fast", "xyz", "orth", 1.7}, /* measured 1.56 */
+{"double", "fast", "xyz", "vs-product", 0.6}, /* measured 0.514 */
+{"double", "fast", "zyx", "comp", 44}, /* measured 41 */
 {"double", "fast", "zyx", "det", 1.8}, /* measured 1.71 */
-{"double", "fast", "zyx", "norm", 1}, /* measured 0.878 */
-{"double", "fast", "zyx", "orth", 1.9}, /* measured 1.8 */
-{"double", "fast", "zyx", "vs-product", 0.7}, /* measured 0.619 */
+{"double", "fast", "zyx", "norm", 0.9}, /* measured 0.846 */
+{"double", "fast", "zyx", "orth", 1.9}, /* measured 1.73 */
+{"double", "fast", "zyx", "vs-product", 0.7}, /* measured 0.634 */
 {"double", "paper", "rx", "comp", 1.1}, /* measured 1 */
 {"double", "paper", "rx", "det", 0.7}, /* measured 0.649 */
 {"double", "paper", "rx", "inverse", 0.7}, /* measured 0.649 */
@@ -956,18 +956,18 @@
 {"double", "accurate", "xyz_deg", "norm", 0.2501}, /* measured 0.25, proved */
 {"double", "accurate", "zyx_deg", "norm", 0.2501}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_deg", "norm", 2}, /* measured 1.83 */
-{"double", "fast", "axis_matrix_unit_deg", "norm", 1.7}, /* measured 1.53 */
-{"double", "fast", "axis_point_deg", "norm", 5.4}, /* measured 5.11 */
+{"double", "fast", "axis_matrix_unit_deg", "norm", 1.6}, /* measured 1.49 */
+{"double", "fast", "axis_point_deg", "norm", 4.9}, /* measured 4.66 */
 {"double", "fast", "axis_point_unit_deg", "norm", 4.5}, /* measured 4.28 */
-{"double", "fast", "line_matrix_deg", "norm", 3.8}, /* measured 3.61 */
-{"double", "fast", "line_matrix_unit_deg", "norm", 4.4}, /* measured 4.13 */
+{"double", "fast", "line_matrix_deg", "norm", 3.7}, /* measured 3.44 */
+{"double", "fast", "line_matrix_unit_deg", "norm", 2.6}, /* measured 2.44 */
 {"double", "fast", "line_point_deg", "norm", 5.5}, /* measured 5.21 */
-{"double", "fast", "line_point_unit_deg", "norm", 5.7}, /* measured 5.34 */
+{"double", "fast", "line_point_unit_deg", "norm", 4.7}, /* measured 4.47 */
 {"double", "fast", "rx_deg", "norm", 0.2501}, /* measured 0.249, proved */
 {"double", "fast", "ry_deg", "norm", 0.2501}, /* measured 0.249, proved */
 {"double", "fast", "rz_deg", "norm", 0.2501}, /* measured 0.249, proved */
-{"double", "fast", "xyz_deg", "norm", 1}, /* measured 0.932 */
-{"double", "fast", "zyx_deg", "norm", 1}, /* measured 0.914 */
+{"double", "fast", "xyz_deg", "norm", 0.9}, /* measured 0.834 */
+{"double", "fast", "zyx_deg", "norm", 1}, /* measured 0.9 */
 {"float", "accurate", "axis_matrix_deg", "norm", 0.2501}, /* measured 0.25, proved */
 {"float", "accurate", "axis_matrix_unit_deg", "norm", 0.2501}, /* measured 0.25, proved */
 {"float", "accurate", "axis_point_deg", "norm", 0.5001}, /* measured 0.499, proved */
@@ -1034,12 +1034,12 @@
 {"double", "fast", "axis_point_jacobian", "norm", 5.2}, /* measured 4.87 */
 {"double", "fast", "line_matrix_dtheta", "norm", 2.1}, /* measured 1.93 */
 {"double", "fast", "line_point_jacobian", "J-direction", 1.8}, /* measured 1.65 */
-{"double", "fast", "line_point_jacobian", "J-position", 2}, /* measured 1.87 */
+{"double", "fast", "line_point_jacobian", "J-position", 1.9}, /* measured 1.8 */
 {"double", "fast", "line_point_jacobian", "J-theta", 2.6}, /* measured 2.46 */
 {"double", "fast", "line_point_jacobian", "norm", 4.8}, /* measured 4.51 */
 {"double", "fast", "line_point_jacobian", "scale-free", 0.6}, /* measured 0.555 */
 {"double", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
-{"double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
+{"double", "fast", "line_point_jacobian", "vs-point", 2.1}, /* measured 2 */
 {"float", "accurate", "axis_point_jacobian", "J-norm", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "axis_point_jacobian", "norm", 0.5001}, /* measured 0.499, proved */
 {"float", "accurate", "line_matrix_dtheta", "norm", 0.5001}, /* measured 0.5, proved */
@@ -1085,84 +1085,84 @@
 {"double", "paper", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "paper", "line_matrix", "norm-searched", 9.9}, /* measured 9.34 */
 {"double", "fast", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix", "norm-searched", 11}, /* measured 10 */
+{"double", "fast", "line_matrix", "norm-searched", 6.4}, /* measured 6.01 */
 {"double", "accurate", "line_matrix_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"double", "paper", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "paper", "line_matrix_unit", "norm-searched", 8.9}, /* measured 8.46 */
 {"double", "fast", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix_unit", "norm-searched", 9.1}, /* measured 8.64 */
+{"double", "fast", "line_matrix_unit", "norm-searched", 3.9}, /* measured 3.64 */
 {"double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "paper", "line_point", "norm-subnormal", 2.7}, /* measured 2.51 */
 {"double", "paper", "line_point", "norm-searched", 14}, /* measured 13.1 */
-{"double", "fast", "line_point", "norm-subnormal", 3}, /* measured 2.81 */
-{"double", "fast", "line_point", "norm-searched", 20}, /* measured 18.6 */
+{"double", "fast", "line_point", "norm-subnormal", 2.9}, /* measured 2.74 */
+{"double", "fast", "line_point", "norm-searched", 9.1}, /* measured 8.6 */
 {"double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"double", "paper", "line_point_unit", "norm-subnormal", 2.7}, /* measured 2.51 */
 {"double", "paper", "line_point_unit", "norm-searched", 13}, /* measured 12.1 */
-{"double", "fast", "line_point_unit", "norm-subnormal", 3}, /* measured 2.81 */
-{"double", "fast", "line_point_unit", "norm-searched", 16}, /* measured 14.6 */
+{"double", "fast", "line_point_unit", "norm-subnormal", 2.9}, /* measured 2.74 */
+{"double", "fast", "line_point_unit", "norm-searched", 11}, /* measured 10.2 */
 {"double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"double", "accurate", "axis_matrix", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "paper", "axis_matrix", "norm-subnormal", 1}, /* measured 0.936 */
 {"double", "paper", "axis_matrix", "norm-searched", 3.2}, /* measured 3.04 */
 {"double", "fast", "axis_matrix", "norm-subnormal", 1.2}, /* measured 1.08 */
-{"double", "fast", "axis_matrix", "norm-searched", 3.3}, /* measured 3.14 */
+{"double", "fast", "axis_matrix", "norm-searched", 2.8}, /* measured 2.64 */
 {"double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"double", "accurate", "axis_matrix_unit", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "paper", "axis_matrix_unit", "norm-subnormal", 1}, /* measured 0.927 */
 {"double", "paper", "axis_matrix_unit", "norm-searched", 2.1}, /* measured 1.98 */
 {"double", "fast", "axis_matrix_unit", "norm-subnormal", 1.2}, /* measured 1.08 */
-{"double", "fast", "axis_matrix_unit", "norm-searched", 2.5}, /* measured 2.36 */
+{"double", "fast", "axis_matrix_unit", "norm-searched", 2.2}, /* measured 2.07 */
 {"double", "accurate", "axis_point", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.04 */
 {"double", "paper", "axis_point", "norm-searched", 16}, /* measured 14.3 */
-{"double", "fast", "axis_point", "norm-subnormal", 5.3}, /* measured 5.03 */
-{"double", "fast", "axis_point", "norm-searched", 13}, /* measured 11.8 */
+{"double", "fast", "axis_point", "norm-subnormal", 3.5}, /* measured 3.3 */
+{"double", "fast", "axis_point", "norm-searched", 11}, /* measured 9.79 */
 {"double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"double", "paper", "axis_point_unit", "norm-subnormal", 2.2}, /* measured 2.04 */
 {"double", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 9.95 */
-{"double", "fast", "axis_point_unit", "norm-subnormal", 3.2}, /* measured 3.03 */
-{"double", "fast", "axis_point_unit", "norm-searched", 12}, /* measured 11.4 */
+{"double", "fast", "axis_point_unit", "norm-subnormal", 3.5}, /* measured 3.3 */
+{"double", "fast", "axis_point_unit", "norm-searched", 5.9}, /* measured 5.54 */
 {"double", "accurate", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "paper", "two_point_matrix", "norm-searched", 9.3}, /* measured 8.77 */
-{"double", "fast", "two_point_matrix", "norm-searched", 9.7}, /* measured 9.15 */
+{"double", "fast", "two_point_matrix", "norm-searched", 5.5}, /* measured 5.15 */
 {"double", "accurate", "line_matrix_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix_deg", "norm-searched", 10}, /* measured 9.5 */
+{"double", "fast", "line_matrix_deg", "norm-searched", 6.7}, /* measured 6.34 */
 {"double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix_unit_deg", "norm-searched", 7.3}, /* measured 6.9 */
+{"double", "fast", "line_matrix_unit_deg", "norm-searched", 5.2}, /* measured 4.93 */
 {"double", "accurate", "line_point_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "line_point_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
-{"double", "fast", "line_point_deg", "norm-searched", 14}, /* measured 13.3 */
+{"double", "fast", "line_point_deg", "norm-searched", 12}, /* measured 11.3 */
 {"double", "accurate", "line_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_unit_deg", "norm-searched", 0.5004}, /* measured 0.5, proved */
 {"double", "fast", "line_point_unit_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
-{"double", "fast", "line_point_unit_deg", "norm-searched", 13}, /* measured 11.9 */
+{"double", "fast", "line_point_unit_deg", "norm-searched", 11}, /* measured 9.86 */
 {"double", "accurate", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
 {"double", "accurate", "axis_matrix_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
-{"double", "fast", "axis_matrix_deg", "norm-subnormal", 1.1}, /* measured 1.01 */
-{"double", "fast", "axis_matrix_deg", "norm-searched", 3.1}, /* measured 2.95 */
+{"double", "fast", "axis_matrix_deg", "norm-subnormal", 1}, /* measured 0.883 */
+{"double", "fast", "axis_matrix_deg", "norm-searched", 2.6}, /* measured 2.45 */
 {"double", "accurate", "axis_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
 {"double", "accurate", "axis_matrix_unit_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
-{"double", "fast", "axis_matrix_unit_deg", "norm-subnormal", 1.1}, /* measured 1.01 */
-{"double", "fast", "axis_matrix_unit_deg", "norm-searched", 2.2}, /* measured 2.07 */
+{"double", "fast", "axis_matrix_unit_deg", "norm-subnormal", 0.8}, /* measured 0.759 */
+{"double", "fast", "axis_matrix_unit_deg", "norm-searched", 1.7}, /* measured 1.57 */
 {"double", "accurate", "axis_point_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
-{"double", "fast", "axis_point_deg", "norm-subnormal", 3.6}, /* measured 3.42 */
-{"double", "fast", "axis_point_deg", "norm-searched", 11}, /* measured 9.93 */
+{"double", "fast", "axis_point_deg", "norm-subnormal", 3.5}, /* measured 3.31 */
+{"double", "fast", "axis_point_deg", "norm-searched", 7.6}, /* measured 7.2 */
 {"double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
-{"double", "fast", "axis_point_unit_deg", "norm-subnormal", 3.1}, /* measured 2.92 */
-{"double", "fast", "axis_point_unit_deg", "norm-searched", 8.8}, /* measured 8.34 */
+{"double", "fast", "axis_point_unit_deg", "norm-subnormal", 3.5}, /* measured 3.31 */
+{"double", "fast", "axis_point_unit_deg", "norm-searched", 5.1}, /* measured 4.85 */
 {"double", "accurate", "line_point_jacobian", "audit-norm", 0.5007}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5007}, /* measured 0.506, proved */
@@ -1186,13 +1186,13 @@
 {"double", "paper", "line_points", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points", "norm-searched", 16}, /* measured 14.6 */
 {"double", "fast", "line_points", "norm-subnormal", 2.1}, /* measured 2 */
-{"double", "fast", "line_points", "norm-searched", 16}, /* measured 14.9 */
+{"double", "fast", "line_points", "norm-searched", 8.7}, /* measured 8.21 */
 {"double", "accurate", "line_points_unit", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"double", "paper", "line_points_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points_unit", "norm-searched", 14}, /* measured 12.8 */
-{"double", "fast", "line_points_unit", "norm-subnormal", 1.8}, /* measured 1.66 */
-{"double", "fast", "line_points_unit", "norm-searched", 14}, /* measured 12.5 */
+{"double", "fast", "line_points_unit", "norm-subnormal", 2.1}, /* measured 1.91 */
+{"double", "fast", "line_points_unit", "norm-searched", 9}, /* measured 8.49 */
 {"double", "accurate", "line_points_soa", "norm", 0.5002}, /* measured 0.498, proved */
 {"double", "accurate", "line_points_soa", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points_soa", "norm-searched", 0.5002}, /* measured 0.5, proved */
@@ -1201,16 +1201,16 @@
 {"double", "paper", "line_points_soa", "norm-searched", 16}, /* measured 14.6 */
 {"double", "fast", "line_points_soa", "norm", 3.4}, /* measured 3.2 */
 {"double", "fast", "line_points_soa", "norm-subnormal", 2.1}, /* measured 2 */
-{"double", "fast", "line_points_soa", "norm-searched", 16}, /* measured 14.9 */
+{"double", "fast", "line_points_soa", "norm-searched", 8.7}, /* measured 8.21 */
 {"double", "accurate", "line_points_soa_unit", "norm", 0.5005}, /* measured 0.498, proved */
 {"double", "accurate", "line_points_soa_unit", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points_soa_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"double", "paper", "line_points_soa_unit", "norm", 3.7}, /* measured 3.45 */
 {"double", "paper", "line_points_soa_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.8 */
-{"double", "fast", "line_points_soa_unit", "norm", 3.2}, /* measured 3 */
-{"double", "fast", "line_points_soa_unit", "norm-subnormal", 1.8}, /* measured 1.66 */
-{"double", "fast", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.5 */
+{"double", "fast", "line_points_soa_unit", "norm", 3.4}, /* measured 3.2 */
+{"double", "fast", "line_points_soa_unit", "norm-subnormal", 2.1}, /* measured 1.91 */
+{"double", "fast", "line_points_soa_unit", "norm-searched", 9}, /* measured 8.49 */
 {"float", "accurate", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "line_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */

@@ -148,7 +148,7 @@ static int eval_args(env_t *e, const sexp_t *s, mpfr_t *a, int n)
 static int eval_list(env_t *e, const sexp_t *s, mpfr_t r)
 {
 	const char *op;
-	mpfr_t a[2];
+	mpfr_t a[3];
 	int ok = 1;
 	if (s->n == 0 || s->item[0]->kind != SEXP_ATOM) {
 		snprintf(e->error, sizeof e->error, "line %d: not an operation", s->line);
@@ -205,6 +205,7 @@ static int eval_list(env_t *e, const sexp_t *s, mpfr_t r)
 	}
 	mpfr_init2(a[0], PREC);
 	mpfr_init2(a[1], PREC);
+	mpfr_init2(a[2], PREC);
 	if (strcmp(op, "-") == 0 && s->n == 2) {
 		ok = eval_args(e, s, a, 1) && (mpfr_neg(r, a[0], MPFR_RNDN), 1);
 	} else if (strchr("+-*/", op[0]) && !op[1]) {
@@ -257,12 +258,15 @@ static int eval_list(env_t *e, const sexp_t *s, mpfr_t r)
 			mpfr_set_si(r, mpfr_less_p(a[0], a[1]), MPFR_RNDN);
 		else
 			mpfr_set_si(r, mpfr_greater_p(a[0], a[1]), MPFR_RNDN);
+	} else if (!strcmp(op, "fma")) {
+		ok = eval_args(e, s, a, 3) && (mpfr_fma(r, a[0], a[1], a[2], MPFR_RNDN), 1);
 	} else {
 		snprintf(e->error, sizeof e->error, "line %d: unknown operation '%s'", s->line, op);
 		ok = 0;
 	}
 	mpfr_clear(a[0]);
 	mpfr_clear(a[1]);
+	mpfr_clear(a[2]);
 	return ok;
 }
 

@@ -42,7 +42,8 @@ for args in "" "frobnicate" "c --type quad $data" "c --nope $data" "expr --matri
 	    "verify $data" "c --layout diagonal $data" "c --vectors sideways $data" "c --prefix 9lives $data" \
 	    "c --only line_matrix,nope $data" "c --library --prefix gl_ $data" "c --style fancy $data" \
 	    "c --form both $data" "c --qualifier" "verify $data gen/published.txt --layout x" \
-	    "gappa --derivative-types quad -o /tmp $data" "c --libm-trig $data" "c --style paper --libm-trig $data"; do
+	    "gappa --derivative-types quad -o /tmp $data" "c --libm-trig $data" "c --style paper --libm-trig $data" \
+	    "c --no-fma $data" "c --style paper,accurate --no-fma $data"; do
 	"$gen" $args > /dev/null 2> /tmp/t-gen-cli.$$
 	rc=$?
 	if [ "$rc" = 2 ] && grep -q "^Try 'axisrot-gen" /tmp/t-gen-cli.$$ && [ "$(wc -l < /tmp/t-gen-cli.$$)" -le 3 ]; then ok

@@ -5,7 +5,8 @@
 # (gcc -std=c99, a header's checked by gcc and built by g++; -Wall -Wextra
 # -pedantic -Werror) and checked against the library by regen-harness.c, but for column-major
 # storage, whose code must be its row-major transposed twin's (compared,
-# comments aside: the same bits); --fma likewise, within
+# comments aside: the same bits); --fma (the accurate style's plain
+# arithmetic fused) and --no-fma (the fast style's not) likewise, within
 # 8 ulps normwise; --qualifier '__host__ __device__' compiles with nvcc where it is
 # installed; and `verify` proves what each combination emits.  The
 # combinations run as many at a time as there are processors (each one is
@@ -123,6 +124,9 @@ for type in double float long-double; do
 	# every function, accurate, with fma()
 	spawn run "$type-fma" "--type $type --fma --header-only --prefix gen_" \
 		"-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=$id -DCOLMAJOR=0 -DROWVEC=0 -DSTYLE=0 -DFORM=0 -DFMA=1" h
+	# every function, fast, without the fma() the library's has
+	spawn run "$type-no-fma" "--type $type --style fast --no-fma --header-only --prefix gen_" \
+		"-DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ -DTYPE_ID=$id -DCOLMAJOR=0 -DROWVEC=0 -DSTYLE=2 -DFORM=0 -DFMA=1" h
 done
 # the library's double-word functions, built with target clones and
 # hardware fma, against the same code compiled portably (Dekker's exact
@@ -141,7 +145,12 @@ for build in "-O2 -march=x86-64" "-O0"; do
 done
 xargs -d '\n' -n 1 -P "$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)" "$0" "$gen" "$lib" --job < "$dir/jobs"
 for f in "$dir"/*-extreme-*.log; do tail -1 "$f"; done
-grep -q 'fma(' "$dir/double-fma.h" && ok fma-emitted || bad fma-emitted "--fma emitted no fma()"
+# fma() but the double-word helpers' exact product (in double the accurate
+# style is double-word, in float plain arithmetic in double; the fast
+# derivatives' double-word part reads the helpers too)
+fused() { grep 'fma(' "$dir/$1" | grep -qv '_dd_make(p, fma(a, b, -p))'; }
+fused float-fma.h && ok fma-emitted || bad fma-emitted "--fma emitted no fma()"
+! fused double-no-fma.h && ok no-fma || bad no-fma "--no-fma emitted fma()"
 
 # CUDA: __host__ __device__, compiled by nvcc (nothing runs on a GPU)
 nvcc=$(command -v nvcc || ls /usr/local/cuda/bin/nvcc 2>/dev/null)
