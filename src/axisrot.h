@@ -201,67 +201,67 @@
      generator writes for the same code (make prove-bounds):
                             paper                      fast
                             double   float    long d.  double   float    long d.
-       axis_matrix          10.3     10.4     11.5     21       0.301    26.9
-       axis_matrix_deg      -        -        -        23       0.301    25.2
-       axis_matrix_unit     3.94     3.94     4.76     15.5     0.301    39.5
-       axis_matrix_unit_deg -        -        -        16       0.301    38
-       axis_point           123      123      132      134      0.501    162
-       axis_point_deg       -        -        -        126      0.501    140
+       axis_matrix          10.3     10.4     11.5     19.8     0.301    26.9
+       axis_matrix_deg      -        -        -        20.7     0.301    25.2
+       axis_matrix_unit     3.94     3.94     4.76     14.3     0.301    39.5
+       axis_matrix_unit_deg -        -        -        14.8     0.301    38
+       axis_point           124      123      132      120      0.501    162
+       axis_point_deg       -        -        -        109      0.501    140
        axis_point_jacobian  -        -        -        1830     0.501    2020
-       axis_point_unit      38.9     38.9     43.7     97.4     0.501    233
-       axis_point_unit_deg  -        -        -        86.8     0.501    203
-       line_matrix          111      112      119      124      0.501    149
-       line_matrix_deg      -        -        -        116      0.501    126
+       axis_point_unit      38.9     38.9     43.7     85.9     0.501    234
+       axis_point_unit_deg  -        -        -        75.5     0.501    203
+       line_matrix          111      112      119      114      0.501    149
+       line_matrix_deg      -        -        -        101      0.501    127
        line_matrix_dtheta   -        -        -        285      2.41     338
-       line_matrix_unit     35.6     35.6     40.7     87.8     0.501    224
-       line_matrix_unit_deg -        -        -        82.2     0.501    198
-       line_point           247      248      262      288      0.501    360
-       line_point_deg       -        -        -        260      0.501    283
+       line_matrix_unit     35.6     35.6     40.7     79.4     0.501    224
+       line_matrix_unit_deg -        -        -        74.2     0.501    198
+       line_point           247      248      262      252      0.501    360
+       line_point_deg       -        -        -        227      0.501    283
        line_point_jacobian  -        -        -        4320     0.601    4720
-       line_point_unit      82.9     82.9     93       204      0.501    475
-       line_point_unit_deg  -        -        -        181      0.501    413
-       line_points          613      612      641      538      0.501    638
-       line_points_soa      613      612      641      538      0.501    638
-       line_points_soa_unit 76.7     76.7     86.3     207      0.501    476
-       line_points_unit     76.7     76.7     86.3     207      0.501    476
+       line_point_unit      82.9     82.9     93       184      0.501    475
+       line_point_unit_deg  -        -        -        161      0.501    413
+       line_points          613      612      641      492      0.501    638
+       line_points_soa      613      612      641      492      0.501    638
+       line_points_soa_unit 76.7     76.7     86.3     189      0.501    476
+       line_points_unit     76.7     76.7     86.3     189      0.501    476
        rx                   0.601    0.601    1.21     0.601    0.301    1.21
        rx_deg               -        -        -        0.301    0.301    0.301
        ry                   0.601    0.601    1.21     0.601    0.301    1.21
        ry_deg               -        -        -        0.301    0.301    0.301
        rz                   0.601    0.601    1.21     0.601    0.301    1.21
        rz_deg               -        -        -        0.301    0.301    0.301
-       two_point_matrix     437      437      452      350      0.501    394
-       xyz                  4.51     4.51     7.51     4.51     0.301    7.51
-       xyz_deg              -        -        -        3.01     0.301    3.01
-       zyx                  4.51     4.51     7.51     4.51     0.301    7.51
-       zyx_deg              -        -        -        3.01     0.301    3.01
+       two_point_matrix     438      437      452      330      0.501    394
+       xyz                  4.51     4.51     7.51     4.21     0.301    7.51
+       xyz_deg              -        -        -        2.71     0.301    3.01
+       zyx                  4.51     4.51     7.51     4.21     0.301    7.51
+       zyx_deg              -        -        -        2.71     0.301    3.01
      and for the accurate style (each double-word helper within its own
      proved error, as above):
                             accurate
                             double   float    long d.
-       axis_matrix          0.312    0.301    0.313
+       axis_matrix          0.301    0.301    0.301
        axis_matrix_deg      0.301    0.301    0.301
-       axis_matrix_unit     0.303    0.301    0.304
+       axis_matrix_unit     0.301    0.301    0.301
        axis_matrix_unit_deg 0.601    0.601    0.601
-       axis_point           0.557    0.501    0.564
+       axis_point           0.501    0.501    0.501
        axis_point_deg       0.501    0.501    0.501
-       axis_point_jacobian  1.4      0.501    1.58
-       axis_point_unit      0.517    0.501    0.52
+       axis_point_jacobian  0.506    0.501    0.506
+       axis_point_unit      0.501    0.501    0.501
        axis_point_unit_deg  0.501    0.501    0.501
-       line_matrix          0.557    0.501    0.564
+       line_matrix          0.501    0.501    0.501
        line_matrix_deg      0.501    0.501    0.501
-       line_matrix_dtheta   4.82     2.41     4.82
-       line_matrix_unit     0.517    0.501    0.52
+       line_matrix_dtheta   4.81     2.41     4.81
+       line_matrix_unit     0.501    0.501    0.501
        line_matrix_unit_deg 0.601    0.601    0.601
-       line_point           0.613    0.501    0.627
+       line_point           0.501    0.501    0.501
        line_point_deg       0.501    0.501    0.501
-       line_point_jacobian  2.56     0.601    2.75
-       line_point_unit      0.534    0.501    0.539
+       line_point_jacobian  0.601    0.601    0.601
+       line_point_unit      0.501    0.501    0.501
        line_point_unit_deg  0.501    0.501    0.501
-       line_points          0.547    0.501    0.552
-       line_points_soa      0.547    0.501    0.552
-       line_points_soa_unit 0.534    0.501    0.539
-       line_points_unit     0.534    0.501    0.539
+       line_points          0.501    0.501    0.501
+       line_points_soa      0.501    0.501    0.501
+       line_points_soa_unit 0.501    0.501    0.501
+       line_points_unit     0.501    0.501    0.501
        rx                   0.301    0.301    0.301
        rx_deg               0.301    0.301    0.301
        ry                   0.301    0.301    0.301
@@ -271,10 +271,10 @@
        t_p1                 -        0.501    -
        t_xz                 0.301    0.301    0.301
        t_z                  0.301    0.301    0.301
-       two_point_matrix     0.557    0.501    0.564
-       xyz                  0.302    0.301    0.302
+       two_point_matrix     0.501    0.501    0.501
+       xyz                  0.301    0.301    0.301
        xyz_deg              0.301    0.301    0.301
-       zyx                  0.302    0.301    0.302
+       zyx                  0.301    0.301    0.301
        zyx_deg              0.301    0.301    0.301
      The other functions' figures are measured, not proved.
  */

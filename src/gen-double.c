@@ -757,7 +757,7 @@ axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.557 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, double c,
 	double u, double v, double w, double theta)
 {
@@ -893,7 +893,7 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
    Rounding error: at most 29.35 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 124 */
+   Gappa certifies 114 */
 AXISROT__CLONES int axisrot_fast_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -959,7 +959,7 @@ AXISROT__CLONES int axisrot_fast_line_matrix(double m[4][4], double a, double b,
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.517 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_line_matrix_unit(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -1066,7 +1066,7 @@ void axisrot_paper_line_matrix_unit(double m[4][4], double a, double b,
    Rounding error: at most 24.71 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 87.8 */
+   Gappa certifies 79.4 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -1119,7 +1119,7 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit(double m[4][4], double a, dou
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.613 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -1223,7 +1223,7 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
    Rounding error: at most 75.04 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 288 */
+   Gappa certifies 252 */
 AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -1275,7 +1275,7 @@ AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, dou
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5005 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.534 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_line_point_unit(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -1348,7 +1348,7 @@ void axisrot_paper_line_point_unit(double p[3], double x, double y,
    Rounding error: at most 63.11 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 204 */
+   Gappa certifies 184 */
 AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -1387,7 +1387,7 @@ AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double 
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.312 */
+   Gappa certifies 0.301 */
 AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, double w,
 	double theta)
 {
@@ -1492,7 +1492,7 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
    Rounding error: at most 5.165 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 21 */
+   Gappa certifies 19.8 */
 AXISROT__CLONES int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -1545,7 +1545,7 @@ AXISROT__CLONES int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.303 */
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_axis_matrix_unit(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -1623,7 +1623,7 @@ void axisrot_paper_axis_matrix_unit(double m[3][3], double u, double v,
    Rounding error: at most 4.504 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 15.5 */
+   Gappa certifies 14.3 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -1666,7 +1666,7 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, dou
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.557 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1719,7 +1719,7 @@ AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 28.43 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 123 */
+   Gappa certifies 124 */
 int axisrot_paper_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1755,7 +1755,7 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
    Rounding error: at most 31.75 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 134 */
+   Gappa certifies 120 */
 AXISROT__CLONES int axisrot_fast_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1800,7 +1800,7 @@ AXISROT__CLONES int axisrot_fast_axis_point(double p[3], double x, double y, dou
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.517 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_axis_point_unit(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
@@ -1859,7 +1859,7 @@ void axisrot_paper_axis_point_unit(double p[3], double x, double y,
    Rounding error: at most 26.73 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 97.4 */
+   Gappa certifies 85.9 */
 AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -1891,7 +1891,7 @@ AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double 
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.557 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
@@ -1968,7 +1968,7 @@ AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 28.04 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 437 */
+   Gappa certifies 438 */
 int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
@@ -2033,7 +2033,7 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
    Rounding error: at most 30.77 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 350 */
+   Gappa certifies 330 */
 AXISROT__CLONES int axisrot_fast_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
@@ -2362,7 +2362,7 @@ void axisrot_fast_rz(double m[4][4], double gamma)
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.302 */
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_xyz(double m[4][4], double alpha, double beta, double gamma)
 {
 	const axisrot__dd_sc trig = axisrot__dd_sincos(alpha);
@@ -2435,7 +2435,7 @@ void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
    Rounding error: at most 3.001 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 4.51 */
+   Gappa certifies 4.21 */
 void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
 {
 	const axisrot__sc trig = axisrot__sincos(alpha);
@@ -2472,7 +2472,7 @@ void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.302 */
+   Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_zyx(double m[4][4], double alpha, double beta, double gamma)
 {
 	const axisrot__dd_sc trig = axisrot__dd_sincos(alpha);
@@ -2545,7 +2545,7 @@ void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
    Rounding error: at most 3.001 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 4.51 */
+   Gappa certifies 4.21 */
 void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
 {
 	const axisrot__sc trig = axisrot__sincos(alpha);
@@ -2654,7 +2654,7 @@ AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, 
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 32.16 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 116 */
+   Gappa certifies 101 */
 AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -2771,7 +2771,7 @@ AXISROT__CLONES void axisrot_line_matrix_unit_deg(double m[4][4], double a, doub
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 26.95 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 82.2 */
+   Gappa certifies 74.2 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -2875,7 +2875,7 @@ AXISROT__CLONES int axisrot_line_point_deg(double p[3], double x, double y, doub
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 81.92 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 260 */
+   Gappa certifies 227 */
 AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -2962,7 +2962,7 @@ AXISROT__CLONES void axisrot_line_point_unit_deg(double p[3], double x, double y
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 67.72 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 181 */
+   Gappa certifies 161 */
 AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -3049,7 +3049,7 @@ AXISROT__CLONES int axisrot_axis_matrix_deg(double m[3][3], double u, double v, 
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 5.573 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 23 */
+   Gappa certifies 20.7 */
 AXISROT__CLONES int axisrot_fast_axis_matrix_deg(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -3137,7 +3137,7 @@ AXISROT__CLONES void axisrot_axis_matrix_unit_deg(double m[3][3], double u, doub
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 4.553 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 16 */
+   Gappa certifies 14.8 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -3226,7 +3226,7 @@ AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, doub
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 35.15 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 126 */
+   Gappa certifies 109 */
 AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -3301,7 +3301,7 @@ AXISROT__CLONES void axisrot_axis_point_unit_deg(double p[3], double x, double y
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 29.3 ulps normwise over every input, proved
    (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 86.8 */
+   Gappa certifies 75.5 */
 AXISROT__CLONES void axisrot_fast_axis_point_unit_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -3541,7 +3541,7 @@ AXISROT__CLONES void axisrot_xyz_deg(double m[4][4], double alpha, double beta, 
    Rounding error: at most 2.251 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
-   Gappa certifies 3.01 */
+   Gappa certifies 2.71 */
 AXISROT__CLONES void axisrot_fast_xyz_deg(double m[4][4], double alpha, double beta,
 	double gamma)
 {
@@ -3615,7 +3615,7 @@ AXISROT__CLONES void axisrot_zyx_deg(double m[4][4], double alpha, double beta, 
    Rounding error: at most 2.251 ulps normwise over every input, proved
    (its double-word sin and cos of degrees proved too; no underflow;
    docs/bounds.md);
-   Gappa certifies 3.01 */
+   Gappa certifies 2.71 */
 AXISROT__CLONES void axisrot_fast_zyx_deg(double m[4][4], double alpha, double beta,
 	double gamma)
 {
@@ -3652,7 +3652,7 @@ AXISROT__CLONES void axisrot_fast_zyx_deg(double m[4][4], double alpha, double b
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
    Rounding error: at most 0.5007 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 2.56 */
+   Gappa certifies 0.601 */
 AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], double x,
 	double y, double z, double a, double b, double c, double u,
 	double v, double w, double theta)
@@ -3933,7 +3933,7 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
    Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 1.4 */
+   Gappa certifies 0.506 */
 AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], double x,
 	double y, double z, double u, double v, double w, double theta)
 {
@@ -4163,7 +4163,7 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7]
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 4.82 */
+   Gappa certifies 4.81 */
 AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -4429,7 +4429,7 @@ AXISROT__CLONES int axisrot_t_z(double m[4][4], double u, double v, double w)
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.547 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4637,7 +4637,7 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
    Rounding error: at most 69.04 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 538 */
+   Gappa certifies 492 */
 AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4742,7 +4742,7 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5005 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.534 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4891,7 +4891,7 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
    Rounding error: at most 60.8 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 207 */
+   Gappa certifies 189 */
 AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const double (*in)[3],
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -4968,7 +4968,7 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.547 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, size_t n,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
@@ -5178,7 +5178,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
    Rounding error: at most 69.04 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 538 */
+   Gappa certifies 492 */
 AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -5284,7 +5284,7 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5005 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.534 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -5437,7 +5437,7 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
    Rounding error: at most 60.8 ulps normwise over every input, proved
    (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
-   Gappa certifies 207 */
+   Gappa certifies 189 */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, double *z,
 	size_t n, double a, double b, double c, double u, double v,
 	double w, double theta)

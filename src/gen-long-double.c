@@ -726,7 +726,7 @@ axisrot__ddl_INLINE long double axisrot__cosdl(long double x)
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.564 */
+   Gappa certifies 0.501 */
 int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 	long double c, long double u, long double v, long double w,
 	long double theta)
@@ -930,7 +930,7 @@ int axisrot_fast_line_matrixl(long double m[4][4], long double a,
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.52 */
+   Gappa certifies 0.501 */
 void axisrot_line_matrix_unitl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -1092,7 +1092,7 @@ void axisrot_fast_line_matrix_unitl(long double m[4][4], long double a,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.627 */
+   Gappa certifies 0.501 */
 int axisrot_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -1246,7 +1246,7 @@ int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5006 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.539 */
+   Gappa certifies 0.501 */
 void axisrot_line_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
@@ -1358,7 +1358,7 @@ void axisrot_fast_line_point_unitl(long double p[3], long double x,
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.313 */
+   Gappa certifies 0.301 */
 int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 	long double w, long double theta)
 {
@@ -1514,7 +1514,7 @@ int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.304 */
+   Gappa certifies 0.301 */
 void axisrot_axis_matrix_unitl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
@@ -1633,7 +1633,7 @@ void axisrot_fast_axis_matrix_unitl(long double m[3][3], long double u,
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.564 */
+   Gappa certifies 0.501 */
 int axisrot_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -1770,7 +1770,7 @@ int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.52 */
+   Gappa certifies 0.501 */
 void axisrot_axis_point_unitl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
@@ -1830,7 +1830,7 @@ void axisrot_paper_axis_point_unitl(long double p[3], long double x,
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 81.08 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 233 */
+   Gappa certifies 234 */
 void axisrot_fast_axis_point_unitl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
@@ -1864,7 +1864,7 @@ void axisrot_fast_axis_point_unitl(long double p[3], long double x,
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.564 */
+   Gappa certifies 0.501 */
 int axisrot_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
@@ -2331,7 +2331,7 @@ void axisrot_fast_rzl(long double m[4][4], long double gamma)
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.302 */
+   Gappa certifies 0.301 */
 void axisrot_xyzl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -2439,7 +2439,7 @@ void axisrot_fast_xyzl(long double m[4][4], long double alpha, long double beta,
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 0.2501 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.302 */
+   Gappa certifies 0.301 */
 void axisrot_zyxl(long double m[4][4], long double alpha, long double beta,
 	long double gamma)
 {
@@ -2620,7 +2620,7 @@ int axisrot_line_matrix_degl(long double m[4][4], long double a,
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 41.62 ulps normwise over every input, proved
    (libm's sin and cos within 2 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 126 */
+   Gappa certifies 127 */
 int axisrot_fast_line_matrix_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -3636,7 +3636,7 @@ void axisrot_fast_zyx_degl(long double m[4][4], long double alpha,
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
    Rounding error: at most 0.5007 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 2.75 */
+   Gappa certifies 0.601 */
 int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
 	long double x, long double y, long double z, long double a,
 	long double b, long double c, long double u, long double v,
@@ -3920,7 +3920,7 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
    Rounding error: at most 0.5003 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 1.58 */
+   Gappa certifies 0.506 */
 int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
 	long double x, long double y, long double z, long double u,
 	long double v, long double w, long double theta)
@@ -4150,7 +4150,7 @@ int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7],
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
    Rounding error: at most 0.5001 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 4.82 */
+   Gappa certifies 4.81 */
 int axisrot_line_matrix_dthetal(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
@@ -4419,7 +4419,7 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v,
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.552 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4731,7 +4731,7 @@ AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long 
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5006 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.539 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -4956,7 +4956,7 @@ AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5002 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.552 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, long double *z,
 	size_t n, long double a, long double b, long double c, long double u,
 	long double v, long double w, long double theta)
@@ -5271,7 +5271,7 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5006 ulps normwise over every input, proved
    (its double-word sin and cos proved too; no underflow; docs/bounds.md);
-   Gappa certifies 0.539 */
+   Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *y,
 	long double *z, size_t n, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
