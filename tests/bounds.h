@@ -1085,93 +1085,93 @@
 {"double", "paper", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "paper", "line_matrix", "norm-searched", 9.9}, /* measured 9.34 */
 {"double", "fast", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix", "norm-searched", 6.4}, /* measured 6.01 */
+{"double", "fast", "line_matrix", "norm-searched", 9.6}, /* measured 9.14 */
 {"double", "accurate", "line_matrix_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"double", "paper", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "paper", "line_matrix_unit", "norm-searched", 8.9}, /* measured 8.46 */
+{"double", "paper", "line_matrix_unit", "norm-searched", 9.1}, /* measured 8.65 */
 {"double", "fast", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix_unit", "norm-searched", 3.9}, /* measured 3.64 */
+{"double", "fast", "line_matrix_unit", "norm-searched", 7.8}, /* measured 7.39 */
 {"double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "paper", "line_point", "norm-subnormal", 2.7}, /* measured 2.51 */
-{"double", "paper", "line_point", "norm-searched", 14}, /* measured 13.1 */
+{"double", "paper", "line_point", "norm-searched", 16}, /* measured 14.3 */
 {"double", "fast", "line_point", "norm-subnormal", 2.9}, /* measured 2.74 */
-{"double", "fast", "line_point", "norm-searched", 9.1}, /* measured 8.6 */
+{"double", "fast", "line_point", "norm-searched", 16}, /* measured 15.1 */
 {"double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"double", "paper", "line_point_unit", "norm-subnormal", 2.7}, /* measured 2.51 */
-{"double", "paper", "line_point_unit", "norm-searched", 13}, /* measured 12.1 */
+{"double", "paper", "line_point_unit", "norm-searched", 13}, /* measured 12.2 */
 {"double", "fast", "line_point_unit", "norm-subnormal", 2.9}, /* measured 2.74 */
-{"double", "fast", "line_point_unit", "norm-searched", 11}, /* measured 10.2 */
+{"double", "fast", "line_point_unit", "norm-searched", 16}, /* measured 15.1 */
 {"double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"double", "accurate", "axis_matrix", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "paper", "axis_matrix", "norm-subnormal", 1}, /* measured 0.936 */
 {"double", "paper", "axis_matrix", "norm-searched", 3.2}, /* measured 3.04 */
 {"double", "fast", "axis_matrix", "norm-subnormal", 1.2}, /* measured 1.08 */
-{"double", "fast", "axis_matrix", "norm-searched", 2.8}, /* measured 2.64 */
+{"double", "fast", "axis_matrix", "norm-searched", 3.1}, /* measured 2.94 */
 {"double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"double", "accurate", "axis_matrix_unit", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "paper", "axis_matrix_unit", "norm-subnormal", 1}, /* measured 0.927 */
 {"double", "paper", "axis_matrix_unit", "norm-searched", 2.1}, /* measured 1.98 */
 {"double", "fast", "axis_matrix_unit", "norm-subnormal", 1.2}, /* measured 1.08 */
-{"double", "fast", "axis_matrix_unit", "norm-searched", 2.2}, /* measured 2.07 */
+{"double", "fast", "axis_matrix_unit", "norm-searched", 2.3}, /* measured 2.16 */
 {"double", "accurate", "axis_point", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.04 */
 {"double", "paper", "axis_point", "norm-searched", 16}, /* measured 14.3 */
 {"double", "fast", "axis_point", "norm-subnormal", 3.5}, /* measured 3.3 */
-{"double", "fast", "axis_point", "norm-searched", 11}, /* measured 9.79 */
+{"double", "fast", "axis_point", "norm-searched", 12}, /* measured 11.3 */
 {"double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"double", "paper", "axis_point_unit", "norm-subnormal", 2.2}, /* measured 2.04 */
-{"double", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 9.95 */
+{"double", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 10 */
 {"double", "fast", "axis_point_unit", "norm-subnormal", 3.5}, /* measured 3.3 */
-{"double", "fast", "axis_point_unit", "norm-searched", 5.9}, /* measured 5.54 */
+{"double", "fast", "axis_point_unit", "norm-searched", 9.6}, /* measured 9.08 */
 {"double", "accurate", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "paper", "two_point_matrix", "norm-searched", 9.3}, /* measured 8.77 */
-{"double", "fast", "two_point_matrix", "norm-searched", 5.5}, /* measured 5.15 */
+{"double", "fast", "two_point_matrix", "norm-searched", 8.4}, /* measured 7.99 */
 {"double", "accurate", "line_matrix_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix_deg", "norm-searched", 6.7}, /* measured 6.34 */
+{"double", "fast", "line_matrix_deg", "norm-searched", 9.1}, /* measured 8.63 */
 {"double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix_unit_deg", "norm-searched", 5.2}, /* measured 4.93 */
+{"double", "fast", "line_matrix_unit_deg", "norm-searched", 5.6}, /* measured 5.25 */
 {"double", "accurate", "line_point_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "line_point_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
-{"double", "fast", "line_point_deg", "norm-searched", 12}, /* measured 11.3 */
+{"double", "fast", "line_point_deg", "norm-searched", 13}, /* measured 11.7 */
 {"double", "accurate", "line_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_unit_deg", "norm-searched", 0.5004}, /* measured 0.5, proved */
 {"double", "fast", "line_point_unit_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
-{"double", "fast", "line_point_unit_deg", "norm-searched", 11}, /* measured 9.86 */
+{"double", "fast", "line_point_unit_deg", "norm-searched", 12}, /* measured 11 */
 {"double", "accurate", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
 {"double", "accurate", "axis_matrix_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_deg", "norm-subnormal", 1}, /* measured 0.883 */
-{"double", "fast", "axis_matrix_deg", "norm-searched", 2.6}, /* measured 2.45 */
+{"double", "fast", "axis_matrix_deg", "norm-searched", 3.1}, /* measured 2.94 */
 {"double", "accurate", "axis_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
 {"double", "accurate", "axis_matrix_unit_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_unit_deg", "norm-subnormal", 0.8}, /* measured 0.759 */
-{"double", "fast", "axis_matrix_unit_deg", "norm-searched", 1.7}, /* measured 1.57 */
+{"double", "fast", "axis_matrix_unit_deg", "norm-searched", 2}, /* measured 1.81 */
 {"double", "accurate", "axis_point_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "axis_point_deg", "norm-subnormal", 3.5}, /* measured 3.31 */
-{"double", "fast", "axis_point_deg", "norm-searched", 7.6}, /* measured 7.2 */
+{"double", "fast", "axis_point_deg", "norm-searched", 9.8}, /* measured 9.32 */
 {"double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "axis_point_unit_deg", "norm-subnormal", 3.5}, /* measured 3.31 */
-{"double", "fast", "axis_point_unit_deg", "norm-searched", 5.1}, /* measured 4.85 */
+{"double", "fast", "axis_point_unit_deg", "norm-searched", 7.2}, /* measured 6.78 */
 {"double", "accurate", "line_point_jacobian", "audit-norm", 0.5007}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5007}, /* measured 0.506, proved */
+{"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5007}, /* measured 0.528, proved */
 {"double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.94 */
 {"double", "fast", "line_point_jacobian", "audit-norm-subnormal", 1.6}, /* measured 1.5 */
-{"double", "fast", "line_point_jacobian", "audit-norm-searched", 3.5}, /* measured 3.28 */
+{"double", "fast", "line_point_jacobian", "audit-norm-searched", 3.5}, /* measured 3.31 */
 {"double", "accurate", "axis_point_jacobian", "audit-norm", 0.5003}, /* measured 0.498, proved */
 {"double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
-{"double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5003}, /* measured 0.501, proved */
+{"double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5003}, /* measured 0.506, proved */
 {"double", "fast", "axis_point_jacobian", "audit-norm", 2}, /* measured 1.86 */
 {"double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 1.5}, /* measured 1.38 */
 {"double", "fast", "axis_point_jacobian", "audit-norm-searched", 4.2}, /* measured 3.96 */
@@ -1184,33 +1184,33 @@
 {"double", "accurate", "line_points", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "paper", "line_points", "norm-subnormal", 2.4}, /* measured 2.27 */
-{"double", "paper", "line_points", "norm-searched", 16}, /* measured 14.6 */
+{"double", "paper", "line_points", "norm-searched", 17}, /* measured 15.4 */
 {"double", "fast", "line_points", "norm-subnormal", 2.1}, /* measured 2 */
-{"double", "fast", "line_points", "norm-searched", 8.7}, /* measured 8.21 */
+{"double", "fast", "line_points", "norm-searched", 16}, /* measured 14.7 */
 {"double", "accurate", "line_points_unit", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"double", "paper", "line_points_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
-{"double", "paper", "line_points_unit", "norm-searched", 14}, /* measured 12.8 */
+{"double", "paper", "line_points_unit", "norm-searched", 14}, /* measured 13 */
 {"double", "fast", "line_points_unit", "norm-subnormal", 2.1}, /* measured 1.91 */
-{"double", "fast", "line_points_unit", "norm-searched", 9}, /* measured 8.49 */
+{"double", "fast", "line_points_unit", "norm-searched", 14}, /* measured 12.5 */
 {"double", "accurate", "line_points_soa", "norm", 0.5002}, /* measured 0.498, proved */
 {"double", "accurate", "line_points_soa", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points_soa", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "paper", "line_points_soa", "norm", 3.7}, /* measured 3.45 */
 {"double", "paper", "line_points_soa", "norm-subnormal", 2.4}, /* measured 2.27 */
-{"double", "paper", "line_points_soa", "norm-searched", 16}, /* measured 14.6 */
+{"double", "paper", "line_points_soa", "norm-searched", 17}, /* measured 15.4 */
 {"double", "fast", "line_points_soa", "norm", 3.4}, /* measured 3.2 */
 {"double", "fast", "line_points_soa", "norm-subnormal", 2.1}, /* measured 2 */
-{"double", "fast", "line_points_soa", "norm-searched", 8.7}, /* measured 8.21 */
+{"double", "fast", "line_points_soa", "norm-searched", 16}, /* measured 14.7 */
 {"double", "accurate", "line_points_soa_unit", "norm", 0.5005}, /* measured 0.498, proved */
 {"double", "accurate", "line_points_soa_unit", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points_soa_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"double", "paper", "line_points_soa_unit", "norm", 3.7}, /* measured 3.45 */
 {"double", "paper", "line_points_soa_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
-{"double", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.8 */
+{"double", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 13 */
 {"double", "fast", "line_points_soa_unit", "norm", 3.4}, /* measured 3.2 */
 {"double", "fast", "line_points_soa_unit", "norm-subnormal", 2.1}, /* measured 1.91 */
-{"double", "fast", "line_points_soa_unit", "norm-searched", 9}, /* measured 8.49 */
+{"double", "fast", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.5 */
 {"float", "accurate", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "line_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
@@ -1220,13 +1220,13 @@
 {"float", "accurate", "line_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "line_matrix_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_matrix_unit", "norm-subnormal", 0.9}, /* measured 0.769 */
-{"float", "paper", "line_matrix_unit", "norm-searched", 8.4}, /* measured 7.91 */
+{"float", "paper", "line_matrix_unit", "norm-searched", 8.4}, /* measured 7.92 */
 {"float", "fast", "line_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "fast", "line_matrix_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_point", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "line_point", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_point", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "line_point", "norm-searched", 14}, /* measured 12.8 */
+{"float", "paper", "line_point", "norm-searched", 14}, /* measured 12.9 */
 {"float", "fast", "line_point", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "line_point", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_point_unit", "norm-subnormal", 0}, /* measured 0 */
@@ -1256,7 +1256,7 @@
 {"float", "accurate", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "axis_point_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 10.2 */
+{"float", "paper", "axis_point_unit", "norm-searched", 12}, /* measured 10.9 */
 {"float", "fast", "axis_point_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "axis_point_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "two_point_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
@@ -1318,7 +1318,7 @@
 {"float", "accurate", "line_points", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_points", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "line_points", "norm-searched", 15}, /* measured 14.2 */
+{"float", "paper", "line_points", "norm-searched", 16}, /* measured 14.3 */
 {"float", "fast", "line_points", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "line_points", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_points_unit", "norm-subnormal", 0}, /* measured 0 */
@@ -1332,7 +1332,7 @@
 {"float", "accurate", "line_points_soa", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_points_soa", "norm", 3.2}, /* measured 3.04 */
 {"float", "paper", "line_points_soa", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "line_points_soa", "norm-searched", 15}, /* measured 14.2 */
+{"float", "paper", "line_points_soa", "norm-searched", 16}, /* measured 14.3 */
 {"float", "fast", "line_points_soa", "norm", 0.5001}, /* measured 0.497, proved */
 {"float", "fast", "line_points_soa", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "line_points_soa", "norm-searched", 0.5001}, /* measured 0.5, proved */
@@ -1350,7 +1350,7 @@
 {"long double", "paper", "line_matrix", "norm-subnormal", 2.7}, /* measured 2.54 */
 {"long double", "paper", "line_matrix", "norm-searched", 7.4}, /* measured 7.01 */
 {"long double", "fast", "line_matrix", "norm-subnormal", 2.8}, /* measured 2.63 */
-{"long double", "fast", "line_matrix", "norm-searched", 8.2}, /* measured 7.8 */
+{"long double", "fast", "line_matrix", "norm-searched", 8.7}, /* measured 8.28 */
 {"long double", "accurate", "line_matrix_unit", "norm-subnormal", 0.5}, /* measured 0.473 */
 {"long double", "accurate", "line_matrix_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "paper", "line_matrix_unit", "norm-subnormal", 3.3}, /* measured 3.14 */
@@ -1360,7 +1360,7 @@
 {"long double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.481 */
 {"long double", "accurate", "line_point", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "paper", "line_point", "norm-subnormal", 2.5}, /* measured 2.36 */
-{"long double", "paper", "line_point", "norm-searched", 13}, /* measured 12.3 */
+{"long double", "paper", "line_point", "norm-searched", 14}, /* measured 12.5 */
 {"long double", "fast", "line_point", "norm-subnormal", 5}, /* measured 4.68 */
 {"long double", "fast", "line_point", "norm-searched", 14}, /* measured 13.2 */
 {"long double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
@@ -1368,62 +1368,62 @@
 {"long double", "paper", "line_point_unit", "norm-subnormal", 3.4}, /* measured 3.18 */
 {"long double", "paper", "line_point_unit", "norm-searched", 15}, /* measured 14.2 */
 {"long double", "fast", "line_point_unit", "norm-subnormal", 3.2}, /* measured 3.03 */
-{"long double", "fast", "line_point_unit", "norm-searched", 14}, /* measured 13.3 */
+{"long double", "fast", "line_point_unit", "norm-searched", 15}, /* measured 13.8 */
 {"long double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.248 */
 {"long double", "accurate", "axis_matrix", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"long double", "paper", "axis_matrix", "norm-subnormal", 1.1}, /* measured 0.969 */
 {"long double", "paper", "axis_matrix", "norm-searched", 2.9}, /* measured 2.7 */
 {"long double", "fast", "axis_matrix", "norm-subnormal", 2}, /* measured 1.86 */
-{"long double", "fast", "axis_matrix", "norm-searched", 3.3}, /* measured 3.13 */
+{"long double", "fast", "axis_matrix", "norm-searched", 3.4}, /* measured 3.17 */
 {"long double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"long double", "accurate", "axis_matrix_unit", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"long double", "paper", "axis_matrix_unit", "norm-subnormal", 1.7}, /* measured 1.61 */
-{"long double", "paper", "axis_matrix_unit", "norm-searched", 3.9}, /* measured 3.69 */
+{"long double", "paper", "axis_matrix_unit", "norm-searched", 3.9}, /* measured 3.71 */
 {"long double", "fast", "axis_matrix_unit", "norm-subnormal", 1.3}, /* measured 1.19 */
-{"long double", "fast", "axis_matrix_unit", "norm-searched", 2.5}, /* measured 2.31 */
+{"long double", "fast", "axis_matrix_unit", "norm-searched", 2.5}, /* measured 2.38 */
 {"long double", "accurate", "axis_point", "norm-subnormal", 0.6}, /* measured 0.484 */
 {"long double", "accurate", "axis_point", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.03 */
 {"long double", "paper", "axis_point", "norm-searched", 12}, /* measured 10.5 */
 {"long double", "fast", "axis_point", "norm-subnormal", 4.4}, /* measured 4.19 */
-{"long double", "fast", "axis_point", "norm-searched", 11}, /* measured 9.68 */
+{"long double", "fast", "axis_point", "norm-searched", 11}, /* measured 10.1 */
 {"long double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.48 */
 {"long double", "accurate", "axis_point_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "paper", "axis_point_unit", "norm-subnormal", 3.4}, /* measured 3.21 */
-{"long double", "paper", "axis_point_unit", "norm-searched", 14}, /* measured 12.9 */
+{"long double", "paper", "axis_point_unit", "norm-searched", 15}, /* measured 13.7 */
 {"long double", "fast", "axis_point_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"long double", "fast", "axis_point_unit", "norm-searched", 9.5}, /* measured 9.04 */
 {"long double", "accurate", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
-{"long double", "paper", "two_point_matrix", "norm-searched", 7.2}, /* measured 6.78 */
-{"long double", "fast", "two_point_matrix", "norm-searched", 8.4}, /* measured 7.95 */
+{"long double", "paper", "two_point_matrix", "norm-searched", 7.7}, /* measured 7.31 */
+{"long double", "fast", "two_point_matrix", "norm-searched", 9.6}, /* measured 9.06 */
 {"long double", "accurate", "line_matrix_deg", "norm-subnormal", 0.6}, /* measured 0.499 */
 {"long double", "accurate", "line_matrix_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "fast", "line_matrix_deg", "norm-subnormal", 2.9}, /* measured 2.7 */
-{"long double", "fast", "line_matrix_deg", "norm-searched", 8.8}, /* measured 8.37 */
+{"long double", "fast", "line_matrix_deg", "norm-searched", 9.5}, /* measured 8.98 */
 {"long double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.499 */
 {"long double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.7}, /* measured 2.55 */
-{"long double", "fast", "line_matrix_unit_deg", "norm-searched", 7.8}, /* measured 7.37 */
+{"long double", "fast", "line_matrix_unit_deg", "norm-searched", 7.8}, /* measured 7.38 */
 {"long double", "accurate", "line_point_deg", "norm-subnormal", 0.6}, /* measured 0.49 */
 {"long double", "accurate", "line_point_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "fast", "line_point_deg", "norm-subnormal", 4.4}, /* measured 4.13 */
-{"long double", "fast", "line_point_deg", "norm-searched", 15}, /* measured 13.7 */
+{"long double", "fast", "line_point_deg", "norm-searched", 16}, /* measured 14.6 */
 {"long double", "accurate", "line_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.49 */
 {"long double", "accurate", "line_point_unit_deg", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"long double", "fast", "line_point_unit_deg", "norm-subnormal", 3}, /* measured 2.77 */
-{"long double", "fast", "line_point_unit_deg", "norm-searched", 12}, /* measured 11.4 */
+{"long double", "fast", "line_point_unit_deg", "norm-searched", 13}, /* measured 11.6 */
 {"long double", "accurate", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"long double", "accurate", "axis_matrix_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"long double", "fast", "axis_matrix_deg", "norm-subnormal", 2}, /* measured 1.86 */
-{"long double", "fast", "axis_matrix_deg", "norm-searched", 3.3}, /* measured 3.13 */
+{"long double", "fast", "axis_matrix_deg", "norm-searched", 3.4}, /* measured 3.17 */
 {"long double", "accurate", "axis_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"long double", "accurate", "axis_matrix_unit_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"long double", "fast", "axis_matrix_unit_deg", "norm-subnormal", 1.2}, /* measured 1.13 */
-{"long double", "fast", "axis_matrix_unit_deg", "norm-searched", 2.5}, /* measured 2.31 */
+{"long double", "fast", "axis_matrix_unit_deg", "norm-searched", 2.5}, /* measured 2.38 */
 {"long double", "accurate", "axis_point_deg", "norm-subnormal", 0.5}, /* measured 0.47 */
 {"long double", "accurate", "axis_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_deg", "norm-subnormal", 4.7}, /* measured 4.44 */
-{"long double", "fast", "axis_point_deg", "norm-searched", 11}, /* measured 9.78 */
+{"long double", "fast", "axis_point_deg", "norm-searched", 11}, /* measured 10.2 */
 {"long double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.5}, /* measured 0.47 */
 {"long double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_unit_deg", "norm-subnormal", 1.9}, /* measured 1.74 */
@@ -1433,19 +1433,19 @@
 {"long double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5007}, /* measured 0.5, proved */
 {"long double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.93 */
 {"long double", "fast", "line_point_jacobian", "audit-norm-subnormal", 2}, /* measured 1.86 */
-{"long double", "fast", "line_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.13 */
+{"long double", "fast", "line_point_jacobian", "audit-norm-searched", 3.4}, /* measured 3.2 */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm", 0.5003}, /* measured 0.5, proved */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
 {"long double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_jacobian", "audit-norm", 2.3}, /* measured 2.15 */
 {"long double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 2}, /* measured 1.86 */
-{"long double", "fast", "axis_point_jacobian", "audit-norm-searched", 3.3}, /* measured 3.13 */
+{"long double", "fast", "axis_point_jacobian", "audit-norm-searched", 3.4}, /* measured 3.17 */
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm", 0.5001}, /* measured 0.5, proved */
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.498 */
 {"long double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm", 2}, /* measured 1.87 */
 {"long double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.6}, /* measured 1.51 */
-{"long double", "fast", "line_matrix_dtheta", "audit-norm-searched", 3.3}, /* measured 3.09 */
+{"long double", "fast", "line_matrix_dtheta", "audit-norm-searched", 3.3}, /* measured 3.12 */
 {"long double", "accurate", "line_points", "norm-subnormal", 0.6}, /* measured 0.481 */
 {"long double", "accurate", "line_points", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "paper", "line_points", "norm-subnormal", 2.5}, /* measured 2.36 */
@@ -1455,9 +1455,9 @@
 {"long double", "accurate", "line_points_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
 {"long double", "accurate", "line_points_unit", "norm-searched", 0.5006}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_unit", "norm-subnormal", 2.6}, /* measured 2.41 */
-{"long double", "paper", "line_points_unit", "norm-searched", 14}, /* measured 12.5 */
+{"long double", "paper", "line_points_unit", "norm-searched", 14}, /* measured 12.7 */
 {"long double", "fast", "line_points_unit", "norm-subnormal", 2.3}, /* measured 2.11 */
-{"long double", "fast", "line_points_unit", "norm-searched", 13}, /* measured 11.7 */
+{"long double", "fast", "line_points_unit", "norm-searched", 13}, /* measured 11.8 */
 {"long double", "accurate", "line_points_soa", "norm", 0.5002}, /* measured 0.5, proved */
 {"long double", "accurate", "line_points_soa", "norm-subnormal", 0.6}, /* measured 0.481 */
 {"long double", "accurate", "line_points_soa", "norm-searched", 0.5002}, /* measured 0.5, proved */
@@ -1472,7 +1472,7 @@
 {"long double", "accurate", "line_points_soa_unit", "norm-searched", 0.5006}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_soa_unit", "norm", 3.8}, /* measured 3.54 */
 {"long double", "paper", "line_points_soa_unit", "norm-subnormal", 2.6}, /* measured 2.41 */
-{"long double", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.5 */
+{"long double", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.7 */
 {"long double", "fast", "line_points_soa_unit", "norm", 3.9}, /* measured 3.67 */
 {"long double", "fast", "line_points_soa_unit", "norm-subnormal", 2.3}, /* measured 2.11 */
-{"long double", "fast", "line_points_soa_unit", "norm-searched", 13}, /* measured 11.7 */
+{"long double", "fast", "line_points_soa_unit", "norm-searched", 13}, /* measured 11.8 */
