@@ -10,6 +10,18 @@
 #include "axisrot.h"
 #include "axisrot-internal.h"
 
+/* What is proved of this code (its bounds, their certificates) is the
+   code as printed: every sum and product rounded on its own, an fma only
+   where one is written.  Clang would fuse a*b + c where the target has
+   fma: it is told not to, here.  GCC fuses in C++ and in its GNU modes
+   of C (its default), nvcc in device code: compile with
+   -ffp-contract=off (C also with -std=c99 or a later ISO standard), and
+   with nvcc --fmad=false. */
+#if defined(__clang__) && __clang_major__ >= 12 && !defined(__NVCC__)
+#pragma float_control(push)
+#pragma STDC FP_CONTRACT OFF
+#endif
+
 #ifndef axisrot__dd_DEFINED
 #define axisrot__dd_DEFINED
 /* Double-word arithmetic: a value is the unevaluated sum hi + lo.  Sums
@@ -5126,3 +5138,7 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitf(float *x, float *y, floa
 		z[i] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
 }
+
+#if defined(__clang__) && __clang_major__ >= 12 && !defined(__NVCC__)
+#pragma float_control(pop)
+#endif

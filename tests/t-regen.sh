@@ -7,7 +7,9 @@
 # storage, whose code must be its row-major transposed twin's (compared,
 # comments aside: the same bits); --fma (the accurate style's plain
 # arithmetic fused) and --no-fma (the fast style's not) likewise, within
-# 8 ulps normwise; --qualifier '__host__ __device__' compiles with nvcc where it is
+# 8 ulps normwise; built by clang for this machine's fma, which it would
+# fuse a*b + c for but for the code's pragma, the same bits;
+# --qualifier '__host__ __device__' compiles with nvcc where it is
 # installed; and `verify` proves what each combination emits.  The
 # combinations run as many at a time as there are processors (each one is
 # this script again, with --job).
@@ -74,10 +76,10 @@ twin() {   # name, emit options, the twin's emit options, extension
 		|| bad "$name" "$name: not the code of its transposed twin ($twin_opts)"
 }
 
-extreme() {   # name, type, type id, build flags
-	name=$1
+extreme() {   # name, type, type id, build flags[, compiler and its warnings]
+	name=$1 compiler=${5:-cc} warnings=${6:-$warn}
 	"$gen" c --type $2 --style accurate --style paper --style fast --header-only --prefix gen_ -o "$dir/$name.h" gen/murray.txt \
-		&& cc -std=c99 $warn $4 -Isrc -Itests -I"$dir" -DGENERATED="\"$name.h\"" -DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ \
+		&& $compiler -std=c99 $warnings $4 -Isrc -Itests -I"$dir" -DGENERATED="\"$name.h\"" -DPREFIX=gen_ -DSTATUS_PREFIX=GEN_ \
 			-DTYPE_ID=$3 -DCOLMAJOR=0 -DROWVEC=0 -DSTYLE=3 -DFORM=0 -DFMA=0 -DEXTREME=1 -DSAMPLES=20000 \
 			tests/regen-harness.c "$lib" -lm -o "$dir/$name" \
 		&& "$dir/$name" > "$dir/$name.log" && ok "$name" \
@@ -143,6 +145,17 @@ for build in "-O2 -march=x86-64" "-O0"; do
 		spawn extreme "$1-extreme-$(echo "$build" | tr -dc 'a-zA-Z0-9')" $1 $2 "$build"
 	done
 done
+# clang fuses a*b + c by default where the target has fma, and the code
+# tells it not to: built for this machine's fma, without -ffp-contract=off,
+# the same bits
+if command -v clang > /dev/null && grep -qw fma /proc/cpuinfo 2> /dev/null; then
+	for t in "double 0" "float 1"; do
+		set -- $t
+		spawn extreme "$1-extreme-clang-fma" $1 $2 "-O2 -march=native" clang "-Wall -Wextra -pedantic -Werror"
+	done
+else
+	echo "t-regen: no clang, or no fma on this machine: the check that clang does not fuse is skipped"
+fi
 xargs -d '\n' -n 1 -P "$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)" "$0" "$gen" "$lib" --job < "$dir/jobs"
 for f in "$dir"/*-extreme-*.log; do tail -1 "$f"; done
 # fma() but the double-word helpers' exact product (in double the accurate

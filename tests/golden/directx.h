@@ -6,13 +6,25 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef dx_ROTATIONS_b4196150_H
-#define dx_ROTATIONS_b4196150_H
+#ifndef dx_ROTATIONS_bbe3fce2_H
+#define dx_ROTATIONS_bbe3fce2_H
 
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
+
+/* What is proved of this code (its bounds, their certificates) is the
+   code as printed: every sum and product rounded on its own, an fma only
+   where one is written.  Clang would fuse a*b + c where the target has
+   fma: it is told not to, here.  GCC fuses in C++ and in its GNU modes
+   of C (its default), nvcc in device code: compile with
+   -ffp-contract=off (C also with -std=c99 or a later ISO standard), and
+   with nvcc --fmad=false. */
+#if defined(__clang__) && __clang_major__ >= 12 && !defined(__NVCC__)
+#pragma float_control(push)
+#pragma STDC FP_CONTRACT OFF
+#endif
 
 #ifndef dx__UNUSED
 #if defined(__GNUC__)
@@ -185,4 +197,8 @@ static inline int dx_axis_matrixf(float m[3][3], float u, float v, float w, floa
 	return DX_OK;
 }
 
-#endif /* dx_ROTATIONS_b4196150_H */
+#if defined(__clang__) && __clang_major__ >= 12 && !defined(__NVCC__)
+#pragma float_control(pop)
+#endif
+
+#endif /* dx_ROTATIONS_bbe3fce2_H */

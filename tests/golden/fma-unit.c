@@ -11,6 +11,18 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* What is proved of this code (its bounds, their certificates) is the
+   code as printed: every sum and product rounded on its own, an fma only
+   where one is written.  Clang would fuse a*b + c where the target has
+   fma: it is told not to, here.  GCC fuses in C++ and in its GNU modes
+   of C (its default), nvcc in device code: compile with
+   -ffp-contract=off (C also with -std=c99 or a later ISO standard), and
+   with nvcc --fmad=false. */
+#if defined(__clang__) && __clang_major__ >= 12 && !defined(__NVCC__)
+#pragma float_control(push)
+#pragma STDC FP_CONTRACT OFF
+#endif
+
 #ifndef md__UNUSED
 #if defined(__GNUC__)
 #define md__UNUSED __attribute__((unused))
@@ -1289,3 +1301,7 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 		z[i] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
 	}
 }
+
+#if defined(__clang__) && __clang_major__ >= 12 && !defined(__NVCC__)
+#pragma float_control(pop)
+#endif

@@ -6,13 +6,25 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef sim_ROTATIONS_bc90478f_H
-#define sim_ROTATIONS_bc90478f_H
+#ifndef sim_ROTATIONS_3d619533_H
+#define sim_ROTATIONS_3d619533_H
 
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
+
+/* What is proved of this code (its bounds, their certificates) is the
+   code as printed: every sum and product rounded on its own, an fma only
+   where one is written.  Clang would fuse a*b + c where the target has
+   fma: it is told not to, here.  GCC fuses in C++ and in its GNU modes
+   of C (its default), nvcc in device code: compile with
+   -ffp-contract=off (C also with -std=c99 or a later ISO standard), and
+   with nvcc --fmad=false. */
+#if defined(__clang__) && __clang_major__ >= 12 && !defined(__NVCC__)
+#pragma float_control(push)
+#pragma STDC FP_CONTRACT OFF
+#endif
 
 #ifndef sim__UNUSED
 #if defined(__GNUC__)
@@ -166,4 +178,8 @@ __host__ __device__ static inline void sim_line_point_unitf(float p[3], float x,
 	p[2] = (float)((double)z + (Kt * ((double)u * t9 + (double)v * (t5 - t4)) + St * (t7 - t8)));
 }
 
-#endif /* sim_ROTATIONS_bc90478f_H */
+#if defined(__clang__) && __clang_major__ >= 12 && !defined(__NVCC__)
+#pragma float_control(pop)
+#endif
+
+#endif /* sim_ROTATIONS_3d619533_H */
