@@ -137,18 +137,18 @@ AXISROT_CATALOG(CASE_L)
 SCALAR_CASE(floor_sincos, double, sum += sin(th) + cos(th))
 SCALAR_CASE(floor_sincosf, float, sum += sinf(th) + cosf(th))
 SCALAR_CASE(floor_sincosl, long double, sum += sinl(th) + cosl(th))
-/* the fast style's own sin and cos in double (gen/fast-trig.c), as the
-   library's fast functions inline it */
-SCALAR_CASE(fast_sincos, double, bft__sc r = bft__sincos(th); sum += r.s + r.c)
-/* the accurate style's double-word sin and cos in double (gen/dd.c),
-   compiled as the library compiles its double-word functions: for
-   AVX-512, for AVX2 with FMA and for the baseline, chosen at load time */
+/* the accurate style's double-word sin and cos in double (gen/dd.c), and
+   the fast style's own (gen/fast-trig.c), its polynomials by fma,
+   compiled as the library compiles its double-word and fast functions:
+   for AVX-512, for AVX2 with FMA and for the baseline, chosen at load
+   time */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 #define BENCH_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), \
 	optimize("no-tree-slp-vectorize", "fp-contract=off")))
 #else
 #define BENCH_CLONES
 #endif
+BENCH_CLONES SCALAR_CASE(fast_sincos, double, bft__sc r = bft__sincos(th); sum += r.s + r.c)
 BENCH_CLONES SCALAR_CASE(dd_sincos, double, bdd__dd_sc r = bdd__dd_sincos(th); sum += r.s.hi + r.c.hi + (r.s.lo + r.c.lo))
 /* SLEEF's scalar sincos (1.0 ulp), the candidate replacement for libm's */
 SCALAR_CASE(sleef_sincos, double, Sleef_double2 r = Sleef_sincos_u10(th); sum += r.x + r.y)
@@ -694,8 +694,10 @@ int main(int argc, char **argv)
 		"the input twice.\n");
 	fputs("\n## What bounds the goals that are missed\n\n"
 	      "- The fast style: one sin and cos of θ/2 from its own helper (gen/fast-trig.c, inlined: "
-	      "one reduction for both in plain double arithmetic, proved within 0.906 ulp of 1; its "
-	      "row above) and about 40 plain operations, a product and the sum that reads it one fma "
+	      "one reduction for both in plain double arithmetic, its polynomials and the reduction's "
+	      "first steps by fma, proved within 0.89 ulp of 1; its "
+	      "row above; those fmas, shortening the path every entry waits on, made the fast "
+	      "functions 11 to 17% faster) and about 40 plain operations, a product and the sum that reads it one fma "
 	      "(about 20 in the 4×4 matrix about a line: on this machine's cores, two fma pipes and two "
 	      "more for additions, that moves the additions onto the multiplications' pipes, and it "
 	      "made the unit forms 3 to 7% faster and the general ones 2% slower, measured against the "

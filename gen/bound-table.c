@@ -194,7 +194,7 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "(entries of R and I − R), the positions' scale for θ's, the scale over |<u, v, w>| "
 			     "for the direction's; dM/dθ as the matrix.\n\n",
 			b->libm_ulps[PREC_FLOAT], b->libm_ulps[PREC_DOUBLE], b->libm_ulps[PREC_LONG_DOUBLE],
-			fast_trig_bound(), b->hypot_ulps[PREC_DOUBLE], b->hypot_ulps[PREC_LONG_DOUBLE], kernel_text(53, kd, sizeof kd), kernel_text(64, kl, sizeof kl),
+			fast_trig_bound(1), b->hypot_ulps[PREC_DOUBLE], b->hypot_ulps[PREC_LONG_DOUBLE], kernel_text(53, kd, sizeof kd), kernel_text(64, kl, sizeof kl),
 			power_or_number(b->unit_tolerance, tol, sizeof tol), b->tolerance, b->max_boxes,
 			bound_no_position_budget(b), bound_dd_tolerance(b), bound_dd_budget(b), bound_work_budget());
 		if (o->certified)

@@ -1289,7 +1289,7 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	   derivative's double-word part too: sin and cos of radians by
 	   fast-trig.c's helper */
 	if (c->style == STYLE_FAST && eval == &precs[PREC_DOUBLE])
-		g->fast_trig = ldexp(fast_trig_bound(), -53);
+		g->fast_trig = ldexp(fast_trig_bound(c->fma), -53);
 	if (c->fn->degrees) {
 		/* the helpers as emit.c prints them: sind and cosd in double-word
 		   where the evaluation type has it, sinvers_deg in double-word

@@ -425,7 +425,7 @@ static void print_fast_trig(FILE *out, const emit_opts_t *o, const char *helper,
 	qual = qualifier_word(o);
 	print_unused_macro(out, helper);
 	if (o->qualifier && strstr(o->qualifier, "inline")) {
-		fast_trig_print(out, helper, qual, inline_word(o));
+		fast_trig_print(out, helper, qual, inline_word(o), o->fma >= 0);
 	} else {
 		/* inlined where it is called, as the double-word helpers are: a
 		   function of its own would be compiled for the baseline, not
@@ -435,7 +435,7 @@ static void print_fast_trig(FILE *out, const emit_opts_t *o, const char *helper,
 		fprintf(out, "\n#ifndef %ssincos_INLINE\n#if defined(__GNUC__)\n"
 			"#define %ssincos_INLINE static inline __attribute__((always_inline))\n#else\n"
 			"#define %ssincos_INLINE static inline\n#endif\n#endif\n", helper, helper, helper);
-		fast_trig_print(out, helper, qual, word);
+		fast_trig_print(out, helper, qual, word, o->fma >= 0);
 		free(word);
 	}
 	free(qual);
@@ -499,6 +499,7 @@ static void build_named(emitted_t *f, derivation_t *d, const fn_spec_t *fn, styl
 		f->c.fma = o->fma > 0 && style != STYLE_PAPER;
 	f->pr.fma = f->c.fma;
 	f->pr.fast_trig = uses_fast_trig(o, style, prec);
+	f->pr.fast_trig_fma = o->fma >= 0;    /* print_fast_trig's */
 	f->dd = NULL;
 	if (uses_dd(o, fn, style, prec) || fast_derived_dd(o, fn, style, prec)) {
 		f->dd = xmalloc(strlen(nm->helper) + 8);
@@ -623,7 +624,7 @@ static void print_bounds(FILE *out, const emitted_t *f, const emit_opts_t *o)
 		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
 			     "   (its sin and cos within %g ulp: the helper's, proved within %.3g for\n"
 			     "   |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md)", b,
-			defaults.libm_ulps[prec_eval(f->c.prec, f->c.style) - precs], fast_trig_bound());
+			defaults.libm_ulps[prec_eval(f->c.prec, f->c.style) - precs], fast_trig_bound(f->c.fma));
 	else if (f->c.fn->form == FORM_UNIT && f->c.style == STYLE_PAPER)
 		/* the formula takes the direction as unit: off the rotation by
 		   what |<u,v,w>| - 1 makes, which is not a rounding */
@@ -850,6 +851,7 @@ static void print_fast_derived(FILE *out, emitted_t *f, const int *roots, const 
 	wide.dd = f->dd;
 	wide.plain_trig = 1;
 	wide.fast_trig = f->pr.fast_trig;
+	wide.fast_trig_fma = f->pr.fast_trig_fma;
 	wide.suffix = nplain ? "_dd" : NULL;    /* apart from the plain part's names */
 	wide.temps = f->pr.temps;    /* t0, t1, ... go on where the plain part stopped */
 	wide.reuse = tree_reused_names(&f->pr, &wide);

@@ -263,6 +263,13 @@ static pv_t mul(pv_t a, pv_t b)
 	return (pv_t){m, up_add(E, rnd(up_add(m, E)))};
 }
 
+static pv_t fma_op(pv_t a, pv_t b, pv_t c)    /* a b + c or c - a b, rounded once */
+{
+	double E = up_add(up_add(up_add(up_mul(a.m, b.e), up_mul(b.m, a.e)), up_mul(a.e, b.e)), c.e);
+	double m = up_add(up_mul(a.m, b.m), c.m);
+	return (pv_t){m, up_add(E, rnd(up_add(m, E)))};
+}
+
 static pv_t half(pv_t a)    /* 0.5 a, exact */
 {
 	return (pv_t){a.m / 2, a.e / 2};
@@ -271,9 +278,10 @@ static pv_t half(pv_t a)    /* 0.5 a, exact */
 /* The reduction, as printed: for 2^-27 <= |x| <= XMAX, k is within 1/2 +
    eta of x 2/pi (c = 2/pi rounded, x c rounded, then to the nearest
    integer by the sum x c + 1.5 2^52, whose ulp is 1, and its low bits k
-   mod 4, two's complement; or, where the compiler may reassociate, (int)(x
+   mod 4, two's complement -- by fma, the product not rounded, within 1/2
+   + eta still; or, where the compiler may reassociate, (int)(x
    c + copysign(0.5, x)), truncation towards 0 of a value moved half away
-   from it, one rounding more, eb); y = x - k P1 is exact (k P1 has at most 53 bits; for k
+   from it, one rounding more, eb); y = x - k P1 (by fma or not) is exact (k P1 has at most 53 bits; for k
    != 0, |x| >= 1/2, so that x and k P1 are multiples of 2^-53, and |y| <
    1); w = k P2 rounded; rh = y - w, rl = (y - rh) - w, rounded.  rh + rl
    is within delta of x - k pi/2, |rh| <= R; rl is rh's rounding error
@@ -299,33 +307,47 @@ static void reduction(const constants_t *k, double *R, double *L, double *delta)
 	*delta = up_add(up_add(ed, erl), up_add(ew, up_mul(kmax, k->pi2_rest)));
 }
 
-/* |rh| in [lo, hi]: the errors of the sine and cosine as printed, of rh +
-   rl, against their values at rh + rl (the polynomials' own error and
-   the reduction's are added by the caller) */
-static void evaluation(const constants_t *k, double lo, double hi, double L, double *es, double *ec)
+/* |rh| in [lo, hi]: the errors of the sine and cosine as printed (with
+   fma or without: polynomials[]), of rh + rl, against their values at
+   rh + rl (the polynomials' own error and the reduction's are added by
+   the caller) */
+static void evaluation(const constants_t *k, double lo, double hi, double L, int fma, double *es, double *ec)
 {
 	pv_t rh = exact(hi), rl = exact(L), z, z2, hz, ps, pc, s, t, cq;
 	double pre, gap, excess, last;
 	z = mul(rh, rh);
 	z2 = mul(z, z);
 	hz = half(z);
-	/* ps = (S5 + z * S7) + z2 * ((S9 + z * S11) + z2 * (S13 + z * S15)) */
-	ps = add(add(exact(k->s[5]), mul(z, exact(k->s[7]))),
-		 mul(z2, add(add(exact(k->s[9]), mul(z, exact(k->s[11]))),
-			     mul(z2, add(exact(k->s[13]), mul(z, exact(k->s[15])))))));
-	/* pc = (C4 + z * C6) + z2 * ((C8 + z * C10) + z2 * ((C12 + z * C14) + z2 * C16)) */
-	pc = add(add(exact(k->c[4]), mul(z, exact(k->c[6]))),
-		 mul(z2, add(add(exact(k->c[8]), mul(z, exact(k->c[10]))),
-			     mul(z2, add(add(exact(k->c[12]), mul(z, exact(k->c[14]))), mul(z2, exact(k->c[16])))))));
-	/* s = rh + ((rl - hz * rl) + z * rh * (S3 + z * ps)) */
-	t = add(add(rl, mul(hz, rl)), mul(mul(z, rh), add(exact(k->s[3]), mul(z, ps))));
+	if (fma) {
+		/* ps = fma(z2, fma(z2, fma(z, S15, S13), fma(z, S11, S9)), fma(z, S7, S5)) */
+		ps = fma_op(z2, fma_op(z2, fma_op(z, exact(k->s[15]), exact(k->s[13])),
+				       fma_op(z, exact(k->s[11]), exact(k->s[9]))),
+			    fma_op(z, exact(k->s[7]), exact(k->s[5])));
+		/* pc = fma(z2, fma(z2, fma(z2, C16, fma(z, C14, C12)), fma(z, C10, C8)), fma(z, C6, C4)) */
+		pc = fma_op(z2, fma_op(z2, fma_op(z2, exact(k->c[16]), fma_op(z, exact(k->c[14]), exact(k->c[12]))),
+				       fma_op(z, exact(k->c[10]), exact(k->c[8]))),
+			    fma_op(z, exact(k->c[6]), exact(k->c[4])));
+		/* s = rh + fma(z * rh, fma(z, ps, S3), fma(-hz, rl, rl)) */
+		t = fma_op(mul(z, rh), fma_op(z, ps, exact(k->s[3])), fma_op(hz, rl, rl));
+	} else {
+		/* ps = (S5 + z * S7) + z2 * ((S9 + z * S11) + z2 * (S13 + z * S15)) */
+		ps = add(add(exact(k->s[5]), mul(z, exact(k->s[7]))),
+			 mul(z2, add(add(exact(k->s[9]), mul(z, exact(k->s[11]))),
+				     mul(z2, add(exact(k->s[13]), mul(z, exact(k->s[15])))))));
+		/* pc = (C4 + z * C6) + z2 * ((C8 + z * C10) + z2 * ((C12 + z * C14) + z2 * C16)) */
+		pc = add(add(exact(k->c[4]), mul(z, exact(k->c[6]))),
+			 mul(z2, add(add(exact(k->c[8]), mul(z, exact(k->c[10]))),
+				     mul(z2, add(add(exact(k->c[12]), mul(z, exact(k->c[14]))), mul(z2, exact(k->c[16])))))));
+		/* s = rh + ((rl - hz * rl) + z * rh * (S3 + z * ps)) */
+		t = add(add(rl, mul(hz, rl)), mul(mul(z, rh), add(exact(k->s[3]), mul(z, ps))));
+	}
 	s = add(rh, t);
 	*es = s.e;
-	/* c = cw + (((1 - cw) - hz) + (z2 * pc - rh * rl)), cw = 1 - hz:
-	   (1 - cw) - hz is cw's rounding error, exactly (Fast2Sum: hz <=
-	   1), so that cw plus it is 1 - hz~; their sum q, rounded, then 1 -
-	   hz~ + q~ rounded once */
-	t = add(mul(z2, pc), mul(rh, rl));
+	/* c = cw + (((1 - cw) - hz) + (z2 * pc - rh * rl)), with fma
+	   fma(z2, pc, -(rh * rl)), cw = 1 - hz: (1 - cw) - hz is cw's
+	   rounding error, exactly (Fast2Sum: hz <= 1), so that cw plus it is
+	   1 - hz~; their sum q, rounded, then 1 - hz~ + q~ rounded once */
+	t = fma ? fma_op(z2, pc, mul(rh, rl)) : add(mul(z2, pc), mul(rh, rl));
 	cq = add(exact(rnd(1)), t);
 	pre = up_add(hz.e, cq.e);
 	/* the value rounded last is at most cos(lo) + the polynomial's error
@@ -337,13 +359,14 @@ static void evaluation(const constants_t *k, double lo, double hi, double L, dou
 	*ec = up_add(pre, last);
 }
 
-double fast_trig_bound(void)
+double fast_trig_bound(int fma)
 {
-	static double bound;
+	static double bounds[2];
+	double *bound = &bounds[fma != 0];
 	const constants_t *k;
 	double R, lo_own, delta, worst = 0;
-	if (bound > 0)
-		return bound;
+	if (*bound > 0)
+		return *bound;
 	k = constants();
 	reduction(k, &R, &lo_own, &delta);
 	if (!(R <= (double)R_NUM / R_DEN * (1 - 0x1p-50)))
@@ -354,7 +377,7 @@ double fast_trig_bound(void)
 		   2^-52)) and the two of its own */
 		L = up_add(rnd(up_next(hi * (1 + 0x1p-52))), lo_own);
 		l2 = up_mul(L, L) / 2 + up_mul(L, L * L) / 6;
-		evaluation(k, lo, hi, L, &es, &ec);
+		evaluation(k, lo, hi, L, fma, &es, &ec);
 		/* sin(rh + rl) - sin rh - rl (1 - rh^2/2): at most L rh^4/24 +
 		   L^2/2 + L^3/6; cos(rh + rl) - cos rh + rh rl: L rh^3/6 + the same */
 		es = up_add(up_add(es, k->approx_s), up_add(up_mul(L, up_mul(up_mul(hi, hi), up_mul(hi, hi))) / 24 * (1 + 0x1p-50), up_next(l2)));
@@ -362,8 +385,8 @@ double fast_trig_bound(void)
 		worst = fmax(worst, fmax(es, ec));
 	}
 	worst = up_add(worst, delta);
-	bound = up_next(fmax(worst, 0x1p-55) * 0x1p53);
-	return bound;
+	*bound = up_next(fmax(worst, 0x1p-55) * 0x1p53);
+	return *bound;
 }
 
 /* ---- the printed helper: each expression as evaluation() follows it */
@@ -377,22 +400,61 @@ static void print_constant(FILE *out, double x)
 	fprintf(out, "%s%s", buf, strchr(buf, '.') || strchr(buf, 'e') ? "" : ".0");
 }
 
-void fast_trig_print(FILE *out, const char *helper, const char *qualifier, const char *inline_word)
+/* Print template, each {sN} or {cN} the coefficient of x^N of the sine's
+   or the cosine's polynomial */
+static void print_template(FILE *out, const constants_t *k, const char *t)
+{
+	while (*t) {
+		if (*t == '{') {
+			char *end;
+			long n = strtol(t + 2, &end, 10);
+			if (*end != '}' || n < 0 || n > (t[1] == 's' ? SIN_DEGREE : COS_DEGREE))
+				fatal("internal: the fast sine's template reads %.8s", t);
+			print_constant(out, t[1] == 's' ? k->s[n] : k->c[n]);
+			t = end + 1;
+		} else {
+			fputc(*t++, out);
+		}
+	}
+}
+
+/* The polynomials, as evaluation() follows them */
+static const char *const polynomials[2] = {
+	"\tps = ({s5} + z * {s7}) + z2 * (({s9} + z * {s11}) + z2 * ({s13} + z * {s15}));\n"
+	"\tpc = ({c4} + z * {c6}) + z2 * (({c8} + z * {c10}) + z2 * (({c12} + z * {c14}) + z2 * {c16}));\n"
+	"\ts = rh + ((rl - hz * rl) + z * rh * ({s3} + z * ps));\n"
+	"\tcw = 1 - hz;\n"
+	"\tc = cw + (((1 - cw) - hz) + (z2 * pc - rh * rl));\n",
+	"\tps = fma(z2, fma(z2, fma(z, {s15}, {s13}), fma(z, {s11}, {s9})), fma(z, {s7}, {s5}));\n"
+	"\tpc = fma(z2, fma(z2, fma(z2, {c16}, fma(z, {c14}, {c12})), fma(z, {c10}, {c8})), fma(z, {c6}, {c4}));\n"
+	"\ts = rh + fma(z * rh, fma(z, ps, {s3}), fma(-hz, rl, rl));\n"
+	"\tcw = 1 - hz;\n"
+	"\tc = cw + (((1 - cw) - hz) + fma(z2, pc, -(rh * rl)));\n",
+};
+
+const char *fast_trig_name(int fma)
+{
+	return fma ? "sincos" : "sincos_nofma";
+}
+
+void fast_trig_print(FILE *out, const char *helper, const char *qualifier, const char *inline_word, int fma)
 {
 	const constants_t *k = constants();
-	const char *h = helper, *q = qualifier;
-	fprintf(out, "\n#ifndef %ssincos_DEFINED\n#define %ssincos_DEFINED\n#include <stdint.h>\n#include <string.h>\n", h, h);
-	fprintf(out, "/* sin x and cos x in plain double arithmetic, for the fast style, one\n"
-		"   reduction for both (gen/fast-trig.c proves them within %.3g ulp of 1,\n"
-		"   2^-53 each, for 2^-27 <= |x| <= 2^19): x - k pi/2 as hi + lo by Cody\n"
-		"   and Waite's reduction, Taylor's series economized on [-pi/4, pi/4],\n"
-		"   the quarter turns exactly; below, (x, 1); beyond, and infinities and\n"
-		"   NaN, libm's */\n", fast_trig_bound());
+	const char *h = helper, *q = qualifier, *name = fast_trig_name(fma);
+	/* the type and the rare arguments' libm calls, the two helpers' */
+	fprintf(out, "\n#ifndef %ssc_DEFINED\n#define %ssc_DEFINED\n#include <stdint.h>\n#include <string.h>\n", h, h);
 	fprintf(out, "typedef struct {\n\tdouble s, c;\n} %ssc;\n\n", h);
 	fprintf(out, "%sstatic %sUNUSED %ssc %ssincos_rare(double x)\n{\n\t%ssc out;\n", q, h, h, h, h);
 	fprintf(out, "\tif (fabs(x) < " TINY ") {\n\t\tout.s = x;\n\t\tout.c = 1;\n\t} else {\n"
-		"\t\tout.s = sin(x);\n\t\tout.c = cos(x);\n\t}\n\treturn out;\n}\n\n");
-	fprintf(out, "%s%s%sUNUSED %ssc %ssincos(double x)\n{\n\t%ssc out;\n", q, inline_word, h, h, h, h);
+		"\t\tout.s = sin(x);\n\t\tout.c = cos(x);\n\t}\n\treturn out;\n}\n#endif\n");
+	fprintf(out, "\n#ifndef %s%s_DEFINED\n#define %s%s_DEFINED\n", h, name, h, name);
+	fprintf(out, "/* sin x and cos x in plain double arithmetic, for the fast style, one\n"
+		"   reduction for both (gen/fast-trig.c proves them within %.3g ulp of 1,\n"
+		"   2^-53 each, for 2^-27 <= |x| <= 2^19): x - k pi/2 as hi + lo by Cody\n"
+		"   and Waite's reduction, Taylor's series economized on [-pi/4, pi/4]%s,\n"
+		"   the quarter turns exactly; below, (x, 1); beyond, and infinities and\n"
+		"   NaN, libm's */\n", fast_trig_bound(fma), fma ? " (by fma)" : "");
+	fprintf(out, "%s%s%sUNUSED %ssc %s%s(double x)\n{\n\t%ssc out;\n", q, inline_word, h, h, h, name, h);
 	fputs("\tuint64_t bs, bc, odd, ns, nc, rs, rc, kq;\n\tdouble kd, y, w, rh, rl, z, z2, hz, ps, pc, s, cw, c;\n", out);
 	fprintf(out, "\tif (!(fabs(x) >= " TINY " && fabs(x) <= %.1f))\n\t\treturn %ssincos_rare(x);\n", FAST_TRIG_XMAX, h);
 	/* k, x 2/pi to an integer: by the shift 1.5 2^52, whose sum holds k
@@ -400,43 +462,17 @@ void fast_trig_print(FILE *out, const char *helper, const char *qualifier, const
 	   may reassociate, which would undo the shift, converted */
 	fputs("#if defined(__FAST_MATH__)\n\t{\n\t\tconst int k = (int)(x * ", out);
 	print_constant(out, k->two_over_pi);
-	fputs(" + copysign(0.5, x));\n\t\tkd = (double)k;\n\t\tkq = (uint64_t)(int64_t)k;\n\t}\n#else\n\tkd = x * ", out);
+	fputs(" + copysign(0.5, x));\n\t\tkd = (double)k;\n\t\tkq = (uint64_t)(int64_t)k;\n\t}\n#else\n", out);
+	fputs(fma ? "\tkd = fma(x, " : "\tkd = x * ", out);
 	print_constant(out, k->two_over_pi);
-	fputs(" + 6755399441055744.0;\n\tmemcpy(&kq, &kd, sizeof kq);\n\tkd -= 6755399441055744.0;\n#endif\n\ty = x - kd * ", out);
+	fputs(fma ? ", 6755399441055744.0);\n" : " + 6755399441055744.0;\n", out);
+	fputs("\tmemcpy(&kq, &kd, sizeof kq);\n\tkd -= 6755399441055744.0;\n#endif\n", out);
+	fputs(fma ? "\ty = fma(-kd, " : "\ty = x - kd * ", out);
 	print_constant(out, k->p1);
-	fputs(";    /* exact */\n\tw = kd * ", out);
+	fputs(fma ? ", x);    /* exact */\n\tw = kd * " : ";    /* exact */\n\tw = kd * ", out);
 	print_constant(out, k->p2);
 	fputs(";\n\trh = y - w;\n\trl = (y - rh) - w;\n\tz = rh * rh;\n\tz2 = z * z;\n\thz = 0.5 * z;\n", out);
-	/* ps and pc as evaluation() follows them */
-	fputs("\tps = (", out);
-	print_constant(out, k->s[5]);
-	fputs(" + z * ", out);
-	print_constant(out, k->s[7]);
-	fputs(") + z2 * ((", out);
-	print_constant(out, k->s[9]);
-	fputs(" + z * ", out);
-	print_constant(out, k->s[11]);
-	fputs(") + z2 * (", out);
-	print_constant(out, k->s[13]);
-	fputs(" + z * ", out);
-	print_constant(out, k->s[15]);
-	fputs("));\n\tpc = (", out);
-	print_constant(out, k->c[4]);
-	fputs(" + z * ", out);
-	print_constant(out, k->c[6]);
-	fputs(") + z2 * ((", out);
-	print_constant(out, k->c[8]);
-	fputs(" + z * ", out);
-	print_constant(out, k->c[10]);
-	fputs(") + z2 * ((", out);
-	print_constant(out, k->c[12]);
-	fputs(" + z * ", out);
-	print_constant(out, k->c[14]);
-	fputs(") + z2 * ", out);
-	print_constant(out, k->c[16]);
-	fputs("));\n\ts = rh + ((rl - hz * rl) + z * rh * (", out);
-	print_constant(out, k->s[3]);
-	fputs(" + z * ps));\n\tcw = 1 - hz;\n\tc = cw + (((1 - cw) - hz) + (z2 * pc - rh * rl));\n", out);
+	print_template(out, k, polynomials[fma != 0]);
 	fputs("\t/* k mod 4 quarter turns (kq's low bits): sin and cos exchanged where k\n"
 	      "\t   is odd, and negated, on their bits */\n"
 	      "\tmemcpy(&bs, &s, sizeof bs);\n\tmemcpy(&bc, &c, sizeof bc);\n"

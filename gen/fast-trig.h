@@ -6,16 +6,21 @@
 
 #include <stdio.h>
 
-/* Print the helper HELPERsincos (and its type HELPERsc and its rare
-   arguments' HELPERsincos_rare), guarded; qualifier is "" or, say,
-   "__host__ __device__ ", inline_word "static inline " or "static ". */
-void fast_trig_print(FILE *out, const char *helper, const char *qualifier, const char *inline_word);
+/* Print the helper HELPER + fast_trig_name(fma) (and its type HELPERsc
+   and its rare arguments' HELPERsincos_rare), guarded; its polynomials
+   by fma (as the fast style computes where fma is an instruction) or by
+   products and sums apart (--no-fma): the two can be in one file.
+   qualifier is "" or, say, "__host__ __device__ ", inline_word "static
+   inline " or "static ". */
+void fast_trig_print(FILE *out, const char *helper, const char *qualifier, const char *inline_word, int fma);
+const char *fast_trig_name(int fma);    /* "sincos", "sincos_nofma" */
 
-/* Its error for 2^-27 <= |x| <= 2^19 (FAST_TRIG_XMAX), where it computes
-   them itself: its sine and cosine within the returned number of units
-   2^-53 of sin x and cos x; below, (x, 1), within 2^-55; beyond, and for
-   infinities and NaN, libm's sin and cos.  Rounded up. */
-double fast_trig_bound(void);
+/* Its error, with fma or without, for 2^-27 <= |x| <= 2^19
+   (FAST_TRIG_XMAX), where it computes them itself: its sine and cosine
+   within the returned number of units 2^-53 of sin x and cos x; below,
+   (x, 1), within 2^-55; beyond, and for infinities and NaN, libm's sin
+   and cos.  Rounded up. */
+double fast_trig_bound(int fma);
 
 #define FAST_TRIG_XMAX 524288.0
 

@@ -102,7 +102,7 @@ static double trig_error(const fn_ctx_t *c, const gappa_opts_t *o, const node_t 
 	const char *why;
 	if ((strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0) && c->style == STYLE_FAST
 	    && eval == &precs[PREC_DOUBLE])
-		return fmax(libm, ldexp(fast_trig_bound(), -53));
+		return fmax(libm, ldexp(fast_trig_bound(c->fma), -53));
 	if (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0)
 		return libm;
 	/* no script has sinvers_deg in double-word (gappa_faces) */

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fast-trig.h"
 #include "util.h"
 
 /* What the C the printer writes may contain, read as values:
@@ -335,7 +336,7 @@ static int call(reader_t *rd, const char *name)
 		return arguments(rd, args, 1) ? printed_fn(rd, base + nh, args[0]) : -1;
 	if (strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "sinvers_deg") == 0)
 		return sinvers_deg(rd);
-	if (p->fast_trig && strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "sincos") == 0)
+	if (p->fast_trig && strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, fast_trig_name(p->fast_trig_fma)) == 0)
 		return sincos_pair(rd, "sincos");    /* the fast style's plain one */
 	if (strcmp(base, "fabs") == 0)
 		return arguments(rd, args, 1) ? tree_call(&rd->r, "fabs", args[0], -1) : -1;

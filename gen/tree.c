@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fast-trig.h"
 #include "fma.h"
 #include "util.h"
 
@@ -777,7 +778,7 @@ static void print_node(FILE *out, print_ctx_t *p, int id, int top)
 				print_trig_field(out, p, n->a, n->text[0]);
 				break;
 			}
-			fprintf(out, "%ssincos(", p->helper);
+			fprintf(out, "%s%s(", p->helper, fast_trig_name(p->fast_trig_fma));
 			print_operand(out, p, n->a, 0, 0);
 			fprintf(out, ").%c", n->text[0]);
 			break;
@@ -923,7 +924,8 @@ void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *l
 				fputs(");\n", out);
 			} else if (!is_dd(p, i) && n->op == N_CALL && fast_trig_call(p, n)
 				   && (pair = new_trig(p, n->a, buf))) {
-				fprintf(out, "%sconst %ssc %s = %ssincos(", indent, p->helper, pair, p->helper);
+				fprintf(out, "%sconst %ssc %s = %s%s(", indent, p->helper, pair, p->helper,
+					fast_trig_name(p->fast_trig_fma));
 				print_operand(out, p, n->a, 0, 0);
 				fputs(");\n", out);
 			} else if (!is_dd(p, i) && n->op == N_CALL && tree_is_degree_pair(n->text)

@@ -130,8 +130,9 @@ typedef struct {
 	   double-word */
 	int plain_trig;
 	/* sin and cos of radians, plain, by the helper HELPERsincos, one
-	   reduction for both (the fast style in double: fast-trig.c) */
-	int fast_trig;
+	   reduction for both (the fast style in double: fast-trig.c), its
+	   polynomials by fma or not (fast_trig_name) */
+	int fast_trig, fast_trig_fma;
 	/* NULL, or for each node the name another printing of the same tree
 	   gave it, in the same function before this one (NULL: none), from
 	   tree_reused_names: those this printing reads as they are */

@@ -122,15 +122,15 @@
      whose own error where |<u,v,w>| is not 1 comes on top):
                             paper                      fast
                             double   float    long d.  double   float    long d.
-       line_matrix          26.37    26.37    28.4     29.35    0.5001   39.93
-       line_matrix_unit     16.47    16.47    18.53    24.71    0.5001   79.08
-       line_point           56.42    56.42    58.52    75.04    0.5001   94.35
-       line_point_unit      37.91    37.91    40.32    63.11    0.5001   172.9
+       line_matrix          26.37    26.37    28.4     29.34    0.5001   39.93
+       line_matrix_unit     16.47    16.47    18.53    24.69    0.5001   79.08
+       line_point           56.42    56.42    58.52    74.96    0.5001   94.35
+       line_point_unit      37.91    37.91    40.32    63.07    0.5001   172.9
        axis_matrix          4.251    4.251    4.501    5.165    0.2501   6.579
        axis_matrix_unit     2.501    2.501    3.001    4.504    0.2501   21.01
-       axis_point           28.43    28.43    28.93    31.75    0.5001   41.94
-       axis_point_unit      15.8     15.8     16.73    26.73    0.5001   81.08
-       two_point_matrix     28.04    28.04    30.09    30.77    0.5001   41.18
+       axis_point           28.43    28.43    28.93    31.72    0.5001   41.94
+       axis_point_unit      15.8     15.8     16.73    26.72    0.5001   81.08
+       two_point_matrix     28.04    28.04    30.09    30.75    0.5001   41.18
        rx                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        ry                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        rz                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
@@ -149,13 +149,13 @@
        rz_deg               -        -        -        0.2501   0.2501   0.2501
        xyz_deg              -        -        -        2.251    0.2501   2.251
        zyx_deg              -        -        -        2.251    0.2501   2.251
-       line_point_jacobian  -        -        -        74.06    0.5001   93.35
-       axis_point_jacobian  -        -        -        31.26    0.5001   40.94
-       line_matrix_dtheta   -        -        -        9.099    0.5001   16.61
-       line_points          48.38    48.38    52.49    69.04    0.5001   87.15
-       line_points_unit     31.04    31.04    35.06    60.8     0.5001   168.4
-       line_points_soa      48.38    48.38    52.49    69.04    0.5001   87.15
-       line_points_soa_unit 31.04    31.04    35.06    60.8     0.5001   168.4
+       line_point_jacobian  -        -        -        73.99    0.5001   93.35
+       axis_point_jacobian  -        -        -        31.23    0.5001   40.94
+       line_matrix_dtheta   -        -        -        9.066    0.5001   16.61
+       line_points          48.38    48.38    52.49    69.01    0.5001   87.15
+       line_points_unit     31.04    31.04    35.06    60.78    0.5001   168.4
+       line_points_soa      48.38    48.38    52.49    69.01    0.5001   87.15
+       line_points_soa_unit 31.04    31.04    35.06    60.78    0.5001   168.4
      and of the accurate style (in double and long double in double-word,
      its own sin and cos proved too; float computed in double):
                             accurate

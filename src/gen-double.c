@@ -691,16 +691,10 @@ axisrot__dd_INLINE double axisrot__cosd(double x)
 #endif
 #endif
 
-#ifndef axisrot__sincos_DEFINED
-#define axisrot__sincos_DEFINED
+#ifndef axisrot__sc_DEFINED
+#define axisrot__sc_DEFINED
 #include <stdint.h>
 #include <string.h>
-/* sin x and cos x in plain double arithmetic, for the fast style, one
-   reduction for both (gen/fast-trig.c proves them within 0.906 ulp of 1,
-   2^-53 each, for 2^-27 <= |x| <= 2^19): x - k pi/2 as hi + lo by Cody
-   and Waite's reduction, Taylor's series economized on [-pi/4, pi/4],
-   the quarter turns exactly; below, (x, 1); beyond, and infinities and
-   NaN, libm's */
 typedef struct {
 	double s, c;
 } axisrot__sc;
@@ -717,7 +711,16 @@ static axisrot__UNUSED axisrot__sc axisrot__sincos_rare(double x)
 	}
 	return out;
 }
+#endif
 
+#ifndef axisrot__sincos_DEFINED
+#define axisrot__sincos_DEFINED
+/* sin x and cos x in plain double arithmetic, for the fast style, one
+   reduction for both (gen/fast-trig.c proves them within 0.89 ulp of 1,
+   2^-53 each, for 2^-27 <= |x| <= 2^19): x - k pi/2 as hi + lo by Cody
+   and Waite's reduction, Taylor's series economized on [-pi/4, pi/4] (by fma),
+   the quarter turns exactly; below, (x, 1); beyond, and infinities and
+   NaN, libm's */
 axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
 {
 	axisrot__sc out;
@@ -732,22 +735,22 @@ axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
 		kq = (uint64_t)(int64_t)k;
 	}
 #else
-	kd = x * 0.63661977236758138 + 6755399441055744.0;
+	kd = fma(x, 0.63661977236758138, 6755399441055744.0);
 	memcpy(&kq, &kd, sizeof kq);
 	kd -= 6755399441055744.0;
 #endif
-	y = x - kd * 1.5707963267341256;    /* exact */
+	y = fma(-kd, 1.5707963267341256, x);    /* exact */
 	w = kd * 6.0771005065061922e-11;
 	rh = y - w;
 	rl = (y - rh) - w;
 	z = rh * rh;
 	z2 = z * z;
 	hz = 0.5 * z;
-	ps = (0.0083333333333333072 + z * -0.00019841269841242536) + z2 * ((2.7557319209226547e-06 + z * -2.5052103859027127e-08) + z2 * (1.6058252998607408e-10 + z * -7.5737921461395568e-13));
-	pc = (0.041666666666666664 + z * -0.0013888888888888859) + z2 * ((2.4801587301563198e-05 + z * -2.7557319212694749e-07) + z2 * ((2.0876753880322977e-09 + z * -1.1470247001804915e-11) + z2 * 4.7363066510489799e-14));
-	s = rh + ((rl - hz * rl) + z * rh * (-0.16666666666666666 + z * ps));
+	ps = fma(z2, fma(z2, fma(z, -7.5737921461395568e-13, 1.6058252998607408e-10), fma(z, -2.5052103859027127e-08, 2.7557319209226547e-06)), fma(z, -0.00019841269841242536, 0.0083333333333333072));
+	pc = fma(z2, fma(z2, fma(z2, 4.7363066510489799e-14, fma(z, -1.1470247001804915e-11, 2.0876753880322977e-09)), fma(z, -2.7557319212694749e-07, 2.4801587301563198e-05)), fma(z, -0.0013888888888888859, 0.041666666666666664));
+	s = rh + fma(z * rh, fma(z, ps, -0.16666666666666666), fma(-hz, rl, rl));
 	cw = 1 - hz;
-	c = cw + (((1 - cw) - hz) + (z2 * pc - rh * rl));
+	c = cw + (((1 - cw) - hz) + fma(z2, pc, -(rh * rl)));
 	/* k mod 4 quarter turns (kq's low bits): sin and cos exchanged where k
 	   is odd, and negated, on their bits */
 	memcpy(&bs, &s, sizeof bs);
@@ -902,8 +905,8 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 29.35 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 29.34 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 114 */
 AXISROT__CLONES int axisrot_fast_line_matrix(double m[4][4], double a, double b,
@@ -1075,8 +1078,8 @@ void axisrot_paper_line_matrix_unit(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 24.71 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 24.69 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 79.4 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit(double m[4][4], double a, double b,
@@ -1232,8 +1235,8 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 75.04 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 74.96 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 252 */
 AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, double z,
@@ -1357,8 +1360,8 @@ void axisrot_paper_line_point_unit(double p[3], double x, double y,
    f(x,y,z,a,b,c,u,v,w,theta): the point (x,y,z) rotated by theta about the
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 63.11 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 63.07 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 184 */
 AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double y,
@@ -1502,7 +1505,7 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 5.165 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 19.8 */
 AXISROT__CLONES int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
@@ -1633,7 +1636,7 @@ void axisrot_paper_axis_matrix_unit(double m[3][3], double u, double v,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 4.504 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 14.3 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, double v,
@@ -1764,8 +1767,8 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 31.75 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 31.72 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 120 */
 AXISROT__CLONES int axisrot_fast_axis_point(double p[3], double x, double y, double z,
@@ -1868,8 +1871,8 @@ void axisrot_paper_axis_point_unit(double p[3], double x, double y,
    f(x,y,z,u,v,w,theta): the point (x,y,z) rotated by theta about the unit
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 26.73 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 26.72 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 85.9 */
 AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double y,
@@ -2042,8 +2045,8 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
    The 4x4 matrix of the rotation by theta about the line through
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
-   Rounding error: at most 30.77 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 30.75 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 330 */
 AXISROT__CLONES int axisrot_fast_two_point_matrix(double m[4][4], double a, double b,
@@ -2169,7 +2172,7 @@ void axisrot_paper_rx(double m[4][4], double alpha)
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_fast_rx(double m[4][4], double alpha)
@@ -2256,7 +2259,7 @@ void axisrot_paper_ry(double m[4][4], double beta)
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_fast_ry(double m[4][4], double beta)
@@ -2343,7 +2346,7 @@ void axisrot_paper_rz(double m[4][4], double gamma)
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 void axisrot_fast_rz(double m[4][4], double gamma)
@@ -2445,7 +2448,7 @@ void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 3.001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 4.21 */
 void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
@@ -2555,7 +2558,7 @@ void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 3.001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 4.21 */
 void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
@@ -3799,8 +3802,8 @@ AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], do
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
-   Rounding error: at most 74.06 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 73.99 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 4320 */
 AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10],
@@ -4056,8 +4059,8 @@ AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], dou
    computes it, and J[i][k] = dp_i/dq_k for
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
-   Rounding error: at most 31.26 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 31.23 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 1830 */
 AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7],
@@ -4256,8 +4259,8 @@ AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double 
 /* axisrot_fast_line_matrix_dtheta -- fast style.
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
-   Rounding error: at most 9.099 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 9.066 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 285 */
 AXISROT__CLONES int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, double b,
@@ -4646,8 +4649,8 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
    about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 69.04 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 69.01 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 492 */
 AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in)[3],
@@ -4900,8 +4903,8 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
    about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 60.8 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 60.78 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 189 */
 AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const double (*in)[3],
@@ -5187,8 +5190,8 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
    the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 69.04 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 69.01 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 492 */
 AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z,
@@ -5446,8 +5449,8 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
    the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 60.8 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   Rounding error: at most 60.78 ulps normwise over every input, proved
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 189 */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, double *z,

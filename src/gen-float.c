@@ -691,16 +691,10 @@ axisrot__dd_INLINE double axisrot__cosd(double x)
 #endif
 #endif
 
-#ifndef axisrot__sincos_DEFINED
-#define axisrot__sincos_DEFINED
+#ifndef axisrot__sc_DEFINED
+#define axisrot__sc_DEFINED
 #include <stdint.h>
 #include <string.h>
-/* sin x and cos x in plain double arithmetic, for the fast style, one
-   reduction for both (gen/fast-trig.c proves them within 0.906 ulp of 1,
-   2^-53 each, for 2^-27 <= |x| <= 2^19): x - k pi/2 as hi + lo by Cody
-   and Waite's reduction, Taylor's series economized on [-pi/4, pi/4],
-   the quarter turns exactly; below, (x, 1); beyond, and infinities and
-   NaN, libm's */
 typedef struct {
 	double s, c;
 } axisrot__sc;
@@ -717,7 +711,16 @@ static axisrot__UNUSED axisrot__sc axisrot__sincos_rare(double x)
 	}
 	return out;
 }
+#endif
 
+#ifndef axisrot__sincos_DEFINED
+#define axisrot__sincos_DEFINED
+/* sin x and cos x in plain double arithmetic, for the fast style, one
+   reduction for both (gen/fast-trig.c proves them within 0.89 ulp of 1,
+   2^-53 each, for 2^-27 <= |x| <= 2^19): x - k pi/2 as hi + lo by Cody
+   and Waite's reduction, Taylor's series economized on [-pi/4, pi/4] (by fma),
+   the quarter turns exactly; below, (x, 1); beyond, and infinities and
+   NaN, libm's */
 axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
 {
 	axisrot__sc out;
@@ -732,22 +735,22 @@ axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
 		kq = (uint64_t)(int64_t)k;
 	}
 #else
-	kd = x * 0.63661977236758138 + 6755399441055744.0;
+	kd = fma(x, 0.63661977236758138, 6755399441055744.0);
 	memcpy(&kq, &kd, sizeof kq);
 	kd -= 6755399441055744.0;
 #endif
-	y = x - kd * 1.5707963267341256;    /* exact */
+	y = fma(-kd, 1.5707963267341256, x);    /* exact */
 	w = kd * 6.0771005065061922e-11;
 	rh = y - w;
 	rl = (y - rh) - w;
 	z = rh * rh;
 	z2 = z * z;
 	hz = 0.5 * z;
-	ps = (0.0083333333333333072 + z * -0.00019841269841242536) + z2 * ((2.7557319209226547e-06 + z * -2.5052103859027127e-08) + z2 * (1.6058252998607408e-10 + z * -7.5737921461395568e-13));
-	pc = (0.041666666666666664 + z * -0.0013888888888888859) + z2 * ((2.4801587301563198e-05 + z * -2.7557319212694749e-07) + z2 * ((2.0876753880322977e-09 + z * -1.1470247001804915e-11) + z2 * 4.7363066510489799e-14));
-	s = rh + ((rl - hz * rl) + z * rh * (-0.16666666666666666 + z * ps));
+	ps = fma(z2, fma(z2, fma(z, -7.5737921461395568e-13, 1.6058252998607408e-10), fma(z, -2.5052103859027127e-08, 2.7557319209226547e-06)), fma(z, -0.00019841269841242536, 0.0083333333333333072));
+	pc = fma(z2, fma(z2, fma(z2, 4.7363066510489799e-14, fma(z, -1.1470247001804915e-11, 2.0876753880322977e-09)), fma(z, -2.7557319212694749e-07, 2.4801587301563198e-05)), fma(z, -0.0013888888888888859, 0.041666666666666664));
+	s = rh + fma(z * rh, fma(z, ps, -0.16666666666666666), fma(-hz, rl, rl));
 	cw = 1 - hz;
-	c = cw + (((1 - cw) - hz) + (z2 * pc - rh * rl));
+	c = cw + (((1 - cw) - hz) + fma(z2, pc, -(rh * rl)));
 	/* k mod 4 quarter turns (kq's low bits): sin and cos exchanged where k
 	   is odd, and negated, on their bits */
 	memcpy(&bs, &s, sizeof bs);
@@ -890,7 +893,7 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
    with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_line_matrixf(float m[4][4], float a, float b, float c,
@@ -1054,7 +1057,7 @@ void axisrot_paper_line_matrix_unitf(float m[4][4], float a, float b,
    with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unitf(float m[4][4], float a, float b,
@@ -1196,7 +1199,7 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
    line through (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_line_pointf(float p[3], float x, float y, float z,
@@ -1310,7 +1313,7 @@ void axisrot_paper_line_point_unitf(float p[3], float x, float y,
    line through (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_point_unitf(float p[3], float x, float y, float z,
@@ -1444,7 +1447,7 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
    the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 AXISROT__CLONES int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, float w,
@@ -1570,7 +1573,7 @@ void axisrot_paper_axis_matrix_unitf(float m[3][3], float u, float v,
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unitf(float m[3][3], float u, float v,
@@ -1689,7 +1692,7 @@ int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_axis_pointf(float p[3], float x, float y, float z,
@@ -1784,7 +1787,7 @@ void axisrot_paper_axis_point_unitf(float p[3], float x, float y,
    axis <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_axis_point_unitf(float p[3], float x, float y, float z,
@@ -1945,7 +1948,7 @@ int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
    P1 = (a,b,c) and P2 = (d,e,f), direction <d-a, e-b, f-c>.
    Article section 6; derivation: docs/derivation.md#two-point-matrix
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_two_point_matrixf(float m[4][4], float a, float b,
@@ -2066,7 +2069,7 @@ void axisrot_paper_rxf(float m[4][4], float alpha)
    R_x(alpha), the rotation by alpha about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_rxf(float m[4][4], float alpha)
@@ -2152,7 +2155,7 @@ void axisrot_paper_ryf(float m[4][4], float beta)
    R_y(beta), the rotation by beta about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_ryf(float m[4][4], float beta)
@@ -2238,7 +2241,7 @@ void axisrot_paper_rzf(float m[4][4], float gamma)
    R_z(gamma), the rotation by gamma about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_rzf(float m[4][4], float gamma)
@@ -2336,7 +2339,7 @@ void axisrot_paper_xyzf(float m[4][4], float alpha, float beta, float gamma)
    R_z(gamma) R_y(beta) R_x(alpha): about x, then y, then z.
    Article section 3; derivation: docs/derivation.md#xyz
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_xyzf(float m[4][4], float alpha, float beta, float gamma)
@@ -2442,7 +2445,7 @@ void axisrot_paper_zyxf(float m[4][4], float alpha, float beta, float gamma)
    R_x(alpha) R_y(beta) R_z(gamma): about z, then y, then x.
    Article section 3; derivation: docs/derivation.md#zyx
    Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
 void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma)
@@ -3585,7 +3588,7 @@ int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
    q = (x, y, z, a, b, c, u, v, w, theta).
    Article section 6; derivation: docs/derivation.md#line-point-jacobian
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
 AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10],
@@ -3808,7 +3811,7 @@ int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
    q = (x, y, z, u, v, w, theta).
    Article section 5; derivation: docs/derivation.md#axis-point-jacobian
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
@@ -3974,7 +3977,7 @@ int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b,
    dM/dtheta, M the 4x4 matrix of axisrot_line_matrix (its last row zero).
    Article section 6; derivation: docs/derivation.md#line-matrix-dtheta
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 2.41 */
 AXISROT__CLONES int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b,
@@ -4320,7 +4323,7 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_line_pointsf(float (*out)[3], const float (*in)[3],
@@ -4558,7 +4561,7 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_points_unitf(float (*out)[3], const float (*in)[3],
@@ -4825,7 +4828,7 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES int axisrot_fast_line_points_soaf(float *x, float *y, float *z, size_t n,
@@ -5066,7 +5069,7 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
-   (its sin and cos within 1 ulp: the helper's, proved within 0.906 for
+   (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.501 */
 AXISROT__CLONES void axisrot_fast_line_points_soa_unitf(float *x, float *y, float *z,

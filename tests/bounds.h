@@ -52,7 +52,7 @@
 {"double", "fast", "line_matrix_unit", "det", 3.7}, /* measured 3.52 */
 {"double", "fast", "line_matrix_unit", "fixed", 2.9}, /* measured 2.76 */
 {"double", "fast", "line_matrix_unit", "inverse", 5.2}, /* measured 4.92 */
-{"double", "fast", "line_matrix_unit", "norm", 3.1}, /* measured 2.88 */
+{"double", "fast", "line_matrix_unit", "norm", 3.7}, /* measured 3.48 */
 {"double", "fast", "line_matrix_unit", "orth", 2.9}, /* measured 2.71 */
 {"double", "fast", "line_matrix", "comp", 430}, /* measured 409 */
 {"double", "fast", "line_matrix", "compose", 7.6}, /* measured 7.16 */
@@ -464,9 +464,9 @@
 {"double", "fast", "axis_matrix", "compose", 4.6}, /* measured 4.29 */
 {"double", "fast", "axis_matrix", "det", 4.8}, /* measured 4.57 */
 {"double", "fast", "axis_matrix", "fixed", 4.6}, /* measured 4.34 */
-{"double", "fast", "axis_matrix", "inverse", 4}, /* measured 3.79 */
-{"double", "fast", "axis_matrix", "norm", 2.2}, /* measured 2.01 */
-{"double", "fast", "axis_matrix", "orth", 4}, /* measured 3.79 */
+{"double", "fast", "axis_matrix", "inverse", 3.9}, /* measured 3.65 */
+{"double", "fast", "axis_matrix", "norm", 1.9}, /* measured 1.73 */
+{"double", "fast", "axis_matrix", "orth", 3.9}, /* measured 3.65 */
 {"double", "fast", "axis_matrix", "period", 6.4}, /* measured 6 */
 {"double", "fast", "axis_matrix", "reverse", 0}, /* measured 0 */
 {"double", "fast", "axis_matrix", "scale", 3.2}, /* measured 3 */
@@ -726,10 +726,10 @@
 {"double", "fast", "rx", "norm", 0.4}, /* measured 0.34 */
 {"double", "fast", "rx", "orth", 1}, /* measured 0.883 */
 {"double", "fast", "ry", "comp", 1.1}, /* measured 1 */
-{"double", "fast", "ry", "det", 0.9}, /* measured 0.811 */
-{"double", "fast", "ry", "inverse", 0.9}, /* measured 0.811 */
-{"double", "fast", "ry", "norm", 0.4}, /* measured 0.355 */
-{"double", "fast", "ry", "orth", 0.9}, /* measured 0.811 */
+{"double", "fast", "ry", "det", 0.7}, /* measured 0.652 */
+{"double", "fast", "ry", "inverse", 0.7}, /* measured 0.652 */
+{"double", "fast", "ry", "norm", 0.4}, /* measured 0.332 */
+{"double", "fast", "ry", "orth", 0.7}, /* measured 0.652 */
 {"double", "fast", "rz", "comp", 1.1}, /* measured 1 */
 {"double", "fast", "rz", "det", 0.8}, /* measured 0.758 */
 {"double", "fast", "rz", "inverse", 0.8}, /* measured 0.758 */
@@ -1091,13 +1091,13 @@
 {"double", "paper", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "paper", "line_matrix_unit", "norm-searched", 9.1}, /* measured 8.65 */
 {"double", "fast", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix_unit", "norm-searched", 7.8}, /* measured 7.39 */
+{"double", "fast", "line_matrix_unit", "norm-searched", 8.6}, /* measured 8.12 */
 {"double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "paper", "line_point", "norm-subnormal", 2.7}, /* measured 2.51 */
 {"double", "paper", "line_point", "norm-searched", 16}, /* measured 14.3 */
 {"double", "fast", "line_point", "norm-subnormal", 2.9}, /* measured 2.74 */
-{"double", "fast", "line_point", "norm-searched", 16}, /* measured 15.1 */
+{"double", "fast", "line_point", "norm-searched", 16}, /* measured 14.9 */
 {"double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"double", "paper", "line_point_unit", "norm-subnormal", 2.7}, /* measured 2.51 */
@@ -1109,28 +1109,28 @@
 {"double", "paper", "axis_matrix", "norm-subnormal", 1}, /* measured 0.936 */
 {"double", "paper", "axis_matrix", "norm-searched", 3.2}, /* measured 3.04 */
 {"double", "fast", "axis_matrix", "norm-subnormal", 1.2}, /* measured 1.08 */
-{"double", "fast", "axis_matrix", "norm-searched", 3.1}, /* measured 2.94 */
+{"double", "fast", "axis_matrix", "norm-searched", 3.2}, /* measured 2.99 */
 {"double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"double", "accurate", "axis_matrix_unit", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "paper", "axis_matrix_unit", "norm-subnormal", 1}, /* measured 0.927 */
 {"double", "paper", "axis_matrix_unit", "norm-searched", 2.1}, /* measured 1.98 */
 {"double", "fast", "axis_matrix_unit", "norm-subnormal", 1.2}, /* measured 1.08 */
-{"double", "fast", "axis_matrix_unit", "norm-searched", 2.3}, /* measured 2.16 */
+{"double", "fast", "axis_matrix_unit", "norm-searched", 2.4}, /* measured 2.23 */
 {"double", "accurate", "axis_point", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.04 */
 {"double", "paper", "axis_point", "norm-searched", 16}, /* measured 14.3 */
 {"double", "fast", "axis_point", "norm-subnormal", 3.5}, /* measured 3.3 */
-{"double", "fast", "axis_point", "norm-searched", 12}, /* measured 11.3 */
+{"double", "fast", "axis_point", "norm-searched", 13}, /* measured 11.5 */
 {"double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"double", "paper", "axis_point_unit", "norm-subnormal", 2.2}, /* measured 2.04 */
-{"double", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 10 */
+{"double", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 10.2 */
 {"double", "fast", "axis_point_unit", "norm-subnormal", 3.5}, /* measured 3.3 */
-{"double", "fast", "axis_point_unit", "norm-searched", 9.6}, /* measured 9.08 */
+{"double", "fast", "axis_point_unit", "norm-searched", 11}, /* measured 9.69 */
 {"double", "accurate", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "paper", "two_point_matrix", "norm-searched", 9.3}, /* measured 8.77 */
-{"double", "fast", "two_point_matrix", "norm-searched", 8.4}, /* measured 7.99 */
+{"double", "fast", "two_point_matrix", "norm-searched", 9.7}, /* measured 9.15 */
 {"double", "accurate", "line_matrix_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
@@ -1138,7 +1138,7 @@
 {"double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix_unit_deg", "norm-searched", 5.6}, /* measured 5.25 */
+{"double", "fast", "line_matrix_unit_deg", "norm-searched", 6}, /* measured 5.71 */
 {"double", "accurate", "line_point_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "line_point_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
@@ -1146,23 +1146,23 @@
 {"double", "accurate", "line_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_unit_deg", "norm-searched", 0.5004}, /* measured 0.5, proved */
 {"double", "fast", "line_point_unit_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
-{"double", "fast", "line_point_unit_deg", "norm-searched", 12}, /* measured 11 */
+{"double", "fast", "line_point_unit_deg", "norm-searched", 13}, /* measured 11.9 */
 {"double", "accurate", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
 {"double", "accurate", "axis_matrix_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_deg", "norm-subnormal", 1}, /* measured 0.883 */
-{"double", "fast", "axis_matrix_deg", "norm-searched", 3.1}, /* measured 2.94 */
+{"double", "fast", "axis_matrix_deg", "norm-searched", 3}, /* measured 2.77 */
 {"double", "accurate", "axis_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
 {"double", "accurate", "axis_matrix_unit_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_unit_deg", "norm-subnormal", 0.8}, /* measured 0.759 */
-{"double", "fast", "axis_matrix_unit_deg", "norm-searched", 2}, /* measured 1.81 */
+{"double", "fast", "axis_matrix_unit_deg", "norm-searched", 2.1}, /* measured 2 */
 {"double", "accurate", "axis_point_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "axis_point_deg", "norm-subnormal", 3.5}, /* measured 3.31 */
-{"double", "fast", "axis_point_deg", "norm-searched", 9.8}, /* measured 9.32 */
+{"double", "fast", "axis_point_deg", "norm-searched", 8.5}, /* measured 8.09 */
 {"double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "axis_point_unit_deg", "norm-subnormal", 3.5}, /* measured 3.31 */
-{"double", "fast", "axis_point_unit_deg", "norm-searched", 7.2}, /* measured 6.78 */
+{"double", "fast", "axis_point_unit_deg", "norm-searched", 7.6}, /* measured 7.18 */
 {"double", "accurate", "line_point_jacobian", "audit-norm", 0.5007}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5007}, /* measured 0.528, proved */
@@ -1174,25 +1174,25 @@
 {"double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5003}, /* measured 0.506, proved */
 {"double", "fast", "axis_point_jacobian", "audit-norm", 2}, /* measured 1.86 */
 {"double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 1.5}, /* measured 1.38 */
-{"double", "fast", "axis_point_jacobian", "audit-norm-searched", 4.2}, /* measured 3.96 */
+{"double", "fast", "axis_point_jacobian", "audit-norm-searched", 4.2}, /* measured 3.92 */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm", 0.5001}, /* measured 0.494, proved */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_dtheta", "audit-norm", 2.1}, /* measured 2 */
 {"double", "fast", "line_matrix_dtheta", "audit-norm-subnormal", 1.4}, /* measured 1.32 */
-{"double", "fast", "line_matrix_dtheta", "audit-norm-searched", 4.7}, /* measured 4.46 */
+{"double", "fast", "line_matrix_dtheta", "audit-norm-searched", 4.6}, /* measured 4.35 */
 {"double", "accurate", "line_points", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "paper", "line_points", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points", "norm-searched", 17}, /* measured 15.4 */
 {"double", "fast", "line_points", "norm-subnormal", 2.1}, /* measured 2 */
-{"double", "fast", "line_points", "norm-searched", 16}, /* measured 14.7 */
+{"double", "fast", "line_points", "norm-searched", 16}, /* measured 14.9 */
 {"double", "accurate", "line_points_unit", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"double", "paper", "line_points_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points_unit", "norm-searched", 14}, /* measured 13 */
 {"double", "fast", "line_points_unit", "norm-subnormal", 2.1}, /* measured 1.91 */
-{"double", "fast", "line_points_unit", "norm-searched", 14}, /* measured 12.5 */
+{"double", "fast", "line_points_unit", "norm-searched", 14}, /* measured 12.8 */
 {"double", "accurate", "line_points_soa", "norm", 0.5002}, /* measured 0.498, proved */
 {"double", "accurate", "line_points_soa", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points_soa", "norm-searched", 0.5002}, /* measured 0.5, proved */
@@ -1201,7 +1201,7 @@
 {"double", "paper", "line_points_soa", "norm-searched", 17}, /* measured 15.4 */
 {"double", "fast", "line_points_soa", "norm", 3.4}, /* measured 3.2 */
 {"double", "fast", "line_points_soa", "norm-subnormal", 2.1}, /* measured 2 */
-{"double", "fast", "line_points_soa", "norm-searched", 16}, /* measured 14.7 */
+{"double", "fast", "line_points_soa", "norm-searched", 16}, /* measured 14.9 */
 {"double", "accurate", "line_points_soa_unit", "norm", 0.5005}, /* measured 0.498, proved */
 {"double", "accurate", "line_points_soa_unit", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points_soa_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
@@ -1210,7 +1210,7 @@
 {"double", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 13 */
 {"double", "fast", "line_points_soa_unit", "norm", 3.4}, /* measured 3.2 */
 {"double", "fast", "line_points_soa_unit", "norm-subnormal", 2.1}, /* measured 1.91 */
-{"double", "fast", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.5 */
+{"double", "fast", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.8 */
 {"float", "accurate", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "line_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
@@ -1262,7 +1262,7 @@
 {"float", "accurate", "two_point_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "two_point_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
-{"float", "paper", "two_point_matrix", "norm-searched", 9.2}, /* measured 8.74 */
+{"float", "paper", "two_point_matrix", "norm-searched", 9.5}, /* measured 9.01 */
 {"float", "fast", "two_point_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "fast", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.25 */
@@ -1324,7 +1324,7 @@
 {"float", "accurate", "line_points_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_points_unit", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "line_points_unit", "norm-searched", 14}, /* measured 13.2 */
+{"float", "paper", "line_points_unit", "norm-searched", 14}, /* measured 13.3 */
 {"float", "fast", "line_points_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "line_points_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_points_soa", "norm", 0.5001}, /* measured 0.497, proved */
@@ -1341,7 +1341,7 @@
 {"float", "accurate", "line_points_soa_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_points_soa_unit", "norm", 2.8}, /* measured 2.61 */
 {"float", "paper", "line_points_soa_unit", "norm-subnormal", 0}, /* measured 0 */
-{"float", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 13.2 */
+{"float", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 13.3 */
 {"float", "fast", "line_points_soa_unit", "norm", 0.5001}, /* measured 0.497, proved */
 {"float", "fast", "line_points_soa_unit", "norm-subnormal", 0}, /* measured 0 */
 {"float", "fast", "line_points_soa_unit", "norm-searched", 0.5001}, /* measured 0.5, proved */
@@ -1350,7 +1350,7 @@
 {"long double", "paper", "line_matrix", "norm-subnormal", 2.7}, /* measured 2.54 */
 {"long double", "paper", "line_matrix", "norm-searched", 7.4}, /* measured 7.01 */
 {"long double", "fast", "line_matrix", "norm-subnormal", 2.8}, /* measured 2.63 */
-{"long double", "fast", "line_matrix", "norm-searched", 8.7}, /* measured 8.28 */
+{"long double", "fast", "line_matrix", "norm-searched", 9}, /* measured 8.49 */
 {"long double", "accurate", "line_matrix_unit", "norm-subnormal", 0.5}, /* measured 0.473 */
 {"long double", "accurate", "line_matrix_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "paper", "line_matrix_unit", "norm-subnormal", 3.3}, /* measured 3.14 */
@@ -1368,7 +1368,7 @@
 {"long double", "paper", "line_point_unit", "norm-subnormal", 3.4}, /* measured 3.18 */
 {"long double", "paper", "line_point_unit", "norm-searched", 15}, /* measured 14.2 */
 {"long double", "fast", "line_point_unit", "norm-subnormal", 3.2}, /* measured 3.03 */
-{"long double", "fast", "line_point_unit", "norm-searched", 15}, /* measured 13.8 */
+{"long double", "fast", "line_point_unit", "norm-searched", 15}, /* measured 14 */
 {"long double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.248 */
 {"long double", "accurate", "axis_matrix", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"long double", "paper", "axis_matrix", "norm-subnormal", 1.1}, /* measured 0.969 */
@@ -1380,26 +1380,26 @@
 {"long double", "paper", "axis_matrix_unit", "norm-subnormal", 1.7}, /* measured 1.61 */
 {"long double", "paper", "axis_matrix_unit", "norm-searched", 3.9}, /* measured 3.71 */
 {"long double", "fast", "axis_matrix_unit", "norm-subnormal", 1.3}, /* measured 1.19 */
-{"long double", "fast", "axis_matrix_unit", "norm-searched", 2.5}, /* measured 2.38 */
+{"long double", "fast", "axis_matrix_unit", "norm-searched", 2.6}, /* measured 2.39 */
 {"long double", "accurate", "axis_point", "norm-subnormal", 0.6}, /* measured 0.484 */
 {"long double", "accurate", "axis_point", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.03 */
-{"long double", "paper", "axis_point", "norm-searched", 12}, /* measured 10.5 */
+{"long double", "paper", "axis_point", "norm-searched", 12}, /* measured 10.6 */
 {"long double", "fast", "axis_point", "norm-subnormal", 4.4}, /* measured 4.19 */
 {"long double", "fast", "axis_point", "norm-searched", 11}, /* measured 10.1 */
 {"long double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.48 */
 {"long double", "accurate", "axis_point_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "paper", "axis_point_unit", "norm-subnormal", 3.4}, /* measured 3.21 */
-{"long double", "paper", "axis_point_unit", "norm-searched", 15}, /* measured 13.7 */
+{"long double", "paper", "axis_point_unit", "norm-searched", 15}, /* measured 14.2 */
 {"long double", "fast", "axis_point_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"long double", "fast", "axis_point_unit", "norm-searched", 9.5}, /* measured 9.04 */
 {"long double", "accurate", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "paper", "two_point_matrix", "norm-searched", 7.7}, /* measured 7.31 */
-{"long double", "fast", "two_point_matrix", "norm-searched", 9.6}, /* measured 9.06 */
+{"long double", "fast", "two_point_matrix", "norm-searched", 9.7}, /* measured 9.21 */
 {"long double", "accurate", "line_matrix_deg", "norm-subnormal", 0.6}, /* measured 0.499 */
 {"long double", "accurate", "line_matrix_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "fast", "line_matrix_deg", "norm-subnormal", 2.9}, /* measured 2.7 */
-{"long double", "fast", "line_matrix_deg", "norm-searched", 9.5}, /* measured 8.98 */
+{"long double", "fast", "line_matrix_deg", "norm-searched", 9.7}, /* measured 9.19 */
 {"long double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.499 */
 {"long double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.7}, /* measured 2.55 */
@@ -1419,15 +1419,15 @@
 {"long double", "accurate", "axis_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"long double", "accurate", "axis_matrix_unit_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"long double", "fast", "axis_matrix_unit_deg", "norm-subnormal", 1.2}, /* measured 1.13 */
-{"long double", "fast", "axis_matrix_unit_deg", "norm-searched", 2.5}, /* measured 2.38 */
+{"long double", "fast", "axis_matrix_unit_deg", "norm-searched", 2.6}, /* measured 2.39 */
 {"long double", "accurate", "axis_point_deg", "norm-subnormal", 0.5}, /* measured 0.47 */
 {"long double", "accurate", "axis_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_deg", "norm-subnormal", 4.7}, /* measured 4.44 */
-{"long double", "fast", "axis_point_deg", "norm-searched", 11}, /* measured 10.2 */
+{"long double", "fast", "axis_point_deg", "norm-searched", 11}, /* measured 10.3 */
 {"long double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.5}, /* measured 0.47 */
 {"long double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "fast", "axis_point_unit_deg", "norm-subnormal", 1.9}, /* measured 1.74 */
-{"long double", "fast", "axis_point_unit_deg", "norm-searched", 9.3}, /* measured 8.78 */
+{"long double", "fast", "axis_point_unit_deg", "norm-searched", 9.5}, /* measured 9.01 */
 {"long double", "accurate", "line_point_jacobian", "audit-norm", 0.5007}, /* measured 0.5, proved */
 {"long double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.494 */
 {"long double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5007}, /* measured 0.5, proved */
@@ -1449,9 +1449,9 @@
 {"long double", "accurate", "line_points", "norm-subnormal", 0.6}, /* measured 0.481 */
 {"long double", "accurate", "line_points", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "paper", "line_points", "norm-subnormal", 2.5}, /* measured 2.36 */
-{"long double", "paper", "line_points", "norm-searched", 14}, /* measured 13.3 */
+{"long double", "paper", "line_points", "norm-searched", 15}, /* measured 13.7 */
 {"long double", "fast", "line_points", "norm-subnormal", 3.2}, /* measured 3 */
-{"long double", "fast", "line_points", "norm-searched", 13}, /* measured 11.8 */
+{"long double", "fast", "line_points", "norm-searched", 13}, /* measured 12 */
 {"long double", "accurate", "line_points_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
 {"long double", "accurate", "line_points_unit", "norm-searched", 0.5006}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_unit", "norm-subnormal", 2.6}, /* measured 2.41 */
@@ -1463,10 +1463,10 @@
 {"long double", "accurate", "line_points_soa", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_soa", "norm", 3.6}, /* measured 3.34 */
 {"long double", "paper", "line_points_soa", "norm-subnormal", 2.5}, /* measured 2.36 */
-{"long double", "paper", "line_points_soa", "norm-searched", 14}, /* measured 13.3 */
+{"long double", "paper", "line_points_soa", "norm-searched", 15}, /* measured 13.7 */
 {"long double", "fast", "line_points_soa", "norm", 3.9}, /* measured 3.67 */
 {"long double", "fast", "line_points_soa", "norm-subnormal", 3.2}, /* measured 3 */
-{"long double", "fast", "line_points_soa", "norm-searched", 13}, /* measured 11.8 */
+{"long double", "fast", "line_points_soa", "norm-searched", 13}, /* measured 12 */
 {"long double", "accurate", "line_points_soa_unit", "norm", 0.5006}, /* measured 0.5, proved */
 {"long double", "accurate", "line_points_soa_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
 {"long double", "accurate", "line_points_soa_unit", "norm-searched", 0.5006}, /* measured 0.5, proved */

@@ -40,15 +40,15 @@ table=docs/bounds.tsv
 # and rounded once, a quarter of an ulp of the scale: an entry of a
 # rotation is at most 1, so below 1 it rounds within half an ulp of
 # [1/2, 1), and at 1 it stays.  The fast style's in double are its own
-# helper's (gen/fast-trig.c), within 0.906 ulp of 1 where it computes them
-# and libm's beyond: the larger of the two, 0.906 half-ulps of 1 here, and
-# libm's 2 below
+# helper's (gen/fast-trig.c), within 0.8902 ulp of 1 where it computes them
+# (by fma) and libm's beyond: the larger of the two, 0.8902 half-ulps of 1
+# here, and libm's 2 below
 "$gen" bounds --format tsv --only rx --style paper,fast --libm-ulps 3,0.75,2.5 gen/murray.txt > "$dir/rx.tsv"
 "$gen" bounds --format tsv --only rx --style fast --type double --libm-ulps 3,2,2.5 gen/murray.txt | grep -v '^#' >> "$dir/rx.tsv"
 want='double paper 0.375
 float paper 1.5
 long-double paper 1.25
-double fast 0.453
+double fast 0.4451
 float fast 0.25
 long-double fast 1.25
 double fast 1'

@@ -15,6 +15,7 @@
 
 #include "dd-bound.h"
 #include "dd-helpers.h"
+#include "dd-helpers-nofma.h"
 #include "dd.h"
 #include "deg-bound.h"
 #include "fast-trig.h"
@@ -42,23 +43,40 @@
 #define TNAME "long double"
 #include "dd-body.h"
 
-/* The fast style's sine and cosine (gen/fast-trig.c, tdd__sincos): for
-   2^-27 <= |x| <= 2^19 within fast_trig_bound() units 2^-53 of MPFR's;
-   below, (x, 1) exactly (a zero's sign kept); beyond, and for infinities
-   and NaN, libm's, bit for bit.  x uniform over [-pi, pi] (theta/2 for
-   |theta| <= 2 pi), log-uniform up to 2^19, near multiples of pi/2 (where
-   the reduction cancels), and at the ends of the ranges. */
-START_TEST(fast_sincos)
+/* The fast style's sine and cosine (gen/fast-trig.c), its polynomials by
+   fma (tdd__sincos) or not (tdn__sincos_nofma): for 2^-27 <= |x| <= 2^19
+   within fast_trig_bound(fma) units 2^-53 of MPFR's; below, (x, 1)
+   exactly (a zero's sign kept); beyond, and for infinities and NaN,
+   libm's, bit for bit.  x uniform over [-pi, pi] (theta/2 for |theta| <=
+   2 pi), log-uniform up to 2^19, near multiples of pi/2 (where the
+   reduction cancels), and at the ends of the ranges. */
+typedef struct {
+	double s, c;
+} sc_t;
+
+static sc_t fast_sincos_of(double x, int fma)
 {
-	const double bound = ldexp(fast_trig_bound(), -53);
-	int iter = _i;
+	sc_t r;
+	if (fma) {
+		tdd__sc t = tdd__sincos(x);
+		r.s = t.s, r.c = t.c;
+	} else {
+		tdn__sc t = tdn__sincos_nofma(x);
+		r.s = t.s, r.c = t.c;
+	}
+	return r;
+}
+
+static void fast_sincos_sample(int iter, int fma)
+{
+	const double bound = ldexp(fast_trig_bound(fma), -53);
 	mpfr_t X, S, C;
 	mpfr_inits2(256, X, S, C, (mpfr_ptr)0);
 	rng_start_at(iter);
 	for (int j = 0; j < 20; j++) {
 		int kind = rnd_int(0, 5);
 		double x, es, ec;
-		tdd__sc r;
+		sc_t r;
 		if (kind == 0)
 			x = (2 * rnd_unit() - 1) * 3.141592653589793;
 		else if (kind == 1)
@@ -79,12 +97,12 @@ START_TEST(fast_sincos)
 		}
 		if (rnd_unit() < 0.5)
 			x = -x;
-		r = tdd__sincos(x);
+		r = fast_sincos_of(x, fma);
 		if (!(fabs(x) >= 0x1p-27 && fabs(x) <= 0x1p19)) {
 			double ws = fabs(x) < 0x1p-27 ? x : sin(x), wc = fabs(x) < 0x1p-27 ? 1 : cos(x);
 			ck_assert_msg(memcmp(&r.s, &ws, sizeof ws) == 0 && memcmp(&r.c, &wc, sizeof wc) == 0,
-				      "fast sincos(%a) = %a, %a, want %a, %a (AXISROT_SEED=%llu AXISROT_ITERATION=%d)", x,
-				      r.s, r.c, ws, wc, (unsigned long long)rng_seed, iter);
+				      "fast sincos%s(%a) = %a, %a, want %a, %a (AXISROT_SEED=%llu AXISROT_ITERATION=%d)",
+				      fma ? "" : "_nofma", x, r.s, r.c, ws, wc, (unsigned long long)rng_seed, iter);
 			continue;
 		}
 		mpfr_set_d(X, x, MPFR_RNDN);
@@ -94,14 +112,16 @@ START_TEST(fast_sincos)
 		es = fabs(mpfr_get_d(S, MPFR_RNDA));
 		ec = fabs(mpfr_get_d(C, MPFR_RNDA));
 		ck_assert_msg(es <= bound && ec <= bound,
-			      "fast sincos(%a) = %a, %a: errors %g and %g units 2^-53, proved %g (AXISROT_SEED=%llu "
-			      "AXISROT_ITERATION=%d)", x, r.s, r.c, ldexp(es, 53), ldexp(ec, 53), fast_trig_bound(),
-			      (unsigned long long)rng_seed, iter);
+			      "fast sincos%s(%a) = %a, %a: errors %g and %g units 2^-53, proved %g (AXISROT_SEED=%llu "
+			      "AXISROT_ITERATION=%d)", fma ? "" : "_nofma", x, r.s, r.c, ldexp(es, 53), ldexp(ec, 53),
+			      fast_trig_bound(fma), (unsigned long long)rng_seed, iter);
 	}
 	mpfr_clears(X, S, C, (mpfr_ptr)0);
 	mpfr_free_cache();
 }
-END_TEST
+
+START_TEST(fast_sincos) { fast_sincos_sample(_i, 1); }
+START_TEST(fast_sincos_nofma) { fast_sincos_sample(_i, 0); }
 
 START_TEST(double_word) { dd_sample(_i); }
 START_TEST(double_wordl) { dd_samplel(_i); }
@@ -171,6 +191,7 @@ int main(void)
 	tcase_add_loop_test(tc, within_proved, first, end);
 	tcase_add_loop_test(tc, within_provedl, first, end);
 	tcase_add_loop_test(tc, fast_sincos, first, end);
+	tcase_add_loop_test(tc, fast_sincos_nofma, first, end);
 	rng_range(SAMPLES / 50, &first, &end);    /* 1000 products each, 200 quotients */
 	tcase_add_loop_test(tc, round_div2, first, end);
 	tcase_add_loop_test(tc, round_div2l, first, end);

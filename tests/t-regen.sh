@@ -161,7 +161,7 @@ for f in "$dir"/*-extreme-*.log; do tail -1 "$f"; done
 # fma() but the double-word helpers' exact product (in double the accurate
 # style is double-word, in float plain arithmetic in double; the fast
 # derivatives' double-word part reads the helpers too)
-fused() { grep 'fma(' "$dir/$1" | grep -qv '_dd_make(p, fma(a, b, -p))'; }
+fused() { grep -E '(^|[^A-Za-z0-9_])fma\(' "$dir/$1" | grep -qv '_dd_make(p, fma(a, b, -p))'; }
 fused float-fma.h && ok fma-emitted || bad fma-emitted "--fma emitted no fma()"
 ! fused double-no-fma.h && ok no-fma || bad no-fma "--no-fma emitted fma()"
 
