@@ -416,6 +416,13 @@ static char *qualifier_word(const emit_opts_t *o)
 	return qual;
 }
 
+/* Are the fast style's sine and cosine by fma (fast_trig_name)?  Not with
+   --no-fma: one helper for the file, as its functions' fma is. */
+static int fast_trig_fma(const emit_opts_t *o)
+{
+	return o->fma >= 0;
+}
+
 /* The fast style's sine and cosine in double, once, where one takes them */
 static void print_fast_trig(FILE *out, const emit_opts_t *o, const char *helper, const fn_spec_t *user, int nuser)
 {
@@ -425,7 +432,7 @@ static void print_fast_trig(FILE *out, const emit_opts_t *o, const char *helper,
 	qual = qualifier_word(o);
 	print_unused_macro(out, helper);
 	if (o->qualifier && strstr(o->qualifier, "inline")) {
-		fast_trig_print(out, helper, qual, inline_word(o), o->fma >= 0);
+		fast_trig_print(out, helper, qual, inline_word(o), fast_trig_fma(o));
 	} else {
 		/* inlined where it is called, as the double-word helpers are: a
 		   function of its own would be compiled for the baseline, not
@@ -435,7 +442,7 @@ static void print_fast_trig(FILE *out, const emit_opts_t *o, const char *helper,
 		fprintf(out, "\n#ifndef %ssincos_INLINE\n#if defined(__GNUC__)\n"
 			"#define %ssincos_INLINE static inline __attribute__((always_inline))\n#else\n"
 			"#define %ssincos_INLINE static inline\n#endif\n#endif\n", helper, helper, helper);
-		fast_trig_print(out, helper, qual, word, o->fma >= 0);
+		fast_trig_print(out, helper, qual, word, fast_trig_fma(o));
 		free(word);
 	}
 	free(qual);
@@ -499,7 +506,7 @@ static void build_named(emitted_t *f, derivation_t *d, const fn_spec_t *fn, styl
 		f->c.fma = o->fma > 0 && style != STYLE_PAPER;
 	f->pr.fma = f->c.fma;
 	f->pr.fast_trig = uses_fast_trig(o, style, prec);
-	f->pr.fast_trig_fma = o->fma >= 0;    /* print_fast_trig's */
+	f->pr.fast_trig_fma = fast_trig_fma(o);
 	f->dd = NULL;
 	if (uses_dd(o, fn, style, prec) || fast_derived_dd(o, fn, style, prec)) {
 		f->dd = xmalloc(strlen(nm->helper) + 8);
