@@ -684,12 +684,13 @@ static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, cons
 		fputs(inline_word(o), out);
 	else if (o->library && (fn->batch || (f->dd && f->c.prec == PREC_DOUBLE)
 				 || (fn->degrees && f->c.prec != PREC_LONG_DOUBLE)
-				 || (fn->build == BUILD_ROTATION && f->c.style == STYLE_FAST
-				     && f->c.prec != PREC_LONG_DOUBLE)))
+				 || (f->c.style == STYLE_FAST && f->c.prec != PREC_LONG_DOUBLE)))
 		/* fma and vector units, where the CPU has them (the degrees' sin
-		   and cos are double-word); the fast style's rotations for the
-		   VEX encoding's three operands, fewer moves (3 to 10% faster
-		   measured; the paper style's line matrix 7% slower) */
+		   and cos are double-word, the fast style's by fma: without the
+		   clones its 17 fma are calls, R_x(alpha) took 2.1 times as long);
+		   and the VEX encoding's three operands, fewer moves (the fast
+		   rotations 3 to 10% faster measured; the paper style's line
+		   matrix 7% slower) */
 		fputs("AXISROT__CLONES ", out);
 	fprintf(out, "%s %s(", fn->check != CHECK_NONE ? "int" : "void", f->c.name);
 	print_params(out, sig, f->type->type, (int)strlen(f->c.name) + 6);

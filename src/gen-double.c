@@ -2175,7 +2175,7 @@ void axisrot_paper_rx(double m[4][4], double alpha)
    (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
-void axisrot_fast_rx(double m[4][4], double alpha)
+AXISROT__CLONES void axisrot_fast_rx(double m[4][4], double alpha)
 {
 	const axisrot__sc trig = axisrot__sincos(alpha);
 	const double ca = trig.c;
@@ -2262,7 +2262,7 @@ void axisrot_paper_ry(double m[4][4], double beta)
    (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
-void axisrot_fast_ry(double m[4][4], double beta)
+AXISROT__CLONES void axisrot_fast_ry(double m[4][4], double beta)
 {
 	const axisrot__sc trig = axisrot__sincos(beta);
 	const double cb = trig.c;
@@ -2349,7 +2349,7 @@ void axisrot_paper_rz(double m[4][4], double gamma)
    (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.601 */
-void axisrot_fast_rz(double m[4][4], double gamma)
+AXISROT__CLONES void axisrot_fast_rz(double m[4][4], double gamma)
 {
 	const axisrot__sc trig = axisrot__sincos(gamma);
 	const double cg = trig.c;
@@ -2451,7 +2451,7 @@ void axisrot_paper_xyz(double m[4][4], double alpha, double beta,
    (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 4.21 */
-void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
+AXISROT__CLONES void axisrot_fast_xyz(double m[4][4], double alpha, double beta, double gamma)
 {
 	const axisrot__sc trig = axisrot__sincos(alpha);
 	const double ca = trig.c;
@@ -2561,7 +2561,7 @@ void axisrot_paper_zyx(double m[4][4], double alpha, double beta,
    (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 4.21 */
-void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
+AXISROT__CLONES void axisrot_fast_zyx(double m[4][4], double alpha, double beta, double gamma)
 {
 	const axisrot__sc trig = axisrot__sincos(alpha);
 	const double ca = trig.c;

@@ -2072,7 +2072,7 @@ void axisrot_paper_rxf(float m[4][4], float alpha)
    (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
-void axisrot_fast_rxf(float m[4][4], float alpha)
+AXISROT__CLONES void axisrot_fast_rxf(float m[4][4], float alpha)
 {
 	const axisrot__sc trig = axisrot__sincos((double)alpha);
 	const double ca = trig.c;
@@ -2158,7 +2158,7 @@ void axisrot_paper_ryf(float m[4][4], float beta)
    (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
-void axisrot_fast_ryf(float m[4][4], float beta)
+AXISROT__CLONES void axisrot_fast_ryf(float m[4][4], float beta)
 {
 	const axisrot__sc trig = axisrot__sincos((double)beta);
 	const double cb = trig.c;
@@ -2244,7 +2244,7 @@ void axisrot_paper_rzf(float m[4][4], float gamma)
    (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
-void axisrot_fast_rzf(float m[4][4], float gamma)
+AXISROT__CLONES void axisrot_fast_rzf(float m[4][4], float gamma)
 {
 	const axisrot__sc trig = axisrot__sincos((double)gamma);
 	const double cg = trig.c;
@@ -2342,7 +2342,7 @@ void axisrot_paper_xyzf(float m[4][4], float alpha, float beta, float gamma)
    (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
-void axisrot_fast_xyzf(float m[4][4], float alpha, float beta, float gamma)
+AXISROT__CLONES void axisrot_fast_xyzf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const axisrot__sc trig = axisrot__sincos((double)alpha);
 	const double ca = trig.c;
@@ -2448,7 +2448,7 @@ void axisrot_paper_zyxf(float m[4][4], float alpha, float beta, float gamma)
    (its sin and cos within 1 ulp: the helper's, proved within 0.89 for
    |theta/2| <= 2^19, libm's beyond; no underflow; docs/bounds.md);
    Gappa certifies 0.301 */
-void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma)
+AXISROT__CLONES void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, float gamma)
 {
 	const axisrot__sc trig = axisrot__sincos((double)alpha);
 	const double ca = trig.c;
