@@ -969,6 +969,15 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	release_named(&f);
 }
 
+/* A point of a batch read one by one, as px, py, pz */
+static void print_point_load(FILE *out, const char *type, int soa)
+{
+	if (soa)
+		fprintf(out, "\t\tconst %s px = x[i], py = y[i], pz = z[i];\n", type);
+	else
+		fprintf(out, "\t\tconst %s px = in[i][0], py = in[i][1], pz = in[i][2];\n", type);
+}
+
 /* A batch function: the point function's proved expressions, with what
    does not depend on the point computed once before the loop. */
 static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t style,
@@ -980,7 +989,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	fn_ctx_t *c = &f.c;
 	const char *type, *cast, *ok = nm->ok;
 	int soa = fn->batch == BATCH_SOA, proved;
-	char *lhs[3], lhs_buf[3][16], *inv, *var;
+	char *lhs[3], lhs_buf[3][16], *tail_lhs[3], tail_buf[3][16], *inv, *var, *tail;
 	build_named(&f, d, fn, style, prec, o, nm, log, failures);
 	type = f.type->type;
 	cast = f.eval != f.type ? type : NULL;
@@ -1005,7 +1014,30 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	   store: interleaved, as AoS's must be, they cost a third more
 	   (fast_line_points_soa_unit in L1, 0.34 ns a point against 0.25, on
 	   this project's AVX-512 machine). */
-	fputs("\tsize_t i = 0;\n\tfor (; i + 8 <= n; i += 8) {\n", out);
+	fputs("\tsize_t i = 0;\n", out);
+	/* the remainder's expressions, printed first for the points before
+	   the first block */
+	for (int k = 0; k < 3; k++) {
+		if (soa)
+			snprintf(tail_buf[k], sizeof tail_buf[k], "%c[i]", "xyz"[k]);
+		else
+			snprintf(tail_buf[k], sizeof tail_buf[k], "out[i][%d]", k);
+		tail_lhs[k] = tail_buf[k];
+	}
+	tail = print_part(&f.pr, c->root, tail_lhs, 3, "\t\t", cast, loop, PRINT_VARIANT);
+	/* Past 4096 points, points one by one until the blocks' input starts
+	   on a 64-byte line: from memory, blocks that straddle lines took 1.6
+	   times as long (fast_line_points_unit at n = 1e7 on this project's
+	   AVX-512 machine, input at 16 mod 64 as malloc gives it: 1.7 ns a
+	   point, 1.07 on a line; memcpy 1.03).  A point is 3 coordinates, so
+	   at most 15 points go before (7 in double).  In L1, where lines cost
+	   nothing, those points one by one took 2% (AoS) and 7% (SoA) more at
+	   n = 1000. */
+	fprintf(out, "\tfor (; n >= 4096 && i < n && ((uintptr_t)(const void *)%s & 63) != 0; i++) {\n",
+		soa ? "(x + i)" : "in[i]");
+	print_point_load(out, type, soa);
+	fputs(tail, out);
+	fputs("\t}\n\tfor (; i + 8 <= n; i += 8) {\n", out);
 	if (soa)    /* three unit-stride blocks */
 		fprintf(out, "\t\t%s bx[8], by[8], bz[8], rx[8], ry[8], rz[8];\n"
 			"\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\tbx[j] = x[i + j];\n"
@@ -1042,22 +1074,11 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	fputs("\t}\n", out);
 	/* the last n mod 8 points, the same expressions */
 	fputs("\tfor (; i < n; i++) {\n", out);
-	if (soa)
-		fprintf(out, "\t\tconst %s px = x[i], py = y[i], pz = z[i];\n", type);
-	else
-		fprintf(out, "\t\tconst %s px = in[i][0], py = in[i][1], pz = in[i][2];\n", type);
-	for (int k = 0; k < 3; k++) {
-		if (soa)
-			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%c[i]", "xyz"[k]);
-		else
-			snprintf(lhs_buf[k], sizeof lhs_buf[k], "out[i][%d]", k);
-		lhs[k] = lhs_buf[k];
-	}
-	var = print_part(&f.pr, c->root, lhs, 3, "\t\t", cast, loop, PRINT_VARIANT);
-	if (proved && prove_printed(&f, &f.pr, inv, var, c->root, lhs, 3, log, failures))
+	print_point_load(out, type, soa);
+	if (proved && prove_printed(&f, &f.pr, inv, tail, c->root, tail_lhs, 3, log, failures))
 		log_line(log, c, 0, "printed C of %s = its tree (blocks and remainder, 3 outputs)", c->name);
-	fputs(var, out);
-	free(var);
+	fputs(tail, out);
+	free(tail);
 	free(inv);
 	fputs("\t}\n", out);
 	if (fn->check != CHECK_NONE)

@@ -367,7 +367,11 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a, long double b,
    (checked, then rotated) and the output written once, at best 1.5 times
    a memcpy of the array.  The _unit batches check nothing (void): one
    read and one write, a memcpy's floor (docs/performance.md measures
-   both). */
+   both).  Past 4096 points the batches take the first few points one by
+   one, until the rest of the input starts on a 64-byte line, wherever the
+   array starts: from memory, blocks of points that straddle lines were
+   1.6 times as slow.  Each point's result is the same bits wherever it is
+   in the array. */
 
 /* Rotate n points stored as (x,y,z) triples (out may equal in) by theta
    about the line through (a,b,c) with direction <u,v,w>. */

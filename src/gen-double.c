@@ -4510,6 +4510,15 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 	const axisrot__dd t25 = axisrot__dd_add_qq(t21, t22);
 	const axisrot__dd t26 = axisrot__dd_neg(axisrot__dd_mul_qq(t9, Kt));
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const axisrot__dd X = axisrot__dd_sub_dd(px, a);
+		const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
+		const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
+		out[i][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t12), axisrot__dd_mul_qq(Y, t15)), axisrot__dd_mul_qq(Z, t18)), px));
+		out[i][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t19), axisrot__dd_mul_qq(Y, t20)), axisrot__dd_mul_qq(Z, t23)), py));
+		out[i][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
+	}
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4616,6 +4625,12 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 	if (!(isfinite(t6) && isfinite(t9) && isfinite(t12) && isfinite(t15) && isfinite(t16) && isfinite(t18) && isfinite(t21) && isfinite(t23) && isfinite(t24) && isfinite(t25) && isfinite(t26) && isfinite(t27)))
 		return AXISROT_ERANGE;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const double px = in[i][0], py = in[i][1], pz = in[i][2];
+		out[i][0] = t15 + (px * t6 + py * t9 + pz * t12);
+		out[i][1] = t23 + (px * t16 + py * t18 + pz * t21);
+		out[i][2] = t27 + (px * t24 + py * t25 + pz * t26);
+	}
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4715,6 +4730,15 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
 	const double t21 = fma(Kt, t17, t18);
 	const double t22 = -(t5 * Kt);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = px - a;
+		const double Y = py - b;
+		const double Z = pz - c;
+		out[i][0] = px + (fma(Z, t14, fma(X, t8, Y * t11)));
+		out[i][1] = py + (fma(Z, t19, fma(X, t15, Y * t16)));
+		out[i][2] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
+	}
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4793,6 +4817,15 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 	const axisrot__dd t19 = axisrot__dd_add_qq(t15, t16);
 	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(t3, Kt));
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const axisrot__dd X = axisrot__dd_sub_dd(px, a);
+		const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
+		const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
+		out[i][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t6), axisrot__dd_mul_qq(Y, t9)), axisrot__dd_mul_qq(Z, t12)), px));
+		out[i][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t13), axisrot__dd_mul_qq(Y, t14)), axisrot__dd_mul_qq(Z, t17)), py));
+		out[i][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
+	}
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4871,6 +4904,12 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
 	const double t25 = t2 + C * t24;
 	const double t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const double px = in[i][0], py = in[i][1], pz = in[i][2];
+		out[i][0] = t13 + (px * t4 + py * t7 + pz * t10);
+		out[i][1] = t21 + (px * t14 + py * t16 + pz * t19);
+		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
+	}
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4942,6 +4981,15 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
 	const double t18 = fma(Kt, t14, t15);
 	const double t19 = -(t2 * Kt);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = px - a;
+		const double Y = py - b;
+		const double Z = pz - c;
+		out[i][0] = px + (fma(Z, t11, fma(X, t5, Y * t8)));
+		out[i][1] = py + (fma(Z, t16, fma(X, t12, Y * t13)));
+		out[i][2] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
+	}
 	for (; i + 8 <= n; i += 8) {
 		double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -5048,6 +5096,15 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 	const axisrot__dd t25 = axisrot__dd_add_qq(t21, t22);
 	const axisrot__dd t26 = axisrot__dd_neg(axisrot__dd_mul_qq(t9, Kt));
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const double px = x[i], py = y[i], pz = z[i];
+		const axisrot__dd X = axisrot__dd_sub_dd(px, a);
+		const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
+		const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
+		x[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t12), axisrot__dd_mul_qq(Y, t15)), axisrot__dd_mul_qq(Z, t18)), px));
+		y[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t19), axisrot__dd_mul_qq(Y, t20)), axisrot__dd_mul_qq(Z, t23)), py));
+		z[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
+	}
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -5155,6 +5212,12 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 	if (!(isfinite(t6) && isfinite(t9) && isfinite(t12) && isfinite(t15) && isfinite(t16) && isfinite(t18) && isfinite(t21) && isfinite(t23) && isfinite(t24) && isfinite(t25) && isfinite(t26) && isfinite(t27)))
 		return AXISROT_ERANGE;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const double px = x[i], py = y[i], pz = z[i];
+		x[i] = t15 + (px * t6 + py * t9 + pz * t12);
+		y[i] = t23 + (px * t16 + py * t18 + pz * t21);
+		z[i] = t27 + (px * t24 + py * t25 + pz * t26);
+	}
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -5255,6 +5318,15 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
 	const double t21 = fma(Kt, t17, t18);
 	const double t22 = -(t5 * Kt);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const double px = x[i], py = y[i], pz = z[i];
+		const double X = px - a;
+		const double Y = py - b;
+		const double Z = pz - c;
+		x[i] = px + (fma(Z, t14, fma(X, t8, Y * t11)));
+		y[i] = py + (fma(Z, t19, fma(X, t15, Y * t16)));
+		z[i] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
+	}
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -5335,6 +5407,15 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 	const axisrot__dd t19 = axisrot__dd_add_qq(t15, t16);
 	const axisrot__dd t20 = axisrot__dd_neg(axisrot__dd_mul_qq(t3, Kt));
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const double px = x[i], py = y[i], pz = z[i];
+		const axisrot__dd X = axisrot__dd_sub_dd(px, a);
+		const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
+		const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
+		x[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t6), axisrot__dd_mul_qq(Y, t9)), axisrot__dd_mul_qq(Z, t12)), px));
+		y[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t13), axisrot__dd_mul_qq(Y, t14)), axisrot__dd_mul_qq(Z, t17)), py));
+		z[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
+	}
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -5415,6 +5496,12 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
 	const double t25 = t2 + C * t24;
 	const double t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const double px = x[i], py = y[i], pz = z[i];
+		x[i] = t13 + (px * t4 + py * t7 + pz * t10);
+		y[i] = t21 + (px * t14 + py * t16 + pz * t19);
+		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
+	}
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -5488,6 +5575,15 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, dou
 	const double t18 = fma(Kt, t14, t15);
 	const double t19 = -(t2 * Kt);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const double px = x[i], py = y[i], pz = z[i];
+		const double X = px - a;
+		const double Y = py - b;
+		const double Z = pz - c;
+		x[i] = px + (fma(Z, t11, fma(X, t5, Y * t8)));
+		y[i] = py + (fma(Z, t16, fma(X, t12, Y * t13)));
+		z[i] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
+	}
 	for (; i + 8 <= n; i += 8) {
 		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)

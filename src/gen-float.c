@@ -4177,6 +4177,18 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 	const double t3 = (double)v * Kt;
 	const double t4 = (double)w * Kt;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		const double t5 = (double)v * Z - (double)w * Y;
+		const double t6 = (double)w * X - (double)u * Z;
+		const double t7 = (double)u * Y - (double)v * X;
+		out[i][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+		out[i][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
+	}
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4289,6 +4301,12 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 	if (!(isfinite(t6) && isfinite(t9) && isfinite(t12) && isfinite(t15) && isfinite(t16) && isfinite(t18) && isfinite(t21) && isfinite(t23) && isfinite(t24) && isfinite(t25) && isfinite(t26) && isfinite(t27)))
 		return AXISROT_ERANGE;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		out[i][0] = t15 + (px * t6 + py * t9 + pz * t12);
+		out[i][1] = t23 + (px * t16 + py * t18 + pz * t21);
+		out[i][2] = t27 + (px * t24 + py * t25 + pz * t26);
+	}
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4384,6 +4402,15 @@ AXISROT__CLONES int axisrot_fast_line_pointsf(float (*out)[3], const float (*in)
 	const double t18 = fma(Kt, t14, t15);
 	const double t19 = -(t2 * Kt);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		out[i][0] = (float)((double)px + (fma(Z, t11, fma(X, t5, Y * t8))));
+		out[i][1] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
+		out[i][2] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
+	}
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4444,6 +4471,18 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 	const double t3 = (double)v * Kt;
 	const double t4 = (double)w * Kt;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		const double t5 = (double)v * Z - (double)w * Y;
+		const double t6 = (double)w * X - (double)u * Z;
+		const double t7 = (double)u * Y - (double)v * X;
+		out[i][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+		out[i][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
+	}
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4528,6 +4567,12 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
 	const float t25 = t2 + C * t24;
 	const float t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		out[i][0] = t13 + (px * t4 + py * t7 + pz * t10);
+		out[i][1] = t21 + (px * t14 + py * t16 + pz * t19);
+		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
+	}
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4599,6 +4644,15 @@ AXISROT__CLONES void axisrot_fast_line_points_unitf(float (*out)[3], const float
 	const double t18 = fma(Kt, t14, t15);
 	const double t19 = -(t2 * Kt);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		out[i][0] = (float)((double)px + (fma(Z, t11, fma(X, t5, Y * t8))));
+		out[i][1] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
+		out[i][2] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
+	}
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4679,6 +4733,18 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 	const double t3 = (double)v * Kt;
 	const double t4 = (double)w * Kt;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		const double t5 = (double)v * Z - (double)w * Y;
+		const double t6 = (double)w * X - (double)u * Z;
+		const double t7 = (double)u * Y - (double)v * X;
+		x[i] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+		y[i] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
+	}
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -4792,6 +4858,12 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 	if (!(isfinite(t6) && isfinite(t9) && isfinite(t12) && isfinite(t15) && isfinite(t16) && isfinite(t18) && isfinite(t21) && isfinite(t23) && isfinite(t24) && isfinite(t25) && isfinite(t26) && isfinite(t27)))
 		return AXISROT_ERANGE;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		x[i] = t15 + (px * t6 + py * t9 + pz * t12);
+		y[i] = t23 + (px * t16 + py * t18 + pz * t21);
+		z[i] = t27 + (px * t24 + py * t25 + pz * t26);
+	}
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -4887,6 +4959,15 @@ AXISROT__CLONES int axisrot_fast_line_points_soaf(float *x, float *y, float *z, 
 	const double t18 = fma(Kt, t14, t15);
 	const double t19 = -(t2 * Kt);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		x[i] = (float)((double)px + (fma(Z, t11, fma(X, t5, Y * t8))));
+		y[i] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
+		z[i] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
+	}
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -4948,6 +5029,18 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 	const double t3 = (double)v * Kt;
 	const double t4 = (double)w * Kt;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		const double t5 = (double)v * Z - (double)w * Y;
+		const double t6 = (double)w * X - (double)u * Z;
+		const double t7 = (double)u * Y - (double)v * X;
+		x[i] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+		y[i] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
+	}
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -5034,6 +5127,12 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 	const float t25 = t2 + C * t24;
 	const float t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		x[i] = t13 + (px * t4 + py * t7 + pz * t10);
+		y[i] = t21 + (px * t14 + py * t16 + pz * t19);
+		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
+	}
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -5107,6 +5206,15 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitf(float *x, float *y, floa
 	const double t18 = fma(Kt, t14, t15);
 	const double t19 = -(t2 * Kt);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		x[i] = (float)((double)px + (fma(Z, t11, fma(X, t5, Y * t8))));
+		y[i] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
+		z[i] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
+	}
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)

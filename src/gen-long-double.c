@@ -4497,6 +4497,15 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 	const axisrot__ddl t25 = axisrot__ddl_add_qq(t21, t22);
 	const axisrot__ddl t26 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t9, Kt));
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
+		const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
+		const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
+		out[i][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t12), axisrot__ddl_mul_qq(Y, t15)), axisrot__ddl_mul_qq(Z, t18)), px));
+		out[i][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t19), axisrot__ddl_mul_qq(Y, t20)), axisrot__ddl_mul_qq(Z, t23)), py));
+		out[i][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4603,6 +4612,12 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 	if (!(isfinite(t6) && isfinite(t9) && isfinite(t12) && isfinite(t15) && isfinite(t16) && isfinite(t18) && isfinite(t21) && isfinite(t23) && isfinite(t24) && isfinite(t25) && isfinite(t26) && isfinite(t27)))
 		return AXISROT_ERANGE;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		out[i][0] = t15 + (px * t6 + py * t9 + pz * t12);
+		out[i][1] = t23 + (px * t16 + py * t18 + pz * t21);
+		out[i][2] = t27 + (px * t24 + py * t25 + pz * t26);
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4701,6 +4716,15 @@ AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long 
 	const long double t22 = t18 + t19;
 	const long double t23 = -(t6 * Kt);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		out[i][0] = px + (X * t9 + Y * t12 + Z * t15);
+		out[i][1] = py + (X * t16 + Y * t17 + Z * t20);
+		out[i][2] = pz + (X * t21 + Y * t22 + Z * t23);
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4779,6 +4803,15 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 	const axisrot__ddl t19 = axisrot__ddl_add_qq(t15, t16);
 	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t3, Kt));
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
+		const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
+		const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
+		out[i][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t6), axisrot__ddl_mul_qq(Y, t9)), axisrot__ddl_mul_qq(Z, t12)), px));
+		out[i][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t13), axisrot__ddl_mul_qq(Y, t14)), axisrot__ddl_mul_qq(Z, t17)), py));
+		out[i][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4857,6 +4890,12 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
 	const long double t25 = t2 + C * t24;
 	const long double t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		out[i][0] = t13 + (px * t4 + py * t7 + pz * t10);
+		out[i][1] = t21 + (px * t14 + py * t16 + pz * t19);
+		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -4927,6 +4966,15 @@ AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const
 	const long double t19 = t15 + t16;
 	const long double t20 = -(t3 * Kt);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		out[i][0] = px + (X * t6 + Y * t9 + Z * t12);
+		out[i][1] = py + (X * t13 + Y * t14 + Z * t17);
+		out[i][2] = pz + (X * t18 + Y * t19 + Z * t20);
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -5033,6 +5081,15 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 	const axisrot__ddl t25 = axisrot__ddl_add_qq(t21, t22);
 	const axisrot__ddl t26 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t9, Kt));
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
+		const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
+		const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
+		x[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t12), axisrot__ddl_mul_qq(Y, t15)), axisrot__ddl_mul_qq(Z, t18)), px));
+		y[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t19), axisrot__ddl_mul_qq(Y, t20)), axisrot__ddl_mul_qq(Z, t23)), py));
+		z[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -5140,6 +5197,12 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 	if (!(isfinite(t6) && isfinite(t9) && isfinite(t12) && isfinite(t15) && isfinite(t16) && isfinite(t18) && isfinite(t21) && isfinite(t23) && isfinite(t24) && isfinite(t25) && isfinite(t26) && isfinite(t27)))
 		return AXISROT_ERANGE;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		x[i] = t15 + (px * t6 + py * t9 + pz * t12);
+		y[i] = t23 + (px * t16 + py * t18 + pz * t21);
+		z[i] = t27 + (px * t24 + py * t25 + pz * t26);
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -5239,6 +5302,15 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
 	const long double t22 = t18 + t19;
 	const long double t23 = -(t6 * Kt);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		x[i] = px + (X * t9 + Y * t12 + Z * t15);
+		y[i] = py + (X * t16 + Y * t17 + Z * t20);
+		z[i] = pz + (X * t21 + Y * t22 + Z * t23);
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -5319,6 +5391,15 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 	const axisrot__ddl t19 = axisrot__ddl_add_qq(t15, t16);
 	const axisrot__ddl t20 = axisrot__ddl_neg(axisrot__ddl_mul_qq(t3, Kt));
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
+		const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
+		const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
+		x[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t6), axisrot__ddl_mul_qq(Y, t9)), axisrot__ddl_mul_qq(Z, t12)), px));
+		y[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t13), axisrot__ddl_mul_qq(Y, t14)), axisrot__ddl_mul_qq(Z, t17)), py));
+		z[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -5399,6 +5480,12 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
 	const long double t25 = t2 + C * t24;
 	const long double t26 = K * (c * t24 - w * (t11 + t20)) + S * (a * v - b * u);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		x[i] = t13 + (px * t4 + py * t7 + pz * t10);
+		y[i] = t21 + (px * t14 + py * t16 + pz * t19);
+		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -5471,6 +5558,15 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitl(long double *x, long dou
 	const long double t19 = t15 + t16;
 	const long double t20 = -(t3 * Kt);
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		const long double X = px - a;
+		const long double Y = py - b;
+		const long double Z = pz - c;
+		x[i] = px + (X * t6 + Y * t9 + Z * t12);
+		y[i] = py + (X * t13 + Y * t14 + Z * t17);
+		z[i] = pz + (X * t18 + Y * t19 + Z * t20);
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)

@@ -25,15 +25,19 @@
 {"double", "accurate", "line_point_unit", "norm", 0.5005}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
+{"double", "accurate", "line_points_soa_unit", "large-vs-one", 0}, /* measured 0 */
 {"double", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
+{"double", "accurate", "line_points_soa", "large-vs-one", 0}, /* measured 0 */
 {"double", "accurate", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_points_unit", "comp", 0}, /* measured 0 */
 {"double", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
+{"double", "accurate", "line_points_unit", "large-vs-one", 0}, /* measured 0 */
 {"double", "accurate", "line_points_unit", "norm", 0.5005}, /* measured 0.5, proved */
 {"double", "accurate", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"double", "accurate", "line_points", "comp", 1.1}, /* measured 1 */
 {"double", "accurate", "line_points", "in-place", 0}, /* measured 0 */
+{"double", "accurate", "line_points", "large-vs-one", 0}, /* measured 0 */
 {"double", "accurate", "line_points", "norm", 0.5002}, /* measured 0.5, proved */
 {"double", "accurate", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
@@ -72,15 +76,19 @@
 {"double", "fast", "line_point_unit", "norm", 4.3}, /* measured 4.06 */
 {"double", "fast", "line_point_unit", "on-line-moved", 28}, /* measured 26 */
 {"double", "fast", "line_point_unit", "roundtrip", 6.4}, /* measured 6 */
+{"double", "fast", "line_points_soa_unit", "large-vs-one", 0}, /* measured 0 */
 {"double", "fast", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
+{"double", "fast", "line_points_soa", "large-vs-one", 0}, /* measured 0 */
 {"double", "fast", "line_points_soa", "on-line-moved", 41}, /* measured 39 */
 {"double", "fast", "line_points_unit", "comp", 23000}, /* measured 2.13e+04 */
 {"double", "fast", "line_points_unit", "in-place", 0}, /* measured 0 */
+{"double", "fast", "line_points_unit", "large-vs-one", 0}, /* measured 0 */
 {"double", "fast", "line_points_unit", "norm", 4.8}, /* measured 4.53 */
 {"double", "fast", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
 {"double", "fast", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"double", "fast", "line_points", "comp", 76000}, /* measured 7.2e+04 */
 {"double", "fast", "line_points", "in-place", 0}, /* measured 0 */
+{"double", "fast", "line_points", "large-vs-one", 0}, /* measured 0 */
 {"double", "fast", "line_points", "norm", 6.9}, /* measured 6.48 */
 {"double", "fast", "line_points", "on-line-moved", 41}, /* measured 39 */
 {"double", "fast", "line_points", "soa-vs-aos", 0}, /* measured 0 */
@@ -118,15 +126,19 @@
 {"double", "paper", "line_point_unit", "norm", 4.4}, /* measured 4.15 */
 {"double", "paper", "line_point_unit", "on-line-moved", 41}, /* measured 39 */
 {"double", "paper", "line_point_unit", "roundtrip", 7.4}, /* measured 7 */
+{"double", "paper", "line_points_soa_unit", "large-vs-one", 0}, /* measured 0 */
 {"double", "paper", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
+{"double", "paper", "line_points_soa", "large-vs-one", 0}, /* measured 0 */
 {"double", "paper", "line_points_soa", "on-line-moved", 40}, /* measured 38 */
 {"double", "paper", "line_points_unit", "comp", 15000000}, /* measured 1.37e+07 */
 {"double", "paper", "line_points_unit", "in-place", 0}, /* measured 0 */
+{"double", "paper", "line_points_unit", "large-vs-one", 0}, /* measured 0 */
 {"double", "paper", "line_points_unit", "norm", 5.4}, /* measured 5.07 */
 {"double", "paper", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
 {"double", "paper", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"double", "paper", "line_points", "comp", 1500000}, /* measured 1.35e+06 */
 {"double", "paper", "line_points", "in-place", 0}, /* measured 0 */
+{"double", "paper", "line_points", "large-vs-one", 0}, /* measured 0 */
 {"double", "paper", "line_points", "norm", 4.4}, /* measured 4.18 */
 {"double", "paper", "line_points", "on-line-moved", 40}, /* measured 38 */
 {"double", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */
@@ -165,15 +177,19 @@
 {"float", "accurate", "line_point_unit", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
+{"float", "accurate", "line_points_soa_unit", "large-vs-one", 0}, /* measured 0 */
 {"float", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
+{"float", "accurate", "line_points_soa", "large-vs-one", 0}, /* measured 0 */
 {"float", "accurate", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
+{"float", "accurate", "line_points_unit", "large-vs-one", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "comp", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "in-place", 0}, /* measured 0 */
+{"float", "accurate", "line_points", "large-vs-one", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"float", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
@@ -212,15 +228,19 @@
 {"float", "fast", "line_point_unit", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "fast", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "fast", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
+{"float", "fast", "line_points_soa_unit", "large-vs-one", 0}, /* measured 0 */
 {"float", "fast", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
+{"float", "fast", "line_points_soa", "large-vs-one", 0}, /* measured 0 */
 {"float", "fast", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
 {"float", "fast", "line_points_unit", "comp", 0}, /* measured 0 */
 {"float", "fast", "line_points_unit", "in-place", 0}, /* measured 0 */
+{"float", "fast", "line_points_unit", "large-vs-one", 0}, /* measured 0 */
 {"float", "fast", "line_points_unit", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "fast", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"float", "fast", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"float", "fast", "line_points", "comp", 0}, /* measured 0 */
 {"float", "fast", "line_points", "in-place", 0}, /* measured 0 */
+{"float", "fast", "line_points", "large-vs-one", 0}, /* measured 0 */
 {"float", "fast", "line_points", "norm", 0.5001}, /* measured 0.5, proved */
 {"float", "fast", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"float", "fast", "line_points", "soa-vs-aos", 0}, /* measured 0 */
@@ -258,15 +278,19 @@
 {"float", "paper", "line_point_unit", "norm", 5.1}, /* measured 4.81 */
 {"float", "paper", "line_point_unit", "on-line-moved", 41}, /* measured 39 */
 {"float", "paper", "line_point_unit", "roundtrip", 9.5}, /* measured 9 */
+{"float", "paper", "line_points_soa_unit", "large-vs-one", 0}, /* measured 0 */
 {"float", "paper", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
+{"float", "paper", "line_points_soa", "large-vs-one", 0}, /* measured 0 */
 {"float", "paper", "line_points_soa", "on-line-moved", 40}, /* measured 38 */
 {"float", "paper", "line_points_unit", "comp", 5800000}, /* measured 5.43e+06 */
 {"float", "paper", "line_points_unit", "in-place", 0}, /* measured 0 */
+{"float", "paper", "line_points_unit", "large-vs-one", 0}, /* measured 0 */
 {"float", "paper", "line_points_unit", "norm", 5.3}, /* measured 5 */
 {"float", "paper", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
 {"float", "paper", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"float", "paper", "line_points", "comp", 9600000}, /* measured 9.13e+06 */
 {"float", "paper", "line_points", "in-place", 0}, /* measured 0 */
+{"float", "paper", "line_points", "large-vs-one", 0}, /* measured 0 */
 {"float", "paper", "line_points", "norm", 3.8}, /* measured 3.57 */
 {"float", "paper", "line_points", "on-line-moved", 40}, /* measured 38 */
 {"float", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */
@@ -305,15 +329,19 @@
 {"long double", "accurate", "line_point_unit", "norm", 0.5006}, /* measured 0.5, proved */
 {"long double", "accurate", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_point_unit", "roundtrip", 1.1}, /* measured 1 */
+{"long double", "accurate", "line_points_soa_unit", "large-vs-one", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_soa_unit", "on-line-moved", 0}, /* measured 0 */
+{"long double", "accurate", "line_points_soa", "large-vs-one", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_soa", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_unit", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_unit", "in-place", 0}, /* measured 0 */
+{"long double", "accurate", "line_points_unit", "large-vs-one", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_unit", "norm", 0.5006}, /* measured 0.5, proved */
 {"long double", "accurate", "line_points_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"long double", "accurate", "line_points", "comp", 0}, /* measured 0 */
 {"long double", "accurate", "line_points", "in-place", 0}, /* measured 0 */
+{"long double", "accurate", "line_points", "large-vs-one", 0}, /* measured 0 */
 {"long double", "accurate", "line_points", "norm", 0.5002}, /* measured 0.5, proved */
 {"long double", "accurate", "line_points", "on-line-moved", 0}, /* measured 0 */
 {"long double", "accurate", "line_points", "soa-vs-aos", 0}, /* measured 0 */
@@ -352,15 +380,19 @@
 {"long double", "fast", "line_point_unit", "norm", 4.6}, /* measured 4.3 */
 {"long double", "fast", "line_point_unit", "on-line-moved", 0}, /* measured 0 */
 {"long double", "fast", "line_point_unit", "roundtrip", 6.4}, /* measured 6 */
+{"long double", "fast", "line_points_soa_unit", "large-vs-one", 0}, /* measured 0 */
 {"long double", "fast", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
+{"long double", "fast", "line_points_soa", "large-vs-one", 0}, /* measured 0 */
 {"long double", "fast", "line_points_soa", "on-line-moved", 41}, /* measured 39 */
 {"long double", "fast", "line_points_unit", "comp", 4700}, /* measured 4.42e+03 */
 {"long double", "fast", "line_points_unit", "in-place", 0}, /* measured 0 */
+{"long double", "fast", "line_points_unit", "large-vs-one", 0}, /* measured 0 */
 {"long double", "fast", "line_points_unit", "norm", 5.4}, /* measured 5.12 */
 {"long double", "fast", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
 {"long double", "fast", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"long double", "fast", "line_points", "comp", 9900}, /* measured 9.34e+03 */
 {"long double", "fast", "line_points", "in-place", 0}, /* measured 0 */
+{"long double", "fast", "line_points", "large-vs-one", 0}, /* measured 0 */
 {"long double", "fast", "line_points", "norm", 6.3}, /* measured 5.96 */
 {"long double", "fast", "line_points", "on-line-moved", 41}, /* measured 39 */
 {"long double", "fast", "line_points", "soa-vs-aos", 0}, /* measured 0 */
@@ -398,15 +430,19 @@
 {"long double", "paper", "line_point_unit", "norm", 5.7}, /* measured 5.36 */
 {"long double", "paper", "line_point_unit", "on-line-moved", 41}, /* measured 39 */
 {"long double", "paper", "line_point_unit", "roundtrip", 7.4}, /* measured 7 */
+{"long double", "paper", "line_points_soa_unit", "large-vs-one", 0}, /* measured 0 */
 {"long double", "paper", "line_points_soa_unit", "on-line-moved", 41}, /* measured 39 */
+{"long double", "paper", "line_points_soa", "large-vs-one", 0}, /* measured 0 */
 {"long double", "paper", "line_points_soa", "on-line-moved", 41}, /* measured 39 */
 {"long double", "paper", "line_points_unit", "comp", 5600000}, /* measured 5.28e+06 */
 {"long double", "paper", "line_points_unit", "in-place", 0}, /* measured 0 */
+{"long double", "paper", "line_points_unit", "large-vs-one", 0}, /* measured 0 */
 {"long double", "paper", "line_points_unit", "norm", 6.5}, /* measured 6.1 */
 {"long double", "paper", "line_points_unit", "on-line-moved", 41}, /* measured 39 */
 {"long double", "paper", "line_points_unit", "soa-vs-aos", 0}, /* measured 0 */
 {"long double", "paper", "line_points", "comp", 1500000}, /* measured 1.39e+06 */
 {"long double", "paper", "line_points", "in-place", 0}, /* measured 0 */
+{"long double", "paper", "line_points", "large-vs-one", 0}, /* measured 0 */
 {"long double", "paper", "line_points", "norm", 4.4}, /* measured 4.13 */
 {"long double", "paper", "line_points", "on-line-moved", 41}, /* measured 39 */
 {"long double", "paper", "line_points", "soa-vs-aos", 0}, /* measured 0 */

@@ -404,6 +404,66 @@ static void SFX(batch_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *
 			(pts[k][0] != out[k][0]) + (pts[k][1] != out[k][1]) + (pts[k][2] != out[k][2]));
 }
 
+/* Past 4096 points a batch takes its first points one by one, until its
+   input is on a 64-byte line, then blocks of 8, then the rest one by one:
+   each point of a large batch, its input shifted by 0 to 15 coordinates
+   from a line, the same bits as that point alone (metric "large-vs-one",
+   coordinates that differ), in both layouts. */
+#define NLARGE (4096 + 27)
+static void SFX(large_batch_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *in, int unit, int shift,
+				    uint64_t state)
+{
+	const char *st = api->style, *fn = unit ? "line_points_unit" : "line_points";
+	const char *fs = unit ? "line_points_soa_unit" : "line_points_soa";
+	size_t bytes = ((sizeof(T) * (3 * NLARGE + 16) + 63) / 64) * 64;
+	T *ibuf = aligned_alloc(64, bytes), *obuf = aligned_alloc(64, bytes);
+	T *xs = aligned_alloc(64, bytes), *ys = aligned_alloc(64, bytes), *zs = aligned_alloc(64, bytes);
+	T (*pts)[3], (*out)[3], *x, *y, *z;
+	int differ = 0, differ_soa = 0;
+	ck_assert(ibuf && obuf && xs && ys && zs);
+	pts = (T (*)[3])(ibuf + shift), out = (T (*)[3])(obuf + shift);
+	x = xs + shift, y = ys + shift, z = zs + shift;
+	/* the points from a generator of their own (splitmix64), so that the
+	   suite's draws after them are what they were */
+	for (int k = 0; k < 3 * NLARGE; k++) {
+		uint64_t r = (state += 0x9E3779B97F4A7C15u);
+		long double off;
+		r = (r ^ (r >> 30)) * 0xBF58476D1CE4E5B9u;
+		r = (r ^ (r >> 27)) * 0x94D049BB133111EBu;
+		r ^= r >> 31;
+		/* +-10^e, e uniform in [-3, 3) */
+		off = ((r & 1) ? -1 : 1) * powl(10, -3 + 6 * ldexpl((long double)(r >> 11), -53));
+		pts[k / 3][k % 3] = (T)((k % 3 == 0 ? in->a : k % 3 == 1 ? in->b : in->c) + off);
+	}
+	for (int k = 0; k < NLARGE; k++)
+		x[k] = pts[k][0], y[k] = pts[k][1], z[k] = pts[k][2];
+	if (unit) {
+		api->line_points_unit(out, (const T (*)[3])pts, NLARGE, in->a, in->b, in->c, in->u, in->v, in->w,
+				      in->theta);
+		api->line_points_soa_unit(x, y, z, NLARGE, in->a, in->b, in->c, in->u, in->v, in->w, in->theta);
+	} else {
+		ck_assert_int_eq(api->line_points(out, (const T (*)[3])pts, NLARGE, in->a, in->b, in->c, in->u,
+						  in->v, in->w, in->theta), AXISROT_OK);
+		ck_assert_int_eq(api->line_points_soa(x, y, z, NLARGE, in->a, in->b, in->c, in->u, in->v, in->w,
+						      in->theta), AXISROT_OK);
+	}
+	for (int k = 0; k < NLARGE; k++) {
+		T one[1][3];
+		if (unit)
+			api->line_points_unit(one, (const T (*)[3])&pts[k], 1, in->a, in->b, in->c, in->u, in->v,
+					      in->w, in->theta);
+		else
+			ck_assert_int_eq(api->line_points(one, (const T (*)[3])&pts[k], 1, in->a, in->b, in->c,
+							  in->u, in->v, in->w, in->theta), AXISROT_OK);
+		for (int i = 0; i < 3; i++)
+			differ += one[0][i] != out[k][i];
+		differ_soa += (one[0][0] != x[k]) + (one[0][1] != y[k]) + (one[0][2] != z[k]);
+	}
+	measure(metric(TNAME, st, fn, "large-vs-one"), differ);
+	measure(metric(TNAME, st, fs, "large-vs-one"), differ_soa);
+	free(ibuf), free(obuf), free(xs), free(ys), free(zs);
+}
+
 static void SFX(line_sample)(int iter)
 {
 	SFX(line_in_t) in, un;
@@ -450,5 +510,9 @@ static void SFX(line_sample)(int iter)
 		SFX(batch_checks)(&SFX(line_apis)[s], &un, 1);
 		SFX(on_line_checks)(&SFX(line_apis)[s], &in, 0);
 		SFX(on_line_checks)(&SFX(line_apis)[s], &un, 1);
+	}
+	for (int s = 0; iter % 50 == 0 && s < API_NSTYLES; s++) {   /* 30 samples: each shift, both forms */
+		SFX(large_batch_checks)(&SFX(line_apis)[s], &in, 0, (iter / 50) % 16, rng_seed + 2 * (uint64_t)iter);
+		SFX(large_batch_checks)(&SFX(line_apis)[s], &un, 1, (iter / 50 + 8) % 16, rng_seed + 2 * (uint64_t)iter + 1);
 	}
 }

@@ -1190,6 +1190,15 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 	const md__ddl t19 = md__ddl_add_qq(t15, t16);
 	const md__ddl t20 = md__ddl_neg(md__ddl_mul_qq(t3, Kt));
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const long double px = in[i][0], py = in[i][1], pz = in[i][2];
+		const md__ddl X = md__ddl_sub_dd(px, a);
+		const md__ddl Y = md__ddl_sub_dd(py, b);
+		const md__ddl Z = md__ddl_sub_dd(pz, c);
+		out[i][0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t6), md__ddl_mul_qq(Y, t9)), md__ddl_mul_qq(Z, t12)), px));
+		out[i][1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t13), md__ddl_mul_qq(Y, t14)), md__ddl_mul_qq(Z, t17)), py));
+		out[i][2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -1267,6 +1276,15 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 	const md__ddl t19 = md__ddl_add_qq(t15, t16);
 	const md__ddl t20 = md__ddl_neg(md__ddl_mul_qq(t3, Kt));
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const long double px = x[i], py = y[i], pz = z[i];
+		const md__ddl X = md__ddl_sub_dd(px, a);
+		const md__ddl Y = md__ddl_sub_dd(py, b);
+		const md__ddl Z = md__ddl_sub_dd(pz, c);
+		x[i] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t6), md__ddl_mul_qq(Y, t9)), md__ddl_mul_qq(Z, t12)), px));
+		y[i] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t13), md__ddl_mul_qq(Y, t14)), md__ddl_mul_qq(Z, t17)), py));
+		z[i] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
+	}
 	for (; i + 8 <= n; i += 8) {
 		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)

@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_9722443a_H
-#define gl_rot_ROTATIONS_9722443a_H
+#ifndef gl_rot_ROTATIONS_d5567564_H
+#define gl_rot_ROTATIONS_d5567564_H
 
 #include <float.h>
 #include <math.h>
@@ -2154,6 +2154,18 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 	const double t3 = (double)v * Kt;
 	const double t4 = (double)w * Kt;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		const double t5 = (double)v * Z - (double)w * Y;
+		const double t6 = (double)w * X - (double)u * Z;
+		const double t7 = (double)u * Y - (double)v * X;
+		out[i][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+		out[i][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
+	}
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -2217,6 +2229,18 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 	const double t3 = (double)v * Kt;
 	const double t4 = (double)w * Kt;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)in[i] & 63) != 0; i++) {
+		const float px = in[i][0], py = in[i][1], pz = in[i][2];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		const double t5 = (double)v * Z - (double)w * Y;
+		const double t6 = (double)w * X - (double)u * Z;
+		const double t7 = (double)u * Y - (double)v * X;
+		out[i][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+		out[i][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
+	}
 	for (; i + 8 <= n; i += 8) {
 		float blk[8][3], res[8][3];
 		for (size_t j = 0; j < 8; j++) {
@@ -2300,6 +2324,18 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 	const double t3 = (double)v * Kt;
 	const double t4 = (double)w * Kt;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		const double t5 = (double)v * Z - (double)w * Y;
+		const double t6 = (double)w * X - (double)u * Z;
+		const double t7 = (double)u * Y - (double)v * X;
+		x[i] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+		y[i] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
+	}
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -2364,6 +2400,18 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 	const double t3 = (double)v * Kt;
 	const double t4 = (double)w * Kt;
 	size_t i = 0;
+	for (; n >= 4096 && i < n && ((uintptr_t)(const void *)(x + i) & 63) != 0; i++) {
+		const float px = x[i], py = y[i], pz = z[i];
+		const double X = (double)px - (double)a;
+		const double Y = (double)py - (double)b;
+		const double Z = (double)pz - (double)c;
+		const double t5 = (double)v * Z - (double)w * Y;
+		const double t6 = (double)w * X - (double)u * Z;
+		const double t7 = (double)u * Y - (double)v * X;
+		x[i] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+		y[i] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
+	}
 	for (; i + 8 <= n; i += 8) {
 		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++)
@@ -2409,4 +2457,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 #pragma float_control(pop)
 #endif
 
-#endif /* gl_rot_ROTATIONS_9722443a_H */
+#endif /* gl_rot_ROTATIONS_d5567564_H */
