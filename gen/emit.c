@@ -325,16 +325,19 @@ static int any_uses_dd(const emit_opts_t *o, prec_id prec, const fn_spec_t *user
    attribute const, in C: a complex return is a value it can reuse; not in
    C++ or CUDA), a rotation's sind and cosd of one angle are one call.
    It is const: it reads and writes no memory, and calls fmod only on a
-   finite x, which sets no errno. */
+   finite x, which sets no errno.  Not inlined, it is compiled for its
+   own target: in the library, the clones' (clones set), else its
+   double-word products would be calls of libm's fma where the library
+   has clones (R_x in degrees took 29 ns instead of 21). */
 static void print_sincosd_pair(FILE *out, const char *q, const char *sp, const char *helper, const char *s,
-	const char *t)
+	const char *t, int clones)
 {
 	fprintf(out, "\n#if defined(__GNUC__) && !defined(__cplusplus) && !defined(__CUDACC__) "
 		"&& !defined(__STDC_NO_COMPLEX__)\n#define %ssincosd%s_PAIR 1\n", helper, s);
 	fprintf(out, "/* sin x and cos x, x in degrees, as the real and imaginary parts: one\n"
 		"   evaluation, which the compiler reuses for every call of the same x */\n");
-	fprintf(out, "%s%sstatic __attribute__((const, noinline, unused)) %s _Complex %ssincosd%s(%s x)\n{\n", q, sp,
-		t, helper, s, t);
+	fprintf(out, "%s%sstatic %s__attribute__((const, noinline, unused)) %s _Complex %ssincosd%s(%s x)\n{\n", q,
+		sp, clones ? "AXISROT__CLONES " : "", t, helper, s, t);
 	fprintf(out, "\t%s _Complex z;\n\t%sdd%s_sc sc;\n", t, helper, s);
 	fprintf(out, "\tif (!isfinite(x)) {\n\t\t__real__ z = x - x;\n\t\t__imag__ z = x - x;\n\t\treturn z;\n\t}\n");
 	fprintf(out, "\tsc = %sdd%s_sincos_deg(x);\n", helper, s);
@@ -380,7 +383,7 @@ static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *he
 			"\tdefault: out.s = -cs; out.v = 1 - sn; break;\n\t}\n\treturn out;\n}\n");
 		/* sind and cosd */
 		if (any_uses_dd(o, (prec_id)p, user, nuser))
-			print_sincosd_pair(out, q, sp, helper, s, t);
+			print_sincosd_pair(out, q, sp, helper, s, t, o->library && p == PREC_DOUBLE);
 		for (int k = 0; k < 2; k++) {
 			const char *fn = k ? "cosd" : "sind";
 			if (any_uses_dd(o, (prec_id)p, user, nuser)) {

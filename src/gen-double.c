@@ -640,7 +640,7 @@ static inline axisrot__UNUSED axisrot__sv axisrot__sinvers_deg(double x)
 #define axisrot__sincosd_PAIR 1
 /* sin x and cos x, x in degrees, as the real and imaginary parts: one
    evaluation, which the compiler reuses for every call of the same x */
-static __attribute__((const, noinline, unused)) double _Complex axisrot__sincosd(double x)
+static AXISROT__CLONES __attribute__((const, noinline, unused)) double _Complex axisrot__sincosd(double x)
 {
 	double _Complex z;
 	axisrot__dd_sc sc;
