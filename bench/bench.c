@@ -456,6 +456,15 @@ static const result_t *find_batch(const batch_t *b, const char *name, const char
 	return NULL;
 }
 
+/* A batch against memcpy: the ratio of their 10th percentiles.  From
+   memory, memcpy's timings on this machine vary widely, from run to run and
+   within one (at n = 1e7, 9.7 to 15.7 ms in five runs), the batches' far
+   less: the fast end of each is what each can do. */
+static double batch_ratio(const result_t *f, const result_t *m)
+{
+	return f->lo / m->lo;
+}
+
 static void machine(char *buf, size_t size)
 {
 	FILE *f = fopen("/proc/cpuinfo", "r");
@@ -552,9 +561,12 @@ static int write_plot_data(const char *file, const char *maxima)
 	return 1;
 }
 
+/* A goal's row: the ratio to two decimals, or three where two would show
+   it equal to the limit it misses or meets */
 static void goal(FILE *out, const char *what, double ratio, double limit, const char *against)
 {
-	fprintf(out, "| %s | %.2f× %s | ≤ %.2f× | %s |\n", what, ratio, against, limit,
+	int digits = fabs(round(ratio * 100) - round(limit * 100)) < 0.5 ? 3 : 2;
+	fprintf(out, "| %s | %.*f× %s | ≤ %.2f× | %s |\n", what, digits, ratio, against, limit,
 		ratio <= limit ? "met" : "missed");
 }
 
@@ -622,20 +634,24 @@ int main(int argc, char **argv)
 		goal(out, "`axisrot_line_matrix` (accurate)", find("line_matrix")->median / f->median, 3.0, "sin/cos");
 		la = find_batch(&large, "memcpy", "double");
 		lb = find_batch(&large, "line_points_unit", "double");
-		goal(out, "`axisrot_line_points_unit`, n = 1e7", lb->median / la->median, 1.1, "memcpy");
+		goal(out, "`axisrot_line_points_unit`, n = 1e7", batch_ratio(lb, la), 1.1, "memcpy");
 		lb = find_batch(&large, "fast_line_points_unit", "double");
-		goal(out, "`axisrot_fast_line_points_unit`, n = 1e7", lb->median / la->median, 1.1, "memcpy");
+		goal(out, "`axisrot_fast_line_points_unit`, n = 1e7", batch_ratio(lb, la), 1.1, "memcpy");
 		lb = find_batch(&large, "line_points", "double");
-		goal(out, "`axisrot_line_points` (checked), n = 1e7", lb->median / la->median, 1.6, "memcpy");
+		goal(out, "`axisrot_line_points` (checked), n = 1e7", batch_ratio(lb, la), 1.6, "memcpy");
+		lb = find_batch(&large, "fast_line_points", "double");
+		goal(out, "`axisrot_fast_line_points` (checked), n = 1e7", batch_ratio(lb, la), 1.6, "memcpy");
 		la = find_batch(&small, "memcpy", "double");
 		lb = find_batch(&small, "line_points_unit", "double");
-		goal(out, "`axisrot_line_points_unit`, n = 1e3", lb->median / la->median, 2.0, "memcpy");
+		goal(out, "`axisrot_line_points_unit`, n = 1e3", batch_ratio(lb, la), 2.0, "memcpy");
 		lb = find_batch(&small, "fast_line_points_unit", "double");
-		goal(out, "`axisrot_fast_line_points_unit`, n = 1e3", lb->median / la->median, 2.0, "memcpy");
+		goal(out, "`axisrot_fast_line_points_unit`, n = 1e3", batch_ratio(lb, la), 2.0, "memcpy");
 		lb = find_batch(&small, "fast_line_points_soa_unit", "double");
-		goal(out, "`axisrot_fast_line_points_soa_unit`, n = 1e3", lb->median / la->median, 1.5, "memcpy");
+		goal(out, "`axisrot_fast_line_points_soa_unit`, n = 1e3", batch_ratio(lb, la), 1.5, "memcpy");
 		lb = find_batch(&small, "line_points", "double");
-		goal(out, "`axisrot_line_points` (checked), n = 1e3", lb->median / la->median, 2.5, "memcpy");
+		goal(out, "`axisrot_line_points` (checked), n = 1e3", batch_ratio(lb, la), 2.5, "memcpy");
+		lb = find_batch(&small, "fast_line_points", "double");
+		goal(out, "`axisrot_fast_line_points` (checked), n = 1e3", batch_ratio(lb, la), 2.5, "memcpy");
 	}
 	if (plot)
 		fputs("\n## Speed against accuracy\n\n![ns per call against normwise max ulps](performance.svg)\n\n"
@@ -679,19 +695,23 @@ int main(int argc, char **argv)
 	}
 	for (int s = 0; s < 2; s++) {
 		const batch_t *b = s ? &large : &small;
-		fprintf(out, "\n## Batch, n = %zu points (%s)\n\n| function | type | median µs | 10%%–90%% | ns per point | × memcpy |\n|---|---|---|---|---|---|\n",
+		fprintf(out, "\n## Batch, n = %zu points (%s)\n\n| function | type | median µs | 10%%–90%% | ns per point | × memcpy, 10%% |\n|---|---|---|---|---|---|\n",
 			b->points, s ? "in memory" : "in cache");
 		for (int k = 0; k < b->n; k++) {
 			const result_t *r = &b->r[k], *m = find_batch(b, "memcpy", r->group);
 			fprintf(out, "| %s | %s | %.1f | %.1f–%.1f | %.2f | %.2f |\n", r->name, r->group, r->median / 1e3,
-				r->lo / 1e3, r->hi / 1e3, r->median / (double)b->points, r->median / m->median);
+				r->lo / 1e3, r->hi / 1e3, r->median / (double)b->points, batch_ratio(r, m));
 		}
 	}
 	fprintf(out, "\n`memcpy` copies the same bytes (3n coordinates); the plain loop applies a 3×4 matrix "
 		"(from `axisrot_line_matrix_unit`) to each point; cglm builds its 4×4 matrix with "
-		"`glm_rotate_atm` and applies it with `glm_mat4_mulv3`. The batch functions first read "
-		"every point to check it (bad input is reported before anything is written), so they read "
-		"the input twice.\n");
+		"`glm_rotate_atm` and applies it with `glm_mat4_mulv3`. The checked batch functions (the "
+		"names without `_unit`) first read every point to check it (bad input is reported before "
+		"anything is written), so they read the input twice. The ratios to memcpy, here and in "
+		"the goals, are of the 10th percentiles: from memory, memcpy's timings on this machine vary "
+		"widely, from run to run and within one (at n = 1e7, 9.7 to 15.7 ms in five runs), the "
+		"batches' far less (`fast_line_points_unit` 11.2 to 12.8 ms), and the fast end of each is "
+		"what each can do; the ratios at n = 1e7 move with memcpy's.\n");
 	fputs("\n## What bounds the goals that are missed\n\n"
 	      "- The fast style: one sin and cos of θ/2 from its own helper (gen/fast-trig.c, inlined: "
 	      "one reduction for both in plain double arithmetic, its polynomials and the reduction's "
@@ -726,14 +746,15 @@ int main(int argc, char **argv)
 	      "unchecked `_unit` forms and, in place, `line_points_soa_unit` are the ones to compare "
 	      "with memcpy. Past 4096 points the batches start their blocks of 8 on a 64-byte line of "
 	      "the input (the points before it one by one): from malloc's arrays, at 16 mod 64, "
-	      "blocks that straddled lines made `fast_line_points_unit` 1.64× memcpy and "
-	      "`fast_line_points_soa_unit` 0.95×, on lines 1.04× and 0.66×. Streaming the batches' "
+	      "blocks that straddled lines made `fast_line_points_unit` take 1.74 ns a point and "
+	      "`fast_line_points_soa_unit` 1.01, on lines 1.14 to 1.21 and 0.76 to 0.78 (five runs; "
+	      "memcpy 0.98 to 1.54). Streaming the batches' "
 	      "stores too was measured on this machine: x86-64's movnti, 8 bytes a store, past 8 MiB "
 	      "of output, was slower (`line_points_unit` 1.29× memcpy became 1.47×, and "
-	      "`line_points_soa_unit` in place 0.90× became 1.38×); movntpd, 16 bytes a store, timed "
-	      "apart on arrays on lines, was 24% slower at 1e6 points (24 MB) and 4 to 23% faster "
-	      "from 3e6 (72 MB): where it would pay depends on the cache, so the batches write "
-	      "through it.\n"
+	      "`line_points_soa_unit` in place 0.90× became 1.38×); movntpd, 16 bytes a store, was 24% "
+	      "slower at 1e6 points (24 MB), and in `fast_line_points_unit` past 64 MiB of output, "
+	      "timed in turn with the plain stores at n = 1e7, from 8% slower to 8% faster from run to "
+	      "run: within this machine's noise, so the batches write through the cache.\n"
 	      "- At n = 1e3 the points are in L1, where memcpy runs at load/store bandwidth; the "
 	      "paper style's 3 subtractions, 9 multiplications and 9 additions per point (the fast "
 	      "style's: 3 subtractions, 3 multiplications, 6 fmas and 3 additions) are "
@@ -743,8 +764,9 @@ int main(int argc, char **argv)
 	      "block layouts, measured, were no faster). The accurate style's points are double-word "
 	      "arithmetic (p − P1 three two-sums, R − I times it nine double-word products and six "
 	      "sums, each coordinate rounded once: some 140 operations a point, vectorized the same "
-	      "way), about four times the fast style's time in cache; at n = 1e7, where the memory "
-	      "is the limit, 1.2 to 1.3 times. float is "
+	      "way), about four times the fast style's time in cache, and bound by that arithmetic "
+	      "from memory too: about 2 ns a point at n = 1e7 as at 1e3 (1.8 times the fast style's). "
+	      "float is "
 	      "computed in double (for its accuracy), so it converts every coordinate twice.\n", out);
 	if (md)
 		fclose(out);
