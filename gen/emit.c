@@ -325,10 +325,10 @@ static int any_uses_dd(const emit_opts_t *o, prec_id prec, const fn_spec_t *user
    attribute const, in C: a complex return is a value it can reuse; not in
    C++ or CUDA), a rotation's sind and cosd of one angle are one call.
    It is const: it reads and writes no memory, and calls fmod only on a
-   finite x, which sets no errno.  Not inlined, it is compiled for its
-   own target: in the library, the clones' (clones set), else its
-   double-word products would be calls of libm's fma where the library
-   has clones (R_x in degrees took 29 ns instead of 21). */
+   finite x, which sets no errno.  Not inlined, it is compiled for a
+   target of its own: where clones is set (the library's double), the
+   clones'; without them its double-word products called libm's fma even
+   from a caller's fma clone (R_x in degrees took 29 ns, not 21). */
 static void print_sincosd_pair(FILE *out, const char *q, const char *sp, const char *helper, const char *s,
 	const char *t, int clones)
 {
@@ -893,7 +893,7 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 {
 	emitted_t f;
 	fn_ctx_t *c = &f.c;
-	char lhs_buf[FN_MAX_OUT][16], *lhs[FN_MAX_OUT];
+	char lhs_buf[FN_MAX_OUT][48], *lhs[FN_MAX_OUT];
 	const char *target_var = fn->shape == SHAPE_POINT ? "p" : "m", *ok = nm->ok;
 	int printed[FN_MAX_OUT], roots[FN_MAX_OUT];
 	/* the accurate style writes its output directly (see print_checks);
@@ -972,6 +972,19 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	release_named(&f);
 }
 
+/* The three coordinates a batch's expressions assign: a block's local
+   result (block set) or the caller's point i */
+static void point_lhs(char buf[3][32], char *lhs[3], int soa, int block)
+{
+	for (int k = 0; k < 3; k++) {
+		if (soa)
+			snprintf(buf[k], sizeof buf[k], block ? "r%c[j]" : "%c[i]", "xyz"[k]);
+		else
+			snprintf(buf[k], sizeof buf[k], block ? "res[j][%d]" : "out[i][%d]", k);
+		lhs[k] = buf[k];
+	}
+}
+
 /* A point of a batch read one by one, as px, py, pz */
 static void print_point_load(FILE *out, const char *type, int soa)
 {
@@ -992,7 +1005,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	fn_ctx_t *c = &f.c;
 	const char *type, *cast, *ok = nm->ok;
 	int soa = fn->batch == BATCH_SOA, proved;
-	char *lhs[3], lhs_buf[3][16], *tail_lhs[3], tail_buf[3][16], *inv, *var, *tail;
+	char *lhs[3], lhs_buf[3][32], *tail_lhs[3], tail_buf[3][32], *inv, *var, *tail;
 	build_named(&f, d, fn, style, prec, o, nm, log, failures);
 	type = f.type->type;
 	cast = f.eval != f.type ? type : NULL;
@@ -1020,13 +1033,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	fputs("\tsize_t i = 0;\n", out);
 	/* the remainder's expressions, printed first for the points before
 	   the first block */
-	for (int k = 0; k < 3; k++) {
-		if (soa)
-			snprintf(tail_buf[k], sizeof tail_buf[k], "%c[i]", "xyz"[k]);
-		else
-			snprintf(tail_buf[k], sizeof tail_buf[k], "out[i][%d]", k);
-		tail_lhs[k] = tail_buf[k];
-	}
+	point_lhs(tail_buf, tail_lhs, soa, 0);
 	tail = print_part(&f.pr, c->root, tail_lhs, 3, "\t\t", cast, loop, PRINT_VARIANT);
 	/* Past 4096 points, points one by one until the blocks' input starts
 	   on a 64-byte line: from memory, blocks that straddle lines took 1.6
@@ -1055,13 +1062,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 		fprintf(out, "\t\t\tconst %s px = bx[j], py = by[j], pz = bz[j];\n", type);
 	else
 		fprintf(out, "\t\t\tconst %s px = blk[j][0], py = blk[j][1], pz = blk[j][2];\n", type);
-	for (int k = 0; k < 3; k++) {
-		if (soa)
-			snprintf(lhs_buf[k], sizeof lhs_buf[k], "r%c[j]", "xyz"[k]);
-		else
-			snprintf(lhs_buf[k], sizeof lhs_buf[k], "res[j][%d]", k);
-		lhs[k] = lhs_buf[k];
-	}
+	point_lhs(lhs_buf, lhs, soa, 1);
 	var = print_part(&f.pr, c->root, lhs, 3, "\t\t\t", cast, loop, PRINT_VARIANT);
 	proved = prove_printed(&f, &f.pr, inv, var, c->root, lhs, 3, log, failures);
 	fputs(var, out);
