@@ -129,7 +129,6 @@ void bound_opts_default(bound_opts_t *o)
 	o->unit_tolerance = 0x1p-20;
 }
 
-
 /* Half an ulp of the binade of m, in a format of p bits: the largest error
    of rounding to nearest a value of magnitude at most m (no underflow). */
 static double half_ulp(double m, int p)

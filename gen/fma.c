@@ -94,3 +94,11 @@ void fma_fused(const fn_ctx_t *c, char *fused)
 	free(side);
 	free(roots);
 }
+
+void fma_fused_output(const fn_ctx_t *c, int e, char *fused)
+{
+	if (fn_fast_double_word_part(c->fn, c->style, c->prec) && fn_output_derived(c, e))
+		memset(fused, 0, (size_t)c->t.count);
+	else
+		fma_fused(c, fused);
+}

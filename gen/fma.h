@@ -30,5 +30,8 @@ void fma_plan(const tree_t *t, const int *uses, const char *variant, signed char
    part does not compute); a batch's around its loop.  None in the
    double-word styles. */
 void fma_fused(const fn_ctx_t *c, char *fused);
+/* The same for the code of output e alone: none where e is of a fast
+   derivative's double-word part (as emit.c prints it). */
+void fma_fused_output(const fn_ctx_t *c, int e, char *fused);
 
 #endif

@@ -160,9 +160,7 @@ static void core(FILE *out, const fn_ctx_t *c, int e)
 	unsigned char *in = tree_cone(t, c->root[e], 1);
 	char *fused = xcalloc((size_t)t->count, 1);
 	char entry[32];
-	/* as the code computes it: a fast derivative's double-word part with no fma */
-	if (!(fn_fast_double_word_part(c->fn, c->style, c->prec) && fn_output_derived(c, e)))
-		fma_fused(c, fused);
+	fma_fused_output(c, e, fused);    /* as the code computes it */
 	fn_output_name(c, e, entry, sizeof entry);
 	fputs("(FPCore (", out);
 	for (int k = 0; k < n; k++)

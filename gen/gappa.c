@@ -920,9 +920,7 @@ void gappa_script(FILE *out, const fn_ctx_t *c, const gappa_opts_t *o, int face,
 	unit_t u;
 	if (!dd_model(&dd, c, o, face, &why))
 		fatal("internal: %s: %s", c->name, why);    /* gappa_faces took it */
-	/* as emit.c prints it: a fast derivative's double-word part with no fma */
-	if (!(fn_fast_double_word_part(c->fn, c->style, c->prec) && fn_output_derived(c, e)))
-		fma_fused(c, fused);
+	fma_fused_output(c, e, fused);    /* as emit.c prints it */
 	/* a double-word that a double-word helper reads and an output or a
 	   plain operation reads rounded: its rounding only where the latter
 	   is in the script */
