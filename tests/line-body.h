@@ -423,14 +423,11 @@ static void SFX(large_batch_checks)(const SFX(line_api_t) *api, const SFX(line_i
 	ck_assert(ibuf && obuf && xs && ys && zs);
 	pts = (T (*)[3])(ibuf + shift), out = (T (*)[3])(obuf + shift);
 	x = xs + shift, y = ys + shift, z = zs + shift;
-	/* the points from a generator of their own (splitmix64), so that the
-	   suite's draws after them are what they were */
+	/* the points from a state of their own, so that the suite's draws
+	   after them are what they were */
 	for (int k = 0; k < 3 * NLARGE; k++) {
-		uint64_t r = (state += 0x9E3779B97F4A7C15u);
+		uint64_t r = rnd_u64_from(&state);
 		long double off;
-		r = (r ^ (r >> 30)) * 0xBF58476D1CE4E5B9u;
-		r = (r ^ (r >> 27)) * 0x94D049BB133111EBu;
-		r ^= r >> 31;
 		/* +-10^e, e uniform in [-3, 3) */
 		off = ((r & 1) ? -1 : 1) * powl(10, -3 + 6 * ldexpl((long double)(r >> 11), -53));
 		pts[k / 3][k % 3] = (T)((k % 3 == 0 ? in->a : k % 3 == 1 ? in->b : in->c) + off);

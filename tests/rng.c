@@ -25,13 +25,18 @@ void rng_range(int n, int *first, int *end)
 	}
 }
 
-uint64_t rnd_u64(void)
+uint64_t rnd_u64_from(uint64_t *s)
 {
 	/* splitmix64 */
-	uint64_t z = (state += 0x9e3779b97f4a7c15u);
+	uint64_t z = (*s += 0x9e3779b97f4a7c15u);
 	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
 	z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
 	return z ^ (z >> 31);
+}
+
+uint64_t rnd_u64(void)
+{
+	return rnd_u64_from(&state);
 }
 
 long double rnd_unit(void)

@@ -20,6 +20,9 @@ void rng_start_at(int iteration);
    AXISROT_ITERATION if set. */
 void rng_range(int n, int *first, int *end);
 uint64_t rnd_u64(void);
+/* The same generator on a state of the caller's: draws that leave the
+   iteration's own sequence as it was */
+uint64_t rnd_u64_from(uint64_t *state);
 long double rnd_unit(void);    /* uniform in [0, 1) */
 long double rnd_gauss(void);   /* standard normal */
 int rnd_int(int lo, int hi);   /* uniform in [lo, hi] */
