@@ -738,7 +738,14 @@ int main(int argc, char **argv)
 	      "θ/2 replace libm's.\n"
 	      "- `axisrot_line_matrix` (general): in addition, the direction's normalization — a "
 	      "double-word square root and two double-word divisions — and the checks of the inputs; "
-	      "the direction scaling costs three multiplications (no libm call).\n", out);
+	      "the direction scaling costs three multiplications (no libm call).\n"
+	      "- The functions that return a status (the general forms) check their inputs behind one "
+	      "test, 32 times each position plus the other inputs and |u| + |v| + |w| = dz, summed: the "
+	      "sum is finite and dz not 0 only where every input is finite, no position exceeds MAX/32 "
+	      "and the direction is not zero, and only where the test fails do the checks run one by "
+	      "one (gen/emit.c, print_quick_test). One by one in every call, they took 14% of "
+	      "`axisrot_fast_line_point`'s time (42 operations and 18 branches): 16.3 ns before, 15.0 "
+	      "after; `axisrot_fast_line_matrix` 17.5 before, 17.2 after.\n", out);
 	fputs("- The batch functions at n = 1e7: glibc's memcpy streams its stores past the cache, "
 	      "while the rotation writes through it (each line read before it is written), and the "
 	      "checked functions read the input a second time to validate it before writing "

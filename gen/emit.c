@@ -701,55 +701,117 @@ static void print_head(FILE *out, const emitted_t *f, const emit_opts_t *o, cons
 	free(sig);
 }
 
+static int is_position(role_t r)
+{
+	return r == ROLE_POINT || r == ROLE_LINE_POINT || r == ROLE_SECOND_POINT;
+}
+
+/* terms[lo, hi) summed in pairs, so that the sums do not wait on each other */
+static void print_balanced_sum(FILE *out, char terms[][40], int lo, int hi)
+{
+	int mid = lo + (hi - lo) / 2;
+	if (hi - lo == 1) {
+		fputs(terms[lo], out);
+		return;
+	}
+	fputs(hi - lo > 2 ? "(" : "", out);
+	print_balanced_sum(out, terms, lo, mid);
+	fputs(hi - lo > 2 ? ") + (" : " + ", out);
+	print_balanced_sum(out, terms, mid, hi);
+	fputs(hi - lo > 2 ? ")" : "", out);
+}
+
+/* The checks' one test for the common case, before a function's checks one
+   by one (print_checks), which then run only where it fails.  It passes
+   only where every check would: 32 p is infinite exactly where |p| >
+   MAX/32 (a product by 32 is exact or overflows), a sum of finite values
+   is finite only if every term is (it may overflow where they are: then
+   the checks one by one decide), and dz, a sum of magnitudes, is 0 exactly
+   where each of them is.  Measured (fast_line_point), the checks one by
+   one took 14% of the function's time, 42 operations and 18 branches; this
+   test takes 5%.  Only where each operation rounds to its type
+   (FLT_EVAL_METHOD 0; in excess precision 32 p need not overflow) and
+   infinities and NaN are kept (-ffast-math folds ck - ck to 0). */
+static void print_quick_test(FILE *out, const emitted_t *f, int positions_bounded)
+{
+	const fn_spec_t *fn = f->c.fn;
+	const char *names[FN_MAX_PARAMS], *type = f->type->type, *s = f->type->suffix;
+	char terms[FN_MAX_PARAMS + 1][40];
+	int n = fn_params(fn, names), nterms = 0, xz = fn->check == CHECK_XZ;
+	fputs("#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)\n", out);
+	if (fn->check == CHECK_TWO_POINTS)
+		fprintf(out, "\tconst %s dz = fabs%s(d - a) + fabs%s(e - b) + fabs%s(f - c);\n", type, s, s, s);
+	else if (xz)
+		fprintf(out, "\tconst %s dz = fabs%s(u) + fabs%s(v);\n", type, s, s);
+	else
+		fprintf(out, "\tconst %s dz = fabs%s(u) + fabs%s(v) + fabs%s(w);\n", type, s, s, s);
+	for (int i = 0; i < n; i++) {
+		const char *nm = names[i];
+		role_t r = param_by_name(nm)->role;
+		/* dz's terms: finite where it is */
+		if (fn->check != CHECK_TWO_POINTS && r == ROLE_DIRECTION && !(xz && strcmp(nm, "w") == 0))
+			continue;
+		snprintf(terms[nterms++], sizeof terms[0], positions_bounded && is_position(r) ? "32 * %s" : "%s", nm);
+	}
+	snprintf(terms[nterms++], sizeof terms[0], "dz");
+	fprintf(out, "\tconst %s ck = ", type);
+	print_balanced_sum(out, terms, 0, nterms);
+	fputs(";\n\tif (!(ck - ck == 0) || dz == 0)\n#endif\n\t{\n", out);
+}
+
 /* The checks of the inputs, for a function that returns a status: every
    parameter finite, the direction not zero, and, where positions_bounded,
    every position at most MAX/32 (then no result overflows: R - I has norm
-   at most 2 and the direction is normalized).  A batch function checks
+   at most 2 and the direction is normalized).  A function but a batch
+   runs them behind one test (print_quick_test).  A batch function checks
    every point too, before anything is written; its scan is comparisons
    only, so that it vectorizes, and NaN fails them. */
 static void print_checks(FILE *out, const emitted_t *f, const char *ok, int positions_bounded)
 {
 	const fn_spec_t *fn = f->c.fn;
 	const char *names[FN_MAX_PARAMS], *type = f->type->type, *s = f->type->suffix;
+	const char *in = fn->batch ? "\t" : "\t\t";
 	int n = fn_params(fn, names), first = 1;
 	if (fn->check == CHECK_NONE)
 		return;
-	fputs("\tif (!(", out);
+	if (!fn->batch)
+		print_quick_test(out, f, positions_bounded);
+	fprintf(out, "%sif (!(", in);
 	for (int i = 0; i < n; i++)
 		fprintf(out, "%sisfinite(%s)", i ? " && " : "", names[i]);
-	fprintf(out, "))\n\t\treturn %sEINVAL;\n", ok);
+	fprintf(out, "))\n%s\treturn %sEINVAL;\n", in, ok);
 	switch (fn->check) {
 	case CHECK_TWO_POINTS:
-		fprintf(out, "\tif (a == d && b == e && c == f)\n\t\treturn %sEZERO;\n", ok);
+		fprintf(out, "%sif (a == d && b == e && c == f)\n%s\treturn %sEZERO;\n", in, in, ok);
 		break;
 	case CHECK_XZ:
 		if (fn_has_role(fn, ROLE_DIRECTION) && strstr(fn->params, "w"))
-			fprintf(out, "\tif (u == 0 && v == 0)\n\t\treturn w == 0 ? %sEZERO : %sEPARALLEL;\n", ok, ok);
+			fprintf(out, "%sif (u == 0 && v == 0)\n%s\treturn w == 0 ? %sEZERO : %sEPARALLEL;\n", in, in, ok, ok);
 		else    /* a product of the data file's in u and v alone */
-			fprintf(out, "\tif (u == 0 && v == 0)\n\t\treturn %sEZERO;\n", ok);
+			fprintf(out, "%sif (u == 0 && v == 0)\n%s\treturn %sEZERO;\n", in, in, ok);
 		break;
 	default:
-		fprintf(out, "\tif (u == 0 && v == 0 && w == 0)\n\t\treturn %sEZERO;\n", ok);
+		fprintf(out, "%sif (u == 0 && v == 0 && w == 0)\n%s\treturn %sEZERO;\n", in, in, ok);
 		break;
 	}
-	if (!positions_bounded)
-		return;
-	for (int i = 0; i < n; i++) {
-		role_t r = param_by_name(names[i])->role;
-		if (r != ROLE_POINT && r != ROLE_LINE_POINT && r != ROLE_SECOND_POINT)
+	for (int i = 0; i < n && positions_bounded; i++) {
+		if (!is_position(param_by_name(names[i])->role))
 			continue;
 		if (first && fn->batch)
 			fprintf(out, "\tconst %s lim = %s_MAX / 32;\n\tint out_of_range = !(", type, f->type->limits);
 		else if (first)
-			fprintf(out, "\tconst %s lim = %s_MAX / 32;\n\tif (!(", type, f->type->limits);
+			fprintf(out, "\t\tconst %s lim = %s_MAX / 32;\n\t\tif (!(", type, f->type->limits);
 		fprintf(out, "%sfabs%s(%s) <= lim", first ? "" : " && ", s, names[i]);
 		first = 0;
 	}
 	if (!fn->batch) {
 		if (!first)
-			fprintf(out, "))\n\t\treturn %sERANGE;\n", ok);
+			fprintf(out, "))\n\t\t\treturn %sERANGE;\n", ok);
+		fputs("\t}\n", out);
 		return;
 	}
+	if (first)
+		return;
 	{
 		int soa = fn->batch == BATCH_SOA;
 		const char *X = soa ? "x[i]" : "in[i][0]", *Y = soa ? "y[i]" : "in[i][1]", *Z = soa ? "z[i]" : "in[i][2]";

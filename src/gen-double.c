@@ -776,13 +776,20 @@ axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
 AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, double c,
 	double u, double v, double w, double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -850,10 +857,17 @@ AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, doub
 int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (a + b) + ((c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	double res[4][4];
 	const double t0 = u * u;
 	const double t1 = v * v;
@@ -912,13 +926,20 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 AXISROT__CLONES int axisrot_fast_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -1139,13 +1160,20 @@ AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z
 	double a, double b, double c, double u, double v, double w,
 	double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim && fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim && fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -1197,10 +1225,17 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	double res[3];
 	const double t0 = u * u;
 	const double t1 = v * v;
@@ -1243,13 +1278,20 @@ AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, dou
 	double a, double b, double c, double u, double v, double w,
 	double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim && fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim && fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -1406,10 +1448,17 @@ AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double 
 AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, double w,
 	double theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -1461,10 +1510,17 @@ AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, doub
 int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
 	double w, double theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	double res[3][3];
 	const double t0 = u * u;
 	const double t1 = v * v;
@@ -1511,10 +1567,17 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
 AXISROT__CLONES int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
 	double w, double theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -1685,13 +1748,20 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, dou
 AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -1738,10 +1808,17 @@ AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z
 int axisrot_paper_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (x + y) + ((z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	double res[3];
 	const double L = w * w + (u * u + v * v);
 	const double l = sqrt(L);
@@ -1774,13 +1851,20 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
 AXISROT__CLONES int axisrot_fast_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -1910,13 +1994,20 @@ AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double 
 AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (a == d && b == e && c == f)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim && fabs(d) <= lim && fabs(e) <= lim && fabs(f) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(d - a) + fabs(e - b) + fabs(f - c);
+	const double ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (a == d && b == e && c == f)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim && fabs(d) <= lim && fabs(e) <= lim && fabs(f) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const axisrot__dd u = axisrot__dd_sub_dd(d, a);
 	const axisrot__dd v = axisrot__dd_sub_dd(e, b);
 	const axisrot__dd w = axisrot__dd_sub_dd(f, c);
@@ -1987,10 +2078,17 @@ AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
 int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (a == d && b == e && c == f)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(d - a) + fabs(e - b) + fabs(f - c);
+	const double ck = ((a + b) + (c + d)) + ((e + f) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (a == d && b == e && c == f)
+			return AXISROT_EZERO;
+	}
 	double res[4][4];
 	const double u = d - a;
 	const double v = e - b;
@@ -2052,13 +2150,20 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 AXISROT__CLONES int axisrot_fast_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (a == d && b == e && c == f)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim && fabs(d) <= lim && fabs(e) <= lim && fabs(f) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(d - a) + fabs(e - b) + fabs(f - c);
+	const double ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (a == d && b == e && c == f)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim && fabs(d) <= lim && fabs(e) <= lim && fabs(f) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double u = d - a;
 	const double v = e - b;
 	const double w = f - c;
@@ -2603,13 +2708,20 @@ AXISROT__CLONES void axisrot_fast_zyx(double m[4][4], double alpha, double beta,
 AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, double c,
 	double u, double v, double w, double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -2673,13 +2785,20 @@ AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, 
 AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -2841,13 +2960,20 @@ AXISROT__CLONES int axisrot_line_point_deg(double p[3], double x, double y, doub
 	double a, double b, double c, double u, double v, double w,
 	double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim && fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim && fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -2895,13 +3021,20 @@ AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim && fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim && fabs(a) <= lim && fabs(b) <= lim && fabs(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -3017,10 +3150,17 @@ AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, dou
 AXISROT__CLONES int axisrot_axis_matrix_deg(double m[3][3], double u, double v, double w,
 	double theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -3068,10 +3208,17 @@ AXISROT__CLONES int axisrot_axis_matrix_deg(double m[3][3], double u, double v, 
 AXISROT__CLONES int axisrot_fast_axis_matrix_deg(double m[3][3], double u, double v,
 	double w, double theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -3196,13 +3343,20 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u,
 AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -3245,13 +3399,20 @@ AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, doub
 AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const double lim = DBL_MAX / 32;
-	if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const double lim = DBL_MAX / 32;
+		if (!(fabs(x) <= lim && fabs(y) <= lim && fabs(z) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -3672,10 +3833,17 @@ AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], do
 	double y, double z, double a, double b, double c, double u,
 	double v, double w, double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	double res[33];
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
@@ -3810,10 +3978,17 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
 	double x, double y, double z, double a, double b, double c,
 	double u, double v, double w, double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	double res[33];
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
@@ -3952,10 +4127,17 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
 AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], double x,
 	double y, double z, double u, double v, double w, double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (x + y) + ((z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	double res[24];
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
@@ -4067,10 +4249,17 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7]
 	double x, double y, double z, double u, double v, double w,
 	double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (x + y) + ((z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	double res[24];
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
@@ -4182,10 +4371,17 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7]
 AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (a + b) + ((c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	double res[4][4];
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
@@ -4266,10 +4462,17 @@ AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double 
 AXISROT__CLONES int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v) + fabs(w);
+	const double ck = (a + b) + ((c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	double res[4][4];
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
@@ -4362,10 +4565,17 @@ void axisrot_t_p1(double m[4][4], double a, double b, double c)
    Gappa certifies 0.301 */
 AXISROT__CLONES int axisrot_t_xz(double m[4][4], double u, double v, double w)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0)
-		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v);
+	const double ck = w + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0)
+			return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
+	}
 	const double sc = axisrot__scale(u, v, v);
 	const double t0 = u * sc;
 	const double t1 = v * sc;
@@ -4401,10 +4611,17 @@ AXISROT__CLONES int axisrot_t_xz(double m[4][4], double u, double v, double w)
    Gappa certifies 0.301 */
 AXISROT__CLONES int axisrot_t_z(double m[4][4], double u, double v, double w)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0)
-		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const double dz = fabs(u) + fabs(v);
+	const double ck = w + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0)
+			return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
+	}
 	const double sc = axisrot__scale(u, v, w);
 	const double t0 = u * sc;
 	const double t1 = v * sc;

@@ -776,13 +776,20 @@ axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
 int axisrot_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -837,10 +844,17 @@ int axisrot_line_matrixf(float m[4][4], float a, float b, float c,
 int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (a + b) + ((c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	float res[4][4];
 	const float t0 = u * u;
 	const float t1 = v * v;
@@ -899,13 +913,20 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 AXISROT__CLONES int axisrot_fast_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -1116,13 +1137,20 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unitf(float m[4][4], float a, floa
 int axisrot_line_pointf(float p[3], float x, float y, float z, float a,
 	float b, float c, float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double L = t1 + ((double)u * (double)u + t0);
@@ -1160,10 +1188,17 @@ int axisrot_line_pointf(float p[3], float x, float y, float z, float a,
 int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	float res[3];
 	const float t0 = u * u;
 	const float t1 = v * v;
@@ -1205,13 +1240,20 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
 AXISROT__CLONES int axisrot_fast_line_pointf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double L = t1 + (fma((double)u, (double)u, t0));
@@ -1357,10 +1399,17 @@ AXISROT__CLONES void axisrot_fast_line_point_unitf(float p[3], float x, float y,
 int axisrot_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -1403,10 +1452,17 @@ int axisrot_axis_matrixf(float m[3][3], float u, float v, float w,
 int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	float res[3][3];
 	const float t0 = u * u;
 	const float t1 = v * v;
@@ -1453,10 +1509,17 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 AXISROT__CLONES int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -1622,13 +1685,20 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unitf(float m[3][3], float u, floa
 int axisrot_axis_pointf(float p[3], float x, float y, float z, float u,
 	float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -1662,10 +1732,17 @@ int axisrot_axis_pointf(float p[3], float x, float y, float z, float u,
 int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (x + y) + ((z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	float res[3];
 	const float L = w * w + (u * u + v * v);
 	const float l = sqrtf(L);
@@ -1698,13 +1775,20 @@ int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
 AXISROT__CLONES int axisrot_fast_axis_pointf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double t2 = fma((double)u, (double)u, t0);
@@ -1825,13 +1909,20 @@ AXISROT__CLONES void axisrot_fast_axis_point_unitf(float p[3], float x, float y,
 int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c,
 	float d, float e, float f, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (a == d && b == e && c == f)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim && fabsf(d) <= lim && fabsf(e) <= lim && fabsf(f) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(d - a) + fabsf(e - b) + fabsf(f - c);
+	const float ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (a == d && b == e && c == f)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim && fabsf(d) <= lim && fabsf(e) <= lim && fabsf(f) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double u = (double)d - (double)a;
 	const double v = (double)e - (double)b;
 	const double w = (double)f - (double)c;
@@ -1889,10 +1980,17 @@ int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c,
 int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
 	float c, float d, float e, float f, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (a == d && b == e && c == f)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(d - a) + fabsf(e - b) + fabsf(f - c);
+	const float ck = ((a + b) + (c + d)) + ((e + f) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (a == d && b == e && c == f)
+			return AXISROT_EZERO;
+	}
 	float res[4][4];
 	const float u = d - a;
 	const float v = e - b;
@@ -1954,13 +2052,20 @@ int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
 AXISROT__CLONES int axisrot_fast_two_point_matrixf(float m[4][4], float a, float b,
 	float c, float d, float e, float f, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (a == d && b == e && c == f)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim && fabsf(d) <= lim && fabsf(e) <= lim && fabsf(f) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(d - a) + fabsf(e - b) + fabsf(f - c);
+	const float ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (a == d && b == e && c == f)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim && fabsf(d) <= lim && fabsf(e) <= lim && fabsf(f) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double u = (double)d - (double)a;
 	const double v = (double)e - (double)b;
 	const double w = (double)f - (double)c;
@@ -2489,13 +2594,20 @@ AXISROT__CLONES void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, f
 AXISROT__CLONES int axisrot_line_matrix_degf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -2547,13 +2659,20 @@ AXISROT__CLONES int axisrot_line_matrix_degf(float m[4][4], float a, float b, fl
 AXISROT__CLONES int axisrot_fast_line_matrix_degf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -2704,13 +2823,20 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit_degf(float m[4][4], float a, 
 AXISROT__CLONES int axisrot_line_point_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double L = t1 + ((double)u * (double)u + t0);
@@ -2745,13 +2871,20 @@ AXISROT__CLONES int axisrot_line_point_degf(float p[3], float x, float y, float 
 AXISROT__CLONES int axisrot_fast_line_point_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double L = t1 + (fma((double)u, (double)u, t0));
@@ -2856,10 +2989,17 @@ AXISROT__CLONES void axisrot_fast_line_point_unit_degf(float p[3], float x, floa
 AXISROT__CLONES int axisrot_axis_matrix_degf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -2899,10 +3039,17 @@ AXISROT__CLONES int axisrot_axis_matrix_degf(float m[3][3], float u, float v, fl
 AXISROT__CLONES int axisrot_fast_axis_matrix_degf(float m[3][3], float u, float v,
 	float w, float theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -3021,13 +3168,20 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit_degf(float m[3][3], float u, 
 AXISROT__CLONES int axisrot_axis_point_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -3058,13 +3212,20 @@ AXISROT__CLONES int axisrot_axis_point_degf(float p[3], float x, float y, float 
 AXISROT__CLONES int axisrot_fast_axis_point_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double t2 = fma((double)u, (double)u, t0);
@@ -3470,10 +3631,17 @@ int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
 	float y, float z, float a, float b, float c, float u, float v,
 	float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	float res[33];
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
@@ -3595,10 +3763,17 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10]
 	float x, float y, float z, float a, float b, float c, float u,
 	float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	float res[33];
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
@@ -3716,10 +3891,17 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10]
 int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
 	float y, float z, float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (x + y) + ((z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	float res[24];
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
@@ -3817,10 +3999,17 @@ int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
 AXISROT__CLONES int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
 	float x, float y, float z, float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (x + y) + ((z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	float res[24];
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
@@ -3912,10 +4101,17 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
 int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (a + b) + ((c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	float res[4][4];
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
@@ -3983,10 +4179,17 @@ int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b,
 AXISROT__CLONES int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (a + b) + ((c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	float res[4][4];
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
@@ -4070,10 +4273,17 @@ void axisrot_t_p1f(float m[4][4], float a, float b, float c)
    Gappa certifies 0.301 */
 int axisrot_t_xzf(float m[4][4], float u, float v, float w)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0)
-		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v);
+	const float ck = w + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0)
+			return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
+	}
 	const double r = hypot((double)u, (double)v);
 	const double t0 = (double)u / r;
 	m[0][0] = (float)t0;
@@ -4103,10 +4313,17 @@ int axisrot_t_xzf(float m[4][4], float u, float v, float w)
    Gappa certifies 0.301 */
 int axisrot_t_zf(float m[4][4], float u, float v, float w)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0)
-		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v);
+	const float ck = w + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0)
+			return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
+	}
 	const double r = hypot((double)u, (double)v);
 	const double l = hypot(r, (double)w);
 	const double t0 = (double)w / l;

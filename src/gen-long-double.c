@@ -743,13 +743,20 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 	long double c, long double u, long double v, long double w,
 	long double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -818,10 +825,17 @@ int axisrot_paper_line_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (a + b) + ((c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	long double res[4][4];
 	const long double t0 = u * u;
 	const long double t1 = v * v;
@@ -880,13 +894,20 @@ int axisrot_fast_line_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -1109,13 +1130,20 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim && fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim && fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -1167,10 +1195,17 @@ int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	long double res[3];
 	const long double t0 = u * u;
 	const long double t1 = v * v;
@@ -1212,13 +1247,20 @@ int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim && fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim && fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -1374,10 +1416,17 @@ void axisrot_fast_line_point_unitl(long double p[3], long double x,
 int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 	long double w, long double theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -1429,10 +1478,17 @@ int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	long double res[3][3];
 	const long double t0 = u * u;
 	const long double t1 = v * v;
@@ -1478,10 +1534,17 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -1650,13 +1713,20 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -1704,10 +1774,17 @@ int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (x + y) + ((z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	long double res[3];
 	const long double L = w * w + (u * u + v * v);
 	const long double l = sqrtl(L);
@@ -1740,13 +1817,20 @@ int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -1881,13 +1965,20 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (a == d && b == e && c == f)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim && fabsl(d) <= lim && fabsl(e) <= lim && fabsl(f) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(d - a) + fabsl(e - b) + fabsl(f - c);
+	const long double ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (a == d && b == e && c == f)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim && fabsl(d) <= lim && fabsl(e) <= lim && fabsl(f) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const axisrot__ddl u = axisrot__ddl_sub_dd(d, a);
 	const axisrot__ddl v = axisrot__ddl_sub_dd(e, b);
 	const axisrot__ddl w = axisrot__ddl_sub_dd(f, c);
@@ -1959,10 +2050,17 @@ int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (a == d && b == e && c == f)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(d - a) + fabsl(e - b) + fabsl(f - c);
+	const long double ck = ((a + b) + (c + d)) + ((e + f) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (a == d && b == e && c == f)
+			return AXISROT_EZERO;
+	}
 	long double res[4][4];
 	const long double u = d - a;
 	const long double v = e - b;
@@ -2024,13 +2122,20 @@ int axisrot_fast_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (a == d && b == e && c == f)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim && fabsl(d) <= lim && fabsl(e) <= lim && fabsl(f) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(d - a) + fabsl(e - b) + fabsl(f - c);
+	const long double ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (a == d && b == e && c == f)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim && fabsl(d) <= lim && fabsl(e) <= lim && fabsl(f) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double u = d - a;
 	const long double v = e - b;
 	const long double w = f - c;
@@ -2566,13 +2671,20 @@ int axisrot_line_matrix_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -2637,13 +2749,20 @@ int axisrot_fast_line_matrix_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -2809,13 +2928,20 @@ int axisrot_line_point_degl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim && fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim && fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -2864,13 +2990,20 @@ int axisrot_fast_line_point_degl(long double p[3], long double x,
 	long double c, long double u, long double v, long double w,
 	long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim && fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim && fabsl(a) <= lim && fabsl(b) <= lim && fabsl(c) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -2988,10 +3121,17 @@ void axisrot_fast_line_point_unit_degl(long double p[3], long double x,
 int axisrot_axis_matrix_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -3039,10 +3179,17 @@ int axisrot_axis_matrix_degl(long double m[3][3], long double u,
 int axisrot_fast_axis_matrix_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -3168,13 +3315,20 @@ int axisrot_axis_point_degl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -3218,13 +3372,20 @@ int axisrot_fast_axis_point_degl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
-	const long double lim = LDBL_MAX / 32;
-	if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim))
-		return AXISROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+		const long double lim = LDBL_MAX / 32;
+		if (!(fabsl(x) <= lim && fabsl(y) <= lim && fabsl(z) <= lim))
+			return AXISROT_ERANGE;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -3654,10 +3815,17 @@ int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	long double res[33];
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
@@ -3792,10 +3960,17 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	long double res[33];
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
@@ -3937,10 +4112,17 @@ int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
 	long double x, long double y, long double z, long double u,
 	long double v, long double w, long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (x + y) + ((z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	long double res[24];
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
@@ -4051,10 +4233,17 @@ int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7],
 	long double x, long double y, long double z, long double u,
 	long double v, long double w, long double theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (x + y) + ((z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	long double res[24];
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
@@ -4167,10 +4356,17 @@ int axisrot_line_matrix_dthetal(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (a + b) + ((c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	long double res[4][4];
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
@@ -4251,10 +4447,17 @@ int axisrot_fast_line_matrix_dthetal(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return AXISROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
+	const long double ck = (a + b) + ((c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return AXISROT_EZERO;
+	}
 	long double res[4][4];
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
@@ -4348,10 +4551,17 @@ void axisrot_t_p1l(long double m[4][4], long double a, long double b,
 int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 	long double w)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0)
-		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v);
+	const long double ck = w + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0)
+			return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
+	}
 	const long double sc = axisrot__scalel(u, v, v);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;
@@ -4388,10 +4598,17 @@ int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 int axisrot_t_zl(long double m[4][4], long double u, long double v,
 	long double w)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w)))
-		return AXISROT_EINVAL;
-	if (u == 0 && v == 0)
-		return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const long double dz = fabsl(u) + fabsl(v);
+	const long double ck = w + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
+			return AXISROT_EINVAL;
+		if (u == 0 && v == 0)
+			return w == 0 ? AXISROT_EZERO : AXISROT_EPARALLEL;
+	}
 	const long double sc = axisrot__scalel(u, v, w);
 	const long double t0 = u * sc;
 	const long double t1 = v * sc;

@@ -156,6 +156,39 @@ static int (*const SFX(batch_aos)[])(T (*)[3], const T (*)[3], size_t, T, T, T, 
 static int (*const SFX(batch_soa)[])(T *, T *, T *, size_t, T, T, T, T, T, T, T) = {
 	AXISROT_CATALOG(ST_SOA_ROW)};
 
+/* Where a function bounds the positions (AXISROT_ERANGE past MAX/32: the
+   accurate and fast styles; the paper style and the derivatives check
+   their results instead), each position argument in turn just past
+   MAX/32, and at twice it, of either sign: the status, nothing written;
+   at MAX/32, success.  The positions are the arguments before the
+   direction (all six of the line through two points). */
+static void SFX(check_position_bound)(const SFX(fn_t) *f)
+{
+	const T lim = (sizeof(T) == sizeof(float) ? (T)(FLT_MAX / 32) :
+		sizeof(T) == sizeof(double) ? (T)(DBL_MAX / 32) : (T)(LDBL_MAX / 32));
+	const T eps = (sizeof(T) == sizeof(float) ? (T)FLT_EPSILON :
+		sizeof(T) == sizeof(double) ? (T)DBL_EPSILON : (T)LDBL_EPSILON);
+	const T past[2] = {lim + lim * (eps / 2), 2 * lim};    /* the next value after lim; twice it */
+	int npos = f->dir >= 0 ? f->dir : f->dir == -1 ? 6 : 0;
+	T out[40], arg[10];
+	if (strncmp(f->name, "paper ", 6) == 0 || strstr(f->name, "jacobian") || strstr(f->name, "dtheta"))
+		return;
+	ck_assert(past[0] > lim);
+	for (int pos = 0; pos < npos; pos++) {
+		for (int k = 0; k < 4; k++) {
+			memcpy(arg, f->good, sizeof arg);
+			arg[pos] = k % 2 ? -past[k / 2] : past[k / 2];
+			SFX(fill)(out, f->nout);
+			ck_assert_msg(f->call(out, arg) == AXISROT_ERANGE, "%s %s: argument %d = %La",
+				      TNAME, f->name, pos, (long double)arg[pos]);
+			SFX(assert_untouched)(out, f->nout, f->name, pos, (long double)arg[pos]);
+		}
+		memcpy(arg, f->good, sizeof arg);
+		arg[pos] = lim;
+		ck_assert_msg(f->call(out, arg) == AXISROT_OK, "%s %s: argument %d = MAX/32", TNAME, f->name, pos);
+	}
+}
+
 /* NaN and both infinities in every argument position in turn; then a zero
    direction (P1 = P2); the good arguments succeed. */
 static void SFX(check_bad_input)(int i)
@@ -189,6 +222,7 @@ static void SFX(check_bad_input)(int i)
 	ck_assert_msg(f->call(out, arg) == AXISROT_OK, "%s %s: good input", TNAME, f->name);
 	for (int k = 0; k < f->nout; k++)
 		ck_assert(isfinite(out[k]));
+	SFX(check_position_bound)(f);
 }
 
 /* The batch functions: a bad argument, a bad coordinate in any point, a

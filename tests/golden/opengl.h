@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_d5567564_H
-#define gl_rot_ROTATIONS_d5567564_H
+#ifndef gl_rot_ROTATIONS_8bef4fda_H
+#define gl_rot_ROTATIONS_8bef4fda_H
 
 #include <float.h>
 #include <math.h>
@@ -756,13 +756,20 @@ gl_rot__dd_INLINE double gl_rot__cosd(double x)
 static inline int gl_rot_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return GL_ROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
-		return GL_ROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return GL_ROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+			return GL_ROT_ERANGE;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -865,13 +872,20 @@ static inline void gl_rot_line_matrix_unitf(float m[4][4], float a, float b, flo
 static inline int gl_rot_line_pointf(float p[3], float x, float y, float z, float a,
 	float b, float c, float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return GL_ROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
-		return GL_ROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return GL_ROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+			return GL_ROT_ERANGE;
+	}
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double L = t1 + ((double)u * (double)u + t0);
@@ -940,10 +954,17 @@ static inline void gl_rot_line_point_unitf(float p[3], float x, float y, float z
 static inline int gl_rot_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return GL_ROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return GL_ROT_EZERO;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -1022,13 +1043,20 @@ static inline void gl_rot_axis_matrix_unitf(float m[3][3], float u, float v, flo
 static inline int gl_rot_axis_pointf(float p[3], float x, float y, float z, float u,
 	float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return GL_ROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
-		return GL_ROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return GL_ROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
+			return GL_ROT_ERANGE;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -1089,13 +1117,20 @@ static inline void gl_rot_axis_point_unitf(float p[3], float x, float y, float z
 static inline int gl_rot_two_point_matrixf(float m[4][4], float a, float b, float c,
 	float d, float e, float f, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
-		return GL_ROT_EINVAL;
-	if (a == d && b == e && c == f)
-		return GL_ROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim && fabsf(d) <= lim && fabsf(e) <= lim && fabsf(f) <= lim))
-		return GL_ROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(d - a) + fabsf(e - b) + fabsf(f - c);
+	const float ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
+			return GL_ROT_EINVAL;
+		if (a == d && b == e && c == f)
+			return GL_ROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim && fabsf(d) <= lim && fabsf(e) <= lim && fabsf(f) <= lim))
+			return GL_ROT_ERANGE;
+	}
 	const double u = (double)d - (double)a;
 	const double v = (double)e - (double)b;
 	const double w = (double)f - (double)c;
@@ -1293,13 +1328,20 @@ static inline void gl_rot_zyxf(float m[4][4], float alpha, float beta, float gam
 static inline int gl_rot_line_matrix_degf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return GL_ROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
-		return GL_ROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return GL_ROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+			return GL_ROT_ERANGE;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -1396,13 +1438,20 @@ static inline void gl_rot_line_matrix_unit_degf(float m[4][4], float a, float b,
 static inline int gl_rot_line_point_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return GL_ROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
-		return GL_ROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return GL_ROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim && fabsf(a) <= lim && fabsf(b) <= lim && fabsf(c) <= lim))
+			return GL_ROT_ERANGE;
+	}
 	const double t0 = (double)v * (double)v;
 	const double t1 = (double)w * (double)w;
 	const double L = t1 + ((double)u * (double)u + t0);
@@ -1465,10 +1514,17 @@ static inline void gl_rot_line_point_unit_degf(float p[3], float x, float y, flo
 static inline int gl_rot_axis_matrix_degf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return GL_ROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = theta + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return GL_ROT_EZERO;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -1541,13 +1597,20 @@ static inline void gl_rot_axis_matrix_unit_degf(float m[3][3], float u, float v,
 static inline int gl_rot_axis_point_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return GL_ROT_EZERO;
-	const float lim = FLT_MAX / 32;
-	if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
-		return GL_ROT_ERANGE;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return GL_ROT_EZERO;
+		const float lim = FLT_MAX / 32;
+		if (!(fabsf(x) <= lim && fabsf(y) <= lim && fabsf(z) <= lim))
+			return GL_ROT_ERANGE;
+	}
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
 	const double t2 = (double)w * (double)w;
@@ -1745,10 +1808,17 @@ static inline int gl_rot_line_point_jacobianf(float p[3], float J[3][10], float 
 	float y, float z, float a, float b, float c, float u, float v,
 	float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return GL_ROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return GL_ROT_EZERO;
+	}
 	float res[33];
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
@@ -1865,10 +1935,17 @@ static inline int gl_rot_line_point_jacobianf(float p[3], float J[3][10], float 
 static inline int gl_rot_axis_point_jacobianf(float p[3], float J[3][7], float x,
 	float y, float z, float u, float v, float w, float theta)
 {
-	if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return GL_ROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (x + y) + ((z) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return GL_ROT_EZERO;
+	}
 	float res[24];
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
@@ -1961,10 +2038,17 @@ static inline int gl_rot_axis_point_jacobianf(float p[3], float J[3][7], float x
 static inline int gl_rot_line_matrix_dthetaf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-	if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0 && w == 0)
-		return GL_ROT_EZERO;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
+	const float ck = (a + b) + ((c) + (theta + dz));
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0 && w == 0)
+			return GL_ROT_EZERO;
+	}
 	float res[4][4];
 	const double t0 = (double)u * (double)u;
 	const double t1 = (double)v * (double)v;
@@ -2052,10 +2136,17 @@ static inline void gl_rot_t_p1f(float m[4][4], float a, float b, float c)
 /* gl_rot_t_xzf: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
 static inline int gl_rot_t_xzf(float m[4][4], float u, float v, float w)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0)
-		return w == 0 ? GL_ROT_EZERO : GL_ROT_EPARALLEL;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v);
+	const float ck = w + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0)
+			return w == 0 ? GL_ROT_EZERO : GL_ROT_EPARALLEL;
+	}
 	const double r = hypot((double)u, (double)v);
 	const double t0 = (double)u / r;
 	m[0][0] = (float)t0;
@@ -2083,10 +2174,17 @@ static inline int gl_rot_t_xzf(float m[4][4], float u, float v, float w)
 /* gl_rot_t_zf: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
 static inline int gl_rot_t_zf(float m[4][4], float u, float v, float w)
 {
-	if (!(isfinite(u) && isfinite(v) && isfinite(w)))
-		return GL_ROT_EINVAL;
-	if (u == 0 && v == 0)
-		return w == 0 ? GL_ROT_EZERO : GL_ROT_EPARALLEL;
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
+	const float dz = fabsf(u) + fabsf(v);
+	const float ck = w + dz;
+	if (!(ck - ck == 0) || dz == 0)
+#endif
+	{
+		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
+			return GL_ROT_EINVAL;
+		if (u == 0 && v == 0)
+			return w == 0 ? GL_ROT_EZERO : GL_ROT_EPARALLEL;
+	}
 	const double r = hypot((double)u, (double)v);
 	const double l = hypot(r, (double)w);
 	const double t0 = (double)w / l;
@@ -2457,4 +2555,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 #pragma float_control(pop)
 #endif
 
-#endif /* gl_rot_ROTATIONS_d5567564_H */
+#endif /* gl_rot_ROTATIONS_8bef4fda_H */
