@@ -1154,31 +1154,65 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 }
 
 /* PREFIX_scale (up = 0): 2^-e, e the binary exponent of the largest
-   magnitude of three, clamped to the type's least, for the direction; or
-   PREFIX_scale_up (up = 1): the same but never below 1, for positions.
-   Each guarded, so that it is defined once however many headers of one
-   prefix are included together. */
+   magnitude of three (frexp's), clamped to the type's least, for the
+   direction; or PREFIX_scale_up (up = 1): the same but never below 1, for
+   positions.  In double, read from the bits, with no libm call (frexp and
+   ldexp made the fast style's general forms a fifth slower): the largest
+   magnitude's exponent field E gives 2^-e = 2^(1022 - E), whose field is
+   2045 - E; below the clamp, 2^1020; for E past 2042 (e > 1020), 2^-e is
+   2^-1021, 2^-1022 or subnormal.  Long double's layout is the platform's:
+   frexpl and ldexpl.  Each guarded, so that it is defined once however
+   many headers of one prefix are included together. */
 static void print_scale_helper(FILE *out, const emit_opts_t *o, const names_t *nm, prec_id p, int up)
 {
 	const char *t = precs[p].type, *s = precs[p].suffix, *name = up ? "scale_up" : "scale";
 	const char *x = up ? "a" : "u", *y = up ? "b" : "v", *z = up ? "c" : "w";
-	int low = precs[p].scale_min;
+	int low = precs[p].scale_min, bits = p == PREC_DOUBLE;
 	fprintf(out, "\n#ifndef %s%s%s_DEFINED\n#define %s%s%s_DEFINED\n", nm->helper, name, s, nm->helper, name, s);
+	if (bits)
+		fputs("#include <stdint.h>\n#include <string.h>\n", out);
 	if (up)
 		fprintf(out, "/* 2^-e, e the binary exponent of max(|a|, |b|, |c|) if it is negative\n"
 			"   (at least %d), else 1: it scales tiny positions up, exactly */\n", low);
 	else
 		fprintf(out, "/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least\n"
 			"   %d: it scales the direction exactly, its largest component into\n"
-			"   [0.5, 1) */\n", low);
+			"   [0.5, 1)%s */\n", low, bits ? "; from the bits of that magnitude" : "");
 	fprintf(out, "%s%s%s%sUNUSED %s %s%s%s(%s %s, %s %s, %s %s)\n{\n", o->qualifier ? o->qualifier : "",
 		o->qualifier ? " " : "", inline_word(o), nm->helper, t, nm->helper, name, s, t, x, t, y, t, z);
-	fprintf(out, "\t%s m = fabs%s(%s) > fabs%s(%s) ? fabs%s(%s) : fabs%s(%s);\n\tint e;\n", t, s, x, s, y, s,
-		x, s, y);
-	fprintf(out, "\tm = m > fabs%s(%s) ? m : fabs%s(%s);\n\t(void)frexp%s(m, &e);\n", s, z, s, z, s);
+	fprintf(out, "\t%s m = fabs%s(%s) > fabs%s(%s) ? fabs%s(%s) : fabs%s(%s);\n", t, s, x, s, y, s, x, s, y);
+	if (!bits) {
+		fprintf(out, "\tint e;\n\tm = m > fabs%s(%s) ? m : fabs%s(%s);\n\t(void)frexp%s(m, &e);\n", s, z, s, z, s);
+		if (up)
+			fputs("\tif (e >= 0 || m == 0)\n\t\treturn 1;\n", out);
+		fprintf(out, "\te = e < %d ? %d : e;\n\treturn ldexp%s((%s)1, -e);\n}\n#endif\n", low, low, s, t);
+		return;
+	}
+	/* binary64: the field is frexp's exponent + 1022 for a normal m, 0 for a subnormal one */
+	fprintf(out, "\tdouble r;\n\tuint64_t bits, ex;\n\tm = m > fabs(%s) ? m : fabs(%s);\n"
+		"\tmemcpy(&bits, &m, sizeof bits);\n\tex = bits >> 52;    /* m's exponent field: m >= 0 */\n", z, z);
 	if (up)
-		fputs("\tif (e >= 0 || m == 0)\n\t\treturn 1;\n", out);
-	fprintf(out, "\te = e < %d ? %d : e;\n\treturn ldexp%s((%s)1, -e);\n}\n#endif\n", low, low, s, t);
+		fputs("\tif (ex >= 1022 || m == 0)    /* m at least 0.5: frexp's exponent at least 0 */\n\t\treturn 1;\n", out);
+	fprintf(out, "\tif (ex - 2 <= 2040)    /* 2 <= ex <= 2042: frexp's exponent in [%d, %d] */\n"
+		"\t\tbits = (2045 - ex) << 52;\n\telse if (ex < 2)\n\t\tbits = (uint64_t)%d << 52;\n", low, -low, 1023 - low);
+	if (!up)
+		fputs("\telse    /* 2^-1021, 2^-1022, then subnormal */\n\t\tbits = (uint64_t)1 << (2096 - ex);\n", out);
+	fputs("\tmemcpy(&r, &bits, sizeof r);\n\treturn r;\n}\n#endif\n", out);
+}
+
+/* The scale helpers of the types o emits (float's are double's, which it
+   is evaluated in). */
+static void print_scale_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
+{
+	for (int p = 0; p < NPRECS; p++) {
+		int needed = (o->types >> p) & 1;
+		for (int q = 0; q < NPRECS; q++)
+			needed |= ((o->types >> q) & 1) && precs[q].accurate_eval == (prec_id)p;
+		if (!needed || precs[p].accurate_eval != (prec_id)p)
+			continue;
+		print_scale_helper(out, o, nm, (prec_id)p, 0);
+		print_scale_helper(out, o, nm, (prec_id)p, 1);
+	}
 }
 
 /* The helpers a caller's file needs, in place of axisrot-internal.h. */
@@ -1195,19 +1229,9 @@ static void emit_helpers(FILE *out, const emit_opts_t *o, const names_t *nm)
 	for (size_t i = 0; i < sizeof codes / sizeof codes[0]; i++)
 		fprintf(out, "#ifndef %s%s\n#define %s%s %d\n#endif\n", nm->status, codes[i].name,
 			nm->status, codes[i].name, codes[i].value);
+	print_scale_helpers(out, o, nm);
 	for (int p = 0; p < NPRECS; p++) {
 		const char *t = precs[p].type, *s = precs[p].suffix;
-		/* the helpers of the type the accurate style evaluates in serve
-		   the types evaluated in it */
-		int needed = (o->types >> p) & 1;
-		for (int q2 = 0; q2 < NPRECS; q2++)
-			needed |= ((o->types >> q2) & 1) && precs[q2].accurate_eval == (prec_id)p;
-		if (!needed)
-			continue;
-		if (precs[p].accurate_eval == (prec_id)p) {
-			print_scale_helper(out, o, nm, (prec_id)p, 0);
-			print_scale_helper(out, o, nm, (prec_id)p, 1);
-		}
 		if ((o->types >> p) & 1)
 			fprintf(out, "\n#ifndef %sfinite%s_DEFINED\n#define %sfinite%s_DEFINED\n"
 				"%s%s%s%sUNUSED int %sfinite%s(const %s *x, int n)\n{\n"
@@ -1349,6 +1373,8 @@ int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner,
 	if (o->library) {
 		fputs("#include <float.h>\n#include <math.h>\n\n#include \"axisrot.h\"\n#include \"axisrot-internal.h\"\n", body);
 		contract_off(body);
+		print_unused_macro(body, "axisrot__");
+		print_scale_helpers(body, o, &nm);
 		print_dd_helpers(body, o, "axisrot__", NULL, 0);
 		print_degree_helpers(body, o, "axisrot__", NULL, 0);
 		print_fast_trig(body, o, "axisrot__", NULL, 0);

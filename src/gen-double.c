@@ -22,6 +22,65 @@
 #pragma STDC FP_CONTRACT OFF
 #endif
 
+#ifndef axisrot__UNUSED
+#if defined(__GNUC__)
+#define axisrot__UNUSED __attribute__((unused))
+#else
+#define axisrot__UNUSED
+#endif
+#endif
+
+#ifndef axisrot__scale_DEFINED
+#define axisrot__scale_DEFINED
+#include <stdint.h>
+#include <string.h>
+/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least
+   -1020: it scales the direction exactly, its largest component into
+   [0.5, 1); from the bits of that magnitude */
+static inline axisrot__UNUSED double axisrot__scale(double u, double v, double w)
+{
+	double m = fabs(u) > fabs(v) ? fabs(u) : fabs(v);
+	double r;
+	uint64_t bits, ex;
+	m = m > fabs(w) ? m : fabs(w);
+	memcpy(&bits, &m, sizeof bits);
+	ex = bits >> 52;    /* m's exponent field: m >= 0 */
+	if (ex - 2 <= 2040)    /* 2 <= ex <= 2042: frexp's exponent in [-1020, 1020] */
+		bits = (2045 - ex) << 52;
+	else if (ex < 2)
+		bits = (uint64_t)2043 << 52;
+	else    /* 2^-1021, 2^-1022, then subnormal */
+		bits = (uint64_t)1 << (2096 - ex);
+	memcpy(&r, &bits, sizeof r);
+	return r;
+}
+#endif
+
+#ifndef axisrot__scale_up_DEFINED
+#define axisrot__scale_up_DEFINED
+#include <stdint.h>
+#include <string.h>
+/* 2^-e, e the binary exponent of max(|a|, |b|, |c|) if it is negative
+   (at least -1020), else 1: it scales tiny positions up, exactly */
+static inline axisrot__UNUSED double axisrot__scale_up(double a, double b, double c)
+{
+	double m = fabs(a) > fabs(b) ? fabs(a) : fabs(b);
+	double r;
+	uint64_t bits, ex;
+	m = m > fabs(c) ? m : fabs(c);
+	memcpy(&bits, &m, sizeof bits);
+	ex = bits >> 52;    /* m's exponent field: m >= 0 */
+	if (ex >= 1022 || m == 0)    /* m at least 0.5: frexp's exponent at least 0 */
+		return 1;
+	if (ex - 2 <= 2040)    /* 2 <= ex <= 2042: frexp's exponent in [-1020, 1020] */
+		bits = (2045 - ex) << 52;
+	else if (ex < 2)
+		bits = (uint64_t)2043 << 52;
+	memcpy(&r, &bits, sizeof r);
+	return r;
+}
+#endif
+
 #ifndef axisrot__dd_DEFINED
 #define axisrot__dd_DEFINED
 /* Double-word arithmetic: a value is the unevaluated sum hi + lo.  Sums

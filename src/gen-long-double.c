@@ -22,6 +22,47 @@
 #pragma STDC FP_CONTRACT OFF
 #endif
 
+#ifndef axisrot__UNUSED
+#if defined(__GNUC__)
+#define axisrot__UNUSED __attribute__((unused))
+#else
+#define axisrot__UNUSED
+#endif
+#endif
+
+#ifndef axisrot__scalel_DEFINED
+#define axisrot__scalel_DEFINED
+/* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least
+   -16380: it scales the direction exactly, its largest component into
+   [0.5, 1) */
+static inline axisrot__UNUSED long double axisrot__scalel(long double u, long double v, long double w)
+{
+	long double m = fabsl(u) > fabsl(v) ? fabsl(u) : fabsl(v);
+	int e;
+	m = m > fabsl(w) ? m : fabsl(w);
+	(void)frexpl(m, &e);
+	e = e < -16380 ? -16380 : e;
+	return ldexpl((long double)1, -e);
+}
+#endif
+
+#ifndef axisrot__scale_upl_DEFINED
+#define axisrot__scale_upl_DEFINED
+/* 2^-e, e the binary exponent of max(|a|, |b|, |c|) if it is negative
+   (at least -16380), else 1: it scales tiny positions up, exactly */
+static inline axisrot__UNUSED long double axisrot__scale_upl(long double a, long double b, long double c)
+{
+	long double m = fabsl(a) > fabsl(b) ? fabsl(a) : fabsl(b);
+	int e;
+	m = m > fabsl(c) ? m : fabsl(c);
+	(void)frexpl(m, &e);
+	if (e >= 0 || m == 0)
+		return 1;
+	e = e < -16380 ? -16380 : e;
+	return ldexpl((long double)1, -e);
+}
+#endif
+
 #ifndef axisrot__ddl_DEFINED
 #define axisrot__ddl_DEFINED
 /* Double-word arithmetic: a value is the unevaluated sum hi + lo.  Sums

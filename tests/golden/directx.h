@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef dx_ROTATIONS_1223a175_H
-#define dx_ROTATIONS_1223a175_H
+#ifndef dx_ROTATIONS_034eecee_H
+#define dx_ROTATIONS_034eecee_H
 
 #include <float.h>
 #include <math.h>
@@ -53,34 +53,52 @@
 
 #ifndef dx__scale_DEFINED
 #define dx__scale_DEFINED
+#include <stdint.h>
+#include <string.h>
 /* 2^-e, e the binary exponent of max(|u|, |v|, |w|), at least
    -1020: it scales the direction exactly, its largest component into
-   [0.5, 1) */
+   [0.5, 1); from the bits of that magnitude */
 static inline dx__UNUSED double dx__scale(double u, double v, double w)
 {
 	double m = fabs(u) > fabs(v) ? fabs(u) : fabs(v);
-	int e;
+	double r;
+	uint64_t bits, ex;
 	m = m > fabs(w) ? m : fabs(w);
-	(void)frexp(m, &e);
-	e = e < -1020 ? -1020 : e;
-	return ldexp((double)1, -e);
+	memcpy(&bits, &m, sizeof bits);
+	ex = bits >> 52;    /* m's exponent field: m >= 0 */
+	if (ex - 2 <= 2040)    /* 2 <= ex <= 2042: frexp's exponent in [-1020, 1020] */
+		bits = (2045 - ex) << 52;
+	else if (ex < 2)
+		bits = (uint64_t)2043 << 52;
+	else    /* 2^-1021, 2^-1022, then subnormal */
+		bits = (uint64_t)1 << (2096 - ex);
+	memcpy(&r, &bits, sizeof r);
+	return r;
 }
 #endif
 
 #ifndef dx__scale_up_DEFINED
 #define dx__scale_up_DEFINED
+#include <stdint.h>
+#include <string.h>
 /* 2^-e, e the binary exponent of max(|a|, |b|, |c|) if it is negative
    (at least -1020), else 1: it scales tiny positions up, exactly */
 static inline dx__UNUSED double dx__scale_up(double a, double b, double c)
 {
 	double m = fabs(a) > fabs(b) ? fabs(a) : fabs(b);
-	int e;
+	double r;
+	uint64_t bits, ex;
 	m = m > fabs(c) ? m : fabs(c);
-	(void)frexp(m, &e);
-	if (e >= 0 || m == 0)
+	memcpy(&bits, &m, sizeof bits);
+	ex = bits >> 52;    /* m's exponent field: m >= 0 */
+	if (ex >= 1022 || m == 0)    /* m at least 0.5: frexp's exponent at least 0 */
 		return 1;
-	e = e < -1020 ? -1020 : e;
-	return ldexp((double)1, -e);
+	if (ex - 2 <= 2040)    /* 2 <= ex <= 2042: frexp's exponent in [-1020, 1020] */
+		bits = (2045 - ex) << 52;
+	else if (ex < 2)
+		bits = (uint64_t)2043 << 52;
+	memcpy(&r, &bits, sizeof r);
+	return r;
 }
 #endif
 
@@ -215,4 +233,4 @@ static inline int dx_axis_matrixf(float m[3][3], float u, float v, float w, floa
 #pragma float_control(pop)
 #endif
 
-#endif /* dx_ROTATIONS_1223a175_H */
+#endif /* dx_ROTATIONS_034eecee_H */
