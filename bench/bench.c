@@ -743,9 +743,12 @@ int main(int argc, char **argv)
 	      "test, 32 times each position plus the other inputs and |u| + |v| + |w| = dz, summed: the "
 	      "sum is finite and dz not 0 only where every input is finite, no position exceeds MAX/32 "
 	      "and the direction is not zero, and only where the test fails do the checks run one by "
-	      "one (gen/emit.c, print_quick_test). One by one in every call, they took 14% of "
-	      "`axisrot_fast_line_point`'s time (42 operations and 18 branches): 16.3 ns before, 15.0 "
-	      "after; `axisrot_fast_line_matrix` 17.5 before, 17.2 after.\n", out);
+	      "one (gen/emit.c, print_quick_test); one by one in every call, they took 14% of "
+	      "`axisrot_fast_line_point`'s time (42 operations and 18 branches). Their direction's "
+	      "scale, a power of two, is read from the bits of its largest component (with frexp and "
+	      "ldexp, two libm calls, a caller's regenerated `fast_line_matrix` took a fifth longer "
+	      "than the library's). Both measured here: `axisrot_fast_line_point` 16.3 ns before, 14.1 "
+	      "after; `axisrot_fast_line_matrix` 17.5, 17.0.\n", out);
 	fputs("- The batch functions at n = 1e7: glibc's memcpy streams its stores past the cache, "
 	      "while the rotation writes through it (each line read before it is written), and the "
 	      "checked functions read the input a second time to validate it before writing "
