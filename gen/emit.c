@@ -729,7 +729,7 @@ static void print_balanced_sum(FILE *out, char terms[][40], int lo, int hi)
    the checks one by one decide), and dz, a sum of magnitudes, is 0 exactly
    where each of them is.  Measured (fast_line_point), the checks one by
    one took 14% of the function's time, 42 operations and 18 branches; this
-   test takes 5%.  Only where each operation rounds to its type
+   test takes about 5%.  Only where each operation rounds to its type
    (FLT_EVAL_METHOD 0; in excess precision 32 p need not overflow) and
    infinities and NaN are kept (-ffast-math folds ck - ck to 0). */
 static void print_quick_test(FILE *out, const emitted_t *f, int positions_bounded)
@@ -762,8 +762,8 @@ static void print_quick_test(FILE *out, const emitted_t *f, int positions_bounde
 /* The checks of the inputs, for a function that returns a status: every
    parameter finite, the direction not zero, and, where positions_bounded,
    every position at most MAX/32 (then no result overflows: R - I has norm
-   at most 2 and the direction is normalized).  A function but a batch
-   runs them behind one test (print_quick_test).  A batch function checks
+   at most 2 and the direction is normalized).  Every function but a
+   batch runs them behind one test (print_quick_test).  A batch checks
    every point too, before anything is written; its scan is comparisons
    only, so that it vectorizes, and NaN fails them. */
 static void print_checks(FILE *out, const emitted_t *f, const char *ok, int positions_bounded)
