@@ -1016,6 +1016,20 @@ static void build_entries(fn_ctx_t *c)
 			param(c, p->name, p->var);
 		}
 	}
+	/* An entry of a matrix that reads what the function does not take (a
+	   data file's R_y reading u) has no value to print: said here, with
+	   the entry, before r and l are made of a direction there is not (as
+	   horner() would say it of the others). */
+	for (int e = 0; e < c->nout; e++)
+		for (int v = 0; v < NVARS; v++) {
+			int given = v == V_r ? c->bind[V_u] >= 0 && c->bind[V_v] >= 0
+				  : v == V_l ? c->bind[V_u] >= 0 && c->bind[V_v] >= 0 && c->bind[V_w] >= 0
+				  : c->bind[v] >= 0;
+			if (!given && (poly_has_var(c->target[e]->num, v) || c->target[e]->den.e[v]))
+				fatal("its entry %d,%d uses the symbol %s, which no parameter of the function gives (%s)",
+				      c->cols ? e / c->cols + 1 : e + 1, c->cols ? e % c->cols + 1 : 1, var_name(v),
+				      c->fn->params);
+		}
 	if (uses_r || uses_l) {
 		/* the entries are of degree 0 in the direction: scaled, exactly,
 		   it can be anything finite */

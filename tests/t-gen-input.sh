@@ -64,6 +64,27 @@ for f in "$dir"/data/*.txt; do
 	echo "t-gen-input: $name: $(grep -m1 "$f:[0-9]" "$dir/stderr" | cut -c1-160)"
 done
 
+# an elementary rotation whose matrix reads what its function does not take
+# (R_y reading u; two lines swapped made one): refused at the matrix's
+# line, at once (the entries once went on to build a value for u from
+# nothing, for minutes); c --unproved goes on past the identities that fail
+sed '/^matrix R_y /,/^end/s/^  0    0   0   1$/  u    0   0   1/' $m > "$dir/reads.txt"
+for cmd in "c --unproved -o $dir/out/x.c" "verify"; do
+	case $cmd in verify) extra=gen/published.txt ;; *) extra= ;; esac
+	timeout 20 $gen $cmd "$dir/reads.txt" $extra > "$dir/stdout" 2> "$dir/stderr"
+	rc=$?
+	if [ "$rc" = 0 ] || [ "$rc" = 124 ] || [ "$rc" -ge 97 ]; then
+		bad "R_y reading u: axisrot-gen ${cmd%% *}: exit $rc"
+	elif ! grep -q "^$dir/reads.txt:36: function ry: its entry 4,1 uses the symbol u, which no parameter of the function gives (beta)" "$dir/stderr"; then
+		bad "R_y reading u: axisrot-gen ${cmd%% *}: '$(grep -v '^ ' "$dir/stderr" | tail -1)'"
+	elif [ -n "$(ls -A "$dir/out")" ]; then
+		bad "R_y reading u: axisrot-gen ${cmd%% *} left $(ls -A "$dir/out")"
+	else
+		ok
+	fi
+	rm -rf "$dir/out" && mkdir -p "$dir/out"
+done
+
 # random mutants of the data file and of the published formulas (seeded,
 # AXISROT_FUZZ of them, 40 unless told; CI runs more): one to three edits
 # each -- a token replaced by one of the file's or a hostile one, a line
