@@ -723,22 +723,25 @@ static void print_balanced_sum(FILE *out, char terms[][40], int lo, int hi)
 
 /* The checks' one test for the common case, before a function's checks one
    by one (print_checks), which then run only where it fails.  It passes
-   only where every check would: 32 p is infinite exactly where |p| >
-   MAX/32 (a product by 32 is exact or overflows), a sum of finite values
-   is finite only if every term is (it may overflow where they are: then
-   the checks one by one decide), and dz, a sum of magnitudes, is 0 exactly
-   where each of them is.  Measured (fast_line_point), the checks one by
-   one took 14% of the function's time, 42 operations and 18 branches; this
-   test takes about 5%.  Only where each operation rounds to its type
-   (FLT_EVAL_METHOD 0; in excess precision 32 p need not overflow) and
-   infinities and NaN are kept (-ffast-math folds ck - ck to 0). */
+   only where every check would: ck, the sum of the positions' magnitudes
+   (where positions_bounded) and of q - q for every other input, 0 or NaN,
+   is at most MAX/32 only where every position is and every input is
+   finite (a sum of magnitudes is at least each of them; it may exceed
+   MAX/32 where no position does: then the checks one by one decide), and
+   dz, a sum of magnitudes, is 0 exactly where each of them is.  No
+   product: a compiler that contracts (GCC in C++ and its GNU modes,
+   nvcc) would fuse 32 p + q into one fma, in which a q of the other sign
+   takes 32 p's overflow back (x = 1.5 MAX/32, y = -MAX/32 passed such a
+   test); no term that can cancel another, in excess precision either.
+   Measured (fast_line_point), the checks one by one took 14% of the
+   function's time, 42 operations and 18 branches; this test takes about
+   7%. */
 static void print_quick_test(FILE *out, const emitted_t *f, int positions_bounded)
 {
 	const fn_spec_t *fn = f->c.fn;
 	const char *names[FN_MAX_PARAMS], *type = f->type->type, *s = f->type->suffix;
 	char terms[FN_MAX_PARAMS + 1][40];
 	int n = fn_params(fn, names), nterms = 0, xz = fn->check == CHECK_XZ;
-	fputs("#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)\n", out);
 	if (fn->check == CHECK_TWO_POINTS)
 		fprintf(out, "\tconst %s dz = fabs%s(d - a) + fabs%s(e - b) + fabs%s(f - c);\n", type, s, s, s);
 	else if (xz)
@@ -751,12 +754,15 @@ static void print_quick_test(FILE *out, const emitted_t *f, int positions_bounde
 		/* dz's terms: finite where it is */
 		if (fn->check != CHECK_TWO_POINTS && r == ROLE_DIRECTION && !(xz && strcmp(nm, "w") == 0))
 			continue;
-		snprintf(terms[nterms++], sizeof terms[0], positions_bounded && is_position(r) ? "32 * %s" : "%s", nm);
+		if (positions_bounded && is_position(r))
+			snprintf(terms[nterms++], sizeof terms[0], "fabs%s(%s)", s, nm);
+		else
+			snprintf(terms[nterms++], sizeof terms[0], "(%s - %s)", nm, nm);
 	}
-	snprintf(terms[nterms++], sizeof terms[0], "dz");
+	snprintf(terms[nterms++], sizeof terms[0], "(dz - dz)");
 	fprintf(out, "\tconst %s ck = ", type);
 	print_balanced_sum(out, terms, 0, nterms);
-	fputs(";\n\tif (!(ck - ck == 0) || dz == 0)\n#endif\n\t{\n", out);
+	fprintf(out, ";\n\tif (!(ck <= %s_MAX / 32) || dz == 0) {\n", f->type->limits);
 }
 
 /* The checks of the inputs, for a function that returns a status: every

@@ -835,12 +835,9 @@ axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
 AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, double c,
 	double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (fabs(a) + fabs(b)) + ((fabs(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -916,12 +913,9 @@ AXISROT__CLONES int axisrot_line_matrix(double m[4][4], double a, double b, doub
 int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (a + b) + ((c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = ((a - a) + (b - b)) + (((c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -985,12 +979,9 @@ int axisrot_paper_line_matrix(double m[4][4], double a, double b,
 AXISROT__CLONES int axisrot_fast_line_matrix(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (fabs(a) + fabs(b)) + ((fabs(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1219,12 +1210,9 @@ AXISROT__CLONES int axisrot_line_point(double p[3], double x, double y, double z
 	double a, double b, double c, double u, double v, double w,
 	double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = ((fabs(x) + fabs(y)) + (fabs(z) + fabs(a))) + ((fabs(b) + fabs(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1284,12 +1272,9 @@ int axisrot_paper_line_point(double p[3], double x, double y, double z,
 	double a, double b, double c, double u, double v, double w,
 	double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (((x - x) + (y - y)) + ((z - z) + (a - a))) + (((b - b) + (c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1337,12 +1322,9 @@ AXISROT__CLONES int axisrot_fast_line_point(double p[3], double x, double y, dou
 	double a, double b, double c, double u, double v, double w,
 	double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = ((fabs(x) + fabs(y)) + (fabs(z) + fabs(a))) + ((fabs(b) + fabs(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1507,12 +1489,9 @@ AXISROT__CLONES void axisrot_fast_line_point_unit(double p[3], double x, double 
 AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, double w,
 	double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (theta - theta) + (dz - dz);
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1569,12 +1548,9 @@ AXISROT__CLONES int axisrot_axis_matrix(double m[3][3], double u, double v, doub
 int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
 	double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (theta - theta) + (dz - dz);
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1626,12 +1602,9 @@ int axisrot_paper_axis_matrix(double m[3][3], double u, double v,
 AXISROT__CLONES int axisrot_fast_axis_matrix(double m[3][3], double u, double v,
 	double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (theta - theta) + (dz - dz);
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1807,12 +1780,9 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit(double m[3][3], double u, dou
 AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (fabs(x) + fabs(y)) + ((fabs(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1867,12 +1837,9 @@ AXISROT__CLONES int axisrot_axis_point(double p[3], double x, double y, double z
 int axisrot_paper_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (x + y) + ((z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = ((x - x) + (y - y)) + (((z - z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1910,12 +1877,9 @@ int axisrot_paper_axis_point(double p[3], double x, double y, double z,
 AXISROT__CLONES int axisrot_fast_axis_point(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (fabs(x) + fabs(y)) + ((fabs(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -2053,12 +2017,9 @@ AXISROT__CLONES void axisrot_fast_axis_point_unit(double p[3], double x, double 
 AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(d - a) + fabs(e - b) + fabs(f - c);
-	const double ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = ((fabs(a) + fabs(b)) + (fabs(c) + fabs(d))) + ((fabs(e) + fabs(f)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (a == d && b == e && c == f)
@@ -2137,12 +2098,9 @@ AXISROT__CLONES int axisrot_two_point_matrix(double m[4][4], double a, double b,
 int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(d - a) + fabs(e - b) + fabs(f - c);
-	const double ck = ((a + b) + (c + d)) + ((e + f) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (((a - a) + (b - b)) + ((c - c) + (d - d))) + (((e - e) + (f - f)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (a == d && b == e && c == f)
@@ -2209,12 +2167,9 @@ int axisrot_paper_two_point_matrix(double m[4][4], double a, double b,
 AXISROT__CLONES int axisrot_fast_two_point_matrix(double m[4][4], double a, double b,
 	double c, double d, double e, double f, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(d - a) + fabs(e - b) + fabs(f - c);
-	const double ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = ((fabs(a) + fabs(b)) + (fabs(c) + fabs(d))) + ((fabs(e) + fabs(f)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (a == d && b == e && c == f)
@@ -2767,12 +2722,9 @@ AXISROT__CLONES void axisrot_fast_zyx(double m[4][4], double alpha, double beta,
 AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, double c,
 	double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (fabs(a) + fabs(b)) + ((fabs(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -2844,12 +2796,9 @@ AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, 
 AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (fabs(a) + fabs(b)) + ((fabs(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3019,12 +2968,9 @@ AXISROT__CLONES int axisrot_line_point_deg(double p[3], double x, double y, doub
 	double a, double b, double c, double u, double v, double w,
 	double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = ((fabs(x) + fabs(y)) + (fabs(z) + fabs(a))) + ((fabs(b) + fabs(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3080,12 +3026,9 @@ AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = ((fabs(x) + fabs(y)) + (fabs(z) + fabs(a))) + ((fabs(b) + fabs(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3209,12 +3152,9 @@ AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, dou
 AXISROT__CLONES int axisrot_axis_matrix_deg(double m[3][3], double u, double v, double w,
 	double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (theta - theta) + (dz - dz);
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3267,12 +3207,9 @@ AXISROT__CLONES int axisrot_axis_matrix_deg(double m[3][3], double u, double v, 
 AXISROT__CLONES int axisrot_fast_axis_matrix_deg(double m[3][3], double u, double v,
 	double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (theta - theta) + (dz - dz);
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3402,12 +3339,9 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u,
 AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, double z,
 	double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (fabs(x) + fabs(y)) + ((fabs(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3458,12 +3392,9 @@ AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, doub
 AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (fabs(x) + fabs(y)) + ((fabs(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3892,12 +3823,9 @@ AXISROT__CLONES int axisrot_line_point_jacobian(double p[3], double J[3][10], do
 	double y, double z, double a, double b, double c, double u,
 	double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (((x - x) + (y - y)) + ((z - z) + (a - a))) + (((b - b) + (c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4037,12 +3965,9 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
 	double x, double y, double z, double a, double b, double c,
 	double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (((x - x) + (y - y)) + ((z - z) + (a - a))) + (((b - b) + (c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4186,12 +4111,9 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobian(double p[3], double J[3][10
 AXISROT__CLONES int axisrot_axis_point_jacobian(double p[3], double J[3][7], double x,
 	double y, double z, double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (x + y) + ((z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = ((x - x) + (y - y)) + (((z - z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4308,12 +4230,9 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7]
 	double x, double y, double z, double u, double v, double w,
 	double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (x + y) + ((z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = ((x - x) + (y - y)) + (((z - z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4430,12 +4349,9 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobian(double p[3], double J[3][7]
 AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (a + b) + ((c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = ((a - a) + (b - b)) + (((c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4521,12 +4437,9 @@ AXISROT__CLONES int axisrot_line_matrix_dtheta(double m[4][4], double a, double 
 AXISROT__CLONES int axisrot_fast_line_matrix_dtheta(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v) + fabs(w);
-	const double ck = (a + b) + ((c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = ((a - a) + (b - b)) + (((c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4624,12 +4537,9 @@ void axisrot_t_p1(double m[4][4], double a, double b, double c)
    Gappa certifies 0.301 */
 AXISROT__CLONES int axisrot_t_xz(double m[4][4], double u, double v, double w)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v);
-	const double ck = w + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (w - w) + (dz - dz);
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0)
@@ -4670,12 +4580,9 @@ AXISROT__CLONES int axisrot_t_xz(double m[4][4], double u, double v, double w)
    Gappa certifies 0.301 */
 AXISROT__CLONES int axisrot_t_z(double m[4][4], double u, double v, double w)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const double dz = fabs(u) + fabs(v);
-	const double ck = w + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const double ck = (w - w) + (dz - dz);
+	if (!(ck <= DBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0)

@@ -835,12 +835,9 @@ axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
 int axisrot_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(a) + fabsf(b)) + ((fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -903,12 +900,9 @@ int axisrot_line_matrixf(float m[4][4], float a, float b, float c,
 int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (a + b) + ((c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((a - a) + (b - b)) + (((c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -972,12 +966,9 @@ int axisrot_paper_line_matrixf(float m[4][4], float a, float b, float c,
 AXISROT__CLONES int axisrot_fast_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(a) + fabsf(b)) + ((fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1196,12 +1187,9 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unitf(float m[4][4], float a, floa
 int axisrot_line_pointf(float p[3], float x, float y, float z, float a,
 	float b, float c, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((fabsf(x) + fabsf(y)) + (fabsf(z) + fabsf(a))) + ((fabsf(b) + fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1247,12 +1235,9 @@ int axisrot_line_pointf(float p[3], float x, float y, float z, float a,
 int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (((x - x) + (y - y)) + ((z - z) + (a - a))) + (((b - b) + (c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1299,12 +1284,9 @@ int axisrot_paper_line_pointf(float p[3], float x, float y, float z,
 AXISROT__CLONES int axisrot_fast_line_pointf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((fabsf(x) + fabsf(y)) + (fabsf(z) + fabsf(a))) + ((fabsf(b) + fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1458,12 +1440,9 @@ AXISROT__CLONES void axisrot_fast_line_point_unitf(float p[3], float x, float y,
 int axisrot_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (theta - theta) + (dz - dz);
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1511,12 +1490,9 @@ int axisrot_axis_matrixf(float m[3][3], float u, float v, float w,
 int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (theta - theta) + (dz - dz);
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1568,12 +1544,9 @@ int axisrot_paper_axis_matrixf(float m[3][3], float u, float v, float w,
 AXISROT__CLONES int axisrot_fast_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (theta - theta) + (dz - dz);
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1744,12 +1717,9 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unitf(float m[3][3], float u, floa
 int axisrot_axis_pointf(float p[3], float x, float y, float z, float u,
 	float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(x) + fabsf(y)) + ((fabsf(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1791,12 +1761,9 @@ int axisrot_axis_pointf(float p[3], float x, float y, float z, float u,
 int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (x + y) + ((z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((x - x) + (y - y)) + (((z - z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1834,12 +1801,9 @@ int axisrot_paper_axis_pointf(float p[3], float x, float y, float z,
 AXISROT__CLONES int axisrot_fast_axis_pointf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(x) + fabsf(y)) + ((fabsf(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1968,12 +1932,9 @@ AXISROT__CLONES void axisrot_fast_axis_point_unitf(float p[3], float x, float y,
 int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c,
 	float d, float e, float f, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(d - a) + fabsf(e - b) + fabsf(f - c);
-	const float ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((fabsf(a) + fabsf(b)) + (fabsf(c) + fabsf(d))) + ((fabsf(e) + fabsf(f)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (a == d && b == e && c == f)
@@ -2039,12 +2000,9 @@ int axisrot_two_point_matrixf(float m[4][4], float a, float b, float c,
 int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
 	float c, float d, float e, float f, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(d - a) + fabsf(e - b) + fabsf(f - c);
-	const float ck = ((a + b) + (c + d)) + ((e + f) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (((a - a) + (b - b)) + ((c - c) + (d - d))) + (((e - e) + (f - f)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (a == d && b == e && c == f)
@@ -2111,12 +2069,9 @@ int axisrot_paper_two_point_matrixf(float m[4][4], float a, float b,
 AXISROT__CLONES int axisrot_fast_two_point_matrixf(float m[4][4], float a, float b,
 	float c, float d, float e, float f, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(d - a) + fabsf(e - b) + fabsf(f - c);
-	const float ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((fabsf(a) + fabsf(b)) + (fabsf(c) + fabsf(d))) + ((fabsf(e) + fabsf(f)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (a == d && b == e && c == f)
@@ -2653,12 +2608,9 @@ AXISROT__CLONES void axisrot_fast_zyxf(float m[4][4], float alpha, float beta, f
 AXISROT__CLONES int axisrot_line_matrix_degf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(a) + fabsf(b)) + ((fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -2718,12 +2670,9 @@ AXISROT__CLONES int axisrot_line_matrix_degf(float m[4][4], float a, float b, fl
 AXISROT__CLONES int axisrot_fast_line_matrix_degf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(a) + fabsf(b)) + ((fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -2882,12 +2831,9 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit_degf(float m[4][4], float a, 
 AXISROT__CLONES int axisrot_line_point_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((fabsf(x) + fabsf(y)) + (fabsf(z) + fabsf(a))) + ((fabsf(b) + fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -2930,12 +2876,9 @@ AXISROT__CLONES int axisrot_line_point_degf(float p[3], float x, float y, float 
 AXISROT__CLONES int axisrot_fast_line_point_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((fabsf(x) + fabsf(y)) + (fabsf(z) + fabsf(a))) + ((fabsf(b) + fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3048,12 +2991,9 @@ AXISROT__CLONES void axisrot_fast_line_point_unit_degf(float p[3], float x, floa
 AXISROT__CLONES int axisrot_axis_matrix_degf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (theta - theta) + (dz - dz);
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3098,12 +3038,9 @@ AXISROT__CLONES int axisrot_axis_matrix_degf(float m[3][3], float u, float v, fl
 AXISROT__CLONES int axisrot_fast_axis_matrix_degf(float m[3][3], float u, float v,
 	float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (theta - theta) + (dz - dz);
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3227,12 +3164,9 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit_degf(float m[3][3], float u, 
 AXISROT__CLONES int axisrot_axis_point_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(x) + fabsf(y)) + ((fabsf(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3271,12 +3205,9 @@ AXISROT__CLONES int axisrot_axis_point_degf(float p[3], float x, float y, float 
 AXISROT__CLONES int axisrot_fast_axis_point_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(x) + fabsf(y)) + ((fabsf(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3690,12 +3621,9 @@ int axisrot_line_point_jacobianf(float p[3], float J[3][10], float x,
 	float y, float z, float a, float b, float c, float u, float v,
 	float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (((x - x) + (y - y)) + ((z - z) + (a - a))) + (((b - b) + (c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3822,12 +3750,9 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10]
 	float x, float y, float z, float a, float b, float c, float u,
 	float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (((x - x) + (y - y)) + ((z - z) + (a - a))) + (((b - b) + (c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3950,12 +3875,9 @@ AXISROT__CLONES int axisrot_fast_line_point_jacobianf(float p[3], float J[3][10]
 int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
 	float y, float z, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (x + y) + ((z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((x - x) + (y - y)) + (((z - z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4058,12 +3980,9 @@ int axisrot_axis_point_jacobianf(float p[3], float J[3][7], float x,
 AXISROT__CLONES int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
 	float x, float y, float z, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (x + y) + ((z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((x - x) + (y - y)) + (((z - z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4160,12 +4079,9 @@ AXISROT__CLONES int axisrot_fast_axis_point_jacobianf(float p[3], float J[3][7],
 int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (a + b) + ((c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((a - a) + (b - b)) + (((c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4238,12 +4154,9 @@ int axisrot_line_matrix_dthetaf(float m[4][4], float a, float b,
 AXISROT__CLONES int axisrot_fast_line_matrix_dthetaf(float m[4][4], float a, float b,
 	float c, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (a + b) + ((c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((a - a) + (b - b)) + (((c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4332,12 +4245,9 @@ void axisrot_t_p1f(float m[4][4], float a, float b, float c)
    Gappa certifies 0.301 */
 int axisrot_t_xzf(float m[4][4], float u, float v, float w)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v);
-	const float ck = w + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (w - w) + (dz - dz);
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0)
@@ -4372,12 +4282,9 @@ int axisrot_t_xzf(float m[4][4], float u, float v, float w)
    Gappa certifies 0.301 */
 int axisrot_t_zf(float m[4][4], float u, float v, float w)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v);
-	const float ck = w + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (w - w) + (dz - dz);
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0)

@@ -784,12 +784,9 @@ int axisrot_line_matrixl(long double m[4][4], long double a, long double b,
 	long double c, long double u, long double v, long double w,
 	long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (fabsl(a) + fabsl(b)) + ((fabsl(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -866,12 +863,9 @@ int axisrot_paper_line_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (a + b) + ((c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = ((a - a) + (b - b)) + (((c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -935,12 +929,9 @@ int axisrot_fast_line_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (fabsl(a) + fabsl(b)) + ((fabsl(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1171,12 +1162,9 @@ int axisrot_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = ((fabsl(x) + fabsl(y)) + (fabsl(z) + fabsl(a))) + ((fabsl(b) + fabsl(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1236,12 +1224,9 @@ int axisrot_paper_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (((x - x) + (y - y)) + ((z - z) + (a - a))) + (((b - b) + (c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1288,12 +1273,9 @@ int axisrot_fast_line_pointl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = ((fabsl(x) + fabsl(y)) + (fabsl(z) + fabsl(a))) + ((fabsl(b) + fabsl(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1457,12 +1439,9 @@ void axisrot_fast_line_point_unitl(long double p[3], long double x,
 int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 	long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (theta - theta) + (dz - dz);
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1519,12 +1498,9 @@ int axisrot_axis_matrixl(long double m[3][3], long double u, long double v,
 int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (theta - theta) + (dz - dz);
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1575,12 +1551,9 @@ int axisrot_paper_axis_matrixl(long double m[3][3], long double u,
 int axisrot_fast_axis_matrixl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (theta - theta) + (dz - dz);
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1754,12 +1727,9 @@ int axisrot_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (fabsl(x) + fabsl(y)) + ((fabsl(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1815,12 +1785,9 @@ int axisrot_paper_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (x + y) + ((z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = ((x - x) + (y - y)) + (((z - z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1858,12 +1825,9 @@ int axisrot_fast_axis_pointl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (fabsl(x) + fabsl(y)) + ((fabsl(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -2006,12 +1970,9 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(d - a) + fabsl(e - b) + fabsl(f - c);
-	const long double ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = ((fabsl(a) + fabsl(b)) + (fabsl(c) + fabsl(d))) + ((fabsl(e) + fabsl(f)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (a == d && b == e && c == f)
@@ -2091,12 +2052,9 @@ int axisrot_paper_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(d - a) + fabsl(e - b) + fabsl(f - c);
-	const long double ck = ((a + b) + (c + d)) + ((e + f) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (((a - a) + (b - b)) + ((c - c) + (d - d))) + (((e - e) + (f - f)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (a == d && b == e && c == f)
@@ -2163,12 +2121,9 @@ int axisrot_fast_two_point_matrixl(long double m[4][4], long double a,
 	long double b, long double c, long double d, long double e,
 	long double f, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(d - a) + fabsl(e - b) + fabsl(f - c);
-	const long double ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = ((fabsl(a) + fabsl(b)) + (fabsl(c) + fabsl(d))) + ((fabsl(e) + fabsl(f)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (a == d && b == e && c == f)
@@ -2712,12 +2667,9 @@ int axisrot_line_matrix_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (fabsl(a) + fabsl(b)) + ((fabsl(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -2790,12 +2742,9 @@ int axisrot_fast_line_matrix_degl(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (fabsl(a) + fabsl(b)) + ((fabsl(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -2969,12 +2918,9 @@ int axisrot_line_point_degl(long double p[3], long double x, long double y,
 	long double z, long double a, long double b, long double c,
 	long double u, long double v, long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = ((fabsl(x) + fabsl(y)) + (fabsl(z) + fabsl(a))) + ((fabsl(b) + fabsl(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3031,12 +2977,9 @@ int axisrot_fast_line_point_degl(long double p[3], long double x,
 	long double c, long double u, long double v, long double w,
 	long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = ((fabsl(x) + fabsl(y)) + (fabsl(z) + fabsl(a))) + ((fabsl(b) + fabsl(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3162,12 +3105,9 @@ void axisrot_fast_line_point_unit_degl(long double p[3], long double x,
 int axisrot_axis_matrix_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (theta - theta) + (dz - dz);
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3220,12 +3160,9 @@ int axisrot_axis_matrix_degl(long double m[3][3], long double u,
 int axisrot_fast_axis_matrix_degl(long double m[3][3], long double u,
 	long double v, long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (theta - theta) + (dz - dz);
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3356,12 +3293,9 @@ int axisrot_axis_point_degl(long double p[3], long double x, long double y,
 	long double z, long double u, long double v, long double w,
 	long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (fabsl(x) + fabsl(y)) + ((fabsl(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3413,12 +3347,9 @@ int axisrot_fast_axis_point_degl(long double p[3], long double x,
 	long double y, long double z, long double u, long double v,
 	long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (fabsl(x) + fabsl(y)) + ((fabsl(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -3856,12 +3787,9 @@ int axisrot_line_point_jacobianl(long double p[3], long double J[3][10],
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (((x - x) + (y - y)) + ((z - z) + (a - a))) + (((b - b) + (c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4001,12 +3929,9 @@ int axisrot_fast_line_point_jacobianl(long double p[3], long double J[3][10],
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (((x - x) + (y - y)) + ((z - z) + (a - a))) + (((b - b) + (c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4153,12 +4078,9 @@ int axisrot_axis_point_jacobianl(long double p[3], long double J[3][7],
 	long double x, long double y, long double z, long double u,
 	long double v, long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (x + y) + ((z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = ((x - x) + (y - y)) + (((z - z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4274,12 +4196,9 @@ int axisrot_fast_axis_point_jacobianl(long double p[3], long double J[3][7],
 	long double x, long double y, long double z, long double u,
 	long double v, long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (x + y) + ((z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = ((x - x) + (y - y)) + (((z - z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4397,12 +4316,9 @@ int axisrot_line_matrix_dthetal(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (a + b) + ((c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = ((a - a) + (b - b)) + (((c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4488,12 +4404,9 @@ int axisrot_fast_line_matrix_dthetal(long double m[4][4], long double a,
 	long double b, long double c, long double u, long double v,
 	long double w, long double theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v) + fabsl(w);
-	const long double ck = (a + b) + ((c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = ((a - a) + (b - b)) + (((c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -4592,12 +4505,9 @@ void axisrot_t_p1l(long double m[4][4], long double a, long double b,
 int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 	long double w)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v);
-	const long double ck = w + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (w - w) + (dz - dz);
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0)
@@ -4639,12 +4549,9 @@ int axisrot_t_xzl(long double m[4][4], long double u, long double v,
 int axisrot_t_zl(long double m[4][4], long double u, long double v,
 	long double w)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const long double dz = fabsl(u) + fabsl(v);
-	const long double ck = w + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const long double ck = (w - w) + (dz - dz);
+	if (!(ck <= LDBL_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
 			return AXISROT_EINVAL;
 		if (u == 0 && v == 0)

@@ -165,6 +165,21 @@ fused() { grep -E '(^|[^A-Za-z0-9_])fma\(' "$dir/$1" | grep -qv '_dd_make(p, fma
 fused float-fma.h && ok fma-emitted || bad fma-emitted "--fma emitted no fma()"
 ! fused double-no-fma.h && ok no-fma || bad no-fma "--no-fma emitted fma()"
 
+# the checks under contraction: GCC fuses a*b + c in its GNU modes of C
+# and in C++ (no pragma stops it), built for this machine's fma; the
+# code's statuses must not depend on it (tests/contract-status.c)
+if grep -qw fma /proc/cpuinfo 2> /dev/null; then
+	"$gen" c --header-only --type double --style fast --style accurate --prefix ct_ -o "$dir/ct_rot.h" gen/murray.txt \
+		|| bad contract "emit ct_rot.h"
+	for cc in "gcc -std=gnu11 -x c" "g++ -x c++"; do
+		$cc -O2 -mfma -I"$dir" -DGENERATED='"ct_rot.h"' tests/contract-status.c -o "$dir/contract" -lm \
+			&& "$dir/contract" > "$dir/contract.log" \
+			&& ok contract || { bad contract "statuses under contraction ($cc -mfma)"; cat "$dir/contract.log"; }
+	done
+else
+	echo "t-regen: no fma on this machine: the checks under contraction are skipped"
+fi
+
 # CUDA: __host__ __device__, compiled by nvcc (nothing runs on a GPU)
 nvcc=$(command -v nvcc || ls /usr/local/cuda/bin/nvcc 2>/dev/null)
 if [ -n "$nvcc" ]; then

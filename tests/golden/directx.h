@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef dx_ROTATIONS_034eecee_H
-#define dx_ROTATIONS_034eecee_H
+#ifndef dx_ROTATIONS_ea36809c_H
+#define dx_ROTATIONS_ea36809c_H
 
 #include <float.h>
 #include <math.h>
@@ -121,12 +121,9 @@ static inline dx__UNUSED int dx__finitef(const float *x, int n)
 static inline int dx_line_matrixf(float m[4][4], float a, float b, float c, float u,
 	float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(a) + fabsf(b)) + ((fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return DX_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -186,12 +183,9 @@ static inline int dx_line_matrixf(float m[4][4], float a, float b, float c, floa
 /* dx_axis_matrixf: m[i][j] is row i, column j of the transpose (row vectors, v' = v m). */
 static inline int dx_axis_matrixf(float m[3][3], float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (theta - theta) + (dz - dz);
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return DX_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -233,4 +227,4 @@ static inline int dx_axis_matrixf(float m[3][3], float u, float v, float w, floa
 #pragma float_control(pop)
 #endif
 
-#endif /* dx_ROTATIONS_034eecee_H */
+#endif /* dx_ROTATIONS_ea36809c_H */

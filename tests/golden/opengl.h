@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_dc848601_H
-#define gl_rot_ROTATIONS_dc848601_H
+#ifndef gl_rot_ROTATIONS_91461809_H
+#define gl_rot_ROTATIONS_91461809_H
 
 #include <float.h>
 #include <math.h>
@@ -774,12 +774,9 @@ gl_rot__dd_INLINE double gl_rot__cosd(double x)
 static inline int gl_rot_line_matrixf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(a) + fabsf(b)) + ((fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -890,12 +887,9 @@ static inline void gl_rot_line_matrix_unitf(float m[4][4], float a, float b, flo
 static inline int gl_rot_line_pointf(float p[3], float x, float y, float z, float a,
 	float b, float c, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((fabsf(x) + fabsf(y)) + (fabsf(z) + fabsf(a))) + ((fabsf(b) + fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -972,12 +966,9 @@ static inline void gl_rot_line_point_unitf(float p[3], float x, float y, float z
 static inline int gl_rot_axis_matrixf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (theta - theta) + (dz - dz);
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1061,12 +1052,9 @@ static inline void gl_rot_axis_matrix_unitf(float m[3][3], float u, float v, flo
 static inline int gl_rot_axis_pointf(float p[3], float x, float y, float z, float u,
 	float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(x) + fabsf(y)) + ((fabsf(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1135,12 +1123,9 @@ static inline void gl_rot_axis_point_unitf(float p[3], float x, float y, float z
 static inline int gl_rot_two_point_matrixf(float m[4][4], float a, float b, float c,
 	float d, float e, float f, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(d - a) + fabsf(e - b) + fabsf(f - c);
-	const float ck = ((32 * a + 32 * b) + (32 * c + 32 * d)) + ((32 * e + 32 * f) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((fabsf(a) + fabsf(b)) + (fabsf(c) + fabsf(d))) + ((fabsf(e) + fabsf(f)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d) && isfinite(e) && isfinite(f) && isfinite(theta)))
 			return GL_ROT_EINVAL;
 		if (a == d && b == e && c == f)
@@ -1346,12 +1331,9 @@ static inline void gl_rot_zyxf(float m[4][4], float alpha, float beta, float gam
 static inline int gl_rot_line_matrix_degf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * a + 32 * b) + ((32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(a) + fabsf(b)) + ((fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1456,12 +1438,9 @@ static inline void gl_rot_line_matrix_unit_degf(float m[4][4], float a, float b,
 static inline int gl_rot_line_point_degf(float p[3], float x, float y, float z,
 	float a, float b, float c, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = ((32 * x + 32 * y) + (32 * z + 32 * a)) + ((32 * b + 32 * c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((fabsf(x) + fabsf(y)) + (fabsf(z) + fabsf(a))) + ((fabsf(b) + fabsf(c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1532,12 +1511,9 @@ static inline void gl_rot_line_point_unit_degf(float p[3], float x, float y, flo
 static inline int gl_rot_axis_matrix_degf(float m[3][3], float u, float v, float w,
 	float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = theta + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (theta - theta) + (dz - dz);
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1615,12 +1591,9 @@ static inline void gl_rot_axis_matrix_unit_degf(float m[3][3], float u, float v,
 static inline int gl_rot_axis_point_degf(float p[3], float x, float y, float z,
 	float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (32 * x + 32 * y) + ((32 * z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (fabsf(x) + fabsf(y)) + ((fabsf(z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1826,12 +1799,9 @@ static inline int gl_rot_line_point_jacobianf(float p[3], float J[3][10], float 
 	float y, float z, float a, float b, float c, float u, float v,
 	float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = ((x + y) + (z + a)) + ((b + c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (((x - x) + (y - y)) + ((z - z) + (a - a))) + (((b - b) + (c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -1953,12 +1923,9 @@ static inline int gl_rot_line_point_jacobianf(float p[3], float J[3][10], float 
 static inline int gl_rot_axis_point_jacobianf(float p[3], float J[3][7], float x,
 	float y, float z, float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (x + y) + ((z) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((x - x) + (y - y)) + (((z - z)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -2056,12 +2023,9 @@ static inline int gl_rot_axis_point_jacobianf(float p[3], float J[3][7], float x
 static inline int gl_rot_line_matrix_dthetaf(float m[4][4], float a, float b, float c,
 	float u, float v, float w, float theta)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v) + fabsf(w);
-	const float ck = (a + b) + ((c) + (theta + dz));
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = ((a - a) + (b - b)) + (((c - c)) + ((theta - theta) + (dz - dz)));
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(a) && isfinite(b) && isfinite(c) && isfinite(u) && isfinite(v) && isfinite(w) && isfinite(theta)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0 && w == 0)
@@ -2154,12 +2118,9 @@ static inline void gl_rot_t_p1f(float m[4][4], float a, float b, float c)
 /* gl_rot_t_xzf: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
 static inline int gl_rot_t_xzf(float m[4][4], float u, float v, float w)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v);
-	const float ck = w + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (w - w) + (dz - dz);
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0)
@@ -2192,12 +2153,9 @@ static inline int gl_rot_t_xzf(float m[4][4], float u, float v, float w)
 /* gl_rot_t_zf: m[j][i] is row i, column j of the matrix (column vectors, v' = m v). */
 static inline int gl_rot_t_zf(float m[4][4], float u, float v, float w)
 {
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 	const float dz = fabsf(u) + fabsf(v);
-	const float ck = w + dz;
-	if (!(ck - ck == 0) || dz == 0)
-#endif
-	{
+	const float ck = (w - w) + (dz - dz);
+	if (!(ck <= FLT_MAX / 32) || dz == 0) {
 		if (!(isfinite(u) && isfinite(v) && isfinite(w)))
 			return GL_ROT_EINVAL;
 		if (u == 0 && v == 0)
@@ -2573,4 +2531,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 #pragma float_control(pop)
 #endif
 
-#endif /* gl_rot_ROTATIONS_dc848601_H */
+#endif /* gl_rot_ROTATIONS_91461809_H */
