@@ -41,25 +41,30 @@ sed 's/^  0  0  1  -c$/  0  0  1  -c*sigma/' $m | case_ generator-symbol
 sed 's/^product line = .*/product line = T_P1^-1 T_xz^-1 T_z^-1 R_z T_z T_xz T_P1/' $m | case_ bare-angle
 sed 's/^matrix T_P1 "section 2"$/matrix T_P1 "section 2/' $m | case_ open-quote
 
+# refused RC WHAT PATTERN: the run just made (its exit status RC) failed
+# in time, with no sanitizer's report, with a message matching PATTERN on
+# standard error, and left no file in $dir/out (emptied for the next)
+refused() {
+	if [ "$1" = 0 ]; then
+		bad "$2 exited 0"
+	elif [ "$1" = 124 ] || [ "$1" -ge 97 ]; then
+		bad "$2: exit $1 (time limit or sanitizer): $(head -3 "$dir/stderr")"
+	elif ! grep -q "$3" "$dir/stderr"; then
+		bad "$2: no '$3' in '$(grep -v '^ ' "$dir/stderr" | head -2)'"
+	elif [ -n "$(ls -A "$dir/out")" ]; then
+		bad "$2 left $(ls -A "$dir/out")"
+	else
+		ok
+	fi
+	rm -rf "$dir/out" && mkdir -p "$dir/out"
+}
+
 for f in "$dir"/data/*.txt; do
 	name=$(basename "$f" .txt)
 	for cmd in "c -o $dir/out/x.c" "verify" "derive --format markdown -o $dir/out/x.md" "expr --matrix line_matrix --entry 1,4"; do
 		case $cmd in verify|derive*) extra=gen/published.txt ;; *) extra= ;; esac
 		timeout 120 $gen $cmd "$f" $extra > "$dir/stdout" 2> "$dir/stderr"
-		rc=$?
-		what="$name: axisrot-gen ${cmd%% *}"
-		if [ "$rc" = 0 ]; then
-			bad "$what exited 0"
-		elif [ "$rc" = 124 ] || [ "$rc" -ge 97 ]; then
-			bad "$what: exit $rc (time limit or sanitizer): $(head -3 "$dir/stderr")"
-		elif ! grep -q "$f:[0-9][0-9]*:" "$dir/stderr"; then
-			bad "$what: no file:line in '$(head -2 "$dir/stderr")'"
-		elif [ -n "$(ls -A "$dir/out")" ]; then
-			bad "$what left $(ls -A "$dir/out")"
-		else
-			ok
-		fi
-		rm -rf "$dir/out" && mkdir -p "$dir/out"
+		refused $? "$name: axisrot-gen ${cmd%% *}" "$f:[0-9][0-9]*:"
 	done
 	echo "t-gen-input: $name: $(grep -m1 "$f:[0-9]" "$dir/stderr" | cut -c1-160)"
 done
@@ -72,17 +77,8 @@ sed '/^matrix R_y /,/^end/s/^  0    0   0   1$/  u    0   0   1/' $m > "$dir/rea
 for cmd in "c --unproved -o $dir/out/x.c" "verify"; do
 	case $cmd in verify) extra=gen/published.txt ;; *) extra= ;; esac
 	timeout 20 $gen $cmd "$dir/reads.txt" $extra > "$dir/stdout" 2> "$dir/stderr"
-	rc=$?
-	if [ "$rc" = 0 ] || [ "$rc" = 124 ] || [ "$rc" -ge 97 ]; then
-		bad "R_y reading u: axisrot-gen ${cmd%% *}: exit $rc"
-	elif ! grep -q "^$dir/reads.txt:36: function ry: its entry 4,1 uses the symbol u, which no parameter of the function gives (beta)" "$dir/stderr"; then
-		bad "R_y reading u: axisrot-gen ${cmd%% *}: '$(grep -v '^ ' "$dir/stderr" | tail -1)'"
-	elif [ -n "$(ls -A "$dir/out")" ]; then
-		bad "R_y reading u: axisrot-gen ${cmd%% *} left $(ls -A "$dir/out")"
-	else
-		ok
-	fi
-	rm -rf "$dir/out" && mkdir -p "$dir/out"
+	refused $? "R_y reading u: axisrot-gen ${cmd%% *}" \
+		"^$dir/reads.txt:36: function ry: its entry 4,1 uses the symbol u, which no parameter of the function gives (beta)"
 done
 
 # random mutants of the data file and of the published formulas (seeded,
