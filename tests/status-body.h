@@ -156,6 +156,13 @@ static int (*const SFX(batch_aos)[])(T (*)[3], const T (*)[3], size_t, T, T, T, 
 static int (*const SFX(batch_soa)[])(T *, T *, T *, size_t, T, T, T, T, T, T, T) = {
 	AXISROT_CATALOG(ST_SOA_ROW)};
 
+/* The largest position the accurate and fast styles take: T's MAX/32 */
+static T SFX(position_limit)(void)
+{
+	return sizeof(T) == sizeof(float) ? (T)(FLT_MAX / 32) :
+		sizeof(T) == sizeof(double) ? (T)(DBL_MAX / 32) : (T)(LDBL_MAX / 32);
+}
+
 /* Where a function bounds the positions (AXISROT_ERANGE past MAX/32: the
    accurate and fast styles; the paper style and the derivatives check
    their results instead), each position argument in turn just past
@@ -164,8 +171,7 @@ static int (*const SFX(batch_soa)[])(T *, T *, T *, size_t, T, T, T, T, T, T, T)
    direction (all six of the line through two points). */
 static void SFX(check_position_bound)(const SFX(fn_t) *f)
 {
-	const T lim = (sizeof(T) == sizeof(float) ? (T)(FLT_MAX / 32) :
-		sizeof(T) == sizeof(double) ? (T)(DBL_MAX / 32) : (T)(LDBL_MAX / 32));
+	const T lim = SFX(position_limit)();
 	const T eps = (sizeof(T) == sizeof(float) ? (T)FLT_EPSILON :
 		sizeof(T) == sizeof(double) ? (T)DBL_EPSILON : (T)LDBL_EPSILON);
 	const T past[2] = {lim + lim * (eps / 2), 2 * lim};    /* the next value after lim; twice it */
@@ -308,8 +314,7 @@ static void SFX(check_range)(void)
 	SFX(assert_untouched)(out, 9, "paper_axis_matrix", 0, TINY);
 	/* just below MAX/32: every result finite, at the largest displacement */
 	{
-		const T lim = (sizeof(T) == sizeof(float) ? (T)(FLT_MAX / 32) :
-			sizeof(T) == sizeof(double) ? (T)(DBL_MAX / 32) : (T)(LDBL_MAX / 32));
+		const T lim = SFX(position_limit)();
 		const T s = lim * (T)0.99;
 		T p[3], m4[4][4], pts[2][3] = {{s, -s, s}, {-s, s, -s}};
 		const T dirs[3][3] = {{1, 0, 0}, {(T)0.6, (T)0.8, 0}, {(T)0.48, (T)0.6, (T)0.64}};
