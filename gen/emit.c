@@ -1090,14 +1090,21 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 		print_paper_range(out, &f, ok);
 		print_invariants_finite(out, &f, loop, ok);
 	}
-	/* Blocks of 8 points, read into a local block and computed into a
-	   local result, then copied out: the loops have a fixed count and no
-	   stores through the caller's pointers, so the compiler's cheapest
-	   vector cost model (-O2) vectorizes them, and out may equal in.  The
-	   three arrays of SoA each in a loop of its own, one vector load or
-	   store: interleaved, as AoS's must be, they cost a third more
-	   (fast_line_points_soa_unit in L1, 0.34 ns a point against 0.25, on
-	   this project's AVX-512 machine). */
+	/* Blocks of 8 points, read from the caller's arrays and computed into
+	   a local result, then copied out: the loops have a fixed count and
+	   no stores through the caller's pointers but the copy's, so the
+	   compiler's cheapest vector cost model (-O2) vectorizes them, and
+	   out may equal in (the block is read before any of it is written).
+	   The three arrays of SoA each copied in a loop of its own, one
+	   vector store: interleaved, as AoS's must be, they cost a third
+	   more (fast_line_points_soa_unit in L1, 0.34 ns a point against
+	   0.25, on this project's AVX-512 machine).  The input is not copied
+	   into a local block first: gcc 12's AVX2 clone, tuned generic, split
+	   that copy into 16-byte moves, and its 32-byte loads of the block
+	   then waited for both (no store forwarding): the AVX2 clone of
+	   fast_line_points_soa_unit took 1.9 ns a point in L1, 0.85 without
+	   the copy, and fast_line_points_unit 1.1 and 0.8; the AVX-512 clone
+	   0.30 and 0.27 (SoA), the same bits. */
 	fputs("\tsize_t i = 0;\n", out);
 	/* the remainder's expressions, printed first for the points before
 	   the first block */
@@ -1117,19 +1124,14 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	fputs(tail, out);
 	fputs("\t}\n\tfor (; i + 8 <= n; i += 8) {\n", out);
 	if (soa)    /* three unit-stride blocks */
-		fprintf(out, "\t\t%s bx[8], by[8], bz[8], rx[8], ry[8], rz[8];\n"
-			"\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\tbx[j] = x[i + j];\n"
-			"\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\tby[j] = y[i + j];\n"
-			"\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\tbz[j] = z[i + j];\n", type);
+		fprintf(out, "\t\t%s rx[8], ry[8], rz[8];\n", type);
 	else
-		fprintf(out, "\t\t%s blk[8][3], res[8][3];\n"
-			"\t\tfor (size_t j = 0; j < 8; j++) {\n\t\t\tblk[j][0] = in[i + j][0];\n"
-			"\t\t\tblk[j][1] = in[i + j][1];\n\t\t\tblk[j][2] = in[i + j][2];\n\t\t}\n", type);
+		fprintf(out, "\t\t%s res[8][3];\n", type);
 	fputs("\t\tfor (size_t j = 0; j < 8; j++) {\n", out);
 	if (soa)
-		fprintf(out, "\t\t\tconst %s px = bx[j], py = by[j], pz = bz[j];\n", type);
+		fprintf(out, "\t\t\tconst %s px = x[i + j], py = y[i + j], pz = z[i + j];\n", type);
 	else
-		fprintf(out, "\t\t\tconst %s px = blk[j][0], py = blk[j][1], pz = blk[j][2];\n", type);
+		fprintf(out, "\t\t\tconst %s px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];\n", type);
 	point_lhs(lhs_buf, lhs, soa, 1);
 	var = print_part(&f.pr, c->root, lhs, 3, "\t\t\t", cast, loop, PRINT_VARIANT);
 	proved = prove_printed(&f, &f.pr, inv, var, c->root, lhs, 3, log, failures);

@@ -4703,14 +4703,9 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 		out[i][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double blk[8][3], res[8][3];
+		double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const axisrot__dd X = axisrot__dd_sub_dd(px, a);
 			const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
 			const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
@@ -4815,14 +4810,9 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 		out[i][2] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	for (; i + 8 <= n; i += 8) {
-		double blk[8][3], res[8][3];
+		double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
 			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
 			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
@@ -4923,14 +4913,9 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
 		out[i][2] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double blk[8][3], res[8][3];
+		double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
@@ -5010,14 +4995,9 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 		out[i][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double blk[8][3], res[8][3];
+		double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const axisrot__dd X = axisrot__dd_sub_dd(px, a);
 			const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
 			const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
@@ -5094,14 +5074,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
 		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 	for (; i + 8 <= n; i += 8) {
-		double blk[8][3], res[8][3];
+		double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
 			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
 			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
@@ -5174,14 +5149,9 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
 		out[i][2] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double blk[8][3], res[8][3];
+		double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
@@ -5289,15 +5259,9 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 		z[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const double px = bx[j], py = by[j], pz = bz[j];
+			const double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const axisrot__dd X = axisrot__dd_sub_dd(px, a);
 			const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
 			const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
@@ -5402,15 +5366,9 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 		z[i] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	for (; i + 8 <= n; i += 8) {
-		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const double px = bx[j], py = by[j], pz = bz[j];
+			const double px = x[i + j], py = y[i + j], pz = z[i + j];
 			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
 			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
 			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
@@ -5511,15 +5469,9 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
 		z[i] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const double px = bx[j], py = by[j], pz = bz[j];
+			const double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
@@ -5600,15 +5552,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 		z[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const double px = bx[j], py = by[j], pz = bz[j];
+			const double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const axisrot__dd X = axisrot__dd_sub_dd(px, a);
 			const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
 			const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
@@ -5686,15 +5632,9 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
 		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 	for (; i + 8 <= n; i += 8) {
-		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const double px = bx[j], py = by[j], pz = bz[j];
+			const double px = x[i + j], py = y[i + j], pz = z[i + j];
 			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
 			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
 			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
@@ -5768,15 +5708,9 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, dou
 		z[i] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const double px = bx[j], py = by[j], pz = bz[j];
+			const double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;

@@ -4373,14 +4373,9 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float blk[8][3], res[8][3];
+		float res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
@@ -4491,14 +4486,9 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 		out[i][2] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	for (; i + 8 <= n; i += 8) {
-		float blk[8][3], res[8][3];
+		float res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
 			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
 			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
@@ -4595,14 +4585,9 @@ AXISROT__CLONES int axisrot_fast_line_pointsf(float (*out)[3], const float (*in)
 		out[i][2] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float blk[8][3], res[8][3];
+		float res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
@@ -4667,14 +4652,9 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float blk[8][3], res[8][3];
+		float res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
@@ -4757,14 +4737,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
 		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 	for (; i + 8 <= n; i += 8) {
-		float blk[8][3], res[8][3];
+		float res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
 			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
 			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
@@ -4837,14 +4812,9 @@ AXISROT__CLONES void axisrot_fast_line_points_unitf(float (*out)[3], const float
 		out[i][2] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float blk[8][3], res[8][3];
+		float res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
@@ -4929,15 +4899,9 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		float rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const float px = bx[j], py = by[j], pz = bz[j];
+			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
@@ -5048,15 +5012,9 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 		z[i] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	for (; i + 8 <= n; i += 8) {
-		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		float rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const float px = bx[j], py = by[j], pz = bz[j];
+			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
 			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
 			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
@@ -5152,15 +5110,9 @@ AXISROT__CLONES int axisrot_fast_line_points_soaf(float *x, float *y, float *z, 
 		z[i] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		float rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const float px = bx[j], py = by[j], pz = bz[j];
+			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
@@ -5225,15 +5177,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		float rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const float px = bx[j], py = by[j], pz = bz[j];
+			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
@@ -5317,15 +5263,9 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 	for (; i + 8 <= n; i += 8) {
-		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		float rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const float px = bx[j], py = by[j], pz = bz[j];
+			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
 			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
 			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
@@ -5399,15 +5339,9 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitf(float *x, float *y, floa
 		z[i] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		float rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const float px = bx[j], py = by[j], pz = bz[j];
+			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;

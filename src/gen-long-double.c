@@ -4672,14 +4672,9 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 		out[i][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double blk[8][3], res[8][3];
+		long double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
 			const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
 			const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
@@ -4784,14 +4779,9 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 		out[i][2] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double blk[8][3], res[8][3];
+		long double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
 			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
 			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
@@ -4891,14 +4881,9 @@ AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long 
 		out[i][2] = pz + (X * t21 + Y * t22 + Z * t23);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double blk[8][3], res[8][3];
+		long double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
@@ -4978,14 +4963,9 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 		out[i][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double blk[8][3], res[8][3];
+		long double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
 			const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
 			const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
@@ -5062,14 +5042,9 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
 		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double blk[8][3], res[8][3];
+		long double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
 			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
 			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
@@ -5141,14 +5116,9 @@ AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const
 		out[i][2] = pz + (X * t18 + Y * t19 + Z * t20);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double blk[8][3], res[8][3];
+		long double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
@@ -5256,15 +5226,9 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 		z[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		long double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const long double px = bx[j], py = by[j], pz = bz[j];
+			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
 			const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
 			const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
@@ -5369,15 +5333,9 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 		z[i] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		long double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const long double px = bx[j], py = by[j], pz = bz[j];
+			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
 			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
 			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
 			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
@@ -5477,15 +5435,9 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
 		z[i] = pz + (X * t21 + Y * t22 + Z * t23);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		long double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const long double px = bx[j], py = by[j], pz = bz[j];
+			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
@@ -5566,15 +5518,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 		z[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		long double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const long double px = bx[j], py = by[j], pz = bz[j];
+			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
 			const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
 			const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
@@ -5652,15 +5598,9 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
 		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		long double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const long double px = bx[j], py = by[j], pz = bz[j];
+			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
 			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
 			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
 			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
@@ -5733,15 +5673,9 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitl(long double *x, long dou
 		z[i] = pz + (X * t18 + Y * t19 + Z * t20);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		long double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const long double px = bx[j], py = by[j], pz = bz[j];
+			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;

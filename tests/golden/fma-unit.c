@@ -1200,14 +1200,9 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 		out[i][2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double blk[8][3], res[8][3];
+		long double res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const long double px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const md__ddl X = md__ddl_sub_dd(px, a);
 			const md__ddl Y = md__ddl_sub_dd(py, b);
 			const md__ddl Z = md__ddl_sub_dd(pz, c);
@@ -1286,15 +1281,9 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 		z[i] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		long double rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const long double px = bx[j], py = by[j], pz = bz[j];
+			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const md__ddl X = md__ddl_sub_dd(px, a);
 			const md__ddl Y = md__ddl_sub_dd(py, b);
 			const md__ddl Z = md__ddl_sub_dd(pz, c);

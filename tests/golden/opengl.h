@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_91461809_H
-#define gl_rot_ROTATIONS_91461809_H
+#ifndef gl_rot_ROTATIONS_5d5db28d_H
+#define gl_rot_ROTATIONS_5d5db28d_H
 
 #include <float.h>
 #include <math.h>
@@ -2241,14 +2241,9 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float blk[8][3], res[8][3];
+		float res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
@@ -2316,14 +2311,9 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float blk[8][3], res[8][3];
+		float res[8][3];
 		for (size_t j = 0; j < 8; j++) {
-			blk[j][0] = in[i + j][0];
-			blk[j][1] = in[i + j][1];
-			blk[j][2] = in[i + j][2];
-		}
-		for (size_t j = 0; j < 8; j++) {
-			const float px = blk[j][0], py = blk[j][1], pz = blk[j][2];
+			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
@@ -2411,15 +2401,9 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		float rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const float px = bx[j], py = by[j], pz = bz[j];
+			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
@@ -2487,15 +2471,9 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float bx[8], by[8], bz[8], rx[8], ry[8], rz[8];
-		for (size_t j = 0; j < 8; j++)
-			bx[j] = x[i + j];
-		for (size_t j = 0; j < 8; j++)
-			by[j] = y[i + j];
-		for (size_t j = 0; j < 8; j++)
-			bz[j] = z[i + j];
+		float rx[8], ry[8], rz[8];
 		for (size_t j = 0; j < 8; j++) {
-			const float px = bx[j], py = by[j], pz = bz[j];
+			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
@@ -2531,4 +2509,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 #pragma float_control(pop)
 #endif
 
-#endif /* gl_rot_ROTATIONS_91461809_H */
+#endif /* gl_rot_ROTATIONS_5d5db28d_H */
