@@ -777,7 +777,15 @@ int main(int argc, char **argv)
 	      "way), about four times the fast style's time in cache, and bound by that arithmetic "
 	      "from memory too: about 2 ns a point at n = 1e7 as at 1e3 (1.8 times the fast style's). "
 	      "float is "
-	      "computed in double (for its accuracy), so it converts every coordinate twice.\n", out);
+	      "computed in double (for its accuracy), so it converts every coordinate twice.\n"
+	      "- This machine runs the AVX-512 clones; the AVX2 ones are what most desktops run. "
+	      "Timed by calling each clone directly (n = 1e3, in L1), until blocks of 8 points were "
+	      "read and written in place they were far slower: gcc 12, tuned generic for AVX2, "
+	      "copied each block into a local array in 16-byte moves and read the copy in 32-byte "
+	      "loads, which wait for both stores (no store forwarding). `fast_line_points_soa_unit`'s "
+	      "AVX2 clone took 1.93 ns a point, now 0.39 (its AVX-512 clone 0.27, now 0.23), "
+	      "`paper_line_points_soa_unitf`'s 2.20, now 0.22, `fast_line_points_unit`'s 1.10, now "
+	      "0.75; the same bits.\n", out);
 	if (md)
 		fclose(out);
 	if (plot && !write_plot_data(plot, maxima))

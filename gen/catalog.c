@@ -249,13 +249,13 @@ const fn_spec_t fn_catalog[] = {
 	{.name = "line_points_soa", .product = "line", .build = BUILD_ROTATION, .form = FORM_GENERAL,
 	 .shape = SHAPE_POINT, .batch = BATCH_SOA, .params = LINE, .styles = STYLES_ALL,
 	 .check = CHECK_DIRECTION, .section = "section 6", .anchor = "line-point", .group = "batch",
-	 .summary = "Rotate in place n points stored as three arrays x, y, z by theta about\n"
-		    "   the line through (a,b,c) with direction <u,v,w>"},
+	 .summary = "Rotate in place n points stored as three arrays x, y, z that do not\n"
+		    "   overlap by theta about the line through (a,b,c) with direction <u,v,w>"},
 	{.name = "line_points_soa_unit", .product = "line", .build = BUILD_ROTATION, .form = FORM_UNIT,
 	 .shape = SHAPE_POINT, .batch = BATCH_SOA, .params = LINE, .styles = STYLES_ALL,
 	 .check = CHECK_NONE, .section = "section 6", .anchor = "unit-line-point", .group = "batch",
-	 .summary = "Rotate in place n points stored as three arrays x, y, z by theta about\n"
-		    "   the line through (a,b,c) with unit direction <u,v,w>"},
+	 .summary = "Rotate in place n points stored as three arrays x, y, z that do not\n"
+		    "   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>"},
 };
 
 const int fn_count = sizeof fn_catalog / sizeof fn_catalog[0];

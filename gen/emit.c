@@ -1040,26 +1040,28 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 	release_named(&f);
 }
 
-/* The three coordinates a batch's expressions assign: a block's local
-   result (block set) or the caller's point i */
+/* The three coordinates a batch's expressions assign: the caller's point
+   i + j of a block (block set), or i */
 static void point_lhs(char buf[3][32], char *lhs[3], int soa, int block)
 {
+	const char *at = block ? "i + j" : "i";
 	for (int k = 0; k < 3; k++) {
 		if (soa)
-			snprintf(buf[k], sizeof buf[k], block ? "r%c[j]" : "%c[i]", "xyz"[k]);
+			snprintf(buf[k], sizeof buf[k], "%c[%s]", "xyz"[k], at);
 		else
-			snprintf(buf[k], sizeof buf[k], block ? "res[j][%d]" : "out[i][%d]", k);
+			snprintf(buf[k], sizeof buf[k], "out[%s][%d]", at, k);
 		lhs[k] = buf[k];
 	}
 }
 
-/* A point of a batch read one by one, as px, py, pz */
-static void print_point_load(FILE *out, const char *type, int soa)
+/* A point of a batch read, as px, py, pz: point i, or i + j of a block */
+static void print_point_load(FILE *out, const char *type, int soa, int block)
 {
+	const char *at = block ? "i + j" : "i", *indent = block ? "\t\t\t" : "\t\t";
 	if (soa)
-		fprintf(out, "\t\tconst %s px = x[i], py = y[i], pz = z[i];\n", type);
+		fprintf(out, "%sconst %s px = x[%s], py = y[%s], pz = z[%s];\n", indent, type, at, at, at);
 	else
-		fprintf(out, "\t\tconst %s px = in[i][0], py = in[i][1], pz = in[i][2];\n", type);
+		fprintf(out, "%sconst %s px = in[%s][0], py = in[%s][1], pz = in[%s][2];\n", indent, type, at, at, at);
 }
 
 /* A batch function: the point function's proved expressions, with what
@@ -1090,21 +1092,22 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 		print_paper_range(out, &f, ok);
 		print_invariants_finite(out, &f, loop, ok);
 	}
-	/* Blocks of 8 points, read from the caller's arrays and computed into
-	   a local result, then copied out: the loops have a fixed count and
-	   no stores through the caller's pointers but the copy's, so the
-	   compiler's cheapest vector cost model (-O2) vectorizes them, and
-	   out may equal in (the block is read before any of it is written).
-	   The three arrays of SoA each copied in a loop of its own, one
-	   vector store: interleaved, as AoS's must be, they cost a third
-	   more (fast_line_points_soa_unit in L1, 0.34 ns a point against
-	   0.25, on this project's AVX-512 machine).  The input is not copied
-	   into a local block first: gcc 12's AVX2 clone, tuned generic, split
-	   that copy into 16-byte moves, and its 32-byte loads of the block
-	   then waited for both (no store forwarding): the AVX2 clone of
-	   fast_line_points_soa_unit took 1.9 ns a point in L1, 0.85 without
-	   the copy, and fast_line_points_unit 1.1 and 0.8; the AVX-512 clone
-	   0.30 and 0.27 (SoA), the same bits. */
+	/* Blocks of 8 points, each read and written in place by a loop of
+	   fixed count that GCC is told has no dependence from one point to
+	   the next (ivdep: the point is read before it is written, and the
+	   arrays do not overlap but where out is in), so that its cheapest
+	   vector cost model (-O2), which versions no loop for aliasing,
+	   vectorizes it; clang vectorizes it with its own checks.  Before,
+	   the block was copied into a local block, computed into a local
+	   result and copied out (no store through the caller's pointers but
+	   the copy's): gcc 12's AVX2 clone, tuned generic, copied in 16-byte
+	   moves, and its 32-byte loads of the copy waited on both, with no
+	   store forwarding.  In L1 (n = 1000, this project's AVX-512
+	   machine, each clone called directly), fast_line_points_soa_unit's
+	   AVX2 clone took 1.93 ns a point, 0.82 without the copy in and
+	   0.40 without either, its AVX-512 clone 0.29, 0.26 and 0.26;
+	   fast_line_points_unit's AVX2 clone 1.14, 0.80 and 0.74; every
+	   result the same bits. */
 	fputs("\tsize_t i = 0;\n", out);
 	/* the remainder's expressions, printed first for the points before
 	   the first block */
@@ -1120,35 +1123,23 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	   n = 1000. */
 	fprintf(out, "\tfor (; n >= 4096 && i < n && ((uintptr_t)(const void *)%s & 63) != 0; i++) {\n",
 		soa ? "(x + i)" : "in[i]");
-	print_point_load(out, type, soa);
+	print_point_load(out, type, soa, 0);
 	fputs(tail, out);
-	fputs("\t}\n\tfor (; i + 8 <= n; i += 8) {\n", out);
-	if (soa)    /* three unit-stride blocks */
-		fprintf(out, "\t\t%s rx[8], ry[8], rz[8];\n", type);
-	else
-		fprintf(out, "\t\t%s res[8][3];\n", type);
-	fputs("\t\tfor (size_t j = 0; j < 8; j++) {\n", out);
-	if (soa)
-		fprintf(out, "\t\t\tconst %s px = x[i + j], py = y[i + j], pz = z[i + j];\n", type);
-	else
-		fprintf(out, "\t\t\tconst %s px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];\n", type);
+	fputs("\t}\n\tfor (; i + 8 <= n; i += 8) {\n"
+	      "#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)\n"
+	      "#pragma GCC ivdep\n"
+	      "#endif\n"
+	      "\t\tfor (size_t j = 0; j < 8; j++) {\n", out);
+	print_point_load(out, type, soa, 1);
 	point_lhs(lhs_buf, lhs, soa, 1);
 	var = print_part(&f.pr, c->root, lhs, 3, "\t\t\t", cast, loop, PRINT_VARIANT);
 	proved = prove_printed(&f, &f.pr, inv, var, c->root, lhs, 3, log, failures);
 	fputs(var, out);
 	free(var);
-	fputs("\t\t}\n", out);
-	if (soa)
-		fputs("\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\tx[i + j] = rx[j];\n"
-		      "\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\ty[i + j] = ry[j];\n"
-		      "\t\tfor (size_t j = 0; j < 8; j++)\n\t\t\tz[i + j] = rz[j];\n", out);
-	else
-		fputs("\t\tfor (size_t j = 0; j < 8; j++) {\n\t\t\tout[i + j][0] = res[j][0];\n"
-		      "\t\t\tout[i + j][1] = res[j][1];\n\t\t\tout[i + j][2] = res[j][2];\n\t\t}\n", out);
-	fputs("\t}\n", out);
+	fputs("\t\t}\n\t}\n", out);
 	/* the last n mod 8 points, the same expressions */
 	fputs("\tfor (; i < n; i++) {\n", out);
-	print_point_load(out, type, soa);
+	print_point_load(out, type, soa, 0);
 	if (proved && prove_printed(&f, &f.pr, inv, tail, c->root, tail_lhs, 3, log, failures))
 		log_line(log, c, 0, "printed C of %s = its tree (blocks and remainder, 3 outputs)", c->name);
 	fputs(tail, out);

@@ -359,7 +359,8 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a, long double b,
 /* ---- Batch: n points about one line, p + (R - I)(p - P1) with R - I
    computed once (see above).  axisrot_line_points reads and writes (x,y,z)
    triples (out may equal in, or not overlap it at all);
-   axisrot_line_points_soa rotates three arrays in place.  Every
+   axisrot_line_points_soa rotates in place three arrays that do not
+   overlap.  Every
    argument and every coordinate is checked before anything is written:
    AXISROT_EINVAL (NaN or infinite), AXISROT_EZERO, or AXISROT_ERANGE when a
    magnitude exceeds the type's MAX / 32 (below that no result overflows).
@@ -393,8 +394,8 @@ void axisrot_line_points_unitl(long double (*out)[3], const long double (*in)[3]
 	long double a, long double b, long double c, long double u, long double v,
 	long double w, long double theta);
 
-/* Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>. */
+/* Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with direction <u,v,w>. */
 int axisrot_line_points_soa(double *x, double *y, double *z, size_t n, double a, double b,
 	double c, double u, double v, double w, double theta);
 int axisrot_line_points_soaf(float *x, float *y, float *z, size_t n, float a, float b, float c,
@@ -403,8 +404,8 @@ int axisrot_line_points_soal(long double *x, long double *y, long double *z, siz
 	long double a, long double b, long double c, long double u, long double v,
 	long double w, long double theta);
 
-/* Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>. */
+/* Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>. */
 void axisrot_line_points_soa_unit(double *x, double *y, double *z, size_t n, double a, double b,
 	double c, double u, double v, double w, double theta);
 void axisrot_line_points_soa_unitf(float *x, float *y, float *z, size_t n, float a, float b,

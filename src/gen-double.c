@@ -4703,20 +4703,17 @@ AXISROT__CLONES int axisrot_line_points(double (*out)[3], const double (*in)[3],
 		out[i][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const axisrot__dd X = axisrot__dd_sub_dd(px, a);
 			const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
 			const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
-			res[j][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t12), axisrot__dd_mul_qq(Y, t15)), axisrot__dd_mul_qq(Z, t18)), px));
-			res[j][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t19), axisrot__dd_mul_qq(Y, t20)), axisrot__dd_mul_qq(Z, t23)), py));
-			res[j][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t12), axisrot__dd_mul_qq(Y, t15)), axisrot__dd_mul_qq(Z, t18)), px));
+			out[i + j][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t19), axisrot__dd_mul_qq(Y, t20)), axisrot__dd_mul_qq(Z, t23)), py));
+			out[i + j][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
 		}
 	}
 	for (; i < n; i++) {
@@ -4810,17 +4807,14 @@ AXISROT__CLONES int axisrot_paper_line_points(double (*out)[3], const double (*i
 		out[i][2] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	for (; i + 8 <= n; i += 8) {
-		double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
-			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
-			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
-			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = t15 + (px * t6 + py * t9 + pz * t12);
+			out[i + j][1] = t23 + (px * t16 + py * t18 + pz * t21);
+			out[i + j][2] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
 	}
 	for (; i < n; i++) {
@@ -4913,20 +4907,17 @@ AXISROT__CLONES int axisrot_fast_line_points(double (*out)[3], const double (*in
 		out[i][2] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (fma(Z, t14, fma(X, t8, Y * t11)));
-			res[j][1] = py + (fma(Z, t19, fma(X, t15, Y * t16)));
-			res[j][2] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = px + (fma(Z, t14, fma(X, t8, Y * t11)));
+			out[i + j][1] = py + (fma(Z, t19, fma(X, t15, Y * t16)));
+			out[i + j][2] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
 		}
 	}
 	for (; i < n; i++) {
@@ -4995,20 +4986,17 @@ AXISROT__CLONES void axisrot_line_points_unit(double (*out)[3], const double (*i
 		out[i][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const axisrot__dd X = axisrot__dd_sub_dd(px, a);
 			const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
 			const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
-			res[j][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t6), axisrot__dd_mul_qq(Y, t9)), axisrot__dd_mul_qq(Z, t12)), px));
-			res[j][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t13), axisrot__dd_mul_qq(Y, t14)), axisrot__dd_mul_qq(Z, t17)), py));
-			res[j][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t6), axisrot__dd_mul_qq(Y, t9)), axisrot__dd_mul_qq(Z, t12)), px));
+			out[i + j][1] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t13), axisrot__dd_mul_qq(Y, t14)), axisrot__dd_mul_qq(Z, t17)), py));
+			out[i + j][2] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
 		}
 	}
 	for (; i < n; i++) {
@@ -5074,17 +5062,14 @@ AXISROT__CLONES void axisrot_paper_line_points_unit(double (*out)[3], const doub
 		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 	for (; i + 8 <= n; i += 8) {
-		double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
-			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
-			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
-			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = t13 + (px * t4 + py * t7 + pz * t10);
+			out[i + j][1] = t21 + (px * t14 + py * t16 + pz * t19);
+			out[i + j][2] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
 	}
 	for (; i < n; i++) {
@@ -5149,20 +5134,17 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
 		out[i][2] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			res[j][0] = px + (fma(Z, t11, fma(X, t5, Y * t8)));
-			res[j][1] = py + (fma(Z, t16, fma(X, t12, Y * t13)));
-			res[j][2] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = px + (fma(Z, t11, fma(X, t5, Y * t8)));
+			out[i + j][1] = py + (fma(Z, t16, fma(X, t12, Y * t13)));
+			out[i + j][2] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
 		}
 	}
 	for (; i < n; i++) {
@@ -5177,8 +5159,8 @@ AXISROT__CLONES void axisrot_fast_line_points_unit(double (*out)[3], const doubl
 }
 
 /* axisrot_line_points_soa -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
@@ -5259,22 +5241,18 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 		z[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const axisrot__dd X = axisrot__dd_sub_dd(px, a);
 			const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
 			const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
-			rx[j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t12), axisrot__dd_mul_qq(Y, t15)), axisrot__dd_mul_qq(Z, t18)), px));
-			ry[j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t19), axisrot__dd_mul_qq(Y, t20)), axisrot__dd_mul_qq(Z, t23)), py));
-			rz[j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
+			x[i + j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t12), axisrot__dd_mul_qq(Y, t15)), axisrot__dd_mul_qq(Z, t18)), px));
+			y[i + j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t19), axisrot__dd_mul_qq(Y, t20)), axisrot__dd_mul_qq(Z, t23)), py));
+			z[i + j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t24), axisrot__dd_mul_qq(Y, t25)), axisrot__dd_mul_qq(Z, t26)), pz));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
@@ -5289,8 +5267,8 @@ AXISROT__CLONES int axisrot_line_points_soa(double *x, double *y, double *z, siz
 }
 
 /* axisrot_paper_line_points_soa -- paper style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 48.38 ulps normwise over every input, proved
@@ -5366,19 +5344,15 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 		z[i] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	for (; i + 8 <= n; i += 8) {
-		double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const double px = x[i + j], py = y[i + j], pz = z[i + j];
-			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
-			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
-			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
+			x[i + j] = t15 + (px * t6 + py * t9 + pz * t12);
+			y[i + j] = t23 + (px * t16 + py * t18 + pz * t21);
+			z[i + j] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
@@ -5390,8 +5364,8 @@ AXISROT__CLONES int axisrot_paper_line_points_soa(double *x, double *y, double *
 }
 
 /* axisrot_fast_line_points_soa -- fast style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 69.01 ulps normwise over every input, proved
@@ -5469,22 +5443,18 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
 		z[i] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			rx[j] = px + (fma(Z, t14, fma(X, t8, Y * t11)));
-			ry[j] = py + (fma(Z, t19, fma(X, t15, Y * t16)));
-			rz[j] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
+			x[i + j] = px + (fma(Z, t14, fma(X, t8, Y * t11)));
+			y[i + j] = py + (fma(Z, t19, fma(X, t15, Y * t16)));
+			z[i + j] = pz + (fma(Z, t22, fma(X, t20, Y * t21)));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
@@ -5499,8 +5469,8 @@ AXISROT__CLONES int axisrot_fast_line_points_soa(double *x, double *y, double *z
 }
 
 /* axisrot_line_points_soa_unit -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
@@ -5552,22 +5522,18 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 		z[i] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const axisrot__dd X = axisrot__dd_sub_dd(px, a);
 			const axisrot__dd Y = axisrot__dd_sub_dd(py, b);
 			const axisrot__dd Z = axisrot__dd_sub_dd(pz, c);
-			rx[j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t6), axisrot__dd_mul_qq(Y, t9)), axisrot__dd_mul_qq(Z, t12)), px));
-			ry[j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t13), axisrot__dd_mul_qq(Y, t14)), axisrot__dd_mul_qq(Z, t17)), py));
-			rz[j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
+			x[i + j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t6), axisrot__dd_mul_qq(Y, t9)), axisrot__dd_mul_qq(Z, t12)), px));
+			y[i + j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t13), axisrot__dd_mul_qq(Y, t14)), axisrot__dd_mul_qq(Z, t17)), py));
+			z[i + j] = axisrot__dd_round(axisrot__dd_add_qd(axisrot__dd_add_qq(axisrot__dd_add_qq(axisrot__dd_mul_qq(X, t18), axisrot__dd_mul_qq(Y, t19)), axisrot__dd_mul_qq(Z, t20)), pz));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
@@ -5581,8 +5547,8 @@ AXISROT__CLONES void axisrot_line_points_soa_unit(double *x, double *y, double *
 }
 
 /* axisrot_paper_line_points_soa_unit -- paper style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 31.04 ulps normwise against the article's unit
@@ -5632,19 +5598,15 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
 		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 	for (; i + 8 <= n; i += 8) {
-		double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const double px = x[i + j], py = y[i + j], pz = z[i + j];
-			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
-			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
-			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
+			x[i + j] = t13 + (px * t4 + py * t7 + pz * t10);
+			y[i + j] = t21 + (px * t14 + py * t16 + pz * t19);
+			z[i + j] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];
@@ -5655,8 +5617,8 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unit(double *x, double *y, do
 }
 
 /* axisrot_fast_line_points_soa_unit -- fast style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 60.78 ulps normwise over every input, proved
@@ -5708,22 +5670,18 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unit(double *x, double *y, dou
 		z[i] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
 	}
 	for (; i + 8 <= n; i += 8) {
-		double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = px - a;
 			const double Y = py - b;
 			const double Z = pz - c;
-			rx[j] = px + (fma(Z, t11, fma(X, t5, Y * t8)));
-			ry[j] = py + (fma(Z, t16, fma(X, t12, Y * t13)));
-			rz[j] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
+			x[i + j] = px + (fma(Z, t11, fma(X, t5, Y * t8)));
+			y[i + j] = py + (fma(Z, t16, fma(X, t12, Y * t13)));
+			z[i + j] = pz + (fma(Z, t19, fma(X, t17, Y * t18)));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const double px = x[i], py = y[i], pz = z[i];

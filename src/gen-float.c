@@ -4373,7 +4373,9 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
@@ -4382,14 +4384,9 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 			const double t5 = (double)v * Z - (double)w * Y;
 			const double t6 = (double)w * X - (double)u * Z;
 			const double t7 = (double)u * Y - (double)v * X;
-			res[j][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
-			res[j][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
-			res[j][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+			out[i + j][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+			out[i + j][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
 	}
 	for (; i < n; i++) {
@@ -4486,17 +4483,14 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 		out[i][2] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	for (; i + 8 <= n; i += 8) {
-		float res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
-			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
-			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
-			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = t15 + (px * t6 + py * t9 + pz * t12);
+			out[i + j][1] = t23 + (px * t16 + py * t18 + pz * t21);
+			out[i + j][2] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
 	}
 	for (; i < n; i++) {
@@ -4585,20 +4579,17 @@ AXISROT__CLONES int axisrot_fast_line_pointsf(float (*out)[3], const float (*in)
 		out[i][2] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (fma(Z, t11, fma(X, t5, Y * t8))));
-			res[j][1] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
-			res[j][2] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = (float)((double)px + (fma(Z, t11, fma(X, t5, Y * t8))));
+			out[i + j][1] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
+			out[i + j][2] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 		}
 	}
 	for (; i < n; i++) {
@@ -4652,7 +4643,9 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
@@ -4661,14 +4654,9 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 			const double t5 = (double)v * Z - (double)w * Y;
 			const double t6 = (double)w * X - (double)u * Z;
 			const double t7 = (double)u * Y - (double)v * X;
-			res[j][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
-			res[j][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
-			res[j][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+			out[i + j][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+			out[i + j][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
 	}
 	for (; i < n; i++) {
@@ -4737,17 +4725,14 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
 		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 	for (; i + 8 <= n; i += 8) {
-		float res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
-			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
-			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
-			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = t13 + (px * t4 + py * t7 + pz * t10);
+			out[i + j][1] = t21 + (px * t14 + py * t16 + pz * t19);
+			out[i + j][2] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
 	}
 	for (; i < n; i++) {
@@ -4812,20 +4797,17 @@ AXISROT__CLONES void axisrot_fast_line_points_unitf(float (*out)[3], const float
 		out[i][2] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			res[j][0] = (float)((double)px + (fma(Z, t11, fma(X, t5, Y * t8))));
-			res[j][1] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
-			res[j][2] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = (float)((double)px + (fma(Z, t11, fma(X, t5, Y * t8))));
+			out[i + j][1] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
+			out[i + j][2] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 		}
 	}
 	for (; i < n; i++) {
@@ -4840,8 +4822,8 @@ AXISROT__CLONES void axisrot_fast_line_points_unitf(float (*out)[3], const float
 }
 
 /* axisrot_line_points_soaf -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with direction <u,v,w>.
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
    d = <u,v,w> scaled by a power of two.
    Article section 6; derivation: docs/derivation.md#line-point
@@ -4899,7 +4881,9 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
@@ -4908,16 +4892,10 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 			const double t5 = (double)v * Z - (double)w * Y;
 			const double t6 = (double)w * X - (double)u * Z;
 			const double t7 = (double)u * Y - (double)v * X;
-			rx[j] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
-			ry[j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
-			rz[j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
+			x[i + j] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+			y[i + j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+			z[i + j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -4935,8 +4913,8 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 }
 
 /* axisrot_paper_line_points_soaf -- paper style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 48.38 ulps normwise over every input, proved
@@ -5012,19 +4990,15 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 		z[i] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	for (; i + 8 <= n; i += 8) {
-		float rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
-			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
-			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
-			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
+			x[i + j] = t15 + (px * t6 + py * t9 + pz * t12);
+			y[i + j] = t23 + (px * t16 + py * t18 + pz * t21);
+			z[i + j] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -5036,8 +5010,8 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 }
 
 /* axisrot_fast_line_points_soaf -- fast style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
@@ -5110,22 +5084,18 @@ AXISROT__CLONES int axisrot_fast_line_points_soaf(float *x, float *y, float *z, 
 		z[i] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			rx[j] = (float)((double)px + (fma(Z, t11, fma(X, t5, Y * t8))));
-			ry[j] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
-			rz[j] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
+			x[i + j] = (float)((double)px + (fma(Z, t11, fma(X, t5, Y * t8))));
+			y[i + j] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
+			z[i + j] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -5140,8 +5110,8 @@ AXISROT__CLONES int axisrot_fast_line_points_soaf(float *x, float *y, float *z, 
 }
 
 /* axisrot_line_points_soa_unitf -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
@@ -5177,7 +5147,9 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
@@ -5186,16 +5158,10 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 			const double t5 = (double)v * Z - (double)w * Y;
 			const double t6 = (double)w * X - (double)u * Z;
 			const double t7 = (double)u * Y - (double)v * X;
-			rx[j] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
-			ry[j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
-			rz[j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
+			x[i + j] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+			y[i + j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+			z[i + j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -5212,8 +5178,8 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 }
 
 /* axisrot_paper_line_points_soa_unitf -- paper style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 31.04 ulps normwise against the article's unit
@@ -5263,19 +5229,15 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 	for (; i + 8 <= n; i += 8) {
-		float rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
-			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
-			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
-			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
+			x[i + j] = t13 + (px * t4 + py * t7 + pz * t10);
+			y[i + j] = t21 + (px * t14 + py * t16 + pz * t19);
+			z[i + j] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -5286,8 +5248,8 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 }
 
 /* axisrot_fast_line_points_soa_unitf -- fast style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 0.5001 ulps normwise over every input, proved
@@ -5339,22 +5301,18 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitf(float *x, float *y, floa
 		z[i] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
 			const double Z = (double)pz - (double)c;
-			rx[j] = (float)((double)px + (fma(Z, t11, fma(X, t5, Y * t8))));
-			ry[j] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
-			rz[j] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
+			x[i + j] = (float)((double)px + (fma(Z, t11, fma(X, t5, Y * t8))));
+			y[i + j] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
+			z[i + j] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];

@@ -4672,20 +4672,17 @@ AXISROT__CLONES int axisrot_line_pointsl(long double (*out)[3], const long doubl
 		out[i][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
 			const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
 			const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
-			res[j][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t12), axisrot__ddl_mul_qq(Y, t15)), axisrot__ddl_mul_qq(Z, t18)), px));
-			res[j][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t19), axisrot__ddl_mul_qq(Y, t20)), axisrot__ddl_mul_qq(Z, t23)), py));
-			res[j][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t12), axisrot__ddl_mul_qq(Y, t15)), axisrot__ddl_mul_qq(Z, t18)), px));
+			out[i + j][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t19), axisrot__ddl_mul_qq(Y, t20)), axisrot__ddl_mul_qq(Z, t23)), py));
+			out[i + j][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
 		}
 	}
 	for (; i < n; i++) {
@@ -4779,17 +4776,14 @@ AXISROT__CLONES int axisrot_paper_line_pointsl(long double (*out)[3], const long
 		out[i][2] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
-			res[j][0] = t15 + (px * t6 + py * t9 + pz * t12);
-			res[j][1] = t23 + (px * t16 + py * t18 + pz * t21);
-			res[j][2] = t27 + (px * t24 + py * t25 + pz * t26);
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = t15 + (px * t6 + py * t9 + pz * t12);
+			out[i + j][1] = t23 + (px * t16 + py * t18 + pz * t21);
+			out[i + j][2] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
 	}
 	for (; i < n; i++) {
@@ -4881,20 +4875,17 @@ AXISROT__CLONES int axisrot_fast_line_pointsl(long double (*out)[3], const long 
 		out[i][2] = pz + (X * t21 + Y * t22 + Z * t23);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * t9 + Y * t12 + Z * t15);
-			res[j][1] = py + (X * t16 + Y * t17 + Z * t20);
-			res[j][2] = pz + (X * t21 + Y * t22 + Z * t23);
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = px + (X * t9 + Y * t12 + Z * t15);
+			out[i + j][1] = py + (X * t16 + Y * t17 + Z * t20);
+			out[i + j][2] = pz + (X * t21 + Y * t22 + Z * t23);
 		}
 	}
 	for (; i < n; i++) {
@@ -4963,20 +4954,17 @@ AXISROT__CLONES void axisrot_line_points_unitl(long double (*out)[3], const long
 		out[i][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
 			const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
 			const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
-			res[j][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t6), axisrot__ddl_mul_qq(Y, t9)), axisrot__ddl_mul_qq(Z, t12)), px));
-			res[j][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t13), axisrot__ddl_mul_qq(Y, t14)), axisrot__ddl_mul_qq(Z, t17)), py));
-			res[j][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t6), axisrot__ddl_mul_qq(Y, t9)), axisrot__ddl_mul_qq(Z, t12)), px));
+			out[i + j][1] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t13), axisrot__ddl_mul_qq(Y, t14)), axisrot__ddl_mul_qq(Z, t17)), py));
+			out[i + j][2] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
 		}
 	}
 	for (; i < n; i++) {
@@ -5042,17 +5030,14 @@ AXISROT__CLONES void axisrot_paper_line_points_unitl(long double (*out)[3], cons
 		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
-			res[j][0] = t13 + (px * t4 + py * t7 + pz * t10);
-			res[j][1] = t21 + (px * t14 + py * t16 + pz * t19);
-			res[j][2] = t26 + (px * t22 + py * t23 + pz * t25);
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = t13 + (px * t4 + py * t7 + pz * t10);
+			out[i + j][1] = t21 + (px * t14 + py * t16 + pz * t19);
+			out[i + j][2] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
 	}
 	for (; i < n; i++) {
@@ -5116,20 +5101,17 @@ AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const
 		out[i][2] = pz + (X * t18 + Y * t19 + Z * t20);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			res[j][0] = px + (X * t6 + Y * t9 + Z * t12);
-			res[j][1] = py + (X * t13 + Y * t14 + Z * t17);
-			res[j][2] = pz + (X * t18 + Y * t19 + Z * t20);
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = px + (X * t6 + Y * t9 + Z * t12);
+			out[i + j][1] = py + (X * t13 + Y * t14 + Z * t17);
+			out[i + j][2] = pz + (X * t18 + Y * t19 + Z * t20);
 		}
 	}
 	for (; i < n; i++) {
@@ -5144,8 +5126,8 @@ AXISROT__CLONES void axisrot_fast_line_points_unitl(long double (*out)[3], const
 }
 
 /* axisrot_line_points_soal -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#line-point
@@ -5226,22 +5208,18 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 		z[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
 			const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
 			const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
-			rx[j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t12), axisrot__ddl_mul_qq(Y, t15)), axisrot__ddl_mul_qq(Z, t18)), px));
-			ry[j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t19), axisrot__ddl_mul_qq(Y, t20)), axisrot__ddl_mul_qq(Z, t23)), py));
-			rz[j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
+			x[i + j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t12), axisrot__ddl_mul_qq(Y, t15)), axisrot__ddl_mul_qq(Z, t18)), px));
+			y[i + j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t19), axisrot__ddl_mul_qq(Y, t20)), axisrot__ddl_mul_qq(Z, t23)), py));
+			z[i + j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t24), axisrot__ddl_mul_qq(Y, t25)), axisrot__ddl_mul_qq(Z, t26)), pz));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
@@ -5256,8 +5234,8 @@ AXISROT__CLONES int axisrot_line_points_soal(long double *x, long double *y, lon
 }
 
 /* axisrot_paper_line_points_soal -- paper style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 52.49 ulps normwise over every input, proved
@@ -5333,19 +5311,15 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 		z[i] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
-			rx[j] = t15 + (px * t6 + py * t9 + pz * t12);
-			ry[j] = t23 + (px * t16 + py * t18 + pz * t21);
-			rz[j] = t27 + (px * t24 + py * t25 + pz * t26);
+			x[i + j] = t15 + (px * t6 + py * t9 + pz * t12);
+			y[i + j] = t23 + (px * t16 + py * t18 + pz * t21);
+			z[i + j] = t27 + (px * t24 + py * t25 + pz * t26);
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
@@ -5357,8 +5331,8 @@ AXISROT__CLONES int axisrot_paper_line_points_soal(long double *x, long double *
 }
 
 /* axisrot_fast_line_points_soal -- fast style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#line-point
    Rounding error: at most 87.15 ulps normwise over every input, proved
@@ -5435,22 +5409,18 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
 		z[i] = pz + (X * t21 + Y * t22 + Z * t23);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			rx[j] = px + (X * t9 + Y * t12 + Z * t15);
-			ry[j] = py + (X * t16 + Y * t17 + Z * t20);
-			rz[j] = pz + (X * t21 + Y * t22 + Z * t23);
+			x[i + j] = px + (X * t9 + Y * t12 + Z * t15);
+			y[i + j] = py + (X * t16 + Y * t17 + Z * t20);
+			z[i + j] = pz + (X * t21 + Y * t22 + Z * t23);
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
@@ -5465,8 +5435,8 @@ AXISROT__CLONES int axisrot_fast_line_points_soal(long double *x, long double *y
 }
 
 /* axisrot_line_points_soa_unitl -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
@@ -5518,22 +5488,18 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 		z[i] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const axisrot__ddl X = axisrot__ddl_sub_dd(px, a);
 			const axisrot__ddl Y = axisrot__ddl_sub_dd(py, b);
 			const axisrot__ddl Z = axisrot__ddl_sub_dd(pz, c);
-			rx[j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t6), axisrot__ddl_mul_qq(Y, t9)), axisrot__ddl_mul_qq(Z, t12)), px));
-			ry[j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t13), axisrot__ddl_mul_qq(Y, t14)), axisrot__ddl_mul_qq(Z, t17)), py));
-			rz[j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
+			x[i + j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t6), axisrot__ddl_mul_qq(Y, t9)), axisrot__ddl_mul_qq(Z, t12)), px));
+			y[i + j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t13), axisrot__ddl_mul_qq(Y, t14)), axisrot__ddl_mul_qq(Z, t17)), py));
+			z[i + j] = axisrot__ddl_round(axisrot__ddl_add_qd(axisrot__ddl_add_qq(axisrot__ddl_add_qq(axisrot__ddl_mul_qq(X, t18), axisrot__ddl_mul_qq(Y, t19)), axisrot__ddl_mul_qq(Z, t20)), pz));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
@@ -5547,8 +5513,8 @@ AXISROT__CLONES void axisrot_line_points_soa_unitl(long double *x, long double *
 }
 
 /* axisrot_paper_line_points_soa_unitl -- paper style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>.
    Each point M (x, y, z, 1), M the article's matrix.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 35.06 ulps normwise against the article's unit
@@ -5598,19 +5564,15 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
 		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
-			rx[j] = t13 + (px * t4 + py * t7 + pz * t10);
-			ry[j] = t21 + (px * t14 + py * t16 + pz * t19);
-			rz[j] = t26 + (px * t22 + py * t23 + pz * t25);
+			x[i + j] = t13 + (px * t4 + py * t7 + pz * t10);
+			y[i + j] = t21 + (px * t14 + py * t16 + pz * t19);
+			z[i + j] = t26 + (px * t22 + py * t23 + pz * t25);
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];
@@ -5621,8 +5583,8 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitl(long double *x, long do
 }
 
 /* axisrot_fast_line_points_soa_unitl -- fast style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once.
    Article section 6; derivation: docs/derivation.md#unit-line-point
    Rounding error: at most 168.4 ulps normwise over every input, proved
@@ -5673,22 +5635,18 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitl(long double *x, long dou
 		z[i] = pz + (X * t18 + Y * t19 + Z * t20);
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const long double X = px - a;
 			const long double Y = py - b;
 			const long double Z = pz - c;
-			rx[j] = px + (X * t6 + Y * t9 + Z * t12);
-			ry[j] = py + (X * t13 + Y * t14 + Z * t17);
-			rz[j] = pz + (X * t18 + Y * t19 + Z * t20);
+			x[i + j] = px + (X * t6 + Y * t9 + Z * t12);
+			y[i + j] = py + (X * t13 + Y * t14 + Z * t17);
+			z[i + j] = pz + (X * t18 + Y * t19 + Z * t20);
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];

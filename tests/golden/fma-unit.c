@@ -1200,20 +1200,17 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 		out[i][2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const md__ddl X = md__ddl_sub_dd(px, a);
 			const md__ddl Y = md__ddl_sub_dd(py, b);
 			const md__ddl Z = md__ddl_sub_dd(pz, c);
-			res[j][0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t6), md__ddl_mul_qq(Y, t9)), md__ddl_mul_qq(Z, t12)), px));
-			res[j][1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t13), md__ddl_mul_qq(Y, t14)), md__ddl_mul_qq(Z, t17)), py));
-			res[j][2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t6), md__ddl_mul_qq(Y, t9)), md__ddl_mul_qq(Z, t12)), px));
+			out[i + j][1] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t13), md__ddl_mul_qq(Y, t14)), md__ddl_mul_qq(Z, t17)), py));
+			out[i + j][2] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
 		}
 	}
 	for (; i < n; i++) {
@@ -1228,8 +1225,8 @@ void md_line_points_unitl(long double (*out)[3], const long double (*in)[3],
 }
 
 /* md_line_points_soa_unitl -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + D (p - P1), D = R - I computed once, in double-word
    arithmetic, p - P1 exact, each point rounded once.
    Article section 6; derivation: docs/derivation.md#unit-line-point */
@@ -1281,22 +1278,18 @@ void md_line_points_soa_unitl(long double *x, long double *y, long double *z,
 		z[i] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
 	}
 	for (; i + 8 <= n; i += 8) {
-		long double rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const long double px = x[i + j], py = y[i + j], pz = z[i + j];
 			const md__ddl X = md__ddl_sub_dd(px, a);
 			const md__ddl Y = md__ddl_sub_dd(py, b);
 			const md__ddl Z = md__ddl_sub_dd(pz, c);
-			rx[j] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t6), md__ddl_mul_qq(Y, t9)), md__ddl_mul_qq(Z, t12)), px));
-			ry[j] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t13), md__ddl_mul_qq(Y, t14)), md__ddl_mul_qq(Z, t17)), py));
-			rz[j] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
+			x[i + j] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t6), md__ddl_mul_qq(Y, t9)), md__ddl_mul_qq(Z, t12)), px));
+			y[i + j] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t13), md__ddl_mul_qq(Y, t14)), md__ddl_mul_qq(Z, t17)), py));
+			z[i + j] = md__ddl_round(md__ddl_add_qd(md__ddl_add_qq(md__ddl_add_qq(md__ddl_mul_qq(X, t18), md__ddl_mul_qq(Y, t19)), md__ddl_mul_qq(Z, t20)), pz));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const long double px = x[i], py = y[i], pz = z[i];

@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_5d5db28d_H
-#define gl_rot_ROTATIONS_5d5db28d_H
+#ifndef gl_rot_ROTATIONS_16205ecd_H
+#define gl_rot_ROTATIONS_16205ecd_H
 
 #include <float.h>
 #include <math.h>
@@ -2241,7 +2241,9 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
@@ -2250,14 +2252,9 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 			const double t5 = (double)v * Z - (double)w * Y;
 			const double t6 = (double)w * X - (double)u * Z;
 			const double t7 = (double)u * Y - (double)v * X;
-			res[j][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
-			res[j][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
-			res[j][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+			out[i + j][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+			out[i + j][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
 	}
 	for (; i < n; i++) {
@@ -2311,7 +2308,9 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float res[8][3];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
@@ -2320,14 +2319,9 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 			const double t5 = (double)v * Z - (double)w * Y;
 			const double t6 = (double)w * X - (double)u * Z;
 			const double t7 = (double)u * Y - (double)v * X;
-			res[j][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
-			res[j][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
-			res[j][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
-		}
-		for (size_t j = 0; j < 8; j++) {
-			out[i + j][0] = res[j][0];
-			out[i + j][1] = res[j][1];
-			out[i + j][2] = res[j][2];
+			out[i + j][0] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+			out[i + j][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+			out[i + j][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
 	}
 	for (; i < n; i++) {
@@ -2345,8 +2339,8 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 }
 
 /* gl_rot_line_points_soaf -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with direction <u,v,w>.
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1,
    d = <u,v,w> scaled by a power of two.
    Article section 6; derivation: docs/derivation.md#line-point */
@@ -2401,7 +2395,9 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
@@ -2410,16 +2406,10 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 			const double t5 = (double)v * Z - (double)w * Y;
 			const double t6 = (double)w * X - (double)u * Z;
 			const double t7 = (double)u * Y - (double)v * X;
-			rx[j] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
-			ry[j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
-			rz[j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
+			x[i + j] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+			y[i + j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+			z[i + j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -2437,8 +2427,8 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 }
 
 /* gl_rot_line_points_soa_unitf -- accurate style.
-   Rotate in place n points stored as three arrays x, y, z by theta about
-   the line through (a,b,c) with unit direction <u,v,w>.
+   Rotate in place n points stored as three arrays x, y, z that do not
+   overlap by theta about the line through (a,b,c) with unit direction <u,v,w>.
    Each point p + St (d x q) + (Kt d) x (d x q), q = p - P1, d = <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point */
 static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, size_t n,
@@ -2471,7 +2461,9 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
 	for (; i + 8 <= n; i += 8) {
-		float rx[8], ry[8], rz[8];
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
+#pragma GCC ivdep
+#endif
 		for (size_t j = 0; j < 8; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
@@ -2480,16 +2472,10 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 			const double t5 = (double)v * Z - (double)w * Y;
 			const double t6 = (double)w * X - (double)u * Z;
 			const double t7 = (double)u * Y - (double)v * X;
-			rx[j] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
-			ry[j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
-			rz[j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
+			x[i + j] = (float)((double)px + (t3 * t7 - t4 * t6 + St * t5));
+			y[i + j] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
+			z[i + j] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 		}
-		for (size_t j = 0; j < 8; j++)
-			x[i + j] = rx[j];
-		for (size_t j = 0; j < 8; j++)
-			y[i + j] = ry[j];
-		for (size_t j = 0; j < 8; j++)
-			z[i + j] = rz[j];
 	}
 	for (; i < n; i++) {
 		const float px = x[i], py = y[i], pz = z[i];
@@ -2509,4 +2495,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 #pragma float_control(pop)
 #endif
 
-#endif /* gl_rot_ROTATIONS_5d5db28d_H */
+#endif /* gl_rot_ROTATIONS_16205ecd_H */
