@@ -860,16 +860,50 @@ static int formula_bound(const subject_t *sj)
 	return sj->unit && !strcmp(sj->style, "paper");
 }
 
+/* The largest normwise errors (M_HELD) subject t measured, sampled and at
+   the corpus (-1: none) */
+static void held_maxima(const acc_t *acc, int t, long double *sampled, long double *searched)
+{
+	*sampled = 0;
+	*searched = -1;
+	for (int k = 0; k < NDOMAINS; k++) {
+		const acc_t *x = &acc[k * nsubjects + t];
+		if (domains[k].subnormal || !x->measured)
+			continue;
+		if (domains[k].corpus)
+			*searched = x->max[M_HELD];
+		else
+			*sampled = fmaxl(*sampled, x->max[M_HELD]);
+	}
+}
+
+/* A Jacobian's point function, of the same type and style (its point is
+   that function's, bit for bit: tests/t-jacobian.c), or -1 */
+static int point_subject(const subject_t *sj)
+{
+	const char *point = !strcmp(sj->name, "line_point_jacobian") ? "line_point"
+			    : !strcmp(sj->name, "axis_point_jacobian") ? "axis_point" : NULL;
+	for (int t = 0; point && t < nsubjects; t++)
+		if (!strcmp(subjects[t].name, point) && subjects[t].prec == sj->prec
+		    && !strcmp(subjects[t].style, sj->style))
+			return t;
+	return -1;
+}
+
 /* The bounds proved (docs/bounds.tsv) and certified by Gappa
    (docs/gappa.tsv) beside the largest normwise error measured on the
-   domains of the normal range, and their ratios. */
+   domains of the normal range, and their ratios.  A Jacobian's bound
+   holds its point too, so its row counts its point's errors, measured as
+   the point function's. */
 static void proved_section(FILE *out, const acc_t *acc, const char *proved, const char *certified)
 {
 	fputs("\n## Proved against measured\n\nThe proved bound (docs/bounds.md, `axisrot-gen bounds`) and the "
 	      "bound Gappa certifies (`make prove-bounds`) of each function that has one, beside the largest "
 	      "normwise error measured over the random domains of the normal range (sampled) and at the inputs "
 	      "the search found (domain `searched`), in ulps; the ratios, to the larger of the two, say how far "
-	      "the errors found are from the worst case the proofs allow. The proofs assume no underflow: a "
+	      "the errors found are from the worst case the proofs allow. A Jacobian's bound holds its point too, "
+	      "so its row counts its point's errors, which are the point function's (bit for bit, "
+	      "tests/t-jacobian.c). The proofs assume no underflow: a "
 	      "Jacobian's derivatives in the direction, whose unit s/|<u,v,w>| can be below 2^-916 (a direction "
 	      "longer than about 2^916 times the positions' scale, in double; 2^-16254 in long double) while "
 	      "the results are normal, are left out of these maxima there, as the double-word's lo parts and a "
@@ -881,17 +915,17 @@ static void proved_section(FILE *out, const acc_t *acc, const char *proved, cons
 		const subject_t *sj = &subjects[t];
 		const char *type = sj->prec == 0 ? "double" : sj->prec == 1 ? "float" : "long-double";
 		double p = bound_in(proved, 5, sj->name, type, sj->style), g = bound_in(certified, 4, sj->name, type, sj->style);
-		long double m = 0, sampled = 0, searched = -1;
+		long double m = 0, sampled, searched;
+		int pt = point_subject(sj);
 		if (!p && !g)
 			continue;
-		for (int k = 0; k < NDOMAINS; k++) {
-			const acc_t *x = &acc[k * nsubjects + t];
-			if (domains[k].subnormal || !x->measured)
-				continue;
-			if (domains[k].corpus)
-				searched = x->max[M_HELD];
-			else
-				sampled = fmaxl(sampled, x->max[M_HELD]);
+		held_maxima(acc, t, &sampled, &searched);
+		if (pt >= 0) {
+			long double ps, pc;
+			held_maxima(acc, pt, &ps, &pc);
+			sampled = fmaxl(sampled, ps);
+			if (pc >= 0)
+				searched = fmaxl(searched, pc);
 		}
 		m = fmaxl(sampled, searched);
 		fprintf(out, "| `%s` | %s | %s | %.3Lg |", sj->name, prec_names[sj->prec], sj->style, sampled);

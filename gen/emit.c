@@ -1105,8 +1105,8 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	   store forwarding.  In L1 (n = 1000, this project's AVX-512
 	   machine, each clone called directly), fast_line_points_soa_unit's
 	   AVX2 clone took 1.93 ns a point, 0.82 without the copy in and
-	   0.40 without either, its AVX-512 clone 0.29, 0.26 and 0.26;
-	   fast_line_points_unit's AVX2 clone 1.14, 0.80 and 0.74; every
+	   0.40 without either, its AVX-512 clone 0.29, 0.26 and 0.23;
+	   fast_line_points_unit's AVX2 clone 1.14, 0.80 and 0.75; every
 	   result the same bits. */
 	fputs("\tsize_t i = 0;\n", out);
 	/* the remainder's expressions, printed first for the points before

@@ -149,8 +149,8 @@
        rz_deg               -        -        -        0.2501   0.2501   0.2501
        xyz_deg              -        -        -        2.251    0.2501   2.251
        zyx_deg              -        -        -        2.251    0.2501   2.251
-       line_point_jacobian  -        -        -        73.99    0.5001   93.35
-       axis_point_jacobian  -        -        -        31.23    0.5001   40.94
+       line_point_jacobian  -        -        -        73.92    0.5001   93.35
+       axis_point_jacobian  -        -        -        30.7     0.5001   40.94
        line_matrix_dtheta   -        -        -        9.066    0.5001   16.61
        line_points          48.38    48.38    52.49    69.01    0.5001   87.15
        line_points_unit     31.04    31.04    35.06    60.78    0.5001   168.4

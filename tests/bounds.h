@@ -1065,7 +1065,6 @@
 {"double", "accurate", "line_point_jacobian", "norm", 0.5007}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.43 */
 {"double", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
-{"double", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"double", "fast", "axis_point_jacobian", "J-norm", 2}, /* measured 1.83 */
 {"double", "fast", "axis_point_jacobian", "norm", 5.2}, /* measured 4.87 */
 {"double", "fast", "line_matrix_dtheta", "norm", 2.1}, /* measured 1.93 */
@@ -1075,7 +1074,6 @@
 {"double", "fast", "line_point_jacobian", "norm", 4.8}, /* measured 4.51 */
 {"double", "fast", "line_point_jacobian", "scale-free", 0.6}, /* measured 0.555 */
 {"double", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
-{"double", "fast", "line_point_jacobian", "vs-point", 2.1}, /* measured 2 */
 {"float", "accurate", "axis_point_jacobian", "J-norm", 0.5001}, /* measured 0.5, proved */
 {"float", "accurate", "axis_point_jacobian", "norm", 0.5001}, /* measured 0.499, proved */
 {"float", "accurate", "line_matrix_dtheta", "norm", 0.5001}, /* measured 0.5, proved */
@@ -1085,7 +1083,6 @@
 {"float", "accurate", "line_point_jacobian", "norm", 0.5001}, /* measured 0.499, proved */
 {"float", "accurate", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.456 */
 {"float", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
-{"float", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"float", "fast", "axis_point_jacobian", "J-norm", 0.5001}, /* measured 0.5, proved */
 {"float", "fast", "axis_point_jacobian", "norm", 0.5001}, /* measured 0.498, proved */
 {"float", "fast", "line_matrix_dtheta", "norm", 0.5001}, /* measured 0.5, proved */
@@ -1095,7 +1092,6 @@
 {"float", "fast", "line_point_jacobian", "norm", 0.5001}, /* measured 0.498, proved */
 {"float", "fast", "line_point_jacobian", "scale-free", 0.5}, /* measured 0.44 */
 {"float", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
-{"float", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"long double", "accurate", "axis_point_jacobian", "J-norm", 0.5003}, /* measured 0.5, proved */
 {"long double", "accurate", "axis_point_jacobian", "norm", 0.5003}, /* measured 0.5, proved */
 {"long double", "accurate", "line_matrix_dtheta", "norm", 0.5001}, /* measured 0.497, proved */
@@ -1105,7 +1101,6 @@
 {"long double", "accurate", "line_point_jacobian", "norm", 0.5007}, /* measured 0.5, proved */
 {"long double", "accurate", "line_point_jacobian", "scale-free", 1.2}, /* measured 1.12 */
 {"long double", "accurate", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
-{"long double", "accurate", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"long double", "fast", "axis_point_jacobian", "J-norm", 2.5}, /* measured 2.31 */
 {"long double", "fast", "axis_point_jacobian", "norm", 5.9}, /* measured 5.58 */
 {"long double", "fast", "line_matrix_dtheta", "norm", 1.9}, /* measured 1.78 */
@@ -1115,7 +1110,6 @@
 {"long double", "fast", "line_point_jacobian", "norm", 4.9}, /* measured 4.65 */
 {"long double", "fast", "line_point_jacobian", "scale-free", 1.2}, /* measured 1.1 */
 {"long double", "fast", "line_point_jacobian", "translation-sum", 0.6}, /* measured 0.5 */
-{"long double", "fast", "line_point_jacobian", "vs-point", 0}, /* measured 0 */
 {"double", "accurate", "line_matrix", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "paper", "line_matrix", "norm-subnormal", 2.4}, /* measured 2.2 */
@@ -1202,13 +1196,13 @@
 {"double", "accurate", "line_point_jacobian", "audit-norm", 0.5007}, /* measured 0.5, proved */
 {"double", "accurate", "line_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5007}, /* measured 0.528, proved */
-{"double", "fast", "line_point_jacobian", "audit-norm", 2.1}, /* measured 1.94 */
+{"double", "fast", "line_point_jacobian", "audit-norm", 2.2}, /* measured 2.07 */
 {"double", "fast", "line_point_jacobian", "audit-norm-subnormal", 1.6}, /* measured 1.5 */
 {"double", "fast", "line_point_jacobian", "audit-norm-searched", 3.5}, /* measured 3.31 */
 {"double", "accurate", "axis_point_jacobian", "audit-norm", 0.5003}, /* measured 0.498, proved */
 {"double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5003}, /* measured 0.506, proved */
-{"double", "fast", "axis_point_jacobian", "audit-norm", 2}, /* measured 1.86 */
+{"double", "fast", "axis_point_jacobian", "audit-norm", 2.2}, /* measured 2.07 */
 {"double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 1.5}, /* measured 1.38 */
 {"double", "fast", "axis_point_jacobian", "audit-norm-searched", 4.2}, /* measured 3.92 */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm", 0.5001}, /* measured 0.494, proved */

@@ -16,6 +16,8 @@ typedef struct {
 	int (*line_matrix_dtheta)(T[4][4], T, T, T, T, T, T, T);
 	int (*line_point)(T[3], T, T, T, T, T, T, T, T, T, T);
 	void (*line_point_unit)(T[3], T, T, T, T, T, T, T, T, T, T);   /* in the table, not used */
+	int (*axis_point)(T[3], T, T, T, T, T, T, T);
+	void (*axis_point_unit)(T[3], T, T, T, T, T, T, T);            /* in the table, not used */
 } SFX(jac_api_t);
 
 #define API_FIELD_J3_XLDA API_TAKE
@@ -27,7 +29,7 @@ typedef struct {
 #define API_FIELD_AOS_LDA API_SKIP
 #define API_FIELD_SOA_LDA API_SKIP
 #define API_FIELD_M3_DA API_SKIP
-#define API_FIELD_P3_XDA API_SKIP
+#define API_FIELD_P3_XDA API_TAKE
 #define API_FIELD_M4_A API_SKIP
 #define API_FIELD_M4_AAA API_SKIP
 #define API_FIELD_M4_L API_SKIP
@@ -40,6 +42,19 @@ typedef struct {
 #define API_FIELD_M4_GGG API_SKIP
 static const SFX(jac_api_t) SFX(jac_apis)[API_NSTYLES] = {API_STYLES, AXISROT_CATALOG(API_ENTRY)};
 #undef API_FIELD_P3_XLDA
+#undef API_FIELD_P3_XDA
+
+/* The Jacobian function's point is the point function's, bit for bit (a
+   zero's sign too): none of the fast style's fmas may differ */
+static void SFX(same_point)(const char *st, const char *name, const T p[3], const T q[3])
+{
+	for (int i = 0; i < 3; i++) {
+		char what[256];
+		snprintf(what, sizeof what, "%s %s %s: p[%d] = %La, the point function's %La", TNAME, st, name, i,
+			 (long double)p[i], (long double)q[i]);
+		measure_require(p[i] == q[i] && !signbit(p[i]) == !signbit(q[i]), what);
+	}
+}
 
 /* The normwise error of column k of J (n columns) in ulps of its largest
    entry or, if larger, of 1 for the columns of x, y, z and P1 (they are
@@ -98,8 +113,7 @@ static void SFX(jac_sample_style)(const SFX(jac_api_t) *api, int iter)
 	}
 	/* the same point as line_point computes it, bit for bit */
 	ck_assert_int_eq(api->line_point(q, X[0], X[1], X[2], P[0], P[1], P[2], g[0], g[1], g[2], th), AXISROT_OK);
-	measure(metric(TNAME, st, "line_point_jacobian", "vs-point"),
-		fmaxl(fmaxl(ulps_of(p[0], q[0], s, EPS), ulps_of(p[1], q[1], s, EPS)), ulps_of(p[2], q[2], s, EPS)));
+	SFX(same_point)(st, "line_point_jacobian", p, q);
 	/* the facts: J_x + J_P1 = I (moving the point and the line together
 	   moves p with them), and the direction's columns are orthogonal to
 	   the direction (J_u u = 0, its length does not matter) */
@@ -116,8 +130,10 @@ static void SFX(jac_sample_style)(const SFX(jac_api_t) *api, int iter)
 		measure(metric(TNAME, st, "line_point_jacobian", "translation-sum"), worst);
 		measure(metric(TNAME, st, "line_point_jacobian", "scale-free"), ortho);
 	}
-	/* about the axis */
+	/* about the axis, the point as axis_point computes it */
 	ck_assert_int_eq(api->axis_point_jacobian(p, JA, X[0], X[1], X[2], g[0], g[1], g[2], th), AXISROT_OK);
+	ck_assert_int_eq(api->axis_point(q, X[0], X[1], X[2], g[0], g[1], g[2], th), AXISROT_OK);
+	SFX(same_point)(st, "axis_point_jacobian", p, q);
 	ref_point_jacobian(pe, pt, Je, Jt, X[0], X[1], X[2], 0, 0, 0, g[0], g[1], g[2], th);
 	s = 0;
 	for (int i = 0; i < 3; i++)

@@ -123,6 +123,13 @@ void measure(metric_t *m, long double v)
 			     " %s", m->key, v, m->bound, (unsigned long long)rng_seed, context_iteration, context);
 }
 
+void measure_require(int ok, const char *what)
+{
+	if (!ok)
+		ck_abort_msg("%s; replay: AXISROT_SEED=%llu AXISROT_ITERATION=%d; %s", what,
+			     (unsigned long long)rng_seed, context_iteration, context);
+}
+
 static int by_key(const void *x, const void *y)
 {
 	return strcmp((*(metric_t *const *)x)->key, (*(metric_t *const *)y)->key);

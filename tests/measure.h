@@ -18,6 +18,10 @@ void measure(metric_t *m, long double ulps);
 /* The inputs of the current sample, printed on failure (printf format;
    use %La for every value). */
 void measure_context(int iteration, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* A fact that must hold exactly (no bound to learn): when ok is 0, fail
+   with what, the seed, the iteration and the inputs, even with
+   AXISROT_MEASURE=1. */
+void measure_require(int ok, const char *what);
 /* One line per metric: "measure|prec|style|fn|what|max|p99.9|bound|count". */
 void measure_report(FILE *out);
 
