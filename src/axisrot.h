@@ -617,10 +617,11 @@ void axisrot_zyx_degl(long double m[4][4], long double alpha, long double beta,
    untouched on every error.  Measured against dual numbers in MPFR
    (docs/testing.md), normwise per column (in ulps of its largest entry or
    of its unit: 1, the problem's scale, or that over |u,v,w|): the accurate
-   style within 1 ulp in every type; the fast style, within 3.5 ulps in
-   double and long double (0.5 in float, computed in double), computes the
-   point and its derivatives in the point and P1 (entries of R and I - R)
-   in plain arithmetic, the point bit for bit the fast point function's,
+   style within 1 ulp in every type; the fast style, within 4 ulps in
+   double and long double (3.9 at worst, about an axis in double; 0.5 in
+   float, computed in double), computes the point and its derivatives in
+   the point and P1 (entries of R and I - R) in plain arithmetic, the
+   point bit for bit the fast point function's,
    and the others in double-word arithmetic from the same plain sin and
    cos, in about 0.6 of the accurate style's time; small angles lose nothing
    (dp/dtheta at theta = 1e-300 to the ulp).  Proved in the same units
