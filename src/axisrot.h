@@ -360,13 +360,12 @@ int axisrot_two_point_matrixl(long double m[4][4], long double a, long double b,
    computed once (see above).  axisrot_line_points reads and writes (x,y,z)
    triples (out may equal in, or not overlap it at all);
    axisrot_line_points_soa rotates in place three arrays that do not
-   overlap.  Every
-   argument and every coordinate is checked before anything is written:
-   AXISROT_EINVAL (NaN or infinite), AXISROT_EZERO, or AXISROT_ERANGE when a
-   magnitude exceeds the type's MAX / 32 (below that no result overflows).
-   "Nothing written on error" has a floor: the input is read twice
-   (checked, then rotated) and the output written once, at best 1.5 times
-   a memcpy of the array.  The _unit batches check nothing (void): one
+   overlap.  Every argument and every coordinate is checked before
+   anything is written: AXISROT_EINVAL (NaN or infinite), AXISROT_EZERO, or
+   AXISROT_ERANGE when a magnitude exceeds the type's MAX / 32 (below that
+   no result overflows).  "Nothing written on error" has a floor: the
+   input is read twice (checked, then rotated) and the output written
+   once, at best 1.5 times a memcpy of the array.  The _unit batches check nothing (void): one
    read and one write, a memcpy's floor (docs/performance.md measures
    both).  Past 4096 points the batches take the first few points one by
    one, until the rest of the input starts on a 64-byte line, wherever the
