@@ -226,10 +226,14 @@ static int uses_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, pre
    point and P1 (entries of R and I - R) in plain arithmetic, as the point
    function computes them; the other derivatives, polynomials of degree up
    to five whose plain evaluation loses some 6 ulps, in double-word
-   arithmetic from the same plain sin and cos (print_fast_derived). */
-static int fast_derived_dd(const emit_opts_t *o, const fn_spec_t *fn, style_t style, prec_id prec)
+   arithmetic from the same plain sin and cos (print_fast_derived).  Not
+   --plain's, which changes the accurate style only: their tree is built,
+   and its fmas planned (fma.c), for that split, and printed whole in
+   plain arithmetic it was not the tree proved ("the printed C is not the
+   proved tree", and nothing written). */
+static int fast_derived_dd(const fn_spec_t *fn, style_t style, prec_id prec)
 {
-	return fn_fast_double_word_part(fn, style, prec) && !o->plain;
+	return fn_fast_double_word_part(fn, style, prec);
 }
 
 /* Does the function take sin and cos of radians from the helper of
@@ -295,7 +299,7 @@ static int selected_uses_dd(const emit_opts_t *o, const fn_spec_t *fn, prec_id p
 {
 	return emit_selects(o, fn)
 	       && (((o->styles & fn->styles & STYLE_BIT(STYLE_ACCURATE)) && uses_dd(o, fn, STYLE_ACCURATE, prec))
-		   || ((o->styles & fn->styles & STYLE_BIT(STYLE_FAST)) && fast_derived_dd(o, fn, STYLE_FAST, prec)));
+		   || ((o->styles & fn->styles & STYLE_BIT(STYLE_FAST)) && fast_derived_dd(fn, STYLE_FAST, prec)));
 }
 
 /* Does any function the options select, of the catalog or of the data
@@ -309,7 +313,7 @@ static int any_uses_dd(const emit_opts_t *o, prec_id prec, const fn_spec_t *user
 	if (!((o->types >> prec) & 1))
 		return 0;
 	/* --jacobian's functions are the catalog's or the data file's */
-	if ((o->styles & STYLE_BIT(STYLE_FAST)) && o->njacobian && precs[prec].double_word && !o->plain)
+	if ((o->styles & STYLE_BIT(STYLE_FAST)) && o->njacobian && precs[prec].double_word)
 		return 1;
 	for (int i = 0; i < fn_count; i++)
 		if (selected_uses_dd(o, &fn_catalog[i], prec))
@@ -345,12 +349,21 @@ static void print_sincosd_pair(FILE *out, const char *q, const char *sp, const c
 		"\treturn z;\n}\n#endif\n", helper, s, t, helper, s, t);
 }
 
+/* Are the sine and cosine of degrees the double-word ones rounded?  Where
+   the type has double-words, but with --plain: in every style alike, and
+   whatever else is emitted (the fast style's derivatives keep their
+   double-word part under --plain). */
+static int degrees_dd(const emit_opts_t *o, prec_id prec)
+{
+	return !o->plain && precs[prec].double_word;
+}
+
 /* The helpers of angles in degrees, for each type that evaluates them:
    HELPER_sinvers_deg (sin and 1 - cos, in plain arithmetic, for the fast
    style and --plain), HELPER_sind and HELPER_cosd (the double-word ones
-   rounded where there are double-words; plain otherwise).  Guarded. */
-static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *helper, const fn_spec_t *user,
-				 int nuser)
+   rounded where there are double-words, degrees_dd; plain otherwise).
+   Guarded. */
+static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *helper)
 {
 	for (int p = 0; p < NPRECS; p++) {
 		const char *t = precs[p].type, *s = precs[p].suffix, *L = precs[p].csuffix;
@@ -382,11 +395,11 @@ static void print_degree_helpers(FILE *out, const emit_opts_t *o, const char *he
 			"\tcase 2: out.s = -sn; out.v = 2 - vs; break;\n"
 			"\tdefault: out.s = -cs; out.v = 1 - sn; break;\n\t}\n\treturn out;\n}\n");
 		/* sind and cosd */
-		if (any_uses_dd(o, (prec_id)p, user, nuser))
+		if (degrees_dd(o, (prec_id)p))
 			print_sincosd_pair(out, q, sp, helper, s, t, o->library && p == PREC_DOUBLE);
 		for (int k = 0; k < 2; k++) {
 			const char *fn = k ? "cosd" : "sind";
-			if (any_uses_dd(o, (prec_id)p, user, nuser)) {
+			if (degrees_dd(o, (prec_id)p)) {
 				/* inlined as the double-word helpers are, into the caller's
 				   clone; in C with GCC or clang, both parts of one call of
 				   the pair above */
@@ -511,7 +524,7 @@ static void build_named(emitted_t *f, derivation_t *d, const fn_spec_t *fn, styl
 	f->pr.fast_trig = uses_fast_trig(o, style, prec);
 	f->pr.fast_trig_fma = fast_trig_fma(o);
 	f->dd = NULL;
-	if (uses_dd(o, fn, style, prec) || fast_derived_dd(o, fn, style, prec)) {
+	if (uses_dd(o, fn, style, prec) || fast_derived_dd(fn, style, prec)) {
 		f->dd = xmalloc(strlen(nm->helper) + 8);
 		sprintf(f->dd, "%sdd%s", nm->helper, precs[prec].suffix);
 		/* the fast derivatives print their two parts apart */
@@ -998,7 +1011,7 @@ static void emit_function(FILE *out, derivation_t *d, const fn_spec_t *fn, style
 			snprintf(lhs_buf[k], sizeof lhs_buf[k], "%s[%d]", dst, k);
 		lhs[k] = lhs_buf[k];
 	}
-	if (fast_derived_dd(o, fn, style, prec))
+	if (fast_derived_dd(fn, style, prec))
 		print_fast_derived(out, &f, roots, printed, lhs, log, failures);
 	else {
 		static const char *const none[] = {NULL};
@@ -1375,14 +1388,14 @@ int emit_c(FILE *out, derivation_t *d, const emit_opts_t *o, const char *banner,
 		print_unused_macro(body, "axisrot__");
 		print_scale_helpers(body, o, &nm);
 		print_dd_helpers(body, o, "axisrot__", NULL, 0);
-		print_degree_helpers(body, o, "axisrot__", NULL, 0);
+		print_degree_helpers(body, o, "axisrot__");
 		print_fast_trig(body, o, "axisrot__", NULL, 0);
 	} else {
 		fputs("#include <float.h>\n#include <math.h>\n#include <stddef.h>\n#include <stdint.h>\n", body);
 		contract_off(body);
 		emit_helpers(body, o, &nm);
 		print_dd_helpers(body, o, nm.helper, user, nuser);
-		print_degree_helpers(body, o, nm.helper, user, nuser);
+		print_degree_helpers(body, o, nm.helper);
 		print_fast_trig(body, o, nm.helper, user, nuser);
 	}
 	if (o->njacobian && !(jac = jacobian_specs(o, user, nuser))) {

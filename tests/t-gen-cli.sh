@@ -49,6 +49,23 @@ for args in "" "frobnicate" "c --type quad $data" "c --nope $data" "expr --matri
 	if [ "$rc" = 2 ] && grep -q "^Try 'axisrot-gen" /tmp/t-gen-cli.$$ && [ "$(wc -l < /tmp/t-gen-cli.$$)" -le 3 ]; then ok
 	else bad "'axisrot-gen $args' exited $rc: $(head -2 /tmp/t-gen-cli.$$)"; fi
 done
+# --plain changes the accurate style only: beside it, the fast style's
+# derivatives (plain and double-word parts) are what they are without it
+# (they were printed whole in plain arithmetic, not the tree proved, and
+# nothing was written)
+fast_body() { sed -n '/^int axisrot_fast_line_point_jacobian(.*,$/,/^}/p' "$1" | sed -n '/^{$/,$p'; }
+if "$gen" c --style accurate --style fast --plain --only line_point_jacobian,line_matrix_dtheta \
+	-o /tmp/t-gen-cli.$$.plain.c $data 2> /tmp/t-gen-cli.$$ \
+   && "$gen" c --style accurate --style fast --only line_point_jacobian,line_matrix_dtheta \
+	-o /tmp/t-gen-cli.$$.dd.c $data 2>> /tmp/t-gen-cli.$$; then
+	fast_body /tmp/t-gen-cli.$$.plain.c > /tmp/t-gen-cli.$$.a
+	fast_body /tmp/t-gen-cli.$$.dd.c > /tmp/t-gen-cli.$$.b
+	{ [ -s /tmp/t-gen-cli.$$.a ] && cmp -s /tmp/t-gen-cli.$$.a /tmp/t-gen-cli.$$.b; } && ok \
+		|| bad "--plain changed the fast style's line_point_jacobian"
+else
+	bad "c --style accurate --style fast --plain: $(head -2 /tmp/t-gen-cli.$$)"
+fi
+rm -f /tmp/t-gen-cli.$$.plain.c /tmp/t-gen-cli.$$.dd.c /tmp/t-gen-cli.$$.a /tmp/t-gen-cli.$$.b
 # a data file with an error: file:line: message, exit 1
 printf 'matrix T_P1\n1 0 0 q\nend\n' > /tmp/t-gen-cli.$$.txt
 "$gen" verify /tmp/t-gen-cli.$$.txt gen/published.txt > /dev/null 2> /tmp/t-gen-cli.$$
