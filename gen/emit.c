@@ -350,9 +350,9 @@ static void print_sincosd_pair(FILE *out, const char *q, const char *sp, const c
 }
 
 /* Are the sine and cosine of degrees the double-word ones rounded?  Where
-   the type has double-words, but with --plain: in every style alike, and
-   whatever else is emitted (the fast style's derivatives keep their
-   double-word part under --plain). */
+   the type has double-words and --plain is not given: in every style
+   alike, whatever else is emitted (under --plain, the fast style's
+   derivatives keep their double-word part, and the degrees are plain). */
 static int degrees_dd(const emit_opts_t *o, prec_id prec)
 {
 	return !o->plain && precs[prec].double_word;
