@@ -1087,7 +1087,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	emitted_t f;
 	fn_ctx_t *c = &f.c;
 	const char *type, *cast, *ok = nm->ok;
-	int soa = fn->batch == BATCH_SOA, proved;
+	int soa = fn->batch == BATCH_SOA, proved, block = prec == PREC_FLOAT ? 16 : 8;
 	char *lhs[3], lhs_buf[3][32], *tail_lhs[3], tail_buf[3][32], *inv, *var, *tail;
 	build_named(&f, d, fn, style, prec, o, nm, log, failures);
 	type = f.type->type;
@@ -1105,7 +1105,12 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 		print_paper_range(out, &f, ok);
 		print_invariants_finite(out, &f, loop, ok);
 	}
-	/* Blocks of 8 points, each read and written in place by a loop of
+	/* Blocks of 8 points, 16 in float (16 floats fill a 64-byte vector,
+	   and their doubles, where the style computes in double, two; 8 filled
+	   half of one: with AVX-512, in L1, line_points_unitf took 0.88 ns a
+	   point in blocks of 16 against 1.63 in blocks of 8,
+	   fast_line_points_soa_unitf 0.44 against 0.67, the AVX2 clones the
+	   same, the same bits), each read and written in place by a loop of
 	   fixed count that GCC is told has no dependence from one point to
 	   the next (ivdep: the point is read before it is written, and the
 	   arrays do not overlap but where out is in), so that its cheapest
@@ -1138,11 +1143,11 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 		soa ? "(x + i)" : "in[i]");
 	print_point_load(out, type, soa, 0);
 	fputs(tail, out);
-	fputs("\t}\n\tfor (; i + 8 <= n; i += 8) {\n"
-	      "#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)\n"
-	      "#pragma GCC ivdep\n"
-	      "#endif\n"
-	      "\t\tfor (size_t j = 0; j < 8; j++) {\n", out);
+	fprintf(out, "\t}\n\tfor (; i + %d <= n; i += %d) {\n"
+		"#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)\n"
+		"#pragma GCC ivdep\n"
+		"#endif\n"
+		"\t\tfor (size_t j = 0; j < %d; j++) {\n", block, block, block);
 	print_point_load(out, type, soa, 1);
 	point_lhs(lhs_buf, lhs, soa, 1);
 	var = print_part(&f.pr, c->root, lhs, 3, "\t\t\t", cast, loop, PRINT_VARIANT);
@@ -1150,7 +1155,7 @@ static void emit_batch(FILE *out, derivation_t *d, const fn_spec_t *fn, style_t 
 	fputs(var, out);
 	free(var);
 	fputs("\t\t}\n\t}\n", out);
-	/* the last n mod 8 points, the same expressions */
+	/* the last n mod block points, the same expressions */
 	fputs("\tfor (; i < n; i++) {\n", out);
 	print_point_load(out, type, soa, 0);
 	if (proved && prove_printed(&f, &f.pr, inv, tail, c->root, tail_lhs, 3, log, failures))

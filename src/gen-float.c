@@ -4375,11 +4375,11 @@ AXISROT__CLONES int axisrot_line_pointsf(float (*out)[3], const float (*in)[3], 
 		out[i][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
 		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -4485,11 +4485,11 @@ AXISROT__CLONES int axisrot_paper_line_pointsf(float (*out)[3], const float (*in
 		out[i][1] = t23 + (px * t16 + py * t18 + pz * t21);
 		out[i][2] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			out[i + j][0] = t15 + (px * t6 + py * t9 + pz * t12);
 			out[i + j][1] = t23 + (px * t16 + py * t18 + pz * t21);
@@ -4581,11 +4581,11 @@ AXISROT__CLONES int axisrot_fast_line_pointsf(float (*out)[3], const float (*in)
 		out[i][1] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
 		out[i][2] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -4645,11 +4645,11 @@ AXISROT__CLONES void axisrot_line_points_unitf(float (*out)[3], const float (*in
 		out[i][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
 		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -4727,11 +4727,11 @@ AXISROT__CLONES void axisrot_paper_line_points_unitf(float (*out)[3], const floa
 		out[i][1] = t21 + (px * t14 + py * t16 + pz * t19);
 		out[i][2] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			out[i + j][0] = t13 + (px * t4 + py * t7 + pz * t10);
 			out[i + j][1] = t21 + (px * t14 + py * t16 + pz * t19);
@@ -4799,11 +4799,11 @@ AXISROT__CLONES void axisrot_fast_line_points_unitf(float (*out)[3], const float
 		out[i][1] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
 		out[i][2] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -4883,11 +4883,11 @@ AXISROT__CLONES int axisrot_line_points_soaf(float *x, float *y, float *z, size_
 		y[i] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
 		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -4992,11 +4992,11 @@ AXISROT__CLONES int axisrot_paper_line_points_soaf(float *x, float *y, float *z,
 		y[i] = t23 + (px * t16 + py * t18 + pz * t21);
 		z[i] = t27 + (px * t24 + py * t25 + pz * t26);
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			x[i + j] = t15 + (px * t6 + py * t9 + pz * t12);
 			y[i + j] = t23 + (px * t16 + py * t18 + pz * t21);
@@ -5086,11 +5086,11 @@ AXISROT__CLONES int axisrot_fast_line_points_soaf(float *x, float *y, float *z, 
 		y[i] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
 		z[i] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -5149,11 +5149,11 @@ AXISROT__CLONES void axisrot_line_points_soa_unitf(float *x, float *y, float *z,
 		y[i] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
 		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -5231,11 +5231,11 @@ AXISROT__CLONES void axisrot_paper_line_points_soa_unitf(float *x, float *y, flo
 		y[i] = t21 + (px * t14 + py * t16 + pz * t19);
 		z[i] = t26 + (px * t22 + py * t23 + pz * t25);
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			x[i + j] = t13 + (px * t4 + py * t7 + pz * t10);
 			y[i + j] = t21 + (px * t14 + py * t16 + pz * t19);
@@ -5303,11 +5303,11 @@ AXISROT__CLONES void axisrot_fast_line_points_soa_unitf(float *x, float *y, floa
 		y[i] = (float)((double)py + (fma(Z, t16, fma(X, t12, Y * t13))));
 		z[i] = (float)((double)pz + (fma(Z, t19, fma(X, t17, Y * t18))));
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;

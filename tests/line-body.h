@@ -405,10 +405,12 @@ static void SFX(batch_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *
 }
 
 /* Past 4096 points a batch takes its first points one by one, until its
-   input is on a 64-byte line, then blocks of 8, then the rest one by one:
-   each point of a large batch, its input shifted by 0 to 15 coordinates
-   from a line, the same bits as that point alone (metric "large-vs-one",
-   coordinates that differ), in both layouts. */
+   input is on a 64-byte line, then blocks of 8 (16 in float), then the
+   rest one by one: each point of a large batch, its input shifted by 0
+   to 15 coordinates from a line, the same bits as that point alone
+   (metric "large-vs-one", coordinates that differ), in both layouts.  It
+   is what holds float's blocks: the 13 points of batch_checks are its
+   remainder alone. */
 #define NLARGE (4096 + 27)
 static void SFX(large_batch_checks)(const SFX(line_api_t) *api, const SFX(line_in_t) *in, int unit, int shift,
 				    uint64_t state)

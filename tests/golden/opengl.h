@@ -6,8 +6,8 @@
    (x, y, z, 1) unless stated; theta in radians, right-handed.
    This file is yours: code emitted by axisrot-gen is not covered by
    axisrot's licence, and you may use it under terms of your choosing. */
-#ifndef gl_rot_ROTATIONS_16205ecd_H
-#define gl_rot_ROTATIONS_16205ecd_H
+#ifndef gl_rot_ROTATIONS_3645d5df_H
+#define gl_rot_ROTATIONS_3645d5df_H
 
 #include <float.h>
 #include <math.h>
@@ -2240,11 +2240,11 @@ static inline int gl_rot_line_pointsf(float (*out)[3], const float (*in)[3], siz
 		out[i][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
 		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -2307,11 +2307,11 @@ static inline void gl_rot_line_points_unitf(float (*out)[3], const float (*in)[3
 		out[i][1] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
 		out[i][2] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = in[i + j][0], py = in[i + j][1], pz = in[i + j][2];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -2394,11 +2394,11 @@ static inline int gl_rot_line_points_soaf(float *x, float *y, float *z, size_t n
 		y[i] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
 		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -2460,11 +2460,11 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 		y[i] = (float)((double)py + (t4 * t5 - t2 * t7 + St * t6));
 		z[i] = (float)((double)pz + (t2 * t6 - t3 * t5 + St * t7));
 	}
-	for (; i + 8 <= n; i += 8) {
+	for (; i + 16 <= n; i += 16) {
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #pragma GCC ivdep
 #endif
-		for (size_t j = 0; j < 8; j++) {
+		for (size_t j = 0; j < 16; j++) {
 			const float px = x[i + j], py = y[i + j], pz = z[i + j];
 			const double X = (double)px - (double)a;
 			const double Y = (double)py - (double)b;
@@ -2495,4 +2495,4 @@ static inline void gl_rot_line_points_soa_unitf(float *x, float *y, float *z, si
 #pragma float_control(pop)
 #endif
 
-#endif /* gl_rot_ROTATIONS_16205ecd_H */
+#endif /* gl_rot_ROTATIONS_3645d5df_H */
