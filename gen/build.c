@@ -174,21 +174,15 @@ static int times(fn_ctx_t *c, poly_srcptr p, int factor, sterm_t *out)
 		out->node = horner_signed(&c->t, p, c->bind, &out->sign);
 		return 1;
 	}
-	if (poly_is_const(p) && mpz_cmpabs_ui(mpq_numref(p->t[0].q), 1) == 0
-	    && mpz_cmp_ui(mpq_denref(p->t[0].q), 1) == 0) {
-		out->node = factor;
-		out->sign = mpq_sgn(p->t[0].q);
-		return 1;
-	}
-	if (c->fma && c->style == STYLE_FAST && fn_is_derivative(c->fn) && p->n == 1
-	    && mpz_cmpabs_ui(mpq_numref(p->t[0].q), 1) == 0 && mpz_cmp_ui(mpq_denref(p->t[0].q), 1) == 0) {
-		/* a fast derivative's entry of R or I - R, K~ u v or K~ u^2:
-		   the factor times each variable in turn, so that no product of
-		   the direction's components is a node the point shares.  Were
-		   u^2 one (L's), the point's sums could not fuse it as the point
-		   function's do (fma.c fuses a product only where every use is
-		   a sum), and the point would not be the point function's, bit
-		   for bit (tests/jacobian-body.h) */
+	/* +-factor alone; and a fast derivative's entry of R or I - R, K~ u v
+	   or K~ u^2, the factor times each variable in turn, so that no
+	   product of the direction's components is a node the point shares.
+	   Were u^2 one (L's), the point's sums could not fuse it as the point
+	   function's do (fma.c fuses a product only where every use is a
+	   sum), and the point would not be the point function's, bit for bit
+	   (tests/jacobian-body.h) */
+	if (p->n == 1 && mpz_cmpabs_ui(mpq_numref(p->t[0].q), 1) == 0 && mpz_cmp_ui(mpq_denref(p->t[0].q), 1) == 0
+	    && (poly_is_const(p) || (c->fma && c->style == STYLE_FAST && fn_is_derivative(c->fn)))) {
 		int node = factor;
 		for (int v = 0; v < NVARS; v++)
 			for (int k = 0; k < p->t[0].m.e[v]; k++)
