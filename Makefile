@@ -209,13 +209,15 @@ $(B)/axisrot.fpcore: $(B)/axisrot-gen $(DATA)
 	$(B)/axisrot-gen fpcore -o $@ $(DATA)
 
 # The double-word helpers, from a generated header, twice: Dekker's
-# products and fma's; and, from the fast style, its sine and cosine, by
-# fma and (--no-fma) not.
+# products and fma's; and, from the fast style, its sine and cosine, of
+# radians and (rx_deg's, axis_matrix_deg's) of degrees, by fma and
+# (--no-fma) not.
 $(B)/tests/dd-helpers.h: $(B)/axisrot-gen $(DATA) | $(B)/tests
-	$(B)/axisrot-gen c --header-only --type double,long-double --only axis_matrix --style accurate --style fast \
-	  --prefix tdd_ -o $@ $(DATA)
+	$(B)/axisrot-gen c --header-only --type double,long-double --only axis_matrix,rx_deg,axis_matrix_deg \
+	  --style accurate --style fast --prefix tdd_ -o $@ $(DATA)
 $(B)/tests/dd-helpers-nofma.h: $(B)/axisrot-gen $(DATA) | $(B)/tests
-	$(B)/axisrot-gen c --header-only --type double --only axis_matrix --style fast --no-fma --prefix tdn_ -o $@ $(DATA)
+	$(B)/axisrot-gen c --header-only --type double --only axis_matrix,rx_deg,axis_matrix_deg --style fast --no-fma --prefix tdn_ \
+	  -o $@ $(DATA)
 
 # t-dd also holds the helpers to their proved bounds (gen/dd-bound.c, dd.c)
 $(B)/tests/t-dd: tests/t-dd.c tests/dd-body.h $(B)/tests/dd-helpers.h $(B)/tests/dd-helpers-nofma.h $(B)/tests/obj/rng.o $(GEN_LIB_OBJ)

@@ -161,7 +161,9 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "in long double, and the accurate style's float, which evaluates in double; the fast "
 			     "style in double and float (evaluated in double) takes them from its own helper, proved "
 			     "within %.3g ulp of 1 absolutely for |θ/2| ≤ 2^19 (docs/generator.md, \"The fast style's "
-			     "sine and cosine\"), libm's beyond: the larger of that and libm's error; "
+			     "sine and cosine\"), libm's beyond: the larger of that and libm's error; and in degrees from "
+			     "its own helpers, for every finite angle within %.3g ulp of 1 (sin and cos, of the elementary "
+			     "rotations) and %.3g (of half the angle reduced to a quarter turn, for the rest); "
 			     "libm's hypot (T_xz and T_z in float, which evaluate in double) within %g ulp (double) and "
 			     "%g ulp (long double) of the exact value, glibc's published maxima on x86-64 "
 			     "(`--hypot-ulps`); the accurate style in double and "
@@ -194,7 +196,7 @@ static void header(FILE *out, table_format_t format, const table_opts_t *o)
 			     "(entries of R and I − R), the positions' scale for θ's, the scale over |<u, v, w>| "
 			     "for the direction's; dM/dθ as the matrix.\n\n",
 			b->libm_ulps[PREC_FLOAT], b->libm_ulps[PREC_DOUBLE], b->libm_ulps[PREC_LONG_DOUBLE],
-			fast_trig_bound(1), b->hypot_ulps[PREC_DOUBLE], b->hypot_ulps[PREC_LONG_DOUBLE], kernel_text(53, kd, sizeof kd), kernel_text(64, kl, sizeof kl),
+			fast_trig_bound(1), fast_trig_deg_bound(1), fast_trig_half_deg_bound(1), b->hypot_ulps[PREC_DOUBLE], b->hypot_ulps[PREC_LONG_DOUBLE], kernel_text(53, kd, sizeof kd), kernel_text(64, kl, sizeof kl),
 			power_or_number(b->unit_tolerance, tol, sizeof tol), b->tolerance, b->max_boxes,
 			bound_no_position_budget(b), bound_dd_tolerance(b), bound_dd_budget(b), bound_work_budget());
 		if (o->certified)

@@ -161,6 +161,7 @@ typedef struct {
 	double libm;                   /* sin, cos: error in ulps of the eval type */
 	double fast_trig;              /* 0, or the fast style's sine and cosine
 					  helper's error (fast-trig.c), absolute */
+	double fast_trig_deg;          /* the same of its helper of degrees */
 	double hypot;                  /* hypot's */
 	int nvars;                     /* the boxes' variables: direction, angles */
 	var_kind_t kind[AF_MAX];
@@ -1007,14 +1008,18 @@ static int evaluate(engine_t *g, const af_t *box, int nv, long vertex, int reuse
 				err_fixed(E, i, n->text[0] == 's' ? g->deg.s : g->deg.v, nv);
 			} else if (strcmp(n->text, "sind") == 0 || strcmp(n->text, "cosd") == 0) {
 				trig_value(X, n, &box[g->var_of[n->a]], nv);
-				if (g->deg_sc_dd) {
+				if (g->fast_trig_deg > 0) {
+					/* the fast style's helper's, within its bound */
+					err_fixed(E, i, g->fast_trig_deg, nv);
+				} else if (g->deg_sc_dd) {
 					/* a double-word within deg.sc, rounded once */
 					err_trig(E, i, X, g->deg.sc, 1, g->p_eval, nv);
+					E->R = up_add(E->R, g->deg.sc);
 				} else {
 					/* libm's, of an argument within deg.sc (1-Lipschitz) */
 					err_trig(E, i, X, g->deg.sc, 2 * g->libm, g->p_eval, nv);
+					E->R = up_add(E->R, g->deg.sc);
 				}
-				E->R = up_add(E->R, g->deg.sc);
 			} else {
 				*why = "a call the bound does not model";
 				return 0;
@@ -1287,15 +1292,21 @@ static int setup(engine_t *g, const fn_ctx_t *c, const bound_opts_t *o, const ch
 	/* as emit.c prints the fast style in double (uses_fast_trig), a
 	   derivative's double-word part too: sin and cos of radians by
 	   fast-trig.c's helper */
-	if (c->style == STYLE_FAST && eval == &precs[PREC_DOUBLE])
+	if (c->style == STYLE_FAST && eval == &precs[PREC_DOUBLE]) {
 		g->fast_trig = ldexp(fast_trig_bound(c->fma), -53);
+		g->fast_trig_deg = ldexp(fast_trig_deg_bound(c->fma), -53);
+	}
 	if (c->fn->degrees) {
 		/* the helpers as emit.c prints them: sind and cosd in double-word
 		   where the evaluation type has it, sinvers_deg in double-word
-		   in the double-word evaluation (above), else plain */
+		   in the double-word evaluation (above), else plain; but */
 		g->deg_sc_dd = eval->double_word;
 		if (!deg_bound_printed(g->p_eval, g->libm, g->dd, g->deg_sc_dd, &g->deg, why))
 			return 0;
+		/* the fast style's in double: fast-trig.c's, sind and cosd
+		   (fast_trig_deg) and sinvers_deg */
+		if (g->fast_trig_deg > 0)
+			deg_bound_fast_sinvers(ldexp(fast_trig_half_deg_bound(c->fma), -53), &g->deg);
 	}
 	if (!jacobian_setup(g, c, why))
 		return 0;

@@ -6,7 +6,9 @@
    What rounds is what follows, taken here operation by operation
    (dd-bound.h): the rest in radians, pi/n r with pi/n as the type holds it,
    sin and cos of that, the double angle's products and the quarter turns'
-   sums; the bound is the largest over the four quarter turns. */
+   sums; the bound is the largest over the four quarter turns.  The fast
+   style's helpers in double (fast-trig.c) reduce x otherwise, and bound
+   their sin and cos there; the double angle is bounded here. */
 #include "deg-bound.h"
 
 #include <math.h>
@@ -102,14 +104,12 @@ static ddq_t libm_call(ddq_t a, double m, double ulps, int p)
 	return ddq_exact(m, up_add(a.e, up_mul(ulps, ulp)), 0);
 }
 
-void deg_bound_plain(int p, double libm_ulps, deg_bound_t *b)
+/* sinvers_deg's double angle and quarter turns in plain arithmetic, from
+   sin h and cos h within their errors: into b->s and b->v */
+static void plain_sinvers(ddq_t sh, ddq_t ch, int p, deg_bound_t *b)
 {
-	const ddq_t rest = ddq_exact(45, 0, 0), one = ddq_exact(1, 0, 0), two = ddq_exact(2, 0, 0);
-	ddq_t h, sh, ch, sn, vs, cs, vs1, vs2;
-	/* sinvers_deg: h = r (pi/360) rounded, |h| <= pi/8; |sin h| <= |h| */
-	h = ddq_fmul(rest, pi_over(360, p, 0), p);
-	sh = libm_call(h, up_add(h.m, h.e), libm_ulps, p);
-	ch = libm_call(h, 1, libm_ulps, p);
+	const ddq_t one = ddq_exact(1, 0, 0), two = ddq_exact(2, 0, 0);
+	ddq_t sn, vs, cs, vs1, vs2;
 	sn = ddq_fmul(twice(sh), ch, p);    /* 2 * sh * ch: 2 sh exact */
 	vs = ddq_fmul(twice(sh), sh, p);
 	cs = ddq_fadd(one, vs, p);
@@ -117,10 +117,27 @@ void deg_bound_plain(int p, double libm_ulps, deg_bound_t *b)
 	vs2 = ddq_fadd(two, vs, p);         /* 2 - vs */
 	b->s = fmax(sn.e, cs.e);
 	b->v = max4(vs.e, vs1.e, vs2.e, 0);
+}
+
+void deg_bound_plain(int p, double libm_ulps, deg_bound_t *b)
+{
+	const ddq_t rest = ddq_exact(45, 0, 0);
+	ddq_t h, sh, ch;
+	/* sinvers_deg: h = r (pi/360) rounded, |h| <= pi/8; |sin h| <= |h| */
+	h = ddq_fmul(rest, pi_over(360, p, 0), p);
+	sh = libm_call(h, up_add(h.m, h.e), libm_ulps, p);
+	ch = libm_call(h, 1, libm_ulps, p);
+	plain_sinvers(sh, ch, p, b);
 	b->lo = b->sc_lo = 0;
 	/* sind, cosd: r (pi/180) rounded, then libm's sin or cos of it */
 	h = ddq_fmul(rest, pi_over(180, p, 0), p);
 	b->sc = h.e;
+}
+
+void deg_bound_fast_sinvers(double half_err, deg_bound_t *b)
+{
+	/* |h| <= pi/8 (and its error): |sin h| below 0.4 */
+	plain_sinvers(ddq_exact(0.4, half_err, 0), ddq_exact(1, half_err, 0), 53, b);
 }
 
 int deg_bound_printed(int p, double libm_ulps, int dd_sinvers, int dd_sc, deg_bound_t *b, const char **why)

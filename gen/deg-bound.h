@@ -24,6 +24,11 @@ int deg_bound_dd(int p, deg_bound_t *b, const char **why);
 /* The plain helpers, libm's sin and cos within libm_ulps ulps */
 void deg_bound_plain(int p, double libm_ulps, deg_bound_t *b);
 
+/* The fast style's sinvers_deg in double (fast-trig.c's), whose sin and
+   cos of half the reduced angle are within half_err of the exact ones:
+   into b->s and b->v, the rest of b as it was */
+void deg_bound_fast_sinvers(double half_err, deg_bound_t *b);
+
 /* The helpers as emit.c prints them for code that evaluates in p bits:
    sinvers_deg in double-word where dd_sinvers (the accurate style's
    double-word evaluation), else plain; sind and cosd the double-word ones

@@ -264,6 +264,25 @@ static int any_fast_trig(const emit_opts_t *o, const fn_spec_t *user, int nuser)
 	return 0;
 }
 
+/* Does a function of the selection take sin and cos of degrees from the
+   fast style's helper of degrees (fast-trig.c), as uses_fast_trig: with
+   entries, an elementary rotation's (the article's entries: sind and
+   cosd), else the others' (sin and 1 - cos, sinvers_deg)? */
+static int any_fast_trig_deg(const emit_opts_t *o, const fn_spec_t *user, int nuser, int entries)
+{
+	for (int p = 0; p < NPRECS; p++) {
+		if (!((o->types >> p) & 1) || !uses_fast_trig(o, STYLE_FAST, (prec_id)p))
+			continue;
+		for (int i = 0; i < fn_count + nuser; i++) {
+			const fn_spec_t *fn = i < fn_count ? &fn_catalog[i] : &user[i - fn_count];
+			if (fn->degrees && (fn->build == BUILD_ENTRIES) == entries && emit_selects(o, fn)
+			    && (o->styles & fn->styles & STYLE_BIT(STYLE_FAST)))
+				return 1;
+		}
+	}
+	return 0;
+}
+
 /* "static inline ", or "static " where the qualifier says inline
    (__forceinline__). */
 static const char *inline_word(const emit_opts_t *o)
@@ -449,6 +468,10 @@ static void print_fast_trig(FILE *out, const emit_opts_t *o, const char *helper,
 	print_unused_macro(out, helper);
 	if (o->qualifier && strstr(o->qualifier, "inline")) {
 		fast_trig_print(out, helper, qual, inline_word(o), fast_trig_fma(o));
+		if (any_fast_trig_deg(o, user, nuser, 1))
+			fast_trig_deg_print(out, helper, qual, inline_word(o), fast_trig_fma(o));
+		if (any_fast_trig_deg(o, user, nuser, 0))
+			fast_trig_sinvers_print(out, helper, qual, inline_word(o), fast_trig_fma(o));
 	} else {
 		/* inlined where it is called, as the double-word helpers are: a
 		   function of its own would be compiled for the baseline, not
@@ -459,6 +482,10 @@ static void print_fast_trig(FILE *out, const emit_opts_t *o, const char *helper,
 			"#define %ssincos_INLINE static inline __attribute__((always_inline))\n#else\n"
 			"#define %ssincos_INLINE static inline\n#endif\n#endif\n", helper, helper, helper);
 		fast_trig_print(out, helper, qual, word, fast_trig_fma(o));
+		if (any_fast_trig_deg(o, user, nuser, 1))
+			fast_trig_deg_print(out, helper, qual, word, fast_trig_fma(o));
+		if (any_fast_trig_deg(o, user, nuser, 0))
+			fast_trig_sinvers_print(out, helper, qual, word, fast_trig_fma(o));
 		free(word);
 	}
 	free(qual);
@@ -634,6 +661,14 @@ static void print_bounds(FILE *out, const emitted_t *f, const emit_opts_t *o)
 	else if (fn_double_word(f->c.fn, f->c.style, f->c.prec) && !f->c.fn->degrees)
 		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
 			     "   (in double-word arithmetic; no underflow; docs/bounds.md)", b);
+	else if (f->pr.fast_trig && f->c.fn->degrees && f->c.fn->build == BUILD_ENTRIES)
+		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
+			     "   (its sin and cos of degrees the helper's, proved within %.3g ulp\n"
+			     "   of 1; no underflow; docs/bounds.md)", b, fast_trig_deg_bound(f->c.fma));
+	else if (f->pr.fast_trig && f->c.fn->degrees)
+		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"
+			     "   (its sin and cos of half the angle the helper's, proved within\n"
+			     "   %.3g ulp of 1; no underflow; docs/bounds.md)", b, fast_trig_half_deg_bound(f->c.fma));
 	else if (f->c.fn->degrees && (fn_double_word(f->c.fn, f->c.style, f->c.prec)
 				      || (f->c.fn->build == BUILD_ENTRIES && prec_eval(f->c.prec, f->c.style)->double_word)))
 		fprintf(out, "\n   Rounding error: at most %.4g ulps normwise over every input, proved\n"

@@ -45,6 +45,8 @@ typedef struct {
 	double p1, p2, two_over_pi;
 	double s[SIN_DEGREE + 1], c[COS_DEGREE + 1];    /* printed: s[3], s[5], ...; c[4], c[6], ... */
 	double pi2_rest, p1_rest, c_rest;   /* |pi/2 - P1 - P2|, |pi/2 - P1|, |c - 2/pi| */
+	double ninetieth, d_rest;           /* 1/90 rounded, |that - 1/90| */
+	double d1, d2, pi180_rest;          /* pi/180 as d1 + d2, |pi/180 - d1 - d2| */
 	double approx_s, approx_c;          /* |poly - sin|, |poly - cos| on [-R, R] */
 } constants_t;
 
@@ -212,6 +214,16 @@ static const constants_t *constants(void)
 	mpfr_ui_div(v, 2, v, MPFR_RNDN);
 	k.two_over_pi = rounded(v, P, &k.c_rest);
 	k.c_rest = up_next(k.c_rest + 0x1p-500);
+	mpfr_set_ui(v, 1, MPFR_RNDN);
+	mpfr_div_ui(v, v, 90, MPFR_RNDN);
+	k.ninetieth = rounded(v, P, &k.d_rest);
+	k.d_rest = up_next(k.d_rest + 0x1p-500);
+	mpfr_const_pi(v, MPFR_RNDN);
+	mpfr_div_ui(v, v, 180, MPFR_RNDN);
+	k.d1 = rounded(v, P, &k.pi180_rest);
+	mpfr_sub_d(rest, v, k.d1, MPFR_RNDN);    /* exact */
+	k.d2 = rounded(rest, P, &k.pi180_rest);
+	k.pi180_rest = up_next(k.pi180_rest + 0x1p-500);
 	mpfr_clears(v, rest, (mpfr_ptr)0);
 	mpfr_free_cache();
 	k.approx_s = economized(1, SIN_TAYLOR, SIN_DEGREE, k.s);
@@ -359,23 +371,18 @@ static void evaluation(const constants_t *k, double lo, double hi, double L, int
 	*ec = up_add(pre, last);
 }
 
-double fast_trig_bound(int fma)
+/* The largest error of sin and cos of rh + rl as printed, |rh| <= R on
+   pieces of [0, R], against sin and cos of rh + rl, with the polynomials'
+   own error: |rl| within rl_own, and with rh_in_rl rh's own rounding too
+   (half an ulp of |rh|), the low part the code keeps */
+static double kernel_worst(const constants_t *k, double R, double rl_own, int rh_in_rl, int fma)
 {
-	static double bounds[2];
-	double *bound = &bounds[fma != 0];
-	const constants_t *k;
-	double R, lo_own, delta, worst = 0;
-	if (*bound > 0)
-		return *bound;
-	k = constants();
-	reduction(k, &R, &lo_own, &delta);
+	double worst = 0;
 	if (!(R <= (double)R_NUM / R_DEN * (1 - 0x1p-50)))
 		fatal("internal: the fast sine's polynomials do not cover the reduced argument");
 	for (int i = 0; i < PIECES; i++) {
 		double lo = R * i / PIECES, hi = up_next(R * (i + 1) / PIECES), es, ec, l2, L;
-		/* rl: rh's rounding (at most half an ulp of |y - w| <= hi (1 +
-		   2^-52)) and the two of its own */
-		L = up_add(rnd(up_next(hi * (1 + 0x1p-52))), lo_own);
+		L = rh_in_rl ? up_add(rnd(up_next(hi * (1 + 0x1p-52))), rl_own) : rl_own;
 		l2 = up_mul(L, L) / 2 + up_mul(L, L * L) / 6;
 		evaluation(k, lo, hi, L, fma, &es, &ec);
 		/* sin(rh + rl) - sin rh - rl (1 - rh^2/2): at most L rh^4/24 +
@@ -384,7 +391,92 @@ double fast_trig_bound(int fma)
 		ec = up_add(up_add(ec, k->approx_c), up_add(up_mul(L, up_mul(up_mul(hi, hi), hi)) / 6 * (1 + 0x1p-50), up_next(l2)));
 		worst = fmax(worst, fmax(es, ec));
 	}
-	worst = up_add(worst, delta);
+	return worst;
+}
+
+double fast_trig_bound(int fma)
+{
+	static double bounds[2];
+	double *bound = &bounds[fma != 0];
+	const constants_t *k;
+	double R, lo_own, delta, worst;
+	if (*bound > 0)
+		return *bound;
+	k = constants();
+	reduction(k, &R, &lo_own, &delta);
+	/* rl: rh's rounding (at most half an ulp of |y - w| <= hi (1 +
+	   2^-52)) and the two of its own */
+	worst = up_add(kernel_worst(k, R, lo_own, 1, fma), delta);
+	*bound = up_next(fmax(worst, 0x1p-55) * 0x1p53);
+	return *bound;
+}
+
+/* The reduction of degrees, as printed: for |x| <= DMAX (beyond, x is
+   first fmod(x, 360), exact, |x| < 360), k is within 1/2 + eta of x/90
+   (c = 1/90 rounded; x c + 1.5 2^52 rounded, or where the compiler may
+   reassociate (int)(x c + copysign(0.5, x)): as reduction() takes them);
+   r = x - 90 k is exact: 90 k is an integer below 2^53; for |x| >= 32,
+   x's ulp is a power of two at most 1 and at least 2^-47, so that r is a
+   multiple of it below 64 in magnitude (53 bits); below 32, |x c| < 1/2
+   and k = 0.  Then r pi/180 as rh = r D1 rounded, and with fma rl = (r D1
+   - rh) + r D2 (the first exact), without it rl = r D2, rh's rounding
+   left in the argument's error: rh + rl is within delta of r pi/180,
+   |rh| <= R, rl within rl_own (with fma, beside rh's rounding).  With
+   half, the same of r pi/360, by d1/2 and d2/2. */
+static void reduction_deg(const constants_t *k, int fma, int half, double *R, double *rl_own, double *delta)
+{
+	const double xmax = FAST_TRIG_DMAX;
+	double ea = rnd(up_mul(xmax, k->ninetieth));
+	double eb = rnd(up_add(up_add(up_mul(xmax, k->ninetieth), ea), 0.5));
+	double eta = up_add(up_add(ea, eb), up_mul(xmax, k->d_rest));
+	double kmax = up_add(up_add(up_mul(xmax, k->ninetieth), 0.5), eta);
+	double rmax = up_mul(90, up_add(0.5, eta));
+	double scale = half ? 0.5 : 1;    /* pi/360 as d1/2 + d2/2, exactly */
+	double yh = up_mul(rmax, fabs(k->d1) * scale), eh = rnd(yh);
+	double y2 = up_mul(rmax, fabs(k->d2) * scale), e2 = rnd(y2);
+	double arg = up_mul(rmax, k->pi180_rest * scale);
+	if (!(up_mul(kmax, 90) < 0x1p52 && rmax < 64 && up_add(up_mul(32, k->ninetieth), rnd(1)) < 0.5))
+		fatal("internal: the fast sine's reduction of degrees is not exact");
+	*R = up_add(yh, eh);
+	if (fma) {
+		/* rl = e + r D2, |e| <= eh: that sum's rounding */
+		double es = rnd(up_add(up_add(eh, y2), e2));
+		*rl_own = up_add(up_add(y2, e2), es);
+		*delta = up_add(arg, up_add(e2, es));
+	} else {
+		*rl_own = up_add(y2, e2);
+		*delta = up_add(arg, up_add(e2, eh));
+	}
+}
+
+double fast_trig_deg_bound(int fma)
+{
+	static double bounds[2];
+	double *bound = &bounds[fma != 0];
+	const constants_t *k;
+	double R, rl_own, delta, worst;
+	if (*bound > 0)
+		return *bound;
+	k = constants();
+	reduction_deg(k, fma, 0, &R, &rl_own, &delta);
+	/* where |r| is 45, the cosine is the sine's magnitude, within the
+	   sine's error of |sin(r pi/180)| = cos(r pi/180): the same bound */
+	worst = up_add(kernel_worst(k, R, rl_own, fma, fma), delta);
+	*bound = up_next(fmax(worst, 0x1p-55) * 0x1p53);
+	return *bound;
+}
+
+double fast_trig_half_deg_bound(int fma)
+{
+	static double bounds[2];
+	double *bound = &bounds[fma != 0];
+	const constants_t *k;
+	double R, rl_own, delta, worst;
+	if (*bound > 0)
+		return *bound;
+	k = constants();
+	reduction_deg(k, fma, 1, &R, &rl_own, &delta);
+	worst = up_add(kernel_worst(k, R, rl_own, fma, fma), delta);
 	*bound = up_next(fmax(worst, 0x1p-55) * 0x1p53);
 	return *bound;
 }
@@ -418,6 +510,18 @@ static void print_template(FILE *out, const constants_t *k, const char *t)
 	}
 }
 
+/* k mod 4 quarter turns, into rs and rc from s and c */
+static void print_quarter_turns(FILE *out)
+{
+	fputs("\t/* k mod 4 quarter turns (kq's low bits): sin and cos exchanged where k\n"
+	      "\t   is odd, and negated, on their bits */\n"
+	      "\tmemcpy(&bs, &s, sizeof bs);\n\tmemcpy(&bc, &c, sizeof bc);\n"
+	      "\todd = (uint64_t)0 - (kq & 1);\n"
+	      "\tns = (kq & 2) << 62;\n\tnc = ((kq + 1) & 2) << 62;\n"
+	      "\trs = ((bs & ~odd) | (bc & odd)) ^ ns;\n"
+	      "\trc = ((bc & ~odd) | (bs & odd)) ^ nc;\n", out);
+}
+
 /* The polynomials, as evaluation() follows them */
 static const char *const polynomials[2] = {
 	"\tps = ({s5} + z * {s7}) + z2 * (({s9} + z * {s11}) + z2 * ({s13} + z * {s15}));\n"
@@ -432,21 +536,50 @@ static const char *const polynomials[2] = {
 	"\tc = cw + (((1 - cw) - hz) + fma(z2, pc, -(rh * rl)));\n",
 };
 
+/* The helpers' type and the rare arguments' libm calls, guarded: both
+   helpers' (in radians and in degrees) */
+static void print_sc_type(FILE *out, const char *h, const char *q)
+{
+	fprintf(out, "\n#ifndef %ssc_DEFINED\n#define %ssc_DEFINED\n#include <stdint.h>\n#include <string.h>\n", h, h);
+	fprintf(out, "typedef struct {\n\tdouble s, c;\n} %ssc;\n\n", h);
+	fprintf(out, "%sstatic %sUNUSED %ssc %ssincos_rare(double x)\n{\n\t%ssc out;\n", q, h, h, h, h);
+	fprintf(out, "\tif (fabs(x) < " TINY ") {\n\t\tout.s = x;\n\t\tout.c = 1;\n\t} else {\n"
+		"\t\tout.s = sin(x);\n\t\tout.c = cos(x);\n\t}\n\treturn out;\n}\n#endif\n");
+}
+
+const char *fast_trig_deg_name(int fma)
+{
+	return fma ? "fast_sincosd" : "fast_sincosd_nofma";
+}
+
+const char *fast_trig_sinvers_name(int fma)
+{
+	return fma ? "fast_sinvers_deg" : "fast_sinvers_deg_nofma";
+}
+
 const char *fast_trig_name(int fma)
 {
 	return fma ? "sincos" : "sincos_nofma";
+}
+
+/* The shift to the nearest integer of x c, into kd, its low bits in kq
+   (as reduction() and reduction_deg() take it) */
+static void print_nearest(FILE *out, double c, int fma)
+{
+	fputs("#if defined(__FAST_MATH__)\n\t{\n\t\tconst int k = (int)(x * ", out);
+	print_constant(out, c);
+	fputs(" + copysign(0.5, x));\n\t\tkd = (double)k;\n\t\tkq = (uint64_t)(int64_t)k;\n\t}\n#else\n", out);
+	fputs(fma ? "\tkd = fma(x, " : "\tkd = x * ", out);
+	print_constant(out, c);
+	fputs(fma ? ", 6755399441055744.0);\n" : " + 6755399441055744.0;\n", out);
+	fputs("\tmemcpy(&kq, &kd, sizeof kq);\n\tkd -= 6755399441055744.0;\n#endif\n", out);
 }
 
 void fast_trig_print(FILE *out, const char *helper, const char *qualifier, const char *inline_word, int fma)
 {
 	const constants_t *k = constants();
 	const char *h = helper, *q = qualifier, *name = fast_trig_name(fma);
-	/* the type and the rare arguments' libm calls, the two helpers' */
-	fprintf(out, "\n#ifndef %ssc_DEFINED\n#define %ssc_DEFINED\n#include <stdint.h>\n#include <string.h>\n", h, h);
-	fprintf(out, "typedef struct {\n\tdouble s, c;\n} %ssc;\n\n", h);
-	fprintf(out, "%sstatic %sUNUSED %ssc %ssincos_rare(double x)\n{\n\t%ssc out;\n", q, h, h, h, h);
-	fprintf(out, "\tif (fabs(x) < " TINY ") {\n\t\tout.s = x;\n\t\tout.c = 1;\n\t} else {\n"
-		"\t\tout.s = sin(x);\n\t\tout.c = cos(x);\n\t}\n\treturn out;\n}\n#endif\n");
+	print_sc_type(out, h, q);
 	fprintf(out, "\n#ifndef %s%s_DEFINED\n#define %s%s_DEFINED\n", h, name, h, name);
 	fprintf(out, "/* sin x and cos x in plain double arithmetic, for the fast style, one\n"
 		"   reduction for both (gen/fast-trig.c proves them within %.3g ulp of 1,\n"
@@ -460,25 +593,82 @@ void fast_trig_print(FILE *out, const char *helper, const char *qualifier, const
 	/* k, x 2/pi to an integer: by the shift 1.5 2^52, whose sum holds k
 	   in its low bits (no conversion on the path); where the compiler
 	   may reassociate, which would undo the shift, converted */
-	fputs("#if defined(__FAST_MATH__)\n\t{\n\t\tconst int k = (int)(x * ", out);
-	print_constant(out, k->two_over_pi);
-	fputs(" + copysign(0.5, x));\n\t\tkd = (double)k;\n\t\tkq = (uint64_t)(int64_t)k;\n\t}\n#else\n", out);
-	fputs(fma ? "\tkd = fma(x, " : "\tkd = x * ", out);
-	print_constant(out, k->two_over_pi);
-	fputs(fma ? ", 6755399441055744.0);\n" : " + 6755399441055744.0;\n", out);
-	fputs("\tmemcpy(&kq, &kd, sizeof kq);\n\tkd -= 6755399441055744.0;\n#endif\n", out);
+	print_nearest(out, k->two_over_pi, fma);
 	fputs(fma ? "\ty = fma(-kd, " : "\ty = x - kd * ", out);
 	print_constant(out, k->p1);
 	fputs(fma ? ", x);    /* exact */\n\tw = kd * " : ";    /* exact */\n\tw = kd * ", out);
 	print_constant(out, k->p2);
 	fputs(";\n\trh = y - w;\n\trl = (y - rh) - w;\n\tz = rh * rh;\n\tz2 = z * z;\n\thz = 0.5 * z;\n", out);
 	print_template(out, k, polynomials[fma != 0]);
-	fputs("\t/* k mod 4 quarter turns (kq's low bits): sin and cos exchanged where k\n"
-	      "\t   is odd, and negated, on their bits */\n"
-	      "\tmemcpy(&bs, &s, sizeof bs);\n\tmemcpy(&bc, &c, sizeof bc);\n"
-	      "\todd = (uint64_t)0 - (kq & 1);\n"
-	      "\tns = (kq & 2) << 62;\n\tnc = ((kq + 1) & 2) << 62;\n"
-	      "\trs = ((bs & ~odd) | (bc & odd)) ^ ns;\n"
-	      "\trc = ((bc & ~odd) | (bs & odd)) ^ nc;\n", out);
+	print_quarter_turns(out);
 	fputs("\tmemcpy(&out.s, &rs, sizeof rs);\n\tmemcpy(&out.c, &rc, sizeof rc);\n\treturn out;\n}\n#endif\n", out);
+}
+
+/* The helpers of degrees' reduction and polynomials, as reduction_deg
+   takes them (of r pi/180, or with half of r pi/360): s and c from x */
+static void print_deg_kernel(FILE *out, const constants_t *k, int fma, int half)
+{
+	double scale = half ? 0.5 : 1;
+	fprintf(out, "\tif (!(fabs(x) <= %.1f))\n\t\tx = fmod(x, 360.0);    /* NaN where x is not finite */\n",
+		FAST_TRIG_DMAX);
+	print_nearest(out, k->ninetieth, fma);
+	fputs(fma ? "\tr = fma(-kd, 90.0, x);    /* exact */\n\trh = r * " : "\tr = x - kd * 90.0;    /* exact */\n\trh = r * ", out);
+	print_constant(out, k->d1 * scale);
+	if (fma) {
+		fputs(";\n\trl = fma(r, ", out);
+		print_constant(out, k->d1 * scale);
+		fputs(", -rh) + r * ", out);
+	} else {
+		fputs(";\n\trl = r * ", out);
+	}
+	print_constant(out, k->d2 * scale);
+	fputs(";\n\tz = rh * rh;\n\tz2 = z * z;\n\thz = 0.5 * z;\n", out);
+	print_template(out, k, polynomials[fma != 0]);
+}
+
+void fast_trig_deg_print(FILE *out, const char *helper, const char *qualifier, const char *inline_word, int fma)
+{
+	const constants_t *k = constants();
+	const char *h = helper, *q = qualifier, *name = fast_trig_deg_name(fma);
+	print_sc_type(out, h, q);
+	fprintf(out, "\n#ifndef %s%s_DEFINED\n#define %s%s_DEFINED\n", h, name, h, name);
+	fprintf(out, "/* sin x and cos x, x in degrees, in plain double arithmetic, for the\n"
+		"   fast style, one reduction for both (gen/fast-trig.c proves them within\n"
+		"   %.3g ulp of 1, 2^-53 each): beyond 2^25, x first reduced by fmod, which\n"
+		"   is exact; x - 90 k exactly, for the nearest quarter turn k, so that\n"
+		"   at multiples of 90 both are exact; that times pi/180 as hi + lo%s;\n"
+		"   the radians' helper's polynomials on it, and the quarter turns\n"
+		"   exactly.  At 45 degrees the cosine is the sine's magnitude, which is\n"
+		"   correctly rounded there; a zero is +0, as the double-word helpers' */\n",
+		fast_trig_deg_bound(fma), fma ? " (by fma)" : " (hi rounded)");
+	fprintf(out, "%s%s%sUNUSED %ssc %s%s(double x)\n{\n\t%ssc out;\n", q, inline_word, h, h, h, name, h);
+	fputs("\tuint64_t bs, bc, odd, ns, nc, rs, rc, kq;\n\tdouble kd, r, rh, rl, z, z2, hz, ps, pc, s, cw, c;\n", out);
+	print_deg_kernel(out, k, fma, 0);
+	fputs("\tif (fabs(r) == 45)\n\t\tc = fabs(s);\n", out);
+	print_quarter_turns(out);
+	fputs("\tmemcpy(&out.s, &rs, sizeof rs);\n\tmemcpy(&out.c, &rc, sizeof rc);\n"
+	      "\tout.s += 0.0;\n\tout.c += 0.0;\n\treturn out;\n}\n#endif\n", out);
+}
+
+void fast_trig_sinvers_print(FILE *out, const char *helper, const char *qualifier, const char *inline_word, int fma)
+{
+	const constants_t *k = constants();
+	const char *h = helper, *q = qualifier, *name = fast_trig_sinvers_name(fma);
+	fprintf(out, "\n#ifndef %s%s_DEFINED\n#define %s%s_DEFINED\n#include <stdint.h>\n#include <string.h>\n",
+		h, name, h, name);
+	fprintf(out, "/* sin x and 1 - cos x, x in degrees, in plain double arithmetic, for the\n"
+		"   fast style: x reduced as the fast sin and cos of degrees reduce it, to\n"
+		"   r = x - 90 k exactly, sin and cos of r/2 (r pi/360 as hi + lo%s) by\n"
+		"   the same polynomials (proved within %.3g ulp of 1, 2^-53 each), then\n"
+		"   the double angle and the quarter turns as sinvers_deg's: at a\n"
+		"   multiple of 90 both are exact */\n",
+		fma ? ", by fma" : "", fast_trig_half_deg_bound(fma));
+	fprintf(out, "%s%s%sUNUSED %ssv %s%s(double x)\n{\n\t%ssv out;\n", q, inline_word, h, h, h, name, h);
+	fputs("\tuint64_t kq;\n\tdouble kd, r, rh, rl, z, z2, hz, ps, pc, s, cw, c, sn, vs, cs;\n", out);
+	print_deg_kernel(out, k, fma, 1);
+	fputs("\tsn = 2 * s * c;\n\tvs = 2 * s * s;\n\tcs = 1 - vs;\n", out);
+	fputs("\tswitch (kq & 3) {\n\tcase 0: out.s = sn; out.v = vs; break;\n"
+	      "\tcase 1: out.s = cs; out.v = 1 + sn; break;\n"
+	      "\tcase 2: out.s = -sn; out.v = 2 - vs; break;\n"
+	      "\tdefault: out.s = -cs; out.v = 1 - sn; break;\n\t}\n\treturn out;\n}\n#endif\n", out);
 }

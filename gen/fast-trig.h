@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
-/* fast-trig -- the fast style's sine and cosine in double: one reduction
-   for both, in plain arithmetic, printed and proved here */
+/* fast-trig -- the fast style's sine and cosine in double, of radians and
+   of degrees: one reduction for both, in plain arithmetic, printed and
+   proved here */
 #ifndef AXISROT_GEN_FAST_TRIG_H
 #define AXISROT_GEN_FAST_TRIG_H
 
@@ -23,5 +24,26 @@ const char *fast_trig_name(int fma);    /* "sincos", "sincos_nofma" */
 double fast_trig_bound(int fma);
 
 #define FAST_TRIG_XMAX 524288.0
+
+/* The same for x in degrees: HELPER + fast_trig_deg_name(fma), which
+   takes the sc type and rare helper the radians' print (guarded, so that
+   both print them), and its error: its sine and cosine within the
+   returned number of units 2^-53 of sin x and cos x (x in degrees), for
+   every finite x; for infinities and NaN, NaN.  Rounded up. */
+void fast_trig_deg_print(FILE *out, const char *helper, const char *qualifier, const char *inline_word, int fma);
+const char *fast_trig_deg_name(int fma);    /* "fast_sincosd", "fast_sincosd_nofma" */
+double fast_trig_deg_bound(int fma);
+
+/* sin x and 1 - cos x for x in degrees, as HELPERsinvers_deg's type
+   HELPERsv (which must be declared before): HELPER +
+   fast_trig_sinvers_name(fma), from sin and cos of half the reduced
+   angle, within fast_trig_half_deg_bound(fma) units 2^-53 each (the
+   double angle and the quarter turns are deg-bound.c's to bound) */
+void fast_trig_sinvers_print(FILE *out, const char *helper, const char *qualifier, const char *inline_word, int fma);
+const char *fast_trig_sinvers_name(int fma);    /* "fast_sinvers_deg", "fast_sinvers_deg_nofma" */
+double fast_trig_half_deg_bound(int fma);
+
+/* beyond it, the helpers in degrees reduce x by fmod(x, 360) first */
+#define FAST_TRIG_DMAX 33554432.0
 
 #endif

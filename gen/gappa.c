@@ -93,7 +93,8 @@ static const char *format_of(const prec_t *p)
    absolute, as here for libm's too), or the helpers of degrees
    (deg-bound.h): sinvers_deg's in plain arithmetic (the double-word one
    has no script), sind's and cosd's double-word ones rounded once where
-   the type has them (half an ulp of a value at most 1, and theirs). */
+   the type has them (half an ulp of a value at most 1, and theirs); in
+   the fast style in double, fast-trig.c's helpers of degrees. */
 static double trig_error(const fn_ctx_t *c, const gappa_opts_t *o, const node_t *n)
 {
 	const prec_t *eval = prec_eval(c->prec, c->style);
@@ -105,9 +106,14 @@ static double trig_error(const fn_ctx_t *c, const gappa_opts_t *o, const node_t 
 		return fmax(libm, ldexp(fast_trig_bound(c->fma), -53));
 	if (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0)
 		return libm;
+	if ((strcmp(n->text, "sind") == 0 || strcmp(n->text, "cosd") == 0) && c->style == STYLE_FAST
+	    && eval == &precs[PREC_DOUBLE])
+		return ldexp(fast_trig_deg_bound(c->fma), -53);    /* its helper's, absolute */
 	/* no script has sinvers_deg in double-word (gappa_faces) */
 	if (!deg_bound_printed(eval->bits, ulps, 0, eval->double_word, &deg, &why))
 		fatal("internal: %s", why);    /* gappa_faces' setup took them */
+	if (c->style == STYLE_FAST && eval == &precs[PREC_DOUBLE])    /* fast-trig.c's helper, as bound.c */
+		deg_bound_fast_sinvers(ldexp(fast_trig_half_deg_bound(c->fma), -53), &deg);
 	if (tree_is_degree_pair(n->text))
 		return n->text[0] == 's' ? deg.s : deg.v;
 	/* sind, cosd: the double-word one rounded, or libm's of an argument off by sc */

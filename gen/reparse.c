@@ -336,8 +336,13 @@ static int call(reader_t *rd, const char *name)
 		return arguments(rd, args, 1) ? printed_fn(rd, base + nh, args[0]) : -1;
 	if (strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, "sinvers_deg") == 0)
 		return sinvers_deg(rd);
+	if (p->fast_trig && strncmp(base, p->helper, nh) == 0
+	    && strcmp(base + nh, fast_trig_sinvers_name(p->fast_trig_fma)) == 0)
+		return sinvers_deg(rd);    /* the fast style's */
 	if (p->fast_trig && strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, fast_trig_name(p->fast_trig_fma)) == 0)
 		return sincos_pair(rd, "sincos");    /* the fast style's plain one */
+	if (p->fast_trig && strncmp(base, p->helper, nh) == 0 && strcmp(base + nh, fast_trig_deg_name(p->fast_trig_fma)) == 0)
+		return sincos_pair(rd, "sincos_deg");    /* of degrees, the fast style's */
 	if (strcmp(base, "fabs") == 0)
 		return arguments(rd, args, 1) ? tree_call(&rd->r, "fabs", args[0], -1) : -1;
 	if (strcmp(base, "fmax") == 0)

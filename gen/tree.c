@@ -358,10 +358,19 @@ static void print_trig_field(FILE *out, const print_ctx_t *p, int a, char field)
 	fprintf(out, "%s.%c", tree_trig_name(trig_index(p, a), buf), field);
 }
 
-/* Is n a sine or cosine of radians that the helper HELPERsincos gives? */
+/* Is n a sine or cosine, of radians or of degrees, that the fast style's
+   helper HELPERsincos or HELPERfast_sincosd gives? */
 static int fast_trig_call(const print_ctx_t *p, const node_t *n)
 {
-	return p->fast_trig && n->op == N_CALL && (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0);
+	return p->fast_trig && n->op == N_CALL
+	       && (strcmp(n->text, "sin") == 0 || strcmp(n->text, "cos") == 0 || strcmp(n->text, "sind") == 0
+		   || strcmp(n->text, "cosd") == 0);
+}
+
+/* That helper's name, after HELPER */
+static const char *fast_trig_helper(const print_ctx_t *p, const node_t *n)
+{
+	return n->text[3] == 'd' ? fast_trig_deg_name(p->fast_trig_fma) : fast_trig_name(p->fast_trig_fma);
 }
 
 /* A pair of sin and cos of a to declare: its name, or NULL. */
@@ -768,7 +777,10 @@ static void print_node(FILE *out, print_ctx_t *p, int id, int top)
 				print_trig_field(out, p, n->a, n->text[0]);
 				break;
 			}
-			fprintf(out, "%ssinvers_deg%s(", p->helper, sfx);
+			if (p->fast_trig)
+				fprintf(out, "%s%s(", p->helper, fast_trig_sinvers_name(p->fast_trig_fma));
+			else
+				fprintf(out, "%ssinvers_deg%s(", p->helper, sfx);
 			print_operand(out, p, n->a, 0, 0);
 			fprintf(out, ").%c", n->text[0]);
 			break;
@@ -778,7 +790,7 @@ static void print_node(FILE *out, print_ctx_t *p, int id, int top)
 				print_trig_field(out, p, n->a, n->text[0]);
 				break;
 			}
-			fprintf(out, "%s%s(", p->helper, fast_trig_name(p->fast_trig_fma));
+			fprintf(out, "%s%s(", p->helper, fast_trig_helper(p, n));
 			print_operand(out, p, n->a, 0, 0);
 			fprintf(out, ").%c", n->text[0]);
 			break;
@@ -925,14 +937,19 @@ void tree_print_part(FILE *out, print_ctx_t *p, const int *roots, char *const *l
 			} else if (!is_dd(p, i) && n->op == N_CALL && fast_trig_call(p, n)
 				   && (pair = new_trig(p, n->a, buf))) {
 				fprintf(out, "%sconst %ssc %s = %s%s(", indent, p->helper, pair, p->helper,
-					fast_trig_name(p->fast_trig_fma));
+					fast_trig_helper(p, n));
 				print_operand(out, p, n->a, 0, 0);
 				fputs(");\n", out);
 			} else if (!is_dd(p, i) && n->op == N_CALL && tree_is_degree_pair(n->text)
 				   && (pair = new_trig(p, n->a, buf))) {
-				/* the plain helpers' pair, of the evaluation type */
-				fprintf(out, "%sconst %ssv%s %s = %ssinvers_deg%s(", indent, p->helper,
-					p->eval->suffix, pair, p->helper, p->eval->suffix);
+				/* the plain helpers' pair, of the evaluation type (the
+				   fast style's own in double) */
+				if (p->fast_trig)
+					fprintf(out, "%sconst %ssv %s = %s%s(", indent, p->helper, pair, p->helper,
+						fast_trig_sinvers_name(p->fast_trig_fma));
+				else
+					fprintf(out, "%sconst %ssv%s %s = %ssinvers_deg%s(", indent, p->helper,
+						p->eval->suffix, pair, p->helper, p->eval->suffix);
 				print_operand(out, p, n->a, 0, 0);
 				fputs(");\n", out);
 			}

@@ -81,19 +81,25 @@
      near 0 beside |w|, within its error relative to the exact one);
      float is computed in double (T_xz and T_z with libm's hypot) and
      rounded once (within 0.26 ulp of 1).  T_P1 is exact.  R_x, R_y, R_z
-     in degrees are the double-word sin and cos of degrees rounded once,
-     in every style.  T_xz scales <u,v> first and T_z <u,v,w>, so that
-     any finite direction off the z axis works.  The rotations' fast_
-     names compute the same entries in plain arithmetic from the fast
-     style's sin and cos (below; in degrees, from the double-word ones
-     rounded), in double
+     in degrees are the double-word sin and cos of degrees rounded once
+     (the fast style's in double and float: its own helper's, below).
+     T_xz scales <u,v> first and T_z <u,v,w>, so that any finite
+     direction off the z axis works.  The
+     rotations' fast_ names compute the same entries in plain arithmetic
+     from the fast style's sin and cos (below; in degrees, from its own
+     helper of degrees), in double
      for float: xyz and zyx within 3.001 ulps of 1 in double, proved;
      their paper_ names the same in the argument's type (float in float).
    - The fast style (axisrot_fast_<same name>) computes the accurate
      style's rewrites in plain arithmetic with sin and cos of theta/2
      from its own helper, in double (float's too), one reduction for both
      and about 0.7 of libm's sin and cos' time, proved within 0.906 ulp of
-     1 for |theta/2| <= 2^19 (libm's beyond; long double's are libm's):
+     1 for |theta/2| <= 2^19 (libm's beyond; long double's are libm's);
+     in degrees, the same polynomials on the angle reduced exactly (to
+     the nearest quarter turn, by fmod(x, 360) first beyond 2^25), proved
+     within 0.9 ulp of 1 for sin and cos of any finite angle (R_x, R_y,
+     R_z, xyz, zyx) and 0.58 for those of half the reduced angle (the
+     matrices and points: sin theta and 1 - cos theta from them):
      that and about 40 operations for the 4x4 matrix, a product and the
      sum that reads it one fma in double (float's too): an instruction
      from x86-64-v3 on, libm's fma on older machines (the same bits,
@@ -136,19 +142,19 @@
        rz                   0.5001   0.5001   1.001    0.5001   0.2501   1.001
        xyz                  3.001    3.001    4.574    3.001    0.2501   4.574
        zyx                  3.001    3.001    4.574    3.001    0.2501   4.574
-       line_matrix_deg      -        -        -        32.16    0.5001   41.62
-       line_matrix_unit_deg -        -        -        26.95    0.5001   80.24
-       line_point_deg       -        -        -        81.92    0.5001   98.51
-       line_point_unit_deg  -        -        -        67.72    0.5001   175
-       axis_matrix_deg      -        -        -        5.573    0.2501   6.851
-       axis_matrix_unit_deg -        -        -        4.553    0.2501   21.01
-       axis_point_deg       -        -        -        35.15    0.5001   43.72
-       axis_point_unit_deg  -        -        -        29.3     0.5001   82.24
-       rx_deg               -        -        -        0.2501   0.2501   0.2501
-       ry_deg               -        -        -        0.2501   0.2501   0.2501
-       rz_deg               -        -        -        0.2501   0.2501   0.2501
-       xyz_deg              -        -        -        2.251    0.2501   2.251
-       zyx_deg              -        -        -        2.251    0.2501   2.251
+       line_matrix_deg      -        -        -        27.86    0.5001   41.62
+       line_matrix_unit_deg -        -        -        22.84    0.5001   80.24
+       line_point_deg       -        -        -        72.99    0.5001   98.51
+       line_point_unit_deg  -        -        -        59.28    0.5001   175
+       axis_matrix_deg      -        -        -        5.001    0.2501   6.851
+       axis_matrix_unit_deg -        -        -        4.061    0.2501   21.01
+       axis_point_deg       -        -        -        30.74    0.5001   43.72
+       axis_point_unit_deg  -        -        -        24.95    0.5001   82.24
+       rx_deg               -        -        -        0.4499   0.2501   0.2501
+       ry_deg               -        -        -        0.4499   0.2501   0.2501
+       rz_deg               -        -        -        0.4499   0.2501   0.2501
+       xyz_deg              -        -        -        2.85     0.2501   2.251
+       zyx_deg              -        -        -        2.85     0.2501   2.251
        line_point_jacobian  -        -        -        73.92    0.5001   93.35
        axis_point_jacobian  -        -        -        30.7     0.5001   40.94
        line_matrix_dtheta   -        -        -        9.066    0.5001   16.61
@@ -202,39 +208,39 @@
                             paper                      fast
                             double   float    long d.  double   float    long d.
        axis_matrix          10.3     10.4     11.5     19.8     0.301    26.9
-       axis_matrix_deg      -        -        -        20.7     0.301    25.2
+       axis_matrix_deg      -        -        -        17.8     0.301    25.2
        axis_matrix_unit     3.94     3.94     4.76     14.3     0.301    39.5
-       axis_matrix_unit_deg -        -        -        14.8     0.301    38
+       axis_matrix_unit_deg -        -        -        12.5     0.301    38
        axis_point           124      123      132      120      0.501    162
-       axis_point_deg       -        -        -        109      0.501    140
+       axis_point_deg       -        -        -        96       0.501    140
        axis_point_jacobian  -        -        -        1830     0.501    2020
        axis_point_unit      38.9     38.9     43.7     85.9     0.501    234
-       axis_point_unit_deg  -        -        -        75.5     0.501    203
+       axis_point_unit_deg  -        -        -        66       0.501    203
        line_matrix          111      112      119      114      0.501    149
-       line_matrix_deg      -        -        -        101      0.501    127
+       line_matrix_deg      -        -        -        89.5     0.501    127
        line_matrix_dtheta   -        -        -        285      2.41     338
        line_matrix_unit     35.6     35.6     40.7     79.4     0.501    224
-       line_matrix_unit_deg -        -        -        74.2     0.501    198
+       line_matrix_unit_deg -        -        -        65.1     0.501    198
        line_point           247      248      262      252      0.501    360
-       line_point_deg       -        -        -        227      0.501    283
+       line_point_deg       -        -        -        204      0.501    283
        line_point_jacobian  -        -        -        4320     0.601    4720
        line_point_unit      82.9     82.9     93       184      0.501    475
-       line_point_unit_deg  -        -        -        161      0.501    413
+       line_point_unit_deg  -        -        -        142      0.501    413
        line_points          613      612      641      492      0.501    638
        line_points_soa      613      612      641      492      0.501    638
        line_points_soa_unit 76.7     76.7     86.3     189      0.501    476
        line_points_unit     76.7     76.7     86.3     189      0.501    476
        rx                   0.601    0.601    1.21     0.601    0.301    1.21
-       rx_deg               -        -        -        0.301    0.301    0.301
+       rx_deg               -        -        -        0.54     0.301    0.301
        ry                   0.601    0.601    1.21     0.601    0.301    1.21
-       ry_deg               -        -        -        0.301    0.301    0.301
+       ry_deg               -        -        -        0.54     0.301    0.301
        rz                   0.601    0.601    1.21     0.601    0.301    1.21
-       rz_deg               -        -        -        0.301    0.301    0.301
+       rz_deg               -        -        -        0.54     0.301    0.301
        two_point_matrix     438      437      452      330      0.501    394
        xyz                  4.51     4.51     7.51     4.21     0.301    7.51
-       xyz_deg              -        -        -        2.71     0.301    3.01
+       xyz_deg              -        -        -        3.9      0.301    3.01
        zyx                  4.51     4.51     7.51     4.21     0.301    7.51
-       zyx_deg              -        -        -        2.71     0.301    3.01
+       zyx_deg              -        -        -        3.9      0.301    3.01
      and for the accurate style (each double-word helper within its own
      proved error, as above):
                             accurate
@@ -503,9 +509,10 @@ int axisrot_t_zl(long double m[4][4], long double u, long double v, long double 
    cosines of the elementary rotations are correctly rounded at 30, 45 and
    60 degrees; elsewhere each function is as accurate as its radian form
    (docs/accuracy.md), and proved so (below; docs/bounds.md): the
-   elementary rotations' sines and cosines of degrees, in every style, are
-   double-word ones rounded once (within half an ulp and 2^-64 of 1), the
-   accurate style's sin and 1 - cos within 2^-70.  Same contracts and
+   elementary rotations' sines and cosines of degrees are double-word ones
+   rounded once (within half an ulp and 2^-64 of 1) but in the fast
+   style in double and float, whose helper's are within 0.9 ulp of 1;
+   the accurate style's sin and 1 - cos within 2^-70.  Same contracts and
    statuses as above. */
 
 /* The 4x4 matrix of the rotation by theta degrees about the line through

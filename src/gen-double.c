@@ -825,6 +825,138 @@ axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__sincos(double x)
 }
 #endif
 
+#ifndef axisrot__sc_DEFINED
+#define axisrot__sc_DEFINED
+#include <stdint.h>
+#include <string.h>
+typedef struct {
+	double s, c;
+} axisrot__sc;
+
+static axisrot__UNUSED axisrot__sc axisrot__sincos_rare(double x)
+{
+	axisrot__sc out;
+	if (fabs(x) < 7.450580596923828125e-9) {
+		out.s = x;
+		out.c = 1;
+	} else {
+		out.s = sin(x);
+		out.c = cos(x);
+	}
+	return out;
+}
+#endif
+
+#ifndef axisrot__fast_sincosd_DEFINED
+#define axisrot__fast_sincosd_DEFINED
+/* sin x and cos x, x in degrees, in plain double arithmetic, for the
+   fast style, one reduction for both (gen/fast-trig.c proves them within
+   0.9 ulp of 1, 2^-53 each): beyond 2^25, x first reduced by fmod, which
+   is exact; x - 90 k exactly, for the nearest quarter turn k, so that
+   at multiples of 90 both are exact; that times pi/180 as hi + lo (by fma);
+   the radians' helper's polynomials on it, and the quarter turns
+   exactly.  At 45 degrees the cosine is the sine's magnitude, which is
+   correctly rounded there; a zero is +0, as the double-word helpers' */
+axisrot__sincos_INLINE axisrot__UNUSED axisrot__sc axisrot__fast_sincosd(double x)
+{
+	axisrot__sc out;
+	uint64_t bs, bc, odd, ns, nc, rs, rc, kq;
+	double kd, r, rh, rl, z, z2, hz, ps, pc, s, cw, c;
+	if (!(fabs(x) <= 33554432.0))
+		x = fmod(x, 360.0);    /* NaN where x is not finite */
+#if defined(__FAST_MATH__)
+	{
+		const int k = (int)(x * 0.011111111111111112 + copysign(0.5, x));
+		kd = (double)k;
+		kq = (uint64_t)(int64_t)k;
+	}
+#else
+	kd = fma(x, 0.011111111111111112, 6755399441055744.0);
+	memcpy(&kq, &kd, sizeof kq);
+	kd -= 6755399441055744.0;
+#endif
+	r = fma(-kd, 90.0, x);    /* exact */
+	rh = r * 0.017453292519943295;
+	rl = fma(r, 0.017453292519943295, -rh) + r * 2.9486522708701687e-19;
+	z = rh * rh;
+	z2 = z * z;
+	hz = 0.5 * z;
+	ps = fma(z2, fma(z2, fma(z, -7.5737921461395568e-13, 1.6058252998607408e-10), fma(z, -2.5052103859027127e-08, 2.7557319209226547e-06)), fma(z, -0.00019841269841242536, 0.0083333333333333072));
+	pc = fma(z2, fma(z2, fma(z2, 4.7363066510489799e-14, fma(z, -1.1470247001804915e-11, 2.0876753880322977e-09)), fma(z, -2.7557319212694749e-07, 2.4801587301563198e-05)), fma(z, -0.0013888888888888859, 0.041666666666666664));
+	s = rh + fma(z * rh, fma(z, ps, -0.16666666666666666), fma(-hz, rl, rl));
+	cw = 1 - hz;
+	c = cw + (((1 - cw) - hz) + fma(z2, pc, -(rh * rl)));
+	if (fabs(r) == 45)
+		c = fabs(s);
+	/* k mod 4 quarter turns (kq's low bits): sin and cos exchanged where k
+	   is odd, and negated, on their bits */
+	memcpy(&bs, &s, sizeof bs);
+	memcpy(&bc, &c, sizeof bc);
+	odd = (uint64_t)0 - (kq & 1);
+	ns = (kq & 2) << 62;
+	nc = ((kq + 1) & 2) << 62;
+	rs = ((bs & ~odd) | (bc & odd)) ^ ns;
+	rc = ((bc & ~odd) | (bs & odd)) ^ nc;
+	memcpy(&out.s, &rs, sizeof rs);
+	memcpy(&out.c, &rc, sizeof rc);
+	out.s += 0.0;
+	out.c += 0.0;
+	return out;
+}
+#endif
+
+#ifndef axisrot__fast_sinvers_deg_DEFINED
+#define axisrot__fast_sinvers_deg_DEFINED
+#include <stdint.h>
+#include <string.h>
+/* sin x and 1 - cos x, x in degrees, in plain double arithmetic, for the
+   fast style: x reduced as the fast sin and cos of degrees reduce it, to
+   r = x - 90 k exactly, sin and cos of r/2 (r pi/360 as hi + lo, by fma) by
+   the same polynomials (proved within 0.579 ulp of 1, 2^-53 each), then
+   the double angle and the quarter turns as sinvers_deg's: at a
+   multiple of 90 both are exact */
+axisrot__sincos_INLINE axisrot__UNUSED axisrot__sv axisrot__fast_sinvers_deg(double x)
+{
+	axisrot__sv out;
+	uint64_t kq;
+	double kd, r, rh, rl, z, z2, hz, ps, pc, s, cw, c, sn, vs, cs;
+	if (!(fabs(x) <= 33554432.0))
+		x = fmod(x, 360.0);    /* NaN where x is not finite */
+#if defined(__FAST_MATH__)
+	{
+		const int k = (int)(x * 0.011111111111111112 + copysign(0.5, x));
+		kd = (double)k;
+		kq = (uint64_t)(int64_t)k;
+	}
+#else
+	kd = fma(x, 0.011111111111111112, 6755399441055744.0);
+	memcpy(&kq, &kd, sizeof kq);
+	kd -= 6755399441055744.0;
+#endif
+	r = fma(-kd, 90.0, x);    /* exact */
+	rh = r * 0.0087266462599716477;
+	rl = fma(r, 0.0087266462599716477, -rh) + r * 1.4743261354350843e-19;
+	z = rh * rh;
+	z2 = z * z;
+	hz = 0.5 * z;
+	ps = fma(z2, fma(z2, fma(z, -7.5737921461395568e-13, 1.6058252998607408e-10), fma(z, -2.5052103859027127e-08, 2.7557319209226547e-06)), fma(z, -0.00019841269841242536, 0.0083333333333333072));
+	pc = fma(z2, fma(z2, fma(z2, 4.7363066510489799e-14, fma(z, -1.1470247001804915e-11, 2.0876753880322977e-09)), fma(z, -2.7557319212694749e-07, 2.4801587301563198e-05)), fma(z, -0.0013888888888888859, 0.041666666666666664));
+	s = rh + fma(z * rh, fma(z, ps, -0.16666666666666666), fma(-hz, rl, rl));
+	cw = 1 - hz;
+	c = cw + (((1 - cw) - hz) + fma(z2, pc, -(rh * rl)));
+	sn = 2 * s * c;
+	vs = 2 * s * s;
+	cs = 1 - vs;
+	switch (kq & 3) {
+	case 0: out.s = sn; out.v = vs; break;
+	case 1: out.s = cs; out.v = 1 + sn; break;
+	case 2: out.s = -sn; out.v = 2 - vs; break;
+	default: out.s = -cs; out.v = 1 - sn; break;
+	}
+	return out;
+}
+#endif
+
 /* axisrot_line_matrix -- accurate style.
    The 4x4 matrix of the rotation by theta about the line through (a,b,c)
    with direction <u,v,w>.
@@ -2790,9 +2922,10 @@ AXISROT__CLONES int axisrot_line_matrix_deg(double m[4][4], double a, double b, 
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-matrix
-   Rounding error: at most 32.16 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 101 */
+   Rounding error: at most 27.86 ulps normwise over every input, proved
+   (its sin and cos of half the angle the helper's, proved within
+   0.579 ulp of 1; no underflow; docs/bounds.md);
+   Gappa certifies 89.5 */
 AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -2819,7 +2952,7 @@ AXISROT__CLONES int axisrot_fast_line_matrix_deg(double m[4][4], double a, doubl
 	const double l = sqrt(L);
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
-	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const axisrot__sv trig = axisrot__fast_sinvers_deg(theta);
 	const double S = trig.s;
 	const double K = trig.v;
 	const double C = 1.0 - K;
@@ -2911,9 +3044,10 @@ AXISROT__CLONES void axisrot_line_matrix_unit_deg(double m[4][4], double a, doub
    The 4x4 matrix of the rotation by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-matrix
-   Rounding error: at most 26.95 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 74.2 */
+   Rounding error: at most 22.84 ulps normwise over every input, proved
+   (its sin and cos of half the angle the helper's, proved within
+   0.579 ulp of 1; no underflow; docs/bounds.md);
+   Gappa certifies 65.1 */
 AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a, double b,
 	double c, double u, double v, double w, double theta)
 {
@@ -2924,7 +3058,7 @@ AXISROT__CLONES void axisrot_fast_line_matrix_unit_deg(double m[4][4], double a,
 	const double Lm1 = t2 + t3 - 1.0;
 	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
-	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const axisrot__sv trig = axisrot__fast_sinvers_deg(theta);
 	const double S = trig.s;
 	const double K = trig.v;
 	const double C = 1.0 - K;
@@ -3019,9 +3153,10 @@ AXISROT__CLONES int axisrot_line_point_deg(double p[3], double x, double y, doub
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#line-point
-   Rounding error: at most 81.92 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 227 */
+   Rounding error: at most 72.99 ulps normwise over every input, proved
+   (its sin and cos of half the angle the helper's, proved within
+   0.579 ulp of 1; no underflow; docs/bounds.md);
+   Gappa certifies 204 */
 AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -3050,7 +3185,7 @@ AXISROT__CLONES int axisrot_fast_line_point_deg(double p[3], double x, double y,
 	const double X = x - a;
 	const double Y = y - b;
 	const double Z = z - c;
-	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const axisrot__sv trig = axisrot__fast_sinvers_deg(theta);
 	const double S = trig.s;
 	const double K = trig.v;
 	const double Kt = iL * K;
@@ -3110,9 +3245,10 @@ AXISROT__CLONES void axisrot_line_point_unit_deg(double p[3], double x, double y
    The point (x,y,z) rotated by theta degrees about the line through
    (a,b,c) with unit direction <u,v,w>.
    Article section 6; derivation: docs/derivation.md#unit-line-point
-   Rounding error: at most 67.72 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 161 */
+   Rounding error: at most 59.28 ulps normwise over every input, proved
+   (its sin and cos of half the angle the helper's, proved within
+   0.579 ulp of 1; no underflow; docs/bounds.md);
+   Gappa certifies 142 */
 AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, double y,
 	double z, double a, double b, double c, double u, double v,
 	double w, double theta)
@@ -3125,7 +3261,7 @@ AXISROT__CLONES void axisrot_fast_line_point_unit_deg(double p[3], double x, dou
 	const double X = x - a;
 	const double Y = y - b;
 	const double Z = z - c;
-	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const axisrot__sv trig = axisrot__fast_sinvers_deg(theta);
 	const double S = trig.s;
 	const double K = trig.v;
 	const double Kt = fma(cK, K, K);
@@ -3201,9 +3337,10 @@ AXISROT__CLONES int axisrot_axis_matrix_deg(double m[3][3], double u, double v, 
    The 3x3 matrix of the rotation by theta degrees about the axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-matrix
-   Rounding error: at most 5.573 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 20.7 */
+   Rounding error: at most 5.001 ulps normwise over every input, proved
+   (its sin and cos of half the angle the helper's, proved within
+   0.579 ulp of 1; no underflow; docs/bounds.md);
+   Gappa certifies 17.8 */
 AXISROT__CLONES int axisrot_fast_axis_matrix_deg(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -3226,7 +3363,7 @@ AXISROT__CLONES int axisrot_fast_axis_matrix_deg(double m[3][3], double u, doubl
 	const double l = sqrt(L);
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
-	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const axisrot__sv trig = axisrot__fast_sinvers_deg(theta);
 	const double S = trig.s;
 	const double K = trig.v;
 	const double C = 1.0 - K;
@@ -3293,9 +3430,10 @@ AXISROT__CLONES void axisrot_axis_matrix_unit_deg(double m[3][3], double u, doub
    The 3x3 matrix of the rotation by theta degrees about the unit axis
    <u,v,w> through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-matrix
-   Rounding error: at most 4.553 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 14.8 */
+   Rounding error: at most 4.061 ulps normwise over every input, proved
+   (its sin and cos of half the angle the helper's, proved within
+   0.579 ulp of 1; no underflow; docs/bounds.md);
+   Gappa certifies 12.5 */
 AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u, double v,
 	double w, double theta)
 {
@@ -3305,7 +3443,7 @@ AXISROT__CLONES void axisrot_fast_axis_matrix_unit_deg(double m[3][3], double u,
 	const double Lm1 = t2 + (t0 + t1) - 1.0;
 	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
-	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const axisrot__sv trig = axisrot__fast_sinvers_deg(theta);
 	const double S = trig.s;
 	const double K = trig.v;
 	const double C = 1.0 - K;
@@ -3386,9 +3524,10 @@ AXISROT__CLONES int axisrot_axis_point_deg(double p[3], double x, double y, doub
    The point (x,y,z) rotated by theta degrees about the axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#axis-point
-   Rounding error: at most 35.15 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 109 */
+   Rounding error: at most 30.74 ulps normwise over every input, proved
+   (its sin and cos of half the angle the helper's, proved within
+   0.579 ulp of 1; no underflow; docs/bounds.md);
+   Gappa certifies 96 */
 AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -3414,7 +3553,7 @@ AXISROT__CLONES int axisrot_fast_axis_point_deg(double p[3], double x, double y,
 	const double l = sqrt(L);
 	const double iL = 1.0 / L;
 	const double il = 1.0 / l;
-	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const axisrot__sv trig = axisrot__fast_sinvers_deg(theta);
 	const double S = trig.s;
 	const double K = trig.v;
 	const double Kt = iL * K;
@@ -3465,9 +3604,10 @@ AXISROT__CLONES void axisrot_axis_point_unit_deg(double p[3], double x, double y
    The point (x,y,z) rotated by theta degrees about the unit axis <u,v,w>
    through the origin.
    Article section 5; derivation: docs/derivation.md#unit-axis-point
-   Rounding error: at most 29.3 ulps normwise over every input, proved
-   (libm's sin and cos within 1 ulp, no underflow; docs/bounds.md);
-   Gappa certifies 75.5 */
+   Rounding error: at most 24.95 ulps normwise over every input, proved
+   (its sin and cos of half the angle the helper's, proved within
+   0.579 ulp of 1; no underflow; docs/bounds.md);
+   Gappa certifies 66 */
 AXISROT__CLONES void axisrot_fast_axis_point_unit_deg(double p[3], double x, double y,
 	double z, double u, double v, double w, double theta)
 {
@@ -3477,7 +3617,7 @@ AXISROT__CLONES void axisrot_fast_axis_point_unit_deg(double p[3], double x, dou
 	const double Lm1 = t1 + t2 - 1.0;
 	const double cS = Lm1 * (fma(Lm1, 0.375, -0.5));
 	const double cK = Lm1 * (Lm1 - 1.0);
-	const axisrot__sv trig = axisrot__sinvers_deg(theta);
+	const axisrot__sv trig = axisrot__fast_sinvers_deg(theta);
 	const double S = trig.s;
 	const double K = trig.v;
 	const double Kt = fma(cK, K, K);
@@ -3521,14 +3661,15 @@ AXISROT__CLONES void axisrot_rx_deg(double m[4][4], double alpha)
 /* axisrot_fast_rx_deg -- the article's entries.
    R_x(alpha), the rotation by alpha degrees about the x axis.
    Article section 3; derivation: docs/derivation.md#rx
-   Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its double-word sin and cos of degrees proved too; no underflow;
-   docs/bounds.md);
-   Gappa certifies 0.301 */
+   Rounding error: at most 0.4499 ulps normwise over every input, proved
+   (its sin and cos of degrees the helper's, proved within 0.9 ulp
+   of 1; no underflow; docs/bounds.md);
+   Gappa certifies 0.54 */
 AXISROT__CLONES void axisrot_fast_rx_deg(double m[4][4], double alpha)
 {
-	const double ca = axisrot__cosd(alpha);
-	const double sa = axisrot__sind(alpha);
+	const axisrot__sc trig = axisrot__fast_sincosd(alpha);
+	const double ca = trig.c;
+	const double sa = trig.s;
 	m[0][0] = 1.0;
 	m[0][1] = 0.0;
 	m[0][2] = 0.0;
@@ -3579,14 +3720,15 @@ AXISROT__CLONES void axisrot_ry_deg(double m[4][4], double beta)
 /* axisrot_fast_ry_deg -- the article's entries.
    R_y(beta), the rotation by beta degrees about the y axis.
    Article section 3; derivation: docs/derivation.md#ry
-   Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its double-word sin and cos of degrees proved too; no underflow;
-   docs/bounds.md);
-   Gappa certifies 0.301 */
+   Rounding error: at most 0.4499 ulps normwise over every input, proved
+   (its sin and cos of degrees the helper's, proved within 0.9 ulp
+   of 1; no underflow; docs/bounds.md);
+   Gappa certifies 0.54 */
 AXISROT__CLONES void axisrot_fast_ry_deg(double m[4][4], double beta)
 {
-	const double cb = axisrot__cosd(beta);
-	const double sb = axisrot__sind(beta);
+	const axisrot__sc trig = axisrot__fast_sincosd(beta);
+	const double cb = trig.c;
+	const double sb = trig.s;
 	m[0][0] = cb;
 	m[0][1] = 0.0;
 	m[0][2] = sb;
@@ -3637,14 +3779,15 @@ AXISROT__CLONES void axisrot_rz_deg(double m[4][4], double gamma)
 /* axisrot_fast_rz_deg -- the article's entries.
    R_z(gamma), the rotation by gamma degrees about the z axis.
    Article section 3; derivation: docs/derivation.md#rz
-   Rounding error: at most 0.2501 ulps normwise over every input, proved
-   (its double-word sin and cos of degrees proved too; no underflow;
-   docs/bounds.md);
-   Gappa certifies 0.301 */
+   Rounding error: at most 0.4499 ulps normwise over every input, proved
+   (its sin and cos of degrees the helper's, proved within 0.9 ulp
+   of 1; no underflow; docs/bounds.md);
+   Gappa certifies 0.54 */
 AXISROT__CLONES void axisrot_fast_rz_deg(double m[4][4], double gamma)
 {
-	const double cg = axisrot__cosd(gamma);
-	const double sg = axisrot__sind(gamma);
+	const axisrot__sc trig = axisrot__fast_sincosd(gamma);
+	const double cg = trig.c;
+	const double sg = trig.s;
 	m[0][0] = cg;
 	m[0][1] = -sg;
 	m[0][2] = 0.0;
@@ -3704,19 +3847,22 @@ AXISROT__CLONES void axisrot_xyz_deg(double m[4][4], double alpha, double beta, 
 /* axisrot_fast_xyz_deg -- the article's entries.
    R_z(gamma) R_y(beta) R_x(alpha), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#xyz
-   Rounding error: at most 2.251 ulps normwise over every input, proved
-   (its double-word sin and cos of degrees proved too; no underflow;
-   docs/bounds.md);
-   Gappa certifies 2.71 */
+   Rounding error: at most 2.85 ulps normwise over every input, proved
+   (its sin and cos of degrees the helper's, proved within 0.9 ulp
+   of 1; no underflow; docs/bounds.md);
+   Gappa certifies 3.9 */
 AXISROT__CLONES void axisrot_fast_xyz_deg(double m[4][4], double alpha, double beta,
 	double gamma)
 {
-	const double ca = axisrot__cosd(alpha);
-	const double sa = axisrot__sind(alpha);
-	const double cb = axisrot__cosd(beta);
-	const double sb = axisrot__sind(beta);
-	const double cg = axisrot__cosd(gamma);
-	const double sg = axisrot__sind(gamma);
+	const axisrot__sc trig = axisrot__fast_sincosd(alpha);
+	const double ca = trig.c;
+	const double sa = trig.s;
+	const axisrot__sc trig2 = axisrot__fast_sincosd(beta);
+	const double cb = trig2.c;
+	const double sb = trig2.s;
+	const axisrot__sc trig3 = axisrot__fast_sincosd(gamma);
+	const double cg = trig3.c;
+	const double sg = trig3.s;
 	const double t0 = sa * sb;
 	const double t1 = ca * sb;
 	m[0][0] = cb * cg;
@@ -3778,19 +3924,22 @@ AXISROT__CLONES void axisrot_zyx_deg(double m[4][4], double alpha, double beta, 
 /* axisrot_fast_zyx_deg -- the article's entries.
    R_x(alpha) R_y(beta) R_z(gamma), the angles in degrees.
    Article section 3; derivation: docs/derivation.md#zyx
-   Rounding error: at most 2.251 ulps normwise over every input, proved
-   (its double-word sin and cos of degrees proved too; no underflow;
-   docs/bounds.md);
-   Gappa certifies 2.71 */
+   Rounding error: at most 2.85 ulps normwise over every input, proved
+   (its sin and cos of degrees the helper's, proved within 0.9 ulp
+   of 1; no underflow; docs/bounds.md);
+   Gappa certifies 3.9 */
 AXISROT__CLONES void axisrot_fast_zyx_deg(double m[4][4], double alpha, double beta,
 	double gamma)
 {
-	const double ca = axisrot__cosd(alpha);
-	const double sa = axisrot__sind(alpha);
-	const double cb = axisrot__cosd(beta);
-	const double sb = axisrot__sind(beta);
-	const double cg = axisrot__cosd(gamma);
-	const double sg = axisrot__sind(gamma);
+	const axisrot__sc trig = axisrot__fast_sincosd(alpha);
+	const double ca = trig.c;
+	const double sa = trig.s;
+	const axisrot__sc trig2 = axisrot__fast_sincosd(beta);
+	const double cb = trig2.c;
+	const double sb = trig2.s;
+	const axisrot__sc trig3 = axisrot__fast_sincosd(gamma);
+	const double cg = trig3.c;
+	const double sg = trig3.s;
 	const double t0 = sa * sb;
 	const double t1 = ca * sb;
 	m[0][0] = cb * cg;

@@ -993,17 +993,17 @@
 {"double", "accurate", "zyx_deg", "norm", 0.2501}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_deg", "norm", 2}, /* measured 1.83 */
 {"double", "fast", "axis_matrix_unit_deg", "norm", 1.6}, /* measured 1.49 */
-{"double", "fast", "axis_point_deg", "norm", 4.9}, /* measured 4.66 */
+{"double", "fast", "axis_point_deg", "norm", 4.5}, /* measured 4.28 */
 {"double", "fast", "axis_point_unit_deg", "norm", 4.5}, /* measured 4.28 */
 {"double", "fast", "line_matrix_deg", "norm", 3.7}, /* measured 3.44 */
 {"double", "fast", "line_matrix_unit_deg", "norm", 2.6}, /* measured 2.44 */
 {"double", "fast", "line_point_deg", "norm", 5.5}, /* measured 5.21 */
 {"double", "fast", "line_point_unit_deg", "norm", 4.7}, /* measured 4.47 */
-{"double", "fast", "rx_deg", "norm", 0.2501}, /* measured 0.249, proved */
-{"double", "fast", "ry_deg", "norm", 0.2501}, /* measured 0.249, proved */
-{"double", "fast", "rz_deg", "norm", 0.2501}, /* measured 0.249, proved */
-{"double", "fast", "xyz_deg", "norm", 0.9}, /* measured 0.834 */
-{"double", "fast", "zyx_deg", "norm", 1}, /* measured 0.9 */
+{"double", "fast", "rx_deg", "norm", 0.4}, /* measured 0.347 */
+{"double", "fast", "ry_deg", "norm", 0.4}, /* measured 0.347 */
+{"double", "fast", "rz_deg", "norm", 0.4}, /* measured 0.347 */
+{"double", "fast", "xyz_deg", "norm", 0.9}, /* measured 0.852 */
+{"double", "fast", "zyx_deg", "norm", 1.1}, /* measured 0.975 */
 {"float", "accurate", "axis_matrix_deg", "norm", 0.2501}, /* measured 0.25, proved */
 {"float", "accurate", "axis_matrix_unit_deg", "norm", 0.2501}, /* measured 0.25, proved */
 {"float", "accurate", "axis_point_deg", "norm", 0.5001}, /* measured 0.499, proved */
@@ -1121,7 +1121,7 @@
 {"double", "paper", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
 {"double", "paper", "line_matrix_unit", "norm-searched", 9.1}, /* measured 8.65 */
 {"double", "fast", "line_matrix_unit", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix_unit", "norm-searched", 8.6}, /* measured 8.12 */
+{"double", "fast", "line_matrix_unit", "norm-searched", 8.6}, /* measured 8.14 */
 {"double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "paper", "line_point", "norm-subnormal", 2.7}, /* measured 2.51 */
@@ -1131,7 +1131,7 @@
 {"double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_unit", "norm-searched", 0.5005}, /* measured 0.5, proved */
 {"double", "paper", "line_point_unit", "norm-subnormal", 2.7}, /* measured 2.51 */
-{"double", "paper", "line_point_unit", "norm-searched", 13}, /* measured 12.2 */
+{"double", "paper", "line_point_unit", "norm-searched", 13}, /* measured 12.3 */
 {"double", "fast", "line_point_unit", "norm-subnormal", 2.9}, /* measured 2.74 */
 {"double", "fast", "line_point_unit", "norm-searched", 16}, /* measured 15.1 */
 {"double", "accurate", "axis_matrix", "norm-subnormal", 0.3}, /* measured 0.249 */
@@ -1139,7 +1139,7 @@
 {"double", "paper", "axis_matrix", "norm-subnormal", 1}, /* measured 0.936 */
 {"double", "paper", "axis_matrix", "norm-searched", 3.2}, /* measured 3.04 */
 {"double", "fast", "axis_matrix", "norm-subnormal", 1.2}, /* measured 1.08 */
-{"double", "fast", "axis_matrix", "norm-searched", 3.2}, /* measured 2.99 */
+{"double", "fast", "axis_matrix", "norm-searched", 3.2}, /* measured 3.04 */
 {"double", "accurate", "axis_matrix_unit", "norm-subnormal", 0.3}, /* measured 0.249 */
 {"double", "accurate", "axis_matrix_unit", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "paper", "axis_matrix_unit", "norm-subnormal", 1}, /* measured 0.927 */
@@ -1151,20 +1151,20 @@
 {"double", "paper", "axis_point", "norm-subnormal", 2.2}, /* measured 2.04 */
 {"double", "paper", "axis_point", "norm-searched", 16}, /* measured 14.3 */
 {"double", "fast", "axis_point", "norm-subnormal", 3.5}, /* measured 3.3 */
-{"double", "fast", "axis_point", "norm-searched", 13}, /* measured 11.5 */
+{"double", "fast", "axis_point", "norm-searched", 13}, /* measured 11.7 */
 {"double", "accurate", "axis_point_unit", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_unit", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"double", "paper", "axis_point_unit", "norm-subnormal", 2.2}, /* measured 2.04 */
-{"double", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 10.2 */
+{"double", "paper", "axis_point_unit", "norm-searched", 11}, /* measured 10.3 */
 {"double", "fast", "axis_point_unit", "norm-subnormal", 3.5}, /* measured 3.3 */
 {"double", "fast", "axis_point_unit", "norm-searched", 11}, /* measured 9.69 */
 {"double", "accurate", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "paper", "two_point_matrix", "norm-searched", 9.3}, /* measured 8.77 */
-{"double", "fast", "two_point_matrix", "norm-searched", 9.7}, /* measured 9.15 */
+{"double", "fast", "two_point_matrix", "norm-searched", 11}, /* measured 9.95 */
 {"double", "accurate", "line_matrix_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
-{"double", "fast", "line_matrix_deg", "norm-searched", 9.1}, /* measured 8.63 */
+{"double", "fast", "line_matrix_deg", "norm-searched", 6.6}, /* measured 6.27 */
 {"double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.4}, /* measured 2.2 */
@@ -1172,15 +1172,15 @@
 {"double", "accurate", "line_point_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "line_point_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
-{"double", "fast", "line_point_deg", "norm-searched", 13}, /* measured 11.7 */
+{"double", "fast", "line_point_deg", "norm-searched", 12}, /* measured 11 */
 {"double", "accurate", "line_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_point_unit_deg", "norm-searched", 0.5004}, /* measured 0.5, proved */
 {"double", "fast", "line_point_unit_deg", "norm-subnormal", 2.9}, /* measured 2.74 */
-{"double", "fast", "line_point_unit_deg", "norm-searched", 13}, /* measured 11.9 */
+{"double", "fast", "line_point_unit_deg", "norm-searched", 12}, /* measured 11.4 */
 {"double", "accurate", "axis_matrix_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
 {"double", "accurate", "axis_matrix_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_deg", "norm-subnormal", 1}, /* measured 0.883 */
-{"double", "fast", "axis_matrix_deg", "norm-searched", 3}, /* measured 2.77 */
+{"double", "fast", "axis_matrix_deg", "norm-searched", 3}, /* measured 2.78 */
 {"double", "accurate", "axis_matrix_unit_deg", "norm-subnormal", 0.3}, /* measured 0.248 */
 {"double", "accurate", "axis_matrix_unit_deg", "norm-searched", 0.2501}, /* measured 0.25, proved */
 {"double", "fast", "axis_matrix_unit_deg", "norm-subnormal", 0.8}, /* measured 0.759 */
@@ -1188,7 +1188,7 @@
 {"double", "accurate", "axis_point_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_deg", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"double", "fast", "axis_point_deg", "norm-subnormal", 3.5}, /* measured 3.31 */
-{"double", "fast", "axis_point_deg", "norm-searched", 8.5}, /* measured 8.09 */
+{"double", "fast", "axis_point_deg", "norm-searched", 8.9}, /* measured 8.4 */
 {"double", "accurate", "axis_point_unit_deg", "norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_unit_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "fast", "axis_point_unit_deg", "norm-subnormal", 3.5}, /* measured 3.31 */
@@ -1198,13 +1198,13 @@
 {"double", "accurate", "line_point_jacobian", "audit-norm-searched", 0.5007}, /* measured 0.528, proved */
 {"double", "fast", "line_point_jacobian", "audit-norm", 2.2}, /* measured 2.07 */
 {"double", "fast", "line_point_jacobian", "audit-norm-subnormal", 1.6}, /* measured 1.5 */
-{"double", "fast", "line_point_jacobian", "audit-norm-searched", 3.5}, /* measured 3.31 */
+{"double", "fast", "line_point_jacobian", "audit-norm-searched", 4.4}, /* measured 4.11 */
 {"double", "accurate", "axis_point_jacobian", "audit-norm", 0.5003}, /* measured 0.498, proved */
 {"double", "accurate", "axis_point_jacobian", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "axis_point_jacobian", "audit-norm-searched", 0.5003}, /* measured 0.506, proved */
 {"double", "fast", "axis_point_jacobian", "audit-norm", 2.2}, /* measured 2.07 */
 {"double", "fast", "axis_point_jacobian", "audit-norm-subnormal", 1.5}, /* measured 1.38 */
-{"double", "fast", "axis_point_jacobian", "audit-norm-searched", 4.2}, /* measured 3.92 */
+{"double", "fast", "axis_point_jacobian", "audit-norm-searched", 4.3}, /* measured 4.09 */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm", 0.5001}, /* measured 0.494, proved */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm-subnormal", 0.6}, /* measured 0.5 */
 {"double", "accurate", "line_matrix_dtheta", "audit-norm-searched", 0.5001}, /* measured 0.5, proved */
@@ -1214,7 +1214,7 @@
 {"double", "accurate", "line_points", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "paper", "line_points", "norm-subnormal", 2.4}, /* measured 2.27 */
-{"double", "paper", "line_points", "norm-searched", 17}, /* measured 15.4 */
+{"double", "paper", "line_points", "norm-searched", 17}, /* measured 15.5 */
 {"double", "fast", "line_points", "norm-subnormal", 2.1}, /* measured 2 */
 {"double", "fast", "line_points", "norm-searched", 16}, /* measured 14.9 */
 {"double", "accurate", "line_points_unit", "norm-subnormal", 1.4}, /* measured 1.27 */
@@ -1222,13 +1222,13 @@
 {"double", "paper", "line_points_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
 {"double", "paper", "line_points_unit", "norm-searched", 14}, /* measured 13 */
 {"double", "fast", "line_points_unit", "norm-subnormal", 2.1}, /* measured 1.91 */
-{"double", "fast", "line_points_unit", "norm-searched", 14}, /* measured 12.8 */
+{"double", "fast", "line_points_unit", "norm-searched", 14}, /* measured 12.9 */
 {"double", "accurate", "line_points_soa", "norm", 0.5002}, /* measured 0.498, proved */
 {"double", "accurate", "line_points_soa", "norm-subnormal", 1.4}, /* measured 1.27 */
 {"double", "accurate", "line_points_soa", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"double", "paper", "line_points_soa", "norm", 3.7}, /* measured 3.45 */
 {"double", "paper", "line_points_soa", "norm-subnormal", 2.4}, /* measured 2.27 */
-{"double", "paper", "line_points_soa", "norm-searched", 17}, /* measured 15.4 */
+{"double", "paper", "line_points_soa", "norm-searched", 17}, /* measured 15.5 */
 {"double", "fast", "line_points_soa", "norm", 3.4}, /* measured 3.2 */
 {"double", "fast", "line_points_soa", "norm-subnormal", 2.1}, /* measured 2 */
 {"double", "fast", "line_points_soa", "norm-searched", 16}, /* measured 14.9 */
@@ -1240,7 +1240,7 @@
 {"double", "paper", "line_points_soa_unit", "norm-searched", 14}, /* measured 13 */
 {"double", "fast", "line_points_soa_unit", "norm", 3.4}, /* measured 3.2 */
 {"double", "fast", "line_points_soa_unit", "norm-subnormal", 2.1}, /* measured 1.91 */
-{"double", "fast", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.8 */
+{"double", "fast", "line_points_soa_unit", "norm-searched", 14}, /* measured 12.9 */
 {"float", "accurate", "line_matrix", "norm-subnormal", 0.3}, /* measured 0.25 */
 {"float", "accurate", "line_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"float", "paper", "line_matrix", "norm-subnormal", 1.4}, /* measured 1.33 */
@@ -1390,7 +1390,7 @@
 {"long double", "accurate", "line_point", "norm-subnormal", 0.6}, /* measured 0.481 */
 {"long double", "accurate", "line_point", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "paper", "line_point", "norm-subnormal", 2.5}, /* measured 2.36 */
-{"long double", "paper", "line_point", "norm-searched", 14}, /* measured 12.5 */
+{"long double", "paper", "line_point", "norm-searched", 14}, /* measured 12.8 */
 {"long double", "fast", "line_point", "norm-subnormal", 5}, /* measured 4.68 */
 {"long double", "fast", "line_point", "norm-searched", 14}, /* measured 13.2 */
 {"long double", "accurate", "line_point_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
@@ -1422,7 +1422,7 @@
 {"long double", "paper", "axis_point_unit", "norm-subnormal", 3.4}, /* measured 3.21 */
 {"long double", "paper", "axis_point_unit", "norm-searched", 15}, /* measured 14.2 */
 {"long double", "fast", "axis_point_unit", "norm-subnormal", 2.4}, /* measured 2.27 */
-{"long double", "fast", "axis_point_unit", "norm-searched", 9.5}, /* measured 9.04 */
+{"long double", "fast", "axis_point_unit", "norm-searched", 9.7}, /* measured 9.15 */
 {"long double", "accurate", "two_point_matrix", "norm-searched", 0.5001}, /* measured 0.5, proved */
 {"long double", "paper", "two_point_matrix", "norm-searched", 7.7}, /* measured 7.31 */
 {"long double", "fast", "two_point_matrix", "norm-searched", 9.7}, /* measured 9.21 */
@@ -1433,7 +1433,7 @@
 {"long double", "accurate", "line_matrix_unit_deg", "norm-subnormal", 0.6}, /* measured 0.499 */
 {"long double", "accurate", "line_matrix_unit_deg", "norm-searched", 0.5003}, /* measured 0.5, proved */
 {"long double", "fast", "line_matrix_unit_deg", "norm-subnormal", 2.7}, /* measured 2.55 */
-{"long double", "fast", "line_matrix_unit_deg", "norm-searched", 7.8}, /* measured 7.38 */
+{"long double", "fast", "line_matrix_unit_deg", "norm-searched", 7.8}, /* measured 7.39 */
 {"long double", "accurate", "line_point_deg", "norm-subnormal", 0.6}, /* measured 0.49 */
 {"long double", "accurate", "line_point_deg", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "fast", "line_point_deg", "norm-subnormal", 4.4}, /* measured 4.13 */
@@ -1479,7 +1479,7 @@
 {"long double", "accurate", "line_points", "norm-subnormal", 0.6}, /* measured 0.481 */
 {"long double", "accurate", "line_points", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "paper", "line_points", "norm-subnormal", 2.5}, /* measured 2.36 */
-{"long double", "paper", "line_points", "norm-searched", 15}, /* measured 13.7 */
+{"long double", "paper", "line_points", "norm-searched", 15}, /* measured 14.1 */
 {"long double", "fast", "line_points", "norm-subnormal", 3.2}, /* measured 3 */
 {"long double", "fast", "line_points", "norm-searched", 13}, /* measured 12 */
 {"long double", "accurate", "line_points_unit", "norm-subnormal", 0.6}, /* measured 0.482 */
@@ -1493,7 +1493,7 @@
 {"long double", "accurate", "line_points_soa", "norm-searched", 0.5002}, /* measured 0.5, proved */
 {"long double", "paper", "line_points_soa", "norm", 3.6}, /* measured 3.34 */
 {"long double", "paper", "line_points_soa", "norm-subnormal", 2.5}, /* measured 2.36 */
-{"long double", "paper", "line_points_soa", "norm-searched", 15}, /* measured 13.7 */
+{"long double", "paper", "line_points_soa", "norm-searched", 15}, /* measured 14.1 */
 {"long double", "fast", "line_points_soa", "norm", 3.9}, /* measured 3.67 */
 {"long double", "fast", "line_points_soa", "norm-subnormal", 3.2}, /* measured 3 */
 {"long double", "fast", "line_points_soa", "norm-searched", 13}, /* measured 12 */

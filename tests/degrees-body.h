@@ -277,7 +277,8 @@ static void SFX(deg_quarter_turns)(const SFX(deg_api_t) *api)
 
 /* At 30, 45 and 60 degrees (either sign, plus whole turns): the sines and
    cosines of the elementary rotations correctly rounded, in both styles
-   (their code is the same). */
+   (the accurate style's double-word ones rounded, the fast style's from
+   its own helper of degrees, which is correctly rounded there by fma). */
 static void SFX(deg_special)(const SFX(deg_api_t) *api)
 {
 	static const int special[3] = {30, 45, 60};

@@ -135,12 +135,20 @@ awk -F'\t' '!/^#/ && $1 ~ /_points/ && $2 != "float" { b[$1 " " $2 " " $3] = $5 
 	|| bad "an accurate batch in double or long double out of [0.5, 0.52], not a tenth of the fast style's, or not 8 rows"
 
 # degrees: rx_deg's entries are the double-word sind and cosd rounded
-# once, in every style: half an ulp of a value below 1, a quarter of 1,
-# and what the double-word leaves (2^-64 of 1: below 0.001 ulp); the fast
-# style's rotations are bounded too (sin and 1 - cos from libm's of half
-# the angle)
-awk -F'\t' '!/^#/ && $1 == "rx_deg" { n++; if ($5 < 0.25 || $5 > 0.251) bad = 1 }
-	END { exit bad || n != 6 }' $table && ok || bad "rx_deg's bounds not a quarter of an ulp, or not 6 rows"
+# once: half an ulp of a value below 1, a quarter of 1, and what the
+# double-word leaves (2^-64 of 1: below 0.001 ulp); but in the fast style
+# in double, its own helper's (gen/fast-trig.c), within the bound its
+# comment states in units of 2^-53 (half as many ulps of 1; to the
+# comment's three digits); the fast
+# style's rotations are bounded too (sin and 1 - cos from its helper's of
+# half the angle)
+helper=$("$gen" c --only rx_deg --style fast --type double gen/murray.txt \
+	| sed -n '/^   [0-9.]* ulp of 1, 2^-53 each): beyond 2^25/s/^   \([0-9.]*\) ulp.*/\1/p')
+awk -F'\t' -v helper="$helper" '!/^#/ && $1 == "rx_deg" { n++
+		if ($2 == "double" && $3 == "fast") { d = $5 - helper / 2; if (!(helper > 0.5 && d * d <= (helper / 200) ^ 2)) bad = 1 }
+		else if ($5 < 0.25 || $5 > 0.251) bad = 1 }
+	END { exit bad || n != 6 }' $table && ok \
+	|| bad "rx_deg's bounds not a quarter of an ulp (the fast style's in double not half its helper's ${helper:-none}), or not 6 rows"
 awk -F'\t' '!/^#/ && $3 == "fast" && $2 == "double" && $1 ~ /^(line|axis)_.*_deg$/ { n++; if ($5 < 1 || $5 > 1000) bad = 1 }
 	END { exit bad || n != 8 }' $table && ok || bad "a fast double bound in degrees out of [1, 1000], or not 8 rows"
 "$gen" bounds --format tsv --only axis_matrix --type double --style accurate gen/murray.txt \

@@ -3,9 +3,9 @@
    gen/dd.c prints into every generated file), in double and long double,
    against MPFR: exact sums and products of two numbers, the rest to about
    twice the type's precision, sin and cos of theta/2 to 2^-(p+5); and the
-   fast style's plain sine and cosine (gen/fast-trig.c) within their proved
-   error.  Built twice: with Dekker's exact product, and with
-   -DAXISROT__FMA (fma). */
+   fast style's plain sine and cosine (gen/fast-trig.c), of radians and of
+   degrees, within their proved error.  Built twice: with Dekker's exact
+   product, and with -DAXISROT__FMA (fma). */
 #include <check.h>
 #include <float.h>
 #include <math.h>
@@ -123,6 +123,119 @@ static void fast_sincos_sample(int iter, int fma)
 START_TEST(fast_sincos) { fast_sincos_sample(_i, 1); }
 START_TEST(fast_sincos_nofma) { fast_sincos_sample(_i, 0); }
 
+/* The fast style's helpers of degrees (gen/fast-trig.c), by fma (tdd_) or
+   not (tdn_): sin x and cos x (fast_sincosd) within fast_trig_deg_bound
+   units 2^-53 of MPFR's sinu and cosu, and sin x and 1 - cos x
+   (fast_sinvers_deg) within deg_bound_fast_sinvers's bounds of them, for
+   every finite x; exactly at multiples of 90, a zero +0 (sin and cos);
+   NaN where x is not finite.  x uniform over [-720, 720], log-uniform up
+   to 2^25 and beyond it (where fmod reduces x first), a multiple of 30 or
+   45 (either side of 2^25 too), and near a multiple of 90. */
+typedef struct {
+	double s, c;    /* fast_sincosd's */
+	double sv, v;   /* fast_sinvers_deg's sin x and 1 - cos x */
+} deg_t;
+
+static deg_t fast_degrees_of(double x, int fma)
+{
+	deg_t r;
+	if (fma) {
+		tdd__sc t = tdd__fast_sincosd(x);
+		tdd__sv q = tdd__fast_sinvers_deg(x);
+		r.s = t.s, r.c = t.c, r.sv = q.s, r.v = q.v;
+	} else {
+		tdn__sc t = tdn__fast_sincosd_nofma(x);
+		tdn__sv q = tdn__fast_sinvers_deg_nofma(x);
+		r.s = t.s, r.c = t.c, r.sv = q.s, r.v = q.v;
+	}
+	return r;
+}
+
+static double draw_degrees(void)
+{
+	switch (rnd_int(0, 5)) {
+	case 0:
+		return (2 * rnd_unit() - 1) * 720;
+	case 1:
+		return (double)rnd_logu(0x1p-30L, 0x1p25L);
+	case 2:
+		return (double)rnd_logu(0x1p25L, 1e300L);
+	case 3:
+		return (rnd_int(0, 1) ? 30.0 : 45.0) * (double)rnd_int(-1000000, 1000000)
+		       * (rnd_int(0, 3) == 0 ? 0x1p20 : 1);
+	case 4:
+		return nextafter(90.0 * (double)rnd_int(-400000, 400000), rnd_int(0, 1) ? INFINITY : -INFINITY);
+	default: {
+		static const double odd[] = {0.0, 0x1p-1074, 45.0, 90.0, 33554432.0, 1e300, INFINITY, NAN};
+		return odd[rnd_int(0, 7)];
+	}
+	}
+}
+
+/* |got - want|, want exact to 256 bits */
+static double err_of(mpfr_srcptr want, double got)
+{
+	mpfr_t d;
+	double e;
+	mpfr_init2(d, 256);
+	mpfr_sub_d(d, want, got, MPFR_RNDN);
+	e = fabs(mpfr_get_d(d, MPFR_RNDA));
+	mpfr_clear(d);
+	return e;
+}
+
+static void fast_degrees_sample(int iter, int fma)
+{
+	const double bound = ldexp(fast_trig_deg_bound(fma), -53);
+	deg_bound_t b;
+	mpfr_t X, S, C, V;
+	mpfr_inits2(256, X, S, C, V, (mpfr_ptr)0);
+	deg_bound_fast_sinvers(ldexp(fast_trig_half_deg_bound(fma), -53), &b);
+	rng_start_at(iter);
+	for (int j = 0; j < 20; j++) {
+		double x = draw_degrees(), es, ec, esv, ev;
+		deg_t r;
+		if (rnd_unit() < 0.5)
+			x = -x;
+		r = fast_degrees_of(x, fma);
+		if (!isfinite(x)) {
+			ck_assert_msg(isnan(r.s) && isnan(r.c) && isnan(r.sv) && isnan(r.v),
+				      "fast sincosd%s(%a) = %a, %a, sinvers %a, %a, want NaN (AXISROT_SEED=%llu "
+				      "AXISROT_ITERATION=%d)", fma ? "" : "_nofma", x, r.s, r.c, r.sv, r.v,
+				      (unsigned long long)rng_seed, iter);
+			continue;
+		}
+		mpfr_set_d(X, x, MPFR_RNDN);
+		mpfr_sinu(S, X, 360, MPFR_RNDN);
+		mpfr_cosu(C, X, 360, MPFR_RNDN);
+		mpfr_ui_sub(V, 1, C, MPFR_RNDN);
+		if (fmod(x, 90) == 0) {
+			/* exact, and a zero +0 */
+			double ws = mpfr_get_d(S, MPFR_RNDN) + 0, wc = mpfr_get_d(C, MPFR_RNDN) + 0;
+			double wv = mpfr_get_d(V, MPFR_RNDN);
+			ck_assert_msg(memcmp(&r.s, &ws, sizeof ws) == 0 && memcmp(&r.c, &wc, sizeof wc) == 0 && r.sv == ws
+				      && r.v == wv, "fast sincosd%s(%a) = %a, %a, sinvers %a, %a, want %a, %a, %a exactly "
+				      "(AXISROT_SEED=%llu AXISROT_ITERATION=%d)", fma ? "" : "_nofma", x, r.s, r.c, r.sv,
+				      r.v, ws, wc, wv, (unsigned long long)rng_seed, iter);
+			continue;
+		}
+		es = err_of(S, r.s);
+		ec = err_of(C, r.c);
+		esv = err_of(S, r.sv);
+		ev = err_of(V, r.v);
+		ck_assert_msg(es <= bound && ec <= bound && esv <= b.s && ev <= b.v,
+			      "fast sincosd%s(%a) = %a, %a, sinvers %a, %a: errors %g, %g, %g and %g units 2^-53, proved "
+			      "%g, %g, %g, %g (AXISROT_SEED=%llu AXISROT_ITERATION=%d)", fma ? "" : "_nofma", x, r.s, r.c,
+			      r.sv, r.v, ldexp(es, 53), ldexp(ec, 53), ldexp(esv, 53), ldexp(ev, 53), ldexp(bound, 53),
+			      ldexp(bound, 53), ldexp(b.s, 53), ldexp(b.v, 53), (unsigned long long)rng_seed, iter);
+	}
+	mpfr_clears(X, S, C, V, (mpfr_ptr)0);
+	mpfr_free_cache();
+}
+
+START_TEST(fast_degrees) { fast_degrees_sample(_i, 1); }
+START_TEST(fast_degrees_nofma) { fast_degrees_sample(_i, 0); }
+
 START_TEST(double_word) { dd_sample(_i); }
 START_TEST(double_wordl) { dd_samplel(_i); }
 START_TEST(within_proved) { proved_sample(_i); }
@@ -192,6 +305,8 @@ int main(void)
 	tcase_add_loop_test(tc, within_provedl, first, end);
 	tcase_add_loop_test(tc, fast_sincos, first, end);
 	tcase_add_loop_test(tc, fast_sincos_nofma, first, end);
+	tcase_add_loop_test(tc, fast_degrees, first, end);
+	tcase_add_loop_test(tc, fast_degrees_nofma, first, end);
 	rng_range(SAMPLES / 50, &first, &end);    /* 1000 products each, 200 quotients */
 	tcase_add_loop_test(tc, round_div2, first, end);
 	tcase_add_loop_test(tc, round_div2l, first, end);
