@@ -449,36 +449,33 @@ static void reduction_deg(const constants_t *k, int fma, int half, double *R, do
 	}
 }
 
-double fast_trig_deg_bound(int fma)
+/* The helpers' of degrees, of the angle or (half) of half of it */
+static double deg_helper_bound(int fma, int half)
 {
-	static double bounds[2];
-	double *bound = &bounds[fma != 0];
+	static double bounds[2][2];
+	double *bound = &bounds[fma != 0][half != 0];
 	const constants_t *k;
 	double R, rl_own, delta, worst;
 	if (*bound > 0)
 		return *bound;
 	k = constants();
-	reduction_deg(k, fma, 0, &R, &rl_own, &delta);
-	/* where |r| is 45, the cosine is the sine's magnitude, within the
-	   sine's error of |sin(r pi/180)| = cos(r pi/180): the same bound */
+	reduction_deg(k, fma, half, &R, &rl_own, &delta);
+	/* where |r| is 45 (fast_sincosd), the cosine is the sine's magnitude,
+	   within the sine's error of |sin(r pi/180)| = cos(r pi/180): the
+	   same bound */
 	worst = up_add(kernel_worst(k, R, rl_own, fma, fma), delta);
 	*bound = up_next(fmax(worst, 0x1p-55) * 0x1p53);
 	return *bound;
 }
 
+double fast_trig_deg_bound(int fma)
+{
+	return deg_helper_bound(fma, 0);
+}
+
 double fast_trig_half_deg_bound(int fma)
 {
-	static double bounds[2];
-	double *bound = &bounds[fma != 0];
-	const constants_t *k;
-	double R, rl_own, delta, worst;
-	if (*bound > 0)
-		return *bound;
-	k = constants();
-	reduction_deg(k, fma, 1, &R, &rl_own, &delta);
-	worst = up_add(kernel_worst(k, R, rl_own, fma, fma), delta);
-	*bound = up_next(fmax(worst, 0x1p-55) * 0x1p53);
-	return *bound;
+	return deg_helper_bound(fma, 1);
 }
 
 /* ---- the printed helper: each expression as evaluation() follows it */
