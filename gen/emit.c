@@ -458,36 +458,33 @@ static int fast_trig_fma(const emit_opts_t *o)
 	return o->fma >= 0;
 }
 
-/* The fast style's sine and cosine in double, once, where one takes them */
+/* The fast style's sine and cosine in double, once, where one takes them,
+   and its helpers of degrees where one takes those */
 static void print_fast_trig(FILE *out, const emit_opts_t *o, const char *helper, const fn_spec_t *user, int nuser)
 {
-	char *qual;
+	char *qual, *word;
 	if (!any_fast_trig(o, user, nuser))
 		return;
 	qual = qualifier_word(o);
 	print_unused_macro(out, helper);
 	if (o->qualifier && strstr(o->qualifier, "inline")) {
-		fast_trig_print(out, helper, qual, inline_word(o), fast_trig_fma(o));
-		if (any_fast_trig_deg(o, user, nuser, 1))
-			fast_trig_deg_print(out, helper, qual, inline_word(o), fast_trig_fma(o));
-		if (any_fast_trig_deg(o, user, nuser, 0))
-			fast_trig_sinvers_print(out, helper, qual, inline_word(o), fast_trig_fma(o));
+		word = xstrdup(inline_word(o));
 	} else {
 		/* inlined where it is called, as the double-word helpers are: a
 		   function of its own would be compiled for the baseline, not
 		   for the caller's clone (and GCC inlines only part of it) */
-		char *word = xmalloc(strlen(helper) + 16);
+		word = xmalloc(strlen(helper) + 16);
 		sprintf(word, "%ssincos_INLINE ", helper);
 		fprintf(out, "\n#ifndef %ssincos_INLINE\n#if defined(__GNUC__)\n"
 			"#define %ssincos_INLINE static inline __attribute__((always_inline))\n#else\n"
 			"#define %ssincos_INLINE static inline\n#endif\n#endif\n", helper, helper, helper);
-		fast_trig_print(out, helper, qual, word, fast_trig_fma(o));
-		if (any_fast_trig_deg(o, user, nuser, 1))
-			fast_trig_deg_print(out, helper, qual, word, fast_trig_fma(o));
-		if (any_fast_trig_deg(o, user, nuser, 0))
-			fast_trig_sinvers_print(out, helper, qual, word, fast_trig_fma(o));
-		free(word);
 	}
+	fast_trig_print(out, helper, qual, word, fast_trig_fma(o));
+	if (any_fast_trig_deg(o, user, nuser, 1))
+		fast_trig_deg_print(out, helper, qual, word, fast_trig_fma(o));
+	if (any_fast_trig_deg(o, user, nuser, 0))
+		fast_trig_sinvers_print(out, helper, qual, word, fast_trig_fma(o));
+	free(word);
 	free(qual);
 }
 
